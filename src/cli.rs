@@ -1,0 +1,21 @@
+//! Command-line interface: clap subcommands and argument handling only; every subcommand calls
+//! one entry point of a library module.
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Aerie: HTN planning (SHOP2/JSHOP2 language) for teams of aerial robots that build structures.
+#[derive(Parser, Debug)]
+#[command(name = "aerie", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {}
+
+#[allow(unreachable_code)] // until the first subcommand lands
+pub fn main() -> ExitCode {
+    match Cli::parse().command {}
+}

@@ -1,0 +1,7 @@
+//! Aerie: an HTN planning engine (an interpreter for the SHOP2/JSHOP2 language) and a mission
+//! planner for teams of aerial robots that build structures.
+//!
+//! Stages (see `../shared/DESIGN.md`): [`syntax`] reads JSHOP2 domains and problems,
+//! `htn` plans with them, `assembly` turns a 3D structure into a partially ordered assembly plan.
+
+pub mod syntax;
