@@ -385,3 +385,104 @@ pub struct ProblemPair {
     pub tasks: TaskList,
     pub span: Span,
 }
+
+// ---------------------------------------------------------------------------------------------
+// Spans of the enum nodes
+
+impl Precondition {
+    pub fn span(&self) -> Span {
+        match self {
+            Precondition::Plain(e) => e.span(),
+            Precondition::First { span, .. } | Precondition::SortBy { span, .. } => *span,
+        }
+    }
+}
+
+impl Expr {
+    pub fn span(&self) -> Span {
+        match self {
+            Expr::Nil(span)
+            | Expr::And { span, .. }
+            | Expr::Or { span, .. }
+            | Expr::Not { span, .. }
+            | Expr::Imply { span, .. }
+            | Expr::Forall { span, .. }
+            | Expr::Assign { span, .. } => *span,
+            Expr::Call(c) => c.span,
+            Expr::Atom(a) => a.span(),
+        }
+    }
+}
+
+impl Atom {
+    pub fn span(&self) -> Span {
+        match self {
+            Atom::Pred(p) => p.span,
+            Atom::Var(v) => v.span,
+        }
+    }
+}
+
+impl Effects {
+    pub fn span(&self) -> Span {
+        match self {
+            Effects::Nil(span) | Effects::List { span, .. } => *span,
+            Effects::Var(v) => v.span,
+        }
+    }
+}
+
+impl Effect {
+    pub fn span(&self) -> Span {
+        match self {
+            Effect::Atom(a) => a.span(),
+            Effect::Protection { span, .. } | Effect::Forall { span, .. } => *span,
+        }
+    }
+}
+
+impl TaskList {
+    pub fn span(&self) -> Span {
+        match self {
+            TaskList::Nil(span) | TaskList::List { span, .. } => *span,
+        }
+    }
+}
+
+impl TaskItem {
+    pub fn span(&self) -> Span {
+        match self {
+            TaskItem::List(l) => l.span(),
+            TaskItem::Task(t) => t.span,
+        }
+    }
+}
+
+impl Term {
+    pub fn span(&self) -> Span {
+        match self {
+            Term::Var(v) => v.span,
+            Term::Const(n) => n.span,
+            Term::Num { span, .. } | Term::Nil(span) | Term::List { span, .. } => *span,
+            Term::Call(c) => c.span,
+        }
+    }
+}
+
+impl FunName {
+    pub fn span(&self) -> Span {
+        match self {
+            FunName::Builtin { span, .. } | FunName::User { span, .. } => *span,
+        }
+    }
+}
+
+impl Element {
+    pub fn span(&self) -> Span {
+        match self {
+            Element::Operator(o) => o.span,
+            Element::Method(m) => m.span,
+            Element::Axiom(a) => a.span,
+        }
+    }
+}

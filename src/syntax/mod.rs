@@ -1,3 +1,86 @@
 //! The JSHOP2 reader: lexer and parser (nom), syntax tree, diagnostics, pretty-printer.
+//!
+//! ```
+//! use aerie::syntax::{Source, parse_domain};
+//! let src = Source::new("d.jshop", "(defdomain d ((:operator (!a ?x) () () ((done ?x)))))");
+//! let domain = parse_domain(&src).unwrap();
+//! assert_eq!(domain.name.name, "d");
+//! ```
 
 pub mod ast;
+mod diagnostic;
+pub mod lexer;
+mod parser;
+mod source;
+
+pub use diagnostic::{Diagnostic, Diagnostics, Label, Severity, render};
+pub use parser::MAX_DEPTH;
+pub use source::Source;
+
+/// The result of reading one file: the tree (when there is no error) and every diagnostic,
+/// errors and warnings, in source order.
+#[derive(Clone, Debug)]
+pub struct Parsed {
+    pub file: Option<ast::File>,
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+impl Parsed {
+    pub fn has_errors(&self) -> bool {
+        self.diagnostics.iter().any(Diagnostic::is_error)
+    }
+}
+
+/// Reads a domain or problem file: the first `defdomain` or `defproblem` form in it.
+pub fn parse(source: &Source) -> Parsed {
+    let (file, diagnostics) = parser::parse_file(&source.text);
+    Parsed { file, diagnostics }
+}
+
+/// Reads a domain; any error (or a problem file) gives every diagnostic. Warnings of a
+/// successful read are dropped: use [`parse`] to see them.
+pub fn parse_domain(source: &Source) -> Result<ast::Domain, Diagnostics> {
+    match read(source)? {
+        (ast::File::Domain(d), _) => Ok(d),
+        (ast::File::Problem(p), diags) => Err(wrong_kind(source, diags, p.span, "domain")),
+    }
+}
+
+/// Reads a problem; see [`parse_domain`].
+pub fn parse_problem(source: &Source) -> Result<ast::Problem, Diagnostics> {
+    match read(source)? {
+        (ast::File::Problem(p), _) => Ok(p),
+        (ast::File::Domain(d), diags) => Err(wrong_kind(source, diags, d.span, "problem")),
+    }
+}
+
+fn read(source: &Source) -> Result<(ast::File, Vec<Diagnostic>), Diagnostics> {
+    let Parsed { file, diagnostics } = parse(source);
+    file.map(|f| (f, diagnostics.clone()))
+        .ok_or_else(|| Diagnostics::new(source.clone(), diagnostics))
+}
+
+fn wrong_kind(
+    source: &Source,
+    mut diags: Vec<Diagnostic>,
+    span: ast::Span,
+    want: &str,
+) -> Diagnostics {
+    let found = if want == "domain" {
+        "problem"
+    } else {
+        "domain"
+    };
+    diags.insert(
+        0,
+        Diagnostic::error(
+            "aerie::syntax::wrong_file_kind",
+            format!("expected a {want} file, found a {found}"),
+        )
+        .with_label(
+            ast::Span::new(span.start, span.start + 1),
+            format!("this {found} starts here"),
+        ),
+    );
+    Diagnostics::new(source.clone(), diags)
+}

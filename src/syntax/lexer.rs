@@ -1,0 +1,418 @@
+//! The JSHOP2 lexer (SPEC §2), written with nom 8 over `nom_locate` spans.
+//!
+//! The lexer is pull-based: [`Lexer::next_token`] returns one token at a time, so reading never
+//! holds more than the syntax tree in memory. A lexical error is returned as a token
+//! ([`Tok::Error`]) covering the offending text; the lexer then carries on after it, so the parser
+//! decides whether to recover.
+
+use super::ast::{Builtin, Span};
+use nom::branch::alt;
+use nom::bytes::complete::{take_till, take_while, take_while1};
+use nom::character::complete::{char, digit1, one_of, satisfy};
+use nom::combinator::{cut, opt, recognize};
+use nom::multi::many0_count;
+use nom::sequence::preceded;
+use nom::{IResult, Parser};
+use nom_locate::LocatedSpan;
+
+/// The lexer's input: the source text with its byte offset.
+pub type Input<'a> = LocatedSpan<&'a str>;
+
+/// Words that cannot be identifiers (SPEC §2), matched case-insensitively.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Reserved {
+    And,
+    Assign,
+    Call,
+    Defdomain,
+    Defproblem,
+    DefProblemSet,
+    Forall,
+    Imply,
+    Member,
+    Nil,
+    Not,
+    Or,
+    Stdlib,
+}
+
+impl Reserved {
+    const ALL: [(&'static str, Reserved); 13] = [
+        ("and", Reserved::And),
+        ("assign", Reserved::Assign),
+        ("call", Reserved::Call),
+        ("defdomain", Reserved::Defdomain),
+        ("defproblem", Reserved::Defproblem),
+        ("def-problem-set", Reserved::DefProblemSet),
+        ("forall", Reserved::Forall),
+        ("imply", Reserved::Imply),
+        ("member", Reserved::Member),
+        ("nil", Reserved::Nil),
+        ("not", Reserved::Not),
+        ("or", Reserved::Or),
+        ("stdlib", Reserved::Stdlib),
+    ];
+
+    fn lookup(word: &str) -> Option<Reserved> {
+        Self::ALL
+            .iter()
+            .find(|(w, _)| w.eq_ignore_ascii_case(word))
+            .map(|&(_, r)| r)
+    }
+
+    pub fn word(self) -> &'static str {
+        Self::ALL
+            .iter()
+            .find(|&&(_, r)| r == self)
+            .map_or("", |(w, _)| w)
+    }
+}
+
+/// The colon keywords; any other `:word` is a lexical error.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ColonWord {
+    Axiom,
+    First,
+    Immediate,
+    Method,
+    Operator,
+    Protection,
+    SortBy,
+    Unordered,
+}
+
+impl ColonWord {
+    const ALL: [(&'static str, ColonWord); 8] = [
+        (":-", ColonWord::Axiom),
+        (":first", ColonWord::First),
+        (":immediate", ColonWord::Immediate),
+        (":method", ColonWord::Method),
+        (":operator", ColonWord::Operator),
+        (":protection", ColonWord::Protection),
+        (":sort-by", ColonWord::SortBy),
+        (":unordered", ColonWord::Unordered),
+    ];
+
+    fn lookup(word: &str) -> Option<ColonWord> {
+        Self::ALL
+            .iter()
+            .find(|(w, _)| w.eq_ignore_ascii_case(word))
+            .map(|&(_, c)| c)
+    }
+
+    pub fn word(self) -> &'static str {
+        Self::ALL
+            .iter()
+            .find(|&&(_, c)| c == self)
+            .map_or("", |(w, _)| w)
+    }
+}
+
+/// What went wrong in a lexical error token.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LexError {
+    /// A character outside the grammar (`"`, `#`, `,`, non-ASCII, ...).
+    Character(char),
+    /// `1.` or `1e` not followed by a digit.
+    Number,
+    /// A `:word` that is not one of the colon keywords.
+    ColonWord,
+    /// `-` or `+` followed neither by a digit nor by whitespace.
+    Sign(char),
+}
+
+/// A token kind. Names (`Id`, `OpId`, `Var`) carry no text: it is the token's span.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Tok {
+    LParen,
+    RParen,
+    Dot,
+    Id,
+    OpId,
+    Var,
+    Num(f64),
+    Op(Builtin),
+    Reserved(Reserved),
+    Colon(ColonWord),
+    Error(LexError),
+    Eof,
+}
+
+#[derive(Clone, Copy, Debug)]
+pub struct Token {
+    pub tok: Tok,
+    pub span: Span,
+}
+
+fn is_ws(c: char) -> bool {
+    matches!(c, ' ' | '\t' | '\x0c' | '\r' | '\n')
+}
+
+/// Characters that may continue an `ID`, `OPID` or `VARID`.
+pub fn is_name_char(c: char) -> bool {
+    c.is_ascii_alphanumeric() || matches!(c, '_' | '?' | '!' | '-')
+}
+
+/// Whitespace and `;` comments.
+fn trivia(i: Input) -> IResult<Input, usize> {
+    many0_count(alt((
+        take_while1(is_ws),
+        recognize(preceded(char(';'), take_till(|c| c == '\r' || c == '\n'))),
+    )))
+    .parse(i)
+}
+
+/// `[-+]?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?`; a `.` or `e` after the digits commits, so `1.`
+/// and `1e` followed by a non-digit fail (`Err::Failure`).
+fn number(i: Input) -> IResult<Input, Input> {
+    recognize((
+        opt(one_of("+-")),
+        digit1,
+        opt(preceded(char('.'), cut(digit1))),
+        opt(preceded(one_of("eE"), cut((opt(one_of("+-")), digit1)))),
+    ))
+    .parse(i)
+}
+
+/// A name body after its first character.
+fn name_rest(i: Input) -> IResult<Input, Input> {
+    take_while(is_name_char).parse(i)
+}
+
+/// `[a-z_][a-z0-9_?!-]*`
+fn identifier(i: Input) -> IResult<Input, Input> {
+    recognize((satisfy(|c| c.is_ascii_alphabetic() || c == '_'), name_rest)).parse(i)
+}
+
+/// `?...`, `!...` or `:...`: a sigil and a name body.
+fn sigil_word(sigil: char) -> impl Fn(Input) -> IResult<Input, Input> {
+    move |i| recognize((char(sigil), name_rest)).parse(i)
+}
+
+/// A pull lexer over one source text.
+pub struct Lexer<'a> {
+    input: Input<'a>,
+}
+
+impl<'a> Lexer<'a> {
+    pub fn new(text: &'a str) -> Self {
+        Lexer {
+            input: Input::new(text),
+        }
+    }
+
+    pub fn offset(&self) -> usize {
+        self.input.location_offset()
+    }
+
+    /// Skips whitespace and comments; true when only trivia is left.
+    pub fn at_end(&mut self) -> bool {
+        self.skip_trivia();
+        self.input.fragment().is_empty()
+    }
+
+    fn skip_trivia(&mut self) {
+        if let Ok((rest, _)) = trivia(self.input) {
+            self.input = rest;
+        }
+    }
+
+    /// Consumes `len` bytes and returns a token of kind `tok` spanning them.
+    fn take(&mut self, len: usize, tok: Tok) -> Token {
+        let start = self.offset();
+        // `len` is a byte length ending on a character boundary, from this input.
+        let (rest, _) = nom::Input::take_split(&self.input, len);
+        self.input = rest;
+        Token {
+            tok,
+            span: Span::new(start, start + len),
+        }
+    }
+
+    /// Consumes a token recognised by `parser` (which must succeed) and maps its text.
+    fn take_with(
+        &mut self,
+        parser: impl Fn(Input<'a>) -> IResult<Input<'a>, Input<'a>>,
+        kind: impl FnOnce(&str) -> Tok,
+    ) -> Token {
+        match parser(self.input) {
+            Ok((_, text)) => {
+                let frag = *text.fragment();
+                let tok = kind(frag);
+                self.take(frag.len(), tok)
+            }
+            // Unreachable for the callers' first characters; kept total rather than panicking.
+            Err(_) => {
+                let c = self.input.fragment().chars().next().unwrap_or('\0');
+                self.take(c.len_utf8(), Tok::Error(LexError::Character(c)))
+            }
+        }
+    }
+
+    pub fn next_token(&mut self) -> Token {
+        self.skip_trivia();
+        let rest = *self.input.fragment();
+        let mut chars = rest.chars();
+        let Some(c) = chars.next() else {
+            let at = self.offset();
+            return Token {
+                tok: Tok::Eof,
+                span: Span::new(at, at),
+            };
+        };
+        let next = chars.next();
+        match c {
+            '(' => self.take(1, Tok::LParen),
+            ')' => self.take(1, Tok::RParen),
+            '.' => self.take(1, Tok::Dot),
+            '0'..='9' => self.number(),
+            '-' | '+' => match next {
+                Some('0'..='9') => self.number(),
+                // MINUS and PLUS consume the one whitespace character that must follow them.
+                Some(w) if is_ws(w) => {
+                    let op = if c == '-' {
+                        Builtin::Minus
+                    } else {
+                        Builtin::Plus
+                    };
+                    let mut t = self.take(2, Tok::Op(op));
+                    t.span.end = t.span.start + 1;
+                    t
+                }
+                _ => self.take(1, Tok::Error(LexError::Sign(c))),
+            },
+            '?' => self.take_with(sigil_word('?'), |_| Tok::Var),
+            '!' if next == Some('=') => self.take(2, Tok::Op(Builtin::NotEqual)),
+            '!' => self.take_with(sigil_word('!'), |_| Tok::OpId),
+            ':' => self.take_with(sigil_word(':'), |w| {
+                ColonWord::lookup(w).map_or(Tok::Error(LexError::ColonWord), Tok::Colon)
+            }),
+            'a'..='z' | 'A'..='Z' | '_' => self.take_with(identifier, |w| {
+                Reserved::lookup(w).map_or(Tok::Id, Tok::Reserved)
+            }),
+            '<' | '>' => {
+                let eq = next == Some('=');
+                let op = match (c, eq) {
+                    ('<', false) => Builtin::Less,
+                    ('<', true) => Builtin::LessEq,
+                    ('>', false) => Builtin::More,
+                    _ => Builtin::MoreEq,
+                };
+                self.take(1 + eq as usize, Tok::Op(op))
+            }
+            '=' => self.take(1, Tok::Op(Builtin::Equal)),
+            '*' => self.take(1, Tok::Op(Builtin::Mul)),
+            '/' => self.take(1, Tok::Op(Builtin::Div)),
+            '^' => self.take(1, Tok::Op(Builtin::Pow)),
+            other => self.take(other.len_utf8(), Tok::Error(LexError::Character(other))),
+        }
+    }
+
+    fn number(&mut self) -> Token {
+        match number(self.input) {
+            Ok((_, text)) => {
+                let frag = *text.fragment();
+                // The lexer's syntax is a subset of what `f64::from_str` accepts.
+                let value = frag.parse::<f64>().unwrap_or(f64::NAN);
+                self.take(frag.len(), Tok::Num(value))
+            }
+            Err(_) => {
+                // Cover the digits and the `.`/`e` that committed, up to the offending character.
+                let len = bad_number_len(self.input.fragment());
+                self.take(len, Tok::Error(LexError::Number))
+            }
+        }
+    }
+}
+
+/// The length of a malformed number: sign, digits, `.` or exponent marker and what follows up to
+/// the first character that makes it wrong.
+fn bad_number_len(s: &str) -> usize {
+    let b = s.as_bytes();
+    let mut i = usize::from(matches!(b.first(), Some(b'+' | b'-')));
+    while i < b.len() && b[i].is_ascii_digit() {
+        i += 1;
+    }
+    if i < b.len() && b[i] == b'.' {
+        i += 1;
+        while i < b.len() && b[i].is_ascii_digit() {
+            i += 1;
+        }
+    }
+    if i < b.len() && matches!(b[i], b'e' | b'E') {
+        i += 1;
+        if i < b.len() && matches!(b[i], b'+' | b'-') {
+            i += 1;
+        }
+    }
+    i.max(1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn kinds(s: &str) -> Vec<Tok> {
+        let mut lx = Lexer::new(s);
+        let mut out = Vec::new();
+        loop {
+            let t = lx.next_token();
+            if t.tok == Tok::Eof {
+                return out;
+            }
+            out.push(t.tok);
+        }
+    }
+
+    #[test]
+    fn numbers_lex_as_jshop2_does() {
+        assert_eq!(kinds("1abc"), [Tok::Num(1.0), Tok::Id]);
+        assert_eq!(kinds("1e5x"), [Tok::Num(100000.0), Tok::Id]);
+        assert_eq!(kinds("1.5.3"), [Tok::Num(1.5), Tok::Dot, Tok::Num(3.0)]);
+        assert_eq!(kinds(".5"), [Tok::Dot, Tok::Num(5.0)]);
+        assert_eq!(kinds("+1 -2.5E-1"), [Tok::Num(1.0), Tok::Num(-0.25)]);
+        assert_eq!(kinds("1."), [Tok::Error(LexError::Number)]);
+        assert_eq!(kinds("1else")[0], Tok::Error(LexError::Number));
+        assert_eq!(kinds("1e+")[0], Tok::Error(LexError::Number));
+    }
+
+    #[test]
+    fn signs_need_one_whitespace() {
+        assert_eq!(
+            kinds("- ?x + 1"),
+            [
+                Tok::Op(Builtin::Minus),
+                Tok::Var,
+                Tok::Op(Builtin::Plus),
+                Tok::Num(1.0)
+            ]
+        );
+        assert_eq!(kinds("-?x")[0], Tok::Error(LexError::Sign('-')));
+        assert_eq!(kinds("-)")[0], Tok::Error(LexError::Sign('-')));
+    }
+
+    #[test]
+    fn names_keywords_and_comments() {
+        assert_eq!(
+            kinds("? ! !!a != a-?b! ; comment (\n Member NIL :SORT-BY :-"),
+            [
+                Tok::Var,
+                Tok::OpId,
+                Tok::OpId,
+                Tok::Op(Builtin::NotEqual),
+                Tok::Id,
+                Tok::Reserved(Reserved::Member),
+                Tok::Reserved(Reserved::Nil),
+                Tok::Colon(ColonWord::SortBy),
+                Tok::Colon(ColonWord::Axiom),
+            ]
+        );
+        assert_eq!(kinds(":ordered"), [Tok::Error(LexError::ColonWord)]);
+        assert_eq!(
+            kinds("\"x"),
+            [Tok::Error(LexError::Character('"')), Tok::Id]
+        );
+        assert_eq!(kinds("é"), [Tok::Error(LexError::Character('é'))]);
+        assert_eq!(kinds("<= < >= > = * / ^").len(), 8);
+    }
+}

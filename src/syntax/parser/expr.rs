@@ -1,0 +1,469 @@
+//! Preconditions, logical expressions, atoms, terms, effects and task lists.
+
+use super::{PResult, Parser};
+use crate::syntax::ast::*;
+use crate::syntax::diagnostic::Diagnostic;
+use crate::syntax::lexer::{ColonWord, Reserved, Tok};
+
+const LE: &str = "a logical expression (`nil`, `(...)` or a variable)";
+
+impl Parser<'_> {
+    /// `lp`: an expression, `(:first E)` or `(:sort-by ?v [CMP] E)`. `what` and `form` describe
+    /// the missing part when the enclosing list closes first.
+    pub(super) fn precondition(&mut self, what: &str, form: &str) -> PResult<Precondition> {
+        if self.at(Tok::RParen) {
+            return self.missing(what, form);
+        }
+        if !self.at(Tok::LParen) {
+            return self.expr().map(Precondition::Plain);
+        }
+        match self.peek2().tok {
+            Tok::Colon(ColonWord::First) => {
+                self.open()?;
+                self.bump();
+                let expr = self.expr()?;
+                let span = self.close_with_help(
+                    "`(:first`",
+                    "`:first` takes one expression; write (:first (A B)) for a conjunction",
+                )?;
+                Ok(Precondition::First { expr, span })
+            }
+            Tok::Colon(ColonWord::SortBy) => {
+                self.open()?;
+                self.bump();
+                let var = self.var("the variable to sort by")?;
+                let cmp = match self.peek().tok {
+                    Tok::Id | Tok::Op(_) | Tok::Reserved(Reserved::Member) => Some(self.fun()?),
+                    _ => None,
+                };
+                let expr = self.expr()?;
+                let span = self.close("`(:sort-by`")?;
+                Ok(Precondition::SortBy {
+                    var,
+                    cmp,
+                    expr,
+                    span,
+                })
+            }
+            _ => self.expr().map(Precondition::Plain),
+        }
+    }
+
+    /// `close`, with help text when something else than `)` follows.
+    fn close_with_help(&mut self, what: &str, help: &str) -> PResult<Span> {
+        let n = self.diags.len();
+        let r = self.close(what);
+        if let Some(d) = self.diags.get_mut(n) {
+            d.help = Some(help.to_string());
+        }
+        r
+    }
+
+    /// `le`
+    pub(super) fn expr(&mut self) -> PResult<Expr> {
+        let t = self.peek();
+        match t.tok {
+            Tok::Reserved(Reserved::Nil) => {
+                self.bump();
+                Ok(Expr::Nil(t.span))
+            }
+            Tok::Var => self.var("").map(|v| Expr::Atom(Atom::Var(v))),
+            Tok::LParen => self.list_expr(),
+            _ => self.unexpected(LE),
+        }
+    }
+
+    fn exprs_until_close(&mut self) -> PResult<Vec<Expr>> {
+        let mut items = Vec::new();
+        while !self.at(Tok::RParen) {
+            items.push(self.expr()?);
+        }
+        Ok(items)
+    }
+
+    fn list_expr(&mut self) -> PResult<Expr> {
+        let second = self.peek2();
+        match second.tok {
+            Tok::Id => return self.pred_atom().map(|a| Expr::Atom(Atom::Pred(a))),
+            Tok::Reserved(Reserved::Call) => return self.call().map(Expr::Call),
+            _ => {}
+        }
+        self.open()?;
+        match second.tok {
+            Tok::Reserved(Reserved::And) | Tok::LParen | Tok::RParen => {
+                if second.tok != Tok::LParen && second.tok != Tok::RParen {
+                    self.bump();
+                }
+                let items = self.exprs_until_close()?;
+                let span = self.close("the conjunction")?;
+                Ok(Expr::And { items, span })
+            }
+            Tok::Reserved(Reserved::Nil) | Tok::Var => {
+                let items = self.exprs_until_close()?;
+                let span = self.close("the conjunction")?;
+                Ok(Expr::And { items, span })
+            }
+            Tok::Reserved(Reserved::Or) => {
+                self.bump();
+                if self.at(Tok::RParen) {
+                    return self.missing("a disjunct", "`(or)` has no disjuncts; `or` needs one");
+                }
+                let items = self.exprs_until_close()?;
+                let span = self.close("the disjunction")?;
+                Ok(Expr::Or { items, span })
+            }
+            Tok::Reserved(Reserved::Not) => {
+                self.bump();
+                let expr = Box::new(self.expr()?);
+                let span = self.close_with_help(
+                    "`(not`",
+                    "`not` takes one expression; write (not (A B)) to negate a conjunction",
+                )?;
+                Ok(Expr::Not { expr, span })
+            }
+            Tok::Reserved(Reserved::Imply) => {
+                self.bump();
+                let premise = Box::new(self.expr()?);
+                let consequence = Box::new(self.expr()?);
+                let span = self.close("`(imply`")?;
+                Ok(Expr::Imply {
+                    premise,
+                    consequence,
+                    span,
+                })
+            }
+            Tok::Reserved(Reserved::Forall) => {
+                self.bump();
+                let vars = self.forall_vars()?;
+                let premise = Box::new(self.expr()?);
+                let consequence = Box::new(self.expr()?);
+                let span = self.close("`(forall`")?;
+                Ok(Expr::Forall {
+                    vars,
+                    premise,
+                    consequence,
+                    span,
+                })
+            }
+            Tok::Reserved(Reserved::Assign) => {
+                self.bump();
+                let var = self.var("the variable to assign")?;
+                let value = self.term("the value to assign")?;
+                let span = self.close("`(assign`")?;
+                Ok(Expr::Assign { var, value, span })
+            }
+            Tok::Colon(ColonWord::First | ColonWord::SortBy) => self.unexpected_with_help(
+                "a logical expression",
+                "`:first` and `:sort-by` are allowed only as a whole precondition",
+            ),
+            _ => self.unexpected(
+                "a predicate name or `and`, `or`, `not`, `imply`, `forall`, \
+                                  `assign`, `call`",
+            ),
+        }
+    }
+
+    /// `( VARID* )` or `nil`: the declared variables of a `forall`.
+    fn forall_vars(&mut self) -> PResult<Vec<Var>> {
+        match self.peek().tok {
+            Tok::Reserved(Reserved::Nil) => {
+                self.bump();
+                Ok(Vec::new())
+            }
+            Tok::LParen => {
+                self.open()?;
+                let mut vars = Vec::new();
+                while !self.at(Tok::RParen) {
+                    vars.push(self.var("a variable or `)`")?);
+                }
+                self.close("the variable list")?;
+                Ok(vars)
+            }
+            _ => self.unexpected("the variable list `(?x ...)` or `nil`"),
+        }
+    }
+
+    /// `la`: `(PRED ARGS...)` or a variable.
+    pub(super) fn atom(&mut self, what: &str) -> PResult<Atom> {
+        match self.peek().tok {
+            Tok::Var => self.var(what).map(Atom::Var),
+            Tok::LParen => self.pred_atom().map(Atom::Pred),
+            _ => self.unexpected(what),
+        }
+    }
+
+    fn pred_atom(&mut self) -> PResult<PredAtom> {
+        self.open()?;
+        let pred = self.id("a predicate name")?;
+        let args = self.terms()?;
+        let span = self.close("the atom")?;
+        Ok(PredAtom { pred, args, span })
+    }
+
+    /// `terml`: terms up to the closing `)` (not consumed).
+    pub(super) fn terms(&mut self) -> PResult<Vec<Term>> {
+        let mut args = Vec::new();
+        while !self.at(Tok::RParen) {
+            args.push(self.term("a term or `)`")?);
+        }
+        Ok(args)
+    }
+
+    pub(super) fn term(&mut self, what: &str) -> PResult<Term> {
+        let t = self.peek();
+        match t.tok {
+            Tok::Var => self.var(what).map(Term::Var),
+            Tok::Id => {
+                self.bump();
+                Ok(Term::Const(self.name_of(t)))
+            }
+            Tok::Num(value) => {
+                self.bump();
+                Ok(Term::Num {
+                    value,
+                    span: t.span,
+                })
+            }
+            Tok::Reserved(Reserved::Nil) => {
+                self.bump();
+                Ok(Term::Nil(t.span))
+            }
+            Tok::LParen if self.peek2().tok == Tok::Reserved(Reserved::Call) => {
+                self.call().map(Term::Call)
+            }
+            Tok::LParen => self.list_term(),
+            _ => self.unexpected(what),
+        }
+    }
+
+    /// `( T... [. TAIL] )`; `()` is `nil`.
+    fn list_term(&mut self) -> PResult<Term> {
+        self.open()?;
+        let mut items = Vec::new();
+        while !matches!(self.peek().tok, Tok::RParen | Tok::Dot) {
+            items.push(self.term("a term, `.` or `)`")?);
+        }
+        let mut tail = None;
+        if self.at(Tok::Dot) {
+            if items.is_empty() {
+                return self.unexpected_with_help(
+                    "a term before the `.`",
+                    "a dotted list is (HEAD... . TAIL) with at least one head",
+                );
+            }
+            self.bump();
+            tail = Some(Box::new(self.term("the tail of the dotted list")?));
+        }
+        let span = self.close("the list")?;
+        if items.is_empty() {
+            return Ok(Term::Nil(span));
+        }
+        Ok(Term::List { items, tail, span })
+    }
+
+    /// `(call F ARGS...)`
+    fn call(&mut self) -> PResult<Call> {
+        self.open()?;
+        self.bump(); // call
+        let fun = self.fun()?;
+        let args = self.terms()?;
+        let span = self.close("the call")?;
+        Ok(Call { fun, args, span })
+    }
+
+    /// `fid`: a built-in operator, `member`, or a user function (its case kept).
+    fn fun(&mut self) -> PResult<FunName> {
+        let t = self.peek();
+        let f = match t.tok {
+            Tok::Op(op) => FunName::Builtin { op, span: t.span },
+            Tok::Reserved(Reserved::Member) => FunName::Builtin {
+                op: Builtin::Member,
+                span: t.span,
+            },
+            Tok::Id => FunName::User {
+                name: self.text(t.span).to_string(),
+                span: t.span,
+            },
+            _ => {
+                return self.unexpected_with_help(
+                    "a function name",
+                    "functions are + - * / ^ < <= > >= = != member or a user function name",
+                );
+            }
+        };
+        self.bump();
+        Ok(f)
+    }
+
+    /// `da`: a delete or add list.
+    pub(super) fn effects(&mut self, what: &str, form: &str) -> PResult<Effects> {
+        let t = self.peek();
+        match t.tok {
+            Tok::RParen => self.missing(what, form),
+            Tok::Reserved(Reserved::Nil) => {
+                self.bump();
+                Ok(Effects::Nil(t.span))
+            }
+            Tok::Var => self.var(what).map(Effects::Var),
+            Tok::LParen => {
+                self.open()?;
+                let mut items = Vec::new();
+                while !self.at(Tok::RParen) {
+                    items.push(self.effect()?);
+                }
+                let span = self.close(what)?;
+                Ok(Effects::List { items, span })
+            }
+            _ => self.unexpected(&format!("{what} (`(...)`, `nil` or a variable)")),
+        }
+    }
+
+    /// `dae`: an atom, `(:protection ATOM)` or `(forall VARS COND ATOMS)`.
+    fn effect(&mut self) -> PResult<Effect> {
+        if !self.at(Tok::LParen) {
+            return self
+                .atom("an atom, `(:protection ...)` or `(forall ...)`")
+                .map(Effect::Atom);
+        }
+        match self.peek2().tok {
+            Tok::Colon(ColonWord::Protection) => {
+                self.open()?;
+                self.bump();
+                let atom = self.atom("the protected atom")?;
+                let span = self.close("`(:protection`")?;
+                Ok(Effect::Protection { atom, span })
+            }
+            Tok::Reserved(Reserved::Forall) => {
+                self.open()?;
+                self.bump();
+                let vars = self.forall_vars()?;
+                let condition = self.expr()?;
+                let atoms = self.forall_atoms()?;
+                let span = self.close("`(forall`")?;
+                Ok(Effect::Forall {
+                    vars,
+                    condition,
+                    atoms,
+                    span,
+                })
+            }
+            _ => self.atom("an atom").map(Effect::Atom),
+        }
+    }
+
+    /// The atoms of a `forall` effect: `nil` or `(ATOM...)`, plain atoms only.
+    fn forall_atoms(&mut self) -> PResult<Vec<Atom>> {
+        match self.peek().tok {
+            Tok::Reserved(Reserved::Nil) => {
+                self.bump();
+                Ok(Vec::new())
+            }
+            Tok::LParen => {
+                self.open()?;
+                let mut atoms = Vec::new();
+                while !self.at(Tok::RParen) {
+                    if self.at(Tok::LParen) && self.peek2().tok == Tok::Colon(ColonWord::Protection)
+                    {
+                        return self.unexpected_with_help(
+                            "an atom",
+                            "JSHOP2 allows only plain atoms in a forall effect, no :protection",
+                        );
+                    }
+                    atoms.push(self.atom("an atom or `)`")?);
+                }
+                self.close("the effect list")?;
+                Ok(atoms)
+            }
+            _ => self.unexpected("the atoms `(ATOM...)` or `nil`"),
+        }
+    }
+
+    /// `tasklist`: `nil` or `([:unordered] ITEM...)`.
+    pub(super) fn task_list(&mut self, what: &str, form: &str) -> PResult<TaskList> {
+        let t = self.peek();
+        match t.tok {
+            Tok::RParen => self.missing(what, form),
+            Tok::Reserved(Reserved::Nil) => {
+                self.bump();
+                Ok(TaskList::Nil(t.span))
+            }
+            Tok::LParen => {
+                self.open()?;
+                let unordered = self.at(Tok::Colon(ColonWord::Unordered));
+                if unordered {
+                    self.bump();
+                }
+                let mut items = Vec::new();
+                while !self.at(Tok::RParen) {
+                    items.push(self.task_item()?);
+                }
+                let span = self.close("the task list")?;
+                Ok(TaskList::List {
+                    unordered,
+                    items,
+                    span,
+                })
+            }
+            _ => self.unexpected(&format!("{what} (`(...)` or `nil`)")),
+        }
+    }
+
+    fn task_item(&mut self) -> PResult<TaskItem> {
+        let t = self.peek();
+        match t.tok {
+            Tok::Reserved(Reserved::Nil) => {
+                self.bump();
+                return Ok(TaskItem::List(TaskList::Nil(t.span)));
+            }
+            Tok::Id | Tok::OpId => {
+                let name = self.text(t.span);
+                let d = Diagnostic::error(
+                    "aerie::syntax::bare_task_atom",
+                    format!("expected a task `(NAME ARGS...)` in this task list, found `{name}`"),
+                )
+                .with_label(t.span, "a task name directly inside a task list")
+                .with_help(format!(
+                    "a task list holds tasks, each in its own parentheses: write `(({name} ...))` \
+                     for a list of one task, not `({name} ...)`"
+                ));
+                return Err(self.error(d));
+            }
+            Tok::LParen => {}
+            _ => return self.unexpected("a task `(NAME ARGS...)`, a nested task list or `)`"),
+        }
+        match self.peek2().tok {
+            Tok::LParen
+            | Tok::RParen
+            | Tok::Reserved(Reserved::Nil)
+            | Tok::Colon(ColonWord::Unordered) => {
+                self.task_list("a task list", "").map(TaskItem::List)
+            }
+            _ => self.task_atom().map(TaskItem::Task),
+        }
+    }
+
+    /// `([:immediate] NAME ARGS...)`
+    fn task_atom(&mut self) -> PResult<TaskAtom> {
+        self.open()?;
+        let immediate = self.at(Tok::Colon(ColonWord::Immediate));
+        if immediate {
+            self.bump();
+        }
+        let t = self.peek();
+        let name = match t.tok {
+            Tok::Id | Tok::OpId => {
+                self.bump();
+                self.name_of(t)
+            }
+            _ => return self.unexpected("a task name"),
+        };
+        let args = self.terms()?;
+        let span = self.close("the task")?;
+        Ok(TaskAtom {
+            immediate,
+            name,
+            args,
+            span,
+        })
+    }
+}
