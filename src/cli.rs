@@ -13,9 +13,13 @@ struct Cli {
 }
 
 #[derive(Subcommand, Debug)]
-enum Command {}
+enum Command {
+    /// Plan a problem with a JSHOP2 domain (exit codes: 0 ok, 1 error, 3 no plan, 4 limit).
+    Plan(aerie::htn::cli::PlanArgs),
+}
 
-#[allow(unreachable_code)] // until the first subcommand lands
 pub fn main() -> ExitCode {
-    match Cli::parse().command {}
+    match Cli::parse().command {
+        Command::Plan(args) => aerie::htn::cli::run(&args, |_| {}),
+    }
 }

@@ -1,0 +1,169 @@
+//! The built-in functions of JSHOP2's `StdLib` (SPEC §5.3), n-ary and on doubles, and the table
+//! of user functions registered from Rust.
+
+use super::error::PlanError;
+use super::term::{Builtin, CallTerm, Fun, Term};
+use std::rc::Rc;
+
+/// A user function: the arguments are ground terms; an `Err` message aborts planning.
+pub type UserFn = Rc<dyn Fn(&[Term]) -> Result<Term, String>>;
+
+/// The user functions of one domain, by the index the domain gave each name.
+#[derive(Clone, Default)]
+pub struct Functions {
+    pub(crate) table: Vec<Option<UserFn>>,
+    pub(crate) names: Vec<String>,
+}
+
+fn truth(b: bool) -> Term {
+    if b { Term::Num(1.0) } else { Term::Nil }
+}
+
+fn num(c: &CallTerm, t: &Term) -> Result<f64, PlanError> {
+    t.as_num().ok_or_else(|| {
+        PlanError::new(
+            "aerie::htn::not_a_number",
+            format!(
+                "`{}` expects numbers, but got `{{}}`",
+                match c.fun {
+                    Fun::Builtin(b) => b.symbol(),
+                    Fun::User(_) => "call",
+                }
+            ),
+        )
+        .with_term(t.clone())
+        .at(c.span)
+    })
+}
+
+fn fold(
+    c: &CallTerm,
+    args: &[Term],
+    init: Option<f64>,
+    op: fn(f64, f64) -> f64,
+) -> Result<Term, PlanError> {
+    let mut it = args.iter();
+    let mut acc = match init {
+        Some(i) => i,
+        None => match it.next() {
+            Some(t) => num(c, t)?,
+            None => return Err(arity(c)),
+        },
+    };
+    for t in it {
+        acc = op(acc, num(c, t)?);
+    }
+    Ok(Term::Num(acc))
+}
+
+fn arity(c: &CallTerm) -> PlanError {
+    PlanError::new("aerie::htn::arity", "this call needs more arguments").at(c.span)
+}
+
+fn chain(c: &CallTerm, args: &[Term], test: fn(f64, f64) -> bool) -> Result<Term, PlanError> {
+    let nums = args
+        .iter()
+        .map(|t| num(c, t))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(truth(nums.windows(2).all(|w| test(w[0], w[1]))))
+}
+
+/// Evaluates a call whose arguments (already instantiated) are all ground.
+pub fn eval_call(c: &CallTerm, args: &[Term], f: &Functions) -> Result<Term, PlanError> {
+    match c.fun {
+        Fun::Builtin(b) => eval_builtin(c, b, args),
+        Fun::User(u) => {
+            let name = &f.names[u as usize];
+            let fun = f
+                .table
+                .get(u as usize)
+                .and_then(Option::as_ref)
+                .ok_or_else(|| {
+                    PlanError::new(
+                        "aerie::htn::unknown_function",
+                        format!("the user function `{name}` is not registered"),
+                    )
+                    .at(c.span)
+                    .help("register it from Rust with `Planner::register_function`")
+                })?;
+            fun(args).map_err(|m| {
+                PlanError::new("aerie::htn::user_function", format!("`{name}` failed: {m}"))
+                    .at(c.span)
+            })
+        }
+    }
+}
+
+fn eval_builtin(c: &CallTerm, b: Builtin, args: &[Term]) -> Result<Term, PlanError> {
+    match b {
+        Builtin::Plus => fold(c, args, Some(0.0), |a, x| a + x),
+        Builtin::Mul => fold(c, args, Some(1.0), |a, x| a * x),
+        Builtin::Minus => fold(c, args, None, |a, x| a - x),
+        Builtin::Div => fold(c, args, None, |a, x| a / x),
+        Builtin::Pow => fold(c, args, None, f64::powf),
+        Builtin::Less => chain(c, args, |a, x| a < x),
+        Builtin::LessEq => chain(c, args, |a, x| a <= x),
+        Builtin::More => chain(c, args, |a, x| a > x),
+        Builtin::MoreEq => chain(c, args, |a, x| a >= x),
+        Builtin::Equal => Ok(truth(args.windows(2).all(|w| w[0] == w[1]))),
+        Builtin::NotEqual => Ok(truth(args.windows(2).all(|w| w[0] != w[1]))),
+        Builtin::Member => {
+            let (Some(x), Some(list)) = (args.first(), args.get(1)) else {
+                return Err(arity(c));
+            };
+            match list {
+                Term::Nil => Ok(Term::Nil),
+                Term::List(l) => Ok(truth(l.items.iter().any(|t| t == x))),
+                other => Err(PlanError::new(
+                    "aerie::htn::not_a_list",
+                    "`member` expects a list as its second argument, but got `{}`",
+                )
+                .with_term(other.clone())
+                .at(c.span)),
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::htn::term::Span;
+
+    fn call(b: Builtin, args: &[Term]) -> Term {
+        let c = CallTerm {
+            fun: Fun::Builtin(b),
+            args: args.into(),
+            span: Span::default(),
+        };
+        eval_call(&c, args, &Functions::default()).unwrap()
+    }
+
+    #[test]
+    fn builtins_follow_stdlib() {
+        let n = Term::Num;
+        assert_eq!(call(Builtin::Minus, &[n(5.0)]), n(5.0));
+        assert_eq!(call(Builtin::Minus, &[n(2.0), n(12.0), n(5.0)]), n(-15.0));
+        assert_eq!(call(Builtin::Div, &[n(12.0), n(6.0), n(5.0)]), n(0.4));
+        assert_eq!(call(Builtin::Pow, &[n(2.0), n(2.0), n(3.0)]), n(64.0));
+        assert_eq!(call(Builtin::Less, &[n(1.0), n(2.0), n(3.0)]), n(1.0));
+        assert_eq!(call(Builtin::Less, &[n(1.0), n(3.0), n(2.0)]), Term::Nil);
+        assert_eq!(call(Builtin::NotEqual, &[n(1.0), n(2.0), n(1.0)]), n(1.0));
+        assert_eq!(call(Builtin::Plus, &[]), n(0.0));
+        match call(Builtin::Div, &[n(1.0), n(0.0)]) {
+            Term::Num(x) => assert!(x.is_infinite()),
+            _ => panic!(),
+        }
+    }
+
+    #[test]
+    fn arithmetic_on_a_symbol_is_an_error() {
+        let c = CallTerm {
+            fun: Fun::Builtin(Builtin::Plus),
+            args: [].into(),
+            span: Span::default(),
+        };
+        let e = eval_call(&c, &[Term::Nil], &Functions::default()).unwrap_err();
+        assert_eq!(e.code, "aerie::htn::not_a_number");
+    }
+}

@@ -1,0 +1,280 @@
+//! `aerie plan DOMAIN PROBLEM`: the command shared by the `aerie` binary and by programs that
+//! register user functions first (`examples/jshop2_functions.rs`).
+//!
+//! Exit codes: `0` plans printed (or, with `--format jshop2`, no plan: nothing printed, as
+//! JSHOP2); `1` unreadable or invalid input, or an error while planning; `2` bad command line;
+//! `3` no plan exists (`--format text` or `json`); `4` a limit (`--time-limit`, `--max-nodes`,
+//! `--max-depth`) stopped the search; the plans found before it are printed.
+//!
+//! `--format json` prints one object:
+//! `{"domain", "problem", "plans": [{"part", "cost", "steps": [{"operator", "args", "cost"}],
+//! "tree"?}], "stats": {"nodes", "backtracks", "max_depth", "peak_state", "time_ms"},
+//! "limit": null | "time" | "nodes" | "depth"}`, where arguments are JSON numbers, strings for
+//! symbols, arrays for lists (`[]` for NIL, `{"list": [...], "tail": t}` for a dotted list) and
+//! `"VAR<n>"` for an unbound variable.
+
+use super::plan::plan_json;
+use super::{Domain, Limit, PlanCount, Planner, Problem, Solution};
+use crate::syntax::{Diagnostics, Source, render};
+use clap::{Parser, Subcommand, ValueEnum};
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Duration;
+
+/// Exit code: no plan exists (text and JSON formats).
+pub const EXIT_NO_PLAN: u8 = 3;
+/// Exit code: a search limit stopped the search.
+pub const EXIT_LIMIT: u8 = 4;
+/// Exit code: unreadable or invalid input, or an error while planning.
+pub const EXIT_ERROR: u8 = 1;
+
+/// Output formats.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// Readable: numbered steps, costs.
+    Text,
+    /// One JSON object (schema in the module documentation).
+    Json,
+    /// Byte for byte what JSHOP2's `Plan.toString()` prints, plans concatenated.
+    Jshop2,
+}
+
+fn parse_count(s: &str) -> Result<PlanCount, String> {
+    if s.eq_ignore_ascii_case("all") {
+        return Ok(PlanCount::All);
+    }
+    match s.parse::<usize>() {
+        Ok(n) if n > 0 => Ok(PlanCount::First(n)),
+        _ => Err(format!("`{s}` is not a positive number or `all`")),
+    }
+}
+
+fn parse_secs(s: &str) -> Result<Duration, String> {
+    match s.parse::<f64>() {
+        Ok(x) if (0.0..1e9).contains(&x) => Ok(Duration::from_secs_f64(x)),
+        _ => Err(format!("`{s}` is not a number of seconds")),
+    }
+}
+
+/// Arguments of `aerie plan`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct PlanArgs {
+    /// The domain file (`defdomain`).
+    pub domain: PathBuf,
+    /// The problem file (`defproblem`).
+    pub problem: PathBuf,
+    /// How many plans: a positive number or `all` (duplicates kept, as JSHOP2).
+    #[arg(long, default_value = "1", value_parser = parse_count)]
+    pub plans: PlanCount,
+    /// Branch and bound on cost: print the cheapest plan (costs must be non-negative).
+    #[arg(long)]
+    pub optimal: bool,
+    #[arg(long, value_enum, default_value = "text")]
+    pub format: Format,
+    /// Stop after this many seconds (exit code 4).
+    #[arg(long, value_name = "SECS", value_parser = parse_secs)]
+    pub time_limit: Option<Duration>,
+    /// Stop after this many search nodes (exit code 4).
+    #[arg(long, value_name = "N")]
+    pub max_nodes: Option<u64>,
+    /// Stop when the search stack gets this deep (exit code 4).
+    #[arg(long, value_name = "N")]
+    pub max_depth: Option<usize>,
+    /// Print search statistics on stderr.
+    #[arg(long)]
+    pub stats: bool,
+    /// Print each plan's decomposition tree (text and JSON formats).
+    #[arg(long)]
+    pub tree: bool,
+}
+
+#[derive(Parser, Debug)]
+#[command(name = "aerie", about = "Plan with a JSHOP2 domain and problem")]
+struct PlanOnly {
+    #[command(subcommand)]
+    command: PlanCommand,
+}
+
+#[derive(Subcommand, Debug)]
+enum PlanCommand {
+    /// Plan a problem with a domain.
+    Plan(PlanArgs),
+}
+
+/// A `main` that accepts only `plan ...`, for programs that register user functions with
+/// `setup` and otherwise behave exactly like `aerie plan`.
+pub fn main_with(setup: fn(&mut Planner<'_>)) -> ExitCode {
+    let PlanCommand::Plan(args) = PlanOnly::parse().command;
+    run(&args, setup)
+}
+
+/// Runs `aerie plan` (in a thread with a large stack, for deeply recursive axioms).
+pub fn run(args: &PlanArgs, setup: fn(&mut Planner<'_>)) -> ExitCode {
+    let args = args.clone();
+    let worker = std::thread::Builder::new()
+        .name("planner".into())
+        .stack_size(1 << 30)
+        .spawn(move || run_here(&args, setup));
+    match worker.map(|h| h.join()) {
+        Ok(Ok(code)) => ExitCode::from(code),
+        _ => {
+            eprintln!("error: the planner thread failed");
+            ExitCode::from(EXIT_ERROR)
+        }
+    }
+}
+
+fn load(path: &PathBuf) -> Result<Source, u8> {
+    Source::read(path).map_err(|d| {
+        let src = Source::new(path.display().to_string(), String::new());
+        eprint!("{}", render(&src, &[d], false));
+        EXIT_ERROR
+    })
+}
+
+fn report(d: Diagnostics) -> u8 {
+    eprint!("{}", d.render());
+    EXIT_ERROR
+}
+
+fn run_here(args: &PlanArgs, setup: fn(&mut Planner<'_>)) -> u8 {
+    let (dsrc, psrc) = match (load(&args.domain), load(&args.problem)) {
+        (Ok(d), Ok(p)) => (d, p),
+        (Err(c), _) | (_, Err(c)) => return c,
+    };
+    let domain = match Domain::parse(&dsrc) {
+        Ok(d) => d,
+        Err(e) => return report(e),
+    };
+    let problem = match Problem::parse(&psrc, &domain) {
+        Ok(p) => p,
+        Err(e) => return report(e),
+    };
+    let mut planner = Planner::new(&domain);
+    setup(&mut planner);
+    planner
+        .plans(args.plans)
+        .optimal(args.optimal)
+        .tree(args.tree);
+    if let Some(t) = args.time_limit {
+        planner.time_limit(t);
+    }
+    if let Some(n) = args.max_nodes {
+        planner.max_nodes(n);
+    }
+    if let Some(n) = args.max_depth {
+        planner.max_depth(n);
+    }
+    let sol = match planner.solve(&problem) {
+        Ok(s) => s,
+        Err(e) => return report(e.diagnostics(&domain, Some(&problem))),
+    };
+    let out = std::io::stdout();
+    let mut out = std::io::BufWriter::new(out.lock());
+    // A closed pipe (`| head`) is not an error of the planner.
+    let _ = print(&mut out, args, &domain, &problem, &sol);
+    let _ = out.flush();
+    if args.stats {
+        let s = &sol.stats;
+        eprintln!(
+            "stats: {} plans, {} nodes, {} backtracks, max depth {}, peak state {} atoms, {:.3} ms",
+            sol.plans.len(),
+            s.nodes,
+            s.backtracks,
+            s.max_depth,
+            s.peak_state,
+            s.time.as_secs_f64() * 1e3
+        );
+    }
+    if let Some(l) = sol.limit {
+        eprintln!(
+            "search stopped: {} reached after {} nodes ({} plans found)",
+            match l {
+                Limit::Time => "the time limit",
+                Limit::Nodes => "the node limit",
+                Limit::Depth => "the depth limit",
+            },
+            sol.stats.nodes,
+            sol.plans.len()
+        );
+        return EXIT_LIMIT;
+    }
+    if sol.plans.is_empty() {
+        eprintln!("no plan found for `{}`", problem.name);
+        if args.format != Format::Jshop2 {
+            return EXIT_NO_PLAN;
+        }
+    }
+    0
+}
+
+fn print(
+    out: &mut impl Write,
+    args: &PlanArgs,
+    domain: &Domain,
+    problem: &Problem,
+    sol: &Solution,
+) -> std::io::Result<()> {
+    let names = problem.names();
+    let tree = |i: usize| sol.plans[i].tree_text(&sol.roots[sol.part_of[i]], domain, names);
+    match args.format {
+        Format::Jshop2 => {
+            for p in &sol.plans {
+                out.write_all(p.jshop2(names).as_bytes())?;
+            }
+        }
+        Format::Text => {
+            let n = sol.plans.len();
+            for (i, p) in sol.plans.iter().enumerate() {
+                writeln!(
+                    out,
+                    "plan {} of {n}: cost {}, {} steps",
+                    i + 1,
+                    super::term::java_double(p.cost),
+                    p.steps.len()
+                )?;
+                for k in 0..p.steps.len() {
+                    writeln!(out, "  {:>4}. {}", k + 1, p.step(k, names))?;
+                }
+                if let Some(t) = tree(i) {
+                    writeln!(out, "decomposition:")?;
+                    for line in t.lines() {
+                        writeln!(out, "  {line}")?;
+                    }
+                }
+            }
+        }
+        Format::Json => {
+            let plans: Vec<_> = sol
+                .plans
+                .iter()
+                .enumerate()
+                .map(|(i, p)| {
+                    let mut v = plan_json(p, names);
+                    v["part"] = sol.part_of[i].into();
+                    if let Some(t) = tree(i) {
+                        v["tree"] = t.into();
+                    }
+                    v
+                })
+                .collect();
+            let s = &sol.stats;
+            let v = serde_json::json!({
+                "domain": domain.name,
+                "problem": problem.name,
+                "plans": plans,
+                "stats": {
+                    "nodes": s.nodes,
+                    "backtracks": s.backtracks,
+                    "max_depth": s.max_depth,
+                    "peak_state": s.peak_state,
+                    "time_ms": s.time.as_secs_f64() * 1e3,
+                },
+                "limit": sol.limit.map(|l| format!("{l:?}").to_lowercase()),
+            });
+            writeln!(out, "{v}")?;
+        }
+    }
+    Ok(())
+}

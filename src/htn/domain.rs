@@ -1,0 +1,192 @@
+//! The domain and problems as the interpreter runs them: names interned, variables turned into
+//! slots of their scope (SPEC §4), `imply` turned into `or`/`not`, operators, methods and axioms
+//! indexed by name. Built from the syntax tree by [`super::lower`].
+
+use super::state::FxMap;
+use super::term::{Span, Sym, Symbols, Term};
+use crate::syntax::Source;
+
+/// A logical expression (SPEC §8).
+#[derive(Clone, Debug)]
+pub enum Expr {
+    /// `nil`, `()`: one empty binding.
+    True,
+    And(Box<[Expr]>),
+    Or(Box<[Expr]>),
+    Not(Box<Expr>),
+    Forall(Box<Expr>, Box<Expr>),
+    /// `top`: the assign is reached from the top of its precondition through `or`, `:first`,
+    /// `:sort-by` only, so its value replaces a head-bound variable (SPEC §8.5).
+    Assign {
+        var: u32,
+        value: Term,
+        top: bool,
+    },
+    /// A condition `(call f ...)`, kept as a `Term::Call`.
+    Call(Term),
+    Atom(AtomPat),
+}
+
+/// A logical atom: `(pred args...)`, or a variable bound at run time to such a list.
+#[derive(Clone, Debug)]
+pub enum AtomPat {
+    Pred { pred: Sym, args: Box<[Term]> },
+    Var { var: u32, span: Span },
+}
+
+/// A sort order for `:sort-by`.
+#[derive(Clone, Copy, Debug)]
+pub enum Order {
+    Less,
+    More,
+    /// A user comparator: index into [`Domain::comparators`].
+    User(u32),
+}
+
+#[derive(Clone, Debug)]
+pub enum Precondition {
+    Plain(Expr),
+    First(Expr),
+    SortBy {
+        var: u32,
+        order: Order,
+        expr: Expr,
+        span: Span,
+    },
+}
+
+#[derive(Clone, Debug)]
+pub enum Effect {
+    Atom(AtomPat),
+    Protection(AtomPat),
+    Forall {
+        condition: Expr,
+        atoms: Box<[AtomPat]>,
+    },
+}
+
+#[derive(Clone, Debug)]
+pub enum Effects {
+    List(Box<[Effect]>),
+    /// A variable bound to a list of atoms.
+    Var {
+        var: u32,
+        span: Span,
+    },
+}
+
+/// A task: primitive names keep their `!`.
+#[derive(Clone, Debug)]
+pub struct TaskPat {
+    pub name: Sym,
+    pub args: Box<[Term]>,
+    pub primitive: bool,
+    pub immediate: bool,
+    pub span: Span,
+}
+
+/// A task list template (method tails, problem task lists).
+#[derive(Clone, Debug)]
+pub enum TaskTree {
+    Task(TaskPat),
+    List {
+        unordered: bool,
+        items: Box<[TaskTree]>,
+    },
+}
+
+#[derive(Clone, Debug)]
+pub struct Operator {
+    pub name: Sym,
+    pub params: Box<[Term]>,
+    pub pre: Precondition,
+    pub del: Effects,
+    pub add: Effects,
+    pub cost: Term,
+    pub vars: Box<[String]>,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug)]
+pub struct Branch {
+    pub label: String,
+    pub pre: Precondition,
+    pub tasks: TaskTree,
+}
+
+#[derive(Clone, Debug)]
+pub struct Method {
+    pub name: Sym,
+    pub params: Box<[Term]>,
+    pub branches: Box<[Branch]>,
+    pub vars: Box<[String]>,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug)]
+pub struct Axiom {
+    pub pred: Sym,
+    pub params: Box<[Term]>,
+    pub branches: Box<[(String, Precondition)]>,
+    pub vars: Box<[String]>,
+    pub span: Span,
+}
+
+/// A domain ready to plan with.
+#[derive(Clone, Debug)]
+pub struct Domain {
+    pub name: String,
+    pub symbols: Symbols,
+    /// How many symbols the domain itself mentions; initial-state atoms whose predicate is not
+    /// among them are dropped, as JSHOP2 does (SPEC §4).
+    pub domain_symbols: usize,
+    /// User function names (case kept), by index.
+    pub functions: Vec<String>,
+    /// User comparator names, by index.
+    pub comparators: Vec<String>,
+    pub operators: Vec<Operator>,
+    pub methods: Vec<Method>,
+    pub axioms: Vec<Axiom>,
+    pub ops_by_name: FxMap<Sym, Vec<usize>>,
+    pub methods_by_name: FxMap<Sym, Vec<usize>>,
+    pub axioms_by_pred: FxMap<Sym, Vec<usize>>,
+    /// Every name used as a task (compound or primitive) anywhere in the domain.
+    pub task_names: std::collections::HashSet<Sym>,
+    /// The text it was read from (diagnostics point into it).
+    pub source: Source,
+}
+
+/// One planning problem: an initial state and a task list (a `defproblem` may hold several).
+#[derive(Clone, Debug)]
+pub struct ProblemPart {
+    pub state: Vec<(Sym, Box<[Term]>)>,
+    pub tasks: TaskTree,
+    pub vars: usize,
+}
+
+/// A problem file lowered against a domain: the domain's symbols plus the problem's constants.
+#[derive(Clone, Debug)]
+pub struct Problem {
+    pub name: String,
+    pub domain: String,
+    pub symbols: Symbols,
+    /// The domain's user function names (for printing unevaluated calls).
+    pub functions: Vec<String>,
+    pub domain_name: String,
+    pub parts: Vec<ProblemPart>,
+    pub source: Source,
+}
+
+pub(crate) const EMPTY: &[usize] = &[];
+
+impl Domain {
+    pub fn operators_for(&self, name: Sym) -> &[usize] {
+        self.ops_by_name.get(&name).map_or(EMPTY, Vec::as_slice)
+    }
+    pub fn methods_for(&self, name: Sym) -> &[usize] {
+        self.methods_by_name.get(&name).map_or(EMPTY, Vec::as_slice)
+    }
+    pub fn axioms_for(&self, pred: Sym) -> &[usize] {
+        self.axioms_by_pred.get(&pred).map_or(EMPTY, Vec::as_slice)
+    }
+}

@@ -1,0 +1,67 @@
+//! Errors of the interpreter: lowering (unknown names, non-ground initial atoms), evaluation
+//! (built-ins on non-numbers, unbound variable atoms) and limits. Each has a stable code and,
+//! where it comes from the user's text, the span.
+
+use super::term::{Names, Show, Span, Term};
+use std::fmt;
+
+#[derive(Clone, Debug)]
+pub struct PlanError {
+    /// A stable code such as `aerie::htn::not_a_number`.
+    pub code: &'static str,
+    /// The message; `{}` stands for [`PlanError::term`], rendered with the domain's names.
+    pub message: String,
+    pub term: Option<Term>,
+    pub span: Option<Span>,
+    /// `true` when the span points into the problem file rather than the domain file.
+    pub in_problem: bool,
+    pub help: Option<String>,
+}
+
+impl PlanError {
+    pub fn new(code: &'static str, message: impl Into<String>) -> Self {
+        PlanError {
+            code,
+            message: message.into(),
+            term: None,
+            span: None,
+            in_problem: false,
+            help: None,
+        }
+    }
+    pub fn with_term(mut self, t: Term) -> Self {
+        self.term = Some(t);
+        self
+    }
+    pub fn at(mut self, span: Span) -> Self {
+        self.span = Some(span);
+        self
+    }
+    pub fn at_opt(mut self, span: Option<Span>) -> Self {
+        self.span = span;
+        self
+    }
+    pub fn in_problem(mut self) -> Self {
+        self.in_problem = true;
+        self
+    }
+    pub fn help(mut self, h: impl Into<String>) -> Self {
+        self.help = Some(h.into());
+        self
+    }
+    /// The message with its term printed.
+    pub fn render(&self, names: Names<'_>) -> String {
+        match &self.term {
+            Some(t) => self.message.replace("{}", &Show(t, names).to_string()),
+            None => self.message.clone(),
+        }
+    }
+}
+
+impl fmt::Display for PlanError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for PlanError {}

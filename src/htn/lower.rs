@@ -1,0 +1,495 @@
+//! Lowering from the syntax tree: names interned, variables numbered per scope in order of first
+//! appearance (SPEC §4), calls resolved to built-ins or user function indices.
+
+use super::domain::*;
+use super::error::PlanError;
+use super::state::FxMap;
+use super::term::{CallTerm, Fun, Span, Symbols, Term};
+use crate::syntax::{Source, ast};
+use std::collections::HashSet;
+use std::rc::Rc;
+
+/// The variables of one scope (an operator, method, axiom or problem), by first appearance.
+#[derive(Default)]
+struct Scope {
+    names: Vec<String>,
+}
+
+impl Scope {
+    fn slot(&mut self, v: &ast::Var) -> u32 {
+        match self.names.iter().position(|n| *n == v.name) {
+            Some(i) => i as u32,
+            None => {
+                self.names.push(v.name.clone());
+                (self.names.len() - 1) as u32
+            }
+        }
+    }
+}
+
+struct Lowerer<'a> {
+    symbols: &'a mut Symbols,
+    functions: &'a mut Vec<String>,
+    comparators: &'a mut Vec<String>,
+    /// In a problem no new user function may appear.
+    closed: bool,
+    scope: Scope,
+}
+
+fn index_of(table: &mut Vec<String>, name: &str) -> u32 {
+    match table.iter().position(|n| n == name) {
+        Some(i) => i as u32,
+        None => {
+            table.push(name.to_string());
+            (table.len() - 1) as u32
+        }
+    }
+}
+
+impl Lowerer<'_> {
+    fn term(&mut self, t: &ast::Term) -> Result<Term, PlanError> {
+        Ok(match t {
+            ast::Term::Var(v) => Term::Var(self.scope.slot(v)),
+            ast::Term::Const(n) => Term::Sym(self.symbols.intern(&n.name)),
+            ast::Term::Num { value, .. } => Term::Num(*value),
+            ast::Term::Nil(_) => Term::Nil,
+            ast::Term::List { items, tail, .. } => {
+                let items = self.terms(items)?;
+                let tail = match tail {
+                    Some(t) => self.term(t)?,
+                    None => Term::Nil,
+                };
+                Term::list(items, tail)
+            }
+            ast::Term::Call(c) => self.call(c)?,
+        })
+    }
+
+    fn terms(&mut self, ts: &[ast::Term]) -> Result<Vec<Term>, PlanError> {
+        ts.iter().map(|t| self.term(t)).collect()
+    }
+
+    fn call(&mut self, c: &ast::Call) -> Result<Term, PlanError> {
+        let fun = match &c.fun {
+            ast::FunName::Builtin { op, .. } => Fun::Builtin(*op),
+            ast::FunName::User { name, span } => {
+                if self.closed && !self.functions.iter().any(|n| n == name) {
+                    return Err(PlanError::new(
+                        "aerie::htn::unknown_function",
+                        format!("the function `{name}` is not used by the domain"),
+                    )
+                    .at(*span));
+                }
+                Fun::User(index_of(self.functions, name))
+            }
+        };
+        let args = self.terms(&c.args)?;
+        Ok(Term::Call(Rc::new(CallTerm {
+            fun,
+            args: args.into_boxed_slice(),
+            span: c.span,
+        })))
+    }
+
+    fn atom(&mut self, a: &ast::Atom) -> Result<AtomPat, PlanError> {
+        Ok(match a {
+            ast::Atom::Pred(p) => {
+                let args = self.terms(&p.args)?.into_boxed_slice();
+                AtomPat::Pred {
+                    pred: self.symbols.intern(&p.pred.name),
+                    args,
+                }
+            }
+            ast::Atom::Var(v) => AtomPat::Var {
+                var: self.scope.slot(v),
+                span: v.span,
+            },
+        })
+    }
+
+    fn expr(&mut self, e: &ast::Expr, top: bool) -> Result<Expr, PlanError> {
+        Ok(match e {
+            ast::Expr::Nil(_) => Expr::True,
+            ast::Expr::And { items, .. } => match items.len() {
+                0 => Expr::True,
+                1 => self.expr(&items[0], top)?,
+                _ => Expr::And(self.exprs(items, false)?),
+            },
+            ast::Expr::Or { items, .. } => match items.len() {
+                1 => self.expr(&items[0], top)?,
+                _ => Expr::Or(self.exprs(items, top)?),
+            },
+            ast::Expr::Not { expr, .. } => Expr::Not(Box::new(self.expr(expr, false)?)),
+            ast::Expr::Imply {
+                premise,
+                consequence,
+                ..
+            } => {
+                let not = Expr::Not(Box::new(self.expr(premise, false)?));
+                Expr::Or(vec![not, self.expr(consequence, top)?].into_boxed_slice())
+            }
+            ast::Expr::Forall {
+                premise,
+                consequence,
+                ..
+            } => Expr::Forall(
+                Box::new(self.expr(premise, false)?),
+                Box::new(self.expr(consequence, false)?),
+            ),
+            ast::Expr::Assign { var, value, .. } => Expr::Assign {
+                var: self.scope.slot(var),
+                value: self.term(value)?,
+                top,
+            },
+            ast::Expr::Call(c) => Expr::Call(self.call(c)?),
+            ast::Expr::Atom(a) => Expr::Atom(self.atom(a)?),
+        })
+    }
+
+    fn exprs(&mut self, es: &[ast::Expr], top: bool) -> Result<Box<[Expr]>, PlanError> {
+        es.iter().map(|e| self.expr(e, top)).collect()
+    }
+
+    fn precondition(&mut self, p: &ast::Precondition) -> Result<Precondition, PlanError> {
+        Ok(match p {
+            ast::Precondition::Plain(e) => Precondition::Plain(self.expr(e, true)?),
+            ast::Precondition::First { expr, .. } => Precondition::First(self.expr(expr, true)?),
+            ast::Precondition::SortBy {
+                var,
+                cmp,
+                expr,
+                span,
+            } => {
+                let order = match cmp {
+                    None
+                    | Some(ast::FunName::Builtin {
+                        op: ast::Builtin::Less,
+                        ..
+                    }) => Order::Less,
+                    Some(ast::FunName::Builtin {
+                        op: ast::Builtin::More,
+                        ..
+                    }) => Order::More,
+                    Some(ast::FunName::Builtin { op, span }) => {
+                        return Err(PlanError::new(
+                            "aerie::htn::bad_comparator",
+                            format!("`{}` cannot order `:sort-by`", op.symbol()),
+                        )
+                        .at(*span)
+                        .help("use `<`, `>` or a user comparator"));
+                    }
+                    Some(ast::FunName::User { name, .. }) => {
+                        Order::User(index_of(self.comparators, name))
+                    }
+                };
+                let var = self.scope.slot(var);
+                Precondition::SortBy {
+                    var,
+                    order,
+                    expr: self.expr(expr, true)?,
+                    span: *span,
+                }
+            }
+        })
+    }
+
+    fn effects(&mut self, e: &ast::Effects) -> Result<Effects, PlanError> {
+        Ok(match e {
+            ast::Effects::Nil(_) => Effects::List(Box::new([])),
+            ast::Effects::Var(v) => Effects::Var {
+                var: self.scope.slot(v),
+                span: v.span,
+            },
+            ast::Effects::List { items, .. } => Effects::List(
+                items
+                    .iter()
+                    .map(|x| {
+                        Ok(match x {
+                            ast::Effect::Atom(a) => Effect::Atom(self.atom(a)?),
+                            ast::Effect::Protection { atom, .. } => {
+                                Effect::Protection(self.atom(atom)?)
+                            }
+                            ast::Effect::Forall {
+                                condition, atoms, ..
+                            } => Effect::Forall {
+                                condition: self.expr(condition, true)?,
+                                atoms: atoms
+                                    .iter()
+                                    .map(|a| self.atom(a))
+                                    .collect::<Result<_, _>>()?,
+                            },
+                        })
+                    })
+                    .collect::<Result<_, PlanError>>()?,
+            ),
+        })
+    }
+
+    fn tasks(&mut self, t: &ast::TaskList) -> Result<TaskTree, PlanError> {
+        Ok(match t {
+            ast::TaskList::Nil(_) => TaskTree::List {
+                unordered: false,
+                items: Box::new([]),
+            },
+            ast::TaskList::List {
+                unordered, items, ..
+            } => TaskTree::List {
+                unordered: *unordered,
+                items: items
+                    .iter()
+                    .map(|i| match i {
+                        ast::TaskItem::List(l) => self.tasks(l),
+                        ast::TaskItem::Task(a) => Ok(TaskTree::Task(self.task(a)?)),
+                    })
+                    .collect::<Result<_, _>>()?,
+            },
+        })
+    }
+
+    fn task(&mut self, a: &ast::TaskAtom) -> Result<TaskPat, PlanError> {
+        let args = self.terms(&a.args)?.into_boxed_slice();
+        Ok(TaskPat {
+            name: self.symbols.intern(&a.name.name),
+            args,
+            primitive: a.is_primitive(),
+            immediate: a.immediate,
+            span: a.span,
+        })
+    }
+
+    fn take_vars(&mut self) -> Box<[String]> {
+        std::mem::take(&mut self.scope).names.into_boxed_slice()
+    }
+}
+
+fn collect_task_names(t: &TaskTree, out: &mut HashSet<super::term::Sym>) {
+    match t {
+        TaskTree::Task(p) => {
+            out.insert(p.name);
+        }
+        TaskTree::List { items, .. } => items.iter().for_each(|i| collect_task_names(i, out)),
+    }
+}
+
+/// Lowers a parsed domain.
+pub fn domain(d: &ast::Domain) -> Result<Domain, PlanError> {
+    let mut symbols = Symbols::default();
+    let (mut functions, mut comparators) = (Vec::new(), Vec::new());
+    let mut lw = Lowerer {
+        symbols: &mut symbols,
+        functions: &mut functions,
+        comparators: &mut comparators,
+        closed: false,
+        scope: Scope::default(),
+    };
+    let (mut operators, mut methods, mut axioms) = (Vec::new(), Vec::new(), Vec::new());
+    for el in &d.elements {
+        match el {
+            ast::Element::Operator(o) => {
+                let params = lw.terms(&o.head.args)?.into_boxed_slice();
+                let name = lw.symbols.intern(&o.head.name.name);
+                let pre = lw.precondition(&o.precondition)?;
+                let del = lw.effects(&o.delete)?;
+                let add = lw.effects(&o.add)?;
+                let cost = match &o.cost {
+                    Some(c) => lw.term(c)?,
+                    None => Term::Num(1.0),
+                };
+                operators.push(Operator {
+                    name,
+                    params,
+                    pre,
+                    del,
+                    add,
+                    cost,
+                    vars: lw.take_vars(),
+                    span: o.span,
+                });
+            }
+            ast::Element::Method(m) => {
+                let params = lw.terms(&m.head.args)?.into_boxed_slice();
+                let name = lw.symbols.intern(&m.head.name.name);
+                let k = methods.len();
+                let branches = m
+                    .branches
+                    .iter()
+                    .enumerate()
+                    .map(|(i, b)| {
+                        Ok(Branch {
+                            label: b
+                                .label
+                                .as_ref()
+                                .map_or_else(|| format!("Method{k}Branch{i}"), |l| l.name.clone()),
+                            pre: lw.precondition(&b.precondition)?,
+                            tasks: lw.tasks(&b.tasks)?,
+                        })
+                    })
+                    .collect::<Result<_, PlanError>>()?;
+                methods.push(Method {
+                    name,
+                    params,
+                    branches,
+                    vars: lw.take_vars(),
+                    span: m.span,
+                });
+            }
+            ast::Element::Axiom(a) => {
+                let k = axioms.len();
+                let head = lw.atom(&a.head)?;
+                let branches = a
+                    .branches
+                    .iter()
+                    .enumerate()
+                    .map(|(i, b)| {
+                        let label = b
+                            .label
+                            .as_ref()
+                            .map_or_else(|| format!("Axiom{k}Branch{i}"), |l| l.name.clone());
+                        Ok((label, lw.precondition(&b.precondition)?))
+                    })
+                    .collect::<Result<_, PlanError>>()?;
+                let vars = lw.take_vars();
+                // An axiom with a variable head is accepted and never used (SPEC §3).
+                if let AtomPat::Pred { pred, args } = head {
+                    axioms.push(Axiom {
+                        pred,
+                        params: args,
+                        branches,
+                        vars,
+                        span: a.span,
+                    });
+                }
+            }
+        }
+    }
+    let mut task_names = HashSet::new();
+    let mut ops_by_name = FxMap::default();
+    let mut methods_by_name = FxMap::default();
+    let mut axioms_by_pred = FxMap::default();
+    for (i, o) in operators.iter().enumerate() {
+        ops_by_name.entry(o.name).or_insert_with(Vec::new).push(i);
+        task_names.insert(o.name);
+    }
+    for (i, m) in methods.iter().enumerate() {
+        methods_by_name
+            .entry(m.name)
+            .or_insert_with(Vec::new)
+            .push(i);
+        task_names.insert(m.name);
+        for b in m.branches.iter() {
+            collect_task_names(&b.tasks, &mut task_names);
+        }
+    }
+    for (i, a) in axioms.iter().enumerate() {
+        axioms_by_pred
+            .entry(a.pred)
+            .or_insert_with(Vec::new)
+            .push(i);
+    }
+    Ok(Domain {
+        name: d.name.name.clone(),
+        domain_symbols: symbols.len(),
+        symbols,
+        functions,
+        comparators,
+        operators,
+        methods,
+        axioms,
+        ops_by_name,
+        methods_by_name,
+        axioms_by_pred,
+        task_names,
+        source: Source::new(d.name.name.clone(), String::new()),
+    })
+}
+
+/// Lowers a parsed problem against a domain. Errors point into the problem file.
+pub fn problem(p: &ast::Problem, d: &Domain) -> Result<Problem, PlanError> {
+    if p.domain.name != d.name {
+        return Err(PlanError::new(
+            "aerie::htn::wrong_domain",
+            format!(
+                "the problem `{}` is for the domain `{}`, not `{}`",
+                p.name.name, p.domain.name, d.name
+            ),
+        )
+        .at(p.domain.span)
+        .in_problem());
+    }
+    let mut symbols = d.symbols.clone();
+    let mut functions = d.functions.clone();
+    let mut comparators = d.comparators.clone();
+    let mut parts = Vec::new();
+    for pair in &p.pairs {
+        let mut lw = Lowerer {
+            symbols: &mut symbols,
+            functions: &mut functions,
+            comparators: &mut comparators,
+            closed: true,
+            scope: Scope::default(),
+        };
+        let mut state = Vec::new();
+        for a in &pair.state {
+            let ast::Atom::Pred(pa) = a else {
+                let ast::Atom::Var(v) = a else { unreachable!() };
+                return Err(non_ground(v.span));
+            };
+            let args = lw.terms(&pa.args).map_err(PlanError::in_problem)?;
+            if !lw.scope.names.is_empty() || !args.iter().all(Term::is_ground) {
+                return Err(non_ground(pa.span));
+            }
+            match lw.symbols.get(&pa.pred.name) {
+                Some(s) if (s.0 as usize) < d.domain_symbols => {
+                    state.push((s, args.into_boxed_slice()))
+                }
+                _ => {} // a predicate the domain never mentions: dropped, as JSHOP2
+            }
+        }
+        let tasks = lw.tasks(&pair.tasks).map_err(PlanError::in_problem)?;
+        check_tasks(&tasks, d, lw.symbols)?;
+        parts.push(ProblemPart {
+            state,
+            tasks,
+            vars: lw.scope.names.len(),
+        });
+    }
+    Ok(Problem {
+        name: p.name.name.clone(),
+        domain: p.domain.name.clone(),
+        symbols,
+        functions,
+        domain_name: d.name.clone(),
+        parts,
+        source: Source::new(p.name.name.clone(), String::new()),
+    })
+}
+
+fn non_ground(span: Span) -> PlanError {
+    PlanError::new(
+        "aerie::htn::non_ground_initial_atom",
+        "the atoms of an initial state must be ground",
+    )
+    .at(span)
+    .in_problem()
+}
+
+fn check_tasks(t: &TaskTree, d: &Domain, symbols: &Symbols) -> Result<(), PlanError> {
+    match t {
+        TaskTree::Task(p) => {
+            if !d.task_names.contains(&p.name) {
+                return Err(PlanError::new(
+                    "aerie::htn::unknown_task",
+                    format!(
+                        "the task `{}` is not defined by the domain `{}`",
+                        symbols.name(p.name),
+                        d.name
+                    ),
+                )
+                .at(p.span)
+                .in_problem());
+            }
+            Ok(())
+        }
+        TaskTree::List { items, .. } => items.iter().try_for_each(|i| check_tasks(i, d, symbols)),
+    }
+}

@@ -1,0 +1,320 @@
+//! The HTN planner: an interpreter for the SHOP2/JSHOP2 language that finds the same plans as
+//! JSHOP2 1.0.3, in the same order (`JSHOP2-SPEC.md` §4-14).
+//!
+//! Split like SHOP3: [`term`] (symbols, terms), [`unify`] (bindings, matching), [`state`] (the
+//! ordered world state with undo), [`prover`] (logical expressions, axioms, `:sort-by`),
+//! [`operator`] (effects), [`network`] (task networks), [`search`] (the explicit-stack search),
+//! [`plan`] (plans, trees, output). [`cli`] is the `aerie plan` command.
+//!
+//! ```
+//! use aerie::htn::{Domain, Planner, Problem};
+//! use aerie::syntax::Source;
+//!
+//! let domain = Domain::parse(&Source::new("basic", "(defdomain basic (
+//!   (:operator (!pickup ?a) () () ((have ?a)))
+//!   (:operator (!drop ?a) ((have ?a)) ((have ?a)) ())
+//!   (:method (swap ?x ?y)
+//!     ((have ?x) (not (have ?y))) ((!drop ?x) (!pickup ?y))
+//!     ((have ?y) (not (have ?x))) ((!drop ?y) (!pickup ?x)))))")).unwrap();
+//! let problem = Problem::parse(
+//!     &Source::new("problem", "(defproblem problem basic ((have banjo)) ((swap banjo kiwi)))"),
+//!     &domain,
+//! ).unwrap();
+//! let solution = Planner::new(&domain).solve(&problem).unwrap();
+//! assert_eq!(solution.plans[0].steps.len(), 2);
+//! assert_eq!(
+//!     solution.plans[0].jshop2(problem.names()),
+//!     "Plan cost: 2.0\n\n(!drop banjo)\n(!pickup kiwi)\n--------------------\n"
+//! );
+//! ```
+
+pub mod builtins;
+pub mod cli;
+pub mod domain;
+pub mod error;
+pub mod lower;
+pub mod network;
+pub mod operator;
+pub mod plan;
+pub mod prover;
+pub mod search;
+pub mod state;
+pub mod term;
+pub mod unify;
+
+pub use domain::{Domain, Problem};
+pub use error::PlanError;
+pub use plan::{Plan, Step};
+pub use search::{Limit, Options, PlanCount, Stats};
+pub use term::{Names, Sym, Term};
+
+use crate::syntax::{self, Diagnostic, Diagnostics, Source};
+use builtins::{Functions, UserFn};
+use network::{Net, build};
+use prover::{Comparator, Ctx};
+use state::State;
+use std::cmp::Ordering;
+use std::collections::HashMap;
+use std::rc::Rc;
+use std::time::{Duration, Instant};
+use unify::Bindings;
+
+impl PlanError {
+    /// The error as a diagnostic with its span, rendered against the domain or problem source.
+    pub fn diagnostics(&self, domain: &Domain, problem: Option<&Problem>) -> Diagnostics {
+        let (names, source) = match problem {
+            Some(p) if self.in_problem => (p.names(), &p.source),
+            Some(p) => (p.names(), &domain.source),
+            None => (domain.names(), &domain.source),
+        };
+        let mut d = Diagnostic::error(self.code, self.render(names));
+        if let Some(span) = self.span {
+            d = d.with_label(span, "here");
+        }
+        if let Some(h) = &self.help {
+            d = d.with_help(h.clone());
+        }
+        Diagnostics::new(source.clone(), vec![d])
+    }
+}
+
+impl Domain {
+    /// Reads and lowers a domain file.
+    pub fn parse(source: &Source) -> Result<Domain, Diagnostics> {
+        let ast = syntax::parse_domain(source)?;
+        let mut d = lower::domain(&ast).map_err(|e| {
+            let d = Diagnostic::error(e.code, e.message.clone());
+            let d = match e.span {
+                Some(s) => d.with_label(s, "here"),
+                None => d,
+            };
+            Diagnostics::new(source.clone(), vec![d])
+        })?;
+        d.source = source.clone();
+        Ok(d)
+    }
+
+    /// The names to print this domain's terms with.
+    pub fn names(&self) -> Names<'_> {
+        Names {
+            symbols: &self.symbols,
+            functions: &self.functions,
+            domain: &self.name,
+        }
+    }
+}
+
+impl Problem {
+    /// Reads a problem file and lowers it against `domain` (unknown tasks, a problem for
+    /// another domain and non-ground initial atoms are errors).
+    pub fn parse(source: &Source, domain: &Domain) -> Result<Problem, Diagnostics> {
+        let ast = syntax::parse_problem(source)?;
+        let mut p = lower::problem(&ast, domain).map_err(|e| {
+            let mut e = e;
+            e.in_problem = true;
+            let tmp = Problem {
+                name: String::new(),
+                domain: String::new(),
+                symbols: domain.symbols.clone(),
+                functions: domain.functions.clone(),
+                domain_name: domain.name.clone(),
+                parts: Vec::new(),
+                source: source.clone(),
+            };
+            e.diagnostics(domain, Some(&tmp))
+        })?;
+        p.source = source.clone();
+        Ok(p)
+    }
+
+    /// The names to print plans of this problem with (the domain's plus the problem's).
+    pub fn names(&self) -> Names<'_> {
+        Names {
+            symbols: &self.symbols,
+            functions: &self.functions,
+            domain: &self.domain_name,
+        }
+    }
+}
+
+/// The plans found for a problem (all its parts, concatenated), with statistics.
+pub struct Solution {
+    pub plans: Vec<Plan>,
+    pub stats: Stats,
+    /// Set when a limit stopped the search (the plans found so far are kept).
+    pub limit: Option<Limit>,
+    /// The initial task network of each part, for plan trees.
+    pub roots: Vec<Net>,
+    /// For each plan, the index of the problem part it solves.
+    pub part_of: Vec<usize>,
+}
+
+/// Plans problems of one domain. Builder-style options; user functions and comparators (the
+/// Java classes JSHOP2 loads) are registered as closures.
+///
+/// ```
+/// use aerie::htn::{Planner, Domain, PlanCount, Term};
+/// # use aerie::syntax::Source;
+/// # let domain = Domain::parse(&Source::new("d", "(defdomain d ((:operator (!a ?x) () () ())))")).unwrap();
+/// let mut planner = Planner::new(&domain);
+/// planner
+///     .plans(PlanCount::All)
+///     .max_nodes(1_000_000)
+///     .register_function("Double", |args| match args {
+///         [Term::Num(x)] => Ok(Term::Num(2.0 * x)),
+///         _ => Err("expects one number".into()),
+///     });
+/// ```
+pub struct Planner<'d> {
+    domain: &'d Domain,
+    functions: HashMap<String, UserFn>,
+    comparators: HashMap<String, Comparator>,
+    options: Options,
+}
+
+impl<'d> Planner<'d> {
+    pub fn new(domain: &'d Domain) -> Self {
+        Planner {
+            domain,
+            functions: HashMap::new(),
+            comparators: HashMap::new(),
+            options: Options::default(),
+        }
+    }
+
+    /// Registers `(call NAME args...)`: the closure gets ground arguments.
+    pub fn register_function(
+        &mut self,
+        name: &str,
+        f: impl Fn(&[Term]) -> Result<Term, String> + 'static,
+    ) -> &mut Self {
+        self.functions.insert(name.to_string(), Rc::new(f));
+        self
+    }
+
+    /// Registers `(:sort-by ?v NAME ...)`: the closure compares the values of `?v` in two
+    /// bindings (`Less` sorts the first earlier). The sort is Java's, step by step, so even an
+    /// inconsistent comparator orders as in JSHOP2 (for fewer than 32 bindings).
+    pub fn register_comparator(
+        &mut self,
+        name: &str,
+        f: impl Fn(&Term, &Term) -> Ordering + 'static,
+    ) -> &mut Self {
+        self.comparators.insert(name.to_string(), Rc::new(f));
+        self
+    }
+
+    pub fn plans(&mut self, n: PlanCount) -> &mut Self {
+        self.options.plans = n;
+        self
+    }
+    /// Branch and bound on plan cost: the cheapest plan (costs must be non-negative).
+    pub fn optimal(&mut self, on: bool) -> &mut Self {
+        self.options.optimal = on;
+        self
+    }
+    pub fn time_limit(&mut self, d: Duration) -> &mut Self {
+        self.options.time_limit = Some(d);
+        self
+    }
+    pub fn max_nodes(&mut self, n: u64) -> &mut Self {
+        self.options.max_nodes = Some(n);
+        self
+    }
+    pub fn max_depth(&mut self, n: usize) -> &mut Self {
+        self.options.max_depth = Some(n);
+        self
+    }
+    /// Keep the decomposition tree of every plan ([`Plan::tree_text`]).
+    pub fn tree(&mut self, on: bool) -> &mut Self {
+        self.options.tree = on;
+        self
+    }
+    pub fn options(&self) -> &Options {
+        &self.options
+    }
+
+    fn tables(&self) -> Result<(Functions, Vec<Option<Comparator>>), PlanError> {
+        let d = self.domain;
+        let mut fns = Functions {
+            table: Vec::new(),
+            names: d.functions.clone(),
+        };
+        for name in &d.functions {
+            let f = self.functions.get(name).cloned();
+            if f.is_none() {
+                return Err(unregistered("function", name, "register_function"));
+            }
+            fns.table.push(f);
+        }
+        let mut cmps = Vec::new();
+        for name in &d.comparators {
+            let c = self.comparators.get(name).cloned();
+            if c.is_none() {
+                return Err(unregistered("comparator", name, "register_comparator"));
+            }
+            cmps.push(c);
+        }
+        Ok((fns, cmps))
+    }
+
+    /// The initial state of one part of a problem.
+    pub fn initial_state(part: &domain::ProblemPart) -> State {
+        let mut s = State::new();
+        for (p, args) in &part.state {
+            s.add(*p, args.iter().cloned().collect());
+        }
+        s.commit();
+        s
+    }
+
+    /// Plans every part of the problem in order and concatenates the plans.
+    pub fn solve(&self, problem: &Problem) -> Result<Solution, PlanError> {
+        let (fns, cmps) = self.tables()?;
+        let cx = Ctx::new(self.domain, &fns, &cmps);
+        let deadline = self.options.time_limit.map(|t| Instant::now() + t);
+        let mut nodes_left = self.options.max_nodes;
+        let mut sol = Solution {
+            plans: Vec::new(),
+            stats: Stats::default(),
+            limit: None,
+            roots: Vec::new(),
+            part_of: Vec::new(),
+        };
+        for (i, part) in problem.parts.iter().enumerate() {
+            let mut state = Self::initial_state(part);
+            let items = build(&part.tasks, &Bindings::new(part.vars), &fns, true)?;
+            let root = Net::prepend(items, Net::default());
+            sol.roots.push(root.clone());
+            let out = search::search(
+                &cx,
+                &mut state,
+                root,
+                &self.options,
+                deadline,
+                &mut nodes_left,
+            )?;
+            sol.part_of.extend(std::iter::repeat_n(i, out.plans.len()));
+            sol.plans.extend(out.plans);
+            let s = &mut sol.stats;
+            s.nodes += out.stats.nodes;
+            s.backtracks += out.stats.backtracks;
+            s.max_depth = s.max_depth.max(out.stats.max_depth);
+            s.peak_state = s.peak_state.max(out.stats.peak_state);
+            s.time += out.stats.time;
+            if out.limit.is_some() {
+                sol.limit = out.limit;
+                break;
+            }
+        }
+        Ok(sol)
+    }
+}
+
+fn unregistered(what: &str, name: &str, how: &str) -> PlanError {
+    PlanError::new(
+        "aerie::htn::unknown_function",
+        format!("the domain uses the user {what} `{name}`, which is not registered"),
+    )
+    .help(format!("register it from Rust with `Planner::{how}`"))
+}

@@ -1,0 +1,134 @@
+//! Applying an operator instance (SPEC §10.2): the delete list in order (a protected atom makes
+//! the operator inapplicable), then the add list; `forall` effects iterate the live state while
+//! they change it, as JSHOP2 does.
+
+use super::domain::{AtomPat, Effect, Effects, Operator};
+use super::error::PlanError;
+use super::prover::{Ctx, atom_of_value, make};
+use super::state::State;
+use super::term::{Sym, Term};
+use super::unify::{Bindings, instantiate, instantiate_all};
+use std::rc::Rc;
+
+fn resolve(a: &AtomPat, b: &Bindings, cx: &Ctx<'_>) -> Result<(Sym, Rc<[Term]>), PlanError> {
+    Ok(match a {
+        AtomPat::Pred { pred, args } => (*pred, instantiate_all(args, b, cx.fns)?.into()),
+        AtomPat::Var { var, span } => {
+            let (p, args) = atom_of_value(b.get(*var), *span)?;
+            (p, args.into())
+        }
+    })
+}
+
+#[derive(Clone, Copy, PartialEq)]
+enum Phase {
+    Delete,
+    Add,
+}
+
+/// One atom of a delete or add list; `false` when a protected atom blocks a deletion.
+fn one(phase: Phase, pred: Sym, args: Rc<[Term]>, protection: bool, state: &mut State) -> bool {
+    match (phase, protection) {
+        (Phase::Delete, false) => {
+            if state.is_protected(pred, &args) {
+                return false;
+            }
+            state.del(pred, args);
+        }
+        (Phase::Delete, true) => {
+            state.del_protection(pred, args);
+        }
+        (Phase::Add, false) => {
+            state.add(pred, args);
+        }
+        (Phase::Add, true) => state.add_protection(pred, args),
+    }
+    true
+}
+
+fn effects<'d>(
+    phase: Phase,
+    list: &'d Effects,
+    b: &mut Bindings,
+    cx: &Ctx<'d>,
+    state: &mut State,
+) -> Result<bool, PlanError> {
+    let items = match list {
+        Effects::Var { var, span } => {
+            let atoms = match b.get(*var) {
+                Some(Term::Nil) => Vec::new(),
+                Some(Term::List(l)) => l.items.to_vec(),
+                other => {
+                    return Err(atom_of_value(other, *span).err().unwrap_or_else(|| {
+                        PlanError::new(
+                            "aerie::htn::not_an_atom_list",
+                            "a variable delete or add list must be bound to a list of atoms",
+                        )
+                        .at(*span)
+                    }));
+                }
+            };
+            for a in atoms {
+                let (p, args) = atom_of_value(Some(&a), *span)?;
+                if !one(phase, p, args.into(), false, state) {
+                    return Ok(false);
+                }
+            }
+            return Ok(true);
+        }
+        Effects::List(items) => items,
+    };
+    for e in items.iter() {
+        match e {
+            Effect::Atom(a) => {
+                let (p, args) = resolve(a, b, cx)?;
+                if !one(phase, p, args, false, state) {
+                    return Ok(false);
+                }
+            }
+            Effect::Protection(a) => {
+                let (p, args) = resolve(a, b, cx)?;
+                one(phase, p, args, true, state);
+            }
+            Effect::Forall { condition, atoms } => {
+                let mark = b.mark();
+                let mut it = make(condition, cx, state, b)?;
+                while it.next(cx, state, b)? {
+                    for a in atoms.iter() {
+                        let (p, args) = resolve(a, b, cx)?;
+                        if !one(phase, p, args, false, state) {
+                            b.undo(mark);
+                            return Ok(false);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Ok(true)
+}
+
+/// Applies the operator under binding `b` (head and precondition already matched). On `false`
+/// the caller undoes the partial changes with the state's undo log.
+pub fn apply<'d>(
+    op: &'d Operator,
+    b: &mut Bindings,
+    cx: &Ctx<'d>,
+    state: &mut State,
+) -> Result<bool, PlanError> {
+    Ok(effects(Phase::Delete, &op.del, b, cx, state)?
+        && effects(Phase::Add, &op.add, b, cx, state)?)
+}
+
+/// The cost of the instance: the cost term must evaluate to a number.
+pub fn cost(op: &Operator, b: &Bindings, cx: &Ctx<'_>) -> Result<f64, PlanError> {
+    match instantiate(&op.cost, b, cx.fns)? {
+        Term::Num(n) => Ok(n),
+        other => Err(PlanError::new(
+            "aerie::htn::cost_not_a_number",
+            "the cost of an operator must be a number, not `{}`",
+        )
+        .with_term(other)
+        .at(op.span)),
+    }
+}

@@ -1,0 +1,154 @@
+//! Plans, plan trees, and their output formats: JSHOP2's `Plan.toString()` (SPEC §14), a
+//! readable text form and JSON.
+
+use super::domain::Domain;
+use super::network::{Item, Net, Task};
+use super::term::{Names, Show, Sym, Term, java_double};
+use std::collections::HashMap;
+use std::fmt::Write;
+use std::rc::Rc;
+
+/// One step of a plan: an operator instance, printed with the operator's own binding.
+#[derive(Clone, Debug)]
+pub struct Step {
+    pub name: Sym,
+    pub args: Box<[Term]>,
+    pub cost: f64,
+}
+
+/// How a task of the plan was accomplished, in the order the search did it.
+#[derive(Clone, Debug)]
+pub enum TreeEvent {
+    Reduction {
+        task: Rc<Task>,
+        method: usize,
+        branch: usize,
+        subtasks: Vec<Item>,
+    },
+    Operator {
+        task: Rc<Task>,
+        step: usize,
+    },
+}
+
+/// A plan: its steps and its cost (an f64 running sum, as JSHOP2 keeps it).
+#[derive(Clone, Debug, Default)]
+pub struct Plan {
+    pub steps: Vec<Step>,
+    pub cost: f64,
+    /// The decomposition, when the planner was asked to keep it.
+    pub tree: Option<Vec<TreeEvent>>,
+}
+
+fn step_text(s: &Step, names: Names<'_>, out: &mut String) {
+    out.push('(');
+    out.push_str(names.symbols.name(s.name));
+    for a in s.args.iter() {
+        let _ = write!(out, " {}", Show(a, names));
+    }
+    out.push(')');
+}
+
+impl Plan {
+    /// Exactly JSHOP2's `Plan.toString()`.
+    pub fn jshop2(&self, names: Names<'_>) -> String {
+        let mut out = format!("Plan cost: {}\n\n", java_double(self.cost));
+        for s in &self.steps {
+            step_text(s, names, &mut out);
+            out.push('\n');
+        }
+        out.push_str("--------------------\n");
+        out
+    }
+
+    /// A step as text, `(!name arg...)`.
+    pub fn step(&self, i: usize, names: Names<'_>) -> String {
+        let mut out = String::new();
+        step_text(&self.steps[i], names, &mut out);
+        out
+    }
+
+    /// The decomposition tree as indented text (each task, the method and branch that reduced
+    /// it, or the plan step that executed it).
+    pub fn tree_text(&self, roots: &Net, dom: &Domain, names: Names<'_>) -> Option<String> {
+        let events = self.tree.as_ref()?;
+        let by_task: HashMap<*const Task, &TreeEvent> = events
+            .iter()
+            .map(|e| match e {
+                TreeEvent::Reduction { task, .. } | TreeEvent::Operator { task, .. } => {
+                    (Rc::as_ptr(task), e)
+                }
+            })
+            .collect();
+        let mut out = String::new();
+        let mut stack: Vec<(Rc<Task>, usize)> =
+            roots.tasks().into_iter().rev().map(|t| (t, 0)).collect();
+        while let Some((t, depth)) = stack.pop() {
+            let _ = write!(
+                out,
+                "{:width$}{}",
+                "",
+                task_text(&t, names),
+                width = depth * 2
+            );
+            match by_task.get(&Rc::as_ptr(&t)) {
+                Some(TreeEvent::Reduction {
+                    method,
+                    branch,
+                    subtasks,
+                    ..
+                }) => {
+                    let m = &dom.methods[*method];
+                    let _ = writeln!(out, "  by {}", m.branches[*branch].label);
+                    let subs = Net::prepend(subtasks.clone(), Net::default()).tasks();
+                    stack.extend(subs.into_iter().rev().map(|s| (s, depth + 1)));
+                }
+                Some(TreeEvent::Operator { step, .. }) => {
+                    let _ = writeln!(out, "  = step {}", step + 1);
+                }
+                None => out.push('\n'),
+            }
+        }
+        Some(out)
+    }
+}
+
+fn task_text(t: &Task, names: Names<'_>) -> String {
+    let mut s = format!("({}", names.symbols.name(t.name));
+    for a in t.args.iter() {
+        let _ = write!(s, " {}", Show(a, names));
+    }
+    s.push(')');
+    s
+}
+
+/// JSON for a term: numbers as numbers, symbols as strings, lists as arrays (a dotted tail as
+/// `{"list": [...], "tail": t}`), `NIL` as `[]`, variables as `"VAR<n>"`.
+pub fn term_json(t: &Term, names: Names<'_>) -> serde_json::Value {
+    use serde_json::{Value, json};
+    match t {
+        Term::Sym(s) => Value::String(names.symbols.name(*s).to_string()),
+        Term::Num(n) => json!(n),
+        Term::Nil => json!([]),
+        Term::List(l) => {
+            let items: Vec<Value> = l.items.iter().map(|x| term_json(x, names)).collect();
+            match &l.tail {
+                Term::Nil => Value::Array(items),
+                tail => json!({"list": items, "tail": term_json(tail, names)}),
+            }
+        }
+        Term::Var(_) | Term::Call(_) => Value::String(Show(t, names).to_string()),
+    }
+}
+
+/// A plan as JSON: `{"cost": c, "steps": [{"operator": "!name", "args": [...], "cost": c}]}`.
+pub fn plan_json(p: &Plan, names: Names<'_>) -> serde_json::Value {
+    serde_json::json!({
+        "cost": p.cost,
+        "steps": p.steps.iter().map(|s| serde_json::json!({
+            "operator": names.symbols.name(s.name),
+            "args": s.args.iter().map(|a| term_json(a, names)).collect::<Vec<_>>(),
+            "cost": s.cost,
+        })).collect::<Vec<_>>(),
+    })
+}

@@ -1,0 +1,584 @@
+//! The theorem prover: lazy, resumable iterators over the bindings that satisfy a logical
+//! expression, in exactly JSHOP2's order (SPEC §8-9). Every iterator works on the binding of
+//! its scope and undoes, on the next request, what it bound for the previous answer; an
+//! exhausted iterator leaves the binding as it found it.
+//!
+//! The iterators read the state through a cursor (an integer position per predicate vector), so
+//! an iteration that is suspended while the search goes deeper resumes correctly once the state
+//! is restored, and a `forall` effect that modifies what it iterates behaves as in JSHOP2.
+
+use super::builtins::Functions;
+use super::domain::{AtomPat, Axiom, Domain, Expr, Order, Precondition};
+use super::error::PlanError;
+use super::state::{QueryKey, State};
+use super::term::{Span, Sym, Term};
+use super::unify::{Bindings, instantiate, instantiate_all, matches_all};
+use std::cell::Cell;
+use std::cmp::Ordering;
+use std::rc::Rc;
+
+/// A user comparator for `:sort-by`: compares the values of the sort variable in two bindings.
+pub type Comparator = Rc<dyn Fn(&Term, &Term) -> Ordering>;
+
+/// Axioms may recurse this deep (a left-recursive axiom would recurse forever).
+pub const MAX_AXIOM_DEPTH: u32 = 20_000;
+
+/// What the prover needs besides the state and the binding.
+pub struct Ctx<'d> {
+    pub dom: &'d Domain,
+    pub fns: &'d Functions,
+    pub cmps: &'d [Option<Comparator>],
+    depth: Cell<u32>,
+}
+
+impl<'d> Ctx<'d> {
+    pub fn new(dom: &'d Domain, fns: &'d Functions, cmps: &'d [Option<Comparator>]) -> Self {
+        Ctx {
+            dom,
+            fns,
+            cmps,
+            depth: Cell::new(0),
+        }
+    }
+}
+
+/// Turns a value such as `(on a b)` into an atom (variable atoms and variable effect lists).
+pub fn atom_of_value(t: Option<&Term>, span: Span) -> Result<(Sym, Vec<Term>), PlanError> {
+    match t {
+        Some(Term::List(l)) if matches!(l.tail, Term::Nil) => match &l.items[0] {
+            Term::Sym(p) => Ok((*p, l.items[1..].to_vec())),
+            _ => Err(not_an_atom(t, span)),
+        },
+        None | Some(Term::Var(_)) => Err(PlanError::new(
+            "aerie::htn::unbound_variable_atom",
+            "this variable must be bound to an atom `(pred args...)` when it is evaluated",
+        )
+        .at(span)
+        .help("bind it in the head of the operator, method or axiom")),
+        Some(_) => Err(not_an_atom(t, span)),
+    }
+}
+
+fn not_an_atom(t: Option<&Term>, span: Span) -> PlanError {
+    let e = PlanError::new(
+        "aerie::htn::not_an_atom",
+        "expected an atom `(pred args...)`, got `{}`",
+    )
+    .at(span);
+    match t {
+        Some(t) => e.with_term(t.clone()),
+        None => e,
+    }
+}
+
+/// An iterator over the satisfiers of a logical expression.
+pub enum It<'d> {
+    /// Yields one empty binding (`nil`, `()`).
+    Once(bool),
+    And {
+        items: &'d [Expr],
+        its: Vec<It<'d>>,
+        started: bool,
+    },
+    Or {
+        items: &'d [Expr],
+        i: usize,
+        cur: Option<Box<It<'d>>>,
+    },
+    /// `not`, `forall`, `assign`, `call`: at most one binding.
+    Test {
+        expr: &'d Expr,
+        done: bool,
+        mark: usize,
+    },
+    Atom(Box<AtomIt<'d>>),
+}
+
+pub struct AtomIt<'d> {
+    pred: Sym,
+    pattern: Vec<Term>,
+    key: QueryKey,
+    pos: usize,
+    mark: usize,
+    stored: bool,
+    axioms: &'d [usize],
+    ai: usize,
+    cur: Option<AxiomIt<'d>>,
+}
+
+struct AxiomIt<'d> {
+    ax: &'d Axiom,
+    own: Bindings,
+    branch: usize,
+    found: bool,
+    cur: Option<Box<PreIt<'d>>>,
+}
+
+/// Creates the iterator for `e` under the current binding (atoms are instantiated now).
+pub fn make<'d>(
+    e: &'d Expr,
+    cx: &Ctx<'d>,
+    state: &State,
+    b: &Bindings,
+) -> Result<It<'d>, PlanError> {
+    Ok(match e {
+        Expr::True => It::Once(false),
+        Expr::And(items) => It::And {
+            items,
+            its: Vec::with_capacity(items.len()),
+            started: false,
+        },
+        Expr::Or(items) => It::Or {
+            items,
+            i: 0,
+            cur: None,
+        },
+        Expr::Not(_) | Expr::Forall(..) | Expr::Assign { .. } | Expr::Call(_) => It::Test {
+            expr: e,
+            done: false,
+            mark: b.mark(),
+        },
+        Expr::Atom(a) => {
+            let (pred, pattern) = match a {
+                AtomPat::Pred { pred, args } => (*pred, instantiate_all(args, b, cx.fns)?),
+                AtomPat::Var { var, span } => atom_of_value(b.get(*var), *span)?,
+            };
+            It::Atom(Box::new(AtomIt {
+                key: state.query_key(pred, &pattern),
+                pred,
+                pattern,
+                pos: 0,
+                mark: b.mark(),
+                stored: true,
+                axioms: cx.dom.axioms_for(pred),
+                ai: 0,
+                cur: None,
+            }))
+        }
+    })
+}
+
+impl<'d> It<'d> {
+    /// Advances to the next satisfier; `false` when there is none (the binding is then as it
+    /// was when the iterator was made).
+    pub fn next(
+        &mut self,
+        cx: &Ctx<'d>,
+        state: &State,
+        b: &mut Bindings,
+    ) -> Result<bool, PlanError> {
+        match self {
+            It::Once(done) => Ok(!std::mem::replace(done, true)),
+            It::And {
+                items,
+                its,
+                started,
+            } => {
+                if !*started {
+                    *started = true;
+                    its.push(make(&items[0], cx, state, b)?);
+                } else if its.is_empty() {
+                    return Ok(false);
+                }
+                loop {
+                    let top = its.last_mut().expect("an active conjunct");
+                    if top.next(cx, state, b)? {
+                        if its.len() == items.len() {
+                            return Ok(true);
+                        }
+                        its.push(make(&items[its.len()], cx, state, b)?);
+                    } else {
+                        its.pop();
+                        if its.is_empty() {
+                            return Ok(false);
+                        }
+                    }
+                }
+            }
+            It::Or { items, i, cur } => loop {
+                if cur.is_none() {
+                    if *i >= items.len() {
+                        return Ok(false);
+                    }
+                    *cur = Some(Box::new(make(&items[*i], cx, state, b)?));
+                }
+                if cur.as_mut().expect("disjunct").next(cx, state, b)? {
+                    return Ok(true);
+                }
+                *cur = None;
+                *i += 1;
+            },
+            It::Test { expr, done, mark } => {
+                if *done {
+                    b.undo(*mark);
+                    return Ok(false);
+                }
+                *done = true;
+                test(expr, cx, state, b, *mark)
+            }
+            It::Atom(a) => a.next(cx, state, b),
+        }
+    }
+}
+
+/// The expressions that yield at most one binding.
+fn test<'d>(
+    e: &'d Expr,
+    cx: &Ctx<'d>,
+    state: &State,
+    b: &mut Bindings,
+    mark: usize,
+) -> Result<bool, PlanError> {
+    match e {
+        Expr::Not(a) => {
+            let found = make(a, cx, state, b)?.next(cx, state, b)?;
+            b.undo(mark);
+            Ok(!found)
+        }
+        Expr::Forall(premise, consequence) => {
+            let mut it = make(premise, cx, state, b)?;
+            let mut ok = true;
+            while it.next(cx, state, b)? {
+                let m = b.mark();
+                let holds = make(consequence, cx, state, b)?.next(cx, state, b)?;
+                b.undo(m);
+                if !holds {
+                    ok = false;
+                    break;
+                }
+            }
+            b.undo(mark);
+            Ok(ok)
+        }
+        Expr::Assign { var, value, top } => {
+            let v = instantiate(value, b, cx.fns)?;
+            if *top || b.get(*var).is_none() {
+                b.set(*var, v);
+            }
+            Ok(true)
+        }
+        Expr::Call(t) => {
+            let r = instantiate(t, b, cx.fns)?;
+            // A call that cannot be evaluated yet counts as true (SPEC §5.2).
+            Ok(matches!(r, Term::Call(_)) || r.is_true())
+        }
+        _ => unreachable!("not a test expression"),
+    }
+}
+
+impl<'d> AtomIt<'d> {
+    fn next(&mut self, cx: &Ctx<'d>, state: &State, b: &mut Bindings) -> Result<bool, PlanError> {
+        b.undo(self.mark);
+        if self.stored {
+            while let Some(args) = state.next_candidate(self.pred, &mut self.pos, self.key) {
+                if matches_all(&self.pattern, args, b, cx.fns)? {
+                    return Ok(true);
+                }
+                b.undo(self.mark);
+            }
+            self.stored = false;
+        }
+        while self.ai < self.axioms.len() {
+            if self.cur.is_none() {
+                let ax = &cx.dom.axioms[self.axioms[self.ai]];
+                self.cur = AxiomIt::new(ax, &self.pattern, cx)?;
+                if self.cur.is_none() {
+                    self.ai += 1;
+                    continue;
+                }
+            }
+            let cur = self.cur.as_mut().expect("axiom iterator");
+            if cur.next(cx, state, b, &self.pattern, self.mark)? {
+                return Ok(true);
+            }
+            self.cur = None;
+            self.ai += 1;
+        }
+        Ok(false)
+    }
+}
+
+impl<'d> AxiomIt<'d> {
+    fn new(ax: &'d Axiom, query: &[Term], cx: &Ctx<'d>) -> Result<Option<Self>, PlanError> {
+        let mut own = Bindings::new(ax.vars.len());
+        if !matches_all(&ax.params, query, &mut own, cx.fns)? {
+            return Ok(None);
+        }
+        Ok(Some(AxiomIt {
+            ax,
+            own,
+            branch: 0,
+            found: false,
+            cur: None,
+        }))
+    }
+
+    fn next(
+        &mut self,
+        cx: &Ctx<'d>,
+        state: &State,
+        b: &mut Bindings,
+        query: &[Term],
+        mark: usize,
+    ) -> Result<bool, PlanError> {
+        let depth = cx.depth.get() + 1;
+        if depth > MAX_AXIOM_DEPTH {
+            return Err(PlanError::new(
+                "aerie::htn::axiom_depth",
+                format!("axioms recursed more than {MAX_AXIOM_DEPTH} levels deep"),
+            )
+            .at(self.ax.span)
+            .help("a left-recursive axiom never terminates"));
+        }
+        cx.depth.set(depth);
+        let r = self.advance(cx, state, b, query, mark);
+        cx.depth.set(depth - 1);
+        r
+    }
+
+    fn advance(
+        &mut self,
+        cx: &Ctx<'d>,
+        state: &State,
+        b: &mut Bindings,
+        query: &[Term],
+        mark: usize,
+    ) -> Result<bool, PlanError> {
+        loop {
+            if self.cur.is_none() {
+                if self.branch >= self.ax.branches.len() {
+                    return Ok(false);
+                }
+                let pre = &self.ax.branches[self.branch].1;
+                self.cur = Some(Box::new(PreIt::new(pre, cx, state, &mut self.own)?));
+            }
+            let cur = self.cur.as_mut().expect("branch iterator");
+            if cur.next(cx, state, &mut self.own)? {
+                let head = instantiate_all(&self.ax.params, &self.own, cx.fns)?;
+                if matches_all(query, &head, b, cx.fns)? {
+                    self.found = true;
+                    return Ok(true);
+                }
+                b.undo(mark);
+            } else {
+                self.cur = None;
+                // The branches are an if-then-else on "produced a matching satisfier".
+                self.branch = if self.found {
+                    self.ax.branches.len()
+                } else {
+                    self.branch + 1
+                };
+            }
+        }
+    }
+}
+
+/// An iterator over the satisfiers of a whole precondition (`:first`, `:sort-by`).
+pub enum PreIt<'d> {
+    Plain(It<'d>),
+    First {
+        it: It<'d>,
+        done: bool,
+        mark: usize,
+    },
+    Sorted {
+        sols: Vec<Vec<Option<Term>>>,
+        i: usize,
+        mark: usize,
+    },
+}
+
+impl<'d> PreIt<'d> {
+    pub fn new(
+        p: &'d Precondition,
+        cx: &Ctx<'d>,
+        state: &State,
+        b: &mut Bindings,
+    ) -> Result<Self, PlanError> {
+        Ok(match p {
+            Precondition::Plain(e) => PreIt::Plain(make(e, cx, state, b)?),
+            Precondition::First(e) => PreIt::First {
+                it: make(e, cx, state, b)?,
+                done: false,
+                mark: b.mark(),
+            },
+            Precondition::SortBy {
+                var,
+                order,
+                expr,
+                span,
+            } => {
+                let mark = b.mark();
+                let mut it = make(expr, cx, state, b)?;
+                let mut sols = Vec::new();
+                while it.next(cx, state, b)? {
+                    sols.push(b.snapshot());
+                }
+                sort(&mut sols, *var, *order, *span, cx)?;
+                PreIt::Sorted { sols, i: 0, mark }
+            }
+        })
+    }
+
+    pub fn next(
+        &mut self,
+        cx: &Ctx<'d>,
+        state: &State,
+        b: &mut Bindings,
+    ) -> Result<bool, PlanError> {
+        match self {
+            PreIt::Plain(it) => it.next(cx, state, b),
+            PreIt::First { it, done, mark } => {
+                if *done {
+                    b.undo(*mark);
+                    return Ok(false);
+                }
+                *done = true;
+                it.next(cx, state, b)
+            }
+            PreIt::Sorted { sols, i, mark } => {
+                b.undo(*mark);
+                match sols.get(*i) {
+                    Some(s) => {
+                        b.restore(s);
+                        *i += 1;
+                        Ok(true)
+                    }
+                    None => Ok(false),
+                }
+            }
+        }
+    }
+}
+
+fn sort(
+    sols: &mut [Vec<Option<Term>>],
+    var: u32,
+    order: Order,
+    span: Span,
+    cx: &Ctx<'_>,
+) -> Result<(), PlanError> {
+    let value = |s: &Vec<Option<Term>>| s[var as usize].clone();
+    match order {
+        Order::Less | Order::More => {
+            let mut keyed = Vec::with_capacity(sols.len());
+            for s in sols.iter() {
+                match value(s) {
+                    Some(Term::Num(n)) => keyed.push(n),
+                    other => {
+                        let e = PlanError::new(
+                            "aerie::htn::sort_by_not_a_number",
+                            "the `:sort-by` variable must be bound to a number, not `{}`",
+                        )
+                        .at(span);
+                        return Err(match other {
+                            Some(t) => e.with_term(t),
+                            None => e.with_term(Term::Var(var)),
+                        });
+                    }
+                }
+            }
+            let mut idx: Vec<usize> = (0..sols.len()).collect();
+            let less = matches!(order, Order::Less);
+            idx.sort_by(|&x, &y| {
+                let (a, c) = if less {
+                    (keyed[x], keyed[y])
+                } else {
+                    (keyed[y], keyed[x])
+                };
+                a.partial_cmp(&c).unwrap_or(Ordering::Equal)
+            });
+            let sorted: Vec<_> = idx.iter().map(|&i| sols[i].clone()).collect();
+            sols.clone_from_slice(&sorted);
+            Ok(())
+        }
+        Order::User(u) => {
+            let name = &cx.dom.comparators[u as usize];
+            let cmp = cx
+                .cmps
+                .get(u as usize)
+                .and_then(Option::as_ref)
+                .ok_or_else(|| {
+                    PlanError::new(
+                        "aerie::htn::unknown_comparator",
+                        format!("the comparator `{name}` is not registered"),
+                    )
+                    .at(span)
+                    .help("register it from Rust with `Planner::register_comparator`")
+                })?;
+            let nil = Term::Nil;
+            java_sort(sols, |a, b| {
+                cmp(
+                    a[var as usize].as_ref().unwrap_or(&nil),
+                    b[var as usize].as_ref().unwrap_or(&nil),
+                )
+            });
+            Ok(())
+        }
+    }
+}
+
+/// Java's `Arrays.sort(T[], Comparator)` for arrays shorter than 32 (TimSort's
+/// `countRunAndMakeAscending` then `binarySort`), reproduced step by step because user
+/// comparators need not be consistent (SPEC §8.7). Longer arrays use the same binary insertion
+/// sort: stable, and identical to Java's for every consistent comparator.
+pub fn java_sort<T>(a: &mut [T], c: impl Fn(&T, &T) -> Ordering) {
+    let n = a.len();
+    if n < 2 {
+        return;
+    }
+    let mut run = 2;
+    if c(&a[1], &a[0]) == Ordering::Less {
+        while run < n && c(&a[run], &a[run - 1]) == Ordering::Less {
+            run += 1;
+        }
+        a[..run].reverse();
+    } else {
+        while run < n && c(&a[run], &a[run - 1]) != Ordering::Less {
+            run += 1;
+        }
+    }
+    for start in run..n {
+        let (mut left, mut right) = (0, start);
+        while left < right {
+            let mid = (left + right) / 2;
+            if c(&a[start], &a[mid]) == Ordering::Less {
+                right = mid;
+            } else {
+                left = mid + 1;
+            }
+        }
+        a[left..=start].rotate_right(1);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::java_sort;
+    use std::cmp::Ordering;
+
+    /// The test example's comparator: odd first, else the second odd is larger, else equal.
+    fn my_comparator(a: &i32, b: &i32) -> Ordering {
+        if a % 2 != 0 {
+            Ordering::Less
+        } else if b % 2 != 0 {
+            Ordering::Greater
+        } else {
+            Ordering::Equal
+        }
+    }
+
+    #[test]
+    fn timsort_with_an_inconsistent_comparator_matches_java() {
+        let mut v = [6, 5, 2];
+        java_sort(&mut v, my_comparator);
+        assert_eq!(v, [5, 6, 2]);
+    }
+
+    #[test]
+    fn binary_insertion_is_stable() {
+        let mut v = [(1, 'a'), (0, 'b'), (1, 'c'), (0, 'd')];
+        java_sort(&mut v, |x, y| x.0.cmp(&y.0));
+        assert_eq!(v, [(0, 'b'), (0, 'd'), (1, 'a'), (1, 'c')]);
+    }
+}

@@ -1,0 +1,385 @@
+//! The search (SPEC §13) with an explicit stack: one frame per call of JSHOP2's
+//! `findPlanHelper`, so plan depth is limited by memory, not by the thread's stack.
+//!
+//! Depth-first and chronological: for each candidate task (in `getFirst` order), every operator
+//! with its name in domain order and every precondition satisfier, or every method in domain
+//! order with its branches as an if-then-else and every satisfier of the active branch. After a
+//! reduction the next task comes from the reduction; after an operator the whole network is open.
+
+use super::domain::{Method, Operator};
+use super::error::PlanError;
+use super::network::{Candidate, Net, build};
+use super::operator::{apply, cost};
+use super::plan::{Plan, Step, TreeEvent};
+use super::prover::{Ctx, PreIt};
+use super::state::State;
+use super::unify::{Bindings, matches_all};
+use std::time::{Duration, Instant};
+
+/// How many plans to look for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PlanCount {
+    /// The first `n` plans in depth-first order (duplicates kept, as JSHOP2).
+    First(usize),
+    All,
+}
+
+/// Search options (see [`super::Planner`]).
+#[derive(Clone, Debug)]
+pub struct Options {
+    pub plans: PlanCount,
+    /// Branch and bound on cost: the cheapest plan (costs are assumed non-negative).
+    pub optimal: bool,
+    pub time_limit: Option<Duration>,
+    pub max_nodes: Option<u64>,
+    pub max_depth: Option<usize>,
+    /// Keep the decomposition trees of the plans.
+    pub tree: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            plans: PlanCount::First(1),
+            optimal: false,
+            time_limit: None,
+            max_nodes: None,
+            max_depth: None,
+            tree: false,
+        }
+    }
+}
+
+/// Which limit stopped a search.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Limit {
+    Time,
+    Nodes,
+    Depth,
+}
+
+/// Search statistics.
+#[derive(Clone, Debug, Default)]
+pub struct Stats {
+    /// Search nodes (calls of JSHOP2's `findPlanHelper`).
+    pub nodes: u64,
+    /// Nodes left without a plan.
+    pub backtracks: u64,
+    /// The deepest search stack.
+    pub max_depth: usize,
+    /// The most atoms in the state at any node.
+    pub peak_state: usize,
+    pub time: Duration,
+}
+
+/// The result of searching one problem.
+pub struct Outcome {
+    pub plans: Vec<Plan>,
+    pub stats: Stats,
+    pub limit: Option<Limit>,
+}
+
+struct OpTry<'d> {
+    op: &'d Operator,
+    b: Bindings,
+    it: PreIt<'d>,
+    /// State mark and cost of the applied instance being explored.
+    applied: Option<(usize, f64)>,
+}
+
+struct MethodTry<'d> {
+    m: &'d Method,
+    b: Bindings,
+    branch: usize,
+    found: bool,
+    it: Option<PreIt<'d>>,
+}
+
+enum Alt<'d> {
+    /// Move on to the candidate `ci`.
+    Next,
+    Op {
+        after: Net,
+        ops: &'d [usize],
+        oi: usize,
+        cur: Option<OpTry<'d>>,
+    },
+    Method {
+        ms: &'d [usize],
+        mi: usize,
+        cur: Option<MethodTry<'d>>,
+    },
+}
+
+struct Frame<'d> {
+    net: Net,
+    cands: Vec<Candidate>,
+    ci: usize,
+    alt: Alt<'d>,
+    /// The tree events of this frame's current alternative.
+    events: usize,
+}
+
+struct Search<'a, 'd> {
+    cx: &'a Ctx<'d>,
+    state: &'a mut State,
+    steps: Vec<Step>,
+    cost: f64,
+    events: Vec<TreeEvent>,
+    opts: &'a Options,
+    best: Option<f64>,
+}
+
+impl<'d> Search<'_, 'd> {
+    /// The next child of `f`: its network and candidates (empty: a plan is complete).
+    fn advance(&mut self, f: &mut Frame<'d>) -> Result<Option<(Net, Vec<Candidate>)>, PlanError> {
+        let cx = self.cx;
+        let dom = cx.dom;
+        if self.opts.tree {
+            self.events.truncate(f.events);
+        }
+        loop {
+            match &mut f.alt {
+                Alt::Next => {
+                    let Some(cand) = f.cands.get(f.ci) else {
+                        return Ok(None);
+                    };
+                    f.alt = if cand.task.primitive {
+                        Alt::Op {
+                            after: f.net.replace(&cand.path, Vec::new()),
+                            ops: dom.operators_for(cand.task.name),
+                            oi: 0,
+                            cur: None,
+                        }
+                    } else {
+                        Alt::Method {
+                            ms: dom.methods_for(cand.task.name),
+                            mi: 0,
+                            cur: None,
+                        }
+                    };
+                }
+                Alt::Op {
+                    after,
+                    ops,
+                    oi,
+                    cur,
+                } => {
+                    if let Some(t) = cur
+                        && let Some((mark, c)) = t.applied.take()
+                    {
+                        self.steps.pop();
+                        self.cost -= c;
+                        self.state.undo(mark);
+                    }
+                    let task = &f.cands[f.ci].task;
+                    if cur.is_none() {
+                        let Some(&i) = ops.get(*oi) else {
+                            f.alt = Alt::Next;
+                            f.ci += 1;
+                            continue;
+                        };
+                        let op = &dom.operators[i];
+                        let mut b = Bindings::new(op.vars.len());
+                        if !matches_all(&op.params, &task.args, &mut b, cx.fns)? {
+                            *oi += 1;
+                            continue;
+                        }
+                        let it = PreIt::new(&op.pre, cx, self.state, &mut b)?;
+                        *cur = Some(OpTry {
+                            op,
+                            b,
+                            it,
+                            applied: None,
+                        });
+                    }
+                    let t = cur.as_mut().expect("operator try");
+                    if !t.it.next(cx, self.state, &mut t.b)? {
+                        *cur = None;
+                        *oi += 1;
+                        continue;
+                    }
+                    let mark = self.state.mark();
+                    if !apply(t.op, &mut t.b, cx, self.state)? {
+                        self.state.undo(mark);
+                        continue;
+                    }
+                    let c = cost(t.op, &t.b, cx)?;
+                    let args = super::unify::instantiate_all(&t.op.params, &t.b, cx.fns)?;
+                    self.steps.push(Step {
+                        name: t.op.name,
+                        args: args.into_boxed_slice(),
+                        cost: c,
+                    });
+                    self.cost += c;
+                    t.applied = Some((mark, c));
+                    if self.best.is_some_and(|best| self.cost >= best) {
+                        continue; // branch and bound: this prefix cannot beat the best plan
+                    }
+                    if self.opts.tree {
+                        self.events.push(TreeEvent::Operator {
+                            task: task.clone(),
+                            step: self.steps.len() - 1,
+                        });
+                    }
+                    return Ok(Some((after.clone(), after.first(&[]))));
+                }
+                Alt::Method { ms, mi, cur } => {
+                    let cand = &f.cands[f.ci];
+                    if cur.is_none() {
+                        let Some(&i) = ms.get(*mi) else {
+                            f.alt = Alt::Next;
+                            f.ci += 1;
+                            continue;
+                        };
+                        let m = &dom.methods[i];
+                        let mut b = Bindings::new(m.vars.len());
+                        if !matches_all(&m.params, &cand.task.args, &mut b, cx.fns)? {
+                            *mi += 1;
+                            continue;
+                        }
+                        *cur = Some(MethodTry {
+                            m,
+                            b,
+                            branch: 0,
+                            found: false,
+                            it: None,
+                        });
+                    }
+                    let t = cur.as_mut().expect("method try");
+                    if t.it.is_none() {
+                        if t.found || t.branch >= t.m.branches.len() {
+                            *cur = None;
+                            *mi += 1;
+                            continue;
+                        }
+                        let pre = &t.m.branches[t.branch].pre;
+                        t.it = Some(PreIt::new(pre, cx, self.state, &mut t.b)?);
+                    }
+                    let it = t.it.as_mut().expect("branch iterator");
+                    if !it.next(cx, self.state, &mut t.b)? {
+                        t.it = None;
+                        t.branch += 1;
+                        continue;
+                    }
+                    t.found = true;
+                    let items = build(&t.m.branches[t.branch].tasks, &t.b, cx.fns, false)?;
+                    let child = f.net.replace(&cand.path, items.clone());
+                    if self.opts.tree {
+                        self.events.push(TreeEvent::Reduction {
+                            task: cand.task.clone(),
+                            method: dom.methods_for(cand.task.name)[*mi],
+                            branch: t.branch,
+                            subtasks: items.clone(),
+                        });
+                    }
+                    let mut cands = Net::prepend(items, Net::default()).first(&cand.path);
+                    if cands.is_empty() {
+                        cands = child.first(&[]);
+                    }
+                    return Ok(Some((child, cands)));
+                }
+            }
+        }
+    }
+}
+
+/// Searches one problem from `root` in `state`.
+pub fn search<'d>(
+    cx: &Ctx<'d>,
+    state: &mut State,
+    root: Net,
+    opts: &Options,
+    deadline: Option<Instant>,
+    nodes_left: &mut Option<u64>,
+) -> Result<Outcome, PlanError> {
+    let start = Instant::now();
+    let mut s = Search {
+        cx,
+        state,
+        steps: Vec::new(),
+        cost: 0.0,
+        events: Vec::new(),
+        opts,
+        best: None,
+    };
+    let mut stats = Stats::default();
+    let mut plans: Vec<Plan> = Vec::new();
+    let want = match (opts.optimal, opts.plans) {
+        (true, _) | (false, PlanCount::All) => usize::MAX,
+        (false, PlanCount::First(n)) => n,
+    };
+    let mut limit = None;
+    let mut frames: Vec<Frame<'d>> = Vec::new();
+    let first = root.first(&[]);
+    if first.is_empty() {
+        plans.push(Plan::default());
+    } else {
+        frames.push(Frame {
+            net: root,
+            cands: first,
+            ci: 0,
+            alt: Alt::Next,
+            events: 0,
+        });
+        stats.nodes = 1;
+    }
+    while let Some(f) = frames.last_mut() {
+        match s.advance(f)? {
+            None => {
+                frames.pop();
+                stats.backtracks += 1;
+            }
+            Some((net, cands)) if cands.is_empty() => {
+                let plan = Plan {
+                    steps: s.steps.clone(),
+                    cost: s.cost,
+                    tree: opts.tree.then(|| s.events.clone()),
+                };
+                if opts.optimal {
+                    s.best = Some(s.cost);
+                    plans.clear();
+                }
+                plans.push(plan);
+                drop(net);
+                if plans.len() >= want {
+                    break;
+                }
+            }
+            Some((net, cands)) => {
+                stats.nodes += 1;
+                if let Some(n) = nodes_left {
+                    if *n == 0 {
+                        limit = Some(Limit::Nodes);
+                        break;
+                    }
+                    *n -= 1;
+                }
+                if opts.max_depth.is_some_and(|d| frames.len() >= d) {
+                    limit = Some(Limit::Depth);
+                    break;
+                }
+                if stats.nodes % 1024 == 0 && deadline.is_some_and(|d| Instant::now() >= d) {
+                    limit = Some(Limit::Time);
+                    break;
+                }
+                stats.peak_state = stats.peak_state.max(s.state.len());
+                let events = s.events.len();
+                frames.push(Frame {
+                    net,
+                    cands,
+                    ci: 0,
+                    alt: Alt::Next,
+                    events,
+                });
+                stats.max_depth = stats.max_depth.max(frames.len());
+            }
+        }
+    }
+    stats.time = start.elapsed();
+    Ok(Outcome {
+        plans,
+        stats,
+        limit,
+    })
+}

@@ -1,0 +1,413 @@
+//! The world state, ordered exactly as JSHOP2 orders it (SPEC §7): one vector per predicate,
+//! `add` appends when absent, `del` removes in place, and undo restores exact positions.
+//!
+//! Every stored atom gets a sequence number when it is added; the vector order is always the
+//! sequence order (appends get the largest number, an undone deletion goes back with its own),
+//! so positions can be restored by binary search, and the first two argument positions are
+//! indexed by a hash of their leading constants: a query with a bound first or second argument
+//! visits only the atoms that can match, in vector order, with the same integer-position cursor
+//! semantics as JSHOP2 (which matter for `forall` effects that modify what they iterate).
+
+use super::term::{Sym, Term};
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+use std::rc::Rc;
+
+/// A small multiplicative hasher (the FxHash mixing step) for interned and pre-hashed keys.
+#[derive(Default, Clone, Copy)]
+pub struct FxHasher(u64);
+
+const SEED: u64 = 0x51_7c_c1_b7_27_22_0a_95;
+
+impl Hasher for FxHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(b as u64);
+        }
+    }
+    fn write_u8(&mut self, i: u8) {
+        self.write_u64(i as u64)
+    }
+    fn write_u32(&mut self, i: u32) {
+        self.write_u64(i as u64)
+    }
+    fn write_usize(&mut self, i: usize) {
+        self.write_u64(i as u64)
+    }
+    fn write_u64(&mut self, i: u64) {
+        self.0 = (self.0.rotate_left(5) ^ i).wrapping_mul(SEED);
+    }
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
+pub type FxMap<K, V> = HashMap<K, V, BuildHasherDefault<FxHasher>>;
+
+/// Argument positions with an index.
+const INDEXED: usize = 2;
+
+fn mix(a: u64, b: u64) -> u64 {
+    (a.rotate_left(5) ^ b).wrapping_mul(SEED)
+}
+
+fn atomic_key(t: &Term) -> Option<u64> {
+    match t {
+        Term::Sym(s) => Some(mix(1, s.0 as u64)),
+        Term::Num(n) => Some(mix(2, if *n == 0.0 { 0 } else { n.to_bits() })),
+        Term::Nil => Some(3),
+        _ => None,
+    }
+}
+
+/// The index key of a term: atoms hash themselves; a list hashes its first two items (or its
+/// only item and its tail) when they are atoms. `None`: no key (the term has a variable there).
+pub fn term_key(t: &Term) -> Option<u64> {
+    match t {
+        Term::List(l) => {
+            let first = atomic_key(&l.items[0])?;
+            let second = match l.items.get(1) {
+                Some(x) => atomic_key(x)?,
+                None => mix(4, atomic_key(&l.tail)?),
+            };
+            Some(mix(mix(5, first), second))
+        }
+        _ => atomic_key(t),
+    }
+}
+
+#[derive(Clone, Debug)]
+struct Entry {
+    seq: u64,
+    args: Rc<[Term]>,
+}
+
+#[derive(Clone, Debug, Default)]
+struct Table {
+    entries: Vec<Entry>,
+    index: [FxMap<u64, Vec<u64>>; INDEXED],
+    /// Per position, the atoms with no key there (they match any query).
+    wild: [Vec<u64>; INDEXED],
+}
+
+fn insert_sorted(v: &mut Vec<u64>, seq: u64) {
+    let p = v.partition_point(|&s| s < seq);
+    v.insert(p, seq);
+}
+
+fn remove_sorted(v: &mut Vec<u64>, seq: u64) {
+    if let Ok(p) = v.binary_search(&seq) {
+        v.remove(p);
+    }
+}
+
+impl Table {
+    fn position(&self, seq: u64) -> Option<usize> {
+        self.entries.binary_search_by_key(&seq, |e| e.seq).ok()
+    }
+    fn index_lists(&mut self, args: &[Term], k: usize) -> Option<&mut Vec<u64>> {
+        let t = args.get(k)?;
+        Some(match term_key(t) {
+            Some(h) => self.index[k].entry(h).or_default(),
+            None => &mut self.wild[k],
+        })
+    }
+    fn insert(&mut self, seq: u64, args: Rc<[Term]>) {
+        for k in 0..INDEXED {
+            if let Some(list) = self.index_lists(&args, k) {
+                insert_sorted(list, seq);
+            }
+        }
+        let p = self.entries.partition_point(|e| e.seq < seq);
+        self.entries.insert(p, Entry { seq, args });
+    }
+    fn remove_at(&mut self, p: usize) -> Entry {
+        let e = self.entries.remove(p);
+        for k in 0..INDEXED {
+            if let Some(list) = self.index_lists(&e.args, k) {
+                remove_sorted(list, e.seq);
+            }
+        }
+        e
+    }
+}
+
+/// A key into the indexes chosen for one query: (position, hash).
+pub type QueryKey = Option<(usize, u64)>;
+
+#[derive(Clone, Debug)]
+enum Change {
+    Added {
+        pred: Sym,
+        seq: u64,
+    },
+    Deleted {
+        pred: Sym,
+        seq: u64,
+        args: Rc<[Term]>,
+    },
+    ProtectionAdded(Sym, Rc<[Term]>),
+    ProtectionRemoved(Sym, Rc<[Term]>),
+}
+
+/// The world state with its undo log.
+#[derive(Clone, Debug, Default)]
+pub struct State {
+    tables: Vec<Table>,
+    present: FxMap<(Sym, Rc<[Term]>), u64>,
+    protections: FxMap<(Sym, Rc<[Term]>), u32>,
+    next_seq: u64,
+    log: Vec<Change>,
+    size: usize,
+}
+
+impl State {
+    pub fn new() -> Self {
+        State::default()
+    }
+
+    fn table_mut(&mut self, pred: Sym) -> &mut Table {
+        let i = pred.0 as usize;
+        if self.tables.len() <= i {
+            self.tables.resize_with(i + 1, Table::default);
+        }
+        &mut self.tables[i]
+    }
+
+    /// Number of atoms stored.
+    pub fn len(&self) -> usize {
+        self.size
+    }
+    pub fn is_empty(&self) -> bool {
+        self.size == 0
+    }
+
+    /// Adds an atom at the end of its predicate's vector unless an equal atom is present.
+    /// Returns whether it was added.
+    pub fn add(&mut self, pred: Sym, args: Rc<[Term]>) -> bool {
+        let ground = args.iter().all(Term::is_ground);
+        if ground && self.present.contains_key(&(pred, args.clone())) {
+            return false;
+        }
+        let seq = self.next_seq;
+        self.next_seq += 1;
+        if ground {
+            self.present.insert((pred, args.clone()), seq);
+        }
+        self.table_mut(pred).insert(seq, args);
+        self.log.push(Change::Added { pred, seq });
+        self.size += 1;
+        true
+    }
+
+    /// Deletes the atom equal to `(pred args)` if present. Returns whether it was present.
+    pub fn del(&mut self, pred: Sym, args: Rc<[Term]>) -> bool {
+        let Some(seq) = self.present.remove(&(pred, args)) else {
+            return false;
+        };
+        let table = self.table_mut(pred);
+        let p = table.position(seq).expect("present atom is stored");
+        let e = table.remove_at(p);
+        self.log.push(Change::Deleted {
+            pred,
+            seq,
+            args: e.args,
+        });
+        self.size -= 1;
+        true
+    }
+
+    pub fn is_protected(&self, pred: Sym, args: &Rc<[Term]>) -> bool {
+        self.protections.contains_key(&(pred, args.clone()))
+    }
+
+    /// Increments the protection counter of an atom.
+    pub fn add_protection(&mut self, pred: Sym, args: Rc<[Term]>) {
+        if !args.iter().all(Term::is_ground) {
+            return;
+        }
+        *self.protections.entry((pred, args.clone())).or_insert(0) += 1;
+        self.log.push(Change::ProtectionAdded(pred, args));
+    }
+
+    /// Decrements the protection counter of an atom; returns whether it was protected.
+    pub fn del_protection(&mut self, pred: Sym, args: Rc<[Term]>) -> bool {
+        let key = (pred, args);
+        match self.protections.get_mut(&key) {
+            None => false,
+            Some(c) => {
+                *c -= 1;
+                if *c == 0 {
+                    self.protections.remove(&key);
+                }
+                self.log.push(Change::ProtectionRemoved(key.0, key.1));
+                true
+            }
+        }
+    }
+
+    /// The position in the undo log; pass it to [`State::undo`].
+    pub fn mark(&self) -> usize {
+        self.log.len()
+    }
+
+    /// Undoes every change made since `mark`, restoring exact positions.
+    pub fn undo(&mut self, mark: usize) {
+        while self.log.len() > mark {
+            match self.log.pop().expect("log entry") {
+                Change::Added { pred, seq } => {
+                    let table = self.table_mut(pred);
+                    let p = table.position(seq).expect("added atom is stored");
+                    let e = table.remove_at(p);
+                    self.present.remove(&(pred, e.args));
+                    self.size -= 1;
+                }
+                Change::Deleted { pred, seq, args } => {
+                    if args.iter().all(Term::is_ground) {
+                        self.present.insert((pred, args.clone()), seq);
+                    }
+                    self.table_mut(pred).insert(seq, args);
+                    self.size += 1;
+                }
+                Change::ProtectionAdded(pred, args) => {
+                    let key = (pred, args);
+                    let c = self.protections.get_mut(&key).expect("protection");
+                    *c -= 1;
+                    if *c == 0 {
+                        self.protections.remove(&key);
+                    }
+                }
+                Change::ProtectionRemoved(pred, args) => {
+                    *self.protections.entry((pred, args)).or_insert(0) += 1;
+                }
+            }
+        }
+    }
+
+    /// Forgets the undo log (the current state becomes the base).
+    pub fn commit(&mut self) {
+        self.log.clear();
+    }
+
+    /// Chooses the index for a query `(pred args...)` (instantiated): the indexed position with
+    /// a key and the fewest candidates; `None` to scan.
+    pub fn query_key(&self, pred: Sym, args: &[Term]) -> QueryKey {
+        let table = self.tables.get(pred.0 as usize)?;
+        let mut best: Option<(usize, u64, usize)> = None;
+        for (k, t) in args.iter().enumerate().take(INDEXED) {
+            if let Some(h) = term_key(t) {
+                let n = table.index[k].get(&h).map_or(0, Vec::len) + table.wild[k].len();
+                if best.is_none_or(|b| n < b.2) {
+                    best = Some((k, h, n));
+                }
+            }
+        }
+        best.map(|(k, h, _)| (k, h))
+    }
+
+    /// The next stored atom of `pred` at position `>= *pos` that can match `key`, advancing
+    /// `*pos` past it. The cursor is an integer position into the live vector, as in JSHOP2.
+    pub fn next_candidate(&self, pred: Sym, pos: &mut usize, key: QueryKey) -> Option<&[Term]> {
+        let table = self.tables.get(pred.0 as usize)?;
+        let entry = table.entries.get(*pos)?;
+        let Some((k, h)) = key else {
+            *pos += 1;
+            return Some(&entry.args);
+        };
+        let from = entry.seq;
+        let first = |v: &Vec<u64>| v.get(v.partition_point(|&s| s < from)).copied();
+        let keyed = table.index[k].get(&h).and_then(first);
+        let wild = first(&table.wild[k]);
+        let seq = match (keyed, wild) {
+            (Some(a), Some(b)) => a.min(b),
+            (a, b) => a.or(b)?,
+        };
+        let p = table.position(seq).expect("indexed atom is stored");
+        *pos = p + 1;
+        Some(&table.entries[p].args)
+    }
+
+    /// Every stored atom, by predicate (in symbol order), each predicate in vector order.
+    pub fn atoms(&self) -> impl Iterator<Item = (Sym, &[Term])> {
+        self.tables
+            .iter()
+            .enumerate()
+            .flat_map(|(i, t)| t.entries.iter().map(move |e| (Sym(i as u32), &e.args[..])))
+    }
+
+    /// The atoms of one predicate, in vector order.
+    pub fn atoms_of(&self, pred: Sym) -> impl Iterator<Item = &[Term]> {
+        self.tables
+            .get(pred.0 as usize)
+            .into_iter()
+            .flat_map(|t| t.entries.iter().map(|e| &e.args[..]))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn a(x: u32) -> Rc<[Term]> {
+        vec![Term::Sym(Sym(x))].into()
+    }
+    fn order(s: &State, p: Sym) -> Vec<u32> {
+        s.atoms_of(p)
+            .map(|args| match args[0] {
+                Term::Sym(x) => x.0,
+                _ => panic!(),
+            })
+            .collect()
+    }
+
+    #[test]
+    fn delete_then_add_moves_to_the_end_and_undo_restores_positions() {
+        let p = Sym(0);
+        let mut s = State::new();
+        for x in [1, 2, 3] {
+            assert!(s.add(p, a(x)));
+        }
+        assert!(!s.add(p, a(2)));
+        let m = s.mark();
+        assert!(s.del(p, a(2)));
+        assert!(s.add(p, a(2)));
+        assert_eq!(order(&s, p), [1, 3, 2]);
+        assert!(s.del(p, a(1)));
+        assert!(!s.del(p, a(9)));
+        s.undo(m);
+        assert_eq!(order(&s, p), [1, 2, 3]);
+    }
+
+    #[test]
+    fn indexed_cursor_skips_non_matching_atoms_in_order() {
+        let p = Sym(0);
+        let mut s = State::new();
+        for (x, y) in [(1, 10), (2, 20), (1, 30), (3, 40), (1, 50)] {
+            s.add(p, vec![Term::Sym(Sym(x)), Term::Sym(Sym(y))].into());
+        }
+        let key = s.query_key(p, &[Term::Sym(Sym(1)), Term::Var(0)]);
+        assert!(key.is_some());
+        let mut pos = 0;
+        let mut seen = vec![];
+        while let Some(args) = s.next_candidate(p, &mut pos, key) {
+            seen.push(args[1].clone());
+        }
+        let want: Vec<Term> = [10, 30, 50].iter().map(|&y| Term::Sym(Sym(y))).collect();
+        assert_eq!(seen, want);
+    }
+
+    #[test]
+    fn protections_count() {
+        let p = Sym(0);
+        let mut s = State::new();
+        s.add_protection(p, a(1));
+        s.add_protection(p, a(1));
+        assert!(s.del_protection(p, a(1)));
+        assert!(s.is_protected(p, &a(1)));
+        let m = s.mark();
+        assert!(s.del_protection(p, a(1)));
+        assert!(!s.is_protected(p, &a(1)));
+        s.undo(m);
+        assert!(s.is_protected(p, &a(1)));
+    }
+}

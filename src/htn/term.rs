@@ -1,0 +1,313 @@
+//! Interned symbols and terms: constants, doubles, NIL, variables (slots of a scope), lists with
+//! an optional dotted tail, and call terms not yet evaluated (SPEC §5.1).
+
+use std::collections::HashMap;
+use std::fmt;
+use std::hash::{Hash, Hasher};
+use std::rc::Rc;
+
+pub use crate::syntax::ast::{Builtin, Span};
+
+/// An interned name: a constant, a predicate, a task name (compound or primitive).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Sym(pub u32);
+
+/// The symbol table. Constants and predicates share it, as in JSHOP2; task names live in it too
+/// (they never clash: primitive names start with `!`, and compound tasks are looked up by name
+/// in their own method table).
+#[derive(Clone, Debug, Default)]
+pub struct Symbols {
+    names: Vec<Box<str>>,
+    map: HashMap<Box<str>, Sym>,
+}
+
+impl Symbols {
+    pub fn intern(&mut self, name: &str) -> Sym {
+        if let Some(&s) = self.map.get(name) {
+            return s;
+        }
+        let s = Sym(self.names.len() as u32);
+        self.names.push(name.into());
+        self.map.insert(name.into(), s);
+        s
+    }
+    pub fn get(&self, name: &str) -> Option<Sym> {
+        self.map.get(name).copied()
+    }
+    pub fn name(&self, s: Sym) -> &str {
+        &self.names[s.0 as usize]
+    }
+    pub fn len(&self) -> usize {
+        self.names.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.names.is_empty()
+    }
+}
+
+/// The function of a call term: a built-in of JSHOP2's `StdLib` or a user function (index into
+/// the domain's table of user function names).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fun {
+    Builtin(Builtin),
+    User(u32),
+}
+
+/// A term. Lists are kept normalised: the tail of a [`List`] is never a list and never empty, so
+/// that structurally equal lists have one representation (`(a . (b c))` is `(a b c)`).
+#[derive(Clone, Debug)]
+pub enum Term {
+    Sym(Sym),
+    Num(f64),
+    Nil,
+    /// A variable: the slot of the scope (operator, method, axiom, problem) that owns it.
+    Var(u32),
+    List(Rc<List>),
+    Call(Rc<CallTerm>),
+}
+
+#[derive(Debug)]
+pub struct List {
+    pub items: Box<[Term]>,
+    /// `Nil` for a proper list, else an atom, a variable or a call (never a list).
+    pub tail: Term,
+}
+
+#[derive(Debug)]
+pub struct CallTerm {
+    pub fun: Fun,
+    pub args: Box<[Term]>,
+    /// Where the call was written (for error messages).
+    pub span: Span,
+}
+
+impl Term {
+    /// Builds `(items... . tail)`, normalised.
+    pub fn list(mut items: Vec<Term>, tail: Term) -> Term {
+        let tail = match tail {
+            Term::List(l) => {
+                items.extend(l.items.iter().cloned());
+                l.tail.clone()
+            }
+            t => t,
+        };
+        if items.is_empty() {
+            return tail;
+        }
+        Term::List(Rc::new(List {
+            items: items.into_boxed_slice(),
+            tail,
+        }))
+    }
+
+    /// No variables and no unevaluated calls anywhere inside.
+    pub fn is_ground(&self) -> bool {
+        match self {
+            Term::Sym(_) | Term::Num(_) | Term::Nil => true,
+            Term::Var(_) | Term::Call(_) => false,
+            Term::List(l) => l.items.iter().all(Term::is_ground) && l.tail.is_ground(),
+        }
+    }
+
+    /// JSHOP2's truth: NIL is false, every other value is true.
+    pub fn is_true(&self) -> bool {
+        !matches!(self, Term::Nil)
+    }
+
+    pub fn as_num(&self) -> Option<f64> {
+        match self {
+            Term::Num(n) => Some(*n),
+            _ => None,
+        }
+    }
+}
+
+/// JSHOP2's `equals`: numbers by `==`, symbols by identity, lists structurally, and a variable
+/// (or an unevaluated call) equals nothing, not even itself.
+impl PartialEq for Term {
+    fn eq(&self, other: &Term) -> bool {
+        match (self, other) {
+            (Term::Sym(a), Term::Sym(b)) => a == b,
+            (Term::Num(a), Term::Num(b)) => a == b,
+            (Term::Nil, Term::Nil) => true,
+            (Term::List(a), Term::List(b)) => {
+                a.items.len() == b.items.len()
+                    && a.items.iter().zip(b.items.iter()).all(|(x, y)| x == y)
+                    && a.tail == b.tail
+            }
+            _ => false,
+        }
+    }
+}
+
+impl Eq for Term {}
+
+/// Consistent with `==`: `-0.0` hashes as `0.0`; variables and calls never compare equal, so
+/// their hash is irrelevant.
+impl Hash for Term {
+    fn hash<H: Hasher>(&self, h: &mut H) {
+        match self {
+            Term::Sym(s) => {
+                0u8.hash(h);
+                s.hash(h)
+            }
+            Term::Num(n) => {
+                1u8.hash(h);
+                let n = if *n == 0.0 { 0.0 } else { *n };
+                n.to_bits().hash(h)
+            }
+            Term::Nil => 2u8.hash(h),
+            Term::Var(_) => 3u8.hash(h),
+            Term::List(l) => {
+                4u8.hash(h);
+                l.items.len().hash(h);
+                for t in l.items.iter() {
+                    t.hash(h);
+                }
+                l.tail.hash(h)
+            }
+            Term::Call(_) => 5u8.hash(h),
+        }
+    }
+}
+
+/// Java's `Double.toString`: `2.0`, `0.001`, `67.5`, `1.0E-4`, `1.0E7`, `Infinity`, `NaN`.
+pub fn java_double(d: f64) -> String {
+    if d.is_nan() {
+        return "NaN".into();
+    }
+    if d.is_infinite() {
+        return if d > 0.0 { "Infinity" } else { "-Infinity" }.into();
+    }
+    let a = d.abs();
+    if d == 0.0 || (1e-3..1e7).contains(&a) {
+        let s = format!("{d}");
+        if s.contains('.') { s } else { s + ".0" }
+    } else {
+        let s = format!("{d:e}");
+        let (mant, exp) = s.split_once('e').expect("exponent form");
+        let mant = if mant.contains('.') {
+            mant.to_string()
+        } else {
+            format!("{mant}.0")
+        };
+        format!("{mant}E{exp}")
+    }
+}
+
+/// The context needed to print terms: the symbol table and the user function names.
+#[derive(Clone, Copy)]
+pub struct Names<'a> {
+    pub symbols: &'a Symbols,
+    pub functions: &'a [String],
+    /// The domain's name, used in JSHOP2's rendering of unevaluated user calls.
+    pub domain: &'a str,
+}
+
+/// A term printed as JSHOP2 prints it (`NIL`, `(a b . c)`, `VAR3`, Java doubles).
+pub struct Show<'a>(pub &'a Term, pub Names<'a>);
+
+impl fmt::Display for Show<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let names = self.1;
+        match self.0 {
+            Term::Sym(s) => f.write_str(names.symbols.name(*s)),
+            Term::Num(n) => f.write_str(&java_double(*n)),
+            Term::Nil => f.write_str("NIL"),
+            Term::Var(v) => write!(f, "VAR{v}"),
+            Term::List(l) => {
+                f.write_str("(")?;
+                for (i, t) in l.items.iter().enumerate() {
+                    if i > 0 {
+                        f.write_str(" ")?;
+                    }
+                    write!(f, "{}", Show(t, names))?;
+                }
+                if !matches!(l.tail, Term::Nil) {
+                    write!(f, " . {}", Show(&l.tail, names))?;
+                }
+                f.write_str(")")
+            }
+            Term::Call(c) => {
+                match c.fun {
+                    Fun::Builtin(b) => write!(f, "(CALL StdLib.{}", java_builtin(b))?,
+                    Fun::User(u) => write!(
+                        f,
+                        "(CALL {}.calculate{}",
+                        names.domain, names.functions[u as usize]
+                    )?,
+                }
+                for t in c.args.iter() {
+                    write!(f, " {}", Show(t, names))?;
+                }
+                f.write_str(")")
+            }
+        }
+    }
+}
+
+/// The name of the field of JSHOP2's `StdLib` that implements a built-in.
+fn java_builtin(b: Builtin) -> &'static str {
+    match b {
+        Builtin::Plus => "plus",
+        Builtin::Minus => "minus",
+        Builtin::Mul => "mult",
+        Builtin::Div => "div",
+        Builtin::Pow => "power",
+        Builtin::Less => "less",
+        Builtin::LessEq => "lessEq",
+        Builtin::More => "more",
+        Builtin::MoreEq => "moreEq",
+        Builtin::Equal => "equal",
+        Builtin::NotEqual => "notEq",
+        Builtin::Member => "member",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn java_doubles() {
+        let cases = [
+            (2.0, "2.0"),
+            (-5.0, "-5.0"),
+            (0.4, "0.4"),
+            (67.5, "67.5"),
+            (0.001, "0.001"),
+            (1e-4, "1.0E-4"),
+            (1e7, "1.0E7"),
+            (12345678.9, "1.23456789E7"),
+            (1e6, "1000000.0"),
+            (0.0, "0.0"),
+            (-0.0, "-0.0"),
+            (1.0 / 3.0, "0.3333333333333333"),
+            (f64::INFINITY, "Infinity"),
+            (f64::NAN, "NaN"),
+        ];
+        for (d, s) in cases {
+            assert_eq!(java_double(d), s, "{d}");
+        }
+    }
+
+    #[test]
+    fn lists_are_normalised_and_compare_structurally() {
+        let mut s = Symbols::default();
+        let (a, b, c) = (s.intern("a"), s.intern("b"), s.intern("c"));
+        let bc = Term::list(vec![Term::Sym(b), Term::Sym(c)], Term::Nil);
+        let abc = Term::list(vec![Term::Sym(a)], bc);
+        let flat = Term::list(vec![Term::Sym(a), Term::Sym(b), Term::Sym(c)], Term::Nil);
+        assert_eq!(abc, flat);
+        assert!(Term::Num(1.0) == Term::Num(1.0));
+        assert!(Term::Var(0) != Term::Var(0));
+        let names = Names {
+            symbols: &s,
+            functions: &[],
+            domain: "d",
+        };
+        let dotted = Term::list(vec![Term::Sym(a), Term::Sym(b)], Term::Sym(c));
+        assert_eq!(Show(&dotted, names).to_string(), "(a b . c)");
+        assert_eq!(Show(&Term::Nil, names).to_string(), "NIL");
+    }
+}

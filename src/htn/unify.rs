@@ -1,0 +1,233 @@
+//! Bindings (one slot per variable of a scope, with an undo trail), JSHOP2's one-sided matching
+//! (SPEC §6) and instantiation, which evaluates every call term whose arguments are ground
+//! (SPEC §5.2).
+
+use super::builtins::{Functions, eval_call};
+use super::error::PlanError;
+use super::term::{List, Term};
+use std::rc::Rc;
+
+/// The binding of one scope: a slot per variable, plus a trail so that a choice point can undo
+/// exactly what was bound after it.
+#[derive(Clone, Debug, Default)]
+pub struct Bindings {
+    slots: Vec<Option<Term>>,
+    trail: Vec<(u32, Option<Term>)>,
+}
+
+impl Bindings {
+    pub fn new(n: usize) -> Self {
+        Bindings {
+            slots: vec![None; n],
+            trail: Vec::new(),
+        }
+    }
+    pub fn get(&self, slot: u32) -> Option<&Term> {
+        self.slots.get(slot as usize).and_then(Option::as_ref)
+    }
+    /// Sets a slot (bound or not), recording the old value on the trail.
+    pub fn set(&mut self, slot: u32, value: Term) {
+        let old = self.slots[slot as usize].replace(value);
+        self.trail.push((slot, old));
+    }
+    pub fn mark(&self) -> usize {
+        self.trail.len()
+    }
+    pub fn undo(&mut self, mark: usize) {
+        while self.trail.len() > mark {
+            let (slot, old) = self.trail.pop().expect("trail entry");
+            self.slots[slot as usize] = old;
+        }
+    }
+    pub fn len(&self) -> usize {
+        self.slots.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.slots.is_empty()
+    }
+    /// The current values of all slots (for `:sort-by`, which collects every binding).
+    pub fn snapshot(&self) -> Vec<Option<Term>> {
+        self.slots.clone()
+    }
+    /// Restores a snapshot, on the trail.
+    pub fn restore(&mut self, snap: &[Option<Term>]) {
+        for (i, v) in snap.iter().enumerate() {
+            if let Some(v) = v {
+                self.set(i as u32, v.clone());
+            }
+        }
+    }
+    /// Forgets the trail: the current values become the base of a new search step.
+    pub fn commit(&mut self) {
+        self.trail.clear();
+    }
+}
+
+/// Matches `pattern` (its variables are slots of `b`) against `target` (SPEC §6): a variable on
+/// the target side matches anything and binds nothing; an unbound pattern variable is bound to
+/// the target; a bound one must equal it.
+pub fn matches(
+    pattern: &Term,
+    target: &Term,
+    b: &mut Bindings,
+    f: &Functions,
+) -> Result<bool, PlanError> {
+    if let Term::Var(_) = target {
+        return Ok(true);
+    }
+    Ok(match pattern {
+        Term::Var(v) => match b.get(*v) {
+            None => {
+                b.set(*v, target.clone());
+                true
+            }
+            Some(bound) => bound == target,
+        },
+        Term::Sym(s) => matches!(target, Term::Sym(t) if t == s),
+        Term::Num(n) => matches!(target, Term::Num(t) if t == n),
+        Term::Nil => matches!(target, Term::Nil),
+        Term::List(p) => match target {
+            Term::List(t) => match_lists(p, t, b, f)?,
+            _ => false,
+        },
+        Term::Call(_) => {
+            let value = instantiate(pattern, b, f)?;
+            match value {
+                Term::Call(_) => false,
+                v => matches(&v, target, b, f)?,
+            }
+        }
+    })
+}
+
+fn match_lists(p: &List, t: &List, b: &mut Bindings, f: &Functions) -> Result<bool, PlanError> {
+    for (i, pi) in p.items.iter().enumerate() {
+        match t.items.get(i) {
+            Some(ti) => {
+                if !matches(pi, ti, b, f)? {
+                    return Ok(false);
+                }
+            }
+            // The target ran out of items: only a variable tail can stand for the rest.
+            None => return Ok(matches!(t.tail, Term::Var(_))),
+        }
+    }
+    let n = p.items.len();
+    let rest = if n == t.items.len() {
+        t.tail.clone()
+    } else {
+        Term::list(t.items[n..].to_vec(), t.tail.clone())
+    };
+    matches(&p.tail, &rest, b, f)
+}
+
+/// Substitutes the bound variables of `t` and evaluates every call whose arguments became
+/// ground. A bound variable's value is not substituted again (as JSHOP2).
+pub fn instantiate(t: &Term, b: &Bindings, f: &Functions) -> Result<Term, PlanError> {
+    Ok(match t {
+        Term::Var(v) => match b.get(*v) {
+            Some(value) => value.clone(),
+            None => t.clone(),
+        },
+        Term::Sym(_) | Term::Num(_) | Term::Nil => t.clone(),
+        Term::List(l) => {
+            if !needs_instantiation(t) {
+                return Ok(t.clone());
+            }
+            let items = l
+                .items
+                .iter()
+                .map(|x| instantiate(x, b, f))
+                .collect::<Result<Vec<_>, _>>()?;
+            Term::list(items, instantiate(&l.tail, b, f)?)
+        }
+        Term::Call(c) => {
+            let args = c
+                .args
+                .iter()
+                .map(|x| instantiate(x, b, f))
+                .collect::<Result<Vec<_>, _>>()?;
+            if args.iter().all(Term::is_ground) {
+                eval_call(c, &args, f)?
+            } else {
+                Term::Call(Rc::new(super::term::CallTerm {
+                    fun: c.fun,
+                    args: args.into_boxed_slice(),
+                    span: c.span,
+                }))
+            }
+        }
+    })
+}
+
+fn needs_instantiation(t: &Term) -> bool {
+    match t {
+        Term::Var(_) | Term::Call(_) => true,
+        Term::Sym(_) | Term::Num(_) | Term::Nil => false,
+        Term::List(l) => l.items.iter().any(needs_instantiation) || needs_instantiation(&l.tail),
+    }
+}
+
+/// Instantiates every term of a list.
+pub fn instantiate_all(ts: &[Term], b: &Bindings, f: &Functions) -> Result<Vec<Term>, PlanError> {
+    ts.iter().map(|t| instantiate(t, b, f)).collect()
+}
+
+/// Matches argument lists position by position (the arity must agree).
+pub fn matches_all(
+    patterns: &[Term],
+    targets: &[Term],
+    b: &mut Bindings,
+    f: &Functions,
+) -> Result<bool, PlanError> {
+    if patterns.len() != targets.len() {
+        return Ok(false);
+    }
+    for (p, t) in patterns.iter().zip(targets) {
+        if !matches(p, t, b, f)? {
+            return Ok(false);
+        }
+    }
+    Ok(true)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::htn::term::Symbols;
+
+    #[test]
+    fn dotted_pattern_binds_the_rest() {
+        let mut s = Symbols::default();
+        let (a, b_, c) = (s.intern("a"), s.intern("b"), s.intern("c"));
+        let f = Functions::default();
+        let pattern = Term::list(vec![Term::Var(0)], Term::Var(1));
+        let target = Term::list(vec![Term::Sym(a), Term::Sym(b_), Term::Sym(c)], Term::Nil);
+        let mut b = Bindings::new(2);
+        assert!(matches(&pattern, &target, &mut b, &f).unwrap());
+        assert_eq!(b.get(0), Some(&Term::Sym(a)));
+        assert_eq!(
+            b.get(1),
+            Some(&Term::list(vec![Term::Sym(b_), Term::Sym(c)], Term::Nil))
+        );
+        let mark = b.mark();
+        b.undo(0);
+        assert_eq!(b.get(0), None);
+        assert_eq!(mark, 2);
+    }
+
+    #[test]
+    fn repeated_variable_tests_equality_and_target_variables_match_anything() {
+        let mut s = Symbols::default();
+        let (a, c) = (s.intern("a"), s.intern("c"));
+        let f = Functions::default();
+        let mut b = Bindings::new(1);
+        let p = [Term::Var(0), Term::Var(0)];
+        assert!(!matches_all(&p, &[Term::Sym(a), Term::Sym(c)], &mut b, &f).unwrap());
+        b.undo(0);
+        assert!(matches_all(&p, &[Term::Sym(a), Term::Sym(a)], &mut b, &f).unwrap());
+        b.undo(0);
+        assert!(matches_all(&p, &[Term::Var(7), Term::Sym(a)], &mut b, &f).unwrap());
+        assert!(!matches(&Term::Nil, &Term::Sym(a), &mut b, &f).unwrap());
+    }
+}
