@@ -14,12 +14,17 @@ fn all_plans(dir: &Path) -> String {
     let mut planner = Planner::new(&domain);
     planner.plans(PlanCount::All);
     let sol = planner.solve(&problem).unwrap();
-    sol.plans.iter().map(|pl| pl.jshop2(problem.names())).collect()
+    sol.plans
+        .iter()
+        .map(|pl| pl.jshop2(problem.names()))
+        .collect()
 }
 
 #[track_caller]
 fn check(feature: &str) {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/domains").join(feature);
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/domains")
+        .join(feature);
     let want = std::fs::read_to_string(dir.join("expected.txt")).unwrap();
     let got = all_plans(&dir);
     assert_eq!(got, want, "plans of tests/domains/{feature}");
@@ -57,6 +62,9 @@ fn every_feature_folder_is_tested() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/domains");
     for e in std::fs::read_dir(dir).unwrap() {
         let name = e.unwrap().file_name().into_string().unwrap();
-        assert!(src.contains(&format!("    {name},")), "tests/domains/{name} is not in features!");
+        assert!(
+            src.contains(&format!("    {name},")),
+            "tests/domains/{name} is not in features!"
+        );
     }
 }

@@ -33,6 +33,19 @@ pub enum Item {
 #[derive(Clone, Debug, Default)]
 pub struct Net(Option<Rc<(Item, Net)>>);
 
+/// Long sequences are freed in a loop, not by recursion.
+impl Drop for Net {
+    fn drop(&mut self) {
+        let mut cur = self.0.take();
+        while let Some(rc) = cur {
+            match Rc::try_unwrap(rc) {
+                Ok((_item, mut rest)) => cur = rest.0.take(),
+                Err(_) => break,
+            }
+        }
+    }
+}
+
 /// A task that can be done next, and the path to it: the child index at each unordered item on
 /// the way (the task is the first item of the sequence the path leads to).
 #[derive(Clone, Debug)]
@@ -86,7 +99,7 @@ impl Net {
     pub fn tasks(&self) -> Vec<Rc<Task>> {
         let mut out = Vec::new();
         let mut stack = vec![self.clone()];
-        while let Some(Net(Some(cell))) = stack.pop() {
+        while let Some(Net(Some(ref cell))) = stack.pop() {
             stack.push(cell.1.clone());
             match &cell.0 {
                 Item::Task(t) => out.push(t.clone()),

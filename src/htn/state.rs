@@ -38,7 +38,10 @@ impl Hasher for FxHasher {
         self.0 = (self.0.rotate_left(5) ^ i).wrapping_mul(SEED);
     }
     fn finish(&self) -> u64 {
-        self.0
+        // Fold the high bits down: doubles and multiples of the seed leave the low bits zero,
+        // and the table indexes buckets by the low bits.
+        let h = self.0;
+        (h ^ (h >> 32) ^ (h >> 47)).rotate_left(26)
     }
 }
 
