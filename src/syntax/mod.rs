@@ -11,6 +11,7 @@ pub mod ast;
 mod diagnostic;
 pub mod lexer;
 mod parser;
+pub mod print;
 mod source;
 
 pub use diagnostic::{Diagnostic, Diagnostics, Label, Severity, render};
