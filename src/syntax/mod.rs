@@ -8,7 +8,9 @@
 //! ```
 
 pub mod ast;
+pub mod check;
 mod diagnostic;
+pub mod files;
 pub mod lexer;
 mod parser;
 pub mod print;

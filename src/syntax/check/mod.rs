@@ -1,0 +1,374 @@
+//! Semantic checks after parsing: mistakes JSHOP2 accepts silently (or only fails on at run time),
+//! reported with spans.
+//!
+//! Errors: a problem task that no operator or method defines, or whose argument count matches
+//! none of them (JSHOP2 crashes on both), a non-ground atom in an initial state, `(call f)`
+//! without arguments (JSHOP2's compiler crashes).
+//! Warnings: the same two task checks inside a domain (legal, but that branch can never
+//! succeed), a problem fact whose predicate the domain never mentions (JSHOP2 drops it), a
+//! variable in a delete or add list that nothing binds, duplicate branch labels, a `forall`
+//! effect that deletes the atoms it iterates over, a problem naming another domain.
+
+mod walk;
+
+use super::ast::*;
+use super::diagnostic::{Diagnostic, Severity};
+use std::collections::{HashMap, HashSet};
+use walk::Names;
+
+/// The operators and methods of a domain, by task name: the arity and head of each.
+struct Definitions<'a> {
+    by_name: HashMap<&'a str, Vec<&'a Head>>,
+}
+
+impl<'a> Definitions<'a> {
+    fn of(d: &'a Domain) -> Self {
+        let mut by_name: HashMap<&str, Vec<&Head>> = HashMap::new();
+        for e in &d.elements {
+            let head = match e {
+                Element::Operator(op) => &op.head,
+                Element::Method(m) => &m.head,
+                Element::Axiom(_) => continue,
+            };
+            by_name
+                .entry(head.name.name.as_str())
+                .or_default()
+                .push(head);
+        }
+        Definitions { by_name }
+    }
+
+    /// An undefined task or an arity mismatch, if any, with severity `severity`.
+    fn check_task(&self, t: &TaskAtom, severity: Severity) -> Option<Diagnostic> {
+        let name = t.name.name.as_str();
+        let kind = if t.is_primitive() {
+            "operator"
+        } else {
+            "method"
+        };
+        let Some(heads) = self.by_name.get(name) else {
+            let candidates = self
+                .by_name
+                .keys()
+                .filter(|n| n.starts_with('!') == t.is_primitive());
+            let mut d = Diagnostic::new(
+                "aerie::check::undefined_task",
+                severity,
+                format!("no {kind} is defined for the task `{name}`"),
+            )
+            .with_label(t.name.span, "this task can never be done");
+            if let Some(s) = closest(name, candidates.copied()) {
+                d = d.with_help(format!("did you mean `{s}`?"));
+            }
+            return Some(d);
+        };
+        if heads.iter().any(|h| h.args.len() == t.args.len()) {
+            return None;
+        }
+        let mut arities: Vec<usize> = heads.iter().map(|h| h.args.len()).collect();
+        arities.sort_unstable();
+        arities.dedup();
+        let arities: Vec<String> = arities.iter().map(usize::to_string).collect();
+        let mut d = Diagnostic::new(
+            "aerie::check::arity_mismatch",
+            severity,
+            format!(
+                "the task `{name}` has {} argument(s), but every {kind} for it takes {}",
+                t.args.len(),
+                arities.join(" or ")
+            ),
+        )
+        .with_label(t.span, format!("{} argument(s)", t.args.len()));
+        for h in heads.iter().take(3) {
+            d = d.with_label(h.span, format!("takes {}", h.args.len()));
+        }
+        Some(d)
+    }
+}
+
+/// Checks a domain on its own.
+pub fn check_domain(d: &Domain) -> Vec<Diagnostic> {
+    let defs = Definitions::of(d);
+    let mut out = Vec::new();
+    for e in &d.elements {
+        match e {
+            Element::Operator(op) => {
+                unbound_effect_variables(op, &mut out);
+                forall_deletes_iterated(op, &mut out);
+            }
+            Element::Method(m) => {
+                for b in &m.branches {
+                    let mut tasks = Vec::new();
+                    walk::tasks(&b.tasks, &mut tasks);
+                    // Legal JSHOP2 (the branch just never succeeds), so a warning.
+                    let found = tasks.into_iter();
+                    out.extend(found.filter_map(|t| defs.check_task(t, Severity::Warning)));
+                }
+                duplicate_labels(m.branches.iter().map(|b| b.label.as_ref()), &mut out);
+            }
+            Element::Axiom(a) => {
+                duplicate_labels(a.branches.iter().map(|b| b.label.as_ref()), &mut out);
+            }
+        }
+        let mut names = Names::default();
+        names.element(e);
+        calls_without_arguments(&names.calls, &mut out);
+    }
+    out.sort_by_key(|d| d.span().map_or(0, |s| s.start));
+    out
+}
+
+/// Checks a problem, against its domain when given.
+pub fn check_problem(p: &Problem, domain: Option<&Domain>) -> Vec<Diagnostic> {
+    let mut out = Vec::new();
+    for pair in &p.pairs {
+        for atom in &pair.state {
+            let mut names = Names::default();
+            names.atom(atom);
+            if let Some(v) = names.vars.first() {
+                out.push(
+                    Diagnostic::error(
+                        "aerie::check::non_ground_state",
+                        "the atoms of an initial state must be ground",
+                    )
+                    .with_label(atom.span(), "this atom")
+                    .with_label(v.span, "a variable"),
+                );
+            }
+        }
+    }
+    if let Some(d) = domain {
+        check_against(p, d, &mut out);
+    }
+    out.sort_by_key(|d| d.span().map_or(0, |s| s.start));
+    out
+}
+
+fn check_against(p: &Problem, d: &Domain, out: &mut Vec<Diagnostic>) {
+    if p.domain.name != d.name.name {
+        out.push(
+            Diagnostic::warning(
+                "aerie::check::domain_mismatch",
+                format!(
+                    "the problem is for the domain `{}`, checked against `{}`",
+                    p.domain.name, d.name.name
+                ),
+            )
+            .with_label(p.domain.span, "named here"),
+        );
+    }
+    let defs = Definitions::of(d);
+    let mut names = Names::default();
+    d.elements.iter().for_each(|e| names.element(e));
+    let preds: HashSet<&str> = names.preds.iter().map(|n| n.name.as_str()).collect();
+    let mentioned: HashSet<&str> = preds
+        .iter()
+        .copied()
+        .chain(names.consts.iter().map(|n| n.name.as_str()))
+        .collect();
+    let mut reported = HashSet::new();
+    for pair in &p.pairs {
+        for atom in &pair.state {
+            let Atom::Pred(a) = atom else { continue };
+            let name = a.pred.name.as_str();
+            if mentioned.contains(name) || !reported.insert(name) {
+                continue;
+            }
+            let mut diag = Diagnostic::warning(
+                "aerie::check::unknown_predicate",
+                format!("the domain never mentions the predicate `{name}`"),
+            )
+            .with_label(a.pred.span, "JSHOP2 drops facts of this predicate");
+            if let Some(s) = closest(name, preds.iter().copied()) {
+                diag = diag.with_help(format!("did you mean `{s}`?"));
+            }
+            out.push(diag);
+        }
+        let mut tasks = Vec::new();
+        walk::tasks(&pair.tasks, &mut tasks);
+        // JSHOP2 crashes on such a problem.
+        out.extend(
+            tasks
+                .into_iter()
+                .filter_map(|t| defs.check_task(t, Severity::Error)),
+        );
+    }
+}
+
+/// Variables of a delete or add list that neither the head nor the precondition mentions.
+fn unbound_effect_variables(op: &Operator, out: &mut Vec<Diagnostic>) {
+    let mut bound = Names::default();
+    bound.terms(&op.head.args);
+    bound.precondition(&op.precondition);
+    let bound: HashSet<&str> = bound.vars.iter().map(|v| v.name.as_str()).collect();
+    let mut reported = HashSet::new();
+    for (list, which) in [(&op.delete, "delete"), (&op.add, "add")] {
+        let mut unbound: Vec<&Var> = Vec::new();
+        match list {
+            Effects::Var(v) => unbound.push(v),
+            Effects::Nil(_) => {}
+            Effects::List { items, .. } => {
+                for item in items {
+                    let mut names = Names::default();
+                    let mut local = HashSet::new();
+                    match item {
+                        Effect::Atom(a) | Effect::Protection { atom: a, .. } => names.atom(a),
+                        Effect::Forall {
+                            vars,
+                            condition,
+                            atoms,
+                            ..
+                        } => {
+                            let mut cond = Names::default();
+                            cond.expr(condition);
+                            local.extend(cond.vars.iter().map(|v| v.name.as_str()));
+                            local.extend(vars.iter().map(|v| v.name.as_str()));
+                            atoms.iter().for_each(|a| names.atom(a));
+                        }
+                    }
+                    unbound.extend(
+                        names
+                            .vars
+                            .iter()
+                            .filter(|v| !local.contains(v.name.as_str())),
+                    );
+                }
+            }
+        }
+        for v in unbound {
+            if bound.contains(v.name.as_str()) || !reported.insert(v.name.as_str()) {
+                continue;
+            }
+            out.push(
+                Diagnostic::warning(
+                    "aerie::check::unbound_variable",
+                    format!(
+                        "`{}` in the {which} list of `{}` is bound by neither the head nor the \
+                         precondition",
+                        v.name, op.head.name.name
+                    ),
+                )
+                .with_label(v.span, "never bound")
+                .with_help(
+                    "the effect would hold an unbound variable; bind it in the head or \
+                            the precondition",
+                ),
+            );
+        }
+    }
+}
+
+/// A `forall` delete effect over atoms of a predicate its condition iterates: JSHOP2 iterates
+/// the live state, so each deletion makes it skip the next match (SPEC §10.2, §15).
+fn forall_deletes_iterated(op: &Operator, out: &mut Vec<Diagnostic>) {
+    let Effects::List { items, .. } = &op.delete else {
+        return;
+    };
+    for item in items {
+        let Effect::Forall {
+            condition, atoms, ..
+        } = item
+        else {
+            continue;
+        };
+        let mut cond = Names::default();
+        cond.expr(condition);
+        for atom in atoms {
+            let Atom::Pred(a) = atom else { continue };
+            let Some(iterated) = cond.preds.iter().find(|p| p.name == a.pred.name) else {
+                continue;
+            };
+            out.push(
+                Diagnostic::warning(
+                    "aerie::check::forall_deletes_iterated",
+                    format!(
+                        "this forall deletes `{}` atoms while iterating over them",
+                        a.pred.name
+                    ),
+                )
+                .with_label(a.span, "deleted here")
+                .with_label(iterated.span, "iterated here")
+                .with_help(
+                    "JSHOP2 iterates the live state, so this deletes only every other \
+                            matching atom; iterate over a copy of the facts to delete them all",
+                ),
+            );
+        }
+    }
+}
+
+fn duplicate_labels<'a>(labels: impl Iterator<Item = Option<&'a Name>>, out: &mut Vec<Diagnostic>) {
+    let mut seen: HashMap<&str, Span> = HashMap::new();
+    for l in labels.flatten() {
+        if let Some(first) = seen.get(l.name.as_str()) {
+            out.push(
+                Diagnostic::warning(
+                    "aerie::check::duplicate_label",
+                    format!("the branch label `{}` is used twice", l.name),
+                )
+                .with_label(l.span, "again here")
+                .with_label(*first, "first here"),
+            );
+        } else {
+            seen.insert(&l.name, l.span);
+        }
+    }
+}
+
+fn calls_without_arguments(calls: &[&Call], out: &mut Vec<Diagnostic>) {
+    for c in calls.iter().filter(|c| c.args.is_empty()) {
+        out.push(
+            Diagnostic::error(
+                "aerie::check::call_without_arguments",
+                "a call needs at least one argument",
+            )
+            .with_label(c.span, "no arguments")
+            .with_help("JSHOP2 crashes on `(call f)`; pass an argument"),
+        );
+    }
+}
+
+/// The candidate closest to `name` by edit distance, if it is close enough to be a likely typo.
+fn closest<'a>(name: &str, candidates: impl Iterator<Item = &'a str>) -> Option<&'a str> {
+    let limit = (name.chars().count() / 3).max(1);
+    candidates
+        .map(|c| (edit_distance(name, c), c))
+        .filter(|&(d, _)| d <= limit)
+        .min()
+        .map(|(_, c)| c)
+}
+
+/// Levenshtein distance over characters.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diag = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let next = (row[j + 1] + 1)
+                .min(row[j] + 1)
+                .min(diag + usize::from(ca != cb));
+            diag = row[j + 1];
+            row[j + 1] = next;
+        }
+    }
+    row[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn edit_distances() {
+        assert_eq!(edit_distance("quadrotror", "quadrotor"), 1);
+        assert_eq!(edit_distance("", "abc"), 3);
+        assert_eq!(edit_distance("kitten", "sitting"), 3);
+        assert_eq!(
+            closest("quadrotror", ["at", "quadrotor", "quad"].into_iter()),
+            Some("quadrotor")
+        );
+        assert_eq!(closest("ab", ["xyz"].into_iter()), None);
+    }
+}
