@@ -223,7 +223,8 @@ fn rejections() {
         "unexpected_token",
     );
     rejects("(defproblem p d)", "missing_part");
-    rejects("(defproblem p d ((a ?x ((b))) nil)", "unclosed_list");
+    rejects("(defproblem p d ((a ?x) (b)) ((t))", "unclosed_list");
+    rejects("(defproblem p d ((a ?x ((b))) nil)", "reserved_word");
 }
 
 #[test]

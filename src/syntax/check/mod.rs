@@ -114,7 +114,7 @@ pub fn check_domain(d: &Domain) -> Vec<Diagnostic> {
         names.element(e);
         calls_without_arguments(&names.calls, &mut out);
     }
-    out.sort_by_key(|d| d.span().map_or(0, |s| s.start));
+    out.sort_by_key(|d| d.span().map_or(usize::MAX, |s| s.start));
     out
 }
 
@@ -140,7 +140,7 @@ pub fn check_problem(p: &Problem, domain: Option<&Domain>) -> Vec<Diagnostic> {
     if let Some(d) = domain {
         check_against(p, d, &mut out);
     }
-    out.sort_by_key(|d| d.span().map_or(0, |s| s.start));
+    out.sort_by_key(|d| d.span().map_or(usize::MAX, |s| s.start));
     out
 }
 

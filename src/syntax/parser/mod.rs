@@ -55,11 +55,32 @@ pub fn parse_file(text: &str) -> (Option<File>, Vec<Diagnostic>) {
         diags: Vec::new(),
         errors: 0,
     };
-    let file = p.file().ok();
+    let file = match binary_at(text) {
+        None => p.file().ok(),
+        Some(at) => {
+            p.report(
+                Diagnostic::error(
+                    "aerie::syntax::binary_file",
+                    format!("this is not a text file: byte {at} is NUL or not UTF-8"),
+                )
+                .with_help("JSHOP2 domains and problems are plain ASCII text"),
+            );
+            None
+        }
+    };
     let mut diags = p.diags;
-    diags.sort_by_key(|d| d.span().map_or(0, |s| s.start));
+    diags.sort_by_key(|d| d.span().map_or(usize::MAX, |s| s.start));
     let file = file.filter(|_| !diags.iter().any(Diagnostic::is_error));
     (file, diags)
+}
+
+/// The offset of a NUL or an undecodable byte (U+FFFD after lossy decoding) in the first 1 KiB,
+/// the mark of a binary file.
+fn binary_at(text: &str) -> Option<usize> {
+    text.char_indices()
+        .take_while(|&(i, _)| i < 1024)
+        .find(|&(_, c)| c == '\0' || c == '\u{FFFD}')
+        .map(|(i, _)| i)
 }
 
 impl<'a> Parser<'a> {
@@ -164,6 +185,10 @@ impl<'a> Parser<'a> {
     }
 
     fn unclosed(&mut self, opener: Span, what: &str) -> Stop {
+        if self.errors > 0 {
+            // An earlier error (a skipped element) is the likely cause of the imbalance.
+            return Stop::Abort;
+        }
         let end = self.last_end;
         self.report(
             Diagnostic::error(
@@ -307,7 +332,7 @@ impl<'a> Parser<'a> {
             Tok::Error(_) => Stop::Recover,
             Tok::Eof => {
                 let opener = self.opens.last().copied().unwrap_or_default();
-                self.unclosed(opener, "this list")
+                self.unclosed(opener, "the list opened here")
             }
             Tok::Reserved(r) => {
                 let d = Diagnostic::error(

@@ -1,0 +1,133 @@
+//! Hostile inputs: deep nesting, a 50 MB file, random bytes and random mutations of valid files.
+//! The reader must return (an error, not a panic, a stack overflow or a hang) on each.
+//! Times are printed (run with `--nocapture`), never asserted.
+
+mod syntax_support;
+
+use aerie::syntax::{self, Source};
+use proptest::prelude::*;
+use std::time::Instant;
+
+fn codes(text: String) -> Vec<&'static str> {
+    let src = Source::new("generated.jshop", text);
+    let start = Instant::now();
+    let parsed = syntax::parse(&src);
+    eprintln!("{} bytes read in {:?}", src.text.len(), start.elapsed());
+    parsed.diagnostics.iter().map(|d| d.code).collect()
+}
+
+#[test]
+fn nesting_100000_deep_is_an_error() {
+    let open = "(".repeat(100_000);
+    let text = format!("(defdomain d ((:operator (!a) ((p {open}");
+    assert_eq!(codes(text), ["aerie::syntax::nesting_too_deep"]);
+    let text = format!("(defproblem p d ((a {open}{})) nil)", ")".repeat(100_000));
+    assert_eq!(codes(text), ["aerie::syntax::nesting_too_deep"]);
+}
+
+#[test]
+fn nesting_up_to_the_limit_reads() {
+    // (defproblem p d ((a X)) nil) with X a list nested to the limit, 3 lists deep already.
+    let depth = syntax::MAX_DEPTH - 3;
+    let text = format!(
+        "(defproblem p d ((a {}x{})) nil)",
+        "(".repeat(depth),
+        ")".repeat(depth)
+    );
+    assert_eq!(codes(text), Vec::<&str>::new());
+}
+
+#[test]
+fn a_50_mb_file_reads_linearly() {
+    // 400,000 commented facts, and the state list never closed.
+    let mut text = String::from("; generated\n(defproblem big d\n  (\n");
+    let pad = "; ".to_string() + &"padding ".repeat(14);
+    let mut i = 0;
+    while text.len() < 50_000_000 {
+        text.push_str(&format!(
+            "   (at package-{i:07} location-{:05}) {pad}\n",
+            i % 977
+        ));
+        i += 1;
+    }
+    let lines = text.lines().count();
+    let src = Source::new("big.jshop", text);
+    let start = Instant::now();
+    let parsed = syntax::parse(&src);
+    eprintln!(
+        "{} bytes, {i} facts read in {:?}",
+        src.text.len(),
+        start.elapsed()
+    );
+    let d = &parsed.diagnostics[0];
+    assert_eq!(d.code, "aerie::syntax::unclosed_list");
+    assert_eq!(src.line_col(d.labels[0].span.start), (3, 3));
+    assert_eq!(src.line_col(d.labels[1].span.start).0, lines);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: 2000,
+        failure_persistence: Some(Box::new(proptest::test_runner::FileFailurePersistence::Off)),
+        ..ProptestConfig::default()
+    })]
+
+    #[test]
+    fn random_bytes_never_crash(bytes in proptest::collection::vec(any::<u8>(), 0..512)) {
+        let text = String::from_utf8_lossy(&bytes).into_owned();
+        let _ = syntax::parse(&Source::new("random", text));
+    }
+
+    #[test]
+    fn random_token_soup_never_crashes(
+        words in proptest::collection::vec(
+            prop::sample::select(&[
+                "(", ")", "(", ")", ".", "nil", "?x", "!op", "pred", "1.5", "-", "+", "- ",
+                ":operator", ":method", ":-", ":first", ":sort-by", ":unordered", ":immediate",
+                ":protection", "and", "or", "not", "imply", "forall", "assign", "call", "member",
+                "defdomain", "defproblem", "<", "=", ";c\n", "1e", "\"",
+            ][..]),
+            0..200,
+        )
+    ) {
+        let _ = syntax::parse(&Source::new("soup", words.join(" ")));
+    }
+
+    #[test]
+    fn mutated_valid_files_never_crash(
+        pick in any::<prop::sample::Index>(),
+        edits in proptest::collection::vec((any::<prop::sample::Index>(), 0u8..4, any::<u8>()), 1..8)
+    ) {
+        let files = valid_texts();
+        let mut bytes = files[pick.index(files.len())].clone().into_bytes();
+        for (at, op, byte) in edits {
+            let i = at.index(bytes.len().max(1)).min(bytes.len());
+            match op {
+                0 if i < bytes.len() => { bytes.remove(i); }
+                1 => bytes.insert(i, byte),
+                2 => bytes.insert(i, b"()"[usize::from(byte % 2)]),
+                _ if i < bytes.len() => bytes[i] = byte,
+                _ => {}
+            }
+        }
+        let text = String::from_utf8_lossy(&bytes).into_owned();
+        let src = Source::new("mutated", text);
+        let parsed = syntax::parse(&src);
+        // Whatever comes out renders, and a tree means no error.
+        let _ = syntax::render(&src, &parsed.diagnostics, false);
+        prop_assert_eq!(parsed.file.is_some(), !parsed.has_errors());
+    }
+}
+
+/// The texts of the valid fixtures and, when present, the JSHOP2 examples.
+fn valid_texts() -> &'static [String] {
+    static TEXTS: std::sync::OnceLock<Vec<String>> = std::sync::OnceLock::new();
+    TEXTS.get_or_init(|| {
+        let mut paths = syntax_support::own("tests/fixtures/valid");
+        paths.extend(syntax_support::conformance().unwrap_or_default());
+        paths
+            .iter()
+            .map(|p| std::fs::read_to_string(p).unwrap())
+            .collect()
+    })
+}
