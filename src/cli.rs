@@ -26,12 +26,15 @@ enum Command {
     },
     /// Print a JSHOP2 domain or problem in canonical form.
     Fmt { file: PathBuf },
+    /// Plan a problem with a JSHOP2 domain (exit codes: 0 ok, 1 error, 3 no plan, 4 limit).
+    Plan(aerie::htn::cli::PlanArgs),
 }
 
 pub fn main() -> ExitCode {
     match Cli::parse().command {
         Command::Check { files } => check(&files),
         Command::Fmt { file } => fmt(&file),
+        Command::Plan(args) => aerie::htn::cli::run(&args, |_| {}),
     }
 }
 
