@@ -1,0 +1,112 @@
+//! Contact, support and blocking analysis with parry3d, without simulation.
+//!
+//! - Two parts are in contact when they are closer than the contact tolerance.
+//! - A part *rests on* another when their contact normal points against gravity within 45°
+//!   (a contact beside it does not carry it); it rests on the ground when its lowest point is
+//!   within the tolerance of the ground.
+//! - A part is *blocked* by another when shape-casting it along its removal direction (straight
+//!   up) hits that part before it clears the top of the structure. A contact it slides along
+//!   (normal across the motion) does not block; one it would push into does.
+
+use super::structure::Structure;
+use parry3d::bounding_volume::BoundingVolume;
+use parry3d::math::Vector;
+use parry3d::query::{self, ShapeCastOptions};
+
+/// Contacts whose normal is within 45° of the vertical carry weight.
+const SUPPORT_COS: f32 = std::f32::consts::FRAC_1_SQRT_2;
+/// A contact at the start of a cast blocks only if the motion pushes into it this much.
+const PUSH_COS: f32 = 0.1;
+
+/// Static relations between the parts of a structure, indexed by part.
+#[derive(Debug, Clone)]
+pub struct Relations {
+    /// Parts each part rests on.
+    pub rests_on: Vec<Vec<usize>>,
+    /// Whether each part rests on the ground.
+    pub on_ground: Vec<bool>,
+    /// Parts in contact with each part (any direction).
+    pub touching: Vec<Vec<usize>>,
+    /// Parts in the way of each part's upward removal.
+    pub blocked_by: Vec<Vec<usize>>,
+}
+
+impl Relations {
+    pub fn of(structure: &Structure) -> Relations {
+        let n = structure.len();
+        let tol = structure.settings.contact_tolerance as f32;
+        let up = Vector::Z;
+        let top = structure
+            .bodies
+            .iter()
+            .map(|b| b.aabb.maxs.z)
+            .fold(f32::MIN, f32::max);
+        let mut r = Relations {
+            rests_on: vec![Vec::new(); n],
+            on_ground: structure
+                .bodies
+                .iter()
+                .map(|b| b.aabb.mins.z <= structure.ground.height as f32 + tol)
+                .collect(),
+            touching: vec![Vec::new(); n],
+            blocked_by: vec![Vec::new(); n],
+        };
+        for i in 0..n {
+            let a = &structure.bodies[i];
+            for j in i + 1..n {
+                let b = &structure.bodies[j];
+                if !a.aabb.loosened(tol).intersects(&b.aabb) {
+                    continue;
+                }
+                let Ok(Some(c)) =
+                    query::contact(&a.pose, a.shape.as_ref(), &b.pose, b.shape.as_ref(), tol)
+                else {
+                    continue;
+                };
+                r.touching[i].push(j);
+                r.touching[j].push(i);
+                let vertical = c.normal1.dot(up);
+                if vertical <= -SUPPORT_COS {
+                    r.rests_on[i].push(j);
+                } else if vertical >= SUPPORT_COS {
+                    r.rests_on[j].push(i);
+                }
+            }
+        }
+        for i in 0..n {
+            let a = &structure.bodies[i];
+            let travel = top - a.aabb.mins.z + tol;
+            let mut swept = a.aabb;
+            swept.maxs.z += travel;
+            for j in (0..n).filter(|&j| j != i) {
+                let b = &structure.bodies[j];
+                if !swept.intersects(&b.aabb) {
+                    continue;
+                }
+                let options = ShapeCastOptions {
+                    max_time_of_impact: travel,
+                    target_distance: 0.0,
+                    stop_at_penetration: false,
+                    compute_impact_geometry_on_penetration: true,
+                };
+                let hit = query::cast_shapes(
+                    &a.pose,
+                    up,
+                    a.shape.as_ref(),
+                    &b.pose,
+                    Vector::ZERO,
+                    b.shape.as_ref(),
+                    options,
+                );
+                if let Ok(Some(hit)) = hit {
+                    let starts_touching = hit.time_of_impact <= tol;
+                    let normal = a.pose.rotation * hit.normal1;
+                    if !starts_touching || normal.dot(up) > PUSH_COS {
+                        r.blocked_by[i].push(j);
+                    }
+                }
+            }
+        }
+        r
+    }
+}

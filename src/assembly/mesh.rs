@@ -1,0 +1,273 @@
+//! Small readers for the two mesh formats CAD tools export: Wavefront OBJ (vertices, faces,
+//! named objects `o NAME`) and STL (binary or ASCII). Only geometry is read: parts are used by
+//! their convex hull or a convex decomposition, so normals, texture coordinates and materials
+//! are skipped. No crate is used: the formats are a few lines each, and the crates available
+//! read far more (materials, textures) than a part list needs.
+
+use nalgebra::{Point3, Vector3};
+use std::path::Path;
+
+/// Vertices and triangles of one mesh (indices into `vertices`).
+#[derive(Debug, Clone, Default)]
+pub struct MeshData {
+    pub vertices: Vec<Point3<f64>>,
+    pub triangles: Vec<[u32; 3]>,
+}
+
+impl MeshData {
+    /// The mean of the vertices.
+    pub fn centroid(&self) -> Point3<f64> {
+        let sum = self
+            .vertices
+            .iter()
+            .fold(Vector3::zeros(), |s, v| s + v.coords);
+        Point3::from(sum / self.vertices.len().max(1) as f64)
+    }
+
+    pub fn translated(mut self, by: Vector3<f64>) -> Self {
+        self.vertices.iter_mut().for_each(|v| *v += by);
+        self
+    }
+}
+
+/// Reads a mesh file (`.obj` or `.stl`); with `object`, only that named OBJ object.
+pub fn read_mesh(path: &Path, object: Option<&str>) -> Result<MeshData, String> {
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("")
+        .to_ascii_lowercase();
+    match ext.as_str() {
+        "obj" => {
+            let objects = read_obj_objects(path)?;
+            match object {
+                None if objects.len() == 1 => {
+                    Ok(objects.into_iter().next().map(|o| o.1).unwrap_or_default())
+                }
+                None => Err(format!(
+                    "{} holds {} objects; name one with `object`",
+                    path.display(),
+                    objects.len()
+                )),
+                Some(name) => objects
+                    .into_iter()
+                    .find(|o| o.0 == name)
+                    .map(|o| o.1)
+                    .ok_or_else(|| format!("{} has no object `{name}`", path.display())),
+            }
+        }
+        "stl" => {
+            let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            parse_stl(&bytes).map_err(|e| format!("{}: {e}", path.display()))
+        }
+        _ => Err(format!(
+            "{}: unknown mesh format (expected .obj or .stl)",
+            path.display()
+        )),
+    }
+}
+
+/// Reads every named object of an OBJ file, in file order.
+pub fn read_obj_objects(path: &Path) -> Result<Vec<(String, MeshData)>, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    parse_obj(&text).map_err(|e| format!("{}:{e}", path.display()))
+}
+
+/// Parses OBJ text into named objects; errors start with `line:column: `.
+pub fn parse_obj(text: &str) -> Result<Vec<(String, MeshData)>, String> {
+    let mut vertices: Vec<Point3<f64>> = Vec::new();
+    // (name, global vertex index -> local index, mesh)
+    let mut objects: Vec<(String, Vec<(usize, u32)>, MeshData)> = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        let line = line.split('#').next().unwrap_or("");
+        let mut words = line.split_whitespace();
+        let at = |msg: String| format!("{}:1: {msg}", n + 1);
+        match words.next() {
+            Some("v") => {
+                let c: Vec<f64> = words
+                    .take(3)
+                    .map(str::parse)
+                    .collect::<Result<_, _>>()
+                    .map_err(|e| at(format!("bad vertex: {e}")))?;
+                if c.len() != 3 || c.iter().any(|x| !x.is_finite()) {
+                    return Err(at("a vertex needs three finite coordinates".into()));
+                }
+                vertices.push(Point3::new(c[0], c[1], c[2]));
+            }
+            Some("o") | Some("g") => {
+                let name = words.collect::<Vec<_>>().join(" ");
+                if name.is_empty() {
+                    return Err(at("an object needs a name".into()));
+                }
+                match objects.iter().position(|o| o.0 == name) {
+                    Some(i) => {
+                        let o = objects.remove(i);
+                        objects.push(o);
+                    }
+                    None => objects.push((name, Vec::new(), MeshData::default())),
+                }
+            }
+            Some("f") => {
+                if objects.is_empty() {
+                    objects.push(("object".into(), Vec::new(), MeshData::default()));
+                }
+                let Some((_, map, mesh)) = objects.last_mut() else {
+                    continue;
+                };
+                let mut face = Vec::new();
+                for w in words {
+                    let i: i64 = w
+                        .split('/')
+                        .next()
+                        .unwrap_or("")
+                        .parse()
+                        .map_err(|_| at(format!("bad face index `{w}`")))?;
+                    let global = if i > 0 {
+                        i as usize - 1
+                    } else {
+                        (vertices.len() as i64 + i).max(-1) as usize
+                    };
+                    if i == 0 || global >= vertices.len() {
+                        return Err(at(format!("face index {i} refers to no vertex")));
+                    }
+                    let local = match map.iter().find(|(g, _)| *g == global) {
+                        Some((_, l)) => *l,
+                        None => {
+                            mesh.vertices.push(vertices[global]);
+                            let l = (mesh.vertices.len() - 1) as u32;
+                            map.push((global, l));
+                            l
+                        }
+                    };
+                    face.push(local);
+                }
+                if face.len() < 3 {
+                    return Err(at("a face needs at least three vertices".into()));
+                }
+                for k in 1..face.len() - 1 {
+                    mesh.triangles.push([face[0], face[k], face[k + 1]]);
+                }
+            }
+            _ => {}
+        }
+    }
+    let objects: Vec<(String, MeshData)> = objects
+        .into_iter()
+        .filter(|o| !o.2.triangles.is_empty())
+        .map(|o| (o.0, o.2))
+        .collect();
+    if objects.is_empty() {
+        return Err("1:1: no faces in the file".into());
+    }
+    Ok(objects)
+}
+
+/// Parses binary or ASCII STL.
+pub fn parse_stl(bytes: &[u8]) -> Result<MeshData, String> {
+    let binary_len = |n: usize| 84 + 50 * n;
+    if bytes.len() >= 84 {
+        let n = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as usize;
+        if bytes.len() == binary_len(n) {
+            let mut points = Vec::with_capacity(3 * n);
+            for t in 0..n {
+                let base = 84 + 50 * t + 12;
+                for v in 0..3 {
+                    let c = |k: usize| {
+                        let o = base + 12 * v + 4 * k;
+                        f32::from_le_bytes([bytes[o], bytes[o + 1], bytes[o + 2], bytes[o + 3]])
+                            as f64
+                    };
+                    points.push(Point3::new(c(0), c(1), c(2)));
+                }
+            }
+            return from_triangle_soup(points);
+        }
+    }
+    let text = std::str::from_utf8(bytes)
+        .map_err(|_| "neither binary STL (size mismatch) nor ASCII STL".to_string())?;
+    let mut points = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        let mut words = line.split_whitespace();
+        if words.next() == Some("vertex") {
+            let c: Vec<f64> = words
+                .map(str::parse)
+                .collect::<Result<_, _>>()
+                .map_err(|e| format!("line {}: bad vertex: {e}", n + 1))?;
+            if c.len() != 3 || c.iter().any(|x| !x.is_finite()) {
+                return Err(format!(
+                    "line {}: a vertex needs three finite coordinates",
+                    n + 1
+                ));
+            }
+            points.push(Point3::new(c[0], c[1], c[2]));
+        }
+    }
+    from_triangle_soup(points)
+}
+
+fn from_triangle_soup(points: Vec<Point3<f64>>) -> Result<MeshData, String> {
+    if points.len() < 3 || points.len() % 3 != 0 {
+        return Err(format!(
+            "{} vertices do not make whole triangles",
+            points.len()
+        ));
+    }
+    let triangles = (0..points.len() as u32 / 3)
+        .map(|t| [3 * t, 3 * t + 1, 3 * t + 2])
+        .collect();
+    Ok(MeshData {
+        vertices: points,
+        triangles,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn obj_objects_keep_their_own_vertices() {
+        let text =
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\no A\nf 1 2 3\nf 1 2 4\no B\nf 2/1 3/1 4/1\n";
+        let objects = parse_obj(text).unwrap();
+        assert_eq!(objects.len(), 2);
+        assert_eq!(
+            (
+                objects[0].0.as_str(),
+                objects[0].1.vertices.len(),
+                objects[0].1.triangles.len()
+            ),
+            ("A", 4, 2)
+        );
+        assert_eq!(objects[1].1.vertices.len(), 3);
+    }
+
+    #[test]
+    fn obj_errors_name_the_line() {
+        assert_eq!(
+            parse_obj("v 0 0 0\nf 1 2 3\n").unwrap_err(),
+            "2:1: face index 2 refers to no vertex"
+        );
+        assert!(
+            parse_obj("v 0 0 x\n")
+                .unwrap_err()
+                .starts_with("1:1: bad vertex")
+        );
+    }
+
+    #[test]
+    fn stl_ascii_and_binary_agree() {
+        let ascii = "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
+        let a = parse_stl(ascii.as_bytes()).unwrap();
+        let mut bin = vec![0u8; 80];
+        bin.extend(1u32.to_le_bytes());
+        bin.extend([0f32; 3].iter().flat_map(|f| f.to_le_bytes()));
+        for p in [[0f32, 0., 0.], [1., 0., 0.], [0., 1., 0.]] {
+            bin.extend(p.iter().flat_map(|f| f.to_le_bytes()));
+        }
+        bin.extend([0u8; 2]);
+        let b = parse_stl(&bin).unwrap();
+        assert_eq!(a.vertices, b.vertices);
+        assert_eq!(a.triangles, b.triangles);
+    }
+}

@@ -1,0 +1,131 @@
+//! The assembly planner: from a structure (a [`scene::Scene`]) to a stability-checked,
+//! partially ordered assembly plan ([`AssemblyPlan`], the XML of the paper's Listing 3).
+//!
+//! Assembly by disassembly: [`search`] removes one part at a time (upward, unblocked, leaving
+//! a structure that stands in a rapier3d simulation), backtracking on dead ends; the reversed
+//! removal order is the assembly order, and [`precedence`] derives each operation's
+//! preconditions from contacts, blocking and stability.
+//!
+//! ```
+//! let scene = aerie::assembly::scene::parse(aerie::assembly::ARCAS11, "arcas11", ".".as_ref())?;
+//! let planned = aerie::assembly::plan(&scene)?;
+//! let box003 = planned.plan.operation("Box003").unwrap();
+//! assert_eq!(box003.preconditions.len(), 4);
+//! # Ok::<(), aerie::assembly::AssemblyError>(())
+//! ```
+
+mod analysis;
+mod checker;
+pub mod error;
+pub mod generate;
+pub mod mesh;
+mod physics;
+pub mod plan;
+mod precedence;
+pub mod scene;
+mod search;
+mod structure;
+pub mod xml;
+
+pub use error::AssemblyError;
+pub use plan::{Action, AssemblyPlan, Operation};
+
+use analysis::Relations;
+use checker::Checker;
+use std::time::Instant;
+use structure::Structure;
+
+/// The paper's example (Fig. 1 and 2): 11 boxes, 26 locations, 4 UAVs.
+pub const ARCAS11: &str = include_str!("../../problems/arcas11/scene.toml");
+
+/// A plan and how it was found.
+#[derive(Debug, Clone)]
+pub struct Planned {
+    pub plan: AssemblyPlan,
+    pub stats: Stats,
+}
+
+/// Figures of one planning run.
+#[derive(Debug, Clone, Default)]
+pub struct Stats {
+    pub parts: usize,
+    pub levels: usize,
+    pub widest_level: usize,
+    /// Stability simulations made (search and preconditions).
+    pub checks: usize,
+    /// Median wall time of one simulation, seconds.
+    pub median_check: f64,
+    /// Wall time of the whole planning, seconds.
+    pub seconds: f64,
+}
+
+/// Plans the assembly of a scene's structure.
+pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
+    let start = Instant::now();
+    let structure = Structure::from_scene(scene)?;
+    let relations = Relations::of(&structure);
+    let mut checker = Checker::new(&structure);
+    let mut order = search::disassemble(&structure, &relations, &mut checker)?;
+    order.reverse();
+    let pre = precedence::preconditions(&relations, &order, &mut checker);
+    let operations = order
+        .iter()
+        .map(|&p| {
+            let grounded = relations.on_ground[p] && relations.rests_on[p].is_empty();
+            Operation {
+                part: structure.bodies[p].name.clone(),
+                action: if grounded {
+                    Action::Base
+                } else {
+                    Action::Connection
+                },
+                preconditions: structure.names(pre[p].iter().copied()),
+            }
+        })
+        .collect();
+    let plan = AssemblyPlan { operations };
+    let levels = plan.levels();
+    let stats = Stats {
+        parts: structure.len(),
+        levels: levels.len(),
+        widest_level: levels.iter().map(Vec::len).max().unwrap_or(0),
+        checks: checker.checks(),
+        median_check: checker.median(),
+        seconds: start.elapsed().as_secs_f64(),
+    };
+    Ok(Planned { plan, stats })
+}
+
+/// Replays a plan in the physics engine: every prefix of its order, and every operation's own
+/// partial structure (the part with all it needs, transitively), must stand. Returns the number
+/// of simulations made.
+pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, AssemblyError> {
+    let structure = Structure::from_scene(scene)?;
+    let index = |name: &str| structure.bodies.iter().position(|b| b.name == name);
+    let mut order = Vec::with_capacity(plan.operations.len());
+    for op in &plan.operations {
+        order.push(index(&op.part).ok_or_else(|| {
+            AssemblyError::Scene(format!(
+                "the plan assembles `{}`, which is not in the scene",
+                op.part
+            ))
+        })?);
+    }
+    let mut needs: Vec<Vec<usize>> = vec![Vec::new(); structure.len()];
+    for (op, &p) in plan.operations.iter().zip(&order) {
+        needs[p] = op.preconditions.iter().filter_map(|q| index(q)).collect();
+    }
+    let mut sets: Vec<Vec<usize>> = (1..=order.len()).map(|k| order[..k].to_vec()).collect();
+    sets.extend(order.iter().map(|&p| precedence::closure(&needs, p)));
+    let mut checker = Checker::new(&structure);
+    for (set, result) in sets.iter().zip(checker.check_all(&sets)) {
+        if let Err(moved) = result {
+            return Err(AssemblyError::Scene(format!(
+                "replay: with {} assembled, {} move",
+                error::names(&structure.names(set.iter().copied())),
+                error::names(&structure.names(moved))
+            )));
+        }
+    }
+    Ok(checker.checks())
+}

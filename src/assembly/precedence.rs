@@ -1,0 +1,90 @@
+//! Preconditions of each operation, from an assembly order found by the search.
+//!
+//! A part needs, before it, the parts it rests on and the parts whose insertion path it would
+//! block (they are below it in its way down). Then every part's own partial structure (the part
+//! plus everything it needs, transitively) is simulated; when it does not stand alone (an
+//! overhang waiting for its counterweight), the earlier parts touching that partial structure
+//! are added as preconditions, earliest first, until it stands. Finally the lists are reduced
+//! to direct needs: a part needed by another precondition is not repeated.
+
+use super::analysis::Relations;
+use super::checker::Checker;
+
+/// Preconditions of every part (indices), given the assembly `order`.
+pub fn preconditions(rel: &Relations, order: &[usize], checker: &mut Checker) -> Vec<Vec<usize>> {
+    let n = order.len();
+    let mut pos = vec![0; n];
+    for (k, &p) in order.iter().enumerate() {
+        pos[p] = k;
+    }
+    let mut pre: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for p in 0..n {
+        let below = rel.rests_on[p].iter().copied();
+        let in_the_way_of = (0..n).filter(|&q| rel.blocked_by[q].contains(&p));
+        let mut needs: Vec<usize> = below
+            .chain(in_the_way_of)
+            .filter(|&q| pos[q] < pos[p])
+            .collect();
+        needs.sort_by_key(|&q| pos[q]);
+        needs.dedup();
+        pre[p] = needs;
+    }
+    // Every part's partial structure, checked in parallel first (the usual case: all stand).
+    let closures: Vec<Vec<usize>> = (0..n).map(|p| closure(&pre, p)).collect();
+    checker.check_all(&closures);
+    for &p in order {
+        loop {
+            let partial = closure(&pre, p);
+            if checker.check(&partial).is_ok() {
+                break;
+            }
+            let earlier = order[..pos[p]]
+                .iter()
+                .copied()
+                .filter(|q| !partial.contains(q));
+            let touching = earlier
+                .clone()
+                .find(|q| rel.touching[*q].iter().any(|t| partial.contains(t)));
+            // The whole prefix stands (the search checked it), so this ends.
+            match touching.or_else(|| earlier.clone().next()) {
+                Some(q) => pre[p].push(q),
+                None => break,
+            }
+        }
+        pre[p].sort_by_key(|&q| pos[q]);
+    }
+    reduce(&pre, &pos)
+}
+
+/// The part and everything it needs, transitively.
+pub(crate) fn closure(pre: &[Vec<usize>], p: usize) -> Vec<usize> {
+    let mut seen = vec![false; pre.len()];
+    let mut stack = vec![p];
+    seen[p] = true;
+    while let Some(q) = stack.pop() {
+        for &r in &pre[q] {
+            if !seen[r] {
+                seen[r] = true;
+                stack.push(r);
+            }
+        }
+    }
+    (0..pre.len()).filter(|&i| seen[i]).collect()
+}
+
+/// Drops every precondition already implied by another one.
+fn reduce(pre: &[Vec<usize>], pos: &[usize]) -> Vec<Vec<usize>> {
+    let n = pre.len();
+    let closures: Vec<Vec<usize>> = (0..n).map(|p| closure(pre, p)).collect();
+    (0..n)
+        .map(|p| {
+            let mut direct: Vec<usize> = pre[p]
+                .iter()
+                .copied()
+                .filter(|&q| !pre[p].iter().any(|&r| r != q && closures[r].contains(&q)))
+                .collect();
+            direct.sort_by_key(|&q| pos[q]);
+            direct
+        })
+        .collect()
+}

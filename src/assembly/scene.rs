@@ -1,0 +1,659 @@
+//! Scene files: the structure to build and its environment, in TOML.
+//!
+//! The format is shared with the mission stage (stock and assembly locations, UAVs, durations).
+//! Units are metres, kilograms and seconds; `z` points up and gravity pulls along `-z`.
+//! `problems/README.md` documents every key; `problems/arcas11/scene.toml` is a full example.
+//!
+//! ```toml
+//! name = "two boxes"
+//! [ground]
+//! friction = 0.8
+//! [[part]]
+//! name = "base"
+//! shape = { box = [0.2, 0.2, 0.1] }
+//! position = [0.0, 0.0, 0.05]
+//! mass = 0.5
+//! [[part]]
+//! name = "top"
+//! shape = { box = [0.1, 0.1, 0.1] }
+//! position = [0.0, 0.0, 0.15]
+//! density = 400.0
+//! ```
+//!
+//! Every error names the file, the line and the column of the offending key.
+
+use super::error::{AssemblyError, input_error};
+use super::mesh::{self, MeshData};
+use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use serde::Deserialize;
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use toml::Spanned;
+
+/// A validated scene: parts in their final poses plus the environment around them.
+#[derive(Debug, Clone)]
+pub struct Scene {
+    pub name: String,
+    /// Gravity's magnitude in m/s², pulling along `-z`.
+    pub gravity: f64,
+    pub ground: Ground,
+    pub planner: PlannerSettings,
+    pub durations: Durations,
+    pub locations: Vec<Location>,
+    pub uavs: Vec<Uav>,
+    pub parts: Vec<Part>,
+}
+
+#[derive(Debug, Clone, Copy)]
+pub struct Ground {
+    /// Height of the ground plane.
+    pub height: f64,
+    pub friction: f64,
+}
+
+/// Tolerances and limits of the assembly planner.
+#[derive(Debug, Clone, Copy)]
+pub struct PlannerSettings {
+    /// Two parts closer than this (metres) are in contact.
+    pub contact_tolerance: f64,
+    /// A part that moves more than this fraction of its size (half its bounding diagonal)
+    /// during a stability check is unstable.
+    pub move_tolerance: f64,
+    /// A part that turns more than this many degrees during a stability check is unstable.
+    pub turn_tolerance: f64,
+    /// Simulated seconds per stability check.
+    pub sim_time: f64,
+    /// Stop the disassembly search after this many stability checks.
+    pub max_checks: usize,
+}
+
+/// Durations of the UAV actions in seconds (used by the mission stage).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Durations {
+    pub take_off: f64,
+    pub pick: f64,
+    pub assembly: f64,
+    pub landing: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LocationKind {
+    Stock,
+    Assembly,
+    Home,
+}
+
+#[derive(Debug, Clone)]
+pub struct Location {
+    pub id: u32,
+    pub kind: LocationKind,
+    pub position: Vector3<f64>,
+    pub area: Option<String>,
+}
+
+#[derive(Debug, Clone)]
+pub struct Uav {
+    pub name: String,
+    /// Location id of its home.
+    pub home: u32,
+    /// Payload in kilograms.
+    pub payload: f64,
+    /// Cruise speed in m/s.
+    pub speed: f64,
+    /// Battery capacity in the mission's units.
+    pub battery: f64,
+}
+
+/// The geometry of a part, in its own frame (origin at the part's pose).
+#[derive(Debug, Clone)]
+pub enum PartShape {
+    /// A box of the given full sizes along x, y, z, centred on the origin.
+    Box(Vector3<f64>),
+    /// A cylinder along the local z axis, centred on the origin.
+    Cylinder { radius: f64, height: f64 },
+    /// The convex hull of these points.
+    Hull(Vec<Point3<f64>>),
+    /// A triangle mesh, used by its convex hull or split into convex pieces.
+    Mesh { mesh: MeshData, decompose: bool },
+}
+
+#[derive(Debug, Clone)]
+pub struct Part {
+    pub name: String,
+    pub shape: PartShape,
+    /// Final pose in the structure.
+    pub pose: Isometry3<f64>,
+    /// Either given or computed from the density and the shape's volume (see [`MassSpec`]).
+    pub mass: MassSpec,
+    pub friction: f64,
+    /// Where the UAV grips the part, in the part's frame (default: the centre of its top face).
+    pub grip: Option<Point3<f64>>,
+    /// Stock location id where the part waits.
+    pub stock: Option<u32>,
+    /// Assembly location id where a UAV places it.
+    pub assembly_location: Option<u32>,
+}
+
+#[derive(Debug, Clone, Copy)]
+pub enum MassSpec {
+    Mass(f64),
+    Density(f64),
+}
+
+// ---- raw TOML form -------------------------------------------------------------------------
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawScene {
+    name: Option<String>,
+    gravity: Option<Spanned<f64>>,
+    ground: Option<RawGround>,
+    planner: Option<RawPlanner>,
+    durations: Option<RawDurations>,
+    structure: Option<RawStructure>,
+    #[serde(default)]
+    location: Vec<RawLocation>,
+    #[serde(default)]
+    uav: Vec<RawUav>,
+    #[serde(default)]
+    part: Vec<RawPart>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawGround {
+    height: Option<f64>,
+    friction: Option<Spanned<f64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawPlanner {
+    contact_tolerance: Option<Spanned<f64>>,
+    move_tolerance: Option<Spanned<f64>>,
+    turn_tolerance: Option<Spanned<f64>>,
+    sim_time: Option<Spanned<f64>>,
+    max_checks: Option<Spanned<usize>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawDurations {
+    take_off: Spanned<f64>,
+    pick: Spanned<f64>,
+    assembly: Spanned<f64>,
+    landing: Spanned<f64>,
+}
+
+/// `[structure] obj = "file.obj"`: every named object of the OBJ file is a part.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawStructure {
+    obj: Spanned<String>,
+    density: Option<Spanned<f64>>,
+    friction: Option<Spanned<f64>>,
+    #[serde(default)]
+    decompose: bool,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawLocation {
+    id: Spanned<u32>,
+    kind: Spanned<String>,
+    position: [f64; 3],
+    area: Option<String>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawUav {
+    name: Spanned<String>,
+    home: Spanned<u32>,
+    payload: Spanned<f64>,
+    speed: Spanned<f64>,
+    battery: Spanned<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawPart {
+    name: Spanned<String>,
+    shape: Option<Spanned<RawShape>>,
+    position: Option<[f64; 3]>,
+    /// Roll, pitch, yaw in degrees (rotation about fixed x, then y, then z).
+    rotation: Option<[f64; 3]>,
+    mass: Option<Spanned<f64>>,
+    density: Option<Spanned<f64>>,
+    friction: Option<Spanned<f64>>,
+    grip: Option<[f64; 3]>,
+    stock: Option<Spanned<u32>>,
+    assembly_location: Option<Spanned<u32>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "lowercase")]
+enum RawShape {
+    Box([f64; 3]),
+    Cylinder {
+        radius: f64,
+        height: f64,
+    },
+    Hull(Vec<[f64; 3]>),
+    Mesh {
+        file: String,
+        object: Option<String>,
+        #[serde(default)]
+        decompose: bool,
+    },
+}
+
+impl Default for PlannerSettings {
+    fn default() -> Self {
+        PlannerSettings {
+            contact_tolerance: 1e-3,
+            move_tolerance: 0.05,
+            turn_tolerance: 3.0,
+            sim_time: 1.0,
+            max_checks: 20_000,
+        }
+    }
+}
+
+/// Reads and validates a scene file; meshes are resolved relative to its folder.
+pub fn load(path: &Path) -> Result<Scene, AssemblyError> {
+    let text = std::fs::read_to_string(path).map_err(|e| AssemblyError::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })?;
+    let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    parse(&text, &path.display().to_string(), &dir)
+}
+
+/// Parses a scene from text; `file` names it in errors, `dir` resolves mesh paths.
+pub fn parse(text: &str, file: &str, dir: &Path) -> Result<Scene, AssemblyError> {
+    let raw: RawScene = toml::from_str(text).map_err(|e| {
+        input_error(
+            file,
+            text,
+            e.span().unwrap_or(0..0),
+            e.message().to_string(),
+        )
+    })?;
+    Reader { text, file, dir }.scene(raw)
+}
+
+struct Reader<'a> {
+    text: &'a str,
+    file: &'a str,
+    dir: &'a Path,
+}
+
+impl Reader<'_> {
+    fn err<T>(
+        &self,
+        span: std::ops::Range<usize>,
+        message: impl Into<String>,
+    ) -> Result<T, AssemblyError> {
+        Err(input_error(self.file, self.text, span, message))
+    }
+
+    /// A number that must be finite and within `lo..=hi`.
+    fn number(
+        &self,
+        value: &Spanned<f64>,
+        key: &str,
+        lo: f64,
+        hi: f64,
+    ) -> Result<f64, AssemblyError> {
+        let v = *value.get_ref();
+        if !v.is_finite() || v < lo || v > hi {
+            return self.err(
+                value.span(),
+                format!("`{key}` = {v} is out of range ({lo} to {hi})"),
+            );
+        }
+        Ok(v)
+    }
+
+    fn scene(&self, raw: RawScene) -> Result<Scene, AssemblyError> {
+        let gravity = match &raw.gravity {
+            Some(g) => self.number(g, "gravity", 0.01, 1000.0)?,
+            None => 9.81,
+        };
+        let ground = match raw.ground {
+            Some(g) => Ground {
+                height: g.height.unwrap_or(0.0),
+                friction: match &g.friction {
+                    Some(f) => self.number(f, "friction", 0.0, 10.0)?,
+                    None => 0.8,
+                },
+            },
+            None => Ground {
+                height: 0.0,
+                friction: 0.8,
+            },
+        };
+        let planner = self.planner(raw.planner)?;
+        let durations = match raw.durations {
+            Some(d) => Durations {
+                take_off: self.number(&d.take_off, "take_off", 0.0, 1e6)?,
+                pick: self.number(&d.pick, "pick", 0.0, 1e6)?,
+                assembly: self.number(&d.assembly, "assembly", 0.0, 1e6)?,
+                landing: self.number(&d.landing, "landing", 0.0, 1e6)?,
+            },
+            None => Durations::default(),
+        };
+        let locations = self.locations(raw.location)?;
+        let kinds: HashMap<u32, LocationKind> = locations.iter().map(|l| (l.id, l.kind)).collect();
+        let uavs = self.uavs(raw.uav, &kinds)?;
+        let parts = self.parts(raw.structure, raw.part, &kinds)?;
+        if parts.is_empty() {
+            return Err(AssemblyError::Scene(format!(
+                "{}: the scene has no parts",
+                self.file
+            )));
+        }
+        Ok(Scene {
+            name: raw.name.unwrap_or_else(|| "scene".into()),
+            gravity,
+            ground,
+            planner,
+            durations,
+            locations,
+            uavs,
+            parts,
+        })
+    }
+
+    fn planner(&self, raw: Option<RawPlanner>) -> Result<PlannerSettings, AssemblyError> {
+        let mut s = PlannerSettings::default();
+        let Some(p) = raw else { return Ok(s) };
+        if let Some(v) = &p.contact_tolerance {
+            s.contact_tolerance = self.number(v, "contact_tolerance", 1e-6, 0.1)?;
+        }
+        if let Some(v) = &p.move_tolerance {
+            s.move_tolerance = self.number(v, "move_tolerance", 1e-4, 1.0)?;
+        }
+        if let Some(v) = &p.turn_tolerance {
+            s.turn_tolerance = self.number(v, "turn_tolerance", 0.01, 90.0)?;
+        }
+        if let Some(v) = &p.sim_time {
+            s.sim_time = self.number(v, "sim_time", 0.05, 60.0)?;
+        }
+        if let Some(v) = &p.max_checks {
+            if *v.get_ref() == 0 {
+                return self.err(v.span(), "`max_checks` must be at least 1");
+            }
+            s.max_checks = *v.get_ref();
+        }
+        Ok(s)
+    }
+
+    fn locations(&self, raw: Vec<RawLocation>) -> Result<Vec<Location>, AssemblyError> {
+        let mut seen = HashMap::new();
+        let mut out = Vec::with_capacity(raw.len());
+        for l in raw {
+            let kind = match l.kind.get_ref().as_str() {
+                "stock" => LocationKind::Stock,
+                "assembly" => LocationKind::Assembly,
+                "home" => LocationKind::Home,
+                other => {
+                    return self.err(
+                        l.kind.span(),
+                        format!(
+                            "unknown location kind `{other}` (expected stock, assembly or home)"
+                        ),
+                    );
+                }
+            };
+            if seen.insert(*l.id.get_ref(), ()).is_some() {
+                return self.err(
+                    l.id.span(),
+                    format!("location {} is defined twice", l.id.get_ref()),
+                );
+            }
+            finite(self, &l.position, l.id.span(), "position")?;
+            out.push(Location {
+                id: *l.id.get_ref(),
+                kind,
+                position: Vector3::from(l.position),
+                area: l.area,
+            });
+        }
+        Ok(out)
+    }
+
+    fn location_ref(
+        &self,
+        id: &Spanned<u32>,
+        kinds: &HashMap<u32, LocationKind>,
+        want: LocationKind,
+        what: &str,
+    ) -> Result<u32, AssemblyError> {
+        match kinds.get(id.get_ref()) {
+            None => self.err(
+                id.span(),
+                format!(
+                    "{what} refers to location {}, which is not defined",
+                    id.get_ref()
+                ),
+            ),
+            Some(k) if *k != want => self.err(
+                id.span(),
+                format!(
+                    "{what} refers to location {}, which is a {k:?} location, not a {want:?} one",
+                    id.get_ref()
+                ),
+            ),
+            Some(_) => Ok(*id.get_ref()),
+        }
+    }
+
+    fn uavs(
+        &self,
+        raw: Vec<RawUav>,
+        kinds: &HashMap<u32, LocationKind>,
+    ) -> Result<Vec<Uav>, AssemblyError> {
+        let mut out: Vec<Uav> = Vec::with_capacity(raw.len());
+        for u in raw {
+            if out.iter().any(|o| o.name == *u.name.get_ref()) {
+                return self.err(
+                    u.name.span(),
+                    format!("UAV `{}` is defined twice", u.name.get_ref()),
+                );
+            }
+            out.push(Uav {
+                home: self.location_ref(
+                    &u.home,
+                    kinds,
+                    LocationKind::Home,
+                    &format!("UAV `{}`", u.name.get_ref()),
+                )?,
+                payload: self.number(&u.payload, "payload", 1e-6, 1e6)?,
+                speed: self.number(&u.speed, "speed", 1e-6, 1e4)?,
+                battery: self.number(&u.battery, "battery", 0.0, 1e12)?,
+                name: u.name.into_inner(),
+            });
+        }
+        Ok(out)
+    }
+
+    fn parts(
+        &self,
+        structure: Option<RawStructure>,
+        raw: Vec<RawPart>,
+        kinds: &HashMap<u32, LocationKind>,
+    ) -> Result<Vec<Part>, AssemblyError> {
+        // Parts of the OBJ structure first (in file order), then the listed ones not in it.
+        let mut from_obj: Vec<(String, MeshData)> = Vec::new();
+        let (mut density, mut friction, mut decompose) = (MassSpec::Density(1000.0), 0.6, false);
+        if let Some(s) = &structure {
+            let path = self.dir.join(s.obj.get_ref());
+            from_obj = mesh::read_obj_objects(&path)
+                .map_err(|m| input_error(self.file, self.text, s.obj.span(), m))?;
+            if let Some(d) = &s.density {
+                density = MassSpec::Density(self.number(d, "density", 1e-3, 1e6)?);
+            }
+            if let Some(f) = &s.friction {
+                friction = self.number(f, "friction", 0.0, 10.0)?;
+            }
+            decompose = s.decompose;
+        }
+        let mut parts: Vec<Part> = Vec::new();
+        for (name, mesh) in from_obj {
+            let centre = mesh.centroid();
+            let hull = PartShape::Mesh {
+                mesh: mesh.translated(-centre.coords),
+                decompose,
+            };
+            let pose = Isometry3::from_parts(
+                Translation3::from(centre.coords),
+                UnitQuaternion::identity(),
+            );
+            parts.push(Part {
+                name,
+                shape: hull,
+                pose,
+                mass: density,
+                friction,
+                grip: None,
+                stock: None,
+                assembly_location: None,
+            });
+        }
+        let obj_count = parts.len();
+        for p in raw {
+            let name = p.name.get_ref().clone();
+            let index = parts.iter().position(|q| q.name == name);
+            let what = format!("part `{name}`");
+            if index.is_some_and(|i| i >= obj_count) {
+                return self.err(p.name.span(), format!("{what} is defined twice"));
+            }
+            let mut part = match (index, &p.shape) {
+                (Some(_), Some(shape)) => return self.err(shape.span(), format!("{what} comes from the structure's OBJ file and cannot have a `shape` too")),
+                (Some(i), None) => parts[i].clone(),
+                (None, None) => return self.err(p.name.span(), format!("{what} has no `shape` (and no object of that name in a `[structure]` OBJ file)")),
+                (None, Some(shape)) => Part {
+                    name: name.clone(),
+                    shape: self.shape(shape, &name)?,
+                    pose: Isometry3::identity(),
+                    mass: density,
+                    friction,
+                    grip: None,
+                    stock: None,
+                    assembly_location: None,
+                },
+            };
+            if let Some(pos) = p.position {
+                finite(self, &pos, p.name.span(), "position")?;
+                part.pose.translation = Translation3::from(Vector3::from(pos));
+            } else if index.is_none() {
+                return self.err(p.name.span(), format!("{what} has no `position`"));
+            }
+            if let Some([r, pi, y]) = p.rotation {
+                finite(self, &[r, pi, y], p.name.span(), "rotation")?;
+                part.pose.rotation = UnitQuaternion::from_euler_angles(
+                    r.to_radians(),
+                    pi.to_radians(),
+                    y.to_radians(),
+                );
+            }
+            part.mass = match (&p.mass, &p.density) {
+                (Some(m), Some(_)) => {
+                    return self.err(
+                        m.span(),
+                        format!("{what} gives both `mass` and `density`; keep one"),
+                    );
+                }
+                (Some(m), None) => MassSpec::Mass(self.number(m, "mass", 1e-6, 1e6)?),
+                (None, Some(d)) => MassSpec::Density(self.number(d, "density", 1e-3, 1e6)?),
+                (None, None) => part.mass,
+            };
+            if let Some(f) = &p.friction {
+                part.friction = self.number(f, "friction", 0.0, 10.0)?;
+            }
+            if let Some(g) = p.grip {
+                finite(self, &g, p.name.span(), "grip")?;
+                part.grip = Some(Point3::from(g));
+            }
+            if let Some(s) = &p.stock {
+                part.stock = Some(self.location_ref(s, kinds, LocationKind::Stock, &what)?);
+            }
+            if let Some(a) = &p.assembly_location {
+                part.assembly_location =
+                    Some(self.location_ref(a, kinds, LocationKind::Assembly, &what)?);
+            }
+            match index {
+                Some(i) => parts[i] = part,
+                None => parts.push(part),
+            }
+        }
+        Ok(parts)
+    }
+
+    fn shape(&self, shape: &Spanned<RawShape>, name: &str) -> Result<PartShape, AssemblyError> {
+        let bad = |m: String| self.err(shape.span(), format!("part `{name}`: {m}"));
+        match shape.get_ref() {
+            RawShape::Box(size) => {
+                if size.iter().any(|s| !s.is_finite() || *s <= 0.0 || *s > 1e4) {
+                    return bad(format!("box sizes {size:?} must be positive metres"));
+                }
+                Ok(PartShape::Box(Vector3::from(*size)))
+            }
+            RawShape::Cylinder { radius, height } => {
+                if [radius, height]
+                    .iter()
+                    .any(|s| !s.is_finite() || **s <= 0.0 || **s > 1e4)
+                {
+                    return bad(format!(
+                        "cylinder radius {radius} and height {height} must be positive metres"
+                    ));
+                }
+                Ok(PartShape::Cylinder {
+                    radius: *radius,
+                    height: *height,
+                })
+            }
+            RawShape::Hull(points) => {
+                if points.len() < 4 || points.iter().flatten().any(|c| !c.is_finite()) {
+                    return bad("a hull needs at least 4 finite points".into());
+                }
+                Ok(PartShape::Hull(
+                    points.iter().map(|p| Point3::from(*p)).collect(),
+                ))
+            }
+            RawShape::Mesh {
+                file,
+                object,
+                decompose,
+            } => {
+                let path: PathBuf = self.dir.join(file);
+                let mesh = mesh::read_mesh(&path, object.as_deref()).map_err(|m| {
+                    input_error(
+                        self.file,
+                        self.text,
+                        shape.span(),
+                        format!("part `{name}`: {m}"),
+                    )
+                })?;
+                Ok(PartShape::Mesh {
+                    mesh,
+                    decompose: *decompose,
+                })
+            }
+        }
+    }
+}
+
+fn finite(
+    reader: &Reader,
+    v: &[f64; 3],
+    span: std::ops::Range<usize>,
+    key: &str,
+) -> Result<(), AssemblyError> {
+    if v.iter().any(|c| !c.is_finite() || c.abs() > 1e6) {
+        return reader.err(span, format!("`{key}` {v:?} must be finite and within 1e6"));
+    }
+    Ok(())
+}

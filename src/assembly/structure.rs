@@ -1,0 +1,127 @@
+//! The structure as the geometry and physics stages see it: one convex (or compound) parry3d
+//! shape per part at its final world pose, with its mass, friction and size.
+//!
+//! Poses come from the scene in f64 nalgebra; parry3d and rapier3d use f32 glam types, and the
+//! conversion happens here, once.
+
+use super::error::AssemblyError;
+use super::scene::{Ground, MassSpec, PartShape, PlannerSettings, Scene};
+use nalgebra::{Isometry3, UnitQuaternion, Vector3};
+use parry3d::bounding_volume::Aabb;
+use parry3d::math::{Pose, Vector};
+use parry3d::shape::SharedShape;
+
+/// One part ready for contact queries and simulation.
+#[derive(Clone)]
+pub struct Body {
+    pub name: String,
+    /// The shape in its own frame; `pose` places it in the world.
+    pub shape: SharedShape,
+    pub pose: Pose,
+    pub mass: f64,
+    pub friction: f32,
+    /// Half the diagonal of its bounding box: the length its tolerances scale with.
+    pub size: f64,
+    pub aabb: Aabb,
+}
+
+/// The parts of a scene plus what the planner needs to know about the world around them.
+#[derive(Clone)]
+pub struct Structure {
+    pub bodies: Vec<Body>,
+    pub ground: Ground,
+    pub gravity: f64,
+    pub settings: PlannerSettings,
+}
+
+impl Structure {
+    /// Builds every part's shape; a mesh whose hull cannot be built is an error naming it.
+    pub fn from_scene(scene: &Scene) -> Result<Structure, AssemblyError> {
+        let mut bodies = Vec::with_capacity(scene.parts.len());
+        for part in &scene.parts {
+            let bad = |why: &str| AssemblyError::Scene(format!("part `{}`: {why}", part.name));
+            let (shape, local) = match &part.shape {
+                PartShape::Box(s) => (
+                    SharedShape::cuboid(s.x as f32 / 2.0, s.y as f32 / 2.0, s.z as f32 / 2.0),
+                    Isometry3::identity(),
+                ),
+                // parry's cylinders stand along y; ours along z.
+                PartShape::Cylinder { radius, height } => (
+                    SharedShape::cylinder(*height as f32 / 2.0, *radius as f32),
+                    Isometry3::from_parts(
+                        Vector3::zeros().into(),
+                        UnitQuaternion::from_euler_angles(std::f64::consts::FRAC_PI_2, 0.0, 0.0),
+                    ),
+                ),
+                PartShape::Hull(points) => {
+                    let pts: Vec<Vector> = points.iter().map(|p| to_vec(&p.coords)).collect();
+                    (
+                        SharedShape::convex_hull(&pts).ok_or_else(|| {
+                            bad("its points are degenerate (flat or repeated): no convex hull")
+                        })?,
+                        Isometry3::identity(),
+                    )
+                }
+                PartShape::Mesh { mesh, decompose } => {
+                    let pts: Vec<Vector> =
+                        mesh.vertices.iter().map(|p| to_vec(&p.coords)).collect();
+                    let shape = if *decompose {
+                        SharedShape::convex_decomposition(&pts, &mesh.triangles)
+                    } else {
+                        SharedShape::convex_hull(&pts).ok_or_else(|| {
+                            bad("its mesh is degenerate (flat or repeated points): no convex hull")
+                        })?
+                    };
+                    (shape, Isometry3::identity())
+                }
+            };
+            let pose = to_pose(&(part.pose * local));
+            let mass = match part.mass {
+                MassSpec::Mass(m) => m,
+                MassSpec::Density(d) => shape.mass_properties(d as f32).mass() as f64,
+            };
+            if !(mass.is_finite() && mass > 0.0) {
+                return Err(bad("its mass is zero (an empty shape?)"));
+            }
+            let aabb = shape.compute_aabb(&pose);
+            let size = (aabb.half_extents().length() as f64).max(1e-4);
+            bodies.push(Body {
+                name: part.name.clone(),
+                shape,
+                pose,
+                mass,
+                friction: part.friction as f32,
+                size,
+                aabb,
+            });
+        }
+        Ok(Structure {
+            bodies,
+            ground: scene.ground,
+            gravity: scene.gravity,
+            settings: scene.planner,
+        })
+    }
+
+    pub fn len(&self) -> usize {
+        self.bodies.len()
+    }
+
+    pub fn names(&self, parts: impl IntoIterator<Item = usize>) -> Vec<String> {
+        parts
+            .into_iter()
+            .map(|i| self.bodies[i].name.clone())
+            .collect()
+    }
+}
+
+fn to_vec(v: &Vector3<f64>) -> Vector {
+    Vector::new(v.x as f32, v.y as f32, v.z as f32)
+}
+
+/// nalgebra f64 isometry to the f32 glam pose of parry3d/rapier3d.
+pub fn to_pose(iso: &Isometry3<f64>) -> Pose {
+    let q = iso.rotation.cast::<f32>();
+    let rotation = parry3d::math::Rot3::from(q);
+    Pose::from_parts(to_vec(&iso.translation.vector), rotation)
+}

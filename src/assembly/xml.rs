@@ -1,0 +1,259 @@
+//! The paper's XML plan format (Listing 3), written and read with quick-xml.
+//!
+//! ```xml
+//! <plans>
+//!   <assemblyPlan>
+//!     <assemblyOperation action="base">
+//!       <effect><at part="Box002"/></effect>
+//!     </assemblyOperation>
+//!     <assemblyOperation action="connection">
+//!       <precondition><at part="Box002"/></precondition>
+//!       <effect><at part="Box011"/></effect>
+//!     </assemblyOperation>
+//!   </assemblyPlan>
+//! </plans>
+//! ```
+//!
+//! An operation with several preconditions lists them as `<at>` elements of one
+//! `<precondition>`; the reader also accepts one `<precondition>` element per part.
+
+use super::error::{AssemblyError, input_error};
+use super::plan::{Action, AssemblyPlan, Operation};
+use quick_xml::events::{BytesEnd, BytesStart, BytesText, Event};
+use quick_xml::{Reader, Writer, XmlVersion};
+use std::collections::HashMap;
+
+/// Writes a plan in the format of Listing 3.
+pub fn to_xml(plan: &AssemblyPlan) -> String {
+    let mut w = Writer::new(Vec::new());
+    let mut put = |e: Event| w.write_event(e).expect("writing to a Vec cannot fail");
+    let text = |s: &'static str| Event::Text(BytesText::new(s));
+    let at = |part: &str| Event::Empty(BytesStart::new("at").with_attributes([("part", part)]));
+    put(Event::Start(BytesStart::new("plans")));
+    put(text("\n  "));
+    put(Event::Start(BytesStart::new("assemblyPlan")));
+    for op in &plan.operations {
+        put(text("\n    "));
+        put(Event::Start(
+            BytesStart::new("assemblyOperation").with_attributes([("action", op.action.as_str())]),
+        ));
+        if !op.preconditions.is_empty() {
+            put(text("\n      "));
+            put(Event::Start(BytesStart::new("precondition")));
+            for p in &op.preconditions {
+                put(at(p));
+            }
+            put(Event::End(BytesEnd::new("precondition")));
+        }
+        put(text("\n      "));
+        put(Event::Start(BytesStart::new("effect")));
+        put(at(&op.part));
+        put(Event::End(BytesEnd::new("effect")));
+        put(text("\n    "));
+        put(Event::End(BytesEnd::new("assemblyOperation")));
+    }
+    put(text("\n  "));
+    put(Event::End(BytesEnd::new("assemblyPlan")));
+    put(text("\n"));
+    put(Event::End(BytesEnd::new("plans")));
+    put(text("\n"));
+    String::from_utf8(w.into_inner()).expect("quick-xml writes UTF-8")
+}
+
+/// Reads and validates a plan. `file` names it in errors; with `parts`, every part must be one
+/// of them. Errors: malformed XML, an unexpected element, an unknown part, a part assembled
+/// twice, a precondition no operation provides (dangling), cyclic preconditions, or a
+/// precondition that comes later than the operation needing it.
+pub fn from_xml(
+    text: &str,
+    file: &str,
+    parts: Option<&[String]>,
+) -> Result<AssemblyPlan, AssemblyError> {
+    let mut reader = Reader::from_str(text);
+    reader.config_mut().trim_text(true);
+    let err = |at: u64, m: String| input_error(file, text, at as usize..at as usize + 1, m);
+    let mut path: Vec<String> = Vec::new();
+    let mut ops: Vec<(Operation, u64, bool)> = Vec::new(); // operation, position, has effect
+    loop {
+        let at = reader.buffer_position();
+        let event = reader
+            .read_event()
+            .map_err(|e| err(reader.error_position(), format!("malformed XML: {e}")))?;
+        let (start, empty) = match &event {
+            Event::Start(e) => (Some(e.clone()), false),
+            Event::Empty(e) => (Some(e.clone()), true),
+            Event::End(_) => {
+                path.pop();
+                continue;
+            }
+            Event::Text(t) if !AsRef::<str>::as_ref(t).trim().is_empty() => {
+                return Err(err(at, "unexpected text".into()));
+            }
+            Event::Eof => break,
+            _ => continue,
+        };
+        let Some(e) = start else { continue };
+        let name = e.name().into_inner().to_string();
+        let parent = path.last().map(String::as_str).unwrap_or("");
+        let expected = match parent {
+            "" => "plans",
+            "plans" => "assemblyPlan",
+            "assemblyPlan" => "assemblyOperation",
+            "assemblyOperation" if name == "effect" => "effect",
+            "assemblyOperation" => "precondition",
+            "precondition" | "effect" => "at",
+            _ => "",
+        };
+        if name != expected {
+            let want = if expected.is_empty() {
+                format!("nothing inside <{parent}>")
+            } else {
+                format!("<{expected}>")
+            };
+            return Err(err(
+                at,
+                format!("unexpected <{name}> here (expected {want})"),
+            ));
+        }
+        let attr = |key: &str| -> Result<Option<String>, AssemblyError> {
+            match e
+                .try_get_attribute(key)
+                .map_err(|x| err(at, format!("bad attribute: {x}")))?
+            {
+                None => Ok(None),
+                Some(a) => Ok(Some(
+                    a.normalized_value(XmlVersion::Implicit1_0)
+                        .map_err(|x| err(at, format!("bad attribute: {x}")))?
+                        .into_owned(),
+                )),
+            }
+        };
+        match name.as_str() {
+            "assemblyOperation" => {
+                let action = match attr("action")?.as_deref() {
+                    Some("base") => Action::Base,
+                    Some("connection") => Action::Connection,
+                    Some(other) => {
+                        return Err(err(
+                            at,
+                            format!("unknown action `{other}` (expected base or connection)"),
+                        ));
+                    }
+                    None => return Err(err(at, "an assemblyOperation needs an `action`".into())),
+                };
+                ops.push((
+                    Operation {
+                        part: String::new(),
+                        action,
+                        preconditions: Vec::new(),
+                    },
+                    at,
+                    false,
+                ));
+            }
+            "at" => {
+                let part = attr("part")?.ok_or_else(|| err(at, "<at> needs a `part`".into()))?;
+                if parts.is_some_and(|known| !known.contains(&part)) {
+                    return Err(err(at, format!("unknown part `{part}` (not in the scene)")));
+                }
+                let Some((op, _, has_effect)) = ops.last_mut() else {
+                    continue;
+                };
+                if parent == "effect" {
+                    if *has_effect {
+                        return Err(err(at, "an operation has exactly one effect".into()));
+                    }
+                    op.part = part;
+                    *has_effect = true;
+                } else {
+                    op.preconditions.push(part);
+                }
+            }
+            _ => {}
+        }
+        if !empty {
+            path.push(name);
+        }
+    }
+    validate(ops, &err)
+}
+
+fn validate(
+    ops: Vec<(Operation, u64, bool)>,
+    err: &dyn Fn(u64, String) -> AssemblyError,
+) -> Result<AssemblyPlan, AssemblyError> {
+    let mut index: HashMap<&str, usize> = HashMap::new();
+    for (k, (op, at, has_effect)) in ops.iter().enumerate() {
+        if !has_effect {
+            return Err(err(
+                *at,
+                "this operation has no <effect><at part=\"...\"/></effect>".into(),
+            ));
+        }
+        if index.insert(&op.part, k).is_some() {
+            return Err(err(*at, format!("part `{}` is assembled twice", op.part)));
+        }
+    }
+    for (k, (op, at, _)) in ops.iter().enumerate() {
+        for p in &op.preconditions {
+            match index.get(p.as_str()) {
+                None => {
+                    return Err(err(
+                        *at,
+                        format!(
+                            "dangling precondition: `{}` needs `{p}`, which no operation assembles",
+                            op.part
+                        ),
+                    ));
+                }
+                Some(&j) if j >= k => {
+                    let message = match cycle(&ops, &index, k) {
+                        Some(c) => format!("cyclic preconditions: {}", c.join(" needs ")),
+                        None => format!(
+                            "`{}` needs `{p}`, which is assembled later: operations must come in a valid order",
+                            op.part
+                        ),
+                    };
+                    return Err(err(*at, message));
+                }
+                Some(_) => {}
+            }
+        }
+    }
+    Ok(AssemblyPlan {
+        operations: ops.into_iter().map(|o| o.0).collect(),
+    })
+}
+
+/// A cycle of preconditions through operation `start`, as part names, if there is one.
+fn cycle(
+    ops: &[(Operation, u64, bool)],
+    index: &HashMap<&str, usize>,
+    start: usize,
+) -> Option<Vec<String>> {
+    // Depth-first over preconditions with an explicit stack of (operation, next precondition).
+    let mut stack = vec![(start, 0usize)];
+    let mut visited = vec![false; ops.len()];
+    visited[start] = true;
+    while let Some((k, i)) = stack.last_mut() {
+        let Some(p) = ops[*k].0.preconditions.get(*i) else {
+            stack.pop();
+            continue;
+        };
+        *i += 1;
+        let Some(&j) = index.get(p.as_str()) else {
+            continue;
+        };
+        if j == start {
+            let mut names: Vec<String> =
+                stack.iter().map(|(k, _)| ops[*k].0.part.clone()).collect();
+            names.push(ops[start].0.part.clone());
+            return Some(names);
+        }
+        if !visited[j] {
+            visited[j] = true;
+            stack.push((j, 0));
+        }
+    }
+    None
+}
