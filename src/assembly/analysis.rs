@@ -87,23 +87,30 @@ impl Relations {
                     max_time_of_impact: travel,
                     target_distance: 0.0,
                     stop_at_penetration: false,
-                    compute_impact_geometry_on_penetration: true,
+                    compute_impact_geometry_on_penetration: false,
                 };
-                let hit = query::cast_shapes(
-                    &a.pose,
+                // Cast from a pose lifted by the tolerance: parts it rests on are then clear
+                // of it, and parts touching it from above or beside overlap at the start.
+                let mut lifted = a.pose;
+                lifted.translation += up * tol;
+                let Ok(Some(hit)) = query::cast_shapes(
+                    &lifted,
                     up,
                     a.shape.as_ref(),
                     &b.pose,
                     Vector::ZERO,
                     b.shape.as_ref(),
                     options,
-                );
-                if let Ok(Some(hit)) = hit {
-                    let starts_touching = hit.time_of_impact <= tol;
-                    let normal = a.pose.rotation * hit.normal1;
-                    if !starts_touching || normal.dot(up) > PUSH_COS {
-                        r.blocked_by[i].push(j);
-                    }
+                ) else {
+                    continue;
+                };
+                // Overlapping at the start: blocking only if the contact faces up (a part on
+                // top), not across (a neighbour it slides along). Contact normals are reliable
+                // where shape-cast normals of overlapping shapes are not.
+                let blocks = hit.time_of_impact > 0.0
+                    || matches!(query::contact(&lifted, a.shape.as_ref(), &b.pose, b.shape.as_ref(), 0.0), Ok(Some(c)) if c.normal1.dot(up) > PUSH_COS);
+                if blocks {
+                    r.blocked_by[i].push(j);
                 }
             }
         }
