@@ -33,7 +33,7 @@ pub enum AssemblyError {
     Scene(String),
 
     /// The complete structure does not stand under gravity.
-    #[error("the structure is not stable as designed: {} move under gravity", names(.moved))]
+    #[error("the structure is not stable as designed: {} moved under gravity", names(.moved))]
     #[diagnostic(
         code(aerie::assembly::unstable),
         help("check that every part rests on something (contact tolerance {tolerance} m)")

@@ -4,7 +4,7 @@
 //!
 //! A check first settles the parts for a quarter of a second (the solver's compliance lets a
 //! stack sink a few millimetres, and a falling part must not hide in that slack: during the
-//! settle a part may move at most four times the tolerance), takes the settled poses as
+//! settle a part may move at most twice the tolerance), takes the settled poses as
 //! reference and then simulates the rest of `sim_time`, failing as soon as a part leaves its
 //! reference by more than the tolerance. Rapier runs single-threaded per world and steps in a
 //! fixed order, so a check is deterministic; independent checks run on rayon's threads.
@@ -17,7 +17,9 @@ const DT: f32 = 1.0 / 60.0;
 /// Settling time before the reference poses are taken.
 const SETTLE: f32 = 0.25;
 /// During the settle, parts may move this many times the tolerance.
-const SETTLE_SLACK: f64 = 4.0;
+const SETTLE_SLACK: f64 = 2.0;
+/// Natural frequency of the contact springs (rapier's default is 30 Hz; 120 Hz jitters).
+const CONTACT_HZ: f32 = 60.0;
 
 /// The outcome of one stability check: the parts (indices into the structure) that moved.
 pub type Moved = Vec<usize>;
@@ -31,6 +33,19 @@ pub fn check(structure: &Structure, subset: &[usize]) -> Result<(), Moved> {
     let mut world = PhysicsWorld::default();
     world.gravity = Vector::new(0.0, 0.0, -structure.gravity as f32);
     world.integration_parameters.dt = DT;
+    // Rapier's slop and margins scale with its length unit (default 1 m: 5 mm of allowed
+    // penetration per contact, which lets a stack of 10 cm parts sink visibly).
+    world.integration_parameters.length_unit = structure.length_unit as f32;
+    // Contacts twice as stiff as rapier's defaults (30 Hz between bodies, 60 Hz on fixed
+    // ground): a 5-course wall then sinks 1.6% of a brick's size instead of 6%.
+    world
+        .integration_parameters
+        .contact_softness
+        .natural_frequency = CONTACT_HZ;
+    world
+        .integration_parameters
+        .static_contact_softness
+        .natural_frequency = 2.0 * CONTACT_HZ;
 
     // The ground: a fixed slab under the whole structure, its top at the ground height.
     let mut lo = Vector::splat(f32::MAX);

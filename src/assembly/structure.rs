@@ -32,6 +32,8 @@ pub struct Structure {
     pub ground: Ground,
     pub gravity: f64,
     pub settings: PlannerSettings,
+    /// The median part size: the physics engine's length unit.
+    pub length_unit: f64,
 }
 
 impl Structure {
@@ -95,11 +97,15 @@ impl Structure {
                 aabb,
             });
         }
+        let mut sizes: Vec<f64> = bodies.iter().map(|b| b.size).collect();
+        sizes.sort_by(f64::total_cmp);
+        let length_unit = sizes.get(sizes.len() / 2).copied().unwrap_or(1.0);
         Ok(Structure {
             bodies,
             ground: scene.ground,
             gravity: scene.gravity,
             settings: scene.planner,
+            length_unit,
         })
     }
 

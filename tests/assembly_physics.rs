@@ -1,0 +1,235 @@
+//! The assembly planner against real rapier3d/parry3d physics: small scenes whose outcome a
+//! builder can predict, and every plan found is replayed (as `aerie assemble --check` does).
+
+use aerie::assembly::{self, AssemblyError, AssemblyPlan, scene};
+
+fn scene_of(text: &str) -> scene::Scene {
+    scene::parse(text, "test.toml", ".".as_ref())
+        .unwrap_or_else(|e| panic!("test scene does not read: {e}"))
+}
+
+/// Plans a scene and replays the plan in the physics engine.
+#[track_caller]
+fn planned(text: &str) -> AssemblyPlan {
+    let scene = scene_of(text);
+    let planned = assembly::plan(&scene).unwrap_or_else(|e| panic!("no plan: {e}"));
+    assembly::replay(&scene, &planned.plan)
+        .unwrap_or_else(|e| panic!("the plan does not replay: {e}"));
+    planned.plan
+}
+
+#[track_caller]
+fn fails(text: &str) -> AssemblyError {
+    match assembly::plan(&scene_of(text)) {
+        Ok(p) => panic!(
+            "expected no plan, got {:?}",
+            p.plan
+                .operations
+                .iter()
+                .map(|o| &o.part)
+                .collect::<Vec<_>>()
+        ),
+        Err(e) => e,
+    }
+}
+
+fn position(plan: &AssemblyPlan, part: &str) -> usize {
+    plan.operations
+        .iter()
+        .position(|o| o.part == part)
+        .unwrap_or_else(|| panic!("{part} not in the plan"))
+}
+
+fn needs(plan: &AssemblyPlan, part: &str) -> Vec<String> {
+    let mut p = plan.operation(part).unwrap().preconditions.clone();
+    p.sort();
+    p
+}
+
+const STACK: &str = r#"
+[[part]]
+name = "bottom"
+shape = { box = [0.3, 0.3, 0.1] }
+position = [0.0, 0.0, 0.05]
+mass = 1.0
+[[part]]
+name = "middle"
+shape = { box = [0.2, 0.2, 0.1] }
+position = [0.0, 0.0, 0.15]
+mass = 0.5
+[[part]]
+name = "top"
+shape = { box = [0.1, 0.1, 0.1] }
+position = [0.0, 0.0, 0.25]
+mass = 0.2
+"#;
+
+#[test]
+fn a_stack_is_built_bottom_up() {
+    let plan = planned(STACK);
+    let order: Vec<&str> = plan.operations.iter().map(|o| o.part.as_str()).collect();
+    assert_eq!(order, ["bottom", "middle", "top"]);
+    assert_eq!(plan.operations[0].action, assembly::Action::Base);
+    assert_eq!(needs(&plan, "top"), ["middle"]);
+}
+
+#[test]
+fn a_part_with_nothing_under_it_is_unstable() {
+    let floating = r#"
+[[part]]
+name = "floating"
+shape = { box = [0.1, 0.1, 0.1] }
+position = [0.0, 0.0, 0.4]
+mass = 0.2
+"#;
+    match fails(floating) {
+        AssemblyError::Unstable { moved, .. } => assert_eq!(moved, ["floating"]),
+        e => panic!("wrong error: {e}"),
+    }
+}
+
+#[test]
+fn a_stack_missing_its_middle_collapses() {
+    let start = STACK.find("[[part]]\nname = \"middle\"").unwrap();
+    let end = STACK.find("[[part]]\nname = \"top\"").unwrap();
+    let gapped = format!("{}{}", &STACK[..start], &STACK[end..]);
+    match fails(&gapped) {
+        AssemblyError::Unstable { moved, .. } => assert_eq!(moved, ["top"]),
+        e => panic!("wrong error: {e}"),
+    }
+}
+
+/// A plank balanced on a narrow block: the load on its right end tips it unless the
+/// counterweight on its left end is there first; the counterweight alone does not tip it.
+const OVERHANG: &str = r#"
+[[part]]
+name = "block"
+shape = { box = [0.2, 0.2, 0.1] }
+position = [0.0, 0.0, 0.05]
+mass = 2.0
+[[part]]
+name = "plank"
+shape = { box = [0.6, 0.1, 0.04] }
+position = [0.0, 0.0, 0.12]
+mass = 0.2
+[[part]]
+name = "counterweight"
+shape = { box = [0.1, 0.1, 0.1] }
+position = [-0.12, 0.0, 0.19]
+mass = 0.6
+[[part]]
+name = "load"
+shape = { box = [0.1, 0.1, 0.1] }
+position = [0.25, 0.0, 0.19]
+mass = 0.5
+"#;
+
+#[test]
+fn an_overhang_is_planned_after_its_counterweight() {
+    let plan = planned(OVERHANG);
+    assert!(position(&plan, "counterweight") < position(&plan, "load"));
+    // The load rests on the plank only, but its partial structure stands only with the
+    // counterweight: that is a precondition too (and implies the plank).
+    assert_eq!(needs(&plan, "load"), ["counterweight"]);
+    assert_eq!(needs(&plan, "counterweight"), ["plank"]);
+}
+
+#[test]
+fn the_overhang_without_counterweight_falls() {
+    let start = OVERHANG.find("[[part]]\nname = \"counterweight\"").unwrap();
+    let end = OVERHANG.find("[[part]]\nname = \"load\"").unwrap();
+    let without = format!("{}{}", &OVERHANG[..start], &OVERHANG[end..]);
+    match fails(&without) {
+        AssemblyError::Unstable { moved, .. } => assert!(
+            moved.iter().all(|m| m == "load" || m == "plank"),
+            "{moved:?}"
+        ),
+        e => panic!("wrong error: {e}"),
+    }
+}
+
+#[test]
+fn a_part_boxed_in_from_above_goes_in_before_the_lid() {
+    let boxed = r#"
+[[part]]
+name = "lid"
+shape = { box = [0.5, 0.2, 0.05] }
+position = [0.0, 0.0, 0.225]
+mass = 0.3
+[[part]]
+name = "left"
+shape = { box = [0.1, 0.2, 0.2] }
+position = [-0.2, 0.0, 0.1]
+mass = 0.5
+[[part]]
+name = "right"
+shape = { box = [0.1, 0.2, 0.2] }
+position = [0.2, 0.0, 0.1]
+mass = 0.5
+[[part]]
+name = "inside"
+shape = { box = [0.1, 0.1, 0.1] }
+position = [0.0, 0.0, 0.05]
+mass = 0.2
+"#;
+    let plan = planned(boxed);
+    // `inside` touches nothing but the ground, yet the lid would block its way in.
+    assert!(position(&plan, "inside") < position(&plan, "lid"));
+    assert_eq!(needs(&plan, "lid"), ["inside", "left", "right"]);
+    assert_eq!(
+        plan.operation("inside").unwrap().action,
+        assembly::Action::Base
+    );
+}
+
+/// Two halves leaning inwards, held apart by a wedge-shaped keystone resting on their
+/// inclined top faces: the keystone is the only part free to go up, and without it the halves
+/// fall in.
+const ARCH: &str = r#"
+[ground]
+friction = 0.9
+[[part]]
+name = "left_half"
+shape = { hull = [[-0.40, -0.1, 0.0], [-0.40, 0.1, 0.0], [-0.32, -0.1, 0.0], [-0.32, 0.1, 0.0], [-0.08, -0.1, 0.4], [-0.08, 0.1, 0.4], [-0.18, -0.1, 0.484], [-0.18, 0.1, 0.484]] }
+position = [0.0, 0.0, 0.0]
+mass = 0.5
+friction = 0.8
+[[part]]
+name = "right_half"
+shape = { hull = [[0.40, -0.1, 0.0], [0.40, 0.1, 0.0], [0.32, -0.1, 0.0], [0.32, 0.1, 0.0], [0.08, -0.1, 0.4], [0.08, 0.1, 0.4], [0.18, -0.1, 0.484], [0.18, 0.1, 0.484]] }
+position = [0.0, 0.0, 0.0]
+mass = 0.5
+friction = 0.8
+[[part]]
+name = "keystone"
+shape = { hull = [[-0.08, -0.1, 0.4], [-0.08, 0.1, 0.4], [0.08, -0.1, 0.4], [0.08, 0.1, 0.4], [0.18, -0.1, 0.484], [0.18, 0.1, 0.484], [-0.18, -0.1, 0.484], [-0.18, 0.1, 0.484]] }
+position = [0.0, 0.0, 0.0]
+mass = 1.2
+friction = 0.8
+"#;
+
+#[test]
+fn an_arch_held_by_its_keystone_has_no_sequence() {
+    match fails(ARCH) {
+        AssemblyError::NoSequence { reason } => {
+            assert!(reason.contains("from the complete structure"), "{reason}");
+            assert!(reason.contains("removing keystone makes"), "{reason}");
+            for half in ["left_half", "right_half"] {
+                assert!(
+                    reason.contains(&format!("{half} is blocked from above by keystone")),
+                    "{reason}"
+                );
+            }
+        }
+        e => panic!("wrong error: {e}"),
+    }
+}
+
+#[test]
+fn stability_checks_are_deterministic() {
+    let scene = scene_of(OVERHANG);
+    let a = assembly::plan(&scene).unwrap();
+    let b = assembly::plan(&scene).unwrap();
+    assert_eq!(a.plan, b.plan);
+    assert_eq!(a.stats.checks, b.stats.checks);
+}
