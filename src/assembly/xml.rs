@@ -74,6 +74,7 @@ pub fn from_xml(
     let err = |at: u64, m: String| input_error(file, text, at as usize..at as usize + 1, m);
     let mut path: Vec<String> = Vec::new();
     let mut ops: Vec<(Operation, u64, bool)> = Vec::new(); // operation, position, has effect
+    let mut seen_root = false;
     loop {
         let at = reader.buffer_position();
         let event = reader
@@ -89,7 +90,14 @@ pub fn from_xml(
             Event::Text(t) if !AsRef::<str>::as_ref(t).trim().is_empty() => {
                 return Err(err(at, "unexpected text".into()));
             }
-            Event::Eof => break,
+            Event::Eof if path.is_empty() && seen_root => break,
+            Event::Eof => {
+                let message = match path.last() {
+                    Some(open) => format!("<{open}> is not closed"),
+                    None => "no <plans> element: not an assembly plan".to_string(),
+                };
+                return Err(err(at, message));
+            }
             _ => continue,
         };
         let Some(e) = start else { continue };
@@ -129,6 +137,7 @@ pub fn from_xml(
             }
         };
         match name.as_str() {
+            "plans" => seen_root = true,
             "assemblyOperation" => {
                 let action = match attr("action")?.as_deref() {
                     Some("base") => Action::Base,

@@ -1,0 +1,59 @@
+//! `aerie assemble` through the real binary.
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+fn aerie() -> Command {
+    Command::cargo_bin("aerie").expect("the binary builds")
+}
+
+#[test]
+fn assemble_without_scene_plans_the_embedded_arcas11() {
+    aerie()
+        .args(["assemble", "--check"])
+        .assert()
+        .success()
+        .stdout(predicate::str::starts_with("<plans>\n  <assemblyPlan>\n"))
+        .stderr(predicate::str::contains(
+            "arcas11: 11 parts, 3 levels, widest level 5,",
+        ))
+        .stderr(predicate::str::contains("check: every prefix"));
+}
+
+#[test]
+fn assemble_writes_the_plan_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("plan.xml");
+    let scene = format!("{}/problems/wall32/scene.toml", env!("CARGO_MANIFEST_DIR"));
+    aerie()
+        .args(["assemble", &scene, "-o"])
+        .arg(&out)
+        .assert()
+        .success()
+        .stdout("")
+        .stderr(predicate::str::contains("wall32: 32 parts"));
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(text.matches("<assemblyOperation ").count(), 32);
+}
+
+#[test]
+fn assemble_reports_bad_scenes_with_their_position() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("bad.toml");
+    std::fs::write(
+        &scene,
+        "[[part]]\nname = \"a\"\nshape = { sphere = 1.0 }\nposition = [0.0, 0.0, 0.0]\n",
+    )
+    .unwrap();
+    aerie()
+        .arg("assemble")
+        .arg(&scene)
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("bad.toml:3:"));
+    aerie()
+        .args(["assemble", "/nonexistent/scene.toml"])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("/nonexistent/scene.toml"));
+}
