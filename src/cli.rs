@@ -1,11 +1,12 @@
 //! Command-line interface: clap subcommands and argument handling only; every subcommand calls
-//! one entry point of a library module.
+//! one entry point of a library module. Each area's handlers live in a submodule of `cli/`.
 
-use aerie::syntax;
 use clap::{Parser, Subcommand};
-use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+mod assembly;
+mod read;
 
 /// Aerie: HTN planning (SHOP2/JSHOP2 language) for teams of aerial robots that build structures.
 #[derive(Parser, Debug)]
@@ -28,47 +29,39 @@ enum Command {
     Fmt { file: PathBuf },
     /// Plan a problem with a JSHOP2 domain (exit codes: 0 ok, 1 error, 3 no plan, 4 limit).
     Plan(aerie::htn::cli::PlanArgs),
+    /// Plan the assembly of a structure (assembly by disassembly, physics-checked) and write
+    /// the partially ordered plan as XML.
+    Assemble {
+        /// Scene file (TOML); without it, the embedded `problems/arcas11` scene.
+        scene: Option<PathBuf>,
+        /// Where to write the plan's XML (default: standard output).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// Also replay the plan in the physics engine: every prefix must stand.
+        #[arg(long)]
+        check: bool,
+    },
 }
 
 pub fn main() -> ExitCode {
     match Cli::parse().command {
-        Command::Check { files } => check(&files),
-        Command::Fmt { file } => fmt(&file),
+        Command::Check { files } => read::check(&files),
+        Command::Fmt { file } => read::fmt(&file),
         Command::Plan(args) => aerie::htn::cli::run(&args, |_| {}),
+        Command::Assemble {
+            scene,
+            output,
+            check,
+        } => report(assembly::assemble(scene, output, check)),
     }
 }
 
-fn check(files: &[PathBuf]) -> ExitCode {
-    let color = std::io::stderr().is_terminal();
-    let checked = syntax::files::check_files(files);
-    let (mut errors, mut warnings) = (0, 0);
-    for c in &checked {
-        eprint!("{}", c.render(color));
-        errors += c.errors();
-        warnings += c.warnings();
-    }
-    eprintln!(
-        "checked {} file(s): {errors} error(s), {warnings} warning(s)",
-        checked.len()
-    );
-    if errors > 0 {
-        ExitCode::FAILURE
-    } else {
-        ExitCode::SUCCESS
-    }
-}
-
-fn fmt(file: &PathBuf) -> ExitCode {
-    let color = std::io::stderr().is_terminal();
-    let checked = syntax::files::check_files(std::slice::from_ref(file));
-    let c = &checked[0];
-    match &c.file {
-        Some(tree) => {
-            print!("{}", syntax::print::file(tree));
-            ExitCode::SUCCESS
-        }
-        None => {
-            eprint!("{}", c.render(color));
+/// Print a library error with its diagnostics and turn it into exit code 1.
+fn report(result: miette::Result<()>) -> ExitCode {
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(report) => {
+            eprintln!("{report:?}");
             ExitCode::FAILURE
         }
     }
