@@ -8,9 +8,12 @@
 //! ```
 
 pub mod ast;
+pub mod check;
 mod diagnostic;
+pub mod files;
 pub mod lexer;
 mod parser;
+pub mod print;
 mod source;
 
 pub use diagnostic::{Diagnostic, Diagnostics, Label, Severity, render};
