@@ -3,10 +3,10 @@
 //!
 //! Every stored atom gets a sequence number when it is added; the vector order is always the
 //! sequence order (appends get the largest number, an undone deletion goes back with its own),
-//! so positions can be restored by binary search, and the first two argument positions are
-//! indexed by a hash of their leading constants: a query with a bound first or second argument
-//! visits only the atoms that can match, in vector order, with the same integer-position cursor
-//! semantics as JSHOP2 (which matter for `forall` effects that modify what they iterate).
+//! so positions can be restored by binary search. Every constant argument, and every constant
+//! item of a list argument, is indexed: a query visits only the atoms that hold its most
+//! selective constant (or a variable) there, in vector order, with the same integer-position
+//! cursor semantics as JSHOP2 (which matter for `forall` effects that modify what they iterate).
 
 use super::term::{Sym, Term};
 use std::collections::HashMap;
@@ -47,8 +47,16 @@ impl Hasher for FxHasher {
 
 pub type FxMap<K, V> = HashMap<K, V, BuildHasherDefault<FxHasher>>;
 
-/// Argument positions with an index.
-const INDEXED: usize = 2;
+/// Indexed positions: the first `ARGS` arguments, and the first `ITEMS` items of each list
+/// argument (so that `(goal (on ?x ?y))` with only `?y` bound is indexed too).
+const ARGS: usize = 8;
+const ITEMS: usize = 7;
+
+/// A position in an atom: argument `i` itself (`item == 0`) or item `item - 1` of the list
+/// there.
+fn position_id(arg: usize, item: usize) -> u8 {
+    (arg * (ITEMS + 1) + item) as u8
+}
 
 fn mix(a: u64, b: u64) -> u64 {
     (a.rotate_left(5) ^ b).wrapping_mul(SEED)
@@ -63,20 +71,65 @@ fn atomic_key(t: &Term) -> Option<u64> {
     }
 }
 
-/// The index key of a term: atoms hash themselves; a list hashes its first two items (or its
-/// only item and its tail) when they are atoms. `None`: no key (the term has a variable there).
-pub fn term_key(t: &Term) -> Option<u64> {
-    match t {
-        Term::List(l) => {
-            let first = atomic_key(&l.items[0])?;
-            let second = match l.items.get(1) {
-                Some(x) => atomic_key(x)?,
-                None => mix(4, atomic_key(&l.tail)?),
-            };
-            Some(mix(mix(5, first), second))
+/// What a stored atom contributes to the index at one position.
+enum Feature {
+    /// A constant: it matches queries with an equal constant there.
+    Keyed(u8, u64),
+    /// A variable (or a shorter list with a variable tail): it matches any constant there.
+    Wild(u8),
+}
+
+/// The features of a stored atom. Positions where it holds a list, a call or nothing can only
+/// match a query with a variable there, so they contribute nothing.
+fn features(args: &[Term], mut f: impl FnMut(Feature)) {
+    for (i, t) in args.iter().enumerate().take(ARGS) {
+        match t {
+            Term::Var(_) => (0..=ITEMS).for_each(|j| f(Feature::Wild(position_id(i, j)))),
+            Term::List(l) => {
+                for j in 0..ITEMS {
+                    let pos = position_id(i, j + 1);
+                    match l.items.get(j) {
+                        Some(x) => match atomic_key(x) {
+                            Some(h) => f(Feature::Keyed(pos, h)),
+                            None if matches!(x, Term::Var(_)) => f(Feature::Wild(pos)),
+                            None => {}
+                        },
+                        None if matches!(l.tail, Term::Var(_)) => f(Feature::Wild(pos)),
+                        None => break,
+                    }
+                }
+            }
+            _ => {
+                if let Some(h) = atomic_key(t) {
+                    f(Feature::Keyed(position_id(i, 0), h));
+                }
+            }
         }
-        _ => atomic_key(t),
     }
+}
+
+/// The constant positions of a query, each a possible index key.
+fn query_keys(args: &[Term], mut f: impl FnMut(u8, u64)) {
+    for (i, t) in args.iter().enumerate().take(ARGS) {
+        match t {
+            Term::List(l) => {
+                for (j, x) in l.items.iter().enumerate().take(ITEMS) {
+                    if let Some(h) = atomic_key(x) {
+                        f(position_id(i, j + 1), h);
+                    }
+                }
+            }
+            _ => {
+                if let Some(h) = atomic_key(t) {
+                    f(position_id(i, 0), h);
+                }
+            }
+        }
+    }
+}
+
+fn slot(pos: u8, h: u64) -> u64 {
+    mix(h, pos as u64)
 }
 
 #[derive(Clone, Debug)]
@@ -88,9 +141,11 @@ struct Entry {
 #[derive(Clone, Debug, Default)]
 struct Table {
     entries: Vec<Entry>,
-    index: [FxMap<u64, Vec<u64>>; INDEXED],
-    /// Per position, the atoms with no key there (they match any query).
-    wild: [Vec<u64>; INDEXED],
+    /// (position, constant) hashed together: the sequence numbers of the atoms holding that
+    /// constant there, ascending (a hash collision only adds candidates, which fail to match).
+    index: FxMap<u64, Vec<u64>>,
+    /// Per position, the atoms that match any constant there (usually none).
+    wild: Vec<(u8, Vec<u64>)>,
 }
 
 fn insert_sorted(v: &mut Vec<u64>, seq: u64) {
@@ -108,35 +163,52 @@ impl Table {
     fn position(&self, seq: u64) -> Option<usize> {
         self.entries.binary_search_by_key(&seq, |e| e.seq).ok()
     }
-    fn index_lists(&mut self, args: &[Term], k: usize) -> Option<&mut Vec<u64>> {
-        let t = args.get(k)?;
-        Some(match term_key(t) {
-            Some(h) => self.index[k].entry(h).or_default(),
-            None => &mut self.wild[k],
-        })
+    fn wild_of(&self, pos: u8) -> &[u64] {
+        self.wild
+            .iter()
+            .find(|w| w.0 == pos)
+            .map_or(&[], |w| w.1.as_slice())
+    }
+    fn wild_mut(&mut self, pos: u8) -> &mut Vec<u64> {
+        let i = match self.wild.iter().position(|w| w.0 == pos) {
+            Some(i) => i,
+            None => {
+                self.wild.push((pos, Vec::new()));
+                self.wild.len() - 1
+            }
+        };
+        &mut self.wild[i].1
     }
     fn insert(&mut self, seq: u64, args: Rc<[Term]>) {
-        for k in 0..INDEXED {
-            if let Some(list) = self.index_lists(&args, k) {
-                insert_sorted(list, seq);
+        features(&args, |f| match f {
+            Feature::Keyed(pos, h) => {
+                insert_sorted(self.index.entry(slot(pos, h)).or_default(), seq)
             }
-        }
+            Feature::Wild(pos) => insert_sorted(self.wild_mut(pos), seq),
+        });
         let p = self.entries.partition_point(|e| e.seq < seq);
         self.entries.insert(p, Entry { seq, args });
     }
     fn remove_at(&mut self, p: usize) -> Entry {
         let e = self.entries.remove(p);
-        for k in 0..INDEXED {
-            if let Some(list) = self.index_lists(&e.args, k) {
-                remove_sorted(list, e.seq);
+        features(&e.args, |f| match f {
+            Feature::Keyed(pos, h) => {
+                let k = slot(pos, h);
+                if let Some(v) = self.index.get_mut(&k) {
+                    remove_sorted(v, e.seq);
+                    if v.is_empty() {
+                        self.index.remove(&k);
+                    }
+                }
             }
-        }
+            Feature::Wild(pos) => remove_sorted(self.wild_mut(pos), e.seq),
+        });
         e
     }
 }
 
-/// A key into the indexes chosen for one query: (position, hash).
-pub type QueryKey = Option<(usize, u64)>;
+/// A key into the indexes chosen for one query: (position, hashed slot).
+pub type QueryKey = Option<(u8, u64)>;
 
 #[derive(Clone, Debug)]
 enum Change {
@@ -292,20 +364,19 @@ impl State {
         self.log.clear();
     }
 
-    /// Chooses the index for a query `(pred args...)` (instantiated): the indexed position with
-    /// a key and the fewest candidates; `None` to scan.
+    /// Chooses the index for a query `(pred args...)` (instantiated): the constant position
+    /// with the fewest candidates; `None` to scan.
     pub fn query_key(&self, pred: Sym, args: &[Term]) -> QueryKey {
         let table = self.tables.get(pred.0 as usize)?;
-        let mut best: Option<(usize, u64, usize)> = None;
-        for (k, t) in args.iter().enumerate().take(INDEXED) {
-            if let Some(h) = term_key(t) {
-                let n = table.index[k].get(&h).map_or(0, Vec::len) + table.wild[k].len();
-                if best.is_none_or(|b| n < b.2) {
-                    best = Some((k, h, n));
-                }
+        let mut best: Option<(u8, u64, usize)> = None;
+        query_keys(args, |pos, h| {
+            let k = slot(pos, h);
+            let n = table.index.get(&k).map_or(0, Vec::len) + table.wild_of(pos).len();
+            if best.is_none_or(|b| n < b.2) {
+                best = Some((pos, k, n));
             }
-        }
-        best.map(|(k, h, _)| (k, h))
+        });
+        best.map(|(pos, k, _)| (pos, k))
     }
 
     /// The next stored atom of `pred` at position `>= *pos` that can match `key`, advancing
@@ -313,14 +384,14 @@ impl State {
     pub fn next_candidate(&self, pred: Sym, pos: &mut usize, key: QueryKey) -> Option<&[Term]> {
         let table = self.tables.get(pred.0 as usize)?;
         let entry = table.entries.get(*pos)?;
-        let Some((k, h)) = key else {
+        let Some((at, k)) = key else {
             *pos += 1;
             return Some(&entry.args);
         };
         let from = entry.seq;
-        let first = |v: &Vec<u64>| v.get(v.partition_point(|&s| s < from)).copied();
-        let keyed = table.index[k].get(&h).and_then(first);
-        let wild = first(&table.wild[k]);
+        let first = |v: &[u64]| v.get(v.partition_point(|&s| s < from)).copied();
+        let keyed = table.index.get(&k).and_then(|v| first(v));
+        let wild = first(table.wild_of(at));
         let seq = match (keyed, wild) {
             (Some(a), Some(b)) => a.min(b),
             (a, b) => a.or(b)?,
@@ -397,6 +468,35 @@ mod tests {
         }
         let want: Vec<Term> = [10, 30, 50].iter().map(|&y| Term::Sym(Sym(y))).collect();
         assert_eq!(seen, want);
+    }
+
+    #[test]
+    fn list_items_are_indexed_and_variables_stay_candidates() {
+        let (goal, on) = (Sym(0), Sym(1));
+        let l = |items: Vec<Term>, tail: Term| Term::list(items, tail);
+        let c = |x: u32| Term::Sym(Sym(x));
+        let mut s = State::new();
+        for (x, y) in [(10, 20), (11, 21), (12, 20)] {
+            s.add(goal, vec![l(vec![c(1), c(x), c(y)], Term::Nil)].into());
+        }
+        // Matches any `(on ?z 20)`: a variable item, a shorter list with a variable tail, a
+        // variable argument. A shorter proper list cannot match.
+        s.add(
+            goal,
+            vec![l(vec![c(1), c(13), Term::Var(0)], Term::Nil)].into(),
+        );
+        s.add(goal, vec![l(vec![c(1)], Term::Var(1))].into());
+        s.add(goal, vec![Term::Var(2)].into());
+        s.add(goal, vec![l(vec![c(1)], Term::Nil)].into());
+        let query = [l(vec![c(on.0), Term::Var(0), c(20)], Term::Nil)];
+        let key = s.query_key(goal, &query);
+        assert!(key.is_some());
+        let mut pos = 0;
+        let mut seen = 0;
+        while s.next_candidate(goal, &mut pos, key).is_some() {
+            seen += 1;
+        }
+        assert_eq!((seen, pos), (5, 6));
     }
 
     #[test]
