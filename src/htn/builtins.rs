@@ -113,7 +113,7 @@ fn eval_builtin(c: &CallTerm, b: Builtin, args: &[Term]) -> Result<Term, PlanErr
             };
             match list {
                 Term::Nil => Ok(Term::Nil),
-                Term::List(l) => Ok(truth(l.items.iter().any(|t| t == x))),
+                Term::List(l) => Ok(truth(l.items().iter().any(|t| t == x))),
                 other => Err(PlanError::new(
                     "aerie::htn::not_a_list",
                     "`member` expects a list as its second argument, but got `{}`",

@@ -57,7 +57,7 @@ fn effects<'d>(
         Effects::Var { var, span } => {
             let atoms = match b.get(*var) {
                 Some(Term::Nil) => Vec::new(),
-                Some(Term::List(l)) => l.items.to_vec(),
+                Some(Term::List(l)) => l.items().to_vec(),
                 other => {
                     return Err(atom_of_value(other, *span).err().unwrap_or_else(|| {
                         PlanError::new(

@@ -131,7 +131,7 @@ pub fn term_json(t: &Term, names: Names<'_>) -> serde_json::Value {
         Term::Num(n) => json!(n),
         Term::Nil => json!([]),
         Term::List(l) => {
-            let items: Vec<Value> = l.items.iter().map(|x| term_json(x, names)).collect();
+            let items: Vec<Value> = l.items().iter().map(|x| term_json(x, names)).collect();
             match &l.tail {
                 Term::Nil => Value::Array(items),
                 tail => json!({"list": items, "tail": term_json(tail, names)}),

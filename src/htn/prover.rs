@@ -13,6 +13,7 @@ use super::error::PlanError;
 use super::state::{QueryKey, State};
 use super::term::{Span, Sym, Term};
 use super::unify::{Bindings, instantiate, instantiate_all, matches_all};
+use smallvec::SmallVec;
 use std::cell::Cell;
 use std::cmp::Ordering;
 use std::rc::Rc;
@@ -45,8 +46,8 @@ impl<'d> Ctx<'d> {
 /// Turns a value such as `(on a b)` into an atom (variable atoms and variable effect lists).
 pub fn atom_of_value(t: Option<&Term>, span: Span) -> Result<(Sym, Vec<Term>), PlanError> {
     match t {
-        Some(Term::List(l)) if matches!(l.tail, Term::Nil) => match &l.items[0] {
-            Term::Sym(p) => Ok((*p, l.items[1..].to_vec())),
+        Some(Term::List(l)) if matches!(l.tail, Term::Nil) => match &l.items()[0] {
+            Term::Sym(p) => Ok((*p, l.items()[1..].to_vec())),
             _ => Err(not_an_atom(t, span)),
         },
         None | Some(Term::Var(_)) => Err(PlanError::new(
@@ -91,12 +92,15 @@ pub enum It<'d> {
         done: bool,
         mark: usize,
     },
-    Atom(Box<AtomIt<'d>>),
+    Atom(AtomIt<'d>),
 }
+
+/// The instantiated arguments of a query (inline up to four).
+pub type Args = SmallVec<[Term; 4]>;
 
 pub struct AtomIt<'d> {
     pred: Sym,
-    pattern: Vec<Term>,
+    pattern: Args,
     key: QueryKey,
     pos: usize,
     mark: usize,
@@ -140,10 +144,19 @@ pub fn make<'d>(
         },
         Expr::Atom(a) => {
             let (pred, pattern) = match a {
-                AtomPat::Pred { pred, args } => (*pred, instantiate_all(args, b, cx.fns)?),
-                AtomPat::Var { var, span } => atom_of_value(b.get(*var), *span)?,
+                AtomPat::Pred { pred, args } => {
+                    let mut v = Args::with_capacity(args.len());
+                    for t in args.iter() {
+                        v.push(instantiate(t, b, cx.fns)?);
+                    }
+                    (*pred, v)
+                }
+                AtomPat::Var { var, span } => {
+                    let (p, args) = atom_of_value(b.get(*var), *span)?;
+                    (p, args.into())
+                }
             };
-            It::Atom(Box::new(AtomIt {
+            It::Atom(AtomIt {
                 key: state.query_key(pred, &pattern),
                 pred,
                 pattern,
@@ -153,7 +166,7 @@ pub fn make<'d>(
                 axioms: cx.dom.axioms_for(pred),
                 ai: 0,
                 cur: None,
-            }))
+            })
         }
     })
 }

@@ -47,8 +47,9 @@ impl Hasher for FxHasher {
 
 pub type FxMap<K, V> = HashMap<K, V, BuildHasherDefault<FxHasher>>;
 
-/// Argument positions with an index.
-const INDEXED: usize = 2;
+/// Index slots: the first argument, the second argument, and the first and third items of a
+/// list in the first argument (`(goal (on ?y b5))`).
+const INDEXED: usize = 3;
 
 fn mix(a: u64, b: u64) -> u64 {
     (a.rotate_left(5) ^ b).wrapping_mul(SEED)
@@ -68,14 +69,38 @@ fn atomic_key(t: &Term) -> Option<u64> {
 pub fn term_key(t: &Term) -> Option<u64> {
     match t {
         Term::List(l) => {
-            let first = atomic_key(&l.items[0])?;
-            let second = match l.items.get(1) {
+            let first = atomic_key(&l.items()[0])?;
+            let second = match l.items().get(1) {
                 Some(x) => atomic_key(x)?,
                 None => mix(4, atomic_key(&l.tail)?),
             };
             Some(mix(mix(5, first), second))
         }
         _ => atomic_key(t),
+    }
+}
+
+/// Where an atom (or a query) stands in one index slot.
+enum Slot {
+    Key(u64),
+    /// Could match any key (a variable there): visited by every query on the slot.
+    Wild,
+    /// Can match no query that has a key in this slot.
+    Never,
+}
+
+fn slot(args: &[Term], k: usize) -> Slot {
+    let key = |h: Option<u64>| h.map_or(Slot::Wild, Slot::Key);
+    if k < 2 {
+        return args.get(k).map_or(Slot::Never, |t| key(term_key(t)));
+    }
+    match args.first() {
+        Some(Term::List(l)) if l.items().len() >= 3 => key(atomic_key(&l.items()[0])
+            .zip(atomic_key(&l.items()[2]))
+            .map(|(a, b)| mix(mix(6, a), b))),
+        Some(Term::List(l)) if !matches!(l.tail, Term::Var(_) | Term::Call(_)) => Slot::Never,
+        None | Some(Term::Sym(_) | Term::Num(_) | Term::Nil) => Slot::Never,
+        Some(_) => Slot::Wild,
     }
 }
 
@@ -109,11 +134,11 @@ impl Table {
         self.entries.binary_search_by_key(&seq, |e| e.seq).ok()
     }
     fn index_lists(&mut self, args: &[Term], k: usize) -> Option<&mut Vec<u64>> {
-        let t = args.get(k)?;
-        Some(match term_key(t) {
-            Some(h) => self.index[k].entry(h).or_default(),
-            None => &mut self.wild[k],
-        })
+        match slot(args, k) {
+            Slot::Key(h) => Some(self.index[k].entry(h).or_default()),
+            Slot::Wild => Some(&mut self.wild[k]),
+            Slot::Never => None,
+        }
     }
     fn insert(&mut self, seq: u64, args: Rc<[Term]>) {
         for k in 0..INDEXED {
@@ -296,9 +321,12 @@ impl State {
     /// a key and the fewest candidates; `None` to scan.
     pub fn query_key(&self, pred: Sym, args: &[Term]) -> QueryKey {
         let table = self.tables.get(pred.0 as usize)?;
+        if table.entries.len() <= 8 {
+            return None; // scanning a few atoms is cheaper than hashing
+        }
         let mut best: Option<(usize, u64, usize)> = None;
-        for (k, t) in args.iter().enumerate().take(INDEXED) {
-            if let Some(h) = term_key(t) {
+        for k in 0..INDEXED {
+            if let Slot::Key(h) = slot(args, k) {
                 let n = table.index[k].get(&h).map_or(0, Vec::len) + table.wild[k].len();
                 if best.is_none_or(|b| n < b.2) {
                     best = Some((k, h, n));
@@ -385,8 +413,8 @@ mod tests {
     fn indexed_cursor_skips_non_matching_atoms_in_order() {
         let p = Sym(0);
         let mut s = State::new();
-        for (x, y) in [(1, 10), (2, 20), (1, 30), (3, 40), (1, 50)] {
-            s.add(p, vec![Term::Sym(Sym(x)), Term::Sym(Sym(y))].into());
+        for y in 0..30 {
+            s.add(p, vec![Term::Sym(Sym(1 + y % 3)), Term::Sym(Sym(100 + y))].into());
         }
         let key = s.query_key(p, &[Term::Sym(Sym(1)), Term::Var(0)]);
         assert!(key.is_some());
@@ -395,7 +423,10 @@ mod tests {
         while let Some(args) = s.next_candidate(p, &mut pos, key) {
             seen.push(args[1].clone());
         }
-        let want: Vec<Term> = [10, 30, 50].iter().map(|&y| Term::Sym(Sym(y))).collect();
+        let want: Vec<Term> = (0..30)
+            .filter(|y| y % 3 == 0)
+            .map(|y| Term::Sym(Sym(100 + y)))
+            .collect();
         assert_eq!(seen, want);
     }
 

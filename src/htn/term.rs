@@ -66,11 +66,30 @@ pub enum Term {
     Call(Rc<CallTerm>),
 }
 
+/// A list: `items` (a suffix of a shared array, so that matching `(?x . ?rest)` shares the
+/// rest instead of copying it) and a tail.
 #[derive(Debug)]
 pub struct List {
-    pub items: Box<[Term]>,
+    all: Rc<[Term]>,
+    start: usize,
     /// `Nil` for a proper list, else an atom, a variable or a call (never a list).
     pub tail: Term,
+}
+
+impl List {
+    pub fn items(&self) -> &[Term] {
+        &self.all[self.start..]
+    }
+
+    /// The list without its first `n` items (`n` < the number of items), sharing storage.
+    pub fn skip(&self, n: usize) -> Term {
+        debug_assert!(n < self.items().len());
+        Term::List(Rc::new(List {
+            all: self.all.clone(),
+            start: self.start + n,
+            tail: self.tail.clone(),
+        }))
+    }
 }
 
 #[derive(Debug)]
@@ -86,7 +105,7 @@ impl Term {
     pub fn list(mut items: Vec<Term>, tail: Term) -> Term {
         let tail = match tail {
             Term::List(l) => {
-                items.extend(l.items.iter().cloned());
+                items.extend(l.items().iter().cloned());
                 l.tail.clone()
             }
             t => t,
@@ -95,7 +114,8 @@ impl Term {
             return tail;
         }
         Term::List(Rc::new(List {
-            items: items.into_boxed_slice(),
+            all: items.into(),
+            start: 0,
             tail,
         }))
     }
@@ -105,7 +125,7 @@ impl Term {
         match self {
             Term::Sym(_) | Term::Num(_) | Term::Nil => true,
             Term::Var(_) | Term::Call(_) => false,
-            Term::List(l) => l.items.iter().all(Term::is_ground) && l.tail.is_ground(),
+            Term::List(l) => l.items().iter().all(Term::is_ground) && l.tail.is_ground(),
         }
     }
 
@@ -131,8 +151,8 @@ impl PartialEq for Term {
             (Term::Num(a), Term::Num(b)) => a == b,
             (Term::Nil, Term::Nil) => true,
             (Term::List(a), Term::List(b)) => {
-                a.items.len() == b.items.len()
-                    && a.items.iter().zip(b.items.iter()).all(|(x, y)| x == y)
+                a.items().len() == b.items().len()
+                    && a.items().iter().zip(b.items().iter()).all(|(x, y)| x == y)
                     && a.tail == b.tail
             }
             _ => false,
@@ -160,8 +180,8 @@ impl Hash for Term {
             Term::Var(_) => 3u8.hash(h),
             Term::List(l) => {
                 4u8.hash(h);
-                l.items.len().hash(h);
-                for t in l.items.iter() {
+                l.items().len().hash(h);
+                for t in l.items().iter() {
                     t.hash(h);
                 }
                 l.tail.hash(h)
@@ -217,7 +237,7 @@ impl fmt::Display for Show<'_> {
             Term::Var(v) => write!(f, "VAR{v}"),
             Term::List(l) => {
                 f.write_str("(")?;
-                for (i, t) in l.items.iter().enumerate() {
+                for (i, t) in l.items().iter().enumerate() {
                     if i > 0 {
                         f.write_str(" ")?;
                     }

@@ -101,8 +101,8 @@ pub fn matches(
 }
 
 fn match_lists(p: &List, t: &List, b: &mut Bindings, f: &Functions) -> Result<bool, PlanError> {
-    for (i, pi) in p.items.iter().enumerate() {
-        match t.items.get(i) {
+    for (i, pi) in p.items().iter().enumerate() {
+        match t.items().get(i) {
             Some(ti) => {
                 if !matches(pi, ti, b, f)? {
                     return Ok(false);
@@ -112,11 +112,11 @@ fn match_lists(p: &List, t: &List, b: &mut Bindings, f: &Functions) -> Result<bo
             None => return Ok(matches!(t.tail, Term::Var(_))),
         }
     }
-    let n = p.items.len();
-    let rest = if n == t.items.len() {
+    let n = p.items().len();
+    let rest = if n == t.items().len() {
         t.tail.clone()
     } else {
-        Term::list(t.items[n..].to_vec(), t.tail.clone())
+        t.skip(n)
     };
     matches(&p.tail, &rest, b, f)
 }
@@ -135,7 +135,7 @@ pub fn instantiate(t: &Term, b: &Bindings, f: &Functions) -> Result<Term, PlanEr
                 return Ok(t.clone());
             }
             let items = l
-                .items
+                .items()
                 .iter()
                 .map(|x| instantiate(x, b, f))
                 .collect::<Result<Vec<_>, _>>()?;
@@ -164,7 +164,7 @@ fn needs_instantiation(t: &Term) -> bool {
     match t {
         Term::Var(_) | Term::Call(_) => true,
         Term::Sym(_) | Term::Num(_) | Term::Nil => false,
-        Term::List(l) => l.items.iter().any(needs_instantiation) || needs_instantiation(&l.tail),
+        Term::List(l) => l.items().iter().any(needs_instantiation) || needs_instantiation(&l.tail),
     }
 }
 
