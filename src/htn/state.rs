@@ -88,7 +88,7 @@ fn features(args: &[Term], mut f: impl FnMut(Feature)) {
             Term::List(l) => {
                 for j in 0..ITEMS {
                     let pos = position_id(i, j + 1);
-                    match l.items.get(j) {
+                    match l.items().get(j) {
                         Some(x) => match atomic_key(x) {
                             Some(h) => f(Feature::Keyed(pos, h)),
                             None if matches!(x, Term::Var(_)) => f(Feature::Wild(pos)),
@@ -113,7 +113,7 @@ fn query_keys(args: &[Term], mut f: impl FnMut(u8, u64)) {
     for (i, t) in args.iter().enumerate().take(ARGS) {
         match t {
             Term::List(l) => {
-                for (j, x) in l.items.iter().enumerate().take(ITEMS) {
+                for (j, x) in l.items().iter().enumerate().take(ITEMS) {
                     if let Some(h) = atomic_key(x) {
                         f(position_id(i, j + 1), h);
                     }
@@ -368,6 +368,9 @@ impl State {
     /// with the fewest candidates; `None` to scan.
     pub fn query_key(&self, pred: Sym, args: &[Term]) -> QueryKey {
         let table = self.tables.get(pred.0 as usize)?;
+        if table.entries.len() <= 8 {
+            return None; // scanning a few atoms is cheaper than hashing
+        }
         let mut best: Option<(u8, u64, usize)> = None;
         query_keys(args, |pos, h| {
             let k = slot(pos, h);
@@ -456,8 +459,11 @@ mod tests {
     fn indexed_cursor_skips_non_matching_atoms_in_order() {
         let p = Sym(0);
         let mut s = State::new();
-        for (x, y) in [(1, 10), (2, 20), (1, 30), (3, 40), (1, 50)] {
-            s.add(p, vec![Term::Sym(Sym(x)), Term::Sym(Sym(y))].into());
+        for y in 0..30 {
+            s.add(
+                p,
+                vec![Term::Sym(Sym(1 + y % 3)), Term::Sym(Sym(100 + y))].into(),
+            );
         }
         let key = s.query_key(p, &[Term::Sym(Sym(1)), Term::Var(0)]);
         assert!(key.is_some());
@@ -466,7 +472,10 @@ mod tests {
         while let Some(args) = s.next_candidate(p, &mut pos, key) {
             seen.push(args[1].clone());
         }
-        let want: Vec<Term> = [10, 30, 50].iter().map(|&y| Term::Sym(Sym(y))).collect();
+        let want: Vec<Term> = (0..30)
+            .filter(|y| y % 3 == 0)
+            .map(|y| Term::Sym(Sym(100 + y)))
+            .collect();
         assert_eq!(seen, want);
     }
 
@@ -476,7 +485,7 @@ mod tests {
         let l = |items: Vec<Term>, tail: Term| Term::list(items, tail);
         let c = |x: u32| Term::Sym(Sym(x));
         let mut s = State::new();
-        for (x, y) in [(10, 20), (11, 21), (12, 20)] {
+        for (x, y) in [(10, 20), (11, 21), (12, 20), (14, 22), (15, 23), (16, 24)] {
             s.add(goal, vec![l(vec![c(1), c(x), c(y)], Term::Nil)].into());
         }
         // Matches any `(on ?z 20)`: a variable item, a shorter list with a variable tail, a
@@ -496,7 +505,7 @@ mod tests {
         while s.next_candidate(goal, &mut pos, key).is_some() {
             seen += 1;
         }
-        assert_eq!((seen, pos), (5, 6));
+        assert_eq!((seen, pos), (5, 9));
     }
 
     #[test]
