@@ -14,7 +14,7 @@
 //! `"VAR<n>"` for an unbound variable.
 
 use super::plan::plan_json;
-use super::{Domain, Limit, PlanCount, Planner, Problem, Solution};
+use super::{Domain, ForallMode, Limit, PlanCount, Planner, Problem, Solution};
 use crate::syntax::{Diagnostics, Source, render};
 use clap::{Parser, Subcommand, ValueEnum};
 use std::io::Write;
@@ -87,6 +87,10 @@ pub struct PlanArgs {
     /// Print each plan's decomposition tree (text and JSON formats).
     #[arg(long)]
     pub tree: bool,
+    /// `forall` effects: `live` iterates while changing the state, as JSHOP2 (exact plans);
+    /// `snapshot` collects every binding first, as the SHOP2 manual says.
+    #[arg(long, value_enum, default_value = "live")]
+    pub forall: ForallMode,
 }
 
 #[derive(Parser, Debug)]
@@ -156,7 +160,8 @@ fn run_here(args: &PlanArgs, setup: fn(&mut Planner<'_>)) -> u8 {
     planner
         .plans(args.plans)
         .optimal(args.optimal)
-        .tree(args.tree);
+        .tree(args.tree)
+        .forall(args.forall);
     if let Some(t) = args.time_limit {
         planner.time_limit(t);
     }

@@ -45,7 +45,7 @@ pub mod unify;
 pub use domain::{Domain, Problem};
 pub use error::PlanError;
 pub use plan::{Plan, Step};
-pub use search::{Limit, Options, PlanCount, Stats};
+pub use search::{ForallMode, Limit, Options, PlanCount, Stats};
 pub use term::{Names, Sym, Term};
 
 use crate::syntax::{self, Diagnostic, Diagnostics, Source};
@@ -223,6 +223,32 @@ impl<'d> Planner<'d> {
     }
     pub fn max_depth(&mut self, n: usize) -> &mut Self {
         self.options.max_depth = Some(n);
+        self
+    }
+    /// The semantics of `forall` effects: [`ForallMode::Live`] (the default) reproduces
+    /// JSHOP2's plans exactly; [`ForallMode::Snapshot`] is the SHOP2 manual's, which a domain
+    /// needs when a `forall` effect deletes the atoms it iterates (`aerie check` warns there).
+    ///
+    /// ```
+    /// use aerie::htn::{Domain, ForallMode, Planner, Problem};
+    /// use aerie::syntax::Source;
+    ///
+    /// let domain = Domain::parse(&Source::new("d", "(defdomain d (
+    ///   (:operator (!clear) () ((forall (?x) (f ?x) ((f ?x)))) ())
+    ///   (:operator (!left ?x) ((f ?x)) () ())))")).unwrap();
+    /// let problem = Problem::parse(
+    ///     &Source::new("p", "(defproblem p d ((f 1) (f 2) (f 3)) ((!clear) (!left ?x)))"),
+    ///     &domain,
+    /// ).unwrap();
+    /// // Live: the iteration skips every other atom, so (f 2) is left.
+    /// let live = Planner::new(&domain).solve(&problem).unwrap();
+    /// assert_eq!(live.plans.len(), 1);
+    /// // Snapshot: all three are deleted, and `!left` finds nothing.
+    /// let snap = Planner::new(&domain).forall(ForallMode::Snapshot).solve(&problem).unwrap();
+    /// assert!(snap.plans.is_empty());
+    /// ```
+    pub fn forall(&mut self, mode: ForallMode) -> &mut Self {
+        self.options.forall = mode;
         self
     }
     /// Keep the decomposition tree of every plan ([`Plan::tree_text`]).

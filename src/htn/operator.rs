@@ -1,10 +1,11 @@
 //! Applying an operator instance (SPEC §10.2): the delete list in order (a protected atom makes
 //! the operator inapplicable), then the add list; `forall` effects iterate the live state while
-//! they change it, as JSHOP2 does.
+//! they change it, as JSHOP2 does, or collect their satisfiers first ([`ForallMode`]).
 
 use super::domain::{AtomPat, Effect, Effects, Operator};
 use super::error::PlanError;
 use super::prover::{Ctx, atom_of_value, make};
+use super::search::ForallMode;
 use super::state::State;
 use super::term::{Sym, Term};
 use super::unify::{Bindings, instantiate, instantiate_all};
@@ -52,6 +53,7 @@ fn effects<'d>(
     b: &mut Bindings,
     cx: &Ctx<'d>,
     state: &mut State,
+    mode: ForallMode,
 ) -> Result<bool, PlanError> {
     let items = match list {
         Effects::Var { var, span } => {
@@ -93,13 +95,21 @@ fn effects<'d>(
             Effect::Forall { condition, atoms } => {
                 let mark = b.mark();
                 let mut it = make(condition, cx, state, b)?;
+                let mut collected = Vec::new();
                 while it.next(cx, state, b)? {
                     for a in atoms.iter() {
                         let (p, args) = resolve(a, b, cx)?;
-                        if !one(phase, p, args, false, state) {
+                        if mode == ForallMode::Snapshot {
+                            collected.push((p, args));
+                        } else if !one(phase, p, args, false, state) {
                             b.undo(mark);
                             return Ok(false);
                         }
+                    }
+                }
+                for (p, args) in collected {
+                    if !one(phase, p, args, false, state) {
+                        return Ok(false);
                     }
                 }
             }
@@ -115,9 +125,10 @@ pub fn apply<'d>(
     b: &mut Bindings,
     cx: &Ctx<'d>,
     state: &mut State,
+    mode: ForallMode,
 ) -> Result<bool, PlanError> {
-    Ok(effects(Phase::Delete, &op.del, b, cx, state)?
-        && effects(Phase::Add, &op.add, b, cx, state)?)
+    Ok(effects(Phase::Delete, &op.del, b, cx, state, mode)?
+        && effects(Phase::Add, &op.add, b, cx, state, mode)?)
 }
 
 /// The cost of the instance: the cost term must evaluate to a number.

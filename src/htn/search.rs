@@ -35,6 +35,21 @@ pub struct Options {
     pub max_depth: Option<usize>,
     /// Keep the decomposition trees of the plans.
     pub tree: bool,
+    /// How `forall` effects iterate (default: live, as JSHOP2).
+    pub forall: ForallMode,
+}
+
+/// The semantics of a `forall` effect, `(forall V L (atoms...))` in a delete or add list.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum ForallMode {
+    /// JSHOP2's: the satisfiers of `L` are enumerated while the atoms are deleted or added,
+    /// so deleting atoms of the predicate being iterated removes only every other one, and
+    /// added atoms are iterated too (SPEC §10.2). Reproduces JSHOP2's plans exactly.
+    #[default]
+    Live,
+    /// The SHOP2 manual's (§5.2.1): every satisfier of `L` is collected first, then the
+    /// atoms of each are deleted or added, in the same order.
+    Snapshot,
 }
 
 impl Default for Options {
@@ -46,6 +61,7 @@ impl Default for Options {
             max_nodes: None,
             max_depth: None,
             tree: false,
+            forall: ForallMode::Live,
         }
     }
 }
@@ -200,7 +216,7 @@ impl<'d> Search<'_, 'd> {
                         continue;
                     }
                     let mark = self.state.mark();
-                    if !apply(t.op, &mut t.b, cx, self.state)? {
+                    if !apply(t.op, &mut t.b, cx, self.state, self.opts.forall)? {
                         self.state.undo(mark);
                         continue;
                     }
