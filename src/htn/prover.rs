@@ -10,7 +10,7 @@
 use super::builtins::Functions;
 use super::domain::{AtomPat, Axiom, Domain, Expr, Order, Precondition};
 use super::error::PlanError;
-use super::state::{QueryKey, State};
+use super::state::{Cursor, QueryKey, State};
 use super::term::{Span, Sym, Term};
 use super::unify::{Bindings, instantiate, instantiate_all, matches_all};
 use smallvec::SmallVec;
@@ -102,7 +102,7 @@ pub struct AtomIt<'d> {
     pred: Sym,
     pattern: Args,
     key: QueryKey,
-    pos: usize,
+    pos: Cursor,
     mark: usize,
     stored: bool,
     axioms: &'d [usize],
@@ -160,7 +160,7 @@ pub fn make<'d>(
                 key: state.query_key(pred, &pattern),
                 pred,
                 pattern,
-                pos: 0,
+                pos: Cursor::default(),
                 mark: b.mark(),
                 stored: true,
                 axioms: cx.dom.axioms_for(pred),

@@ -99,12 +99,14 @@ enum Alt<'d> {
     /// Move on to the candidate `ci`.
     Next,
     Op {
+        cand: Candidate,
         after: Net,
         ops: &'d [usize],
         oi: usize,
         cur: Option<OpTry<'d>>,
     },
     Method {
+        cand: Candidate,
         ms: &'d [usize],
         mi: usize,
         cur: Option<MethodTry<'d>>,
@@ -113,7 +115,12 @@ enum Alt<'d> {
 
 struct Frame<'d> {
     net: Net,
+    /// The candidates (JSHOP2's `getFirst`), freed while a child is explored and recomputed
+    /// from `net` and `origin` on backtracking, so that a wide network costs no memory per frame.
     cands: Vec<Candidate>,
+    /// For a frame made by a reduction: the reduction's subtasks and their path, where the
+    /// candidates come from.
+    origin: Option<(Net, Box<[u32]>)>,
     ci: usize,
     alt: Alt<'d>,
     /// The tree events of this frame's current alternative.
@@ -130,9 +137,28 @@ struct Search<'a, 'd> {
     best: Option<f64>,
 }
 
+/// A child of a frame: its network, its candidates (empty: a plan is complete), and its origin.
+struct Child {
+    net: Net,
+    cands: Vec<Candidate>,
+    origin: Option<(Net, Box<[u32]>)>,
+}
+
+impl Frame<'_> {
+    fn candidates(&self) -> Vec<Candidate> {
+        if let Some((items, path)) = &self.origin {
+            let c = items.first(path);
+            if !c.is_empty() {
+                return c;
+            }
+        }
+        self.net.first(&[])
+    }
+}
+
 impl<'d> Search<'_, 'd> {
     /// The next child of `f`: its network and candidates (empty: a plan is complete).
-    fn advance(&mut self, f: &mut Frame<'d>) -> Result<Option<(Net, Vec<Candidate>)>, PlanError> {
+    fn advance(&mut self, f: &mut Frame<'d>) -> Result<Option<Child>, PlanError> {
         let cx = self.cx;
         let dom = cx.dom;
         if self.opts.tree {
@@ -141,25 +167,31 @@ impl<'d> Search<'_, 'd> {
         loop {
             match &mut f.alt {
                 Alt::Next => {
-                    let Some(cand) = f.cands.get(f.ci) else {
+                    if f.cands.is_empty() {
+                        f.cands = f.candidates();
+                    }
+                    let Some(cand) = f.cands.get(f.ci).cloned() else {
                         return Ok(None);
                     };
                     f.alt = if cand.task.primitive {
                         Alt::Op {
                             after: f.net.replace(&cand.path, Vec::new()),
                             ops: dom.operators_for(cand.task.name),
+                            cand,
                             oi: 0,
                             cur: None,
                         }
                     } else {
                         Alt::Method {
                             ms: dom.methods_for(cand.task.name),
+                            cand,
                             mi: 0,
                             cur: None,
                         }
                     };
                 }
                 Alt::Op {
+                    cand,
                     after,
                     ops,
                     oi,
@@ -172,7 +204,7 @@ impl<'d> Search<'_, 'd> {
                         self.cost -= c;
                         self.state.undo(mark);
                     }
-                    let task = &f.cands[f.ci].task;
+                    let task = &cand.task;
                     if cur.is_none() {
                         let Some(&i) = ops.get(*oi) else {
                             f.alt = Alt::Next;
@@ -222,10 +254,14 @@ impl<'d> Search<'_, 'd> {
                             step: self.steps.len() - 1,
                         });
                     }
-                    return Ok(Some((after.clone(), after.first(&[]))));
+                    f.cands = Vec::new();
+                    return Ok(Some(Child {
+                        net: after.clone(),
+                        cands: after.first(&[]),
+                        origin: None,
+                    }));
                 }
-                Alt::Method { ms, mi, cur } => {
-                    let cand = &f.cands[f.ci];
+                Alt::Method { cand, ms, mi, cur } => {
                     if cur.is_none() {
                         let Some(&i) = ms.get(*mi) else {
                             f.alt = Alt::Next;
@@ -273,11 +309,17 @@ impl<'d> Search<'_, 'd> {
                             subtasks: items.clone(),
                         });
                     }
-                    let mut cands = Net::prepend(items, Net::default()).first(&cand.path);
+                    let sub = Net::prepend(items, Net::default());
+                    let mut cands = sub.first(&cand.path);
                     if cands.is_empty() {
                         cands = child.first(&[]);
                     }
-                    return Ok(Some((child, cands)));
+                    f.cands = Vec::new();
+                    return Ok(Some(Child {
+                        net: child,
+                        cands,
+                        origin: Some((sub, cand.path.clone())),
+                    }));
                 }
             }
         }
@@ -318,6 +360,7 @@ pub fn search<'d>(
         frames.push(Frame {
             net: root,
             cands: first,
+            origin: None,
             ci: 0,
             alt: Alt::Next,
             events: 0,
@@ -330,7 +373,7 @@ pub fn search<'d>(
                 frames.pop();
                 stats.backtracks += 1;
             }
-            Some((net, cands)) if cands.is_empty() => {
+            Some(child) if child.cands.is_empty() => {
                 let plan = Plan {
                     steps: s.steps.clone(),
                     cost: s.cost,
@@ -341,12 +384,12 @@ pub fn search<'d>(
                     plans.clear();
                 }
                 plans.push(plan);
-                drop(net);
+                drop(child);
                 if plans.len() >= want {
                     break;
                 }
             }
-            Some((net, cands)) => {
+            Some(Child { net, cands, origin }) => {
                 stats.nodes += 1;
                 if let Some(n) = nodes_left {
                     if *n == 0 {
@@ -368,6 +411,7 @@ pub fn search<'d>(
                 frames.push(Frame {
                     net,
                     cands,
+                    origin,
                     ci: 0,
                     alt: Alt::Next,
                     events,

@@ -160,6 +160,34 @@ impl Table {
     }
 }
 
+/// An iteration position over one predicate's vector (see [`State::next_candidate`]).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Cursor {
+    pub pos: usize,
+    hints: [usize; 2],
+}
+
+/// The first sequence number `>= from` in a sorted list, starting the search at `*hint` (the
+/// answer of the previous call, usually one step away).
+fn first_from(v: &[u64], from: u64, hint: &mut usize) -> Option<u64> {
+    let mut i = *hint;
+    if i > v.len() || (i > 0 && v[i - 1] >= from) {
+        i = v.partition_point(|&s| s < from);
+    } else {
+        let mut steps = 0;
+        while i < v.len() && v[i] < from {
+            i += 1;
+            steps += 1;
+            if steps == 8 {
+                i = v.partition_point(|&s| s < from);
+                break;
+            }
+        }
+    }
+    *hint = i;
+    v.get(i).copied()
+}
+
 /// A key into the indexes chosen for one query: (position, hash).
 pub type QueryKey = Option<(usize, u64)>;
 
@@ -336,25 +364,28 @@ impl State {
         best.map(|(k, h, _)| (k, h))
     }
 
-    /// The next stored atom of `pred` at position `>= *pos` that can match `key`, advancing
-    /// `*pos` past it. The cursor is an integer position into the live vector, as in JSHOP2.
-    pub fn next_candidate(&self, pred: Sym, pos: &mut usize, key: QueryKey) -> Option<&[Term]> {
+    /// The next stored atom of `pred` at position `>= cursor.pos` that can match `key`,
+    /// advancing the cursor past it. The position is an integer into the live vector, as in
+    /// JSHOP2; the hints only speed up finding the place in the index lists.
+    pub fn next_candidate(&self, pred: Sym, c: &mut Cursor, key: QueryKey) -> Option<&[Term]> {
         let table = self.tables.get(pred.0 as usize)?;
-        let entry = table.entries.get(*pos)?;
+        let entry = table.entries.get(c.pos)?;
         let Some((k, h)) = key else {
-            *pos += 1;
+            c.pos += 1;
             return Some(&entry.args);
         };
         let from = entry.seq;
-        let first = |v: &Vec<u64>| v.get(v.partition_point(|&s| s < from)).copied();
-        let keyed = table.index[k].get(&h).and_then(first);
-        let wild = first(&table.wild[k]);
+        let keyed = table.index[k]
+            .get(&h)
+            .and_then(|v| first_from(v, from, &mut c.hints[0]));
+        let wild = first_from(&table.wild[k], from, &mut c.hints[1]);
         let seq = match (keyed, wild) {
             (Some(a), Some(b)) => a.min(b),
             (a, b) => a.or(b)?,
         };
-        let p = table.position(seq).expect("indexed atom is stored");
-        *pos = p + 1;
+        let p = c.pos + table.entries[c.pos..].partition_point(|e| e.seq < seq);
+        debug_assert_eq!(table.entries[p].seq, seq);
+        c.pos = p + 1;
         Some(&table.entries[p].args)
     }
 
@@ -414,11 +445,14 @@ mod tests {
         let p = Sym(0);
         let mut s = State::new();
         for y in 0..30 {
-            s.add(p, vec![Term::Sym(Sym(1 + y % 3)), Term::Sym(Sym(100 + y))].into());
+            s.add(
+                p,
+                vec![Term::Sym(Sym(1 + y % 3)), Term::Sym(Sym(100 + y))].into(),
+            );
         }
         let key = s.query_key(p, &[Term::Sym(Sym(1)), Term::Var(0)]);
         assert!(key.is_some());
-        let mut pos = 0;
+        let mut pos = Cursor::default();
         let mut seen = vec![];
         while let Some(args) = s.next_candidate(p, &mut pos, key) {
             seen.push(args[1].clone());
