@@ -73,6 +73,9 @@ fn not_an_atom(t: Option<&Term>, span: Span) -> PlanError {
 }
 
 /// An iterator over the satisfiers of a logical expression.
+// Atom iterators are the common case: boxing them costs an allocation per query (measured:
+// about 16% more instructions on blocks).
+#[allow(clippy::large_enum_variant)]
 pub enum It<'d> {
     /// Yields one empty binding (`nil`, `()`).
     Once(bool),
