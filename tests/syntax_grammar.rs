@@ -30,7 +30,11 @@ fn grammar_examples_read_as_documented() {
         let src = Source::new(format!("example {count}"), wrap(kind, body));
         let parsed = syntax::parse(&src);
         let shown = syntax::render(&src, &parsed.diagnostics, false);
-        assert_eq!(parsed.has_errors(), rejected, "{kind} example:{body}\n{shown}");
+        assert_eq!(
+            parsed.has_errors(),
+            rejected,
+            "{kind} example:{body}\n{shown}"
+        );
         count += 1;
     }
     assert!(count >= 20, "only {count} examples");

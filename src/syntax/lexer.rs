@@ -212,6 +212,11 @@ impl<'a> Lexer<'a> {
     }
 
     fn skip_trivia(&mut self) {
+        // Most tokens follow a single space or none: skip the parser call when there is nothing.
+        match self.input.fragment().as_bytes().first() {
+            Some(b' ' | b'\t' | b'\x0c' | b'\r' | b'\n' | b';') => {}
+            _ => return,
+        }
         if let Ok((rest, _)) = trivia(self.input) {
             self.input = rest;
         }

@@ -75,7 +75,7 @@ impl Parser<'_> {
 
     fn exprs_until_close(&mut self) -> PResult<Vec<Expr>> {
         let mut items = Vec::new();
-        while !self.at(Tok::RParen) {
+        while self.more() {
             items.push(self.expr()?);
         }
         Ok(items)
@@ -173,7 +173,7 @@ impl Parser<'_> {
             Tok::LParen => {
                 self.open()?;
                 let mut vars = Vec::new();
-                while !self.at(Tok::RParen) {
+                while self.more() {
                     vars.push(self.var("a variable or `)`")?);
                 }
                 self.close("the variable list")?;
@@ -203,7 +203,7 @@ impl Parser<'_> {
     /// `terml`: terms up to the closing `)` (not consumed).
     pub(super) fn terms(&mut self) -> PResult<Vec<Term>> {
         let mut args = Vec::new();
-        while !self.at(Tok::RParen) {
+        while self.more() {
             args.push(self.term("a term or `)`")?);
         }
         Ok(args)
@@ -240,7 +240,7 @@ impl Parser<'_> {
     fn list_term(&mut self) -> PResult<Term> {
         self.open()?;
         let mut items = Vec::new();
-        while !matches!(self.peek().tok, Tok::RParen | Tok::Dot) {
+        while !matches!(self.peek().tok, Tok::RParen | Tok::Dot | Tok::Eof) {
             items.push(self.term("a term, `.` or `)`")?);
         }
         let mut tail = None;
@@ -308,7 +308,7 @@ impl Parser<'_> {
             Tok::LParen => {
                 self.open()?;
                 let mut items = Vec::new();
-                while !self.at(Tok::RParen) {
+                while self.more() {
                     items.push(self.effect()?);
                 }
                 let span = self.close(what)?;
@@ -361,7 +361,7 @@ impl Parser<'_> {
             Tok::LParen => {
                 self.open()?;
                 let mut atoms = Vec::new();
-                while !self.at(Tok::RParen) {
+                while self.more() {
                     if self.at(Tok::LParen) && self.peek2().tok == Tok::Colon(ColonWord::Protection)
                     {
                         return self.unexpected_with_help(
@@ -394,7 +394,7 @@ impl Parser<'_> {
                     self.bump();
                 }
                 let mut items = Vec::new();
-                while !self.at(Tok::RParen) {
+                while self.more() {
                     items.push(self.task_item()?);
                 }
                 let span = self.close("the task list")?;

@@ -25,7 +25,7 @@ impl Parser<'_> {
         self.open()?;
         let mut elements = Vec::new();
         let mut failed = false;
-        while !self.at(Tok::RParen) {
+        while self.more() {
             match self.recovering(Self::element)? {
                 Some(e) => elements.push(e),
                 None => failed = true,
@@ -239,7 +239,7 @@ impl Parser<'_> {
             Tok::LParen => {
                 self.open()?;
                 let mut atoms = Vec::new();
-                while !self.at(Tok::RParen) {
+                while self.more() {
                     // A broken atom is reported and left out; the file then has no tree.
                     if let Some(a) = self.recovering(|p| p.atom("an atom `(PRED ARGS...)`"))? {
                         atoms.push(a);

@@ -119,6 +119,11 @@ impl<'a> Parser<'a> {
         t
     }
 
+    /// True while a list has more items: neither its `)` nor the end of the file is next.
+    pub(super) fn more(&mut self) -> bool {
+        !matches!(self.peek().tok, Tok::RParen | Tok::Eof)
+    }
+
     pub(super) fn at(&mut self, tok: Tok) -> bool {
         self.peek().tok == tok
     }
