@@ -6,11 +6,9 @@
 //! decides whether to recover.
 
 use super::ast::{Builtin, Span};
-use nom::branch::alt;
-use nom::bytes::complete::{take_till, take_while, take_while1};
+use nom::bytes::complete::{take_till, take_while};
 use nom::character::complete::{char, digit1, one_of, satisfy};
 use nom::combinator::{cut, opt, recognize};
-use nom::multi::many0_count;
 use nom::sequence::preceded;
 use nom::{IResult, Parser};
 use nom_locate::LocatedSpan;
@@ -153,15 +151,6 @@ pub fn is_name_char(c: char) -> bool {
     c.is_ascii_alphanumeric() || matches!(c, '_' | '?' | '!' | '-')
 }
 
-/// Whitespace and `;` comments.
-fn trivia(i: Input) -> IResult<Input, usize> {
-    many0_count(alt((
-        take_while1(is_ws),
-        recognize(preceded(char(';'), take_till(|c| c == '\r' || c == '\n'))),
-    )))
-    .parse(i)
-}
-
 /// `[-+]?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?`; a `.` or `e` after the digits commits, so `1.`
 /// and `1e` followed by a non-digit fail (`Err::Failure`).
 fn number(i: Input) -> IResult<Input, Input> {
@@ -211,14 +200,17 @@ impl<'a> Lexer<'a> {
         self.input.fragment().is_empty()
     }
 
+    /// Skips whitespace and `;` comments (up to, not including, the next CR or LF). The complete
+    /// `take_while`/`take_till` parsers cannot fail.
     fn skip_trivia(&mut self) {
-        // Most tokens follow a single space or none: skip the parser call when there is nothing.
-        match self.input.fragment().as_bytes().first() {
-            Some(b' ' | b'\t' | b'\x0c' | b'\r' | b'\n' | b';') => {}
-            _ => return,
-        }
-        if let Ok((rest, _)) = trivia(self.input) {
+        while let Ok((rest, _)) = take_while::<_, _, ()>(is_ws).parse(self.input) {
             self.input = rest;
+            if !rest.fragment().starts_with(';') {
+                return;
+            }
+            if let Ok((rest, _)) = take_till::<_, _, ()>(|c| c == '\r' || c == '\n').parse(rest) {
+                self.input = rest;
+            }
         }
     }
 
@@ -234,6 +226,16 @@ impl<'a> Lexer<'a> {
         }
     }
 
+    /// Moves on to `rest`, returning a token of kind `tok` spanning `text`.
+    fn advance(&mut self, rest: Input<'a>, text: Input<'a>, tok: Tok) -> Token {
+        self.input = rest;
+        let start = text.location_offset();
+        Token {
+            tok,
+            span: Span::new(start, start + text.fragment().len()),
+        }
+    }
+
     /// Consumes a token recognised by `parser` (which must succeed) and maps its text.
     fn take_with(
         &mut self,
@@ -241,11 +243,7 @@ impl<'a> Lexer<'a> {
         kind: impl FnOnce(&str) -> Tok,
     ) -> Token {
         match parser(self.input) {
-            Ok((_, text)) => {
-                let frag = *text.fragment();
-                let tok = kind(frag);
-                self.take(frag.len(), tok)
-            }
+            Ok((rest, text)) => self.advance(rest, text, kind(text.fragment())),
             // Unreachable for the callers' first characters; kept total rather than panicking.
             Err(_) => {
                 let c = self.input.fragment().chars().next().unwrap_or('\0');
@@ -315,11 +313,10 @@ impl<'a> Lexer<'a> {
 
     fn number(&mut self) -> Token {
         match number(self.input) {
-            Ok((_, text)) => {
-                let frag = *text.fragment();
+            Ok((rest, text)) => {
                 // The lexer's syntax is a subset of what `f64::from_str` accepts.
-                let value = frag.parse::<f64>().unwrap_or(f64::NAN);
-                self.take(frag.len(), Tok::Num(value))
+                let value = text.fragment().parse::<f64>().unwrap_or(f64::NAN);
+                self.advance(rest, text, Tok::Num(value))
             }
             Err(_) => {
                 // Cover the digits and the `.`/`e` that committed, up to the offending character.
