@@ -8,21 +8,36 @@ use aerie::syntax::{self, Source};
 use proptest::prelude::*;
 use std::time::Instant;
 
-fn codes(text: String) -> Vec<&'static str> {
-    let src = Source::new("generated.jshop", text);
+/// Reads `text`; returns one line per diagnostic, `code at line:col: message` (the source lines
+/// of these inputs are too long to render in a snapshot).
+fn read(name: &str, text: String) -> String {
+    let src = Source::new(name, text);
     let start = Instant::now();
     let parsed = syntax::parse(&src);
-    eprintln!("{} bytes read in {:?}", src.text.len(), start.elapsed());
-    parsed.diagnostics.iter().map(|d| d.code).collect()
+    eprintln!(
+        "{name}: {} bytes read in {:?}",
+        src.text.len(),
+        start.elapsed()
+    );
+    let mut out = String::new();
+    for d in &parsed.diagnostics {
+        let (line, col) = d.span().map_or((0, 0), |s| src.line_col(s.start));
+        out.push_str(&format!("{} at {line}:{col}: {}\n", d.code, d.message));
+        for l in d.labels.iter().skip(1) {
+            let (line, col) = src.line_col(l.span.start);
+            out.push_str(&format!("  and at {line}:{col}: {}\n", l.message));
+        }
+    }
+    out
 }
 
 #[test]
 fn nesting_100000_deep_is_an_error() {
     let open = "(".repeat(100_000);
     let text = format!("(defdomain d ((:operator (!a) ((p {open}");
-    assert_eq!(codes(text), ["aerie::syntax::nesting_too_deep"]);
+    insta::assert_snapshot!("deep_domain", read("deep-domain", text));
     let text = format!("(defproblem p d ((a {open}{})) nil)", ")".repeat(100_000));
-    assert_eq!(codes(text), ["aerie::syntax::nesting_too_deep"]);
+    insta::assert_snapshot!("deep_problem", read("deep-problem", text));
 }
 
 #[test]
@@ -34,12 +49,12 @@ fn nesting_up_to_the_limit_reads() {
         "(".repeat(depth),
         ")".repeat(depth)
     );
-    assert_eq!(codes(text), Vec::<&str>::new());
+    assert_eq!(read("at-limit", text), "");
 }
 
 #[test]
 fn a_50_mb_file_reads_linearly() {
-    // 400,000 commented facts, and the state list never closed.
+    // 324,676 commented facts (50 MB), and the state list never closed.
     let mut text = String::from("; generated\n(defproblem big d\n  (\n");
     let pad = "; ".to_string() + &"padding ".repeat(14);
     let mut i = 0;
@@ -50,19 +65,7 @@ fn a_50_mb_file_reads_linearly() {
         ));
         i += 1;
     }
-    let lines = text.lines().count();
-    let src = Source::new("big.jshop", text);
-    let start = Instant::now();
-    let parsed = syntax::parse(&src);
-    eprintln!(
-        "{} bytes, {i} facts read in {:?}",
-        src.text.len(),
-        start.elapsed()
-    );
-    let d = &parsed.diagnostics[0];
-    assert_eq!(d.code, "aerie::syntax::unclosed_list");
-    assert_eq!(src.line_col(d.labels[0].span.start), (3, 3));
-    assert_eq!(src.line_col(d.labels[1].span.start).0, lines);
+    insta::assert_snapshot!("fifty_megabytes", read("big", text));
 }
 
 proptest! {
@@ -130,4 +133,16 @@ fn valid_texts() -> &'static [String] {
             .map(|p| std::fs::read_to_string(p).unwrap())
             .collect()
     })
+}
+
+#[test]
+fn expressions_and_task_lists_nested_to_the_limit_read() {
+    // Each `(not` and each nested task list is one list; the operator and domain take 4 more.
+    let depth = syntax::MAX_DEPTH - 5;
+    let expr = format!("{}(p){}", "(not ".repeat(depth), ")".repeat(depth));
+    let text = format!("(defdomain d ((:operator (!a) {expr} () ())))");
+    assert_eq!(read("deep-not", text), "");
+    let tasks = format!("{}(!a){}", "(".repeat(depth), ")".repeat(depth));
+    let text = format!("(defdomain d ((:method (m) () {tasks})))");
+    assert_eq!(read("deep-tasks", text), "");
 }

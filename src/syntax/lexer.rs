@@ -16,6 +16,22 @@ use nom_locate::LocatedSpan;
 /// The lexer's input: the source text with its byte offset.
 pub type Input<'a> = LocatedSpan<&'a str>;
 
+/// The value of `word` (matched case-insensitively) in a keyword table.
+fn lookup<T: Copy>(table: &[(&'static str, T)], word: &str) -> Option<T> {
+    table
+        .iter()
+        .find(|(w, _)| w.eq_ignore_ascii_case(word))
+        .map(|&(_, v)| v)
+}
+
+/// The word of a keyword table's value.
+fn word_of<T: PartialEq>(table: &[(&'static str, T)], value: T) -> &'static str {
+    table
+        .iter()
+        .find(|(_, v)| *v == value)
+        .map_or("", |(w, _)| w)
+}
+
 /// Words that cannot be identifiers (SPEC §2), matched case-insensitively.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Reserved {
@@ -52,17 +68,11 @@ impl Reserved {
     ];
 
     fn lookup(word: &str) -> Option<Reserved> {
-        Self::ALL
-            .iter()
-            .find(|(w, _)| w.eq_ignore_ascii_case(word))
-            .map(|&(_, r)| r)
+        lookup(&Self::ALL, word)
     }
 
     pub fn word(self) -> &'static str {
-        Self::ALL
-            .iter()
-            .find(|&&(_, r)| r == self)
-            .map_or("", |(w, _)| w)
+        word_of(&Self::ALL, self)
     }
 }
 
@@ -92,17 +102,11 @@ impl ColonWord {
     ];
 
     fn lookup(word: &str) -> Option<ColonWord> {
-        Self::ALL
-            .iter()
-            .find(|(w, _)| w.eq_ignore_ascii_case(word))
-            .map(|&(_, c)| c)
+        lookup(&Self::ALL, word)
     }
 
     pub fn word(self) -> &'static str {
-        Self::ALL
-            .iter()
-            .find(|&&(_, c)| c == self)
-            .map_or("", |(w, _)| w)
+        word_of(&Self::ALL, self)
     }
 }
 

@@ -165,6 +165,21 @@ impl Parser<'_> {
 
     /// `( VARID* )` or `nil`: the declared variables of a `forall`.
     fn forall_vars(&mut self) -> PResult<Vec<Var>> {
+        self.nil_or_list(
+            "the variable list `(?x ...)` or `nil`",
+            "the variable list",
+            |p| p.var("a variable or `)`"),
+        )
+    }
+
+    /// `nil` or `(ITEM...)`, each item read by `item`; `expected` describes the whole for an
+    /// error, `closing` the list for a missing `)`.
+    pub(super) fn nil_or_list<T>(
+        &mut self,
+        expected: &str,
+        closing: &str,
+        mut item: impl FnMut(&mut Self) -> PResult<T>,
+    ) -> PResult<Vec<T>> {
         match self.peek().tok {
             Tok::Reserved(Reserved::Nil) => {
                 self.bump();
@@ -172,14 +187,14 @@ impl Parser<'_> {
             }
             Tok::LParen => {
                 self.open()?;
-                let mut vars = Vec::new();
+                let mut items = Vec::new();
                 while self.more() {
-                    vars.push(self.var("a variable or `)`")?);
+                    items.push(item(self)?);
                 }
-                self.close("the variable list")?;
-                Ok(vars)
+                self.close(closing)?;
+                Ok(items)
             }
-            _ => self.unexpected("the variable list `(?x ...)` or `nil`"),
+            _ => self.unexpected(expected),
         }
     }
 
@@ -353,29 +368,15 @@ impl Parser<'_> {
 
     /// The atoms of a `forall` effect: `nil` or `(ATOM...)`, plain atoms only.
     fn forall_atoms(&mut self) -> PResult<Vec<Atom>> {
-        match self.peek().tok {
-            Tok::Reserved(Reserved::Nil) => {
-                self.bump();
-                Ok(Vec::new())
+        self.nil_or_list("the atoms `(ATOM...)` or `nil`", "the effect list", |p| {
+            if p.at(Tok::LParen) && p.peek2().tok == Tok::Colon(ColonWord::Protection) {
+                return p.unexpected_with_help(
+                    "an atom",
+                    "JSHOP2 allows only plain atoms in a forall effect, no :protection",
+                );
             }
-            Tok::LParen => {
-                self.open()?;
-                let mut atoms = Vec::new();
-                while self.more() {
-                    if self.at(Tok::LParen) && self.peek2().tok == Tok::Colon(ColonWord::Protection)
-                    {
-                        return self.unexpected_with_help(
-                            "an atom",
-                            "JSHOP2 allows only plain atoms in a forall effect, no :protection",
-                        );
-                    }
-                    atoms.push(self.atom("an atom or `)`")?);
-                }
-                self.close("the effect list")?;
-                Ok(atoms)
-            }
-            _ => self.unexpected("the atoms `(ATOM...)` or `nil`"),
-        }
+            p.atom("an atom or `)`")
+        })
     }
 
     /// `tasklist`: `nil` or `([:unordered] ITEM...)`.

@@ -2,7 +2,7 @@
 
 use super::{PResult, Parser};
 use crate::syntax::ast::*;
-use crate::syntax::lexer::{ColonWord, Tok};
+use crate::syntax::lexer::{ColonWord, Reserved, Tok};
 
 const OPERATOR_FORM: &str = "an operator is (:operator (!NAME ARGS...) PRECONDITION DELETE-LIST \
                              ADD-LIST [COST]); the precondition is mandatory, write `()` for none";
@@ -138,26 +138,36 @@ impl Parser<'_> {
         })
     }
 
-    fn method(&mut self) -> PResult<Method> {
-        self.bump(); // :method
-        let head = self.head(false)?;
+    /// One or more branches, each an optional label and what `branch` reads (given the label
+    /// and where the branch starts), up to the closing `)`.
+    fn branches<B>(
+        &mut self,
+        mut branch: impl FnMut(&mut Self, Option<Name>, Span) -> PResult<B>,
+    ) -> PResult<Vec<B>> {
         let mut branches = Vec::new();
         loop {
             let start = self.peek().span;
             let label = self.label();
             if label.is_none() && self.at(Tok::RParen) && !branches.is_empty() {
-                break;
+                return Ok(branches);
             }
-            let precondition = self.precondition("a precondition", METHOD_FORM)?;
-            let tasks = self.task_list("the task list of this branch", METHOD_FORM)?;
-            let span = start.to(tasks.span());
-            branches.push(MethodBranch {
+            branches.push(branch(self, label, start)?);
+        }
+    }
+
+    fn method(&mut self) -> PResult<Method> {
+        self.bump(); // :method
+        let head = self.head(false)?;
+        let branches = self.branches(|p, label, start| {
+            let precondition = p.precondition("a precondition", METHOD_FORM)?;
+            let tasks = p.task_list("the task list of this branch", METHOD_FORM)?;
+            Ok(MethodBranch {
                 label,
                 precondition,
+                span: start.to(tasks.span()),
                 tasks,
-                span,
-            });
-        }
+            })
+        })?;
         let span = self.close("the method")?;
         Ok(Method {
             head,
@@ -169,21 +179,14 @@ impl Parser<'_> {
     fn axiom(&mut self) -> PResult<Axiom> {
         self.bump(); // :-
         let head = self.atom("the axiom head `(PRED ARGS...)`")?;
-        let mut branches = Vec::new();
-        loop {
-            let start = self.peek().span;
-            let label = self.label();
-            if label.is_none() && self.at(Tok::RParen) && !branches.is_empty() {
-                break;
-            }
-            let precondition = self.precondition("a precondition", AXIOM_FORM)?;
-            let span = start.to(precondition.span());
-            branches.push(AxiomBranch {
+        let branches = self.branches(|p, label, start| {
+            let precondition = p.precondition("a precondition", AXIOM_FORM)?;
+            Ok(AxiomBranch {
                 label,
+                span: start.to(precondition.span()),
                 precondition,
-                span,
-            });
-        }
+            })
+        })?;
         let span = self.close("the axiom")?;
         Ok(Axiom {
             head,
@@ -228,28 +231,18 @@ impl Parser<'_> {
         })
     }
 
-    /// `nil` or `(ATOM...)`; a broken atom is reported and skipped.
+    /// `nil` or `(ATOM...)`; a broken atom is reported and left out (the file then has no
+    /// tree), and the next one read.
     fn state(&mut self) -> PResult<Vec<Atom>> {
-        let t = self.peek();
-        match t.tok {
-            Tok::Reserved(crate::syntax::lexer::Reserved::Nil) => {
-                self.bump();
-                Ok(Vec::new())
-            }
-            Tok::LParen => {
-                self.open()?;
-                let mut atoms = Vec::new();
-                while self.more() {
-                    // A broken atom is reported and left out; the file then has no tree.
-                    if let Some(a) = self.recovering(|p| p.atom("an atom `(PRED ARGS...)`"))? {
-                        atoms.push(a);
-                    }
-                }
-                self.close("the initial state")?;
-                Ok(atoms)
-            }
-            Tok::RParen => self.missing("the initial state", PROBLEM_FORM),
-            _ => self.unexpected_with_help("the initial state `(ATOM...)` or `nil`", PROBLEM_FORM),
+        const EXPECTED: &str = "the initial state `(ATOM...)` or `nil`";
+        match self.peek().tok {
+            Tok::RParen => return self.missing("the initial state", PROBLEM_FORM),
+            Tok::LParen | Tok::Reserved(Reserved::Nil) => {}
+            _ => return self.unexpected_with_help(EXPECTED, PROBLEM_FORM),
         }
+        let atoms = self.nil_or_list(EXPECTED, "the initial state", |p| {
+            p.recovering(|p| p.atom("an atom `(PRED ARGS...)`"))
+        })?;
+        Ok(atoms.into_iter().flatten().collect())
     }
 }
