@@ -282,6 +282,6 @@ fn an_obj_structure_stands_in_for_the_part_list() {
             "s.toml",
             dir.path()
         ),
-        Err(AssemblyError::Input { .. })
+        Err(AssemblyError::Input(_))
     ));
 }

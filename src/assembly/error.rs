@@ -13,18 +13,9 @@ pub enum AssemblyError {
     Io { path: String, message: String },
 
     /// A scene or plan file is malformed or inconsistent at a known place.
-    #[error("{file}:{line}:{column}: {message}")]
-    #[diagnostic(code(aerie::assembly::input))]
-    Input {
-        file: String,
-        line: usize,
-        column: usize,
-        message: String,
-        #[source_code]
-        src: NamedSource<String>,
-        #[label("here")]
-        span: SourceSpan,
-    },
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Input(Box<InputError>),
 
     /// A scene that parsed but cannot be planned as it stands (a part floating at the start,
     /// a shape that cannot be built, a limit too small).
@@ -57,6 +48,21 @@ pub enum AssemblyError {
     Limit { checks: usize, limit: String },
 }
 
+/// A malformed or inconsistent input, with its file, line and column.
+#[derive(Debug, Error, Diagnostic)]
+#[error("{file}:{line}:{column}: {message}")]
+#[diagnostic(code(aerie::assembly::input))]
+pub struct InputError {
+    pub file: String,
+    pub line: usize,
+    pub column: usize,
+    pub message: String,
+    #[source_code]
+    src: NamedSource<String>,
+    #[label("here")]
+    span: SourceSpan,
+}
+
 /// `Box001, Box002 and Box003` style list of part names.
 pub(crate) fn names(parts: &[String]) -> String {
     match parts {
@@ -73,23 +79,24 @@ pub(crate) fn input_error(
     span: std::ops::Range<usize>,
     message: impl Into<String>,
 ) -> AssemblyError {
-    let start = span.start.min(text.len());
+    let boundary = |mut i: usize| {
+        i = i.min(text.len());
+        while !text.is_char_boundary(i) {
+            i -= 1;
+        }
+        i
+    };
+    let start = boundary(span.start);
+    let end = boundary(span.end.max(start + 1)).max(start);
     let before = &text[..start];
     let line = before.matches('\n').count() + 1;
     let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-    AssemblyError::Input {
+    AssemblyError::Input(Box::new(InputError {
         file: file.to_string(),
         line,
         column,
         message: message.into(),
         src: NamedSource::new(file, text.to_string()),
-        span: (
-            start,
-            span.end
-                .saturating_sub(start)
-                .max(1)
-                .min(text.len() - start),
-        )
-            .into(),
-    }
+        span: (start, end - start).into(),
+    }))
 }

@@ -51,8 +51,8 @@ pub fn random_stack(seed: u64, parts: usize) -> String {
             .filter(|&c| stacks[c].count < MAX_HEIGHT)
             .collect();
         let must_open = parts - k <= columns - stacks.len();
-        let new_column =
-            stacks.len() < columns && (open.is_empty() || must_open || rng.next() % 3 == 0);
+        let new_column = stacks.len() < columns
+            && (open.is_empty() || must_open || rng.next().is_multiple_of(3));
         let (x, y, z) = if new_column {
             let c = stacks.len();
             let (x, y) = ((c % side) as f64 * 0.7, (c / side) as f64 * 0.7);

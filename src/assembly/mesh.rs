@@ -73,11 +73,13 @@ pub fn read_obj_objects(path: &Path) -> Result<Vec<(String, MeshData)>, String> 
     parse_obj(&text).map_err(|e| format!("{}:{e}", path.display()))
 }
 
+/// An object being read: its name, (global vertex index, local index) pairs, its mesh.
+type ObjObject = (String, Vec<(usize, u32)>, MeshData);
+
 /// Parses OBJ text into named objects; errors start with `line:column: `.
 pub fn parse_obj(text: &str) -> Result<Vec<(String, MeshData)>, String> {
     let mut vertices: Vec<Point3<f64>> = Vec::new();
-    // (name, global vertex index -> local index, mesh)
-    let mut objects: Vec<(String, Vec<(usize, u32)>, MeshData)> = Vec::new();
+    let mut objects: Vec<ObjObject> = Vec::new();
     for (n, line) in text.lines().enumerate() {
         let line = line.split('#').next().unwrap_or("");
         let mut words = line.split_whitespace();
@@ -206,7 +208,7 @@ pub fn parse_stl(bytes: &[u8]) -> Result<MeshData, String> {
 }
 
 fn from_triangle_soup(points: Vec<Point3<f64>>) -> Result<MeshData, String> {
-    if points.len() < 3 || points.len() % 3 != 0 {
+    if points.len() < 3 || !points.len().is_multiple_of(3) {
         return Err(format!(
             "{} vertices do not make whole triangles",
             points.len()

@@ -30,8 +30,10 @@ pub fn check(structure: &Structure, subset: &[usize]) -> Result<(), Moved> {
         return Ok(());
     }
     let settings = &structure.settings;
-    let mut world = PhysicsWorld::default();
-    world.gravity = Vector::new(0.0, 0.0, -structure.gravity as f32);
+    let mut world = PhysicsWorld {
+        gravity: Vector::new(0.0, 0.0, -structure.gravity as f32),
+        ..Default::default()
+    };
     world.integration_parameters.dt = DT;
     // Rapier's slop and margins scale with its length unit (default 1 m: 5 mm of allowed
     // penetration per contact, which lets a stack of 10 cm parts sink visibly).
