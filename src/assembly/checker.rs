@@ -1,5 +1,10 @@
 //! Memoised, counted stability checks: the same set of parts is never simulated twice, and
 //! sets not yet known are simulated in parallel on rayon's threads.
+//!
+//! A set is split into its groups of parts in contact (through each other, not through the
+//! ground): groups that do not touch cannot push each other, so each group is simulated on its
+//! own and remembered. Removing a part from one column of a structure then re-simulates only
+//! that column.
 
 use super::physics::{self, Moved};
 use super::structure::Structure;
@@ -20,18 +25,48 @@ pub fn part_set(parts: &[usize], n: usize) -> PartSet {
 
 pub struct Checker<'a> {
     structure: &'a Structure,
+    touching: &'a [Vec<usize>],
     memo: HashMap<PartSet, Result<(), Moved>>,
     /// Wall time of every simulation made, in seconds.
     pub times: Vec<f64>,
 }
 
 impl<'a> Checker<'a> {
-    pub fn new(structure: &'a Structure) -> Self {
+    /// `touching[i]`: the parts in contact with part `i`.
+    pub fn new(structure: &'a Structure, touching: &'a [Vec<usize>]) -> Self {
         Checker {
             structure,
+            touching,
             memo: HashMap::new(),
             times: Vec::new(),
         }
+    }
+
+    /// The groups of parts of `set` in contact with each other.
+    fn groups(&self, set: &[usize]) -> Vec<Vec<usize>> {
+        let n = self.structure.len();
+        let mut inside = vec![false; n];
+        set.iter().for_each(|&p| inside[p] = true);
+        let mut groups = Vec::new();
+        for &p in set {
+            if !inside[p] {
+                continue;
+            }
+            inside[p] = false;
+            let (mut group, mut stack) = (vec![p], vec![p]);
+            while let Some(q) = stack.pop() {
+                for &r in &self.touching[q] {
+                    if inside[r] {
+                        inside[r] = false;
+                        group.push(r);
+                        stack.push(r);
+                    }
+                }
+            }
+            group.sort_unstable();
+            groups.push(group);
+        }
+        groups
     }
 
     /// Number of simulations made so far.
@@ -46,30 +81,49 @@ impl<'a> Checker<'a> {
         t.get(t.len() / 2).copied().unwrap_or(0.0)
     }
 
-    /// Whether each set stands; unknown sets are simulated in parallel.
+    /// Whether each set stands (or which of its parts move); unknown groups are simulated in
+    /// parallel.
     pub fn check_all(&mut self, sets: &[Vec<usize>]) -> Vec<Result<(), Moved>> {
         let n = self.structure.len();
-        let keys: Vec<PartSet> = sets.iter().map(|s| part_set(s, n)).collect();
-        let mut todo: Vec<(usize, &Vec<usize>)> = Vec::new();
-        for (i, set) in sets.iter().enumerate() {
-            if !self.memo.contains_key(&keys[i]) && !todo.iter().any(|(j, _)| keys[*j] == keys[i]) {
-                todo.push((i, set));
+        let groups: Vec<Vec<(PartSet, Vec<usize>)>> = sets
+            .iter()
+            .map(|s| {
+                self.groups(s)
+                    .into_iter()
+                    .map(|g| (part_set(&g, n), g))
+                    .collect()
+            })
+            .collect();
+        let mut todo: Vec<&(PartSet, Vec<usize>)> = Vec::new();
+        for g in groups.iter().flatten() {
+            if !self.memo.contains_key(&g.0) && !todo.iter().any(|t| t.0 == g.0) {
+                todo.push(g);
             }
         }
         let structure = self.structure;
-        let results: Vec<(usize, Result<(), Moved>, f64)> = todo
+        let results: Vec<(PartSet, Result<(), Moved>, f64)> = todo
             .par_iter()
-            .map(|(i, set)| {
+            .map(|(key, group)| {
                 let start = Instant::now();
-                let r = physics::check(structure, set);
-                (*i, r, start.elapsed().as_secs_f64())
+                let r = physics::check(structure, group);
+                (key.clone(), r, start.elapsed().as_secs_f64())
             })
             .collect();
-        for (i, r, t) in results {
+        for (key, r, t) in results {
             self.times.push(t);
-            self.memo.insert(keys[i].clone(), r);
+            self.memo.insert(key, r);
         }
-        keys.iter().map(|k| self.memo[k].clone()).collect()
+        groups
+            .iter()
+            .map(|gs| {
+                let moved: Moved = gs
+                    .iter()
+                    .filter_map(|g| self.memo[&g.0].clone().err())
+                    .flatten()
+                    .collect();
+                if moved.is_empty() { Ok(()) } else { Err(moved) }
+            })
+            .collect()
     }
 
     pub fn check(&mut self, set: &[usize]) -> Result<(), Moved> {

@@ -64,7 +64,7 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
     let start = Instant::now();
     let structure = Structure::from_scene(scene)?;
     let relations = Relations::of(&structure);
-    let mut checker = Checker::new(&structure);
+    let mut checker = Checker::new(&structure, &relations.touching);
     let mut order = search::disassemble(&structure, &relations, &mut checker)?;
     order.reverse();
     let pre = precedence::preconditions(&relations, &order, &mut checker);
@@ -117,7 +117,8 @@ pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, Assemb
     }
     let mut sets: Vec<Vec<usize>> = (1..=order.len()).map(|k| order[..k].to_vec()).collect();
     sets.extend(order.iter().map(|&p| precedence::closure(&needs, p)));
-    let mut checker = Checker::new(&structure);
+    let touching = Relations::of(&structure).touching;
+    let mut checker = Checker::new(&structure, &touching);
     for (set, result) in sets.iter().zip(checker.check_all(&sets)) {
         if let Err(moved) = result {
             return Err(AssemblyError::Scene(format!(
