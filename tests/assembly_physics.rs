@@ -233,3 +233,66 @@ fn stability_checks_are_deterministic() {
     assert_eq!(a.plan, b.plan);
     assert_eq!(a.stats.checks, b.stats.checks);
 }
+
+#[test]
+fn cylinders_rotated_boxes_and_meshes_are_real_shapes() {
+    let dir = tempfile::tempdir().unwrap();
+    // A 0.2 m tetrahedron-topped wedge as ASCII STL: four triangles of a tetrahedron.
+    let v = [
+        [0.0, 0.0, 0.0],
+        [0.1, 0.0, 0.0],
+        [0.0, 0.1, 0.0],
+        [0.0, 0.0, 0.05],
+    ];
+    let mut stl = String::from("solid t\n");
+    for [a, b, c] in [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]] {
+        stl += "facet normal 0 0 0\nouter loop\n";
+        for k in [a, b, c] {
+            stl += &format!("vertex {} {} {}\n", v[k][0], v[k][1], v[k][2]);
+        }
+        stl += "endloop\nendfacet\n";
+    }
+    std::fs::write(dir.path().join("tetra.stl"), stl + "endsolid t\n").unwrap();
+    let text = r#"
+[[part]]
+name = "beam"
+shape = { box = [0.1, 0.4, 0.05] }
+position = [0.0, 0.0, 0.025]
+rotation = [0.0, 0.0, 90.0]
+mass = 1.0
+[[part]]
+name = "post"
+shape = { cylinder = { radius = 0.03, height = 0.2 } }
+position = [0.15, 0.0, 0.15]
+mass = 0.3
+[[part]]
+name = "tetra"
+shape = { mesh = { file = "tetra.stl" } }
+position = [-0.15, -0.02, 0.05]
+density = 800.0
+"#;
+    let s = scene::parse(text, "shapes.toml", dir.path()).unwrap();
+    let plan = assembly::plan(&s).unwrap().plan;
+    // The beam, turned 90° about z, lies along x: the post at x = 0.15 and the tetrahedron at
+    // x = -0.15 stand on it (not on the ground next to it).
+    assert_eq!(needs(&plan, "post"), ["beam"]);
+    assert_eq!(needs(&plan, "tetra"), ["beam"]);
+    assembly::replay(&s, &plan).unwrap();
+}
+
+#[test]
+fn overlapping_parts_are_a_design_error() {
+    let text = STACK.replace("position = [0.0, 0.0, 0.15]", "position = [0.0, 0.0, 0.13]");
+    let e = fails(&text);
+    assert_eq!(
+        e.to_string(),
+        "parts `bottom` and `middle` overlap by 20.0 mm (more than the contact tolerance of 1.0 mm)"
+    );
+}
+
+#[test]
+fn the_search_obeys_its_check_limit() {
+    let e = fails(&format!("[planner]\nmax_checks = 1\n{STACK}"));
+    assert!(matches!(e, AssemblyError::Limit { .. }), "{e}");
+    assert!(e.to_string().contains("max_checks = 1 reached"), "{e}");
+}

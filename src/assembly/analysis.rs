@@ -29,6 +29,8 @@ pub struct Relations {
     pub touching: Vec<Vec<usize>>,
     /// Parts in the way of each part's upward removal.
     pub blocked_by: Vec<Vec<usize>>,
+    /// Pairs of parts that overlap by more than the tolerance, with the depth: a design error.
+    pub overlaps: Vec<(usize, usize, f32)>,
 }
 
 impl Relations {
@@ -50,6 +52,7 @@ impl Relations {
                 .collect(),
             touching: vec![Vec::new(); n],
             blocked_by: vec![Vec::new(); n],
+            overlaps: Vec::new(),
         };
         for i in 0..n {
             let a = &structure.bodies[i];
@@ -63,6 +66,9 @@ impl Relations {
                 else {
                     continue;
                 };
+                if c.dist < -tol {
+                    r.overlaps.push((i, j, -c.dist));
+                }
                 r.touching[i].push(j);
                 r.touching[j].push(i);
                 let vertical = c.normal1.dot(up);

@@ -64,6 +64,7 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
     let start = Instant::now();
     let structure = Structure::from_scene(scene)?;
     let relations = Relations::of(&structure);
+    design_errors(&structure, &relations)?;
     let mut checker = Checker::new(&structure, &relations.touching);
     let mut order = search::disassemble(&structure, &relations, &mut checker)?;
     order.reverse();
@@ -94,6 +95,30 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
         seconds: start.elapsed().as_secs_f64(),
     };
     Ok(Planned { plan, stats })
+}
+
+/// Parts that overlap each other or go into the ground: the design is wrong, not unstable.
+fn design_errors(structure: &Structure, relations: &Relations) -> Result<(), AssemblyError> {
+    let tol = structure.settings.contact_tolerance;
+    if let Some(&(i, j, depth)) = relations.overlaps.first() {
+        let (a, b) = (&structure.bodies[i].name, &structure.bodies[j].name);
+        return Err(AssemblyError::Scene(format!(
+            "parts `{a}` and `{b}` overlap by {:.1} mm (more than the contact tolerance of {:.1} mm)",
+            depth * 1e3,
+            tol * 1e3
+        )));
+    }
+    for b in &structure.bodies {
+        let depth = structure.ground.height - b.aabb.mins.z as f64;
+        if depth > tol {
+            return Err(AssemblyError::Scene(format!(
+                "part `{}` goes {:.1} mm into the ground",
+                b.name,
+                depth * 1e3
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// Replays a plan in the physics engine: every prefix of its order, and every operation's own
