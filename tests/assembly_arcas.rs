@@ -285,3 +285,22 @@ fn an_obj_structure_stands_in_for_the_part_list() {
         Err(AssemblyError::Input(_))
     ));
 }
+
+#[test]
+fn grip_points_default_to_the_top_centre() {
+    let text = "[[part]]\nname = \"wedge\"\nshape = { hull = [[0.0, 0.0, 0.0], [0.2, 0.0, 0.0], [0.0, 0.1, 0.0], [0.2, 0.1, 0.0], [0.0, 0.0, 0.3], [0.0, 0.1, 0.3]] }\nposition = [0.0, 0.0, 0.0]\n\
+                [[part]]\nname = \"block\"\nshape = { box = [0.2, 0.2, 0.1] }\nposition = [1.0, 0.0, 0.05]\ngrip = [0.05, 0.0, 0.05]\n";
+    let s = scene::parse(text, "g.toml", ".".as_ref()).unwrap();
+    assert_eq!(
+        s.parts[0].grip_point(),
+        nalgebra::Point3::new(0.1, 0.05, 0.3)
+    );
+    assert_eq!(
+        s.parts[1].grip_point(),
+        nalgebra::Point3::new(0.05, 0.0, 0.05)
+    );
+    assert_eq!(
+        arcas().parts[2].grip_point(),
+        nalgebra::Point3::new(0.0, 0.0, 0.03)
+    );
+}

@@ -5,13 +5,14 @@
 //! frees the most blocked parts, then the highest, then by name order in the scene. The first
 //! candidate of a state is checked alone (usually it stands); when it fails, all the others are
 //! checked at once in parallel. Dead states are remembered, so backtracking never repeats a
-//! simulation, and the search stops after `max_checks` simulations.
+//! simulation, and the search stops after `max_checks` simulations or `time_limit` seconds.
 
 use super::analysis::Relations;
 use super::checker::{Checker, PartSet, part_set};
 use super::error::{AssemblyError, names};
 use super::structure::Structure;
 use std::collections::HashSet;
+use std::time::Instant;
 
 struct Frame {
     candidates: Vec<usize>,
@@ -24,6 +25,7 @@ pub fn disassemble(
     rel: &Relations,
     checker: &mut Checker,
 ) -> Result<Vec<usize>, AssemblyError> {
+    let started = Instant::now();
     let n = structure.len();
     let mut remaining = vec![true; n];
     let all: Vec<usize> = (0..n).collect();
@@ -41,10 +43,17 @@ pub fn disassemble(
         next: 0,
     }];
     while removed.len() < n {
-        if checker.checks() > structure.settings.max_checks {
+        let settings = &structure.settings;
+        if checker.checks() > settings.max_checks {
             return Err(AssemblyError::Limit {
                 checks: checker.checks(),
-                limit: format!("max_checks = {} reached", structure.settings.max_checks),
+                limit: format!("max_checks = {} reached", settings.max_checks),
+            });
+        }
+        if started.elapsed().as_secs_f64() > settings.time_limit {
+            return Err(AssemblyError::Limit {
+                checks: checker.checks(),
+                limit: format!("time_limit = {} s reached", settings.time_limit),
             });
         }
         let Some(frame) = frames.last_mut() else {

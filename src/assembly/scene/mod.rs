@@ -1,0 +1,194 @@
+//! Scene files: the structure to build and its environment, in TOML.
+//!
+//! The format is shared with the mission stage (stock and assembly locations, UAVs, durations).
+//! Units are metres, kilograms and seconds; `z` points up and gravity pulls along `-z`.
+//! `problems/README.md` documents every key; `problems/arcas11/scene.toml` is a full example.
+//!
+//! ```toml
+//! name = "two boxes"
+//! [ground]
+//! friction = 0.8
+//! [[part]]
+//! name = "base"
+//! shape = { box = [0.2, 0.2, 0.1] }
+//! position = [0.0, 0.0, 0.05]
+//! mass = 0.5
+//! [[part]]
+//! name = "top"
+//! shape = { box = [0.1, 0.1, 0.1] }
+//! position = [0.0, 0.0, 0.15]
+//! density = 400.0
+//! ```
+//!
+//! Every error names the file, the line and the column of the offending key.
+
+mod reader;
+
+use super::error::AssemblyError;
+use super::mesh::MeshData;
+use nalgebra::{Isometry3, Point3, Vector3};
+use std::path::Path;
+
+/// A validated scene: parts in their final poses plus the environment around them.
+#[derive(Debug, Clone)]
+pub struct Scene {
+    pub name: String,
+    /// Gravity's magnitude in m/s², pulling along `-z`.
+    pub gravity: f64,
+    pub ground: Ground,
+    pub planner: PlannerSettings,
+    pub durations: Durations,
+    pub locations: Vec<Location>,
+    pub uavs: Vec<Uav>,
+    pub parts: Vec<Part>,
+}
+
+#[derive(Debug, Clone, Copy)]
+pub struct Ground {
+    /// Height of the ground plane.
+    pub height: f64,
+    pub friction: f64,
+}
+
+/// Tolerances and limits of the assembly planner.
+#[derive(Debug, Clone, Copy)]
+pub struct PlannerSettings {
+    /// Two parts closer than this (metres) are in contact.
+    pub contact_tolerance: f64,
+    /// A part that moves more than this fraction of its size (half its bounding diagonal)
+    /// during a stability check is unstable.
+    pub move_tolerance: f64,
+    /// A part that turns more than this many degrees during a stability check is unstable.
+    pub turn_tolerance: f64,
+    /// Simulated seconds per stability check.
+    pub sim_time: f64,
+    /// Stop the disassembly search after this many stability checks ...
+    pub max_checks: usize,
+    /// ... or after this many seconds.
+    pub time_limit: f64,
+}
+
+/// Durations of the UAV actions in seconds (used by the mission stage).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Durations {
+    pub take_off: f64,
+    pub pick: f64,
+    pub assembly: f64,
+    pub landing: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LocationKind {
+    Stock,
+    Assembly,
+    Home,
+}
+
+#[derive(Debug, Clone)]
+pub struct Location {
+    pub id: u32,
+    pub kind: LocationKind,
+    pub position: Vector3<f64>,
+    pub area: Option<String>,
+}
+
+#[derive(Debug, Clone)]
+pub struct Uav {
+    pub name: String,
+    /// Location id of its home.
+    pub home: u32,
+    /// Payload in kilograms.
+    pub payload: f64,
+    /// Cruise speed in m/s.
+    pub speed: f64,
+    /// Battery capacity in the mission's units.
+    pub battery: f64,
+}
+
+/// The geometry of a part, in its own frame (origin at the part's pose).
+#[derive(Debug, Clone)]
+pub enum PartShape {
+    /// A box of the given full sizes along x, y, z, centred on the origin.
+    Box(Vector3<f64>),
+    /// A cylinder along the local z axis, centred on the origin.
+    Cylinder { radius: f64, height: f64 },
+    /// The convex hull of these points.
+    Hull(Vec<Point3<f64>>),
+    /// A triangle mesh, used by its convex hull or split into convex pieces.
+    Mesh { mesh: MeshData, decompose: bool },
+}
+
+#[derive(Debug, Clone)]
+pub struct Part {
+    pub name: String,
+    pub shape: PartShape,
+    /// Final pose in the structure.
+    pub pose: Isometry3<f64>,
+    /// Either given or computed from the density and the shape's volume (see [`MassSpec`]).
+    pub mass: MassSpec,
+    pub friction: f64,
+    /// Where the UAV grips the part, in the part's frame (default: the centre of its top face).
+    pub grip: Option<Point3<f64>>,
+    /// Stock location id where the part waits.
+    pub stock: Option<u32>,
+    /// Assembly location id where a UAV places it.
+    pub assembly_location: Option<u32>,
+}
+
+impl Part {
+    /// Where the UAV grips the part, in its own frame: the `grip` given in the scene, or the
+    /// centre of the top of its shape.
+    pub fn grip_point(&self) -> Point3<f64> {
+        if let Some(g) = self.grip {
+            return g;
+        }
+        let top_centre = |points: &mut dyn Iterator<Item = Point3<f64>>| {
+            let (mut lo, mut hi) = (Vector3::repeat(f64::MAX), Vector3::repeat(f64::MIN));
+            for p in points {
+                lo = lo.inf(&p.coords);
+                hi = hi.sup(&p.coords);
+            }
+            Point3::new((lo.x + hi.x) / 2.0, (lo.y + hi.y) / 2.0, hi.z)
+        };
+        match &self.shape {
+            PartShape::Box(size) => Point3::new(0.0, 0.0, size.z / 2.0),
+            PartShape::Cylinder { height, .. } => Point3::new(0.0, 0.0, height / 2.0),
+            PartShape::Hull(points) => top_centre(&mut points.iter().copied()),
+            PartShape::Mesh { mesh, .. } => top_centre(&mut mesh.vertices.iter().copied()),
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+pub enum MassSpec {
+    Mass(f64),
+    Density(f64),
+}
+
+impl Default for PlannerSettings {
+    fn default() -> Self {
+        PlannerSettings {
+            contact_tolerance: 1e-3,
+            move_tolerance: 0.05,
+            turn_tolerance: 3.0,
+            sim_time: 1.0,
+            max_checks: 20_000,
+            time_limit: 600.0,
+        }
+    }
+}
+
+/// Reads and validates a scene file; meshes are resolved relative to its folder.
+pub fn load(path: &Path) -> Result<Scene, AssemblyError> {
+    let text = std::fs::read_to_string(path).map_err(|e| AssemblyError::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })?;
+    let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    parse(&text, &path.display().to_string(), &dir)
+}
+
+/// Parses a scene from text; `file` names it in errors, `dir` resolves mesh paths.
+pub fn parse(text: &str, file: &str, dir: &Path) -> Result<Scene, AssemblyError> {
+    reader::read(text, file, dir)
+}
