@@ -1,10 +1,12 @@
 //! Command-line interface: clap subcommands and argument handling only; every subcommand calls
-//! one entry point of a library module.
+//! one entry point of a library module. Each area's handlers live in a submodule of `cli/`.
 
-use aerie::assembly;
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+mod assembly;
+mod read;
 
 /// Aerie: HTN planning (SHOP2/JSHOP2 language) for teams of aerial robots that build structures.
 #[derive(Parser, Debug)]
@@ -16,6 +18,17 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
+    /// Read JSHOP2 domains and problems and report errors and warnings (exit 1 on errors).
+    ///
+    /// A problem is checked against its domain when the domain file is also given.
+    Check {
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+    },
+    /// Print a JSHOP2 domain or problem in canonical form.
+    Fmt { file: PathBuf },
+    /// Plan a problem with a JSHOP2 domain (exit codes: 0 ok, 1 error, 3 no plan, 4 limit).
+    Plan(aerie::htn::cli::PlanArgs),
     /// Plan the assembly of a structure (assembly by disassembly, physics-checked) and write
     /// the partially ordered plan as XML.
     Assemble {
@@ -31,13 +44,20 @@ enum Command {
 }
 
 pub fn main() -> ExitCode {
-    let result = match Cli::parse().command {
+    match Cli::parse().command {
+        Command::Check { files } => read::check(&files),
+        Command::Fmt { file } => read::fmt(&file),
+        Command::Plan(args) => aerie::htn::cli::run(&args, |_| {}),
         Command::Assemble {
             scene,
             output,
             check,
-        } => assemble(scene, output, check),
-    };
+        } => report(assembly::assemble(scene, output, check)),
+    }
+}
+
+/// Print a library error with its diagnostics and turn it into exit code 1.
+fn report(result: miette::Result<()>) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(report) => {
@@ -45,41 +65,4 @@ pub fn main() -> ExitCode {
             ExitCode::FAILURE
         }
     }
-}
-
-fn assemble(scene: Option<PathBuf>, output: Option<PathBuf>, check: bool) -> miette::Result<()> {
-    let scene = match &scene {
-        Some(path) => assembly::scene::load(path)?,
-        None => assembly::scene::parse(
-            assembly::ARCAS11,
-            "problems/arcas11/scene.toml (embedded)",
-            ".".as_ref(),
-        )?,
-    };
-    let planned = assembly::plan(&scene)?;
-    let s = &planned.stats;
-    let xml = assembly::xml::to_xml(&planned.plan);
-    match &output {
-        Some(path) => {
-            std::fs::write(path, &xml).map_err(|e| miette::miette!("{}: {e}", path.display()))?
-        }
-        None => print!("{xml}"),
-    }
-    eprintln!(
-        "{}: {} parts, {} levels, widest level {}, {} stability checks (median {:.2} ms), {:.3} s",
-        scene.name,
-        s.parts,
-        s.levels,
-        s.widest_level,
-        s.checks,
-        s.median_check * 1e3,
-        s.seconds
-    );
-    if check {
-        let checks = assembly::replay(&scene, &planned.plan)?;
-        eprintln!(
-            "check: every prefix and every operation's partial structure stands ({checks} simulations)"
-        );
-    }
-    Ok(())
 }
