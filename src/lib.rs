@@ -4,4 +4,6 @@
 //! Stages (see `../shared/DESIGN.md`): [`syntax`] reads JSHOP2 domains and problems,
 //! `htn` plans with them, `assembly` turns a 3D structure into a partially ordered assembly plan.
 
+pub mod report;
 pub mod syntax;
+pub mod temporal;

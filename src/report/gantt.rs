@@ -1,0 +1,351 @@
+//! Gantt charts of schedules, as standalone SVG.
+//!
+//! One row per resource, one rectangle per step on each row it occupies, on a time axis with
+//! ticks (top and bottom) and grid lines. Steps on one row are drawn in one colour; the steps
+//! shared by each set of rows (a part carried by two UAVs) in a colour of their own, so that a
+//! cooperative step shows on both rows at the same time in the same colour. A legend names the
+//! colours (the first 30 sets of shared rows) and a red line marks the makespan. Text is written over a step only where it fits; every
+//! rectangle carries a `<title>` tooltip with the whole step. Steps on no row go to a last row
+//! `(other)`.
+//!
+//! ```
+//! use aerie::temporal::{Schedule, Step};
+//! let step = |op: &str, a: &[&str], start: f64, d: f64, rows: &[&str]| Step {
+//!     index: 0, operator: op.into(), args: a.iter().map(|s| s.to_string()).collect(),
+//!     start, duration: d, end: start + d, rows: rows.iter().map(|s| s.to_string()).collect(),
+//!     label: None,
+//! };
+//! let s = Schedule::new(vec!["t1".into(), "t2".into()], vec![
+//!     step("!drive", &["t1", "a", "b"], 0.0, 10.0, &["t1"]),
+//!     step("!swap", &["t1", "t2"], 10.0, 2.0, &["t1", "t2"]),
+//! ]);
+//! let svg = aerie::report::gantt::svg(&s, &aerie::report::gantt::Options::default());
+//! assert!(svg.starts_with("<svg") && svg.contains("t1 + t2") && svg.contains("makespan 12"));
+//! ```
+
+use crate::temporal::{Schedule, Step};
+use std::collections::HashMap;
+use std::fmt::Write as _;
+
+/// How to draw a chart.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// Width of the time axis in pixels.
+    pub width: f64,
+    /// Write this argument (0-based, without the time arguments) over every step that has it,
+    /// instead of the step's `label`.
+    pub label_arg: Option<usize>,
+    /// A title over the chart.
+    pub title: Option<String>,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            width: 1200.0,
+            label_arg: None,
+            title: None,
+        }
+    }
+}
+
+const ROW_H: f64 = 22.0;
+const BAR_H: f64 = 16.0;
+const TOP: f64 = 58.0;
+const RIGHT: f64 = 40.0;
+const CHAR_W: f64 = 6.1; // average advance of the 10 px sans-serif labels
+const LEGEND_ITEM_W: f64 = 190.0;
+const INDEPENDENT: &str = "#8fb3d9";
+const SHARED: [&str; 12] = [
+    "#e6550d", "#31a354", "#756bb1", "#d6616b", "#e7ba52", "#17becf", "#8c564b", "#e377c2",
+    "#bcbd22", "#637939", "#393b79", "#7f7f7f",
+];
+const OTHER_ROW: &str = "(other)";
+/// At most this many sets of shared rows are named in the legend (the tooltips name them all).
+const LEGEND_MAX: usize = 30;
+
+/// The colour of the `i`-th set of shared rows: a fixed palette, then hues a golden angle apart.
+fn shared_colour(i: usize) -> String {
+    match SHARED.get(i) {
+        Some(c) => c.to_string(),
+        None => format!("hsl({:.0},65%,45%)", (i as f64 * 137.508) % 360.0),
+    }
+}
+
+/// A "nice" tick spacing (1, 2 or 5 times a power of ten) giving about ten ticks up to `max`.
+fn tick_step(max: f64) -> f64 {
+    let raw = max / 10.0;
+    let mag = 10f64.powf(raw.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * mag)
+        .find(|s| *s >= raw * 0.999)
+        .unwrap_or(10.0 * mag)
+}
+
+/// A time as short text: `12`, `2.5`, `0.125`.
+fn time_text(t: f64) -> String {
+    if (t - t.round()).abs() < 1e-9 {
+        format!("{}", t.round() as i64)
+    } else {
+        let s = format!("{t:.3}");
+        s.trim_end_matches('0').to_string()
+    }
+}
+
+fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// `text`, or as much of it as fits in `width` pixels followed by `…`; `None` if nothing useful fits.
+fn fit(text: &str, width: f64) -> Option<String> {
+    let room = ((width - 4.0) / CHAR_W).floor();
+    let n = text.chars().count();
+    if room >= n as f64 {
+        Some(text.to_string())
+    } else if room >= 3.0 {
+        let keep: String = text.chars().take(room as usize - 1).collect();
+        Some(keep + "…")
+    } else {
+        None
+    }
+}
+
+/// The rows of a step that exist in the chart; steps on none go to `(other)`.
+fn step_rows<'a>(step: &'a Step, known: &HashMap<&str, usize>) -> Vec<&'a str> {
+    let rows: Vec<&str> = step
+        .rows
+        .iter()
+        .map(String::as_str)
+        .filter(|r| known.contains_key(r))
+        .collect();
+    if rows.is_empty() {
+        vec![OTHER_ROW]
+    } else {
+        rows
+    }
+}
+
+/// The chart of `schedule` as an SVG document.
+pub fn svg(schedule: &Schedule, options: &Options) -> String {
+    let mut rows: Vec<&str> = schedule.rows.iter().map(String::as_str).collect();
+    let known: HashMap<&str, usize> = rows.iter().enumerate().map(|(i, r)| (*r, i)).collect();
+    let per_step: Vec<Vec<&str>> = schedule
+        .steps
+        .iter()
+        .map(|s| step_rows(s, &known))
+        .collect();
+    if per_step.iter().any(|r| r == &[OTHER_ROW]) {
+        rows.push(OTHER_ROW);
+    }
+    let row_index: HashMap<&str, usize> = rows.iter().enumerate().map(|(i, r)| (*r, i)).collect();
+
+    // Colour classes: one for single-row steps, one per distinct set of shared rows.
+    let mut shared: Vec<String> = Vec::new();
+    let mut class_of: Vec<Option<usize>> = Vec::with_capacity(per_step.len());
+    for r in &per_step {
+        if r.len() < 2 {
+            class_of.push(None);
+            continue;
+        }
+        let mut set = r.clone();
+        set.sort_by_key(|row| row_index[row]);
+        set.dedup();
+        let key = set.join(" + ");
+        let i = shared.iter().position(|k| *k == key).unwrap_or_else(|| {
+            shared.push(key);
+            shared.len() - 1
+        });
+        class_of.push(Some(i));
+    }
+    let use_names = options.label_arg.is_none() && schedule.steps.iter().all(|s| s.label.is_none());
+
+    let name_w = rows.iter().map(|r| r.chars().count()).max().unwrap_or(0) as f64;
+    let left = (name_w * 7.0 + 20.0).max(60.0);
+    let width = options.width.max(200.0);
+    let step = tick_step(if schedule.makespan > 0.0 {
+        schedule.makespan
+    } else {
+        1.0
+    });
+    let t_max = (schedule.makespan / step).ceil().max(1.0) * step;
+    let x = |t: f64| left + t / t_max * width;
+    let plot_h = rows.len() as f64 * ROW_H;
+    let bottom = TOP + plot_h;
+    let legend_cols = ((left + width) / LEGEND_ITEM_W).floor().max(1.0) as usize;
+    let legend_shown = shared.len().min(LEGEND_MAX);
+    let legend_items = 1 + legend_shown + usize::from(shared.len() > legend_shown);
+    let legend_top = bottom + 34.0;
+    let total_w = left + width + RIGHT;
+    let total_h = legend_top + legend_items.div_ceil(legend_cols) as f64 * 18.0 + 10.0;
+
+    let mut out = String::new();
+    let w = &mut out;
+    writeln!(
+        w,
+        r##"<svg xmlns="http://www.w3.org/2000/svg" width="{total_w:.0}" height="{total_h:.0}" viewBox="0 0 {total_w:.0} {total_h:.0}" font-family="Helvetica, Arial, sans-serif" font-size="10">"##
+    )
+    .unwrap();
+    writeln!(w, r##"<rect width="100%" height="100%" fill="white"/>"##).unwrap();
+    if let Some(title) = &options.title {
+        writeln!(
+            w,
+            r##"<text x="{left:.1}" y="18" font-size="14" font-weight="bold">{}</text>"##,
+            escape(title)
+        )
+        .unwrap();
+    }
+
+    // Row bands and names.
+    writeln!(w, r##"<g class="rows">"##).unwrap();
+    for (i, r) in rows.iter().enumerate() {
+        let y = TOP + i as f64 * ROW_H;
+        let fill = if i % 2 == 0 { "#f4f6f8" } else { "#ffffff" };
+        writeln!(
+            w,
+            r##"<rect x="{left:.1}" y="{y:.1}" width="{width:.1}" height="{ROW_H}" fill="{fill}"/><text x="{:.1}" y="{:.1}" text-anchor="end" font-size="11">{}</text>"##,
+            left - 6.0,
+            y + ROW_H / 2.0 + 4.0,
+            escape(r)
+        )
+        .unwrap();
+    }
+    writeln!(w, "</g>").unwrap();
+
+    // Time axis: grid lines and tick labels over and under the plot.
+    writeln!(w, r##"<g class="axis" stroke="#c8cdd2" stroke-width="1">"##).unwrap();
+    let ticks = (t_max / step).round() as usize;
+    for k in 0..=ticks {
+        let t = k as f64 * step;
+        let xt = x(t);
+        writeln!(
+            w,
+            r##"<line x1="{xt:.1}" y1="{:.1}" x2="{xt:.1}" y2="{:.1}"/><text x="{xt:.1}" y="{:.1}" text-anchor="middle" stroke="none" fill="#333">{t}</text><text x="{xt:.1}" y="{:.1}" text-anchor="middle" stroke="none" fill="#333">{t}</text>"##,
+            TOP - 4.0,
+            bottom + 4.0,
+            TOP - 8.0,
+            bottom + 15.0,
+            t = time_text(t)
+        )
+        .unwrap();
+    }
+    writeln!(w, "</g>").unwrap();
+
+    // Steps.
+    writeln!(
+        w,
+        r##"<g class="steps" stroke="#2b3a4a" stroke-width="0.5">"##
+    )
+    .unwrap();
+    for ((s, r), class) in schedule.steps.iter().zip(&per_step).zip(&class_of) {
+        let fill = class.map_or(INDEPENDENT.to_string(), shared_colour);
+        let x0 = x(s.start);
+        let bw = (x(s.end) - x0).max(1.0);
+        let text = match options.label_arg {
+            Some(i) => s.args.get(i).cloned(),
+            None if use_names => Some(s.operator.trim_start_matches('!').to_string()),
+            None => s.label.clone(),
+        };
+        let shown = text.as_deref().and_then(|t| fit(t, bw));
+        let tip = format!("{} {}–{}", s.action(), time_text(s.start), time_text(s.end));
+        for row in r {
+            let y = TOP + row_index[row] as f64 * ROW_H + (ROW_H - BAR_H) / 2.0;
+            write!(
+                w,
+                r##"<rect x="{x0:.1}" y="{y:.1}" width="{bw:.1}" height="{BAR_H}" fill="{fill}"><title>{}</title></rect>"##,
+                escape(&tip)
+            )
+            .unwrap();
+            if let Some(t) = &shown {
+                write!(
+                    w,
+                    r##"<text x="{:.1}" y="{:.1}" text-anchor="middle" stroke="none" fill="#111">{}</text>"##,
+                    x0 + bw / 2.0,
+                    y + BAR_H / 2.0 + 3.5,
+                    escape(t)
+                )
+                .unwrap();
+            }
+            writeln!(w).unwrap();
+        }
+    }
+    writeln!(w, "</g>").unwrap();
+
+    // Makespan.
+    let xm = x(schedule.makespan);
+    writeln!(
+        w,
+        r##"<g class="makespan"><line x1="{xm:.1}" y1="{:.1}" x2="{xm:.1}" y2="{:.1}" stroke="#d62728" stroke-width="1.5" stroke-dasharray="5,3"/><text x="{xm:.1}" y="{:.1}" text-anchor="middle" fill="#d62728" font-weight="bold">makespan {}</text></g>"##,
+        TOP - 20.0,
+        bottom + 20.0,
+        TOP - 24.0,
+        time_text(schedule.makespan)
+    )
+    .unwrap();
+
+    // Legend.
+    writeln!(w, r##"<g class="legend">"##).unwrap();
+    let more = (shared.len() > legend_shown).then(|| {
+        (
+            format!("… {} more sets (hover a step)", shared.len() - legend_shown),
+            "none".to_string(),
+        )
+    });
+    let items = std::iter::once(("one row".to_string(), INDEPENDENT.to_string()))
+        .chain(
+            shared
+                .iter()
+                .take(legend_shown)
+                .enumerate()
+                .map(|(i, k)| (k.clone(), shared_colour(i))),
+        )
+        .chain(more);
+    for (i, (name, colour)) in items.enumerate() {
+        let lx = left + (i % legend_cols) as f64 * LEGEND_ITEM_W - left.min(40.0);
+        let ly = legend_top + (i / legend_cols) as f64 * 18.0;
+        writeln!(
+            w,
+            r##"<rect x="{lx:.1}" y="{ly:.1}" width="14" height="12" fill="{colour}" stroke="#2b3a4a" stroke-width="0.5"/><text x="{:.1}" y="{:.1}" font-size="11">{}</text>"##,
+            lx + 19.0,
+            ly + 10.0,
+            escape(&name)
+        )
+        .unwrap();
+    }
+    writeln!(w, "</g>").unwrap();
+    writeln!(w, "</svg>").unwrap();
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_are_nice() {
+        assert_eq!(tick_step(12.0), 2.0);
+        assert_eq!(tick_step(100.0), 10.0);
+        assert_eq!(tick_step(0.35), 0.05);
+        assert_eq!(tick_step(7.0), 1.0);
+        assert_eq!(time_text(2.5), "2.5");
+        assert_eq!(time_text(12.0), "12");
+    }
+
+    #[test]
+    fn labels_are_shortened_or_dropped() {
+        assert_eq!(fit("box001", 100.0).as_deref(), Some("box001"));
+        assert_eq!(fit("box001", 30.0).as_deref(), Some("box…"));
+        assert_eq!(fit("box001", 10.0), None);
+        assert_eq!(escape("a<b&\"c\""), "a&lt;b&amp;&quot;c&quot;");
+    }
+}

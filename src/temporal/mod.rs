@@ -1,0 +1,6 @@
+//! Time: schedules of timed plans (SHOP2's convention: start and duration are the last two
+//! arguments of each timed primitive) and their PDDL 2.1 form.
+
+pub mod schedule;
+
+pub use schedule::{Schedule, ScheduleError, Step};

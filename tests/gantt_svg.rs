@@ -1,0 +1,180 @@
+//! The Gantt chart: its structure pinned by a snapshot, its size and well-formedness at 50 rows
+//! and 2,000 steps, and the `aerie gantt` command.
+
+use aerie::report::gantt::{Options, svg};
+use aerie::temporal::{Schedule, Step};
+use assert_cmd::Command;
+use quick_xml::Reader;
+use quick_xml::events::Event;
+
+fn step(index: usize, op: &str, args: &[&str], start: f64, d: f64, rows: &[&str]) -> Step {
+    Step {
+        index,
+        operator: op.into(),
+        args: args.iter().map(|s| s.to_string()).collect(),
+        start,
+        duration: d,
+        end: start + d,
+        rows: rows.iter().map(|s| s.to_string()).collect(),
+        label: None,
+    }
+}
+
+fn mission() -> Schedule {
+    let mut steps = vec![
+        step(0, "!take_off", &["uav1"], 0.0, 5.0, &["uav1"]),
+        step(1, "!take_off", &["uav4"], 0.0, 5.0, &["uav4"]),
+        step(
+            2,
+            "!pick",
+            &["uav4", "uav1", "box001"],
+            10.0,
+            4.0,
+            &["uav4", "uav1"],
+        ),
+        step(3, "!move", &["uav2", "l3", "l4"], 0.0, 12.5, &["uav2"]),
+        step(
+            4,
+            "!assemble",
+            &["uav2", "uav3", "box002"],
+            14.0,
+            6.0,
+            &["uav2", "uav3"],
+        ),
+        step(5, "!assemble", &["uav3", "box009"], 2.0, 6.0, &["uav3"]),
+        step(
+            6,
+            "!assemble",
+            &["uav1", "uav4", "box001"],
+            14.0,
+            3.0,
+            &["uav1", "uav4"],
+        ),
+        step(8, "!finish", &[], 20.0, 0.5, &[]),
+    ];
+    for s in &mut steps {
+        s.label = s.args.iter().find(|a| a.starts_with("box")).cloned();
+    }
+    Schedule::new(
+        ["uav1", "uav2", "uav3", "uav4"].map(String::from).to_vec(),
+        steps,
+    )
+}
+
+/// Counts the elements by name, checking that the document is well-formed XML.
+fn elements(svg: &str) -> std::collections::BTreeMap<String, usize> {
+    let mut reader = Reader::from_str(svg);
+    let mut counts = std::collections::BTreeMap::new();
+    loop {
+        match reader.read_event().expect("well-formed SVG") {
+            Event::Start(e) | Event::Empty(e) => {
+                let name = e.name().into_inner().to_string();
+                *counts.entry(name).or_insert(0) += 1;
+            }
+            Event::Eof => break,
+            _ => {}
+        }
+    }
+    counts
+}
+
+#[test]
+fn mission_chart_structure() {
+    let chart = svg(
+        &mission(),
+        &Options {
+            title: Some("Mission".into()),
+            ..Options::default()
+        },
+    );
+    insta::assert_snapshot!("mission_chart", chart);
+    let counts = elements(&chart);
+    // 1 background + 5 row bands + 11 step rectangles (8 steps, 3 of them on 2 rows) + 3 swatches
+    assert_eq!(counts["rect"], 20);
+    assert_eq!(counts["title"], 11);
+    // one colour per set of shared rows, whatever the argument order: uav1 + uav4 once
+    assert_eq!(chart.matches(">uav1 + uav4<").count(), 1);
+    assert_eq!(chart.matches(">uav2 + uav3<").count(), 1);
+    assert!(chart.contains(">makespan 20.5<"));
+    assert!(
+        chart.contains(">(other)<"),
+        "the finishing step has a row of its own"
+    );
+    // the part is written over both rows of the cooperative pick
+    assert_eq!(chart.matches(">box001<").count(), 4);
+}
+
+#[test]
+fn fifty_rows_two_thousand_steps() {
+    let rows: Vec<String> = (1..=50).map(|i| format!("uav{i}")).collect();
+    let mut ends = vec![0.0f64; 50];
+    let mut steps = Vec::new();
+    for i in 0..2000usize {
+        let a = (i * 7) % 50;
+        if i % 9 == 0 {
+            let b = (a + 1 + i % 13) % 50;
+            let start = ends[a].max(ends[b]);
+            ends[a] = start + 3.0;
+            ends[b] = start + 3.0;
+            let (ra, rb) = (rows[a].as_str(), rows[b].as_str());
+            steps.push(step(i, "!carry", &[ra, rb], start, 3.0, &[ra, rb]));
+        } else {
+            let start = ends[a];
+            ends[a] += 1.0 + (i % 5) as f64;
+            let ra = rows[a].as_str();
+            steps.push(step(i, "!move", &[ra], start, 1.0 + (i % 5) as f64, &[ra]));
+        }
+    }
+    let shared = steps.iter().filter(|s| s.rows.len() == 2).count();
+    let schedule = Schedule::new(rows, steps);
+    let chart = svg(&schedule, &Options::default());
+    let counts = elements(&chart);
+    assert_eq!(counts["title"], 2000 + shared);
+    let height: f64 = chart
+        .split("height=\"")
+        .nth(1)
+        .and_then(|s| s.split('"').next())
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(height < 1600.0, "50 rows fit on a page: {height}");
+    assert!(chart.contains("more sets (hover a step)"));
+}
+
+#[test]
+fn gantt_command_writes_the_chart() {
+    let dir = tempfile::tempdir().unwrap();
+    let json = dir.path().join("plan.json");
+    let out = dir.path().join("chart.svg");
+    let plans = format!("{{\"plans\": [{}]}}", mission().to_json());
+    std::fs::write(&json, plans).unwrap();
+    Command::cargo_bin("aerie")
+        .unwrap()
+        .args(["gantt", json.to_str().unwrap(), "-o", out.to_str().unwrap()])
+        .args(["--label-arg", "0"])
+        .assert()
+        .success();
+    let chart = std::fs::read_to_string(&out).unwrap();
+    assert!(chart.contains(">uav2<") && chart.contains("makespan 20.5"));
+}
+
+#[test]
+fn gantt_command_rejects_bad_schedules() {
+    let dir = tempfile::tempdir().unwrap();
+    let json = dir.path().join("bad.json");
+    std::fs::write(&json, "{\"steps\": [{\"operator\": \"!a\"}]}").unwrap();
+    let out = dir.path().join("chart.svg");
+    Command::cargo_bin("aerie")
+        .unwrap()
+        .args(["gantt", json.to_str().unwrap(), "-o", out.to_str().unwrap()])
+        .assert()
+        .code(1)
+        .stderr(predicates::str::contains("bad.json: not a schedule"));
+    Command::cargo_bin("aerie")
+        .unwrap()
+        .args(["gantt", "/nonexistent.json", "-o", out.to_str().unwrap()])
+        .assert()
+        .code(1)
+        .stderr(predicates::str::contains("cannot read /nonexistent.json"));
+    assert!(!out.exists());
+}
