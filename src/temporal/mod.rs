@@ -1,6 +1,7 @@
 //! Time: schedules of timed plans (SHOP2's convention: start and duration are the last two
 //! arguments of each timed primitive) and their PDDL 2.1 form.
 
+pub mod mtp;
 pub mod schedule;
 
-pub use schedule::{Schedule, ScheduleError, Step};
+pub use schedule::{Schedule, ScheduleError, Step, timed_args};

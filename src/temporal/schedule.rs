@@ -30,6 +30,7 @@
 //! carry these fields reads as a schedule too (see [`Schedule::from_json`]).
 
 use serde::{Deserialize, Serialize};
+use std::collections::HashSet;
 use std::fmt::Write as _;
 
 /// One timed step of a plan.
@@ -128,6 +129,41 @@ impl Schedule {
         }
     }
 
+    /// The schedule of a plan in SHOP2's convention: a step is timed when its operator is not
+    /// internal (`!!`) and its last two arguments are numbers, the start and the duration.
+    /// `steps` gives each step's operator and printed arguments in plan order; untimed steps are
+    /// left out. A step is on every row whose constant is among its arguments; its label is its
+    /// first argument in `labels` (e.g. the constants of type `object`: the part it carries).
+    pub fn from_plan<'a, A: AsRef<str> + 'a>(
+        steps: impl IntoIterator<Item = (&'a str, &'a [A])>,
+        rows: Vec<String>,
+        labels: &HashSet<String>,
+    ) -> Schedule {
+        let mut out = Vec::new();
+        for (index, (operator, args)) in steps.into_iter().enumerate() {
+            let Some((times, args)) = timed_args(operator, args) else {
+                continue;
+            };
+            let args: Vec<String> = args.iter().map(|a| a.as_ref().to_string()).collect();
+            let on: Vec<String> = rows
+                .iter()
+                .filter(|r| args.contains(r))
+                .cloned()
+                .collect();
+            out.push(Step {
+                index,
+                operator: operator.to_string(),
+                label: args.iter().find(|a| labels.contains(*a)).cloned(),
+                args,
+                start: times.0,
+                duration: times.1,
+                end: times.0 + times.1,
+                rows: on,
+            });
+        }
+        Schedule::new(rows, out)
+    }
+
     /// Reads a schedule from JSON: either one schedule object, or `{"plans": [...]}` as printed
     /// by `aerie plan --format json`, of which plan number `plan` (1-based) is taken. `name`
     /// names the file in errors. Times must be finite and `end` = `start` + `duration`.
@@ -195,6 +231,25 @@ impl Schedule {
     }
 }
 
+/// A printed JSHOP2 number (`2.0`, `-1.5`, `1.0E-4`); constants never start with a digit.
+fn number(s: &str) -> Option<f64> {
+    let digits = s.strip_prefix(['-', '+']).unwrap_or(s);
+    if digits.starts_with(|c: char| c.is_ascii_digit()) {
+        s.parse().ok()
+    } else {
+        None
+    }
+}
+
+/// `((start, duration), other arguments)` of a timed step (SHOP2's convention).
+pub fn timed_args<'a, A: AsRef<str>>(operator: &str, args: &'a [A]) -> Option<((f64, f64), &'a [A])> {
+    if operator.starts_with("!!") || args.len() < 2 {
+        return None;
+    }
+    let (rest, times) = args.split_at(args.len() - 2);
+    Some(((number(times[0].as_ref())?, number(times[1].as_ref())?), rest))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -227,6 +282,30 @@ mod tests {
             s.timed_plan(),
             "0.000: (load pk t1 a) [2.000]\n0.000: (drive t2 c d) [5.000]\n2.000: (drive t1 a b) [10.000]\n"
         );
+    }
+
+    #[test]
+    fn plans_in_shop2_convention() {
+        let plan: Vec<(&str, Vec<&str>)> = vec![
+            ("!load", vec!["pk", "t1", "a", "0.0", "2.0"]),
+            ("!!cost", vec!["12.0", "0.0"]),
+            ("!swap", vec!["t2", "t1", "pk", "2.0", "1.0E-1"]),
+            ("!note", vec!["t2", "x"]),
+        ];
+        let labels = HashSet::from(["pk".to_string()]);
+        let s = Schedule::from_plan(
+            plan.iter().map(|(o, a)| (*o, a.as_slice())),
+            vec!["t1".into(), "t2".into()],
+            &labels,
+        );
+        assert_eq!(s.steps.len(), 2, "!! and untimed steps are left out");
+        assert_eq!(s.steps[1].index, 2);
+        assert_eq!(s.steps[1].rows, ["t1", "t2"]);
+        assert_eq!(s.steps[1].args, ["t2", "t1", "pk"]);
+        assert_eq!(s.steps[1].label.as_deref(), Some("pk"));
+        assert!((s.makespan - 2.1).abs() < 1e-12);
+        assert_eq!(number("infinity"), None);
+        assert_eq!(number("-3"), Some(-3.0));
     }
 
     #[test]

@@ -1,0 +1,479 @@
+//! Multi-Timeline Preprocessing (SPEC §16): a clean domain, in which each timed operator's
+//! duration is its cost, becomes an ordinary JSHOP2 domain whose operators compute their own
+//! start times from read-time and write-time atoms, so that the totally ordered plan is also a
+//! parallel schedule.
+//!
+//! # What the transformation writes
+//!
+//! Every operator whose name does not start with `!!` is *timed*. A *timeline* is a timeline
+//! predicate together with the first `k` arguments of an atom (its key; `k` = 1 unless declared,
+//! so by default every object has its own timeline per property). For a timed operator:
+//!
+//! * it *reads* the timelines of the positive atoms of its precondition's top-level conjunction,
+//!   and *writes* those of the atoms of its delete and add lists (a timeline both read and
+//!   written counts as written);
+//! * its precondition is the original one followed by: the duration (`(assign ?d COST)`, cost 1
+//!   when absent); the write time of every read timeline and the read and write times of every
+//!   written one, through the axioms `mtp-wt-P` / `mtp-rt-P`, which give 0 for a timeline never
+//!   touched; the start, their maximum, through the axiom `mtp-max` (SPEC §16.2's `max2`; JSHOP2
+//!   has no `max`); the end; the new read times `max(read, end)` of the read timelines; the new
+//!   makespan;
+//! * its effects move the timelines to the end: the old `(mtp-wtime-P KEY t)`,
+//!   `(mtp-rtime-P KEY t)` and `(mtp-makespan m)` atoms are deleted, the new ones added (a written
+//!   timeline gets read and write time = end);
+//! * its head gets the start and the duration as its last two arguments (SHOP2's convention), and
+//!   every task atom of it in the methods (and problems, [`problem`]) gets two fresh variables;
+//! * its cost becomes the makespan increase, so the plan cost is the makespan.
+//!
+//! `!!` operators, axioms and methods are unchanged otherwise. The output stays inside SPEC §3's
+//! grammar and built-ins (`assign`, `call +`, `call -`, `call >=`, `call <`, axioms), so it runs in
+//! JSHOP2 itself.
+//!
+//! # Declarations (`grammar/mtp.md`)
+//!
+//! Axioms with an empty precondition, which JSHOP2 parses and never uses, declare the timelines:
+//!
+//! * `(:- (mtp-timeline P [K]) nil)`: predicate `P` carries timelines keyed by its first `K`
+//!   arguments (default 1; 0 = one timeline for the whole predicate). Once any predicate is
+//!   declared this way, only the declared ones carry timelines. Without any, every predicate a
+//!   timed operator changes does.
+//! * `(:- (mtp-bookkeeping P...) nil)`: the predicates `P...` are bookkeeping (a task counter
+//!   such as `remaining_tasks`): changing them does not serialise the plan.
+//!
+//! The declarations are dropped from the output.
+//!
+//! # Limits (reported as warnings, never silently)
+//!
+//! Reads under `or`, `not`, `imply`, `forall`, and reads through axioms whose bodies mention
+//! timeline predicates, are not stamped; neither are `forall` effects whose key arguments are
+//! bound only by the `forall`. A timed operator with a variable delete or add list is an error.
+
+use crate::syntax::ast::*;
+use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
+
+mod operator;
+use operator::{operator, support_axioms};
+
+/// Something the transformation could not stamp, or a declaration problem that does not stop it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Warning {
+    pub message: String,
+    pub span: Span,
+}
+
+/// Why a domain cannot be transformed.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{message}")]
+pub struct Error {
+    pub message: String,
+    pub span: Span,
+}
+
+/// The transformed domain, and what is needed to transform problems and read plans.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mtp {
+    pub domain: Domain,
+    /// The timed primitive task names (each with two more arguments in the output).
+    pub timed: BTreeSet<String>,
+    pub warnings: Vec<Warning>,
+}
+
+const DECL_TIMELINE: &str = "mtp-timeline";
+const DECL_BOOKKEEPING: &str = "mtp-bookkeeping";
+
+fn name(s: &str) -> Name {
+    Name {
+        name: s.to_string(),
+        span: Span::default(),
+    }
+}
+fn var(s: &str) -> Var {
+    Var {
+        name: s.to_string(),
+        span: Span::default(),
+    }
+}
+fn tvar(s: &str) -> Term {
+    Term::Var(var(s))
+}
+fn num(v: f64) -> Term {
+    Term::Num {
+        value: v,
+        span: Span::default(),
+    }
+}
+fn atom(pred: &str, args: Vec<Term>) -> Atom {
+    Atom::Pred(PredAtom {
+        pred: name(pred),
+        args,
+        span: Span::default(),
+    })
+}
+fn call(op: Builtin, args: Vec<Term>) -> Call {
+    Call {
+        fun: FunName::Builtin {
+            op,
+            span: Span::default(),
+        },
+        args,
+        span: Span::default(),
+    }
+}
+fn assign(v: &str, value: Term) -> Expr {
+    Expr::Assign {
+        var: var(v),
+        value,
+        span: Span::default(),
+    }
+}
+fn conj(items: Vec<Expr>) -> Expr {
+    Expr::And {
+        items,
+        span: Span::default(),
+    }
+}
+
+/// Which predicates carry timelines, and with how many key arguments.
+struct Timelines {
+    keys: HashMap<String, usize>,
+}
+
+impl Timelines {
+    fn key<'a>(&self, a: &'a PredAtom) -> Option<&'a [Term]> {
+        let k = *self.keys.get(&a.pred.name)?;
+        Some(&a.args[..k.min(a.args.len())])
+    }
+}
+
+fn is_decl(axiom: &Axiom) -> bool {
+    matches!(&axiom.head, Atom::Pred(p) if p.pred.name == DECL_TIMELINE || p.pred.name == DECL_BOOKKEEPING)
+}
+
+fn timed(op: &Operator) -> bool {
+    !op.head.name.name.starts_with("!!")
+}
+
+/// Reads the declarations; `Err` for a malformed one.
+fn declarations(
+    domain: &Domain,
+) -> Result<(BTreeMap<String, (usize, Span)>, HashMap<String, Span>), Error> {
+    let mut timelines = BTreeMap::new();
+    let mut bookkeeping = HashMap::new();
+    for e in &domain.elements {
+        let Element::Axiom(ax) = e else { continue };
+        let Atom::Pred(head) = &ax.head else { continue };
+        if !is_decl(ax) {
+            continue;
+        }
+        let bad = |what: &str| Error {
+            message: format!("malformed MTP declaration `{}`: {what}", head.pred.name),
+            span: head.span,
+        };
+        let empty = ax.branches.len() == 1
+            && matches!(&ax.branches[0].precondition, Precondition::Plain(Expr::Nil(_)))
+            || matches!(&ax.branches[0].precondition, Precondition::Plain(Expr::And { items, .. }) if items.is_empty());
+        if !empty {
+            return Err(bad("its precondition must be nil"));
+        }
+        if head.pred.name == DECL_TIMELINE {
+            let (pred, k) = match head.args.as_slice() {
+                [Term::Const(p)] => (p, 1.0),
+                [Term::Const(p), Term::Num { value, .. }] => (p, *value),
+                _ => return Err(bad("expected (mtp-timeline PREDICATE [KEY-ARGUMENTS])")),
+            };
+            if !(0.0..=64.0).contains(&k) || k.fract() != 0.0 {
+                return Err(bad("the number of key arguments must be a whole number 0..64"));
+            }
+            timelines.insert(pred.name.clone(), (k as usize, head.span));
+        } else {
+            if head.args.is_empty() {
+                return Err(bad("expected (mtp-bookkeeping PREDICATE...)"));
+            }
+            for a in &head.args {
+                let Term::Const(p) = a else {
+                    return Err(bad("expected predicate names"));
+                };
+                bookkeeping.insert(p.name.clone(), head.span);
+            }
+        }
+    }
+    Ok((timelines, bookkeeping))
+}
+
+/// Atoms of an effect list that change the state (protections do not).
+fn effect_atoms(effects: &Effects) -> impl Iterator<Item = (&PredAtom, bool)> {
+    let items: &[Effect] = match effects {
+        Effects::List { items, .. } => items,
+        _ => &[],
+    };
+    items.iter().flat_map(|e| {
+        let (atoms, in_forall): (Vec<&Atom>, bool) = match e {
+            Effect::Atom(a) => (vec![a], false),
+            Effect::Protection { .. } => (vec![], false),
+            Effect::Forall { atoms, .. } => (atoms.iter().collect(), true),
+        };
+        atoms.into_iter().filter_map(move |a| match a {
+            Atom::Pred(p) => Some((p, in_forall)),
+            Atom::Var(_) => None,
+        })
+    })
+}
+
+fn term_vars<'a>(t: &'a Term, out: &mut HashSet<&'a str>) {
+    match t {
+        Term::Var(v) => {
+            out.insert(&v.name);
+        }
+        Term::List { items, tail, .. } => {
+            items.iter().for_each(|i| term_vars(i, out));
+            if let Some(t) = tail {
+                term_vars(t, out);
+            }
+        }
+        Term::Call(c) => c.args.iter().for_each(|a| term_vars(a, out)),
+        Term::Const(_) | Term::Num { .. } | Term::Nil(_) => {}
+    }
+}
+
+/// Variables a precondition binds for sure-ish: everything outside `not`, `forall` and `imply`.
+fn bound_vars<'a>(e: &'a Expr, out: &mut HashSet<&'a str>) {
+    match e {
+        Expr::And { items, .. } | Expr::Or { items, .. } => {
+            items.iter().for_each(|i| bound_vars(i, out))
+        }
+        Expr::Assign { var, .. } => {
+            out.insert(&var.name);
+        }
+        Expr::Atom(Atom::Pred(p)) => p.args.iter().for_each(|a| term_vars(a, out)),
+        Expr::Atom(Atom::Var(_))
+        | Expr::Nil(_)
+        | Expr::Not { .. }
+        | Expr::Imply { .. }
+        | Expr::Forall { .. }
+        | Expr::Call(_) => {}
+    }
+}
+
+fn expr_of(p: &Precondition) -> &Expr {
+    match p {
+        Precondition::Plain(e) | Precondition::First { expr: e, .. } => e,
+        Precondition::SortBy { expr, .. } => expr,
+    }
+}
+
+/// Positive atoms of the top-level conjunction (`reads`), and every other atom (`hidden`).
+fn precondition_atoms<'a>(
+    e: &'a Expr,
+    top: bool,
+    reads: &mut Vec<&'a PredAtom>,
+    hidden: &mut Vec<&'a PredAtom>,
+) {
+    match e {
+        Expr::And { items, .. } => items
+            .iter()
+            .for_each(|i| precondition_atoms(i, top, reads, hidden)),
+        Expr::Or { items, .. } => items
+            .iter()
+            .for_each(|i| precondition_atoms(i, false, reads, hidden)),
+        Expr::Not { expr, .. } => precondition_atoms(expr, false, reads, hidden),
+        Expr::Imply {
+            premise,
+            consequence,
+            ..
+        }
+        | Expr::Forall {
+            premise,
+            consequence,
+            ..
+        } => {
+            precondition_atoms(premise, false, reads, hidden);
+            precondition_atoms(consequence, false, reads, hidden);
+        }
+        Expr::Atom(Atom::Pred(p)) if top => reads.push(p),
+        Expr::Atom(Atom::Pred(p)) => hidden.push(p),
+        Expr::Atom(Atom::Var(_)) | Expr::Nil(_) | Expr::Assign { .. } | Expr::Call(_) => {}
+    }
+}
+
+/// Axiom predicates whose bodies (transitively) mention a timeline predicate.
+fn timeline_axioms(domain: &Domain, timelines: &Timelines) -> HashSet<String> {
+    let mut deps: HashMap<&str, Vec<&str>> = HashMap::new();
+    for e in &domain.elements {
+        let Element::Axiom(ax) = e else { continue };
+        let Atom::Pred(head) = &ax.head else { continue };
+        for b in &ax.branches {
+            let (mut r, mut h) = (vec![], vec![]);
+            precondition_atoms(expr_of(&b.precondition), true, &mut r, &mut h);
+            let entry = deps.entry(head.pred.name.as_str()).or_default();
+            entry.extend(r.iter().chain(&h).map(|a| a.pred.name.as_str()));
+        }
+    }
+    let mut found: HashSet<String> = HashSet::new();
+    loop {
+        let before = found.len();
+        for (head, body) in &deps {
+            if !found.contains(*head)
+                && body
+                    .iter()
+                    .any(|p| timelines.keys.contains_key(*p) || found.contains(*p))
+            {
+                found.insert(head.to_string());
+            }
+        }
+        if found.len() == before {
+            return found;
+        }
+    }
+}
+
+/// One timeline an operator touches: the predicate and the key terms (as written in the operator).
+#[derive(Clone, PartialEq)]
+struct Touch<'a> {
+    pred: &'a str,
+    key: &'a [Term],
+}
+
+fn push_unique<'a>(list: &mut Vec<Touch<'a>>, t: Touch<'a>) {
+    if !list.contains(&t) {
+        list.push(t);
+    }
+}
+
+/// A variable prefix used nowhere in the domain.
+fn fresh_prefix(domain: &Domain) -> String {
+    let text = format!("{domain:?}");
+    (0..)
+        .map(|i| {
+            if i == 0 {
+                "?mtp-".to_string()
+            } else {
+                format!("?mtp{i}-")
+            }
+        })
+        .find(|p| !text.contains(&format!("\"{p}")))
+        .expect("some prefix is free")
+}
+
+/// Transforms a clean domain (see the module documentation).
+pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
+    let (declared, bookkeeping) = declarations(domain)?;
+    let mut warnings = Vec::new();
+    for e in &domain.elements {
+        let own = match e {
+            Element::Axiom(ax) if !is_decl(ax) => match &ax.head {
+                Atom::Pred(h) => vec![h],
+                Atom::Var(_) => vec![],
+            },
+            Element::Operator(op) => effect_atoms(&op.delete)
+                .chain(effect_atoms(&op.add))
+                .map(|(a, _)| a)
+                .collect(),
+            _ => vec![],
+        };
+        if let Some(a) = own.iter().find(|a| a.pred.name.starts_with("mtp-")) {
+            return Err(Error {
+                message: format!(
+                    "the predicate `{}` uses the prefix `mtp-` that MTP keeps for its own atoms",
+                    a.pred.name
+                ),
+                span: a.span,
+            });
+        }
+    }
+    let ops: Vec<&Operator> = domain
+        .elements
+        .iter()
+        .filter_map(|e| match e {
+            Element::Operator(o) if timed(o) => Some(o),
+            _ => None,
+        })
+        .collect();
+    let mut keys: HashMap<String, usize> = HashMap::new();
+    if declared.is_empty() {
+        for op in &ops {
+            for (a, _) in effect_atoms(&op.delete).chain(effect_atoms(&op.add)) {
+                if !bookkeeping.contains_key(&a.pred.name) {
+                    keys.insert(a.pred.name.clone(), 1);
+                }
+            }
+        }
+    } else {
+        for (p, (k, span)) in &declared {
+            if let Some(b) = bookkeeping.get(p) {
+                return Err(Error {
+                    message: format!("`{p}` is declared both a timeline and bookkeeping"),
+                    span: if b.start < span.start { *b } else { *span },
+                });
+            }
+            keys.insert(p.clone(), *k);
+        }
+    }
+    let timelines = Timelines { keys };
+    let through_axioms = timeline_axioms(domain, &timelines);
+    let prefix = fresh_prefix(domain);
+    let timed_names: BTreeSet<String> = ops.iter().map(|o| o.head.name.name.clone()).collect();
+
+    let mut used_keys: BTreeSet<(String, usize)> = BTreeSet::new();
+    let mut elements = Vec::new();
+    for e in &domain.elements {
+        match e {
+            Element::Axiom(ax) if is_decl(ax) => {}
+            Element::Operator(op) if timed(op) => {
+                let out =
+                    operator(op, &timelines, &through_axioms, &prefix, &mut warnings)?;
+                for t in out.1 {
+                    used_keys.insert(t);
+                }
+                elements.push(Element::Operator(out.0));
+            }
+            Element::Method(m) => {
+                let mut m = m.clone();
+                let mut n = 0;
+                for b in &mut m.branches {
+                    stamp_tasks(&mut b.tasks, &timed_names, &prefix, &mut n);
+                }
+                elements.push(Element::Method(m));
+            }
+            other => elements.push(other.clone()),
+        }
+    }
+    elements.extend(support_axioms(&used_keys));
+    Ok(Mtp {
+        domain: Domain {
+            name: domain.name.clone(),
+            elements,
+            span: domain.span,
+        },
+        timed: timed_names,
+        warnings,
+    })
+}
+
+/// Appends two fresh variables (start, duration) to every timed primitive task of a task list.
+fn stamp_tasks(list: &mut TaskList, timed: &BTreeSet<String>, prefix: &str, n: &mut usize) {
+    let TaskList::List { items, .. } = list else {
+        return;
+    };
+    for item in items {
+        match item {
+            TaskItem::List(l) => stamp_tasks(l, timed, prefix, n),
+            TaskItem::Task(t) if timed.contains(&t.name.name) => {
+                *n += 1;
+                t.args.push(tvar(&format!("{prefix}s{n}")));
+                t.args.push(tvar(&format!("{prefix}d{n}")));
+            }
+            TaskItem::Task(_) => {}
+        }
+    }
+}
+
+/// The problem to plan with an MTP domain: two fresh variables for every timed primitive task.
+pub fn problem(problem: &Problem, mtp: &Mtp) -> Problem {
+    let mut p = problem.clone();
+    let prefix = "?mtp-";
+    let mut n = 0;
+    for pair in &mut p.pairs {
+        stamp_tasks(&mut pair.tasks, &mtp.timed, prefix, &mut n);
+    }
+    p
+}
