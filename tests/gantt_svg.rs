@@ -162,14 +162,22 @@ fn gantt_command_writes_the_chart() {
 fn gantt_command_rejects_bad_schedules() {
     let dir = tempfile::tempdir().unwrap();
     let json = dir.path().join("bad.json");
-    std::fs::write(&json, "{\"steps\": [{\"operator\": \"!a\"}]}").unwrap();
     let out = dir.path().join("chart.svg");
-    Command::cargo_bin("aerie")
-        .unwrap()
-        .args(["gantt", json.to_str().unwrap(), "-o", out.to_str().unwrap()])
-        .assert()
-        .code(1)
-        .stderr(predicates::str::contains("bad.json: not a schedule"));
+    for (text, want) in [
+        ("{\"steps\": [", "bad.json: not a schedule"),
+        (
+            "{\"steps\": [{\"operator\": \"!a\", \"start\": 0}]}",
+            "bad.json: step 0: `!a` needs both `start` and `duration`",
+        ),
+    ] {
+        std::fs::write(&json, text).unwrap();
+        Command::cargo_bin("aerie")
+            .unwrap()
+            .args(["gantt", json.to_str().unwrap(), "-o", out.to_str().unwrap()])
+            .assert()
+            .code(1)
+            .stderr(predicates::str::contains(want));
+    }
     Command::cargo_bin("aerie")
         .unwrap()
         .args(["gantt", "/nonexistent.json", "-o", out.to_str().unwrap()])

@@ -3,55 +3,50 @@
 //!
 //! # The JSON schema
 //!
-//! `aerie plan --format json` carries these fields for timed plans, and `aerie gantt` reads them
-//! back. A schedule is one JSON object:
+//! `aerie plan --format json --rows TYPE` adds these fields to its plans, and `aerie gantt`
+//! reads them back. Either the whole output of `aerie plan` (`{"plans": [PLAN...], ...}`) or one
+//! plan object is accepted:
 //!
 //! ```json
-//! {
-//!   "makespan": 12.0,
+//! { "makespan": 12.0,
 //!   "rows": ["t1", "t2"],
 //!   "steps": [
-//!     { "index": 0, "operator": "!load", "args": ["pk", "t1", "a"],
-//!       "start": 0.0, "duration": 2.0, "end": 2.0, "rows": ["t1"], "label": "pk" }
-//!   ]
-//! }
+//!     { "operator": "!load", "args": ["pk", "t1", "a", 0.0, 2.0],
+//!       "start": 0.0, "duration": 2.0, "end": 2.0, "rows": ["t1"], "label": "pk" },
+//!     { "operator": "!!cost", "args": [12.0] } ] }
 //! ```
 //!
 //! * `makespan`: the latest `end` of all steps (0 for an empty schedule).
 //! * `rows`: the resources, in display order (the constants of the type named with `--rows`).
-//! * `steps`: the timed steps in plan order. `index` is the step's position in the whole plan
-//!   (untimed steps such as `!!` bookkeeping operators are not listed, so indices may skip);
-//!   `operator` keeps its `!`; `args` are the printed JSHOP2 terms *without* the two time
-//!   arguments; `rows` lists the rows whose constant is among the arguments (a two-UAV step is
-//!   on both rows at the same time); `label` (optional) is the text written over the step in a
-//!   Gantt chart, e.g. the part it carries.
+//! * `steps`: the plan's steps in order (a step's position is its index). A step is timed when
+//!   it has `start`, `duration` and `end`; the others (such as `!!` bookkeeping) are skipped.
+//!   `operator` keeps its `!`; `args` are the step's arguments, numbers as JSON numbers,
+//!   symbols as strings (for a timed step the last two are its start and duration); `rows` lists
+//!   the rows whose constant is among the arguments (a two-UAV step is on both rows at the same
+//!   time); `label` (optional) is the text written over the step in a Gantt chart, e.g. the part
+//!   it carries.
 //!
-//! Unknown fields are ignored, so a whole `aerie plan --format json` plan object whose steps
-//! carry these fields reads as a schedule too (see [`Schedule::from_json`]).
+//! Other fields (`cost`, `stats`, ...) are ignored.
 
-use serde::{Deserialize, Serialize};
+use serde_json::{Value, json};
 use std::collections::HashSet;
 use std::fmt::Write as _;
 
 /// One timed step of a plan.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Step {
     /// Position of the step in the plan (0-based).
-    #[serde(default)]
     pub index: usize,
     /// The primitive task name, with its `!`.
     pub operator: String,
     /// The printed arguments, without the start and duration.
-    #[serde(default)]
     pub args: Vec<String>,
     pub start: f64,
     pub duration: f64,
     pub end: f64,
     /// The rows (resources) this step occupies.
-    #[serde(default)]
     pub rows: Vec<String>,
     /// The text written over the step in a Gantt chart.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub label: Option<String>,
 }
 
@@ -70,11 +65,9 @@ impl Step {
 }
 
 /// The timed view of one plan.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Schedule {
-    #[serde(default)]
     pub makespan: f64,
-    #[serde(default)]
     pub rows: Vec<String>,
     pub steps: Vec<Step>,
 }
@@ -82,18 +75,14 @@ pub struct Schedule {
 /// Why a JSON file is not a schedule.
 #[derive(Debug, thiserror::Error, miette::Diagnostic)]
 pub enum ScheduleError {
-    #[error("{name}: not a schedule: {source}")]
+    #[error("{name}: not a schedule: {message}")]
     #[diagnostic(
         code(aerie::temporal::bad_schedule),
         help(
             "expected an object with `steps` (each with `operator`, `start`, `duration`, `end`), or `{{\"plans\": [...]}}` from `aerie plan --format json --rows TYPE`"
         )
     )]
-    Json {
-        name: String,
-        #[source]
-        source: serde_json::Error,
-    },
+    Json { name: String, message: String },
     #[error("{name}: the file holds {count} plan(s); plan number {wanted} does not exist")]
     #[diagnostic(code(aerie::temporal::no_such_plan))]
     NoSuchPlan {
@@ -101,21 +90,13 @@ pub enum ScheduleError {
         count: usize,
         wanted: usize,
     },
-    #[error("{name}: step {index} ({operator}) has {problem}")]
+    #[error("{name}: step {index}: {problem}")]
     #[diagnostic(code(aerie::temporal::bad_step))]
     BadStep {
         name: String,
         index: usize,
-        operator: String,
-        problem: &'static str,
+        problem: String,
     },
-}
-
-#[derive(Deserialize)]
-#[serde(untagged)]
-enum ScheduleFile {
-    Plans { plans: Vec<Schedule> },
-    One(Schedule),
 }
 
 impl Schedule {
@@ -145,11 +126,7 @@ impl Schedule {
                 continue;
             };
             let args: Vec<String> = args.iter().map(|a| a.as_ref().to_string()).collect();
-            let on: Vec<String> = rows
-                .iter()
-                .filter(|r| args.contains(r))
-                .cloned()
-                .collect();
+            let on: Vec<String> = rows.iter().filter(|r| args.contains(r)).cloned().collect();
             out.push(Step {
                 index,
                 operator: operator.to_string(),
@@ -164,58 +141,92 @@ impl Schedule {
         Schedule::new(rows, out)
     }
 
-    /// Reads a schedule from JSON: either one schedule object, or `{"plans": [...]}` as printed
-    /// by `aerie plan --format json`, of which plan number `plan` (1-based) is taken. `name`
-    /// names the file in errors. Times must be finite and `end` = `start` + `duration`.
+    /// Reads a schedule from JSON (the schema in the module documentation): the whole output of
+    /// `aerie plan --format json`, of which plan number `plan` (1-based) is taken, or one plan
+    /// object. `name` names the file in errors. Times must be finite and `end` = `start` +
+    /// `duration`.
     pub fn from_json(name: &str, text: &str, plan: usize) -> Result<Schedule, ScheduleError> {
-        let file: ScheduleFile =
-            serde_json::from_str(text).map_err(|source| ScheduleError::Json {
-                name: name.to_string(),
-                source,
-            })?;
-        let schedule = match file {
-            ScheduleFile::One(s) if plan == 1 => s,
-            ScheduleFile::One(_) => {
-                return Err(ScheduleError::NoSuchPlan {
-                    name: name.into(),
-                    count: 1,
-                    wanted: plan,
-                });
-            }
-            ScheduleFile::Plans { mut plans } => {
-                if plan == 0 || plan > plans.len() {
-                    return Err(ScheduleError::NoSuchPlan {
-                        name: name.into(),
-                        count: plans.len(),
-                        wanted: plan,
-                    });
-                }
-                plans.swap_remove(plan - 1)
+        let value: Value = serde_json::from_str(text).map_err(|source| ScheduleError::Json {
+            name: name.to_string(),
+            message: source.to_string(),
+        })?;
+        let plans: Vec<&Value> = match value.get("plans") {
+            Some(Value::Array(plans)) => plans.iter().collect(),
+            _ => vec![&value],
+        };
+        let Some(chosen) = plan.checked_sub(1).and_then(|i| plans.get(i)) else {
+            return Err(ScheduleError::NoSuchPlan {
+                name: name.into(),
+                count: plans.len(),
+                wanted: plan,
+            });
+        };
+        let json_err = |message: String| ScheduleError::Json {
+            name: name.to_string(),
+            message,
+        };
+        let Some(Value::Array(steps)) = chosen.get("steps") else {
+            return Err(json_err("no `steps` array".into()));
+        };
+        let rows = match chosen.get("rows") {
+            None => vec![],
+            Some(r) => {
+                strings(r).ok_or_else(|| json_err("`rows` is not a list of names".into()))?
             }
         };
-        for s in &schedule.steps {
-            let bad = |problem| ScheduleError::BadStep {
-                name: name.into(),
-                index: s.index,
-                operator: s.operator.clone(),
-                problem,
-            };
-            if !(s.start.is_finite() && s.duration.is_finite() && s.end.is_finite()) {
-                return Err(bad("a time that is not a finite number"));
-            }
-            if s.duration < 0.0 {
-                return Err(bad("a negative duration"));
-            }
-            if (s.start + s.duration - s.end).abs() > 1e-9 * s.end.abs().max(1.0) {
-                return Err(bad("an end that is not start + duration"));
+        let mut out = Vec::new();
+        for (index, step) in steps.iter().enumerate() {
+            if let Some(s) =
+                step_from_json(index, step).map_err(|problem| ScheduleError::BadStep {
+                    name: name.into(),
+                    index,
+                    problem,
+                })?
+            {
+                out.push(s);
             }
         }
-        Ok(Schedule::new(schedule.rows, schedule.steps))
+        Ok(Schedule::new(rows, out))
     }
 
-    /// The schedule as pretty-printed JSON (the schema in the module documentation).
+    /// Adds the schedule's fields to a plan object of `aerie plan --format json` (whose
+    /// `steps` are in plan order): `makespan` and `rows` on the plan, `start`, `duration`,
+    /// `end`, `rows` and `label` on every timed step.
+    pub fn annotate(&self, plan: &mut Value) {
+        plan["makespan"] = json!(self.makespan);
+        plan["rows"] = json!(self.rows);
+        for s in &self.steps {
+            if let Some(step) = plan["steps"].get_mut(s.index) {
+                step["start"] = json!(s.start);
+                step["duration"] = json!(s.duration);
+                step["end"] = json!(s.end);
+                step["rows"] = json!(s.rows);
+                if let Some(l) = &s.label {
+                    step["label"] = json!(l);
+                }
+            }
+        }
+    }
+
+    /// The schedule as one plan object of the schema (untimed steps are not part of a
+    /// schedule, so their places are not kept: `index` says where each step was).
     pub fn to_json(&self) -> String {
-        serde_json::to_string_pretty(self).expect("a schedule always serialises")
+        let steps: Vec<Value> = self
+            .steps
+            .iter()
+            .map(|s| {
+                let mut args: Vec<Value> = s.args.iter().map(|a| json!(a)).collect();
+                args.extend([json!(s.start), json!(s.duration)]);
+                let mut v = json!({"index": s.index, "operator": s.operator, "args": args,
+                    "start": s.start, "duration": s.duration, "end": s.end, "rows": s.rows});
+                if let Some(l) = &s.label {
+                    v["label"] = json!(l);
+                }
+                v
+            })
+            .collect();
+        let v = json!({"makespan": self.makespan, "rows": self.rows, "steps": steps});
+        serde_json::to_string_pretty(&v).expect("JSON values always serialise")
     }
 
     /// The PDDL 2.1 timed plan: one `START: (action args) [DURATION]` line per step, sorted by
@@ -231,6 +242,85 @@ impl Schedule {
     }
 }
 
+fn strings(v: &Value) -> Option<Vec<String>> {
+    v.as_array()?
+        .iter()
+        .map(|x| x.as_str().map(str::to_string))
+        .collect()
+}
+
+/// An argument as text: symbols as they are, numbers as JSHOP2 prints them (`2.0`), lists as JSON.
+fn arg_text(v: &Value) -> String {
+    match v {
+        Value::String(s) => s.clone(),
+        Value::Number(n) => match n.as_f64() {
+            Some(x) if x.fract() == 0.0 && x.abs() < 1e7 => format!("{x:.1}"),
+            Some(x) => x.to_string(),
+            None => n.to_string(),
+        },
+        other => other.to_string(),
+    }
+}
+
+/// A timed step from its JSON object; `None` for an untimed step.
+fn step_from_json(index: usize, v: &Value) -> Result<Option<Step>, String> {
+    let operator = v
+        .get("operator")
+        .and_then(Value::as_str)
+        .ok_or("no `operator` name")?;
+    let time = |k: &str| {
+        v.get(k)
+            .map(|t| t.as_f64().ok_or(format!("`{k}` is not a number")))
+    };
+    let (start, duration) = match (time("start"), time("duration")) {
+        (None, None) => return Ok(None),
+        (Some(s), Some(d)) => (s?, d?),
+        _ => return Err(format!("`{operator}` needs both `start` and `duration`")),
+    };
+    let end = time("end").unwrap_or(Ok(start + duration))?;
+    if !(start.is_finite() && duration.is_finite() && end.is_finite()) {
+        return Err(format!(
+            "`{operator}` has a time that is not a finite number"
+        ));
+    }
+    if duration < 0.0 {
+        return Err(format!("`{operator}` has a negative duration"));
+    }
+    if (start + duration - end).abs() > 1e-9 * end.abs().max(1.0) {
+        return Err(format!(
+            "`{operator}` has an end that is not start + duration"
+        ));
+    }
+    let mut args: Vec<&Value> = match v.get("args") {
+        None => vec![],
+        Some(Value::Array(a)) => a.iter().collect(),
+        Some(_) => return Err(format!("`{operator}` has `args` that are not a list")),
+    };
+    if let [.., s, d] = args.as_slice()
+        && s.as_f64() == Some(start)
+        && d.as_f64() == Some(duration)
+    {
+        args.truncate(args.len() - 2);
+    }
+    let rows = match v.get("rows") {
+        None => vec![],
+        Some(r) => strings(r).ok_or(format!("`{operator}` has `rows` that are not names"))?,
+    };
+    Ok(Some(Step {
+        index: v
+            .get("index")
+            .and_then(Value::as_u64)
+            .map_or(index, |i| i as usize),
+        operator: operator.to_string(),
+        args: args.into_iter().map(arg_text).collect(),
+        start,
+        duration,
+        end,
+        rows,
+        label: v.get("label").and_then(Value::as_str).map(str::to_string),
+    }))
+}
+
 /// A printed JSHOP2 number (`2.0`, `-1.5`, `1.0E-4`); constants never start with a digit.
 fn number(s: &str) -> Option<f64> {
     let digits = s.strip_prefix(['-', '+']).unwrap_or(s);
@@ -242,12 +332,18 @@ fn number(s: &str) -> Option<f64> {
 }
 
 /// `((start, duration), other arguments)` of a timed step (SHOP2's convention).
-pub fn timed_args<'a, A: AsRef<str>>(operator: &str, args: &'a [A]) -> Option<((f64, f64), &'a [A])> {
+pub fn timed_args<'a, A: AsRef<str>>(
+    operator: &str,
+    args: &'a [A],
+) -> Option<((f64, f64), &'a [A])> {
     if operator.starts_with("!!") || args.len() < 2 {
         return None;
     }
     let (rest, times) = args.split_at(args.len() - 2);
-    Some(((number(times[0].as_ref())?, number(times[1].as_ref())?), rest))
+    Some((
+        (number(times[0].as_ref())?, number(times[1].as_ref())?),
+        rest,
+    ))
 }
 
 #[cfg(test)]
@@ -318,6 +414,14 @@ mod tests {
         assert_eq!(Schedule::from_json("x", &json, 1).unwrap(), s);
         let wrapped = format!("{{\"plans\": [{json}, {json}], \"stats\": {{}}}}");
         assert_eq!(Schedule::from_json("x", &wrapped, 2).unwrap(), s);
+        // a plan as `aerie plan --format json` prints it, annotated
+        let mut plan = json!({"cost": 2.0, "steps": [
+            {"operator": "!!ra", "args": [[], []], "cost": 0.0},
+            {"operator": "!load", "args": ["pk", "t1", "a", 0.0, 2.0], "cost": 0.0}]});
+        let mut one = s.clone();
+        one.steps[0].index = 1;
+        one.annotate(&mut plan);
+        assert_eq!(Schedule::from_json("x", &plan.to_string(), 1).unwrap(), one);
         let err = Schedule::from_json("x.json", &wrapped, 3).unwrap_err();
         assert_eq!(
             err.to_string(),
@@ -331,7 +435,7 @@ mod tests {
         let err = Schedule::from_json("s.json", text, 1).unwrap_err();
         assert_eq!(
             err.to_string(),
-            "s.json: step 0 (!a) has an end that is not start + duration"
+            "s.json: step 0: `!a` has an end that is not start + duration"
         );
         let err = Schedule::from_json("s.json", "[1, 2]", 1).unwrap_err();
         assert!(err.to_string().starts_with("s.json: not a schedule"));

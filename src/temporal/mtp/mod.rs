@@ -153,10 +153,11 @@ fn timed(op: &Operator) -> bool {
     !op.head.name.name.starts_with("!!")
 }
 
+/// The declared timeline predicates (key length, where) and bookkeeping predicates (where).
+type Declared = (BTreeMap<String, (usize, Span)>, HashMap<String, Span>);
+
 /// Reads the declarations; `Err` for a malformed one.
-fn declarations(
-    domain: &Domain,
-) -> Result<(BTreeMap<String, (usize, Span)>, HashMap<String, Span>), Error> {
+fn declarations(domain: &Domain) -> Result<Declared, Error> {
     let mut timelines = BTreeMap::new();
     let mut bookkeeping = HashMap::new();
     for e in &domain.elements {
@@ -170,7 +171,10 @@ fn declarations(
             span: head.span,
         };
         let empty = ax.branches.len() == 1
-            && matches!(&ax.branches[0].precondition, Precondition::Plain(Expr::Nil(_)))
+            && matches!(
+                &ax.branches[0].precondition,
+                Precondition::Plain(Expr::Nil(_))
+            )
             || matches!(&ax.branches[0].precondition, Precondition::Plain(Expr::And { items, .. }) if items.is_empty());
         if !empty {
             return Err(bad("its precondition must be nil"));
@@ -182,7 +186,9 @@ fn declarations(
                 _ => return Err(bad("expected (mtp-timeline PREDICATE [KEY-ARGUMENTS])")),
             };
             if !(0.0..=64.0).contains(&k) || k.fract() != 0.0 {
-                return Err(bad("the number of key arguments must be a whole number 0..64"));
+                return Err(bad(
+                    "the number of key arguments must be a whole number 0..64",
+                ));
             }
             timelines.insert(pred.name.clone(), (k as usize, head.span));
         } else {
@@ -419,8 +425,7 @@ pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
         match e {
             Element::Axiom(ax) if is_decl(ax) => {}
             Element::Operator(op) if timed(op) => {
-                let out =
-                    operator(op, &timelines, &through_axioms, &prefix, &mut warnings)?;
+                let out = operator(op, &timelines, &through_axioms, &prefix, &mut warnings)?;
                 for t in out.1 {
                     used_keys.insert(t);
                 }

@@ -128,9 +128,14 @@ pub(super) fn operator(
     let (dur, start, end, m, m2) = (v("duration"), v("start"), v("end"), v("m"), v("m2"));
     let cost = op.cost.clone().unwrap_or_else(|| num(1.0));
     let mut pre_items = vec![assign(&dur, cost)];
-    let (mut times, mut after, mut del, mut add, mut used) = (vec![], vec![], vec![], vec![], vec![]);
+    let (mut times, mut after, mut del, mut add, mut used) =
+        (vec![], vec![], vec![], vec![], vec![]);
     for (i, t) in reads.iter().enumerate() {
-        let (w, r, rn) = (v(&format!("rw{i}")), v(&format!("rr{i}")), v(&format!("rn{i}")));
+        let (w, r, rn) = (
+            v(&format!("rw{i}")),
+            v(&format!("rr{i}")),
+            v(&format!("rn{i}")),
+        );
         pre_items.push(time_query("wt", t, &w));
         pre_items.push(time_query("rt", t, &r));
         times.push(w);
@@ -251,8 +256,16 @@ pub(super) fn support_axioms(used: &BTreeSet<(String, usize)>) -> Vec<Element> {
         default_time("mtp-ms", "mtp-makespan", 0),
     ];
     for (pred, k) in used {
-        out.push(default_time(&format!("mtp-wt-{pred}"), &format!("mtp-wtime-{pred}"), *k));
-        out.push(default_time(&format!("mtp-rt-{pred}"), &format!("mtp-rtime-{pred}"), *k));
+        out.push(default_time(
+            &format!("mtp-wt-{pred}"),
+            &format!("mtp-wtime-{pred}"),
+            *k,
+        ));
+        out.push(default_time(
+            &format!("mtp-rt-{pred}"),
+            &format!("mtp-rtime-{pred}"),
+            *k,
+        ));
     }
     out
 }

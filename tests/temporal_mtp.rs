@@ -1,0 +1,201 @@
+//! Multi-Timeline Preprocessing on the AST: what the transformation writes for the worked
+//! two-truck example, its declarations and its errors.
+
+use aerie::syntax::{Source, ast::*, parse_domain};
+use aerie::temporal::mtp;
+
+fn read(path: &str) -> Domain {
+    parse_domain(&Source::read(path).unwrap()).unwrap()
+}
+
+fn text(src: &str) -> Domain {
+    parse_domain(&Source::new("test.jshop", src)).unwrap()
+}
+
+fn operator<'a>(d: &'a Domain, name: &str) -> &'a Operator {
+    d.elements
+        .iter()
+        .find_map(|e| match e {
+            Element::Operator(o) if o.head.name.name == name => Some(o),
+            _ => None,
+        })
+        .unwrap()
+}
+
+fn atoms(e: &Effects) -> Vec<String> {
+    let Effects::List { items, .. } = e else {
+        panic!("{e:?}")
+    };
+    items
+        .iter()
+        .map(|i| match i {
+            Effect::Atom(Atom::Pred(p)) => p.pred.name.clone(),
+            other => panic!("{other:?}"),
+        })
+        .collect()
+}
+
+#[test]
+fn delivery_operators_get_stamped() {
+    let out = mtp::domain(&read("domains/delivery.jshop")).unwrap();
+    assert!(out.warnings.is_empty(), "{:?}", out.warnings);
+    assert_eq!(
+        out.timed.iter().collect::<Vec<_>>(),
+        ["!drive", "!load", "!unload"]
+    );
+    let load = operator(&out.domain, "!load");
+    let head: Vec<String> = load
+        .head
+        .args
+        .iter()
+        .map(|a| match a {
+            Term::Var(v) => v.name.clone(),
+            other => panic!("{other:?}"),
+        })
+        .collect();
+    assert_eq!(head, ["?p", "?t", "?l", "?mtp-start", "?mtp-duration"]);
+    // load reads the truck's position and writes the package's `at` and `in`
+    assert_eq!(
+        atoms(&load.delete),
+        [
+            "at",
+            "mtp-rtime-at",
+            "mtp-wtime-at",
+            "mtp-rtime-at",
+            "mtp-wtime-in",
+            "mtp-rtime-in",
+            "mtp-makespan"
+        ]
+    );
+    assert_eq!(
+        atoms(&load.add),
+        [
+            "in",
+            "mtp-rtime-at",
+            "mtp-wtime-at",
+            "mtp-rtime-at",
+            "mtp-wtime-in",
+            "mtp-rtime-in",
+            "mtp-makespan"
+        ]
+    );
+    // every use of a timed operator in a method gets the two time variables
+    let Element::Method(m) = out
+        .domain
+        .elements
+        .iter()
+        .find(|e| matches!(e, Element::Method(_)))
+        .unwrap()
+    else {
+        unreachable!()
+    };
+    let TaskList::List { items, .. } = &m.branches[2].tasks else {
+        panic!()
+    };
+    for item in items {
+        let TaskItem::Task(t) = item else { panic!() };
+        assert_eq!(t.args.len(), 5, "{t:?}");
+    }
+    // the support axioms: mtp-max twice, the makespan, and wt/rt for `at` and `in`
+    let heads: Vec<String> = out
+        .domain
+        .elements
+        .iter()
+        .filter_map(|e| match e {
+            Element::Axiom(Axiom {
+                head: Atom::Pred(p),
+                ..
+            }) => Some(p.pred.name.clone()),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(
+        heads,
+        [
+            "mtp-max",
+            "mtp-max",
+            "mtp-ms",
+            "mtp-wt-at",
+            "mtp-rt-at",
+            "mtp-wt-in",
+            "mtp-rt-in"
+        ]
+    );
+}
+
+#[test]
+fn declarations_choose_the_timelines() {
+    let d = text(
+        "(defdomain d ((:- (mtp-timeline at) nil) (:- (mtp-bookkeeping count) nil)
+          (:operator (!go ?x ?a ?b) ((at ?x ?a) (count ?n)) ((at ?x ?a) (count ?n) (seen ?a)) ((at ?x ?b)) 3)))",
+    );
+    let out = mtp::domain(&d).unwrap();
+    let go = operator(&out.domain, "!go");
+    assert_eq!(
+        atoms(&go.delete),
+        [
+            "at",
+            "count",
+            "seen",
+            "mtp-wtime-at",
+            "mtp-rtime-at",
+            "mtp-makespan"
+        ]
+    );
+    assert!(
+        !out.domain.elements.iter().any(|e| matches!(e, Element::Axiom(Axiom { head: Atom::Pred(p), .. }) if p.pred.name.starts_with("mtp-timeline"))),
+        "declarations are dropped"
+    );
+}
+
+#[test]
+fn what_cannot_be_stamped_is_said() {
+    let d = text(
+        "(defdomain d ((:- (near ?a) ((at ?a ?b)))
+          (:operator (!go ?x ?b) ((near ?x) (not (at ?x ?b))) ((forall (?y) ((at ?y ?b)) ((at ?y ?b)))) ((at ?x ?b)))))",
+    );
+    let out = mtp::domain(&d).unwrap();
+    let messages: Vec<&str> = out.warnings.iter().map(|w| w.message.as_str()).collect();
+    assert_eq!(
+        messages,
+        [
+            "`!go`: the read of `at` under or/not/imply/forall is not stamped",
+            "`!go`: `near` is an axiom over timeline predicates; what it reads is not stamped",
+            "`!go`: the effect on `at` is not stamped: its key is bound by the forall only",
+        ]
+    );
+}
+
+#[test]
+fn errors_name_the_offending_item() {
+    let cases = [
+        (
+            "(defdomain d ((:operator (!a ?d) () ?d nil)))",
+            "timed operator `!a` has a variable delete list `?d`",
+        ),
+        (
+            "(defdomain d ((:- (mtp-timeline at 1.5) nil) (:operator (!a) () () ())))",
+            "malformed MTP declaration `mtp-timeline`: the number of key arguments must be a whole number 0..64",
+        ),
+        (
+            "(defdomain d ((:- (mtp-timeline at) ((x))) (:operator (!a) () () ())))",
+            "malformed MTP declaration `mtp-timeline`: its precondition must be nil",
+        ),
+        (
+            "(defdomain d ((:- (mtp-timeline at) nil) (:- (mtp-bookkeeping at) nil) (:operator (!a) () () ())))",
+            "`at` is declared both a timeline and bookkeeping",
+        ),
+        (
+            "(defdomain d ((:operator (!a) () () ((mtp-wtime-at x 1)))))",
+            "the predicate `mtp-wtime-at` uses the prefix `mtp-` that MTP keeps for its own atoms",
+        ),
+    ];
+    for (src, want) in cases {
+        let err = mtp::domain(&text(src)).unwrap_err();
+        assert!(err.message.starts_with(want), "{src}: {}", err.message);
+        assert!(
+            !err.span.is_empty(),
+            "{src}: the error points into the file"
+        );
+    }
+}
