@@ -49,6 +49,7 @@
 //! bound only by the `forall`. A timed operator with a variable delete or add list is an error.
 
 use crate::syntax::ast::*;
+use crate::syntax::{Diagnostic, Diagnostics, Source, parse_domain};
 use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 
 mod operator;
@@ -76,6 +77,32 @@ pub struct Mtp {
     /// The timed primitive task names (each with two more arguments in the output).
     pub timed: BTreeSet<String>,
     pub warnings: Vec<Warning>,
+}
+
+impl Warning {
+    pub fn diagnostic(&self) -> Diagnostic {
+        Diagnostic::warning("aerie::mtp::not_stamped", &self.message)
+            .with_label(self.span, "here")
+            .with_help(
+                "see grammar/mtp.md (limits); declare timelines with (:- (mtp-timeline P) nil)",
+            )
+    }
+}
+
+impl Error {
+    pub fn diagnostic(&self) -> Diagnostic {
+        Diagnostic::error("aerie::mtp::cannot_transform", &self.message)
+            .with_label(self.span, "here")
+    }
+}
+
+/// Reads a domain file and transforms it: the result and its warnings (as diagnostics into the
+/// file), or every error.
+pub fn domain_source(source: &Source) -> Result<(Mtp, Diagnostics), Diagnostics> {
+    let d = parse_domain(source)?;
+    let out = domain(&d).map_err(|e| Diagnostics::new(source.clone(), vec![e.diagnostic()]))?;
+    let warnings = out.warnings.iter().map(Warning::diagnostic).collect();
+    Ok((out, Diagnostics::new(source.clone(), warnings)))
 }
 
 const DECL_TIMELINE: &str = "mtp-timeline";
