@@ -16,12 +16,15 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
+    /// Plan a problem with a JSHOP2 domain (exit codes: 0 ok, 1 error, 3 no plan, 4 limit).
+    Plan(aerie::htn::cli::PlanArgs),
     Gantt(temporal::GanttArgs),
     Mtp(temporal::MtpArgs),
 }
 
 pub fn main() -> ExitCode {
     match Cli::parse().command {
+        Command::Plan(args) => aerie::htn::cli::run(&args, |_| {}),
         Command::Gantt(a) => temporal::gantt(a),
         Command::Mtp(a) => temporal::mtp(a),
     }

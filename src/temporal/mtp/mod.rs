@@ -13,7 +13,7 @@
 //!   and *writes* those of the atoms of its delete and add lists (a timeline both read and
 //!   written counts as written);
 //! * its precondition is the original one followed by: the duration (`(assign ?d COST)`, cost 1
-//!   when absent); the write time of every read timeline and the read and write times of every
+//!   when absent, and `(call = ?d COST)`, which checks a duration given by a replayed plan); the write time of every read timeline and the read and write times of every
 //!   written one, through the axioms `mtp-wt-P` / `mtp-rt-P`, which give 0 for a timeline never
 //!   touched; the start, their maximum, through the axiom `mtp-max` (SPEC §16.2's `max2`; JSHOP2
 //!   has no `max`); the end; the new read times `max(read, end)` of the read timelines; the new

@@ -127,7 +127,10 @@ pub(super) fn operator(
     let v = |s: &str| format!("{prefix}{s}");
     let (dur, start, end, m, m2) = (v("duration"), v("start"), v("end"), v("m"), v("m2"));
     let cost = op.cost.clone().unwrap_or_else(|| num(1.0));
-    let mut pre_items = vec![assign(&dur, cost)];
+    // Head variables are bound when a plan is replayed: `assign` would keep a wrong value, so
+    // the duration and a start that is not an `mtp-max` result are also compared.
+    let same = |v: &str, t: Term| Expr::Call(call(Builtin::Equal, vec![tvar(v), t]));
+    let mut pre_items = vec![assign(&dur, cost.clone()), same(&dur, cost)];
     let (mut times, mut after, mut del, mut add, mut used) =
         (vec![], vec![], vec![], vec![], vec![]);
     for (i, t) in reads.iter().enumerate() {
@@ -158,8 +161,8 @@ pub(super) fn operator(
     }
     // start = max(times), folded left through mtp-max
     match times.as_slice() {
-        [] => pre_items.push(assign(&start, num(0.0))),
-        [only] => pre_items.push(assign(&start, tvar(only))),
+        [] => pre_items.extend([assign(&start, num(0.0)), same(&start, num(0.0))]),
+        [only] => pre_items.extend([assign(&start, tvar(only)), same(&start, tvar(only))]),
         [first, rest @ ..] => {
             let mut prev = first.clone();
             for (k, t) in rest.iter().enumerate() {
