@@ -186,3 +186,23 @@ fn gantt_command_rejects_bad_schedules() {
         .stderr(predicates::str::contains("cannot read /nonexistent.json"));
     assert!(!out.exists());
 }
+
+#[test]
+fn overlapping_steps_on_a_row_get_lanes() {
+    let s = Schedule::new(
+        vec!["t1".into()],
+        vec![
+            step(0, "!unload", &["p1", "t1"], 12.0, 2.0, &["t1"]),
+            step(1, "!load", &["p3", "t1"], 12.0, 2.0, &["t1"]),
+            step(2, "!drive", &["t1"], 14.0, 7.0, &["t1"]),
+        ],
+    );
+    let chart = svg(&s, &Options::default());
+    // one row band two lanes high; the second step in the second lane, the third back in the first
+    assert!(
+        chart.contains(r#"y="58.0" width="1200.0" height="44.0""#),
+        "{chart}"
+    );
+    assert_eq!(chart.matches(r#"y="61.0" width"#).count(), 2);
+    assert_eq!(chart.matches(r#"y="83.0" width"#).count(), 1);
+}

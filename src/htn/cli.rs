@@ -38,6 +38,8 @@ pub enum Format {
     Json,
     /// Byte for byte what JSHOP2's `Plan.toString()` prints, plans concatenated.
     Jshop2,
+    /// The PDDL 2.1 timed plan of each plan (`START: (action args) [DURATION]`, grammar/mtp.md).
+    Timed,
 }
 
 fn parse_count(s: &str) -> Result<PlanCount, String> {
@@ -87,6 +89,8 @@ pub struct PlanArgs {
     /// Print each plan's decomposition tree (text and JSON formats).
     #[arg(long)]
     pub tree: bool,
+    #[command(flatten)]
+    pub time: crate::temporal::plan::TimeArgs,
 }
 
 #[derive(Parser, Debug)]
@@ -143,11 +147,11 @@ fn run_here(args: &PlanArgs, setup: fn(&mut Planner<'_>)) -> u8 {
         (Ok(d), Ok(p)) => (d, p),
         (Err(c), _) | (_, Err(c)) => return c,
     };
-    let domain = match Domain::parse(&dsrc) {
+    let (domain, mtp) = match crate::temporal::plan::domain(&dsrc, &args.time) {
         Ok(d) => d,
         Err(e) => return report(e),
     };
-    let problem = match Problem::parse(&psrc, &domain) {
+    let problem = match crate::temporal::plan::problem(&psrc, &domain, mtp.as_ref()) {
         Ok(p) => p,
         Err(e) => return report(e),
     };
@@ -224,6 +228,12 @@ fn print(
                 out.write_all(p.jshop2(names).as_bytes())?;
             }
         }
+        Format::Timed => {
+            for (i, p) in sol.plans.iter().enumerate() {
+                let s = crate::temporal::plan::schedule(p, problem, sol.part_of[i], &args.time);
+                out.write_all(s.timed_plan().as_bytes())?;
+            }
+        }
         Format::Text => {
             let n = sol.plans.len();
             for (i, p) in sol.plans.iter().enumerate() {
@@ -253,6 +263,10 @@ fn print(
                 .map(|(i, p)| {
                     let mut v = plan_json(p, names);
                     v["part"] = sol.part_of[i].into();
+                    let s = crate::temporal::plan::schedule(p, problem, sol.part_of[i], &args.time);
+                    if !s.steps.is_empty() || args.time.rows.is_some() {
+                        s.annotate(&mut v);
+                    }
                     if let Some(t) = tree(i) {
                         v["tree"] = t.into();
                     }

@@ -1,6 +1,7 @@
 //! Gantt charts of schedules, as standalone SVG.
 //!
-//! One row per resource, one rectangle per step on each row it occupies, on a time axis with
+//! One row per resource, one rectangle per step on each row it occupies (steps that overlap on a
+//! row are stacked in lanes of that row), on a time axis with
 //! ticks (top and bottom) and grid lines. Steps on one row are drawn in one colour; the steps
 //! shared by each set of rows (a part carried by two UAVs) in a colour of their own, so that a
 //! cooperative step shows on both rows at the same time in the same colour. A legend names the
@@ -180,7 +181,39 @@ pub fn svg(schedule: &Schedule, options: &Options) -> String {
     });
     let t_max = (schedule.makespan / step).ceil().max(1.0) * step;
     let x = |t: f64| left + t / t_max * width;
-    let plot_h = rows.len() as f64 * ROW_H;
+    // Steps that overlap on one row go to lanes of their own (first lane free at their start).
+    let mut lane_ends: Vec<Vec<f64>> = vec![Vec::new(); rows.len()];
+    let mut order: Vec<usize> = (0..schedule.steps.len()).collect();
+    order.sort_by(|a, b| {
+        schedule.steps[*a]
+            .start
+            .total_cmp(&schedule.steps[*b].start)
+    });
+    let mut lane_of: HashMap<(usize, usize), usize> = HashMap::new();
+    for i in order {
+        let s = &schedule.steps[i];
+        for row in &per_step[i] {
+            let r = row_index[row];
+            let ends = &mut lane_ends[r];
+            let eps = 1e-9 * s.start.abs().max(1.0);
+            let lane = match ends.iter().position(|e| *e <= s.start + eps) {
+                Some(l) => l,
+                None => {
+                    ends.push(0.0);
+                    ends.len() - 1
+                }
+            };
+            ends[lane] = s.end.max(s.start);
+            lane_of.insert((i, r), lane);
+        }
+    }
+    let mut row_y = Vec::with_capacity(rows.len() + 1);
+    let mut y = TOP;
+    for ends in &lane_ends {
+        row_y.push(y);
+        y += ends.len().max(1) as f64 * ROW_H;
+    }
+    let plot_h = y - TOP;
     let bottom = TOP + plot_h;
     let legend_cols = ((left + width) / LEGEND_ITEM_W).floor().max(1.0) as usize;
     let legend_shown = shared.len().min(LEGEND_MAX);
@@ -209,13 +242,14 @@ pub fn svg(schedule: &Schedule, options: &Options) -> String {
     // Row bands and names.
     writeln!(w, r##"<g class="rows">"##).unwrap();
     for (i, r) in rows.iter().enumerate() {
-        let y = TOP + i as f64 * ROW_H;
+        let y = row_y[i];
+        let h = lane_ends[i].len().max(1) as f64 * ROW_H;
         let fill = if i % 2 == 0 { "#f4f6f8" } else { "#ffffff" };
         writeln!(
             w,
-            r##"<rect x="{left:.1}" y="{y:.1}" width="{width:.1}" height="{ROW_H}" fill="{fill}"/><text x="{:.1}" y="{:.1}" text-anchor="end" font-size="11">{}</text>"##,
+            r##"<rect x="{left:.1}" y="{y:.1}" width="{width:.1}" height="{h:.1}" fill="{fill}"/><text x="{:.1}" y="{:.1}" text-anchor="end" font-size="11">{}</text>"##,
             left - 6.0,
-            y + ROW_H / 2.0 + 4.0,
+            y + h / 2.0 + 4.0,
             escape(r)
         )
         .unwrap();
@@ -247,7 +281,13 @@ pub fn svg(schedule: &Schedule, options: &Options) -> String {
         r##"<g class="steps" stroke="#2b3a4a" stroke-width="0.5">"##
     )
     .unwrap();
-    for ((s, r), class) in schedule.steps.iter().zip(&per_step).zip(&class_of) {
+    for (i, ((s, r), class)) in schedule
+        .steps
+        .iter()
+        .zip(&per_step)
+        .zip(&class_of)
+        .enumerate()
+    {
         let fill = class.map_or(INDEPENDENT.to_string(), shared_colour);
         let x0 = x(s.start);
         let bw = (x(s.end) - x0).max(1.0);
@@ -259,7 +299,8 @@ pub fn svg(schedule: &Schedule, options: &Options) -> String {
         let shown = text.as_deref().and_then(|t| fit(t, bw));
         let tip = format!("{} {}–{}", s.action(), time_text(s.start), time_text(s.end));
         for row in r {
-            let y = TOP + row_index[row] as f64 * ROW_H + (ROW_H - BAR_H) / 2.0;
+            let ri = row_index[row];
+            let y = row_y[ri] + lane_of[&(i, ri)] as f64 * ROW_H + (ROW_H - BAR_H) / 2.0;
             write!(
                 w,
                 r##"<rect x="{x0:.1}" y="{y:.1}" width="{bw:.1}" height="{BAR_H}" fill="{fill}"><title>{}</title></rect>"##,

@@ -2,6 +2,7 @@
 //! arguments of each timed primitive) and their PDDL 2.1 form.
 
 pub mod mtp;
+pub mod plan;
 pub mod schedule;
 
 pub use schedule::{Schedule, ScheduleError, Step, timed_args};

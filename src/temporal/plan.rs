@@ -1,0 +1,113 @@
+//! The hooks by which `aerie plan` plans with time: `--mtp` (Multi-Timeline Preprocessing in
+//! memory), `--rows TYPE` and `--label TYPE` (the schedule's resources and step labels),
+//! `--format timed` (the PDDL 2.1 timed plan) and the schedule fields of `--format json`.
+
+use super::Schedule;
+use super::mtp;
+use crate::htn::{Domain, Names, Plan, PlanError, Problem, Term, lower};
+use crate::syntax::{Diagnostic, Diagnostics, Source, parse_problem};
+use std::collections::HashSet;
+
+/// The time options of `aerie plan`.
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct TimeArgs {
+    /// Apply Multi-Timeline Preprocessing to the domain (and problem) before planning, as
+    /// `aerie mtp` would (grammar/mtp.md).
+    #[arg(long)]
+    pub mtp: bool,
+    /// The schedule's rows: every constant `c` with a fact `(TYPE c)` in the initial state
+    /// (`--format json` then carries start, duration, end and rows per step). As in JSHOP2,
+    /// facts whose predicate the domain never mentions are not in the state.
+    #[arg(long, value_name = "TYPE")]
+    pub rows: Option<String>,
+    /// Label each timed step with its first argument that is a constant of this type.
+    #[arg(long, value_name = "TYPE")]
+    pub label: Option<String>,
+}
+
+/// Reads a domain for planning, transformed by MTP when `args.mtp` (its warnings are printed
+/// on stderr). The second value is what [`problem`] needs to transform the problem.
+pub fn domain(source: &Source, args: &TimeArgs) -> Result<(Domain, Option<mtp::Mtp>), Diagnostics> {
+    if !args.mtp {
+        return Domain::parse(source).map(|d| (d, None));
+    }
+    let (out, warnings) = mtp::domain_source(source)?;
+    if !warnings.items.is_empty() {
+        eprint!("{}", warnings.render());
+    }
+    let mut d = lower::domain(&out.domain).map_err(|e| error(source, &e, e.message.clone()))?;
+    d.source = source.clone();
+    Ok((d, Some(out)))
+}
+
+/// Reads a problem for planning with a domain from [`domain`].
+pub fn problem(
+    source: &Source,
+    domain: &Domain,
+    mtp: Option<&mtp::Mtp>,
+) -> Result<Problem, Diagnostics> {
+    let Some(m) = mtp else {
+        return Problem::parse(source, domain);
+    };
+    let ast = mtp::problem(&parse_problem(source)?, m);
+    let mut p =
+        lower::problem(&ast, domain).map_err(|e| error(source, &e, e.render(domain.names())))?;
+    p.source = source.clone();
+    Ok(p)
+}
+
+fn error(source: &Source, e: &PlanError, message: String) -> Diagnostics {
+    let mut d = Diagnostic::error(e.code, message);
+    if let Some(s) = e.span {
+        d = d.with_label(s, "here");
+    }
+    if let Some(h) = &e.help {
+        d = d.with_help(h.clone());
+    }
+    Diagnostics::new(source.clone(), vec![d])
+}
+
+/// The constants `c` with a fact `(ty c)` in the initial state of one problem part.
+pub fn constants_of_type(problem: &Problem, part: usize, ty: &str) -> Vec<String> {
+    let names = problem.names();
+    let mut out: Vec<String> = Vec::new();
+    for (pred, args) in &problem.parts[part].state {
+        if names.symbols.name(*pred) == ty
+            && let [Term::Sym(c)] = &args[..]
+        {
+            let c = names.symbols.name(*c).to_string();
+            if !out.contains(&c) {
+                out.push(c);
+            }
+        }
+    }
+    out
+}
+
+/// The schedule of a plan of part `part` (SHOP2's convention, see [`Schedule::from_plan`]).
+pub fn schedule(plan: &Plan, problem: &Problem, part: usize, args: &TimeArgs) -> Schedule {
+    let names: Names<'_> = problem.names();
+    let rows = args
+        .rows
+        .as_deref()
+        .map_or_else(Vec::new, |ty| constants_of_type(problem, part, ty));
+    let labels: HashSet<String> = args
+        .label
+        .as_deref()
+        .map_or_else(Vec::new, |ty| constants_of_type(problem, part, ty))
+        .into_iter()
+        .collect();
+    let steps: Vec<(&str, Vec<String>)> = plan
+        .steps
+        .iter()
+        .map(|s| {
+            let args = s
+                .args
+                .iter()
+                .map(|a| crate::htn::term::Show(a, names).to_string())
+                .collect();
+            (names.symbols.name(s.name), args)
+        })
+        .collect();
+    Schedule::from_plan(steps.iter().map(|(n, a)| (*n, a.as_slice())), rows, &labels)
+}
