@@ -1,0 +1,132 @@
+//! Memoised, counted stability checks: the same set of parts is never simulated twice, and
+//! sets not yet known are simulated in parallel on rayon's threads.
+//!
+//! A set is split into its groups of parts in contact (through each other, not through the
+//! ground): groups that do not touch cannot push each other, so each group is simulated on its
+//! own and remembered. Removing a part from one column of a structure then re-simulates only
+//! that column.
+
+use super::physics::{self, Moved};
+use super::structure::Structure;
+use rayon::prelude::*;
+use std::collections::HashMap;
+use std::time::Instant;
+
+/// A set of parts as a bit set (the memo key).
+pub type PartSet = Vec<u64>;
+
+pub fn part_set(parts: &[usize], n: usize) -> PartSet {
+    let mut set = vec![0u64; n.div_ceil(64)];
+    for &p in parts {
+        set[p / 64] |= 1 << (p % 64);
+    }
+    set
+}
+
+pub struct Checker<'a> {
+    structure: &'a Structure,
+    touching: &'a [Vec<usize>],
+    memo: HashMap<PartSet, Result<(), Moved>>,
+    /// Wall time of every simulation made, in seconds.
+    pub times: Vec<f64>,
+}
+
+impl<'a> Checker<'a> {
+    /// `touching[i]`: the parts in contact with part `i`.
+    pub fn new(structure: &'a Structure, touching: &'a [Vec<usize>]) -> Self {
+        Checker {
+            structure,
+            touching,
+            memo: HashMap::new(),
+            times: Vec::new(),
+        }
+    }
+
+    /// The groups of parts of `set` in contact with each other.
+    fn groups(&self, set: &[usize]) -> Vec<Vec<usize>> {
+        let n = self.structure.len();
+        let mut inside = vec![false; n];
+        set.iter().for_each(|&p| inside[p] = true);
+        let mut groups = Vec::new();
+        for &p in set {
+            if !inside[p] {
+                continue;
+            }
+            inside[p] = false;
+            let (mut group, mut stack) = (vec![p], vec![p]);
+            while let Some(q) = stack.pop() {
+                for &r in &self.touching[q] {
+                    if inside[r] {
+                        inside[r] = false;
+                        group.push(r);
+                        stack.push(r);
+                    }
+                }
+            }
+            group.sort_unstable();
+            groups.push(group);
+        }
+        groups
+    }
+
+    /// Number of simulations made so far.
+    pub fn checks(&self) -> usize {
+        self.times.len()
+    }
+
+    /// Median cost of one simulation in seconds (0 when none was made).
+    pub fn median(&self) -> f64 {
+        let mut t = self.times.clone();
+        t.sort_by(f64::total_cmp);
+        t.get(t.len() / 2).copied().unwrap_or(0.0)
+    }
+
+    /// Whether each set stands (or which of its parts move); unknown groups are simulated in
+    /// parallel.
+    pub fn check_all(&mut self, sets: &[Vec<usize>]) -> Vec<Result<(), Moved>> {
+        let n = self.structure.len();
+        let groups: Vec<Vec<(PartSet, Vec<usize>)>> = sets
+            .iter()
+            .map(|s| {
+                self.groups(s)
+                    .into_iter()
+                    .map(|g| (part_set(&g, n), g))
+                    .collect()
+            })
+            .collect();
+        let mut todo: Vec<&(PartSet, Vec<usize>)> = Vec::new();
+        for g in groups.iter().flatten() {
+            if !self.memo.contains_key(&g.0) && !todo.iter().any(|t| t.0 == g.0) {
+                todo.push(g);
+            }
+        }
+        let structure = self.structure;
+        let results: Vec<(PartSet, Result<(), Moved>, f64)> = todo
+            .par_iter()
+            .map(|(key, group)| {
+                let start = Instant::now();
+                let r = physics::check(structure, group);
+                (key.clone(), r, start.elapsed().as_secs_f64())
+            })
+            .collect();
+        for (key, r, t) in results {
+            self.times.push(t);
+            self.memo.insert(key, r);
+        }
+        groups
+            .iter()
+            .map(|gs| {
+                let moved: Moved = gs
+                    .iter()
+                    .filter_map(|g| self.memo[&g.0].clone().err())
+                    .flatten()
+                    .collect();
+                if moved.is_empty() { Ok(()) } else { Err(moved) }
+            })
+            .collect()
+    }
+
+    pub fn check(&mut self, set: &[usize]) -> Result<(), Moved> {
+        self.check_all(&[set.to_vec()]).remove(0)
+    }
+}
