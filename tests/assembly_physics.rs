@@ -296,3 +296,17 @@ fn the_search_obeys_its_check_limit() {
     assert!(matches!(e, AssemblyError::Limit { .. }), "{e}");
     assert!(e.to_string().contains("max_checks = 1 reached"), "{e}");
 }
+
+#[test]
+fn replay_rejects_a_plan_out_of_order() {
+    let scene = scene_of(STACK);
+    let mut plan = assembly::plan(&scene).unwrap().plan;
+    plan.operations.swap(1, 2); // top before middle: it floats
+    match assembly::replay(&scene, &plan) {
+        Err(AssemblyError::Replay { assembled, moved }) => {
+            assert_eq!(assembled, ["bottom", "top"]);
+            assert_eq!(moved, ["top"]);
+        }
+        other => panic!("expected a replay failure, got {other:?}"),
+    }
+}

@@ -42,6 +42,14 @@ pub enum AssemblyError {
     )]
     NoSequence { reason: String },
 
+    /// A plan replayed in the physics engine does not stand at some step.
+    #[error("replay: with {} assembled, {} moved", names(.assembled), names(.moved))]
+    #[diagnostic(code(aerie::assembly::replay))]
+    Replay {
+        assembled: Vec<String>,
+        moved: Vec<String>,
+    },
+
     /// The search stopped on one of its limits.
     #[error("the disassembly search stopped after {checks} stability checks: {limit}")]
     #[diagnostic(code(aerie::assembly::limit))]

@@ -146,11 +146,10 @@ pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, Assemb
     let mut checker = Checker::new(&structure, &touching);
     for (set, result) in sets.iter().zip(checker.check_all(&sets)) {
         if let Err(moved) = result {
-            return Err(AssemblyError::Scene(format!(
-                "replay: with {} assembled, {} move",
-                error::names(&structure.names(set.iter().copied())),
-                error::names(&structure.names(moved))
-            )));
+            return Err(AssemblyError::Replay {
+                assembled: structure.names(set.iter().copied()),
+                moved: structure.names(moved),
+            });
         }
     }
     Ok(checker.checks())
