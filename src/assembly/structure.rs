@@ -78,13 +78,14 @@ impl Structure {
                 }
             };
             let pose = to_pose(&(part.pose * local));
+            let volume = shape.mass_properties(1.0).mass() as f64;
+            if !(volume.is_finite() && volume > 0.0) {
+                return Err(bad("its shape has no volume (flat or empty)"));
+            }
             let mass = match part.mass {
                 MassSpec::Mass(m) => m,
-                MassSpec::Density(d) => shape.mass_properties(d as f32).mass() as f64,
+                MassSpec::Density(d) => d * volume,
             };
-            if !(mass.is_finite() && mass > 0.0) {
-                return Err(bad("its mass is zero (an empty shape?)"));
-            }
             let aabb = shape.compute_aabb(&pose);
             let size = (aabb.half_extents().length() as f64).max(1e-4);
             bodies.push(Body {
