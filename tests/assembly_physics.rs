@@ -296,3 +296,26 @@ fn the_search_obeys_its_check_limit() {
     assert!(matches!(e, AssemblyError::Limit { .. }), "{e}");
     assert!(e.to_string().contains("max_checks = 1 reached"), "{e}");
 }
+
+#[test]
+fn replay_rejects_a_plan_out_of_order() {
+    let scene = scene_of(STACK);
+    let mut plan = assembly::plan(&scene).unwrap().plan;
+    plan.operations.swap(1, 2); // top before middle: it floats
+    match assembly::replay(&scene, &plan) {
+        Err(AssemblyError::Replay { assembled, moved }) => {
+            assert_eq!(assembled, ["bottom", "top"]);
+            assert_eq!(moved, ["top"]);
+        }
+        other => panic!("expected a replay failure, got {other:?}"),
+    }
+}
+
+#[test]
+fn a_flat_part_is_a_design_error() {
+    let flat = "[[part]]\nname = \"sheet\"\nshape = { hull = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]] }\nposition = [0.0, 0.0, 0.0]\nmass = 1.0\n";
+    assert_eq!(
+        fails(flat).to_string(),
+        "part `sheet`: its shape has no volume (flat or empty)"
+    );
+}
