@@ -20,6 +20,7 @@ enum Command {
     Plan(aerie::htn::cli::PlanArgs),
     Gantt(temporal::GanttArgs),
     Mtp(temporal::MtpArgs),
+    Validate(temporal::ValidateArgs),
 }
 
 pub fn main() -> ExitCode {
@@ -27,5 +28,6 @@ pub fn main() -> ExitCode {
         Command::Plan(args) => aerie::htn::cli::run(&args, |_| {}),
         Command::Gantt(a) => temporal::gantt(a),
         Command::Mtp(a) => temporal::mtp(a),
+        Command::Validate(a) => temporal::validate(a),
     }
 }

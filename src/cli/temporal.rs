@@ -1,7 +1,8 @@
 //! The time subcommands: `gantt`, `mtp` (and `validate`). Argument handling only.
 
+use aerie::htn::term::java_double;
 use aerie::syntax::{Diagnostics, Source, parse_problem, print};
-use aerie::temporal::{Schedule, mtp as pre};
+use aerie::temporal::{Schedule, mtp as pre, validate as check};
 use clap::Args;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -45,6 +46,25 @@ pub struct MtpArgs {
     #[arg(long, requires = "problem")]
     problem_output: Option<PathBuf>,
 }
+
+/// Replay plans from the initial state, independently of the search, and check the timelines of timed plans.
+/// timelines. Exit codes: 0 every plan valid, 1 unreadable input, 3 a plan is invalid.
+#[derive(Args, Debug)]
+pub struct ValidateArgs {
+    domain: PathBuf,
+    problem: PathBuf,
+    /// The plan file: `aerie plan --format jshop2` (or JSHOP2's) output, or one step per line.
+    plan: PathBuf,
+    /// The domain is clean: apply Multi-Timeline Preprocessing first, as `aerie plan --mtp`.
+    #[arg(long)]
+    mtp: bool,
+    /// Which part (state and task list pair) of the problem the plans solve (1-based).
+    #[arg(long, default_value_t = 1)]
+    part: usize,
+}
+
+/// Exit code of `aerie validate` when a plan is invalid.
+const EXIT_INVALID: u8 = 3;
 
 fn fail(err: impl miette::Diagnostic + Send + Sync + 'static) -> ExitCode {
     eprintln!("{:?}", miette::Report::new(err));
@@ -131,4 +151,57 @@ pub fn mtp(a: MtpArgs) -> ExitCode {
         }
     }
     ExitCode::SUCCESS
+}
+
+pub fn validate(a: ValidateArgs) -> ExitCode {
+    let mut sources = Vec::new();
+    for p in [&a.domain, &a.problem, &a.plan] {
+        match source(p) {
+            Ok(s) => sources.push(s),
+            Err(code) => return code,
+        }
+    }
+    let files = check::Files {
+        domain: &sources[0],
+        problem: &sources[1],
+        plan: &sources[2],
+        mtp: a.mtp,
+        part: a.part.saturating_sub(1),
+    };
+    let results = match check::run(&files, |_| {}) {
+        Ok(r) => r,
+        Err(d) => {
+            report(&d);
+            return ExitCode::from(1);
+        }
+    };
+    let mut code = ExitCode::SUCCESS;
+    for (i, r) in results.iter().enumerate() {
+        match r {
+            Ok(v) => {
+                let span = v
+                    .makespan
+                    .map_or(String::new(), |m| format!(", makespan {}", java_double(m)));
+                let cost = java_double(v.cost);
+                println!(
+                    "plan {}: valid: {} steps, cost {cost}{span}",
+                    i + 1,
+                    v.steps
+                );
+            }
+            Err(e) => {
+                println!(
+                    "plan {}: INVALID at step {} ({}:{}): {}\n  {}",
+                    i + 1,
+                    e.step,
+                    a.plan.display(),
+                    e.line,
+                    e.text,
+                    e.reason
+                );
+                code = ExitCode::from(EXIT_INVALID);
+            }
+        }
+    }
+    code
 }

@@ -234,7 +234,9 @@ impl<'d> Planner<'d> {
         &self.options
     }
 
-    fn tables(&self) -> Result<(Functions, Vec<Option<Comparator>>), PlanError> {
+    /// The user functions and comparators the domain calls, as the prover takes them (an error
+    /// names one that is not registered). Used by `temporal::validate` to replay plans.
+    pub fn tables(&self) -> Result<(Functions, Vec<Option<Comparator>>), PlanError> {
         let d = self.domain;
         let mut fns = Functions {
             table: Vec::new(),

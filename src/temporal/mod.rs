@@ -4,5 +4,6 @@
 pub mod mtp;
 pub mod plan;
 pub mod schedule;
+pub mod validate;
 
 pub use schedule::{Schedule, ScheduleError, Step, timed_args};

@@ -387,9 +387,39 @@ fn fresh_prefix(domain: &Domain) -> String {
         .expect("some prefix is free")
 }
 
+/// The timeline predicates of a domain and the length of their keys: the declared ones, or
+/// every predicate a timed operator changes except bookkeeping and MTP's own `mtp-` atoms.
+pub fn timelines(domain: &Domain) -> Result<HashMap<String, usize>, Error> {
+    let (declared, bookkeeping) = declarations(domain)?;
+    let mut keys: HashMap<String, usize> = HashMap::new();
+    if declared.is_empty() {
+        for e in &domain.elements {
+            let Element::Operator(op) = e else { continue };
+            if !timed(op) {
+                continue;
+            }
+            for (a, _) in effect_atoms(&op.delete).chain(effect_atoms(&op.add)) {
+                let p = &a.pred.name;
+                if !bookkeeping.contains_key(p) && !p.starts_with("mtp-") {
+                    keys.insert(p.clone(), 1);
+                }
+            }
+        }
+    }
+    for (p, (k, span)) in &declared {
+        if let Some(b) = bookkeeping.get(p) {
+            return Err(Error {
+                message: format!("`{p}` is declared both a timeline and bookkeeping"),
+                span: if b.start < span.start { *b } else { *span },
+            });
+        }
+        keys.insert(p.clone(), *k);
+    }
+    Ok(keys)
+}
+
 /// Transforms a clean domain (see the module documentation).
 pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
-    let (declared, bookkeeping) = declarations(domain)?;
     let mut warnings = Vec::new();
     for e in &domain.elements {
         let own = match e {
@@ -421,27 +451,9 @@ pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
             _ => None,
         })
         .collect();
-    let mut keys: HashMap<String, usize> = HashMap::new();
-    if declared.is_empty() {
-        for op in &ops {
-            for (a, _) in effect_atoms(&op.delete).chain(effect_atoms(&op.add)) {
-                if !bookkeeping.contains_key(&a.pred.name) {
-                    keys.insert(a.pred.name.clone(), 1);
-                }
-            }
-        }
-    } else {
-        for (p, (k, span)) in &declared {
-            if let Some(b) = bookkeeping.get(p) {
-                return Err(Error {
-                    message: format!("`{p}` is declared both a timeline and bookkeeping"),
-                    span: if b.start < span.start { *b } else { *span },
-                });
-            }
-            keys.insert(p.clone(), *k);
-        }
-    }
-    let timelines = Timelines { keys };
+    let timelines = Timelines {
+        keys: timelines(domain)?,
+    };
     let through_axioms = timeline_axioms(domain, &timelines);
     let prefix = fresh_prefix(domain);
     let timed_names: BTreeSet<String> = ops.iter().map(|o| o.head.name.name.clone()).collect();
