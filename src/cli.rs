@@ -1,9 +1,12 @@
 //! Command-line interface: clap subcommands and argument handling only; every subcommand calls
-//! one entry point of a library module.
+//! one entry point of a library module. Each area's handlers live in a submodule of `cli/`.
 
 use clap::{Parser, Subcommand};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
+mod assembly;
+mod read;
 mod temporal;
 
 /// Aerie: HTN planning (SHOP2/JSHOP2 language) for teams of aerial robots that build structures.
@@ -16,8 +19,29 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
+    /// Read JSHOP2 domains and problems and report errors and warnings (exit 1 on errors).
+    ///
+    /// A problem is checked against its domain when the domain file is also given.
+    Check {
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+    },
+    /// Print a JSHOP2 domain or problem in canonical form.
+    Fmt { file: PathBuf },
     /// Plan a problem with a JSHOP2 domain (exit codes: 0 ok, 1 error, 3 no plan, 4 limit).
     Plan(aerie::htn::cli::PlanArgs),
+    /// Plan the assembly of a structure (assembly by disassembly, physics-checked) and write
+    /// the partially ordered plan as XML.
+    Assemble {
+        /// Scene file (TOML); without it, the embedded `problems/arcas11` scene.
+        scene: Option<PathBuf>,
+        /// Where to write the plan's XML (default: standard output).
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// Also replay the plan in the physics engine: every prefix must stand.
+        #[arg(long)]
+        check: bool,
+    },
     Gantt(temporal::GanttArgs),
     Mtp(temporal::MtpArgs),
     Validate(temporal::ValidateArgs),
@@ -25,9 +49,27 @@ enum Command {
 
 pub fn main() -> ExitCode {
     match Cli::parse().command {
+        Command::Check { files } => read::check(&files),
+        Command::Fmt { file } => read::fmt(&file),
         Command::Plan(args) => aerie::htn::cli::run(&args, |_| {}),
+        Command::Assemble {
+            scene,
+            output,
+            check,
+        } => report(assembly::assemble(scene, output, check)),
         Command::Gantt(a) => temporal::gantt(a),
         Command::Mtp(a) => temporal::mtp(a),
         Command::Validate(a) => temporal::validate(a),
+    }
+}
+
+/// Print a library error with its diagnostics and turn it into exit code 1.
+fn report(result: miette::Result<()>) -> ExitCode {
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(report) => {
+            eprintln!("{report:?}");
+            ExitCode::FAILURE
+        }
     }
 }

@@ -2,8 +2,10 @@
 //! planner for teams of aerial robots that build structures.
 //!
 //! Stages (see `../shared/DESIGN.md`): [`syntax`] reads JSHOP2 domains and problems,
-//! `htn` plans with them, `assembly` turns a 3D structure into a partially ordered assembly plan.
+//! [`htn`] plans with them, [`assembly`] turns a 3D structure into a partially ordered assembly
+//! plan.
 
+pub mod assembly;
 pub mod htn;
 pub mod report;
 pub mod syntax;
