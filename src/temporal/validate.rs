@@ -185,7 +185,7 @@ fn effect_writes(
         }
         Effects::Var { var, span } => {
             if let Some(Term::List(l)) = b.get(*var) {
-                for a in l.items.iter() {
+                for a in l.items().iter() {
                     out.push(atom_of_value(Some(a), *span)?);
                 }
             }
