@@ -7,6 +7,7 @@ use std::process::ExitCode;
 
 mod assembly;
 mod read;
+mod temporal;
 
 /// Aerie: HTN planning (SHOP2/JSHOP2 language) for teams of aerial robots that build structures.
 #[derive(Parser, Debug)]
@@ -26,7 +27,9 @@ enum Command {
         files: Vec<PathBuf>,
     },
     /// Print a JSHOP2 domain or problem in canonical form.
-    Fmt { file: PathBuf },
+    Fmt {
+        file: PathBuf,
+    },
     /// Plan a problem with a JSHOP2 domain (exit codes: 0 ok, 1 error, 3 no plan, 4 limit).
     Plan(aerie::htn::cli::PlanArgs),
     /// Plan the assembly of a structure (assembly by disassembly, physics-checked) and write
@@ -41,6 +44,9 @@ enum Command {
         #[arg(long)]
         check: bool,
     },
+    Gantt(temporal::GanttArgs),
+    Mtp(temporal::MtpArgs),
+    Validate(temporal::ValidateArgs),
 }
 
 pub fn main() -> ExitCode {
@@ -53,6 +59,9 @@ pub fn main() -> ExitCode {
             output,
             check,
         } => report(assembly::assemble(scene, output, check)),
+        Command::Gantt(a) => temporal::gantt(a),
+        Command::Mtp(a) => temporal::mtp(a),
+        Command::Validate(a) => temporal::validate(a),
     }
 }
 

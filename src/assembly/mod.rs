@@ -64,7 +64,8 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
     let start = Instant::now();
     let structure = Structure::from_scene(scene)?;
     let relations = Relations::of(&structure);
-    let mut checker = Checker::new(&structure);
+    design_errors(&structure, &relations)?;
+    let mut checker = Checker::new(&structure, &relations.touching);
     let mut order = search::disassemble(&structure, &relations, &mut checker)?;
     order.reverse();
     let pre = precedence::preconditions(&relations, &order, &mut checker);
@@ -96,6 +97,30 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
     Ok(Planned { plan, stats })
 }
 
+/// Parts that overlap each other or go into the ground: the design is wrong, not unstable.
+fn design_errors(structure: &Structure, relations: &Relations) -> Result<(), AssemblyError> {
+    let tol = structure.settings.contact_tolerance;
+    if let Some(&(i, j, depth)) = relations.overlaps.first() {
+        let (a, b) = (&structure.bodies[i].name, &structure.bodies[j].name);
+        return Err(AssemblyError::Scene(format!(
+            "parts `{a}` and `{b}` overlap by {:.1} mm (more than the contact tolerance of {:.1} mm)",
+            depth * 1e3,
+            tol * 1e3
+        )));
+    }
+    for b in &structure.bodies {
+        let depth = structure.ground.height - b.aabb.mins.z as f64;
+        if depth > tol {
+            return Err(AssemblyError::Scene(format!(
+                "part `{}` goes {:.1} mm into the ground",
+                b.name,
+                depth * 1e3
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// Replays a plan in the physics engine: every prefix of its order, and every operation's own
 /// partial structure (the part with all it needs, transitively), must stand. Returns the number
 /// of simulations made.
@@ -117,14 +142,14 @@ pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, Assemb
     }
     let mut sets: Vec<Vec<usize>> = (1..=order.len()).map(|k| order[..k].to_vec()).collect();
     sets.extend(order.iter().map(|&p| precedence::closure(&needs, p)));
-    let mut checker = Checker::new(&structure);
+    let touching = Relations::of(&structure).touching;
+    let mut checker = Checker::new(&structure, &touching);
     for (set, result) in sets.iter().zip(checker.check_all(&sets)) {
         if let Err(moved) = result {
-            return Err(AssemblyError::Scene(format!(
-                "replay: with {} assembled, {} move",
-                error::names(&structure.names(set.iter().copied())),
-                error::names(&structure.names(moved))
-            )));
+            return Err(AssemblyError::Replay {
+                assembled: structure.names(set.iter().copied()),
+                moved: structure.names(moved),
+            });
         }
     }
     Ok(checker.checks())

@@ -6,17 +6,31 @@
 //! decides whether to recover.
 
 use super::ast::{Builtin, Span};
-use nom::branch::alt;
-use nom::bytes::complete::{take_till, take_while, take_while1};
+use nom::bytes::complete::{take_till, take_while};
 use nom::character::complete::{char, digit1, one_of, satisfy};
 use nom::combinator::{cut, opt, recognize};
-use nom::multi::many0_count;
 use nom::sequence::preceded;
 use nom::{IResult, Parser};
 use nom_locate::LocatedSpan;
 
 /// The lexer's input: the source text with its byte offset.
 pub type Input<'a> = LocatedSpan<&'a str>;
+
+/// The value of `word` (matched case-insensitively) in a keyword table.
+fn lookup<T: Copy>(table: &[(&'static str, T)], word: &str) -> Option<T> {
+    table
+        .iter()
+        .find(|(w, _)| w.eq_ignore_ascii_case(word))
+        .map(|&(_, v)| v)
+}
+
+/// The word of a keyword table's value.
+fn word_of<T: PartialEq>(table: &[(&'static str, T)], value: T) -> &'static str {
+    table
+        .iter()
+        .find(|(_, v)| *v == value)
+        .map_or("", |(w, _)| w)
+}
 
 /// Words that cannot be identifiers (SPEC §2), matched case-insensitively.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -54,17 +68,11 @@ impl Reserved {
     ];
 
     fn lookup(word: &str) -> Option<Reserved> {
-        Self::ALL
-            .iter()
-            .find(|(w, _)| w.eq_ignore_ascii_case(word))
-            .map(|&(_, r)| r)
+        lookup(&Self::ALL, word)
     }
 
     pub fn word(self) -> &'static str {
-        Self::ALL
-            .iter()
-            .find(|&&(_, r)| r == self)
-            .map_or("", |(w, _)| w)
+        word_of(&Self::ALL, self)
     }
 }
 
@@ -94,17 +102,11 @@ impl ColonWord {
     ];
 
     fn lookup(word: &str) -> Option<ColonWord> {
-        Self::ALL
-            .iter()
-            .find(|(w, _)| w.eq_ignore_ascii_case(word))
-            .map(|&(_, c)| c)
+        lookup(&Self::ALL, word)
     }
 
     pub fn word(self) -> &'static str {
-        Self::ALL
-            .iter()
-            .find(|&&(_, c)| c == self)
-            .map_or("", |(w, _)| w)
+        word_of(&Self::ALL, self)
     }
 }
 
@@ -151,15 +153,6 @@ fn is_ws(c: char) -> bool {
 /// Characters that may continue an `ID`, `OPID` or `VARID`.
 pub fn is_name_char(c: char) -> bool {
     c.is_ascii_alphanumeric() || matches!(c, '_' | '?' | '!' | '-')
-}
-
-/// Whitespace and `;` comments.
-fn trivia(i: Input) -> IResult<Input, usize> {
-    many0_count(alt((
-        take_while1(is_ws),
-        recognize(preceded(char(';'), take_till(|c| c == '\r' || c == '\n'))),
-    )))
-    .parse(i)
 }
 
 /// `[-+]?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?`; a `.` or `e` after the digits commits, so `1.`
@@ -211,9 +204,17 @@ impl<'a> Lexer<'a> {
         self.input.fragment().is_empty()
     }
 
+    /// Skips whitespace and `;` comments (up to, not including, the next CR or LF). The complete
+    /// `take_while`/`take_till` parsers cannot fail.
     fn skip_trivia(&mut self) {
-        if let Ok((rest, _)) = trivia(self.input) {
+        while let Ok((rest, _)) = take_while::<_, _, ()>(is_ws).parse(self.input) {
             self.input = rest;
+            if !rest.fragment().starts_with(';') {
+                return;
+            }
+            if let Ok((rest, _)) = take_till::<_, _, ()>(|c| c == '\r' || c == '\n').parse(rest) {
+                self.input = rest;
+            }
         }
     }
 
@@ -229,6 +230,16 @@ impl<'a> Lexer<'a> {
         }
     }
 
+    /// Moves on to `rest`, returning a token of kind `tok` spanning `text`.
+    fn advance(&mut self, rest: Input<'a>, text: Input<'a>, tok: Tok) -> Token {
+        self.input = rest;
+        let start = text.location_offset();
+        Token {
+            tok,
+            span: Span::new(start, start + text.fragment().len()),
+        }
+    }
+
     /// Consumes a token recognised by `parser` (which must succeed) and maps its text.
     fn take_with(
         &mut self,
@@ -236,11 +247,7 @@ impl<'a> Lexer<'a> {
         kind: impl FnOnce(&str) -> Tok,
     ) -> Token {
         match parser(self.input) {
-            Ok((_, text)) => {
-                let frag = *text.fragment();
-                let tok = kind(frag);
-                self.take(frag.len(), tok)
-            }
+            Ok((rest, text)) => self.advance(rest, text, kind(text.fragment())),
             // Unreachable for the callers' first characters; kept total rather than panicking.
             Err(_) => {
                 let c = self.input.fragment().chars().next().unwrap_or('\0');
@@ -310,11 +317,10 @@ impl<'a> Lexer<'a> {
 
     fn number(&mut self) -> Token {
         match number(self.input) {
-            Ok((_, text)) => {
-                let frag = *text.fragment();
+            Ok((rest, text)) => {
                 // The lexer's syntax is a subset of what `f64::from_str` accepts.
-                let value = frag.parse::<f64>().unwrap_or(f64::NAN);
-                self.take(frag.len(), Tok::Num(value))
+                let value = text.fragment().parse::<f64>().unwrap_or(f64::NAN);
+                self.advance(rest, text, Tok::Num(value))
             }
             Err(_) => {
                 // Cover the digits and the `.`/`e` that committed, up to the offending character.
