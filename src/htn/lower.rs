@@ -493,3 +493,39 @@ fn check_tasks(t: &TaskTree, d: &Domain, symbols: &Symbols) -> Result<(), PlanEr
         TaskTree::List { items, .. } => items.iter().try_for_each(|i| check_tasks(i, d, symbols)),
     }
 }
+
+/// Lowers an expression typed at a prompt (a scope of its own) against a problem's names.
+/// Returns it with the names of its variables, by slot.
+pub fn query(
+    e: &ast::Expr,
+    symbols: &mut Symbols,
+    functions: &[String],
+) -> Result<(Expr, Vec<String>), PlanError> {
+    let (mut functions, mut comparators) = (functions.to_vec(), Vec::new());
+    let mut lw = Lowerer {
+        symbols,
+        functions: &mut functions,
+        comparators: &mut comparators,
+        closed: true,
+        scope: Scope::default(),
+    };
+    let e = lw.expr(e, true)?;
+    Ok((e, lw.scope.names))
+}
+
+/// Lowers a task atom typed at a prompt, in a scope of its own.
+pub fn task(
+    t: &ast::TaskAtom,
+    symbols: &mut Symbols,
+    functions: &[String],
+) -> Result<TaskPat, PlanError> {
+    let (mut functions, mut comparators) = (functions.to_vec(), Vec::new());
+    let mut lw = Lowerer {
+        symbols,
+        functions: &mut functions,
+        comparators: &mut comparators,
+        closed: true,
+        scope: Scope::default(),
+    };
+    lw.task(t)
+}

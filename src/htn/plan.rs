@@ -113,7 +113,8 @@ impl Plan {
     }
 }
 
-fn task_text(t: &Task, names: Names<'_>) -> String {
+/// A task as text, `(name arg...)`.
+pub fn task_text(t: &Task, names: Names<'_>) -> String {
     let mut s = format!("({}", names.symbols.name(t.name));
     for a in t.args.iter() {
         let _ = write!(s, " {}", Show(a, names));

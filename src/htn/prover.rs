@@ -8,7 +8,7 @@
 //! is restored, and a `forall` effect that modifies what it iterates behaves as in JSHOP2.
 
 use super::builtins::Functions;
-use super::domain::{AtomPat, Axiom, Domain, Expr, Order, Precondition};
+use super::domain::{AtomPat, Axiom, Domain, Expr, Precondition};
 use super::error::PlanError;
 use super::state::{Cursor, QueryKey, State};
 use super::term::{Span, Sym, Term};
@@ -430,7 +430,7 @@ impl<'d> PreIt<'d> {
                 while it.next(cx, state, b)? {
                     sols.push(b.snapshot());
                 }
-                sort(&mut sols, *var, *order, *span, cx)?;
+                super::sort::sort(&mut sols, *var, *order, *span, cx)?;
                 PreIt::Sorted { sols, i: 0, mark }
             }
         })
@@ -464,137 +464,5 @@ impl<'d> PreIt<'d> {
                 }
             }
         }
-    }
-}
-
-fn sort(
-    sols: &mut [Vec<Option<Term>>],
-    var: u32,
-    order: Order,
-    span: Span,
-    cx: &Ctx<'_>,
-) -> Result<(), PlanError> {
-    let value = |s: &Vec<Option<Term>>| s[var as usize].clone();
-    match order {
-        Order::Less | Order::More => {
-            let mut keyed = Vec::with_capacity(sols.len());
-            for s in sols.iter() {
-                match value(s) {
-                    Some(Term::Num(n)) => keyed.push(n),
-                    other => {
-                        let e = PlanError::new(
-                            "aerie::htn::sort_by_not_a_number",
-                            "the `:sort-by` variable must be bound to a number, not `{}`",
-                        )
-                        .at(span);
-                        return Err(match other {
-                            Some(t) => e.with_term(t),
-                            None => e.with_term(Term::Var(var)),
-                        });
-                    }
-                }
-            }
-            let mut idx: Vec<usize> = (0..sols.len()).collect();
-            let less = matches!(order, Order::Less);
-            idx.sort_by(|&x, &y| {
-                let (a, c) = if less {
-                    (keyed[x], keyed[y])
-                } else {
-                    (keyed[y], keyed[x])
-                };
-                a.partial_cmp(&c).unwrap_or(Ordering::Equal)
-            });
-            let sorted: Vec<_> = idx.iter().map(|&i| sols[i].clone()).collect();
-            sols.clone_from_slice(&sorted);
-            Ok(())
-        }
-        Order::User(u) => {
-            let name = &cx.dom.comparators[u as usize];
-            let cmp = cx
-                .cmps
-                .get(u as usize)
-                .and_then(Option::as_ref)
-                .ok_or_else(|| {
-                    PlanError::new(
-                        "aerie::htn::unknown_comparator",
-                        format!("the comparator `{name}` is not registered"),
-                    )
-                    .at(span)
-                    .help("register it from Rust with `Planner::register_comparator`")
-                })?;
-            let nil = Term::Nil;
-            java_sort(sols, |a, b| {
-                cmp(
-                    a[var as usize].as_ref().unwrap_or(&nil),
-                    b[var as usize].as_ref().unwrap_or(&nil),
-                )
-            });
-            Ok(())
-        }
-    }
-}
-
-/// Java's `Arrays.sort(T[], Comparator)` for arrays shorter than 32 (TimSort's
-/// `countRunAndMakeAscending` then `binarySort`), reproduced step by step because user
-/// comparators need not be consistent (SPEC §8.7). Longer arrays use the same binary insertion
-/// sort: stable, and identical to Java's for every consistent comparator.
-pub fn java_sort<T>(a: &mut [T], c: impl Fn(&T, &T) -> Ordering) {
-    let n = a.len();
-    if n < 2 {
-        return;
-    }
-    let mut run = 2;
-    if c(&a[1], &a[0]) == Ordering::Less {
-        while run < n && c(&a[run], &a[run - 1]) == Ordering::Less {
-            run += 1;
-        }
-        a[..run].reverse();
-    } else {
-        while run < n && c(&a[run], &a[run - 1]) != Ordering::Less {
-            run += 1;
-        }
-    }
-    for start in run..n {
-        let (mut left, mut right) = (0, start);
-        while left < right {
-            let mid = (left + right) / 2;
-            if c(&a[start], &a[mid]) == Ordering::Less {
-                right = mid;
-            } else {
-                left = mid + 1;
-            }
-        }
-        a[left..=start].rotate_right(1);
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::java_sort;
-    use std::cmp::Ordering;
-
-    /// The test example's comparator: odd first, else the second odd is larger, else equal.
-    fn my_comparator(a: &i32, b: &i32) -> Ordering {
-        if a % 2 != 0 {
-            Ordering::Less
-        } else if b % 2 != 0 {
-            Ordering::Greater
-        } else {
-            Ordering::Equal
-        }
-    }
-
-    #[test]
-    fn timsort_with_an_inconsistent_comparator_matches_java() {
-        let mut v = [6, 5, 2];
-        java_sort(&mut v, my_comparator);
-        assert_eq!(v, [5, 6, 2]);
-    }
-
-    #[test]
-    fn binary_insertion_is_stable() {
-        let mut v = [(1, 'a'), (0, 'b'), (1, 'c'), (0, 'd')];
-        java_sort(&mut v, |x, y| x.0.cmp(&y.0));
-        assert_eq!(v, [(0, 'b'), (0, 'd'), (1, 'a'), (1, 'c')]);
     }
 }
