@@ -68,3 +68,28 @@ fn every_feature_folder_is_tested() {
         );
     }
 }
+
+/// `Planner::snapshot_forall`: the manual's semantics, every binding collected before the
+/// deletions, so the whole predicate goes (JSHOP2's live iteration leaves every other atom).
+#[test]
+fn snapshot_forall_deletes_every_iterated_atom() {
+    let d = "(defdomain fall (
+      (:operator (!fdel) () ((forall (?x) (f ?x) ((f ?x)))) ())
+      (:operator (!see ?x) () () () 0)
+      (:method (list) ((f ?x)) ((!see ?x)))
+      (:method (list) ((not (f ?any))) ((!see none)))))";
+    let p = "(defproblem p fall ((f 1) (f 2) (f 3) (f 4) (f 5)) ((!fdel) (list)))";
+    let domain = Domain::parse(&Source::new("d", d)).unwrap();
+    let problem = Problem::parse(&Source::new("p", p), &domain).unwrap();
+    let run = |snapshot: bool| -> Vec<String> {
+        let mut planner = Planner::new(&domain);
+        planner.plans(PlanCount::All).snapshot_forall(snapshot);
+        let sol = planner.solve(&problem).unwrap();
+        sol.plans
+            .iter()
+            .map(|pl| pl.step(1, problem.names()))
+            .collect()
+    };
+    assert_eq!(run(false), ["(!see 2.0)", "(!see 4.0)"]);
+    assert_eq!(run(true), ["(!see none)"]);
+}

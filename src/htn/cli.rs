@@ -87,6 +87,11 @@ pub struct PlanArgs {
     /// Print each plan's decomposition tree (text and JSON formats).
     #[arg(long)]
     pub tree: bool,
+    /// `forall` effects collect every binding before changing the state (the manual's
+    /// semantics; JSHOP2 iterates the live state, which deletes only every other atom of an
+    /// iterated predicate).
+    #[arg(long)]
+    pub snapshot_forall: bool,
 }
 
 #[derive(Parser, Debug)]
@@ -156,7 +161,8 @@ fn run_here(args: &PlanArgs, setup: fn(&mut Planner<'_>)) -> u8 {
     planner
         .plans(args.plans)
         .optimal(args.optimal)
-        .tree(args.tree);
+        .tree(args.tree)
+        .snapshot_forall(args.snapshot_forall);
     if let Some(t) = args.time_limit {
         planner.time_limit(t);
     }

@@ -232,6 +232,13 @@ impl<'d> Planner<'d> {
         self.options.tree = on;
         self
     }
+    /// `forall` effects collect all their bindings first, then change the state (the JSHOP2
+    /// manual's semantics, §5.2.1). Off by default: JSHOP2 itself iterates the live state, so
+    /// that deleting the atoms a `forall` iterates deletes only every other one (SPEC §10.2).
+    pub fn snapshot_forall(&mut self, on: bool) -> &mut Self {
+        self.options.snapshot_forall = on;
+        self
+    }
     pub fn options(&self) -> &Options {
         &self.options
     }
@@ -273,7 +280,8 @@ impl<'d> Planner<'d> {
     /// Plans every part of the problem in order and concatenates the plans.
     pub fn solve(&self, problem: &Problem) -> Result<Solution, PlanError> {
         let (fns, cmps) = self.tables()?;
-        let cx = Ctx::new(self.domain, &fns, &cmps);
+        let mut cx = Ctx::new(self.domain, &fns, &cmps);
+        cx.snapshot_forall = self.options.snapshot_forall;
         let deadline = self.options.time_limit.map(|t| Instant::now() + t);
         let mut nodes_left = self.options.max_nodes;
         let mut sol = Solution {

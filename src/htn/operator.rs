@@ -93,16 +93,44 @@ fn effects<'d>(
             Effect::Forall { condition, atoms } => {
                 let mark = b.mark();
                 let mut it = make(condition, cx, state, b)?;
-                while it.next(cx, state, b)? {
-                    for a in atoms.iter() {
-                        let (p, args) = resolve(a, b, cx)?;
-                        if !one(phase, p, args, false, state) {
+                if cx.snapshot_forall {
+                    let mut all = Vec::new();
+                    while it.next(cx, state, b)? {
+                        all.push(b.snapshot());
+                    }
+                    for snap in &all {
+                        b.restore(snap);
+                        let ok = forall_atoms(phase, atoms, b, cx, state)?;
+                        b.undo(mark);
+                        if !ok {
+                            return Ok(false);
+                        }
+                    }
+                } else {
+                    while it.next(cx, state, b)? {
+                        if !forall_atoms(phase, atoms, b, cx, state)? {
                             b.undo(mark);
                             return Ok(false);
                         }
                     }
                 }
             }
+        }
+    }
+    Ok(true)
+}
+
+fn forall_atoms(
+    phase: Phase,
+    atoms: &[AtomPat],
+    b: &Bindings,
+    cx: &Ctx<'_>,
+    state: &mut State,
+) -> Result<bool, PlanError> {
+    for a in atoms {
+        let (p, args) = resolve(a, b, cx)?;
+        if !one(phase, p, args, false, state) {
+            return Ok(false);
         }
     }
     Ok(true)

@@ -29,6 +29,9 @@ pub struct Ctx<'d> {
     pub dom: &'d Domain,
     pub fns: &'d Functions,
     pub cmps: &'d [Option<Comparator>],
+    /// `forall` effects collect every binding before changing the state (the manual's
+    /// semantics) instead of iterating the live state (JSHOP2's).
+    pub snapshot_forall: bool,
     depth: Cell<u32>,
 }
 
@@ -38,6 +41,7 @@ impl<'d> Ctx<'d> {
             dom,
             fns,
             cmps,
+            snapshot_forall: false,
             depth: Cell::new(0),
         }
     }

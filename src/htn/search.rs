@@ -35,6 +35,8 @@ pub struct Options {
     pub max_depth: Option<usize>,
     /// Keep the decomposition trees of the plans.
     pub tree: bool,
+    /// `forall` effects with the manual's snapshot semantics (see [`super::Planner::snapshot_forall`]).
+    pub snapshot_forall: bool,
 }
 
 impl Default for Options {
@@ -46,6 +48,7 @@ impl Default for Options {
             max_nodes: None,
             max_depth: None,
             tree: false,
+            snapshot_forall: false,
         }
     }
 }

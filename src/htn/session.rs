@@ -20,6 +20,7 @@ pub struct Session<'d> {
     symbols: Symbols,
     functions: Functions,
     comparators: Vec<Option<Comparator>>,
+    snapshot_forall: bool,
     pub state: State,
 }
 
@@ -50,6 +51,7 @@ impl<'d> Planner<'d> {
             symbols: problem.symbols.clone(),
             functions,
             comparators,
+            snapshot_forall: self.options.snapshot_forall,
             state: Planner::initial_state(p),
         })
     }
@@ -86,7 +88,8 @@ impl Session<'_> {
     /// satisfiers in order) and returns its step, or `None` when no instance applies.
     pub fn apply(&mut self, t: &ast::TaskAtom) -> Result<Option<Step>, PlanError> {
         let task = lower::task(t, &mut self.symbols, &self.functions.names)?;
-        let cx = Ctx::new(self.domain, &self.functions, &self.comparators);
+        let mut cx = Ctx::new(self.domain, &self.functions, &self.comparators);
+        cx.snapshot_forall = self.snapshot_forall;
         let args = instantiate_all(&task.args, &Bindings::new(0), &self.functions)?;
         for &i in self.domain.operators_for(task.name) {
             let op = &self.domain.operators[i];
