@@ -494,38 +494,39 @@ fn check_tasks(t: &TaskTree, d: &Domain, symbols: &Symbols) -> Result<(), PlanEr
     }
 }
 
-/// Lowers an expression typed at a prompt (a scope of its own) against a problem's names.
-/// Returns it with the names of its variables, by slot.
+/// Lowers something typed at a prompt, in a scope of its own, against a problem's names;
+/// returns it with the names of its variables, by slot.
+fn at_prompt<T>(
+    symbols: &mut Symbols,
+    functions: &[String],
+    f: impl FnOnce(&mut Lowerer<'_>) -> Result<T, PlanError>,
+) -> Result<(T, Vec<String>), PlanError> {
+    let (mut functions, mut comparators) = (functions.to_vec(), Vec::new());
+    let mut lw = Lowerer {
+        symbols,
+        functions: &mut functions,
+        comparators: &mut comparators,
+        closed: true,
+        scope: Scope::default(),
+    };
+    let t = f(&mut lw)?;
+    Ok((t, lw.scope.names))
+}
+
+/// Lowers an expression typed at a prompt (`?- expr`), as a precondition.
 pub fn query(
     e: &ast::Expr,
     symbols: &mut Symbols,
     functions: &[String],
 ) -> Result<(Expr, Vec<String>), PlanError> {
-    let (mut functions, mut comparators) = (functions.to_vec(), Vec::new());
-    let mut lw = Lowerer {
-        symbols,
-        functions: &mut functions,
-        comparators: &mut comparators,
-        closed: true,
-        scope: Scope::default(),
-    };
-    let e = lw.expr(e, true)?;
-    Ok((e, lw.scope.names))
+    at_prompt(symbols, functions, |lw| lw.expr(e, true))
 }
 
-/// Lowers a task atom typed at a prompt, in a scope of its own.
+/// Lowers a task atom typed at a prompt.
 pub fn task(
     t: &ast::TaskAtom,
     symbols: &mut Symbols,
     functions: &[String],
 ) -> Result<TaskPat, PlanError> {
-    let (mut functions, mut comparators) = (functions.to_vec(), Vec::new());
-    let mut lw = Lowerer {
-        symbols,
-        functions: &mut functions,
-        comparators: &mut comparators,
-        closed: true,
-        scope: Scope::default(),
-    };
-    lw.task(t)
+    Ok(at_prompt(symbols, functions, |lw| lw.task(t))?.0)
 }
