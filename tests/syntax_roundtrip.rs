@@ -85,3 +85,18 @@ fn numbers_print_so_they_read_back() {
         assert_eq!(value.to_bits(), v.to_bits(), "{v}");
     }
 }
+
+#[test]
+fn nodes_display_as_printed() {
+    let text = "(defdomain d ((:method (M ?X) () ((:immediate !Go (a . ?X) 2.5) (call-me)))))";
+    let d = syntax::parse_domain(&Source::new("d", text)).unwrap();
+    let syntax::ast::Element::Method(m) = &d.elements[0] else {
+        panic!()
+    };
+    assert_eq!(
+        m.branches[0].tasks.to_string(),
+        "((:immediate !go (a . ?x) 2.5) (call-me))"
+    );
+    assert_eq!(m.head.args[0].to_string(), "?x");
+    assert_eq!(d.to_string(), print::domain(&d));
+}

@@ -272,14 +272,16 @@ pub fn task_list(t: &TaskList) -> String {
 fn task_item(t: &TaskItem) -> String {
     match t {
         TaskItem::List(l) => task_list(l),
-        TaskItem::Task(t) => {
-            let s = call_like(&t.name.name, &t.args);
-            if t.immediate {
-                format!("(:immediate {}", &s[1..])
-            } else {
-                s
-            }
-        }
+        TaskItem::Task(t) => task(t),
+    }
+}
+
+pub fn task(t: &TaskAtom) -> String {
+    let s = call_like(&t.name.name, &t.args);
+    if t.immediate {
+        format!("(:immediate {}", &s[1..])
+    } else {
+        s
     }
 }
 
@@ -351,4 +353,28 @@ pub fn number(v: f64) -> String {
     } else {
         format!("{v:?}")
     }
+}
+
+/// `Display` writes a node as the printer does (one line, except for domains and problems).
+macro_rules! display_with {
+    ($($ty:ty => $f:expr),* $(,)?) => {$(
+        impl std::fmt::Display for $ty {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str(&$f(self))
+            }
+        }
+    )*};
+}
+
+display_with! {
+    File => file,
+    Domain => domain,
+    Problem => problem,
+    Precondition => precondition,
+    Expr => expr,
+    Atom => atom,
+    Effects => effects,
+    TaskList => task_list,
+    TaskAtom => task,
+    Term => term,
 }
