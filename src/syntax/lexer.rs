@@ -7,7 +7,7 @@
 
 use super::ast::{Builtin, Span};
 use nom::bytes::complete::{take_till, take_while};
-use nom::character::complete::{char, digit1, one_of, satisfy};
+use nom::character::complete::{char, digit1, one_of};
 use nom::combinator::{cut, opt, recognize};
 use nom::sequence::preceded;
 use nom::{IResult, Parser};
@@ -156,8 +156,9 @@ pub fn is_name_char(c: char) -> bool {
 }
 
 /// `[-+]?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?`; a `.` or `e` after the digits commits, so `1.`
-/// and `1e` followed by a non-digit fail (`Err::Failure`).
-fn number(i: Input) -> IResult<Input, Input> {
+/// and `1e` followed by a non-digit fail (`Err::Failure`). Recognisers work on the bare text;
+/// the lexer then advances its located input by the length they found.
+fn number(i: &str) -> IResult<&str, &str> {
     recognize((
         opt(one_of("+-")),
         digit1,
@@ -167,19 +168,12 @@ fn number(i: Input) -> IResult<Input, Input> {
     .parse(i)
 }
 
-/// A name body after its first character.
-fn name_rest(i: Input) -> IResult<Input, Input> {
-    take_while(is_name_char).parse(i)
-}
-
-/// `[a-z_][a-z0-9_?!-]*`
-fn identifier(i: Input) -> IResult<Input, Input> {
-    recognize((satisfy(|c| c.is_ascii_alphabetic() || c == '_'), name_rest)).parse(i)
-}
-
-/// `?...`, `!...` or `:...`: a sigil and a name body.
-fn sigil_word(sigil: char) -> impl Fn(Input) -> IResult<Input, Input> {
-    move |i| recognize((char(sigil), name_rest)).parse(i)
+/// The length of a name: its first character (a letter, `_`, or the sigil `?`, `!`, `:`,
+/// checked by the caller), then name characters.
+fn name_len(s: &str) -> usize {
+    let first = s.chars().next().map_or(0, char::len_utf8);
+    let body: IResult<&str, &str> = take_while(is_name_char).parse(&s[first..]);
+    first + body.map_or(0, |(_, body)| body.len())
 }
 
 /// A pull lexer over one source text.
@@ -230,30 +224,12 @@ impl<'a> Lexer<'a> {
         }
     }
 
-    /// Moves on to `rest`, returning a token of kind `tok` spanning `text`.
-    fn advance(&mut self, rest: Input<'a>, text: Input<'a>, tok: Tok) -> Token {
-        self.input = rest;
-        let start = text.location_offset();
-        Token {
-            tok,
-            span: Span::new(start, start + text.fragment().len()),
-        }
-    }
-
-    /// Consumes a token recognised by `parser` (which must succeed) and maps its text.
-    fn take_with(
-        &mut self,
-        parser: impl Fn(Input<'a>) -> IResult<Input<'a>, Input<'a>>,
-        kind: impl FnOnce(&str) -> Tok,
-    ) -> Token {
-        match parser(self.input) {
-            Ok((rest, text)) => self.advance(rest, text, kind(text.fragment())),
-            // Unreachable for the callers' first characters; kept total rather than panicking.
-            Err(_) => {
-                let c = self.input.fragment().chars().next().unwrap_or('\0');
-                self.take(c.len_utf8(), Tok::Error(LexError::Character(c)))
-            }
-        }
+    /// Consumes a name token and maps its text to a token kind.
+    fn name(&mut self, kind: impl FnOnce(&str) -> Tok) -> Token {
+        let text = *self.input.fragment();
+        let len = name_len(text);
+        let tok = kind(&text[..len]);
+        self.take(len, tok)
     }
 
     pub fn next_token(&mut self) -> Token {
@@ -288,15 +264,14 @@ impl<'a> Lexer<'a> {
                 }
                 _ => self.take(1, Tok::Error(LexError::Sign(c))),
             },
-            '?' => self.take_with(sigil_word('?'), |_| Tok::Var),
+            '?' => self.name(|_| Tok::Var),
             '!' if next == Some('=') => self.take(2, Tok::Op(Builtin::NotEqual)),
-            '!' => self.take_with(sigil_word('!'), |_| Tok::OpId),
-            ':' => self.take_with(sigil_word(':'), |w| {
-                ColonWord::lookup(w).map_or(Tok::Error(LexError::ColonWord), Tok::Colon)
-            }),
-            'a'..='z' | 'A'..='Z' | '_' => self.take_with(identifier, |w| {
-                Reserved::lookup(w).map_or(Tok::Id, Tok::Reserved)
-            }),
+            '!' => self.name(|_| Tok::OpId),
+            ':' => self
+                .name(|w| ColonWord::lookup(w).map_or(Tok::Error(LexError::ColonWord), Tok::Colon)),
+            'a'..='z' | 'A'..='Z' | '_' => {
+                self.name(|w| Reserved::lookup(w).map_or(Tok::Id, Tok::Reserved))
+            }
             '<' | '>' => {
                 let eq = next == Some('=');
                 let op = match (c, eq) {
@@ -316,11 +291,11 @@ impl<'a> Lexer<'a> {
     }
 
     fn number(&mut self) -> Token {
-        match number(self.input) {
-            Ok((rest, text)) => {
+        match number(self.input.fragment()) {
+            Ok((_, text)) => {
                 // The lexer's syntax is a subset of what `f64::from_str` accepts.
-                let value = text.fragment().parse::<f64>().unwrap_or(f64::NAN);
-                self.advance(rest, text, Tok::Num(value))
+                let value = text.parse::<f64>().unwrap_or(f64::NAN);
+                self.take(text.len(), Tok::Num(value))
             }
             Err(_) => {
                 // Cover the digits and the `.`/`e` that committed, up to the offending character.

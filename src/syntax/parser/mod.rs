@@ -12,7 +12,6 @@ mod items;
 use super::ast::{File, Name, Span, Var};
 use super::diagnostic::Diagnostic;
 use super::lexer::{LexError, Lexer, Tok, Token};
-use std::collections::VecDeque;
 
 /// The deepest nesting of lists the reader accepts. JSHOP2's own examples nest less than 15.
 pub const MAX_DEPTH: usize = 256;
@@ -32,7 +31,9 @@ pub(super) type PResult<T> = Result<T, Stop>;
 pub(super) struct Parser<'a> {
     text: &'a str,
     lexer: Lexer<'a>,
-    ahead: VecDeque<Token>,
+    /// Lexed tokens not consumed yet: `ahead[..queued]` (the grammar needs two).
+    ahead: [Token; 2],
+    queued: usize,
     /// Bracket nesting of the tokens consumed so far.
     nest: usize,
     /// The `(` of every list being parsed, innermost last.
@@ -48,7 +49,11 @@ pub fn parse_file(text: &str) -> (Option<File>, Vec<Diagnostic>) {
     let mut p = Parser {
         text,
         lexer: Lexer::new(text),
-        ahead: VecDeque::with_capacity(2),
+        ahead: [Token {
+            tok: Tok::Eof,
+            span: Span::default(),
+        }; 2],
+        queued: 0,
         nest: 0,
         opens: Vec::new(),
         last_end: 0,
@@ -88,12 +93,13 @@ impl<'a> Parser<'a> {
     // Token cursor
 
     fn fill(&mut self, n: usize) {
-        while self.ahead.len() < n {
+        while self.queued < n {
             let t = self.lexer.next_token();
             if let Tok::Error(e) = t.tok {
                 self.lex_error(e, t.span);
             }
-            self.ahead.push_back(t);
+            self.ahead[self.queued] = t;
+            self.queued += 1;
         }
     }
 
@@ -109,7 +115,9 @@ impl<'a> Parser<'a> {
 
     pub(super) fn bump(&mut self) -> Token {
         self.fill(1);
-        let t = self.ahead.pop_front().expect("filled");
+        let t = self.ahead[0];
+        self.ahead[0] = self.ahead[1];
+        self.queued -= 1;
         self.last_end = t.span.end;
         match t.tok {
             Tok::LParen => self.nest += 1,
@@ -487,11 +495,11 @@ impl<'a> Parser<'a> {
 
     /// JSHOP2 reads the first form and ignores the rest of the file; say so when there is a rest.
     fn trailing(&mut self) {
-        let start = match self.ahead.front() {
-            Some(t) if t.tok != Tok::Eof => t.span.start,
-            Some(_) => return,
-            None if self.lexer.at_end() => return,
-            None => self.lexer.offset(),
+        let start = match (self.queued, self.ahead[0]) {
+            (0, _) if self.lexer.at_end() => return,
+            (0, _) => self.lexer.offset(),
+            (_, t) if t.tok == Tok::Eof => return,
+            (_, t) => t.span.start,
         };
         let end = self.text[start..]
             .find(['\n', '\r'])
