@@ -46,6 +46,7 @@ enum Command {
     },
     Gantt(temporal::GanttArgs),
     Mtp(temporal::MtpArgs),
+    Validate(temporal::ValidateArgs),
 }
 
 pub fn main() -> ExitCode {
@@ -53,13 +54,14 @@ pub fn main() -> ExitCode {
         Command::Check { files } => read::check(&files),
         Command::Fmt { file } => read::fmt(&file),
         Command::Plan(args) => aerie::htn::cli::run(&args, |_| {}),
-        Command::Gantt(a) => temporal::gantt(a),
-        Command::Mtp(a) => temporal::mtp(a),
         Command::Assemble {
             scene,
             output,
             check,
         } => report(assembly::assemble(scene, output, check)),
+        Command::Gantt(a) => temporal::gantt(a),
+        Command::Mtp(a) => temporal::mtp(a),
+        Command::Validate(a) => temporal::validate(a),
     }
 }
 
