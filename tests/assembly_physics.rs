@@ -148,9 +148,8 @@ fn the_overhang_without_counterweight_falls() {
     }
 }
 
-#[test]
-fn a_part_boxed_in_from_above_goes_in_before_the_lid() {
-    let boxed = r#"
+/// A part between two walls under a lid that rests on the walls.
+const BOXED: &str = r#"
 [[part]]
 name = "lid"
 shape = { box = [0.5, 0.2, 0.05] }
@@ -172,6 +171,10 @@ shape = { box = [0.1, 0.1, 0.1] }
 position = [0.0, 0.0, 0.05]
 mass = 0.2
 "#;
+
+#[test]
+fn a_part_boxed_in_from_above_goes_in_before_the_lid() {
+    let boxed = BOXED;
     let plan = planned(boxed);
     // `inside` touches nothing but the ground, yet the lid would block its way in.
     assert!(position(&plan, "inside") < position(&plan, "lid"));
@@ -317,5 +320,34 @@ fn a_flat_part_is_a_design_error() {
     assert_eq!(
         fails(flat).to_string(),
         "part `sheet`: its shape has no volume (flat or empty)"
+    );
+}
+
+#[test]
+fn sideways_removal_lets_a_boxed_part_go_in_last() {
+    // Only sideways along +y: the lid slides off first, then the rest; `inside` comes in from
+    // the +y side, so the lid no longer needs it.
+    let plan = planned(&format!("[planner]\ndirections = [\"+y\"]\n{BOXED}"));
+    assert_eq!(needs(&plan, "lid"), ["left", "right"]);
+    assert!(
+        plan.operations
+            .iter()
+            .all(|o| o.approach == scene::Direction::PlusY)
+    );
+    let text = assembly::xml::to_xml(&plan);
+    assert!(
+        text.contains("<assemblyOperation action=\"base\" approach=\"+y\">"),
+        "{text}"
+    );
+    assert_eq!(assembly::xml::from_xml(&text, "p.xml", None).unwrap(), plan);
+    let bad = scene::parse(
+        &format!("[planner]\ndirections = [\"up\", \"sideways\"]\n{BOXED}"),
+        "d.toml",
+        ".".as_ref(),
+    );
+    assert!(
+        bad.unwrap_err()
+            .to_string()
+            .starts_with("d.toml:2:21: unknown direction `sideways`")
     );
 }

@@ -4,10 +4,12 @@
 //! - A part *rests on* another when their contact normal points against gravity within 45°
 //!   (a contact beside it does not carry it); it rests on the ground when its lowest point is
 //!   within the tolerance of the ground.
-//! - A part is *blocked* by another when shape-casting it along its removal direction (straight
-//!   up) hits that part before it clears the top of the structure. A contact it slides along
-//!   (normal across the motion) does not block; one it would push into does.
+//! - A part is *blocked* by another along a removal direction (straight up by default;
+//!   sideways along x or y if the scene allows) when shape-casting it that way hits that part
+//!   before it clears the structure. A contact it slides along (normal across the motion) does
+//!   not block; one it would push into does. Sideways, the parts resting on it block too.
 
+use super::scene::Direction;
 use super::structure::Structure;
 use parry3d::bounding_volume::BoundingVolume;
 use parry3d::math::Vector;
@@ -27,8 +29,9 @@ pub struct Relations {
     pub on_ground: Vec<bool>,
     /// Parts in contact with each part (any direction).
     pub touching: Vec<Vec<usize>>,
-    /// Parts in the way of each part's upward removal.
-    pub blocked_by: Vec<Vec<usize>>,
+    /// `blocked_by[k][i]`: parts in the way of part `i` leaving along the `k`th removal
+    /// direction of the settings.
+    pub blocked_by: Vec<Vec<Vec<usize>>>,
     /// Pairs of parts that overlap by more than the tolerance, with the depth: a design error.
     pub overlaps: Vec<(usize, usize, f32)>,
 }
@@ -38,11 +41,14 @@ impl Relations {
         let n = structure.len();
         let tol = structure.settings.contact_tolerance as f32;
         let up = Vector::Z;
-        let top = structure
+        let lo = structure
             .bodies
             .iter()
-            .map(|b| b.aabb.maxs.z)
-            .fold(f32::MIN, f32::max);
+            .fold(Vector::splat(f32::MAX), |m, b| m.min(b.aabb.mins));
+        let hi = structure
+            .bodies
+            .iter()
+            .fold(Vector::splat(f32::MIN), |m, b| m.max(b.aabb.maxs));
         let mut r = Relations {
             rests_on: vec![Vec::new(); n],
             on_ground: structure
@@ -51,7 +57,7 @@ impl Relations {
                 .map(|b| b.aabb.mins.z <= structure.ground.height as f32 + tol)
                 .collect(),
             touching: vec![Vec::new(); n],
-            blocked_by: vec![Vec::new(); n],
+            blocked_by: vec![vec![Vec::new(); n]; structure.settings.directions.len()],
             overlaps: Vec::new(),
         };
         for i in 0..n {
@@ -79,47 +85,83 @@ impl Relations {
                 }
             }
         }
-        for i in 0..n {
-            let a = &structure.bodies[i];
-            let travel = top - a.aabb.mins.z + tol;
-            let mut swept = a.aabb;
-            swept.maxs.z += travel;
-            for j in (0..n).filter(|&j| j != i) {
-                let b = &structure.bodies[j];
-                if !swept.intersects(&b.aabb) {
-                    continue;
-                }
-                let options = ShapeCastOptions {
-                    max_time_of_impact: travel,
-                    target_distance: 0.0,
-                    stop_at_penetration: false,
-                    compute_impact_geometry_on_penetration: false,
-                };
-                // Cast from a pose lifted by the tolerance: parts it rests on are then clear
-                // of it, and parts touching it from above or beside overlap at the start.
-                let mut lifted = a.pose;
-                lifted.translation += up * tol;
-                let Ok(Some(hit)) = query::cast_shapes(
-                    &lifted,
-                    up,
-                    a.shape.as_ref(),
-                    &b.pose,
-                    Vector::ZERO,
-                    b.shape.as_ref(),
-                    options,
-                ) else {
-                    continue;
-                };
-                // Overlapping at the start: blocking only if the contact faces up (a part on
-                // top), not across (a neighbour it slides along). Contact normals are reliable
-                // where shape-cast normals of overlapping shapes are not.
-                let blocks = hit.time_of_impact > 0.0
-                    || matches!(query::contact(&lifted, a.shape.as_ref(), &b.pose, b.shape.as_ref(), 0.0), Ok(Some(c)) if c.normal1.dot(up) > PUSH_COS);
-                if blocks {
-                    r.blocked_by[i].push(j);
-                }
+        for (k, d) in structure.settings.directions.iter().enumerate() {
+            let dir = to_vector(&d.vector());
+            for i in 0..n {
+                let blockers = blockers(structure, i, dir, lo, hi, tol);
+                // Sideways, the parts resting on it would be dragged along: they block too.
+                let on_top = (0..n).filter(|&q| *d != Direction::Up && r.rests_on[q].contains(&i));
+                let mut all: Vec<usize> = blockers.into_iter().chain(on_top).collect();
+                all.sort_unstable();
+                all.dedup();
+                r.blocked_by[k][i] = all;
             }
         }
         r
     }
+}
+
+fn to_vector(v: &nalgebra::Vector3<f64>) -> Vector {
+    Vector::new(v.x as f32, v.y as f32, v.z as f32)
+}
+
+/// The parts hit by part `i` moving along `dir` until it clears the box `lo..hi` of the whole
+/// structure.
+fn blockers(
+    structure: &Structure,
+    i: usize,
+    dir: Vector,
+    lo: Vector,
+    hi: Vector,
+    tol: f32,
+) -> Vec<usize> {
+    let a = &structure.bodies[i];
+    // How far it must travel: from its trailing side to the structure's far side.
+    let travel = (0..3)
+        .map(|c| match dir[c] {
+            x if x > 0.0 => hi[c] - a.aabb.mins[c],
+            x if x < 0.0 => a.aabb.maxs[c] - lo[c],
+            _ => 0.0,
+        })
+        .fold(0.0, f32::max)
+        + tol;
+    let mut swept = a.aabb;
+    swept.mins = swept.mins.min(a.aabb.mins + dir * travel);
+    swept.maxs = swept.maxs.max(a.aabb.maxs + dir * travel);
+    let options = ShapeCastOptions {
+        max_time_of_impact: travel,
+        target_distance: 0.0,
+        stop_at_penetration: false,
+        compute_impact_geometry_on_penetration: false,
+    };
+    // Cast from a pose moved by the tolerance: parts it leaves are then clear of it, and parts
+    // touching it ahead or beside overlap at the start.
+    let mut moved = a.pose;
+    moved.translation += dir * tol;
+    let mut out = Vec::new();
+    for (j, b) in structure.bodies.iter().enumerate() {
+        if j == i || !swept.intersects(&b.aabb) {
+            continue;
+        }
+        let Ok(Some(hit)) = query::cast_shapes(
+            &moved,
+            dir,
+            a.shape.as_ref(),
+            &b.pose,
+            Vector::ZERO,
+            b.shape.as_ref(),
+            options,
+        ) else {
+            continue;
+        };
+        // Overlapping at the start: blocking only if the contact faces the motion (a part
+        // ahead), not across it (a neighbour it slides along). Contact normals are reliable
+        // where shape-cast normals of overlapping shapes are not.
+        let blocks = hit.time_of_impact > 0.0
+            || matches!(query::contact(&moved, a.shape.as_ref(), &b.pose, b.shape.as_ref(), 0.0), Ok(Some(c)) if c.normal1.dot(dir) > PUSH_COS);
+        if blocks {
+            out.push(j);
+        }
+    }
+    out
 }

@@ -66,9 +66,11 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
     let relations = Relations::of(&structure);
     design_errors(&structure, &relations)?;
     let mut checker = Checker::new(&structure, &relations.touching);
-    let mut order = search::disassemble(&structure, &relations, &mut checker)?;
-    order.reverse();
-    let pre = precedence::preconditions(&relations, &order, &mut checker);
+    let removal = search::disassemble(&structure, &relations, &mut checker)?;
+    let order: Vec<usize> = removal.iter().rev().map(|r| r.0).collect();
+    let mut direction = vec![0; structure.len()];
+    removal.iter().for_each(|&(p, d)| direction[p] = d);
+    let pre = precedence::preconditions(&relations, &order, &direction, &mut checker);
     let operations = order
         .iter()
         .map(|&p| {
@@ -81,6 +83,7 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
                     Action::Connection
                 },
                 preconditions: structure.names(pre[p].iter().copied()),
+                approach: structure.settings.directions[direction[p]],
             }
         })
         .collect();

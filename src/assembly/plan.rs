@@ -1,6 +1,8 @@
 //! The assembly plan (Listing 3 of the paper): operations in a valid total order, each with the
 //! parts that must be in place before it.
 
+use super::scene::Direction;
+
 /// `base` for a part resting on the ground only, `connection` otherwise.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Action {
@@ -25,6 +27,8 @@ pub struct Operation {
     /// Parts assembled earlier that this one needs (it rests on them, it would block their
     /// insertion, or its partial structure only stands with them), in plan order.
     pub preconditions: Vec<String>,
+    /// The side the part comes in from: above, or sideways along an axis (then down).
+    pub approach: Direction,
 }
 
 /// Operations in an order that is always safe; an operation may also run as soon as its

@@ -1,7 +1,7 @@
 //! Preconditions of each operation, from an assembly order found by the search.
 //!
 //! A part needs, before it, the parts it rests on and the parts whose insertion path it would
-//! block (they are below it in its way down). Then every part's own partial structure (the part
+//! block (it would stand in their way in, the reverse of the way the search took them out). Then every part's own partial structure (the part
 //! plus everything it needs, transitively) is simulated; when it does not stand alone (an
 //! overhang waiting for its counterweight), the earlier parts touching that partial structure
 //! are added as preconditions, earliest first, until it stands. Finally the lists are reduced
@@ -10,8 +10,14 @@
 use super::analysis::Relations;
 use super::checker::Checker;
 
-/// Preconditions of every part (indices), given the assembly `order`.
-pub fn preconditions(rel: &Relations, order: &[usize], checker: &mut Checker) -> Vec<Vec<usize>> {
+/// Preconditions of every part (indices), given the assembly `order` and the index of the
+/// removal direction of each part (it goes in the opposite way).
+pub fn preconditions(
+    rel: &Relations,
+    order: &[usize],
+    direction: &[usize],
+    checker: &mut Checker,
+) -> Vec<Vec<usize>> {
     let n = order.len();
     let mut pos = vec![0; n];
     for (k, &p) in order.iter().enumerate() {
@@ -20,7 +26,7 @@ pub fn preconditions(rel: &Relations, order: &[usize], checker: &mut Checker) ->
     let mut pre: Vec<Vec<usize>> = vec![Vec::new(); n];
     for p in 0..n {
         let below = rel.rests_on[p].iter().copied();
-        let in_the_way_of = (0..n).filter(|&q| rel.blocked_by[q].contains(&p));
+        let in_the_way_of = (0..n).filter(|&q| rel.blocked_by[direction[q]][q].contains(&p));
         let mut needs: Vec<usize> = below
             .chain(in_the_way_of)
             .filter(|&q| pos[q] < pos[p])

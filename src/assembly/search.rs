@@ -1,6 +1,7 @@
 //! Assembly by disassembly: remove one part at a time, depth first with backtracking.
 //!
-//! A part may go when nothing that remains blocks its upward path and what remains stands.
+//! A part may go when nothing that remains blocks its way out (up, or the first free one of
+//! the scene's removal directions) and what remains stands.
 //! Candidates are tried in the order that keeps options open: first the part whose removal
 //! frees the most blocked parts, then the highest, then by name order in the scene. The first
 //! candidate of a state is checked alone (usually it stands); when it fails, all the others are
@@ -10,21 +11,24 @@
 use super::analysis::Relations;
 use super::checker::{Checker, PartSet, part_set};
 use super::error::{AssemblyError, names};
+use super::scene::Direction;
 use super::structure::Structure;
 use std::collections::HashSet;
 use std::time::Instant;
 
 struct Frame {
-    candidates: Vec<usize>,
+    /// (part, index of the removal direction it leaves by)
+    candidates: Vec<(usize, usize)>,
     next: usize,
 }
 
-/// Finds a removal order of all parts (first removed first); reverse it to assemble.
+/// Finds a removal order of all parts (first removed first), each with the index of the
+/// direction it leaves by; reverse it to assemble.
 pub fn disassemble(
     structure: &Structure,
     rel: &Relations,
     checker: &mut Checker,
-) -> Result<Vec<usize>, AssemblyError> {
+) -> Result<Vec<(usize, usize)>, AssemblyError> {
     let started = Instant::now();
     let n = structure.len();
     let mut remaining = vec![true; n];
@@ -35,7 +39,7 @@ pub fn disassemble(
             tolerance: structure.settings.contact_tolerance,
         });
     }
-    let mut removed: Vec<usize> = Vec::with_capacity(n);
+    let mut removed: Vec<(usize, usize)> = Vec::with_capacity(n);
     let mut dead: HashSet<PartSet> = HashSet::new();
     let mut first_dead_end: Option<String> = None;
     let mut frames = vec![Frame {
@@ -59,16 +63,17 @@ pub fn disassemble(
         let Some(frame) = frames.last_mut() else {
             break;
         };
-        let Some(&p) = frame.candidates.get(frame.next) else {
+        let Some(&(p, direction)) = frame.candidates.get(frame.next) else {
             // Dead end: no candidate of this state leads to a full disassembly.
             let left: Vec<usize> = (0..n).filter(|&i| remaining[i]).collect();
             if first_dead_end.is_none() {
-                first_dead_end = Some(explain(structure, rel, &left, &frame.candidates, checker));
+                let tried: Vec<usize> = frame.candidates.iter().map(|c| c.0).collect();
+                first_dead_end = Some(explain(structure, rel, &left, &tried, checker));
             }
             dead.insert(part_set(&left, n));
             frames.pop();
             match removed.pop() {
-                Some(last) => remaining[last] = true,
+                Some((last, _)) => remaining[last] = true,
                 None => break,
             }
             continue;
@@ -88,11 +93,14 @@ pub fn disassemble(
                     .filter(|&i| (remaining[i] || i == p) && i != q)
                     .collect()
             };
-            let sets: Vec<Vec<usize>> = frame.candidates[1..].iter().map(|&q| without(q)).collect();
+            let sets: Vec<Vec<usize>> = frame.candidates[1..]
+                .iter()
+                .map(|&(q, _)| without(q))
+                .collect();
             checker.check_all(&sets);
         }
         if checker.check(&left).is_ok() {
-            removed.push(p);
+            removed.push((p, direction));
             let next = candidates(structure, rel, &remaining);
             frames.push(Frame {
                 candidates: next,
@@ -109,34 +117,36 @@ pub fn disassemble(
     Ok(removed)
 }
 
-/// Parts that can leave `remaining` now (nothing remaining blocks them), best first.
-fn candidates(structure: &Structure, rel: &Relations, remaining: &[bool]) -> Vec<usize> {
-    let free = |q: usize, without: Option<usize>| {
-        rel.blocked_by[q]
+/// Parts that can leave `remaining` now, each with the first direction nothing remaining
+/// blocks, best first.
+fn candidates(structure: &Structure, rel: &Relations, remaining: &[bool]) -> Vec<(usize, usize)> {
+    let way_out = |q: usize, without: Option<usize>| {
+        rel.blocked_by
             .iter()
-            .all(|&b| !remaining[b] || Some(b) == without)
+            .position(|by| by[q].iter().all(|&b| !remaining[b] || Some(b) == without))
     };
-    let mut c: Vec<(usize, usize)> = (0..remaining.len())
-        .filter(|&p| remaining[p] && free(p, None))
-        .map(|p| {
+    let mut c: Vec<(usize, usize, usize)> = (0..remaining.len())
+        .filter(|&p| remaining[p])
+        .filter_map(|p| way_out(p, None).map(|d| (p, d)))
+        .map(|(p, d)| {
             let unlocked = (0..remaining.len())
-                .filter(|&q| remaining[q] && q != p && !free(q, None) && free(q, Some(p)))
+                .filter(|&q| {
+                    remaining[q]
+                        && q != p
+                        && way_out(q, None).is_none()
+                        && way_out(q, Some(p)).is_some()
+                })
                 .count();
-            (p, unlocked)
+            (p, d, unlocked)
         })
         .collect();
+    let top = |p: usize| structure.bodies[p].aabb.maxs.z;
     c.sort_by(|a, b| {
-        b.1.cmp(&a.1)
-            .then(
-                structure.bodies[b.0]
-                    .aabb
-                    .maxs
-                    .z
-                    .total_cmp(&structure.bodies[a.0].aabb.maxs.z),
-            )
+        b.2.cmp(&a.2)
+            .then(top(b.0).total_cmp(&top(a.0)))
             .then(a.0.cmp(&b.0))
     });
-    c.into_iter().map(|(p, _)| p).collect()
+    c.into_iter().map(|(p, d, _)| (p, d)).collect()
 }
 
 /// Why no part can leave the state `left`: what each candidate's removal makes move, and
@@ -162,16 +172,22 @@ fn explain(
         }
     }
     for &p in left.iter().filter(|p| !tried.contains(p)) {
-        let by: Vec<usize> = rel.blocked_by[p]
+        let ways: Vec<String> = structure
+            .settings
+            .directions
             .iter()
-            .copied()
-            .filter(|b| left.contains(b))
+            .zip(&rel.blocked_by)
+            .map(|(d, by)| {
+                let by: Vec<usize> = by[p].iter().copied().filter(|b| left.contains(b)).collect();
+                let way = if *d == Direction::Up {
+                    "from above".to_string()
+                } else {
+                    format!("along {}", d.name())
+                };
+                format!("{way} by {}", names(&structure.names(by)))
+            })
             .collect();
-        parts.push(format!(
-            "{} is blocked from above by {}",
-            name(p),
-            names(&structure.names(by))
-        ));
+        parts.push(format!("{} is blocked {}", name(p), ways.join(", ")));
     }
     let all = names(&structure.names(left.iter().copied()));
     if left.len() == structure.len() {

@@ -105,7 +105,7 @@ impl Structure {
             bodies,
             ground: scene.ground,
             gravity: scene.gravity,
-            settings: scene.planner,
+            settings: scene.planner.clone(),
             length_unit,
         })
     }

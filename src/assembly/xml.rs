@@ -15,10 +15,13 @@
 //! ```
 //!
 //! An operation with several preconditions lists them as `<at>` elements of one
-//! `<precondition>`; the reader also accepts one `<precondition>` element per part.
+//! `<precondition>`; the reader also accepts one `<precondition>` element per part. A part that
+//! goes in sideways (a scene allowing removal directions other than up) has an extra attribute
+//! `approach="+y"` (`+x`, `-x`, `+y`, `-y`): the side the UAV brings it from.
 
 use super::error::{AssemblyError, input_error};
 use super::plan::{Action, AssemblyPlan, Operation};
+use super::scene::Direction;
 use quick_xml::events::{BytesEnd, BytesStart, BytesText, Event};
 use quick_xml::{Reader, Writer, XmlVersion};
 use std::collections::HashMap;
@@ -34,9 +37,12 @@ pub fn to_xml(plan: &AssemblyPlan) -> String {
     put(Event::Start(BytesStart::new("assemblyPlan")));
     for op in &plan.operations {
         put(text("\n    "));
-        put(Event::Start(
-            BytesStart::new("assemblyOperation").with_attributes([("action", op.action.as_str())]),
-        ));
+        let mut start =
+            BytesStart::new("assemblyOperation").with_attributes([("action", op.action.as_str())]);
+        if op.approach != Direction::Up {
+            start.push_attribute(("approach", op.approach.name()));
+        }
+        put(Event::Start(start));
         if !op.preconditions.is_empty() {
             put(text("\n      "));
             put(Event::Start(BytesStart::new("precondition")));
@@ -150,11 +156,21 @@ pub fn from_xml(
                     }
                     None => return Err(err(at, "an assemblyOperation needs an `action`".into())),
                 };
+                let approach = match attr("approach")? {
+                    None => Direction::Up,
+                    Some(name) => Direction::from_name(&name).ok_or_else(|| {
+                        err(
+                            at,
+                            format!("unknown approach `{name}` (expected up, +x, -x, +y or -y)"),
+                        )
+                    })?,
+                };
                 ops.push((
                     Operation {
                         part: String::new(),
                         action,
                         preconditions: Vec::new(),
+                        approach,
                     },
                     at,
                     false,

@@ -50,8 +50,55 @@ pub struct Ground {
     pub friction: f64,
 }
 
+/// A way a UAV can take a part out of the structure: straight up, or sideways along an axis
+/// (until it clears the structure, then up).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Direction {
+    Up,
+    PlusX,
+    MinusX,
+    PlusY,
+    MinusY,
+}
+
+impl Direction {
+    /// The names used in scene files: `up`, `+x`, `-x`, `+y`, `-y`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Direction::Up => "up",
+            Direction::PlusX => "+x",
+            Direction::MinusX => "-x",
+            Direction::PlusY => "+y",
+            Direction::MinusY => "-y",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Direction> {
+        [
+            Direction::Up,
+            Direction::PlusX,
+            Direction::MinusX,
+            Direction::PlusY,
+            Direction::MinusY,
+        ]
+        .into_iter()
+        .find(|d| d.name() == name)
+    }
+
+    /// Unit vector of the motion.
+    pub fn vector(self) -> Vector3<f64> {
+        match self {
+            Direction::Up => Vector3::z(),
+            Direction::PlusX => Vector3::x(),
+            Direction::MinusX => -Vector3::x(),
+            Direction::PlusY => Vector3::y(),
+            Direction::MinusY => -Vector3::y(),
+        }
+    }
+}
+
 /// Tolerances and limits of the assembly planner.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct PlannerSettings {
     /// Two parts closer than this (metres) are in contact.
     pub contact_tolerance: f64,
@@ -66,6 +113,8 @@ pub struct PlannerSettings {
     pub max_checks: usize,
     /// ... or after this many seconds.
     pub time_limit: f64,
+    /// Removal directions, in order of preference (default: up only).
+    pub directions: Vec<Direction>,
 }
 
 /// Durations of the UAV actions in seconds (used by the mission stage).
@@ -174,6 +223,7 @@ impl Default for PlannerSettings {
             sim_time: 1.0,
             max_checks: 20_000,
             time_limit: 600.0,
+            directions: vec![Direction::Up],
         }
     }
 }

@@ -1,8 +1,8 @@
 //! The raw TOML form of a scene (serde, with spans) and its validation into a [`Scene`].
 
 use super::{
-    Durations, Ground, Location, LocationKind, MassSpec, Part, PartShape, PlannerSettings, Scene,
-    Uav,
+    Direction, Durations, Ground, Location, LocationKind, MassSpec, Part, PartShape,
+    PlannerSettings, Scene, Uav,
 };
 use crate::assembly::error::{AssemblyError, input_error};
 use crate::assembly::mesh::{self, MeshData};
@@ -57,6 +57,7 @@ struct RawPlanner {
     sim_time: Option<Spanned<f64>>,
     max_checks: Option<Spanned<usize>>,
     time_limit: Option<Spanned<f64>>,
+    directions: Option<Vec<Spanned<String>>>,
 }
 
 #[derive(Deserialize)]
@@ -237,6 +238,33 @@ impl Reader<'_> {
         }
         if let Some(v) = &p.time_limit {
             s.time_limit = self.number(v, "time_limit", 0.001, 1e6)?;
+        }
+        if let Some(names) = &p.directions {
+            s.directions.clear();
+            for name in names {
+                let Some(d) = Direction::from_name(name.get_ref()) else {
+                    return self.err(
+                        name.span(),
+                        format!(
+                            "unknown direction `{}` (expected up, +x, -x, +y or -y)",
+                            name.get_ref()
+                        ),
+                    );
+                };
+                if s.directions.contains(&d) {
+                    return self.err(
+                        name.span(),
+                        format!("direction `{}` is listed twice", name.get_ref()),
+                    );
+                }
+                s.directions.push(d);
+            }
+            if s.directions.is_empty() {
+                return Err(AssemblyError::Scene(format!(
+                    "{}: `directions` needs at least one direction",
+                    self.file
+                )));
+            }
         }
         Ok(s)
     }
