@@ -304,3 +304,17 @@ fn grip_points_default_to_the_top_centre() {
         nalgebra::Point3::new(0.0, 0.0, 0.03)
     );
 }
+
+#[test]
+fn a_structure_at_site_coordinates_plans_the_same() {
+    // Far from the origin f32 physics would lose millimetres; the planner works relative to the
+    // structure's centre.
+    let mut far = arcas();
+    for p in &mut far.parts {
+        p.pose.translation.vector += nalgebra::Vector3::new(400_000.0, 4_100_000.0, 0.0);
+    }
+    let near = assembly::plan(&arcas()).unwrap().plan;
+    let far_plan = assembly::plan(&far).unwrap().plan;
+    assert_eq!(far_plan, near);
+    assembly::replay(&far, &far_plan).unwrap();
+}

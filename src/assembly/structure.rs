@@ -38,8 +38,17 @@ pub struct Structure {
 
 impl Structure {
     /// Builds every part's shape; a mesh whose hull cannot be built is an error naming it.
+    /// Poses are taken relative to the structure's horizontal centre, so that a structure placed
+    /// at site coordinates far from the origin keeps f32 precision in the physics engine.
     pub fn from_scene(scene: &Scene) -> Result<Structure, AssemblyError> {
         let mut bodies = Vec::with_capacity(scene.parts.len());
+        let sum = scene
+            .parts
+            .iter()
+            .fold(Vector3::zeros(), |s, p| s + p.pose.translation.vector);
+        let mut centre = sum / scene.parts.len().max(1) as f64;
+        centre.z = 0.0;
+        let to_local = Isometry3::translation(-centre.x, -centre.y, 0.0);
         for part in &scene.parts {
             let bad = |why: &str| AssemblyError::Scene(format!("part `{}`: {why}", part.name));
             let (shape, local) = match &part.shape {
@@ -77,7 +86,7 @@ impl Structure {
                     (shape, Isometry3::identity())
                 }
             };
-            let pose = to_pose(&(part.pose * local));
+            let pose = to_pose(&(to_local * part.pose * local));
             let volume = shape.mass_properties(1.0).mass() as f64;
             if !(volume.is_finite() && volume > 0.0) {
                 return Err(bad("its shape has no volume (flat or empty)"));

@@ -531,8 +531,9 @@ fn finite(
     span: std::ops::Range<usize>,
     key: &str,
 ) -> Result<(), AssemblyError> {
-    if v.iter().any(|c| !c.is_finite() || c.abs() > 1e6) {
-        return reader.err(span, format!("`{key}` {v:?} must be finite and within 1e6"));
+    // 1e7 m covers site coordinates (UTM northings) as well as local frames.
+    if v.iter().any(|c| !c.is_finite() || c.abs() > 1e7) {
+        return reader.err(span, format!("`{key}` {v:?} must be finite and within 1e7"));
     }
     Ok(())
 }
