@@ -1,10 +1,11 @@
 //! The assembly planner: from a structure (a [`scene::Scene`]) to a stability-checked,
 //! partially ordered assembly plan ([`AssemblyPlan`], the XML of the paper's Listing 3).
 //!
-//! Assembly by disassembly: [`search`] removes one part at a time (upward, unblocked, leaving
-//! a structure that stands in a rapier3d simulation), backtracking on dead ends; the reversed
-//! removal order is the assembly order, and [`precedence`] derives each operation's
-//! preconditions from contacts, blocking and stability.
+//! Assembly by disassembly: the search removes one part at a time (unblocked on its way out,
+//! leaving a structure that stands in a rapier3d simulation), backtracking on dead ends; the
+//! reversed removal order is the assembly order, and each operation's preconditions come from
+//! contacts, blocking and stability. `problems/README.md` documents the scene format and the
+//! planner's rules.
 //!
 //! ```
 //! let scene = aerie::assembly::scene::parse(aerie::assembly::ARCAS11, "arcas11", ".".as_ref())?;
