@@ -1,10 +1,11 @@
 //! The assembly planner: from a structure (a [`scene::Scene`]) to a stability-checked,
 //! partially ordered assembly plan ([`AssemblyPlan`], the XML of the paper's Listing 3).
 //!
-//! Assembly by disassembly: [`search`] removes one part at a time (upward, unblocked, leaving
-//! a structure that stands in a rapier3d simulation), backtracking on dead ends; the reversed
-//! removal order is the assembly order, and [`precedence`] derives each operation's
-//! preconditions from contacts, blocking and stability.
+//! Assembly by disassembly: the search removes one part at a time (unblocked on its way out,
+//! leaving a structure that stands in a rapier3d simulation), backtracking on dead ends; the
+//! reversed removal order is the assembly order, and each operation's preconditions come from
+//! contacts, blocking and stability. `problems/README.md` documents the scene format and the
+//! planner's rules.
 //!
 //! ```
 //! let scene = aerie::assembly::scene::parse(aerie::assembly::ARCAS11, "arcas11", ".".as_ref())?;
@@ -66,9 +67,11 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
     let relations = Relations::of(&structure);
     design_errors(&structure, &relations)?;
     let mut checker = Checker::new(&structure, &relations.touching);
-    let mut order = search::disassemble(&structure, &relations, &mut checker)?;
-    order.reverse();
-    let pre = precedence::preconditions(&relations, &order, &mut checker);
+    let removal = search::disassemble(&structure, &relations, &mut checker)?;
+    let order: Vec<usize> = removal.iter().rev().map(|r| r.0).collect();
+    let mut direction = vec![0; structure.len()];
+    removal.iter().for_each(|&(p, d)| direction[p] = d);
+    let pre = precedence::preconditions(&relations, &order, &direction, &mut checker);
     let operations = order
         .iter()
         .map(|&p| {
@@ -81,6 +84,7 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
                     Action::Connection
                 },
                 preconditions: structure.names(pre[p].iter().copied()),
+                approach: structure.settings.directions[direction[p]],
             }
         })
         .collect();
