@@ -7,4 +7,6 @@
 
 pub mod assembly;
 pub mod htn;
+pub mod report;
 pub mod syntax;
+pub mod temporal;

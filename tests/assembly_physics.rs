@@ -148,9 +148,8 @@ fn the_overhang_without_counterweight_falls() {
     }
 }
 
-#[test]
-fn a_part_boxed_in_from_above_goes_in_before_the_lid() {
-    let boxed = r#"
+/// A part between two walls under a lid that rests on the walls.
+const BOXED: &str = r#"
 [[part]]
 name = "lid"
 shape = { box = [0.5, 0.2, 0.05] }
@@ -172,6 +171,10 @@ shape = { box = [0.1, 0.1, 0.1] }
 position = [0.0, 0.0, 0.05]
 mass = 0.2
 "#;
+
+#[test]
+fn a_part_boxed_in_from_above_goes_in_before_the_lid() {
+    let boxed = BOXED;
     let plan = planned(boxed);
     // `inside` touches nothing but the ground, yet the lid would block its way in.
     assert!(position(&plan, "inside") < position(&plan, "lid"));
@@ -232,4 +235,119 @@ fn stability_checks_are_deterministic() {
     let b = assembly::plan(&scene).unwrap();
     assert_eq!(a.plan, b.plan);
     assert_eq!(a.stats.checks, b.stats.checks);
+}
+
+#[test]
+fn cylinders_rotated_boxes_and_meshes_are_real_shapes() {
+    let dir = tempfile::tempdir().unwrap();
+    // A 0.2 m tetrahedron-topped wedge as ASCII STL: four triangles of a tetrahedron.
+    let v = [
+        [0.0, 0.0, 0.0],
+        [0.1, 0.0, 0.0],
+        [0.0, 0.1, 0.0],
+        [0.0, 0.0, 0.05],
+    ];
+    let mut stl = String::from("solid t\n");
+    for [a, b, c] in [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]] {
+        stl += "facet normal 0 0 0\nouter loop\n";
+        for k in [a, b, c] {
+            stl += &format!("vertex {} {} {}\n", v[k][0], v[k][1], v[k][2]);
+        }
+        stl += "endloop\nendfacet\n";
+    }
+    std::fs::write(dir.path().join("tetra.stl"), stl + "endsolid t\n").unwrap();
+    let text = r#"
+[[part]]
+name = "beam"
+shape = { box = [0.1, 0.4, 0.05] }
+position = [0.0, 0.0, 0.025]
+rotation = [0.0, 0.0, 90.0]
+mass = 1.0
+[[part]]
+name = "post"
+shape = { cylinder = { radius = 0.03, height = 0.2 } }
+position = [0.15, 0.0, 0.15]
+mass = 0.3
+[[part]]
+name = "tetra"
+shape = { mesh = { file = "tetra.stl" } }
+position = [-0.15, -0.02, 0.05]
+density = 800.0
+"#;
+    let s = scene::parse(text, "shapes.toml", dir.path()).unwrap();
+    let plan = assembly::plan(&s).unwrap().plan;
+    // The beam, turned 90° about z, lies along x: the post at x = 0.15 and the tetrahedron at
+    // x = -0.15 stand on it (not on the ground next to it).
+    assert_eq!(needs(&plan, "post"), ["beam"]);
+    assert_eq!(needs(&plan, "tetra"), ["beam"]);
+    assembly::replay(&s, &plan).unwrap();
+}
+
+#[test]
+fn overlapping_parts_are_a_design_error() {
+    let text = STACK.replace("position = [0.0, 0.0, 0.15]", "position = [0.0, 0.0, 0.13]");
+    let e = fails(&text);
+    assert_eq!(
+        e.to_string(),
+        "parts `bottom` and `middle` overlap by 20.0 mm (more than the contact tolerance of 1.0 mm)"
+    );
+}
+
+#[test]
+fn the_search_obeys_its_check_limit() {
+    let e = fails(&format!("[planner]\nmax_checks = 1\n{STACK}"));
+    assert!(matches!(e, AssemblyError::Limit { .. }), "{e}");
+    assert!(e.to_string().contains("max_checks = 1 reached"), "{e}");
+}
+
+#[test]
+fn replay_rejects_a_plan_out_of_order() {
+    let scene = scene_of(STACK);
+    let mut plan = assembly::plan(&scene).unwrap().plan;
+    plan.operations.swap(1, 2); // top before middle: it floats
+    match assembly::replay(&scene, &plan) {
+        Err(AssemblyError::Replay { assembled, moved }) => {
+            assert_eq!(assembled, ["bottom", "top"]);
+            assert_eq!(moved, ["top"]);
+        }
+        other => panic!("expected a replay failure, got {other:?}"),
+    }
+}
+
+#[test]
+fn a_flat_part_is_a_design_error() {
+    let flat = "[[part]]\nname = \"sheet\"\nshape = { hull = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]] }\nposition = [0.0, 0.0, 0.0]\nmass = 1.0\n";
+    assert_eq!(
+        fails(flat).to_string(),
+        "part `sheet`: its shape has no volume (flat or empty)"
+    );
+}
+
+#[test]
+fn sideways_removal_lets_a_boxed_part_go_in_last() {
+    // Only sideways along +y: the lid slides off first, then the rest; `inside` comes in from
+    // the +y side, so the lid no longer needs it.
+    let plan = planned(&format!("[planner]\ndirections = [\"+y\"]\n{BOXED}"));
+    assert_eq!(needs(&plan, "lid"), ["left", "right"]);
+    assert!(
+        plan.operations
+            .iter()
+            .all(|o| o.approach == scene::Direction::PlusY)
+    );
+    let text = assembly::xml::to_xml(&plan);
+    assert!(
+        text.contains("<assemblyOperation action=\"base\" approach=\"+y\">"),
+        "{text}"
+    );
+    assert_eq!(assembly::xml::from_xml(&text, "p.xml", None).unwrap(), plan);
+    let bad = scene::parse(
+        &format!("[planner]\ndirections = [\"up\", \"sideways\"]\n{BOXED}"),
+        "d.toml",
+        ".".as_ref(),
+    );
+    assert!(
+        bad.unwrap_err()
+            .to_string()
+            .starts_with("d.toml:2:21: unknown direction `sideways`")
+    );
 }
