@@ -90,3 +90,29 @@ fn the_cli_flag_selects_snapshot_semantics() {
         .assert()
         .code(2);
 }
+
+#[test]
+fn aerie_check_warns_about_the_forall_that_deletes_what_it_iterates() {
+    let Some(dir) = corpus() else { return };
+    let out = Command::cargo_bin("aerie")
+        .unwrap()
+        .arg("check")
+        .arg(dir.join("satellite-simpletime/domain.jshop"))
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "warnings only");
+    let text =
+        String::from_utf8_lossy(&out.stderr).to_string() + &String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("aerie::check::forall_deletes_iterated"),
+        "{text}"
+    );
+    assert!(
+        text.contains("deletes `node-task` atoms while iterating over them"),
+        "{text}"
+    );
+    assert!(
+        text.contains("domain.jshop:51:"),
+        "the span of !!retract-node-task's forall: {text}"
+    );
+}
