@@ -14,7 +14,7 @@
 //! `"VAR<n>"` for an unbound variable.
 
 use super::plan::plan_json;
-use super::{Domain, Limit, PlanCount, Planner, Problem, Solution};
+use super::{Domain, ForallMode, Limit, PlanCount, Planner, Problem, Solution};
 use crate::syntax::{Diagnostics, Source, render};
 use clap::{Parser, Subcommand, ValueEnum};
 use std::io::Write;
@@ -89,11 +89,10 @@ pub struct PlanArgs {
     /// Print each plan's decomposition tree (text and JSON formats).
     #[arg(long)]
     pub tree: bool,
-    /// `forall` effects collect every binding before changing the state (the manual's
-    /// semantics; JSHOP2 iterates the live state, which deletes only every other atom of an
-    /// iterated predicate).
-    #[arg(long)]
-    pub snapshot_forall: bool,
+    /// `forall` effects: `live` iterates while changing the state, as JSHOP2 (exact plans);
+    /// `snapshot` collects every binding first, as the SHOP2 manual says.
+    #[arg(long, value_enum, default_value = "live")]
+    pub forall: ForallMode,
     #[command(flatten)]
     pub time: crate::temporal::plan::TimeArgs,
 }
@@ -166,7 +165,7 @@ fn run_here(args: &PlanArgs, setup: fn(&mut Planner<'_>)) -> u8 {
         .plans(args.plans)
         .optimal(args.optimal)
         .tree(args.tree)
-        .snapshot_forall(args.snapshot_forall);
+        .forall(args.forall);
     if let Some(t) = args.time_limit {
         planner.time_limit(t);
     }

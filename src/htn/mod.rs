@@ -47,7 +47,7 @@ pub mod unify;
 pub use domain::{Domain, Problem};
 pub use error::PlanError;
 pub use plan::{Plan, Step};
-pub use search::{Limit, Options, PlanCount, Stats};
+pub use search::{ForallMode, Limit, Options, PlanCount, Stats};
 pub use term::{Names, Sym, Term};
 
 use crate::syntax::{self, Diagnostic, Diagnostics, Source};
@@ -227,16 +227,35 @@ impl<'d> Planner<'d> {
         self.options.max_depth = Some(n);
         self
     }
+    /// The semantics of `forall` effects: [`ForallMode::Live`] (the default) reproduces
+    /// JSHOP2's plans exactly; [`ForallMode::Snapshot`] is the SHOP2 manual's, which a domain
+    /// needs when a `forall` effect deletes the atoms it iterates (`aerie check` warns there).
+    ///
+    /// ```
+    /// use aerie::htn::{Domain, ForallMode, Planner, Problem};
+    /// use aerie::syntax::Source;
+    ///
+    /// let domain = Domain::parse(&Source::new("d", "(defdomain d (
+    ///   (:operator (!clear) () ((forall (?x) (f ?x) ((f ?x)))) ())
+    ///   (:operator (!left ?x) ((f ?x)) () ())))")).unwrap();
+    /// let problem = Problem::parse(
+    ///     &Source::new("p", "(defproblem p d ((f 1) (f 2) (f 3)) ((!clear) (!left ?x)))"),
+    ///     &domain,
+    /// ).unwrap();
+    /// // Live: the iteration skips every other atom, so (f 2) is left.
+    /// let live = Planner::new(&domain).solve(&problem).unwrap();
+    /// assert_eq!(live.plans.len(), 1);
+    /// // Snapshot: all three are deleted, and `!left` finds nothing.
+    /// let snap = Planner::new(&domain).forall(ForallMode::Snapshot).solve(&problem).unwrap();
+    /// assert!(snap.plans.is_empty());
+    /// ```
+    pub fn forall(&mut self, mode: ForallMode) -> &mut Self {
+        self.options.forall = mode;
+        self
+    }
     /// Keep the decomposition tree of every plan ([`Plan::tree_text`]).
     pub fn tree(&mut self, on: bool) -> &mut Self {
         self.options.tree = on;
-        self
-    }
-    /// `forall` effects collect all their bindings first, then change the state (the JSHOP2
-    /// manual's semantics, §5.2.1). Off by default: JSHOP2 itself iterates the live state, so
-    /// that deleting the atoms a `forall` iterates deletes only every other one (SPEC §10.2).
-    pub fn snapshot_forall(&mut self, on: bool) -> &mut Self {
-        self.options.snapshot_forall = on;
         self
     }
     pub fn options(&self) -> &Options {
@@ -282,8 +301,7 @@ impl<'d> Planner<'d> {
     /// Plans every part of the problem in order and concatenates the plans.
     pub fn solve(&self, problem: &Problem) -> Result<Solution, PlanError> {
         let (fns, cmps) = self.tables()?;
-        let mut cx = Ctx::new(self.domain, &fns, &cmps);
-        cx.snapshot_forall = self.options.snapshot_forall;
+        let cx = Ctx::new(self.domain, &fns, &cmps);
         let deadline = self.options.time_limit.map(|t| Instant::now() + t);
         let mut nodes_left = self.options.max_nodes;
         let mut sol = Solution {

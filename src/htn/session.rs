@@ -11,7 +11,7 @@ use super::prover::{Comparator, Ctx, PreIt, make};
 use super::state::State;
 use super::term::{Names, Symbols, Term};
 use super::unify::{Bindings, instantiate_all, matches_all};
-use super::{Planner, lower};
+use super::{ForallMode, Planner, lower};
 use crate::syntax::ast;
 
 /// The state of one part of a problem, with the planner's user functions.
@@ -20,7 +20,7 @@ pub struct Session<'d> {
     symbols: Symbols,
     functions: Functions,
     comparators: Vec<Option<Comparator>>,
-    snapshot_forall: bool,
+    forall: ForallMode,
     pub state: State,
 }
 
@@ -51,7 +51,7 @@ impl<'d> Planner<'d> {
             symbols: problem.symbols.clone(),
             functions,
             comparators,
-            snapshot_forall: self.options.snapshot_forall,
+            forall: self.options.forall,
             state: Planner::initial_state(p),
         })
     }
@@ -88,8 +88,7 @@ impl Session<'_> {
     /// satisfiers in order) and returns its step, or `None` when no instance applies.
     pub fn apply(&mut self, t: &ast::TaskAtom) -> Result<Option<Step>, PlanError> {
         let task = lower::task(t, &mut self.symbols, &self.functions.names)?;
-        let mut cx = Ctx::new(self.domain, &self.functions, &self.comparators);
-        cx.snapshot_forall = self.snapshot_forall;
+        let cx = Ctx::new(self.domain, &self.functions, &self.comparators);
         let args = instantiate_all(&task.args, &Bindings::new(0), &self.functions)?;
         for &i in self.domain.operators_for(task.name) {
             let op = &self.domain.operators[i];
@@ -100,7 +99,7 @@ impl Session<'_> {
             let mut it = PreIt::new(&op.pre, &cx, &self.state, &mut b)?;
             while it.next(&cx, &self.state, &mut b)? {
                 let mark = self.state.mark();
-                if apply(op, &mut b, &cx, &mut self.state)? {
+                if apply(op, &mut b, &cx, &mut self.state, self.forall)? {
                     let args = instantiate_all(&op.params, &b, &self.functions)?;
                     let step = Step {
                         name: op.name,
