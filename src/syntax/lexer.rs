@@ -306,6 +306,28 @@ impl<'a> Lexer<'a> {
     }
 }
 
+/// How many lists are still open at the end of `text`, counted on real tokens (so a `(` in a
+/// `;` comment does not count): what a REPL needs to know whether the input is complete.
+/// A stray `)` counts as closing nothing.
+///
+/// ```
+/// use aerie::syntax::lexer::open_lists;
+/// assert_eq!(open_lists("(defdomain d ( ; (((\n"), 2);
+/// assert_eq!(open_lists("(a (b)) )"), 0);
+/// ```
+pub fn open_lists(text: &str) -> usize {
+    let mut lexer = Lexer::new(text);
+    let mut open = 0usize;
+    loop {
+        match lexer.next_token().tok {
+            Tok::LParen => open += 1,
+            Tok::RParen => open = open.saturating_sub(1),
+            Tok::Eof => return open,
+            _ => {}
+        }
+    }
+}
+
 /// The length of a malformed number: sign, digits, `.` or exponent marker and what follows up to
 /// the first character that makes it wrong.
 fn bad_number_len(s: &str) -> usize {
