@@ -32,7 +32,7 @@ impl Source {
                 Ok(Source { name, text })
             }
             Err(e) => Err(Diagnostic::error(
-                "aerie::io",
+                "aerie::syntax::unreadable_file",
                 format!("cannot read `{name}`: {e}"),
             )),
         }
