@@ -238,6 +238,14 @@ fn scene_errors_name_file_line_and_key() {
         "s.toml:6:8: part `a` is defined twice",
     );
     rejects_scene("name = \"empty\"\n", "the scene has no parts");
+    rejects_scene(
+        "[[part]]\nname = \"a\"\nshape = { box = [0.1, 0.1, 0.1] }\nposition = [nan, 0.0, 0.05]\n",
+        "s.toml:4:12: `position` [NaN, 0.0, 0.05] must be finite",
+    );
+    rejects_scene(
+        "[[location]]\nid = 1\nkind = \"dock\"\nposition = [0.0, 0.0, 0.0]\n",
+        "s.toml:3:8: unknown location kind `dock`",
+    );
     rejects_scene("[[part]\n", "s.toml:1:");
 }
 

@@ -85,7 +85,7 @@ struct RawStructure {
 struct RawLocation {
     id: Spanned<u32>,
     kind: Spanned<String>,
-    position: [f64; 3],
+    position: Spanned<[f64; 3]>,
     area: Option<String>,
 }
 
@@ -104,13 +104,13 @@ struct RawUav {
 struct RawPart {
     name: Spanned<String>,
     shape: Option<Spanned<RawShape>>,
-    position: Option<[f64; 3]>,
+    position: Option<Spanned<[f64; 3]>>,
     /// Roll, pitch, yaw in degrees (rotation about fixed x, then y, then z).
-    rotation: Option<[f64; 3]>,
+    rotation: Option<Spanned<[f64; 3]>>,
     mass: Option<Spanned<f64>>,
     density: Option<Spanned<f64>>,
     friction: Option<Spanned<f64>>,
-    grip: Option<[f64; 3]>,
+    grip: Option<Spanned<[f64; 3]>>,
     stock: Option<Spanned<u32>>,
     assembly_location: Option<Spanned<u32>>,
 }
@@ -160,6 +160,19 @@ impl Reader<'_> {
             return self.err(
                 value.span(),
                 format!("`{key}` = {v} is out of range ({lo} to {hi})"),
+            );
+        }
+        Ok(v)
+    }
+
+    /// Three coordinates that must be finite; 1e7 m covers site coordinates (UTM northings)
+    /// as well as local frames.
+    fn vector(&self, value: &Spanned<[f64; 3]>, key: &str) -> Result<[f64; 3], AssemblyError> {
+        let v = *value.get_ref();
+        if v.iter().any(|c| !c.is_finite() || c.abs() > 1e7) {
+            return self.err(
+                value.span(),
+                format!("`{key}` {v:?} must be finite and within 1e7"),
             );
         }
         Ok(v)
@@ -292,11 +305,11 @@ impl Reader<'_> {
                     format!("location {} is defined twice", l.id.get_ref()),
                 );
             }
-            finite(self, &l.position, l.id.span(), "position")?;
+            let position = self.vector(&l.position, "position")?;
             out.push(Location {
                 id: *l.id.get_ref(),
                 kind,
-                position: Vector3::from(l.position),
+                position: Vector3::from(position),
                 area: l.area,
             });
         }
@@ -424,14 +437,14 @@ impl Reader<'_> {
                     assembly_location: None,
                 },
             };
-            if let Some(pos) = p.position {
-                finite(self, &pos, p.name.span(), "position")?;
+            if let Some(pos) = &p.position {
+                let pos = self.vector(pos, "position")?;
                 part.pose.translation = Translation3::from(Vector3::from(pos));
             } else if index.is_none() {
                 return self.err(p.name.span(), format!("{what} has no `position`"));
             }
-            if let Some([r, pi, y]) = p.rotation {
-                finite(self, &[r, pi, y], p.name.span(), "rotation")?;
+            if let Some(rotation) = &p.rotation {
+                let [r, pi, y] = self.vector(rotation, "rotation")?;
                 part.pose.rotation = UnitQuaternion::from_euler_angles(
                     r.to_radians(),
                     pi.to_radians(),
@@ -452,8 +465,8 @@ impl Reader<'_> {
             if let Some(f) = &p.friction {
                 part.friction = self.number(f, "friction", 0.0, 10.0)?;
             }
-            if let Some(g) = p.grip {
-                finite(self, &g, p.name.span(), "grip")?;
+            if let Some(g) = &p.grip {
+                let g = self.vector(g, "grip")?;
                 part.grip = Some(Point3::from(g));
             }
             if let Some(s) = &p.stock {
@@ -523,17 +536,4 @@ impl Reader<'_> {
             }
         }
     }
-}
-
-fn finite(
-    reader: &Reader,
-    v: &[f64; 3],
-    span: std::ops::Range<usize>,
-    key: &str,
-) -> Result<(), AssemblyError> {
-    // 1e7 m covers site coordinates (UTM northings) as well as local frames.
-    if v.iter().any(|c| !c.is_finite() || c.abs() > 1e7) {
-        return reader.err(span, format!("`{key}` {v:?} must be finite and within 1e7"));
-    }
-    Ok(())
 }
