@@ -38,14 +38,18 @@ impl Hasher for FxHasher {
         self.0 = (self.0.rotate_left(5) ^ i).wrapping_mul(SEED);
     }
     fn finish(&self) -> u64 {
-        self.0
+        // Fold the high bits down: doubles and multiples of the seed leave the low bits zero,
+        // and the table indexes buckets by the low bits.
+        let h = self.0;
+        (h ^ (h >> 32) ^ (h >> 47)).rotate_left(26)
     }
 }
 
 pub type FxMap<K, V> = HashMap<K, V, BuildHasherDefault<FxHasher>>;
 
-/// Argument positions with an index.
-const INDEXED: usize = 2;
+/// Index slots: the first argument, the second argument, and the first and third items of a
+/// list in the first argument (`(goal (on ?y b5))`).
+const INDEXED: usize = 3;
 
 fn mix(a: u64, b: u64) -> u64 {
     (a.rotate_left(5) ^ b).wrapping_mul(SEED)
@@ -65,14 +69,38 @@ fn atomic_key(t: &Term) -> Option<u64> {
 pub fn term_key(t: &Term) -> Option<u64> {
     match t {
         Term::List(l) => {
-            let first = atomic_key(&l.items[0])?;
-            let second = match l.items.get(1) {
+            let first = atomic_key(&l.items()[0])?;
+            let second = match l.items().get(1) {
                 Some(x) => atomic_key(x)?,
                 None => mix(4, atomic_key(&l.tail)?),
             };
             Some(mix(mix(5, first), second))
         }
         _ => atomic_key(t),
+    }
+}
+
+/// Where an atom (or a query) stands in one index slot.
+enum Slot {
+    Key(u64),
+    /// Could match any key (a variable there): visited by every query on the slot.
+    Wild,
+    /// Can match no query that has a key in this slot.
+    Never,
+}
+
+fn slot(args: &[Term], k: usize) -> Slot {
+    let key = |h: Option<u64>| h.map_or(Slot::Wild, Slot::Key);
+    if k < 2 {
+        return args.get(k).map_or(Slot::Never, |t| key(term_key(t)));
+    }
+    match args.first() {
+        Some(Term::List(l)) if l.items().len() >= 3 => key(atomic_key(&l.items()[0])
+            .zip(atomic_key(&l.items()[2]))
+            .map(|(a, b)| mix(mix(6, a), b))),
+        Some(Term::List(l)) if !matches!(l.tail, Term::Var(_) | Term::Call(_)) => Slot::Never,
+        None | Some(Term::Sym(_) | Term::Num(_) | Term::Nil) => Slot::Never,
+        Some(_) => Slot::Wild,
     }
 }
 
@@ -106,11 +134,11 @@ impl Table {
         self.entries.binary_search_by_key(&seq, |e| e.seq).ok()
     }
     fn index_lists(&mut self, args: &[Term], k: usize) -> Option<&mut Vec<u64>> {
-        let t = args.get(k)?;
-        Some(match term_key(t) {
-            Some(h) => self.index[k].entry(h).or_default(),
-            None => &mut self.wild[k],
-        })
+        match slot(args, k) {
+            Slot::Key(h) => Some(self.index[k].entry(h).or_default()),
+            Slot::Wild => Some(&mut self.wild[k]),
+            Slot::Never => None,
+        }
     }
     fn insert(&mut self, seq: u64, args: Rc<[Term]>) {
         for k in 0..INDEXED {
@@ -130,6 +158,34 @@ impl Table {
         }
         e
     }
+}
+
+/// An iteration position over one predicate's vector (see [`State::next_candidate`]).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Cursor {
+    pub pos: usize,
+    hints: [usize; 2],
+}
+
+/// The first sequence number `>= from` in a sorted list, starting the search at `*hint` (the
+/// answer of the previous call, usually one step away).
+fn first_from(v: &[u64], from: u64, hint: &mut usize) -> Option<u64> {
+    let mut i = *hint;
+    if i > v.len() || (i > 0 && v[i - 1] >= from) {
+        i = v.partition_point(|&s| s < from);
+    } else {
+        let mut steps = 0;
+        while i < v.len() && v[i] < from {
+            i += 1;
+            steps += 1;
+            if steps == 8 {
+                i = v.partition_point(|&s| s < from);
+                break;
+            }
+        }
+    }
+    *hint = i;
+    v.get(i).copied()
 }
 
 /// A key into the indexes chosen for one query: (position, hash).
@@ -293,9 +349,12 @@ impl State {
     /// a key and the fewest candidates; `None` to scan.
     pub fn query_key(&self, pred: Sym, args: &[Term]) -> QueryKey {
         let table = self.tables.get(pred.0 as usize)?;
+        if table.entries.len() <= 8 {
+            return None; // scanning a few atoms is cheaper than hashing
+        }
         let mut best: Option<(usize, u64, usize)> = None;
-        for (k, t) in args.iter().enumerate().take(INDEXED) {
-            if let Some(h) = term_key(t) {
+        for k in 0..INDEXED {
+            if let Slot::Key(h) = slot(args, k) {
                 let n = table.index[k].get(&h).map_or(0, Vec::len) + table.wild[k].len();
                 if best.is_none_or(|b| n < b.2) {
                     best = Some((k, h, n));
@@ -305,25 +364,28 @@ impl State {
         best.map(|(k, h, _)| (k, h))
     }
 
-    /// The next stored atom of `pred` at position `>= *pos` that can match `key`, advancing
-    /// `*pos` past it. The cursor is an integer position into the live vector, as in JSHOP2.
-    pub fn next_candidate(&self, pred: Sym, pos: &mut usize, key: QueryKey) -> Option<&[Term]> {
+    /// The next stored atom of `pred` at position `>= cursor.pos` that can match `key`,
+    /// advancing the cursor past it. The position is an integer into the live vector, as in
+    /// JSHOP2; the hints only speed up finding the place in the index lists.
+    pub fn next_candidate(&self, pred: Sym, c: &mut Cursor, key: QueryKey) -> Option<&[Term]> {
         let table = self.tables.get(pred.0 as usize)?;
-        let entry = table.entries.get(*pos)?;
+        let entry = table.entries.get(c.pos)?;
         let Some((k, h)) = key else {
-            *pos += 1;
+            c.pos += 1;
             return Some(&entry.args);
         };
         let from = entry.seq;
-        let first = |v: &Vec<u64>| v.get(v.partition_point(|&s| s < from)).copied();
-        let keyed = table.index[k].get(&h).and_then(first);
-        let wild = first(&table.wild[k]);
+        let keyed = table.index[k]
+            .get(&h)
+            .and_then(|v| first_from(v, from, &mut c.hints[0]));
+        let wild = first_from(&table.wild[k], from, &mut c.hints[1]);
         let seq = match (keyed, wild) {
             (Some(a), Some(b)) => a.min(b),
             (a, b) => a.or(b)?,
         };
-        let p = table.position(seq).expect("indexed atom is stored");
-        *pos = p + 1;
+        let p = c.pos + table.entries[c.pos..].partition_point(|e| e.seq < seq);
+        debug_assert_eq!(table.entries[p].seq, seq);
+        c.pos = p + 1;
         Some(&table.entries[p].args)
     }
 
@@ -382,17 +444,23 @@ mod tests {
     fn indexed_cursor_skips_non_matching_atoms_in_order() {
         let p = Sym(0);
         let mut s = State::new();
-        for (x, y) in [(1, 10), (2, 20), (1, 30), (3, 40), (1, 50)] {
-            s.add(p, vec![Term::Sym(Sym(x)), Term::Sym(Sym(y))].into());
+        for y in 0..30 {
+            s.add(
+                p,
+                vec![Term::Sym(Sym(1 + y % 3)), Term::Sym(Sym(100 + y))].into(),
+            );
         }
         let key = s.query_key(p, &[Term::Sym(Sym(1)), Term::Var(0)]);
         assert!(key.is_some());
-        let mut pos = 0;
+        let mut pos = Cursor::default();
         let mut seen = vec![];
         while let Some(args) = s.next_candidate(p, &mut pos, key) {
             seen.push(args[1].clone());
         }
-        let want: Vec<Term> = [10, 30, 50].iter().map(|&y| Term::Sym(Sym(y))).collect();
+        let want: Vec<Term> = (0..30)
+            .filter(|y| y % 3 == 0)
+            .map(|y| Term::Sym(Sym(100 + y)))
+            .collect();
         assert_eq!(seen, want);
     }
 
