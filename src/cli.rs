@@ -27,7 +27,9 @@ enum Command {
         files: Vec<PathBuf>,
     },
     /// Print a JSHOP2 domain or problem in canonical form.
-    Fmt { file: PathBuf },
+    Fmt {
+        file: PathBuf,
+    },
     /// Plan a problem with a JSHOP2 domain (exit codes: 0 ok, 1 error, 3 no plan, 4 limit).
     Plan(aerie::htn::cli::PlanArgs),
     /// Plan the assembly of a structure (assembly by disassembly, physics-checked) and write

@@ -57,26 +57,18 @@ fn delivery_operators_get_stamped() {
     // load reads the truck's position and writes the package's `at` and `in`
     assert_eq!(
         atoms(&load.delete),
-        [
-            "at",
-            "mtp-rtime-at",
-            "mtp-wtime-at",
-            "mtp-rtime-at",
-            "mtp-wtime-in",
-            "mtp-rtime-in",
-            "mtp-makespan"
-        ]
+        ["at", "mtp-time-at", "mtp-time-at", "mtp-time-in"]
     );
     assert_eq!(
         atoms(&load.add),
         [
             "in",
-            "mtp-rtime-at",
-            "mtp-wtime-at",
-            "mtp-rtime-at",
-            "mtp-wtime-in",
-            "mtp-rtime-in",
-            "mtp-makespan"
+            "mtp-time-at",
+            "mtp-seen-at",
+            "mtp-time-at",
+            "mtp-seen-at",
+            "mtp-time-in",
+            "mtp-seen-in"
         ]
     );
     // every use of a timed operator in a method gets the two time variables
@@ -96,7 +88,7 @@ fn delivery_operators_get_stamped() {
         let TaskItem::Task(t) = item else { panic!() };
         assert_eq!(t.args.len(), 5, "{t:?}");
     }
-    // the support axioms: mtp-max twice, the makespan, and wt/rt for `at` and `in`
+    // the default-time axioms for `at` and `in`
     let heads: Vec<String> = out
         .domain
         .elements
@@ -109,18 +101,7 @@ fn delivery_operators_get_stamped() {
             _ => None,
         })
         .collect();
-    assert_eq!(
-        heads,
-        [
-            "mtp-max",
-            "mtp-max",
-            "mtp-ms",
-            "mtp-wt-at",
-            "mtp-rt-at",
-            "mtp-wt-in",
-            "mtp-rt-in"
-        ]
-    );
+    assert_eq!(heads, ["mtp-time-at", "mtp-time-in"]);
 }
 
 #[test]
@@ -131,17 +112,7 @@ fn declarations_choose_the_timelines() {
     );
     let out = mtp::domain(&d).unwrap();
     let go = operator(&out.domain, "!go");
-    assert_eq!(
-        atoms(&go.delete),
-        [
-            "at",
-            "count",
-            "seen",
-            "mtp-wtime-at",
-            "mtp-rtime-at",
-            "mtp-makespan"
-        ]
-    );
+    assert_eq!(atoms(&go.delete), ["at", "count", "seen", "mtp-time-at"]);
     assert!(
         !out.domain.elements.iter().any(|e| matches!(e, Element::Axiom(Axiom { head: Atom::Pred(p), .. }) if p.pred.name.starts_with("mtp-timeline"))),
         "declarations are dropped"

@@ -36,11 +36,17 @@ fn delivery_under_mtp_overlaps() {
         aerie(&["plan", "--mtp", d[0], d[1], "--format", "timed"]),
         DELIVERY_TIMED
     );
-    // the plan cost is the makespan; without MTP it is the sum of the durations
+    // the cost stays the sum of the durations; the steps carry their times
     let timed = aerie(&["plan", "--mtp", d[0], d[1], "--format", "jshop2"]);
-    assert!(timed.starts_with("Plan cost: 23.0\n"), "{timed}");
+    assert!(
+        timed.starts_with("Plan cost: 44.0\n\n(!load p1 t1 a 0.0 2.0)\n"),
+        "{timed}"
+    );
     let clean = aerie(&["plan", d[0], d[1], "--format", "jshop2"]);
-    assert!(clean.starts_with("Plan cost: 44.0\n"), "{clean}");
+    assert!(
+        clean.starts_with("Plan cost: 44.0\n\n(!load p1 t1 a)\n"),
+        "{clean}"
+    );
     assert_eq!(
         aerie(&["plan", d[0], d[1], "--format", "timed"]),
         "",
@@ -74,7 +80,8 @@ fn mtp_in_memory_equals_the_emitted_files() {
     // the emitted domain keeps to JSHOP2's grammar and built-ins: no max, no eval
     let text = std::fs::read_to_string(od).unwrap();
     assert!(!text.contains("(max") && !text.contains("(eval"));
-    assert!(text.contains("(:- (mtp-max ?a ?b ?a)"));
+    assert!(text.contains("(or ((call >= ?mtp-w0 ?mtp-wr0) (assign ?mtp-t1 ?mtp-w0))"));
+    assert!(text.contains("(:- (mtp-time-at ?k1 0 0)"));
 }
 
 #[test]

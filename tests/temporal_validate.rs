@@ -190,7 +190,7 @@ fn timed_plans_replay_and_wrong_times_are_caught() {
     let (d, p) = ("domains/delivery.jshop", "problems/delivery.jshop");
     let plan = aerie_plan(&["--mtp", d, p, "--format", "jshop2"]);
     let ok = own(d, p, &plan, true).unwrap();
-    assert_eq!((ok.steps, ok.cost, ok.makespan), (12, 23.0, Some(23.0)));
+    assert_eq!((ok.steps, ok.cost, ok.makespan), (12, 44.0, Some(23.0)));
     // the drive of t1 cannot start before the load that reads t1's place has ended
     let early = plan.replace("(!drive t1 a b 2.0 10.0)", "(!drive t1 a b 1.0 10.0)");
     let e = own(d, p, &early, true).unwrap_err();

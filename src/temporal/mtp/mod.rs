@@ -12,22 +12,26 @@
 //! * it *reads* the timelines of the positive atoms of its precondition's top-level conjunction,
 //!   and *writes* those of the atoms of its delete and add lists (a timeline both read and
 //!   written counts as written);
-//! * its precondition is the original one followed by: the duration (`(assign ?d COST)`, cost 1
-//!   when absent, and `(call = ?d COST)`, which checks a duration given by a replayed plan); the write time of every read timeline and the read and write times of every
-//!   written one, through the axioms `mtp-wt-P` / `mtp-rt-P`, which give 0 for a timeline never
-//!   touched; the start, their maximum, through the axiom `mtp-max` (SPEC §16.2's `max2`; JSHOP2
-//!   has no `max`); the end; the new read times `max(read, end)` of the read timelines; the new
-//!   makespan;
-//! * its effects move the timelines to the end: the old `(mtp-wtime-P KEY t)`,
-//!   `(mtp-rtime-P KEY t)` and `(mtp-makespan m)` atoms are deleted, the new ones added (a written
-//!   timeline gets read and write time = end);
-//! * its head gets the start and the duration as its last two arguments (SHOP2's convention), and
+//! * one atom per timeline, `(mtp-time-P KEY... W R)`, holds its write time `W` (end of the last
+//!   operator that changed it) and read time `R` (latest end of the operators that needed it
+//!   since; never below `W`);
+//! * the precondition is the original one followed by: the duration (`(assign ?d COST)`, cost 1
+//!   when absent); the times of every timeline it touches (an axiom gives `0 0` for a timeline
+//!   never touched, guarded by `(mtp-seen-P KEY...)`, so the stored atom is found first); the
+//!   start, the maximum of the write times of what it reads and the read times of what it writes,
+//!   folded with an inline `(or ((call >= A B) (assign ?m A)) ((call < A B) (assign ?m B)))`
+//!   (JSHOP2 has no `max`); a comparison `(call = (?start ?d) (START COST))`, which catches a
+//!   replayed plan whose head gives other times; the end; the new read times `max(R, end)` of
+//!   what it reads;
+//! * the effects move the timelines to the end: the old time atoms are deleted, the new ones
+//!   added (a written timeline gets `end end`), with the `mtp-seen-P` guards;
+//! * the head gets the start and the duration as its last two arguments (SHOP2's convention), and
 //!   every task atom of it in the methods (and problems, [`problem`]) gets two fresh variables;
-//! * its cost becomes the makespan increase, so the plan cost is the makespan.
+//! * the cost stays the duration (the makespan is the schedule's, see `temporal::Schedule`).
 //!
 //! `!!` operators, axioms and methods are unchanged otherwise. The output stays inside SPEC §3's
-//! grammar and built-ins (`assign`, `call +`, `call -`, `call >=`, `call <`, axioms), so it runs in
-//! JSHOP2 itself.
+//! grammar and built-ins (`assign`, `or`, `not`, `call +`, `call =`, `call >=`, `call <`, axioms),
+//! so it runs in JSHOP2 itself.
 //!
 //! # Declarations (`grammar/mtp.md`)
 //!

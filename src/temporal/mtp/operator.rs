@@ -2,22 +2,39 @@
 
 use super::*;
 
-/// `(mtp-wt-P KEY... ?v)` / `(mtp-rt-P KEY... ?v)`: a time of a timeline, 0 if never touched.
-fn time_query(which: &str, t: &Touch, v: &str) -> Expr {
+/// `(mtp-time-P KEY... ?w ?r)`: the write and read times of a timeline; an axiom gives 0 0 for
+/// a timeline never touched, so the stored atom is found first and the axiom only then.
+fn time_query(t: &Touch, w: &str, r: &str) -> Expr {
     let mut args = t.key.to_vec();
-    args.push(tvar(v));
-    Expr::Atom(atom(&format!("mtp-{which}-{}", t.pred), args))
+    args.extend([tvar(w), tvar(r)]);
+    Expr::Atom(atom(&format!("mtp-time-{}", t.pred), args))
 }
 
-/// `(mtp-wtime-P KEY... T)` / `(mtp-rtime-P KEY... T)`: a stored time.
-fn stored(which: &str, t: &Touch, time: &str) -> Effect {
+/// `(mtp-time-P KEY... W R)`: the stored times of a timeline.
+fn stored(t: &Touch, w: &str, r: &str) -> Effect {
     let mut args = t.key.to_vec();
-    args.push(tvar(time));
-    Effect::Atom(atom(&format!("mtp-{which}-{}", t.pred), args))
+    args.extend([tvar(w), tvar(r)]);
+    Effect::Atom(atom(&format!("mtp-time-{}", t.pred), args))
 }
 
-fn max(a: Term, b: &str, out: &str) -> Expr {
-    Expr::Atom(atom("mtp-max", vec![a, tvar(b), tvar(out)]))
+/// `(mtp-seen-P KEY...)`: the timeline has stored times (the default axiom's guard).
+fn seen(t: &Touch) -> Effect {
+    Effect::Atom(atom(&format!("mtp-seen-{}", t.pred), t.key.to_vec()))
+}
+
+/// `?out` = max(a, b), inline (JSHOP2 has no max, and an axiom costs more): exactly one of
+/// `(or (and (call >= A B) (assign ?out A)) (and (call < A B) (assign ?out B)))` holds.
+fn max(a: Term, b: Term, out: &str) -> Expr {
+    let branch = |op, pick: &Term| {
+        conj(vec![
+            Expr::Call(call(op, vec![a.clone(), b.clone()])),
+            assign(out, pick.clone()),
+        ])
+    };
+    Expr::Or {
+        items: vec![branch(Builtin::MoreEq, &a), branch(Builtin::Less, &b)],
+        span: Span::default(),
+    }
 }
 
 fn with_effects(effects: &Effects, extra: Vec<Effect>) -> Effects {
@@ -125,66 +142,64 @@ pub(super) fn operator(
     }
 
     let v = |s: &str| format!("{prefix}{s}");
-    let (dur, start, end, m, m2) = (v("duration"), v("start"), v("end"), v("m"), v("m2"));
+    let (dur, start, end) = (v("duration"), v("start"), v("end"));
     let cost = op.cost.clone().unwrap_or_else(|| num(1.0));
-    // Head variables are bound when a plan is replayed: `assign` would keep a wrong value, so
-    // the duration and a start that is not an `mtp-max` result are also compared.
-    let same = |v: &str, t: Term| Expr::Call(call(Builtin::Equal, vec![tvar(v), t]));
-    let mut pre_items = vec![assign(&dur, cost.clone()), same(&dur, cost)];
+    let mut pre_items = vec![assign(&dur, cost.clone())];
     let (mut times, mut after, mut del, mut add, mut used) =
         (vec![], vec![], vec![], vec![], vec![]);
+    // One atom per timeline holds its write and read times; a read time is never below the
+    // write time, so a writer waits for the read time and a reader for the write time.
     for (i, t) in reads.iter().enumerate() {
         let (w, r, rn) = (
-            v(&format!("rw{i}")),
-            v(&format!("rr{i}")),
+            v(&format!("w{i}")),
+            v(&format!("r{i}")),
             v(&format!("rn{i}")),
         );
-        pre_items.push(time_query("wt", t, &w));
-        pre_items.push(time_query("rt", t, &r));
-        times.push(w);
-        after.push(max(tvar(&r), &end, &rn));
-        del.push(stored("rtime", t, &r));
-        add.push(stored("rtime", t, &rn));
+        pre_items.push(time_query(t, &w, &r));
+        times.push(tvar(&w));
+        after.push(max(tvar(&r), tvar(&end), &rn));
+        del.push(stored(t, &w, &r));
+        add.push(stored(t, &w, &rn));
+        add.push(seen(t));
         used.push((t.pred.to_string(), t.key.len()));
     }
     for (i, t) in writes.iter().enumerate() {
         let (w, r) = (v(&format!("ww{i}")), v(&format!("wr{i}")));
-        pre_items.push(time_query("wt", t, &w));
-        pre_items.push(time_query("rt", t, &r));
-        del.push(stored("wtime", t, &w));
-        del.push(stored("rtime", t, &r));
-        add.push(stored("wtime", t, &end));
-        add.push(stored("rtime", t, &end));
-        times.push(w);
-        times.push(r);
+        pre_items.push(time_query(t, &w, &r));
+        times.push(tvar(&r));
+        del.push(stored(t, &w, &r));
+        add.push(stored(t, &end, &end));
+        add.push(seen(t));
         used.push((t.pred.to_string(), t.key.len()));
     }
-    // start = max(times), folded left through mtp-max
-    match times.as_slice() {
-        [] => pre_items.extend([assign(&start, num(0.0)), same(&start, num(0.0))]),
-        [only] => pre_items.extend([assign(&start, tvar(only)), same(&start, tvar(only))]),
-        [first, rest @ ..] => {
-            let mut prev = first.clone();
-            for (k, t) in rest.iter().enumerate() {
-                let out = if k + 1 == rest.len() {
-                    start.clone()
-                } else {
-                    v(&format!("t{k}"))
-                };
-                pre_items.push(max(tvar(&prev), t, &out));
-                prev = out;
-            }
-        }
+    // start = max(times...), folded left (every time is >= 0), then compared: a replayed plan
+    // binds the start in the head, where `assign` would keep a wrong value
+    let mut prev = times.first().cloned().unwrap_or_else(|| num(0.0));
+    for (k, t) in times.iter().enumerate().skip(1) {
+        let out = v(&format!("t{k}"));
+        pre_items.push(max(prev, t.clone(), &out));
+        prev = tvar(&out);
     }
+    // a replayed plan binds the start and duration in the head, where `assign` keeps a wrong
+    // value: compare them with what they should be
+    let list = |items| Term::List {
+        items,
+        tail: None,
+        span: Span::default(),
+    };
+    pre_items.push(assign(&start, prev.clone()));
+    pre_items.push(Expr::Call(call(
+        Builtin::Equal,
+        vec![
+            list(vec![tvar(&start), tvar(&dur)]),
+            list(vec![prev, cost.clone()]),
+        ],
+    )));
     pre_items.push(assign(
         &end,
         Term::Call(call(Builtin::Plus, vec![tvar(&start), tvar(&dur)])),
     ));
     pre_items.extend(after);
-    pre_items.push(Expr::Atom(atom("mtp-ms", vec![tvar(&m)])));
-    pre_items.push(max(tvar(&m), &end, &m2));
-    del.push(Effect::Atom(atom("mtp-makespan", vec![tvar(&m)])));
-    add.push(Effect::Atom(atom("mtp-makespan", vec![tvar(&m2)])));
 
     let expr = match pre {
         Expr::Nil(_) => conj(pre_items),
@@ -209,7 +224,7 @@ pub(super) fn operator(
         precondition,
         delete: with_effects(&op.delete, del),
         add: with_effects(&op.add, add),
-        cost: Some(Term::Call(call(Builtin::Minus, vec![tvar(&m2), tvar(&m)]))),
+        cost: Some(tvar(&dur)),
         span: op.span,
     };
     Ok((out, used))
@@ -230,45 +245,22 @@ fn axiom(head: Atom, branches: Vec<Vec<Expr>>) -> Element {
     })
 }
 
-/// `(:- (Q ARGS... ?t) ((STORED ARGS... ?t)) ((assign ?t 0)))`: a stored time, or 0.
-fn default_time(query: &str, stored: &str, k: usize) -> Element {
-    let mut args: Vec<Term> = (1..=k).map(|i| tvar(&format!("?k{i}"))).collect();
-    args.push(tvar("?t"));
-    axiom(
-        atom(query, args.clone()),
-        vec![
-            vec![Expr::Atom(atom(stored, args))],
-            vec![assign("?t", num(0.0))],
-        ],
-    )
+/// `(:- (mtp-time-P ?k1... 0 0) ((not (mtp-seen-P ?k1...))))`: a timeline never touched has
+/// times 0.
+fn default_time(pred: &str, k: usize) -> Element {
+    let keys: Vec<Term> = (1..=k).map(|i| tvar(&format!("?k{i}"))).collect();
+    let mut head = keys.clone();
+    head.extend([num(0.0), num(0.0)]);
+    let guard = Expr::Not {
+        expr: Box::new(Expr::Atom(atom(&format!("mtp-seen-{pred}"), keys))),
+        span: Span::default(),
+    };
+    axiom(atom(&format!("mtp-time-{pred}"), head), vec![vec![guard]])
 }
 
-/// `mtp-max` (SPEC §16.2's `max2`), the makespan and one pair of time axioms per timeline kind.
+/// One default-time axiom per timeline kind.
 pub(super) fn support_axioms(used: &BTreeSet<(String, usize)>) -> Vec<Element> {
-    let (a, b) = (tvar("?a"), tvar("?b"));
-    let cmp = |op| Expr::Call(call(op, vec![tvar("?a"), tvar("?b")]));
-    let mut out = vec![
-        axiom(
-            atom("mtp-max", vec![a.clone(), b.clone(), a.clone()]),
-            vec![vec![cmp(Builtin::MoreEq)]],
-        ),
-        axiom(
-            atom("mtp-max", vec![a, b.clone(), b]),
-            vec![vec![cmp(Builtin::Less)]],
-        ),
-        default_time("mtp-ms", "mtp-makespan", 0),
-    ];
-    for (pred, k) in used {
-        out.push(default_time(
-            &format!("mtp-wt-{pred}"),
-            &format!("mtp-wtime-{pred}"),
-            *k,
-        ));
-        out.push(default_time(
-            &format!("mtp-rt-{pred}"),
-            &format!("mtp-rtime-{pred}"),
-            *k,
-        ));
-    }
-    out
+    used.iter()
+        .map(|(pred, k)| default_time(pred, *k))
+        .collect()
 }
