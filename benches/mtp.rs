@@ -4,7 +4,7 @@
 
 use aerie::htn::{Domain, Planner, Problem};
 use aerie::syntax::Source;
-use aerie::temporal::plan::{TimeArgs, domain, problem};
+use aerie::temporal::plan::{TimeArgs, domain, problem, schedule};
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::fmt::Write;
 use std::hint::black_box;
@@ -52,10 +52,10 @@ fn bench(c: &mut Criterion) {
     let (a, b) = (solve(&clean, &clean_problem), solve(&timed, &timed_problem));
     assert_eq!(a.steps.len(), b.steps.len());
     eprintln!(
-        "{} steps; cost {} clean, makespan {} with MTP",
+        "{} steps; sequential time {}, makespan with MTP {}",
         a.steps.len(),
         a.cost,
-        b.cost
+        schedule(&b, &timed_problem, 0, &args).makespan
     );
 
     let mut g = c.benchmark_group("delivery 100 trucks 1000 deliveries");
