@@ -178,3 +178,57 @@ fn mtp_command_reports_errors_and_warnings() {
         ));
     assert!(out.exists());
 }
+
+/// The operator and arguments of every step, with `strip`: without the two time arguments of
+/// timed steps.
+fn untimed_steps(json: &str, strip: bool) -> Vec<(String, Vec<serde_json::Value>)> {
+    let v: serde_json::Value = serde_json::from_str(json).unwrap();
+    let steps = v["plans"][0]["steps"].as_array().unwrap();
+    steps
+        .iter()
+        .map(|s| {
+            let mut args = s["args"].as_array().unwrap().clone();
+            if strip && s.get("start").is_some() {
+                args.truncate(args.len() - 2);
+            }
+            (s["operator"].as_str().unwrap().to_string(), args)
+        })
+        .collect()
+}
+
+#[test]
+fn mtp_keeps_the_plans_of_the_conformance_domains() {
+    let root = std::path::Path::new("../shared/conformance/jshop2");
+    if !root.is_dir() {
+        eprintln!("skipped: {} is absent", root.display());
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    for case in [
+        "basic",
+        "blocks",
+        "forall",
+        "logistics",
+        "madrts",
+        "oldblocks",
+        "propagation",
+        "rover",
+    ] {
+        let d = root.join(format!("{case}/{case}"));
+        let p = root.join(format!("{case}/problem"));
+        let (d, p) = (d.to_str().unwrap(), p.to_str().unwrap());
+        let clean = aerie(&["plan", d, p, "--format", "json"]);
+        let timed = aerie(&["plan", "--mtp", d, p, "--format", "json"]);
+        // (madrts' steps already end in two numbers: the clean plan is not stripped)
+        assert_eq!(
+            untimed_steps(&clean, false),
+            untimed_steps(&timed, true),
+            "{case}"
+        );
+        // and the timed plan replays on the preprocessed domain, times included
+        let plan = dir.path().join(format!("{case}.txt"));
+        std::fs::write(&plan, aerie(&["plan", "--mtp", d, p, "--format", "jshop2"])).unwrap();
+        let out = aerie(&["validate", "--mtp", d, p, plan.to_str().unwrap()]);
+        assert!(out.starts_with("plan 1: valid"), "{case}: {out}");
+    }
+}

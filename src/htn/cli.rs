@@ -230,6 +230,9 @@ fn print(
         }
         Format::Timed => {
             for (i, p) in sol.plans.iter().enumerate() {
+                if sol.plans.len() > 1 {
+                    writeln!(out, "; plan {}", i + 1)?;
+                }
                 let s = crate::temporal::plan::schedule(p, problem, sol.part_of[i], &args.time);
                 out.write_all(s.timed_plan().as_bytes())?;
             }
