@@ -1,10 +1,11 @@
 //! The assembly planner: from a structure (a [`scene::Scene`]) to a stability-checked,
 //! partially ordered assembly plan ([`AssemblyPlan`], the XML of the paper's Listing 3).
 //!
-//! Assembly by disassembly: [`search`] removes one part at a time (upward, unblocked, leaving
-//! a structure that stands in a rapier3d simulation), backtracking on dead ends; the reversed
-//! removal order is the assembly order, and [`precedence`] derives each operation's
-//! preconditions from contacts, blocking and stability.
+//! Assembly by disassembly: the search removes one part at a time (unblocked on its way out,
+//! leaving a structure that stands in a rapier3d simulation), backtracking on dead ends; the
+//! reversed removal order is the assembly order, and each operation's preconditions come from
+//! contacts, blocking and stability. `problems/README.md` documents the scene format and the
+//! planner's rules.
 //!
 //! ```
 //! let scene = aerie::assembly::scene::parse(aerie::assembly::ARCAS11, "arcas11", ".".as_ref())?;
@@ -64,10 +65,13 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
     let start = Instant::now();
     let structure = Structure::from_scene(scene)?;
     let relations = Relations::of(&structure);
-    let mut checker = Checker::new(&structure);
-    let mut order = search::disassemble(&structure, &relations, &mut checker)?;
-    order.reverse();
-    let pre = precedence::preconditions(&relations, &order, &mut checker);
+    design_errors(&structure, &relations)?;
+    let mut checker = Checker::new(&structure, &relations.touching);
+    let removal = search::disassemble(&structure, &relations, &mut checker)?;
+    let order: Vec<usize> = removal.iter().rev().map(|r| r.0).collect();
+    let mut direction = vec![0; structure.len()];
+    removal.iter().for_each(|&(p, d)| direction[p] = d);
+    let pre = precedence::preconditions(&relations, &order, &direction, &mut checker);
     let operations = order
         .iter()
         .map(|&p| {
@@ -80,6 +84,7 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
                     Action::Connection
                 },
                 preconditions: structure.names(pre[p].iter().copied()),
+                approach: structure.settings.directions[direction[p]],
             }
         })
         .collect();
@@ -94,6 +99,30 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
         seconds: start.elapsed().as_secs_f64(),
     };
     Ok(Planned { plan, stats })
+}
+
+/// Parts that overlap each other or go into the ground: the design is wrong, not unstable.
+fn design_errors(structure: &Structure, relations: &Relations) -> Result<(), AssemblyError> {
+    let tol = structure.settings.contact_tolerance;
+    if let Some(&(i, j, depth)) = relations.overlaps.first() {
+        let (a, b) = (&structure.bodies[i].name, &structure.bodies[j].name);
+        return Err(AssemblyError::Scene(format!(
+            "parts `{a}` and `{b}` overlap by {:.1} mm (more than the contact tolerance of {:.1} mm)",
+            depth * 1e3,
+            tol * 1e3
+        )));
+    }
+    for b in &structure.bodies {
+        let depth = structure.ground.height - b.aabb.mins.z as f64;
+        if depth > tol {
+            return Err(AssemblyError::Scene(format!(
+                "part `{}` goes {:.1} mm into the ground",
+                b.name,
+                depth * 1e3
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// Replays a plan in the physics engine: every prefix of its order, and every operation's own
@@ -117,14 +146,14 @@ pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, Assemb
     }
     let mut sets: Vec<Vec<usize>> = (1..=order.len()).map(|k| order[..k].to_vec()).collect();
     sets.extend(order.iter().map(|&p| precedence::closure(&needs, p)));
-    let mut checker = Checker::new(&structure);
+    let touching = Relations::of(&structure).touching;
+    let mut checker = Checker::new(&structure, &touching);
     for (set, result) in sets.iter().zip(checker.check_all(&sets)) {
         if let Err(moved) = result {
-            return Err(AssemblyError::Scene(format!(
-                "replay: with {} assembled, {} move",
-                error::names(&structure.names(set.iter().copied())),
-                error::names(&structure.names(moved))
-            )));
+            return Err(AssemblyError::Replay {
+                assembled: structure.names(set.iter().copied()),
+                moved: structure.names(moved),
+            });
         }
     }
     Ok(checker.checks())

@@ -493,3 +493,40 @@ fn check_tasks(t: &TaskTree, d: &Domain, symbols: &Symbols) -> Result<(), PlanEr
         TaskTree::List { items, .. } => items.iter().try_for_each(|i| check_tasks(i, d, symbols)),
     }
 }
+
+/// Lowers something typed at a prompt, in a scope of its own, against a problem's names;
+/// returns it with the names of its variables, by slot.
+fn at_prompt<T>(
+    symbols: &mut Symbols,
+    functions: &[String],
+    f: impl FnOnce(&mut Lowerer<'_>) -> Result<T, PlanError>,
+) -> Result<(T, Vec<String>), PlanError> {
+    let (mut functions, mut comparators) = (functions.to_vec(), Vec::new());
+    let mut lw = Lowerer {
+        symbols,
+        functions: &mut functions,
+        comparators: &mut comparators,
+        closed: true,
+        scope: Scope::default(),
+    };
+    let t = f(&mut lw)?;
+    Ok((t, lw.scope.names))
+}
+
+/// Lowers an expression typed at a prompt (`?- expr`), as a precondition.
+pub fn query(
+    e: &ast::Expr,
+    symbols: &mut Symbols,
+    functions: &[String],
+) -> Result<(Expr, Vec<String>), PlanError> {
+    at_prompt(symbols, functions, |lw| lw.expr(e, true))
+}
+
+/// Lowers a task atom typed at a prompt.
+pub fn task(
+    t: &ast::TaskAtom,
+    symbols: &mut Symbols,
+    functions: &[String],
+) -> Result<TaskPat, PlanError> {
+    Ok(at_prompt(symbols, functions, |lw| lw.task(t))?.0)
+}

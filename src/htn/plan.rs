@@ -113,7 +113,8 @@ impl Plan {
     }
 }
 
-fn task_text(t: &Task, names: Names<'_>) -> String {
+/// A task as text, `(name arg...)`.
+pub fn task_text(t: &Task, names: Names<'_>) -> String {
     let mut s = format!("({}", names.symbols.name(t.name));
     for a in t.args.iter() {
         let _ = write!(s, " {}", Show(a, names));
@@ -131,7 +132,7 @@ pub fn term_json(t: &Term, names: Names<'_>) -> serde_json::Value {
         Term::Num(n) => json!(n),
         Term::Nil => json!([]),
         Term::List(l) => {
-            let items: Vec<Value> = l.items.iter().map(|x| term_json(x, names)).collect();
+            let items: Vec<Value> = l.items().iter().map(|x| term_json(x, names)).collect();
             match &l.tail {
                 Term::Nil => Value::Array(items),
                 tail => json!({"list": items, "tail": term_json(tail, names)}),
