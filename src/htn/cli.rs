@@ -194,6 +194,7 @@ fn run_here(args: &PlanArgs, setup: fn(&mut Planner<'_>)) -> u8 {
                 Limit::Time => "the time limit",
                 Limit::Nodes => "the node limit",
                 Limit::Depth => "the depth limit",
+                Limit::Interrupted => "an interruption",
             },
             sol.stats.nodes,
             sol.plans.len()
@@ -224,27 +225,7 @@ fn print(
                 out.write_all(p.jshop2(names).as_bytes())?;
             }
         }
-        Format::Text => {
-            let n = sol.plans.len();
-            for (i, p) in sol.plans.iter().enumerate() {
-                writeln!(
-                    out,
-                    "plan {} of {n}: cost {}, {} steps",
-                    i + 1,
-                    super::term::java_double(p.cost),
-                    p.steps.len()
-                )?;
-                for k in 0..p.steps.len() {
-                    writeln!(out, "  {:>4}. {}", k + 1, p.step(k, names))?;
-                }
-                if let Some(t) = tree(i) {
-                    writeln!(out, "decomposition:")?;
-                    for line in t.lines() {
-                        writeln!(out, "  {line}")?;
-                    }
-                }
-            }
-        }
+        Format::Text => write_text(out, domain, problem, sol)?,
         Format::Json => {
             let plans: Vec<_> = sol
                 .plans
@@ -274,6 +255,37 @@ fn print(
                 "limit": sol.limit.map(|l| format!("{l:?}").to_lowercase()),
             });
             writeln!(out, "{v}")?;
+        }
+    }
+    Ok(())
+}
+
+/// The plans of a solution in the readable text format of `aerie plan` (numbered steps, costs,
+/// the decomposition when the planner kept it).
+pub fn write_text(
+    out: &mut impl Write,
+    domain: &Domain,
+    problem: &Problem,
+    sol: &Solution,
+) -> std::io::Result<()> {
+    let names = problem.names();
+    let n = sol.plans.len();
+    for (i, p) in sol.plans.iter().enumerate() {
+        writeln!(
+            out,
+            "plan {} of {n}: cost {}, {} steps",
+            i + 1,
+            super::term::java_double(p.cost),
+            p.steps.len()
+        )?;
+        for k in 0..p.steps.len() {
+            writeln!(out, "  {:>4}. {}", k + 1, p.step(k, names))?;
+        }
+        if let Some(t) = p.tree_text(&sol.roots[sol.part_of[i]], domain, names) {
+            writeln!(out, "decomposition:")?;
+            for line in t.lines() {
+                writeln!(out, "  {line}")?;
+            }
         }
     }
     Ok(())

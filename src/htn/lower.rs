@@ -493,3 +493,56 @@ fn check_tasks(t: &TaskTree, d: &Domain, symbols: &Symbols) -> Result<(), PlanEr
         TaskTree::List { items, .. } => items.iter().try_for_each(|i| check_tasks(i, d, symbols)),
     }
 }
+
+/// Lowers a precondition typed in a REPL (`?- ...`) with a problem's symbols (new constants are
+/// interned into them): its variables are numbered in order of first appearance and their names
+/// returned.
+pub fn query(
+    p: &ast::Precondition,
+    pr: &mut Problem,
+    d: &Domain,
+) -> Result<(Precondition, Box<[String]>), PlanError> {
+    let mut functions = pr.functions.clone();
+    let mut comparators = d.comparators.clone();
+    let mut lw = Lowerer {
+        symbols: &mut pr.symbols,
+        functions: &mut functions,
+        comparators: &mut comparators,
+        closed: true,
+        scope: Scope::default(),
+    };
+    let pre = lw.precondition(p)?;
+    let vars = lw.take_vars();
+    if let Some(name) = comparators.get(d.comparators.len()) {
+        return Err(PlanError::new(
+            "aerie::htn::unknown_function",
+            format!("the comparator `{name}` is not used by the domain"),
+        ));
+    }
+    Ok((pre, vars))
+}
+
+/// Lowers the ground arguments of an atom or task typed in a REPL, with a problem's symbols.
+pub fn ground_terms(
+    ts: &[ast::Term],
+    pr: &mut Problem,
+    span: Span,
+) -> Result<Vec<Term>, PlanError> {
+    let mut functions = pr.functions.clone();
+    let mut lw = Lowerer {
+        symbols: &mut pr.symbols,
+        functions: &mut functions,
+        comparators: &mut Vec::new(),
+        closed: true,
+        scope: Scope::default(),
+    };
+    let args = lw.terms(ts)?;
+    if !lw.scope.names.is_empty() || !args.iter().all(Term::is_ground) {
+        return Err(PlanError::new(
+            "aerie::htn::not_ground",
+            "the arguments must be ground: no variables and no calls",
+        )
+        .at(span));
+    }
+    Ok(args)
+}

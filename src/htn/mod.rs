@@ -32,6 +32,7 @@ pub mod builtins;
 pub mod cli;
 pub mod domain;
 pub mod error;
+pub mod inspect;
 pub mod lower;
 pub mod network;
 pub mod operator;
@@ -147,6 +148,8 @@ pub struct Solution {
     pub roots: Vec<Net>,
     /// For each plan, the index of the problem part it solves.
     pub part_of: Vec<usize>,
+    /// With [`Options::why`], the deepest dead end of a part that has no plan.
+    pub dead_end: Option<search::DeadEnd>,
 }
 
 /// Plans problems of one domain. Builder-style options; user functions and comparators (the
@@ -271,7 +274,8 @@ impl<'d> Planner<'d> {
     /// Plans every part of the problem in order and concatenates the plans.
     pub fn solve(&self, problem: &Problem) -> Result<Solution, PlanError> {
         let (fns, cmps) = self.tables()?;
-        let cx = Ctx::new(self.domain, &fns, &cmps);
+        let mut cx = Ctx::new(self.domain, &fns, &cmps);
+        cx.trace = self.options.trace.clone();
         let deadline = self.options.time_limit.map(|t| Instant::now() + t);
         let mut nodes_left = self.options.max_nodes;
         let mut sol = Solution {
@@ -280,6 +284,7 @@ impl<'d> Planner<'d> {
             limit: None,
             roots: Vec::new(),
             part_of: Vec::new(),
+            dead_end: None,
         };
         for (i, part) in problem.parts.iter().enumerate() {
             let mut state = Self::initial_state(part);
@@ -302,6 +307,9 @@ impl<'d> Planner<'d> {
             s.max_depth = s.max_depth.max(out.stats.max_depth);
             s.peak_state = s.peak_state.max(out.stats.peak_state);
             s.time += out.stats.time;
+            if out.dead_end.is_some() {
+                sol.dead_end = out.dead_end;
+            }
             if out.limit.is_some() {
                 sol.limit = out.limit;
                 break;

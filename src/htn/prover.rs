@@ -10,6 +10,7 @@
 use super::builtins::Functions;
 use super::domain::{AtomPat, Axiom, Domain, Expr, Order, Precondition};
 use super::error::PlanError;
+use super::search::{Tracer, Tried};
 use super::state::{QueryKey, State};
 use super::term::{Span, Sym, Term};
 use super::unify::{Bindings, instantiate, instantiate_all, matches_all};
@@ -28,6 +29,8 @@ pub struct Ctx<'d> {
     pub dom: &'d Domain,
     pub fns: &'d Functions,
     pub cmps: &'d [Option<Comparator>],
+    /// Told of every axiom whose head matches a query (see [`super::search::Options::trace`]).
+    pub trace: Option<Tracer>,
     depth: Cell<u32>,
 }
 
@@ -37,6 +40,7 @@ impl<'d> Ctx<'d> {
             dom,
             fns,
             cmps,
+            trace: None,
             depth: Cell::new(0),
         }
     }
@@ -303,6 +307,9 @@ impl<'d> AxiomIt<'d> {
         let mut own = Bindings::new(ax.vars.len());
         if !matches_all(&ax.params, query, &mut own, cx.fns)? {
             return Ok(None);
+        }
+        if let Some(t) = &cx.trace {
+            (t.0)(&Tried::Axiom { axiom: ax, query }, false, 0);
         }
         Ok(Some(AxiomIt {
             ax,

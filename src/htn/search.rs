@@ -14,7 +14,12 @@ use super::plan::{Plan, Step, TreeEvent};
 use super::prover::{Ctx, PreIt};
 use super::state::State;
 use super::unify::{Bindings, matches_all};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
+
+pub mod step;
+pub use step::{DeadEnd, Tracer, Tried};
 
 /// How many plans to look for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -35,6 +40,12 @@ pub struct Options {
     pub max_depth: Option<usize>,
     /// Keep the decomposition trees of the plans.
     pub tree: bool,
+    /// Set from elsewhere (a REPL's Ctrl-C) to stop the search with [`Limit::Interrupted`].
+    pub cancel: Option<Arc<AtomicBool>>,
+    /// Told of every operator, method and axiom tried ([`Tried`]).
+    pub trace: Option<Tracer>,
+    /// Keep the deepest dead end of a search that finds no plan ([`Outcome::dead_end`]).
+    pub why: bool,
 }
 
 impl Default for Options {
@@ -46,6 +57,9 @@ impl Default for Options {
             max_nodes: None,
             max_depth: None,
             tree: false,
+            cancel: None,
+            trace: None,
+            why: false,
         }
     }
 }
@@ -56,6 +70,8 @@ pub enum Limit {
     Time,
     Nodes,
     Depth,
+    /// [`Options::cancel`] was set.
+    Interrupted,
 }
 
 /// Search statistics.
@@ -77,6 +93,8 @@ pub struct Outcome {
     pub plans: Vec<Plan>,
     pub stats: Stats,
     pub limit: Option<Limit>,
+    /// With [`Options::why`], the deepest node at which no task could be reduced.
+    pub dead_end: Option<DeadEnd>,
 }
 
 struct OpTry<'d> {
@@ -128,6 +146,8 @@ struct Search<'a, 'd> {
     events: Vec<TreeEvent>,
     opts: &'a Options,
     best: Option<f64>,
+    /// The depth of the frame being advanced (for the trace).
+    depth: usize,
 }
 
 impl<'d> Search<'_, 'd> {
@@ -185,6 +205,7 @@ impl<'d> Search<'_, 'd> {
                             *oi += 1;
                             continue;
                         }
+                        self.tell(Tried::Operator { task, op: i }, false);
                         let it = PreIt::new(&op.pre, cx, self.state, &mut b)?;
                         *cur = Some(OpTry {
                             op,
@@ -205,6 +226,8 @@ impl<'d> Search<'_, 'd> {
                         continue;
                     }
                     let c = cost(t.op, &t.b, cx)?;
+                    let op = ops[*oi];
+                    self.tell(Tried::Operator { task, op }, true);
                     let args = super::unify::instantiate_all(&t.op.params, &t.b, cx.fns)?;
                     self.steps.push(Step {
                         name: t.op.name,
@@ -238,6 +261,14 @@ impl<'d> Search<'_, 'd> {
                             *mi += 1;
                             continue;
                         }
+                        self.tell(
+                            Tried::Method {
+                                task: &cand.task,
+                                method: i,
+                                branch: None,
+                            },
+                            false,
+                        );
                         *cur = Some(MethodTry {
                             m,
                             b,
@@ -263,6 +294,15 @@ impl<'d> Search<'_, 'd> {
                         continue;
                     }
                     t.found = true;
+                    let (method, branch) = (ms[*mi], Some(t.branch));
+                    self.tell(
+                        Tried::Method {
+                            task: &cand.task,
+                            method,
+                            branch,
+                        },
+                        true,
+                    );
                     let items = build(&t.m.branches[t.branch].tasks, &t.b, cx.fns, false)?;
                     let child = f.net.replace(&cand.path, items.clone());
                     if self.opts.tree {
@@ -302,6 +342,7 @@ pub fn search<'d>(
         events: Vec::new(),
         opts,
         best: None,
+        depth: 0,
     };
     let mut stats = Stats::default();
     let mut plans: Vec<Plan> = Vec::new();
@@ -310,6 +351,7 @@ pub fn search<'d>(
         (false, PlanCount::First(n)) => n,
     };
     let mut limit = None;
+    let mut dead_end: Option<DeadEnd> = None;
     let mut frames: Vec<Frame<'d>> = Vec::new();
     let first = root.first(&[]);
     if first.is_empty() {
@@ -324,9 +366,14 @@ pub fn search<'d>(
         });
         stats.nodes = 1;
     }
-    while let Some(f) = frames.last_mut() {
+    loop {
+        s.depth = frames.len();
+        let Some(f) = frames.last_mut() else { break };
         match s.advance(f)? {
             None => {
+                if opts.why && dead_end.as_ref().is_none_or(|d| d.depth < s.depth) {
+                    dead_end = Some(step::dead_end(cx, s.state, s.depth, &f.cands)?);
+                }
                 frames.pop();
                 stats.backtracks += 1;
             }
@@ -363,6 +410,15 @@ pub fn search<'d>(
                     limit = Some(Limit::Time);
                     break;
                 }
+                if stats.nodes % 1024 == 0
+                    && opts
+                        .cancel
+                        .as_ref()
+                        .is_some_and(|c| c.load(Ordering::Relaxed))
+                {
+                    limit = Some(Limit::Interrupted);
+                    break;
+                }
                 stats.peak_state = stats.peak_state.max(s.state.len());
                 let events = s.events.len();
                 frames.push(Frame {
@@ -377,9 +433,11 @@ pub fn search<'d>(
         }
     }
     stats.time = start.elapsed();
+    let no_plan = plans.is_empty();
     Ok(Outcome {
         plans,
         stats,
         limit,
+        dead_end: dead_end.filter(|_| no_plan),
     })
 }

@@ -1,0 +1,109 @@
+//! What an interactive session needs from the interpreter besides [`Planner::solve`]: proving a
+//! query against a state, the reductions of a network's next tasks ([`search::step`]), applying
+//! an operator instance by hand, and planning from an edited state.
+
+use super::domain::Precondition;
+use super::network::{Item, Net, Task};
+use super::plan::Step;
+use super::prover::{Ctx, PreIt};
+use super::search::step::{self, Choice, How};
+use super::state::State;
+use super::term::{Sym, Term};
+use super::unify::Bindings;
+use super::{PlanError, Planner, Problem, network};
+use std::rc::Rc;
+
+impl Planner<'_> {
+    /// Runs `f` with this planner's prover context (its user functions and comparators).
+    fn with_ctx<R>(
+        &self,
+        f: impl FnOnce(&Ctx<'_>) -> Result<R, PlanError>,
+    ) -> Result<R, PlanError> {
+        let (fns, cmps) = self.tables()?;
+        let mut cx = Ctx::new(self.domain, &fns, &cmps);
+        cx.trace = self.options.trace.clone();
+        f(&cx)
+    }
+
+    /// Every binding of the `vars` variables of `pre` that satisfies it in `state`, in the
+    /// prover's order, at most `max` (`None` for a variable the answer leaves unbound).
+    pub fn query(
+        &self,
+        state: &State,
+        pre: &Precondition,
+        vars: usize,
+        max: usize,
+    ) -> Result<Vec<Vec<Option<Term>>>, PlanError> {
+        self.with_ctx(|cx| {
+            let mut b = Bindings::new(vars);
+            let mut it = PreIt::new(pre, cx, state, &mut b)?;
+            let mut out = Vec::new();
+            while out.len() < max && it.next(cx, state, &mut b)? {
+                out.push((0..vars as u32).map(|v| b.get(v).cloned()).collect());
+            }
+            Ok(out)
+        })
+    }
+
+    /// The reductions of the next tasks of `net` in `state`, in the search's order (at most
+    /// `max`); the state is unchanged.
+    pub fn choices(
+        &self,
+        state: &mut State,
+        net: &Net,
+        max: usize,
+    ) -> Result<Vec<Choice>, PlanError> {
+        self.with_ctx(|cx| step::choices(cx, state, net, max))
+    }
+
+    /// Takes the `k`-th of [`Planner::choices`]; an operator's effects stay in the state.
+    pub fn take(
+        &self,
+        state: &mut State,
+        net: &Net,
+        k: usize,
+    ) -> Result<Option<Choice>, PlanError> {
+        self.with_ctx(|cx| step::take(cx, state, net, k))
+    }
+
+    /// Applies the operator instance `(name args...)` by hand: the first instance the search
+    /// would apply (operators of that name in domain order, the first satisfier of the
+    /// precondition). `None`, state unchanged, when no instance applies.
+    pub fn apply_by_hand(
+        &self,
+        state: &mut State,
+        name: Sym,
+        args: Vec<Term>,
+    ) -> Result<Option<Step>, PlanError> {
+        let task = Task {
+            name,
+            args: args.into_boxed_slice(),
+            primitive: true,
+            immediate: false,
+        };
+        let net = Net::prepend(vec![Item::Task(Rc::new(task))], Net::default());
+        Ok(self.take(state, &net, 0)?.map(|c| match c.how {
+            How::Operator { step, .. } => step,
+            How::Method { .. } => unreachable!("a primitive task is reduced by an operator"),
+        }))
+    }
+
+    /// The task network of a problem part, as the search starts from it.
+    pub fn initial_net(&self, problem: &Problem, part: usize) -> Result<Net, PlanError> {
+        let (fns, _) = self.tables()?;
+        let p = &problem.parts[part];
+        let items = network::build(&p.tasks, &Bindings::new(p.vars), &fns, true)?;
+        Ok(Net::prepend(items, Net::default()))
+    }
+}
+
+impl Problem {
+    /// The problem with its first part's initial state replaced by `state`.
+    pub fn with_state(&self, state: &State) -> Problem {
+        let mut p = self.clone();
+        if let Some(first) = p.parts.first_mut() {
+            first.state = state.atoms().map(|(s, a)| (s, a.into())).collect();
+        }
+        p
+    }
+}

@@ -1,0 +1,254 @@
+//! Reading what the user types with the real lexer: whether an entry is complete (brackets
+//! balanced, `;` comments and their brackets ignored), syntax colours, splitting a script into
+//! entries, and parsing a fragment (an operator, atoms, a query) with diagnostics that point
+//! into the fragment as typed.
+
+use crate::syntax::ast::{self, Span};
+use crate::syntax::lexer::{Lexer, Tok};
+use crate::syntax::{Diagnostics, Source, parse_domain, parse_problem};
+
+/// How many lists are still open at the end of `text` (0 when balanced or over-closed).
+pub fn open_lists(text: &str) -> usize {
+    let mut lexer = Lexer::new(text);
+    let mut depth: usize = 0;
+    loop {
+        match lexer.next_token().tok {
+            Tok::LParen => depth += 1,
+            Tok::RParen => depth = depth.saturating_sub(1),
+            Tok::Eof => return depth,
+            _ => {}
+        }
+    }
+}
+
+/// Splits a script into entries: a line starts an entry, which goes on over the next lines
+/// while lists are open. Blank and comment-only entries are dropped. Each entry comes with its
+/// first line number (1-based).
+pub fn entries(script: &str) -> Vec<(usize, String)> {
+    let mut out = Vec::new();
+    let mut cur = String::new();
+    let mut first = 0;
+    for (i, line) in script.lines().enumerate() {
+        if cur.is_empty() {
+            first = i + 1;
+        } else {
+            cur.push('\n');
+        }
+        cur.push_str(line);
+        if open_lists(&cur) == 0 {
+            if !Lexer::new(&cur).at_end() {
+                out.push((first, std::mem::take(&mut cur)));
+            }
+            cur.clear();
+        }
+    }
+    if !Lexer::new(&cur).at_end() {
+        out.push((first, cur));
+    }
+    out
+}
+
+const RESET: &str = "\x1b[0m";
+
+/// The ANSI colour of a token kind.
+fn colour(tok: Tok) -> Option<&'static str> {
+    Some(match tok {
+        Tok::OpId => "\x1b[36m",                          // cyan: !operators
+        Tok::Var => "\x1b[33m",                           // yellow: ?variables
+        Tok::Num(_) => "\x1b[35m",                        // magenta
+        Tok::Reserved(_) | Tok::Colon(_) => "\x1b[1;34m", // bold blue: keywords
+        Tok::Op(_) => "\x1b[34m",
+        Tok::Error(_) => "\x1b[1;31m", // bold red
+        _ => return None,
+    })
+}
+
+/// `text` with ANSI colours from the lexer: keywords, operators, variables, numbers, comments
+/// (grey) and lexical errors (red); a leading command word (`:plan`, `?-`) in green.
+pub fn highlight(text: &str) -> String {
+    let (cmd, rest) = match command_word(text) {
+        Some(w) => text.split_at(w),
+        None => ("", text),
+    };
+    let mut out = String::with_capacity(text.len() * 2);
+    if !cmd.is_empty() {
+        out.push_str("\x1b[32m");
+        out.push_str(cmd);
+        out.push_str(RESET);
+    }
+    let mut lexer = Lexer::new(rest);
+    let mut at = 0;
+    loop {
+        let t = lexer.next_token();
+        // Between tokens: whitespace and comments.
+        trivia(&rest[at..t.span.start], &mut out);
+        if t.tok == Tok::Eof {
+            break;
+        }
+        let s = &rest[t.span.start..t.span.end];
+        match colour(t.tok) {
+            Some(c) => {
+                out.push_str(c);
+                out.push_str(s);
+                out.push_str(RESET);
+            }
+            None => out.push_str(s),
+        }
+        at = t.span.end;
+    }
+    out
+}
+
+fn trivia(s: &str, out: &mut String) {
+    let mut first = true;
+    for line in s.split('\n') {
+        if !first {
+            out.push('\n');
+        }
+        first = false;
+        match line.find(';') {
+            Some(i) => {
+                out.push_str(&line[..i]);
+                out.push_str("\x1b[90m");
+                out.push_str(&line[i..]);
+                out.push_str(RESET);
+            }
+            None => out.push_str(line),
+        }
+    }
+}
+
+/// The length of a leading `:command` or `?-`, if the entry starts with one.
+pub fn command_word(text: &str) -> Option<usize> {
+    let t = text.trim_start();
+    let lead = text.len() - t.len();
+    if t.starts_with("?-") {
+        return Some(lead + 2);
+    }
+    if t.starts_with(':') {
+        let n = t.find(char::is_whitespace).unwrap_or(t.len());
+        return Some(lead + n);
+    }
+    None
+}
+
+/// A fragment parsed inside a wrapper, with the spans of its diagnostics moved back into the
+/// fragment (`name` is how diagnostics call it, e.g. `input:3`).
+fn wrapped<T>(
+    name: &str,
+    text: &str,
+    before: &str,
+    after: &str,
+    parse: impl Fn(&Source) -> Result<T, Diagnostics>,
+) -> Result<T, Diagnostics> {
+    let src = Source::new(name, format!("{before}{text}{after}"));
+    parse(&src).map_err(|mut d| {
+        let (lo, len) = (before.len(), text.len());
+        let shift = |s: Span| Span::new(s.start.saturating_sub(lo).min(len), s.end.saturating_sub(lo).min(len));
+        for item in &mut d.items {
+            for l in &mut item.labels {
+                l.span = shift(l.span);
+            }
+        }
+        d.source = Source::new(name, text);
+        d
+    })
+}
+
+/// Domain elements (`(:operator ...)`, `(:method ...)`, `(:- ...)`), one or more.
+pub fn elements(name: &str, text: &str) -> Result<Vec<ast::Element>, Diagnostics> {
+    wrapped(name, text, "(defdomain repl (", "\n))", parse_domain).map(|d| d.elements)
+}
+
+/// Atoms for the state, `(have kiwi) (at r1 l2)`, read as an initial state of `domain`.
+pub fn atoms(name: &str, text: &str, domain: &str) -> Result<Vec<ast::Atom>, Diagnostics> {
+    let before = format!("(defproblem repl {domain} (");
+    wrapped(name, text, &before, "\n) ())", parse_problem)
+        .map(|mut p| p.pairs.pop().map(|p| p.state).unwrap_or_default())
+}
+
+/// One task `(!op args)` (for `:apply`).
+pub fn task(name: &str, text: &str, domain: &str) -> Result<Option<ast::TaskAtom>, Diagnostics> {
+    let before = format!("(defproblem repl {domain} () (");
+    wrapped(name, text, &before, "\n))", parse_problem).map(|mut p| {
+        let tasks = p.pairs.pop().map(|p| p.tasks);
+        match tasks {
+            Some(ast::TaskList::List { items, .. }) if items.len() == 1 => match items.into_iter().next() {
+                Some(ast::TaskItem::Task(t)) => Some(t),
+                _ => None,
+            },
+            _ => None,
+        }
+    })
+}
+
+/// A query: one or more logical expressions (a conjunction), or a whole `(:first ...)` or
+/// `(:sort-by ...)` precondition.
+pub fn query(name: &str, text: &str) -> Result<ast::Precondition, Diagnostics> {
+    let whole = {
+        let t = text.trim_start().to_ascii_lowercase();
+        t.starts_with("(:first") || t.starts_with("(:sort-by")
+    };
+    let (before, after) = if whole {
+        ("(defdomain repl ((:method (repl) ", "\n ())))")
+    } else {
+        ("(defdomain repl ((:method (repl) ((and ", "\n)) ())))")
+    };
+    wrapped(name, text, before, after, parse_domain).map(|d| match d.elements.into_iter().next() {
+        Some(ast::Element::Method(m)) => m.branches.into_iter().next().map(|b| b.precondition),
+        _ => None,
+    })
+    .map(|p| p.expect("the wrapper is one method with one branch"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn comments_do_not_open_lists() {
+        assert_eq!(open_lists("(:method (swap ?x) ; (((\n"), 1);
+        assert_eq!(open_lists("(a (b) ; )))\n"), 1);
+        assert_eq!(open_lists("(a (b))"), 0);
+        assert_eq!(open_lists("a))"), 0);
+    }
+
+    #[test]
+    fn script_entries_span_open_lists() {
+        let e = entries(":load x\n(:method (m)\n  ; ) not a closer\n  () ())\n\n; note\n:plan");
+        let firsts: Vec<usize> = e.iter().map(|(l, _)| *l).collect();
+        assert_eq!(firsts, [1, 2, 7]);
+        assert!(e[1].1.ends_with("() ())"));
+    }
+
+    #[test]
+    fn fragment_errors_point_into_the_fragment() {
+        let err = elements("input:1", "(:operator (!a ?x) () ()").unwrap_err();
+        assert_eq!(err.source.text, "(:operator (!a ?x) () ()");
+        let text = err.render();
+        assert!(text.contains("input:1:1"), "{text}");
+    }
+
+    #[test]
+    fn highlight_keeps_the_text() {
+        let s = "(:method (m ?x) ; c (\n ((have ?x)) ((!drop ?x)))";
+        let h = highlight(s);
+        let plain: String = strip(&h);
+        assert_eq!(plain, s);
+        assert!(h.contains("\x1b[33m?x"));
+    }
+
+    fn strip(s: &str) -> String {
+        let mut out = String::new();
+        let mut esc = false;
+        for c in s.chars() {
+            match (esc, c) {
+                (false, '\x1b') => esc = true,
+                (true, 'm') => esc = false,
+                (true, _) => {}
+                (false, c) => out.push(c),
+            }
+        }
+        out
+    }
+}
