@@ -41,6 +41,19 @@ enum Command {
         #[arg(long)]
         check: bool,
     },
+    /// Plan, query and edit domains interactively (`:help` inside lists the commands).
+    ///
+    /// With `--batch FILE`, or when standard input is not a terminal, the entries are read from
+    /// there and echoed with their results (exit 1 if one failed).
+    Repl {
+        /// A domain file to load first.
+        domain: Option<PathBuf>,
+        /// A problem file to load after it.
+        problem: Option<PathBuf>,
+        /// Run the entries of this file instead of reading a terminal.
+        #[arg(long, value_name = "FILE")]
+        batch: Option<PathBuf>,
+    },
 }
 
 pub fn main() -> ExitCode {
@@ -53,6 +66,11 @@ pub fn main() -> ExitCode {
             output,
             check,
         } => report(assembly::assemble(scene, output, check)),
+        Command::Repl {
+            domain,
+            problem,
+            batch,
+        } => aerie::repl::run(domain, problem, batch),
     }
 }
 

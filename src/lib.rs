@@ -7,4 +7,5 @@
 
 pub mod assembly;
 pub mod htn;
+pub mod repl;
 pub mod syntax;

@@ -6,14 +6,32 @@ use super::domain::Precondition;
 use super::network::{Item, Net, Task};
 use super::plan::Step;
 use super::prover::{Ctx, PreIt};
-use super::search::step::{self, Choice, How};
+use super::search::step::{self, Choice, How, Tracer, Tried};
 use super::state::State;
 use super::term::{Sym, Term};
 use super::unify::Bindings;
 use super::{PlanError, Planner, Problem, network};
 use std::rc::Rc;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
 
 impl Planner<'_> {
+    /// Stops the search with [`super::Limit::Interrupted`] once `flag` is set.
+    pub fn cancel_on(&mut self, flag: Arc<AtomicBool>) -> &mut Self {
+        self.options.cancel = Some(flag);
+        self
+    }
+    /// Calls `hook` for every operator, method and axiom tried ([`Tried`]).
+    pub fn trace_with(&mut self, hook: impl Fn(&Tried<'_>, bool, usize) + 'static) -> &mut Self {
+        self.options.trace = Some(Tracer(Rc::new(hook)));
+        self
+    }
+    /// Keeps the deepest dead end of a search without a plan ([`super::Solution::dead_end`]).
+    pub fn why(&mut self, on: bool) -> &mut Self {
+        self.options.why = on;
+        self
+    }
+
     /// Runs `f` with this planner's prover context (its user functions and comparators).
     fn with_ctx<R>(
         &self,

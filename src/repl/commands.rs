@@ -1,0 +1,521 @@
+//! The `:commands` of the REPL.
+
+use super::input;
+use super::session::{
+    Done, Failed, Last, Session, Stepping, Undo, World, atom_text, contents, count, say,
+};
+use crate::htn::cli::write_text;
+use crate::htn::search::step::{Choice as Reduction, How as ReducedBy};
+use crate::htn::network::Task;
+use crate::htn::search::step::{FailedAt, Tried};
+use crate::htn::term::{Names, Show, java_double};
+use crate::htn::{Domain, Limit, PlanCount, Planner};
+use crate::syntax::{ast, print};
+use std::path::Path;
+use std::sync::atomic::Ordering;
+use std::time::Duration;
+
+/// Every command with its one-line help (`:help`).
+pub const COMMANDS: &[(&str, &str)] = &[
+    (":help", "list the commands"),
+    (":load FILE", "read a domain or a problem file"),
+    (":reload", "read the domain and problem files again (edits and state changes are lost)"),
+    (":domain", "summarise the domain: operators, methods, axioms"),
+    (":problem", "summarise the problem: its parts, tasks and state"),
+    (
+        ":plan [N|all] [--optimal] [--max-nodes N] [--time-limit SECS]",
+        "plan from the current state (Ctrl-C stops the search)",
+    ),
+    (":tree [K]", "the decomposition tree of plan K of the last :plan"),
+    (":state [PRED]", "the atoms of the current state (of one predicate)"),
+    ("?- EXPR...", "prove a conjunction against the state and print every binding"),
+    (":apply (!op args)", "apply an operator instance to the state by hand"),
+    (":undo", "revert the last change of the state (atoms, :apply, :step)"),
+    (":step [K|stop]", "steer the decomposition by hand: list the reductions, take the K-th"),
+    (":trace on|off", "print the operators, methods and axioms tried while planning"),
+    (":why", "after a failed :plan: the deepest task not reduced and the conjuncts that failed"),
+    (":save FILE", "write the domain as edited"),
+    (":quit", "leave (also Ctrl-D)"),
+];
+
+const MAX_ANSWERS: usize = 1000;
+const MAX_CHOICES: usize = 100;
+
+fn task_text(t: &Task, names: Names<'_>) -> String {
+    atom_text(names.symbols.name(t.name), &t.args, names)
+}
+
+fn path_arg<'a>(rest: &'a str, cmd: &str) -> Result<&'a Path, Failed> {
+    if rest.is_empty() {
+        return Err(format!("`{cmd}` needs a file name").into());
+    }
+    Ok(Path::new(rest))
+}
+
+impl Session {
+    pub fn command(&mut self, cmd: &str, rest: &str, name: &str) -> Done {
+        match cmd {
+            ":help" | ":h" => {
+                for (c, h) in COMMANDS {
+                    if c.len() > 24 {
+                        say!("  {c}\n  {:<24} {h}", "");
+                    } else {
+                        say!("  {c:<24} {h}");
+                    }
+                }
+                say!("  {:<24} {}", "(:operator ...) ...", "add to the domain (replacing one with the same head)");
+                say!("  {:<24} {}", "(defdomain ...)", "make a domain, or a (defproblem ...) a problem, current");
+                say!("  {:<24} {}", "(pred args) ...", "add atoms to the current state");
+                Ok(())
+            }
+            ":load" => self.load(path_arg(rest, cmd)?),
+            ":reload" => self.reload(),
+            ":save" => self.save(path_arg(rest, cmd)?),
+            ":domain" => self.show_domain(),
+            ":problem" => self.show_problem(),
+            ":plan" => self.plan(rest),
+            ":tree" => self.tree(rest),
+            ":state" => self.show_state(rest),
+            "?-" => self.query(name, rest),
+            ":apply" => self.apply(name, rest),
+            ":undo" => self.undo_last(),
+            ":step" => self.step(rest),
+            ":trace" => match rest {
+                "on" => {
+                    self.trace = true;
+                    say!("trace on");
+                    Ok(())
+                }
+                "off" => {
+                    self.trace = false;
+                    say!("trace off");
+                    Ok(())
+                }
+                _ => Err("`:trace on` or `:trace off`".into()),
+            },
+            ":why" => self.why(),
+            ":quit" | ":q" | ":exit" => Err("quit".into()),
+            _ => Err(format!("unknown command `{cmd}`: `:help` lists the commands").into()),
+        }
+    }
+
+    fn show_domain(&self) -> Done {
+        let w = self.world()?;
+        let d = &w.domain;
+        let from = match (&w.domain_path, w.edited) {
+            (Some(p), true) => format!("{}, edited", p.display()),
+            (Some(p), false) => p.display().to_string(),
+            (None, _) => "typed".into(),
+        };
+        say!("domain {} ({from}): {}", d.name, contents(d));
+        for e in &w.ast.elements {
+            match e {
+                ast::Element::Operator(o) => say!("  operator {}", head(&o.head)),
+                ast::Element::Method(m) => say!(
+                    "  method   {} ({})",
+                    head(&m.head),
+                    count(m.branches.len(), "branch")
+                ),
+                ast::Element::Axiom(a) => say!("  axiom    {}", print::atom(&a.head)),
+            }
+        }
+        Ok(())
+    }
+
+    fn show_problem(&self) -> Done {
+        let w = self.world()?;
+        let Some((src, path)) = &w.problem_src else {
+            return Err("no problem: `:load FILE` or type a (defproblem ...)".into());
+        };
+        let p = &w.problem;
+        let from = path.as_ref().map_or("typed".into(), |p| p.display().to_string());
+        say!("problem {} for {} ({from}): {}", p.name, p.domain, count(p.parts.len(), "part"));
+        if let Ok(ast) = crate::syntax::parse_problem(src) {
+            for (i, pair) in ast.pairs.iter().enumerate() {
+                say!(
+                    "  part {}: {} initial atoms, tasks {}",
+                    i + 1,
+                    pair.state.len(),
+                    print::task_list(&pair.tasks)
+                );
+            }
+        }
+        say!(
+            "  current state: {}; {} to undo{}",
+            count(w.state.len(), "atom"),
+            count(self.undo.len(), "change"),
+            if self.stepping.is_some() { "; stepping" } else { "" }
+        );
+        Ok(())
+    }
+
+    fn show_state(&self, rest: &str) -> Done {
+        let w = self.world()?;
+        let names = w.problem.names();
+        let mut n = 0;
+        for (p, args) in w.state.atoms() {
+            let pred = names.symbols.name(p);
+            if rest.is_empty() || pred.eq_ignore_ascii_case(rest) {
+                say!("  {}", atom_text(pred, args, names));
+                n += 1;
+            }
+        }
+        say!("{}", count(n, "atom"));
+        Ok(())
+    }
+
+    fn plan(&mut self, rest: &str) -> Done {
+        let mut want = PlanCount::First(1);
+        let mut optimal = false;
+        let (mut nodes, mut time) = (None, None);
+        let mut words = rest.split_whitespace();
+        while let Some(word) = words.next() {
+            match word {
+                "all" => want = PlanCount::All,
+                "--optimal" => optimal = true,
+                "--max-nodes" => {
+                    let n = words.next().and_then(|n| n.parse::<u64>().ok());
+                    nodes = Some(n.ok_or("`--max-nodes` needs a number")?);
+                }
+                "--time-limit" => {
+                    let t = words.next().and_then(|t| t.parse::<f64>().ok());
+                    let t = t.filter(|t| (0.0..1e9).contains(t));
+                    time = Some(Duration::from_secs_f64(t.ok_or("`--time-limit` needs seconds")?));
+                }
+                n => match n.parse::<usize>() {
+                    Ok(k) if k > 0 => want = PlanCount::First(k),
+                    _ => return Err(format!("`{n}`: expected N, all, --optimal, --max-nodes N or --time-limit SECS").into()),
+                },
+            }
+        }
+        let w = self.world()?;
+        if w.problem.parts.is_empty() {
+            return Err("no problem: `:load FILE` or type a (defproblem ...)".into());
+        }
+        let problem = w.problem.with_state(&w.state);
+        let mut planner = Planner::new(&w.domain);
+        planner.plans(want).optimal(optimal).tree(true).why(true);
+        planner.cancel_on(self.cancel.clone());
+        if let Some(n) = nodes {
+            planner.max_nodes(n);
+        }
+        if let Some(t) = time {
+            planner.time_limit(t);
+        }
+        if self.trace {
+            tracer(&mut planner, w);
+        }
+        self.cancel.store(false, Ordering::Relaxed);
+        let result = planner.solve(&problem);
+        let mut sol = result.map_err(|e| e.render(problem.names()))?;
+        let trees: Vec<_> = sol.plans.iter_mut().map(|p| p.tree.take()).collect();
+        let _ = write_text(&mut std::io::stdout(), &w.domain, &problem, &sol);
+        for (p, t) in sol.plans.iter_mut().zip(trees) {
+            p.tree = t;
+        }
+        let s = &sol.stats;
+        let ms = s.time.as_secs_f64() * 1e3;
+        match sol.limit {
+            Some(l) => say!(
+                "search stopped by {} after {} nodes, {ms:.1} ms ({} found)",
+                match l {
+                    Limit::Time => "the time limit",
+                    Limit::Nodes => "the node limit",
+                    Limit::Depth => "the depth limit",
+                    Limit::Interrupted => "Ctrl-C",
+                },
+                s.nodes,
+                count(sol.plans.len(), "plan")
+            ),
+            None if sol.plans.is_empty() => {
+                say!("no plan ({} nodes, {ms:.1} ms): `:why` tells where it failed", s.nodes)
+            }
+            None => say!("({} nodes, {ms:.1} ms; `:tree` shows the decomposition)", s.nodes),
+        }
+        self.last = Some(Last { solution: sol, problem });
+        Ok(())
+    }
+
+    fn tree(&self, rest: &str) -> Done {
+        let w = self.world()?;
+        let last = self.last.as_ref().ok_or("no plan yet: `:plan` first")?;
+        let k = if rest.is_empty() { 1 } else { rest.parse::<usize>().map_err(|_| "`:tree K`: K is a plan number")? };
+        let sol = &last.solution;
+        if k == 0 || k > sol.plans.len() {
+            return Err(format!("the last :plan found {}", count(sol.plans.len(), "plan")).into());
+        }
+        let i = k - 1;
+        let text = sol.plans[i].tree_text(&sol.roots[sol.part_of[i]], &w.domain, last.problem.names());
+        say!("{}", text.unwrap_or_default().trim_end());
+        Ok(())
+    }
+
+    fn why(&self) -> Done {
+        let w = self.world()?;
+        let last = self.last.as_ref().ok_or("no plan yet: `:plan` first")?;
+        let sol = &last.solution;
+        if !sol.plans.is_empty() {
+            return Err("the last :plan found a plan".into());
+        }
+        if sol.limit.is_some() {
+            return Err("the last search was stopped before it was exhausted: nothing to explain yet".into());
+        }
+        let Some(dead) = &sol.dead_end else {
+            return Err("the last search left no dead end to explain".into());
+        };
+        let names = last.problem.names();
+        say!("no plan: the deepest dead end is at search depth {}; no next task could be reduced there:", dead.depth);
+        for t in &dead.tasks {
+            say!("  {}", task_text(&t.task, names));
+            if t.tries.is_empty() {
+                say!("    no {} has a head that matches it", if t.task.primitive { "operator" } else { "method" });
+            }
+            for f in &t.tries {
+                let (what, pre) = element(w, f.how);
+                let conj = conjuncts(pre);
+                match f.first_failing {
+                    Some(k) => say!("    {what}: fails at {}", conj[k]),
+                    None => say!("    {what}: its precondition holds (its effects or the tasks after it fail)"),
+                }
+                for &k in f.failing_alone.iter().filter(|&&k| Some(k) != f.first_failing) {
+                    say!("      also false on its own: {}", conj[k]);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn query(&mut self, name: &str, rest: &str) -> Done {
+        let pre = match input::query(name, rest) {
+            Ok(p) => p,
+            Err(d) => {
+                self.diagnostics(&d);
+                return Ok(());
+            }
+        };
+        let trace = self.trace;
+        let w = self.world_mut()?;
+        let (pre, vars) = crate::htn::lower::query(&pre, &mut w.problem, &w.domain).map_err(|e| e.render(w.problem.names()))?;
+        let mut planner = Planner::new(&w.domain);
+        if trace {
+            tracer(&mut planner, w);
+        }
+        let answers = planner
+            .query(&w.state, &pre, vars.len(), MAX_ANSWERS)
+            .map_err(|e| e.render(w.problem.names()))?;
+        let names = w.problem.names();
+        for a in &answers {
+            let shown: Vec<String> = vars
+                .iter()
+                .zip(a)
+                .filter_map(|(v, t)| t.as_ref().map(|t| format!("{v} = {}", Show(t, names))))
+                .collect();
+            say!("  {}", if shown.is_empty() { "true".into() } else { shown.join(", ") });
+        }
+        match answers.len() {
+            0 => say!("no"),
+            MAX_ANSWERS => say!("(the first {MAX_ANSWERS} answers)"),
+            n => say!("{}", count(n, "answer")),
+        }
+        Ok(())
+    }
+
+    fn apply(&mut self, name: &str, rest: &str) -> Done {
+        let w = self.world_mut()?;
+        let task = match input::task(name, rest, &w.domain.name) {
+            Ok(Some(t)) if t.name.name.starts_with('!') => t,
+            Ok(_) => return Err("`:apply (!operator args...)`: one primitive task".into()),
+            Err(d) => {
+                self.diagnostics(&d);
+                return Ok(());
+            }
+        };
+        let sym = w.domain.symbols.get(&task.name.name);
+        let Some(sym) = sym.filter(|s| !w.domain.operators_for(*s).is_empty()) else {
+            return Err(format!("the domain has no operator `{}`", task.name.name).into());
+        };
+        let args = crate::htn::lower::ground_terms(&task.args, &mut w.problem, task.span)
+            .map_err(|e| e.render(w.problem.names()))?;
+        let shown = atom_text(&task.name.name, &args, w.problem.names());
+        let mark = w.state.mark();
+        let step = Planner::new(&w.domain)
+            .apply_by_hand(&mut w.state, sym, args)
+            .map_err(|e| e.render(w.problem.names()))?;
+        match step {
+            Some(s) => {
+                say!("applied {shown} (cost {}); the state has {} atoms", java_double(s.cost), w.state.len());
+                self.undo.push(Undo::State { mark, what: format!("applied {shown}") });
+            }
+            None => say!("{shown} does not apply: no instance's precondition holds in the current state"),
+        }
+        Ok(())
+    }
+
+    fn undo_last(&mut self) -> Done {
+        let last = self.undo.pop().ok_or("nothing to undo")?;
+        let w = self.world_mut()?;
+        match last {
+            Undo::State { mark, what } => {
+                w.state.undo(mark);
+                say!("undone: {what}");
+            }
+            Undo::Step { mark, net, steps, what } => {
+                w.state.undo(mark);
+                match &mut self.stepping {
+                    Some(s) => {
+                        s.net = net;
+                        s.steps.truncate(steps);
+                    }
+                    None => self.stepping = Some(Stepping { net, steps: Vec::new() }),
+                }
+                say!("undone: {what}");
+            }
+        }
+        Ok(())
+    }
+
+    fn step(&mut self, rest: &str) -> Done {
+        if rest == "stop" {
+            self.stepping.take().ok_or("not stepping")?;
+            say!("stopped stepping; the state keeps the effects of the steps (`:undo` reverts them)");
+            return Ok(());
+        }
+        let pick = match rest {
+            "" => None,
+            k => Some(k.parse::<usize>().ok().filter(|&k| k > 0).ok_or("`:step`, `:step K` or `:step stop`")?),
+        };
+        let w = self.world.as_mut().ok_or("no domain: `:load FILE` or type a (defdomain ...)")?;
+        if w.problem.parts.is_empty() {
+            return Err("no problem: `:load FILE` or type a (defproblem ...)".into());
+        }
+        let planner = Planner::new(&w.domain);
+        if self.stepping.is_none() {
+            let net = planner.initial_net(&w.problem, 0).map_err(|e| e.render(w.problem.names()))?;
+            self.stepping = Some(Stepping { net, steps: Vec::new() });
+            say!("stepping through the first task list from the current state");
+        }
+        let s = self.stepping.as_mut().expect("stepping");
+        let names = w.problem.names();
+        if let Some(k) = pick {
+            let mark = w.state.mark();
+            let taken = planner.take(&mut w.state, &s.net, k - 1).map_err(|e| e.render(names))?;
+            let Some(c) = taken else {
+                return Err(format!("there is no reduction {k}: `:step` lists them").into());
+            };
+            let what = format!("step {}: {}", s.steps.len() + 1, choice_text(&c, &w.domain, names));
+            say!("took {}", choice_text(&c, &w.domain, names));
+            let old = std::mem::replace(&mut s.net, c.net);
+            self.undo.push(Undo::Step { mark, net: old, steps: s.steps.len(), what });
+            if let ReducedBy::Operator { step, .. } = c.how {
+                s.steps.push(step);
+            }
+        }
+        if s.net.is_empty() {
+            say!("the decomposition is complete; the plan:");
+            for st in &s.steps {
+                say!("  {}", atom_text(names.symbols.name(st.name), &st.args, names));
+            }
+            self.stepping = None;
+            return Ok(());
+        }
+        let pending: Vec<String> = s.net.tasks().iter().take(8).map(|t| task_text(t, names)).collect();
+        say!("tasks: {}{}", pending.join(" "), if s.net.tasks().len() > 8 { " ..." } else { "" });
+        let cs = planner.choices(&mut w.state, &s.net, MAX_CHOICES).map_err(|e| e.render(names))?;
+        if cs.is_empty() {
+            say!("dead end: no operator or method applies to the next tasks (`:undo` goes back)");
+        }
+        for (i, c) in cs.iter().enumerate() {
+            say!("  {:>3}. {}", i + 1, choice_text(c, &w.domain, names));
+        }
+        Ok(())
+    }
+}
+
+/// `(task) by method NAME branch LABEL` or `(task) as (!op args)`.
+fn choice_text(c: &Reduction, d: &Domain, names: Names<'_>) -> String {
+    let task = task_text(&c.task, names);
+    match &c.how {
+        ReducedBy::Operator { step, .. } => {
+            let op = names.symbols.name(step.name);
+            format!("{task} by operator {op} (cost {})", java_double(step.cost))
+        }
+        ReducedBy::Method { method, branch } => {
+            let m = &d.methods[*method];
+            format!("{task} by method {} branch {}", names.symbols.name(m.name), m.branches[*branch].label)
+        }
+    }
+}
+
+fn head(h: &ast::Head) -> String {
+    let mut s = format!("({}", h.name.name);
+    for a in &h.args {
+        s.push(' ');
+        s.push_str(&print::term(a));
+    }
+    s.push(')');
+    s
+}
+
+/// The operator or method branch of a failure, described, and its precondition.
+fn element(w: &World, at: FailedAt) -> (String, &ast::Precondition) {
+    let ops = w.ast.elements.iter().filter_map(|e| match e {
+        ast::Element::Operator(o) => Some(o),
+        _ => None,
+    });
+    let mut methods = w.ast.elements.iter().filter_map(|e| match e {
+        ast::Element::Method(m) => Some(m),
+        _ => None,
+    });
+    match at {
+        FailedAt::Operator { op } => {
+            let o = ops.into_iter().nth(op).expect("operator index");
+            (format!("operator {}", head(&o.head)), &o.precondition)
+        }
+        FailedAt::Method { method, branch } => {
+            let m = methods.nth(method).expect("method index");
+            let label = &w.domain.methods[method].branches[branch].label;
+            (format!("method {} branch {label}", head(&m.head)), &m.branches[branch].precondition)
+        }
+    }
+}
+
+/// The top-level conjuncts of a precondition as text (as the interpreter counts them).
+fn conjuncts(p: &ast::Precondition) -> Vec<String> {
+    let e = match p {
+        ast::Precondition::Plain(e) => e,
+        ast::Precondition::First { expr, .. } | ast::Precondition::SortBy { expr, .. } => expr,
+    };
+    match e {
+        ast::Expr::And { items, .. } if items.len() > 1 => items.iter().map(print::expr).collect(),
+        ast::Expr::And { items, .. } if items.len() == 1 => vec![print::expr(&items[0])],
+        e => vec![print::expr(e)],
+    }
+}
+
+/// Prints what the search tries, indented by depth.
+fn tracer(planner: &mut Planner<'_>, w: &World) {
+    let symbols = w.problem.symbols.clone();
+    let functions = w.problem.functions.clone();
+    let dname = w.domain.name.clone();
+    let methods: Vec<(String, Vec<String>)> = w
+        .domain
+        .methods
+        .iter()
+        .map(|m| (w.domain.symbols.name(m.name).to_string(), m.branches.iter().map(|b| b.label.clone()).collect()))
+        .collect();
+    planner.trace_with(move |t, ok, depth| {
+        let names = Names { symbols: &symbols, functions: &functions, domain: &dname };
+        let pad = "  ".repeat(depth.min(30));
+        match t {
+            Tried::Operator { task, .. } if ok => say!("{pad}apply {}", task_text(task, names)),
+            Tried::Operator { task, .. } => say!("{pad}try operator for {}", task_text(task, names)),
+            Tried::Method { task, method, branch: Some(b) } => {
+                say!("{pad}reduce {} by {} branch {}", task_text(task, names), methods[*method].0, methods[*method].1[*b])
+            }
+            Tried::Method { task, method, .. } => say!("{pad}try method {} on {}", methods[*method].0, task_text(task, names)),
+            Tried::Axiom { axiom, query } => {
+                say!("{pad}  axiom {} for {}", symbols.name(axiom.pred), atom_text(symbols.name(axiom.pred), query, names))
+            }
+        }
+    });
+}

@@ -1,0 +1,140 @@
+//! The interactive loop on rustyline: history in the user's data directory, multi-line entries
+//! and colours decided by the real lexer, completion of commands, file names and the names of
+//! the domain and problem; Ctrl-C cancels the input at the prompt or a running search, Ctrl-D
+//! leaves.
+
+use super::input;
+use super::session::{Flow, Session};
+use rustyline::completion::{Completer, FilenameCompleter, Pair};
+use rustyline::error::ReadlineError;
+use rustyline::highlight::{CmdKind, Highlighter};
+use rustyline::history::FileHistory;
+use rustyline::validate::{ValidationContext, ValidationResult, Validator};
+use rustyline::{Config, Context, Editor, Helper, Hinter};
+use std::borrow::Cow;
+use std::cell::RefCell;
+use std::path::PathBuf;
+use std::rc::Rc;
+use std::sync::atomic::Ordering;
+
+/// Where the history is kept: `$XDG_DATA_HOME/aerie/history` (or the platform's data folder).
+pub fn history_path() -> Option<PathBuf> {
+    dirs::data_dir().map(|d| d.join("aerie").join("history"))
+}
+
+#[derive(Helper, Hinter)]
+struct ReplHelper {
+    files: FilenameCompleter,
+    /// Commands and the names of the session, refreshed after every entry.
+    words: Rc<RefCell<Vec<String>>>,
+}
+
+impl Completer for ReplHelper {
+    type Candidate = Pair;
+
+    fn complete(
+        &self,
+        line: &str,
+        pos: usize,
+        ctx: &Context<'_>,
+    ) -> rustyline::Result<(usize, Vec<Pair>)> {
+        let before = &line[..pos];
+        let t = before.trim_start();
+        if [":load ", ":save "].iter().any(|c| t.starts_with(c)) {
+            return self.files.complete(line, pos, ctx);
+        }
+        let start = before
+            .rfind(|c: char| c.is_whitespace() || c == '(' || c == ')')
+            .map_or(0, |i| i + 1);
+        let word = &before[start..];
+        if word.is_empty() {
+            return Ok((pos, Vec::new()));
+        }
+        let found = self
+            .words
+            .borrow()
+            .iter()
+            .filter(|w| w.starts_with(word))
+            .map(|w| Pair {
+                display: w.clone(),
+                replacement: w.clone(),
+            })
+            .collect();
+        Ok((start, found))
+    }
+}
+
+impl Highlighter for ReplHelper {
+    fn highlight<'l>(&self, line: &'l str, _pos: usize) -> Cow<'l, str> {
+        Cow::Owned(input::highlight(line))
+    }
+
+    fn highlight_char(&self, _line: &str, _pos: usize, _kind: CmdKind) -> bool {
+        true
+    }
+}
+
+impl Validator for ReplHelper {
+    fn validate(&self, ctx: &mut ValidationContext<'_>) -> rustyline::Result<ValidationResult> {
+        Ok(if input::open_lists(ctx.input()) > 0 {
+            ValidationResult::Incomplete
+        } else {
+            ValidationResult::Valid(None)
+        })
+    }
+}
+
+/// Runs the interactive loop until `:quit` or Ctrl-D.
+pub fn interactive(session: &mut Session) -> Result<(), ReadlineError> {
+    let config = Config::builder()
+        .auto_add_history(false)
+        .history_ignore_dups(true)?
+        .max_history_size(10_000)?
+        .build();
+    let mut rl: Editor<ReplHelper, FileHistory> = Editor::with_config(config)?;
+    let words = Rc::new(RefCell::new(session.words()));
+    rl.set_helper(Some(ReplHelper {
+        files: FilenameCompleter::new(),
+        words: words.clone(),
+    }));
+    let history = history_path();
+    if let Some(h) = &history {
+        if let Some(dir) = h.parent() {
+            let _ = std::fs::create_dir_all(dir);
+        }
+        if h.exists()
+            && let Err(e) = rl.load_history(h)
+        {
+            eprintln!("warning: cannot read the history {}: {e}", h.display());
+        }
+    }
+    let flag = session.cancel.clone();
+    // Outside `readline` the terminal sends SIGINT: it stops a running search.
+    if let Err(e) = ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed)) {
+        eprintln!("warning: Ctrl-C will not stop a search: {e}");
+    }
+    println!("aerie REPL: `:help` lists the commands, Ctrl-D leaves");
+    loop {
+        match rl.readline("aerie> ") {
+            Ok(line) => {
+                if line.trim().is_empty() {
+                    continue;
+                }
+                let _ = rl.add_history_entry(line.as_str());
+                if let Some(h) = &history
+                    && let Err(e) = rl.append_history(h)
+                {
+                    eprintln!("warning: cannot write the history {}: {e}", h.display());
+                }
+                if let Flow::Quit = session.eval(&line) {
+                    break;
+                }
+                *words.borrow_mut() = session.words();
+            }
+            Err(ReadlineError::Interrupted) => println!("(cancelled: Ctrl-D or :quit leaves)"),
+            Err(ReadlineError::Eof) => break,
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(())
+}
