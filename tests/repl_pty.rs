@@ -1,0 +1,101 @@
+//! The REPL driven through a real pseudo-terminal (rexpect): rustyline reads the keys, the
+//! terminal sends SIGINT on Ctrl-C during a search, the history file is written and read back.
+//! Each test points XDG_DATA_HOME and HOME at its own temporary folder.
+
+use rexpect::session::{PtySession, spawn_command};
+use std::path::Path;
+use std::process::Command;
+
+const BASIC: &str = "../shared/conformance/jshop2/basic";
+
+fn repl(data: &Path, args: &[&str]) -> PtySession {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_aerie"));
+    cmd.arg("repl")
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .env("XDG_DATA_HOME", data)
+        .env("HOME", data)
+        .env("TERM", "xterm");
+    let mut p = spawn_command(cmd, Some(20_000)).expect("spawn aerie repl in a pty");
+    p.exp_string("aerie> ").expect("first prompt");
+    p
+}
+
+/// Sends a line and waits for `want` in what follows.
+fn says(p: &mut PtySession, line: &str, want: &str) {
+    p.send_line(line).expect("send");
+    if let Err(e) = p.exp_string(want) {
+        panic!("after `{line}`, expected `{want}`: {e}");
+    }
+}
+
+#[test]
+fn basic_example_plan_query_edit_step_why() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join(BASIC);
+    if !dir.exists() {
+        eprintln!("skipped: {BASIC} is absent");
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let (d, pr) = (format!("{BASIC}/basic"), format!("{BASIC}/problem"));
+    let mut p = repl(tmp.path(), &[&d, &pr]);
+    says(&mut p, ":plan", "(!pickup banjo)");
+    says(&mut p, "?- (have ?x)", "?x = kiwi");
+    // A method typed over three lines; the `(` in the comment does not keep the entry open
+    // and the `((` on the second line is only a comment.
+    p.send_line("(:method (give ?x) ; hand over (").unwrap();
+    p.send_line("  ((have ?x)) ; ((").unwrap();
+    says(&mut p, "  ((!drop ?x)))", "added the method (give ?x)");
+    says(&mut p, "(defproblem handover basic ((have kiwi)) ((give kiwi)))", "problem handover");
+    says(&mut p, ":step", "1. (give kiwi) by method give branch Method1Branch0");
+    says(&mut p, ":step 1", "1. (!drop kiwi) by operator !drop");
+    says(&mut p, ":step 1", "the decomposition is complete");
+    says(&mut p, ":state", "0 atoms");
+    says(&mut p, "(defproblem stuck basic () ((swap banjo kiwi)))", "problem stuck");
+    says(&mut p, ":plan", "no plan");
+    says(&mut p, ":why", "branch Method0Branch0: fails at (have ?x)");
+    p.send_control('d').unwrap();
+    p.exp_eof().unwrap();
+}
+
+#[test]
+fn ctrl_c_stops_a_long_search_and_cancels_input() {
+    let tmp = tempfile::tempdir().unwrap();
+    let mut p = repl(
+        tmp.path(),
+        &["tests/repl/endless.jshop", "tests/repl/endless_problem.jshop"],
+    );
+    p.send_line(":plan").unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(800));
+    p.send_control('c').unwrap();
+    p.exp_string("search stopped by Ctrl-C after").unwrap();
+    p.exp_string("aerie> ").unwrap();
+    // Ctrl-C at the prompt drops a half-typed entry, open list and all.
+    p.send("(digit").unwrap();
+    p.flush().unwrap();
+    p.send_control('c').unwrap();
+    p.exp_string("(cancelled").unwrap();
+    says(&mut p, ":state digit", "10 atoms");
+    p.send_control('d').unwrap();
+    p.exp_eof().unwrap();
+}
+
+#[test]
+fn history_is_recalled_in_a_new_session() {
+    let tmp = tempfile::tempdir().unwrap();
+    let args = ["tests/repl/endless.jshop", "tests/repl/endless_problem.jshop"];
+    let mut p = repl(tmp.path(), &args);
+    says(&mut p, "?- (digit ?d) (call > ?d 7)", "?d = 9");
+    p.send_control('d').unwrap();
+    p.exp_eof().unwrap();
+    assert!(tmp.path().join("aerie/history").exists());
+
+    let mut p = repl(tmp.path(), &args);
+    // Ctrl-P (previous entry, as the up arrow): the last entry of the previous session.
+    p.send_control('p').unwrap();
+    p.send_line("").unwrap();
+    p.exp_string("?d = 8").unwrap();
+    p.exp_string("2 answers").unwrap();
+    p.send_control('d').unwrap();
+    p.exp_eof().unwrap();
+}
