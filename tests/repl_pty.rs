@@ -46,12 +46,24 @@ fn basic_example_plan_query_edit_step_why() {
     p.send_line("(:method (give ?x) ; hand over (").unwrap();
     p.send_line("  ((have ?x)) ; ((").unwrap();
     says(&mut p, "  ((!drop ?x)))", "added the method (give ?x)");
-    says(&mut p, "(defproblem handover basic ((have kiwi)) ((give kiwi)))", "problem handover");
-    says(&mut p, ":step", "1. (give kiwi) by method give branch Method1Branch0");
+    says(
+        &mut p,
+        "(defproblem handover basic ((have kiwi)) ((give kiwi)))",
+        "problem handover",
+    );
+    says(
+        &mut p,
+        ":step",
+        "1. (give kiwi) by method give branch Method1Branch0",
+    );
     says(&mut p, ":step 1", "1. (!drop kiwi) by operator !drop");
     says(&mut p, ":step 1", "the decomposition is complete");
     says(&mut p, ":state", "0 atoms");
-    says(&mut p, "(defproblem stuck basic () ((swap banjo kiwi)))", "problem stuck");
+    says(
+        &mut p,
+        "(defproblem stuck basic () ((swap banjo kiwi)))",
+        "problem stuck",
+    );
     says(&mut p, ":plan", "no plan");
     says(&mut p, ":why", "branch Method0Branch0: fails at (have ?x)");
     p.send_control('d').unwrap();
@@ -63,7 +75,10 @@ fn ctrl_c_stops_a_long_search_and_cancels_input() {
     let tmp = tempfile::tempdir().unwrap();
     let mut p = repl(
         tmp.path(),
-        &["tests/repl/endless.jshop", "tests/repl/endless_problem.jshop"],
+        &[
+            "tests/repl/endless.jshop",
+            "tests/repl/endless_problem.jshop",
+        ],
     );
     p.send_line(":plan").unwrap();
     std::thread::sleep(std::time::Duration::from_millis(800));
@@ -83,7 +98,10 @@ fn ctrl_c_stops_a_long_search_and_cancels_input() {
 #[test]
 fn history_is_recalled_in_a_new_session() {
     let tmp = tempfile::tempdir().unwrap();
-    let args = ["tests/repl/endless.jshop", "tests/repl/endless_problem.jshop"];
+    let args = [
+        "tests/repl/endless.jshop",
+        "tests/repl/endless_problem.jshop",
+    ];
     let mut p = repl(tmp.path(), &args);
     says(&mut p, "?- (digit ?d) (call > ?d 7)", "?d = 9");
     p.send_control('d').unwrap();

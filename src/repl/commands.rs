@@ -5,8 +5,8 @@ use super::session::{
     Done, Failed, Last, Session, Stepping, Undo, World, atom_text, contents, count, say,
 };
 use crate::htn::cli::write_text;
-use crate::htn::search::step::{Choice as Reduction, How as ReducedBy};
 use crate::htn::network::Task;
+use crate::htn::search::step::{Choice as Reduction, How as ReducedBy};
 use crate::htn::search::step::{FailedAt, Tried};
 use crate::htn::term::{Names, Show, java_double};
 use crate::htn::{Domain, Limit, PlanCount, Planner};
@@ -19,21 +19,54 @@ use std::time::Duration;
 pub const COMMANDS: &[(&str, &str)] = &[
     (":help", "list the commands"),
     (":load FILE", "read a domain or a problem file"),
-    (":reload", "read the domain and problem files again (edits and state changes are lost)"),
-    (":domain", "summarise the domain: operators, methods, axioms"),
-    (":problem", "summarise the problem: its parts, tasks and state"),
+    (
+        ":reload",
+        "read the domain and problem files again (edits and state changes are lost)",
+    ),
+    (
+        ":domain",
+        "summarise the domain: operators, methods, axioms",
+    ),
+    (
+        ":problem",
+        "summarise the problem: its parts, tasks and state",
+    ),
     (
         ":plan [N|all] [--optimal] [--max-nodes N] [--time-limit SECS]",
         "plan from the current state (Ctrl-C stops the search)",
     ),
-    (":tree [K]", "the decomposition tree of plan K of the last :plan"),
-    (":state [PRED]", "the atoms of the current state (of one predicate)"),
-    ("?- EXPR...", "prove a conjunction against the state and print every binding"),
-    (":apply (!op args)", "apply an operator instance to the state by hand"),
-    (":undo", "revert the last change of the state (atoms, :apply, :step)"),
-    (":step [K|stop]", "steer the decomposition by hand: list the reductions, take the K-th"),
-    (":trace on|off", "print the operators, methods and axioms tried while planning"),
-    (":why", "after a failed :plan: the deepest task not reduced and the conjuncts that failed"),
+    (
+        ":tree [K]",
+        "the decomposition tree of plan K of the last :plan",
+    ),
+    (
+        ":state [PRED]",
+        "the atoms of the current state (of one predicate)",
+    ),
+    (
+        "?- EXPR...",
+        "prove a conjunction against the state and print every binding",
+    ),
+    (
+        ":apply (!op args)",
+        "apply an operator instance to the state by hand",
+    ),
+    (
+        ":undo",
+        "revert the last change of the state (atoms, :apply, :step)",
+    ),
+    (
+        ":step [K|stop]",
+        "steer the decomposition by hand: list the reductions, take the K-th",
+    ),
+    (
+        ":trace on|off",
+        "print the operators, methods and axioms tried while planning",
+    ),
+    (
+        ":why",
+        "after a failed :plan: the deepest task not reduced and the conjuncts that failed",
+    ),
     (":save FILE", "write the domain as edited"),
     (":quit", "leave (also Ctrl-D)"),
 ];
@@ -63,9 +96,21 @@ impl Session {
                         say!("  {c:<24} {h}");
                     }
                 }
-                say!("  {:<24} {}", "(:operator ...) ...", "add to the domain (replacing one with the same head)");
-                say!("  {:<24} {}", "(defdomain ...)", "make a domain, or a (defproblem ...) a problem, current");
-                say!("  {:<24} {}", "(pred args) ...", "add atoms to the current state");
+                say!(
+                    "  {:<24} {}",
+                    "(:operator ...) ...",
+                    "add to the domain (replacing one with the same head)"
+                );
+                say!(
+                    "  {:<24} {}",
+                    "(defdomain ...)",
+                    "make a domain, or a (defproblem ...) a problem, current"
+                );
+                say!(
+                    "  {:<24} {}",
+                    "(pred args) ...",
+                    "add atoms to the current state"
+                );
                 Ok(())
             }
             ":load" => self.load(path_arg(rest, cmd)?),
@@ -128,14 +173,21 @@ impl Session {
             return Err("no problem: `:load FILE` or type a (defproblem ...)".into());
         };
         let p = &w.problem;
-        let from = path.as_ref().map_or("typed".into(), |p| p.display().to_string());
-        say!("problem {} for {} ({from}): {}", p.name, p.domain, count(p.parts.len(), "part"));
+        let from = path
+            .as_ref()
+            .map_or("typed".into(), |p| p.display().to_string());
+        say!(
+            "problem {} for {} ({from}): {}",
+            p.name,
+            p.domain,
+            count(p.parts.len(), "part")
+        );
         if let Ok(ast) = crate::syntax::parse_problem(src) {
             for (i, pair) in ast.pairs.iter().enumerate() {
                 say!(
-                    "  part {}: {} initial atoms, tasks {}",
+                    "  part {}: {} initially, tasks {}",
                     i + 1,
-                    pair.state.len(),
+                    count(pair.state.len(), "atom"),
                     print::task_list(&pair.tasks)
                 );
             }
@@ -144,7 +196,11 @@ impl Session {
             "  current state: {}; {} to undo{}",
             count(w.state.len(), "atom"),
             count(self.undo.len(), "change"),
-            if self.stepping.is_some() { "; stepping" } else { "" }
+            if self.stepping.is_some() {
+                "; stepping"
+            } else {
+                ""
+            }
         );
         Ok(())
     }
@@ -180,12 +236,19 @@ impl Session {
                 "--time-limit" => {
                     let t = words.next().and_then(|t| t.parse::<f64>().ok());
                     let t = t.filter(|t| (0.0..1e9).contains(t));
-                    time = Some(Duration::from_secs_f64(t.ok_or("`--time-limit` needs seconds")?));
+                    time = Some(Duration::from_secs_f64(
+                        t.ok_or("`--time-limit` needs seconds")?,
+                    ));
                 }
-                n => match n.parse::<usize>() {
-                    Ok(k) if k > 0 => want = PlanCount::First(k),
-                    _ => return Err(format!("`{n}`: expected N, all, --optimal, --max-nodes N or --time-limit SECS").into()),
-                },
+                n => {
+                    match n.parse::<usize>() {
+                        Ok(k) if k > 0 => want = PlanCount::First(k),
+                        _ => return Err(format!(
+                            "`{n}`: expected N, all, --optimal, --max-nodes N or --time-limit SECS"
+                        )
+                        .into()),
+                    }
+                }
             }
         }
         let w = self.world()?;
@@ -228,24 +291,39 @@ impl Session {
                 count(sol.plans.len(), "plan")
             ),
             None if sol.plans.is_empty() => {
-                say!("no plan ({} nodes, {ms:.1} ms): `:why` tells where it failed", s.nodes)
+                say!(
+                    "no plan ({}, {ms:.1} ms): `:why` tells where it failed",
+                    count(s.nodes as usize, "node")
+                )
             }
-            None => say!("({} nodes, {ms:.1} ms; `:tree` shows the decomposition)", s.nodes),
+            None => say!(
+                "({}, {ms:.1} ms; `:tree` shows the decomposition)",
+                count(s.nodes as usize, "node")
+            ),
         }
-        self.last = Some(Last { solution: sol, problem });
+        self.last = Some(Last {
+            solution: sol,
+            problem,
+        });
         Ok(())
     }
 
     fn tree(&self, rest: &str) -> Done {
         let w = self.world()?;
         let last = self.last.as_ref().ok_or("no plan yet: `:plan` first")?;
-        let k = if rest.is_empty() { 1 } else { rest.parse::<usize>().map_err(|_| "`:tree K`: K is a plan number")? };
+        let k = if rest.is_empty() {
+            1
+        } else {
+            rest.parse::<usize>()
+                .map_err(|_| "`:tree K`: K is a plan number")?
+        };
         let sol = &last.solution;
         if k == 0 || k > sol.plans.len() {
             return Err(format!("the last :plan found {}", count(sol.plans.len(), "plan")).into());
         }
         let i = k - 1;
-        let text = sol.plans[i].tree_text(&sol.roots[sol.part_of[i]], &w.domain, last.problem.names());
+        let text =
+            sol.plans[i].tree_text(&sol.roots[sol.part_of[i]], &w.domain, last.problem.names());
         say!("{}", text.unwrap_or_default().trim_end());
         Ok(())
     }
@@ -258,26 +336,55 @@ impl Session {
             return Err("the last :plan found a plan".into());
         }
         if sol.limit.is_some() {
-            return Err("the last search was stopped before it was exhausted: nothing to explain yet".into());
+            return Err(
+                "the last search was stopped before it was exhausted: nothing to explain yet"
+                    .into(),
+            );
         }
         let Some(dead) = &sol.dead_end else {
             return Err("the last search left no dead end to explain".into());
         };
         let names = last.problem.names();
-        say!("no plan: the deepest dead end is at search depth {}; no next task could be reduced there:", dead.depth);
+        say!(
+            "no plan: the deepest dead end is at search depth {}; no next task could be reduced there:",
+            dead.depth
+        );
         for t in &dead.tasks {
             say!("  {}", task_text(&t.task, names));
             if t.tries.is_empty() {
-                say!("    no {} has a head that matches it", if t.task.primitive { "operator" } else { "method" });
+                say!(
+                    "    no {} has a head that matches it",
+                    if t.task.primitive {
+                        "operator"
+                    } else {
+                        "method"
+                    }
+                );
             }
             for f in &t.tries {
-                let (what, pre) = element(w, f.how);
+                let (what, pre, vars) = element(w, f.how);
                 let conj = conjuncts(pre);
+                let bound: Vec<String> = vars
+                    .iter()
+                    .zip(&f.head)
+                    .filter_map(|(v, t)| t.as_ref().map(|t| format!("{v} = {}", Show(t, names))))
+                    .collect();
+                let what = if bound.is_empty() {
+                    what
+                } else {
+                    format!("{what} (with {})", bound.join(", "))
+                };
                 match f.first_failing {
                     Some(k) => say!("    {what}: fails at {}", conj[k]),
-                    None => say!("    {what}: its precondition holds (its effects or the tasks after it fail)"),
+                    None => say!(
+                        "    {what}: its precondition holds (its effects or the tasks after it fail)"
+                    ),
                 }
-                for &k in f.failing_alone.iter().filter(|&&k| Some(k) != f.first_failing) {
+                for &k in f
+                    .failing_alone
+                    .iter()
+                    .filter(|&&k| Some(k) != f.first_failing)
+                {
                     say!("      also false on its own: {}", conj[k]);
                 }
             }
@@ -295,7 +402,8 @@ impl Session {
         };
         let trace = self.trace;
         let w = self.world_mut()?;
-        let (pre, vars) = crate::htn::lower::query(&pre, &mut w.problem, &w.domain).map_err(|e| e.render(w.problem.names()))?;
+        let (pre, vars) = crate::htn::lower::query(&pre, &mut w.problem, &w.domain)
+            .map_err(|e| e.render(w.problem.names()))?;
         let mut planner = Planner::new(&w.domain);
         if trace {
             tracer(&mut planner, w);
@@ -310,7 +418,14 @@ impl Session {
                 .zip(a)
                 .filter_map(|(v, t)| t.as_ref().map(|t| format!("{v} = {}", Show(t, names))))
                 .collect();
-            say!("  {}", if shown.is_empty() { "true".into() } else { shown.join(", ") });
+            say!(
+                "  {}",
+                if shown.is_empty() {
+                    "true".into()
+                } else {
+                    shown.join(", ")
+                }
+            );
         }
         match answers.len() {
             0 => say!("no"),
@@ -343,10 +458,19 @@ impl Session {
             .map_err(|e| e.render(w.problem.names()))?;
         match step {
             Some(s) => {
-                say!("applied {shown} (cost {}); the state has {} atoms", java_double(s.cost), w.state.len());
-                self.undo.push(Undo::State { mark, what: format!("applied {shown}") });
+                say!(
+                    "applied {shown} (cost {}); the state has {} atoms",
+                    java_double(s.cost),
+                    w.state.len()
+                );
+                self.undo.push(Undo::State {
+                    mark,
+                    what: format!("applied {shown}"),
+                });
             }
-            None => say!("{shown} does not apply: no instance's precondition holds in the current state"),
+            None => say!(
+                "{shown} does not apply: no instance's precondition holds in the current state"
+            ),
         }
         Ok(())
     }
@@ -359,14 +483,24 @@ impl Session {
                 w.state.undo(mark);
                 say!("undone: {what}");
             }
-            Undo::Step { mark, net, steps, what } => {
+            Undo::Step {
+                mark,
+                net,
+                steps,
+                what,
+            } => {
                 w.state.undo(mark);
                 match &mut self.stepping {
                     Some(s) => {
                         s.net = net;
                         s.steps.truncate(steps);
                     }
-                    None => self.stepping = Some(Stepping { net, steps: Vec::new() }),
+                    None => {
+                        self.stepping = Some(Stepping {
+                            net,
+                            steps: Vec::new(),
+                        })
+                    }
                 }
                 say!("undone: {what}");
             }
@@ -377,35 +511,61 @@ impl Session {
     fn step(&mut self, rest: &str) -> Done {
         if rest == "stop" {
             self.stepping.take().ok_or("not stepping")?;
-            say!("stopped stepping; the state keeps the effects of the steps (`:undo` reverts them)");
+            say!(
+                "stopped stepping; the state keeps the effects of the steps (`:undo` reverts them)"
+            );
             return Ok(());
         }
         let pick = match rest {
             "" => None,
-            k => Some(k.parse::<usize>().ok().filter(|&k| k > 0).ok_or("`:step`, `:step K` or `:step stop`")?),
+            k => Some(
+                k.parse::<usize>()
+                    .ok()
+                    .filter(|&k| k > 0)
+                    .ok_or("`:step`, `:step K` or `:step stop`")?,
+            ),
         };
-        let w = self.world.as_mut().ok_or("no domain: `:load FILE` or type a (defdomain ...)")?;
+        let w = self
+            .world
+            .as_mut()
+            .ok_or("no domain: `:load FILE` or type a (defdomain ...)")?;
         if w.problem.parts.is_empty() {
             return Err("no problem: `:load FILE` or type a (defproblem ...)".into());
         }
         let planner = Planner::new(&w.domain);
         if self.stepping.is_none() {
-            let net = planner.initial_net(&w.problem, 0).map_err(|e| e.render(w.problem.names()))?;
-            self.stepping = Some(Stepping { net, steps: Vec::new() });
+            let net = planner
+                .initial_net(&w.problem, 0)
+                .map_err(|e| e.render(w.problem.names()))?;
+            self.stepping = Some(Stepping {
+                net,
+                steps: Vec::new(),
+            });
             say!("stepping through the first task list from the current state");
         }
         let s = self.stepping.as_mut().expect("stepping");
         let names = w.problem.names();
         if let Some(k) = pick {
             let mark = w.state.mark();
-            let taken = planner.take(&mut w.state, &s.net, k - 1).map_err(|e| e.render(names))?;
+            let taken = planner
+                .take(&mut w.state, &s.net, k - 1)
+                .map_err(|e| e.render(names))?;
             let Some(c) = taken else {
                 return Err(format!("there is no reduction {k}: `:step` lists them").into());
             };
-            let what = format!("step {}: {}", s.steps.len() + 1, choice_text(&c, &w.domain, names));
+            let what = format!(
+                "step {}: {}",
+                s.steps.len() + 1,
+                choice_text(&c, &w.domain, names)
+            );
             say!("took {}", choice_text(&c, &w.domain, names));
             let old = std::mem::replace(&mut s.net, c.net);
-            self.undo.push(Undo::Step { mark, net: old, steps: s.steps.len(), what });
+            self.undo.push(Undo::Step {
+                mark,
+                net: old,
+                steps: s.steps.len(),
+                what,
+            });
             if let ReducedBy::Operator { step, .. } = c.how {
                 s.steps.push(step);
             }
@@ -413,14 +573,29 @@ impl Session {
         if s.net.is_empty() {
             say!("the decomposition is complete; the plan:");
             for st in &s.steps {
-                say!("  {}", atom_text(names.symbols.name(st.name), &st.args, names));
+                say!(
+                    "  {}",
+                    atom_text(names.symbols.name(st.name), &st.args, names)
+                );
             }
             self.stepping = None;
             return Ok(());
         }
-        let pending: Vec<String> = s.net.tasks().iter().take(8).map(|t| task_text(t, names)).collect();
-        say!("tasks: {}{}", pending.join(" "), if s.net.tasks().len() > 8 { " ..." } else { "" });
-        let cs = planner.choices(&mut w.state, &s.net, MAX_CHOICES).map_err(|e| e.render(names))?;
+        let pending: Vec<String> = s
+            .net
+            .tasks()
+            .iter()
+            .take(8)
+            .map(|t| task_text(t, names))
+            .collect();
+        say!(
+            "tasks: {}{}",
+            pending.join(" "),
+            if s.net.tasks().len() > 8 { " ..." } else { "" }
+        );
+        let cs = planner
+            .choices(&mut w.state, &s.net, MAX_CHOICES)
+            .map_err(|e| e.render(names))?;
         if cs.is_empty() {
             say!("dead end: no operator or method applies to the next tasks (`:undo` goes back)");
         }
@@ -441,7 +616,23 @@ fn choice_text(c: &Reduction, d: &Domain, names: Names<'_>) -> String {
         }
         ReducedBy::Method { method, branch } => {
             let m = &d.methods[*method];
-            format!("{task} by method {} branch {}", names.symbols.name(m.name), m.branches[*branch].label)
+            let then: Vec<String> = c
+                .net
+                .tasks()
+                .iter()
+                .take(4)
+                .map(|t| task_text(t, names))
+                .collect();
+            let then = if then.is_empty() {
+                "nothing".into()
+            } else {
+                then.join(" ")
+            };
+            format!(
+                "{task} by method {} branch {}, then {then}",
+                names.symbols.name(m.name),
+                m.branches[*branch].label
+            )
         }
     }
 }
@@ -457,7 +648,7 @@ fn head(h: &ast::Head) -> String {
 }
 
 /// The operator or method branch of a failure, described, and its precondition.
-fn element(w: &World, at: FailedAt) -> (String, &ast::Precondition) {
+fn element(w: &World, at: FailedAt) -> (String, &ast::Precondition, &[String]) {
     let ops = w.ast.elements.iter().filter_map(|e| match e {
         ast::Element::Operator(o) => Some(o),
         _ => None,
@@ -469,12 +660,18 @@ fn element(w: &World, at: FailedAt) -> (String, &ast::Precondition) {
     match at {
         FailedAt::Operator { op } => {
             let o = ops.into_iter().nth(op).expect("operator index");
-            (format!("operator {}", head(&o.head)), &o.precondition)
+            let vars = &w.domain.operators[op].vars;
+            (format!("operator {}", head(&o.head)), &o.precondition, vars)
         }
         FailedAt::Method { method, branch } => {
             let m = methods.nth(method).expect("method index");
             let label = &w.domain.methods[method].branches[branch].label;
-            (format!("method {} branch {label}", head(&m.head)), &m.branches[branch].precondition)
+            let vars = &w.domain.methods[method].vars;
+            (
+                format!("method {} branch {label}", head(&m.head)),
+                &m.branches[branch].precondition,
+                vars,
+            )
         }
     }
 }
@@ -501,20 +698,48 @@ fn tracer(planner: &mut Planner<'_>, w: &World) {
         .domain
         .methods
         .iter()
-        .map(|m| (w.domain.symbols.name(m.name).to_string(), m.branches.iter().map(|b| b.label.clone()).collect()))
+        .map(|m| {
+            (
+                w.domain.symbols.name(m.name).to_string(),
+                m.branches.iter().map(|b| b.label.clone()).collect(),
+            )
+        })
         .collect();
     planner.trace_with(move |t, ok, depth| {
-        let names = Names { symbols: &symbols, functions: &functions, domain: &dname };
+        let names = Names {
+            symbols: &symbols,
+            functions: &functions,
+            domain: &dname,
+        };
         let pad = "  ".repeat(depth.min(30));
         match t {
             Tried::Operator { task, .. } if ok => say!("{pad}apply {}", task_text(task, names)),
-            Tried::Operator { task, .. } => say!("{pad}try operator for {}", task_text(task, names)),
-            Tried::Method { task, method, branch: Some(b) } => {
-                say!("{pad}reduce {} by {} branch {}", task_text(task, names), methods[*method].0, methods[*method].1[*b])
+            Tried::Operator { task, .. } => {
+                say!("{pad}try operator for {}", task_text(task, names))
             }
-            Tried::Method { task, method, .. } => say!("{pad}try method {} on {}", methods[*method].0, task_text(task, names)),
+            Tried::Method {
+                task,
+                method,
+                branch: Some(b),
+            } => {
+                say!(
+                    "{pad}reduce {} by {} branch {}",
+                    task_text(task, names),
+                    methods[*method].0,
+                    methods[*method].1[*b]
+                )
+            }
+            Tried::Method { task, method, .. } => say!(
+                "{pad}try method {} on {}",
+                methods[*method].0,
+                task_text(task, names)
+            ),
             Tried::Axiom { axiom, query } => {
-                say!("{pad}  axiom {} for {}", symbols.name(axiom.pred), atom_text(symbols.name(axiom.pred), query, names))
+                say!(
+                    "{pad}  axiom {} for {}",
+                    symbols.name(axiom.pred),
+                    atom_text(symbols.name(axiom.pred), query, names)
+                )
             }
         }
     });

@@ -144,7 +144,12 @@ fn wrapped<T>(
     let src = Source::new(name, format!("{before}{text}{after}"));
     parse(&src).map_err(|mut d| {
         let (lo, len) = (before.len(), text.len());
-        let shift = |s: Span| Span::new(s.start.saturating_sub(lo).min(len), s.end.saturating_sub(lo).min(len));
+        let shift = |s: Span| {
+            Span::new(
+                s.start.saturating_sub(lo).min(len),
+                s.end.saturating_sub(lo).min(len),
+            )
+        };
         for item in &mut d.items {
             for l in &mut item.labels {
                 l.span = shift(l.span);
@@ -173,10 +178,12 @@ pub fn task(name: &str, text: &str, domain: &str) -> Result<Option<ast::TaskAtom
     wrapped(name, text, &before, "\n))", parse_problem).map(|mut p| {
         let tasks = p.pairs.pop().map(|p| p.tasks);
         match tasks {
-            Some(ast::TaskList::List { items, .. }) if items.len() == 1 => match items.into_iter().next() {
-                Some(ast::TaskItem::Task(t)) => Some(t),
-                _ => None,
-            },
+            Some(ast::TaskList::List { items, .. }) if items.len() == 1 => {
+                match items.into_iter().next() {
+                    Some(ast::TaskItem::Task(t)) => Some(t),
+                    _ => None,
+                }
+            }
             _ => None,
         }
     })
@@ -194,11 +201,12 @@ pub fn query(name: &str, text: &str) -> Result<ast::Precondition, Diagnostics> {
     } else {
         ("(defdomain repl ((:method (repl) ((and ", "\n)) ())))")
     };
-    wrapped(name, text, before, after, parse_domain).map(|d| match d.elements.into_iter().next() {
-        Some(ast::Element::Method(m)) => m.branches.into_iter().next().map(|b| b.precondition),
-        _ => None,
-    })
-    .map(|p| p.expect("the wrapper is one method with one branch"))
+    wrapped(name, text, before, after, parse_domain)
+        .map(|d| match d.elements.into_iter().next() {
+            Some(ast::Element::Method(m)) => m.branches.into_iter().next().map(|b| b.precondition),
+            _ => None,
+        })
+        .map(|p| p.expect("the wrapper is one method with one branch"))
 }
 
 #[cfg(test)]

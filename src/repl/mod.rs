@@ -31,7 +31,11 @@ pub fn batch(session: &mut Session, script: &str) -> ExitCode {
             break;
         }
     }
-    if session.failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
+    if session.failed {
+        ExitCode::FAILURE
+    } else {
+        ExitCode::SUCCESS
+    }
 }
 
 fn start(domain: Option<PathBuf>, problem: Option<PathBuf>, script: Option<PathBuf>) -> ExitCode {

@@ -120,7 +120,11 @@ fn head_key(e: &ast::Element) -> String {
         ast::Element::Axiom(a) => return format!("axiom {}", print::atom(&a.head)),
     };
     let args: Vec<String> = args.iter().map(print::term).collect();
-    format!("{kind} ({name}{}{})", if args.is_empty() { "" } else { " " }, args.join(" "))
+    format!(
+        "{kind} ({name}{}{})",
+        if args.is_empty() { "" } else { " " },
+        args.join(" ")
+    )
 }
 
 /// Copies `old`'s atoms into a state over `to`'s symbols (names are kept, numbers change).
@@ -337,8 +341,20 @@ impl Session {
         let (mut ast, old) = match self.world.take() {
             Some(w) => (w.ast.clone(), Some(w)),
             None => {
-                let src = Source::new("repl", "(defdomain repl ())");
-                (syntax::parse_domain(&src).map_err(|d| d.render())?, None)
+                let name = ast::Name {
+                    name: "repl".into(),
+                    span: ast::Span::new(0, 0),
+                };
+                let span = ast::Span::new(0, 0);
+                let elements = Vec::new();
+                (
+                    ast::Domain {
+                        name,
+                        elements,
+                        span,
+                    },
+                    None,
+                )
             }
         };
         for el in els {
@@ -354,7 +370,10 @@ impl Session {
                 }
             }
         }
-        let src = Source::new(format!("{} (as edited)", ast.name.name), print::domain(&ast));
+        let src = Source::new(
+            format!("{} (as edited)", ast.name.name),
+            print::domain(&ast),
+        );
         let domain = match Domain::parse(&src) {
             Ok(d) => d,
             Err(d) => {

@@ -182,6 +182,8 @@ pub struct Failure {
     pub first_failing: Option<usize>,
     /// The conjuncts that fail even on their own.
     pub failing_alone: Vec<usize>,
+    /// The variables the head bound (by slot; `None`: unbound), to show the conjuncts with.
+    pub head: Vec<Option<Term>>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -258,6 +260,7 @@ fn conjuncts(
         how,
         first_failing,
         failing_alone,
+        head: (0..b.len() as u32).map(|v| b.get(v).cloned()).collect(),
     })
 }
 
