@@ -39,7 +39,10 @@ pub enum Tried<'a> {
 /// The trace hook of [`Options::trace`]: what was tried, `ok`, and the search depth (0 for
 /// axioms).
 #[derive(Clone)]
-pub struct Tracer(pub Rc<dyn Fn(&Tried<'_>, bool, usize)>);
+pub struct Tracer(pub Rc<TraceFn>);
+
+/// What a trace hook is called as.
+pub type TraceFn = dyn Fn(&Tried<'_>, bool, usize);
 
 impl fmt::Debug for Tracer {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
