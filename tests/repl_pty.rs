@@ -65,7 +65,11 @@ fn basic_example_plan_query_edit_step_why() {
         "problem stuck",
     );
     says(&mut p, ":plan", "no plan");
-    says(&mut p, ":why", "branch Method0Branch0: fails at (have ?x)");
+    says(
+        &mut p,
+        ":why",
+        "branch Method0Branch0 (with ?x = banjo, ?y = kiwi): fails at (have ?x)",
+    );
     p.send_control('d').unwrap();
     p.exp_eof().unwrap();
 }

@@ -2,10 +2,10 @@
 //! query against a state, the reductions of a network's next tasks ([`search::step`]), applying
 //! an operator instance by hand, and planning from an edited state.
 
-use super::domain::Precondition;
+use super::domain::Expr;
 use super::network::{Item, Net, Task};
 use super::plan::Step;
-use super::prover::{Ctx, PreIt};
+use super::prover::{Ctx, make};
 use super::search::step::{self, Choice, How, Tracer, Tried};
 use super::state::State;
 use super::term::{Sym, Term};
@@ -43,18 +43,18 @@ impl Planner<'_> {
         f(&cx)
     }
 
-    /// Every binding of the `vars` variables of `pre` that satisfies it in `state`, in the
+    /// Every binding of the `vars` variables of `e` that satisfies it in `state`, in the
     /// prover's order, at most `max` (`None` for a variable the answer leaves unbound).
     pub fn query(
         &self,
         state: &State,
-        pre: &Precondition,
+        e: &Expr,
         vars: usize,
         max: usize,
     ) -> Result<Vec<Vec<Option<Term>>>, PlanError> {
         self.with_ctx(|cx| {
             let mut b = Bindings::new(vars);
-            let mut it = PreIt::new(pre, cx, state, &mut b)?;
+            let mut it = make(e, cx, state, &b)?;
             let mut out = Vec::new();
             while out.len() < max && it.next(cx, state, &mut b)? {
                 out.push((0..vars as u32).map(|v| b.get(v).cloned()).collect());

@@ -494,32 +494,40 @@ fn check_tasks(t: &TaskTree, d: &Domain, symbols: &Symbols) -> Result<(), PlanEr
     }
 }
 
-/// Lowers a precondition typed in a REPL (`?- ...`) with a problem's symbols (new constants are
-/// interned into them): its variables are numbered in order of first appearance and their names
-/// returned.
+/// Lowers an expression typed at a prompt (a scope of its own) against a problem's names.
+/// Returns it with the names of its variables, by slot.
 pub fn query(
-    p: &ast::Precondition,
-    pr: &mut Problem,
-    d: &Domain,
-) -> Result<(Precondition, Box<[String]>), PlanError> {
-    let mut functions = pr.functions.clone();
-    let mut comparators = d.comparators.clone();
+    e: &ast::Expr,
+    symbols: &mut Symbols,
+    functions: &[String],
+) -> Result<(Expr, Vec<String>), PlanError> {
+    let (mut functions, mut comparators) = (functions.to_vec(), Vec::new());
     let mut lw = Lowerer {
-        symbols: &mut pr.symbols,
+        symbols,
         functions: &mut functions,
         comparators: &mut comparators,
         closed: true,
         scope: Scope::default(),
     };
-    let pre = lw.precondition(p)?;
-    let vars = lw.take_vars();
-    if let Some(name) = comparators.get(d.comparators.len()) {
-        return Err(PlanError::new(
-            "aerie::htn::unknown_function",
-            format!("the comparator `{name}` is not used by the domain"),
-        ));
-    }
-    Ok((pre, vars))
+    let e = lw.expr(e, true)?;
+    Ok((e, lw.scope.names))
+}
+
+/// Lowers a task atom typed at a prompt, in a scope of its own.
+pub fn task(
+    t: &ast::TaskAtom,
+    symbols: &mut Symbols,
+    functions: &[String],
+) -> Result<TaskPat, PlanError> {
+    let (mut functions, mut comparators) = (functions.to_vec(), Vec::new());
+    let mut lw = Lowerer {
+        symbols,
+        functions: &mut functions,
+        comparators: &mut comparators,
+        closed: true,
+        scope: Scope::default(),
+    };
+    lw.task(t)
 }
 
 /// Lowers the ground arguments of an atom or task typed in a REPL, with a problem's symbols.

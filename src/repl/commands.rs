@@ -402,7 +402,8 @@ impl Session {
         };
         let trace = self.trace;
         let w = self.world_mut()?;
-        let (pre, vars) = crate::htn::lower::query(&pre, &mut w.problem, &w.domain)
+        let p = &mut w.problem;
+        let (pre, vars) = crate::htn::lower::query(&pre, &mut p.symbols, &p.functions)
             .map_err(|e| e.render(w.problem.names()))?;
         let mut planner = Planner::new(&w.domain);
         if trace {

@@ -189,24 +189,21 @@ pub fn task(name: &str, text: &str, domain: &str) -> Result<Option<ast::TaskAtom
     })
 }
 
-/// A query: one or more logical expressions (a conjunction), or a whole `(:first ...)` or
-/// `(:sort-by ...)` precondition.
-pub fn query(name: &str, text: &str) -> Result<ast::Precondition, Diagnostics> {
-    let whole = {
-        let t = text.trim_start().to_ascii_lowercase();
-        t.starts_with("(:first") || t.starts_with("(:sort-by")
+/// A query: one or more logical expressions, read as their conjunction.
+pub fn query(name: &str, text: &str) -> Result<ast::Expr, Diagnostics> {
+    let before = "(defdomain repl ((:method (repl) ((and ";
+    let parsed = wrapped(name, text, before, "\n)) ())))", parse_domain)?;
+    let pre = match parsed.elements.into_iter().next() {
+        Some(ast::Element::Method(m)) => m.branches.into_iter().next().map(|b| b.precondition),
+        _ => None,
     };
-    let (before, after) = if whole {
-        ("(defdomain repl ((:method (repl) ", "\n ())))")
-    } else {
-        ("(defdomain repl ((:method (repl) ((and ", "\n)) ())))")
-    };
-    wrapped(name, text, before, after, parse_domain)
-        .map(|d| match d.elements.into_iter().next() {
-            Some(ast::Element::Method(m)) => m.branches.into_iter().next().map(|b| b.precondition),
-            _ => None,
-        })
-        .map(|p| p.expect("the wrapper is one method with one branch"))
+    match pre {
+        Some(ast::Precondition::Plain(ast::Expr::And { mut items, .. })) if items.len() == 1 => {
+            Ok(items.pop().expect("one conjunct"))
+        }
+        Some(ast::Precondition::Plain(e)) => Ok(e),
+        _ => unreachable!("the wrapper is one method with a plain precondition"),
+    }
 }
 
 #[cfg(test)]

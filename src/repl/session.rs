@@ -133,7 +133,7 @@ fn remap_state(old: &State, from: &Symbols, to: &mut Symbols) -> State {
         match t {
             Term::Sym(s) => Term::Sym(to.intern(from.name(*s))),
             Term::List(l) => Term::list(
-                l.items.iter().map(|x| term(x, from, to)).collect(),
+                l.items().iter().map(|x| term(x, from, to)).collect(),
                 term(&l.tail, from, to),
             ),
             other => other.clone(),

@@ -98,30 +98,37 @@ fn enumerate(
     let mut f = Frame {
         net: net.clone(),
         cands: net.first(&[]),
+        origin: None,
         ci: 0,
         alt: Alt::Next,
         events: 0,
     };
     let mut out = Vec::new();
     while out.len() < upto {
-        let Some((child, _)) = s.advance(&mut f)? else {
+        let Some(child) = s.advance(&mut f)? else {
             break;
         };
-        let how = match &f.alt {
-            Alt::Op { ops, oi, .. } => How::Operator {
-                op: ops[*oi],
-                step: s.steps.last().expect("an applied operator").clone(),
-            },
-            Alt::Method { ms, mi, cur } => How::Method {
-                method: ms[*mi],
-                branch: cur.as_ref().expect("a method try").branch,
-            },
+        let (task, how) = match &f.alt {
+            Alt::Op { cand, ops, oi, .. } => (
+                cand.task.clone(),
+                How::Operator {
+                    op: ops[*oi],
+                    step: s.steps.last().expect("an applied operator").clone(),
+                },
+            ),
+            Alt::Method { cand, ms, mi, cur } => (
+                cand.task.clone(),
+                How::Method {
+                    method: ms[*mi],
+                    branch: cur.as_ref().expect("a method try").branch,
+                },
+            ),
             Alt::Next => unreachable!("a child comes from an operator or a method"),
         };
         out.push(Choice {
-            task: f.cands[f.ci].task.clone(),
+            task,
             how,
-            net: child,
+            net: child.net,
         });
     }
     Ok(out)
