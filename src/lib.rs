@@ -8,4 +8,6 @@
 pub mod assembly;
 pub mod htn;
 pub mod repl;
+pub mod report;
 pub mod syntax;
+pub mod temporal;

@@ -6,17 +6,31 @@
 //! decides whether to recover.
 
 use super::ast::{Builtin, Span};
-use nom::branch::alt;
-use nom::bytes::complete::{take_till, take_while, take_while1};
-use nom::character::complete::{char, digit1, one_of, satisfy};
+use nom::bytes::complete::{take_till, take_while};
+use nom::character::complete::{char, digit1, one_of};
 use nom::combinator::{cut, opt, recognize};
-use nom::multi::many0_count;
 use nom::sequence::preceded;
 use nom::{IResult, Parser};
 use nom_locate::LocatedSpan;
 
 /// The lexer's input: the source text with its byte offset.
 pub type Input<'a> = LocatedSpan<&'a str>;
+
+/// The value of `word` (matched case-insensitively) in a keyword table.
+fn lookup<T: Copy>(table: &[(&'static str, T)], word: &str) -> Option<T> {
+    table
+        .iter()
+        .find(|(w, _)| w.eq_ignore_ascii_case(word))
+        .map(|&(_, v)| v)
+}
+
+/// The word of a keyword table's value.
+fn word_of<T: PartialEq>(table: &[(&'static str, T)], value: T) -> &'static str {
+    table
+        .iter()
+        .find(|(_, v)| *v == value)
+        .map_or("", |(w, _)| w)
+}
 
 /// Words that cannot be identifiers (SPEC §2), matched case-insensitively.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -54,17 +68,11 @@ impl Reserved {
     ];
 
     fn lookup(word: &str) -> Option<Reserved> {
-        Self::ALL
-            .iter()
-            .find(|(w, _)| w.eq_ignore_ascii_case(word))
-            .map(|&(_, r)| r)
+        lookup(&Self::ALL, word)
     }
 
     pub fn word(self) -> &'static str {
-        Self::ALL
-            .iter()
-            .find(|&&(_, r)| r == self)
-            .map_or("", |(w, _)| w)
+        word_of(&Self::ALL, self)
     }
 }
 
@@ -94,17 +102,11 @@ impl ColonWord {
     ];
 
     fn lookup(word: &str) -> Option<ColonWord> {
-        Self::ALL
-            .iter()
-            .find(|(w, _)| w.eq_ignore_ascii_case(word))
-            .map(|&(_, c)| c)
+        lookup(&Self::ALL, word)
     }
 
     pub fn word(self) -> &'static str {
-        Self::ALL
-            .iter()
-            .find(|&&(_, c)| c == self)
-            .map_or("", |(w, _)| w)
+        word_of(&Self::ALL, self)
     }
 }
 
@@ -153,18 +155,10 @@ pub fn is_name_char(c: char) -> bool {
     c.is_ascii_alphanumeric() || matches!(c, '_' | '?' | '!' | '-')
 }
 
-/// Whitespace and `;` comments.
-fn trivia(i: Input) -> IResult<Input, usize> {
-    many0_count(alt((
-        take_while1(is_ws),
-        recognize(preceded(char(';'), take_till(|c| c == '\r' || c == '\n'))),
-    )))
-    .parse(i)
-}
-
 /// `[-+]?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?`; a `.` or `e` after the digits commits, so `1.`
-/// and `1e` followed by a non-digit fail (`Err::Failure`).
-fn number(i: Input) -> IResult<Input, Input> {
+/// and `1e` followed by a non-digit fail (`Err::Failure`). Recognisers work on the bare text;
+/// the lexer then advances its located input by the length they found.
+fn number(i: &str) -> IResult<&str, &str> {
     recognize((
         opt(one_of("+-")),
         digit1,
@@ -174,19 +168,12 @@ fn number(i: Input) -> IResult<Input, Input> {
     .parse(i)
 }
 
-/// A name body after its first character.
-fn name_rest(i: Input) -> IResult<Input, Input> {
-    take_while(is_name_char).parse(i)
-}
-
-/// `[a-z_][a-z0-9_?!-]*`
-fn identifier(i: Input) -> IResult<Input, Input> {
-    recognize((satisfy(|c| c.is_ascii_alphabetic() || c == '_'), name_rest)).parse(i)
-}
-
-/// `?...`, `!...` or `:...`: a sigil and a name body.
-fn sigil_word(sigil: char) -> impl Fn(Input) -> IResult<Input, Input> {
-    move |i| recognize((char(sigil), name_rest)).parse(i)
+/// The length of a name: its first character (a letter, `_`, or the sigil `?`, `!`, `:`,
+/// checked by the caller), then name characters.
+fn name_len(s: &str) -> usize {
+    let first = s.chars().next().map_or(0, char::len_utf8);
+    let body: IResult<&str, &str> = take_while(is_name_char).parse(&s[first..]);
+    first + body.map_or(0, |(_, body)| body.len())
 }
 
 /// A pull lexer over one source text.
@@ -211,9 +198,17 @@ impl<'a> Lexer<'a> {
         self.input.fragment().is_empty()
     }
 
+    /// Skips whitespace and `;` comments (up to, not including, the next CR or LF). The complete
+    /// `take_while`/`take_till` parsers cannot fail.
     fn skip_trivia(&mut self) {
-        if let Ok((rest, _)) = trivia(self.input) {
+        while let Ok((rest, _)) = take_while::<_, _, ()>(is_ws).parse(self.input) {
             self.input = rest;
+            if !rest.fragment().starts_with(';') {
+                return;
+            }
+            if let Ok((rest, _)) = take_till::<_, _, ()>(|c| c == '\r' || c == '\n').parse(rest) {
+                self.input = rest;
+            }
         }
     }
 
@@ -229,24 +224,12 @@ impl<'a> Lexer<'a> {
         }
     }
 
-    /// Consumes a token recognised by `parser` (which must succeed) and maps its text.
-    fn take_with(
-        &mut self,
-        parser: impl Fn(Input<'a>) -> IResult<Input<'a>, Input<'a>>,
-        kind: impl FnOnce(&str) -> Tok,
-    ) -> Token {
-        match parser(self.input) {
-            Ok((_, text)) => {
-                let frag = *text.fragment();
-                let tok = kind(frag);
-                self.take(frag.len(), tok)
-            }
-            // Unreachable for the callers' first characters; kept total rather than panicking.
-            Err(_) => {
-                let c = self.input.fragment().chars().next().unwrap_or('\0');
-                self.take(c.len_utf8(), Tok::Error(LexError::Character(c)))
-            }
-        }
+    /// Consumes a name token and maps its text to a token kind.
+    fn name(&mut self, kind: impl FnOnce(&str) -> Tok) -> Token {
+        let text = *self.input.fragment();
+        let len = name_len(text);
+        let tok = kind(&text[..len]);
+        self.take(len, tok)
     }
 
     pub fn next_token(&mut self) -> Token {
@@ -281,15 +264,14 @@ impl<'a> Lexer<'a> {
                 }
                 _ => self.take(1, Tok::Error(LexError::Sign(c))),
             },
-            '?' => self.take_with(sigil_word('?'), |_| Tok::Var),
+            '?' => self.name(|_| Tok::Var),
             '!' if next == Some('=') => self.take(2, Tok::Op(Builtin::NotEqual)),
-            '!' => self.take_with(sigil_word('!'), |_| Tok::OpId),
-            ':' => self.take_with(sigil_word(':'), |w| {
-                ColonWord::lookup(w).map_or(Tok::Error(LexError::ColonWord), Tok::Colon)
-            }),
-            'a'..='z' | 'A'..='Z' | '_' => self.take_with(identifier, |w| {
-                Reserved::lookup(w).map_or(Tok::Id, Tok::Reserved)
-            }),
+            '!' => self.name(|_| Tok::OpId),
+            ':' => self
+                .name(|w| ColonWord::lookup(w).map_or(Tok::Error(LexError::ColonWord), Tok::Colon)),
+            'a'..='z' | 'A'..='Z' | '_' => {
+                self.name(|w| Reserved::lookup(w).map_or(Tok::Id, Tok::Reserved))
+            }
             '<' | '>' => {
                 let eq = next == Some('=');
                 let op = match (c, eq) {
@@ -309,12 +291,11 @@ impl<'a> Lexer<'a> {
     }
 
     fn number(&mut self) -> Token {
-        match number(self.input) {
+        match number(self.input.fragment()) {
             Ok((_, text)) => {
-                let frag = *text.fragment();
                 // The lexer's syntax is a subset of what `f64::from_str` accepts.
-                let value = frag.parse::<f64>().unwrap_or(f64::NAN);
-                self.take(frag.len(), Tok::Num(value))
+                let value = text.parse::<f64>().unwrap_or(f64::NAN);
+                self.take(text.len(), Tok::Num(value))
             }
             Err(_) => {
                 // Cover the digits and the `.`/`e` that committed, up to the offending character.
