@@ -7,6 +7,7 @@
 
 pub mod assembly;
 pub mod htn;
+pub mod repl;
 pub mod report;
 pub mod syntax;
 pub mod temporal;
