@@ -530,3 +530,28 @@ pub fn task(
 ) -> Result<TaskPat, PlanError> {
     Ok(at_prompt(symbols, functions, |lw| lw.task(t))?.0)
 }
+
+/// Lowers the ground arguments of an atom or task typed in a REPL, with a problem's symbols.
+pub fn ground_terms(
+    ts: &[ast::Term],
+    pr: &mut Problem,
+    span: Span,
+) -> Result<Vec<Term>, PlanError> {
+    let mut functions = pr.functions.clone();
+    let mut lw = Lowerer {
+        symbols: &mut pr.symbols,
+        functions: &mut functions,
+        comparators: &mut Vec::new(),
+        closed: true,
+        scope: Scope::default(),
+    };
+    let args = lw.terms(ts)?;
+    if !lw.scope.names.is_empty() || !args.iter().all(Term::is_ground) {
+        return Err(PlanError::new(
+            "aerie::htn::not_ground",
+            "the arguments must be ground: no variables and no calls",
+        )
+        .at(span));
+    }
+    Ok(args)
+}
