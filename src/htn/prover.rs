@@ -114,7 +114,7 @@ pub struct AtomIt<'d> {
     stored: bool,
     axioms: &'d [usize],
     ai: usize,
-    cur: Option<AxiomIt<'d>>,
+    cur: Option<Box<AxiomIt<'d>>>,
 }
 
 struct AxiomIt<'d> {
@@ -301,7 +301,7 @@ impl<'d> AtomIt<'d> {
         while self.ai < self.axioms.len() {
             if self.cur.is_none() {
                 let ax = &cx.dom.axioms[self.axioms[self.ai]];
-                self.cur = AxiomIt::new(ax, &self.pattern, cx)?;
+                self.cur = AxiomIt::new(ax, &self.pattern, cx)?.map(Box::new);
                 if self.cur.is_none() {
                     self.ai += 1;
                     continue;
