@@ -513,23 +513,6 @@ pub fn query(
     Ok((e, lw.scope.names))
 }
 
-/// Lowers a task atom typed at a prompt, in a scope of its own.
-pub fn task(
-    t: &ast::TaskAtom,
-    symbols: &mut Symbols,
-    functions: &[String],
-) -> Result<TaskPat, PlanError> {
-    let (mut functions, mut comparators) = (functions.to_vec(), Vec::new());
-    let mut lw = Lowerer {
-        symbols,
-        functions: &mut functions,
-        comparators: &mut comparators,
-        closed: true,
-        scope: Scope::default(),
-    };
-    lw.task(t)
-}
-
 /// Lowers the ground arguments of an atom or task typed in a REPL, with a problem's symbols.
 pub fn ground_terms(
     ts: &[ast::Term],

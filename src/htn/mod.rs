@@ -39,7 +39,6 @@ pub mod operator;
 pub mod plan;
 pub mod prover;
 pub mod search;
-pub mod session;
 pub mod sort;
 pub mod state;
 pub mod term;

@@ -9,6 +9,7 @@ pub mod commands;
 mod editor;
 pub mod input;
 pub mod session;
+mod steer;
 
 pub use editor::history_path;
 pub use session::{Flow, Session};

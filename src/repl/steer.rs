@@ -1,0 +1,249 @@
+//! Steering and explaining a search: `:step` (the reductions of the next tasks, take one) and
+//! `:why` (the deepest dead end of the last failed `:plan`).
+
+use super::commands::head;
+use super::session::{Done, Session, Stepping, Undo, World, atom_text, say};
+use crate::htn::Domain;
+use crate::htn::Planner;
+use crate::htn::plan::task_text;
+use crate::htn::search::step::{Choice as Reduction, FailedAt, How as ReducedBy};
+use crate::htn::term::{Names, Show, java_double};
+use crate::syntax::{ast, print};
+
+const MAX_CHOICES: usize = 100;
+
+impl Session {
+    pub(super) fn why(&self) -> Done {
+        let w = self.world()?;
+        let last = self.last.as_ref().ok_or("no plan yet: `:plan` first")?;
+        let sol = &last.solution;
+        if !sol.plans.is_empty() {
+            return Err("the last :plan found a plan".into());
+        }
+        if sol.limit.is_some() {
+            return Err(
+                "the last search was stopped before it was exhausted: nothing to explain yet"
+                    .into(),
+            );
+        }
+        let Some(dead) = &sol.dead_end else {
+            return Err("the last search left no dead end to explain".into());
+        };
+        let names = last.problem.names();
+        say!(
+            "no plan: the deepest dead end is at search depth {}; no next task could be reduced there:",
+            dead.depth
+        );
+        for t in &dead.tasks {
+            say!("  {}", task_text(&t.task, names));
+            if t.tries.is_empty() {
+                say!(
+                    "    no {} has a head that matches it",
+                    if t.task.primitive {
+                        "operator"
+                    } else {
+                        "method"
+                    }
+                );
+            }
+            for f in &t.tries {
+                let (what, pre, vars) = element(w, f.how);
+                let conj = conjuncts(pre);
+                let bound: Vec<String> = vars
+                    .iter()
+                    .zip(&f.head)
+                    .filter_map(|(v, t)| t.as_ref().map(|t| format!("{v} = {}", Show(t, names))))
+                    .collect();
+                let what = if bound.is_empty() {
+                    what
+                } else {
+                    format!("{what} (with {})", bound.join(", "))
+                };
+                match f.first_failing {
+                    Some(k) => say!("    {what}: fails at {}", conj[k]),
+                    None => say!(
+                        "    {what}: its precondition holds (its effects or the tasks after it fail)"
+                    ),
+                }
+                for &k in f
+                    .failing_alone
+                    .iter()
+                    .filter(|&&k| Some(k) != f.first_failing)
+                {
+                    say!("      also false on its own: {}", conj[k]);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    pub(super) fn step(&mut self, rest: &str) -> Done {
+        if rest == "stop" {
+            self.stepping.take().ok_or("not stepping")?;
+            say!(
+                "stopped stepping; the state keeps the effects of the steps (`:undo` reverts them)"
+            );
+            return Ok(());
+        }
+        let pick = match rest {
+            "" => None,
+            k => Some(
+                k.parse::<usize>()
+                    .ok()
+                    .filter(|&k| k > 0)
+                    .ok_or("`:step`, `:step K` or `:step stop`")?,
+            ),
+        };
+        let w = self
+            .world
+            .as_mut()
+            .ok_or("no domain: `:load FILE` or type a (defdomain ...)")?;
+        if w.problem.parts.is_empty() {
+            return Err("no problem: `:load FILE` or type a (defproblem ...)".into());
+        }
+        let planner = Planner::new(&w.domain);
+        if self.stepping.is_none() {
+            let net = planner
+                .initial_net(&w.problem, 0)
+                .map_err(|e| e.render(w.problem.names()))?;
+            self.stepping = Some(Stepping {
+                net,
+                steps: Vec::new(),
+            });
+            say!("stepping through the first task list from the current state");
+        }
+        let s = self.stepping.as_mut().expect("stepping");
+        let names = w.problem.names();
+        if let Some(k) = pick {
+            let mark = w.state.mark();
+            let taken = planner
+                .take(&mut w.state, &s.net, k - 1)
+                .map_err(|e| e.render(names))?;
+            let Some(c) = taken else {
+                return Err(format!("there is no reduction {k}: `:step` lists them").into());
+            };
+            let what = format!(
+                "step {}: {}",
+                s.steps.len() + 1,
+                choice_text(&c, &w.domain, names)
+            );
+            say!("took {}", choice_text(&c, &w.domain, names));
+            let old = std::mem::replace(&mut s.net, c.net);
+            self.undo.push(Undo::Step {
+                mark,
+                net: old,
+                steps: s.steps.len(),
+                what,
+            });
+            if let ReducedBy::Operator { step, .. } = c.how {
+                s.steps.push(step);
+            }
+        }
+        if s.net.is_empty() {
+            say!("the decomposition is complete; the plan:");
+            for st in &s.steps {
+                say!(
+                    "  {}",
+                    atom_text(names.symbols.name(st.name), &st.args, names)
+                );
+            }
+            self.stepping = None;
+            return Ok(());
+        }
+        let pending: Vec<String> = s
+            .net
+            .tasks()
+            .iter()
+            .take(8)
+            .map(|t| task_text(t, names))
+            .collect();
+        say!(
+            "tasks: {}{}",
+            pending.join(" "),
+            if s.net.tasks().len() > 8 { " ..." } else { "" }
+        );
+        let cs = planner
+            .choices(&mut w.state, &s.net, MAX_CHOICES)
+            .map_err(|e| e.render(names))?;
+        if cs.is_empty() {
+            say!("dead end: no operator or method applies to the next tasks (`:undo` goes back)");
+        }
+        for (i, c) in cs.iter().enumerate() {
+            say!("  {:>3}. {}", i + 1, choice_text(c, &w.domain, names));
+        }
+        Ok(())
+    }
+}
+
+/// `(task) by method NAME branch LABEL` or `(task) as (!op args)`.
+fn choice_text(c: &Reduction, d: &Domain, names: Names<'_>) -> String {
+    let task = task_text(&c.task, names);
+    match &c.how {
+        ReducedBy::Operator { step, .. } => {
+            let op = names.symbols.name(step.name);
+            format!("{task} by operator {op} (cost {})", java_double(step.cost))
+        }
+        ReducedBy::Method { method, branch } => {
+            let m = &d.methods[*method];
+            let then: Vec<String> = c
+                .net
+                .tasks()
+                .iter()
+                .take(4)
+                .map(|t| task_text(t, names))
+                .collect();
+            let then = if then.is_empty() {
+                "nothing".into()
+            } else {
+                then.join(" ")
+            };
+            format!(
+                "{task} by method {} branch {}, then {then}",
+                names.symbols.name(m.name),
+                m.branches[*branch].label
+            )
+        }
+    }
+}
+
+/// The operator or method branch of a failure, described, and its precondition.
+fn element(w: &World, at: FailedAt) -> (String, &ast::Precondition, &[String]) {
+    let ops = w.ast.elements.iter().filter_map(|e| match e {
+        ast::Element::Operator(o) => Some(o),
+        _ => None,
+    });
+    let mut methods = w.ast.elements.iter().filter_map(|e| match e {
+        ast::Element::Method(m) => Some(m),
+        _ => None,
+    });
+    match at {
+        FailedAt::Operator { op } => {
+            let o = ops.into_iter().nth(op).expect("operator index");
+            let vars = &w.domain.operators[op].vars;
+            (format!("operator {}", head(&o.head)), &o.precondition, vars)
+        }
+        FailedAt::Method { method, branch } => {
+            let m = methods.nth(method).expect("method index");
+            let label = &w.domain.methods[method].branches[branch].label;
+            let vars = &w.domain.methods[method].vars;
+            (
+                format!("method {} branch {label}", head(&m.head)),
+                &m.branches[branch].precondition,
+                vars,
+            )
+        }
+    }
+}
+
+/// The top-level conjuncts of a precondition as text (as the interpreter counts them).
+fn conjuncts(p: &ast::Precondition) -> Vec<String> {
+    let e = match p {
+        ast::Precondition::Plain(e) => e,
+        ast::Precondition::First { expr, .. } | ast::Precondition::SortBy { expr, .. } => expr,
+    };
+    match e {
+        ast::Expr::And { items, .. } if items.len() > 1 => items.iter().map(print::expr).collect(),
+        ast::Expr::And { items, .. } if items.len() == 1 => vec![print::expr(&items[0])],
+        e => vec![print::expr(e)],
+    }
+}
