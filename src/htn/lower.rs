@@ -522,15 +522,6 @@ pub fn query(
     at_prompt(symbols, functions, |lw| lw.expr(e, true))
 }
 
-/// Lowers a task atom typed at a prompt.
-pub fn task(
-    t: &ast::TaskAtom,
-    symbols: &mut Symbols,
-    functions: &[String],
-) -> Result<TaskPat, PlanError> {
-    Ok(at_prompt(symbols, functions, |lw| lw.task(t))?.0)
-}
-
 /// Lowers the ground arguments of an atom or task typed in a REPL, with a problem's symbols.
 pub fn ground_terms(
     ts: &[ast::Term],
