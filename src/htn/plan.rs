@@ -114,7 +114,7 @@ impl Plan {
 }
 
 /// A task as text, `(name arg...)`.
-fn task_text(t: &Task, names: Names<'_>) -> String {
+pub fn task_text(t: &Task, names: Names<'_>) -> String {
     let mut s = format!("({}", names.symbols.name(t.name));
     for a in t.args.iter() {
         let _ = write!(s, " {}", Show(a, names));
