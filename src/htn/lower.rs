@@ -494,13 +494,13 @@ fn check_tasks(t: &TaskTree, d: &Domain, symbols: &Symbols) -> Result<(), PlanEr
     }
 }
 
-/// Lowers an expression typed at a prompt (a scope of its own) against a problem's names.
-/// Returns it with the names of its variables, by slot.
-pub fn query(
-    e: &ast::Expr,
+/// Lowers something typed at a prompt, in a scope of its own, against a problem's names;
+/// returns it with the names of its variables, by slot.
+fn at_prompt<T>(
     symbols: &mut Symbols,
     functions: &[String],
-) -> Result<(Expr, Vec<String>), PlanError> {
+    f: impl FnOnce(&mut Lowerer<'_>) -> Result<T, PlanError>,
+) -> Result<(T, Vec<String>), PlanError> {
     let (mut functions, mut comparators) = (functions.to_vec(), Vec::new());
     let mut lw = Lowerer {
         symbols,
@@ -509,8 +509,17 @@ pub fn query(
         closed: true,
         scope: Scope::default(),
     };
-    let e = lw.expr(e, true)?;
-    Ok((e, lw.scope.names))
+    let t = f(&mut lw)?;
+    Ok((t, lw.scope.names))
+}
+
+/// Lowers an expression typed at a prompt (`?- expr`), as a precondition.
+pub fn query(
+    e: &ast::Expr,
+    symbols: &mut Symbols,
+    functions: &[String],
+) -> Result<(Expr, Vec<String>), PlanError> {
+    at_prompt(symbols, functions, |lw| lw.expr(e, true))
 }
 
 /// Lowers the ground arguments of an atom or task typed in a REPL, with a problem's symbols.
@@ -519,16 +528,8 @@ pub fn ground_terms(
     pr: &mut Problem,
     span: Span,
 ) -> Result<Vec<Term>, PlanError> {
-    let mut functions = pr.functions.clone();
-    let mut lw = Lowerer {
-        symbols: &mut pr.symbols,
-        functions: &mut functions,
-        comparators: &mut Vec::new(),
-        closed: true,
-        scope: Scope::default(),
-    };
-    let args = lw.terms(ts)?;
-    if !lw.scope.names.is_empty() || !args.iter().all(Term::is_ground) {
+    let (args, vars) = at_prompt(&mut pr.symbols, &pr.functions, |lw| lw.terms(ts))?;
+    if !vars.is_empty() || !args.iter().all(Term::is_ground) {
         return Err(PlanError::new(
             "aerie::htn::not_ground",
             "the arguments must be ground: no variables and no calls",

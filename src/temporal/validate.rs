@@ -276,7 +276,7 @@ pub fn replay(
             let mut it = PreIt::new(&op.pre, &cx, &state, &mut b)?;
             while it.next(&cx, &state, &mut b)? {
                 let mark = state.mark();
-                if apply(op, &mut b, &cx, &mut state)? {
+                if apply(op, &mut b, &cx, &mut state, planner.options().forall)? {
                     done = Some((op, cost(op, &b, &cx)?, touches(op, &b, cx.fns, &keys)?));
                     break 'ops;
                 }
