@@ -528,16 +528,8 @@ pub fn ground_terms(
     pr: &mut Problem,
     span: Span,
 ) -> Result<Vec<Term>, PlanError> {
-    let mut functions = pr.functions.clone();
-    let mut lw = Lowerer {
-        symbols: &mut pr.symbols,
-        functions: &mut functions,
-        comparators: &mut Vec::new(),
-        closed: true,
-        scope: Scope::default(),
-    };
-    let args = lw.terms(ts)?;
-    if !lw.scope.names.is_empty() || !args.iter().all(Term::is_ground) {
+    let (args, vars) = at_prompt(&mut pr.symbols, &pr.functions, |lw| lw.terms(ts))?;
+    if !vars.is_empty() || !args.iter().all(Term::is_ground) {
         return Err(PlanError::new(
             "aerie::htn::not_ground",
             "the arguments must be ground: no variables and no calls",
