@@ -48,6 +48,7 @@ pub fn check(structure: &Structure, subset: &[usize]) -> Result<(), Moved> {
         .integration_parameters
         .static_contact_softness
         .natural_frequency = 2.0 * CONTACT_HZ;
+    world.integration_parameters.num_solver_iterations = settings.solver_iterations;
 
     // The ground: a fixed slab under the whole structure, its top at the ground height.
     let mut lo = Vector::splat(f32::MAX);

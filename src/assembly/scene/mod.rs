@@ -115,6 +115,9 @@ pub struct PlannerSettings {
     pub time_limit: f64,
     /// Removal directions, in order of preference (default: up only).
     pub directions: Vec<Direction>,
+    /// Solver iterations per physics step (rapier's default 4; slender stacks creep less
+    /// with 8, at twice the cost).
+    pub solver_iterations: usize,
 }
 
 /// Durations of the UAV actions in seconds (used by the mission stage).
@@ -224,6 +227,7 @@ impl Default for PlannerSettings {
             max_checks: 20_000,
             time_limit: 600.0,
             directions: vec![Direction::Up],
+            solver_iterations: 4,
         }
     }
 }

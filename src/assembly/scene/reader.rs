@@ -58,6 +58,7 @@ struct RawPlanner {
     max_checks: Option<Spanned<usize>>,
     time_limit: Option<Spanned<f64>>,
     directions: Option<Vec<Spanned<String>>>,
+    solver_iterations: Option<Spanned<usize>>,
 }
 
 #[derive(Deserialize)]
@@ -251,6 +252,12 @@ impl Reader<'_> {
         }
         if let Some(v) = &p.time_limit {
             s.time_limit = self.number(v, "time_limit", 0.001, 1e6)?;
+        }
+        if let Some(v) = &p.solver_iterations {
+            if !(1..=64).contains(v.get_ref()) {
+                return self.err(v.span(), "`solver_iterations` must be between 1 and 64");
+            }
+            s.solver_iterations = *v.get_ref();
         }
         if let Some(names) = &p.directions {
             s.directions.clear();
