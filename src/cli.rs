@@ -47,6 +47,19 @@ enum Command {
     Gantt(temporal::GanttArgs),
     Mtp(temporal::MtpArgs),
     Validate(temporal::ValidateArgs),
+    /// Plan, query and edit domains interactively (`:help` inside lists the commands).
+    ///
+    /// With `--batch FILE`, or when standard input is not a terminal, the entries are read from
+    /// there and echoed with their results (exit 1 if one failed).
+    Repl {
+        /// A domain file to load first.
+        domain: Option<PathBuf>,
+        /// A problem file to load after it.
+        problem: Option<PathBuf>,
+        /// Run the entries of this file instead of reading a terminal.
+        #[arg(long, value_name = "FILE")]
+        batch: Option<PathBuf>,
+    },
 }
 
 pub fn main() -> ExitCode {
@@ -62,6 +75,11 @@ pub fn main() -> ExitCode {
         Command::Gantt(a) => temporal::gantt(a),
         Command::Mtp(a) => temporal::mtp(a),
         Command::Validate(a) => temporal::validate(a),
+        Command::Repl {
+            domain,
+            problem,
+            batch,
+        } => aerie::repl::run(domain, problem, batch),
     }
 }
 

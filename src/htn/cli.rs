@@ -14,7 +14,7 @@
 //! `"VAR<n>"` for an unbound variable.
 
 use super::plan::plan_json;
-use super::{Domain, Limit, PlanCount, Planner, Problem, Solution};
+use super::{Domain, ForallMode, Limit, PlanCount, Planner, Problem, Solution};
 use crate::syntax::{Diagnostics, Source, render};
 use clap::{Parser, Subcommand, ValueEnum};
 use std::io::Write;
@@ -89,6 +89,10 @@ pub struct PlanArgs {
     /// Print each plan's decomposition tree (text and JSON formats).
     #[arg(long)]
     pub tree: bool,
+    /// `forall` effects: `live` iterates while changing the state, as JSHOP2 (exact plans);
+    /// `snapshot` collects every binding first, as the SHOP2 manual says.
+    #[arg(long, value_enum, default_value = "live")]
+    pub forall: ForallMode,
     #[command(flatten)]
     pub time: crate::temporal::plan::TimeArgs,
 }
@@ -160,7 +164,8 @@ fn run_here(args: &PlanArgs, setup: fn(&mut Planner<'_>)) -> u8 {
     planner
         .plans(args.plans)
         .optimal(args.optimal)
-        .tree(args.tree);
+        .tree(args.tree)
+        .forall(args.forall);
     if let Some(t) = args.time_limit {
         planner.time_limit(t);
     }
@@ -198,6 +203,7 @@ fn run_here(args: &PlanArgs, setup: fn(&mut Planner<'_>)) -> u8 {
                 Limit::Time => "the time limit",
                 Limit::Nodes => "the node limit",
                 Limit::Depth => "the depth limit",
+                Limit::Interrupted => "an interruption",
             },
             sol.stats.nodes,
             sol.plans.len()
@@ -230,31 +236,14 @@ fn print(
         }
         Format::Timed => {
             for (i, p) in sol.plans.iter().enumerate() {
+                if sol.plans.len() > 1 {
+                    writeln!(out, "; plan {}", i + 1)?;
+                }
                 let s = crate::temporal::plan::schedule(p, problem, sol.part_of[i], &args.time);
                 out.write_all(s.timed_plan().as_bytes())?;
             }
         }
-        Format::Text => {
-            let n = sol.plans.len();
-            for (i, p) in sol.plans.iter().enumerate() {
-                writeln!(
-                    out,
-                    "plan {} of {n}: cost {}, {} steps",
-                    i + 1,
-                    super::term::java_double(p.cost),
-                    p.steps.len()
-                )?;
-                for k in 0..p.steps.len() {
-                    writeln!(out, "  {:>4}. {}", k + 1, p.step(k, names))?;
-                }
-                if let Some(t) = tree(i) {
-                    writeln!(out, "decomposition:")?;
-                    for line in t.lines() {
-                        writeln!(out, "  {line}")?;
-                    }
-                }
-            }
-        }
+        Format::Text => write_text(out, domain, problem, sol)?,
         Format::Json => {
             let plans: Vec<_> = sol
                 .plans
@@ -288,6 +277,37 @@ fn print(
                 "limit": sol.limit.map(|l| format!("{l:?}").to_lowercase()),
             });
             writeln!(out, "{v}")?;
+        }
+    }
+    Ok(())
+}
+
+/// The plans of a solution in the readable text format of `aerie plan` (numbered steps, costs,
+/// the decomposition when the planner kept it).
+pub fn write_text(
+    out: &mut impl Write,
+    domain: &Domain,
+    problem: &Problem,
+    sol: &Solution,
+) -> std::io::Result<()> {
+    let names = problem.names();
+    let n = sol.plans.len();
+    for (i, p) in sol.plans.iter().enumerate() {
+        writeln!(
+            out,
+            "plan {} of {n}: cost {}, {} steps",
+            i + 1,
+            super::term::java_double(p.cost),
+            p.steps.len()
+        )?;
+        for k in 0..p.steps.len() {
+            writeln!(out, "  {:>4}. {}", k + 1, p.step(k, names))?;
+        }
+        if let Some(t) = p.tree_text(&sol.roots[sol.part_of[i]], domain, names) {
+            writeln!(out, "decomposition:")?;
+            for line in t.lines() {
+                writeln!(out, "  {line}")?;
+            }
         }
     }
     Ok(())

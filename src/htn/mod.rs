@@ -32,12 +32,14 @@ pub mod builtins;
 pub mod cli;
 pub mod domain;
 pub mod error;
+pub mod inspect;
 pub mod lower;
 pub mod network;
 pub mod operator;
 pub mod plan;
 pub mod prover;
 pub mod search;
+pub mod sort;
 pub mod state;
 pub mod term;
 pub mod unify;
@@ -45,7 +47,7 @@ pub mod unify;
 pub use domain::{Domain, Problem};
 pub use error::PlanError;
 pub use plan::{Plan, Step};
-pub use search::{Limit, Options, PlanCount, Stats};
+pub use search::{ForallMode, Limit, Options, PlanCount, Stats};
 pub use term::{Names, Sym, Term};
 
 use crate::syntax::{self, Diagnostic, Diagnostics, Source};
@@ -147,6 +149,8 @@ pub struct Solution {
     pub roots: Vec<Net>,
     /// For each plan, the index of the problem part it solves.
     pub part_of: Vec<usize>,
+    /// With [`Options::why`], the deepest dead end of a part that has no plan.
+    pub dead_end: Option<search::DeadEnd>,
 }
 
 /// Plans problems of one domain. Builder-style options; user functions and comparators (the
@@ -225,6 +229,32 @@ impl<'d> Planner<'d> {
         self.options.max_depth = Some(n);
         self
     }
+    /// The semantics of `forall` effects: [`ForallMode::Live`] (the default) reproduces
+    /// JSHOP2's plans exactly; [`ForallMode::Snapshot`] is the SHOP2 manual's, which a domain
+    /// needs when a `forall` effect deletes the atoms it iterates (`aerie check` warns there).
+    ///
+    /// ```
+    /// use aerie::htn::{Domain, ForallMode, Planner, Problem};
+    /// use aerie::syntax::Source;
+    ///
+    /// let domain = Domain::parse(&Source::new("d", "(defdomain d (
+    ///   (:operator (!clear) () ((forall (?x) (f ?x) ((f ?x)))) ())
+    ///   (:operator (!left ?x) ((f ?x)) () ())))")).unwrap();
+    /// let problem = Problem::parse(
+    ///     &Source::new("p", "(defproblem p d ((f 1) (f 2) (f 3)) ((!clear) (!left ?x)))"),
+    ///     &domain,
+    /// ).unwrap();
+    /// // Live: the iteration skips every other atom, so (f 2) is left.
+    /// let live = Planner::new(&domain).solve(&problem).unwrap();
+    /// assert_eq!(live.plans.len(), 1);
+    /// // Snapshot: all three are deleted, and `!left` finds nothing.
+    /// let snap = Planner::new(&domain).forall(ForallMode::Snapshot).solve(&problem).unwrap();
+    /// assert!(snap.plans.is_empty());
+    /// ```
+    pub fn forall(&mut self, mode: ForallMode) -> &mut Self {
+        self.options.forall = mode;
+        self
+    }
     /// Keep the decomposition tree of every plan ([`Plan::tree_text`]).
     pub fn tree(&mut self, on: bool) -> &mut Self {
         self.options.tree = on;
@@ -273,7 +303,8 @@ impl<'d> Planner<'d> {
     /// Plans every part of the problem in order and concatenates the plans.
     pub fn solve(&self, problem: &Problem) -> Result<Solution, PlanError> {
         let (fns, cmps) = self.tables()?;
-        let cx = Ctx::new(self.domain, &fns, &cmps);
+        let mut cx = Ctx::new(self.domain, &fns, &cmps);
+        cx.trace = self.options.trace.clone();
         let deadline = self.options.time_limit.map(|t| Instant::now() + t);
         let mut nodes_left = self.options.max_nodes;
         let mut sol = Solution {
@@ -282,6 +313,7 @@ impl<'d> Planner<'d> {
             limit: None,
             roots: Vec::new(),
             part_of: Vec::new(),
+            dead_end: None,
         };
         for (i, part) in problem.parts.iter().enumerate() {
             let mut state = Self::initial_state(part);
@@ -304,6 +336,9 @@ impl<'d> Planner<'d> {
             s.max_depth = s.max_depth.max(out.stats.max_depth);
             s.peak_state = s.peak_state.max(out.stats.peak_state);
             s.time += out.stats.time;
+            if out.dead_end.is_some() {
+                sol.dead_end = out.dead_end;
+            }
             if out.limit.is_some() {
                 sol.limit = out.limit;
                 break;
