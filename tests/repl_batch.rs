@@ -26,20 +26,31 @@ fn mask_times(s: &str) -> String {
     out
 }
 
-fn run_script(name: &str, code: i32) {
+/// The transcript of a script run from the crate root, times masked.
+fn transcript(script: &Path, code: i32) -> String {
     let out = Command::cargo_bin("aerie")
         .unwrap()
         .current_dir(ROOT)
-        .args(["repl", "--batch", &format!("tests/repl/{name}.repl")])
+        .arg("repl")
+        .arg("--batch")
+        .arg(script)
         .output()
         .unwrap();
-    assert_eq!(out.status.code(), Some(code), "exit code of {name}.repl");
+    assert_eq!(out.status.code(), Some(code), "exit code of {script:?}");
     assert!(
         out.stderr.is_empty(),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let text = mask_times(&String::from_utf8(out.stdout).unwrap());
+    mask_times(&String::from_utf8(out.stdout).unwrap())
+}
+
+fn run_script(name: &str, code: i32) {
+    let text = transcript(Path::new(&format!("tests/repl/{name}.repl")), code);
+    snapshot(name, &text);
+}
+
+fn snapshot(name: &str, text: &str) {
     insta::with_settings!({snapshot_path => "repl/golden", prepend_module_to_snapshot => false}, {
         insta::assert_snapshot!(name, text);
     });
@@ -67,6 +78,64 @@ fn endless_script() {
 fn errors_script() {
     // Every entry fails or answers; the script's exit code says some failed.
     run_script("errors", 1);
+}
+
+#[test]
+fn time_script() {
+    // `tests/repl/time.repl` writes its chart into `@TMP@`, here a fresh directory.
+    let dir = tempfile::tempdir().unwrap();
+    let tmp = dir.path().display().to_string();
+    let script = std::fs::read_to_string(Path::new(ROOT).join("tests/repl/time.repl")).unwrap();
+    let path = dir.path().join("time.repl");
+    std::fs::write(&path, script.replace("@TMP@", &tmp)).unwrap();
+    let text = transcript(&path, 0).replace(&tmp, "@TMP@");
+    snapshot("time", &text);
+
+    // `:timed` after `:mtp`: the two trucks work at once, so some steps overlap.
+    let steps: Vec<(f64, f64)> = text
+        .lines()
+        .filter_map(|l| {
+            let (start, rest) = l.split_once(": (")?;
+            let duration = rest.rsplit_once(" [")?.1.strip_suffix(']')?;
+            Some((start.parse().ok()?, duration.parse().ok()?))
+        })
+        .collect();
+    assert_eq!(steps.len(), 12, "{text}");
+    let overlap = steps.iter().enumerate().any(|(i, a)| {
+        steps[i + 1..]
+            .iter()
+            .any(|b| b.0 < a.0 + a.1 && a.0 < b.0 + b.1)
+    });
+    assert!(overlap, "no two timed steps overlap:\n{text}");
+
+    // `:gantt` draws the chart `aerie plan --mtp --format json --rows truck` + `aerie gantt` do.
+    let svg = std::fs::read_to_string(dir.path().join("delivery.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains(">t1<"), "{svg}");
+    let json = Command::cargo_bin("aerie")
+        .unwrap()
+        .current_dir(ROOT)
+        .args([
+            "plan",
+            "--mtp",
+            "domains/delivery.jshop",
+            "problems/delivery.jshop",
+        ])
+        .args(["--format", "json", "--rows", "truck"])
+        .output()
+        .unwrap();
+    assert!(json.status.success());
+    let plans = dir.path().join("plans.json");
+    std::fs::write(&plans, json.stdout).unwrap();
+    let cli_svg = dir.path().join("cli.svg");
+    Command::cargo_bin("aerie")
+        .unwrap()
+        .arg("gantt")
+        .arg(&plans)
+        .arg("-o")
+        .arg(&cli_svg)
+        .assert()
+        .success();
+    assert_eq!(svg, std::fs::read_to_string(&cli_svg).unwrap());
 }
 
 #[test]
@@ -132,6 +201,9 @@ const WORDS: &[&str] = &[
     ":problem",
     ":trace on",
     ":trace off",
+    ":mtp",
+    ":timed",
+    ":gantt /nonexistent-dir/x.svg --rows a",
     "(!get",
     "(!put",
     "(swap",

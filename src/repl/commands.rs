@@ -66,6 +66,18 @@ pub const COMMANDS: &[(&str, &str)] = &[
         ":why",
         "after a failed :plan: the deepest task not reduced and the conjuncts that failed",
     ),
+    (
+        ":mtp [show]",
+        "apply Multi-Timeline Preprocessing to the domain and problem (or print the domain it makes)",
+    ),
+    (
+        ":timed [K]",
+        "plan K of the last :plan (or plan now) as a PDDL 2.1 timed plan",
+    ),
+    (
+        ":gantt FILE [--rows TYPE]",
+        "write the Gantt chart (SVG) of the first plan's schedule, a row per constant of TYPE",
+    ),
     (":save FILE", "write the domain as edited"),
     (":quit", "leave (also Ctrl-D)"),
 ];
@@ -133,6 +145,9 @@ impl Session {
                 _ => Err("`:trace on` or `:trace off`".into()),
             },
             ":why" => self.why(),
+            ":mtp" => self.mtp(rest),
+            ":timed" => self.timed(rest),
+            ":gantt" => self.gantt(rest),
             ":quit" | ":q" | ":exit" => Err("quit".into()),
             _ => Err(format!("unknown command `{cmd}`: `:help` lists the commands").into()),
         }
@@ -214,7 +229,7 @@ impl Session {
         Ok(())
     }
 
-    fn plan(&mut self, rest: &str) -> Done {
+    pub(super) fn plan(&mut self, rest: &str) -> Done {
         let mut want = PlanCount::First(1);
         let mut optimal = false;
         let (mut nodes, mut time) = (None, None);
@@ -304,22 +319,28 @@ impl Session {
 
     fn tree(&self, rest: &str) -> Done {
         let w = self.world()?;
-        let last = self.last.as_ref().ok_or("no plan yet: `:plan` first")?;
         let k = if rest.is_empty() {
             1
         } else {
             rest.parse::<usize>()
                 .map_err(|_| "`:tree K`: K is a plan number")?
         };
+        let (last, i) = self.last_plan(k)?;
         let sol = &last.solution;
-        if k == 0 || k > sol.plans.len() {
-            return Err(format!("the last :plan found {}", count(sol.plans.len(), "plan")).into());
-        }
-        let i = k - 1;
         let text =
             sol.plans[i].tree_text(&sol.roots[sol.part_of[i]], &w.domain, last.problem.names());
         say!("{}", text.unwrap_or_default().trim_end());
         Ok(())
+    }
+
+    /// The last `:plan` and the index of its plan `k` (1-based).
+    pub(super) fn last_plan(&self, k: usize) -> Result<(&Last, usize), Failed> {
+        let last = self.last.as_ref().ok_or("no plan yet: `:plan` first")?;
+        let n = last.solution.plans.len();
+        if k == 0 || k > n {
+            return Err(format!("the last :plan found {}", count(n, "plan")).into());
+        }
+        Ok((last, k - 1))
     }
 
     fn query(&mut self, name: &str, rest: &str) -> Done {

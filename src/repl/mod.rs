@@ -10,6 +10,7 @@ mod editor;
 pub mod input;
 pub mod session;
 mod steer;
+mod time;
 
 pub use editor::history_path;
 pub use session::{Flow, Session};

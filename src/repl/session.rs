@@ -10,6 +10,7 @@ use crate::htn::term::{Names, Show, Symbols, Term};
 use crate::htn::{Domain, Planner, Problem, Solution};
 use crate::syntax::lexer::{Lexer, Tok};
 use crate::syntax::{self, Diagnostic, Diagnostics, Source, ast, print};
+use crate::temporal::mtp::Mtp;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -36,6 +37,8 @@ pub struct World {
     /// name the atoms typed into the state.
     pub problem: Problem,
     pub state: State,
+    /// Multi-Timeline Preprocessing applied by `:mtp` (problems are transformed as they are read).
+    pub mtp: Option<Mtp>,
 }
 
 /// One change of the state that `:undo` reverts.
@@ -100,7 +103,7 @@ impl<T: Into<String>> From<T> for Failed {
 
 pub type Done = Result<(), Failed>;
 
-fn empty_problem(d: &Domain) -> Problem {
+pub(super) fn empty_problem(d: &Domain) -> Problem {
     Problem {
         name: "(none)".into(),
         domain: d.name.clone(),
@@ -281,6 +284,7 @@ impl Session {
             problem_src: None,
             problem,
             state: State::new(),
+            mtp: None,
         };
         if let Some(old) = old {
             w.problem_src = old.problem_src.clone();
@@ -292,9 +296,9 @@ impl Session {
     }
 
     /// After the domain changed: the problem lowered again, the current state carried over.
-    fn relower_problem(&mut self, w: &mut World, old: &World) {
+    pub(super) fn relower_problem(&mut self, w: &mut World, old: &World) {
         if let Some((src, _)) = &w.problem_src {
-            match Problem::parse(src, &w.domain) {
+            match crate::temporal::plan::problem(src, &w.domain, w.mtp.as_ref()) {
                 Ok(p) => w.problem = p,
                 Err(d) => {
                     self.diagnostics(&d);
@@ -309,7 +313,7 @@ impl Session {
     /// Reads a problem against the current domain; its first part's state becomes current.
     pub fn read_problem(&mut self, src: &Source, path: Option<&Path>) -> Done {
         let w = self.world_mut()?;
-        match Problem::parse(src, &w.domain) {
+        match crate::temporal::plan::problem(src, &w.domain, w.mtp.as_ref()) {
             Ok(p) => {
                 w.state = match p.parts.first() {
                     Some(part) => Planner::initial_state(part),
@@ -330,7 +334,7 @@ impl Session {
         Ok(())
     }
 
-    fn reset_history(&mut self) {
+    pub(super) fn reset_history(&mut self) {
         self.undo.clear();
         self.stepping = None;
         self.last = None;
@@ -391,6 +395,7 @@ impl Session {
             edited: true,
             problem_src: old.as_ref().and_then(|o| o.problem_src.clone()),
             state: State::new(),
+            mtp: old.as_ref().and_then(|o| o.mtp.clone()),
         };
         if let Some(old) = &old {
             self.relower_problem(&mut w, old);

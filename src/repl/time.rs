@@ -1,0 +1,145 @@
+//! The time commands, on the library's own functions: `:mtp` (Multi-Timeline Preprocessing of
+//! the session's domain and problem, as `aerie plan --mtp`), `:timed` (the PDDL 2.1 timed plan,
+//! as `aerie plan --format timed`) and `:gantt FILE` (the chart `aerie gantt` draws).
+
+use super::session::{Done, Failed, Session, World, contents, count, empty_problem, say};
+use crate::htn::state::State;
+use crate::htn::term::java_double;
+use crate::report::gantt;
+use crate::syntax::print;
+use crate::temporal::plan::{TimeArgs, schedule};
+use crate::temporal::{Schedule, mtp};
+
+impl Session {
+    /// `:mtp` applies MTP to the domain and problem (the state is kept); `:mtp show` prints the
+    /// domain it generates (or generated).
+    pub(super) fn mtp(&mut self, rest: &str) -> Done {
+        match rest {
+            "" => self.apply_mtp(),
+            "show" => {
+                let w = self.world()?;
+                let text = match &w.mtp {
+                    Some(_) => print::domain(&w.ast),
+                    None => match mtp::domain_source(&w.domain.source) {
+                        Ok((out, warnings)) => {
+                            self.diagnostics(&warnings);
+                            print::domain(&out.domain)
+                        }
+                        Err(d) => {
+                            self.diagnostics(&d);
+                            return Ok(());
+                        }
+                    },
+                };
+                say!("{}", text.trim_end());
+                Ok(())
+            }
+            _ => Err("`:mtp` or `:mtp show`".into()),
+        }
+    }
+
+    fn apply_mtp(&mut self) -> Done {
+        let w = self.world()?;
+        if w.mtp.is_some() {
+            return Err(
+                "MTP is applied already (`:mtp show` prints the domain, `:reload` reads the clean files again)"
+                    .into(),
+            );
+        }
+        let args = TimeArgs {
+            mtp: true,
+            ..TimeArgs::default()
+        };
+        let (domain, m) = match crate::temporal::plan::domain(&w.domain.source, &args) {
+            Ok((d, Some(m))) => (d, m),
+            Ok((_, None)) => return Err("MTP did not run".into()),
+            Err(d) => {
+                self.diagnostics(&d);
+                return Ok(());
+            }
+        };
+        let Some(old) = self.world.take() else {
+            return Err("no domain".into());
+        };
+        let timed: Vec<&str> = m.timed.iter().map(String::as_str).collect();
+        say!(
+            "applied Multi-Timeline Preprocessing: the last two arguments of the timed operators ({}) are now their start and duration; the domain: {}",
+            timed.join(" "),
+            contents(&domain)
+        );
+        let mut w = World {
+            ast: m.domain.clone(),
+            problem: empty_problem(&domain),
+            domain,
+            domain_path: old.domain_path.clone(),
+            edited: true,
+            problem_src: old.problem_src.clone(),
+            state: State::new(),
+            mtp: Some(m),
+        };
+        self.relower_problem(&mut w, &old);
+        self.world = Some(w);
+        self.reset_history();
+        say!("the state is kept; `:plan` then `:timed` or `:gantt FILE` show the schedule");
+        Ok(())
+    }
+
+    /// The schedule of plan `k` (1-based) of the last `:plan`, planning now if there is none.
+    fn schedule(&mut self, k: usize, args: &TimeArgs) -> Result<Schedule, Failed> {
+        if self.last.is_none() {
+            self.plan("")?;
+        }
+        let (last, i) = self.last_plan(k)?;
+        let sol = &last.solution;
+        let s = schedule(&sol.plans[i], &last.problem, sol.part_of[i], args);
+        if s.steps.is_empty() {
+            return Err(format!(
+                "plan {k} has no timed steps (a timed step's last two arguments are its start and duration): `:mtp` first for a clean domain"
+            )
+            .into());
+        }
+        Ok(s)
+    }
+
+    /// `:timed [K]`: plan K (default 1) as `START: (action args) [DURATION]` lines.
+    pub(super) fn timed(&mut self, rest: &str) -> Done {
+        let k = match rest {
+            "" => 1,
+            k => k.parse().map_err(|_| "`:timed K`: K is a plan number")?,
+        };
+        let s = self.schedule(k, &TimeArgs::default())?;
+        say!("{}", s.timed_plan().trim_end());
+        say!(
+            "makespan {} ({})",
+            java_double(s.makespan),
+            count(s.steps.len(), "timed step")
+        );
+        Ok(())
+    }
+
+    /// `:gantt FILE [--rows TYPE]`: the Gantt chart (SVG) of the first plan's schedule.
+    pub(super) fn gantt(&mut self, rest: &str) -> Done {
+        let usage = "`:gantt FILE [--rows TYPE]`";
+        let mut words = rest.split_whitespace();
+        let mut file = None;
+        let mut args = TimeArgs::default();
+        while let Some(word) = words.next() {
+            match word {
+                "--rows" => args.rows = Some(words.next().ok_or(usage)?.to_string()),
+                f if file.is_none() && !f.starts_with("--") => file = Some(f),
+                _ => return Err(usage.into()),
+            }
+        }
+        let file = file.ok_or(usage)?;
+        let s = self.schedule(1, &args)?;
+        let svg = gantt::svg(&s, &gantt::Options::default());
+        std::fs::write(file, svg).map_err(|e| format!("cannot write `{file}`: {e}"))?;
+        say!(
+            "wrote the Gantt chart of plan 1 to {file}: {} on {}, makespan {}",
+            count(s.steps.len(), "timed step"),
+            count(s.rows.len(), "row"),
+            java_double(s.makespan)
+        );
+        Ok(())
+    }
+}
