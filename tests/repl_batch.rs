@@ -91,6 +91,20 @@ fn time_script() {
     let text = transcript(&path, 0).replace(&tmp, "@TMP@");
     snapshot("time", &text);
 
+    // `:mtp show` prints the domain `aerie mtp` writes (after its header line).
+    let generated = dir.path().join("mtp.jshop");
+    Command::cargo_bin("aerie")
+        .unwrap()
+        .current_dir(ROOT)
+        .args(["mtp", "domains/delivery.jshop", "-o"])
+        .arg(&generated)
+        .assert()
+        .success();
+    let generated = std::fs::read_to_string(&generated).unwrap();
+    let (_, generated) = generated.split_once('\n').unwrap();
+    let shown = text.split("aerie> :mtp show\n").nth(1).unwrap();
+    assert!(shown.starts_with(generated.trim_end()), "{shown}");
+
     // `:timed` after `:mtp`: the two trucks work at once, so some steps overlap.
     let steps: Vec<(f64, f64)> = text
         .lines()

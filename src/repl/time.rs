@@ -22,7 +22,9 @@ impl Session {
                     Some(_) => print::domain(&w.ast),
                     None => match mtp::domain_source(&w.domain.source) {
                         Ok((out, warnings)) => {
-                            self.diagnostics(&warnings);
+                            if !warnings.items.is_empty() {
+                                self.diagnostics(&warnings);
+                            }
                             print::domain(&out.domain)
                         }
                         Err(d) => {
