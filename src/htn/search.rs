@@ -192,7 +192,21 @@ impl Frame<'_> {
     }
 }
 
-impl<'d> Search<'_, 'd> {
+impl<'a, 'd> Search<'a, 'd> {
+    /// A search with an empty plan, its frame at `depth`.
+    fn new(cx: &'a Ctx<'d>, state: &'a mut State, opts: &'a Options, depth: usize) -> Self {
+        Search {
+            cx,
+            state,
+            steps: Vec::new(),
+            cost: 0.0,
+            events: Vec::new(),
+            opts,
+            best: None,
+            depth,
+        }
+    }
+
     /// The next child of `f`: its network and candidates (empty: a plan is complete).
     fn advance(&mut self, f: &mut Frame<'d>) -> Result<Option<Child>, PlanError> {
         let cx = self.cx;
@@ -392,16 +406,7 @@ pub fn search<'d>(
     nodes_left: &mut Option<u64>,
 ) -> Result<Outcome, PlanError> {
     let start = Instant::now();
-    let mut s = Search {
-        cx,
-        state,
-        steps: Vec::new(),
-        cost: 0.0,
-        events: Vec::new(),
-        opts,
-        best: None,
-        depth: 0,
-    };
+    let mut s = Search::new(cx, state, opts, 0);
     let mut stats = Stats::default();
     let mut plans: Vec<Plan> = Vec::new();
     let want = match (opts.optimal, opts.plans) {

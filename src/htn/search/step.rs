@@ -85,16 +85,7 @@ fn enumerate(
     upto: usize,
 ) -> Result<Vec<Choice>, PlanError> {
     let opts = Options::default();
-    let mut s = Search {
-        cx,
-        state,
-        steps: Vec::new(),
-        cost: 0.0,
-        events: Vec::new(),
-        opts: &opts,
-        best: None,
-        depth: 1,
-    };
+    let mut s = Search::new(cx, state, &opts, 1);
     let mut f = Frame {
         net: net.clone(),
         cands: net.first(&[]),
