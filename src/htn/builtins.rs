@@ -60,12 +60,16 @@ fn arity(c: &CallTerm) -> PlanError {
     PlanError::new("aerie::htn::arity", "this call needs more arguments").at(c.span)
 }
 
+/// `(call < a b c)`: every argument must be a number, and every neighbouring pair passes.
 fn chain(c: &CallTerm, args: &[Term], test: fn(f64, f64) -> bool) -> Result<Term, PlanError> {
-    let nums = args
-        .iter()
-        .map(|t| num(c, t))
-        .collect::<Result<Vec<_>, _>>()?;
-    Ok(truth(nums.windows(2).all(|w| test(w[0], w[1]))))
+    let mut ok = true;
+    let mut prev = None;
+    for t in args {
+        let x = num(c, t)?;
+        ok &= prev.is_none_or(|p| test(p, x));
+        prev = Some(x);
+    }
+    Ok(truth(ok))
 }
 
 /// Evaluates a call whose arguments (already instantiated) are all ground.

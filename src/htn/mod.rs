@@ -294,7 +294,7 @@ impl<'d> Planner<'d> {
     pub fn initial_state(part: &domain::ProblemPart) -> State {
         let mut s = State::new();
         for (p, args) in &part.state {
-            s.add(*p, args.iter().cloned().collect());
+            s.add(*p, args);
         }
         s.commit();
         s

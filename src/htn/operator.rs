@@ -8,12 +8,22 @@ use super::prover::{Ctx, atom_of_value, make};
 use super::search::ForallMode;
 use super::state::State;
 use super::term::{Sym, Term};
-use super::unify::{Bindings, instantiate, instantiate_all};
-use std::rc::Rc;
+use super::unify::{Bindings, instantiate};
+use smallvec::SmallVec;
 
-fn resolve(a: &AtomPat, b: &Bindings, cx: &Ctx<'_>) -> Result<(Sym, Rc<[Term]>), PlanError> {
+/// The arguments of an effect atom: on the stack, since the state copies them only if it adds
+/// the atom.
+type Args = SmallVec<[Term; 6]>;
+
+fn resolve(a: &AtomPat, b: &Bindings, cx: &Ctx<'_>) -> Result<(Sym, Args), PlanError> {
     Ok(match a {
-        AtomPat::Pred { pred, args } => (*pred, instantiate_all(args, b, cx.fns)?.into()),
+        AtomPat::Pred { pred, args } => {
+            let mut v = Args::with_capacity(args.len());
+            for t in args.iter() {
+                v.push(instantiate(t, b, cx.fns)?);
+            }
+            (*pred, v)
+        }
         AtomPat::Var { var, span } => {
             let (p, args) = atom_of_value(b.get(*var), *span)?;
             (p, args.into())
@@ -28,10 +38,10 @@ enum Phase {
 }
 
 /// One atom of a delete or add list; `false` when a protected atom blocks a deletion.
-fn one(phase: Phase, pred: Sym, args: Rc<[Term]>, protection: bool, state: &mut State) -> bool {
+fn one(phase: Phase, pred: Sym, args: &[Term], protection: bool, state: &mut State) -> bool {
     match (phase, protection) {
         (Phase::Delete, false) => {
-            if state.is_protected(pred, &args) {
+            if state.is_protected(pred, args) {
                 return false;
             }
             state.del(pred, args);
@@ -72,7 +82,7 @@ fn effects<'d>(
             };
             for a in atoms {
                 let (p, args) = atom_of_value(Some(&a), *span)?;
-                if !one(phase, p, args.into(), false, state) {
+                if !one(phase, p, &args, false, state) {
                     return Ok(false);
                 }
             }
@@ -84,13 +94,13 @@ fn effects<'d>(
         match e {
             Effect::Atom(a) => {
                 let (p, args) = resolve(a, b, cx)?;
-                if !one(phase, p, args, false, state) {
+                if !one(phase, p, &args, false, state) {
                     return Ok(false);
                 }
             }
             Effect::Protection(a) => {
                 let (p, args) = resolve(a, b, cx)?;
-                one(phase, p, args, true, state);
+                one(phase, p, &args, true, state);
             }
             Effect::Forall { condition, atoms } => {
                 let mark = b.mark();
@@ -101,14 +111,14 @@ fn effects<'d>(
                         let (p, args) = resolve(a, b, cx)?;
                         if mode == ForallMode::Snapshot {
                             collected.push((p, args));
-                        } else if !one(phase, p, args, false, state) {
+                        } else if !one(phase, p, &args, false, state) {
                             b.undo(mark);
                             return Ok(false);
                         }
                     }
                 }
                 for (p, args) in collected {
-                    if !one(phase, p, args, false, state) {
+                    if !one(phase, p, &args, false, state) {
                         return Ok(false);
                     }
                 }

@@ -13,8 +13,7 @@ use super::error::PlanError;
 use super::search::{Tracer, Tried};
 use super::state::{Cursor, QueryKey, State};
 use super::term::{Span, Sym, Term};
-use super::unify::{Bindings, instantiate, instantiate_all, matches_all};
-use smallvec::SmallVec;
+use super::unify::{Bindings, instantiate, instantiate_all, matches, matches_all};
 use std::cell::Cell;
 use std::cmp::Ordering;
 use std::rc::Rc;
@@ -77,43 +76,59 @@ fn not_an_atom(t: Option<&Term>, span: Span) -> PlanError {
 }
 
 /// An iterator over the satisfiers of a logical expression.
-// Atom iterators are the common case: boxing them costs an allocation per query (measured:
-// about 16% more instructions on blocks).
-#[allow(clippy::large_enum_variant)]
+///
+/// It is kept small: a search keeps one per conjunct of every operator and method it has
+/// applied and not yet backtracked over, so its size is the search's memory. Expressions that
+/// yield at most one binding (tests: `not`, `forall`, `assign`, `call`, and conjunctions of
+/// them) are evaluated in place by `and` and `or` and leave no iterator behind.
+#[allow(clippy::large_enum_variant)] // see AtomIt: boxing atoms costs an allocation per query
 pub enum It<'d> {
     /// Yields one empty binding (`nil`, `()`).
     Once(bool),
     And {
         items: &'d [Expr],
-        its: Vec<It<'d>>,
+        /// The conjuncts that may yield again, with their index in `items`.
+        its: Vec<(u32, It<'d>)>,
         started: bool,
+        mark: u32,
     },
     Or {
         items: &'d [Expr],
-        i: usize,
+        i: u32,
+        /// The iterator of disjunct `i` unless it is a test.
         cur: Option<Box<It<'d>>>,
+        /// Disjunct `i` is a test that held.
+        held: bool,
+        mark: u32,
     },
     /// `not`, `forall`, `assign`, `call`: at most one binding.
     Test {
         expr: &'d Expr,
         done: bool,
-        mark: usize,
+        mark: u32,
     },
     Atom(AtomIt<'d>),
 }
 
-/// The instantiated arguments of a query (inline up to four).
-pub type Args = SmallVec<[Term; 4]>;
+/// The arguments of a query.
+enum Query<'d> {
+    /// The atom's own arguments, read through the binding (which is, whenever the iterator
+    /// runs, the one it was made under): constants, variables and ground lists.
+    Raw(&'d [Term]),
+    /// Instantiated when it was made: arguments with calls or lists holding variables, a
+    /// variable atom, and every query that has reached the axioms.
+    Owned(Box<[Term]>),
+}
 
 pub struct AtomIt<'d> {
     pred: Sym,
-    pattern: Args,
+    mark: u32,
+    /// The axiom of `pred` being tried (index into `Domain::axioms_for`).
+    ai: u32,
+    stored: bool,
     key: QueryKey,
     pos: Cursor,
-    mark: usize,
-    stored: bool,
-    axioms: &'d [usize],
-    ai: usize,
+    query: Query<'d>,
     cur: Option<Box<AxiomIt<'d>>>,
 }
 
@@ -123,6 +138,89 @@ struct AxiomIt<'d> {
     branch: usize,
     found: bool,
     cur: Option<Box<PreIt<'d>>>,
+}
+
+/// Yields at most one binding: evaluated in place by [`It::And`] and [`It::Or`].
+fn is_test(e: &Expr) -> bool {
+    match e {
+        Expr::True | Expr::Not(_) | Expr::Forall(..) | Expr::Assign { .. } | Expr::Call(_) => true,
+        Expr::And(items) => items.iter().all(is_test),
+        Expr::Or(_) | Expr::Atom(_) => false,
+    }
+}
+
+/// Evaluates a test (see [`is_test`]); on `false` the caller undoes what it bound.
+fn holds<'d>(
+    e: &'d Expr,
+    cx: &Ctx<'d>,
+    state: &State,
+    b: &mut Bindings,
+) -> Result<bool, PlanError> {
+    match e {
+        Expr::True => Ok(true),
+        Expr::And(items) => {
+            for e in items.iter() {
+                if !holds(e, cx, state, b)? {
+                    return Ok(false);
+                }
+            }
+            Ok(true)
+        }
+        _ => {
+            let mark = b.mark();
+            test(e, cx, state, b, mark)
+        }
+    }
+}
+
+/// Whether the atom's arguments can be matched as written (see [`Query::Raw`]).
+fn raw_query(args: &[Term]) -> bool {
+    args.iter().all(|t| match t {
+        Term::Call(_) => false,
+        Term::List(_) => t.is_ground(),
+        _ => true,
+    })
+}
+
+/// The value of a variable if bound.
+fn resolve<'a>(t: &'a Term, b: &'a Bindings) -> &'a Term {
+    match t {
+        Term::Var(v) => b.get(*v).unwrap_or(t),
+        _ => t,
+    }
+}
+
+/// Matches the arguments of a raw query against a stored atom exactly as the instantiated
+/// query would match (a bound variable stands for its value, not for an equality test).
+fn matches_raw(
+    args: &[Term],
+    target: &[Term],
+    b: &mut Bindings,
+    f: &Functions,
+) -> Result<bool, PlanError> {
+    if args.len() != target.len() {
+        return Ok(false);
+    }
+    for (p, t) in args.iter().zip(target) {
+        let ok = match p {
+            Term::Var(v) => match b.get(*v) {
+                Some(value) => {
+                    let value = value.clone();
+                    matches(&value, t, b, f)?
+                }
+                None => matches(p, t, b, f)?,
+            },
+            _ => matches(p, t, b, f)?,
+        };
+        if !ok {
+            return Ok(false);
+        }
+    }
+    Ok(true)
+}
+
+fn mark32(b: &Bindings) -> u32 {
+    b.mark() as u32
 }
 
 /// Creates the iterator for `e` under the current binding (atoms are instantiated now).
@@ -136,42 +234,47 @@ pub fn make<'d>(
         Expr::True => It::Once(false),
         Expr::And(items) => It::And {
             items,
-            its: Vec::with_capacity(items.len()),
+            its: Vec::with_capacity(items.iter().filter(|e| !is_test(e)).count()),
             started: false,
+            mark: mark32(b),
         },
         Expr::Or(items) => It::Or {
             items,
             i: 0,
             cur: None,
+            held: false,
+            mark: mark32(b),
         },
         Expr::Not(_) | Expr::Forall(..) | Expr::Assign { .. } | Expr::Call(_) => It::Test {
             expr: e,
             done: false,
-            mark: b.mark(),
+            mark: mark32(b),
         },
         Expr::Atom(a) => {
-            let (pred, pattern) = match a {
+            let (pred, query) = match a {
+                AtomPat::Pred { pred, args } if raw_query(args) => (*pred, Query::Raw(args)),
                 AtomPat::Pred { pred, args } => {
-                    let mut v = Args::with_capacity(args.len());
-                    for t in args.iter() {
-                        v.push(instantiate(t, b, cx.fns)?);
-                    }
-                    (*pred, v)
+                    let v: Result<Box<[Term]>, _> =
+                        args.iter().map(|t| instantiate(t, b, cx.fns)).collect();
+                    (*pred, Query::Owned(v?))
                 }
                 AtomPat::Var { var, span } => {
                     let (p, args) = atom_of_value(b.get(*var), *span)?;
-                    (p, args.into())
+                    (p, Query::Owned(args.into()))
                 }
             };
+            let key = match &query {
+                Query::Raw(args) => state.query_key(pred, args.iter().map(|t| resolve(t, b))),
+                Query::Owned(args) => state.query_key(pred, args.iter()),
+            };
             It::Atom(AtomIt {
-                key: state.query_key(pred, &pattern),
                 pred,
-                pattern,
-                pos: Cursor::default(),
-                mark: b.mark(),
-                stored: true,
-                axioms: cx.dom.axioms_for(pred),
+                mark: mark32(b),
                 ai: 0,
+                stored: true,
+                key,
+                pos: Cursor::default(),
+                query,
                 cur: None,
             })
         }
@@ -193,52 +296,108 @@ impl<'d> It<'d> {
                 items,
                 its,
                 started,
+                mark,
             } => {
-                if !*started {
-                    *started = true;
-                    its.push(make(&items[0], cx, state, b)?);
-                } else if its.is_empty() {
-                    return Ok(false);
-                }
-                loop {
-                    let top = its.last_mut().expect("an active conjunct");
-                    if top.next(cx, state, b)? {
-                        if its.len() == items.len() {
-                            return Ok(true);
-                        }
-                        its.push(make(&items[its.len()], cx, state, b)?);
-                    } else {
-                        its.pop();
-                        if its.is_empty() {
+                // The next conjunct to satisfy, going forward.
+                let mut i = if *started {
+                    match backtrack(its, cx, state, b)? {
+                        Some(i) => i,
+                        None => {
+                            b.undo(*mark as usize);
                             return Ok(false);
                         }
                     }
+                } else {
+                    *started = true;
+                    0
+                };
+                while i < items.len() {
+                    let e = &items[i];
+                    let ok = if is_test(e) {
+                        holds(e, cx, state, b)?
+                    } else {
+                        let mut it = make(e, cx, state, b)?;
+                        let ok = it.next(cx, state, b)?;
+                        if ok {
+                            its.push((i as u32, it));
+                        }
+                        ok
+                    };
+                    i = if ok {
+                        i + 1
+                    } else {
+                        match backtrack(its, cx, state, b)? {
+                            Some(i) => i,
+                            None => {
+                                b.undo(*mark as usize);
+                                return Ok(false);
+                            }
+                        }
+                    };
                 }
+                Ok(true)
             }
-            It::Or { items, i, cur } => loop {
-                if cur.is_none() {
-                    if *i >= items.len() {
-                        return Ok(false);
+            It::Or {
+                items,
+                i,
+                cur,
+                held,
+                mark,
+            } => loop {
+                // Leave the disjunct that gave the previous satisfier if it has no other.
+                if let Some(c) = cur {
+                    if c.next(cx, state, b)? {
+                        return Ok(true);
                     }
-                    *cur = Some(Box::new(make(&items[*i], cx, state, b)?));
+                    *cur = None;
+                    *i += 1;
+                } else if *held {
+                    b.undo(*mark as usize);
+                    *held = false;
+                    *i += 1;
                 }
-                if cur.as_mut().expect("disjunct").next(cx, state, b)? {
-                    return Ok(true);
+                let Some(e) = items.get(*i as usize) else {
+                    return Ok(false);
+                };
+                if is_test(e) {
+                    if holds(e, cx, state, b)? {
+                        *held = true;
+                        return Ok(true);
+                    }
+                    b.undo(*mark as usize);
+                    *i += 1;
+                } else {
+                    *cur = Some(Box::new(make(e, cx, state, b)?));
                 }
-                *cur = None;
-                *i += 1;
             },
             It::Test { expr, done, mark } => {
                 if *done {
-                    b.undo(*mark);
+                    b.undo(*mark as usize);
                     return Ok(false);
                 }
                 *done = true;
-                test(expr, cx, state, b, *mark)
+                test(expr, cx, state, b, *mark as usize)
             }
             It::Atom(a) => a.next(cx, state, b),
         }
     }
+}
+
+/// Asks the conjuncts of an `and`, latest first, for another satisfier: the index of the
+/// conjunct after the one that gave it, or `None` when none can.
+fn backtrack<'d>(
+    its: &mut Vec<(u32, It<'d>)>,
+    cx: &Ctx<'d>,
+    state: &State,
+    b: &mut Bindings,
+) -> Result<Option<usize>, PlanError> {
+    while let Some((i, it)) = its.last_mut() {
+        if it.next(cx, state, b)? {
+            return Ok(Some(*i as usize + 1));
+        }
+        its.pop();
+    }
+    Ok(None)
 }
 
 /// The expressions that yield at most one binding.
@@ -282,33 +441,50 @@ fn test<'d>(
             // A call that cannot be evaluated yet counts as true (SPEC §5.2).
             Ok(matches!(r, Term::Call(_)) || r.is_true())
         }
+        Expr::True => Ok(true),
         _ => unreachable!("not a test expression"),
     }
 }
 
 impl<'d> AtomIt<'d> {
     fn next(&mut self, cx: &Ctx<'d>, state: &State, b: &mut Bindings) -> Result<bool, PlanError> {
-        b.undo(self.mark);
+        let mark = self.mark as usize;
+        b.undo(mark);
         if self.stored {
             while let Some(args) = state.next_candidate(self.pred, &mut self.pos, self.key) {
-                if matches_all(&self.pattern, args, b, cx.fns)? {
+                let ok = match &self.query {
+                    Query::Raw(q) => matches_raw(q, args, b, cx.fns)?,
+                    Query::Owned(q) => matches_all(q, args, b, cx.fns)?,
+                };
+                if ok {
                     return Ok(true);
                 }
-                b.undo(self.mark);
+                b.undo(mark);
             }
             self.stored = false;
         }
-        while self.ai < self.axioms.len() {
+        let axioms = cx.dom.axioms_for(self.pred);
+        if axioms.is_empty() {
+            return Ok(false);
+        }
+        if let Query::Raw(q) = self.query {
+            let v: Result<Box<[Term]>, _> = q.iter().map(|t| instantiate(t, b, cx.fns)).collect();
+            self.query = Query::Owned(v?);
+        }
+        let Query::Owned(query) = &self.query else {
+            unreachable!("instantiated above")
+        };
+        while (self.ai as usize) < axioms.len() {
             if self.cur.is_none() {
-                let ax = &cx.dom.axioms[self.axioms[self.ai]];
-                self.cur = AxiomIt::new(ax, &self.pattern, cx)?.map(Box::new);
+                let ax = &cx.dom.axioms[axioms[self.ai as usize]];
+                self.cur = AxiomIt::new(ax, query, cx)?.map(Box::new);
                 if self.cur.is_none() {
                     self.ai += 1;
                     continue;
                 }
             }
             let cur = self.cur.as_mut().expect("axiom iterator");
-            if cur.next(cx, state, b, &self.pattern, self.mark)? {
+            if cur.next(cx, state, b, query, mark)? {
                 return Ok(true);
             }
             self.cur = None;

@@ -9,6 +9,7 @@
 //! cursor semantics as JSHOP2 (which matter for `forall` effects that modify what they iterate).
 
 use super::term::{Sym, Term};
+use std::cell::RefCell;
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 use std::rc::Rc;
@@ -46,6 +47,19 @@ impl Hasher for FxHasher {
 }
 
 pub type FxMap<K, V> = HashMap<K, V, BuildHasherDefault<FxHasher>>;
+
+/// A set of atoms with a value each, looked up by [`AtomRef`].
+type AtomMap<V> = hashbrown::HashMap<(Sym, Rc<[Term]>), V, BuildHasherDefault<FxHasher>>;
+
+/// An atom to look up in an [`AtomMap`] without building its key: hashes as the key does.
+#[derive(Hash)]
+struct AtomRef<'a>(Sym, &'a [Term]);
+
+impl hashbrown::Equivalent<(Sym, Rc<[Term]>)> for AtomRef<'_> {
+    fn equivalent(&self, key: &(Sym, Rc<[Term]>)) -> bool {
+        self.0 == key.0 && *self.1 == *key.1
+    }
+}
 
 /// Indexed positions: the first `ARGS` arguments, and the first `ITEMS` items of each list
 /// argument (so that `(goal (on ?x ?y))` with only `?y` bound is indexed too).
@@ -109,8 +123,8 @@ fn features(args: &[Term], mut f: impl FnMut(Feature)) {
 }
 
 /// The constant positions of a query, each a possible index key.
-fn query_keys(args: &[Term], mut f: impl FnMut(u8, u64)) {
-    for (i, t) in args.iter().enumerate().take(ARGS) {
+fn query_keys<'a>(args: impl IntoIterator<Item = &'a Term>, mut f: impl FnMut(u8, u64)) {
+    for (i, t) in args.into_iter().enumerate().take(ARGS) {
         match t {
             Term::List(l) => {
                 for (j, x) in l.items().iter().enumerate().take(ITEMS) {
@@ -141,9 +155,19 @@ struct Entry {
 #[derive(Clone, Debug, Default)]
 struct Table {
     entries: Vec<Entry>,
+    /// Built on the first query with a constant at a position (a query only reads it, hence
+    /// the cell), then kept up to date: positions never queried that way (a time stamp, a
+    /// counter) cost nothing on every change.
+    index: RefCell<Index>,
+}
+
+#[derive(Clone, Debug, Default)]
+struct Index {
+    /// The positions indexed, one bit per [`position_id`].
+    built: u64,
     /// (position, constant) hashed together: the sequence numbers of the atoms holding that
     /// constant there, ascending (a hash collision only adds candidates, which fail to match).
-    index: FxMap<u64, Vec<u64>>,
+    keyed: FxMap<u64, Vec<u64>>,
     /// Per position, the atoms that match any constant there (usually none).
     wild: Vec<(u8, Vec<u64>)>,
 }
@@ -159,9 +183,9 @@ fn remove_sorted(v: &mut Vec<u64>, seq: u64) {
     }
 }
 
-impl Table {
-    fn position(&self, seq: u64) -> Option<usize> {
-        self.entries.binary_search_by_key(&seq, |e| e.seq).ok()
+impl Index {
+    fn has(&self, pos: u8) -> bool {
+        self.built & (1 << pos) != 0
     }
     fn wild_of(&self, pos: u8) -> &[u64] {
         self.wild
@@ -179,30 +203,63 @@ impl Table {
         };
         &mut self.wild[i].1
     }
-    fn insert(&mut self, seq: u64, args: Rc<[Term]>) {
-        features(&args, |f| match f {
-            Feature::Keyed(pos, h) => {
-                insert_sorted(self.index.entry(slot(pos, h)).or_default(), seq)
+    /// Indexes position `pos` of every stored atom.
+    fn build(&mut self, pos: u8, entries: &[Entry]) {
+        self.built |= 1 << pos;
+        for e in entries {
+            features(&e.args, |f| match f {
+                Feature::Keyed(p, h) if p == pos => {
+                    self.keyed.entry(slot(p, h)).or_default().push(e.seq)
+                }
+                Feature::Wild(p) if p == pos => self.wild_mut(p).push(e.seq),
+                _ => {}
+            });
+        }
+    }
+    fn insert(&mut self, seq: u64, args: &[Term]) {
+        if self.built == 0 {
+            return;
+        }
+        features(args, |f| match f {
+            Feature::Keyed(pos, h) if self.has(pos) => {
+                insert_sorted(self.keyed.entry(slot(pos, h)).or_default(), seq)
             }
-            Feature::Wild(pos) => insert_sorted(self.wild_mut(pos), seq),
+            Feature::Wild(pos) if self.has(pos) => insert_sorted(self.wild_mut(pos), seq),
+            _ => {}
         });
+    }
+    fn remove(&mut self, seq: u64, args: &[Term]) {
+        if self.built == 0 {
+            return;
+        }
+        features(args, |f| match f {
+            Feature::Keyed(pos, h) if self.has(pos) => {
+                let k = slot(pos, h);
+                if let Some(v) = self.keyed.get_mut(&k) {
+                    remove_sorted(v, seq);
+                    if v.is_empty() {
+                        self.keyed.remove(&k);
+                    }
+                }
+            }
+            Feature::Wild(pos) if self.has(pos) => remove_sorted(self.wild_mut(pos), seq),
+            _ => {}
+        });
+    }
+}
+
+impl Table {
+    fn position(&self, seq: u64) -> Option<usize> {
+        self.entries.binary_search_by_key(&seq, |e| e.seq).ok()
+    }
+    fn insert(&mut self, seq: u64, args: Rc<[Term]>) {
+        self.index.get_mut().insert(seq, &args);
         let p = self.entries.partition_point(|e| e.seq < seq);
         self.entries.insert(p, Entry { seq, args });
     }
     fn remove_at(&mut self, p: usize) -> Entry {
         let e = self.entries.remove(p);
-        features(&e.args, |f| match f {
-            Feature::Keyed(pos, h) => {
-                let k = slot(pos, h);
-                if let Some(v) = self.index.get_mut(&k) {
-                    remove_sorted(v, e.seq);
-                    if v.is_empty() {
-                        self.index.remove(&k);
-                    }
-                }
-            }
-            Feature::Wild(pos) => remove_sorted(self.wild_mut(pos), e.seq),
-        });
+        self.index.get_mut().remove(e.seq, &e.args);
         e
     }
 }
@@ -210,14 +267,14 @@ impl Table {
 /// An iteration position over one predicate's vector (see [`State::next_candidate`]).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Cursor {
-    pub pos: usize,
-    hints: [usize; 2],
+    pub pos: u32,
+    hints: [u32; 2],
 }
 
 /// The first sequence number `>= from` in a sorted list, starting the search at `*hint` (the
 /// answer of the previous call, usually one step away).
-fn first_from(v: &[u64], from: u64, hint: &mut usize) -> Option<u64> {
-    let mut i = *hint;
+fn first_from(v: &[u64], from: u64, hint: &mut u32) -> Option<u64> {
+    let mut i = *hint as usize;
     if i > v.len() || (i > 0 && v[i - 1] >= from) {
         i = v.partition_point(|&s| s < from);
     } else {
@@ -231,7 +288,7 @@ fn first_from(v: &[u64], from: u64, hint: &mut usize) -> Option<u64> {
             }
         }
     }
-    *hint = i;
+    *hint = i as u32;
     v.get(i).copied()
 }
 
@@ -257,8 +314,8 @@ enum Change {
 #[derive(Clone, Debug, Default)]
 pub struct State {
     tables: Vec<Table>,
-    present: FxMap<(Sym, Rc<[Term]>), u64>,
-    protections: FxMap<(Sym, Rc<[Term]>), u32>,
+    present: AtomMap<u64>,
+    protections: AtomMap<u32>,
     next_seq: u64,
     log: Vec<Change>,
     size: usize,
@@ -287,11 +344,12 @@ impl State {
 
     /// Adds an atom at the end of its predicate's vector unless an equal atom is present.
     /// Returns whether it was added.
-    pub fn add(&mut self, pred: Sym, args: Rc<[Term]>) -> bool {
+    pub fn add(&mut self, pred: Sym, args: &[Term]) -> bool {
         let ground = args.iter().all(Term::is_ground);
-        if ground && self.present.contains_key(&(pred, args.clone())) {
+        if ground && self.present.contains_key(&AtomRef(pred, args)) {
             return false;
         }
+        let args: Rc<[Term]> = args.into();
         let seq = self.next_seq;
         self.next_seq += 1;
         if ground {
@@ -304,8 +362,8 @@ impl State {
     }
 
     /// Deletes the atom equal to `(pred args)` if present. Returns whether it was present.
-    pub fn del(&mut self, pred: Sym, args: Rc<[Term]>) -> bool {
-        let Some(seq) = self.present.remove(&(pred, args)) else {
+    pub fn del(&mut self, pred: Sym, args: &[Term]) -> bool {
+        let Some(seq) = self.present.remove(&AtomRef(pred, args)) else {
             return false;
         };
         let table = self.table_mut(pred);
@@ -320,33 +378,33 @@ impl State {
         true
     }
 
-    pub fn is_protected(&self, pred: Sym, args: &Rc<[Term]>) -> bool {
-        self.protections.contains_key(&(pred, args.clone()))
+    pub fn is_protected(&self, pred: Sym, args: &[Term]) -> bool {
+        self.protections.contains_key(&AtomRef(pred, args))
     }
 
     /// Increments the protection counter of an atom.
-    pub fn add_protection(&mut self, pred: Sym, args: Rc<[Term]>) {
+    pub fn add_protection(&mut self, pred: Sym, args: &[Term]) {
         if !args.iter().all(Term::is_ground) {
             return;
         }
+        let args: Rc<[Term]> = args.into();
         *self.protections.entry((pred, args.clone())).or_insert(0) += 1;
         self.log.push(Change::ProtectionAdded(pred, args));
     }
 
     /// Decrements the protection counter of an atom; returns whether it was protected.
-    pub fn del_protection(&mut self, pred: Sym, args: Rc<[Term]>) -> bool {
-        let key = (pred, args);
-        match self.protections.get_mut(&key) {
-            None => false,
-            Some(c) => {
-                *c -= 1;
-                if *c == 0 {
-                    self.protections.remove(&key);
-                }
-                self.log.push(Change::ProtectionRemoved(key.0, key.1));
-                true
-            }
+    pub fn del_protection(&mut self, pred: Sym, args: &[Term]) -> bool {
+        let key = AtomRef(pred, args);
+        let Some(((_, stored), c)) = self.protections.get_key_value_mut(&key) else {
+            return false;
+        };
+        let stored = stored.clone();
+        *c -= 1;
+        if *c == 0 {
+            self.protections.remove(&key);
         }
+        self.log.push(Change::ProtectionRemoved(pred, stored));
+        true
     }
 
     /// The position in the undo log; pass it to [`State::undo`].
@@ -362,7 +420,7 @@ impl State {
                     let table = self.table_mut(pred);
                     let p = table.position(seq).expect("added atom is stored");
                     let e = table.remove_at(p);
-                    self.present.remove(&(pred, e.args));
+                    self.present.remove(&AtomRef(pred, &e.args));
                     self.size -= 1;
                 }
                 Change::Deleted { pred, seq, args } => {
@@ -373,7 +431,7 @@ impl State {
                     self.size += 1;
                 }
                 Change::ProtectionAdded(pred, args) => {
-                    let key = (pred, args);
+                    let key = AtomRef(pred, &args);
                     let c = self.protections.get_mut(&key).expect("protection");
                     *c -= 1;
                     if *c == 0 {
@@ -394,15 +452,19 @@ impl State {
 
     /// Chooses the index for a query `(pred args...)` (instantiated): the constant position
     /// with the fewest candidates; `None` to scan.
-    pub fn query_key(&self, pred: Sym, args: &[Term]) -> QueryKey {
+    pub fn query_key<'a>(&self, pred: Sym, args: impl IntoIterator<Item = &'a Term>) -> QueryKey {
         let table = self.tables.get(pred.0 as usize)?;
         if table.entries.len() <= 8 {
             return None; // scanning a few atoms is cheaper than hashing
         }
+        let mut index = table.index.borrow_mut();
         let mut best: Option<(u8, u64, usize)> = None;
         query_keys(args, |pos, h| {
+            if !index.has(pos) {
+                index.build(pos, &table.entries);
+            }
             let k = slot(pos, h);
-            let n = table.index.get(&k).map_or(0, Vec::len) + table.wild_of(pos).len();
+            let n = index.keyed.get(&k).map_or(0, Vec::len) + index.wild_of(pos).len();
             if best.is_none_or(|b| n < b.2) {
                 best = Some((pos, k, n));
             }
@@ -415,24 +477,26 @@ impl State {
     /// JSHOP2; the hints only speed up finding the place in the index lists.
     pub fn next_candidate(&self, pred: Sym, c: &mut Cursor, key: QueryKey) -> Option<&[Term]> {
         let table = self.tables.get(pred.0 as usize)?;
-        let entry = table.entries.get(c.pos)?;
+        let at_pos = c.pos as usize;
+        let entry = table.entries.get(at_pos)?;
         let Some((at, k)) = key else {
             c.pos += 1;
             return Some(&entry.args);
         };
         let from = entry.seq;
-        let keyed = table
-            .index
+        let index = table.index.borrow();
+        let keyed = index
+            .keyed
             .get(&k)
             .and_then(|v| first_from(v, from, &mut c.hints[0]));
-        let wild = first_from(table.wild_of(at), from, &mut c.hints[1]);
+        let wild = first_from(index.wild_of(at), from, &mut c.hints[1]);
         let seq = match (keyed, wild) {
             (Some(a), Some(b)) => a.min(b),
             (a, b) => a.or(b)?,
         };
-        let p = c.pos + table.entries[c.pos..].partition_point(|e| e.seq < seq);
+        let p = at_pos + table.entries[at_pos..].partition_point(|e| e.seq < seq);
         debug_assert_eq!(table.entries[p].seq, seq);
-        c.pos = p + 1;
+        c.pos = p as u32 + 1;
         Some(&table.entries[p].args)
     }
 
@@ -457,8 +521,8 @@ impl State {
 mod tests {
     use super::*;
 
-    fn a(x: u32) -> Rc<[Term]> {
-        vec![Term::Sym(Sym(x))].into()
+    fn a(x: u32) -> [Term; 1] {
+        [Term::Sym(Sym(x))]
     }
     fn order(s: &State, p: Sym) -> Vec<u32> {
         s.atoms_of(p)
@@ -474,15 +538,15 @@ mod tests {
         let p = Sym(0);
         let mut s = State::new();
         for x in [1, 2, 3] {
-            assert!(s.add(p, a(x)));
+            assert!(s.add(p, &a(x)));
         }
-        assert!(!s.add(p, a(2)));
+        assert!(!s.add(p, &a(2)));
         let m = s.mark();
-        assert!(s.del(p, a(2)));
-        assert!(s.add(p, a(2)));
+        assert!(s.del(p, &a(2)));
+        assert!(s.add(p, &a(2)));
         assert_eq!(order(&s, p), [1, 3, 2]);
-        assert!(s.del(p, a(1)));
-        assert!(!s.del(p, a(9)));
+        assert!(s.del(p, &a(1)));
+        assert!(!s.del(p, &a(9)));
         s.undo(m);
         assert_eq!(order(&s, p), [1, 2, 3]);
     }
@@ -492,10 +556,7 @@ mod tests {
         let p = Sym(0);
         let mut s = State::new();
         for y in 0..30 {
-            s.add(
-                p,
-                vec![Term::Sym(Sym(1 + y % 3)), Term::Sym(Sym(100 + y))].into(),
-            );
+            s.add(p, &[Term::Sym(Sym(1 + y % 3)), Term::Sym(Sym(100 + y))]);
         }
         let key = s.query_key(p, &[Term::Sym(Sym(1)), Term::Var(0)]);
         assert!(key.is_some());
@@ -518,17 +579,14 @@ mod tests {
         let c = |x: u32| Term::Sym(Sym(x));
         let mut s = State::new();
         for (x, y) in [(10, 20), (11, 21), (12, 20), (14, 22), (15, 23), (16, 24)] {
-            s.add(goal, vec![l(vec![c(1), c(x), c(y)], Term::Nil)].into());
+            s.add(goal, &[l(vec![c(1), c(x), c(y)], Term::Nil)]);
         }
         // Matches any `(on ?z 20)`: a variable item, a shorter list with a variable tail, a
         // variable argument. A shorter proper list cannot match.
-        s.add(
-            goal,
-            vec![l(vec![c(1), c(13), Term::Var(0)], Term::Nil)].into(),
-        );
-        s.add(goal, vec![l(vec![c(1)], Term::Var(1))].into());
-        s.add(goal, vec![Term::Var(2)].into());
-        s.add(goal, vec![l(vec![c(1)], Term::Nil)].into());
+        s.add(goal, &[l(vec![c(1), c(13), Term::Var(0)], Term::Nil)]);
+        s.add(goal, &[l(vec![c(1)], Term::Var(1))]);
+        s.add(goal, &[Term::Var(2)]);
+        s.add(goal, &[l(vec![c(1)], Term::Nil)]);
         let query = [l(vec![c(on.0), Term::Var(0), c(20)], Term::Nil)];
         let key = s.query_key(goal, &query);
         assert!(key.is_some());
@@ -544,12 +602,12 @@ mod tests {
     fn protections_count() {
         let p = Sym(0);
         let mut s = State::new();
-        s.add_protection(p, a(1));
-        s.add_protection(p, a(1));
-        assert!(s.del_protection(p, a(1)));
+        s.add_protection(p, &a(1));
+        s.add_protection(p, &a(1));
+        assert!(s.del_protection(p, &a(1)));
         assert!(s.is_protected(p, &a(1)));
         let m = s.mark();
-        assert!(s.del_protection(p, a(1)));
+        assert!(s.del_protection(p, &a(1)));
         assert!(!s.is_protected(p, &a(1)));
         s.undo(m);
         assert!(s.is_protected(p, &a(1)));

@@ -5,6 +5,7 @@
 use super::builtins::{Functions, eval_call};
 use super::error::PlanError;
 use super::term::{List, Term};
+use smallvec::SmallVec;
 use std::rc::Rc;
 
 /// The binding of one scope: a slot per variable, plus a trail so that a choice point can undo
@@ -12,14 +13,21 @@ use std::rc::Rc;
 #[derive(Clone, Debug, Default)]
 pub struct Bindings {
     slots: Vec<Option<Term>>,
-    trail: Vec<(u32, Option<Term>)>,
+    /// The slots set, in order; one marked [`OVERWRITTEN`] had a value, kept on `saved`. (The
+    /// search keeps a binding per applied operator and method: a trail entry costs 4 bytes.)
+    trail: Vec<u32>,
+    saved: Vec<Term>,
 }
+
+const OVERWRITTEN: u32 = 1 << 31;
 
 impl Bindings {
     pub fn new(n: usize) -> Self {
         Bindings {
             slots: vec![None; n],
-            trail: Vec::new(),
+            // Each variable is usually bound once: no reallocation on the common path.
+            trail: Vec::with_capacity(n),
+            saved: Vec::new(),
         }
     }
     pub fn get(&self, slot: u32) -> Option<&Term> {
@@ -27,16 +35,25 @@ impl Bindings {
     }
     /// Sets a slot (bound or not), recording the old value on the trail.
     pub fn set(&mut self, slot: u32, value: Term) {
-        let old = self.slots[slot as usize].replace(value);
-        self.trail.push((slot, old));
+        match self.slots[slot as usize].replace(value) {
+            None => self.trail.push(slot),
+            Some(old) => {
+                self.saved.push(old);
+                self.trail.push(slot | OVERWRITTEN);
+            }
+        }
     }
     pub fn mark(&self) -> usize {
         self.trail.len()
     }
     pub fn undo(&mut self, mark: usize) {
         while self.trail.len() > mark {
-            let (slot, old) = self.trail.pop().expect("trail entry");
-            self.slots[slot as usize] = old;
+            let e = self.trail.pop().expect("trail entry");
+            self.slots[(e & !OVERWRITTEN) as usize] = if e & OVERWRITTEN != 0 {
+                self.saved.pop()
+            } else {
+                None
+            };
         }
     }
     pub fn len(&self) -> usize {
@@ -60,6 +77,7 @@ impl Bindings {
     /// Forgets the trail: the current values become the base of a new search step.
     pub fn commit(&mut self) {
         self.trail.clear();
+        self.saved.clear();
     }
 }
 
@@ -142,17 +160,18 @@ pub fn instantiate(t: &Term, b: &Bindings, f: &Functions) -> Result<Term, PlanEr
             Term::list(items, instantiate(&l.tail, b, f)?)
         }
         Term::Call(c) => {
+            // On the stack: most calls are evaluated at once.
             let args = c
                 .args
                 .iter()
                 .map(|x| instantiate(x, b, f))
-                .collect::<Result<Vec<_>, _>>()?;
+                .collect::<Result<SmallVec<[Term; 4]>, _>>()?;
             if args.iter().all(Term::is_ground) {
                 eval_call(c, &args, f)?
             } else {
                 Term::Call(Rc::new(super::term::CallTerm {
                     fun: c.fun,
-                    args: args.into_boxed_slice(),
+                    args: args.into_vec().into_boxed_slice(),
                     span: c.span,
                 }))
             }

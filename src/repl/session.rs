@@ -145,7 +145,7 @@ fn remap_state(old: &State, from: &Symbols, to: &mut Symbols) -> State {
     let mut s = State::new();
     for (p, args) in old.atoms() {
         let args: Vec<Term> = args.iter().map(|a| term(a, from, to)).collect();
-        s.add(to.intern(from.name(p)), args.into());
+        s.add(to.intern(from.name(p)), &args);
     }
     s.commit();
     s
@@ -435,7 +435,7 @@ impl Session {
             let known = w.domain.symbols.get(&p.pred.name).is_some();
             let pred = w.problem.symbols.intern(&p.pred.name);
             let shown = atom_text(&p.pred.name, &args, w.problem.names());
-            if w.state.add(pred, args.into()) {
+            if w.state.add(pred, &args) {
                 added.push(shown);
                 if !known {
                     say!("note: the domain never mentions `{}`", p.pred.name);
