@@ -181,19 +181,12 @@ pub(super) fn operator(
         prev = tvar(&out);
     }
     // a replayed plan binds the start and duration in the head, where `assign` keeps a wrong
-    // value: compare them with what they should be
-    let list = |items| Term::List {
-        items,
-        tail: None,
-        span: Span::default(),
-    };
+    // value: compare them with what they should be (two scalar comparisons: no list built)
     pre_items.push(assign(&start, prev.clone()));
+    pre_items.push(Expr::Call(call(Builtin::Equal, vec![tvar(&start), prev])));
     pre_items.push(Expr::Call(call(
         Builtin::Equal,
-        vec![
-            list(vec![tvar(&start), tvar(&dur)]),
-            list(vec![prev, cost.clone()]),
-        ],
+        vec![tvar(&dur), cost.clone()],
     )));
     pre_items.push(assign(
         &end,
