@@ -5,8 +5,14 @@
 use super::term::{Names, Show, Span, Term};
 use std::fmt;
 
+/// Boxed, so that the `Result`s of the prover's hot paths stay two words wide (an unboxed
+/// error made every `Result<bool, PlanError>` 120 bytes).
 #[derive(Clone, Debug)]
-pub struct PlanError {
+pub struct PlanError(Box<Details>);
+
+/// What a [`PlanError`] says (reached through `Deref`: `e.code`, `e.span`).
+#[derive(Clone, Debug)]
+pub struct Details {
     /// A stable code such as `aerie::htn::not_a_number`.
     pub code: &'static str,
     /// The message; `{}` stands for [`PlanError::term`], rendered with the domain's names.
@@ -20,14 +26,14 @@ pub struct PlanError {
 
 impl PlanError {
     pub fn new(code: &'static str, message: impl Into<String>) -> Self {
-        PlanError {
+        PlanError(Box::new(Details {
             code,
             message: message.into(),
             term: None,
             span: None,
             in_problem: false,
             help: None,
-        }
+        }))
     }
     pub fn with_term(mut self, t: Term) -> Self {
         self.term = Some(t);
@@ -55,6 +61,19 @@ impl PlanError {
             Some(t) => self.message.replace("{}", &Show(t, names).to_string()),
             None => self.message.clone(),
         }
+    }
+}
+
+impl std::ops::Deref for PlanError {
+    type Target = Details;
+    fn deref(&self) -> &Details {
+        &self.0
+    }
+}
+
+impl std::ops::DerefMut for PlanError {
+    fn deref_mut(&mut self) -> &mut Details {
+        &mut self.0
     }
 }
 
