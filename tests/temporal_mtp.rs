@@ -61,15 +61,15 @@ fn delivery_operators_get_stamped() {
     );
     assert_eq!(
         atoms(&load.add),
-        [
-            "in",
-            "mtp-time-at",
-            "mtp-seen-at",
-            "mtp-time-at",
-            "mtp-seen-at",
-            "mtp-time-in",
-            "mtp-seen-in"
-        ]
+        ["in", "mtp-time-at", "mtp-time-at", "mtp-time-in"]
+    );
+    // a timeline's times are its stored atom, or 0 0 when it has none (no guard, no axiom)
+    assert!(
+        load.precondition.to_string().contains(
+            "(or (mtp-time-in ?p ?mtp-ww1 ?mtp-wr1) ((not (mtp-time-in ?p ?mtp-ww1 ?mtp-wr1)) (assign ?mtp-ww1 0) (assign ?mtp-wr1 0)))"
+        ),
+        "{}",
+        load.precondition
     );
     // every use of a timed operator in a method gets the two time variables
     let Element::Method(m) = out
@@ -88,20 +88,13 @@ fn delivery_operators_get_stamped() {
         let TaskItem::Task(t) = item else { panic!() };
         assert_eq!(t.args.len(), 5, "{t:?}");
     }
-    // the default-time axioms for `at` and `in`
-    let heads: Vec<String> = out
-        .domain
-        .elements
-        .iter()
-        .filter_map(|e| match e {
-            Element::Axiom(Axiom {
-                head: Atom::Pred(p),
-                ..
-            }) => Some(p.pred.name.clone()),
-            _ => None,
-        })
-        .collect();
-    assert_eq!(heads, ["mtp-time-at", "mtp-time-in"]);
+    assert!(
+        !out.domain
+            .elements
+            .iter()
+            .any(|e| matches!(e, Element::Axiom(_))),
+        "MTP adds no axioms"
+    );
 }
 
 #[test]

@@ -81,7 +81,7 @@ fn mtp_in_memory_equals_the_emitted_files() {
     let text = std::fs::read_to_string(od).unwrap();
     assert!(!text.contains("(max") && !text.contains("(eval"));
     assert!(text.contains("(or ((call >= ?mtp-w0 ?mtp-wr0) (assign ?mtp-t1 ?mtp-w0))"));
-    assert!(text.contains("(:- (mtp-time-at ?k1 0 0)"));
+    assert!(text.contains("(or (mtp-time-at ?t ?mtp-ww0 ?mtp-wr0) ((not (mtp-time-at ?t ?mtp-ww0 ?mtp-wr0)) (assign ?mtp-ww0 0) (assign ?mtp-wr0 0)))"));
 }
 
 #[test]

@@ -16,22 +16,22 @@
 //!   operator that changed it) and read time `R` (latest end of the operators that needed it
 //!   since; never below `W`);
 //! * the precondition is the original one followed by: the duration (`(assign ?d COST)`, cost 1
-//!   when absent); the times of every timeline it touches (an axiom gives `0 0` for a timeline
-//!   never touched, guarded by `(mtp-seen-P KEY...)`, so the stored atom is found first); the
-//!   start, the maximum of the write times of what it reads and the read times of what it writes,
-//!   folded with an inline `(or ((call >= A B) (assign ?m A)) ((call < A B) (assign ?m B)))`
-//!   (JSHOP2 has no `max`); a comparison `(call = (?start ?d) (START COST))`, which catches a
-//!   replayed plan whose head gives other times; the end; the new read times `max(R, end)` of
-//!   what it reads;
+//!   when absent); the times of every timeline it touches,
+//!   `(or (mtp-time-P KEY... ?w ?r) ((not (mtp-time-P KEY... ?w ?r)) (assign ?w 0) (assign ?r 0)))`
+//!   (`0 0` for a timeline never touched); the start, the maximum of the write times of what it
+//!   reads and the read times of what it writes, folded with an inline
+//!   `(or ((call >= A B) (assign ?m A)) ((call < A B) (assign ?m B)))` (JSHOP2 has no `max`);
+//!   the comparisons `(call = ?start START)` and `(call = ?d COST)`, which catch a replayed plan
+//!   whose head gives other times; the end; the new read times `max(R, end)` of what it reads;
 //! * the effects move the timelines to the end: the old time atoms are deleted, the new ones
-//!   added (a written timeline gets `end end`), with the `mtp-seen-P` guards;
+//!   added (a written timeline gets `end end`);
 //! * the head gets the start and the duration as its last two arguments (SHOP2's convention), and
 //!   every task atom of it in the methods (and problems, [`problem`]) gets two fresh variables;
 //! * the cost stays the duration (the makespan is the schedule's, see `temporal::Schedule`).
 //!
 //! `!!` operators, axioms and methods are unchanged otherwise. The output stays inside SPEC §3's
-//! grammar and built-ins (`assign`, `or`, `not`, `call +`, `call =`, `call >=`, `call <`, axioms),
-//! so it runs in JSHOP2 itself.
+//! grammar and built-ins (`assign`, `or`, `not`, `call +`, `call =`, `call >=`, `call <`), so it
+//! runs in JSHOP2 itself.
 //!
 //! # Declarations (`grammar/mtp.md`)
 //!
@@ -57,7 +57,7 @@ use crate::syntax::{Diagnostic, Diagnostics, Source, parse_domain};
 use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 
 mod operator;
-use operator::{operator, support_axioms};
+use operator::operator;
 
 /// Something the transformation could not stamp, or a declaration problem that does not stop it.
 #[derive(Clone, Debug, PartialEq)]
@@ -462,17 +462,13 @@ pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
     let prefix = fresh_prefix(domain);
     let timed_names: BTreeSet<String> = ops.iter().map(|o| o.head.name.name.clone()).collect();
 
-    let mut used_keys: BTreeSet<(String, usize)> = BTreeSet::new();
     let mut elements = Vec::new();
     for e in &domain.elements {
         match e {
             Element::Axiom(ax) if is_decl(ax) => {}
             Element::Operator(op) if timed(op) => {
                 let out = operator(op, &timelines, &through_axioms, &prefix, &mut warnings)?;
-                for t in out.1 {
-                    used_keys.insert(t);
-                }
-                elements.push(Element::Operator(out.0));
+                elements.push(Element::Operator(out));
             }
             Element::Method(m) => {
                 let mut m = m.clone();
@@ -485,7 +481,6 @@ pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
             other => elements.push(other.clone()),
         }
     }
-    elements.extend(support_axioms(&used_keys));
     Ok(Mtp {
         domain: Domain {
             name: domain.name.clone(),

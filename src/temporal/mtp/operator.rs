@@ -1,13 +1,27 @@
-//! The stamping of one timed operator, and the axioms the stamped operators query.
+//! The stamping of one timed operator.
 
 use super::*;
 
-/// `(mtp-time-P KEY... ?w ?r)`: the write and read times of a timeline; an axiom gives 0 0 for
-/// a timeline never touched, so the stored atom is found first and the axiom only then.
+/// The write and read times of a timeline, 0 0 for one never touched:
+/// `(or (mtp-time-P KEY... ?w ?r) ((not (mtp-time-P KEY... ?w ?r)) (assign ?w 0) (assign ?r 0)))`.
+/// Exactly one disjunct holds (a timeline has at most one time atom), and the stored atom is
+/// found with one indexed lookup; no guard atoms, no axiom.
 fn time_query(t: &Touch, w: &str, r: &str) -> Expr {
     let mut args = t.key.to_vec();
     args.extend([tvar(w), tvar(r)]);
-    Expr::Atom(atom(&format!("mtp-time-{}", t.pred), args))
+    let stored = Expr::Atom(atom(&format!("mtp-time-{}", t.pred), args));
+    let untouched = conj(vec![
+        Expr::Not {
+            expr: Box::new(stored.clone()),
+            span: Span::default(),
+        },
+        assign(w, num(0.0)),
+        assign(r, num(0.0)),
+    ]);
+    Expr::Or {
+        items: vec![stored, untouched],
+        span: Span::default(),
+    }
 }
 
 /// `(mtp-time-P KEY... W R)`: the stored times of a timeline.
@@ -15,11 +29,6 @@ fn stored(t: &Touch, w: &str, r: &str) -> Effect {
     let mut args = t.key.to_vec();
     args.extend([tvar(w), tvar(r)]);
     Effect::Atom(atom(&format!("mtp-time-{}", t.pred), args))
-}
-
-/// `(mtp-seen-P KEY...)`: the timeline has stored times (the default axiom's guard).
-fn seen(t: &Touch) -> Effect {
-    Effect::Atom(atom(&format!("mtp-seen-{}", t.pred), t.key.to_vec()))
 }
 
 /// `?out` = max(a, b), inline (JSHOP2 has no max, and an axiom costs more): exactly one of
@@ -49,14 +58,14 @@ fn with_effects(effects: &Effects, extra: Vec<Effect>) -> Effects {
     }
 }
 
-/// The stamped operator and the timelines (predicate, key length) it uses.
+/// The stamped operator.
 pub(super) fn operator(
     op: &Operator,
     timelines: &Timelines,
     through_axioms: &HashSet<String>,
     prefix: &str,
     warnings: &mut Vec<Warning>,
-) -> Result<(Operator, Vec<(String, usize)>), Error> {
+) -> Result<Operator, Error> {
     let opname = &op.head.name.name;
     for (which, eff) in [("delete", &op.delete), ("add", &op.add)] {
         if let Effects::Var(v) = eff {
@@ -145,8 +154,7 @@ pub(super) fn operator(
     let (dur, start, end) = (v("duration"), v("start"), v("end"));
     let cost = op.cost.clone().unwrap_or_else(|| num(1.0));
     let mut pre_items = vec![assign(&dur, cost.clone())];
-    let (mut times, mut after, mut del, mut add, mut used) =
-        (vec![], vec![], vec![], vec![], vec![]);
+    let (mut times, mut after, mut del, mut add) = (vec![], vec![], vec![], vec![]);
     // One atom per timeline holds its write and read times; a read time is never below the
     // write time, so a writer waits for the read time and a reader for the write time.
     for (i, t) in reads.iter().enumerate() {
@@ -160,8 +168,6 @@ pub(super) fn operator(
         after.push(max(tvar(&r), tvar(&end), &rn));
         del.push(stored(t, &w, &r));
         add.push(stored(t, &w, &rn));
-        add.push(seen(t));
-        used.push((t.pred.to_string(), t.key.len()));
     }
     for (i, t) in writes.iter().enumerate() {
         let (w, r) = (v(&format!("ww{i}")), v(&format!("wr{i}")));
@@ -169,8 +175,6 @@ pub(super) fn operator(
         times.push(tvar(&r));
         del.push(stored(t, &w, &r));
         add.push(stored(t, &end, &end));
-        add.push(seen(t));
-        used.push((t.pred.to_string(), t.key.len()));
     }
     // start = max(times...), folded left (every time is >= 0), then compared: a replayed plan
     // binds the start in the head, where `assign` would keep a wrong value
@@ -220,40 +224,5 @@ pub(super) fn operator(
         cost: Some(tvar(&dur)),
         span: op.span,
     };
-    Ok((out, used))
-}
-
-fn axiom(head: Atom, branches: Vec<Vec<Expr>>) -> Element {
-    Element::Axiom(Axiom {
-        head,
-        branches: branches
-            .into_iter()
-            .map(|items| AxiomBranch {
-                label: None,
-                precondition: Precondition::Plain(conj(items)),
-                span: Span::default(),
-            })
-            .collect(),
-        span: Span::default(),
-    })
-}
-
-/// `(:- (mtp-time-P ?k1... 0 0) ((not (mtp-seen-P ?k1...))))`: a timeline never touched has
-/// times 0.
-fn default_time(pred: &str, k: usize) -> Element {
-    let keys: Vec<Term> = (1..=k).map(|i| tvar(&format!("?k{i}"))).collect();
-    let mut head = keys.clone();
-    head.extend([num(0.0), num(0.0)]);
-    let guard = Expr::Not {
-        expr: Box::new(Expr::Atom(atom(&format!("mtp-seen-{pred}"), keys))),
-        span: Span::default(),
-    };
-    axiom(atom(&format!("mtp-time-{pred}"), head), vec![vec![guard]])
-}
-
-/// One default-time axiom per timeline kind.
-pub(super) fn support_axioms(used: &BTreeSet<(String, usize)>) -> Vec<Element> {
-    used.iter()
-        .map(|(pred, k)| default_time(pred, *k))
-        .collect()
+    Ok(out)
 }
