@@ -11,7 +11,7 @@
 use super::term::{Sym, Term};
 use std::cell::RefCell;
 use std::collections::HashMap;
-use std::hash::{BuildHasherDefault, Hasher};
+use std::hash::{BuildHasherDefault, Hash, Hasher};
 use std::rc::Rc;
 
 /// A small multiplicative hasher (the FxHash mixing step) for interned and pre-hashed keys.
@@ -48,16 +48,85 @@ impl Hasher for FxHasher {
 
 pub type FxMap<K, V> = HashMap<K, V, BuildHasherDefault<FxHasher>>;
 
-/// A set of atoms with a value each, looked up by [`AtomRef`].
-type AtomMap<V> = hashbrown::HashMap<(Sym, Rc<[Term]>), V, BuildHasherDefault<FxHasher>>;
+/// A set of ground atoms with a value each, looked up by argument slice with the hash
+/// computed once per operation (stored, so growing the table rehashes nothing).
+#[derive(Clone, Debug, Default)]
+struct AtomMap<V>(hashbrown::HashTable<Slot<V>>);
 
-/// An atom to look up in an [`AtomMap`] without building its key: hashes as the key does.
-#[derive(Hash)]
-struct AtomRef<'a>(Sym, &'a [Term]);
+#[derive(Clone, Debug)]
+struct Slot<V> {
+    hash: u64,
+    pred: Sym,
+    args: Rc<[Term]>,
+    value: V,
+}
 
-impl hashbrown::Equivalent<(Sym, Rc<[Term]>)> for AtomRef<'_> {
-    fn equivalent(&self, key: &(Sym, Rc<[Term]>)) -> bool {
-        self.0 == key.0 && *self.1 == *key.1
+fn atom_hash(pred: Sym, args: &[Term]) -> u64 {
+    let mut h = FxHasher::default();
+    h.write_u32(pred.0);
+    args.hash(&mut h);
+    h.finish()
+}
+
+impl<V> AtomMap<V> {
+    fn find(&self, pred: Sym, args: &[Term]) -> Option<&Slot<V>> {
+        let hash = atom_hash(pred, args);
+        self.0.find(hash, |s| {
+            s.hash == hash && s.pred == pred && *s.args == *args
+        })
+    }
+    fn find_mut(&mut self, pred: Sym, args: &[Term]) -> Option<&mut Slot<V>> {
+        let hash = atom_hash(pred, args);
+        self.0.find_mut(hash, |s| {
+            s.hash == hash && s.pred == pred && *s.args == *args
+        })
+    }
+    fn remove(&mut self, pred: Sym, args: &[Term]) -> Option<V> {
+        let hash = atom_hash(pred, args);
+        let e = self.0.find_entry(hash, |s| {
+            s.hash == hash && s.pred == pred && *s.args == *args
+        });
+        e.ok().map(|e| e.remove().0.value)
+    }
+    /// The slot of the atom, made with `value()` (and its arguments copied) if absent; `true`
+    /// when it was made.
+    fn entry(
+        &mut self,
+        pred: Sym,
+        args: &[Term],
+        value: impl FnOnce() -> V,
+    ) -> (&mut Slot<V>, bool) {
+        let hash = atom_hash(pred, args);
+        match self.0.entry(
+            hash,
+            |s| s.hash == hash && s.pred == pred && *s.args == *args,
+            |s| s.hash,
+        ) {
+            hashbrown::hash_table::Entry::Occupied(e) => (e.into_mut(), false),
+            hashbrown::hash_table::Entry::Vacant(e) => {
+                let slot = Slot {
+                    hash,
+                    pred,
+                    args: args.into(),
+                    value: value(),
+                };
+                (e.insert(slot).into_mut(), true)
+            }
+        }
+    }
+    /// Inserts an atom known to be absent.
+    fn insert_new(&mut self, pred: Sym, args: Rc<[Term]>, value: V) {
+        let hash = atom_hash(pred, &args);
+        self.0.insert_unique(
+            hash,
+            Slot {
+                hash,
+                pred,
+                args,
+                value,
+            },
+            |s| s.hash,
+        );
     }
 }
 
@@ -173,8 +242,13 @@ struct Index {
 }
 
 fn insert_sorted(v: &mut Vec<u64>, seq: u64) {
-    let p = v.partition_point(|&s| s < seq);
-    v.insert(p, seq);
+    // An added atom has the largest number: the common case is an append.
+    if v.last().is_none_or(|&l| l < seq) {
+        v.push(seq);
+    } else {
+        let p = v.partition_point(|&s| s < seq);
+        v.insert(p, seq);
+    }
 }
 
 fn remove_sorted(v: &mut Vec<u64>, seq: u64) {
@@ -233,13 +307,11 @@ impl Index {
             return;
         }
         features(args, |f| match f {
+            // An emptied list stays: the constant usually comes back (a timeline's key, a
+            // package's place), and keeping it saves an allocation and two hash operations.
             Feature::Keyed(pos, h) if self.has(pos) => {
-                let k = slot(pos, h);
-                if let Some(v) = self.keyed.get_mut(&k) {
+                if let Some(v) = self.keyed.get_mut(&slot(pos, h)) {
                     remove_sorted(v, seq);
-                    if v.is_empty() {
-                        self.keyed.remove(&k);
-                    }
                 }
             }
             Feature::Wild(pos) if self.has(pos) => remove_sorted(self.wild_mut(pos), seq),
@@ -254,8 +326,12 @@ impl Table {
     }
     fn insert(&mut self, seq: u64, args: Rc<[Term]>) {
         self.index.get_mut().insert(seq, &args);
-        let p = self.entries.partition_point(|e| e.seq < seq);
-        self.entries.insert(p, Entry { seq, args });
+        if self.entries.last().is_none_or(|e| e.seq < seq) {
+            self.entries.push(Entry { seq, args });
+        } else {
+            let p = self.entries.partition_point(|e| e.seq < seq);
+            self.entries.insert(p, Entry { seq, args });
+        }
     }
     fn remove_at(&mut self, p: usize) -> Entry {
         let e = self.entries.remove(p);
@@ -345,16 +421,17 @@ impl State {
     /// Adds an atom at the end of its predicate's vector unless an equal atom is present.
     /// Returns whether it was added.
     pub fn add(&mut self, pred: Sym, args: &[Term]) -> bool {
-        let ground = args.iter().all(Term::is_ground);
-        if ground && self.present.contains_key(&AtomRef(pred, args)) {
-            return false;
-        }
-        let args: Rc<[Term]> = args.into();
         let seq = self.next_seq;
+        let args = if args.iter().all(Term::is_ground) {
+            let (slot, made) = self.present.entry(pred, args, || seq);
+            if !made {
+                return false;
+            }
+            slot.args.clone()
+        } else {
+            args.into()
+        };
         self.next_seq += 1;
-        if ground {
-            self.present.insert((pred, args.clone()), seq);
-        }
         self.table_mut(pred).insert(seq, args);
         self.log.push(Change::Added { pred, seq });
         self.size += 1;
@@ -363,7 +440,7 @@ impl State {
 
     /// Deletes the atom equal to `(pred args)` if present. Returns whether it was present.
     pub fn del(&mut self, pred: Sym, args: &[Term]) -> bool {
-        let Some(seq) = self.present.remove(&AtomRef(pred, args)) else {
+        let Some(seq) = self.present.remove(pred, args) else {
             return false;
         };
         let table = self.table_mut(pred);
@@ -379,7 +456,7 @@ impl State {
     }
 
     pub fn is_protected(&self, pred: Sym, args: &[Term]) -> bool {
-        self.protections.contains_key(&AtomRef(pred, args))
+        self.protections.find(pred, args).is_some()
     }
 
     /// Increments the protection counter of an atom.
@@ -387,21 +464,21 @@ impl State {
         if !args.iter().all(Term::is_ground) {
             return;
         }
-        let args: Rc<[Term]> = args.into();
-        *self.protections.entry((pred, args.clone())).or_insert(0) += 1;
+        let (slot, _) = self.protections.entry(pred, args, || 0);
+        slot.value += 1;
+        let args = slot.args.clone();
         self.log.push(Change::ProtectionAdded(pred, args));
     }
 
     /// Decrements the protection counter of an atom; returns whether it was protected.
     pub fn del_protection(&mut self, pred: Sym, args: &[Term]) -> bool {
-        let key = AtomRef(pred, args);
-        let Some(((_, stored), c)) = self.protections.get_key_value_mut(&key) else {
+        let Some(slot) = self.protections.find_mut(pred, args) else {
             return false;
         };
-        let stored = stored.clone();
-        *c -= 1;
-        if *c == 0 {
-            self.protections.remove(&key);
+        slot.value -= 1;
+        let stored = slot.args.clone();
+        if slot.value == 0 {
+            self.protections.remove(pred, args);
         }
         self.log.push(Change::ProtectionRemoved(pred, stored));
         true
@@ -420,26 +497,25 @@ impl State {
                     let table = self.table_mut(pred);
                     let p = table.position(seq).expect("added atom is stored");
                     let e = table.remove_at(p);
-                    self.present.remove(&AtomRef(pred, &e.args));
+                    self.present.remove(pred, &e.args);
                     self.size -= 1;
                 }
                 Change::Deleted { pred, seq, args } => {
                     if args.iter().all(Term::is_ground) {
-                        self.present.insert((pred, args.clone()), seq);
+                        self.present.insert_new(pred, args.clone(), seq);
                     }
                     self.table_mut(pred).insert(seq, args);
                     self.size += 1;
                 }
                 Change::ProtectionAdded(pred, args) => {
-                    let key = AtomRef(pred, &args);
-                    let c = self.protections.get_mut(&key).expect("protection");
-                    *c -= 1;
-                    if *c == 0 {
-                        self.protections.remove(&key);
+                    let slot = self.protections.find_mut(pred, &args).expect("protection");
+                    slot.value -= 1;
+                    if slot.value == 0 {
+                        self.protections.remove(pred, &args);
                     }
                 }
                 Change::ProtectionRemoved(pred, args) => {
-                    *self.protections.entry((pred, args)).or_insert(0) += 1;
+                    self.protections.entry(pred, &args, || 0).0.value += 1;
                 }
             }
         }
