@@ -72,6 +72,34 @@ fn chain(c: &CallTerm, args: &[Term], test: fn(f64, f64) -> bool) -> Result<Term
     Ok(truth(ok))
 }
 
+/// A built-in other than `member` on numbers only (the common case: times, costs,
+/// comparisons), without building terms; `None` when the general path must decide (arity
+/// errors, `member`).
+pub fn eval_numeric(b: Builtin, x: &[f64]) -> Option<Term> {
+    let fold = |init: Option<f64>, op: fn(f64, f64) -> f64| -> Option<Term> {
+        let (acc, rest) = match init {
+            Some(i) => (i, x),
+            None => (*x.first()?, &x[1..]),
+        };
+        Some(Term::Num(rest.iter().fold(acc, |a, &v| op(a, v))))
+    };
+    let chain = |test: fn(f64, f64) -> bool| Some(truth(x.windows(2).all(|w| test(w[0], w[1]))));
+    match b {
+        Builtin::Plus => fold(Some(0.0), |a, v| a + v),
+        Builtin::Mul => fold(Some(1.0), |a, v| a * v),
+        Builtin::Minus => fold(None, |a, v| a - v),
+        Builtin::Div => fold(None, |a, v| a / v),
+        Builtin::Pow => fold(None, f64::powf),
+        Builtin::Less => chain(|a, v| a < v),
+        Builtin::LessEq => chain(|a, v| a <= v),
+        Builtin::More => chain(|a, v| a > v),
+        Builtin::MoreEq => chain(|a, v| a >= v),
+        Builtin::Equal => chain(|a, v| a == v),
+        Builtin::NotEqual => chain(|a, v| a != v),
+        Builtin::Member => None,
+    }
+}
+
 /// Evaluates a call whose arguments (already instantiated) are all ground.
 pub fn eval_call(c: &CallTerm, args: &[Term], f: &Functions) -> Result<Term, PlanError> {
     match c.fun {

@@ -2,9 +2,9 @@
 //! (SPEC §6) and instantiation, which evaluates every call term whose arguments are ground
 //! (SPEC §5.2).
 
-use super::builtins::{Functions, eval_call};
+use super::builtins::{Functions, eval_call, eval_numeric};
 use super::error::PlanError;
-use super::term::{List, Term};
+use super::term::{Builtin, Fun, List, Term};
 use smallvec::SmallVec;
 use std::rc::Rc;
 
@@ -160,6 +160,11 @@ pub fn instantiate(t: &Term, b: &Bindings, f: &Functions) -> Result<Term, PlanEr
             Term::list(items, instantiate(&l.tail, b, f)?)
         }
         Term::Call(c) => {
+            if let Fun::Builtin(op) = c.fun
+                && let Some(v) = numeric_call(op, &c.args, b)
+            {
+                return Ok(v);
+            }
             // On the stack: most calls are evaluated at once.
             let args = c
                 .args
@@ -177,6 +182,20 @@ pub fn instantiate(t: &Term, b: &Bindings, f: &Functions) -> Result<Term, PlanEr
             }
         }
     })
+}
+
+/// A built-in call whose arguments are numbers or variables bound to numbers, evaluated
+/// without instantiating them.
+fn numeric_call(op: Builtin, args: &[Term], b: &Bindings) -> Option<Term> {
+    let mut x = SmallVec::<[f64; 4]>::new();
+    for a in args {
+        x.push(match a {
+            Term::Num(n) => *n,
+            Term::Var(v) => b.get(*v)?.as_num()?,
+            _ => return None,
+        });
+    }
+    eval_numeric(op, &x)
 }
 
 fn needs_instantiation(t: &Term) -> bool {
