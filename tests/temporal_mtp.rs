@@ -44,16 +44,14 @@ fn delivery_operators_get_stamped() {
         ["!drive", "!load", "!unload"]
     );
     let load = operator(&out.domain, "!load");
-    let head: Vec<String> = load
-        .head
-        .args
-        .iter()
-        .map(|a| match a {
-            Term::Var(v) => v.name.clone(),
-            other => panic!("{other:?}"),
-        })
-        .collect();
-    assert_eq!(head, ["?p", "?t", "?l", "?mtp-start", "?mtp-duration"]);
+    let head: Vec<String> = load.head.args.iter().map(|a| a.to_string()).collect();
+    // a constant duration (the cost 2) is written into the head: a replayed plan with another
+    // duration does not match it
+    assert_eq!(head, ["?p", "?t", "?l", "?mtp-start", "2"]);
+    // a duration bound by the precondition (the road's length) is that variable
+    let drive = operator(&out.domain, "!drive");
+    assert_eq!(drive.head.args.last().unwrap().to_string(), "?d");
+    assert_eq!(drive.cost.as_ref().unwrap().to_string(), "?d");
     // load reads the truck's position and writes the package's `at` and `in`
     assert_eq!(
         atoms(&load.delete),
@@ -94,6 +92,25 @@ fn delivery_operators_get_stamped() {
             .iter()
             .any(|e| matches!(e, Element::Axiom(_))),
         "MTP adds no axioms"
+    );
+}
+
+#[test]
+fn a_computed_duration_gets_its_own_variable_and_check() {
+    let d = text(
+        "(defdomain d ((:operator (!fly ?p ?a ?b) ((at ?p ?a) (dist ?a ?b ?k)) ((at ?p ?a)) ((at ?p ?b)) (call * ?k 2))))",
+    );
+    let out = mtp::domain(&d).unwrap();
+    let fly = operator(&out.domain, "!fly");
+    assert_eq!(fly.head.args.last().unwrap().to_string(), "?mtp-duration");
+    let pre = fly.precondition.to_string();
+    assert!(
+        pre.contains("(assign ?mtp-duration (call * ?k 2))"),
+        "{pre}"
+    );
+    assert!(
+        pre.contains("(call = ?mtp-duration (call * ?k 2))"),
+        "{pre}"
     );
 }
 

@@ -204,6 +204,15 @@ fn timed_plans_replay_and_wrong_times_are_caught() {
     )
     .unwrap_err();
     assert_eq!(e.step, 5);
+    // a constant duration (load takes 2) given otherwise
+    let e = own(
+        d,
+        p,
+        &plan.replace("(!load p1 t1 a 0.0 2.0)", "(!load p1 t1 a 0.0 3.0)"),
+        true,
+    )
+    .unwrap_err();
+    assert_eq!(e.step, 1);
     // unloading before driving there; a wrong truck
     let swapped = plan.replace(
         "(!drive t1 a b 2.0 10.0)\n(!unload p1 t1 b 12.0 2.0)",

@@ -15,14 +15,16 @@
 //! * one atom per timeline, `(mtp-time-P KEY... W R)`, holds its write time `W` (end of the last
 //!   operator that changed it) and read time `R` (latest end of the operators that needed it
 //!   since; never below `W`);
-//! * the precondition is the original one followed by: the duration (`(assign ?d COST)`, cost 1
-//!   when absent); the times of every timeline it touches,
+//! * the duration is the cost (1 when absent) itself when that is a number or a variable the
+//!   head or the precondition binds; otherwise a variable `?d`;
+//! * the precondition is the original one followed by: `(assign ?d COST)` for a variable
+//!   duration; the times of every timeline it touches,
 //!   `(or (mtp-time-P KEY... ?w ?r) ((not (mtp-time-P KEY... ?w ?r)) (assign ?w 0) (assign ?r 0)))`
 //!   (`0 0` for a timeline never touched); the start, the maximum of the write times of what it
 //!   reads and the read times of what it writes, folded with an inline
 //!   `(or ((call >= A B) (assign ?m A)) ((call < A B) (assign ?m B)))` (JSHOP2 has no `max`);
-//!   the comparisons `(call = ?start START)` and `(call = ?d COST)`, which catch a replayed plan
-//!   whose head gives other times; the end; the new read times `max(R, end)` of what it reads;
+//!   the comparisons `(call = ?start START)` (and `(call = ?d COST)`), which catch a replayed
+//!   plan whose head gives other times; the end; the new read times `max(R, end)` of what it reads;
 //! * the effects move the timelines to the end: the old time atoms are deleted, the new ones
 //!   added (a written timeline gets `end end`);
 //! * the head gets the start and the duration as its last two arguments (SHOP2's convention), and

@@ -153,7 +153,19 @@ pub(super) fn operator(
     let v = |s: &str| format!("{prefix}{s}");
     let (dur, start, end) = (v("duration"), v("start"), v("end"));
     let cost = op.cost.clone().unwrap_or_else(|| num(1.0));
-    let mut pre_items = vec![assign(&dur, cost.clone())];
+    // The duration argument is the cost itself when that is a number or a variable the head or
+    // the precondition binds: a replayed plan's duration is then checked by matching the head
+    // or the precondition. Otherwise a variable assigned the cost and compared with it.
+    let plain_cost = match &cost {
+        Term::Num { .. } => true,
+        Term::Var(x) => bound.contains(x.name.as_str()),
+        _ => false,
+    };
+    let duration = if plain_cost { cost.clone() } else { tvar(&dur) };
+    let mut pre_items = Vec::new();
+    if !plain_cost {
+        pre_items.push(assign(&dur, cost.clone()));
+    }
     let (mut times, mut after, mut del, mut add) = (vec![], vec![], vec![], vec![]);
     // One atom per timeline holds its write and read times; a read time is never below the
     // write time, so a writer waits for the read time and a reader for the write time.
@@ -184,17 +196,19 @@ pub(super) fn operator(
         pre_items.push(max(prev, t.clone(), &out));
         prev = tvar(&out);
     }
-    // a replayed plan binds the start and duration in the head, where `assign` keeps a wrong
-    // value: compare them with what they should be (two scalar comparisons: no list built)
+    // a replayed plan binds the start (and a computed duration) in the head, where `assign`
+    // keeps a wrong value: compare them with what they should be
     pre_items.push(assign(&start, prev.clone()));
     pre_items.push(Expr::Call(call(Builtin::Equal, vec![tvar(&start), prev])));
-    pre_items.push(Expr::Call(call(
-        Builtin::Equal,
-        vec![tvar(&dur), cost.clone()],
-    )));
+    if !plain_cost {
+        pre_items.push(Expr::Call(call(
+            Builtin::Equal,
+            vec![tvar(&dur), cost.clone()],
+        )));
+    }
     pre_items.push(assign(
         &end,
-        Term::Call(call(Builtin::Plus, vec![tvar(&start), tvar(&dur)])),
+        Term::Call(call(Builtin::Plus, vec![tvar(&start), duration.clone()])),
     ));
     pre_items.extend(after);
 
@@ -215,13 +229,13 @@ pub(super) fn operator(
     };
     let mut head = op.head.clone();
     head.args.push(tvar(&start));
-    head.args.push(tvar(&dur));
+    head.args.push(duration.clone());
     let out = Operator {
         head,
         precondition,
         delete: with_effects(&op.delete, del),
         add: with_effects(&op.add, add),
-        cost: Some(tvar(&dur)),
+        cost: Some(duration),
         span: op.span,
     };
     Ok(out)
