@@ -11,22 +11,28 @@ use super::term::{Sym, Term};
 use super::unify::{Bindings, instantiate};
 use smallvec::SmallVec;
 
-/// The arguments of an effect atom: on the stack, since the state copies them only if it adds
-/// the atom.
-type Args = SmallVec<[Term; 6]>;
+/// The arguments of effect atoms, instantiated one atom at a time on the stack: the state
+/// copies them only if it adds the atom.
+type Args = SmallVec<[Term; 8]>;
 
-fn resolve(a: &AtomPat, b: &Bindings, cx: &Ctx<'_>) -> Result<(Sym, Args), PlanError> {
+/// Instantiates an effect atom into `buf`.
+fn resolve(a: &AtomPat, b: &Bindings, cx: &Ctx<'_>, buf: &mut Args) -> Result<Sym, PlanError> {
+    buf.clear();
     Ok(match a {
         AtomPat::Pred { pred, args } => {
-            let mut v = Args::with_capacity(args.len());
             for t in args.iter() {
-                v.push(instantiate(t, b, cx.fns)?);
+                buf.push(match t {
+                    Term::Var(v) => b.get(*v).unwrap_or(t).clone(),
+                    Term::Sym(_) | Term::Num(_) | Term::Nil => t.clone(),
+                    _ => instantiate(t, b, cx.fns)?,
+                });
             }
-            (*pred, v)
+            *pred
         }
         AtomPat::Var { var, span } => {
             let (p, args) = atom_of_value(b.get(*var), *span)?;
-            (p, args.into())
+            buf.extend(args);
+            p
         }
     })
 }
@@ -90,16 +96,17 @@ fn effects<'d>(
         }
         Effects::List(items) => items,
     };
+    let mut args = Args::new();
     for e in items.iter() {
         match e {
             Effect::Atom(a) => {
-                let (p, args) = resolve(a, b, cx)?;
+                let p = resolve(a, b, cx, &mut args)?;
                 if !one(phase, p, &args, false, state) {
                     return Ok(false);
                 }
             }
             Effect::Protection(a) => {
-                let (p, args) = resolve(a, b, cx)?;
+                let p = resolve(a, b, cx, &mut args)?;
                 one(phase, p, &args, true, state);
             }
             Effect::Forall { condition, atoms } => {
@@ -108,9 +115,9 @@ fn effects<'d>(
                 let mut collected = Vec::new();
                 while it.next(cx, state, b)? {
                     for a in atoms.iter() {
-                        let (p, args) = resolve(a, b, cx)?;
+                        let p = resolve(a, b, cx, &mut args)?;
                         if mode == ForallMode::Snapshot {
-                            collected.push((p, args));
+                            collected.push((p, args.to_vec()));
                         } else if !one(phase, p, &args, false, state) {
                             b.undo(mark);
                             return Ok(false);
