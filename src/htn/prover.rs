@@ -649,3 +649,14 @@ impl<'d> PreIt<'d> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    /// A search keeps one iterator per open conjunct of every operator and method it has
+    /// applied: its size is the search's memory (see the note on [`super::It`]).
+    #[test]
+    fn an_iterator_stays_small() {
+        let size = std::mem::size_of::<super::It>();
+        assert!(size <= 72, "It is {size} bytes");
+    }
+}

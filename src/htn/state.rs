@@ -368,8 +368,30 @@ fn first_from(v: &[u64], from: u64, hint: &mut u32) -> Option<u64> {
     v.get(i).copied()
 }
 
-/// A key into the indexes chosen for one query: (position, hashed slot).
-pub type QueryKey = Option<(u8, u64)>;
+/// A key into the indexes chosen for one query: a position and the hashed (position, constant)
+/// slot, or none (scan).
+///
+/// Packed to 12 bytes (an `Option<(u8, u64)>` takes 24): every atom iterator of a search
+/// holds one.
+#[derive(Clone, Copy, Debug)]
+#[repr(C, packed(4))]
+pub struct QueryKey {
+    slot: u64,
+    /// The position, or [`QueryKey::SCAN`].
+    at: u8,
+}
+
+impl QueryKey {
+    const SCAN_AT: u8 = u8::MAX;
+    /// No index: every atom of the predicate is a candidate.
+    pub const SCAN: QueryKey = QueryKey {
+        slot: 0,
+        at: Self::SCAN_AT,
+    };
+    pub fn indexed(&self) -> bool {
+        self.at != Self::SCAN_AT
+    }
+}
 
 #[derive(Clone, Debug)]
 enum Change {
@@ -527,11 +549,13 @@ impl State {
     }
 
     /// Chooses the index for a query `(pred args...)` (instantiated): the constant position
-    /// with the fewest candidates; `None` to scan.
+    /// with the fewest candidates; [`QueryKey::SCAN`] to scan.
     pub fn query_key<'a>(&self, pred: Sym, args: impl IntoIterator<Item = &'a Term>) -> QueryKey {
-        let table = self.tables.get(pred.0 as usize)?;
+        let Some(table) = self.tables.get(pred.0 as usize) else {
+            return QueryKey::SCAN;
+        };
         if table.entries.len() <= 8 {
-            return None; // scanning a few atoms is cheaper than hashing
+            return QueryKey::SCAN; // scanning a few atoms is cheaper than hashing
         }
         let mut index = table.index.borrow_mut();
         let mut best: Option<(u8, u64, usize)> = None;
@@ -545,7 +569,7 @@ impl State {
                 best = Some((pos, k, n));
             }
         });
-        best.map(|(pos, k, _)| (pos, k))
+        best.map_or(QueryKey::SCAN, |(at, slot, _)| QueryKey { slot, at })
     }
 
     /// The next stored atom of `pred` at position `>= cursor.pos` that can match `key`,
@@ -555,10 +579,11 @@ impl State {
         let table = self.tables.get(pred.0 as usize)?;
         let at_pos = c.pos as usize;
         let entry = table.entries.get(at_pos)?;
-        let Some((at, k)) = key else {
+        if !key.indexed() {
             c.pos += 1;
             return Some(&entry.args);
-        };
+        }
+        let (at, k) = (key.at, key.slot);
         let from = entry.seq;
         let index = table.index.borrow();
         let keyed = index
@@ -635,7 +660,7 @@ mod tests {
             s.add(p, &[Term::Sym(Sym(1 + y % 3)), Term::Sym(Sym(100 + y))]);
         }
         let key = s.query_key(p, &[Term::Sym(Sym(1)), Term::Var(0)]);
-        assert!(key.is_some());
+        assert!(key.indexed());
         let mut pos = Cursor::default();
         let mut seen = vec![];
         while let Some(args) = s.next_candidate(p, &mut pos, key) {
@@ -665,7 +690,7 @@ mod tests {
         s.add(goal, &[l(vec![c(1)], Term::Nil)]);
         let query = [l(vec![c(on.0), Term::Var(0), c(20)], Term::Nil)];
         let key = s.query_key(goal, &query);
-        assert!(key.is_some());
+        assert!(key.indexed());
         let mut pos = Cursor::default();
         let mut seen = 0;
         while s.next_candidate(goal, &mut pos, key).is_some() {
