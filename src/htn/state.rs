@@ -64,7 +64,14 @@ struct Slot<V> {
 fn atom_hash(pred: Sym, args: &[Term]) -> u64 {
     let mut h = FxHasher::default();
     h.write_u32(pred.0);
-    args.hash(&mut h);
+    for t in args {
+        // Constants by their index key (consistent with `==`: 0.0 and -0.0 alike), the rest
+        // (lists) structurally.
+        match atomic_key(t) {
+            Some(k) => h.write_u64(k),
+            None => t.hash(&mut h),
+        }
+    }
     h.finish()
 }
 
