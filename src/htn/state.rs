@@ -485,7 +485,8 @@ impl State {
     }
 
     pub fn is_protected(&self, pred: Sym, args: &[Term]) -> bool {
-        self.protections.find(pred, args).is_some()
+        // Most domains protect nothing: no hashing then.
+        !self.protections.0.is_empty() && self.protections.find(pred, args).is_some()
     }
 
     /// Increments the protection counter of an atom.
