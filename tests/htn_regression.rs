@@ -53,6 +53,7 @@ features!(
     empty_plans,
     costs,
     reduction_focus,
+    or_default,
 );
 
 /// Every folder under tests/domains is listed above (a new one cannot be forgotten).

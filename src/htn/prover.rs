@@ -113,11 +113,21 @@ pub enum It<'d> {
 /// The arguments of a query.
 enum Query<'d> {
     /// The atom's own arguments, read through the binding (which is, whenever the iterator
-    /// runs, the one it was made under): constants, variables and ground lists.
-    Raw(&'d [Term]),
+    /// runs, the one it was made under): constants, variables and ground lists. The expression
+    /// is the atom, or an `or` of the atom and a test (see [`fused`]).
+    Raw(&'d Expr),
     /// Instantiated when it was made: arguments with calls or lists holding variables, a
     /// variable atom, and every query that has reached the axioms.
     Owned(Box<[Term]>),
+}
+
+/// Where an atom iterator is: stored atoms, then axioms, then (for `(or ATOM TEST)`) the test.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Stage {
+    Stored,
+    Axioms,
+    Otherwise,
+    Done,
 }
 
 pub struct AtomIt<'d> {
@@ -125,11 +135,35 @@ pub struct AtomIt<'d> {
     mark: u32,
     /// The axiom of `pred` being tried (index into `Domain::axioms_for`).
     ai: u32,
-    stored: bool,
+    stage: Stage,
     key: QueryKey,
     pos: Cursor,
     query: Query<'d>,
     cur: Option<Box<AxiomIt<'d>>>,
+}
+
+/// The arguments of a raw query's atom.
+fn raw_args(e: &Expr) -> &[Term] {
+    match e {
+        Expr::Atom(AtomPat::Pred { args, .. }) => args,
+        Expr::Or(items) => raw_args(&items[0]),
+        _ => unreachable!("a raw query is an atom or a fused or"),
+    }
+}
+
+/// `(or ATOM TEST)` with a raw atom of a predicate without axioms, such as MTP's time read
+/// `(or (mtp-time-P K ?w ?r) ((not ...) (assign ?w 0) (assign ?r 0)))`: one atom iterator that
+/// tries the test once the stored atoms are exhausted, which is what `or` does, without a
+/// boxed iterator for the disjunct.
+fn fused<'d>(items: &'d [Expr], cx: &Ctx<'d>) -> Option<(Sym, &'d Expr)> {
+    match items {
+        [atom @ Expr::Atom(AtomPat::Pred { pred, args }), test]
+            if raw_query(args) && is_test(test) && cx.dom.axioms_for(*pred).is_empty() =>
+        {
+            Some((*pred, atom))
+        }
+        _ => None,
+    }
 }
 
 struct AxiomIt<'d> {
@@ -238,12 +272,15 @@ pub fn make<'d>(
             started: false,
             mark: mark32(b),
         },
-        Expr::Or(items) => It::Or {
-            items,
-            i: 0,
-            cur: None,
-            held: false,
-            mark: mark32(b),
+        Expr::Or(items) => match fused(items, cx) {
+            Some((pred, _)) => It::Atom(atom_it(pred, Query::Raw(e), state, b)),
+            None => It::Or {
+                items,
+                i: 0,
+                cur: None,
+                held: false,
+                mark: mark32(b),
+            },
         },
         Expr::Not(_) | Expr::Forall(..) | Expr::Assign { .. } | Expr::Call(_) => It::Test {
             expr: e,
@@ -252,7 +289,7 @@ pub fn make<'d>(
         },
         Expr::Atom(a) => {
             let (pred, query) = match a {
-                AtomPat::Pred { pred, args } if raw_query(args) => (*pred, Query::Raw(args)),
+                AtomPat::Pred { pred, args } if raw_query(args) => (*pred, Query::Raw(e)),
                 AtomPat::Pred { pred, args } => {
                     let v: Result<Box<[Term]>, _> =
                         args.iter().map(|t| instantiate(t, b, cx.fns)).collect();
@@ -263,22 +300,26 @@ pub fn make<'d>(
                     (p, Query::Owned(args.into()))
                 }
             };
-            let key = match &query {
-                Query::Raw(args) => state.query_key(pred, args.iter().map(|t| resolve(t, b))),
-                Query::Owned(args) => state.query_key(pred, args.iter()),
-            };
-            It::Atom(AtomIt {
-                pred,
-                mark: mark32(b),
-                ai: 0,
-                stored: true,
-                key,
-                pos: Cursor::default(),
-                query,
-                cur: None,
-            })
+            It::Atom(atom_it(pred, query, state, b))
         }
     })
+}
+
+fn atom_it<'d>(pred: Sym, query: Query<'d>, state: &State, b: &Bindings) -> AtomIt<'d> {
+    let key = match &query {
+        Query::Raw(e) => state.query_key(pred, raw_args(e).iter().map(|t| resolve(t, b))),
+        Query::Owned(args) => state.query_key(pred, args.iter()),
+    };
+    AtomIt {
+        pred,
+        mark: mark32(b),
+        ai: 0,
+        stage: Stage::Stored,
+        key,
+        pos: Cursor::default(),
+        query,
+        cur: None,
+    }
 }
 
 impl<'d> It<'d> {
@@ -450,10 +491,10 @@ impl<'d> AtomIt<'d> {
     fn next(&mut self, cx: &Ctx<'d>, state: &State, b: &mut Bindings) -> Result<bool, PlanError> {
         let mark = self.mark as usize;
         b.undo(mark);
-        if self.stored {
+        if self.stage == Stage::Stored {
             while let Some(args) = state.next_candidate(self.pred, &mut self.pos, self.key) {
                 let ok = match &self.query {
-                    Query::Raw(q) => matches_raw(q, args, b, cx.fns)?,
+                    Query::Raw(e) => matches_raw(raw_args(e), args, b, cx.fns)?,
                     Query::Owned(q) => matches_all(q, args, b, cx.fns)?,
                 };
                 if ok {
@@ -461,14 +502,44 @@ impl<'d> AtomIt<'d> {
                 }
                 b.undo(mark);
             }
-            self.stored = false;
+            self.stage = Stage::Axioms;
         }
+        if self.stage == Stage::Axioms {
+            if self.axioms(cx, state, b, mark)? {
+                return Ok(true);
+            }
+            self.stage = Stage::Otherwise;
+        }
+        if self.stage == Stage::Otherwise {
+            self.stage = Stage::Done;
+            if let Query::Raw(Expr::Or(items)) = self.query {
+                if holds(&items[1], cx, state, b)? {
+                    return Ok(true);
+                }
+                b.undo(mark);
+            }
+        }
+        Ok(false)
+    }
+
+    /// The next satisfier from the axioms of the predicate.
+    fn axioms(
+        &mut self,
+        cx: &Ctx<'d>,
+        state: &State,
+        b: &mut Bindings,
+        mark: usize,
+    ) -> Result<bool, PlanError> {
         let axioms = cx.dom.axioms_for(self.pred);
         if axioms.is_empty() {
             return Ok(false);
         }
-        if let Query::Raw(q) = self.query {
-            let v: Result<Box<[Term]>, _> = q.iter().map(|t| instantiate(t, b, cx.fns)).collect();
+        // (A fused `or` has no axioms: only a plain atom gets here.)
+        if let Query::Raw(e) = self.query {
+            let v: Result<Box<[Term]>, _> = raw_args(e)
+                .iter()
+                .map(|t| instantiate(t, b, cx.fns))
+                .collect();
             self.query = Query::Owned(v?);
         }
         let Query::Owned(query) = &self.query else {
@@ -657,6 +728,6 @@ mod tests {
     #[test]
     fn an_iterator_stays_small() {
         let size = std::mem::size_of::<super::It>();
-        assert!(size <= 72, "It is {size} bytes");
+        assert!(size <= 64, "It is {size} bytes");
     }
 }
