@@ -1,6 +1,7 @@
 //! What Multi-Timeline Preprocessing costs: the two-truck delivery domain
 //! (`domains/delivery.jshop`) scaled to 100 trucks and 1,000 deliveries, planned clean and
-//! planned after MTP (goal: at most 2x). Run with `cargo bench --bench mtp`.
+//! planned after MTP (goal: at most 2x), each on its parsed domain and problem and each
+//! including reading them. Run with `cargo bench --bench mtp`.
 
 use aerie::htn::{Domain, Planner, Problem};
 use aerie::syntax::Source;
@@ -65,6 +66,14 @@ fn bench(c: &mut Criterion) {
     });
     g.bench_function("mtp", |bch| {
         bch.iter(|| solve(black_box(&timed), &timed_problem))
+    });
+    // the same as "mtp with preprocessing" without MTP: reading the domain and the problem
+    g.bench_function("clean with reading", |bch| {
+        bch.iter(|| {
+            let d = Domain::parse(&dsrc).unwrap();
+            let p = Problem::parse(&psrc, &d).unwrap();
+            solve(&d, &p)
+        })
     });
     g.bench_function("mtp with preprocessing", |bch| {
         bch.iter(|| {
