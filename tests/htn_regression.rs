@@ -54,6 +54,7 @@ features!(
     costs,
     reduction_focus,
     or_default,
+    raw_matching,
 );
 
 /// Every folder under tests/domains is listed above (a new one cannot be forgotten).

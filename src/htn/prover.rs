@@ -113,11 +113,11 @@ pub enum It<'d> {
 /// The arguments of a query.
 enum Query<'d> {
     /// The atom's own arguments, read through the binding (which is, whenever the iterator
-    /// runs, the one it was made under): constants, variables and ground lists. The expression
+    /// runs, the one it was made under): constants, variables and lists of them. The expression
     /// is the atom, or an `or` of the atom and a test (see [`fused`]).
     Raw(&'d Expr),
-    /// Instantiated when it was made: arguments with calls or lists holding variables, a
-    /// variable atom, and every query that has reached the axioms.
+    /// Instantiated when it was made: arguments with calls, a variable atom, and every query
+    /// that has reached the axioms.
     Owned(Box<[Term]>),
 }
 
@@ -207,13 +207,17 @@ fn holds<'d>(
     }
 }
 
-/// Whether the atom's arguments can be matched as written (see [`Query::Raw`]).
+/// Whether the atom's arguments can be matched as written (see [`Query::Raw`]): anything
+/// but a call (a call is evaluated, and may fail, when the query is made).
 fn raw_query(args: &[Term]) -> bool {
-    args.iter().all(|t| match t {
-        Term::Call(_) => false,
-        Term::List(_) => t.is_ground(),
-        _ => true,
-    })
+    fn raw(t: &Term) -> bool {
+        match t {
+            Term::Call(_) => false,
+            Term::List(l) => l.items().iter().all(raw) && raw(&l.tail),
+            _ => true,
+        }
+    }
+    args.iter().all(raw)
 }
 
 /// The value of a variable if bound.
@@ -224,33 +228,70 @@ fn resolve<'a>(t: &'a Term, b: &'a Bindings) -> &'a Term {
     }
 }
 
-/// Matches the arguments of a raw query against a stored atom exactly as the instantiated
-/// query would match (a bound variable stands for its value, not for an equality test).
+/// Matches the arguments of a raw query against a stored atom exactly as the query
+/// instantiated under the binding at `mark` would match: a variable bound before `mark`
+/// stands for its value (matched structurally), one bound by this match is an equality test.
 fn matches_raw(
     args: &[Term],
     target: &[Term],
     b: &mut Bindings,
     f: &Functions,
+    mark: usize,
 ) -> Result<bool, PlanError> {
     if args.len() != target.len() {
         return Ok(false);
     }
     for (p, t) in args.iter().zip(target) {
-        let ok = match p {
-            Term::Var(v) => match b.get(*v) {
-                Some(value) => {
-                    let value = value.clone();
-                    matches(&value, t, b, f)?
-                }
-                None => matches(p, t, b, f)?,
-            },
-            _ => matches(p, t, b, f)?,
-        };
-        if !ok {
+        if !match_raw(p, t, b, f, mark)? {
             return Ok(false);
         }
     }
     Ok(true)
+}
+
+fn match_raw(
+    p: &Term,
+    t: &Term,
+    b: &mut Bindings,
+    f: &Functions,
+    mark: usize,
+) -> Result<bool, PlanError> {
+    if let Term::Var(_) = t {
+        return Ok(true); // a variable of the target matches anything
+    }
+    match p {
+        Term::Var(v) => match b.get(*v) {
+            Some(value) if !b.bound_since(*v, mark) => {
+                let value = value.clone();
+                matches(&value, t, b, f)
+            }
+            _ => matches(p, t, b, f),
+        },
+        Term::List(pl) => {
+            let Term::List(tl) = t else {
+                return Ok(false);
+            };
+            for (i, pi) in pl.items().iter().enumerate() {
+                match tl.items().get(i) {
+                    Some(ti) => {
+                        if !match_raw(pi, ti, b, f, mark)? {
+                            return Ok(false);
+                        }
+                    }
+                    // The target ran out of items: only a variable tail can stand for the rest.
+                    None => return Ok(matches!(tl.tail, Term::Var(_))),
+                }
+            }
+            let n = pl.items().len();
+            let rest = if n == tl.items().len() {
+                tl.tail.clone()
+            } else {
+                tl.skip(n)
+            };
+            match_raw(&pl.tail, &rest, b, f, mark)
+        }
+        _ => matches(p, t, b, f),
+    }
 }
 
 fn mark32(b: &Bindings) -> u32 {
@@ -307,8 +348,8 @@ pub fn make<'d>(
 
 fn atom_it<'d>(pred: Sym, query: Query<'d>, state: &State, b: &Bindings) -> AtomIt<'d> {
     let key = match &query {
-        Query::Raw(e) => state.query_key(pred, raw_args(e).iter().map(|t| resolve(t, b))),
-        Query::Owned(args) => state.query_key(pred, args.iter()),
+        Query::Raw(e) => state.query_key(pred, raw_args(e), |t| resolve(t, b)),
+        Query::Owned(args) => state.query_key(pred, args, |t| t),
     };
     AtomIt {
         pred,
@@ -494,7 +535,7 @@ impl<'d> AtomIt<'d> {
         if self.stage == Stage::Stored {
             while let Some(args) = state.next_candidate(self.pred, &mut self.pos, self.key) {
                 let ok = match &self.query {
-                    Query::Raw(e) => matches_raw(raw_args(e), args, b, cx.fns)?,
+                    Query::Raw(e) => matches_raw(raw_args(e), args, b, cx.fns, mark)?,
                     Query::Owned(q) => matches_all(q, args, b, cx.fns)?,
                 };
                 if ok {

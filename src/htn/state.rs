@@ -198,18 +198,23 @@ fn features(args: &[Term], mut f: impl FnMut(Feature)) {
     }
 }
 
-/// The constant positions of a query, each a possible index key.
-fn query_keys<'a>(args: impl IntoIterator<Item = &'a Term>, mut f: impl FnMut(u8, u64)) {
-    for (i, t) in args.into_iter().enumerate().take(ARGS) {
-        match t {
+/// The constant positions of a query, each a possible index key; `resolve` gives the value of a
+/// bound variable (argument or list item), so a query need not be instantiated.
+fn query_keys<'a>(
+    args: &'a [Term],
+    resolve: impl Fn(&'a Term) -> &'a Term,
+    mut f: impl FnMut(u8, u64),
+) {
+    for (i, t) in args.iter().enumerate().take(ARGS) {
+        match resolve(t) {
             Term::List(l) => {
                 for (j, x) in l.items().iter().enumerate().take(ITEMS) {
-                    if let Some(h) = atomic_key(x) {
+                    if let Some(h) = atomic_key(resolve(x)) {
                         f(position_id(i, j + 1), h);
                     }
                 }
             }
-            _ => {
+            t => {
                 if let Some(h) = atomic_key(t) {
                     f(position_id(i, 0), h);
                 }
@@ -558,7 +563,12 @@ impl State {
 
     /// Chooses the index for a query `(pred args...)` (instantiated): the constant position
     /// with the fewest candidates; [`QueryKey::SCAN`] to scan.
-    pub fn query_key<'a>(&self, pred: Sym, args: impl IntoIterator<Item = &'a Term>) -> QueryKey {
+    pub fn query_key<'a>(
+        &self,
+        pred: Sym,
+        args: &'a [Term],
+        resolve: impl Fn(&'a Term) -> &'a Term,
+    ) -> QueryKey {
         let Some(table) = self.tables.get(pred.0 as usize) else {
             return QueryKey::SCAN;
         };
@@ -567,7 +577,7 @@ impl State {
         }
         let mut index = table.index.borrow_mut();
         let mut best: Option<(u8, u64, usize)> = None;
-        query_keys(args, |pos, h| {
+        query_keys(args, resolve, |pos, h| {
             if !index.has(pos) {
                 index.build(pos, &table.entries);
             }
@@ -667,7 +677,7 @@ mod tests {
         for y in 0..30 {
             s.add(p, &[Term::Sym(Sym(1 + y % 3)), Term::Sym(Sym(100 + y))]);
         }
-        let key = s.query_key(p, &[Term::Sym(Sym(1)), Term::Var(0)]);
+        let key = s.query_key(p, &[Term::Sym(Sym(1)), Term::Var(0)], |t| t);
         assert!(key.indexed());
         let mut pos = Cursor::default();
         let mut seen = vec![];
@@ -697,7 +707,7 @@ mod tests {
         s.add(goal, &[Term::Var(2)]);
         s.add(goal, &[l(vec![c(1)], Term::Nil)]);
         let query = [l(vec![c(on.0), Term::Var(0), c(20)], Term::Nil)];
-        let key = s.query_key(goal, &query);
+        let key = s.query_key(goal, &query, |t| t);
         assert!(key.indexed());
         let mut pos = Cursor::default();
         let mut seen = 0;

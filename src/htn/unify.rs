@@ -46,6 +46,10 @@ impl Bindings {
     pub fn mark(&self) -> usize {
         self.trail.len()
     }
+    /// Whether the slot was set after `mark` (and is still).
+    pub fn bound_since(&self, slot: u32, mark: usize) -> bool {
+        self.trail[mark..].iter().any(|&e| e & !OVERWRITTEN == slot)
+    }
     pub fn undo(&mut self, mark: usize) {
         while self.trail.len() > mark {
             let e = self.trail.pop().expect("trail entry");
