@@ -261,6 +261,10 @@ fn match_raw(
     }
     match p {
         Term::Var(v) => match b.get(*v) {
+            // A constant (the target is not a variable here): equal or not, either way.
+            Some(Term::Sym(x)) => Ok(matches!(t, Term::Sym(y) if x == y)),
+            Some(Term::Num(x)) => Ok(matches!(t, Term::Num(y) if x == y)),
+            Some(Term::Nil) => Ok(matches!(t, Term::Nil)),
             Some(value) if !b.bound_since(*v, mark) => {
                 let value = value.clone();
                 matches(&value, t, b, f)
