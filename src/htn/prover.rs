@@ -11,12 +11,16 @@ use super::builtins::Functions;
 use super::domain::{AtomPat, Axiom, Domain, Expr, Precondition};
 use super::error::PlanError;
 use super::search::{Tracer, Tried};
-use super::state::{Cursor, QueryKey, State};
+use super::state::State;
 use super::term::{Span, Sym, Term};
-use super::unify::{Bindings, instantiate, instantiate_all, matches, matches_all};
+use super::unify::{Bindings, instantiate, instantiate_all, matches_all};
 use std::cell::Cell;
 use std::cmp::Ordering;
 use std::rc::Rc;
+
+mod atom;
+pub use atom::AtomIt;
+use atom::{Query, atom_it, fused, raw_query};
 
 /// A user comparator for `:sort-by`: compares the values of the sort variable in two bindings.
 pub type Comparator = Rc<dyn Fn(&Term, &Term) -> Ordering>;
@@ -110,70 +114,6 @@ pub enum It<'d> {
     Atom(AtomIt<'d>),
 }
 
-/// The arguments of a query.
-enum Query<'d> {
-    /// The atom's own arguments, read through the binding (which is, whenever the iterator
-    /// runs, the one it was made under): constants, variables and lists of them. The expression
-    /// is the atom, or an `or` of the atom and a test (see [`fused`]).
-    Raw(&'d Expr),
-    /// Instantiated when it was made: arguments with calls, a variable atom, and every query
-    /// that has reached the axioms.
-    Owned(Box<[Term]>),
-}
-
-/// Where an atom iterator is: stored atoms, then axioms, then (for `(or ATOM TEST)`) the test.
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum Stage {
-    Stored,
-    Axioms,
-    Otherwise,
-    Done,
-}
-
-pub struct AtomIt<'d> {
-    pred: Sym,
-    mark: u32,
-    /// The axiom of `pred` being tried (index into `Domain::axioms_for`).
-    ai: u32,
-    stage: Stage,
-    key: QueryKey,
-    pos: Cursor,
-    query: Query<'d>,
-    cur: Option<Box<AxiomIt<'d>>>,
-}
-
-/// The arguments of a raw query's atom.
-fn raw_args(e: &Expr) -> &[Term] {
-    match e {
-        Expr::Atom(AtomPat::Pred { args, .. }) => args,
-        Expr::Or(items) => raw_args(&items[0]),
-        _ => unreachable!("a raw query is an atom or a fused or"),
-    }
-}
-
-/// `(or ATOM TEST)` with a raw atom of a predicate without axioms, such as MTP's time read
-/// `(or (mtp-time-P K ?w ?r) ((not ...) (assign ?w 0) (assign ?r 0)))`: one atom iterator that
-/// tries the test once the stored atoms are exhausted, which is what `or` does, without a
-/// boxed iterator for the disjunct.
-fn fused<'d>(items: &'d [Expr], cx: &Ctx<'d>) -> Option<(Sym, &'d Expr)> {
-    match items {
-        [atom @ Expr::Atom(AtomPat::Pred { pred, args }), test]
-            if raw_query(args) && is_test(test) && cx.dom.axioms_for(*pred).is_empty() =>
-        {
-            Some((*pred, atom))
-        }
-        _ => None,
-    }
-}
-
-struct AxiomIt<'d> {
-    ax: &'d Axiom,
-    own: Bindings,
-    branch: usize,
-    found: bool,
-    cur: Option<Box<PreIt<'d>>>,
-}
-
 /// Yields at most one binding: evaluated in place by [`It::And`] and [`It::Or`].
 fn is_test(e: &Expr) -> bool {
     match e {
@@ -207,102 +147,12 @@ fn holds<'d>(
     }
 }
 
-/// Whether the atom's arguments can be matched as written (see [`Query::Raw`]): anything
-/// but a call (a call is evaluated, and may fail, when the query is made).
-fn raw_query(args: &[Term]) -> bool {
-    fn raw(t: &Term) -> bool {
-        match t {
-            Term::Call(_) => false,
-            Term::List(l) => l.items().iter().all(raw) && raw(&l.tail),
-            _ => true,
-        }
-    }
-    args.iter().all(raw)
-}
-
-/// The value of a variable if bound.
-fn resolve<'a>(t: &'a Term, b: &'a Bindings) -> &'a Term {
-    match t {
-        Term::Var(v) => b.get(*v).unwrap_or(t),
-        _ => t,
-    }
-}
-
-/// Matches the arguments of a raw query against a stored atom exactly as the query
-/// instantiated under the binding at `mark` would match: a variable bound before `mark`
-/// stands for its value (matched structurally), one bound by this match is an equality test.
-fn matches_raw(
-    args: &[Term],
-    target: &[Term],
-    b: &mut Bindings,
-    f: &Functions,
-    mark: usize,
-) -> Result<bool, PlanError> {
-    if args.len() != target.len() {
-        return Ok(false);
-    }
-    for (p, t) in args.iter().zip(target) {
-        if !match_raw(p, t, b, f, mark)? {
-            return Ok(false);
-        }
-    }
-    Ok(true)
-}
-
-fn match_raw(
-    p: &Term,
-    t: &Term,
-    b: &mut Bindings,
-    f: &Functions,
-    mark: usize,
-) -> Result<bool, PlanError> {
-    if let Term::Var(_) = t {
-        return Ok(true); // a variable of the target matches anything
-    }
-    match p {
-        Term::Var(v) => match b.get(*v) {
-            // A constant (the target is not a variable here): equal or not, either way.
-            Some(Term::Sym(x)) => Ok(matches!(t, Term::Sym(y) if x == y)),
-            Some(Term::Num(x)) => Ok(matches!(t, Term::Num(y) if x == y)),
-            Some(Term::Nil) => Ok(matches!(t, Term::Nil)),
-            Some(value) if !b.bound_since(*v, mark) => {
-                let value = value.clone();
-                matches(&value, t, b, f)
-            }
-            _ => matches(p, t, b, f),
-        },
-        Term::List(pl) => {
-            let Term::List(tl) = t else {
-                return Ok(false);
-            };
-            for (i, pi) in pl.items().iter().enumerate() {
-                match tl.items().get(i) {
-                    Some(ti) => {
-                        if !match_raw(pi, ti, b, f, mark)? {
-                            return Ok(false);
-                        }
-                    }
-                    // The target ran out of items: only a variable tail can stand for the rest.
-                    None => return Ok(matches!(tl.tail, Term::Var(_))),
-                }
-            }
-            let n = pl.items().len();
-            let rest = if n == tl.items().len() {
-                tl.tail.clone()
-            } else {
-                tl.skip(n)
-            };
-            match_raw(&pl.tail, &rest, b, f, mark)
-        }
-        _ => matches(p, t, b, f),
-    }
-}
-
 fn mark32(b: &Bindings) -> u32 {
     b.mark() as u32
 }
 
-/// Creates the iterator for `e` under the current binding (atoms are instantiated now).
+/// Creates the iterator for `e` under the current binding: an atom's index key is chosen now,
+/// and an atom with calls is instantiated now (the others are read through the binding).
 pub fn make<'d>(
     e: &'d Expr,
     cx: &Ctx<'d>,
@@ -318,7 +168,7 @@ pub fn make<'d>(
             mark: mark32(b),
         },
         Expr::Or(items) => match fused(items, cx) {
-            Some((pred, _)) => It::Atom(atom_it(pred, Query::Raw(e), state, b)),
+            Some(pred) => It::Atom(atom_it(pred, Query::Raw(e), state, b)),
             None => It::Or {
                 items,
                 i: 0,
@@ -348,23 +198,6 @@ pub fn make<'d>(
             It::Atom(atom_it(pred, query, state, b))
         }
     })
-}
-
-fn atom_it<'d>(pred: Sym, query: Query<'d>, state: &State, b: &Bindings) -> AtomIt<'d> {
-    let key = match &query {
-        Query::Raw(e) => state.query_key(pred, raw_args(e), |t| resolve(t, b)),
-        Query::Owned(args) => state.query_key(pred, args, |t| t),
-    };
-    AtomIt {
-        pred,
-        mark: mark32(b),
-        ai: 0,
-        stage: Stage::Stored,
-        key,
-        pos: Cursor::default(),
-        query,
-        cur: None,
-    }
 }
 
 impl<'d> It<'d> {
@@ -529,162 +362,6 @@ fn test<'d>(
         }
         Expr::True => Ok(true),
         _ => unreachable!("not a test expression"),
-    }
-}
-
-impl<'d> AtomIt<'d> {
-    fn next(&mut self, cx: &Ctx<'d>, state: &State, b: &mut Bindings) -> Result<bool, PlanError> {
-        let mark = self.mark as usize;
-        b.undo(mark);
-        if self.stage == Stage::Stored {
-            while let Some(args) = state.next_candidate(self.pred, &mut self.pos, self.key) {
-                let ok = match &self.query {
-                    Query::Raw(e) => matches_raw(raw_args(e), args, b, cx.fns, mark)?,
-                    Query::Owned(q) => matches_all(q, args, b, cx.fns)?,
-                };
-                if ok {
-                    return Ok(true);
-                }
-                b.undo(mark);
-            }
-            self.stage = Stage::Axioms;
-        }
-        if self.stage == Stage::Axioms {
-            if self.axioms(cx, state, b, mark)? {
-                return Ok(true);
-            }
-            self.stage = Stage::Otherwise;
-        }
-        if self.stage == Stage::Otherwise {
-            self.stage = Stage::Done;
-            if let Query::Raw(Expr::Or(items)) = self.query {
-                if holds(&items[1], cx, state, b)? {
-                    return Ok(true);
-                }
-                b.undo(mark);
-            }
-        }
-        Ok(false)
-    }
-
-    /// The next satisfier from the axioms of the predicate.
-    fn axioms(
-        &mut self,
-        cx: &Ctx<'d>,
-        state: &State,
-        b: &mut Bindings,
-        mark: usize,
-    ) -> Result<bool, PlanError> {
-        let axioms = cx.dom.axioms_for(self.pred);
-        if axioms.is_empty() {
-            return Ok(false);
-        }
-        // (A fused `or` has no axioms: only a plain atom gets here.)
-        if let Query::Raw(e) = self.query {
-            let v: Result<Box<[Term]>, _> = raw_args(e)
-                .iter()
-                .map(|t| instantiate(t, b, cx.fns))
-                .collect();
-            self.query = Query::Owned(v?);
-        }
-        let Query::Owned(query) = &self.query else {
-            unreachable!("instantiated above")
-        };
-        while (self.ai as usize) < axioms.len() {
-            if self.cur.is_none() {
-                let ax = &cx.dom.axioms[axioms[self.ai as usize]];
-                self.cur = AxiomIt::new(ax, query, cx)?.map(Box::new);
-                if self.cur.is_none() {
-                    self.ai += 1;
-                    continue;
-                }
-            }
-            let cur = self.cur.as_mut().expect("axiom iterator");
-            if cur.next(cx, state, b, query, mark)? {
-                return Ok(true);
-            }
-            self.cur = None;
-            self.ai += 1;
-        }
-        Ok(false)
-    }
-}
-
-impl<'d> AxiomIt<'d> {
-    fn new(ax: &'d Axiom, query: &[Term], cx: &Ctx<'d>) -> Result<Option<Self>, PlanError> {
-        let mut own = Bindings::new(ax.vars.len());
-        if !matches_all(&ax.params, query, &mut own, cx.fns)? {
-            return Ok(None);
-        }
-        if let Some(t) = &cx.trace {
-            (t.0)(&Tried::Axiom { axiom: ax, query }, false, 0);
-        }
-        Ok(Some(AxiomIt {
-            ax,
-            own,
-            branch: 0,
-            found: false,
-            cur: None,
-        }))
-    }
-
-    fn next(
-        &mut self,
-        cx: &Ctx<'d>,
-        state: &State,
-        b: &mut Bindings,
-        query: &[Term],
-        mark: usize,
-    ) -> Result<bool, PlanError> {
-        let depth = cx.depth.get() + 1;
-        if depth > MAX_AXIOM_DEPTH {
-            return Err(PlanError::new(
-                "aerie::htn::axiom_depth",
-                format!("axioms recursed more than {MAX_AXIOM_DEPTH} levels deep"),
-            )
-            .at(self.ax.span)
-            .help("a left-recursive axiom never terminates"));
-        }
-        cx.depth.set(depth);
-        let r = self.advance(cx, state, b, query, mark);
-        cx.depth.set(depth - 1);
-        r
-    }
-
-    fn advance(
-        &mut self,
-        cx: &Ctx<'d>,
-        state: &State,
-        b: &mut Bindings,
-        query: &[Term],
-        mark: usize,
-    ) -> Result<bool, PlanError> {
-        loop {
-            if self.cur.is_none() {
-                if self.branch >= self.ax.branches.len() {
-                    return Ok(false);
-                }
-                let pre = &self.ax.branches[self.branch].1;
-                self.cur = Some(Box::new(PreIt::new(pre, cx, state, &mut self.own)?));
-            }
-            let cur = self.cur.as_mut().expect("branch iterator");
-            if cur.next(cx, state, &mut self.own)? {
-                let head = instantiate_all(&self.ax.params, &self.own, cx.fns)?;
-                if matches_all(query, &head, b, cx.fns)? {
-                    self.found = true;
-                    return Ok(true);
-                }
-                b.undo(mark);
-            } else {
-                self.cur = None;
-                // The branches are an if-then-else on "produced a matching satisfier".
-                self.branch = if self.found {
-                    self.ax.branches.len()
-                } else {
-                    self.branch + 1
-                };
-            }
-        }
     }
 }
 

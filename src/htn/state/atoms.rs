@@ -1,0 +1,97 @@
+//! The state's atom sets (which atoms are present, which are protected): hash tables looked up
+//! by argument slice.
+
+use super::FxHasher;
+use super::index::atomic_key;
+use crate::htn::term::{Sym, Term};
+use std::hash::{Hash, Hasher};
+use std::rc::Rc;
+
+/// A set of ground atoms with a value each, looked up by argument slice with the hash
+/// computed once per operation (stored, so growing the table rehashes nothing).
+#[derive(Clone, Debug, Default)]
+pub(super) struct AtomMap<V>(pub(super) hashbrown::HashTable<Slot<V>>);
+
+#[derive(Clone, Debug)]
+pub(super) struct Slot<V> {
+    hash: u64,
+    pred: Sym,
+    pub(super) args: Rc<[Term]>,
+    pub(super) value: V,
+}
+
+fn atom_hash(pred: Sym, args: &[Term]) -> u64 {
+    let mut h = FxHasher::default();
+    h.write_u32(pred.0);
+    for t in args {
+        // Constants by their index key (consistent with `==`: 0.0 and -0.0 alike), the rest
+        // (lists) structurally.
+        match atomic_key(t) {
+            Some(k) => h.write_u64(k),
+            None => t.hash(&mut h),
+        }
+    }
+    h.finish()
+}
+
+impl<V> AtomMap<V> {
+    pub(super) fn find(&self, pred: Sym, args: &[Term]) -> Option<&Slot<V>> {
+        let hash = atom_hash(pred, args);
+        self.0.find(hash, |s| {
+            s.hash == hash && s.pred == pred && *s.args == *args
+        })
+    }
+    pub(super) fn find_mut(&mut self, pred: Sym, args: &[Term]) -> Option<&mut Slot<V>> {
+        let hash = atom_hash(pred, args);
+        self.0.find_mut(hash, |s| {
+            s.hash == hash && s.pred == pred && *s.args == *args
+        })
+    }
+    pub(super) fn remove(&mut self, pred: Sym, args: &[Term]) -> Option<V> {
+        let hash = atom_hash(pred, args);
+        let e = self.0.find_entry(hash, |s| {
+            s.hash == hash && s.pred == pred && *s.args == *args
+        });
+        e.ok().map(|e| e.remove().0.value)
+    }
+    /// The slot of the atom, made with `value()` (and its arguments copied) if absent; `true`
+    /// when it was made.
+    pub(super) fn entry(
+        &mut self,
+        pred: Sym,
+        args: &[Term],
+        value: impl FnOnce() -> V,
+    ) -> (&mut Slot<V>, bool) {
+        let hash = atom_hash(pred, args);
+        match self.0.entry(
+            hash,
+            |s| s.hash == hash && s.pred == pred && *s.args == *args,
+            |s| s.hash,
+        ) {
+            hashbrown::hash_table::Entry::Occupied(e) => (e.into_mut(), false),
+            hashbrown::hash_table::Entry::Vacant(e) => {
+                let slot = Slot {
+                    hash,
+                    pred,
+                    args: args.into(),
+                    value: value(),
+                };
+                (e.insert(slot).into_mut(), true)
+            }
+        }
+    }
+    /// Inserts an atom known to be absent.
+    pub(super) fn insert_new(&mut self, pred: Sym, args: Rc<[Term]>, value: V) {
+        let hash = atom_hash(pred, &args);
+        self.0.insert_unique(
+            hash,
+            Slot {
+                hash,
+                pred,
+                args,
+                value,
+            },
+            |s| s.hash,
+        );
+    }
+}
