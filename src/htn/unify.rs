@@ -123,10 +123,21 @@ pub fn matches(
 }
 
 fn match_lists(p: &List, t: &List, b: &mut Bindings, f: &Functions) -> Result<bool, PlanError> {
+    match_lists_with(p, t, b, &mut |x, y, b| matches(x, y, b, f))
+}
+
+/// Matches the items of list `p` against those of `t` with `m`, then `p`'s tail against the
+/// rest of `t`.
+pub fn match_lists_with(
+    p: &List,
+    t: &List,
+    b: &mut Bindings,
+    m: &mut impl FnMut(&Term, &Term, &mut Bindings) -> Result<bool, PlanError>,
+) -> Result<bool, PlanError> {
     for (i, pi) in p.items().iter().enumerate() {
         match t.items().get(i) {
             Some(ti) => {
-                if !matches(pi, ti, b, f)? {
+                if !m(pi, ti, b)? {
                     return Ok(false);
                 }
             }
@@ -140,7 +151,7 @@ fn match_lists(p: &List, t: &List, b: &mut Bindings, f: &Functions) -> Result<bo
     } else {
         t.skip(n)
     };
-    matches(&p.tail, &rest, b, f)
+    m(&p.tail, &rest, b)
 }
 
 /// Substitutes the bound variables of `t` and evaluates every call whose arguments became

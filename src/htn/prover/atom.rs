@@ -4,7 +4,7 @@
 
 use super::*;
 use crate::htn::state::{Cursor, QueryKey};
-use crate::htn::unify::matches;
+use crate::htn::unify::{match_lists_with, matches};
 
 /// The arguments of a query.
 pub(super) enum Query<'d> {
@@ -134,29 +134,12 @@ fn match_raw(
             }
             _ => matches(p, t, b, f),
         },
-        Term::List(pl) => {
-            let Term::List(tl) = t else {
-                return Ok(false);
-            };
-            for (i, pi) in pl.items().iter().enumerate() {
-                match tl.items().get(i) {
-                    Some(ti) => {
-                        if !match_raw(pi, ti, b, f, mark)? {
-                            return Ok(false);
-                        }
-                    }
-                    // The target ran out of items: only a variable tail can stand for the rest.
-                    None => return Ok(matches!(tl.tail, Term::Var(_))),
-                }
+        Term::List(pl) => match t {
+            Term::List(tl) => {
+                match_lists_with(pl, tl, b, &mut |x, y, b| match_raw(x, y, b, f, mark))
             }
-            let n = pl.items().len();
-            let rest = if n == tl.items().len() {
-                tl.tail.clone()
-            } else {
-                tl.skip(n)
-            };
-            match_raw(&pl.tail, &rest, b, f, mark)
-        }
+            _ => Ok(false),
+        },
         _ => matches(p, t, b, f),
     }
 }
