@@ -280,3 +280,47 @@ fn validate_command() {
         .code(1)
         .stderr(predicates::str::contains("bad.txt:1:"));
 }
+
+/// A plan made with `--forall snapshot` replays only with the same semantics: `!clear` deletes
+/// every `p` it iterates, which the live semantics does for every other atom only.
+#[test]
+fn validate_replays_forall_effects_as_the_plan_was_made() {
+    let dir = tempfile::tempdir().unwrap();
+    let write = |name: &str, text: &str| {
+        let path = dir.path().join(name);
+        std::fs::write(&path, text).unwrap();
+        path
+    };
+    let domain = write(
+        "d.jshop",
+        "(defdomain d ((:operator (!clear) () ((forall (?x) ((p ?x)) ((p ?x)))) ())
+                       (:operator (!check) ((not (p ?y))) () ())))",
+    );
+    let problem = write(
+        "p.jshop",
+        "(defproblem p d ((p a) (p b) (p c) (p d)) ((!clear) (!check)))",
+    );
+    let plan = aerie_plan(&[
+        "--forall",
+        "snapshot",
+        domain.to_str().unwrap(),
+        problem.to_str().unwrap(),
+        "--format",
+        "jshop2",
+    ]);
+    let plan = write("plan.txt", &plan);
+    let validate = |extra: &[&str]| {
+        assert_cmd::Command::cargo_bin("aerie")
+            .unwrap()
+            .arg("validate")
+            .args([&domain, &problem, &plan])
+            .args(extra)
+            .assert()
+    };
+    validate(&["--forall", "snapshot"])
+        .success()
+        .stdout("plan 1: valid: 2 steps, cost 2.0\n");
+    validate(&[])
+        .code(3)
+        .stdout(predicates::str::contains("plan 1: INVALID at step 2"));
+}

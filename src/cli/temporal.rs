@@ -1,5 +1,6 @@
 //! The time subcommands: `gantt`, `mtp` (and `validate`). Argument handling only.
 
+use aerie::htn::ForallMode;
 use aerie::htn::term::java_double;
 use aerie::syntax::{Diagnostics, Source, parse_problem, print};
 use aerie::temporal::{Schedule, mtp as pre, validate as check};
@@ -61,6 +62,9 @@ pub struct ValidateArgs {
     /// Which part (state and task list pair) of the problem the plans solve (1-based).
     #[arg(long, default_value_t = 1)]
     part: usize,
+    /// How `forall` effects apply: as the plans were made (`aerie plan --forall`).
+    #[arg(long, value_enum, default_value_t = ForallMode::Live)]
+    forall: ForallMode,
 }
 
 /// Exit code of `aerie validate` when a plan is invalid.
@@ -168,7 +172,10 @@ pub fn validate(a: ValidateArgs) -> ExitCode {
         mtp: a.mtp,
         part: a.part.saturating_sub(1),
     };
-    let results = match check::run(&files, |_| {}) {
+    let forall = a.forall;
+    let results = match check::run(&files, move |p| {
+        p.forall(forall);
+    }) {
         Ok(r) => r,
         Err(d) => {
             report(&d);
