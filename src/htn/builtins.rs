@@ -3,6 +3,7 @@
 
 use super::error::PlanError;
 use super::term::{Builtin, CallTerm, Fun, Term};
+use smallvec::SmallVec;
 use std::rc::Rc;
 
 /// A user function: the arguments are ground terms; an `Err` message aborts planning.
@@ -36,45 +37,13 @@ fn num(c: &CallTerm, t: &Term) -> Result<f64, PlanError> {
     })
 }
 
-fn fold(
-    c: &CallTerm,
-    args: &[Term],
-    init: Option<f64>,
-    op: fn(f64, f64) -> f64,
-) -> Result<Term, PlanError> {
-    let mut it = args.iter();
-    let mut acc = match init {
-        Some(i) => i,
-        None => match it.next() {
-            Some(t) => num(c, t)?,
-            None => return Err(arity(c)),
-        },
-    };
-    for t in it {
-        acc = op(acc, num(c, t)?);
-    }
-    Ok(Term::Num(acc))
-}
-
 fn arity(c: &CallTerm) -> PlanError {
     PlanError::new("aerie::htn::arity", "this call needs more arguments").at(c.span)
 }
 
-/// `(call < a b c)`: every argument must be a number, and every neighbouring pair passes.
-fn chain(c: &CallTerm, args: &[Term], test: fn(f64, f64) -> bool) -> Result<Term, PlanError> {
-    let mut ok = true;
-    let mut prev = None;
-    for t in args {
-        let x = num(c, t)?;
-        ok &= prev.is_none_or(|p| test(p, x));
-        prev = Some(x);
-    }
-    Ok(truth(ok))
-}
-
-/// A built-in other than `member` on numbers only (the common case: times, costs,
-/// comparisons), without building terms; `None` when the general path must decide (arity
-/// errors, `member`).
+/// A built-in other than `member` on numbers (times, costs, comparisons): the arithmetic of
+/// [`eval_call`], and the instantiation-free path for calls on numbers. `None` for `member`
+/// and for too few arguments.
 pub fn eval_numeric(b: Builtin, x: &[f64]) -> Option<Term> {
     let fold = |init: Option<f64>, op: fn(f64, f64) -> f64| -> Option<Term> {
         let (acc, rest) = match init {
@@ -128,15 +97,6 @@ pub fn eval_call(c: &CallTerm, args: &[Term], f: &Functions) -> Result<Term, Pla
 
 fn eval_builtin(c: &CallTerm, b: Builtin, args: &[Term]) -> Result<Term, PlanError> {
     match b {
-        Builtin::Plus => fold(c, args, Some(0.0), |a, x| a + x),
-        Builtin::Mul => fold(c, args, Some(1.0), |a, x| a * x),
-        Builtin::Minus => fold(c, args, None, |a, x| a - x),
-        Builtin::Div => fold(c, args, None, |a, x| a / x),
-        Builtin::Pow => fold(c, args, None, f64::powf),
-        Builtin::Less => chain(c, args, |a, x| a < x),
-        Builtin::LessEq => chain(c, args, |a, x| a <= x),
-        Builtin::More => chain(c, args, |a, x| a > x),
-        Builtin::MoreEq => chain(c, args, |a, x| a >= x),
         Builtin::Equal => Ok(truth(args.windows(2).all(|w| w[0] == w[1]))),
         Builtin::NotEqual => Ok(truth(args.windows(2).all(|w| w[0] != w[1]))),
         Builtin::Member => {
@@ -153,6 +113,14 @@ fn eval_builtin(c: &CallTerm, b: Builtin, args: &[Term]) -> Result<Term, PlanErr
                 .with_term(other.clone())
                 .at(c.span)),
             }
+        }
+        // Arithmetic and comparisons: every argument must be a number.
+        _ => {
+            let x = args
+                .iter()
+                .map(|t| num(c, t))
+                .collect::<Result<SmallVec<[f64; 4]>, _>>()?;
+            eval_numeric(b, &x).ok_or_else(|| arity(c))
         }
     }
 }

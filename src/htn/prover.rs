@@ -85,7 +85,6 @@ fn not_an_atom(t: Option<&Term>, span: Span) -> PlanError {
 /// applied and not yet backtracked over, so its size is the search's memory. Expressions that
 /// yield at most one binding (tests: `not`, `forall`, `assign`, `call`, and conjunctions of
 /// them) are evaluated in place by `and` and `or` and leave no iterator behind.
-#[allow(clippy::large_enum_variant)] // see AtomIt: boxing atoms costs an allocation per query
 pub enum It<'d> {
     /// Yields one empty binding (`nil`, `()`).
     Once(bool),

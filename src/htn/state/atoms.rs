@@ -34,24 +34,26 @@ fn atom_hash(pred: Sym, args: &[Term]) -> u64 {
     h.finish()
 }
 
+/// The hash of `(pred args)` and the test for its slot.
+fn key<V>(pred: Sym, args: &[Term]) -> (u64, impl Fn(&Slot<V>) -> bool + '_) {
+    let hash = atom_hash(pred, args);
+    (hash, move |s: &Slot<V>| {
+        s.hash == hash && s.pred == pred && *s.args == *args
+    })
+}
+
 impl<V> AtomMap<V> {
     pub(super) fn find(&self, pred: Sym, args: &[Term]) -> Option<&Slot<V>> {
-        let hash = atom_hash(pred, args);
-        self.0.find(hash, |s| {
-            s.hash == hash && s.pred == pred && *s.args == *args
-        })
+        let (hash, same) = key(pred, args);
+        self.0.find(hash, same)
     }
     pub(super) fn find_mut(&mut self, pred: Sym, args: &[Term]) -> Option<&mut Slot<V>> {
-        let hash = atom_hash(pred, args);
-        self.0.find_mut(hash, |s| {
-            s.hash == hash && s.pred == pred && *s.args == *args
-        })
+        let (hash, same) = key(pred, args);
+        self.0.find_mut(hash, same)
     }
     pub(super) fn remove(&mut self, pred: Sym, args: &[Term]) -> Option<V> {
-        let hash = atom_hash(pred, args);
-        let e = self.0.find_entry(hash, |s| {
-            s.hash == hash && s.pred == pred && *s.args == *args
-        });
+        let (hash, same) = key(pred, args);
+        let e = self.0.find_entry(hash, same);
         e.ok().map(|e| e.remove().0.value)
     }
     /// The slot of the atom, made with `value()` (and its arguments copied) if absent; `true`
@@ -62,12 +64,8 @@ impl<V> AtomMap<V> {
         args: &[Term],
         value: impl FnOnce() -> V,
     ) -> (&mut Slot<V>, bool) {
-        let hash = atom_hash(pred, args);
-        match self.0.entry(
-            hash,
-            |s| s.hash == hash && s.pred == pred && *s.args == *args,
-            |s| s.hash,
-        ) {
+        let (hash, same) = key(pred, args);
+        match self.0.entry(hash, same, |s| s.hash) {
             hashbrown::hash_table::Entry::Occupied(e) => (e.into_mut(), false),
             hashbrown::hash_table::Entry::Vacant(e) => {
                 let slot = Slot {
