@@ -10,9 +10,9 @@
 //!   not block; one it would push into does. Sideways, the parts resting on it block too.
 
 use super::scene::Direction;
-use super::structure::Structure;
+use super::structure::{Body, Structure};
 use parry3d::bounding_volume::BoundingVolume;
-use parry3d::math::Vector;
+use parry3d::math::{Pose, Vector};
 use parry3d::query::{self, ShapeCastOptions};
 
 /// Contacts whose normal is within 45° of the vertical carry weight.
@@ -32,6 +32,8 @@ pub struct Relations {
     /// `blocked_by[k][i]`: parts in the way of part `i` leaving along the `k`th removal
     /// direction of the settings.
     pub blocked_by: Vec<Vec<Vec<usize>>>,
+    /// `blocks[p]`: the parts `p` is in the way of, along any removal direction.
+    pub blocks: Vec<Vec<usize>>,
     /// Pairs of parts that overlap by more than the tolerance, with the depth: a design error.
     pub overlaps: Vec<(usize, usize, f32)>,
 }
@@ -58,6 +60,7 @@ impl Relations {
                 .collect(),
             touching: vec![Vec::new(); n],
             blocked_by: vec![vec![Vec::new(); n]; structure.settings.directions.len()],
+            blocks: vec![Vec::new(); n],
             overlaps: Vec::new(),
         };
         for i in 0..n {
@@ -77,7 +80,9 @@ impl Relations {
                 }
                 r.touching[i].push(j);
                 r.touching[j].push(i);
-                let vertical = c.normal1.dot(up);
+                let vertical = contact_normal(&a.pose, a, b, tol)
+                    .unwrap_or(c.normal1)
+                    .dot(up);
                 if vertical <= -SUPPORT_COS {
                     r.rests_on[i].push(j);
                 } else if vertical >= SUPPORT_COS {
@@ -94,10 +99,34 @@ impl Relations {
                 let mut all: Vec<usize> = blockers.into_iter().chain(on_top).collect();
                 all.sort_unstable();
                 all.dedup();
+                for &b in &all {
+                    r.blocks[b].push(i);
+                }
                 r.blocked_by[k][i] = all;
             }
         }
+        for b in &mut r.blocks {
+            b.sort_unstable();
+            b.dedup();
+        }
         r
+    }
+}
+
+/// The contact normal on `a` (at pose `pa`), pointing at `b`, when they are within `tol` of each
+/// other. parry's GJK gives an arbitrary normal for shapes that touch exactly (for two stacked
+/// cubes, (-0.90, 0.30, 0.30)), so the normal is taken with `b` moved away from `a` by `2 tol`
+/// along the line from `a`'s centre of mass to `b`'s: convex shapes in contact have their
+/// centres on either side of the contact plane, so this opens a gap along the normal and keeps
+/// the faces that touch.
+fn contact_normal(pa: &Pose, a: &Body, b: &Body, tol: f32) -> Option<Vector> {
+    let centre = |p: &Pose, body: &Body| *p * body.mass_properties.local_com;
+    let away = (centre(&b.pose, b) - centre(pa, a)).normalize_or_zero();
+    let mut pb = b.pose;
+    pb.translation += away * (2.0 * tol);
+    match query::contact(pa, a.shape.as_ref(), &pb, b.shape.as_ref(), 4.0 * tol) {
+        Ok(Some(c)) => Some(c.normal1),
+        _ => None,
     }
 }
 
@@ -158,7 +187,7 @@ fn blockers(
         // ahead), not across it (a neighbour it slides along). Contact normals are reliable
         // where shape-cast normals of overlapping shapes are not.
         let blocks = hit.time_of_impact > 0.0
-            || matches!(query::contact(&moved, a.shape.as_ref(), &b.pose, b.shape.as_ref(), 0.0), Ok(Some(c)) if c.normal1.dot(dir) > PUSH_COS);
+            || contact_normal(&moved, a, b, tol).is_some_and(|n| n.dot(dir) > PUSH_COS);
         if blocks {
             out.push(j);
         }

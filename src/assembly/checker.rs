@@ -1,11 +1,17 @@
 //! Memoised, counted stability checks: the same set of parts is never simulated twice, and
 //! sets not yet known are simulated in parallel on rayon's threads.
 //!
-//! A set is split into its groups of parts in contact (through each other, not through the
-//! ground): groups that do not touch cannot push each other, so each group is simulated on its
-//! own and remembered. Removing a part from one column of a structure then re-simulates only
-//! that column.
+//! A set is split into its groups of parts bound to each other (through each other, not
+//! through the ground), each simulated on its own and remembered. Removing a part from one
+//! column of a structure then re-simulates only that column. Before the complete structure
+//! has been simulated, parts are bound when they touch. Once it has ([`Checker::learn`]), only
+//! when one rests on the other or their contact carried load in the complete structure: a part
+//! standing beside another without pressing on it (a layer of cubes side by side) is then a
+//! group of its own. This is sound: a group that stands alone also stands next to parts that
+//! do not press on it (the same forces balance), and a group that needed a neighbour's push
+//! is reported as moving, never as standing.
 
+use super::analysis::Relations;
 use super::physics::{self, Moved};
 use super::structure::Structure;
 use rayon::prelude::*;
@@ -25,18 +31,20 @@ pub fn part_set(parts: &[usize], n: usize) -> PartSet {
 
 pub struct Checker<'a> {
     structure: &'a Structure,
-    touching: &'a [Vec<usize>],
+    relations: &'a Relations,
+    /// The parts each part is bound to (see the module's text); `touching` until learnt.
+    bonds: Vec<Vec<usize>>,
     memo: HashMap<PartSet, Result<(), Moved>>,
     /// Wall time of every simulation made, in seconds.
     pub times: Vec<f64>,
 }
 
 impl<'a> Checker<'a> {
-    /// `touching[i]`: the parts in contact with part `i`.
-    pub fn new(structure: &'a Structure, touching: &'a [Vec<usize>]) -> Self {
+    pub fn new(structure: &'a Structure, relations: &'a Relations) -> Self {
         Checker {
             structure,
-            touching,
+            relations,
+            bonds: relations.touching.clone(),
             memo: HashMap::new(),
             times: Vec::new(),
         }
@@ -55,7 +63,7 @@ impl<'a> Checker<'a> {
             inside[p] = false;
             let (mut group, mut stack) = (vec![p], vec![p]);
             while let Some(q) = stack.pop() {
-                for &r in &self.touching[q] {
+                for &r in &self.bonds[q] {
                     if inside[r] {
                         inside[r] = false;
                         group.push(r);
@@ -81,6 +89,55 @@ impl<'a> Checker<'a> {
         t.get(t.len() / 2).copied().unwrap_or(0.0)
     }
 
+    /// Checks the complete structure `all` and, if it stands, binds from then on only the
+    /// parts that rest on each other or pressed on each other in it.
+    pub fn learn(&mut self, all: &[usize]) -> Result<(), Moved> {
+        let groups = self.groups(all);
+        let (structure, relations) = (self.structure, self.relations);
+        let results: Vec<(Vec<usize>, Result<physics::Loads, Moved>, f64)> = groups
+            .into_par_iter()
+            .map(|group| {
+                let start = Instant::now();
+                let r = physics::check(structure, relations, &group);
+                (group, r, start.elapsed().as_secs_f64())
+            })
+            .collect();
+        let n = structure.len();
+        let mut bonds: Vec<Vec<usize>> = vec![Vec::new(); n];
+        let mut moved = Vec::new();
+        for (group, r, t) in results {
+            self.times.push(t);
+            self.memo.insert(
+                part_set(&group, n),
+                r.as_ref().map(drop).map_err(Clone::clone),
+            );
+            match r {
+                Ok(loads) => {
+                    for (i, j) in loads {
+                        bonds[i].push(j);
+                        bonds[j].push(i);
+                    }
+                }
+                Err(m) => moved.extend(m),
+            }
+        }
+        if !moved.is_empty() {
+            return Err(moved);
+        }
+        for (i, below) in relations.rests_on.iter().enumerate() {
+            for &j in below {
+                bonds[i].push(j);
+                bonds[j].push(i);
+            }
+        }
+        for b in &mut bonds {
+            b.sort_unstable();
+            b.dedup();
+        }
+        self.bonds = bonds;
+        Ok(())
+    }
+
     /// Whether each set stands (or which of its parts move); unknown groups are simulated in
     /// parallel.
     pub fn check_all(&mut self, sets: &[Vec<usize>]) -> Vec<Result<(), Moved>> {
@@ -100,12 +157,12 @@ impl<'a> Checker<'a> {
                 todo.push(g);
             }
         }
-        let structure = self.structure;
+        let (structure, relations) = (self.structure, self.relations);
         let results: Vec<(PartSet, Result<(), Moved>, f64)> = todo
             .par_iter()
             .map(|(key, group)| {
                 let start = Instant::now();
-                let r = physics::check(structure, group);
+                let r = physics::check(structure, relations, group).map(drop);
                 (key.clone(), r, start.elapsed().as_secs_f64())
             })
             .collect();

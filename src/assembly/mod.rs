@@ -17,6 +17,7 @@
 
 mod analysis;
 mod checker;
+mod contact_shape;
 pub mod error;
 pub mod generate;
 pub mod mesh;
@@ -66,7 +67,7 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
     let structure = Structure::from_scene(scene)?;
     let relations = Relations::of(&structure);
     design_errors(&structure, &relations)?;
-    let mut checker = Checker::new(&structure, &relations.touching);
+    let mut checker = Checker::new(&structure, &relations);
     let removal = search::disassemble(&structure, &relations, &mut checker)?;
     let order: Vec<usize> = removal.iter().rev().map(|r| r.0).collect();
     let mut direction = vec![0; structure.len()];
@@ -146,8 +147,15 @@ pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, Assemb
     }
     let mut sets: Vec<Vec<usize>> = (1..=order.len()).map(|k| order[..k].to_vec()).collect();
     sets.extend(order.iter().map(|&p| precedence::closure(&needs, p)));
-    let touching = Relations::of(&structure).touching;
-    let mut checker = Checker::new(&structure, &touching);
+    let relations = Relations::of(&structure);
+    let mut checker = Checker::new(&structure, &relations);
+    let all: Vec<usize> = (0..structure.len()).collect();
+    if let Err(moved) = checker.learn(&all) {
+        return Err(AssemblyError::Replay {
+            assembled: structure.names(all),
+            moved: structure.names(moved),
+        });
+    }
     for (set, result) in sets.iter().zip(checker.check_all(&sets)) {
         if let Err(moved) = result {
             return Err(AssemblyError::Replay {

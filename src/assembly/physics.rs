@@ -1,6 +1,6 @@
 //! Stability by simulation with rapier3d: put a set of parts at their design poses on the
-//! ground, let gravity act, and see whether any part moves or turns beyond a tolerance scaled to
-//! its size.
+//! ground, let gravity act, and see whether any part moves or turns, relative to what it rests
+//! on, beyond a tolerance scaled to its size.
 //!
 //! A check first settles the parts for a quarter of a second (the solver's compliance lets a
 //! stack sink a few millimetres, and a falling part must not hide in that slack: during the
@@ -8,7 +8,16 @@
 //! reference and then simulates the rest of `sim_time`, failing as soon as a part leaves its
 //! reference by more than the tolerance. Rapier runs single-threaded per world and steps in a
 //! fixed order, so a check is deterministic; independent checks run on rayon's threads.
+//!
+//! A part has moved when it has left its reference pose and also the parts it rests on (the
+//! ground for a part on the ground or with nothing under it in the set): the solver lets a
+//! tall stack compress and sway as a whole by an amount that grows with its height (a column
+//! of 32 cubes sways 9 cm at the top with rapier's 4 iterations), while a part that falls,
+//! slides or tips leaves what it rests on, and the lowest part of a falling pile leaves the
+//! ground. Motions are taken at the parts' centres of mass. For the same reason a group of parts resting on each other in more than
+//! 16 layers gets one solver iteration per 4 layers (at least the scene's `solver_iterations`).
 
+use super::analysis::Relations;
 use super::structure::Structure;
 use rapier3d::prelude::*;
 
@@ -20,16 +29,26 @@ const SETTLE: f32 = 0.25;
 const SETTLE_SLACK: f64 = 2.0;
 /// Natural frequency of the contact springs (rapier's default is 30 Hz; 120 Hz jitters).
 const CONTACT_HZ: f32 = 60.0;
+/// Layers of parts per solver iteration in a tall stack.
+const LAYERS_PER_ITERATION: usize = 4;
 
 /// The outcome of one stability check: the parts (indices into the structure) that moved.
 pub type Moved = Vec<usize>;
 
-/// Simulates the parts `subset` of `structure` under gravity; `Ok` if none moves.
-pub fn check(structure: &Structure, subset: &[usize]) -> Result<(), Moved> {
+/// Pairs of parts (indices into the structure) pressing on each other.
+pub type Loads = Vec<(usize, usize)>;
+
+/// A contact carries load when its force is above this fraction of the lighter part's weight.
+const LOAD_FRACTION: f32 = 0.02;
+
+/// Simulates the parts `subset` of `structure` under gravity; `Ok` if none moves, with the
+/// pairs of parts in contact that press on each other at the end.
+pub fn check(structure: &Structure, rel: &Relations, subset: &[usize]) -> Result<Loads, Moved> {
     if subset.is_empty() {
-        return Ok(());
+        return Ok(Vec::new());
     }
     let settings = &structure.settings;
+    let supports = supports_in(rel, subset);
     let mut world = PhysicsWorld {
         gravity: Vector::new(0.0, 0.0, -structure.gravity as f32),
         ..Default::default()
@@ -48,7 +67,9 @@ pub fn check(structure: &Structure, subset: &[usize]) -> Result<(), Moved> {
         .integration_parameters
         .static_contact_softness
         .natural_frequency = 2.0 * CONTACT_HZ;
-    world.integration_parameters.num_solver_iterations = settings.solver_iterations;
+    world.integration_parameters.num_solver_iterations = settings
+        .solver_iterations
+        .max(layers(&supports).div_ceil(LAYERS_PER_ITERATION));
 
     // The ground: a fixed slab under the whole structure, its top at the ground height.
     let mut lo = Vector::splat(f32::MAX);
@@ -65,22 +86,25 @@ pub fn check(structure: &Structure, subset: &[usize]) -> Result<(), Moved> {
         ColliderBuilder::cuboid(half.x, half.y, 1.0).friction(structure.ground.friction as f32),
     );
 
-    let handles: Vec<RigidBodyHandle> = subset
+    let handles: Vec<(RigidBodyHandle, ColliderHandle)> = subset
         .iter()
         .map(|&i| {
             let b = &structure.bodies[i];
             let body = RigidBodyBuilder::dynamic().pose(b.pose).can_sleep(false);
-            let collider = ColliderBuilder::new(b.shape.clone())
-                .mass(b.mass as f32)
+            let collider = ColliderBuilder::new(b.sim_shape.clone())
+                .mass_properties(b.mass_properties)
                 .friction(b.friction)
                 .restitution(0.0);
-            world.insert(body, collider).0
+            world.insert(body, collider)
         })
         .collect();
 
     let steps = (settings.sim_time as f32 / DT).ceil() as usize;
     let settle_steps = ((SETTLE / DT).ceil() as usize).min(steps / 2);
-    let mut reference: Vec<Pose> = subset.iter().map(|&i| structure.bodies[i].pose).collect();
+    let mut reference: Vec<Pose> = subset
+        .iter()
+        .map(|&i| at_centre(structure, i, &structure.bodies[i].pose))
+        .collect();
     for step in 1..=steps {
         world.step();
         let slack = if step <= settle_steps {
@@ -88,24 +112,111 @@ pub fn check(structure: &Structure, subset: &[usize]) -> Result<(), Moved> {
         } else {
             1.0
         };
-        let moved: Moved = subset
+        let now: Vec<Pose> = handles
             .iter()
-            .zip(&handles)
-            .zip(&reference)
-            .filter(|((i, h), r)| beyond(structure, **i, world.bodies[**h].position(), r, slack))
-            .map(|((i, _), _)| *i)
+            .zip(subset)
+            .map(|(h, &i)| at_centre(structure, i, world.bodies[h.0].position()))
+            .collect();
+        let moved: Moved = (0..subset.len())
+            .filter(|&k| {
+                let relative = |s: Option<usize>| match s {
+                    None => (now[k], reference[k]),
+                    Some(s) => (
+                        now[s].inverse() * now[k],
+                        reference[s].inverse() * reference[k],
+                    ),
+                };
+                let leaves =
+                    |(now, then): (Pose, Pose)| beyond(structure, subset[k], &now, &then, slack);
+                leaves(relative(None)) && supports[k].iter().any(|&s| leaves(relative(s)))
+            })
+            .map(|k| subset[k])
             .collect();
         if !moved.is_empty() {
             return Err(moved);
         }
         if step == settle_steps {
-            reference = handles
-                .iter()
-                .map(|h| *world.bodies[*h].position())
-                .collect();
+            reference = now;
         }
     }
-    Ok(())
+    Ok(loads(structure, subset, &world, &handles))
+}
+
+/// The pairs of parts whose contact force exceeds [`LOAD_FRACTION`] of the lighter one's weight.
+fn loads(
+    structure: &Structure,
+    subset: &[usize],
+    world: &PhysicsWorld,
+    handles: &[(RigidBodyHandle, ColliderHandle)],
+) -> Loads {
+    let index: std::collections::HashMap<ColliderHandle, usize> =
+        handles.iter().zip(subset).map(|(h, &i)| (h.1, i)).collect();
+    let part = |c: ColliderHandle| index.get(&c).copied();
+    let weight = |i: usize| structure.bodies[i].mass_properties.mass() * structure.gravity as f32;
+    world
+        .narrow_phase
+        .contact_pairs()
+        .filter_map(|pair| {
+            let (i, j) = (part(pair.collider1)?, part(pair.collider2)?);
+            let force = pair.total_impulse_magnitude() / DT;
+            (force > LOAD_FRACTION * weight(i).min(weight(j))).then_some((i.min(j), i.max(j)))
+        })
+        .collect()
+}
+
+/// For each part of `subset` (by position in it), what its motion is measured against: the
+/// parts of the subset it rests on (`Some(position)`) and the ground (`None`) if it is on the
+/// ground or rests on nothing in the subset.
+fn supports_in(rel: &Relations, subset: &[usize]) -> Vec<Vec<Option<usize>>> {
+    let mut at = vec![usize::MAX; rel.rests_on.len()];
+    subset.iter().enumerate().for_each(|(k, &i)| at[i] = k);
+    subset
+        .iter()
+        .map(|&i| {
+            let mut s: Vec<Option<usize>> = rel.rests_on[i]
+                .iter()
+                .filter(|&&j| at[j] != usize::MAX)
+                .map(|&j| Some(at[j]))
+                .collect();
+            if s.is_empty() || rel.on_ground[i] {
+                s.push(None);
+            }
+            s
+        })
+        .collect()
+}
+
+/// The number of layers of the tallest pile in the set: 1 for parts on the ground only.
+fn layers(supports: &[Vec<Option<usize>>]) -> usize {
+    let mut depth = vec![1usize; supports.len()];
+    // Supports lie below, so this settles after as many rounds as there are layers; the bound
+    // keeps a (geometrically impossible) cycle of supports from looping.
+    for _ in 0..supports.len() {
+        let mut changed = false;
+        for k in 0..supports.len() {
+            let d = 1 + supports[k]
+                .iter()
+                .flatten()
+                .map(|&s| depth[s])
+                .max()
+                .unwrap_or(0);
+            if d > depth[k] {
+                depth[k] = d.min(supports.len());
+                changed = true;
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    depth.into_iter().max().unwrap_or(0)
+}
+
+/// The frame of part `i` at `pose`, moved to its centre of mass: relative motions are then the
+/// same wherever the part's origin lies.
+fn at_centre(structure: &Structure, i: usize, pose: &Pose) -> Pose {
+    let centre = *pose * structure.bodies[i].mass_properties.local_com;
+    Pose::from_parts(centre, pose.rotation)
 }
 
 /// Whether part `i` at `now` has left `reference` by more than `slack` tolerances.

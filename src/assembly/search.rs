@@ -33,7 +33,7 @@ pub fn disassemble(
     let n = structure.len();
     let mut remaining = vec![true; n];
     let all: Vec<usize> = (0..n).collect();
-    if let Err(moved) = checker.check(&all) {
+    if let Err(moved) = checker.learn(&all) {
         return Err(AssemblyError::Unstable {
             moved: structure.names(moved),
             tolerance: structure.settings.contact_tolerance,
@@ -129,12 +129,10 @@ fn candidates(structure: &Structure, rel: &Relations, remaining: &[bool]) -> Vec
         .filter(|&p| remaining[p])
         .filter_map(|p| way_out(p, None).map(|d| (p, d)))
         .map(|(p, d)| {
-            let unlocked = (0..remaining.len())
-                .filter(|&q| {
-                    remaining[q]
-                        && q != p
-                        && way_out(q, None).is_none()
-                        && way_out(q, Some(p)).is_some()
+            let unlocked = rel.blocks[p]
+                .iter()
+                .filter(|&&q| {
+                    remaining[q] && way_out(q, None).is_none() && way_out(q, Some(p)).is_some()
                 })
                 .count();
             (p, d, unlocked)

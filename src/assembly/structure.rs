@@ -4,10 +4,12 @@
 //! Poses come from the scene in f64 nalgebra; parry3d and rapier3d use f32 glam types, and the
 //! conversion happens here, once.
 
+use super::contact_shape::contact_shape;
 use super::error::AssemblyError;
 use super::scene::{Ground, MassSpec, PartShape, PlannerSettings, Scene};
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 use parry3d::bounding_volume::Aabb;
+use parry3d::mass_properties::MassProperties;
 use parry3d::math::{Pose, Vector};
 use parry3d::shape::SharedShape;
 
@@ -17,8 +19,11 @@ pub struct Body {
     pub name: String,
     /// The shape in its own frame; `pose` places it in the world.
     pub shape: SharedShape,
+    /// The shape the physics engine simulates (see [`contact_shape`]).
+    pub sim_shape: SharedShape,
     pub pose: Pose,
-    pub mass: f64,
+    /// Mass, centre of mass and inertia of `shape` with `mass`.
+    pub mass_properties: MassProperties,
     pub friction: f32,
     /// Half the diagonal of its bounding box: the length its tolerances scale with.
     pub size: f64,
@@ -38,17 +43,17 @@ pub struct Structure {
 
 impl Structure {
     /// Builds every part's shape; a mesh whose hull cannot be built is an error naming it.
-    /// Poses are taken relative to the structure's horizontal centre, so that a structure placed
-    /// at site coordinates far from the origin keeps f32 precision in the physics engine.
+    /// Poses (and the ground's height) are taken relative to the centre of the parts'
+    /// positions, on all three axes, so that a structure placed at site coordinates far from
+    /// the origin keeps f32 precision in the physics engine.
     pub fn from_scene(scene: &Scene) -> Result<Structure, AssemblyError> {
         let mut bodies = Vec::with_capacity(scene.parts.len());
         let sum = scene
             .parts
             .iter()
             .fold(Vector3::zeros(), |s, p| s + p.pose.translation.vector);
-        let mut centre = sum / scene.parts.len().max(1) as f64;
-        centre.z = 0.0;
-        let to_local = Isometry3::translation(-centre.x, -centre.y, 0.0);
+        let centre = sum / scene.parts.len().max(1) as f64;
+        let to_local = Isometry3::translation(-centre.x, -centre.y, -centre.z);
         for part in &scene.parts {
             let bad = |why: &str| AssemblyError::Scene(format!("part `{}`: {why}", part.name));
             let (shape, local) = match &part.shape {
@@ -87,7 +92,8 @@ impl Structure {
                 }
             };
             let pose = to_pose(&(to_local * part.pose * local));
-            let volume = shape.mass_properties(1.0).mass() as f64;
+            let unit = shape.mass_properties(1.0);
+            let volume = unit.mass() as f64;
             if !(volume.is_finite() && volume > 0.0) {
                 return Err(bad("its shape has no volume (flat or empty)"));
             }
@@ -95,13 +101,15 @@ impl Structure {
                 MassSpec::Mass(m) => m,
                 MassSpec::Density(d) => d * volume,
             };
+            let mass_properties = shape.mass_properties((mass / volume) as f32);
             let aabb = shape.compute_aabb(&pose);
             let size = (aabb.half_extents().length() as f64).max(1e-4);
             bodies.push(Body {
                 name: part.name.clone(),
+                sim_shape: contact_shape(&shape),
                 shape,
                 pose,
-                mass,
+                mass_properties,
                 friction: part.friction as f32,
                 size,
                 aabb,
@@ -112,7 +120,10 @@ impl Structure {
         let length_unit = sizes.get(sizes.len() / 2).copied().unwrap_or(1.0);
         Ok(Structure {
             bodies,
-            ground: scene.ground,
+            ground: Ground {
+                height: scene.ground.height - centre.z,
+                ..scene.ground
+            },
             gravity: scene.gravity,
             settings: scene.planner.clone(),
             length_unit,
