@@ -289,7 +289,7 @@ fn overlapping_parts_are_a_design_error() {
     let e = fails(&text);
     assert_eq!(
         e.to_string(),
-        "parts `bottom` and `middle` overlap by 20.0 mm (more than the contact tolerance of 1.0 mm)"
+        "test.toml:8:8: parts `bottom` and `middle` overlap by 20.0 mm (more than the contact tolerance of 1.0 mm)"
     );
 }
 
@@ -319,7 +319,7 @@ fn a_flat_part_is_a_design_error() {
     let flat = "[[part]]\nname = \"sheet\"\nshape = { hull = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]] }\nposition = [0.0, 0.0, 0.0]\nmass = 1.0\n";
     assert_eq!(
         fails(flat).to_string(),
-        "part `sheet`: its shape has no volume (flat or empty)"
+        "test.toml:2:8: part `sheet`: its shape has no volume (flat or empty)"
     );
 }
 
@@ -334,7 +334,7 @@ fn sideways_removal_lets_a_boxed_part_go_in_last() {
             .iter()
             .all(|o| o.approach == scene::Direction::PlusY)
     );
-    let text = assembly::xml::to_xml(&plan);
+    let text = assembly::xml::to_xml(&plan).unwrap();
     assert!(
         text.contains("<assemblyOperation action=\"base\" approach=\"+y\">"),
         "{text}"

@@ -12,11 +12,15 @@
 //! is reported as moving, never as standing.
 
 use super::analysis::Relations;
+use super::error::AssemblyError;
 use super::physics::{self, Moved};
 use super::structure::Structure;
 use rayon::prelude::*;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::time::Instant;
+
+/// A check's verdict, or the limit that stopped it.
+pub type Verdict = Result<Result<(), Moved>, AssemblyError>;
 
 /// A set of parts as a bit set (the memo key).
 pub type PartSet = Vec<u64>;
@@ -37,17 +41,66 @@ pub struct Checker<'a> {
     memo: HashMap<PartSet, Result<(), Moved>>,
     /// Wall time of every simulation made, in seconds.
     pub times: Vec<f64>,
+    /// No simulation starts or goes on after this, and no more than `max_checks` are made.
+    deadline: Instant,
 }
 
 impl<'a> Checker<'a> {
-    pub fn new(structure: &'a Structure, relations: &'a Relations) -> Self {
+    pub fn new(structure: &'a Structure, relations: &'a Relations, deadline: Instant) -> Self {
         Checker {
             structure,
             relations,
             bonds: relations.touching.clone(),
             memo: HashMap::new(),
             times: Vec::new(),
+            deadline,
         }
+    }
+
+    /// The error for the scene's time limit, if it has passed.
+    pub fn in_time(&self) -> Result<(), AssemblyError> {
+        if Instant::now() > self.deadline {
+            return Err(self.out_of_time());
+        }
+        Ok(())
+    }
+
+    fn out_of_time(&self) -> AssemblyError {
+        AssemblyError::Limit {
+            checks: self.checks(),
+            limit: format!(
+                "time_limit = {} s reached",
+                self.structure.settings.time_limit
+            ),
+        }
+    }
+
+    /// Simulates `groups` in parallel (each with its wall time), within the limits.
+    fn simulate(
+        &self,
+        groups: &[&[usize]],
+    ) -> Result<Vec<(Result<physics::Loads, Moved>, f64)>, AssemblyError> {
+        let max = self.structure.settings.max_checks;
+        if self.checks() + groups.len() > max {
+            return Err(AssemblyError::Limit {
+                checks: self.checks(),
+                limit: format!("max_checks = {max} reached"),
+            });
+        }
+        self.in_time()?;
+        let (structure, relations, deadline) = (self.structure, self.relations, self.deadline);
+        let results: Vec<Option<(Result<physics::Loads, Moved>, f64)>> = groups
+            .par_iter()
+            .map(|group| {
+                let start = Instant::now();
+                let r = physics::check(structure, relations, group, deadline)?;
+                Some((r, start.elapsed().as_secs_f64()))
+            })
+            .collect();
+        results
+            .into_iter()
+            .collect::<Option<Vec<_>>>()
+            .ok_or_else(|| self.out_of_time())
     }
 
     /// The groups of parts of `set` in contact with each other.
@@ -91,17 +144,16 @@ impl<'a> Checker<'a> {
 
     /// Checks the complete structure `all` and, if it stands, binds from then on only the
     /// parts that rest on each other or pressed on each other in it.
-    pub fn learn(&mut self, all: &[usize]) -> Result<(), Moved> {
+    pub fn learn(&mut self, all: &[usize]) -> Verdict {
         let groups = self.groups(all);
-        let (structure, relations) = (self.structure, self.relations);
+        let views: Vec<&[usize]> = groups.iter().map(Vec::as_slice).collect();
+        let simulated = self.simulate(&views)?;
         let results: Vec<(Vec<usize>, Result<physics::Loads, Moved>, f64)> = groups
-            .into_par_iter()
-            .map(|group| {
-                let start = Instant::now();
-                let r = physics::check(structure, relations, &group);
-                (group, r, start.elapsed().as_secs_f64())
-            })
+            .into_iter()
+            .zip(simulated)
+            .map(|(g, (r, t))| (g, r, t))
             .collect();
+        let (structure, relations) = (self.structure, self.relations);
         let n = structure.len();
         let mut bonds: Vec<Vec<usize>> = vec![Vec::new(); n];
         let mut moved = Vec::new();
@@ -122,7 +174,7 @@ impl<'a> Checker<'a> {
             }
         }
         if !moved.is_empty() {
-            return Err(moved);
+            return Ok(Err(moved));
         }
         for (i, below) in relations.rests_on.iter().enumerate() {
             for &j in below {
@@ -135,12 +187,15 @@ impl<'a> Checker<'a> {
             b.dedup();
         }
         self.bonds = bonds;
-        Ok(())
+        Ok(Ok(()))
     }
 
     /// Whether each set stands (or which of its parts move); unknown groups are simulated in
     /// parallel.
-    pub fn check_all(&mut self, sets: &[Vec<usize>]) -> Vec<Result<(), Moved>> {
+    pub fn check_all(
+        &mut self,
+        sets: &[Vec<usize>],
+    ) -> Result<Vec<Result<(), Moved>>, AssemblyError> {
         let n = self.structure.len();
         let groups: Vec<Vec<(PartSet, Vec<usize>)>> = sets
             .iter()
@@ -152,25 +207,19 @@ impl<'a> Checker<'a> {
             })
             .collect();
         let mut todo: Vec<&(PartSet, Vec<usize>)> = Vec::new();
+        let mut queued: HashSet<&PartSet> = HashSet::new();
         for g in groups.iter().flatten() {
-            if !self.memo.contains_key(&g.0) && !todo.iter().any(|t| t.0 == g.0) {
+            if !self.memo.contains_key(&g.0) && queued.insert(&g.0) {
                 todo.push(g);
             }
         }
-        let (structure, relations) = (self.structure, self.relations);
-        let results: Vec<(PartSet, Result<(), Moved>, f64)> = todo
-            .par_iter()
-            .map(|(key, group)| {
-                let start = Instant::now();
-                let r = physics::check(structure, relations, group).map(drop);
-                (key.clone(), r, start.elapsed().as_secs_f64())
-            })
-            .collect();
-        for (key, r, t) in results {
+        let views: Vec<&[usize]> = todo.iter().map(|g| g.1.as_slice()).collect();
+        let results = self.simulate(&views)?;
+        for (g, (r, t)) in todo.iter().zip(results) {
             self.times.push(t);
-            self.memo.insert(key, r);
+            self.memo.insert(g.0.clone(), r.map(drop));
         }
-        groups
+        Ok(groups
             .iter()
             .map(|gs| {
                 let moved: Moved = gs
@@ -180,10 +229,10 @@ impl<'a> Checker<'a> {
                     .collect();
                 if moved.is_empty() { Ok(()) } else { Err(moved) }
             })
-            .collect()
+            .collect())
     }
 
-    pub fn check(&mut self, set: &[usize]) -> Result<(), Moved> {
-        self.check_all(&[set.to_vec()]).remove(0)
+    pub fn check(&mut self, set: &[usize]) -> Verdict {
+        Ok(self.check_all(&[set.to_vec()])?.remove(0))
     }
 }

@@ -50,8 +50,16 @@ pub enum AssemblyError {
         moved: Vec<String>,
     },
 
-    /// The search stopped on one of its limits.
-    #[error("the disassembly search stopped after {checks} stability checks: {limit}")]
+    /// A part name that the plan's XML cannot carry.
+    #[error("part name {name:?} holds a character that XML cannot carry")]
+    #[diagnostic(
+        code(aerie::assembly::name),
+        help("part names must be printable text: no control characters")
+    )]
+    Name { name: String },
+
+    /// The planner stopped on one of the scene's limits (`max_checks`, `time_limit`).
+    #[error("the assembly planner stopped after {checks} stability checks: {limit}")]
     #[diagnostic(code(aerie::assembly::limit))]
     Limit { checks: usize, limit: String },
 }

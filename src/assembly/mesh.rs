@@ -5,7 +5,12 @@
 //! read far more (materials, textures) than a part list needs.
 
 use nalgebra::{Point3, Vector3};
+use std::collections::HashMap;
 use std::path::Path;
+use std::time::Instant;
+
+/// How often (in lines or triangles) the readers look at the clock.
+const CLOCK_EVERY: usize = 1 << 14;
 
 /// Vertices and triangles of one mesh (indices into `vertices`).
 #[derive(Debug, Clone, Default)]
@@ -30,8 +35,30 @@ impl MeshData {
     }
 }
 
-/// Reads a mesh file (`.obj` or `.stl`); with `object`, only that named OBJ object.
-pub fn read_mesh(path: &Path, object: Option<&str>) -> Result<MeshData, String> {
+/// Stops a reader when the deadline has passed.
+fn in_time(deadline: Option<Instant>) -> Result<(), String> {
+    match deadline {
+        Some(d) if Instant::now() > d => Err("the scene's time_limit was reached while reading it (a mesh this large needs a larger [planner] time_limit)".into()),
+        _ => Ok(()),
+    }
+}
+
+/// The bytes of a mesh file, which must be a regular file (not a device or a pipe).
+fn read_file(path: &Path) -> Result<Vec<u8>, String> {
+    let meta = std::fs::metadata(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    if !meta.is_file() {
+        return Err(format!("{}: not a regular file", path.display()));
+    }
+    std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Reads a mesh file (`.obj` or `.stl`); with `object`, only that named OBJ object. Reading
+/// stops with an error once `deadline` has passed.
+pub fn read_mesh(
+    path: &Path,
+    object: Option<&str>,
+    deadline: Option<Instant>,
+) -> Result<MeshData, String> {
     let ext = path
         .extension()
         .and_then(|e| e.to_str())
@@ -39,7 +66,7 @@ pub fn read_mesh(path: &Path, object: Option<&str>) -> Result<MeshData, String> 
         .to_ascii_lowercase();
     match ext.as_str() {
         "obj" => {
-            let objects = read_obj_objects(path)?;
+            let objects = read_obj_objects(path, deadline)?;
             match object {
                 None if objects.len() == 1 => {
                     Ok(objects.into_iter().next().map(|o| o.1).unwrap_or_default())
@@ -57,8 +84,8 @@ pub fn read_mesh(path: &Path, object: Option<&str>) -> Result<MeshData, String> 
             }
         }
         "stl" => {
-            let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
-            parse_stl(&bytes).map_err(|e| format!("{}: {e}", path.display()))
+            let bytes = read_file(path)?;
+            parse_stl(&bytes, deadline).map_err(|e| format!("{}: {e}", path.display()))
         }
         _ => Err(format!(
             "{}: unknown mesh format (expected .obj or .stl)",
@@ -68,19 +95,26 @@ pub fn read_mesh(path: &Path, object: Option<&str>) -> Result<MeshData, String> 
 }
 
 /// Reads every named object of an OBJ file, in file order.
-pub fn read_obj_objects(path: &Path) -> Result<Vec<(String, MeshData)>, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    parse_obj(&text).map_err(|e| format!("{}:{e}", path.display()))
+pub fn read_obj_objects(
+    path: &Path,
+    deadline: Option<Instant>,
+) -> Result<Vec<(String, MeshData)>, String> {
+    let bytes = read_file(path)?;
+    let text = String::from_utf8(bytes).map_err(|e| format!("{}: {e}", path.display()))?;
+    parse_obj(&text, deadline).map_err(|e| format!("{}:{e}", path.display()))
 }
 
-/// An object being read: its name, (global vertex index, local index) pairs, its mesh.
-type ObjObject = (String, Vec<(usize, u32)>, MeshData);
+/// An object being read: its name, global vertex index to local index, its mesh.
+type ObjObject = (String, HashMap<usize, u32>, MeshData);
 
 /// Parses OBJ text into named objects; errors start with `line:column: `.
-pub fn parse_obj(text: &str) -> Result<Vec<(String, MeshData)>, String> {
+pub fn parse_obj(text: &str, deadline: Option<Instant>) -> Result<Vec<(String, MeshData)>, String> {
     let mut vertices: Vec<Point3<f64>> = Vec::new();
     let mut objects: Vec<ObjObject> = Vec::new();
     for (n, line) in text.lines().enumerate() {
+        if n % CLOCK_EVERY == 0 {
+            in_time(deadline).map_err(|e| format!("{}:1: {e}", n + 1))?;
+        }
         let line = line.split('#').next().unwrap_or("");
         let mut words = line.split_whitespace();
         let at = |msg: String| format!("{}:1: {msg}", n + 1);
@@ -106,12 +140,12 @@ pub fn parse_obj(text: &str) -> Result<Vec<(String, MeshData)>, String> {
                         let o = objects.remove(i);
                         objects.push(o);
                     }
-                    None => objects.push((name, Vec::new(), MeshData::default())),
+                    None => objects.push((name, HashMap::new(), MeshData::default())),
                 }
             }
             Some("f") => {
                 if objects.is_empty() {
-                    objects.push(("object".into(), Vec::new(), MeshData::default()));
+                    objects.push(("object".into(), HashMap::new(), MeshData::default()));
                 }
                 let Some((_, map, mesh)) = objects.last_mut() else {
                     continue;
@@ -132,15 +166,10 @@ pub fn parse_obj(text: &str) -> Result<Vec<(String, MeshData)>, String> {
                     if i == 0 || global >= vertices.len() {
                         return Err(at(format!("face index {i} refers to no vertex")));
                     }
-                    let local = match map.iter().find(|(g, _)| *g == global) {
-                        Some((_, l)) => *l,
-                        None => {
-                            mesh.vertices.push(vertices[global]);
-                            let l = (mesh.vertices.len() - 1) as u32;
-                            map.push((global, l));
-                            l
-                        }
-                    };
+                    let local = *map.entry(global).or_insert_with(|| {
+                        mesh.vertices.push(vertices[global]);
+                        (mesh.vertices.len() - 1) as u32
+                    });
                     face.push(local);
                 }
                 if face.len() < 3 {
@@ -165,13 +194,16 @@ pub fn parse_obj(text: &str) -> Result<Vec<(String, MeshData)>, String> {
 }
 
 /// Parses binary or ASCII STL.
-pub fn parse_stl(bytes: &[u8]) -> Result<MeshData, String> {
+pub fn parse_stl(bytes: &[u8], deadline: Option<Instant>) -> Result<MeshData, String> {
     let binary_len = |n: usize| 84 + 50 * n;
     if bytes.len() >= 84 {
         let n = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as usize;
         if bytes.len() == binary_len(n) {
             let mut points = Vec::with_capacity(3 * n);
             for t in 0..n {
+                if t % CLOCK_EVERY == 0 {
+                    in_time(deadline)?;
+                }
                 let base = 84 + 50 * t + 12;
                 for v in 0..3 {
                     let c = |k: usize| {
@@ -182,13 +214,16 @@ pub fn parse_stl(bytes: &[u8]) -> Result<MeshData, String> {
                     points.push(Point3::new(c(0), c(1), c(2)));
                 }
             }
-            return from_triangle_soup(points);
+            return from_triangle_soup(points, deadline);
         }
     }
     let text = std::str::from_utf8(bytes)
         .map_err(|_| "neither binary STL (size mismatch) nor ASCII STL".to_string())?;
     let mut points = Vec::new();
     for (n, line) in text.lines().enumerate() {
+        if n % CLOCK_EVERY == 0 {
+            in_time(deadline).map_err(|e| format!("line {}: {e}", n + 1))?;
+        }
         let mut words = line.split_whitespace();
         if words.next() == Some("vertex") {
             let c: Vec<f64> = words
@@ -204,21 +239,41 @@ pub fn parse_stl(bytes: &[u8]) -> Result<MeshData, String> {
             points.push(Point3::new(c[0], c[1], c[2]));
         }
     }
-    from_triangle_soup(points)
+    from_triangle_soup(points, deadline)
 }
 
-fn from_triangle_soup(points: Vec<Point3<f64>>) -> Result<MeshData, String> {
+/// Triangles given corner by corner (as STL does), with the corners shared between triangles
+/// merged into one vertex (hashed by their exact coordinates).
+fn from_triangle_soup(
+    points: Vec<Point3<f64>>,
+    deadline: Option<Instant>,
+) -> Result<MeshData, String> {
     if points.len() < 3 || !points.len().is_multiple_of(3) {
         return Err(format!(
             "{} vertices do not make whole triangles",
             points.len()
         ));
     }
-    let triangles = (0..points.len() as u32 / 3)
-        .map(|t| [3 * t, 3 * t + 1, 3 * t + 2])
+    let mut index: HashMap<[u64; 3], u32> = HashMap::with_capacity(points.len() / 4);
+    let mut vertices = Vec::new();
+    let mut corners = Vec::with_capacity(points.len());
+    for (k, p) in points.iter().enumerate() {
+        if k % CLOCK_EVERY == 0 {
+            in_time(deadline)?;
+        }
+        // +0.0 turns -0.0 into 0.0, so both hash alike.
+        let key = [p.x, p.y, p.z].map(|c| (c + 0.0).to_bits());
+        corners.push(*index.entry(key).or_insert_with(|| {
+            vertices.push(*p);
+            (vertices.len() - 1) as u32
+        }));
+    }
+    let triangles = corners
+        .chunks_exact(3)
+        .map(|t| [t[0], t[1], t[2]])
         .collect();
     Ok(MeshData {
-        vertices: points,
+        vertices,
         triangles,
     })
 }
@@ -231,7 +286,7 @@ mod tests {
     fn obj_objects_keep_their_own_vertices() {
         let text =
             "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\no A\nf 1 2 3\nf 1 2 4\no B\nf 2/1 3/1 4/1\n";
-        let objects = parse_obj(text).unwrap();
+        let objects = parse_obj(text, None).unwrap();
         assert_eq!(objects.len(), 2);
         assert_eq!(
             (
@@ -247,11 +302,11 @@ mod tests {
     #[test]
     fn obj_errors_name_the_line() {
         assert_eq!(
-            parse_obj("v 0 0 0\nf 1 2 3\n").unwrap_err(),
+            parse_obj("v 0 0 0\nf 1 2 3\n", None).unwrap_err(),
             "2:1: face index 2 refers to no vertex"
         );
         assert!(
-            parse_obj("v 0 0 x\n")
+            parse_obj("v 0 0 x\n", None)
                 .unwrap_err()
                 .starts_with("1:1: bad vertex")
         );
@@ -260,7 +315,7 @@ mod tests {
     #[test]
     fn stl_ascii_and_binary_agree() {
         let ascii = "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
-        let a = parse_stl(ascii.as_bytes()).unwrap();
+        let a = parse_stl(ascii.as_bytes(), None).unwrap();
         let mut bin = vec![0u8; 80];
         bin.extend(1u32.to_le_bytes());
         bin.extend([0f32; 3].iter().flat_map(|f| f.to_le_bytes()));
@@ -268,8 +323,40 @@ mod tests {
             bin.extend(p.iter().flat_map(|f| f.to_le_bytes()));
         }
         bin.extend([0u8; 2]);
-        let b = parse_stl(&bin).unwrap();
+        let b = parse_stl(&bin, None).unwrap();
         assert_eq!(a.vertices, b.vertices);
         assert_eq!(a.triangles, b.triangles);
+    }
+
+    #[test]
+    fn stl_corners_shared_by_triangles_are_one_vertex() {
+        let p = |x: f64, y: f64| Point3::new(x, y, 0.0);
+        let soup = vec![
+            p(0., 0.),
+            p(1., 0.),
+            p(0., 1.),
+            p(1., 0.),
+            p(1., 1.),
+            p(-0.0, 1.),
+        ];
+        let mesh = from_triangle_soup(soup, None).unwrap();
+        assert_eq!(mesh.vertices.len(), 4);
+        assert_eq!(mesh.triangles, [[0, 1, 2], [1, 3, 2]]);
+    }
+
+    #[test]
+    fn readers_stop_at_the_deadline() {
+        let past = Some(Instant::now() - std::time::Duration::from_secs(1));
+        let e = parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", past).unwrap_err();
+        assert!(
+            e.starts_with("1:1: the scene's time_limit was reached"),
+            "{e}"
+        );
+        let soup = vec![Point3::origin(); 3];
+        assert!(
+            from_triangle_soup(soup, past)
+                .unwrap_err()
+                .contains("time_limit")
+        );
     }
 }

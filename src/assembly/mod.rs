@@ -64,15 +64,16 @@ pub struct Stats {
 /// Plans the assembly of a scene's structure.
 pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
     let start = Instant::now();
-    let structure = Structure::from_scene(scene)?;
+    let deadline = deadline(start, scene.planner.time_limit);
+    let structure = Structure::from_scene(scene, deadline)?;
     let relations = Relations::of(&structure);
-    design_errors(&structure, &relations)?;
-    let mut checker = Checker::new(&structure, &relations);
+    design_errors(scene, &structure, &relations)?;
+    let mut checker = Checker::new(&structure, &relations, deadline);
     let removal = search::disassemble(&structure, &relations, &mut checker)?;
     let order: Vec<usize> = removal.iter().rev().map(|r| r.0).collect();
     let mut direction = vec![0; structure.len()];
     removal.iter().for_each(|&(p, d)| direction[p] = d);
-    let pre = precedence::preconditions(&relations, &order, &direction, &mut checker);
+    let pre = precedence::preconditions(&relations, &order, &direction, &mut checker)?;
     let operations = order
         .iter()
         .map(|&p| {
@@ -102,25 +103,44 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
     Ok(Planned { plan, stats })
 }
 
+/// The instant `time_limit` seconds after `start` (far in the future if that overflows).
+fn deadline(start: Instant, time_limit: f64) -> Instant {
+    let limit = std::time::Duration::try_from_secs_f64(time_limit).unwrap_or_default();
+    start
+        .checked_add(limit)
+        .unwrap_or(start + std::time::Duration::from_secs(1 << 32))
+}
+
 /// Parts that overlap each other or go into the ground: the design is wrong, not unstable.
-fn design_errors(structure: &Structure, relations: &Relations) -> Result<(), AssemblyError> {
+/// The error points at the later part's place in the scene.
+fn design_errors(
+    scene: &scene::Scene,
+    structure: &Structure,
+    relations: &Relations,
+) -> Result<(), AssemblyError> {
     let tol = structure.settings.contact_tolerance;
     if let Some(&(i, j, depth)) = relations.overlaps.first() {
         let (a, b) = (&structure.bodies[i].name, &structure.bodies[j].name);
-        return Err(AssemblyError::Scene(format!(
-            "parts `{a}` and `{b}` overlap by {:.1} mm (more than the contact tolerance of {:.1} mm)",
-            depth * 1e3,
-            tol * 1e3
-        )));
+        return Err(scene.part_error(
+            j,
+            format!(
+                "parts `{a}` and `{b}` overlap by {:.1} mm (more than the contact tolerance of {:.1} mm)",
+                depth * 1e3,
+                tol * 1e3
+            ),
+        ));
     }
-    for b in &structure.bodies {
+    for (i, b) in structure.bodies.iter().enumerate() {
         let depth = structure.ground.height - b.aabb.mins.z as f64;
         if depth > tol {
-            return Err(AssemblyError::Scene(format!(
-                "part `{}` goes {:.1} mm into the ground",
-                b.name,
-                depth * 1e3
-            )));
+            return Err(scene.part_error(
+                i,
+                format!(
+                    "part `{}` goes {:.1} mm into the ground",
+                    b.name,
+                    depth * 1e3
+                ),
+            ));
         }
     }
     Ok(())
@@ -130,7 +150,8 @@ fn design_errors(structure: &Structure, relations: &Relations) -> Result<(), Ass
 /// partial structure (the part with all it needs, transitively), must stand. Returns the number
 /// of simulations made.
 pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, AssemblyError> {
-    let structure = Structure::from_scene(scene)?;
+    let deadline = deadline(Instant::now(), scene.planner.time_limit);
+    let structure = Structure::from_scene(scene, deadline)?;
     let index = |name: &str| structure.bodies.iter().position(|b| b.name == name);
     let mut order = Vec::with_capacity(plan.operations.len());
     for op in &plan.operations {
@@ -148,15 +169,15 @@ pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, Assemb
     let mut sets: Vec<Vec<usize>> = (1..=order.len()).map(|k| order[..k].to_vec()).collect();
     sets.extend(order.iter().map(|&p| precedence::closure(&needs, p)));
     let relations = Relations::of(&structure);
-    let mut checker = Checker::new(&structure, &relations);
+    let mut checker = Checker::new(&structure, &relations, deadline);
     let all: Vec<usize> = (0..structure.len()).collect();
-    if let Err(moved) = checker.learn(&all) {
+    if let Err(moved) = checker.learn(&all)? {
         return Err(AssemblyError::Replay {
             assembled: structure.names(all),
             moved: structure.names(moved),
         });
     }
-    for (set, result) in sets.iter().zip(checker.check_all(&sets)) {
+    for (set, result) in sets.iter().zip(checker.check_all(&sets)?) {
         if let Err(moved) = result {
             return Err(AssemblyError::Replay {
                 assembled: structure.names(set.iter().copied()),

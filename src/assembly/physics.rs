@@ -20,6 +20,7 @@
 use super::analysis::Relations;
 use super::structure::Structure;
 use rapier3d::prelude::*;
+use std::time::Instant;
 
 /// Simulation time step in seconds.
 const DT: f32 = 1.0 / 60.0;
@@ -42,10 +43,16 @@ pub type Loads = Vec<(usize, usize)>;
 const LOAD_FRACTION: f32 = 0.02;
 
 /// Simulates the parts `subset` of `structure` under gravity; `Ok` if none moves, with the
-/// pairs of parts in contact that press on each other at the end.
-pub fn check(structure: &Structure, rel: &Relations, subset: &[usize]) -> Result<Loads, Moved> {
+/// pairs of parts in contact that press on each other at the end. `None` if `deadline` passed
+/// before the end.
+pub fn check(
+    structure: &Structure,
+    rel: &Relations,
+    subset: &[usize],
+    deadline: Instant,
+) -> Option<Result<Loads, Moved>> {
     if subset.is_empty() {
-        return Ok(Vec::new());
+        return Some(Ok(Vec::new()));
     }
     let settings = &structure.settings;
     let supports = supports_in(rel, subset);
@@ -106,6 +113,9 @@ pub fn check(structure: &Structure, rel: &Relations, subset: &[usize]) -> Result
         .map(|&i| at_centre(structure, i, &structure.bodies[i].pose))
         .collect();
     for step in 1..=steps {
+        if Instant::now() > deadline {
+            return None;
+        }
         world.step();
         let slack = if step <= settle_steps {
             SETTLE_SLACK
@@ -133,13 +143,13 @@ pub fn check(structure: &Structure, rel: &Relations, subset: &[usize]) -> Result
             .map(|k| subset[k])
             .collect();
         if !moved.is_empty() {
-            return Err(moved);
+            return Some(Err(moved));
         }
         if step == settle_steps {
             reference = now;
         }
     }
-    Ok(loads(structure, subset, &world, &handles))
+    Some(Ok(loads(structure, subset, &world, &handles)))
 }
 
 /// The pairs of parts whose contact force exceeds [`LOAD_FRACTION`] of the lighter one's weight.

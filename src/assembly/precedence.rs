@@ -9,6 +9,7 @@
 
 use super::analysis::Relations;
 use super::checker::Checker;
+use super::error::AssemblyError;
 
 /// Preconditions of every part (indices), given the assembly `order` and the index of the
 /// removal direction of each part (it goes in the opposite way).
@@ -17,7 +18,7 @@ pub fn preconditions(
     order: &[usize],
     direction: &[usize],
     checker: &mut Checker,
-) -> Vec<Vec<usize>> {
+) -> Result<Vec<Vec<usize>>, AssemblyError> {
     let n = order.len();
     let mut pos = vec![0; n];
     for (k, &p) in order.iter().enumerate() {
@@ -37,11 +38,11 @@ pub fn preconditions(
     }
     // Every part's partial structure, checked in parallel first (the usual case: all stand).
     let closures: Vec<Vec<usize>> = (0..n).map(|p| closure(&pre, p)).collect();
-    checker.check_all(&closures);
+    checker.check_all(&closures)?;
     for &p in order {
         loop {
             let partial = closure(&pre, p);
-            if checker.check(&partial).is_ok() {
+            if checker.check(&partial)?.is_ok() {
                 break;
             }
             let earlier = order[..pos[p]]
@@ -59,7 +60,7 @@ pub fn preconditions(
         }
         pre[p].sort_by_key(|&q| pos[q]);
     }
-    reduce(&pre, &pos)
+    Ok(reduce(&pre, &pos))
 }
 
 /// The part and everything it needs, transitively.

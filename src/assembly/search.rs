@@ -6,7 +6,8 @@
 //! frees the most blocked parts, then the highest, then by name order in the scene. The first
 //! candidate of a state is checked alone (usually it stands); when it fails, all the others are
 //! checked at once in parallel. Dead states are remembered, so backtracking never repeats a
-//! simulation, and the search stops after `max_checks` simulations or `time_limit` seconds.
+//! simulation, and the search stops before a simulation beyond `max_checks` or after
+//! `time_limit` seconds (the checker enforces both).
 
 use super::analysis::Relations;
 use super::checker::{Checker, PartSet, part_set};
@@ -14,7 +15,6 @@ use super::error::{AssemblyError, names};
 use super::scene::Direction;
 use super::structure::Structure;
 use std::collections::HashSet;
-use std::time::Instant;
 
 struct Frame {
     /// (part, index of the removal direction it leaves by)
@@ -29,11 +29,10 @@ pub fn disassemble(
     rel: &Relations,
     checker: &mut Checker,
 ) -> Result<Vec<(usize, usize)>, AssemblyError> {
-    let started = Instant::now();
     let n = structure.len();
     let mut remaining = vec![true; n];
     let all: Vec<usize> = (0..n).collect();
-    if let Err(moved) = checker.learn(&all) {
+    if let Err(moved) = checker.learn(&all)? {
         return Err(AssemblyError::Unstable {
             moved: structure.names(moved),
             tolerance: structure.settings.contact_tolerance,
@@ -47,19 +46,7 @@ pub fn disassemble(
         next: 0,
     }];
     while removed.len() < n {
-        let settings = &structure.settings;
-        if checker.checks() > settings.max_checks {
-            return Err(AssemblyError::Limit {
-                checks: checker.checks(),
-                limit: format!("max_checks = {} reached", settings.max_checks),
-            });
-        }
-        if started.elapsed().as_secs_f64() > settings.time_limit {
-            return Err(AssemblyError::Limit {
-                checks: checker.checks(),
-                limit: format!("time_limit = {} s reached", settings.time_limit),
-            });
-        }
+        checker.in_time()?;
         let Some(frame) = frames.last_mut() else {
             break;
         };
@@ -68,7 +55,7 @@ pub fn disassemble(
             let left: Vec<usize> = (0..n).filter(|&i| remaining[i]).collect();
             if first_dead_end.is_none() {
                 let tried: Vec<usize> = frame.candidates.iter().map(|c| c.0).collect();
-                first_dead_end = Some(explain(structure, rel, &left, &tried, checker));
+                first_dead_end = Some(explain(structure, rel, &left, &tried, checker)?);
             }
             dead.insert(part_set(&left, n));
             frames.pop();
@@ -97,9 +84,9 @@ pub fn disassemble(
                 .iter()
                 .map(|&(q, _)| without(q))
                 .collect();
-            checker.check_all(&sets);
+            checker.check_all(&sets)?;
         }
-        if checker.check(&left).is_ok() {
+        if checker.check(&left)?.is_ok() {
             removed.push((p, direction));
             let next = candidates(structure, rel, &remaining);
             frames.push(Frame {
@@ -155,12 +142,12 @@ fn explain(
     left: &[usize],
     tried: &[usize],
     checker: &mut Checker,
-) -> String {
+) -> Result<String, AssemblyError> {
     let name = |i: usize| structure.bodies[i].name.clone();
     let mut parts = Vec::new();
     for &p in tried {
         let rest: Vec<usize> = left.iter().copied().filter(|&i| i != p).collect();
-        match checker.check(&rest) {
+        match checker.check(&rest)? {
             Err(moved) => parts.push(format!(
                 "removing {} makes {} move",
                 name(p),
@@ -188,7 +175,7 @@ fn explain(
         parts.push(format!("{} is blocked {}", name(p), ways.join(", ")));
     }
     let all = names(&structure.names(left.iter().copied()));
-    if left.len() == structure.len() {
+    Ok(if left.len() == structure.len() {
         format!(
             "from the complete structure ({all}), no part can be removed: {}",
             parts.join("; ")
@@ -198,5 +185,5 @@ fn explain(
             "with {all} left, no part can be removed: {}",
             parts.join("; ")
         )
-    }
+    })
 }

@@ -11,7 +11,9 @@ use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 use parry3d::bounding_volume::Aabb;
 use parry3d::mass_properties::MassProperties;
 use parry3d::math::{Pose, Vector};
-use parry3d::shape::SharedShape;
+use parry3d::shape::{ConvexPolyhedron, SharedShape};
+use std::collections::HashMap;
+use std::time::Instant;
 
 /// One part ready for contact queries and simulation.
 #[derive(Clone)]
@@ -46,7 +48,8 @@ impl Structure {
     /// Poses (and the ground's height) are taken relative to the centre of the parts'
     /// positions, on all three axes, so that a structure placed at site coordinates far from
     /// the origin keeps f32 precision in the physics engine.
-    pub fn from_scene(scene: &Scene) -> Result<Structure, AssemblyError> {
+    /// Building stops with [`AssemblyError::Limit`] once `deadline` has passed.
+    pub fn from_scene(scene: &Scene, deadline: Instant) -> Result<Structure, AssemblyError> {
         let mut bodies = Vec::with_capacity(scene.parts.len());
         let sum = scene
             .parts
@@ -54,8 +57,21 @@ impl Structure {
             .fold(Vector3::zeros(), |s, p| s + p.pose.translation.vector);
         let centre = sum / scene.parts.len().max(1) as f64;
         let to_local = Isometry3::translation(-centre.x, -centre.y, -centre.z);
-        for part in &scene.parts {
-            let bad = |why: &str| AssemblyError::Scene(format!("part `{}`: {why}", part.name));
+        for (index, part) in scene.parts.iter().enumerate() {
+            if Instant::now() > deadline {
+                return Err(AssemblyError::Limit {
+                    checks: 0,
+                    limit: format!(
+                        "time_limit = {} s reached while building the parts' shapes",
+                        scene.planner.time_limit
+                    ),
+                });
+            }
+            let bad = |why: &str| scene.part_error(index, format!("part `{}`: {why}", part.name));
+            // Hulls come with their mass properties at unit density, from the hull's own
+            // triangles: parry3d's for a `ConvexPolyhedron` are wrong for dense hulls (6% off
+            // for 10,000 points on a sphere, 0 from about 16,000).
+            let mut unit = None;
             let (shape, local) = match &part.shape {
                 PartShape::Box(s) => (
                     SharedShape::cuboid(s.x as f32 / 2.0, s.y as f32 / 2.0, s.z as f32 / 2.0),
@@ -70,29 +86,36 @@ impl Structure {
                     ),
                 ),
                 PartShape::Hull(points) => {
-                    let pts: Vec<Vector> = points.iter().map(|p| to_vec(&p.coords)).collect();
-                    (
-                        SharedShape::convex_hull(&pts).ok_or_else(|| {
-                            bad("its points are degenerate (flat or repeated): no convex hull")
-                        })?,
-                        Isometry3::identity(),
-                    )
+                    let pts = points.iter().map(|p| to_vec(&p.coords)).collect();
+                    let (shape, props) = hull(pts).ok_or_else(|| {
+                        bad("its points are degenerate (flat or repeated): no convex hull")
+                    })?;
+                    unit = Some(props);
+                    (shape, Isometry3::identity())
                 }
                 PartShape::Mesh { mesh, decompose } => {
                     let pts: Vec<Vector> =
                         mesh.vertices.iter().map(|p| to_vec(&p.coords)).collect();
                     let shape = if *decompose {
+                        if mesh.triangles.len() > MAX_DECOMPOSED_TRIANGLES {
+                            return Err(bad(&format!(
+                                "its mesh has {} triangles, more than the {MAX_DECOMPOSED_TRIANGLES} a convex decomposition takes; simplify it or use its hull (decompose = false)",
+                                mesh.triangles.len()
+                            )));
+                        }
                         SharedShape::convex_decomposition(&pts, &mesh.triangles)
                     } else {
-                        SharedShape::convex_hull(&pts).ok_or_else(|| {
+                        let (shape, props) = hull(pts).ok_or_else(|| {
                             bad("its mesh is degenerate (flat or repeated points): no convex hull")
-                        })?
+                        })?;
+                        unit = Some(props);
+                        shape
                     };
                     (shape, Isometry3::identity())
                 }
             };
             let pose = to_pose(&(to_local * part.pose * local));
-            let unit = shape.mass_properties(1.0);
+            let unit = unit.unwrap_or_else(|| shape.mass_properties(1.0));
             let volume = unit.mass() as f64;
             if !(volume.is_finite() && volume > 0.0) {
                 return Err(bad("its shape has no volume (flat or empty)"));
@@ -101,7 +124,11 @@ impl Structure {
                 MassSpec::Mass(m) => m,
                 MassSpec::Density(d) => d * volume,
             };
-            let mass_properties = shape.mass_properties((mass / volume) as f32);
+            let mass_properties = MassProperties::with_inertia_matrix(
+                unit.local_com,
+                mass as f32,
+                unit.reconstruct_inertia_matrix() * (mass / volume) as f32,
+            );
             let aabb = shape.compute_aabb(&pose);
             let size = (aabb.half_extents().length() as f64).max(1e-4);
             bodies.push(Body {
@@ -140,6 +167,55 @@ impl Structure {
             .map(|i| self.bodies[i].name.clone())
             .collect()
     }
+}
+
+/// Hulls of more points than this are built from a thinned set (see [`hull_points`]): parry3d's
+/// hull takes 10 s for 90,000 points and its volume comes out as 0 from about 40,000.
+const MAX_HULL_POINTS: usize = 16_384;
+
+/// Meshes with more triangles than this are not decomposed (the decomposition has no limit).
+const MAX_DECOMPOSED_TRIANGLES: usize = 200_000;
+
+/// The points to build a hull of: all of them up to [`MAX_HULL_POINTS`]; beyond, one per cell
+/// of the coarsest grid (cells of 1/256 of the points' extent, doubled until few enough) that
+/// keeps at most that many, the one farthest from the centre. The hull then lies within one
+/// cell of the exact one.
+fn hull_points(points: Vec<Vector>) -> Vec<Vector> {
+    if points.len() <= MAX_HULL_POINTS {
+        return points;
+    }
+    let (lo, hi) = points.iter().fold(
+        (Vector::splat(f32::MAX), Vector::splat(f32::MIN)),
+        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+    );
+    let centre = (lo + hi) * 0.5;
+    let mut cell = (hi - lo).max_element() / 256.0;
+    loop {
+        let mut kept: HashMap<[i64; 3], Vector> = HashMap::new();
+        for p in &points {
+            let key = ((*p - lo) / cell).to_array().map(|c| c.floor() as i64);
+            let best = kept.entry(key).or_insert(*p);
+            if (*p - centre).length_squared() > (*best - centre).length_squared() {
+                *best = *p;
+            }
+        }
+        if kept.len() <= MAX_HULL_POINTS {
+            let mut thinned: Vec<([i64; 3], Vector)> = kept.into_iter().collect();
+            thinned.sort_unstable_by_key(|k| k.0);
+            return thinned.into_iter().map(|k| k.1).collect();
+        }
+        cell *= 2.0;
+    }
+}
+
+/// The convex hull of `points` (thinned by [`hull_points`]) and its mass properties at unit
+/// density.
+fn hull(points: Vec<Vector>) -> Option<(SharedShape, MassProperties)> {
+    let (vertices, triangles) =
+        parry3d::transformation::try_convex_hull(&hull_points(points)).ok()?;
+    let props = MassProperties::from_trimesh(1.0, &vertices, &triangles);
+    let polyhedron = ConvexPolyhedron::from_convex_mesh(vertices, &triangles)?;
+    Some((SharedShape::new(polyhedron), props))
 }
 
 fn to_vec(v: &Vector3<f64>) -> Vector {

@@ -26,8 +26,24 @@ use quick_xml::events::{BytesEnd, BytesStart, BytesText, Event};
 use quick_xml::{Reader, Writer, XmlVersion};
 use std::collections::HashMap;
 
-/// Writes a plan in the format of Listing 3.
-pub fn to_xml(plan: &AssemblyPlan) -> String {
+/// Whether XML 1.0 can carry `c` at all (escaped or not): no control characters but tab and
+/// line ends, no U+FFFE or U+FFFF.
+fn xml_char(c: char) -> bool {
+    matches!(c, '\t' | '\n' | '\r') || !(c.is_control() || c == '\u{FFFE}' || c == '\u{FFFF}')
+}
+
+/// Writes a plan in the format of Listing 3. Names are escaped; a name XML cannot carry (a
+/// control character) is an error.
+pub fn to_xml(plan: &AssemblyPlan) -> Result<String, AssemblyError> {
+    let names = plan
+        .operations
+        .iter()
+        .flat_map(|op| std::iter::once(&op.part).chain(&op.preconditions));
+    for name in names {
+        if !name.chars().all(xml_char) {
+            return Err(AssemblyError::Name { name: name.clone() });
+        }
+    }
     let mut w = Writer::new(Vec::new());
     let mut put = |e: Event| w.write_event(e).expect("writing to a Vec cannot fail");
     let text = |s: &'static str| Event::Text(BytesText::new(s));
@@ -63,7 +79,8 @@ pub fn to_xml(plan: &AssemblyPlan) -> String {
     put(text("\n"));
     put(Event::End(BytesEnd::new("plans")));
     put(text("\n"));
-    String::from_utf8(w.into_inner()).expect("quick-xml writes UTF-8")
+    String::from_utf8(w.into_inner())
+        .map_err(|e| AssemblyError::Scene(format!("the plan's XML: {e}")))
 }
 
 /// Reads and validates a plan. `file` names it in errors; with `parts`, every part must be one
@@ -178,6 +195,12 @@ pub fn from_xml(
             }
             "at" => {
                 let part = attr("part")?.ok_or_else(|| err(at, "<at> needs a `part`".into()))?;
+                if part.trim().is_empty() || part.chars().any(char::is_control) {
+                    return Err(err(
+                        at,
+                        format!("part name {part:?} must be printable text"),
+                    ));
+                }
                 if parts.is_some_and(|known| !known.contains(&part)) {
                     return Err(err(at, format!("unknown part `{part}` (not in the scene)")));
                 }

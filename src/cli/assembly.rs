@@ -18,7 +18,7 @@ pub fn assemble(
     };
     let planned = assembly::plan(&scene)?;
     let s = &planned.stats;
-    let xml = assembly::xml::to_xml(&planned.plan);
+    let xml = assembly::xml::to_xml(&planned.plan)?;
     match &output {
         Some(path) => {
             std::fs::write(path, &xml).map_err(|e| miette::miette!("{}: {e}", path.display()))?

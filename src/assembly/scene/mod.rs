@@ -32,6 +32,10 @@ use std::path::Path;
 /// A validated scene: parts in their final poses plus the environment around them.
 #[derive(Debug, Clone)]
 pub struct Scene {
+    /// The file the scene was read from (as given to [`parse`]) and its text: errors found
+    /// while planning point into it.
+    pub file: String,
+    pub text: String,
     pub name: String,
     /// Gravity's magnitude in m/s², pulling along `-z`.
     pub gravity: f64,
@@ -185,6 +189,19 @@ pub struct Part {
     pub stock: Option<u32>,
     /// Assembly location id where a UAV places it.
     pub assembly_location: Option<u32>,
+    /// Where the part is defined in the scene's text (its `name`, or the `[structure]` OBJ
+    /// file it comes from).
+    pub span: Option<std::ops::Range<usize>>,
+}
+
+impl Scene {
+    /// An error about part `index`, at its place in the scene's text when it has one.
+    pub fn part_error(&self, index: usize, message: String) -> AssemblyError {
+        match self.parts.get(index).and_then(|p| p.span.clone()) {
+            Some(span) => super::error::input_error(&self.file, &self.text, span, message),
+            None => AssemblyError::Scene(message),
+        }
+    }
 }
 
 impl Part {

@@ -10,6 +10,7 @@ use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use serde::Deserialize;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
 use toml::Spanned;
 
 pub(super) fn read(text: &str, file: &str, dir: &Path) -> Result<Scene, AssemblyError> {
@@ -44,7 +45,7 @@ struct RawScene {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawGround {
-    height: Option<f64>,
+    height: Option<Spanned<f64>>,
     friction: Option<Spanned<f64>>,
 }
 
@@ -186,7 +187,10 @@ impl Reader<'_> {
         };
         let ground = match raw.ground {
             Some(g) => Ground {
-                height: g.height.unwrap_or(0.0),
+                height: match &g.height {
+                    Some(h) => self.number(h, "height", -1e7, 1e7)?,
+                    None => 0.0,
+                },
                 friction: match &g.friction {
                     Some(f) => self.number(f, "friction", 0.0, 10.0)?,
                     None => 0.8,
@@ -210,7 +214,9 @@ impl Reader<'_> {
         let locations = self.locations(raw.location)?;
         let kinds: HashMap<u32, LocationKind> = locations.iter().map(|l| (l.id, l.kind)).collect();
         let uavs = self.uavs(raw.uav, &kinds)?;
-        let parts = self.parts(raw.structure, raw.part, &kinds)?;
+        // Reading meshes is part of the work the time limit bounds.
+        let deadline = Instant::now().checked_add(Duration::from_secs_f64(planner.time_limit));
+        let parts = self.parts(raw.structure, raw.part, &kinds, deadline)?;
         if parts.is_empty() {
             return Err(AssemblyError::Scene(format!(
                 "{}: the scene has no parts",
@@ -218,6 +224,8 @@ impl Reader<'_> {
             )));
         }
         Ok(Scene {
+            file: self.file.to_string(),
+            text: self.text.to_string(),
             name: raw.name.unwrap_or_else(|| "scene".into()),
             gravity,
             ground,
@@ -383,13 +391,14 @@ impl Reader<'_> {
         structure: Option<RawStructure>,
         raw: Vec<RawPart>,
         kinds: &HashMap<u32, LocationKind>,
+        deadline: Option<Instant>,
     ) -> Result<Vec<Part>, AssemblyError> {
         // Parts of the OBJ structure first (in file order), then the listed ones not in it.
         let mut from_obj: Vec<(String, MeshData)> = Vec::new();
         let (mut density, mut friction, mut decompose) = (MassSpec::Density(1000.0), 0.6, false);
         if let Some(s) = &structure {
             let path = self.dir.join(s.obj.get_ref());
-            from_obj = mesh::read_obj_objects(&path)
+            from_obj = mesh::read_obj_objects(&path, deadline)
                 .map_err(|m| input_error(self.file, self.text, s.obj.span(), m))?;
             if let Some(d) = &s.density {
                 density = MassSpec::Density(self.number(d, "density", 1e-3, 1e6)?);
@@ -400,7 +409,11 @@ impl Reader<'_> {
             decompose = s.decompose;
         }
         let mut parts: Vec<Part> = Vec::new();
+        let obj_span = structure.as_ref().map(|s| s.obj.span());
         for (name, mesh) in from_obj {
+            if let Some(span) = &obj_span {
+                self.check_name(&name, span.clone())?;
+            }
             let centre = mesh.centroid();
             let hull = PartShape::Mesh {
                 mesh: mesh.translated(-centre.coords),
@@ -419,11 +432,13 @@ impl Reader<'_> {
                 grip: None,
                 stock: None,
                 assembly_location: None,
+                span: obj_span.clone(),
             });
         }
         let obj_count = parts.len();
         for p in raw {
             let name = p.name.get_ref().clone();
+            self.check_name(&name, p.name.span())?;
             let index = parts.iter().position(|q| q.name == name);
             let what = format!("part `{name}`");
             if index.is_some_and(|i| i >= obj_count) {
@@ -435,15 +450,17 @@ impl Reader<'_> {
                 (None, None) => return self.err(p.name.span(), format!("{what} has no `shape` (and no object of that name in a `[structure]` OBJ file)")),
                 (None, Some(shape)) => Part {
                     name: name.clone(),
-                    shape: self.shape(shape, &name)?,
+                    shape: self.shape(shape, &name, deadline)?,
                     pose: Isometry3::identity(),
                     mass: density,
                     friction,
                     grip: None,
                     stock: None,
                     assembly_location: None,
+                    span: None,
                 },
             };
+            part.span = Some(p.name.span());
             if let Some(pos) = &p.position {
                 let pos = self.vector(pos, "position")?;
                 part.pose.translation = Translation3::from(Vector3::from(pos));
@@ -491,7 +508,25 @@ impl Reader<'_> {
         Ok(parts)
     }
 
-    fn shape(&self, shape: &Spanned<RawShape>, name: &str) -> Result<PartShape, AssemblyError> {
+    /// Part names go into the plan's XML and the mission's files: no control characters.
+    fn check_name(&self, name: &str, span: std::ops::Range<usize>) -> Result<(), AssemblyError> {
+        if name.trim().is_empty() || name.chars().any(char::is_control) {
+            return self.err(
+                span,
+                format!(
+                    "part name {name:?} must be printable text (no control characters), not blank"
+                ),
+            );
+        }
+        Ok(())
+    }
+
+    fn shape(
+        &self,
+        shape: &Spanned<RawShape>,
+        name: &str,
+        deadline: Option<Instant>,
+    ) -> Result<PartShape, AssemblyError> {
         let bad = |m: String| self.err(shape.span(), format!("part `{name}`: {m}"));
         match shape.get_ref() {
             RawShape::Box(size) => {
@@ -528,7 +563,7 @@ impl Reader<'_> {
                 decompose,
             } => {
                 let path: PathBuf = self.dir.join(file);
-                let mesh = mesh::read_mesh(&path, object.as_deref()).map_err(|m| {
+                let mesh = mesh::read_mesh(&path, object.as_deref(), deadline).map_err(|m| {
                     input_error(
                         self.file,
                         self.text,
