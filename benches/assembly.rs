@@ -3,7 +3,8 @@
 //! Goals on the 2-core machine: 11 parts < 50 ms, 30 parts < 0.5 s, 100 parts < 5 s.
 //! Before timing, each case prints its number of stability checks and their median cost.
 
-use aerie::assembly::{self, generate, scene};
+use aerie::assembly::{self, generate};
+use aerie::scene;
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 

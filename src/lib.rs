@@ -9,5 +9,6 @@ pub mod assembly;
 pub mod htn;
 pub mod repl;
 pub mod report;
+pub mod scene;
 pub mod syntax;
 pub mod temporal;

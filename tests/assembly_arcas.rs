@@ -1,7 +1,8 @@
 //! The paper's example (Listing 3 and 4), our own scenes in `problems/`, the random stack
 //! generator, and the XML reader, all through the real planner and physics.
 
-use aerie::assembly::{self, AssemblyError, generate, scene, xml};
+use aerie::assembly::{self, AssemblyError, generate, xml};
+use aerie::scene;
 use std::collections::BTreeMap;
 
 fn arcas() -> scene::Scene {

@@ -1,7 +1,8 @@
 //! The assembly planner against real rapier3d/parry3d physics: small scenes whose outcome a
 //! builder can predict, and every plan found is replayed (as `aerie assemble --check` does).
 
-use aerie::assembly::{self, AssemblyError, AssemblyPlan, scene};
+use aerie::assembly::{self, AssemblyError, AssemblyPlan};
+use aerie::scene;
 
 fn scene_of(text: &str) -> scene::Scene {
     scene::parse(text, "test.toml", ".".as_ref())

@@ -1,7 +1,8 @@
 //! Properties of the planner on seeded random stable stacks (real physics): a plan exists,
 //! every operation's preconditions come earlier, the plan replays stably, XML round-trips.
 
-use aerie::assembly::{self, generate, scene, xml};
+use aerie::assembly::{self, generate, xml};
+use aerie::scene;
 use proptest::prelude::*;
 use std::collections::HashSet;
 

@@ -9,8 +9,8 @@
 //!   before it clears the structure. A contact it slides along (normal across the motion) does
 //!   not block; one it would push into does. Sideways, the parts resting on it block too.
 
-use super::scene::Direction;
 use super::structure::Structure;
+use crate::scene::Direction;
 use parry3d::bounding_volume::BoundingVolume;
 use parry3d::math::Vector;
 use parry3d::query::{self, ShapeCastOptions};

@@ -8,7 +8,7 @@
 //! planner's rules.
 //!
 //! ```
-//! let scene = aerie::assembly::scene::parse(aerie::assembly::ARCAS11, "arcas11", ".".as_ref())?;
+//! let scene = aerie::scene::parse(aerie::assembly::ARCAS11, "arcas11", ".".as_ref())?;
 //! let planned = aerie::assembly::plan(&scene)?;
 //! let box003 = planned.plan.operation("Box003").unwrap();
 //! assert_eq!(box003.preconditions.len(), 4);
@@ -19,11 +19,9 @@ mod analysis;
 mod checker;
 pub mod error;
 pub mod generate;
-pub mod mesh;
 mod physics;
 pub mod plan;
 mod precedence;
-pub mod scene;
 mod search;
 mod structure;
 pub mod xml;
@@ -31,6 +29,7 @@ pub mod xml;
 pub use error::AssemblyError;
 pub use plan::{Action, AssemblyPlan, Operation};
 
+use crate::scene;
 use analysis::Relations;
 use checker::Checker;
 use std::time::Instant;

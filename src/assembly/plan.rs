@@ -1,7 +1,7 @@
 //! The assembly plan (Listing 3 of the paper): operations in a valid total order, each with the
 //! parts that must be in place before it.
 
-use super::scene::Direction;
+use crate::scene::Direction;
 
 /// `base` for a part resting on the ground only, `connection` otherwise.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -11,8 +11,8 @@
 use super::analysis::Relations;
 use super::checker::{Checker, PartSet, part_set};
 use super::error::{AssemblyError, names};
-use super::scene::Direction;
 use super::structure::Structure;
+use crate::scene::Direction;
 use std::collections::HashSet;
 use std::time::Instant;
 

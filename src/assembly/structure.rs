@@ -5,7 +5,7 @@
 //! conversion happens here, once.
 
 use super::error::AssemblyError;
-use super::scene::{Ground, MassSpec, PartShape, PlannerSettings, Scene};
+use crate::scene::{Ground, MassSpec, PartShape, PlannerSettings, Scene};
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 use parry3d::bounding_volume::Aabb;
 use parry3d::math::{Pose, Vector};

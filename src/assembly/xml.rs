@@ -21,7 +21,7 @@
 
 use super::error::{AssemblyError, input_error};
 use super::plan::{Action, AssemblyPlan, Operation};
-use super::scene::Direction;
+use crate::scene::Direction;
 use quick_xml::events::{BytesEnd, BytesStart, BytesText, Event};
 use quick_xml::{Reader, Writer, XmlVersion};
 use std::collections::HashMap;

@@ -9,8 +9,8 @@ pub fn assemble(
     check: bool,
 ) -> miette::Result<()> {
     let scene = match &scene {
-        Some(path) => assembly::scene::load(path)?,
-        None => assembly::scene::parse(
+        Some(path) => aerie::scene::load(path)?,
+        None => aerie::scene::parse(
             assembly::ARCAS11,
             "problems/arcas11/scene.toml (embedded)",
             ".".as_ref(),

@@ -22,10 +22,11 @@
 //!
 //! Every error names the file, the line and the column of the offending key.
 
+pub mod mesh;
 mod reader;
 
-use super::error::AssemblyError;
-use super::mesh::MeshData;
+use crate::assembly::AssemblyError;
+use mesh::MeshData;
 use nalgebra::{Isometry3, Point3, Vector3};
 use std::path::Path;
 

@@ -1,11 +1,11 @@
 //! The raw TOML form of a scene (serde, with spans) and its validation into a [`Scene`].
 
+use super::mesh::{self, MeshData};
 use super::{
     Direction, Durations, Ground, Location, LocationKind, MassSpec, Part, PartShape,
     PlannerSettings, Scene, Uav,
 };
 use crate::assembly::error::{AssemblyError, input_error};
-use crate::assembly::mesh::{self, MeshData};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use serde::Deserialize;
 use std::collections::HashMap;
