@@ -6,6 +6,7 @@
 //! plan.
 
 pub mod assembly;
+pub mod error;
 pub mod htn;
 pub mod repl;
 pub mod report;

@@ -1,7 +1,7 @@
 //! The paper's example (Listing 3 and 4), our own scenes in `problems/`, the random stack
 //! generator, and the XML reader, all through the real planner and physics.
 
-use aerie::assembly::{self, AssemblyError, generate, xml};
+use aerie::assembly::{self, generate, xml};
 use aerie::scene;
 use std::collections::BTreeMap;
 
@@ -291,7 +291,7 @@ fn an_obj_structure_stands_in_for_the_part_list() {
             "s.toml",
             dir.path()
         ),
-        Err(AssemblyError::Input(_))
+        Err(scene::SceneError::Input(_))
     ));
 }
 

@@ -1,27 +1,57 @@
 //! Errors of the assembly stage: one variant per failure, each naming the file, line and column
 //! or the offending parts.
 
-use miette::{Diagnostic, NamedSource, SourceSpan};
+use crate::error::InputError;
+use crate::scene::SceneError;
+use miette::Diagnostic;
 use thiserror::Error;
 
-/// Everything that can go wrong between a scene file and an assembly plan.
+/// Everything that can go wrong between a scene and an assembly plan.
 #[derive(Debug, Error, Diagnostic)]
 pub enum AssemblyError {
-    /// A scene, mesh or plan file could not be read.
-    #[error("{path}: {message}")]
-    #[diagnostic(code(aerie::assembly::io))]
-    Io { path: String, message: String },
+    /// The scene could not be read.
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Scene(#[from] SceneError),
 
-    /// A scene or plan file is malformed or inconsistent at a known place.
+    /// A plan file is malformed or inconsistent at a known place.
     #[error(transparent)]
     #[diagnostic(transparent)]
     Input(Box<InputError>),
 
-    /// A scene that parsed but cannot be planned as it stands (a part floating at the start,
-    /// a shape that cannot be built, a limit too small).
-    #[error("{0}")]
-    #[diagnostic(code(aerie::assembly::scene))]
-    Scene(String),
+    /// A part whose shape the physics engine cannot build.
+    #[error("part `{part}`: {reason}")]
+    #[diagnostic(code(aerie::assembly::shape))]
+    Shape { part: String, reason: String },
+
+    /// Two parts overlap: the design is wrong, not unstable.
+    #[error(
+        "parts `{first}` and `{second}` overlap by {:.1} mm (more than the contact tolerance of {:.1} mm)",
+        depth * 1e3,
+        tolerance * 1e3
+    )]
+    #[diagnostic(code(aerie::assembly::overlap))]
+    Overlap {
+        first: String,
+        second: String,
+        /// Metres.
+        depth: f64,
+        tolerance: f64,
+    },
+
+    /// A part goes into the ground.
+    #[error("part `{part}` goes {:.1} mm into the ground", depth * 1e3)]
+    #[diagnostic(code(aerie::assembly::below_ground))]
+    BelowGround {
+        part: String,
+        /// Metres.
+        depth: f64,
+    },
+
+    /// A plan names a part the scene does not have.
+    #[error("the plan assembles `{part}`, which is not in the scene")]
+    #[diagnostic(code(aerie::assembly::unknown_part))]
+    UnknownPart { part: String },
 
     /// The complete structure does not stand under gravity.
     #[error("the structure is not stable as designed: {} moved under gravity", names(.moved))]
@@ -56,21 +86,6 @@ pub enum AssemblyError {
     Limit { checks: usize, limit: String },
 }
 
-/// A malformed or inconsistent input, with its file, line and column.
-#[derive(Debug, Error, Diagnostic)]
-#[error("{file}:{line}:{column}: {message}")]
-#[diagnostic(code(aerie::assembly::input))]
-pub struct InputError {
-    pub file: String,
-    pub line: usize,
-    pub column: usize,
-    pub message: String,
-    #[source_code]
-    src: NamedSource<String>,
-    #[label("here")]
-    span: SourceSpan,
-}
-
 /// `Box001, Box002 and Box003` style list of part names.
 pub(crate) fn names(parts: &[String]) -> String {
     match parts {
@@ -80,31 +95,18 @@ pub(crate) fn names(parts: &[String]) -> String {
     }
 }
 
-/// Builds an [`AssemblyError::Input`] for a byte range of a source text.
+/// Builds an [`AssemblyError::Input`] for a byte range of a plan file's text.
 pub(crate) fn input_error(
     file: &str,
     text: &str,
     span: std::ops::Range<usize>,
     message: impl Into<String>,
 ) -> AssemblyError {
-    let boundary = |mut i: usize| {
-        i = i.min(text.len());
-        while !text.is_char_boundary(i) {
-            i -= 1;
-        }
-        i
-    };
-    let start = boundary(span.start);
-    let end = boundary(span.end.max(start + 1)).max(start);
-    let before = &text[..start];
-    let line = before.matches('\n').count() + 1;
-    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-    AssemblyError::Input(Box::new(InputError {
-        file: file.to_string(),
-        line,
-        column,
-        message: message.into(),
-        src: NamedSource::new(file, text.to_string()),
-        span: (start, end - start).into(),
-    }))
+    AssemblyError::Input(Box::new(InputError::new(
+        "aerie::assembly::plan_input",
+        file,
+        text,
+        span,
+        message,
+    )))
 }

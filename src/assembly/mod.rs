@@ -105,20 +105,20 @@ fn design_errors(structure: &Structure, relations: &Relations) -> Result<(), Ass
     let tol = structure.settings.contact_tolerance;
     if let Some(&(i, j, depth)) = relations.overlaps.first() {
         let (a, b) = (&structure.bodies[i].name, &structure.bodies[j].name);
-        return Err(AssemblyError::Scene(format!(
-            "parts `{a}` and `{b}` overlap by {:.1} mm (more than the contact tolerance of {:.1} mm)",
-            depth * 1e3,
-            tol * 1e3
-        )));
+        return Err(AssemblyError::Overlap {
+            first: a.clone(),
+            second: b.clone(),
+            depth: depth.into(),
+            tolerance: tol,
+        });
     }
     for b in &structure.bodies {
         let depth = structure.ground.height - b.aabb.mins.z as f64;
         if depth > tol {
-            return Err(AssemblyError::Scene(format!(
-                "part `{}` goes {:.1} mm into the ground",
-                b.name,
-                depth * 1e3
-            )));
+            return Err(AssemblyError::BelowGround {
+                part: b.name.clone(),
+                depth,
+            });
         }
     }
     Ok(())
@@ -132,11 +132,8 @@ pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, Assemb
     let index = |name: &str| structure.bodies.iter().position(|b| b.name == name);
     let mut order = Vec::with_capacity(plan.operations.len());
     for op in &plan.operations {
-        order.push(index(&op.part).ok_or_else(|| {
-            AssemblyError::Scene(format!(
-                "the plan assembles `{}`, which is not in the scene",
-                op.part
-            ))
+        order.push(index(&op.part).ok_or_else(|| AssemblyError::UnknownPart {
+            part: op.part.clone(),
         })?);
     }
     let mut needs: Vec<Vec<usize>> = vec![Vec::new(); structure.len()];

@@ -50,7 +50,10 @@ impl Structure {
         centre.z = 0.0;
         let to_local = Isometry3::translation(-centre.x, -centre.y, 0.0);
         for part in &scene.parts {
-            let bad = |why: &str| AssemblyError::Scene(format!("part `{}`: {why}", part.name));
+            let bad = |why: &str| AssemblyError::Shape {
+                part: part.name.clone(),
+                reason: why.to_string(),
+            };
             let (shape, local) = match &part.shape {
                 PartShape::Box(s) => (
                     SharedShape::cuboid(s.x as f32 / 2.0, s.y as f32 / 2.0, s.z as f32 / 2.0),

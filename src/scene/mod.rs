@@ -22,10 +22,11 @@
 //!
 //! Every error names the file, the line and the column of the offending key.
 
+mod error;
 pub mod mesh;
 mod reader;
 
-use crate::assembly::AssemblyError;
+pub use error::SceneError;
 use mesh::MeshData;
 use nalgebra::{Isometry3, Point3, Vector3};
 use std::path::Path;
@@ -234,8 +235,8 @@ impl Default for PlannerSettings {
 }
 
 /// Reads and validates a scene file; meshes are resolved relative to its folder.
-pub fn load(path: &Path) -> Result<Scene, AssemblyError> {
-    let text = std::fs::read_to_string(path).map_err(|e| AssemblyError::Io {
+pub fn load(path: &Path) -> Result<Scene, SceneError> {
+    let text = std::fs::read_to_string(path).map_err(|e| SceneError::Io {
         path: path.display().to_string(),
         message: e.to_string(),
     })?;
@@ -244,6 +245,6 @@ pub fn load(path: &Path) -> Result<Scene, AssemblyError> {
 }
 
 /// Parses a scene from text; `file` names it in errors, `dir` resolves mesh paths.
-pub fn parse(text: &str, file: &str, dir: &Path) -> Result<Scene, AssemblyError> {
+pub fn parse(text: &str, file: &str, dir: &Path) -> Result<Scene, SceneError> {
     reader::read(text, file, dir)
 }

@@ -1,18 +1,18 @@
 //! The raw TOML form of a scene (serde, with spans) and its validation into a [`Scene`].
 
+use super::error::{SceneError, input_error};
 use super::mesh::{self, MeshData};
 use super::{
     Direction, Durations, Ground, Location, LocationKind, MassSpec, Part, PartShape,
     PlannerSettings, Scene, Uav,
 };
-use crate::assembly::error::{AssemblyError, input_error};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use serde::Deserialize;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use toml::Spanned;
 
-pub(super) fn read(text: &str, file: &str, dir: &Path) -> Result<Scene, AssemblyError> {
+pub(super) fn read(text: &str, file: &str, dir: &Path) -> Result<Scene, SceneError> {
     let raw: RawScene = toml::from_str(text).map_err(|e| {
         input_error(
             file,
@@ -57,7 +57,7 @@ struct RawPlanner {
     sim_time: Option<Spanned<f64>>,
     max_checks: Option<Spanned<usize>>,
     time_limit: Option<Spanned<f64>>,
-    directions: Option<Vec<Spanned<String>>>,
+    directions: Option<Spanned<Vec<Spanned<String>>>>,
     solver_iterations: Option<Spanned<usize>>,
 }
 
@@ -144,18 +144,12 @@ impl Reader<'_> {
         &self,
         span: std::ops::Range<usize>,
         message: impl Into<String>,
-    ) -> Result<T, AssemblyError> {
+    ) -> Result<T, SceneError> {
         Err(input_error(self.file, self.text, span, message))
     }
 
     /// A number that must be finite and within `lo..=hi`.
-    fn number(
-        &self,
-        value: &Spanned<f64>,
-        key: &str,
-        lo: f64,
-        hi: f64,
-    ) -> Result<f64, AssemblyError> {
+    fn number(&self, value: &Spanned<f64>, key: &str, lo: f64, hi: f64) -> Result<f64, SceneError> {
         let v = *value.get_ref();
         if !v.is_finite() || v < lo || v > hi {
             return self.err(
@@ -168,7 +162,7 @@ impl Reader<'_> {
 
     /// Three coordinates that must be finite; 1e7 m covers site coordinates (UTM northings)
     /// as well as local frames.
-    fn vector(&self, value: &Spanned<[f64; 3]>, key: &str) -> Result<[f64; 3], AssemblyError> {
+    fn vector(&self, value: &Spanned<[f64; 3]>, key: &str) -> Result<[f64; 3], SceneError> {
         let v = *value.get_ref();
         if v.iter().any(|c| !c.is_finite() || c.abs() > 1e7) {
             return self.err(
@@ -179,7 +173,7 @@ impl Reader<'_> {
         Ok(v)
     }
 
-    fn scene(&self, raw: RawScene) -> Result<Scene, AssemblyError> {
+    fn scene(&self, raw: RawScene) -> Result<Scene, SceneError> {
         let gravity = match &raw.gravity {
             Some(g) => self.number(g, "gravity", 0.01, 1000.0)?,
             None => 9.81,
@@ -212,10 +206,9 @@ impl Reader<'_> {
         let uavs = self.uavs(raw.uav, &kinds)?;
         let parts = self.parts(raw.structure, raw.part, &kinds)?;
         if parts.is_empty() {
-            return Err(AssemblyError::Scene(format!(
-                "{}: the scene has no parts",
-                self.file
-            )));
+            return Err(SceneError::NoParts {
+                file: self.file.to_string(),
+            });
         }
         Ok(Scene {
             name: raw.name.unwrap_or_else(|| "scene".into()),
@@ -229,7 +222,7 @@ impl Reader<'_> {
         })
     }
 
-    fn planner(&self, raw: Option<RawPlanner>) -> Result<PlannerSettings, AssemblyError> {
+    fn planner(&self, raw: Option<RawPlanner>) -> Result<PlannerSettings, SceneError> {
         let mut s = PlannerSettings::default();
         let Some(p) = raw else { return Ok(s) };
         if let Some(v) = &p.contact_tolerance {
@@ -261,7 +254,7 @@ impl Reader<'_> {
         }
         if let Some(names) = &p.directions {
             s.directions.clear();
-            for name in names {
+            for name in names.get_ref() {
                 let Some(d) = Direction::from_name(name.get_ref()) else {
                     return self.err(
                         name.span(),
@@ -280,16 +273,13 @@ impl Reader<'_> {
                 s.directions.push(d);
             }
             if s.directions.is_empty() {
-                return Err(AssemblyError::Scene(format!(
-                    "{}: `directions` needs at least one direction",
-                    self.file
-                )));
+                return self.err(names.span(), "`directions` needs at least one direction");
             }
         }
         Ok(s)
     }
 
-    fn locations(&self, raw: Vec<RawLocation>) -> Result<Vec<Location>, AssemblyError> {
+    fn locations(&self, raw: Vec<RawLocation>) -> Result<Vec<Location>, SceneError> {
         let mut seen = HashMap::new();
         let mut out = Vec::with_capacity(raw.len());
         for l in raw {
@@ -329,7 +319,7 @@ impl Reader<'_> {
         kinds: &HashMap<u32, LocationKind>,
         want: LocationKind,
         what: &str,
-    ) -> Result<u32, AssemblyError> {
+    ) -> Result<u32, SceneError> {
         match kinds.get(id.get_ref()) {
             None => self.err(
                 id.span(),
@@ -353,7 +343,7 @@ impl Reader<'_> {
         &self,
         raw: Vec<RawUav>,
         kinds: &HashMap<u32, LocationKind>,
-    ) -> Result<Vec<Uav>, AssemblyError> {
+    ) -> Result<Vec<Uav>, SceneError> {
         let mut out: Vec<Uav> = Vec::with_capacity(raw.len());
         for u in raw {
             if out.iter().any(|o| o.name == *u.name.get_ref()) {
@@ -383,7 +373,7 @@ impl Reader<'_> {
         structure: Option<RawStructure>,
         raw: Vec<RawPart>,
         kinds: &HashMap<u32, LocationKind>,
-    ) -> Result<Vec<Part>, AssemblyError> {
+    ) -> Result<Vec<Part>, SceneError> {
         // Parts of the OBJ structure first (in file order), then the listed ones not in it.
         let mut from_obj: Vec<(String, MeshData)> = Vec::new();
         let (mut density, mut friction, mut decompose) = (MassSpec::Density(1000.0), 0.6, false);
@@ -491,7 +481,7 @@ impl Reader<'_> {
         Ok(parts)
     }
 
-    fn shape(&self, shape: &Spanned<RawShape>, name: &str) -> Result<PartShape, AssemblyError> {
+    fn shape(&self, shape: &Spanned<RawShape>, name: &str) -> Result<PartShape, SceneError> {
         let bad = |m: String| self.err(shape.span(), format!("part `{name}`: {m}"));
         match shape.get_ref() {
             RawShape::Box(size) => {
