@@ -16,7 +16,7 @@ fn read(name: &str) -> (String, String) {
 
 fn bench(c: &mut Criterion) {
     let cases = vec![
-        ("arcas11".to_string(), assembly::ARCAS11.to_string()),
+        ("arcas11".to_string(), scene::ARCAS11.to_string()),
         read("wall32"),
         read("tower30"),
         ("random30".to_string(), generate::random_stack(7, 30)),

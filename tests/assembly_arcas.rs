@@ -5,13 +5,9 @@ use aerie::assembly::{self, generate, xml};
 use aerie::scene;
 use std::collections::BTreeMap;
 
-fn arcas() -> scene::Scene {
-    scene::parse(assembly::ARCAS11, "arcas11", ".".as_ref()).expect("the embedded scene reads")
-}
-
 #[test]
 fn arcas11_preconditions_are_listing_4() {
-    let planned = assembly::plan(&arcas()).unwrap();
+    let planned = assembly::plan(&scene::arcas11()).unwrap();
     let got: BTreeMap<String, Vec<String>> = planned
         .plan
         .operations
@@ -41,17 +37,21 @@ fn arcas11_preconditions_are_listing_4() {
     assert_eq!(got, listing4);
     assert_eq!(planned.stats.parts, 11);
     assert_eq!((planned.stats.levels, planned.stats.widest_level), (3, 5));
-    assembly::replay(&arcas(), &planned.plan).unwrap();
+    assembly::replay(&scene::arcas11(), &planned.plan).unwrap();
 }
 
 #[test]
 fn arcas11_xml_has_listing_3_form_and_reads_back() {
-    let plan = assembly::plan(&arcas()).unwrap().plan;
+    let plan = assembly::plan(&scene::arcas11()).unwrap().plan;
     let text = xml::to_xml(&plan);
     let listing3_start = "<plans>\n  <assemblyPlan>\n    <assemblyOperation action=\"base\">\n      <effect><at part=\"Box002\"/></effect>\n    </assemblyOperation>\n";
     assert!(text.starts_with(listing3_start), "{text}");
     assert!(text.contains("<assemblyOperation action=\"connection\">\n      <precondition><at part=\"Box002\"/></precondition>\n      <effect><at part=\"Box011\"/></effect>"), "{text}");
-    let names: Vec<String> = arcas().parts.iter().map(|p| p.name.clone()).collect();
+    let names: Vec<String> = scene::arcas11()
+        .parts
+        .iter()
+        .map(|p| p.name.clone())
+        .collect();
     assert_eq!(
         xml::from_xml(&text, "plan.xml", Some(&names)).unwrap(),
         plan
@@ -60,7 +60,7 @@ fn arcas11_xml_has_listing_3_form_and_reads_back() {
 
 #[test]
 fn arcas11_environment_is_the_papers() {
-    let s = arcas();
+    let s = scene::arcas11();
     let count = |k| s.locations.iter().filter(|l| l.kind == k).count();
     assert_eq!(s.locations.len(), 26);
     assert_eq!(
@@ -309,7 +309,7 @@ fn grip_points_default_to_the_top_centre() {
         nalgebra::Point3::new(0.05, 0.0, 0.05)
     );
     assert_eq!(
-        arcas().parts[2].grip_point(),
+        scene::arcas11().parts[2].grip_point(),
         nalgebra::Point3::new(0.0, 0.0, 0.03)
     );
 }
@@ -318,11 +318,11 @@ fn grip_points_default_to_the_top_centre() {
 fn a_structure_at_site_coordinates_plans_the_same() {
     // Far from the origin f32 physics would lose millimetres; the planner works relative to the
     // structure's centre.
-    let mut far = arcas();
+    let mut far = scene::arcas11();
     for p in &mut far.parts {
         p.pose.translation.vector += nalgebra::Vector3::new(400_000.0, 4_100_000.0, 0.0);
     }
-    let near = assembly::plan(&arcas()).unwrap().plan;
+    let near = assembly::plan(&scene::arcas11()).unwrap().plan;
     let far_plan = assembly::plan(&far).unwrap().plan;
     assert_eq!(far_plan, near);
     assembly::replay(&far, &far_plan).unwrap();

@@ -8,7 +8,7 @@
 //! planner's rules.
 //!
 //! ```
-//! let scene = aerie::scene::parse(aerie::assembly::ARCAS11, "arcas11", ".".as_ref())?;
+//! let scene = aerie::scene::arcas11();
 //! let planned = aerie::assembly::plan(&scene)?;
 //! let box003 = planned.plan.operation("Box003").unwrap();
 //! assert_eq!(box003.preconditions.len(), 4);
@@ -34,9 +34,6 @@ use analysis::Relations;
 use checker::Checker;
 use std::time::Instant;
 use structure::Structure;
-
-/// The paper's example (Fig. 1 and 2): 11 boxes, 26 locations, 4 UAVs.
-pub const ARCAS11: &str = include_str!("../../problems/arcas11/scene.toml");
 
 /// A plan and how it was found.
 #[derive(Debug, Clone)]

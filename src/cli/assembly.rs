@@ -10,11 +10,7 @@ pub fn assemble(
 ) -> miette::Result<()> {
     let scene = match &scene {
         Some(path) => aerie::scene::load(path)?,
-        None => aerie::scene::parse(
-            assembly::ARCAS11,
-            "problems/arcas11/scene.toml (embedded)",
-            ".".as_ref(),
-        )?,
+        None => aerie::scene::arcas11(),
     };
     let planned = assembly::plan(&scene)?;
     let s = &planned.stats;

@@ -234,6 +234,20 @@ impl Default for PlannerSettings {
     }
 }
 
+/// The text of the embedded default scene, the paper's example (Fig. 1 and 2): 11 boxes,
+/// 26 locations, 4 UAVs (`problems/arcas11/scene.toml`).
+pub const ARCAS11: &str = include_str!("../../problems/arcas11/scene.toml");
+
+/// The embedded default scene, read: what `aerie assemble` plans without a scene file.
+pub fn arcas11() -> Scene {
+    parse(
+        ARCAS11,
+        "problems/arcas11/scene.toml (embedded)",
+        ".".as_ref(),
+    )
+    .expect("the embedded arcas11 scene reads (tested)")
+}
+
 /// Reads and validates a scene file; meshes are resolved relative to its folder.
 pub fn load(path: &Path) -> Result<Scene, SceneError> {
     let text = std::fs::read_to_string(path).map_err(|e| SceneError::Io {
