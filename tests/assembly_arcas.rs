@@ -77,7 +77,7 @@ fn arcas11_environment_is_the_papers() {
     let heavy: Vec<&str> = s
         .parts
         .iter()
-        .filter(|p| matches!(p.mass, scene::MassSpec::Mass(m) if m > payload))
+        .filter(|p| p.mass > payload)
         .map(|p| p.name.as_str())
         .collect();
     assert_eq!(heavy, ["Box001", "Box002", "Box003"]);
@@ -293,6 +293,19 @@ fn an_obj_structure_stands_in_for_the_part_list() {
         ),
         Err(scene::SceneError::Input(_))
     ));
+}
+
+#[test]
+fn part_masses_are_resolved_from_mass_or_density() {
+    let text = "[[part]]\nname = \"given\"\nshape = { box = [0.2, 0.2, 0.1] }\nposition = [0.0, 0.0, 0.05]\nmass = 0.7\n\
+                [[part]]\nname = \"dense\"\nshape = { box = [0.1, 0.1, 0.1] }\nposition = [1.0, 0.0, 0.05]\ndensity = 400.0\n\
+                [[part]]\nname = \"water\"\nshape = { cylinder = { radius = 0.1, height = 0.1 } }\nposition = [2.0, 0.0, 0.05]\n";
+    let s = scene::parse(text, "m.toml", ".".as_ref()).unwrap();
+    let masses: Vec<f64> = s.parts.iter().map(|p| p.mass).collect();
+    let expected = [0.7, 0.4, 1000.0 * std::f64::consts::PI * 0.001];
+    for (got, want) in masses.iter().zip(expected) {
+        assert!((got - want).abs() < 1e-9, "{masses:?} vs {expected:?}");
+    }
 }
 
 #[test]

@@ -319,8 +319,10 @@ fn replay_rejects_a_plan_out_of_order() {
 fn a_flat_part_is_a_design_error() {
     let flat = "[[part]]\nname = \"sheet\"\nshape = { hull = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]] }\nposition = [0.0, 0.0, 0.0]\nmass = 1.0\n";
     assert_eq!(
-        fails(flat).to_string(),
-        "part `sheet`: its shape has no volume (flat or empty)"
+        scene::parse(flat, "flat.toml", ".".as_ref())
+            .unwrap_err()
+            .to_string(),
+        "flat.toml:3:9: part `sheet`: its shape has no volume (flat or empty)"
     );
 }
 

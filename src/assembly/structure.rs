@@ -5,7 +5,7 @@
 //! conversion happens here, once.
 
 use super::error::AssemblyError;
-use crate::scene::{Ground, MassSpec, PartShape, PlannerSettings, Scene};
+use crate::scene::{AssemblySettings, Ground, PartShape, Scene};
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 use parry3d::bounding_volume::Aabb;
 use parry3d::math::{Pose, Vector};
@@ -31,7 +31,7 @@ pub struct Structure {
     pub bodies: Vec<Body>,
     pub ground: Ground,
     pub gravity: f64,
-    pub settings: PlannerSettings,
+    pub settings: AssemblySettings,
     /// The median part size: the physics engine's length unit.
     pub length_unit: f64,
 }
@@ -90,21 +90,13 @@ impl Structure {
                 }
             };
             let pose = to_pose(&(to_local * part.pose * local));
-            let volume = shape.mass_properties(1.0).mass() as f64;
-            if !(volume.is_finite() && volume > 0.0) {
-                return Err(bad("its shape has no volume (flat or empty)"));
-            }
-            let mass = match part.mass {
-                MassSpec::Mass(m) => m,
-                MassSpec::Density(d) => d * volume,
-            };
             let aabb = shape.compute_aabb(&pose);
             let size = (aabb.half_extents().length() as f64).max(1e-4);
             bodies.push(Body {
                 name: part.name.clone(),
                 shape,
                 pose,
-                mass,
+                mass: part.mass,
                 friction: part.friction as f32,
                 size,
                 aabb,
@@ -117,7 +109,7 @@ impl Structure {
             bodies,
             ground: scene.ground,
             gravity: scene.gravity,
-            settings: scene.planner.clone(),
+            settings: scene.assembly.clone(),
             length_unit,
         })
     }

@@ -25,6 +25,7 @@
 mod error;
 pub mod mesh;
 mod reader;
+mod volume;
 
 pub use error::SceneError;
 use mesh::MeshData;
@@ -38,7 +39,8 @@ pub struct Scene {
     /// Gravity's magnitude in m/s², pulling along `-z`.
     pub gravity: f64,
     pub ground: Ground,
-    pub planner: PlannerSettings,
+    /// The `[planner]` table: tolerances and limits of the assembly planner.
+    pub assembly: AssemblySettings,
     pub durations: Durations,
     pub locations: Vec<Location>,
     pub uavs: Vec<Uav>,
@@ -101,7 +103,7 @@ impl Direction {
 
 /// Tolerances and limits of the assembly planner.
 #[derive(Debug, Clone)]
-pub struct PlannerSettings {
+pub struct AssemblySettings {
     /// Two parts closer than this (metres) are in contact.
     pub contact_tolerance: f64,
     /// A part that moves more than this fraction of its size (half its bounding diagonal)
@@ -178,8 +180,9 @@ pub struct Part {
     pub shape: PartShape,
     /// Final pose in the structure.
     pub pose: Isometry3<f64>,
-    /// Either given or computed from the density and the shape's volume (see [`MassSpec`]).
-    pub mass: MassSpec,
+    /// Kilograms: as the scene gives it, or its density times the shape's
+    /// [volume](PartShape::volume) (density 1000 kg/m³ when the scene gives neither).
+    pub mass: f64,
     pub friction: f64,
     /// Where the UAV grips the part, in the part's frame (default: the centre of its top face).
     pub grip: Option<Point3<f64>>,
@@ -213,15 +216,9 @@ impl Part {
     }
 }
 
-#[derive(Debug, Clone, Copy)]
-pub enum MassSpec {
-    Mass(f64),
-    Density(f64),
-}
-
-impl Default for PlannerSettings {
+impl Default for AssemblySettings {
     fn default() -> Self {
-        PlannerSettings {
+        AssemblySettings {
             contact_tolerance: 1e-3,
             move_tolerance: 0.05,
             turn_tolerance: 3.0,

@@ -3,8 +3,8 @@
 use super::error::{SceneError, input_error};
 use super::mesh::{self, MeshData};
 use super::{
-    Direction, Durations, Ground, Location, LocationKind, MassSpec, Part, PartShape,
-    PlannerSettings, Scene, Uav,
+    AssemblySettings, Direction, Durations, Ground, Location, LocationKind, Part, PartShape, Scene,
+    Uav,
 };
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use serde::Deserialize;
@@ -133,6 +133,13 @@ enum RawShape {
     },
 }
 
+/// A part's mass as the scene gives it, resolved once its shape is known.
+#[derive(Clone, Copy)]
+enum MassSpec {
+    Mass(f64),
+    Density(f64),
+}
+
 struct Reader<'a> {
     text: &'a str,
     file: &'a str,
@@ -191,7 +198,7 @@ impl Reader<'_> {
                 friction: 0.8,
             },
         };
-        let planner = self.planner(raw.planner)?;
+        let assembly = self.assembly_settings(raw.planner)?;
         let durations = match raw.durations {
             Some(d) => Durations {
                 take_off: self.number(&d.take_off, "take_off", 0.0, 1e6)?,
@@ -214,7 +221,7 @@ impl Reader<'_> {
             name: raw.name.unwrap_or_else(|| "scene".into()),
             gravity,
             ground,
-            planner,
+            assembly,
             durations,
             locations,
             uavs,
@@ -222,8 +229,8 @@ impl Reader<'_> {
         })
     }
 
-    fn planner(&self, raw: Option<RawPlanner>) -> Result<PlannerSettings, SceneError> {
-        let mut s = PlannerSettings::default();
+    fn assembly_settings(&self, raw: Option<RawPlanner>) -> Result<AssemblySettings, SceneError> {
+        let mut s = AssemblySettings::default();
         let Some(p) = raw else { return Ok(s) };
         if let Some(v) = &p.contact_tolerance {
             s.contact_tolerance = self.number(v, "contact_tolerance", 1e-6, 0.1)?;
@@ -389,7 +396,10 @@ impl Reader<'_> {
             }
             decompose = s.decompose;
         }
+        // Each part's mass as given and the span its errors point at, resolved at the end.
+        let obj_span = structure.as_ref().map_or(0..0, |s| s.obj.span());
         let mut parts: Vec<Part> = Vec::new();
+        let mut masses: Vec<(MassSpec, std::ops::Range<usize>)> = Vec::new();
         for (name, mesh) in from_obj {
             let centre = mesh.centroid();
             let hull = PartShape::Mesh {
@@ -404,12 +414,13 @@ impl Reader<'_> {
                 name,
                 shape: hull,
                 pose,
-                mass: density,
+                mass: 0.0,
                 friction,
                 grip: None,
                 stock: None,
                 assembly_location: None,
             });
+            masses.push((density, obj_span.clone()));
         }
         let obj_count = parts.len();
         for p in raw {
@@ -419,6 +430,11 @@ impl Reader<'_> {
             if index.is_some_and(|i| i >= obj_count) {
                 return self.err(p.name.span(), format!("{what} is defined twice"));
             }
+            let (mut mass, span) = match (index, &p.shape) {
+                (Some(i), _) => masses[i].clone(),
+                (None, Some(shape)) => (density, shape.span()),
+                (None, None) => (density, p.name.span()),
+            };
             let mut part = match (index, &p.shape) {
                 (Some(_), Some(shape)) => return self.err(shape.span(), format!("{what} comes from the structure's OBJ file and cannot have a `shape` too")),
                 (Some(i), None) => parts[i].clone(),
@@ -427,7 +443,7 @@ impl Reader<'_> {
                     name: name.clone(),
                     shape: self.shape(shape, &name)?,
                     pose: Isometry3::identity(),
-                    mass: density,
+                    mass: 0.0,
                     friction,
                     grip: None,
                     stock: None,
@@ -448,7 +464,7 @@ impl Reader<'_> {
                     y.to_radians(),
                 );
             }
-            part.mass = match (&p.mass, &p.density) {
+            mass = match (&p.mass, &p.density) {
                 (Some(m), Some(_)) => {
                     return self.err(
                         m.span(),
@@ -457,7 +473,7 @@ impl Reader<'_> {
                 }
                 (Some(m), None) => MassSpec::Mass(self.number(m, "mass", 1e-6, 1e6)?),
                 (None, Some(d)) => MassSpec::Density(self.number(d, "density", 1e-3, 1e6)?),
-                (None, None) => part.mass,
+                (None, None) => mass,
             };
             if let Some(f) = &p.friction {
                 part.friction = self.number(f, "friction", 0.0, 10.0)?;
@@ -474,9 +490,31 @@ impl Reader<'_> {
                     Some(self.location_ref(a, kinds, LocationKind::Assembly, &what)?);
             }
             match index {
-                Some(i) => parts[i] = part,
-                None => parts.push(part),
+                Some(i) => {
+                    parts[i] = part;
+                    masses[i] = (mass, span);
+                }
+                None => {
+                    parts.push(part);
+                    masses.push((mass, span));
+                }
             }
+        }
+        for (part, (mass, span)) in parts.iter_mut().zip(masses) {
+            let volume = part.shape.volume();
+            if !(volume.is_finite() && volume > 0.0) {
+                return self.err(
+                    span,
+                    format!(
+                        "part `{}`: its shape has no volume (flat or empty)",
+                        part.name
+                    ),
+                );
+            }
+            part.mass = match mass {
+                MassSpec::Mass(m) => m,
+                MassSpec::Density(d) => d * volume,
+            };
         }
         Ok(parts)
     }
