@@ -6,8 +6,10 @@
 //! plan.
 
 pub mod assembly;
+pub mod error;
 pub mod htn;
 pub mod repl;
 pub mod report;
+pub mod scene;
 pub mod syntax;
 pub mod temporal;

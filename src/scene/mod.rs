@@ -22,10 +22,13 @@
 //!
 //! Every error names the file, the line and the column of the offending key.
 
+mod error;
+pub mod mesh;
 mod reader;
+mod volume;
 
-use super::error::AssemblyError;
-use super::mesh::MeshData;
+pub use error::SceneError;
+use mesh::MeshData;
 use nalgebra::{Isometry3, Point3, Vector3};
 use std::path::Path;
 
@@ -36,7 +39,8 @@ pub struct Scene {
     /// Gravity's magnitude in m/s², pulling along `-z`.
     pub gravity: f64,
     pub ground: Ground,
-    pub planner: PlannerSettings,
+    /// The `[planner]` table: tolerances and limits of the assembly planner.
+    pub assembly: AssemblySettings,
     pub durations: Durations,
     pub locations: Vec<Location>,
     pub uavs: Vec<Uav>,
@@ -99,7 +103,7 @@ impl Direction {
 
 /// Tolerances and limits of the assembly planner.
 #[derive(Debug, Clone)]
-pub struct PlannerSettings {
+pub struct AssemblySettings {
     /// Two parts closer than this (metres) are in contact.
     pub contact_tolerance: f64,
     /// A part that moves more than this fraction of its size (half its bounding diagonal)
@@ -176,8 +180,9 @@ pub struct Part {
     pub shape: PartShape,
     /// Final pose in the structure.
     pub pose: Isometry3<f64>,
-    /// Either given or computed from the density and the shape's volume (see [`MassSpec`]).
-    pub mass: MassSpec,
+    /// Kilograms: as the scene gives it, or its density times the shape's
+    /// [volume](PartShape::volume) (density 1000 kg/m³ when the scene gives neither).
+    pub mass: f64,
     pub friction: f64,
     /// Where the UAV grips the part, in the part's frame (default: the centre of its top face).
     pub grip: Option<Point3<f64>>,
@@ -211,15 +216,9 @@ impl Part {
     }
 }
 
-#[derive(Debug, Clone, Copy)]
-pub enum MassSpec {
-    Mass(f64),
-    Density(f64),
-}
-
-impl Default for PlannerSettings {
+impl Default for AssemblySettings {
     fn default() -> Self {
-        PlannerSettings {
+        AssemblySettings {
             contact_tolerance: 1e-3,
             move_tolerance: 0.05,
             turn_tolerance: 3.0,
@@ -232,9 +231,23 @@ impl Default for PlannerSettings {
     }
 }
 
+/// The text of the embedded default scene, the paper's example (Fig. 1 and 2): 11 boxes,
+/// 26 locations, 4 UAVs (`problems/arcas11/scene.toml`).
+pub const ARCAS11: &str = include_str!("../../problems/arcas11/scene.toml");
+
+/// The embedded default scene, read: what `aerie assemble` plans without a scene file.
+pub fn arcas11() -> Scene {
+    parse(
+        ARCAS11,
+        "problems/arcas11/scene.toml (embedded)",
+        ".".as_ref(),
+    )
+    .expect("the embedded arcas11 scene reads (tested)")
+}
+
 /// Reads and validates a scene file; meshes are resolved relative to its folder.
-pub fn load(path: &Path) -> Result<Scene, AssemblyError> {
-    let text = std::fs::read_to_string(path).map_err(|e| AssemblyError::Io {
+pub fn load(path: &Path) -> Result<Scene, SceneError> {
+    let text = std::fs::read_to_string(path).map_err(|e| SceneError::Io {
         path: path.display().to_string(),
         message: e.to_string(),
     })?;
@@ -243,6 +256,6 @@ pub fn load(path: &Path) -> Result<Scene, AssemblyError> {
 }
 
 /// Parses a scene from text; `file` names it in errors, `dir` resolves mesh paths.
-pub fn parse(text: &str, file: &str, dir: &Path) -> Result<Scene, AssemblyError> {
+pub fn parse(text: &str, file: &str, dir: &Path) -> Result<Scene, SceneError> {
     reader::read(text, file, dir)
 }

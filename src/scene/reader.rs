@@ -1,18 +1,18 @@
 //! The raw TOML form of a scene (serde, with spans) and its validation into a [`Scene`].
 
+use super::error::{SceneError, input_error};
+use super::mesh::{self, MeshData};
 use super::{
-    Direction, Durations, Ground, Location, LocationKind, MassSpec, Part, PartShape,
-    PlannerSettings, Scene, Uav,
+    AssemblySettings, Direction, Durations, Ground, Location, LocationKind, Part, PartShape, Scene,
+    Uav,
 };
-use crate::assembly::error::{AssemblyError, input_error};
-use crate::assembly::mesh::{self, MeshData};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use serde::Deserialize;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use toml::Spanned;
 
-pub(super) fn read(text: &str, file: &str, dir: &Path) -> Result<Scene, AssemblyError> {
+pub(super) fn read(text: &str, file: &str, dir: &Path) -> Result<Scene, SceneError> {
     let raw: RawScene = toml::from_str(text).map_err(|e| {
         input_error(
             file,
@@ -57,7 +57,7 @@ struct RawPlanner {
     sim_time: Option<Spanned<f64>>,
     max_checks: Option<Spanned<usize>>,
     time_limit: Option<Spanned<f64>>,
-    directions: Option<Vec<Spanned<String>>>,
+    directions: Option<Spanned<Vec<Spanned<String>>>>,
     solver_iterations: Option<Spanned<usize>>,
 }
 
@@ -133,6 +133,13 @@ enum RawShape {
     },
 }
 
+/// A part's mass as the scene gives it, resolved once its shape is known.
+#[derive(Clone, Copy)]
+enum MassSpec {
+    Mass(f64),
+    Density(f64),
+}
+
 struct Reader<'a> {
     text: &'a str,
     file: &'a str,
@@ -144,18 +151,12 @@ impl Reader<'_> {
         &self,
         span: std::ops::Range<usize>,
         message: impl Into<String>,
-    ) -> Result<T, AssemblyError> {
+    ) -> Result<T, SceneError> {
         Err(input_error(self.file, self.text, span, message))
     }
 
     /// A number that must be finite and within `lo..=hi`.
-    fn number(
-        &self,
-        value: &Spanned<f64>,
-        key: &str,
-        lo: f64,
-        hi: f64,
-    ) -> Result<f64, AssemblyError> {
+    fn number(&self, value: &Spanned<f64>, key: &str, lo: f64, hi: f64) -> Result<f64, SceneError> {
         let v = *value.get_ref();
         if !v.is_finite() || v < lo || v > hi {
             return self.err(
@@ -168,7 +169,7 @@ impl Reader<'_> {
 
     /// Three coordinates that must be finite; 1e7 m covers site coordinates (UTM northings)
     /// as well as local frames.
-    fn vector(&self, value: &Spanned<[f64; 3]>, key: &str) -> Result<[f64; 3], AssemblyError> {
+    fn vector(&self, value: &Spanned<[f64; 3]>, key: &str) -> Result<[f64; 3], SceneError> {
         let v = *value.get_ref();
         if v.iter().any(|c| !c.is_finite() || c.abs() > 1e7) {
             return self.err(
@@ -179,7 +180,7 @@ impl Reader<'_> {
         Ok(v)
     }
 
-    fn scene(&self, raw: RawScene) -> Result<Scene, AssemblyError> {
+    fn scene(&self, raw: RawScene) -> Result<Scene, SceneError> {
         let gravity = match &raw.gravity {
             Some(g) => self.number(g, "gravity", 0.01, 1000.0)?,
             None => 9.81,
@@ -197,7 +198,7 @@ impl Reader<'_> {
                 friction: 0.8,
             },
         };
-        let planner = self.planner(raw.planner)?;
+        let assembly = self.assembly_settings(raw.planner)?;
         let durations = match raw.durations {
             Some(d) => Durations {
                 take_off: self.number(&d.take_off, "take_off", 0.0, 1e6)?,
@@ -212,16 +213,15 @@ impl Reader<'_> {
         let uavs = self.uavs(raw.uav, &kinds)?;
         let parts = self.parts(raw.structure, raw.part, &kinds)?;
         if parts.is_empty() {
-            return Err(AssemblyError::Scene(format!(
-                "{}: the scene has no parts",
-                self.file
-            )));
+            return Err(SceneError::NoParts {
+                file: self.file.to_string(),
+            });
         }
         Ok(Scene {
             name: raw.name.unwrap_or_else(|| "scene".into()),
             gravity,
             ground,
-            planner,
+            assembly,
             durations,
             locations,
             uavs,
@@ -229,8 +229,8 @@ impl Reader<'_> {
         })
     }
 
-    fn planner(&self, raw: Option<RawPlanner>) -> Result<PlannerSettings, AssemblyError> {
-        let mut s = PlannerSettings::default();
+    fn assembly_settings(&self, raw: Option<RawPlanner>) -> Result<AssemblySettings, SceneError> {
+        let mut s = AssemblySettings::default();
         let Some(p) = raw else { return Ok(s) };
         if let Some(v) = &p.contact_tolerance {
             s.contact_tolerance = self.number(v, "contact_tolerance", 1e-6, 0.1)?;
@@ -261,7 +261,7 @@ impl Reader<'_> {
         }
         if let Some(names) = &p.directions {
             s.directions.clear();
-            for name in names {
+            for name in names.get_ref() {
                 let Some(d) = Direction::from_name(name.get_ref()) else {
                     return self.err(
                         name.span(),
@@ -280,16 +280,13 @@ impl Reader<'_> {
                 s.directions.push(d);
             }
             if s.directions.is_empty() {
-                return Err(AssemblyError::Scene(format!(
-                    "{}: `directions` needs at least one direction",
-                    self.file
-                )));
+                return self.err(names.span(), "`directions` needs at least one direction");
             }
         }
         Ok(s)
     }
 
-    fn locations(&self, raw: Vec<RawLocation>) -> Result<Vec<Location>, AssemblyError> {
+    fn locations(&self, raw: Vec<RawLocation>) -> Result<Vec<Location>, SceneError> {
         let mut seen = HashMap::new();
         let mut out = Vec::with_capacity(raw.len());
         for l in raw {
@@ -329,7 +326,7 @@ impl Reader<'_> {
         kinds: &HashMap<u32, LocationKind>,
         want: LocationKind,
         what: &str,
-    ) -> Result<u32, AssemblyError> {
+    ) -> Result<u32, SceneError> {
         match kinds.get(id.get_ref()) {
             None => self.err(
                 id.span(),
@@ -353,7 +350,7 @@ impl Reader<'_> {
         &self,
         raw: Vec<RawUav>,
         kinds: &HashMap<u32, LocationKind>,
-    ) -> Result<Vec<Uav>, AssemblyError> {
+    ) -> Result<Vec<Uav>, SceneError> {
         let mut out: Vec<Uav> = Vec::with_capacity(raw.len());
         for u in raw {
             if out.iter().any(|o| o.name == *u.name.get_ref()) {
@@ -383,7 +380,7 @@ impl Reader<'_> {
         structure: Option<RawStructure>,
         raw: Vec<RawPart>,
         kinds: &HashMap<u32, LocationKind>,
-    ) -> Result<Vec<Part>, AssemblyError> {
+    ) -> Result<Vec<Part>, SceneError> {
         // Parts of the OBJ structure first (in file order), then the listed ones not in it.
         let mut from_obj: Vec<(String, MeshData)> = Vec::new();
         let (mut density, mut friction, mut decompose) = (MassSpec::Density(1000.0), 0.6, false);
@@ -399,7 +396,10 @@ impl Reader<'_> {
             }
             decompose = s.decompose;
         }
+        // Each part's mass as given and the span its errors point at, resolved at the end.
+        let obj_span = structure.as_ref().map_or(0..0, |s| s.obj.span());
         let mut parts: Vec<Part> = Vec::new();
+        let mut masses: Vec<(MassSpec, std::ops::Range<usize>)> = Vec::new();
         for (name, mesh) in from_obj {
             let centre = mesh.centroid();
             let hull = PartShape::Mesh {
@@ -414,12 +414,13 @@ impl Reader<'_> {
                 name,
                 shape: hull,
                 pose,
-                mass: density,
+                mass: 0.0,
                 friction,
                 grip: None,
                 stock: None,
                 assembly_location: None,
             });
+            masses.push((density, obj_span.clone()));
         }
         let obj_count = parts.len();
         for p in raw {
@@ -429,6 +430,11 @@ impl Reader<'_> {
             if index.is_some_and(|i| i >= obj_count) {
                 return self.err(p.name.span(), format!("{what} is defined twice"));
             }
+            let (mut mass, span) = match (index, &p.shape) {
+                (Some(i), _) => masses[i].clone(),
+                (None, Some(shape)) => (density, shape.span()),
+                (None, None) => (density, p.name.span()),
+            };
             let mut part = match (index, &p.shape) {
                 (Some(_), Some(shape)) => return self.err(shape.span(), format!("{what} comes from the structure's OBJ file and cannot have a `shape` too")),
                 (Some(i), None) => parts[i].clone(),
@@ -437,7 +443,7 @@ impl Reader<'_> {
                     name: name.clone(),
                     shape: self.shape(shape, &name)?,
                     pose: Isometry3::identity(),
-                    mass: density,
+                    mass: 0.0,
                     friction,
                     grip: None,
                     stock: None,
@@ -458,7 +464,7 @@ impl Reader<'_> {
                     y.to_radians(),
                 );
             }
-            part.mass = match (&p.mass, &p.density) {
+            mass = match (&p.mass, &p.density) {
                 (Some(m), Some(_)) => {
                     return self.err(
                         m.span(),
@@ -467,7 +473,7 @@ impl Reader<'_> {
                 }
                 (Some(m), None) => MassSpec::Mass(self.number(m, "mass", 1e-6, 1e6)?),
                 (None, Some(d)) => MassSpec::Density(self.number(d, "density", 1e-3, 1e6)?),
-                (None, None) => part.mass,
+                (None, None) => mass,
             };
             if let Some(f) = &p.friction {
                 part.friction = self.number(f, "friction", 0.0, 10.0)?;
@@ -484,14 +490,36 @@ impl Reader<'_> {
                     Some(self.location_ref(a, kinds, LocationKind::Assembly, &what)?);
             }
             match index {
-                Some(i) => parts[i] = part,
-                None => parts.push(part),
+                Some(i) => {
+                    parts[i] = part;
+                    masses[i] = (mass, span);
+                }
+                None => {
+                    parts.push(part);
+                    masses.push((mass, span));
+                }
             }
+        }
+        for (part, (mass, span)) in parts.iter_mut().zip(masses) {
+            let volume = part.shape.volume();
+            if !(volume.is_finite() && volume > 0.0) {
+                return self.err(
+                    span,
+                    format!(
+                        "part `{}`: its shape has no volume (flat or empty)",
+                        part.name
+                    ),
+                );
+            }
+            part.mass = match mass {
+                MassSpec::Mass(m) => m,
+                MassSpec::Density(d) => d * volume,
+            };
         }
         Ok(parts)
     }
 
-    fn shape(&self, shape: &Spanned<RawShape>, name: &str) -> Result<PartShape, AssemblyError> {
+    fn shape(&self, shape: &Spanned<RawShape>, name: &str) -> Result<PartShape, SceneError> {
         let bad = |m: String| self.err(shape.span(), format!("part `{name}`: {m}"));
         match shape.get_ref() {
             RawShape::Box(size) => {
