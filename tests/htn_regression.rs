@@ -48,6 +48,7 @@ features!(
     protection,
     operators,
     builtins,
+    square_root,
     variable_atoms,
     downward_bindings,
     empty_plans,

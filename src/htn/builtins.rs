@@ -41,6 +41,18 @@ fn arity(c: &CallTerm) -> PlanError {
     PlanError::new("aerie::htn::arity", "this call needs more arguments").at(c.span)
 }
 
+/// `Math.pow` as JSHOP2 gets it from Java: for the exponent 0.5 (how JSHOP2 domains write a
+/// square root) the correctly rounded square root, which the C library's `pow` is not always
+/// (`(call ^ 480.56560199999996 0.5)` is 21.921806540520333 in JSHOP2, one unit in the last
+/// place above glibc's result; tests/domains/square_root).
+fn java_pow(a: f64, b: f64) -> f64 {
+    if b == 0.5 && a > 0.0 {
+        a.sqrt()
+    } else {
+        a.powf(b)
+    }
+}
+
 /// A built-in other than `member` on numbers (times, costs, comparisons): the arithmetic of
 /// [`eval_call`], and the instantiation-free path for calls on numbers. `None` for `member`
 /// and for too few arguments.
@@ -58,7 +70,7 @@ pub fn eval_numeric(b: Builtin, x: &[f64]) -> Option<Term> {
         Builtin::Mul => fold(Some(1.0), |a, v| a * v),
         Builtin::Minus => fold(None, |a, v| a - v),
         Builtin::Div => fold(None, |a, v| a / v),
-        Builtin::Pow => fold(None, f64::powf),
+        Builtin::Pow => fold(None, java_pow),
         Builtin::Less => chain(|a, v| a < v),
         Builtin::LessEq => chain(|a, v| a <= v),
         Builtin::More => chain(|a, v| a > v),
@@ -146,6 +158,10 @@ mod tests {
         assert_eq!(call(Builtin::Minus, &[n(2.0), n(12.0), n(5.0)]), n(-15.0));
         assert_eq!(call(Builtin::Div, &[n(12.0), n(6.0), n(5.0)]), n(0.4));
         assert_eq!(call(Builtin::Pow, &[n(2.0), n(2.0), n(3.0)]), n(64.0));
+        assert_eq!(
+            call(Builtin::Pow, &[n(480.56560199999996), n(0.5)]),
+            n(21.921806540520333)
+        );
         assert_eq!(call(Builtin::Less, &[n(1.0), n(2.0), n(3.0)]), n(1.0));
         assert_eq!(call(Builtin::Less, &[n(1.0), n(3.0), n(2.0)]), Term::Nil);
         assert_eq!(call(Builtin::NotEqual, &[n(1.0), n(2.0), n(1.0)]), n(1.0));
