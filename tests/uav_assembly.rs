@@ -392,39 +392,54 @@ fn small_batteries_are_swapped_at_home() {
 }
 
 #[test]
-fn a_battery_too_small_for_one_trip_stops_at_once() {
-    // uav3's trips need more than 60 s of flight: the plan stops before the first part, at the
-    // step that names the UAV, the part and the charge missing
-    let text = replaced(
-        &fixture("arcas11_paper.jshop"),
-        &[("(battery_capacity uav3 1200)", "(battery_capacity uav3 60)")],
-    );
-    let planned = plan_mtp(&text);
-    assert!(planned.solution.plans.is_empty());
-    assert!(
-        planned.solution.stats.nodes < 10,
-        "{} nodes",
-        planned.solution.stats.nodes
-    );
-    let [task] = planned.dead_end.as_slice() else {
-        panic!("{:?}", planned.dead_end)
+fn a_mission_that_cannot_be_done_stops_at_a_step_naming_why() {
+    let fails = |edits: &[(&str, &str)], why: &str| {
+        let text = replaced(&fixture("arcas11_paper.jshop"), edits);
+        let planned = plan_mtp(&text);
+        assert!(planned.solution.plans.is_empty());
+        // a dead end is not a reason to try other orders of the parts: at most about twice
+        // the nodes of the whole plan (188)
+        let nodes = planned.solution.stats.nodes;
+        assert!(nodes < 400, "{nodes} nodes");
+        let [task] = planned.dead_end.as_slice() else {
+            panic!("{:?}", planned.dead_end)
+        };
+        assert!(task.starts_with(why), "{task}");
+        text
     };
-    assert!(
-        task.starts_with("(!!battery_too_small uav3 box006 -"),
-        "{task}"
+    // uav3's first trip (Box002 with uav2, from home and back) needs more than 60 s of flight
+    let text = fails(
+        &[
+            ("(battery uav3 1200)", "(battery uav3 60)"),
+            ("(battery_capacity uav3 1200)", "(battery_capacity uav3 60)"),
+        ],
+        "(!!battery_too_small uav3 box002 -8.43",
     );
     // the same through the CLI: no plan, exit code 3
     let dir = tempfile::tempdir().unwrap();
     let p = dir.path().join("p.jshop");
     std::fs::write(&p, &text).unwrap();
     aerie(&["plan", "--mtp", DOMAIN, p.to_str().unwrap()]).code(3);
-    // and a part no UAV is assigned
+    // a part no UAV is assigned; a dependency cycle (Box001 and Box008 wait for each other:
+    // six parts are left); a wrong count
+    fails(
+        &[("(assigned Box007 uav2)", "")],
+        "(!!no_uav_assigned box007)",
+    );
+    fails(
+        &[("(depends Box001 nil)", "(depends Box001 (Box008))")],
+        "(!!no_part_can_be_assembled 6.0)",
+    );
+    fails(
+        &[("(remaining_tasks 11)", "(remaining_tasks 12)")],
+        "(!!no_part_can_be_assembled 1.0)",
+    );
+    // only the charge after a swap is small: the first battery does the whole mission
     let text = replaced(
         &fixture("arcas11_paper.jshop"),
-        &[("(assigned Box007 uav2)", "")],
+        &[("(battery_capacity uav3 1200)", "(battery_capacity uav3 60)")],
     );
-    let planned = plan_mtp(&text);
-    assert_eq!(planned.dead_end, ["(!!no_uav_assigned box007)"]);
+    plan_and_check(&text);
 }
 
 /// The tiny problem: a by u1, b (on a) by u2; `pair`: b by u1 and u2 together.
