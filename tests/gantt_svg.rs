@@ -17,6 +17,7 @@ fn step(index: usize, op: &str, args: &[&str], start: f64, d: f64, rows: &[&str]
         end: start + d,
         rows: rows.iter().map(|s| s.to_string()).collect(),
         label: None,
+        group: None,
     }
 }
 
@@ -138,7 +139,7 @@ fn fifty_rows_two_thousand_steps() {
         .parse()
         .unwrap();
     assert!(height < 1600.0, "50 rows fit on a page: {height}");
-    assert!(chart.contains("more sets (hover a step)"));
+    assert!(chart.contains("more (hover a step)"));
 }
 
 #[test]
@@ -205,4 +206,81 @@ fn overlapping_steps_on_a_row_get_lanes() {
     );
     assert_eq!(chart.matches(r#"y="61.0" width"#).count(), 2);
     assert_eq!(chart.matches(r#"y="83.0" width"#).count(), 1);
+}
+
+#[test]
+fn cooperative_parts_have_colours_of_their_own_and_waits_stay_visible() {
+    // one pair carries two parts: two groups, two colours; a zero-length wait is a 3 px bar
+    let mut steps = vec![
+        step(
+            0,
+            "!pick",
+            &["uav1", "uav2", "box001"],
+            0.0,
+            4.0,
+            &["uav1", "uav2"],
+        ),
+        step(1, "!synchro_wait", &["uav1", "box002"], 4.0, 0.0, &["uav1"]),
+        step(
+            2,
+            "!pick",
+            &["uav1", "uav2", "box002"],
+            4.0,
+            4.0,
+            &["uav1", "uav2"],
+        ),
+        step(3, "!move", &["uav1", "l1", "l2"], 8.0, 2.0, &["uav1"]),
+    ];
+    steps[0].group = Some("box001".into());
+    steps[1].group = Some("box002".into());
+    steps[2].group = Some("box002".into());
+    let chart = svg(
+        &Schedule::new(vec!["uav1".into(), "uav2".into()], steps),
+        &Options::default(),
+    );
+    assert!(chart.contains(">box001 (uav1 + uav2)<") && chart.contains(">box002 (uav1 + uav2)<"));
+    let fill = |tip: &str| -> Vec<String> {
+        chart
+            .lines()
+            .flat_map(|l| l.split("<rect "))
+            .filter(|r| r.contains(tip))
+            .map(|r| {
+                r.split("fill=\"")
+                    .nth(1)
+                    .unwrap()
+                    .split('"')
+                    .next()
+                    .unwrap()
+                    .to_string()
+            })
+            .collect()
+    };
+    let (a, b) = (
+        fill("(pick uav1 uav2 box001)"),
+        fill("(pick uav1 uav2 box002)"),
+    );
+    assert_eq!(
+        (a.len(), b.len()),
+        (2, 2),
+        "each cooperative step on both rows"
+    );
+    assert!(a[0] == a[1] && b[0] == b[1] && a[0] != b[0], "{a:?} {b:?}");
+    assert_eq!(
+        fill("(synchro_wait uav1 box002)"),
+        b[..1],
+        "the wait is in its part's colour"
+    );
+    assert_eq!(
+        fill("(move uav1 l1 l2)"),
+        ["#8fb3d9"],
+        "independent steps in one colour"
+    );
+    let wait = chart
+        .lines()
+        .find(|l| l.contains("(synchro_wait uav1 box002)"))
+        .unwrap();
+    assert!(
+        wait.contains(r#"width="3.0""#) && wait.contains(r##"stroke="#111""##),
+        "{wait}"
+    );
 }

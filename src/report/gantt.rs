@@ -1,20 +1,21 @@
 //! Gantt charts of schedules, as standalone SVG.
 //!
 //! One row per resource, one rectangle per step on each row it occupies (steps that overlap on a
-//! row are stacked in lanes of that row), on a time axis with
-//! ticks (top and bottom) and grid lines. Steps on one row are drawn in one colour; the steps
-//! shared by each set of rows (a part carried by two UAVs) in a colour of their own, so that a
-//! cooperative step shows on both rows at the same time in the same colour. A legend names the
-//! colours (the first 30 sets of shared rows) and a red line marks the makespan. Text is written over a step only where it fits; every
-//! rectangle carries a `<title>` tooltip with the whole step. Steps on no row go to a last row
-//! `(other)`.
+//! row are stacked in lanes of that row), on a time axis with ticks (top and bottom) and grid
+//! lines. Colours: every step of a group (a cooperative task, such as a part carried by two UAVs:
+//! [`Step::group`]) in the group's own colour, on all its rows at the same instants; the other
+//! steps shared by several rows in one colour per set of rows; steps on one row in one colour. A
+//! step of zero duration (a wait that did not need to wait) is a narrow bar with a dark outline,
+//! so that it stays visible. A legend names the colours (the first 30 groups or sets) and a red
+//! line marks the makespan. Text is written over a step only where it fits; every rectangle
+//! carries a `<title>` tooltip with the whole step. Steps on no row go to a last row `(other)`.
 //!
 //! ```
 //! use aerie::temporal::{Schedule, Step};
 //! let step = |op: &str, a: &[&str], start: f64, d: f64, rows: &[&str]| Step {
 //!     index: 0, operator: op.into(), args: a.iter().map(|s| s.to_string()).collect(),
 //!     start, duration: d, end: start + d, rows: rows.iter().map(|s| s.to_string()).collect(),
-//!     label: None,
+//!     label: None, group: None,
 //! };
 //! let s = Schedule::new(vec!["t1".into(), "t2".into()], vec![
 //!     step("!drive", &["t1", "a", "b"], 0.0, 10.0, &["t1"]),
@@ -56,6 +57,8 @@ const TOP: f64 = 58.0;
 const RIGHT: f64 = 40.0;
 const CHAR_W: f64 = 6.1; // average advance of the 10 px sans-serif labels
 const LEGEND_ITEM_W: f64 = 190.0;
+/// Width in pixels of a step shorter than this (a zero-length wait): drawn centred on its instant.
+const INSTANT_W: f64 = 3.0;
 const INDEPENDENT: &str = "#8fb3d9";
 const SHARED: [&str; 12] = [
     "#e6550d", "#31a354", "#756bb1", "#d6616b", "#e7ba52", "#17becf", "#8c564b", "#e377c2",
@@ -151,22 +154,37 @@ pub fn svg(schedule: &Schedule, options: &Options) -> String {
     }
     let row_index: HashMap<&str, usize> = rows.iter().enumerate().map(|(i, r)| (*r, i)).collect();
 
-    // Colour classes: one for single-row steps, one per distinct set of shared rows.
-    let mut shared: Vec<String> = Vec::new();
+    // Colour classes: one for independent steps, one per group, one per other set of shared rows.
+    // Each class is its group (if any) and the rows its steps occupy, in row order.
+    let mut shared: Vec<(Option<&str>, Vec<&str>)> = Vec::new();
     let mut class_of: Vec<Option<usize>> = Vec::with_capacity(per_step.len());
-    for r in &per_step {
-        if r.len() < 2 {
-            class_of.push(None);
-            continue;
-        }
+    for (s, r) in schedule.steps.iter().zip(&per_step) {
         let mut set = r.clone();
         set.sort_by_key(|row| row_index[row]);
         set.dedup();
-        let key = set.join(" + ");
-        let i = shared.iter().position(|k| *k == key).unwrap_or_else(|| {
-            shared.push(key);
-            shared.len() - 1
+        let group = s.group.as_deref();
+        if group.is_none() && set.len() < 2 {
+            class_of.push(None);
+            continue;
+        }
+        let found = shared.iter().position(|(g, rows)| match (g, group) {
+            (Some(a), Some(b)) => *a == b,
+            (None, None) => *rows == set,
+            _ => false,
         });
+        let i = match found {
+            Some(i) => {
+                let rows = &mut shared[i].1;
+                rows.extend(set);
+                rows.sort_by_key(|row| row_index[row]);
+                rows.dedup();
+                i
+            }
+            None => {
+                shared.push((group, set));
+                shared.len() - 1
+            }
+        };
         class_of.push(Some(i));
     }
     let use_names = options.label_arg.is_none() && schedule.steps.iter().all(|s| s.label.is_none());
@@ -289,8 +307,17 @@ pub fn svg(schedule: &Schedule, options: &Options) -> String {
         .enumerate()
     {
         let fill = class.map_or(INDEPENDENT.to_string(), shared_colour);
-        let x0 = x(s.start);
-        let bw = (x(s.end) - x0).max(1.0);
+        let instant = x(s.end) - x(s.start) < INSTANT_W;
+        let (x0, bw) = if instant {
+            (x(s.start) - INSTANT_W / 2.0, INSTANT_W)
+        } else {
+            (x(s.start), x(s.end) - x(s.start))
+        };
+        let outline = if instant {
+            r##" stroke="#111" stroke-width="1""##
+        } else {
+            ""
+        };
         let text = match options.label_arg {
             Some(i) => s.args.get(i).cloned(),
             None if use_names => Some(s.operator.trim_start_matches('!').to_string()),
@@ -303,7 +330,7 @@ pub fn svg(schedule: &Schedule, options: &Options) -> String {
             let y = row_y[ri] + lane_of[&(i, ri)] as f64 * ROW_H + (ROW_H - BAR_H) / 2.0;
             write!(
                 w,
-                r##"<rect x="{x0:.1}" y="{y:.1}" width="{bw:.1}" height="{BAR_H}" fill="{fill}"><title>{}</title></rect>"##,
+                r##"<rect x="{x0:.1}" y="{y:.1}" width="{bw:.1}" height="{BAR_H}" fill="{fill}"{outline}><title>{}</title></rect>"##,
                 escape(&tip)
             )
             .unwrap();
@@ -338,7 +365,7 @@ pub fn svg(schedule: &Schedule, options: &Options) -> String {
     writeln!(w, r##"<g class="legend">"##).unwrap();
     let more = (shared.len() > legend_shown).then(|| {
         (
-            format!("… {} more sets (hover a step)", shared.len() - legend_shown),
+            format!("… {} more (hover a step)", shared.len() - legend_shown),
             "none".to_string(),
         )
     });
@@ -348,7 +375,14 @@ pub fn svg(schedule: &Schedule, options: &Options) -> String {
                 .iter()
                 .take(legend_shown)
                 .enumerate()
-                .map(|(i, k)| (k.clone(), shared_colour(i))),
+                .map(|(i, (group, rows))| {
+                    let rows = rows.join(" + ");
+                    let name = match group {
+                        Some(g) => format!("{g} ({rows})"),
+                        None => rows,
+                    };
+                    (name, shared_colour(i))
+                }),
         )
         .chain(more);
     for (i, (name, colour)) in items.enumerate() {

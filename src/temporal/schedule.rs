@@ -24,7 +24,8 @@
 //!   symbols as strings (for a timed step the last two are its start and duration); `rows` lists
 //!   the rows whose constant is among the arguments (a two-UAV step is on both rows at the same
 //!   time); `label` (optional) is the text written over the step in a Gantt chart, e.g. the part
-//!   it carries.
+//!   it carries; `group` (optional) names the task several rows do together (a part carried by
+//!   two UAVs), whose steps a Gantt chart draws in one colour of their own.
 //!
 //! Other fields (`cost`, `stats`, ...) are ignored.
 
@@ -48,6 +49,9 @@ pub struct Step {
     pub rows: Vec<String>,
     /// The text written over the step in a Gantt chart.
     pub label: Option<String>,
+    /// The task the step belongs to when several rows do it together (a part carried by two
+    /// UAVs): a Gantt chart draws every step of one group in the group's colour.
+    pub group: Option<String>,
 }
 
 impl Step {
@@ -136,6 +140,7 @@ impl Schedule {
                 duration: times.1,
                 end: times.0 + times.1,
                 rows: on,
+                group: None,
             });
         }
         Schedule::new(rows, out)
@@ -204,6 +209,9 @@ impl Schedule {
                 if let Some(l) = &s.label {
                     step["label"] = json!(l);
                 }
+                if let Some(g) = &s.group {
+                    step["group"] = json!(g);
+                }
             }
         }
     }
@@ -221,6 +229,9 @@ impl Schedule {
                     "start": s.start, "duration": s.duration, "end": s.end, "rows": s.rows});
                 if let Some(l) = &s.label {
                     v["label"] = json!(l);
+                }
+                if let Some(g) = &s.group {
+                    v["group"] = json!(g);
                 }
                 v
             })
@@ -318,6 +329,7 @@ fn step_from_json(index: usize, v: &Value) -> Result<Option<Step>, String> {
         end,
         rows,
         label: v.get("label").and_then(Value::as_str).map(str::to_string),
+        group: v.get("group").and_then(Value::as_str).map(str::to_string),
     }))
 }
 
@@ -360,6 +372,7 @@ mod tests {
             end: start + duration,
             rows: vec![],
             label: None,
+            group: None,
         }
     }
 
