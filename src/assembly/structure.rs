@@ -5,7 +5,7 @@
 //! conversion happens here, once.
 
 use super::error::AssemblyError;
-use super::scene::{Ground, MassSpec, PartShape, PlannerSettings, Scene};
+use crate::scene::{AssemblySettings, Ground, PartShape, Scene};
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 use parry3d::bounding_volume::Aabb;
 use parry3d::math::{Pose, Vector};
@@ -31,7 +31,7 @@ pub struct Structure {
     pub bodies: Vec<Body>,
     pub ground: Ground,
     pub gravity: f64,
-    pub settings: PlannerSettings,
+    pub settings: AssemblySettings,
     /// The median part size: the physics engine's length unit.
     pub length_unit: f64,
 }
@@ -50,7 +50,10 @@ impl Structure {
         centre.z = 0.0;
         let to_local = Isometry3::translation(-centre.x, -centre.y, 0.0);
         for part in &scene.parts {
-            let bad = |why: &str| AssemblyError::Scene(format!("part `{}`: {why}", part.name));
+            let bad = |why: &str| AssemblyError::Shape {
+                part: part.name.clone(),
+                reason: why.to_string(),
+            };
             let (shape, local) = match &part.shape {
                 PartShape::Box(s) => (
                     SharedShape::cuboid(s.x as f32 / 2.0, s.y as f32 / 2.0, s.z as f32 / 2.0),
@@ -87,21 +90,13 @@ impl Structure {
                 }
             };
             let pose = to_pose(&(to_local * part.pose * local));
-            let volume = shape.mass_properties(1.0).mass() as f64;
-            if !(volume.is_finite() && volume > 0.0) {
-                return Err(bad("its shape has no volume (flat or empty)"));
-            }
-            let mass = match part.mass {
-                MassSpec::Mass(m) => m,
-                MassSpec::Density(d) => d * volume,
-            };
             let aabb = shape.compute_aabb(&pose);
             let size = (aabb.half_extents().length() as f64).max(1e-4);
             bodies.push(Body {
                 name: part.name.clone(),
                 shape,
                 pose,
-                mass,
+                mass: part.mass,
                 friction: part.friction as f32,
                 size,
                 aabb,
@@ -114,7 +109,7 @@ impl Structure {
             bodies,
             ground: scene.ground,
             gravity: scene.gravity,
-            settings: scene.planner.clone(),
+            settings: scene.assembly.clone(),
             length_unit,
         })
     }

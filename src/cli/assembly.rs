@@ -9,12 +9,8 @@ pub fn assemble(
     check: bool,
 ) -> miette::Result<()> {
     let scene = match &scene {
-        Some(path) => assembly::scene::load(path)?,
-        None => assembly::scene::parse(
-            assembly::ARCAS11,
-            "problems/arcas11/scene.toml (embedded)",
-            ".".as_ref(),
-        )?,
+        Some(path) => aerie::scene::load(path)?,
+        None => aerie::scene::arcas11(),
     };
     let planned = assembly::plan(&scene)?;
     let s = &planned.stats;
