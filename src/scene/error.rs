@@ -17,6 +17,17 @@ pub enum SceneError {
     #[diagnostic(transparent)]
     Input(Box<InputError>),
 
+    /// A scene built in code that cannot run as a mission (`Scene::check_mission`); a scene
+    /// read from a file reports the same failures as `Input`, at their keys.
+    #[error("{message}")]
+    #[diagnostic(code(aerie::scene::mission))]
+    Mission { code: &'static str, message: String },
+
+    /// A fleet cannot be made as asked (`Scene::with_fleet`).
+    #[error("{message}")]
+    #[diagnostic(code(aerie::scene::fleet))]
+    Fleet { message: String },
+
     /// The scene parsed but lists no part.
     #[error("{file}: the scene has no parts")]
     #[diagnostic(

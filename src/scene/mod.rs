@@ -24,12 +24,18 @@
 
 mod error;
 pub mod mesh;
+mod mission;
+#[cfg(test)]
+mod mission_tests;
 mod reader;
+mod site;
 mod volume;
 
 pub use error::SceneError;
 use mesh::MeshData;
+pub use mission::is_identifier;
 use nalgebra::{Isometry3, Point3, Vector3};
+pub use site::{FleetRule, MAX_FLEET, SiteRule};
 use std::path::Path;
 
 /// A validated scene: parts in their final poses plus the environment around them.
@@ -41,7 +47,8 @@ pub struct Scene {
     pub ground: Ground,
     /// The `[planner]` table: tolerances and limits of the assembly planner.
     pub assembly: AssemblySettings,
-    pub durations: Durations,
+    /// The `[durations]` table; a mission needs it.
+    pub durations: Option<Durations>,
     pub locations: Vec<Location>,
     pub uavs: Vec<Uav>,
     pub parts: Vec<Part>,
@@ -124,13 +131,35 @@ pub struct AssemblySettings {
     pub solver_iterations: usize,
 }
 
-/// Durations of the UAV actions in seconds (used by the mission stage).
-#[derive(Debug, Clone, Copy, Default)]
+/// Durations of the UAV actions in seconds (the `[durations]` table, which a mission needs).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Durations {
     pub take_off: f64,
     pub pick: f64,
     pub assembly: f64,
     pub landing: f64,
+    /// Two UAVs picking one part together.
+    pub cooperative_pick: f64,
+    /// Two UAVs placing one part together.
+    pub cooperative_assembly: f64,
+    /// A battery swap at the UAV's home.
+    pub battery_swap: f64,
+}
+
+impl Durations {
+    /// Every duration with its key in the scene file (and in the problem's `duration` facts),
+    /// in the order of the table.
+    pub fn iter(&self) -> [(&'static str, f64); 7] {
+        [
+            ("take_off", self.take_off),
+            ("pick", self.pick),
+            ("assembly", self.assembly),
+            ("landing", self.landing),
+            ("cooperative_pick", self.cooperative_pick),
+            ("cooperative_assembly", self.cooperative_assembly),
+            ("battery_swap", self.battery_swap),
+        ]
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -245,17 +274,47 @@ pub fn arcas11() -> Scene {
     .expect("the embedded arcas11 scene reads (tested)")
 }
 
+/// The embedded default scene, read for a mission (see [`parse_mission`]).
+pub fn arcas11_mission() -> Scene {
+    parse_mission(
+        ARCAS11,
+        "problems/arcas11/scene.toml (embedded)",
+        ".".as_ref(),
+    )
+    .expect("the embedded arcas11 scene is a complete mission (tested)")
+}
+
 /// Reads and validates a scene file; meshes are resolved relative to its folder.
 pub fn load(path: &Path) -> Result<Scene, SceneError> {
+    let (text, file, dir) = read_file(path)?;
+    parse(&text, &file, &dir)
+}
+
+/// Reads a scene file for a mission: [`load`], then every check of [`Scene::check_mission`],
+/// each error pointing at its key in the file.
+pub fn load_mission(path: &Path) -> Result<Scene, SceneError> {
+    let (text, file, dir) = read_file(path)?;
+    parse_mission(&text, &file, &dir)
+}
+
+fn read_file(path: &Path) -> Result<(String, String, std::path::PathBuf), SceneError> {
     let text = std::fs::read_to_string(path).map_err(|e| SceneError::Io {
         path: path.display().to_string(),
         message: e.to_string(),
     })?;
     let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
-    parse(&text, &path.display().to_string(), &dir)
+    Ok((text, path.display().to_string(), dir))
 }
 
-/// Parses a scene from text; `file` names it in errors, `dir` resolves mesh paths.
+/// Parses a scene from text; `file` names it in errors, `dir` resolves mesh paths. The fields
+/// of a mission are checked where they are given (location kinds and references, `[site]` and
+/// `[fleet]`); [`parse_mission`] also requires them.
 pub fn parse(text: &str, file: &str, dir: &Path) -> Result<Scene, SceneError> {
-    reader::read(text, file, dir)
+    reader::read(text, file, dir, false)
+}
+
+/// Parses a scene for a mission: [`parse`], then every check of [`Scene::check_mission`], each
+/// error pointing at its key in the text.
+pub fn parse_mission(text: &str, file: &str, dir: &Path) -> Result<Scene, SceneError> {
+    reader::read(text, file, dir, true)
 }

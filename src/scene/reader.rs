@@ -2,6 +2,8 @@
 
 use super::error::{SceneError, input_error};
 use super::mesh::{self, MeshData};
+use super::mission::{Origin, PartKeys, Spans};
+use super::site::{RawFleet, RawSite};
 use super::{
     AssemblySettings, Direction, Durations, Ground, Location, LocationKind, Part, PartShape, Scene,
     Uav,
@@ -12,7 +14,8 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use toml::Spanned;
 
-pub(super) fn read(text: &str, file: &str, dir: &Path) -> Result<Scene, SceneError> {
+/// Reads a scene; with `mission`, also makes the mission's checks (`Scene::check_mission`).
+pub(super) fn read(text: &str, file: &str, dir: &Path, mission: bool) -> Result<Scene, SceneError> {
     let raw: RawScene = toml::from_str(text).map_err(|e| {
         input_error(
             file,
@@ -21,7 +24,17 @@ pub(super) fn read(text: &str, file: &str, dir: &Path) -> Result<Scene, SceneErr
             e.message().to_string(),
         )
     })?;
-    Reader { text, file, dir }.scene(raw)
+    let reader = Reader { text, file, dir };
+    let (scene, spans) = reader.scene(raw)?;
+    if mission {
+        let origin = Origin {
+            file,
+            text,
+            spans: &spans,
+        };
+        super::mission::check(&scene, Some(&origin))?;
+    }
+    Ok(scene)
 }
 
 #[derive(Deserialize)]
@@ -32,6 +45,8 @@ struct RawScene {
     ground: Option<RawGround>,
     planner: Option<RawPlanner>,
     durations: Option<RawDurations>,
+    site: Option<Spanned<RawSite>>,
+    fleet: Option<Spanned<RawFleet>>,
     structure: Option<RawStructure>,
     #[serde(default)]
     location: Vec<RawLocation>,
@@ -68,6 +83,9 @@ struct RawDurations {
     pick: Spanned<f64>,
     assembly: Spanned<f64>,
     landing: Spanned<f64>,
+    cooperative_pick: Spanned<f64>,
+    cooperative_assembly: Spanned<f64>,
+    battery_swap: Spanned<f64>,
 }
 
 /// `[structure] obj = "file.obj"`: every named object of the OBJ file is a part.
@@ -140,14 +158,14 @@ enum MassSpec {
     Density(f64),
 }
 
-struct Reader<'a> {
+pub(super) struct Reader<'a> {
     text: &'a str,
     file: &'a str,
     dir: &'a Path,
 }
 
 impl Reader<'_> {
-    fn err<T>(
+    pub(super) fn err<T>(
         &self,
         span: std::ops::Range<usize>,
         message: impl Into<String>,
@@ -156,7 +174,13 @@ impl Reader<'_> {
     }
 
     /// A number that must be finite and within `lo..=hi`.
-    fn number(&self, value: &Spanned<f64>, key: &str, lo: f64, hi: f64) -> Result<f64, SceneError> {
+    pub(super) fn number(
+        &self,
+        value: &Spanned<f64>,
+        key: &str,
+        lo: f64,
+        hi: f64,
+    ) -> Result<f64, SceneError> {
         let v = *value.get_ref();
         if !v.is_finite() || v < lo || v > hi {
             return self.err(
@@ -169,7 +193,11 @@ impl Reader<'_> {
 
     /// Three coordinates that must be finite; 1e7 m covers site coordinates (UTM northings)
     /// as well as local frames.
-    fn vector(&self, value: &Spanned<[f64; 3]>, key: &str) -> Result<[f64; 3], SceneError> {
+    pub(super) fn vector(
+        &self,
+        value: &Spanned<[f64; 3]>,
+        key: &str,
+    ) -> Result<[f64; 3], SceneError> {
         let v = *value.get_ref();
         if v.iter().any(|c| !c.is_finite() || c.abs() > 1e7) {
             return self.err(
@@ -180,7 +208,7 @@ impl Reader<'_> {
         Ok(v)
     }
 
-    fn scene(&self, raw: RawScene) -> Result<Scene, SceneError> {
+    fn scene(&self, raw: RawScene) -> Result<(Scene, Spans), SceneError> {
         let gravity = match &raw.gravity {
             Some(g) => self.number(g, "gravity", 0.01, 1000.0)?,
             None => 9.81,
@@ -199,34 +227,91 @@ impl Reader<'_> {
             },
         };
         let assembly = self.assembly_settings(raw.planner)?;
-        let durations = match raw.durations {
-            Some(d) => Durations {
-                take_off: self.number(&d.take_off, "take_off", 0.0, 1e6)?,
-                pick: self.number(&d.pick, "pick", 0.0, 1e6)?,
-                assembly: self.number(&d.assembly, "assembly", 0.0, 1e6)?,
-                landing: self.number(&d.landing, "landing", 0.0, 1e6)?,
-            },
-            None => Durations::default(),
+        let durations = match &raw.durations {
+            Some(d) => {
+                let n = |v, key| self.number(v, key, 0.0, 1e6);
+                Some(Durations {
+                    take_off: n(&d.take_off, "take_off")?,
+                    pick: n(&d.pick, "pick")?,
+                    assembly: n(&d.assembly, "assembly")?,
+                    landing: n(&d.landing, "landing")?,
+                    cooperative_pick: n(&d.cooperative_pick, "cooperative_pick")?,
+                    cooperative_assembly: n(&d.cooperative_assembly, "cooperative_assembly")?,
+                    battery_swap: n(&d.battery_swap, "battery_swap")?,
+                })
+            }
+            None => None,
         };
-        let locations = self.locations(raw.location)?;
+        let mut locations = self.locations(raw.location)?;
+        if let (Some(site), false) = (&raw.site, locations.is_empty()) {
+            return self.err(
+                site.span(),
+                "`[site]` generates every location: remove it or the `[[location]]` tables",
+            );
+        }
         let kinds: HashMap<u32, LocationKind> = locations.iter().map(|l| (l.id, l.kind)).collect();
-        let uavs = self.uavs(raw.uav, &kinds)?;
-        let parts = self.parts(raw.structure, raw.part, &kinds)?;
+        let (parts, part_spans) =
+            self.parts(raw.structure, raw.part, &kinds, raw.site.is_some())?;
         if parts.is_empty() {
             return Err(SceneError::NoParts {
                 file: self.file.to_string(),
             });
         }
-        Ok(Scene {
+        let fleet = raw
+            .fleet
+            .as_ref()
+            .map(|f| Ok::<_, SceneError>((self.fleet_rule(f.get_ref())?, f)))
+            .transpose()?;
+        let mut scene = Scene {
             name: raw.name.unwrap_or_else(|| "scene".into()),
             gravity,
             ground,
             assembly,
             durations,
-            locations,
-            uavs,
+            locations: Vec::new(),
+            uavs: Vec::new(),
             parts,
-        })
+        };
+        if let Some(site) = &raw.site {
+            let rule = self.site_rule(site.get_ref())?;
+            let default_homes = fleet.as_ref().map_or(raw.uav.len(), |(f, _)| f.count);
+            scene.generate_site(&rule, rule.homes.unwrap_or(default_homes));
+            locations = std::mem::take(&mut scene.locations);
+        }
+        let kinds: HashMap<u32, LocationKind> = locations.iter().map(|l| (l.id, l.kind)).collect();
+        let uav_spans: Vec<_> = raw.uav.iter().map(|u| u.name.span()).collect();
+        scene.uavs = match fleet {
+            Some((_, f)) if !raw.uav.is_empty() => {
+                return self.err(
+                    f.span(),
+                    "`[fleet]` generates every UAV: remove it or the `[[uav]]` tables",
+                );
+            }
+            Some((rule, f)) => match rule.uavs(&locations) {
+                Some(uavs) => uavs,
+                None => {
+                    let homes = kinds.values().filter(|k| **k == LocationKind::Home).count();
+                    return self.err(
+                        f.get_ref().count.span(),
+                        format!(
+                            "`[fleet]` asks for {} UAVs but the scene has {homes} homes",
+                            rule.count
+                        ),
+                    );
+                }
+            },
+            None => self.uavs(raw.uav, &kinds)?,
+        };
+        scene.locations = locations;
+        let fleet_span = raw.fleet.as_ref().map(|f| f.span());
+        let spans = Spans {
+            parts: part_spans,
+            uavs: match fleet_span {
+                Some(span) => vec![span; scene.uavs.len()],
+                None => uav_spans,
+            },
+        };
+        Ok((scene, spans))
     }
 
     fn assembly_settings(&self, raw: Option<RawPlanner>) -> Result<AssemblySettings, SceneError> {
@@ -375,12 +460,14 @@ impl Reader<'_> {
         Ok(out)
     }
 
+    /// The parts, and the spans of their name, stock and assembly-location keys.
     fn parts(
         &self,
         structure: Option<RawStructure>,
         raw: Vec<RawPart>,
         kinds: &HashMap<u32, LocationKind>,
-    ) -> Result<Vec<Part>, SceneError> {
+        site: bool,
+    ) -> Result<(Vec<Part>, Vec<PartKeys>), SceneError> {
         // Parts of the OBJ structure first (in file order), then the listed ones not in it.
         let mut from_obj: Vec<(String, MeshData)> = Vec::new();
         let (mut density, mut friction, mut decompose) = (MassSpec::Density(1000.0), 0.6, false);
@@ -400,6 +487,7 @@ impl Reader<'_> {
         let obj_span = structure.as_ref().map_or(0..0, |s| s.obj.span());
         let mut parts: Vec<Part> = Vec::new();
         let mut masses: Vec<(MassSpec, std::ops::Range<usize>)> = Vec::new();
+        let mut spans: Vec<PartKeys> = Vec::new();
         for (name, mesh) in from_obj {
             let centre = mesh.centroid();
             let hull = PartShape::Mesh {
@@ -421,6 +509,11 @@ impl Reader<'_> {
                 assembly_location: None,
             });
             masses.push((density, obj_span.clone()));
+            spans.push(PartKeys {
+                name: obj_span.clone(),
+                stock: None,
+                assembly_location: None,
+            });
         }
         let obj_count = parts.len();
         for p in raw {
@@ -482,6 +575,14 @@ impl Reader<'_> {
                 let g = self.vector(g, "grip")?;
                 part.grip = Some(Point3::from(g));
             }
+            if let Some(key) = p.stock.as_ref().or(p.assembly_location.as_ref())
+                && site
+            {
+                return self.err(
+                    key.span(),
+                    format!("{what}: `[site]` generates the stock and assembly locations; remove this key or the `[site]` table"),
+                );
+            }
             if let Some(s) = &p.stock {
                 part.stock = Some(self.location_ref(s, kinds, LocationKind::Stock, &what)?);
             }
@@ -489,14 +590,21 @@ impl Reader<'_> {
                 part.assembly_location =
                     Some(self.location_ref(a, kinds, LocationKind::Assembly, &what)?);
             }
+            let keys = PartKeys {
+                name: p.name.span(),
+                stock: p.stock.as_ref().map(Spanned::span),
+                assembly_location: p.assembly_location.as_ref().map(Spanned::span),
+            };
             match index {
                 Some(i) => {
                     parts[i] = part;
                     masses[i] = (mass, span);
+                    spans[i] = keys;
                 }
                 None => {
                     parts.push(part);
                     masses.push((mass, span));
+                    spans.push(keys);
                 }
             }
         }
@@ -516,7 +624,7 @@ impl Reader<'_> {
                 MassSpec::Density(d) => d * volume,
             };
         }
-        Ok(parts)
+        Ok((parts, spans))
     }
 
     fn shape(&self, shape: &Spanned<RawShape>, name: &str) -> Result<PartShape, SceneError> {

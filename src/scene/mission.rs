@@ -1,0 +1,259 @@
+//! What a mission needs from a scene: travel times (the one rule, used by allocation and the
+//! mission stage alike) and the checks that a scene is complete enough to fly.
+
+use super::error::SceneError;
+use super::{Location, LocationKind, Scene, Uav};
+use crate::error::InputError;
+use std::collections::HashMap;
+use std::ops::Range;
+
+impl Location {
+    /// Flight time in seconds from this location to another at `speed` m/s: the straight-line
+    /// (Euclidean) distance of their positions over the speed. The one travel-time rule of the
+    /// mission: allocation and problem generation both use it.
+    pub fn travel_time(&self, to: &Location, speed: f64) -> f64 {
+        (to.position - self.position).norm() / speed
+    }
+}
+
+impl Scene {
+    /// The location of an id.
+    pub fn location(&self, id: u32) -> Option<&Location> {
+        self.locations.iter().find(|l| l.id == id)
+    }
+
+    /// Flight time in seconds between two locations (ids) at `speed` m/s
+    /// ([`Location::travel_time`]); `None` if either id is not a location of the scene.
+    pub fn travel_time(&self, from: u32, to: u32, speed: f64) -> Option<f64> {
+        Some(self.location(from)?.travel_time(self.location(to)?, speed))
+    }
+
+    /// The speed of a cooperative carry by two UAVs: the slower one's.
+    pub fn pair_speed(a: &Uav, b: &Uav) -> f64 {
+        a.speed.min(b.speed)
+    }
+
+    /// Checks that the scene can run as a mission: it has UAVs and a `[durations]` table;
+    /// every part has a stock and an assembly location, no two parts share an assembly
+    /// location; part and UAV names are JSHOP2 identifiers ([`is_identifier`]) and no two of
+    /// them are equal when lower-cased (JSHOP2 lower-cases names). [`super::parse_mission`]
+    /// makes the same checks with each error at its key in the file.
+    pub fn check_mission(&self) -> Result<(), SceneError> {
+        check(self, None)
+    }
+}
+
+/// Where one part's keys are in the scene file.
+#[derive(Clone)]
+pub(super) struct PartKeys {
+    pub name: Range<usize>,
+    pub stock: Option<Range<usize>>,
+    pub assembly_location: Option<Range<usize>>,
+}
+
+/// Where the parts' and UAVs' keys are in the scene file, for the errors of [`check`].
+pub(super) struct Spans {
+    /// Per part, in the scene's order.
+    pub parts: Vec<PartKeys>,
+    /// Per UAV: its name.
+    pub uavs: Vec<Range<usize>>,
+}
+
+/// The file a scene was read from, with the spans of its keys.
+pub(super) struct Origin<'a> {
+    pub file: &'a str,
+    pub text: &'a str,
+    pub spans: &'a Spans,
+}
+
+/// JSHOP2 reserves these words (grammar/jshop2.ebnf); no name may be one of them.
+const RESERVED: [&str; 13] = [
+    "and",
+    "assign",
+    "call",
+    "defdomain",
+    "defproblem",
+    "def-problem-set",
+    "forall",
+    "imply",
+    "member",
+    "nil",
+    "not",
+    "or",
+    "stdlib",
+];
+
+/// A name the mission can write into a JSHOP2 problem that JSHOP2 compiles: an ASCII letter or
+/// `_`, then letters, digits, `_` or `-`, and not a reserved word (`nil`, `and`, ...).
+pub fn is_identifier(name: &str) -> bool {
+    let mut chars = name.chars();
+    chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+        && !RESERVED.contains(&name.to_ascii_lowercase().as_str())
+}
+
+/// One failed check: its code, message and the span of the key it is about (if known).
+struct Failure {
+    code: &'static str,
+    message: String,
+    span: Option<Range<usize>>,
+}
+
+pub(super) fn check(scene: &Scene, origin: Option<&Origin<'_>>) -> Result<(), SceneError> {
+    let Err(f) = failure(scene, origin.map(|o| o.spans)) else {
+        return Ok(());
+    };
+    Err(match origin {
+        Some(o) => SceneError::Input(Box::new(InputError::new(
+            f.code,
+            o.file,
+            o.text,
+            f.span.unwrap_or(0..0),
+            f.message,
+        ))),
+        None => SceneError::Mission {
+            code: f.code,
+            message: f.message,
+        },
+    })
+}
+
+fn failure(scene: &Scene, spans: Option<&Spans>) -> Result<(), Failure> {
+    let part_span = |i: usize, which: usize| {
+        spans.and_then(|s| {
+            let keys = s.parts.get(i)?;
+            match which {
+                1 => keys.stock.clone(),
+                2 => keys.assembly_location.clone(),
+                _ => Some(keys.name.clone()),
+            }
+        })
+    };
+    let uav_span = |i: usize| spans.and_then(|s| s.uavs.get(i).cloned());
+    let fail = |code, message: String, span| {
+        Err(Failure {
+            code,
+            message,
+            span,
+        })
+    };
+    if scene.uavs.is_empty() {
+        return fail(
+            "aerie::scene::no_uavs",
+            "the scene has no UAVs: a mission needs `[[uav]]` tables or a `[fleet]`".into(),
+            None,
+        );
+    }
+    if scene.durations.is_none() {
+        return fail(
+            "aerie::scene::no_durations",
+            "the scene has no `[durations]` table (take_off, pick, assembly, landing, \
+             cooperative_pick, cooperative_assembly, battery_swap): a mission needs it"
+                .into(),
+            None,
+        );
+    }
+    // Names: identifiers, and distinct when lower-cased (parts and UAVs together).
+    let mut seen: HashMap<String, String> = HashMap::new();
+    let names = scene
+        .parts
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (&p.name, "part", part_span(i, 0)))
+        .chain(
+            scene
+                .uavs
+                .iter()
+                .enumerate()
+                .map(|(i, u)| (&u.name, "UAV", uav_span(i))),
+        );
+    for (name, what, span) in names {
+        if !is_identifier(name) {
+            return fail(
+                "aerie::scene::bad_name",
+                format!(
+                    "{what} name `{name}` is not a JSHOP2 identifier: it must start with a \
+                     letter or `_`, go on with letters, digits, `_` or `-`, and not be a \
+                     reserved word such as `nil`"
+                ),
+                span,
+            );
+        }
+        let folded = name.to_ascii_lowercase();
+        if let Some(first) = seen.insert(folded, format!("{what} `{name}`")) {
+            return fail(
+                "aerie::scene::name_collision",
+                format!(
+                    "{what} `{name}` and {first} are the same name to JSHOP2, which lower-cases \
+                     names: rename one"
+                ),
+                span,
+            );
+        }
+    }
+    let mut targets: HashMap<u32, &str> = HashMap::new();
+    for (i, p) in scene.parts.iter().enumerate() {
+        let no_location = |key: &str, kind: &str| {
+            fail(
+                "aerie::scene::no_location",
+                format!(
+                    "part `{}` has no `{key}`: a mission needs the {kind} location of every part \
+                     (or a `[site]` table that generates them)",
+                    p.name
+                ),
+                part_span(i, 0),
+            )
+        };
+        if p.stock.is_none() {
+            return no_location("stock", "stock");
+        }
+        let Some(target) = p.assembly_location else {
+            return no_location("assembly_location", "assembly");
+        };
+        if let Some(first) = targets.insert(target, &p.name) {
+            return fail(
+                "aerie::scene::shared_assembly_location",
+                format!(
+                    "parts `{first}` and `{}` share the assembly location {target}: each part \
+                     needs its own",
+                    p.name
+                ),
+                part_span(i, 2).or(part_span(i, 0)),
+            );
+        }
+    }
+    // What the reader checks already, for scenes built in code.
+    let kind_of = |id: u32| scene.location(id).map(|l| l.kind);
+    for (i, u) in scene.uavs.iter().enumerate() {
+        if kind_of(u.home) != Some(LocationKind::Home) {
+            return fail(
+                "aerie::scene::bad_reference",
+                format!(
+                    "UAV `{}`: its home {} is not a home location",
+                    u.name, u.home
+                ),
+                uav_span(i),
+            );
+        }
+    }
+    for (i, p) in scene.parts.iter().enumerate() {
+        for (id, kind, which) in [
+            (p.stock, LocationKind::Stock, 1),
+            (p.assembly_location, LocationKind::Assembly, 2),
+        ] {
+            if let Some(id) = id.filter(|&id| kind_of(id) != Some(kind)) {
+                return fail(
+                    "aerie::scene::bad_reference",
+                    format!(
+                        "part `{}`: location {id} is not a {kind:?} location",
+                        p.name
+                    ),
+                    part_span(i, which),
+                );
+            }
+        }
+    }
+    Ok(())
+}
