@@ -14,9 +14,10 @@ use std::fmt;
 /// A byte range `start..end` in one source file. Line and column are computed on demand from the
 /// source text (see `syntax::Source`).
 ///
-/// Two spans always compare equal, so that `PartialEq` on syntax trees compares structure only:
-/// parse → print → parse gives an equal tree although every span moved.
-#[derive(Clone, Copy, Default)]
+/// Trees compare with their spans: a tree read from a file equals only a tree read from the same
+/// text. (The round-trip tests compare the structure of a file and of its canonical form apart,
+/// and check every span of both against the text it was read from.)
+#[derive(Clone, Copy, Default, PartialEq, Eq, Hash)]
 pub struct Span {
     pub start: usize,
     pub end: usize,
@@ -35,12 +36,6 @@ impl Span {
     }
     pub fn is_empty(&self) -> bool {
         self.end == self.start
-    }
-}
-
-impl PartialEq for Span {
-    fn eq(&self, _: &Span) -> bool {
-        true
     }
 }
 

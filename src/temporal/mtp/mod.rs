@@ -366,10 +366,23 @@ fn timeline_axioms(domain: &Domain, timelines: &Timelines) -> HashSet<String> {
 }
 
 /// One timeline an operator touches: the predicate and the key terms (as written in the operator).
-#[derive(Clone, PartialEq)]
+#[derive(Clone)]
 struct Touch<'a> {
     pred: &'a str,
     key: &'a [Term],
+}
+
+impl PartialEq for Touch<'_> {
+    /// The same predicate and the same key terms, wherever in the operator they are written.
+    fn eq(&self, other: &Self) -> bool {
+        self.pred == other.pred
+            && self.key.len() == other.key.len()
+            && self
+                .key
+                .iter()
+                .zip(other.key)
+                .all(|(a, b)| a.to_string() == b.to_string())
+    }
 }
 
 fn push_unique<'a>(list: &mut Vec<Touch<'a>>, t: Touch<'a>) {

@@ -1,6 +1,4 @@
 //! The file sets the reader's tests run on.
-// Each test binary compiles this module and uses a part of it.
-#![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
 

@@ -3,9 +3,8 @@
 //! give diagnostics (snapshot: the rendered diagnostics). A fixture whose first line is
 //! `; domain: PATH` is checked against that domain, as `aerie check DOMAIN FILE` would.
 
-mod syntax_support;
-
 use aerie::syntax::{ast::*, files, print};
+use libtest_mimic::Trial;
 use std::path::{Path, PathBuf};
 
 /// The fixture checked (with its domain, if it names one), its name made relative for stable
@@ -59,35 +58,47 @@ fn stem(path: &Path) -> String {
     path.file_stem().unwrap().to_string_lossy().into_owned()
 }
 
-#[test]
-fn valid_fixtures() {
-    let fixtures = syntax_support::own("tests/fixtures/valid");
-    assert!(fixtures.len() >= 6);
-    for path in &fixtures {
-        let c = check(path);
+/// One test per fixture: `syntax::valid::NAME` reads without error (snapshot: a summary and
+/// the canonical form), `syntax::invalid::NAME` gives diagnostics (snapshot: them, rendered).
+/// The snapshots are `tests/snapshots/syntax_fixtures__{valid,invalid}__NAME.snap`.
+pub fn trials() -> Vec<Trial> {
+    let valid = crate::support::corpus::own("tests/fixtures/valid");
+    let invalid = crate::support::corpus::own("tests/fixtures/invalid");
+    assert!(
+        valid.len() >= 6 && invalid.len() >= 40,
+        "the fixture folders"
+    );
+    let trial = |kind: &'static str, path: PathBuf| {
+        Trial::test(format!("syntax::{kind}::{}", stem(&path)), move || {
+            fixture(kind, &path);
+            Ok(())
+        })
+    };
+    let mut trials: Vec<Trial> = valid.into_iter().map(|p| trial("valid", p)).collect();
+    trials.extend(invalid.into_iter().map(|p| trial("invalid", p)));
+    trials
+}
+
+fn fixture(kind: &str, path: &Path) {
+    let c = check(path);
+    let shown = if kind == "valid" {
         assert_eq!(c.errors(), 0, "{}", c.render(false));
         let tree = c.file.as_ref().expect("no error, so a tree");
-        let shown = format!(
+        format!(
             "{}\n\n{}\n{}",
             summary(tree),
             print::file(tree),
             c.render(false)
-        );
-        insta::assert_snapshot!(format!("valid__{}", stem(path)), shown);
-    }
-}
-
-#[test]
-fn invalid_fixtures() {
-    let fixtures = syntax_support::own("tests/fixtures/invalid");
-    assert!(fixtures.len() >= 40);
-    for path in &fixtures {
-        let c = check(path);
+        )
+    } else {
         assert!(
             !c.diagnostics.is_empty(),
             "{} gives no diagnostic",
             path.display()
         );
-        insta::assert_snapshot!(format!("invalid__{}", stem(path)), c.render(false));
-    }
+        c.render(false)
+    };
+    insta::with_settings!({snapshot_path => "../snapshots", prepend_module_to_snapshot => false}, {
+        insta::assert_snapshot!(format!("syntax_fixtures__{kind}__{}", stem(path)), shown);
+    });
 }

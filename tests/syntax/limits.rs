@@ -2,8 +2,6 @@
 //! The reader must return (an error, not a panic, a stack overflow or a hang) on each.
 //! Times are printed (run with `--nocapture`), never asserted.
 
-mod syntax_support;
-
 use aerie::syntax::{self, Source};
 use proptest::prelude::*;
 use std::time::Instant;
@@ -126,8 +124,8 @@ proptest! {
 fn valid_texts() -> &'static [String] {
     static TEXTS: std::sync::OnceLock<Vec<String>> = std::sync::OnceLock::new();
     TEXTS.get_or_init(|| {
-        let mut paths = syntax_support::own("tests/fixtures/valid");
-        paths.extend(syntax_support::conformance().unwrap_or_default());
+        let mut paths = crate::support::corpus::own("tests/fixtures/valid");
+        paths.extend(crate::support::corpus::conformance().unwrap_or_default());
         paths
             .iter()
             .map(|p| std::fs::read_to_string(p).unwrap())

@@ -2,8 +2,6 @@
 //! problem under `../shared/benchmarks/ipc2002/` reads without a diagnostic; our own domains,
 //! problems and valid fixtures read without an error.
 
-mod syntax_support;
-
 use aerie::syntax::{self, Source, ast::File};
 use std::path::PathBuf;
 
@@ -28,14 +26,14 @@ fn read_all(files: Option<Vec<PathBuf>>) -> Option<(usize, usize, usize)> {
 
 #[test]
 fn conformance_files_read_cleanly() {
-    if let Some(counts) = read_all(syntax_support::conformance()) {
+    if let Some(counts) = read_all(crate::support::corpus::conformance()) {
         assert_eq!(counts, (11, 12, 0));
     }
 }
 
 #[test]
 fn benchmark_files_read_cleanly() {
-    if let Some(counts) = read_all(syntax_support::benchmarks()) {
+    if let Some(counts) = read_all(crate::support::corpus::benchmarks()) {
         assert_eq!(counts, (7, 289, 0));
     }
 }
@@ -43,6 +41,6 @@ fn benchmark_files_read_cleanly() {
 #[test]
 fn own_files_read_cleanly() {
     for dir in ["domains", "problems", "tests/fixtures/valid"] {
-        read_all(Some(syntax_support::own(dir)));
+        read_all(Some(crate::support::corpus::own(dir)));
     }
 }

@@ -2,6 +2,7 @@
 //! (`aerie plan` and `examples/jshop2_functions` for the cases with user functions), compared
 //! byte for byte with what JSHOP2 printed. Skipped, with a message, when `../shared` is absent.
 
+use libtest_mimic::Trial;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -95,42 +96,43 @@ const CASES: &[(&str, &str, &str, &str, bool)] = &[
     ("test_ra", "test/test", "test/problem", "all", true),
 ];
 
-fn corpus() -> Option<PathBuf> {
-    let d = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/conformance/jshop2");
-    if d.is_dir() {
-        Some(d)
-    } else {
-        eprintln!("skipped: {} is absent", d.display());
-        None
+/// One test per case, `conformance::NAME`.
+pub fn trials() -> Vec<Trial> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/conformance/jshop2");
+    if !dir.is_dir() {
+        return vec![crate::absent("conformance", &dir)];
     }
-}
-
-#[test]
-fn every_case_is_byte_identical_to_jshop2() {
-    let Some(dir) = corpus() else { return };
     let aerie = PathBuf::from(env!("CARGO_BIN_EXE_aerie"));
     let with_fns = aerie.parent().unwrap().join("examples/jshop2_functions");
-    let mut failed = Vec::new();
-    for &(name, dom, prob, n, fns) in CASES {
-        let bin = if fns { &with_fns } else { &aerie };
-        if !bin.exists() {
-            eprintln!(
-                "skipped {name}: {} is not built (cargo test builds it)",
-                bin.display()
-            );
-            continue;
-        }
-        let out = Command::new(bin)
-            .arg("plan")
-            .arg(dir.join(dom))
-            .arg(dir.join(prob))
-            .args(["--plans", n, "--format", "jshop2"])
-            .output()
-            .unwrap();
-        let want = std::fs::read(dir.join("expected").join(format!("{name}.raw"))).unwrap();
-        if !out.status.success() || out.stdout != want {
-            failed.push(name);
-        }
-    }
-    assert!(failed.is_empty(), "cases differing from JSHOP2: {failed:?}");
+    CASES
+        .iter()
+        .map(|&(name, dom, prob, n, fns)| {
+            let bin = if fns { with_fns.clone() } else { aerie.clone() };
+            let dir = dir.clone();
+            // `cargo test` builds the examples; `cargo test --test files` alone may not have.
+            let missing = !bin.exists();
+            Trial::test(format!("conformance::{name}"), move || {
+                let out = Command::new(&bin)
+                    .arg("plan")
+                    .arg(dir.join(dom))
+                    .arg(dir.join(prob))
+                    .args(["--plans", n, "--format", "jshop2"])
+                    .output()
+                    .unwrap();
+                let want = std::fs::read(dir.join("expected").join(format!("{name}.raw"))).unwrap();
+                assert!(
+                    out.status.success(),
+                    "{}",
+                    String::from_utf8_lossy(&out.stderr)
+                );
+                assert_eq!(
+                    String::from_utf8_lossy(&out.stdout),
+                    String::from_utf8_lossy(&want),
+                    "{name} differs from JSHOP2"
+                );
+                Ok(())
+            })
+            .with_ignored_flag(missing)
+        })
+        .collect()
 }

@@ -1,5 +1,5 @@
 //! Golden tests of `aerie repl --batch`: every script `tests/repl/NAME.repl` is run from the
-//! crate root and its transcript compared with `tests/repl/golden/repl_batch__NAME.snap`
+//! crate root and its transcript compared with `tests/repl/golden/NAME.snap`
 //! (insta; times in milliseconds are masked). Also: standard input that is not a terminal is a
 //! script too, and nothing typed panics the session (property test).
 
@@ -51,7 +51,7 @@ fn run_script(name: &str, code: i32) {
 }
 
 fn snapshot(name: &str, text: &str) {
-    insta::with_settings!({snapshot_path => "repl/golden", prepend_module_to_snapshot => false}, {
+    insta::with_settings!({snapshot_path => "golden", prepend_module_to_snapshot => false}, {
         insta::assert_snapshot!(name, text);
     });
 }

@@ -4,11 +4,9 @@
 //! `--forall snapshot` every wanted image is taken exactly once. Skipped, with a message, when
 //! `../shared` is absent.
 
-mod ipc2002_support;
-
+use crate::support::ipc2002::{corpus, jshop2_text, plan};
 use aerie::htn::ForallMode;
 use assert_cmd::Command;
-use ipc2002_support::{corpus, jshop2_text, plan};
 use std::collections::BTreeMap;
 
 /// The `(have_image DIRECTION MODE)` goals of a problem's task list.

@@ -1,4 +1,4 @@
-//! Shared by the `ipc2002_*` tests: the corpus folder and planning one of its problems through
+//! The IPC-2002 tests' helpers: the corpus folder and planning one of its problems through
 //! the library.
 
 use aerie::htn::{Domain, ForallMode, Planner, Problem, Solution};

@@ -1,0 +1,5 @@
+//! Scenes (`aerie::scene`) and the assembly planner (`aerie::assembly`) against the real physics.
+
+mod arcas;
+mod physics;
+mod props;

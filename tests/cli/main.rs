@@ -1,0 +1,5 @@
+//! The `aerie` binary, one module per subcommand: arguments, output and exit codes.
+
+mod assemble;
+mod check;
+mod plan;

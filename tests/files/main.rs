@@ -1,0 +1,33 @@
+//! One test per file: every fixture, regression domain, JSHOP2 conformance case and IPC-2002
+//! problem is its own test case (named `KIND::NAME`, filtered like any test:
+//! `cargo test --release --test files -- ipc2002::depots`), so the first failure hides none of
+//! the others. Cases of the corpora in `../shared` are ignored, with their reason, when it is
+//! absent.
+//!
+//! A new fixture is a new file (`tests/fixtures/valid`, `tests/fixtures/invalid`) or folder
+//! (`tests/domains/FEATURE/`); nothing here lists them.
+
+#[path = "../support/mod.rs"]
+mod support;
+
+mod conformance;
+mod features;
+mod ipc2002;
+mod syntax;
+
+use libtest_mimic::{Arguments, Trial};
+
+fn main() {
+    let args = Arguments::from_args();
+    let mut trials: Vec<Trial> = Vec::new();
+    trials.extend(syntax::trials());
+    trials.extend(features::trials());
+    trials.extend(conformance::trials());
+    trials.extend(ipc2002::trials());
+    libtest_mimic::run(&args, trials).exit();
+}
+
+/// A test case standing for a corpus that is absent: ignored, the reason in its name.
+pub fn absent(kind: &str, what: &std::path::Path) -> Trial {
+    Trial::test(format!("{kind}::absent: {}", what.display()), || Ok(())).with_ignored_flag(true)
+}

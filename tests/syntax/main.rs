@@ -1,0 +1,12 @@
+//! The JSHOP2 reader (`aerie::syntax`): parsing, the grammar's examples, limits, the corpora, and
+//! printing that round-trips. A new reader test goes into one of these modules; a new fixture
+//! file into `tests/fixtures/` (each is its own test in the `files` binary).
+
+#[path = "../support/mod.rs"]
+mod support;
+
+mod corpus;
+mod grammar;
+mod limits;
+mod parse;
+mod roundtrip;
