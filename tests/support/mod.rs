@@ -4,3 +4,4 @@
 
 pub mod corpus;
 pub mod ipc2002;
+pub mod uav_assembly;

@@ -1,7 +1,11 @@
 //! Multi-Timeline Preprocessing, timed plans, plan validation and the Gantt chart
-//! (`aerie::temporal`, `aerie::report`).
+//! (`aerie::temporal`, `aerie::report`), and the ARCAS mission domain planned with them.
+
+#[path = "../support/mod.rs"]
+mod support;
 
 mod gantt;
 mod mtp;
 mod plan;
+mod uav_assembly;
 mod validate;

@@ -1,18 +1,16 @@
 //! `domains/uav_assembly.jshop` (Listings 1 and 2 of the ARCAS paper) on the hand-written arcas11
 //! problem with the paper's allocation (Listing 4), planned in clean form with MTP: the mission
-//! checks of `uav_assembly_support` on the schedule, `aerie check` and `aerie validate`, the
+//! checks of `tests/support/uav_assembly.rs` on the schedule, `aerie check` and `aerie validate`, the
 //! one-UAV-only and two-UAV-only variants, battery swaps and a battery too small, a priority
 //! order, and tiny problems whose times were worked out by hand.
 
-mod uav_assembly_support;
-
+use crate::support::uav_assembly::{Facts, Summary, check};
 use aerie::htn::plan::task_text;
 use aerie::htn::{Planner, Solution};
 use aerie::syntax::{Source, parse_problem};
 use aerie::temporal::Schedule;
 use aerie::temporal::plan::{self, TimeArgs};
 use assert_cmd::Command;
-use uav_assembly_support::{Facts, Summary, check};
 
 const DOMAIN: &str = "domains/uav_assembly.jshop";
 const ARCAS11: &str = "tests/fixtures/uav_assembly/arcas11_paper.jshop";

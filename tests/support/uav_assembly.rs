@@ -12,17 +12,14 @@
 //!   below zero;
 //! * every UAV that flew ends landed.
 //!
-//! Use from another test file:
+//! Use from a test binary that includes `tests/support/mod.rs`:
 //!
 //! ```ignore
-//! mod uav_assembly_support;
-//! use uav_assembly_support::{Facts, check};
+//! use crate::support::uav_assembly::{Facts, check};
 //! let facts = Facts::of(&aerie::syntax::parse_problem(&source).unwrap());
 //! let schedule = aerie::temporal::Schedule::from_json("schedule.json", &text, 1).unwrap();
 //! let summary = check(&facts, &schedule).unwrap_or_else(|e| panic!("{}", e.join("\n")));
 //! ```
-
-#![allow(dead_code)] // each test file uses its own part of it
 
 use aerie::syntax::ast::{Atom, Problem, Term};
 use aerie::temporal::{Schedule, Step};
