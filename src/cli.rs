@@ -5,7 +5,9 @@ use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+mod allocation;
 mod assembly;
+mod output;
 mod read;
 mod temporal;
 
@@ -44,6 +46,7 @@ enum Command {
         #[arg(long)]
         check: bool,
     },
+    Allocate(allocation::AllocateArgs),
     Gantt(temporal::GanttArgs),
     Mtp(temporal::MtpArgs),
     Validate(temporal::ValidateArgs),
@@ -72,6 +75,7 @@ pub fn main() -> ExitCode {
             output,
             check,
         } => report(assembly::assemble(scene, output, check)),
+        Command::Allocate(a) => report(allocation::allocate(a)),
         Command::Gantt(a) => temporal::gantt(a),
         Command::Mtp(a) => temporal::mtp(a),
         Command::Validate(a) => temporal::validate(a),

@@ -3,8 +3,9 @@
 //!
 //! Stages (see `../shared/DESIGN.md`): [`syntax`] reads JSHOP2 domains and problems,
 //! [`htn`] plans with them, [`assembly`] turns a 3D structure into a partially ordered assembly
-//! plan.
+//! plan, [`allocation`] assigns its parts to the UAVs.
 
+pub mod allocation;
 pub mod assembly;
 pub mod htn;
 pub mod repl;

@@ -1,0 +1,125 @@
+//! Errors of the allocation stage: one variant per failure, each with a stable code and help,
+//! naming the offending part, UAV or setting (and file, line and column for allocation.json).
+
+use miette::{Diagnostic, NamedSource, SourceSpan};
+use thiserror::Error;
+
+/// Everything that can go wrong between a scene, an assembly plan and an allocation.
+#[derive(Debug, Error, Diagnostic)]
+pub enum AllocationError {
+    /// The scene has no UAVs.
+    #[error("the scene has no UAVs to allocate the tasks to")]
+    #[diagnostic(
+        code(aerie::allocation::no_uavs),
+        help("add `[[uav]]` entries (name, home, payload, speed, battery) to the scene")
+    )]
+    NoUavs,
+
+    /// A part to assemble has no stock or no assembly location.
+    #[error("part `{part}` has no {what} location")]
+    #[diagnostic(
+        code(aerie::allocation::no_location),
+        help("give the part `stock = ID` and `assembly_location = ID` in the scene")
+    )]
+    NoLocation { part: String, what: &'static str },
+
+    /// A part whose scene entry gives a density: its weight needs the scene's resolved mass.
+    #[error("part `{part}` gives a density, not a mass: the allocation needs its weight")]
+    #[diagnostic(
+        code(aerie::allocation::no_weight),
+        help("give the part `mass = KG` in the scene")
+    )]
+    NoWeight { part: String },
+
+    /// A location id that the scene does not define (a scene built in code, not read).
+    #[error("{what} refers to location {id}, which the scene does not define")]
+    #[diagnostic(code(aerie::allocation::unknown_location))]
+    UnknownLocation { what: String, id: u32 },
+
+    /// The assembly plan and the scene do not list the same parts.
+    #[error("the assembly plan {problem} part `{part}`")]
+    #[diagnostic(
+        code(aerie::allocation::plan_mismatch),
+        help("plan the assembly of this scene again (`aerie assemble SCENE -o plan.xml`)")
+    )]
+    PlanMismatch { part: String, problem: &'static str },
+
+    /// A part heavier than the two strongest UAVs can carry together.
+    #[error(
+        "part `{part}` weighs {weight} kg, more than the two strongest UAVs can carry together \
+         ({first} {first_payload} kg + {second} {second_payload} kg)"
+    )]
+    #[diagnostic(
+        code(aerie::allocation::too_heavy),
+        help("lighten the part, split it into parts, or give the fleet UAVs of larger payload")
+    )]
+    TooHeavy {
+        part: String,
+        weight: f64,
+        first: String,
+        first_payload: f64,
+        second: String,
+        second_payload: f64,
+    },
+
+    /// A part heavier than one UAV's payload, in a fleet of one UAV.
+    #[error(
+        "part `{part}` weighs {weight} kg, more than {uav}'s payload of {payload} kg, and the \
+         fleet has no second UAV to carry it with"
+    )]
+    #[diagnostic(
+        code(aerie::allocation::needs_pair),
+        help("add a UAV to the fleet: a part heavier than one payload is carried by two UAVs")
+    )]
+    NeedsPair {
+        part: String,
+        weight: f64,
+        uav: String,
+        payload: f64,
+    },
+
+    /// A search setting out of its range.
+    #[error("setting `{name}` = {value} is out of range: {expected}")]
+    #[diagnostic(code(aerie::allocation::setting))]
+    Setting {
+        name: &'static str,
+        value: String,
+        expected: &'static str,
+    },
+
+    /// An allocation.json file could not be read or written.
+    #[error("{path}: {message}")]
+    #[diagnostic(code(aerie::allocation::io))]
+    Io { path: String, message: String },
+
+    /// An allocation.json that is not valid JSON of the documented schema.
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Json(Box<JsonError>),
+
+    /// An allocation that names a part or UAV the scene does not have, or is incomplete.
+    #[error("{file}: {message}")]
+    #[diagnostic(
+        code(aerie::allocation::mismatch),
+        help("an allocation is read against the scene and assembly plan it was made for")
+    )]
+    Mismatch { file: String, message: String },
+}
+
+/// allocation.json that does not parse, with its file, line and column.
+#[derive(Debug, Error, Diagnostic)]
+#[error("{file}:{line}:{column}: {message}")]
+#[diagnostic(
+    code(aerie::allocation::json),
+    help("the schema of allocation.json is documented in `aerie::allocation::json`")
+)]
+pub struct JsonError {
+    pub file: String,
+    pub line: usize,
+    pub column: usize,
+    pub message: String,
+    #[source_code]
+    pub(crate) src: NamedSource<String>,
+    #[label("here")]
+    pub(crate) span: SourceSpan,
+}

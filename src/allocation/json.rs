@@ -1,0 +1,274 @@
+//! `allocation.json`: what `aerie allocate` writes and the mission stage reads back.
+//!
+//! ```json
+//! {
+//!   "version": 1,
+//!   "scene": "arcas11",
+//!   "objective": { "name": "travel+balance", "balance_weight": 10.0 },
+//!   "score": { "hard": 0, "cost": null, "travel": 301.2, "balance": 0, "soft": 301.2 },
+//!   "parts": [
+//!     { "part": "Box002", "weight": 0.9, "uavs": ["uav2", "uav3"] },
+//!     { "part": "Box011", "weight": 0.3, "uavs": ["uav2"] }
+//!   ],
+//!   "routes": [
+//!     { "uav": "uav1", "visits": ["Box001", "Box008"], "travel": 70.4 }
+//!   ],
+//!   "order": null,
+//!   "search": {
+//!     "settings": { "seed": 0, "balance_weight": 10.0, "history": 400, "step_limit": 200000,
+//!                   "unimproved_limit": 20000, "time_limit": 60.0, "cache_limit": 1048576 },
+//!     "construction": { "hard": 0, "cost": null, "travel": 320.5, "balance": 0, "soft": 320.5 },
+//!     "steps": 21034, "accepted": 9120, "improvements": 4, "best_step": 1033,
+//!     "stopped_by": "unimproved_limit", "evaluations": 0, "cache_hits": 0
+//!   }
+//! }
+//! ```
+//!
+//! - `version`: 1.
+//! - `scene`: the scene's name.
+//! - `objective`: which objective produced the allocation: `name` is `travel+balance` (the
+//!   paper's: total flight time plus `balance_weight` times the balance penalty) or the name of
+//!   the cost function that came first (e.g. `makespan`); see [`Score`](super::Score).
+//! - `score`: the allocation's score ([`Score`](super::Score)); times in seconds.
+//! - `parts`: every part, in the assembly plan's order, with its weight (kg) and the UAVs that
+//!   carry it: one, or two for a part heavier than one payload. This list is the allocation.
+//! - `routes`: every UAV, in the scene's order, with the parts it visits in order (home, then
+//!   each part's stock and assembly location, then home) and the route's flight time.
+//! - `order`: the priority order of parts that the visits follow, or `null` for the assembly
+//!   plan's order.
+//! - `search`: how the allocation was found, or `null` for one that was only scored: the
+//!   settings, the construction's score, the steps tried, accepted and improving, the step of
+//!   the best, what stopped the search (`step_limit`, `unimproved_limit`, `time_limit` or
+//!   `no_moves`), and the cost function's evaluations and cache hits. No wall times: a seed
+//!   gives a byte-identical file on every machine (unless the time limit stopped the search).
+
+use super::error::JsonError;
+use super::state::State;
+use super::{AllocationError, Candidate, Model, Score, Settings, Stop};
+use miette::NamedSource;
+use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
+
+/// The contents of allocation.json.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Allocation {
+    pub version: u32,
+    pub scene: String,
+    pub objective: Objective,
+    pub score: Score,
+    pub parts: Vec<PartAllocation>,
+    pub routes: Vec<Route>,
+    pub order: Option<Vec<String>>,
+    pub search: Option<Search>,
+}
+
+/// Which objective produced an allocation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Objective {
+    pub name: String,
+    pub balance_weight: f64,
+}
+
+/// The UAVs carrying one part.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PartAllocation {
+    pub part: String,
+    /// Kilograms.
+    pub weight: f64,
+    /// One UAV, or two for a two-UAV carry.
+    pub uavs: Vec<String>,
+}
+
+/// One UAV's route.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Route {
+    pub uav: String,
+    /// Parts in visit order.
+    pub visits: Vec<String>,
+    /// Flight time, seconds.
+    pub travel: f64,
+}
+
+/// How an allocation was found.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Search {
+    pub settings: Settings,
+    pub construction: Score,
+    pub steps: u64,
+    pub accepted: u64,
+    pub improvements: u64,
+    pub best_step: u64,
+    pub stopped_by: Stop,
+    pub evaluations: u64,
+    pub cache_hits: u64,
+}
+
+/// The allocation.json form of a candidate.
+pub(crate) fn allocation(
+    model: &Model,
+    candidate: &Candidate,
+    score: Score,
+    objective: Objective,
+    search: Option<Search>,
+) -> Allocation {
+    let state = State::of(model, candidate);
+    let uav = |u: usize| model.uavs[u].name.clone();
+    let parts = model
+        .parts
+        .iter()
+        .zip(candidate.carriers(model))
+        .map(|(p, uavs)| PartAllocation {
+            part: p.name.clone(),
+            weight: p.weight,
+            uavs: uavs.into_iter().map(uav).collect(),
+        })
+        .collect();
+    let routes = (0..model.uavs.len())
+        .map(|u| Route {
+            uav: uav(u),
+            visits: state.routes[u]
+                .iter()
+                .map(|&t| model.parts[model.tasks[t].part].name.clone())
+                .collect(),
+            travel: state.times[u],
+        })
+        .collect();
+    Allocation {
+        version: 1,
+        scene: model.scene.clone(),
+        objective,
+        score,
+        parts,
+        routes,
+        order: candidate
+            .order
+            .as_ref()
+            .map(|o| o.iter().map(|&p| model.parts[p].name.clone()).collect()),
+        search,
+    }
+}
+
+/// Pretty-printed JSON with a final newline.
+pub fn to_json(allocation: &Allocation) -> String {
+    let mut s = serde_json::to_string_pretty(allocation).expect("an allocation serialises");
+    s.push('\n');
+    s
+}
+
+/// Reads allocation.json and checks it against the model it was made for: every part once,
+/// with as many known UAVs as it has tasks; a known part for every name of `order`.
+pub fn from_json(text: &str, file: &str, model: &Model) -> Result<Allocation, AllocationError> {
+    let allocation: Allocation = serde_json::from_str(text).map_err(|e| {
+        let offset = offset_of(text, e.line(), e.column());
+        AllocationError::Json(Box::new(JsonError {
+            file: file.to_string(),
+            line: e.line(),
+            column: e.column(),
+            message: without_position(&e.to_string()),
+            src: NamedSource::new(file, text.to_string()),
+            span: (offset, 0).into(),
+        }))
+    })?;
+    candidate(model, &allocation).map_err(|message| AllocationError::Mismatch {
+        file: file.to_string(),
+        message,
+    })?;
+    Ok(allocation)
+}
+
+/// Reads allocation.json from a file (see [`from_json`]).
+pub fn load(path: &std::path::Path, model: &Model) -> Result<Allocation, AllocationError> {
+    let text = std::fs::read_to_string(path).map_err(|e| AllocationError::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })?;
+    from_json(&text, &path.display().to_string(), model)
+}
+
+/// The candidate of an allocation read from a file, in the model's indices.
+pub fn to_candidate(model: &Model, allocation: &Allocation) -> Result<Candidate, AllocationError> {
+    candidate(model, allocation).map_err(|message| AllocationError::Mismatch {
+        file: format!("allocation of `{}`", allocation.scene),
+        message,
+    })
+}
+
+fn candidate(model: &Model, allocation: &Allocation) -> Result<Candidate, String> {
+    let parts: HashMap<&str, usize> = model
+        .parts
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (p.name.as_str(), i))
+        .collect();
+    let uavs: HashMap<&str, usize> = model
+        .uavs
+        .iter()
+        .enumerate()
+        .map(|(i, u)| (u.name.as_str(), i))
+        .collect();
+    let part_index = |name: &str| {
+        parts
+            .get(name)
+            .copied()
+            .ok_or_else(|| format!("part `{name}` is not in the scene's assembly plan"))
+    };
+    let mut assignment = vec![usize::MAX; model.tasks.len()];
+    let mut seen = vec![false; model.parts.len()];
+    for pa in &allocation.parts {
+        let p = part_index(&pa.part)?;
+        if std::mem::replace(&mut seen[p], true) {
+            return Err(format!("part `{}` is allocated twice", pa.part));
+        }
+        let tasks = &model.parts[p].tasks;
+        if pa.uavs.len() != tasks.len() {
+            return Err(format!(
+                "part `{}` needs {} UAV(s) ({} kg), the allocation gives {}",
+                pa.part,
+                tasks.len(),
+                model.parts[p].weight,
+                pa.uavs.len()
+            ));
+        }
+        for (&t, name) in tasks.iter().zip(&pa.uavs) {
+            assignment[t] = *uavs
+                .get(name.as_str())
+                .ok_or_else(|| format!("part `{}`: UAV `{name}` is not in the scene", pa.part))?;
+        }
+    }
+    if let Some(p) = seen.iter().position(|s| !s) {
+        return Err(format!("part `{}` has no UAV", model.parts[p].name));
+    }
+    let order = match &allocation.order {
+        None => None,
+        Some(names) => Some(
+            names
+                .iter()
+                .map(|n| part_index(n))
+                .collect::<Result<Vec<_>, _>>()?,
+        ),
+    };
+    Ok(Candidate { assignment, order })
+}
+
+/// Byte offset of a 1-based line and column.
+fn offset_of(text: &str, line: usize, column: usize) -> usize {
+    let start: usize = text
+        .split_inclusive('\n')
+        .take(line.saturating_sub(1))
+        .map(str::len)
+        .sum();
+    (start + column.saturating_sub(1)).min(text.len())
+}
+
+/// serde_json's message without its trailing " at line L column C" (the error says it first).
+fn without_position(message: &str) -> String {
+    match message.rfind(" at line ") {
+        Some(i) => message[..i].to_string(),
+        None => message.to_string(),
+    }
+}

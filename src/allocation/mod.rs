@@ -1,0 +1,323 @@
+//! Task allocation (the paper's task planner): which UAV carries which part.
+//!
+//! Every operation of the assembly plan is a part to carry from its stock location to its
+//! assembly location. A part heavier than the strongest UAV's payload becomes two half-weight
+//! tasks, for two distinct UAVs whose payloads together carry it. Each UAV flies a route: from
+//! its home, to the stock and then the assembly location of each of its parts in turn, back
+//! home. A UAV visits its parts in the order of the assembly plan (the order in which the
+//! mission assembles them), or, for a candidate with a priority order of parts, in the order
+//! that priority gives (see [`Model::ranks`]). Travel times come from the scene's rule
+//! ([`Location::travel_time`](crate::assembly::scene::Location::travel_time): straight-line
+//! distance over speed); a two-UAV carry flies at the slower UAV's speed.
+//!
+//! The [`Score`] puts hard constraints (payloads; the halves of a part on two distinct UAVs)
+//! before the soft score: the total flight time of the routes plus `balance_weight` times a
+//! penalty that grows as the task counts per UAV diverge from an equal split. A [`Cost`]
+//! function, when given, comes between the two (issue 14 plugs the planner's makespan in).
+//!
+//! [`solve`] builds a first allocation by First Fit Decreasing (heaviest part first, each task
+//! on the UAV that scores best so far), then improves it by Late Acceptance over change and
+//! swap moves, seeded and deterministic. [`json`] writes and reads `allocation.json`.
+//!
+//! ```
+//! use aerie::{allocation, assembly};
+//! let scene = assembly::scene::parse(assembly::ARCAS11, "arcas11", ".".as_ref())?;
+//! let plan = assembly::plan(&scene)?.plan;
+//! let model = allocation::Model::new(&scene, &plan)?;
+//! let solved = allocation::solve(&model, &allocation::Settings::default(), None, &mut |_| {})?;
+//! let box001 = &solved.allocation.parts.iter().find(|p| p.part == "Box001").unwrap();
+//! assert_eq!(box001.uavs.len(), 2); // 0.9 kg: two UAVs of 0.6 kg payload
+//! assert_eq!(solved.allocation.score.hard, 0);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+mod construct;
+pub mod error;
+pub mod json;
+pub mod model;
+pub mod paper;
+mod search;
+mod state;
+
+pub use error::AllocationError;
+pub use json::{Allocation, PartAllocation, Route, Search};
+pub use model::{Model, PartInfo, Task, UavInfo};
+
+use serde::{Deserialize, Serialize};
+use state::State;
+use std::cmp::Ordering;
+use std::time::Instant;
+
+/// Settings of the search. `Settings::default()` is what `aerie allocate` uses.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Settings {
+    /// Seed of the local search's random moves: the same seed gives the same allocation.
+    pub seed: u64,
+    /// Seconds of travel one unit of the balance penalty costs.
+    pub balance_weight: f64,
+    /// Late Acceptance's history length (Timefold's default: 400).
+    pub history: usize,
+    /// The search stops after this many steps (moves tried) ...
+    pub step_limit: u64,
+    /// ... after this many steps without a new best ...
+    pub unimproved_limit: u64,
+    /// ... or after this many seconds (then the result depends on the machine's speed).
+    pub time_limit: f64,
+    /// At most this many evaluated candidates are remembered (with a cost function).
+    pub cache_limit: usize,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            seed: 0,
+            balance_weight: 10.0,
+            history: 400,
+            step_limit: 200_000,
+            unimproved_limit: 20_000,
+            time_limit: 60.0,
+            cache_limit: 1 << 20,
+        }
+    }
+}
+
+impl Settings {
+    fn check(&self) -> Result<(), AllocationError> {
+        let bad = |name, value: String, expected| {
+            Err(AllocationError::Setting {
+                name,
+                value,
+                expected,
+            })
+        };
+        if !(self.balance_weight.is_finite() && self.balance_weight >= 0.0) {
+            return bad(
+                "balance_weight",
+                self.balance_weight.to_string(),
+                "a finite number, 0 or more",
+            );
+        }
+        if self.history == 0 || self.history > 1 << 24 {
+            return bad("history", self.history.to_string(), "1 to 16777216 steps");
+        }
+        if !(self.time_limit.is_finite() && self.time_limit > 0.0) {
+            return bad(
+                "time_limit",
+                self.time_limit.to_string(),
+                "a positive number of seconds",
+            );
+        }
+        Ok(())
+    }
+}
+
+/// A candidate allocation, in the model's indices.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct Candidate {
+    /// The UAV (index into [`Model::uavs`]) of each task (of [`Model::tasks`]).
+    pub assignment: Vec<usize>,
+    /// A priority order of parts (indices into [`Model::parts`]) that the UAVs' visits follow
+    /// (see [`Model::ranks`]); `None`: the assembly plan's order.
+    pub order: Option<Vec<usize>>,
+}
+
+impl Candidate {
+    /// The same allocation with the UAVs of each two-UAV part's halves in increasing order
+    /// (the halves are interchangeable): equal allocations give equal candidates.
+    pub fn canonical(mut self, model: &Model) -> Candidate {
+        for part in &model.parts {
+            if let [a, b] = part.tasks[..]
+                && self.assignment[a] > self.assignment[b]
+            {
+                self.assignment.swap(a, b);
+            }
+        }
+        self
+    }
+
+    /// The UAVs (indices) carrying each part, in [`Model::parts`] order.
+    pub fn carriers(&self, model: &Model) -> Vec<Vec<usize>> {
+        model
+            .parts
+            .iter()
+            .map(|p| p.tasks.iter().map(|&t| self.assignment[t]).collect())
+            .collect()
+    }
+}
+
+/// The expensive part of the soft score, passed in by the caller (the optimiser of issue 14
+/// plugs the HTN planner's makespan in here; the allocation stage never imports the planner).
+/// Called from the search's thread; `Send + Sync` so that a caller may evaluate candidates on
+/// several threads.
+pub trait Cost: Send + Sync {
+    /// Names the objective in allocation.json (e.g. `"makespan"`).
+    fn name(&self) -> &str;
+    /// The cost of a complete candidate (lower is better), or `None` if it cannot be carried
+    /// out (no plan): the search then counts it as one hard violation.
+    fn cost(&self, model: &Model, candidate: &Candidate) -> Option<f64>;
+}
+
+/// A score: compared by `hard`, then `cost` (when a cost function is given), then `soft`,
+/// then `travel`. With a cost function, ties of its value are broken by the paper's objective.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Score {
+    /// Hard-constraint violations: 0 for a feasible allocation.
+    pub hard: u32,
+    /// The cost function's value, if one was given.
+    pub cost: Option<f64>,
+    /// Total flight time of the routes, seconds (a two-UAV carry counts once per UAV).
+    pub travel: f64,
+    /// Sum over UAVs of the square of their task counts, minus that sum for the most equal
+    /// split: 0 when no two UAVs' counts differ by more than one.
+    pub balance: u64,
+    /// The paper's objective: `travel + balance_weight * balance`.
+    pub soft: f64,
+}
+
+impl Score {
+    /// The order of scores (lower is better).
+    pub fn compare(&self, other: &Score) -> Ordering {
+        self.hard
+            .cmp(&other.hard)
+            .then(
+                self.cost
+                    .unwrap_or(0.0)
+                    .total_cmp(&other.cost.unwrap_or(0.0)),
+            )
+            .then(self.soft.total_cmp(&other.soft))
+            .then(self.travel.total_cmp(&other.travel))
+    }
+
+    pub fn lt(&self, other: &Score) -> bool {
+        self.compare(other) == Ordering::Less
+    }
+
+    pub fn le(&self, other: &Score) -> bool {
+        self.compare(other) != Ordering::Greater
+    }
+}
+
+/// What ended the local search.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Stop {
+    StepLimit,
+    UnimprovedLimit,
+    TimeLimit,
+    /// A fleet of one UAV: no move changes anything.
+    NoMoves,
+}
+
+impl Stop {
+    /// How the CLI says it: "step limit", "unimproved limit", "time limit", "no moves".
+    pub fn describe(self) -> &'static str {
+        match self {
+            Stop::StepLimit => "step limit",
+            Stop::UnimprovedLimit => "unimproved limit",
+            Stop::TimeLimit => "time limit",
+            Stop::NoMoves => "no moves",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    Construction,
+    LocalSearch,
+}
+
+/// Reported to the caller's callback after the construction and every 1024 steps.
+#[derive(Debug, Clone, Copy)]
+pub struct Progress {
+    pub phase: Phase,
+    pub step: u64,
+    pub step_limit: u64,
+    pub best: Score,
+    pub current: Score,
+    /// Seconds since [`solve`] started.
+    pub seconds: f64,
+}
+
+/// The result of [`solve`].
+#[derive(Debug, Clone)]
+pub struct Solved {
+    /// What allocation.json holds.
+    pub allocation: Allocation,
+    /// The same allocation in the model's indices.
+    pub candidate: Candidate,
+    /// Wall time of the construction and of the local search, seconds (not in
+    /// allocation.json, which is the same for the same seed on every machine).
+    pub construction_seconds: f64,
+    pub search_seconds: f64,
+}
+
+/// Allocates the tasks of a model: First Fit Decreasing, then Late Acceptance, within the
+/// settings' limits. `cost`, if given, is the soft score's first level; `progress` is called
+/// after the construction and every 1024 steps.
+pub fn solve(
+    model: &Model,
+    settings: &Settings,
+    cost: Option<&dyn Cost>,
+    progress: &mut dyn FnMut(&Progress),
+) -> Result<Solved, AllocationError> {
+    settings.check()?;
+    let clock = Instant::now();
+    let mut state = State::empty(model, None);
+    construct::first_fit_decreasing(&mut state, settings.balance_weight);
+    let mut eval = search::Evaluator::new(settings, cost, &state);
+    let start = eval.score(&state);
+    let construction_seconds = clock.elapsed().as_secs_f64();
+    progress(&Progress {
+        phase: Phase::Construction,
+        step: 0,
+        step_limit: settings.step_limit,
+        best: start,
+        current: start,
+        seconds: construction_seconds,
+    });
+    let (candidate, score, counters, stopped_by) =
+        search::late_acceptance(state, start, settings, &mut eval, progress, clock);
+    let search = Search {
+        settings: settings.clone(),
+        construction: start,
+        steps: counters.steps,
+        accepted: counters.accepted,
+        improvements: counters.improvements,
+        best_step: counters.best_step,
+        stopped_by,
+        evaluations: eval.evaluations,
+        cache_hits: eval.cache_hits,
+    };
+    let objective = json::Objective {
+        name: cost.map_or(TRAVEL_BALANCE, |c| c.name()).to_string(),
+        balance_weight: settings.balance_weight,
+    };
+    let allocation = json::allocation(model, &candidate, score, objective, Some(search));
+    Ok(Solved {
+        allocation,
+        candidate,
+        construction_seconds,
+        search_seconds: clock.elapsed().as_secs_f64() - construction_seconds,
+    })
+}
+
+/// The name of the paper's objective in allocation.json.
+pub const TRAVEL_BALANCE: &str = "travel+balance";
+
+/// Scores a complete candidate (e.g. one read from allocation.json, or the paper's).
+pub fn evaluate(
+    model: &Model,
+    candidate: &Candidate,
+    balance_weight: f64,
+    cost: Option<&dyn Cost>,
+) -> Score {
+    let state = State::of(model, candidate);
+    let mut score = state.score(balance_weight);
+    if let Some(c) = cost {
+        match c.cost(model, candidate) {
+            Some(v) => score.cost = Some(v),
+            None => score.hard += 1,
+        }
+    }
+    score
+}

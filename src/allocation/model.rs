@@ -1,0 +1,363 @@
+//! The allocation problem as plain data: the parts to assemble (in assembly-plan order), the
+//! tasks they make (a part heavier than the strongest payload becomes two half-weight tasks),
+//! the UAVs, and the travel times between the locations a route visits.
+
+use super::AllocationError;
+use crate::assembly::AssemblyPlan;
+use crate::assembly::scene::{Location, MassSpec, Scene};
+use std::collections::HashMap;
+
+/// A part to assemble.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PartInfo {
+    pub name: String,
+    /// Weight in kilograms.
+    pub weight: f64,
+    /// Location ids of its stock and assembly locations.
+    pub stock: u32,
+    pub assembly: u32,
+    /// Parts (indices into [`Model::parts`]) that must be assembled before it.
+    pub needs: Vec<usize>,
+    /// Its tasks (indices into [`Model::tasks`]): one, or two halves for a two-UAV carry.
+    pub tasks: Vec<usize>,
+}
+
+/// A UAV of the fleet.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UavInfo {
+    pub name: String,
+    /// Location id of its home.
+    pub home: u32,
+    /// Payload in kilograms.
+    pub payload: f64,
+    /// Cruise speed in m/s.
+    pub speed: f64,
+}
+
+/// One UAV's share of a part: the whole part, or one half of a two-UAV carry.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Task {
+    /// Index into [`Model::parts`].
+    pub part: usize,
+    /// The weight this task carries: the part's, or half of it.
+    pub weight: f64,
+    /// For half of a two-UAV carry, the other half's task index.
+    pub partner: Option<usize>,
+}
+
+/// The allocation problem of one scene and assembly plan.
+#[derive(Debug, Clone)]
+pub struct Model {
+    /// The scene's name.
+    pub scene: String,
+    /// Parts in the assembly plan's order.
+    pub parts: Vec<PartInfo>,
+    /// UAVs in the scene's order.
+    pub uavs: Vec<UavInfo>,
+    /// Tasks in part order (the two halves of a part next to each other).
+    pub tasks: Vec<Task>,
+    travel: Travel,
+}
+
+/// Travel times in seconds, from the scene's travel-time rule, per distinct speed of the fleet.
+#[derive(Debug, Clone)]
+struct Travel {
+    /// Index into `speeds` of each UAV's own speed.
+    speed_of: Vec<usize>,
+    /// `pair[a * uavs + b]`: index of the speed of a cooperative carry by UAVs a and b.
+    pair: Vec<usize>,
+    /// Per speed: `carry[s][p]` from part p's stock to its assembly location.
+    carry: Vec<Vec<f64>>,
+    /// Per speed: `link[s][p * parts + q]` from part p's assembly location to part q's stock.
+    link: Vec<Vec<f64>>,
+    /// Per UAV: `start[u][p]` from its home to part p's stock at its speed ...
+    start: Vec<Vec<f64>>,
+    /// ... and `finish[u][p]` from part p's assembly location back home.
+    finish: Vec<Vec<f64>>,
+}
+
+impl Model {
+    /// Builds the problem: every operation of the assembly plan is a part to carry, weighed
+    /// from the scene. A part heavier than the strongest UAV's payload becomes two half-weight
+    /// tasks; errors name a part no pair can carry (and the two strongest UAVs), a part with no
+    /// stock or assembly location, and a plan that does not match the scene's parts.
+    pub fn new(scene: &Scene, plan: &AssemblyPlan) -> Result<Model, AllocationError> {
+        if scene.uavs.is_empty() {
+            return Err(AllocationError::NoUavs);
+        }
+        let locations: HashMap<u32, &Location> =
+            scene.locations.iter().map(|l| (l.id, l)).collect();
+        let place = |id: u32, what: String| {
+            locations
+                .get(&id)
+                .copied()
+                .ok_or(AllocationError::UnknownLocation { what, id })
+        };
+        for part in &scene.parts {
+            if plan.operation(&part.name).is_none() {
+                return Err(AllocationError::PlanMismatch {
+                    part: part.name.clone(),
+                    problem: "does not assemble",
+                });
+            }
+        }
+        let index: HashMap<&str, usize> = plan
+            .operations
+            .iter()
+            .enumerate()
+            .map(|(i, o)| (o.part.as_str(), i))
+            .collect();
+        let uavs: Vec<UavInfo> = scene
+            .uavs
+            .iter()
+            .map(|u| UavInfo {
+                name: u.name.clone(),
+                home: u.home,
+                payload: u.payload,
+                speed: u.speed,
+            })
+            .collect();
+        let strongest = strongest_two(&uavs);
+        let mut parts = Vec::with_capacity(plan.operations.len());
+        let mut tasks = Vec::new();
+        let mut stock_at = Vec::new();
+        let mut assembly_at = Vec::new();
+        for op in &plan.operations {
+            let Some(part) = scene.parts.iter().find(|p| p.name == op.part) else {
+                return Err(AllocationError::PlanMismatch {
+                    part: op.part.clone(),
+                    problem: "assembles a part the scene does not have:",
+                });
+            };
+            let missing = |what| AllocationError::NoLocation {
+                part: part.name.clone(),
+                what,
+            };
+            let stock = part.stock.ok_or_else(|| missing("stock"))?;
+            let assembly = part.assembly_location.ok_or_else(|| missing("assembly"))?;
+            stock_at.push(place(stock, format!("part `{}`", part.name))?);
+            assembly_at.push(place(assembly, format!("part `{}`", part.name))?);
+            let weight = match part.mass {
+                MassSpec::Mass(m) => m,
+                MassSpec::Density(_) => {
+                    return Err(AllocationError::NoWeight {
+                        part: part.name.clone(),
+                    });
+                }
+            };
+            let p = parts.len();
+            let first = &uavs[strongest[0]];
+            let task_ids = if weight <= first.payload {
+                tasks.push(Task {
+                    part: p,
+                    weight,
+                    partner: None,
+                });
+                vec![tasks.len() - 1]
+            } else {
+                let Some(second) = strongest.get(1).map(|&s| &uavs[s]) else {
+                    return Err(AllocationError::NeedsPair {
+                        part: part.name.clone(),
+                        weight,
+                        uav: first.name.clone(),
+                        payload: first.payload,
+                    });
+                };
+                if weight > first.payload + second.payload {
+                    return Err(AllocationError::TooHeavy {
+                        part: part.name.clone(),
+                        weight,
+                        first: first.name.clone(),
+                        first_payload: first.payload,
+                        second: second.name.clone(),
+                        second_payload: second.payload,
+                    });
+                }
+                let t = tasks.len();
+                for partner in [t + 1, t] {
+                    tasks.push(Task {
+                        part: p,
+                        weight: weight / 2.0,
+                        partner: Some(partner),
+                    });
+                }
+                vec![t, t + 1]
+            };
+            parts.push(PartInfo {
+                name: part.name.clone(),
+                weight,
+                stock,
+                assembly,
+                needs: op
+                    .preconditions
+                    .iter()
+                    .filter_map(|n| index.get(n.as_str()).copied())
+                    .collect(),
+                tasks: task_ids,
+            });
+        }
+        let homes = uavs
+            .iter()
+            .map(|u| place(u.home, format!("UAV `{}`", u.name)))
+            .collect::<Result<Vec<_>, _>>()?;
+        let travel = Travel::new(scene, &uavs, &homes, &stock_at, &assembly_at);
+        Ok(Model {
+            scene: scene.name.clone(),
+            parts,
+            uavs,
+            tasks,
+            travel,
+        })
+    }
+
+    /// The UAVs that may carry a task given where its partner half is (if it has one): a
+    /// single task needs the payload for the whole part; a half needs a UAV other than its
+    /// partner's whose payload, with the partner's, carries the part.
+    pub fn can_carry(&self, task: usize, uav: usize, partner_uav: Option<usize>) -> bool {
+        let t = &self.tasks[task];
+        let weight = self.parts[t.part].weight;
+        match partner_uav {
+            None if t.partner.is_none() => self.uavs[uav].payload >= weight,
+            None => self
+                .uavs
+                .iter()
+                .enumerate()
+                .any(|(v, other)| v != uav && self.uavs[uav].payload + other.payload >= weight),
+            Some(v) => v != uav && self.uavs[uav].payload + self.uavs[v].payload >= weight,
+        }
+    }
+
+    /// The order in which every UAV visits its parts: position of each part in the assembly
+    /// plan, or, given a priority order of parts, the order in which parts become assemblable
+    /// when the first assemblable part of highest priority is always taken next.
+    pub fn ranks(&self, priority: Option<&[usize]>) -> Vec<usize> {
+        let Some(priority) = priority else {
+            return (0..self.parts.len()).collect();
+        };
+        let n = self.parts.len();
+        let mut prio = vec![usize::MAX; n];
+        for (k, &p) in priority.iter().enumerate() {
+            prio[p] = prio[p].min(k);
+        }
+        let mut missing: Vec<usize> = self.parts.iter().map(|p| p.needs.len()).collect();
+        let mut unlocks = vec![Vec::new(); n];
+        for (p, part) in self.parts.iter().enumerate() {
+            for &q in &part.needs {
+                unlocks[q].push(p);
+            }
+        }
+        let mut ready: std::collections::BinaryHeap<std::cmp::Reverse<(usize, usize)>> = (0..n)
+            .filter(|&p| missing[p] == 0)
+            .map(|p| std::cmp::Reverse((prio[p], p)))
+            .collect();
+        let mut rank = vec![0; n];
+        let mut next = 0;
+        while let Some(std::cmp::Reverse((_, p))) = ready.pop() {
+            rank[p] = next;
+            next += 1;
+            for &q in &unlocks[p] {
+                missing[q] -= 1;
+                if missing[q] == 0 {
+                    ready.push(std::cmp::Reverse((prio[q], q)));
+                }
+            }
+        }
+        rank
+    }
+
+    /// Flight time of a route: home, then the stock and assembly location of each part in
+    /// turn, then home again. `visits` are task indices in visit order; `partner(t)` is the
+    /// UAV carrying the other half of a two-UAV task (the carry flies at the pair's speed).
+    pub(crate) fn route_time(
+        &self,
+        uav: usize,
+        visits: &[usize],
+        partner: impl Fn(usize) -> Option<usize>,
+    ) -> f64 {
+        let tr = &self.travel;
+        let (Some(&first), Some(&last)) = (visits.first(), visits.last()) else {
+            return 0.0;
+        };
+        let own = tr.speed_of[uav];
+        let n = self.parts.len();
+        let mut time = tr.start[uav][self.tasks[first].part];
+        for (k, &t) in visits.iter().enumerate() {
+            let p = self.tasks[t].part;
+            let speed = match partner(t) {
+                Some(v) => tr.pair[uav * self.uavs.len() + v],
+                None => own,
+            };
+            time += tr.carry[speed][p];
+            if let Some(&next) = visits.get(k + 1) {
+                time += tr.link[own][p * n + self.tasks[next].part];
+            }
+        }
+        time + tr.finish[uav][self.tasks[last].part]
+    }
+}
+
+/// Indices of the two UAVs of largest payload (first the strongest; ties by fleet order).
+fn strongest_two(uavs: &[UavInfo]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..uavs.len()).collect();
+    order.sort_by(|&a, &b| uavs[b].payload.total_cmp(&uavs[a].payload).then(a.cmp(&b)));
+    order.truncate(2);
+    order
+}
+
+impl Travel {
+    fn new(
+        scene: &Scene,
+        uavs: &[UavInfo],
+        homes: &[&Location],
+        stock: &[&Location],
+        assembly: &[&Location],
+    ) -> Travel {
+        let mut speeds: Vec<f64> = uavs.iter().map(|u| u.speed).collect();
+        speeds.sort_by(f64::total_cmp);
+        speeds.dedup();
+        let index = |v: f64| speeds.iter().position(|&s| s == v).unwrap_or(0);
+        let pair = scene
+            .uavs
+            .iter()
+            .flat_map(|a| scene.uavs.iter().map(move |b| (a, b)))
+            .map(|(a, b)| index(Scene::pair_speed(a, b)))
+            .collect();
+        let time = |a: &Location, b: &Location, v: f64| a.travel_time(b, v);
+        let carry = speeds
+            .iter()
+            .map(|&v| {
+                (0..stock.len())
+                    .map(|p| time(stock[p], assembly[p], v))
+                    .collect()
+            })
+            .collect();
+        let link = speeds
+            .iter()
+            .map(|&v| {
+                assembly
+                    .iter()
+                    .flat_map(|a| stock.iter().map(move |s| (a, s)))
+                    .map(|(a, s)| time(a, s, v))
+                    .collect()
+            })
+            .collect();
+        let start = uavs
+            .iter()
+            .zip(homes)
+            .map(|(u, h)| stock.iter().map(|s| time(h, s, u.speed)).collect())
+            .collect();
+        let finish = uavs
+            .iter()
+            .zip(homes)
+            .map(|(u, h)| assembly.iter().map(|a| time(a, h, u.speed)).collect())
+            .collect();
+        Travel {
+            speed_of: uavs.iter().map(|u| index(u.speed)).collect(),
+            pair,
+            carry,
+            link,
+            start,
+            finish,
+        }
+    }
+}

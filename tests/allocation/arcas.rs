@@ -1,0 +1,253 @@
+//! The paper's mission (arcas11): its own allocation scored, ours no worse on its objective,
+//! determinism, the search's limits and reports, the cost-function hook, allocation.json.
+
+use super::*;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+fn arcas11() -> Model {
+    let s = scene::parse(assembly::ARCAS11, "arcas11", ".".as_ref()).unwrap();
+    let plan = assembly::plan(&s).unwrap().plan;
+    Model::new(&s, &plan).unwrap()
+}
+
+#[test]
+fn the_papers_allocation_is_feasible_balanced_and_no_better_than_ours() {
+    let model = arcas11();
+    let paper = paper::candidate(&model, &paper::ARCAS11).unwrap();
+    let weight = Settings::default().balance_weight;
+    let theirs = allocation::evaluate(&model, &paper, weight, None);
+    assert_eq!(theirs.hard, 0, "{theirs:?}");
+    assert_eq!(
+        theirs.balance, 0,
+        "4, 3, 4 and 3 tasks: the most equal split of 14"
+    );
+    let carriers = paper.carriers(&model);
+    let box001 = model.parts.iter().position(|p| p.name == "Box001").unwrap();
+    assert_eq!(carriers[box001], [0, 3], "Box001 by uav1 and uav4");
+    let ours = allocation::solve(&model, &Settings::default(), None, &mut |_| {}).unwrap();
+    let ours = ours.allocation.score;
+    assert!(ours.le(&theirs), "ours {ours:?} vs the paper's {theirs:?}");
+    assert!(
+        ours.travel < theirs.travel,
+        "{} vs {}",
+        ours.travel,
+        theirs.travel
+    );
+}
+
+#[test]
+fn the_same_seed_gives_a_byte_identical_allocation_json() {
+    let model = arcas11();
+    let run = |seed| {
+        let settings = Settings {
+            seed,
+            ..Settings::default()
+        };
+        let solved = allocation::solve(&model, &settings, None, &mut |_| {}).unwrap();
+        json::to_json(&solved.allocation)
+    };
+    assert_eq!(run(7), run(7));
+    let (s, plan) = generated(3, 60, 6);
+    let model = Model::new(&s, &plan).unwrap();
+    let run = |seed| {
+        let settings = Settings {
+            seed,
+            step_limit: 3000,
+            ..Settings::default()
+        };
+        let solved = allocation::solve(&model, &settings, None, &mut |_| {}).unwrap();
+        (json::to_json(&solved.allocation), solved.candidate)
+    };
+    let (a, ca) = run(1);
+    assert_eq!(a, run(1).0);
+    let (b, cb) = run(2);
+    assert_ne!(ca, cb, "two seeds, two searches");
+    assert_ne!(a, b);
+}
+
+#[test]
+fn late_acceptance_never_returns_worse_than_its_start() {
+    let (s, plan) = generated(11, 40, 5);
+    let model = Model::new(&s, &plan).unwrap();
+    for seed in 0..4 {
+        let settings = Settings {
+            seed,
+            step_limit: 2000,
+            ..Settings::default()
+        };
+        let solved = allocation::solve(&model, &settings, None, &mut |_| {}).unwrap();
+        let a = &solved.allocation;
+        let search = a.search.as_ref().unwrap();
+        assert!(a.score.le(&search.construction), "{a:?}");
+        assert!(search.improvements > 0 && a.score.lt(&search.construction));
+    }
+}
+
+#[test]
+fn the_step_and_unimproved_limits_stop_the_search_and_are_reported() {
+    let (s, plan) = generated(5, 30, 4);
+    let model = Model::new(&s, &plan).unwrap();
+    let mut reports = Vec::new();
+    let settings = Settings {
+        step_limit: 5000,
+        unimproved_limit: u64::MAX,
+        ..Settings::default()
+    };
+    let solved = allocation::solve(&model, &settings, None, &mut |p| reports.push(*p)).unwrap();
+    let search = solved.allocation.search.unwrap();
+    assert_eq!((search.steps, search.stopped_by), (5000, Stop::StepLimit));
+    assert!(search.accepted <= 5000 && search.best_step < 5000);
+    assert_eq!(
+        reports.first().unwrap().phase,
+        allocation::Phase::Construction
+    );
+    let last = reports.last().unwrap();
+    assert_eq!(
+        (last.phase, last.step),
+        (allocation::Phase::LocalSearch, 5000)
+    );
+    assert_eq!(last.best, solved.allocation.score);
+    assert!(reports.len() >= 5000 / 1024, "{} reports", reports.len());
+
+    let settings = Settings {
+        unimproved_limit: 300,
+        ..Settings::default()
+    };
+    let search = allocation::solve(&model, &settings, None, &mut |_| {})
+        .unwrap()
+        .allocation
+        .search
+        .unwrap();
+    assert_eq!(search.stopped_by, Stop::UnimprovedLimit);
+    assert_eq!(search.steps, search.best_step + 1 + 300);
+
+    let settings = Settings {
+        time_limit: 1e-9,
+        ..Settings::default()
+    };
+    let search = allocation::solve(&model, &settings, None, &mut |_| {})
+        .unwrap()
+        .allocation
+        .search
+        .unwrap();
+    assert_eq!((search.stopped_by, search.steps), (Stop::TimeLimit, 0));
+}
+
+#[test]
+fn a_fleet_of_one_uav_has_no_moves() {
+    let s = site(
+        &[("solo", [0.0, 0.0], 1.0, 1.0)],
+        &[
+            ("P", 0.5, [1.0, 0.0], [2.0, 0.0]),
+            ("Q", 0.5, [3.0, 0.0], [2.0, 0.0]),
+        ],
+    );
+    let model = Model::new(&s, &in_order(&s)).unwrap();
+    let solved = allocation::solve(&model, &Settings::default(), None, &mut |_| {}).unwrap();
+    let search = solved.allocation.search.unwrap();
+    assert_eq!((search.stopped_by, search.steps), (Stop::NoMoves, 0));
+}
+
+/// A cost that counts its calls: the makespan-like maximum route length in tasks.
+struct LongestRoute(AtomicU64);
+
+impl Cost for LongestRoute {
+    fn name(&self) -> &str {
+        "longest route"
+    }
+    fn cost(&self, model: &Model, candidate: &Candidate) -> Option<f64> {
+        self.0.fetch_add(1, Ordering::Relaxed);
+        let mut n = vec![0; model.uavs.len()];
+        candidate.assignment.iter().for_each(|&u| n[u] += 1);
+        n.into_iter().max().map(f64::from)
+    }
+}
+
+#[test]
+fn a_cost_function_comes_first_and_its_evaluations_are_cached() {
+    let model = arcas11();
+    let cost = LongestRoute(AtomicU64::new(0));
+    let settings = Settings {
+        balance_weight: 0.0,
+        step_limit: 4000,
+        ..Settings::default()
+    };
+    let solved = allocation::solve(&model, &settings, Some(&cost), &mut |_| {}).unwrap();
+    let a = &solved.allocation;
+    assert_eq!(a.objective.name, "longest route");
+    assert_eq!(
+        a.score.cost,
+        Some(4.0),
+        "14 tasks on 4 UAVs: at best 4 on one"
+    );
+    let search = a.search.as_ref().unwrap();
+    assert_eq!(search.evaluations, cost.0.load(Ordering::Relaxed));
+    assert!(search.cache_hits > 0, "{search:?}");
+    let looked_up = search.evaluations + search.cache_hits;
+    assert!(
+        looked_up <= search.steps + 1 && looked_up > search.steps / 2,
+        "{search:?}"
+    );
+}
+
+#[test]
+fn allocation_json_reads_back_and_names_what_does_not_match() {
+    let model = arcas11();
+    let solved = allocation::solve(&model, &Settings::default(), None, &mut |_| {}).unwrap();
+    let text = json::to_json(&solved.allocation);
+    let back = json::from_json(&text, "allocation.json", &model).unwrap();
+    assert_eq!(back, solved.allocation);
+    assert_eq!(json::to_candidate(&model, &back).unwrap(), solved.candidate);
+    let e = json::from_json(&text.replacen("\"uav1\"", "\"uav9\"", 1), "a.json", &model);
+    let e = e.unwrap_err();
+    assert_eq!(code(&e), "aerie::allocation::mismatch");
+    assert!(
+        e.to_string().contains("UAV `uav9` is not in the scene"),
+        "{e}"
+    );
+    let e = json::from_json(
+        &text.replacen("\"Box004\"", "\"Box099\"", 1),
+        "a.json",
+        &model,
+    );
+    assert!(e.unwrap_err().to_string().contains("`Box099`"));
+    let broken = text.replacen("\"scene\": \"arcas11\",", "\"scene\": arcas11,", 1);
+    let e = json::from_json(&broken, "a.json", &model).unwrap_err();
+    assert_eq!(code(&e), "aerie::allocation::json");
+    assert!(e.to_string().starts_with("a.json:3:12: "), "{e}");
+}
+
+#[test]
+fn a_priority_order_changes_the_visit_order_but_not_the_preconditions() {
+    let model = arcas11();
+    let name = |p: usize| model.parts[p].name.as_str();
+    // Box003 first in priority: it still comes after the four pillars it rests on.
+    let box003 = model.parts.iter().position(|p| p.name == "Box003").unwrap();
+    let mut priority: Vec<usize> = (0..model.parts.len()).rev().collect();
+    priority.retain(|&p| p != box003);
+    priority.insert(0, box003);
+    let ranks = model.ranks(Some(&priority));
+    let mut order: Vec<usize> = (0..model.parts.len()).collect();
+    order.sort_by_key(|&p| ranks[p]);
+    let names: Vec<&str> = order.iter().map(|&p| name(p)).collect();
+    for &p in &order {
+        for &q in &model.parts[p].needs {
+            assert!(
+                ranks[q] < ranks[p],
+                "{} before {} in {names:?}",
+                name(q),
+                name(p)
+            );
+        }
+    }
+    // Worked out by hand: of the two bases Box001 has the higher priority; then what it
+    // unlocks, by priority (Box008, Box009, then the slabs on them); Box002 when nothing
+    // else is ready; Box003 as soon as its four pillars are in.
+    assert_eq!(
+        names,
+        [
+            "Box001", "Box008", "Box009", "Box006", "Box007", "Box002", "Box010", "Box011",
+            "Box003", "Box004", "Box005"
+        ]
+    );
+}

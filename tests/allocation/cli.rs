@@ -1,0 +1,108 @@
+//! `aerie allocate` through the real binary.
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+fn aerie() -> Command {
+    Command::cargo_bin("aerie").expect("the binary builds")
+}
+
+#[test]
+fn allocate_without_a_scene_allocates_the_embedded_arcas11() {
+    let out = aerie()
+        .args(["allocate", "--seed", "3"])
+        .assert()
+        .success()
+        .stderr(predicate::str::contains(
+            "arcas11: 11 parts, 14 tasks, 4 UAVs;",
+        ))
+        .get_output()
+        .stdout
+        .clone();
+    let text = String::from_utf8(out).unwrap();
+    assert!(text.contains("\"name\": \"travel+balance\""), "{text}");
+    let again = aerie().args(["allocate", "--seed", "3"]).output().unwrap();
+    assert_eq!(again.stdout, text.as_bytes(), "same seed, same bytes");
+}
+
+#[test]
+fn allocate_reads_an_assembly_plan_and_writes_the_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let (plan, out) = (
+        dir.path().join("plan.xml"),
+        dir.path().join("allocation.json"),
+    );
+    aerie()
+        .args(["assemble", "-o"])
+        .arg(&plan)
+        .assert()
+        .success();
+    let scene = format!("{}/problems/arcas11/scene.toml", env!("CARGO_MANIFEST_DIR"));
+    aerie()
+        .args([
+            "allocate",
+            &scene,
+            "--no-progress",
+            "--steps",
+            "500",
+            "--assembly",
+        ])
+        .arg(&plan)
+        .arg("-o")
+        .arg(&out)
+        .assert()
+        .success()
+        .stdout("")
+        .stderr(predicate::str::contains("500 steps, stopped by step limit"));
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(text.contains("\"stopped_by\": \"step_limit\""));
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        2,
+        "no temporary file left"
+    );
+}
+
+#[test]
+fn allocate_never_writes_over_its_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let plan = dir.path().join("plan.xml");
+    aerie()
+        .args(["assemble", "-o"])
+        .arg(&plan)
+        .assert()
+        .success();
+    let before = std::fs::read(&plan).unwrap();
+    aerie()
+        .args(["allocate", "--assembly"])
+        .arg(&plan)
+        .arg("-o")
+        .arg(&plan)
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("aerie::output::overwrites_input"));
+    assert_eq!(std::fs::read(&plan).unwrap(), before);
+}
+
+#[test]
+fn allocate_reports_bad_settings_and_plans() {
+    aerie()
+        .args(["allocate", "--history", "0"])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("aerie::allocation::setting"))
+        .stderr(predicate::str::contains("`history` = 0"));
+    let dir = tempfile::tempdir().unwrap();
+    let plan = dir.path().join("plan.xml");
+    std::fs::write(
+        &plan,
+        "<plans><assemblyPlan>\n<oops/></assemblyPlan></plans>",
+    )
+    .unwrap();
+    aerie()
+        .args(["allocate", "--assembly"])
+        .arg(&plan)
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("plan.xml:1:22: unexpected <oops>"));
+}
