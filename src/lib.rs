@@ -7,8 +7,10 @@
 
 pub mod allocation;
 pub mod assembly;
+pub mod error;
 pub mod htn;
 pub mod repl;
 pub mod report;
+pub mod scene;
 pub mod syntax;
 pub mod temporal;

@@ -8,7 +8,7 @@
 //! planner's rules.
 //!
 //! ```
-//! let scene = aerie::assembly::scene::parse(aerie::assembly::ARCAS11, "arcas11", ".".as_ref())?;
+//! let scene = aerie::scene::arcas11();
 //! let planned = aerie::assembly::plan(&scene)?;
 //! let box003 = planned.plan.operation("Box003").unwrap();
 //! assert_eq!(box003.preconditions.len(), 4);
@@ -19,11 +19,9 @@ mod analysis;
 mod checker;
 pub mod error;
 pub mod generate;
-pub mod mesh;
 mod physics;
 pub mod plan;
 mod precedence;
-pub mod scene;
 mod search;
 mod structure;
 pub mod xml;
@@ -31,13 +29,11 @@ pub mod xml;
 pub use error::AssemblyError;
 pub use plan::{Action, AssemblyPlan, Operation};
 
+use crate::scene;
 use analysis::Relations;
 use checker::Checker;
 use std::time::Instant;
 use structure::Structure;
-
-/// The paper's example (Fig. 1 and 2): 11 boxes, 26 locations, 4 UAVs.
-pub const ARCAS11: &str = include_str!("../../problems/arcas11/scene.toml");
 
 /// A plan and how it was found.
 #[derive(Debug, Clone)]
@@ -106,20 +102,20 @@ fn design_errors(structure: &Structure, relations: &Relations) -> Result<(), Ass
     let tol = structure.settings.contact_tolerance;
     if let Some(&(i, j, depth)) = relations.overlaps.first() {
         let (a, b) = (&structure.bodies[i].name, &structure.bodies[j].name);
-        return Err(AssemblyError::Scene(format!(
-            "parts `{a}` and `{b}` overlap by {:.1} mm (more than the contact tolerance of {:.1} mm)",
-            depth * 1e3,
-            tol * 1e3
-        )));
+        return Err(AssemblyError::Overlap {
+            first: a.clone(),
+            second: b.clone(),
+            depth: depth.into(),
+            tolerance: tol,
+        });
     }
     for b in &structure.bodies {
         let depth = structure.ground.height - b.aabb.mins.z as f64;
         if depth > tol {
-            return Err(AssemblyError::Scene(format!(
-                "part `{}` goes {:.1} mm into the ground",
-                b.name,
-                depth * 1e3
-            )));
+            return Err(AssemblyError::BelowGround {
+                part: b.name.clone(),
+                depth,
+            });
         }
     }
     Ok(())
@@ -133,11 +129,8 @@ pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, Assemb
     let index = |name: &str| structure.bodies.iter().position(|b| b.name == name);
     let mut order = Vec::with_capacity(plan.operations.len());
     for op in &plan.operations {
-        order.push(index(&op.part).ok_or_else(|| {
-            AssemblyError::Scene(format!(
-                "the plan assembles `{}`, which is not in the scene",
-                op.part
-            ))
+        order.push(index(&op.part).ok_or_else(|| AssemblyError::UnknownPart {
+            part: op.part.clone(),
         })?);
     }
     let mut needs: Vec<Vec<usize>> = vec![Vec::new(); structure.len()];
