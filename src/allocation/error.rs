@@ -23,14 +23,6 @@ pub enum AllocationError {
     )]
     NoLocation { part: String, what: &'static str },
 
-    /// A part whose scene entry gives a density: its weight needs the scene's resolved mass.
-    #[error("part `{part}` gives a density, not a mass: the allocation needs its weight")]
-    #[diagnostic(
-        code(aerie::allocation::no_weight),
-        help("give the part `mass = KG` in the scene")
-    )]
-    NoWeight { part: String },
-
     /// A location id that the scene does not define (a scene built in code, not read).
     #[error("{what} refers to location {id}, which the scene does not define")]
     #[diagnostic(code(aerie::allocation::unknown_location))]
@@ -87,7 +79,7 @@ pub enum AllocationError {
         expected: &'static str,
     },
 
-    /// An allocation.json file could not be read or written.
+    /// A file the allocation reads (allocation.json, an assembly plan) could not be read.
     #[error("{path}: {message}")]
     #[diagnostic(code(aerie::allocation::io))]
     Io { path: String, message: String },

@@ -7,7 +7,7 @@
 //! home. A UAV visits its parts in the order of the assembly plan (the order in which the
 //! mission assembles them), or, for a candidate with a priority order of parts, in the order
 //! that priority gives (see [`Model::ranks`]). Travel times come from the scene's rule
-//! ([`Location::travel_time`](crate::assembly::scene::Location::travel_time): straight-line
+//! ([`Location::travel_time`](crate::scene::Location::travel_time): straight-line
 //! distance over speed); a two-UAV carry flies at the slower UAV's speed.
 //!
 //! The [`Score`] puts hard constraints (payloads; the halves of a part on two distinct UAVs)
@@ -21,7 +21,7 @@
 //!
 //! ```
 //! use aerie::{allocation, assembly};
-//! let scene = assembly::scene::parse(assembly::ARCAS11, "arcas11", ".".as_ref())?;
+//! let scene = aerie::scene::arcas11();
 //! let plan = assembly::plan(&scene)?.plan;
 //! let model = allocation::Model::new(&scene, &plan)?;
 //! let solved = allocation::solve(&model, &allocation::Settings::default(), None, &mut |_| {})?;

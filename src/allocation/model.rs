@@ -4,7 +4,7 @@
 
 use super::AllocationError;
 use crate::assembly::AssemblyPlan;
-use crate::assembly::scene::{Location, MassSpec, Scene};
+use crate::scene::{Location, Scene};
 use std::collections::HashMap;
 
 /// A part to assemble.
@@ -137,14 +137,7 @@ impl Model {
             let assembly = part.assembly_location.ok_or_else(|| missing("assembly"))?;
             stock_at.push(place(stock, format!("part `{}`", part.name))?);
             assembly_at.push(place(assembly, format!("part `{}`", part.name))?);
-            let weight = match part.mass {
-                MassSpec::Mass(m) => m,
-                MassSpec::Density(_) => {
-                    return Err(AllocationError::NoWeight {
-                        part: part.name.clone(),
-                    });
-                }
-            };
+            let weight = part.mass;
             let p = parts.len();
             let first = &uavs[strongest[0]];
             let task_ids = if weight <= first.payload {

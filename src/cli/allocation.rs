@@ -2,7 +2,7 @@
 
 use super::output::write_atomic;
 use aerie::allocation::{self, Model, Progress, Settings};
-use aerie::assembly;
+use aerie::{assembly, scene};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
@@ -45,19 +45,16 @@ pub struct AllocateArgs {
 
 pub fn allocate(args: AllocateArgs) -> miette::Result<()> {
     let scene = match &args.scene {
-        Some(path) => assembly::scene::load(path)?,
-        None => assembly::scene::parse(
-            assembly::ARCAS11,
-            "problems/arcas11/scene.toml (embedded)",
-            ".".as_ref(),
-        )?,
+        Some(path) => scene::load(path)?,
+        None => scene::arcas11(),
     };
     let plan = match &args.assembly {
         Some(path) => {
-            let text = std::fs::read_to_string(path).map_err(|e| assembly::AssemblyError::Io {
-                path: path.display().to_string(),
-                message: e.to_string(),
-            })?;
+            let text =
+                std::fs::read_to_string(path).map_err(|e| allocation::AllocationError::Io {
+                    path: path.display().to_string(),
+                    message: e.to_string(),
+                })?;
             let names: Vec<String> = scene.parts.iter().map(|p| p.name.clone()).collect();
             assembly::xml::from_xml(&text, &path.display().to_string(), Some(&names))?
         }

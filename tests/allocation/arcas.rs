@@ -5,7 +5,7 @@ use super::*;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 fn arcas11() -> Model {
-    let s = scene::parse(assembly::ARCAS11, "arcas11", ".".as_ref()).unwrap();
+    let s = scene::arcas11();
     let plan = assembly::plan(&s).unwrap().plan;
     Model::new(&s, &plan).unwrap()
 }

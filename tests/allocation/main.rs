@@ -5,8 +5,8 @@
 use aerie::allocation::{
     self, AllocationError, Candidate, Cost, Model, Settings, Stop, json, paper,
 };
-use aerie::assembly::scene::{self, Direction, Scene};
 use aerie::assembly::{self, Action, AssemblyPlan, Operation};
+use aerie::scene::{self, Direction, Scene};
 use miette::Diagnostic;
 use proptest::prelude::*;
 use std::fmt::Write;
@@ -250,10 +250,6 @@ fn a_scene_without_uavs_or_locations_is_an_error() {
     s.parts[0].assembly_location = Some(99);
     let e = Model::new(&s, &in_order(&s)).unwrap_err();
     assert_eq!(code(&e), "aerie::allocation::unknown_location");
-    let mut s = two(&[("A", [0.0, 0.0], 1.0, 1.0)]);
-    s.parts[0].mass = scene::MassSpec::Density(500.0);
-    let e = Model::new(&s, &in_order(&s)).unwrap_err();
-    assert_eq!(code(&e), "aerie::allocation::no_weight");
 }
 
 #[test]
@@ -304,7 +300,7 @@ mod props;
 /// in a grid 10 m away, its assembly location 0.5 m above its final position, `uavs` UAVs of
 /// 4 kg payload (every generated box weighs less than 8 kg) at homes along the other side.
 fn generated(seed: u64, parts: usize, uavs: usize) -> (Scene, AssemblyPlan) {
-    use aerie::assembly::scene::{Location, LocationKind, Uav};
+    use aerie::scene::{Location, LocationKind, Uav};
     use nalgebra::Vector3;
     let text = assembly::generate::random_stack(seed, parts);
     let mut s = scene::parse(&text, "generated", ".".as_ref()).unwrap();
