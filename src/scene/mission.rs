@@ -1,38 +1,12 @@
-//! What a mission needs from a scene: travel times (the one rule, used by allocation and the
-//! mission stage alike) and the checks that a scene is complete enough to fly.
+//! What a mission needs from a scene: the checks that it is complete enough to fly.
 
 use super::error::SceneError;
-use super::{Location, LocationKind, Scene, Uav};
+use super::{LocationKind, Scene};
 use crate::error::InputError;
 use std::collections::HashMap;
 use std::ops::Range;
 
-impl Location {
-    /// Flight time in seconds from this location to another at `speed` m/s: the straight-line
-    /// (Euclidean) distance of their positions over the speed. The one travel-time rule of the
-    /// mission: allocation and problem generation both use it.
-    pub fn travel_time(&self, to: &Location, speed: f64) -> f64 {
-        (to.position - self.position).norm() / speed
-    }
-}
-
 impl Scene {
-    /// The location of an id.
-    pub fn location(&self, id: u32) -> Option<&Location> {
-        self.locations.iter().find(|l| l.id == id)
-    }
-
-    /// Flight time in seconds between two locations (ids) at `speed` m/s
-    /// ([`Location::travel_time`]); `None` if either id is not a location of the scene.
-    pub fn travel_time(&self, from: u32, to: u32, speed: f64) -> Option<f64> {
-        Some(self.location(from)?.travel_time(self.location(to)?, speed))
-    }
-
-    /// The speed of a cooperative carry by two UAVs: the slower one's.
-    pub fn pair_speed(a: &Uav, b: &Uav) -> f64 {
-        a.speed.min(b.speed)
-    }
-
     /// Checks that the scene can run as a mission: it has UAVs and a `[durations]` table;
     /// every part has a stock and an assembly location, no two parts share an assembly
     /// location; part and UAV names are JSHOP2 identifiers ([`is_identifier`]) and no two of

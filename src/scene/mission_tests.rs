@@ -9,8 +9,8 @@ take_off = 5.0
 pick = 8.0
 assembly = 10.0
 landing = 5.0
-cooperative_pick = 10.0
-cooperative_assembly = 12.0
+cooperative_pick = 12.0
+cooperative_assembly = 15.0
 battery_swap = 30.0
 [[location]]
 id = 1
@@ -105,7 +105,7 @@ fn incomplete_scenes_are_errors_at_their_keys() {
         BASE.split("[[uav]]").next().unwrap().to_string() + &BASE[BASE.find("[[part]]").unwrap()..];
     rejects(&no_uav, "aerie::scene::no_uavs", "", "no UAVs");
     let no_durations = BASE.replace("[durations]", "[ground]").replace(
-        "take_off = 5.0\npick = 8.0\nassembly = 10.0\nlanding = 5.0\ncooperative_pick = 10.0\ncooperative_assembly = 12.0\nbattery_swap = 30.0\n",
+        "take_off = 5.0\npick = 8.0\nassembly = 10.0\nlanding = 5.0\ncooperative_pick = 12.0\ncooperative_assembly = 15.0\nbattery_swap = 30.0\n",
         "",
     );
     rejects(

@@ -147,14 +147,13 @@ pub struct Durations {
 }
 
 impl Durations {
-    /// Every duration with its key in the scene file (and in the problem's `duration` facts),
-    /// in the order of the table.
+    /// Every duration with its key in the scene file and in the problem's `duration` facts.
     pub fn iter(&self) -> [(&'static str, f64); 7] {
         [
             ("take_off", self.take_off),
+            ("landing", self.landing),
             ("pick", self.pick),
             ("assembly", self.assembly),
-            ("landing", self.landing),
             ("cooperative_pick", self.cooperative_pick),
             ("cooperative_assembly", self.cooperative_assembly),
             ("battery_swap", self.battery_swap),
