@@ -611,7 +611,7 @@ fn a_priority_order_is_followed() {
 /// The fixture's travel data follow the scene by the rule of its header: location 2k-1 is the
 /// stock location of the scene's k-th part, 2k its assembly location, 23-26 the homes.
 #[test]
-fn the_fixture_positions_and_durations_are_the_scenes() {
+fn the_fixture_travel_and_duration_data_are_the_scenes() {
     let scene: toml::Table = std::fs::read_to_string("problems/arcas11/scene.toml")
         .unwrap()
         .parse()
@@ -646,7 +646,7 @@ fn the_fixture_positions_and_durations_are_the_scenes() {
     }
     let text = fixture("arcas11_paper.jshop");
     let problem = parse_problem(&Source::new("arcas11", text.as_str())).unwrap();
-    let mut found = Vec::new();
+    let (mut found, mut durations, mut uav_facts) = (Vec::new(), 0, 0);
     for atom in &problem.pairs[0].state {
         let aerie::syntax::ast::Atom::Pred(a) = atom else {
             continue;
@@ -662,15 +662,33 @@ fn the_fixture_positions_and_durations_are_the_scenes() {
         if a.pred.name == "position" {
             found.push((nums[0] as usize, nums[1..].to_vec()));
         }
-        if a.pred.name == "duration" {
-            let aerie::syntax::ast::Term::Const(kind) = &a.args[0] else {
-                panic!()
-            };
-            if let Some(d) = scene["durations"].get(&kind.name) {
-                assert_eq!(d.as_float(), Some(nums[0]), "{}", kind.name);
+        let aerie::syntax::ast::Term::Const(first) = &a.args[0] else {
+            continue;
+        };
+        let key = match a.pred.name.as_str() {
+            "duration" => {
+                let d = scene["durations"][&first.name].as_float();
+                assert_eq!(d, Some(nums[0]), "{}", first.name);
+                durations += 1;
+                continue;
             }
-        }
+            "speed" => "speed",
+            "battery" | "battery_capacity" => "battery",
+            "home" => "home",
+            _ => continue,
+        };
+        let uav = array("uav")
+            .find(|u| u["name"].as_str() == Some(&first.name))
+            .unwrap();
+        let v = &uav[key];
+        assert_eq!(
+            v.as_float().or(v.as_integer().map(|i| i as f64)),
+            Some(nums[0]),
+            "{a:?}"
+        );
+        uav_facts += 1;
     }
+    assert_eq!((durations, uav_facts), (7, 16));
     found.sort_by_key(|f| f.0);
     expected.sort_by_key(|e| e.0);
     assert_eq!(found, expected);
