@@ -3,7 +3,7 @@
 //! only missing files and absolute paths are reached.
 #![no_main]
 
-use aerie::assembly::scene;
+use aerie::scene;
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {

@@ -8,7 +8,7 @@
 //! planner's rules.
 //!
 //! ```
-//! let scene = aerie::assembly::scene::parse(aerie::assembly::ARCAS11, "arcas11", ".".as_ref())?;
+//! let scene = aerie::scene::arcas11();
 //! let planned = aerie::assembly::plan(&scene)?;
 //! let box003 = planned.plan.operation("Box003").unwrap();
 //! assert_eq!(box003.preconditions.len(), 4);
@@ -20,11 +20,9 @@ mod checker;
 mod contact_shape;
 pub mod error;
 pub mod generate;
-pub mod mesh;
 mod physics;
 pub mod plan;
 mod precedence;
-pub mod scene;
 mod search;
 mod structure;
 pub mod xml;
@@ -32,13 +30,11 @@ pub mod xml;
 pub use error::AssemblyError;
 pub use plan::{Action, AssemblyPlan, Operation};
 
+use crate::scene;
 use analysis::Relations;
 use checker::Checker;
 use std::time::Instant;
-use structure::Structure;
-
-/// The paper's example (Fig. 1 and 2): 11 boxes, 26 locations, 4 UAVs.
-pub const ARCAS11: &str = include_str!("../../problems/arcas11/scene.toml");
+use structure::{Structure, located};
 
 /// A plan and how it was found.
 #[derive(Debug, Clone)]
@@ -64,7 +60,7 @@ pub struct Stats {
 /// Plans the assembly of a scene's structure.
 pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
     let start = Instant::now();
-    let deadline = deadline(start, scene.planner.time_limit);
+    let deadline = deadline(start, scene.assembly.time_limit);
     let structure = Structure::from_scene(scene, deadline)?;
     let relations = Relations::of(&structure);
     design_errors(scene, &structure, &relations)?;
@@ -121,26 +117,22 @@ fn design_errors(
     let tol = structure.settings.contact_tolerance;
     if let Some(&(i, j, depth)) = relations.overlaps.first() {
         let (a, b) = (&structure.bodies[i].name, &structure.bodies[j].name);
-        return Err(scene.part_error(
-            j,
-            format!(
-                "parts `{a}` and `{b}` overlap by {:.1} mm (more than the contact tolerance of {:.1} mm)",
-                depth * 1e3,
-                tol * 1e3
-            ),
-        ));
+        let error = AssemblyError::Overlap {
+            first: a.clone(),
+            second: b.clone(),
+            depth: depth.into(),
+            tolerance: tol,
+        };
+        return Err(located(scene, j, "aerie::assembly::overlap", error));
     }
     for (i, b) in structure.bodies.iter().enumerate() {
         let depth = structure.ground.height - b.aabb.mins.z as f64;
         if depth > tol {
-            return Err(scene.part_error(
-                i,
-                format!(
-                    "part `{}` goes {:.1} mm into the ground",
-                    b.name,
-                    depth * 1e3
-                ),
-            ));
+            let error = AssemblyError::BelowGround {
+                part: b.name.clone(),
+                depth,
+            };
+            return Err(located(scene, i, "aerie::assembly::below_ground", error));
         }
     }
     Ok(())
@@ -150,16 +142,13 @@ fn design_errors(
 /// partial structure (the part with all it needs, transitively), must stand. Returns the number
 /// of simulations made.
 pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, AssemblyError> {
-    let deadline = deadline(Instant::now(), scene.planner.time_limit);
+    let deadline = deadline(Instant::now(), scene.assembly.time_limit);
     let structure = Structure::from_scene(scene, deadline)?;
     let index = |name: &str| structure.bodies.iter().position(|b| b.name == name);
     let mut order = Vec::with_capacity(plan.operations.len());
     for op in &plan.operations {
-        order.push(index(&op.part).ok_or_else(|| {
-            AssemblyError::Scene(format!(
-                "the plan assembles `{}`, which is not in the scene",
-                op.part
-            ))
+        order.push(index(&op.part).ok_or_else(|| AssemblyError::UnknownPart {
+            part: op.part.clone(),
         })?);
     }
     let mut needs: Vec<Vec<usize>> = vec![Vec::new(); structure.len()];

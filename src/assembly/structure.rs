@@ -6,13 +6,12 @@
 
 use super::contact_shape::contact_shape;
 use super::error::AssemblyError;
-use super::scene::{Ground, MassSpec, PartShape, PlannerSettings, Scene};
+use crate::scene::{AssemblySettings, Ground, PartShape, Scene, hull};
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 use parry3d::bounding_volume::Aabb;
 use parry3d::mass_properties::MassProperties;
 use parry3d::math::{Pose, Vector};
-use parry3d::shape::{ConvexPolyhedron, SharedShape};
-use std::collections::HashMap;
+use parry3d::shape::SharedShape;
 use std::time::Instant;
 
 /// One part ready for contact queries and simulation.
@@ -38,7 +37,7 @@ pub struct Structure {
     pub bodies: Vec<Body>,
     pub ground: Ground,
     pub gravity: f64,
-    pub settings: PlannerSettings,
+    pub settings: AssemblySettings,
     /// The median part size: the physics engine's length unit.
     pub length_unit: f64,
 }
@@ -63,11 +62,17 @@ impl Structure {
                     checks: 0,
                     limit: format!(
                         "time_limit = {} s reached while building the parts' shapes",
-                        scene.planner.time_limit
+                        scene.assembly.time_limit
                     ),
                 });
             }
-            let bad = |why: &str| scene.part_error(index, format!("part `{}`: {why}", part.name));
+            let bad = |why: &str| {
+                let error = AssemblyError::Shape {
+                    part: part.name.clone(),
+                    reason: why.to_string(),
+                };
+                located(scene, index, "aerie::assembly::shape", error)
+            };
             // Hulls come with their mass properties at unit density, from the hull's own
             // triangles: parry3d's for a `ConvexPolyhedron` are wrong for dense hulls (6% off
             // for 10,000 points on a sphere, 0 from about 16,000).
@@ -120,10 +125,7 @@ impl Structure {
             if !(volume.is_finite() && volume > 0.0) {
                 return Err(bad("its shape has no volume (flat or empty)"));
             }
-            let mass = match part.mass {
-                MassSpec::Mass(m) => m,
-                MassSpec::Density(d) => d * volume,
-            };
+            let mass = part.mass;
             let mass_properties = MassProperties::with_inertia_matrix(
                 unit.local_com,
                 mass as f32,
@@ -152,7 +154,7 @@ impl Structure {
                 ..scene.ground
             },
             gravity: scene.gravity,
-            settings: scene.planner.clone(),
+            settings: scene.assembly.clone(),
             length_unit,
         })
     }
@@ -169,53 +171,20 @@ impl Structure {
     }
 }
 
-/// Hulls of more points than this are built from a thinned set (see [`hull_points`]): parry3d's
-/// hull takes 10 s for 90,000 points and its volume comes out as 0 from about 40,000.
-const MAX_HULL_POINTS: usize = 16_384;
-
 /// Meshes with more triangles than this are not decomposed (the decomposition has no limit).
 const MAX_DECOMPOSED_TRIANGLES: usize = 200_000;
 
-/// The points to build a hull of: all of them up to [`MAX_HULL_POINTS`]; beyond, one per cell
-/// of the coarsest grid (cells of 1/256 of the points' extent, doubled until few enough) that
-/// keeps at most that many, the one farthest from the centre. The hull then lies within one
-/// cell of the exact one.
-fn hull_points(points: Vec<Vector>) -> Vec<Vector> {
-    if points.len() <= MAX_HULL_POINTS {
-        return points;
+/// `error` at part `index`'s place in the scene's text, when it has one.
+pub(crate) fn located(
+    scene: &Scene,
+    index: usize,
+    code: &'static str,
+    error: AssemblyError,
+) -> AssemblyError {
+    match scene.part_input_error(index, code, error.to_string()) {
+        Some(at) => AssemblyError::Input(Box::new(at)),
+        None => error,
     }
-    let (lo, hi) = points.iter().fold(
-        (Vector::splat(f32::MAX), Vector::splat(f32::MIN)),
-        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
-    );
-    let centre = (lo + hi) * 0.5;
-    let mut cell = (hi - lo).max_element() / 256.0;
-    loop {
-        let mut kept: HashMap<[i64; 3], Vector> = HashMap::new();
-        for p in &points {
-            let key = ((*p - lo) / cell).to_array().map(|c| c.floor() as i64);
-            let best = kept.entry(key).or_insert(*p);
-            if (*p - centre).length_squared() > (*best - centre).length_squared() {
-                *best = *p;
-            }
-        }
-        if kept.len() <= MAX_HULL_POINTS {
-            let mut thinned: Vec<([i64; 3], Vector)> = kept.into_iter().collect();
-            thinned.sort_unstable_by_key(|k| k.0);
-            return thinned.into_iter().map(|k| k.1).collect();
-        }
-        cell *= 2.0;
-    }
-}
-
-/// The convex hull of `points` (thinned by [`hull_points`]) and its mass properties at unit
-/// density.
-fn hull(points: Vec<Vector>) -> Option<(SharedShape, MassProperties)> {
-    let (vertices, triangles) =
-        parry3d::transformation::try_convex_hull(&hull_points(points)).ok()?;
-    let props = MassProperties::from_trimesh(1.0, &vertices, &triangles);
-    let polyhedron = ConvexPolyhedron::from_convex_mesh(vertices, &triangles)?;
-    Some((SharedShape::new(polyhedron), props))
 }
 
 fn to_vec(v: &Vector3<f64>) -> Vector {

@@ -21,7 +21,7 @@
 
 use super::error::{AssemblyError, input_error};
 use super::plan::{Action, AssemblyPlan, Operation};
-use super::scene::Direction;
+use crate::scene::Direction;
 use quick_xml::events::{BytesEnd, BytesStart, BytesText, Event};
 use quick_xml::{Reader, Writer, XmlVersion};
 use std::collections::HashMap;
@@ -79,8 +79,8 @@ pub fn to_xml(plan: &AssemblyPlan) -> Result<String, AssemblyError> {
     put(text("\n"));
     put(Event::End(BytesEnd::new("plans")));
     put(text("\n"));
-    String::from_utf8(w.into_inner())
-        .map_err(|e| AssemblyError::Scene(format!("the plan's XML: {e}")))
+    // Every piece written came from a `&str`: the bytes are UTF-8.
+    Ok(String::from_utf8_lossy(&w.into_inner()).into_owned())
 }
 
 /// Reads and validates a plan. `file` names it in errors; with `parts`, every part must be one
