@@ -24,6 +24,7 @@
 use aerie::syntax::ast::{Atom, Problem, Term};
 use aerie::temporal::{Schedule, Step};
 use std::collections::BTreeMap;
+use std::fmt::Write;
 
 /// What the checks need from a problem's initial state (its first part). Names are lower-cased,
 /// as JSHOP2 prints them.
@@ -299,4 +300,86 @@ pub fn check(facts: &Facts, schedule: &Schedule) -> Result<Summary, Vec<String>>
     } else {
         Err(errors)
     }
+}
+
+/// `parts` parts in layers of `w` = ceil(sqrt(parts)); part `k` of a layer rests on parts `k`
+/// and `k + 1` (mod `w`) of the layer below; its stock is on a 20-wide grid 5 m away, its assembly
+/// location above its place; every seventh part is carried by two UAVs, the others by one, in
+/// turn; the arcas11 durations, 1 m/s, a 1200 s battery.
+pub fn layered_problem(parts: usize, uavs: usize) -> String {
+    let w = (parts as f64).sqrt().ceil() as usize;
+    let mut s = String::from("(defproblem layered uav_assembly\n  (");
+    for u in 1..=uavs {
+        let h = 2 * parts + u;
+        write!(
+            s,
+            "(quadrotor uav{u}) (at uav{u} {h}) (landed uav{u}) (home uav{u} {h}) "
+        )
+        .unwrap();
+        write!(
+            s,
+            "(speed uav{u} 1) (battery uav{u} 1200) (battery_capacity uav{u} 1200) "
+        )
+        .unwrap();
+        writeln!(s, "(location {h}) (position {h} {} -30 0)", 30 + u).unwrap();
+    }
+    for k in 0..parts {
+        let (layer, j) = (k / w, k % w);
+        let (stock, target) = (2 * k + 1, 2 * k + 2);
+        let deps: Vec<String> = if layer == 0 {
+            vec![]
+        } else {
+            let below = [(layer - 1) * w + j, (layer - 1) * w + (j + 1) % w];
+            let mut d: Vec<usize> = below.into_iter().filter(|&b| b < parts).collect();
+            d.dedup();
+            d.iter().map(|b| format!("p{b}")).collect()
+        };
+        let deps = if deps.is_empty() {
+            "nil".into()
+        } else {
+            format!("({})", deps.join(" "))
+        };
+        write!(
+            s,
+            "(object p{k}) (at p{k} {stock}) (assembly_location p{k} {target}) "
+        )
+        .unwrap();
+        write!(
+            s,
+            "(depends p{k} {deps}) (assigned p{k} uav{}) ",
+            k % uavs + 1
+        )
+        .unwrap();
+        if k % 7 == 3 {
+            write!(s, "(assigned p{k} uav{}) ", (k + 1) % uavs + 1).unwrap();
+        }
+        write!(s, "(location {stock}) (location {target}) ").unwrap();
+        write!(
+            s,
+            "(position {stock} {} {} 0) ",
+            5 + k % 20,
+            -5 - (k / 20) as i64
+        )
+        .unwrap();
+        writeln!(
+            s,
+            "(position {target} {:.1} 0 {:.1})",
+            j as f64 * 0.3,
+            0.5 + layer as f64 * 0.2
+        )
+        .unwrap();
+    }
+    for (d, v) in [
+        ("take_off", 5),
+        ("landing", 5),
+        ("pick", 8),
+        ("assembly", 10),
+        ("cooperative_pick", 12),
+        ("cooperative_assembly", 15),
+        ("battery_swap", 30),
+    ] {
+        write!(s, "(duration {d} {v}) ").unwrap();
+    }
+    writeln!(s, "(remaining_tasks {parts}))\n  ((mission assemble)))").unwrap();
+    s
 }

@@ -4,7 +4,7 @@
 //! one-UAV-only and two-UAV-only variants, battery swaps and a battery too small, a priority
 //! order, and tiny problems whose times were worked out by hand.
 
-use crate::support::uav_assembly::{Facts, Summary, check};
+use crate::support::uav_assembly::{Facts, Summary, check, layered_problem};
 use aerie::htn::plan::task_text;
 use aerie::htn::{Planner, Solution};
 use aerie::syntax::{Source, parse_problem};
@@ -692,4 +692,19 @@ fn the_fixture_travel_and_duration_data_are_the_scenes() {
     found.sort_by_key(|f| f.0);
     expected.sort_by_key(|e| e.0);
     assert_eq!(found, expected);
+}
+
+/// The generated layered problems (the bench's 300-part one among them) are missions the checks
+/// accept, with a battery swap when the battery is small.
+#[test]
+fn layered_problems_pass_the_mission_checks() {
+    for (parts, uavs) in [(1, 1), (12, 2), (60, 6)] {
+        let (planned, summary) = plan_and_check(&layered_problem(parts, uavs));
+        assert_eq!(summary.assembly.len(), parts);
+        assert_eq!(planned.solution.stats.backtracks, 0, "{parts} parts");
+    }
+    let small = layered_problem(12, 2).replace("1200)", "150)");
+    let (planned, _) = plan_and_check(&small);
+    let s = planned.schedule.unwrap();
+    assert!(s.steps.iter().any(|x| x.operator == "!swap_battery"));
 }
