@@ -1,15 +1,56 @@
-//! Command-line interface: clap subcommands and argument handling only; every subcommand calls
-//! one entry point of a library module. Each area's handlers live in a submodule of `cli/`.
+//! Command-line interface: clap subcommands, argument handling, printing and exit codes; every
+//! subcommand calls one entry point of a library module. Each area's handlers live in a
+//! submodule of `cli/`.
 
-use clap::{Parser, Subcommand};
+use clap::{Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 mod allocation;
 mod assembly;
 mod output;
+mod plan;
 mod read;
 mod temporal;
+
+/// The exit codes of every subcommand: the table "Exit codes" of the README, one test per row
+/// in `tests/cli/exit_codes.rs`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Exit {
+    /// Done.
+    Ok = 0,
+    /// Unreadable or invalid input, an output that cannot be written, an error while planning,
+    /// a REPL entry that failed.
+    Error = 1,
+    /// A bad command line (clap exits with it).
+    Usage = 2,
+    /// The input is valid but has no answer: no plan, an invalid plan, no assembly sequence.
+    NoResult = 3,
+    /// A search limit stopped the search (what it found before is printed).
+    Limit = 4,
+}
+
+impl From<Exit> for ExitCode {
+    fn from(e: Exit) -> ExitCode {
+        ExitCode::from(e as u8)
+    }
+}
+
+/// `--forall live|snapshot`, for the library's `ForallMode`.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ForallArg {
+    Live,
+    Snapshot,
+}
+
+impl From<ForallArg> for aerie::htn::ForallMode {
+    fn from(f: ForallArg) -> Self {
+        match f {
+            ForallArg::Live => aerie::htn::ForallMode::Live,
+            ForallArg::Snapshot => aerie::htn::ForallMode::Snapshot,
+        }
+    }
+}
 
 /// Aerie: HTN planning (SHOP2/JSHOP2 language) for teams of aerial robots that build structures.
 #[derive(Parser, Debug)]
@@ -33,7 +74,7 @@ enum Command {
         file: PathBuf,
     },
     /// Plan a problem with a JSHOP2 domain (exit codes: 0 ok, 1 error, 3 no plan, 4 limit).
-    Plan(aerie::htn::cli::PlanArgs),
+    Plan(plan::PlanArgs),
     /// Plan the assembly of a structure (assembly by disassembly, physics-checked) and write
     /// the partially ordered plan as XML.
     Assemble {
@@ -66,15 +107,28 @@ enum Command {
 }
 
 pub fn main() -> ExitCode {
-    match Cli::parse().command {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            // `--help` and `--version` are not errors.
+            let exit = if e.use_stderr() {
+                Exit::Usage
+            } else {
+                Exit::Ok
+            };
+            let _ = e.print();
+            return exit.into();
+        }
+    };
+    let exit = match cli.command {
         Command::Check { files } => read::check(&files),
         Command::Fmt { file } => read::fmt(&file),
-        Command::Plan(args) => aerie::htn::cli::run(&args, |_| {}),
+        Command::Plan(args) => plan::run(args),
         Command::Assemble {
             scene,
             output,
             check,
-        } => report(assembly::assemble(scene, output, check)),
+        } => assembly::assemble(scene, output, check),
         Command::Allocate(a) => report(allocation::allocate(a)),
         Command::Gantt(a) => temporal::gantt(a),
         Command::Mtp(a) => temporal::mtp(a),
@@ -83,17 +137,21 @@ pub fn main() -> ExitCode {
             domain,
             problem,
             batch,
-        } => aerie::repl::run(domain, problem, batch),
-    }
+        } => match aerie::repl::run(domain, problem, batch) {
+            aerie::repl::Outcome::Done => Exit::Ok,
+            aerie::repl::Outcome::Failed => Exit::Error,
+        },
+    };
+    exit.into()
 }
 
-/// Print a library error with its diagnostics and turn it into exit code 1.
-fn report(result: miette::Result<()>) -> ExitCode {
+/// Print a library error with its diagnostics: exit code 1.
+fn report(result: miette::Result<()>) -> Exit {
     match result {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(()) => Exit::Ok,
         Err(report) => {
             eprintln!("{report:?}");
-            ExitCode::FAILURE
+            Exit::Error
         }
     }
 }

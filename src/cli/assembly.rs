@@ -1,13 +1,27 @@
 //! `aerie assemble`: the assembly planner.
 
-use aerie::assembly;
+use super::Exit;
+use aerie::assembly::{self, AssemblyError};
 use std::path::PathBuf;
 
-pub fn assemble(
-    scene: Option<PathBuf>,
-    output: Option<PathBuf>,
-    check: bool,
-) -> miette::Result<()> {
+/// Exit code 3 when the structure has no assembly sequence, 4 when the search stopped on a
+/// limit, 1 for every other error.
+pub fn assemble(scene: Option<PathBuf>, output: Option<PathBuf>, check: bool) -> Exit {
+    match run(scene, output, check) {
+        Ok(()) => Exit::Ok,
+        Err(e) => {
+            let exit = match e.downcast_ref::<AssemblyError>() {
+                Some(AssemblyError::NoSequence { .. }) => Exit::NoResult,
+                Some(AssemblyError::Limit { .. }) => Exit::Limit,
+                _ => Exit::Error,
+            };
+            eprintln!("{e:?}");
+            exit
+        }
+    }
+}
+
+fn run(scene: Option<PathBuf>, output: Option<PathBuf>, check: bool) -> miette::Result<()> {
     let scene = match &scene {
         Some(path) => aerie::scene::load(path)?,
         None => aerie::scene::arcas11(),

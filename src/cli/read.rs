@@ -1,11 +1,11 @@
 //! `aerie check` and `aerie fmt`: read JSHOP2 files, report diagnostics, print canonical form.
 
+use super::Exit;
 use aerie::syntax;
 use std::io::IsTerminal;
 use std::path::PathBuf;
-use std::process::ExitCode;
 
-pub fn check(files: &[PathBuf]) -> ExitCode {
+pub fn check(files: &[PathBuf]) -> Exit {
     let color = std::io::stderr().is_terminal();
     let checked = syntax::files::check_files(files);
     let (mut errors, mut warnings) = (0, 0);
@@ -18,25 +18,21 @@ pub fn check(files: &[PathBuf]) -> ExitCode {
         "checked {} file(s): {errors} error(s), {warnings} warning(s)",
         checked.len()
     );
-    if errors > 0 {
-        ExitCode::FAILURE
-    } else {
-        ExitCode::SUCCESS
-    }
+    if errors > 0 { Exit::Error } else { Exit::Ok }
 }
 
-pub fn fmt(file: &PathBuf) -> ExitCode {
+pub fn fmt(file: &PathBuf) -> Exit {
     let color = std::io::stderr().is_terminal();
     let checked = syntax::files::check_files(std::slice::from_ref(file));
     let c = &checked[0];
     match &c.file {
         Some(tree) => {
             print!("{}", syntax::print::file(tree));
-            ExitCode::SUCCESS
+            Exit::Ok
         }
         None => {
             eprint!("{}", c.render(color));
-            ExitCode::FAILURE
+            Exit::Error
         }
     }
 }

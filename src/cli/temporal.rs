@@ -1,12 +1,11 @@
 //! The time subcommands: `gantt`, `mtp` (and `validate`). Argument handling only.
 
-use aerie::htn::ForallMode;
+use super::{Exit, ForallArg};
 use aerie::htn::term::java_double;
 use aerie::syntax::{Diagnostics, Source, parse_problem, print};
-use aerie::temporal::{Schedule, mtp as pre, validate as check};
+use aerie::temporal::{Schedule, mtp, validate};
 use clap::Args;
 use std::path::{Path, PathBuf};
-use std::process::ExitCode;
 
 /// Draw the Gantt chart (SVG) of a schedule: the JSON of `aerie plan --format json --rows TYPE`
 /// (schema: rustdoc of `aerie::temporal::schedule`).
@@ -48,8 +47,8 @@ pub struct MtpArgs {
     problem_output: Option<PathBuf>,
 }
 
-/// Replay plans from the initial state, independently of the search, and check the timelines of timed plans.
-/// timelines. Exit codes: 0 every plan valid, 1 unreadable input, 3 a plan is invalid.
+/// Replay plans from the initial state, independently of the search, and check the timelines
+/// of timed plans (exit codes: 0 every plan valid, 1 unreadable input, 3 a plan is invalid).
 #[derive(Args, Debug)]
 pub struct ValidateArgs {
     domain: PathBuf,
@@ -63,21 +62,18 @@ pub struct ValidateArgs {
     #[arg(long, default_value_t = 1)]
     part: usize,
     /// How `forall` effects apply: as the plans were made (`aerie plan --forall`).
-    #[arg(long, value_enum, default_value_t = ForallMode::Live)]
-    forall: ForallMode,
+    #[arg(long, value_enum, default_value = "live")]
+    forall: ForallArg,
 }
 
-/// Exit code of `aerie validate` when a plan is invalid.
-const EXIT_INVALID: u8 = 3;
-
-fn fail(err: impl miette::Diagnostic + Send + Sync + 'static) -> ExitCode {
+fn fail(err: impl miette::Diagnostic + Send + Sync + 'static) -> Exit {
     eprintln!("{:?}", miette::Report::new(err));
-    ExitCode::from(1)
+    Exit::Error
 }
 
-fn io_fail(path: &Path, what: &str, err: std::io::Error) -> ExitCode {
+fn io_fail(path: &Path, what: &str, err: std::io::Error) -> Exit {
     eprintln!("error: cannot {what} {}: {err}", path.display());
-    ExitCode::from(1)
+    Exit::Error
 }
 
 fn report(d: &Diagnostics) {
@@ -86,17 +82,17 @@ fn report(d: &Diagnostics) {
     }
 }
 
-fn source(path: &Path) -> Result<Source, ExitCode> {
+fn source(path: &Path) -> Result<Source, Exit> {
     Source::read(path).map_err(|d| {
         report(&Diagnostics::new(
             Source::new(path.display().to_string(), ""),
             vec![d],
         ));
-        ExitCode::from(1)
+        Exit::Error
     })
 }
 
-pub fn gantt(a: GanttArgs) -> ExitCode {
+pub fn gantt(a: GanttArgs) -> Exit {
     let text = match std::fs::read_to_string(&a.schedule) {
         Ok(t) => t,
         Err(e) => return io_fail(&a.schedule, "read", e),
@@ -112,21 +108,21 @@ pub fn gantt(a: GanttArgs) -> ExitCode {
         title: a.title,
     };
     match std::fs::write(&a.output, aerie::report::gantt::svg(&s, &options)) {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(()) => Exit::Ok,
         Err(e) => io_fail(&a.output, "write", e),
     }
 }
 
-pub fn mtp(a: MtpArgs) -> ExitCode {
+pub fn mtp(a: MtpArgs) -> Exit {
     let src = match source(&a.domain) {
         Ok(s) => s,
         Err(code) => return code,
     };
-    let (out, warnings) = match pre::domain_source(&src) {
+    let (out, warnings) = match mtp::domain_source(&src) {
         Ok(r) => r,
         Err(d) => {
             report(&d);
-            return ExitCode::from(1);
+            return Exit::Error;
         }
     };
     report(&warnings);
@@ -146,18 +142,18 @@ pub fn mtp(a: MtpArgs) -> ExitCode {
             Ok(p) => p,
             Err(d) => {
                 report(&d);
-                return ExitCode::from(1);
+                return Exit::Error;
             }
         };
-        let text = print::problem(&pre::problem(&problem, &out));
+        let text = print::problem(&mtp::problem(&problem, &out));
         if let Err(e) = std::fs::write(&po, text) {
             return io_fail(&po, "write", e);
         }
     }
-    ExitCode::SUCCESS
+    Exit::Ok
 }
 
-pub fn validate(a: ValidateArgs) -> ExitCode {
+pub fn validate(a: ValidateArgs) -> Exit {
     let mut sources = Vec::new();
     for p in [&a.domain, &a.problem, &a.plan] {
         match source(p) {
@@ -165,24 +161,24 @@ pub fn validate(a: ValidateArgs) -> ExitCode {
             Err(code) => return code,
         }
     }
-    let files = check::Files {
+    let files = validate::Files {
         domain: &sources[0],
         problem: &sources[1],
         plan: &sources[2],
         mtp: a.mtp,
         part: a.part.saturating_sub(1),
     };
-    let forall = a.forall;
-    let results = match check::run(&files, move |p| {
+    let forall = a.forall.into();
+    let results = match validate::run(&files, move |p| {
         p.forall(forall);
     }) {
         Ok(r) => r,
         Err(d) => {
             report(&d);
-            return ExitCode::from(1);
+            return Exit::Error;
         }
     };
-    let mut code = ExitCode::SUCCESS;
+    let mut code = Exit::Ok;
     for (i, r) in results.iter().enumerate() {
         match r {
             Ok(v) => {
@@ -206,7 +202,7 @@ pub fn validate(a: ValidateArgs) -> ExitCode {
                     e.text,
                     e.reason
                 );
-                code = ExitCode::from(EXIT_INVALID);
+                code = Exit::NoResult;
             }
         }
     }

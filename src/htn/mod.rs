@@ -29,7 +29,6 @@
 //! ```
 
 pub mod builtins;
-pub mod cli;
 pub mod domain;
 pub mod error;
 pub mod inspect;
@@ -346,6 +345,22 @@ impl<'d> Planner<'d> {
         }
         Ok(sol)
     }
+}
+
+/// Runs `f` on a thread with a 1 GiB stack (reserved, not committed), as `aerie plan` and the
+/// REPL plan: the prover recurses on axioms, and a deeply recursive axiom needs more than the
+/// 8 MB of a main thread. `None` when the thread could not start or `f` panicked.
+pub fn on_deep_stack<T: Send + 'static>(
+    name: &str,
+    f: impl FnOnce() -> T + Send + 'static,
+) -> Option<T> {
+    std::thread::Builder::new()
+        .name(name.into())
+        .stack_size(1 << 30)
+        .spawn(f)
+        .ok()?
+        .join()
+        .ok()
 }
 
 fn unregistered(what: &str, name: &str, how: &str) -> PlanError {

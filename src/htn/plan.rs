@@ -1,7 +1,8 @@
 //! Plans, plan trees, and their output formats: JSHOP2's `Plan.toString()` (SPEC §14), a
 //! readable text form and JSON.
 
-use super::domain::Domain;
+use super::Solution;
+use super::domain::{Domain, Problem};
 use super::network::{Item, Net, Task};
 use super::term::{Names, Show, Sym, Term, java_double};
 use std::collections::HashMap;
@@ -152,4 +153,34 @@ pub fn plan_json(p: &Plan, names: Names<'_>) -> serde_json::Value {
             "cost": s.cost,
         })).collect::<Vec<_>>(),
     })
+}
+
+impl Solution {
+    /// The plans in the readable text form of `aerie plan` and the REPL: numbered steps, costs,
+    /// and the decomposition when the planner kept it.
+    pub fn text(&self, domain: &Domain, problem: &Problem) -> String {
+        let names = problem.names();
+        let n = self.plans.len();
+        let mut out = String::new();
+        for (i, p) in self.plans.iter().enumerate() {
+            // Writing into a String cannot fail.
+            let _ = writeln!(
+                out,
+                "plan {} of {n}: cost {}, {} steps",
+                i + 1,
+                java_double(p.cost),
+                p.steps.len()
+            );
+            for k in 0..p.steps.len() {
+                let _ = writeln!(out, "  {:>4}. {}", k + 1, p.step(k, names));
+            }
+            if let Some(t) = p.tree_text(&self.roots[self.part_of[i]], domain, names) {
+                out.push_str("decomposition:\n");
+                for line in t.lines() {
+                    let _ = writeln!(out, "  {line}");
+                }
+            }
+        }
+        out
+    }
 }

@@ -51,7 +51,7 @@ pub struct Options {
 }
 
 /// The semantics of a `forall` effect, `(forall V L (atoms...))` in a delete or add list.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum ForallMode {
     /// JSHOP2's: the satisfiers of `L` are enumerated while the atoms are deleted or added,
     /// so deleting atoms of the predicate being iterated removes only every other one, and

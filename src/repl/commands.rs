@@ -4,7 +4,6 @@ use super::input;
 use super::session::{
     Done, Failed, Last, Session, Stepping, Undo, World, atom_text, contents, count, say,
 };
-use crate::htn::cli::write_text;
 use crate::htn::plan::task_text;
 use crate::htn::search::step::Tried;
 use crate::htn::term::{Names, Show, java_double};
@@ -281,7 +280,10 @@ impl Session {
         let result = planner.solve(&problem);
         let mut sol = result.map_err(|e| e.render(problem.names()))?;
         let trees: Vec<_> = sol.plans.iter_mut().map(|p| p.tree.take()).collect();
-        let _ = write_text(&mut std::io::stdout(), &w.domain, &problem, &sol);
+        let _ = std::io::Write::write_all(
+            &mut std::io::stdout(),
+            sol.text(&w.domain, &problem).as_bytes(),
+        );
         for (p, t) in sol.plans.iter_mut().zip(trees) {
             p.tree = t;
         }

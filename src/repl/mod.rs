@@ -18,11 +18,19 @@ pub use session::{Flow, Session};
 use session::say;
 use std::io::{IsTerminal, Read};
 use std::path::{Path, PathBuf};
-use std::process::ExitCode;
 
-/// Runs a script: every entry echoed after `aerie> `, then its output. Exit code 1 when an
-/// entry failed, as a script runner should.
-pub fn batch(session: &mut Session, script: &str) -> ExitCode {
+/// How a session ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Outcome {
+    /// Every entry (and the files loaded first) succeeded.
+    Done,
+    /// Something failed: a file to load, an entry of a script, the terminal.
+    Failed,
+}
+
+/// Runs a script: every entry echoed after `aerie> `, then its output; [`Outcome::Failed`]
+/// when an entry failed, so that a script runner can say so.
+pub fn batch(session: &mut Session, script: &str) -> Outcome {
     for (_, entry) in input::entries(script) {
         let mut lines = entry.lines();
         say!("aerie> {}", lines.next().unwrap_or(""));
@@ -34,13 +42,13 @@ pub fn batch(session: &mut Session, script: &str) -> ExitCode {
         }
     }
     if session.failed {
-        ExitCode::FAILURE
+        Outcome::Failed
     } else {
-        ExitCode::SUCCESS
+        Outcome::Done
     }
 }
 
-fn start(domain: Option<PathBuf>, problem: Option<PathBuf>, script: Option<PathBuf>) -> ExitCode {
+fn start(domain: Option<PathBuf>, problem: Option<PathBuf>, script: Option<PathBuf>) -> Outcome {
     let mut s = Session::new();
     for p in domain.iter().chain(problem.iter()) {
         if let Err(session::Failed(m)) = s.load(p) {
@@ -64,31 +72,24 @@ fn start(domain: Option<PathBuf>, problem: Option<PathBuf>, script: Option<PathB
             Err(e) => {
                 let name = script.map_or("standard input".into(), |p| p.display().to_string());
                 eprintln!("error: cannot read `{name}`: {e}");
-                ExitCode::FAILURE
+                Outcome::Failed
             }
         };
     }
     match editor::interactive(&mut s) {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(()) => Outcome::Done,
         Err(e) => {
             eprintln!("error: the terminal failed: {e}");
-            ExitCode::FAILURE
+            Outcome::Failed
         }
     }
 }
 
 /// `aerie repl [DOMAIN] [PROBLEM] [--batch FILE]`, in a thread with a large stack (deeply
 /// recursive axioms, as `aerie plan`).
-pub fn run(domain: Option<PathBuf>, problem: Option<PathBuf>, script: Option<PathBuf>) -> ExitCode {
-    let worker = std::thread::Builder::new()
-        .name("repl".into())
-        .stack_size(1 << 30)
-        .spawn(move || start(domain, problem, script));
-    match worker.map(|h| h.join()) {
-        Ok(Ok(code)) => code,
-        _ => {
-            eprintln!("error: the REPL thread failed");
-            ExitCode::FAILURE
-        }
-    }
+pub fn run(domain: Option<PathBuf>, problem: Option<PathBuf>, script: Option<PathBuf>) -> Outcome {
+    crate::htn::on_deep_stack("repl", move || start(domain, problem, script)).unwrap_or_else(|| {
+        eprintln!("error: the REPL thread failed");
+        Outcome::Failed
+    })
 }

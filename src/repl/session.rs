@@ -298,7 +298,7 @@ impl Session {
     /// After the domain changed: the problem lowered again, the current state carried over.
     pub(super) fn relower_problem(&mut self, w: &mut World, old: &World) {
         if let Some((src, _)) = &w.problem_src {
-            match crate::temporal::plan::problem(src, &w.domain, w.mtp.as_ref()) {
+            match crate::temporal::read::problem(src, &w.domain, w.mtp.as_ref()) {
                 Ok(p) => w.problem = p,
                 Err(d) => {
                     self.diagnostics(&d);
@@ -313,7 +313,7 @@ impl Session {
     /// Reads a problem against the current domain; its first part's state becomes current.
     pub fn read_problem(&mut self, src: &Source, path: Option<&Path>) -> Done {
         let w = self.world_mut()?;
-        match crate::temporal::plan::problem(src, &w.domain, w.mtp.as_ref()) {
+        match crate::temporal::read::problem(src, &w.domain, w.mtp.as_ref()) {
             Ok(p) => {
                 w.state = match p.parts.first() {
                     Some(part) => Planner::initial_state(part),

@@ -6,9 +6,9 @@ use super::session::{Done, Failed, Session, World, contents, count, empty_proble
 use crate::htn::state::State;
 use crate::htn::term::java_double;
 use crate::report::gantt;
-use crate::syntax::print;
-use crate::temporal::plan::{TimeArgs, schedule};
-use crate::temporal::{Schedule, mtp};
+use crate::syntax::{Diagnostics, print};
+use crate::temporal::read::schedule;
+use crate::temporal::{Layout, Schedule, mtp};
 
 impl Session {
     /// `:mtp` applies MTP to the domain and problem (the state is kept); `:mtp show` prints the
@@ -48,11 +48,7 @@ impl Session {
                     .into(),
             );
         }
-        let args = TimeArgs {
-            mtp: true,
-            ..TimeArgs::default()
-        };
-        let (domain, m) = match crate::temporal::plan::domain(&w.domain.source, &args) {
+        let (domain, m) = match crate::temporal::read::domain(&w.domain.source, true) {
             Ok((d, Some(m))) => (d, m),
             Ok((_, None)) => return Err("MTP did not run".into()),
             Err(d) => {
@@ -60,6 +56,10 @@ impl Session {
                 return Ok(());
             }
         };
+        if !m.warnings.is_empty() {
+            let warnings = m.warnings.iter().map(mtp::Warning::diagnostic).collect();
+            self.diagnostics(&Diagnostics::new(w.domain.source.clone(), warnings));
+        }
         let Some(old) = self.world.take() else {
             return Err("no domain".into());
         };
@@ -87,13 +87,13 @@ impl Session {
     }
 
     /// The schedule of plan `k` (1-based) of the last `:plan`, planning now if there is none.
-    fn schedule(&mut self, k: usize, args: &TimeArgs) -> Result<Schedule, Failed> {
+    fn schedule(&mut self, k: usize, layout: &Layout) -> Result<Schedule, Failed> {
         if self.last.is_none() {
             self.plan("")?;
         }
         let (last, i) = self.last_plan(k)?;
         let sol = &last.solution;
-        let s = schedule(&sol.plans[i], &last.problem, sol.part_of[i], args);
+        let s = schedule(&sol.plans[i], &last.problem, sol.part_of[i], layout);
         if s.steps.is_empty() {
             return Err(format!(
                 "plan {k} has no timed steps (a timed step's last two arguments are its start and duration): `:mtp` first for a clean domain"
@@ -109,7 +109,7 @@ impl Session {
             "" => 1,
             k => k.parse().map_err(|_| "`:timed K`: K is a plan number")?,
         };
-        let s = self.schedule(k, &TimeArgs::default())?;
+        let s = self.schedule(k, &Layout::default())?;
         say!("{}", s.timed_plan().trim_end());
         say!(
             "makespan {} ({})",
@@ -124,16 +124,16 @@ impl Session {
         let usage = "`:gantt FILE [--rows TYPE]`";
         let mut words = rest.split_whitespace();
         let mut file = None;
-        let mut args = TimeArgs::default();
+        let mut layout = Layout::default();
         while let Some(word) = words.next() {
             match word {
-                "--rows" => args.rows = Some(words.next().ok_or(usage)?.to_string()),
+                "--rows" => layout.rows = Some(words.next().ok_or(usage)?.to_string()),
                 f if file.is_none() && !f.starts_with("--") => file = Some(f),
                 _ => return Err(usage.into()),
             }
         }
         let file = file.ok_or(usage)?;
-        let s = self.schedule(1, &args)?;
+        let s = self.schedule(1, &layout)?;
         let svg = gantt::svg(&s, &gantt::Options::default());
         std::fs::write(file, svg).map_err(|e| format!("cannot write `{file}`: {e}"))?;
         say!(

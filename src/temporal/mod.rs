@@ -2,8 +2,9 @@
 //! arguments of each timed primitive) and their PDDL 2.1 form.
 
 pub mod mtp;
-pub mod plan;
+pub mod read;
 pub mod schedule;
 pub mod validate;
 
+pub use read::Layout;
 pub use schedule::{Schedule, ScheduleError, Step, timed_args};

@@ -373,11 +373,7 @@ pub fn run(
     setup: impl FnOnce(&mut Planner<'_>),
 ) -> Result<Vec<Result<Valid, Invalid>>, Diagnostics> {
     let clean = crate::syntax::parse_domain(files.domain)?;
-    let args = super::plan::TimeArgs {
-        mtp: files.mtp,
-        ..Default::default()
-    };
-    let (domain, transformed) = super::plan::domain(files.domain, &args)?;
+    let (domain, transformed) = super::read::domain(files.domain, files.mtp)?;
     let mut problem = parse_problem(files.problem)?;
     if let Some(m) = &transformed {
         problem = mtp::problem(&problem, m);

@@ -189,28 +189,7 @@ fn a_part_boxed_in_from_above_goes_in_before_the_lid() {
 /// Two halves leaning inwards, held apart by a wedge-shaped keystone resting on their
 /// inclined top faces: the keystone is the only part free to go up, and without it the halves
 /// fall in.
-const ARCH: &str = r#"
-[ground]
-friction = 0.9
-[[part]]
-name = "left_half"
-shape = { hull = [[-0.40, -0.1, 0.0], [-0.40, 0.1, 0.0], [-0.32, -0.1, 0.0], [-0.32, 0.1, 0.0], [-0.08, -0.1, 0.4], [-0.08, 0.1, 0.4], [-0.18, -0.1, 0.484], [-0.18, 0.1, 0.484]] }
-position = [0.0, 0.0, 0.0]
-mass = 0.5
-friction = 0.8
-[[part]]
-name = "right_half"
-shape = { hull = [[0.40, -0.1, 0.0], [0.40, 0.1, 0.0], [0.32, -0.1, 0.0], [0.32, 0.1, 0.0], [0.08, -0.1, 0.4], [0.08, 0.1, 0.4], [0.18, -0.1, 0.484], [0.18, 0.1, 0.484]] }
-position = [0.0, 0.0, 0.0]
-mass = 0.5
-friction = 0.8
-[[part]]
-name = "keystone"
-shape = { hull = [[-0.08, -0.1, 0.4], [-0.08, 0.1, 0.4], [0.08, -0.1, 0.4], [0.08, 0.1, 0.4], [0.18, -0.1, 0.484], [0.18, 0.1, 0.484], [-0.18, -0.1, 0.484], [-0.18, 0.1, 0.484]] }
-position = [0.0, 0.0, 0.0]
-mass = 1.2
-friction = 0.8
-"#;
+const ARCH: &str = include_str!("../fixtures/scenes/keystone_arch.toml");
 
 #[test]
 fn an_arch_held_by_its_keystone_has_no_sequence() {

@@ -2,4 +2,5 @@
 
 mod assemble;
 mod check;
+mod exit_codes;
 mod plan;

@@ -9,7 +9,7 @@ use aerie::htn::plan::task_text;
 use aerie::htn::{Planner, Solution};
 use aerie::syntax::{Source, parse_problem};
 use aerie::temporal::Schedule;
-use aerie::temporal::plan::{self, TimeArgs};
+use aerie::temporal::{Layout, read};
 use assert_cmd::Command;
 
 const DOMAIN: &str = "domains/uav_assembly.jshop";
@@ -31,23 +31,22 @@ struct Planned {
 }
 
 fn plan_mtp(problem: &str) -> Planned {
-    let args = TimeArgs {
-        mtp: true,
+    let layout = Layout {
         rows: Some("quadrotor".into()),
         label: Some("object".into()),
     };
     let dsrc = Source::read(DOMAIN).unwrap();
     let psrc = Source::new("problem.jshop", problem);
-    let (domain, mtp) = plan::domain(&dsrc, &args).unwrap_or_else(|e| panic!("{}", e.render()));
+    let (domain, mtp) = read::domain(&dsrc, true).unwrap_or_else(|e| panic!("{}", e.render()));
     let p =
-        plan::problem(&psrc, &domain, mtp.as_ref()).unwrap_or_else(|e| panic!("{}", e.render()));
+        read::problem(&psrc, &domain, mtp.as_ref()).unwrap_or_else(|e| panic!("{}", e.render()));
     let mut planner = Planner::new(&domain);
     planner.why(true).max_nodes(1_000_000);
     let solution = planner.solve(&p).unwrap();
     let schedule = solution
         .plans
         .first()
-        .map(|pl| plan::schedule(pl, &p, 0, &args));
+        .map(|pl| read::schedule(pl, &p, 0, &layout));
     let jshop2 = solution
         .plans
         .iter()

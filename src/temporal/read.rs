@@ -1,6 +1,6 @@
-//! The hooks by which `aerie plan` plans with time: `--mtp` (Multi-Timeline Preprocessing in
-//! memory), `--rows TYPE` and `--label TYPE` (the schedule's resources and step labels),
-//! `--format timed` (the PDDL 2.1 timed plan) and the schedule fields of `--format json`.
+//! Reading a domain and problem for planning with time (transformed by Multi-Timeline
+//! Preprocessing or not, `grammar/mtp.md`) and the schedule of a plan: what `aerie plan --mtp
+//! --rows TYPE`, `aerie validate --mtp` and the REPL's `:mtp` share.
 
 use super::Schedule;
 use super::mtp;
@@ -8,33 +8,24 @@ use crate::htn::{Domain, Names, Plan, PlanError, Problem, Term, lower};
 use crate::syntax::{Diagnostic, Diagnostics, Source, parse_problem};
 use std::collections::HashSet;
 
-/// The time options of `aerie plan`.
-#[derive(clap::Args, Debug, Clone, Default)]
-pub struct TimeArgs {
-    /// Apply Multi-Timeline Preprocessing to the domain (and problem) before planning, as
-    /// `aerie mtp` would (grammar/mtp.md).
-    #[arg(long)]
-    pub mtp: bool,
-    /// The schedule's rows: every constant `c` with a fact `(TYPE c)` in the initial state
-    /// (`--format json` then carries start, duration, end and rows per step). As in JSHOP2,
-    /// facts whose predicate the domain never mentions are not in the state.
-    #[arg(long, value_name = "TYPE")]
+/// How the steps of a schedule are laid out.
+#[derive(Debug, Clone, Default)]
+pub struct Layout {
+    /// The schedule's rows: every constant `c` with a fact `(TYPE c)` in the initial state. As
+    /// in JSHOP2, facts whose predicate the domain never mentions are not in the state.
     pub rows: Option<String>,
     /// Label each timed step with its first argument that is a constant of this type.
-    #[arg(long, value_name = "TYPE")]
     pub label: Option<String>,
 }
 
-/// Reads a domain for planning, transformed by MTP when `args.mtp` (its warnings are printed
-/// on stderr). The second value is what [`problem`] needs to transform the problem.
-pub fn domain(source: &Source, args: &TimeArgs) -> Result<(Domain, Option<mtp::Mtp>), Diagnostics> {
-    if !args.mtp {
+/// Reads a domain for planning, transformed by MTP when `mtp` is true (what it could not
+/// stamp is in [`mtp::Mtp::warnings`]). The second value is what [`problem`] needs to transform
+/// the problem.
+pub fn domain(source: &Source, mtp: bool) -> Result<(Domain, Option<mtp::Mtp>), Diagnostics> {
+    if !mtp {
         return Domain::parse(source).map(|d| (d, None));
     }
-    let (out, warnings) = mtp::domain_source(source)?;
-    if !warnings.items.is_empty() {
-        eprint!("{}", warnings.render());
-    }
+    let (out, _) = mtp::domain_source(source)?;
     let mut d = lower::domain(&out.domain).map_err(|e| error(source, &e, e.message.clone()))?;
     d.source = source.clone();
     Ok((d, Some(out)))
@@ -85,13 +76,13 @@ pub fn constants_of_type(problem: &Problem, part: usize, ty: &str) -> Vec<String
 }
 
 /// The schedule of a plan of part `part` (SHOP2's convention, see [`Schedule::from_plan`]).
-pub fn schedule(plan: &Plan, problem: &Problem, part: usize, args: &TimeArgs) -> Schedule {
+pub fn schedule(plan: &Plan, problem: &Problem, part: usize, layout: &Layout) -> Schedule {
     let names: Names<'_> = problem.names();
-    let rows = args
+    let rows = layout
         .rows
         .as_deref()
         .map_or_else(Vec::new, |ty| constants_of_type(problem, part, ty));
-    let labels: HashSet<String> = args
+    let labels: HashSet<String> = layout
         .label
         .as_deref()
         .map_or_else(Vec::new, |ty| constants_of_type(problem, part, ty))

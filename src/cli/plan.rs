@@ -1,10 +1,10 @@
-//! `aerie plan DOMAIN PROBLEM`: the command shared by the `aerie` binary and by programs that
-//! register user functions first (`examples/jshop2_functions.rs`).
+//! `aerie plan DOMAIN PROBLEM`.
 //!
-//! Exit codes: `0` plans printed (or, with `--format jshop2`, no plan: nothing printed, as
-//! JSHOP2); `1` unreadable or invalid input, or an error while planning; `2` bad command line;
-//! `3` no plan exists (`--format text` or `json`); `4` a limit (`--time-limit`, `--max-nodes`,
-//! `--max-depth`) stopped the search; the plans found before it are printed.
+//! Exit codes (the table in the README): `0` plans printed (or, with `--format jshop2`, no plan:
+//! nothing printed, as JSHOP2); `1` unreadable or invalid input, or an error while planning;
+//! `2` bad command line; `3` no plan exists (`--format text` or `json`); `4` a limit
+//! (`--time-limit`, `--max-nodes`, `--max-depth`) stopped the search; the plans found before it
+//! are printed.
 //!
 //! `--format json` prints one object:
 //! `{"domain", "problem", "plans": [{"part", "cost", "steps": [{"operator", "args", "cost"}],
@@ -13,21 +13,15 @@
 //! symbols, arrays for lists (`[]` for NIL, `{"list": [...], "tail": t}` for a dotted list) and
 //! `"VAR<n>"` for an unbound variable.
 
-use super::plan::plan_json;
-use super::{Domain, ForallMode, Limit, PlanCount, Planner, Problem, Solution};
-use crate::syntax::{Diagnostics, Source, render};
-use clap::{Parser, Subcommand, ValueEnum};
+use super::{Exit, ForallArg};
+use aerie::htn::plan::plan_json;
+use aerie::htn::{Domain, Limit, PlanCount, Planner, Problem, Solution};
+use aerie::syntax::{Diagnostics, Source, render};
+use aerie::temporal::{Layout, mtp, read};
+use clap::ValueEnum;
 use std::io::Write;
 use std::path::PathBuf;
-use std::process::ExitCode;
 use std::time::Duration;
-
-/// Exit code: no plan exists (text and JSON formats).
-pub const EXIT_NO_PLAN: u8 = 3;
-/// Exit code: a search limit stopped the search.
-pub const EXIT_LIMIT: u8 = 4;
-/// Exit code: unreadable or invalid input, or an error while planning.
-pub const EXIT_ERROR: u8 = 1;
 
 /// Output formats.
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -92,80 +86,81 @@ pub struct PlanArgs {
     /// `forall` effects: `live` iterates while changing the state, as JSHOP2 (exact plans);
     /// `snapshot` collects every binding first, as the SHOP2 manual says.
     #[arg(long, value_enum, default_value = "live")]
-    pub forall: ForallMode,
+    pub forall: ForallArg,
     #[command(flatten)]
-    pub time: crate::temporal::plan::TimeArgs,
+    pub time: TimeArgs,
 }
 
-#[derive(Parser, Debug)]
-#[command(name = "aerie", about = "Plan with a JSHOP2 domain and problem")]
-struct PlanOnly {
-    #[command(subcommand)]
-    command: PlanCommand,
+/// The time options of `aerie plan`.
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct TimeArgs {
+    /// Apply Multi-Timeline Preprocessing to the domain (and problem) before planning, as
+    /// `aerie mtp` would (grammar/mtp.md).
+    #[arg(long)]
+    pub mtp: bool,
+    /// The schedule's rows: every constant `c` with a fact `(TYPE c)` in the initial state
+    /// (`--format json` then carries start, duration, end and rows per step). As in JSHOP2,
+    /// facts whose predicate the domain never mentions are not in the state.
+    #[arg(long, value_name = "TYPE")]
+    pub rows: Option<String>,
+    /// Label each timed step with its first argument that is a constant of this type.
+    #[arg(long, value_name = "TYPE")]
+    pub label: Option<String>,
 }
 
-#[derive(Subcommand, Debug)]
-enum PlanCommand {
-    /// Plan a problem with a domain.
-    Plan(PlanArgs),
-}
-
-/// A `main` that accepts only `plan ...`, for programs that register user functions with
-/// `setup` and otherwise behave exactly like `aerie plan`.
-pub fn main_with(setup: fn(&mut Planner<'_>)) -> ExitCode {
-    let PlanCommand::Plan(args) = PlanOnly::parse().command;
-    run(&args, setup)
-}
-
-/// Runs `aerie plan` (in a thread with a large stack, for deeply recursive axioms).
-pub fn run(args: &PlanArgs, setup: fn(&mut Planner<'_>)) -> ExitCode {
-    let args = args.clone();
-    let worker = std::thread::Builder::new()
-        .name("planner".into())
-        .stack_size(1 << 30)
-        .spawn(move || run_here(&args, setup));
-    match worker.map(|h| h.join()) {
-        Ok(Ok(code)) => ExitCode::from(code),
-        _ => {
-            eprintln!("error: the planner thread failed");
-            ExitCode::from(EXIT_ERROR)
+impl TimeArgs {
+    fn layout(&self) -> Layout {
+        Layout {
+            rows: self.rows.clone(),
+            label: self.label.clone(),
         }
     }
 }
 
-fn load(path: &PathBuf) -> Result<Source, u8> {
-    Source::read(path).map_err(|d| {
-        let src = Source::new(path.display().to_string(), String::new());
-        eprint!("{}", render(&src, &[d], false));
-        EXIT_ERROR
+/// Runs `aerie plan` (on a deep stack, for deeply recursive axioms).
+pub fn run(args: PlanArgs) -> Exit {
+    aerie::htn::on_deep_stack("planner", move || run_here(&args)).unwrap_or_else(|| {
+        eprintln!("error: the planner thread failed");
+        Exit::Error
     })
 }
 
-fn report(d: Diagnostics) -> u8 {
-    eprint!("{}", d.render());
-    EXIT_ERROR
+fn load(path: &PathBuf) -> Result<Source, Exit> {
+    Source::read(path).map_err(|d| {
+        let src = Source::new(path.display().to_string(), String::new());
+        eprint!("{}", render(&src, &[d], false));
+        Exit::Error
+    })
 }
 
-fn run_here(args: &PlanArgs, setup: fn(&mut Planner<'_>)) -> u8 {
+fn report(d: Diagnostics) -> Exit {
+    eprint!("{}", d.render());
+    Exit::Error
+}
+
+fn run_here(args: &PlanArgs) -> Exit {
     let (dsrc, psrc) = match (load(&args.domain), load(&args.problem)) {
         (Ok(d), Ok(p)) => (d, p),
         (Err(c), _) | (_, Err(c)) => return c,
     };
-    let (domain, mtp) = match crate::temporal::plan::domain(&dsrc, &args.time) {
+    let (domain, mtp) = match read::domain(&dsrc, args.time.mtp) {
         Ok(d) => d,
         Err(e) => return report(e),
     };
-    let problem = match crate::temporal::plan::problem(&psrc, &domain, mtp.as_ref()) {
+    if let Some(m) = mtp.as_ref().filter(|m| !m.warnings.is_empty()) {
+        let warnings = m.warnings.iter().map(mtp::Warning::diagnostic).collect();
+        eprint!("{}", Diagnostics::new(dsrc.clone(), warnings).render());
+    }
+    let problem = match read::problem(&psrc, &domain, mtp.as_ref()) {
         Ok(p) => p,
         Err(e) => return report(e),
     };
     let mut planner = Planner::new(&domain);
-    setup(&mut planner);
     planner
         .plans(args.plans)
         .optimal(args.optimal)
         .tree(args.tree)
-        .forall(args.forall);
+        .forall(args.forall.into());
     if let Some(t) = args.time_limit {
         planner.time_limit(t);
     }
@@ -208,15 +203,15 @@ fn run_here(args: &PlanArgs, setup: fn(&mut Planner<'_>)) -> u8 {
             sol.stats.nodes,
             sol.plans.len()
         );
-        return EXIT_LIMIT;
+        return Exit::Limit;
     }
     if sol.plans.is_empty() {
         eprintln!("no plan found for `{}`", problem.name);
         if args.format != Format::Jshop2 {
-            return EXIT_NO_PLAN;
+            return Exit::NoResult;
         }
     }
-    0
+    Exit::Ok
 }
 
 fn print(
@@ -239,11 +234,11 @@ fn print(
                 if sol.plans.len() > 1 {
                     writeln!(out, "; plan {}", i + 1)?;
                 }
-                let s = crate::temporal::plan::schedule(p, problem, sol.part_of[i], &args.time);
+                let s = read::schedule(p, problem, sol.part_of[i], &args.time.layout());
                 out.write_all(s.timed_plan().as_bytes())?;
             }
         }
-        Format::Text => write_text(out, domain, problem, sol)?,
+        Format::Text => out.write_all(sol.text(domain, problem).as_bytes())?,
         Format::Json => {
             let plans: Vec<_> = sol
                 .plans
@@ -252,7 +247,7 @@ fn print(
                 .map(|(i, p)| {
                     let mut v = plan_json(p, names);
                     v["part"] = sol.part_of[i].into();
-                    let s = crate::temporal::plan::schedule(p, problem, sol.part_of[i], &args.time);
+                    let s = read::schedule(p, problem, sol.part_of[i], &args.time.layout());
                     if !s.steps.is_empty() || args.time.rows.is_some() {
                         s.annotate(&mut v);
                     }
@@ -277,37 +272,6 @@ fn print(
                 "limit": sol.limit.map(|l| format!("{l:?}").to_lowercase()),
             });
             writeln!(out, "{v}")?;
-        }
-    }
-    Ok(())
-}
-
-/// The plans of a solution in the readable text format of `aerie plan` (numbered steps, costs,
-/// the decomposition when the planner kept it).
-pub fn write_text(
-    out: &mut impl Write,
-    domain: &Domain,
-    problem: &Problem,
-    sol: &Solution,
-) -> std::io::Result<()> {
-    let names = problem.names();
-    let n = sol.plans.len();
-    for (i, p) in sol.plans.iter().enumerate() {
-        writeln!(
-            out,
-            "plan {} of {n}: cost {}, {} steps",
-            i + 1,
-            super::term::java_double(p.cost),
-            p.steps.len()
-        )?;
-        for k in 0..p.steps.len() {
-            writeln!(out, "  {:>4}. {}", k + 1, p.step(k, names))?;
-        }
-        if let Some(t) = p.tree_text(&sol.roots[sol.part_of[i]], domain, names) {
-            writeln!(out, "decomposition:")?;
-            for line in t.lines() {
-                writeln!(out, "  {line}")?;
-            }
         }
     }
     Ok(())

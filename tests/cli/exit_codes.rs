@@ -1,0 +1,156 @@
+//! The exit-code table of the README ("Exit codes"), one test per row: every subcommand the row
+//! names returns that code in the situation it names.
+
+use assert_cmd::Command;
+use std::path::{Path, PathBuf};
+
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+const DOMAIN: &str = "domains/delivery.jshop";
+const PROBLEM: &str = "problems/delivery.jshop";
+const BASIC: &str = "(defdomain basic (
+  (:operator (!pickup ?a) () () ((have ?a)))
+  (:operator (!drop ?a) ((have ?a)) ((have ?a)) ())
+  (:method (swap ?x ?y)
+    ((have ?x) (not (have ?y))) ((!drop ?x) (!pickup ?y))
+    ((have ?y) (not (have ?x))) ((!drop ?y) (!pickup ?x)))))";
+const SWAP: &str = "(defproblem problem basic ((have banjo)) ((swap banjo kiwi)))";
+const NO_PLAN: &str = "(defproblem problem basic ((have banjo)) ((swap kiwi mango)))";
+
+/// `aerie ARGS...` run from the crate root; asserts its exit code and returns its stdout.
+#[track_caller]
+fn exits(code: i32, args: &[&dyn AsRef<std::ffi::OsStr>]) -> Vec<u8> {
+    let out = Command::cargo_bin("aerie")
+        .unwrap()
+        .current_dir(ROOT)
+        .args(args)
+        .output()
+        .unwrap();
+    let shown: Vec<String> = args
+        .iter()
+        .map(|a| a.as_ref().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(
+        out.status.code(),
+        Some(code),
+        "aerie {}\n{}",
+        shown.join(" "),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out.stdout
+}
+
+fn write(dir: &Path, name: &str, text: impl AsRef<[u8]>) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn row_0_done() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let (domain, swap) = (write(d, "d.jshop", BASIC), write(d, "p.jshop", SWAP));
+    exits(0, &[&"check", &domain, &swap]);
+    exits(0, &[&"fmt", &domain]);
+    let plan = exits(0, &[&"plan", &domain, &swap, &"--format", &"jshop2"]);
+    let plan = write(d, "plan.txt", plan);
+    exits(0, &[&"validate", &domain, &swap, &plan]);
+    exits(0, &[&"mtp", &DOMAIN, &"-o", &d.join("timed.jshop")]);
+    let json = exits(
+        0,
+        &[
+            &"plan",
+            &DOMAIN,
+            &PROBLEM,
+            &"--mtp",
+            &"--rows",
+            &"truck",
+            &"--format",
+            &"json",
+        ],
+    );
+    let json = write(d, "plans.json", json);
+    exits(0, &[&"gantt", &json, &"-o", &d.join("chart.svg")]);
+    exits(0, &[&"assemble", &"-o", &d.join("plan.xml")]);
+    exits(
+        0,
+        &[
+            &"allocate",
+            &"--assembly",
+            &d.join("plan.xml"),
+            &"--no-progress",
+        ],
+    );
+    exits(0, &[&"repl", &"--batch", &write(d, "ok.repl", ":help\n")]);
+    exits(0, &[&"--help"]);
+    exits(0, &[&"plan", &"--help"]);
+}
+
+#[test]
+fn row_1_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let missing = d.join("missing");
+    let domain = write(d, "d.jshop", BASIC);
+    let broken = write(
+        d,
+        "broken.jshop",
+        "(defdomain broken ((:operator (!a) () ()",
+    );
+    exits(1, &[&"check", &broken]);
+    exits(1, &[&"fmt", &broken]);
+    exits(1, &[&"plan", &broken, &missing]);
+    exits(1, &[&"plan", &domain, &missing]);
+    exits(1, &[&"validate", &domain, &missing, &missing]);
+    exits(1, &[&"mtp", &missing, &"-o", &d.join("out.jshop")]);
+    exits(1, &[&"gantt", &missing, &"-o", &d.join("chart.svg")]);
+    exits(1, &[&"assemble", &missing]);
+    exits(1, &[&"allocate", &missing, &"--no-progress"]);
+    exits(
+        1,
+        &[&"repl", &"--batch", &write(d, "bad.repl", ":nonsense\n")],
+    );
+    exits(1, &[&"repl", &"--batch", &missing]);
+}
+
+#[test]
+fn row_2_usage() {
+    for sub in [
+        "check", "fmt", "plan", "validate", "mtp", "gantt", "assemble", "allocate", "repl",
+    ] {
+        exits(2, &[&sub, &"--no-such-option"]);
+    }
+    exits(2, &[&"no-such-subcommand"]);
+    exits(2, &[&"plan", &DOMAIN, &PROBLEM, &"--plans", &"0"]);
+}
+
+#[test]
+fn row_3_no_result() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let domain = write(d, "d.jshop", BASIC);
+    let (swap, none) = (write(d, "p.jshop", SWAP), write(d, "none.jshop", NO_PLAN));
+    exits(3, &[&"plan", &domain, &none]);
+    exits(3, &[&"plan", &domain, &none, &"--format", &"json"]);
+    let wrong = write(d, "plan.txt", "(!drop kiwi)\n(!pickup banjo)\n");
+    exits(3, &[&"validate", &domain, &swap, &wrong]);
+    exits(
+        3,
+        &[&"assemble", &"tests/fixtures/scenes/keystone_arch.toml"],
+    );
+}
+
+#[test]
+fn row_4_limit() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    exits(4, &[&"plan", &DOMAIN, &PROBLEM, &"--max-nodes", &"3"]);
+    let text =
+        std::fs::read_to_string(Path::new(ROOT).join("problems/tower30/scene.toml")).unwrap();
+    let limited = write(
+        d,
+        "scene.toml",
+        format!("{text}\n[planner]\nmax_checks = 1\n"),
+    );
+    exits(4, &[&"assemble", &limited]);
+}
