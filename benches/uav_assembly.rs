@@ -10,7 +10,7 @@
 
 use aerie::htn::{Domain, Planner, Problem};
 use aerie::syntax::Source;
-use aerie::temporal::plan::{TimeArgs, domain, problem, schedule};
+use aerie::temporal::read::{Layout, domain, problem, schedule};
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
@@ -23,11 +23,7 @@ fn group(c: &mut Criterion, name: &str, psrc: &Source, samples: usize) {
     let dsrc = Source::read("domains/uav_assembly.jshop").expect("run from the crate root");
     let clean = Domain::parse(&dsrc).unwrap();
     let clean_problem = Problem::parse(psrc, &clean).unwrap();
-    let args = TimeArgs {
-        mtp: true,
-        ..TimeArgs::default()
-    };
-    let (timed, m) = domain(&dsrc, &args).unwrap();
+    let (timed, m) = domain(&dsrc, true).unwrap();
     let timed_problem = problem(psrc, &timed, m.as_ref()).unwrap();
     let solve = |d: &Domain, p: &Problem| Planner::new(d).solve(p).unwrap().plans.remove(0);
     let (a, b) = (solve(&clean, &clean_problem), solve(&timed, &timed_problem));
@@ -36,7 +32,7 @@ fn group(c: &mut Criterion, name: &str, psrc: &Source, samples: usize) {
         "{name}: {} steps; sequential time {}, makespan with MTP {}",
         a.steps.len(),
         a.cost,
-        schedule(&b, &timed_problem, 0, &args).makespan
+        schedule(&b, &timed_problem, 0, &Layout::default()).makespan
     );
     let mut g = c.benchmark_group(name);
     g.sample_size(samples);
