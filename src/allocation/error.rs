@@ -28,13 +28,21 @@ pub enum AllocationError {
     #[diagnostic(code(aerie::allocation::unknown_location))]
     UnknownLocation { what: String, id: u32 },
 
-    /// The assembly plan and the scene do not list the same parts.
-    #[error("the assembly plan {problem} part `{part}`")]
+    /// A part of the scene that the assembly plan does not assemble.
+    #[error("the assembly plan does not assemble part `{part}`")]
     #[diagnostic(
-        code(aerie::allocation::plan_mismatch),
+        code(aerie::allocation::part_not_planned),
         help("plan the assembly of this scene again (`aerie assemble SCENE -o plan.xml`)")
     )]
-    PlanMismatch { part: String, problem: &'static str },
+    PartNotPlanned { part: String },
+
+    /// A part of the assembly plan that the scene does not have.
+    #[error("the assembly plan assembles part `{part}`, which the scene does not have")]
+    #[diagnostic(
+        code(aerie::allocation::unknown_part),
+        help("plan the assembly of this scene again (`aerie assemble SCENE -o plan.xml`)")
+    )]
+    UnknownPart { part: String },
 
     /// A part heavier than the two strongest UAVs can carry together.
     #[error(

@@ -7,8 +7,8 @@
 //!   "objective": { "name": "travel+balance", "balance_weight": 10.0 },
 //!   "score": { "hard": 0, "cost": null, "travel": 301.2, "balance": 0, "soft": 301.2 },
 //!   "parts": [
-//!     { "part": "Box002", "weight": 0.9, "uavs": ["uav2", "uav3"] },
-//!     { "part": "Box011", "weight": 0.3, "uavs": ["uav2"] }
+//!     { "part": "Box001", "weight": 0.9, "uavs": ["uav1", "uav4"] },
+//!     { "part": "Box002", "weight": 0.9, "uavs": ["uav2", "uav3"] }
 //!   ],
 //!   "routes": [
 //!     { "uav": "uav1", "visits": ["Box001", "Box008"], "travel": 70.4 }
@@ -30,12 +30,12 @@
 //!   paper's: total flight time plus `balance_weight` times the balance penalty) or the name of
 //!   the cost function that came first (e.g. `makespan`); see [`Score`](super::Score).
 //! - `score`: the allocation's score ([`Score`](super::Score)); times in seconds.
-//! - `parts`: every part, in the assembly plan's order, with its weight (kg) and the UAVs that
-//!   carry it: one, or two for a part heavier than one payload. This list is the allocation.
+//! - `parts`: every part, in the scene's order, with its weight (kg) and the UAVs that carry it:
+//!   one, or two for a part heavier than one payload. This list is the allocation.
 //! - `routes`: every UAV, in the scene's order, with the parts it visits in order (home, then
-//!   each part's stock and assembly location, then home) and the route's flight time.
-//! - `order`: the priority order of parts that the visits follow, or `null` for the assembly
-//!   plan's order.
+//!   each part's stock and assembly location, then home), in the order the mission assembles
+//!   them (`aerie::allocation::Model::ranks`), and the route's flight time.
+//! - `order`: the priority order of parts (the problem's `priority` facts), or `null`.
 //! - `search`: how the allocation was found, or `null` for one that was only scored: the
 //!   settings, the construction's score, the steps tried, accepted and improving, the step of
 //!   the best, what stopped the search (`step_limit`, `unimproved_limit`, `time_limit` or

@@ -4,9 +4,9 @@
 //! assembly location. A part heavier than the strongest UAV's payload becomes two half-weight
 //! tasks, for two distinct UAVs whose payloads together carry it. Each UAV flies a route: from
 //! its home, to the stock and then the assembly location of each of its parts in turn, back
-//! home. A UAV visits its parts in the order of the assembly plan (the order in which the
-//! mission assembles them), or, for a candidate with a priority order of parts, in the order
-//! that priority gives (see [`Model::ranks`]). Travel times come from the scene's rule
+//! home. A UAV visits its parts in the order in which the mission's HTN domain assembles them
+//! (its precedence rule, which a candidate's priority order of parts steers; see
+//! [`Model::ranks`]). Travel times come from the scene's rule
 //! ([`Location::travel_time`](crate::scene::Location::travel_time): straight-line
 //! distance over speed); a two-UAV carry flies at the slower UAV's speed.
 //!
@@ -116,8 +116,8 @@ impl Settings {
 pub struct Candidate {
     /// The UAV (index into [`Model::uavs`]) of each task (of [`Model::tasks`]).
     pub assignment: Vec<usize>,
-    /// A priority order of parts (indices into [`Model::parts`]) that the UAVs' visits follow
-    /// (see [`Model::ranks`]); `None`: the assembly plan's order.
+    /// A priority order of parts (indices into [`Model::parts`]) that the mission follows
+    /// (the problem's `priority` facts; see [`Model::ranks`]); `None`: no priorities.
     pub order: Option<Vec<usize>>,
 }
 

@@ -50,7 +50,7 @@ pub struct Task {
 pub struct Model {
     /// The scene's name.
     pub scene: String,
-    /// Parts in the assembly plan's order.
+    /// Parts in the scene's order.
     pub parts: Vec<PartInfo>,
     /// UAVs in the scene's order.
     pub uavs: Vec<UavInfo>,
@@ -93,20 +93,21 @@ impl Model {
                 .copied()
                 .ok_or(AllocationError::UnknownLocation { what, id })
         };
-        for part in &scene.parts {
-            if plan.operation(&part.name).is_none() {
-                return Err(AllocationError::PlanMismatch {
-                    part: part.name.clone(),
-                    problem: "does not assemble",
-                });
-            }
-        }
-        let index: HashMap<&str, usize> = plan
-            .operations
+        let index: HashMap<&str, usize> = scene
+            .parts
             .iter()
             .enumerate()
-            .map(|(i, o)| (o.part.as_str(), i))
+            .map(|(i, p)| (p.name.as_str(), i))
             .collect();
+        let mut operations = HashMap::new();
+        for op in &plan.operations {
+            if !index.contains_key(op.part.as_str()) {
+                return Err(AllocationError::UnknownPart {
+                    part: op.part.clone(),
+                });
+            }
+            operations.insert(op.part.as_str(), op);
+        }
         let uavs: Vec<UavInfo> = scene
             .uavs
             .iter()
@@ -118,15 +119,14 @@ impl Model {
             })
             .collect();
         let strongest = strongest_two(&uavs);
-        let mut parts = Vec::with_capacity(plan.operations.len());
+        let mut parts = Vec::with_capacity(scene.parts.len());
         let mut tasks = Vec::new();
         let mut stock_at = Vec::new();
         let mut assembly_at = Vec::new();
-        for op in &plan.operations {
-            let Some(part) = scene.parts.iter().find(|p| p.name == op.part) else {
-                return Err(AllocationError::PlanMismatch {
-                    part: op.part.clone(),
-                    problem: "assembles a part the scene does not have:",
+        for part in &scene.parts {
+            let Some(op) = operations.get(part.name.as_str()) else {
+                return Err(AllocationError::PartNotPlanned {
+                    part: part.name.clone(),
                 });
             };
             let missing = |what| AllocationError::NoLocation {
@@ -220,39 +220,47 @@ impl Model {
         }
     }
 
-    /// The order in which every UAV visits its parts: position of each part in the assembly
-    /// plan, or, given a priority order of parts, the order in which parts become assemblable
-    /// when the first assemblable part of highest priority is always taken next.
+    /// The order in which the mission assembles the parts, so the order in which every UAV
+    /// visits its own: the precedence rule of `domains/uav_assembly.jshop` (the paper's), whose
+    /// HTN planner assembles one part at a time. Next comes, of the parts not yet assembled,
+    /// the assemblable part earliest in `priority` (parts without a place in it have no
+    /// priority); else a part without preconditions; else a part whose preconditions are all
+    /// assembled; among the last two, first a part that another part needs, then the others,
+    /// ties in the scene's order (the order of the problem's `object` facts). Returns each
+    /// part's position in that order.
     pub fn ranks(&self, priority: Option<&[usize]>) -> Vec<usize> {
-        let Some(priority) = priority else {
-            return (0..self.parts.len()).collect();
-        };
         let n = self.parts.len();
         let mut prio = vec![usize::MAX; n];
-        for (k, &p) in priority.iter().enumerate() {
+        for (k, &p) in priority.unwrap_or(&[]).iter().enumerate() {
             prio[p] = prio[p].min(k);
         }
         let mut missing: Vec<usize> = self.parts.iter().map(|p| p.needs.len()).collect();
-        let mut unlocks = vec![Vec::new(); n];
+        let mut dependents = vec![Vec::new(); n];
         for (p, part) in self.parts.iter().enumerate() {
             for &q in &part.needs {
-                unlocks[q].push(p);
+                dependents[q].push(p);
             }
         }
-        let mut ready: std::collections::BinaryHeap<std::cmp::Reverse<(usize, usize)>> = (0..n)
-            .filter(|&p| missing[p] == 0)
-            .map(|p| std::cmp::Reverse((prio[p], p)))
-            .collect();
-        let mut rank = vec![0; n];
-        let mut next = 0;
-        while let Some(std::cmp::Reverse((_, p))) = ready.pop() {
+        let mut rank = vec![usize::MAX; n];
+        for next in 0..n {
+            let open = |p: &usize| rank[*p] == usize::MAX;
+            let ready = |p: &usize| open(p) && missing[*p] == 0;
+            let unlocks = |p: &usize| (dependents[*p].is_empty(), *p);
+            let pick = (0..n)
+                .filter(|p| ready(p) && prio[*p] != usize::MAX)
+                .min_by_key(|&p| (prio[p], p))
+                .or_else(|| {
+                    (0..n)
+                        .filter(|p| open(p) && self.parts[*p].needs.is_empty())
+                        .min_by_key(unlocks)
+                })
+                .or_else(|| (0..n).filter(ready).min_by_key(unlocks));
+            // A cycle of preconditions (not in a plan the assembly stage read or made): the
+            // rest in the scene's order.
+            let p = pick.unwrap_or_else(|| (0..n).find(open).expect("a part is left"));
             rank[p] = next;
-            next += 1;
-            for &q in &unlocks[p] {
-                missing[q] -= 1;
-                if missing[q] == 0 {
-                    ready.push(std::cmp::Reverse((prio[q], q)));
-                }
+            for &q in &dependents[p] {
+                missing[q] = missing[q].saturating_sub(1);
             }
         }
         rank

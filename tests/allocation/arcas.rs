@@ -217,37 +217,58 @@ fn allocation_json_reads_back_and_names_what_does_not_match() {
     assert!(e.to_string().starts_with("a.json:3:12: "), "{e}");
 }
 
-#[test]
-fn a_priority_order_changes_the_visit_order_but_not_the_preconditions() {
-    let model = arcas11();
-    let name = |p: usize| model.parts[p].name.as_str();
-    // Box003 first in priority: it still comes after the four pillars it rests on.
-    let box003 = model.parts.iter().position(|p| p.name == "Box003").unwrap();
-    let mut priority: Vec<usize> = (0..model.parts.len()).rev().collect();
-    priority.retain(|&p| p != box003);
-    priority.insert(0, box003);
-    let ranks = model.ranks(Some(&priority));
+/// The parts in the order of [`Model::ranks`].
+fn sequence(model: &Model, priority: Option<&[usize]>) -> Vec<String> {
+    let ranks = model.ranks(priority);
     let mut order: Vec<usize> = (0..model.parts.len()).collect();
     order.sort_by_key(|&p| ranks[p]);
-    let names: Vec<&str> = order.iter().map(|&p| name(p)).collect();
     for &p in &order {
         for &q in &model.parts[p].needs {
-            assert!(
-                ranks[q] < ranks[p],
-                "{} before {} in {names:?}",
-                name(q),
-                name(p)
-            );
+            assert!(ranks[q] < ranks[p], "a part before what it needs");
         }
     }
-    // Worked out by hand: of the two bases Box001 has the higher priority; then what it
-    // unlocks, by priority (Box008, Box009, then the slabs on them); Box002 when nothing
-    // else is ready; Box003 as soon as its four pillars are in.
+    order
+        .into_iter()
+        .map(|p| model.parts[p].name.clone())
+        .collect()
+}
+
+#[test]
+fn uavs_visit_their_parts_in_the_order_the_htn_domain_assembles_them() {
+    // The orders `domains/uav_assembly.jshop` plans for arcas11 (tests/uav_assembly.rs,
+    // a_priority_order_is_followed): without priorities the bases, then the pillars (other
+    // parts need them), then the rest, each group in the scene's order ...
+    let model = arcas11();
+    let boxes = |ks: &[u32]| -> Vec<String> { ks.iter().map(|k| format!("Box{k:03}")).collect() };
     assert_eq!(
-        names,
-        [
-            "Box001", "Box008", "Box009", "Box006", "Box007", "Box002", "Box010", "Box011",
-            "Box003", "Box004", "Box005"
-        ]
+        sequence(&model, None),
+        boxes(&[1, 2, 8, 9, 10, 11, 3, 4, 5, 6, 7])
     );
+    // ... and with a priority for every part, the assemblable part of highest priority.
+    let wanted = boxes(&[2, 1, 11, 10, 4, 9, 8, 3, 5, 7, 6]);
+    let index = |n: &String| model.parts.iter().position(|p| &p.name == n).unwrap();
+    let priority: Vec<usize> = wanted.iter().map(index).collect();
+    assert_eq!(sequence(&model, Some(&priority)), wanted);
+    // A priority the preconditions hold back: Box003 first in priority still waits for its
+    // four pillars, and until then the parts without a priority follow the rule.
+    let box003 = index(&"Box003".to_string());
+    assert_eq!(
+        sequence(&model, Some(&[box003])),
+        boxes(&[1, 2, 8, 9, 10, 11, 3, 4, 5, 6, 7])
+    );
+    let box004 = index(&"Box004".to_string());
+    assert_eq!(
+        sequence(&model, Some(&[box004])),
+        boxes(&[1, 2, 8, 9, 10, 11, 4, 3, 5, 6, 7])
+    );
+    let solved = allocation::solve(&model, &Settings::default(), None, &mut |_| {}).unwrap();
+    let seq = sequence(&model, None);
+    for route in &solved.allocation.routes {
+        let positions: Vec<usize> = route
+            .visits
+            .iter()
+            .map(|v| seq.iter().position(|s| s == v).unwrap())
+            .collect();
+        assert!(positions.is_sorted(), "{route:?}");
+    }
 }

@@ -258,7 +258,7 @@ fn a_plan_of_other_parts_is_an_error() {
     let mut plan = in_order(&s);
     plan.operations.pop();
     let e = Model::new(&s, &plan).unwrap_err();
-    assert_eq!(code(&e), "aerie::allocation::plan_mismatch");
+    assert_eq!(code(&e), "aerie::allocation::part_not_planned");
     assert_eq!(
         e.to_string(),
         "the assembly plan does not assemble part `Z`"
@@ -266,7 +266,11 @@ fn a_plan_of_other_parts_is_an_error() {
     plan = in_order(&s);
     plan.operations[2].part = "W".into();
     let e = Model::new(&s, &plan).unwrap_err();
-    assert!(e.to_string().contains("`Z`"), "{e}");
+    assert_eq!(code(&e), "aerie::allocation::unknown_part");
+    assert_eq!(
+        e.to_string(),
+        "the assembly plan assembles part `W`, which the scene does not have"
+    );
 }
 
 #[test]
