@@ -1,6 +1,6 @@
 //! The allocation stage: First Fit Decreasing on hand-worked cases, the hard constraints on
 //! random fleets, determinism, the search's limits, errors, allocation.json, the paper's
-//! allocation, and `aerie allocate` through the real binary.
+//! allocation (`aerie allocate` is tested in tests/cli/allocate.rs).
 
 use aerie::allocation::{
     self, AllocationError, Candidate, Cost, Model, Settings, Stop, json, paper,
@@ -297,7 +297,6 @@ fn settings_out_of_range_are_errors() {
 }
 
 mod arcas;
-mod cli;
 mod props;
 
 /// A seeded random stack (`aerie::assembly::generate`) with a site: part k's stock location

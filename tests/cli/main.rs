@@ -1,5 +1,6 @@
 //! The `aerie` binary, one module per subcommand: arguments, output and exit codes.
 
+mod allocate;
 mod assemble;
 mod check;
 mod plan;
