@@ -298,50 +298,17 @@ fn settings_out_of_range_are_errors() {
 
 mod arcas;
 mod props;
+#[path = "../support/site.rs"]
+mod site;
 
-/// A seeded random stack (`aerie::assembly::generate`) with a site: part k's stock location
-/// in a grid 10 m away, its assembly location 0.5 m above its final position, `uavs` UAVs of
-/// 4 kg payload (every generated box weighs less than 8 kg) at homes along the other side.
+/// A seeded random stack (`aerie::assembly::generate`) with the support's site and `uavs`
+/// UAVs, its parts assembled in the scene's order.
 fn generated(seed: u64, parts: usize, uavs: usize) -> (Scene, AssemblyPlan) {
-    use aerie::scene::{Location, LocationKind, Uav};
-    use nalgebra::Vector3;
     let text = assembly::generate::random_stack(seed, parts);
-    let mut s = scene::parse(&text, "generated", ".".as_ref()).unwrap();
-    let mut locations = Vec::new();
-    for (k, part) in s.parts.iter_mut().enumerate() {
-        let (stock, at) = (2 * k as u32 + 1, 2 * k as u32 + 2);
-        let grid = Vector3::new(10.0 + (k % 10) as f64 * 0.6, (k / 10) as f64 * 0.6, 0.0);
-        let above = part.pose.translation.vector + Vector3::z() * 0.5;
-        for (id, kind, position) in [
-            (stock, LocationKind::Stock, grid),
-            (at, LocationKind::Assembly, above),
-        ] {
-            locations.push(Location {
-                id,
-                kind,
-                position,
-                area: None,
-            });
-        }
-        (part.stock, part.assembly_location) = (Some(stock), Some(at));
-    }
-    for u in 0..uavs {
-        let id = 2 * parts as u32 + 1 + u as u32;
-        locations.push(Location {
-            id,
-            kind: LocationKind::Home,
-            position: Vector3::new(-5.0, u as f64, 0.0),
-            area: None,
-        });
-        s.uavs.push(Uav {
-            name: format!("uav{}", u + 1),
-            home: id,
-            payload: 4.0,
-            speed: 1.0 + 0.25 * (u % 3) as f64,
-            battery: 1000.0,
-        });
-    }
-    s.locations = locations;
+    let s = site::with_site(
+        scene::parse(&text, "generated", ".".as_ref()).unwrap(),
+        uavs,
+    );
     let plan = in_order(&s);
     (s, plan)
 }
