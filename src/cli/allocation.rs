@@ -12,11 +12,15 @@ use std::path::PathBuf;
 /// write allocation.json (schema: rustdoc of `aerie::allocation::json`).
 #[derive(Args, Debug)]
 pub struct AllocateArgs {
-    /// Scene file (TOML); without it, the embedded `problems/arcas11` scene.
+    /// Scene file (TOML) with its site and fleet; without it, the embedded `problems/arcas11`.
     scene: Option<PathBuf>,
     /// The assembly plan (XML of `aerie assemble`); without it, the assembly planner runs.
     #[arg(long, value_name = "PLAN.xml")]
     assembly: Option<PathBuf>,
+    /// Fly this many UAVs: the scene's first N, or more made from its own (as `aerie mission
+    /// --uavs N`).
+    #[arg(long, value_name = "N")]
+    uavs: Option<usize>,
     /// Where to write allocation.json (default: standard output).
     #[arg(short, long)]
     output: Option<PathBuf>,
@@ -45,8 +49,12 @@ pub struct AllocateArgs {
 
 pub fn allocate(args: AllocateArgs) -> miette::Result<()> {
     let scene = match &args.scene {
-        Some(path) => scene::load(path)?,
-        None => scene::arcas11(),
+        Some(path) => scene::load_mission(path)?,
+        None => scene::arcas11_mission(),
+    };
+    let scene = match args.uavs {
+        Some(n) => scene.with_fleet(n)?,
+        None => scene,
     };
     let plan = match &args.assembly {
         Some(path) => {

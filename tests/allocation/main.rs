@@ -298,17 +298,21 @@ fn settings_out_of_range_are_errors() {
 
 mod arcas;
 mod props;
-#[path = "../support/site.rs"]
-mod site;
 
-/// A seeded random stack (`aerie::assembly::generate`) with the support's site and `uavs`
-/// UAVs, its parts assembled in the scene's order.
+/// A seeded random stack (`aerie::assembly::generate`) with a site by the scene's rule and
+/// `uavs` UAVs of 4 kg payload (the heaviest generated boxes, up to 6.75 kg, need two), its
+/// parts assembled in the scene's order.
 fn generated(seed: u64, parts: usize, uavs: usize) -> (Scene, AssemblyPlan) {
     let text = assembly::generate::random_stack(seed, parts);
-    let s = site::with_site(
-        scene::parse(&text, "generated", ".".as_ref()).unwrap(),
-        uavs,
-    );
+    let mut s = scene::parse(&text, "generated", ".".as_ref()).unwrap();
+    s.generate_site(&scene::SiteRule::default(), uavs);
+    let fleet = scene::FleetRule {
+        count: uavs,
+        payload: 4.0,
+        speed: 1.0,
+        battery: 1000.0,
+    };
+    s.uavs = fleet.uavs(&s.locations).unwrap();
     let plan = in_order(&s);
     (s, plan)
 }

@@ -64,6 +64,21 @@ fn allocate_reads_an_assembly_plan_and_writes_the_file() {
 }
 
 #[test]
+fn allocate_flies_the_fleet_size_asked_for() {
+    let scene = format!("{}/problems/wall32/scene.toml", env!("CARGO_MANIFEST_DIR"));
+    let out = aerie()
+        .args(["allocate", &scene, "--uavs", "6", "--steps", "2000"])
+        .assert()
+        .success()
+        .stderr(predicate::str::contains("wall32: 32 parts, 32 tasks, 6 UAVs;"))
+        .get_output()
+        .stdout
+        .clone();
+    let text = String::from_utf8(out).unwrap();
+    assert!(text.contains("\"uav\": \"uav6\""), "{text}");
+}
+
+#[test]
 fn allocate_never_writes_over_its_input() {
     let dir = tempfile::tempdir().unwrap();
     let plan = dir.path().join("plan.xml");
