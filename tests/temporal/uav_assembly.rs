@@ -390,39 +390,54 @@ fn small_batteries_are_swapped_at_home() {
 }
 
 #[test]
-fn a_battery_too_small_for_one_trip_stops_at_once() {
-    // uav3's trips need more than 60 s of flight: the plan stops before the first part, at the
-    // step that names the UAV, the part and the charge missing
-    let text = replaced(
-        &fixture("arcas11_paper.jshop"),
-        &[("(battery_capacity uav3 1200)", "(battery_capacity uav3 60)")],
-    );
-    let planned = plan_mtp(&text);
-    assert!(planned.solution.plans.is_empty());
-    assert!(
-        planned.solution.stats.nodes < 10,
-        "{} nodes",
-        planned.solution.stats.nodes
-    );
-    let [task] = planned.dead_end.as_slice() else {
-        panic!("{:?}", planned.dead_end)
+fn a_mission_that_cannot_be_done_stops_at_a_step_naming_why() {
+    let fails = |edits: &[(&str, &str)], why: &str| {
+        let text = replaced(&fixture("arcas11_paper.jshop"), edits);
+        let planned = plan_mtp(&text);
+        assert!(planned.solution.plans.is_empty());
+        // a dead end is not a reason to try other orders of the parts: at most about twice
+        // the nodes of the whole plan (188)
+        let nodes = planned.solution.stats.nodes;
+        assert!(nodes < 400, "{nodes} nodes");
+        let [task] = planned.dead_end.as_slice() else {
+            panic!("{:?}", planned.dead_end)
+        };
+        assert!(task.starts_with(why), "{task}");
+        text
     };
-    assert!(
-        task.starts_with("(!!battery_too_small uav3 box006 -"),
-        "{task}"
+    // uav3's first trip (Box002 with uav2, from home and back) needs more than 60 s of flight
+    let text = fails(
+        &[
+            ("(battery uav3 1200)", "(battery uav3 60)"),
+            ("(battery_capacity uav3 1200)", "(battery_capacity uav3 60)"),
+        ],
+        "(!!battery_too_small uav3 box002 -8.43",
     );
     // the same through the CLI: no plan, exit code 3
     let dir = tempfile::tempdir().unwrap();
     let p = dir.path().join("p.jshop");
     std::fs::write(&p, &text).unwrap();
     aerie(&["plan", "--mtp", DOMAIN, p.to_str().unwrap()]).code(3);
-    // and a part no UAV is assigned
+    // a part no UAV is assigned; a dependency cycle (Box001 and Box008 wait for each other:
+    // six parts are left); a wrong count
+    fails(
+        &[("(assigned Box007 uav2)", "")],
+        "(!!no_uav_assigned box007)",
+    );
+    fails(
+        &[("(depends Box001 nil)", "(depends Box001 (Box008))")],
+        "(!!no_part_can_be_assembled 6.0)",
+    );
+    fails(
+        &[("(remaining_tasks 11)", "(remaining_tasks 12)")],
+        "(!!no_part_can_be_assembled 1.0)",
+    );
+    // only the charge after a swap is small: the first battery does the whole mission
     let text = replaced(
         &fixture("arcas11_paper.jshop"),
-        &[("(assigned Box007 uav2)", "")],
+        &[("(battery_capacity uav3 1200)", "(battery_capacity uav3 60)")],
     );
-    let planned = plan_mtp(&text);
-    assert_eq!(planned.dead_end, ["(!!no_uav_assigned box007)"]);
+    plan_and_check(&text);
 }
 
 /// The tiny problem: a by u1, b (on a) by u2; `pair`: b by u1 and u2 together.
@@ -596,7 +611,7 @@ fn a_priority_order_is_followed() {
 /// The fixture's travel data follow the scene by the rule of its header: location 2k-1 is the
 /// stock location of the scene's k-th part, 2k its assembly location, 23-26 the homes.
 #[test]
-fn the_fixture_positions_and_durations_are_the_scenes() {
+fn the_fixture_travel_and_duration_data_are_the_scenes() {
     let scene: toml::Table = std::fs::read_to_string("problems/arcas11/scene.toml")
         .unwrap()
         .parse()
@@ -631,7 +646,7 @@ fn the_fixture_positions_and_durations_are_the_scenes() {
     }
     let text = fixture("arcas11_paper.jshop");
     let problem = parse_problem(&Source::new("arcas11", text.as_str())).unwrap();
-    let mut found = Vec::new();
+    let (mut found, mut durations, mut uav_facts) = (Vec::new(), 0, 0);
     for atom in &problem.pairs[0].state {
         let aerie::syntax::ast::Atom::Pred(a) = atom else {
             continue;
@@ -647,15 +662,33 @@ fn the_fixture_positions_and_durations_are_the_scenes() {
         if a.pred.name == "position" {
             found.push((nums[0] as usize, nums[1..].to_vec()));
         }
-        if a.pred.name == "duration" {
-            let aerie::syntax::ast::Term::Const(kind) = &a.args[0] else {
-                panic!()
-            };
-            if let Some(d) = scene["durations"].get(&kind.name) {
-                assert_eq!(d.as_float(), Some(nums[0]), "{}", kind.name);
+        let aerie::syntax::ast::Term::Const(first) = &a.args[0] else {
+            continue;
+        };
+        let key = match a.pred.name.as_str() {
+            "duration" => {
+                let d = scene["durations"][&first.name].as_float();
+                assert_eq!(d, Some(nums[0]), "{}", first.name);
+                durations += 1;
+                continue;
             }
-        }
+            "speed" => "speed",
+            "battery" | "battery_capacity" => "battery",
+            "home" => "home",
+            _ => continue,
+        };
+        let uav = array("uav")
+            .find(|u| u["name"].as_str() == Some(&first.name))
+            .unwrap();
+        let v = &uav[key];
+        assert_eq!(
+            v.as_float().or(v.as_integer().map(|i| i as f64)),
+            Some(nums[0]),
+            "{a:?}"
+        );
+        uav_facts += 1;
     }
+    assert_eq!((durations, uav_facts), (7, 16));
     found.sort_by_key(|f| f.0);
     expected.sort_by_key(|e| e.0);
     assert_eq!(found, expected);
