@@ -70,7 +70,9 @@ fn allocate_flies_the_fleet_size_asked_for() {
         .args(["allocate", &scene, "--uavs", "6", "--steps", "2000"])
         .assert()
         .success()
-        .stderr(predicate::str::contains("wall32: 32 parts, 32 tasks, 6 UAVs;"))
+        .stderr(predicate::str::contains(
+            "wall32: 32 parts, 32 tasks, 6 UAVs;",
+        ))
         .get_output()
         .stdout
         .clone();
