@@ -3,4 +3,5 @@
 mod allocate;
 mod assemble;
 mod check;
+mod exit_codes;
 mod plan;
