@@ -4,12 +4,12 @@
 //! one-UAV-only and two-UAV-only variants, battery swaps and a battery too small, a priority
 //! order, and tiny problems whose times were worked out by hand.
 
-use crate::support::uav_assembly::{Facts, Summary, check};
+use crate::support::uav_assembly::{Facts, Summary, check, layered_problem};
 use aerie::htn::plan::task_text;
 use aerie::htn::{Planner, Solution};
 use aerie::syntax::{Source, parse_problem};
 use aerie::temporal::Schedule;
-use aerie::temporal::plan::{self, TimeArgs};
+use aerie::temporal::{Layout, read};
 use assert_cmd::Command;
 
 const DOMAIN: &str = "domains/uav_assembly.jshop";
@@ -31,23 +31,22 @@ struct Planned {
 }
 
 fn plan_mtp(problem: &str) -> Planned {
-    let args = TimeArgs {
-        mtp: true,
+    let layout = Layout {
         rows: Some("quadrotor".into()),
         label: Some("object".into()),
     };
     let dsrc = Source::read(DOMAIN).unwrap();
     let psrc = Source::new("problem.jshop", problem);
-    let (domain, mtp) = plan::domain(&dsrc, &args).unwrap_or_else(|e| panic!("{}", e.render()));
+    let (domain, mtp) = read::domain(&dsrc, true).unwrap_or_else(|e| panic!("{}", e.render()));
     let p =
-        plan::problem(&psrc, &domain, mtp.as_ref()).unwrap_or_else(|e| panic!("{}", e.render()));
+        read::problem(&psrc, &domain, mtp.as_ref()).unwrap_or_else(|e| panic!("{}", e.render()));
     let mut planner = Planner::new(&domain);
     planner.why(true).max_nodes(1_000_000);
     let solution = planner.solve(&p).unwrap();
     let schedule = solution
         .plans
         .first()
-        .map(|pl| plan::schedule(pl, &p, 0, &args));
+        .map(|pl| read::schedule(pl, &p, 0, &layout));
     let jshop2 = solution
         .plans
         .iter()
@@ -692,4 +691,19 @@ fn the_fixture_travel_and_duration_data_are_the_scenes() {
     found.sort_by_key(|f| f.0);
     expected.sort_by_key(|e| e.0);
     assert_eq!(found, expected);
+}
+
+/// The generated layered problems (the bench's 300-part one among them) are missions the checks
+/// accept, with a battery swap when the battery is small.
+#[test]
+fn layered_problems_pass_the_mission_checks() {
+    for (parts, uavs) in [(1, 1), (12, 2), (60, 6)] {
+        let (planned, summary) = plan_and_check(&layered_problem(parts, uavs));
+        assert_eq!(summary.assembly.len(), parts);
+        assert_eq!(planned.solution.stats.backtracks, 0, "{parts} parts");
+    }
+    let small = layered_problem(12, 2).replace("1200)", "150)");
+    let (planned, _) = plan_and_check(&small);
+    let s = planned.schedule.unwrap();
+    assert!(s.steps.iter().any(|x| x.operator == "!swap_battery"));
 }
