@@ -247,7 +247,7 @@ fn a_cube_holds_on_a_gentle_slope_and_slides_down_a_steep_one() {
     );
 }
 
-const ARCH: &str = include_str!("../scenes/keystone_arch.toml");
+const ARCH: &str = include_str!("../fixtures/scenes/keystone_arch.toml");
 
 #[test]
 fn an_arch_stands_with_its_keystone_and_its_halves_fall_without() {
