@@ -19,6 +19,9 @@ use rayon::prelude::*;
 use std::collections::{HashMap, HashSet};
 use std::time::Instant;
 
+/// One simulation's outcome and its wall time in seconds.
+type Simulated = (Result<physics::Loads, Moved>, f64);
+
 /// A check's verdict, or the limit that stopped it.
 pub type Verdict = Result<Result<(), Moved>, AssemblyError>;
 
@@ -76,10 +79,7 @@ impl<'a> Checker<'a> {
     }
 
     /// Simulates `groups` in parallel (each with its wall time), within the limits.
-    fn simulate(
-        &self,
-        groups: &[&[usize]],
-    ) -> Result<Vec<(Result<physics::Loads, Moved>, f64)>, AssemblyError> {
+    fn simulate(&self, groups: &[&[usize]]) -> Result<Vec<Simulated>, AssemblyError> {
         let max = self.structure.settings.max_checks;
         if self.checks() + groups.len() > max {
             return Err(AssemblyError::Limit {
@@ -89,7 +89,7 @@ impl<'a> Checker<'a> {
         }
         self.in_time()?;
         let (structure, relations, deadline) = (self.structure, self.relations, self.deadline);
-        let results: Vec<Option<(Result<physics::Loads, Moved>, f64)>> = groups
+        let results: Vec<Option<Simulated>> = groups
             .par_iter()
             .map(|group| {
                 let start = Instant::now();
