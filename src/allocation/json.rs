@@ -16,7 +16,8 @@
 //!   "order": null,
 //!   "search": {
 //!     "settings": { "seed": 0, "balance_weight": 10.0, "history": 400, "step_limit": 200000,
-//!                   "unimproved_limit": 20000, "time_limit": 60.0, "cache_limit": 1048576 },
+//!                   "unimproved_limit": 20000, "time_limit": 60.0, "cache_limit": 1048576,
+//!                   "batch": 8 },
 //!     "construction": { "hard": 0, "cost": null, "travel": 320.5, "balance": 0, "soft": 320.5 },
 //!     "steps": 21034, "accepted": 9120, "improvements": 4, "best_step": 1033,
 //!     "stopped_by": "unimproved_limit", "evaluations": 0, "cache_hits": 0

@@ -65,6 +65,10 @@ pub struct Settings {
     pub time_limit: f64,
     /// At most this many evaluated candidates are remembered (with a cost function).
     pub cache_limit: usize,
+    /// With a cost function: moves drawn and scored together, on rayon's threads. The first
+    /// one accepted is taken and the rest of the round dropped, so a seed and a batch give the
+    /// same allocation on any number of threads. Without a cost function, moves go one by one.
+    pub batch: usize,
 }
 
 impl Default for Settings {
@@ -77,6 +81,7 @@ impl Default for Settings {
             unimproved_limit: 20_000,
             time_limit: 60.0,
             cache_limit: 1 << 20,
+            batch: 8,
         }
     }
 }
@@ -99,6 +104,9 @@ impl Settings {
         }
         if self.history == 0 || self.history > 1 << 24 {
             return bad("history", self.history.to_string(), "1 to 16777216 steps");
+        }
+        if self.batch == 0 || self.batch > 4096 {
+            return bad("batch", self.batch.to_string(), "1 to 4096 moves");
         }
         if !(self.time_limit.is_finite() && self.time_limit > 0.0) {
             return bad(

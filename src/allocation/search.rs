@@ -2,9 +2,10 @@
 //! evaluator that scores states (with the cost function and its cache, when one is given).
 
 use super::state::State;
-use super::{Candidate, Cost, Phase, Progress, Score, Settings, Stop};
+use super::{Candidate, Cost, Model, Phase, Progress, Score, Settings, Stop};
 use rand_pcg::Pcg64;
 use rand_pcg::rand_core::Rng;
+use rayon::prelude::*;
 use std::collections::HashMap;
 use std::time::Instant;
 
@@ -34,39 +35,99 @@ impl<'c> Evaluator<'c> {
         }
     }
 
+    /// The score of a state; with a cost function, its value is looked up or computed.
     pub fn score(&mut self, state: &State) -> Score {
+        let base = self.base(state);
+        let key = self.cost.map(|_| state.candidate().canonical(state.model));
+        let mut round = [(base, key)];
+        self.add_costs(state.model, &mut round);
+        round[0].0
+    }
+
+    fn base(&self, state: &State) -> Score {
         debug_assert_eq!(state.hard(), self.hard, "moves keep the hard constraints");
-        let mut score = Score {
+        Score {
             hard: self.hard,
             cost: None,
             travel: state.travel(),
             balance: state.balance(),
             soft: state.soft(self.balance_weight),
+        }
+    }
+
+    /// Draws `batch` moves from the state (one without a cost function) and scores each on a
+    /// copy of its effect (applied, scored, undone); the cost function's new candidates are
+    /// evaluated together on rayon's threads. `None` for a draw that found no move.
+    fn round(&mut self, rng: &mut Pcg64, state: &mut State, batch: usize) -> Round {
+        let batch = if self.cost.is_some() { batch } else { 1 };
+        let mut moves = Vec::with_capacity(batch);
+        let mut scored = Vec::with_capacity(batch);
+        for _ in 0..batch {
+            let Some(mv) = draw(rng, state) else {
+                moves.push(None);
+                continue;
+            };
+            apply(state, mv);
+            let key = self.cost.map(|_| state.candidate().canonical(state.model));
+            scored.push((self.base(state), key));
+            undo(state, mv);
+            moves.push(Some(mv));
+        }
+        self.add_costs(state.model, &mut scored);
+        let mut scores = scored.into_iter().map(|(score, _)| score);
+        moves
+            .into_iter()
+            .map(|mv| mv.map(|mv| (mv, scores.next().expect("a score per move"))))
+            .rev()
+            .collect()
+    }
+
+    /// Completes scores with the cost function's values: from the cache, else computed (each
+    /// distinct candidate once, in parallel) and remembered while the cache has room.
+    fn add_costs(&mut self, model: &Model, scored: &mut [(Score, Option<Candidate>)]) {
+        let Some(cost) = self.cost else { return };
+        let key = |k: &Option<Candidate>| -> Candidate {
+            k.clone()
+                .expect("a candidate per score with a cost function")
         };
-        if let Some(cost) = self.cost {
-            let candidate = state.candidate().canonical(state.model);
-            let value = match self.cache.get(&candidate) {
+        // Per score: its cached value, or the index of its candidate in `todo`.
+        let mut found: Vec<Result<Option<f64>, usize>> = Vec::with_capacity(scored.len());
+        let mut todo: Vec<Candidate> = Vec::new();
+        for (_, k) in scored.iter() {
+            let k = key(k);
+            match self.cache.get(&k) {
                 Some(&v) => {
                     self.cache_hits += 1;
-                    v
+                    found.push(Ok(v));
                 }
-                None => {
-                    self.evaluations += 1;
-                    let v = cost.cost(state.model, &candidate);
-                    if self.cache.len() < self.cache_limit {
-                        self.cache.insert(candidate, v);
+                None => match todo.iter().position(|c| *c == k) {
+                    Some(at) => found.push(Err(at)),
+                    None => {
+                        found.push(Err(todo.len()));
+                        todo.push(k);
                     }
-                    v
-                }
-            };
-            match value {
+                },
+            }
+        }
+        let computed: Vec<Option<f64>> = todo.par_iter().map(|c| cost.cost(model, c)).collect();
+        self.evaluations += todo.len() as u64;
+        for ((score, _), value) in scored.iter_mut().zip(found) {
+            match value.unwrap_or_else(|at| computed[at]) {
                 Some(v) => score.cost = Some(v),
                 None => score.hard += 1,
             }
         }
-        score
+        for (k, value) in todo.into_iter().zip(computed) {
+            if self.cache.len() >= self.cache_limit {
+                break;
+            }
+            self.cache.insert(k, value);
+        }
     }
 }
+
+/// The moves of one round and their scores, next move last.
+type Round = Vec<Option<(Move, Score)>>;
 
 /// Counters of one local search.
 #[derive(Debug, Clone, Copy, Default)]
@@ -93,10 +154,12 @@ const REPORT_EVERY: u64 = 1024;
 /// Runs Late Acceptance from `state` (scored `start`); returns the best candidate seen, its
 /// score, the counters and what stopped the search.
 ///
-/// Each step draws one move (a change of one task's UAV or a swap of two tasks' UAVs, half
+/// Each step takes one move (a change of one task's UAV or a swap of two tasks' UAVs, half
 /// and half) that keeps the hard constraints, and accepts it if its score is no worse than the
 /// current score or than the score `history` steps ago; the history then records the current
-/// score. The search stops at the step limit, after `unimproved_limit` steps without a new
+/// score. With a cost function the moves are drawn and scored `batch` at a time (in
+/// parallel); a move accepted ends its round, and the round's later moves are dropped unused,
+/// so that the search is the same on any number of threads. The search stops at the step limit, after `unimproved_limit` steps without a new
 /// best, or at the time limit.
 pub(crate) fn late_acceptance(
     mut state: State,
@@ -112,6 +175,7 @@ pub(crate) fn late_acceptance(
     let mut history = vec![start; settings.history];
     let mut c = Counters::default();
     let mut unimproved = 0;
+    let mut round = Round::new();
     let report = |c: &Counters, best: &Score, current: &Score| Progress {
         phase: Phase::LocalSearch,
         step: c.steps,
@@ -138,20 +202,22 @@ pub(crate) fn late_acceptance(
         }
         let slot = (c.steps % settings.history as u64) as usize;
         unimproved += 1;
-        if let Some(mv) = draw(&mut rng, &state) {
+        if round.is_empty() {
+            round = eval.round(&mut rng, &mut state, settings.batch);
+        }
+        if let Some((mv, score)) = round.pop().expect("a round has a move")
+            && (score.le(&history[slot]) || score.le(&current))
+        {
             apply(&mut state, mv);
-            let score = eval.score(&state);
-            if score.le(&history[slot]) || score.le(&current) {
-                c.accepted += 1;
-                current = score;
-                if score.lt(&best.1) {
-                    best = (state.candidate(), score);
-                    c.improvements += 1;
-                    c.best_step = c.steps;
-                    unimproved = 0;
-                }
-            } else {
-                undo(&mut state, mv);
+            // The rest of the round was scored from the state before this move.
+            round.clear();
+            c.accepted += 1;
+            current = score;
+            if score.lt(&best.1) {
+                best = (state.candidate(), score);
+                c.improvements += 1;
+                c.best_step = c.steps;
+                unimproved = 0;
             }
         }
         history[slot] = current;

@@ -170,6 +170,7 @@ fn a_cost_function_comes_first_and_its_evaluations_are_cached() {
     let settings = Settings {
         balance_weight: 0.0,
         step_limit: 4000,
+        batch: 1,
         ..Settings::default()
     };
     let solved = allocation::solve(&model, &settings, Some(&cost), &mut |_| {}).unwrap();
@@ -188,6 +189,41 @@ fn a_cost_function_comes_first_and_its_evaluations_are_cached() {
         looked_up <= search.steps + 1 && looked_up > search.steps / 2,
         "{search:?}"
     );
+}
+
+#[test]
+fn batches_of_candidates_give_the_same_allocation_on_any_number_of_threads() {
+    let (s, plan) = generated(9, 40, 6);
+    let model = Model::new(&s, &plan).unwrap();
+    let settings = Settings {
+        step_limit: 3000,
+        batch: 8,
+        ..Settings::default()
+    };
+    let run = |threads: usize| {
+        let cost = LongestRoute(AtomicU64::new(0));
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        let solved = pool
+            .install(|| allocation::solve(&model, &settings, Some(&cost), &mut |_| {}))
+            .unwrap();
+        let search = solved.allocation.search.as_ref().unwrap();
+        assert_eq!(search.evaluations, cost.0.load(Ordering::Relaxed));
+        json::to_json(&solved.allocation)
+    };
+    let one = run(1);
+    assert_eq!(one, run(2));
+    assert_eq!(one, run(3));
+    // A batch is not the sequential search: the dropped moves use the random stream too.
+    let settings = Settings {
+        batch: 1,
+        ..settings
+    };
+    let cost = LongestRoute(AtomicU64::new(0));
+    let sequential = allocation::solve(&model, &settings, Some(&cost), &mut |_| {}).unwrap();
+    assert_ne!(json::to_json(&sequential.allocation), one);
 }
 
 #[test]
