@@ -238,6 +238,38 @@ fn aerie_check_and_mtp_report_nothing() {
     let o = dir.path().join("mtp.jshop");
     let out = aerie(&["mtp", DOMAIN, "-o", o.to_str().unwrap()]).success();
     assert!(out.get_output().stderr.is_empty(), "MTP warnings");
+    // every read MTP must see is stamped, and exactly the declared timelines are written
+    let ast = aerie::syntax::parse_domain(&Source::read(DOMAIN).unwrap()).unwrap();
+    let out = aerie::temporal::mtp::domain(&ast).unwrap();
+    assert!(out.warnings.is_empty(), "{:?}", out.warnings);
+    let mut timelines: Vec<_> = aerie::temporal::mtp::timelines(&ast)
+        .unwrap()
+        .into_iter()
+        .collect();
+    timelines.sort();
+    assert_eq!(
+        timelines,
+        [("assembled".to_string(), 1), ("battery".to_string(), 1)]
+    );
+    // and the emitted problem keeps its name, a Java identifier JSHOP2 can compile
+    let (d, p) = (dir.path().join("d.jshop"), dir.path().join("p.jshop"));
+    let (d, p) = (d.to_str().unwrap(), p.to_str().unwrap());
+    aerie(&[
+        "mtp",
+        DOMAIN,
+        "-o",
+        d,
+        "--problem",
+        ARCAS11,
+        "--problem-output",
+        p,
+    ])
+    .success();
+    let emitted = std::fs::read_to_string(p).unwrap();
+    assert!(
+        emitted.contains("(defproblem arcas11 uav_assembly"),
+        "{emitted}"
+    );
 }
 
 #[test]
