@@ -123,3 +123,40 @@ fn allocate_reports_bad_settings_and_plans() {
         .failure()
         .stderr(predicate::str::contains("plan.xml:1:22: unexpected <oops>"));
 }
+
+/// `aerie allocate` in a pseudo-terminal, long enough for the progress bar to be drawn.
+fn in_a_terminal(extra: &[&str]) -> String {
+    let scene = format!("{}/problems/wall32/scene.toml", env!("CARGO_MANIFEST_DIR"));
+    let out = tempfile::tempdir().unwrap();
+    let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_aerie"));
+    cmd.args([
+        "allocate",
+        &scene,
+        "--steps",
+        "1000000",
+        "--unimproved",
+        "1000000",
+    ])
+    .args(extra)
+    .arg("-o")
+    .arg(out.path().join("allocation.json"))
+    .env("TERM", "xterm");
+    let mut p = rexpect::session::spawn_command(cmd, Some(60_000)).expect("spawn in a pty");
+    p.exp_eof().expect("the command ends")
+}
+
+#[test]
+fn allocate_shows_a_progress_bar_on_a_terminal_unless_told_not_to() {
+    let shown = in_a_terminal(&[]);
+    assert!(shown.contains("steps best travel"), "{shown}");
+    assert!(
+        shown.contains("1000000 steps, stopped by step limit"),
+        "{shown}"
+    );
+    let hidden = in_a_terminal(&["--no-progress"]);
+    assert!(!hidden.contains("steps best travel"), "{hidden}");
+    assert!(
+        hidden.contains("1000000 steps, stopped by step limit"),
+        "{hidden}"
+    );
+}
