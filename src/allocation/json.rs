@@ -29,8 +29,8 @@
 //! - `scene`: the scene's name.
 //! - `objective`: which objective produced the allocation: `name` is `travel+balance` (the
 //!   paper's: total flight time plus `balance_weight` times the balance penalty) or the name of
-//!   the cost function that came first (e.g. `makespan`); see [`Score`](super::Score).
-//! - `score`: the allocation's score ([`Score`](super::Score)); times in seconds.
+//!   the cost function that came first (e.g. `makespan`); see [`Score`].
+//! - `score`: the allocation's score ([`Score`]); times in seconds.
 //! - `parts`: every part, in the scene's order, with its weight (kg) and the UAVs that carry it:
 //!   one, or two for a part heavier than one payload. This list is the allocation.
 //! - `routes`: every UAV, in the scene's order, with the parts it visits in order (home, then
