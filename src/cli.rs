@@ -7,6 +7,7 @@ use std::process::ExitCode;
 
 mod allocation;
 mod assembly;
+mod mission;
 mod output;
 mod read;
 mod temporal;
@@ -47,6 +48,7 @@ enum Command {
         check: bool,
     },
     Allocate(allocation::AllocateArgs),
+    Mission(mission::MissionArgs),
     Gantt(temporal::GanttArgs),
     Mtp(temporal::MtpArgs),
     Validate(temporal::ValidateArgs),
@@ -76,6 +78,7 @@ pub fn main() -> ExitCode {
             check,
         } => report(assembly::assemble(scene, output, check)),
         Command::Allocate(a) => report(allocation::allocate(a)),
+        Command::Mission(a) => mission::mission(a),
         Command::Gantt(a) => temporal::gantt(a),
         Command::Mtp(a) => temporal::mtp(a),
         Command::Validate(a) => temporal::validate(a),

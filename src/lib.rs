@@ -9,6 +9,7 @@ pub mod allocation;
 pub mod assembly;
 pub mod error;
 pub mod htn;
+pub mod mission;
 pub mod repl;
 pub mod report;
 pub mod scene;

@@ -1,0 +1,228 @@
+//! `aerie mission`: the whole pipeline. Argument handling, progress, writing the six files and
+//! the summary only; the work is `aerie::mission::run`.
+
+use super::output::write_atomic;
+use aerie::allocation::Settings;
+use aerie::mission::{self, Allocator, Event, Limits, Mission, MissionError, Options, Stage};
+use aerie::scene;
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Duration;
+
+/// Plan a whole mission: assembly plan, allocation, JSHOP2 problem, timed plan (HTN + MTP),
+/// schedule and Gantt chart, written to a folder (exit codes: 0 ok, 1 error, 3 the fleet
+/// cannot build the structure, 4 a planner limit stopped the search).
+#[derive(Args, Debug)]
+pub struct MissionArgs {
+    /// Scene file (TOML); without it, the embedded `problems/arcas11` scene.
+    scene: Option<PathBuf>,
+    /// Fly this many UAVs, made from the scene's fleet (rule: problems/README.md).
+    #[arg(long, value_name = "N")]
+    uavs: Option<usize>,
+    /// Seed of the allocation's local search: the same seed gives the same files.
+    #[arg(long, default_value_t = Settings::default().seed)]
+    seed: u64,
+    /// The folder for the six files (created if needed); default `out/SCENE-NAME`.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Stop the allocation's local search after this many steps.
+    #[arg(long, default_value_t = Settings::default().step_limit)]
+    allocation_steps: u64,
+    /// Stop the HTN search after this many seconds ...
+    #[arg(long, value_name = "SECS", default_value_t = Limits::default().time.as_secs_f64())]
+    plan_time_limit: f64,
+    /// ... or this many nodes.
+    #[arg(long, value_name = "N", default_value_t = Limits::default().nodes)]
+    max_nodes: u64,
+    /// Print nothing but errors.
+    #[arg(long)]
+    quiet: bool,
+    /// No progress display (there is none anyway when standard error is not a terminal).
+    #[arg(long)]
+    no_progress: bool,
+}
+
+/// Exit code when the fleet cannot build the structure (too heavy, battery, no plan).
+const EXIT_INFEASIBLE: u8 = 3;
+/// Exit code when a planner limit stopped the search.
+const EXIT_LIMIT: u8 = 4;
+
+pub fn mission(args: MissionArgs) -> ExitCode {
+    match run(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(report) => {
+            let code = match report.downcast_ref::<MissionError>() {
+                Some(
+                    MissionError::NoPlan { .. }
+                    | MissionError::BatteryTooSmall { .. }
+                    | MissionError::Allocation(aerie::allocation::AllocationError::TooHeavy {
+                        ..
+                    }),
+                ) => EXIT_INFEASIBLE,
+                Some(MissionError::PlanLimit { .. }) => EXIT_LIMIT,
+                _ => 1,
+            };
+            eprintln!("{report:?}");
+            ExitCode::from(code)
+        }
+    }
+}
+
+fn run(args: &MissionArgs) -> miette::Result<()> {
+    let scene = match &args.scene {
+        Some(path) => scene::load_mission(path)?,
+        None => scene::arcas11_mission(),
+    };
+    if !(args.plan_time_limit.is_finite() && args.plan_time_limit > 0.0) {
+        return Err(MissionError::Option {
+            message: format!(
+                "--plan-time-limit {} must be a positive number of seconds",
+                args.plan_time_limit
+            ),
+        }
+        .into());
+    }
+    let options = Options {
+        uavs: args.uavs,
+        allocator: Allocator::Solve(Settings {
+            seed: args.seed,
+            step_limit: args.allocation_steps,
+            ..Settings::default()
+        }),
+        limits: Limits {
+            time: Duration::from_secs_f64(args.plan_time_limit.min(1e9)),
+            nodes: args.max_nodes,
+        },
+        domain: None,
+    };
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| Path::new("out").join(&scene.name));
+    let show = !args.quiet && !args.no_progress && std::io::stderr().is_terminal();
+    let mut progress = Progress::new(show, options_steps(&options));
+    let m = mission::run(&scene, &options, &mut |e| progress.event(e))?;
+    progress.clear();
+    std::fs::create_dir_all(&out).map_err(|e| MissionError::Option {
+        message: format!("cannot create the folder {}: {e}", out.display()),
+    })?;
+    let inputs: Vec<&Path> = args.scene.iter().map(PathBuf::as_path).collect();
+    for (name, text) in m.files() {
+        write_atomic(&out.join(name), text.as_bytes(), &inputs)?;
+    }
+    if !args.quiet {
+        print!("{}", summary(&m, &out));
+    }
+    Ok(())
+}
+
+fn options_steps(options: &Options) -> u64 {
+    match &options.allocator {
+        Allocator::Solve(s) => s.step_limit,
+        Allocator::Given(_) => 0,
+    }
+}
+
+/// A spinner naming the running stage, and the allocation's steps as a bar.
+struct Progress {
+    bar: Option<ProgressBar>,
+    steps: u64,
+}
+
+impl Progress {
+    fn new(show: bool, steps: u64) -> Progress {
+        Progress {
+            bar: show.then(ProgressBar::new_spinner),
+            steps,
+        }
+    }
+
+    fn event(&mut self, e: Event<'_>) {
+        let Some(bar) = &self.bar else { return };
+        match e {
+            Event::Started(Stage::Allocation) => {
+                bar.set_length(self.steps);
+                bar.set_position(0);
+                bar.set_style(
+                    ProgressStyle::with_template("allocation [{bar:30}] {pos}/{len} steps {msg}")
+                        .expect("a valid template")
+                        .progress_chars("=> "),
+                );
+            }
+            Event::Started(stage) => {
+                bar.set_style(
+                    ProgressStyle::with_template("{spinner} {msg} {elapsed}")
+                        .expect("a valid template"),
+                );
+                bar.set_message(stage.name());
+                bar.enable_steady_tick(Duration::from_millis(120));
+            }
+            Event::Allocation(p) => {
+                bar.set_position(p.step);
+                bar.set_message(format!("best travel {:.1} s", p.best.travel));
+            }
+            Event::Finished(..) => {}
+        }
+    }
+
+    fn clear(&self) {
+        if let Some(bar) = &self.bar {
+            bar.finish_and_clear();
+        }
+    }
+}
+
+/// The summary printed after a mission.
+fn summary(m: &Mission, out: &Path) -> String {
+    use std::fmt::Write as _;
+    let s = &m.schedule;
+    let mut text = String::new();
+    let steps = s.schedule.steps.len();
+    let _ = writeln!(
+        text,
+        "{}: {} parts, {} UAVs; files in {}",
+        m.scene.name,
+        m.scene.parts.len(),
+        m.scene.uavs.len(),
+        out.display()
+    );
+    let _ = writeln!(
+        text,
+        "makespan {:.1} s, total flight time {:.1} s, {steps} timed steps ({} search nodes)",
+        s.schedule.makespan, s.total_flight, m.plan_nodes
+    );
+    let _ = writeln!(
+        text,
+        "{:<8} {:>5} {:>10} {:>10} {:>10} {:>16}",
+        "uav", "tasks", "busy s", "flight s", "idle s", "battery used"
+    );
+    for (u, scene_uav) in s.uavs.iter().zip(&m.scene.uavs) {
+        let _ = writeln!(
+            text,
+            "{:<8} {:>5} {:>10.1} {:>10.1} {:>10.1} {:>9.1} / {}",
+            u.uav,
+            u.parts.len(),
+            u.busy,
+            u.flight,
+            u.idle,
+            u.battery_used,
+            scene_uav.battery
+        );
+    }
+    let stages: Vec<String> = m
+        .times
+        .iter()
+        .map(|(stage, t)| format!("{} {:.1} ms", stage.name(), t.as_secs_f64() * 1e3))
+        .collect();
+    let total: Duration = m.times.iter().map(|(_, t)| *t).sum();
+    let _ = writeln!(
+        text,
+        "stages: {}; total {:.1} ms",
+        stages.join(", "),
+        total.as_secs_f64() * 1e3
+    );
+    text
+}

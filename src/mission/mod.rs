@@ -1,0 +1,354 @@
+//! The whole mission (`aerie mission`): a scene in; its assembly plan, an allocation of the
+//! tasks to UAVs, the JSHOP2 problem, the timed plan (HTN + Multi-Timeline Preprocessing), its
+//! schedule and Gantt chart out, as data (the caller writes the files).
+//!
+//! ```no_run
+//! use aerie::mission::{self, Options};
+//! let scene = aerie::scene::arcas11_mission();
+//! let m = mission::run(&scene, &Options::default(), &mut |_| {})?;
+//! println!("makespan {} s", m.schedule.schedule.makespan);
+//! for (file, text) in m.files() {
+//!     std::fs::write(file, text)?;
+//! }
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! Stages, in order ([`Stage`]): the assembly planner ([`crate::assembly::plan`]); the
+//! allocation ([`crate::allocation::solve`], or an allocation given as data); the problem
+//! ([`problem::generate`], printed and read back); the plan ([`MissionDomain::plan`]); the
+//! schedule ([`schedule::build`]); the Gantt chart ([`crate::report::gantt`]). Before planning,
+//! every UAV must be able to fly the trip of each of its parts on a full battery.
+
+pub mod error;
+mod planning;
+pub mod problem;
+pub mod schedule;
+
+pub use error::MissionError;
+pub use planning::{DOMAIN, DOMAIN_FILE, Limits, MissionDomain, Planned};
+pub use schedule::{MissionSchedule, UavTotals};
+
+use crate::allocation::{self, Allocation, Model, Settings};
+use crate::assembly::{self, AssemblyPlan};
+use crate::report::gantt;
+use crate::scene::Scene;
+use crate::syntax::{Source, print};
+use std::collections::HashMap;
+use std::time::{Duration, Instant};
+
+/// Width of the Gantt chart's time axis, pixels: wide enough for a part name over a 10 s
+/// assembly step in a mission of 300 s (arcas11).
+const GANTT_WIDTH: f64 = 1600.0;
+
+/// Where the allocation comes from.
+#[derive(Debug, Clone)]
+pub enum Allocator {
+    /// The paper's planner: First Fit Decreasing, then Late Acceptance.
+    Solve(Settings),
+    /// Given `(UAV, parts)` lists, as Listing 4's `assigned` facts (see
+    /// [`crate::allocation::paper::ARCAS11`]).
+    Given(Vec<problem::Assignment>),
+}
+
+/// How to run a mission.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// Fly a fleet of this many UAVs made from the scene's ([`Scene::with_fleet`]).
+    pub uavs: Option<usize>,
+    pub allocator: Allocator,
+    pub limits: Limits,
+    /// The clean domain to plan with; `None`: the embedded [`DOMAIN`].
+    pub domain: Option<Source>,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            uavs: None,
+            allocator: Allocator::Solve(Settings::default()),
+            limits: Limits::default(),
+            domain: None,
+        }
+    }
+}
+
+/// The stages of a mission, in order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Stage {
+    Assembly,
+    Allocation,
+    Problem,
+    Plan,
+    Schedule,
+    Gantt,
+}
+
+impl Stage {
+    pub const ALL: [Stage; 6] = [
+        Stage::Assembly,
+        Stage::Allocation,
+        Stage::Problem,
+        Stage::Plan,
+        Stage::Schedule,
+        Stage::Gantt,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Stage::Assembly => "assembly",
+            Stage::Allocation => "allocation",
+            Stage::Problem => "problem",
+            Stage::Plan => "plan",
+            Stage::Schedule => "schedule",
+            Stage::Gantt => "gantt",
+        }
+    }
+}
+
+/// What [`run`] reports while it works.
+#[derive(Debug, Clone, Copy)]
+pub enum Event<'a> {
+    Started(Stage),
+    Finished(Stage, Duration),
+    /// The allocation's search, after its construction and every 1024 steps.
+    Allocation(&'a allocation::Progress),
+}
+
+/// Everything a mission produced.
+#[derive(Debug, Clone)]
+pub struct Mission {
+    /// The scene as flown (with the fleet of [`Options::uavs`]).
+    pub scene: Scene,
+    pub assembly: assembly::Planned,
+    pub allocation: Allocation,
+    /// problem.jshop: the generated problem, as printed.
+    pub problem: String,
+    /// plan.txt: the timed plan in JSHOP2's form.
+    pub plan: String,
+    /// Nodes the HTN search expanded.
+    pub plan_nodes: u64,
+    pub schedule: MissionSchedule,
+    /// gantt.svg.
+    pub gantt: String,
+    /// Wall time of each stage, in order.
+    pub times: Vec<(Stage, Duration)>,
+}
+
+impl Mission {
+    /// The six output files, by name, in the order the stages made them.
+    pub fn files(&self) -> [(&'static str, String); 6] {
+        [
+            (
+                "assembly_plan.xml",
+                assembly::xml::to_xml(&self.assembly.plan),
+            ),
+            (
+                "allocation.json",
+                allocation::json::to_json(&self.allocation),
+            ),
+            ("problem.jshop", self.problem.clone()),
+            ("plan.txt", self.plan.clone()),
+            ("schedule.json", self.schedule.to_json(&self.scene.name)),
+            ("gantt.svg", self.gantt.clone()),
+        ]
+    }
+}
+
+/// Runs the whole mission on `scene`; `events` hears each stage start and finish and the
+/// allocation's progress.
+pub fn run(
+    scene: &Scene,
+    options: &Options,
+    events: &mut dyn FnMut(Event<'_>),
+) -> Result<Mission, MissionError> {
+    let scene = match options.uavs {
+        Some(n) => scene.with_fleet(n)?,
+        None => scene.clone(),
+    };
+    scene.check_mission()?;
+    let domain = match &options.domain {
+        Some(source) => MissionDomain::read(source)?,
+        None => MissionDomain::embedded()?,
+    };
+    let mut times = Vec::with_capacity(Stage::ALL.len());
+    let mut clock = Clock::start(Stage::Assembly, events);
+    let planned_assembly = assembly::plan(&scene)?;
+    clock.next(Stage::Allocation, &mut times, events);
+    let (allocation, assigned) =
+        allocate(&scene, &planned_assembly.plan, &options.allocator, events)?;
+    clock.next(Stage::Problem, &mut times, events);
+    let carriers: HashMap<String, Vec<String>> = allocation
+        .parts
+        .iter()
+        .map(|p| (p.part.clone(), p.uavs.clone()))
+        .collect();
+    check_batteries(&scene, &carriers)?;
+    let ast = problem::generate(&scene, &planned_assembly.plan, &assigned, &domain.name)?;
+    let text = problem_text(&scene, &ast);
+    let problem = domain.problem(&Source::new("problem.jshop", text.clone()))?;
+    clock.next(Stage::Plan, &mut times, events);
+    let planned = domain.plan(problem, options.limits)?;
+    let plan = planned.plan.jshop2(planned.problem.names());
+    clock.next(Stage::Schedule, &mut times, events);
+    let schedule = schedule::build(&scene, &planned, &carriers);
+    clock.next(Stage::Gantt, &mut times, events);
+    let title = format!(
+        "{}: {} parts, {} UAVs, makespan {:.1} s",
+        scene.name,
+        scene.parts.len(),
+        scene.uavs.len(),
+        schedule.schedule.makespan
+    );
+    let chart = gantt::svg(
+        &schedule.schedule,
+        &gantt::Options {
+            title: Some(title),
+            width: GANTT_WIDTH,
+            label_arg: None,
+        },
+    );
+    clock.finish(&mut times, events);
+    Ok(Mission {
+        scene,
+        assembly: planned_assembly,
+        allocation,
+        problem: text,
+        plan,
+        plan_nodes: planned.stats.nodes,
+        schedule,
+        gantt: chart,
+        times,
+    })
+}
+
+/// The problem as written to problem.jshop: a comment saying where it comes from, then the
+/// printed tree.
+fn problem_text(scene: &Scene, ast: &crate::syntax::ast::Problem) -> String {
+    format!(
+        "; The mission of scene {} ({} parts, {} UAVs), generated by `aerie mission` for\n\
+         ; domains/uav_assembly.jshop: Listing 4's facts, then the travel and duration data\n\
+         ; (fact schema: domains/README.md).\n{}",
+        scene.name,
+        scene.parts.len(),
+        scene.uavs.len(),
+        print::problem(ast)
+    )
+}
+
+/// The stage running now and since when.
+struct Clock {
+    stage: Stage,
+    since: Instant,
+}
+
+impl Clock {
+    fn start(stage: Stage, events: &mut dyn FnMut(Event<'_>)) -> Clock {
+        events(Event::Started(stage));
+        Clock {
+            stage,
+            since: Instant::now(),
+        }
+    }
+
+    fn finish(&self, times: &mut Vec<(Stage, Duration)>, events: &mut dyn FnMut(Event<'_>)) {
+        let t = self.since.elapsed();
+        times.push((self.stage, t));
+        events(Event::Finished(self.stage, t));
+    }
+
+    fn next(
+        &mut self,
+        stage: Stage,
+        times: &mut Vec<(Stage, Duration)>,
+        events: &mut dyn FnMut(Event<'_>),
+    ) {
+        self.finish(times, events);
+        *self = Clock::start(stage, events);
+    }
+}
+
+/// The allocation, and the `(UAV, parts)` lists its `assigned` facts are written from: the
+/// routes' visits, or the lists given.
+fn allocate(
+    scene: &Scene,
+    plan: &AssemblyPlan,
+    allocator: &Allocator,
+    events: &mut dyn FnMut(Event<'_>),
+) -> Result<(Allocation, Vec<problem::Assignment>), MissionError> {
+    let model = Model::new(scene, plan)?;
+    match allocator {
+        Allocator::Solve(settings) => {
+            let mut progress = |p: &allocation::Progress| events(Event::Allocation(p));
+            let a = allocation::solve(&model, settings, None, &mut progress)?.allocation;
+            let assigned = a
+                .routes
+                .iter()
+                .map(|r| (r.uav.clone(), r.visits.clone()))
+                .collect();
+            Ok((a, assigned))
+        }
+        Allocator::Given(assigned) => {
+            let lists: Vec<(&str, Vec<&str>)> = assigned
+                .iter()
+                .map(|(u, parts)| (u.as_str(), parts.iter().map(String::as_str).collect()))
+                .collect();
+            let refs: Vec<(&str, &[&str])> =
+                lists.iter().map(|(u, p)| (*u, p.as_slice())).collect();
+            let candidate = allocation::paper::candidate(&model, &refs)?;
+            let settings = Settings::default();
+            let score = allocation::evaluate(&model, &candidate, settings.balance_weight, None);
+            let objective = allocation::json::Objective {
+                name: "given".into(),
+                balance_weight: settings.balance_weight,
+            };
+            let a = allocation::json::allocation(&model, &candidate, score, objective, None);
+            Ok((a, assigned.clone()))
+        }
+    }
+}
+
+/// Every UAV must fly the trip of each of its parts on a full battery: take off at home, fly to
+/// the part's stock, pick it, carry it (at the pair's slower speed), place it, fly home, land.
+fn check_batteries(
+    scene: &Scene,
+    carriers: &HashMap<String, Vec<String>>,
+) -> Result<(), MissionError> {
+    let Some(d) = scene.durations else {
+        return Ok(());
+    };
+    let uav = |name: &str| scene.uavs.iter().find(|u| u.name == name);
+    for part in &scene.parts {
+        let Some(uavs) = carriers.get(&part.name) else {
+            continue;
+        };
+        let (Some(stock), Some(target)) = (part.stock, part.assembly_location) else {
+            continue;
+        };
+        let flying: Vec<_> = uavs.iter().filter_map(|n| uav(n)).collect();
+        let carry_speed = flying.iter().map(|u| u.speed).fold(f64::MAX, f64::min);
+        let (pick, place) = if flying.len() == 2 {
+            (d.cooperative_pick, d.cooperative_assembly)
+        } else {
+            (d.pick, d.assembly)
+        };
+        for u in &flying {
+            let leg = |a, b, v| scene.travel_time(a, b, v).unwrap_or(f64::INFINITY);
+            let needed = d.take_off
+                + leg(u.home, stock, u.speed)
+                + pick
+                + leg(stock, target, carry_speed)
+                + place
+                + leg(target, u.home, u.speed)
+                + d.landing;
+            if needed > u.battery {
+                return Err(MissionError::BatteryTooSmall {
+                    uav: u.name.clone(),
+                    part: part.name.clone(),
+                    capacity: u.battery,
+                    needed,
+                });
+            }
+        }
+    }
+    Ok(())
+}

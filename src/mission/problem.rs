@@ -1,0 +1,269 @@
+//! Problem generation: a scene, its assembly plan and an allocation become the JSHOP2 problem of
+//! the mission, in the form of the paper's Listing 4 plus the facts the domain's schema asks for
+//! (`domains/uav_assembly.jshop`, `domains/README.md`).
+//!
+//! The problem is built as a syntax tree ([`crate::syntax::ast`]) and printed by the syntax
+//! printer; the mission stage reads the printed text back, so that any later diagnostic points
+//! into the file the user sees. The facts, in this order:
+//!
+//! | facts | one per |
+//! |---|---|
+//! | `(quadrotor U)` | UAV, in the fleet's order |
+//! | `(location L)` | location, by id |
+//! | `(object P)`, then `(at P STOCK)`, `(depends P (D...))`, `(assembly_location P L)` | part, in the scene's order; `depends` lists the assembly plan's preconditions in the scene's order of parts, `nil` for none |
+//! | `(assigned P U)` | task: per UAV in the fleet's order, its parts in the order given |
+//! | `(battery U B)`, then `(at U HOME)`, `(landed U)` | UAV |
+//! | `(remaining_tasks N)` | the number of parts |
+//! | `(home U HOME)`, then `(speed U V)`, `(battery_capacity U B)` | UAV |
+//! | `(position L X Y Z)` | location, by id |
+//! | `(duration KEY S)` | each key of `[durations]` ([`crate::scene::Durations::iter`]) |
+//!
+//! and the task `(mission assemble)`. Names are written as the scene writes them (`Box001`;
+//! JSHOP2 reads them lower-cased, which is why the scene rejects names that collide when
+//! lower-cased) and location ids as the scene numbers them: the arcas11 scene numbers its
+//! locations as the paper does (part k's stock 2k-1, its assembly location 2k, homes 23-26), so
+//! its problem carries Listing 4's facts literally, but for the order inside two `depends`
+//! lists: Listing 4 writes Box004's and Box005's as `(Box011 Box010)`, against the order of
+//! its other lists (`(Box008 Box009 Box010 Box011)` for Box003), and the generator writes
+//! every list in one order, the scene's.
+
+use super::MissionError;
+use crate::assembly::AssemblyPlan;
+use crate::scene::Scene;
+use crate::syntax::ast::{
+    Atom, Name, PredAtom, Problem, ProblemPair, Span, TaskAtom, TaskItem, TaskList, Term,
+};
+use std::collections::HashMap;
+
+/// The parts one UAV carries: `(UAV, parts)`. A list of them gives the `assigned` facts in its
+/// order (a part carried by two UAVs appears under both; the UAV listed first comes first in
+/// the two-UAV steps).
+pub type Assignment = (String, Vec<String>);
+
+/// The mission's problem as a syntax tree, for the domain named `domain`.
+pub fn generate(
+    scene: &Scene,
+    plan: &AssemblyPlan,
+    assigned: &[Assignment],
+    domain: &str,
+) -> Result<Problem, MissionError> {
+    scene.check_mission()?;
+    let depends = dependencies(scene, plan)?;
+    let assigned = ordered(scene, assigned)?;
+    let durations = scene.durations.unwrap_or_default();
+    let mut facts: Vec<Atom> = Vec::new();
+    let mut add = |pred: &str, args: Vec<Term>| facts.push(fact(pred, args));
+    let uavs = &scene.uavs;
+    let parts = &scene.parts;
+    let mut locations: Vec<_> = scene.locations.iter().collect();
+    locations.sort_by_key(|l| l.id);
+    // Listing 4's facts, in its order
+    uavs.iter()
+        .for_each(|u| add("quadrotor", vec![sym(&u.name)]));
+    locations
+        .iter()
+        .for_each(|l| add("location", vec![id(l.id)]));
+    parts.iter().for_each(|p| add("object", vec![sym(&p.name)]));
+    for p in parts {
+        add("at", vec![sym(&p.name), id(p.stock.unwrap_or_default())]);
+    }
+    for (p, deps) in parts.iter().zip(&depends) {
+        let list = match deps.is_empty() {
+            true => Term::Nil(Span::default()),
+            false => Term::List {
+                items: deps.iter().map(|d| sym(d)).collect(),
+                tail: None,
+                span: Span::default(),
+            },
+        };
+        add("depends", vec![sym(&p.name), list]);
+    }
+    for p in parts {
+        let target = p.assembly_location.unwrap_or_default();
+        add("assembly_location", vec![sym(&p.name), id(target)]);
+    }
+    for (uav, parts) in &assigned {
+        parts
+            .iter()
+            .for_each(|p| add("assigned", vec![sym(p), sym(uav)]));
+    }
+    uavs.iter()
+        .for_each(|u| add("battery", vec![sym(&u.name), num(u.battery)]));
+    uavs.iter()
+        .for_each(|u| add("at", vec![sym(&u.name), id(u.home)]));
+    uavs.iter().for_each(|u| add("landed", vec![sym(&u.name)]));
+    add("remaining_tasks", vec![num(parts.len() as f64)]);
+    // what the domain needs besides: homes, speeds, capacities, positions, durations
+    uavs.iter()
+        .for_each(|u| add("home", vec![sym(&u.name), id(u.home)]));
+    uavs.iter()
+        .for_each(|u| add("speed", vec![sym(&u.name), num(u.speed)]));
+    for u in uavs {
+        add("battery_capacity", vec![sym(&u.name), num(u.battery)]);
+    }
+    for l in &locations {
+        let p = l.position;
+        add("position", vec![id(l.id), num(p.x), num(p.y), num(p.z)]);
+    }
+    for (key, seconds) in durations.iter() {
+        add("duration", vec![sym(key), num(seconds)]);
+    }
+    let task = TaskAtom {
+        immediate: false,
+        name: name("mission"),
+        args: vec![sym("assemble")],
+        span: Span::default(),
+    };
+    Ok(Problem {
+        name: name(&problem_name(&scene.name)),
+        domain: name(domain),
+        pairs: vec![ProblemPair {
+            state: facts,
+            tasks: TaskList::List {
+                unordered: false,
+                items: vec![TaskItem::Task(task)],
+                span: Span::default(),
+            },
+            span: Span::default(),
+        }],
+        span: Span::default(),
+    })
+}
+
+/// The problem's name: the scene's name made a JSHOP2 identifier that JSHOP2 can compile into
+/// a Java class (letters, digits and `_`, not starting with a digit): `my scene-2` gives
+/// `my_scene_2`.
+pub fn problem_name(scene: &str) -> String {
+    let mut s: String = scene
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if !s.starts_with(|c: char| c.is_ascii_alphabetic()) {
+        s.insert_str(0, "mission_");
+    }
+    s
+}
+
+/// Each scene part's preconditions in the assembly plan (in the scene's order of parts); the
+/// plan must assemble exactly the scene's parts.
+fn dependencies(scene: &Scene, plan: &AssemblyPlan) -> Result<Vec<Vec<String>>, MissionError> {
+    let index: HashMap<&str, usize> = scene
+        .parts
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (p.name.as_str(), i))
+        .collect();
+    let mut out: Vec<Option<Vec<String>>> = vec![None; scene.parts.len()];
+    for op in &plan.operations {
+        let i = *index
+            .get(op.part.as_str())
+            .ok_or_else(|| MissionError::PlanMismatch {
+                message: format!(
+                    "the assembly plan assembles `{}`, which is not a part of the scene",
+                    op.part
+                ),
+            })?;
+        if out[i].is_some() {
+            return Err(MissionError::PlanMismatch {
+                message: format!("the assembly plan assembles `{}` twice", op.part),
+            });
+        }
+        if let Some(d) = op
+            .preconditions
+            .iter()
+            .find(|d| !index.contains_key(d.as_str()))
+        {
+            return Err(MissionError::PlanMismatch {
+                message: format!(
+                    "`{}` depends on `{d}`, which is not a part of the scene",
+                    op.part
+                ),
+            });
+        }
+        let mut deps: Vec<&String> = op.preconditions.iter().collect();
+        deps.sort_by_key(|d| index[d.as_str()]);
+        deps.dedup();
+        out[i] = Some(deps.into_iter().cloned().collect());
+    }
+    out.into_iter()
+        .zip(&scene.parts)
+        .map(|(d, p)| {
+            d.ok_or_else(|| MissionError::PlanMismatch {
+                message: format!("the assembly plan does not assemble `{}`", p.name),
+            })
+        })
+        .collect()
+}
+
+/// The assignments in the fleet's order, every UAV and part known, every part assigned.
+fn ordered<'a>(
+    scene: &Scene,
+    assigned: &'a [Assignment],
+) -> Result<Vec<(&'a str, &'a [String])>, MissionError> {
+    let mismatch = |message: String| MissionError::AllocationMismatch { message };
+    let mut out = Vec::with_capacity(scene.uavs.len());
+    for (uav, parts) in assigned {
+        if !scene.uavs.iter().any(|u| u.name == *uav) {
+            return Err(mismatch(format!("UAV `{uav}` is not in the fleet")));
+        }
+        if let Some(p) = parts
+            .iter()
+            .find(|p| !scene.parts.iter().any(|q| q.name == **p))
+        {
+            return Err(mismatch(format!(
+                "part `{p}` (assigned to {uav}) is not in the scene"
+            )));
+        }
+    }
+    for u in &scene.uavs {
+        let mut of_u = assigned.iter().filter(|(name, _)| *name == u.name);
+        if let Some((name, parts)) = of_u.next() {
+            if of_u.next().is_some() {
+                return Err(mismatch(format!("UAV `{name}` is listed twice")));
+            }
+            out.push((name.as_str(), parts.as_slice()));
+        }
+    }
+    for p in &scene.parts {
+        if !assigned.iter().any(|(_, parts)| parts.contains(&p.name)) {
+            return Err(mismatch(format!("part `{}` is assigned to no UAV", p.name)));
+        }
+    }
+    Ok(out)
+}
+
+fn name(s: &str) -> Name {
+    Name {
+        name: s.to_string(),
+        span: Span::default(),
+    }
+}
+
+fn sym(s: &str) -> Term {
+    Term::Const(name(s))
+}
+
+fn num(value: f64) -> Term {
+    Term::Num {
+        value,
+        span: Span::default(),
+    }
+}
+
+fn id(location: u32) -> Term {
+    num(f64::from(location))
+}
+
+fn fact(pred: &str, args: Vec<Term>) -> Atom {
+    Atom::Pred(PredAtom {
+        pred: name(pred),
+        args,
+        span: Span::default(),
+    })
+}
