@@ -1,0 +1,260 @@
+//! `aerie mission` through the real binary: the six files, `aerie validate` on them, the Gantt
+//! chart of Fig. 3 (its structure pinned), the same files for a seed, infeasible scenes.
+
+use assert_cmd::Command;
+use std::path::Path;
+
+const FILES: [&str; 6] = [
+    "assembly_plan.xml",
+    "allocation.json",
+    "problem.jshop",
+    "plan.txt",
+    "schedule.json",
+    "gantt.svg",
+];
+
+fn aerie(args: &[&str]) -> assert_cmd::assert::Assert {
+    Command::cargo_bin("aerie").unwrap().args(args).assert()
+}
+
+fn mission(out: &Path, extra: &[&str]) -> String {
+    let mut args = vec!["mission", "--out", out.to_str().unwrap()];
+    args.extend(extra);
+    let done = aerie(&args).success();
+    String::from_utf8_lossy(&done.get_output().stdout).to_string()
+}
+
+#[test]
+fn mission_writes_six_files_that_validate() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let summary = mission(&out, &[]);
+    for f in FILES {
+        assert!(out.join(f).is_file(), "{f}");
+    }
+    for key in [
+        "makespan",
+        "total flight time",
+        "uav1",
+        "battery used",
+        "stages: assembly",
+    ] {
+        assert!(summary.contains(key), "{key} in\n{summary}");
+    }
+    let path = |f: &str| out.join(f).to_str().unwrap().to_string();
+    let validate = |plan: &str| {
+        let (d, p) = ("domains/uav_assembly.jshop", path("problem.jshop"));
+        Command::cargo_bin("aerie")
+            .unwrap()
+            .args(["validate", "--mtp", d, &p, plan])
+            .assert()
+    };
+    validate(&path("plan.txt")).success();
+    // Box008 (on Box001) placed before Box001's placing ends: rejected
+    let plan = std::fs::read_to_string(out.join("plan.txt")).unwrap();
+    let time = |line: &str| -> (f64, f64) {
+        let f: Vec<f64> = line
+            .trim_end_matches(')')
+            .rsplit(' ')
+            .take(2)
+            .map(|x| x.parse().unwrap())
+            .collect();
+        (f[1], f[0])
+    };
+    let base = plan.lines().find(|l| l.contains(" box001 2.0 ")).unwrap();
+    let (start, duration) = time(base);
+    let moved = plan
+        .lines()
+        .find(|l| l.starts_with("(!assemble uav") && l.contains(" box008 "));
+    let moved = moved.unwrap();
+    let (s8, d8) = (time(moved).0, time(moved).1);
+    let early = format!(
+        "{} {} {})",
+        &moved[..moved.len() - 1].rsplitn(3, ' ').nth(2).unwrap(),
+        start + duration - 1.0,
+        d8
+    );
+    assert!(s8 >= start + duration, "{moved} after {base}");
+    let bad = dir.path().join("bad.txt");
+    std::fs::write(&bad, plan.replace(moved, &early)).unwrap();
+    let out = validate(bad.to_str().unwrap()).code(3);
+    let o = out.get_output();
+    let said = String::from_utf8_lossy(&o.stdout).to_string() + &String::from_utf8_lossy(&o.stderr);
+    assert!(said.contains("INVALID") && said.contains(&early), "{said}");
+}
+
+#[test]
+fn a_seed_gives_byte_identical_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("a"), dir.path().join("b"));
+    mission(&a, &["--seed", "7", "--quiet"]);
+    mission(&b, &["--seed", "7", "--quiet"]);
+    for f in FILES {
+        assert_eq!(
+            std::fs::read(a.join(f)).unwrap(),
+            std::fs::read(b.join(f)).unwrap(),
+            "{f}"
+        );
+    }
+}
+
+/// The Gantt chart's structure: per row, each step's operator, colour class and label.
+fn structure(svg: &str) -> String {
+    let legend: Vec<(String, String)> = svg
+        .split("<g class=\"legend\">")
+        .nth(1)
+        .unwrap()
+        .lines()
+        .filter_map(|l| {
+            let fill = l.split("fill=\"").nth(1)?.split('"').next()?.to_string();
+            let name = l
+                .split("font-size=\"11\">")
+                .nth(1)?
+                .split('<')
+                .next()?
+                .to_string();
+            Some((fill, name))
+        })
+        .collect();
+    let rows: Vec<(f64, String)> = svg
+        .split("<g class=\"rows\">")
+        .nth(1)
+        .unwrap()
+        .split("</g>")
+        .next()
+        .unwrap()
+        .lines()
+        .filter_map(|l| {
+            let y = l.split(" y=\"").nth(1)?.split('"').next()?.parse().ok()?;
+            let name = l
+                .split("font-size=\"11\">")
+                .nth(1)?
+                .split('<')
+                .next()?
+                .to_string();
+            Some((y, name))
+        })
+        .collect();
+    let steps = svg.split("<g class=\"steps\"").nth(1).unwrap();
+    let mut out = String::new();
+    for line in steps.split("</g>").next().unwrap().lines().skip(1) {
+        for rect in line.split("<rect ").skip(1) {
+            let attr = |k: &str| {
+                rect.split(&format!(" {k}=\""))
+                    .nth(1)
+                    .unwrap()
+                    .split('"')
+                    .next()
+                    .unwrap()
+            };
+            let y: f64 = attr("y").parse().unwrap();
+            let row = &rows.iter().rev().find(|(ry, _)| *ry <= y).unwrap().1;
+            let fill = rect
+                .split("fill=\"")
+                .nth(1)
+                .unwrap()
+                .split('"')
+                .next()
+                .unwrap();
+            let class = legend
+                .iter()
+                .find(|(f, _)| f == fill)
+                .map_or("?", |(_, n)| n.as_str());
+            let title = rect.split("<title>(").nth(1).unwrap();
+            let op = title.split([' ', ')']).next().unwrap();
+            let label = rect
+                .split("fill=\"#111\">")
+                .nth(1)
+                .map(|t| t.split('<').next().unwrap());
+            let instant = if rect.contains("stroke=\"#111\"") {
+                " (instant)"
+            } else {
+                ""
+            };
+            out.push_str(&format!(
+                "{row} {op} [{class}]{instant} {}\n",
+                label.unwrap_or("")
+            ));
+        }
+    }
+    out
+}
+
+#[test]
+fn the_gantt_chart_is_fig_3() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    mission(&out, &["--quiet"]);
+    let svg = std::fs::read_to_string(out.join("gantt.svg")).unwrap();
+    let s = structure(&svg);
+    insta::assert_snapshot!("arcas11_gantt", s);
+    // one row per UAV; part names over assembly steps only; three cooperative colours
+    for r in ["uav1", "uav2", "uav3", "uav4"] {
+        assert!(svg.contains(&format!(">{r}</text>")), "{r}");
+    }
+    for l in s.lines() {
+        let labelled = !l.ends_with("] ") && !l.ends_with("(instant) ");
+        assert_eq!(labelled, l.contains(" assemble"), "{l}");
+    }
+    let mut groups: Vec<&str> = s
+        .lines()
+        .filter_map(|l| l.split('[').nth(1)?.split(' ').next())
+        .filter(|c| c.starts_with("Box"))
+        .collect();
+    groups.sort();
+    groups.dedup();
+    assert_eq!(groups, ["Box001", "Box002", "Box003"]);
+    assert!(s.contains("synchro_wait_v [Box001") && s.contains("(instant)"));
+}
+
+#[test]
+fn a_scene_the_fleet_cannot_build_fails_with_exit_3() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("weak.toml");
+    let text = aerie::scene::ARCAS11.replace("payload = 0.6", "payload = 0.3");
+    std::fs::write(&scene, text).unwrap();
+    let out = dir.path().join("out");
+    let run = |s: &Path| {
+        Command::cargo_bin("aerie")
+            .unwrap()
+            .args([
+                "mission",
+                s.to_str().unwrap(),
+                "--out",
+                out.to_str().unwrap(),
+            ])
+            .assert()
+    };
+    let done = run(&scene).code(3);
+    let stderr = String::from_utf8_lossy(&done.get_output().stderr).to_string();
+    assert!(
+        stderr.contains("more than the two strongest UAVs can carry"),
+        "{stderr}"
+    );
+    std::fs::write(
+        &scene,
+        aerie::scene::ARCAS11.replace("battery = 1200.0", "battery = 40.0"),
+    )
+    .unwrap();
+    let done = run(&scene).code(3);
+    let stderr = String::from_utf8_lossy(&done.get_output().stderr).to_string();
+    assert!(stderr.contains("too small for the trip"), "{stderr}");
+    assert!(!out.exists(), "nothing written for a failed mission");
+    // a scene that is not a mission: an error at its key
+    std::fs::write(
+        &scene,
+        aerie::scene::ARCAS11.replace("assembly_location = 4\n", "assembly_location = 2\n"),
+    )
+    .unwrap();
+    let done = run(&scene).code(1);
+    let stderr = String::from_utf8_lossy(&done.get_output().stderr).to_string();
+    assert!(
+        stderr.contains("aerie::scene::shared_assembly_location"),
+        "{stderr}"
+    );
+    let at = aerie::scene::ARCAS11
+        .find("assembly_location = 4\n")
+        .unwrap();
+    let line = aerie::scene::ARCAS11[..at].matches('\n').count() + 1;
+    assert!(stderr.contains(&format!("weak.toml:{line}:21")), "{stderr}");
+}

@@ -1,0 +1,131 @@
+//! `aerie::mission::run`: the mission checks on the paper's allocation, on ours, on every scene
+//! with 2, 4, 6 and 8 UAVs; determinism; missions the fleet cannot fly.
+
+use super::{checked, paper_allocation, run};
+use aerie::allocation::AllocationError;
+use aerie::mission::{self, MissionError, Options, Stage};
+use aerie::scene;
+
+#[test]
+fn arcas11_with_the_papers_allocation_passes_the_mission_checks() {
+    let m = run(&scene::arcas11_mission(), Some(paper_allocation()), None);
+    let summary = checked(&m);
+    assert_eq!(summary.assembly.len(), 11);
+    assert_eq!(m.allocation.objective.name, "given");
+    // the cooperative parts are carried by Listing 4's pairs, in their own colours
+    for (part, pair) in [
+        ("Box001", ["uav1", "uav4"]),
+        ("Box002", ["uav2", "uav3"]),
+        ("Box003", ["uav1", "uav3"]),
+    ] {
+        let steps: Vec<_> = m
+            .schedule
+            .schedule
+            .steps
+            .iter()
+            .filter(|s| s.group.as_deref() == Some(part))
+            .collect();
+        assert!(steps.iter().any(|s| s.operator == "!assemble2"), "{part}");
+        for s in steps.iter().filter(|s| s.rows.len() == 2) {
+            assert_eq!(s.rows, pair, "{part}: {}", s.action());
+        }
+    }
+    let times: Vec<Stage> = m.times.iter().map(|(s, _)| *s).collect();
+    assert_eq!(times, Stage::ALL);
+}
+
+#[test]
+fn our_allocation_on_every_scene_with_2_4_6_and_8_uavs() {
+    let dir = std::path::Path::new("problems");
+    let mut scenes: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path().join("scene.toml"))
+        .filter(|p| p.exists())
+        .collect();
+    scenes.sort();
+    assert_eq!(scenes.len(), 4);
+    for path in &scenes {
+        let scene = scene::load_mission(path).unwrap();
+        for n in [2, 4, 6, 8] {
+            let m = run(&scene, None, Some(n));
+            assert_eq!(m.scene.uavs.len(), n);
+            let summary = checked(&m);
+            assert_eq!(
+                summary.assembly.len(),
+                scene.parts.len(),
+                "{}",
+                path.display()
+            );
+            // the per-UAV totals add up
+            let busy: f64 = m.schedule.uavs.iter().map(|u| u.busy).sum();
+            let checked_busy: f64 = summary.busy.values().sum();
+            assert!((busy - checked_busy).abs() < 1e-6, "{busy} {checked_busy}");
+            let makespan = m.schedule.schedule.makespan + 1e-9;
+            for u in &m.schedule.uavs {
+                assert!(
+                    u.flight <= makespan && u.busy <= makespan && u.idle >= -1e-9,
+                    "{u:?}"
+                );
+                assert!(u.battery_used <= u.busy + 1e-9, "{u:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn a_seed_gives_the_same_files() {
+    let scene = scene::arcas11_mission();
+    let a = run(&scene, None, Some(3));
+    let b = run(&scene, None, Some(3));
+    assert_eq!(a.files(), b.files());
+}
+
+#[test]
+fn missions_the_fleet_cannot_fly_fail_with_the_reason() {
+    let mut weak = scene::arcas11_mission();
+    weak.uavs.iter_mut().for_each(|u| u.payload = 0.3);
+    let e = mission::run(&weak, &Options::default(), &mut |_| {}).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            MissionError::Allocation(AllocationError::TooHeavy { .. })
+        ),
+        "{e}"
+    );
+    let mut flat = scene::arcas11_mission();
+    flat.uavs.iter_mut().for_each(|u| u.battery = 40.0);
+    let e = mission::run(&flat, &Options::default(), &mut |_| {}).unwrap_err();
+    let MissionError::BatteryTooSmall { needed, .. } = &e else {
+        panic!("{e}")
+    };
+    assert!(
+        *needed > 40.0 && e.to_string().contains("is too small for the trip of"),
+        "{e}"
+    );
+    let e = mission::run(
+        &scene::arcas11_mission(),
+        &Options {
+            uavs: Some(0),
+            ..Options::default()
+        },
+        &mut |_| {},
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("at least one UAV"), "{e}");
+}
+
+#[test]
+fn planner_limits_stop_the_mission_with_the_reason() {
+    let options = Options {
+        limits: mission::Limits {
+            nodes: 20,
+            ..mission::Limits::default()
+        },
+        ..Options::default()
+    };
+    let e = mission::run(&scene::arcas11_mission(), &options, &mut |_| {}).unwrap_err();
+    assert!(
+        matches!(e, MissionError::PlanLimit { limit: "node", .. }),
+        "{e}"
+    );
+}
