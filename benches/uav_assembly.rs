@@ -5,7 +5,8 @@
 
 use aerie::htn::{Domain, Planner, Problem};
 use aerie::syntax::Source;
-use aerie::temporal::plan::{TimeArgs, domain, problem, schedule};
+use aerie::temporal::Layout;
+use aerie::temporal::read::{domain, problem, schedule};
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
@@ -14,11 +15,7 @@ fn bench(c: &mut Criterion) {
     let psrc = Source::read("tests/fixtures/uav_assembly/arcas11_paper.jshop").unwrap();
     let clean = Domain::parse(&dsrc).unwrap();
     let clean_problem = Problem::parse(&psrc, &clean).unwrap();
-    let args = TimeArgs {
-        mtp: true,
-        ..TimeArgs::default()
-    };
-    let (timed, m) = domain(&dsrc, &args).unwrap();
+    let (timed, m) = domain(&dsrc, true).unwrap();
     let timed_problem = problem(&psrc, &timed, m.as_ref()).unwrap();
     let solve = |d: &Domain, p: &Problem| Planner::new(d).solve(p).unwrap().plans.remove(0);
     let (a, b) = (solve(&clean, &clean_problem), solve(&timed, &timed_problem));
@@ -27,7 +24,7 @@ fn bench(c: &mut Criterion) {
         "{} steps; sequential time {}, makespan with MTP {}",
         a.steps.len(),
         a.cost,
-        schedule(&b, &timed_problem, 0, &args).makespan
+        schedule(&b, &timed_problem, 0, &Layout::default()).makespan
     );
 
     let mut g = c.benchmark_group("arcas11 paper allocation");

@@ -1,6 +1,7 @@
 //! `aerie mission`: the whole pipeline. Argument handling, progress, writing the six files and
 //! the summary only; the work is `aerie::mission::run`.
 
+use super::Exit;
 use super::output::write_atomic;
 use aerie::allocation::Settings;
 use aerie::mission::{self, Allocator, Event, Limits, Mission, MissionError, Options, Stage};
@@ -9,7 +10,6 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
-use std::process::ExitCode;
 use std::time::Duration;
 
 /// Plan a whole mission: assembly plan, allocation, JSHOP2 problem, timed plan (HTN + MTP),
@@ -45,14 +45,11 @@ pub struct MissionArgs {
     no_progress: bool,
 }
 
-/// Exit code when the fleet cannot build the structure (too heavy, battery, no plan).
-const EXIT_INFEASIBLE: u8 = 3;
-/// Exit code when a planner limit stopped the search.
-const EXIT_LIMIT: u8 = 4;
-
-pub fn mission(args: MissionArgs) -> ExitCode {
+/// Exit codes: [`Exit::NoResult`] when the fleet cannot build the structure (a part too heavy,
+/// a battery too small, no plan), [`Exit::Limit`] when a planner limit stopped the search.
+pub fn mission(args: MissionArgs) -> Exit {
     match run(&args) {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(()) => Exit::Ok,
         Err(report) => {
             let code = match report.downcast_ref::<MissionError>() {
                 Some(
@@ -61,12 +58,12 @@ pub fn mission(args: MissionArgs) -> ExitCode {
                     | MissionError::Allocation(aerie::allocation::AllocationError::TooHeavy {
                         ..
                     }),
-                ) => EXIT_INFEASIBLE,
-                Some(MissionError::PlanLimit { .. }) => EXIT_LIMIT,
-                _ => 1,
+                ) => Exit::NoResult,
+                Some(MissionError::PlanLimit { .. }) => Exit::Limit,
+                _ => Exit::Error,
             };
             eprintln!("{report:?}");
-            ExitCode::from(code)
+            code
         }
     }
 }

@@ -3,9 +3,10 @@
 //! within limits.
 
 use super::MissionError;
-use crate::htn::{self, Domain, Limit, Plan, Planner, Problem, Stats, lower};
-use crate::syntax::{self, Diagnostic, Diagnostics, Source};
-use crate::temporal::mtp::{self, Mtp};
+use crate::htn::{self, Domain, Limit, Plan, Planner, Problem, Stats};
+use crate::syntax::{Diagnostics, Source};
+use crate::temporal::mtp::Mtp;
+use crate::temporal::read;
 use std::time::Duration;
 
 /// The domain `aerie mission` plans with: `domains/uav_assembly.jshop`, embedded.
@@ -50,15 +51,14 @@ pub struct Planned {
 impl MissionDomain {
     /// Reads a clean domain (JSHOP2 text) and applies MTP to it.
     pub fn read(source: &Source) -> Result<MissionDomain, MissionError> {
-        let (out, warnings) = mtp::domain_source(source).map_err(MissionError::Domain)?;
-        let mut domain = lower::domain(&out.domain)
-            .map_err(|e| MissionError::Domain(plan_error(source, &e, e.message.clone())))?;
-        domain.source = source.clone();
+        let (domain, mtp) = read::domain(source, true).map_err(MissionError::Domain)?;
+        let mtp = mtp.expect("read::domain with MTP gives its transformation");
+        let warnings = mtp.warnings.iter().map(|w| w.diagnostic()).collect();
         Ok(MissionDomain {
             name: domain.name.clone(),
-            warnings,
+            warnings: Diagnostics::new(source.clone(), warnings),
             domain,
-            mtp: out,
+            mtp,
         })
     }
 
@@ -70,14 +70,7 @@ impl MissionDomain {
     /// Reads a problem's text (as written to problem.jshop: diagnostics point into it) for this
     /// domain, timed by MTP.
     pub fn problem(&self, source: &Source) -> Result<Problem, MissionError> {
-        let ast = syntax::parse_problem(source).map_err(MissionError::Problem)?;
-        let timed = mtp::problem(&ast, &self.mtp);
-        let mut p = lower::problem(&timed, &self.domain).map_err(|e| {
-            let message = e.render(self.domain.names());
-            MissionError::Problem(plan_error(source, &e, message))
-        })?;
-        p.source = source.clone();
-        Ok(p)
+        read::problem(source, &self.domain, Some(&self.mtp)).map_err(MissionError::Problem)
     }
 
     /// Plans a problem of [`MissionDomain::problem`]: its first plan, or why there is none.
@@ -119,15 +112,4 @@ impl MissionDomain {
             }),
         }
     }
-}
-
-fn plan_error(source: &Source, e: &htn::PlanError, message: String) -> Diagnostics {
-    let mut d = Diagnostic::error(e.code, message);
-    if let Some(s) = e.span {
-        d = d.with_label(s, "here");
-    }
-    if let Some(h) = &e.help {
-        d = d.with_help(h.clone());
-    }
-    Diagnostics::new(source.clone(), vec![d])
 }

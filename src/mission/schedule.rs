@@ -32,7 +32,7 @@ use super::planning::Planned;
 use crate::htn::plan::term_json;
 use crate::htn::term::Show;
 use crate::scene::Scene;
-use crate::temporal::{Schedule, plan::constants_of_type};
+use crate::temporal::{Schedule, read::constants_of_type};
 use serde::Serialize;
 use serde_json::{Value, json};
 use std::collections::{HashMap, HashSet};

@@ -81,6 +81,7 @@ fn row_0_done() {
             &"--no-progress",
         ],
     );
+    exits(0, &[&"mission", &"--out", &d.join("mission"), &"--quiet"]);
     exits(0, &[&"repl", &"--batch", &write(d, "ok.repl", ":help\n")]);
     exits(0, &[&"--help"]);
     exits(0, &[&"plan", &"--help"]);
@@ -106,6 +107,7 @@ fn row_1_error() {
     exits(1, &[&"gantt", &missing, &"-o", &d.join("chart.svg")]);
     exits(1, &[&"assemble", &missing]);
     exits(1, &[&"allocate", &missing, &"--no-progress"]);
+    exits(1, &[&"mission", &missing]);
     exits(
         1,
         &[&"repl", &"--batch", &write(d, "bad.repl", ":nonsense\n")],
@@ -116,7 +118,8 @@ fn row_1_error() {
 #[test]
 fn row_2_usage() {
     for sub in [
-        "check", "fmt", "plan", "validate", "mtp", "gantt", "assemble", "allocate", "repl",
+        "check", "fmt", "plan", "validate", "mtp", "gantt", "assemble", "allocate", "mission",
+        "repl",
     ] {
         exits(2, &[&sub, &"--no-such-option"]);
     }
@@ -138,6 +141,12 @@ fn row_3_no_result() {
         3,
         &[&"assemble", &"tests/fixtures/scenes/keystone_arch.toml"],
     );
+    let weak = write(
+        d,
+        "weak.toml",
+        aerie::scene::ARCAS11.replace("payload = 0.6", "payload = 0.3"),
+    );
+    exits(3, &[&"mission", &weak, &"--out", &d.join("out")]);
 }
 
 #[test]
@@ -153,4 +162,6 @@ fn row_4_limit() {
         format!("{text}\n[planner]\nmax_checks = 1\n"),
     );
     exits(4, &[&"assemble", &limited]);
+    let out = d.join("out");
+    exits(4, &[&"mission", &"--max-nodes", &"20", &"--out", &out]);
 }
