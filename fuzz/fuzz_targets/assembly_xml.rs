@@ -11,7 +11,7 @@ fuzz_target!(|data: &[u8]| {
     let parts: Vec<String> = ["A", "B", "C", "Box001"].map(String::from).to_vec();
     let _ = xml::from_xml(&text, "fuzz.xml", Some(&parts)).map_err(|e| format!("{e}"));
     if let Ok(plan) = xml::from_xml(&text, "fuzz.xml", None) {
-        let written = xml::to_xml(&plan).expect("a plan read from XML writes out");
+        let written = xml::to_xml(&plan);
         let again = xml::from_xml(&written, "again.xml", None).expect("written XML reads back");
         assert_eq!(again, plan, "the written plan reads back differently");
     }

@@ -60,6 +60,15 @@ pub struct Stats {
 /// Plans the assembly of a scene's structure.
 pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
     let start = Instant::now();
+    if let Some(p) = scene
+        .parts
+        .iter()
+        .find(|p| !p.name.chars().all(xml::xml_char))
+    {
+        return Err(AssemblyError::Name {
+            name: p.name.clone(),
+        });
+    }
     let deadline = deadline(start, scene.assembly.time_limit);
     let structure = Structure::from_scene(scene, deadline)?;
     let relations = Relations::of(&structure);

@@ -28,22 +28,13 @@ use std::collections::HashMap;
 
 /// Whether XML 1.0 can carry `c` at all (escaped or not): no control characters but tab and
 /// line ends, no U+FFFE or U+FFFF.
-fn xml_char(c: char) -> bool {
+pub(crate) fn xml_char(c: char) -> bool {
     matches!(c, '\t' | '\n' | '\r') || !(c.is_control() || c == '\u{FFFE}' || c == '\u{FFFF}')
 }
 
-/// Writes a plan in the format of Listing 3. Names are escaped; a name XML cannot carry (a
-/// control character) is an error.
-pub fn to_xml(plan: &AssemblyPlan) -> Result<String, AssemblyError> {
-    let names = plan
-        .operations
-        .iter()
-        .flat_map(|op| std::iter::once(&op.part).chain(&op.preconditions));
-    for name in names {
-        if !name.chars().all(xml_char) {
-            return Err(AssemblyError::Name { name: name.clone() });
-        }
-    }
+/// Writes a plan in the format of Listing 3, names escaped. Plans from [`super::plan`] and
+/// [`from_xml`] only have names XML can carry (both reject the others).
+pub fn to_xml(plan: &AssemblyPlan) -> String {
     let mut w = Writer::new(Vec::new());
     let mut put = |e: Event| w.write_event(e).expect("writing to a Vec cannot fail");
     let text = |s: &'static str| Event::Text(BytesText::new(s));
@@ -80,7 +71,7 @@ pub fn to_xml(plan: &AssemblyPlan) -> Result<String, AssemblyError> {
     put(Event::End(BytesEnd::new("plans")));
     put(text("\n"));
     // Every piece written came from a `&str`: the bytes are UTF-8.
-    Ok(String::from_utf8_lossy(&w.into_inner()).into_owned())
+    String::from_utf8_lossy(&w.into_inner()).into_owned()
 }
 
 /// Reads and validates a plan. `file` names it in errors; with `parts`, every part must be one

@@ -28,7 +28,7 @@ fn run(scene: Option<PathBuf>, output: Option<PathBuf>, check: bool) -> miette::
     };
     let planned = assembly::plan(&scene)?;
     let s = &planned.stats;
-    let xml = assembly::xml::to_xml(&planned.plan)?;
+    let xml = assembly::xml::to_xml(&planned.plan);
     match &output {
         Some(path) => {
             std::fs::write(path, &xml).map_err(|e| miette::miette!("{}: {e}", path.display()))?

@@ -43,7 +43,7 @@ fn arcas11_preconditions_are_listing_4() {
 #[test]
 fn arcas11_xml_has_listing_3_form_and_reads_back() {
     let plan = assembly::plan(&scene::arcas11()).unwrap().plan;
-    let text = xml::to_xml(&plan).unwrap();
+    let text = xml::to_xml(&plan);
     let listing3_start = "<plans>\n  <assemblyPlan>\n    <assemblyOperation action=\"base\">\n      <effect><at part=\"Box002\"/></effect>\n    </assemblyOperation>\n";
     assert!(text.starts_with(listing3_start), "{text}");
     assert!(text.contains("<assemblyOperation action=\"connection\">\n      <precondition><at part=\"Box002\"/></precondition>\n      <effect><at part=\"Box011\"/></effect>"), "{text}");

@@ -104,18 +104,21 @@ fn part_names_xml_cannot_carry_are_rejected_where_they_are_written() {
         e.starts_with("s.toml:2:8: part name \"a\\0b\" must be printable"),
         "{e}"
     );
+    // A scene built in code with such a name is not planned.
+    let mut built = parse(&cube("a", 0.1, [0.0, 0.0, 0.05])).unwrap();
+    built.parts[0].name = "a\u{1}".into();
+    assert!(matches!(
+        assembly::plan(&built),
+        Err(AssemblyError::Name { .. })
+    ));
     let plan = AssemblyPlan {
         operations: vec![assembly::Operation {
-            part: "a\u{1}".into(),
+            part: "a".into(),
             action: assembly::Action::Base,
             preconditions: vec![],
             approach: scene::Direction::Up,
         }],
     };
-    assert!(matches!(
-        xml::to_xml(&plan),
-        Err(AssemblyError::Name { .. })
-    ));
     let e = xml::from_xml(
         "<plans><assemblyPlan><assemblyOperation action=\"base\"><effect><at part=\"a&#1;\"/></effect></assemblyOperation></assemblyPlan></plans>",
         "p.xml",
@@ -127,7 +130,7 @@ fn part_names_xml_cannot_carry_are_rejected_where_they_are_written() {
     // Names with XML's special characters are escaped and read back.
     let mut odd = plan.clone();
     odd.operations[0].part = "<a & \"b\">".into();
-    let text = xml::to_xml(&odd).unwrap();
+    let text = xml::to_xml(&odd);
     assert_eq!(xml::from_xml(&text, "p.xml", None).unwrap(), odd);
 }
 

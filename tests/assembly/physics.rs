@@ -316,7 +316,7 @@ fn sideways_removal_lets_a_boxed_part_go_in_last() {
             .iter()
             .all(|o| o.approach == scene::Direction::PlusY)
     );
-    let text = assembly::xml::to_xml(&plan).unwrap();
+    let text = assembly::xml::to_xml(&plan);
     assert!(
         text.contains("<assemblyOperation action=\"base\" approach=\"+y\">"),
         "{text}"

@@ -24,7 +24,7 @@ proptest! {
             placed.insert(op.part.clone());
         }
         let names: Vec<String> = s.parts.iter().map(|p| p.name.clone()).collect();
-        prop_assert_eq!(&xml::from_xml(&xml::to_xml(plan).unwrap(), "p.xml", Some(&names)).unwrap(), plan);
+        prop_assert_eq!(&xml::from_xml(&xml::to_xml(plan), "p.xml", Some(&names)).unwrap(), plan);
         prop_assert!(assembly::replay(&s, plan).is_ok());
     }
 }
