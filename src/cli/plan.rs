@@ -15,11 +15,12 @@
 
 use super::{Exit, ForallArg};
 use aerie::htn::plan::plan_json;
-use aerie::htn::{Domain, Limit, PlanCount, Planner, Problem, Solution};
+use aerie::htn::{Domain, Limit, MemoryLimit, Plan, PlanCount, Planner, Problem, Solution};
 use aerie::syntax::{Diagnostics, Source, render};
 use aerie::temporal::{Layout, mtp, read};
 use clap::ValueEnum;
 use std::io::Write;
+use std::ops::ControlFlow;
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -77,6 +78,11 @@ pub struct PlanArgs {
     /// Stop when the search stack gets this deep (exit code 4).
     #[arg(long, value_name = "N")]
     pub max_depth: Option<usize>,
+    /// Stop when the planner has taken this many MiB more memory (exit code 4). Default:
+    /// three quarters of the memory available on the machine, and below the process's
+    /// address-space limit (`ulimit -v`) when one is set.
+    #[arg(long, value_name = "MIB")]
+    pub max_memory: Option<u64>,
     /// Print search statistics on stderr.
     #[arg(long)]
     pub stats: bool,
@@ -170,20 +176,35 @@ fn run_here(args: &PlanArgs) -> Exit {
     if let Some(n) = args.max_depth {
         planner.max_depth(n);
     }
-    let sol = match planner.solve(&problem) {
-        Ok(s) => s,
-        Err(e) => return report(e.diagnostics(&domain, Some(&problem))),
-    };
+    if let Some(mb) = args.max_memory {
+        planner.memory_limit(MemoryLimit::Bytes(mb.saturating_mul(1 << 20)));
+    }
     let out = std::io::stdout();
-    let mut out = std::io::BufWriter::new(out.lock());
-    // A closed pipe (`| head`) is not an error of the planner.
-    let _ = print(&mut out, args, &domain, &problem, &sol);
-    let _ = out.flush();
+    let mut printer = Printer {
+        out: std::io::BufWriter::new(out.lock()),
+        args,
+        domain: &domain,
+        problem: &problem,
+        plans: 0,
+        closed: false,
+    };
+    printer.start();
+    // Each plan is printed (and flushed) as soon as it is found, and not kept.
+    let result = planner.solve_with(&problem, |part, plan| printer.plan(part, &plan));
+    let found = printer.plans;
+    let sol = match result {
+        Ok(s) => s,
+        Err(e) => {
+            printer.end(None);
+            return report(e.diagnostics(&domain, Some(&problem)));
+        }
+    };
+    printer.end(Some(&sol));
     if args.stats {
         let s = &sol.stats;
         eprintln!(
             "stats: {} plans, {} nodes, {} backtracks, max depth {}, peak state {} atoms, {:.3} ms",
-            sol.plans.len(),
+            found,
             s.nodes,
             s.backtracks,
             s.max_depth,
@@ -193,19 +214,12 @@ fn run_here(args: &PlanArgs) -> Exit {
     }
     if let Some(l) = sol.limit {
         eprintln!(
-            "search stopped: {} reached after {} nodes ({} plans found)",
-            match l {
-                Limit::Time => "the time limit",
-                Limit::Nodes => "the node limit",
-                Limit::Depth => "the depth limit",
-                Limit::Interrupted => "an interruption",
-            },
+            "search stopped: {l} reached after {} nodes ({found} plans found)",
             sol.stats.nodes,
-            sol.plans.len()
         );
         return Exit::Limit;
     }
-    if sol.plans.is_empty() {
+    if found == 0 {
         eprintln!("no plan found for `{}`", problem.name);
         if args.format != Format::Jshop2 {
             return Exit::NoResult;
@@ -214,65 +228,113 @@ fn run_here(args: &PlanArgs) -> Exit {
     Exit::Ok
 }
 
-fn print(
-    out: &mut impl Write,
-    args: &PlanArgs,
-    domain: &Domain,
-    problem: &Problem,
-    sol: &Solution,
-) -> std::io::Result<()> {
-    let names = problem.names();
-    let tree = |i: usize| sol.plans[i].tree_text(&sol.roots[sol.part_of[i]], domain, names);
-    match args.format {
-        Format::Jshop2 => {
-            for p in &sol.plans {
-                out.write_all(p.jshop2(names).as_bytes())?;
-            }
-        }
-        Format::Timed => {
-            for (i, p) in sol.plans.iter().enumerate() {
-                if sol.plans.len() > 1 {
-                    writeln!(out, "; plan {}", i + 1)?;
-                }
-                let s = read::schedule(p, problem, sol.part_of[i], &args.time.layout());
-                out.write_all(s.timed_plan().as_bytes())?;
-            }
-        }
-        Format::Text => out.write_all(sol.text(domain, problem).as_bytes())?,
-        Format::Json => {
-            let plans: Vec<_> = sol
-                .plans
-                .iter()
-                .enumerate()
-                .map(|(i, p)| {
-                    let mut v = plan_json(p, names);
-                    v["part"] = sol.part_of[i].into();
-                    let s = read::schedule(p, problem, sol.part_of[i], &args.time.layout());
-                    if !s.steps.is_empty() || args.time.rows.is_some() {
-                        s.annotate(&mut v);
-                    }
-                    if let Some(t) = tree(i) {
-                        v["tree"] = t.into();
-                    }
-                    v
-                })
-                .collect();
-            let s = &sol.stats;
-            let v = serde_json::json!({
-                "domain": domain.name,
-                "problem": problem.name,
-                "plans": plans,
-                "stats": {
-                    "nodes": s.nodes,
-                    "backtracks": s.backtracks,
-                    "max_depth": s.max_depth,
-                    "peak_state": s.peak_state,
-                    "time_ms": s.time.as_secs_f64() * 1e3,
-                },
-                "limit": sol.limit.map(|l| format!("{l:?}").to_lowercase()),
-            });
-            writeln!(out, "{v}")?;
+/// Prints plans as the search finds them. A closed pipe (`| head`) is not an error of the
+/// planner: the search stops, and nothing more is written.
+struct Printer<'a, W: Write> {
+    out: W,
+    args: &'a PlanArgs,
+    domain: &'a Domain,
+    problem: &'a Problem,
+    plans: usize,
+    closed: bool,
+}
+
+impl<W: Write> Printer<'_, W> {
+    fn start(&mut self) {
+        if self.args.format == Format::Json {
+            let head = serde_json::json!({"domain": self.domain.name, "problem": self.problem.name});
+            let head = head.to_string();
+            // `{"domain":..,"problem":..}` opened for the plans that follow.
+            let r = write!(self.out, "{},\"plans\":[", &head[..head.len() - 1]);
+            self.closed |= r.is_err();
         }
     }
-    Ok(())
+
+    fn plan(&mut self, part: usize, plan: &Plan) -> ControlFlow<()> {
+        self.plans += 1;
+        let r = self.write_plan(part, plan).and_then(|()| self.out.flush());
+        self.closed |= r.is_err();
+        if self.closed {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
+    }
+
+    /// Whether at most one plan can be found (so the text says `plan 1 of 1`).
+    fn single(&self) -> bool {
+        let one = self.args.plans == PlanCount::First(1) || self.args.optimal;
+        one && self.problem.parts.len() == 1
+    }
+
+    fn write_plan(&mut self, part: usize, p: &Plan) -> std::io::Result<()> {
+        let (args, problem) = (self.args, self.problem);
+        let names = problem.names();
+        match args.format {
+            Format::Jshop2 => self.out.write_all(p.jshop2(names).as_bytes()),
+            Format::Timed => {
+                if !self.single() {
+                    writeln!(self.out, "; plan {}", self.plans)?;
+                }
+                let s = read::schedule(p, problem, part, &args.time.layout());
+                self.out.write_all(s.timed_plan().as_bytes())
+            }
+            Format::Text => {
+                let of = self.single().then_some(1);
+                let text = p.text(self.plans, of, self.domain, names);
+                self.out.write_all(text.as_bytes())
+            }
+            Format::Json => {
+                let mut v = plan_json(p, names);
+                v["part"] = part.into();
+                let s = read::schedule(p, problem, part, &args.time.layout());
+                if !s.steps.is_empty() || args.time.rows.is_some() {
+                    s.annotate(&mut v);
+                }
+                if let Some(t) = p.tree_text(self.domain, names) {
+                    v["tree"] = t.into();
+                }
+                let sep = if self.plans > 1 { "," } else { "" };
+                write!(self.out, "{sep}{v}")
+            }
+        }
+    }
+
+    /// Closes the output: for JSON the plan array, then the statistics and the limit (or,
+    /// after an error, nothing more).
+    fn end(&mut self, sol: Option<&Solution>) {
+        if self.args.format == Format::Json && !self.closed {
+            let tail = match sol {
+                Some(sol) => {
+                    let s = &sol.stats;
+                    let v = serde_json::json!({
+                        "stats": {
+                            "nodes": s.nodes,
+                            "backtracks": s.backtracks,
+                            "max_depth": s.max_depth,
+                            "peak_state": s.peak_state,
+                            "time_ms": s.time.as_secs_f64() * 1e3,
+                        },
+                        "limit": sol.limit.map(limit_name),
+                    })
+                    .to_string();
+                    format!(",{}", &v[1..])
+                }
+                None => "}".to_string(),
+            };
+            let _ = writeln!(self.out, "]{tail}");
+        }
+        let _ = self.out.flush();
+    }
+}
+
+/// The JSON name of a limit.
+fn limit_name(l: Limit) -> &'static str {
+    match l {
+        Limit::Time => "time",
+        Limit::Nodes => "nodes",
+        Limit::Depth => "depth",
+        Limit::Interrupted => "interrupted",
+        Limit::Memory(_) => "memory",
+    }
 }

@@ -2,6 +2,7 @@
 //! (built-ins on non-numbers, unbound variable atoms) and limits. Each has a stable code and,
 //! where it comes from the user's text, the span.
 
+use super::search::Limit;
 use super::term::{Names, Show, Span, Term};
 use std::fmt;
 
@@ -22,6 +23,9 @@ pub struct Details {
     /// `true` when the span points into the problem file rather than the domain file.
     pub in_problem: bool,
     pub help: Option<String>,
+    /// Set when a limit stopped the prover or the search ([`PlanError::stopped`]): not a
+    /// failure of the domain, the search reports it as [`Limit`] with the plans found so far.
+    pub limit: Option<Limit>,
 }
 
 impl PlanError {
@@ -33,7 +37,15 @@ impl PlanError {
             span: None,
             in_problem: false,
             help: None,
+            limit: None,
         }))
+    }
+
+    /// A limit reached inside the prover or the search (see [`super::guard`]).
+    pub fn stopped(limit: Limit) -> Self {
+        let mut e = PlanError::new("aerie::htn::limit", format!("stopped: {limit} reached"));
+        e.limit = Some(limit);
+        e
     }
     pub fn with_term(mut self, t: Term) -> Self {
         self.term = Some(t);

@@ -38,9 +38,7 @@ impl Planner<'_> {
         f: impl FnOnce(&Ctx<'_>) -> Result<R, PlanError>,
     ) -> Result<R, PlanError> {
         let (fns, cmps) = self.tables()?;
-        let mut cx = Ctx::new(self.domain, &fns, &cmps);
-        cx.trace = self.options.trace.clone();
-        f(&cx)
+        f(&self.context(&fns, &cmps, std::time::Instant::now()))
     }
 
     /// Every binding of the `vars` variables of `e` that satisfies it in `state`, in the

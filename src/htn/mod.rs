@@ -31,6 +31,7 @@
 pub mod builtins;
 pub mod domain;
 pub mod error;
+pub mod guard;
 pub mod inspect;
 pub mod lower;
 pub mod network;
@@ -46,7 +47,8 @@ pub mod unify;
 pub use domain::{Domain, Problem};
 pub use error::PlanError;
 pub use plan::{Plan, Step};
-pub use search::{ForallMode, Limit, Options, PlanCount, Stats};
+pub use guard::{Budget, MemoryLimit};
+pub use search::{ForallMode, Limit, Options, PlanCount, Progress, Stats};
 pub use term::{Names, Sym, Term};
 
 use crate::syntax::{self, Diagnostic, Diagnostics, Source};
@@ -55,8 +57,11 @@ use network::{Net, build};
 use prover::{Comparator, Ctx};
 use state::State;
 use std::cmp::Ordering;
+use guard::Guard;
 use std::collections::HashMap;
+use std::ops::ControlFlow;
 use std::rc::Rc;
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 use unify::Bindings;
 
@@ -144,8 +149,6 @@ pub struct Solution {
     pub stats: Stats,
     /// Set when a limit stopped the search (the plans found so far are kept).
     pub limit: Option<Limit>,
-    /// The initial task network of each part, for plan trees.
-    pub roots: Vec<Net>,
     /// For each plan, the index of the problem part it solves.
     pub part_of: Vec<usize>,
     /// With [`Options::why`], the deepest dead end of a part that has no plan.
@@ -259,6 +262,26 @@ impl<'d> Planner<'d> {
         self.options.tree = on;
         self
     }
+    /// The memory budget ([`MemoryLimit::Auto`] by default: three quarters of the machine's
+    /// available memory, and below the process's address-space limit when one is set); the
+    /// search ends with [`Limit::Memory`] when it is reached.
+    pub fn memory_limit(&mut self, limit: MemoryLimit) -> &mut Self {
+        self.options.memory = limit;
+        self
+    }
+    /// Calls `hook` between search nodes, at most once every `every` (node count, depth,
+    /// plans found so far): for a progress display.
+    pub fn progress(
+        &mut self,
+        every: Duration,
+        hook: impl Fn(&Progress) + Send + Sync + 'static,
+    ) -> &mut Self {
+        self.options.progress = Some(search::ProgressHook {
+            every,
+            hook: Arc::new(hook),
+        });
+        self
+    }
     pub fn options(&self) -> &Options {
         &self.options
     }
@@ -291,44 +314,90 @@ impl<'d> Planner<'d> {
 
     /// The initial state of one part of a problem.
     pub fn initial_state(part: &domain::ProblemPart) -> State {
-        let mut s = State::new();
-        for (p, args) in &part.state {
-            s.add(*p, args);
-        }
-        s.commit();
-        s
+        initial_state(part, &Guard::default()).expect("no limits to reach")
     }
 
     /// Plans every part of the problem in order and concatenates the plans.
     pub fn solve(&self, problem: &Problem) -> Result<Solution, PlanError> {
+        let (mut plans, mut part_of) = (Vec::new(), Vec::new());
+        let mut sol = self.solve_with(problem, |part, plan| {
+            plans.push(plan);
+            part_of.push(part);
+            ControlFlow::Continue(())
+        })?;
+        sol.plans = plans;
+        sol.part_of = part_of;
+        Ok(sol)
+    }
+
+    /// Plans every part of the problem in order and gives each plan to `found` (with the index
+    /// of its part) as soon as it is complete, keeping none: `--plans all` over millions of
+    /// plans needs the memory of one. With [`Planner::optimal`], `found` gets the cheapest plan
+    /// of each part once its search is over. `found` returning `Break` ends the search (no
+    /// [`Solution::limit`]). The returned solution has no plans, only the statistics, the
+    /// limit and the dead end.
+    ///
+    /// ```
+    /// use aerie::htn::{Domain, PlanCount, Planner, Problem};
+    /// use aerie::syntax::Source;
+    /// use std::ops::ControlFlow;
+    ///
+    /// let domain = Domain::parse(&Source::new("d", "(defdomain d (
+    ///   (:operator (!go ?x) ((at ?x)) () ())
+    ///   (:method (visit) () ((!go ?x)))))")).unwrap();
+    /// let problem = Problem::parse(
+    ///     &Source::new("p", "(defproblem p d ((at a) (at b) (at c)) ((visit)))"),
+    ///     &domain,
+    /// ).unwrap();
+    /// let mut seen = Vec::new();
+    /// let sol = Planner::new(&domain)
+    ///     .plans(PlanCount::All)
+    ///     .solve_with(&problem, |_part, plan| {
+    ///         seen.push(plan.step(0, problem.names()));
+    ///         ControlFlow::Continue(())
+    ///     })
+    ///     .unwrap();
+    /// assert_eq!(seen, ["(!go a)", "(!go b)", "(!go c)"]);
+    /// assert!(sol.plans.is_empty() && sol.limit.is_none());
+    /// ```
+    pub fn solve_with(
+        &self,
+        problem: &Problem,
+        mut found: impl FnMut(usize, Plan) -> ControlFlow<()>,
+    ) -> Result<Solution, PlanError> {
         let (fns, cmps) = self.tables()?;
-        let mut cx = Ctx::new(self.domain, &fns, &cmps);
-        cx.trace = self.options.trace.clone();
-        let deadline = self.options.time_limit.map(|t| Instant::now() + t);
-        let mut nodes_left = self.options.max_nodes;
+        let start = Instant::now();
+        let cx = self.context(&fns, &cmps, start);
+        let mut run = search::Run {
+            nodes_left: self.options.max_nodes,
+            nodes: 0,
+            plans: 0,
+            start,
+        };
         let mut sol = Solution {
             plans: Vec::new(),
             stats: Stats::default(),
             limit: None,
-            roots: Vec::new(),
             part_of: Vec::new(),
             dead_end: None,
         };
+        let mut stop = false;
         for (i, part) in problem.parts.iter().enumerate() {
-            let mut state = Self::initial_state(part);
+            let mut state = match initial_state(part, &cx.guard) {
+                Ok(s) => s,
+                Err(e) if e.limit.is_some() => {
+                    sol.limit = e.limit;
+                    break;
+                }
+                Err(e) => return Err(e),
+            };
             let items = build(&part.tasks, &Bindings::new(part.vars), &fns, true)?;
             let root = Net::prepend(items, Net::default());
-            sol.roots.push(root.clone());
-            let out = search::search(
-                &cx,
-                &mut state,
-                root,
-                &self.options,
-                deadline,
-                &mut nodes_left,
-            )?;
-            sol.part_of.extend(std::iter::repeat_n(i, out.plans.len()));
-            sol.plans.extend(out.plans);
+            let out = search::search(&cx, &mut state, root, &self.options, &mut run, &mut |p| {
+                let flow = found(i, p);
+                stop |= flow.is_break();
+                flow
+            })?;
             let s = &mut sol.stats;
             s.nodes += out.stats.nodes;
             s.backtracks += out.stats.backtracks;
@@ -342,9 +411,39 @@ impl<'d> Planner<'d> {
                 sol.limit = out.limit;
                 break;
             }
+            if stop {
+                break;
+            }
         }
+        sol.stats.peak_memory = cx.guard.peak_memory();
         Ok(sol)
     }
+
+    /// The prover's context for this planner's options: its trace hook and its limits, the
+    /// time limit counted from `start`.
+    pub(crate) fn context<'a>(
+        &'a self,
+        fns: &'a Functions,
+        cmps: &'a [Option<Comparator>],
+        start: Instant,
+    ) -> Ctx<'a> {
+        let mut cx = Ctx::new(self.domain, fns, cmps);
+        cx.trace = self.options.trace.clone();
+        cx.guard = Guard::new(&self.options, start);
+        cx
+    }
+}
+
+/// The initial state of one part of a problem, built under the limits of `guard` (a state of
+/// millions of atoms can be what exhausts the memory).
+fn initial_state(part: &domain::ProblemPart, guard: &Guard) -> Result<State, PlanError> {
+    let mut s = State::new();
+    for (p, args) in &part.state {
+        guard.tick()?;
+        s.add(*p, args);
+    }
+    s.commit();
+    Ok(s)
 }
 
 /// Runs `f` on a thread with a 1 GiB stack (reserved, not committed), as `aerie plan` and the

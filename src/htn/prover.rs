@@ -10,6 +10,7 @@
 use super::builtins::Functions;
 use super::domain::{AtomPat, Axiom, Domain, Expr, Precondition};
 use super::error::PlanError;
+use super::guard::Guard;
 use super::search::{Tracer, Tried};
 use super::state::State;
 use super::term::{Span, Sym, Term};
@@ -35,6 +36,8 @@ pub struct Ctx<'d> {
     pub cmps: &'d [Option<Comparator>],
     /// Told of every axiom whose head matches a query (see [`super::search::Options::trace`]).
     pub trace: Option<Tracer>,
+    /// The limits, checked as the prover enumerates (none unless set).
+    pub guard: Guard,
     depth: Cell<u32>,
 }
 
@@ -45,6 +48,7 @@ impl<'d> Ctx<'d> {
             fns,
             cmps,
             trace: None,
+            guard: Guard::default(),
             depth: Cell::new(0),
         }
     }

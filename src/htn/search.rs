@@ -10,12 +10,15 @@ use super::domain::{Method, Operator};
 use super::error::PlanError;
 use super::network::{Candidate, Net, build};
 use super::operator::{apply, cost};
-use super::plan::{Plan, Step, TreeEvent};
+use super::plan::{Plan, PlanTree, Step, TreeEvent};
 use super::prover::{Ctx, PreIt};
 use super::state::State;
+use super::term::{Term, java_double};
+use super::guard::{Budget, MemoryLimit};
 use super::unify::{Bindings, matches_all};
+use std::ops::ControlFlow;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
 pub mod step;
@@ -48,6 +51,38 @@ pub struct Options {
     pub trace: Option<Tracer>,
     /// Keep the deepest dead end of a search that finds no plan ([`Outcome::dead_end`]).
     pub why: bool,
+    /// The memory budget ([`MemoryLimit::Auto`]: a share of the machine's memory).
+    pub memory: MemoryLimit,
+    /// Called between search nodes, at most once per interval.
+    pub progress: Option<ProgressHook>,
+}
+
+/// Where a search is, for a progress display ([`super::Planner::progress`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Progress {
+    /// Search nodes so far (all parts of the problem).
+    pub nodes: u64,
+    /// The depth of the search stack now.
+    pub depth: usize,
+    /// Plans found so far.
+    pub plans: u64,
+    pub elapsed: Duration,
+}
+
+/// What a progress hook is called as.
+pub type ProgressFn = dyn Fn(&Progress) + Send + Sync;
+
+/// A progress hook and its interval.
+#[derive(Clone)]
+pub struct ProgressHook {
+    pub every: Duration,
+    pub hook: Arc<ProgressFn>,
+}
+
+impl std::fmt::Debug for ProgressHook {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "ProgressHook(every {:?})", self.every)
+    }
 }
 
 /// The semantics of a `forall` effect, `(forall V L (atoms...))` in a delete or add list.
@@ -76,6 +111,8 @@ impl Default for Options {
             cancel: None,
             trace: None,
             why: false,
+            memory: MemoryLimit::Auto,
+            progress: None,
         }
     }
 }
@@ -88,6 +125,22 @@ pub enum Limit {
     Depth,
     /// [`Options::cancel`] was set.
     Interrupted,
+    /// The process reached the memory budget ([`Options::memory`]).
+    Memory(Budget),
+}
+
+impl std::fmt::Display for Limit {
+    /// `the time limit`, `the node limit`, `the depth limit`, `an interruption`, `the memory
+    /// limit (N MiB of memory)`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Limit::Time => f.write_str("the time limit"),
+            Limit::Nodes => f.write_str("the node limit"),
+            Limit::Depth => f.write_str("the depth limit"),
+            Limit::Interrupted => f.write_str("an interruption"),
+            Limit::Memory(b) => write!(f, "the memory limit ({b})"),
+        }
+    }
 }
 
 /// Search statistics.
@@ -101,12 +154,14 @@ pub struct Stats {
     pub max_depth: usize,
     /// The most atoms in the state at any node.
     pub peak_state: usize,
+    /// The most resident memory the process gained over its start, at the memory checks
+    /// (bytes; 0 without a memory budget).
+    pub peak_memory: u64,
     pub time: Duration,
 }
 
 /// The result of searching one problem.
 pub struct Outcome {
-    pub plans: Vec<Plan>,
     pub stats: Stats,
     pub limit: Option<Limit>,
     /// With [`Options::why`], the deepest node at which no task could be reduced.
@@ -117,8 +172,44 @@ struct OpTry<'d> {
     op: &'d Operator,
     b: Bindings,
     it: PreIt<'d>,
-    /// State mark and cost of the applied instance being explored.
+    /// While an applied instance is explored: the state mark and the plan's cost before it
+    /// (restored, never subtracted: `1 + 1e20 - 1e20` is 0).
     applied: Option<(usize, f64)>,
+}
+
+/// A step cost the search cannot sum: one that makes the plan's cost NaN, or a negative one
+/// under branch and bound (which prunes on the cost so far, so a later negative step could
+/// make a pruned prefix the cheapest plan).
+fn bad_cost(op: &Operator, step: &Step, before: f64) -> PlanError {
+    let mut atom = vec![Term::Sym(step.name)];
+    atom.extend(step.args.iter().cloned());
+    let e = if step.cost.is_nan() {
+        PlanError::new(
+            "aerie::htn::cost_not_a_number",
+            "the cost of `{}` is NaN (not a number)",
+        )
+        .help("a cost must be a number: check the operator's cost expression (0/0, inf - inf)")
+    } else if step.cost < 0.0 && !(before + step.cost).is_nan() {
+        PlanError::new(
+            "aerie::htn::negative_cost",
+            format!(
+                "`{{}}` costs {}: `--optimal` (branch and bound) needs costs of 0 or more",
+                java_double(step.cost)
+            ),
+        )
+        .help("plan without `--optimal` (every plan with `--plans all`), or make costs non-negative")
+    } else {
+        PlanError::new(
+            "aerie::htn::cost_not_a_number",
+            format!(
+                "the plan's cost becomes NaN when `{{}}` (cost {}) follows steps costing {}",
+                java_double(step.cost),
+                java_double(before)
+            ),
+        )
+        .help("infinite costs of both signs cannot be summed")
+    };
+    e.with_term(Term::list(atom, Term::Nil)).at(op.span)
 }
 
 struct MethodTry<'d> {
@@ -248,10 +339,10 @@ impl<'a, 'd> Search<'a, 'd> {
                     cur,
                 } => {
                     if let Some(t) = cur
-                        && let Some((mark, c)) = t.applied.take()
+                        && let Some((mark, before)) = t.applied.take()
                     {
                         self.steps.pop();
-                        self.cost -= c;
+                        self.cost = before;
                         self.state.undo(mark);
                     }
                     let task = &cand.task;
@@ -291,13 +382,18 @@ impl<'a, 'd> Search<'a, 'd> {
                     let op = ops[*oi];
                     self.tell(Tried::Operator { task, op }, true);
                     let args = super::unify::instantiate_all(&t.op.params, &t.b, cx.fns)?;
-                    self.steps.push(Step {
+                    let step = Step {
                         name: t.op.name,
                         args: args.into_boxed_slice(),
                         cost: c,
-                    });
-                    self.cost += c;
-                    t.applied = Some((mark, c));
+                    };
+                    let total = self.cost + c;
+                    if total.is_nan() || (c < 0.0 && self.opts.optimal) {
+                        return Err(bad_cost(t.op, &step, self.cost));
+                    }
+                    self.steps.push(step);
+                    t.applied = Some((mark, self.cost));
+                    self.cost = total;
                     if self.best.is_some_and(|best| self.cost >= best) {
                         continue; // branch and bound: this prefix cannot beat the best plan
                     }
@@ -396,29 +492,63 @@ impl<'a, 'd> Search<'a, 'd> {
     }
 }
 
-/// Searches one problem from `root` in `state`.
-pub fn search<'d>(
+/// Counts one more search node against the node limit; `false` when none is left (so a limit
+/// of `n` nodes explores exactly `n`, over all the parts of a problem).
+fn take_node(nodes_left: &mut Option<u64>) -> bool {
+    match nodes_left {
+        Some(0) => false,
+        Some(n) => {
+            *n -= 1;
+            true
+        }
+        None => true,
+    }
+}
+
+/// What the parts of one problem share: the node budget, and the counts for progress.
+pub(crate) struct Run {
+    pub nodes_left: Option<u64>,
+    /// Nodes and plans of the parts searched before.
+    pub nodes: u64,
+    pub plans: u64,
+    pub start: Instant,
+}
+
+/// Searches one problem from `root` in `state`, giving each plan to `found` as soon as it is
+/// complete (with [`Options::optimal`], the cheapest once the search is over); `found`
+/// returning `Break` ends the search.
+pub(crate) fn search<'d>(
     cx: &Ctx<'d>,
     state: &mut State,
     root: Net,
     opts: &Options,
-    deadline: Option<Instant>,
-    nodes_left: &mut Option<u64>,
+    run: &mut Run,
+    found: &mut dyn FnMut(Plan) -> ControlFlow<()>,
 ) -> Result<Outcome, PlanError> {
     let start = Instant::now();
     let mut s = Search::new(cx, state, opts, 0);
     let mut stats = Stats::default();
-    let mut plans: Vec<Plan> = Vec::new();
     let want = match (opts.optimal, opts.plans) {
-        (true, _) | (false, PlanCount::All) => usize::MAX,
-        (false, PlanCount::First(n)) => n,
+        (true, _) | (false, PlanCount::All) => u64::MAX,
+        (false, PlanCount::First(n)) => n as u64,
     };
+    let mut plans = 0;
+    let mut best: Option<Plan> = None;
     let mut limit = None;
     let mut dead_end: Option<DeadEnd> = None;
     let mut frames: Vec<Frame<'d>> = Vec::new();
     let first = root.first(&[]);
+    let tree_root = opts.tree.then(|| root.clone());
+    stats.peak_state = s.state.len();
     if first.is_empty() {
-        plans.push(Plan::default());
+        plans = 1;
+        if opts.optimal {
+            best = Some(Plan::default());
+        } else {
+            let _ = found(Plan::default());
+        }
+    } else if !take_node(&mut run.nodes_left) {
+        limit = Some(Limit::Nodes);
     } else {
         frames.push(Frame {
             net: root,
@@ -433,55 +563,70 @@ pub fn search<'d>(
     loop {
         s.depth = frames.len();
         let Some(f) = frames.last_mut() else { break };
-        match s.advance(f)? {
+        let child = match s.advance(f) {
+            Ok(c) => c,
+            Err(e) => match e.limit {
+                Some(l) => {
+                    limit = Some(l);
+                    break;
+                }
+                None => return Err(e),
+            },
+        };
+        match child {
             None => {
                 if opts.why && dead_end.as_ref().is_none_or(|d| d.depth < s.depth) {
-                    dead_end = Some(step::dead_end(cx, s.state, s.depth, &f.cands)?);
+                    match step::dead_end(cx, s.state, s.depth, &f.cands) {
+                        Ok(d) => dead_end = Some(d),
+                        Err(e) if e.limit.is_some() => {
+                            limit = e.limit;
+                            break;
+                        }
+                        Err(e) => return Err(e),
+                    }
                 }
                 frames.pop();
                 stats.backtracks += 1;
             }
             Some(child) if child.cands.is_empty() => {
+                stats.peak_state = stats.peak_state.max(s.state.len());
                 let plan = Plan {
                     steps: s.steps.clone(),
                     cost: s.cost,
-                    tree: opts.tree.then(|| s.events.clone()),
+                    tree: tree_root.as_ref().map(|r| PlanTree::build(r, &s.events)),
                 };
+                drop(child);
+                plans += 1;
                 if opts.optimal {
                     s.best = Some(s.cost);
-                    plans.clear();
-                }
-                plans.push(plan);
-                drop(child);
-                if plans.len() >= want {
+                    best = Some(plan);
+                } else if found(plan).is_break() || plans >= want {
                     break;
                 }
             }
             Some(Child { net, cands, origin }) => {
-                stats.nodes += 1;
-                if let Some(n) = nodes_left {
-                    if *n == 0 {
-                        limit = Some(Limit::Nodes);
-                        break;
-                    }
-                    *n -= 1;
-                }
                 if opts.max_depth.is_some_and(|d| frames.len() >= d) {
                     limit = Some(Limit::Depth);
                     break;
                 }
-                if stats.nodes % 1024 == 0 && deadline.is_some_and(|d| Instant::now() >= d) {
-                    limit = Some(Limit::Time);
+                if !take_node(&mut run.nodes_left) {
+                    limit = Some(Limit::Nodes);
                     break;
                 }
-                if stats.nodes % 1024 == 0
-                    && opts
-                        .cancel
-                        .as_ref()
-                        .is_some_and(|c| c.load(Ordering::Relaxed))
-                {
-                    limit = Some(Limit::Interrupted);
+                if let Err(e) = cx.guard.tick() {
+                    limit = e.limit;
                     break;
+                }
+                stats.nodes += 1;
+                if cx.guard.progress_due()
+                    && let Some(p) = &opts.progress
+                {
+                    (p.hook)(&Progress {
+                        nodes: run.nodes + stats.nodes,
+                        depth: frames.len() + 1,
+                        plans: run.plans + plans,
+                        elapsed: run.start.elapsed(),
+                    });
                 }
                 stats.peak_state = stats.peak_state.max(s.state.len());
                 let events = s.events.len();
@@ -497,12 +642,15 @@ pub fn search<'d>(
             }
         }
     }
+    if let Some(plan) = best {
+        let _ = found(plan);
+    }
+    run.nodes += stats.nodes;
+    run.plans += plans;
     stats.time = start.elapsed();
-    let no_plan = plans.is_empty();
     Ok(Outcome {
-        plans,
         stats,
         limit,
-        dead_end: dead_end.filter(|_| no_plan),
+        dead_end: dead_end.filter(|_| plans == 0),
     })
 }

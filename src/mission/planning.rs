@@ -96,6 +96,7 @@ impl MissionDomain {
                     Limit::Nodes => "node",
                     Limit::Depth => "depth",
                     Limit::Interrupted => "interruption",
+                    Limit::Memory(_) => "memory",
                 },
                 nodes: stats.nodes,
                 seconds: stats.time.as_secs_f64(),

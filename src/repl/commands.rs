@@ -293,10 +293,8 @@ impl Session {
             Some(l) => say!(
                 "search stopped by {} after {} nodes, {ms:.1} ms ({} found)",
                 match l {
-                    Limit::Time => "the time limit",
-                    Limit::Nodes => "the node limit",
-                    Limit::Depth => "the depth limit",
-                    Limit::Interrupted => "Ctrl-C",
+                    Limit::Interrupted => "Ctrl-C".to_string(),
+                    l => l.to_string(),
                 },
                 s.nodes,
                 count(sol.plans.len(), "plan")
@@ -329,8 +327,7 @@ impl Session {
         };
         let (last, i) = self.last_plan(k)?;
         let sol = &last.solution;
-        let text =
-            sol.plans[i].tree_text(&sol.roots[sol.part_of[i]], &w.domain, last.problem.names());
+        let text = sol.plans[i].tree_text(&w.domain, last.problem.names());
         say!("{}", text.unwrap_or_default().trim_end());
         Ok(())
     }

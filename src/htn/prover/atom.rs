@@ -170,8 +170,10 @@ impl<'d> AtomIt<'d> {
     ) -> Result<bool, PlanError> {
         let mark = self.mark as usize;
         b.undo(mark);
+        cx.guard.tick()?;
         if self.stage == Stage::Stored {
             while let Some(args) = state.next_candidate(self.pred, &mut self.pos, self.key) {
+                cx.guard.tick()?;
                 let ok = match &self.query {
                     Query::Raw(e) => matches_raw(raw_args(e), args, b, cx.fns, mark)?,
                     Query::Owned(q) => matches_all(q, args, b, cx.fns)?,

@@ -148,7 +148,7 @@ pub fn take(
     k: usize,
 ) -> Result<Option<Choice>, PlanError> {
     let mark = state.mark();
-    let mut out = enumerate(cx, state, net, k + 1)?;
+    let mut out = enumerate(cx, state, net, k + 1).inspect_err(|_| state.undo(mark))?;
     if out.len() <= k {
         state.undo(mark);
         return Ok(None);

@@ -1,0 +1,191 @@
+//! The planner's memory budget, measured on the process (everything the search holds: the
+//! state and its undo log, the search stack, the plans kept), so that an endless recursion or
+//! a search for 2^30 plans ends with [`super::Limit::Memory`] instead of the allocator
+//! aborting the process.
+//!
+//! Two bounds, each checked when it applies:
+//! - **resident memory**: the process may gain at most the budget over what it held when the
+//!   search started; by default three quarters of the memory available on the machine (the
+//!   kernel's `MemAvailable`, and the cgroup's headroom when it sets `memory.max`), measured
+//!   once per process;
+//! - **address space**: when the process runs under an address-space limit (`RLIMIT_AS`,
+//!   `ulimit -v`, `prlimit --as`), its mapped size stays below seven eighths of it, leaving the
+//!   rest for ending cleanly (printing the plans found, the message).
+//!
+//! Measured from `/proc/self/statm` (Linux); where that cannot be read there is no memory check.
+
+use std::cell::Cell;
+use std::sync::OnceLock;
+
+/// The memory budget of a search ([`super::super::Planner::memory_limit`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum MemoryLimit {
+    /// Three quarters of the machine's available memory, and the address-space limit if set.
+    #[default]
+    Auto,
+    /// At most this many bytes more than the process held when the search started (and the
+    /// address-space limit if set).
+    Bytes(u64),
+    /// No memory check at all.
+    Unlimited,
+}
+
+/// A bound that stopped a search, for its message.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Budget {
+    /// The process gained this many bytes of resident memory.
+    Resident(u64),
+    /// The process's mapped size reached this many bytes, seven eighths of its address-space
+    /// limit.
+    AddressSpace(u64),
+}
+
+impl Budget {
+    /// The bound in bytes.
+    pub fn bytes(self) -> u64 {
+        match self {
+            Budget::Resident(b) | Budget::AddressSpace(b) => b,
+        }
+    }
+}
+
+impl std::fmt::Display for Budget {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let mb = self.bytes() as f64 / (1024.0 * 1024.0);
+        match self {
+            Budget::Resident(_) => write!(f, "{mb:.0} MiB of memory"),
+            Budget::AddressSpace(_) => {
+                write!(f, "{mb:.0} MiB of address space, 7/8 of the process's limit")
+            }
+        }
+    }
+}
+
+/// What the machine allows, read once per process.
+struct Machine {
+    page: u64,
+    /// The soft `RLIMIT_AS`, if finite.
+    address_space: Option<u64>,
+    /// Bytes the process may still take from the machine.
+    available: Option<u64>,
+}
+
+fn machine() -> &'static Machine {
+    static M: OnceLock<Machine> = OnceLock::new();
+    M.get_or_init(|| Machine {
+        page: page_size(),
+        address_space: address_space_limit(),
+        available: available(),
+    })
+}
+
+fn page_size() -> u64 {
+    // SAFETY: sysconf has no preconditions.
+    let p = unsafe { libc::sysconf(libc::_SC_PAGESIZE) };
+    if p > 0 { p as u64 } else { 4096 }
+}
+
+fn address_space_limit() -> Option<u64> {
+    let mut r = libc::rlimit {
+        rlim_cur: 0,
+        rlim_max: 0,
+    };
+    // SAFETY: getrlimit writes the struct it is given.
+    let ok = unsafe { libc::getrlimit(libc::RLIMIT_AS, &mut r) } == 0;
+    (ok && r.rlim_cur != libc::RLIM_INFINITY).then_some(r.rlim_cur as u64)
+}
+
+/// `MemAvailable`, lowered to the cgroup's headroom when the cgroup (v2) has a limit.
+fn available() -> Option<u64> {
+    let meminfo = std::fs::read_to_string("/proc/meminfo").ok();
+    let mem = meminfo.as_deref().and_then(|m| {
+        let line = m.lines().find(|l| l.starts_with("MemAvailable:"))?;
+        let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+        Some(kb * 1024)
+    });
+    let read = |f: &str| std::fs::read_to_string(format!("/sys/fs/cgroup/{f}")).ok();
+    let cgroup = match (read("memory.max"), read("memory.current")) {
+        (Some(max), Some(cur)) => match (max.trim().parse::<u64>(), cur.trim().parse::<u64>()) {
+            (Ok(max), Ok(cur)) => Some(max.saturating_sub(cur)),
+            _ => None,
+        },
+        _ => None,
+    };
+    match (mem, cgroup) {
+        (Some(a), Some(b)) => Some(a.min(b)),
+        (a, b) => a.or(b),
+    }
+}
+
+/// The process's mapped size and resident memory, in bytes.
+fn usage(page: u64) -> Option<(u64, u64)> {
+    let s = std::fs::read_to_string("/proc/self/statm").ok()?;
+    let mut f = s.split_whitespace().map(|x| x.parse::<u64>().ok());
+    Some((f.next()?? * page, f.next()?? * page))
+}
+
+/// Measures the process against the budget of one search.
+pub(crate) struct Meter {
+    page: u64,
+    base: u64,
+    resident: Option<u64>,
+    address_space: Option<u64>,
+    peak: Cell<u64>,
+    hit: Cell<Option<Budget>>,
+}
+
+impl Meter {
+    /// The meter of a search starting now; `None` when nothing is to be checked.
+    pub(crate) fn start(limit: MemoryLimit) -> Option<Meter> {
+        if limit == MemoryLimit::Unlimited {
+            return None;
+        }
+        let m = machine();
+        let (_, base) = usage(m.page)?;
+        let resident = match limit {
+            MemoryLimit::Auto => m.available.map(|a| a / 4 * 3),
+            MemoryLimit::Bytes(b) => Some(b),
+            MemoryLimit::Unlimited => None,
+        };
+        let address_space = m.address_space.map(|a| a / 8 * 7);
+        (resident.is_some() || address_space.is_some()).then(|| Meter {
+            page: m.page,
+            base,
+            resident,
+            address_space,
+            peak: Cell::new(0),
+            hit: Cell::new(None),
+        })
+    }
+
+    /// Whether the process is over a bound now.
+    pub(crate) fn exceeded(&self) -> bool {
+        let Some((mapped, resident)) = usage(self.page) else {
+            return false;
+        };
+        let gained = resident.saturating_sub(self.base);
+        self.peak.set(self.peak.get().max(gained));
+        let hit = if self.address_space.is_some_and(|a| mapped >= a) {
+            self.address_space.map(Budget::AddressSpace)
+        } else if self.resident.is_some_and(|r| gained >= r) {
+            self.resident.map(Budget::Resident)
+        } else {
+            None
+        };
+        self.hit.set(hit);
+        hit.is_some()
+    }
+
+    /// The bound that stopped the search, else the resident budget (or the address space).
+    pub(crate) fn budget(&self) -> Budget {
+        self.hit.get().unwrap_or_else(|| match (self.resident, self.address_space) {
+            (Some(r), _) => Budget::Resident(r),
+            (None, a) => Budget::AddressSpace(a.unwrap_or(0)),
+        })
+    }
+
+    /// The most resident memory gained at any check, in bytes.
+    pub(crate) fn peak(&self) -> u64 {
+        self.peak.get()
+    }
+}
