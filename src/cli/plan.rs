@@ -242,7 +242,8 @@ struct Printer<'a, W: Write> {
 impl<W: Write> Printer<'_, W> {
     fn start(&mut self) {
         if self.args.format == Format::Json {
-            let head = serde_json::json!({"domain": self.domain.name, "problem": self.problem.name});
+            let head =
+                serde_json::json!({"domain": self.domain.name, "problem": self.problem.name});
             let head = head.to_string();
             // `{"domain":..,"problem":..}` opened for the plans that follow.
             let r = write!(self.out, "{},\"plans\":[", &head[..head.len() - 1]);

@@ -59,7 +59,10 @@ impl Guard {
             deadline: opts.time_limit.and_then(|t| start.checked_add(t)),
             cancel: opts.cancel.clone(),
             memory: memory::Meter::start(opts.memory),
-            progress: opts.progress.as_ref().map(|p| (p.every, Cell::new(start + p.every))),
+            progress: opts
+                .progress
+                .as_ref()
+                .map(|p| (p.every, Cell::new(start + p.every))),
             ..Guard::default()
         }
     }

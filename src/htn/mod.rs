@@ -46,18 +46,18 @@ pub mod unify;
 
 pub use domain::{Domain, Problem};
 pub use error::PlanError;
-pub use plan::{Plan, Step};
 pub use guard::{Budget, MemoryLimit};
+pub use plan::{Plan, Step};
 pub use search::{ForallMode, Limit, Options, PlanCount, Progress, Stats};
 pub use term::{Names, Sym, Term};
 
 use crate::syntax::{self, Diagnostic, Diagnostics, Source};
 use builtins::{Functions, UserFn};
+use guard::Guard;
 use network::{Net, build};
 use prover::{Comparator, Ctx};
 use state::State;
 use std::cmp::Ordering;
-use guard::Guard;
 use std::collections::HashMap;
 use std::ops::ControlFlow;
 use std::rc::Rc;

@@ -237,7 +237,13 @@ impl Plan {
     /// The plan in the readable text form, headed `plan NUMBER of TOTAL: cost C, K steps` (or
     /// `plan NUMBER: ...` while the total is not known, as when plans are printed as they are
     /// found).
-    pub fn text(&self, number: usize, of: Option<usize>, domain: &Domain, names: Names<'_>) -> String {
+    pub fn text(
+        &self,
+        number: usize,
+        of: Option<usize>,
+        domain: &Domain,
+        names: Names<'_>,
+    ) -> String {
         let mut out = format!("plan {number}");
         if let Some(n) = of {
             let _ = write!(out, " of {n}");

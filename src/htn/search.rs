@@ -8,13 +8,13 @@
 
 use super::domain::{Method, Operator};
 use super::error::PlanError;
+use super::guard::{Budget, MemoryLimit};
 use super::network::{Candidate, Net, build};
 use super::operator::{apply, cost};
 use super::plan::{Plan, PlanTree, Step, TreeEvent};
 use super::prover::{Ctx, PreIt};
 use super::state::State;
 use super::term::{Term, java_double};
-use super::guard::{Budget, MemoryLimit};
 use super::unify::{Bindings, matches_all};
 use std::ops::ControlFlow;
 use std::sync::Arc;
@@ -197,7 +197,9 @@ fn bad_cost(op: &Operator, step: &Step, before: f64) -> PlanError {
                 java_double(step.cost)
             ),
         )
-        .help("plan without `--optimal` (every plan with `--plans all`), or make costs non-negative")
+        .help(
+            "plan without `--optimal` (every plan with `--plans all`), or make costs non-negative",
+        )
     } else {
         PlanError::new(
             "aerie::htn::cost_not_a_number",

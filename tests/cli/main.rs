@@ -5,3 +5,4 @@ mod assemble;
 mod check;
 mod exit_codes;
 mod plan;
+mod plan_limits;

@@ -7,4 +7,5 @@ mod support;
 
 mod deep;
 mod inspect;
+mod limits;
 mod satellite;

@@ -55,7 +55,10 @@ impl std::fmt::Display for Budget {
         match self {
             Budget::Resident(_) => write!(f, "{mb:.0} MiB of memory"),
             Budget::AddressSpace(_) => {
-                write!(f, "{mb:.0} MiB of address space, 7/8 of the process's limit")
+                write!(
+                    f,
+                    "{mb:.0} MiB of address space, 7/8 of the process's limit"
+                )
             }
         }
     }
@@ -178,10 +181,12 @@ impl Meter {
 
     /// The bound that stopped the search, else the resident budget (or the address space).
     pub(crate) fn budget(&self) -> Budget {
-        self.hit.get().unwrap_or_else(|| match (self.resident, self.address_space) {
-            (Some(r), _) => Budget::Resident(r),
-            (None, a) => Budget::AddressSpace(a.unwrap_or(0)),
-        })
+        self.hit
+            .get()
+            .unwrap_or_else(|| match (self.resident, self.address_space) {
+                (Some(r), _) => Budget::Resident(r),
+                (None, a) => Budget::AddressSpace(a.unwrap_or(0)),
+            })
     }
 
     /// The most resident memory gained at any check, in bytes.

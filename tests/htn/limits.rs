@@ -1,0 +1,180 @@
+//! The planner's limits and costs (issue 16): limits obeyed inside one node's enumeration,
+//! exact node counts, costs saved and restored (never subtracted), NaN and negative costs as
+//! errors, plans streamed as found.
+
+use aerie::htn::{Domain, Limit, PlanCount, Planner, Problem};
+use aerie::syntax::Source;
+use std::ops::ControlFlow;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+fn parse(domain: &str, problem: &str) -> (Domain, Problem) {
+    let d = Domain::parse(&Source::new("d.jshop", domain)).unwrap();
+    let p = Problem::parse(&Source::new("p.jshop", problem), &d).unwrap();
+    (d, p)
+}
+
+/// `n` facts `(p 0) .. (p n-1)`.
+fn facts(n: usize) -> String {
+    (0..n).map(|i| format!("(p {i}) ")).collect()
+}
+
+/// One node whose precondition has 3000^3 satisfiers, none of them good.
+const ENUMERATE: &str = "(defdomain d (
+  (:operator (!never) ((p ?a) (p ?b) (p ?c) (nothing ?a ?b ?c)) () ())))";
+
+#[test]
+fn the_time_limit_stops_one_nodes_enumeration() {
+    let (d, p) = parse(
+        ENUMERATE,
+        &format!("(defproblem p d ({}) ((!never)))", facts(3000)),
+    );
+    let t = Instant::now();
+    let sol = Planner::new(&d)
+        .time_limit(Duration::from_millis(300))
+        .solve(&p)
+        .unwrap();
+    assert_eq!(sol.limit, Some(Limit::Time));
+    assert!(sol.plans.is_empty());
+    assert!(t.elapsed() < Duration::from_secs(30), "{:?}", t.elapsed());
+}
+
+#[test]
+fn the_cancel_flag_stops_an_exponential_axiom() {
+    // `(bad n)` tries both branches of every level: 2^60 proofs.
+    let chain: String = (0..60).map(|i| format!("(succ {i} {}) ", i + 1)).collect();
+    let (d, p) = parse(
+        "(defdomain d (
+          (:- (bad ?n) one ((succ ?n ?m) (bad ?m)) two ((succ ?n ?m) (bad ?m)))
+          (:operator (!go) ((bad 0)) () ())))",
+        &format!("(defproblem p d ({chain}) ((!go)))"),
+    );
+    let flag = Arc::new(AtomicBool::new(false));
+    let setter = {
+        let flag = flag.clone();
+        std::thread::spawn(move || {
+            std::thread::sleep(Duration::from_millis(200));
+            flag.store(true, Ordering::Relaxed);
+        })
+    };
+    let t = Instant::now();
+    let sol = Planner::new(&d).cancel_on(flag).solve(&p).unwrap();
+    setter.join().unwrap();
+    assert_eq!(sol.limit, Some(Limit::Interrupted));
+    assert!(t.elapsed() < Duration::from_secs(30), "{:?}", t.elapsed());
+}
+
+#[test]
+fn max_nodes_explores_exactly_that_many_nodes() {
+    let (d, p) = parse(
+        "(defdomain d ((:operator (!s) () () ()) (:method (loop) () ((!s) (loop)))))",
+        "(defproblem p d () ((loop)))",
+    );
+    for n in [1, 2, 7, 100_000] {
+        let sol = Planner::new(&d).max_nodes(n).solve(&p).unwrap();
+        assert_eq!(sol.limit, Some(Limit::Nodes));
+        assert_eq!(sol.stats.nodes, n, "--max-nodes {n}");
+    }
+}
+
+#[test]
+fn peak_state_counts_the_initial_state() {
+    let (d, p) = parse(
+        "(defdomain d ((:operator (!s) ((p 0)) () ())))",
+        &format!("(defproblem p d ({}) ((!s)))", facts(5)),
+    );
+    let sol = Planner::new(&d).solve(&p).unwrap();
+    assert_eq!(sol.plans.len(), 1);
+    assert_eq!(sol.stats.peak_state, 5);
+}
+
+/// `(!a)` costs 1, then a branch through a 1e20 step fails, then `(!b)` costs 1.
+const BIG_DETOUR: &str = "(defdomain d (
+  (:operator (!a) () () () 1)
+  (:operator (!b) () () () 1)
+  (:operator (!big) () () () 1e20)
+  (:operator (!fail) ((nothing)) () ())
+  (:method (rest) detour () ((!big) (!fail)))
+  (:method (rest) plain () ((!b)))
+  (:method (go) () ((!a) (rest)))))";
+
+#[test]
+fn a_cost_is_restored_after_backtracking_not_subtracted() {
+    let (d, p) = parse(BIG_DETOUR, "(defproblem p d () ((go)))");
+    for optimal in [false, true] {
+        let sol = Planner::new(&d).optimal(optimal).solve(&p).unwrap();
+        assert_eq!(sol.plans[0].cost, 2.0, "optimal {optimal}");
+    }
+}
+
+#[test]
+fn a_nan_cost_is_an_error_naming_the_step() {
+    let (d, p) = parse(
+        "(defdomain d ((:operator (!odd ?x) () () () (call / 0 ?x))))",
+        "(defproblem p d () ((!odd 0)))",
+    );
+    let e = Planner::new(&d)
+        .solve(&p)
+        .err()
+        .expect("a NaN cost is an error");
+    assert_eq!(e.code, "aerie::htn::cost_not_a_number");
+    let text = e.render(p.names());
+    assert!(
+        text.contains("(!odd 0.0)") && text.contains("NaN"),
+        "{text}"
+    );
+}
+
+#[test]
+fn optimal_with_a_negative_cost_is_an_error_naming_the_operator() {
+    let (d, p) = parse(
+        "(defdomain d (
+          (:operator (!pay) () () () 5)
+          (:operator (!refund) () () () -10)
+          (:method (go) () ((!pay) (!refund)))))",
+        "(defproblem p d () ((go)))",
+    );
+    let plain = Planner::new(&d).solve(&p).unwrap();
+    assert_eq!(plain.plans[0].cost, -5.0);
+    let e = Planner::new(&d)
+        .optimal(true)
+        .solve(&p)
+        .err()
+        .expect("an error");
+    assert_eq!(e.code, "aerie::htn::negative_cost");
+    let text = e.render(p.names());
+    assert!(
+        text.contains("(!refund)") && text.contains("-10.0"),
+        "{text}"
+    );
+}
+
+#[test]
+fn plans_are_streamed_as_found_and_break_ends_the_search() {
+    // 2^30 plans: 30 tasks, each done by one of two operators.
+    let (d, p) = parse(
+        "(defdomain d (
+          (:operator (!x ?i) () () ()) (:operator (!y ?i) () () ())
+          (:method (one ?i) () ((!x ?i))) (:method (one ?i) () ((!y ?i)))))",
+        &format!(
+            "(defproblem p d () ({}))",
+            (0..30).map(|i| format!("(one {i}) ")).collect::<String>()
+        ),
+    );
+    let mut seen = 0;
+    let sol = Planner::new(&d)
+        .plans(PlanCount::All)
+        .solve_with(&p, |_, plan| {
+            assert_eq!(plan.steps.len(), 30);
+            seen += 1;
+            if seen == 1000 {
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(())
+            }
+        })
+        .unwrap();
+    assert_eq!(seen, 1000);
+    assert!(sol.plans.is_empty() && sol.limit.is_none());
+}
