@@ -167,6 +167,14 @@ fn errors_name_the_offending_item() {
             "`at` is declared both a timeline and bookkeeping",
         ),
         (
+            "(defdomain d ((:- (mtp-timeline nosuchpred) nil) (:operator (!a ?x) ((at ?x)) () ())))",
+            "`nosuchpred` is declared a timeline, but no operator, method or axiom of the domain mentions it",
+        ),
+        (
+            "(defdomain d ((:- (mtp-bookkeeping cuont) nil) (:operator (!a) ((count ?n)) () ())))",
+            "`cuont` is declared bookkeeping, but no operator, method or axiom of the domain mentions it",
+        ),
+        (
             "(defdomain d ((:operator (!a) () () ((mtp-wtime-at x 1)))))",
             "the predicate `mtp-wtime-at` uses the prefix `mtp-` that MTP keeps for its own atoms",
         ),

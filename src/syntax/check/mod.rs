@@ -9,7 +9,7 @@
 //! variable in a delete or add list that nothing binds, duplicate branch labels, a `forall`
 //! effect that deletes the atoms it iterates over, a problem naming another domain.
 
-mod walk;
+pub(crate) mod walk;
 
 use super::ast::*;
 use super::diagnostic::{Diagnostic, Severity};

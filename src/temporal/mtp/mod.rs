@@ -406,6 +406,34 @@ fn fresh_prefix(domain: &Domain) -> String {
         .expect("some prefix is free")
 }
 
+/// A declaration naming a predicate the domain never mentions (a misspelt name would otherwise
+/// leave every real predicate without a timeline, and every step starting at 0).
+fn undeclarable(domain: &Domain, declared: &Declared) -> Option<Error> {
+    let mut names = crate::syntax::check::walk::Names::default();
+    for e in &domain.elements {
+        match e {
+            Element::Axiom(ax) if is_decl(ax) => {}
+            e => names.element(e),
+        }
+    }
+    let used: HashSet<&str> = names.preds.iter().map(|n| n.name.as_str()).collect();
+    let (timelines, bookkeeping) = declared;
+    let mut unknown: Vec<(&String, Span, &str)> = timelines
+        .iter()
+        .map(|(p, (_, span))| (p, *span, "a timeline"))
+        .chain(bookkeeping.iter().map(|(p, span)| (p, *span, "bookkeeping")))
+        .filter(|(p, ..)| !used.contains(p.as_str()))
+        .collect();
+    unknown.sort_by_key(|(_, span, _)| span.start);
+    let (p, span, what) = unknown.first()?;
+    Some(Error {
+        message: format!(
+            "`{p}` is declared {what}, but no operator, method or axiom of the domain mentions it"
+        ),
+        span: *span,
+    })
+}
+
 /// The timeline predicates of a domain and the length of their keys: the declared ones, or
 /// every predicate a timed operator changes except bookkeeping and MTP's own `mtp-` atoms.
 pub fn timelines(domain: &Domain) -> Result<HashMap<String, usize>, Error> {
@@ -434,7 +462,10 @@ pub fn timelines(domain: &Domain) -> Result<HashMap<String, usize>, Error> {
         }
         keys.insert(p.clone(), *k);
     }
-    Ok(keys)
+    match undeclarable(domain, &(declared, bookkeeping)) {
+        Some(e) => Err(e),
+        None => Ok(keys),
+    }
 }
 
 /// Transforms a clean domain (see the module documentation).
