@@ -421,7 +421,11 @@ fn undeclarable(domain: &Domain, declared: &Declared) -> Option<Error> {
     let mut unknown: Vec<(&String, Span, &str)> = timelines
         .iter()
         .map(|(p, (_, span))| (p, *span, "a timeline"))
-        .chain(bookkeeping.iter().map(|(p, span)| (p, *span, "bookkeeping")))
+        .chain(
+            bookkeeping
+                .iter()
+                .map(|(p, span)| (p, *span, "bookkeeping")),
+        )
         .filter(|(p, ..)| !used.contains(p.as_str()))
         .collect();
     unknown.sort_by_key(|(_, span, _)| span.start);
