@@ -8,29 +8,37 @@ mod syntax_support;
 use aerie::syntax::{ast::*, files, print};
 use std::path::{Path, PathBuf};
 
-/// The fixture checked (with its domain, if it names one), its name made relative for stable
-/// snapshots.
+/// The fixture checked (with its domain, if it names one), by its path relative to the crate
+/// (the tests run there), so that snapshots do not depend on where the crate is.
 fn check(path: &Path) -> files::Checked {
     let text = std::fs::read_to_string(path).unwrap_or_default();
+    let path = path
+        .strip_prefix(env!("CARGO_MANIFEST_DIR"))
+        .unwrap_or(path);
     let mut paths: Vec<PathBuf> = Vec::new();
     if let Some(domain) = text
         .lines()
         .next()
         .and_then(|l| l.strip_prefix("; domain: "))
     {
-        paths.push(path.parent().unwrap().join(domain.trim()));
+        paths.push(normalize(&path.parent().unwrap().join(domain.trim())));
     }
     paths.push(path.to_path_buf());
-    let mut checked = files::check_files(&paths).pop().unwrap();
-    let dir = path
-        .parent()
-        .unwrap()
-        .file_name()
-        .unwrap()
-        .to_string_lossy();
-    let file = path.file_name().unwrap().to_string_lossy();
-    checked.source.name = format!("{dir}/{file}");
-    checked
+    files::check_files(&paths).pop().unwrap()
+}
+
+/// `a/b/../c` as `a/c`.
+fn normalize(path: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for c in path.components() {
+        match c {
+            std::path::Component::ParentDir => {
+                out.pop();
+            }
+            c => out.push(c),
+        }
+    }
+    out
 }
 
 fn summary(f: &File) -> String {

@@ -11,7 +11,7 @@ fuzz_target!(|data: &[u8]| {
     let _ = syntax::render(&src, &parsed.diagnostics, false);
     let Some(tree) = parsed.file else { return };
     match &tree {
-        File::Domain(d) => drop(check::check_domain(d)),
+        File::Domain(d) => drop(check::check_domain(d, check::DomainContext::default())),
         File::Problem(p) => drop(check::check_problem(p, None)),
     }
     let again = syntax::parse(&Source::new("printed", print::file(&tree)));

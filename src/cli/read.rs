@@ -8,14 +8,19 @@ use std::process::ExitCode;
 pub fn check(files: &[PathBuf]) -> ExitCode {
     let color = std::io::stderr().is_terminal();
     let checked = syntax::files::check_files(files);
-    let (mut errors, mut warnings) = (0, 0);
+    let (mut errors, mut warnings, mut notes) = (0, 0, 0);
     for c in &checked {
         eprint!("{}", c.render(color));
         errors += c.errors();
         warnings += c.warnings();
+        notes += c.notes();
     }
+    let notes = match notes {
+        0 => String::new(),
+        n => format!(", {n} note(s)"),
+    };
     eprintln!(
-        "checked {} file(s): {errors} error(s), {warnings} warning(s)",
+        "checked {} file(s): {errors} error(s), {warnings} warning(s){notes}",
         checked.len()
     );
     if errors > 0 {

@@ -151,6 +151,11 @@ fn wrapped<T>(
             )
         };
         for item in &mut d.items {
+            // A label wholly inside the wrapper points at nothing the user wrote.
+            let outside = |s: Span| s.end <= lo && s.start < lo || s.start > lo + len;
+            if item.labels.iter().any(|l| !outside(l.span)) {
+                item.labels.retain(|l| !outside(l.span));
+            }
             for l in &mut item.labels {
                 l.span = shift(l.span);
             }

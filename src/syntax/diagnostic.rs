@@ -1,5 +1,5 @@
-//! Diagnostics with spans into a [`Source`], rendered by miette (file:line:col, the source line,
-//! carets under every labelled span).
+//! Diagnostics with spans into a [`Source`]; [`render`](super::render()) draws them
+//! (file:line:col, the source lines with carets under every labelled span).
 //!
 //! Every stage builds its diagnostics the same way:
 //!
@@ -14,12 +14,10 @@
 //! ```
 
 use super::ast::Span;
+use super::render::render;
 use super::source::Source;
-use miette::{
-    GraphicalReportHandler, GraphicalTheme, LabeledSpan, MietteError, MietteSpanContents,
-    SourceCode, SourceSpan, SpanContents,
-};
 use std::fmt;
+use std::sync::Arc;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Severity {
@@ -28,11 +26,14 @@ pub enum Severity {
     Advice,
 }
 
-/// A span with the text shown beside its caret.
+/// A span with the text shown beside its caret. The span points into the source the diagnostic
+/// is rendered against, or into `source` when it is set (a problem's error that shows the
+/// operator head in the domain file).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Label {
     pub span: Span,
     pub message: String,
+    pub source: Option<Arc<Source>>,
 }
 
 /// One finding: a stable code (`aerie::syntax::unclosed_list`), a severity, a one-line message,
@@ -62,10 +63,28 @@ impl Diagnostic {
     pub fn warning(code: &'static str, message: impl Into<String>) -> Self {
         Self::new(code, Severity::Warning, message)
     }
+    pub fn advice(code: &'static str, message: impl Into<String>) -> Self {
+        Self::new(code, Severity::Advice, message)
+    }
     pub fn with_label(mut self, span: Span, message: impl Into<String>) -> Self {
         self.labels.push(Label {
             span,
             message: message.into(),
+            source: None,
+        });
+        self
+    }
+    /// A label in another file than the one the diagnostic is rendered against.
+    pub fn with_label_in(
+        mut self,
+        source: &Arc<Source>,
+        span: Span,
+        message: impl Into<String>,
+    ) -> Self {
+        self.labels.push(Label {
+            span,
+            message: message.into(),
+            source: Some(source.clone()),
         });
         self
     }
@@ -90,61 +109,9 @@ impl fmt::Display for Diagnostic {
 
 impl std::error::Error for Diagnostic {}
 
-impl miette::Diagnostic for Diagnostic {
-    fn code<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
-        Some(Box::new(self.code))
-    }
-    fn severity(&self) -> Option<miette::Severity> {
-        Some(match self.severity {
-            Severity::Error => miette::Severity::Error,
-            Severity::Warning => miette::Severity::Warning,
-            Severity::Advice => miette::Severity::Advice,
-        })
-    }
-    fn help<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
-        self.help
-            .as_ref()
-            .map(|h| Box::new(h) as Box<dyn fmt::Display>)
-    }
-    fn labels(&self) -> Option<Box<dyn Iterator<Item = LabeledSpan> + '_>> {
-        if self.labels.is_empty() {
-            return None;
-        }
-        Some(Box::new(self.labels.iter().enumerate().map(|(i, l)| {
-            let span = SourceSpan::from(l.span.start..l.span.end);
-            let text = (!l.message.is_empty()).then(|| l.message.clone());
-            if i == 0 {
-                LabeledSpan::new_primary_with_span(text, span)
-            } else {
-                LabeledSpan::new_with_span(text, span)
-            }
-        })))
-    }
-}
-
-impl SourceCode for Source {
-    fn read_span<'a>(
-        &'a self,
-        span: &SourceSpan,
-        context_lines_before: usize,
-        context_lines_after: usize,
-    ) -> Result<Box<dyn SpanContents<'a> + 'a>, MietteError> {
-        let inner = self
-            .text
-            .read_span(span, context_lines_before, context_lines_after)?;
-        Ok(Box::new(MietteSpanContents::new_named(
-            self.name.clone(),
-            inner.data(),
-            *inner.span(),
-            inner.line(),
-            inner.column(),
-            inner.line_count(),
-        )))
-    }
-}
-
-/// All diagnostics of one source, as an error value (`std::error::Error` + `miette::Diagnostic`,
-/// each finding a related diagnostic with the source attached).
+/// All diagnostics of one source, as an error value. Print it with [`Diagnostics::render`]
+/// (never through a generic error printer: the renderer is what keeps long lines and many
+/// errors readable).
 #[derive(Clone, Debug)]
 pub struct Diagnostics {
     pub source: Source,
@@ -186,68 +153,3 @@ impl fmt::Display for Diagnostics {
 }
 
 impl std::error::Error for Diagnostics {}
-
-impl miette::Diagnostic for Diagnostics {
-    fn source_code(&self) -> Option<&dyn SourceCode> {
-        Some(&self.source)
-    }
-    fn related<'a>(&'a self) -> Option<Box<dyn Iterator<Item = &'a dyn miette::Diagnostic> + 'a>> {
-        Some(Box::new(
-            self.items.iter().map(|d| d as &dyn miette::Diagnostic),
-        ))
-    }
-}
-
-/// A diagnostic paired with its source, for miette's renderer.
-struct Attached<'a> {
-    diag: &'a Diagnostic,
-    source: &'a Source,
-}
-
-impl fmt::Debug for Attached<'_> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        self.diag.fmt(f)
-    }
-}
-impl fmt::Display for Attached<'_> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        self.diag.fmt(f)
-    }
-}
-impl std::error::Error for Attached<'_> {}
-
-impl miette::Diagnostic for Attached<'_> {
-    fn code<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
-        self.diag.code()
-    }
-    fn severity(&self) -> Option<miette::Severity> {
-        miette::Diagnostic::severity(self.diag)
-    }
-    fn help<'a>(&'a self) -> Option<Box<dyn fmt::Display + 'a>> {
-        self.diag.help()
-    }
-    fn labels(&self) -> Option<Box<dyn Iterator<Item = LabeledSpan> + '_>> {
-        self.diag.labels()
-    }
-    fn source_code(&self) -> Option<&dyn SourceCode> {
-        Some(self.source)
-    }
-}
-
-/// Renders diagnostics against their source in miette's graphical style: `name:line:col`, the
-/// source lines with carets under each label, help text. `color` selects ANSI colours.
-pub fn render(source: &Source, diagnostics: &[Diagnostic], color: bool) -> String {
-    let theme = if color {
-        GraphicalTheme::unicode()
-    } else {
-        GraphicalTheme::unicode_nocolor()
-    };
-    let handler = GraphicalReportHandler::new_themed(theme).with_width(100);
-    let mut out = String::new();
-    for diag in diagnostics {
-        let attached = Attached { diag, source };
-        // Writing into a String cannot fail.
-        let _ = handler.render_report(&mut out, &attached);
-    }
-    out
-}

@@ -14,11 +14,13 @@ pub mod files;
 pub mod lexer;
 mod parser;
 pub mod print;
+mod render;
 mod source;
 
-pub use diagnostic::{Diagnostic, Diagnostics, Label, Severity, render};
+pub use diagnostic::{Diagnostic, Diagnostics, Label, Severity};
+pub use render::{MAX_SHOWN, WINDOW, render};
 pub use parser::MAX_DEPTH;
-pub use source::Source;
+pub use source::{Lines, Source};
 
 /// The result of reading one file: the tree (when there is no error) and every diagnostic,
 /// errors and warnings, in source order.

@@ -39,17 +39,77 @@ impl Source {
     }
 
     /// The 1-based line and column (in characters) of a byte offset; offsets past the end give
-    /// the position just after the last character.
+    /// the position just after the last character. Lines end at LF, CR LF or a lone CR.
     pub fn line_col(&self, offset: usize) -> (usize, usize) {
+        Lines::new(&self.text).line_col(offset)
+    }
+}
+
+/// The start offset of every line of a text, for turning offsets into lines and columns in
+/// O(log lines). A line ends at LF, CR LF or a lone CR (as the reader's whitespace rule has it),
+/// so a file with old Mac line endings is numbered as its editor shows it.
+pub struct Lines<'a> {
+    text: &'a str,
+    starts: Vec<usize>,
+}
+
+impl<'a> Lines<'a> {
+    pub fn new(text: &'a str) -> Self {
+        let bytes = text.as_bytes();
+        let mut starts = vec![0];
+        let mut i = 0;
+        while i < bytes.len() {
+            match bytes[i] {
+                b'\n' => starts.push(i + 1),
+                b'\r' if bytes.get(i + 1) == Some(&b'\n') => {
+                    starts.push(i + 2);
+                    i += 1;
+                }
+                b'\r' => starts.push(i + 1),
+                _ => {}
+            }
+            i += 1;
+        }
+        Lines { text, starts }
+    }
+
+    /// The offset clamped to the text and moved back to a character boundary.
+    pub fn clamp(&self, offset: usize) -> usize {
         let mut offset = offset.min(self.text.len());
         while !self.text.is_char_boundary(offset) {
             offset -= 1;
         }
-        let before = &self.text[..offset];
-        let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-        let line = before.bytes().filter(|&b| b == b'\n').count() + 1;
-        let col = before[line_start..].chars().count() + 1;
-        (line, col)
+        offset
+    }
+
+    /// The 0-based line holding `offset` (clamped).
+    pub fn line_of(&self, offset: usize) -> usize {
+        let offset = self.clamp(offset);
+        self.starts.partition_point(|&s| s <= offset) - 1
+    }
+
+    pub fn count(&self) -> usize {
+        self.starts.len()
+    }
+
+    /// The text of 0-based line `line`, without its line ending.
+    pub fn line(&self, line: usize) -> &'a str {
+        let start = self.starts[line];
+        let end = self.starts.get(line + 1).copied().unwrap_or(self.text.len());
+        self.text[start..end].trim_end_matches(['\n', '\r'])
+    }
+
+    /// The offset where 0-based line `line` starts.
+    pub fn start(&self, line: usize) -> usize {
+        self.starts[line]
+    }
+
+    /// 1-based line and column (in characters) of `offset`.
+    pub fn line_col(&self, offset: usize) -> (usize, usize) {
+        let offset = self.clamp(offset);
+        let line = self.line_of(offset);
+        let col = self.text[self.starts[line]..offset].chars().count() + 1;
+        (line + 1, col)
     }
 }
 
@@ -64,5 +124,15 @@ mod tests {
         assert_eq!(s.line_col(3), (2, 1));
         assert_eq!(s.line_col(8), (3, 1));
         assert_eq!(s.line_col(100), (3, 2));
+    }
+
+    #[test]
+    fn every_line_ending_counts() {
+        let lines = Lines::new("a\rb\r\nc\nd");
+        assert_eq!(lines.count(), 4);
+        assert_eq!(lines.line_col(2), (2, 1));
+        assert_eq!(lines.line_col(5), (3, 1));
+        assert_eq!(lines.line(1), "b");
+        assert_eq!(lines.line(3), "d");
     }
 }

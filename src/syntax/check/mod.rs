@@ -5,16 +5,45 @@
 //! none of them (JSHOP2 crashes on both), a non-ground atom in an initial state, `(call f)`
 //! without arguments (JSHOP2's compiler crashes).
 //! Warnings: the same two task checks inside a domain (legal, but that branch can never
-//! succeed), a problem fact whose predicate the domain never mentions (JSHOP2 drops it), a
-//! variable in a delete or add list that nothing binds, duplicate branch labels, a `forall`
-//! effect that deletes the atoms it iterates over, a problem naming another domain.
+//! succeed), a problem fact whose predicate the domain never mentions and that looks like a
+//! misspelling (JSHOP2 drops it), a predicate read that nothing makes true, a user function or
+//! comparator that is not registered, `:unordered` where JSHOP2 ignores it, a domain or problem
+//! name JSHOP2 cannot compile, a variable in a delete or add list that nothing binds, duplicate
+//! branch labels, a `forall` effect that deletes the atoms it iterates over, a problem naming
+//! another domain.
+//! Notes: the facts of predicates the domain never mentions that look deliberate (type facts of
+//! a translated PDDL problem), counted in one note per problem.
 
+mod calls;
+mod jshop2;
+mod reach;
 mod walk;
 
 use super::ast::*;
 use super::diagnostic::{Diagnostic, Severity};
+use super::source::Source;
 use std::collections::{HashMap, HashSet};
+use std::sync::Arc;
 use walk::Names;
+
+pub use calls::Registered;
+pub use jshop2::is_java_class_name;
+
+/// What a domain is checked with: the problems read with it (their initial states are facts
+/// a precondition may read) and the user functions the planning program registers.
+#[derive(Clone, Copy, Default)]
+pub struct DomainContext<'a> {
+    pub problems: &'a [&'a Problem],
+    pub registered: Option<&'a Registered>,
+}
+
+/// A problem's domain, with the source its spans point into (for labels in the domain file).
+#[derive(Clone, Copy)]
+pub struct ProblemDomain<'a> {
+    pub domain: &'a Domain,
+    pub source: &'a Arc<Source>,
+    pub registered: Option<&'a Registered>,
+}
 
 /// The operators and methods of a domain, by task name: the arity and head of each.
 struct Definitions<'a> {
@@ -39,7 +68,13 @@ impl<'a> Definitions<'a> {
     }
 
     /// An undefined task or an arity mismatch, if any, with severity `severity`.
-    fn check_task(&self, t: &TaskAtom, severity: Severity) -> Option<Diagnostic> {
+    /// `heads_in` is the domain's source when the task is in another file (a problem's).
+    fn check_task(
+        &self,
+        t: &TaskAtom,
+        severity: Severity,
+        heads_in: Option<&Arc<Source>>,
+    ) -> Option<Diagnostic> {
         let name = t.name.name.as_str();
         let kind = if t.is_primitive() {
             "operator"
@@ -80,16 +115,24 @@ impl<'a> Definitions<'a> {
         )
         .with_label(t.span, format!("{} argument(s)", t.args.len()));
         for h in heads.iter().take(3) {
-            d = d.with_label(h.span, format!("takes {}", h.args.len()));
+            let text = format!("takes {}", h.args.len());
+            d = match heads_in {
+                Some(src) => d.with_label_in(src, h.span, text),
+                None => d.with_label(h.span, text),
+            };
         }
         Some(d)
     }
 }
 
-/// Checks a domain on its own.
-pub fn check_domain(d: &Domain) -> Vec<Diagnostic> {
+/// Checks a domain, with the problems read with it and the functions registered, if known.
+pub fn check_domain(d: &Domain, cx: DomainContext<'_>) -> Vec<Diagnostic> {
     let defs = Definitions::of(d);
     let mut out = Vec::new();
+    let none = Registered::default();
+    let registered = cx.registered.unwrap_or(&none);
+    let mut unregistered = HashSet::new();
+    jshop2::java_name(&d.name, "domain", &mut out);
     for e in &d.elements {
         match e {
             Element::Operator(op) => {
@@ -102,9 +145,10 @@ pub fn check_domain(d: &Domain) -> Vec<Diagnostic> {
                     walk::tasks(&b.tasks, &mut tasks);
                     // Legal JSHOP2 (the branch just never succeeds), so a warning.
                     let found = tasks.into_iter();
-                    out.extend(found.filter_map(|t| defs.check_task(t, Severity::Warning)));
+                    out.extend(found.filter_map(|t| defs.check_task(t, Severity::Warning, None)));
                 }
                 duplicate_labels(m.branches.iter().map(|b| b.label.as_ref()), &mut out);
+                jshop2::ignored_unordered(m, &mut out);
             }
             Element::Axiom(a) => {
                 duplicate_labels(a.branches.iter().map(|b| b.label.as_ref()), &mut out);
@@ -112,15 +156,19 @@ pub fn check_domain(d: &Domain) -> Vec<Diagnostic> {
         }
         let mut names = Names::default();
         names.element(e);
-        calls_without_arguments(&names.calls, &mut out);
+        calls::calls_without_arguments(&names.calls, &mut out);
+        let sorts = calls::comparators(e);
+        calls::unregistered(&names.calls, &sorts, registered, &mut unregistered, &mut out);
     }
+    reach::unreachable_predicates(d, cx.problems, &mut out);
     out.sort_by_key(|d| d.span().map_or(usize::MAX, |s| s.start));
     out
 }
 
 /// Checks a problem, against its domain when given.
-pub fn check_problem(p: &Problem, domain: Option<&Domain>) -> Vec<Diagnostic> {
+pub fn check_problem(p: &Problem, domain: Option<ProblemDomain<'_>>) -> Vec<Diagnostic> {
     let mut out = Vec::new();
+    jshop2::java_name(&p.name, "problem", &mut out);
     for pair in &p.pairs {
         for atom in &pair.state {
             let mut names = Names::default();
@@ -137,14 +185,20 @@ pub fn check_problem(p: &Problem, domain: Option<&Domain>) -> Vec<Diagnostic> {
             }
         }
     }
+    let calls = calls::problem_calls(p);
+    calls::calls_without_arguments(&calls, &mut out);
     if let Some(d) = domain {
         check_against(p, d, &mut out);
+        let none = Registered::default();
+        let registered = d.registered.unwrap_or(&none);
+        calls::unregistered(&calls, &[], registered, &mut HashSet::new(), &mut out);
     }
     out.sort_by_key(|d| d.span().map_or(usize::MAX, |s| s.start));
     out
 }
 
-fn check_against(p: &Problem, d: &Domain, out: &mut Vec<Diagnostic>) {
+fn check_against(p: &Problem, pd: ProblemDomain<'_>, out: &mut Vec<Diagnostic>) {
+    let d = pd.domain;
     if p.domain.name != d.name.name {
         out.push(
             Diagnostic::warning(
@@ -154,9 +208,11 @@ fn check_against(p: &Problem, d: &Domain, out: &mut Vec<Diagnostic>) {
                     p.domain.name, d.name.name
                 ),
             )
-            .with_label(p.domain.span, "named here"),
+            .with_label(p.domain.span, "named here")
+            .with_label_in(pd.source, d.name.span, "the domain checked against"),
         );
     }
+    jshop2::same_name(p, d, out);
     let defs = Definitions::of(d);
     let mut names = Names::default();
     d.elements.iter().for_each(|e| names.element(e));
@@ -167,6 +223,7 @@ fn check_against(p: &Problem, d: &Domain, out: &mut Vec<Diagnostic>) {
         .chain(names.consts.iter().map(|n| n.name.as_str()))
         .collect();
     let mut reported = HashSet::new();
+    let mut dropped: Vec<&Name> = Vec::new();
     for pair in &p.pairs {
         for atom in &pair.state {
             let Atom::Pred(a) = atom else { continue };
@@ -174,15 +231,17 @@ fn check_against(p: &Problem, d: &Domain, out: &mut Vec<Diagnostic>) {
             if mentioned.contains(name) || !reported.insert(name) {
                 continue;
             }
-            let mut diag = Diagnostic::warning(
-                "aerie::check::unknown_predicate",
-                format!("the domain never mentions the predicate `{name}`"),
-            )
-            .with_label(a.pred.span, "JSHOP2 drops facts of this predicate");
-            if let Some(s) = closest(name, preds.iter().copied()) {
-                diag = diag.with_help(format!("did you mean `{s}`?"));
+            match closest(name, preds.iter().copied()) {
+                Some(s) => out.push(
+                    Diagnostic::warning(
+                        "aerie::check::unknown_predicate",
+                        format!("the domain never mentions the predicate `{name}`"),
+                    )
+                    .with_label(a.pred.span, "JSHOP2 drops facts of this predicate")
+                    .with_help(format!("did you mean `{s}`?")),
+                ),
+                None => dropped.push(&a.pred),
             }
-            out.push(diag);
         }
         let mut tasks = Vec::new();
         walk::tasks(&pair.tasks, &mut tasks);
@@ -190,7 +249,27 @@ fn check_against(p: &Problem, d: &Domain, out: &mut Vec<Diagnostic>) {
         out.extend(
             tasks
                 .into_iter()
-                .filter_map(|t| defs.check_task(t, Severity::Error)),
+                .filter_map(|t| defs.check_task(t, Severity::Error, Some(pd.source))),
+        );
+    }
+    if let Some(first) = dropped.first() {
+        let list: Vec<&str> = dropped.iter().take(8).map(|n| n.name.as_str()).collect();
+        let more = if dropped.len() > 8 { ", ..." } else { "" };
+        out.push(
+            Diagnostic::advice(
+                "aerie::check::unused_facts",
+                format!(
+                    "the domain never mentions {} predicate(s) of this problem's facts ({}{more}): \
+                     they are dropped, as JSHOP2 drops them",
+                    dropped.len(),
+                    list.join(", ")
+                ),
+            )
+            .with_label(first.span, "the first of them")
+            .with_help(
+                "facts no precondition reads change nothing (type facts of a translated PDDL \
+                 problem, for one); a misspelt predicate would be reported as a warning",
+            ),
         );
     }
 }
@@ -312,19 +391,6 @@ fn duplicate_labels<'a>(labels: impl Iterator<Item = Option<&'a Name>>, out: &mu
         } else {
             seen.insert(&l.name, l.span);
         }
-    }
-}
-
-fn calls_without_arguments(calls: &[&Call], out: &mut Vec<Diagnostic>) {
-    for c in calls.iter().filter(|c| c.args.is_empty()) {
-        out.push(
-            Diagnostic::error(
-                "aerie::check::call_without_arguments",
-                "a call needs at least one argument",
-            )
-            .with_label(c.span, "no arguments")
-            .with_help("JSHOP2 crashes on `(call f)`; pass an argument"),
-        );
     }
 }
 

@@ -23,6 +23,7 @@ impl Parser<'_> {
             );
         }
         self.open()?;
+        self.element_depth = Some(self.opens.len());
         let mut elements = Vec::new();
         let mut failed = false;
         while self.more() {
@@ -37,6 +38,7 @@ impl Parser<'_> {
                 "a domain needs at least one element",
             );
         }
+        self.element_depth = None;
         self.close("the element list")?;
         let span = self.close("the defdomain")?;
         Ok(Domain {
@@ -53,7 +55,14 @@ impl Parser<'_> {
                 "each element of a domain is an operator, a method or an axiom in parentheses",
             );
         }
-        self.open()?;
+        self.forget_suspect();
+        let start = self.open()?;
+        let kind = match self.peek().tok {
+            Tok::Colon(ColonWord::Operator) => "operator",
+            Tok::Colon(ColonWord::Method) => "method",
+            _ => "axiom",
+        };
+        self.start_element(start, kind);
         match self.peek().tok {
             Tok::Colon(ColonWord::Operator) => self.operator().map(Element::Operator),
             Tok::Colon(ColonWord::Method) => self.method().map(Element::Method),
@@ -206,6 +215,7 @@ impl Parser<'_> {
             if self.at(Tok::RParen) && (failed || !pairs.is_empty()) {
                 break;
             }
+            self.forget_suspect();
             let start = self.peek().span;
             let state = self.recovering(Self::state)?;
             if state.is_none() && self.at(Tok::RParen) {

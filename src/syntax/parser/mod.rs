@@ -5,13 +5,20 @@
 //! not a stack overflow). An error inside a domain element or a problem part is reported, the
 //! rest of that element is skipped (bracket-balanced, iteratively) and parsing goes on, so one
 //! file can yield several errors.
+//!
+//! A missing `)` is found where it was lost, not where the imbalance shows: a `(:operator`,
+//! `(:method` or `(:-` met inside an element ends that element (`element_not_closed`) and is
+//! read as the next one, and the layout is watched: an item that starts a line left of its
+//! list's other items marks that list as the likely place of the missing `)`, and the first
+//! bracket error of the element names it.
 
+mod errors;
 mod expr;
 mod items;
 
 use super::ast::{File, Name, Span, Var};
 use super::diagnostic::Diagnostic;
-use super::lexer::{LexError, Lexer, Tok, Token};
+use super::lexer::{ColonWord, Lexer, Tok, Token};
 
 /// The deepest nesting of lists the reader accepts. JSHOP2's own examples nest less than 15.
 pub const MAX_DEPTH: usize = 256;
@@ -19,14 +26,37 @@ pub const MAX_DEPTH: usize = 256;
 const MAX_ERRORS: usize = 50;
 
 /// Why a parse function gave up: `Recover` after a reported error (the caller skips the rest of
-/// the element), `Abort` when nothing sensible can follow (end of file, too deep, too many errors).
+/// the element), `Resync` when the next domain element starts inside this one (the element loop
+/// reads it), `Abort` when nothing sensible can follow (end of file, too deep, too many errors).
 #[derive(Debug)]
 pub(super) enum Stop {
     Recover,
+    Resync,
     Abort,
 }
 
 pub(super) type PResult<T> = Result<T, Stop>;
+
+/// A list being parsed.
+#[derive(Clone, Copy)]
+struct Open {
+    span: Span,
+    /// Byte column of the `(` in its line.
+    col: usize,
+    /// The column the list's items line up at: the first item's when it starts a line, else
+    /// one right of the `(`; `None` before the first item.
+    items_col: Option<usize>,
+}
+
+/// The layout's hint at a missing `)`: the first item of the element that starts a line left
+/// of the items of the list it is read into.
+#[derive(Clone, Copy)]
+enum Suspect {
+    None,
+    Found { list: Span, item: Span },
+    /// Named in an error already: the rest of the element is skipped, nothing more to say.
+    Used,
+}
 
 pub(super) struct Parser<'a> {
     text: &'a str,
@@ -34,29 +64,43 @@ pub(super) struct Parser<'a> {
     /// Lexed tokens not consumed yet: `ahead[..queued]` (the grammar needs two).
     ahead: [Token; 2],
     queued: usize,
+    /// The token lexed last (to notice a number glued to a name).
+    lexed: Token,
     /// Bracket nesting of the tokens consumed so far.
     nest: usize,
-    /// The `(` of every list being parsed, innermost last.
-    opens: Vec<Span>,
-    /// The end of the last token consumed.
+    /// Every list being parsed, innermost last.
+    opens: Vec<Open>,
+    /// The end of the last token consumed, and where its line starts.
     last_end: usize,
+    line_start: usize,
+    suspect: Suspect,
+    /// While reading a domain: how many lists are open inside its element list, and the
+    /// element being read (its `(` and kind).
+    element_depth: Option<usize>,
+    element: Option<(Span, &'static str)>,
     diags: Vec<Diagnostic>,
     errors: usize,
 }
 
 /// Parses one file: the first `defdomain` or `defproblem` form.
 pub fn parse_file(text: &str) -> (Option<File>, Vec<Diagnostic>) {
+    let eof = Token {
+        tok: Tok::Eof,
+        span: Span::default(),
+    };
     let mut p = Parser {
         text,
         lexer: Lexer::new(text),
-        ahead: [Token {
-            tok: Tok::Eof,
-            span: Span::default(),
-        }; 2],
+        ahead: [eof; 2],
         queued: 0,
+        lexed: eof,
         nest: 0,
         opens: Vec::new(),
         last_end: 0,
+        line_start: 0,
+        suspect: Suspect::None,
+        element_depth: None,
+        element: None,
         diags: Vec::new(),
         errors: 0,
     };
@@ -98,6 +142,13 @@ impl<'a> Parser<'a> {
             if let Tok::Error(e) = t.tok {
                 self.lex_error(e, t.span);
             }
+            if matches!(self.lexed.tok, Tok::Num(_))
+                && t.span.start == self.lexed.span.end
+                && matches!(t.tok, Tok::Id | Tok::Var | Tok::OpId)
+            {
+                self.glued_number(self.lexed.span, t.span);
+            }
+            self.lexed = t;
             self.ahead[self.queued] = t;
             self.queued += 1;
         }
@@ -118,6 +169,7 @@ impl<'a> Parser<'a> {
         let t = self.ahead[0];
         self.ahead[0] = self.ahead[1];
         self.queued -= 1;
+        self.layout(t);
         self.last_end = t.span.end;
         match t.tok {
             Tok::LParen => self.nest += 1,
@@ -125,6 +177,38 @@ impl<'a> Parser<'a> {
             _ => {}
         }
         t
+    }
+
+    /// Follows the layout of a consumed token: where its line starts, and whether it starts a
+    /// line left of the items of the list it belongs to (see [`Suspect`]).
+    fn layout(&mut self, t: Token) {
+        let gap = &self.text[self.last_end.min(t.span.start)..t.span.start];
+        let starts_line = match gap.rfind(['\n', '\r']) {
+            Some(i) => {
+                self.line_start = self.last_end + i + 1;
+                true
+            }
+            None => false,
+        };
+        if matches!(t.tok, Tok::RParen | Tok::Eof) {
+            return;
+        }
+        let col = t.span.start - self.line_start;
+        let Some(list) = self.opens.last_mut() else {
+            return;
+        };
+        match list.items_col {
+            None => list.items_col = Some(if starts_line { col } else { list.col + 1 }),
+            Some(items) if starts_line && col < items => {
+                if let Suspect::None = self.suspect {
+                    self.suspect = Suspect::Found {
+                        list: list.span,
+                        item: t.span,
+                    };
+                }
+            }
+            Some(_) => {}
+        }
     }
 
     /// True while a list has more items: neither its `)` nor the end of the file is next.
@@ -151,8 +235,12 @@ impl<'a> Parser<'a> {
     // -----------------------------------------------------------------------------------------
     // Lists
 
-    /// Consumes the `(` of a list (the caller has checked it is there).
+    /// Consumes the `(` of a list (the caller has checked it is there). Inside a domain
+    /// element, a `(` that starts the next element is not consumed: the element was not closed.
     pub(super) fn open(&mut self) -> PResult<Span> {
+        if self.next_is_element() {
+            return Err(self.element_not_closed());
+        }
         let t = self.bump();
         debug_assert_eq!(t.tok, Tok::LParen);
         if self.opens.len() >= MAX_DEPTH {
@@ -166,14 +254,60 @@ impl<'a> Parser<'a> {
             );
             return Err(Stop::Abort);
         }
-        self.opens.push(t.span);
+        self.opens.push(Open {
+            span: t.span,
+            col: t.span.start - self.line_start,
+            items_col: None,
+        });
         Ok(t.span)
+    }
+
+    /// The `(` of the innermost open list.
+    pub(super) fn opener(&self) -> Span {
+        self.opens.last().map_or_else(Span::default, |o| o.span)
+    }
+
+    /// True when `(:operator`, `(:method` or `(:-` comes next inside a domain element.
+    fn next_is_element(&mut self) -> bool {
+        self.element_depth.is_some_and(|d| self.opens.len() > d)
+            && self.at(Tok::LParen)
+            && matches!(
+                self.peek2().tok,
+                Tok::Colon(ColonWord::Operator | ColonWord::Method | ColonWord::Axiom)
+            )
+    }
+
+    /// Marks the start of a domain element (`kind`: operator, method, axiom) at `start`.
+    pub(super) fn start_element(&mut self, start: Span, kind: &'static str) {
+        self.element = Some((start, kind));
+    }
+
+    fn element_not_closed(&mut self) -> Stop {
+        let next = self.peek();
+        let second = self.peek2().span;
+        let keyword = self.text(second).to_string();
+        let (start, kind) = self.element.unwrap_or((self.opener(), "element"));
+        let d = Diagnostic::error(
+            "aerie::syntax::element_not_closed",
+            format!("the {kind} is not closed before the next element `({keyword}` starts"),
+        )
+        .with_label(next.span, "the next element starts here")
+        .with_label(start, format!("this {kind} is still open"))
+        .with_help(format!(
+            "a `)` is missing in this {kind}; the next element is read on its own"
+        ));
+        self.report_bracket_error(d);
+        if self.errors >= MAX_ERRORS {
+            Stop::Abort
+        } else {
+            Stop::Resync
+        }
     }
 
     /// Consumes the `)` closing the innermost open list, described as `what` in errors, and
     /// returns the span of the whole list.
     pub(super) fn close(&mut self, what: &str) -> PResult<Span> {
-        let opener = *self.opens.last().expect("close without open");
+        let opener = self.opener();
         let t = self.peek();
         match t.tok {
             Tok::RParen => {
@@ -183,6 +317,7 @@ impl<'a> Parser<'a> {
             }
             Tok::Eof => Err(self.unclosed(opener, what)),
             Tok::Error(_) => Err(Stop::Recover),
+            _ if self.next_is_element() => Err(self.element_not_closed()),
             _ => {
                 let found = self.describe(t);
                 Err(self.error(
@@ -203,7 +338,7 @@ impl<'a> Parser<'a> {
             return Stop::Abort;
         }
         let end = self.last_end;
-        self.report(
+        self.report_bracket_error(
             Diagnostic::error(
                 "aerie::syntax::unclosed_list",
                 format!("unclosed list: {what} is never closed"),
@@ -216,6 +351,8 @@ impl<'a> Parser<'a> {
 
     /// Runs `f`; when it fails with a reported error, skips the rest of the list it was in (or
     /// the one offending token) and returns `None`, so the caller can go on with the next item.
+    /// Run at the level of a domain's elements, it also takes the next element that started
+    /// inside a broken one (`Stop::Resync`).
     pub(super) fn recovering<T>(
         &mut self,
         f: impl FnOnce(&mut Self) -> PResult<T>,
@@ -224,12 +361,18 @@ impl<'a> Parser<'a> {
         match f(self) {
             Ok(v) => Ok(Some(v)),
             Err(Stop::Abort) => Err(Stop::Abort),
+            Err(Stop::Resync) if self.element_depth == Some(opens) => {
+                self.opens.truncate(opens);
+                self.nest = nest;
+                Ok(None)
+            }
+            Err(Stop::Resync) => Err(Stop::Resync),
             Err(Stop::Recover) => {
                 if self.nest == nest && !matches!(self.peek().tok, Tok::RParen | Tok::Eof) {
                     self.bump();
                 }
                 while self.nest > nest {
-                    if self.at(Tok::Eof) {
+                    if self.at(Tok::Eof) || self.errors >= MAX_ERRORS {
                         // The error already reported is the likely cause; the list it left
                         // open adds nothing.
                         return Err(Stop::Abort);
@@ -243,156 +386,6 @@ impl<'a> Parser<'a> {
                 Ok(None)
             }
         }
-    }
-
-    // -----------------------------------------------------------------------------------------
-    // Errors
-
-    pub(super) fn report(&mut self, d: Diagnostic) {
-        if d.is_error() {
-            self.errors += 1;
-        }
-        self.diags.push(d);
-    }
-
-    /// Reports an error and says how to go on.
-    pub(super) fn error(&mut self, d: Diagnostic) -> Stop {
-        self.report(d);
-        if self.errors >= MAX_ERRORS {
-            self.report(Diagnostic::error(
-                "aerie::syntax::too_many_errors",
-                format!("stopped after {MAX_ERRORS} errors"),
-            ));
-            Stop::Abort
-        } else {
-            Stop::Recover
-        }
-    }
-
-    fn lex_error(&mut self, e: LexError, span: Span) {
-        let text = self.text(span);
-        let d = match e {
-            LexError::Character(c) => {
-                let d = Diagnostic::error(
-                    "aerie::syntax::invalid_character",
-                    format!(
-                        "the character {c:?} (U+{:04X}) is not allowed here",
-                        c as u32
-                    ),
-                )
-                .with_label(span, "not part of the JSHOP2 language");
-                match c {
-                    '"' => d.with_help("JSHOP2 has no strings; use a symbol such as `my-name`"),
-                    '#' => d.with_help("comments start with `;` and run to the end of the line"),
-                    ',' | '\'' | '`' => d.with_help("JSHOP2 has no Lisp quoting or commas"),
-                    _ => d,
-                }
-            }
-            LexError::Number => Diagnostic::error(
-                "aerie::syntax::bad_number",
-                format!("malformed number `{text}`"),
-            )
-            .with_label(span, "a digit must follow `.` or the exponent")
-            .with_help("numbers are written 12, -3.5, 1.5e-3; `1.` and `1e` are incomplete"),
-            LexError::ColonWord => Diagnostic::error(
-                "aerie::syntax::unknown_keyword",
-                format!("unknown keyword `{text}`"),
-            )
-            .with_label(span, "not a JSHOP2 keyword")
-            .with_help(if text.eq_ignore_ascii_case(":ordered") {
-                "task lists are ordered unless marked `:unordered`; drop `:ordered`"
-            } else {
-                "the keywords are :operator :method :- :first :sort-by :immediate :unordered \
-                 :protection"
-            }),
-            LexError::Sign(c) => Diagnostic::error(
-                "aerie::syntax::lone_sign",
-                format!("`{c}` must be followed by a digit or by whitespace"),
-            )
-            .with_label(span, "write `(call - ?x 1)`, with a space after the sign")
-            .with_help(format!(
-                "`{c}` is the function `{c}` only when one whitespace character follows it"
-            )),
-        };
-        self.report(d);
-    }
-
-    /// A short description of a token for "expected X, found Y".
-    pub(super) fn describe(&self, t: Token) -> String {
-        let text = self.text(t.span);
-        match t.tok {
-            Tok::LParen | Tok::RParen | Tok::Dot | Tok::Op(_) | Tok::Colon(_) => {
-                format!("`{text}`")
-            }
-            Tok::Id => format!("the name `{text}`"),
-            Tok::OpId => format!("the operator name `{text}`"),
-            Tok::Var => format!("the variable `{text}`"),
-            Tok::Num(_) => format!("the number `{text}`"),
-            Tok::Reserved(_) => format!("the reserved word `{text}`"),
-            Tok::Error(_) => format!("`{text}`"),
-            Tok::Eof => "the end of the file".to_string(),
-        }
-    }
-
-    /// Reports "expected `expected`, found <next token>".
-    pub(super) fn unexpected<T>(&mut self, expected: &str) -> PResult<T> {
-        Err(self.unexpected_with(expected, None))
-    }
-
-    pub(super) fn unexpected_with(&mut self, expected: &str, help: Option<&str>) -> Stop {
-        let t = self.peek();
-        match t.tok {
-            Tok::Error(_) => Stop::Recover,
-            Tok::Eof => {
-                let opener = self.opens.last().copied().unwrap_or_default();
-                self.unclosed(opener, "the list opened here")
-            }
-            Tok::Reserved(r) => {
-                let d = Diagnostic::error(
-                    "aerie::syntax::reserved_word",
-                    format!(
-                        "expected {expected}, found the reserved word `{}`",
-                        r.word()
-                    ),
-                )
-                .with_label(t.span, "reserved: cannot be used as a name")
-                .with_help(help.unwrap_or(
-                    "the reserved words are and assign call defdomain defproblem \
-                     def-problem-set forall imply member nil not or stdlib",
-                ));
-                self.error(d)
-            }
-            _ => {
-                let found = self.describe(t);
-                let mut d = Diagnostic::error(
-                    "aerie::syntax::unexpected_token",
-                    format!("expected {expected}, found {found}"),
-                )
-                .with_label(t.span, format!("expected {expected}"));
-                if let Some(h) = help {
-                    d = d.with_help(h);
-                }
-                self.error(d)
-            }
-        }
-    }
-
-    /// Reports a mandatory part that is missing (the list closes too early).
-    pub(super) fn missing<T>(&mut self, what: &str, help: &str) -> PResult<T> {
-        let t = self.peek();
-        if t.tok != Tok::RParen {
-            return self.unexpected(what);
-        }
-        let opener = self.opens.last().copied().unwrap_or_default();
-        Err(self.error(
-            Diagnostic::error(
-                "aerie::syntax::missing_part",
-                format!("missing {what}: the list closes here"),
-            )
-            .with_label(t.span, format!("expected {what} before this `)`"))
-            .with_label(opener, "in the list that starts here")
-            .with_help(help),
-        ))
     }
 
     // -----------------------------------------------------------------------------------------
