@@ -1,0 +1,288 @@
+//! Scene files: the structure to build and its environment, in TOML.
+//!
+//! The format is shared with the mission stage (stock and assembly locations, UAVs, durations).
+//! Units are metres, kilograms and seconds; `z` points up and gravity pulls along `-z`.
+//! `problems/README.md` documents every key; `problems/arcas11/scene.toml` is a full example.
+//!
+//! ```toml
+//! name = "two boxes"
+//! [ground]
+//! friction = 0.8
+//! [[part]]
+//! name = "base"
+//! shape = { box = [0.2, 0.2, 0.1] }
+//! position = [0.0, 0.0, 0.05]
+//! mass = 0.5
+//! [[part]]
+//! name = "top"
+//! shape = { box = [0.1, 0.1, 0.1] }
+//! position = [0.0, 0.0, 0.15]
+//! density = 400.0
+//! ```
+//!
+//! Every error names the file, the line and the column of the offending key.
+
+mod error;
+pub mod mesh;
+mod reader;
+mod volume;
+
+pub use error::SceneError;
+use mesh::MeshData;
+use nalgebra::{Isometry3, Point3, Vector3};
+use std::path::Path;
+
+/// A validated scene: parts in their final poses plus the environment around them.
+#[derive(Debug, Clone)]
+pub struct Scene {
+    pub name: String,
+    /// Gravity's magnitude in m/s², pulling along `-z`.
+    pub gravity: f64,
+    pub ground: Ground,
+    /// The `[planner]` table: tolerances and limits of the assembly planner.
+    pub assembly: AssemblySettings,
+    pub durations: Durations,
+    pub locations: Vec<Location>,
+    pub uavs: Vec<Uav>,
+    pub parts: Vec<Part>,
+}
+
+#[derive(Debug, Clone, Copy)]
+pub struct Ground {
+    /// Height of the ground plane.
+    pub height: f64,
+    pub friction: f64,
+}
+
+/// A way a UAV can take a part out of the structure: straight up, or sideways along an axis
+/// (until it clears the structure, then up).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Direction {
+    Up,
+    PlusX,
+    MinusX,
+    PlusY,
+    MinusY,
+}
+
+impl Direction {
+    /// The names used in scene files: `up`, `+x`, `-x`, `+y`, `-y`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Direction::Up => "up",
+            Direction::PlusX => "+x",
+            Direction::MinusX => "-x",
+            Direction::PlusY => "+y",
+            Direction::MinusY => "-y",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Direction> {
+        [
+            Direction::Up,
+            Direction::PlusX,
+            Direction::MinusX,
+            Direction::PlusY,
+            Direction::MinusY,
+        ]
+        .into_iter()
+        .find(|d| d.name() == name)
+    }
+
+    /// Unit vector of the motion.
+    pub fn vector(self) -> Vector3<f64> {
+        match self {
+            Direction::Up => Vector3::z(),
+            Direction::PlusX => Vector3::x(),
+            Direction::MinusX => -Vector3::x(),
+            Direction::PlusY => Vector3::y(),
+            Direction::MinusY => -Vector3::y(),
+        }
+    }
+}
+
+/// Tolerances and limits of the assembly planner.
+#[derive(Debug, Clone)]
+pub struct AssemblySettings {
+    /// Two parts closer than this (metres) are in contact.
+    pub contact_tolerance: f64,
+    /// A part that moves more than this fraction of its size (half its bounding diagonal)
+    /// during a stability check is unstable.
+    pub move_tolerance: f64,
+    /// A part that turns more than this many degrees during a stability check is unstable.
+    pub turn_tolerance: f64,
+    /// Simulated seconds per stability check.
+    pub sim_time: f64,
+    /// Stop the disassembly search after this many stability checks ...
+    pub max_checks: usize,
+    /// ... or after this many seconds.
+    pub time_limit: f64,
+    /// Removal directions, in order of preference (default: up only).
+    pub directions: Vec<Direction>,
+    /// Solver iterations per physics step (rapier's default 4; slender stacks creep less
+    /// with 8, at twice the cost).
+    pub solver_iterations: usize,
+}
+
+/// Durations of the UAV actions in seconds (used by the mission stage).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Durations {
+    pub take_off: f64,
+    pub pick: f64,
+    pub assembly: f64,
+    pub landing: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LocationKind {
+    Stock,
+    Assembly,
+    Home,
+}
+
+#[derive(Debug, Clone)]
+pub struct Location {
+    pub id: u32,
+    pub kind: LocationKind,
+    pub position: Vector3<f64>,
+    pub area: Option<String>,
+}
+
+impl Location {
+    /// Flight time in seconds from this location to another at `speed` m/s: the straight-line
+    /// (Euclidean) distance of their positions over the speed. The one travel-time rule of the
+    /// mission: allocation and problem generation both use it.
+    pub fn travel_time(&self, to: &Location, speed: f64) -> f64 {
+        (to.position - self.position).norm() / speed
+    }
+}
+
+impl Scene {
+    /// The location of an id.
+    pub fn location(&self, id: u32) -> Option<&Location> {
+        self.locations.iter().find(|l| l.id == id)
+    }
+
+    /// Flight time in seconds between two locations (ids) at `speed` m/s
+    /// ([`Location::travel_time`]); `None` if either id is not a location of the scene.
+    pub fn travel_time(&self, from: u32, to: u32, speed: f64) -> Option<f64> {
+        Some(self.location(from)?.travel_time(self.location(to)?, speed))
+    }
+
+    /// The speed of a cooperative carry by two UAVs: the slower one's.
+    pub fn pair_speed(a: &Uav, b: &Uav) -> f64 {
+        a.speed.min(b.speed)
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct Uav {
+    pub name: String,
+    /// Location id of its home.
+    pub home: u32,
+    /// Payload in kilograms.
+    pub payload: f64,
+    /// Cruise speed in m/s.
+    pub speed: f64,
+    /// Battery capacity in the mission's units.
+    pub battery: f64,
+}
+
+/// The geometry of a part, in its own frame (origin at the part's pose).
+#[derive(Debug, Clone)]
+pub enum PartShape {
+    /// A box of the given full sizes along x, y, z, centred on the origin.
+    Box(Vector3<f64>),
+    /// A cylinder along the local z axis, centred on the origin.
+    Cylinder { radius: f64, height: f64 },
+    /// The convex hull of these points.
+    Hull(Vec<Point3<f64>>),
+    /// A triangle mesh, used by its convex hull or split into convex pieces.
+    Mesh { mesh: MeshData, decompose: bool },
+}
+
+#[derive(Debug, Clone)]
+pub struct Part {
+    pub name: String,
+    pub shape: PartShape,
+    /// Final pose in the structure.
+    pub pose: Isometry3<f64>,
+    /// Kilograms: as the scene gives it, or its density times the shape's
+    /// [volume](PartShape::volume) (density 1000 kg/m³ when the scene gives neither).
+    pub mass: f64,
+    pub friction: f64,
+    /// Where the UAV grips the part, in the part's frame (default: the centre of its top face).
+    pub grip: Option<Point3<f64>>,
+    /// Stock location id where the part waits.
+    pub stock: Option<u32>,
+    /// Assembly location id where a UAV places it.
+    pub assembly_location: Option<u32>,
+}
+
+impl Part {
+    /// Where the UAV grips the part, in its own frame: the `grip` given in the scene, or the
+    /// centre of the top of its shape.
+    pub fn grip_point(&self) -> Point3<f64> {
+        if let Some(g) = self.grip {
+            return g;
+        }
+        let top_centre = |points: &mut dyn Iterator<Item = Point3<f64>>| {
+            let (mut lo, mut hi) = (Vector3::repeat(f64::MAX), Vector3::repeat(f64::MIN));
+            for p in points {
+                lo = lo.inf(&p.coords);
+                hi = hi.sup(&p.coords);
+            }
+            Point3::new((lo.x + hi.x) / 2.0, (lo.y + hi.y) / 2.0, hi.z)
+        };
+        match &self.shape {
+            PartShape::Box(size) => Point3::new(0.0, 0.0, size.z / 2.0),
+            PartShape::Cylinder { height, .. } => Point3::new(0.0, 0.0, height / 2.0),
+            PartShape::Hull(points) => top_centre(&mut points.iter().copied()),
+            PartShape::Mesh { mesh, .. } => top_centre(&mut mesh.vertices.iter().copied()),
+        }
+    }
+}
+
+impl Default for AssemblySettings {
+    fn default() -> Self {
+        AssemblySettings {
+            contact_tolerance: 1e-3,
+            move_tolerance: 0.05,
+            turn_tolerance: 3.0,
+            sim_time: 1.0,
+            max_checks: 20_000,
+            time_limit: 600.0,
+            directions: vec![Direction::Up],
+            solver_iterations: 4,
+        }
+    }
+}
+
+/// The text of the embedded default scene, the paper's example (Fig. 1 and 2): 11 boxes,
+/// 26 locations, 4 UAVs (`problems/arcas11/scene.toml`).
+pub const ARCAS11: &str = include_str!("../../problems/arcas11/scene.toml");
+
+/// The embedded default scene, read: what `aerie assemble` plans without a scene file.
+pub fn arcas11() -> Scene {
+    parse(
+        ARCAS11,
+        "problems/arcas11/scene.toml (embedded)",
+        ".".as_ref(),
+    )
+    .expect("the embedded arcas11 scene reads (tested)")
+}
+
+/// Reads and validates a scene file; meshes are resolved relative to its folder.
+pub fn load(path: &Path) -> Result<Scene, SceneError> {
+    let text = std::fs::read_to_string(path).map_err(|e| SceneError::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })?;
+    let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    parse(&text, &path.display().to_string(), &dir)
+}
+
+/// Parses a scene from text; `file` names it in errors, `dir` resolves mesh paths.
+pub fn parse(text: &str, file: &str, dir: &Path) -> Result<Scene, SceneError> {
+    reader::read(text, file, dir)
+}
