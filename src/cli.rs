@@ -28,9 +28,18 @@ enum Command {
         #[arg(required = true)]
         files: Vec<PathBuf>,
     },
-    /// Print a JSHOP2 domain or problem in canonical form.
+    /// Format JSHOP2 domains and problems: the canonical layout, with comments and blank lines
+    /// kept. Without --check or --write, the formatted files go to standard output.
     Fmt {
-        file: PathBuf,
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+        /// Change no file: list the files that are not formatted and exit 1 if there are any.
+        #[arg(long, conflicts_with = "write")]
+        check: bool,
+        /// Rewrite the files that are not formatted, in place (each through a temporary file
+        /// and a rename, so a failure leaves it as it was).
+        #[arg(long)]
+        write: bool,
     },
     /// Plan a problem with a JSHOP2 domain (exit codes: 0 ok, 1 error, 3 no plan, 4 limit).
     Plan(aerie::htn::cli::PlanArgs),
@@ -68,7 +77,18 @@ enum Command {
 pub fn main() -> ExitCode {
     match Cli::parse().command {
         Command::Check { files } => read::check(&files),
-        Command::Fmt { file } => read::fmt(&file),
+        Command::Fmt {
+            files,
+            check,
+            write,
+        } => {
+            let mode = match (check, write) {
+                (true, _) => read::FmtMode::Check,
+                (_, true) => read::FmtMode::Write,
+                _ => read::FmtMode::Print,
+            };
+            read::fmt(&files, mode)
+        }
         Command::Plan(args) => aerie::htn::cli::run(&args, |_| {}),
         Command::Assemble {
             scene,

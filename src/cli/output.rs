@@ -51,8 +51,11 @@ pub fn write_atomic(path: &Path, bytes: &[u8], inputs: &[&Path]) -> Result<(), O
         name.to_string_lossy(),
         std::process::id()
     ));
+    // A file rewritten in place (`aerie fmt --write`) keeps its permissions.
+    let keep = std::fs::metadata(path).ok().map(|m| m.permissions());
     let written = std::fs::File::create(&tmp)
         .and_then(|mut f| f.write_all(bytes).and_then(|()| f.sync_all()))
+        .and_then(|()| keep.map_or(Ok(()), |p| std::fs::set_permissions(&tmp, p)))
         .and_then(|()| std::fs::rename(&tmp, path));
     if let Err(e) = written {
         let _ = std::fs::remove_file(&tmp);

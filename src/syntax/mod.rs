@@ -18,8 +18,8 @@ mod render;
 mod source;
 
 pub use diagnostic::{Diagnostic, Diagnostics, Label, Severity};
-pub use render::{MAX_SHOWN, WINDOW, render};
 pub use parser::MAX_DEPTH;
+pub use render::{MAX_SHOWN, WINDOW, render};
 pub use source::{Lines, Source};
 
 /// The result of reading one file: the tree (when there is no error) and every diagnostic,

@@ -221,9 +221,7 @@ impl Excerpt {
         }
         for file in files {
             let mine: Vec<usize> = (0..labels.len())
-                .filter(|&i| {
-                    same_key(labels[i].source.as_ref().filter(|s| !same(s, source)), file)
-                })
+                .filter(|&i| same_key(labels[i].source.as_ref().filter(|s| !same(s, source)), file))
                 .collect();
             if mine.is_empty() {
                 continue;
@@ -338,8 +336,11 @@ impl Excerpt {
                         placed[k].1 = self.text.len();
                     }
                 }
-                self.text
-                    .push(if c.is_control() && c != '\t' { '\u{FFFD}' } else { c });
+                self.text.push(if c.is_control() && c != '\t' {
+                    '\u{FFFD}'
+                } else {
+                    c
+                });
             }
             for (k, m) in marks.iter().enumerate() {
                 if m.1 == w1 {

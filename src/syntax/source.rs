@@ -95,7 +95,11 @@ impl<'a> Lines<'a> {
     /// The text of 0-based line `line`, without its line ending.
     pub fn line(&self, line: usize) -> &'a str {
         let start = self.starts[line];
-        let end = self.starts.get(line + 1).copied().unwrap_or(self.text.len());
+        let end = self
+            .starts
+            .get(line + 1)
+            .copied()
+            .unwrap_or(self.text.len());
         self.text[start..end].trim_end_matches(['\n', '\r'])
     }
 

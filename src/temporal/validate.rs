@@ -19,7 +19,8 @@ use crate::htn::prover::{Ctx, PreIt, atom_of_value};
 use crate::htn::term::Show;
 use crate::htn::unify::{Bindings, instantiate_all, matches_all};
 use crate::htn::{Domain, PlanError, Planner, Problem, Sym, Term, lower};
-use crate::syntax::{Diagnostics, Source, ast, parse_problem};
+use crate::syntax::ast::Span;
+use crate::syntax::{Diagnostic, Diagnostics, Source, ast, parse_problem};
 use std::collections::HashMap;
 
 /// One step line of a plan file.
@@ -85,9 +86,11 @@ pub struct Valid {
     pub makespan: Option<f64>,
 }
 
-/// JSHOP2 prints an unbound operator argument as `VAR<n>`; read it back as a variable.
-fn unprint_vars(step: &str) -> String {
+/// JSHOP2 prints an unbound operator argument as `VAR<n>`; read it back as a variable. Also
+/// returns where, in `step`, each `VAR` that became `?var` was.
+fn unprint_vars(step: &str) -> (String, Vec<usize>) {
     let mut out = String::with_capacity(step.len());
+    let mut replaced = Vec::new();
     let mut rest = step;
     while let Some(i) = rest.find("VAR") {
         let boundary = i == 0 || rest[..i].ends_with([' ', '(']);
@@ -98,6 +101,7 @@ fn unprint_vars(step: &str) -> String {
         let after = rest[i + 3 + digits..].chars().next();
         out.push_str(&rest[..i]);
         if boundary && digits > 0 && matches!(after, None | Some(' ' | ')')) {
+            replaced.push(step.len() - rest.len() + i);
             out.push_str("?var");
         } else {
             out.push_str("VAR");
@@ -105,41 +109,76 @@ fn unprint_vars(step: &str) -> String {
         rest = &rest[i + 3..];
     }
     out.push_str(rest);
-    out
+    (out, replaced)
 }
 
-/// The plan's steps as tasks of the problem's part `part`, read with the syntax module (each on
-/// its own line of the plan file, so errors point at the right line).
+/// The plan's steps as tasks of the problem's part `part`, read with the syntax module from a
+/// problem text made of them; every diagnostic is moved back onto the plan file (`plan`), so it
+/// shows the user's line and column.
 pub fn plan_tasks(
-    plan_name: &str,
+    plan: &Source,
     steps: &[PlanLine],
     problem: &ast::Problem,
     part: usize,
     domain: &Domain,
 ) -> Result<Problem, Diagnostics> {
     let mut text = format!("(defproblem validate {} nil (", problem.domain.name);
-    let mut line = 1;
+    let starts = line_starts(&plan.text);
+    // (offset in `text`, offset in the plan file) where each piece of a step starts.
+    let mut origins: Vec<(usize, usize)> = Vec::new();
     for s in steps {
-        while line < s.line {
-            text.push('\n');
-            line += 1;
+        let line_start = starts.get(s.line - 1).copied().unwrap_or(plan.text.len());
+        let raw = plan.text[line_start..].lines().next().unwrap_or("");
+        let at = line_start + raw.find(s.text.as_str()).unwrap_or(0);
+        text.push('\n');
+        origins.push((text.len(), at));
+        let (step, replaced) = unprint_vars(&s.text);
+        for r in replaced {
+            // `VAR` became `?var`: what follows is one byte further in the text.
+            origins.push((text.len() + r + 4, at + r + 3));
         }
-        text.push_str(&unprint_vars(&s.text));
-        text.push(' ');
+        text.push_str(&step);
     }
     text.push_str("))");
-    let src = Source::new(plan_name, text);
-    let parsed = parse_problem(&src)?;
+    let header = text.find('\n').unwrap_or(text.len());
+    let to_plan = |span: Span| {
+        let one = |off: usize| match origins.iter().rev().find(|&&(t, _)| t <= off) {
+            Some(&(t, p)) => p + (off - t),
+            None => origins.first().map_or(0, |&(_, p)| p),
+        };
+        Span::new(one(span.start), one(span.end.max(span.start)))
+    };
+    let onto_plan = |mut d: Diagnostic| {
+        for l in &mut d.labels {
+            l.span = if l.span.start < header {
+                Span::new(0, 0)
+            } else {
+                to_plan(l.span)
+            };
+        }
+        d
+    };
+    let src = Source::new(plan.name.clone(), text);
+    let parsed = parse_problem(&src).map_err(|d| {
+        Diagnostics::new(plan.clone(), d.items.into_iter().map(onto_plan).collect())
+    })?;
     let mut p = problem.clone();
     p.pairs = vec![p.pairs[part].clone()];
     p.pairs[0].tasks = parsed.pairs[0].tasks.clone();
     lower::problem(&p, domain).map_err(|e| {
-        let mut d = crate::syntax::Diagnostic::error(e.code, e.render(domain.names()));
+        let mut d = Diagnostic::error(e.code, e.render(domain.names()));
         if let Some(s) = e.span {
             d = d.with_label(s, "this step");
         }
-        Diagnostics::new(src.clone(), vec![d])
+        Diagnostics::new(plan.clone(), vec![onto_plan(d)])
     })
+}
+
+/// The offset where each line of `text` starts, lines as [`str::lines`] counts them.
+fn line_starts(text: &str) -> Vec<usize> {
+    let mut starts = vec![0];
+    starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
+    starts
 }
 
 fn flat(t: &TaskTree, out: &mut Vec<(Sym, Box<[Term]>)>) {
@@ -383,7 +422,7 @@ pub fn run(
         problem = mtp::problem(&problem, m);
     }
     let no_part = |message: String| {
-        let d = crate::syntax::Diagnostic::error("aerie::validate::no_plan", message);
+        let d = Diagnostic::error("aerie::validate::no_plan", message);
         Diagnostics::new(files.plan.clone(), vec![d])
     };
     if files.part >= problem.pairs.len() {
@@ -402,7 +441,7 @@ pub fn run(
     let mut out = Vec::new();
     for plan in &plans {
         let lines = &plan.steps;
-        let p = plan_tasks(&files.plan.name, lines, &problem, files.part, &domain)?;
+        let p = plan_tasks(files.plan, lines, &problem, files.part, &domain)?;
         let r = replay(&planner, &domain, &clean, &p, lines, plan.cost)
             .map_err(|e| e.diagnostics(&domain, Some(&p)))?;
         out.push(r);
@@ -439,7 +478,7 @@ mod tests {
         );
         assert_eq!(
             unprint_vars("(!b VAR0 (VAR12) VARx xVAR1)"),
-            "(!b ?var0 (?var12) VARx xVAR1)"
+            ("(!b ?var0 (?var12) VARx xVAR1)".to_string(), vec![4, 10])
         );
     }
 }

@@ -158,7 +158,10 @@ pub fn ignored_unordered(m: &Method, out: &mut Vec<Diagnostic>) {
                     m.head.name.name
                 ),
             )
-            .with_label(Span::new(span.start, span.start + 1), "`(:unordered` here is ignored")
+            .with_label(
+                Span::new(span.start, span.start + 1),
+                "`(:unordered` here is ignored",
+            )
             .with_help(
                 "Aerie does as JSHOP2 does; to let them run in any order, nest the list: \
                  `((:unordered (!a) (!b)))`, or drop `:unordered` to say they are ordered",

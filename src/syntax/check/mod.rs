@@ -158,7 +158,13 @@ pub fn check_domain(d: &Domain, cx: DomainContext<'_>) -> Vec<Diagnostic> {
         names.element(e);
         calls::calls_without_arguments(&names.calls, &mut out);
         let sorts = calls::comparators(e);
-        calls::unregistered(&names.calls, &sorts, registered, &mut unregistered, &mut out);
+        calls::unregistered(
+            &names.calls,
+            &sorts,
+            registered,
+            &mut unregistered,
+            &mut out,
+        );
     }
     reach::unreachable_predicates(d, cx.problems, &mut out);
     out.sort_by_key(|d| d.span().map_or(usize::MAX, |s| s.start));

@@ -1,12 +1,14 @@
 //! Predicates a precondition reads that nothing can make true: no initial state, no add list
 //! (plain or `forall`) and no axiom head holds them, so every precondition that needs one fails.
 //! The typical cause is a misspelling (`robot_at` for `robot-at`), which JSHOP2 accepts silently
-//! and which shows only as "no plan".
+//! and which shows only as "no plan": a warning with "did you mean". A predicate with no likely
+//! original is more often an input these problems do not give (an optional fact that selects a
+//! method branch): a note.
 
 use super::closest;
 use super::walk::Names;
 use crate::syntax::ast::*;
-use crate::syntax::diagnostic::Diagnostic;
+use crate::syntax::diagnostic::{Diagnostic, Severity};
 use std::collections::HashSet;
 
 /// Warns about every predicate read in a precondition (of an operator, method or axiom, or the
@@ -42,8 +44,14 @@ pub fn unreachable_predicates(d: &Domain, problems: &[&Problem], out: &mut Vec<D
                     }
                 }
             }
-            Element::Method(m) => m.branches.iter().for_each(|b| reads.precondition(&b.precondition)),
-            Element::Axiom(a) => a.branches.iter().for_each(|b| reads.precondition(&b.precondition)),
+            Element::Method(m) => m
+                .branches
+                .iter()
+                .for_each(|b| reads.precondition(&b.precondition)),
+            Element::Axiom(a) => a
+                .branches
+                .iter()
+                .for_each(|b| reads.precondition(&b.precondition)),
         }
     }
     let known: Vec<&str> = {
@@ -84,14 +92,19 @@ pub fn unreachable_predicates(d: &Domain, problems: &[&Problem], out: &mut Vec<D
             ))
         } else {
             let problems = problems.len();
-            Diagnostic::warning(
-                "aerie::check::unreachable_predicate",
-                format!(
-                    "nothing makes `{name}` true: no initial state (of the {problems} problem(s) \
-                     checked), effect or axiom asserts it"
-                ),
-            )
-            .with_label(read.span, "read here, never true")
+            let message = format!(
+                "nothing makes `{name}` true: no initial state (of the {problems} problem(s) \
+                 checked), effect or axiom asserts it"
+            );
+            // Without a likely misspelling, an input some problems give and these do not
+            // (an optional `priority` fact, say): a note, not a warning.
+            let severity = if like.is_empty() {
+                Severity::Advice
+            } else {
+                Severity::Warning
+            };
+            Diagnostic::new("aerie::check::unreachable_predicate", severity, message)
+                .with_label(read.span, "read here, never true")
         };
         if places > 1 {
             diag.labels[0].message = format!("read here and in {} more place(s)", places - 1);

@@ -77,7 +77,10 @@ impl Parser<'_> {
                 "aerie::syntax::number_then_name",
                 format!("`{n}{rest}` is read as the number {n} followed by `{rest}`"),
             )
-            .with_label(Span::new(num.start, name.end), "two tokens, as JSHOP2 reads them")
+            .with_label(
+                Span::new(num.start, name.end),
+                "two tokens, as JSHOP2 reads them",
+            )
             .with_help(format!(
                 "{why}: if two tokens are meant, separate them (`{n} {rest}`); if a name is \
                  meant, start it with a letter"
@@ -210,5 +213,4 @@ impl Parser<'_> {
             .with_help(help),
         ))
     }
-
 }

@@ -53,7 +53,10 @@ struct Open {
 #[derive(Clone, Copy)]
 enum Suspect {
     None,
-    Found { list: Span, item: Span },
+    Found {
+        list: Span,
+        item: Span,
+    },
     /// Named in an error already: the rest of the element is skipped, nothing more to say.
     Used,
 }
