@@ -182,10 +182,14 @@ pub struct Lexer<'a> {
 }
 
 impl<'a> Lexer<'a> {
+    /// A lexer at the start of `text`, after a UTF-8 byte order mark if there is one (editors
+    /// on Windows write it; JSHOP2 would reject it, Aerie reads on).
     pub fn new(text: &'a str) -> Self {
-        Lexer {
-            input: Input::new(text),
+        let mut input = Input::new(text);
+        if text.starts_with('\u{FEFF}') {
+            input = nom::Input::take_from(&input, '\u{FEFF}'.len_utf8());
         }
+        Lexer { input }
     }
 
     pub fn offset(&self) -> usize {
@@ -416,6 +420,11 @@ mod tests {
             [Tok::Error(LexError::Character('"')), Tok::Id]
         );
         assert_eq!(kinds("é"), [Tok::Error(LexError::Character('é'))]);
+        assert_eq!(kinds("\u{FEFF}(a)"), [Tok::LParen, Tok::Id, Tok::RParen]);
+        assert_eq!(
+            kinds("(\u{FEFF}")[1],
+            Tok::Error(LexError::Character('\u{FEFF}'))
+        );
         assert_eq!(kinds("<= < >= > = * / ^").len(), 8);
     }
 }

@@ -29,8 +29,8 @@ const MAX_LABEL: usize = 160;
 const MAX_HELP: usize = 800;
 
 /// Renders diagnostics against their source: at most [`MAX_SHOWN`] of them (errors first, then
-/// warnings, each group in source order), then one line `… and N more (E error(s), W
-/// warning(s)) not shown`. `color` selects ANSI colours.
+/// warnings, each group in source order), then one line `… and N more not shown: E error(s),
+/// W warning(s)`. `color` selects ANSI colours.
 pub fn render(source: &Source, diagnostics: &[Diagnostic], color: bool) -> String {
     let theme = if color {
         GraphicalTheme::unicode()
@@ -51,11 +51,21 @@ pub fn render(source: &Source, diagnostics: &[Diagnostic], color: bool) -> Strin
         .map(|i| &diagnostics[i])
         .collect();
     if !hidden.is_empty() {
-        let errors = hidden.iter().filter(|d| d.is_error()).count();
+        let count = |s: Severity| hidden.iter().filter(|d| d.severity == s).count();
+        let kinds = [
+            (Severity::Error, "error(s)"),
+            (Severity::Warning, "warning(s)"),
+            (Severity::Advice, "note(s)"),
+        ];
+        let parts: Vec<String> = kinds
+            .iter()
+            .filter(|(s, _)| count(*s) > 0)
+            .map(|(s, what)| format!("{} {what}", count(*s)))
+            .collect();
         out.push_str(&format!(
-            "… and {} more ({errors} error(s), {} warning(s)) not shown\n",
+            "… and {} more not shown: {}\n",
             hidden.len(),
-            hidden.len() - errors
+            parts.join(", ")
         ));
     }
     out
@@ -239,7 +249,7 @@ impl Excerpt {
                     let line = lines.line_of(start);
                     let line_start = lines.start(line);
                     let len = lines.line(line).len();
-                    let b0 = (start - line_start).min(len);
+                    let b0 = start.saturating_sub(line_start).min(len);
                     let end = lines.clamp(span.end.max(start));
                     let b1 = end.saturating_sub(line_start).clamp(b0, len);
                     Placed {

@@ -56,7 +56,9 @@ pub struct Lines<'a> {
 impl<'a> Lines<'a> {
     pub fn new(text: &'a str) -> Self {
         let bytes = text.as_bytes();
-        let mut starts = vec![0];
+        // A byte order mark is not part of the first line (nor of its columns).
+        let bom = if text.starts_with('\u{FEFF}') { 3 } else { 0 };
+        let mut starts = vec![bom];
         let mut i = 0;
         while i < bytes.len() {
             match bytes[i] {
@@ -85,7 +87,7 @@ impl<'a> Lines<'a> {
     /// The 0-based line holding `offset` (clamped).
     pub fn line_of(&self, offset: usize) -> usize {
         let offset = self.clamp(offset);
-        self.starts.partition_point(|&s| s <= offset) - 1
+        self.starts.partition_point(|&s| s <= offset).max(1) - 1
     }
 
     pub fn count(&self) -> usize {
@@ -110,7 +112,7 @@ impl<'a> Lines<'a> {
 
     /// 1-based line and column (in characters) of `offset`.
     pub fn line_col(&self, offset: usize) -> (usize, usize) {
-        let offset = self.clamp(offset);
+        let offset = self.clamp(offset).max(self.starts[0]);
         let line = self.line_of(offset);
         let col = self.text[self.starts[line]..offset].chars().count() + 1;
         (line + 1, col)

@@ -1,6 +1,7 @@
 //! `aerie check` and `aerie fmt` through the real binary.
 
 use assert_cmd::Command;
+use predicates::prelude::*;
 use predicates::str::contains;
 
 fn aerie() -> Command {
@@ -56,6 +57,7 @@ fn check_missing_file_exits_1() {
         .args(["check", "no/such/file.jshop"])
         .assert()
         .code(1)
+        .stderr(contains("aerie::syntax::unreadable_file"))
         .stderr(contains("cannot read `no/such/file.jshop`"));
 }
 
@@ -74,7 +76,10 @@ fn fmt_prints_the_canonical_form() {
         .stdout
         .clone();
     let text = String::from_utf8(out).unwrap();
-    assert!(text.starts_with("(defdomain folding\n"), "{text}");
+    assert!(
+        text.starts_with("; Names fold to lower case; user functions and comparators keep theirs; Member is the builtin.\n(defdomain folding\n"),
+        "{text}"
+    );
     assert!(text.contains("(call MyFunc ?x)"), "{text}");
     assert!(
         text.contains("(:sort-by ?c MyComparator ((cost ?c)))"),
@@ -90,4 +95,60 @@ fn fmt_of_a_broken_file_exits_1() {
         .code(1)
         .stdout("")
         .stderr(contains("aerie::syntax::bare_task_atom"));
+}
+
+/// A kitchen domain whose `!pick` reads `robot_at` (for `robot-at`), and its problem.
+fn kitchen(dir: &std::path::Path) -> (String, String) {
+    let domain = dir.join("kitchen.jshop");
+    let problem = dir.join("bread.jshop");
+    std::fs::write(
+        &domain,
+        "(defdomain kitchen
+  ((:operator (!move ?from ?to) ((robot-at ?from)) ((robot-at ?from)) ((robot-at ?to)))
+   (:operator (!pick ?x ?l)
+     ((robot_at ?l) (at ?x ?l))
+     ((at ?x ?l))
+     ((holding ?x)))
+   (:method (fetch ?x ?from ?to)
+     ((at ?x ?from) (priority ?x ?n))
+     ((!move ?to ?from) (!pick ?x ?from)))))
+",
+    )
+    .unwrap();
+    std::fs::write(
+        &problem,
+        "(defproblem bread kitchen ((robot-at counter) (at bread shelf)) ((fetch bread shelf)))\n",
+    )
+    .unwrap();
+    let s = |p: std::path::PathBuf| p.to_string_lossy().into_owned();
+    (s(domain), s(problem))
+}
+
+#[test]
+fn check_finds_a_misspelt_predicate_with_or_without_the_problem() {
+    let dir = tempfile::tempdir().unwrap();
+    let (domain, problem) = kitchen(dir.path());
+    aerie()
+        .args(["check", &domain])
+        .assert()
+        .success()
+        .stderr(contains("aerie::check::unreachable_predicate"))
+        .stderr(contains("kitchen.jshop:4:8"))
+        .stderr(contains("did you mean `robot-at`?"));
+    // With the problem: the misspelling is a warning; `priority`, which only some problems
+    // would give, a note. The problem's task has 2 arguments for a method of 3: the error shows
+    // the method's head in the domain file (once drawn against the problem: OutOfBounds).
+    aerie()
+        .args(["check", &domain, &problem])
+        .assert()
+        .code(1)
+        .stderr(contains("nothing makes `robot_at` true"))
+        .stderr(contains("did you mean `robot-at`? every precondition"))
+        .stderr(contains("nothing makes `priority` true"))
+        .stderr(contains("bread.jshop:1:66]"))
+        .stderr(contains("kitchen.jshop:7:13]"))
+        .stderr(contains(
+            "checked 2 file(s): 1 error(s), 1 warning(s), 1 note(s)",
+        ))
+        .stderr(predicates::str::contains("OutOfBounds").not());
 }

@@ -2,4 +2,5 @@
 
 mod assemble;
 mod check;
+mod fmt;
 mod plan;

@@ -10,6 +10,7 @@
 #[path = "../support/mod.rs"]
 mod support;
 
+mod codes;
 mod conformance;
 mod features;
 mod ipc2002;
@@ -21,6 +22,7 @@ fn main() {
     let args = Arguments::from_args();
     let mut trials: Vec<Trial> = Vec::new();
     trials.extend(syntax::trials());
+    trials.extend(codes::trials());
     trials.extend(features::trials());
     trials.extend(conformance::trials());
     trials.extend(ipc2002::trials());

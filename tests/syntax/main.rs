@@ -6,6 +6,8 @@
 mod support;
 
 mod corpus;
+mod diagnostics;
+mod format;
 mod grammar;
 mod limits;
 mod parse;

@@ -257,3 +257,31 @@ fn garbage_is_rejected() {
     let text = String::from_utf8_lossy(&bytes);
     assert!(parse(&text).has_errors());
 }
+
+#[test]
+fn a_problem_where_a_domain_is_wanted_is_an_error() {
+    let problem = Source::new("p.jshop", "(defproblem p d nil nil)");
+    let err = syntax::parse_domain(&problem).unwrap_err();
+    assert_eq!(err.items[0].code, "aerie::syntax::wrong_file_kind");
+    assert!(
+        err.render()
+            .contains("expected a domain file, found a problem")
+    );
+    let domain = Source::new("d.jshop", "(defdomain d ((:operator (!a) () () ())))");
+    let err = syntax::parse_problem(&domain).unwrap_err();
+    assert_eq!(err.items[0].code, "aerie::syntax::wrong_file_kind");
+}
+
+#[test]
+fn an_element_inside_an_element_ends_it_and_is_read() {
+    // The first operator lacks its `)`: one error, and the method after it is still read (its
+    // bare task atom is the second error).
+    let text = dom("(:operator (!a) () () () (:method (m) () (!a)) (:operator (!b) () () ())");
+    assert_eq!(
+        codes(&text),
+        [
+            "aerie::syntax::element_not_closed",
+            "aerie::syntax::bare_task_atom"
+        ]
+    );
+}

@@ -83,17 +83,18 @@ impl Printer<'_> {
     fn domain(&mut self, d: &Domain) {
         let at = d.span.start;
         self.w.open(at);
-        self.w.word(at + 1, "defdomain");
+        self.w.word(self.w.token_from(at + 1), "defdomain");
         self.name(&d.name);
         self.w.newline(2);
-        self.w.open(d.name.span.end);
+        self.w.open(self.w.token_from(d.name.span.end));
         for (i, e) in d.elements.iter().enumerate() {
             self.w.item(e.span().start, 4, i > 0);
             self.element(e);
         }
-        self.w.comment_lines(d.span.end.saturating_sub(2), 4);
+        let elements_end = self.w.token_until(d.span.end.saturating_sub(1));
+        self.w.comment_lines(elements_end.saturating_sub(1), 4);
         self.w.newline(2);
-        self.w.close(d.span.end.saturating_sub(1));
+        self.w.close(elements_end);
         self.w.close(d.span.end);
         self.w.raw("\n");
     }
@@ -101,7 +102,7 @@ impl Printer<'_> {
     fn problem(&mut self, p: &Problem) {
         let at = p.span.start;
         self.w.open(at);
-        self.w.word(at + 1, "defproblem");
+        self.w.word(self.w.token_from(at + 1), "defproblem");
         self.name(&p.name);
         self.name(&p.domain);
         for pair in &p.pairs {
@@ -110,7 +111,7 @@ impl Printer<'_> {
             if pair.state.is_empty() {
                 self.w.word(at, "nil");
             } else {
-                let end = pair.state.last().map_or(at, |a| a.span().end + 1);
+                let end = self.w.token_until(pair.tasks.span().start);
                 self.block(2, at, end, None, &pair.state, |p, a| p.atom(a));
             }
             self.w.item(pair.tasks.span().start, 2, false);
@@ -127,9 +128,10 @@ impl Printer<'_> {
     fn element(&mut self, e: &Element) {
         let at = e.span().start;
         self.w.open(at);
+        let keyword = self.w.token_from(at + 1);
         match e {
             Element::Operator(op) => {
-                self.w.word(at + 1, ":operator");
+                self.w.word(keyword, ":operator");
                 self.call_like(&op.head.name, &op.head.args, op.head.span);
                 self.w.item(op.precondition.span().start, 6, false);
                 self.precondition_block(&op.precondition);
@@ -143,7 +145,7 @@ impl Printer<'_> {
                 }
             }
             Element::Method(m) => {
-                self.w.word(at + 1, ":method");
+                self.w.word(keyword, ":method");
                 self.call_like(&m.head.name, &m.head.args, m.head.span);
                 for b in &m.branches {
                     self.label(b.label.as_ref());
@@ -154,7 +156,7 @@ impl Printer<'_> {
                 }
             }
             Element::Axiom(a) => {
-                self.w.word(at + 1, ":-");
+                self.w.word(keyword, ":-");
                 self.atom(&a.head);
                 for b in &a.branches {
                     self.label(b.label.as_ref());
@@ -188,11 +190,13 @@ impl Printer<'_> {
     {
         self.w.open(start);
         if let Some(prefix) = prefix {
-            self.w.word(start + 1, prefix);
+            self.w.word(self.w.token_from(start + 1), prefix);
         }
         for (i, x) in items.iter().enumerate() {
             if i > 0 {
                 self.w.item(x.start(), indent + 1, false);
+            } else {
+                self.w.comment_lines(x.start(), indent + 1);
             }
             item(self, x);
         }
@@ -245,8 +249,7 @@ impl Printer<'_> {
         match p {
             Precondition::Plain(e) => self.expr(e),
             Precondition::First { expr, span } => {
-                self.w.open(span.start);
-                self.w.word(span.start + 1, ":first");
+                self.keyword_list(*span, ":first");
                 self.expr(expr);
                 self.w.close(span.end);
             }
@@ -256,8 +259,7 @@ impl Printer<'_> {
                 expr,
                 span,
             } => {
-                self.w.open(span.start);
-                self.w.word(span.start + 1, ":sort-by");
+                self.keyword_list(*span, ":sort-by");
                 self.w.word(var.span.start, &var.name);
                 if let Some(f) = cmp {
                     self.fun(f);
@@ -271,7 +273,7 @@ impl Printer<'_> {
     /// `(KEYWORD` at `span`'s start.
     fn keyword_list(&mut self, span: Span, keyword: &str) {
         self.w.open(span.start);
-        self.w.word(span.start + 1, keyword);
+        self.w.word(self.w.token_from(span.start + 1), keyword);
     }
 
     fn expr(&mut self, e: &Expr) {
@@ -310,7 +312,7 @@ impl Printer<'_> {
                 span,
             } => {
                 self.keyword_list(*span, "forall");
-                self.var_list(vars, premise.span().start);
+                self.var_list(*span, premise.span().start, vars);
                 self.expr(premise);
                 self.expr(consequence);
                 self.w.close(span.end);
@@ -326,14 +328,16 @@ impl Printer<'_> {
         }
     }
 
-    /// `(?x ...)` or `()`, before the expression at `next`.
-    fn var_list(&mut self, vars: &[Var], next: usize) {
-        let start = vars.first().map_or(next, |v| v.span.start);
+    /// `(?x ...)` or `()` (or `nil`, printed `()`): the variables of the `forall` at `forall`,
+    /// before the expression at `next`.
+    fn var_list(&mut self, forall: Span, next: usize, vars: &[Var]) {
+        let keyword = self.w.token_from(forall.start + 1);
+        let start = self.w.token_from(keyword + 1);
         self.w.open(start);
         for v in vars {
             self.w.word(v.span.start, &v.name);
         }
-        self.w.close(vars.last().map_or(start, |v| v.span.end) + 1);
+        self.w.close(self.w.token_until(next).max(start + 1));
     }
 
     fn atom(&mut self, a: &Atom) {
@@ -370,13 +374,13 @@ impl Printer<'_> {
                 span,
             } => {
                 self.keyword_list(*span, "forall");
-                self.var_list(vars, condition.span().start);
+                self.var_list(*span, condition.span().start, vars);
                 self.expr(condition);
-                let start = atoms.first().map_or(span.end, |a| a.span().start);
+                let start = self.w.token_from(condition.span().end);
                 self.w.open(start);
                 atoms.iter().for_each(|a| self.atom(a));
-                self.w
-                    .close(atoms.last().map_or(start, |a| a.span().end) + 1);
+                let end = self.w.token_until(span.end.saturating_sub(1));
+                self.w.close(end.max(start + 1));
                 self.w.close(span.end);
             }
         }
@@ -392,7 +396,7 @@ impl Printer<'_> {
             } => {
                 self.w.open(span.start);
                 if *unordered {
-                    self.w.word(span.start + 1, ":unordered");
+                    self.w.word(self.w.token_from(span.start + 1), ":unordered");
                 }
                 items.iter().for_each(|t| self.task_item(t));
                 self.w.close(span.end);
@@ -428,7 +432,8 @@ impl Printer<'_> {
                 self.w.open(span.start);
                 items.iter().for_each(|t| self.term(t));
                 if let Some(tail) = tail {
-                    self.w.word(tail.span().start.saturating_sub(1), ".");
+                    let dot = self.w.token_until(tail.span().start).saturating_sub(1);
+                    self.w.word(dot, ".");
                     self.term(tail);
                 }
                 self.w.close(span.end);

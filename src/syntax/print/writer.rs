@@ -15,6 +15,8 @@ use crate::syntax::lexer::{Lexer, Tok};
 pub struct Trivia<'t> {
     text: &'t str,
     comments: Vec<Span>,
+    /// Every token of the form, in order (to place the brackets the tree has no span for).
+    tokens: Vec<Span>,
     next: usize,
     /// The source end of what was written last (token or comment).
     prev_end: usize,
@@ -24,6 +26,7 @@ impl<'t> Trivia<'t> {
     /// The comments of `text`, up to offset `end` (where the form read from it ends).
     pub fn of(text: &'t str, end: usize) -> Self {
         let mut comments = Vec::new();
+        let mut tokens = Vec::new();
         let mut lexer = Lexer::new(text);
         let mut gap_start = 0;
         loop {
@@ -40,11 +43,13 @@ impl<'t> Trivia<'t> {
             if t.tok == Tok::Eof || t.span.start >= end {
                 break;
             }
+            tokens.push(t.span);
             gap_start = t.span.end;
         }
         Trivia {
             text,
             comments,
+            tokens,
             next: 0,
             prev_end: 0,
         }
@@ -77,6 +82,9 @@ pub struct Writer<'t> {
     resume: usize,
     /// The indentation of the current line.
     indent: usize,
+    /// For each open list, the indentation of the line its `(` is on (where its `)` goes when a
+    /// comment pushes it to a line of its own).
+    opens: Vec<usize>,
 }
 
 impl<'t> Writer<'t> {
@@ -88,6 +96,7 @@ impl<'t> Writer<'t> {
             comment: false,
             resume: 0,
             indent: 0,
+            opens: Vec::new(),
         }
     }
 
@@ -238,12 +247,30 @@ impl<'t> Writer<'t> {
     pub fn open(&mut self, at: usize) {
         self.before(at);
         self.out.push('(');
+        self.opens.push(self.indent);
         self.space = false;
         self.wrote(at + 1);
     }
 
+    /// Where the first token at or after `at` starts (`at` itself when not formatting).
+    pub fn token_from(&self, at: usize) -> usize {
+        self.trivia.as_ref().map_or(at, |t| {
+            let i = t.tokens.partition_point(|s| s.start < at);
+            t.tokens.get(i).map_or(at, |s| s.start)
+        })
+    }
+
+    /// Where the last token ending at or before `at` ends (`at` itself when not formatting).
+    pub fn token_until(&self, at: usize) -> usize {
+        self.trivia.as_ref().map_or(at, |t| {
+            let i = t.tokens.partition_point(|s| s.end <= at);
+            i.checked_sub(1).map_or(at, |i| t.tokens[i].end)
+        })
+    }
+
     /// The comments before `at`, on lines of their own at `indent`, if there are any.
     pub fn comment_lines(&mut self, at: usize, indent: usize) {
+        self.trailing_comments(at);
         let pending = self
             .trivia
             .as_ref()
@@ -257,8 +284,9 @@ impl<'t> Writer<'t> {
     pub fn close(&mut self, end: usize) {
         let at = end.saturating_sub(1);
         self.comments_before(at, self.indent);
+        let indent = self.opens.pop().unwrap_or(0);
         if self.comment {
-            self.newline(self.resume);
+            self.newline(indent);
         }
         self.out.push(')');
         self.space = true;
