@@ -1,12 +1,12 @@
 //! `aerie check` and `aerie fmt`: read JSHOP2 files, report diagnostics, print canonical form.
 
+use super::Exit;
 use super::output::write_atomic;
 use aerie::syntax;
 use std::io::IsTerminal;
 use std::path::PathBuf;
-use std::process::ExitCode;
 
-pub fn check(files: &[PathBuf]) -> ExitCode {
+pub fn check(files: &[PathBuf]) -> Exit {
     let color = std::io::stderr().is_terminal();
     let checked = syntax::files::check_files(files);
     let (mut errors, mut warnings, mut notes) = (0, 0, 0);
@@ -24,11 +24,7 @@ pub fn check(files: &[PathBuf]) -> ExitCode {
         "checked {} file(s): {errors} error(s), {warnings} warning(s){notes}",
         checked.len()
     );
-    if errors > 0 {
-        ExitCode::FAILURE
-    } else {
-        ExitCode::SUCCESS
-    }
+    if errors > 0 { Exit::Error } else { Exit::Ok }
 }
 
 /// What `aerie fmt` does with the formatted text.
@@ -44,7 +40,7 @@ pub enum FmtMode {
 
 /// `aerie fmt FILES...`: canonical layout with the comments and blank lines kept. A file with
 /// syntax errors is reported and left alone (exit 1).
-pub fn fmt(files: &[PathBuf], mode: FmtMode) -> ExitCode {
+pub fn fmt(files: &[PathBuf], mode: FmtMode) -> Exit {
     let color = std::io::stderr().is_terminal();
     let mut failed = false;
     let mut unformatted = 0;
@@ -110,8 +106,8 @@ pub fn fmt(files: &[PathBuf], mode: FmtMode) -> ExitCode {
         );
     }
     if failed || unformatted > 0 {
-        ExitCode::FAILURE
+        Exit::Error
     } else {
-        ExitCode::SUCCESS
+        Exit::Ok
     }
 }

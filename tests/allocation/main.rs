@@ -1,6 +1,6 @@
 //! The allocation stage: First Fit Decreasing on hand-worked cases, the hard constraints on
 //! random fleets, determinism, the search's limits, errors, allocation.json, the paper's
-//! allocation, and `aerie allocate` through the real binary.
+//! allocation (`aerie allocate` is tested in tests/cli/allocate.rs).
 
 use aerie::allocation::{
     self, AllocationError, Candidate, Cost, Model, Settings, Stop, json, paper,
@@ -258,7 +258,7 @@ fn a_plan_of_other_parts_is_an_error() {
     let mut plan = in_order(&s);
     plan.operations.pop();
     let e = Model::new(&s, &plan).unwrap_err();
-    assert_eq!(code(&e), "aerie::allocation::plan_mismatch");
+    assert_eq!(code(&e), "aerie::allocation::part_not_planned");
     assert_eq!(
         e.to_string(),
         "the assembly plan does not assemble part `Z`"
@@ -266,7 +266,11 @@ fn a_plan_of_other_parts_is_an_error() {
     plan = in_order(&s);
     plan.operations[2].part = "W".into();
     let e = Model::new(&s, &plan).unwrap_err();
-    assert!(e.to_string().contains("`Z`"), "{e}");
+    assert_eq!(code(&e), "aerie::allocation::unknown_part");
+    assert_eq!(
+        e.to_string(),
+        "the assembly plan assembles part `W`, which the scene does not have"
+    );
 }
 
 #[test]
@@ -293,52 +297,22 @@ fn settings_out_of_range_are_errors() {
 }
 
 mod arcas;
-mod cli;
 mod props;
 
-/// A seeded random stack (`aerie::assembly::generate`) with a site: part k's stock location
-/// in a grid 10 m away, its assembly location 0.5 m above its final position, `uavs` UAVs of
-/// 4 kg payload (every generated box weighs less than 8 kg) at homes along the other side.
+/// A seeded random stack (`aerie::assembly::generate`) with a site by the scene's rule and
+/// `uavs` UAVs of 4 kg payload (the heaviest generated boxes, up to 6.75 kg, need two), its
+/// parts assembled in the scene's order.
 fn generated(seed: u64, parts: usize, uavs: usize) -> (Scene, AssemblyPlan) {
-    use aerie::scene::{Location, LocationKind, Uav};
-    use nalgebra::Vector3;
     let text = assembly::generate::random_stack(seed, parts);
     let mut s = scene::parse(&text, "generated", ".".as_ref()).unwrap();
-    let mut locations = Vec::new();
-    for (k, part) in s.parts.iter_mut().enumerate() {
-        let (stock, at) = (2 * k as u32 + 1, 2 * k as u32 + 2);
-        let grid = Vector3::new(10.0 + (k % 10) as f64 * 0.6, (k / 10) as f64 * 0.6, 0.0);
-        let above = part.pose.translation.vector + Vector3::z() * 0.5;
-        for (id, kind, position) in [
-            (stock, LocationKind::Stock, grid),
-            (at, LocationKind::Assembly, above),
-        ] {
-            locations.push(Location {
-                id,
-                kind,
-                position,
-                area: None,
-            });
-        }
-        (part.stock, part.assembly_location) = (Some(stock), Some(at));
-    }
-    for u in 0..uavs {
-        let id = 2 * parts as u32 + 1 + u as u32;
-        locations.push(Location {
-            id,
-            kind: LocationKind::Home,
-            position: Vector3::new(-5.0, u as f64, 0.0),
-            area: None,
-        });
-        s.uavs.push(Uav {
-            name: format!("uav{}", u + 1),
-            home: id,
-            payload: 4.0,
-            speed: 1.0 + 0.25 * (u % 3) as f64,
-            battery: 1000.0,
-        });
-    }
-    s.locations = locations;
+    s.generate_site(&scene::SiteRule::default(), uavs);
+    let fleet = scene::FleetRule {
+        count: uavs,
+        payload: 4.0,
+        speed: 1.0,
+        battery: 1000.0,
+    };
+    s.uavs = fleet.uavs(&s.locations).unwrap();
     let plan = in_order(&s);
     (s, plan)
 }
