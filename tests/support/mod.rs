@@ -3,5 +3,6 @@
 #![allow(dead_code)]
 
 pub mod corpus;
+pub mod fuzz_read;
 pub mod ipc2002;
 pub mod uav_assembly;

@@ -144,3 +144,22 @@ fn expressions_and_task_lists_nested_to_the_limit_read() {
     let text = format!("(defdomain d ((:method (m) () {tasks})))");
     assert_eq!(read("deep-tasks", text), "");
 }
+
+#[test]
+fn every_input_the_fuzzer_broke_reads() {
+    // Each file of tests/fixtures/fuzz is an input that once made the fuzz target fail; it must
+    // pass the fuzz target's checks now.
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/fuzz");
+    let mut n = 0;
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "md") {
+            continue;
+        }
+        let bytes = std::fs::read(&path).unwrap();
+        let result = std::panic::catch_unwind(|| crate::support::fuzz_read::check(&bytes));
+        assert!(result.is_ok(), "{} fails again", path.display());
+        n += 1;
+    }
+    eprintln!("{n} fuzzer finds read");
+}

@@ -43,15 +43,15 @@ impl Parser<'_> {
     /// `)` when there is one before the error.
     pub(super) fn report_bracket_error(&mut self, mut d: Diagnostic) {
         let at = d.span().map_or(usize::MAX, |s| s.start);
-        if let Suspect::Found { list, item } = self.suspect {
-            if item.start <= at {
-                self.suspect = Suspect::Used;
-                d = d
-                    .with_label(list, "this list may be missing its `)`")
-                    .with_label(item, "this line is indented as if the list had ended");
-                if d.help.is_none() {
-                    d = d.with_help("a `)` at the end of the line before may be missing");
-                }
+        if let Suspect::Found { list, item } = self.suspect
+            && item.start <= at
+        {
+            self.suspect = Suspect::Used;
+            d = d
+                .with_label(list, "this list may be missing its `)`")
+                .with_label(item, "this line is indented as if the list had ended");
+            if d.help.is_none() {
+                d = d.with_help("a `)` at the end of the line before may be missing");
             }
         }
         self.report(d);
