@@ -8,6 +8,7 @@ use std::process::ExitCode;
 
 mod allocation;
 mod assembly;
+mod mission;
 mod output;
 mod plan;
 mod read;
@@ -97,6 +98,7 @@ enum Command {
         check: bool,
     },
     Allocate(allocation::AllocateArgs),
+    Mission(mission::MissionArgs),
     Gantt(temporal::GanttArgs),
     Mtp(temporal::MtpArgs),
     Validate(temporal::ValidateArgs),
@@ -150,6 +152,7 @@ pub fn main() -> ExitCode {
             check,
         } => assembly::assemble(scene, output, check),
         Command::Allocate(a) => report(allocation::allocate(a)),
+        Command::Mission(a) => mission::mission(a),
         Command::Gantt(a) => temporal::gantt(a),
         Command::Mtp(a) => temporal::mtp(a),
         Command::Validate(a) => temporal::validate(a),

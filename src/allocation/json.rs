@@ -16,7 +16,8 @@
 //!   "order": null,
 //!   "search": {
 //!     "settings": { "seed": 0, "balance_weight": 10.0, "history": 400, "step_limit": 200000,
-//!                   "unimproved_limit": 20000, "time_limit": 60.0, "cache_limit": 1048576 },
+//!                   "unimproved_limit": 20000, "time_limit": 60.0, "cache_limit": 1048576,
+//!                   "batch": 8 },
 //!     "construction": { "hard": 0, "cost": null, "travel": 320.5, "balance": 0, "soft": 320.5 },
 //!     "steps": 21034, "accepted": 9120, "improvements": 4, "best_step": 1033,
 //!     "stopped_by": "unimproved_limit", "evaluations": 0, "cache_hits": 0
@@ -28,8 +29,8 @@
 //! - `scene`: the scene's name.
 //! - `objective`: which objective produced the allocation: `name` is `travel+balance` (the
 //!   paper's: total flight time plus `balance_weight` times the balance penalty) or the name of
-//!   the cost function that came first (e.g. `makespan`); see [`Score`](super::Score).
-//! - `score`: the allocation's score ([`Score`](super::Score)); times in seconds.
+//!   the cost function that came first (e.g. `makespan`); see [`Score`].
+//! - `score`: the allocation's score ([`Score`]); times in seconds.
 //! - `parts`: every part, in the scene's order, with its weight (kg) and the UAVs that carry it:
 //!   one, or two for a part heavier than one payload. This list is the allocation.
 //! - `routes`: every UAV, in the scene's order, with the parts it visits in order (home, then

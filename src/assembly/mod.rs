@@ -17,6 +17,7 @@
 
 mod analysis;
 mod checker;
+mod contact_shape;
 pub mod error;
 pub mod generate;
 mod physics;
@@ -33,7 +34,7 @@ use crate::scene;
 use analysis::Relations;
 use checker::Checker;
 use std::time::Instant;
-use structure::Structure;
+use structure::{Structure, located};
 
 /// A plan and how it was found.
 #[derive(Debug, Clone)]
@@ -59,15 +60,25 @@ pub struct Stats {
 /// Plans the assembly of a scene's structure.
 pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
     let start = Instant::now();
-    let structure = Structure::from_scene(scene)?;
+    if let Some(p) = scene
+        .parts
+        .iter()
+        .find(|p| !p.name.chars().all(xml::xml_char))
+    {
+        return Err(AssemblyError::Name {
+            name: p.name.clone(),
+        });
+    }
+    let deadline = deadline(start, scene.assembly.time_limit);
+    let structure = Structure::from_scene(scene, deadline)?;
     let relations = Relations::of(&structure);
-    design_errors(&structure, &relations)?;
-    let mut checker = Checker::new(&structure, &relations.touching);
+    design_errors(scene, &structure, &relations)?;
+    let mut checker = Checker::new(&structure, &relations, deadline);
     let removal = search::disassemble(&structure, &relations, &mut checker)?;
     let order: Vec<usize> = removal.iter().rev().map(|r| r.0).collect();
     let mut direction = vec![0; structure.len()];
     removal.iter().for_each(|&(p, d)| direction[p] = d);
-    let pre = precedence::preconditions(&relations, &order, &direction, &mut checker);
+    let pre = precedence::preconditions(&relations, &order, &direction, &mut checker)?;
     let operations = order
         .iter()
         .map(|&p| {
@@ -97,25 +108,40 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
     Ok(Planned { plan, stats })
 }
 
+/// The instant `time_limit` seconds after `start` (far in the future if that overflows).
+fn deadline(start: Instant, time_limit: f64) -> Instant {
+    let limit = std::time::Duration::try_from_secs_f64(time_limit).unwrap_or_default();
+    start
+        .checked_add(limit)
+        .unwrap_or(start + std::time::Duration::from_secs(1 << 32))
+}
+
 /// Parts that overlap each other or go into the ground: the design is wrong, not unstable.
-fn design_errors(structure: &Structure, relations: &Relations) -> Result<(), AssemblyError> {
+/// The error points at the later part's place in the scene.
+fn design_errors(
+    scene: &scene::Scene,
+    structure: &Structure,
+    relations: &Relations,
+) -> Result<(), AssemblyError> {
     let tol = structure.settings.contact_tolerance;
     if let Some(&(i, j, depth)) = relations.overlaps.first() {
         let (a, b) = (&structure.bodies[i].name, &structure.bodies[j].name);
-        return Err(AssemblyError::Overlap {
+        let error = AssemblyError::Overlap {
             first: a.clone(),
             second: b.clone(),
             depth: depth.into(),
             tolerance: tol,
-        });
+        };
+        return Err(located(scene, j, "aerie::assembly::overlap", error));
     }
-    for b in &structure.bodies {
+    for (i, b) in structure.bodies.iter().enumerate() {
         let depth = structure.ground.height - b.aabb.mins.z as f64;
         if depth > tol {
-            return Err(AssemblyError::BelowGround {
+            let error = AssemblyError::BelowGround {
                 part: b.name.clone(),
                 depth,
-            });
+            };
+            return Err(located(scene, i, "aerie::assembly::below_ground", error));
         }
     }
     Ok(())
@@ -125,7 +151,8 @@ fn design_errors(structure: &Structure, relations: &Relations) -> Result<(), Ass
 /// partial structure (the part with all it needs, transitively), must stand. Returns the number
 /// of simulations made.
 pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, AssemblyError> {
-    let structure = Structure::from_scene(scene)?;
+    let deadline = deadline(Instant::now(), scene.assembly.time_limit);
+    let structure = Structure::from_scene(scene, deadline)?;
     let index = |name: &str| structure.bodies.iter().position(|b| b.name == name);
     let mut order = Vec::with_capacity(plan.operations.len());
     for op in &plan.operations {
@@ -139,9 +166,16 @@ pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, Assemb
     }
     let mut sets: Vec<Vec<usize>> = (1..=order.len()).map(|k| order[..k].to_vec()).collect();
     sets.extend(order.iter().map(|&p| precedence::closure(&needs, p)));
-    let touching = Relations::of(&structure).touching;
-    let mut checker = Checker::new(&structure, &touching);
-    for (set, result) in sets.iter().zip(checker.check_all(&sets)) {
+    let relations = Relations::of(&structure);
+    let mut checker = Checker::new(&structure, &relations, deadline);
+    let all: Vec<usize> = (0..structure.len()).collect();
+    if let Err(moved) = checker.learn(&all)? {
+        return Err(AssemblyError::Replay {
+            assembled: structure.names(all),
+            moved: structure.names(moved),
+        });
+    }
+    for (set, result) in sets.iter().zip(checker.check_all(&sets)?) {
         if let Err(moved) = result {
             return Err(AssemblyError::Replay {
                 assembled: structure.names(set.iter().copied()),

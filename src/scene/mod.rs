@@ -37,10 +37,15 @@ pub use mission::is_identifier;
 use nalgebra::{Isometry3, Point3, Vector3};
 pub use site::{FleetRule, MAX_FLEET, SiteRule};
 use std::path::Path;
+pub(crate) use volume::hull;
 
 /// A validated scene: parts in their final poses plus the environment around them.
 #[derive(Debug, Clone)]
 pub struct Scene {
+    /// The file the scene was read from (as given to [`parse`]) and its text: errors found
+    /// while planning point into it.
+    pub file: String,
+    pub text: String,
     pub name: String,
     /// Gravity's magnitude in m/s², pulling along `-z`.
     pub gravity: f64,
@@ -245,6 +250,25 @@ pub struct Part {
     pub stock: Option<u32>,
     /// Assembly location id where a UAV places it.
     pub assembly_location: Option<u32>,
+    /// Where the part is defined in the scene's text (its `name`, or the `[structure]` OBJ
+    /// file it comes from).
+    pub span: Option<std::ops::Range<usize>>,
+}
+
+impl Scene {
+    /// An error about part `index` at its place in the scene's text, with `code`; `None` for a
+    /// part without one (a scene built in code).
+    pub fn part_input_error(
+        &self,
+        index: usize,
+        code: &'static str,
+        message: impl Into<String>,
+    ) -> Option<crate::error::InputError> {
+        let span = self.parts.get(index)?.span.clone()?;
+        Some(crate::error::InputError::new(
+            code, &self.file, &self.text, span, message,
+        ))
+    }
 }
 
 impl Part {
