@@ -6,6 +6,7 @@ use super::output::write_atomic;
 use aerie::allocation::Settings;
 use aerie::mission::{self, Allocator, Event, Limits, Mission, MissionError, Options, Stage};
 use aerie::scene;
+use aerie::syntax;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
@@ -62,7 +63,13 @@ pub fn mission(args: MissionArgs) -> Exit {
                 Some(MissionError::PlanLimit { .. }) => Exit::Limit,
                 _ => Exit::Error,
             };
-            eprintln!("{report:?}");
+            match report.downcast_ref::<MissionError>().and_then(MissionError::diagnostics) {
+                Some(d) => eprint!(
+                    "{}",
+                    syntax::render(&d.source, &d.items, std::io::stderr().is_terminal())
+                ),
+                None => eprintln!("{report:?}"),
+            }
             code
         }
     }

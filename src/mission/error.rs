@@ -1,5 +1,11 @@
 //! Errors of the mission stage: one variant per failure, each with a stable code; the errors
 //! of the stages it runs pass through unchanged.
+//!
+//! The JSHOP2 diagnostics of the domain, the generated problem and the planner are carried as
+//! [`Diagnostics`] and drawn with their own renderer ([`MissionError::diagnostics`] then
+//! [`crate::syntax::render`]): through miette's `Report` such a variant shows only its one-line
+//! summary (miette's own drawing of a JSHOP2 file panics past column 65,535 and repeats whole
+//! lines).
 
 use crate::allocation::AllocationError;
 use crate::assembly::AssemblyError;
@@ -24,18 +30,15 @@ pub enum MissionError {
 
     /// The domain does not read, or Multi-Timeline Preprocessing rejects it.
     #[error(transparent)]
-    #[diagnostic(transparent)]
     Domain(Diagnostics),
 
     /// The generated problem does not read back against the domain (the diagnostics point
     /// into problem.jshop): a bug of the generator, or a domain that needs other facts.
     #[error(transparent)]
-    #[diagnostic(transparent)]
     Problem(Diagnostics),
 
     /// The planner failed on the problem (an error in a call, an unregistered function).
     #[error(transparent)]
-    #[diagnostic(transparent)]
     Planner(Diagnostics),
 
     /// The assembly plan does not plan exactly the scene's parts.
@@ -91,4 +94,15 @@ pub enum MissionError {
     #[error("{message}")]
     #[diagnostic(code(aerie::mission::option))]
     Option { message: String },
+}
+
+impl MissionError {
+    /// The JSHOP2 diagnostics this error carries (domain, generated problem, planner), to be
+    /// drawn with [`Diagnostics::render`] or [`crate::syntax::render`].
+    pub fn diagnostics(&self) -> Option<&Diagnostics> {
+        match self {
+            MissionError::Domain(d) | MissionError::Problem(d) | MissionError::Planner(d) => Some(d),
+            _ => None,
+        }
+    }
 }

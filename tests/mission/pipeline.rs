@@ -102,6 +102,7 @@ fn missions_the_fleet_cannot_fly_fail_with_the_reason() {
         *needed > 40.0 && e.to_string().contains("is too small for the trip of"),
         "{e}"
     );
+    assert_eq!(code(&e), "aerie::mission::battery_too_small");
     let e = mission::run(
         &scene::arcas11_mission(),
         &Options {
@@ -112,6 +113,7 @@ fn missions_the_fleet_cannot_fly_fail_with_the_reason() {
     )
     .unwrap_err();
     assert!(e.to_string().contains("at least one UAV"), "{e}");
+    assert_eq!(code(&e), "aerie::scene::fleet");
 }
 
 #[test]
@@ -128,4 +130,30 @@ fn planner_limits_stop_the_mission_with_the_reason() {
         matches!(e, MissionError::PlanLimit { limit: "node", .. }),
         "{e}"
     );
+    assert_eq!(code(&e), "aerie::mission::plan_limit");
+}
+
+#[test]
+fn a_domain_that_does_not_read_fails_with_its_own_diagnostics() {
+    // a `)` lost at column ~70,000 of a one-line domain: drawn by the JSHOP2 renderer as a
+    // window around the span, and summarised (never drawn, never a panic) through miette
+    let padding = " ".repeat(70_000);
+    let text = format!("(defdomain broken ({padding}(:operator (!go ?x) () () ())");
+    let options = Options {
+        domain: Some(aerie::syntax::Source::new("broken.jshop", text)),
+        ..Options::default()
+    };
+    let e = mission::run(&scene::arcas11_mission(), &options, &mut |_| {}).unwrap_err();
+    assert!(matches!(e, MissionError::Domain(_)), "{e}");
+    let d = e.diagnostics().expect("JSHOP2 diagnostics");
+    let drawn = d.render();
+    assert!(drawn.contains("broken.jshop:1:"), "{drawn}");
+    assert!(drawn.lines().all(|l| l.chars().count() < 300), "{drawn}");
+    let summary = format!("{:?}", miette::Report::new(e));
+    assert!(summary.contains("broken.jshop"), "{summary}");
+}
+
+/// The stable code of a mission error.
+fn code(e: &MissionError) -> String {
+    miette::Diagnostic::code(e).map(|c| c.to_string()).unwrap_or_default()
 }
