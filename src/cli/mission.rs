@@ -63,7 +63,10 @@ pub fn mission(args: MissionArgs) -> Exit {
                 Some(MissionError::PlanLimit { .. }) => Exit::Limit,
                 _ => Exit::Error,
             };
-            match report.downcast_ref::<MissionError>().and_then(MissionError::diagnostics) {
+            match report
+                .downcast_ref::<MissionError>()
+                .and_then(MissionError::diagnostics)
+            {
                 Some(d) => eprint!(
                     "{}",
                     syntax::render(&d.source, &d.items, std::io::stderr().is_terminal())

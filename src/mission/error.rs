@@ -101,7 +101,9 @@ impl MissionError {
     /// drawn with [`Diagnostics::render`] or [`crate::syntax::render`].
     pub fn diagnostics(&self) -> Option<&Diagnostics> {
         match self {
-            MissionError::Domain(d) | MissionError::Problem(d) | MissionError::Planner(d) => Some(d),
+            MissionError::Domain(d) | MissionError::Problem(d) | MissionError::Planner(d) => {
+                Some(d)
+            }
             _ => None,
         }
     }

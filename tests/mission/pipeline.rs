@@ -155,5 +155,7 @@ fn a_domain_that_does_not_read_fails_with_its_own_diagnostics() {
 
 /// The stable code of a mission error.
 fn code(e: &MissionError) -> String {
-    miette::Diagnostic::code(e).map(|c| c.to_string()).unwrap_or_default()
+    miette::Diagnostic::code(e)
+        .map(|c| c.to_string())
+        .unwrap_or_default()
 }
