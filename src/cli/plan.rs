@@ -222,7 +222,7 @@ fn print(
     sol: &Solution,
 ) -> std::io::Result<()> {
     let names = problem.names();
-    let tree = |i: usize| sol.plans[i].tree_text(&sol.roots[sol.part_of[i]], domain, names);
+    let tree = |i: usize| sol.plans[i].tree_text(domain, names);
     match args.format {
         Format::Jshop2 => {
             for p in &sol.plans {

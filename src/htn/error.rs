@@ -77,9 +77,14 @@ impl std::ops::DerefMut for PlanError {
     }
 }
 
+/// The message without the domain's names: its term, if any, shows as `…` (use
+/// [`PlanError::render`] or [`PlanError::diagnostic`] to print it).
 impl fmt::Display for PlanError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.message)
+        match self.term {
+            Some(_) => f.write_str(&self.message.replace("{}", "…")),
+            None => f.write_str(&self.message),
+        }
     }
 }
 

@@ -7,7 +7,7 @@ use super::state::FxMap;
 use super::term::{CallTerm, Fun, Span, Symbols, Term};
 use crate::syntax::{Source, ast};
 use std::collections::HashSet;
-use std::rc::Rc;
+use std::sync::Arc;
 
 /// The variables of one scope (an operator, method, axiom or problem), by first appearance.
 #[derive(Default)]
@@ -84,7 +84,7 @@ impl Lowerer<'_> {
             }
         };
         let args = self.terms(&c.args)?;
-        Ok(Term::Call(Rc::new(CallTerm {
+        Ok(Term::Call(Arc::new(CallTerm {
             fun,
             args: args.into_boxed_slice(),
             span: c.span,

@@ -61,21 +61,32 @@ use std::time::{Duration, Instant};
 use unify::Bindings;
 
 impl PlanError {
-    /// The error as a diagnostic with its span, rendered against the domain or problem source.
+    /// The error as a diagnostic: its code, its message with its term printed with `names`
+    /// (`None` for errors of lowering a domain, which have no term), its span labelled `label`
+    /// and its help. Every conversion of a `PlanError` goes through here.
+    pub fn diagnostic(&self, names: Option<Names<'_>>, label: &str) -> Diagnostic {
+        let message = match names {
+            Some(names) => self.render(names),
+            None => self.message.clone(),
+        };
+        let mut d = Diagnostic::error(self.code, message);
+        if let Some(span) = self.span {
+            d = d.with_label(span, label);
+        }
+        if let Some(h) = &self.help {
+            d = d.with_help(h.clone());
+        }
+        d
+    }
+
+    /// The error as a diagnostic of the file it points into, the domain's or the problem's.
     pub fn diagnostics(&self, domain: &Domain, problem: Option<&Problem>) -> Diagnostics {
         let (names, source) = match problem {
             Some(p) if self.in_problem => (p.names(), &p.source),
             Some(p) => (p.names(), &domain.source),
             None => (domain.names(), &domain.source),
         };
-        let mut d = Diagnostic::error(self.code, self.render(names));
-        if let Some(span) = self.span {
-            d = d.with_label(span, "here");
-        }
-        if let Some(h) = &self.help {
-            d = d.with_help(h.clone());
-        }
-        Diagnostics::new(source.clone(), vec![d])
+        Diagnostics::new(source.clone(), vec![self.diagnostic(Some(names), "here")])
     }
 }
 
@@ -83,14 +94,8 @@ impl Domain {
     /// Reads and lowers a domain file.
     pub fn parse(source: &Source) -> Result<Domain, Diagnostics> {
         let ast = syntax::parse_domain(source)?;
-        let mut d = lower::domain(&ast).map_err(|e| {
-            let d = Diagnostic::error(e.code, e.message.clone());
-            let d = match e.span {
-                Some(s) => d.with_label(s, "here"),
-                None => d,
-            };
-            Diagnostics::new(source.clone(), vec![d])
-        })?;
+        let mut d = lower::domain(&ast)
+            .map_err(|e| Diagnostics::new(source.clone(), vec![e.diagnostic(None, "here")]))?;
         d.source = source.clone();
         Ok(d)
     }
@@ -111,18 +116,10 @@ impl Problem {
     pub fn parse(source: &Source, domain: &Domain) -> Result<Problem, Diagnostics> {
         let ast = syntax::parse_problem(source)?;
         let mut p = lower::problem(&ast, domain).map_err(|e| {
-            let mut e = e;
-            e.in_problem = true;
-            let tmp = Problem {
-                name: String::new(),
-                domain: String::new(),
-                symbols: domain.symbols.clone(),
-                functions: domain.functions.clone(),
-                domain_name: domain.name.clone(),
-                parts: Vec::new(),
-                source: source.clone(),
-            };
-            e.diagnostics(domain, Some(&tmp))
+            Diagnostics::new(
+                source.clone(),
+                vec![e.diagnostic(Some(domain.names()), "here")],
+            )
         })?;
         p.source = source.clone();
         Ok(p)
@@ -144,8 +141,6 @@ pub struct Solution {
     pub stats: Stats,
     /// Set when a limit stopped the search (the plans found so far are kept).
     pub limit: Option<Limit>,
-    /// The initial task network of each part, for plan trees.
-    pub roots: Vec<Net>,
     /// For each plan, the index of the problem part it solves.
     pub part_of: Vec<usize>,
     /// With [`Options::why`], the deepest dead end of a part that has no plan.
@@ -310,7 +305,6 @@ impl<'d> Planner<'d> {
             plans: Vec::new(),
             stats: Stats::default(),
             limit: None,
-            roots: Vec::new(),
             part_of: Vec::new(),
             dead_end: None,
         };
@@ -318,7 +312,6 @@ impl<'d> Planner<'d> {
             let mut state = Self::initial_state(part);
             let items = build(&part.tasks, &Bindings::new(part.vars), &fns, true)?;
             let root = Net::prepend(items, Net::default());
-            sol.roots.push(root.clone());
             let out = search::search(
                 &cx,
                 &mut state,

@@ -17,9 +17,10 @@ pub struct Step {
     pub cost: f64,
 }
 
-/// How a task of the plan was accomplished, in the order the search did it.
+/// How a task of the plan was accomplished, in the order the search did it (recorded during
+/// the search; a found plan keeps them as a [`PlanTree`]).
 #[derive(Clone, Debug)]
-pub enum TreeEvent {
+pub(crate) enum TreeEvent {
     Reduction {
         task: Rc<Task>,
         method: usize,
@@ -38,7 +39,86 @@ pub struct Plan {
     pub steps: Vec<Step>,
     pub cost: f64,
     /// The decomposition, when the planner was asked to keep it.
-    pub tree: Option<Vec<TreeEvent>>,
+    pub tree: Option<PlanTree>,
+}
+
+/// The decomposition of a plan: each task of the problem's task list, the method branch that
+/// reduced it (its subtasks are its children) or the plan step that did it. Nodes are kept in
+/// one vector (the tree of a plan of a million steps is no deeper for the stack).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PlanTree {
+    pub nodes: Vec<TreeNode>,
+    /// The nodes of the problem's tasks, in order.
+    pub roots: Vec<usize>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct TreeNode {
+    pub name: Sym,
+    pub args: Box<[Term]>,
+    pub done_by: DoneBy,
+    /// Indices into [`PlanTree::nodes`]: the subtasks, in order.
+    pub children: Vec<usize>,
+}
+
+/// How a task of a plan tree was accomplished.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DoneBy {
+    /// Reduced by branch `branch` of method `method` (indices into [`Domain::methods`]).
+    Method { method: usize, branch: usize },
+    /// Done by plan step `step` (0-based).
+    Step(usize),
+    /// Not accomplished (the search stopped before it).
+    Open,
+}
+
+impl PlanTree {
+    /// The tree of the events the search recorded, from the task network it started from.
+    pub(crate) fn build(root: &Net, events: &[TreeEvent]) -> PlanTree {
+        let by_task: HashMap<*const Task, &TreeEvent> = events
+            .iter()
+            .map(|e| match e {
+                TreeEvent::Reduction { task, .. } | TreeEvent::Operator { task, .. } => {
+                    (Rc::as_ptr(task), e)
+                }
+            })
+            .collect();
+        let mut tree = PlanTree::default();
+        // (task, parent node) in depth-first order.
+        let mut stack: Vec<(Rc<Task>, Option<usize>)> =
+            root.tasks().into_iter().rev().map(|t| (t, None)).collect();
+        while let Some((t, parent)) = stack.pop() {
+            let id = tree.nodes.len();
+            let done_by = match by_task.get(&Rc::as_ptr(&t)) {
+                Some(TreeEvent::Reduction {
+                    method,
+                    branch,
+                    subtasks,
+                    ..
+                }) => {
+                    let subs = Net::prepend(subtasks.clone(), Net::default()).tasks();
+                    stack.extend(subs.into_iter().rev().map(|s| (s, Some(id))));
+                    DoneBy::Method {
+                        method: *method,
+                        branch: *branch,
+                    }
+                }
+                Some(TreeEvent::Operator { step, .. }) => DoneBy::Step(*step),
+                None => DoneBy::Open,
+            };
+            tree.nodes.push(TreeNode {
+                name: t.name,
+                args: t.args.clone(),
+                done_by,
+                children: Vec::new(),
+            });
+            match parent {
+                Some(p) => tree.nodes[p].children.push(id),
+                None => tree.roots.push(id),
+            }
+        }
+        tree
+    }
 }
 
 fn step_text(s: &Step, names: Names<'_>, out: &mut String) {
@@ -71,43 +151,28 @@ impl Plan {
 
     /// The decomposition tree as indented text (each task, the method and branch that reduced
     /// it, or the plan step that executed it).
-    pub fn tree_text(&self, roots: &Net, dom: &Domain, names: Names<'_>) -> Option<String> {
-        let events = self.tree.as_ref()?;
-        let by_task: HashMap<*const Task, &TreeEvent> = events
-            .iter()
-            .map(|e| match e {
-                TreeEvent::Reduction { task, .. } | TreeEvent::Operator { task, .. } => {
-                    (Rc::as_ptr(task), e)
-                }
-            })
-            .collect();
+    pub fn tree_text(&self, dom: &Domain, names: Names<'_>) -> Option<String> {
+        let tree = self.tree.as_ref()?;
         let mut out = String::new();
-        let mut stack: Vec<(Rc<Task>, usize)> =
-            roots.tasks().into_iter().rev().map(|t| (t, 0)).collect();
-        while let Some((t, depth)) = stack.pop() {
-            let _ = write!(
-                out,
-                "{:width$}{}",
-                "",
-                task_text(&t, names),
-                width = depth * 2
-            );
-            match by_task.get(&Rc::as_ptr(&t)) {
-                Some(TreeEvent::Reduction {
-                    method,
-                    branch,
-                    subtasks,
-                    ..
-                }) => {
-                    let m = &dom.methods[*method];
-                    let _ = writeln!(out, "  by {}", m.branches[*branch].label);
-                    let subs = Net::prepend(subtasks.clone(), Net::default()).tasks();
-                    stack.extend(subs.into_iter().rev().map(|s| (s, depth + 1)));
+        let mut stack: Vec<(usize, usize)> = tree.roots.iter().rev().map(|&n| (n, 0)).collect();
+        while let Some((n, depth)) = stack.pop() {
+            let node = &tree.nodes[n];
+            let _ = write!(out, "{:width$}(", "", width = depth * 2);
+            out.push_str(names.symbols.name(node.name));
+            for a in node.args.iter() {
+                let _ = write!(out, " {}", Show(a, names));
+            }
+            out.push(')');
+            match node.done_by {
+                DoneBy::Method { method, branch } => {
+                    let m = &dom.methods[method];
+                    let _ = writeln!(out, "  by {}", m.branches[branch].label);
+                    stack.extend(node.children.iter().rev().map(|&c| (c, depth + 1)));
                 }
-                Some(TreeEvent::Operator { step, .. }) => {
+                DoneBy::Step(step) => {
                     let _ = writeln!(out, "  = step {}", step + 1);
                 }
-                None => out.push('\n'),
+                DoneBy::Open => out.push('\n'),
             }
         }
         Some(out)
@@ -174,7 +239,7 @@ impl Solution {
             for k in 0..p.steps.len() {
                 let _ = writeln!(out, "  {:>4}. {}", k + 1, p.step(k, names));
             }
-            if let Some(t) = p.tree_text(&self.roots[self.part_of[i]], domain, names) {
+            if let Some(t) = p.tree_text(domain, names) {
                 out.push_str("decomposition:\n");
                 for line in t.lines() {
                     let _ = writeln!(out, "  {line}");

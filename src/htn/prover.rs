@@ -55,7 +55,7 @@ pub fn atom_of_value(t: Option<&Term>, span: Span) -> Result<(Sym, Vec<Term>), P
     match t {
         Some(Term::List(l)) if matches!(l.tail, Term::Nil) => match &l.items()[0] {
             Term::Sym(p) => Ok((*p, l.items()[1..].to_vec())),
-            _ => Err(not_an_atom(t, span)),
+            _ => Err(not_an_atom(&Term::List(l.clone()), span)),
         },
         None | Some(Term::Var(_)) => Err(PlanError::new(
             "aerie::htn::unbound_variable_atom",
@@ -63,20 +63,17 @@ pub fn atom_of_value(t: Option<&Term>, span: Span) -> Result<(Sym, Vec<Term>), P
         )
         .at(span)
         .help("bind it in the head of the operator, method or axiom")),
-        Some(_) => Err(not_an_atom(t, span)),
+        Some(t) => Err(not_an_atom(t, span)),
     }
 }
 
-fn not_an_atom(t: Option<&Term>, span: Span) -> PlanError {
-    let e = PlanError::new(
+fn not_an_atom(t: &Term, span: Span) -> PlanError {
+    PlanError::new(
         "aerie::htn::not_an_atom",
         "expected an atom `(pred args...)`, got `{}`",
     )
-    .at(span);
-    match t {
-        Some(t) => e.with_term(t.clone()),
-        None => e,
-    }
+    .with_term(t.clone())
+    .at(span)
 }
 
 /// An iterator over the satisfiers of a logical expression.

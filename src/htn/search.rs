@@ -10,7 +10,7 @@ use super::domain::{Method, Operator};
 use super::error::PlanError;
 use super::network::{Candidate, Net, build};
 use super::operator::{apply, cost};
-use super::plan::{Plan, Step, TreeEvent};
+use super::plan::{Plan, PlanTree, Step, TreeEvent};
 use super::prover::{Ctx, PreIt};
 use super::state::State;
 use super::unify::{Bindings, matches_all};
@@ -417,6 +417,7 @@ pub fn search<'d>(
     let mut dead_end: Option<DeadEnd> = None;
     let mut frames: Vec<Frame<'d>> = Vec::new();
     let first = root.first(&[]);
+    let tree_root = opts.tree.then(|| root.clone());
     if first.is_empty() {
         plans.push(Plan::default());
     } else {
@@ -445,7 +446,7 @@ pub fn search<'d>(
                 let plan = Plan {
                     steps: s.steps.clone(),
                     cost: s.cost,
-                    tree: opts.tree.then(|| s.events.clone()),
+                    tree: tree_root.as_ref().map(|r| PlanTree::build(r, &s.events)),
                 };
                 if opts.optimal {
                     s.best = Some(s.cost);

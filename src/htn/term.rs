@@ -4,7 +4,7 @@
 use std::collections::HashMap;
 use std::fmt;
 use std::hash::{Hash, Hasher};
-use std::rc::Rc;
+use std::sync::Arc;
 
 pub use crate::syntax::ast::{Builtin, Span};
 
@@ -62,15 +62,15 @@ pub enum Term {
     Nil,
     /// A variable: the slot of the scope (operator, method, axiom, problem) that owns it.
     Var(u32),
-    List(Rc<List>),
-    Call(Rc<CallTerm>),
+    List(Arc<List>),
+    Call(Arc<CallTerm>),
 }
 
 /// A list: `items` (a suffix of a shared array, so that matching `(?x . ?rest)` shares the
 /// rest instead of copying it) and a tail.
 #[derive(Debug)]
 pub struct List {
-    all: Rc<[Term]>,
+    all: Arc<[Term]>,
     start: usize,
     /// `Nil` for a proper list, else an atom, a variable or a call (never a list).
     pub tail: Term,
@@ -84,7 +84,7 @@ impl List {
     /// The list without its first `n` items (`n` < the number of items), sharing storage.
     pub fn skip(&self, n: usize) -> Term {
         debug_assert!(n < self.items().len());
-        Term::List(Rc::new(List {
+        Term::List(Arc::new(List {
             all: self.all.clone(),
             start: self.start + n,
             tail: self.tail.clone(),
@@ -113,7 +113,7 @@ impl Term {
         if items.is_empty() {
             return tail;
         }
-        Term::List(Rc::new(List {
+        Term::List(Arc::new(List {
             all: items.into(),
             start: 0,
             tail,

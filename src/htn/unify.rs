@@ -6,7 +6,7 @@ use super::builtins::{Functions, eval_call, eval_numeric};
 use super::error::PlanError;
 use super::term::{Builtin, Fun, List, Term};
 use smallvec::SmallVec;
-use std::rc::Rc;
+use std::sync::Arc;
 
 /// The binding of one scope: a slot per variable, plus a trail so that a choice point can undo
 /// exactly what was bound after it.
@@ -189,7 +189,7 @@ pub fn instantiate(t: &Term, b: &Bindings, f: &Functions) -> Result<Term, PlanEr
             if args.iter().all(Term::is_ground) {
                 eval_call(c, &args, f)?
             } else {
-                Term::Call(Rc::new(super::term::CallTerm {
+                Term::Call(Arc::new(super::term::CallTerm {
                     fun: c.fun,
                     args: args.into_vec().into_boxed_slice(),
                     span: c.span,

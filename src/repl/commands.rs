@@ -329,8 +329,7 @@ impl Session {
         };
         let (last, i) = self.last_plan(k)?;
         let sol = &last.solution;
-        let text =
-            sol.plans[i].tree_text(&sol.roots[sol.part_of[i]], &w.domain, last.problem.names());
+        let text = sol.plans[i].tree_text(&w.domain, last.problem.names());
         say!("{}", text.unwrap_or_default().trim_end());
         Ok(())
     }

@@ -9,7 +9,7 @@ use crate::htn::state::State;
 use crate::htn::term::{Names, Show, Symbols, Term};
 use crate::htn::{Domain, Planner, Problem, Solution};
 use crate::syntax::lexer::{Lexer, Tok};
-use crate::syntax::{self, Diagnostic, Diagnostics, Source, ast, print};
+use crate::syntax::{self, Diagnostics, Source, ast, print};
 use crate::temporal::mtp::Mtp;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -426,8 +426,11 @@ impl Session {
                 Ok(a) => a,
                 Err(e) => {
                     w.state.undo(mark);
-                    let d = Diagnostic::error(e.code, e.render(w.problem.names()))
-                        .with_label(ast::Span::new(0, text.len()), "in this input");
+                    // The atoms' spans are in the wrapped text `input::atoms` parsed: label
+                    // the whole input instead.
+                    let mut d = e.diagnostic(Some(w.problem.names()), "here");
+                    d.labels.clear();
+                    let d = d.with_label(ast::Span::new(0, text.len()), "in this input");
                     self.diagnostics(&Diagnostics::new(Source::new(name, text), vec![d]));
                     return Ok(());
                 }

@@ -4,8 +4,8 @@
 
 use super::Schedule;
 use super::mtp;
-use crate::htn::{Domain, Names, Plan, PlanError, Problem, Term, lower};
-use crate::syntax::{Diagnostic, Diagnostics, Source, parse_problem};
+use crate::htn::{Domain, Names, Plan, Problem, Term, lower};
+use crate::syntax::{Diagnostics, Source, parse_problem};
 use std::collections::HashSet;
 
 /// How the steps of a schedule are laid out.
@@ -26,7 +26,8 @@ pub fn domain(source: &Source, mtp: bool) -> Result<(Domain, Option<mtp::Mtp>), 
         return Domain::parse(source).map(|d| (d, None));
     }
     let (out, _) = mtp::domain_source(source)?;
-    let mut d = lower::domain(&out.domain).map_err(|e| error(source, &e, e.message.clone()))?;
+    let mut d = lower::domain(&out.domain)
+        .map_err(|e| Diagnostics::new(source.clone(), vec![e.diagnostic(None, "here")]))?;
     d.source = source.clone();
     Ok((d, Some(out)))
 }
@@ -41,21 +42,14 @@ pub fn problem(
         return Problem::parse(source, domain);
     };
     let ast = mtp::problem(&parse_problem(source)?, m);
-    let mut p =
-        lower::problem(&ast, domain).map_err(|e| error(source, &e, e.render(domain.names())))?;
+    let mut p = lower::problem(&ast, domain).map_err(|e| {
+        Diagnostics::new(
+            source.clone(),
+            vec![e.diagnostic(Some(domain.names()), "here")],
+        )
+    })?;
     p.source = source.clone();
     Ok(p)
-}
-
-fn error(source: &Source, e: &PlanError, message: String) -> Diagnostics {
-    let mut d = Diagnostic::error(e.code, message);
-    if let Some(s) = e.span {
-        d = d.with_label(s, "here");
-    }
-    if let Some(h) = &e.help {
-        d = d.with_help(h.clone());
-    }
-    Diagnostics::new(source.clone(), vec![d])
 }
 
 /// The constants `c` with a fact `(ty c)` in the initial state of one problem part.

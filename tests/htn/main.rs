@@ -1,10 +1,13 @@
-//! The interpreter (`aerie::htn`) through its library API: deep searches, plan inspection, the
-//! IPC-2002 Satellite domain. A domain pinning one feature's enumeration order goes into
-//! `tests/domains/FEATURE/` instead (each is its own test in the `files` binary).
+//! The interpreter (`aerie::htn`) through its library API: deep searches, plan inspection, errors,
+//! the IPC-2002 Satellite domain, planning on several threads. A domain pinning one feature's
+//! enumeration order goes into `tests/domains/FEATURE/` instead (each is its own test in the
+//! `files` binary).
 
 #[path = "../support/mod.rs"]
 mod support;
 
 mod deep;
+mod errors;
 mod inspect;
 mod satellite;
+mod threads;

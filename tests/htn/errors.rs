@@ -1,0 +1,49 @@
+//! Errors of the interpreter as the user sees them: a run-time error names the offending value,
+//! points at the text that produced it, and a problem's error is drawn against the problem file.
+
+use aerie::htn::{Domain, Planner, Problem};
+use aerie::syntax::Source;
+
+const DOMAIN: &str = "(defdomain d (
+  (:operator (!add ?l) () () ?l)))";
+
+/// The error of planning `tasks` with [`DOMAIN`]: as shown to the user, and its `Display`.
+fn run_error(tasks: &str) -> (String, String) {
+    let domain = Domain::parse(&Source::new("d.jshop", DOMAIN)).unwrap();
+    let text = format!("(defproblem p d () ({tasks}))");
+    let problem = Problem::parse(&Source::new("p.jshop", text), &domain).unwrap();
+    let e = Planner::new(&domain)
+        .solve(&problem)
+        .err()
+        .expect("an error");
+    (
+        e.diagnostics(&domain, Some(&problem)).render(),
+        e.to_string(),
+    )
+}
+
+#[test]
+fn an_add_list_of_non_atoms_names_the_value() {
+    let (shown, _) = run_error("(!add ((1 2)))");
+    assert!(shown.contains("aerie::htn::not_an_atom"), "{shown}");
+    assert!(shown.contains("got `(1.0 2.0)`"), "{shown}");
+    assert!(shown.contains("d.jshop:2:"), "{shown}");
+    assert!(!shown.contains("{}"), "{shown}");
+}
+
+#[test]
+fn an_add_list_bound_to_a_number_names_the_number() {
+    let (shown, display) = run_error("(!add 5)");
+    assert!(shown.contains("got `5.0`"), "{shown}");
+    // Without the domain's names the value is elided, never a raw template.
+    assert_eq!(display, "expected an atom `(pred args...)`, got `…`");
+}
+
+#[test]
+fn an_unknown_name_in_a_problem_points_into_the_problem_file() {
+    let domain = Domain::parse(&Source::new("d.jshop", DOMAIN)).unwrap();
+    let text = "(defproblem p d ()\n  ((!nosuch a)))";
+    let e = Problem::parse(&Source::new("p.jshop", text), &domain).unwrap_err();
+    let shown = e.render();
+    assert!(shown.contains("p.jshop:2:"), "{shown}");
+}
