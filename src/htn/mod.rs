@@ -66,21 +66,32 @@ use std::time::{Duration, Instant};
 use unify::Bindings;
 
 impl PlanError {
-    /// The error as a diagnostic with its span, rendered against the domain or problem source.
+    /// The error as a diagnostic: its code, its message with its term printed with `names`
+    /// (`None` for errors of lowering a domain, which have no term), its span labelled `label`
+    /// and its help. Every conversion of a `PlanError` goes through here.
+    pub fn diagnostic(&self, names: Option<Names<'_>>, label: &str) -> Diagnostic {
+        let message = match names {
+            Some(names) => self.render(names),
+            None => self.message.clone(),
+        };
+        let mut d = Diagnostic::error(self.code, message);
+        if let Some(span) = self.span {
+            d = d.with_label(span, label);
+        }
+        if let Some(h) = &self.help {
+            d = d.with_help(h.clone());
+        }
+        d
+    }
+
+    /// The error as a diagnostic of the file it points into, the domain's or the problem's.
     pub fn diagnostics(&self, domain: &Domain, problem: Option<&Problem>) -> Diagnostics {
         let (names, source) = match problem {
             Some(p) if self.in_problem => (p.names(), &p.source),
             Some(p) => (p.names(), &domain.source),
             None => (domain.names(), &domain.source),
         };
-        let mut d = Diagnostic::error(self.code, self.render(names));
-        if let Some(span) = self.span {
-            d = d.with_label(span, "here");
-        }
-        if let Some(h) = &self.help {
-            d = d.with_help(h.clone());
-        }
-        Diagnostics::new(source.clone(), vec![d])
+        Diagnostics::new(source.clone(), vec![self.diagnostic(Some(names), "here")])
     }
 }
 
@@ -88,14 +99,8 @@ impl Domain {
     /// Reads and lowers a domain file.
     pub fn parse(source: &Source) -> Result<Domain, Diagnostics> {
         let ast = syntax::parse_domain(source)?;
-        let mut d = lower::domain(&ast).map_err(|e| {
-            let d = Diagnostic::error(e.code, e.message.clone());
-            let d = match e.span {
-                Some(s) => d.with_label(s, "here"),
-                None => d,
-            };
-            Diagnostics::new(source.clone(), vec![d])
-        })?;
+        let mut d = lower::domain(&ast)
+            .map_err(|e| Diagnostics::new(source.clone(), vec![e.diagnostic(None, "here")]))?;
         d.source = source.clone();
         Ok(d)
     }
@@ -116,18 +121,10 @@ impl Problem {
     pub fn parse(source: &Source, domain: &Domain) -> Result<Problem, Diagnostics> {
         let ast = syntax::parse_problem(source)?;
         let mut p = lower::problem(&ast, domain).map_err(|e| {
-            let mut e = e;
-            e.in_problem = true;
-            let tmp = Problem {
-                name: String::new(),
-                domain: String::new(),
-                symbols: domain.symbols.clone(),
-                functions: domain.functions.clone(),
-                domain_name: domain.name.clone(),
-                parts: Vec::new(),
-                source: source.clone(),
-            };
-            e.diagnostics(domain, Some(&tmp))
+            Diagnostics::new(
+                source.clone(),
+                vec![e.diagnostic(Some(domain.names()), "here")],
+            )
         })?;
         p.source = source.clone();
         Ok(p)

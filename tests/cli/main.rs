@@ -4,5 +4,6 @@ mod allocate;
 mod assemble;
 mod check;
 mod exit_codes;
+mod fmt;
 mod plan;
 mod plan_limits;
