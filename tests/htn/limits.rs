@@ -178,3 +178,27 @@ fn plans_are_streamed_as_found_and_break_ends_the_search() {
     assert_eq!(seen, 1000);
     assert!(sol.plans.is_empty() && sol.limit.is_none());
 }
+
+#[test]
+fn a_query_that_never_ends_is_stopped_by_the_cancel_flag() {
+    // A REPL `?-` over 3000^3 bindings: Ctrl-C ends it with the limit error.
+    let (d, mut p) = parse(ENUMERATE, &format!("(defproblem p d ({}) ())", facts(3000)));
+    let src = "(defdomain q ((:method (q) ((p ?a) (p ?b) (p ?c) (nothing ?a ?b ?c)) ())))";
+    let ast = aerie::syntax::parse_domain(&Source::new("q", src)).unwrap();
+    let aerie::syntax::ast::Element::Method(m) = &ast.elements[0] else {
+        panic!("a method")
+    };
+    let aerie::syntax::ast::Precondition::Plain(e) = &m.branches[0].precondition else {
+        panic!("a plain precondition")
+    };
+    let (e, vars) = aerie::htn::lower::query(e, &mut p.symbols, &p.functions).unwrap();
+    let state = Planner::initial_state(&p.parts[0]);
+    let flag = Arc::new(AtomicBool::new(true));
+    let e = Planner::new(&d)
+        .cancel_on(flag)
+        .query(&state, &e, vars.len(), 1)
+        .expect_err("stopped");
+    assert_eq!(e.code, "aerie::htn::limit");
+    assert_eq!(e.limit, Some(Limit::Interrupted));
+    assert_eq!(e.render(p.names()), "stopped: an interruption reached");
+}
