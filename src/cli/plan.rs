@@ -14,7 +14,7 @@
 //! `"VAR<n>"` for an unbound variable.
 
 use super::{Exit, ForallArg};
-use aerie::htn::plan::plan_json;
+use aerie::htn::plan_json;
 use aerie::htn::{Domain, Limit, PlanCount, Planner, Problem, Solution};
 use aerie::syntax::{Diagnostics, Source, render};
 use aerie::temporal::{Layout, mtp, read};

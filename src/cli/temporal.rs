@@ -1,7 +1,7 @@
 //! The time subcommands: `gantt`, `mtp` (and `validate`). Argument handling only.
 
 use super::{Exit, ForallArg};
-use aerie::htn::term::java_double;
+use aerie::htn::java_double;
 use aerie::syntax::{Diagnostics, Source, parse_problem, print};
 use aerie::temporal::{Schedule, mtp, validate};
 use clap::Args;

@@ -120,7 +120,6 @@ pub struct Method {
     pub params: Box<[Term]>,
     pub branches: Box<[Branch]>,
     pub vars: Box<[String]>,
-    pub span: Span,
 }
 
 #[derive(Clone, Debug)]
@@ -139,19 +138,19 @@ pub struct Domain {
     pub symbols: Symbols,
     /// How many symbols the domain itself mentions; initial-state atoms whose predicate is not
     /// among them are dropped, as JSHOP2 does (SPEC §4).
-    pub domain_symbols: usize,
+    pub(crate) domain_symbols: usize,
     /// User function names (case kept), by index.
     pub functions: Vec<String>,
     /// User comparator names, by index.
     pub comparators: Vec<String>,
-    pub operators: Vec<Operator>,
-    pub methods: Vec<Method>,
-    pub axioms: Vec<Axiom>,
-    pub ops_by_name: FxMap<Sym, Vec<usize>>,
-    pub methods_by_name: FxMap<Sym, Vec<usize>>,
-    pub axioms_by_pred: FxMap<Sym, Vec<usize>>,
+    pub(crate) operators: Vec<Operator>,
+    pub(crate) methods: Vec<Method>,
+    pub(crate) axioms: Vec<Axiom>,
+    pub(crate) ops_by_name: FxMap<Sym, Vec<usize>>,
+    pub(crate) methods_by_name: FxMap<Sym, Vec<usize>>,
+    pub(crate) axioms_by_pred: FxMap<Sym, Vec<usize>>,
     /// Every name used as a task (compound or primitive) anywhere in the domain.
-    pub task_names: std::collections::HashSet<Sym>,
+    pub(crate) task_names: std::collections::HashSet<Sym>,
     /// The text it was read from (diagnostics point into it).
     pub source: Source,
 }
@@ -180,6 +179,11 @@ pub struct Problem {
 pub(crate) const EMPTY: &[usize] = &[];
 
 impl Domain {
+    /// The label of branch `branch` of method `method` (domain order, 0-based), as a plan tree
+    /// or a trace names them: the branch's name if it has one, else JSHOP2's `MethodMBranchB`.
+    pub fn branch_label(&self, method: usize, branch: usize) -> &str {
+        &self.methods[method].branches[branch].label
+    }
     pub fn operators_for(&self, name: Sym) -> &[usize] {
         self.ops_by_name.get(&name).map_or(EMPTY, Vec::as_slice)
     }

@@ -330,7 +330,6 @@ pub fn domain(d: &ast::Domain) -> Result<Domain, PlanError> {
                     params,
                     branches,
                     vars: lw.take_vars(),
-                    span: m.span,
                 });
             }
             ast::Element::Axiom(a) => {

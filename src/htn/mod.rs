@@ -1,10 +1,20 @@
 //! The HTN planner: an interpreter for the SHOP2/JSHOP2 language that finds the same plans as
-//! JSHOP2 1.0.3, in the same order (`JSHOP2-SPEC.md` §4-14).
+//! JSHOP2 1.0.3, in the same order (each rule is pinned by a domain of `tests/domains/`, checked
+//! against JSHOP2's own output by the conformance and IPC-2002 runners).
 //!
-//! Split like SHOP3: [`term`] (symbols, terms), [`unify`] (bindings, matching), [`state`] (the
-//! ordered world state with undo), [`prover`] (logical expressions, axioms, `:sort-by`),
-//! [`operator`] (effects), [`network`] (task networks), [`search`] (the explicit-stack search),
-//! [`plan`] (plans, trees, output). [`cli`] is the `aerie plan` command.
+//! The API: read a [`Domain`] and a [`Problem`] (from [`syntax`] text), configure a [`Planner`]
+//! ([`Options`], limits) and [`Planner::solve`] into a [`Solution`]: its [`Plan`]s ([`Step`]s,
+//! cost, optionally the [`PlanTree`]), [`Stats`] and the [`Limit`] that stopped it. Printing:
+//! [`Plan::jshop2`], [`Solution::text`], [`plan_json`]; names through [`Names`] and [`Show`].
+//! For interactive sessions (the REPL): [`Planner::query`], [`Planner::choices`] and
+//! [`Planner::take`] (one reduction at a time, [`Choice`], [`How`]), [`Planner::apply_by_hand`]
+//! on a [`State`], the trace hook ([`Tried`]) and the dead end of a failed search ([`DeadEnd`]).
+//! Errors are [`PlanError`]s, each with a stable code; [`PlanError::diagnostic`] draws one.
+//!
+//! Inside (crate-private, free to change): `term` (symbols, terms), `unify` (bindings,
+//! matching), `state` (the ordered world state with undo), `prover` (logical expressions,
+//! axioms, `:sort-by`), `operator` (effects), `network` (task networks), `search` (the
+//! explicit-stack search), `plan` (plans, trees, output), `lower` (AST to the planner's form).
 //!
 //! ```
 //! use aerie::htn::{Domain, Planner, Problem};
@@ -28,32 +38,36 @@
 //! );
 //! ```
 
-pub mod builtins;
-pub mod domain;
-pub mod error;
-pub mod inspect;
-pub mod lower;
-pub mod network;
-pub mod operator;
-pub mod plan;
-pub mod prover;
-pub mod search;
-pub mod sort;
-pub mod state;
-pub mod term;
-pub mod unify;
+pub(crate) mod builtins;
+pub(crate) mod domain;
+pub(crate) mod error;
+pub(crate) mod inspect;
+pub(crate) mod lower;
+pub(crate) mod network;
+pub(crate) mod operator;
+pub(crate) mod plan;
+pub(crate) mod prover;
+pub(crate) mod search;
+pub(crate) mod sort;
+pub(crate) mod state;
+pub(crate) mod term;
+pub(crate) mod unify;
 
 pub use domain::{Domain, Problem};
+pub use domain::{Expr, ProblemPart, TaskTree};
 pub use error::PlanError;
-pub use plan::{Plan, Step};
-pub use search::{ForallMode, Limit, Options, PlanCount, Stats};
-pub use term::{Names, Sym, Term};
+pub use lower::query;
+pub use network::{Net, Task};
+pub use plan::{DoneBy, Plan, PlanTree, Step, TreeNode, plan_json, task_text};
+pub use search::step::{Choice, How};
+pub use search::{DeadEnd, ForallMode, Limit, Options, PlanCount, Stats, Tracer, Tried};
+pub use state::State;
+pub use term::{CallTerm, Fun, List, Names, Show, Sym, Symbols, Term, java_double};
 
 use crate::syntax::{self, Diagnostic, Diagnostics, Source};
 use builtins::{Functions, UserFn};
-use network::{Net, build};
+use network::build;
 use prover::{Comparator, Ctx};
-use state::State;
 use std::cmp::Ordering;
 use std::collections::HashMap;
 use std::rc::Rc;

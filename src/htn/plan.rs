@@ -64,7 +64,7 @@ pub struct TreeNode {
 /// How a task of a plan tree was accomplished.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum DoneBy {
-    /// Reduced by branch `branch` of method `method` (indices into [`Domain::methods`]).
+    /// Reduced by branch `branch` of method `method` (domain order; [`Domain::branch_label`] names it).
     Method { method: usize, branch: usize },
     /// Done by plan step `step` (0-based).
     Step(usize),
@@ -165,8 +165,7 @@ impl Plan {
             out.push(')');
             match node.done_by {
                 DoneBy::Method { method, branch } => {
-                    let m = &dom.methods[method];
-                    let _ = writeln!(out, "  by {}", m.branches[branch].label);
+                    let _ = writeln!(out, "  by {}", dom.branch_label(method, branch));
                     stack.extend(node.children.iter().rev().map(|&c| (c, depth + 1)));
                 }
                 DoneBy::Step(step) => {

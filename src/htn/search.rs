@@ -18,7 +18,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
-pub mod step;
+pub(crate) mod step;
 pub use step::{DeadEnd, Tracer, Tried};
 
 /// How many plans to look for.
@@ -46,7 +46,7 @@ pub struct Options {
     pub cancel: Option<Arc<AtomicBool>>,
     /// Told of every operator, method and axiom tried ([`Tried`]).
     pub trace: Option<Tracer>,
-    /// Keep the deepest dead end of a search that finds no plan ([`Outcome::dead_end`]).
+    /// Keep the deepest dead end of a search that finds no plan ([`crate::htn::Solution::dead_end`]).
     pub why: bool,
 }
 

@@ -277,7 +277,7 @@ impl State {
     }
 
     /// Chooses the index for a query `(pred args...)` (instantiated): the constant position
-    /// with the fewest candidates; [`QueryKey::SCAN`] to scan.
+    /// with the fewest candidates, or `QueryKey::SCAN` to scan.
     pub fn query_key<'a>(
         &self,
         pred: Sym,

@@ -63,9 +63,6 @@ impl Bindings {
     pub fn len(&self) -> usize {
         self.slots.len()
     }
-    pub fn is_empty(&self) -> bool {
-        self.slots.is_empty()
-    }
     /// The current values of all slots (for `:sort-by`, which collects every binding).
     pub fn snapshot(&self) -> Vec<Option<Term>> {
         self.slots.clone()
@@ -77,11 +74,6 @@ impl Bindings {
                 self.set(i as u32, v.clone());
             }
         }
-    }
-    /// Forgets the trail: the current values become the base of a new search step.
-    pub fn commit(&mut self) {
-        self.trail.clear();
-        self.saved.clear();
     }
 }
 

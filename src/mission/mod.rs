@@ -13,7 +13,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
-//! Stages, in order ([`Stage`]): the assembly planner ([`crate::assembly::plan`]); the
+//! Stages, in order ([`Stage`]): the assembly planner ([`fn@crate::assembly::plan`]); the
 //! allocation ([`crate::allocation::solve`], or an allocation given as data); the problem
 //! ([`problem::generate`], printed and read back); the plan ([`MissionDomain::plan`]); the
 //! schedule ([`schedule::build`]); the Gantt chart ([`crate::report::gantt`]). Before planning,

@@ -2,9 +2,7 @@
 //! queries against a state, the reductions of a network as the search enumerates them, applying
 //! an operator by hand with undo, the dead end of a failed search, the trace hook, cancellation.
 
-use aerie::htn::search::step::How;
-use aerie::htn::term::Show;
-use aerie::htn::{Domain, Limit, Planner, Problem, Term};
+use aerie::htn::{Domain, How, Limit, Planner, Problem, Show, Term, Tried};
 use aerie::syntax::{Source, ast};
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -47,7 +45,7 @@ fn query_reductions_apply_and_undo() {
     let mut state = Planner::initial_state(&problem.parts[0]);
 
     let e = expr("((at ?who ?where) (near a ?where))");
-    let (e, vars) = aerie::htn::lower::query(&e, &mut problem.symbols, &problem.functions).unwrap();
+    let (e, vars) = aerie::htn::query(&e, &mut problem.symbols, &problem.functions).unwrap();
     let answers = planner.query(&state, &e, vars.len(), 10).unwrap();
     let shown: Vec<String> = answers
         .iter()
@@ -70,7 +68,7 @@ fn query_reductions_apply_and_undo() {
         .net
         .tasks()
         .iter()
-        .map(|t| aerie::htn::plan::task_text(t, problem.names()))
+        .map(|t| aerie::htn::task_text(t, problem.names()))
         .collect();
     assert_eq!(next, ["(!move r1 a b)"]);
 
@@ -117,9 +115,9 @@ fn a_failed_search_names_its_dead_end_and_the_trace_sees_it() {
     let mut planner = Planner::new(&domain);
     planner.why(true).trace_with(move |t, ok, depth| {
         let what = match t {
-            aerie::htn::search::Tried::Operator { .. } => "operator",
-            aerie::htn::search::Tried::Method { .. } => "method",
-            aerie::htn::search::Tried::Axiom { .. } => "axiom",
+            Tried::Operator { .. } => "operator",
+            Tried::Method { .. } => "method",
+            Tried::Axiom { .. } => "axiom",
         };
         log.borrow_mut().push(format!("{what} {ok} {depth}"));
     });

@@ -5,7 +5,7 @@
 //! order, and tiny problems whose times were worked out by hand.
 
 use crate::support::uav_assembly::{Facts, Summary, check, layered_problem};
-use aerie::htn::plan::task_text;
+use aerie::htn::task_text;
 use aerie::htn::{Planner, Solution};
 use aerie::syntax::{Source, parse_problem};
 use aerie::temporal::Schedule;

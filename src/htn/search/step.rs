@@ -19,12 +19,13 @@ use std::rc::Rc;
 /// head matched (the precondition is tested next) and `ok = true` when an operator instance was
 /// applied or a method branch chosen; axioms are reported when their head matches a query.
 pub enum Tried<'a> {
-    /// `op` indexes [`crate::htn::Domain::operators`].
+    /// `op` indexes the domain's operators, in domain order.
     Operator {
         task: &'a Task,
         op: usize,
     },
-    /// `method` indexes [`crate::htn::Domain::methods`]; `branch` is set once one is chosen.
+    /// `method` indexes the domain's methods, in domain order ([`crate::htn::Domain::branch_label`]);
+    /// `branch` is set once one is chosen.
     Method {
         task: &'a Task,
         method: usize,
