@@ -191,7 +191,7 @@ fn a_query_that_never_ends_is_stopped_by_the_cancel_flag() {
     let aerie::syntax::ast::Precondition::Plain(e) = &m.branches[0].precondition else {
         panic!("a plain precondition")
     };
-    let (e, vars) = aerie::htn::lower::query(e, &mut p.symbols, &p.functions).unwrap();
+    let (e, vars) = aerie::htn::query(e, &mut p.symbols, &p.functions).unwrap();
     let state = Planner::initial_state(&p.parts[0]);
     let flag = Arc::new(AtomicBool::new(true));
     let e = Planner::new(&d)
