@@ -9,7 +9,6 @@ use std::process::ExitCode;
 mod allocation;
 mod assembly;
 mod mission;
-mod output;
 mod plan;
 mod read;
 mod temporal;
@@ -59,6 +58,16 @@ impl From<ForallArg> for aerie::htn::ForallMode {
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// The largest input file read, in bytes or with K, M, G (default 256M); inputs must be
+    /// regular files.
+    #[arg(
+        long,
+        global = true,
+        value_name = "SIZE",
+        env = "AERIE_MAX_INPUT_SIZE",
+        value_parser = aerie::input::parse_size
+    )]
+    max_input_size: Option<u64>,
 }
 
 #[derive(Subcommand, Debug)]
@@ -122,6 +131,9 @@ pub fn main() -> ExitCode {
             return exit.into();
         }
     };
+    if let Some(max) = cli.max_input_size {
+        aerie::input::set_max_size(max);
+    }
     let exit = match cli.command {
         Command::Check { files } => read::check(&files),
         Command::Fmt { file } => read::fmt(&file),

@@ -1,7 +1,7 @@
 //! `aerie allocate`: task allocation. Argument handling, the progress bar and printing only.
 
-use super::output::write_atomic;
 use aerie::allocation::{self, Model, Progress, Settings};
+use aerie::output::Outputs;
 use aerie::{assembly, scene};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -48,6 +48,12 @@ pub struct AllocateArgs {
 }
 
 pub fn allocate(args: AllocateArgs) -> miette::Result<()> {
+    let mut outputs = Outputs::new(args.scene.iter().chain(&args.assembly));
+    let slot = args
+        .output
+        .as_deref()
+        .map(|p| outputs.claim(p))
+        .transpose()?;
     let scene = match &args.scene {
         Some(path) => scene::load_mission(path)?,
         None => scene::arcas11_mission(),
@@ -58,11 +64,12 @@ pub fn allocate(args: AllocateArgs) -> miette::Result<()> {
     };
     let plan = match &args.assembly {
         Some(path) => {
-            let text =
-                std::fs::read_to_string(path).map_err(|e| allocation::AllocationError::Io {
+            let text = aerie::input::read_to_string(path).map_err(|e| {
+                allocation::AllocationError::Io {
                     path: path.display().to_string(),
-                    message: e.to_string(),
-                })?;
+                    message: e.reason(),
+                }
+            })?;
             let names: Vec<String> = scene.parts.iter().map(|p| p.name.clone()).collect();
             assembly::xml::from_xml(&text, &path.display().to_string(), Some(&names))?
         }
@@ -98,12 +105,10 @@ pub fn allocate(args: AllocateArgs) -> miette::Result<()> {
         bar.finish_and_clear();
     }
     let json = allocation::json::to_json(&solved.allocation);
-    match &args.output {
-        Some(path) => {
-            let mut inputs = vec![];
-            inputs.extend(args.scene.as_deref());
-            inputs.extend(args.assembly.as_deref());
-            write_atomic(path, json.as_bytes(), &inputs)?;
+    match slot {
+        Some(slot) => {
+            outputs.set(slot, json);
+            outputs.commit()?;
         }
         None => print!("{json}"),
     }

@@ -2,6 +2,7 @@
 
 use super::Exit;
 use aerie::assembly::{self, AssemblyError};
+use aerie::output::Outputs;
 use std::path::PathBuf;
 
 /// Exit code 3 when the structure has no assembly sequence, 4 when the search stopped on a
@@ -22,6 +23,8 @@ pub fn assemble(scene: Option<PathBuf>, output: Option<PathBuf>, check: bool) ->
 }
 
 fn run(scene: Option<PathBuf>, output: Option<PathBuf>, check: bool) -> miette::Result<()> {
+    let mut outputs = Outputs::new(&scene);
+    let slot = output.as_deref().map(|p| outputs.claim(p)).transpose()?;
     let scene = match &scene {
         Some(path) => aerie::scene::load(path)?,
         None => aerie::scene::arcas11(),
@@ -29,9 +32,13 @@ fn run(scene: Option<PathBuf>, output: Option<PathBuf>, check: bool) -> miette::
     let planned = assembly::plan(&scene)?;
     let s = &planned.stats;
     let xml = assembly::xml::to_xml(&planned.plan);
-    match &output {
-        Some(path) => {
-            std::fs::write(path, &xml).map_err(|e| miette::miette!("{}: {e}", path.display()))?
+    let checks = check
+        .then(|| assembly::replay(&scene, &planned.plan))
+        .transpose()?;
+    match slot {
+        Some(slot) => {
+            outputs.set(slot, xml);
+            outputs.commit()?;
         }
         None => print!("{xml}"),
     }
@@ -45,8 +52,7 @@ fn run(scene: Option<PathBuf>, output: Option<PathBuf>, check: bool) -> miette::
         s.median_check * 1e3,
         s.seconds
     );
-    if check {
-        let checks = assembly::replay(&scene, &planned.plan)?;
+    if let Some(checks) = checks {
         eprintln!(
             "check: every prefix and every operation's partial structure stands ({checks} simulations)"
         );

@@ -2,9 +2,9 @@
 //! the summary only; the work is `aerie::mission::run`.
 
 use super::Exit;
-use super::output::write_atomic;
 use aerie::allocation::Settings;
 use aerie::mission::{self, Allocator, Event, Limits, Mission, MissionError, Options, Stage};
+use aerie::output::Outputs;
 use aerie::scene;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -103,13 +103,15 @@ fn run(args: &MissionArgs) -> miette::Result<()> {
     let mut progress = Progress::new(show, options_steps(&options));
     let m = mission::run(&scene, &options, &mut |e| progress.event(e))?;
     progress.clear();
+    let mut files = Outputs::new(&args.scene);
+    for (name, text) in m.files() {
+        let slot = files.claim(&out.join(name))?;
+        files.set(slot, text);
+    }
     std::fs::create_dir_all(&out).map_err(|e| MissionError::Option {
         message: format!("cannot create the folder {}: {e}", out.display()),
     })?;
-    let inputs: Vec<&Path> = args.scene.iter().map(PathBuf::as_path).collect();
-    for (name, text) in m.files() {
-        write_atomic(&out.join(name), text.as_bytes(), &inputs)?;
-    }
+    files.commit()?;
     if !args.quiet {
         print!("{}", summary(&m, &out));
     }

@@ -56,12 +56,19 @@ fn start(domain: Option<PathBuf>, problem: Option<PathBuf>, script: Option<PathB
             s.failed = true;
         }
     }
-    let read = |p: Option<&Path>| -> std::io::Result<String> {
+    let read = |p: Option<&Path>| -> Result<String, String> {
         let mut text = String::new();
         match p {
-            Some(p) => text = std::fs::read_to_string(p)?,
+            Some(p) => text = crate::input::read_to_string(p).map_err(|e| e.reason())?,
             None => {
-                std::io::stdin().read_to_string(&mut text)?;
+                let max = crate::input::max_size();
+                std::io::stdin()
+                    .take(max.saturating_add(1))
+                    .read_to_string(&mut text)
+                    .map_err(|e| e.to_string())?;
+                if text.len() as u64 > max {
+                    return Err(format!("over the input size limit of {max} bytes"));
+                }
             }
         }
         Ok(text)

@@ -11,7 +11,6 @@ use crate::htn::{Domain, Planner, Problem, Solution};
 use crate::syntax::lexer::{Lexer, Tok};
 use crate::syntax::{self, Diagnostic, Diagnostics, Source, ast, print};
 use crate::temporal::mtp::Mtp;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -39,6 +38,18 @@ pub struct World {
     pub state: State,
     /// Multi-Timeline Preprocessing applied by `:mtp` (problems are transformed as they are read).
     pub mtp: Option<Mtp>,
+}
+
+impl World {
+    /// The files the session read (outputs never go over them).
+    pub fn files(&self) -> Vec<&Path> {
+        let problem = self.problem_src.as_ref().and_then(|(_, p)| p.as_deref());
+        self.domain_path
+            .as_deref()
+            .into_iter()
+            .chain(problem)
+            .collect()
+    }
 }
 
 /// One change of the state that `:undo` reverts.
@@ -481,14 +492,13 @@ impl Session {
         Ok(())
     }
 
-    /// `:save FILE`: the domain as edited, in canonical form.
+    /// `:save FILE`: the domain as edited, in canonical form (never over a loaded file: the
+    /// canonical form has no comments).
     pub fn save(&mut self, path: &Path) -> Done {
         let w = self.world()?;
         let text = print::domain(&w.ast);
-        let mut f = std::fs::File::create(path)
-            .map_err(|e| format!("cannot write `{}`: {e}", path.display()))?;
-        f.write_all(text.as_bytes())
-            .map_err(|e| format!("cannot write `{}`: {e}", path.display()))?;
+        crate::output::write_atomic(path, text.as_bytes(), &w.files())
+            .map_err(|e| e.to_string())?;
         say!(
             "saved the domain {} ({} elements) to {}",
             w.domain.name,

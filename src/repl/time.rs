@@ -135,7 +135,9 @@ impl Session {
         let file = file.ok_or(usage)?;
         let s = self.schedule(1, &layout)?;
         let svg = gantt::svg(&s, &gantt::Options::default());
-        std::fs::write(file, svg).map_err(|e| format!("cannot write `{file}`: {e}"))?;
+        let inputs = self.world()?.files();
+        crate::output::write_atomic(file.as_ref(), svg.as_bytes(), &inputs)
+            .map_err(|e| e.to_string())?;
         say!(
             "wrote the Gantt chart of plan 1 to {file}: {} on {}, makespan {}",
             count(s.steps.len(), "timed step"),

@@ -23,7 +23,7 @@ impl Source {
     pub fn read(path: impl AsRef<Path>) -> Result<Source, Diagnostic> {
         let path = path.as_ref();
         let name = path.display().to_string();
-        match std::fs::read(path) {
+        match crate::input::read(path) {
             Ok(bytes) => {
                 let text = match String::from_utf8(bytes) {
                     Ok(text) => text,
@@ -33,7 +33,7 @@ impl Source {
             }
             Err(e) => Err(Diagnostic::error(
                 "aerie::syntax::unreadable_file",
-                format!("cannot read `{name}`: {e}"),
+                format!("cannot read `{name}`: {}", e.reason()),
             )),
         }
     }

@@ -5,3 +5,5 @@ mod assemble;
 mod check;
 mod exit_codes;
 mod plan;
+mod run;
+mod safety;

@@ -1,0 +1,229 @@
+//! Reading input files: only regular files, and only up to a size limit, so that a device
+//! (`/dev/zero`), a FIFO, a folder or a file of many gigabytes named as an input is an error
+//! naming the path, never a read that blocks or fills the memory.
+//!
+//! Every stage reads its files through [`read`] or [`read_to_string`]. The limit is
+//! [`DEFAULT_MAX_SIZE`] unless a program sets another with [`set_max_size`] (the `aerie`
+//! binary: `--max-input-size` or `AERIE_MAX_INPUT_SIZE`).
+
+use miette::Diagnostic;
+use std::io::Read;
+use std::path::Path;
+use std::sync::atomic::{AtomicU64, Ordering};
+use thiserror::Error;
+
+/// The default size limit of one input file: 256 MiB.
+pub const DEFAULT_MAX_SIZE: u64 = 256 << 20;
+
+static MAX_SIZE: AtomicU64 = AtomicU64::new(DEFAULT_MAX_SIZE);
+
+/// Sets the size limit of every input file read from now on (bytes).
+pub fn set_max_size(bytes: u64) {
+    MAX_SIZE.store(bytes, Ordering::Relaxed);
+}
+
+/// The size limit of one input file (bytes).
+pub fn max_size() -> u64 {
+    MAX_SIZE.load(Ordering::Relaxed)
+}
+
+/// Why an input file cannot be read.
+#[derive(Debug, Error, Diagnostic, Clone, PartialEq, Eq)]
+pub enum ReadError {
+    /// Nothing at the path.
+    #[error("{path}: no such file")]
+    #[diagnostic(code(aerie::input::missing), help("check the path"))]
+    Missing { path: String },
+
+    /// A folder, a device, a FIFO or a socket.
+    #[error("{path}: {kind}, not a regular file")]
+    #[diagnostic(
+        code(aerie::input::not_a_file),
+        help("Aerie reads its inputs only from regular files")
+    )]
+    NotAFile { path: String, kind: &'static str },
+
+    /// Larger than [`max_size`].
+    #[error(
+        "{path}: {size} bytes, over the input size limit of {max} bytes \
+         (`--max-input-size`, AERIE_MAX_INPUT_SIZE)"
+    )]
+    #[diagnostic(
+        code(aerie::input::too_large),
+        help("raise the limit with `--max-input-size SIZE` or AERIE_MAX_INPUT_SIZE (e.g. 2G)")
+    )]
+    TooLarge { path: String, size: u64, max: u64 },
+
+    /// Not UTF-8 where text is required.
+    #[error("{path}: not UTF-8 text (byte {offset})")]
+    #[diagnostic(code(aerie::input::not_text))]
+    NotText { path: String, offset: usize },
+
+    /// The operating system refused (permissions, I/O error).
+    #[error("{path}: {message}")]
+    #[diagnostic(code(aerie::input::io))]
+    Io { path: String, message: String },
+}
+
+impl ReadError {
+    /// The message without the path (for errors that name the path themselves).
+    pub fn reason(&self) -> String {
+        let text = self.to_string();
+        let path = match self {
+            ReadError::Missing { path }
+            | ReadError::NotAFile { path, .. }
+            | ReadError::TooLarge { path, .. }
+            | ReadError::NotText { path, .. }
+            | ReadError::Io { path, .. } => path,
+        };
+        text.strip_prefix(path.as_str())
+            .and_then(|t| t.strip_prefix(": "))
+            .unwrap_or(&text)
+            .to_string()
+    }
+}
+
+fn kind(t: std::fs::FileType) -> &'static str {
+    use std::os::unix::fs::FileTypeExt;
+    if t.is_dir() {
+        "a folder"
+    } else if t.is_fifo() {
+        "a FIFO"
+    } else if t.is_char_device() {
+        "a character device"
+    } else if t.is_block_device() {
+        "a block device"
+    } else if t.is_socket() {
+        "a socket"
+    } else {
+        "not a file"
+    }
+}
+
+/// Checks that `path` is a regular file (after following links) no larger than [`max_size`],
+/// without opening it: a FIFO is never opened (opening one blocks until a writer comes).
+pub fn check(path: &Path) -> Result<u64, ReadError> {
+    let shown = path.display().to_string();
+    let meta = match std::fs::metadata(path) {
+        Ok(m) => m,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            return Err(ReadError::Missing { path: shown });
+        }
+        Err(e) => {
+            return Err(ReadError::Io {
+                path: shown,
+                message: e.to_string(),
+            });
+        }
+    };
+    if !meta.file_type().is_file() {
+        return Err(ReadError::NotAFile {
+            path: shown,
+            kind: kind(meta.file_type()),
+        });
+    }
+    let max = max_size();
+    if meta.len() > max {
+        return Err(ReadError::TooLarge {
+            path: shown,
+            size: meta.len(),
+            max,
+        });
+    }
+    Ok(meta.len())
+}
+
+/// Reads a whole input file ([`check`] first; a file that grows past the limit while it is
+/// read is refused too).
+pub fn read(path: &Path) -> Result<Vec<u8>, ReadError> {
+    let size = check(path)?;
+    let shown = || path.display().to_string();
+    let io = |e: std::io::Error| ReadError::Io {
+        path: shown(),
+        message: e.to_string(),
+    };
+    let max = max_size();
+    let file = std::fs::File::open(path).map_err(io)?;
+    let mut bytes = Vec::with_capacity(size as usize);
+    file.take(max.saturating_add(1))
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > max {
+        return Err(ReadError::TooLarge {
+            path: shown(),
+            size: bytes.len() as u64,
+            max,
+        });
+    }
+    Ok(bytes)
+}
+
+/// Reads a whole input file that must be UTF-8 text.
+pub fn read_to_string(path: &Path) -> Result<String, ReadError> {
+    String::from_utf8(read(path)?).map_err(|e| ReadError::NotText {
+        path: path.display().to_string(),
+        offset: e.utf8_error().valid_up_to(),
+    })
+}
+
+/// Reads a size such as `1048576`, `512K`, `256M` or `2G` (powers of 1024).
+pub fn parse_size(text: &str) -> Result<u64, String> {
+    let t = text.trim();
+    let (digits, unit) = match t.char_indices().find(|(_, c)| !c.is_ascii_digit()) {
+        Some((i, _)) => t.split_at(i),
+        None => (t, ""),
+    };
+    let shift = match unit.to_ascii_uppercase().trim_end_matches(['B', 'I']) {
+        "" => 0,
+        "K" => 10,
+        "M" => 20,
+        "G" => 30,
+        "T" => 40,
+        _ => {
+            return Err(format!(
+                "`{text}` is not a size (bytes, or a number with K, M, G or T)"
+            ));
+        }
+    };
+    let n: u64 = digits
+        .parse()
+        .map_err(|_| format!("`{text}` is not a size (bytes, or a number with K, M, G or T)"))?;
+    n.checked_mul(1 << shift)
+        .ok_or_else(|| format!("`{text}` is too large a size"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes_read_with_units() {
+        assert_eq!(parse_size("10"), Ok(10));
+        assert_eq!(parse_size("512K"), Ok(512 << 10));
+        assert_eq!(parse_size("2G"), Ok(2 << 30));
+        assert_eq!(parse_size("3MiB"), Ok(3 << 20));
+        assert!(parse_size("2X").is_err());
+        assert!(parse_size("").is_err());
+        assert!(parse_size("99999999999T").is_err());
+    }
+
+    #[test]
+    fn devices_folders_and_missing_files_are_refused() {
+        assert!(matches!(
+            read(Path::new("/dev/zero")),
+            Err(ReadError::NotAFile {
+                kind: "a character device",
+                ..
+            })
+        ));
+        assert!(matches!(
+            read(Path::new("/")),
+            Err(ReadError::NotAFile {
+                kind: "a folder",
+                ..
+            })
+        ));
+        let missing = read(Path::new("/no/such/file")).unwrap_err();
+        assert_eq!(missing.reason(), "no such file");
+    }
+}

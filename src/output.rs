@@ -1,0 +1,210 @@
+//! Writing output files safely: every command that writes files declares its inputs and claims
+//! its output paths first ([`Outputs::claim`]), so that an output naming an input (the same
+//! file, also through a symbolic or a hard link, or `..`) or two outputs naming one file are
+//! refused before anything is computed; the files are written only when all of them are ready
+//! ([`Outputs::commit`]), each through a temporary file in its folder and a rename, so that a
+//! reader never sees half a file and a failure leaves every earlier file as it was.
+
+use miette::Diagnostic;
+use std::io::Write;
+use std::os::unix::fs::MetadataExt;
+use std::path::{Path, PathBuf};
+use thiserror::Error;
+
+#[derive(Debug, Error, Diagnostic)]
+pub enum OutputError {
+    /// The output path names one of the inputs.
+    #[error("{path}: the output would overwrite an input of this command")]
+    #[diagnostic(
+        code(aerie::output::overwrites_input),
+        help("write the output to another file")
+    )]
+    OverwritesInput { path: String },
+
+    /// Two outputs of one command name the same file.
+    #[error("{path}: named as two outputs of this command (also {other})")]
+    #[diagnostic(
+        code(aerie::output::same_output),
+        help("give each output its own file")
+    )]
+    SameOutput { path: String, other: String },
+
+    /// The file could not be written.
+    #[error("{path}: {message}")]
+    #[diagnostic(code(aerie::output::io))]
+    Io { path: String, message: String },
+}
+
+/// What makes two paths the same file: its device and inode when it exists, else its
+/// resolved folder and name.
+#[derive(Clone, Debug, PartialEq, Eq)]
+enum Identity {
+    Inode(u64, u64),
+    Path(PathBuf),
+}
+
+fn identity(path: &Path) -> Option<Identity> {
+    if let Ok(m) = std::fs::metadata(path) {
+        return Some(Identity::Inode(m.dev(), m.ino()));
+    }
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let dir = dir.canonicalize().ok()?;
+    Some(Identity::Path(dir.join(path.file_name()?)))
+}
+
+/// One claimed output: where it goes (through links) and what it will hold.
+struct Claim {
+    shown: String,
+    target: PathBuf,
+    id: Option<Identity>,
+    bytes: Option<Vec<u8>>,
+}
+
+/// The outputs of one command (see the module documentation).
+pub struct Outputs {
+    inputs: Vec<Identity>,
+    claims: Vec<Claim>,
+}
+
+/// An output claimed with [`Outputs::claim`], to give its contents with [`Outputs::set`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Slot(usize);
+
+impl Outputs {
+    /// The outputs of a command that reads `inputs`.
+    pub fn new<P: AsRef<Path>>(inputs: impl IntoIterator<Item = P>) -> Outputs {
+        Outputs {
+            inputs: inputs
+                .into_iter()
+                .filter_map(|p| std::fs::metadata(p.as_ref()).ok())
+                .map(|m| Identity::Inode(m.dev(), m.ino()))
+                .collect(),
+            claims: Vec::new(),
+        }
+    }
+
+    /// Claims `path` as an output: refused when it is an input or an output claimed before.
+    /// A symbolic link is written through (the link stays, its target gets the new text).
+    pub fn claim(&mut self, path: &Path) -> Result<Slot, OutputError> {
+        let shown = path.display().to_string();
+        if path.file_name().is_none() {
+            return Err(OutputError::Io {
+                path: shown,
+                message: "not a file name".into(),
+            });
+        }
+        if std::fs::metadata(path).is_ok_and(|m| m.is_dir()) {
+            return Err(OutputError::Io {
+                path: shown,
+                message: "is a folder".into(),
+            });
+        }
+        let target = path.canonicalize().unwrap_or_else(|_| path.to_path_buf());
+        let id = identity(path);
+        if id.as_ref().is_some_and(|id| self.inputs.contains(id)) {
+            return Err(OutputError::OverwritesInput { path: shown });
+        }
+        if let Some(c) = self.claims.iter().find(|c| id.is_some() && c.id == id) {
+            return Err(OutputError::SameOutput {
+                path: shown,
+                other: c.shown.clone(),
+            });
+        }
+        self.claims.push(Claim {
+            shown,
+            target,
+            id,
+            bytes: None,
+        });
+        Ok(Slot(self.claims.len() - 1))
+    }
+
+    /// The contents of a claimed output.
+    pub fn set(&mut self, slot: Slot, bytes: impl Into<Vec<u8>>) {
+        self.claims[slot.0].bytes = Some(bytes.into());
+    }
+
+    /// Writes every output that has its contents: first each to a temporary file next to it,
+    /// then, when all are written, renames them over their paths. Nothing is renamed if one
+    /// temporary file cannot be written.
+    pub fn commit(self) -> Result<(), OutputError> {
+        let mut written: Vec<(PathBuf, &Claim)> = Vec::new();
+        let cleanup = |written: &[(PathBuf, &Claim)]| {
+            for (tmp, _) in written {
+                let _ = std::fs::remove_file(tmp);
+            }
+        };
+        for c in &self.claims {
+            let Some(bytes) = &c.bytes else { continue };
+            match temporary(&c.target, bytes) {
+                Ok(tmp) => written.push((tmp, c)),
+                Err(e) => {
+                    cleanup(&written);
+                    return Err(OutputError::Io {
+                        path: c.shown.clone(),
+                        message: e.to_string(),
+                    });
+                }
+            }
+        }
+        for (i, (tmp, c)) in written.iter().enumerate() {
+            if let Err(e) = std::fs::rename(tmp, &c.target) {
+                cleanup(&written[i..]);
+                return Err(OutputError::Io {
+                    path: c.shown.clone(),
+                    message: e.to_string(),
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Writes `bytes` to a new temporary file in the folder of `target` (keeping the permissions of
+/// a file it will replace, e.g. for `aerie fmt --write`) and returns its path.
+fn temporary(target: &Path, bytes: &[u8]) -> std::io::Result<PathBuf> {
+    let dir = match target.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let name = target.file_name().unwrap_or_default().to_string_lossy();
+    let keep = std::fs::metadata(target).ok().map(|m| m.permissions());
+    let mut n = 0;
+    loop {
+        let tmp = dir.join(format!(".{name}.{}.{n}.tmp", std::process::id()));
+        let mut file = match std::fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&tmp)
+        {
+            Ok(f) => f,
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists && n < 100 => {
+                n += 1;
+                continue;
+            }
+            Err(e) => return Err(e),
+        };
+        let done = file
+            .write_all(bytes)
+            .and_then(|()| file.sync_all())
+            .and_then(|()| keep.map_or(Ok(()), |p| std::fs::set_permissions(&tmp, p)));
+        return match done {
+            Ok(()) => Ok(tmp),
+            Err(e) => {
+                let _ = std::fs::remove_file(&tmp);
+                Err(e)
+            }
+        };
+    }
+}
+
+/// Writes one output of a command that reads `inputs` (see [`Outputs`]).
+pub fn write_atomic(path: &Path, bytes: &[u8], inputs: &[&Path]) -> Result<(), OutputError> {
+    let mut out = Outputs::new(inputs.iter().copied());
+    let slot = out.claim(path)?;
+    out.set(slot, bytes);
+    out.commit()
+}

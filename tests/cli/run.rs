@@ -1,0 +1,61 @@
+//! Running the `aerie` binary as the hardening tests do: from the crate root, under a 4 GB
+//! address-space limit (`ulimit -v`) and a time-out, so that a case that ran away with the
+//! memory or hung fails as such.
+
+use std::ffi::OsStr;
+use std::path::{Path, PathBuf};
+use std::process::Output;
+use std::time::Duration;
+
+pub const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+
+/// The address-space limit of every run, in KiB (4 GB).
+pub const MEMORY_KIB: u64 = 4 * 1024 * 1024;
+
+/// One argument of [`aerie`]: a `&str`, a path, ...
+pub type Arg<'a> = &'a dyn AsRef<OsStr>;
+
+/// `aerie ARGS...` from the crate root, under the memory limit, stopped after 120 s.
+pub fn aerie(args: &[Arg]) -> Output {
+    aerie_with(args, &[])
+}
+
+/// [`aerie`] with environment variables set.
+pub fn aerie_with(args: &[Arg], env: &[(&str, &str)]) -> Output {
+    let mut cmd = assert_cmd::Command::new("sh");
+    cmd.current_dir(ROOT)
+        .arg("-c")
+        .arg(format!("ulimit -v {MEMORY_KIB} && exec \"$0\" \"$@\""))
+        .arg(assert_cmd::cargo::cargo_bin("aerie"))
+        .args(args.iter().map(|a| a.as_ref()))
+        .envs(env.iter().copied())
+        .timeout(Duration::from_secs(120));
+    cmd.output().unwrap()
+}
+
+/// Asserts the exit code and that stderr contains every one of `needles`; returns stderr.
+#[track_caller]
+pub fn fails(out: &Output, code: i32, needles: &[&str]) -> String {
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(
+        out.status.code(),
+        Some(code),
+        "stdout: {}\nstderr: {stderr}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    for n in needles {
+        assert!(stderr.contains(n), "`{n}` not in stderr:\n{stderr}");
+    }
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    stderr
+}
+
+pub fn write(dir: &Path, name: &str, text: impl AsRef<[u8]>) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+pub fn root(rel: &str) -> PathBuf {
+    Path::new(ROOT).join(rel)
+}
