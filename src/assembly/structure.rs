@@ -4,12 +4,15 @@
 //! Poses come from the scene in f64 nalgebra; parry3d and rapier3d use f32 glam types, and the
 //! conversion happens here, once.
 
+use super::contact_shape::contact_shape;
 use super::error::AssemblyError;
-use crate::scene::{AssemblySettings, Ground, PartShape, Scene};
+use crate::scene::{AssemblySettings, Ground, PartShape, Scene, hull};
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 use parry3d::bounding_volume::Aabb;
+use parry3d::mass_properties::MassProperties;
 use parry3d::math::{Pose, Vector};
 use parry3d::shape::SharedShape;
+use std::time::Instant;
 
 /// One part ready for contact queries and simulation.
 #[derive(Clone)]
@@ -17,8 +20,11 @@ pub struct Body {
     pub name: String,
     /// The shape in its own frame; `pose` places it in the world.
     pub shape: SharedShape,
+    /// The shape the physics engine simulates (see [`contact_shape`]).
+    pub sim_shape: SharedShape,
     pub pose: Pose,
-    pub mass: f64,
+    /// Mass, centre of mass and inertia of `shape` with `mass`.
+    pub mass_properties: MassProperties,
     pub friction: f32,
     /// Half the diagonal of its bounding box: the length its tolerances scale with.
     pub size: f64,
@@ -38,22 +44,39 @@ pub struct Structure {
 
 impl Structure {
     /// Builds every part's shape; a mesh whose hull cannot be built is an error naming it.
-    /// Poses are taken relative to the structure's horizontal centre, so that a structure placed
-    /// at site coordinates far from the origin keeps f32 precision in the physics engine.
-    pub fn from_scene(scene: &Scene) -> Result<Structure, AssemblyError> {
+    /// Poses (and the ground's height) are taken relative to the centre of the parts'
+    /// positions, on all three axes, so that a structure placed at site coordinates far from
+    /// the origin keeps f32 precision in the physics engine.
+    /// Building stops with [`AssemblyError::Limit`] once `deadline` has passed.
+    pub fn from_scene(scene: &Scene, deadline: Instant) -> Result<Structure, AssemblyError> {
         let mut bodies = Vec::with_capacity(scene.parts.len());
         let sum = scene
             .parts
             .iter()
             .fold(Vector3::zeros(), |s, p| s + p.pose.translation.vector);
-        let mut centre = sum / scene.parts.len().max(1) as f64;
-        centre.z = 0.0;
-        let to_local = Isometry3::translation(-centre.x, -centre.y, 0.0);
-        for part in &scene.parts {
-            let bad = |why: &str| AssemblyError::Shape {
-                part: part.name.clone(),
-                reason: why.to_string(),
+        let centre = sum / scene.parts.len().max(1) as f64;
+        let to_local = Isometry3::translation(-centre.x, -centre.y, -centre.z);
+        for (index, part) in scene.parts.iter().enumerate() {
+            if Instant::now() > deadline {
+                return Err(AssemblyError::Limit {
+                    checks: 0,
+                    limit: format!(
+                        "time_limit = {} s reached while building the parts' shapes",
+                        scene.assembly.time_limit
+                    ),
+                });
+            }
+            let bad = |why: &str| {
+                let error = AssemblyError::Shape {
+                    part: part.name.clone(),
+                    reason: why.to_string(),
+                };
+                located(scene, index, "aerie::assembly::shape", error)
             };
+            // Hulls come with their mass properties at unit density, from the hull's own
+            // triangles: parry3d's for a `ConvexPolyhedron` are wrong for dense hulls (6% off
+            // for 10,000 points on a sphere, 0 from about 16,000).
+            let mut unit = None;
             let (shape, local) = match &part.shape {
                 PartShape::Box(s) => (
                     SharedShape::cuboid(s.x as f32 / 2.0, s.y as f32 / 2.0, s.z as f32 / 2.0),
@@ -68,35 +91,54 @@ impl Structure {
                     ),
                 ),
                 PartShape::Hull(points) => {
-                    let pts: Vec<Vector> = points.iter().map(|p| to_vec(&p.coords)).collect();
-                    (
-                        SharedShape::convex_hull(&pts).ok_or_else(|| {
-                            bad("its points are degenerate (flat or repeated): no convex hull")
-                        })?,
-                        Isometry3::identity(),
-                    )
+                    let pts = points.iter().map(|p| to_vec(&p.coords)).collect();
+                    let (shape, props) = hull(pts).ok_or_else(|| {
+                        bad("its points are degenerate (flat or repeated): no convex hull")
+                    })?;
+                    unit = Some(props);
+                    (shape, Isometry3::identity())
                 }
                 PartShape::Mesh { mesh, decompose } => {
                     let pts: Vec<Vector> =
                         mesh.vertices.iter().map(|p| to_vec(&p.coords)).collect();
                     let shape = if *decompose {
+                        if mesh.triangles.len() > MAX_DECOMPOSED_TRIANGLES {
+                            return Err(bad(&format!(
+                                "its mesh has {} triangles, more than the {MAX_DECOMPOSED_TRIANGLES} a convex decomposition takes; simplify it or use its hull (decompose = false)",
+                                mesh.triangles.len()
+                            )));
+                        }
                         SharedShape::convex_decomposition(&pts, &mesh.triangles)
                     } else {
-                        SharedShape::convex_hull(&pts).ok_or_else(|| {
+                        let (shape, props) = hull(pts).ok_or_else(|| {
                             bad("its mesh is degenerate (flat or repeated points): no convex hull")
-                        })?
+                        })?;
+                        unit = Some(props);
+                        shape
                     };
                     (shape, Isometry3::identity())
                 }
             };
             let pose = to_pose(&(to_local * part.pose * local));
+            let unit = unit.unwrap_or_else(|| shape.mass_properties(1.0));
+            let volume = unit.mass() as f64;
+            if !(volume.is_finite() && volume > 0.0) {
+                return Err(bad("its shape has no volume (flat or empty)"));
+            }
+            let mass = part.mass;
+            let mass_properties = MassProperties::with_inertia_matrix(
+                unit.local_com,
+                mass as f32,
+                unit.reconstruct_inertia_matrix() * (mass / volume) as f32,
+            );
             let aabb = shape.compute_aabb(&pose);
             let size = (aabb.half_extents().length() as f64).max(1e-4);
             bodies.push(Body {
                 name: part.name.clone(),
+                sim_shape: contact_shape(&shape),
                 shape,
                 pose,
-                mass: part.mass,
+                mass_properties,
                 friction: part.friction as f32,
                 size,
                 aabb,
@@ -107,7 +149,10 @@ impl Structure {
         let length_unit = sizes.get(sizes.len() / 2).copied().unwrap_or(1.0);
         Ok(Structure {
             bodies,
-            ground: scene.ground,
+            ground: Ground {
+                height: scene.ground.height - centre.z,
+                ..scene.ground
+            },
             gravity: scene.gravity,
             settings: scene.assembly.clone(),
             length_unit,
@@ -123,6 +168,22 @@ impl Structure {
             .into_iter()
             .map(|i| self.bodies[i].name.clone())
             .collect()
+    }
+}
+
+/// Meshes with more triangles than this are not decomposed (the decomposition has no limit).
+const MAX_DECOMPOSED_TRIANGLES: usize = 200_000;
+
+/// `error` at part `index`'s place in the scene's text, when it has one.
+pub(crate) fn located(
+    scene: &Scene,
+    index: usize,
+    code: &'static str,
+    error: AssemblyError,
+) -> AssemblyError {
+    match scene.part_input_error(index, code, error.to_string()) {
+        Some(at) => AssemblyError::Input(Box::new(at)),
+        None => error,
     }
 }
 
