@@ -43,13 +43,10 @@ fn in_time(deadline: Option<Instant>) -> Result<(), String> {
     }
 }
 
-/// The bytes of a mesh file, which must be a regular file (not a device or a pipe).
+/// The bytes of a mesh file, which must be a regular file (not a device or a pipe) under the
+/// input size limit ([`crate::input`]).
 fn read_file(path: &Path) -> Result<Vec<u8>, String> {
-    let meta = std::fs::metadata(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    if !meta.is_file() {
-        return Err(format!("{}: not a regular file", path.display()));
-    }
-    std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))
+    crate::input::read(path).map_err(|e| e.to_string())
 }
 
 /// Reads a mesh file (`.obj` or `.stl`); with `object`, only that named OBJ object. Reading
