@@ -30,7 +30,7 @@ pub enum OutputError {
     SameOutput { path: String, other: String },
 
     /// The file could not be written.
-    #[error("{path}: {message}")]
+    #[error("cannot write {path}: {message}")]
     #[diagnostic(code(aerie::output::io))]
     Io { path: String, message: String },
 }
@@ -99,7 +99,7 @@ impl Outputs {
         if std::fs::metadata(path).is_ok_and(|m| m.is_dir()) {
             return Err(OutputError::Io {
                 path: shown,
-                message: "is a folder".into(),
+                message: "it is a folder".into(),
             });
         }
         let target = path.canonicalize().unwrap_or_else(|_| path.to_path_buf());
@@ -145,7 +145,7 @@ impl Outputs {
                     cleanup(&written);
                     return Err(OutputError::Io {
                         path: c.shown.clone(),
-                        message: e.to_string(),
+                        message: why(&c.target, e),
                     });
                 }
             }
@@ -160,6 +160,17 @@ impl Outputs {
             }
         }
         Ok(())
+    }
+}
+
+/// Why `target` could not be written: a missing folder said as such.
+fn why(target: &Path, e: std::io::Error) -> String {
+    let dir = target.parent().filter(|d| !d.as_os_str().is_empty());
+    match dir {
+        Some(d) if e.kind() == std::io::ErrorKind::NotFound && !d.is_dir() => {
+            format!("the folder {} does not exist", d.display())
+        }
+        _ => e.to_string(),
     }
 }
 

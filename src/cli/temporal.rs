@@ -23,8 +23,8 @@ pub struct GanttArgs {
     /// Write this argument (0-based) over the steps instead of their label.
     #[arg(long)]
     label_arg: Option<usize>,
-    /// Width of the time axis in pixels.
-    #[arg(long, default_value_t = 1200.0)]
+    /// Width of the time axis in pixels (200 to 100000).
+    #[arg(long, default_value_t = 1200.0, value_parser = parse_width)]
     width: f64,
     /// A title over the chart.
     #[arg(long)]
@@ -65,6 +65,16 @@ pub struct ValidateArgs {
     /// How `forall` effects apply: as the plans were made (`aerie plan --forall`).
     #[arg(long, value_enum, default_value = "live")]
     forall: ForallArg,
+}
+
+fn parse_width(s: &str) -> Result<f64, String> {
+    use aerie::report::gantt::{MAX_WIDTH, MIN_WIDTH};
+    match s.parse::<f64>() {
+        Ok(w) if (MIN_WIDTH..=MAX_WIDTH).contains(&w) => Ok(w),
+        _ => Err(format!(
+            "`{s}` is not a width in pixels from {MIN_WIDTH} to {MAX_WIDTH}"
+        )),
+    }
 }
 
 fn fail(err: impl miette::Diagnostic + Send + Sync + 'static) -> Exit {

@@ -25,6 +25,7 @@
 //! assert!(svg.starts_with("<svg") && svg.contains("t1 + t2") && svg.contains("makespan 12"));
 //! ```
 
+use crate::temporal::schedule::MAX_TIME;
 use crate::temporal::{Schedule, Step};
 use std::collections::HashMap;
 use std::fmt::Write as _;
@@ -32,7 +33,7 @@ use std::fmt::Write as _;
 /// How to draw a chart.
 #[derive(Clone, Debug)]
 pub struct Options {
-    /// Width of the time axis in pixels.
+    /// Width of the time axis in pixels (drawn within 200 to 100,000; 1,200 if not finite).
     pub width: f64,
     /// Write this argument (0-based, without the time arguments) over every step that has it,
     /// instead of the step's `label`.
@@ -59,6 +60,9 @@ const CHAR_W: f64 = 6.1; // average advance of the 10 px sans-serif labels
 const LEGEND_ITEM_W: f64 = 190.0;
 /// Width in pixels of a step shorter than this (a zero-length wait): drawn centred on its instant.
 const INSTANT_W: f64 = 3.0;
+/// The narrowest and the widest time axis drawn (pixels).
+pub const MIN_WIDTH: f64 = 200.0;
+pub const MAX_WIDTH: f64 = 100_000.0;
 const INDEPENDENT: &str = "#8fb3d9";
 const SHARED: [&str; 12] = [
     "#e6550d", "#31a354", "#756bb1", "#d6616b", "#e7ba52", "#17becf", "#8c564b", "#e377c2",
@@ -87,9 +91,12 @@ fn tick_step(max: f64) -> f64 {
         .unwrap_or(10.0 * mag)
 }
 
-/// A time as short text: `12`, `2.5`, `0.125`.
+/// A time as short text: `12`, `2.5`, `0.125`; very large or very small ones in exponent form
+/// (`1.75e308`, `5e-7`), never a saturated integer.
 fn time_text(t: f64) -> String {
-    if (t - t.round()).abs() < 1e-9 {
+    if !t.is_finite() || t.abs() >= 1e15 || (t != 0.0 && t.abs() < 1e-3) {
+        format!("{t:e}")
+    } else if (t - t.round()).abs() < 1e-9 {
         format!("{}", t.round() as i64)
     } else {
         let s = format!("{t:.3}");
@@ -97,6 +104,9 @@ fn time_text(t: f64) -> String {
     }
 }
 
+/// `s` as XML text or attribute value: markup characters escaped, and characters XML 1.0 cannot
+/// carry at all (NUL and the other C0 controls but tab, newline and carriage return; U+FFFE,
+/// U+FFFF) shown as U+FFFD, so that any name gives a valid document.
 fn escape(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for c in s.chars() {
@@ -105,10 +115,24 @@ fn escape(s: &str) -> String {
             '<' => out.push_str("&lt;"),
             '>' => out.push_str("&gt;"),
             '"' => out.push_str("&quot;"),
+            '\t' | '\n' | '\r' => out.push(c),
+            c if c < ' ' || c == '\u{fffe}' || c == '\u{ffff}' => out.push('\u{fffd}'),
             c => out.push(c),
         }
     }
     out
+}
+
+/// The smallest time span a chart's axis covers (seconds).
+const MIN_SPAN: f64 = 1e-6;
+
+/// A time as drawn: within ±[`MAX_TIME`] (a NaN at 0), so that every coordinate is finite.
+fn drawn(t: f64) -> f64 {
+    if t.is_nan() {
+        0.0
+    } else {
+        t.clamp(-MAX_TIME, MAX_TIME)
+    }
 }
 
 /// `text`, or as much of it as fits in `width` pixels followed by `…`; `None` if nothing useful fits.
@@ -191,14 +215,25 @@ pub fn svg(schedule: &Schedule, options: &Options) -> String {
 
     let name_w = rows.iter().map(|r| r.chars().count()).max().unwrap_or(0) as f64;
     let left = (name_w * 7.0 + 20.0).max(60.0);
-    let width = options.width.max(200.0);
-    let step = tick_step(if schedule.makespan > 0.0 {
-        schedule.makespan
+    let width = if options.width.is_finite() {
+        options.width.clamp(MIN_WIDTH, MAX_WIDTH)
     } else {
-        1.0
-    });
-    let t_max = (schedule.makespan / step).ceil().max(1.0) * step;
-    let x = |t: f64| left + t / t_max * width;
+        Options::default().width
+    };
+    // The axis runs from 0 (or the earliest start, if one is negative) to the makespan, on
+    // whole ticks; times beyond ±MAX_TIME are drawn at its ends.
+    let makespan = drawn(schedule.makespan);
+    let earliest = schedule
+        .steps
+        .iter()
+        .map(|s| drawn(s.start))
+        .fold(0.0, f64::min);
+    let span = makespan - earliest;
+    let step = tick_step(if span >= MIN_SPAN { span } else { 1.0 });
+    let t0 = (earliest / step).floor() * step;
+    let ticks = ((makespan - t0) / step).ceil().clamp(1.0, 100.0) as usize;
+    let t_max = t0 + ticks as f64 * step;
+    let x = |t: f64| left + (drawn(t) - t0) / (t_max - t0) * width;
     // Steps that overlap on one row go to lanes of their own (first lane free at their start).
     let mut lane_ends: Vec<Vec<f64>> = vec![Vec::new(); rows.len()];
     let mut order: Vec<usize> = (0..schedule.steps.len()).collect();
@@ -276,9 +311,8 @@ pub fn svg(schedule: &Schedule, options: &Options) -> String {
 
     // Time axis: grid lines and tick labels over and under the plot.
     writeln!(w, r##"<g class="axis" stroke="#c8cdd2" stroke-width="1">"##).unwrap();
-    let ticks = (t_max / step).round() as usize;
     for k in 0..=ticks {
-        let t = k as f64 * step;
+        let t = t0 + k as f64 * step;
         let xt = x(t);
         writeln!(
             w,

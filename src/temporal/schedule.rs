@@ -33,6 +33,11 @@ use serde_json::{Value, json};
 use std::collections::HashSet;
 use std::fmt::Write as _;
 
+/// The largest time (in absolute value) a schedule read from JSON may hold: 1e15 s, some 31
+/// million years; beyond it an `f64` no longer resolves microseconds, and a chart could not
+/// place it.
+pub const MAX_TIME: f64 = 1e15;
+
 /// One timed step of a plan.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Step {
@@ -148,8 +153,8 @@ impl Schedule {
 
     /// Reads a schedule from JSON (the schema in the module documentation): the whole output of
     /// `aerie plan --format json`, of which plan number `plan` (1-based) is taken, or one plan
-    /// object. `name` names the file in errors. Times must be finite and `end` = `start` +
-    /// `duration`.
+    /// object. `name` names the file in errors. Times must be finite, within ±[`MAX_TIME`], and
+    /// `end` = `start` + `duration`.
     pub fn from_json(name: &str, text: &str, plan: usize) -> Result<Schedule, ScheduleError> {
         let value: Value = serde_json::from_str(text).map_err(|source| ScheduleError::Json {
             name: name.to_string(),
@@ -296,6 +301,11 @@ fn step_from_json(index: usize, v: &Value) -> Result<Option<Step>, String> {
     }
     if duration < 0.0 {
         return Err(format!("`{operator}` has a negative duration"));
+    }
+    if start.abs() > MAX_TIME || end.abs() > MAX_TIME {
+        return Err(format!(
+            "`{operator}` has a time beyond ±{MAX_TIME:e} s (start {start:e}, end {end:e})"
+        ));
     }
     if (start + duration - end).abs() > 1e-9 * end.abs().max(1.0) {
         return Err(format!(

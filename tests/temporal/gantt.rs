@@ -184,7 +184,7 @@ fn gantt_command_rejects_bad_schedules() {
         .args(["gantt", "/nonexistent.json", "-o", out.to_str().unwrap()])
         .assert()
         .code(1)
-        .stderr(predicates::str::contains("cannot read /nonexistent.json"));
+        .stderr(predicates::str::contains("/nonexistent.json: no such file"));
     assert!(!out.exists());
 }
 
@@ -283,4 +283,110 @@ fn cooperative_parts_have_colours_of_their_own_and_waits_stay_visible() {
         wait.contains(r#"width="3.0""#) && wait.contains(r##"stroke="#111""##),
         "{wait}"
     );
+}
+
+/// A schedule of `steps` (operator, start, duration) on one row `r`, as `aerie gantt` reads it.
+fn chart_of(dir: &std::path::Path, steps: &[(&str, f64, f64)], extra: &[&str]) -> (i32, String, String) {
+    let json = dir.join("s.json");
+    let out = dir.join("s.svg");
+    let _ = std::fs::remove_file(&out);
+    let steps: Vec<String> = steps
+        .iter()
+        .map(|(op, s, d)| {
+            format!(
+                r#"{{"operator": "{op}", "args": ["r"], "start": {s:e}, "duration": {d:e}, "rows": ["r"]}}"#
+            )
+        })
+        .collect();
+    let text = format!(r#"{{"rows": ["r"], "steps": [{}]}}"#, steps.join(","));
+    std::fs::write(&json, text).unwrap();
+    let o = Command::cargo_bin("aerie")
+        .unwrap()
+        .args(["gantt", json.to_str().unwrap(), "-o", out.to_str().unwrap()])
+        .args(extra)
+        .timeout(std::time::Duration::from_secs(20))
+        .output()
+        .unwrap();
+    let chart = std::fs::read_to_string(&out).unwrap_or_default();
+    (o.status.code().unwrap_or(-1), chart, String::from_utf8_lossy(&o.stderr).into_owned())
+}
+
+/// Every number a chart writes is finite and its document well-formed (the fuzz target's check).
+fn well_formed(chart: &str) {
+    crate::support::fuzz_gantt::check(chart);
+}
+
+#[test]
+fn huge_times_are_refused_or_printed_as_numbers_never_saturated() {
+    let dir = tempfile::tempdir().unwrap();
+    // 1e13 s is drawn, and the makespan printed as it is (not `9223372036854775807`).
+    let (code, chart, _) = chart_of(dir.path(), &[("!a", 0.0, 1e13)], &[]);
+    assert_eq!(code, 0);
+    assert!(chart.contains("makespan 10000000000000<"), "{chart}");
+    well_formed(&chart);
+    // 9.3e18 and 1.75e308 (which looped on ticks) are refused with the step named.
+    for start in [9.3e18, 1.75e308] {
+        let (code, chart, err) = chart_of(dir.path(), &[("!a", start, 0.0)], &[]);
+        assert_eq!(code, 1, "{err}");
+        assert!(err.contains("step 0: `!a` has a time beyond ±1e15 s"), "{err}");
+        assert!(chart.is_empty());
+    }
+    // The library draws any schedule: far times at the axis' end, a finite document.
+    let far = Schedule::new(
+        vec!["r".into()],
+        vec![step(0, "!a", &["r"], 1.75e308, 0.0, &["r"]), step(1, "!b", &["r"], -1e300, 1.0, &["r"])],
+    );
+    let chart = svg(&far, &Options::default());
+    well_formed(&chart);
+    assert!(chart.contains("makespan 1.75e308"), "{chart}");
+}
+
+#[test]
+fn negative_starts_are_on_the_axis() {
+    let dir = tempfile::tempdir().unwrap();
+    let (code, chart, err) = chart_of(dir.path(), &[("!early", -5.0, 2.0), ("!late", 0.0, 10.0)], &[]);
+    assert_eq!(code, 0, "{err}");
+    well_formed(&chart);
+    // The axis starts at -5 (a tick labelled -5), and every bar is inside the plot.
+    assert!(chart.contains(">-5</text>"), "{chart}");
+    let left = 60.0;
+    for rect in chart.split("<rect ").filter(|r| r.contains("<title>")) {
+        let x: f64 = rect.split("x=\"").nth(1).unwrap().split('"').next().unwrap().parse().unwrap();
+        assert!((left - 2.0..=left + 1200.0).contains(&x), "bar at x = {x}");
+    }
+}
+
+#[test]
+fn width_must_be_a_finite_number_of_pixels() {
+    let dir = tempfile::tempdir().unwrap();
+    for w in ["inf", "NaN", "-3", "0", "1e300"] {
+        let (code, chart, err) = chart_of(dir.path(), &[("!a", 0.0, 1.0)], &["--width", w]);
+        assert_eq!(code, 2, "--width {w}: {err}");
+        assert!(err.contains("is not a width in pixels from 200 to 100000"), "{err}");
+        assert!(chart.is_empty());
+    }
+    let (code, chart, _) = chart_of(dir.path(), &[("!a", 0.0, 1.0)], &["--width", "300"]);
+    assert_eq!(code, 0);
+    assert!(chart.contains(r#"width="300.0""#));
+    // The library keeps any width within its bounds.
+    let s = Schedule::new(vec!["r".into()], vec![step(0, "!a", &["r"], 0.0, 1.0, &["r"])]);
+    for width in [f64::INFINITY, f64::NAN, -1.0, 1e300] {
+        let chart = svg(&s, &Options { width, ..Options::default() });
+        well_formed(&chart);
+    }
+}
+
+#[test]
+fn names_xml_cannot_carry_give_a_valid_document() {
+    let s = Schedule::new(
+        vec!["u\u{0}1".into(), "u<2>&\"".into()],
+        vec![
+            step(0, "!fly\u{1}", &["u\u{0}1", "p\u{7}"], 0.0, 2.0, &["u\u{0}1"]),
+            step(1, "!land", &["u<2>&\""], 1.0, 2.0, &["u<2>&\""]),
+        ],
+    );
+    let chart = svg(&s, &Options { title: Some("t\u{0}\u{ffff}".into()), ..Options::default() });
+    assert!(!chart.contains('\u{0}') && !chart.contains('\u{1}') && !chart.contains('\u{ffff}'));
+    assert!(chart.contains("u\u{fffd}1") && chart.contains("u&lt;2&gt;&amp;&quot;"));
+    well_formed(&chart);
 }
