@@ -192,9 +192,37 @@ pub fn parse_size(text: &str) -> Result<u64, String> {
         .ok_or_else(|| format!("`{text}` is too large a size"))
 }
 
+/// The longest time limit: 1e9 s, about 31 years (a longer one is the same as none).
+pub const MAX_SECONDS: f64 = 1e9;
+
+/// Reads a time limit in seconds, such as `2.5` or `1e3`: a number from 0 to [`MAX_SECONDS`].
+pub fn parse_seconds(text: &str) -> Result<std::time::Duration, String> {
+    match text.trim().parse::<f64>() {
+        Ok(x) if x > MAX_SECONDS => Err(format!(
+            "`{text}` s is longer than the longest time limit, {MAX_SECONDS:e} s (about 31 \
+             years); leave the limit out for none"
+        )),
+        Ok(x) if x >= 0.0 => Ok(std::time::Duration::from_secs_f64(x)),
+        _ => Err(format!(
+            "`{text}` is not a number of seconds (a number from 0, such as 2.5 or 1e3)"
+        )),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn seconds_are_numbers_from_zero_to_the_longest_limit() {
+        assert_eq!(parse_seconds("2.5"), Ok(std::time::Duration::from_millis(2500)));
+        assert_eq!(parse_seconds("0"), Ok(std::time::Duration::ZERO));
+        assert!(parse_seconds("1e30").unwrap_err().contains("longer than the longest time limit"));
+        assert!(parse_seconds("inf").unwrap_err().contains("longer than"));
+        for bad in ["-1", "NaN", "two", ""] {
+            assert!(parse_seconds(bad).unwrap_err().contains("not a number of seconds"));
+        }
+    }
 
     #[test]
     fn sizes_read_with_units() {

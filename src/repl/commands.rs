@@ -11,7 +11,6 @@ use crate::htn::{Limit, PlanCount, Planner};
 use crate::syntax::{ast, print};
 use std::path::Path;
 use std::sync::atomic::Ordering;
-use std::time::Duration;
 
 /// Every command with its one-line help (`:help`).
 pub const COMMANDS: &[(&str, &str)] = &[
@@ -242,11 +241,11 @@ impl Session {
                     nodes = Some(n.ok_or("`--max-nodes` needs a number")?);
                 }
                 "--time-limit" => {
-                    let t = words.next().and_then(|t| t.parse::<f64>().ok());
-                    let t = t.filter(|t| (0.0..1e9).contains(t));
-                    time = Some(Duration::from_secs_f64(
-                        t.ok_or("`--time-limit` needs seconds")?,
-                    ));
+                    let t = words.next().ok_or("`--time-limit` needs seconds")?;
+                    time = Some(
+                        crate::input::parse_seconds(t)
+                            .map_err(|e| format!("`--time-limit`: {e}"))?,
+                    );
                 }
                 n => {
                     match n.parse::<usize>() {

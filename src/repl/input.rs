@@ -21,29 +21,57 @@ pub fn open_lists(text: &str) -> usize {
     }
 }
 
+/// A script split into entries ([`split`]).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Split {
+    /// The complete entries, each with its first line number (1-based).
+    pub entries: Vec<(usize, String)>,
+    /// The last entry, when the script ends with lists of it still open: it has taken in every
+    /// line after its start, so it is not an entry to run.
+    pub unclosed: Option<Unclosed>,
+}
+
+/// An entry whose lists are never closed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Unclosed {
+    /// Its first line (1-based) and the script's last line.
+    pub line: usize,
+    pub last: usize,
+    /// How many lists are open at the end of the script.
+    pub open: usize,
+    /// Its first line's text.
+    pub text: String,
+}
+
 /// Splits a script into entries: a line starts an entry, which goes on over the next lines
-/// while lists are open. Blank and comment-only entries are dropped. Each entry comes with its
-/// first line number (1-based).
-pub fn entries(script: &str) -> Vec<(usize, String)> {
-    let mut out = Vec::new();
+/// while lists are open. Blank and comment-only entries are dropped.
+pub fn split(script: &str) -> Split {
+    let mut out = Split::default();
     let mut cur = String::new();
     let mut first = 0;
+    let mut last = 0;
     for (i, line) in script.lines().enumerate() {
         if cur.is_empty() {
             first = i + 1;
         } else {
             cur.push('\n');
         }
+        last = i + 1;
         cur.push_str(line);
         if open_lists(&cur) == 0 {
             if !Lexer::new(&cur).at_end() {
-                out.push((first, std::mem::take(&mut cur)));
+                out.entries.push((first, std::mem::take(&mut cur)));
             }
             cur.clear();
         }
     }
     if !Lexer::new(&cur).at_end() {
-        out.push((first, cur));
+        out.unclosed = Some(Unclosed {
+            line: first,
+            last,
+            open: open_lists(&cur),
+            text: cur.lines().next().unwrap_or("").to_string(),
+        });
     }
     out
 }
@@ -220,10 +248,20 @@ mod tests {
 
     #[test]
     fn script_entries_span_open_lists() {
-        let e = entries(":load x\n(:method (m)\n  ; ) not a closer\n  () ())\n\n; note\n:plan");
-        let firsts: Vec<usize> = e.iter().map(|(l, _)| *l).collect();
+        let s = split(":load x\n(:method (m)\n  ; ) not a closer\n  () ())\n\n; note\n:plan");
+        let firsts: Vec<usize> = s.entries.iter().map(|(l, _)| *l).collect();
         assert_eq!(firsts, [1, 2, 7]);
-        assert!(e[1].1.ends_with("() ())"));
+        assert!(s.entries[1].1.ends_with("() ())"));
+        assert_eq!(s.unclosed, None);
+    }
+
+    #[test]
+    fn an_unclosed_list_is_not_an_entry() {
+        let s = split(":plan\n(:method (m)\n  () ((!a))\n:plan\n:quit\n");
+        assert_eq!(s.entries, [(1, ":plan".to_string())]);
+        let u = s.unclosed.unwrap();
+        assert_eq!((u.line, u.last, u.open), (2, 5, 1));
+        assert_eq!(u.text, "(:method (m)");
     }
 
     #[test]

@@ -29,17 +29,37 @@ pub enum Outcome {
 }
 
 /// Runs a script: every entry echoed after `aerie> `, then its output; [`Outcome::Failed`]
-/// when an entry failed, so that a script runner can say so.
+/// when an entry failed, so that a script runner can say so. A last entry whose lists are never
+/// closed is not run: an error names its line and the lines it took in.
 pub fn batch(session: &mut Session, script: &str) -> Outcome {
-    for (_, entry) in input::entries(script) {
+    let split = input::split(script);
+    let mut quit = false;
+    for (_, entry) in &split.entries {
         let mut lines = entry.lines();
         say!("aerie> {}", lines.next().unwrap_or(""));
         for l in lines {
             say!("...... {l}");
         }
-        if let Flow::Quit = session.eval(&entry) {
+        if let Flow::Quit = session.eval(entry) {
+            quit = true;
             break;
         }
+    }
+    if let (Some(u), false) = (&split.unclosed, quit) {
+        say!("aerie> {}", u.text);
+        say!(
+            "error: line {}: {} never closed: lines {}-{} (the rest of the script) were read as \
+             part of this entry, which was not run",
+            u.line,
+            if u.open == 1 {
+                "a list opened in this entry is".to_string()
+            } else {
+                format!("{} lists opened in this entry are", u.open)
+            },
+            u.line,
+            u.last
+        );
+        session.failed = true;
     }
     if session.failed {
         Outcome::Failed
@@ -50,7 +70,10 @@ pub fn batch(session: &mut Session, script: &str) -> Outcome {
 
 fn start(domain: Option<PathBuf>, problem: Option<PathBuf>, script: Option<PathBuf>) -> Outcome {
     let mut s = Session::new();
-    for p in domain.iter().chain(problem.iter()) {
+    // A domain goes first whatever the order given (`aerie repl PROBLEM DOMAIN` works too).
+    let mut files: Vec<PathBuf> = domain.into_iter().chain(problem).collect();
+    files.sort_by_key(|p| session::is_problem_file(p));
+    for p in &files {
         if let Err(session::Failed(m)) = s.load(p) {
             say!("error: {m}");
             s.failed = true;

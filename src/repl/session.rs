@@ -192,6 +192,13 @@ pub fn atom_text(pred: &str, args: &[Term], names: Names<'_>) -> String {
     s
 }
 
+/// Whether `text` starts with `(defproblem` (comments and blanks aside).
+fn starts_as_problem(text: &str) -> bool {
+    let mut lexer = Lexer::new(text);
+    lexer.next_token().tok == Tok::LParen
+        && lexer.next_token().tok == Tok::Reserved(syntax::lexer::Reserved::Defproblem)
+}
+
 impl Session {
     pub fn new() -> Self {
         Session {
@@ -466,9 +473,22 @@ impl Session {
     }
 
     /// `:load FILE`: a domain or a problem, by what the file holds.
+    /// Whether `path` starts as a problem (`(defproblem`); `false` for a domain or a file that
+    /// does not read (the error comes when it is loaded).
+    pub fn is_problem_file(path: &Path) -> bool {
+        Source::read(path).is_ok_and(|src| starts_as_problem(&src.text))
+    }
+
     pub fn load(&mut self, path: &Path) -> Done {
         let src = Source::read(path).map_err(|d| d.message)?;
         let is_problem = matches!(syntax::parse(&src).file, Some(ast::File::Problem(_)));
+        if is_problem && self.world.is_none() {
+            return Err(Failed(format!(
+                "{} is a problem, and no domain is loaded: load its domain first (`:load DOMAIN`, \
+                 or `aerie repl DOMAIN PROBLEM`)",
+                path.display()
+            )));
+        }
         if is_problem {
             self.read_problem(&src, Some(path))
         } else {

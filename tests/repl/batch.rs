@@ -45,8 +45,16 @@ fn transcript(script: &Path, code: i32) -> String {
     mask_times(&String::from_utf8(out.stdout).unwrap())
 }
 
+/// Runs `tests/repl/NAME.repl` with `@TMP@` in it standing for a fresh temporary folder (so
+/// that no script writes into the source tree), and compares its transcript with the golden.
 fn run_script(name: &str, code: i32) {
-    let text = transcript(Path::new(&format!("tests/repl/{name}.repl")), code);
+    let dir = tempfile::tempdir().unwrap();
+    let tmp = dir.path().display().to_string();
+    let script = std::fs::read_to_string(Path::new(ROOT).join(format!("tests/repl/{name}.repl")))
+        .unwrap();
+    let path = dir.path().join(format!("{name}.repl"));
+    std::fs::write(&path, script.replace("@TMP@", &tmp)).unwrap();
+    let text = transcript(&path, code).replace(&tmp, "@TMP@");
     snapshot(name, &text);
 }
 
@@ -58,11 +66,8 @@ fn snapshot(name: &str, text: &str) {
 
 #[test]
 fn basic_script() {
-    if !Path::new(ROOT)
-        .join("../shared/conformance/jshop2/basic")
-        .exists()
-    {
-        eprintln!("skipped: ../shared/conformance/jshop2/basic is absent");
+    let basic = Path::new(ROOT).join("../shared/conformance/jshop2/basic");
+    if crate::support::shared::require(basic).is_none() {
         return;
     }
     run_script("basic", 0);
@@ -262,8 +267,59 @@ proptest! {
         s.eval(TINY);
         s.eval("(defproblem p tiny ((free a) (have b)) ((swap b a)))");
         let script = words.join(" ");
-        for (_, entry) in aerie::repl::input::entries(&script) {
+        for (_, entry) in aerie::repl::input::split(&script).entries {
             s.eval(&entry);
         }
     }
+}
+
+/// `aerie repl ARGS` with `script` on standard input: (exit code, stdout).
+fn repl_with(args: &[&str], script: &str) -> (i32, String) {
+    let out = Command::cargo_bin("aerie")
+        .unwrap()
+        .current_dir(ROOT)
+        .arg("repl")
+        .args(args)
+        .write_stdin(script)
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    (out.status.code().unwrap_or(-1), text)
+}
+
+#[test]
+fn an_unclosed_list_in_a_script_is_an_error_naming_its_line() {
+    let script = ":domain\n(:method (m)\n  () ((!a))\n:plan\n:quit\n";
+    let (code, text) = repl_with(&["domains/delivery.jshop"], script);
+    assert_eq!(code, 1, "{text}");
+    assert!(text.contains("aerie> :domain\ndomain delivery"), "{text}");
+    assert!(
+        text.ends_with(
+            "aerie> (:method (m)\nerror: line 2: a list opened in this entry is never closed: \
+             lines 2-5 (the rest of the script) were read as part of this entry, which was not run\n"
+        ),
+        "{text}"
+    );
+}
+
+#[test]
+fn the_domain_is_loaded_first_whatever_the_order_of_the_files() {
+    let (code, text) = repl_with(
+        &["problems/delivery.jshop", "domains/delivery.jshop"],
+        ":plan\n",
+    );
+    assert_eq!(code, 0, "{text}");
+    let domain = text.find("domain delivery").unwrap();
+    let problem = text.find("problem delivery").unwrap();
+    assert!(domain < problem && text.contains("plan 1 of 1"), "{text}");
+    // A problem alone says what is missing.
+    let (code, text) = repl_with(&["problems/delivery.jshop"], "");
+    assert_eq!(code, 1);
+    assert!(
+        text.contains(
+            "error: problems/delivery.jshop is a problem, and no domain is loaded: load its \
+             domain first (`:load DOMAIN`, or `aerie repl DOMAIN PROBLEM`)"
+        ),
+        "{text}"
+    );
 }

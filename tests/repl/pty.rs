@@ -32,8 +32,7 @@ fn says(p: &mut PtySession, line: &str, want: &str) {
 #[test]
 fn basic_example_plan_query_edit_step_why() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join(BASIC);
-    if !dir.exists() {
-        eprintln!("skipped: {BASIC} is absent");
+    if crate::support::shared::require(dir).is_none() {
         return;
     }
     let tmp = tempfile::tempdir().unwrap();
