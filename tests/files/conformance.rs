@@ -1,6 +1,9 @@
 //! JSHOP2 conformance: the 21 cases of `../shared/conformance/run`, through the real binaries
 //! (`aerie plan` and `examples/jshop2_functions` for the cases with user functions), compared
-//! byte for byte with what JSHOP2 printed. Skipped, with a message, when `../shared` is absent.
+//! byte for byte with what JSHOP2 printed. Ignored when `../shared` is absent, or for the user
+//! function cases when the example is not built (`cargo test` builds it) or older than the
+//! library (a stale copy); with `AERIE_REQUIRE_SHARED` set (CI), each of these fails instead. A
+//! last case, `conformance::all_21_cases`, checks that the 21 cases are JSHOP2's 21 outputs.
 
 use libtest_mimic::Trial;
 use std::path::{Path, PathBuf};
@@ -104,14 +107,21 @@ pub fn trials() -> Vec<Trial> {
     }
     let aerie = PathBuf::from(env!("CARGO_BIN_EXE_aerie"));
     let with_fns = aerie.parent().unwrap().join("examples/jshop2_functions");
-    CASES
+    // `cargo test` builds the examples; `cargo test --test files` alone may not have, or may
+    // have left a copy built before the library last changed.
+    let example = example_problem(&with_fns);
+    let mut trials: Vec<Trial> = CASES
         .iter()
         .map(|&(name, dom, prob, n, fns)| {
             let bin = if fns { with_fns.clone() } else { aerie.clone() };
             let dir = dir.clone();
-            // `cargo test` builds the examples; `cargo test --test files` alone may not have.
-            let missing = !bin.exists();
+            let unusable = if fns { example.clone() } else { None };
+            let required = crate::support::shared::required();
+            let ignored = unusable.is_some() && !required;
             Trial::test(format!("conformance::{name}"), move || {
+                if let Some(why) = unusable {
+                    return Err(why.into());
+                }
                 let out = Command::new(&bin)
                     .arg("plan")
                     .arg(dir.join(dom))
@@ -132,7 +142,47 @@ pub fn trials() -> Vec<Trial> {
                 );
                 Ok(())
             })
-            .with_ignored_flag(missing)
+            .with_ignored_flag(ignored)
         })
-        .collect()
+        .collect();
+    trials.push(Trial::test("conformance::all_21_cases", move || {
+        let mut outputs: Vec<String> = std::fs::read_dir(dir.join("expected"))
+            .map_err(|e| e.to_string())?
+            .filter_map(|e| {
+                let name = e.ok()?.file_name().into_string().ok()?;
+                Some(name.strip_suffix(".raw")?.to_string())
+            })
+            .collect();
+        outputs.sort();
+        let mut cases: Vec<String> = CASES.iter().map(|c| c.0.to_string()).collect();
+        cases.sort();
+        if cases.len() != 21 || cases != outputs {
+            return Err(format!("cases {cases:?}, JSHOP2's outputs {outputs:?}").into());
+        }
+        Ok(())
+    }));
+    trials
+}
+
+/// Why the example `bin` cannot be used (missing, or older than the library it links), if so.
+fn example_problem(bin: &Path) -> Option<String> {
+    let modified = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    let Some(built) = modified(bin) else {
+        return Some(format!(
+            "{} is not built: `cargo build --release --examples`",
+            bin.display()
+        ));
+    };
+    let lib = bin.parent()?.parent()?.join("libaerie.rlib");
+    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/jshop2_functions.rs");
+    for newer in [lib, source] {
+        if modified(&newer).is_some_and(|t| t > built) {
+            return Some(format!(
+                "{} is older than {}: a stale copy (`cargo build --release --examples`)",
+                bin.display(),
+                newer.display()
+            ));
+        }
+    }
+    None
 }

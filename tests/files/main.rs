@@ -27,7 +27,17 @@ fn main() {
     libtest_mimic::run(&args, trials).exit();
 }
 
-/// A test case standing for a corpus that is absent: ignored, the reason in its name.
+/// A test case standing for a corpus that is absent: ignored (counted in the summary), the
+/// reason in its name; failed when `AERIE_REQUIRE_SHARED` is set (CI).
 pub fn absent(kind: &str, what: &std::path::Path) -> Trial {
-    Trial::test(format!("{kind}::absent: {}", what.display()), || Ok(())).with_ignored_flag(true)
+    let name = format!("{kind}::absent: {}", what.display());
+    if support::shared::required() {
+        let why = format!(
+            "{} is absent, and {} is set",
+            what.display(),
+            support::shared::REQUIRE
+        );
+        return Trial::test(name, move || Err(why.into()));
+    }
+    Trial::test(name, || Ok(())).with_ignored_flag(true)
 }

@@ -29,8 +29,9 @@ fn is_jshop(p: &Path) -> bool {
 /// a message) when the folder is absent.
 fn files(dir: &str, keep: impl Fn(&Path) -> bool) -> Option<Vec<PathBuf>> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join(dir);
-    if !root.is_dir() {
-        eprintln!("skipped: {} is absent", root.display());
+    if dir.starts_with("../shared") {
+        super::shared::require(&root)?;
+    } else if !root.is_dir() {
         return None;
     }
     let mut found = Vec::new();

@@ -3,5 +3,8 @@
 #![allow(dead_code)]
 
 pub mod corpus;
+pub mod fuzz_gantt;
+pub mod fuzz_repl;
 pub mod ipc2002;
+pub mod shared;
 pub mod uav_assembly;

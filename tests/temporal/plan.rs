@@ -198,11 +198,9 @@ fn untimed_steps(json: &str, strip: bool) -> Vec<(String, Vec<serde_json::Value>
 
 #[test]
 fn mtp_keeps_the_plans_of_the_conformance_domains() {
-    let root = std::path::Path::new("../shared/conformance/jshop2");
-    if !root.is_dir() {
-        eprintln!("skipped: {} is absent", root.display());
+    let Some(root) = crate::support::shared::require("../shared/conformance/jshop2") else {
         return;
-    }
+    };
     let dir = tempfile::tempdir().unwrap();
     for case in [
         "basic",

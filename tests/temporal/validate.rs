@@ -79,13 +79,7 @@ const CASES: [(&str, &str, &str); 20] = [
 ];
 
 fn conformance() -> Option<&'static Path> {
-    let root = Path::new(CONFORMANCE);
-    if root.is_dir() {
-        Some(root)
-    } else {
-        eprintln!("skipped: {CONFORMANCE} is absent");
-        None
-    }
+    crate::support::shared::require(CONFORMANCE).map(|_| Path::new(CONFORMANCE))
 }
 
 /// The step lines of the first plan of a JSHOP2 output.
