@@ -1,9 +1,13 @@
 //! The `aerie` binary, one module per subcommand: arguments, output and exit codes.
 
+#[path = "../support/mod.rs"]
+mod support;
+
 mod allocate;
 mod assemble;
 mod check;
 mod exit_codes;
 mod plan;
+mod readme;
 mod run;
 mod safety;
