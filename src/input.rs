@@ -215,12 +215,23 @@ mod tests {
 
     #[test]
     fn seconds_are_numbers_from_zero_to_the_longest_limit() {
-        assert_eq!(parse_seconds("2.5"), Ok(std::time::Duration::from_millis(2500)));
+        assert_eq!(
+            parse_seconds("2.5"),
+            Ok(std::time::Duration::from_millis(2500))
+        );
         assert_eq!(parse_seconds("0"), Ok(std::time::Duration::ZERO));
-        assert!(parse_seconds("1e30").unwrap_err().contains("longer than the longest time limit"));
+        assert!(
+            parse_seconds("1e30")
+                .unwrap_err()
+                .contains("longer than the longest time limit")
+        );
         assert!(parse_seconds("inf").unwrap_err().contains("longer than"));
         for bad in ["-1", "NaN", "two", ""] {
-            assert!(parse_seconds(bad).unwrap_err().contains("not a number of seconds"));
+            assert!(
+                parse_seconds(bad)
+                    .unwrap_err()
+                    .contains("not a number of seconds")
+            );
         }
     }
 

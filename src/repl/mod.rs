@@ -72,7 +72,7 @@ fn start(domain: Option<PathBuf>, problem: Option<PathBuf>, script: Option<PathB
     let mut s = Session::new();
     // A domain goes first whatever the order given (`aerie repl PROBLEM DOMAIN` works too).
     let mut files: Vec<PathBuf> = domain.into_iter().chain(problem).collect();
-    files.sort_by_key(|p| session::is_problem_file(p));
+    files.sort_by_key(|p| Session::is_problem_file(p));
     for p in &files {
         if let Err(session::Failed(m)) = s.load(p) {
             say!("error: {m}");

@@ -50,8 +50,8 @@ fn transcript(script: &Path, code: i32) -> String {
 fn run_script(name: &str, code: i32) {
     let dir = tempfile::tempdir().unwrap();
     let tmp = dir.path().display().to_string();
-    let script = std::fs::read_to_string(Path::new(ROOT).join(format!("tests/repl/{name}.repl")))
-        .unwrap();
+    let script =
+        std::fs::read_to_string(Path::new(ROOT).join(format!("tests/repl/{name}.repl"))).unwrap();
     let path = dir.path().join(format!("{name}.repl"));
     std::fs::write(&path, script.replace("@TMP@", &tmp)).unwrap();
     let text = transcript(&path, code).replace(&tmp, "@TMP@");

@@ -16,7 +16,16 @@ pub fn run(data: &[u8]) {
     };
     let text = String::from_utf8_lossy(data);
     let n = data.len();
-    let widths = [1200.0, 200.0, 1e5, f64::INFINITY, f64::NAN, -3.0, 0.0, 1e300];
+    let widths = [
+        1200.0,
+        200.0,
+        1e5,
+        f64::INFINITY,
+        f64::NAN,
+        -3.0,
+        0.0,
+        1e300,
+    ];
     let options = Options {
         width: widths[n % widths.len()],
         label_arg: (n % 3 == 1).then_some(n % 5),
@@ -28,9 +37,14 @@ pub fn run(data: &[u8]) {
     }
 }
 
-/// The chart is well-formed XML, and every attribute that holds a number holds a finite one.
+/// The chart is well-formed XML with only characters XML 1.0 allows, and no attribute holds a
+/// number that is not finite.
 pub fn check(chart: &str) {
     use quick_xml::events::Event;
+    let allowed = |c: char| c >= ' ' && c != '\u{fffe}' && c != '\u{ffff}' || "\t\n\r".contains(c);
+    if let Some(c) = chart.chars().find(|c| !allowed(*c)) {
+        panic!("the chart holds {c:?}, which XML cannot carry");
+    }
     let mut reader = quick_xml::Reader::from_str(chart);
     loop {
         match reader.read_event() {
@@ -38,13 +52,10 @@ pub fn check(chart: &str) {
             Ok(Event::Start(e) | Event::Empty(e)) => {
                 for a in e.attributes() {
                     let a = a.expect("well-formed attributes");
-                    let v = String::from_utf8_lossy(&a.value);
-                    let bad = ["NaN", "inf"].iter().any(|w| v.contains(w));
+                    let v = &a.value;
+                    let bad = ["NaN", "inf"].iter().any(|w| v.contains(*w));
                     assert!(!bad, "attribute {:?} = {v:?}", a.key);
                 }
-            }
-            Ok(Event::Text(t)) => {
-                t.decode().expect("text decodes");
             }
             Ok(_) => {}
             Err(e) => panic!("not well-formed at {}: {e}", reader.buffer_position()),

@@ -286,7 +286,11 @@ fn cooperative_parts_have_colours_of_their_own_and_waits_stay_visible() {
 }
 
 /// A schedule of `steps` (operator, start, duration) on one row `r`, as `aerie gantt` reads it.
-fn chart_of(dir: &std::path::Path, steps: &[(&str, f64, f64)], extra: &[&str]) -> (i32, String, String) {
+fn chart_of(
+    dir: &std::path::Path,
+    steps: &[(&str, f64, f64)],
+    extra: &[&str],
+) -> (i32, String, String) {
     let json = dir.join("s.json");
     let out = dir.join("s.svg");
     let _ = std::fs::remove_file(&out);
@@ -308,7 +312,11 @@ fn chart_of(dir: &std::path::Path, steps: &[(&str, f64, f64)], extra: &[&str]) -
         .output()
         .unwrap();
     let chart = std::fs::read_to_string(&out).unwrap_or_default();
-    (o.status.code().unwrap_or(-1), chart, String::from_utf8_lossy(&o.stderr).into_owned())
+    (
+        o.status.code().unwrap_or(-1),
+        chart,
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
 }
 
 /// Every number a chart writes is finite and its document well-formed (the fuzz target's check).
@@ -328,13 +336,19 @@ fn huge_times_are_refused_or_printed_as_numbers_never_saturated() {
     for start in [9.3e18, 1.75e308] {
         let (code, chart, err) = chart_of(dir.path(), &[("!a", start, 0.0)], &[]);
         assert_eq!(code, 1, "{err}");
-        assert!(err.contains("step 0: `!a` has a time beyond ±1e15 s"), "{err}");
+        assert!(
+            err.contains("step 0: `!a` has a time beyond ±1e15 s"),
+            "{err}"
+        );
         assert!(chart.is_empty());
     }
     // The library draws any schedule: far times at the axis' end, a finite document.
     let far = Schedule::new(
         vec!["r".into()],
-        vec![step(0, "!a", &["r"], 1.75e308, 0.0, &["r"]), step(1, "!b", &["r"], -1e300, 1.0, &["r"])],
+        vec![
+            step(0, "!a", &["r"], 1.75e308, 0.0, &["r"]),
+            step(1, "!b", &["r"], -1e300, 1.0, &["r"]),
+        ],
     );
     let chart = svg(&far, &Options::default());
     well_formed(&chart);
@@ -344,14 +358,36 @@ fn huge_times_are_refused_or_printed_as_numbers_never_saturated() {
 #[test]
 fn negative_starts_are_on_the_axis() {
     let dir = tempfile::tempdir().unwrap();
-    let (code, chart, err) = chart_of(dir.path(), &[("!early", -5.0, 2.0), ("!late", 0.0, 10.0)], &[]);
+    let (code, chart, err) = chart_of(
+        dir.path(),
+        &[("!early", -5.0, 2.0), ("!late", 0.0, 10.0)],
+        &[],
+    );
     assert_eq!(code, 0, "{err}");
     well_formed(&chart);
-    // The axis starts at -5 (a tick labelled -5), and every bar is inside the plot.
-    assert!(chart.contains(">-5</text>"), "{chart}");
+    // The axis starts at a tick at or before -5, and every bar is inside the plot.
+    let axis = chart.split(r#"<g class="axis""#).nth(1).unwrap();
+    let first: f64 = axis
+        .split("fill=\"#333\">")
+        .nth(1)
+        .unwrap()
+        .split('<')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(first <= -5.0, "{chart}");
     let left = 60.0;
     for rect in chart.split("<rect ").filter(|r| r.contains("<title>")) {
-        let x: f64 = rect.split("x=\"").nth(1).unwrap().split('"').next().unwrap().parse().unwrap();
+        let x: f64 = rect
+            .split("x=\"")
+            .nth(1)
+            .unwrap()
+            .split('"')
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap();
         assert!((left - 2.0..=left + 1200.0).contains(&x), "bar at x = {x}");
     }
 }
@@ -360,18 +396,31 @@ fn negative_starts_are_on_the_axis() {
 fn width_must_be_a_finite_number_of_pixels() {
     let dir = tempfile::tempdir().unwrap();
     for w in ["inf", "NaN", "-3", "0", "1e300"] {
-        let (code, chart, err) = chart_of(dir.path(), &[("!a", 0.0, 1.0)], &["--width", w]);
+        let arg = format!("--width={w}");
+        let (code, chart, err) = chart_of(dir.path(), &[("!a", 0.0, 1.0)], &[&arg]);
         assert_eq!(code, 2, "--width {w}: {err}");
-        assert!(err.contains("is not a width in pixels from 200 to 100000"), "{err}");
+        assert!(
+            err.contains("is not a width in pixels from 200 to 100000"),
+            "{err}"
+        );
         assert!(chart.is_empty());
     }
     let (code, chart, _) = chart_of(dir.path(), &[("!a", 0.0, 1.0)], &["--width", "300"]);
     assert_eq!(code, 0);
     assert!(chart.contains(r#"width="300.0""#));
     // The library keeps any width within its bounds.
-    let s = Schedule::new(vec!["r".into()], vec![step(0, "!a", &["r"], 0.0, 1.0, &["r"])]);
+    let s = Schedule::new(
+        vec!["r".into()],
+        vec![step(0, "!a", &["r"], 0.0, 1.0, &["r"])],
+    );
     for width in [f64::INFINITY, f64::NAN, -1.0, 1e300] {
-        let chart = svg(&s, &Options { width, ..Options::default() });
+        let chart = svg(
+            &s,
+            &Options {
+                width,
+                ..Options::default()
+            },
+        );
         well_formed(&chart);
     }
 }
@@ -381,11 +430,24 @@ fn names_xml_cannot_carry_give_a_valid_document() {
     let s = Schedule::new(
         vec!["u\u{0}1".into(), "u<2>&\"".into()],
         vec![
-            step(0, "!fly\u{1}", &["u\u{0}1", "p\u{7}"], 0.0, 2.0, &["u\u{0}1"]),
+            step(
+                0,
+                "!fly\u{1}",
+                &["u\u{0}1", "p\u{7}"],
+                0.0,
+                2.0,
+                &["u\u{0}1"],
+            ),
             step(1, "!land", &["u<2>&\""], 1.0, 2.0, &["u<2>&\""]),
         ],
     );
-    let chart = svg(&s, &Options { title: Some("t\u{0}\u{ffff}".into()), ..Options::default() });
+    let chart = svg(
+        &s,
+        &Options {
+            title: Some("t\u{0}\u{ffff}".into()),
+            ..Options::default()
+        },
+    );
     assert!(!chart.contains('\u{0}') && !chart.contains('\u{1}') && !chart.contains('\u{ffff}'));
     assert!(chart.contains("u\u{fffd}1") && chart.contains("u&lt;2&gt;&amp;&quot;"));
     well_formed(&chart);
