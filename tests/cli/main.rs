@@ -7,6 +7,7 @@ mod allocate;
 mod assemble;
 mod check;
 mod exit_codes;
+mod fmt;
 mod plan;
 mod readme;
 mod run;

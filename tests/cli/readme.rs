@@ -222,3 +222,46 @@ fn every_shell_block_of_the_readme_runs_as_written() {
     );
     assert!(ran >= 15, "only {ran} README commands ran");
 }
+/// A table cell's code: `` `x` `` or ``` `` x `` ```.
+fn code_cell(cell: &str) -> String {
+    let c = cell.trim();
+    match c.strip_prefix("``").and_then(|c| c.strip_suffix("``")) {
+        Some(inner) => inner.trim().to_string(),
+        None => c.trim_matches('`').to_string(),
+    }
+}
+
+#[test]
+fn every_bad_input_of_the_readme_table_gets_its_answer() {
+    let readme = std::fs::read_to_string(Path::new(ROOT).join("README.md")).unwrap();
+    let section = readme
+        .split("\n## Bad input\n")
+        .nth(1)
+        .expect("a section `## Bad input`");
+    let section = section.split("\n## ").next().unwrap();
+    let (_dir, root) = scratch();
+    let mut rows = 0;
+    for line in section.lines().filter(|l| l.starts_with("| ")).skip(1) {
+        let cells: Vec<&str> = line.trim().trim_matches('|').split(" | ").collect();
+        assert_eq!(
+            cells.len(),
+            4,
+            "README bad-input row with {} cells: {line}",
+            cells.len()
+        );
+        let (cmd, code, says) = (code_cell(cells[1]), cells[2].trim(), code_cell(cells[3]));
+        let code: i32 = code.parse().unwrap();
+        let (got, text) = run(&root, &cmd, "");
+        assert_eq!(got, code, "`{cmd}`\n{text}");
+        assert!(
+            text.contains(&says),
+            "`{cmd}` does not say `{says}`:\n{text}"
+        );
+        assert!(!text.contains("panicked"), "`{cmd}`\n{text}");
+        rows += 1;
+    }
+    assert!(
+        rows >= 15,
+        "only {rows} rows in the README's bad-input table"
+    );
+}

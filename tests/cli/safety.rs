@@ -253,3 +253,24 @@ fn inputs_over_the_size_limit_are_refused() {
     let o = aerie(&[&"plan", &DOMAIN, &PROBLEM, &"--max-input-size", &"lots"]);
     fails(&o, 2, &["not a size"]);
 }
+
+#[test]
+fn input_errors_carry_their_codes() {
+    // `aerie gantt` reports the reader's own error (the JSHOP2 readers fold it into theirs).
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("g.svg");
+    let latin1 = write(dir.path(), "latin1.json", b"{\"steps\": [\"caf\xe9\"]}");
+    let big = write(dir.path(), "big.json", vec![b' '; 2048]);
+    let missing = dir.path().join("missing.json");
+    let cases: [(&dyn AsRef<std::ffi::OsStr>, &str); 4] = [
+        (&missing, "aerie::input::missing"),
+        (&"/dev/zero", "aerie::input::not_a_file"),
+        (&big, "aerie::input::too_large"),
+        (&latin1, "aerie::input::not_text"),
+    ];
+    for (input, code) in cases {
+        let o = aerie(&[&"gantt", input, &"-o", &out, &"--max-input-size", &"1K"]);
+        fails(&o, 1, &[code]);
+    }
+    assert!(!out.exists());
+}

@@ -452,3 +452,49 @@ fn names_xml_cannot_carry_give_a_valid_document() {
     assert!(chart.contains("u\u{fffd}1") && chart.contains("u&lt;2&gt;&amp;&quot;"));
     well_formed(&chart);
 }
+
+#[test]
+fn gantt_errors_carry_their_codes() {
+    let dir = tempfile::tempdir().unwrap();
+    let (code, _, err) = chart_of(dir.path(), &[("!a", 1e16, 1.0)], &[]);
+    assert_eq!(code, 1);
+    assert!(err.contains("aerie::temporal::bad_step"), "{err}");
+    let (code, _, err) = chart_of(dir.path(), &[("!a", 0.0, 1.0)], &["--plan", "2"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("aerie::temporal::no_such_plan"), "{err}");
+    assert!(
+        err.contains("the file holds 1 plan(s); plan number 2 does not exist"),
+        "{err}"
+    );
+    let json = dir.path().join("s.json");
+    std::fs::write(&json, "[1, 2]").unwrap();
+    let o = Command::cargo_bin("aerie")
+        .unwrap()
+        .args([
+            "gantt",
+            json.to_str().unwrap(),
+            "-o",
+            "/nonexistent-dir/c.svg",
+        ])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("aerie::temporal::bad_schedule"), "{err}");
+    let (code, _, _) = chart_of(dir.path(), &[("!a", 0.0, 1.0)], &[]);
+    assert_eq!(code, 0);
+    let o = Command::cargo_bin("aerie")
+        .unwrap()
+        .args(["gantt", dir.path().join("s.json").to_str().unwrap()])
+        .args(["-o", "/nonexistent-dir/c.svg"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(err.contains("aerie::output::io"), "{err}");
+    assert!(
+        err.contains(
+            "cannot write /nonexistent-dir/c.svg: the folder /nonexistent-dir does not exist"
+        ),
+        "{err}"
+    );
+}
