@@ -71,16 +71,16 @@ fn scratch() -> (tempfile::TempDir, PathBuf) {
 }
 
 /// `cargo run --release -- ARGS` is `aerie ARGS`; the trailing `# comment` goes, its
-/// `exit code N` is the expected exit code.
+/// `exit code N` (and what follows) gives the expected exit code.
 fn command(line: &str) -> (String, i32) {
     let (cmd, comment) = match line.find(" #") {
         Some(i) => (line[..i].trim(), &line[i + 2..]),
         None => (line.trim(), ""),
     };
-    let code = comment
-        .trim()
-        .strip_prefix("exit code ")
-        .map_or(0, |n| n.trim().parse().unwrap());
+    let code = comment.trim().strip_prefix("exit code ").map_or(0, |n| {
+        let digits: String = n.chars().take_while(char::is_ascii_digit).collect();
+        digits.parse().unwrap()
+    });
     let cmd = match cmd.strip_prefix("cargo run --release -- ") {
         Some(rest) => format!("aerie {rest}"),
         None => cmd.to_string(),
