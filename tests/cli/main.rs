@@ -1,5 +1,8 @@
 //! The `aerie` binary, one module per subcommand: arguments, output and exit codes.
 
+#[path = "../support/mod.rs"]
+mod support;
+
 mod allocate;
 mod assemble;
 mod check;
@@ -7,3 +10,6 @@ mod exit_codes;
 mod fmt;
 mod plan;
 mod plan_limits;
+mod readme;
+mod run;
+mod safety;

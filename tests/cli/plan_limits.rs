@@ -2,60 +2,28 @@
 //! (`ulimit -v`) and a time-out: a hang or a runaway allocation fails as such; each case ends
 //! with its message and exit code 4 (`Exit::Limit`).
 
+use crate::run::{Arg, MEMORY_KIB, aerie, fails, under, write};
 use std::io::{BufRead, BufReader};
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Output, Stdio};
 use std::time::{Duration, Instant};
 
-/// The address-space limit of every run, in KiB (4 GB).
-const MEMORY_KIB: u64 = 4 * 1024 * 1024;
-
-fn command(kib: u64, args: &[&dyn AsRef<std::ffi::OsStr>]) -> Command {
-    let mut cmd = Command::new("sh");
-    cmd.arg("-c")
-        .arg(format!("ulimit -v {kib} && exec \"$0\" \"$@\""))
-        .arg(assert_cmd::cargo::cargo_bin("aerie"))
-        .args(args.iter().map(|a| a.as_ref()));
-    cmd
-}
-
-/// `aerie plan DOMAIN PROBLEM EXTRA...` under `kib` of address space, stopped after 120 s.
-fn plan_under(kib: u64, dir: &Path, domain: &str, problem: &str, extra: &[&str]) -> Output {
-    let (d, p) = (
-        write(dir, "d.jshop", domain),
-        write(dir, "p.jshop", problem),
-    );
-    let mut args: Vec<&dyn AsRef<std::ffi::OsStr>> = vec![&"plan", &d, &p];
-    args.extend(extra.iter().map(|a| a as &dyn AsRef<std::ffi::OsStr>));
-    let out = assert_cmd::Command::from_std(command(kib, &args))
-        .timeout(Duration::from_secs(120))
-        .output()
-        .unwrap();
-    assert!(out.status.code().is_some(), "killed: {out:?}");
-    out
-}
-
+/// `aerie plan DOMAIN PROBLEM EXTRA...` (the files written into a fresh folder) under the
+/// limits of [`crate::run::aerie`].
 fn plan(domain: &str, problem: &str, extra: &[&str]) -> Output {
     let dir = tempfile::tempdir().unwrap();
-    plan_under(MEMORY_KIB, dir.path(), domain, problem, extra)
+    let (d, p) = (
+        write(dir.path(), "d.jshop", domain),
+        write(dir.path(), "p.jshop", problem),
+    );
+    let mut args: Vec<Arg> = vec![&"plan", &d, &p];
+    args.extend(extra.iter().map(|a| a as Arg));
+    aerie(&args)
 }
 
-fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p
-}
-
-/// Asserts exit code 4 and that stderr has every needle and no panic; returns stderr.
+/// Asserts exit code 4 (`Exit::Limit`) and that stderr has every needle and no panic.
 #[track_caller]
-fn stopped(out: &Output, needles: &[&str]) -> String {
-    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
-    assert_eq!(out.status.code(), Some(4), "stderr: {stderr}");
-    for n in needles {
-        assert!(stderr.contains(n), "`{n}` not in stderr:\n{stderr}");
-    }
-    assert!(!stderr.contains("panicked"), "{stderr}");
-    stderr
+fn stopped(out: &Output, needles: &[&str]) {
+    fails(out, 4, needles);
 }
 
 #[test]
@@ -88,14 +56,18 @@ fn endless_recursion_ends_at_the_memory_limit() {
 #[test]
 fn the_default_memory_budget_respects_the_address_space_limit() {
     let dir = tempfile::tempdir().unwrap();
-    let out = plan_under(
-        2 * 1024 * 1024,
+    let d = write(
         dir.path(),
+        "d.jshop",
         "(defdomain d ((:operator (!s ?x) () () ())
            (:method (loop ?n) () ((!s ?n) (loop (call + ?n 1))))))",
-        "(defproblem p d () ((loop 0)))",
-        &[],
     );
+    let p = write(dir.path(), "p.jshop", "(defproblem p d () ((loop 0)))");
+    // 2 GB: the default budget is then 7/8 of it, below the machine's memory.
+    let out = assert_cmd::Command::from_std(under(2 * 1024 * 1024, &[&"plan", &d, &p]))
+        .timeout(Duration::from_secs(120))
+        .output()
+        .unwrap();
     stopped(
         &out,
         &[
@@ -121,7 +93,7 @@ fn plans_all_streams_plans_and_stops_on_a_closed_pipe() {
         "p.jshop",
         &format!("(defproblem p d () ({tasks}))"),
     );
-    let mut child = command(MEMORY_KIB, &[&"plan", &d, &p, &"--plans", &"all"])
+    let mut child = under(MEMORY_KIB, &[&"plan", &d, &p, &"--plans", &"all"])
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
