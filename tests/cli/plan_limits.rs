@@ -91,7 +91,7 @@ fn plans_all_streams_plans_and_stops_on_a_closed_pipe() {
     let p = write(
         dir.path(),
         "p.jshop",
-        &format!("(defproblem p d () ({tasks}))"),
+        format!("(defproblem p d () ({tasks}))"),
     );
     let mut child = under(MEMORY_KIB, &[&"plan", &d, &p, &"--plans", &"all"])
         .stdout(Stdio::piped())
