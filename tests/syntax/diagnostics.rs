@@ -29,13 +29,24 @@ fn an_error_past_column_65535_is_drawn_as_a_window() {
 
 #[test]
 fn a_warning_on_a_long_line_and_labels_far_apart_are_windows_too() {
-    // A warning at column ~72,000, and an error whose two labels lie 72,000 columns apart.
+    // An error and a warning at columns ~72,000, and an error whose two labels lie 72,000
+    // columns apart.
     let pad = "(p a) ".repeat(12_000);
     let text = format!("(defproblem p d ({pad}(q 12abc)) nil) extra");
     let col = text.find("12abc").unwrap() + 1;
+    let extra = text.find("extra").unwrap() + 1;
     let (parsed, out) = rendered("warn.jshop", text);
-    assert_eq!(parsed.diagnostics.len(), 2, "{out}");
+    let codes: Vec<_> = parsed.diagnostics.iter().map(|d| d.code).collect();
+    assert_eq!(
+        codes,
+        [
+            "aerie::syntax::number_then_name",
+            "aerie::syntax::ignored_trailing_content"
+        ],
+        "{out}"
+    );
     assert!(out.contains(&format!("warn.jshop:1:{col}]")), "{out}");
+    assert!(out.contains(&format!("warn.jshop:1:{extra}]")), "{out}");
     assert!(widest(&out) < 120, "{out}");
     let text = format!("(defdomain d ((:operator (!a) ({pad}) () () 5 6)))");
     let col = text.find(" 6)").unwrap() + 2;
@@ -132,29 +143,39 @@ fn control_characters_of_the_input_never_reach_the_terminal() {
 }
 
 #[test]
-fn numbers_glued_to_names_read_as_jshop2_reads_them_with_a_warning() {
+fn a_number_glued_to_what_follows_is_an_error() {
+    // JSHOP2 reads each of these as two tokens without a word; the author meant one.
     let (parsed, out) = rendered(
         "glued.jshop",
-        "(defproblem p d ((a 12abc) (b 0x10) (c 1_000) (d 1e5x) (e 12 abc)) nil)".into(),
+        "(defproblem p d ((a 12abc) (b 0x10) (c 1_000) (d 1e5x) (e 1.5.3) (f 1-2-3) (g 2nil) \
+         (h 7?x) (i 12 abc) (k -0.5)) nil)"
+            .into(),
     );
-    assert!(parsed.file.is_some(), "{out}");
-    let codes: Vec<&str> = parsed.diagnostics.iter().map(|d| d.code).collect();
-    assert_eq!(codes, ["aerie::syntax::number_then_name"; 4], "{out}");
+    let shown: Vec<String> = parsed
+        .diagnostics
+        .iter()
+        .map(|d| format!("{} {}", d.code, d.message))
+        .collect();
+    assert_eq!(
+        shown,
+        [
+            "aerie::syntax::number_then_name `12abc` is not a number",
+            "aerie::syntax::number_then_name `0x10` is not a number",
+            "aerie::syntax::number_then_name `1_000` is not a number",
+            "aerie::syntax::number_then_name `1e5x` is not a number",
+            "aerie::syntax::number_then_name `1.5.3` is not a number",
+            "aerie::syntax::number_then_name `1-2-3` is not a number",
+            "aerie::syntax::number_then_name `2nil` is not a number",
+            "aerie::syntax::number_then_name `7?x` is not a number",
+        ],
+        "{out}"
+    );
+    assert!(parsed.has_errors());
     assert!(out.contains("JSHOP2 has no hexadecimal numbers"), "{out}");
     assert!(out.contains("no `_` digit separators"), "{out}");
-    let syntax::ast::File::Problem(p) = parsed.file.unwrap() else {
-        panic!("a problem")
-    };
-    let args: Vec<String> = p.pairs[0].state.iter().map(|a| a.to_string()).collect();
-    assert_eq!(
-        args,
-        [
-            "(a 12 abc)",
-            "(b 0 x10)",
-            "(c 1 _000)",
-            "(d 100000 x)",
-            "(e 12 abc)"
-        ]
+    assert!(
+        out.contains("JSHOP2 would read this as `0` followed by `x10`"),
+        "{out}"
     );
 }
 

@@ -3,12 +3,17 @@
 use super::{MAX_ERRORS, PResult, Parser, Stop, Suspect};
 use crate::syntax::ast::Span;
 use crate::syntax::diagnostic::Diagnostic;
-use crate::syntax::lexer::{LexError, Tok, Token};
+use crate::syntax::lexer::{LexError, Tok, Token, is_name_char};
 
 impl Parser<'_> {
     /// Records a diagnostic. Past [`MAX_ERRORS`] errors, further errors are dropped (the
     /// reader stops at the next chance) and one `too_many_errors` says so.
     pub(super) fn report(&mut self, d: Diagnostic) {
+        if d.span()
+            .is_some_and(|s| s.start > self.glued.start && s.start < self.glued.end)
+        {
+            return;
+        }
         if d.is_error() {
             if self.errors >= MAX_ERRORS {
                 return;
@@ -62,30 +67,37 @@ impl Parser<'_> {
         self.suspect = Suspect::None;
     }
 
-    /// A number glued to a name (`12abc`, `0x10`, `1_000`): two tokens, as in JSHOP2.
-    pub(super) fn glued_number(&mut self, num: Span, name: Span) {
-        let (n, rest) = (self.text(num), self.text(name));
+    /// A number glued to what follows it (`12abc`, `0x10`, `1_000`, `1.5.3`, `1-2`): an
+    /// error, although JSHOP2 silently reads two tokens there (`12` then `abc`), because that
+    /// reading is almost never what the author meant. Returns the glued run (the name
+    /// characters, `.` and `+` after the number).
+    pub(super) fn glued_number(&mut self, num: Span) -> Span {
+        let end = self.text[num.end..]
+            .find(|c: char| !(is_name_char(c) || matches!(c, '.' | '+')))
+            .map_or(self.text.len(), |i| num.end + i);
+        let (n, rest) = (self.text(num), &self.text[num.end..end]);
         let why = if rest.starts_with(['x', 'X']) && n.trim_start_matches(['+', '-']) == "0" {
             "JSHOP2 has no hexadecimal numbers"
         } else if rest.starts_with('_') {
             "JSHOP2 numbers have no `_` digit separators"
         } else {
-            "a number ends at the first character that cannot continue it"
+            "a JSHOP2 number ends at the first character that cannot continue it"
         };
         self.report(
-            Diagnostic::warning(
+            Diagnostic::error(
                 "aerie::syntax::number_then_name",
-                format!("`{n}{rest}` is read as the number {n} followed by `{rest}`"),
+                format!("`{n}{rest}` is not a number"),
             )
             .with_label(
-                Span::new(num.start, name.end),
-                "two tokens, as JSHOP2 reads them",
+                Span::new(num.start, end),
+                format!("JSHOP2 would read this as `{n}` followed by `{rest}`"),
             )
             .with_help(format!(
-                "{why}: if two tokens are meant, separate them (`{n} {rest}`); if a name is \
-                 meant, start it with a letter"
+                "{why}: write the number alone (`{n}`), separate two tokens (`{n} {rest}`), \
+                 or start a name with a letter"
             )),
         );
+        Span::new(num.start, end)
     }
 
     pub(super) fn lex_error(&mut self, e: LexError, span: Span) {

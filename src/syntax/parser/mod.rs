@@ -67,8 +67,11 @@ pub(super) struct Parser<'a> {
     /// Lexed tokens not consumed yet: `ahead[..queued]` (the grammar needs two).
     ahead: [Token; 2],
     queued: usize,
-    /// The token lexed last (to notice a number glued to a name).
+    /// The token lexed last (to notice a number glued to what follows it).
     lexed: Token,
+    /// The last number glued to what follows it, up to whitespace or a bracket: one error
+    /// for the run, none of the errors inside it.
+    glued: Span,
     /// Bracket nesting of the tokens consumed so far.
     nest: usize,
     /// Every list being parsed, innermost last.
@@ -97,6 +100,7 @@ pub fn parse_file(text: &str) -> (Option<File>, Vec<Diagnostic>) {
         ahead: [eof; 2],
         queued: 0,
         lexed: eof,
+        glued: Span::default(),
         nest: 0,
         opens: Vec::new(),
         last_end: 0,
@@ -147,9 +151,13 @@ impl<'a> Parser<'a> {
             }
             if matches!(self.lexed.tok, Tok::Num(_))
                 && t.span.start == self.lexed.span.end
-                && matches!(t.tok, Tok::Id | Tok::Var | Tok::OpId)
+                && matches!(
+                    t.tok,
+                    Tok::Id | Tok::Var | Tok::OpId | Tok::Num(_) | Tok::Dot | Tok::Reserved(_)
+                )
+                && self.lexed.span.start >= self.glued.end
             {
-                self.glued_number(self.lexed.span, t.span);
+                self.glued = self.glued_number(self.lexed.span);
             }
             self.lexed = t;
             self.ahead[self.queued] = t;
