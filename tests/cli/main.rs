@@ -1,8 +1,14 @@
 //! The `aerie` binary, one module per subcommand: arguments, output and exit codes.
 
+#[path = "../support/mod.rs"]
+mod support;
+
 mod allocate;
 mod assemble;
 mod check;
 mod exit_codes;
 mod fmt;
 mod plan;
+mod readme;
+mod run;
+mod safety;
