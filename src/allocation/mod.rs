@@ -31,6 +31,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod bounds;
 mod construct;
 pub mod error;
 pub mod json;
@@ -38,6 +39,7 @@ pub mod model;
 pub mod paper;
 mod search;
 mod state;
+pub mod timing;
 
 pub use error::AllocationError;
 pub use json::{Allocation, PartAllocation, Route, Search};

@@ -3,8 +3,9 @@
 //! the UAVs, and the travel times between the locations a route visits.
 
 use super::AllocationError;
+use super::timing::Place;
 use crate::assembly::AssemblyPlan;
-use crate::scene::{Location, Scene};
+use crate::scene::{Durations, Location, Scene};
 use std::collections::HashMap;
 
 /// A part to assemble.
@@ -32,6 +33,8 @@ pub struct UavInfo {
     pub payload: f64,
     /// Cruise speed in m/s.
     pub speed: f64,
+    /// Battery capacity (seconds of flight), also its charge at the start.
+    pub battery: f64,
 }
 
 /// One UAV's share of a part: the whole part, or one half of a two-UAV carry.
@@ -56,6 +59,8 @@ pub struct Model {
     pub uavs: Vec<UavInfo>,
     /// Tasks in part order (the two halves of a part next to each other).
     pub tasks: Vec<Task>,
+    /// The scene's `[durations]`, which the mission's timing needs ([`super::timing`]).
+    pub durations: Option<Durations>,
     travel: Travel,
 }
 
@@ -116,6 +121,7 @@ impl Model {
                 home: u.home,
                 payload: u.payload,
                 speed: u.speed,
+                battery: u.battery,
             })
             .collect();
         let strongest = strongest_two(&uavs);
@@ -199,6 +205,7 @@ impl Model {
             parts,
             uavs,
             tasks,
+            durations: scene.durations,
             travel,
         })
     }
@@ -266,6 +273,14 @@ impl Model {
         rank
     }
 
+    /// The parts in the order the mission assembles them ([`Model::ranks`]).
+    pub fn plan_order(&self, priority: Option<&[usize]>) -> Vec<usize> {
+        let rank = self.ranks(priority);
+        let mut order: Vec<usize> = (0..self.parts.len()).collect();
+        order.sort_by_key(|&p| rank[p]);
+        order
+    }
+
     /// Flight time of a route: home, then the stock and assembly location of each part in
     /// turn, then home again. `visits` are task indices in visit order; `partner(t)` is the
     /// UAV carrying the other half of a two-UAV task (the carry flies at the pair's speed).
@@ -294,6 +309,36 @@ impl Model {
             }
         }
         time + tr.finish[uav][self.tasks[last].part]
+    }
+}
+
+impl Model {
+    /// Flight time of UAV `u` alone from `from` to part `p`'s stock location.
+    pub(crate) fn to_stock(&self, u: usize, from: Place, p: usize) -> f64 {
+        let tr = &self.travel;
+        match from {
+            Place::Home => tr.start[u][p],
+            Place::Assembly(q) => tr.link[tr.speed_of[u]][q * self.parts.len() + p],
+        }
+    }
+
+    /// Flight time of UAV `u` (with the UAV `partner`, at the slower speed) carrying part `p`
+    /// from its stock to its assembly location.
+    pub(crate) fn carry_time(&self, u: usize, partner: Option<usize>, p: usize) -> f64 {
+        let tr = &self.travel;
+        let speed = match partner {
+            Some(v) => tr.pair[u * self.uavs.len() + v],
+            None => tr.speed_of[u],
+        };
+        tr.carry[speed][p]
+    }
+
+    /// Flight time of UAV `u` alone from `from` back to its home.
+    pub(crate) fn to_home(&self, u: usize, from: Place) -> f64 {
+        match from {
+            Place::Home => 0.0,
+            Place::Assembly(q) => self.travel.finish[u][q],
+        }
     }
 }
 

@@ -20,6 +20,7 @@
 //! every UAV must be able to fly the trip of each of its parts on a full battery.
 
 pub mod error;
+pub mod optimise;
 mod planning;
 pub mod problem;
 pub mod schedule;

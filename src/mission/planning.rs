@@ -67,6 +67,11 @@ impl MissionDomain {
         MissionDomain::read(&Source::new(DOMAIN_FILE, DOMAIN))
     }
 
+    /// The domain as planned: the clean domain transformed by MTP and lowered.
+    pub fn timed(&self) -> &Domain {
+        &self.domain
+    }
+
     /// Reads a problem's text (as written to problem.jshop: diagnostics point into it) for this
     /// domain, timed by MTP.
     pub fn problem(&self, source: &Source) -> Result<Problem, MissionError> {

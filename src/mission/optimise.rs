@@ -1,0 +1,212 @@
+//! The planner in the loop: the makespan of the timed plan that the HTN planner finds for a
+//! candidate allocation (and part order) is the allocation's cost ([`allocation::Cost`]).
+//!
+//! The mission domain is read and transformed by MTP once, the problem generated, printed and
+//! lowered once; a candidate then only replaces the problem's `assigned` facts (and its
+//! `priority` facts, for a candidate with a part order) before the planner runs. Candidates
+//! are planned on every thread the caller's rayon pool has, each thread on a problem of its
+//! own from a small pool.
+
+use super::{Limits, MissionDomain, MissionError, problem};
+use crate::allocation::{Candidate, Model};
+use crate::assembly::AssemblyPlan;
+use crate::htn::{Planner, Problem, Sym, Term};
+use crate::scene::Scene;
+use crate::syntax::{Source, print};
+use std::ops::Range;
+use std::sync::Mutex;
+
+/// The name of the planner-in-the-loop objective in allocation.json.
+pub const MAKESPAN: &str = "makespan";
+
+/// [`allocation::Cost`]: the makespan of the candidate's MTP plan, `None` when the planner
+/// finds no plan within the limits.
+pub struct PlannerCost<'d> {
+    domain: &'d MissionDomain,
+    limits: Limits,
+    /// Problems ready to be edited, one per thread that is planning.
+    pool: Mutex<Vec<Edited>>,
+    template: Edited,
+}
+
+/// A lowered problem and where its candidate facts are.
+#[derive(Clone)]
+struct Edited {
+    problem: Problem,
+    /// The `assigned` facts: one per task, contiguous.
+    assigned: Range<usize>,
+    /// Where the `priority` facts start (the end of the state: they come last).
+    priority: usize,
+    pred_assigned: Sym,
+    pred_priority: Option<Sym>,
+    /// Each part's and each UAV's constant, in the model's order.
+    parts: Vec<Sym>,
+    uavs: Vec<Sym>,
+}
+
+impl<'d> PlannerCost<'d> {
+    /// The problem of `scene` and `plan` (generated with some allocation: only its `assigned`
+    /// facts change per candidate), for `domain`.
+    pub fn new(
+        domain: &'d MissionDomain,
+        scene: &Scene,
+        plan: &AssemblyPlan,
+        model: &Model,
+        limits: Limits,
+    ) -> Result<PlannerCost<'d>, MissionError> {
+        // Any allocation with a fact per task will do: the halves of a part are neighbours.
+        let n = model.uavs.len();
+        let placeholder = Candidate {
+            assignment: (0..model.tasks.len()).map(|t| t % n).collect(),
+            order: None,
+        };
+        let assigned = assignment(model, &placeholder);
+        let ast = problem::generate(scene, plan, &assigned, &domain.name)?;
+        let text = print::problem(&ast);
+        let problem = domain.problem(&Source::new("problem.jshop", text))?;
+        let template = Edited::new(problem, model)?;
+        Ok(PlannerCost {
+            domain,
+            limits,
+            pool: Mutex::new(Vec::new()),
+            template,
+        })
+    }
+
+    /// Plans one candidate: its makespan, `None` without a plan within the limits.
+    pub fn plan_makespan(&self, model: &Model, candidate: &Candidate) -> Option<f64> {
+        let taken = self.pool.lock().ok().and_then(|mut p| p.pop());
+        let mut edited = taken.unwrap_or_else(|| self.template.clone());
+        edited.set(model, candidate);
+        let mut planner = Planner::new(self.domain.timed());
+        planner
+            .time_limit(self.limits.time)
+            .max_nodes(self.limits.nodes);
+        let makespan = planner
+            .solve(&edited.problem)
+            .ok()
+            .and_then(|s| s.plans.into_iter().next())
+            .map(|plan| plan_makespan(&plan));
+        if let Ok(mut pool) = self.pool.lock() {
+            pool.push(edited);
+        }
+        makespan
+    }
+}
+
+/// The latest end (start + duration, its last two arguments) of a plan's timed steps.
+pub fn plan_makespan(plan: &crate::htn::Plan) -> f64 {
+    plan.steps
+        .iter()
+        .filter_map(|s| match &s.args[..] {
+            [.., Term::Num(start), Term::Num(duration)] => Some(start + duration),
+            _ => None,
+        })
+        .fold(0.0, f64::max)
+}
+
+/// The `(UAV, parts)` lists of a candidate, as the problem's `assigned` facts are written: per
+/// UAV in the fleet's order, its parts in the order of the model.
+pub fn assignment(model: &Model, candidate: &Candidate) -> Vec<problem::Assignment> {
+    let carriers = candidate.carriers(model);
+    model
+        .uavs
+        .iter()
+        .enumerate()
+        .map(|(u, info)| {
+            let parts = model
+                .parts
+                .iter()
+                .zip(&carriers)
+                .filter(|(_, c)| c.contains(&u))
+                .map(|(p, _)| p.name.clone())
+                .collect();
+            (info.name.clone(), parts)
+        })
+        .collect()
+}
+
+impl Edited {
+    fn new(problem: Problem, model: &Model) -> Result<Edited, MissionError> {
+        let sym = |name: &str| problem.symbols.get(name);
+        let bad = |message: String| MissionError::AllocationMismatch { message };
+        let pred_assigned =
+            sym("assigned").ok_or_else(|| bad("the problem has no `assigned` facts".into()))?;
+        let pred_priority = sym("priority");
+        let part = &problem.parts[0];
+        let first = |pred: &str| -> Vec<Sym> {
+            let Some(s) = sym(pred) else {
+                return Vec::new();
+            };
+            part.state
+                .iter()
+                .filter(|(p, _)| *p == s)
+                .filter_map(|(_, args)| match args.first() {
+                    Some(Term::Sym(c)) => Some(*c),
+                    _ => None,
+                })
+                .collect()
+        };
+        let (parts, uavs) = (first("object"), first("quadrotor"));
+        if parts.len() != model.parts.len() || uavs.len() != model.uavs.len() {
+            return Err(bad(format!(
+                "the problem has {} parts and {} UAVs, the allocation {} and {}",
+                parts.len(),
+                uavs.len(),
+                model.parts.len(),
+                model.uavs.len()
+            )));
+        }
+        let at: Vec<usize> = (0..part.state.len())
+            .filter(|&i| part.state[i].0 == pred_assigned)
+            .collect();
+        let assigned = match (at.first(), at.last()) {
+            (Some(&a), Some(&b)) if b + 1 - a == at.len() && at.len() == model.tasks.len() => {
+                a..b + 1
+            }
+            _ => {
+                return Err(bad(
+                    "the `assigned` facts are not one per task, together".into()
+                ));
+            }
+        };
+        let priority = part.state.len();
+        Ok(Edited {
+            problem,
+            assigned,
+            priority,
+            pred_assigned,
+            pred_priority,
+            parts,
+            uavs,
+        })
+    }
+
+    /// Writes the candidate's facts: `assigned` per UAV in fleet order (a two-UAV part's first
+    /// fact is its first UAV's in the fleet), then `priority` facts at the end of the state.
+    fn set(&mut self, model: &Model, candidate: &Candidate) {
+        let carriers = candidate.carriers(model);
+        let state = &mut self.problem.parts[0].state;
+        let mut slot = self.assigned.start;
+        for u in 0..model.uavs.len() {
+            for (p, c) in carriers.iter().enumerate() {
+                if c.contains(&u) {
+                    state[slot] = (
+                        self.pred_assigned,
+                        Box::new([Term::Sym(self.parts[p]), Term::Sym(self.uavs[u])]),
+                    );
+                    slot += 1;
+                }
+            }
+        }
+        state.truncate(self.priority);
+        if let (Some(order), Some(pred)) = (&candidate.order, self.pred_priority) {
+            for (n, &p) in order.iter().enumerate() {
+                state.push((
+                    pred,
+                    Box::new([Term::Sym(self.parts[p]), Term::Num(n as f64)]),
+                ));
+            }
+        }
+    }
+}
