@@ -4,4 +4,5 @@ mod allocate;
 mod assemble;
 mod check;
 mod exit_codes;
+mod fmt;
 mod plan;
