@@ -544,10 +544,14 @@ pub(crate) fn search<'d>(
     stats.peak_state = s.state.len();
     if first.is_empty() {
         plans = 1;
+        let empty = Plan {
+            tree: tree_root.as_ref().map(|r| PlanTree::build(r, &[])),
+            ..Plan::default()
+        };
         if opts.optimal {
-            best = Some(Plan::default());
+            best = Some(empty);
         } else {
-            let _ = found(Plan::default());
+            let _ = found(empty);
         }
     } else if !take_node(&mut run.nodes_left) {
         limit = Some(Limit::Nodes);

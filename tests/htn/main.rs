@@ -7,6 +7,7 @@
 mod support;
 
 mod deep;
+mod fuzz;
 mod errors;
 mod inspect;
 mod limits;

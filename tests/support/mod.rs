@@ -4,6 +4,7 @@
 
 pub mod corpus;
 pub mod fuzz_gantt;
+pub mod fuzz_plan;
 pub mod fuzz_read;
 pub mod fuzz_repl;
 pub mod ipc2002;
