@@ -143,6 +143,8 @@ pub struct Domain {
     pub functions: Vec<String>,
     /// User comparator names, by index.
     pub comparators: Vec<String>,
+    /// Where each user function and comparator is first used.
+    pub(crate) uses: super::lower::Uses,
     pub(crate) operators: Vec<Operator>,
     pub(crate) methods: Vec<Method>,
     pub(crate) axioms: Vec<Axiom>,

@@ -34,6 +34,22 @@ struct Lowerer<'a> {
     /// In a problem no new user function may appear.
     closed: bool,
     scope: Scope,
+    /// Where each user function and comparator is first used, by index.
+    uses: Uses,
+}
+
+/// Where a domain first uses each of its user functions and comparators (for the error that
+/// one is not registered).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Uses {
+    pub functions: Vec<Span>,
+    pub comparators: Vec<Span>,
+}
+
+fn first_use(spans: &mut Vec<Span>, index: u32, span: Span) {
+    if index as usize == spans.len() {
+        spans.push(span);
+    }
 }
 
 fn index_of(table: &mut Vec<String>, name: &str) -> u32 {
@@ -80,7 +96,9 @@ impl Lowerer<'_> {
                     )
                     .at(*span));
                 }
-                Fun::User(index_of(self.functions, name))
+                let i = index_of(self.functions, name);
+                first_use(&mut self.uses.functions, i, *span);
+                Fun::User(i)
             }
         };
         let args = self.terms(&c.args)?;
@@ -178,8 +196,10 @@ impl Lowerer<'_> {
                         .at(*span)
                         .help("use `<`, `>` or a user comparator"));
                     }
-                    Some(ast::FunName::User { name, .. }) => {
-                        Order::User(index_of(self.comparators, name))
+                    Some(ast::FunName::User { name, span }) => {
+                        let i = index_of(self.comparators, name);
+                        first_use(&mut self.uses.comparators, i, *span);
+                        Order::User(i)
                     }
                 };
                 let var = self.scope.slot(var);
@@ -281,6 +301,7 @@ pub fn domain(d: &ast::Domain) -> Result<Domain, PlanError> {
         comparators: &mut comparators,
         closed: false,
         scope: Scope::default(),
+        uses: Uses::default(),
     };
     let (mut operators, mut methods, mut axioms) = (Vec::new(), Vec::new(), Vec::new());
     for el in &d.elements {
@@ -361,6 +382,7 @@ pub fn domain(d: &ast::Domain) -> Result<Domain, PlanError> {
             }
         }
     }
+    let uses = std::mem::take(&mut lw.uses);
     let mut task_names = HashSet::new();
     let mut ops_by_name = FxMap::default();
     let mut methods_by_name = FxMap::default();
@@ -391,6 +413,7 @@ pub fn domain(d: &ast::Domain) -> Result<Domain, PlanError> {
         symbols,
         functions,
         comparators,
+        uses,
         operators,
         methods,
         axioms,
@@ -426,6 +449,7 @@ pub fn problem(p: &ast::Problem, d: &Domain) -> Result<Problem, PlanError> {
             comparators: &mut comparators,
             closed: true,
             scope: Scope::default(),
+            uses: Uses::default(),
         };
         let mut state = Vec::new();
         for a in &pair.state {
@@ -507,6 +531,7 @@ fn at_prompt<T>(
         comparators: &mut comparators,
         closed: true,
         scope: Scope::default(),
+        uses: Uses::default(),
     };
     let t = f(&mut lw)?;
     Ok((t, lw.scope.names))

@@ -305,18 +305,20 @@ impl<'d> Planner<'d> {
             table: Vec::new(),
             names: d.functions.clone(),
         };
-        for name in &d.functions {
+        for (i, name) in d.functions.iter().enumerate() {
             let f = self.functions.get(name).cloned();
             if f.is_none() {
-                return Err(unregistered("function", name, "register_function"));
+                let e = unregistered("function", name, "register_function");
+                return Err(e.at(d.uses.functions[i]));
             }
             fns.table.push(f);
         }
         let mut cmps = Vec::new();
-        for name in &d.comparators {
+        for (i, name) in d.comparators.iter().enumerate() {
             let c = self.comparators.get(name).cloned();
             if c.is_none() {
-                return Err(unregistered("comparator", name, "register_comparator"));
+                let e = unregistered("comparator", name, "register_comparator");
+                return Err(e.at(d.uses.comparators[i]));
             }
             cmps.push(c);
         }

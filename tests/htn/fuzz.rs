@@ -21,6 +21,10 @@ fn every_seed_and_every_input_the_fuzzer_broke_plans_cleanly() {
     for path in seeds.iter().chain(&inputs("tests/fixtures/fuzz_plan")) {
         let bytes = std::fs::read(path).unwrap();
         let r = std::panic::catch_unwind(|| crate::support::fuzz_plan::check(&bytes));
-        assert!(r.is_ok(), "{} fails the planner fuzz target", path.display());
+        assert!(
+            r.is_ok(),
+            "{} fails the planner fuzz target",
+            path.display()
+        );
     }
 }

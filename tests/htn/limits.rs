@@ -202,3 +202,15 @@ fn a_query_that_never_ends_is_stopped_by_the_cancel_flag() {
     assert_eq!(e.limit, Some(Limit::Interrupted));
     assert_eq!(e.render(p.names()), "stopped: an interruption reached");
 }
+
+#[test]
+fn an_unregistered_user_function_is_reported_where_the_domain_first_uses_it() {
+    let domain = "(defdomain d (\n  (:operator (!a ?x) ((assign ?y (call Foo ?x))) () ())))";
+    let (d, p) = parse(domain, "(defproblem p d () ((!a 1)))");
+    let e = Planner::new(&d).solve(&p).err().expect("not registered");
+    assert_eq!(e.code, "aerie::htn::unknown_function");
+    let span = e.span.expect("a location");
+    assert!(domain[span.start..].starts_with("Foo ?x)"), "{span:?}");
+    let shown = e.diagnostics(&d, Some(&p)).render();
+    assert!(shown.contains("d.jshop:2:"), "{shown}");
+}

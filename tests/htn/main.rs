@@ -7,8 +7,8 @@
 mod support;
 
 mod deep;
-mod fuzz;
 mod errors;
+mod fuzz;
 mod inspect;
 mod limits;
 mod satellite;

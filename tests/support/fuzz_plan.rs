@@ -42,7 +42,10 @@ fn plan(domain: String, problem: String) {
                 let text = plan.jshop2(p.names());
                 assert!(text.starts_with("Plan cost: "), "{text}");
                 assert_eq!(plan.steps.len(), text.lines().count() - 3, "{text}");
-                assert!(plan.tree_text(&d, p.names()).is_some(), "a tree was asked for");
+                assert!(
+                    plan.tree_text(&d, p.names()).is_some(),
+                    "a tree was asked for"
+                );
             }
             let _ = sol.text(&d, &p);
         }
