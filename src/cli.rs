@@ -116,9 +116,9 @@ enum Command {
     /// With `--batch FILE`, or when standard input is not a terminal, the entries are read from
     /// there and echoed with their results (exit 1 if one failed).
     Repl {
-        /// A domain file to load first.
+        /// A domain file to load.
         domain: Option<PathBuf>,
-        /// A problem file to load after it.
+        /// A problem file to load (after the domain, whichever of the two comes first).
         problem: Option<PathBuf>,
         /// Run the entries of this file instead of reading a terminal.
         #[arg(long, value_name = "FILE")]

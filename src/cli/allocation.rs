@@ -9,7 +9,7 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 
 /// Allocate the assembly tasks to the UAVs (First Fit Decreasing, then Late Acceptance) and
-/// write allocation.json (schema: rustdoc of `aerie::allocation::json`).
+/// write allocation.json: the UAV(s) that carry each part, each UAV's route and the score.
 #[derive(Args, Debug)]
 pub struct AllocateArgs {
     /// Scene file (TOML) with its site and fleet; without it, the embedded `problems/arcas11`.

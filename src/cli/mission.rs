@@ -20,7 +20,7 @@ use std::time::Duration;
 pub struct MissionArgs {
     /// Scene file (TOML); without it, the embedded `problems/arcas11` scene.
     scene: Option<PathBuf>,
-    /// Fly this many UAVs, made from the scene's fleet (rule: problems/README.md).
+    /// Fly this many UAVs: the scene's first N, or, for more, copies of its UAVs with new homes.
     #[arg(long, value_name = "N")]
     uavs: Option<usize>,
     /// Seed of the allocation's local search: the same seed gives the same files.

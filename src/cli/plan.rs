@@ -28,11 +28,13 @@ use std::time::Duration;
 pub enum Format {
     /// Readable: numbered steps, costs.
     Text,
-    /// One JSON object (schema in the module documentation).
+    /// One JSON object: domain, problem, plans (part, cost, steps with operator, args and
+    /// cost; with `--tree` the decomposition; with `--rows` the schedule), stats, limit.
     Json,
     /// Byte for byte what JSHOP2's `Plan.toString()` prints, plans concatenated.
     Jshop2,
-    /// The PDDL 2.1 timed plan of each plan (`START: (action args) [DURATION]`, grammar/mtp.md).
+    /// The PDDL 2.1 timed plan of each plan: a line `START: (action args) [DURATION]` per timed
+    /// step (a step whose last two arguments are its start and duration).
     Timed,
 }
 
@@ -63,6 +65,7 @@ pub struct PlanArgs {
     /// Branch and bound on cost: print the cheapest plan (costs must be non-negative).
     #[arg(long)]
     pub optimal: bool,
+    /// How plans are printed.
     #[arg(long, value_enum, default_value = "text")]
     pub format: Format,
     /// Stop after this many seconds (exit code 4).
@@ -92,7 +95,8 @@ pub struct PlanArgs {
 #[derive(clap::Args, Debug, Clone, Default)]
 pub struct TimeArgs {
     /// Apply Multi-Timeline Preprocessing to the domain (and problem) before planning, as
-    /// `aerie mtp` would (grammar/mtp.md).
+    /// `aerie mtp` would: each timed operator's cost is its duration, and the plan's steps get
+    /// their start and duration as two more arguments.
     #[arg(long)]
     pub mtp: bool,
     /// The schedule's rows: every constant `c` with a fact `(TYPE c)` in the initial state

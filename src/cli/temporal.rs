@@ -8,8 +8,9 @@ use aerie::temporal::{Schedule, mtp, validate};
 use clap::Args;
 use std::path::{Path, PathBuf};
 
-/// Draw the Gantt chart (SVG) of a schedule: the JSON of `aerie plan --format json --rows TYPE`
-/// (schema: rustdoc of `aerie::temporal::schedule`).
+/// Draw the Gantt chart (SVG) of a schedule: the output of `aerie plan --format json --rows TYPE`
+/// or the schedule.json of `aerie mission` (steps with start, duration and rows; a row per
+/// resource, the makespan marked).
 #[derive(Args, Debug)]
 pub struct GanttArgs {
     /// The plans or schedule JSON file.
@@ -32,7 +33,9 @@ pub struct GanttArgs {
 }
 
 /// Multi-Timeline Preprocessing: turn a clean domain (each timed operator's duration is its
-/// cost) into a JSHOP2 domain whose operators carry their start and duration (grammar/mtp.md).
+/// cost) into a plain JSHOP2 domain whose timed operators take their start and duration as two
+/// more arguments, each start the earliest the atoms it reads and writes allow, so that steps
+/// that touch different atoms overlap in time.
 #[derive(Args, Debug)]
 pub struct MtpArgs {
     /// The clean domain.

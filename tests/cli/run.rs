@@ -59,3 +59,32 @@ pub fn write(dir: &Path, name: &str, text: impl AsRef<[u8]>) -> PathBuf {
 pub fn root(rel: &str) -> PathBuf {
     Path::new(ROOT).join(rel)
 }
+
+/// Every `--help` stands on its own: no reference to documents a user of the binary does not
+/// have (the SPEC, the rustdoc, the repository's markdown files).
+#[test]
+fn help_texts_are_self_contained() {
+    let commands = [
+        "", "plan", "check", "fmt", "mtp", "validate", "gantt", "repl", "assemble", "allocate",
+        "mission",
+    ];
+    for c in commands {
+        let args: Vec<&str> = [c, "--help"]
+            .into_iter()
+            .filter(|a| !a.is_empty())
+            .collect();
+        let out = assert_cmd::Command::cargo_bin("aerie")
+            .unwrap()
+            .args(&args)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "aerie {c} --help");
+        let help = String::from_utf8(out.stdout).unwrap();
+        for cited in ["SPEC", "§", "rustdoc", ".md", "module documentation"] {
+            assert!(
+                !help.contains(cited),
+                "`aerie {c} --help` cites {cited}:\n{help}"
+            );
+        }
+    }
+}
