@@ -8,8 +8,10 @@ use std::process::ExitCode;
 
 mod allocation;
 mod assembly;
+mod json;
 mod mission;
 mod plan;
+mod progress;
 mod read;
 mod temporal;
 

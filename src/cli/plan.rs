@@ -3,17 +3,20 @@
 //! Exit codes (the table in the README): `0` plans printed (or, with `--format jshop2`, no plan:
 //! nothing printed, as JSHOP2); `1` unreadable or invalid input, or an error while planning;
 //! `2` bad command line; `3` no plan exists (`--format text` or `json`); `4` a limit
-//! (`--time-limit`, `--max-nodes`, `--max-depth`) stopped the search; the plans found before it
-//! are printed.
+//! (`--time-limit`, `--max-nodes`, `--max-depth`, Ctrl-C) stopped the search; the plans found
+//! before it are printed (on Ctrl-C with the statistics; a second Ctrl-C ends at once, 130).
 //!
 //! `--format json` prints one object:
 //! `{"domain", "problem", "plans": [{"part", "cost", "steps": [{"operator", "args", "cost"}],
 //! "tree"?}], "stats": {"nodes", "backtracks", "max_depth", "peak_state", "time_ms"},
-//! "limit": null | "time" | "nodes" | "depth"}`, where arguments are JSON numbers, strings for
-//! symbols, arrays for lists (`[]` for NIL, `{"list": [...], "tail": t}` for a dotted list) and
-//! `"VAR<n>"` for an unbound variable.
+//! "limit": null | "time" | "nodes" | "depth" | "interrupted"}`, where `part` is the problem's
+//! part the plan solves (1-based, as `--part`), `tree` the decomposition as nested objects
+//! (`super::json`), `time_ms` rounded to microseconds, and arguments are JSON numbers, strings
+//! for symbols, arrays for lists (`[]` for NIL, `{"list": [...], "tail": t}` for a dotted list)
+//! and `"VAR<n>"` for an unbound variable. A number JSON cannot carry (an infinite cost) is an
+//! error.
 
-use super::{Exit, ForallArg};
+use super::{Exit, ForallArg, json};
 use aerie::htn::plan_json;
 use aerie::htn::{Domain, Limit, PlanCount, Planner, Problem, Solution};
 use aerie::syntax::{Diagnostics, Source, render};
@@ -171,6 +174,7 @@ fn run_here(args: &PlanArgs) -> Exit {
     if let Some(n) = args.max_depth {
         planner.max_depth(n);
     }
+    planner.cancel_on(super::progress::ctrl_c());
     let sol = match planner.solve(&problem) {
         Ok(s) => s,
         Err(e) => return report(e.diagnostics(&domain, Some(&problem))),
@@ -178,9 +182,16 @@ fn run_here(args: &PlanArgs) -> Exit {
     let out = std::io::stdout();
     let mut out = std::io::BufWriter::new(out.lock());
     // A closed pipe (`| head`) is not an error of the planner.
-    let _ = print(&mut out, args, &domain, &problem, &sol);
+    let printed = print(&mut out, args, &domain, &problem, &sol);
     let _ = out.flush();
-    if args.stats {
+    if let Err(e) = printed
+        && e.kind() == std::io::ErrorKind::InvalidData
+    {
+        eprintln!("error: {e}");
+        return Exit::Error;
+    }
+    let interrupted = sol.limit == Some(Limit::Interrupted);
+    if args.stats || interrupted {
         let s = &sol.stats;
         eprintln!(
             "stats: {} plans, {} nodes, {} backtracks, max depth {}, peak state {} atoms, {:.3} ms",
@@ -191,6 +202,14 @@ fn run_here(args: &PlanArgs) -> Exit {
             s.peak_state,
             s.time.as_secs_f64() * 1e3
         );
+    }
+    if interrupted {
+        eprintln!(
+            "search stopped: interrupted (Ctrl-C) after {} nodes ({} plans found)",
+            sol.stats.nodes,
+            sol.plans.len()
+        );
+        return Exit::Limit;
     }
     if let Some(l) = sol.limit {
         eprintln!(
@@ -223,7 +242,6 @@ fn print(
     sol: &Solution,
 ) -> std::io::Result<()> {
     let names = problem.names();
-    let tree = |i: usize| sol.plans[i].tree_text(domain, names);
     match args.format {
         Format::Jshop2 => {
             for p in &sol.plans {
@@ -241,38 +259,52 @@ fn print(
         }
         Format::Text => out.write_all(sol.text(domain, problem).as_bytes())?,
         Format::Json => {
-            let plans: Vec<_> = sol
+            let plans: Vec<String> = sol
                 .plans
                 .iter()
                 .enumerate()
                 .map(|(i, p)| {
                     let mut v = plan_json(p, names);
-                    v["part"] = sol.part_of[i].into();
+                    v["part"] = (sol.part_of[i] + 1).into();
                     let s = read::schedule(p, problem, sol.part_of[i], &args.time.layout());
                     if !s.steps.is_empty() || args.time.rows.is_some() {
                         s.annotate(&mut v);
                     }
-                    if let Some(t) = tree(i) {
-                        v["tree"] = t.into();
+                    if let Some(at) = json::non_finite(&v) {
+                        let e = format!(
+                            "plan {} holds a number that is not finite at `{at}`, which JSON cannot \
+                             carry: `--format text` or `jshop2` prints it",
+                            i + 1
+                        );
+                        return Err(std::io::Error::new(std::io::ErrorKind::InvalidData, e));
                     }
-                    v
+                    // The tree goes in as text: written with a stack, it may nest deeper than
+                    // serde_json's values go.
+                    let mut text = v.to_string();
+                    if let Some(t) = json::tree_json(p, domain, names) {
+                        text.pop();
+                        text = format!("{text},\"tree\":{t}}}");
+                    }
+                    Ok(text)
                 })
-                .collect();
+                .collect::<std::io::Result<_>>()?;
             let s = &sol.stats;
-            let v = serde_json::json!({
-                "domain": domain.name,
-                "problem": problem.name,
-                "plans": plans,
-                "stats": {
-                    "nodes": s.nodes,
-                    "backtracks": s.backtracks,
-                    "max_depth": s.max_depth,
-                    "peak_state": s.peak_state,
-                    "time_ms": s.time.as_secs_f64() * 1e3,
-                },
-                "limit": sol.limit.map(|l| format!("{l:?}").to_lowercase()),
+            let stats = serde_json::json!({
+                "nodes": s.nodes,
+                "backtracks": s.backtracks,
+                "max_depth": s.max_depth,
+                "peak_state": s.peak_state,
+                "time_ms": (s.time.as_secs_f64() * 1e6).round() / 1e3,
             });
-            writeln!(out, "{v}")?;
+            let limit = serde_json::json!(sol.limit.map(|l| format!("{l:?}").to_lowercase()));
+            // The keys in alphabetical order, as serde_json writes the objects inside.
+            writeln!(
+                out,
+                "{{\"domain\":{},\"limit\":{limit},\"plans\":[{}],\"problem\":{},\"stats\":{stats}}}",
+                serde_json::json!(domain.name),
+                plans.join(","),
+                serde_json::json!(problem.name)
+            )?;
         }
     }
     Ok(())

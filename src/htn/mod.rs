@@ -58,7 +58,7 @@ pub use domain::{Expr, ProblemPart, TaskTree};
 pub use error::PlanError;
 pub use lower::query;
 pub use network::{Net, Task};
-pub use plan::{DoneBy, Plan, PlanTree, Step, TreeNode, plan_json, task_text};
+pub use plan::{DoneBy, Plan, PlanTree, Step, TreeNode, plan_json, task_text, term_json};
 pub use search::step::{Choice, How};
 pub use search::{DeadEnd, ForallMode, Limit, Options, PlanCount, Stats, Tracer, Tried};
 pub use state::State;

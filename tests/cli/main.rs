@@ -8,6 +8,7 @@ mod assemble;
 mod check;
 mod exit_codes;
 mod fmt;
+mod interrupt;
 mod plan;
 mod readme;
 mod run;

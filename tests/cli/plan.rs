@@ -197,3 +197,54 @@ fn a_missing_file_is_an_error() {
         .code(1)
         .stderr(predicate::str::contains("cannot read"));
 }
+
+#[test]
+fn json_parts_are_1_based_trees_nested_and_times_in_microseconds() {
+    let two = "(defproblem problem basic ((have banjo)) ((swap banjo kiwi)) ((have kiwi)) ((swap kiwi banjo)))";
+    let out = plan(BASIC, two, &["--format", "json", "--tree"]).success();
+    let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
+    assert_eq!(v["plans"][0]["part"], 1);
+    assert_eq!(v["plans"][1]["part"], 2);
+    let tree = &v["plans"][0]["tree"][0];
+    assert_eq!(tree["task"], "swap");
+    assert_eq!(tree["args"], serde_json::json!(["banjo", "kiwi"]));
+    assert_eq!(tree["branch"], "Method0Branch0");
+    assert_eq!(tree["subtasks"][0]["task"], "!drop");
+    assert_eq!(tree["subtasks"][1]["step"], 2);
+    let ms = v["stats"]["time_ms"].as_f64().unwrap();
+    assert_eq!(
+        (ms * 1e3).round() / 1e3,
+        ms,
+        "time_ms {ms} has more than 3 decimals"
+    );
+}
+
+#[test]
+fn a_deep_tree_is_written_as_json_without_recursion() {
+    // 20,000 nested reductions: the tree is written with a stack, not with serde's recursion.
+    let domain = "(defdomain count (
+      (:operator (!done) () () ())
+      (:method (down ?n) ((call > ?n 0)) ((down (call - ?n 1))) () ((!done)))))";
+    let problem = "(defproblem p count () ((down 20000)))";
+    let out = plan(domain, problem, &["--format", "json", "--tree"]).success();
+    let text = String::from_utf8(out.get_output().stdout.clone()).unwrap();
+    let depth = text.matches("\"subtasks\":[").count();
+    assert_eq!(depth, 20001, "one object per reduction");
+    assert_eq!(text.matches('[').count(), text.matches(']').count());
+    assert!(text.ends_with("}}\n"));
+}
+
+#[test]
+fn a_number_json_cannot_carry_is_an_error() {
+    let domain = "(defdomain inf ((:operator (!a) () () () 1e308)))";
+    let problem = "(defproblem p inf () ((!a) (!a)))";
+    plan(domain, problem, &["--format", "json"])
+        .code(1)
+        .stdout("")
+        .stderr(predicate::str::contains(
+            "plan 1 holds a number that is not finite at `.cost`, which JSON cannot carry",
+        ));
+    plan(domain, problem, &[])
+        .success()
+        .stdout(predicate::str::contains("cost Infinity"));
+}

@@ -1,13 +1,13 @@
-//! The decomposition tree of a plan as JSON (`aerie plan --format json --tree`), an array of the
-//! problem's tasks, each a nested object:
+//! What `aerie plan --format json` writes besides `aerie::htn::plan_json`: the decomposition tree
+//! (`--tree`) and the check that every number is one JSON can carry.
+//!
+//! The tree is an array of the problem's tasks, each a nested object:
 //! `{"task": NAME, "args": [...], "branch": LABEL, "subtasks": [...]}` for a task a method
 //! reduced (`LABEL` names the method's branch, as JSHOP2 does), `{"task", "args", "step": K}` for
 //! a primitive task (`K` = its step in the plan, 1-based), `{"task", "args", "open": true}` for a
 //! task the search left undone. Written with an explicit stack: any depth, linear time.
 
-use aerie::htn::plan::{DoneBy, Plan, term_json};
-use aerie::htn::term::Names;
-use aerie::htn::Domain;
+use aerie::htn::{Domain, DoneBy, Names, Plan, term_json};
 use std::fmt::Write as _;
 
 /// The tree of `plan` as JSON text, if the plan keeps its tree.
@@ -67,4 +67,28 @@ pub fn tree_json(plan: &Plan, domain: &Domain, names: Names<'_>) -> Option<Strin
         }
     }
     Some(out)
+}
+
+/// The first place in `v` that holds no value: `serde_json` writes a number that is not finite
+/// (an infinite cost, a NaN argument) as `null`, and nothing else of a plan is `null`.
+pub fn non_finite(v: &serde_json::Value) -> Option<String> {
+    use serde_json::Value;
+    let mut stack = vec![(String::new(), v)];
+    while let Some((at, v)) = stack.pop() {
+        match v {
+            Value::Null => return Some(at),
+            Value::Array(items) => stack.extend(
+                items
+                    .iter()
+                    .enumerate()
+                    .rev()
+                    .map(|(i, x)| (format!("{at}[{i}]"), x)),
+            ),
+            Value::Object(map) => {
+                stack.extend(map.iter().rev().map(|(k, x)| (format!("{at}.{k}"), x)))
+            }
+            _ => {}
+        }
+    }
+    None
 }
