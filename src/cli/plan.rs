@@ -3,26 +3,28 @@
 //! Exit codes (the table in the README): `0` plans printed (or, with `--format jshop2`, no plan:
 //! nothing printed, as JSHOP2); `1` unreadable or invalid input, or an error while planning;
 //! `2` bad command line; `3` no plan exists (`--format text` or `json`); `4` a limit
-//! (`--time-limit`, `--max-nodes`, `--max-depth`, Ctrl-C) stopped the search; the plans found
-//! before it are printed (on Ctrl-C with the statistics; a second Ctrl-C ends at once, 130).
+//! (`--time-limit`, `--max-nodes`, `--max-depth`, `--max-memory`, Ctrl-C) stopped the search;
+//! the plans found before it are printed (on Ctrl-C with the statistics; a second Ctrl-C ends at
+//! once, 130). On a terminal, a search that runs over a second shows a progress line.
 //!
-//! `--format json` prints one object:
+//! `--format json` prints one object, each plan as soon as it is found:
 //! `{"domain", "problem", "plans": [{"part", "cost", "steps": [{"operator", "args", "cost"}],
-//! "tree"?}], "stats": {"nodes", "backtracks", "max_depth", "peak_state", "time_ms"},
-//! "limit": null | "time" | "nodes" | "depth" | "interrupted"}`, where `part` is the problem's
+//! "tree"?}], "limit": null | "time" | "nodes" | "depth" | "interrupted" | "memory", "stats":
+//! {"nodes", "backtracks", "max_depth", "peak_state", "time_ms"}}`, where `part` is the problem's
 //! part the plan solves (1-based, as `--part`), `tree` the decomposition as nested objects
 //! (`super::json`), `time_ms` rounded to microseconds, and arguments are JSON numbers, strings
 //! for symbols, arrays for lists (`[]` for NIL, `{"list": [...], "tail": t}` for a dotted list)
 //! and `"VAR<n>"` for an unbound variable. A number JSON cannot carry (an infinite cost) is an
 //! error.
 
-use super::{Exit, ForallArg, json};
+use super::{Exit, ForallArg, json, progress};
 use aerie::htn::plan_json;
-use aerie::htn::{Domain, Limit, PlanCount, Planner, Problem, Solution};
+use aerie::htn::{Domain, Limit, MemoryLimit, Plan, PlanCount, Planner, Problem, Solution};
 use aerie::syntax::{Diagnostics, Source, render};
 use aerie::temporal::{Layout, mtp, read};
 use clap::ValueEnum;
 use std::io::Write;
+use std::ops::ControlFlow;
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -32,7 +34,7 @@ pub enum Format {
     /// Readable: numbered steps, costs.
     Text,
     /// One JSON object: domain, problem, plans (part, cost, steps with operator, args and
-    /// cost; with `--tree` the decomposition; with `--rows` the schedule), stats, limit.
+    /// cost; with `--tree` the decomposition; with `--rows` the schedule), limit, stats.
     Json,
     /// Byte for byte what JSHOP2's `Plan.toString()` prints, plans concatenated.
     Jshop2,
@@ -80,6 +82,14 @@ pub struct PlanArgs {
     /// Stop when the search stack gets this deep (exit code 4).
     #[arg(long, value_name = "N")]
     pub max_depth: Option<usize>,
+    /// Stop when the planner has taken this many MiB more memory (exit code 4). Default:
+    /// three quarters of the memory available on the machine, and below the process's
+    /// address-space limit (`ulimit -v`) when one is set.
+    #[arg(long, value_name = "MIB")]
+    pub max_memory: Option<u64>,
+    /// No progress line (it shows only on a terminal, for searches over a second).
+    #[arg(long)]
+    pub no_progress: bool,
     /// Print search statistics on stderr.
     #[arg(long)]
     pub stats: bool,
@@ -174,28 +184,49 @@ fn run_here(args: &PlanArgs) -> Exit {
     if let Some(n) = args.max_depth {
         planner.max_depth(n);
     }
-    planner.cancel_on(super::progress::ctrl_c());
-    let sol = match planner.solve(&problem) {
-        Ok(s) => s,
-        Err(e) => return report(e.diagnostics(&domain, Some(&problem))),
-    };
+    if let Some(mb) = args.max_memory {
+        planner.memory_limit(MemoryLimit::Bytes(mb.saturating_mul(1 << 20)));
+    }
+    planner.cancel_on(progress::ctrl_c());
+    let line = progress::Line::new(!args.no_progress);
+    let hook = line.clone();
+    planner.progress(progress::EVERY, move |p| hook.update(p));
     let out = std::io::stdout();
-    let mut out = std::io::BufWriter::new(out.lock());
-    // A closed pipe (`| head`) is not an error of the planner.
-    let printed = print(&mut out, args, &domain, &problem, &sol);
-    let _ = out.flush();
-    if let Err(e) = printed
-        && e.kind() == std::io::ErrorKind::InvalidData
-    {
+    let mut printer = Printer {
+        out: std::io::BufWriter::new(out.lock()),
+        args,
+        domain: &domain,
+        problem: &problem,
+        plans: 0,
+        closed: false,
+        failed: None,
+    };
+    printer.start();
+    // Each plan is printed (and flushed) as soon as it is found, and not kept.
+    let result = planner.solve_with(&problem, |part, plan| {
+        line.suspend(|| printer.plan(part, &plan))
+    });
+    line.clear();
+    let found = printer.plans;
+    let sol = match result {
+        Ok(s) => s,
+        Err(e) => {
+            printer.end(None);
+            return report(e.diagnostics(&domain, Some(&problem)));
+        }
+    };
+    if let Some(e) = printer.failed.take() {
+        printer.end(None);
         eprintln!("error: {e}");
         return Exit::Error;
     }
+    printer.end(Some(&sol));
     let interrupted = sol.limit == Some(Limit::Interrupted);
     if args.stats || interrupted {
         let s = &sol.stats;
         eprintln!(
             "stats: {} plans, {} nodes, {} backtracks, max depth {}, peak state {} atoms, {:.3} ms",
-            sol.plans.len(),
+            found,
             s.nodes,
             s.backtracks,
             s.max_depth,
@@ -205,27 +236,19 @@ fn run_here(args: &PlanArgs) -> Exit {
     }
     if interrupted {
         eprintln!(
-            "search stopped: interrupted (Ctrl-C) after {} nodes ({} plans found)",
-            sol.stats.nodes,
-            sol.plans.len()
+            "search stopped: interrupted (Ctrl-C) after {} nodes ({found} plans found)",
+            sol.stats.nodes
         );
         return Exit::Limit;
     }
     if let Some(l) = sol.limit {
         eprintln!(
-            "search stopped: {} reached after {} nodes ({} plans found)",
-            match l {
-                Limit::Time => "the time limit",
-                Limit::Nodes => "the node limit",
-                Limit::Depth => "the depth limit",
-                Limit::Interrupted => "an interruption",
-            },
+            "search stopped: {l} reached after {} nodes ({found} plans found)",
             sol.stats.nodes,
-            sol.plans.len()
         );
         return Exit::Limit;
     }
-    if sol.plans.is_empty() {
+    if found == 0 {
         eprintln!("no plan found for `{}`", problem.name);
         if args.format != Format::Jshop2 {
             return Exit::NoResult;
@@ -234,78 +257,134 @@ fn run_here(args: &PlanArgs) -> Exit {
     Exit::Ok
 }
 
-fn print(
-    out: &mut impl Write,
-    args: &PlanArgs,
-    domain: &Domain,
-    problem: &Problem,
-    sol: &Solution,
-) -> std::io::Result<()> {
-    let names = problem.names();
-    match args.format {
-        Format::Jshop2 => {
-            for p in &sol.plans {
-                out.write_all(p.jshop2(names).as_bytes())?;
-            }
-        }
-        Format::Timed => {
-            for (i, p) in sol.plans.iter().enumerate() {
-                if sol.plans.len() > 1 {
-                    writeln!(out, "; plan {}", i + 1)?;
-                }
-                let s = read::schedule(p, problem, sol.part_of[i], &args.time.layout());
-                out.write_all(s.timed_plan().as_bytes())?;
-            }
-        }
-        Format::Text => out.write_all(sol.text(domain, problem).as_bytes())?,
-        Format::Json => {
-            let plans: Vec<String> = sol
-                .plans
-                .iter()
-                .enumerate()
-                .map(|(i, p)| {
-                    let mut v = plan_json(p, names);
-                    v["part"] = (sol.part_of[i] + 1).into();
-                    let s = read::schedule(p, problem, sol.part_of[i], &args.time.layout());
-                    if !s.steps.is_empty() || args.time.rows.is_some() {
-                        s.annotate(&mut v);
-                    }
-                    if let Some(at) = json::non_finite(&v) {
-                        let e = format!(
-                            "plan {} holds a number that is not finite at `{at}`, which JSON cannot \
-                             carry: `--format text` or `jshop2` prints it",
-                            i + 1
-                        );
-                        return Err(std::io::Error::new(std::io::ErrorKind::InvalidData, e));
-                    }
-                    // The tree goes in as text: written with a stack, it may nest deeper than
-                    // serde_json's values go.
-                    let mut text = v.to_string();
-                    if let Some(t) = json::tree_json(p, domain, names) {
-                        text.pop();
-                        text = format!("{text},\"tree\":{t}}}");
-                    }
-                    Ok(text)
-                })
-                .collect::<std::io::Result<_>>()?;
-            let s = &sol.stats;
-            let stats = serde_json::json!({
-                "nodes": s.nodes,
-                "backtracks": s.backtracks,
-                "max_depth": s.max_depth,
-                "peak_state": s.peak_state,
-                "time_ms": (s.time.as_secs_f64() * 1e6).round() / 1e3,
-            });
-            let limit = serde_json::json!(sol.limit.map(|l| format!("{l:?}").to_lowercase()));
-            // The keys in alphabetical order, as serde_json writes the objects inside.
-            writeln!(
-                out,
-                "{{\"domain\":{},\"limit\":{limit},\"plans\":[{}],\"problem\":{},\"stats\":{stats}}}",
-                serde_json::json!(domain.name),
-                plans.join(","),
-                serde_json::json!(problem.name)
-            )?;
+/// Prints plans as the search finds them. A closed pipe (`| head`) is not an error of the
+/// planner: the search stops, and nothing more is written.
+struct Printer<'a, W: Write> {
+    out: W,
+    args: &'a PlanArgs,
+    domain: &'a Domain,
+    problem: &'a Problem,
+    plans: usize,
+    closed: bool,
+    /// A plan that cannot be written (a number JSON cannot carry): the search stops.
+    failed: Option<String>,
+}
+
+impl<W: Write> Printer<'_, W> {
+    fn start(&mut self) {
+        if self.args.format == Format::Json {
+            let head =
+                serde_json::json!({"domain": self.domain.name, "problem": self.problem.name});
+            let head = head.to_string();
+            // `{"domain":..,"problem":..}` opened for the plans that follow.
+            let r = write!(self.out, "{},\"plans\":[", &head[..head.len() - 1]);
+            self.closed |= r.is_err();
         }
     }
-    Ok(())
+
+    fn plan(&mut self, part: usize, plan: &Plan) -> ControlFlow<()> {
+        self.plans += 1;
+        let r = self.write_plan(part, plan).and_then(|()| self.out.flush());
+        match r {
+            Err(e) if e.kind() == std::io::ErrorKind::InvalidData => {
+                self.failed = Some(e.to_string());
+                return ControlFlow::Break(());
+            }
+            r => self.closed |= r.is_err(),
+        }
+        if self.closed {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
+    }
+
+    /// Whether at most one plan can be found (so the text says `plan 1 of 1`).
+    fn single(&self) -> bool {
+        let one = self.args.plans == PlanCount::First(1) || self.args.optimal;
+        one && self.problem.parts.len() == 1
+    }
+
+    fn write_plan(&mut self, part: usize, p: &Plan) -> std::io::Result<()> {
+        let (args, problem) = (self.args, self.problem);
+        let names = problem.names();
+        match args.format {
+            Format::Jshop2 => self.out.write_all(p.jshop2(names).as_bytes()),
+            Format::Timed => {
+                if !self.single() {
+                    writeln!(self.out, "; plan {}", self.plans)?;
+                }
+                let s = read::schedule(p, problem, part, &args.time.layout());
+                self.out.write_all(s.timed_plan().as_bytes())
+            }
+            Format::Text => {
+                let of = self.single().then_some(1);
+                let text = p.text(self.plans, of, self.domain, names);
+                self.out.write_all(text.as_bytes())
+            }
+            Format::Json => {
+                let mut v = plan_json(p, names);
+                v["part"] = (part + 1).into();
+                let s = read::schedule(p, problem, part, &args.time.layout());
+                if !s.steps.is_empty() || args.time.rows.is_some() {
+                    s.annotate(&mut v);
+                }
+                if let Some(at) = json::non_finite(&v) {
+                    let e = format!(
+                        "plan {} holds a number that is not finite at `{at}`, which JSON cannot \
+                         carry: `--format text` or `jshop2` prints it",
+                        self.plans
+                    );
+                    return Err(std::io::Error::new(std::io::ErrorKind::InvalidData, e));
+                }
+                // The tree goes in as text: written with a stack, it may nest deeper than
+                // serde_json's values go.
+                let mut text = v.to_string();
+                if let Some(t) = json::tree_json(p, self.domain, names) {
+                    text.pop();
+                    text = format!("{text},\"tree\":{t}}}");
+                }
+                let sep = if self.plans > 1 { "," } else { "" };
+                write!(self.out, "{sep}{text}")
+            }
+        }
+    }
+
+    /// Closes the output: for JSON the plan array, then the statistics and the limit (or,
+    /// after an error, nothing more).
+    fn end(&mut self, sol: Option<&Solution>) {
+        if self.args.format == Format::Json && !self.closed {
+            let tail = match sol {
+                Some(sol) => {
+                    let s = &sol.stats;
+                    let v = serde_json::json!({
+                        "stats": {
+                            "nodes": s.nodes,
+                            "backtracks": s.backtracks,
+                            "max_depth": s.max_depth,
+                            "peak_state": s.peak_state,
+                            "time_ms": (s.time.as_secs_f64() * 1e6).round() / 1e3,
+                        },
+                        "limit": sol.limit.map(limit_name),
+                    })
+                    .to_string();
+                    format!(",{}", &v[1..])
+                }
+                None => "}".to_string(),
+            };
+            let _ = writeln!(self.out, "]{tail}");
+        }
+        let _ = self.out.flush();
+    }
+}
+
+/// The JSON name of a limit.
+fn limit_name(l: Limit) -> &'static str {
+    match l {
+        Limit::Time => "time",
+        Limit::Nodes => "nodes",
+        Limit::Depth => "depth",
+        Limit::Interrupted => "interrupted",
+        Limit::Memory(_) => "memory",
+    }
 }

@@ -292,10 +292,8 @@ impl Session {
             Some(l) => say!(
                 "search stopped by {} after {} nodes, {ms:.1} ms ({} found)",
                 match l {
-                    Limit::Time => "the time limit",
-                    Limit::Nodes => "the node limit",
-                    Limit::Depth => "the depth limit",
-                    Limit::Interrupted => "Ctrl-C",
+                    Limit::Interrupted => "Ctrl-C".to_string(),
+                    l => l.to_string(),
                 },
                 s.nodes,
                 count(sol.plans.len(), "plan")

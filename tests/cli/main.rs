@@ -10,6 +10,7 @@ mod exit_codes;
 mod fmt;
 mod interrupt;
 mod plan;
+mod plan_limits;
 mod readme;
 mod run;
 mod safety;

@@ -9,5 +9,6 @@ mod support;
 mod deep;
 mod errors;
 mod inspect;
+mod limits;
 mod satellite;
 mod threads;

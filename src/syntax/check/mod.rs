@@ -17,7 +17,7 @@
 mod calls;
 mod jshop2;
 mod reach;
-mod walk;
+pub(crate) mod walk;
 
 use super::ast::*;
 use super::diagnostic::{Diagnostic, Severity};
