@@ -238,9 +238,10 @@ fn a_deep_tree_is_written_as_json_without_recursion() {
 fn a_number_json_cannot_carry_is_an_error() {
     let domain = "(defdomain inf ((:operator (!a) () () () 1e308)))";
     let problem = "(defproblem p inf () ((!a) (!a)))";
+    // The plan is not written; the object is closed as after any error.
     plan(domain, problem, &["--format", "json"])
         .code(1)
-        .stdout("")
+        .stdout("{\"domain\":\"inf\",\"problem\":\"p\",\"plans\":[]}\n")
         .stderr(predicate::str::contains(
             "plan 1 holds a number that is not finite at `.cost`, which JSON cannot carry",
         ));
