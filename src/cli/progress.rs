@@ -68,9 +68,14 @@ impl Line {
 
 /// The flag Ctrl-C sets: the first Ctrl-C stops the search (the plans found so far are printed,
 /// with the statistics, exit code 4); a second one ends the process at once (exit code 130, as a
-/// shell reports an interrupted command).
+/// shell reports an interrupted command). Only for a person at a terminal (standard input or
+/// error is one): a program that runs Aerie keeps SIGINT's usual meaning, and no thread waits
+/// for it (whose address space counts against a `ulimit -v`).
 pub fn ctrl_c() -> Arc<AtomicBool> {
     let flag = Arc::new(AtomicBool::new(false));
+    if !(std::io::stdin().is_terminal() || std::io::stderr().is_terminal()) {
+        return flag;
+    }
     let seen = flag.clone();
     // Fails only if a handler is already set (the process plans once), which keeps that one.
     let _ = ctrlc::set_handler(move || {
