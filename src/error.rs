@@ -1,6 +1,18 @@
-//! Errors shared by the stages.
+//! The crate's error model: [`Error`], which every stage's error converts into, and
+//! [`InputError`], the spanned error of the non-JSHOP2 text inputs (scene TOML, plan XML).
+//!
+//! Each stage keeps its own error enum (one variant per failure, a stable code
+//! `aerie::STAGE::WHAT`, spans where the input had them, help): [`crate::syntax::Diagnostics`]
+//! for JSHOP2 text and the planner, [`SceneError`], [`AssemblyError`], [`AllocationError`],
+//! [`ScheduleError`], [`MissionError`].
 
-use miette::{LabeledSpan, NamedSource, SourceCode};
+use crate::allocation::AllocationError;
+use crate::assembly::AssemblyError;
+use crate::mission::MissionError;
+use crate::scene::SceneError;
+use crate::syntax::Diagnostics;
+use crate::temporal::ScheduleError;
+use miette::{GraphicalReportHandler, GraphicalTheme, LabeledSpan, NamedSource, SourceCode};
 use std::fmt;
 
 /// A malformed or inconsistent input file at a known place: its file, line and column, the
@@ -73,5 +85,152 @@ impl miette::Diagnostic for InputError {
         Some(Box::new(std::iter::once(
             LabeledSpan::new_primary_with_span(Some("here".into()), self.span),
         )))
+    }
+}
+
+/// Any failure of the library, by the stage it came from: what every stage's error converts
+/// into (`?` works on each of them), for a caller that runs several stages.
+///
+/// Each variant has a stable code ([`Error::code`]), its spans where the input had them and its
+/// help. [`Error::render`] draws it: JSHOP2 diagnostics (domains, problems, plans, MTP and the
+/// planner's errors, all against their file) with [`crate::syntax::render`], every other error
+/// with miette's graphical handler. (Never give a [`Diagnostics`] to miette itself: miette draws
+/// whole lines and panics past column 65,535 of a minified domain.)
+#[derive(Debug, thiserror::Error, miette::Diagnostic)]
+pub enum Error {
+    /// A JSHOP2 domain, problem or plan file does not read, MTP rejects a domain, or the
+    /// planner failed (a [`crate::htn::PlanError`] drawn against its file with
+    /// [`crate::htn::PlanError::diagnostics`]).
+    #[error(transparent)]
+    Jshop2(Diagnostics),
+
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Scene(#[from] SceneError),
+
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Assembly(#[from] AssemblyError),
+
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Allocation(#[from] AllocationError),
+
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Schedule(#[from] ScheduleError),
+
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Mission(#[from] MissionError),
+}
+
+impl From<Diagnostics> for Error {
+    fn from(d: Diagnostics) -> Error {
+        Error::Jshop2(d)
+    }
+}
+
+impl Error {
+    /// The JSHOP2 diagnostics this error carries, if it is one (directly or from the mission).
+    pub fn diagnostics(&self) -> Option<&Diagnostics> {
+        match self {
+            Error::Jshop2(d) => Some(d),
+            Error::Mission(m) => m.diagnostics(),
+            _ => None,
+        }
+    }
+
+    /// The stable code, such as `aerie::scene::no_parts` (of the first error diagnostic for
+    /// JSHOP2 diagnostics).
+    pub fn code(&self) -> String {
+        if let Some(d) = self.diagnostics() {
+            let first = d.items.iter().find(|i| i.is_error()).or(d.items.first());
+            return first.map_or("aerie::syntax", |i| i.code).to_string();
+        }
+        miette::Diagnostic::code(self).map_or_else(String::new, |c| c.to_string())
+    }
+
+    /// The error drawn for a terminal (`color`: ANSI colours) or a log: code, message, the
+    /// input's lines under a caret where it has a place, help.
+    pub fn render(&self, color: bool) -> String {
+        if let Some(d) = self.diagnostics() {
+            return crate::syntax::render(&d.source, &d.items, color);
+        }
+        let theme = if color {
+            GraphicalTheme::unicode()
+        } else {
+            GraphicalTheme::unicode_nocolor()
+        };
+        let mut out = String::new();
+        let drawn = GraphicalReportHandler::new_themed(theme).render_report(&mut out, self);
+        if drawn.is_err() {
+            // The handler writes into a String, which cannot fail; keep the message regardless.
+            out = format!("error: {self}\n");
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Error;
+    use crate::htn::{Domain, Planner, Problem};
+    use crate::syntax::Source;
+    use std::path::Path;
+
+    /// Runs the stages a caller chains, each error converted by `?`.
+    fn plan_and_schedule(domain: &str, scene: &str) -> Result<usize, Error> {
+        let domain = Domain::parse(&Source::new("d.jshop", domain))?;
+        let problem = Problem::parse(
+            &Source::new("p.jshop", "(defproblem p d () ((!go)))"),
+            &domain,
+        )?;
+        let solution = Planner::new(&domain)
+            .solve(&problem)
+            .map_err(|e| e.diagnostics(&domain, Some(&problem)))?;
+        crate::scene::parse(scene, "scene.toml", Path::new("."))?;
+        crate::temporal::Schedule::from_json("schedule.json", "[]", 1)?;
+        Ok(solution.plans.len())
+    }
+
+    #[test]
+    fn a_jshop2_error_is_drawn_against_its_file() {
+        let e =
+            plan_and_schedule("(defdomain d (\n  (:operator (!go) ?x () ())))", "").unwrap_err();
+        assert!(matches!(e, Error::Jshop2(_)));
+        assert!(e.code().starts_with("aerie::"), "{}", e.code());
+        let shown = e.render(false);
+        assert!(shown.contains("d.jshop:2:"), "{shown}");
+        assert!(!shown.contains('\u{1b}'), "no colour: {shown}");
+    }
+
+    #[test]
+    fn a_scene_error_keeps_its_code_place_and_help() {
+        let domain = "(defdomain d ((:operator (!go) () () ())))";
+        let e = plan_and_schedule(domain, "[[part]]\nname = 3\n").unwrap_err();
+        assert!(matches!(e, Error::Scene(_)), "{e:?}");
+        assert!(e.code().starts_with("aerie::scene::"), "{}", e.code());
+        let shown = e.render(false);
+        assert!(shown.contains("scene.toml"), "{shown}");
+        assert!(shown.contains(&e.code()), "{shown}");
+    }
+
+    #[test]
+    fn an_empty_scene_says_what_to_add() {
+        let domain = "(defdomain d ((:operator (!go) () () ())))";
+        let e = plan_and_schedule(domain, "").unwrap_err();
+        assert_eq!(e.code(), "aerie::scene::no_parts");
+        let shown = e.render(false);
+        assert!(shown.contains("the scene has no parts"), "{shown}");
+        assert!(shown.contains("[[part]]"), "the help: {shown}");
+    }
+
+    #[test]
+    fn a_schedule_error_converts_too() {
+        let domain = "(defdomain d ((:operator (!go) () () ())))";
+        let e = plan_and_schedule(domain, crate::scene::ARCAS11).unwrap_err();
+        assert!(matches!(e, Error::Schedule(_)), "{e:?}");
+        assert!(e.code().starts_with("aerie::temporal::"), "{}", e.code());
     }
 }

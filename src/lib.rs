@@ -8,6 +8,7 @@
 pub mod allocation;
 pub mod assembly;
 pub mod error;
+pub use error::Error;
 pub mod htn;
 pub mod mission;
 pub mod repl;

@@ -5,6 +5,7 @@ use aerie::htn::java_double;
 use aerie::syntax::{Diagnostics, Source, parse_problem, print};
 use aerie::temporal::{Schedule, mtp, validate};
 use clap::Args;
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
 /// Draw the Gantt chart (SVG) of a schedule: the JSON of `aerie plan --format json --rows TYPE`
@@ -66,8 +67,8 @@ pub struct ValidateArgs {
     forall: ForallArg,
 }
 
-fn fail(err: impl miette::Diagnostic + Send + Sync + 'static) -> Exit {
-    eprintln!("{:?}", miette::Report::new(err));
+fn fail(err: impl Into<aerie::Error>) -> Exit {
+    eprint!("{}", err.into().render(std::io::stderr().is_terminal()));
     Exit::Error
 }
 
