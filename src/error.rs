@@ -3,12 +3,14 @@
 //!
 //! Each stage keeps its own error enum (one variant per failure, a stable code
 //! `aerie::STAGE::WHAT`, spans where the input had them, help): [`crate::syntax::Diagnostics`]
-//! for JSHOP2 text and the planner, [`SceneError`], [`AssemblyError`], [`AllocationError`],
-//! [`ScheduleError`], [`MissionError`].
+//! for JSHOP2 text and the planner, [`ReadError`] and [`OutputError`] for files,
+//! [`SceneError`], [`AssemblyError`], [`AllocationError`], [`ScheduleError`], [`MissionError`].
 
 use crate::allocation::AllocationError;
 use crate::assembly::AssemblyError;
+use crate::input::ReadError;
 use crate::mission::MissionError;
+use crate::output::OutputError;
 use crate::scene::SceneError;
 use crate::syntax::Diagnostics;
 use crate::temporal::ScheduleError;
@@ -103,6 +105,16 @@ pub enum Error {
     /// [`crate::htn::PlanError::diagnostics`]).
     #[error(transparent)]
     Jshop2(Diagnostics),
+
+    /// An input file cannot be read (missing, not a regular file, too large, not UTF-8).
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Read(#[from] ReadError),
+
+    /// An output cannot be written, or would overwrite an input.
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Output(#[from] OutputError),
 
     #[error(transparent)]
     #[diagnostic(transparent)]

@@ -1,7 +1,7 @@
 //! `aerie check` and `aerie fmt`: read JSHOP2 files, report diagnostics, print canonical form.
 
 use super::Exit;
-use super::output::write_atomic;
+use aerie::output::write_atomic;
 use aerie::syntax;
 use std::io::IsTerminal;
 use std::path::PathBuf;

@@ -11,7 +11,6 @@ use crate::htn::{Domain, Planner, Problem, Solution};
 use crate::syntax::lexer::{Lexer, Tok};
 use crate::syntax::{self, Diagnostics, Source, ast, print};
 use crate::temporal::mtp::Mtp;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -39,6 +38,18 @@ pub struct World {
     pub state: State,
     /// Multi-Timeline Preprocessing applied by `:mtp` (problems are transformed as they are read).
     pub mtp: Option<Mtp>,
+}
+
+impl World {
+    /// The files the session read (outputs never go over them).
+    pub fn files(&self) -> Vec<&Path> {
+        let problem = self.problem_src.as_ref().and_then(|(_, p)| p.as_deref());
+        self.domain_path
+            .as_deref()
+            .into_iter()
+            .chain(problem)
+            .collect()
+    }
 }
 
 /// One change of the state that `:undo` reverts.
@@ -179,6 +190,13 @@ pub fn atom_text(pred: &str, args: &[Term], names: Names<'_>) -> String {
     }
     s.push(')');
     s
+}
+
+/// Whether `text` starts with `(defproblem` (comments and blanks aside).
+fn starts_as_problem(text: &str) -> bool {
+    let mut lexer = Lexer::new(text);
+    lexer.next_token().tok == Tok::LParen
+        && lexer.next_token().tok == Tok::Reserved(syntax::lexer::Reserved::Defproblem)
 }
 
 impl Session {
@@ -458,9 +476,22 @@ impl Session {
     }
 
     /// `:load FILE`: a domain or a problem, by what the file holds.
+    /// Whether `path` starts as a problem (`(defproblem`); `false` for a domain or a file that
+    /// does not read (the error comes when it is loaded).
+    pub fn is_problem_file(path: &Path) -> bool {
+        Source::read(path).is_ok_and(|src| starts_as_problem(&src.text))
+    }
+
     pub fn load(&mut self, path: &Path) -> Done {
         let src = Source::read(path).map_err(|d| d.message)?;
         let is_problem = matches!(syntax::parse(&src).file, Some(ast::File::Problem(_)));
+        if is_problem && self.world.is_none() {
+            return Err(Failed(format!(
+                "{} is a problem, and no domain is loaded: load its domain first (`:load DOMAIN`, \
+                 or `aerie repl DOMAIN PROBLEM`)",
+                path.display()
+            )));
+        }
         if is_problem {
             self.read_problem(&src, Some(path))
         } else {
@@ -484,14 +515,13 @@ impl Session {
         Ok(())
     }
 
-    /// `:save FILE`: the domain as edited, in canonical form.
+    /// `:save FILE`: the domain as edited, in canonical form (never over a loaded file: the
+    /// canonical form has no comments).
     pub fn save(&mut self, path: &Path) -> Done {
         let w = self.world()?;
         let text = print::domain(&w.ast);
-        let mut f = std::fs::File::create(path)
-            .map_err(|e| format!("cannot write `{}`: {e}", path.display()))?;
-        f.write_all(text.as_bytes())
-            .map_err(|e| format!("cannot write `{}`: {e}", path.display()))?;
+        crate::output::write_atomic(path, text.as_bytes(), &w.files())
+            .map_err(|e| e.to_string())?;
         say!(
             "saved the domain {} ({} elements) to {}",
             w.domain.name,

@@ -33,13 +33,16 @@ const NOT_YET_TRIGGERED: &[(&str, &str)] = &[
     ("aerie::htn::sort_by_not_a_number", "htn"),
     ("aerie::htn::unknown_comparator", "htn"),
     ("aerie::htn::user_function", "htn"),
+    (
+        "aerie::input::io",
+        "cli (needs a file the OS refuses to read: root reads everything)",
+    ),
     ("aerie::mission::allocation_mismatch", "mission"),
     ("aerie::mission::no_plan", "mission"),
     ("aerie::mission::option", "mission"),
     ("aerie::mission::plan_mismatch", "mission"),
     ("aerie::mtp::cannot_transform", "temporal"),
     ("aerie::mtp::not_stamped", "temporal"),
-    ("aerie::output::io", "arch (cli output)"),
     ("aerie::scene::bad_name", "mission (scene)"),
     ("aerie::scene::bad_reference", "mission (scene)"),
     ("aerie::scene::input", "arch (scene)"),
@@ -50,9 +53,6 @@ const NOT_YET_TRIGGERED: &[(&str, &str)] = &[
     ("aerie::scene::no_location", "mission (scene)"),
     ("aerie::scene::no_parts", "arch (scene)"),
     ("aerie::scene::no_uavs", "mission (scene)"),
-    ("aerie::temporal::bad_schedule", "temporal"),
-    ("aerie::temporal::bad_step", "temporal"),
-    ("aerie::temporal::no_such_plan", "temporal"),
     ("aerie::validate::no_plan", "temporal"),
 ];
 

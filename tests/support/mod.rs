@@ -3,6 +3,9 @@
 #![allow(dead_code)]
 
 pub mod corpus;
+pub mod fuzz_gantt;
 pub mod fuzz_read;
+pub mod fuzz_repl;
 pub mod ipc2002;
+pub mod shared;
 pub mod uav_assembly;
