@@ -1,9 +1,30 @@
-//! Aerie: an HTN planning engine (an interpreter for the SHOP2/JSHOP2 language) and a mission
-//! planner for teams of aerial robots that build structures.
+//! Aerie: an HTN planning engine (an interpreter for the SHOP2/JSHOP2 language that gives
+//! JSHOP2's plans byte for byte) and a mission planner for teams of aerial robots that build
+//! structures.
 //!
-//! Stages (see `../shared/DESIGN.md`): [`syntax`] reads JSHOP2 domains and problems,
-//! [`htn`] plans with them, [`assembly`] turns a 3D structure into a partially ordered assembly
-//! plan, [`allocation`] assigns its parts to the UAVs.
+//! The stages, in the order data flows through them (each one module, one entry point, plain
+//! data in and out; a stage uses only the stages before it):
+//!
+//! | stage | what it does | entry point |
+//! |---|---|---|
+//! | [`syntax`] | reads, checks and formats JSHOP2 domains and problems | [`syntax::parse_domain`] |
+//! | [`htn`] | plans with them, exactly as JSHOP2 does | [`htn::Planner::solve`] |
+//! | [`temporal`] | Multi-Timeline Preprocessing, schedules, plan validation | [`temporal::mtp::domain`] |
+//! | [`scene`] | the structure, its locations and the fleet (TOML) | [`scene::load`] |
+//! | [`assembly`] | a stability-checked, partially ordered assembly plan | [`fn@assembly::plan`] |
+//! | [`allocation`] | which UAV carries which part | [`allocation::solve`] |
+//! | [`mission`] | the whole pipeline: scene to timed plan, schedule and Gantt chart | [`mission::run`] |
+//! | [`report`] | figures drawn from plans | [`report::gantt::svg`] |
+//! | [`repl`] | the interactive session | [`repl::run`] |
+//!
+//! ```text
+//! JSHOP2 text -> syntax -> htn -> temporal -> mission -> report
+//! scene TOML  -> scene  -> assembly -> allocation -^
+//! ```
+//!
+//! Every stage's error converts into [`Error`] (stable code, spans, help; [`Error::render`]).
+//! The library prints nothing: the `aerie` binary (`src/cli/`) owns arguments, output and exit
+//! codes. CONTRIBUTING.md in the repository is the developer guide (module map, where tests go).
 
 pub mod allocation;
 pub mod assembly;

@@ -1,4 +1,4 @@
-//! The built-in functions of JSHOP2's `StdLib` (SPEC §5.3), n-ary and on doubles, and the table
+//! The built-in functions of JSHOP2's `StdLib` (`tests/domains/builtins`), n-ary and on doubles, and the table
 //! of user functions registered from Rust.
 
 use super::error::PlanError;

@@ -1,12 +1,12 @@
 //! The domain and problems as the interpreter runs them: names interned, variables turned into
-//! slots of their scope (SPEC §4), `imply` turned into `or`/`not`, operators, methods and axioms
+//! slots of their scope (`tests/domains/downward_bindings`), `imply` turned into `or`/`not`, operators, methods and axioms
 //! indexed by name. Built from the syntax tree by [`super::lower`].
 
 use super::state::FxMap;
 use super::term::{Span, Sym, Symbols, Term};
 use crate::syntax::Source;
 
-/// A logical expression (SPEC §8).
+/// A logical expression (`tests/domains/conjunction_order`).
 #[derive(Clone, Debug)]
 pub enum Expr {
     /// `nil`, `()`: one empty binding.
@@ -16,7 +16,7 @@ pub enum Expr {
     Not(Box<Expr>),
     Forall(Box<Expr>, Box<Expr>),
     /// `top`: the assign is reached from the top of its precondition through `or`, `:first`,
-    /// `:sort-by` only, so its value replaces a head-bound variable (SPEC §8.5).
+    /// `:sort-by` only, so its value replaces a head-bound variable (`tests/domains/assign`).
     Assign {
         var: u32,
         value: Term,
@@ -137,7 +137,7 @@ pub struct Domain {
     pub name: String,
     pub symbols: Symbols,
     /// How many symbols the domain itself mentions; initial-state atoms whose predicate is not
-    /// among them are dropped, as JSHOP2 does (SPEC §4).
+    /// among them are dropped, as JSHOP2 does.
     pub(crate) domain_symbols: usize,
     /// User function names (case kept), by index.
     pub functions: Vec<String>,

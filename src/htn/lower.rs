@@ -1,5 +1,5 @@
 //! Lowering from the syntax tree: names interned, variables numbered per scope in order of first
-//! appearance (SPEC §4), calls resolved to built-ins or user function indices.
+//! appearance, calls resolved to built-ins or user function indices.
 
 use super::domain::*;
 use super::error::PlanError;
@@ -348,7 +348,7 @@ pub fn domain(d: &ast::Domain) -> Result<Domain, PlanError> {
                     })
                     .collect::<Result<_, PlanError>>()?;
                 let vars = lw.take_vars();
-                // An axiom with a variable head is accepted and never used (SPEC §3).
+                // An axiom with a variable head is accepted and never used.
                 if let AtomPat::Pred { pred, args } = head {
                     axioms.push(Axiom {
                         pred,

@@ -1,4 +1,4 @@
-//! Task networks (SPEC §12) as persistent lists, so that each search step shares the rest of the
+//! Task networks (`tests/domains/unordered`, `tests/domains/immediate`) as persistent lists, so that each search step shares the rest of the
 //! network with its parent and backtracking is dropping a pointer.
 //!
 //! A network is an ordered sequence of items; an item is a task or an unordered set of
@@ -142,7 +142,7 @@ fn walk(net: &Net, path: &mut Vec<u32>, res: &mut Vec<Candidate>) -> bool {
 
 /// Instantiates a task list template with a binding, into the items of an ordered sequence
 /// (nested ordered lists are concatenated, empty parts dropped). The top level is always ordered:
-/// JSHOP2 ignores `:unordered` at the top of a method's task list (SPEC §12.1); pass
+/// JSHOP2 ignores `:unordered` at the top of a method's task list (`tests/domains/unordered`); pass
 /// `keep_top_unordered` for a problem's task list, where it works.
 pub fn build(
     t: &TaskTree,

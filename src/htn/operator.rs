@@ -1,4 +1,4 @@
-//! Applying an operator instance (SPEC §10.2): the delete list in order (a protected atom makes
+//! Applying an operator instance (`tests/domains/protection`, `forall_effects`): the delete list in order (a protected atom makes
 //! the operator inapplicable), then the add list; `forall` effects iterate the live state while
 //! they change it, as JSHOP2 does, or collect their satisfiers first ([`ForallMode`]).
 

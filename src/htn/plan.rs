@@ -1,4 +1,4 @@
-//! Plans, plan trees, and their output formats: JSHOP2's `Plan.toString()` (SPEC §14), a
+//! Plans, plan trees, and their output formats: JSHOP2's `Plan.toString()` (`tests/domains/empty_plans`), a
 //! readable text form and JSON.
 
 use super::Solution;

@@ -1,5 +1,5 @@
 //! The theorem prover: lazy, resumable iterators over the bindings that satisfy a logical
-//! expression, in exactly JSHOP2's order (SPEC §8-9). Every iterator works on the binding of
+//! expression, in exactly JSHOP2's order (`tests/domains/conjunction_order`, `axiom_order`). Every iterator works on the binding of
 //! its scope and undoes, on the next request, what it bound for the previous answer; an
 //! exhausted iterator leaves the binding as it found it.
 //!
@@ -353,7 +353,7 @@ fn test<'d>(
         }
         Expr::Call(t) => {
             let r = instantiate(t, b, cx.fns)?;
-            // A call that cannot be evaluated yet counts as true (SPEC §5.2).
+            // A call that cannot be evaluated yet counts as true (`tests/domains/unbound_call`).
             Ok(matches!(r, Term::Call(_)) || r.is_true())
         }
         Expr::True => Ok(true),

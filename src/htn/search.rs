@@ -1,4 +1,4 @@
-//! The search (SPEC §13) with an explicit stack: one frame per call of JSHOP2's
+//! The search (`tests/domains/reduction_focus`) with an explicit stack: one frame per call of JSHOP2's
 //! `findPlanHelper`, so plan depth is limited by memory, not by the thread's stack.
 //!
 //! Depth-first and chronological: for each candidate task (in `getFirst` order), every operator
@@ -55,7 +55,7 @@ pub struct Options {
 pub enum ForallMode {
     /// JSHOP2's: the satisfiers of `L` are enumerated while the atoms are deleted or added,
     /// so deleting atoms of the predicate being iterated removes only every other one, and
-    /// added atoms are iterated too (SPEC §10.2). Reproduces JSHOP2's plans exactly.
+    /// added atoms are iterated too (`tests/domains/forall_effects`). Reproduces JSHOP2's plans exactly.
     #[default]
     Live,
     /// The SHOP2 manual's (§5.2.1): every satisfier of `L` is collected first, then the

@@ -1,4 +1,4 @@
-//! `:sort-by` (SPEC §8.7): a stable sort on the sort variable's number for `<` and `>`, and for
+//! `:sort-by` (`tests/domains/sort_by`): a stable sort on the sort variable's number for `<` and `>`, and for
 //! user comparators Java's `Arrays.sort` step by step, because they need not be consistent.
 
 use super::domain::Order;
@@ -76,7 +76,7 @@ pub fn sort(
 
 /// Java's `Arrays.sort(T[], Comparator)` for arrays shorter than 32 (TimSort's
 /// `countRunAndMakeAscending` then `binarySort`), reproduced step by step because user
-/// comparators need not be consistent (SPEC §8.7). Longer arrays use the same binary insertion
+/// comparators need not be consistent. Longer arrays use the same binary insertion
 /// sort: stable, and identical to Java's for every consistent comparator.
 pub fn java_sort<T>(a: &mut [T], c: impl Fn(&T, &T) -> Ordering) {
     let n = a.len();

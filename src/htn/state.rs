@@ -1,4 +1,4 @@
-//! The world state, ordered exactly as JSHOP2 orders it (SPEC §7): one vector per predicate,
+//! The world state, ordered exactly as JSHOP2 orders it (`tests/domains/state_order`): one vector per predicate,
 //! `add` appends when absent, `del` removes in place, and undo restores exact positions.
 //!
 //! Every stored atom gets a sequence number when it is added; the vector order is always the

@@ -1,5 +1,5 @@
 //! Interned symbols and terms: constants, doubles, NIL, variables (slots of a scope), lists with
-//! an optional dotted tail, and call terms not yet evaluated (SPEC §5.1).
+//! an optional dotted tail, and call terms not yet evaluated.
 
 use std::collections::HashMap;
 use std::fmt;

@@ -1,6 +1,6 @@
 //! Bindings (one slot per variable of a scope, with an undo trail), JSHOP2's one-sided matching
-//! (SPEC §6) and instantiation, which evaluates every call term whose arguments are ground
-//! (SPEC §5.2).
+//! (`tests/domains/raw_matching`) and instantiation, which evaluates every call term whose arguments are ground
+//! (`tests/domains/unbound_call`).
 
 use super::builtins::{Functions, eval_call, eval_numeric};
 use super::error::PlanError;
@@ -77,7 +77,7 @@ impl Bindings {
     }
 }
 
-/// Matches `pattern` (its variables are slots of `b`) against `target` (SPEC §6): a variable on
+/// Matches `pattern` (its variables are slots of `b`) against `target`: a variable on
 /// the target side matches anything and binds nothing; an unbound pattern variable is bound to
 /// the target; a bound one must equal it.
 pub fn matches(

@@ -1,4 +1,4 @@
-//! The JSHOP2 lexer (SPEC §2), written with nom 8 over `nom_locate` spans.
+//! The JSHOP2 lexer (the tokens of `grammar/jshop2.ebnf`), written with nom 8 over `nom_locate` spans.
 //!
 //! The lexer is pull-based: [`Lexer::next_token`] returns one token at a time, so reading never
 //! holds more than the syntax tree in memory. A lexical error is returned as a token
@@ -32,7 +32,7 @@ fn word_of<T: PartialEq>(table: &[(&'static str, T)], value: T) -> &'static str 
         .map_or("", |(w, _)| w)
 }
 
-/// Words that cannot be identifiers (SPEC §2), matched case-insensitively.
+/// Words that cannot be identifiers (`grammar/jshop2.ebnf`), matched case-insensitively.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Reserved {
     And,

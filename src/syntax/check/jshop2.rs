@@ -1,7 +1,7 @@
 //! What JSHOP2 would not compile or would silently ignore: domain and problem names that are
-//! not Java identifiers (JSHOP2 makes a Java class of each, SPEC §1), the two sharing one name
+//! not Java identifiers (JSHOP2 makes a Java class of each), the two sharing one name
 //! (the problem's class file replaces the domain's), and `:unordered` at the top of a method's
-//! task list (SPEC §12.1: JSHOP2 runs those subtasks in order).
+//! task list (JSHOP2 runs those subtasks in order: `tests/domains/unordered`).
 
 use crate::syntax::ast::*;
 use crate::syntax::diagnostic::Diagnostic;

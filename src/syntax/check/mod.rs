@@ -344,7 +344,7 @@ fn unbound_effect_variables(op: &Operator, out: &mut Vec<Diagnostic>) {
 }
 
 /// A `forall` delete effect over atoms of a predicate its condition iterates: JSHOP2 iterates
-/// the live state, so each deletion makes it skip the next match (SPEC §10.2, §15).
+/// the live state, so each deletion makes it skip the next match (`tests/domains/forall_effects`).
 fn forall_deletes_iterated(op: &Operator, out: &mut Vec<Diagnostic>) {
     let Effects::List { items, .. } = &op.delete else {
         return;

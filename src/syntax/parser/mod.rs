@@ -1,4 +1,4 @@
-//! The recursive-descent parser over the token stream (SPEC §3, `grammar/jshop2.ebnf`).
+//! The recursive-descent parser over the token stream (`grammar/jshop2.ebnf`).
 //!
 //! Every `(` the parser opens goes through [`Parser::open`], which bounds the nesting depth, so
 //! recursion is never deeper than [`MAX_DEPTH`] lists (a 100,000-deep nesting of `(` is an error,

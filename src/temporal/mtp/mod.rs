@@ -1,4 +1,4 @@
-//! Multi-Timeline Preprocessing (SPEC §16): a clean domain, in which each timed operator's
+//! Multi-Timeline Preprocessing (`grammar/mtp.md`): a clean domain, in which each timed operator's
 //! duration is its cost, becomes an ordinary JSHOP2 domain whose operators compute their own
 //! start times from read-time and write-time atoms, so that the totally ordered plan is also a
 //! parallel schedule.
@@ -31,7 +31,7 @@
 //!   every task atom of it in the methods (and problems, [`problem`]) gets two fresh variables;
 //! * the cost stays the duration (the makespan is the schedule's, see `temporal::Schedule`).
 //!
-//! `!!` operators, axioms and methods are unchanged otherwise. The output stays inside SPEC §3's
+//! `!!` operators, axioms and methods are unchanged otherwise. The output stays inside `grammar/jshop2.ebnf`'s
 //! grammar and built-ins (`assign`, `or`, `not`, `call +`, `call =`, `call >=`, `call <`), so it
 //! runs in JSHOP2 itself.
 //!
