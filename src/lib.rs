@@ -22,7 +22,9 @@
 //! scene TOML  -> scene  -> assembly -> allocation -^
 //! ```
 //!
-//! Every stage's error converts into [`Error`] (stable code, spans, help; [`Error::render`]).
+//! Files are read through [`input`] (regular files under a size limit) and written through
+//! [`output`] (never over an input, each atomically). Every stage's error converts into
+//! [`Error`] (stable code, spans, help; [`Error::render`]).
 //! The library prints nothing: the `aerie` binary (`src/cli/`) owns arguments, output and exit
 //! codes. CONTRIBUTING.md in the repository is the developer guide (module map, where tests go).
 
