@@ -22,15 +22,22 @@ pub fn aerie(args: &[Arg]) -> Output {
 
 /// [`aerie`] with environment variables set.
 pub fn aerie_with(args: &[Arg], env: &[(&str, &str)]) -> Output {
-    let mut cmd = assert_cmd::Command::new("sh");
-    cmd.current_dir(ROOT)
-        .arg("-c")
-        .arg(format!("ulimit -v {MEMORY_KIB} && exec \"$0\" \"$@\""))
-        .arg(assert_cmd::cargo::cargo_bin("aerie"))
-        .args(args.iter().map(|a| a.as_ref()))
-        .envs(env.iter().copied())
+    let mut cmd = assert_cmd::Command::from_std(under(MEMORY_KIB, args));
+    cmd.envs(env.iter().copied())
         .timeout(Duration::from_secs(120));
     cmd.output().unwrap()
+}
+
+/// The command `aerie ARGS...` from the crate root under an address-space limit of `kib` KiB
+/// (to spawn and read as it runs, or to run under another limit).
+pub fn under(kib: u64, args: &[Arg]) -> std::process::Command {
+    let mut cmd = std::process::Command::new("sh");
+    cmd.current_dir(ROOT)
+        .arg("-c")
+        .arg(format!("ulimit -v {kib} && exec \"$0\" \"$@\""))
+        .arg(assert_cmd::cargo::cargo_bin("aerie"))
+        .args(args.iter().map(|a| a.as_ref()));
+    cmd
 }
 
 /// Asserts the exit code and that stderr contains every one of `needles`; returns stderr.
