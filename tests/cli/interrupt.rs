@@ -1,0 +1,48 @@
+//! `aerie plan` as a person runs it: on a terminal (a pseudo-terminal, rexpect), a search that
+//! runs over a second shows a progress line, and Ctrl-C stops it: the plans found so far and the
+//! statistics are printed, exit code 4. In a pipe there is no progress line.
+
+use rexpect::session::spawn_command;
+
+const DOMAIN: &str = "tests/fixtures/bad_input/long_search.jshop";
+const PROBLEM: &str = "tests/fixtures/bad_input/long_search_problem.jshop";
+
+#[test]
+fn ctrl_c_stops_the_search_and_prints_what_it_found() {
+    // The shell ignores SIGINT itself (its child sets its own handler) and reports the exit code.
+    let script = format!(
+        "trap '' INT; '{}' plan {DOMAIN} {PROBLEM} --time-limit 60; echo \"exit code $?\"",
+        env!("CARGO_BIN_EXE_aerie")
+    );
+    let mut cmd = std::process::Command::new("sh");
+    cmd.args(["-c", &script])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .env("TERM", "xterm");
+    let mut p = spawn_command(cmd, Some(30_000)).expect("spawn in a pty");
+    p.exp_string("searching: ")
+        .expect("a progress line after a second");
+    p.exp_string(" nodes, depth ").unwrap();
+    p.send_control('c').unwrap();
+    p.exp_string("stats: 0 plans, ")
+        .expect("the statistics so far");
+    p.exp_string("search stopped: interrupted (Ctrl-C) after ")
+        .unwrap();
+    p.exp_string("exit code 4").expect("the limit exit code");
+}
+
+#[test]
+fn no_progress_line_in_a_pipe() {
+    let out = assert_cmd::Command::cargo_bin("aerie")
+        .unwrap()
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(["plan", DOMAIN, PROBLEM, "--time-limit", "1.5"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(4));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("searching"), "{err}");
+    assert!(
+        err.contains("search stopped: the time limit reached after"),
+        "{err}"
+    );
+}
