@@ -6,6 +6,7 @@ use aerie::output::Outputs;
 use aerie::syntax::{Diagnostics, Source, parse_problem, print};
 use aerie::temporal::{Schedule, mtp, validate};
 use clap::Args;
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
 /// Draw the Gantt chart (SVG) of a schedule: the output of `aerie plan --format json --rows TYPE`
@@ -80,8 +81,8 @@ fn parse_width(s: &str) -> Result<f64, String> {
     }
 }
 
-fn fail(err: impl miette::Diagnostic + Send + Sync + 'static) -> Exit {
-    eprintln!("{:?}", miette::Report::new(err));
+fn fail(err: impl Into<aerie::Error>) -> Exit {
+    eprint!("{}", err.into().render(std::io::stderr().is_terminal()));
     Exit::Error
 }
 
