@@ -46,7 +46,7 @@ fn parse_count(s: &str) -> Result<PlanCount, String> {
     }
 }
 
-fn parse_secs(s: &str) -> Result<Duration, String> {
+pub(super) fn parse_secs(s: &str) -> Result<Duration, String> {
     match s.parse::<f64>() {
         Ok(x) if (0.0..1e9).contains(&x) => Ok(Duration::from_secs_f64(x)),
         _ => Err(format!("`{s}` is not a number of seconds")),

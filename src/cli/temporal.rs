@@ -47,23 +47,43 @@ pub struct MtpArgs {
     problem_output: Option<PathBuf>,
 }
 
-/// Replay plans from the initial state, independently of the search, and check the timelines
-/// of timed plans (exit codes: 0 every plan valid, 1 unreadable input, 3 a plan is invalid).
+/// Check that plans solve a problem: by default, that each plan's steps are exactly the
+/// primitives of a decomposition of the problem's tasks by the domain's methods (printed as a
+/// tree); for timed plans, also that every start respects the timelines and every duration is
+/// right (a later start is allowed: waiting is legal). Reads every format `aerie plan` writes
+/// (jshop2, json, timed). Exit codes: 0 every plan valid, 1 unreadable input, 3 a plan is
+/// invalid, 4 a limit stopped the verification.
 #[derive(Args, Debug)]
 pub struct ValidateArgs {
     domain: PathBuf,
     problem: PathBuf,
-    /// The plan file: `aerie plan --format jshop2` (or JSHOP2's) output, or one step per line.
+    /// The plan file: the output of `aerie plan --format jshop2|json|timed` (or JSHOP2's), or
+    /// one step per line.
     plan: PathBuf,
-    /// The domain is clean: apply Multi-Timeline Preprocessing first, as `aerie plan --mtp`.
+    /// The domain is clean: check the plans of `aerie plan --mtp` (durations are the costs,
+    /// starts are checked against the timelines of Multi-Timeline Preprocessing).
     #[arg(long)]
     mtp: bool,
-    /// Which part (state and task list pair) of the problem the plans solve (1-based).
+    /// Which part (state and task list pair) of the problem the plans solve (1-based; a JSON
+    /// plan file says it itself).
     #[arg(long, default_value_t = 1)]
     part: usize,
     /// How `forall` effects apply: as the plans were made (`aerie plan --forall`).
     #[arg(long, value_enum, default_value = "live")]
     forall: ForallArg,
+    /// Only replay the steps in order (each executable where it stands), without looking for a
+    /// decomposition: faster, weaker.
+    #[arg(long)]
+    replay: bool,
+    /// Do not print the decomposition of valid plans.
+    #[arg(long)]
+    no_tree: bool,
+    /// Stop verifying a plan after this many seconds (exit code 4).
+    #[arg(long, value_name = "SECS", value_parser = super::plan::parse_secs)]
+    time_limit: Option<std::time::Duration>,
+    /// Stop verifying a plan after this many search nodes (exit code 4).
+    #[arg(long, value_name = "N")]
+    max_nodes: Option<u64>,
 }
 
 fn fail(err: impl miette::Diagnostic + Send + Sync + 'static) -> Exit {
@@ -154,6 +174,13 @@ pub fn mtp(a: MtpArgs) -> Exit {
 }
 
 pub fn validate(a: ValidateArgs) -> Exit {
+    aerie::htn::on_deep_stack("validate", move || validate_here(&a)).unwrap_or_else(|| {
+        eprintln!("error: the validation thread failed");
+        Exit::Error
+    })
+}
+
+fn validate_here(a: &ValidateArgs) -> Exit {
     let mut sources = Vec::new();
     for p in [&a.domain, &a.problem, &a.plan] {
         match source(p) {
@@ -167,10 +194,21 @@ pub fn validate(a: ValidateArgs) -> Exit {
         plan: &sources[2],
         mtp: a.mtp,
         part: a.part.saturating_sub(1),
+        mode: if a.replay {
+            validate::Mode::Replay
+        } else {
+            validate::Mode::Verify
+        },
     };
     let forall = a.forall.into();
-    let results = match validate::run(&files, move |p| {
+    let results = match validate::run(&files, |p| {
         p.forall(forall);
+        if let Some(t) = a.time_limit {
+            p.time_limit(t);
+        }
+        if let Some(n) = a.max_nodes {
+            p.max_nodes(n);
+        }
     }) {
         Ok(r) => r,
         Err(d) => {
@@ -178,33 +216,73 @@ pub fn validate(a: ValidateArgs) -> Exit {
             return Exit::Error;
         }
     };
-    let mut code = Exit::Ok;
+    let (mut invalid, mut undecided) = (false, false);
     for (i, r) in results.iter().enumerate() {
         match r {
-            Ok(v) => {
+            validate::Verdict::Valid(v) => {
                 let span = v
                     .makespan
                     .map_or(String::new(), |m| format!(", makespan {}", java_double(m)));
-                let cost = java_double(v.cost);
+                let times = match v.times {
+                    validate::Times::Untimed => String::new(),
+                    validate::Times::Timelines if v.waiting > 0 => format!(
+                        " (timelines respected; {} step{} start later than needed)",
+                        v.waiting,
+                        if v.waiting == 1 { "" } else { "s" }
+                    ),
+                    validate::Times::Timelines => " (timelines respected)".into(),
+                    validate::Times::Computed => " (times as the domain computes them)".into(),
+                };
+                let what = if a.replay { "executable" } else { "valid" };
                 println!(
-                    "plan {}: valid: {} steps, cost {cost}{span}",
+                    "plan {}: {what}: {} steps, cost {}{span}{times}",
                     i + 1,
-                    v.steps
+                    v.steps,
+                    java_double(v.cost)
                 );
+                if let Some(t) = v.tree.as_ref().filter(|_| !a.no_tree) {
+                    println!("  decomposition:");
+                    for line in t.lines() {
+                        println!("    {line}");
+                    }
+                }
             }
-            Err(e) => {
+            validate::Verdict::Invalid(e) => {
+                let at = if e.ended {
+                    format!("after step {}, the plan's last", e.step - 1)
+                } else if e.line > 0 {
+                    format!("at step {} ({}:{}): {}", e.step, a.plan.display(), e.line, e.text)
+                } else if e.text.is_empty() {
+                    format!("at step {}", e.step)
+                } else {
+                    format!("at step {}: {}", e.step, e.text)
+                };
+                println!("plan {}: INVALID {at}", i + 1);
+                for line in e.reason.lines() {
+                    println!("  {line}");
+                }
+                invalid = true;
+            }
+            validate::Verdict::Undecided(l) => {
                 println!(
-                    "plan {}: INVALID at step {} ({}:{}): {}\n  {}",
+                    "plan {}: UNDECIDED: {} stopped the verification",
                     i + 1,
-                    e.step,
-                    a.plan.display(),
-                    e.line,
-                    e.text,
-                    e.reason
+                    match l {
+                        aerie::htn::Limit::Time => "the time limit",
+                        aerie::htn::Limit::Nodes => "the node limit",
+                        aerie::htn::Limit::Depth => "the depth limit",
+                        aerie::htn::Limit::Interrupted => "an interruption",
+                    }
                 );
-                code = Exit::NoResult;
+                undecided = true;
             }
         }
     }
-    code
+    if invalid {
+        Exit::NoResult
+    } else if undecided {
+        Exit::Limit
+    } else {
+        Exit::Ok
+    }
 }

@@ -31,6 +31,7 @@
 pub mod builtins;
 pub mod domain;
 pub mod error;
+pub mod explain;
 pub mod inspect;
 pub mod lower;
 pub mod network;
@@ -42,6 +43,7 @@ pub mod sort;
 pub mod state;
 pub mod term;
 pub mod unify;
+pub mod verify;
 
 pub use domain::{Domain, Problem};
 pub use error::PlanError;

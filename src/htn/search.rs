@@ -14,11 +14,14 @@ use super::plan::{Plan, Step, TreeEvent};
 use super::prover::{Ctx, PreIt};
 use super::state::State;
 use super::unify::{Bindings, matches_all};
+use super::verify::{Follow, Instance, Miss, Missed};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
+pub(crate) mod follow;
 pub mod step;
+pub(crate) use follow::Furthest;
 pub use step::{DeadEnd, Tracer, Tried};
 
 /// How many plans to look for.
@@ -159,6 +162,10 @@ struct Frame<'d> {
     alt: Alt<'d>,
     /// The tree events of this frame's current alternative.
     events: usize,
+    /// Following a plan: the primitive tasks of `net` that must each become a step of it.
+    prims: usize,
+    /// Following a plan: what the next tasks gave instead of the plan's next step.
+    missed: Vec<Missed>,
 }
 
 struct Search<'a, 'd> {
@@ -171,6 +178,12 @@ struct Search<'a, 'd> {
     best: Option<f64>,
     /// The depth of the frame being advanced (for the trace).
     depth: usize,
+    /// Verification: the plan every applied operator instance must be the next step of.
+    follow: Option<&'a mut (dyn Follow + 'a)>,
+    /// Verification: the furthest point of the plan a decomposition reached.
+    furthest: Option<Furthest>,
+    /// Verification: see [`Limits::bound`].
+    bound: bool,
 }
 
 /// A child of a frame: its network, its candidates (empty: a plan is complete), and its origin.
@@ -178,6 +191,8 @@ struct Child {
     net: Net,
     cands: Vec<Candidate>,
     origin: Option<(Net, Box<[u32]>)>,
+    /// Following a plan: its primitive tasks that must become steps of the plan.
+    prims: usize,
 }
 
 impl Frame<'_> {
@@ -204,6 +219,9 @@ impl<'a, 'd> Search<'a, 'd> {
             opts,
             best: None,
             depth,
+            follow: None,
+            furthest: None,
+            bound: true,
         }
     }
 
@@ -223,6 +241,17 @@ impl<'a, 'd> Search<'a, 'd> {
                     let Some(cand) = f.cands.get(f.ci).cloned() else {
                         return Ok(None);
                     };
+                    if cand.task.primitive
+                        && let Some(fw) = self.follow.as_deref()
+                        && !fw.may_take(&cand.task)
+                    {
+                        f.missed.push(Missed {
+                            task: cand.task,
+                            miss: Miss::NotNext,
+                        });
+                        f.ci += 1;
+                        continue;
+                    }
                     f.alt = if cand.task.primitive {
                         Alt::Op {
                             after: f.net.replace(&cand.path, Vec::new()),
@@ -253,6 +282,9 @@ impl<'a, 'd> Search<'a, 'd> {
                         self.steps.pop();
                         self.cost -= c;
                         self.state.undo(mark);
+                        if let Some(fw) = self.follow.as_deref_mut() {
+                            fw.untake();
+                        }
                     }
                     let task = &cand.task;
                     if cur.is_none() {
@@ -288,14 +320,28 @@ impl<'a, 'd> Search<'a, 'd> {
                         continue;
                     }
                     let c = cost(t.op, &t.b, cx)?;
-                    let op = ops[*oi];
-                    self.tell(Tried::Operator { task, op }, true);
                     let args = super::unify::instantiate_all(&t.op.params, &t.b, cx.fns)?;
-                    self.steps.push(Step {
+                    let step = Step {
                         name: t.op.name,
                         args: args.into_boxed_slice(),
                         cost: c,
-                    });
+                    };
+                    if let Some(fw) = self.follow.as_deref_mut() {
+                        let at = Instance {
+                            step: &step,
+                            op: t.op,
+                            b: &t.b,
+                            fns: cx.fns,
+                        };
+                        if let Err(why) = fw.take(&at)? {
+                            follow::miss(&mut f.missed, task, step, why);
+                            self.state.undo(mark);
+                            continue;
+                        }
+                    }
+                    let op = ops[*oi];
+                    self.tell(Tried::Operator { task, op }, true);
+                    self.steps.push(step);
                     self.cost += c;
                     t.applied = Some((mark, c));
                     if self.best.is_some_and(|best| self.cost >= best) {
@@ -312,6 +358,7 @@ impl<'a, 'd> Search<'a, 'd> {
                         net: after.clone(),
                         cands: after.first(&[]),
                         origin: None,
+                        prims: f.prims.saturating_sub(1),
                     }));
                 }
                 Alt::Method { cand, ms, mi, cur } => {
@@ -385,10 +432,15 @@ impl<'a, 'd> Search<'a, 'd> {
                         cands = child.first(&[]);
                     }
                     f.cands = Vec::new();
+                    let prims = match self.follow.as_deref() {
+                        Some(fw) => f.prims + follow::primitives(&sub, fw),
+                        None => 0,
+                    };
                     return Ok(Some(Child {
                         net: child,
                         cands,
                         origin: Some((sub, cand.path.clone())),
+                        prims,
                     }));
                 }
             }
@@ -405,8 +457,43 @@ pub fn search<'d>(
     deadline: Option<Instant>,
     nodes_left: &mut Option<u64>,
 ) -> Result<Outcome, PlanError> {
+    let limits = Limits {
+        deadline,
+        nodes_left,
+        bound: true,
+    };
+    run(cx, state, root, opts, limits, None).map(|(out, _)| out)
+}
+
+/// The time and node budget of a search (shared by the parts of a problem).
+pub(crate) struct Limits<'n> {
+    pub deadline: Option<Instant>,
+    pub nodes_left: &'n mut Option<u64>,
+    /// Following a plan: cut off networks with more primitive tasks than the plan has steps
+    /// left (off to explain a refutation: then the plan is followed as far as it goes).
+    pub bound: bool,
+}
+
+/// The search; with `follow`, every operator instance applied must be the next step of the
+/// plan it follows, a plan counts only when the follower says it is complete, and the furthest
+/// point reached is kept.
+pub(crate) fn run<'a, 'd>(
+    cx: &'a Ctx<'d>,
+    state: &'a mut State,
+    root: Net,
+    opts: &'a Options,
+    limits: Limits<'_>,
+    follow: Option<&'a mut (dyn Follow + 'a)>,
+) -> Result<(Outcome, Option<Furthest>), PlanError> {
+    let Limits {
+        deadline,
+        nodes_left,
+        bound,
+    } = limits;
     let start = Instant::now();
     let mut s = Search::new(cx, state, opts, 0);
+    s.follow = follow;
+    s.bound = bound;
     let mut stats = Stats::default();
     let mut plans: Vec<Plan> = Vec::new();
     let want = match (opts.optimal, opts.plans) {
@@ -417,9 +504,15 @@ pub fn search<'d>(
     let mut dead_end: Option<DeadEnd> = None;
     let mut frames: Vec<Frame<'d>> = Vec::new();
     let first = root.first(&[]);
+    let prims = match s.follow.as_deref() {
+        Some(fw) => follow::primitives(&root, fw),
+        None => 0,
+    };
     if first.is_empty() {
-        plans.push(Plan::default());
-    } else {
+        if s.complete(&root)? {
+            plans.push(Plan::default());
+        }
+    } else if s.within_bound(&root, prims)? {
         frames.push(Frame {
             net: root,
             cands: first,
@@ -427,6 +520,8 @@ pub fn search<'d>(
             ci: 0,
             alt: Alt::Next,
             events: 0,
+            prims,
+            missed: Vec::new(),
         });
         stats.nodes = 1;
     }
@@ -438,10 +533,16 @@ pub fn search<'d>(
                 if opts.why && dead_end.as_ref().is_none_or(|d| d.depth < s.depth) {
                     dead_end = Some(step::dead_end(cx, s.state, s.depth, &f.cands)?);
                 }
+                if s.follow.is_some() {
+                    s.note_dead_end(f)?;
+                }
                 frames.pop();
                 stats.backtracks += 1;
             }
             Some(child) if child.cands.is_empty() => {
+                if !s.complete(&child.net)? {
+                    continue;
+                }
                 let plan = Plan {
                     steps: s.steps.clone(),
                     cost: s.cost,
@@ -457,7 +558,15 @@ pub fn search<'d>(
                     break;
                 }
             }
-            Some(Child { net, cands, origin }) => {
+            Some(Child {
+                net,
+                cands,
+                origin,
+                prims,
+            }) => {
+                if !s.within_bound(&net, prims)? {
+                    continue;
+                }
                 stats.nodes += 1;
                 if let Some(n) = nodes_left {
                     if *n == 0 {
@@ -492,6 +601,8 @@ pub fn search<'d>(
                     ci: 0,
                     alt: Alt::Next,
                     events,
+                    prims,
+                    missed: Vec::new(),
                 });
                 stats.max_depth = stats.max_depth.max(frames.len());
             }
@@ -499,10 +610,12 @@ pub fn search<'d>(
     }
     stats.time = start.elapsed();
     let no_plan = plans.is_empty();
-    Ok(Outcome {
+    let furthest = s.furthest.take();
+    let out = Outcome {
         plans,
         stats,
         limit,
         dead_end: dead_end.filter(|_| no_plan),
-    })
+    };
+    Ok((out, furthest))
 }

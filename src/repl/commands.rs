@@ -4,6 +4,7 @@ use super::input;
 use super::session::{
     Done, Failed, Last, Session, Stepping, Undo, World, atom_text, contents, count, say,
 };
+use crate::htn::explain::head_text;
 use crate::htn::plan::task_text;
 use crate::htn::search::step::Tried;
 use crate::htn::term::{Names, Show, java_double};
@@ -163,10 +164,10 @@ impl Session {
         say!("domain {} ({from}): {}", d.name, contents(d));
         for e in &w.ast.elements {
             match e {
-                ast::Element::Operator(o) => say!("  operator {}", head(&o.head)),
+                ast::Element::Operator(o) => say!("  operator {}", head_text(&o.head)),
                 ast::Element::Method(m) => say!(
                     "  method   {} ({})",
-                    head(&m.head),
+                    head_text(&m.head),
                     count(m.branches.len(), "branch")
                 ),
                 ast::Element::Axiom(a) => say!("  axiom    {}", print::atom(&a.head)),
@@ -461,16 +462,6 @@ impl Session {
         }
         Ok(())
     }
-}
-
-pub(super) fn head(h: &ast::Head) -> String {
-    let mut s = format!("({}", h.name.name);
-    for a in &h.args {
-        s.push(' ');
-        s.push_str(&print::term(a));
-    }
-    s.push(')');
-    s
 }
 
 /// Prints what the search tries, indented by depth.

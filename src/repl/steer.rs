@@ -1,14 +1,12 @@
 //! Steering and explaining a search: `:step` (the reductions of the next tasks, take one) and
 //! `:why` (the deepest dead end of the last failed `:plan`).
 
-use super::commands::head;
-use super::session::{Done, Session, Stepping, Undo, World, atom_text, say};
+use super::session::{Done, Session, Stepping, Undo, atom_text, say};
 use crate::htn::Domain;
-use crate::htn::Planner;
+use crate::htn::{Planner, explain};
 use crate::htn::plan::task_text;
-use crate::htn::search::step::{Choice as Reduction, FailedAt, How as ReducedBy};
-use crate::htn::term::{Names, Show, java_double};
-use crate::syntax::{ast, print};
+use crate::htn::search::step::{Choice as Reduction, How as ReducedBy};
+use crate::htn::term::{Names, java_double};
 
 const MAX_CHOICES: usize = 100;
 
@@ -34,45 +32,8 @@ impl Session {
             "no plan: the deepest dead end is at search depth {}; no next task could be reduced there:",
             dead.depth
         );
-        for t in &dead.tasks {
-            say!("  {}", task_text(&t.task, names));
-            if t.tries.is_empty() {
-                say!(
-                    "    no {} has a head that matches it",
-                    if t.task.primitive {
-                        "operator"
-                    } else {
-                        "method"
-                    }
-                );
-            }
-            for f in &t.tries {
-                let (what, pre, vars) = element(w, f.how);
-                let conj = conjuncts(pre);
-                let bound: Vec<String> = vars
-                    .iter()
-                    .zip(&f.head)
-                    .filter_map(|(v, t)| t.as_ref().map(|t| format!("{v} = {}", Show(t, names))))
-                    .collect();
-                let what = if bound.is_empty() {
-                    what
-                } else {
-                    format!("{what} (with {})", bound.join(", "))
-                };
-                match f.first_failing {
-                    Some(k) => say!("    {what}: fails at {}", conj[k]),
-                    None => say!(
-                        "    {what}: its precondition holds (its effects or the tasks after it fail)"
-                    ),
-                }
-                for &k in f
-                    .failing_alone
-                    .iter()
-                    .filter(|&&k| Some(k) != f.first_failing)
-                {
-                    say!("      also false on its own: {}", conj[k]);
-                }
-            }
+        for line in explain::dead_end(dead, &w.ast, &w.domain, names) {
+            say!("{line}");
         }
         Ok(())
     }
@@ -203,47 +164,5 @@ fn choice_text(c: &Reduction, d: &Domain, names: Names<'_>) -> String {
                 m.branches[*branch].label
             )
         }
-    }
-}
-
-/// The operator or method branch of a failure, described, and its precondition.
-fn element(w: &World, at: FailedAt) -> (String, &ast::Precondition, &[String]) {
-    let ops = w.ast.elements.iter().filter_map(|e| match e {
-        ast::Element::Operator(o) => Some(o),
-        _ => None,
-    });
-    let mut methods = w.ast.elements.iter().filter_map(|e| match e {
-        ast::Element::Method(m) => Some(m),
-        _ => None,
-    });
-    match at {
-        FailedAt::Operator { op } => {
-            let o = ops.into_iter().nth(op).expect("operator index");
-            let vars = &w.domain.operators[op].vars;
-            (format!("operator {}", head(&o.head)), &o.precondition, vars)
-        }
-        FailedAt::Method { method, branch } => {
-            let m = methods.nth(method).expect("method index");
-            let label = &w.domain.methods[method].branches[branch].label;
-            let vars = &w.domain.methods[method].vars;
-            (
-                format!("method {} branch {label}", head(&m.head)),
-                &m.branches[branch].precondition,
-                vars,
-            )
-        }
-    }
-}
-
-/// The top-level conjuncts of a precondition as text (as the interpreter counts them).
-fn conjuncts(p: &ast::Precondition) -> Vec<String> {
-    let e = match p {
-        ast::Precondition::Plain(e) => e,
-        ast::Precondition::First { expr, .. } | ast::Precondition::SortBy { expr, .. } => expr,
-    };
-    match e {
-        ast::Expr::And { items, .. } if items.len() > 1 => items.iter().map(print::expr).collect(),
-        ast::Expr::And { items, .. } if items.len() == 1 => vec![print::expr(&items[0])],
-        e => vec![print::expr(e)],
     }
 }

@@ -93,6 +93,8 @@ fn enumerate(
         ci: 0,
         alt: Alt::Next,
         events: 0,
+        prims: 0,
+        missed: Vec::new(),
     };
     let mut out = Vec::new();
     while out.len() < upto {
@@ -193,7 +195,7 @@ pub enum FailedAt {
     Method { method: usize, branch: usize },
 }
 
-pub(super) fn dead_end(
+pub(crate) fn dead_end(
     cx: &Ctx<'_>,
     state: &State,
     depth: usize,

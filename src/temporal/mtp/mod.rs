@@ -113,6 +113,7 @@ pub fn domain_source(source: &Source) -> Result<(Mtp, Diagnostics), Diagnostics>
 
 const DECL_TIMELINE: &str = "mtp-timeline";
 const DECL_BOOKKEEPING: &str = "mtp-bookkeeping";
+const DECL_EXCLUSIVE: &str = "mtp-exclusive";
 
 fn name(s: &str) -> Name {
     Name {
@@ -179,20 +180,27 @@ impl Timelines {
 }
 
 fn is_decl(axiom: &Axiom) -> bool {
-    matches!(&axiom.head, Atom::Pred(p) if p.pred.name == DECL_TIMELINE || p.pred.name == DECL_BOOKKEEPING)
+    matches!(&axiom.head, Atom::Pred(p) if [DECL_TIMELINE, DECL_BOOKKEEPING, DECL_EXCLUSIVE].contains(&p.pred.name.as_str()))
 }
 
 fn timed(op: &Operator) -> bool {
     !op.head.name.name.starts_with("!!")
 }
 
-/// The declared timeline predicates (key length, where) and bookkeeping predicates (where).
-type Declared = (BTreeMap<String, (usize, Span)>, HashMap<String, Span>);
+/// The declarations of a domain.
+#[derive(Default)]
+struct Declared {
+    /// Timeline predicates: key length, where.
+    timelines: BTreeMap<String, (usize, Span)>,
+    /// Bookkeeping predicates: where.
+    bookkeeping: HashMap<String, Span>,
+    /// Exclusive resource types, in order: where.
+    exclusive: Vec<(String, Span)>,
+}
 
 /// Reads the declarations; `Err` for a malformed one.
 fn declarations(domain: &Domain) -> Result<Declared, Error> {
-    let mut timelines = BTreeMap::new();
-    let mut bookkeeping = HashMap::new();
+    let mut d = Declared::default();
     for e in &domain.elements {
         let Element::Axiom(ax) = e else { continue };
         let Atom::Pred(head) = &ax.head else { continue };
@@ -223,20 +231,48 @@ fn declarations(domain: &Domain) -> Result<Declared, Error> {
                     "the number of key arguments must be a whole number 0..64",
                 ));
             }
-            timelines.insert(pred.name.clone(), (k as usize, head.span));
+            d.timelines.insert(pred.name.clone(), (k as usize, head.span));
         } else {
+            let exclusive = head.pred.name == DECL_EXCLUSIVE;
             if head.args.is_empty() {
-                return Err(bad("expected (mtp-bookkeeping PREDICATE...)"));
+                return Err(bad(if exclusive {
+                    "expected (mtp-exclusive TYPE...)"
+                } else {
+                    "expected (mtp-bookkeeping PREDICATE...)"
+                }));
             }
             for a in &head.args {
                 let Term::Const(p) = a else {
-                    return Err(bad("expected predicate names"));
+                    return Err(bad(if exclusive {
+                        "expected type names (unary predicates)"
+                    } else {
+                        "expected predicate names"
+                    }));
                 };
-                bookkeeping.insert(p.name.clone(), head.span);
+                if exclusive {
+                    d.exclusive.push((p.name.clone(), head.span));
+                } else {
+                    d.bookkeeping.insert(p.name.clone(), head.span);
+                }
             }
         }
     }
-    Ok((timelines, bookkeeping))
+    Ok(d)
+}
+
+/// Whether the domain declares its timelines or exclusive resources (then `aerie validate`
+/// checks a timed domain's plans against them, grammar/mtp.md).
+pub fn declares(domain: &Domain) -> bool {
+    declarations(domain).is_ok_and(|d| !d.timelines.is_empty() || !d.exclusive.is_empty())
+}
+
+/// The exclusive resource types `(:- (mtp-exclusive TYPE...) nil)` declares, in order.
+pub fn exclusive(domain: &Domain) -> Result<Vec<String>, Error> {
+    Ok(declarations(domain)?
+        .exclusive
+        .into_iter()
+        .map(|(t, _)| t)
+        .collect())
 }
 
 /// Atoms of an effect list that change the state (protections do not).
@@ -409,7 +445,11 @@ fn fresh_prefix(domain: &Domain) -> String {
 /// The timeline predicates of a domain and the length of their keys: the declared ones, or
 /// every predicate a timed operator changes except bookkeeping and MTP's own `mtp-` atoms.
 pub fn timelines(domain: &Domain) -> Result<HashMap<String, usize>, Error> {
-    let (declared, bookkeeping) = declarations(domain)?;
+    let Declared {
+        timelines: declared,
+        bookkeeping,
+        ..
+    } = declarations(domain)?;
     let mut keys: HashMap<String, usize> = HashMap::new();
     if declared.is_empty() {
         for e in &domain.elements {

@@ -1,0 +1,108 @@
+//! The search following a plan (the verifier, [`crate::htn::verify`]): the bound on the
+//! primitive tasks still to do, and the furthest point of the plan a decomposition reached.
+
+use super::step::{self, DeadEnd};
+use super::{Frame, Search};
+use crate::htn::error::PlanError;
+use crate::htn::network::{Net, Task};
+use crate::htn::plan::{Step, TreeEvent};
+use crate::htn::verify::{Follow, Miss, Missed, Reject};
+use std::rc::Rc;
+
+/// At most this many misses are kept per search node (to explain a dead end).
+const MAX_MISSES: usize = 16;
+
+/// The furthest point of the plan that a decomposition reached, and why it went no further.
+#[derive(Clone, Debug)]
+pub(crate) struct Furthest {
+    /// The plan steps taken.
+    pub steps: usize,
+    pub stop: Stop,
+    /// The decomposition up to there (the tree events).
+    pub events: Vec<TreeEvent>,
+    /// The tasks still to do there.
+    pub net: Net,
+}
+
+#[derive(Clone, Debug)]
+pub(crate) enum Stop {
+    /// No next task could be reduced towards the plan's next step.
+    DeadEnd { dead: DeadEnd, missed: Vec<Missed> },
+    /// The network holds more primitive tasks than the plan has steps left.
+    TooLong { needs: usize, left: usize },
+    /// The decomposition is complete, the plan is not.
+    Complete,
+}
+
+/// The primitive tasks of `net` that must each become a step of the followed plan.
+pub(super) fn primitives(net: &Net, fw: &dyn Follow) -> usize {
+    net.tasks()
+        .iter()
+        .filter(|t| t.primitive && fw.counts(t))
+        .count()
+}
+
+pub(super) fn miss(missed: &mut Vec<Missed>, task: &Rc<Task>, step: Step, why: Reject) {
+    if missed.len() < MAX_MISSES {
+        missed.push(Missed {
+            task: task.clone(),
+            miss: Miss::Instance(step, why),
+        });
+    }
+}
+
+impl<'d> Search<'_, 'd> {
+    fn note(&mut self, stop: impl FnOnce(&Self) -> Result<Stop, PlanError>, net: &Net) -> Result<(), PlanError> {
+        let steps = self.steps.len();
+        if self.furthest.as_ref().is_some_and(|f| f.steps >= steps) {
+            return Ok(());
+        }
+        let stop = stop(self)?;
+        self.furthest = Some(Furthest {
+            steps,
+            stop,
+            events: self.events.clone(),
+            net: net.clone(),
+        });
+        Ok(())
+    }
+
+    /// Whether a plan found is a plan: following a plan, only when it has no steps left.
+    pub(super) fn complete(&mut self, net: &Net) -> Result<bool, PlanError> {
+        match self.follow.as_deref() {
+            None => Ok(true),
+            Some(fw) if fw.complete() => Ok(true),
+            Some(_) => {
+                self.note(|_| Ok(Stop::Complete), net)?;
+                Ok(false)
+            }
+        }
+    }
+
+    /// Following a plan: a node whose primitive tasks outnumber the steps left is cut off.
+    pub(super) fn within_bound(&mut self, net: &Net, prims: usize) -> Result<bool, PlanError> {
+        let Some(left) = self.follow.as_deref().map(Follow::left) else {
+            return Ok(true);
+        };
+        if prims <= left || !self.bound {
+            return Ok(true);
+        }
+        self.note(|_| Ok(Stop::TooLong { needs: prims, left }), net)?;
+        Ok(false)
+    }
+
+    /// A node none of whose next tasks leads on along the plan.
+    pub(super) fn note_dead_end(&mut self, f: &Frame<'d>) -> Result<(), PlanError> {
+        let depth = self.depth;
+        self.note(
+            |s| {
+                let dead = step::dead_end(s.cx, s.state, depth, &f.cands)?;
+                Ok(Stop::DeadEnd {
+                    dead,
+                    missed: f.missed.clone(),
+                })
+            },
+            &f.net,
+        )
+    }
+}

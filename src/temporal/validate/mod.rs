@@ -1,0 +1,524 @@
+//! Plan validation (`aerie validate DOMAIN PROBLEM PLAN`): is a plan a solution of the
+//! problem? By default the plan is *verified* ([`crate::htn::verify`]): its steps must be
+//! exactly the primitives of some decomposition of the problem's task network by the domain's
+//! methods. [`Mode::Replay`] only checks that every step is executable in turn.
+//!
+//! Timed plans (SHOP2's convention: start and duration are a timed step's last two arguments)
+//! are checked against their timelines (grammar/mtp.md, "Validating timed plans"):
+//!
+//! * with `mtp` (a clean domain, planned with `aerie plan --mtp`), the plan is verified against
+//!   the clean domain, each timed step's duration must be its cost, and each start must respect
+//!   the timelines MTP uses (a later start is allowed: waiting is legal);
+//! * a timed domain that declares its timelines (`(:- (mtp-timeline P) nil)`,
+//!   `(:- (mtp-exclusive TYPE) nil)`) is checked the same way, its steps' durations as the
+//!   domain computes them and their starts free;
+//! * a timed domain that declares none is its own definition of time: every step's start and
+//!   duration must be the ones the domain computes.
+//!
+//! Plan files are read in every format Aerie writes ([`read`]).
+
+use super::mtp;
+use crate::htn::verify::{Expected, Follow, Replayed, Verdict as Decided};
+use crate::htn::{Domain, Limit, Plan, PlanError, Planner, Problem, Sym, Term, explain, lower};
+use crate::syntax::{Diagnostic, Diagnostics, Source, ast, parse_problem};
+use std::collections::HashSet;
+
+pub mod read;
+mod timeline;
+
+pub use read::{Format, PlanLine, PlanText, read_any, read_plans};
+use timeline::{AnyOrder, InOrder, Rule, Timing};
+
+/// How thoroughly to check.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Mode {
+    /// The plan is a decomposition of the problem's tasks (and its times respect the timelines).
+    #[default]
+    Verify,
+    /// Every step is executable in turn, from the initial state (and the times respect the
+    /// timelines); no decomposition. Faster.
+    Replay,
+}
+
+/// How the times of a timed plan were checked.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Times {
+    /// No timed steps.
+    Untimed,
+    /// Against the timelines (a later start than needed is allowed).
+    Timelines,
+    /// As the domain computes them (a timed domain that declares no timelines).
+    Computed,
+}
+
+/// A valid plan's figures.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Valid {
+    pub steps: usize,
+    pub cost: f64,
+    /// The latest end of a timed step, when the plan has any.
+    pub makespan: Option<f64>,
+    /// How many timed steps start later than their timelines require.
+    pub waiting: usize,
+    pub times: Times,
+    /// The decomposition found (verification only), as indented text.
+    pub tree: Option<String>,
+}
+
+/// Why a plan is not valid.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Invalid {
+    /// The first step (1-based) no decomposition gives, and its line in the plan file (0: none).
+    pub step: usize,
+    pub line: usize,
+    pub text: String,
+    /// The explanation: a sentence, then indented lines.
+    pub reason: String,
+    /// The plan ended before the decomposition did (`step` is one past its last step).
+    pub ended: bool,
+}
+
+/// The verdict on one plan of a plan file.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Verdict {
+    Valid(Valid),
+    Invalid(Invalid),
+    /// A limit (`--time-limit`, `--max-nodes`) stopped the verification first.
+    Undecided(Limit),
+}
+
+/// What to validate: the domain (clean, with `mtp` to check it as `aerie plan --mtp` plans it),
+/// the problem and which of its parts (0-based; a JSON plan file names its own), the plan file.
+pub struct Files<'a> {
+    pub domain: &'a Source,
+    pub problem: &'a Source,
+    pub plan: &'a Source,
+    pub mtp: bool,
+    pub part: usize,
+    pub mode: Mode,
+}
+
+/// JSHOP2 prints an unbound operator argument as `VAR<n>`; read it back as a variable.
+fn unprint_vars(step: &str) -> String {
+    let mut out = String::with_capacity(step.len());
+    let mut rest = step;
+    while let Some(i) = rest.find("VAR") {
+        let boundary = i == 0 || rest[..i].ends_with([' ', '(']);
+        let digits = rest[i + 3..]
+            .chars()
+            .take_while(char::is_ascii_digit)
+            .count();
+        let after = rest[i + 3 + digits..].chars().next();
+        out.push_str(&rest[..i]);
+        if boundary && digits > 0 && matches!(after, None | Some(' ' | ')')) {
+            out.push_str("?var");
+        } else {
+            out.push_str("VAR");
+        }
+        rest = &rest[i + 3..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The plan's steps as ground tasks of `domain`, read with the syntax module (each on its own
+/// line, so that errors point at the plan file's line), and the problem lowered with them: its
+/// symbols name the plan's constants too (the problem's own parts first, numbered as in
+/// `Problem::parse`, then a last part holding the plan's steps).
+pub fn plan_steps(
+    plan_name: &str,
+    steps: &[PlanLine],
+    problem: &ast::Problem,
+    domain: &Domain,
+) -> Result<(Problem, Vec<(Sym, Box<[Term]>)>), Diagnostics> {
+    let mut text = format!("(defproblem validate {} nil (", problem.domain.name);
+    let mut line = 1;
+    for s in steps {
+        while line < s.line {
+            text.push('\n');
+            line += 1;
+        }
+        text.push_str(&unprint_vars(&s.text));
+        text.push(' ');
+    }
+    text.push_str("))");
+    let src = Source::new(plan_name, text);
+    let parsed = parse_problem(&src)?;
+    let mut p = problem.clone();
+    let mut steps = parsed.pairs[0].clone();
+    steps.state.clear();
+    p.pairs.push(steps);
+    let mut lowered = lower::problem(&p, domain).map_err(|e| {
+        let mut d = Diagnostic::error(e.code, e.render(domain.names()));
+        if let Some(s) = e.span {
+            d = d.with_label(s, "this step");
+        }
+        Diagnostics::new(src.clone(), vec![d])
+    })?;
+    let mut out = Vec::new();
+    let last = lowered.parts.pop().expect("the plan's part");
+    flat(&last.tasks, &mut out);
+    Ok((lowered, out))
+}
+
+fn flat(t: &crate::htn::domain::TaskTree, out: &mut Vec<(Sym, Box<[Term]>)>) {
+    match t {
+        crate::htn::domain::TaskTree::Task(p) => out.push((p.name, p.args.clone())),
+        crate::htn::domain::TaskTree::List { items, .. } => items.iter().for_each(|i| flat(i, out)),
+    }
+}
+
+/// The start and duration of a timed step (SHOP2's convention), given whether its operator is
+/// internal.
+fn times_of(internal: bool, args: &[Term]) -> Option<(f64, f64)> {
+    match args {
+        [.., Term::Num(s), Term::Num(d)] if !internal => Some((*s, *d)),
+        _ => None,
+    }
+}
+
+/// What [`run`] knows about the domain.
+struct Setup<'s> {
+    ast: ast::Domain,
+    domain: Domain,
+    problem: Problem,
+    problem_ast: ast::Problem,
+    /// `mtp`: the timed operators of the clean domain (their plan steps carry two times more).
+    mtp_timed: Option<HashSet<Sym>>,
+    /// The timelines are checked (`mtp`, or a domain that declares them).
+    timelines: bool,
+    internal: HashSet<Sym>,
+    files: &'s Files<'s>,
+}
+
+fn bad(file: &Source, code: &'static str, message: String) -> Diagnostics {
+    Diagnostics::new(file.clone(), vec![Diagnostic::error(code, message)])
+}
+
+fn setup<'s>(files: &'s Files<'s>) -> Result<Setup<'s>, Diagnostics> {
+    let ast = crate::syntax::parse_domain(files.domain)?;
+    let mut mtp_timed = None;
+    if files.mtp {
+        let m = mtp::domain(&ast)
+            .map_err(|e| Diagnostics::new(files.domain.clone(), vec![e.diagnostic()]))?;
+        mtp_timed = Some(m.timed);
+    }
+    let declared = mtp::declares(&ast);
+    let domain = Domain::parse(files.domain)?;
+    let problem_ast = parse_problem(files.problem)?;
+    let problem = Problem::parse(files.problem, &domain)?;
+    let symbols = &problem.symbols;
+    let mtp_timed = mtp_timed.map(|names| names.iter().filter_map(|n| symbols.get(n)).collect());
+    let internal = domain
+        .operators
+        .iter()
+        .map(|o| o.name)
+        .filter(|n| symbols.name(*n).starts_with("!!"))
+        .collect();
+    Ok(Setup {
+        timelines: files.mtp || declared,
+        ast,
+        domain,
+        problem,
+        problem_ast,
+        mtp_timed,
+        internal,
+        files,
+    })
+}
+
+/// Validates every plan of a plan file (see the module documentation); `setup_planner`
+/// registers the user functions the domain calls and sets the limits. Errors are unreadable or
+/// inconsistent input.
+pub fn run(
+    files: &Files<'_>,
+    setup_planner: impl FnOnce(&mut Planner<'_>),
+) -> Result<Vec<Verdict>, Diagnostics> {
+    let s = setup(files)?;
+    let (format, plans) = read_any(&files.plan.text)
+        .map_err(|e| bad(files.plan, "aerie::validate::bad_plan", format!("{}: {e}", files.plan.name)))?;
+    if plans.is_empty() {
+        return Err(bad(
+            files.plan,
+            "aerie::validate::no_plan",
+            format!("{}: no plan in the file", files.plan.name),
+        ));
+    }
+    if format == Format::Timed && files.mode == Mode::Replay {
+        return Err(bad(
+            files.plan,
+            "aerie::validate::cannot_replay",
+            format!(
+                "{}: a timed plan file has neither the plan order nor the untimed steps, so it cannot be replayed; verify it (without --replay)",
+                files.plan.name
+            ),
+        ));
+    }
+    let mut planner = Planner::new(&s.domain);
+    setup_planner(&mut planner);
+    let mut out = Vec::new();
+    for plan in &plans {
+        out.push(one(&s, &planner, format, plan)?);
+    }
+    Ok(out)
+}
+
+/// The plan's steps to follow, and the times of those whose timelines are checked.
+fn expected(
+    s: &Setup<'_>,
+    format: Format,
+    plan: &PlanText,
+) -> Result<Result<Steps, Invalid>, Diagnostics> {
+    let mut lines = plan.steps.clone();
+    if format == Format::Timed && s.mtp_timed.is_none() {
+        for l in &mut lines {
+            let (st, d) = l.times.expect("a timed step");
+            l.text = format!(
+                "{} {} {})",
+                &l.text[..l.text.len() - 1],
+                crate::htn::term::java_double(st),
+                crate::htn::term::java_double(d)
+            );
+        }
+    }
+    let (problem, steps) = plan_steps(&s.files.plan.name, &lines, &s.problem_ast, &s.domain)?;
+    let mut exp = Vec::new();
+    let mut times = Vec::new();
+    for (k, ((name, args), line)) in steps.into_iter().zip(&plan.steps).enumerate() {
+        let internal = s.internal.contains(&name);
+        if let Some(timed) = &s.mtp_timed
+            && timed.contains(&name)
+        {
+            let t = match (format, line.times) {
+                (Format::Timed, Some(t)) => Some((t, args.clone())),
+                _ => times_of(false, &args).map(|t| (t, args[..args.len() - 2].into())),
+            };
+            let Some((t, clean)) = t else {
+                return Ok(Err(Invalid {
+                    step: k + 1,
+                    line: line.line,
+                    text: line.text.clone(),
+                    reason: "a timed step needs its start and duration as its last two arguments (the plan of `aerie plan --mtp`)".into(),
+                    ended: false,
+                }));
+            };
+            exp.push(Expected {
+                name,
+                args: clean,
+                free: None,
+            });
+            times.push(Some(t));
+            continue;
+        }
+        let t = times_of(internal, &args).filter(|_| s.timelines);
+        exp.push(Expected {
+            name,
+            free: t.map(|_| args.len() - 2),
+            args,
+        });
+        times.push(t);
+    }
+    Ok(Ok(Steps {
+        problem,
+        expected: exp,
+        times,
+    }))
+}
+
+/// The steps of a plan to follow: the problem lowered with the plan's constants, the steps,
+/// and the times of those whose timelines are checked.
+struct Steps {
+    problem: Problem,
+    expected: Vec<Expected>,
+    times: Vec<Option<(f64, f64)>>,
+}
+
+fn one(
+    s: &Setup<'_>,
+    planner: &Planner<'_>,
+    format: Format,
+    plan: &PlanText,
+) -> Result<Verdict, Diagnostics> {
+    let files = s.files;
+    let part = plan.part.map_or(files.part, |p| p.saturating_sub(1));
+    if part >= s.problem.parts.len() {
+        return Err(bad(
+            files.plan,
+            "aerie::validate::no_part",
+            format!(
+                "the problem has {} part(s); part {} does not exist",
+                s.problem.parts.len(),
+                part + 1
+            ),
+        ));
+    }
+    let Steps {
+        problem,
+        expected: exp,
+        times,
+    } = match expected(s, format, plan)? {
+        Ok(e) => e,
+        Err(inv) => return Ok(Verdict::Invalid(inv)),
+    };
+    let names = problem.names();
+    let timing = s.timelines.then(|| {
+        let keys = mtp::timelines(&s.ast).unwrap_or_default();
+        let types = mtp::exclusive(&s.ast).unwrap_or_default();
+        let resources = types
+            .iter()
+            .flat_map(|ty| super::read::constants_of_type(&problem, part, ty))
+            .filter_map(|c| names.symbols.get(&c).map(Term::Sym))
+            .collect();
+        Timing::new(Rule {
+            keys: keys
+                .into_iter()
+                .filter_map(|(p, k)| Some((names.symbols.get(&p)?, k)))
+                .collect(),
+            resources,
+            duration_is_cost: files.mtp,
+            texts: plan.steps.iter().map(|l| l.text.clone()).collect(),
+            names,
+        })
+    });
+    let n = exp.len();
+    let describe = |k: usize| match plan.steps.get(k) {
+        _ if format == Format::Timed => format!("all {n} timed steps of the plan (at most {k} of them)"),
+        _ => format!("step {}", k + 1),
+    };
+    let invalid = |k: usize, reason: String| {
+        let l = plan.steps.get(k).filter(|_| format != Format::Timed);
+        Invalid {
+            step: k + 1,
+            line: l.map_or(0, |l| l.line),
+            text: l.map_or_else(String::new, |l| l.text.clone()),
+            reason,
+            ended: k >= plan.steps.len() && format != Format::Timed,
+        }
+    };
+    let err = |e: PlanError| e.diagnostics(&s.domain, Some(&problem));
+    let (found, timing, tree) = if format == Format::Timed {
+        let times = times.into_iter().map(|t| t.unwrap_or((0.0, 0.0))).collect();
+        let mut f = AnyOrder::new(exp, times, timing, s.internal.clone());
+        match decide(s, planner, &problem, part, &mut f, &describe)? {
+            Ok((plan, tree)) => (plan, f.timing, Some(tree)),
+            Err(v) => return Ok(v.map_invalid(invalid)),
+        }
+    } else {
+        let mut f = InOrder::new(exp.clone(), times, timing);
+        match files.mode {
+            Mode::Verify => match decide(s, planner, &problem, part, &mut f, &describe)? {
+                Ok((plan, tree)) => (plan, f.timing, Some(tree)),
+                Err(v) => return Ok(v.map_invalid(invalid)),
+            },
+            Mode::Replay => match planner.replay(&problem, part, &exp, &mut f).map_err(err)? {
+                Replayed::Done(plan) => (plan, f.timing, None),
+                Replayed::Failed { step, dead, missed } => {
+                    let mut lines = vec![format!("{} cannot be executed", describe(step))];
+                    for t in &dead.tasks {
+                        lines.extend(explain::task_failure(t, &s.ast, &s.domain, names));
+                    }
+                    for m in missed {
+                        if let crate::htn::verify::Miss::Instance(st, why) = m.miss {
+                            let p = Plan {
+                                steps: vec![st],
+                                ..Plan::default()
+                            };
+                            let what = match why {
+                                crate::htn::verify::Reject::Other(w) => w,
+                                _ => "not the plan's step".into(),
+                            };
+                            lines.push(format!("    its instance {}: {what}", p.step(0, names)));
+                        }
+                    }
+                    return Ok(Verdict::Invalid(invalid(step, lines.join("\n"))));
+                }
+            },
+        }
+    };
+    if let Some((claimed, line)) = plan.cost
+        && (claimed - found.cost).abs() > 1e-9 * claimed.abs().max(1.0)
+    {
+        return Ok(Verdict::Invalid(Invalid {
+            step: found.steps.len(),
+            line,
+            text: format!("Plan cost: {claimed}"),
+            reason: format!("the plan claims cost {claimed}, its steps cost {}", found.cost),
+            ended: false,
+        }));
+    }
+    let computed = || {
+        found
+            .steps
+            .iter()
+            .filter_map(|st| times_of(s.internal.contains(&st.name), &st.args))
+            .map(|(a, d)| a + d)
+            .reduce(f64::max)
+    };
+    let (makespan, waiting, how) = match &timing {
+        Some(t) if t.makespan().is_some() => (t.makespan(), t.waiting(), Times::Timelines),
+        _ => match computed() {
+            Some(m) => (Some(m), 0, Times::Computed),
+            None => (None, 0, Times::Untimed),
+        },
+    };
+    Ok(Verdict::Valid(Valid {
+        steps: plan.steps.len(),
+        cost: found.cost,
+        makespan,
+        waiting,
+        times: how,
+        tree: tree.filter(|t| !t.is_empty()),
+    }))
+}
+
+/// An undecided or refuted verification, before it knows its plan lines.
+enum NotProved {
+    Refuted(usize, String),
+    Undecided(Limit),
+}
+
+impl NotProved {
+    fn map_invalid(self, invalid: impl Fn(usize, String) -> Invalid) -> Verdict {
+        match self {
+            NotProved::Refuted(k, reason) => Verdict::Invalid(invalid(k, reason)),
+            NotProved::Undecided(l) => Verdict::Undecided(l),
+        }
+    }
+}
+
+/// Verifies with the follower: the plan as the domain makes it and its tree, or why not.
+fn decide(
+    s: &Setup<'_>,
+    planner: &Planner<'_>,
+    problem: &Problem,
+    part: usize,
+    f: &mut dyn Follow,
+    describe: &dyn Fn(usize) -> String,
+) -> Result<Result<(Plan, String), NotProved>, Diagnostics> {
+    let names = problem.names();
+    let (verdict, _) = planner
+        .verify(problem, part, f)
+        .map_err(|e| e.diagnostics(&s.domain, Some(problem)))?;
+    Ok(match verdict {
+        Decided::Proved { plan, root } => {
+            let tree = plan.tree_text(&root, &s.domain, names).unwrap_or_default();
+            Ok((plan, tree))
+        }
+        Decided::Refuted(r) => {
+            let lines = r.lines(&s.ast, &s.domain, names, describe);
+            Err(NotProved::Refuted(r.reached(), lines.join("\n")))
+        }
+        Decided::Undecided(l) => Err(NotProved::Undecided(l)),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn unbound_variables_are_read_back() {
+        assert_eq!(
+            super::unprint_vars("(!b VAR0 (VAR12) VARx xVAR1)"),
+            "(!b ?var0 (?var12) VARx xVAR1)"
+        );
+    }
+}

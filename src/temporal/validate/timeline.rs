@@ -1,0 +1,318 @@
+//! The timeline rule of `grammar/mtp.md`, written once: a step that writes a timeline starts
+//! after every earlier step that touched it has ended, a step that reads one after every
+//! earlier writer has ended; a step naming an exclusive resource writes the resource's own
+//! timeline. A later start is allowed (waiting is legal). Plugged into the verifier's search as
+//! a follower ([`InOrder`], [`AnyOrder`]), so a decomposition whose instances conflict in time
+//! is not a proof.
+
+use crate::htn::term::{Names, Show};
+use crate::htn::verify::{Expected, Follow, Instance, Ordered, Reject};
+use crate::htn::network::Task;
+use crate::htn::{PlanError, Sym, Term};
+use std::collections::{HashMap, HashSet};
+
+/// A timeline: a timeline predicate with its key, or an exclusive resource.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+enum Line {
+    Pred(Sym, Vec<Term>),
+    Busy(Term),
+}
+
+/// The latest end of a timeline's use, and the step (index into the plan file) that set it.
+type Mark = (f64, usize);
+
+/// What the timeline rule needs to know about the plan and the domain.
+pub(super) struct Rule<'n> {
+    /// Timeline predicates and the length of their keys.
+    pub keys: HashMap<Sym, usize>,
+    /// The constants that are exclusive resources.
+    pub resources: HashSet<Term>,
+    /// `aerie validate --mtp`: a step's duration is its cost, which the instance must have.
+    pub duration_is_cost: bool,
+    /// The plan file's step texts, for messages.
+    pub texts: Vec<String>,
+    pub names: Names<'n>,
+}
+
+/// Per timeline: the latest end of its writers and of every step that touched it; with an
+/// undo log, as the search backtracks.
+pub(super) struct Timing<'n> {
+    rule: Rule<'n>,
+    write: HashMap<Line, Mark>,
+    any: HashMap<Line, Mark>,
+    /// Per taken step: the old marks of what it changed, its end, and whether it waited.
+    log: Vec<(Vec<(Line, Option<Mark>, Option<Mark>)>, f64, bool)>,
+}
+
+impl<'n> Timing<'n> {
+    pub fn new(rule: Rule<'n>) -> Self {
+        Timing {
+            rule,
+            write: HashMap::new(),
+            any: HashMap::new(),
+            log: Vec::new(),
+        }
+    }
+
+    /// The latest end of the steps taken.
+    pub fn makespan(&self) -> Option<f64> {
+        self.log.iter().map(|l| l.1).reduce(f64::max)
+    }
+
+    /// How many steps start later than the timelines require.
+    pub fn waiting(&self) -> usize {
+        self.log.iter().filter(|l| l.2).count()
+    }
+
+    fn show(&self, l: &Line) -> String {
+        let names = self.rule.names;
+        match l {
+            Line::Pred(p, key) => {
+                let mut s = format!("({}", names.symbols.name(*p));
+                for a in key {
+                    s.push_str(&format!(" {}", Show(a, names)));
+                }
+                s + " …)"
+            }
+            Line::Busy(c) => format!("of the exclusive resource {}", Show(c, names)),
+        }
+    }
+
+    fn lines(&self, at: &Instance<'_>) -> Result<(Vec<Line>, Vec<Line>), PlanError> {
+        let t = at.touched()?;
+        let key = |(p, args): (Sym, Vec<Term>)| {
+            let k = *self.rule.keys.get(&p)?;
+            Some(Line::Pred(p, args[..k.min(args.len())].to_vec()))
+        };
+        let mut writes: Vec<Line> = Vec::new();
+        for l in t.writes.into_iter().filter_map(key) {
+            if !writes.contains(&l) {
+                writes.push(l);
+            }
+        }
+        for a in at.step.args.iter() {
+            let l = Line::Busy(a.clone());
+            if self.rule.resources.contains(a) && !writes.contains(&l) {
+                writes.push(l);
+            }
+        }
+        let mut reads: Vec<Line> = Vec::new();
+        for l in t.reads.into_iter().filter_map(key) {
+            if !writes.contains(&l) && !reads.contains(&l) {
+                reads.push(l);
+            }
+        }
+        Ok((reads, writes))
+    }
+
+    /// Takes the instance as plan step `index` (of the file) at `start` for `duration`.
+    pub fn take(
+        &mut self,
+        at: &Instance<'_>,
+        index: usize,
+        (start, duration): (f64, f64),
+    ) -> Result<Result<(), Reject>, PlanError> {
+        if self.rule.duration_is_cost && at.step.cost != duration {
+            return Ok(Err(Reject::Other(format!(
+                "its duration is its cost, {}, not {duration}",
+                at.step.cost
+            ))));
+        }
+        let (reads, writes) = self.lines(at)?;
+        let eps = 1e-9 * start.abs().max(1.0);
+        let mut earliest = 0.0f64;
+        let uses = writes
+            .iter()
+            .map(|l| (l, true, self.any.get(l)))
+            .chain(reads.iter().map(|l| (l, false, self.write.get(l))));
+        for (l, writes, mark) in uses {
+            let Some(&(end, j)) = mark else { continue };
+            earliest = earliest.max(end);
+            if start + eps < end {
+                let what = if writes { "writes" } else { "reads" };
+                return Ok(Err(Reject::Other(format!(
+                    "it {what} the timeline {} from {start} while step {} ({}) uses it until {end}",
+                    self.show(l),
+                    j + 1,
+                    self.rule.texts.get(j).map_or("", String::as_str)
+                ))));
+            }
+        }
+        let end = start + duration;
+        let mut undo = Vec::new();
+        let later = |m: Option<&Mark>| m.is_none_or(|m| end > m.0);
+        for l in &writes {
+            undo.push((l.clone(), self.write.get(l).copied(), self.any.get(l).copied()));
+            if later(self.write.get(l)) {
+                self.write.insert(l.clone(), (end, index));
+            }
+            if later(self.any.get(l)) {
+                self.any.insert(l.clone(), (end, index));
+            }
+        }
+        for l in &reads {
+            undo.push((l.clone(), self.write.get(l).copied(), self.any.get(l).copied()));
+            if later(self.any.get(l)) {
+                self.any.insert(l.clone(), (end, index));
+            }
+        }
+        self.log.push((undo, end, start > earliest + eps));
+        Ok(Ok(()))
+    }
+
+    pub fn untake(&mut self) {
+        let (undo, _, _) = self.log.pop().expect("a taken step");
+        for (l, w, a) in undo.into_iter().rev() {
+            match w {
+                Some(m) => self.write.insert(l.clone(), m),
+                None => self.write.remove(&l),
+            };
+            match a {
+                Some(m) => self.any.insert(l, m),
+                None => self.any.remove(&l),
+            };
+        }
+    }
+}
+
+/// Follows a totally ordered plan and checks the times of its timed steps.
+pub(super) struct InOrder<'n> {
+    pub inner: Ordered,
+    /// Per step of the plan: its start and duration when the timelines are checked.
+    pub times: Vec<Option<(f64, f64)>>,
+    pub timing: Option<Timing<'n>>,
+    /// Per taken step: whether the timing took it.
+    timed: Vec<bool>,
+}
+
+impl<'n> InOrder<'n> {
+    pub fn new(steps: Vec<Expected>, times: Vec<Option<(f64, f64)>>, timing: Option<Timing<'n>>) -> Self {
+        InOrder {
+            inner: Ordered::new(steps),
+            times,
+            timing,
+            timed: Vec::new(),
+        }
+    }
+}
+
+impl Follow for InOrder<'_> {
+    fn may_take(&self, task: &Task) -> bool {
+        self.inner.may_take(task)
+    }
+    fn take(&mut self, at: &Instance<'_>) -> Result<Result<(), Reject>, PlanError> {
+        if let Err(r) = self.inner.take(at)? {
+            return Ok(Err(r));
+        }
+        let k = self.inner.taken() - 1;
+        let mut timed = false;
+        if let (Some(t), Some(times)) = (self.timing.as_mut(), self.times[k]) {
+            if let Err(r) = t.take(at, k, times)? {
+                self.inner.untake();
+                return Ok(Err(r));
+            }
+            timed = true;
+        }
+        self.timed.push(timed);
+        Ok(Ok(()))
+    }
+    fn untake(&mut self) {
+        if self.timed.pop() == Some(true) {
+            self.timing.as_mut().expect("timing").untake();
+        }
+        self.inner.untake();
+    }
+    fn counts(&self, task: &Task) -> bool {
+        self.inner.counts(task)
+    }
+    fn left(&self) -> usize {
+        self.inner.left()
+    }
+    fn complete(&self) -> bool {
+        self.inner.complete()
+    }
+}
+
+/// Follows a timed plan file (`aerie plan --format timed`): its timed steps in any order the
+/// decomposition gives them (the file is sorted by start), the untimed `!!` steps it leaves out
+/// in between.
+pub(super) struct AnyOrder<'n> {
+    pub steps: Vec<Expected>,
+    pub times: Vec<(f64, f64)>,
+    pub timing: Option<Timing<'n>>,
+    /// The internal `!!` operators, which the file leaves out.
+    pub internal: HashSet<Sym>,
+    used: Vec<bool>,
+    /// Per taken step: the plan step it is, or `None` for an internal one.
+    stack: Vec<Option<usize>>,
+}
+
+impl<'n> AnyOrder<'n> {
+    pub fn new(
+        steps: Vec<Expected>,
+        times: Vec<(f64, f64)>,
+        timing: Option<Timing<'n>>,
+        internal: HashSet<Sym>,
+    ) -> Self {
+        let used = vec![false; steps.len()];
+        AnyOrder {
+            steps,
+            times,
+            timing,
+            internal,
+            used,
+            stack: Vec::new(),
+        }
+    }
+}
+
+impl Follow for AnyOrder<'_> {
+    fn may_take(&self, task: &Task) -> bool {
+        if self.internal.contains(&task.name) {
+            return true;
+        }
+        self.steps
+            .iter()
+            .zip(&self.used)
+            .any(|(e, used)| !used && e.name == task.name && e.fits(&task.args, true))
+    }
+    fn take(&mut self, at: &Instance<'_>) -> Result<Result<(), Reject>, PlanError> {
+        if self.internal.contains(&at.step.name) {
+            self.stack.push(None);
+            return Ok(Ok(()));
+        }
+        let mut why = Reject::Differs;
+        for i in 0..self.steps.len() {
+            if self.used[i] || !self.steps[i].is(at.step) {
+                continue;
+            }
+            if let Some(t) = self.timing.as_mut() {
+                if let Err(r) = t.take(at, i, self.times[i])? {
+                    why = r;
+                    continue;
+                }
+            }
+            self.used[i] = true;
+            self.stack.push(Some(i));
+            return Ok(Ok(()));
+        }
+        Ok(Err(why))
+    }
+    fn untake(&mut self) {
+        if let Some(i) = self.stack.pop().expect("a taken step") {
+            self.used[i] = false;
+            if let Some(t) = self.timing.as_mut() {
+                t.untake();
+            }
+        }
+    }
+    fn counts(&self, task: &Task) -> bool {
+        !self.internal.contains(&task.name)
+    }
+    fn left(&self) -> usize {
+        self.used.iter().filter(|u| !**u).count()
+    }
+    fn complete(&self) -> bool {
+        self.used.iter().all(|u| *u)
+    }
+}
