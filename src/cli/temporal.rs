@@ -226,9 +226,12 @@ fn validate_here(a: &ValidateArgs) -> Exit {
                 let times = match v.times {
                     validate::Times::Untimed => String::new(),
                     validate::Times::Timelines if v.waiting > 0 => format!(
-                        " (timelines respected; {} step{} start later than needed)",
-                        v.waiting,
-                        if v.waiting == 1 { "" } else { "s" }
+                        " (timelines respected; {} later than needed)",
+                        if v.waiting == 1 {
+                            "1 step starts".to_string()
+                        } else {
+                            format!("{} steps start", v.waiting)
+                        }
                     ),
                     validate::Times::Timelines => " (timelines respected)".into(),
                     validate::Times::Computed => " (times as the domain computes them)".into(),

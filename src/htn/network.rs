@@ -12,6 +12,7 @@ use super::domain::TaskTree;
 use super::error::PlanError;
 use super::term::{Sym, Term};
 use super::unify::{Bindings, instantiate_all};
+use std::hash::{Hash, Hasher};
 use std::rc::Rc;
 
 /// A task instance in a network.
@@ -95,11 +96,36 @@ impl Net {
         }
     }
 
+    /// A hash of the network's structure and tasks, variables by their slot (the verifier's
+    /// memo of refuted search nodes: equal networks give equal fingerprints).
+    pub fn fingerprint(&self, h: &mut impl Hasher) {
+        let mut cur = self;
+        while let Some(cell) = &cur.0 {
+            match &cell.0 {
+                Item::Task(t) => {
+                    h.write_u8(1);
+                    h.write_u32(t.name.0);
+                    h.write_u8(u8::from(t.immediate));
+                    h.write_usize(t.args.len());
+                    t.args.iter().for_each(|a| term_fingerprint(a, h));
+                }
+                Item::Unordered(cs) => {
+                    h.write_u8(2);
+                    h.write_usize(cs.len());
+                    cs.iter().for_each(|c| c.fingerprint(h));
+                }
+            }
+            cur = &cell.1;
+        }
+        h.write_u8(0);
+    }
+
     /// Every task in the network, in order (for display).
     pub fn tasks(&self) -> Vec<Rc<Task>> {
         let mut out = Vec::new();
         let mut stack = vec![self.clone()];
-        while let Some(Net(Some(ref cell))) = stack.pop() {
+        while let Some(net) = stack.pop() {
+            let Some(cell) = &net.0 else { continue };
             stack.push(cell.1.clone());
             match &cell.0 {
                 Item::Task(t) => out.push(t.clone()),
@@ -107,6 +133,27 @@ impl Net {
             }
         }
         out
+    }
+}
+
+fn term_fingerprint(t: &Term, h: &mut impl Hasher) {
+    match t {
+        Term::Var(v) => {
+            h.write_u8(3);
+            h.write_u32(*v);
+        }
+        Term::List(l) => {
+            h.write_u8(4);
+            h.write_usize(l.items().len());
+            l.items().iter().for_each(|i| term_fingerprint(i, h));
+            term_fingerprint(&l.tail, h);
+        }
+        // Not evaluated yet: only the same call is the same.
+        Term::Call(c) => {
+            h.write_u8(5);
+            h.write_usize(Rc::as_ptr(c) as usize);
+        }
+        t => t.hash(h),
     }
 }
 

@@ -166,6 +166,8 @@ struct Frame<'d> {
     prims: usize,
     /// Following a plan: what the next tasks gave instead of the plan's next step.
     missed: Vec<Missed>,
+    /// Following a plan: the node's fingerprint, refuted when the frame is exhausted.
+    key: Option<u64>,
 }
 
 struct Search<'a, 'd> {
@@ -184,6 +186,8 @@ struct Search<'a, 'd> {
     furthest: Option<Furthest>,
     /// Verification: see [`Limits::bound`].
     bound: bool,
+    /// Verification: the fingerprints of the nodes whose every continuation failed.
+    refuted: follow::Refuted,
 }
 
 /// A child of a frame: its network, its candidates (empty: a plan is complete), and its origin.
@@ -222,6 +226,7 @@ impl<'a, 'd> Search<'a, 'd> {
             follow: None,
             furthest: None,
             bound: true,
+            refuted: follow::Refuted::default(),
         }
     }
 
@@ -522,6 +527,7 @@ pub(crate) fn run<'a, 'd>(
             events: 0,
             prims,
             missed: Vec::new(),
+            key: None,
         });
         stats.nodes = 1;
     }
@@ -535,6 +541,9 @@ pub(crate) fn run<'a, 'd>(
                 }
                 if s.follow.is_some() {
                     s.note_dead_end(f)?;
+                }
+                if let Some(k) = f.key {
+                    s.refuted.insert(k);
                 }
                 frames.pop();
                 stats.backtracks += 1;
@@ -565,6 +574,11 @@ pub(crate) fn run<'a, 'd>(
                 prims,
             }) => {
                 if !s.within_bound(&net, prims)? {
+                    continue;
+                }
+                let key = s.memo_key(&net);
+                if key.is_some_and(|k| s.refuted.contains(&k)) {
+                    stats.backtracks += 1;
                     continue;
                 }
                 stats.nodes += 1;
@@ -603,6 +617,7 @@ pub(crate) fn run<'a, 'd>(
                     events,
                     prims,
                     missed: Vec::new(),
+                    key,
                 });
                 stats.max_depth = stats.max_depth.max(frames.len());
             }

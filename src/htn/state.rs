@@ -342,6 +342,30 @@ impl State {
             .flat_map(|(i, t)| t.entries.iter().map(move |e| (Sym(i as u32), &e.args[..])))
     }
 
+    /// A hash of the atoms in their order and of the protections (the verifier's memo of
+    /// refuted search nodes: equal states give equal fingerprints).
+    pub fn fingerprint(&self) -> u64 {
+        use std::hash::Hash;
+        let mut h = FxHasher::default();
+        for (i, t) in self.tables.iter().enumerate() {
+            if t.entries.is_empty() {
+                continue;
+            }
+            h.write_usize(i);
+            h.write_usize(t.entries.len());
+            for e in &t.entries {
+                e.args.hash(&mut h);
+            }
+        }
+        let protected = self
+            .protections
+            .hashes()
+            .map(|(a, n)| (a ^ u64::from(*n)).wrapping_mul(SEED))
+            .fold(0u64, u64::wrapping_add);
+        h.write_u64(protected);
+        h.finish()
+    }
+
     /// The atoms of one predicate, in vector order.
     pub fn atoms_of(&self, pred: Sym) -> impl Iterator<Item = &[Term]> {
         self.tables

@@ -1,10 +1,11 @@
-//! `aerie validate`: every plan JSHOP2 printed for the conformance examples replays; plans with
-//! one step removed, two steps swapped or a wrong argument do not; timed plans whose steps
-//! overlap on a timeline are rejected.
+//! `aerie validate`: every plan JSHOP2 printed for the conformance examples is verified (a
+//! decomposition gives it) and replays; for every case, the plan with its last step removed,
+//! two steps swapped or an argument changed is not; timed plans whose steps overlap on a
+//! timeline are rejected, later starts are not.
 
 use aerie::htn::{Planner, Term};
 use aerie::syntax::Source;
-use aerie::temporal::validate::{Files, Invalid, Valid, run};
+use aerie::temporal::validate::{Files, Invalid, Mode, Valid, Verdict, run};
 use std::path::Path;
 
 const CONFORMANCE: &str = "../shared/conformance/jshop2";
@@ -31,6 +32,16 @@ fn user_code(p: &mut Planner<'_>) {
 }
 
 fn check(domain: &Path, problem: &Path, plan: &str, mtp: bool) -> Vec<Result<Valid, Invalid>> {
+    check_in(domain, problem, plan, mtp, Mode::Verify)
+}
+
+fn check_in(
+    domain: &Path,
+    problem: &Path,
+    plan: &str,
+    mtp: bool,
+    mode: Mode,
+) -> Vec<Result<Valid, Invalid>> {
     let (d, p) = (
         Source::read(domain).unwrap(),
         Source::read(problem).unwrap(),
@@ -42,8 +53,17 @@ fn check(domain: &Path, problem: &Path, plan: &str, mtp: bool) -> Vec<Result<Val
         plan: &plan,
         mtp,
         part: 0,
+        mode,
     };
-    run(&files, user_code).unwrap_or_else(|e| panic!("{}", e.render()))
+    run(&files, user_code)
+        .unwrap_or_else(|e| panic!("{}", e.render()))
+        .into_iter()
+        .map(|v| match v {
+            Verdict::Valid(v) => Ok(v),
+            Verdict::Invalid(e) => Err(e),
+            Verdict::Undecided(l) => panic!("undecided: {l:?}"),
+        })
+        .collect()
 }
 
 /// (case, domain folder/file, problem file) of every conformance case with a plan.
@@ -88,19 +108,8 @@ fn conformance() -> Option<&'static Path> {
     }
 }
 
-/// The step lines of the first plan of a JSHOP2 output.
-fn steps(raw: &str) -> Vec<String> {
-    raw.split("--------------------")
-        .next()
-        .unwrap()
-        .lines()
-        .filter(|l| l.starts_with('('))
-        .map(String::from)
-        .collect()
-}
-
 #[test]
-fn jshop2_plans_of_the_conformance_examples_replay() {
+fn jshop2_plans_of_the_conformance_examples_are_verified() {
     let Some(root) = conformance() else { return };
     for (case, d, p) in CASES {
         let raw = std::fs::read_to_string(root.join(format!("expected/{case}.raw"))).unwrap();
@@ -112,63 +121,96 @@ fn jshop2_plans_of_the_conformance_examples_replay() {
     }
 }
 
-/// `(!op sym ...)` with `sym` replaced by a constant no domain has.
-fn break_first_symbol(step: &str) -> Option<String> {
-    let (head, rest) = step.split_once(' ')?;
-    let end = rest.find([' ', ')'])?;
-    let arg = &rest[..end];
-    arg.starts_with(|c: char| c.is_ascii_lowercase())
-        .then(|| format!("{head} no-such-thing{}", &rest[end..]))
+/// The plan texts of a JSHOP2 output, each as its step lines.
+fn plans(raw: &str) -> Vec<Vec<String>> {
+    raw.split("--------------------")
+        .map(|p| {
+            p.lines()
+                .filter(|l| l.starts_with('('))
+                .map(String::from)
+                .collect::<Vec<_>>()
+        })
+        .filter(|p| !p.is_empty())
+        .collect()
 }
 
+/// The step with one argument changed: its last symbol argument becomes a constant no domain
+/// has, or else its last number grows by 1000.
+fn change_an_argument(step: &str) -> Option<String> {
+    let words: Vec<&str> = step.split(' ').collect();
+    let token = |w: &str| w.trim_matches(|c| c == '(' || c == ')').to_string();
+    let pick = |ok: &dyn Fn(&str) -> bool| (1..words.len()).rev().find(|&i| ok(&token(words[i])));
+    let (i, new) = if let Some(i) = pick(&|t| t.starts_with(|c: char| c.is_ascii_lowercase())) {
+        (i, "no-such-thing".to_string())
+    } else {
+        let i = pick(&|t| t.parse::<f64>().is_ok())?;
+        (i, format!("{}", token(words[i]).parse::<f64>().ok()? + 1000.0))
+    };
+    let mut words: Vec<String> = words.iter().map(|w| w.to_string()).collect();
+    let old = token(&words[i]);
+    words[i] = words[i].replacen(&old, &new, 1);
+    Some(words.join(" "))
+}
+
+/// For every conformance case, its first plan with the last step removed, with two steps
+/// swapped and with an argument changed is rejected by the verifier (a swap that gives another
+/// of JSHOP2's plans of the case is skipped: it is valid).
 #[test]
-fn mutated_plans_are_rejected() {
+fn every_case_rejects_a_removed_last_step_a_swap_and_a_changed_argument() {
     let Some(root) = conformance() else { return };
-    let mut total = [0usize; 3];
     for (case, d, p) in CASES {
         let raw = std::fs::read_to_string(root.join(format!("expected/{case}.raw"))).unwrap();
-        let s = steps(&raw);
+        let all = plans(&raw);
+        let s = all[0].clone();
         let (d, p) = (root.join(d), root.join(p));
-        let header = raw.lines().next().unwrap();
-        let verdict = |plan: Vec<String>| {
-            let text = format!("{header}\n\n{}\n--------------------\n", plan.join("\n"));
-            check(&d, &p, &text, false).remove(0)
-        };
-        let n = s.len().min(12);
-        let mut counts = [0usize; 3];
-        for k in (0..n).map(|i| i * s.len() / n) {
-            let mut removed = s.clone();
-            removed.remove(k);
-            counts[0] += usize::from(verdict(removed).is_err());
-            if k + 1 < s.len() && s[k] != s[k + 1] {
-                let mut swapped = s.clone();
-                swapped.swap(k, k + 1);
-                counts[1] += usize::from(verdict(swapped).is_err());
-            }
-            if let Some(b) = break_first_symbol(&s[k]) {
-                let mut wrong = s.clone();
-                wrong[k] = b;
-                let r = verdict(wrong);
-                if let Err(e) = &r {
-                    assert!(
-                        e.step > k,
-                        "{case}: a wrong argument fails at its step or later"
-                    );
-                }
-                counts[2] += usize::from(r.is_err());
-            }
-        }
-        println!(
-            "{case}: {n} positions: rejected removed {} swapped {} wrong {}",
-            counts[0], counts[1], counts[2]
+        let verdict = |plan: &[String]| check(&d, &p, &plan.join("\n"), false).remove(0);
+        let e = verdict(&s[..s.len() - 1]).expect_err(case);
+        assert_eq!(e.step, s.len(), "{case}: the plan ends too early");
+        assert!(e.ended, "{case}");
+        assert!(
+            e.reason.contains("the first task left undone"),
+            "{case}: {}",
+            e.reason
         );
-        // Operators without preconditions (logistics' drive, basic's pickup) accept any
-        // arguments and any order, so not every mutation can be caught by a replay; removing a
-        // step with a cost always is, through the claimed plan cost.
-        assert!(counts[0] > 0, "{case}: some removal is rejected");
-        total = [0, 1, 2].map(|i| total[i] + counts[i]);
+        let swap = (0..s.len() - 1)
+            .filter(|&k| s[k] != s[k + 1])
+            .map(|k| {
+                let mut w = s.clone();
+                w.swap(k, k + 1);
+                (k, w)
+            })
+            .find(|(_, w)| !all.contains(w))
+            .unwrap_or_else(|| panic!("{case}: no swap gives another plan"));
+        let e = verdict(&swap.1).expect_err(case);
+        assert!(e.step <= swap.0 + 2, "{case}: the swap fails at its steps");
+        let k = s.len() / 2;
+        let (k, changed) = (k..s.len())
+            .chain(0..k)
+            .find_map(|k| Some((k, change_an_argument(&s[k])?)))
+            .unwrap_or_else(|| panic!("{case}: no argument to change"));
+        let mut w = s.clone();
+        w[k] = changed;
+        let e = verdict(&w).expect_err(case);
+        assert_eq!(e.step, k + 1, "{case}: the changed step is the one refuted");
     }
-    assert!(total.iter().all(|&t| t > 10), "{total:?}");
+}
+
+/// The applicability-only mode replays the plans too, and accepts a prefix (what the verifier
+/// exists to reject).
+#[test]
+fn replay_mode_only_checks_the_steps_are_executable() {
+    let Some(root) = conformance() else { return };
+    for (case, d, p) in CASES {
+        let raw = std::fs::read_to_string(root.join(format!("expected/{case}.raw"))).unwrap();
+        let (d, p) = (root.join(d), root.join(p));
+        for (i, r) in check_in(&d, &p, &raw, false, Mode::Replay).iter().enumerate() {
+            assert!(r.is_ok(), "{case} plan {}: {r:?}", i + 1);
+        }
+        let s = &plans(&raw)[0];
+        let prefix = s[..s.len().div_ceil(2)].join("\n");
+        assert!(check_in(&d, &p, &prefix, false, Mode::Replay)[0].is_ok(), "{case}");
+        assert!(check(&d, &p, &prefix, false)[0].is_err(), "{case}");
+    }
 }
 
 fn own(domain: &str, problem: &str, plan: &str, mtp: bool) -> Result<Valid, Invalid> {
@@ -233,20 +275,24 @@ fn timed_plans_replay_and_wrong_times_are_caught() {
 }
 
 #[test]
-fn hand_written_timed_plans_are_checked_on_their_timelines() {
+fn hand_written_timed_plans_keep_the_times_their_domain_computes() {
     let (d, p) = ("domains/airlift.jshop", "problems/airlift.jshop");
     let plan = aerie_plan(&[d, p, "--format", "jshop2"]);
     let ok = own(d, p, &plan, false).unwrap();
     assert_eq!((ok.cost, ok.makespan), (220.0, Some(220.0)));
-    // the replay accepts any start (the operators do not look at it); the timelines do not:
-    // plane1 flies off while ana is still boarding it
+    // the domain declares no timelines: it is its own definition of time, so a step must start
+    // when the domain says (the replay alone would accept any start)
     let overlapping = plan.replace(
         "(!fly plane1 seville lisbon 10.0 60.0)",
         "(!fly plane1 seville lisbon 5.0 60.0)",
     );
     let e = own(d, p, &overlapping, false).unwrap_err();
     assert_eq!(e.step, 5);
-    assert!(e.reason.contains("writes the timeline (at plane1 …) from 5 while step 2 ((!board ana plane1 seville 0.0 10.0)) uses it until 10"), "{}", e.reason);
+    assert!(
+        e.reason.contains("(!fly plane1 seville lisbon 10.0 60.0)\n      it is not the plan's next step"),
+        "{}",
+        e.reason
+    );
 }
 
 #[test]
@@ -255,7 +301,7 @@ fn validate_command() {
     let run = |plan: &Path| {
         assert_cmd::Command::cargo_bin("aerie")
             .unwrap()
-            .arg("validate")
+            .args(["validate", "--no-tree"])
             .args([
                 root.join("rover/rover"),
                 root.join("rover/problem"),
@@ -274,7 +320,7 @@ fn validate_command() {
     std::fs::write(&bad, lines.join("\n")).unwrap();
     run(&bad)
         .code(3)
-        .stdout(predicates::str::contains("plan 1: INVALID at step 3"));
+        .stdout(predicates::str::contains("plan 1: INVALID at step 2"));
     std::fs::write(&bad, "(!navigate rover5 (waypoint7").unwrap();
     run(&bad)
         .code(1)
@@ -317,10 +363,126 @@ fn validate_replays_forall_effects_as_the_plan_was_made() {
             .args(extra)
             .assert()
     };
-    validate(&["--forall", "snapshot"])
+    validate(&["--forall", "snapshot", "--no-tree"])
         .success()
         .stdout("plan 1: valid: 2 steps, cost 2.0\n");
     validate(&[])
         .code(3)
         .stdout(predicates::str::contains("plan 1: INVALID at step 2"));
+}
+
+fn aerie_validate(args: &[&str]) -> assert_cmd::assert::Assert {
+    assert_cmd::Command::cargo_bin("aerie")
+        .unwrap()
+        .arg("validate")
+        .args(args)
+        .assert()
+}
+
+/// The first steps of a plan are executable but not a solution: rejected, exit 3, naming the
+/// first task left undone and the method that made it.
+#[test]
+fn an_incomplete_plan_is_rejected_with_the_first_task_left_undone() {
+    let (d, p) = ("domains/delivery.jshop", "problems/delivery.jshop");
+    let plan = aerie_plan(&[d, p, "--format", "jshop2"]);
+    let dir = tempfile::tempdir().unwrap();
+    let first3 = dir.path().join("first3.txt");
+    let lines: Vec<&str> = plan.lines().filter(|l| l.starts_with('(')).take(3).collect();
+    std::fs::write(&first3, lines.join("\n")).unwrap();
+    let f = first3.to_str().unwrap();
+    aerie_validate(&[d, p, f]).code(3).stdout(predicates::str::contains(
+        "plan 1: INVALID after step 3, the plan's last\n  the plan ends after step 3 with tasks left undone; the first task left undone: (!load p2 t2 c), in (deliver p2 t2 d) (branch truck-there)",
+    ));
+    // replaying only checks the steps can be executed
+    aerie_validate(&["--replay", d, p, f])
+        .success()
+        .stdout("plan 1: executable: 3 steps, cost 14.0\n");
+    // the whole plan: valid, with its decomposition
+    let whole = dir.path().join("plan.txt");
+    std::fs::write(&whole, &plan).unwrap();
+    aerie_validate(&[d, p, whole.to_str().unwrap()])
+        .success()
+        .stdout(predicates::str::starts_with(
+            "plan 1: valid: 12 steps, cost 44.0\n  decomposition:\n    (deliver p1 t1 b)  by truck-there\n      (!load p1 t1 a)  = step 1\n",
+        ));
+}
+
+/// A refuted plan says which precondition conjunct failed, in both modes.
+#[test]
+fn a_refutation_names_the_failing_conjunct() {
+    let dir = tempfile::tempdir().unwrap();
+    let write = |name: &str, text: &str| {
+        let path = dir.path().join(name);
+        std::fs::write(&path, text).unwrap();
+        path.to_str().unwrap().to_string()
+    };
+    let d = write(
+        "kitchen.jshop",
+        "(defdomain kitchen (
+           (:operator (!fetch ?x) ((in-fridge ?x)) ((in-fridge ?x)) ((on-counter ?x)))
+           (:operator (!toast ?x) ((on-counter ?x)) () ((toasted ?x)))
+           (:method (breakfast) bread ((in-fridge bread) (on-counter plate))
+              ((!fetch bread) (!toast bread)))))",
+    );
+    let p = write(
+        "morning.jshop",
+        "(defproblem morning kitchen ((in-fridge jam) (on-counter plate)) ((breakfast)))",
+    );
+    let plan = write("plan.txt", "(!fetch bread)\n(!toast bread)\n");
+    aerie_validate(&[&d, &p, &plan])
+        .code(3)
+        .stdout(predicates::str::contains(
+            "plan 1: INVALID at step 1",
+        ))
+        .stdout(predicates::str::contains(
+            "method (breakfast) branch bread: fails at (in-fridge bread)",
+        ));
+    aerie_validate(&["--replay", &d, &p, &plan])
+        .code(3)
+        .stdout(predicates::str::contains(
+            "operator (!fetch ?x) (with ?x = bread): fails at (in-fridge ?x)",
+        ));
+}
+
+/// Waiting is legal: a timed step that starts later than its timelines require is accepted,
+/// and the makespan grows with it.
+#[test]
+fn a_delayed_timed_step_is_accepted() {
+    let (d, p) = ("domains/delivery.jshop", "problems/delivery.jshop");
+    let plan = aerie_plan(&["--mtp", d, p, "--format", "jshop2"]);
+    let late = plan.replace("(!unload p3 t1 c 21.0 2.0)", "(!unload p3 t1 c 25.0 2.0)");
+    assert_ne!(late, plan);
+    let ok = own(d, p, &late, true).unwrap();
+    assert_eq!((ok.steps, ok.makespan, ok.waiting), (12, Some(27.0), 1));
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("late.txt");
+    std::fs::write(&f, &late).unwrap();
+    aerie_validate(&["--mtp", "--no-tree", d, p, f.to_str().unwrap()])
+        .success()
+        .stdout("plan 1: valid: 12 steps, cost 44.0, makespan 27.0 (timelines respected; 1 step starts later than needed)\n");
+}
+
+/// `aerie validate` reads every plan format `aerie plan` writes: jshop2, json and timed.
+#[test]
+fn every_plan_format_is_read() {
+    let (d, p) = ("domains/delivery.jshop", "problems/delivery.jshop");
+    let dir = tempfile::tempdir().unwrap();
+    for format in ["jshop2", "json", "timed"] {
+        let plan = aerie_plan(&["--mtp", d, p, "--format", format]);
+        let f = dir.path().join(format!("plan.{format}"));
+        std::fs::write(&f, &plan).unwrap();
+        aerie_validate(&["--mtp", "--no-tree", d, p, f.to_str().unwrap()])
+            .success()
+            .stdout("plan 1: valid: 12 steps, cost 44.0, makespan 23.0 (timelines respected)\n");
+        // a wrong duration (the first step's) is caught in every format
+        let early = plan.replacen("2.0", "1.5", 1);
+        std::fs::write(&f, &early).unwrap();
+        aerie_validate(&["--mtp", "--no-tree", d, p, f.to_str().unwrap()]).code(3);
+    }
+    let plan = aerie_plan(&[d, p, "--format", "json"]);
+    let f = dir.path().join("untimed.json");
+    std::fs::write(&f, &plan).unwrap();
+    aerie_validate(&["--no-tree", d, p, f.to_str().unwrap()])
+        .success()
+        .stdout("plan 1: valid: 12 steps, cost 44.0\n");
 }

@@ -1,5 +1,12 @@
 //! The search following a plan (the verifier, [`crate::htn::verify`]): the bound on the
-//! primitive tasks still to do, and the furthest point of the plan a decomposition reached.
+//! primitive tasks still to do, the memo of refuted nodes, and the furthest point of the plan a
+//! decomposition reached.
+//!
+//! The memo: a node is the plan steps taken, the follower's own state, the task network and
+//! the world state; whether some continuation of it completes the plan depends on nothing
+//! else, so once a node's every continuation failed, a node equal to it (reached by another
+//! decomposition of the same steps) is not searched again. Without it, refuting a plan costs
+//! the product of the ways its prefixes can be decomposed.
 
 use super::step::{self, DeadEnd};
 use super::{Frame, Search};
@@ -7,7 +14,13 @@ use crate::htn::error::PlanError;
 use crate::htn::network::{Net, Task};
 use crate::htn::plan::{Step, TreeEvent};
 use crate::htn::verify::{Follow, Miss, Missed, Reject};
+use crate::htn::state::FxHasher;
+use std::collections::HashSet;
+use std::hash::{BuildHasherDefault, Hasher};
 use std::rc::Rc;
+
+/// The fingerprints of refuted nodes.
+pub(super) type Refuted = HashSet<u64, BuildHasherDefault<FxHasher>>;
 
 /// At most this many misses are kept per search node (to explain a dead end).
 const MAX_MISSES: usize = 16;
@@ -77,6 +90,17 @@ impl<'d> Search<'_, 'd> {
                 Ok(false)
             }
         }
+    }
+
+    /// Following a plan: the node's fingerprint for the memo (`net` in the current state).
+    pub(super) fn memo_key(&self, net: &Net) -> Option<u64> {
+        let fw = self.follow.as_deref()?;
+        let mut h = FxHasher::default();
+        h.write_usize(self.steps.len());
+        h.write_u64(fw.fingerprint());
+        h.write_u64(self.state.fingerprint());
+        net.fingerprint(&mut h);
+        Some(h.finish())
     }
 
     /// Following a plan: a node whose primitive tasks outnumber the steps left is cut off.

@@ -95,6 +95,7 @@ fn enumerate(
         events: 0,
         prims: 0,
         missed: Vec::new(),
+        key: None,
     };
     let mut out = Vec::new();
     while out.len() < upto {

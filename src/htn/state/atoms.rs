@@ -43,6 +43,10 @@ fn key<V>(pred: Sym, args: &[Term]) -> (u64, impl Fn(&Slot<V>) -> bool + '_) {
 }
 
 impl<V> AtomMap<V> {
+    /// The atoms' hashes and values, in no particular order.
+    pub(super) fn hashes(&self) -> impl Iterator<Item = (u64, &V)> {
+        self.0.iter().map(|s| (s.hash, &s.value))
+    }
     pub(super) fn find(&self, pred: Sym, args: &[Term]) -> Option<&Slot<V>> {
         let (hash, same) = key(pred, args);
         self.0.find(hash, same)

@@ -51,6 +51,9 @@ pub trait Follow {
     fn left(&self) -> usize;
     /// Whether every step of the plan has been taken.
     fn complete(&self) -> bool;
+    /// A hash of what the follower holds beyond the number of steps taken (which steps, the
+    /// timelines), equal for equal holdings: the search's memo of refuted nodes keys on it.
+    fn fingerprint(&self) -> u64;
 }
 
 /// An operator instance the search applied (its effects are in the state).
@@ -234,6 +237,9 @@ impl Follow for Ordered {
     }
     fn complete(&self) -> bool {
         self.taken == self.steps.len()
+    }
+    fn fingerprint(&self) -> u64 {
+        0
     }
 }
 

@@ -9,7 +9,9 @@ use crate::htn::term::{Names, Show};
 use crate::htn::verify::{Expected, Follow, Instance, Ordered, Reject};
 use crate::htn::network::Task;
 use crate::htn::{PlanError, Sym, Term};
+use crate::htn::state::FxHasher;
 use std::collections::{HashMap, HashSet};
+use std::hash::{Hash, Hasher};
 
 /// A timeline: a timeline predicate with its key, or an exclusive resource.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
@@ -160,6 +162,20 @@ impl<'n> Timing<'n> {
         Ok(Ok(()))
     }
 
+    /// A hash of the timelines' marks (their ends), equal for equal marks.
+    pub fn fingerprint(&self) -> u64 {
+        let one = |tag: u8, (l, m): (&Line, &Mark)| {
+            let mut h = FxHasher::default();
+            h.write_u8(tag);
+            l.hash(&mut h);
+            h.write_u64(m.0.to_bits());
+            h.finish()
+        };
+        let w = self.write.iter().map(|e| one(0, e));
+        let a = self.any.iter().map(|e| one(1, e));
+        w.chain(a).fold(0, u64::wrapping_add)
+    }
+
     pub fn untake(&mut self) {
         let (undo, _, _) = self.log.pop().expect("a taken step");
         for (l, w, a) in undo.into_iter().rev() {
@@ -230,6 +246,9 @@ impl Follow for InOrder<'_> {
     }
     fn complete(&self) -> bool {
         self.inner.complete()
+    }
+    fn fingerprint(&self) -> u64 {
+        self.timing.as_ref().map_or(0, Timing::fingerprint)
     }
 }
 
@@ -314,5 +333,11 @@ impl Follow for AnyOrder<'_> {
     }
     fn complete(&self) -> bool {
         self.used.iter().all(|u| *u)
+    }
+    fn fingerprint(&self) -> u64 {
+        let mut h = FxHasher::default();
+        self.used.hash(&mut h);
+        h.write_u64(self.timing.as_ref().map_or(0, Timing::fingerprint));
+        h.finish()
     }
 }
