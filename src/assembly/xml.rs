@@ -26,7 +26,14 @@ use quick_xml::events::{BytesEnd, BytesStart, BytesText, Event};
 use quick_xml::{Reader, Writer, XmlVersion};
 use std::collections::HashMap;
 
-/// Writes a plan in the format of Listing 3.
+/// Whether XML 1.0 can carry `c` at all (escaped or not): no control characters but tab and
+/// line ends, no U+FFFE or U+FFFF.
+pub(crate) fn xml_char(c: char) -> bool {
+    matches!(c, '\t' | '\n' | '\r') || !(c.is_control() || c == '\u{FFFE}' || c == '\u{FFFF}')
+}
+
+/// Writes a plan in the format of Listing 3, names escaped. Plans from [`super::plan`] and
+/// [`from_xml`] only have names XML can carry (both reject the others).
 pub fn to_xml(plan: &AssemblyPlan) -> String {
     let mut w = Writer::new(Vec::new());
     let mut put = |e: Event| w.write_event(e).expect("writing to a Vec cannot fail");
@@ -63,7 +70,8 @@ pub fn to_xml(plan: &AssemblyPlan) -> String {
     put(text("\n"));
     put(Event::End(BytesEnd::new("plans")));
     put(text("\n"));
-    String::from_utf8(w.into_inner()).expect("quick-xml writes UTF-8")
+    // Every piece written came from a `&str`: the bytes are UTF-8.
+    String::from_utf8_lossy(&w.into_inner()).into_owned()
 }
 
 /// Reads and validates a plan. `file` names it in errors; with `parts`, every part must be one
@@ -178,6 +186,12 @@ pub fn from_xml(
             }
             "at" => {
                 let part = attr("part")?.ok_or_else(|| err(at, "<at> needs a `part`".into()))?;
+                if part.trim().is_empty() || part.chars().any(char::is_control) {
+                    return Err(err(
+                        at,
+                        format!("part name {part:?} must be printable text"),
+                    ));
+                }
                 if parts.is_some_and(|known| !known.contains(&part)) {
                     return Err(err(at, format!("unknown part `{part}` (not in the scene)")));
                 }

@@ -254,7 +254,13 @@ fn validate_here(a: &ValidateArgs) -> Exit {
                 let at = if e.ended {
                     format!("after step {}, the plan's last", e.step - 1)
                 } else if e.line > 0 {
-                    format!("at step {} ({}:{}): {}", e.step, a.plan.display(), e.line, e.text)
+                    format!(
+                        "at step {} ({}:{}): {}",
+                        e.step,
+                        a.plan.display(),
+                        e.line,
+                        e.text
+                    )
                 } else if e.text.is_empty() {
                     format!("at step {}", e.step)
                 } else {

@@ -38,7 +38,11 @@ fn element<'a>(
         FailedAt::Operator { op } => {
             let o = ops.into_iter().nth(op).expect("operator index");
             let vars = &domain.operators[op].vars;
-            (format!("operator {}", head_text(&o.head)), &o.precondition, vars)
+            (
+                format!("operator {}", head_text(&o.head)),
+                &o.precondition,
+                vars,
+            )
         }
         FailedAt::Method { method, branch } => {
             let m = methods.nth(method).expect("method index");

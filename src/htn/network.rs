@@ -151,7 +151,7 @@ fn term_fingerprint(t: &Term, h: &mut impl Hasher) {
         // Not evaluated yet: only the same call is the same.
         Term::Call(c) => {
             h.write_u8(5);
-            h.write_usize(Rc::as_ptr(c) as usize);
+            h.write_usize(std::sync::Arc::as_ptr(c) as usize);
         }
         t => t.hash(h),
     }

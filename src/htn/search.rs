@@ -10,7 +10,7 @@ use super::domain::{Method, Operator};
 use super::error::PlanError;
 use super::network::{Candidate, Net, build};
 use super::operator::{apply, cost};
-use super::plan::{Plan, Step, TreeEvent};
+use super::plan::{Plan, PlanTree, Step, TreeEvent};
 use super::prover::{Ctx, PreIt};
 use super::state::State;
 use super::unify::{Bindings, matches_all};
@@ -513,6 +513,7 @@ pub(crate) fn run<'a, 'd>(
         Some(fw) => follow::primitives(&root, fw),
         None => 0,
     };
+    let tree_root = opts.tree.then(|| root.clone());
     if first.is_empty() {
         if s.complete(&root)? {
             plans.push(Plan::default());
@@ -555,7 +556,7 @@ pub(crate) fn run<'a, 'd>(
                 let plan = Plan {
                     steps: s.steps.clone(),
                     cost: s.cost,
-                    tree: opts.tree.then(|| s.events.clone()),
+                    tree: tree_root.as_ref().map(|r| PlanTree::build(r, &s.events)),
                 };
                 if opts.optimal {
                     s.best = Some(s.cost);

@@ -3,10 +3,10 @@
 
 use super::session::{Done, Session, Stepping, Undo, atom_text, say};
 use crate::htn::Domain;
-use crate::htn::{Planner, explain};
 use crate::htn::plan::task_text;
 use crate::htn::search::step::{Choice as Reduction, How as ReducedBy};
 use crate::htn::term::{Names, java_double};
+use crate::htn::{Planner, explain};
 
 const MAX_CHOICES: usize = 100;
 

@@ -3,8 +3,10 @@
 use super::PartShape;
 use super::mesh::MeshData;
 use nalgebra::Point3;
+use parry3d::mass_properties::MassProperties;
 use parry3d::math::Vector;
-use parry3d::shape::SharedShape;
+use parry3d::shape::{ConvexPolyhedron, SharedShape};
+use std::collections::HashMap;
 
 impl PartShape {
     /// The volume in cubic metres; zero for a flat or degenerate shape. A hull, and a mesh used
@@ -29,13 +31,60 @@ impl PartShape {
     }
 }
 
-/// The volume of the convex hull, as the physics engine builds it (f32).
+/// The volume of the convex hull, as the physics engine builds it (f32, see [`hull`]).
 fn hull_volume(points: &[Point3<f64>]) -> f64 {
     let pts: Vec<Vector> = points
         .iter()
         .map(|p| Vector::new(p.x as f32, p.y as f32, p.z as f32))
         .collect();
-    SharedShape::convex_hull(&pts).map_or(0.0, |s| s.mass_properties(1.0).mass() as f64)
+    hull(pts).map_or(0.0, |(_, props)| props.mass() as f64)
+}
+
+/// Hulls of more points than this are built from a thinned set (see [`hull_points`]): parry3d's
+/// hull takes 10 s for 90,000 points.
+const MAX_HULL_POINTS: usize = 16_384;
+
+/// The points to build a hull of: all of them up to [`MAX_HULL_POINTS`]; beyond, one per cell
+/// of the coarsest grid (cells of 1/256 of the points' extent, doubled until few enough) that
+/// keeps at most that many, the one farthest from the centre. The hull then lies within one
+/// cell of the exact one.
+fn hull_points(points: Vec<Vector>) -> Vec<Vector> {
+    if points.len() <= MAX_HULL_POINTS {
+        return points;
+    }
+    let (lo, hi) = points.iter().fold(
+        (Vector::splat(f32::MAX), Vector::splat(f32::MIN)),
+        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+    );
+    let centre = (lo + hi) * 0.5;
+    let mut cell = (hi - lo).max_element() / 256.0;
+    loop {
+        let mut kept: HashMap<[i64; 3], Vector> = HashMap::new();
+        for p in &points {
+            let key = ((*p - lo) / cell).to_array().map(|c| c.floor() as i64);
+            let best = kept.entry(key).or_insert(*p);
+            if (*p - centre).length_squared() > (*best - centre).length_squared() {
+                *best = *p;
+            }
+        }
+        if kept.len() <= MAX_HULL_POINTS {
+            let mut thinned: Vec<([i64; 3], Vector)> = kept.into_iter().collect();
+            thinned.sort_unstable_by_key(|k| k.0);
+            return thinned.into_iter().map(|k| k.1).collect();
+        }
+        cell *= 2.0;
+    }
+}
+
+/// The convex hull of `points` (thinned by [`hull_points`]) and its mass properties at unit
+/// density, from the hull's own triangles: parry3d's for a `ConvexPolyhedron` are wrong for
+/// dense hulls (6% off for 10,000 points on a sphere, 0 from about 16,000).
+pub(crate) fn hull(points: Vec<Vector>) -> Option<(SharedShape, MassProperties)> {
+    let (vertices, triangles) =
+        parry3d::transformation::try_convex_hull(&hull_points(points)).ok()?;
+    let props = MassProperties::from_trimesh(1.0, &vertices, &triangles);
+    let polyhedron = ConvexPolyhedron::from_convex_mesh(vertices, &triangles)?;
+    Some((SharedShape::new(polyhedron), props))
 }
 
 /// The volume a closed triangle mesh encloses (the divergence theorem: signed tetrahedra from

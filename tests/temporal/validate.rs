@@ -144,7 +144,10 @@ fn change_an_argument(step: &str) -> Option<String> {
         (i, "no-such-thing".to_string())
     } else {
         let i = pick(&|t| t.parse::<f64>().is_ok())?;
-        (i, format!("{}", token(words[i]).parse::<f64>().ok()? + 1000.0))
+        (
+            i,
+            format!("{}", token(words[i]).parse::<f64>().ok()? + 1000.0),
+        )
     };
     let mut words: Vec<String> = words.iter().map(|w| w.to_string()).collect();
     let old = token(&words[i]);
@@ -203,12 +206,18 @@ fn replay_mode_only_checks_the_steps_are_executable() {
     for (case, d, p) in CASES {
         let raw = std::fs::read_to_string(root.join(format!("expected/{case}.raw"))).unwrap();
         let (d, p) = (root.join(d), root.join(p));
-        for (i, r) in check_in(&d, &p, &raw, false, Mode::Replay).iter().enumerate() {
+        for (i, r) in check_in(&d, &p, &raw, false, Mode::Replay)
+            .iter()
+            .enumerate()
+        {
             assert!(r.is_ok(), "{case} plan {}: {r:?}", i + 1);
         }
         let s = &plans(&raw)[0];
         let prefix = s[..s.len().div_ceil(2)].join("\n");
-        assert!(check_in(&d, &p, &prefix, false, Mode::Replay)[0].is_ok(), "{case}");
+        assert!(
+            check_in(&d, &p, &prefix, false, Mode::Replay)[0].is_ok(),
+            "{case}"
+        );
         assert!(check(&d, &p, &prefix, false)[0].is_err(), "{case}");
     }
 }
@@ -289,7 +298,9 @@ fn hand_written_timed_plans_keep_the_times_their_domain_computes() {
     let e = own(d, p, &overlapping, false).unwrap_err();
     assert_eq!(e.step, 5);
     assert!(
-        e.reason.contains("(!fly plane1 seville lisbon 10.0 60.0)\n      it is not the plan's next step"),
+        e.reason.contains(
+            "(!fly plane1 seville lisbon 10.0 60.0)\n      it is not the plan's next step"
+        ),
         "{}",
         e.reason
     );
@@ -387,7 +398,11 @@ fn an_incomplete_plan_is_rejected_with_the_first_task_left_undone() {
     let plan = aerie_plan(&[d, p, "--format", "jshop2"]);
     let dir = tempfile::tempdir().unwrap();
     let first3 = dir.path().join("first3.txt");
-    let lines: Vec<&str> = plan.lines().filter(|l| l.starts_with('(')).take(3).collect();
+    let lines: Vec<&str> = plan
+        .lines()
+        .filter(|l| l.starts_with('('))
+        .take(3)
+        .collect();
     std::fs::write(&first3, lines.join("\n")).unwrap();
     let f = first3.to_str().unwrap();
     aerie_validate(&[d, p, f]).code(3).stdout(predicates::str::contains(
@@ -431,9 +446,7 @@ fn a_refutation_names_the_failing_conjunct() {
     let plan = write("plan.txt", "(!fetch bread)\n(!toast bread)\n");
     aerie_validate(&[&d, &p, &plan])
         .code(3)
-        .stdout(predicates::str::contains(
-            "plan 1: INVALID at step 1",
-        ))
+        .stdout(predicates::str::contains("plan 1: INVALID at step 1"))
         .stdout(predicates::str::contains(
             "method (breakfast) branch bread: fails at (in-fridge bread)",
         ));
@@ -485,4 +498,35 @@ fn every_plan_format_is_read() {
     aerie_validate(&["--no-tree", d, p, f.to_str().unwrap()])
         .success()
         .stdout("plan 1: valid: 12 steps, cost 44.0\n");
+}
+
+/// Plan files that are no plan, or a request that does not fit them: exit 1, with the code.
+#[test]
+fn unusable_plan_files_are_errors() {
+    let (d, p) = ("domains/delivery.jshop", "problems/delivery.jshop");
+    let dir = tempfile::tempdir().unwrap();
+    let file = |name: &str, text: &str| {
+        let f = dir.path().join(name);
+        std::fs::write(&f, text).unwrap();
+        f.to_str().unwrap().to_string()
+    };
+    let empty = file("empty.txt", "; nothing here\n");
+    aerie_validate(&[d, p, &empty])
+        .code(1)
+        .stderr(predicates::str::contains("aerie::validate::no_plan"));
+    let json = file("bad.json", "{\"plans\": 3}");
+    aerie_validate(&[d, p, &json])
+        .code(1)
+        .stderr(predicates::str::contains("aerie::validate::bad_plan"));
+    let timed = file(
+        "timed.txt",
+        &aerie_plan(&["--mtp", d, p, "--format", "timed"]),
+    );
+    aerie_validate(&["--mtp", "--replay", d, p, &timed])
+        .code(1)
+        .stderr(predicates::str::contains("aerie::validate::cannot_replay"));
+    let plan = file("plan.txt", &aerie_plan(&[d, p, "--format", "jshop2"]));
+    aerie_validate(&["--part", "5", d, p, &plan])
+        .code(1)
+        .stderr(predicates::str::contains("aerie::validate::no_part"));
 }

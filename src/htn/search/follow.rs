@@ -13,8 +13,8 @@ use super::{Frame, Search};
 use crate::htn::error::PlanError;
 use crate::htn::network::{Net, Task};
 use crate::htn::plan::{Step, TreeEvent};
-use crate::htn::verify::{Follow, Miss, Missed, Reject};
 use crate::htn::state::FxHasher;
+use crate::htn::verify::{Follow, Miss, Missed, Reject};
 use std::collections::HashSet;
 use std::hash::{BuildHasherDefault, Hasher};
 use std::rc::Rc;
@@ -65,7 +65,11 @@ pub(super) fn miss(missed: &mut Vec<Missed>, task: &Rc<Task>, step: Step, why: R
 }
 
 impl<'d> Search<'_, 'd> {
-    fn note(&mut self, stop: impl FnOnce(&Self) -> Result<Stop, PlanError>, net: &Net) -> Result<(), PlanError> {
+    fn note(
+        &mut self,
+        stop: impl FnOnce(&Self) -> Result<Stop, PlanError>,
+        net: &Net,
+    ) -> Result<(), PlanError> {
         let steps = self.steps.len();
         if self.furthest.as_ref().is_some_and(|f| f.steps >= steps) {
             return Ok(());

@@ -124,7 +124,10 @@ impl Refutation {
                                 format!("    it gives {}, not the plan's step", step_text(s, names))
                             }
                             Miss::Instance(s, Reject::PlanEnded) => {
-                                format!("    it gives {}, after the plan's end", step_text(s, names))
+                                format!(
+                                    "    it gives {}, after the plan's end",
+                                    step_text(s, names)
+                                )
                             }
                             Miss::Instance(s, Reject::Other(why)) => {
                                 format!("    it gives {}: {why}", step_text(s, names))

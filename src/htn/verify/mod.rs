@@ -177,14 +177,9 @@ impl Expected {
     /// arguments that are not ground yet fit anything.
     pub fn fits(&self, args: &[Term], ground_only: bool) -> bool {
         self.args.len() == args.len()
-            && self
-                .args
-                .iter()
-                .zip(args)
-                .enumerate()
-                .all(|(i, (e, a))| {
-                    Some(i) == self.free || (ground_only && !a.is_ground()) || same(e, a)
-                })
+            && self.args.iter().zip(args).enumerate().all(|(i, (e, a))| {
+                Some(i) == self.free || (ground_only && !a.is_ground()) || same(e, a)
+            })
     }
 
     /// Whether the instance `step` is this step.
@@ -249,9 +244,9 @@ const DIAGNOSIS_NODES: u64 = 100_000;
 /// The outcome of [`Planner::verify`].
 #[derive(Debug)]
 pub enum Verdict {
-    /// A decomposition whose primitives are the plan's steps: the plan as the domain makes it
-    /// (with its tree) and the task network it decomposes.
-    Proved { plan: Plan, root: Net },
+    /// A decomposition whose primitives are the plan's steps: the plan as the domain makes it,
+    /// with its tree.
+    Proved(Plan),
     /// No decomposition gives the plan: the furthest one got.
     Refuted(Refutation),
     /// A limit stopped the search before it was decided.
@@ -300,8 +295,14 @@ impl Planner<'_> {
             nodes_left: &mut nodes_left,
             bound: true,
         };
-        let (mut out, mut furthest) =
-            search::run(&cx, &mut state, root.clone(), &opts, limits, Some(&mut *follow))?;
+        let (mut out, mut furthest) = search::run(
+            &cx,
+            &mut state,
+            root.clone(),
+            &opts,
+            limits,
+            Some(&mut *follow),
+        )?;
         if out.plans.is_empty() && out.limit.is_none() {
             // Refuted. To explain it, follow the plan as far as it goes: the same search
             // without the cut-off, within a budget (the verdict stands whatever it finds).
@@ -313,14 +314,13 @@ impl Planner<'_> {
                 bound: false,
             };
             let mut state = Self::initial_state(p);
-            let (_, further) =
-                search::run(&cx, &mut state, root.clone(), &opts, limits, Some(follow))?;
+            let (_, further) = search::run(&cx, &mut state, root, &opts, limits, Some(follow))?;
             if further.as_ref().map_or(0, |f| f.steps) > furthest.as_ref().map_or(0, |f| f.steps) {
                 furthest = further;
             }
         }
         let verdict = match (out.plans.pop(), out.limit) {
-            (Some(plan), _) => Verdict::Proved { plan, root },
+            (Some(plan), _) => Verdict::Proved(plan),
             (None, Some(l)) => Verdict::Undecided(l),
             (None, None) => Verdict::Refuted(Refutation { furthest, steps }),
         };

@@ -231,7 +231,8 @@ fn declarations(domain: &Domain) -> Result<Declared, Error> {
                     "the number of key arguments must be a whole number 0..64",
                 ));
             }
-            d.timelines.insert(pred.name.clone(), (k as usize, head.span));
+            d.timelines
+                .insert(pred.name.clone(), (k as usize, head.span));
         } else {
             let exclusive = head.pred.name == DECL_EXCLUSIVE;
             if head.args.is_empty() {

@@ -20,6 +20,7 @@
 use super::mtp;
 use crate::htn::verify::{Expected, Follow, Replayed, Verdict as Decided};
 use crate::htn::{Domain, Limit, Plan, PlanError, Planner, Problem, Sym, Term, explain, lower};
+use crate::syntax::ast::Span;
 use crate::syntax::{Diagnostic, Diagnostics, Source, ast, parse_problem};
 use std::collections::HashSet;
 
@@ -98,9 +99,11 @@ pub struct Files<'a> {
     pub mode: Mode,
 }
 
-/// JSHOP2 prints an unbound operator argument as `VAR<n>`; read it back as a variable.
-fn unprint_vars(step: &str) -> String {
+/// JSHOP2 prints an unbound operator argument as `VAR<n>`; read it back as a variable. Also
+/// returns where, in `step`, each `VAR` that became `?var` was.
+fn unprint_vars(step: &str) -> (String, Vec<usize>) {
     let mut out = String::with_capacity(step.len());
+    let mut replaced = Vec::new();
     let mut rest = step;
     while let Some(i) = rest.find("VAR") {
         let boundary = i == 0 || rest[..i].ends_with([' ', '(']);
@@ -111,6 +114,7 @@ fn unprint_vars(step: &str) -> String {
         let after = rest[i + 3 + digits..].chars().next();
         out.push_str(&rest[..i]);
         if boundary && digits > 0 && matches!(after, None | Some(' ' | ')')) {
+            replaced.push(step.len() - rest.len() + i);
             out.push_str("?var");
         } else {
             out.push_str("VAR");
@@ -118,42 +122,74 @@ fn unprint_vars(step: &str) -> String {
         rest = &rest[i + 3..];
     }
     out.push_str(rest);
-    out
+    (out, replaced)
 }
 
-/// The plan's steps as ground tasks of `domain`, read with the syntax module (each on its own
-/// line, so that errors point at the plan file's line), and the problem lowered with them: its
-/// symbols name the plan's constants too (the problem's own parts first, numbered as in
-/// `Problem::parse`, then a last part holding the plan's steps).
+/// The offset where each line of `text` starts, lines as [`str::lines`] counts them.
+fn line_starts(text: &str) -> Vec<usize> {
+    let mut starts = vec![0];
+    starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
+    starts
+}
+
+/// The plan's steps as ground tasks of `domain`, read with the syntax module from a problem
+/// text made of them (every diagnostic is moved back onto the plan file, `plan`, so it shows the
+/// user's line and column), and the problem lowered with them: its symbols name the plan's
+/// constants too (the problem's own parts first, numbered as in `Problem::parse`, then a last
+/// part holding the plan's steps).
 pub fn plan_steps(
-    plan_name: &str,
+    plan: &Source,
     steps: &[PlanLine],
     problem: &ast::Problem,
     domain: &Domain,
 ) -> Result<(Problem, Vec<(Sym, Box<[Term]>)>), Diagnostics> {
     let mut text = format!("(defproblem validate {} nil (", problem.domain.name);
-    let mut line = 1;
+    let starts = line_starts(&plan.text);
+    // (offset in `text`, offset in the plan file) where each piece of a step starts.
+    let mut origins: Vec<(usize, usize)> = Vec::new();
     for s in steps {
-        while line < s.line {
-            text.push('\n');
-            line += 1;
+        let line_start = starts.get(s.line - 1).copied().unwrap_or(plan.text.len());
+        let raw = plan.text[line_start..].lines().next().unwrap_or("");
+        let at = line_start + raw.find(s.text.as_str()).unwrap_or(0);
+        text.push('\n');
+        origins.push((text.len(), at));
+        let (step, replaced) = unprint_vars(&s.text);
+        for r in replaced {
+            // `VAR` became `?var`: what follows is one byte further in the text.
+            origins.push((text.len() + r + 4, at + r + 3));
         }
-        text.push_str(&unprint_vars(&s.text));
-        text.push(' ');
+        text.push_str(&step);
     }
     text.push_str("))");
-    let src = Source::new(plan_name, text);
-    let parsed = parse_problem(&src)?;
+    let header = text.find('\n').unwrap_or(text.len());
+    let to_plan = |span: Span| {
+        let one = |off: usize| match origins.iter().rev().find(|&&(t, _)| t <= off) {
+            Some(&(t, p)) => p + (off - t),
+            None => origins.first().map_or(0, |&(_, p)| p),
+        };
+        Span::new(one(span.start), one(span.end.max(span.start)))
+    };
+    let onto_plan = |mut d: Diagnostic| {
+        for l in &mut d.labels {
+            l.span = if l.span.start < header {
+                Span::new(0, 0)
+            } else {
+                to_plan(l.span)
+            };
+        }
+        d
+    };
+    let src = Source::new(plan.name.clone(), text);
+    let parsed = parse_problem(&src).map_err(|d| {
+        Diagnostics::new(plan.clone(), d.items.into_iter().map(onto_plan).collect())
+    })?;
     let mut p = problem.clone();
     let mut steps = parsed.pairs[0].clone();
     steps.state.clear();
     p.pairs.push(steps);
     let mut lowered = lower::problem(&p, domain).map_err(|e| {
-        let mut d = Diagnostic::error(e.code, e.render(domain.names()));
-        if let Some(s) = e.span {
-            d = d.with_label(s, "this step");
-        }
-        Diagnostics::new(src.clone(), vec![d])
+        let d = e.diagnostic(Some(domain.names()), "this step");
+        Diagnostics::new(plan.clone(), vec![onto_plan(d)])
     })?;
     let mut out = Vec::new();
     let last = lowered.parts.pop().expect("the plan's part");
@@ -235,8 +271,13 @@ pub fn run(
     setup_planner: impl FnOnce(&mut Planner<'_>),
 ) -> Result<Vec<Verdict>, Diagnostics> {
     let s = setup(files)?;
-    let (format, plans) = read_any(&files.plan.text)
-        .map_err(|e| bad(files.plan, "aerie::validate::bad_plan", format!("{}: {e}", files.plan.name)))?;
+    let (format, plans) = read_any(&files.plan.text).map_err(|e| {
+        bad(
+            files.plan,
+            "aerie::validate::bad_plan",
+            format!("{}: {e}", files.plan.name),
+        )
+    })?;
     if plans.is_empty() {
         return Err(bad(
             files.plan,
@@ -281,7 +322,7 @@ fn expected(
             );
         }
     }
-    let (problem, steps) = plan_steps(&s.files.plan.name, &lines, &s.problem_ast, &s.domain)?;
+    let (problem, steps) = plan_steps(s.files.plan, &lines, &s.problem_ast, &s.domain)?;
     let mut exp = Vec::new();
     let mut times = Vec::new();
     for (k, ((name, args), line)) in steps.into_iter().zip(&plan.steps).enumerate() {
@@ -382,7 +423,9 @@ fn one(
     });
     let n = exp.len();
     let describe = |k: usize| match plan.steps.get(k) {
-        _ if format == Format::Timed => format!("all {n} timed steps of the plan (at most {k} of them)"),
+        _ if format == Format::Timed => {
+            format!("all {n} timed steps of the plan (at most {k} of them)")
+        }
         _ => format!("step {}", k + 1),
     };
     let invalid = |k: usize, reason: String| {
@@ -442,7 +485,10 @@ fn one(
             step: found.steps.len(),
             line,
             text: format!("Plan cost: {claimed}"),
-            reason: format!("the plan claims cost {claimed}, its steps cost {}", found.cost),
+            reason: format!(
+                "the plan claims cost {claimed}, its steps cost {}",
+                found.cost
+            ),
             ended: false,
         }));
     }
@@ -500,8 +546,8 @@ fn decide(
         .verify(problem, part, f)
         .map_err(|e| e.diagnostics(&s.domain, Some(problem)))?;
     Ok(match verdict {
-        Decided::Proved { plan, root } => {
-            let tree = plan.tree_text(&root, &s.domain, names).unwrap_or_default();
+        Decided::Proved(plan) => {
+            let tree = plan.tree_text(&s.domain, names).unwrap_or_default();
             Ok((plan, tree))
         }
         Decided::Refuted(r) => {
@@ -518,7 +564,7 @@ mod tests {
     fn unbound_variables_are_read_back() {
         assert_eq!(
             super::unprint_vars("(!b VAR0 (VAR12) VARx xVAR1)"),
-            "(!b ?var0 (?var12) VARx xVAR1)"
+            ("(!b ?var0 (?var12) VARx xVAR1)".to_string(), vec![4, 10])
         );
     }
 }

@@ -87,7 +87,12 @@ fn timed_line(line: &str) -> Option<(f64, &str, f64)> {
     let rest = rest.trim();
     let open = rest.rfind('[')?;
     let action = rest[..open].trim();
-    let duration: f64 = rest[open + 1..].trim().strip_suffix(']')?.trim().parse().ok()?;
+    let duration: f64 = rest[open + 1..]
+        .trim()
+        .strip_suffix(']')?
+        .trim()
+        .parse()
+        .ok()?;
     (action.starts_with('(') && action.ends_with(')')).then_some((start, action, duration))
 }
 
@@ -225,7 +230,10 @@ mod tests {
         assert_eq!(timed[0].steps[1].times, Some((2.0, 10.0)));
         assert_eq!(timed[1].steps[0].line, 5);
         let (f, json) = read_any(r#"{"plans": [{"part": 2, "cost": 3.0, "steps": [{"operator": "!a", "args": ["x", 2.0, [], ["p", 1.5], {"list": ["u"], "tail": "v"}]}]}]}"#).unwrap();
-        assert_eq!((f, json[0].part, json[0].cost), (Format::Json, Some(2), Some((3.0, 1))));
+        assert_eq!(
+            (f, json[0].part, json[0].cost),
+            (Format::Json, Some(2), Some((3.0, 1)))
+        );
         assert_eq!(json[0].steps[0].text, "(!a x 2.0 nil (p 1.5) (u . v))");
         assert!(read_any(r#"{"plans": [{"steps": [{"args": []}]}]}"#).is_err());
         assert!(read_any("0.000: (a) [1.0]\n1.0 (b)\n").is_err());

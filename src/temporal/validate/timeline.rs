@@ -5,11 +5,11 @@
 //! a follower ([`InOrder`], [`AnyOrder`]), so a decomposition whose instances conflict in time
 //! is not a proof.
 
+use crate::htn::network::Task;
+use crate::htn::state::FxHasher;
 use crate::htn::term::{Names, Show};
 use crate::htn::verify::{Expected, Follow, Instance, Ordered, Reject};
-use crate::htn::network::Task;
 use crate::htn::{PlanError, Sym, Term};
-use crate::htn::state::FxHasher;
 use std::collections::{HashMap, HashSet};
 use std::hash::{Hash, Hasher};
 
@@ -144,7 +144,11 @@ impl<'n> Timing<'n> {
         let mut undo = Vec::new();
         let later = |m: Option<&Mark>| m.is_none_or(|m| end > m.0);
         for l in &writes {
-            undo.push((l.clone(), self.write.get(l).copied(), self.any.get(l).copied()));
+            undo.push((
+                l.clone(),
+                self.write.get(l).copied(),
+                self.any.get(l).copied(),
+            ));
             if later(self.write.get(l)) {
                 self.write.insert(l.clone(), (end, index));
             }
@@ -153,7 +157,11 @@ impl<'n> Timing<'n> {
             }
         }
         for l in &reads {
-            undo.push((l.clone(), self.write.get(l).copied(), self.any.get(l).copied()));
+            undo.push((
+                l.clone(),
+                self.write.get(l).copied(),
+                self.any.get(l).copied(),
+            ));
             if later(self.any.get(l)) {
                 self.any.insert(l.clone(), (end, index));
             }
@@ -202,7 +210,11 @@ pub(super) struct InOrder<'n> {
 }
 
 impl<'n> InOrder<'n> {
-    pub fn new(steps: Vec<Expected>, times: Vec<Option<(f64, f64)>>, timing: Option<Timing<'n>>) -> Self {
+    pub fn new(
+        steps: Vec<Expected>,
+        times: Vec<Option<(f64, f64)>>,
+        timing: Option<Timing<'n>>,
+    ) -> Self {
         InOrder {
             inner: Ordered::new(steps),
             times,
