@@ -29,7 +29,6 @@ const NOT_YET_TRIGGERED: &[(&str, &str)] = &[
     ("aerie::htn::bad_comparator", "htn"),
     ("aerie::htn::cost_not_a_number", "htn"),
     ("aerie::htn::not_a_list", "htn"),
-    ("aerie::htn::not_an_atom", "htn"),
     ("aerie::htn::not_an_atom_list", "htn"),
     ("aerie::htn::sort_by_not_a_number", "htn"),
     ("aerie::htn::unknown_comparator", "htn"),

@@ -99,6 +99,9 @@ pub struct Files<'a> {
     pub mode: Mode,
 }
 
+/// A plan step read: its operator and arguments.
+pub type GroundStep = (Sym, Box<[Term]>);
+
 /// JSHOP2 prints an unbound operator argument as `VAR<n>`; read it back as a variable. Also
 /// returns where, in `step`, each `VAR` that became `?var` was.
 fn unprint_vars(step: &str) -> (String, Vec<usize>) {
@@ -142,7 +145,7 @@ pub fn plan_steps(
     steps: &[PlanLine],
     problem: &ast::Problem,
     domain: &Domain,
-) -> Result<(Problem, Vec<(Sym, Box<[Term]>)>), Diagnostics> {
+) -> Result<(Problem, Vec<GroundStep>), Diagnostics> {
     let mut text = format!("(defproblem validate {} nil (", problem.domain.name);
     let starts = line_starts(&plan.text);
     // (offset in `text`, offset in the plan file) where each piece of a step starts.
@@ -197,7 +200,7 @@ pub fn plan_steps(
     Ok((lowered, out))
 }
 
-fn flat(t: &crate::htn::domain::TaskTree, out: &mut Vec<(Sym, Box<[Term]>)>) {
+fn flat(t: &crate::htn::domain::TaskTree, out: &mut Vec<GroundStep>) {
     match t {
         crate::htn::domain::TaskTree::Task(p) => out.push((p.name, p.args.clone())),
         crate::htn::domain::TaskTree::List { items, .. } => items.iter().for_each(|i| flat(i, out)),

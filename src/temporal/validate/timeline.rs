@@ -36,6 +36,10 @@ pub(super) struct Rule<'n> {
     pub names: Names<'n>,
 }
 
+/// A taken step: the old (writer, any) marks of the timelines it changed, its end, and whether
+/// it started later than needed.
+type Taken = (Vec<(Line, Option<Mark>, Option<Mark>)>, f64, bool);
+
 /// Per timeline: the latest end of its writers and of every step that touched it; with an
 /// undo log, as the search backtracks.
 pub(super) struct Timing<'n> {
@@ -43,7 +47,7 @@ pub(super) struct Timing<'n> {
     write: HashMap<Line, Mark>,
     any: HashMap<Line, Mark>,
     /// Per taken step: the old marks of what it changed, its end, and whether it waited.
-    log: Vec<(Vec<(Line, Option<Mark>, Option<Mark>)>, f64, bool)>,
+    log: Vec<Taken>,
 }
 
 impl<'n> Timing<'n> {
@@ -317,11 +321,11 @@ impl Follow for AnyOrder<'_> {
             if self.used[i] || !self.steps[i].is(at.step) {
                 continue;
             }
-            if let Some(t) = self.timing.as_mut() {
-                if let Err(r) = t.take(at, i, self.times[i])? {
-                    why = r;
-                    continue;
-                }
+            if let Some(t) = self.timing.as_mut()
+                && let Err(r) = t.take(at, i, self.times[i])?
+            {
+                why = r;
+                continue;
             }
             self.used[i] = true;
             self.stack.push(Some(i));
