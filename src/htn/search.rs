@@ -20,7 +20,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 pub(crate) mod follow;
-pub mod step;
+pub(crate) mod step;
 pub(crate) use follow::Furthest;
 pub use step::{DeadEnd, Tracer, Tried};
 
@@ -49,7 +49,7 @@ pub struct Options {
     pub cancel: Option<Arc<AtomicBool>>,
     /// Told of every operator, method and axiom tried ([`Tried`]).
     pub trace: Option<Tracer>,
-    /// Keep the deepest dead end of a search that finds no plan ([`Outcome::dead_end`]).
+    /// Keep the deepest dead end of a search that finds no plan ([`crate::htn::Solution::dead_end`]).
     pub why: bool,
 }
 
