@@ -292,16 +292,7 @@ fn validate_here(a: &ValidateArgs) -> Exit {
                 invalid = true;
             }
             validate::Verdict::Undecided(l) => {
-                println!(
-                    "plan {}: UNDECIDED: {} stopped the verification",
-                    i + 1,
-                    match l {
-                        aerie::htn::Limit::Time => "the time limit",
-                        aerie::htn::Limit::Nodes => "the node limit",
-                        aerie::htn::Limit::Depth => "the depth limit",
-                        aerie::htn::Limit::Interrupted => "an interruption",
-                    }
-                );
+                println!("plan {}: UNDECIDED: {l} stopped the verification", i + 1);
                 undecided = true;
             }
         }

@@ -21,11 +21,12 @@ use super::domain::{AtomPat, Effect, Effects, Expr, Operator, Precondition};
 use super::error::PlanError;
 use super::network::{Net, Task, build};
 use super::plan::{Plan, Step};
-use super::prover::{Ctx, atom_of_value};
-use super::search::{self, Furthest, Limit, Limits, Stats};
+use super::prover::atom_of_value;
+use super::search::{self, Following, Furthest, Limit, Run, Stats};
 use super::term::{Sym, Term};
 use super::unify::{Bindings, instantiate_all};
 use super::{Planner, Problem};
+use std::ops::ControlFlow;
 use std::rc::Rc;
 use std::time::Instant;
 
@@ -278,48 +279,64 @@ impl Planner<'_> {
         follow: &mut dyn Follow,
     ) -> Result<(Verdict, Stats), PlanError> {
         let (fns, cmps) = self.tables()?;
-        let cx = Ctx::new(self.domain, &fns, &cmps);
+        let start = Instant::now();
+        let cx = self.context(&fns, &cmps, start);
         let p = &problem.parts[part];
-        let mut state = Self::initial_state(p);
         let items = build(&p.tasks, &Bindings::new(p.vars), &fns, true)?;
         let root = Net::prepend(items, Net::default());
         let mut opts = self.options.clone();
         opts.tree = true;
         opts.optimal = false;
         opts.plans = search::PlanCount::First(1);
-        let deadline = opts.time_limit.map(|t| Instant::now() + t);
-        let mut nodes_left = opts.max_nodes;
+        let mut run = Run {
+            nodes_left: opts.max_nodes,
+            nodes: 0,
+            plans: 0,
+            start,
+        };
         let steps = follow.left();
-        let limits = Limits {
-            deadline,
-            nodes_left: &mut nodes_left,
+        let mut proof = None;
+        let mut state = Self::initial_state(p);
+        let following = Following {
+            follow: &mut *follow,
             bound: true,
         };
-        let (mut out, mut furthest) = search::run(
+        let (out, mut furthest) = search::search_following(
             &cx,
             &mut state,
             root.clone(),
             &opts,
-            limits,
-            Some(&mut *follow),
+            &mut run,
+            &mut |plan| {
+                proof = Some(plan);
+                ControlFlow::Break(())
+            },
+            Some(following),
         )?;
-        if out.plans.is_empty() && out.limit.is_none() {
+        if proof.is_none() && out.limit.is_none() {
             // Refuted. To explain it, follow the plan as far as it goes: the same search
             // without the cut-off, within a budget (the verdict stands whatever it finds).
             let budget = (4 * out.stats.nodes).max(DIAGNOSIS_NODES);
-            let mut budget = Some(nodes_left.map_or(budget, |n| n.min(budget)));
-            let limits = Limits {
-                deadline,
-                nodes_left: &mut budget,
+            run.nodes_left = Some(run.nodes_left.map_or(budget, |n| n.min(budget)));
+            let mut state = Self::initial_state(p);
+            let following = Following {
+                follow,
                 bound: false,
             };
-            let mut state = Self::initial_state(p);
-            let (_, further) = search::run(&cx, &mut state, root, &opts, limits, Some(follow))?;
+            let (_, further) = search::search_following(
+                &cx,
+                &mut state,
+                root,
+                &opts,
+                &mut run,
+                &mut |_| ControlFlow::Break(()),
+                Some(following),
+            )?;
             if further.as_ref().map_or(0, |f| f.steps) > furthest.as_ref().map_or(0, |f| f.steps) {
                 furthest = further;
             }
         }
-        let verdict = match (out.plans.pop(), out.limit) {
+        let verdict = match (proof, out.limit) {
             (Some(plan), _) => Verdict::Proved(plan),
             (None, Some(l)) => Verdict::Undecided(l),
             (None, None) => Verdict::Refuted(Refutation { furthest, steps }),
