@@ -255,12 +255,6 @@ struct Frame<'d> {
     alt: Alt<'d>,
     /// The tree events of this frame's current alternative.
     events: usize,
-    /// Following a plan: the primitive tasks of `net` that must each become a step of it.
-    prims: usize,
-    /// Following a plan: what the next tasks gave instead of the plan's next step.
-    missed: Vec<Missed>,
-    /// Following a plan: the node's fingerprint, refuted when the frame is exhausted.
-    key: Option<u64>,
 }
 
 struct Search<'a, 'd> {
@@ -281,6 +275,9 @@ struct Search<'a, 'd> {
     bound: bool,
     /// Verification: the fingerprints of the nodes whose every continuation failed.
     refuted: follow::Refuted,
+    /// Verification: what the verifier keeps per frame, a stack beside the frames (a frame
+    /// of a plain search carries nothing for it).
+    followed: Vec<follow::Followed>,
 }
 
 /// A child of a frame: its network, its candidates (empty: a plan is complete), and its origin.
@@ -320,6 +317,7 @@ impl<'a, 'd> Search<'a, 'd> {
             furthest: None,
             bound: true,
             refuted: follow::Refuted::default(),
+            followed: Vec::new(),
         }
     }
 
@@ -343,7 +341,7 @@ impl<'a, 'd> Search<'a, 'd> {
                         && let Some(fw) = self.follow.as_deref()
                         && !fw.may_take(&cand.task)
                     {
-                        f.missed.push(Missed {
+                        self.top().missed.push(Missed {
                             task: cand.task,
                             miss: Miss::NotNext,
                         });
@@ -436,11 +434,12 @@ impl<'a, 'd> Search<'a, 'd> {
                             fns: cx.fns,
                         };
                         if let Err(why) = fw.take(&at)? {
-                            follow::miss(&mut f.missed, task, step, why);
+                            follow::miss(&mut self.top().missed, task, step, why);
                             self.state.undo(mark);
                             continue;
                         }
                     }
+                    self.tell(Tried::Operator { task, op: ops[*oi] }, true);
                     self.steps.push(step);
                     t.applied = Some((mark, self.cost));
                     self.cost = total;
@@ -458,7 +457,7 @@ impl<'a, 'd> Search<'a, 'd> {
                         net: after.clone(),
                         cands: after.first(&[]),
                         origin: None,
-                        prims: f.prims.saturating_sub(1),
+                        prims: self.prims().saturating_sub(1),
                     }));
                 }
                 Alt::Method { cand, ms, mi, cur } => {
@@ -533,7 +532,7 @@ impl<'a, 'd> Search<'a, 'd> {
                     }
                     f.cands = Vec::new();
                     let prims = match self.follow.as_deref() {
-                        Some(fw) => f.prims + follow::primitives(&sub, fw),
+                        Some(fw) => self.prims() + follow::primitives(&sub, fw),
                         None => 0,
                     };
                     return Ok(Some(Child {
@@ -647,10 +646,8 @@ pub(crate) fn search_following<'a, 'd>(
             ci: 0,
             alt: Alt::Next,
             events: 0,
-            prims,
-            missed: Vec::new(),
-            key: None,
         });
+        s.push_followed(prims, None);
         stats.nodes = 1;
     }
     loop {
@@ -681,9 +678,7 @@ pub(crate) fn search_following<'a, 'd>(
                 if s.follow.is_some() {
                     s.note_dead_end(f)?;
                 }
-                if let Some(k) = f.key {
-                    s.refuted.insert(k);
-                }
+                s.pop_followed();
                 frames.pop();
                 stats.backtracks += 1;
             }
@@ -752,10 +747,8 @@ pub(crate) fn search_following<'a, 'd>(
                     ci: 0,
                     alt: Alt::Next,
                     events,
-                    prims,
-                    missed: Vec::new(),
-                    key,
                 });
+                s.push_followed(prims, key);
                 stats.max_depth = stats.max_depth.max(frames.len());
             }
         }

@@ -25,6 +25,16 @@ pub(super) type Refuted = HashSet<u64, BuildHasherDefault<FxHasher>>;
 /// At most this many misses are kept per search node (to explain a dead end).
 const MAX_MISSES: usize = 16;
 
+/// What the verifier keeps per search frame.
+pub(super) struct Followed {
+    /// The primitive tasks of the frame's network that must each become a step of the plan.
+    prims: usize,
+    /// What the next tasks gave instead of the plan's next step.
+    pub missed: Vec<Missed>,
+    /// The node's fingerprint, refuted when the frame is exhausted.
+    key: Option<u64>,
+}
+
 /// The furthest point of the plan that a decomposition reached, and why it went no further.
 #[derive(Clone, Debug)]
 pub(crate) struct Furthest {
@@ -96,6 +106,34 @@ impl<'d> Search<'_, 'd> {
         }
     }
 
+    /// Following a plan: the top frame's own (the frame being advanced).
+    pub(super) fn top(&mut self) -> &mut Followed {
+        self.followed.last_mut().expect("a followed frame")
+    }
+
+    /// Following a plan: the top frame's primitive tasks (0 otherwise).
+    pub(super) fn prims(&self) -> usize {
+        self.followed.last().map_or(0, |f| f.prims)
+    }
+
+    /// A frame was pushed: following a plan, its own data.
+    pub(super) fn push_followed(&mut self, prims: usize, key: Option<u64>) {
+        if self.follow.is_some() {
+            self.followed.push(Followed {
+                prims,
+                missed: Vec::new(),
+                key,
+            });
+        }
+    }
+
+    /// The top frame is exhausted: following a plan, its node is refuted.
+    pub(super) fn pop_followed(&mut self) {
+        if let Some(Followed { key: Some(k), .. }) = self.followed.pop() {
+            self.refuted.insert(k);
+        }
+    }
+
     /// Following a plan: the node's fingerprint for the memo (`net` in the current state).
     pub(super) fn memo_key(&self, net: &Net) -> Option<u64> {
         let fw = self.follow.as_deref()?;
@@ -127,7 +165,11 @@ impl<'d> Search<'_, 'd> {
                 let dead = step::dead_end(s.cx, s.state, depth, &f.cands)?;
                 Ok(Stop::DeadEnd {
                     dead,
-                    missed: f.missed.clone(),
+                    missed: s
+                        .followed
+                        .last()
+                        .map(|f| f.missed.clone())
+                        .unwrap_or_default(),
                 })
             },
             &f.net,

@@ -94,9 +94,6 @@ fn enumerate(
         ci: 0,
         alt: Alt::Next,
         events: 0,
-        prims: 0,
-        missed: Vec::new(),
-        key: None,
     };
     let mut out = Vec::new();
     while out.len() < upto {
