@@ -17,9 +17,9 @@
 //!   "search": {
 //!     "settings": { "seed": 0, "balance_weight": 10.0, "history": 400, "step_limit": 200000,
 //!                   "unimproved_limit": 20000, "time_limit": 60.0, "cache_limit": 1048576,
-//!                   "batch": 8 },
+//!                   "batch": 8, "orders": false, "restart": 0 },
 //!     "construction": { "hard": 0, "cost": null, "travel": 320.5, "balance": 0, "soft": 320.5 },
-//!     "steps": 21034, "accepted": 9120, "improvements": 4, "best_step": 1033,
+//!     "steps": 21034, "accepted": 9120, "improvements": 4, "best_step": 1033, "restarts": 0,
 //!     "stopped_by": "unimproved_limit", "evaluations": 0, "cache_hits": 0
 //!   }
 //! }
@@ -104,6 +104,9 @@ pub struct Search {
     pub accepted: u64,
     pub improvements: u64,
     pub best_step: u64,
+    /// Restarts from the best candidate ([`Settings::restart`]).
+    #[serde(default)]
+    pub restarts: u64,
     pub stopped_by: Stop,
     pub evaluations: u64,
     pub cache_hits: u64,

@@ -71,6 +71,15 @@ pub struct Settings {
     /// one accepted is taken and the rest of the round dropped, so a seed and a batch give the
     /// same allocation on any number of threads. Without a cost function, moves go one by one.
     pub batch: usize,
+    /// Search the order of the parts too: the candidate carries a priority order (the
+    /// problem's `priority` facts), starting from the domain's own order, and a third kind of
+    /// move shifts one part in it.
+    #[serde(default)]
+    pub orders: bool,
+    /// After this many steps without an accepted move, the search goes back to its best
+    /// candidate and makes a few random moves from it ([`search`]'s kick); 0: never.
+    #[serde(default)]
+    pub restart: u64,
 }
 
 impl Default for Settings {
@@ -84,6 +93,8 @@ impl Default for Settings {
             time_limit: 60.0,
             cache_limit: 1 << 20,
             batch: 8,
+            orders: false,
+            restart: 0,
         }
     }
 }
@@ -132,8 +143,10 @@ pub struct Candidate {
 }
 
 impl Candidate {
-    /// The same allocation with the UAVs of each two-UAV part's halves in increasing order
-    /// (the halves are interchangeable): equal allocations give equal candidates.
+    /// The same mission with the UAVs of each two-UAV part's halves in increasing order (the
+    /// halves are interchangeable) and the priority order replaced by the order in which the
+    /// mission then assembles the parts ([`Model::plan_order`]): candidates that give the same
+    /// mission are equal.
     pub fn canonical(mut self, model: &Model) -> Candidate {
         for part in &model.parts {
             if let [a, b] = part.tasks[..]
@@ -141,6 +154,9 @@ impl Candidate {
             {
                 self.assignment.swap(a, b);
             }
+        }
+        if let Some(order) = &self.order {
+            self.order = Some(model.plan_order(Some(order)));
         }
         self
     }
@@ -270,10 +286,31 @@ pub fn solve(
     cost: Option<&dyn Cost>,
     progress: &mut dyn FnMut(&Progress),
 ) -> Result<Solved, AllocationError> {
+    solve_from(model, settings, None, cost, progress)
+}
+
+/// [`solve`], with the local search starting from `start` (e.g. another objective's result)
+/// instead of First Fit Decreasing's construction: the result is never worse than `start`.
+pub fn solve_from(
+    model: &Model,
+    settings: &Settings,
+    start: Option<&Candidate>,
+    cost: Option<&dyn Cost>,
+    progress: &mut dyn FnMut(&Progress),
+) -> Result<Solved, AllocationError> {
     settings.check()?;
     let clock = Instant::now();
-    let mut state = State::empty(model, None);
-    construct::first_fit_decreasing(&mut state, settings.balance_weight);
+    let mut state = match start {
+        Some(c) => State::of(model, &c.clone().canonical(model)),
+        None => {
+            let mut state = State::empty(model, None);
+            construct::first_fit_decreasing(&mut state, settings.balance_weight);
+            state
+        }
+    };
+    if settings.orders && state.order.is_none() {
+        state.set_order(model.plan_order(None));
+    }
     let mut eval = search::Evaluator::new(settings, cost, &state);
     let start = eval.score(&state);
     let construction_seconds = clock.elapsed().as_secs_f64();
@@ -287,6 +324,7 @@ pub fn solve(
     });
     let (candidate, score, counters, stopped_by) =
         search::late_acceptance(state, start, settings, &mut eval, progress, clock);
+    let candidate = candidate.canonical(model);
     let search = Search {
         settings: settings.clone(),
         construction: start,
@@ -294,6 +332,7 @@ pub fn solve(
         accepted: counters.accepted,
         improvements: counters.improvements,
         best_step: counters.best_step,
+        restarts: counters.restarts,
         stopped_by,
         evaluations: eval.evaluations,
         cache_hits: eval.cache_hits,

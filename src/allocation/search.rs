@@ -75,11 +75,13 @@ impl<'c> Evaluator<'c> {
         }
         self.add_costs(state.model, &mut scored);
         let mut scores = scored.into_iter().map(|(score, _)| score);
-        moves
+        // Scores go to the moves in draw order (then reversed: the next move last).
+        let mut round: Round = moves
             .into_iter()
             .map(|mv| mv.map(|mv| (mv, scores.next().expect("a score per move"))))
-            .rev()
-            .collect()
+            .collect();
+        round.reverse();
+        round
     }
 
     /// Completes scores with the cost function's values: from the cache, else computed (each
@@ -136,17 +138,33 @@ pub(crate) struct Counters {
     pub accepted: u64,
     pub improvements: u64,
     pub best_step: u64,
+    pub restarts: u64,
 }
 
 #[derive(Debug, Clone, Copy)]
 enum Move {
-    Change { task: usize, from: usize, to: usize },
-    Swap { a: usize, b: usize },
+    Change {
+        task: usize,
+        from: usize,
+        to: usize,
+    },
+    Swap {
+        a: usize,
+        b: usize,
+    },
+    /// Move the part at position `from` of the priority order to position `to`.
+    Shift {
+        from: usize,
+        to: usize,
+    },
 }
 
 /// How many random draws a step makes before it gives up finding a move that keeps the hard
 /// constraints (a step without a move still counts).
 const DRAWS: usize = 64;
+
+/// Random moves a restart makes from the best candidate.
+const KICK: usize = 3;
 
 /// Steps between two progress reports (and two looks at the clock).
 const REPORT_EVERY: u64 = 1024;
@@ -175,6 +193,7 @@ pub(crate) fn late_acceptance(
     let mut history = vec![start; settings.history];
     let mut c = Counters::default();
     let mut unimproved = 0;
+    let mut idle = 0;
     let mut round = Round::new();
     let report = |c: &Counters, best: &Score, current: &Score| Progress {
         phase: Phase::LocalSearch,
@@ -202,6 +221,20 @@ pub(crate) fn late_acceptance(
         }
         let slot = (c.steps % settings.history as u64) as usize;
         unimproved += 1;
+        idle += 1;
+        if settings.restart > 0 && idle >= settings.restart {
+            state = State::of(state.model, &best.0);
+            for _ in 0..KICK {
+                if let Some(mv) = draw(&mut rng, &state) {
+                    apply(&mut state, mv);
+                }
+            }
+            current = eval.score(&state);
+            history.fill(current);
+            round.clear();
+            c.restarts += 1;
+            idle = 0;
+        }
         if round.is_empty() {
             round = eval.round(&mut rng, &mut state, settings.batch);
         }
@@ -212,6 +245,7 @@ pub(crate) fn late_acceptance(
             // The rest of the round was scored from the state before this move.
             round.clear();
             c.accepted += 1;
+            idle = 0;
             current = score;
             if score.lt(&best.1) {
                 best = (state.candidate(), score);
@@ -240,6 +274,14 @@ fn draw(rng: &mut Pcg64, state: &State) -> Option<Move> {
     let model = state.model;
     let (tasks, uavs) = (model.tasks.len(), model.uavs.len());
     for _ in 0..DRAWS {
+        if let Some(order) = &state.order
+            && order.len() > 1
+            && below(rng, 3) == 0
+        {
+            let from = below(rng, order.len());
+            let to = (from + 1 + below(rng, order.len() - 1)) % order.len();
+            return Some(Move::Shift { from, to });
+        }
         let a = below(rng, tasks);
         let ua = state.assignment[a];
         if rng.next_u64() & 1 == 0 {
@@ -278,7 +320,15 @@ fn apply(state: &mut State, mv: Move) {
             state.insert(a, ub);
             state.insert(b, ua);
         }
+        Move::Shift { from, to } => shift(state, from, to),
     }
+}
+
+fn shift(state: &mut State, from: usize, to: usize) {
+    let mut order = state.order.clone().expect("a shift moves a priority order");
+    let part = order.remove(from);
+    order.insert(to, part);
+    state.set_order(order);
 }
 
 fn undo(state: &mut State, mv: Move) {
@@ -288,5 +338,6 @@ fn undo(state: &mut State, mv: Move) {
             state.insert(task, from);
         }
         Move::Swap { .. } => apply(state, mv),
+        Move::Shift { from, to } => shift(state, to, from),
     }
 }

@@ -64,6 +64,20 @@ impl<'m> State<'m> {
         Some(self.assignment[q]).filter(|&u| u != NONE)
     }
 
+    /// Follows another priority order of parts: the routes' visits re-sorted.
+    pub fn set_order(&mut self, order: Vec<usize>) {
+        self.rank = self.model.ranks(Some(&order));
+        self.order = Some(order);
+        let mut routes = std::mem::take(&mut self.routes);
+        for route in &mut routes {
+            route.sort_by_key(|&t| self.key(t));
+        }
+        self.routes = routes;
+        for u in 0..self.routes.len() {
+            self.refresh(u);
+        }
+    }
+
     /// Puts task `t` on UAV `u` and updates the routes it changes.
     pub fn insert(&mut self, t: usize, u: usize) {
         self.place(t, u);

@@ -32,6 +32,17 @@ pub struct MissionArgs {
     /// Stop the allocation's local search after this many steps.
     #[arg(long, default_value_t = Settings::default().step_limit)]
     allocation_steps: u64,
+    /// ... or after this many seconds.
+    #[arg(long, value_name = "SECS", default_value_t = Settings::default().time_limit)]
+    allocation_time_limit: f64,
+    /// What the allocation minimises: the paper's travel time and balance, or the makespan of
+    /// the timed plan the HTN planner finds for each candidate (then travel and balance).
+    #[arg(long, value_enum, default_value_t = Objective::TravelBalance)]
+    objective: Objective,
+    /// With `--objective makespan`: search the order of the parts too (the problem's
+    /// `priority` facts).
+    #[arg(long)]
+    orders: bool,
     /// Stop the HTN search after this many seconds ...
     #[arg(long, value_name = "SECS", default_value_t = Limits::default().time.as_secs_f64())]
     plan_time_limit: f64,
@@ -44,6 +55,13 @@ pub struct MissionArgs {
     /// No progress display (there is none anyway when standard error is not a terminal).
     #[arg(long)]
     no_progress: bool,
+}
+
+/// The allocation's objective.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum Objective {
+    TravelBalance,
+    Makespan,
 }
 
 /// Exit codes: [`Exit::NoResult`] when the fleet cannot build the structure (a part too heavy,
@@ -92,13 +110,29 @@ fn run(args: &MissionArgs) -> miette::Result<()> {
         }
         .into());
     }
+    if args.orders && args.objective != Objective::Makespan {
+        return Err(MissionError::Option {
+            message: "--orders needs --objective makespan".into(),
+        }
+        .into());
+    }
+    let settings = Settings {
+        seed: args.seed,
+        step_limit: args.allocation_steps,
+        time_limit: args.allocation_time_limit,
+        orders: args.orders,
+        restart: match args.objective {
+            Objective::TravelBalance => 0,
+            Objective::Makespan => mission::optimise::RESTART,
+        },
+        ..Settings::default()
+    };
     let options = Options {
         uavs: args.uavs,
-        allocator: Allocator::Solve(Settings {
-            seed: args.seed,
-            step_limit: args.allocation_steps,
-            ..Settings::default()
-        }),
+        allocator: match args.objective {
+            Objective::TravelBalance => Allocator::Solve(settings),
+            Objective::Makespan => Allocator::Optimise(settings),
+        },
         limits: Limits {
             time: Duration::from_secs_f64(args.plan_time_limit.min(1e9)),
             nodes: args.max_nodes,
@@ -130,7 +164,7 @@ fn run(args: &MissionArgs) -> miette::Result<()> {
 
 fn options_steps(options: &Options) -> u64 {
     match &options.allocator {
-        Allocator::Solve(s) => s.step_limit,
+        Allocator::Solve(s) | Allocator::Optimise(s) => s.step_limit,
         Allocator::Given(_) => 0,
     }
 }
@@ -203,6 +237,25 @@ fn summary(m: &Mission, out: &Path) -> String {
         "makespan {:.1} s, total flight time {:.1} s, {steps} timed steps ({} search nodes)",
         s.schedule.makespan, s.total_flight, m.plan_nodes
     );
+    if let Some(b) = &m.bound {
+        let _ = writeln!(
+            text,
+            "lower bound {:.1} s (chain {:.1}, work {:.1}, pairs {:.1}): gap {:.1}%",
+            b.value,
+            b.chain,
+            b.work,
+            b.pairs,
+            100.0 * b.gap(s.schedule.makespan)
+        );
+    }
+    if let Some(tb) = m.travel_balance {
+        let tb = tb.map_or("no plan".to_string(), |t| format!("{t:.1} s"));
+        let _ = writeln!(
+            text,
+            "objective {}: makespan {:.1} s; the travel + balance objective's allocation: {tb}",
+            m.allocation.objective.name, s.schedule.makespan
+        );
+    }
     let _ = writeln!(
         text,
         "{:<8} {:>5} {:>10} {:>10} {:>10} {:>16}",

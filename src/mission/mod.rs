@@ -29,6 +29,7 @@ pub use error::MissionError;
 pub use planning::{DOMAIN, DOMAIN_FILE, Limits, MissionDomain, Planned};
 pub use schedule::{MissionSchedule, UavTotals};
 
+use crate::allocation::bounds::{self, Bound};
 use crate::allocation::{self, Allocation, Model, Settings};
 use crate::assembly::{self, AssemblyPlan};
 use crate::report::gantt;
@@ -46,6 +47,10 @@ const GANTT_WIDTH: f64 = 1600.0;
 pub enum Allocator {
     /// The paper's planner: First Fit Decreasing, then Late Acceptance.
     Solve(Settings),
+    /// The planner in the loop: the same search with the makespan of the candidate's MTP plan
+    /// as the first level of its score ([`optimise::PlannerCost`]); with
+    /// [`Settings::orders`], the part order too.
+    Optimise(Settings),
     /// Given `(UAV, parts)` lists, as Listing 4's `assigned` facts (see
     /// [`crate::allocation::paper::ARCAS11`]).
     Given(Vec<problem::Assignment>),
@@ -133,6 +138,12 @@ pub struct Mission {
     pub gantt: String,
     /// Wall time of each stage, in order.
     pub times: Vec<(Stage, Duration)>,
+    /// The makespan lower bound of the mission (`None` without the scene's durations); the
+    /// gap is [`Bound::gap`] of the schedule's makespan.
+    pub bound: Option<Bound>,
+    /// With [`Allocator::Optimise`]: the makespan of the plan for the allocation the paper's
+    /// objective (travel + balance) finds with the same settings (`None`: it has no plan).
+    pub travel_balance: Option<Option<f64>>,
 }
 
 impl Mission {
@@ -175,8 +186,21 @@ pub fn run(
     let mut clock = Clock::start(Stage::Assembly, events);
     let planned_assembly = assembly::plan(&scene)?;
     clock.next(Stage::Allocation, &mut times, events);
-    let (allocation, assigned) =
-        allocate(&scene, &planned_assembly.plan, &options.allocator, events)?;
+    let model = Model::new(&scene, &planned_assembly.plan)?;
+    let bound = bounds::lower_bound(&model);
+    let allocated = allocate(
+        &scene,
+        &planned_assembly.plan,
+        &model,
+        (&domain, options.limits),
+        &options.allocator,
+        events,
+    )?;
+    let Allocated {
+        allocation,
+        assigned,
+        travel_balance,
+    } = allocated;
     clock.next(Stage::Problem, &mut times, events);
     let carriers: HashMap<String, Vec<String>> = allocation
         .parts
@@ -184,7 +208,10 @@ pub fn run(
         .map(|p| (p.part.clone(), p.uavs.clone()))
         .collect();
     check_batteries(&scene, &carriers)?;
-    let ast = problem::generate(&scene, &planned_assembly.plan, &assigned, &domain.name)?;
+    let mut ast = problem::generate(&scene, &planned_assembly.plan, &assigned, &domain.name)?;
+    if let Some(order) = &allocation.order {
+        problem::add_priority(&mut ast, order);
+    }
     let text = problem_text(&scene, &ast);
     let problem = domain.problem(&Source::new("problem.jshop", text.clone()))?;
     clock.next(Stage::Plan, &mut times, events);
@@ -219,6 +246,8 @@ pub fn run(
         schedule,
         gantt: chart,
         times,
+        bound,
+        travel_balance,
     })
 }
 
@@ -268,25 +297,48 @@ impl Clock {
     }
 }
 
-/// The allocation, and the `(UAV, parts)` lists its `assigned` facts are written from: the
-/// routes' visits, or the lists given.
+/// An allocation, the `(UAV, parts)` lists its `assigned` facts are written from (the routes'
+/// visits, the planner-in-the-loop cost's lists, or the lists given) and, for the planner in
+/// the loop, the paper objective's makespan.
+struct Allocated {
+    allocation: Allocation,
+    assigned: Vec<problem::Assignment>,
+    travel_balance: Option<Option<f64>>,
+}
+
 fn allocate(
     scene: &Scene,
     plan: &AssemblyPlan,
+    model: &Model,
+    (domain, limits): (&MissionDomain, Limits),
     allocator: &Allocator,
     events: &mut dyn FnMut(Event<'_>),
-) -> Result<(Allocation, Vec<problem::Assignment>), MissionError> {
-    let model = Model::new(scene, plan)?;
+) -> Result<Allocated, MissionError> {
+    let plain = |(allocation, assigned)| Allocated {
+        allocation,
+        assigned,
+        travel_balance: None,
+    };
     match allocator {
+        Allocator::Optimise(settings) => {
+            let cost = optimise::PlannerCost::new(domain, scene, plan, model, limits)?;
+            let mut progress = |p: &allocation::Progress| events(Event::Allocation(p));
+            let o = optimise::optimise(&cost, model, settings, &mut progress)?;
+            Ok(Allocated {
+                assigned: optimise::assignment(model, &o.solved.candidate),
+                allocation: o.solved.allocation,
+                travel_balance: Some(o.travel_balance),
+            })
+        }
         Allocator::Solve(settings) => {
             let mut progress = |p: &allocation::Progress| events(Event::Allocation(p));
-            let a = allocation::solve(&model, settings, None, &mut progress)?.allocation;
+            let a = allocation::solve(model, settings, None, &mut progress)?.allocation;
             let assigned = a
                 .routes
                 .iter()
                 .map(|r| (r.uav.clone(), r.visits.clone()))
                 .collect();
-            Ok((a, assigned))
+            Ok(plain((a, assigned)))
         }
         Allocator::Given(assigned) => {
             let lists: Vec<(&str, Vec<&str>)> = assigned
@@ -295,15 +347,15 @@ fn allocate(
                 .collect();
             let refs: Vec<(&str, &[&str])> =
                 lists.iter().map(|(u, p)| (*u, p.as_slice())).collect();
-            let candidate = allocation::paper::candidate(&model, &refs)?;
+            let candidate = allocation::paper::candidate(model, &refs)?;
             let settings = Settings::default();
-            let score = allocation::evaluate(&model, &candidate, settings.balance_weight, None);
+            let score = allocation::evaluate(model, &candidate, settings.balance_weight, None);
             let objective = allocation::json::Objective {
                 name: "given".into(),
                 balance_weight: settings.balance_weight,
             };
-            let a = allocation::json::allocation(&model, &candidate, score, objective, None);
-            Ok((a, assigned.clone()))
+            let a = allocation::json::allocation(model, &candidate, score, objective, None);
+            Ok(plain((a, assigned.clone())))
         }
     }
 }

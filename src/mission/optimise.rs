@@ -8,7 +8,7 @@
 //! own from a small pool.
 
 use super::{Limits, MissionDomain, MissionError, problem};
-use crate::allocation::{Candidate, Model};
+use crate::allocation::{self, Candidate, Model};
 use crate::assembly::AssemblyPlan;
 use crate::htn::{Planner, Problem, Sym, Term};
 use crate::scene::Scene;
@@ -209,4 +209,58 @@ impl Edited {
             }
         }
     }
+}
+
+impl allocation::Cost for PlannerCost<'_> {
+    fn name(&self) -> &str {
+        MAKESPAN
+    }
+
+    fn cost(&self, model: &Model, candidate: &Candidate) -> Option<f64> {
+        self.plan_makespan(model, candidate)
+    }
+}
+
+/// The planner-in-the-loop allocation of a mission, with what the report compares it to.
+pub struct Optimised {
+    pub solved: allocation::Solved,
+    /// The makespan of the allocation the paper's objective (travel + balance) finds with the
+    /// same settings, planned (`None`: no plan for it).
+    pub travel_balance: Option<f64>,
+    /// The makespan of the optimised allocation's plan.
+    pub makespan: Option<f64>,
+}
+
+/// Steps without an accepted move before the planner-in-the-loop search restarts from its best
+/// candidate ([`allocation::Settings::restart`]): its neighbourhood is then all evaluated.
+pub const RESTART: u64 = 400;
+
+/// Runs the paper's objective (travel + balance), then the local search with the planner's
+/// makespan as the cost from its result: the makespan is never worse than the paper
+/// objective's.
+pub fn optimise(
+    cost: &PlannerCost,
+    model: &Model,
+    settings: &allocation::Settings,
+    progress: &mut dyn FnMut(&allocation::Progress),
+) -> Result<Optimised, MissionError> {
+    let paper = allocation::Settings {
+        orders: false,
+        ..settings.clone()
+    };
+    let plain = allocation::solve(model, &paper, None, &mut |_| {})?;
+    let travel_balance = cost.plan_makespan(model, &plain.candidate);
+    let solved = allocation::solve_from(
+        model,
+        settings,
+        Some(&plain.candidate),
+        Some(cost),
+        progress,
+    )?;
+    let makespan = solved.allocation.score.cost;
+    Ok(Optimised {
+        solved,
+        travel_balance,
+        makespan,
+    })
 }

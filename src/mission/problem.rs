@@ -267,3 +267,14 @@ fn fact(pred: &str, args: Vec<Term>) -> Atom {
         span: Span::default(),
     })
 }
+
+/// Appends a `(priority P N)` fact for each part of `order` (N = its position: lower first),
+/// the order the domain's precedence rule then follows where the dependencies allow.
+pub fn add_priority(problem: &mut Problem, order: &[String]) {
+    if let Some(pair) = problem.pairs.first_mut() {
+        for (n, part) in order.iter().enumerate() {
+            pair.state
+                .push(fact("priority", vec![sym(part), num(n as f64)]));
+        }
+    }
+}

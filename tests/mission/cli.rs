@@ -258,3 +258,32 @@ fn a_scene_the_fleet_cannot_build_fails_with_exit_3() {
     let line = aerie::scene::ARCAS11[..at].matches('\n').count() + 1;
     assert!(stderr.contains(&format!("weak.toml:{line}:21")), "{stderr}");
 }
+
+#[test]
+fn the_makespan_objective_reports_the_paper_objectives_makespan_the_bound_and_the_gap() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let summary = mission(
+        &out,
+        &[
+            "--objective",
+            "makespan",
+            "--orders",
+            "--allocation-steps",
+            "300",
+        ],
+    );
+    for key in [
+        "lower bound",
+        "gap",
+        "objective makespan",
+        "travel + balance objective",
+    ] {
+        assert!(summary.contains(key), "{key} in\n{summary}");
+    }
+    let json = std::fs::read_to_string(out.join("allocation.json")).unwrap();
+    assert!(json.contains("\"name\": \"makespan\""), "{json}");
+    let done = aerie(&["mission", "--orders", "--out", out.to_str().unwrap()]).failure();
+    let err = String::from_utf8_lossy(&done.get_output().stderr).to_string();
+    assert!(err.contains("--orders needs --objective makespan"), "{err}");
+}

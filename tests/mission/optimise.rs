@@ -147,3 +147,50 @@ fn without_durations_there_is_no_timing_and_no_bound() {
     assert!(timing::makespan(&model, &c).is_none());
     assert!(bounds::lower_bound(&model).is_none());
 }
+
+/// The planner in the loop on arcas11 with its 4 UAVs, part orders searched, a fixed seed and
+/// a step limit (the same result on any machine).
+fn optimised(seed: u64) -> aerie::mission::Mission {
+    let settings = aerie::allocation::Settings {
+        seed,
+        orders: true,
+        restart: aerie::mission::optimise::RESTART,
+        step_limit: 3_000,
+        ..aerie::allocation::Settings::default()
+    };
+    let options = aerie::mission::Options {
+        allocator: aerie::mission::Allocator::Optimise(settings),
+        ..aerie::mission::Options::default()
+    };
+    aerie::mission::run(&scene::arcas11_mission(), &options, &mut |_| {}).unwrap()
+}
+
+#[test]
+fn the_planner_in_the_loop_beats_the_papers_allocation_and_objective_on_arcas11() {
+    let paper = super::run(
+        &scene::arcas11_mission(),
+        Some(super::paper_allocation()),
+        None,
+    );
+    let paper = paper.schedule.schedule.makespan;
+    for seed in [0] {
+        let m = optimised(seed);
+        let makespan = m.schedule.schedule.makespan;
+        // the mission flies the plan the search scored, and it passes the mission checks
+        assert_eq!(m.allocation.score.cost, Some(makespan), "seed {seed}");
+        assert_eq!(m.allocation.objective.name, "makespan");
+        assert!(m.allocation.order.is_some());
+        super::checked(&m);
+        let travel_balance = m.travel_balance.unwrap().unwrap();
+        assert!(
+            makespan <= travel_balance,
+            "seed {seed}: {makespan} > {travel_balance}"
+        );
+        assert!(
+            makespan < paper,
+            "seed {seed}: {makespan} against Listing 4's {paper}"
+        );
+        let bound = m.bound.unwrap();
+        assert!(bound.value <= makespan && bound.gap(makespan) >= 0.0);
+    }
+}
