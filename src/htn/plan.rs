@@ -223,26 +223,44 @@ impl Solution {
     /// The plans in the readable text form of `aerie plan` and the REPL: numbered steps, costs,
     /// and the decomposition when the planner kept it.
     pub fn text(&self, domain: &Domain, problem: &Problem) -> String {
-        let names = problem.names();
         let n = self.plans.len();
         let mut out = String::new();
         for (i, p) in self.plans.iter().enumerate() {
-            // Writing into a String cannot fail.
-            let _ = writeln!(
-                out,
-                "plan {} of {n}: cost {}, {} steps",
-                i + 1,
-                java_double(p.cost),
-                p.steps.len()
-            );
-            for k in 0..p.steps.len() {
-                let _ = writeln!(out, "  {:>4}. {}", k + 1, p.step(k, names));
-            }
-            if let Some(t) = p.tree_text(domain, names) {
-                out.push_str("decomposition:\n");
-                for line in t.lines() {
-                    let _ = writeln!(out, "  {line}");
-                }
+            out.push_str(&p.text(i + 1, Some(n), domain, problem.names()));
+        }
+        out
+    }
+}
+
+impl Plan {
+    /// The plan in the readable text form, headed `plan NUMBER of TOTAL: cost C, K steps` (or
+    /// `plan NUMBER: ...` while the total is not known, as when plans are printed as they are
+    /// found).
+    pub fn text(
+        &self,
+        number: usize,
+        of: Option<usize>,
+        domain: &Domain,
+        names: Names<'_>,
+    ) -> String {
+        let mut out = format!("plan {number}");
+        if let Some(n) = of {
+            let _ = write!(out, " of {n}");
+        }
+        // Writing into a String cannot fail.
+        let _ = writeln!(
+            out,
+            ": cost {}, {} steps",
+            java_double(self.cost),
+            self.steps.len()
+        );
+        for k in 0..self.steps.len() {
+            let _ = writeln!(out, "  {:>4}. {}", k + 1, self.step(k, names));
+        }
+        if let Some(t) = self.tree_text(domain, names) {
+            out.push_str("decomposition:\n");
+            for line in t.lines() {
+                let _ = writeln!(out, "  {line}");
             }
         }
         out

@@ -9,6 +9,7 @@ mod check;
 mod exit_codes;
 mod fmt;
 mod plan;
+mod plan_limits;
 mod readme;
 mod run;
 mod safety;
