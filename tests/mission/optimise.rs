@@ -173,24 +173,23 @@ fn the_planner_in_the_loop_beats_the_papers_allocation_and_objective_on_arcas11(
         None,
     );
     let paper = paper.schedule.schedule.makespan;
-    for seed in [0] {
-        let m = optimised(seed);
-        let makespan = m.schedule.schedule.makespan;
-        // the mission flies the plan the search scored, and it passes the mission checks
-        assert_eq!(m.allocation.score.cost, Some(makespan), "seed {seed}");
-        assert_eq!(m.allocation.objective.name, "makespan");
-        assert!(m.allocation.order.is_some());
-        super::checked(&m);
-        let travel_balance = m.travel_balance.unwrap().unwrap();
-        assert!(
-            makespan <= travel_balance,
-            "seed {seed}: {makespan} > {travel_balance}"
-        );
-        assert!(
-            makespan < paper,
-            "seed {seed}: {makespan} against Listing 4's {paper}"
-        );
-        let bound = m.bound.unwrap();
-        assert!(bound.value <= makespan && bound.gap(makespan) >= 0.0);
-    }
+    let seed = 0;
+    let m = optimised(seed);
+    let makespan = m.schedule.schedule.makespan;
+    // the mission flies the plan the search scored, and it passes the mission checks
+    assert_eq!(m.allocation.score.cost, Some(makespan), "seed {seed}");
+    assert_eq!(m.allocation.objective.name, "makespan");
+    assert!(m.allocation.order.is_some());
+    super::checked(&m);
+    let travel_balance = m.travel_balance.unwrap().unwrap();
+    assert!(
+        makespan <= travel_balance,
+        "seed {seed}: {makespan} > {travel_balance}"
+    );
+    assert!(
+        makespan < paper,
+        "seed {seed}: {makespan} against Listing 4's {paper}"
+    );
+    let bound = m.bound.unwrap();
+    assert!(bound.value <= makespan && bound.gap(makespan) >= 0.0);
 }
