@@ -53,7 +53,7 @@ fn parse_count(s: &str) -> Result<PlanCount, String> {
     }
 }
 
-fn parse_secs(s: &str) -> Result<Duration, String> {
+pub(super) fn parse_secs(s: &str) -> Result<Duration, String> {
     aerie::input::parse_seconds(s)
 }
 

@@ -41,6 +41,7 @@
 pub(crate) mod builtins;
 pub(crate) mod domain;
 pub(crate) mod error;
+pub(crate) mod explain;
 pub(crate) mod guard;
 pub(crate) mod inspect;
 pub(crate) mod lower;
@@ -53,6 +54,7 @@ pub(crate) mod sort;
 pub(crate) mod state;
 pub(crate) mod term;
 pub(crate) mod unify;
+pub(crate) mod verify;
 
 pub use domain::{Domain, Problem};
 pub use domain::{Expr, ProblemPart, TaskTree};
@@ -65,6 +67,10 @@ pub use search::step::{Choice, How};
 pub use search::{DeadEnd, ForallMode, Limit, Options, PlanCount, Progress, Stats, Tracer, Tried};
 pub use state::State;
 pub use term::{CallTerm, Fun, List, Names, Show, Sym, Symbols, Term, java_double};
+pub use verify::{
+    Expected, Follow, Instance, Miss, Missed, Ordered, Refutation, Reject, Replayed, Touched,
+    Verdict,
+};
 
 use crate::syntax::{self, Diagnostic, Diagnostics, Source};
 use builtins::{Functions, UserFn};

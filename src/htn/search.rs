@@ -16,12 +16,15 @@ use super::prover::{Ctx, PreIt};
 use super::state::State;
 use super::term::{Term, java_double};
 use super::unify::{Bindings, matches_all};
+use super::verify::{Follow, Instance, Miss, Missed};
 use std::ops::ControlFlow;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
+pub(crate) mod follow;
 pub(crate) mod step;
+pub(crate) use follow::Furthest;
 pub use step::{DeadEnd, Tracer, Tried};
 
 /// How many plans to look for.
@@ -264,6 +267,17 @@ struct Search<'a, 'd> {
     best: Option<f64>,
     /// The depth of the frame being advanced (for the trace).
     depth: usize,
+    /// Verification: the plan every applied operator instance must be the next step of.
+    follow: Option<&'a mut (dyn Follow + 'a)>,
+    /// Verification: the furthest point of the plan a decomposition reached.
+    furthest: Option<Furthest>,
+    /// Verification: see [`Following::bound`].
+    bound: bool,
+    /// Verification: the fingerprints of the nodes whose every continuation failed.
+    refuted: follow::Refuted,
+    /// Verification: what the verifier keeps per frame, a stack beside the frames (a frame
+    /// of a plain search carries nothing for it).
+    followed: Vec<follow::Followed>,
 }
 
 /// A child of a frame: its network, its candidates (empty: a plan is complete), and its origin.
@@ -271,6 +285,8 @@ struct Child {
     net: Net,
     cands: Vec<Candidate>,
     origin: Option<(Net, Box<[u32]>)>,
+    /// Following a plan: its primitive tasks that must become steps of the plan.
+    prims: usize,
 }
 
 impl Frame<'_> {
@@ -297,6 +313,11 @@ impl<'a, 'd> Search<'a, 'd> {
             opts,
             best: None,
             depth,
+            follow: None,
+            furthest: None,
+            bound: true,
+            refuted: follow::Refuted::default(),
+            followed: Vec::new(),
         }
     }
 
@@ -316,6 +337,17 @@ impl<'a, 'd> Search<'a, 'd> {
                     let Some(cand) = f.cands.get(f.ci).cloned() else {
                         return Ok(None);
                     };
+                    if cand.task.primitive
+                        && let Some(fw) = self.follow.as_deref()
+                        && !fw.may_take(&cand.task)
+                    {
+                        self.top().missed.push(Missed {
+                            task: cand.task,
+                            miss: Miss::NotNext,
+                        });
+                        f.ci += 1;
+                        continue;
+                    }
                     f.alt = if cand.task.primitive {
                         Alt::Op {
                             after: f.net.replace(&cand.path, Vec::new()),
@@ -346,6 +378,9 @@ impl<'a, 'd> Search<'a, 'd> {
                         self.steps.pop();
                         self.cost = before;
                         self.state.undo(mark);
+                        if let Some(fw) = self.follow.as_deref_mut() {
+                            fw.untake();
+                        }
                     }
                     let task = &cand.task;
                     if cur.is_none() {
@@ -381,8 +416,6 @@ impl<'a, 'd> Search<'a, 'd> {
                         continue;
                     }
                     let c = cost(t.op, &t.b, cx)?;
-                    let op = ops[*oi];
-                    self.tell(Tried::Operator { task, op }, true);
                     let args = super::unify::instantiate_all(&t.op.params, &t.b, cx.fns)?;
                     let step = Step {
                         name: t.op.name,
@@ -393,6 +426,20 @@ impl<'a, 'd> Search<'a, 'd> {
                     if total.is_nan() || (c < 0.0 && self.opts.optimal) {
                         return Err(bad_cost(t.op, &step, self.cost));
                     }
+                    if let Some(fw) = self.follow.as_deref_mut() {
+                        let at = Instance {
+                            step: &step,
+                            op: t.op,
+                            b: &t.b,
+                            fns: cx.fns,
+                        };
+                        if let Err(why) = fw.take(&at)? {
+                            follow::miss(&mut self.top().missed, task, step, why);
+                            self.state.undo(mark);
+                            continue;
+                        }
+                    }
+                    self.tell(Tried::Operator { task, op: ops[*oi] }, true);
                     self.steps.push(step);
                     t.applied = Some((mark, self.cost));
                     self.cost = total;
@@ -410,6 +457,7 @@ impl<'a, 'd> Search<'a, 'd> {
                         net: after.clone(),
                         cands: after.first(&[]),
                         origin: None,
+                        prims: self.prims().saturating_sub(1),
                     }));
                 }
                 Alt::Method { cand, ms, mi, cur } => {
@@ -483,10 +531,15 @@ impl<'a, 'd> Search<'a, 'd> {
                         cands = child.first(&[]);
                     }
                     f.cands = Vec::new();
+                    let prims = match self.follow.as_deref() {
+                        Some(fw) => self.prims() + follow::primitives(&sub, fw),
+                        None => 0,
+                    };
                     return Ok(Some(Child {
                         net: child,
                         cands,
                         origin: Some((sub, cand.path.clone())),
+                        prims,
                     }));
                 }
             }
@@ -527,8 +580,35 @@ pub(crate) fn search<'d>(
     run: &mut Run,
     found: &mut dyn FnMut(Plan) -> ControlFlow<()>,
 ) -> Result<Outcome, PlanError> {
+    search_following(cx, state, root, opts, run, found, None).map(|(out, _)| out)
+}
+
+/// Following a plan (the verifier): the plan every applied operator instance must be the next
+/// step of, and whether to cut off networks with more primitive tasks than the plan has steps
+/// left (off to explain a refutation: then the plan is followed as far as it goes).
+pub(crate) struct Following<'a> {
+    pub follow: &'a mut dyn Follow,
+    pub bound: bool,
+}
+
+/// [`search`]; with `following`, every operator instance applied must be the next step of the
+/// plan it follows, a plan counts only when the follower says it is complete, and the furthest
+/// point reached is kept.
+pub(crate) fn search_following<'a, 'd>(
+    cx: &'a Ctx<'d>,
+    state: &'a mut State,
+    root: Net,
+    opts: &'a Options,
+    run: &mut Run,
+    found: &mut dyn FnMut(Plan) -> ControlFlow<()>,
+    following: Option<Following<'a>>,
+) -> Result<(Outcome, Option<Furthest>), PlanError> {
     let start = Instant::now();
     let mut s = Search::new(cx, state, opts, 0);
+    if let Some(f) = following {
+        s.follow = Some(f.follow);
+        s.bound = f.bound;
+    }
     let mut stats = Stats::default();
     let want = match (opts.optimal, opts.plans) {
         (true, _) | (false, PlanCount::All) => u64::MAX,
@@ -540,19 +620,26 @@ pub(crate) fn search<'d>(
     let mut dead_end: Option<DeadEnd> = None;
     let mut frames: Vec<Frame<'d>> = Vec::new();
     let first = root.first(&[]);
+    let prims = match s.follow.as_deref() {
+        Some(fw) => follow::primitives(&root, fw),
+        None => 0,
+    };
     let tree_root = opts.tree.then(|| root.clone());
     stats.peak_state = s.state.len();
     if first.is_empty() {
-        plans = 1;
-        let empty = Plan {
-            tree: tree_root.as_ref().map(|r| PlanTree::build(r, &[])),
-            ..Plan::default()
-        };
-        if opts.optimal {
-            best = Some(empty);
-        } else {
-            let _ = found(empty);
+        if s.complete(&root)? {
+            plans = 1;
+            let empty = Plan {
+                tree: tree_root.as_ref().map(|r| PlanTree::build(r, &[])),
+                ..Plan::default()
+            };
+            if opts.optimal {
+                best = Some(empty);
+            } else {
+                let _ = found(empty);
+            }
         }
+    } else if !s.within_bound(&root, prims)? {
     } else if !take_node(&mut run.nodes_left) {
         limit = Some(Limit::Nodes);
     } else {
@@ -564,6 +651,7 @@ pub(crate) fn search<'d>(
             alt: Alt::Next,
             events: 0,
         });
+        s.push_followed(prims, None);
         stats.nodes = 1;
     }
     loop {
@@ -591,10 +679,17 @@ pub(crate) fn search<'d>(
                         Err(e) => return Err(e),
                     }
                 }
+                if s.follow.is_some() {
+                    s.note_dead_end(f)?;
+                }
+                s.pop_followed();
                 frames.pop();
                 stats.backtracks += 1;
             }
             Some(child) if child.cands.is_empty() => {
+                if !s.complete(&child.net)? {
+                    continue;
+                }
                 stats.peak_state = stats.peak_state.max(s.state.len());
                 let plan = Plan {
                     steps: s.steps.clone(),
@@ -610,7 +705,20 @@ pub(crate) fn search<'d>(
                     break;
                 }
             }
-            Some(Child { net, cands, origin }) => {
+            Some(Child {
+                net,
+                cands,
+                origin,
+                prims,
+            }) => {
+                if !s.within_bound(&net, prims)? {
+                    continue;
+                }
+                let key = s.memo_key(&net);
+                if key.is_some_and(|k| s.refuted.contains(&k)) {
+                    stats.backtracks += 1;
+                    continue;
+                }
                 if opts.max_depth.is_some_and(|d| frames.len() >= d) {
                     limit = Some(Limit::Depth);
                     break;
@@ -644,6 +752,7 @@ pub(crate) fn search<'d>(
                     alt: Alt::Next,
                     events,
                 });
+                s.push_followed(prims, key);
                 stats.max_depth = stats.max_depth.max(frames.len());
             }
         }
@@ -654,9 +763,11 @@ pub(crate) fn search<'d>(
     run.nodes += stats.nodes;
     run.plans += plans;
     stats.time = start.elapsed();
-    Ok(Outcome {
+    let furthest = s.furthest.take();
+    let out = Outcome {
         stats,
         limit,
         dead_end: dead_end.filter(|_| plans == 0),
-    })
+    };
+    Ok((out, furthest))
 }

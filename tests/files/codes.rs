@@ -52,7 +52,6 @@ const NOT_YET_TRIGGERED: &[(&str, &str)] = &[
     ("aerie::scene::no_location", "mission (scene)"),
     ("aerie::scene::no_parts", "arch (scene)"),
     ("aerie::scene::no_uavs", "mission (scene)"),
-    ("aerie::validate::no_plan", "temporal"),
 ];
 
 pub fn trials() -> Vec<Trial> {

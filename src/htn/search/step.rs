@@ -194,7 +194,7 @@ pub enum FailedAt {
     Method { method: usize, branch: usize },
 }
 
-pub(super) fn dead_end(
+pub(crate) fn dead_end(
     cx: &Ctx<'_>,
     state: &State,
     depth: usize,
