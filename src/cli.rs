@@ -12,6 +12,7 @@ mod mission;
 mod output;
 mod plan;
 mod read;
+mod report;
 mod temporal;
 
 /// The exit codes of every subcommand: the table "Exit codes" of the README, one test per row
@@ -90,6 +91,7 @@ enum Command {
     },
     Allocate(allocation::AllocateArgs),
     Mission(mission::MissionArgs),
+    Report(report::ReportArgs),
     Gantt(temporal::GanttArgs),
     Mtp(temporal::MtpArgs),
     Validate(temporal::ValidateArgs),
@@ -133,6 +135,7 @@ pub fn main() -> ExitCode {
         } => assembly::assemble(scene, output, check),
         Command::Allocate(a) => report(allocation::allocate(a)),
         Command::Mission(a) => mission::mission(a),
+        Command::Report(a) => report::report(a),
         Command::Gantt(a) => temporal::gantt(a),
         Command::Mtp(a) => temporal::mtp(a),
         Command::Validate(a) => temporal::validate(a),

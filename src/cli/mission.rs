@@ -1,8 +1,9 @@
-//! `aerie mission`: the whole pipeline. Argument handling, progress, writing the six files and
-//! the summary only; the work is `aerie::mission::run`.
+//! `aerie mission`: the whole pipeline. Argument handling, progress, writing the six files of
+//! the stages and the report's three, and the summary only; the work is `aerie::mission::run`.
 
 use super::Exit;
 use super::output::write_atomic;
+use super::report::ColourArg;
 use aerie::allocation::Settings;
 use aerie::mission::{self, Allocator, Event, Limits, Mission, MissionError, Options, Stage};
 use aerie::scene;
@@ -13,7 +14,7 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 /// Plan a whole mission: assembly plan, allocation, JSHOP2 problem, timed plan (HTN + MTP),
-/// schedule and Gantt chart, written to a folder (exit codes: 0 ok, 1 error, 3 the fleet
+/// schedule and Gantt chart, written to a folder with the site, the structure and an HTML replay (exit codes: 0 ok, 1 error, 3 the fleet
 /// cannot build the structure, 4 a planner limit stopped the search).
 #[derive(Args, Debug)]
 pub struct MissionArgs {
@@ -25,7 +26,7 @@ pub struct MissionArgs {
     /// Seed of the allocation's local search: the same seed gives the same files.
     #[arg(long, default_value_t = Settings::default().seed)]
     seed: u64,
-    /// The folder for the six files (created if needed); default `out/SCENE-NAME`.
+    /// The folder for the nine files (created if needed); default `out/SCENE-NAME`.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
     /// Stop the allocation's local search after this many steps.
@@ -37,6 +38,9 @@ pub struct MissionArgs {
     /// ... or this many nodes.
     #[arg(long, value_name = "N", default_value_t = Limits::default().nodes)]
     max_nodes: u64,
+    /// Colour the parts of structure.svg by assembly level or by UAV.
+    #[arg(long, value_enum, default_value_t = ColourArg::Level)]
+    colour: ColourArg,
     /// Print nothing but errors.
     #[arg(long)]
     quiet: bool,
@@ -107,7 +111,10 @@ fn run(args: &MissionArgs) -> miette::Result<()> {
         message: format!("cannot create the folder {}: {e}", out.display()),
     })?;
     let inputs: Vec<&Path> = args.scene.iter().map(PathBuf::as_path).collect();
-    for (name, text) in m.files() {
+    let report = m.report(&aerie::report::Options {
+        colour: args.colour.into(),
+    });
+    for (name, text) in m.files().into_iter().chain(report) {
         write_atomic(&out.join(name), text.as_bytes(), &inputs)?;
     }
     if !args.quiet {

@@ -30,7 +30,7 @@ pub use schedule::{MissionSchedule, UavTotals};
 
 use crate::allocation::{self, Allocation, Model, Settings};
 use crate::assembly::{self, AssemblyPlan};
-use crate::report::gantt;
+use crate::report::{self, gantt};
 use crate::scene::Scene;
 use crate::syntax::{Source, print};
 use std::collections::HashMap;
@@ -151,6 +151,33 @@ impl Mission {
             ("schedule.json", self.schedule.to_json(&self.scene.name)),
             ("gantt.svg", self.gantt.clone()),
         ]
+    }
+
+    /// The report's three files drawn from this mission ([`crate::report::figures`]):
+    /// site.svg, structure.svg, report.html.
+    pub fn report(&self, options: &report::Options) -> [(&'static str, String); 3] {
+        let uavs: Vec<report::UavFigures> = self
+            .schedule
+            .uavs
+            .iter()
+            .map(|u| report::UavFigures {
+                uav: u.uav.clone(),
+                parts: u.parts.clone(),
+                busy: u.busy,
+                flight: u.flight,
+                idle: u.idle,
+                battery_used: u.battery_used,
+            })
+            .collect();
+        let data = report::Mission {
+            scene: &self.scene,
+            assembly: &self.assembly.plan,
+            allocation: &self.allocation,
+            schedule: &self.schedule.schedule,
+            uavs: &uavs,
+            gantt: &self.gantt,
+        };
+        report::figures(&data, options)
     }
 }
 

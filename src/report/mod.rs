@@ -1,3 +1,91 @@
-//! Reports drawn from plans: the Gantt chart of a schedule.
+//! Reports drawn from a mission: the Gantt chart of its schedule (Fig. 3 of the paper), the site
+//! with the UAVs' routes (Fig. 1, [`site`]), the structure in 3D (Fig. 2, [`structure`]), the
+//! assembly plan's dependency graph ([`graph`]), and one HTML page that holds them all and
+//! replays the mission in time ([`html`]).
+//!
+//! Every picture is a function of plain data that returns the document as text: the same data
+//! gives the same bytes. Nothing here prints or writes files; [`read`] reads a mission's output
+//! folder back.
+//!
+//! ```
+//! use aerie::report::{self, Mission, Options};
+//! let scene = aerie::scene::arcas11();
+//! let plan = aerie::assembly::plan(&scene).unwrap().plan;
+//! # let model = aerie::allocation::Model::new(&scene, &plan).unwrap();
+//! # let allocation = aerie::allocation::solve(&model, &Default::default(), None, &mut |_| {}).unwrap().allocation;
+//! let schedule = aerie::temporal::Schedule::default();
+//! let m = Mission { scene: &scene, assembly: &plan, allocation: &allocation,
+//!                   schedule: &schedule, uavs: &[], gantt: "<svg/>" };
+//! let [(site, _), (structure, _), (page, html)] = report::figures(&m, &Options::default());
+//! assert_eq!([site, structure, page], ["site.svg", "structure.svg", "report.html"]);
+//! assert!(html.starts_with("<!DOCTYPE html>"));
+//! ```
 
 pub mod gantt;
+pub mod graph;
+pub mod html;
+mod projection;
+pub mod read;
+pub mod site;
+mod solid;
+pub mod structure;
+mod svg;
+pub mod track;
+
+pub use read::ReportError;
+pub use structure::Colouring;
+
+use crate::allocation::Allocation;
+use crate::assembly::AssemblyPlan;
+use crate::scene::Scene;
+use crate::temporal::Schedule;
+
+/// A mission as the report draws it: the data of its output files.
+#[derive(Debug, Clone, Copy)]
+pub struct Mission<'a> {
+    /// The scene as flown (with the mission's fleet).
+    pub scene: &'a Scene,
+    pub assembly: &'a AssemblyPlan,
+    pub allocation: &'a Allocation,
+    /// The timed plan: rows are the UAVs, labels over assembly steps name their part.
+    pub schedule: &'a Schedule,
+    /// Per UAV: its figures (schedule.json's `uavs`).
+    pub uavs: &'a [UavFigures],
+    /// The Gantt chart (gantt.svg), shown in the page with a moving cursor.
+    pub gantt: &'a str,
+}
+
+/// One UAV's figures over the mission, in seconds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UavFigures {
+    pub uav: String,
+    /// The parts it carries.
+    pub parts: Vec<String>,
+    pub busy: f64,
+    pub flight: f64,
+    pub idle: f64,
+    pub battery_used: f64,
+}
+
+/// How to draw the report.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Options {
+    /// What the structure's colours say.
+    pub colour: Colouring,
+}
+
+/// The report's three files, by name: `site.svg`, `structure.svg`, `report.html`.
+pub fn figures(m: &Mission<'_>, options: &Options) -> [(&'static str, String); 3] {
+    let structure = structure::Options {
+        colour: options.colour,
+        ..structure::Options::default()
+    };
+    [
+        ("site.svg", site::svg(m.scene, m.schedule, &site::Options::default())),
+        (
+            "structure.svg",
+            structure::svg(m.scene, m.assembly, Some(m.allocation), &structure),
+        ),
+        ("report.html", html::page(m, options)),
+    ]
+}

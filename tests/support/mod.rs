@@ -4,4 +4,5 @@
 
 pub mod corpus;
 pub mod ipc2002;
+pub mod svg;
 pub mod uav_assembly;

@@ -1,0 +1,77 @@
+//! `aerie report`: redraw the pictures of a mission (site.svg, structure.svg, report.html)
+//! from its output folder. Argument handling and writing only; the work is `aerie::report`.
+
+use super::Exit;
+use super::output::write_atomic;
+use aerie::report::{self, Colouring};
+use aerie::scene;
+use clap::{Args, ValueEnum};
+use std::path::{Path, PathBuf};
+
+/// `--colour level|uav`.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum ColourArg {
+    /// By assembly level.
+    #[default]
+    Level,
+    /// By the UAVs that carry each part.
+    Uav,
+}
+
+impl From<ColourArg> for Colouring {
+    fn from(c: ColourArg) -> Colouring {
+        match c {
+            ColourArg::Level => Colouring::Level,
+            ColourArg::Uav => Colouring::Uav,
+        }
+    }
+}
+
+/// Draw a mission's site (site.svg), structure (structure.svg) and the HTML replay
+/// (report.html) from the folder `aerie mission` wrote, into that folder.
+#[derive(Args, Debug)]
+pub struct ReportArgs {
+    /// The mission's output folder.
+    dir: PathBuf,
+    /// The scene the mission flew (its files hold no part geometry); without it, the embedded
+    /// `problems/arcas11` scene.
+    #[arg(long)]
+    scene: Option<PathBuf>,
+    /// Colour the structure's parts by assembly level or by UAV.
+    #[arg(long, value_enum, default_value_t = ColourArg::Level)]
+    colour: ColourArg,
+    /// Print nothing but errors.
+    #[arg(long)]
+    quiet: bool,
+}
+
+pub fn report(args: ReportArgs) -> Exit {
+    match run(&args) {
+        Ok(()) => Exit::Ok,
+        Err(e) => {
+            eprintln!("{e:?}");
+            Exit::Error
+        }
+    }
+}
+
+fn run(args: &ReportArgs) -> miette::Result<()> {
+    let scene = match &args.scene {
+        Some(path) => scene::load_mission(path)?,
+        None => scene::arcas11_mission(),
+    };
+    let folder = report::read::folder(&args.dir, &scene)?;
+    let options = report::Options {
+        colour: args.colour.into(),
+    };
+    let mut inputs: Vec<&Path> = folder.files.iter().map(PathBuf::as_path).collect();
+    inputs.extend(args.scene.as_deref());
+    for (name, text) in report::figures(&folder.mission(), &options) {
+        let path = args.dir.join(name);
+        write_atomic(&path, text.as_bytes(), &inputs)?;
+        if !args.quiet {
+            println!("wrote {}", path.display());
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,288 @@
+//! A mission's output folder read back (`aerie report OUT_DIR`): its schedule.json,
+//! assembly_plan.xml, allocation.json, problem.jshop and gantt.svg, checked against the scene
+//! the mission flew (the files hold no part geometry, so the scene is given again). Each
+//! failure names the file and the item: a file missing, a field malformed, a scene that is not
+//! the mission's.
+
+use super::{Mission, UavFigures};
+use crate::allocation::{self, Allocation, AllocationError, Model};
+use crate::assembly::{AssemblyError, AssemblyPlan, xml};
+use crate::scene::{Scene, SceneError};
+use crate::syntax::{self, Diagnostics, Source, ast};
+use crate::temporal::{Schedule, ScheduleError};
+use miette::Diagnostic;
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use thiserror::Error;
+
+/// The files read, in order.
+pub const FILES: [&str; 5] = [
+    "schedule.json",
+    "assembly_plan.xml",
+    "allocation.json",
+    "problem.jshop",
+    "gantt.svg",
+];
+
+#[derive(Debug, Error, Diagnostic)]
+pub enum ReportError {
+    /// A file of the mission is not in the folder.
+    #[error("{file}: not found")]
+    #[diagnostic(
+        code(aerie::report::missing),
+        help("give the folder `aerie mission --out DIR` wrote (it writes {})", FILES.join(", "))
+    )]
+    Missing { file: String },
+
+    /// A file could not be read.
+    #[error("{file}: {message}")]
+    #[diagnostic(code(aerie::report::io))]
+    Io { file: String, message: String },
+
+    /// A file reads but an item of it is not what the mission writes.
+    #[error("{file}: {item}: {message}")]
+    #[diagnostic(code(aerie::report::malformed))]
+    Malformed {
+        file: String,
+        item: String,
+        message: String,
+    },
+
+    /// The scene given is not the one the mission flew.
+    #[error("{file}: {message}")]
+    #[diagnostic(
+        code(aerie::report::mismatch),
+        help("give the scene the mission was run on: `aerie report DIR --scene SCENE`")
+    )]
+    Mismatch { file: String, message: String },
+
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Schedule(#[from] ScheduleError),
+
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Assembly(#[from] AssemblyError),
+
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Allocation(#[from] AllocationError),
+
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Scene(#[from] SceneError),
+
+    /// problem.jshop does not read as a JSHOP2 problem.
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Problem(Diagnostics),
+}
+
+/// A mission's data, read back from its folder.
+#[derive(Debug, Clone)]
+pub struct Folder {
+    /// The scene with the mission's fleet.
+    pub scene: Scene,
+    pub assembly: AssemblyPlan,
+    pub allocation: Allocation,
+    pub schedule: Schedule,
+    pub uavs: Vec<UavFigures>,
+    pub gantt: String,
+    /// The files read.
+    pub files: Vec<PathBuf>,
+}
+
+impl Folder {
+    pub fn mission(&self) -> Mission<'_> {
+        Mission {
+            scene: &self.scene,
+            assembly: &self.assembly,
+            allocation: &self.allocation,
+            schedule: &self.schedule,
+            uavs: &self.uavs,
+            gantt: &self.gantt,
+        }
+    }
+}
+
+fn text(dir: &Path, name: &str) -> Result<(String, String), ReportError> {
+    let path = dir.join(name);
+    let shown = path.display().to_string();
+    match std::fs::read_to_string(&path) {
+        Ok(t) => Ok((t, shown)),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Err(ReportError::Missing { file: shown }),
+        Err(e) => Err(ReportError::Io {
+            file: shown,
+            message: e.to_string(),
+        }),
+    }
+}
+
+/// Reads the mission in `dir`, flown on `scene` (the fleet is made to the mission's size with
+/// [`Scene::with_fleet`]).
+pub fn folder(dir: &Path, scene: &Scene) -> Result<Folder, ReportError> {
+    let (schedule_text, schedule_file) = text(dir, FILES[0])?;
+    let schedule = Schedule::from_json(&schedule_file, &schedule_text, 1)?;
+    let (name, uavs) = figures(&schedule_file, &schedule_text)?;
+    let mismatch = |file: &str, message: String| ReportError::Mismatch {
+        file: file.to_string(),
+        message,
+    };
+    if name != scene.name {
+        return Err(mismatch(
+            &schedule_file,
+            format!("the mission was flown on scene `{name}`, not on `{}`", scene.name),
+        ));
+    }
+    let scene = if schedule.rows.len() == scene.uavs.len() {
+        scene.clone()
+    } else {
+        scene.with_fleet(schedule.rows.len())?
+    };
+    let fleet: Vec<&str> = scene.uavs.iter().map(|u| u.name.as_str()).collect();
+    if schedule.rows != fleet {
+        return Err(mismatch(
+            &schedule_file,
+            format!("the mission's UAVs are {}; the scene's fleet is {}", schedule.rows.join(", "), fleet.join(", ")),
+        ));
+    }
+    let (plan_text, plan_file) = text(dir, FILES[1])?;
+    let names: Vec<String> = scene.parts.iter().map(|p| p.name.clone()).collect();
+    let assembly = xml::from_xml(&plan_text, &plan_file, Some(&names))?;
+    if let Some(p) = names.iter().find(|n| assembly.operation(n).is_none()) {
+        return Err(mismatch(&plan_file, format!("the plan does not assemble the scene's part `{p}`")));
+    }
+    let (alloc_text, alloc_file) = text(dir, FILES[2])?;
+    let model = Model::new(&scene, &assembly)?;
+    let allocation = allocation::json::from_json(&alloc_text, &alloc_file, &model)?;
+    let (problem_text, problem_file) = text(dir, FILES[3])?;
+    check_problem(&scene, &problem_file, problem_text)?;
+    let (gantt, gantt_file) = text(dir, FILES[4])?;
+    if !gantt.trim_start().starts_with("<svg") || !gantt.trim_end().ends_with("</svg>") {
+        return Err(ReportError::Malformed {
+            file: gantt_file,
+            item: "the document".into(),
+            message: "not an SVG document (`<svg ...>...</svg>`)".into(),
+        });
+    }
+    Ok(Folder {
+        scene,
+        assembly,
+        allocation,
+        schedule,
+        uavs,
+        gantt,
+        files: FILES.iter().map(|f| dir.join(f)).collect(),
+    })
+}
+
+/// schedule.json's `scene` and per-UAV figures.
+fn figures(file: &str, text: &str) -> Result<(String, Vec<UavFigures>), ReportError> {
+    let bad = |item: String, message: &str| ReportError::Malformed {
+        file: file.to_string(),
+        item,
+        message: message.to_string(),
+    };
+    let v: Value = serde_json::from_str(text).map_err(|e| bad("the document".into(), &e.to_string()))?;
+    let name = v
+        .get("scene")
+        .and_then(Value::as_str)
+        .ok_or_else(|| bad("`scene`".into(), "missing, or not a string: not a mission's schedule.json"))?;
+    let list = v
+        .get("uavs")
+        .and_then(Value::as_array)
+        .ok_or_else(|| bad("`uavs`".into(), "missing, or not a list"))?;
+    let mut out = Vec::with_capacity(list.len());
+    for (i, u) in list.iter().enumerate() {
+        let item = |key: &str| format!("uavs[{i}].{key}");
+        let number = |key: &str| {
+            u.get(key)
+                .and_then(Value::as_f64)
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| bad(item(key), "missing, or not a number"))
+        };
+        let uav = u
+            .get("uav")
+            .and_then(Value::as_str)
+            .ok_or_else(|| bad(item("uav"), "missing, or not a name"))?;
+        let parts = u
+            .get("parts")
+            .and_then(Value::as_array)
+            .and_then(|a| a.iter().map(|p| p.as_str().map(str::to_string)).collect::<Option<Vec<_>>>())
+            .ok_or_else(|| bad(item("parts"), "missing, or not a list of part names"))?;
+        out.push(UavFigures {
+            uav: uav.to_string(),
+            parts,
+            busy: number("busy")?,
+            flight: number("flight")?,
+            idle: number("idle")?,
+            battery_used: number("battery_used")?,
+        });
+    }
+    Ok((name.to_string(), out))
+}
+
+/// problem.jshop must place every location and home where the scene does.
+fn check_problem(scene: &Scene, file: &str, text: String) -> Result<(), ReportError> {
+    let source = Source::new(file, text);
+    let problem = syntax::parse_problem(&source).map_err(ReportError::Problem)?;
+    let facts: Vec<&ast::PredAtom> = problem
+        .pairs
+        .iter()
+        .flat_map(|p| &p.state)
+        .filter_map(|a| match a {
+            ast::Atom::Pred(p) => Some(p),
+            _ => None,
+        })
+        .collect();
+    let number = |t: &ast::Term| match t {
+        ast::Term::Num { value, .. } => Some(*value),
+        _ => None,
+    };
+    let symbol = |t: &ast::Term| match t {
+        ast::Term::Const(n) => Some(n.name.to_ascii_lowercase()),
+        _ => None,
+    };
+    let mismatch = |message: String| ReportError::Mismatch {
+        file: file.to_string(),
+        message,
+    };
+    for l in &scene.locations {
+        let at = facts.iter().find_map(|f| match f.args.as_slice() {
+            [id, x, y, z] if f.pred.name == "position" && number(id) == Some(f64::from(l.id)) => {
+                Some([number(x)?, number(y)?, number(z)?])
+            }
+            _ => None,
+        });
+        let Some(at) = at else {
+            return Err(ReportError::Malformed {
+                file: file.to_string(),
+                item: format!("location {}", l.id),
+                message: "no `(position L X Y Z)` fact for it: not the problem of this scene's mission".into(),
+            });
+        };
+        let p = l.position;
+        let far = (at[0] - p.x).abs().max((at[1] - p.y).abs()).max((at[2] - p.z).abs());
+        if far > 1e-6 * (1.0 + p.norm()) {
+            return Err(mismatch(format!(
+                "location {} is at ({}, {}, {}) in the mission, at ({}, {}, {}) in the scene",
+                l.id, at[0], at[1], at[2], p.x, p.y, p.z
+            )));
+        }
+    }
+    for u in &scene.uavs {
+        let home = facts.iter().find_map(|f| match f.args.as_slice() {
+            [name, id] if f.pred.name == "home" && symbol(name).as_deref() == Some(&u.name.to_ascii_lowercase()) => number(id),
+            _ => None,
+        });
+        if home != Some(f64::from(u.home)) {
+            return Err(mismatch(format!(
+                "{}'s home is {} in the mission, {} in the scene",
+                u.name,
+                home.map_or("not given".to_string(), |h| h.to_string()),
+                u.home
+            )));
+        }
+    }
+    Ok(())
+}

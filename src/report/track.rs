@@ -1,0 +1,159 @@
+//! Where the UAVs fly: per UAV, its flights between locations in time order, read from the
+//! schedule, and its place at any instant.
+//!
+//! The rule (the step schema of `domains/uav_assembly.jshop`, `domains/README.md`): a step
+//! whose operator starts with `!move` and whose last two arguments are locations flies its
+//! UAVs from the first of them to the second, from the step's start to its end (`!move U FROM
+//! TO`, and `!move2 U W P FROM TO` for two UAVs carrying a part together: a cooperative leg);
+//! a UAV is at the last place it flew to between flights, and at its home before its first.
+
+use crate::scene::Scene;
+use crate::temporal::{Schedule, Step};
+
+/// One flight of one UAV.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Leg {
+    /// Position of the step in `schedule.steps`.
+    pub step: usize,
+    pub start: f64,
+    pub end: f64,
+    pub from: u32,
+    pub to: u32,
+    /// Two UAVs fly it together, carrying a part.
+    pub cooperative: bool,
+}
+
+/// One UAV's flights.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Track {
+    pub uav: String,
+    /// Where it is before its first flight.
+    pub home: u32,
+    pub legs: Vec<Leg>,
+}
+
+/// A printed argument that is a location id of the scene.
+fn location(scene: &Scene, arg: &str) -> Option<u32> {
+    let x: f64 = arg.parse().ok()?;
+    let id = x as u32;
+    (x.fract() == 0.0 && x >= 0.0 && scene.location(id).is_some()).then_some(id)
+}
+
+/// The flight of a step: `(from, to)`.
+fn flight(scene: &Scene, step: &Step) -> Option<(u32, u32)> {
+    if !step.operator.trim_start_matches('!').starts_with("move") {
+        return None;
+    }
+    let [.., a, b] = step.args.as_slice() else {
+        return None;
+    };
+    Some((location(scene, a)?, location(scene, b)?))
+}
+
+/// Every UAV's track, in the fleet's order.
+pub fn tracks(scene: &Scene, schedule: &Schedule) -> Vec<Track> {
+    scene
+        .uavs
+        .iter()
+        .map(|u| {
+            let mut mine: Vec<(usize, &Step)> = schedule
+                .steps
+                .iter()
+                .enumerate()
+                .filter(|(_, s)| s.rows.iter().any(|r| *r == u.name))
+                .collect();
+            mine.sort_by(|a, b| a.1.start.total_cmp(&b.1.start).then(a.0.cmp(&b.0)));
+            let legs = mine
+                .into_iter()
+                .filter_map(|(i, s)| {
+                    let (from, to) = flight(scene, s)?;
+                    Some(Leg {
+                        step: i,
+                        start: s.start,
+                        end: s.end,
+                        from,
+                        to,
+                        cooperative: s.rows.len() > 1,
+                    })
+                })
+                .collect();
+            Track {
+                uav: u.name.clone(),
+                home: u.home,
+                legs,
+            }
+        })
+        .collect()
+}
+
+impl Track {
+    /// Where the UAV is at time `t` (x, y, z in metres): on the leg it flies then, else at the
+    /// end of its last leg, else at home.
+    pub fn position(&self, scene: &Scene, t: f64) -> [f64; 3] {
+        let at = |id: u32| {
+            scene
+                .location(id)
+                .map_or([0.0; 3], |l| [l.position.x, l.position.y, l.position.z])
+        };
+        let mut here = at(self.home);
+        for leg in &self.legs {
+            if t < leg.start {
+                break;
+            }
+            let (a, b) = (at(leg.from), at(leg.to));
+            if t < leg.end && leg.end > leg.start {
+                let f = (t - leg.start) / (leg.end - leg.start);
+                return [0, 1, 2].map(|k| a[k] + (b[k] - a[k]) * f);
+            }
+            here = b;
+        }
+        here
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn step(op: &str, args: &[&str], start: f64, d: f64, rows: &[&str]) -> Step {
+        Step {
+            index: 0,
+            operator: op.into(),
+            args: args.iter().map(|s| s.to_string()).collect(),
+            start,
+            duration: d,
+            end: start + d,
+            rows: rows.iter().map(|s| s.to_string()).collect(),
+            label: None,
+            group: None,
+        }
+    }
+
+    #[test]
+    fn uavs_fly_their_legs_and_wait_between_them() {
+        let scene = crate::scene::arcas11();
+        let s = Schedule::new(
+            vec!["uav1".into(), "uav4".into()],
+            vec![
+                step("!take_off", &["uav1", "23.0"], 0.0, 5.0, &["uav1"]),
+                step("!move", &["uav1", "23.0", "1.0"], 5.0, 10.0, &["uav1"]),
+                step("!pick2", &["uav1", "uav4", "box001", "1.0"], 15.0, 12.0, &["uav1", "uav4"]),
+                step("!move2", &["uav1", "uav4", "box001", "1.0", "2.0"], 27.0, 6.0, &["uav1", "uav4"]),
+            ],
+        );
+        let t = tracks(&scene, &s);
+        assert_eq!(t.len(), 4);
+        assert_eq!(t[0].legs.len(), 2);
+        assert!(!t[0].legs[0].cooperative && t[0].legs[1].cooperative);
+        assert_eq!(t[3].legs.len(), 1, "uav4 flies the cooperative leg only");
+        let home = scene.location(23).unwrap().position;
+        let stock = scene.location(1).unwrap().position;
+        let p = t[0].position(&scene, 2.0);
+        assert_eq!(p, [home.x, home.y, home.z]);
+        let p = t[0].position(&scene, 10.0);
+        assert!((p[0] - (home.x + stock.x) / 2.0).abs() < 1e-9);
+        assert_eq!(t[0].position(&scene, 20.0), [stock.x, stock.y, stock.z]);
+        let target = scene.location(2).unwrap().position;
+        assert_eq!(t[3].position(&scene, 99.0), [target.x, target.y, target.z]);
+    }
+}

@@ -1,0 +1,191 @@
+//! The three pictures of arcas11: well-formed, pinned by the outline of their structure, and
+//! holding what the mission says (every location numbered, each UAV's legs, every part, one
+//! frame per level); escaped names; the same bytes every time; a 91-part, 8-UAV mission.
+
+use crate::support::svg::{count, outline};
+use crate::{arcas11, report_file};
+use aerie::report::{Colouring, Options, structure};
+use std::collections::HashSet;
+
+fn uav_options() -> Options {
+    Options {
+        colour: Colouring::Uav,
+    }
+}
+
+#[test]
+fn site_is_well_formed_and_pinned() {
+    let m = arcas11();
+    let svg = report_file(m, "site.svg", &Options::default());
+    insta::assert_snapshot!("arcas11_site", outline(&svg));
+    // Every location is numbered once (places shared by several ids list them all).
+    let numbered: Vec<u32> = svg
+        .split(r#"class="location" data-id=""#)
+        .skip(1)
+        .flat_map(|rest| rest.split('"').next().unwrap().split('/').map(|id| id.parse::<u32>().unwrap()).collect::<Vec<_>>())
+        .collect();
+    let mut ids: Vec<u32> = m.scene.locations.iter().map(|l| l.id).collect();
+    ids.sort();
+    let mut on_map = numbered.clone();
+    on_map.sort();
+    on_map.dedup();
+    assert_eq!(on_map, ids, "every location is on the map");
+    // Each UAV's legs are its move steps; the cooperative ones are the two-UAV moves.
+    let s = &m.schedule.schedule;
+    for u in &m.scene.uavs {
+        let moves = s
+            .steps
+            .iter()
+            .filter(|st| st.operator.starts_with("!move") && st.rows.contains(&u.name))
+            .count();
+        let coop = s
+            .steps
+            .iter()
+            .filter(|st| st.operator == "!move2" && st.rows.contains(&u.name))
+            .count();
+        let route = svg
+            .split(&format!(r#"class="route" data-uav="{}""#, u.name))
+            .nth(1)
+            .unwrap()
+            .split("</g>")
+            .next()
+            .unwrap();
+        assert_eq!(count(route, r#"class="leg"#), moves, "{}'s legs", u.name);
+        assert_eq!(count(route, "leg cooperative"), coop, "{}'s cooperative legs", u.name);
+        assert!(coop > 0, "every UAV of arcas11 carries a heavy part with another");
+    }
+}
+
+#[test]
+fn structure_is_well_formed_and_pinned() {
+    let m = arcas11();
+    let svg = report_file(m, "structure.svg", &Options::default());
+    insta::assert_snapshot!("arcas11_structure", outline(&svg));
+    let view = svg.split(r#"<g class="strip">"#).next().unwrap();
+    for p in &m.scene.parts {
+        assert!(view.contains(&format!(r#"<g class="part" data-part="{}""#, p.name)), "{} drawn", p.name);
+    }
+    // Each part is named where it can be seen, or listed as hidden.
+    let labels = count(view, r#"class="label""#);
+    let hidden = view
+        .split(r#"class="hidden-parts""#)
+        .nth(1)
+        .map_or(0, |t| t.split("</text>").next().unwrap().matches(", ").count() + 1);
+    assert_eq!(labels + hidden, m.scene.parts.len());
+    // One frame per level, each with the parts of that level and below.
+    let levels = m.assembly.plan.levels();
+    let frames: Vec<&str> = svg.split(r#"<g class="frame""#).skip(1).collect();
+    assert_eq!(frames.len(), levels.len());
+    for (k, frame) in frames.iter().enumerate() {
+        let expected: usize = levels[..=k].iter().map(Vec::len).sum();
+        assert_eq!(count(frame, r#"class="part""#), expected, "frame after level {k}");
+    }
+}
+
+#[test]
+fn structure_by_uav_stripes_each_part_two_uavs_carry() {
+    let m = arcas11();
+    let svg = report_file(m, "structure.svg", &uav_options());
+    insta::assert_snapshot!("arcas11_structure_by_uav", outline(&svg));
+    let index = |name: &str| m.scene.uavs.iter().position(|u| u.name == name).unwrap();
+    for p in &m.allocation.parts {
+        let part = svg
+            .split(&format!(r#"<g class="part" data-part="{}""#, p.part))
+            .nth(1)
+            .unwrap()
+            .split("</g>")
+            .next()
+            .unwrap();
+        match p.uavs.as_slice() {
+            [a, b] => {
+                let id = format!("structure-pair-{}-{}", index(a), index(b));
+                assert!(part.contains(&format!("url(#{id})")), "{} striped {id}", p.part);
+                assert!(svg.contains(&format!(r#"<pattern id="{id}""#)));
+            }
+            [_] => assert!(!part.contains("url(#"), "{} in one colour", p.part),
+            _ => panic!("{} has no UAV", p.part),
+        }
+    }
+}
+
+#[test]
+fn the_page_holds_the_figures_and_the_replay_data() {
+    let m = arcas11();
+    let html = report_file(m, "report.html", &Options::default());
+    assert!(html.starts_with("<!DOCTYPE html>"));
+    assert!(html.contains("Content-Security-Policy") && html.contains("default-src 'none'"));
+    for needle in [r#"<svg xmlns="http://www.w3.org/2000/svg" class="site""#, r#"class="structure""#, r#"class="dependencies""#, r#"id="mission-data""#, r#"id="time""#, r#"id="play""#] {
+        assert!(html.contains(needle), "the page has {needle}");
+    }
+    assert!(html.contains(&m.gantt), "the Gantt chart as the mission drew it");
+    for word in ["http://", "https://", "src=", "href="] {
+        let uses: Vec<&str> = html.match_indices(word).map(|(i, _)| &html[i.saturating_sub(30)..(i + 40).min(html.len())]).filter(|c| !c.contains("http://www.w3.org/2000/svg")).collect();
+        assert!(uses.is_empty(), "nothing is loaded from anywhere: {uses:?}");
+    }
+    // Every inline SVG of the page is well-formed XML.
+    for (i, _) in html.match_indices("<svg ") {
+        let end = html[i..].find("</svg>").unwrap() + i + "</svg>".len();
+        outline(&html[i..end]);
+    }
+    // The replay's data: every step of the schedule.
+    let data = html.split(r#"<script type="application/json" id="mission-data">"#).nth(1).unwrap().split("</script>").next().unwrap();
+    let v: serde_json::Value = serde_json::from_str(data).unwrap();
+    assert_eq!(v["steps"].as_array().unwrap().len(), m.schedule.schedule.steps.len());
+    assert_eq!(v["uavs"].as_array().unwrap().len(), 4);
+}
+
+#[test]
+fn names_are_escaped() {
+    let text = r#"
+name = "a <scene> & 'more'"
+[[part]]
+name = "base & <top>"
+shape = { box = [0.2, 0.2, 0.1] }
+position = [0.0, 0.0, 0.05]
+[[part]]
+name = "top \"quoted\""
+shape = { cylinder = { radius = 0.05, height = 0.1 } }
+position = [0.0, 0.0, 0.15]
+"#;
+    let scene = aerie::scene::parse(text, "escaped.toml", ".".as_ref()).unwrap();
+    let plan = aerie::assembly::plan(&scene).unwrap().plan;
+    let svg = structure::svg(&scene, &plan, None, &Default::default());
+    let o = outline(&svg);
+    assert!(o.contains(r#"data-part="base & <top>""#), "{o}");
+    assert!(o.contains(r#"data-part="top \"quoted\"""#), "{o}");
+    outline(&aerie::report::site::svg(&scene, &Default::default(), &Default::default()));
+    outline(&aerie::report::graph::svg(&plan));
+}
+
+#[test]
+fn the_same_mission_gives_the_same_bytes() {
+    let m = arcas11();
+    assert_eq!(m.report(&Options::default()), m.report(&Options::default()));
+}
+
+/// 91 parts, 8 UAVs: every picture is drawn, well-formed, with every part and location
+/// (rendered and looked at for readability; see the report's note).
+#[test]
+fn a_large_mission_draws_every_part_and_location() {
+    let scene = aerie::scene::load_mission(concat!(env!("CARGO_MANIFEST_DIR"), "/problems/pyramid91/scene.toml").as_ref()).unwrap();
+    let options = aerie::mission::Options {
+        uavs: Some(8),
+        ..Default::default()
+    };
+    let m = aerie::mission::run(&scene, &options, &mut |_| {}).unwrap();
+    let [(_, site), (_, structure), (_, page)] = m.report(&uav_options());
+    outline(&site);
+    outline(&structure);
+    let ids: HashSet<u32> = site
+        .split(r#"class="location" data-id=""#)
+        .skip(1)
+        .flat_map(|rest| rest.split('"').next().unwrap().split('/').map(|id| id.parse::<u32>().unwrap()).collect::<Vec<_>>())
+        .collect();
+    assert_eq!(ids.len(), m.scene.locations.len());
+    assert!(site.contains(r#"class="inset" data-kind="assembly""#), "the assembly locations are numbered in an inset");
+    assert_eq!(count(&site, r#"class="route""#), 8);
+    for p in &m.scene.parts {
+        assert!(structure.contains(&format!(r#"data-part="{}""#, p.name)));
+    }
+    assert!(page.len() < 4_000_000, "the page stays small: {} bytes", page.len());
+}

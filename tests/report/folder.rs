@@ -1,0 +1,73 @@
+//! A mission's folder read back (`aerie::report::read::folder`): the same pictures as the
+//! mission drew, and a clear error naming the file and the item for a folder that is not a
+//! mission's, a file missing or malformed, or a scene that is not the mission's.
+
+use crate::{arcas11, write_mission};
+use aerie::report::{ReportError, read};
+use miette::Diagnostic;
+
+fn folder(name: &str) -> std::path::PathBuf {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("report-folder").join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    write_mission(arcas11(), &dir)
+}
+
+fn code(e: &ReportError) -> String {
+    e.code().map(|c| c.to_string()).unwrap_or_default()
+}
+
+#[test]
+fn a_folder_read_back_draws_what_the_mission_drew() {
+    let dir = folder("same");
+    let f = read::folder(&dir, &aerie::scene::arcas11_mission()).unwrap();
+    let again = aerie::report::figures(&f.mission(), &Default::default());
+    assert_eq!(again, arcas11().report(&Default::default()));
+}
+
+#[test]
+fn a_missing_file_is_named() {
+    let dir = folder("missing");
+    std::fs::remove_file(dir.join("allocation.json")).unwrap();
+    let e = read::folder(&dir, &aerie::scene::arcas11_mission()).unwrap_err();
+    assert_eq!(code(&e), "aerie::report::missing");
+    assert!(e.to_string().ends_with("allocation.json: not found"), "{e}");
+}
+
+#[test]
+fn a_malformed_item_is_named() {
+    let dir = folder("malformed");
+    let path = dir.join("schedule.json");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let broken = text.replacen(r#""busy":"#, r#""busy":"soon","was":"#, 1);
+    std::fs::write(&path, broken).unwrap();
+    let e = read::folder(&dir, &aerie::scene::arcas11_mission()).unwrap_err();
+    assert_eq!(code(&e), "aerie::report::malformed");
+    assert!(e.to_string().contains("schedule.json: uavs[0].busy: missing, or not a number"), "{e}");
+    std::fs::write(&path, "{}").unwrap();
+    let e = read::folder(&dir, &aerie::scene::arcas11_mission()).unwrap_err();
+    assert_eq!(code(&e), "aerie::temporal::bad_schedule", "{e}");
+}
+
+#[test]
+fn another_scene_is_refused() {
+    let dir = folder("scene");
+    let wall = aerie::scene::load_mission(concat!(env!("CARGO_MANIFEST_DIR"), "/problems/wall32/scene.toml").as_ref()).unwrap();
+    let e = read::folder(&dir, &wall).unwrap_err();
+    assert_eq!(code(&e), "aerie::report::mismatch");
+    assert!(e.to_string().contains("flown on scene `arcas11`, not on `wall32`"), "{e}");
+    // The same name but a location moved.
+    let mut moved = aerie::scene::arcas11_mission();
+    moved.locations[0].position.x += 1.0;
+    let e = read::folder(&dir, &moved).unwrap_err();
+    assert_eq!(code(&e), "aerie::report::mismatch");
+    assert!(e.to_string().contains("problem.jshop: location 1 is at (6, -1, 0) in the mission"), "{e}");
+}
+
+#[test]
+fn a_broken_gantt_chart_is_named() {
+    let dir = folder("gantt");
+    std::fs::write(dir.join("gantt.svg"), "not a chart").unwrap();
+    let e = read::folder(&dir, &aerie::scene::arcas11_mission()).unwrap_err();
+    assert_eq!(code(&e), "aerie::report::malformed");
+    assert!(e.to_string().contains("gantt.svg: the document: not an SVG document"), "{e}");
+}

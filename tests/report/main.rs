@@ -1,0 +1,52 @@
+//! The mission's pictures (`aerie::report`): site.svg (Fig. 1), structure.svg (Fig. 2) and
+//! report.html for arcas11 on the paper's allocation, pinned by snapshots of their structure,
+//! parsed as XML and checked against the mission's data; the page driven in headless Chromium;
+//! a mission's folder read back, and what reading a broken one says.
+
+#[path = "../support/mod.rs"]
+mod support;
+
+mod browser;
+mod figures;
+mod folder;
+
+use aerie::mission::{self, Allocator, Mission, Options};
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+/// The arcas11 mission on Listing 4's allocation (fixed by the paper, so the pictures change
+/// only when the planner or the drawing does).
+fn arcas11() -> &'static Mission {
+    static M: OnceLock<Mission> = OnceLock::new();
+    M.get_or_init(|| {
+        let given = aerie::allocation::paper::ARCAS11
+            .iter()
+            .map(|(u, parts)| (u.to_string(), parts.iter().map(|p| p.to_string()).collect()))
+            .collect();
+        let options = Options {
+            allocator: Allocator::Given(given),
+            ..Options::default()
+        };
+        mission::run(&aerie::scene::arcas11_mission(), &options, &mut |_| {})
+            .unwrap_or_else(|e| panic!("{:?}", miette::Report::new(e)))
+    })
+}
+
+/// A file of the report drawn from a mission.
+fn report_file(m: &Mission, name: &str, options: &aerie::report::Options) -> String {
+    m.report(options)
+        .into_iter()
+        .find(|(f, _)| *f == name)
+        .map(|(_, text)| text)
+        .unwrap_or_else(|| panic!("no {name} in the report"))
+}
+
+/// Writes every file of a mission (the six and the report's three) into `dir`.
+fn write_mission(m: &Mission, dir: &Path) -> PathBuf {
+    std::fs::create_dir_all(dir).unwrap();
+    let report = m.report(&Default::default());
+    for (name, text) in m.files().into_iter().chain(report) {
+        std::fs::write(dir.join(name), text).unwrap();
+    }
+    dir.to_path_buf()
+}
