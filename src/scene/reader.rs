@@ -12,6 +12,7 @@ use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use serde::Deserialize;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
 use toml::Spanned;
 
 /// Reads a scene; with `mission`, also makes the mission's checks (`Scene::check_mission`).
@@ -59,7 +60,7 @@ struct RawScene {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawGround {
-    height: Option<f64>,
+    height: Option<Spanned<f64>>,
     friction: Option<Spanned<f64>>,
 }
 
@@ -215,7 +216,10 @@ impl Reader<'_> {
         };
         let ground = match raw.ground {
             Some(g) => Ground {
-                height: g.height.unwrap_or(0.0),
+                height: match &g.height {
+                    Some(h) => self.number(h, "height", -1e7, 1e7)?,
+                    None => 0.0,
+                },
                 friction: match &g.friction {
                     Some(f) => self.number(f, "friction", 0.0, 10.0)?,
                     None => 0.8,
@@ -250,8 +254,15 @@ impl Reader<'_> {
             );
         }
         let kinds: HashMap<u32, LocationKind> = locations.iter().map(|l| (l.id, l.kind)).collect();
-        let (parts, part_spans) =
-            self.parts(raw.structure, raw.part, &kinds, raw.site.is_some())?;
+        // Reading meshes is part of the work the time limit bounds.
+        let deadline = Instant::now().checked_add(Duration::from_secs_f64(assembly.time_limit));
+        let (parts, part_spans) = self.parts(
+            raw.structure,
+            raw.part,
+            &kinds,
+            raw.site.is_some(),
+            deadline,
+        )?;
         if parts.is_empty() {
             return Err(SceneError::NoParts {
                 file: self.file.to_string(),
@@ -263,6 +274,8 @@ impl Reader<'_> {
             .map(|f| Ok::<_, SceneError>((self.fleet_rule(f.get_ref())?, f)))
             .transpose()?;
         let mut scene = Scene {
+            file: self.file.to_string(),
+            text: self.text.to_string(),
             name: raw.name.unwrap_or_else(|| "scene".into()),
             gravity,
             ground,
@@ -467,13 +480,14 @@ impl Reader<'_> {
         raw: Vec<RawPart>,
         kinds: &HashMap<u32, LocationKind>,
         site: bool,
+        deadline: Option<Instant>,
     ) -> Result<(Vec<Part>, Vec<PartKeys>), SceneError> {
         // Parts of the OBJ structure first (in file order), then the listed ones not in it.
         let mut from_obj: Vec<(String, MeshData)> = Vec::new();
         let (mut density, mut friction, mut decompose) = (MassSpec::Density(1000.0), 0.6, false);
         if let Some(s) = &structure {
             let path = self.dir.join(s.obj.get_ref());
-            from_obj = mesh::read_obj_objects(&path)
+            from_obj = mesh::read_obj_objects(&path, deadline)
                 .map_err(|m| input_error(self.file, self.text, s.obj.span(), m))?;
             if let Some(d) = &s.density {
                 density = MassSpec::Density(self.number(d, "density", 1e-3, 1e6)?);
@@ -489,6 +503,7 @@ impl Reader<'_> {
         let mut masses: Vec<(MassSpec, std::ops::Range<usize>)> = Vec::new();
         let mut spans: Vec<PartKeys> = Vec::new();
         for (name, mesh) in from_obj {
+            self.check_name(&name, obj_span.clone())?;
             let centre = mesh.centroid();
             let hull = PartShape::Mesh {
                 mesh: mesh.translated(-centre.coords),
@@ -507,6 +522,7 @@ impl Reader<'_> {
                 grip: None,
                 stock: None,
                 assembly_location: None,
+                span: Some(obj_span.clone()),
             });
             masses.push((density, obj_span.clone()));
             spans.push(PartKeys {
@@ -518,6 +534,7 @@ impl Reader<'_> {
         let obj_count = parts.len();
         for p in raw {
             let name = p.name.get_ref().clone();
+            self.check_name(&name, p.name.span())?;
             let index = parts.iter().position(|q| q.name == name);
             let what = format!("part `{name}`");
             if index.is_some_and(|i| i >= obj_count) {
@@ -534,15 +551,17 @@ impl Reader<'_> {
                 (None, None) => return self.err(p.name.span(), format!("{what} has no `shape` (and no object of that name in a `[structure]` OBJ file)")),
                 (None, Some(shape)) => Part {
                     name: name.clone(),
-                    shape: self.shape(shape, &name)?,
+                    shape: self.shape(shape, &name, deadline)?,
                     pose: Isometry3::identity(),
                     mass: 0.0,
                     friction,
                     grip: None,
                     stock: None,
                     assembly_location: None,
+                    span: None,
                 },
             };
+            part.span = Some(p.name.span());
             if let Some(pos) = &p.position {
                 let pos = self.vector(pos, "position")?;
                 part.pose.translation = Translation3::from(Vector3::from(pos));
@@ -627,7 +646,25 @@ impl Reader<'_> {
         Ok((parts, spans))
     }
 
-    fn shape(&self, shape: &Spanned<RawShape>, name: &str) -> Result<PartShape, SceneError> {
+    /// Part names go into the plan's XML and the mission's files: no control characters.
+    fn check_name(&self, name: &str, span: std::ops::Range<usize>) -> Result<(), SceneError> {
+        if name.trim().is_empty() || name.chars().any(char::is_control) {
+            return self.err(
+                span,
+                format!(
+                    "part name {name:?} must be printable text (no control characters), not blank"
+                ),
+            );
+        }
+        Ok(())
+    }
+
+    fn shape(
+        &self,
+        shape: &Spanned<RawShape>,
+        name: &str,
+        deadline: Option<Instant>,
+    ) -> Result<PartShape, SceneError> {
         let bad = |m: String| self.err(shape.span(), format!("part `{name}`: {m}"));
         match shape.get_ref() {
             RawShape::Box(size) => {
@@ -664,7 +701,7 @@ impl Reader<'_> {
                 decompose,
             } => {
                 let path: PathBuf = self.dir.join(file);
-                let mesh = mesh::read_mesh(&path, object.as_deref()).map_err(|m| {
+                let mesh = mesh::read_mesh(&path, object.as_deref(), deadline).map_err(|m| {
                     input_error(
                         self.file,
                         self.text,

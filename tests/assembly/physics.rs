@@ -269,7 +269,7 @@ fn overlapping_parts_are_a_design_error() {
     let e = fails(&text);
     assert_eq!(
         e.to_string(),
-        "parts `bottom` and `middle` overlap by 20.0 mm (more than the contact tolerance of 1.0 mm)"
+        "test.toml:8:8: parts `bottom` and `middle` overlap by 20.0 mm (more than the contact tolerance of 1.0 mm)"
     );
 }
 
