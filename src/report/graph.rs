@@ -18,7 +18,7 @@ use std::fmt::Write as _;
 const NODE_H: f64 = 18.0;
 const GAP: f64 = 6.0;
 const MARGIN: f64 = 20.0;
-const TOP: f64 = 40.0;
+const TOP: f64 = 50.0;
 const CHAR_W: f64 = 6.4;
 
 /// The graph as an SVG document.
@@ -29,7 +29,12 @@ pub fn svg(plan: &AssemblyPlan) -> String {
     let needs: HashMap<&str, Vec<&str>> = plan
         .operations
         .iter()
-        .map(|o| (o.part.as_str(), o.preconditions.iter().map(String::as_str).collect()))
+        .map(|o| {
+            (
+                o.part.as_str(),
+                o.preconditions.iter().map(String::as_str).collect(),
+            )
+        })
         .collect();
     let mut needed_by: HashMap<&str, Vec<&str>> = HashMap::new();
     for (part, pre) in &needs {
@@ -45,7 +50,12 @@ pub fn svg(plan: &AssemblyPlan) -> String {
             sort_by_neighbours(&mut columns, k, k + 1, &needed_by);
         }
     }
-    let longest = plan.operations.iter().map(|o| o.part.chars().count()).max().unwrap_or(4);
+    let longest = plan
+        .operations
+        .iter()
+        .map(|o| o.part.chars().count())
+        .max()
+        .unwrap_or(4);
     let node_w = longest as f64 * CHAR_W + 14.0;
     let col_w = node_w + 70.0;
     let tallest = columns.iter().map(Vec::len).max().unwrap_or(0) as f64;
@@ -55,10 +65,21 @@ pub fn svg(plan: &AssemblyPlan) -> String {
         let h = col.len() as f64 * (NODE_H + GAP);
         let y0 = TOP + 20.0 + (plot_h - h) / 2.0;
         for (i, part) in col.iter().enumerate() {
-            place.insert(part, (MARGIN + k as f64 * col_w, y0 + i as f64 * (NODE_H + GAP), k));
+            place.insert(
+                part,
+                (MARGIN + k as f64 * col_w, y0 + i as f64 * (NODE_H + GAP), k),
+            );
         }
     }
-    let width = MARGIN * 2.0 + (columns.len().max(1) - 1) as f64 * col_w + node_w;
+    let title = format!(
+        "Assembly plan: {} operations in {} levels",
+        plan.operations.len(),
+        levels.len()
+    );
+    let note = "an arrow from each part to the parts that need it";
+    let text_w = (title.len() as f64 * 8.2).max(note.len() as f64 * 6.0);
+    let width = (MARGIN * 2.0 + (columns.len().max(1) - 1) as f64 * col_w + node_w)
+        .max(MARGIN * 2.0 + text_w);
     let height = TOP + 20.0 + plot_h + 16.0;
     let mut w = String::new();
     let _ = writeln!(
@@ -72,9 +93,11 @@ pub fn svg(plan: &AssemblyPlan) -> String {
     let _ = writeln!(w, r#"<rect width="100%" height="100%" fill="white"/>"#);
     let _ = writeln!(
         w,
-        r#"<text class="title" x="{MARGIN}" y="22" font-size="14" font-weight="bold">Assembly plan: {} operations in {} levels; an arrow from each part to the parts that need it</text>"#,
-        plan.operations.len(),
-        levels.len()
+        r##"<defs><marker id="graph-arrow" viewBox="0 0 10 10" refX="9" refY="5" markerWidth="6" markerHeight="6" orient="auto"><path d="M0,1 L9,5 L0,9 z" fill="#8895a3"/></marker></defs>"##
+    );
+    let _ = writeln!(
+        w,
+        r##"<text class="title" x="{MARGIN}" y="22" font-size="14" font-weight="bold">{title}</text><text class="note" x="{MARGIN}" y="37" font-size="11" fill="#555">{note}</text>"##
     );
     for k in 0..columns.len() {
         let _ = writeln!(
@@ -84,11 +107,18 @@ pub fn svg(plan: &AssemblyPlan) -> String {
             num(TOP + 8.0)
         );
     }
-    let _ = writeln!(w, r##"<g class="edges" fill="none" stroke="#8895a3" stroke-width="1" stroke-opacity="0.7">"##);
+    let _ = writeln!(
+        w,
+        r##"<g class="edges" fill="none" stroke="#8895a3" stroke-width="1" stroke-opacity="0.7" marker-end="url(#graph-arrow)">"##
+    );
     for op in &plan.operations {
-        let Some(&(tx, ty, _)) = place.get(op.part.as_str()) else { continue };
+        let Some(&(tx, ty, _)) = place.get(op.part.as_str()) else {
+            continue;
+        };
         for pre in &op.preconditions {
-            let Some(&(fx, fy, _)) = place.get(pre.as_str()) else { continue };
+            let Some(&(fx, fy, _)) = place.get(pre.as_str()) else {
+                continue;
+            };
             let (x1, y1) = (fx + node_w, fy + NODE_H / 2.0);
             let (x2, y2) = (tx, ty + NODE_H / 2.0);
             let c = (x2 - x1) / 2.0;
@@ -111,7 +141,9 @@ pub fn svg(plan: &AssemblyPlan) -> String {
     let _ = writeln!(w, "</g>");
     let _ = writeln!(w, r#"<g class="nodes">"#);
     for op in &plan.operations {
-        let Some(&(x, y, k)) = place.get(op.part.as_str()) else { continue };
+        let Some(&(x, y, k)) = place.get(op.part.as_str()) else {
+            continue;
+        };
         let c = level_colour(k, count);
         let name = escape(&op.part);
         let needs = if op.preconditions.is_empty() {
@@ -140,8 +172,17 @@ pub fn svg(plan: &AssemblyPlan) -> String {
 
 /// Orders column `k` by the mean position of each part's neighbours in column `other`
 /// (parts without neighbours there keep their place).
-fn sort_by_neighbours(columns: &mut [Vec<&str>], k: usize, other: usize, neighbours: &HashMap<&str, Vec<&str>>) {
-    let pos: HashMap<&str, usize> = columns[other].iter().enumerate().map(|(i, p)| (*p, i)).collect();
+fn sort_by_neighbours(
+    columns: &mut [Vec<&str>],
+    k: usize,
+    other: usize,
+    neighbours: &HashMap<&str, Vec<&str>>,
+) {
+    let pos: HashMap<&str, usize> = columns[other]
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (*p, i))
+        .collect();
     let keys: Vec<f64> = columns[k]
         .iter()
         .enumerate()

@@ -37,13 +37,23 @@ pub fn page(m: &Mission<'_>, options: &Options) -> String {
     let graph_svg = super::graph::svg(m.assembly);
     let title = format!("{}: mission report", scene.name);
     let mut w = String::new();
-    let _ = writeln!(w, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">");
+    let _ = writeln!(
+        w,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">"
+    );
     let _ = writeln!(
         w,
         "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'; script-src 'unsafe-inline'; img-src data:\">"
     );
-    let _ = writeln!(w, "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">");
-    let _ = writeln!(w, "<title>{}</title>\n<style>\n{STYLE}</style>\n</head>\n<body data-time=\"0\">", escape(&title));
+    let _ = writeln!(
+        w,
+        "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
+    );
+    let _ = writeln!(
+        w,
+        "<title>{}</title>\n<style>\n{STYLE}</style>\n</head>\n<body data-time=\"0\">",
+        escape(&title)
+    );
     let _ = writeln!(w, "<header><h1>{}</h1>", escape(&title));
     let _ = writeln!(
         w,
@@ -53,7 +63,10 @@ pub fn page(m: &Mission<'_>, options: &Options) -> String {
     let _ = writeln!(w, "<main>");
     summary(&mut w, m);
     allocation(&mut w, m);
-    let _ = writeln!(w, r#"<section id="now"><h2>At this instant</h2><table><thead><tr><th>UAV</th><th>step</th><th>from</th><th>until</th></tr></thead><tbody>"#);
+    let _ = writeln!(
+        w,
+        r#"<section id="now"><h2>At this instant</h2><table><thead><tr><th>UAV</th><th>step</th><th>from</th><th>until</th></tr></thead><tbody>"#
+    );
     for (k, u) in scene.uavs.iter().enumerate() {
         let _ = writeln!(
             w,
@@ -64,16 +77,31 @@ pub fn page(m: &Mission<'_>, options: &Options) -> String {
         );
     }
     let _ = writeln!(w, "</tbody></table></section>");
-    let _ = writeln!(w, r#"<section id="figures"><div class="figure" id="fig-site"><h2>Fig. 1: the site and the routes</h2>{site_svg}</div>"#);
-    let _ = writeln!(w, r#"<div class="figure" id="fig-structure"><h2>Fig. 2: the structure</h2>{structure_svg}</div>"#);
-    let _ = writeln!(w, r#"<div class="figure wide" id="fig-gantt"><h2>Fig. 3: the schedule</h2>{}</div></section>"#, m.gantt);
-    let _ = writeln!(w, r#"<section id="dependencies"><h2>The assembly plan's dependencies</h2>{graph_svg}</section>"#);
+    let _ = writeln!(
+        w,
+        r#"<section id="figures"><div class="figure" id="fig-site"><h2>Fig. 1: the site and the routes</h2>{site_svg}</div>"#
+    );
+    let _ = writeln!(
+        w,
+        r#"<div class="figure" id="fig-structure"><h2>Fig. 2: the structure</h2>{structure_svg}</div>"#
+    );
+    let _ = writeln!(
+        w,
+        r#"<div class="figure wide" id="fig-gantt"><h2>Fig. 3: the schedule</h2>{}</div></section>"#,
+        m.gantt
+    );
+    let _ = writeln!(
+        w,
+        r#"<section id="dependencies"><h2>The assembly plan's dependencies</h2>{graph_svg}</section>"#
+    );
     let _ = writeln!(w, "</main>\n<div id=\"tip\" role=\"tooltip\" hidden></div>");
     let data = serde_json::to_string(&data(m)).expect("plain data always serialises");
     let _ = writeln!(
         w,
         "<script type=\"application/json\" id=\"mission-data\">{}</script>",
-        data.replace('<', "\\u003c").replace('>', "\\u003e").replace('&', "\\u0026")
+        data.replace('<', "\\u003c")
+            .replace('>', "\\u003e")
+            .replace('&', "\\u0026")
     );
     let _ = writeln!(w, "<script>\n{SCRIPT}</script>\n</body>\n</html>");
     w
@@ -82,7 +110,12 @@ pub fn page(m: &Mission<'_>, options: &Options) -> String {
 fn summary(w: &mut String, m: &Mission<'_>) {
     let s = m.schedule;
     let flight: f64 = m.uavs.iter().map(|u| u.flight).sum();
-    let pairs = m.allocation.parts.iter().filter(|p| p.uavs.len() > 1).count();
+    let pairs = m
+        .allocation
+        .parts
+        .iter()
+        .filter(|p| p.uavs.len() > 1)
+        .count();
     let score = &m.allocation.score;
     let rows = [
         ("scene", m.scene.name.clone()),
@@ -101,7 +134,10 @@ fn summary(w: &mut String, m: &Mission<'_>) {
             ),
         ),
     ];
-    let _ = writeln!(w, r#"<section id="summary"><h2>Summary</h2><table class="keys">"#);
+    let _ = writeln!(
+        w,
+        r#"<section id="summary"><h2>Summary</h2><table class="keys">"#
+    );
     for (k, v) in rows {
         let _ = writeln!(w, "<tr><th>{k}</th><td>{}</td></tr>", escape(&v));
     }
@@ -156,21 +192,33 @@ fn allocation(w: &mut String, m: &Mission<'_>) {
             short(u.battery)
         );
     }
-    let _ = writeln!(w, "</tbody></table><p class=\"note\">Bold: a part carried by two UAVs.</p></section>");
+    let _ = writeln!(
+        w,
+        "</tbody></table><p class=\"note\">Bold: a part carried by two UAVs.</p></section>"
+    );
 }
 
 /// What the replay script needs: the steps, each UAV's legs (in site coordinates) and each
 /// part's placing.
 fn data(m: &Mission<'_>) -> Value {
     let scene = m.scene;
-    let at = |id: u32| scene.location(id).map_or([0.0, 0.0], |l| [l.position.x, l.position.y]);
+    let at = |id: u32| {
+        scene
+            .location(id)
+            .map_or([0.0, 0.0], |l| [l.position.x, l.position.y])
+    };
     let known: HashSet<&str> = m.schedule.rows.iter().map(String::as_str).collect();
     let steps: Vec<Value> = m
         .schedule
         .steps
         .iter()
         .map(|s| {
-            let rects = s.rows.iter().filter(|r| known.contains(r.as_str())).count().max(1);
+            let rects = s
+                .rows
+                .iter()
+                .filter(|r| known.contains(r.as_str()))
+                .count()
+                .max(1);
             json!({"op": s.operator, "args": s.args, "start": s.start, "duration": s.duration,
                    "end": s.end, "rows": s.rows, "rects": rects})
         })

@@ -81,7 +81,10 @@ pub fn figures(m: &Mission<'_>, options: &Options) -> [(&'static str, String); 3
         ..structure::Options::default()
     };
     [
-        ("site.svg", site::svg(m.scene, m.schedule, &site::Options::default())),
+        (
+            "site.svg",
+            site::svg(m.scene, m.schedule, &site::Options::default()),
+        ),
         (
             "structure.svg",
             structure::svg(m.scene, m.assembly, Some(m.allocation), &structure),

@@ -27,7 +27,10 @@ impl Camera {
     /// A viewer at `azimuth` degrees (counter-clockwise from +x, seen from above) and
     /// `elevation` degrees above the horizon, looking at the scene.
     pub fn new(azimuth: f64, elevation: f64) -> Camera {
-        let (az, el) = (azimuth.to_radians(), elevation.clamp(-89.0, 89.0).to_radians());
+        let (az, el) = (
+            azimuth.to_radians(),
+            elevation.clamp(-89.0, 89.0).to_radians(),
+        );
         let view = Vector3::new(el.cos() * az.cos(), el.cos() * az.sin(), el.sin());
         let right = Vector3::z().cross(&view).normalize();
         let up = view.cross(&right);
@@ -75,7 +78,9 @@ pub fn outline(points: impl IntoIterator<Item = [f64; 2]>) -> Vec<[f64; 2]> {
             Box::new(p.iter().rev())
         };
         for &q in iter {
-            while hull.len() >= start + 2 && cross(hull[hull.len() - 2], hull[hull.len() - 1], q) <= 0.0 {
+            while hull.len() >= start + 2
+                && cross(hull[hull.len() - 2], hull[hull.len() - 1], q) <= 0.0
+            {
                 hull.pop();
             }
             hull.push(q);
@@ -132,7 +137,9 @@ fn edge_directions(s: &Solid) -> Vec<Vector3<f64>> {
     for f in &s.faces {
         for k in 0..f.corners.len() {
             let e = s.points[f.corners[(k + 1) % f.corners.len()]] - s.points[f.corners[k]];
-            let Some(e) = e.try_normalize(1e-12) else { continue };
+            let Some(e) = e.try_normalize(1e-12) else {
+                continue;
+            };
             if !dirs.iter().any(|d| d.cross(&e).norm() < 1e-6) {
                 dirs.push(e);
             }
@@ -153,9 +160,9 @@ fn b_in_front(a: &Solid, b: &Solid, cam: &Camera, tol: f64) -> Option<bool> {
         }
     }
     let span = |s: &Solid, n: &Vector3<f64>| {
-        s.points
-            .iter()
-            .fold((f64::MAX, f64::MIN), |(lo, hi), p| (lo.min(n.dot(p)), hi.max(n.dot(p))))
+        s.points.iter().fold((f64::MAX, f64::MIN), |(lo, hi), p| {
+            (lo.min(n.dot(p)), hi.max(n.dot(p)))
+        })
     };
     let mut best: Option<(f64, Vector3<f64>)> = None;
     for n in axes {
@@ -187,7 +194,9 @@ pub fn painter_order(solids: &[Solid], cam: &Camera) -> Vec<usize> {
     let size = outlines
         .iter()
         .flatten()
-        .fold((f64::MAX, f64::MIN), |(lo, hi), p| (lo.min(p[0]).min(p[1]), hi.max(p[0]).max(p[1])));
+        .fold((f64::MAX, f64::MIN), |(lo, hi), p| {
+            (lo.min(p[0]).min(p[1]), hi.max(p[0]).max(p[1]))
+        });
     let eps = 1e-6 * (size.1 - size.0).abs().max(1e-9);
     let tol = 2e-3;
     let depth: Vec<f64> = solids.iter().map(|s| cam.depth(&s.centroid())).collect();
@@ -198,7 +207,8 @@ pub fn painter_order(solids: &[Solid], cam: &Camera) -> Vec<usize> {
             if !overlap(&outlines[i], &outlines[j], eps) {
                 continue;
             }
-            let j_front = b_in_front(&solids[i], &solids[j], cam, tol).unwrap_or(depth[j] > depth[i]);
+            let j_front =
+                b_in_front(&solids[i], &solids[j], cam, tol).unwrap_or(depth[j] > depth[i]);
             let (first, then) = if j_front { (i, j) } else { (j, i) };
             before[first].push(then);
             pending[then] += 1;
@@ -211,7 +221,11 @@ pub fn painter_order(solids: &[Solid], cam: &Camera) -> Vec<usize> {
         let pick = (0..n)
             .filter(|&i| !done[i] && pending[i] == 0)
             .min_by(|&a, &b| depth[a].total_cmp(&depth[b]))
-            .or_else(|| (0..n).filter(|&i| !done[i]).min_by(|&a, &b| depth[a].total_cmp(&depth[b])))
+            .or_else(|| {
+                (0..n)
+                    .filter(|&i| !done[i])
+                    .min_by(|&a, &b| depth[a].total_cmp(&depth[b]))
+            })
             .expect("a solid is left");
         done[pick] = true;
         order.push(pick);
@@ -224,7 +238,11 @@ pub fn painter_order(solids: &[Solid], cam: &Camera) -> Vec<usize> {
 
 /// Where each solid can still be seen once all are painted in `order`: per solid, its
 /// visible sample points on screen, each with the index of the face it lies on.
-pub fn visible_points(solids: &[Solid], order: &[usize], cam: &Camera) -> Vec<Vec<(usize, [f64; 2])>> {
+pub fn visible_points(
+    solids: &[Solid],
+    order: &[usize],
+    cam: &Camera,
+) -> Vec<Vec<(usize, [f64; 2])>> {
     let outlines: Vec<Vec<[f64; 2]>> = solids
         .iter()
         .map(|s| outline(s.points.iter().map(|p| cam.project(p))))
@@ -277,6 +295,7 @@ mod tests {
             grip: None,
             stock: None,
             assembly_location: None,
+            span: None,
         };
         of_part(0, &part).remove(0)
     }
@@ -290,7 +309,10 @@ mod tests {
         let moved: Vec<[f64; 2]> = square.iter().map(|p| [p[0] + 0.5, p[1]]).collect();
         let apart: Vec<[f64; 2]> = square.iter().map(|p| [p[0] + 1.0, p[1]]).collect();
         assert!(overlap(&square, &moved, 1e-9));
-        assert!(!overlap(&square, &apart, 1e-9), "touching edges do not overlap");
+        assert!(
+            !overlap(&square, &apart, 1e-9),
+            "touching edges do not overlap"
+        );
     }
 
     #[test]
@@ -312,12 +334,18 @@ mod tests {
         };
         let front = cube(-3.5, -0.5, 0.0, 1.0);
         assert!(cam.depth(&front.centroid()) < cam.depth(&bar.centroid()));
-        let (outline_f, outline_b) = (outline(front.points.iter().map(|p| cam.project(p))), outline(bar.points.iter().map(|p| cam.project(p))));
+        let (outline_f, outline_b) = (
+            outline(front.points.iter().map(|p| cam.project(p))),
+            outline(bar.points.iter().map(|p| cam.project(p))),
+        );
         assert!(overlap(&outline_f, &outline_b, 1e-9));
         let order = painter_order(&[front, bar], &cam);
         assert_eq!(order, [1, 0]);
         let seen = visible_points(&[low, high], &[0, 1], &cam);
         assert!(!seen[0].is_empty() && !seen[1].is_empty());
-        assert!(seen[0].iter().all(|(f, _)| *f != 5), "the lower cube's top is hidden");
+        assert!(
+            seen[0].iter().all(|(f, _)| *f != 5),
+            "the lower cube's top is hidden"
+        );
     }
 }

@@ -110,7 +110,9 @@ fn text(dir: &Path, name: &str) -> Result<(String, String), ReportError> {
     let shown = path.display().to_string();
     match std::fs::read_to_string(&path) {
         Ok(t) => Ok((t, shown)),
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Err(ReportError::Missing { file: shown }),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            Err(ReportError::Missing { file: shown })
+        }
         Err(e) => Err(ReportError::Io {
             file: shown,
             message: e.to_string(),
@@ -131,7 +133,10 @@ pub fn folder(dir: &Path, scene: &Scene) -> Result<Folder, ReportError> {
     if name != scene.name {
         return Err(mismatch(
             &schedule_file,
-            format!("the mission was flown on scene `{name}`, not on `{}`", scene.name),
+            format!(
+                "the mission was flown on scene `{name}`, not on `{}`",
+                scene.name
+            ),
         ));
     }
     let scene = if schedule.rows.len() == scene.uavs.len() {
@@ -143,14 +148,21 @@ pub fn folder(dir: &Path, scene: &Scene) -> Result<Folder, ReportError> {
     if schedule.rows != fleet {
         return Err(mismatch(
             &schedule_file,
-            format!("the mission's UAVs are {}; the scene's fleet is {}", schedule.rows.join(", "), fleet.join(", ")),
+            format!(
+                "the mission's UAVs are {}; the scene's fleet is {}",
+                schedule.rows.join(", "),
+                fleet.join(", ")
+            ),
         ));
     }
     let (plan_text, plan_file) = text(dir, FILES[1])?;
     let names: Vec<String> = scene.parts.iter().map(|p| p.name.clone()).collect();
     let assembly = xml::from_xml(&plan_text, &plan_file, Some(&names))?;
     if let Some(p) = names.iter().find(|n| assembly.operation(n).is_none()) {
-        return Err(mismatch(&plan_file, format!("the plan does not assemble the scene's part `{p}`")));
+        return Err(mismatch(
+            &plan_file,
+            format!("the plan does not assemble the scene's part `{p}`"),
+        ));
     }
     let (alloc_text, alloc_file) = text(dir, FILES[2])?;
     let model = Model::new(&scene, &assembly)?;
@@ -183,11 +195,14 @@ fn figures(file: &str, text: &str) -> Result<(String, Vec<UavFigures>), ReportEr
         item,
         message: message.to_string(),
     };
-    let v: Value = serde_json::from_str(text).map_err(|e| bad("the document".into(), &e.to_string()))?;
-    let name = v
-        .get("scene")
-        .and_then(Value::as_str)
-        .ok_or_else(|| bad("`scene`".into(), "missing, or not a string: not a mission's schedule.json"))?;
+    let v: Value =
+        serde_json::from_str(text).map_err(|e| bad("the document".into(), &e.to_string()))?;
+    let name = v.get("scene").and_then(Value::as_str).ok_or_else(|| {
+        bad(
+            "`scene`".into(),
+            "missing, or not a string: not a mission's schedule.json",
+        )
+    })?;
     let list = v
         .get("uavs")
         .and_then(Value::as_array)
@@ -208,7 +223,11 @@ fn figures(file: &str, text: &str) -> Result<(String, Vec<UavFigures>), ReportEr
         let parts = u
             .get("parts")
             .and_then(Value::as_array)
-            .and_then(|a| a.iter().map(|p| p.as_str().map(str::to_string)).collect::<Option<Vec<_>>>())
+            .and_then(|a| {
+                a.iter()
+                    .map(|p| p.as_str().map(str::to_string))
+                    .collect::<Option<Vec<_>>>()
+            })
             .ok_or_else(|| bad(item("parts"), "missing, or not a list of part names"))?;
         out.push(UavFigures {
             uav: uav.to_string(),
@@ -258,11 +277,16 @@ fn check_problem(scene: &Scene, file: &str, text: String) -> Result<(), ReportEr
             return Err(ReportError::Malformed {
                 file: file.to_string(),
                 item: format!("location {}", l.id),
-                message: "no `(position L X Y Z)` fact for it: not the problem of this scene's mission".into(),
+                message:
+                    "no `(position L X Y Z)` fact for it: not the problem of this scene's mission"
+                        .into(),
             });
         };
         let p = l.position;
-        let far = (at[0] - p.x).abs().max((at[1] - p.y).abs()).max((at[2] - p.z).abs());
+        let far = (at[0] - p.x)
+            .abs()
+            .max((at[1] - p.y).abs())
+            .max((at[2] - p.z).abs());
         if far > 1e-6 * (1.0 + p.norm()) {
             return Err(mismatch(format!(
                 "location {} is at ({}, {}, {}) in the mission, at ({}, {}, {}) in the scene",
@@ -272,7 +296,12 @@ fn check_problem(scene: &Scene, file: &str, text: String) -> Result<(), ReportEr
     }
     for u in &scene.uavs {
         let home = facts.iter().find_map(|f| match f.args.as_slice() {
-            [name, id] if f.pred.name == "home" && symbol(name).as_deref() == Some(&u.name.to_ascii_lowercase()) => number(id),
+            [name, id]
+                if f.pred.name == "home"
+                    && symbol(name).as_deref() == Some(&u.name.to_ascii_lowercase()) =>
+            {
+                number(id)
+            }
             _ => None,
         });
         if home != Some(f64::from(u.home)) {

@@ -156,7 +156,10 @@ fn spacing(places: &[([f64; 2], Vec<u32>)]) -> f64 {
 
 fn bounds(pts: impl Iterator<Item = [f64; 2]>) -> ([f64; 2], [f64; 2]) {
     pts.fold(([f64::MAX; 2], [f64::MIN; 2]), |(lo, hi), p| {
-        ([lo[0].min(p[0]), lo[1].min(p[1])], [hi[0].max(p[0]), hi[1].max(p[1])])
+        (
+            [lo[0].min(p[0]), lo[1].min(p[1])],
+            [hi[0].max(p[0]), hi[1].max(p[1])],
+        )
     })
 }
 
@@ -218,7 +221,7 @@ pub fn svg(scene: &Scene, schedule: &Schedule, options: &Options) -> String {
     grid(&mut w, lo, hi, &frame);
 
     // Areas, then the structure's footprint, routes, locations.
-    let mut insets: Vec<(&Area, Vec<([f64; 2], Vec<u32>)>, [f64; 2], [f64; 2])> = Vec::new();
+    let mut insets: Vec<(&Area, [f64; 2], [f64; 2])> = Vec::new();
     let _ = writeln!(w, r#"<g class="areas">"#);
     for area in &areas {
         let mut pts: Vec<[f64; 2]> = area.ids.iter().map(|&id| position(scene, id)).collect();
@@ -246,18 +249,28 @@ pub fn svg(scene: &Scene, schedule: &Schedule, options: &Options) -> String {
         );
         let here = places(scene, &area.ids, s, 0.5);
         if spacing(&here) * s < CROWDED {
-            insets.push((area, here, alo, ahi));
+            insets.push((area, alo, ahi));
         }
     }
     let _ = writeln!(w, "</g>");
     footprint(&mut w, &feet, &frame);
     routes(&mut w, scene, &tracks, &frame, p);
-    let crowded: Vec<u32> = insets.iter().flat_map(|(a, ..)| a.ids.iter().copied()).collect();
+    let crowded: Vec<u32> = insets
+        .iter()
+        .flat_map(|(a, ..)| a.ids.iter().copied())
+        .collect();
     let _ = writeln!(w, r#"<g class="locations">"#);
     for area in &areas {
         let numbered = !crowded.contains(&area.ids[0]);
         for (pos, ids) in places(scene, &area.ids, s, 3.0) {
-            location(&mut w, scene, area.kind, frame.xy(pos[0], pos[1]), &ids, numbered);
+            location(
+                &mut w,
+                scene,
+                area.kind,
+                frame.xy(pos[0], pos[1]),
+                &ids,
+                numbered,
+            );
         }
     }
     let _ = writeln!(w, "</g>");
@@ -267,7 +280,7 @@ pub fn svg(scene: &Scene, schedule: &Schedule, options: &Options) -> String {
     // Insets for crowded areas, side by side under the map.
     let mut x = MARGIN;
     let mut row_h: f64 = 0.0;
-    for (area, _, alo, ahi) in &insets {
+    for (area, alo, ahi) in &insets {
         let span = [(ahi[0] - alo[0]).max(1e-3), (ahi[1] - alo[1]).max(1e-3)];
         let fine = places(scene, &area.ids, 1e6, 0.5);
         let want = INSET_SPACING / spacing(&fine).max(1e-6);
@@ -304,7 +317,14 @@ pub fn svg(scene: &Scene, schedule: &Schedule, options: &Options) -> String {
         );
         footprint(&mut w, &feet, &inner);
         for (pos, ids) in places(scene, &area.ids, is, 3.0) {
-            location(&mut w, scene, area.kind, inner.xy(pos[0], pos[1]), &ids, true);
+            location(
+                &mut w,
+                scene,
+                area.kind,
+                inner.xy(pos[0], pos[1]),
+                &ids,
+                true,
+            );
         }
         scale_bar(&mut w, is, [box_at[0] + 10.0, box_at[1] + ih - 12.0], "m");
         let _ = writeln!(w, "</g>");
@@ -324,23 +344,45 @@ fn grid(w: &mut String, lo: [f64; 2], hi: [f64; 2], frame: &Frame) {
     let mut gx = (lo[0] / step).ceil() * step;
     while gx <= hi[0] {
         let (a, b) = (frame.xy(gx, lo[1]), frame.xy(gx, hi[1]));
-        let _ = writeln!(w, r#"<line x1="{}" y1="{}" x2="{}" y2="{}"/>"#, num(a[0]), num(a[1]), num(b[0]), num(b[1]));
+        let _ = writeln!(
+            w,
+            r#"<line x1="{}" y1="{}" x2="{}" y2="{}"/>"#,
+            num(a[0]),
+            num(a[1]),
+            num(b[0]),
+            num(b[1])
+        );
         gx += step;
     }
     let mut gy = (lo[1] / step).ceil() * step;
     while gy <= hi[1] {
         let (a, b) = (frame.xy(lo[0], gy), frame.xy(hi[0], gy));
-        let _ = writeln!(w, r#"<line x1="{}" y1="{}" x2="{}" y2="{}"/>"#, num(a[0]), num(a[1]), num(b[0]), num(b[1]));
+        let _ = writeln!(
+            w,
+            r#"<line x1="{}" y1="{}" x2="{}" y2="{}"/>"#,
+            num(a[0]),
+            num(a[1]),
+            num(b[0]),
+            num(b[1])
+        );
         gy += step;
     }
     let _ = writeln!(w, "</g>");
 }
 
 fn footprint(w: &mut String, feet: &[(String, Vec<[f64; 2]>)], frame: &Frame) {
-    let _ = writeln!(w, r##"<g class="footprint" fill="#c9d1da" stroke="#7d8894" stroke-width="0.6" fill-opacity="0.7">"##);
+    let _ = writeln!(
+        w,
+        r##"<g class="footprint" fill="#c9d1da" stroke="#7d8894" stroke-width="0.6" fill-opacity="0.7">"##
+    );
     for (name, o) in feet {
         let pts: Vec<[f64; 2]> = o.iter().map(|p| frame.xy(p[0], p[1])).collect();
-        let _ = writeln!(w, r#"<polygon data-part="{}" points="{}"/>"#, escape(name), points(&pts));
+        let _ = writeln!(
+            w,
+            r#"<polygon data-part="{}" points="{}"/>"#,
+            escape(name),
+            points(&pts)
+        );
     }
     let _ = writeln!(w, "</g>");
 }
@@ -348,7 +390,10 @@ fn footprint(w: &mut String, feet: &[(String, Vec<[f64; 2]>)], frame: &Frame) {
 /// Each UAV's legs, offset sideways by UAV so that shared legs stay apart.
 fn routes(w: &mut String, scene: &Scene, tracks: &[Track], frame: &Frame, prefix: &str) {
     let n = tracks.len() as f64;
-    let _ = writeln!(w, r#"<g class="routes" fill="none" stroke-width="1.6" stroke-linecap="round">"#);
+    let _ = writeln!(
+        w,
+        r#"<g class="routes" fill="none" stroke-width="1.6" stroke-linecap="round">"#
+    );
     for (k, t) in tracks.iter().enumerate() {
         let off = (k as f64 - (n - 1.0) / 2.0) * 2.2;
         let _ = writeln!(
@@ -391,22 +436,55 @@ fn routes(w: &mut String, scene: &Scene, tracks: &[Track], frame: &Frame, prefix
 }
 
 /// One location marker (several ids at one place share it), numbered or not.
-fn location(w: &mut String, scene: &Scene, kind: LocationKind, at: [f64; 2], ids: &[u32], numbered: bool) {
+fn location(
+    w: &mut String,
+    scene: &Scene,
+    kind: LocationKind,
+    at: [f64; 2],
+    ids: &[u32],
+    numbered: bool,
+) {
     let [x, y] = at;
     let label = ids.iter().map(u32::to_string).collect::<Vec<_>>().join("/");
-    let _ = write!(w, r#"<g class="location" data-id="{label}" data-kind="{}">"#, kind_name(kind));
+    let _ = write!(
+        w,
+        r#"<g class="location" data-id="{label}" data-kind="{}">"#,
+        kind_name(kind)
+    );
     match kind {
         LocationKind::Stock => {
-            let _ = write!(w, r##"<rect x="{}" y="{}" width="9" height="9" fill="#fff" stroke="#8a5a00" stroke-width="1.2"/>"##, num(x - 4.5), num(y - 4.5));
+            let _ = write!(
+                w,
+                r##"<rect x="{}" y="{}" width="9" height="9" fill="#fff" stroke="#8a5a00" stroke-width="1.2"/>"##,
+                num(x - 4.5),
+                num(y - 4.5)
+            );
         }
         LocationKind::Assembly if !numbered => {
-            let _ = write!(w, r##"<circle cx="{}" cy="{}" r="1.8" fill="#1d4f80"/>"##, num(x), num(y));
+            let _ = write!(
+                w,
+                r##"<circle cx="{}" cy="{}" r="1.8" fill="#1d4f80"/>"##,
+                num(x),
+                num(y)
+            );
         }
         LocationKind::Assembly => {
-            let _ = write!(w, r##"<circle cx="{}" cy="{}" r="4" fill="#fff" stroke="#1d4f80" stroke-width="1.2"/>"##, num(x), num(y));
+            let _ = write!(
+                w,
+                r##"<circle cx="{}" cy="{}" r="4" fill="#fff" stroke="#1d4f80" stroke-width="1.2"/>"##,
+                num(x),
+                num(y)
+            );
         }
         LocationKind::Home => {
-            let _ = write!(w, r##"<rect x="{}" y="{}" width="14" height="14" rx="3" fill="#fff" stroke="#2f6b2f" stroke-width="1.4"/><text x="{}" y="{}" font-size="9" font-weight="bold" text-anchor="middle" fill="#2f6b2f">H</text>"##, num(x - 7.0), num(y - 7.0), num(x), num(y + 3.2));
+            let _ = write!(
+                w,
+                r##"<rect x="{}" y="{}" width="14" height="14" rx="3" fill="#fff" stroke="#2f6b2f" stroke-width="1.4"/><text x="{}" y="{}" font-size="9" font-weight="bold" text-anchor="middle" fill="#2f6b2f">H</text>"##,
+                num(x - 7.0),
+                num(y - 7.0),
+                num(x),
+                num(y + 3.2)
+            );
             let uavs: Vec<(usize, &str)> = scene
                 .uavs
                 .iter()
@@ -427,7 +505,11 @@ fn location(w: &mut String, scene: &Scene, kind: LocationKind, at: [f64; 2], ids
         }
     }
     if numbered {
-        let dx = if kind == LocationKind::Home { 10.0 } else { 6.0 };
+        let dx = if kind == LocationKind::Home {
+            10.0
+        } else {
+            6.0
+        };
         let _ = write!(
             w,
             r##"<text x="{}" y="{}" font-size="9" fill="#222" stroke="#fff" stroke-width="2.2" paint-order="stroke">{}</text>"##,
@@ -473,7 +555,12 @@ fn legend(w: &mut String, scene: &Scene, tracks: &[Track], width: f64, y: f64) -
         let coop = t.legs.iter().filter(|l| l.cooperative).count();
         items.push((
             format!(r#"<line x1="0" y1="0" x2="22" y2="0" stroke="{c}" stroke-width="2.5"/>"#),
-            format!("{}, home {}: {} legs ({coop} cooperative)", u.name, u.home, t.legs.len()),
+            format!(
+                "{}, home {}: {} legs ({coop} cooperative)",
+                u.name,
+                u.home,
+                t.legs.len()
+            ),
         ));
     }
     items.push((
@@ -485,7 +572,8 @@ fn legend(w: &mut String, scene: &Scene, tracks: &[Track], width: f64, y: f64) -
         "stock location (a part waits there)".into(),
     ));
     items.push((
-        r##"<circle cx="11" cy="0" r="4" fill="#fff" stroke="#1d4f80" stroke-width="1.2"/>"##.into(),
+        r##"<circle cx="11" cy="0" r="4" fill="#fff" stroke="#1d4f80" stroke-width="1.2"/>"##
+            .into(),
         "assembly location (a part is placed there)".into(),
     ));
     items.push((

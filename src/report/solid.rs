@@ -123,7 +123,9 @@ fn cylinder(radius: f64, height: f64) -> (Vec<Vector3<f64>>, Vec<Face>) {
     let angle = |k: usize| std::f64::consts::TAU * k as f64 / n as f64;
     let mut points = Vec::with_capacity(2 * n);
     for z in [-height / 2.0, height / 2.0] {
-        points.extend((0..n).map(|k| Vector3::new(radius * angle(k).cos(), radius * angle(k).sin(), z)));
+        points.extend(
+            (0..n).map(|k| Vector3::new(radius * angle(k).cos(), radius * angle(k).sin(), z)),
+        );
     }
     let mut faces: Vec<Face> = (0..n)
         .map(|k| {
@@ -220,8 +222,8 @@ fn faces_of_triangles(
         .map(|(normal, _, mut corners)| {
             corners.sort_unstable();
             corners.dedup();
-            let centre = corners.iter().fold(Vector3::zeros(), |s, &i| s + points[i])
-                / corners.len() as f64;
+            let centre =
+                corners.iter().fold(Vector3::zeros(), |s, &i| s + points[i]) / corners.len() as f64;
             let u = (points[corners[0]] - centre).normalize();
             let v = normal.cross(&u);
             let angle = |i: &usize| {
@@ -253,6 +255,7 @@ mod tests {
             grip: None,
             stock: None,
             assembly_location: None,
+            span: None,
         }
     }
 
@@ -265,10 +268,16 @@ mod tests {
             let centre = solid.face_centre(f);
             assert!(f.normal.dot(&(centre - c)) > 0.0, "outward normal");
             for &i in &f.corners {
-                assert!(f.normal.dot(&(solid.points[i] - centre)).abs() < 1e-5, "planar");
+                assert!(
+                    f.normal.dot(&(solid.points[i] - centre)).abs() < 1e-5,
+                    "planar"
+                );
             }
             let [a, b, d] = [0, 1, 2].map(|k| solid.points[f.corners[k]]);
-            assert!((b - a).cross(&(d - b)).dot(&f.normal) > 0.0, "counter-clockwise");
+            assert!(
+                (b - a).cross(&(d - b)).dot(&f.normal) > 0.0,
+                "counter-clockwise"
+            );
         }
     }
 
@@ -278,15 +287,25 @@ mod tests {
         check(&b[0], 6);
         // The pose turns the box by 90 degrees about z: its long side lies along y.
         let ys: Vec<f64> = b[0].points.iter().map(|p| p.y).collect();
-        let span = ys.iter().cloned().fold(f64::MIN, f64::max) - ys.iter().cloned().fold(f64::MAX, f64::min);
+        let span = ys.iter().cloned().fold(f64::MIN, f64::max)
+            - ys.iter().cloned().fold(f64::MAX, f64::min);
         assert!((span - 0.4).abs() < 1e-9);
-        let c = of_part(0, &part(PartShape::Cylinder { radius: 0.1, height: 0.3 }));
+        let c = of_part(
+            0,
+            &part(PartShape::Cylinder {
+                radius: 0.1,
+                height: 0.3,
+            }),
+        );
         check(&c[0], CYLINDER_SIDES + 2);
         let corners: Vec<Point3<f64>> = (0..8)
             .map(|i| Point3::new((i & 1) as f64, ((i >> 1) & 1) as f64, (i >> 2) as f64))
             .collect();
         let h = of_part(0, &part(PartShape::Hull(corners)));
         check(&h[0], 6);
-        assert!(h[0].faces.iter().all(|f| f.corners.len() == 4), "coplanar triangles merged");
+        assert!(
+            h[0].faces.iter().all(|f| f.corners.len() == 4),
+            "coplanar triangles merged"
+        );
     }
 }

@@ -8,7 +8,7 @@
 //! let scene = aerie::scene::arcas11();
 //! let plan = aerie::assembly::plan(&scene).unwrap().plan;
 //! let svg = aerie::report::structure::svg(&scene, &plan, None, &Default::default());
-//! assert!(svg.contains(r#"data-part="Box003""#) && svg.contains("after level 3"));
+//! assert!(svg.contains(r#"data-part="Box003""#) && svg.contains("after level 2"));
 //! ```
 
 use super::projection::{Camera, painter_order, visible_points};
@@ -104,7 +104,9 @@ impl View {
         .map(|(x, y)| cam.project(&nalgebra::Vector3::new(*x, *y, h)))
         .collect();
         let (mut lo, mut hi) = ([f64::MAX; 2], [f64::MIN; 2]);
-        let all = solids.iter().flat_map(|s| s.points.iter().map(|p| cam.project(p)));
+        let all = solids
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| cam.project(p)));
         for p in all.chain(ground.iter().copied()) {
             lo = [lo[0].min(p[0]), lo[1].min(p[1])];
             hi = [hi[0].max(p[0]), hi[1].max(p[1])];
@@ -161,7 +163,10 @@ fn paints(
             a.parts
                 .iter()
                 .map(|p| {
-                    let uavs = p.uavs.iter().filter_map(|u| uav_index.get(u.as_str()).copied());
+                    let uavs = p
+                        .uavs
+                        .iter()
+                        .filter_map(|u| uav_index.get(u.as_str()).copied());
                     (p.part.as_str(), uavs.collect())
                 })
                 .collect()
@@ -186,20 +191,23 @@ fn paints(
         .collect()
 }
 
-/// Draws the solids whose part passes `shown` at `scale` pixels per metre, offset by `at`;
-/// `paint` gives each part's colour.
+/// Draws the solids at `scale` pixels per metre, offset by `at`; `paint` gives each part's
+/// colour, or `None` for a part not drawn.
 fn draw_parts(
     w: &mut String,
     view: &View,
     scene: &Scene,
     levels: &[usize],
-    at: [f64; 2],
-    scale: f64,
-    paint: &dyn Fn(usize) -> Paint,
-    shown: &dyn Fn(usize) -> bool,
+    (at, scale): ([f64; 2], f64),
+    paint: &dyn Fn(usize) -> Option<Paint>,
     detail: bool,
 ) {
-    let screen = |p: [f64; 2]| [at[0] + (p[0] - view.lo[0]) * scale, at[1] + (p[1] - view.lo[1]) * scale];
+    let screen = |p: [f64; 2]| {
+        [
+            at[0] + (p[0] - view.lo[0]) * scale,
+            at[1] + (p[1] - view.lo[1]) * scale,
+        ]
+    };
     let ground: Vec<[f64; 2]> = view.ground.iter().map(|p| screen(*p)).collect();
     let _ = writeln!(
         w,
@@ -208,18 +216,24 @@ fn draw_parts(
     );
     for &si in &view.order {
         let s = &view.solids[si];
-        if !shown(s.part) {
+        let Some(colour) = paint(s.part) else {
             continue;
-        }
+        };
         let name = escape(&scene.parts[s.part].name);
         let level = levels[s.part];
-        let colour = paint(s.part);
-        let _ = write!(w, r#"<g class="part" data-part="{name}" data-level="{level}">"#);
+        let _ = write!(
+            w,
+            r#"<g class="part" data-part="{name}" data-level="{level}">"#
+        );
         if detail {
             let _ = write!(w, "<title>{name} (level {level})</title>");
         }
         for f in s.faces.iter().filter(|f| view.cam.faces_viewer(&f.normal)) {
-            let pts: Vec<[f64; 2]> = f.corners.iter().map(|&c| screen(view.cam.project(&s.points[c]))).collect();
+            let pts: Vec<[f64; 2]> = f
+                .corners
+                .iter()
+                .map(|&c| screen(view.cam.project(&s.points[c])))
+                .collect();
             let light = view.cam.light(&f.normal);
             let pts = points(&pts);
             match &colour {
@@ -236,7 +250,11 @@ fn draw_parts(
                     );
                 }
                 Paint::Pair(id, ..) => {
-                    let (tone, opacity) = if light < 1.0 { ("#000", 1.0 - light) } else { ("#fff", light - 1.0) };
+                    let (tone, opacity) = if light < 1.0 {
+                        ("#000", 1.0 - light)
+                    } else {
+                        ("#fff", light - 1.0)
+                    };
                     let stroke = if f.smooth { "none" } else { "#333" };
                     let _ = write!(
                         w,
@@ -250,9 +268,38 @@ fn draw_parts(
     }
 }
 
+/// `head` and then `names` separated by commas, in lines of at most `width` pixels of 11 px
+/// text (each line but the last ends with its comma).
+fn wrap(head: &str, names: &[String], width: f64) -> Vec<String> {
+    let fits = ((width / 6.2) as usize).max(20);
+    let mut lines = vec![head.to_string()];
+    for (k, name) in names.iter().enumerate() {
+        let item = if k + 1 < names.len() {
+            format!("{name},")
+        } else {
+            name.clone()
+        };
+        let line = lines.last_mut().expect("one line at least");
+        if line.len() + 1 + item.len() > fits && line.len() > head.len() {
+            lines.push(item);
+        } else {
+            if line.len() > head.len() {
+                line.push(' ');
+            }
+            line.push_str(&item);
+        }
+    }
+    lines
+}
+
 /// The structure as an SVG document; `allocation` gives the UAVs of each part (needed for
 /// [`Colouring::Uav`]).
-pub fn svg(scene: &Scene, plan: &AssemblyPlan, allocation: Option<&Allocation>, options: &Options) -> String {
+pub fn svg(
+    scene: &Scene,
+    plan: &AssemblyPlan,
+    allocation: Option<&Allocation>,
+    options: &Options,
+) -> String {
     let view = View::new(scene, options);
     let (levels, count) = part_levels(scene, plan);
     let all_paints = paints(scene, &levels, count, allocation, options);
@@ -266,20 +313,39 @@ pub fn svg(scene: &Scene, plan: &AssemblyPlan, allocation: Option<&Allocation>, 
     let mut body = String::new();
     let w = &mut body;
     let _ = writeln!(w, r#"<g class="view">"#);
-    draw_parts(w, &view, scene, &levels, at, scale, &|p| all_paints[p].clone(), &|_| true, true);
+    draw_parts(
+        w,
+        &view,
+        scene,
+        &levels,
+        (at, scale),
+        &|p| Some(all_paints[p].clone()),
+        true,
+    );
     let _ = writeln!(w, "</g>");
 
     // Labels where each part can be seen: on its largest visible face, nearest its centre.
     let seen = visible_points(&view.solids, &view.order, &view.cam);
     let mut hidden = Vec::new();
-    let _ = writeln!(w, r#"<g class="labels" font-size="11" text-anchor="middle">"#);
+    let _ = writeln!(
+        w,
+        r#"<g class="labels" font-size="11" text-anchor="middle">"#
+    );
     for (pi, part) in scene.parts.iter().enumerate() {
         let mut best: Option<([f64; 2], f64)> = None;
         for (si, s) in view.solids.iter().enumerate().filter(|(_, s)| s.part == pi) {
             for (fi, f) in s.faces.iter().enumerate() {
-                let on: Vec<[f64; 2]> = seen[si].iter().filter(|(k, _)| *k == fi).map(|(_, p)| *p).collect();
+                let on: Vec<[f64; 2]> = seen[si]
+                    .iter()
+                    .filter(|(k, _)| *k == fi)
+                    .map(|(_, p)| *p)
+                    .collect();
                 let Some(first) = on.first() else { continue };
-                let face_pts: Vec<[f64; 2]> = f.corners.iter().map(|&c| view.cam.project(&s.points[c])).collect();
+                let face_pts: Vec<[f64; 2]> = f
+                    .corners
+                    .iter()
+                    .map(|&c| view.cam.project(&s.points[c]))
+                    .collect();
                 let area = polygon_area(&face_pts) * on.len() as f64;
                 if best.is_none_or(|(_, a)| area > a) {
                     best = Some((*first, area));
@@ -289,7 +355,10 @@ pub fn svg(scene: &Scene, plan: &AssemblyPlan, allocation: Option<&Allocation>, 
         let name = escape(&part.name);
         match best {
             Some((p, _)) => {
-                let [x, y] = [at[0] + (p[0] - view.lo[0]) * scale, at[1] + (p[1] - view.lo[1]) * scale];
+                let [x, y] = [
+                    at[0] + (p[0] - view.lo[0]) * scale,
+                    at[1] + (p[1] - view.lo[1]) * scale,
+                ];
                 let fill = match &all_paints[pi] {
                     Paint::Plain(c) => ink(*c),
                     Paint::Pair(..) => "#111",
@@ -308,18 +377,36 @@ pub fn svg(scene: &Scene, plan: &AssemblyPlan, allocation: Option<&Allocation>, 
     let _ = writeln!(w, "</g>");
     let mut y = top + main_h + 18.0;
     if !hidden.is_empty() {
-        let _ = writeln!(
+        let lines = wrap("Hidden from this angle: ", &hidden, inner);
+        let _ = write!(
             w,
-            r##"<text class="hidden-parts" x="{MARGIN}" y="{}" font-size="11" fill="#555">Hidden from this angle: {}</text>"##,
-            num(y),
-            escape(&hidden.join(", "))
+            r##"<text class="hidden-parts" x="{MARGIN}" y="{}" font-size="11" fill="#555">"##,
+            num(y)
         );
-        y += 18.0;
+        for (k, line) in lines.iter().enumerate() {
+            let dy = if k == 0 { 0.0 } else { 14.0 };
+            let _ = write!(
+                w,
+                r#"<tspan x="{MARGIN}" dy="{dy}">{}</tspan>"#,
+                escape(line)
+            );
+        }
+        let _ = writeln!(w, "</text>");
+        y += 18.0 + 14.0 * (lines.len() - 1) as f64;
     }
     y = legend(w, scene, &levels, count, &all_paints, options, y);
 
     if options.strip {
-        y = strip(w, &view, scene, &levels, count, &all_paints, width, y + 10.0);
+        y = strip(
+            w,
+            &view,
+            scene,
+            &levels,
+            count,
+            &all_paints,
+            width,
+            y + 10.0,
+        );
     }
     let height = y + 12.0;
     let mut out = String::new();
@@ -399,7 +486,10 @@ fn legend(
             for k in 0..count {
                 let n = levels.iter().filter(|l| **l == k).count();
                 let what = if k == 0 { " (needs no part)" } else { "" };
-                items.push((hex(level_colour(k, count)), format!("level {k}: {n} part{}{what}", plural(n))));
+                items.push((
+                    hex(level_colour(k, count)),
+                    format!("level {k}: {n} part{}{what}", plural(n)),
+                ));
             }
         }
         Colouring::Uav => {
@@ -491,14 +581,12 @@ fn strip(
         );
         let content_w = (view.hi[0] - view.lo[0]) * scale;
         let at = [fx + (frame_w - content_w) / 2.0, fy + 30.0 + pad];
-        let paint = |p: usize| {
-            if levels[p] == k {
-                paints[p].clone()
-            } else {
-                Paint::Plain(GREY)
-            }
+        let paint = |p: usize| match levels[p].cmp(&k) {
+            std::cmp::Ordering::Less => Some(Paint::Plain(GREY)),
+            std::cmp::Ordering::Equal => Some(paints[p].clone()),
+            std::cmp::Ordering::Greater => None,
         };
-        draw_parts(w, view, scene, levels, at, scale, &paint, &|p| levels[p] <= k, false);
+        draw_parts(w, view, scene, levels, (at, scale), &paint, false);
         let _ = writeln!(w, "</g>");
     }
     let _ = writeln!(w, "</g>");

@@ -60,7 +60,7 @@ pub fn tracks(scene: &Scene, schedule: &Schedule) -> Vec<Track> {
                 .steps
                 .iter()
                 .enumerate()
-                .filter(|(_, s)| s.rows.iter().any(|r| *r == u.name))
+                .filter(|(_, s)| s.rows.contains(&u.name))
                 .collect();
             mine.sort_by(|a, b| a.1.start.total_cmp(&b.1.start).then(a.0.cmp(&b.0)));
             let legs = mine
@@ -137,8 +137,20 @@ mod tests {
             vec![
                 step("!take_off", &["uav1", "23.0"], 0.0, 5.0, &["uav1"]),
                 step("!move", &["uav1", "23.0", "1.0"], 5.0, 10.0, &["uav1"]),
-                step("!pick2", &["uav1", "uav4", "box001", "1.0"], 15.0, 12.0, &["uav1", "uav4"]),
-                step("!move2", &["uav1", "uav4", "box001", "1.0", "2.0"], 27.0, 6.0, &["uav1", "uav4"]),
+                step(
+                    "!pick2",
+                    &["uav1", "uav4", "box001", "1.0"],
+                    15.0,
+                    12.0,
+                    &["uav1", "uav4"],
+                ),
+                step(
+                    "!move2",
+                    &["uav1", "uav4", "box001", "1.0", "2.0"],
+                    27.0,
+                    6.0,
+                    &["uav1", "uav4"],
+                ),
             ],
         );
         let t = tracks(&scene, &s);

@@ -82,6 +82,7 @@ fn row_0_done() {
         ],
     );
     exits(0, &[&"mission", &"--out", &d.join("mission"), &"--quiet"]);
+    exits(0, &[&"report", &d.join("mission"), &"--quiet"]);
     exits(0, &[&"repl", &"--batch", &write(d, "ok.repl", ":help\n")]);
     exits(0, &[&"--help"]);
     exits(0, &[&"plan", &"--help"]);
@@ -108,6 +109,7 @@ fn row_1_error() {
     exits(1, &[&"assemble", &missing]);
     exits(1, &[&"allocate", &missing, &"--no-progress"]);
     exits(1, &[&"mission", &missing]);
+    exits(1, &[&"report", &missing]);
     exits(
         1,
         &[&"repl", &"--batch", &write(d, "bad.repl", ":nonsense\n")],
@@ -119,7 +121,7 @@ fn row_1_error() {
 fn row_2_usage() {
     for sub in [
         "check", "fmt", "plan", "validate", "mtp", "gantt", "assemble", "allocate", "mission",
-        "repl",
+        "report", "repl",
     ] {
         exits(2, &[&sub, &"--no-such-option"]);
     }

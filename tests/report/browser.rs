@@ -21,7 +21,14 @@ fn chromium() -> Option<PathBuf> {
     let from_env = std::env::var_os("AERIE_CHROMIUM").map(PathBuf::from);
     from_env
         .into_iter()
-        .chain(["/usr/bin/chromium", "/usr/bin/chromium-browser", "/usr/bin/google-chrome"].map(PathBuf::from))
+        .chain(
+            [
+                "/usr/bin/chromium",
+                "/usr/bin/chromium-browser",
+                "/usr/bin/google-chrome",
+            ]
+            .map(PathBuf::from),
+        )
         .find(|p| p.is_file())
 }
 
@@ -38,7 +45,9 @@ fn expected_place(schedule: &Schedule, scene: &aerie::scene::Scene, uav: &str, t
     let mut moves: Vec<_> = schedule
         .steps
         .iter()
-        .filter(|s| s.rows.iter().any(|r| r == uav) && (s.operator == "!move" || s.operator == "!move2"))
+        .filter(|s| {
+            s.rows.iter().any(|r| r == uav) && (s.operator == "!move" || s.operator == "!move2")
+        })
         .collect();
     moves.sort_by(|a, b| a.start.total_cmp(&b.start));
     for s in moves {
@@ -49,7 +58,10 @@ fn expected_place(schedule: &Schedule, scene: &aerie::scene::Scene, uav: &str, t
         }
         if t < s.end {
             let f = (t - s.start) / s.duration;
-            return [from[0] + (to[0] - from[0]) * f, from[1] + (to[1] - from[1]) * f];
+            return [
+                from[0] + (to[0] - from[0]) * f,
+                from[1] + (to[1] - from[1]) * f,
+            ];
         }
         at = to;
     }
@@ -86,14 +98,20 @@ const STATE: &str = r#"JSON.stringify({
   zero: Number(document.querySelector('#fig-gantt g.axis line').getAttribute('x1')),
   end: Number(document.querySelector('#fig-gantt g.makespan line').getAttribute('x1')),
   clock: document.getElementById('clock').textContent,
-  resources: performance.getEntriesByType('resource').length
+  resources: performance.getEntriesByType('resource').length,
+  settled: document.getAnimations().length === 0
 })"#;
 
 #[test]
 fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
     let Some(path) = chromium() else {
-        assert!(std::env::var_os("CI").is_none(), "CI must run the browser test: install chromium (.ci/run does)");
-        eprintln!("skipped: no Chromium installed (apt-get install chromium, or set AERIE_CHROMIUM)");
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "CI must run the browser test: install chromium (.ci/run does)"
+        );
+        eprintln!(
+            "skipped: no Chromium installed (apt-get install chromium, or set AERIE_CHROMIUM)"
+        );
         return;
     };
     let m = arcas11();
@@ -102,19 +120,31 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
     let dir = write_mission(m, &out);
     let page = dir.join("report.html").canonicalize().unwrap();
     let url = format!("file://{}", page.display());
-    let schedule = Schedule::from_json("schedule.json", &std::fs::read_to_string(dir.join("schedule.json")).unwrap(), 1).unwrap();
+    let schedule = Schedule::from_json(
+        "schedule.json",
+        &std::fs::read_to_string(dir.join("schedule.json")).unwrap(),
+        1,
+    )
+    .unwrap();
     let scene = &m.scene;
 
     let profile = tempfile::tempdir().unwrap();
-    let args: Vec<&OsStr> = ["--disable-gpu", "--disable-quic", "--disable-component-update", "--no-first-run", "--disable-background-networking", "--disable-sync"]
-        .map(OsStr::new)
-        .to_vec();
+    let args: Vec<&OsStr> = [
+        "--disable-gpu",
+        "--disable-quic",
+        "--disable-component-update",
+        "--no-first-run",
+        "--disable-background-networking",
+        "--disable-sync",
+    ]
+    .map(OsStr::new)
+    .to_vec();
     let browser = Browser::new(LaunchOptions {
         path: Some(path),
         headless: true,
         sandbox: false,
         user_data_dir: Some(profile.path().to_path_buf()),
-        window_size: Some((1500, 1100)),
+        window_size: Some((1500, 1400)),
         args,
         ..LaunchOptions::default()
     })
@@ -124,12 +154,33 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
     let errors: Arc<Mutex<Vec<String>>> = Arc::default();
     let (r, e) = (requests.clone(), errors.clone());
     tab.add_event_listener(Arc::new(move |event: &Event| match event {
-        Event::NetworkRequestWillBeSent(ev) => r.lock().unwrap().push(ev.params.request.url.clone()),
-        Event::RuntimeConsoleAPICalled(ev) if matches!(ev.params.Type, Runtime::ConsoleAPICalledEventTypeOption::Error | Runtime::ConsoleAPICalledEventTypeOption::Warning) => {
-            e.lock().unwrap().push(format!("console: {:?}", ev.params.args.iter().map(|a| a.value.clone()).collect::<Vec<_>>()))
+        Event::NetworkRequestWillBeSent(ev) => {
+            r.lock().unwrap().push(ev.params.request.url.clone())
         }
-        Event::RuntimeExceptionThrown(ev) => e.lock().unwrap().push(format!("exception: {:?}", ev.params.exception_details)),
-        Event::LogEntryAdded(ev) if ev.params.entry.level == Log::LogEntryLevel::Error => e.lock().unwrap().push(format!("log: {}", ev.params.entry.text)),
+        Event::RuntimeConsoleAPICalled(ev)
+            if matches!(
+                ev.params.Type,
+                Runtime::ConsoleAPICalledEventTypeOption::Error
+                    | Runtime::ConsoleAPICalledEventTypeOption::Warning
+            ) =>
+        {
+            e.lock().unwrap().push(format!(
+                "console: {:?}",
+                ev.params
+                    .args
+                    .iter()
+                    .map(|a| a.value.clone())
+                    .collect::<Vec<_>>()
+            ))
+        }
+        Event::RuntimeExceptionThrown(ev) => e
+            .lock()
+            .unwrap()
+            .push(format!("exception: {:?}", ev.params.exception_details)),
+        Event::LogEntryAdded(ev) if ev.params.entry.level == Log::LogEntryLevel::Error => e
+            .lock()
+            .unwrap()
+            .push(format!("log: {}", ev.params.entry.text)),
         _ => {}
     }))
     .unwrap();
@@ -143,16 +194,25 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
     .unwrap();
     tab.enable_log().unwrap();
     tab.enable_runtime().unwrap();
-    tab.navigate_to(&url).unwrap().wait_until_navigated().unwrap();
+    tab.navigate_to(&url)
+        .unwrap()
+        .wait_until_navigated()
+        .unwrap();
     tab.wait_for_element("g.uav-marker").unwrap();
 
     let makespan = schedule.makespan;
-    for (name, t) in [("start", 0.0), ("middle", makespan / 2.0), ("end", makespan)] {
-        tab.evaluate(&format!("location.hash = 't={t}'"), false).unwrap();
+    for (name, t) in [
+        ("start", 0.0),
+        ("middle", makespan / 2.0),
+        ("end", makespan),
+    ] {
+        tab.evaluate(&format!("location.hash = 't={t}'"), false)
+            .unwrap();
         let state: Value = loop {
             let v = tab.evaluate(STATE, false).unwrap().value.unwrap();
             let v: Value = serde_json::from_str(v.as_str().unwrap()).unwrap();
-            if (v["time"].as_f64().unwrap() - t).abs() < 1e-9 {
+            // The time shown, and the parts' fades (CSS transitions) over.
+            if (v["time"].as_f64().unwrap() - t).abs() < 1e-9 && v["settled"] == true {
                 break v;
             }
             std::thread::sleep(std::time::Duration::from_millis(20));
@@ -167,29 +227,50 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
             let opacity = p["opacity"].as_f64().unwrap();
             match want {
                 "assembled" => assert_eq!(opacity, 1.0, "{part} drawn solid"),
-                _ => assert!(opacity < 0.6, "{part} faint before it is assembled ({opacity})"),
+                _ => assert!(
+                    opacity < 0.6,
+                    "{part} faint before it is assembled ({opacity})"
+                ),
             }
         }
         // UAVs: where the schedule puts them, in the map's coordinates.
-        let w: Vec<f64> = state["world"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+        let w: Vec<f64> = state["world"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
         for u in state["uavs"].as_array().unwrap() {
             let uav = u["uav"].as_str().unwrap();
             let [x, y] = expected_place(&schedule, scene, uav, t);
             let (cx, cy) = (w[0] + w[2] * x, w[1] - w[2] * y);
             let (gx, gy) = (u["cx"].as_f64().unwrap(), u["cy"].as_f64().unwrap());
-            assert!((gx - cx).abs() < 0.5 && (gy - cy).abs() < 0.5, "{name}: {uav} at ({gx}, {gy}), expected ({cx}, {cy})");
+            assert!(
+                (gx - cx).abs() < 0.5 && (gy - cy).abs() < 0.5,
+                "{name}: {uav} at ({gx}, {gy}), expected ({cx}, {cy})"
+            );
         }
         assert_eq!(state["uavs"].as_array().unwrap().len(), scene.uavs.len());
         // The Gantt cursor stands at t on the chart's axis.
-        let (zero, end) = (state["zero"].as_f64().unwrap(), state["end"].as_f64().unwrap());
+        let (zero, end) = (
+            state["zero"].as_f64().unwrap(),
+            state["end"].as_f64().unwrap(),
+        );
         let want = zero + (end - zero) * t / makespan;
-        assert!((state["cursor"].as_f64().unwrap() - want).abs() < 0.01, "{name}: the cursor");
+        assert!(
+            (state["cursor"].as_f64().unwrap() - want).abs() < 0.01,
+            "{name}: the cursor"
+        );
         assert!(state["clock"].as_str().unwrap().starts_with("t = "));
         assert_eq!(state["resources"], 0, "the page loads no resource");
+        // The window shows the figures just below the sticky header (the slider and clock).
+        tab.evaluate(
+            "window.scrollTo(0, document.getElementById('figures').offsetTop - document.querySelector('header').offsetHeight - 8)",
+            false,
+        )
+        .unwrap();
         let png = tab
-            .find_element("#figures")
-            .unwrap()
-            .capture_screenshot(Page::CaptureScreenshotFormatOption::Png)
+            .capture_screenshot(Page::CaptureScreenshotFormatOption::Png, None, None, true)
             .unwrap();
         std::fs::write(out.join(format!("replay-{name}.png")), png).unwrap();
     }
@@ -197,8 +278,14 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
     // (Checked above through the schedule; here the two ends said plainly.)
     for u in &scene.uavs {
         let home = scene.location(u.home).unwrap().position;
-        assert_eq!(expected_place(&schedule, scene, &u.name, 0.0), [home.x, home.y]);
-        assert_eq!(expected_place(&schedule, scene, &u.name, makespan), [home.x, home.y]);
+        assert_eq!(
+            expected_place(&schedule, scene, &u.name, 0.0),
+            [home.x, home.y]
+        );
+        assert_eq!(
+            expected_place(&schedule, scene, &u.name, makespan),
+            [home.x, home.y]
+        );
     }
 
     // Hovering a step of the Gantt chart shows its operator, arguments, start and duration.
@@ -220,19 +307,39 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
     let step = &schedule.steps[tip["step"].as_u64().unwrap() as usize];
     let text = tip["text"].as_str().unwrap();
     assert_eq!(tip["hidden"], false);
-    assert!(text.contains(&step.operator) && text.contains(&step.args.join(" ")), "{text}");
-    assert!(text.contains(&format!("start {} s", (step.start * 10.0).round() / 10.0)), "{text}");
+    assert!(
+        text.contains(&step.operator) && text.contains(&step.args.join(" ")),
+        "{text}"
+    );
+    assert!(
+        text.contains(&format!("start {} s", (step.start * 10.0).round() / 10.0)),
+        "{text}"
+    );
     assert!(text.contains("duration"), "{text}");
 
     // Play runs the mission forward.
-    tab.evaluate("location.hash = 't=0'; document.getElementById('play').click()", false).unwrap();
+    tab.evaluate(
+        "location.hash = 't=0'; document.getElementById('play').click()",
+        false,
+    )
+    .unwrap();
     std::thread::sleep(std::time::Duration::from_millis(600));
-    let t = tab.evaluate("Number(document.body.dataset.time)", false).unwrap().value.unwrap();
+    let t = tab
+        .evaluate("Number(document.body.dataset.time)", false)
+        .unwrap()
+        .value
+        .unwrap();
     assert!(t.as_f64().unwrap() > 0.0, "playing moves the time on");
 
     let requests = requests.lock().unwrap().clone();
-    let others: Vec<&String> = requests.iter().filter(|u| u.split('#').next() != Some(url.as_str())).collect();
-    assert!(others.is_empty(), "no request but the page itself: {others:?}");
+    let others: Vec<&String> = requests
+        .iter()
+        .filter(|u| u.split('#').next() != Some(url.as_str()))
+        .collect();
+    assert!(
+        others.is_empty(),
+        "no request but the page itself: {others:?}"
+    );
     let errors = errors.lock().unwrap().clone();
     assert!(errors.is_empty(), "console errors: {errors:?}");
 }

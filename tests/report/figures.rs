@@ -22,7 +22,14 @@ fn site_is_well_formed_and_pinned() {
     let numbered: Vec<u32> = svg
         .split(r#"class="location" data-id=""#)
         .skip(1)
-        .flat_map(|rest| rest.split('"').next().unwrap().split('/').map(|id| id.parse::<u32>().unwrap()).collect::<Vec<_>>())
+        .flat_map(|rest| {
+            rest.split('"')
+                .next()
+                .unwrap()
+                .split('/')
+                .map(|id| id.parse::<u32>().unwrap())
+                .collect::<Vec<_>>()
+        })
         .collect();
     let mut ids: Vec<u32> = m.scene.locations.iter().map(|l| l.id).collect();
     ids.sort();
@@ -51,8 +58,16 @@ fn site_is_well_formed_and_pinned() {
             .next()
             .unwrap();
         assert_eq!(count(route, r#"class="leg"#), moves, "{}'s legs", u.name);
-        assert_eq!(count(route, "leg cooperative"), coop, "{}'s cooperative legs", u.name);
-        assert!(coop > 0, "every UAV of arcas11 carries a heavy part with another");
+        assert_eq!(
+            count(route, "leg cooperative"),
+            coop,
+            "{}'s cooperative legs",
+            u.name
+        );
+        assert!(
+            coop > 0,
+            "every UAV of arcas11 carries a heavy part with another"
+        );
     }
 }
 
@@ -63,14 +78,17 @@ fn structure_is_well_formed_and_pinned() {
     insta::assert_snapshot!("arcas11_structure", outline(&svg));
     let view = svg.split(r#"<g class="strip">"#).next().unwrap();
     for p in &m.scene.parts {
-        assert!(view.contains(&format!(r#"<g class="part" data-part="{}""#, p.name)), "{} drawn", p.name);
+        assert!(
+            view.contains(&format!(r#"<g class="part" data-part="{}""#, p.name)),
+            "{} drawn",
+            p.name
+        );
     }
     // Each part is named where it can be seen, or listed as hidden.
     let labels = count(view, r#"class="label""#);
-    let hidden = view
-        .split(r#"class="hidden-parts""#)
-        .nth(1)
-        .map_or(0, |t| t.split("</text>").next().unwrap().matches(", ").count() + 1);
+    let hidden = view.split(r#"class="hidden-parts""#).nth(1).map_or(0, |t| {
+        t.split("</text>").next().unwrap().matches(',').count() + 1
+    });
     assert_eq!(labels + hidden, m.scene.parts.len());
     // One frame per level, each with the parts of that level and below.
     let levels = m.assembly.plan.levels();
@@ -78,7 +96,11 @@ fn structure_is_well_formed_and_pinned() {
     assert_eq!(frames.len(), levels.len());
     for (k, frame) in frames.iter().enumerate() {
         let expected: usize = levels[..=k].iter().map(Vec::len).sum();
-        assert_eq!(count(frame, r#"class="part""#), expected, "frame after level {k}");
+        assert_eq!(
+            count(frame, r#"class="part""#),
+            expected,
+            "frame after level {k}"
+        );
     }
 }
 
@@ -99,7 +121,11 @@ fn structure_by_uav_stripes_each_part_two_uavs_carry() {
         match p.uavs.as_slice() {
             [a, b] => {
                 let id = format!("structure-pair-{}-{}", index(a), index(b));
-                assert!(part.contains(&format!("url(#{id})")), "{} striped {id}", p.part);
+                assert!(
+                    part.contains(&format!("url(#{id})")),
+                    "{} striped {id}",
+                    p.part
+                );
                 assert!(svg.contains(&format!(r#"<pattern id="{id}""#)));
             }
             [_] => assert!(!part.contains("url(#"), "{} in one colour", p.part),
@@ -114,12 +140,26 @@ fn the_page_holds_the_figures_and_the_replay_data() {
     let html = report_file(m, "report.html", &Options::default());
     assert!(html.starts_with("<!DOCTYPE html>"));
     assert!(html.contains("Content-Security-Policy") && html.contains("default-src 'none'"));
-    for needle in [r#"<svg xmlns="http://www.w3.org/2000/svg" class="site""#, r#"class="structure""#, r#"class="dependencies""#, r#"id="mission-data""#, r#"id="time""#, r#"id="play""#] {
+    for needle in [
+        r#"<svg xmlns="http://www.w3.org/2000/svg" class="site""#,
+        r#"class="structure""#,
+        r#"class="dependencies""#,
+        r#"id="mission-data""#,
+        r#"id="time""#,
+        r#"id="play""#,
+    ] {
         assert!(html.contains(needle), "the page has {needle}");
     }
-    assert!(html.contains(&m.gantt), "the Gantt chart as the mission drew it");
+    assert!(
+        html.contains(&m.gantt),
+        "the Gantt chart as the mission drew it"
+    );
     for word in ["http://", "https://", "src=", "href="] {
-        let uses: Vec<&str> = html.match_indices(word).map(|(i, _)| &html[i.saturating_sub(30)..(i + 40).min(html.len())]).filter(|c| !c.contains("http://www.w3.org/2000/svg")).collect();
+        let uses: Vec<&str> = html
+            .match_indices(word)
+            .map(|(i, _)| &html[i.saturating_sub(30)..(i + 40).min(html.len())])
+            .filter(|c| !c.contains("http://www.w3.org/2000/svg"))
+            .collect();
         assert!(uses.is_empty(), "nothing is loaded from anywhere: {uses:?}");
     }
     // Every inline SVG of the page is well-formed XML.
@@ -128,9 +168,18 @@ fn the_page_holds_the_figures_and_the_replay_data() {
         outline(&html[i..end]);
     }
     // The replay's data: every step of the schedule.
-    let data = html.split(r#"<script type="application/json" id="mission-data">"#).nth(1).unwrap().split("</script>").next().unwrap();
+    let data = html
+        .split(r#"<script type="application/json" id="mission-data">"#)
+        .nth(1)
+        .unwrap()
+        .split("</script>")
+        .next()
+        .unwrap();
     let v: serde_json::Value = serde_json::from_str(data).unwrap();
-    assert_eq!(v["steps"].as_array().unwrap().len(), m.schedule.schedule.steps.len());
+    assert_eq!(
+        v["steps"].as_array().unwrap().len(),
+        m.schedule.schedule.steps.len()
+    );
     assert_eq!(v["uavs"].as_array().unwrap().len(), 4);
 }
 
@@ -153,7 +202,11 @@ position = [0.0, 0.0, 0.15]
     let o = outline(&svg);
     assert!(o.contains(r#"data-part="base & <top>""#), "{o}");
     assert!(o.contains(r#"data-part="top \"quoted\"""#), "{o}");
-    outline(&aerie::report::site::svg(&scene, &Default::default(), &Default::default()));
+    outline(&aerie::report::site::svg(
+        &scene,
+        &Default::default(),
+        &Default::default(),
+    ));
     outline(&aerie::report::graph::svg(&plan));
 }
 
@@ -167,7 +220,10 @@ fn the_same_mission_gives_the_same_bytes() {
 /// (rendered and looked at for readability; see the report's note).
 #[test]
 fn a_large_mission_draws_every_part_and_location() {
-    let scene = aerie::scene::load_mission(concat!(env!("CARGO_MANIFEST_DIR"), "/problems/pyramid91/scene.toml").as_ref()).unwrap();
+    let scene = aerie::scene::load_mission(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/problems/pyramid91/scene.toml").as_ref(),
+    )
+    .unwrap();
     let options = aerie::mission::Options {
         uavs: Some(8),
         ..Default::default()
@@ -179,13 +235,69 @@ fn a_large_mission_draws_every_part_and_location() {
     let ids: HashSet<u32> = site
         .split(r#"class="location" data-id=""#)
         .skip(1)
-        .flat_map(|rest| rest.split('"').next().unwrap().split('/').map(|id| id.parse::<u32>().unwrap()).collect::<Vec<_>>())
+        .flat_map(|rest| {
+            rest.split('"')
+                .next()
+                .unwrap()
+                .split('/')
+                .map(|id| id.parse::<u32>().unwrap())
+                .collect::<Vec<_>>()
+        })
         .collect();
     assert_eq!(ids.len(), m.scene.locations.len());
-    assert!(site.contains(r#"class="inset" data-kind="assembly""#), "the assembly locations are numbered in an inset");
+    assert!(
+        site.contains(r#"class="inset" data-kind="assembly""#),
+        "the assembly locations are numbered in an inset"
+    );
     assert_eq!(count(&site, r#"class="route""#), 8);
     for p in &m.scene.parts {
         assert!(structure.contains(&format!(r#"data-part="{}""#, p.name)));
     }
-    assert!(page.len() < 4_000_000, "the page stays small: {} bytes", page.len());
+    assert!(
+        page.len() < 4_000_000,
+        "the page stays small: {} bytes",
+        page.len()
+    );
+}
+
+/// Every kind of part geometry: a box, cylinders, a hull, a mesh decomposed into two convex
+/// pieces; each drawn with its faces, named, and the strip one frame per level. Written to
+/// `target/tmp/report-shapes/structure.svg` to look at.
+#[test]
+fn boxes_cylinders_hulls_and_meshes_are_drawn() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/fixtures/scenes/shapes/scene.toml"
+    );
+    let scene = aerie::scene::load(path.as_ref()).unwrap();
+    let plan = aerie::assembly::plan(&scene).unwrap().plan;
+    let svg = structure::svg(&scene, &plan, None, &Default::default());
+    let out = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("report-shapes");
+    std::fs::create_dir_all(&out).unwrap();
+    std::fs::write(out.join("structure.svg"), &svg).unwrap();
+    insta::assert_snapshot!("shapes_structure", outline(&svg));
+    let view = svg.split(r#"<g class="strip">"#).next().unwrap();
+    let faces = |part: &str| {
+        // One group per convex piece of the part.
+        let start = format!(r#"<g class="part" data-part="{part}""#);
+        view.split(&start)
+            .skip(1)
+            .map(|g| count(g.split("</g>").next().unwrap(), "polygon"))
+            .sum::<usize>()
+    };
+    // Seen from above at an angle: a box shows 3 faces, a cylinder its cap and about half of
+    // its 32 facets, the roof (a frustum hull) its top and the 3 slanted sides that face the
+    // viewer, the L (decomposed as the physics does it) the faces of its convex pieces.
+    assert_eq!(faces("slab"), 3);
+    for c in ["column_a", "column_b", "column_c", "column_d"] {
+        assert!((15..=18).contains(&faces(c)), "{c}: {} faces", faces(c));
+    }
+    assert_eq!(faces("roof"), 4);
+    let pieces = count(view, r#"class="part" data-part="ell""#);
+    assert!(
+        pieces >= 2 && faces("ell") >= 6,
+        "the L: {pieces} pieces, {} faces",
+        faces("ell")
+    );
+    assert_eq!(count(&svg, r#"g class="frame""#), plan.levels().len());
 }

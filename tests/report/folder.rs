@@ -7,7 +7,9 @@ use aerie::report::{ReportError, read};
 use miette::Diagnostic;
 
 fn folder(name: &str) -> std::path::PathBuf {
-    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("report-folder").join(name);
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join("report-folder")
+        .join(name);
     let _ = std::fs::remove_dir_all(&dir);
     write_mission(arcas11(), &dir)
 }
@@ -42,7 +44,11 @@ fn a_malformed_item_is_named() {
     std::fs::write(&path, broken).unwrap();
     let e = read::folder(&dir, &aerie::scene::arcas11_mission()).unwrap_err();
     assert_eq!(code(&e), "aerie::report::malformed");
-    assert!(e.to_string().contains("schedule.json: uavs[0].busy: missing, or not a number"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("schedule.json: uavs[0].busy: missing, or not a number"),
+        "{e}"
+    );
     std::fs::write(&path, "{}").unwrap();
     let e = read::folder(&dir, &aerie::scene::arcas11_mission()).unwrap_err();
     assert_eq!(code(&e), "aerie::temporal::bad_schedule", "{e}");
@@ -51,16 +57,27 @@ fn a_malformed_item_is_named() {
 #[test]
 fn another_scene_is_refused() {
     let dir = folder("scene");
-    let wall = aerie::scene::load_mission(concat!(env!("CARGO_MANIFEST_DIR"), "/problems/wall32/scene.toml").as_ref()).unwrap();
+    let wall = aerie::scene::load_mission(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/problems/wall32/scene.toml").as_ref(),
+    )
+    .unwrap();
     let e = read::folder(&dir, &wall).unwrap_err();
     assert_eq!(code(&e), "aerie::report::mismatch");
-    assert!(e.to_string().contains("flown on scene `arcas11`, not on `wall32`"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("flown on scene `arcas11`, not on `wall32`"),
+        "{e}"
+    );
     // The same name but a location moved.
     let mut moved = aerie::scene::arcas11_mission();
     moved.locations[0].position.x += 1.0;
     let e = read::folder(&dir, &moved).unwrap_err();
     assert_eq!(code(&e), "aerie::report::mismatch");
-    assert!(e.to_string().contains("problem.jshop: location 1 is at (6, -1, 0) in the mission"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("problem.jshop: location 1 is at (6, -1, 0) in the mission"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -69,5 +86,9 @@ fn a_broken_gantt_chart_is_named() {
     std::fs::write(dir.join("gantt.svg"), "not a chart").unwrap();
     let e = read::folder(&dir, &aerie::scene::arcas11_mission()).unwrap_err();
     assert_eq!(code(&e), "aerie::report::malformed");
-    assert!(e.to_string().contains("gantt.svg: the document: not an SVG document"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("gantt.svg: the document: not an SVG document"),
+        "{e}"
+    );
 }

@@ -1,12 +1,13 @@
 //! The mission's pictures (`aerie::report`): site.svg (Fig. 1), structure.svg (Fig. 2) and
 //! report.html for arcas11 on the paper's allocation, pinned by snapshots of their structure,
 //! parsed as XML and checked against the mission's data; the page driven in headless Chromium;
-//! a mission's folder read back, and what reading a broken one says.
+//! a mission's folder read back, and what reading a broken one says; `aerie report`.
 
 #[path = "../support/mod.rs"]
 mod support;
 
 mod browser;
+mod cli;
 mod figures;
 mod folder;
 

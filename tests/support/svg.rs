@@ -2,22 +2,26 @@
 //! that is not well-formed), and outlined for snapshots: the tree of elements with their
 //! classes, ids, `data-*` attributes and text, without coordinates, repeated siblings counted.
 
-use quick_xml::Reader;
 use quick_xml::events::{BytesStart, Event};
+use quick_xml::{Reader, XmlVersion};
 
 /// Attributes an outline keeps: what an element is, not where it is drawn.
 fn kept(name: &str) -> bool {
-    matches!(name, "class" | "id" | "marker-mid" | "stroke-dasharray" | "text-anchor")
-        || (name.starts_with("data-") && name != "data-world")
+    matches!(
+        name,
+        "class" | "id" | "marker-mid" | "stroke-dasharray" | "text-anchor"
+    ) || (name.starts_with("data-") && name != "data-world")
 }
 
 fn describe(e: &BytesStart<'_>) -> String {
-    let mut s = String::from_utf8_lossy(e.name().as_ref()).into_owned();
+    let mut s = e.name().as_ref().to_string();
     for a in e.attributes() {
         let a = a.expect("well-formed attribute");
-        let key = String::from_utf8_lossy(a.key.as_ref()).into_owned();
+        let key = a.key.as_ref().to_string();
         if kept(&key) {
-            let value = a.unescape_value().expect("well-formed value");
+            let value = a
+                .normalized_value(XmlVersion::Implicit1_0)
+                .expect("well-formed value");
             s.push_str(&format!(" {key}={value:?}"));
         }
     }
@@ -49,9 +53,10 @@ pub fn outline(text: &str) -> String {
                 }
             }
             Ok(Event::GeneralRef(r)) => {
-                let name = String::from_utf8_lossy(r.as_ref()).into_owned();
+                let name = r.as_ref().to_string();
                 assert!(
-                    matches!(name.as_str(), "amp" | "lt" | "gt" | "quot" | "apos") || name.starts_with('#'),
+                    matches!(name.as_str(), "amp" | "lt" | "gt" | "quot" | "apos")
+                        || name.starts_with('#'),
                     "unknown entity &{name}; at byte {at}"
                 );
                 if let Some((_, last)) = lines.last_mut() {
