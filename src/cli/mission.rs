@@ -2,11 +2,12 @@
 //! the stages and the report's three, and the summary only; the work is `aerie::mission::run`.
 
 use super::Exit;
-use super::output::write_atomic;
 use super::report::ColourArg;
 use aerie::allocation::Settings;
 use aerie::mission::{self, Allocator, Event, Limits, Mission, MissionError, Options, Stage};
+use aerie::output::Outputs;
 use aerie::scene;
+use aerie::syntax;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
@@ -66,7 +67,16 @@ pub fn mission(args: MissionArgs) -> Exit {
                 Some(MissionError::PlanLimit { .. }) => Exit::Limit,
                 _ => Exit::Error,
             };
-            eprintln!("{report:?}");
+            match report
+                .downcast_ref::<MissionError>()
+                .and_then(MissionError::diagnostics)
+            {
+                Some(d) => eprint!(
+                    "{}",
+                    syntax::render(&d.source, &d.items, std::io::stderr().is_terminal())
+                ),
+                None => eprintln!("{report:?}"),
+            }
             code
         }
     }
@@ -107,16 +117,18 @@ fn run(args: &MissionArgs) -> miette::Result<()> {
     let mut progress = Progress::new(show, options_steps(&options));
     let m = mission::run(&scene, &options, &mut |e| progress.event(e))?;
     progress.clear();
-    std::fs::create_dir_all(&out).map_err(|e| MissionError::Option {
-        message: format!("cannot create the folder {}: {e}", out.display()),
-    })?;
-    let inputs: Vec<&Path> = args.scene.iter().map(PathBuf::as_path).collect();
+    let mut files = Outputs::new(&args.scene);
     let report = m.report(&aerie::report::Options {
         colour: args.colour.into(),
     });
     for (name, text) in m.files().into_iter().chain(report) {
-        write_atomic(&out.join(name), text.as_bytes(), &inputs)?;
+        let slot = files.claim(&out.join(name))?;
+        files.set(slot, text);
     }
+    std::fs::create_dir_all(&out).map_err(|e| MissionError::Option {
+        message: format!("cannot create the folder {}: {e}", out.display()),
+    })?;
+    files.commit()?;
     if !args.quiet {
         print!("{}", summary(&m, &out));
     }

@@ -2,11 +2,13 @@
 //! from its output folder. Argument handling and writing only; the work is `aerie::report`.
 
 use super::Exit;
-use super::output::write_atomic;
-use aerie::report::{self, Colouring};
+use aerie::output::Outputs;
+use aerie::report::{self, Colouring, ReportError};
 use aerie::scene;
+use aerie::syntax;
 use clap::{Args, ValueEnum};
-use std::path::{Path, PathBuf};
+use std::io::IsTerminal;
+use std::path::PathBuf;
 
 /// `--colour level|uav`.
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -49,7 +51,16 @@ pub fn report(args: ReportArgs) -> Exit {
     match run(&args) {
         Ok(()) => Exit::Ok,
         Err(e) => {
-            eprintln!("{e:?}");
+            match e
+                .downcast_ref::<ReportError>()
+                .and_then(ReportError::diagnostics)
+            {
+                Some(d) => eprint!(
+                    "{}",
+                    syntax::render(&d.source, &d.items, std::io::stderr().is_terminal())
+                ),
+                None => eprintln!("{e:?}"),
+            }
             Exit::Error
         }
     }
@@ -64,12 +75,22 @@ fn run(args: &ReportArgs) -> miette::Result<()> {
     let options = report::Options {
         colour: args.colour.into(),
     };
-    let mut inputs: Vec<&Path> = folder.files.iter().map(PathBuf::as_path).collect();
-    inputs.extend(args.scene.as_deref());
+    let inputs = folder
+        .files
+        .iter()
+        .map(PathBuf::as_path)
+        .chain(args.scene.as_deref());
+    let mut files = Outputs::new(inputs);
+    let mut written = Vec::new();
     for (name, text) in report::figures(&folder.mission(), &options) {
         let path = args.dir.join(name);
-        write_atomic(&path, text.as_bytes(), &inputs)?;
-        if !args.quiet {
+        let slot = files.claim(&path)?;
+        files.set(slot, text);
+        written.push(path);
+    }
+    files.commit()?;
+    if !args.quiet {
+        for path in written {
             println!("wrote {}", path.display());
         }
     }

@@ -1,10 +1,20 @@
 //! The HTN planner: an interpreter for the SHOP2/JSHOP2 language that finds the same plans as
-//! JSHOP2 1.0.3, in the same order (`JSHOP2-SPEC.md` §4-14).
+//! JSHOP2 1.0.3, in the same order (each rule is pinned by a domain of `tests/domains/`, checked
+//! against JSHOP2's own output by the conformance and IPC-2002 runners).
 //!
-//! Split like SHOP3: [`term`] (symbols, terms), [`unify`] (bindings, matching), [`state`] (the
-//! ordered world state with undo), [`prover`] (logical expressions, axioms, `:sort-by`),
-//! [`operator`] (effects), [`network`] (task networks), [`search`] (the explicit-stack search),
-//! [`plan`] (plans, trees, output). [`cli`] is the `aerie plan` command.
+//! The API: read a [`Domain`] and a [`Problem`] (from [`syntax`] text), configure a [`Planner`]
+//! ([`Options`], limits) and [`Planner::solve`] into a [`Solution`]: its [`Plan`]s ([`Step`]s,
+//! cost, optionally the [`PlanTree`]), [`Stats`] and the [`Limit`] that stopped it. Printing:
+//! [`Plan::jshop2`], [`Solution::text`], [`plan_json`]; names through [`Names`] and [`Show`].
+//! For interactive sessions (the REPL): [`Planner::query`], [`Planner::choices`] and
+//! [`Planner::take`] (one reduction at a time, [`Choice`], [`How`]), [`Planner::apply_by_hand`]
+//! on a [`State`], the trace hook ([`Tried`]) and the dead end of a failed search ([`DeadEnd`]).
+//! Errors are [`PlanError`]s, each with a stable code; [`PlanError::diagnostic`] draws one.
+//!
+//! Inside (crate-private, free to change): `term` (symbols, terms), `unify` (bindings,
+//! matching), `state` (the ordered world state with undo), `prover` (logical expressions,
+//! axioms, `:sort-by`), `operator` (effects), `network` (task networks), `search` (the
+//! explicit-stack search), `plan` (plans, trees, output), `lower` (AST to the planner's form).
 //!
 //! ```
 //! use aerie::htn::{Domain, Planner, Problem};
@@ -28,32 +38,36 @@
 //! );
 //! ```
 
-pub mod builtins;
-pub mod domain;
-pub mod error;
-pub mod inspect;
-pub mod lower;
-pub mod network;
-pub mod operator;
-pub mod plan;
-pub mod prover;
-pub mod search;
-pub mod sort;
-pub mod state;
-pub mod term;
-pub mod unify;
+pub(crate) mod builtins;
+pub(crate) mod domain;
+pub(crate) mod error;
+pub(crate) mod inspect;
+pub(crate) mod lower;
+pub(crate) mod network;
+pub(crate) mod operator;
+pub(crate) mod plan;
+pub(crate) mod prover;
+pub(crate) mod search;
+pub(crate) mod sort;
+pub(crate) mod state;
+pub(crate) mod term;
+pub(crate) mod unify;
 
 pub use domain::{Domain, Problem};
+pub use domain::{Expr, ProblemPart, TaskTree};
 pub use error::PlanError;
-pub use plan::{Plan, Step};
-pub use search::{ForallMode, Limit, Options, PlanCount, Stats};
-pub use term::{Names, Sym, Term};
+pub use lower::query;
+pub use network::{Net, Task};
+pub use plan::{DoneBy, Plan, PlanTree, Step, TreeNode, plan_json, task_text};
+pub use search::step::{Choice, How};
+pub use search::{DeadEnd, ForallMode, Limit, Options, PlanCount, Stats, Tracer, Tried};
+pub use state::State;
+pub use term::{CallTerm, Fun, List, Names, Show, Sym, Symbols, Term, java_double};
 
 use crate::syntax::{self, Diagnostic, Diagnostics, Source};
 use builtins::{Functions, UserFn};
-use network::{Net, build};
+use network::build;
 use prover::{Comparator, Ctx};
-use state::State;
 use std::cmp::Ordering;
 use std::collections::HashMap;
 use std::rc::Rc;
@@ -61,21 +75,32 @@ use std::time::{Duration, Instant};
 use unify::Bindings;
 
 impl PlanError {
-    /// The error as a diagnostic with its span, rendered against the domain or problem source.
+    /// The error as a diagnostic: its code, its message with its term printed with `names`
+    /// (`None` for errors of lowering a domain, which have no term), its span labelled `label`
+    /// and its help. Every conversion of a `PlanError` goes through here.
+    pub fn diagnostic(&self, names: Option<Names<'_>>, label: &str) -> Diagnostic {
+        let message = match names {
+            Some(names) => self.render(names),
+            None => self.message.clone(),
+        };
+        let mut d = Diagnostic::error(self.code, message);
+        if let Some(span) = self.span {
+            d = d.with_label(span, label);
+        }
+        if let Some(h) = &self.help {
+            d = d.with_help(h.clone());
+        }
+        d
+    }
+
+    /// The error as a diagnostic of the file it points into, the domain's or the problem's.
     pub fn diagnostics(&self, domain: &Domain, problem: Option<&Problem>) -> Diagnostics {
         let (names, source) = match problem {
             Some(p) if self.in_problem => (p.names(), &p.source),
             Some(p) => (p.names(), &domain.source),
             None => (domain.names(), &domain.source),
         };
-        let mut d = Diagnostic::error(self.code, self.render(names));
-        if let Some(span) = self.span {
-            d = d.with_label(span, "here");
-        }
-        if let Some(h) = &self.help {
-            d = d.with_help(h.clone());
-        }
-        Diagnostics::new(source.clone(), vec![d])
+        Diagnostics::new(source.clone(), vec![self.diagnostic(Some(names), "here")])
     }
 }
 
@@ -83,14 +108,8 @@ impl Domain {
     /// Reads and lowers a domain file.
     pub fn parse(source: &Source) -> Result<Domain, Diagnostics> {
         let ast = syntax::parse_domain(source)?;
-        let mut d = lower::domain(&ast).map_err(|e| {
-            let d = Diagnostic::error(e.code, e.message.clone());
-            let d = match e.span {
-                Some(s) => d.with_label(s, "here"),
-                None => d,
-            };
-            Diagnostics::new(source.clone(), vec![d])
-        })?;
+        let mut d = lower::domain(&ast)
+            .map_err(|e| Diagnostics::new(source.clone(), vec![e.diagnostic(None, "here")]))?;
         d.source = source.clone();
         Ok(d)
     }
@@ -111,18 +130,10 @@ impl Problem {
     pub fn parse(source: &Source, domain: &Domain) -> Result<Problem, Diagnostics> {
         let ast = syntax::parse_problem(source)?;
         let mut p = lower::problem(&ast, domain).map_err(|e| {
-            let mut e = e;
-            e.in_problem = true;
-            let tmp = Problem {
-                name: String::new(),
-                domain: String::new(),
-                symbols: domain.symbols.clone(),
-                functions: domain.functions.clone(),
-                domain_name: domain.name.clone(),
-                parts: Vec::new(),
-                source: source.clone(),
-            };
-            e.diagnostics(domain, Some(&tmp))
+            Diagnostics::new(
+                source.clone(),
+                vec![e.diagnostic(Some(domain.names()), "here")],
+            )
         })?;
         p.source = source.clone();
         Ok(p)
@@ -144,8 +155,6 @@ pub struct Solution {
     pub stats: Stats,
     /// Set when a limit stopped the search (the plans found so far are kept).
     pub limit: Option<Limit>,
-    /// The initial task network of each part, for plan trees.
-    pub roots: Vec<Net>,
     /// For each plan, the index of the problem part it solves.
     pub part_of: Vec<usize>,
     /// With [`Options::why`], the deepest dead end of a part that has no plan.
@@ -310,7 +319,6 @@ impl<'d> Planner<'d> {
             plans: Vec::new(),
             stats: Stats::default(),
             limit: None,
-            roots: Vec::new(),
             part_of: Vec::new(),
             dead_end: None,
         };
@@ -318,7 +326,6 @@ impl<'d> Planner<'d> {
             let mut state = Self::initial_state(part);
             let items = build(&part.tasks, &Bindings::new(part.vars), &fns, true)?;
             let root = Net::prepend(items, Net::default());
-            sol.roots.push(root.clone());
             let out = search::search(
                 &cx,
                 &mut state,

@@ -10,7 +10,7 @@ use super::domain::{Method, Operator};
 use super::error::PlanError;
 use super::network::{Candidate, Net, build};
 use super::operator::{apply, cost};
-use super::plan::{Plan, Step, TreeEvent};
+use super::plan::{Plan, PlanTree, Step, TreeEvent};
 use super::prover::{Ctx, PreIt};
 use super::state::State;
 use super::unify::{Bindings, matches_all};
@@ -18,7 +18,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
-pub mod step;
+pub(crate) mod step;
 pub use step::{DeadEnd, Tracer, Tried};
 
 /// How many plans to look for.
@@ -46,7 +46,7 @@ pub struct Options {
     pub cancel: Option<Arc<AtomicBool>>,
     /// Told of every operator, method and axiom tried ([`Tried`]).
     pub trace: Option<Tracer>,
-    /// Keep the deepest dead end of a search that finds no plan ([`Outcome::dead_end`]).
+    /// Keep the deepest dead end of a search that finds no plan ([`crate::htn::Solution::dead_end`]).
     pub why: bool,
 }
 
@@ -417,6 +417,7 @@ pub fn search<'d>(
     let mut dead_end: Option<DeadEnd> = None;
     let mut frames: Vec<Frame<'d>> = Vec::new();
     let first = root.first(&[]);
+    let tree_root = opts.tree.then(|| root.clone());
     if first.is_empty() {
         plans.push(Plan::default());
     } else {
@@ -445,7 +446,7 @@ pub fn search<'d>(
                 let plan = Plan {
                     steps: s.steps.clone(),
                     cost: s.cost,
-                    tree: opts.tree.then(|| s.events.clone()),
+                    tree: tree_root.as_ref().map(|r| PlanTree::build(r, &s.events)),
                 };
                 if opts.optimal {
                     s.best = Some(s.cost);

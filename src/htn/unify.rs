@@ -6,7 +6,7 @@ use super::builtins::{Functions, eval_call, eval_numeric};
 use super::error::PlanError;
 use super::term::{Builtin, Fun, List, Term};
 use smallvec::SmallVec;
-use std::rc::Rc;
+use std::sync::Arc;
 
 /// The binding of one scope: a slot per variable, plus a trail so that a choice point can undo
 /// exactly what was bound after it.
@@ -63,9 +63,6 @@ impl Bindings {
     pub fn len(&self) -> usize {
         self.slots.len()
     }
-    pub fn is_empty(&self) -> bool {
-        self.slots.is_empty()
-    }
     /// The current values of all slots (for `:sort-by`, which collects every binding).
     pub fn snapshot(&self) -> Vec<Option<Term>> {
         self.slots.clone()
@@ -77,11 +74,6 @@ impl Bindings {
                 self.set(i as u32, v.clone());
             }
         }
-    }
-    /// Forgets the trail: the current values become the base of a new search step.
-    pub fn commit(&mut self) {
-        self.trail.clear();
-        self.saved.clear();
     }
 }
 
@@ -189,7 +181,7 @@ pub fn instantiate(t: &Term, b: &Bindings, f: &Functions) -> Result<Term, PlanEr
             if args.iter().all(Term::is_ground) {
                 eval_call(c, &args, f)?
             } else {
-                Term::Call(Rc::new(super::term::CallTerm {
+                Term::Call(Arc::new(super::term::CallTerm {
                     fun: c.fun,
                     args: args.into_vec().into_boxed_slice(),
                     span: c.span,

@@ -72,10 +72,21 @@ pub enum ReportError {
     #[diagnostic(transparent)]
     Scene(#[from] SceneError),
 
-    /// problem.jshop does not read as a JSHOP2 problem.
+    /// problem.jshop does not read as a JSHOP2 problem (drawn with its own renderer:
+    /// [`ReportError::diagnostics`], then [`crate::syntax::render`]).
     #[error(transparent)]
-    #[diagnostic(transparent)]
     Problem(Diagnostics),
+}
+
+impl ReportError {
+    /// The JSHOP2 diagnostics of problem.jshop this error carries, to be drawn with
+    /// [`Diagnostics::render`] or [`crate::syntax::render`].
+    pub fn diagnostics(&self) -> Option<&Diagnostics> {
+        match self {
+            ReportError::Problem(d) => Some(d),
+            _ => None,
+        }
+    }
 }
 
 /// A mission's data, read back from its folder.

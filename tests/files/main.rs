@@ -10,6 +10,7 @@
 #[path = "../support/mod.rs"]
 mod support;
 
+mod codes;
 mod conformance;
 mod features;
 mod ipc2002;
@@ -21,13 +22,24 @@ fn main() {
     let args = Arguments::from_args();
     let mut trials: Vec<Trial> = Vec::new();
     trials.extend(syntax::trials());
+    trials.extend(codes::trials());
     trials.extend(features::trials());
     trials.extend(conformance::trials());
     trials.extend(ipc2002::trials());
     libtest_mimic::run(&args, trials).exit();
 }
 
-/// A test case standing for a corpus that is absent: ignored, the reason in its name.
+/// A test case standing for a corpus that is absent: ignored (counted in the summary), the
+/// reason in its name; failed when `AERIE_REQUIRE_SHARED` is set (CI).
 pub fn absent(kind: &str, what: &std::path::Path) -> Trial {
-    Trial::test(format!("{kind}::absent: {}", what.display()), || Ok(())).with_ignored_flag(true)
+    let name = format!("{kind}::absent: {}", what.display());
+    if support::shared::required() {
+        let why = format!(
+            "{} is absent, and {} is set",
+            what.display(),
+            support::shared::REQUIRE
+        );
+        return Trial::test(name, move || Err(why.into()));
+    }
+    Trial::test(name, || Ok(())).with_ignored_flag(true)
 }

@@ -92,3 +92,28 @@ fn a_broken_gantt_chart_is_named() {
         "{e}"
     );
 }
+
+#[test]
+fn an_unreadable_file_is_named() {
+    let dir = folder("unreadable");
+    // A folder where problem.jshop should be: there, but not a file to read.
+    std::fs::remove_file(dir.join("problem.jshop")).unwrap();
+    std::fs::create_dir(dir.join("problem.jshop")).unwrap();
+    let e = read::folder(&dir, &aerie::scene::arcas11_mission()).unwrap_err();
+    assert_eq!(code(&e), "aerie::report::io");
+    assert!(e.to_string().contains("problem.jshop: "), "{e}");
+}
+
+#[test]
+fn a_problem_that_does_not_read_carries_its_diagnostics() {
+    let dir = folder("problem");
+    std::fs::write(
+        dir.join("problem.jshop"),
+        "(defproblem arcas11 uav_assembly ((at",
+    )
+    .unwrap();
+    let e = read::folder(&dir, &aerie::scene::arcas11_mission()).unwrap_err();
+    let d = e.diagnostics().expect("JSHOP2 diagnostics");
+    assert!(!d.items.is_empty());
+    assert!(d.render().contains("problem.jshop"), "{}", d.render());
+}
