@@ -8,8 +8,10 @@ use std::process::ExitCode;
 
 mod allocation;
 mod assembly;
+mod json;
 mod mission;
 mod plan;
+mod progress;
 mod read;
 mod report;
 mod temporal;
@@ -118,9 +120,9 @@ enum Command {
     /// With `--batch FILE`, or when standard input is not a terminal, the entries are read from
     /// there and echoed with their results (exit 1 if one failed).
     Repl {
-        /// A domain file to load first.
+        /// A domain file to load.
         domain: Option<PathBuf>,
-        /// A problem file to load after it.
+        /// A problem file to load (after the domain, whichever of the two comes first).
         problem: Option<PathBuf>,
         /// Run the entries of this file instead of reading a terminal.
         #[arg(long, value_name = "FILE")]

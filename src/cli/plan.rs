@@ -3,17 +3,21 @@
 //! Exit codes (the table in the README): `0` plans printed (or, with `--format jshop2`, no plan:
 //! nothing printed, as JSHOP2); `1` unreadable or invalid input, or an error while planning;
 //! `2` bad command line; `3` no plan exists (`--format text` or `json`); `4` a limit
-//! (`--time-limit`, `--max-nodes`, `--max-depth`) stopped the search; the plans found before it
-//! are printed.
+//! (`--time-limit`, `--max-nodes`, `--max-depth`, `--max-memory`, Ctrl-C) stopped the search;
+//! the plans found before it are printed (on Ctrl-C with the statistics; a second Ctrl-C ends at
+//! once, 130). On a terminal, a search that runs over a second shows a progress line.
 //!
-//! `--format json` prints one object:
+//! `--format json` prints one object, each plan as soon as it is found:
 //! `{"domain", "problem", "plans": [{"part", "cost", "steps": [{"operator", "args", "cost"}],
-//! "tree"?}], "stats": {"nodes", "backtracks", "max_depth", "peak_state", "time_ms"},
-//! "limit": null | "time" | "nodes" | "depth"}`, where arguments are JSON numbers, strings for
-//! symbols, arrays for lists (`[]` for NIL, `{"list": [...], "tail": t}` for a dotted list) and
-//! `"VAR<n>"` for an unbound variable.
+//! "tree"?}], "limit": null | "time" | "nodes" | "depth" | "interrupted" | "memory", "stats":
+//! {"nodes", "backtracks", "max_depth", "peak_state", "time_ms"}}`, where `part` is the problem's
+//! part the plan solves (1-based, as `--part`), `tree` the decomposition as nested objects
+//! (`super::json`), `time_ms` rounded to microseconds, and arguments are JSON numbers, strings
+//! for symbols, arrays for lists (`[]` for NIL, `{"list": [...], "tail": t}` for a dotted list)
+//! and `"VAR<n>"` for an unbound variable. A number JSON cannot carry (an infinite cost) is an
+//! error.
 
-use super::{Exit, ForallArg};
+use super::{Exit, ForallArg, json, progress};
 use aerie::htn::plan_json;
 use aerie::htn::{Domain, Limit, MemoryLimit, Plan, PlanCount, Planner, Problem, Solution};
 use aerie::syntax::{Diagnostics, Source, render};
@@ -29,11 +33,13 @@ use std::time::Duration;
 pub enum Format {
     /// Readable: numbered steps, costs.
     Text,
-    /// One JSON object (schema in the module documentation).
+    /// One JSON object: domain, problem, plans (part, cost, steps with operator, args and
+    /// cost; with `--tree` the decomposition; with `--rows` the schedule), limit, stats.
     Json,
     /// Byte for byte what JSHOP2's `Plan.toString()` prints, plans concatenated.
     Jshop2,
-    /// The PDDL 2.1 timed plan of each plan (`START: (action args) [DURATION]`, grammar/mtp.md).
+    /// The PDDL 2.1 timed plan of each plan: a line `START: (action args) [DURATION]` per timed
+    /// step (a step whose last two arguments are its start and duration).
     Timed,
 }
 
@@ -64,6 +70,7 @@ pub struct PlanArgs {
     /// Branch and bound on cost: print the cheapest plan (costs must be non-negative).
     #[arg(long)]
     pub optimal: bool,
+    /// How plans are printed.
     #[arg(long, value_enum, default_value = "text")]
     pub format: Format,
     /// Stop after this many seconds (exit code 4).
@@ -80,6 +87,9 @@ pub struct PlanArgs {
     /// address-space limit (`ulimit -v`) when one is set.
     #[arg(long, value_name = "MIB")]
     pub max_memory: Option<u64>,
+    /// No progress line (it shows only on a terminal, for searches over a second).
+    #[arg(long)]
+    pub no_progress: bool,
     /// Print search statistics on stderr.
     #[arg(long)]
     pub stats: bool,
@@ -98,7 +108,8 @@ pub struct PlanArgs {
 #[derive(clap::Args, Debug, Clone, Default)]
 pub struct TimeArgs {
     /// Apply Multi-Timeline Preprocessing to the domain (and problem) before planning, as
-    /// `aerie mtp` would (grammar/mtp.md).
+    /// `aerie mtp` would: each timed operator's cost is its duration, and the plan's steps get
+    /// their start and duration as two more arguments.
     #[arg(long)]
     pub mtp: bool,
     /// The schedule's rows: every constant `c` with a fact `(TYPE c)` in the initial state
@@ -176,6 +187,10 @@ fn run_here(args: &PlanArgs) -> Exit {
     if let Some(mb) = args.max_memory {
         planner.memory_limit(MemoryLimit::Bytes(mb.saturating_mul(1 << 20)));
     }
+    planner.cancel_on(progress::ctrl_c());
+    let line = progress::Line::new(!args.no_progress);
+    let hook = line.clone();
+    planner.progress(progress::EVERY, move |p| hook.update(p));
     let out = std::io::stdout();
     let mut printer = Printer {
         out: std::io::BufWriter::new(out.lock()),
@@ -184,10 +199,14 @@ fn run_here(args: &PlanArgs) -> Exit {
         problem: &problem,
         plans: 0,
         closed: false,
+        failed: None,
     };
     printer.start();
     // Each plan is printed (and flushed) as soon as it is found, and not kept.
-    let result = planner.solve_with(&problem, |part, plan| printer.plan(part, &plan));
+    let result = planner.solve_with(&problem, |part, plan| {
+        line.suspend(|| printer.plan(part, &plan))
+    });
+    line.clear();
     let found = printer.plans;
     let sol = match result {
         Ok(s) => s,
@@ -196,8 +215,14 @@ fn run_here(args: &PlanArgs) -> Exit {
             return report(e.diagnostics(&domain, Some(&problem)));
         }
     };
+    if let Some(e) = printer.failed.take() {
+        printer.end(None);
+        eprintln!("error: {e}");
+        return Exit::Error;
+    }
     printer.end(Some(&sol));
-    if args.stats {
+    let interrupted = sol.limit == Some(Limit::Interrupted);
+    if args.stats || interrupted {
         let s = &sol.stats;
         eprintln!(
             "stats: {} plans, {} nodes, {} backtracks, max depth {}, peak state {} atoms, {:.3} ms",
@@ -208,6 +233,13 @@ fn run_here(args: &PlanArgs) -> Exit {
             s.peak_state,
             s.time.as_secs_f64() * 1e3
         );
+    }
+    if interrupted {
+        eprintln!(
+            "search stopped: interrupted (Ctrl-C) after {} nodes ({found} plans found)",
+            sol.stats.nodes
+        );
+        return Exit::Limit;
     }
     if let Some(l) = sol.limit {
         eprintln!(
@@ -234,6 +266,8 @@ struct Printer<'a, W: Write> {
     problem: &'a Problem,
     plans: usize,
     closed: bool,
+    /// A plan that cannot be written (a number JSON cannot carry): the search stops.
+    failed: Option<String>,
 }
 
 impl<W: Write> Printer<'_, W> {
@@ -251,7 +285,13 @@ impl<W: Write> Printer<'_, W> {
     fn plan(&mut self, part: usize, plan: &Plan) -> ControlFlow<()> {
         self.plans += 1;
         let r = self.write_plan(part, plan).and_then(|()| self.out.flush());
-        self.closed |= r.is_err();
+        match r {
+            Err(e) if e.kind() == std::io::ErrorKind::InvalidData => {
+                self.failed = Some(e.to_string());
+                return ControlFlow::Break(());
+            }
+            r => self.closed |= r.is_err(),
+        }
         if self.closed {
             ControlFlow::Break(())
         } else {
@@ -284,16 +324,28 @@ impl<W: Write> Printer<'_, W> {
             }
             Format::Json => {
                 let mut v = plan_json(p, names);
-                v["part"] = part.into();
+                v["part"] = (part + 1).into();
                 let s = read::schedule(p, problem, part, &args.time.layout());
                 if !s.steps.is_empty() || args.time.rows.is_some() {
                     s.annotate(&mut v);
                 }
-                if let Some(t) = p.tree_text(self.domain, names) {
-                    v["tree"] = t.into();
+                if let Some(at) = json::non_finite(&v) {
+                    let e = format!(
+                        "plan {} holds a number that is not finite at `{at}`, which JSON cannot \
+                         carry: `--format text` or `jshop2` prints it",
+                        self.plans
+                    );
+                    return Err(std::io::Error::new(std::io::ErrorKind::InvalidData, e));
+                }
+                // The tree goes in as text: written with a stack, it may nest deeper than
+                // serde_json's values go.
+                let mut text = v.to_string();
+                if let Some(t) = json::tree_json(p, self.domain, names) {
+                    text.pop();
+                    text = format!("{text},\"tree\":{t}}}");
                 }
                 let sep = if self.plans > 1 { "," } else { "" };
-                write!(self.out, "{sep}{v}")
+                write!(self.out, "{sep}{text}")
             }
         }
     }
@@ -311,7 +363,7 @@ impl<W: Write> Printer<'_, W> {
                             "backtracks": s.backtracks,
                             "max_depth": s.max_depth,
                             "peak_state": s.peak_state,
-                            "time_ms": s.time.as_secs_f64() * 1e3,
+                            "time_ms": (s.time.as_secs_f64() * 1e6).round() / 1e3,
                         },
                         "limit": sol.limit.map(limit_name),
                     })
