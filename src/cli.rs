@@ -13,6 +13,7 @@ mod mission;
 mod plan;
 mod progress;
 mod read;
+mod report;
 mod temporal;
 
 /// The exit codes of every subcommand: the table "Exit codes" of the README, one test per row
@@ -110,6 +111,7 @@ enum Command {
     },
     Allocate(allocation::AllocateArgs),
     Mission(mission::MissionArgs),
+    Report(report::ReportArgs),
     Gantt(temporal::GanttArgs),
     Mtp(temporal::MtpArgs),
     Validate(temporal::ValidateArgs),
@@ -167,6 +169,7 @@ pub fn main() -> ExitCode {
         } => assembly::assemble(scene, output, check),
         Command::Allocate(a) => report(allocation::allocate(a)),
         Command::Mission(a) => mission::mission(a),
+        Command::Report(a) => report::report(a),
         Command::Gantt(a) => temporal::gantt(a),
         Command::Mtp(a) => temporal::mtp(a),
         Command::Validate(a) => temporal::validate(a),

@@ -9,4 +9,5 @@ pub mod fuzz_read;
 pub mod fuzz_repl;
 pub mod ipc2002;
 pub mod shared;
+pub mod svg;
 pub mod uav_assembly;
