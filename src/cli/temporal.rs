@@ -215,7 +215,17 @@ fn validate_here(a: &ValidateArgs) -> Exit {
         domain: &sources[0],
         problem: &sources[1],
         plan: &sources[2],
-        mtp: a.mtp,
+        mtp: a.mtp
+            || {
+                let timed = validate::is_mtp_plan(&sources[0], &sources[2]);
+                if timed {
+                    eprintln!(
+                        "note: {} is a timed plan of the clean domain {}: checked as with --mtp (durations are the costs, starts against the timelines)",
+                        sources[2].name, sources[0].name
+                    );
+                }
+                timed
+            },
         part: a.part.saturating_sub(1),
         mode: if a.replay {
             validate::Mode::Replay

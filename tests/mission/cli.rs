@@ -42,14 +42,17 @@ fn mission_writes_six_files_that_validate() {
         assert!(summary.contains(key), "{key} in\n{summary}");
     }
     let path = |f: &str| out.join(f).to_str().unwrap().to_string();
+    // as the issue writes it: no --mtp, the timed plan of the clean domain is recognised
     let validate = |plan: &str| {
         let (d, p) = ("domains/uav_assembly.jshop", path("problem.jshop"));
         Command::cargo_bin("aerie")
             .unwrap()
-            .args(["validate", "--mtp", d, &p, plan])
+            .args(["validate", d, &p, plan])
             .assert()
     };
-    validate(&path("plan.txt")).success();
+    let ok = validate(&path("plan.txt")).success();
+    let note = String::from_utf8_lossy(&ok.get_output().stderr).to_string();
+    assert!(note.contains("checked as with --mtp"), "{note}");
     // Box008 (on Box001) placed before Box001's placing ends: rejected
     let plan = std::fs::read_to_string(out.join("plan.txt")).unwrap();
     let time = |line: &str| -> (f64, f64) {

@@ -266,6 +266,58 @@ fn setup<'s>(files: &'s Files<'s>) -> Result<Setup<'s>, Diagnostics> {
     })
 }
 
+/// Whether `plan` is what `aerie plan --mtp` writes for the clean `domain`: Multi-Timeline
+/// Preprocessing accepts the domain, and every step of a timed operator in
+/// the first plan of a JSHOP2 plan file carries the operator's arguments and two numbers more
+/// (start and duration). Such a plan is validated with [`Files::mtp`] set.
+pub fn is_mtp_plan(domain: &Source, plan: &Source) -> bool {
+    let Ok(ast) = crate::syntax::parse_domain(domain) else {
+        return false;
+    };
+    let Ok(m) = mtp::domain(&ast) else {
+        return false;
+    };
+    let arity: std::collections::HashMap<&str, usize> = ast
+        .elements
+        .iter()
+        .filter_map(|e| match e {
+            ast::Element::Operator(op) => Some((op.head.name.name.as_str(), op.head.args.len())),
+            _ => None,
+        })
+        .collect();
+    let Ok((Format::Jshop2, plans)) = read_any(&plan.text) else {
+        return false;
+    };
+    let Some(first) = plans.first() else {
+        return false;
+    };
+    let mut timed_steps = 0;
+    for line in &first.steps {
+        let inner = line
+            .text
+            .trim()
+            .trim_start_matches('(')
+            .trim_end_matches(')');
+        let words: Vec<&str> = inner.split_whitespace().collect();
+        let Some((name, args)) = words.split_first() else {
+            return false;
+        };
+        let name = name.to_ascii_lowercase();
+        if !m.timed.contains(&name) {
+            continue;
+        }
+        let Some(&n) = arity.get(name.as_str()) else {
+            return false;
+        };
+        let numeric = |w: &str| w.parse::<f64>().is_ok_and(f64::is_finite);
+        if args.len() != n + 2 || !args[n..].iter().all(|w| numeric(w)) {
+            return false;
+        }
+        timed_steps += 1;
+    }
+    timed_steps > 0
+}
+
 /// Validates every plan of a plan file (see the module documentation); `setup_planner`
 /// registers the user functions the domain calls and sets the limits. Errors are unreadable or
 /// inconsistent input.
