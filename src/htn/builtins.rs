@@ -12,7 +12,7 @@ pub type UserFn = Rc<dyn Fn(&[Term]) -> Result<Term, String>>;
 /// The user functions of one domain, by the index the domain gave each name.
 #[derive(Clone, Default)]
 pub struct Functions {
-    pub(crate) table: Vec<Option<UserFn>>,
+    pub(crate) table: Vec<UserFn>,
     pub(crate) names: Vec<String>,
 }
 
@@ -87,18 +87,8 @@ pub fn eval_call(c: &CallTerm, args: &[Term], f: &Functions) -> Result<Term, Pla
         Fun::Builtin(b) => eval_builtin(c, b, args),
         Fun::User(u) => {
             let name = &f.names[u as usize];
-            let fun = f
-                .table
-                .get(u as usize)
-                .and_then(Option::as_ref)
-                .ok_or_else(|| {
-                    PlanError::new(
-                        "aerie::htn::unknown_function",
-                        format!("the user function `{name}` is not registered"),
-                    )
-                    .at(c.span)
-                    .help("register it from Rust with `Planner::register_function`")
-                })?;
+            // `Planner::tables` refused a domain whose functions are not all registered.
+            let fun = &f.table[u as usize];
             fun(args).map_err(|m| {
                 PlanError::new("aerie::htn::user_function", format!("`{name}` failed: {m}"))
                     .at(c.span)

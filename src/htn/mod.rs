@@ -305,27 +305,25 @@ impl<'d> Planner<'d> {
 
     /// The user functions and comparators the domain calls, as the prover takes them (an error
     /// names one that is not registered). Used by `temporal::validate` to replay plans.
-    pub fn tables(&self) -> Result<(Functions, Vec<Option<Comparator>>), PlanError> {
+    pub fn tables(&self) -> Result<(Functions, Vec<Comparator>), PlanError> {
         let d = self.domain;
         let mut fns = Functions {
             table: Vec::new(),
             names: d.functions.clone(),
         };
         for (i, name) in d.functions.iter().enumerate() {
-            let f = self.functions.get(name).cloned();
-            if f.is_none() {
+            let Some(f) = self.functions.get(name).cloned() else {
                 let e = unregistered("function", name, "register_function");
                 return Err(e.at(d.uses.functions[i]));
-            }
+            };
             fns.table.push(f);
         }
         let mut cmps = Vec::new();
         for (i, name) in d.comparators.iter().enumerate() {
-            let c = self.comparators.get(name).cloned();
-            if c.is_none() {
+            let Some(c) = self.comparators.get(name).cloned() else {
                 let e = unregistered("comparator", name, "register_comparator");
                 return Err(e.at(d.uses.comparators[i]));
-            }
+            };
             cmps.push(c);
         }
         Ok((fns, cmps))
@@ -443,7 +441,7 @@ impl<'d> Planner<'d> {
     pub(crate) fn context<'a>(
         &'a self,
         fns: &'a Functions,
-        cmps: &'a [Option<Comparator>],
+        cmps: &'a [Comparator],
         start: Instant,
     ) -> Ctx<'a> {
         let mut cx = Ctx::new(self.domain, fns, cmps);

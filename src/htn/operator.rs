@@ -4,7 +4,7 @@
 
 use super::domain::{AtomPat, Effect, Effects, Operator};
 use super::error::PlanError;
-use super::prover::{Ctx, atom_of_value, make};
+use super::prover::{Ctx, atom_of_value, make, unbound_atom};
 use super::search::ForallMode;
 use super::state::State;
 use super::term::{Sym, Term};
@@ -77,14 +77,14 @@ fn effects<'d>(
             let atoms = match b.get(*var) {
                 Some(Term::Nil) => Vec::new(),
                 Some(Term::List(l)) => l.items().to_vec(),
-                other => {
-                    return Err(atom_of_value(other, *span).err().unwrap_or_else(|| {
-                        PlanError::new(
-                            "aerie::htn::not_an_atom_list",
-                            "a variable delete or add list must be bound to a list of atoms",
-                        )
-                        .at(*span)
-                    }));
+                None | Some(Term::Var(_)) => return Err(unbound_atom(*span)),
+                Some(other) => {
+                    return Err(PlanError::new(
+                        "aerie::htn::not_an_atom_list",
+                        "a variable delete or add list must be bound to a list of atoms, not `{}`",
+                    )
+                    .with_term(other.clone())
+                    .at(*span));
                 }
             };
             for a in atoms {

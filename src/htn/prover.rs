@@ -33,7 +33,7 @@ pub const MAX_AXIOM_DEPTH: u32 = 20_000;
 pub struct Ctx<'d> {
     pub dom: &'d Domain,
     pub fns: &'d Functions,
-    pub cmps: &'d [Option<Comparator>],
+    pub cmps: &'d [Comparator],
     /// Told of every axiom whose head matches a query (see [`super::search::Options::trace`]).
     pub trace: Option<Tracer>,
     /// The limits, checked as the prover enumerates (none unless set).
@@ -42,7 +42,7 @@ pub struct Ctx<'d> {
 }
 
 impl<'d> Ctx<'d> {
-    pub fn new(dom: &'d Domain, fns: &'d Functions, cmps: &'d [Option<Comparator>]) -> Self {
+    pub fn new(dom: &'d Domain, fns: &'d Functions, cmps: &'d [Comparator]) -> Self {
         Ctx {
             dom,
             fns,
@@ -61,14 +61,19 @@ pub fn atom_of_value(t: Option<&Term>, span: Span) -> Result<(Sym, Vec<Term>), P
             Term::Sym(p) => Ok((*p, l.items()[1..].to_vec())),
             _ => Err(not_an_atom(&Term::List(l.clone()), span)),
         },
-        None | Some(Term::Var(_)) => Err(PlanError::new(
-            "aerie::htn::unbound_variable_atom",
-            "this variable must be bound to an atom `(pred args...)` when it is evaluated",
-        )
-        .at(span)
-        .help("bind it in the head of the operator, method or axiom")),
+        None | Some(Term::Var(_)) => Err(unbound_atom(span)),
         Some(t) => Err(not_an_atom(t, span)),
     }
+}
+
+/// A variable used as an atom (or a list of atoms) is unbound when it is evaluated.
+pub fn unbound_atom(span: Span) -> PlanError {
+    PlanError::new(
+        "aerie::htn::unbound_variable_atom",
+        "this variable must be bound to an atom `(pred args...)` when it is evaluated",
+    )
+    .at(span)
+    .help("bind it in the head of the operator, method or axiom")
 }
 
 fn not_an_atom(t: &Term, span: Span) -> PlanError {

@@ -49,19 +49,8 @@ pub fn sort(
             Ok(())
         }
         Order::User(u) => {
-            let name = &cx.dom.comparators[u as usize];
-            let cmp = cx
-                .cmps
-                .get(u as usize)
-                .and_then(Option::as_ref)
-                .ok_or_else(|| {
-                    PlanError::new(
-                        "aerie::htn::unknown_comparator",
-                        format!("the comparator `{name}` is not registered"),
-                    )
-                    .at(span)
-                    .help("register it from Rust with `Planner::register_comparator`")
-                })?;
+            // `Planner::tables` refused a domain whose comparators are not all registered.
+            let cmp = &cx.cmps[u as usize];
             let nil = Term::Nil;
             java_sort(sols, |a, b| {
                 cmp(

@@ -274,6 +274,24 @@ fn a_plan_of_other_parts_is_an_error() {
 }
 
 #[test]
+fn an_allocation_file_that_cannot_be_read_is_named() {
+    let s = hand();
+    let model = Model::new(&s, &in_order(&s)).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let missing = dir.path().join("allocation.json");
+    let e = json::load(&missing, &model).unwrap_err();
+    assert_eq!(code(&e), "aerie::allocation::io");
+    assert_eq!(
+        e.to_string(),
+        format!("{}: no such file", missing.display())
+    );
+    // a folder is not a file either
+    let e = json::load(dir.path(), &model).unwrap_err();
+    assert_eq!(code(&e), "aerie::allocation::io");
+    assert!(e.to_string().contains("not a regular file"), "{e}");
+}
+
+#[test]
 fn settings_out_of_range_are_errors() {
     let s = hand();
     let model = Model::new(&s, &in_order(&s)).unwrap();

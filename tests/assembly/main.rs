@@ -1,6 +1,7 @@
 //! Scenes (`aerie::scene`) and the assembly planner (`aerie::assembly`) against the real physics.
 
 mod arcas;
+mod codes;
 mod hardening;
 mod physics;
 mod props;

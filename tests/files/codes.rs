@@ -2,57 +2,13 @@
 //! a snapshot, a golden transcript) names it. A code is a string literal `"aerie::STAGE::WHAT"`
 //! or a miette `code(aerie::STAGE::WHAT)` in `src/`.
 //!
-//! `NOT_YET_TRIGGERED` lists, by owner, the codes no test triggered when this test was
-//! written. The test fails on a code that is neither triggered nor listed (a new code needs a
-//! test), and on a listed code that a test now triggers (take it off the list), so the list only
-//! shrinks. `cargo test --release --test files -- codes` prints what is missing.
+//! The test fails on a code no test names (a new code needs a test that triggers it: most are in
+//! tests/cli/codes_{plan,scene}.rs, through the binary). `cargo test --release --test files --
+//! codes` prints what is missing.
 
 use libtest_mimic::{Failed, Trial};
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
-
-/// Codes without a test yet, with who owns them. Cover one, then delete its line.
-const NOT_YET_TRIGGERED: &[(&str, &str)] = &[
-    ("aerie::allocation::io", "allocation"),
-    ("aerie::assembly::below_ground", "physics"),
-    ("aerie::assembly::limit", "physics"),
-    ("aerie::assembly::name", "physics"),
-    ("aerie::assembly::no_sequence", "physics"),
-    ("aerie::assembly::overlap", "physics"),
-    ("aerie::assembly::plan_input", "physics"),
-    ("aerie::assembly::replay", "physics"),
-    ("aerie::assembly::shape", "physics"),
-    ("aerie::assembly::unknown_part", "physics"),
-    ("aerie::assembly::unstable", "physics"),
-    ("aerie::htn::arity", "htn"),
-    ("aerie::htn::axiom_depth", "htn"),
-    ("aerie::htn::bad_comparator", "htn"),
-    ("aerie::htn::not_a_list", "htn"),
-    ("aerie::htn::not_an_atom_list", "htn"),
-    ("aerie::htn::sort_by_not_a_number", "htn"),
-    ("aerie::htn::unknown_comparator", "htn"),
-    ("aerie::htn::user_function", "htn"),
-    (
-        "aerie::input::io",
-        "cli (needs a file the OS refuses to read: root reads everything)",
-    ),
-    ("aerie::mission::allocation_mismatch", "mission"),
-    ("aerie::mission::no_plan", "mission"),
-    ("aerie::mission::option", "mission"),
-    ("aerie::mission::plan_mismatch", "mission"),
-    ("aerie::mtp::cannot_transform", "temporal"),
-    ("aerie::mtp::not_stamped", "temporal"),
-    ("aerie::scene::bad_name", "mission (scene)"),
-    ("aerie::scene::bad_reference", "mission (scene)"),
-    ("aerie::scene::input", "arch (scene)"),
-    ("aerie::scene::io", "arch (scene)"),
-    ("aerie::scene::mission", "mission (scene)"),
-    ("aerie::scene::name_collision", "mission (scene)"),
-    ("aerie::scene::no_durations", "mission (scene)"),
-    ("aerie::scene::no_location", "mission (scene)"),
-    ("aerie::scene::no_parts", "arch (scene)"),
-    ("aerie::scene::no_uavs", "mission (scene)"),
-];
 
 pub fn trials() -> Vec<Trial> {
     vec![Trial::test(
@@ -129,37 +85,14 @@ fn every_code() -> Result<(), Failed> {
             named.extend(codes_in(&text, false));
         }
     }
-    let listed: BTreeSet<String> = NOT_YET_TRIGGERED
-        .iter()
-        .map(|(c, _)| c.to_string())
+    let problems: Vec<String> = defined
+        .difference(&named)
+        .map(|c| format!("  {c}: no test triggers it (add one)"))
         .collect();
-    let mut problems = Vec::new();
-    for c in defined.difference(&named) {
-        if !listed.contains(c) {
-            problems.push(format!("  {c}: no test triggers it (add one)"));
-        }
-    }
-    for (c, owner) in NOT_YET_TRIGGERED {
-        if named.contains(*c) {
-            problems.push(format!(
-                "  {c}: a test triggers it now: take it off NOT_YET_TRIGGERED ({owner})"
-            ));
-        } else if !defined.contains(*c) {
-            problems.push(format!(
-                "  {c}: no longer in src/: take it off NOT_YET_TRIGGERED ({owner})"
-            ));
-        }
-    }
     eprintln!(
-        "{} diagnostic codes in src/, {} triggered by a test, {} not yet: {}",
+        "{} diagnostic codes in src/, {} triggered by a test",
         defined.len(),
         defined.intersection(&named).count(),
-        NOT_YET_TRIGGERED.len(),
-        NOT_YET_TRIGGERED
-            .iter()
-            .map(|(c, o)| format!("{c} ({o})"))
-            .collect::<Vec<_>>()
-            .join(", ")
     );
     if problems.is_empty() {
         Ok(())

@@ -34,9 +34,14 @@ fn an_add_list_of_non_atoms_names_the_value() {
 #[test]
 fn an_add_list_bound_to_a_number_names_the_number() {
     let (shown, display) = run_error("(!add 5)");
-    assert!(shown.contains("got `5.0`"), "{shown}");
+    assert!(shown.contains("aerie::htn::not_an_atom_list"), "{shown}");
+    assert!(shown.contains("list of atoms, not `5.0`"), "{shown}");
+    assert!(shown.contains("d.jshop:2:"), "{shown}");
     // Without the domain's names the value is elided, never a raw template.
-    assert_eq!(display, "expected an atom `(pred args...)`, got `…`");
+    assert_eq!(
+        display,
+        "a variable delete or add list must be bound to a list of atoms, not `…`"
+    );
 }
 
 #[test]
@@ -46,4 +51,30 @@ fn an_unknown_name_in_a_problem_points_into_the_problem_file() {
     let e = Problem::parse(&Source::new("p.jshop", text), &domain).unwrap_err();
     let shown = e.render();
     assert!(shown.contains("p.jshop:2:"), "{shown}");
+}
+
+#[test]
+fn a_failing_user_function_is_reported_at_its_call() {
+    let text = "(defdomain d ((:operator (!see ?x) () () ())\n  (:method (m) ((assign ?y (call Half 3))) ((!see ?y)))))";
+    let domain = Domain::parse(&Source::new("d.jshop", text)).unwrap();
+    let problem = Problem::parse(
+        &Source::new("p.jshop", "(defproblem p d () ((m)))"),
+        &domain,
+    )
+    .unwrap();
+    let e = Planner::new(&domain)
+        .register_function("Half", |args| match args {
+            [aerie::htn::Term::Num(x)] if x % 2.0 == 0.0 => Ok(aerie::htn::Term::Num(x / 2.0)),
+            _ => Err("expects an even number".into()),
+        })
+        .solve(&problem)
+        .err()
+        .expect("an error");
+    let shown = e.diagnostics(&domain, Some(&problem)).render();
+    assert!(shown.contains("aerie::htn::user_function"), "{shown}");
+    assert!(
+        shown.contains("`half` failed: expects an even number"),
+        "{shown}"
+    );
+    assert!(shown.contains("d.jshop:2:29"), "{shown}");
 }

@@ -159,3 +159,25 @@ fn code(e: &MissionError) -> String {
         .map(|c| c.to_string())
         .unwrap_or_default()
 }
+
+#[test]
+fn a_domain_that_finds_no_mission_says_so_with_the_dead_end() {
+    // reads, transforms and accepts the generated problem, but its one method never applies
+    let text = "(defdomain uav_assembly (\n  (:operator (!wait ?u) ((quadrotor ?u)) () () 1)\n  \
+                (:method (mission ?goal) ((never ?goal)) ((!wait uav1)))))";
+    let options = Options {
+        domain: Some(aerie::syntax::Source::new("never.jshop", text)),
+        ..Options::default()
+    };
+    let e = mission::run(&scene::arcas11_mission(), &options, &mut |_| {}).unwrap_err();
+    assert_eq!(code(&e), "aerie::mission::no_plan");
+    assert!(
+        matches!(&e, MissionError::NoPlan { dead_end: Some(d), .. } if d.contains("mission assemble")),
+        "{e}"
+    );
+    assert!(
+        e.to_string()
+            .starts_with("no plan: the domain finds no mission"),
+        "{e}"
+    );
+}

@@ -109,3 +109,39 @@ fn an_allocation_that_does_not_fit_is_an_error() {
         "{e}"
     );
 }
+
+/// The code of a mission error.
+fn code(e: &aerie::mission::MissionError) -> String {
+    miette::Diagnostic::code(e)
+        .map(|c| c.to_string())
+        .unwrap_or_default()
+}
+
+#[test]
+fn an_assembly_plan_of_another_structure_does_not_fit_the_scene() {
+    let scene = aerie::scene::arcas11_mission();
+    let mut plan = aerie::assembly::plan(&scene).unwrap().plan;
+    plan.operations.pop();
+    let e = generate(&scene, &plan, &paper_allocation(), "uav_assembly").unwrap_err();
+    assert_eq!(code(&e), "aerie::mission::plan_mismatch");
+    assert!(
+        e.to_string().starts_with(
+            "the assembly plan does not fit the scene: the assembly plan does not assemble `Box"
+        ),
+        "{e}"
+    );
+}
+
+#[test]
+fn an_allocation_naming_a_uav_outside_the_fleet_does_not_fit_the_scene() {
+    let scene = aerie::scene::arcas11_mission();
+    let plan = aerie::assembly::plan(&scene).unwrap().plan;
+    let mut assigned = paper_allocation();
+    assigned[0].0 = "uav9".into();
+    let e = generate(&scene, &plan, &assigned, "uav_assembly").unwrap_err();
+    assert_eq!(code(&e), "aerie::mission::allocation_mismatch");
+    assert_eq!(
+        e.to_string(),
+        "the allocation does not fit the scene: UAV `uav9` is not in the fleet"
+    );
+}
