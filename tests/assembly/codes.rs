@@ -81,8 +81,9 @@ fn a_flat_hull_built_in_code_is_a_shape_error_naming_its_part() {
     assert_eq!(code(&e), "aerie::assembly::shape");
     let name = &s.parts[0].name;
     assert!(
-        e.to_string()
-            .contains(&format!("part `{name}`: its points are degenerate")),
+        e.to_string().contains(&format!(
+            "part `{name}`: its shape has no volume (flat or empty)"
+        )),
         "{e}"
     );
 }
