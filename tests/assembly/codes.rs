@@ -47,7 +47,7 @@ fn replaying_a_plan_in_the_wrong_order_says_what_moved() {
     let AssemblyError::Replay { assembled, moved } = &e else {
         panic!("{e}")
     };
-    assert_eq!(assembled, &[top.clone()], "{e}");
+    assert_eq!(assembled, std::slice::from_ref(&top), "{e}");
     assert_eq!(moved, &[top], "{e}");
 }
 

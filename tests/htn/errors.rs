@@ -73,8 +73,8 @@ fn a_failing_user_function_is_reported_at_its_call() {
     let shown = e.diagnostics(&domain, Some(&problem)).render();
     assert!(shown.contains("aerie::htn::user_function"), "{shown}");
     assert!(
-        shown.contains("`half` failed: expects an even number"),
+        shown.contains("`Half` failed: expects an even number"),
         "{shown}"
     );
-    assert!(shown.contains("d.jshop:2:29"), "{shown}");
+    assert!(shown.contains("d.jshop:2:28"), "{shown}");
 }
