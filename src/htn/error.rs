@@ -3,7 +3,7 @@
 //! where it comes from the user's text, the span.
 
 use super::search::Limit;
-use super::term::{Names, Show, Span, Term};
+use super::term::{Names, Show, ShowIn, Span, Term};
 use std::fmt;
 
 /// Boxed, so that the `Result`s of the prover's hot paths stay two words wide (an unboxed
@@ -19,6 +19,9 @@ pub struct Details {
     /// The message; `{}` stands for [`PlanError::term`], rendered with the domain's names.
     pub message: String,
     pub term: Option<Term>,
+    /// The variable names of the operator, method or axiom the term belongs to
+    /// ([`PlanError::in_scope`]): a variable left in the term is shown as the user wrote it.
+    pub vars: Option<Box<[String]>>,
     pub span: Option<Span>,
     /// `true` when the span points into the problem file rather than the domain file.
     pub in_problem: bool,
@@ -34,6 +37,7 @@ impl PlanError {
             code,
             message: message.into(),
             term: None,
+            vars: None,
             span: None,
             in_problem: false,
             help: None,
@@ -49,6 +53,14 @@ impl PlanError {
     }
     pub fn with_term(mut self, t: Term) -> Self {
         self.term = Some(t);
+        self
+    }
+    /// Names the variables of the term by the scope it was built in (`vars` of the operator,
+    /// method or axiom), unless an inner scope (an axiom under a method) named them already.
+    pub fn in_scope(mut self, vars: &[String]) -> Self {
+        if self.vars.is_none() && self.term.as_ref().is_some_and(|t| !t.is_ground()) {
+            self.vars = Some(vars.into());
+        }
         self
     }
     pub fn at(mut self, span: Span) -> Self {
@@ -67,11 +79,15 @@ impl PlanError {
         self.help = Some(h.into());
         self
     }
-    /// The message with its term printed.
+    /// The message with its term printed, a variable of the term by its name in the domain
+    /// (`?x`).
     pub fn render(&self, names: Names<'_>) -> String {
-        match &self.term {
-            Some(t) => self.message.replace("{}", &Show(t, names).to_string()),
-            None => self.message.clone(),
+        match (&self.term, &self.vars) {
+            (Some(t), Some(vars)) => self
+                .message
+                .replace("{}", &ShowIn(t, names, vars).to_string()),
+            (Some(t), None) => self.message.replace("{}", &Show(t, names).to_string()),
+            (None, _) => self.message.clone(),
         }
     }
 }

@@ -62,7 +62,9 @@ pub use error::PlanError;
 pub use guard::{Budget, MemoryLimit};
 pub use lower::query;
 pub use network::{Net, Task};
-pub use plan::{DoneBy, Plan, PlanTree, Step, TreeNode, plan_json, task_text, term_json};
+pub use plan::{
+    DoneBy, Plan, PlanTree, Step, TREE_INDENT_LEVELS, TreeNode, plan_json, task_text, term_json,
+};
 pub use search::step::{Choice, How};
 pub use search::{DeadEnd, ForallMode, Limit, Options, PlanCount, Progress, Stats, Tracer, Tried};
 pub use state::State;

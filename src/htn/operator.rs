@@ -155,9 +155,13 @@ pub fn cost(op: &Operator, b: &Bindings, cx: &Ctx<'_>) -> Result<f64, PlanError>
         Term::Num(n) => Ok(n),
         other => Err(PlanError::new(
             "aerie::htn::cost_not_a_number",
-            "the cost of an operator must be a number, not `{}`",
+            match other {
+                Term::Var(_) => "the cost of an operator must be a number, but `{}` is unbound",
+                _ => "the cost of an operator must be a number, not `{}`",
+            },
         )
         .with_term(other)
+        .in_scope(&op.vars)
         .at(op.span)),
     }
 }

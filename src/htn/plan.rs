@@ -130,6 +130,9 @@ fn step_text(s: &Step, names: Names<'_>, out: &mut String) {
     out.push(')');
 }
 
+/// The depth down to which [`Plan::tree_text`] indents (two spaces a level).
+pub const TREE_INDENT_LEVELS: usize = 32;
+
 impl Plan {
     /// Exactly JSHOP2's `Plan.toString()`.
     pub fn jshop2(&self, names: Names<'_>) -> String {
@@ -150,14 +153,23 @@ impl Plan {
     }
 
     /// The decomposition tree as indented text (each task, the method and branch that reduced
-    /// it, or the plan step that executed it).
+    /// it, or the plan step that executed it), two spaces per level. Below
+    /// [`TREE_INDENT_LEVELS`] levels the indentation stays put and the line starts with its depth
+    /// instead (`[40] (task ...)`, the problem's tasks being depth 0): the text grows linearly
+    /// with the tree, however deep (a 10,000-deep recursion would otherwise indent its last lines
+    /// by 20,000 columns and the whole text by 100 MB).
     pub fn tree_text(&self, dom: &Domain, names: Names<'_>) -> Option<String> {
         let tree = self.tree.as_ref()?;
         let mut out = String::new();
         let mut stack: Vec<(usize, usize)> = tree.roots.iter().rev().map(|&n| (n, 0)).collect();
         while let Some((n, depth)) = stack.pop() {
             let node = &tree.nodes[n];
-            let _ = write!(out, "{:width$}(", "", width = depth * 2);
+            if depth <= TREE_INDENT_LEVELS {
+                let _ = write!(out, "{:width$}(", "", width = depth * 2);
+            } else {
+                let width = TREE_INDENT_LEVELS * 2;
+                let _ = write!(out, "{:width$}[{depth}] (", "");
+            }
             out.push_str(names.symbols.name(node.name));
             for a in node.args.iter() {
                 let _ = write!(out, " {}", Show(a, names));

@@ -214,7 +214,9 @@ fn bad_cost(op: &Operator, step: &Step, before: f64) -> PlanError {
         )
         .help("infinite costs of both signs cannot be summed")
     };
-    e.with_term(Term::list(atom, Term::Nil)).at(op.span)
+    e.with_term(Term::list(atom, Term::Nil))
+        .in_scope(&op.vars)
+        .at(op.span)
 }
 
 struct MethodTry<'d> {
@@ -396,7 +398,8 @@ impl<'a, 'd> Search<'a, 'd> {
                             continue;
                         }
                         self.tell(Tried::Operator { task, op: i }, false);
-                        let it = PreIt::new(&op.pre, cx, self.state, &mut b)?;
+                        let it = PreIt::new(&op.pre, cx, self.state, &mut b)
+                            .map_err(|e| e.in_scope(&op.vars))?;
                         *cur = Some(OpTry {
                             op,
                             b,
@@ -405,18 +408,21 @@ impl<'a, 'd> Search<'a, 'd> {
                         });
                     }
                     let t = cur.as_mut().expect("operator try");
-                    if !t.it.next(cx, self.state, &mut t.b)? {
+                    let found = t.it.next(cx, self.state, &mut t.b);
+                    if !found.map_err(|e| e.in_scope(&t.op.vars))? {
                         *cur = None;
                         *oi += 1;
                         continue;
                     }
                     let mark = self.state.mark();
-                    if !apply(t.op, &mut t.b, cx, self.state, self.opts.forall)? {
+                    let applied = apply(t.op, &mut t.b, cx, self.state, self.opts.forall);
+                    if !applied.map_err(|e| e.in_scope(&t.op.vars))? {
                         self.state.undo(mark);
                         continue;
                     }
                     let c = cost(t.op, &t.b, cx)?;
-                    let args = super::unify::instantiate_all(&t.op.params, &t.b, cx.fns)?;
+                    let args = super::unify::instantiate_all(&t.op.params, &t.b, cx.fns)
+                        .map_err(|e| e.in_scope(&t.op.vars))?;
                     let step = Step {
                         name: t.op.name,
                         args: args.into_boxed_slice(),
@@ -497,10 +503,12 @@ impl<'a, 'd> Search<'a, 'd> {
                             continue;
                         }
                         let pre = &t.m.branches[t.branch].pre;
-                        t.it = Some(PreIt::new(pre, cx, self.state, &mut t.b)?);
+                        let it = PreIt::new(pre, cx, self.state, &mut t.b);
+                        t.it = Some(it.map_err(|e| e.in_scope(&t.m.vars))?);
                     }
                     let it = t.it.as_mut().expect("branch iterator");
-                    if !it.next(cx, self.state, &mut t.b)? {
+                    let found = it.next(cx, self.state, &mut t.b);
+                    if !found.map_err(|e| e.in_scope(&t.m.vars))? {
                         t.it = None;
                         t.branch += 1;
                         continue;
@@ -515,7 +523,8 @@ impl<'a, 'd> Search<'a, 'd> {
                         },
                         true,
                     );
-                    let items = build(&t.m.branches[t.branch].tasks, &t.b, cx.fns, false)?;
+                    let items = build(&t.m.branches[t.branch].tasks, &t.b, cx.fns, false)
+                        .map_err(|e| e.in_scope(&t.m.vars))?;
                     let child = f.net.replace(&cand.path, items.clone());
                     if self.opts.tree {
                         self.events.push(TreeEvent::Reduction {

@@ -22,15 +22,19 @@ pub fn sort(
                 match value(s) {
                     Some(Term::Num(n)) => keyed.push(n),
                     other => {
-                        let e = PlanError::new(
-                            "aerie::htn::sort_by_not_a_number",
-                            "the `:sort-by` variable must be bound to a number, not `{}`",
-                        )
-                        .at(span);
-                        return Err(match other {
-                            Some(t) => e.with_term(t),
-                            None => e.with_term(Term::Var(var)),
-                        });
+                        let (message, term) = match other {
+                            Some(t) => (
+                                "the `:sort-by` variable must be bound to a number, not `{}`",
+                                t,
+                            ),
+                            None => (
+                                "the `:sort-by` variable `{}` must be bound to a number, but a satisfier leaves it unbound",
+                                Term::Var(var),
+                            ),
+                        };
+                        return Err(PlanError::new("aerie::htn::sort_by_not_a_number", message)
+                            .with_term(term)
+                            .at(span));
                     }
                 }
             }

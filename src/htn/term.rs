@@ -229,39 +229,62 @@ pub struct Show<'a>(pub &'a Term, pub Names<'a>);
 
 impl fmt::Display for Show<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let names = self.1;
-        match self.0 {
-            Term::Sym(s) => f.write_str(names.symbols.name(*s)),
-            Term::Num(n) => f.write_str(&java_double(*n)),
-            Term::Nil => f.write_str("NIL"),
-            Term::Var(v) => write!(f, "VAR{v}"),
-            Term::List(l) => {
-                f.write_str("(")?;
-                for (i, t) in l.items().iter().enumerate() {
-                    if i > 0 {
-                        f.write_str(" ")?;
-                    }
-                    write!(f, "{}", Show(t, names))?;
+        write_term(f, self.0, self.1, None)
+    }
+}
+
+/// A term of a message: as [`Show`], but a variable of the scope (operator, method, axiom)
+/// the term belongs to is shown by the name the user wrote (`?x`), not as `VAR0`.
+pub(crate) struct ShowIn<'a>(pub &'a Term, pub Names<'a>, pub &'a [String]);
+
+impl fmt::Display for ShowIn<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write_term(f, self.0, self.1, Some(self.2))
+    }
+}
+
+fn write_term(
+    f: &mut fmt::Formatter<'_>,
+    t: &Term,
+    names: Names<'_>,
+    vars: Option<&[String]>,
+) -> fmt::Result {
+    match t {
+        Term::Sym(s) => f.write_str(names.symbols.name(*s)),
+        Term::Num(n) => f.write_str(&java_double(*n)),
+        Term::Nil => f.write_str("NIL"),
+        Term::Var(v) => match vars.and_then(|vs| vs.get(*v as usize)) {
+            Some(name) => f.write_str(name),
+            None => write!(f, "VAR{v}"),
+        },
+        Term::List(l) => {
+            f.write_str("(")?;
+            for (i, t) in l.items().iter().enumerate() {
+                if i > 0 {
+                    f.write_str(" ")?;
                 }
-                if !matches!(l.tail, Term::Nil) {
-                    write!(f, " . {}", Show(&l.tail, names))?;
-                }
-                f.write_str(")")
+                write_term(f, t, names, vars)?;
             }
-            Term::Call(c) => {
-                match c.fun {
-                    Fun::Builtin(b) => write!(f, "(CALL StdLib.{}", java_builtin(b))?,
-                    Fun::User(u) => write!(
-                        f,
-                        "(CALL {}.calculate{}",
-                        names.domain, names.functions[u as usize]
-                    )?,
-                }
-                for t in c.args.iter() {
-                    write!(f, " {}", Show(t, names))?;
-                }
-                f.write_str(")")
+            if !matches!(l.tail, Term::Nil) {
+                f.write_str(" . ")?;
+                write_term(f, &l.tail, names, vars)?;
             }
+            f.write_str(")")
+        }
+        Term::Call(c) => {
+            match c.fun {
+                Fun::Builtin(b) => write!(f, "(CALL StdLib.{}", java_builtin(b))?,
+                Fun::User(u) => write!(
+                    f,
+                    "(CALL {}.calculate{}",
+                    names.domain, names.functions[u as usize]
+                )?,
+            }
+            for t in c.args.iter() {
+                f.write_str(" ")?;
+                write_term(f, t, names, vars)?;
+            }
+            f.write_str(")")
         }
     }
 }

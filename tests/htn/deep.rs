@@ -37,3 +37,37 @@ fn a_problem_with_200000_tasks() {
     let sol = Planner::new(&domain).solve(&problem).unwrap();
     assert_eq!(sol.plans[0].steps.len(), 200_000);
 }
+
+/// The `--tree` text of `(count n)`, a tree `n` levels deep.
+fn tree_of_depth(n: usize) -> String {
+    let domain = Domain::parse(&Source::new("deep", DOMAIN)).unwrap();
+    let text = format!("(defproblem p deep () ((count {n})))");
+    let problem = Problem::parse(&Source::new("p", text), &domain).unwrap();
+    let sol = Planner::new(&domain).tree(true).solve(&problem).unwrap();
+    sol.plans[0].tree_text(&domain, problem.names()).unwrap()
+}
+
+/// Indentation stops growing past `TREE_INDENT_LEVELS`: the tree text of a 10,000-deep
+/// recursion is linear in its depth (indenting every level would make it ~200 MB), and the
+/// deep lines say their depth instead.
+#[test]
+fn a_10000_deep_tree_prints_in_linear_size() {
+    let (half, full) = (tree_of_depth(5_000), tree_of_depth(10_000));
+    let lines = full.lines().count();
+    assert_eq!(lines, 2 * 10_000 + 1);
+    let widest = full.lines().map(str::len).max().unwrap();
+    assert!(widest < 2 * aerie::htn::TREE_INDENT_LEVELS + 60, "{widest}");
+    assert!(
+        full.len() < 2 * half.len() + 2 * 10_000,
+        "{} vs {}",
+        full.len(),
+        half.len()
+    );
+    assert!(full.starts_with("(count 10000.0)  by Method0Branch0\n  (!step 10000.0)  = step 1\n"));
+    let deep = full.lines().find(|l| l.contains("(count 9000.0)")).unwrap();
+    let indent = " ".repeat(2 * aerie::htn::TREE_INDENT_LEVELS);
+    assert_eq!(
+        deep,
+        format!("{indent}[1000] (count 9000.0)  by Method0Branch0")
+    );
+}

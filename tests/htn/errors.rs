@@ -47,3 +47,53 @@ fn an_unknown_name_in_a_problem_points_into_the_problem_file() {
     let shown = e.render();
     assert!(shown.contains("p.jshop:2:"), "{shown}");
 }
+
+/// The error of planning `problem` with `domain`, as shown to the user.
+fn shown_error(domain: &str, problem: &str) -> String {
+    let domain = Domain::parse(&Source::new("d.jshop", domain)).unwrap();
+    let problem = Problem::parse(&Source::new("p.jshop", problem), &domain).unwrap();
+    let e = Planner::new(&domain)
+        .solve(&problem)
+        .err()
+        .expect("an error");
+    e.diagnostics(&domain, Some(&problem)).render()
+}
+
+const UNBOUND: &str = "(defdomain d (
+  (:operator (!count ?x) () () () (call + ?count 1))
+  (:operator (!take ?x) () () () ?x)
+  (:method (counted) () ((!count ?y)))
+  (:method (taken) () ((!take ?q)))
+  (:method (sorted) (:sort-by ?z ((p ?w))) ((!take ?w)))
+  (:- (q ?z) ((assign ?l (?u ?z)) ?l))
+  (:method (asked ?k) ((q ?k)) ((!take 1)))))";
+
+/// An unbound variable in a message is named as the user wrote it, never by its slot (`VAR1`).
+#[test]
+fn unbound_variables_in_messages_have_the_users_names() {
+    let cases = [
+        (
+            "(counted)",
+            "the cost of an operator must be a number, not `(CALL StdLib.plus ?count 1.0)`",
+        ),
+        (
+            "(taken)",
+            "the cost of an operator must be a number, but `?x` is unbound",
+        ),
+        (
+            "(sorted)",
+            "the `:sort-by` variable `?z` must be bound to a number, but a satisfier leaves it unbound",
+        ),
+        // An axiom's variable, evaluated under a method: the axiom's name for it.
+        (
+            "(asked 1)",
+            "expected an atom `(pred args...)`, got `(?u 1.0)`",
+        ),
+    ];
+    for (task, message) in cases {
+        let problem = format!("(defproblem p d ((p 1)) ({task}))");
+        let shown = shown_error(UNBOUND, &problem);
+        assert!(shown.contains(message), "{task}: {shown}");
+        assert!(!shown.contains("VAR"), "{task}: {shown}");
+    }
+}

@@ -301,11 +301,14 @@ impl<'d> AxiomIt<'d> {
                     return Ok(false);
                 }
                 let pre = &self.ax.branches[self.branch].1;
-                self.cur = Some(Box::new(PreIt::new(pre, cx, state, &mut self.own)?));
+                let it = PreIt::new(pre, cx, state, &mut self.own);
+                self.cur = Some(Box::new(it.map_err(|e| e.in_scope(&self.ax.vars))?));
             }
             let cur = self.cur.as_mut().expect("branch iterator");
-            if cur.next(cx, state, &mut self.own)? {
-                let head = instantiate_all(&self.ax.params, &self.own, cx.fns)?;
+            let found = cur.next(cx, state, &mut self.own);
+            if found.map_err(|e| e.in_scope(&self.ax.vars))? {
+                let head = instantiate_all(&self.ax.params, &self.own, cx.fns)
+                    .map_err(|e| e.in_scope(&self.ax.vars))?;
                 if matches_all(query, &head, b, cx.fns)? {
                     self.found = true;
                     return Ok(true);

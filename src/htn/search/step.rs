@@ -211,7 +211,8 @@ pub(crate) fn dead_end(
                 let mut b = Bindings::new(o.vars.len());
                 if matches_all(&o.params, &t.args, &mut b, cx.fns)? {
                     let how = FailedAt::Operator { op };
-                    tries.push(conjuncts(cx, state, &o.pre, &mut b, how)?);
+                    let why = conjuncts(cx, state, &o.pre, &mut b, how);
+                    tries.push(why.map_err(|e| e.in_scope(&o.vars))?);
                 }
             }
         } else {
@@ -221,7 +222,8 @@ pub(crate) fn dead_end(
                 if matches_all(&m.params, &t.args, &mut b, cx.fns)? {
                     for (branch, br) in m.branches.iter().enumerate() {
                         let how = FailedAt::Method { method, branch };
-                        tries.push(conjuncts(cx, state, &br.pre, &mut b, how)?);
+                        let why = conjuncts(cx, state, &br.pre, &mut b, how);
+                        tries.push(why.map_err(|e| e.in_scope(&m.vars))?);
                     }
                 }
             }
