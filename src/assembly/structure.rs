@@ -6,7 +6,7 @@
 
 use super::contact_shape::contact_shape;
 use super::error::AssemblyError;
-use crate::scene::{AssemblySettings, Ground, PartShape, Scene, hull};
+use crate::scene::{AssemblySettings, Ground, PartShape, Scene, Unbuilt, decompose, hull};
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 use parry3d::bounding_volume::Aabb;
 use parry3d::mass_properties::MassProperties;
@@ -98,17 +98,28 @@ impl Structure {
                     unit = Some(props);
                     (shape, Isometry3::identity())
                 }
-                PartShape::Mesh { mesh, decompose } => {
+                PartShape::Mesh {
+                    mesh,
+                    decompose: split,
+                } => {
                     let pts: Vec<Vector> =
                         mesh.vertices.iter().map(|p| to_vec(&p.coords)).collect();
-                    let shape = if *decompose {
-                        if mesh.triangles.len() > MAX_DECOMPOSED_TRIANGLES {
-                            return Err(bad(&format!(
-                                "its mesh has {} triangles, more than the {MAX_DECOMPOSED_TRIANGLES} a convex decomposition takes; simplify it or use its hull (decompose = false)",
-                                mesh.triangles.len()
-                            )));
-                        }
-                        SharedShape::convex_decomposition(&pts, &mesh.triangles)
+                    let shape = if *split {
+                        decompose(&pts, &mesh.triangles, deadline).map_err(|e| match e {
+                            Unbuilt::Late => AssemblyError::Limit {
+                                checks: 0,
+                                limit: format!(
+                                    "time_limit = {} s reached while splitting part `{}`'s mesh ({}{} triangles) into convex pieces",
+                                    scene.assembly.time_limit,
+                                    part.name,
+                                    mesh.file
+                                        .as_ref()
+                                        .map_or(String::new(), |f| format!("{}, ", f.display())),
+                                    mesh.triangles.len()
+                                ),
+                            },
+                            Unbuilt::Empty => bad("its mesh gives no convex piece (flat, open or empty)"),
+                        })?
                     } else {
                         let (shape, props) = hull(pts).ok_or_else(|| {
                             bad("its mesh is degenerate (flat or repeated points): no convex hull")
@@ -170,9 +181,6 @@ impl Structure {
             .collect()
     }
 }
-
-/// Meshes with more triangles than this are not decomposed (the decomposition has no limit).
-const MAX_DECOMPOSED_TRIANGLES: usize = 200_000;
 
 /// `error` at part `index`'s place in the scene's text, when it has one.
 pub(crate) fn located(

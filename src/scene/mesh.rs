@@ -6,7 +6,7 @@
 
 use nalgebra::{Point3, Vector3};
 use std::collections::HashMap;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// How often (in lines or triangles) the readers look at the clock.
@@ -17,6 +17,8 @@ const CLOCK_EVERY: usize = 1 << 14;
 pub struct MeshData {
     pub vertices: Vec<Point3<f64>>,
     pub triangles: Vec<[u32; 3]>,
+    /// The file it was read from (for messages); `None` for a mesh built in code.
+    pub file: Option<PathBuf>,
 }
 
 impl MeshData {
@@ -82,7 +84,12 @@ pub fn read_mesh(
         }
         "stl" => {
             let bytes = read_file(path)?;
-            parse_stl(&bytes, deadline).map_err(|e| format!("{}: {e}", path.display()))
+            let mesh =
+                parse_stl(&bytes, deadline).map_err(|e| format!("{}: {e}", path.display()))?;
+            Ok(MeshData {
+                file: Some(path.to_path_buf()),
+                ..mesh
+            })
         }
         _ => Err(format!(
             "{}: unknown mesh format (expected .obj or .stl)",
@@ -98,7 +105,14 @@ pub fn read_obj_objects(
 ) -> Result<Vec<(String, MeshData)>, String> {
     let bytes = read_file(path)?;
     let text = String::from_utf8(bytes).map_err(|e| format!("{}: {e}", path.display()))?;
-    parse_obj(&text, deadline).map_err(|e| format!("{}:{e}", path.display()))
+    let objects = parse_obj(&text, deadline).map_err(|e| format!("{}:{e}", path.display()))?;
+    Ok(objects
+        .into_iter()
+        .map(|(name, mesh)| {
+            let file = Some(path.to_path_buf());
+            (name, MeshData { file, ..mesh })
+        })
+        .collect())
 }
 
 /// An object being read: its name, global vertex index to local index, its mesh.
@@ -272,6 +286,7 @@ fn from_triangle_soup(
     Ok(MeshData {
         vertices,
         triangles,
+        file: None,
     })
 }
 

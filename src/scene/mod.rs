@@ -37,7 +37,7 @@ pub use mission::is_identifier;
 use nalgebra::{Isometry3, Point3, Vector3};
 pub use site::{FleetRule, MAX_FLEET, SiteRule};
 use std::path::Path;
-pub(crate) use volume::hull;
+pub(crate) use volume::{Unbuilt, decompose, hull};
 
 /// A validated scene: parts in their final poses plus the environment around them.
 #[derive(Debug, Clone)]

@@ -4,9 +4,12 @@ use super::PartShape;
 use super::mesh::MeshData;
 use nalgebra::Point3;
 use parry3d::mass_properties::MassProperties;
+use parry3d::math::Pose;
 use parry3d::math::Vector;
 use parry3d::shape::{ConvexPolyhedron, SharedShape};
-use std::collections::HashMap;
+use parry3d::transformation::vhacd::{VHACD, VHACDParameters};
+use std::collections::{HashMap, HashSet};
+use std::time::Instant;
 
 impl PartShape {
     /// The volume in cubic metres; zero for a flat or degenerate shape. A hull, and a mesh used
@@ -52,10 +55,7 @@ fn hull_points(points: Vec<Vector>) -> Vec<Vector> {
     if points.len() <= MAX_HULL_POINTS {
         return points;
     }
-    let (lo, hi) = points.iter().fold(
-        (Vector::splat(f32::MAX), Vector::splat(f32::MIN)),
-        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
-    );
+    let (lo, hi) = bounds(&points);
     let centre = (lo + hi) * 0.5;
     let mut cell = (hi - lo).max_element() / 256.0;
     loop {
@@ -76,6 +76,14 @@ fn hull_points(points: Vec<Vector>) -> Vec<Vector> {
     }
 }
 
+/// The corners of the points' bounding box.
+fn bounds(points: &[Vector]) -> (Vector, Vector) {
+    points.iter().fold(
+        (Vector::splat(f32::MAX), Vector::splat(f32::MIN)),
+        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+    )
+}
+
 /// The convex hull of `points` (thinned by [`hull_points`]) and its mass properties at unit
 /// density, from the hull's own triangles: parry3d's for a `ConvexPolyhedron` are wrong for
 /// dense hulls (6% off for 10,000 points on a sphere, 0 from about 16,000).
@@ -85,6 +93,96 @@ pub(crate) fn hull(points: Vec<Vector>) -> Option<(SharedShape, MassProperties)>
     let props = MassProperties::from_trimesh(1.0, &vertices, &triangles);
     let polyhedron = ConvexPolyhedron::from_convex_mesh(vertices, &triangles)?;
     Some((SharedShape::new(polyhedron), props))
+}
+
+/// Meshes of more triangles than this are simplified (see [`simplified`]) before their convex
+/// decomposition, which cannot be interrupted: its cost grows with the triangles it is given
+/// (about 3 s for 250,000 on a loaded 2-core machine, 0.9 s for 22,500).
+const MAX_DECOMPOSED_TRIANGLES: usize = 50_000;
+
+/// Why a convex decomposition was not built.
+#[derive(Debug, PartialEq, Eq)]
+pub(crate) enum Unbuilt {
+    /// The deadline passed.
+    Late,
+    /// The mesh gave no convex piece (flat, open or empty).
+    Empty,
+}
+
+/// A mesh split into convex pieces by parry3d's VHACD (64 voxels across), each piece the hull
+/// of the mesh's own surface inside it. A mesh of more than [`MAX_DECOMPOSED_TRIANGLES`] is
+/// first [`simplified`], which bounds the one step that cannot be interrupted; the deadline is
+/// checked before and after that step and between the pieces.
+pub(crate) fn decompose(
+    points: &[Vector],
+    triangles: &[[u32; 3]],
+    deadline: Instant,
+) -> Result<SharedShape, Unbuilt> {
+    let late = || Instant::now() > deadline;
+    if late() {
+        return Err(Unbuilt::Late);
+    }
+    let (points, triangles) = simplified(points, triangles);
+    if late() {
+        return Err(Unbuilt::Late);
+    }
+    let vhacd = VHACD::decompose(&VHACDParameters::default(), &points, &triangles, true);
+    let mut pieces = Vec::new();
+    for part in vhacd.voxel_parts() {
+        if late() {
+            return Err(Unbuilt::Late);
+        }
+        let (vertices, indices) = part.compute_exact_convex_hull(&points, &triangles);
+        if let Some(convex) = SharedShape::convex_mesh(vertices, &indices) {
+            pieces.push((Pose::IDENTITY, convex));
+        }
+    }
+    if pieces.is_empty() {
+        return Err(Unbuilt::Empty);
+    }
+    Ok(SharedShape::compound(pieces))
+}
+
+/// The mesh with at most [`MAX_DECOMPOSED_TRIANGLES`] triangles: its vertices merged per cell
+/// of the finest grid that brings it there (cells of 1/256 of its extent, doubled as needed;
+/// the decomposition's voxels are 1/64), the triangles that collapse or repeat dropped.
+fn simplified(points: &[Vector], triangles: &[[u32; 3]]) -> (Vec<Vector>, Vec<[u32; 3]>) {
+    let (lo, hi) = bounds(points);
+    let mut cell = (hi - lo).max_element() / 256.0;
+    if triangles.len() <= MAX_DECOMPOSED_TRIANGLES || !(cell.is_finite() && cell > 0.0) {
+        return (points.to_vec(), triangles.to_vec());
+    }
+    loop {
+        let mut index: HashMap<[i64; 3], u32> = HashMap::new();
+        let mut kept = Vec::new();
+        let merged: Vec<u32> = points
+            .iter()
+            .map(|p| {
+                let key = ((*p - lo) / cell).to_array().map(|c| c.floor() as i64);
+                *index.entry(key).or_insert_with(|| {
+                    kept.push(*p);
+                    (kept.len() - 1) as u32
+                })
+            })
+            .collect();
+        let mut seen = HashSet::new();
+        let kept_triangles: Vec<[u32; 3]> = triangles
+            .iter()
+            .filter_map(|t| {
+                let [a, b, c] = t.map(|i| merged.get(i as usize).copied());
+                let t = [a?, b?, c?];
+                let distinct = t[0] != t[1] && t[1] != t[2] && t[0] != t[2];
+                // The same triangle, whichever corner it starts from, is kept once.
+                let first = (0..3).min_by_key(|&k| t[k]).unwrap_or(0);
+                let key = [t[first], t[(first + 1) % 3], t[(first + 2) % 3]];
+                (distinct && seen.insert(key)).then_some(t)
+            })
+            .collect();
+        if kept_triangles.len() <= MAX_DECOMPOSED_TRIANGLES {
+            return (kept, kept_triangles);
+        }
+        cell *= 2.0;
+    }
 }
 
 /// The volume a closed triangle mesh encloses (the divergence theorem: signed tetrahedra from
@@ -139,10 +237,12 @@ mod tests {
         let mesh = MeshData {
             vertices: corners.clone(),
             triangles: faces.to_vec(),
+            file: None,
         };
         let reversed = MeshData {
             vertices: corners.clone(),
             triangles: faces.iter().map(|[a, b, c]| [*a, *c, *b]).collect(),
+            file: None,
         };
         for (mesh, decompose) in [(mesh.clone(), false), (mesh, true), (reversed, true)] {
             assert!(close(PartShape::Mesh { mesh, decompose }.volume(), 1.0));
@@ -152,5 +252,71 @@ mod tests {
             .map(|i| Point3::new((i & 1) as f64, (i >> 1) as f64, 0.0))
             .collect();
         assert_eq!(PartShape::Hull(flat).volume(), 0.0);
+    }
+
+    /// A closed ring (torus) of `n` x `n / 2` quads, radii 0.3 and 0.1.
+    fn torus(n: usize) -> (Vec<Vector>, Vec<[u32; 3]>) {
+        let m = n / 2;
+        let tau = std::f32::consts::TAU;
+        let points = (0..n * m)
+            .map(|k| {
+                let (a, b) = (
+                    tau * (k / m) as f32 / n as f32,
+                    tau * (k % m) as f32 / m as f32,
+                );
+                let r = 0.3 + 0.1 * b.cos();
+                Vector::new(r * a.cos(), r * a.sin(), 0.1 * b.sin())
+            })
+            .collect();
+        let at = |i: usize, j: usize| ((i % n) * m + j % m) as u32;
+        let triangles = (0..n * m)
+            .flat_map(|k| {
+                let (i, j) = (k / m, k % m);
+                [
+                    [at(i, j), at(i + 1, j), at(i + 1, j + 1)],
+                    [at(i, j), at(i + 1, j + 1), at(i, j + 1)],
+                ]
+            })
+            .collect();
+        (points, triangles)
+    }
+
+    #[test]
+    fn large_meshes_are_simplified_before_their_decomposition() {
+        let (points, triangles) = torus(400);
+        assert_eq!(triangles.len(), 160_000);
+        let (kept, kept_triangles) = simplified(&points, &triangles);
+        assert!(kept_triangles.len() <= MAX_DECOMPOSED_TRIANGLES);
+        assert!(kept_triangles.len() > MAX_DECOMPOSED_TRIANGLES / 8);
+        // Every kept vertex is one of the mesh's: the shape moves by less than a grid cell.
+        assert!(kept.iter().all(|p| points.contains(p)));
+        let (small, small_triangles) = torus(40);
+        assert_eq!(simplified(&small, &small_triangles).1, small_triangles);
+    }
+
+    #[test]
+    fn a_decomposition_keeps_the_hole_and_stops_at_the_deadline() {
+        let (points, triangles) = torus(120);
+        let shape = decompose(
+            &points,
+            &triangles,
+            Instant::now() + std::time::Duration::from_secs(3600),
+        )
+        .unwrap();
+        let ring = shape.as_compound().unwrap();
+        assert!(ring.shapes().len() > 2);
+        // The middle of the ring is empty: no piece holds its centre.
+        let centre = Vector::ZERO;
+        assert!(
+            !ring
+                .shapes()
+                .iter()
+                .any(|(pose, piece)| piece.contains_point(pose, centre))
+        );
+        let past = Instant::now() - std::time::Duration::from_secs(1);
+        assert_eq!(
+            decompose(&points, &triangles, past).unwrap_err(),
+            Unbuilt::Late
+        );
     }
 }

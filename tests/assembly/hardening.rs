@@ -189,6 +189,57 @@ fn the_time_limit_bounds_reading_meshes_and_planning() {
     );
 }
 
+/// A binary STL of a ring (torus, radii 0.3 and 0.1 m) lying flat, of `n` x `n / 2` quads.
+fn ring_stl(n: usize) -> Vec<u8> {
+    let m = n / 2;
+    let tau = std::f32::consts::TAU;
+    let at = |i: usize, j: usize| {
+        let (a, b) = (tau * i as f32 / n as f32, tau * j as f32 / m as f32);
+        let r = 0.3 + 0.1 * b.cos();
+        [r * a.cos(), r * a.sin(), 0.1 * b.sin()]
+    };
+    let mut stl = vec![0u8; 80];
+    stl.extend(((2 * n * m) as u32).to_le_bytes());
+    for i in 0..n {
+        for j in 0..m {
+            let quad = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
+            for t in [[0, 1, 2], [0, 2, 3]] {
+                stl.extend([0u8; 12]);
+                for k in t {
+                    stl.extend(quad[k].iter().flat_map(|c| c.to_le_bytes()));
+                }
+                stl.extend([0u8; 2]);
+            }
+        }
+    }
+    stl
+}
+
+#[test]
+fn a_large_mesh_split_into_convex_pieces_obeys_the_time_limit() {
+    // 160,000 triangles: simplified before the (uninterruptible) decomposition, which then
+    // keeps the ring's hole; the ring lies flat and stands.
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("ring.stl"), ring_stl(400)).unwrap();
+    let text = "[[part]]\nname = \"ring\"\nshape = { mesh = { file = \"ring.stl\", decompose = true } }\nposition = [0.0, 0.0, 0.1]\nmass = 2.0\n";
+    let mut s = scene::parse(text, "s.toml", dir.path()).unwrap();
+    let planned = assembly::plan(&s).unwrap();
+    assert_eq!(planned.plan.operations.len(), 1);
+    // With a time limit shorter than the decomposition, planning stops at it, naming the
+    // part, its file and its size.
+    s.assembly.time_limit = 0.01;
+    let e = assembly::plan(&s).unwrap_err();
+    assert!(matches!(e, AssemblyError::Limit { checks: 0, .. }), "{e}");
+    let file = dir.path().join("ring.stl");
+    assert_eq!(
+        e.to_string(),
+        format!(
+            "the assembly planner stopped after 0 stability checks: time_limit = 0.01 s reached while splitting part `ring`'s mesh ({}, 160000 triangles) into convex pieces",
+            file.display()
+        )
+    );
+}
+
 #[test]
 fn a_dense_mesh_keeps_its_volume() {
     // A sphere of radius 0.1 m sampled with 90,000 points, as an OBJ point cloud with faces.
