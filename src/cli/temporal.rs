@@ -20,8 +20,8 @@ pub struct GanttArgs {
     #[arg(short, long)]
     output: PathBuf,
     /// Which plan of the file to draw (1-based).
-    #[arg(long, default_value_t = 1)]
-    plan: usize,
+    #[arg(long, default_value_t = 1, value_parser = one_based())]
+    plan: u64,
     /// Write this argument (0-based) over the steps instead of their label.
     #[arg(long)]
     label_arg: Option<usize>,
@@ -71,8 +71,8 @@ pub struct ValidateArgs {
     mtp: bool,
     /// Which part (state and task list pair) of the problem the plans solve (1-based; a JSON
     /// plan file says it itself).
-    #[arg(long, default_value_t = 1)]
-    part: usize,
+    #[arg(long, default_value_t = 1, value_parser = one_based())]
+    part: u64,
     /// How `forall` effects apply: as the plans were made (`aerie plan --forall`).
     #[arg(long, value_enum, default_value = "live")]
     forall: ForallArg,
@@ -91,6 +91,11 @@ pub struct ValidateArgs {
     max_nodes: Option<u64>,
 }
 
+/// The parser of a 1-based number option: 0 is refused (exit 2), not read as 1.
+fn one_based() -> clap::builder::RangedU64ValueParser {
+    clap::value_parser!(u64).range(1..)
+}
+
 fn parse_width(s: &str) -> Result<f64, String> {
     use aerie::report::gantt::{MAX_WIDTH, MIN_WIDTH};
     match s.parse::<f64>() {
@@ -99,6 +104,11 @@ fn parse_width(s: &str) -> Result<f64, String> {
             "`{s}` is not a width in pixels from {MIN_WIDTH} to {MAX_WIDTH}"
         )),
     }
+}
+
+/// A number option as an index (saturated on a 32-bit machine: no such plan or part there).
+fn index(n: u64) -> usize {
+    usize::try_from(n).unwrap_or(usize::MAX)
 }
 
 fn fail(err: impl Into<aerie::Error>) -> Exit {
@@ -133,7 +143,7 @@ pub fn gantt(a: GanttArgs) -> Exit {
         Err(e) => return fail(e),
     };
     let name = a.schedule.display().to_string();
-    let s = match Schedule::from_json(&name, &text, a.plan) {
+    let s = match Schedule::from_json(&name, &text, index(a.plan)) {
         Ok(s) => s,
         Err(e) => return fail(e),
     };
@@ -215,18 +225,8 @@ fn validate_here(a: &ValidateArgs) -> Exit {
         domain: &sources[0],
         problem: &sources[1],
         plan: &sources[2],
-        mtp: a.mtp
-            || {
-                let timed = validate::is_mtp_plan(&sources[0], &sources[2]);
-                if timed {
-                    eprintln!(
-                        "note: {} is a timed plan of the clean domain {}: checked as with --mtp (durations are the costs, starts against the timelines)",
-                        sources[2].name, sources[0].name
-                    );
-                }
-                timed
-            },
-        part: a.part.saturating_sub(1),
+        mtp: a.mtp,
+        part: index(a.part) - 1,
         mode: if a.replay {
             validate::Mode::Replay
         } else {
@@ -234,7 +234,7 @@ fn validate_here(a: &ValidateArgs) -> Exit {
         },
     };
     let forall = a.forall.into();
-    let results = match validate::run(&files, |p| {
+    let validation = match validate::run(&files, |p| {
         p.forall(forall);
         if let Some(t) = a.time_limit {
             p.time_limit(t);
@@ -249,8 +249,14 @@ fn validate_here(a: &ValidateArgs) -> Exit {
             return Exit::Error;
         }
     };
+    if validation.recognised_mtp {
+        eprintln!(
+            "note: {} is a timed plan of the clean domain {}: checked as with --mtp (durations are the costs, starts against the timelines)",
+            files.plan.name, files.domain.name
+        );
+    }
     let (mut invalid, mut undecided) = (false, false);
-    for (i, r) in results.iter().enumerate() {
+    for (i, r) in validation.verdicts.iter().enumerate() {
         match r {
             validate::Verdict::Valid(v) => {
                 let span = v

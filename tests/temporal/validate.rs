@@ -57,6 +57,7 @@ fn check_in(
     };
     run(&files, user_code)
         .unwrap_or_else(|e| panic!("{}", e.render()))
+        .verdicts
         .into_iter()
         .map(|v| match v {
             Verdict::Valid(v) => Ok(v),
@@ -478,20 +479,31 @@ fn every_plan_format_is_read() {
         let plan = aerie_plan(&["--mtp", d, p, "--format", format]);
         let f = dir.path().join(format!("plan.{format}"));
         std::fs::write(&f, &plan).unwrap();
+        let valid = "plan 1: valid: 12 steps, cost 44.0, makespan 23.0 (timelines respected)\n";
         aerie_validate(&["--mtp", "--no-tree", d, p, f.to_str().unwrap()])
             .success()
-            .stdout("plan 1: valid: 12 steps, cost 44.0, makespan 23.0 (timelines respected)\n");
+            .stdout(valid)
+            .stderr("");
+        // without --mtp, the timed plan of the clean domain is recognised, and said so
+        aerie_validate(&["--no-tree", d, p, f.to_str().unwrap()])
+            .success()
+            .stdout(valid)
+            .stderr(predicates::str::contains(
+                "is a timed plan of the clean domain domains/delivery.jshop: checked as with --mtp",
+            ));
         // a wrong duration (the first step's) is caught in every format
         let early = plan.replacen("2.0", "1.5", 1);
         std::fs::write(&f, &early).unwrap();
         aerie_validate(&["--mtp", "--no-tree", d, p, f.to_str().unwrap()]).code(3);
+        aerie_validate(&["--no-tree", d, p, f.to_str().unwrap()]).code(3);
     }
     let plan = aerie_plan(&[d, p, "--format", "json"]);
     let f = dir.path().join("untimed.json");
     std::fs::write(&f, &plan).unwrap();
     aerie_validate(&["--no-tree", d, p, f.to_str().unwrap()])
         .success()
-        .stdout("plan 1: valid: 12 steps, cost 44.0\n");
+        .stdout("plan 1: valid: 12 steps, cost 44.0\n")
+        .stderr("");
 }
 
 /// Plan files that are no plan, or a request that does not fit them: exit 1, with the code.

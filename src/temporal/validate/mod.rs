@@ -8,7 +8,9 @@
 //!
 //! * with `mtp` (a clean domain, planned with `aerie plan --mtp`), the plan is verified against
 //!   the clean domain, each timed step's duration must be its cost, and each start must respect
-//!   the timelines MTP uses (a later start is allowed: waiting is legal);
+//!   the timelines MTP uses (a later start is allowed: waiting is legal); without `mtp`, a plan
+//!   file of a clean domain whose timed steps carry their start and duration is recognised as
+//!   such and checked the same way ([`Validation::recognised_mtp`]);
 //! * a timed domain that declares its timelines (`(:- (mtp-timeline P) nil)`,
 //!   `(:- (mtp-exclusive TYPE) nil)`) is checked the same way, its steps' durations as the
 //!   domain computes them and their starts free;
@@ -22,7 +24,7 @@ use crate::htn::verify::{Expected, Follow, Replayed, Verdict as Decided};
 use crate::htn::{Domain, Limit, Plan, PlanError, Planner, Problem, Sym, Term, explain, lower};
 use crate::syntax::ast::Span;
 use crate::syntax::{Diagnostic, Diagnostics, Source, ast, parse_problem};
-use std::collections::HashSet;
+use std::collections::{HashMap, HashSet};
 
 pub mod read;
 mod timeline;
@@ -224,6 +226,8 @@ struct Setup<'s> {
     problem_ast: ast::Problem,
     /// `mtp`: the timed operators of the clean domain (their plan steps carry two times more).
     mtp_timed: Option<HashSet<Sym>>,
+    /// The plans are checked as `aerie plan --mtp` makes them (asked, or recognised).
+    mtp: bool,
     /// The timelines are checked (`mtp`, or a domain that declares them).
     timelines: bool,
     internal: HashSet<Sym>,
@@ -236,86 +240,97 @@ fn bad(file: &Source, code: &'static str, message: String) -> Diagnostics {
 
 fn setup<'s>(files: &'s Files<'s>) -> Result<Setup<'s>, Diagnostics> {
     let ast = crate::syntax::parse_domain(files.domain)?;
-    let mut mtp_timed = None;
-    if files.mtp {
-        let m = mtp::domain(&ast)
-            .map_err(|e| Diagnostics::new(files.domain.clone(), vec![e.diagnostic()]))?;
-        mtp_timed = Some(m.timed);
-    }
     let declared = mtp::declares(&ast);
     let domain = Domain::parse(files.domain)?;
     let problem_ast = parse_problem(files.problem)?;
     let problem = Problem::parse(files.problem, &domain)?;
     let symbols = &problem.symbols;
-    let mtp_timed = mtp_timed.map(|names| names.iter().filter_map(|n| symbols.get(n)).collect());
     let internal = domain
         .operators
         .iter()
         .map(|o| o.name)
         .filter(|n| symbols.name(*n).starts_with("!!"))
         .collect();
-    Ok(Setup {
-        timelines: files.mtp || declared,
+    let mut s = Setup {
+        mtp: false,
+        timelines: declared,
         ast,
         domain,
         problem,
         problem_ast,
-        mtp_timed,
+        mtp_timed: None,
         internal,
         files,
-    })
+    };
+    if files.mtp {
+        s.use_mtp()
+            .map_err(|e| Diagnostics::new(files.domain.clone(), vec![e.diagnostic()]))?;
+    }
+    Ok(s)
 }
 
-/// Whether `plan` is what `aerie plan --mtp` writes for the clean `domain`: Multi-Timeline
-/// Preprocessing accepts the domain, and every step of a timed operator in
-/// the first plan of a JSHOP2 plan file carries the operator's arguments and two numbers more
-/// (start and duration). Such a plan is validated with [`Files::mtp`] set.
-pub fn is_mtp_plan(domain: &Source, plan: &Source) -> bool {
-    let Ok(ast) = crate::syntax::parse_domain(domain) else {
-        return false;
-    };
-    let Ok(m) = mtp::domain(&ast) else {
-        return false;
-    };
-    let arity: std::collections::HashMap<&str, usize> = ast
-        .elements
-        .iter()
-        .filter_map(|e| match e {
-            ast::Element::Operator(op) => Some((op.head.name.name.as_str(), op.head.args.len())),
-            _ => None,
-        })
-        .collect();
-    let Ok((Format::Jshop2, plans)) = read_any(&plan.text) else {
-        return false;
-    };
-    let Some(first) = plans.first() else {
-        return false;
-    };
-    let mut timed_steps = 0;
-    for line in &first.steps {
-        let inner = line
-            .text
-            .trim()
-            .trim_start_matches('(')
-            .trim_end_matches(')');
-        let words: Vec<&str> = inner.split_whitespace().collect();
-        let Some((name, args)) = words.split_first() else {
-            return false;
-        };
-        let name = name.to_ascii_lowercase();
-        if !m.timed.contains(&name) {
-            continue;
-        }
-        let Some(&n) = arity.get(name.as_str()) else {
-            return false;
-        };
-        let numeric = |w: &str| w.parse::<f64>().is_ok_and(f64::is_finite);
-        if args.len() != n + 2 || !args[n..].iter().all(|w| numeric(w)) {
-            return false;
-        }
-        timed_steps += 1;
+impl Setup<'_> {
+    /// Checks the plans as `aerie plan --mtp` makes them: fails when Multi-Timeline
+    /// Preprocessing does not accept the domain.
+    fn use_mtp(&mut self) -> Result<(), mtp::Error> {
+        let m = mtp::domain(&self.ast)?;
+        let symbols = &self.problem.symbols;
+        self.mtp_timed = Some(m.timed.iter().filter_map(|n| symbols.get(n)).collect());
+        self.mtp = true;
+        self.timelines = true;
+        Ok(())
     }
-    timed_steps > 0
+
+    /// Whether `plan` (the first of its file) is what `aerie plan --mtp` writes for this
+    /// clean domain: every step of a timed operator carries the operator's arguments and, but in
+    /// a timed plan file (which has the times beside the step), two numbers more (start and
+    /// duration), and Multi-Timeline Preprocessing accepts the domain. Then [`Setup::use_mtp`].
+    fn recognise_mtp(&mut self, format: Format, plan: &PlanText) -> bool {
+        let symbols = &self.problem.symbols;
+        let arity: HashMap<Sym, usize> = self
+            .ast
+            .elements
+            .iter()
+            .filter_map(|e| match e {
+                ast::Element::Operator(op) if !op.head.name.name.starts_with("!!") => {
+                    Some((symbols.get(&op.head.name.name)?, op.head.args.len()))
+                }
+                _ => None,
+            })
+            .collect();
+        let Ok((_, steps)) = plan_steps(
+            self.files.plan,
+            &plan.steps,
+            &self.problem_ast,
+            &self.domain,
+        ) else {
+            return false;
+        };
+        let mut timed = 0;
+        for (name, args) in &steps {
+            let Some(&n) = arity.get(name) else { continue };
+            let fits = match format {
+                Format::Timed => args.len() == n,
+                Format::Jshop2 | Format::Json => {
+                    args.len() == n + 2 && times_of(false, args).is_some()
+                }
+            };
+            if !fits {
+                return false;
+            }
+            timed += 1;
+        }
+        timed > 0 && self.use_mtp().is_ok()
+    }
+}
+
+/// What [`run`] found: a verdict per plan of the file, and whether the plans were recognised
+/// as timed plans of a clean domain (what `aerie plan --mtp` writes) and so checked as with
+/// [`Files::mtp`], which was not set.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Validation {
+    pub verdicts: Vec<Verdict>,
+    pub recognised_mtp: bool,
 }
 
 /// Validates every plan of a plan file (see the module documentation); `setup_planner`
@@ -324,8 +339,8 @@ pub fn is_mtp_plan(domain: &Source, plan: &Source) -> bool {
 pub fn run(
     files: &Files<'_>,
     setup_planner: impl FnOnce(&mut Planner<'_>),
-) -> Result<Vec<Verdict>, Diagnostics> {
-    let s = setup(files)?;
+) -> Result<Validation, Diagnostics> {
+    let mut s = setup(files)?;
     let (format, plans) = read_any(&files.plan.text).map_err(|e| {
         bad(
             files.plan,
@@ -350,13 +365,17 @@ pub fn run(
             ),
         ));
     }
+    let recognised_mtp = !files.mtp && s.recognise_mtp(format, &plans[0]);
     let mut planner = Planner::new(&s.domain);
     setup_planner(&mut planner);
-    let mut out = Vec::new();
+    let mut verdicts = Vec::new();
     for plan in &plans {
-        out.push(one(&s, &planner, format, plan)?);
+        verdicts.push(one(&s, &planner, format, plan)?);
     }
-    Ok(out)
+    Ok(Validation {
+        verdicts,
+        recognised_mtp,
+    })
 }
 
 /// The plan's steps to follow, and the times of those whose timelines are checked.
@@ -436,7 +455,7 @@ fn one(
     plan: &PlanText,
 ) -> Result<Verdict, Diagnostics> {
     let files = s.files;
-    let part = plan.part.map_or(files.part, |p| p.saturating_sub(1));
+    let part = plan.part.map_or(files.part, |p| p - 1);
     if part >= s.problem.parts.len() {
         return Err(bad(
             files.plan,
@@ -471,7 +490,7 @@ fn one(
                 .filter_map(|(p, k)| Some((names.symbols.get(&p)?, k)))
                 .collect(),
             resources,
-            duration_is_cost: files.mtp,
+            duration_is_cost: s.mtp,
             texts: plan.steps.iter().map(|l| l.text.clone()).collect(),
             names,
         })

@@ -164,9 +164,16 @@ fn read_json(text: &str) -> Result<Vec<PlanText>, String> {
         let Some(Value::Array(steps)) = p.get("steps") else {
             return Err(at("no `steps` list"));
         };
+        let part = match p.get("part") {
+            None => None,
+            Some(v) => match v.as_u64() {
+                Some(n) if n >= 1 => Some(usize::try_from(n).unwrap_or(usize::MAX)),
+                _ => return Err(at("`part` is not a part number (1-based)")),
+            },
+        };
         let mut plan = PlanText {
             cost: p.get("cost").and_then(Value::as_f64).map(|c| (c, 1)),
-            part: p.get("part").and_then(Value::as_u64).map(|n| n as usize),
+            part,
             ..PlanText::default()
         };
         for (k, s) in steps.iter().enumerate() {
@@ -236,6 +243,7 @@ mod tests {
         );
         assert_eq!(json[0].steps[0].text, "(!a x 2.0 nil (p 1.5) (u . v))");
         assert!(read_any(r#"{"plans": [{"steps": [{"args": []}]}]}"#).is_err());
+        assert!(read_any(r#"{"plans": [{"part": 0, "steps": []}]}"#).is_err());
         assert!(read_any("0.000: (a) [1.0]\n1.0 (b)\n").is_err());
     }
 }
