@@ -153,6 +153,12 @@ fn report(d: Diagnostics) -> Exit {
 }
 
 fn run_here(args: &PlanArgs) -> Exit {
+    if args.optimal && args.plans != PlanCount::First(1) {
+        eprintln!(
+            "error: --optimal gives one plan, the cheapest: it cannot be combined with --plans other than 1"
+        );
+        return Exit::Usage;
+    }
     let (dsrc, psrc) = match (load(&args.domain), load(&args.problem)) {
         (Ok(d), Ok(p)) => (d, p),
         (Err(c), _) | (_, Err(c)) => return c,
@@ -169,6 +175,23 @@ fn run_here(args: &PlanArgs) -> Exit {
         Ok(p) => p,
         Err(e) => return report(e),
     };
+    for (option, ty) in [("--rows", &args.time.rows), ("--label", &args.time.label)] {
+        let Some(ty) = ty else { continue };
+        let empty =
+            (0..problem.parts.len()).find(|&k| read::constants_of_type(&problem, k, ty).is_empty());
+        if let Some(k) = empty {
+            let part = if problem.parts.len() > 1 {
+                format!(" of part {}", k + 1)
+            } else {
+                String::new()
+            };
+            eprintln!(
+                "error: {option} {ty}: the initial state{part} of `{}` has no fact `({ty} c)`, so no constant of type `{ty}` (as in JSHOP2, a fact whose predicate the domain never mentions is not in the state)",
+                problem.name
+            );
+            return Exit::Error;
+        }
+    }
     let mut planner = Planner::new(&domain);
     planner
         .plans(args.plans)
@@ -311,10 +334,19 @@ impl<W: Write> Printer<'_, W> {
         match args.format {
             Format::Jshop2 => self.out.write_all(p.jshop2(names).as_bytes()),
             Format::Timed => {
+                let s = read::schedule(p, problem, part, &args.time.layout());
+                if s.steps.is_empty() && !p.steps.is_empty() {
+                    let e = format!(
+                        "plan {} has no timed step (a step whose last two arguments are its start \
+                         and duration), so `--format timed` has nothing to print: plan a clean \
+                         domain with `--mtp`, or print it with `--format text`",
+                        self.plans
+                    );
+                    return Err(std::io::Error::new(std::io::ErrorKind::InvalidData, e));
+                }
                 if !self.single() {
                     writeln!(self.out, "; plan {}", self.plans)?;
                 }
-                let s = read::schedule(p, problem, part, &args.time.layout());
                 self.out.write_all(s.timed_plan().as_bytes())
             }
             Format::Text => {

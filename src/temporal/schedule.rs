@@ -99,6 +99,14 @@ pub enum ScheduleError {
         count: usize,
         wanted: usize,
     },
+    #[error("{name}: plan {plan} has no timed step, so there is nothing to draw")]
+    #[diagnostic(
+        code(aerie::temporal::untimed),
+        help(
+            "a timed step has a start and a duration: plan a clean domain with `aerie plan --mtp --format json` (or a timed domain)"
+        )
+    )]
+    Untimed { name: String, plan: usize },
     #[error("{name}: step {index}: {problem}")]
     #[diagnostic(code(aerie::temporal::bad_step))]
     BadStep {
@@ -195,6 +203,12 @@ impl Schedule {
             {
                 out.push(s);
             }
+        }
+        if out.is_empty() {
+            return Err(ScheduleError::Untimed {
+                name: name.into(),
+                plan,
+            });
         }
         Ok(Schedule::new(rows, out))
     }

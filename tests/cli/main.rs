@@ -12,5 +12,6 @@ mod interrupt;
 mod plan;
 mod plan_limits;
 mod readme;
+mod requests;
 mod run;
 mod safety;

@@ -187,6 +187,11 @@ fn timed(op: &Operator) -> bool {
     !op.head.name.name.starts_with("!!")
 }
 
+/// Whether the operator's cost is written as the number 0.
+fn zero_cost(op: &Operator) -> bool {
+    matches!(op.cost, Some(Term::Num { value, .. }) if value == 0.0)
+}
+
 /// The declarations of a domain.
 #[derive(Default)]
 struct Declared {
@@ -526,6 +531,15 @@ pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
                 .collect(),
             _ => vec![],
         };
+        if let Some(a) = own.iter().find(|a| a.pred.name.starts_with("mtp-time-")) {
+            return Err(Error {
+                message: format!(
+                    "the domain is already timed: it keeps MTP's own `{}` atoms, as the output of `aerie mtp` does; plan it as it is, without --mtp",
+                    a.pred.name
+                ),
+                span: a.span,
+            });
+        }
         if let Some(a) = own.iter().find(|a| a.pred.name.starts_with("mtp-")) {
             return Err(Error {
                 message: format!(
@@ -544,6 +558,14 @@ pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
             _ => None,
         })
         .collect();
+    if let Some(first) = ops.first()
+        && ops.iter().all(|o| zero_cost(o))
+    {
+        return Err(Error {
+            message: "every timed operator costs 0, so every MTP duration would be 0: the domain looks already timed (its steps carry their own start and duration); plan it as it is, without --mtp, or give each timed operator its duration as its cost".into(),
+            span: first.span,
+        });
+    }
     let timelines = Timelines {
         keys: timelines(domain)?,
     };
