@@ -40,7 +40,6 @@ const NOT_YET_TRIGGERED: &[(&str, &str)] = &[
     ("aerie::mission::no_plan", "mission"),
     ("aerie::mission::option", "mission"),
     ("aerie::mission::plan_mismatch", "mission"),
-    ("aerie::mtp::cannot_transform", "temporal"),
     ("aerie::mtp::not_stamped", "temporal"),
     ("aerie::scene::bad_name", "mission (scene)"),
     ("aerie::scene::bad_reference", "mission (scene)"),
