@@ -47,11 +47,8 @@ fn delivery_under_mtp_overlaps() {
         clean.starts_with("Plan cost: 44.0\n\n(!load p1 t1 a)\n"),
         "{clean}"
     );
-    assert_eq!(
-        aerie(&["plan", d[0], d[1], "--format", "timed"]),
-        "",
-        "no timed steps"
-    );
+    // without --mtp the plan has no timed step: `--format timed` of it is an error
+    // (tests/cli/requests.rs)
 }
 
 #[test]
