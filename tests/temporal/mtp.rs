@@ -188,3 +188,74 @@ fn errors_name_the_offending_item() {
         );
     }
 }
+
+/// `aerie mtp` writes files JSHOP2 compiles: a domain or problem name that is not a Java class
+/// name (JSHOP2 makes a class of each) is written as one, and said so; the files then pass
+/// `aerie check` without the warning and plan as `aerie plan --mtp` does.
+#[test]
+fn mtp_writes_java_class_names() {
+    use assert_cmd::Command;
+    use predicates::prelude::*;
+    use predicates::str::contains;
+    let dir = tempfile::tempdir().unwrap();
+    let write = |name: &str, text: &str| {
+        let p = dir.path().join(name);
+        std::fs::write(&p, text).unwrap();
+        p.to_str().unwrap().to_string()
+    };
+    let clean = std::fs::read_to_string("domains/delivery.jshop")
+        .unwrap()
+        .replace("(defdomain delivery", "(defdomain my-delivery");
+    let problem = std::fs::read_to_string("problems/delivery.jshop")
+        .unwrap()
+        .replace(
+            "(defproblem delivery-2 delivery",
+            "(defproblem delivery-2 my-delivery",
+        );
+    let (d, p) = (write("d.jshop", &clean), write("p.jshop", &problem));
+    let aerie = |args: &[&str]| Command::cargo_bin("aerie").unwrap().args(args).assert();
+    aerie(&["check", &d, &p])
+        .stderr(contains(
+            "JSHOP2 cannot compile a domain named `my-delivery`",
+        ))
+        .stderr(contains(
+            "JSHOP2 cannot compile a problem named `delivery-2`",
+        ));
+    let (od, op) = (dir.path().join("md.jshop"), dir.path().join("mp.jshop"));
+    let (od, op) = (od.to_str().unwrap(), op.to_str().unwrap());
+    aerie(&["mtp", &d, "-o", od, "--problem", &p, "--problem-output", op])
+        .success()
+        .stderr(contains(
+            "note: the domain `my-delivery` is written as `my_delivery`: JSHOP2 makes a Java class of the name",
+        ))
+        .stderr(contains("note: the problem `delivery-2` is written as `delivery_2`"));
+    let emitted = std::fs::read_to_string(op).unwrap();
+    assert!(
+        emitted.starts_with("(defproblem delivery_2 my_delivery"),
+        "{emitted}"
+    );
+    let domain = std::fs::read_to_string(od).unwrap();
+    assert!(domain.contains("(defdomain my_delivery"), "{domain}");
+    let check = aerie(&["check", od, op]).success();
+    let warnings = String::from_utf8_lossy(&check.get_output().stderr).to_string();
+    assert!(!warnings.contains("Java"), "{warnings}");
+    let plan = |args: &[&str]| {
+        let out = aerie(&[&["plan"], args, &["--format", "jshop2"]].concat()).success();
+        String::from_utf8(out.get_output().stdout.clone()).unwrap()
+    };
+    assert_eq!(plan(&[od, op]), plan(&["--mtp", &d, &p]));
+    // names JSHOP2 compiles are kept as they are, without a note
+    let (od2, op2) = (dir.path().join("d2.jshop"), dir.path().join("p2.jshop"));
+    aerie(&[
+        "mtp",
+        "domains/uav_assembly.jshop",
+        "-o",
+        od2.to_str().unwrap(),
+        "--problem",
+        "tests/fixtures/uav_assembly/arcas11_paper.jshop",
+        "--problem-output",
+        op2.to_str().unwrap(),
+    ])
+    .success()
+    .stderr(contains("note:").not());
+}

@@ -76,8 +76,11 @@ pub fn is_java_class_name(name: &str) -> bool {
 }
 
 /// A name JSHOP2 can compile, close to `name`: `-`, `?`, `!` become `_`, a reserved word gets
-/// a trailing `_`.
-fn java_name_like(name: &str) -> String {
+/// a trailing `_` (a name JSHOP2 compiles is kept as it is).
+pub fn java_name_like(name: &str) -> String {
+    if is_java_class_name(name) {
+        return name.to_string();
+    }
     let mut s: String = name
         .chars()
         .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
@@ -185,5 +188,7 @@ mod tests {
         assert!(!is_java_class_name("_"));
         assert_eq!(java_name_like("delivery-2"), "delivery_2");
         assert_eq!(java_name_like("new"), "new_");
+        assert_eq!(java_name_like("a?b!"), "a_b_");
+        assert_eq!(java_name_like("uav_assembly"), "uav_assembly");
     }
 }

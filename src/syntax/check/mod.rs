@@ -27,7 +27,7 @@ use std::sync::Arc;
 use walk::Names;
 
 pub use calls::Registered;
-pub use jshop2::is_java_class_name;
+pub use jshop2::{is_java_class_name, java_name_like};
 
 /// What a domain is checked with: the problems read with it (their initial states are facts
 /// a precondition may read) and the user functions the planning program registers.

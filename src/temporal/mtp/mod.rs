@@ -55,6 +55,7 @@
 //! bound only by the `forall`. A timed operator with a variable delete or add list is an error.
 
 use crate::syntax::ast::*;
+use crate::syntax::check::java_name_like;
 use crate::syntax::{Diagnostic, Diagnostics, Source, parse_domain};
 use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 
@@ -619,6 +620,25 @@ fn stamp_tasks(list: &mut TaskList, timed: &BTreeSet<String>, prefix: &str, n: &
             TaskItem::Task(_) => {}
         }
     }
+}
+
+/// The transformed domain as a file for JSHOP2 (`aerie mtp`): its name is made a Java class
+/// name (JSHOP2 compiles a domain into a class of that name, so `my-domain` would not compile;
+/// it becomes `my_domain`).
+pub fn jshop2_domain(mtp: &Mtp) -> Domain {
+    let mut d = mtp.domain.clone();
+    d.name.name = java_name_like(&d.name.name);
+    d
+}
+
+/// The transformed problem as a file for JSHOP2 (`aerie mtp --problem`): [`problem`], with its
+/// name and its domain's made Java class names as [`jshop2_domain`] does (`delivery-2` becomes
+/// `delivery_2`).
+pub fn jshop2_problem(problem: &Problem, mtp: &Mtp) -> Problem {
+    let mut p = self::problem(problem, mtp);
+    p.name.name = java_name_like(&p.name.name);
+    p.domain.name = java_name_like(&p.domain.name);
+    p
 }
 
 /// The problem to plan with an MTP domain: two fresh variables for every timed primitive task.
