@@ -15,5 +15,6 @@ mod interrupt;
 mod plan;
 mod plan_limits;
 mod readme;
+mod requests;
 mod run;
 mod safety;
