@@ -4,7 +4,7 @@
 //! runs, its stage times printed. Before timing, each case prints one run's stage times.
 
 use aerie::assembly::generate;
-use aerie::mission::{self, Options};
+use aerie::mission::{self, MissionOptions};
 use aerie::scene;
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -42,9 +42,9 @@ fn random(parts: usize) -> String {
 
 fn run(text: &str, uavs: Option<usize>) -> mission::Mission {
     let scene = scene::parse_mission(text, "bench", ".".as_ref()).expect("scene");
-    let options = Options {
+    let options = MissionOptions {
         uavs,
-        ..Options::default()
+        ..MissionOptions::default()
     };
     mission::run(&scene, &options, &mut |_| {})
         .unwrap_or_else(|e| panic!("{:?}", miette::Report::new(e)))

@@ -21,14 +21,14 @@ mod contact_shape;
 pub mod error;
 pub mod generate;
 mod physics;
-pub mod plan;
 mod precedence;
 mod search;
+mod sequence;
 mod structure;
 pub mod xml;
 
 pub use error::AssemblyError;
-pub use plan::{Action, AssemblyPlan, Operation};
+pub use sequence::{Action, AssemblyPlan, Operation};
 
 use crate::scene;
 use analysis::Relations;
@@ -40,12 +40,12 @@ use structure::{Structure, located};
 #[derive(Debug, Clone)]
 pub struct Planned {
     pub plan: AssemblyPlan,
-    pub stats: Stats,
+    pub stats: AssemblyStats,
 }
 
 /// Figures of one planning run.
 #[derive(Debug, Clone, Default)]
-pub struct Stats {
+pub struct AssemblyStats {
     pub parts: usize,
     pub levels: usize,
     pub widest_level: usize,
@@ -97,7 +97,7 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
         .collect();
     let plan = AssemblyPlan { operations };
     let levels = plan.levels();
-    let stats = Stats {
+    let stats = AssemblyStats {
         parts: structure.len(),
         levels: levels.len(),
         widest_level: levels.iter().map(Vec::len).max().unwrap_or(0),

@@ -20,7 +20,7 @@
 //! `approach="+y"` (`+x`, `-x`, `+y`, `-y`): the side the UAV brings it from.
 
 use super::error::{AssemblyError, input_error};
-use super::plan::{Action, AssemblyPlan, Operation};
+use super::sequence::{Action, AssemblyPlan, Operation};
 use crate::scene::Direction;
 use quick_xml::events::{BytesEnd, BytesStart, BytesText, Event};
 use quick_xml::{Reader, Writer, XmlVersion};
@@ -32,7 +32,7 @@ pub(crate) fn xml_char(c: char) -> bool {
     matches!(c, '\t' | '\n' | '\r') || !(c.is_control() || c == '\u{FFFE}' || c == '\u{FFFF}')
 }
 
-/// Writes a plan in the format of Listing 3, names escaped. Plans from [`fn@super::plan`] and
+/// Writes a plan in the format of Listing 3, names escaped. Plans from [`super::plan`] and
 /// [`from_xml`] only have names XML can carry (both reject the others).
 pub fn to_xml(plan: &AssemblyPlan) -> String {
     let mut w = Writer::new(Vec::new());

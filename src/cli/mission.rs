@@ -4,7 +4,9 @@
 use super::Exit;
 use super::report::ColourArg;
 use aerie::allocation::Settings;
-use aerie::mission::{self, Allocator, Event, Limits, Mission, MissionError, Options, Stage};
+use aerie::mission::{
+    self, Allocator, Event, Limits, Mission, MissionError, MissionOptions, Stage,
+};
 use aerie::output::Outputs;
 use aerie::scene;
 use aerie::syntax;
@@ -131,7 +133,7 @@ fn run(args: &MissionArgs) -> miette::Result<()> {
         },
         ..Settings::default()
     };
-    let options = Options {
+    let options = MissionOptions {
         uavs: args.uavs,
         allocator: match args.objective {
             Objective::TravelBalance => Allocator::Solve(settings),
@@ -152,7 +154,7 @@ fn run(args: &MissionArgs) -> miette::Result<()> {
     let m = mission::run(&scene, &options, &mut |e| progress.event(e))?;
     progress.clear();
     let mut files = Outputs::new(&args.scene);
-    let report = m.report(&aerie::report::Options {
+    let report = m.report(&aerie::report::ReportOptions {
         colour: args.colour.into(),
     });
     for (name, text) in m.files().into_iter().chain(report) {
@@ -169,7 +171,7 @@ fn run(args: &MissionArgs) -> miette::Result<()> {
     Ok(())
 }
 
-fn options_steps(options: &Options) -> u64 {
+fn options_steps(options: &MissionOptions) -> u64 {
     match &options.allocator {
         Allocator::Solve(s) | Allocator::Optimise(s) => s.step_limit,
         Allocator::Given(_) => 0,

@@ -72,7 +72,7 @@ fn run(args: &ReportArgs) -> miette::Result<()> {
         None => scene::arcas11_mission(),
     };
     let folder = report::read::folder(&args.dir, &scene)?;
-    let options = report::Options {
+    let options = report::ReportOptions {
         colour: args.colour.into(),
     };
     let inputs = folder

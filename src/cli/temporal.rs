@@ -137,7 +137,7 @@ pub fn gantt(a: GanttArgs) -> Exit {
         Ok(s) => s,
         Err(e) => return fail(e),
     };
-    let options = aerie::report::gantt::Options {
+    let options = aerie::report::gantt::GanttOptions {
         width: a.width,
         label_arg: a.label_arg,
         title: a.title,

@@ -4,7 +4,7 @@
 
 use super::Domain;
 use super::plan::task_text;
-use super::search::step::{DeadEnd, FailedAt, TaskFailure};
+use super::search::by_hand::{DeadEnd, FailedAt, TaskFailure};
 use super::term::{Names, Show};
 use crate::syntax::{ast, print};
 

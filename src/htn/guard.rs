@@ -9,7 +9,7 @@
 //! [`Limit`] and keeps the plans found before it.
 
 use super::error::PlanError;
-use super::search::{Limit, Options};
+use super::search::{Limit, SearchOptions};
 use std::cell::Cell;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -54,7 +54,7 @@ impl Default for Guard {
 impl Guard {
     /// The limits of `opts`, the time limit counted from `start`; the memory budget's base is
     /// the process's memory now.
-    pub fn new(opts: &Options, start: Instant) -> Guard {
+    pub fn new(opts: &SearchOptions, start: Instant) -> Guard {
         Guard {
             deadline: opts.time_limit.and_then(|t| start.checked_add(t)),
             cancel: opts.cancel.clone(),

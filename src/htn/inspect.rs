@@ -1,12 +1,12 @@
 //! What an interactive session needs from the interpreter besides [`Planner::solve`]: proving a
-//! query against a state, the reductions of a network's next tasks ([`search::step`]), applying
+//! query against a state, the reductions of a network's next tasks ([`search::by_hand`]), applying
 //! an operator instance by hand, and planning from an edited state.
 
 use super::domain::Expr;
 use super::network::{Item, Net, Task};
 use super::plan::Step;
 use super::prover::{Ctx, make};
-use super::search::step::{self, Choice, How, Tracer, Tried};
+use super::search::by_hand::{self, ReducedBy, Reduction, Tracer, Tried};
 use super::state::State;
 use super::term::{Sym, Term};
 use super::unify::Bindings;
@@ -63,23 +63,23 @@ impl Planner<'_> {
 
     /// The reductions of the next tasks of `net` in `state`, in the search's order (at most
     /// `max`); the state is unchanged.
-    pub fn choices(
+    pub fn reductions(
         &self,
         state: &mut State,
         net: &Net,
         max: usize,
-    ) -> Result<Vec<Choice>, PlanError> {
-        self.with_ctx(|cx| step::choices(cx, state, net, max))
+    ) -> Result<Vec<Reduction>, PlanError> {
+        self.with_ctx(|cx| by_hand::reductions(cx, state, net, max))
     }
 
-    /// Takes the `k`-th of [`Planner::choices`]; an operator's effects stay in the state.
+    /// Takes the `k`-th of [`Planner::reductions`]; an operator's effects stay in the state.
     pub fn take(
         &self,
         state: &mut State,
         net: &Net,
         k: usize,
-    ) -> Result<Option<Choice>, PlanError> {
-        self.with_ctx(|cx| step::take(cx, state, net, k))
+    ) -> Result<Option<Reduction>, PlanError> {
+        self.with_ctx(|cx| by_hand::take(cx, state, net, k))
     }
 
     /// Applies the operator instance `(name args...)` by hand: the first instance the search
@@ -99,8 +99,8 @@ impl Planner<'_> {
         };
         let net = Net::prepend(vec![Item::Task(Rc::new(task))], Net::default());
         Ok(self.take(state, &net, 0)?.map(|c| match c.how {
-            How::Operator { step, .. } => step,
-            How::Method { .. } => unreachable!("a primitive task is reduced by an operator"),
+            ReducedBy::Operator { step, .. } => step,
+            ReducedBy::Method { .. } => unreachable!("a primitive task is reduced by an operator"),
         }))
     }
 

@@ -3,11 +3,11 @@
 //! against JSHOP2's own output by the conformance and IPC-2002 runners).
 //!
 //! The API: read a [`Domain`] and a [`Problem`] (from [`syntax`] text), configure a [`Planner`]
-//! ([`Options`], limits) and [`Planner::solve`] into a [`Solution`]: its [`Plan`]s ([`Step`]s,
-//! cost, optionally the [`PlanTree`]), [`Stats`] and the [`Limit`] that stopped it. Printing:
+//! ([`SearchOptions`], limits) and [`Planner::solve`] into a [`Solution`]: its [`Plan`]s ([`Step`]s,
+//! cost, optionally the [`PlanTree`]), [`SearchStats`] and the [`Limit`] that stopped it. Printing:
 //! [`Plan::jshop2`], [`Solution::text`], [`plan_json`]; names through [`Names`] and [`Show`].
-//! For interactive sessions (the REPL): [`Planner::query`], [`Planner::choices`] and
-//! [`Planner::take`] (one reduction at a time, [`Choice`], [`How`]), [`Planner::apply_by_hand`]
+//! For interactive sessions (the REPL): [`Planner::query`], [`Planner::reductions`] and
+//! [`Planner::take`] (one reduction at a time, [`Reduction`], [`ReducedBy`]), [`Planner::apply_by_hand`]
 //! on a [`State`], the trace hook ([`Tried`]) and the dead end of a failed search ([`DeadEnd`]).
 //! Errors are [`PlanError`]s, each with a stable code; [`PlanError::diagnostic`] draws one.
 //!
@@ -63,13 +63,15 @@ pub use guard::{Budget, MemoryLimit};
 pub use lower::query;
 pub use network::{Net, Task};
 pub use plan::{DoneBy, Plan, PlanTree, Step, TreeNode, plan_json, task_text, term_json};
-pub use search::step::{Choice, How};
-pub use search::{DeadEnd, ForallMode, Limit, Options, PlanCount, Progress, Stats, Tracer, Tried};
+pub use search::by_hand::{ReducedBy, Reduction};
+pub use search::{
+    DeadEnd, ForallMode, Limit, PlanCount, Progress, SearchOptions, SearchStats, Tracer, Tried,
+};
 pub use state::State;
 pub use term::{CallTerm, Fun, List, Names, Show, Sym, Symbols, Term, java_double};
 pub use verify::{
     Expected, Follow, Instance, Miss, Missed, Ordered, Refutation, Reject, Replayed, Touched,
-    Verdict,
+    Verification,
 };
 
 use crate::syntax::{self, Diagnostic, Diagnostics, Source};
@@ -163,12 +165,12 @@ impl Problem {
 /// The plans found for a problem (all its parts, concatenated), with statistics.
 pub struct Solution {
     pub plans: Vec<Plan>,
-    pub stats: Stats,
+    pub stats: SearchStats,
     /// Set when a limit stopped the search (the plans found so far are kept).
     pub limit: Option<Limit>,
     /// For each plan, the index of the problem part it solves.
     pub part_of: Vec<usize>,
-    /// With [`Options::why`], the deepest dead end of a part that has no plan.
+    /// With [`SearchOptions::why`], the deepest dead end of a part that has no plan.
     pub dead_end: Option<search::DeadEnd>,
 }
 
@@ -192,7 +194,7 @@ pub struct Planner<'d> {
     domain: &'d Domain,
     functions: HashMap<String, UserFn>,
     comparators: HashMap<String, Comparator>,
-    options: Options,
+    options: SearchOptions,
 }
 
 impl<'d> Planner<'d> {
@@ -201,7 +203,7 @@ impl<'d> Planner<'d> {
             domain,
             functions: HashMap::new(),
             comparators: HashMap::new(),
-            options: Options::default(),
+            options: SearchOptions::default(),
         }
     }
 
@@ -299,7 +301,7 @@ impl<'d> Planner<'d> {
         });
         self
     }
-    pub fn options(&self) -> &Options {
+    pub fn options(&self) -> &SearchOptions {
         &self.options
     }
 
@@ -395,7 +397,7 @@ impl<'d> Planner<'d> {
         };
         let mut sol = Solution {
             plans: Vec::new(),
-            stats: Stats::default(),
+            stats: SearchStats::default(),
             limit: None,
             part_of: Vec::new(),
             dead_end: None,

@@ -34,7 +34,7 @@ pub struct Ctx<'d> {
     pub dom: &'d Domain,
     pub fns: &'d Functions,
     pub cmps: &'d [Option<Comparator>],
-    /// Told of every axiom whose head matches a query (see [`super::search::Options::trace`]).
+    /// Told of every axiom whose head matches a query (see [`super::search::SearchOptions::trace`]).
     pub trace: Option<Tracer>,
     /// The limits, checked as the prover enumerates (none unless set).
     pub guard: Guard,

@@ -22,10 +22,10 @@ use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
+pub(crate) mod by_hand;
 pub(crate) mod follow;
-pub(crate) mod step;
+pub use by_hand::{DeadEnd, Tracer, Tried};
 pub(crate) use follow::Furthest;
-pub use step::{DeadEnd, Tracer, Tried};
 
 /// How many plans to look for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -37,7 +37,7 @@ pub enum PlanCount {
 
 /// Search options (see [`super::Planner`]).
 #[derive(Clone, Debug)]
-pub struct Options {
+pub struct SearchOptions {
     pub plans: PlanCount,
     /// Branch and bound on cost: the cheapest plan (costs are assumed non-negative).
     pub optimal: bool,
@@ -101,9 +101,9 @@ pub enum ForallMode {
     Snapshot,
 }
 
-impl Default for Options {
+impl Default for SearchOptions {
     fn default() -> Self {
-        Options {
+        SearchOptions {
             plans: PlanCount::First(1),
             optimal: false,
             time_limit: None,
@@ -126,9 +126,9 @@ pub enum Limit {
     Time,
     Nodes,
     Depth,
-    /// [`Options::cancel`] was set.
+    /// [`SearchOptions::cancel`] was set.
     Interrupted,
-    /// The process reached the memory budget ([`Options::memory`]).
+    /// The process reached the memory budget ([`SearchOptions::memory`]).
     Memory(Budget),
 }
 
@@ -148,7 +148,7 @@ impl std::fmt::Display for Limit {
 
 /// Search statistics.
 #[derive(Clone, Debug, Default)]
-pub struct Stats {
+pub struct SearchStats {
     /// Search nodes (calls of JSHOP2's `findPlanHelper`).
     pub nodes: u64,
     /// Nodes left without a plan.
@@ -165,9 +165,9 @@ pub struct Stats {
 
 /// The result of searching one problem.
 pub struct Outcome {
-    pub stats: Stats,
+    pub stats: SearchStats,
     pub limit: Option<Limit>,
-    /// With [`Options::why`], the deepest node at which no task could be reduced.
+    /// With [`SearchOptions::why`], the deepest node at which no task could be reduced.
     pub dead_end: Option<DeadEnd>,
 }
 
@@ -263,7 +263,7 @@ struct Search<'a, 'd> {
     steps: Vec<Step>,
     cost: f64,
     events: Vec<TreeEvent>,
-    opts: &'a Options,
+    opts: &'a SearchOptions,
     best: Option<f64>,
     /// The depth of the frame being advanced (for the trace).
     depth: usize,
@@ -303,7 +303,7 @@ impl Frame<'_> {
 
 impl<'a, 'd> Search<'a, 'd> {
     /// A search with an empty plan, its frame at `depth`.
-    fn new(cx: &'a Ctx<'d>, state: &'a mut State, opts: &'a Options, depth: usize) -> Self {
+    fn new(cx: &'a Ctx<'d>, state: &'a mut State, opts: &'a SearchOptions, depth: usize) -> Self {
         Search {
             cx,
             state,
@@ -570,13 +570,13 @@ pub(crate) struct Run {
 }
 
 /// Searches one problem from `root` in `state`, giving each plan to `found` as soon as it is
-/// complete (with [`Options::optimal`], the cheapest once the search is over); `found`
+/// complete (with [`SearchOptions::optimal`], the cheapest once the search is over); `found`
 /// returning `Break` ends the search.
 pub(crate) fn search<'d>(
     cx: &Ctx<'d>,
     state: &mut State,
     root: Net,
-    opts: &Options,
+    opts: &SearchOptions,
     run: &mut Run,
     found: &mut dyn FnMut(Plan) -> ControlFlow<()>,
 ) -> Result<Outcome, PlanError> {
@@ -598,7 +598,7 @@ pub(crate) fn search_following<'a, 'd>(
     cx: &'a Ctx<'d>,
     state: &'a mut State,
     root: Net,
-    opts: &'a Options,
+    opts: &'a SearchOptions,
     run: &mut Run,
     found: &mut dyn FnMut(Plan) -> ControlFlow<()>,
     following: Option<Following<'a>>,
@@ -609,7 +609,7 @@ pub(crate) fn search_following<'a, 'd>(
         s.follow = Some(f.follow);
         s.bound = f.bound;
     }
-    let mut stats = Stats::default();
+    let mut stats = SearchStats::default();
     let want = match (opts.optimal, opts.plans) {
         (true, _) | (false, PlanCount::All) => u64::MAX,
         (false, PlanCount::First(n)) => n as u64,
@@ -670,7 +670,7 @@ pub(crate) fn search_following<'a, 'd>(
         match child {
             None => {
                 if opts.why && dead_end.as_ref().is_none_or(|d| d.depth < s.depth) {
-                    match step::dead_end(cx, s.state, s.depth, &f.cands) {
+                    match by_hand::dead_end(cx, s.state, s.depth, &f.cands) {
                         Ok(d) => dead_end = Some(d),
                         Err(e) if e.limit.is_some() => {
                             limit = e.limit;

@@ -3,9 +3,9 @@
 //! schedule and Gantt chart out, as data (the caller writes the files).
 //!
 //! ```no_run
-//! use aerie::mission::{self, Options};
+//! use aerie::mission::{self, MissionOptions};
 //! let scene = aerie::scene::arcas11_mission();
-//! let m = mission::run(&scene, &Options::default(), &mut |_| {})?;
+//! let m = mission::run(&scene, &MissionOptions::default(), &mut |_| {})?;
 //! println!("makespan {} s", m.schedule.schedule.makespan);
 //! for (file, text) in m.files() {
 //!     std::fs::write(file, text)?;
@@ -13,7 +13,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
-//! Stages, in order ([`Stage`]): the assembly planner ([`fn@crate::assembly::plan`]); the
+//! Stages, in order ([`Stage`]): the assembly planner ([`crate::assembly::plan`]); the
 //! allocation ([`crate::allocation::solve`], or an allocation given as data); the problem
 //! ([`problem::generate`], printed and read back); the plan ([`MissionDomain::plan`]); the
 //! schedule ([`schedule::build`]); the Gantt chart ([`crate::report::gantt`]). Before planning,
@@ -58,7 +58,7 @@ pub enum Allocator {
 
 /// How to run a mission.
 #[derive(Debug, Clone)]
-pub struct Options {
+pub struct MissionOptions {
     /// Fly a fleet of this many UAVs made from the scene's ([`Scene::with_fleet`]).
     pub uavs: Option<usize>,
     pub allocator: Allocator,
@@ -67,9 +67,9 @@ pub struct Options {
     pub domain: Option<Source>,
 }
 
-impl Default for Options {
+impl Default for MissionOptions {
     fn default() -> Self {
-        Options {
+        MissionOptions {
             uavs: None,
             allocator: Allocator::Solve(Settings::default()),
             limits: Limits::default(),
@@ -123,7 +123,7 @@ pub enum Event<'a> {
 /// Everything a mission produced.
 #[derive(Debug, Clone)]
 pub struct Mission {
-    /// The scene as flown (with the fleet of [`Options::uavs`]).
+    /// The scene as flown (with the fleet of [`MissionOptions::uavs`]).
     pub scene: Scene,
     pub assembly: assembly::Planned,
     pub allocation: Allocation,
@@ -167,7 +167,7 @@ impl Mission {
 
     /// The report's three files drawn from this mission ([`crate::report::figures`]):
     /// site.svg, structure.svg, report.html.
-    pub fn report(&self, options: &report::Options) -> [(&'static str, String); 3] {
+    pub fn report(&self, options: &report::ReportOptions) -> [(&'static str, String); 3] {
         let uavs: Vec<report::UavFigures> = self
             .schedule
             .uavs
@@ -197,7 +197,7 @@ impl Mission {
 /// allocation's progress.
 pub fn run(
     scene: &Scene,
-    options: &Options,
+    options: &MissionOptions,
     events: &mut dyn FnMut(Event<'_>),
 ) -> Result<Mission, MissionError> {
     let scene = match options.uavs {
@@ -256,7 +256,7 @@ pub fn run(
     );
     let chart = gantt::svg(
         &schedule.schedule,
-        &gantt::Options {
+        &gantt::GanttOptions {
             title: Some(title),
             width: GANTT_WIDTH,
             label_arg: None,

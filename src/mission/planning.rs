@@ -3,7 +3,7 @@
 //! within limits.
 
 use super::MissionError;
-use crate::htn::{self, Domain, Limit, Plan, Planner, Problem, Stats};
+use crate::htn::{self, Domain, Limit, Plan, Planner, Problem, SearchStats};
 use crate::syntax::{Diagnostics, Source};
 use crate::temporal::mtp::Mtp;
 use crate::temporal::read;
@@ -45,7 +45,7 @@ impl Default for Limits {
 pub struct Planned {
     pub problem: Problem,
     pub plan: Plan,
-    pub stats: Stats,
+    pub stats: SearchStats,
 }
 
 impl MissionDomain {

@@ -6,7 +6,7 @@ use super::session::{
 };
 use crate::htn::explain::head_text;
 use crate::htn::plan::task_text;
-use crate::htn::search::step::Tried;
+use crate::htn::search::by_hand::Tried;
 use crate::htn::term::{Names, Show, java_double};
 use crate::htn::{Limit, PlanCount, Planner};
 use crate::syntax::{ast, print};

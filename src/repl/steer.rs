@@ -4,9 +4,8 @@
 use super::session::{Done, Session, Stepping, Undo, atom_text, say};
 use crate::htn::Domain;
 use crate::htn::plan::task_text;
-use crate::htn::search::step::{Choice as Reduction, How as ReducedBy};
 use crate::htn::term::{Names, java_double};
-use crate::htn::{Planner, explain};
+use crate::htn::{Planner, ReducedBy, Reduction, explain};
 
 const MAX_CHOICES: usize = 100;
 
@@ -124,7 +123,7 @@ impl Session {
             if s.net.tasks().len() > 8 { " ..." } else { "" }
         );
         let cs = planner
-            .choices(&mut w.state, &s.net, MAX_CHOICES)
+            .reductions(&mut w.state, &s.net, MAX_CHOICES)
             .map_err(|e| e.render(names))?;
         if cs.is_empty() {
             say!("dead end: no operator or method applies to the next tasks (`:undo` goes back)");

@@ -134,7 +134,7 @@ impl Session {
         }
         let file = file.ok_or(usage)?;
         let s = self.schedule(1, &layout)?;
-        let svg = gantt::svg(&s, &gantt::Options::default());
+        let svg = gantt::svg(&s, &gantt::GanttOptions::default());
         let inputs = self.world()?.files();
         crate::output::write_atomic(file.as_ref(), svg.as_bytes(), &inputs)
             .map_err(|e| e.to_string())?;

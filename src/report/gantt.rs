@@ -3,7 +3,7 @@
 //! One row per resource, one rectangle per step on each row it occupies (steps that overlap on a
 //! row are stacked in lanes of that row), on a time axis with ticks (top and bottom) and grid
 //! lines. Colours: every step of a group (a cooperative task, such as a part carried by two UAVs:
-//! [`Step::group`]) in the group's own colour, on all its rows at the same instants; the other
+//! [`TimedStep::group`]) in the group's own colour, on all its rows at the same instants; the other
 //! steps shared by several rows in one colour per set of rows; steps on one row in one colour. A
 //! step of zero duration (a wait that did not need to wait) is a narrow bar with a dark outline,
 //! so that it stays visible. A legend names the colours (the first 30 groups or sets) and a red
@@ -11,8 +11,8 @@
 //! carries a `<title>` tooltip with the whole step. Steps on no row go to a last row `(other)`.
 //!
 //! ```
-//! use aerie::temporal::{Schedule, Step};
-//! let step = |op: &str, a: &[&str], start: f64, d: f64, rows: &[&str]| Step {
+//! use aerie::temporal::{Schedule, TimedStep};
+//! let step = |op: &str, a: &[&str], start: f64, d: f64, rows: &[&str]| TimedStep {
 //!     index: 0, operator: op.into(), args: a.iter().map(|s| s.to_string()).collect(),
 //!     start, duration: d, end: start + d, rows: rows.iter().map(|s| s.to_string()).collect(),
 //!     label: None, group: None,
@@ -21,18 +21,18 @@
 //!     step("!drive", &["t1", "a", "b"], 0.0, 10.0, &["t1"]),
 //!     step("!swap", &["t1", "t2"], 10.0, 2.0, &["t1", "t2"]),
 //! ]);
-//! let svg = aerie::report::gantt::svg(&s, &aerie::report::gantt::Options::default());
+//! let svg = aerie::report::gantt::svg(&s, &aerie::report::gantt::GanttOptions::default());
 //! assert!(svg.starts_with("<svg") && svg.contains("t1 + t2") && svg.contains("makespan 12"));
 //! ```
 
 use crate::temporal::schedule::MAX_TIME;
-use crate::temporal::{Schedule, Step};
+use crate::temporal::{Schedule, TimedStep};
 use std::collections::HashMap;
 use std::fmt::Write as _;
 
 /// How to draw a chart.
 #[derive(Clone, Debug)]
-pub struct Options {
+pub struct GanttOptions {
     /// Width of the time axis in pixels (drawn within 200 to 100,000; 1,200 if not finite).
     pub width: f64,
     /// Write this argument (0-based, without the time arguments) over every step that has it,
@@ -42,9 +42,9 @@ pub struct Options {
     pub title: Option<String>,
 }
 
-impl Default for Options {
+impl Default for GanttOptions {
     fn default() -> Self {
-        Options {
+        GanttOptions {
             width: 1200.0,
             label_arg: None,
             title: None,
@@ -150,7 +150,7 @@ fn fit(text: &str, width: f64) -> Option<String> {
 }
 
 /// The rows of a step that exist in the chart; steps on none go to `(other)`.
-fn step_rows<'a>(step: &'a Step, known: &HashMap<&str, usize>) -> Vec<&'a str> {
+fn step_rows<'a>(step: &'a TimedStep, known: &HashMap<&str, usize>) -> Vec<&'a str> {
     let rows: Vec<&str> = step
         .rows
         .iter()
@@ -165,7 +165,7 @@ fn step_rows<'a>(step: &'a Step, known: &HashMap<&str, usize>) -> Vec<&'a str> {
 }
 
 /// The chart of `schedule` as an SVG document.
-pub fn svg(schedule: &Schedule, options: &Options) -> String {
+pub fn svg(schedule: &Schedule, options: &GanttOptions) -> String {
     let mut rows: Vec<&str> = schedule.rows.iter().map(String::as_str).collect();
     let known: HashMap<&str, usize> = rows.iter().enumerate().map(|(i, r)| (*r, i)).collect();
     let per_step: Vec<Vec<&str>> = schedule
@@ -218,7 +218,7 @@ pub fn svg(schedule: &Schedule, options: &Options) -> String {
     let width = if options.width.is_finite() {
         options.width.clamp(MIN_WIDTH, MAX_WIDTH)
     } else {
-        Options::default().width
+        GanttOptions::default().width
     };
     // The axis runs from 0 (or the earliest start, if one is negative) to the makespan, on
     // whole ticks; times beyond ±MAX_TIME are drawn at its ends.

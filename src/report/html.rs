@@ -12,7 +12,7 @@
 
 use super::svg::{escape, short, uav_colour};
 use super::track::tracks;
-use super::{Mission, Options, site, structure};
+use super::{Mission, ReportOptions, site, structure};
 use serde_json::{Value, json};
 use std::collections::HashSet;
 use std::fmt::Write as _;
@@ -21,17 +21,17 @@ const STYLE: &str = include_str!("report.css");
 const SCRIPT: &str = include_str!("replay.js");
 
 /// The page of a mission.
-pub fn page(m: &Mission<'_>, options: &Options) -> String {
+pub fn page(m: &Mission<'_>, options: &ReportOptions) -> String {
     let scene = m.scene;
     let schedule = m.schedule;
-    let site_svg = site::svg(scene, schedule, &site::Options::default());
+    let site_svg = site::svg(scene, schedule, &site::SiteOptions::default());
     let structure_svg = structure::svg(
         scene,
         m.assembly,
         Some(m.allocation),
-        &structure::Options {
+        &structure::StructureOptions {
             colour: options.colour,
-            ..structure::Options::default()
+            ..structure::StructureOptions::default()
         },
     );
     let graph_svg = super::graph::svg(m.assembly);

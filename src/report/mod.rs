@@ -8,7 +8,7 @@
 //! folder back.
 //!
 //! ```
-//! use aerie::report::{self, Mission, Options};
+//! use aerie::report::{self, Mission, ReportOptions};
 //! let scene = aerie::scene::arcas11();
 //! let plan = aerie::assembly::plan(&scene).unwrap().plan;
 //! # let model = aerie::allocation::Model::new(&scene, &plan).unwrap();
@@ -16,7 +16,7 @@
 //! let schedule = aerie::temporal::Schedule::default();
 //! let m = Mission { scene: &scene, assembly: &plan, allocation: &allocation,
 //!                   schedule: &schedule, uavs: &[], gantt: "<svg/>" };
-//! let [(site, _), (structure, _), (page, html)] = report::figures(&m, &Options::default());
+//! let [(site, _), (structure, _), (page, html)] = report::figures(&m, &ReportOptions::default());
 //! assert_eq!([site, structure, page], ["site.svg", "structure.svg", "report.html"]);
 //! assert!(html.starts_with("<!DOCTYPE html>"));
 //! ```
@@ -69,21 +69,21 @@ pub struct UavFigures {
 
 /// How to draw the report.
 #[derive(Debug, Clone, Copy, Default)]
-pub struct Options {
+pub struct ReportOptions {
     /// What the structure's colours say.
     pub colour: Colouring,
 }
 
 /// The report's three files, by name: `site.svg`, `structure.svg`, `report.html`.
-pub fn figures(m: &Mission<'_>, options: &Options) -> [(&'static str, String); 3] {
-    let structure = structure::Options {
+pub fn figures(m: &Mission<'_>, options: &ReportOptions) -> [(&'static str, String); 3] {
+    let structure = structure::StructureOptions {
         colour: options.colour,
-        ..structure::Options::default()
+        ..structure::StructureOptions::default()
     };
     [
         (
             "site.svg",
-            site::svg(m.scene, m.schedule, &site::Options::default()),
+            site::svg(m.scene, m.schedule, &site::SiteOptions::default()),
         ),
         (
             "structure.svg",

@@ -22,16 +22,16 @@ use std::fmt::Write as _;
 
 /// How to draw the site.
 #[derive(Debug, Clone)]
-pub struct Options {
+pub struct SiteOptions {
     /// Width of the picture in pixels.
     pub width: f64,
     /// Prefix of every `id` in the picture, so that several can share one HTML page.
     pub id_prefix: String,
 }
 
-impl Default for Options {
+impl Default for SiteOptions {
     fn default() -> Self {
-        Options {
+        SiteOptions {
             width: 1000.0,
             id_prefix: "site-".into(),
         }
@@ -164,7 +164,7 @@ fn bounds(pts: impl Iterator<Item = [f64; 2]>) -> ([f64; 2], [f64; 2]) {
 }
 
 /// The site of `scene` with the routes of `schedule` as an SVG document.
-pub fn svg(scene: &Scene, schedule: &Schedule, options: &Options) -> String {
+pub fn svg(scene: &Scene, schedule: &Schedule, options: &SiteOptions) -> String {
     let width = options.width.max(480.0);
     let tracks = tracks(scene, schedule);
     let feet = footprints(scene);

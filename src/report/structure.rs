@@ -32,7 +32,7 @@ pub enum Colouring {
 
 /// How to draw the structure.
 #[derive(Debug, Clone)]
-pub struct Options {
+pub struct StructureOptions {
     pub colour: Colouring,
     /// Where the viewer stands: degrees counter-clockwise from +x, seen from above ...
     pub azimuth: f64,
@@ -46,9 +46,9 @@ pub struct Options {
     pub id_prefix: String,
 }
 
-impl Default for Options {
+impl Default for StructureOptions {
     fn default() -> Self {
-        Options {
+        StructureOptions {
             colour: Colouring::Level,
             azimuth: -58.0,
             elevation: 28.0,
@@ -82,7 +82,7 @@ struct View {
 }
 
 impl View {
-    fn new(scene: &Scene, options: &Options) -> View {
+    fn new(scene: &Scene, options: &StructureOptions) -> View {
         let cam = Camera::new(options.azimuth, options.elevation);
         let solids = solid::of_parts(&scene.parts);
         let order = painter_order(&solids, &cam);
@@ -150,7 +150,7 @@ fn paints(
     levels: &[usize],
     count: usize,
     allocation: Option<&Allocation>,
-    options: &Options,
+    options: &StructureOptions,
 ) -> Vec<Paint> {
     let uav_index: HashMap<&str, usize> = scene
         .uavs
@@ -298,7 +298,7 @@ pub fn svg(
     scene: &Scene,
     plan: &AssemblyPlan,
     allocation: Option<&Allocation>,
-    options: &Options,
+    options: &StructureOptions,
 ) -> String {
     let view = View::new(scene, options);
     let (levels, count) = part_levels(scene, plan);
@@ -477,7 +477,7 @@ fn legend(
     levels: &[usize],
     count: usize,
     paints: &[Paint],
-    options: &Options,
+    options: &StructureOptions,
     y: f64,
 ) -> f64 {
     let mut items: Vec<(String, String)> = Vec::new(); // (fill, text)

@@ -8,7 +8,7 @@
 //! a UAV is at the last place it flew to between flights, and at its home before its first.
 
 use crate::scene::Scene;
-use crate::temporal::{Schedule, Step};
+use crate::temporal::{Schedule, TimedStep};
 
 /// One flight of one UAV.
 #[derive(Debug, Clone, PartialEq)]
@@ -40,7 +40,7 @@ fn location(scene: &Scene, arg: &str) -> Option<u32> {
 }
 
 /// The flight of a step: `(from, to)`.
-fn flight(scene: &Scene, step: &Step) -> Option<(u32, u32)> {
+fn flight(scene: &Scene, step: &TimedStep) -> Option<(u32, u32)> {
     if !step.operator.trim_start_matches('!').starts_with("move") {
         return None;
     }
@@ -56,7 +56,7 @@ pub fn tracks(scene: &Scene, schedule: &Schedule) -> Vec<Track> {
         .uavs
         .iter()
         .map(|u| {
-            let mut mine: Vec<(usize, &Step)> = schedule
+            let mut mine: Vec<(usize, &TimedStep)> = schedule
                 .steps
                 .iter()
                 .enumerate()
@@ -115,8 +115,8 @@ impl Track {
 mod tests {
     use super::*;
 
-    fn step(op: &str, args: &[&str], start: f64, d: f64, rows: &[&str]) -> Step {
-        Step {
+    fn step(op: &str, args: &[&str], start: f64, d: f64, rows: &[&str]) -> TimedStep {
+        TimedStep {
             index: 0,
             operator: op.into(),
             args: args.iter().map(|s| s.to_string()).collect(),

@@ -40,7 +40,7 @@ pub const MAX_TIME: f64 = 1e15;
 
 /// One timed step of a plan.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Step {
+pub struct TimedStep {
     /// Position of the step in the plan (0-based).
     pub index: usize,
     /// The primitive task name, with its `!`.
@@ -59,7 +59,7 @@ pub struct Step {
     pub group: Option<String>,
 }
 
-impl Step {
+impl TimedStep {
     /// The step as a PDDL 2.1 action: `(load pk t1 a)` (the leading `!`s dropped).
     pub fn action(&self) -> String {
         let mut s = String::from("(");
@@ -78,7 +78,7 @@ impl Step {
 pub struct Schedule {
     pub makespan: f64,
     pub rows: Vec<String>,
-    pub steps: Vec<Step>,
+    pub steps: Vec<TimedStep>,
 }
 
 /// Why a JSON file is not a schedule.
@@ -110,7 +110,7 @@ pub enum ScheduleError {
 
 impl Schedule {
     /// Builds a schedule from steps in plan order; the makespan is the latest end.
-    pub fn new(rows: Vec<String>, steps: Vec<Step>) -> Schedule {
+    pub fn new(rows: Vec<String>, steps: Vec<TimedStep>) -> Schedule {
         let makespan = steps.iter().map(|s| s.end).fold(0.0, f64::max);
         Schedule {
             makespan,
@@ -136,7 +136,7 @@ impl Schedule {
             };
             let args: Vec<String> = args.iter().map(|a| a.as_ref().to_string()).collect();
             let on: Vec<String> = rows.iter().filter(|r| args.contains(r)).cloned().collect();
-            out.push(Step {
+            out.push(TimedStep {
                 index,
                 operator: operator.to_string(),
                 label: args.iter().find(|a| labels.contains(*a)).cloned(),
@@ -248,7 +248,7 @@ impl Schedule {
     /// The PDDL 2.1 timed plan: one `START: (action args) [DURATION]` line per step, sorted by
     /// start (steps starting together keep plan order), times with three decimals.
     pub fn timed_plan(&self) -> String {
-        let mut order: Vec<&Step> = self.steps.iter().collect();
+        let mut order: Vec<&TimedStep> = self.steps.iter().collect();
         order.sort_by(|a, b| a.start.total_cmp(&b.start));
         let mut out = String::new();
         for s in order {
@@ -279,7 +279,7 @@ fn arg_text(v: &Value) -> String {
 }
 
 /// A timed step from its JSON object; `None` for an untimed step.
-fn step_from_json(index: usize, v: &Value) -> Result<Option<Step>, String> {
+fn step_from_json(index: usize, v: &Value) -> Result<Option<TimedStep>, String> {
     let operator = v
         .get("operator")
         .and_then(Value::as_str)
@@ -327,7 +327,7 @@ fn step_from_json(index: usize, v: &Value) -> Result<Option<Step>, String> {
         None => vec![],
         Some(r) => strings(r).ok_or(format!("`{operator}` has `rows` that are not names"))?,
     };
-    Ok(Some(Step {
+    Ok(Some(TimedStep {
         index: v
             .get("index")
             .and_then(Value::as_u64)
@@ -372,8 +372,8 @@ pub fn timed_args<'a, A: AsRef<str>>(
 mod tests {
     use super::*;
 
-    fn step(index: usize, op: &str, args: &[&str], start: f64, duration: f64) -> Step {
-        Step {
+    fn step(index: usize, op: &str, args: &[&str], start: f64, duration: f64) -> TimedStep {
+        TimedStep {
             index,
             operator: op.into(),
             args: args.iter().map(|s| s.to_string()).collect(),

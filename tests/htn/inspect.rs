@@ -1,8 +1,8 @@
-//! The interpreter's pieces for interactive sessions (`htn::inspect`, `htn::search::step`):
+//! The interpreter's pieces for interactive sessions (`htn::inspect`, `htn::search::by_hand`):
 //! queries against a state, the reductions of a network as the search enumerates them, applying
 //! an operator by hand with undo, the dead end of a failed search, the trace hook, cancellation.
 
-use aerie::htn::{Domain, How, Limit, Planner, Problem, Show, Term, Tried};
+use aerie::htn::{Domain, Limit, Planner, Problem, ReducedBy, Show, Term, Tried};
 use aerie::syntax::{Source, ast};
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -61,9 +61,9 @@ fn query_reductions_apply_and_undo() {
     assert_eq!(shown, ["?who=r2 ?where=b"]);
 
     let net = planner.initial_net(&problem, 0).unwrap();
-    let cs = planner.choices(&mut state, &net, 10).unwrap();
+    let cs = planner.reductions(&mut state, &net, 10).unwrap();
     assert_eq!(cs.len(), 1);
-    assert!(matches!(cs[0].how, How::Method { branch: 1, .. }));
+    assert!(matches!(cs[0].how, ReducedBy::Method { branch: 1, .. }));
     let next: Vec<String> = cs[0]
         .net
         .tasks()
@@ -85,16 +85,19 @@ fn query_reductions_apply_and_undo() {
         "r1 left a"
     );
     // Now the first branch of `go` applies, with nothing to do.
-    let cs = planner.choices(&mut state, &net, 10).unwrap();
-    assert!(matches!(cs[0].how, How::Method { branch: 0, .. }));
+    let cs = planner.reductions(&mut state, &net, 10).unwrap();
+    assert!(matches!(cs[0].how, ReducedBy::Method { branch: 0, .. }));
     assert!(cs[0].net.is_empty());
     state.undo(mark);
-    let cs = planner.choices(&mut state, &net, 10).unwrap();
-    assert!(matches!(cs[0].how, How::Method { branch: 1, .. }), "undone");
+    let cs = planner.reductions(&mut state, &net, 10).unwrap();
+    assert!(
+        matches!(cs[0].how, ReducedBy::Method { branch: 1, .. }),
+        "undone"
+    );
 
     // Taking a reduction keeps an operator's effects.
     let taken = planner.take(&mut state, &cs[0].net, 0).unwrap().unwrap();
-    assert!(matches!(taken.how, How::Operator { .. }));
+    assert!(matches!(taken.how, ReducedBy::Operator { .. }));
     assert!(taken.net.is_empty());
     assert!(
         planner.take(&mut state, &cs[0].net, 0).unwrap().is_none(),

@@ -12,7 +12,7 @@ mod optimise;
 mod pipeline;
 mod problem;
 
-use aerie::mission::{self, Allocator, Mission, Options};
+use aerie::mission::{self, Allocator, Mission, MissionOptions};
 use aerie::scene::Scene;
 
 /// Listing 4's allocation, as data.
@@ -25,9 +25,9 @@ fn paper_allocation() -> Vec<(String, Vec<String>)> {
 
 /// Runs a mission with the given allocation (or ours when `None`) and fleet size.
 fn run(scene: &Scene, given: Option<Vec<(String, Vec<String>)>>, uavs: Option<usize>) -> Mission {
-    let mut options = Options {
+    let mut options = MissionOptions {
         uavs,
-        ..Options::default()
+        ..MissionOptions::default()
     };
     if let Some(a) = given {
         options.allocator = Allocator::Given(a);

@@ -158,9 +158,9 @@ fn optimised(seed: u64) -> aerie::mission::Mission {
         step_limit: 3_000,
         ..aerie::allocation::Settings::default()
     };
-    let options = aerie::mission::Options {
+    let options = aerie::mission::MissionOptions {
         allocator: aerie::mission::Allocator::Optimise(settings),
-        ..aerie::mission::Options::default()
+        ..aerie::mission::MissionOptions::default()
     };
     aerie::mission::run(&scene::arcas11_mission(), &options, &mut |_| {}).unwrap()
 }

@@ -3,7 +3,7 @@
 
 use super::{checked, paper_allocation, run};
 use aerie::allocation::AllocationError;
-use aerie::mission::{self, MissionError, Options, Stage};
+use aerie::mission::{self, MissionError, MissionOptions, Stage};
 use aerie::scene;
 
 #[test]
@@ -84,7 +84,7 @@ fn a_seed_gives_the_same_files() {
 fn missions_the_fleet_cannot_fly_fail_with_the_reason() {
     let mut weak = scene::arcas11_mission();
     weak.uavs.iter_mut().for_each(|u| u.payload = 0.3);
-    let e = mission::run(&weak, &Options::default(), &mut |_| {}).unwrap_err();
+    let e = mission::run(&weak, &MissionOptions::default(), &mut |_| {}).unwrap_err();
     assert!(
         matches!(
             e,
@@ -94,7 +94,7 @@ fn missions_the_fleet_cannot_fly_fail_with_the_reason() {
     );
     let mut flat = scene::arcas11_mission();
     flat.uavs.iter_mut().for_each(|u| u.battery = 40.0);
-    let e = mission::run(&flat, &Options::default(), &mut |_| {}).unwrap_err();
+    let e = mission::run(&flat, &MissionOptions::default(), &mut |_| {}).unwrap_err();
     let MissionError::BatteryTooSmall { needed, .. } = &e else {
         panic!("{e}")
     };
@@ -105,9 +105,9 @@ fn missions_the_fleet_cannot_fly_fail_with_the_reason() {
     assert_eq!(code(&e), "aerie::mission::battery_too_small");
     let e = mission::run(
         &scene::arcas11_mission(),
-        &Options {
+        &MissionOptions {
             uavs: Some(0),
-            ..Options::default()
+            ..MissionOptions::default()
         },
         &mut |_| {},
     )
@@ -118,12 +118,12 @@ fn missions_the_fleet_cannot_fly_fail_with_the_reason() {
 
 #[test]
 fn planner_limits_stop_the_mission_with_the_reason() {
-    let options = Options {
+    let options = MissionOptions {
         limits: mission::Limits {
             nodes: 20,
             ..mission::Limits::default()
         },
-        ..Options::default()
+        ..MissionOptions::default()
     };
     let e = mission::run(&scene::arcas11_mission(), &options, &mut |_| {}).unwrap_err();
     assert!(
@@ -139,9 +139,9 @@ fn a_domain_that_does_not_read_fails_with_its_own_diagnostics() {
     // window around the span, and summarised (never drawn, never a panic) through miette
     let padding = " ".repeat(70_000);
     let text = format!("(defdomain broken ({padding}(:operator (!go ?x) () () ())");
-    let options = Options {
+    let options = MissionOptions {
         domain: Some(aerie::syntax::Source::new("broken.jshop", text)),
-        ..Options::default()
+        ..MissionOptions::default()
     };
     let e = mission::run(&scene::arcas11_mission(), &options, &mut |_| {}).unwrap_err();
     assert!(matches!(e, MissionError::Domain(_)), "{e}");

@@ -4,11 +4,11 @@
 
 use crate::support::svg::{count, outline};
 use crate::{arcas11, report_file};
-use aerie::report::{Colouring, Options, structure};
+use aerie::report::{Colouring, ReportOptions, structure};
 use std::collections::HashSet;
 
-fn uav_options() -> Options {
-    Options {
+fn uav_options() -> ReportOptions {
+    ReportOptions {
         colour: Colouring::Uav,
     }
 }
@@ -16,7 +16,7 @@ fn uav_options() -> Options {
 #[test]
 fn site_is_well_formed_and_pinned() {
     let m = arcas11();
-    let svg = report_file(m, "site.svg", &Options::default());
+    let svg = report_file(m, "site.svg", &ReportOptions::default());
     insta::assert_snapshot!("arcas11_site", outline(&svg));
     // Every location is numbered once (places shared by several ids list them all).
     let numbered: Vec<u32> = svg
@@ -74,7 +74,7 @@ fn site_is_well_formed_and_pinned() {
 #[test]
 fn structure_is_well_formed_and_pinned() {
     let m = arcas11();
-    let svg = report_file(m, "structure.svg", &Options::default());
+    let svg = report_file(m, "structure.svg", &ReportOptions::default());
     insta::assert_snapshot!("arcas11_structure", outline(&svg));
     let view = svg.split(r#"<g class="strip">"#).next().unwrap();
     for p in &m.scene.parts {
@@ -137,7 +137,7 @@ fn structure_by_uav_stripes_each_part_two_uavs_carry() {
 #[test]
 fn the_page_holds_the_figures_and_the_replay_data() {
     let m = arcas11();
-    let html = report_file(m, "report.html", &Options::default());
+    let html = report_file(m, "report.html", &ReportOptions::default());
     assert!(html.starts_with("<!DOCTYPE html>"));
     assert!(html.contains("Content-Security-Policy") && html.contains("default-src 'none'"));
     for needle in [
@@ -213,7 +213,10 @@ position = [0.0, 0.0, 0.15]
 #[test]
 fn the_same_mission_gives_the_same_bytes() {
     let m = arcas11();
-    assert_eq!(m.report(&Options::default()), m.report(&Options::default()));
+    assert_eq!(
+        m.report(&ReportOptions::default()),
+        m.report(&ReportOptions::default())
+    );
 }
 
 /// 91 parts, 8 UAVs: every picture is drawn, well-formed, with every part and location
@@ -224,7 +227,7 @@ fn a_large_mission_draws_every_part_and_location() {
         concat!(env!("CARGO_MANIFEST_DIR"), "/problems/pyramid91/scene.toml").as_ref(),
     )
     .unwrap();
-    let options = aerie::mission::Options {
+    let options = aerie::mission::MissionOptions {
         uavs: Some(8),
         ..Default::default()
     };

@@ -11,7 +11,7 @@ mod cli;
 mod figures;
 mod folder;
 
-use aerie::mission::{self, Allocator, Mission, Options};
+use aerie::mission::{self, Allocator, Mission, MissionOptions};
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
@@ -24,9 +24,9 @@ fn arcas11() -> &'static Mission {
             .iter()
             .map(|(u, parts)| (u.to_string(), parts.iter().map(|p| p.to_string()).collect()))
             .collect();
-        let options = Options {
+        let options = MissionOptions {
             allocator: Allocator::Given(given),
-            ..Options::default()
+            ..MissionOptions::default()
         };
         mission::run(&aerie::scene::arcas11_mission(), &options, &mut |_| {})
             .unwrap_or_else(|e| panic!("{:?}", miette::Report::new(e)))
@@ -34,7 +34,7 @@ fn arcas11() -> &'static Mission {
 }
 
 /// A file of the report drawn from a mission.
-fn report_file(m: &Mission, name: &str, options: &aerie::report::Options) -> String {
+fn report_file(m: &Mission, name: &str, options: &aerie::report::ReportOptions) -> String {
     m.report(options)
         .into_iter()
         .find(|(f, _)| *f == name)

@@ -3,7 +3,7 @@
 // given to the schedule JSON reader give a schedule or an error (rendered), never a panic or a
 // hang; a schedule read is drawn as a well-formed SVG document with only finite numbers.
 
-use aerie::report::gantt::{Options, svg};
+use aerie::report::gantt::{GanttOptions, svg};
 use aerie::temporal::Schedule;
 
 /// Reads `data` as `aerie gantt` reads a file (plan 1, or the plan number of a first byte below
@@ -26,7 +26,7 @@ pub fn run(data: &[u8]) {
         0.0,
         1e300,
     ];
-    let options = Options {
+    let options = GanttOptions {
         width: widths[n % widths.len()],
         label_arg: (n % 3 == 1).then_some(n % 5),
         title: (n % 2 == 0).then(|| text.chars().take(40).collect()),

@@ -22,7 +22,7 @@
 //! ```
 
 use aerie::syntax::ast::{Atom, Problem, Term};
-use aerie::temporal::{Schedule, Step};
+use aerie::temporal::{Schedule, TimedStep};
 use std::collections::BTreeMap;
 use std::fmt::Write;
 
@@ -131,11 +131,11 @@ const EPS: f64 = 1e-9;
 /// Checks a schedule against the facts; `Err` lists every violation found.
 pub fn check(facts: &Facts, schedule: &Schedule) -> Result<Summary, Vec<String>> {
     let mut errors = Vec::new();
-    let in_step = |s: &Step, of: &[String]| -> Vec<String> {
+    let in_step = |s: &TimedStep, of: &[String]| -> Vec<String> {
         of.iter().filter(|x| s.args.contains(x)).cloned().collect()
     };
     // each UAV's steps in time order (plan order among equal starts)
-    let mut by_uav: BTreeMap<&str, Vec<&Step>> = BTreeMap::new();
+    let mut by_uav: BTreeMap<&str, Vec<&TimedStep>> = BTreeMap::new();
     for s in &schedule.steps {
         for u in in_step(s, &facts.uavs) {
             let u = facts.uavs.iter().find(|x| **x == u).unwrap();

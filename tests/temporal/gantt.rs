@@ -1,14 +1,14 @@
 //! The Gantt chart: its structure pinned by a snapshot, its size and well-formedness at 50 rows
 //! and 2,000 steps, and the `aerie gantt` command.
 
-use aerie::report::gantt::{Options, svg};
-use aerie::temporal::{Schedule, Step};
+use aerie::report::gantt::{GanttOptions, svg};
+use aerie::temporal::{Schedule, TimedStep};
 use assert_cmd::Command;
 use quick_xml::Reader;
 use quick_xml::events::Event;
 
-fn step(index: usize, op: &str, args: &[&str], start: f64, d: f64, rows: &[&str]) -> Step {
-    Step {
+fn step(index: usize, op: &str, args: &[&str], start: f64, d: f64, rows: &[&str]) -> TimedStep {
+    TimedStep {
         index,
         operator: op.into(),
         args: args.iter().map(|s| s.to_string()).collect(),
@@ -83,9 +83,9 @@ fn elements(svg: &str) -> std::collections::BTreeMap<String, usize> {
 fn mission_chart_structure() {
     let chart = svg(
         &mission(),
-        &Options {
+        &GanttOptions {
             title: Some("Mission".into()),
-            ..Options::default()
+            ..GanttOptions::default()
         },
     );
     insta::assert_snapshot!("mission_chart", chart);
@@ -128,7 +128,7 @@ fn fifty_rows_two_thousand_steps() {
     }
     let shared = steps.iter().filter(|s| s.rows.len() == 2).count();
     let schedule = Schedule::new(rows, steps);
-    let chart = svg(&schedule, &Options::default());
+    let chart = svg(&schedule, &GanttOptions::default());
     let counts = elements(&chart);
     assert_eq!(counts["title"], 2000 + shared);
     let height: f64 = chart
@@ -198,7 +198,7 @@ fn overlapping_steps_on_a_row_get_lanes() {
             step(2, "!drive", &["t1"], 14.0, 7.0, &["t1"]),
         ],
     );
-    let chart = svg(&s, &Options::default());
+    let chart = svg(&s, &GanttOptions::default());
     // one row band two lanes high; the second step in the second lane, the third back in the first
     assert!(
         chart.contains(r#"y="58.0" width="1200.0" height="44.0""#),
@@ -236,7 +236,7 @@ fn cooperative_parts_have_colours_of_their_own_and_waits_stay_visible() {
     steps[2].group = Some("box002".into());
     let chart = svg(
         &Schedule::new(vec!["uav1".into(), "uav2".into()], steps),
-        &Options::default(),
+        &GanttOptions::default(),
     );
     assert!(chart.contains(">box001 (uav1 + uav2)<") && chart.contains(">box002 (uav1 + uav2)<"));
     let fill = |tip: &str| -> Vec<String> {
@@ -350,7 +350,7 @@ fn huge_times_are_refused_or_printed_as_numbers_never_saturated() {
             step(1, "!b", &["r"], -1e300, 1.0, &["r"]),
         ],
     );
-    let chart = svg(&far, &Options::default());
+    let chart = svg(&far, &GanttOptions::default());
     well_formed(&chart);
     assert!(chart.contains("makespan 1.75e308"), "{chart}");
 }
@@ -416,9 +416,9 @@ fn width_must_be_a_finite_number_of_pixels() {
     for width in [f64::INFINITY, f64::NAN, -1.0, 1e300] {
         let chart = svg(
             &s,
-            &Options {
+            &GanttOptions {
                 width,
-                ..Options::default()
+                ..GanttOptions::default()
             },
         );
         well_formed(&chart);
@@ -443,9 +443,9 @@ fn names_xml_cannot_carry_give_a_valid_document() {
     );
     let chart = svg(
         &s,
-        &Options {
+        &GanttOptions {
             title: Some("t\u{0}\u{ffff}".into()),
-            ..Options::default()
+            ..GanttOptions::default()
         },
     );
     assert!(!chart.contains('\u{0}') && !chart.contains('\u{1}') && !chart.contains('\u{ffff}'));

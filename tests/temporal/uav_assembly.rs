@@ -105,7 +105,7 @@ fn aerie(args: &[&str]) -> assert_cmd::assert::Assert {
     Command::cargo_bin("aerie").unwrap().args(args).assert()
 }
 
-fn step<'a>(s: &'a Schedule, action: &str) -> &'a aerie::temporal::Step {
+fn step<'a>(s: &'a Schedule, action: &str) -> &'a aerie::temporal::TimedStep {
     s.steps
         .iter()
         .find(|x| x.action() == action)

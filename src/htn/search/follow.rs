@@ -8,7 +8,7 @@
 //! decomposition of the same steps) is not searched again. Without it, refuting a plan costs
 //! the product of the ways its prefixes can be decomposed.
 
-use super::step::{self, DeadEnd};
+use super::by_hand::{self, DeadEnd};
 use super::{Frame, Search};
 use crate::htn::error::PlanError;
 use crate::htn::network::{Net, Task};
@@ -162,7 +162,7 @@ impl<'d> Search<'_, 'd> {
         let depth = self.depth;
         self.note(
             |s| {
-                let dead = step::dead_end(s.cx, s.state, depth, &f.cands)?;
+                let dead = by_hand::dead_end(s.cx, s.state, depth, &f.cands)?;
                 Ok(Stop::DeadEnd {
                     dead,
                     missed: s

@@ -22,7 +22,7 @@ use super::error::PlanError;
 use super::network::{Net, Task, build};
 use super::plan::{Plan, Step};
 use super::prover::atom_of_value;
-use super::search::{self, Following, Furthest, Limit, Run, Stats};
+use super::search::{self, Following, Furthest, Limit, Run, SearchStats};
 use super::term::{Sym, Term};
 use super::unify::{Bindings, instantiate_all};
 use super::{Planner, Problem};
@@ -30,7 +30,7 @@ use std::ops::ControlFlow;
 use std::rc::Rc;
 use std::time::Instant;
 
-pub mod explain;
+mod refutation;
 mod replay;
 pub use replay::Replayed;
 
@@ -244,7 +244,7 @@ const DIAGNOSIS_NODES: u64 = 100_000;
 
 /// The outcome of [`Planner::verify`].
 #[derive(Debug)]
-pub enum Verdict {
+pub enum Verification {
     /// A decomposition whose primitives are the plan's steps: the plan as the domain makes it,
     /// with its tree.
     Proved(Plan),
@@ -277,7 +277,7 @@ impl Planner<'_> {
         problem: &Problem,
         part: usize,
         follow: &mut dyn Follow,
-    ) -> Result<(Verdict, Stats), PlanError> {
+    ) -> Result<(Verification, SearchStats), PlanError> {
         let (fns, cmps) = self.tables()?;
         let start = Instant::now();
         let cx = self.context(&fns, &cmps, start);
@@ -337,9 +337,9 @@ impl Planner<'_> {
             }
         }
         let verdict = match (proof, out.limit) {
-            (Some(plan), _) => Verdict::Proved(plan),
-            (None, Some(l)) => Verdict::Undecided(l),
-            (None, None) => Verdict::Refuted(Refutation { furthest, steps }),
+            (Some(plan), _) => Verification::Proved(plan),
+            (None, Some(l)) => Verification::Undecided(l),
+            (None, None) => Verification::Refuted(Refutation { furthest, steps }),
         };
         Ok((verdict, out.stats))
     }

@@ -7,7 +7,7 @@ use crate::htn::operator::{apply, cost};
 use crate::htn::plan::{Plan, Step};
 use crate::htn::prover::{Ctx, PreIt};
 use crate::htn::search::DeadEnd;
-use crate::htn::search::step::dead_end;
+use crate::htn::search::by_hand::dead_end;
 use crate::htn::unify::{Bindings, instantiate_all, matches_all};
 use crate::htn::{Planner, Problem};
 use std::rc::Rc;

@@ -1,7 +1,7 @@
 //! Calls: `(call f)` without arguments (JSHOP2's compiler crashes), and user functions and
 //! comparators that the planning program does not register (planning would stop on them).
 
-use super::walk::Names;
+use super::walk::Mentions;
 use crate::syntax::ast::*;
 use crate::syntax::diagnostic::Diagnostic;
 use std::collections::HashSet;
@@ -90,7 +90,7 @@ pub fn comparators(e: &Element) -> Vec<&FunName> {
 
 /// Every call in a problem (in its initial states and task lists).
 pub fn problem_calls(p: &Problem) -> Vec<&Call> {
-    let mut names = Names::default();
+    let mut names = Mentions::default();
     for pair in &p.pairs {
         pair.state.iter().for_each(|a| names.atom(a));
         names.task_list(&pair.tasks);

@@ -24,7 +24,7 @@ use super::diagnostic::{Diagnostic, Severity};
 use super::source::Source;
 use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
-use walk::Names;
+use walk::Mentions;
 
 pub use calls::Registered;
 pub use jshop2::is_java_class_name;
@@ -154,7 +154,7 @@ pub fn check_domain(d: &Domain, cx: DomainContext<'_>) -> Vec<Diagnostic> {
                 duplicate_labels(a.branches.iter().map(|b| b.label.as_ref()), &mut out);
             }
         }
-        let mut names = Names::default();
+        let mut names = Mentions::default();
         names.element(e);
         calls::calls_without_arguments(&names.calls, &mut out);
         let sorts = calls::comparators(e);
@@ -177,7 +177,7 @@ pub fn check_problem(p: &Problem, domain: Option<ProblemDomain<'_>>) -> Vec<Diag
     jshop2::java_name(&p.name, "problem", &mut out);
     for pair in &p.pairs {
         for atom in &pair.state {
-            let mut names = Names::default();
+            let mut names = Mentions::default();
             names.atom(atom);
             if let Some(v) = names.vars.first() {
                 out.push(
@@ -220,7 +220,7 @@ fn check_against(p: &Problem, pd: ProblemDomain<'_>, out: &mut Vec<Diagnostic>) 
     }
     jshop2::same_name(p, d, out);
     let defs = Definitions::of(d);
-    let mut names = Names::default();
+    let mut names = Mentions::default();
     d.elements.iter().for_each(|e| names.element(e));
     let preds: HashSet<&str> = names.preds.iter().map(|n| n.name.as_str()).collect();
     let mentioned: HashSet<&str> = preds
@@ -282,7 +282,7 @@ fn check_against(p: &Problem, pd: ProblemDomain<'_>, out: &mut Vec<Diagnostic>) 
 
 /// Variables of a delete or add list that neither the head nor the precondition mentions.
 fn unbound_effect_variables(op: &Operator, out: &mut Vec<Diagnostic>) {
-    let mut bound = Names::default();
+    let mut bound = Mentions::default();
     bound.terms(&op.head.args);
     bound.precondition(&op.precondition);
     let bound: HashSet<&str> = bound.vars.iter().map(|v| v.name.as_str()).collect();
@@ -294,7 +294,7 @@ fn unbound_effect_variables(op: &Operator, out: &mut Vec<Diagnostic>) {
             Effects::Nil(_) => {}
             Effects::List { items, .. } => {
                 for item in items {
-                    let mut names = Names::default();
+                    let mut names = Mentions::default();
                     let mut local = HashSet::new();
                     match item {
                         Effect::Atom(a) | Effect::Protection { atom: a, .. } => names.atom(a),
@@ -304,7 +304,7 @@ fn unbound_effect_variables(op: &Operator, out: &mut Vec<Diagnostic>) {
                             atoms,
                             ..
                         } => {
-                            let mut cond = Names::default();
+                            let mut cond = Mentions::default();
                             cond.expr(condition);
                             local.extend(cond.vars.iter().map(|v| v.name.as_str()));
                             local.extend(vars.iter().map(|v| v.name.as_str()));
@@ -356,7 +356,7 @@ fn forall_deletes_iterated(op: &Operator, out: &mut Vec<Diagnostic>) {
         else {
             continue;
         };
-        let mut cond = Names::default();
+        let mut cond = Mentions::default();
         cond.expr(condition);
         for atom in atoms {
             let Atom::Pred(a) = atom else { continue };

@@ -6,7 +6,7 @@
 //! method branch): a note.
 
 use super::closest;
-use super::walk::Names;
+use super::walk::Mentions;
 use crate::syntax::ast::*;
 use crate::syntax::diagnostic::{Diagnostic, Severity};
 use std::collections::HashSet;
@@ -29,7 +29,7 @@ pub fn unreachable_predicates(d: &Domain, problems: &[&Problem], out: &mut Vec<D
             Atom::Var(_) => None,
         })
         .collect();
-    let mut reads = Names::default();
+    let mut reads = Mentions::default();
     for e in &d.elements {
         match e {
             Element::Operator(op) => {

@@ -17,14 +17,14 @@ pub fn tasks<'a>(list: &'a TaskList, out: &mut Vec<&'a TaskAtom>) {
 /// What a part of a tree mentions: predicate names, constants, variables and call terms, in
 /// order of appearance.
 #[derive(Default)]
-pub struct Names<'a> {
+pub struct Mentions<'a> {
     pub preds: Vec<&'a Name>,
     pub consts: Vec<&'a Name>,
     pub vars: Vec<&'a Var>,
     pub calls: Vec<&'a Call>,
 }
 
-impl<'a> Names<'a> {
+impl<'a> Mentions<'a> {
     pub fn term(&mut self, t: &'a Term) {
         match t {
             Term::Var(v) => self.vars.push(v),

@@ -446,7 +446,7 @@ fn fresh_prefix(domain: &Domain) -> String {
 /// A declaration naming a predicate the domain never mentions (a misspelt name would otherwise
 /// leave every real predicate without a timeline, and every step starting at 0).
 fn undeclarable(domain: &Domain, declared: &Declared) -> Option<Error> {
-    let mut names = crate::syntax::check::walk::Names::default();
+    let mut names = crate::syntax::check::walk::Mentions::default();
     for e in &domain.elements {
         match e {
             Element::Axiom(ax) if is_decl(ax) => {}

@@ -18,8 +18,10 @@
 //! Plan files are read in every format Aerie writes ([`read`]).
 
 use super::mtp;
-use crate::htn::verify::{Expected, Follow, Replayed, Verdict as Decided};
-use crate::htn::{Domain, Limit, Plan, PlanError, Planner, Problem, Sym, Term, explain, lower};
+use crate::htn::{
+    Domain, Expected, Follow, Limit, Plan, PlanError, Planner, Problem, Replayed, Sym, Term,
+    Verification, explain, lower,
+};
 use crate::syntax::ast::Span;
 use crate::syntax::{Diagnostic, Diagnostics, Source, ast, parse_problem};
 use std::collections::HashSet;
@@ -601,15 +603,15 @@ fn decide(
         .verify(problem, part, f)
         .map_err(|e| e.diagnostics(&s.domain, Some(problem)))?;
     Ok(match verdict {
-        Decided::Proved(plan) => {
+        Verification::Proved(plan) => {
             let tree = plan.tree_text(&s.domain, names).unwrap_or_default();
             Ok((plan, tree))
         }
-        Decided::Refuted(r) => {
+        Verification::Refuted(r) => {
             let lines = r.lines(&s.ast, &s.domain, names, describe);
             Err(NotProved::Refuted(r.reached(), lines.join("\n")))
         }
-        Decided::Undecided(l) => Err(NotProved::Undecided(l)),
+        Verification::Undecided(l) => Err(NotProved::Undecided(l)),
     })
 }
 

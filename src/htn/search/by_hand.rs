@@ -3,7 +3,7 @@
 //! trace hook; and the deepest dead end of a failed search, with the precondition conjuncts
 //! that failed there.
 
-use super::{Alt, Frame, Options, Search};
+use super::{Alt, Frame, Search, SearchOptions};
 use crate::htn::domain::{Axiom, Expr, Precondition};
 use crate::htn::error::PlanError;
 use crate::htn::network::{Candidate, Net, Task};
@@ -37,7 +37,7 @@ pub enum Tried<'a> {
     },
 }
 
-/// The trace hook of [`Options::trace`]: what was tried, `ok`, and the search depth (0 for
+/// The trace hook of [`SearchOptions::trace`]: what was tried, `ok`, and the search depth (0 for
 /// axioms).
 #[derive(Clone)]
 pub struct Tracer(pub Rc<TraceFn>);
@@ -61,7 +61,7 @@ impl Search<'_, '_> {
 
 /// How a task is reduced.
 #[derive(Clone, Debug)]
-pub enum How {
+pub enum ReducedBy {
     /// An operator instance: the operator's index and the plan step it adds.
     Operator { op: usize, step: Step },
     /// A method's index and the branch whose precondition held.
@@ -70,9 +70,9 @@ pub enum How {
 
 /// One reduction of one of the next tasks of a network.
 #[derive(Clone, Debug)]
-pub struct Choice {
+pub struct Reduction {
     pub task: Rc<Task>,
-    pub how: How,
+    pub how: ReducedBy,
     /// The network after the reduction.
     pub net: Net,
 }
@@ -84,8 +84,8 @@ fn enumerate(
     state: &mut State,
     net: &Net,
     upto: usize,
-) -> Result<Vec<Choice>, PlanError> {
-    let opts = Options::default();
+) -> Result<Vec<Reduction>, PlanError> {
+    let opts = SearchOptions::default();
     let mut s = Search::new(cx, state, &opts, 1);
     let mut f = Frame {
         net: net.clone(),
@@ -103,21 +103,21 @@ fn enumerate(
         let (task, how) = match &f.alt {
             Alt::Op { cand, ops, oi, .. } => (
                 cand.task.clone(),
-                How::Operator {
+                ReducedBy::Operator {
                     op: ops[*oi],
                     step: s.steps.last().expect("an applied operator").clone(),
                 },
             ),
             Alt::Method { cand, ms, mi, cur } => (
                 cand.task.clone(),
-                How::Method {
+                ReducedBy::Method {
                     method: ms[*mi],
                     branch: cur.as_ref().expect("a method try").branch,
                 },
             ),
             Alt::Next => unreachable!("a child comes from an operator or a method"),
         };
-        out.push(Choice {
+        out.push(Reduction {
             task,
             how,
             net: child.net,
@@ -128,26 +128,26 @@ fn enumerate(
 
 /// The reductions of `net`'s next tasks in `state` (at most `max`), in the order the search
 /// tries them. The state is unchanged afterwards.
-pub fn choices(
+pub fn reductions(
     cx: &Ctx<'_>,
     state: &mut State,
     net: &Net,
     max: usize,
-) -> Result<Vec<Choice>, PlanError> {
+) -> Result<Vec<Reduction>, PlanError> {
     let mark = state.mark();
     let out = enumerate(cx, state, net, max);
     state.undo(mark);
     out
 }
 
-/// Takes the `k`-th reduction of [`choices`]: an operator's effects stay in the state (undo them
+/// Takes the `k`-th reduction of [`reductions`]: an operator's effects stay in the state (undo them
 /// with a [`State::mark`] taken before). `None` (state unchanged) when there are fewer.
 pub fn take(
     cx: &Ctx<'_>,
     state: &mut State,
     net: &Net,
     k: usize,
-) -> Result<Option<Choice>, PlanError> {
+) -> Result<Option<Reduction>, PlanError> {
     let mark = state.mark();
     let mut out = enumerate(cx, state, net, k + 1).inspect_err(|_| state.undo(mark))?;
     if out.len() <= k {
