@@ -62,7 +62,9 @@ pub use error::PlanError;
 pub use guard::{Budget, MemoryLimit};
 pub use lower::query;
 pub use network::{Net, Task};
-pub use plan::{DoneBy, Plan, PlanTree, Step, TreeNode, plan_json, task_text, term_json};
+pub use plan::{
+    DoneBy, Plan, PlanTree, Step, TREE_INDENT_LEVELS, TreeNode, plan_json, task_text, term_json,
+};
 pub use search::by_hand::{ReducedBy, Reduction};
 pub use search::{
     DeadEnd, ForallMode, Limit, PlanCount, Progress, SearchOptions, SearchStats, Tracer, Tried,
