@@ -11,10 +11,14 @@
 //! * **chain**: the dependency chain of minimal trips. A part is placed no earlier than its
 //!   carriers can reach its stock (from where they are now), nor than its dependencies are
 //!   placed, plus its pick, carry and placing; then its carriers still fly home and land.
-//! * **work**: the work left over the fleet. Each part left costs its carriers at least the
-//!   shortest flight to its stock from any place a UAV can come from, plus its pick, carry and
-//!   placing (twice for a two-UAV part); filled into the UAVs' free time after their clocks,
-//!   each ending with the shortest flight home and landing.
+//! * **work**: the work left over the fleet, after each release time. A part's pick starts no
+//!   earlier than its release (the chain's earliest pick); the parts released at `t` or later
+//!   cost their carriers, after `t`, their pick, carry and placing and the flight to their
+//!   stock (the shortest from another part's assembly location, or from home when the UAV's
+//!   charge may run short and force a swap), less the one flight per UAV that may have begun
+//!   before `t`; a UAV's first trip from home costs its take-off and that flight instead, and
+//!   every UAV used ends with the shortest flight home and landing. That work, poured into the
+//!   UAVs' time after `t` (or after their clocks), gives the bound for `t`; the largest counts.
 //! * **pairs**: what the cooperative pairs force. At most ⌊UAVs/2⌋ two-UAV parts are carried
 //!   at once, so their pick-carry-placing times, shared over that many pairs, follow the
 //!   earliest moment a pair can start and precede the last flight home.
@@ -60,11 +64,15 @@ impl Carriers {
 pub struct Tables {
     /// Per part, every way to carry it, and the pick + carry + placing time of each.
     pub options: Vec<Vec<(Carriers, f64)>>,
-    /// Per part, the work of its cheapest way: per carrier, the shortest flight to its stock
-    /// from home or any other part's assembly location, plus the handling.
-    work: Vec<f64>,
+    /// `inbound[u][p]`: UAV u's shortest flight to part p's stock from another part's
+    /// assembly location (infinite in a one-part mission).
+    inbound: Vec<Vec<f64>>,
     /// `back[u][p]`: UAV u's flight home from part p's assembly location, and landing.
     back: Vec<Vec<f64>>,
+    /// `max_trip[u][p]`: the most charge a trip of p can take from UAV u, with the flights
+    /// and take-off of a battery swap: a UAV whose charge covers the sum over the parts left
+    /// never swaps again.
+    pub max_trip: Vec<Vec<f64>>,
     /// Parts in an order where each comes after its dependencies.
     pub topological: Vec<usize>,
 }
@@ -75,28 +83,14 @@ impl Tables {
         let d = model.durations?;
         let (n, m) = (model.parts.len(), model.uavs.len());
         let mut options = Vec::with_capacity(n);
-        let mut work = Vec::with_capacity(n);
         for (p, part) in model.parts.iter().enumerate() {
             let mut ways = Vec::new();
             let first = part.tasks[0];
-            let inbound = |u: usize| {
-                (0..n)
-                    .filter(|&q| q != p)
-                    .map(|q| model.to_stock(u, Place::Assembly(q), p))
-                    .fold(model.to_stock(u, Place::Home, p), f64::min)
-            };
-            let mut cheapest = f64::INFINITY;
             if part.tasks.len() == 1 {
                 for u in (0..m).filter(|&u| model.can_carry(first, u, None)) {
                     let handle = d.pick + model.carry_time(u, None, p) + d.assembly;
-                    cheapest = cheapest.min(inbound(u) + handle);
-                    ways.push((
-                        Carriers {
-                            uavs: [u, u],
-                            count: 1,
-                        },
-                        handle,
-                    ));
+                    let uavs = [u, u];
+                    ways.push((Carriers { uavs, count: 1 }, handle));
                 }
             } else {
                 for u in 0..m {
@@ -104,31 +98,51 @@ impl Tables {
                         let handle = d.cooperative_pick
                             + model.carry_time(u, Some(w), p)
                             + d.cooperative_assembly;
-                        cheapest = cheapest.min(inbound(u) + inbound(w) + 2.0 * handle);
-                        ways.push((
-                            Carriers {
-                                uavs: [u, w],
-                                count: 2,
-                            },
-                            handle,
-                        ));
+                        let uavs = [u, w];
+                        ways.push((Carriers { uavs, count: 2 }, handle));
                     }
                 }
             }
             options.push(ways);
-            work.push(cheapest);
         }
-        let back = (0..m)
+        let inbound = (0..m)
+            .map(|u| {
+                (0..n)
+                    .map(|p| {
+                        (0..n)
+                            .filter(|&q| q != p)
+                            .map(|q| model.to_stock(u, Place::Assembly(q), p))
+                            .fold(f64::INFINITY, f64::min)
+                    })
+                    .collect()
+            })
+            .collect();
+        let back: Vec<Vec<f64>> = (0..m)
             .map(|u| {
                 (0..n)
                     .map(|p| model.to_home(u, Place::Assembly(p)) + d.landing)
                     .collect()
             })
             .collect();
+        let max_trip = (0..m)
+            .map(|u| {
+                let home_from = back[u].iter().fold(0.0, |a: f64, &b| a.max(b));
+                (0..n)
+                    .map(|p| {
+                        let to = (0..n)
+                            .map(|q| model.to_stock(u, Place::Assembly(q), p))
+                            .fold(model.to_stock(u, Place::Home, p), f64::max);
+                        let handle = options[p].iter().map(|(_, h)| *h).fold(0.0, f64::max);
+                        to + handle + 2.0 * home_from + 2.0 * d.take_off
+                    })
+                    .collect()
+            })
+            .collect();
         Some(Tables {
             options,
-            work,
+            inbound,
             back,
+            max_trip,
             topological: topological(model),
         })
     }
@@ -138,14 +152,16 @@ impl Tables {
         let model = timeline.model();
         let d = timeline.durations();
         let m = model.uavs.len();
+        let n = left.len();
         let clocks = &timeline.uavs;
         let mut finish = (0..m).map(|u| timeline.finish_time(u)).fold(0.0, f64::max);
-        // chain
+        // chain, and each part's release: the earliest start of its pick
         let mut placed: Vec<f64> = timeline
             .assembled
             .iter()
             .map(|a| a.unwrap_or(0.0))
             .collect();
+        let mut release = vec![f64::INFINITY; n];
         let arrival = |u: usize, p: usize| {
             let c = &clocks[u];
             let take_off = if c.landed { d.take_off } else { 0.0 };
@@ -167,62 +183,15 @@ impl Tables {
                 let start = uavs.iter().map(|&u| arrival(u, p)).fold(ready, f64::max);
                 let done = start + handle;
                 let home = uavs.iter().map(|&u| self.back[u][p]).fold(0.0, f64::max);
+                release[p] = release[p].min(start);
                 earliest = earliest.min(done);
                 end = end.min(done + home);
             }
             placed[p] = earliest;
             chain = chain.max(end);
         }
-        // work, filled into the UAVs' free time
-        let left_work: f64 = (0..left.len())
-            .filter(|&p| left[p])
-            .map(|p| self.work[p])
-            .sum();
-        let mut bases: Vec<f64> = (0..m)
-            .map(|u| {
-                let c = &clocks[u];
-                if c.landed {
-                    return c.time;
-                }
-                let here = model.to_home(u, c.at) + d.landing;
-                let later = (0..left.len())
-                    .filter(|&p| left[p])
-                    .map(|p| self.back[u][p])
-                    .fold(here, f64::min);
-                c.time + later
-            })
-            .collect();
-        let work = water_level(&mut bases, left_work);
-        // pairs
-        let slots = m / 2;
-        let pair_time: f64 = (0..left.len())
-            .filter(|&p| left[p] && model.parts[p].tasks.len() == 2)
-            .map(|p| {
-                self.options[p]
-                    .iter()
-                    .map(|(_, h)| *h)
-                    .fold(f64::INFINITY, f64::min)
-            })
-            .sum();
-        let pairs = if pair_time > 0.0 && slots > 0 {
-            let start = (0..left.len())
-                .filter(|&p| left[p] && model.parts[p].tasks.len() == 2)
-                .flat_map(|p| self.options[p].iter().map(move |(c, _)| (p, *c)))
-                .map(|(p, c)| {
-                    c.as_slice()
-                        .iter()
-                        .map(|&u| arrival(u, p))
-                        .fold(0.0, f64::max)
-                })
-                .fold(f64::INFINITY, f64::min);
-            let home = (0..left.len())
-                .filter(|&p| left[p] && model.parts[p].tasks.len() == 2)
-                .flat_map(|p| self.back.iter().map(move |b| b[p]))
-                .fold(f64::INFINITY, f64::min);
-            start + pair_time / slots as f64 + home
-        } else {
-            0.0
-        };
+        let work = self.work(timeline, left, &release);
+        let pairs = self.pairs(timeline, left);
         finish = finish.max(chain).max(work).max(pairs);
         Bound {
             value: finish,
@@ -230,6 +199,120 @@ impl Tables {
             work,
             pairs,
         }
+    }
+
+    /// The work bound (module doc), the largest over the parts' release times.
+    fn work(&self, timeline: &Timeline, left: &[bool], release: &[f64]) -> f64 {
+        let model = timeline.model();
+        let d = timeline.durations();
+        let clocks = &timeline.uavs;
+        let m = clocks.len();
+        let parts: Vec<usize> = (0..left.len()).filter(|&p| left[p]).collect();
+        if parts.is_empty() {
+            return 0.0;
+        }
+        // What a trip to each part's stock is charged, per UAV.
+        let charged: Vec<Vec<f64>> = (0..m)
+            .map(|u| {
+                let need: f64 = parts.iter().map(|&p| self.max_trip[u][p]).sum();
+                let c = &clocks[u];
+                let swaps = c.battery < need;
+                (0..left.len())
+                    .map(|p| {
+                        let home = model.to_stock(u, Place::Home, p);
+                        match swaps {
+                            true => self.inbound[u][p].min(home),
+                            false if self.inbound[u][p].is_finite() => self.inbound[u][p],
+                            false => home,
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        let mut uav_fixed = Vec::with_capacity(m);
+        for u in 0..m {
+            let c = &clocks[u];
+            let back = parts
+                .iter()
+                .map(|&p| self.back[u][p])
+                .fold(f64::INFINITY, f64::min);
+            // the first trip, from where the UAV is instead of where it was charged from
+            let first = parts
+                .iter()
+                .map(|&p| model.to_stock(u, c.at, p) - charged[u][p])
+                .fold(f64::INFINITY, f64::min);
+            let take_off = if c.landed { d.take_off } else { 0.0 };
+            let straddle = parts.iter().map(|&p| charged[u][p]).fold(0.0, f64::max);
+            uav_fixed.push((take_off + first + back, back - straddle));
+        }
+        let mut by_release = parts.clone();
+        by_release.sort_by(|&a, &b| release[b].total_cmp(&release[a]));
+        let mut best: f64 = 0.0;
+        let mut work = 0.0;
+        let mut bases = vec![0.0; m];
+        for (k, &p) in by_release.iter().enumerate() {
+            work += self.options[p]
+                .iter()
+                .map(|(c, h)| c.as_slice().iter().map(|&u| charged[u][p] + h).sum::<f64>())
+                .fold(f64::INFINITY, f64::min);
+            let t = release[p];
+            if by_release.get(k + 1).is_some_and(|&q| release[q] == t) || !work.is_finite() {
+                continue;
+            }
+            for (u, base) in bases.iter_mut().enumerate() {
+                let (from_clock, from_t) = uav_fixed[u];
+                *base = if clocks[u].time >= t {
+                    clocks[u].time + from_clock
+                } else {
+                    t + from_t
+                };
+            }
+            best = best.max(water_level(&mut bases, work));
+        }
+        best
+    }
+
+    /// The pairs bound (module doc).
+    fn pairs(&self, timeline: &Timeline, left: &[bool]) -> f64 {
+        let model = timeline.model();
+        let d = timeline.durations();
+        let clocks = &timeline.uavs;
+        let slots = clocks.len() / 2;
+        let arrival = |u: usize, p: usize| {
+            let c = &clocks[u];
+            let take_off = if c.landed { d.take_off } else { 0.0 };
+            c.time + take_off + model.to_stock(u, c.at, p)
+        };
+        let heavy: Vec<usize> = (0..left.len())
+            .filter(|&p| left[p] && model.parts[p].tasks.len() == 2)
+            .collect();
+        let pair_time: f64 = heavy
+            .iter()
+            .map(|&p| {
+                self.options[p]
+                    .iter()
+                    .map(|(_, h)| *h)
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .sum();
+        if pair_time <= 0.0 || slots == 0 {
+            return 0.0;
+        }
+        let start = heavy
+            .iter()
+            .flat_map(|&p| self.options[p].iter().map(move |(c, _)| (p, *c)))
+            .map(|(p, c)| {
+                c.as_slice()
+                    .iter()
+                    .map(|&u| arrival(u, p))
+                    .fold(0.0, f64::max)
+            })
+            .fold(f64::INFINITY, f64::min);
+        let home = heavy
+            .iter()
+            .flat_map(|&p| self.back.iter().map(move |b| b[p]))
+            .fold(f64::INFINITY, f64::min);
+        start + pair_time / slots as f64 + home
     }
 }
 

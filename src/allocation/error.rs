@@ -104,6 +104,45 @@ pub enum AllocationError {
         help("an allocation is read against the scene and assembly plan it was made for")
     )]
     Mismatch { file: String, message: String },
+
+    /// The makespan objective, bounds and exact mode need the scene's durations.
+    #[error("the scene has no `[durations]`: the mission's makespan cannot be computed")]
+    #[diagnostic(
+        code(aerie::allocation::no_durations),
+        help(
+            "add a `[durations]` table (take_off, landing, pick, assembly, cooperative_pick, \
+              cooperative_assembly, battery_swap) to the scene"
+        )
+    )]
+    NoDurations,
+
+    /// A mission too big for the exact mode's part sets.
+    #[error("the exact mode searches missions of up to {max} parts; this one has {parts}")]
+    #[diagnostic(
+        code(aerie::allocation::too_big_for_exact),
+        help("use the planner-in-the-loop local search (without --exact) for larger missions")
+    )]
+    TooBigForExact { parts: usize, max: usize },
+
+    /// The planner's makespan of a mission differs from the one the allocation's timing model
+    /// (`domains/uav_assembly.jshop`'s) gives: the domain is not the one the model mirrors.
+    #[error(
+        "the {objective} objective gives {planned} for a mission whose timing model gives \
+         {model} s: the exact mode's model does not describe this domain",
+        planned = planned.map_or("no plan".to_string(), |m| format!("{m} s"))
+    )]
+    #[diagnostic(
+        code(aerie::allocation::model_mismatch),
+        help(
+            "the exact mode and the bounds model `domains/uav_assembly.jshop`; plan other \
+              domains with the planner-in-the-loop local search"
+        )
+    )]
+    ModelMismatch {
+        objective: String,
+        model: f64,
+        planned: Option<f64>,
+    },
 }
 
 /// allocation.json that does not parse, with its file, line and column.

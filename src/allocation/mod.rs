@@ -34,6 +34,7 @@
 pub mod bounds;
 mod construct;
 pub mod error;
+pub mod exact;
 pub mod json;
 pub mod model;
 pub mod paper;

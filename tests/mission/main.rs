@@ -8,6 +8,7 @@
 mod support;
 
 mod cli;
+mod exact;
 mod optimise;
 mod pipeline;
 mod problem;

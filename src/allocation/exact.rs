@@ -1,0 +1,347 @@
+//! The exact mode: branch and bound over allocations and part orders, which proves the least
+//! makespan of a mission or says how far its search got.
+//!
+//! A node is a prefix of the plan: the parts assembled so far, in order, each with its
+//! carriers, and the mission's [`Timeline`] after them (the times of a prefix do not depend on
+//! what follows). A child assembles one more part whose dependencies are all assembled, with
+//! one UAV or pair that can carry it. A node is cut when its lower bound ([`Tables::bound`])
+//! is no better than the best mission found, or when an earlier node with the same parts done
+//! and every UAV in the same place was no later in anything that matters (each UAV's clock,
+//! the placing times the parts left wait for, and the charge of every UAV that might still
+//! need a battery swap): whatever follows the later node also follows the earlier one, no
+//! later. Children are searched cheapest bound first, so good missions come early.
+//!
+//! A leaf is a complete mission: its candidate has the allocation and, as its priority order,
+//! the order of the prefix (a linear extension of the dependencies, which the domain then
+//! follows exactly). Each new best leaf is planned by the caller's [`Cost`] (the HTN planner)
+//! and must have the makespan its timeline says, or the search stops with
+//! [`AllocationError::ModelMismatch`].
+
+use super::bounds::{Bound, Carriers, Tables};
+use super::timing::{Place, Timeline};
+use super::{AllocationError, Candidate, Cost, Model};
+use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
+use std::time::Instant;
+
+/// Limits of the exact search.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ExactSettings {
+    /// Seconds before the search gives up its proof.
+    pub time_limit: f64,
+    /// Nodes before it gives up.
+    pub node_limit: u64,
+    /// At most this many nodes are remembered for the dominance cut.
+    pub memo_limit: usize,
+}
+
+impl Default for ExactSettings {
+    fn default() -> Self {
+        ExactSettings {
+            time_limit: 60.0,
+            node_limit: u64::MAX,
+            memo_limit: 4_000_000,
+        }
+    }
+}
+
+/// What the exact search found.
+#[derive(Debug, Clone)]
+pub struct Exact {
+    /// The best mission found, with its makespan (`None`: no mission can be flown, or none was
+    /// found before a limit).
+    pub best: Option<(Candidate, f64)>,
+    /// A lower bound on every mission's makespan: the best makespan itself once proven.
+    pub bound: f64,
+    /// The bounds of the whole mission, before any search.
+    pub root: Bound,
+    /// True when the search was complete: `best` is optimal (or no mission exists).
+    pub proven: bool,
+    pub nodes: u64,
+    /// Nodes cut by the bound and by dominance.
+    pub cut_by_bound: u64,
+    pub cut_by_dominance: u64,
+    /// New best missions found (each planned by the cost function, when one was given).
+    pub improvements: u64,
+    pub seconds: f64,
+}
+
+/// Parts the exact mode can search (the node's set of assembled parts is a 128-bit mask).
+pub const MAX_PARTS: usize = 128;
+
+/// Tolerance of "no better than the best": a node must promise at least this much less.
+const EPSILON: f64 = 1e-9;
+
+/// Runs the branch and bound from `start` (a known mission and its makespan, e.g. the local
+/// search's, which only its betters replace). `cost`, if given, plans every new best mission
+/// and must agree with the timeline.
+pub fn solve(
+    model: &Model,
+    settings: &ExactSettings,
+    start: Option<(Candidate, f64)>,
+    cost: Option<&dyn Cost>,
+) -> Result<Exact, AllocationError> {
+    let clock = Instant::now();
+    let n = model.parts.len();
+    if n > MAX_PARTS {
+        return Err(AllocationError::TooBigForExact {
+            parts: n,
+            max: MAX_PARTS,
+        });
+    }
+    let tables = Tables::new(model).ok_or(AllocationError::NoDurations)?;
+    let root_timeline = Timeline::new(model).ok_or(AllocationError::NoDurations)?;
+    let all = vec![true; n];
+    let root = tables.bound(&root_timeline, &all);
+    let mut search = Search {
+        model,
+        tables: &tables,
+        settings,
+        cost,
+        best: start,
+        memo: HashMap::new(),
+        memo_size: 0,
+        nodes: 0,
+        cut_by_bound: 0,
+        cut_by_dominance: 0,
+        improvements: 0,
+        clock,
+        needed_by: needed_by(model),
+    };
+    let complete = search.run(root_timeline, root.value)?;
+    let best_value = search.best.as_ref().map_or(f64::INFINITY, |b| b.1);
+    let bound = match complete {
+        None => best_value,
+        Some(open) => open.min(best_value).max(root.value),
+    };
+    Ok(Exact {
+        proven: complete.is_none(),
+        bound: if bound.is_finite() { bound } else { root.value },
+        root,
+        nodes: search.nodes,
+        cut_by_bound: search.cut_by_bound,
+        cut_by_dominance: search.cut_by_dominance,
+        improvements: search.improvements,
+        seconds: clock.elapsed().as_secs_f64(),
+        best: search.best,
+    })
+}
+
+struct Search<'a> {
+    model: &'a Model,
+    tables: &'a Tables,
+    settings: &'a ExactSettings,
+    cost: Option<&'a dyn Cost>,
+    best: Option<(Candidate, f64)>,
+    memo: HashMap<Key, Vec<Vec<f64>>>,
+    memo_size: usize,
+    nodes: u64,
+    cut_by_bound: u64,
+    cut_by_dominance: u64,
+    improvements: u64,
+    clock: Instant,
+    /// Per part, the parts that depend on it.
+    needed_by: Vec<Vec<usize>>,
+}
+
+/// The places of the UAVs (and whether each is landed) with the parts assembled.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+struct Key {
+    done: u128,
+    places: Vec<(Place, bool)>,
+}
+
+/// One child waiting on the stack.
+struct Child<'m> {
+    part: usize,
+    carriers: Carriers,
+    timeline: Timeline<'m>,
+    bound: f64,
+}
+
+impl<'a> Search<'a> {
+    /// Depth-first search from the root. `Ok(None)` when complete; `Ok(Some(b))` when a limit
+    /// stopped it, `b` the least bound of the nodes left open.
+    fn run(&mut self, root: Timeline<'a>, root_bound: f64) -> Result<Option<f64>, AllocationError> {
+        let n = self.model.parts.len();
+        let mut stack: Vec<Vec<Child<'a>>> = Vec::with_capacity(n + 1);
+        let mut path: Vec<(usize, Carriers)> = Vec::with_capacity(n);
+        let mut done: u128 = 0;
+        if root_bound < self.incumbent() - EPSILON {
+            stack.push(self.children(&root, done));
+        }
+        while let Some(frame) = stack.last_mut() {
+            let Some(child) = frame.pop() else {
+                stack.pop();
+                if let Some((p, _)) = path.pop() {
+                    done &= !(1u128 << p);
+                }
+                continue;
+            };
+            self.nodes += 1;
+            if self.nodes.is_multiple_of(1024) && self.out_of_limits() {
+                let open = stack
+                    .iter()
+                    .flatten()
+                    .map(|c| c.bound)
+                    .chain(std::iter::once(child.bound))
+                    .fold(f64::INFINITY, f64::min);
+                return Ok(Some(open));
+            }
+            if child.bound >= self.incumbent() - EPSILON {
+                self.cut_by_bound += 1;
+                continue;
+            }
+            let done_here = done | (1u128 << child.part);
+            path.push((child.part, child.carriers));
+            if done_here.count_ones() as usize == n {
+                let value = child.timeline.finish();
+                self.leaf(&path, value)?;
+                path.pop();
+                continue;
+            }
+            if self.dominated(&child.timeline, done_here) {
+                self.cut_by_dominance += 1;
+                path.pop();
+                continue;
+            }
+            done = done_here;
+            let children = self.children(&child.timeline, done);
+            stack.push(children);
+        }
+        Ok(None)
+    }
+
+    fn incumbent(&self) -> f64 {
+        self.best.as_ref().map_or(f64::INFINITY, |b| b.1)
+    }
+
+    fn out_of_limits(&self) -> bool {
+        self.nodes >= self.settings.node_limit
+            || self.clock.elapsed().as_secs_f64() >= self.settings.time_limit
+    }
+
+    /// The children of a node, the most promising last (popped first); those whose bound is
+    /// already no better than the best are left out.
+    fn children(&mut self, timeline: &Timeline<'a>, done: u128) -> Vec<Child<'a>> {
+        let model = self.model;
+        let n = model.parts.len();
+        let left: Vec<bool> = (0..n).map(|p| done & (1u128 << p) == 0).collect();
+        let best = self.incumbent();
+        let mut out = Vec::new();
+        for p in 0..n {
+            if !left[p] || model.parts[p].needs.iter().any(|&q| left[q]) {
+                continue;
+            }
+            let mut after = left.clone();
+            after[p] = false;
+            for &(carriers, _) in &self.tables.options[p] {
+                let mut next = timeline.clone();
+                if next.assemble(p, carriers.as_slice()).is_err() {
+                    continue;
+                }
+                let bound = self.tables.bound(&next, &after).value;
+                if bound >= best - EPSILON {
+                    self.cut_by_bound += 1;
+                    continue;
+                }
+                out.push(Child {
+                    part: p,
+                    carriers,
+                    timeline: next,
+                    bound,
+                });
+            }
+        }
+        out.sort_by(|a, b| b.bound.total_cmp(&a.bound));
+        out
+    }
+
+    /// A complete mission: a new best replaces the old one, once the planner agrees.
+    fn leaf(&mut self, path: &[(usize, Carriers)], value: f64) -> Result<(), AllocationError> {
+        if value >= self.incumbent() - EPSILON {
+            return Ok(());
+        }
+        let model = self.model;
+        let mut assignment = vec![0; model.tasks.len()];
+        for &(p, carriers) in path {
+            for (&t, &u) in model.parts[p].tasks.iter().zip(carriers.as_slice()) {
+                assignment[t] = u;
+            }
+        }
+        let candidate = Candidate {
+            assignment,
+            order: Some(path.iter().map(|&(p, _)| p).collect()),
+        };
+        if let Some(cost) = self.cost {
+            let planned = cost.cost(model, &candidate);
+            if planned.is_none_or(|m| (m - value).abs() > 1e-6 * value.max(1.0)) {
+                return Err(AllocationError::ModelMismatch {
+                    objective: cost.name().to_string(),
+                    model: value,
+                    planned,
+                });
+            }
+        }
+        self.improvements += 1;
+        self.best = Some((candidate, value));
+        Ok(())
+    }
+
+    /// Whether an earlier node with the same parts done and the UAVs in the same places was no
+    /// later in anything that matters; if not, this node is remembered.
+    fn dominated(&mut self, timeline: &Timeline, done: u128) -> bool {
+        let model = self.model;
+        let n = model.parts.len();
+        let key = Key {
+            done,
+            places: timeline.uavs.iter().map(|c| (c.at, c.landed)).collect(),
+        };
+        let mut value: Vec<f64> = Vec::with_capacity(2 * timeline.uavs.len() + n);
+        for (u, c) in timeline.uavs.iter().enumerate() {
+            value.push(c.time);
+            // The charge matters only if a swap may still come; then it must be the same (more
+            // charge can put off a swap to a worse moment).
+            let need: f64 = (0..n)
+                .filter(|&p| done & (1u128 << p) == 0)
+                .map(|p| self.tables.max_trip[u][p])
+                .sum();
+            if c.battery >= need {
+                value.extend([f64::NEG_INFINITY, f64::NEG_INFINITY]);
+            } else {
+                value.extend([c.battery, -c.battery]);
+            }
+        }
+        for p in 0..n {
+            let waited_for = self.needed_by[p].iter().any(|&q| done & (1u128 << q) == 0);
+            if done & (1u128 << p) != 0 && waited_for {
+                value.push(timeline.assembled[p].unwrap_or(0.0));
+            }
+        }
+        let entries = self.memo.entry(key).or_default();
+        if entries
+            .iter()
+            .any(|e| e.iter().zip(&value).all(|(a, b)| a <= b))
+        {
+            return true;
+        }
+        if self.memo_size < self.settings.memo_limit {
+            let before = entries.len();
+            entries.retain(|e| !value.iter().zip(e).all(|(a, b)| a <= b));
+            self.memo_size -= before - entries.len();
+            entries.push(value);
+            self.memo_size += 1;
+        }
+        false
+    }
+}
+
+fn needed_by(model: &Model) -> Vec<Vec<usize>> {
+    let mut out = vec![Vec::new(); model.parts.len()];
+    for (p, part) in model.parts.iter().enumerate() {
+        for &q in &part.needs {
+            out[q].push(p);
+        }
+    }
+    out
+}

@@ -1,0 +1,108 @@
+//! The exact mode (`allocation::exact`): branch and bound over allocations and part orders on
+//! arcas11 with 2, 3 and 4 UAVs proves the least makespan, every new best mission planned by
+//! the HTN planner (which must agree with the timing model), and no random mission, nor the
+//! paper's allocation, beats it. A node limit stops the proof with the best mission and a bound.
+
+use aerie::allocation::{Candidate, Model, bounds, exact, paper, timing};
+use aerie::mission::{Limits, MissionDomain, optimise::PlannerCost};
+use aerie::scene::{self, Scene};
+
+fn arcas(uavs: usize) -> (Scene, aerie::assembly::AssemblyPlan, Model) {
+    let scene = scene::arcas11_mission().with_fleet(uavs).unwrap();
+    let plan = aerie::assembly::plan(&scene).unwrap().plan;
+    let model = Model::new(&scene, &plan).unwrap();
+    (scene, plan, model)
+}
+
+/// A seeded xorshift over the allocations that keep the payloads, with random part orders.
+fn random(model: &Model, state: &mut u64) -> Candidate {
+    let mut below = |k: usize| {
+        *state ^= *state << 13;
+        *state ^= *state >> 7;
+        *state ^= *state << 17;
+        (*state % k as u64) as usize
+    };
+    let m = model.uavs.len();
+    let mut assignment = vec![0; model.tasks.len()];
+    for part in &model.parts {
+        match part.tasks[..] {
+            [t] => assignment[t] = below(m),
+            [t, s] => {
+                let u = below(m);
+                assignment[t] = u;
+                assignment[s] = (u + 1 + below(m - 1)) % m;
+            }
+            _ => unreachable!("a part has one or two tasks"),
+        }
+    }
+    let mut order: Vec<usize> = (0..model.parts.len()).collect();
+    for k in (1..order.len()).rev() {
+        order.swap(k, below(k + 1));
+    }
+    Candidate {
+        assignment,
+        order: Some(order),
+    }
+}
+
+/// Proves arcas11's optimum with `uavs` UAVs, planning each new best mission.
+fn proven(uavs: usize) -> (Model, exact::Exact) {
+    let (scene, plan, model) = arcas(uavs);
+    let domain = MissionDomain::embedded().unwrap();
+    let cost = PlannerCost::new(&domain, &scene, &plan, &model, Limits::default()).unwrap();
+    let settings = exact::ExactSettings {
+        time_limit: 600.0,
+        ..exact::ExactSettings::default()
+    };
+    let result = exact::solve(&model, &settings, None, Some(&cost)).unwrap();
+    assert!(result.proven, "{uavs} UAVs: {result:?}");
+    let (candidate, best) = result.best.clone().unwrap();
+    assert_eq!(result.bound, best);
+    assert!(result.root.value <= best, "{:?} above {best}", result.root);
+    assert_eq!(cost.plan_makespan(&model, &candidate), Some(best));
+    (model, result)
+}
+
+#[test]
+fn the_exact_mode_proves_arcas11s_optimum_with_2_3_and_4_uavs() {
+    for (uavs, optimum) in [(2, 301.296), (3, 221.799), (4, 181.353)] {
+        let (model, result) = proven(uavs);
+        let best = result.best.unwrap().1;
+        assert!((best - optimum).abs() < 1e-3, "{uavs} UAVs: {best}");
+        let mut state = 0x2545_f491_4f6c_dd1d ^ uavs as u64;
+        for _ in 0..300 {
+            let c = random(&model, &mut state);
+            if let Ok(m) = timing::makespan(&model, &c).unwrap() {
+                assert!(m >= best - 1e-9, "{uavs} UAVs: {c:?} gives {m} < {best}");
+            }
+        }
+        if uavs == 4 {
+            let c = paper::candidate(&model, &paper::ARCAS11).unwrap();
+            let listing4 = timing::makespan(&model, &c).unwrap().unwrap();
+            assert!(best < listing4, "{best} against Listing 4's {listing4}");
+        }
+    }
+}
+
+#[test]
+fn a_node_limit_stops_the_proof_with_the_best_mission_and_a_bound() {
+    let (_, _, model) = arcas(4);
+    let settings = exact::ExactSettings {
+        node_limit: 2_000,
+        ..exact::ExactSettings::default()
+    };
+    let result = exact::solve(&model, &settings, None, None).unwrap();
+    assert!(!result.proven);
+    let best = result.best.unwrap().1;
+    let root = bounds::lower_bound(&model).unwrap().value;
+    assert!(
+        root <= result.bound && result.bound <= best,
+        "{root} {} {best}",
+        result.bound
+    );
+    assert!(
+        result.nodes >= 2_000 && result.nodes < 4_000,
+        "{}",
+        result.nodes
+    );
+}
