@@ -106,3 +106,48 @@ fn a_node_limit_stops_the_proof_with_the_best_mission_and_a_bound() {
         result.nodes
     );
 }
+
+/// A cost function one second off the timing model: the exact mode's check catches it.
+struct OffByOne;
+
+impl aerie::allocation::Cost for OffByOne {
+    fn name(&self) -> &str {
+        "off by one"
+    }
+    fn cost(&self, model: &Model, candidate: &Candidate) -> Option<f64> {
+        timing::makespan(model, candidate)?.ok().map(|m| m + 1.0)
+    }
+}
+
+#[test]
+fn the_exact_mode_refuses_what_it_cannot_model() {
+    let code =
+        |e: aerie::allocation::AllocationError| miette::Diagnostic::code(&e).unwrap().to_string();
+    let settings = exact::ExactSettings::default();
+    let (_, _, model) = arcas(2);
+    let e = exact::solve(&model, &settings, None, Some(&OffByOne)).unwrap_err();
+    assert_eq!(code(e), "aerie::allocation::model_mismatch");
+
+    let mut scene = scene::arcas11_mission();
+    let plan = aerie::assembly::plan(&scene).unwrap().plan;
+    scene.durations = None;
+    let model = Model::new(&scene, &plan).unwrap();
+    let e = exact::solve(&model, &settings, None, None).unwrap_err();
+    assert_eq!(code(e), "aerie::allocation::no_durations");
+
+    let text = aerie::assembly::generate::random_stack(1, exact::MAX_PARTS + 2);
+    let mut scene = scene::parse(&text, "generated", ".".as_ref()).unwrap();
+    scene.generate_site(&scene::SiteRule::default(), 4);
+    let fleet = scene::FleetRule {
+        count: 4,
+        payload: 4.0,
+        speed: 1.0,
+        battery: 1e6,
+    };
+    scene.uavs = fleet.uavs(&scene.locations).unwrap();
+    scene.durations = scene::arcas11_mission().durations;
+    let plan = aerie::assembly::plan(&scene).unwrap().plan;
+    let model = Model::new(&scene, &plan).unwrap();
+    let e = exact::solve(&model, &settings, None, None).unwrap_err();
+    assert_eq!(code(e), "aerie::allocation::too_big_for_exact");
+}
