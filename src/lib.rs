@@ -34,6 +34,7 @@ pub mod error;
 pub use error::Error;
 pub mod htn;
 pub mod input;
+pub mod memory;
 pub mod mission;
 pub mod output;
 pub mod repl;

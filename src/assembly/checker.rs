@@ -15,9 +15,24 @@ use super::analysis::Relations;
 use super::error::AssemblyError;
 use super::physics::{self, Moved};
 use super::structure::Structure;
+use crate::memory::Meter;
 use rayon::prelude::*;
 use std::collections::{HashMap, HashSet};
 use std::time::Instant;
+
+/// The error for the memory budget, if the process is over it (after `checks` simulations).
+pub fn memory_check(memory: Option<&Meter>, checks: usize) -> Result<(), AssemblyError> {
+    match memory {
+        Some(m) if m.exceeded() => Err(AssemblyError::Limit {
+            checks,
+            limit: format!(
+                "the memory limit ({}) was reached (raise `max_memory` in the scene's [planner], in MiB)",
+                m.budget()
+            ),
+        }),
+        _ => Ok(()),
+    }
+}
 
 /// One simulation's outcome and its wall time in seconds.
 type Simulated = (Result<physics::Loads, Moved>, f64);
@@ -46,10 +61,19 @@ pub struct Checker<'a> {
     pub times: Vec<f64>,
     /// No simulation starts or goes on after this, and no more than `max_checks` are made.
     deadline: Instant,
+    /// The memory budget of the planning run (none where the process cannot be measured).
+    memory: Option<Meter>,
 }
 
 impl<'a> Checker<'a> {
-    pub fn new(structure: &'a Structure, relations: &'a Relations, deadline: Instant) -> Self {
+    /// A checker within the limits of a planning run: its `deadline` and the `memory` budget
+    /// started with it.
+    pub fn new(
+        structure: &'a Structure,
+        relations: &'a Relations,
+        deadline: Instant,
+        memory: Option<Meter>,
+    ) -> Self {
         Checker {
             structure,
             relations,
@@ -57,15 +81,17 @@ impl<'a> Checker<'a> {
             memo: HashMap::new(),
             times: Vec::new(),
             deadline,
+            memory,
         }
     }
 
-    /// The error for the scene's time limit, if it has passed.
-    pub fn in_time(&self) -> Result<(), AssemblyError> {
+    /// The error for the scene's time limit, if it has passed, or for its memory limit, if
+    /// the process is over it.
+    pub fn in_limits(&self) -> Result<(), AssemblyError> {
         if Instant::now() > self.deadline {
             return Err(self.out_of_time());
         }
-        Ok(())
+        memory_check(self.memory.as_ref(), self.checks())
     }
 
     fn out_of_time(&self) -> AssemblyError {
@@ -87,7 +113,7 @@ impl<'a> Checker<'a> {
                 limit: format!("max_checks = {max} reached"),
             });
         }
-        self.in_time()?;
+        self.in_limits()?;
         let (structure, relations, deadline) = (self.structure, self.relations, self.deadline);
         let results: Vec<Option<Simulated>> = groups
             .par_iter()

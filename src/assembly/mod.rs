@@ -30,9 +30,10 @@ pub mod xml;
 pub use error::AssemblyError;
 pub use plan::{Action, AssemblyPlan, Operation};
 
+use crate::memory::Meter;
 use crate::scene;
 use analysis::Relations;
-use checker::Checker;
+use checker::{Checker, memory_check};
 use std::time::Instant;
 use structure::{Structure, located};
 
@@ -70,10 +71,13 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
         });
     }
     let deadline = deadline(start, scene.assembly.time_limit);
+    let memory = Meter::start(scene.assembly.max_memory);
     let structure = Structure::from_scene(scene, deadline)?;
+    memory_check(memory.as_ref(), 0)?;
     let relations = Relations::of(&structure);
+    memory_check(memory.as_ref(), 0)?;
     design_errors(scene, &structure, &relations)?;
-    let mut checker = Checker::new(&structure, &relations, deadline);
+    let mut checker = Checker::new(&structure, &relations, deadline, memory);
     let removal = search::disassemble(&structure, &relations, &mut checker)?;
     let order: Vec<usize> = removal.iter().rev().map(|r| r.0).collect();
     let mut direction = vec![0; structure.len()];
@@ -152,7 +156,9 @@ fn design_errors(
 /// of simulations made.
 pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, AssemblyError> {
     let deadline = deadline(Instant::now(), scene.assembly.time_limit);
+    let memory = Meter::start(scene.assembly.max_memory);
     let structure = Structure::from_scene(scene, deadline)?;
+    memory_check(memory.as_ref(), 0)?;
     let index = |name: &str| structure.bodies.iter().position(|b| b.name == name);
     let mut order = Vec::with_capacity(plan.operations.len());
     for op in &plan.operations {
@@ -167,7 +173,8 @@ pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, Assemb
     let mut sets: Vec<Vec<usize>> = (1..=order.len()).map(|k| order[..k].to_vec()).collect();
     sets.extend(order.iter().map(|&p| precedence::closure(&needs, p)));
     let relations = Relations::of(&structure);
-    let mut checker = Checker::new(&structure, &relations, deadline);
+    memory_check(memory.as_ref(), 0)?;
+    let mut checker = Checker::new(&structure, &relations, deadline, memory);
     let all: Vec<usize> = (0..structure.len()).collect();
     if let Err(moved) = checker.learn(&all)? {
         return Err(AssemblyError::Replay {

@@ -46,7 +46,7 @@ pub fn disassemble(
         next: 0,
     }];
     while removed.len() < n {
-        checker.in_time()?;
+        checker.in_limits()?;
         let Some(frame) = frames.last_mut() else {
             break;
         };

@@ -15,7 +15,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
-pub mod memory;
+pub(crate) use crate::memory;
 pub use memory::{Budget, MemoryLimit};
 
 /// Ticks between two looks at the clock and the cancel flag (a few hundred microseconds of

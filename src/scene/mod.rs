@@ -31,6 +31,7 @@ mod reader;
 mod site;
 mod volume;
 
+use crate::memory::MemoryLimit;
 pub use error::SceneError;
 use mesh::MeshData;
 pub use mission::is_identifier;
@@ -127,8 +128,12 @@ pub struct AssemblySettings {
     pub sim_time: f64,
     /// Stop the disassembly search after this many stability checks ...
     pub max_checks: usize,
-    /// ... or after this many seconds.
+    /// ... or after this many seconds ...
     pub time_limit: f64,
+    /// ... or once the process gained this much memory while planning (`[planner]
+    /// max_memory`, MiB; by default three quarters of the machine's available memory, and
+    /// below the process's address-space limit when one is set).
+    pub max_memory: MemoryLimit,
     /// Removal directions, in order of preference (default: up only).
     pub directions: Vec<Direction>,
     /// Solver iterations per physics step (rapier's default 4; slender stacks creep less
@@ -304,6 +309,7 @@ impl Default for AssemblySettings {
             sim_time: 1.0,
             max_checks: 20_000,
             time_limit: 600.0,
+            max_memory: MemoryLimit::Auto,
             directions: vec![Direction::Up],
             solver_iterations: 4,
         }

@@ -8,6 +8,7 @@ use super::{
     AssemblySettings, Direction, Durations, Ground, Location, LocationKind, Part, PartShape, Scene,
     Uav,
 };
+use crate::memory::MemoryLimit;
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use serde::Deserialize;
 use std::collections::HashMap;
@@ -73,6 +74,7 @@ struct RawPlanner {
     sim_time: Option<Spanned<f64>>,
     max_checks: Option<Spanned<usize>>,
     time_limit: Option<Spanned<f64>>,
+    max_memory: Option<Spanned<f64>>,
     directions: Option<Spanned<Vec<Spanned<String>>>>,
     solver_iterations: Option<Spanned<usize>>,
 }
@@ -350,6 +352,10 @@ impl Reader<'_> {
         }
         if let Some(v) = &p.time_limit {
             s.time_limit = self.number(v, "time_limit", 0.001, 1e6)?;
+        }
+        if let Some(v) = &p.max_memory {
+            let mib = self.number(v, "max_memory", 1.0, 1e9)?;
+            s.max_memory = MemoryLimit::Bytes((mib * 1024.0 * 1024.0) as u64);
         }
         if let Some(v) = &p.solver_iterations {
             if !(1..=64).contains(v.get_ref()) {

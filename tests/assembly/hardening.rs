@@ -146,6 +146,35 @@ fn the_check_limit_counts_exactly() {
 }
 
 #[test]
+fn the_memory_limit_bounds_planning() {
+    // A flat layer of 1,000 cubes: the search keeps one list of candidates per removed part
+    // (half a million entries), the checker one result per part; far over 1 MiB.
+    let layer: String = (0..1000)
+        .map(|k| {
+            cube(
+                &format!("c{k}"),
+                0.1,
+                [0.1 * (k % 40) as f64, 0.1 * (k / 40) as f64, 0.05],
+            )
+        })
+        .collect();
+    let e = assembly::plan(&parse(&format!("[planner]\nmax_memory = 1\n{layer}")).unwrap())
+        .unwrap_err();
+    assert!(matches!(e, AssemblyError::Limit { .. }), "{e}");
+    assert!(
+        e.to_string().contains(
+            "the memory limit (1 MiB of memory) was reached (raise `max_memory` in the scene's [planner], in MiB)"
+        ),
+        "{e}"
+    );
+    // The budget is a number of MiB.
+    let e = parse("[planner]\nmax_memory = 0.5\n")
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("s.toml:2:14: `max_memory`"), "{e}");
+}
+
+#[test]
 fn the_time_limit_bounds_reading_meshes_and_planning() {
     let dir = tempfile::tempdir().unwrap();
     // A 300,000-triangle binary STL (a fan of thin triangles: a flat but large file).

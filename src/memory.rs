@@ -1,7 +1,9 @@
-//! The planner's memory budget, measured on the process (everything the search holds: the
-//! state and its undo log, the search stack, the plans kept), so that an endless recursion or
-//! a search for 2^30 plans ends with [`super::Limit::Memory`] instead of the allocator
-//! aborting the process.
+//! The memory budget of a search, measured on the process (everything the search holds: for
+//! the HTN planner the state and its undo log, the search stack, the plans kept; for the
+//! assembly planner the parts' relations, the search stack, the simulations remembered), so
+//! that an endless recursion or a search for 2^30 plans ends with
+//! [`crate::htn::Limit::Memory`] (or the assembly planner's limit error) instead of the
+//! allocator aborting the process.
 //!
 //! Two bounds, each checked when it applies:
 //! - **resident memory**: the process may gain at most the budget over what it held when the
@@ -17,7 +19,8 @@
 use std::cell::Cell;
 use std::sync::OnceLock;
 
-/// The memory budget of a search ([`super::super::Planner::memory_limit`]).
+/// The memory budget of a search ([`crate::htn::Planner::memory_limit`], the scene's
+/// `[planner] max_memory`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum MemoryLimit {
     /// Three quarters of the machine's available memory, and the address-space limit if set.
