@@ -146,32 +146,22 @@ fn the_check_limit_counts_exactly() {
 }
 
 #[test]
-fn the_memory_limit_bounds_planning() {
-    // A flat layer of 1,000 cubes: the search keeps one list of candidates per removed part
-    // (half a million entries), the checker one result per part; far over 1 MiB.
-    let layer: String = (0..1000)
-        .map(|k| {
-            cube(
-                &format!("c{k}"),
-                0.1,
-                [0.1 * (k % 40) as f64, 0.1 * (k / 40) as f64, 0.05],
-            )
-        })
-        .collect();
-    let e = assembly::plan(&parse(&format!("[planner]\nmax_memory = 1\n{layer}")).unwrap())
-        .unwrap_err();
-    assert!(matches!(e, AssemblyError::Limit { .. }), "{e}");
-    assert!(
-        e.to_string().contains(
-            "the memory limit (1 MiB of memory) was reached (raise `max_memory` in the scene's [planner], in MiB)"
-        ),
-        "{e}"
-    );
-    // The budget is a number of MiB.
+fn the_memory_budget_is_a_number_of_mib() {
+    // Planning under it is tested on the binary (tests/cli/assemble.rs): the budget is
+    // measured on the process, which a test binary shares with the tests beside it.
     let e = parse("[planner]\nmax_memory = 0.5\n")
         .unwrap_err()
         .to_string();
     assert!(e.starts_with("s.toml:2:14: `max_memory`"), "{e}");
+    let s = parse(&format!(
+        "[planner]\nmax_memory = 2\n{}",
+        cube("a", 0.1, [0.0, 0.0, 0.05])
+    ))
+    .unwrap();
+    assert_eq!(
+        s.assembly.max_memory,
+        aerie::memory::MemoryLimit::Bytes(2 << 20)
+    );
 }
 
 #[test]

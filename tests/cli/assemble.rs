@@ -57,3 +57,37 @@ fn assemble_reports_bad_scenes_with_their_position() {
         .failure()
         .stderr(predicate::str::contains("/nonexistent/scene.toml"));
 }
+
+#[test]
+fn assemble_stops_at_the_scenes_memory_limit_with_the_limit_code() {
+    // A flat layer of 1,000 cubes: their shapes and relations, and then the search's lists of
+    // candidates (one per removed part, half a million entries in all), take far more than
+    // a budget of 1 MiB.
+    let dir = tempfile::tempdir().unwrap();
+    let cubes: String = (0..1000)
+        .map(|k| {
+            format!(
+                "[[part]]\nname = \"c{k}\"\nshape = {{ box = [0.1, 0.1, 0.1] }}\nposition = [{}, {}, 0.05]\nmass = 0.5\n",
+                0.1 * (k % 40) as f64,
+                0.1 * (k / 40) as f64
+            )
+        })
+        .collect();
+    let scene = crate::run::write(
+        dir.path(),
+        "layer.toml",
+        format!("[planner]\nmax_memory = 1\n{cubes}"),
+    );
+    let out = crate::run::aerie(&[&"assemble", &scene]);
+    crate::run::fails(
+        &out,
+        4,
+        &[
+            "aerie::assembly::limit",
+            "the assembly planner stopped after",
+            "the memory limit (1",
+            "`max_memory`",
+        ],
+    );
+    assert!(out.stdout.is_empty());
+}
