@@ -15,7 +15,6 @@ use std::path::{Path, PathBuf};
 const NOT_YET_TRIGGERED: &[(&str, &str)] = &[
     ("aerie::allocation::io", "allocation"),
     ("aerie::assembly::below_ground", "physics"),
-    ("aerie::assembly::limit", "physics"),
     ("aerie::assembly::name", "physics"),
     ("aerie::assembly::no_sequence", "physics"),
     ("aerie::assembly::overlap", "physics"),
