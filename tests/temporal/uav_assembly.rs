@@ -295,6 +295,22 @@ fn validate_accepts_the_plan_and_rejects_an_assembly_moved_before_a_dependency()
     let text = String::from_utf8(out.get_output().stdout.clone()).unwrap()
         + &String::from_utf8(out.get_output().stderr.clone()).unwrap();
     assert!(text.contains("box004"), "{text}");
+    // the message names the timeline in conflict (uav1's battery, whose previous use ends
+    // later) and the dependency behind it: Box010's assembly, which uav1 waits for first
+    assert!(
+        text.contains("it writes the timeline (battery uav1 …) from"),
+        "{text}"
+    );
+    let (_, wait) = text
+        .split_once("(!synchro_wait uav1 box004 box010 ")
+        .unwrap_or_else(|| panic!("{text}"));
+    let wait = wait.lines().next().unwrap();
+    assert!(
+        wait.contains("which it must follow, waits for step")
+            && wait.contains("((!assemble uav4 box010 20.0 ")
+            && wait.contains("on the timeline (assembled box010 …) until"),
+        "{wait}"
+    );
 }
 
 #[test]

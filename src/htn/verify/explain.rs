@@ -130,6 +130,8 @@ impl Refutation {
                                 )
                             }
                             Miss::Instance(s, Reject::Other(why)) => {
+                                // a reason of several lines goes on under its first
+                                let why = why.replace('\n', "\n        ");
                                 format!("    it gives {}: {why}", step_text(s, names))
                             }
                         });

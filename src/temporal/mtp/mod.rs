@@ -60,7 +60,9 @@ use crate::syntax::{Diagnostic, Diagnostics, Source, parse_domain};
 use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 
 mod operator;
+mod rule;
 use operator::operator;
+pub use rule::{key, touches};
 
 /// Something the transformation could not stamp, or a declaration problem that does not stop it.
 #[derive(Clone, Debug, PartialEq)]
@@ -175,8 +177,7 @@ struct Timelines {
 
 impl Timelines {
     fn key<'a>(&self, a: &'a PredAtom) -> Option<&'a [Term]> {
-        let k = *self.keys.get(&a.pred.name)?;
-        Some(&a.args[..k.min(a.args.len())])
+        Some(key(*self.keys.get(&a.pred.name)?, &a.args))
     }
 }
 
@@ -425,12 +426,6 @@ impl PartialEq for Touch<'_> {
                 .iter()
                 .zip(other.key)
                 .all(|(a, b)| a.to_string() == b.to_string())
-    }
-}
-
-fn push_unique<'a>(list: &mut Vec<Touch<'a>>, t: Touch<'a>) {
-    if !list.contains(&t) {
-        list.push(t);
     }
 }
 

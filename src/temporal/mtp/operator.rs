@@ -115,13 +115,10 @@ pub(super) fn operator(
         let mut key_vars = HashSet::new();
         key.iter().for_each(|t| term_vars(t, &mut key_vars));
         if key_vars.iter().all(|v| bound.contains(v)) {
-            push_unique(
-                &mut writes,
-                Touch {
-                    pred: &a.pred.name,
-                    key,
-                },
-            );
+            writes.push(Touch {
+                pred: &a.pred.name,
+                key,
+            });
         } else {
             let why = if in_forall {
                 "its key is bound by the forall only"
@@ -137,18 +134,13 @@ pub(super) fn operator(
             });
         }
     }
-    let mut reads = Vec::new();
-    for a in read_atoms {
-        if let Some(key) = timelines.key(a) {
-            let t = Touch {
-                pred: &a.pred.name,
-                key,
-            };
-            if !writes.contains(&t) {
-                push_unique(&mut reads, t);
-            }
-        }
-    }
+    let reads = read_atoms.iter().filter_map(|a| {
+        Some(Touch {
+            pred: &a.pred.name,
+            key: timelines.key(a)?,
+        })
+    });
+    let (reads, writes) = touches(reads, writes);
 
     let v = |s: &str| format!("{prefix}{s}");
     let (dur, start, end) = (v("duration"), v("start"), v("end"));

@@ -544,6 +544,7 @@ fn one(
                                 crate::htn::verify::Reject::Other(w) => w,
                                 _ => "not the plan's step".into(),
                             };
+                            let what = what.replace('\n', "\n      ");
                             lines.push(format!("    its instance {}: {what}", p.step(0, names)));
                         }
                     }

@@ -1,15 +1,16 @@
-//! The timeline rule of `grammar/mtp.md`, written once: a step that writes a timeline starts
-//! after every earlier step that touched it has ended, a step that reads one after every
-//! earlier writer has ended; a step naming an exclusive resource writes the resource's own
-//! timeline. A later start is allowed (waiting is legal). Plugged into the verifier's search as
-//! a follower ([`InOrder`], [`AnyOrder`]), so a decomposition whose instances conflict in time
-//! is not a proof.
+//! The timeline rule of `grammar/mtp.md` ([`mtp::touches`], shared with MTP's stamping) on a
+//! plan's steps: a step that writes a timeline starts after every earlier step that touched it
+//! has ended, a step that reads one after every earlier writer has ended; a step naming an
+//! exclusive resource writes the resource's own timeline. A later start is allowed (waiting is
+//! legal). Plugged into the verifier's search as a follower ([`InOrder`], [`AnyOrder`]), so a
+//! decomposition whose instances conflict in time is not a proof.
 
 use crate::htn::network::Task;
 use crate::htn::state::FxHasher;
 use crate::htn::term::{Names, Show};
 use crate::htn::verify::{Expected, Follow, Instance, Ordered, Reject};
 use crate::htn::{PlanError, Sym, Term};
+use crate::temporal::mtp;
 use std::collections::{HashMap, HashSet};
 use std::hash::{Hash, Hasher};
 
@@ -48,6 +49,19 @@ pub(super) struct Timing<'n> {
     any: HashMap<Line, Mark>,
     /// Per taken step: the old marks of what it changed, its end, and whether it waited.
     log: Vec<Taken>,
+    /// Per plan step (index into the file) taken: what it waited for (the steps it refers to
+    /// stay taken while it is).
+    used: Vec<Option<Used>>,
+}
+
+/// What a taken step waited for: its end, the timelines it touched that earlier steps used
+/// (each with that step and its end), and the one whose end set its start (none when it
+/// starts later than needed).
+#[derive(Clone)]
+struct Used {
+    end: f64,
+    after: Vec<(Line, usize, f64)>,
+    cause: Option<usize>,
 }
 
 impl<'n> Timing<'n> {
@@ -57,6 +71,7 @@ impl<'n> Timing<'n> {
             write: HashMap::new(),
             any: HashMap::new(),
             log: Vec::new(),
+            used: Vec::new(),
         }
     }
 
@@ -84,31 +99,66 @@ impl<'n> Timing<'n> {
         }
     }
 
+    /// The timelines the instance reads and writes ([`mtp::touches`], the rule MTP stamps by).
+    /// Plan step `j` (0-based) with its text.
+    fn step(&self, j: usize) -> String {
+        let text = self.rule.texts.get(j).map_or("", String::as_str);
+        format!("{} ({text})", j + 1)
+    }
+
+    /// The dependencies a step starting at `start` would break besides the timeline `line` of
+    /// step `j`: back from `j` through the steps whose ends set the starts (the steps it must
+    /// follow), while they end after `start`, the other timelines they waited for that are in
+    /// use after `start` (such as another part being assembled), the nearest first.
+    fn chain(&self, line: &Line, mut j: usize, start: f64) -> String {
+        const SHOWN: usize = 3;
+        let mut out = String::new();
+        let mut shown = 0;
+        for _ in 0..self.used.len() {
+            let Some(Some(u)) = self.used.get(j) else {
+                break;
+            };
+            if u.end <= start {
+                break;
+            }
+            for (l, k, end) in &u.after {
+                if l == line || *end <= start {
+                    continue;
+                }
+                if shown == SHOWN {
+                    out.push_str("\n  …");
+                    return out;
+                }
+                out.push_str(&format!(
+                    "\n  and step {}, which it must follow, waits for step {} on the timeline {} until {end}",
+                    self.step(j),
+                    self.step(*k),
+                    self.show(l)
+                ));
+                shown += 1;
+            }
+            match u.cause {
+                Some(c) => j = c,
+                None => break,
+            }
+        }
+        out
+    }
+
     fn lines(&self, at: &Instance<'_>) -> Result<(Vec<Line>, Vec<Line>), PlanError> {
         let t = at.touched()?;
-        let key = |(p, args): (Sym, Vec<Term>)| {
+        let line = |(p, args): (Sym, Vec<Term>)| {
             let k = *self.rule.keys.get(&p)?;
-            Some(Line::Pred(p, args[..k.min(args.len())].to_vec()))
+            Some(Line::Pred(p, mtp::key(k, &args).to_vec()))
         };
-        let mut writes: Vec<Line> = Vec::new();
-        for l in t.writes.into_iter().filter_map(key) {
-            if !writes.contains(&l) {
-                writes.push(l);
-            }
-        }
-        for a in at.step.args.iter() {
-            let l = Line::Busy(a.clone());
-            if self.rule.resources.contains(a) && !writes.contains(&l) {
-                writes.push(l);
-            }
-        }
-        let mut reads: Vec<Line> = Vec::new();
-        for l in t.reads.into_iter().filter_map(key) {
-            if !writes.contains(&l) && !reads.contains(&l) {
-                reads.push(l);
-            }
-        }
-        Ok((reads, writes))
+        let busy = at
+            .step
+            .args
+            .iter()
+            .filter(|a| self.rule.resources.contains(*a));
+        let writes = t.writes.into_iter().filter_map(line);
+        let writes = writes.chain(busy.map(|a| Line::Busy(a.clone())));
+        Ok(mtp::touches(t.reads.into_iter().filter_map(line), writes))
     }
 
     /// Takes the instance as plan step `index` (of the file) at `start` for `duration`.
@@ -127,26 +177,48 @@ impl<'n> Timing<'n> {
         let (reads, writes) = self.lines(at)?;
         let eps = 1e-9 * start.abs().max(1.0);
         let mut earliest = 0.0f64;
+        let mut after = Vec::new();
+        let mut cause = None;
         let uses = writes
             .iter()
             .map(|l| (l, true, self.any.get(l)))
             .chain(reads.iter().map(|l| (l, false, self.write.get(l))));
+        // every timeline whose earlier use the start overlaps, each with the step it waits for
+        let mut conflicts = Vec::new();
         for (l, writes, mark) in uses {
             let Some(&(end, j)) = mark else { continue };
-            earliest = earliest.max(end);
-            if start + eps < end {
-                let what = if writes { "writes" } else { "reads" };
-                return Ok(Err(Reject::Other(format!(
-                    "it {what} the timeline {} from {start} while step {} ({}) uses it until {end}",
-                    self.show(l),
-                    j + 1,
-                    self.rule.texts.get(j).map_or("", String::as_str)
-                ))));
+            if end > earliest {
+                cause = Some(j);
             }
+            earliest = earliest.max(end);
+            after.push((l.clone(), j, end));
+            if start + eps < end {
+                let (what, use_) = if writes {
+                    ("writes", "uses")
+                } else {
+                    ("reads", "writes")
+                };
+                conflicts.push(format!(
+                    "it {what} the timeline {} from {start} while step {} {use_} it until {end}{}",
+                    self.show(l),
+                    self.step(j),
+                    self.chain(l, j, start + eps)
+                ));
+            }
+        }
+        if !conflicts.is_empty() {
+            let n = conflicts.len();
+            let mut why = conflicts.join(";\n");
+            if n > 1 {
+                why.push_str(&format!(
+                    "\n({n} timelines; the earliest start they allow is {earliest})"
+                ));
+            }
+            return Ok(Err(Reject::Other(why)));
         }
         let end = start + duration;
         let mut undo = Vec::new();
-        let later = |m: Option<&Mark>| m.is_none_or(|m| end > m.0);
+        let later = |m: Option<&Mark>| m.is_none_or(|m| end >= m.0);
         for l in &writes {
             undo.push((
                 l.clone(),
@@ -170,7 +242,16 @@ impl<'n> Timing<'n> {
                 self.any.insert(l.clone(), (end, index));
             }
         }
-        self.log.push((undo, end, start > earliest + eps));
+        let waits = start > earliest + eps;
+        if self.used.len() <= index {
+            self.used.resize(index + 1, None);
+        }
+        self.used[index] = Some(Used {
+            end,
+            after,
+            cause: cause.filter(|_| !waits),
+        });
+        self.log.push((undo, end, waits));
         Ok(Ok(()))
     }
 
