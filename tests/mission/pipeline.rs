@@ -165,9 +165,9 @@ fn a_domain_that_finds_no_mission_says_so_with_the_dead_end() {
     // reads, transforms and accepts the generated problem, but its one method never applies
     let text = "(defdomain uav_assembly (\n  (:operator (!wait ?u) ((quadrotor ?u)) () () 1)\n  \
                 (:method (mission ?goal) ((never ?goal)) ((!wait uav1)))))";
-    let options = Options {
+    let options = MissionOptions {
         domain: Some(aerie::syntax::Source::new("never.jshop", text)),
-        ..Options::default()
+        ..MissionOptions::default()
     };
     let e = mission::run(&scene::arcas11_mission(), &options, &mut |_| {}).unwrap_err();
     assert_eq!(code(&e), "aerie::mission::no_plan");
