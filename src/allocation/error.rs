@@ -143,6 +143,18 @@ pub enum AllocationError {
         model: f64,
         planned: Option<f64>,
     },
+
+    /// The exact mode found no mission.
+    #[error(
+        "the exact mode found no mission: {}",
+        if *proven { "no allocation can be flown (a battery too small for a trip)" }
+        else { "a limit stopped it first" }
+    )]
+    #[diagnostic(
+        code(aerie::allocation::no_mission),
+        help("give the search more time, or a fleet with larger batteries")
+    )]
+    NoMission { proven: bool },
 }
 
 /// allocation.json that does not parse, with its file, line and column.

@@ -19,7 +19,7 @@
 
 use super::bounds::{Bound, Carriers, Tables};
 use super::timing::{Place, Timeline};
-use super::{AllocationError, Candidate, Cost, Model};
+use super::{AllocationError, Candidate, Cost, Model, Solved};
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 use std::time::Instant;
@@ -344,4 +344,75 @@ fn needed_by(model: &Model) -> Vec<Vec<usize>> {
         }
     }
     out
+}
+
+/// What allocation.json records of an exact search (no wall times).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Record {
+    pub settings: ExactSettings,
+    /// True when the search was complete: the makespan is the least of every allocation and
+    /// part order.
+    pub proven: bool,
+    /// The makespan of the allocation found, and the lower bound the search proved: equal when
+    /// proven.
+    pub makespan: f64,
+    pub bound: f64,
+    /// The bound of the whole mission before any search ([`super::bounds::lower_bound`]).
+    pub root_bound: f64,
+    pub nodes: u64,
+    pub cut_by_bound: u64,
+    pub cut_by_dominance: u64,
+    pub improvements: u64,
+}
+
+/// The exact search from `start` (e.g. the local search's result) as an allocation:
+/// allocation.json's `exact` has what the search proved. Fails when no mission was found
+/// (none can be flown, or a limit came first).
+pub fn allocate(
+    model: &Model,
+    settings: &ExactSettings,
+    balance_weight: f64,
+    start: Option<&Candidate>,
+    cost: Option<&dyn Cost>,
+) -> Result<(Solved, Exact), AllocationError> {
+    let clock = Instant::now();
+    let start = start.and_then(|c| {
+        let m = super::timing::makespan(model, c)?.ok()?;
+        Some((c.clone(), m))
+    });
+    let exact = solve(model, settings, start, cost)?;
+    let Some((candidate, makespan)) = exact.best.clone() else {
+        return Err(AllocationError::NoMission {
+            proven: exact.proven,
+        });
+    };
+    let candidate = candidate.canonical(model);
+    let mut score = super::evaluate(model, &candidate, balance_weight, None);
+    score.cost = Some(makespan);
+    let objective = super::json::Objective {
+        name: cost
+            .map_or(super::timing::MAKESPAN, |c| c.name())
+            .to_string(),
+        balance_weight,
+    };
+    let mut allocation = super::json::allocation(model, &candidate, score, objective, None);
+    allocation.exact = Some(Record {
+        settings: *settings,
+        proven: exact.proven,
+        makespan,
+        bound: exact.bound,
+        root_bound: exact.root.value,
+        nodes: exact.nodes,
+        cut_by_bound: exact.cut_by_bound,
+        cut_by_dominance: exact.cut_by_dominance,
+        improvements: exact.improvements,
+    });
+    let solved = Solved {
+        allocation,
+        candidate,
+        construction_seconds: 0.0,
+        search_seconds: clock.elapsed().as_secs_f64(),
+    };
+    Ok((solved, exact))
 }

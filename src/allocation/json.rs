@@ -42,6 +42,9 @@
 //!   the best, what stopped the search (`step_limit`, `unimproved_limit`, `time_limit` or
 //!   `no_moves`), and the cost function's evaluations and cache hits. No wall times: a seed
 //!   gives a byte-identical file on every machine (unless the time limit stopped the search).
+//! - `exact` (only from `--exact`): the exact mode's limits, whether it proved the makespan
+//!   optimal, the makespan and the bound it proved (equal when proven), the bound before the
+//!   search, and its nodes, cuts (by the bound, by dominance) and improvements.
 
 use super::error::JsonError;
 use super::state::State;
@@ -62,6 +65,9 @@ pub struct Allocation {
     pub routes: Vec<Route>,
     pub order: Option<Vec<String>>,
     pub search: Option<Search>,
+    /// What the exact mode proved ([`super::exact::Record`]); absent for the local search.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub exact: Option<super::exact::Record>,
 }
 
 /// Which objective produced an allocation.
@@ -154,6 +160,7 @@ pub(crate) fn allocation(
             .as_ref()
             .map(|o| o.iter().map(|&p| model.parts[p].name.clone()).collect()),
         search,
+        exact: None,
     }
 }
 

@@ -17,6 +17,9 @@
 use super::{Candidate, Model};
 use crate::scene::Durations;
 
+/// The name of the makespan objective in allocation.json.
+pub const MAKESPAN: &str = "makespan";
+
 /// Where a UAV is between two trips.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Place {

@@ -1,6 +1,9 @@
 //! `aerie allocate`: task allocation. Argument handling, the progress bar and printing only.
 
+use super::mission::Objective;
+use aerie::allocation::exact::{self, ExactSettings};
 use aerie::allocation::{self, Model, Progress, Settings};
+use aerie::mission::{Limits, MissionDomain, MissionError, optimise};
 use aerie::output::Outputs;
 use aerie::{assembly, scene};
 use clap::Args;
@@ -42,6 +45,20 @@ pub struct AllocateArgs {
     /// ... or after this many seconds.
     #[arg(long, default_value_t = Settings::default().time_limit)]
     time_limit: f64,
+    /// What the allocation minimises: the paper's travel time and balance, or the makespan of
+    /// the timed plan the HTN planner finds for each candidate (then travel and balance),
+    /// searched from the travel + balance result.
+    #[arg(long, value_enum, default_value_t = Objective::TravelBalance)]
+    objective: Objective,
+    /// With `--objective makespan`: search the order of the parts too (the problem's
+    /// `priority` facts).
+    #[arg(long)]
+    orders: bool,
+    /// Prove the least makespan over every allocation and part order (branch and bound from
+    /// the travel + balance result, `--time-limit` seconds at most), or say how far the proof
+    /// got: its best allocation and bound.
+    #[arg(long, conflicts_with_all = ["orders", "objective"])]
+    exact: bool,
     /// No progress bar (there is none anyway when standard error is not a terminal).
     #[arg(long)]
     no_progress: bool,
@@ -83,8 +100,19 @@ pub fn allocate(args: AllocateArgs) -> miette::Result<()> {
         step_limit: args.steps,
         unimproved_limit: args.unimproved,
         time_limit: args.time_limit,
+        orders: args.orders,
+        restart: match args.objective {
+            Objective::TravelBalance => 0,
+            Objective::Makespan => optimise::RESTART,
+        },
         ..Settings::default()
     };
+    if args.orders && args.objective != Objective::Makespan {
+        return Err(MissionError::Option {
+            message: "--orders needs --objective makespan".into(),
+        }
+        .into());
+    }
     let bar = (!args.no_progress && std::io::stderr().is_terminal()).then(|| {
         let bar = ProgressBar::new(settings.step_limit);
         bar.set_style(
@@ -100,7 +128,65 @@ pub fn allocate(args: AllocateArgs) -> miette::Result<()> {
             bar.set_message(format!("best travel {:.1} s", p.best.travel));
         }
     };
-    let solved = allocation::solve(&model, &settings, None, &mut report)?;
+    let makespan = args.exact || args.objective == Objective::Makespan;
+    let domain = makespan.then(MissionDomain::embedded).transpose()?;
+    let cost = match &domain {
+        Some(d) => Some(optimise::PlannerCost::new(
+            d,
+            &scene,
+            &plan,
+            &model,
+            Limits::default(),
+        )?),
+        None => None,
+    };
+    let mut found = String::new();
+    let solved = match &cost {
+        None => allocation::solve(&model, &settings, None, &mut report)?,
+        Some(cost) if args.exact => {
+            let plain = allocation::solve(&model, &Settings::default(), None, &mut report)?;
+            let limits = ExactSettings {
+                time_limit: args.time_limit,
+                ..ExactSettings::default()
+            };
+            let start = Some(&plain.candidate);
+            let (solved, e) =
+                exact::allocate(&model, &limits, settings.balance_weight, start, Some(cost))?;
+            found = format!(
+                "; exact: {}, makespan {:.1} s, bound {:.1} s (gap {:.1}%; before the search \
+                 {:.1} s), {} nodes, {:.3} s",
+                if e.proven {
+                    "proven optimal"
+                } else {
+                    "proof not finished within the limit"
+                },
+                e.best.as_ref().map_or(f64::NAN, |b| b.1),
+                e.bound,
+                100.0 * (e.best.as_ref().map_or(f64::NAN, |b| b.1) - e.bound) / e.bound,
+                e.root.value,
+                e.nodes,
+                e.seconds
+            );
+            solved
+        }
+        Some(cost) => {
+            let o = optimise::optimise(cost, &model, &settings, &mut report)?;
+            let tb = o
+                .travel_balance
+                .map_or("no plan".to_string(), |t| format!("{t:.1} s"));
+            let bound = allocation::bounds::lower_bound(&model);
+            found = match (o.makespan, bound) {
+                (Some(m), Some(b)) => format!(
+                    "; makespan {m:.1} s (travel + balance's allocation: {tb}), bound {:.1} s, \
+                     gap {:.1}%",
+                    b.value,
+                    100.0 * b.gap(m)
+                ),
+                _ => format!("; no plan (travel + balance's allocation: {tb})"),
+            };
+            o.solved
+        }
+    };
     if let Some(bar) = &bar {
         bar.finish_and_clear();
     }
@@ -113,18 +199,22 @@ pub fn allocate(args: AllocateArgs) -> miette::Result<()> {
         None => print!("{json}"),
     }
     let a = &solved.allocation;
-    let search = a
-        .search
-        .as_ref()
-        .expect("a solved allocation has its search");
     let counts: Vec<String> = a
         .routes
         .iter()
         .map(|r| format!("{} {}", r.uav, r.visits.len()))
         .collect();
+    let searched = match &a.search {
+        Some(search) => format!(
+            "{} steps, stopped by {}; {:.3} s",
+            search.steps,
+            search.stopped_by.describe(),
+            solved.construction_seconds + solved.search_seconds
+        ),
+        None => "branch and bound".to_string(),
+    };
     eprintln!(
-        "{}: {} parts, {} tasks, {} UAVs; travel {:.1} s, balance {} (tasks: {}); \
-         {} steps, stopped by {}; {:.3} s",
+        "{}: {} parts, {} tasks, {} UAVs; travel {:.1} s, balance {} (tasks: {}); {searched}{found}",
         a.scene,
         model.parts.len(),
         model.tasks.len(),
@@ -132,9 +222,6 @@ pub fn allocate(args: AllocateArgs) -> miette::Result<()> {
         a.score.travel,
         a.score.balance,
         counts.join(", "),
-        search.steps,
-        search.stopped_by.describe(),
-        solved.construction_seconds + solved.search_seconds
     );
     Ok(())
 }

@@ -4,6 +4,7 @@
 use super::Exit;
 use super::report::ColourArg;
 use aerie::allocation::Settings;
+use aerie::allocation::exact::ExactSettings;
 use aerie::mission::{self, Allocator, Event, Limits, Mission, MissionError, Options, Stage};
 use aerie::output::Outputs;
 use aerie::scene;
@@ -44,6 +45,11 @@ pub struct MissionArgs {
     /// `priority` facts).
     #[arg(long)]
     orders: bool,
+    /// Prove the least makespan over every allocation and part order (branch and bound from
+    /// the travel + balance result, `--allocation-time-limit` seconds at most), or say how far
+    /// the proof got: its best mission and bound.
+    #[arg(long, conflicts_with_all = ["orders", "objective"])]
+    exact: bool,
     /// Stop the HTN search after this many seconds ...
     #[arg(long, value_name = "SECS", default_value_t = Limits::default().time.as_secs_f64())]
     plan_time_limit: f64,
@@ -61,9 +67,9 @@ pub struct MissionArgs {
     no_progress: bool,
 }
 
-/// The allocation's objective.
+/// The allocation's objective (`aerie mission` and `aerie allocate`).
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
-enum Objective {
+pub(crate) enum Objective {
     TravelBalance,
     Makespan,
 }
@@ -131,9 +137,14 @@ fn run(args: &MissionArgs) -> miette::Result<()> {
         },
         ..Settings::default()
     };
+    let exact = ExactSettings {
+        time_limit: args.allocation_time_limit,
+        ..ExactSettings::default()
+    };
     let options = Options {
         uavs: args.uavs,
         allocator: match args.objective {
+            _ if args.exact => Allocator::Exact(exact),
             Objective::TravelBalance => Allocator::Solve(settings),
             Objective::Makespan => Allocator::Optimise(settings),
         },
@@ -172,7 +183,7 @@ fn run(args: &MissionArgs) -> miette::Result<()> {
 fn options_steps(options: &Options) -> u64 {
     match &options.allocator {
         Allocator::Solve(s) | Allocator::Optimise(s) => s.step_limit,
-        Allocator::Given(_) => 0,
+        Allocator::Given(_) | Allocator::Exact(_) => 0,
     }
 }
 
@@ -244,23 +255,70 @@ fn summary(m: &Mission, out: &Path) -> String {
         "makespan {:.1} s, total flight time {:.1} s, {steps} timed steps ({} search nodes)",
         s.schedule.makespan, s.total_flight, m.plan_nodes
     );
+    let makespan = s.schedule.makespan;
     if let Some(b) = &m.bound {
+        let _ = match &m.allocation.exact {
+            Some(e) => writeln!(
+                text,
+                "lower bound {:.1} s ({}; before the search {:.1} s: chain {:.1}, work {:.1}, \
+                 pairs {:.1}): gap {:.1}%",
+                e.bound,
+                if e.proven {
+                    "proven optimal"
+                } else {
+                    "proof not finished"
+                },
+                b.value,
+                b.chain,
+                b.work,
+                b.pairs,
+                100.0 * (makespan - e.bound) / e.bound
+            ),
+            None => writeln!(
+                text,
+                "lower bound {:.1} s (chain {:.1}, work {:.1}, pairs {:.1}): gap {:.1}%",
+                b.value,
+                b.chain,
+                b.work,
+                b.pairs,
+                100.0 * b.gap(makespan)
+            ),
+        };
+    }
+    if let Some(e) = &m.allocation.exact {
         let _ = writeln!(
             text,
-            "lower bound {:.1} s (chain {:.1}, work {:.1}, pairs {:.1}): gap {:.1}%",
-            b.value,
-            b.chain,
-            b.work,
-            b.pairs,
-            100.0 * b.gap(s.schedule.makespan)
+            "exact search: {}, {} nodes ({} cut by the bound, {} by dominance), {} improvements",
+            if e.proven {
+                "complete"
+            } else {
+                "stopped by its limit"
+            },
+            e.nodes,
+            e.cut_by_bound,
+            e.cut_by_dominance,
+            e.improvements
         );
     }
+    let mut compared = Vec::new();
     if let Some(tb) = m.travel_balance {
         let tb = tb.map_or("no plan".to_string(), |t| format!("{t:.1} s"));
+        compared.push(format!("travel + balance's allocation {tb}"));
+    }
+    if let Some(l4) = m.listing4 {
+        compared.push(format!("Listing 4's allocation {l4:.1} s"));
+    }
+    if !compared.is_empty() {
         let _ = writeln!(
             text,
-            "objective {}: makespan {:.1} s; the travel + balance objective's allocation: {tb}",
-            m.allocation.objective.name, s.schedule.makespan
+            "objective {}{}: makespan {makespan:.1} s; {}",
+            m.allocation.objective.name,
+            if m.allocation.exact.is_some() {
+                " (exact)"
+            } else {
+                ""
+            },
+            compared.join("; ")
         );
     }
     let _ = writeln!(

@@ -30,7 +30,8 @@ pub use planning::{DOMAIN, DOMAIN_FILE, Limits, MissionDomain, Planned};
 pub use schedule::{MissionSchedule, UavTotals};
 
 use crate::allocation::bounds::{self, Bound};
-use crate::allocation::{self, Allocation, Model, Settings};
+use crate::allocation::exact::ExactSettings;
+use crate::allocation::{self, Allocation, Model, Settings, timing};
 use crate::assembly::{self, AssemblyPlan};
 use crate::report::{self, gantt};
 use crate::scene::Scene;
@@ -51,6 +52,9 @@ pub enum Allocator {
     /// as the first level of its score ([`optimise::PlannerCost`]); with
     /// [`Settings::orders`], the part order too.
     Optimise(Settings),
+    /// The exact mode ([`crate::allocation::exact`]): branch and bound over allocations and
+    /// part orders from the travel + balance result, each new best planned by the HTN planner.
+    Exact(ExactSettings),
     /// Given `(UAV, parts)` lists, as Listing 4's `assigned` facts (see
     /// [`crate::allocation::paper::ARCAS11`]).
     Given(Vec<problem::Assignment>),
@@ -144,6 +148,10 @@ pub struct Mission {
     /// With [`Allocator::Optimise`]: the makespan of the plan for the allocation the paper's
     /// objective (travel + balance) finds with the same settings (`None`: it has no plan).
     pub travel_balance: Option<Option<f64>>,
+    /// The makespan of Listing 4's allocation (the paper's) on this scene and fleet, when its
+    /// UAVs and parts are the scene's (arcas11 with its 4 UAVs); from the timing model, which
+    /// is the planner's makespan to the bit (`tests/mission/optimise.rs`).
+    pub listing4: Option<f64>,
 }
 
 impl Mission {
@@ -215,6 +223,9 @@ pub fn run(
     clock.next(Stage::Allocation, &mut times, events);
     let model = Model::new(&scene, &planned_assembly.plan)?;
     let bound = bounds::lower_bound(&model);
+    let listing4 = allocation::paper::candidate(&model, &allocation::paper::ARCAS11)
+        .ok()
+        .and_then(|c| timing::makespan(&model, &c)?.ok());
     let allocated = allocate(
         &scene,
         &planned_assembly.plan,
@@ -275,6 +286,7 @@ pub fn run(
         times,
         bound,
         travel_balance,
+        listing4,
     })
 }
 
@@ -355,6 +367,25 @@ fn allocate(
                 assigned: optimise::assignment(model, &o.solved.candidate),
                 allocation: o.solved.allocation,
                 travel_balance: Some(o.travel_balance),
+            })
+        }
+        Allocator::Exact(exact) => {
+            let cost = optimise::PlannerCost::new(domain, scene, plan, model, limits)?;
+            let settings = Settings::default();
+            let mut progress = |p: &allocation::Progress| events(Event::Allocation(p));
+            let plain = allocation::solve(model, &settings, None, &mut progress)?;
+            let travel_balance = cost.plan_makespan(model, &plain.candidate);
+            let (solved, _) = allocation::exact::allocate(
+                model,
+                exact,
+                settings.balance_weight,
+                Some(&plain.candidate),
+                Some(&cost),
+            )?;
+            Ok(Allocated {
+                assigned: optimise::assignment(model, &solved.candidate),
+                allocation: solved.allocation,
+                travel_balance: Some(travel_balance),
             })
         }
         Allocator::Solve(settings) => {

@@ -17,7 +17,7 @@ use std::ops::Range;
 use std::sync::Mutex;
 
 /// The name of the planner-in-the-loop objective in allocation.json.
-pub const MAKESPAN: &str = "makespan";
+pub use crate::allocation::timing::MAKESPAN;
 
 /// [`allocation::Cost`]: the makespan of the candidate's MTP plan, `None` when the planner
 /// finds no plan within the limits.

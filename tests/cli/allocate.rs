@@ -160,3 +160,78 @@ fn allocate_shows_a_progress_bar_on_a_terminal_unless_told_not_to() {
         "{hidden}"
     );
 }
+
+/// The allocation.json of `aerie allocate ARGS`, and what it printed on standard error.
+fn allocated(args: &[&str]) -> (serde_json::Value, String) {
+    let out = aerie().arg("allocate").args(args).output().unwrap();
+    assert!(out.status.success(), "{out:?}");
+    let json = serde_json::from_slice(&out.stdout).unwrap();
+    (json, String::from_utf8(out.stderr).unwrap())
+}
+
+#[test]
+fn allocate_exact_proves_the_optimum_and_records_it() {
+    let (json, said) = allocated(&["--exact", "--uavs", "3"]);
+    assert_eq!(json["objective"]["name"], "makespan");
+    let exact = &json["exact"];
+    assert_eq!(exact["proven"], true, "{json}");
+    let makespan = exact["makespan"].as_f64().unwrap();
+    assert!((makespan - 221.799).abs() < 1e-3, "{makespan}");
+    assert_eq!(exact["bound"], exact["makespan"]);
+    assert_eq!(json["score"]["cost"], exact["makespan"]);
+    assert!(json["order"].is_array());
+    assert!(
+        said.contains("exact: proven optimal, makespan 221.8 s"),
+        "{said}"
+    );
+    // a limit too short for the proof: the best allocation found and a bound below it
+    let (json, said) = allocated(&["--exact", "--time-limit", "0.02"]);
+    let exact = &json["exact"];
+    assert_eq!(exact["proven"], false, "{json}");
+    let (best, bound) = (exact["makespan"].as_f64().unwrap(), exact["bound"].as_f64());
+    assert!(
+        bound.unwrap() < best && bound >= exact["root_bound"].as_f64(),
+        "{json}"
+    );
+    assert!(
+        said.contains("proof not finished within the limit"),
+        "{said}"
+    );
+}
+
+#[test]
+fn allocate_objective_makespan_plans_the_candidates() {
+    let args = ["--objective", "makespan", "--orders", "--steps", "300"];
+    let (json, said) = allocated(&args);
+    assert_eq!(json["objective"]["name"], "makespan");
+    assert!(json["score"]["cost"].as_f64().unwrap() > 181.35, "{json}");
+    let search = &json["search"];
+    assert!(search["evaluations"].as_u64().unwrap() > 0, "{json}");
+    assert_eq!(search["settings"]["orders"], true);
+    assert!(
+        said.contains("(travel + balance's allocation: 255.9 s), bound 158.8 s"),
+        "{said}"
+    );
+    aerie()
+        .args(["allocate", "--orders"])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains(
+            "--orders needs --objective makespan",
+        ));
+}
+
+#[test]
+fn allocate_exact_says_when_no_mission_can_be_flown() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = format!("{}/problems/arcas11/scene.toml", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(scene).unwrap();
+    let path = dir.path().join("scene.toml");
+    std::fs::write(&path, text.replace("battery = 1200.0", "battery = 40.0")).unwrap();
+    aerie()
+        .args(["allocate", "--exact"])
+        .arg(&path)
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("aerie::allocation::no_mission"));
+}

@@ -280,7 +280,8 @@ fn the_makespan_objective_reports_the_paper_objectives_makespan_the_bound_and_th
         "lower bound",
         "gap",
         "objective makespan",
-        "travel + balance objective",
+        "travel + balance's allocation",
+        "Listing 4's allocation 191.5 s",
     ] {
         assert!(summary.contains(key), "{key} in\n{summary}");
     }
@@ -289,4 +290,25 @@ fn the_makespan_objective_reports_the_paper_objectives_makespan_the_bound_and_th
     let done = aerie(&["mission", "--orders", "--out", out.to_str().unwrap()]).failure();
     let err = String::from_utf8_lossy(&done.get_output().stderr).to_string();
     assert!(err.contains("--orders needs --objective makespan"), "{err}");
+}
+
+#[test]
+fn the_exact_mode_flies_the_proven_optimum_and_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let summary = mission(&out, &["--exact", "--uavs", "2"]);
+    for key in [
+        "makespan 301.3 s",
+        "lower bound 301.3 s (proven optimal; before the search 292.6 s",
+        "gap 0.0%",
+        "exact search: complete",
+        "objective makespan (exact): makespan 301.3 s; travel + balance's allocation",
+    ] {
+        assert!(summary.contains(key), "{key} in\n{summary}");
+    }
+    let json = std::fs::read_to_string(out.join("allocation.json")).unwrap();
+    assert!(json.contains("\"proven\": true"), "{json}");
+    let files = ["problem.jshop", "plan.txt"].map(|f| out.join(f).display().to_string());
+    let domain = format!("{}/domains/uav_assembly.jshop", env!("CARGO_MANIFEST_DIR"));
+    aerie(&["validate", &domain, &files[0], &files[1]]).success();
 }
