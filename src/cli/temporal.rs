@@ -62,13 +62,18 @@ pub struct MtpArgs {
 /// invalid, 4 a limit stopped the verification.
 #[derive(Args, Debug)]
 pub struct ValidateArgs {
+    /// The domain file (`defdomain`): the clean domain for plans of `aerie plan --mtp`.
     domain: PathBuf,
+    /// The problem file (`defproblem`) the plans solve.
     problem: PathBuf,
     /// The plan file: the output of `aerie plan --format jshop2|json|timed` (or JSHOP2's), or
     /// one step per line.
     plan: PathBuf,
     /// The domain is clean: check the plans of `aerie plan --mtp` (durations are the costs,
-    /// starts are checked against the timelines of Multi-Timeline Preprocessing).
+    /// starts are checked against the timelines of Multi-Timeline Preprocessing, and against
+    /// the exclusive resources the domain declares with `(:- (mtp-exclusive TYPE) nil)`: a
+    /// timed step occupies every constant of that type it names). A timed plan of a clean domain
+    /// is recognised without it, with a note.
     #[arg(long)]
     mtp: bool,
     /// Which part (state and task list pair) of the problem the plans solve (1-based; a JSON
