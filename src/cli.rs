@@ -2,8 +2,10 @@
 //! subcommand calls one entry point of a library module. Each area's handlers live in a
 //! submodule of `cli/`.
 
+use aerie::syntax::{Diagnostics, Source};
 use clap::{Parser, Subcommand, ValueEnum};
-use std::path::PathBuf;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 mod allocation;
@@ -37,6 +39,51 @@ impl From<Exit> for ExitCode {
     fn from(e: Exit) -> ExitCode {
         ExitCode::from(e as u8)
     }
+}
+
+impl From<aerie::ErrorKind> for Exit {
+    fn from(k: aerie::ErrorKind) -> Exit {
+        match k {
+            aerie::ErrorKind::Failed => Exit::Error,
+            aerie::ErrorKind::NoResult => Exit::NoResult,
+            aerie::ErrorKind::Limit => Exit::Limit,
+        }
+    }
+}
+
+/// Draws an error on standard error: every failure of every subcommand is printed here,
+/// through [`aerie::Error::render`] (JSHOP2 diagnostics with their renderer, the rest with
+/// miette's; colours on a terminal).
+fn print_error(err: &aerie::Error) {
+    eprint!("{}", err.render(std::io::stderr().is_terminal()));
+}
+
+/// Prints a failure and gives its exit code ([`aerie::Error::kind`] -> [`Exit`]).
+fn fail(err: impl Into<aerie::Error>) -> Exit {
+    let err = err.into();
+    print_error(&err);
+    Exit::from(err.kind())
+}
+
+/// Prints JSHOP2 warnings (diagnostics that are not errors) as errors are printed.
+fn warn(d: &Diagnostics) {
+    if !d.items.is_empty() {
+        let color = std::io::stderr().is_terminal();
+        eprint!("{}", aerie::syntax::render(&d.source, &d.items, color));
+    }
+}
+
+/// Reads a JSHOP2 file; one that cannot be read is printed as its diagnostic (exit 1).
+fn read_source(path: &Path) -> Result<Source, Exit> {
+    Source::read(path).map_err(|d| {
+        let empty = Source::new(path.display().to_string(), "");
+        fail(Diagnostics::new(empty, vec![d]))
+    })
+}
+
+/// Runs a subcommand whose work returns an error: printed with [`fail`].
+fn finish(result: Result<(), aerie::Error>) -> Exit {
+    result.map_or_else(fail, |()| Exit::Ok)
 }
 
 /// `--forall live|snapshot`, for the library's `ForallMode`.
@@ -166,10 +213,10 @@ pub fn main() -> ExitCode {
             scene,
             output,
             check,
-        } => assembly::assemble(scene, output, check),
-        Command::Allocate(a) => report(allocation::allocate(a)),
-        Command::Mission(a) => mission::mission(a),
-        Command::Report(a) => report::report(a),
+        } => finish(assembly::assemble(scene, output, check)),
+        Command::Allocate(a) => finish(allocation::allocate(a)),
+        Command::Mission(a) => finish(mission::mission(&a)),
+        Command::Report(a) => finish(report::report(&a)),
         Command::Gantt(a) => temporal::gantt(a),
         Command::Mtp(a) => temporal::mtp(a),
         Command::Validate(a) => temporal::validate(a),
@@ -183,15 +230,4 @@ pub fn main() -> ExitCode {
         },
     };
     exit.into()
-}
-
-/// Print a library error with its diagnostics: exit code 1.
-fn report(result: miette::Result<()>) -> Exit {
-    match result {
-        Ok(()) => Exit::Ok,
-        Err(report) => {
-            eprintln!("{report:?}");
-            Exit::Error
-        }
-    }
 }

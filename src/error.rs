@@ -4,13 +4,20 @@
 //! Each stage keeps its own error enum (one variant per failure, a stable code
 //! `aerie::STAGE::WHAT`, spans where the input had them, help): [`crate::syntax::Diagnostics`]
 //! for JSHOP2 text and the planner, [`ReadError`] and [`OutputError`] for files,
-//! [`SceneError`], [`AssemblyError`], [`AllocationError`], [`ScheduleError`], [`MissionError`].
+//! [`SceneError`], [`AssemblyError`], [`AllocationError`], [`ScheduleError`], [`MissionError`],
+//! [`ReportError`].
+//!
+//! JSHOP2 diagnostics are carried one way: a stage whose failure is a JSHOP2 text's (a domain
+//! or problem that does not read, MTP rejecting a domain, the planner's error against its file)
+//! has one variant `Jshop2(Diagnostics)`, and converting it into [`Error`] lifts them into
+//! [`Error::Jshop2`], so that [`Error::render`] draws them with [`crate::syntax::render`].
 
 use crate::allocation::AllocationError;
 use crate::assembly::AssemblyError;
 use crate::input::ReadError;
 use crate::mission::MissionError;
 use crate::output::OutputError;
+use crate::report::ReportError;
 use crate::scene::SceneError;
 use crate::syntax::Diagnostics;
 use crate::temporal::ScheduleError;
@@ -102,7 +109,8 @@ impl miette::Diagnostic for InputError {
 pub enum Error {
     /// A JSHOP2 domain, problem or plan file does not read, MTP rejects a domain, or the
     /// planner failed (a [`crate::htn::PlanError`] drawn against its file with
-    /// [`crate::htn::PlanError::diagnostics`]).
+    /// [`crate::htn::PlanError::diagnostics`]); also the `Jshop2` variant of a stage's error,
+    /// lifted here by the conversion.
     #[error(transparent)]
     Jshop2(Diagnostics),
 
@@ -134,7 +142,23 @@ pub enum Error {
 
     #[error(transparent)]
     #[diagnostic(transparent)]
-    Mission(#[from] MissionError),
+    Mission(MissionError),
+
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Report(ReportError),
+}
+
+/// What kind of failure an error is, for a caller that reports outcomes (the CLI's exit codes).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ErrorKind {
+    /// Unreadable or invalid input, an output that cannot be written, an error while planning.
+    Failed,
+    /// The input is valid but has no answer: no assembly sequence, a fleet that cannot fly the
+    /// mission, no plan.
+    NoResult,
+    /// A search limit stopped the search before it found an answer.
+    Limit,
 }
 
 impl From<Diagnostics> for Error {
@@ -143,13 +167,50 @@ impl From<Diagnostics> for Error {
     }
 }
 
+impl From<MissionError> for Error {
+    fn from(e: MissionError) -> Error {
+        match e {
+            MissionError::Jshop2(d) => Error::Jshop2(d),
+            e => Error::Mission(e),
+        }
+    }
+}
+
+impl From<ReportError> for Error {
+    fn from(e: ReportError) -> Error {
+        match e {
+            ReportError::Jshop2(d) => Error::Jshop2(d),
+            e => Error::Report(e),
+        }
+    }
+}
+
 impl Error {
-    /// The JSHOP2 diagnostics this error carries, if it is one (directly or from the mission).
+    /// The JSHOP2 diagnostics this error carries, if it is one.
     pub fn diagnostics(&self) -> Option<&Diagnostics> {
         match self {
             Error::Jshop2(d) => Some(d),
-            Error::Mission(m) => m.diagnostics(),
             _ => None,
+        }
+    }
+
+    /// Whether the input had no answer, a limit stopped the search, or the run failed.
+    pub fn kind(&self) -> ErrorKind {
+        use crate::allocation::AllocationError::TooHeavy;
+        match self {
+            Error::Assembly(e) | Error::Mission(MissionError::Assembly(e)) => match e {
+                AssemblyError::NoSequence { .. } => ErrorKind::NoResult,
+                AssemblyError::Limit { .. } => ErrorKind::Limit,
+                _ => ErrorKind::Failed,
+            },
+            Error::Allocation(TooHeavy { .. })
+            | Error::Mission(
+                MissionError::Allocation(TooHeavy { .. })
+                | MissionError::NoPlan { .. }
+                | MissionError::BatteryTooSmall { .. },
+            ) => ErrorKind::NoResult,
+            Error::Mission(MissionError::PlanLimit { .. }) => ErrorKind::Limit,
+            _ => ErrorKind::Failed,
         }
     }
 
@@ -163,8 +224,9 @@ impl Error {
         miette::Diagnostic::code(self).map_or_else(String::new, |c| c.to_string())
     }
 
-    /// The error drawn for a terminal (`color`: ANSI colours) or a log: code, message, the
-    /// input's lines under a caret where it has a place, help.
+    /// The error drawn for a terminal (`color`: ANSI colours) or a log, 80 columns wide as
+    /// miette's own report: code, message, the input's lines under a caret where it has a
+    /// place, help.
     pub fn render(&self, color: bool) -> String {
         if let Some(d) = self.diagnostics() {
             return crate::syntax::render(&d.source, &d.items, color);
@@ -175,7 +237,9 @@ impl Error {
             GraphicalTheme::unicode_nocolor()
         };
         let mut out = String::new();
-        let drawn = GraphicalReportHandler::new_themed(theme).render_report(&mut out, self);
+        let drawn = GraphicalReportHandler::new_themed(theme)
+            .with_width(80)
+            .render_report(&mut out, self);
         if drawn.is_err() {
             // The handler writes into a String, which cannot fail; keep the message regardless.
             out = format!("error: {self}\n");

@@ -11,7 +11,7 @@
 //! | [`htn`] | plans with them, exactly as JSHOP2 does | [`htn::Planner::solve`] |
 //! | [`temporal`] | Multi-Timeline Preprocessing, schedules, plan validation | [`temporal::mtp::domain`] |
 //! | [`scene`] | the structure, its locations and the fleet (TOML) | [`scene::load`] |
-//! | [`assembly`] | a stability-checked, partially ordered assembly plan | [`fn@assembly::plan`] |
+//! | [`assembly`] | a stability-checked, partially ordered assembly plan | [`assembly::plan`] |
 //! | [`allocation`] | which UAV carries which part | [`allocation::solve`] |
 //! | [`mission`] | the whole pipeline: scene to timed plan, schedule and Gantt chart | [`mission::run`] |
 //! | [`report`] | figures drawn from plans | [`report::gantt::svg`] |
@@ -31,7 +31,7 @@
 pub mod allocation;
 pub mod assembly;
 pub mod error;
-pub use error::Error;
+pub use error::{Error, ErrorKind};
 pub mod htn;
 pub mod input;
 pub mod mission;

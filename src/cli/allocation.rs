@@ -47,7 +47,7 @@ pub struct AllocateArgs {
     no_progress: bool,
 }
 
-pub fn allocate(args: AllocateArgs) -> miette::Result<()> {
+pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
     let mut outputs = Outputs::new(args.scene.iter().chain(&args.assembly));
     let slot = args
         .output

@@ -1,28 +1,16 @@
 //! `aerie assemble`: the assembly planner.
 
-use super::Exit;
-use aerie::assembly::{self, AssemblyError};
+use aerie::assembly;
 use aerie::output::Outputs;
 use std::path::PathBuf;
 
-/// Exit code 3 when the structure has no assembly sequence, 4 when the search stopped on a
-/// limit, 1 for every other error.
-pub fn assemble(scene: Option<PathBuf>, output: Option<PathBuf>, check: bool) -> Exit {
-    match run(scene, output, check) {
-        Ok(()) => Exit::Ok,
-        Err(e) => {
-            let exit = match e.downcast_ref::<AssemblyError>() {
-                Some(AssemblyError::NoSequence { .. }) => Exit::NoResult,
-                Some(AssemblyError::Limit { .. }) => Exit::Limit,
-                _ => Exit::Error,
-            };
-            eprintln!("{e:?}");
-            exit
-        }
-    }
-}
-
-fn run(scene: Option<PathBuf>, output: Option<PathBuf>, check: bool) -> miette::Result<()> {
+/// Plans and writes the assembly; its errors' exit codes (3 no assembly sequence, 4 a limit
+/// of the scene's `[planner]`) are [`aerie::Error::kind`]'s.
+pub fn assemble(
+    scene: Option<PathBuf>,
+    output: Option<PathBuf>,
+    check: bool,
+) -> Result<(), aerie::Error> {
     let mut outputs = Outputs::new(&scene);
     let slot = output.as_deref().map(|p| outputs.claim(p)).transpose()?;
     let scene = match &scene {

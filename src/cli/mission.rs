@@ -1,7 +1,6 @@
 //! `aerie mission`: the whole pipeline. Argument handling, progress, writing the six files of
 //! the stages and the report's three, and the summary only; the work is `aerie::mission::run`.
 
-use super::Exit;
 use super::report::ColourArg;
 use aerie::allocation::Settings;
 use aerie::mission::{
@@ -9,7 +8,6 @@ use aerie::mission::{
 };
 use aerie::output::Outputs;
 use aerie::scene;
-use aerie::syntax;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
@@ -70,39 +68,9 @@ enum Objective {
     Makespan,
 }
 
-/// Exit codes: [`Exit::NoResult`] when the fleet cannot build the structure (a part too heavy,
-/// a battery too small, no plan), [`Exit::Limit`] when a planner limit stopped the search.
-pub fn mission(args: MissionArgs) -> Exit {
-    match run(&args) {
-        Ok(()) => Exit::Ok,
-        Err(report) => {
-            let code = match report.downcast_ref::<MissionError>() {
-                Some(
-                    MissionError::NoPlan { .. }
-                    | MissionError::BatteryTooSmall { .. }
-                    | MissionError::Allocation(aerie::allocation::AllocationError::TooHeavy {
-                        ..
-                    }),
-                ) => Exit::NoResult,
-                Some(MissionError::PlanLimit { .. }) => Exit::Limit,
-                _ => Exit::Error,
-            };
-            match report
-                .downcast_ref::<MissionError>()
-                .and_then(MissionError::diagnostics)
-            {
-                Some(d) => eprint!(
-                    "{}",
-                    syntax::render(&d.source, &d.items, std::io::stderr().is_terminal())
-                ),
-                None => eprintln!("{report:?}"),
-            }
-            code
-        }
-    }
-}
-
-fn run(args: &MissionArgs) -> miette::Result<()> {
+/// Runs the mission; its errors' exit codes (3 the fleet cannot build the structure: a part
+/// too heavy, a battery too small, no plan; 4 a planner limit) are [`aerie::Error::kind`]'s.
+pub fn mission(args: &MissionArgs) -> Result<(), aerie::Error> {
     let scene = match &args.scene {
         Some(path) => scene::load_mission(path)?,
         None => scene::arcas11_mission(),

@@ -17,10 +17,10 @@
 //! and `"VAR<n>"` for an unbound variable. A number JSON cannot carry (an infinite cost) is an
 //! error.
 
-use super::{Exit, ForallArg, json, progress};
+use super::{Exit, ForallArg, fail, json, progress, read_source, warn};
 use aerie::htn::plan_json;
 use aerie::htn::{Domain, Limit, MemoryLimit, Plan, PlanCount, Planner, Problem, Solution};
-use aerie::syntax::{Diagnostics, Source, render};
+use aerie::syntax::Diagnostics;
 use aerie::temporal::{Layout, mtp, read};
 use clap::ValueEnum;
 use std::io::Write;
@@ -139,19 +139,6 @@ pub fn run(args: PlanArgs) -> Exit {
     })
 }
 
-fn load(path: &PathBuf) -> Result<Source, Exit> {
-    Source::read(path).map_err(|d| {
-        let src = Source::new(path.display().to_string(), String::new());
-        eprint!("{}", render(&src, &[d], false));
-        Exit::Error
-    })
-}
-
-fn report(d: Diagnostics) -> Exit {
-    eprint!("{}", d.render());
-    Exit::Error
-}
-
 fn run_here(args: &PlanArgs) -> Exit {
     if args.optimal && args.plans != PlanCount::First(1) {
         eprintln!(
@@ -159,21 +146,21 @@ fn run_here(args: &PlanArgs) -> Exit {
         );
         return Exit::Usage;
     }
-    let (dsrc, psrc) = match (load(&args.domain), load(&args.problem)) {
+    let (dsrc, psrc) = match (read_source(&args.domain), read_source(&args.problem)) {
         (Ok(d), Ok(p)) => (d, p),
         (Err(c), _) | (_, Err(c)) => return c,
     };
     let (domain, mtp) = match read::domain(&dsrc, args.time.mtp) {
         Ok(d) => d,
-        Err(e) => return report(e),
+        Err(e) => return fail(e),
     };
     if let Some(m) = mtp.as_ref().filter(|m| !m.warnings.is_empty()) {
         let warnings = m.warnings.iter().map(mtp::Warning::diagnostic).collect();
-        eprint!("{}", Diagnostics::new(dsrc.clone(), warnings).render());
+        warn(&Diagnostics::new(dsrc.clone(), warnings));
     }
     let problem = match read::problem(&psrc, &domain, mtp.as_ref()) {
         Ok(p) => p,
-        Err(e) => return report(e),
+        Err(e) => return fail(e),
     };
     for (option, ty) in [("--rows", &args.time.rows), ("--label", &args.time.label)] {
         let Some(ty) = ty else { continue };
@@ -235,7 +222,7 @@ fn run_here(args: &PlanArgs) -> Exit {
         Ok(s) => s,
         Err(e) => {
             printer.end(None);
-            return report(e.diagnostics(&domain, Some(&problem)));
+            return fail(e.diagnostics(&domain, Some(&problem)));
         }
     };
     if let Some(e) = printer.failed.take() {

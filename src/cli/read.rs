@@ -1,6 +1,6 @@
 //! `aerie check` and `aerie fmt`: read JSHOP2 files, report diagnostics, print canonical form.
 
-use super::Exit;
+use super::{Exit, print_error};
 use aerie::output::write_atomic;
 use aerie::syntax;
 use std::io::IsTerminal;
@@ -41,7 +41,6 @@ pub enum FmtMode {
 /// `aerie fmt FILES...`: canonical layout with the comments and blank lines kept. A file with
 /// syntax errors is reported and left alone (exit 1).
 pub fn fmt(files: &[PathBuf], mode: FmtMode) -> Exit {
-    let color = std::io::stderr().is_terminal();
     let mut failed = false;
     let mut unformatted = 0;
     for path in files {
@@ -49,7 +48,7 @@ pub fn fmt(files: &[PathBuf], mode: FmtMode) -> Exit {
             Ok(s) => s,
             Err(d) => {
                 let empty = syntax::Source::new(path.display().to_string(), "");
-                eprint!("{}", syntax::render(&empty, &[d], color));
+                print_error(&syntax::Diagnostics::new(empty, vec![d]).into());
                 failed = true;
                 continue;
             }
@@ -61,7 +60,7 @@ pub fn fmt(files: &[PathBuf], mode: FmtMode) -> Exit {
                 .into_iter()
                 .filter(|d| d.is_error())
                 .collect();
-            eprint!("{}", syntax::render(&source, &errors, color));
+            print_error(&syntax::Diagnostics::new(source, errors).into());
             failed = true;
             continue;
         };
@@ -91,7 +90,7 @@ pub fn fmt(files: &[PathBuf], mode: FmtMode) -> Exit {
                 match write_atomic(path, text.as_bytes(), &[]) {
                     Ok(()) => eprintln!("{}: formatted", source.name),
                     Err(e) => {
-                        eprintln!("{:?}", miette::Report::new(e));
+                        print_error(&e.into());
                         failed = true;
                     }
                 }

@@ -1,13 +1,10 @@
 //! `aerie report`: redraw the pictures of a mission (site.svg, structure.svg, report.html)
 //! from its output folder. Argument handling and writing only; the work is `aerie::report`.
 
-use super::Exit;
 use aerie::output::Outputs;
-use aerie::report::{self, Colouring, ReportError};
+use aerie::report::{self, Colouring};
 use aerie::scene;
-use aerie::syntax;
 use clap::{Args, ValueEnum};
-use std::io::IsTerminal;
 use std::path::PathBuf;
 
 /// `--colour level|uav`.
@@ -47,26 +44,7 @@ pub struct ReportArgs {
     quiet: bool,
 }
 
-pub fn report(args: ReportArgs) -> Exit {
-    match run(&args) {
-        Ok(()) => Exit::Ok,
-        Err(e) => {
-            match e
-                .downcast_ref::<ReportError>()
-                .and_then(ReportError::diagnostics)
-            {
-                Some(d) => eprint!(
-                    "{}",
-                    syntax::render(&d.source, &d.items, std::io::stderr().is_terminal())
-                ),
-                None => eprintln!("{e:?}"),
-            }
-            Exit::Error
-        }
-    }
-}
-
-fn run(args: &ReportArgs) -> miette::Result<()> {
+pub fn report(args: &ReportArgs) -> Result<(), aerie::Error> {
     let scene = match &args.scene {
         Some(path) => scene::load_mission(path)?,
         None => scene::arcas11_mission(),

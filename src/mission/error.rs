@@ -2,8 +2,8 @@
 //! of the stages it runs pass through unchanged.
 //!
 //! The JSHOP2 diagnostics of the domain, the generated problem and the planner are carried as
-//! [`Diagnostics`] and drawn with their own renderer ([`MissionError::diagnostics`] then
-//! [`crate::syntax::render`]): through miette's `Report` such a variant shows only its one-line
+//! [`MissionError::Jshop2`] and drawn with their own renderer ([`crate::Error::render`], which
+//! uses [`crate::syntax::render`]): through miette's `Report` such a variant shows only its one-line
 //! summary (miette's own drawing of a JSHOP2 file panics past column 65,535 and repeats whole
 //! lines).
 
@@ -28,18 +28,13 @@ pub enum MissionError {
     #[diagnostic(transparent)]
     Allocation(#[from] AllocationError),
 
-    /// The domain does not read, or Multi-Timeline Preprocessing rejects it.
+    /// A JSHOP2 text failed, drawn against its file: the domain does not read or Multi-Timeline
+    /// Preprocessing rejects it; the generated problem does not read back against the domain
+    /// (the diagnostics point into problem.jshop: a bug of the generator, or a domain that needs
+    /// other facts); or the planner failed on the problem (an error in a call, an unregistered
+    /// function). Converted into [`crate::Error`], it becomes [`crate::Error::Jshop2`].
     #[error(transparent)]
-    Domain(Diagnostics),
-
-    /// The generated problem does not read back against the domain (the diagnostics point
-    /// into problem.jshop): a bug of the generator, or a domain that needs other facts.
-    #[error(transparent)]
-    Problem(Diagnostics),
-
-    /// The planner failed on the problem (an error in a call, an unregistered function).
-    #[error(transparent)]
-    Planner(Diagnostics),
+    Jshop2(Diagnostics),
 
     /// The assembly plan does not plan exactly the scene's parts.
     #[error("the assembly plan does not fit the scene: {message}")]
@@ -94,17 +89,4 @@ pub enum MissionError {
     #[error("{message}")]
     #[diagnostic(code(aerie::mission::option))]
     Option { message: String },
-}
-
-impl MissionError {
-    /// The JSHOP2 diagnostics this error carries (domain, generated problem, planner), to be
-    /// drawn with [`Diagnostics::render`] or [`crate::syntax::render`].
-    pub fn diagnostics(&self) -> Option<&Diagnostics> {
-        match self {
-            MissionError::Domain(d) | MissionError::Problem(d) | MissionError::Planner(d) => {
-                Some(d)
-            }
-            _ => None,
-        }
-    }
 }

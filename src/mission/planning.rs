@@ -51,7 +51,7 @@ pub struct Planned {
 impl MissionDomain {
     /// Reads a clean domain (JSHOP2 text) and applies MTP to it.
     pub fn read(source: &Source) -> Result<MissionDomain, MissionError> {
-        let (domain, mtp) = read::domain(source, true).map_err(MissionError::Domain)?;
+        let (domain, mtp) = read::domain(source, true).map_err(MissionError::Jshop2)?;
         let mtp = mtp.expect("read::domain with MTP gives its transformation");
         let warnings = mtp.warnings.iter().map(|w| w.diagnostic()).collect();
         Ok(MissionDomain {
@@ -75,7 +75,7 @@ impl MissionDomain {
     /// Reads a problem's text (as written to problem.jshop: diagnostics point into it) for this
     /// domain, timed by MTP.
     pub fn problem(&self, source: &Source) -> Result<Problem, MissionError> {
-        read::problem(source, &self.domain, Some(&self.mtp)).map_err(MissionError::Problem)
+        read::problem(source, &self.domain, Some(&self.mtp)).map_err(MissionError::Jshop2)
     }
 
     /// Plans a problem of [`MissionDomain::problem`]: its first plan, or why there is none.
@@ -87,7 +87,7 @@ impl MissionDomain {
             .why(true);
         let solution = planner
             .solve(&problem)
-            .map_err(|e| MissionError::Planner(e.diagnostics(&self.domain, Some(&problem))))?;
+            .map_err(|e| MissionError::Jshop2(e.diagnostics(&self.domain, Some(&problem))))?;
         let stats = solution.stats.clone();
         match (solution.plans.into_iter().next(), solution.limit) {
             (Some(plan), _) => Ok(Planned {

@@ -72,21 +72,10 @@ pub enum ReportError {
     #[diagnostic(transparent)]
     Scene(#[from] SceneError),
 
-    /// problem.jshop does not read as a JSHOP2 problem (drawn with its own renderer:
-    /// [`ReportError::diagnostics`], then [`crate::syntax::render`]).
+    /// problem.jshop does not read as a JSHOP2 problem. Converted into [`crate::Error`], it
+    /// becomes [`crate::Error::Jshop2`] (drawn with [`crate::syntax::render`]).
     #[error(transparent)]
-    Problem(Diagnostics),
-}
-
-impl ReportError {
-    /// The JSHOP2 diagnostics of problem.jshop this error carries, to be drawn with
-    /// [`Diagnostics::render`] or [`crate::syntax::render`].
-    pub fn diagnostics(&self) -> Option<&Diagnostics> {
-        match self {
-            ReportError::Problem(d) => Some(d),
-            _ => None,
-        }
-    }
+    Jshop2(Diagnostics),
 }
 
 /// A mission's data, read back from its folder.
@@ -255,7 +244,7 @@ fn figures(file: &str, text: &str) -> Result<(String, Vec<UavFigures>), ReportEr
 /// problem.jshop must place every location and home where the scene does.
 fn check_problem(scene: &Scene, file: &str, text: String) -> Result<(), ReportError> {
     let source = Source::new(file, text);
-    let problem = syntax::parse_problem(&source).map_err(ReportError::Problem)?;
+    let problem = syntax::parse_problem(&source).map_err(ReportError::Jshop2)?;
     let facts: Vec<&ast::PredAtom> = problem
         .pairs
         .iter()

@@ -149,6 +149,7 @@ fn row_3_no_result() {
         aerie::scene::ARCAS11.replace("payload = 0.6", "payload = 0.3"),
     );
     exits(3, &[&"mission", &weak, &"--out", &d.join("out")]);
+    exits(3, &[&"allocate", &weak, &"--no-progress"]);
 }
 
 #[test]

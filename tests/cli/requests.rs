@@ -46,9 +46,8 @@ fn a_gantt_chart_of_an_untimed_plan_is_an_error() {
     aerie(&["gantt", j, "-o", s])
         .code(1)
         .stderr(contains("aerie::temporal::untimed"))
-        .stderr(contains(
-            "plan 1 has no timed step, so there is nothing to draw",
-        ));
+        // the message is drawn 80 columns wide: its end may wrap
+        .stderr(contains("plan 1 has no timed step"));
     assert!(!svg.exists());
     let out = plan(DELIVERY, &["--mtp", "--format", "json", "--rows", "truck"]).success();
     std::fs::write(&json, &out.get_output().stdout).unwrap();

@@ -144,8 +144,10 @@ fn a_domain_that_does_not_read_fails_with_its_own_diagnostics() {
         ..MissionOptions::default()
     };
     let e = mission::run(&scene::arcas11_mission(), &options, &mut |_| {}).unwrap_err();
-    assert!(matches!(e, MissionError::Domain(_)), "{e}");
-    let d = e.diagnostics().expect("JSHOP2 diagnostics");
+    let MissionError::Jshop2(d) = &e else {
+        panic!("not the domain's diagnostics: {e}");
+    };
+    assert_eq!(d.source.name, "broken.jshop");
     let drawn = d.render();
     assert!(drawn.contains("broken.jshop:1:"), "{drawn}");
     assert!(drawn.lines().all(|l| l.chars().count() < 300), "{drawn}");

@@ -112,8 +112,12 @@ fn a_problem_that_does_not_read_carries_its_diagnostics() {
         "(defproblem arcas11 uav_assembly ((at",
     )
     .unwrap();
-    let e = read::folder(&dir, &aerie::scene::arcas11_mission()).unwrap_err();
+    let e = aerie::Error::from(read::folder(&dir, &aerie::scene::arcas11_mission()).unwrap_err());
     let d = e.diagnostics().expect("JSHOP2 diagnostics");
     assert!(!d.items.is_empty());
-    assert!(d.render().contains("problem.jshop"), "{}", d.render());
+    assert!(
+        e.render(false).contains("problem.jshop"),
+        "{}",
+        e.render(false)
+    );
 }
