@@ -146,6 +146,25 @@ fn the_check_limit_counts_exactly() {
 }
 
 #[test]
+fn the_memory_budget_is_a_number_of_mib() {
+    // Planning under it is tested on the binary (tests/cli/assemble.rs): the budget is
+    // measured on the process, which a test binary shares with the tests beside it.
+    let e = parse("[planner]\nmax_memory = 0.5\n")
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("s.toml:2:14: `max_memory`"), "{e}");
+    let s = parse(&format!(
+        "[planner]\nmax_memory = 2\n{}",
+        cube("a", 0.1, [0.0, 0.0, 0.05])
+    ))
+    .unwrap();
+    assert_eq!(
+        s.assembly.max_memory,
+        aerie::memory::MemoryLimit::Bytes(2 << 20)
+    );
+}
+
+#[test]
 fn the_time_limit_bounds_reading_meshes_and_planning() {
     let dir = tempfile::tempdir().unwrap();
     // A 300,000-triangle binary STL (a fan of thin triangles: a flat but large file).
