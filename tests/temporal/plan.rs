@@ -1,6 +1,7 @@
 //! Planning with time through the real CLI: the worked two-truck example under MTP gives the
 //! expected overlapping schedule, `--mtp` and the emitted `aerie mtp` files give the same plans
-//! and times, and the hand-written SHOP2-style domain prints its timed plan.
+//! and times, the hand-written SHOP2-style domain prints its timed plan, and small domains give
+//! the schedules computed by hand (a synchronised carry, overlapping readers, a shared timeline).
 
 use assert_cmd::Command;
 
@@ -226,4 +227,85 @@ fn mtp_keeps_the_plans_of_the_conformance_domains() {
         let out = aerie(&["validate", "--mtp", d, p, plan.to_str().unwrap()]);
         assert!(out.starts_with("plan 1: valid"), "{case}: {out}");
     }
+}
+
+/// Plans `domain` and `problem` (JSHOP2 text) with `--mtp` and returns the timed plan.
+fn timed(domain: &str, problem: &str) -> String {
+    let dir = tempfile::tempdir().unwrap();
+    let (d, p) = (dir.path().join("d.jshop"), dir.path().join("p.jshop"));
+    std::fs::write(&d, domain).unwrap();
+    std::fs::write(&p, problem).unwrap();
+    let (d, p) = (d.to_str().unwrap(), p.to_str().unwrap());
+    aerie(&["plan", "--mtp", d, p, "--format", "timed"])
+}
+
+/// Two UAVs carry one beam together: the carry writes both UAVs' places, so it starts when the
+/// later one has arrived (u1 at 3, u2 at 5), and both fly home at its end (5 + 4 = 9).
+#[test]
+fn a_synchronised_carry_waits_for_the_later_uav() {
+    let domain = "(defdomain carry (
+      (:operator (!fly ?u ?from ?to) ((at ?u ?from) (dist ?from ?to ?d))
+        ((at ?u ?from)) ((at ?u ?to)) ?d)
+      (:operator (!carry ?u1 ?u2 ?box ?from ?to) ((at ?u1 ?from) (at ?u2 ?from) (at ?box ?from))
+        ((at ?u1 ?from) (at ?u2 ?from) (at ?box ?from)) ((at ?u1 ?to) (at ?u2 ?to) (at ?box ?to)) 4)
+      (:method (deliver ?box ?u1 ?u2 ?from ?to ?h1 ?h2) ()
+        ((!fly ?u1 ?h1 ?from) (!fly ?u2 ?h2 ?from) (!carry ?u1 ?u2 ?box ?from ?to)
+         (!fly ?u1 ?to ?h1) (!fly ?u2 ?to ?h2)))))";
+    let problem = "(defproblem lift carry
+      ((at u1 h1) (at u2 h2) (at beam s) (dist h1 s 3) (dist h2 s 5) (dist t h1 2) (dist t h2 6))
+      ((deliver beam u1 u2 s t h1 h2)))";
+    assert_eq!(
+        timed(domain, problem),
+        "0.000: (fly u1 h1 s) [3.000]\n\
+         0.000: (fly u2 h2 s) [5.000]\n\
+         5.000: (carry u1 u2 beam s t) [4.000]\n\
+         9.000: (fly u1 t h1) [2.000]\n\
+         9.000: (fly u2 t h2) [6.000]\n"
+    );
+}
+
+/// Two inspections only read `(open g)`: both start when the gate is open (2) and overlap; the
+/// close writes `(open g)`, so it waits for the later reader's end (2 + 5 = 7).
+#[test]
+fn readers_overlap_and_a_writer_waits_for_the_last_reader() {
+    let domain = "(defdomain gate (
+      (:operator (!open ?g) ((closed ?g)) ((closed ?g)) ((open ?g)) 2)
+      (:operator (!inspect ?u ?g ?d) ((open ?g) (slow ?u ?d)) () ((inspected ?u ?g)) ?d)
+      (:operator (!close ?g) ((open ?g)) ((open ?g)) ((closed ?g)) 1)
+      (:method (survey ?g) () ((!open ?g) (!inspect u1 ?g 3) (!inspect u2 ?g 5) (!close ?g)))))";
+    let problem = "(defproblem p gate ((closed g) (slow u1 3) (slow u2 5)) ((survey g)))";
+    assert_eq!(
+        timed(domain, problem),
+        "0.000: (open g) [2.000]\n\
+         2.000: (inspect u1 g 3.0) [3.000]\n\
+         2.000: (inspect u2 g 5.0) [5.000]\n\
+         7.000: (close g) [1.000]\n"
+    );
+}
+
+/// One landing pad as a shared timeline (`pad-used` keyed by no argument): u1 lands on arrival
+/// (3 to 7); u2, there at 1, waits for the pad (7 to 11). Each takes off again when its own
+/// landing, which read its place, has ended: u1 at 7, u2 at 11.
+#[test]
+fn a_shared_timeline_serialises_its_writers() {
+    let domain = "(defdomain pad (
+      (:- (mtp-timeline at) nil)
+      (:- (mtp-timeline pad-used 0) nil)
+      (:operator (!fly ?u ?a ?b) ((at ?u ?a) (dist ?a ?b ?d)) ((at ?u ?a)) ((at ?u ?b)) ?d)
+      (:operator (!land ?u) ((at ?u base)) () ((landed ?u) (pad-used ?u)) 4)
+      (:method (sortie ?u1 ?u2) ()
+        ((!fly ?u1 a base) (!fly ?u2 b base) (!land ?u1) (!land ?u2)
+         (!fly ?u2 base c) (!fly ?u1 base a)))))";
+    let problem = "(defproblem p pad
+      ((at u1 a) (at u2 b) (dist a base 3) (dist b base 1) (dist base c 2) (dist base a 3))
+      ((sortie u1 u2)))";
+    assert_eq!(
+        timed(domain, problem),
+        "0.000: (fly u1 a base) [3.000]\n\
+         0.000: (fly u2 b base) [1.000]\n\
+         3.000: (land u1) [4.000]\n\
+         7.000: (land u2) [4.000]\n\
+         7.000: (fly u1 base a) [3.000]\n\
+         11.000: (fly u2 base c) [2.000]\n"
+    );
 }
