@@ -276,27 +276,4 @@ mod tests {
         let text = err.render();
         assert!(text.contains("input:1:1"), "{text}");
     }
-
-    #[test]
-    fn highlight_keeps_the_text() {
-        let s = "(:method (m ?x) ; c (\n ((have ?x)) ((!drop ?x)))";
-        let h = highlight(s);
-        let plain: String = strip(&h);
-        assert_eq!(plain, s);
-        assert!(h.contains("\x1b[33m?x"));
-    }
-
-    fn strip(s: &str) -> String {
-        let mut out = String::new();
-        let mut esc = false;
-        for c in s.chars() {
-            match (esc, c) {
-                (false, '\x1b') => esc = true,
-                (true, 'm') => esc = false,
-                (true, _) => {}
-                (false, c) => out.push(c),
-            }
-        }
-        out
-    }
 }

@@ -1,7 +1,10 @@
 //! Every input the `repl` fuzz target kept (a crash, a hang or an interesting case) in
-//! `tests/fixtures/fuzz_repl/`, run again through the target's own body.
+//! `tests/fixtures/fuzz_repl/`, run again through the target's own body; colouring keeps the text.
 
+use aerie::repl::input;
 use std::path::Path;
+
+use crate::support::fuzz_repl::strip;
 
 #[test]
 fn kept_repl_fuzz_inputs_stay_fixed() {
@@ -13,4 +16,12 @@ fn kept_repl_fuzz_inputs_stay_fixed() {
         n += 1;
     }
     assert!(n > 0, "no inputs in {}", dir.display());
+}
+
+#[test]
+fn highlight_keeps_the_text() {
+    let s = "(:method (m ?x) ; c (\n ((have ?x)) ((!drop ?x)))";
+    let h = input::highlight(s);
+    assert_eq!(strip(&h), s);
+    assert!(h.contains("\x1b[33m?x"));
 }

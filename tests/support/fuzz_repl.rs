@@ -37,7 +37,7 @@ pub fn run(data: &[u8]) {
 }
 
 /// `s` without its ANSI colour sequences.
-fn strip(s: &str) -> String {
+pub fn strip(s: &str) -> String {
     let mut out = String::new();
     let mut esc = false;
     for c in s.chars() {
