@@ -166,6 +166,56 @@ pub fn read_to_string(path: &Path) -> Result<String, ReadError> {
     })
 }
 
+/// The deepest nesting of arrays and objects [`json`] reads. What Aerie writes fits: a plan's
+/// step arguments nest at most [`crate::syntax::MAX_TERM_DEPTH`] lists, two JSON levels each at
+/// worst (a dotted list is `{"list": [...], "tail": t}`), inside a handful of document levels;
+/// a `--tree` adds two levels per decomposition level.
+pub const MAX_JSON_DEPTH: usize = 4096;
+
+/// Reads a JSON document (a plan, a schedule) nested up to [`MAX_JSON_DEPTH`] deep: serde_json
+/// alone stops at 128 levels, less than the plans Aerie writes. Deeper text is refused before it
+/// is parsed, so the parser's recursion stays bounded (a few hundred KB of stack at the limit).
+pub fn json(text: &str) -> Result<serde_json::Value, serde_json::Error> {
+    if json_depth(text) > MAX_JSON_DEPTH {
+        return Err(serde::de::Error::custom(format!(
+            "arrays and objects nested more than {MAX_JSON_DEPTH} deep"
+        )));
+    }
+    let mut de = serde_json::Deserializer::from_str(text);
+    de.disable_recursion_limit();
+    let value = serde::Deserialize::deserialize(&mut de)?;
+    de.end()?;
+    Ok(value)
+}
+
+/// The deepest nesting of `[` and `{` outside strings: at least the depth serde_json recurses
+/// to on `text`, valid or not.
+fn json_depth(text: &str) -> usize {
+    let (mut depth, mut deepest) = (0usize, 0usize);
+    let (mut in_string, mut escaped) = (false, false);
+    for b in text.bytes() {
+        if in_string {
+            match b {
+                _ if escaped => escaped = false,
+                b'\\' => escaped = true,
+                b'"' => in_string = false,
+                _ => {}
+            }
+            continue;
+        }
+        match b {
+            b'"' => in_string = true,
+            b'[' | b'{' => {
+                depth += 1;
+                deepest = deepest.max(depth);
+            }
+            b']' | b'}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+    }
+    deepest
+}
+
 /// Reads a size such as `1048576`, `512K`, `256M` or `2G` (powers of 1024).
 pub fn parse_size(text: &str) -> Result<u64, String> {
     let t = text.trim();
@@ -233,6 +283,18 @@ mod tests {
                     .contains("not a number of seconds")
             );
         }
+    }
+
+    #[test]
+    fn json_reads_deep_documents_up_to_its_limit() {
+        let nested = |n: usize| format!("{}1{}", "[".repeat(n), "]".repeat(n));
+        assert!(json(&nested(MAX_JSON_DEPTH)).is_ok());
+        let e = json(&nested(MAX_JSON_DEPTH + 1)).unwrap_err().to_string();
+        assert!(e.contains("nested more than 4096 deep"), "{e}");
+        // Unclosed, and brackets inside strings do not count.
+        assert!(json(&"[".repeat(1_000_000)).is_err());
+        assert_eq!(json_depth(r#"{"a": "[[[\"[", "b": [{}]}"#), 3);
+        assert!(json("[1] 2").is_err());
     }
 
     #[test]

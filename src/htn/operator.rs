@@ -8,7 +8,8 @@ use super::prover::{Ctx, atom_of_value, make};
 use super::search::ForallMode;
 use super::state::State;
 use super::term::{Sym, Term};
-use super::unify::{Bindings, instantiate};
+use super::unify::{Bindings, instantiate, instantiate_all};
+use crate::syntax::MAX_TERM_DEPTH;
 use smallvec::SmallVec;
 
 /// The arguments of effect atoms, instantiated one atom at a time on the stack: the state
@@ -164,4 +165,22 @@ pub fn cost(op: &Operator, b: &Bindings, cx: &Ctx<'_>) -> Result<f64, PlanError>
         .in_scope(&op.vars)
         .at(op.span)),
     }
+}
+
+/// The arguments of the instance's plan step. An error if they nest lists deeper than a plan
+/// file can hold ([`MAX_TERM_DEPTH`]): Aerie reads back every plan it writes.
+pub fn step_args(op: &Operator, b: &Bindings, cx: &Ctx<'_>) -> Result<Vec<Term>, PlanError> {
+    let args = instantiate_all(&op.params, b, cx.fns)?;
+    if args.iter().any(|a| a.deeper_than(MAX_TERM_DEPTH)) {
+        return Err(PlanError::new(
+            "aerie::htn::step_too_deep",
+            format!(
+                "a step of `{}` would nest lists more than {MAX_TERM_DEPTH} deep in its arguments, more than a plan file can hold",
+                cx.dom.symbols.name(op.name)
+            ),
+        )
+        .at(op.span)
+        .help("build flatter terms: a JSHOP2 list `(a b c)` or `(a . rest)` is one level however long it is"));
+    }
+    Ok(args)
 }

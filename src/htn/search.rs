@@ -10,7 +10,7 @@ use super::domain::{Method, Operator};
 use super::error::PlanError;
 use super::guard::{Budget, MemoryLimit};
 use super::network::{Candidate, Net, build};
-use super::operator::{apply, cost};
+use super::operator::{apply, cost, step_args};
 use super::plan::{Plan, PlanTree, Step, TreeEvent};
 use super::prover::{Ctx, PreIt};
 use super::state::State;
@@ -421,8 +421,7 @@ impl<'a, 'd> Search<'a, 'd> {
                         continue;
                     }
                     let c = cost(t.op, &t.b, cx)?;
-                    let args = super::unify::instantiate_all(&t.op.params, &t.b, cx.fns)
-                        .map_err(|e| e.in_scope(&t.op.vars))?;
+                    let args = step_args(t.op, &t.b, cx).map_err(|e| e.in_scope(&t.op.vars))?;
                     let step = Step {
                         name: t.op.name,
                         args: args.into_boxed_slice(),

@@ -129,6 +129,17 @@ impl Term {
         }
     }
 
+    /// Whether the term nests lists (and calls) more than `max` deep, as its text does: `a` is
+    /// 0 deep, `(a (b))` 2. Looks no deeper than `max + 1` levels.
+    pub fn deeper_than(&self, max: usize) -> bool {
+        let inner = |items: &[Term]| max == 0 || items.iter().any(|t| t.deeper_than(max - 1));
+        match self {
+            Term::Sym(_) | Term::Num(_) | Term::Nil | Term::Var(_) => false,
+            Term::List(l) => inner(l.items()) || (max > 0 && l.tail.deeper_than(max - 1)),
+            Term::Call(c) => inner(&c.args),
+        }
+    }
+
     /// JSHOP2's truth: NIL is false, every other value is true.
     pub fn is_true(&self) -> bool {
         !matches!(self, Term::Nil)

@@ -207,7 +207,7 @@ fn figures(file: &str, text: &str) -> Result<(String, Vec<UavFigures>), ReportEr
         message: message.to_string(),
     };
     let v: Value =
-        serde_json::from_str(text).map_err(|e| bad("the document".into(), &e.to_string()))?;
+        crate::input::json(text).map_err(|e| bad("the document".into(), &e.to_string()))?;
     let name = v.get("scene").and_then(Value::as_str).ok_or_else(|| {
         bad(
             "`scene`".into(),

@@ -18,7 +18,7 @@ mod render;
 mod source;
 
 pub use diagnostic::{Diagnostic, Diagnostics, Label, Severity};
-pub use parser::MAX_DEPTH;
+pub use parser::{MAX_DEPTH, MAX_TERM_DEPTH};
 pub use render::{MAX_SHOWN, WINDOW, render};
 pub use source::{Lines, Source};
 

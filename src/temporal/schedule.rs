@@ -156,7 +156,7 @@ impl Schedule {
     /// object. `name` names the file in errors. Times must be finite, within ±[`MAX_TIME`], and
     /// `end` = `start` + `duration`.
     pub fn from_json(name: &str, text: &str, plan: usize) -> Result<Schedule, ScheduleError> {
-        let value: Value = serde_json::from_str(text).map_err(|source| ScheduleError::Json {
+        let value: Value = crate::input::json(text).map_err(|source| ScheduleError::Json {
             name: name.to_string(),
             message: source.to_string(),
         })?;

@@ -11,6 +11,7 @@ mod fmt;
 mod interrupt;
 mod plan;
 mod plan_limits;
+mod readback;
 mod readme;
 mod run;
 mod safety;

@@ -11,5 +11,6 @@ mod errors;
 mod fuzz;
 mod inspect;
 mod limits;
+mod props;
 mod satellite;
 mod threads;

@@ -22,6 +22,10 @@ use super::lexer::{ColonWord, Lexer, Tok, Token};
 
 /// The deepest nesting of lists the reader accepts. JSHOP2's own examples nest less than 15.
 pub const MAX_DEPTH: usize = 256;
+/// The deepest nesting of lists in the arguments of a task of a problem file, `(defproblem p d
+/// () ((task ARGS...)))`, three lists inside the file: so also in the arguments of a plan step,
+/// which `aerie validate` reads as such a task (the planner builds no step deeper).
+pub const MAX_TERM_DEPTH: usize = MAX_DEPTH - 3;
 /// After this many errors the reader stops.
 const MAX_ERRORS: usize = 50;
 

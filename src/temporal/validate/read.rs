@@ -152,7 +152,7 @@ fn term_text(v: &Value) -> Result<String, String> {
 
 /// The plans of `aerie plan --format json` (or one plan object).
 fn read_json(text: &str) -> Result<Vec<PlanText>, String> {
-    let value: Value = serde_json::from_str(text).map_err(|e| e.to_string())?;
+    let value: Value = crate::input::json(text).map_err(|e| e.to_string())?;
     let plans: Vec<&Value> = match value.get("plans") {
         Some(Value::Array(plans)) => plans.iter().collect(),
         Some(_) => return Err("`plans` is not a list".into()),
