@@ -13,5 +13,6 @@ mod plan;
 mod plan_limits;
 mod readback;
 mod readme;
+mod requests;
 mod run;
 mod safety;

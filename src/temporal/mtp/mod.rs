@@ -55,6 +55,7 @@
 //! bound only by the `forall`. A timed operator with a variable delete or add list is an error.
 
 use crate::syntax::ast::*;
+use crate::syntax::check::java_name_like;
 use crate::syntax::{Diagnostic, Diagnostics, Source, parse_domain};
 use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 
@@ -185,6 +186,11 @@ fn is_decl(axiom: &Axiom) -> bool {
 
 fn timed(op: &Operator) -> bool {
     !op.head.name.name.starts_with("!!")
+}
+
+/// Whether the operator's cost is written as the number 0.
+fn zero_cost(op: &Operator) -> bool {
+    matches!(op.cost, Some(Term::Num { value, .. }) if value == 0.0)
 }
 
 /// The declarations of a domain.
@@ -526,6 +532,15 @@ pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
                 .collect(),
             _ => vec![],
         };
+        if let Some(a) = own.iter().find(|a| a.pred.name.starts_with("mtp-time-")) {
+            return Err(Error {
+                message: format!(
+                    "the domain is already timed: it keeps MTP's own `{}` atoms, as the output of `aerie mtp` does; plan it as it is, without --mtp",
+                    a.pred.name
+                ),
+                span: a.span,
+            });
+        }
         if let Some(a) = own.iter().find(|a| a.pred.name.starts_with("mtp-")) {
             return Err(Error {
                 message: format!(
@@ -544,6 +559,14 @@ pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
             _ => None,
         })
         .collect();
+    if let Some(first) = ops.first()
+        && ops.iter().all(|o| zero_cost(o))
+    {
+        return Err(Error {
+            message: "every timed operator costs 0, so every MTP duration would be 0: the domain looks already timed (its steps carry their own start and duration); plan it as it is, without --mtp, or give each timed operator its duration as its cost".into(),
+            span: first.span,
+        });
+    }
     let timelines = Timelines {
         keys: timelines(domain)?,
     };
@@ -597,6 +620,25 @@ fn stamp_tasks(list: &mut TaskList, timed: &BTreeSet<String>, prefix: &str, n: &
             TaskItem::Task(_) => {}
         }
     }
+}
+
+/// The transformed domain as a file for JSHOP2 (`aerie mtp`): its name is made a Java class
+/// name (JSHOP2 compiles a domain into a class of that name, so `my-domain` would not compile;
+/// it becomes `my_domain`).
+pub fn jshop2_domain(mtp: &Mtp) -> Domain {
+    let mut d = mtp.domain.clone();
+    d.name.name = java_name_like(&d.name.name);
+    d
+}
+
+/// The transformed problem as a file for JSHOP2 (`aerie mtp --problem`): [`problem`], with its
+/// name and its domain's made Java class names as [`jshop2_domain`] does (`delivery-2` becomes
+/// `delivery_2`).
+pub fn jshop2_problem(problem: &Problem, mtp: &Mtp) -> Problem {
+    let mut p = self::problem(problem, mtp);
+    p.name.name = java_name_like(&p.name.name);
+    p.domain.name = java_name_like(&p.domain.name);
+    p
 }
 
 /// The problem to plan with an MTP domain: two fresh variables for every timed primitive task.
