@@ -6,7 +6,7 @@
 //! The domains are layered (a method of task `tK` calls only `tJ` with J > K), so every search
 //! is finite; constants `c0..c2`, unary predicates `p0..p2`.
 
-use aerie::htn::{Domain, Expected, Ordered, PlanCount, Planner, Problem, Verdict};
+use aerie::htn::{Domain, Expected, Ordered, PlanCount, Planner, Problem, Verification};
 use aerie::syntax::Source;
 use proptest::prelude::*;
 use std::collections::BTreeSet;
@@ -318,7 +318,7 @@ proptest! {
                 .collect();
             let (verdict, _) = planner.verify(&p, 0, &mut Ordered::new(steps)).expect("a verdict");
             prop_assert!(
-                matches!(verdict, Verdict::Proved(_)),
+                matches!(verdict, Verification::Proved(_)),
                 "not verified: {}\n{}\n{}",
                 plan.jshop2(p.names()),
                 m.domain(),
