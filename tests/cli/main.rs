@@ -14,6 +14,7 @@ mod inputs;
 mod interrupt;
 mod plan;
 mod plan_limits;
+mod readback;
 mod readme;
 mod requests;
 mod run;
