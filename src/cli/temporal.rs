@@ -6,6 +6,7 @@ use aerie::output::Outputs;
 use aerie::syntax::{parse_problem, print};
 use aerie::temporal::{Schedule, mtp, validate};
 use clap::Args;
+use std::io::Write;
 use std::path::PathBuf;
 
 /// Draw the Gantt chart (SVG) of a schedule: the output of `aerie plan --format json --rows TYPE`
@@ -245,6 +246,11 @@ fn validate_here(a: &ValidateArgs) -> Exit {
         );
     }
     let (mut invalid, mut undecided) = (false, false);
+    let mut out = String::new();
+    let mut say = |line: String| {
+        out.push_str(&line);
+        out.push('\n');
+    };
     for (i, r) in validation.verdicts.iter().enumerate() {
         match r {
             validate::Verdict::Valid(v) => {
@@ -265,16 +271,16 @@ fn validate_here(a: &ValidateArgs) -> Exit {
                     validate::Times::Computed => " (times as the domain computes them)".into(),
                 };
                 let what = if a.replay { "executable" } else { "valid" };
-                println!(
+                say(format!(
                     "plan {}: {what}: {} steps, cost {}{span}{times}",
                     i + 1,
                     v.steps,
                     java_double(v.cost)
-                );
+                ));
                 if let Some(t) = v.tree.as_ref().filter(|_| !a.no_tree) {
-                    println!("  decomposition:");
+                    say("  decomposition:".into());
                     for line in t.lines() {
-                        println!("    {line}");
+                        say(format!("    {line}"));
                     }
                 }
             }
@@ -294,18 +300,23 @@ fn validate_here(a: &ValidateArgs) -> Exit {
                 } else {
                     format!("at step {}: {}", e.step, e.text)
                 };
-                println!("plan {}: INVALID {at}", i + 1);
+                say(format!("plan {}: INVALID {at}", i + 1));
                 for line in e.reason.lines() {
-                    println!("  {line}");
+                    say(format!("  {line}"));
                 }
                 invalid = true;
             }
             validate::Verdict::Undecided(l) => {
-                println!("plan {}: UNDECIDED: {l} stopped the verification", i + 1);
+                say(format!(
+                    "plan {}: UNDECIDED: {l} stopped the verification",
+                    i + 1
+                ));
                 undecided = true;
             }
         }
     }
+    // A reader that closed stdout (`| head`) ends the output quietly, as `aerie plan` does.
+    let _ = std::io::stdout().lock().write_all(out.as_bytes());
     if invalid {
         Exit::NoResult
     } else if undecided {

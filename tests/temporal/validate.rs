@@ -333,6 +333,29 @@ fn validate_command() {
         .stderr(predicates::str::contains("bad.txt:1:"));
 }
 
+/// A reader that stops early (`aerie validate ... | head -1`) ends the output, not the program:
+/// the exit code is still the verdict's, with no panic.
+#[test]
+fn validate_stops_quietly_when_its_reader_goes() {
+    let Some(root) = conformance() else { return };
+    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("aerie"))
+        .arg("validate")
+        .args([
+            root.join("rover/rover"),
+            root.join("rover/problem"),
+            root.join("expected/rover_r3.raw"),
+        ])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+}
+
 /// A plan made with `--forall snapshot` replays only with the same semantics: `!clear` deletes
 /// every `p` it iterates, which the live semantics does for every other atom only.
 #[test]
