@@ -327,7 +327,7 @@ pub fn svg(schedule: &Schedule, options: &GanttOptions) -> String {
     }
     writeln!(w, "</g>").unwrap();
 
-    // Steps.
+    // Steps: each bar carries `data-step`, its index in the schedule (as site.svg's legs do).
     writeln!(
         w,
         r##"<g class="steps" stroke="#2b3a4a" stroke-width="0.5">"##
@@ -364,7 +364,7 @@ pub fn svg(schedule: &Schedule, options: &GanttOptions) -> String {
             let y = row_y[ri] + lane_of[&(i, ri)] as f64 * ROW_H + (ROW_H - BAR_H) / 2.0;
             write!(
                 w,
-                r##"<rect x="{x0:.1}" y="{y:.1}" width="{bw:.1}" height="{BAR_H}" fill="{fill}"{outline}><title>{}</title></rect>"##,
+                r##"<rect data-step="{i}" x="{x0:.1}" y="{y:.1}" width="{bw:.1}" height="{BAR_H}" fill="{fill}"{outline}><title>{}</title></rect>"##,
                 escape(&tip)
             )
             .unwrap();

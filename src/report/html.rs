@@ -207,20 +207,13 @@ fn data(m: &Mission<'_>) -> Value {
             .location(id)
             .map_or([0.0, 0.0], |l| [l.position.x, l.position.y])
     };
-    let known: HashSet<&str> = m.schedule.rows.iter().map(String::as_str).collect();
     let steps: Vec<Value> = m
         .schedule
         .steps
         .iter()
         .map(|s| {
-            let rects = s
-                .rows
-                .iter()
-                .filter(|r| known.contains(r.as_str()))
-                .count()
-                .max(1);
             json!({"op": s.operator, "args": s.args, "start": s.start, "duration": s.duration,
-                   "end": s.end, "rows": s.rows, "rects": rects})
+                   "end": s.end, "rows": s.rows})
         })
         .collect();
     let uavs: Vec<Value> = tracks(scene, m.schedule)

@@ -78,13 +78,6 @@
       cursor = svgEl('line', { id: 'gantt-cursor', y1: top - 6, y2: bottom + 6, stroke: '#111', 'stroke-width': 2 });
       gantt.appendChild(cursor);
     }
-    const rects = [...gantt.querySelectorAll('g.steps rect')];
-    if (!rects.some((r) => r.dataset.step !== undefined)) {
-      let k = 0;
-      data.steps.forEach((s, i) => {
-        for (let r = 0; r < s.rects && k < rects.length; r += 1) rects[k++].dataset.step = i;
-      });
-    }
   }
 
   // The steps of each UAV, for the table of what each one does now.
