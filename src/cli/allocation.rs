@@ -3,7 +3,7 @@
 use super::mission::Objective;
 use aerie::allocation::exact::{self, ExactSettings};
 use aerie::allocation::{self, Model, Progress, Settings};
-use aerie::mission::{Limits, MissionDomain, MissionError, optimise};
+use aerie::mission::{Limits, MissionDomain, optimise};
 use aerie::output::Outputs;
 use aerie::{assembly, scene};
 use clap::Args;
@@ -101,18 +101,10 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
         unimproved_limit: args.unimproved,
         time_limit: args.time_limit,
         orders: args.orders,
-        restart: match args.objective {
-            Objective::TravelBalance => 0,
-            Objective::Makespan => optimise::RESTART,
-        },
+        restart: args.objective.restart(),
         ..Settings::default()
     };
-    if args.orders && args.objective != Objective::Makespan {
-        return Err(MissionError::Option {
-            message: "--orders needs --objective makespan".into(),
-        }
-        .into());
-    }
+    args.objective.allows_orders(args.orders)?;
     let bar = (!args.no_progress && std::io::stderr().is_terminal()).then(|| {
         let bar = ProgressBar::new(settings.step_limit);
         bar.set_style(

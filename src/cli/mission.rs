@@ -74,6 +74,28 @@ pub(crate) enum Objective {
     Makespan,
 }
 
+impl Objective {
+    /// The local search's restart period: the planner-in-the-loop search restarts from its
+    /// best candidate, travel + balance never does.
+    pub(crate) fn restart(self) -> u64 {
+        match self {
+            Objective::TravelBalance => 0,
+            Objective::Makespan => mission::optimise::RESTART,
+        }
+    }
+
+    /// `--orders` chooses part orders, which only the makespan objective sees.
+    pub(crate) fn allows_orders(self, orders: bool) -> Result<(), aerie::Error> {
+        if orders && self != Objective::Makespan {
+            return Err(MissionError::Option {
+                message: "--orders needs --objective makespan".into(),
+            }
+            .into());
+        }
+        Ok(())
+    }
+}
+
 /// Runs the mission; its errors' exit codes (3 the fleet cannot build the structure: a part
 /// too heavy, a battery too small, no plan; 4 a planner limit) are [`aerie::Error::kind`]'s.
 pub fn mission(args: &MissionArgs) -> Result<(), aerie::Error> {
@@ -90,21 +112,13 @@ pub fn mission(args: &MissionArgs) -> Result<(), aerie::Error> {
         }
         .into());
     }
-    if args.orders && args.objective != Objective::Makespan {
-        return Err(MissionError::Option {
-            message: "--orders needs --objective makespan".into(),
-        }
-        .into());
-    }
+    args.objective.allows_orders(args.orders)?;
     let settings = Settings {
         seed: args.seed,
         step_limit: args.allocation_steps,
         time_limit: args.allocation_time_limit,
         orders: args.orders,
-        restart: match args.objective {
-            Objective::TravelBalance => 0,
-            Objective::Makespan => mission::optimise::RESTART,
-        },
+        restart: args.objective.restart(),
         ..Settings::default()
     };
     let exact = ExactSettings {

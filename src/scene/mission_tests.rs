@@ -2,55 +2,8 @@
 
 use super::*;
 
-const BASE: &str = r#"
-name = "two"
-[durations]
-take_off = 5.0
-pick = 8.0
-assembly = 10.0
-landing = 5.0
-cooperative_pick = 12.0
-cooperative_assembly = 15.0
-battery_swap = 30.0
-[[location]]
-id = 1
-kind = "stock"
-position = [3.0, 0.0, 0.0]
-[[location]]
-id = 2
-kind = "assembly"
-position = [0.0, 0.0, 0.6]
-[[location]]
-id = 3
-kind = "stock"
-position = [3.0, 4.0, 0.0]
-[[location]]
-id = 4
-kind = "assembly"
-position = [0.0, 0.0, 0.7]
-[[location]]
-id = 5
-kind = "home"
-position = [6.0, 0.0, 0.0]
-[[uav]]
-name = "uav1"
-home = 5
-payload = 0.6
-speed = 2.0
-battery = 1200.0
-[[part]]
-name = "Base"
-shape = { box = [0.2, 0.2, 0.1] }
-position = [0.0, 0.0, 0.05]
-stock = 1
-assembly_location = 2
-[[part]]
-name = "Top"
-shape = { box = [0.1, 0.1, 0.1] }
-position = [0.0, 0.0, 0.15]
-stock = 3
-assembly_location = 4
-"#;
+/// Two stacked boxes and one UAV (shared with the CLI's scene-code tests); the tests edit it.
+const BASE: &str = include_str!("../../tests/fixtures/scenes/two_boxes.toml");
 
 fn mission(text: &str) -> Result<Scene, SceneError> {
     parse_mission(text, "s.toml", ".".as_ref())

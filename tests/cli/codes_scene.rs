@@ -7,54 +7,7 @@ use crate::run::{Arg, aerie, fails, write};
 use std::process::Output;
 
 /// A mission scene of two stacked boxes and one UAV; the tests edit it.
-const MISSION: &str = r#"name = "two"
-[durations]
-take_off = 5.0
-pick = 8.0
-assembly = 10.0
-landing = 5.0
-cooperative_pick = 12.0
-cooperative_assembly = 15.0
-battery_swap = 30.0
-[[location]]
-id = 1
-kind = "stock"
-position = [3.0, 0.0, 0.0]
-[[location]]
-id = 2
-kind = "assembly"
-position = [0.0, 0.0, 0.6]
-[[location]]
-id = 3
-kind = "stock"
-position = [3.0, 4.0, 0.0]
-[[location]]
-id = 4
-kind = "assembly"
-position = [0.0, 0.0, 0.7]
-[[location]]
-id = 5
-kind = "home"
-position = [6.0, 0.0, 0.0]
-[[uav]]
-name = "uav1"
-home = 5
-payload = 0.6
-speed = 2.0
-battery = 1200.0
-[[part]]
-name = "Base"
-shape = { box = [0.2, 0.2, 0.1] }
-position = [0.0, 0.0, 0.05]
-stock = 1
-assembly_location = 2
-[[part]]
-name = "Top"
-shape = { box = [0.1, 0.1, 0.1] }
-position = [0.0, 0.0, 0.15]
-stock = 3
-assembly_location = 4
-"#;
+const MISSION: &str = include_str!("../fixtures/scenes/two_boxes.toml");
 
 /// [`MISSION`] with `from` (which must occur) replaced by `to`.
 fn edit(from: &str, to: &str) -> String {

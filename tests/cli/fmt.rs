@@ -1,6 +1,7 @@
 //! `aerie fmt`: several files, `--check`, `--write` (atomic, permissions kept), broken files
 //! left alone.
 
+use crate::run::no_temporary_files;
 use assert_cmd::Command;
 use predicates::str::contains;
 use std::path::{Path, PathBuf};
@@ -106,12 +107,7 @@ fn fmt_write_rewrites_in_place_atomically() {
         let mode = std::fs::metadata(&messy).unwrap().permissions().mode();
         assert_eq!(mode & 0o777, 0o640);
     }
-    let left: Vec<_> = std::fs::read_dir(dir.path())
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .filter(|n| n.ends_with(".tmp"))
-        .collect();
-    assert!(left.is_empty(), "temporary files left: {left:?}");
+    no_temporary_files(dir.path());
     aerie()
         .args(["fmt", "--check"])
         .arg(&messy)

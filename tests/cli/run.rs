@@ -67,6 +67,17 @@ pub fn root(rel: &str) -> PathBuf {
     Path::new(ROOT).join(rel)
 }
 
+/// No temporary file of an atomic write is left in `dir`.
+#[track_caller]
+pub fn no_temporary_files(dir: &Path) {
+    let left: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".tmp"))
+        .collect();
+    assert!(left.is_empty(), "temporary files left: {left:?}");
+}
+
 /// Every `--help` stands on its own: no reference to documents a user of the binary does not
 /// have (the SPEC, the rustdoc, the repository's markdown files).
 #[test]

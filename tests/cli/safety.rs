@@ -3,7 +3,7 @@
 //! succeeded; inputs are regular files under the size limit, each refusal naming the path.
 //! Every run is under the 4 GB address-space limit of [`crate::run`].
 
-use crate::run::{aerie, aerie_with, fails, root, write};
+use crate::run::{aerie, aerie_with, fails, no_temporary_files, root, write};
 use std::os::unix::fs::symlink;
 use std::path::{Path, PathBuf};
 
@@ -130,12 +130,7 @@ fn mtp_with_a_bad_problem_leaves_the_domain_output_as_it_was() {
             .unwrap()
             .contains("defproblem")
     );
-    let left: Vec<_> = std::fs::read_dir(dir.path())
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .filter(|n| n.ends_with(".tmp"))
-        .collect();
-    assert!(left.is_empty(), "temporary files left: {left:?}");
+    no_temporary_files(dir.path());
 }
 
 #[test]
