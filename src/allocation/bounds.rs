@@ -143,7 +143,7 @@ impl Tables {
             inbound,
             back,
             max_trip,
-            topological: topological(model),
+            topological: model.plan_order(None),
         })
     }
 
@@ -344,31 +344,4 @@ fn water_level(bases: &mut [f64], work: f64) -> f64 {
         poured += room;
     }
     unreachable!("the last machine has infinite room")
-}
-
-/// The parts in an order where each follows its dependencies (a cycle, which no assembly
-/// plan has, is broken in the model's order).
-fn topological(model: &Model) -> Vec<usize> {
-    let n = model.parts.len();
-    let mut missing: Vec<usize> = model.parts.iter().map(|p| p.needs.len()).collect();
-    let mut dependents = vec![Vec::new(); n];
-    for (p, part) in model.parts.iter().enumerate() {
-        for &q in &part.needs {
-            dependents[q].push(p);
-        }
-    }
-    let mut out = Vec::with_capacity(n);
-    let mut done = vec![false; n];
-    while out.len() < n {
-        let p = (0..n)
-            .find(|&p| !done[p] && missing[p] == 0)
-            .or_else(|| (0..n).find(|&p| !done[p]))
-            .expect("a part is left");
-        done[p] = true;
-        out.push(p);
-        for &q in &dependents[p] {
-            missing[q] = missing[q].saturating_sub(1);
-        }
-    }
-    out
 }

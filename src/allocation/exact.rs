@@ -106,7 +106,6 @@ pub fn solve(
         cut_by_dominance: 0,
         improvements: 0,
         clock,
-        needed_by: needed_by(model),
     };
     let complete = search.run(root_timeline, root.value)?;
     let best_value = search.best.as_ref().map_or(f64::INFINITY, |b| b.1);
@@ -140,8 +139,6 @@ struct Search<'a> {
     cut_by_dominance: u64,
     improvements: u64,
     clock: Instant,
-    /// Per part, the parts that depend on it.
-    needed_by: Vec<Vec<usize>>,
 }
 
 /// The places of the UAVs (and whether each is landed) with the parts assembled.
@@ -275,7 +272,7 @@ impl<'a> Search<'a> {
         };
         if let Some(cost) = self.cost {
             let planned = cost.cost(model, &candidate);
-            if planned.is_none_or(|m| (m - value).abs() > 1e-6 * value.max(1.0)) {
+            if !super::timing::agrees(value, planned) {
                 return Err(AllocationError::ModelMismatch {
                     objective: cost.name().to_string(),
                     model: value,
@@ -313,7 +310,10 @@ impl<'a> Search<'a> {
             }
         }
         for p in 0..n {
-            let waited_for = self.needed_by[p].iter().any(|&q| done & (1u128 << q) == 0);
+            let waited_for = model.parts[p]
+                .needed_by
+                .iter()
+                .any(|&q| done & (1u128 << q) == 0);
             if done & (1u128 << p) != 0 && waited_for {
                 value.push(timeline.assembled[p].unwrap_or(0.0));
             }
@@ -334,16 +334,6 @@ impl<'a> Search<'a> {
         }
         false
     }
-}
-
-fn needed_by(model: &Model) -> Vec<Vec<usize>> {
-    let mut out = vec![Vec::new(); model.parts.len()];
-    for (p, part) in model.parts.iter().enumerate() {
-        for &q in &part.needs {
-            out[q].push(p);
-        }
-    }
-    out
 }
 
 /// What allocation.json records of an exact search (no wall times).

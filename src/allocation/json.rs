@@ -20,7 +20,7 @@
 //!                   "batch": 8, "orders": false, "restart": 0 },
 //!     "construction": { "hard": 0, "cost": null, "travel": 320.5, "balance": 0, "soft": 320.5 },
 //!     "steps": 21034, "accepted": 9120, "improvements": 4, "best_step": 1033, "restarts": 0,
-//!     "stopped_by": "unimproved_limit", "evaluations": 0, "cache_hits": 0
+//!     "runs": 1, "stopped_by": "unimproved_limit", "evaluations": 0, "cache_hits": 0
 //!   }
 //! }
 //! ```
@@ -113,9 +113,17 @@ pub struct Search {
     /// Restarts from the best candidate ([`Settings::restart`]).
     #[serde(default)]
     pub restarts: u64,
+    /// Independent runs of the search ([`super::solve_runs`]); this record is the best run's,
+    /// whose seed its settings give.
+    #[serde(default = "one")]
+    pub runs: u64,
     pub stopped_by: Stop,
     pub evaluations: u64,
     pub cache_hits: u64,
+}
+
+fn one() -> u64 {
+    1
 }
 
 /// The allocation.json form of a candidate.

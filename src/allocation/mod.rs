@@ -222,6 +222,14 @@ impl Score {
     pub fn le(&self, other: &Score) -> bool {
         self.compare(other) != Ordering::Greater
     }
+
+    /// Adds the cost function's value: `None` (no plan) is one more hard violation.
+    fn add_cost(&mut self, value: Option<f64>) {
+        match value {
+            Some(v) => self.cost = Some(v),
+            None => self.hard += 1,
+        }
+    }
 }
 
 /// What ended the local search.
@@ -334,6 +342,7 @@ pub fn solve_from(
         improvements: counters.improvements,
         best_step: counters.best_step,
         restarts: counters.restarts,
+        runs: 1,
         stopped_by,
         evaluations: eval.evaluations,
         cache_hits: eval.cache_hits,
@@ -351,6 +360,57 @@ pub fn solve_from(
     })
 }
 
+/// [`solve_from`] `runs` times, independently, on rayon's threads: run `k` (from 0) with the
+/// seed `settings.seed * runs + k`, only run 0 reporting `progress`. Returns the best result
+/// (ties: the earliest run) and every run's score in run order; the same on any number of
+/// threads.
+pub fn solve_runs(
+    model: &Model,
+    settings: &Settings,
+    runs: u64,
+    start: Option<&Candidate>,
+    cost: Option<&dyn Cost>,
+    progress: &mut dyn FnMut(&Progress),
+) -> Result<(Solved, Vec<Score>), AllocationError> {
+    let clock = Instant::now();
+    let runs = runs.max(1);
+    let run = |k: u64| Settings {
+        seed: settings.seed.wrapping_mul(runs).wrapping_add(k),
+        ..settings.clone()
+    };
+    let mut results: Vec<Option<Result<Solved, AllocationError>>> =
+        (0..runs).map(|_| None).collect();
+    rayon::in_place_scope(|scope| {
+        let (first, rest) = results.split_first_mut().expect("one run at least");
+        for (k, slot) in (1..).zip(rest) {
+            let settings = run(k);
+            scope.spawn(move |_| {
+                *slot = Some(solve_from(model, &settings, start, cost, &mut |_| {}))
+            });
+        }
+        *first = Some(solve_from(model, &run(0), start, cost, progress));
+    });
+    let solved = results
+        .into_iter()
+        .map(|r| r.expect("every run finished"))
+        .collect::<Result<Vec<Solved>, _>>()?;
+    let scores = solved.iter().map(|s| s.allocation.score).collect();
+    let mut best = solved
+        .into_iter()
+        .reduce(
+            |best, s| match s.allocation.score.lt(&best.allocation.score) {
+                true => s,
+                false => best,
+            },
+        )
+        .expect("one run at least");
+    if let Some(search) = &mut best.allocation.search {
+        search.runs = runs;
+    }
+    best.search_seconds = clock.elapsed().as_secs_f64() - best.construction_seconds;
+    Ok((best, scores))
+}
+
 /// The name of the paper's objective in allocation.json.
 pub const TRAVEL_BALANCE: &str = "travel+balance";
 
@@ -364,10 +424,7 @@ pub fn evaluate(
     let state = State::of(model, candidate);
     let mut score = state.score(balance_weight);
     if let Some(c) = cost {
-        match c.cost(model, candidate) {
-            Some(v) => score.cost = Some(v),
-            None => score.hard += 1,
-        }
+        score.add_cost(c.cost(model, candidate));
     }
     score
 }

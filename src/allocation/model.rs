@@ -6,7 +6,8 @@ use super::AllocationError;
 use super::timing::Place;
 use crate::assembly::AssemblyPlan;
 use crate::scene::{Durations, Location, Scene};
-use std::collections::HashMap;
+use std::cmp::Reverse;
+use std::collections::{BinaryHeap, HashMap};
 
 /// A part to assemble.
 #[derive(Debug, Clone, PartialEq)]
@@ -19,6 +20,8 @@ pub struct PartInfo {
     pub assembly: u32,
     /// Parts (indices into [`Model::parts`]) that must be assembled before it.
     pub needs: Vec<usize>,
+    /// Parts that need it (the converse of `needs`), in increasing order.
+    pub needed_by: Vec<usize>,
     /// Its tasks (indices into [`Model::tasks`]): one, or two halves for a two-UAV carry.
     pub tasks: Vec<usize>,
 }
@@ -192,8 +195,14 @@ impl Model {
                     .iter()
                     .filter_map(|n| index.get(n.as_str()).copied())
                     .collect(),
+                needed_by: Vec::new(),
                 tasks: task_ids,
             });
+        }
+        for p in 0..parts.len() {
+            for q in parts[p].needs.clone() {
+                parts[q].needed_by.push(p);
+            }
         }
         let homes = uavs
             .iter()
@@ -241,33 +250,41 @@ impl Model {
         for (k, &p) in priority.unwrap_or(&[]).iter().enumerate() {
             prio[p] = prio[p].min(k);
         }
+        // The assemblable parts, next first: those with a priority by it, then the others by
+        // the rule (without preconditions first, then a part another needs, then the scene's
+        // order).
+        let key = |p: usize| {
+            let part = &self.parts[p];
+            let rule = (!part.needs.is_empty(), part.needed_by.is_empty());
+            Reverse((
+                prio[p],
+                if prio[p] == usize::MAX {
+                    rule
+                } else {
+                    (false, false)
+                },
+                p,
+            ))
+        };
+        let mut ready = BinaryHeap::new();
         let mut missing: Vec<usize> = self.parts.iter().map(|p| p.needs.len()).collect();
-        let mut dependents = vec![Vec::new(); n];
-        for (p, part) in self.parts.iter().enumerate() {
-            for &q in &part.needs {
-                dependents[q].push(p);
-            }
-        }
+        ready.extend((0..n).filter(|&p| missing[p] == 0).map(key));
         let mut rank = vec![usize::MAX; n];
         for next in 0..n {
-            let open = |p: &usize| rank[*p] == usize::MAX;
-            let ready = |p: &usize| open(p) && missing[*p] == 0;
-            let unlocks = |p: &usize| (dependents[*p].is_empty(), *p);
-            let pick = (0..n)
-                .filter(|p| ready(p) && prio[*p] != usize::MAX)
-                .min_by_key(|&p| (prio[p], p))
-                .or_else(|| {
-                    (0..n)
-                        .filter(|p| open(p) && self.parts[*p].needs.is_empty())
-                        .min_by_key(unlocks)
-                })
-                .or_else(|| (0..n).filter(ready).min_by_key(unlocks));
+            let pick = ready.pop().map(|Reverse((_, _, p))| p);
             // A cycle of preconditions (not in a plan the assembly stage read or made): the
             // rest in the scene's order.
-            let p = pick.unwrap_or_else(|| (0..n).find(open).expect("a part is left"));
+            let p = pick.unwrap_or_else(|| {
+                (0..n)
+                    .find(|&p| rank[p] == usize::MAX)
+                    .expect("a part is left")
+            });
             rank[p] = next;
-            for &q in &dependents[p] {
+            for &q in &self.parts[p].needed_by {
                 missing[q] = missing[q].saturating_sub(1);
+                if missing[q] == 0 && rank[q] == usize::MAX {
+                    ready.push(key(q));
+                }
             }
         }
         rank

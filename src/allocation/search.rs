@@ -38,10 +38,21 @@ impl<'c> Evaluator<'c> {
     /// The score of a state; with a cost function, its value is looked up or computed.
     pub fn score(&mut self, state: &State) -> Score {
         let base = self.base(state);
-        let key = self.cost.map(|_| state.candidate().canonical(state.model));
+        let key = self.key(state);
         let mut round = [(base, key)];
         self.add_costs(state.model, &mut round);
         round[0].0
+    }
+
+    /// What the cost function is asked about a state: its candidate, made canonical when the
+    /// cache remembers candidates (the same mission is then one entry).
+    fn key(&self, state: &State) -> Option<Candidate> {
+        self.cost?;
+        let candidate = state.candidate();
+        Some(match self.cache_limit {
+            0 => candidate,
+            _ => candidate.canonical(state.model),
+        })
     }
 
     fn base(&self, state: &State) -> Score {
@@ -68,8 +79,7 @@ impl<'c> Evaluator<'c> {
                 continue;
             };
             apply(state, mv);
-            let key = self.cost.map(|_| state.candidate().canonical(state.model));
-            scored.push((self.base(state), key));
+            scored.push((self.base(state), self.key(state)));
             undo(state, mv);
             moves.push(Some(mv));
         }
@@ -85,13 +95,19 @@ impl<'c> Evaluator<'c> {
     }
 
     /// Completes scores with the cost function's values: from the cache, else computed (each
-    /// distinct candidate once, in parallel) and remembered while the cache has room.
+    /// distinct candidate once, in parallel) and remembered while the cache has room. With a
+    /// `cache_limit` of 0 every candidate is computed, with no lookup.
     fn add_costs(&mut self, model: &Model, scored: &mut [(Score, Option<Candidate>)]) {
         let Some(cost) = self.cost else { return };
         let key = |k: &Option<Candidate>| -> Candidate {
             k.clone()
                 .expect("a candidate per score with a cost function")
         };
+        if let ([(score, k)], 0) = (&mut *scored, self.cache_limit) {
+            self.evaluations += 1;
+            score.add_cost(cost.cost(model, &key(k)));
+            return;
+        }
         // Per score: its cached value, or the index of its candidate in `todo`.
         let mut found: Vec<Result<Option<f64>, usize>> = Vec::with_capacity(scored.len());
         let mut todo: Vec<Candidate> = Vec::new();
@@ -114,10 +130,7 @@ impl<'c> Evaluator<'c> {
         let computed: Vec<Option<f64>> = todo.par_iter().map(|c| cost.cost(model, c)).collect();
         self.evaluations += todo.len() as u64;
         for ((score, _), value) in scored.iter_mut().zip(found) {
-            match value.unwrap_or_else(|at| computed[at]) {
-                Some(v) => score.cost = Some(v),
-                None => score.hard += 1,
-            }
+            score.add_cost(value.unwrap_or_else(|at| computed[at]));
         }
         for (k, value) in todo.into_iter().zip(computed) {
             if self.cache.len() >= self.cache_limit {

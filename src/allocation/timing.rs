@@ -14,7 +14,7 @@
 //! the planner). The bounds and the exact search are built on it; the planner-in-the-loop
 //! score is always the planner's own.
 
-use super::{Candidate, Model};
+use super::{Candidate, Cost, Model};
 use crate::scene::Durations;
 
 /// The name of the makespan objective in allocation.json.
@@ -245,13 +245,43 @@ impl<'m> Timeline<'m> {
 /// its priority order), or why it cannot be flown. `None` without the scene's durations.
 pub fn makespan(model: &Model, candidate: &Candidate) -> Option<Result<f64, BatteryTooSmall>> {
     let mut timeline = Timeline::new(model)?;
-    let carriers = candidate.carriers(model);
     for p in model.plan_order(candidate.order.as_deref()) {
-        let mut c = carriers[p].clone();
-        c.sort_unstable();
-        if let Err(e) = timeline.assemble(p, &c) {
+        let carriers = match model.parts[p].tasks[..] {
+            [t] => [candidate.assignment[t]; 2],
+            [t, s] => {
+                let (u, w) = (candidate.assignment[t], candidate.assignment[s]);
+                [u.min(w), u.max(w)]
+            }
+            _ => unreachable!("a part has one or two tasks"),
+        };
+        let count = model.parts[p].tasks.len();
+        if let Err(e) = timeline.assemble(p, &carriers[..count]) {
             return Some(Err(e));
         }
     }
     Some(Ok(timeline.finish()))
+}
+
+/// [`Cost`]: the makespan of a candidate's mission from this model ([`makespan`]), `None` when a
+/// UAV's battery cannot fly one of its trips (or without the scene's durations). Microseconds
+/// per candidate where the planner takes milliseconds, so the local search can try hundreds of
+/// thousands; the optimiser then plans its result and checks that the planner agrees
+/// ([`agrees`]).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct TimingCost;
+
+impl Cost for TimingCost {
+    fn name(&self) -> &str {
+        MAKESPAN
+    }
+
+    fn cost(&self, model: &Model, candidate: &Candidate) -> Option<f64> {
+        makespan(model, candidate)?.ok()
+    }
+}
+
+/// Whether a planned makespan is the model's (to a relative 1e-6: the model repeats the
+/// planner's floating-point operations, so in practice to the bit).
+pub fn agrees(modelled: f64, planned: Option<f64>) -> bool {
+    planned.is_some_and(|p| (p - modelled).abs() <= 1e-6 * modelled.abs().max(1.0))
 }

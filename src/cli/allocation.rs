@@ -33,31 +33,33 @@ pub struct AllocateArgs {
     /// Seconds of travel one unit of the balance penalty costs.
     #[arg(long, default_value_t = Settings::default().balance_weight)]
     balance_weight: f64,
-    /// Late Acceptance's history length.
-    #[arg(long, default_value_t = Settings::default().history)]
-    history: usize,
-    /// Stop the local search after this many steps ...
-    #[arg(long, default_value_t = Settings::default().step_limit)]
-    steps: u64,
-    /// ... after this many steps without improvement ...
-    #[arg(long, default_value_t = Settings::default().unimproved_limit)]
-    unimproved: u64,
+    /// Late Acceptance's history length (default: 400 for travel-balance, 20000 for makespan).
+    #[arg(long, value_name = "STEPS")]
+    history: Option<usize>,
+    /// Stop the local search after this many steps (default: 200000; 400000 in each of the
+    /// makespan objective's 4 runs) ...
+    #[arg(long, value_name = "N")]
+    steps: Option<u64>,
+    /// ... after this many steps without improvement (default: 20000; 200000 for makespan) ...
+    #[arg(long, value_name = "N")]
+    unimproved: Option<u64>,
     /// ... or after this many seconds.
     #[arg(long, default_value_t = Settings::default().time_limit)]
     time_limit: f64,
     /// What the allocation minimises: the paper's travel time and balance, or the makespan of
-    /// the timed plan the HTN planner finds for each candidate (then travel and balance),
-    /// searched from the travel + balance result.
+    /// the timed plan (then travel and balance), searched from the travel + balance result on
+    /// the mission's timing model, allocations and part orders, the result planned by the HTN
+    /// planner, which must agree.
     #[arg(long, value_enum, default_value_t = Objective::TravelBalance)]
     objective: Objective,
-    /// With `--objective makespan`: search the order of the parts too (the problem's
-    /// `priority` facts).
+    /// With `--objective makespan`: keep the domain's own order of the parts (search the
+    /// allocation only, not the problem's `priority` facts).
     #[arg(long)]
-    orders: bool,
+    domain_order: bool,
     /// Prove the least makespan over every allocation and part order (branch and bound from
     /// the travel + balance result, `--time-limit` seconds at most), or say how far the proof
     /// got: its best allocation and bound.
-    #[arg(long, conflicts_with_all = ["orders", "objective"])]
+    #[arg(long, conflicts_with_all = ["domain_order", "objective"])]
     exact: bool,
     /// No progress bar (there is none anyway when standard error is not a terminal).
     #[arg(long)]
@@ -93,18 +95,16 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
         None => assembly::plan(&scene)?.plan,
     };
     let model = Model::new(&scene, &plan)?;
+    let defaults = args.objective.settings(args.domain_order)?;
     let settings = Settings {
         seed: args.seed,
         balance_weight: args.balance_weight,
-        history: args.history,
-        step_limit: args.steps,
-        unimproved_limit: args.unimproved,
+        history: args.history.unwrap_or(defaults.history),
+        step_limit: args.steps.unwrap_or(defaults.step_limit),
+        unimproved_limit: args.unimproved.unwrap_or(defaults.unimproved_limit),
         time_limit: args.time_limit,
-        orders: args.orders,
-        restart: args.objective.restart(),
-        ..Settings::default()
+        ..defaults
     };
-    args.objective.allows_orders(args.orders)?;
     let bar = (!args.no_progress && std::io::stderr().is_terminal()).then(|| {
         let bar = ProgressBar::new(settings.step_limit);
         bar.set_style(
@@ -169,8 +169,9 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
             let bound = allocation::bounds::lower_bound(&model);
             found = match (o.makespan, bound) {
                 (Some(m), Some(b)) => format!(
-                    "; makespan {m:.1} s (travel + balance's allocation: {tb}), bound {:.1} s, \
-                     gap {:.1}%",
+                    "; makespan {m:.1} s ({}; travel + balance's allocation: {tb}), bound \
+                     {:.1} s, gap {:.1}%",
+                    o.scored_by.describe(),
                     b.value,
                     100.0 * b.gap(m)
                 ),

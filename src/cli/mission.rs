@@ -31,24 +31,26 @@ pub struct MissionArgs {
     /// The folder for the nine files (created if needed); default `out/SCENE-NAME`.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
-    /// Stop the allocation's local search after this many steps.
-    #[arg(long, default_value_t = Settings::default().step_limit)]
-    allocation_steps: u64,
+    /// Stop the allocation's local search after this many steps (default: 200000 for
+    /// travel-balance; 400000 in each of the makespan objective's 4 runs).
+    #[arg(long, value_name = "N")]
+    allocation_steps: Option<u64>,
     /// ... or after this many seconds.
     #[arg(long, value_name = "SECS", default_value_t = Settings::default().time_limit)]
     allocation_time_limit: f64,
     /// What the allocation minimises: the paper's travel time and balance, or the makespan of
-    /// the timed plan the HTN planner finds for each candidate (then travel and balance).
+    /// the timed plan (then travel and balance): searched on the mission's timing model,
+    /// allocations and part orders, the result planned by the HTN planner, which must agree.
     #[arg(long, value_enum, default_value_t = Objective::TravelBalance)]
     objective: Objective,
-    /// With `--objective makespan`: search the order of the parts too (the problem's
-    /// `priority` facts).
+    /// With `--objective makespan`: keep the domain's own order of the parts (search the
+    /// allocation only, not the problem's `priority` facts).
     #[arg(long)]
-    orders: bool,
+    domain_order: bool,
     /// Prove the least makespan over every allocation and part order (branch and bound from
     /// the travel + balance result, `--allocation-time-limit` seconds at most), or say how far
     /// the proof got: its best mission and bound.
-    #[arg(long, conflicts_with_all = ["orders", "objective"])]
+    #[arg(long, conflicts_with_all = ["domain_order", "objective"])]
     exact: bool,
     /// Stop the HTN search after this many seconds ...
     #[arg(long, value_name = "SECS", default_value_t = Limits::default().time.as_secs_f64())]
@@ -75,24 +77,21 @@ pub(crate) enum Objective {
 }
 
 impl Objective {
-    /// The local search's restart period: the planner-in-the-loop search restarts from its
-    /// best candidate, travel + balance never does.
-    pub(crate) fn restart(self) -> u64 {
+    /// The objective's search settings before the command line's: the paper's defaults, or
+    /// the makespan objective's ([`mission::optimise::settings`]), with the domain's order of
+    /// parts kept for `--domain-order`, which only the makespan objective searches.
+    pub(crate) fn settings(self, domain_order: bool) -> Result<Settings, aerie::Error> {
         match self {
-            Objective::TravelBalance => 0,
-            Objective::Makespan => mission::optimise::RESTART,
-        }
-    }
-
-    /// `--orders` chooses part orders, which only the makespan objective sees.
-    pub(crate) fn allows_orders(self, orders: bool) -> Result<(), aerie::Error> {
-        if orders && self != Objective::Makespan {
-            return Err(MissionError::Option {
-                message: "--orders needs --objective makespan".into(),
+            Objective::TravelBalance if domain_order => Err(MissionError::Option {
+                message: "--domain-order needs --objective makespan".into(),
             }
-            .into());
+            .into()),
+            Objective::TravelBalance => Ok(Settings::default()),
+            Objective::Makespan => Ok(Settings {
+                orders: !domain_order,
+                ..mission::optimise::settings()
+            }),
         }
-        Ok(())
     }
 }
 
@@ -112,14 +111,12 @@ pub fn mission(args: &MissionArgs) -> Result<(), aerie::Error> {
         }
         .into());
     }
-    args.objective.allows_orders(args.orders)?;
+    let defaults = args.objective.settings(args.domain_order)?;
     let settings = Settings {
         seed: args.seed,
-        step_limit: args.allocation_steps,
+        step_limit: args.allocation_steps.unwrap_or(defaults.step_limit),
         time_limit: args.allocation_time_limit,
-        orders: args.orders,
-        restart: args.objective.restart(),
-        ..Settings::default()
+        ..defaults
     };
     let exact = ExactSettings {
         time_limit: args.allocation_time_limit,

@@ -8,6 +8,7 @@
 //! own from a small pool.
 
 use super::{Limits, MissionDomain, MissionError, problem};
+use crate::allocation::timing::{self, TimingCost};
 use crate::allocation::{self, Candidate, Model};
 use crate::assembly::AssemblyPlan;
 use crate::htn::{Planner, Problem, Sym, Term};
@@ -229,38 +230,105 @@ pub struct Optimised {
     pub travel_balance: Option<f64>,
     /// The makespan of the optimised allocation's plan.
     pub makespan: Option<f64>,
+    /// How the result was scored: by the timing model, which the planner confirmed on it, or
+    /// by the planner in the loop, after it disagreed with the model.
+    pub scored_by: ScoredBy,
 }
 
-/// Steps without an accepted move before the planner-in-the-loop search restarts from its best
-/// candidate ([`allocation::Settings::restart`]): its neighbourhood is then all evaluated.
+/// Which makespan the optimiser's search minimised.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ScoredBy {
+    /// [`timing::TimingCost`]: the planner's makespan of the result is the model's.
+    TimingModel,
+    /// The model's result planned to another makespan (a domain that is not the model's), so
+    /// the search went on from it with the planner's makespan as the cost ([`PlannerCost`]).
+    Planner,
+}
+
+impl ScoredBy {
+    /// How the summaries say it.
+    pub fn describe(self) -> &'static str {
+        match self {
+            ScoredBy::TimingModel => "searched on the timing model, confirmed by the planner",
+            ScoredBy::Planner => {
+                "the planner disagreed with the timing model: searched with the planner in the loop"
+            }
+        }
+    }
+}
+
+/// Steps without an accepted move before the planner-in-the-loop search restarts from its
+/// best candidate ([`allocation::Settings::restart`]).
 pub const RESTART: u64 = 400;
 
-/// Runs the paper's objective (travel + balance), then the local search with the planner's
-/// makespan as the cost from its result: the makespan is never worse than the paper
-/// objective's.
+/// Independent runs of the timing model's search ([`allocation::solve_runs`]).
+pub const RUNS: u64 = 4;
+
+/// The makespan objective's search, per run: 400,000 steps (or 200,000 without a new best),
+/// a history of 20,000 steps (a long history: the makespan is flat, set by one UAV, and a
+/// short one settles on the first plateau), part orders searched, moves one at a time and no
+/// cache (a candidate costs microseconds on the timing model).
+pub fn settings() -> allocation::Settings {
+    allocation::Settings {
+        step_limit: 400_000,
+        unimproved_limit: 200_000,
+        history: 20_000,
+        orders: true,
+        batch: 1,
+        cache_limit: 0,
+        ..allocation::Settings::default()
+    }
+}
+
+/// Runs the paper's objective (travel + balance, its default settings with the seed and
+/// balance weight of `settings`), then [`RUNS`] Late Acceptance runs from its result with the
+/// makespan of the timing model ([`TimingCost`]) as the cost, with `settings`; then plans the
+/// best candidate. When the planner's makespan is the model's, that is the result; otherwise (a
+/// domain the model does not describe) the search goes on from it with the planner in the
+/// loop (batches on rayon's threads, its cache, restarts). The makespan is never worse than
+/// the paper objective's.
 pub fn optimise(
     cost: &PlannerCost,
     model: &Model,
     settings: &allocation::Settings,
     progress: &mut dyn FnMut(&allocation::Progress),
 ) -> Result<Optimised, MissionError> {
+    let defaults = allocation::Settings::default();
     let paper = allocation::Settings {
-        orders: false,
-        ..settings.clone()
+        seed: settings.seed,
+        balance_weight: settings.balance_weight,
+        ..defaults.clone()
     };
     let plain = allocation::solve(model, &paper, None, &mut |_| {})?;
     let travel_balance = cost.plan_makespan(model, &plain.candidate);
-    let solved = allocation::solve_from(
-        model,
-        settings,
-        Some(&plain.candidate),
-        Some(cost),
-        progress,
-    )?;
+    let start = Some(&plain.candidate);
+    let timing = Some(&TimingCost as &dyn allocation::Cost);
+    let (modelled, _) = allocation::solve_runs(model, settings, RUNS, start, timing, progress)?;
+    let planned = cost.plan_makespan(model, &modelled.candidate);
+    if let Some(m) = modelled.allocation.score.cost
+        && timing::agrees(m, planned)
+    {
+        return Ok(Optimised {
+            solved: modelled,
+            travel_balance,
+            makespan: planned,
+            scored_by: ScoredBy::TimingModel,
+        });
+    }
+    let in_the_loop = allocation::Settings {
+        batch: defaults.batch,
+        cache_limit: defaults.cache_limit,
+        history: defaults.history,
+        restart: RESTART,
+        ..settings.clone()
+    };
+    let start = Some(&modelled.candidate);
+    let solved = allocation::solve_from(model, &in_the_loop, start, Some(cost), progress)?;
     let makespan = solved.allocation.score.cost;
     Ok(Optimised {
         solved,
         travel_balance,
         makespan,
+        scored_by: ScoredBy::Planner,
     })
 }

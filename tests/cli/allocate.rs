@@ -200,24 +200,38 @@ fn allocate_exact_proves_the_optimum_and_records_it() {
 }
 
 #[test]
-fn allocate_objective_makespan_plans_the_candidates() {
-    let args = ["--objective", "makespan", "--orders", "--steps", "300"];
+fn allocate_objective_makespan_searches_the_timing_model_and_the_planner_confirms() {
+    let args = ["--objective", "makespan", "--steps", "3000"];
     let (json, said) = allocated(&args);
     assert_eq!(json["objective"]["name"], "makespan");
-    assert!(json["score"]["cost"].as_f64().unwrap() > 181.35, "{json}");
+    assert!(json["score"]["cost"].as_f64().unwrap() >= 181.353, "{json}");
     let search = &json["search"];
-    assert!(search["evaluations"].as_u64().unwrap() > 0, "{json}");
+    assert_eq!(search["runs"], 4, "{json}");
+    assert_eq!(search["steps"], 3000, "{json}");
+    assert_eq!(search["evaluations"], 3001, "{json}");
     assert_eq!(search["settings"]["orders"], true);
-    assert!(
-        said.contains("(travel + balance's allocation: 255.9 s), bound 158.8 s"),
-        "{said}"
-    );
+    assert_eq!(search["settings"]["history"], 20000);
+    for key in [
+        "searched on the timing model, confirmed by the planner",
+        "travel + balance's allocation: 277.9 s), bound 158.8 s",
+    ] {
+        assert!(said.contains(key), "{key} in {said}");
+    }
+    let (json, _) = allocated(&[
+        "--objective",
+        "makespan",
+        "--domain-order",
+        "--steps",
+        "300",
+    ]);
+    assert_eq!(json["search"]["settings"]["orders"], false);
+    assert_eq!(json["order"], serde_json::Value::Null);
     aerie()
-        .args(["allocate", "--orders"])
+        .args(["allocate", "--domain-order"])
         .assert()
         .failure()
         .stderr(predicate::str::contains(
-            "--orders needs --objective makespan",
+            "--domain-order needs --objective makespan",
         ));
 }
 

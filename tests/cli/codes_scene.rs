@@ -242,8 +242,8 @@ fn mission_options_out_of_range_are_refused_before_any_work() {
             "--plan-time-limit 0 must be a positive number of seconds",
         ),
         (
-            ["--orders", "--quiet"],
-            "--orders needs --objective makespan",
+            ["--domain-order", "--quiet"],
+            "--domain-order needs --objective makespan",
         ),
     ] {
         let mut args: Vec<Arg> = vec![&"mission", &"--out", &out];

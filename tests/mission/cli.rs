@@ -268,13 +268,7 @@ fn the_makespan_objective_reports_the_paper_objectives_makespan_the_bound_and_th
     let out = dir.path().join("out");
     let summary = mission(
         &out,
-        &[
-            "--objective",
-            "makespan",
-            "--orders",
-            "--allocation-steps",
-            "300",
-        ],
+        &["--objective", "makespan", "--allocation-steps", "300"],
     );
     for key in [
         "lower bound",
@@ -287,9 +281,40 @@ fn the_makespan_objective_reports_the_paper_objectives_makespan_the_bound_and_th
     }
     let json = std::fs::read_to_string(out.join("allocation.json")).unwrap();
     assert!(json.contains("\"name\": \"makespan\""), "{json}");
-    let done = aerie(&["mission", "--orders", "--out", out.to_str().unwrap()]).failure();
+    let args = ["mission", "--domain-order", "--out", out.to_str().unwrap()];
+    let done = aerie(&args).failure();
     let err = String::from_utf8_lossy(&done.get_output().stderr).to_string();
-    assert!(err.contains("--orders needs --objective makespan"), "{err}");
+    assert!(
+        err.contains("--domain-order needs --objective makespan"),
+        "{err}"
+    );
+}
+
+/// The default optimiser (the makespan objective, no `--exact`) flies arcas11's proven optimum
+/// with its 4 UAVs for several seeds, within its default step budget, and `aerie validate`
+/// accepts the plan.
+#[test]
+fn the_makespan_objective_reaches_the_proven_optimum_and_its_plan_validates() {
+    let dir = tempfile::tempdir().unwrap();
+    for seed in ["0", "1", "2"] {
+        let out = dir.path().join(seed);
+        let summary = mission(&out, &["--objective", "makespan", "--seed", seed]);
+        assert!(
+            summary.contains("makespan 181.4 s"),
+            "seed {seed}:\n{summary}"
+        );
+        let json = std::fs::read_to_string(out.join("allocation.json")).unwrap();
+        let json: serde_json::Value = serde_json::from_str(&json).unwrap();
+        let makespan = json["score"]["cost"].as_f64().unwrap();
+        assert!((makespan - 181.353).abs() < 1e-3, "seed {seed}: {makespan}");
+        let search = &json["search"];
+        assert_eq!(search["runs"], 4, "seed {seed}");
+        assert!(search["steps"].as_u64().unwrap() <= 400_000, "seed {seed}");
+        assert_ne!(search["stopped_by"], "time_limit", "seed {seed}");
+        let files = ["problem.jshop", "plan.txt"].map(|f| out.join(f).display().to_string());
+        let domain = format!("{}/domains/uav_assembly.jshop", env!("CARGO_MANIFEST_DIR"));
+        aerie(&["validate", &domain, &files[0], &files[1]]).success();
+    }
 }
 
 #[test]

@@ -3,7 +3,7 @@
 //! fleet sizes, short batteries (swaps, missions that cannot be flown) and random part orders,
 //! the model's makespan is the planner's to the bit and no mission beats the bound.
 
-use aerie::allocation::{Candidate, Model, bounds, paper, timing};
+use aerie::allocation::{Candidate, Model, Stop, bounds, paper, timing};
 use aerie::mission::{Limits, MissionDomain, optimise::PlannerCost};
 use aerie::scene::{self, Scene};
 
@@ -148,15 +148,70 @@ fn without_durations_there_is_no_timing_and_no_bound() {
     assert!(bounds::lower_bound(&model).is_none());
 }
 
-/// The planner in the loop on arcas11 with its 4 UAVs, part orders searched, a fixed seed and
-/// a step limit (the same result on any machine).
+/// A cost that plans every candidate and asserts that the timing model agrees: a search run
+/// with it checks the model on the candidates a search visits (near the best ones, which
+/// random candidates seldom are).
+struct Agreeing<'d> {
+    planner: PlannerCost<'d>,
+    checked: std::sync::atomic::AtomicUsize,
+}
+
+impl aerie::allocation::Cost for Agreeing<'_> {
+    fn name(&self) -> &str {
+        "makespan"
+    }
+
+    fn cost(&self, model: &Model, candidate: &Candidate) -> Option<f64> {
+        let planned = self.planner.plan_makespan(model, candidate);
+        let modelled = timing::makespan(model, candidate).unwrap().ok();
+        assert_eq!(planned, modelled, "{candidate:?}");
+        self.checked
+            .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        planned
+    }
+}
+
+/// Runs 600 steps of the makespan search on arcas11 with `uavs` UAVs of `battery` seconds,
+/// every candidate planned and modelled; returns how many were compared.
+fn search_agrees(uavs: usize, battery: f64, seed: u64) -> usize {
+    let mut scene = scene::arcas11_mission().with_fleet(uavs).unwrap();
+    scene.uavs.iter_mut().for_each(|u| u.battery = battery);
+    let plan = aerie::assembly::plan(&scene).unwrap().plan;
+    let model = Model::new(&scene, &plan).unwrap();
+    let domain = MissionDomain::embedded().unwrap();
+    let cost = Agreeing {
+        planner: PlannerCost::new(&domain, &scene, &plan, &model, Limits::default()).unwrap(),
+        checked: 0.into(),
+    };
+    let settings = aerie::allocation::Settings {
+        seed,
+        step_limit: 600,
+        history: 50,
+        ..aerie::mission::optimise::settings()
+    };
+    aerie::allocation::solve(&model, &settings, Some(&cost), &mut |_| {}).unwrap();
+    cost.checked.into_inner()
+}
+
+#[test]
+fn the_timing_model_is_the_planners_makespan_on_the_candidates_a_search_visits() {
+    // 4 UAVs as the scene; 3 with 250 s batteries (swaps at home); 6 (two-UAV parts by pairs
+    // from more homes)
+    let mut checked = 0;
+    for (uavs, battery, seed) in [(4, 1200.0, 0), (3, 250.0, 1), (6, 1200.0, 2)] {
+        let n = search_agrees(uavs, battery, seed);
+        assert!(n > 500, "{uavs} UAVs: {n} candidates");
+        checked += n;
+    }
+    assert!(checked > 1_800, "{checked}");
+}
+
+/// The makespan objective on arcas11 with its 4 UAVs, a fixed seed and its default step
+/// budget (the same result on any machine).
 fn optimised(seed: u64) -> aerie::mission::Mission {
     let settings = aerie::allocation::Settings {
         seed,
-        orders: true,
-        restart: aerie::mission::optimise::RESTART,
-        step_limit: 3_000,
-        ..aerie::allocation::Settings::default()
+        ..aerie::mission::optimise::settings()
     };
     let options = aerie::mission::MissionOptions {
         allocator: aerie::mission::Allocator::Optimise(settings),
@@ -166,30 +221,36 @@ fn optimised(seed: u64) -> aerie::mission::Mission {
 }
 
 #[test]
-fn the_planner_in_the_loop_beats_the_papers_allocation_and_objective_on_arcas11() {
+fn the_makespan_objective_reaches_arcas11s_proven_optimum_and_beats_the_papers() {
     let paper = super::run(
         &scene::arcas11_mission(),
         Some(super::paper_allocation()),
         None,
     );
     let paper = paper.schedule.schedule.makespan;
-    let seed = 0;
-    let m = optimised(seed);
-    let makespan = m.schedule.schedule.makespan;
-    // the mission flies the plan the search scored, and it passes the mission checks
-    assert_eq!(m.allocation.score.cost, Some(makespan), "seed {seed}");
-    assert_eq!(m.allocation.objective.name, "makespan");
-    assert!(m.allocation.order.is_some());
-    super::checked(&m);
-    let travel_balance = m.travel_balance.unwrap().unwrap();
-    assert!(
-        makespan <= travel_balance,
-        "seed {seed}: {makespan} > {travel_balance}"
-    );
-    assert!(
-        makespan < paper,
-        "seed {seed}: {makespan} against Listing 4's {paper}"
-    );
-    let bound = m.bound.unwrap();
-    assert!(bound.value <= makespan && bound.gap(makespan) >= 0.0);
+    for seed in [3, 4] {
+        let m = optimised(seed);
+        let makespan = m.schedule.schedule.makespan;
+        // the proven optimum (tests/mission/exact.rs), within the default budget
+        assert!((makespan - 181.353).abs() < 1e-3, "seed {seed}: {makespan}");
+        let search = m.allocation.search.as_ref().unwrap();
+        assert_eq!(search.runs, aerie::mission::optimise::RUNS);
+        assert!(search.steps <= 400_000 && search.stopped_by != Stop::TimeLimit);
+        // the mission flies the plan the search scored, and it passes the mission checks
+        assert_eq!(m.allocation.score.cost, Some(makespan), "seed {seed}");
+        assert_eq!(m.allocation.objective.name, "makespan");
+        assert!(m.allocation.order.is_some());
+        super::checked(&m);
+        let travel_balance = m.travel_balance.unwrap().unwrap();
+        assert!(
+            makespan < travel_balance,
+            "seed {seed}: {makespan} > {travel_balance}"
+        );
+        assert!(
+            makespan < paper,
+            "seed {seed}: {makespan} against Listing 4's {paper}"
+        );
+        let bound = m.bound.unwrap();
+        assert!(bound.value <= makespan && bound.gap(makespan) >= 0.0);
+    }
 }
