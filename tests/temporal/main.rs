@@ -4,6 +4,7 @@
 #[path = "../support/mod.rs"]
 mod support;
 
+mod exclusive;
 mod fuzz;
 mod gantt;
 mod mtp;

@@ -45,6 +45,16 @@
 //!   timed operator changes does.
 //! * `(:- (mtp-bookkeeping P...) nil)`: the predicates `P...` are bookkeeping (a task counter
 //!   such as `remaining_tasks`): changing them does not serialise the plan.
+//! * `(:- (mtp-exclusive TYPE...) nil)`: every constant `c` with a fact `(TYPE c)` is an
+//!   exclusive resource, which a timed step naming it occupies for its duration. Whether an
+//!   argument is one is known only when the step is applied, so every constant or variable
+//!   argument `C` of a timed operator's head gets `(or (mtp-busy C ?e) ((not (mtp-busy C ?e))
+//!   (assign ?e 0)))` in the precondition (`?e` joins the maxima of the start) and, in the
+//!   effects, `(forall nil (TYPE C) ((mtp-busy C ?e)))` deleted and `(forall nil (TYPE C)
+//!   ((mtp-busy C END)))` added: a `forall` over no variables is JSHOP2's conditional effect. A
+//!   term that is no resource never gets a `mtp-busy` atom, so it reads 0 and delays nothing.
+//!   The types must be fixed facts (no operator changes them, no axiom defines them), as
+//!   `aerie validate` reads them from the initial state.
 //!
 //! The declarations are dropped from the output.
 //!
@@ -117,6 +127,8 @@ pub fn domain_source(source: &Source) -> Result<(Mtp, Diagnostics), Diagnostics>
 const DECL_TIMELINE: &str = "mtp-timeline";
 const DECL_BOOKKEEPING: &str = "mtp-bookkeeping";
 const DECL_EXCLUSIVE: &str = "mtp-exclusive";
+/// `(mtp-busy C T)`: exclusive resource `C` is occupied until `T`.
+const BUSY: &str = "mtp-busy";
 
 fn name(s: &str) -> Name {
     Name {
@@ -281,6 +293,47 @@ pub fn exclusive(domain: &Domain) -> Result<Vec<String>, Error> {
         .into_iter()
         .map(|(t, _)| t)
         .collect())
+}
+
+/// The exclusive resource types, each once; `Err` for one that an operator changes or an axiom
+/// defines: MTP tests a step's arguments against the type when the step is applied, `aerie
+/// validate` against the initial state, and both must name the same resources.
+fn exclusive_types(domain: &Domain) -> Result<Vec<String>, Error> {
+    let mut types: Vec<(String, Span)> = Vec::new();
+    for (t, span) in declarations(domain)?.exclusive {
+        if !types.iter().any(|(u, _)| *u == t) {
+            types.push((t, span));
+        }
+    }
+    for e in &domain.elements {
+        let (what, atoms): (String, Vec<&PredAtom>) = match e {
+            Element::Operator(op) => (
+                format!("the operator `{}` changes it", op.head.name.name),
+                effect_atoms(&op.delete)
+                    .chain(effect_atoms(&op.add))
+                    .map(|(a, _)| a)
+                    .collect(),
+            ),
+            Element::Axiom(ax) if !is_decl(ax) => match &ax.head {
+                Atom::Pred(h) => ("an axiom defines it".into(), vec![h]),
+                Atom::Var(_) => continue,
+            },
+            _ => continue,
+        };
+        if let Some(a) = atoms
+            .iter()
+            .find(|a| types.iter().any(|(t, _)| a.pred.name == *t))
+        {
+            return Err(Error {
+                message: format!(
+                    "`{}` is declared an exclusive resource type, which must be a fixed set of facts of the initial state, but {what}",
+                    a.pred.name
+                ),
+                span: a.span,
+            });
+        }
+    }
+    Ok(types.into_iter().map(|(t, _)| t).collect())
 }
 
 /// Atoms of an effect list that change the state (protections do not).
@@ -527,7 +580,10 @@ pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
                 .collect(),
             _ => vec![],
         };
-        if let Some(a) = own.iter().find(|a| a.pred.name.starts_with("mtp-time-")) {
+        if let Some(a) = own
+            .iter()
+            .find(|a| a.pred.name.starts_with("mtp-time-") || a.pred.name == BUSY)
+        {
             return Err(Error {
                 message: format!(
                     "the domain is already timed: it keeps MTP's own `{}` atoms, as the output of `aerie mtp` does; plan it as it is, without --mtp",
@@ -566,6 +622,7 @@ pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
         keys: timelines(domain)?,
     };
     let through_axioms = timeline_axioms(domain, &timelines);
+    let exclusive = exclusive_types(domain)?;
     let prefix = fresh_prefix(domain);
     let timed_names: BTreeSet<String> = ops.iter().map(|o| o.head.name.name.clone()).collect();
 
@@ -574,7 +631,14 @@ pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
         match e {
             Element::Axiom(ax) if is_decl(ax) => {}
             Element::Operator(op) if timed(op) => {
-                let out = operator(op, &timelines, &through_axioms, &prefix, &mut warnings)?;
+                let out = operator(
+                    op,
+                    &timelines,
+                    &through_axioms,
+                    &exclusive,
+                    &prefix,
+                    &mut warnings,
+                )?;
                 elements.push(Element::Operator(out));
             }
             Element::Method(m) => {

@@ -24,6 +24,49 @@ fn time_query(t: &Touch, w: &str, r: &str) -> Expr {
     }
 }
 
+/// The end of the last step that occupied an exclusive resource, 0 for one never occupied:
+/// `(or (mtp-busy C ?e) ((not (mtp-busy C ?e)) (assign ?e 0)))`. A resource is only ever
+/// written, so one time is all it needs. A term that is no resource never gets a `mtp-busy`
+/// atom, so it reads 0 and delays nothing.
+fn busy_query(c: &Term, e: &str) -> Expr {
+    let stored = Expr::Atom(atom(BUSY, vec![c.clone(), tvar(e)]));
+    let untouched = conj(vec![
+        Expr::Not {
+            expr: Box::new(stored.clone()),
+            span: Span::default(),
+        },
+        assign(e, num(0.0)),
+    ]);
+    Expr::Or {
+        items: vec![stored, untouched],
+        span: Span::default(),
+    }
+}
+
+/// `(forall nil (or (TYPE C)...) ((mtp-busy C T)))`: the busy atom of `C`, changed only when `C`
+/// is of an exclusive type (known only when the step is applied: the effect list is
+/// conditional through `forall`, which binds nothing here).
+fn busy_effect(c: &Term, t: &str, types: &[String]) -> Effect {
+    let mut tests: Vec<Expr> = types
+        .iter()
+        .map(|ty| Expr::Atom(atom(ty, vec![c.clone()])))
+        .collect();
+    let condition = if tests.len() == 1 {
+        tests.pop().expect("one type")
+    } else {
+        Expr::Or {
+            items: tests,
+            span: Span::default(),
+        }
+    };
+    Effect::Forall {
+        vars: vec![],
+        condition,
+        atoms: vec![atom(BUSY, vec![c.clone(), tvar(t)])],
+        span: Span::default(),
+    }
+}
+
 /// `(mtp-time-P KEY... W R)`: the stored times of a timeline.
 fn stored(t: &Touch, w: &str, r: &str) -> Effect {
     let mut args = t.key.to_vec();
@@ -58,11 +101,21 @@ fn with_effects(effects: &Effects, extra: Vec<Effect>) -> Effects {
     }
 }
 
+/// A term of the head, equal to another when written the same.
+struct Named<'a>(&'a Term);
+
+impl PartialEq for Named<'_> {
+    fn eq(&self, other: &Self) -> bool {
+        self.0.to_string() == other.0.to_string()
+    }
+}
+
 /// The stamped operator.
 pub(super) fn operator(
     op: &Operator,
     timelines: &Timelines,
     through_axioms: &HashSet<String>,
+    exclusive: &[String],
     prefix: &str,
     warnings: &mut Vec<Warning>,
 ) -> Result<Operator, Error> {
@@ -141,6 +194,21 @@ pub(super) fn operator(
         })
     });
     let (reads, writes) = touches(reads, writes);
+    // every constant or variable argument of the head may name an exclusive resource, which the
+    // step then writes (a resource's timeline is its own, apart from the predicates' timelines)
+    let busy: Vec<&Term> = if exclusive.is_empty() {
+        vec![]
+    } else {
+        let named = op
+            .head
+            .args
+            .iter()
+            .filter(|a| matches!(a, Term::Var(_) | Term::Const(_)));
+        touches(std::iter::empty(), named.map(Named)).1
+    }
+    .into_iter()
+    .map(|n| n.0)
+    .collect();
 
     let v = |s: &str| format!("{prefix}{s}");
     let (dur, start, end) = (v("duration"), v("start"), v("end"));
@@ -179,6 +247,13 @@ pub(super) fn operator(
         times.push(tvar(&r));
         del.push(stored(t, &w, &r));
         add.push(stored(t, &end, &end));
+    }
+    for (i, c) in busy.iter().enumerate() {
+        let e = v(&format!("b{i}"));
+        pre_items.push(busy_query(c, &e));
+        times.push(tvar(&e));
+        del.push(busy_effect(c, &e, exclusive));
+        add.push(busy_effect(c, &end, exclusive));
     }
     // start = max(times...), folded left (every time is >= 0), then compared: a replayed plan
     // binds the start in the head, where `assign` would keep a wrong value
