@@ -27,7 +27,8 @@ pub enum Exit {
     /// Unreadable or invalid input, an output that cannot be written, an error while planning,
     /// a REPL entry that failed.
     Error = 1,
-    /// A bad command line (clap exits with it).
+    /// A bad command line: clap exits with it, and `cli::fail` for options that contradict
+    /// each other (`aerie::error::UsageError`).
     Usage = 2,
     /// The input is valid but has no answer: no plan, an invalid plan, no assembly sequence.
     NoResult = 3,
@@ -47,6 +48,7 @@ impl From<aerie::ErrorKind> for Exit {
             aerie::ErrorKind::Failed => Exit::Error,
             aerie::ErrorKind::NoResult => Exit::NoResult,
             aerie::ErrorKind::Limit => Exit::Limit,
+            aerie::ErrorKind::Usage => Exit::Usage,
         }
     }
 }

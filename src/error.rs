@@ -5,7 +5,8 @@
 //! `aerie::STAGE::WHAT`, spans where the input had them, help): [`crate::syntax::Diagnostics`]
 //! for JSHOP2 text and the planner, [`ReadError`] and [`OutputError`] for files,
 //! [`SceneError`], [`AssemblyError`], [`AllocationError`], [`ScheduleError`], [`MissionError`],
-//! [`ReportError`].
+//! [`ReportError`]; [`ThreadError`] when the deep-stack thread fails, [`UsageError`] for
+//! options that contradict each other.
 //!
 //! JSHOP2 diagnostics are carried one way: a stage whose failure is a JSHOP2 text's (a domain
 //! or problem that does not read, MTP rejecting a domain, the planner's error against its file)
@@ -14,6 +15,7 @@
 
 use crate::allocation::AllocationError;
 use crate::assembly::AssemblyError;
+use crate::htn::ThreadError;
 use crate::input::ReadError;
 use crate::mission::MissionError;
 use crate::output::OutputError;
@@ -147,6 +149,37 @@ pub enum Error {
     #[error(transparent)]
     #[diagnostic(transparent)]
     Report(ReportError),
+
+    /// The thread with a deep stack that plans (or validates, or runs the REPL) could not
+    /// start or panicked.
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Thread(#[from] ThreadError),
+
+    /// Options of one request that contradict each other, whatever the input.
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Usage(#[from] UsageError),
+}
+
+/// A request whose options contradict each other, whatever its input: the caller's mistake (a
+/// bad command line), not the input's ([`ErrorKind::Usage`]).
+#[derive(Debug, thiserror::Error, miette::Diagnostic)]
+pub enum UsageError {
+    /// Branch and bound gives one plan, the cheapest, and several were asked for.
+    #[error(
+        "`--optimal` gives one plan, the cheapest: it cannot be combined with `--plans {plans}`"
+    )]
+    #[diagnostic(
+        code(aerie::usage::optimal_plans),
+        help(
+            "drop `--plans` for the cheapest plan, or drop `--optimal` for the first plans in JSHOP2's order"
+        )
+    )]
+    OptimalPlans {
+        /// The number of plans asked for, as given (`2`, `all`).
+        plans: String,
+    },
 }
 
 /// What kind of failure an error is, for a caller that reports outcomes (the CLI's exit codes).
@@ -159,6 +192,8 @@ pub enum ErrorKind {
     NoResult,
     /// A search limit stopped the search before it found an answer.
     Limit,
+    /// The request's options contradict each other ([`UsageError`]): no input could answer it.
+    Usage,
 }
 
 impl From<Diagnostics> for Error {
@@ -196,20 +231,21 @@ impl Error {
 
     /// Whether the input had no answer, a limit stopped the search, or the run failed.
     pub fn kind(&self) -> ErrorKind {
-        use crate::allocation::AllocationError::TooHeavy;
+        use crate::allocation::AllocationError::{NeedsPair, TooHeavy};
         match self {
             Error::Assembly(e) | Error::Mission(MissionError::Assembly(e)) => match e {
                 AssemblyError::NoSequence { .. } => ErrorKind::NoResult,
                 AssemblyError::Limit { .. } => ErrorKind::Limit,
                 _ => ErrorKind::Failed,
             },
-            Error::Allocation(TooHeavy { .. })
+            Error::Allocation(TooHeavy { .. } | NeedsPair { .. })
             | Error::Mission(
-                MissionError::Allocation(TooHeavy { .. })
+                MissionError::Allocation(TooHeavy { .. } | NeedsPair { .. })
                 | MissionError::NoPlan { .. }
                 | MissionError::BatteryTooSmall { .. },
             ) => ErrorKind::NoResult,
             Error::Mission(MissionError::PlanLimit { .. }) => ErrorKind::Limit,
+            Error::Usage(_) => ErrorKind::Usage,
             _ => ErrorKind::Failed,
         }
     }

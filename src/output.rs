@@ -29,6 +29,19 @@ pub enum OutputError {
     )]
     SameOutput { path: String, other: String },
 
+    /// A plan holds a number that is not finite (an infinite cost, a NaN argument), which JSON
+    /// cannot carry.
+    #[error("plan {plan} holds a number that is not finite at `{at}`, which JSON cannot carry")]
+    #[diagnostic(
+        code(aerie::output::not_finite),
+        help("`--format text` or `jshop2` prints it")
+    )]
+    NotFinite {
+        plan: usize,
+        /// Where in the plan's JSON object, as `.cost` or `.steps[2].args[0]`.
+        at: String,
+    },
+
     /// The file could not be written.
     #[error("cannot write {path}: {message}")]
     #[diagnostic(code(aerie::output::io))]

@@ -16,8 +16,9 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 /// Plan a whole mission: assembly plan, allocation, JSHOP2 problem, timed plan (HTN + MTP),
-/// schedule and Gantt chart, written to a folder with the site, the structure and an HTML replay (exit codes: 0 ok, 1 error, 3 the fleet
-/// cannot build the structure, 4 a planner limit stopped the search).
+/// schedule and Gantt chart, written to a folder with the site, the structure and an HTML replay
+/// (exit codes: 0 ok, 1 error, 3 no assembly sequence or a fleet that cannot build the
+/// structure, 4 a limit stopped the assembly planner or the HTN search).
 #[derive(Args, Debug)]
 pub struct MissionArgs {
     /// Scene file (TOML); without it, the embedded `problems/arcas11` scene.
@@ -96,8 +97,9 @@ impl Objective {
     }
 }
 
-/// Runs the mission; its errors' exit codes (3 the fleet cannot build the structure: a part
-/// too heavy, a battery too small, no plan; 4 a planner limit) are [`aerie::Error::kind`]'s.
+/// Runs the mission; its errors' exit codes (3 no assembly sequence, or the fleet cannot build
+/// the structure: a part too heavy, a battery too small, no plan; 4 a limit of the assembly
+/// planner or of the HTN search) are [`aerie::Error::kind`]'s.
 pub fn mission(args: &MissionArgs) -> Result<(), aerie::Error> {
     let scene = match &args.scene {
         Some(path) => scene::load_mission(path)?,

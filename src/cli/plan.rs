@@ -18,10 +18,12 @@
 //! error.
 
 use super::{Exit, ForallArg, fail, json, progress, read_source, warn};
+use aerie::error::UsageError;
 use aerie::htn::plan_json;
 use aerie::htn::{Domain, Limit, MemoryLimit, Plan, PlanCount, Planner, Problem, Solution};
+use aerie::output::OutputError;
 use aerie::syntax::Diagnostics;
-use aerie::temporal::{Layout, mtp, read};
+use aerie::temporal::{Layout, ScheduleError, mtp, read};
 use clap::ValueEnum;
 use std::io::Write;
 use std::ops::ControlFlow;
@@ -133,18 +135,16 @@ impl TimeArgs {
 
 /// Runs `aerie plan` (on a deep stack, for deeply recursive axioms).
 pub fn run(args: PlanArgs) -> Exit {
-    aerie::htn::on_deep_stack("planner", move || run_here(&args)).unwrap_or_else(|| {
-        eprintln!("error: the planner thread failed");
-        Exit::Error
-    })
+    aerie::htn::on_deep_stack("planner", move || run_here(&args)).unwrap_or_else(fail)
 }
 
 fn run_here(args: &PlanArgs) -> Exit {
     if args.optimal && args.plans != PlanCount::First(1) {
-        eprintln!(
-            "error: --optimal gives one plan, the cheapest: it cannot be combined with --plans other than 1"
-        );
-        return Exit::Usage;
+        let plans = match args.plans {
+            PlanCount::All => "all".to_string(),
+            PlanCount::First(n) => n.to_string(),
+        };
+        return fail(UsageError::OptimalPlans { plans });
     }
     let (dsrc, psrc) = match (read_source(&args.domain), read_source(&args.problem)) {
         (Ok(d), Ok(p)) => (d, p),
@@ -162,22 +162,8 @@ fn run_here(args: &PlanArgs) -> Exit {
         Ok(p) => p,
         Err(e) => return fail(e),
     };
-    for (option, ty) in [("--rows", &args.time.rows), ("--label", &args.time.label)] {
-        let Some(ty) = ty else { continue };
-        let empty =
-            (0..problem.parts.len()).find(|&k| read::constants_of_type(&problem, k, ty).is_empty());
-        if let Some(k) = empty {
-            let part = if problem.parts.len() > 1 {
-                format!(" of part {}", k + 1)
-            } else {
-                String::new()
-            };
-            eprintln!(
-                "error: {option} {ty}: the initial state{part} of `{}` has no fact `({ty} c)`, so no constant of type `{ty}` (as in JSHOP2, a fact whose predicate the domain never mentions is not in the state)",
-                problem.name
-            );
-            return Exit::Error;
-        }
+    if let Err(e) = args.time.layout().check(&problem) {
+        return fail(e);
     }
     let mut planner = Planner::new(&domain);
     planner
@@ -227,8 +213,7 @@ fn run_here(args: &PlanArgs) -> Exit {
     };
     if let Some(e) = printer.failed.take() {
         printer.end(None);
-        eprintln!("error: {e}");
-        return Exit::Error;
+        return fail(e);
     }
     printer.end(Some(&sol));
     let interrupted = sol.limit == Some(Limit::Interrupted);
@@ -277,7 +262,7 @@ struct Printer<'a, W: Write> {
     plans: usize,
     closed: bool,
     /// A plan that cannot be written (a number JSON cannot carry): the search stops.
-    failed: Option<String>,
+    failed: Option<aerie::Error>,
 }
 
 impl<W: Write> Printer<'_, W> {
@@ -294,13 +279,13 @@ impl<W: Write> Printer<'_, W> {
 
     fn plan(&mut self, part: usize, plan: &Plan) -> ControlFlow<()> {
         self.plans += 1;
-        let r = self.write_plan(part, plan).and_then(|()| self.out.flush());
-        match r {
-            Err(e) if e.kind() == std::io::ErrorKind::InvalidData => {
-                self.failed = Some(e.to_string());
+        match self.write_plan(part, plan) {
+            Ok(()) => self.closed |= self.out.flush().is_err(),
+            Err(Unwritten::Closed) => self.closed = true,
+            Err(Unwritten::Failed(e)) => {
+                self.failed = Some(e);
                 return ControlFlow::Break(());
             }
-            r => self.closed |= r.is_err(),
         }
         if self.closed {
             ControlFlow::Break(())
@@ -315,31 +300,31 @@ impl<W: Write> Printer<'_, W> {
         one && self.problem.parts.len() == 1
     }
 
-    fn write_plan(&mut self, part: usize, p: &Plan) -> std::io::Result<()> {
+    fn write_plan(&mut self, part: usize, p: &Plan) -> Result<(), Unwritten> {
         let (args, problem) = (self.args, self.problem);
         let names = problem.names();
         match args.format {
-            Format::Jshop2 => self.out.write_all(p.jshop2(names).as_bytes()),
+            Format::Jshop2 => Ok(self.out.write_all(p.jshop2(names).as_bytes())?),
             Format::Timed => {
                 let s = read::schedule(p, problem, part, &args.time.layout());
                 if s.steps.is_empty() && !p.steps.is_empty() {
-                    let e = format!(
-                        "plan {} has no timed step (a step whose last two arguments are its start \
-                         and duration), so `--format timed` has nothing to print: plan a clean \
-                         domain with `--mtp`, or print it with `--format text`",
-                        self.plans
-                    );
-                    return Err(std::io::Error::new(std::io::ErrorKind::InvalidData, e));
+                    return Err(Unwritten::Failed(
+                        ScheduleError::Untimed {
+                            name: problem.source.name.clone(),
+                            plan: self.plans,
+                        }
+                        .into(),
+                    ));
                 }
                 if !self.single() {
                     writeln!(self.out, "; plan {}", self.plans)?;
                 }
-                self.out.write_all(s.timed_plan().as_bytes())
+                Ok(self.out.write_all(s.timed_plan().as_bytes())?)
             }
             Format::Text => {
                 let of = self.single().then_some(1);
                 let text = p.text(self.plans, of, self.domain, names);
-                self.out.write_all(text.as_bytes())
+                Ok(self.out.write_all(text.as_bytes())?)
             }
             Format::Json => {
                 let mut v = plan_json(p, names);
@@ -349,12 +334,10 @@ impl<W: Write> Printer<'_, W> {
                     s.annotate(&mut v);
                 }
                 if let Some(at) = json::non_finite(&v) {
-                    let e = format!(
-                        "plan {} holds a number that is not finite at `{at}`, which JSON cannot \
-                         carry: `--format text` or `jshop2` prints it",
-                        self.plans
-                    );
-                    return Err(std::io::Error::new(std::io::ErrorKind::InvalidData, e));
+                    let plan = self.plans;
+                    return Err(Unwritten::Failed(
+                        OutputError::NotFinite { plan, at }.into(),
+                    ));
                 }
                 // The tree goes in as text: written with a stack, it may nest deeper than
                 // serde_json's values go.
@@ -364,7 +347,7 @@ impl<W: Write> Printer<'_, W> {
                     text = format!("{text},\"tree\":{t}}}");
                 }
                 let sep = if self.plans > 1 { "," } else { "" };
-                write!(self.out, "{sep}{text}")
+                Ok(write!(self.out, "{sep}{text}")?)
             }
         }
     }
@@ -394,6 +377,20 @@ impl<W: Write> Printer<'_, W> {
             let _ = writeln!(self.out, "]{tail}");
         }
         let _ = self.out.flush();
+    }
+}
+
+/// Why a plan was not written.
+enum Unwritten {
+    /// The reader closed the output (`| head`): not an error, nothing more is written.
+    Closed,
+    /// The plan cannot be written in the format asked for.
+    Failed(aerie::Error),
+}
+
+impl From<std::io::Error> for Unwritten {
+    fn from(_: std::io::Error) -> Unwritten {
+        Unwritten::Closed
     }
 }
 

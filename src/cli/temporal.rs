@@ -200,10 +200,7 @@ fn renamed(what: &str, old: &str, new: &str) {
 }
 
 pub fn validate(a: ValidateArgs) -> Exit {
-    aerie::htn::on_deep_stack("validate", move || validate_here(&a)).unwrap_or_else(|| {
-        eprintln!("error: the validation thread failed");
-        Exit::Error
-    })
+    aerie::htn::on_deep_stack("validation", move || validate_here(&a)).unwrap_or_else(fail)
 }
 
 fn validate_here(a: &ValidateArgs) -> Exit {

@@ -10,6 +10,7 @@
 //! [`Planner::take`] (one reduction at a time, [`Reduction`], [`ReducedBy`]), [`Planner::apply_by_hand`]
 //! on a [`State`], the trace hook ([`Tried`]) and the dead end of a failed search ([`DeadEnd`]).
 //! Errors are [`PlanError`]s, each with a stable code; [`PlanError::diagnostic`] draws one.
+//! [`on_deep_stack`] runs a search on a thread with a deep stack ([`ThreadError`] if it fails).
 //!
 //! Inside (crate-private, free to change): `term` (symbols, terms), `unify` (bindings,
 //! matching), `state` (the ordered world state with undo), `prover` (logical expressions,
@@ -469,18 +470,51 @@ fn initial_state(part: &domain::ProblemPart, guard: &Guard) -> Result<State, Pla
 
 /// Runs `f` on a thread with a 1 GiB stack (reserved, not committed), as `aerie plan` and the
 /// REPL plan: the prover recurses on axioms, and a deeply recursive axiom needs more than the
-/// 8 MB of a main thread. `None` when the thread could not start or `f` panicked.
+/// 8 MB of a main thread. `name` names the thread (and the error).
 pub fn on_deep_stack<T: Send + 'static>(
     name: &str,
     f: impl FnOnce() -> T + Send + 'static,
-) -> Option<T> {
-    std::thread::Builder::new()
+) -> Result<T, ThreadError> {
+    let handle = std::thread::Builder::new()
         .name(name.into())
-        .stack_size(1 << 30)
+        .stack_size(DEEP_STACK)
         .spawn(f)
-        .ok()?
-        .join()
-        .ok()
+        .map_err(|e| ThreadError::Spawn {
+            name: name.into(),
+            message: e.to_string(),
+        })?;
+    handle.join().map_err(|payload| ThreadError::Panicked {
+        name: name.into(),
+        message: payload
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| payload.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "no message".into()),
+    })
+}
+
+/// The stack of [`on_deep_stack`]'s thread, in bytes.
+const DEEP_STACK: usize = 1 << 30;
+
+/// Why [`on_deep_stack`] gave no result.
+#[derive(Debug, thiserror::Error, miette::Diagnostic)]
+pub enum ThreadError {
+    /// The thread could not start: most often its 1 GiB stack could not be reserved.
+    #[error("cannot start the {name} thread with its 1 GiB stack: {message}")]
+    #[diagnostic(
+        code(aerie::htn::thread_spawn),
+        help(
+            "the stack is reserved, not used: allow the process more address space (`ulimit -v`)"
+        )
+    )]
+    Spawn { name: String, message: String },
+    /// `f` panicked (its message was printed when it did): a bug.
+    #[error("the {name} thread panicked: {message}")]
+    #[diagnostic(
+        code(aerie::htn::thread_panic),
+        help("this is a bug in Aerie: please report it with the input that caused it")
+    )]
+    Panicked { name: String, message: String },
 }
 
 fn unregistered(what: &str, name: &str, how: &str) -> PlanError {

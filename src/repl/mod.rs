@@ -118,8 +118,9 @@ fn start(domain: Option<PathBuf>, problem: Option<PathBuf>, script: Option<PathB
 /// `aerie repl [DOMAIN] [PROBLEM] [--batch FILE]`, in a thread with a large stack (deeply
 /// recursive axioms, as `aerie plan`).
 pub fn run(domain: Option<PathBuf>, problem: Option<PathBuf>, script: Option<PathBuf>) -> Outcome {
-    crate::htn::on_deep_stack("repl", move || start(domain, problem, script)).unwrap_or_else(|| {
-        eprintln!("error: the REPL thread failed");
+    crate::htn::on_deep_stack("REPL", move || start(domain, problem, script)).unwrap_or_else(|e| {
+        let shown = crate::Error::from(e).render(std::io::stderr().is_terminal());
+        eprint!("{shown}");
         Outcome::Failed
     })
 }

@@ -2,8 +2,8 @@
 //! Preprocessing or not, `grammar/mtp.md`) and the schedule of a plan: what `aerie plan --mtp
 //! --rows TYPE`, `aerie validate --mtp` and the REPL's `:mtp` share.
 
-use super::Schedule;
 use super::mtp;
+use super::{Schedule, ScheduleError};
 use crate::htn::{Domain, Names, Plan, Problem, Term, lower};
 use crate::syntax::{Diagnostics, Source, parse_problem};
 use std::collections::HashSet;
@@ -16,6 +16,30 @@ pub struct Layout {
     pub rows: Option<String>,
     /// Label each timed step with its first argument that is a constant of this type.
     pub label: Option<String>,
+}
+
+impl Layout {
+    /// Checks that every part of `problem` has a constant of the rows' type and of the labels'
+    /// type: a type without one would lay every step out on no row, or label none.
+    pub fn check(&self, problem: &Problem) -> Result<(), ScheduleError> {
+        for (option, ty) in [("--rows", &self.rows), ("--label", &self.label)] {
+            let Some(ty) = ty else { continue };
+            let parts = problem.parts.len();
+            if let Some(k) = (0..parts).find(|&k| constants_of_type(problem, k, ty).is_empty()) {
+                return Err(ScheduleError::NoConstants {
+                    option,
+                    ty: ty.clone(),
+                    problem: problem.name.clone(),
+                    part: if parts > 1 {
+                        format!(" of part {}", k + 1)
+                    } else {
+                        String::new()
+                    },
+                });
+            }
+        }
+        Ok(())
+    }
 }
 
 /// Reads a domain for planning, transformed by MTP when `mtp` is true (what it could not

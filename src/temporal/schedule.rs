@@ -99,14 +99,34 @@ pub enum ScheduleError {
         count: usize,
         wanted: usize,
     },
-    #[error("{name}: plan {plan} has no timed step, so there is nothing to draw")]
+    /// A schedule was asked of a plan without timed steps (a timed step's last two arguments
+    /// are its start and duration).
+    #[error("{name}: plan {plan} has no timed step, so there is nothing to draw or time")]
     #[diagnostic(
         code(aerie::temporal::untimed),
         help(
-            "a timed step has a start and a duration: plan a clean domain with `aerie plan --mtp --format json` (or a timed domain)"
+            "a timed step has a start and a duration: plan a clean domain with `aerie plan --mtp` (or a timed domain); an untimed plan prints with `--format text` or `jshop2`"
         )
     )]
     Untimed { name: String, plan: usize },
+    /// A schedule's rows or labels name a type no constant of the problem has.
+    #[error(
+        "`{option} {ty}`: the initial state{part} of `{problem}` has no fact `({ty} c)`, so no constant of type `{ty}`"
+    )]
+    #[diagnostic(
+        code(aerie::temporal::no_constants),
+        help(
+            "name a type the initial state gives its constants, as `(truck t1)`; as in JSHOP2, a fact whose predicate the domain never mentions is not in the state"
+        )
+    )]
+    NoConstants {
+        /// `--rows` or `--label` ([`super::Layout`]'s field).
+        option: &'static str,
+        ty: String,
+        problem: String,
+        /// ` of part K` when the problem has several parts, else empty.
+        part: String,
+    },
     #[error("{name}: step {index}: {problem}")]
     #[diagnostic(code(aerie::temporal::bad_step))]
     BadStep {

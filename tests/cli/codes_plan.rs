@@ -158,3 +158,28 @@ fn mtp_warns_of_a_read_it_cannot_stamp_and_still_writes() {
     }
     assert!(written);
 }
+
+#[test]
+fn a_deep_stack_that_cannot_be_reserved_is_an_error() {
+    // Under 600 MiB of address space, the 1 GiB stack of the planning thread cannot be
+    // reserved: each command that plans on it says so, with its code and help.
+    let (d, p) = (
+        crate::run::root("domains/delivery.jshop"),
+        crate::run::root("problems/delivery.jshop"),
+    );
+    let runs: [&[Arg]; 2] = [&[&"plan", &d, &p], &[&"repl", &d, &p]];
+    for args in runs {
+        let out = crate::run::under(600 * 1024, args).output().unwrap();
+        fails(
+            &out,
+            1,
+            &["aerie::htn::thread_spawn", "1 GiB stack", "ulimit -v"],
+        );
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let plan = write(dir.path(), "plan.txt", "(!drive-truck t1 a b)\n");
+    let out = crate::run::under(600 * 1024, &[&"validate", &d, &p, &plan])
+        .output()
+        .unwrap();
+    fails(&out, 1, &["aerie::htn::thread_spawn", "validation thread"]);
+}

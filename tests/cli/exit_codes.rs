@@ -39,6 +39,18 @@ fn exits(code: i32, args: &[&dyn AsRef<std::ffi::OsStr>]) -> Vec<u8> {
     out.stdout
 }
 
+const KEYSTONE: &str = "tests/fixtures/scenes/keystone_arch.toml";
+const TOWER30: &str = "problems/tower30/scene.toml";
+
+/// The parts of `scene` (a scene without site or fleet) with the site, fleet and durations of
+/// tower30: a mission.
+fn with_mission(scene: &str) -> String {
+    let tower = std::fs::read_to_string(Path::new(ROOT).join(TOWER30)).unwrap();
+    let head = &tower[..tower.find("[[part]]").unwrap()];
+    let parts = &scene[scene.find("[[part]]").unwrap()..];
+    format!("{head}{parts}")
+}
+
 fn write(dir: &Path, name: &str, text: impl AsRef<[u8]>) -> PathBuf {
     let p = dir.join(name);
     std::fs::write(&p, text).unwrap();
@@ -127,6 +139,11 @@ fn row_2_usage() {
     }
     exits(2, &[&"no-such-subcommand"]);
     exits(2, &[&"plan", &DOMAIN, &PROBLEM, &"--plans", &"0"]);
+    // options that contradict each other
+    exits(
+        2,
+        &[&"plan", &DOMAIN, &PROBLEM, &"--optimal", &"--plans", &"2"],
+    );
 }
 
 #[test]
@@ -143,6 +160,13 @@ fn row_3_no_result() {
         3,
         &[&"assemble", &"tests/fixtures/scenes/keystone_arch.toml"],
     );
+    // the same arch as a mission: its assembly planner finds no sequence
+    let arch = std::fs::read_to_string(Path::new(ROOT).join(KEYSTONE)).unwrap();
+    let arch = write(d, "arch.toml", with_mission(&arch));
+    exits(3, &[&"mission", &arch, &"--out", &d.join("arch")]);
+    // a fleet of one UAV, and parts heavier than its payload
+    exits(3, &[&"allocate", &"--uavs", &"1", &"--no-progress"]);
+    exits(3, &[&"mission", &"--uavs", &"1", &"--out", &d.join("one")]);
     let weak = write(
         d,
         "weak.toml",
@@ -157,14 +181,15 @@ fn row_4_limit() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
     exits(4, &[&"plan", &DOMAIN, &PROBLEM, &"--max-nodes", &"3"]);
-    let text =
-        std::fs::read_to_string(Path::new(ROOT).join("problems/tower30/scene.toml")).unwrap();
+    let text = std::fs::read_to_string(Path::new(ROOT).join(TOWER30)).unwrap();
     let limited = write(
         d,
         "scene.toml",
         format!("{text}\n[planner]\nmax_checks = 1\n"),
     );
     exits(4, &[&"assemble", &limited]);
+    // the same limit stops the assembly planner of a mission
+    exits(4, &[&"mission", &limited, &"--out", &d.join("limited")]);
     let out = d.join("out");
     exits(4, &[&"mission", &"--max-nodes", &"20", &"--out", &out]);
 }

@@ -242,8 +242,10 @@ fn a_number_json_cannot_carry_is_an_error() {
     plan(domain, problem, &["--format", "json"])
         .code(1)
         .stdout("{\"domain\":\"inf\",\"problem\":\"p\",\"plans\":[]}\n")
+        .stderr(predicate::str::contains("aerie::output::not_finite"))
+        // drawn 80 columns wide: the message's end may wrap
         .stderr(predicate::str::contains(
-            "plan 1 holds a number that is not finite at `.cost`, which JSON cannot carry",
+            "plan 1 holds a number that is not finite at `.cost`",
         ));
     plan(domain, problem, &[])
         .success()

@@ -24,7 +24,8 @@ fn timed_output_of_an_untimed_plan_is_an_error() {
     plan(DELIVERY, &["--format", "timed"])
         .code(1)
         .stdout("")
-        .stderr(contains("plan 1 has no timed step"))
+        .stderr(contains("aerie::temporal::untimed"))
+        .stderr(contains("delivery.jshop: plan 1 has no timed step"))
         .stderr(contains("--mtp"));
     // the same plan made with MTP, and a timed domain, print their timed plans
     plan(DELIVERY, &["--mtp", "--format", "timed"])
@@ -89,7 +90,9 @@ fn optimal_with_several_plans_is_a_usage_error() {
         plan(DELIVERY, &["--optimal", "--plans", n])
             .code(2)
             .stdout("")
-            .stderr(contains("--optimal gives one plan"));
+            .stderr(contains("aerie::usage::optimal_plans"))
+            .stderr(contains("`--optimal` gives one plan, the cheapest"))
+            .stderr(contains(format!("`--plans {n}`")));
     }
     plan(DELIVERY, &["--optimal", "--plans", "1"]).success();
 }
@@ -99,14 +102,16 @@ fn rows_of_a_type_without_constants_are_an_error() {
     plan(DELIVERY, &["--mtp", "--format", "json", "--rows", "lorry"])
         .code(1)
         .stdout("")
-        .stderr(contains("--rows lorry: the initial state of `"))
-        .stderr(contains("has no fact `(lorry c)`"));
+        .stderr(contains("aerie::temporal::no_constants"))
+        .stderr(contains("`--rows lorry`: the initial state of `"))
+        .stderr(contains("`(lorry c)`"));
     plan(
         DELIVERY,
         &["--mtp", "--format", "timed", "--label", "parcel"],
     )
     .code(1)
-    .stderr(contains("--label parcel"));
+    .stderr(contains("aerie::temporal::no_constants"))
+    .stderr(contains("`--label parcel`"));
     plan(
         DELIVERY,
         &[

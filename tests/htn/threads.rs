@@ -59,3 +59,14 @@ fn one_domain_plans_many_problems_on_rayon_threads() {
     });
     assert!(texts.iter().all(|t| t.contains("  = step 1")));
 }
+
+#[test]
+fn a_panic_on_the_deep_stack_is_an_error_not_a_crash() {
+    let e = aerie::htn::on_deep_stack("test", || -> usize { panic!("boom") }).unwrap_err();
+    let e = aerie::Error::from(e);
+    assert_eq!(e.code(), "aerie::htn::thread_panic");
+    let shown = e.render(false);
+    assert!(shown.contains("the test thread panicked: boom"), "{shown}");
+    assert!(shown.contains("a bug in Aerie"), "{shown}");
+    assert_eq!(aerie::htn::on_deep_stack("test", || 7).unwrap(), 7);
+}

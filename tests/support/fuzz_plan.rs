@@ -18,7 +18,9 @@ pub fn check(data: &[u8]) {
     let domain = String::from_utf8_lossy(&data[..nul]).into_owned();
     let problem = String::from_utf8_lossy(&data[nul + 1..]).into_owned();
     let done = htn::on_deep_stack("fuzz-planner", move || plan(domain, problem));
-    assert!(done.is_some(), "the planner thread panicked");
+    if let Err(e) = done {
+        panic!("{e}");
+    }
 }
 
 fn plan(domain: String, problem: String) {
