@@ -1,6 +1,6 @@
 //! `aerie allocate`: task allocation. Argument handling, the progress bar and printing only.
 
-use super::mission::Objective;
+use super::mission::{Objective, best};
 use aerie::allocation::exact::{self, ExactSettings};
 use aerie::allocation::{self, Model, Progress, Settings};
 use aerie::mission::{Limits, MissionDomain, optimise};
@@ -52,7 +52,7 @@ pub struct AllocateArgs {
     /// planner, which must agree.
     #[arg(long, value_enum, default_value_t = Objective::TravelBalance)]
     objective: Objective,
-    /// With `--objective makespan`: keep the domain's own order of the parts (search the
+    /// With the makespan objective: keep the domain's own order of the parts (search the
     /// allocation only, not the problem's `priority` facts).
     #[arg(long)]
     domain_order: bool,
@@ -117,7 +117,7 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
     let mut report = |p: &Progress| {
         if let Some(bar) = &bar {
             bar.set_position(p.step);
-            bar.set_message(format!("best travel {:.1} s", p.best.travel));
+            bar.set_message(best(p));
         }
     };
     let makespan = args.exact || args.objective == Objective::Makespan;

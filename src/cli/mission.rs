@@ -39,12 +39,13 @@ pub struct MissionArgs {
     /// ... or after this many seconds.
     #[arg(long, value_name = "SECS", default_value_t = Settings::default().time_limit)]
     allocation_time_limit: f64,
-    /// What the allocation minimises: the paper's travel time and balance, or the makespan of
-    /// the timed plan (then travel and balance): searched on the mission's timing model,
-    /// allocations and part orders, the result planned by the HTN planner, which must agree.
-    #[arg(long, value_enum, default_value_t = Objective::TravelBalance)]
+    /// What the allocation minimises: the makespan of the timed plan (then travel and
+    /// balance), searched on the mission's timing model, allocations and part orders, the
+    /// result planned by the HTN planner, which must agree; or the paper's travel time and
+    /// balance.
+    #[arg(long, value_enum, default_value_t = Objective::Makespan)]
     objective: Objective,
-    /// With `--objective makespan`: keep the domain's own order of the parts (search the
+    /// With the makespan objective: keep the domain's own order of the parts (search the
     /// allocation only, not the problem's `priority` facts).
     #[arg(long)]
     domain_order: bool,
@@ -84,7 +85,7 @@ impl Objective {
     pub(crate) fn settings(self, domain_order: bool) -> Result<Settings, aerie::Error> {
         match self {
             Objective::TravelBalance if domain_order => Err(MissionError::Option {
-                message: "--domain-order needs --objective makespan".into(),
+                message: "--domain-order needs the makespan objective".into(),
             }
             .into()),
             Objective::TravelBalance => Ok(Settings::default()),
@@ -93,6 +94,14 @@ impl Objective {
                 ..mission::optimise::settings()
             }),
         }
+    }
+}
+
+/// The progress bar's message: the best makespan so far (the makespan objective) or travel.
+pub(crate) fn best(p: &aerie::allocation::Progress) -> String {
+    match p.best.cost {
+        Some(makespan) => format!("best makespan {makespan:.1} s"),
+        None => format!("best travel {:.1} s", p.best.travel),
     }
 }
 
@@ -206,7 +215,7 @@ impl Progress {
             }
             Event::Allocation(p) => {
                 bar.set_position(p.step);
-                bar.set_message(format!("best travel {:.1} s", p.best.travel));
+                bar.set_message(best(p));
             }
             Event::Finished(..) => {}
         }
@@ -284,6 +293,9 @@ fn summary(m: &Mission, out: &Path) -> String {
         );
     }
     let mut compared = Vec::new();
+    if let Some(by) = m.scored_by {
+        compared.push(by.describe().to_string());
+    }
     if let Some(tb) = m.travel_balance {
         let tb = tb.map_or("no plan".to_string(), |t| format!("{t:.1} s"));
         compared.push(format!("travel + balance's allocation {tb}"));

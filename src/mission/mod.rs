@@ -60,7 +60,9 @@ pub enum Allocator {
     Given(Vec<problem::Assignment>),
 }
 
-/// How to run a mission.
+/// How to run a mission. The default allocator is the paper's (travel + balance, cheap);
+/// `aerie mission`'s is the makespan objective,
+/// `Allocator::Optimise(optimise::settings())`.
 #[derive(Debug, Clone)]
 pub struct MissionOptions {
     /// Fly a fleet of this many UAVs made from the scene's ([`Scene::with_fleet`]).
@@ -148,6 +150,8 @@ pub struct Mission {
     /// With [`Allocator::Optimise`]: the makespan of the plan for the allocation the paper's
     /// objective (travel + balance) finds with the same settings (`None`: it has no plan).
     pub travel_balance: Option<Option<f64>>,
+    /// With [`Allocator::Optimise`]: which makespan its search minimised.
+    pub scored_by: Option<optimise::ScoredBy>,
     /// The makespan of Listing 4's allocation (the paper's) on this scene and fleet, when its
     /// UAVs and parts are the scene's (arcas11 with its 4 UAVs); from the timing model, which
     /// is the planner's makespan to the bit (`tests/mission/optimise.rs`).
@@ -238,6 +242,7 @@ pub fn run(
         allocation,
         assigned,
         travel_balance,
+        scored_by,
     } = allocated;
     clock.next(Stage::Problem, &mut times, events);
     let carriers: HashMap<String, Vec<String>> = allocation
@@ -286,6 +291,7 @@ pub fn run(
         times,
         bound,
         travel_balance,
+        scored_by,
         listing4,
     })
 }
@@ -343,6 +349,7 @@ struct Allocated {
     allocation: Allocation,
     assigned: Vec<problem::Assignment>,
     travel_balance: Option<Option<f64>>,
+    scored_by: Option<optimise::ScoredBy>,
 }
 
 fn allocate(
@@ -357,6 +364,7 @@ fn allocate(
         allocation,
         assigned,
         travel_balance: None,
+        scored_by: None,
     };
     match allocator {
         Allocator::Optimise(settings) => {
@@ -367,6 +375,7 @@ fn allocate(
                 assigned: optimise::assignment(model, &o.solved.candidate),
                 allocation: o.solved.allocation,
                 travel_balance: Some(o.travel_balance),
+                scored_by: Some(o.scored_by),
             })
         }
         Allocator::Exact(exact) => {
@@ -386,6 +395,7 @@ fn allocate(
                 assigned: optimise::assignment(model, &solved.candidate),
                 allocation: solved.allocation,
                 travel_balance: Some(travel_balance),
+                scored_by: None,
             })
         }
         Allocator::Solve(settings) => {

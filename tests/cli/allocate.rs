@@ -231,7 +231,7 @@ fn allocate_objective_makespan_searches_the_timing_model_and_the_planner_confirm
         .assert()
         .failure()
         .stderr(predicate::str::contains(
-            "--domain-order needs --objective makespan",
+            "--domain-order needs the makespan objective",
         ));
 }
 

@@ -242,8 +242,8 @@ fn mission_options_out_of_range_are_refused_before_any_work() {
             "--plan-time-limit 0 must be a positive number of seconds",
         ),
         (
-            ["--domain-order", "--quiet"],
-            "--domain-order needs --objective makespan",
+            ["--domain-order", "--objective=travel-balance"],
+            "--domain-order needs the makespan objective",
         ),
     ] {
         let mut args: Vec<Arg> = vec![&"mission", &"--out", &out];

@@ -263,29 +263,42 @@ fn a_scene_the_fleet_cannot_build_fails_with_exit_3() {
 }
 
 #[test]
-fn the_makespan_objective_reports_the_paper_objectives_makespan_the_bound_and_the_gap() {
+fn the_default_makespan_objective_reports_the_paper_objectives_makespan_the_bound_and_the_gap() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out");
-    let summary = mission(
-        &out,
-        &["--objective", "makespan", "--allocation-steps", "300"],
-    );
+    let summary = mission(&out, &["--allocation-steps", "300"]);
     for key in [
-        "lower bound",
+        "lower bound 158.8 s",
         "gap",
-        "objective makespan",
-        "travel + balance's allocation",
+        "objective makespan: makespan",
+        "searched on the timing model, confirmed by the planner",
+        "travel + balance's allocation 277.9 s",
         "Listing 4's allocation 191.5 s",
     ] {
         assert!(summary.contains(key), "{key} in\n{summary}");
     }
     let json = std::fs::read_to_string(out.join("allocation.json")).unwrap();
     assert!(json.contains("\"name\": \"makespan\""), "{json}");
-    let args = ["mission", "--domain-order", "--out", out.to_str().unwrap()];
-    let done = aerie(&args).failure();
+    // the paper's objective by flag: its makespan, the bound and Listing 4's
+    let summary = mission(&out, &["--objective", "travel-balance"]);
+    for key in [
+        "makespan 277.9 s",
+        "gap 75.0%",
+        "objective travel+balance: makespan 277.9 s; Listing 4's allocation 191.5 s",
+    ] {
+        assert!(summary.contains(key), "{key} in\n{summary}");
+    }
+    let args = [
+        "mission",
+        "--objective",
+        "travel-balance",
+        "--domain-order",
+        "--out",
+    ];
+    let done = aerie(&[&args[..], &[out.to_str().unwrap()]].concat()).failure();
     let err = String::from_utf8_lossy(&done.get_output().stderr).to_string();
     assert!(
-        err.contains("--domain-order needs --objective makespan"),
+        err.contains("--domain-order needs the makespan objective"),
         "{err}"
     );
 }
@@ -298,7 +311,7 @@ fn the_makespan_objective_reaches_the_proven_optimum_and_its_plan_validates() {
     let dir = tempfile::tempdir().unwrap();
     for seed in ["0", "1", "2"] {
         let out = dir.path().join(seed);
-        let summary = mission(&out, &["--objective", "makespan", "--seed", seed]);
+        let summary = mission(&out, &["--seed", seed]);
         assert!(
             summary.contains("makespan 181.4 s"),
             "seed {seed}:\n{summary}"

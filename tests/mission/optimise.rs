@@ -254,3 +254,35 @@ fn the_makespan_objective_reaches_arcas11s_proven_optimum_and_beats_the_papers()
         assert!(bound.value <= makespan && bound.gap(makespan) >= 0.0);
     }
 }
+
+/// A domain the timing model does not describe (its landing takes a second longer than the
+/// scene's `landing`): the planner's makespan of the model's best differs, so the optimiser
+/// goes on with the planner in the loop, and the mission flies the makespan that search
+/// scored.
+#[test]
+fn when_the_planner_disagrees_with_the_timing_model_the_planner_scores_the_search() {
+    let slow_landing = aerie::mission::DOMAIN.replace(
+        "((landed ?u) (battery ?u (call - ?b ?d)))\n    ?d)",
+        "((landed ?u) (battery ?u (call - ?b ?d)))\n    (call + ?d 1))",
+    );
+    assert_ne!(slow_landing, aerie::mission::DOMAIN);
+    let settings = aerie::allocation::Settings {
+        step_limit: 200,
+        ..aerie::mission::optimise::settings()
+    };
+    let options = aerie::mission::MissionOptions {
+        allocator: aerie::mission::Allocator::Optimise(settings),
+        domain: Some(aerie::syntax::Source::new("slow.jshop", slow_landing)),
+        ..aerie::mission::MissionOptions::default()
+    };
+    let m = aerie::mission::run(&scene::arcas11_mission(), &options, &mut |_| {}).unwrap();
+    assert_eq!(
+        m.scored_by,
+        Some(aerie::mission::optimise::ScoredBy::Planner)
+    );
+    let makespan = m.schedule.schedule.makespan;
+    assert_eq!(m.allocation.score.cost, Some(makespan));
+    let search = m.allocation.search.as_ref().unwrap();
+    assert!(search.evaluations > 0 && search.runs == 1, "{search:?}");
+    assert!(makespan <= m.travel_balance.unwrap().unwrap());
+}
