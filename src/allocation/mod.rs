@@ -362,8 +362,7 @@ pub fn solve_from(
 
 /// [`solve_from`] `runs` times, independently, on rayon's threads: run `k` (from 0) with the
 /// seed `settings.seed * runs + k`, only run 0 reporting `progress`. Returns the best result
-/// (ties: the earliest run) and every run's score in run order; the same on any number of
-/// threads.
+/// (ties: the earliest run), the same on any number of threads.
 pub fn solve_runs(
     model: &Model,
     settings: &Settings,
@@ -371,7 +370,7 @@ pub fn solve_runs(
     start: Option<&Candidate>,
     cost: Option<&dyn Cost>,
     progress: &mut dyn FnMut(&Progress),
-) -> Result<(Solved, Vec<Score>), AllocationError> {
+) -> Result<Solved, AllocationError> {
     let clock = Instant::now();
     let runs = runs.max(1);
     let run = |k: u64| Settings {
@@ -394,7 +393,6 @@ pub fn solve_runs(
         .into_iter()
         .map(|r| r.expect("every run finished"))
         .collect::<Result<Vec<Solved>, _>>()?;
-    let scores = solved.iter().map(|s| s.allocation.score).collect();
     let mut best = solved
         .into_iter()
         .reduce(
@@ -408,7 +406,7 @@ pub fn solve_runs(
         search.runs = runs;
     }
     best.search_seconds = clock.elapsed().as_secs_f64() - best.construction_seconds;
-    Ok((best, scores))
+    Ok(best)
 }
 
 /// The name of the paper's objective in allocation.json.

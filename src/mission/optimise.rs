@@ -303,7 +303,7 @@ pub fn optimise(
     let travel_balance = cost.plan_makespan(model, &plain.candidate);
     let start = Some(&plain.candidate);
     let timing = Some(&TimingCost as &dyn allocation::Cost);
-    let (modelled, _) = allocation::solve_runs(model, settings, RUNS, start, timing, progress)?;
+    let modelled = allocation::solve_runs(model, settings, RUNS, start, timing, progress)?;
     let planned = cost.plan_makespan(model, &modelled.candidate);
     if let Some(m) = modelled.allocation.score.cost
         && timing::agrees(m, planned)
