@@ -10,9 +10,10 @@
 //! methods choose them (take-off, the flight to the stock, the waits, pick, carry and placing;
 //! a battery swap at home when the trip would not leave enough charge to fly home and land;
 //! the flight home and landing at the end), with the same floating-point operations in the
-//! same order, so its makespan is the plan's (`tests/allocation/timing.rs` checks that against
-//! the planner). The bounds and the exact search are built on it; the planner-in-the-loop
-//! score is always the planner's own.
+//! same order, so its makespan is the plan's (`tests/mission/optimise.rs` checks that against
+//! the planner, on random candidates and on those a search visits). The bounds, the exact
+//! search and the makespan objective's local search ([`TimingCost`]) are built on it; their
+//! results are planned by the HTN planner, which must agree.
 
 use super::{Candidate, Cost, Model};
 use crate::scene::Durations;

@@ -48,9 +48,10 @@ const GANTT_WIDTH: f64 = 1600.0;
 pub enum Allocator {
     /// The paper's planner: First Fit Decreasing, then Late Acceptance.
     Solve(Settings),
-    /// The planner in the loop: the same search with the makespan of the candidate's MTP plan
-    /// as the first level of its score ([`optimise::PlannerCost`]); with
-    /// [`Settings::orders`], the part order too.
+    /// The makespan objective ([`optimise::optimise`], `aerie mission`'s default, with
+    /// [`optimise::settings`]): Late Acceptance with the makespan as the first level of the
+    /// score, on the timing model, its result planned by the HTN planner (the planner in the
+    /// loop if it disagrees); with [`Settings::orders`], the part order too.
     Optimise(Settings),
     /// The exact mode ([`crate::allocation::exact`]): branch and bound over allocations and
     /// part orders from the travel + balance result, each new best planned by the HTN planner.

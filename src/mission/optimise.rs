@@ -1,5 +1,7 @@
-//! The planner in the loop: the makespan of the timed plan that the HTN planner finds for a
-//! candidate allocation (and part order) is the allocation's cost ([`allocation::Cost`]).
+//! The makespan objective ([`optimise`]): Late Acceptance on the timing model, its result
+//! planned by the HTN planner; and the planner in the loop ([`PlannerCost`]), where the
+//! makespan of the timed plan that the HTN planner finds for a candidate allocation (and part
+//! order) is the allocation's cost ([`allocation::Cost`]).
 //!
 //! The mission domain is read and transformed by MTP once, the problem generated, printed and
 //! lowered once; a candidate then only replaces the problem's `assigned` facts (and its
