@@ -78,7 +78,7 @@ pub struct Settings {
     #[serde(default)]
     pub orders: bool,
     /// After this many steps without an accepted move, the search goes back to its best
-    /// candidate and makes a few random moves from it ([`search`]'s kick); 0: never.
+    /// candidate and makes a few random moves from it (the search's kick); 0: never.
     #[serde(default)]
     pub restart: u64,
 }
