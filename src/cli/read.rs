@@ -82,11 +82,11 @@ pub fn fmt(files: &[PathBuf], mode: FmtMode) -> Exit {
         }
         match mode {
             FmtMode::Print => print!("{text}"),
-            FmtMode::Check if text != source.text => {
+            FmtMode::Check if *text != *source.text => {
                 eprintln!("{}: not formatted", source.name);
                 unformatted += 1;
             }
-            FmtMode::Write if text != source.text => {
+            FmtMode::Write if *text != *source.text => {
                 match write_atomic(path, text.as_bytes(), &[]) {
                     Ok(()) => eprintln!("{}: formatted", source.name),
                     Err(e) => {

@@ -5,6 +5,7 @@
 use super::state::FxMap;
 use super::term::{Span, Sym, Symbols, Term};
 use crate::syntax::Source;
+use std::sync::Arc;
 
 /// A logical expression (`tests/domains/conjunction_order`).
 #[derive(Clone, Debug)]
@@ -160,7 +161,7 @@ pub struct Domain {
 /// One planning problem: an initial state and a task list (a `defproblem` may hold several).
 #[derive(Clone, Debug)]
 pub struct ProblemPart {
-    pub state: Vec<(Sym, Box<[Term]>)>,
+    pub state: Vec<(Sym, Arc<[Term]>)>,
     pub tasks: TaskTree,
     pub vars: usize,
 }

@@ -9,6 +9,9 @@ use crate::syntax::{Source, ast};
 use std::collections::HashSet;
 use std::sync::Arc;
 
+mod problem;
+pub use problem::{ProblemReader, problem};
+
 /// The variables of one scope (an operator, method, axiom or problem), by first appearance.
 #[derive(Default)]
 struct Scope {
@@ -423,98 +426,6 @@ pub fn domain(d: &ast::Domain) -> Result<Domain, PlanError> {
         task_names,
         source: Source::new(d.name.name.clone(), String::new()),
     })
-}
-
-/// Lowers a parsed problem against a domain. Errors point into the problem file.
-pub fn problem(p: &ast::Problem, d: &Domain) -> Result<Problem, PlanError> {
-    if p.domain.name != d.name {
-        return Err(PlanError::new(
-            "aerie::htn::wrong_domain",
-            format!(
-                "the problem `{}` is for the domain `{}`, not `{}`",
-                p.name.name, p.domain.name, d.name
-            ),
-        )
-        .at(p.domain.span)
-        .in_problem());
-    }
-    let mut symbols = d.symbols.clone();
-    let mut functions = d.functions.clone();
-    let mut comparators = d.comparators.clone();
-    let mut parts = Vec::new();
-    for pair in &p.pairs {
-        let mut lw = Lowerer {
-            symbols: &mut symbols,
-            functions: &mut functions,
-            comparators: &mut comparators,
-            closed: true,
-            scope: Scope::default(),
-            uses: Uses::default(),
-        };
-        let mut state = Vec::new();
-        for a in &pair.state {
-            let ast::Atom::Pred(pa) = a else {
-                let ast::Atom::Var(v) = a else { unreachable!() };
-                return Err(non_ground(v.span));
-            };
-            let args = lw.terms(&pa.args).map_err(PlanError::in_problem)?;
-            if !lw.scope.names.is_empty() || !args.iter().all(Term::is_ground) {
-                return Err(non_ground(pa.span));
-            }
-            match lw.symbols.get(&pa.pred.name) {
-                Some(s) if (s.0 as usize) < d.domain_symbols => {
-                    state.push((s, args.into_boxed_slice()))
-                }
-                _ => {} // a predicate the domain never mentions: dropped, as JSHOP2
-            }
-        }
-        let tasks = lw.tasks(&pair.tasks).map_err(PlanError::in_problem)?;
-        check_tasks(&tasks, d, lw.symbols)?;
-        parts.push(ProblemPart {
-            state,
-            tasks,
-            vars: lw.scope.names.len(),
-        });
-    }
-    Ok(Problem {
-        name: p.name.name.clone(),
-        domain: p.domain.name.clone(),
-        symbols,
-        functions,
-        domain_name: d.name.clone(),
-        parts,
-        source: Source::new(p.name.name.clone(), String::new()),
-    })
-}
-
-fn non_ground(span: Span) -> PlanError {
-    PlanError::new(
-        "aerie::htn::non_ground_initial_atom",
-        "the atoms of an initial state must be ground",
-    )
-    .at(span)
-    .in_problem()
-}
-
-fn check_tasks(t: &TaskTree, d: &Domain, symbols: &Symbols) -> Result<(), PlanError> {
-    match t {
-        TaskTree::Task(p) => {
-            if !d.task_names.contains(&p.name) {
-                return Err(PlanError::new(
-                    "aerie::htn::unknown_task",
-                    format!(
-                        "the task `{}` is not defined by the domain `{}`",
-                        symbols.name(p.name),
-                        d.name
-                    ),
-                )
-                .at(p.span)
-                .in_problem());
-            }
-            Ok(())
-        }
-        TaskTree::List { items, .. } => items.iter().try_for_each(|i| check_tasks(i, d, symbols)),
-    }
 }
 
 /// Lowers something typed at a prompt, in a scope of its own, against a problem's names;

@@ -143,8 +143,11 @@ impl Problem {
     /// Reads a problem file and lowers it against `domain` (unknown tasks, a problem for
     /// another domain and non-ground initial atoms are errors).
     pub fn parse(source: &Source, domain: &Domain) -> Result<Problem, Diagnostics> {
-        let ast = syntax::parse_problem(source)?;
-        let mut p = lower::problem(&ast, domain).map_err(|e| {
+        // The initial state is lowered atom by atom as it is read: its syntax tree is never
+        // whole (for a state of millions of atoms it would be most of the memory).
+        let mut reader = lower::ProblemReader::new(domain);
+        let ast = syntax::parse_problem_with(source, &mut |part, atom| reader.fact(part, &atom))?;
+        let mut p = reader.finish(&ast).map_err(|e| {
             Diagnostics::new(
                 source.clone(),
                 vec![e.diagnostic(Some(domain.names()), "here")],
@@ -461,7 +464,7 @@ fn initial_state(part: &domain::ProblemPart, guard: &Guard) -> Result<State, Pla
     let mut s = State::new();
     for (p, args) in &part.state {
         guard.tick()?;
-        s.add(*p, args);
+        s.add_shared(*p, args);
     }
     s.commit();
     Ok(s)

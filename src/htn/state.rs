@@ -12,7 +12,7 @@ use super::term::{Sym, Term};
 use std::cell::RefCell;
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
-use std::rc::Rc;
+use std::sync::Arc;
 
 mod atoms;
 mod index;
@@ -23,7 +23,7 @@ use index::{Index, first_from, query_keys, slot};
 #[derive(Default, Clone, Copy)]
 pub struct FxHasher(u64);
 
-const SEED: u64 = 0x51_7c_c1_b7_27_22_0a_95;
+pub(crate) const SEED: u64 = 0x51_7c_c1_b7_27_22_0a_95;
 
 impl Hasher for FxHasher {
     fn write(&mut self, bytes: &[u8]) {
@@ -53,10 +53,12 @@ impl Hasher for FxHasher {
 
 pub type FxMap<K, V> = HashMap<K, V, BuildHasherDefault<FxHasher>>;
 
+/// A stored atom: its sequence number and its arguments (shared with the state's set of present
+/// atoms, and with the problem it was read from).
 #[derive(Clone, Debug)]
 struct Entry {
-    seq: u64,
-    args: Rc<[Term]>,
+    seq: u32,
+    args: Arc<[Term]>,
 }
 
 #[derive(Clone, Debug, Default)]
@@ -69,10 +71,10 @@ struct Table {
 }
 
 impl Table {
-    fn position(&self, seq: u64) -> Option<usize> {
+    fn position(&self, seq: u32) -> Option<usize> {
         self.entries.binary_search_by_key(&seq, |e| e.seq).ok()
     }
-    fn insert(&mut self, seq: u64, args: Rc<[Term]>) {
+    fn insert(&mut self, seq: u32, args: Arc<[Term]>) {
         self.index.get_mut().insert(seq, &args);
         if self.entries.last().is_none_or(|e| e.seq < seq) {
             self.entries.push(Entry { seq, args });
@@ -124,24 +126,28 @@ impl QueryKey {
 enum Change {
     Added {
         pred: Sym,
-        seq: u64,
+        seq: u32,
     },
     Deleted {
         pred: Sym,
-        seq: u64,
-        args: Rc<[Term]>,
+        seq: u32,
+        args: Arc<[Term]>,
     },
-    ProtectionAdded(Sym, Rc<[Term]>),
-    ProtectionRemoved(Sym, Rc<[Term]>),
+    ProtectionAdded(Sym, Arc<[Term]>),
+    ProtectionRemoved(Sym, Arc<[Term]>),
 }
 
 /// The world state with its undo log.
+///
+/// Sequence numbers are 32 bits: undoing an addition gives its number back (every atom added
+/// after it has been undone before it), so they count the atoms of the state and of its undo
+/// log, never the additions of a whole search.
 #[derive(Clone, Debug, Default)]
 pub struct State {
     tables: Vec<Table>,
-    present: AtomMap<u64>,
+    present: AtomMap<u32>,
     protections: AtomMap<u32>,
-    next_seq: u64,
+    next_seq: u32,
     log: Vec<Change>,
     size: usize,
 }
@@ -170,17 +176,29 @@ impl State {
     /// Adds an atom at the end of its predicate's vector unless an equal atom is present.
     /// Returns whether it was added.
     pub fn add(&mut self, pred: Sym, args: &[Term]) -> bool {
+        self.add_with(pred, args, || args.into())
+    }
+
+    /// [`State::add`] of arguments already shared (an initial state's, kept by its problem):
+    /// the state keeps them without a copy.
+    pub fn add_shared(&mut self, pred: Sym, args: &Arc<[Term]>) -> bool {
+        self.add_with(pred, args, || args.clone())
+    }
+
+    fn add_with(&mut self, pred: Sym, args: &[Term], own: impl FnOnce() -> Arc<[Term]>) -> bool {
         let seq = self.next_seq;
         let args = if args.iter().all(Term::is_ground) {
-            let (slot, made) = self.present.entry(pred, args, || seq);
+            let (slot, made) = self.present.entry(pred, args, own, || seq);
             if !made {
                 return false;
             }
             slot.args.clone()
         } else {
-            args.into()
+            own()
         };
-        self.next_seq += 1;
+        self.next_seq = seq
+            .checked_add(1)
+            .expect("fewer than 2^32 atoms in a state and its log");
         self.table_mut(pred).insert(seq, args);
         self.log.push(Change::Added { pred, seq });
         self.size += 1;
@@ -214,7 +232,7 @@ impl State {
         if !args.iter().all(Term::is_ground) {
             return;
         }
-        let (slot, _) = self.protections.entry(pred, args, || 0);
+        let (slot, _) = self.protections.entry(pred, args, || args.into(), || 0);
         slot.value += 1;
         let args = slot.args.clone();
         self.log.push(Change::ProtectionAdded(pred, args));
@@ -249,6 +267,7 @@ impl State {
                     let e = table.remove_at(p);
                     self.present.remove(pred, &e.args);
                     self.size -= 1;
+                    self.next_seq = seq;
                 }
                 Change::Deleted { pred, seq, args } => {
                     if args.iter().all(Term::is_ground) {
@@ -265,15 +284,20 @@ impl State {
                     }
                 }
                 Change::ProtectionRemoved(pred, args) => {
-                    self.protections.entry(pred, &args, || 0).0.value += 1;
+                    self.protections
+                        .entry(pred, &args, || args.clone(), || 0)
+                        .0
+                        .value += 1;
                 }
             }
         }
     }
 
-    /// Forgets the undo log (the current state becomes the base).
+    /// Forgets the undo log (the current state becomes the base) and frees the memory of a
+    /// long one (after an initial state of millions of atoms it held millions of entries).
     pub fn commit(&mut self) {
         self.log.clear();
+        self.log.shrink_to(1 << 10);
     }
 
     /// Chooses the index for a query `(pred args...)` (instantiated): the constant position
@@ -297,7 +321,7 @@ impl State {
                 index.build(pos, &table.entries);
             }
             let k = slot(pos, h);
-            let n = index.keyed.get(&k).map_or(0, Vec::len) + index.wild_of(pos).len();
+            let n = index.keyed.get(&k).map_or(0, |v| v.len()) + index.wild_of(pos).len();
             if best.is_none_or(|b| n < b.2) {
                 best = Some((pos, k, n));
             }

@@ -1,7 +1,7 @@
 //! Interned symbols and terms: constants, doubles, NIL, variables (slots of a scope), lists with
 //! an optional dotted tail, and call terms not yet evaluated.
 
-use std::collections::HashMap;
+use super::state::SEED;
 use std::fmt;
 use std::hash::{Hash, Hasher};
 use std::sync::Arc;
@@ -15,33 +15,87 @@ pub struct Sym(pub u32);
 /// The symbol table. Constants and predicates share it, as in JSHOP2; task names live in it too
 /// (they never clash: primitive names start with `!`, and compound tasks are looked up by name
 /// in their own method table).
-#[derive(Clone, Debug, Default)]
+///
+/// Compact, as a problem can name millions of constants: the names one after the other in one
+/// string, and a hash table of symbol numbers looked up through it (about 14 bytes per symbol
+/// beyond its name, where a map of owned strings beside a vector of them took about 100).
+#[derive(Clone, Default)]
 pub struct Symbols {
-    names: Vec<Box<str>>,
-    map: HashMap<Box<str>, Sym>,
+    /// Every name, in symbol order, one after the other.
+    text: String,
+    /// Where each name ends in `text`.
+    ends: Vec<usize>,
+    /// The symbols, by the hash of their name.
+    table: hashbrown::HashTable<Sym>,
+}
+
+/// The hash of a name: the FxHash mixing step eight bytes at a time, then MurmurHash3's
+/// finaliser (names differ in a few bytes, `package1` .. `package999999`; without it they share
+/// buckets and tag bytes, and every probe compares names).
+fn name_hash(name: &str) -> u64 {
+    let mix = |h: u64, w: u64| (h.rotate_left(5) ^ w).wrapping_mul(SEED);
+    let mut chunks = name.as_bytes().chunks_exact(8);
+    let mut h = 0;
+    for c in &mut chunks {
+        h = mix(h, u64::from_le_bytes(c.try_into().expect("8 bytes")));
+    }
+    let mut last = [0u8; 8];
+    last[..chunks.remainder().len()].copy_from_slice(chunks.remainder());
+    h = mix(h, u64::from_le_bytes(last) ^ name.len() as u64);
+    h ^= h >> 33;
+    h = h.wrapping_mul(0xff51_afd7_ed55_8ccd);
+    h ^= h >> 33;
+    h = h.wrapping_mul(0xc4ce_b9fe_1a85_ec53);
+    h ^ (h >> 33)
 }
 
 impl Symbols {
     pub fn intern(&mut self, name: &str) -> Sym {
-        if let Some(&s) = self.map.get(name) {
-            return s;
+        let Symbols { text, ends, table } = self;
+        let hash = name_hash(name);
+        let entry = table.entry(
+            hash,
+            |s| nth(text, ends, *s) == name,
+            |s| name_hash(nth(text, ends, *s)),
+        );
+        match entry {
+            hashbrown::hash_table::Entry::Occupied(e) => *e.get(),
+            hashbrown::hash_table::Entry::Vacant(e) => {
+                let s = Sym(ends.len() as u32);
+                text.push_str(name);
+                ends.push(text.len());
+                e.insert(s);
+                s
+            }
         }
-        let s = Sym(self.names.len() as u32);
-        self.names.push(name.into());
-        self.map.insert(name.into(), s);
-        s
     }
     pub fn get(&self, name: &str) -> Option<Sym> {
-        self.map.get(name).copied()
+        self.table
+            .find(name_hash(name), |s| self.name(*s) == name)
+            .copied()
     }
     pub fn name(&self, s: Sym) -> &str {
-        &self.names[s.0 as usize]
+        nth(&self.text, &self.ends, s)
     }
     pub fn len(&self) -> usize {
-        self.names.len()
+        self.ends.len()
     }
     pub fn is_empty(&self) -> bool {
-        self.names.is_empty()
+        self.ends.is_empty()
+    }
+}
+
+fn nth<'a>(text: &'a str, ends: &[usize], s: Sym) -> &'a str {
+    let i = s.0 as usize;
+    let start = if i == 0 { 0 } else { ends[i - 1] };
+    &text[start..ends[i]]
+}
+
+impl fmt::Debug for Symbols {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_list()
+            .entries((0..self.len()).map(|i| self.name(Sym(i as u32))))
+            .finish()
     }
 }
 

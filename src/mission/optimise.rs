@@ -14,7 +14,7 @@ use crate::htn::{Planner, Problem, Sym, Term};
 use crate::scene::Scene;
 use crate::syntax::{Source, print};
 use std::ops::Range;
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex};
 
 /// The name of the planner-in-the-loop objective in allocation.json.
 pub use crate::allocation::timing::MAKESPAN;
@@ -193,7 +193,7 @@ impl Edited {
                 if c.contains(&u) {
                     state[slot] = (
                         self.pred_assigned,
-                        Box::new([Term::Sym(self.parts[p]), Term::Sym(self.uavs[u])]),
+                        Arc::from([Term::Sym(self.parts[p]), Term::Sym(self.uavs[u])]),
                     );
                     slot += 1;
                 }
@@ -204,7 +204,7 @@ impl Edited {
             for (n, &p) in order.iter().enumerate() {
                 state.push((
                     pred,
-                    Box::new([Term::Sym(self.parts[p]), Term::Num(n as f64)]),
+                    Arc::from([Term::Sym(self.parts[p]), Term::Num(n as f64)]),
                 ));
             }
         }

@@ -272,7 +272,7 @@ mod tests {
     #[test]
     fn fragment_errors_point_into_the_fragment() {
         let err = elements("input:1", "(:operator (!a ?x) () ()").unwrap_err();
-        assert_eq!(err.source.text, "(:operator (!a ?x) () ()");
+        assert_eq!(&*err.source.text, "(:operator (!a ?x) () ()");
         let text = err.render();
         assert!(text.contains("input:1:1"), "{text}");
     }

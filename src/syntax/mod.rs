@@ -59,8 +59,28 @@ pub fn parse_problem(source: &Source) -> Result<ast::Problem, Diagnostics> {
     }
 }
 
+/// Reads a problem as [`parse_problem`] does, but gives every atom of an initial state to
+/// `fact` (with the index of its problem part) as soon as it is read instead of keeping it: the
+/// returned tree's states are empty. The tree of an atom takes many times the memory of its
+/// text, so a reader that turns a state of millions of atoms into its own form (the planner's
+/// `Problem::parse`) keeps one at a time. After an error, the atoms given so far mean nothing.
+pub fn parse_problem_with(
+    source: &Source,
+    fact: &mut dyn FnMut(usize, ast::Atom),
+) -> Result<ast::Problem, Diagnostics> {
+    let (file, diagnostics) = parser::parse_file_with(&source.text, Some(fact));
+    match checked(source, Parsed { file, diagnostics })? {
+        (ast::File::Problem(p), _) => Ok(p),
+        (ast::File::Domain(d), diags) => Err(wrong_kind(source, diags, d.span, "problem")),
+    }
+}
+
 fn read(source: &Source) -> Result<(ast::File, Vec<Diagnostic>), Diagnostics> {
-    let Parsed { file, diagnostics } = parse(source);
+    checked(source, parse(source))
+}
+
+fn checked(source: &Source, parsed: Parsed) -> Result<(ast::File, Vec<Diagnostic>), Diagnostics> {
+    let Parsed { file, diagnostics } = parsed;
     file.map(|f| (f, diagnostics.clone()))
         .ok_or_else(|| Diagnostics::new(source.clone(), diagnostics))
 }

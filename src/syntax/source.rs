@@ -2,19 +2,22 @@
 
 use super::diagnostic::Diagnostic;
 use std::path::Path;
+use std::sync::Arc;
 
-/// One file (or REPL input): its name as shown in diagnostics and its text.
+/// One file (or REPL input): its name as shown in diagnostics and its text. Cheap to clone:
+/// the text is shared (a domain, a problem and their diagnostics each keep their source, and a
+/// generated problem can be a hundred megabytes).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Source {
     pub name: String,
-    pub text: String,
+    pub text: Arc<str>,
 }
 
 impl Source {
     pub fn new(name: impl Into<String>, text: impl Into<String>) -> Self {
         Source {
             name: name.into(),
-            text: text.into(),
+            text: text.into().into(),
         }
     }
 
@@ -29,7 +32,7 @@ impl Source {
                     Ok(text) => text,
                     Err(e) => String::from_utf8_lossy(e.as_bytes()).into_owned(),
                 };
-                Ok(Source { name, text })
+                Ok(Source::new(name, text))
             }
             Err(e) => Err(Diagnostic::error(
                 "aerie::syntax::unreadable_file",

@@ -5,7 +5,7 @@ use super::FxHasher;
 use super::index::atomic_key;
 use crate::htn::term::{Sym, Term};
 use std::hash::{Hash, Hasher};
-use std::rc::Rc;
+use std::sync::Arc;
 
 /// A set of ground atoms with a value each, looked up by argument slice with the hash
 /// computed once per operation (stored, so growing the table rehashes nothing).
@@ -16,7 +16,7 @@ pub(super) struct AtomMap<V>(pub(super) hashbrown::HashTable<Slot<V>>);
 pub(super) struct Slot<V> {
     hash: u64,
     pred: Sym,
-    pub(super) args: Rc<[Term]>,
+    pub(super) args: Arc<[Term]>,
     pub(super) value: V,
 }
 
@@ -60,12 +60,13 @@ impl<V> AtomMap<V> {
         let e = self.0.find_entry(hash, same);
         e.ok().map(|e| e.remove().0.value)
     }
-    /// The slot of the atom, made with `value()` (and its arguments copied) if absent; `true`
-    /// when it was made.
+    /// The slot of the atom, made with `value()` and the arguments `own()` (equal to `args`)
+    /// if absent; `true` when it was made.
     pub(super) fn entry(
         &mut self,
         pred: Sym,
         args: &[Term],
+        own: impl FnOnce() -> Arc<[Term]>,
         value: impl FnOnce() -> V,
     ) -> (&mut Slot<V>, bool) {
         let (hash, same) = key(pred, args);
@@ -75,7 +76,7 @@ impl<V> AtomMap<V> {
                 let slot = Slot {
                     hash,
                     pred,
-                    args: args.into(),
+                    args: own(),
                     value: value(),
                 };
                 (e.insert(slot).into_mut(), true)
@@ -83,7 +84,7 @@ impl<V> AtomMap<V> {
         }
     }
     /// Inserts an atom known to be absent.
-    pub(super) fn insert_new(&mut self, pred: Sym, args: Rc<[Term]>, value: V) {
+    pub(super) fn insert_new(&mut self, pred: Sym, args: Arc<[Term]>, value: V) {
         let hash = atom_hash(pred, &args);
         self.0.insert_unique(
             hash,

@@ -3,6 +3,7 @@
 
 use super::{Entry, FxMap, SEED};
 use crate::htn::term::Term;
+use smallvec::SmallVec;
 
 /// Indexed positions: the first `ARGS` arguments, and the first `ITEMS` items of each list
 /// argument (so that `(goal (on ?x ?y))` with only `?y` bound is indexed too).
@@ -94,18 +95,23 @@ pub(super) fn slot(pos: u8, h: u64) -> u64 {
     mix(h, pos as u64)
 }
 
+/// Sequence numbers, ascending; up to four inline (most constants of a large state, a
+/// package's name, are held by one atom: no allocation for them), in as many bytes as an
+/// empty `Vec`.
+pub(super) type Postings = SmallVec<[u32; 4]>;
+
 #[derive(Clone, Debug, Default)]
 pub(super) struct Index {
     /// The positions indexed, one bit per [`position_id`].
     built: u64,
     /// (position, constant) hashed together: the sequence numbers of the atoms holding that
-    /// constant there, ascending (a hash collision only adds candidates, which fail to match).
-    pub(super) keyed: FxMap<u64, Vec<u64>>,
+    /// constant there (a hash collision only adds candidates, which fail to match).
+    pub(super) keyed: FxMap<u64, Postings>,
     /// Per position, the atoms that match any constant there (usually none).
-    wild: Vec<(u8, Vec<u64>)>,
+    wild: Vec<(u8, Postings)>,
 }
 
-fn insert_sorted(v: &mut Vec<u64>, seq: u64) {
+fn insert_sorted(v: &mut Postings, seq: u32) {
     // An added atom has the largest number: the common case is an append.
     if v.last().is_none_or(|&l| l < seq) {
         v.push(seq);
@@ -115,7 +121,7 @@ fn insert_sorted(v: &mut Vec<u64>, seq: u64) {
     }
 }
 
-fn remove_sorted(v: &mut Vec<u64>, seq: u64) {
+fn remove_sorted(v: &mut Postings, seq: u32) {
     if let Ok(p) = v.binary_search(&seq) {
         v.remove(p);
     }
@@ -125,17 +131,17 @@ impl Index {
     pub(super) fn has(&self, pos: u8) -> bool {
         self.built & (1 << pos) != 0
     }
-    pub(super) fn wild_of(&self, pos: u8) -> &[u64] {
+    pub(super) fn wild_of(&self, pos: u8) -> &[u32] {
         self.wild
             .iter()
             .find(|w| w.0 == pos)
             .map_or(&[], |w| w.1.as_slice())
     }
-    fn wild_mut(&mut self, pos: u8) -> &mut Vec<u64> {
+    fn wild_mut(&mut self, pos: u8) -> &mut Postings {
         let i = match self.wild.iter().position(|w| w.0 == pos) {
             Some(i) => i,
             None => {
-                self.wild.push((pos, Vec::new()));
+                self.wild.push((pos, Postings::new()));
                 self.wild.len() - 1
             }
         };
@@ -154,7 +160,7 @@ impl Index {
             });
         }
     }
-    pub(super) fn insert(&mut self, seq: u64, args: &[Term]) {
+    pub(super) fn insert(&mut self, seq: u32, args: &[Term]) {
         if self.built == 0 {
             return;
         }
@@ -166,7 +172,7 @@ impl Index {
             _ => {}
         });
     }
-    pub(super) fn remove(&mut self, seq: u64, args: &[Term]) {
+    pub(super) fn remove(&mut self, seq: u32, args: &[Term]) {
         if self.built == 0 {
             return;
         }
@@ -186,7 +192,7 @@ impl Index {
 
 /// The first sequence number `>= from` in a sorted list, starting the search at `*hint` (the
 /// answer of the previous call, usually one step away).
-pub(super) fn first_from(v: &[u64], from: u64, hint: &mut u32) -> Option<u64> {
+pub(super) fn first_from(v: &[u32], from: u32, hint: &mut u32) -> Option<u32> {
     let mut i = *hint as usize;
     if i > v.len() || (i > 0 && v[i - 1] >= from) {
         i = v.partition_point(|&s| s < from);

@@ -180,19 +180,34 @@ impl Parser<'_> {
         closing: &str,
         mut item: impl FnMut(&mut Self) -> PResult<T>,
     ) -> PResult<Vec<T>> {
+        let mut items = Vec::new();
+        self.nil_or_each(expected, closing, |p| {
+            items.push(item(p)?);
+            Ok(())
+        })?;
+        Ok(items)
+    }
+
+    /// [`Parser::nil_or_list`] keeping nothing: `item` reads each item and does what it wants
+    /// with it.
+    pub(super) fn nil_or_each(
+        &mut self,
+        expected: &str,
+        closing: &str,
+        mut item: impl FnMut(&mut Self) -> PResult<()>,
+    ) -> PResult<()> {
         match self.peek().tok {
             Tok::Reserved(Reserved::Nil) => {
                 self.bump();
-                Ok(Vec::new())
+                Ok(())
             }
             Tok::LParen => {
                 self.open()?;
-                let mut items = Vec::new();
                 while self.more() {
-                    items.push(item(self)?);
+                    item(self)?;
                 }
                 self.close(closing)?;
-                Ok(items)
+                Ok(())
             }
             _ => self.unexpected(expected),
         }

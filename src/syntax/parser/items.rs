@@ -250,9 +250,18 @@ impl Parser<'_> {
             Tok::LParen | Tok::Reserved(Reserved::Nil) => {}
             _ => return self.unexpected_with_help(EXPECTED, PROBLEM_FORM),
         }
-        let atoms = self.nil_or_list(EXPECTED, "the initial state", |p| {
-            p.recovering(|p| p.atom("an atom `(PRED ARGS...)`"))
+        let part = self.states;
+        self.states += 1;
+        let mut atoms = Vec::new();
+        self.nil_or_each(EXPECTED, "the initial state", |p| {
+            let atom = p.recovering(|p| p.atom("an atom `(PRED ARGS...)`"))?;
+            match (atom, p.facts.as_deref_mut()) {
+                (Some(a), Some(fact)) => fact(part, a),
+                (Some(a), None) => atoms.push(a),
+                (None, _) => {}
+            }
+            Ok(())
         })?;
-        Ok(atoms.into_iter().flatten().collect())
+        Ok(atoms)
     }
 }

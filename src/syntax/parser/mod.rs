@@ -16,7 +16,7 @@ mod errors;
 mod expr;
 mod items;
 
-use super::ast::{File, Name, Span, Var};
+use super::ast::{Atom, File, Name, Span, Var};
 use super::diagnostic::Diagnostic;
 use super::lexer::{ColonWord, Lexer, Tok, Token};
 
@@ -90,10 +90,25 @@ pub(super) struct Parser<'a> {
     element: Option<(Span, &'static str)>,
     diags: Vec<Diagnostic>,
     errors: usize,
+    /// Where the atoms of initial states go instead of the tree, with the index of their
+    /// state in the problem (see [`parse_file_with`]); the states read so far.
+    facts: Option<&'a mut dyn FnMut(usize, Atom)>,
+    states: usize,
 }
 
 /// Parses one file: the first `defdomain` or `defproblem` form.
 pub fn parse_file(text: &str) -> (Option<File>, Vec<Diagnostic>) {
+    parse_file_with(text, None)
+}
+
+/// [`parse_file`], giving every atom of a problem's initial states to `facts` as soon as it is
+/// read instead of keeping it in the tree (whose states are then empty), with the index of
+/// its state: the tree of an atom is many times the size of its text, so a reader that turns
+/// the atoms into its own form keeps one at a time. Atoms given before an error mean nothing.
+pub fn parse_file_with<'a>(
+    text: &'a str,
+    facts: Option<&'a mut dyn FnMut(usize, Atom)>,
+) -> (Option<File>, Vec<Diagnostic>) {
     let eof = Token {
         tok: Tok::Eof,
         span: Span::default(),
@@ -114,6 +129,8 @@ pub fn parse_file(text: &str) -> (Option<File>, Vec<Diagnostic>) {
         element: None,
         diags: Vec::new(),
         errors: 0,
+        facts,
+        states: 0,
     };
     let file = match binary_at(text) {
         None => p.file().ok(),
