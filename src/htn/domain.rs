@@ -158,10 +158,14 @@ pub struct Domain {
     pub source: Source,
 }
 
+/// An atom of an initial state: its predicate and its (ground) arguments, shared with the
+/// planner's state when it plans (no copy per atom).
+pub type Fact = (Sym, Arc<[Term]>);
+
 /// One planning problem: an initial state and a task list (a `defproblem` may hold several).
 #[derive(Clone, Debug)]
 pub struct ProblemPart {
-    pub state: Vec<(Sym, Arc<[Term]>)>,
+    pub state: Vec<Fact>,
     pub tasks: TaskTree,
     pub vars: usize,
 }

@@ -58,7 +58,7 @@ pub(crate) mod unify;
 pub(crate) mod verify;
 
 pub use domain::{Domain, Problem};
-pub use domain::{Expr, ProblemPart, TaskTree};
+pub use domain::{Expr, Fact, ProblemPart, TaskTree};
 pub use error::PlanError;
 pub use guard::{Budget, MemoryLimit};
 pub use lower::query;

@@ -3,11 +3,10 @@
 //! syntax tree; then its task lists.
 
 use super::{Lowerer, Scope, Uses};
-use crate::htn::domain::{Domain, Problem, ProblemPart, TaskTree};
+use crate::htn::domain::{Domain, Fact, Problem, ProblemPart, TaskTree};
 use crate::htn::error::PlanError;
-use crate::htn::term::{Span, Sym, Symbols, Term};
+use crate::htn::term::{Span, Symbols, Term};
 use crate::syntax::{Source, ast};
-use std::sync::Arc;
 
 /// A problem being lowered against a domain: [`ProblemReader::fact`] for each atom of its
 /// initial states, in order, then [`ProblemReader::finish`] with the rest of its tree.
@@ -17,7 +16,7 @@ pub struct ProblemReader<'d> {
     functions: Vec<String>,
     comparators: Vec<String>,
     /// The initial state of each part read so far.
-    states: Vec<Vec<(Sym, Arc<[Term]>)>>,
+    states: Vec<Vec<Fact>>,
     /// The first atom that could not be lowered, with its part: reported by `finish` where
     /// the whole tree's lowering would have met it (after the errors of earlier parts).
     error: Option<(usize, PlanError)>,
@@ -51,7 +50,7 @@ impl<'d> ProblemReader<'d> {
         }
     }
 
-    fn lower(&mut self, a: &ast::Atom) -> Result<Option<(Sym, Arc<[Term]>)>, PlanError> {
+    fn lower(&mut self, a: &ast::Atom) -> Result<Option<Fact>, PlanError> {
         let pa = match a {
             ast::Atom::Pred(pa) => pa,
             ast::Atom::Var(v) => return Err(non_ground(v.span)),
