@@ -3,55 +3,10 @@
 //! fleet sizes, short batteries (swaps, missions that cannot be flown) and random part orders,
 //! the model's makespan is the planner's to the bit and no mission beats the bound.
 
+use crate::support::candidates::{Rng, candidate};
 use aerie::allocation::{Candidate, Model, bounds, paper, timing};
 use aerie::mission::{Limits, MissionDomain, optimise::PlannerCost};
 use aerie::scene::{self, Scene};
-
-/// A seeded xorshift: the same candidates on every run.
-struct Rng(u64);
-
-impl Rng {
-    fn below(&mut self, k: usize) -> usize {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 % k as u64) as usize
-    }
-}
-
-/// A random allocation that keeps the payloads, with a random priority order every other time.
-fn candidate(model: &Model, rng: &mut Rng, with_order: bool) -> Candidate {
-    let m = model.uavs.len();
-    let mut assignment = vec![0; model.tasks.len()];
-    for part in &model.parts {
-        match part.tasks[..] {
-            [t] => loop {
-                let u = rng.below(m);
-                if model.can_carry(t, u, None) {
-                    assignment[t] = u;
-                    break;
-                }
-            },
-            [t, s] => loop {
-                let (u, w) = (rng.below(m), rng.below(m));
-                if u != w && model.can_carry(t, u, Some(w)) {
-                    assignment[t] = u;
-                    assignment[s] = w;
-                    break;
-                }
-            },
-            _ => unreachable!("a part has one or two tasks"),
-        }
-    }
-    let order = with_order.then(|| {
-        let mut order: Vec<usize> = (0..model.parts.len()).collect();
-        for k in (1..order.len()).rev() {
-            order.swap(k, rng.below(k + 1));
-        }
-        order
-    });
-    Candidate { assignment, order }
-}
 
 fn scene_of(name: &str) -> Scene {
     let path = format!("{}/problems/{name}/scene.toml", env!("CARGO_MANIFEST_DIR"));

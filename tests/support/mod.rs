@@ -2,6 +2,7 @@
 //! part of it).
 #![allow(dead_code)]
 
+pub mod candidates;
 pub mod corpus;
 pub mod fuzz_gantt;
 pub mod fuzz_plan;
