@@ -54,22 +54,25 @@ fn bench(c: &mut Criterion) {
         flown.iter().copied().fold(0.0, f64::max),
     );
     // The CPU time of the process per candidate, on one thread: what a core can do whatever
-    // the machine's load (criterion's figures below are wall time).
-    let one = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .build()
-        .expect("a thread pool");
-    let rounds = 8;
-    let before = cpu_time();
-    for _ in 0..rounds {
-        one.install(run);
+    // the machine's load (criterion's figures below are wall time). Not under a profiler
+    // (`--profile-time`), where only the timed candidates should count.
+    if !std::env::args().any(|a| a == "--profile-time") {
+        let one = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .expect("a thread pool");
+        let rounds = 8;
+        let before = cpu_time();
+        for _ in 0..rounds {
+            one.install(run);
+        }
+        let per = (cpu_time() - before) / (rounds * COUNT) as f64;
+        eprintln!(
+            "one thread: {:.0} us of CPU per candidate ({:.0} candidates per CPU second)",
+            per * 1e6,
+            1.0 / per
+        );
     }
-    let per = (cpu_time() - before) / (rounds * COUNT) as f64;
-    eprintln!(
-        "one thread: {:.0} us of CPU per candidate ({:.0} candidates per CPU second)",
-        per * 1e6,
-        1.0 / per
-    );
     let mut group = c.benchmark_group("candidates");
     group.sample_size(10);
     group.throughput(Throughput::Elements(COUNT as u64));

@@ -148,3 +148,36 @@ fn the_planner_in_the_loop_beats_the_papers_allocation_and_objective_on_arcas11(
     let bound = m.bound.unwrap();
     assert!(bound.value <= makespan && bound.gap(makespan) >= 0.0);
 }
+
+/// The planner-in-the-loop cost plans each candidate on a problem taken from its pool, whose
+/// candidate facts it rewrites: planning the same candidates again, in another order and on
+/// several threads, gives the same makespans (nothing of the previous candidate is left).
+#[test]
+fn a_candidates_makespan_does_not_depend_on_what_was_planned_before() {
+    use rayon::prelude::*;
+    let scene = scene::arcas11_mission();
+    let plan = aerie::assembly::plan(&scene).unwrap().plan;
+    let model = Model::new(&scene, &plan).unwrap();
+    let domain = MissionDomain::embedded().unwrap();
+    let cost = PlannerCost::new(&domain, &scene, &plan, &model, Limits::default()).unwrap();
+    let mut rng = Rng(0x0dd_ba11);
+    let list: Vec<Candidate> = (0..24)
+        .map(|i| candidate(&model, &mut rng, i % 3 == 0))
+        .collect();
+    let once: Vec<Option<f64>> = list.iter().map(|c| cost.plan_makespan(&model, c)).collect();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(3)
+        .build()
+        .unwrap();
+    let again: Vec<Option<f64>> = pool.install(|| {
+        list.par_iter()
+            .rev()
+            .map(|c| cost.plan_makespan(&model, c))
+            .collect()
+    });
+    let again: Vec<Option<f64>> = again.into_iter().rev().collect();
+    assert_eq!(once, again);
+    for (c, m) in list.iter().zip(&once) {
+        assert_eq!(*m, timing::makespan(&model, c).unwrap().ok(), "{c:?}");
+    }
+}
