@@ -209,7 +209,9 @@ impl Error {
                 | MissionError::NoPlan { .. }
                 | MissionError::BatteryTooSmall { .. },
             ) => ErrorKind::NoResult,
-            Error::Mission(MissionError::PlanLimit { .. }) => ErrorKind::Limit,
+            Error::Mission(MissionError::PlanLimit { .. })
+            | Error::Scene(SceneError::Limit(_))
+            | Error::Mission(MissionError::Scene(SceneError::Limit(_))) => ErrorKind::Limit,
             _ => ErrorKind::Failed,
         }
     }

@@ -57,6 +57,7 @@ fn identity(path: &Path) -> Option<Identity> {
 
 /// One claimed output: where it goes (through links) and what it will hold.
 struct Claim {
+    path: PathBuf,
     shown: String,
     target: PathBuf,
     id: Option<Identity>,
@@ -114,6 +115,7 @@ impl Outputs {
             });
         }
         self.claims.push(Claim {
+            path: path.to_path_buf(),
             shown,
             target,
             id,
@@ -129,8 +131,9 @@ impl Outputs {
 
     /// Writes every output that has its contents: first each to a temporary file next to it,
     /// then, when all are written, renames them over their paths. Nothing is renamed if one
-    /// temporary file cannot be written.
-    pub fn commit(self) -> Result<(), OutputError> {
+    /// temporary file cannot be written. Returns the paths written (as claimed, in the order
+    /// claimed): what a command may say it wrote.
+    pub fn commit(self) -> Result<Vec<PathBuf>, OutputError> {
         let mut written: Vec<(PathBuf, &Claim)> = Vec::new();
         let cleanup = |written: &[(PathBuf, &Claim)]| {
             for (tmp, _) in written {
@@ -159,7 +162,7 @@ impl Outputs {
                 });
             }
         }
-        Ok(())
+        Ok(written.into_iter().map(|(_, c)| c.path.clone()).collect())
     }
 }
 
@@ -217,5 +220,5 @@ pub fn write_atomic(path: &Path, bytes: &[u8], inputs: &[&Path]) -> Result<(), O
     let mut out = Outputs::new(inputs.iter().copied());
     let slot = out.claim(path)?;
     out.set(slot, bytes);
-    out.commit()
+    out.commit().map(drop)
 }

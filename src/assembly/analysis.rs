@@ -9,16 +9,23 @@
 //!   before it clears the structure. A contact it slides along (normal across the motion) does
 //!   not block; one it would push into does. Sideways, the parts resting on it block too.
 
+use super::checker::memory_check;
+use super::error::AssemblyError;
 use super::structure::{Body, Structure};
+use crate::memory::Meter;
 use crate::scene::Direction;
 use parry3d::bounding_volume::BoundingVolume;
 use parry3d::math::{Pose, Vector};
 use parry3d::query::{self, ShapeCastOptions};
+use std::time::Instant;
 
 /// Contacts whose normal is within 45° of the vertical carry weight.
 const SUPPORT_COS: f32 = std::f32::consts::FRAC_1_SQRT_2;
 /// A contact at the start of a cast blocks only if the motion pushes into it this much.
 const PUSH_COS: f32 = 0.1;
+/// The relations are found part by part, each against all the others; the limits are checked
+/// every this many parts.
+const LIMITS_EVERY: usize = 32;
 
 /// Static relations between the parts of a structure, indexed by part.
 #[derive(Debug, Clone)]
@@ -39,7 +46,30 @@ pub struct Relations {
 }
 
 impl Relations {
-    pub fn of(structure: &Structure) -> Relations {
+    /// The relations of the structure's parts, found within the planning run's limits: the
+    /// work is quadratic in the parts, so the deadline and the memory budget are checked
+    /// inside it, every [`LIMITS_EVERY`] parts (and at the end).
+    pub fn of(
+        structure: &Structure,
+        deadline: Instant,
+        memory: Option<&Meter>,
+    ) -> Result<Relations, AssemblyError> {
+        let in_limits = |i: usize| {
+            if !i.is_multiple_of(LIMITS_EVERY) {
+                return Ok(());
+            }
+            if Instant::now() > deadline {
+                return Err(AssemblyError::Limit {
+                    checks: 0,
+                    limit: format!(
+                        "time_limit = {} s reached while finding the contacts and blockers of {} parts",
+                        structure.settings.time_limit,
+                        structure.len()
+                    ),
+                });
+            }
+            memory_check(memory, 0)
+        };
         let n = structure.len();
         let tol = structure.settings.contact_tolerance as f32;
         let up = Vector::Z;
@@ -64,6 +94,7 @@ impl Relations {
             overlaps: Vec::new(),
         };
         for i in 0..n {
+            in_limits(i)?;
             let a = &structure.bodies[i];
             for j in i + 1..n {
                 let b = &structure.bodies[j];
@@ -90,12 +121,18 @@ impl Relations {
                 }
             }
         }
+        // The parts resting on each part.
+        let mut carried: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for (q, below) in r.rests_on.iter().enumerate() {
+            below.iter().for_each(|&p| carried[p].push(q));
+        }
         for (k, d) in structure.settings.directions.iter().enumerate() {
             let dir = to_vector(&d.vector());
             for i in 0..n {
+                in_limits(i)?;
                 let blockers = blockers(structure, i, dir, lo, hi, tol);
                 // Sideways, the parts resting on it would be dragged along: they block too.
-                let on_top = (0..n).filter(|&q| *d != Direction::Up && r.rests_on[q].contains(&i));
+                let on_top = carried[i].iter().copied().filter(|_| *d != Direction::Up);
                 let mut all: Vec<usize> = blockers.into_iter().chain(on_top).collect();
                 all.sort_unstable();
                 all.dedup();
@@ -109,7 +146,8 @@ impl Relations {
             b.sort_unstable();
             b.dedup();
         }
-        r
+        in_limits(0)?;
+        Ok(r)
     }
 }
 
@@ -193,4 +231,26 @@ fn blockers(
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::time::Duration;
+
+    #[test]
+    fn the_relations_stop_at_the_deadline() {
+        let scene = crate::scene::arcas11();
+        let later = Instant::now() + Duration::from_secs(3600);
+        let structure = Structure::from_scene(&scene, later).unwrap();
+        let r = Relations::of(&structure, later, None).unwrap();
+        assert!(r.on_ground.iter().any(|g| *g) && r.touching.iter().all(|t| !t.is_empty()));
+        let past = Instant::now() - Duration::from_secs(1);
+        let e = Relations::of(&structure, past, None).unwrap_err();
+        assert!(
+            e.to_string()
+                .ends_with("reached while finding the contacts and blockers of 11 parts"),
+            "{e}"
+        );
+    }
 }

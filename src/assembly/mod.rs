@@ -70,12 +70,11 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
             name: p.name.clone(),
         });
     }
-    let deadline = deadline(start, scene.assembly.time_limit);
+    let deadline = deadline(start, scene);
     let memory = Meter::start(scene.assembly.max_memory);
     let structure = Structure::from_scene(scene, deadline)?;
     memory_check(memory.as_ref(), 0)?;
-    let relations = Relations::of(&structure);
-    memory_check(memory.as_ref(), 0)?;
+    let relations = Relations::of(&structure, deadline, memory.as_ref())?;
     design_errors(scene, &structure, &relations)?;
     let mut checker = Checker::new(&structure, &relations, deadline, memory);
     let removal = search::disassemble(&structure, &relations, &mut checker)?;
@@ -112,9 +111,13 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
     Ok(Planned { plan, stats })
 }
 
-/// The instant `time_limit` seconds after `start` (far in the future if that overflows).
-fn deadline(start: Instant, time_limit: f64) -> Instant {
-    let limit = std::time::Duration::try_from_secs_f64(time_limit).unwrap_or_default();
+/// When the scene's `time_limit` ends for work starting at `start`: the time already spent on
+/// the scene (reading it, [`scene::Scene::time_spent`]) counted against it, so that reading and
+/// planning share one limit; far in the future if that overflows.
+fn deadline(start: Instant, scene: &scene::Scene) -> Instant {
+    let limit = std::time::Duration::try_from_secs_f64(scene.assembly.time_limit)
+        .unwrap_or_default()
+        .saturating_sub(scene.time_spent);
     start
         .checked_add(limit)
         .unwrap_or(start + std::time::Duration::from_secs(1 << 32))
@@ -155,7 +158,7 @@ fn design_errors(
 /// partial structure (the part with all it needs, transitively), must stand. Returns the number
 /// of simulations made.
 pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, AssemblyError> {
-    let deadline = deadline(Instant::now(), scene.assembly.time_limit);
+    let deadline = deadline(Instant::now(), scene);
     let memory = Meter::start(scene.assembly.max_memory);
     let structure = Structure::from_scene(scene, deadline)?;
     memory_check(memory.as_ref(), 0)?;
@@ -172,8 +175,7 @@ pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, Assemb
     }
     let mut sets: Vec<Vec<usize>> = (1..=order.len()).map(|k| order[..k].to_vec()).collect();
     sets.extend(order.iter().map(|&p| precedence::closure(&needs, p)));
-    let relations = Relations::of(&structure);
-    memory_check(memory.as_ref(), 0)?;
+    let relations = Relations::of(&structure, deadline, memory.as_ref())?;
     let mut checker = Checker::new(&structure, &relations, deadline, memory);
     let all: Vec<usize> = (0..structure.len()).collect();
     if let Err(moved) = checker.learn(&all)? {

@@ -65,16 +65,21 @@ pub struct AllocateArgs {
 }
 
 pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
-    let mut outputs = Outputs::new(args.scene.iter().chain(&args.assembly));
+    let scene = match &args.scene {
+        Some(path) => scene::load_mission(path)?,
+        None => scene::arcas11_mission(),
+    };
+    let inputs = args
+        .scene
+        .iter()
+        .chain(&args.assembly)
+        .map(PathBuf::as_path);
+    let mut outputs = Outputs::new(inputs.chain(scene.mesh_files()));
     let slot = args
         .output
         .as_deref()
         .map(|p| outputs.claim(p))
         .transpose()?;
-    let scene = match &args.scene {
-        Some(path) => scene::load_mission(path)?,
-        None => scene::arcas11_mission(),
-    };
     let scene = match args.uavs {
         Some(n) => scene.with_fleet(n)?,
         None => scene,

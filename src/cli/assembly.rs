@@ -11,15 +11,19 @@ pub fn assemble(
     output: Option<PathBuf>,
     check: bool,
 ) -> Result<(), aerie::Error> {
-    let mut outputs = Outputs::new(&scene);
-    let slot = output.as_deref().map(|p| outputs.claim(p)).transpose()?;
-    let scene = match &scene {
+    let file = scene;
+    let mut scene = match &file {
         Some(path) => aerie::scene::load(path)?,
         None => aerie::scene::arcas11(),
     };
+    let mut outputs = Outputs::new(file.iter().map(PathBuf::as_path).chain(scene.mesh_files()));
+    let slot = output.as_deref().map(|p| outputs.claim(p)).transpose()?;
+    let start = std::time::Instant::now();
     let planned = assembly::plan(&scene)?;
     let s = &planned.stats;
     let xml = assembly::xml::to_xml(&planned.plan);
+    // The replay has what is left of the scene's one time limit.
+    scene.time_spent += start.elapsed();
     let checks = check
         .then(|| assembly::replay(&scene, &planned.plan))
         .transpose()?;

@@ -142,24 +142,39 @@ pub fn mission(args: &MissionArgs) -> Result<(), aerie::Error> {
         .out
         .clone()
         .unwrap_or_else(|| Path::new("out").join(&scene.name));
+    // The nine outputs are claimed before the work, so that one that would overwrite an input
+    // (the scene or one of its meshes, also through a link) is refused at once, not after a
+    // long run; they are written only when all of them are ready.
+    if out.exists() && !out.is_dir() {
+        return Err(MissionError::Option {
+            message: format!("--out {}: not a folder", out.display()),
+        }
+        .into());
+    }
+    let inputs = args.scene.iter().map(PathBuf::as_path);
+    let mut files = Outputs::new(inputs.chain(scene.mesh_files()));
+    let mut slots = Vec::new();
+    for name in mission::FILES.into_iter().chain(aerie::report::FIGURES) {
+        slots.push((name, files.claim(&out.join(name))?));
+    }
     let show = !args.quiet && !args.no_progress && std::io::stderr().is_terminal();
     let mut progress = Progress::new(show, options_steps(&options));
     let m = mission::run(&scene, &options, &mut |e| progress.event(e))?;
     progress.clear();
-    let mut files = Outputs::new(&args.scene);
     let report = m.report(&aerie::report::ReportOptions {
         colour: args.colour.into(),
     });
     for (name, text) in m.files().into_iter().chain(report) {
-        let slot = files.claim(&out.join(name))?;
-        files.set(slot, text);
+        if let Some((_, slot)) = slots.iter().find(|(n, _)| *n == name) {
+            files.set(*slot, text);
+        }
     }
     std::fs::create_dir_all(&out).map_err(|e| MissionError::Option {
         message: format!("cannot create the folder {}: {e}", out.display()),
     })?;
-    files.commit()?;
+    let written = files.commit()?;
     if !args.quiet {
-        print!("{}", summary(&m, &out));
+        print!("{}", summary(&m, &out, &written));
     }
     Ok(())
 }
@@ -220,19 +235,18 @@ impl Progress {
     }
 }
 
-/// The summary printed after a mission.
-fn summary(m: &Mission, out: &Path) -> String {
+/// The summary printed after a mission has written the files `written` into `out`.
+fn summary(m: &Mission, out: &Path, written: &[PathBuf]) -> String {
     use std::fmt::Write as _;
     let s = &m.schedule;
     let mut text = String::new();
     let steps = s.schedule.steps.len();
     let _ = writeln!(
         text,
-        "{}: {} parts, {} UAVs; files in {}",
+        "{}: {} parts, {} UAVs",
         m.scene.name,
         m.scene.parts.len(),
         m.scene.uavs.len(),
-        out.display()
     );
     let _ = writeln!(
         text,
@@ -334,6 +348,22 @@ fn summary(m: &Mission, out: &Path) -> String {
         "stages: {}; total {:.1} ms",
         stages.join(", "),
         total.as_secs_f64() * 1e3
+    );
+    let names: Vec<String> = written
+        .iter()
+        .map(|p| {
+            p.file_name()
+                .unwrap_or_default()
+                .to_string_lossy()
+                .into_owned()
+        })
+        .collect();
+    let _ = writeln!(
+        text,
+        "wrote {} files in {}: {}",
+        names.len(),
+        out.display(),
+        names.join(", ")
     );
     text
 }

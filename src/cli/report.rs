@@ -57,16 +57,14 @@ pub fn report(args: &ReportArgs) -> Result<(), aerie::Error> {
         .files
         .iter()
         .map(PathBuf::as_path)
-        .chain(args.scene.as_deref());
+        .chain(args.scene.as_deref())
+        .chain(scene.mesh_files());
     let mut files = Outputs::new(inputs);
-    let mut written = Vec::new();
     for (name, text) in report::figures(&folder.mission(), &options) {
-        let path = args.dir.join(name);
-        let slot = files.claim(&path)?;
+        let slot = files.claim(&args.dir.join(name))?;
         files.set(slot, text);
-        written.push(path);
     }
-    files.commit()?;
+    let written = files.commit()?;
     if !args.quiet {
         for path in written {
             println!("wrote {}", path.display());

@@ -140,7 +140,7 @@ pub fn gantt(a: GanttArgs) -> Exit {
     };
     outputs.set(slot, aerie::report::gantt::svg(&s, &options));
     match outputs.commit() {
-        Ok(()) => Exit::Ok,
+        Ok(_) => Exit::Ok,
         Err(e) => fail(e),
     }
 }
@@ -185,7 +185,7 @@ pub fn mtp(a: MtpArgs) -> Exit {
         outputs.set(slot, print::problem(&emitted));
     }
     match outputs.commit() {
-        Ok(()) => Exit::Ok,
+        Ok(_) => Exit::Ok,
         Err(e) => fail(e),
     }
 }

@@ -60,6 +60,17 @@ pub enum Allocator {
     Given(Vec<problem::Assignment>),
 }
 
+/// The names of the six files of [`Mission::files`], in order: known before the mission runs,
+/// so that a caller can check its outputs first.
+pub const FILES: [&str; 6] = [
+    "assembly_plan.xml",
+    "allocation.json",
+    "problem.jshop",
+    "plan.txt",
+    "schedule.json",
+    "gantt.svg",
+];
+
 /// How to run a mission.
 #[derive(Debug, Clone)]
 pub struct MissionOptions {
@@ -155,21 +166,23 @@ pub struct Mission {
 }
 
 impl Mission {
-    /// The six output files, by name, in the order the stages made them.
+    /// The six output files, by name ([`FILES`]), in the order the stages made them.
     pub fn files(&self) -> [(&'static str, String); 6] {
+        let [
+            plan_xml,
+            allocation_json,
+            problem_jshop,
+            plan_txt,
+            schedule_json,
+            gantt_svg,
+        ] = FILES;
         [
-            (
-                "assembly_plan.xml",
-                assembly::xml::to_xml(&self.assembly.plan),
-            ),
-            (
-                "allocation.json",
-                allocation::json::to_json(&self.allocation),
-            ),
-            ("problem.jshop", self.problem.clone()),
-            ("plan.txt", self.plan.clone()),
-            ("schedule.json", self.schedule.to_json(&self.scene.name)),
-            ("gantt.svg", self.gantt.clone()),
+            (plan_xml, assembly::xml::to_xml(&self.assembly.plan)),
+            (allocation_json, allocation::json::to_json(&self.allocation)),
+            (problem_jshop, self.problem.clone()),
+            (plan_txt, self.plan.clone()),
+            (schedule_json, self.schedule.to_json(&self.scene.name)),
+            (gantt_svg, self.gantt.clone()),
         ]
     }
 

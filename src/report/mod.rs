@@ -74,21 +74,25 @@ pub struct ReportOptions {
     pub colour: Colouring,
 }
 
-/// The report's three files, by name: `site.svg`, `structure.svg`, `report.html`.
+/// The names of the report's three files ([`figures`]), in order.
+pub const FIGURES: [&str; 3] = ["site.svg", "structure.svg", "report.html"];
+
+/// The report's three files, by name ([`FIGURES`]): `site.svg`, `structure.svg`, `report.html`.
 pub fn figures(m: &Mission<'_>, options: &ReportOptions) -> [(&'static str, String); 3] {
     let structure = structure::StructureOptions {
         colour: options.colour,
         ..structure::StructureOptions::default()
     };
+    let [site, drawing, page] = FIGURES;
     [
         (
-            "site.svg",
+            site,
             site::svg(m.scene, m.schedule, &site::SiteOptions::default()),
         ),
         (
-            "structure.svg",
+            drawing,
             structure::svg(m.scene, m.assembly, Some(m.allocation), &structure),
         ),
-        ("report.html", html::page(m, options)),
+        (page, html::page(m, options)),
     ]
 }

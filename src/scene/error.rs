@@ -17,6 +17,12 @@ pub enum SceneError {
     #[diagnostic(transparent)]
     Input(Box<InputError>),
 
+    /// The scene's `[planner] time_limit` passed while reading it (a mesh too large for it):
+    /// a limit, not a fault of the file.
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Limit(Box<InputError>),
+
     /// A scene built in code that cannot run as a mission (`Scene::check_mission`); a scene
     /// read from a file reports the same failures as `Input`, at their keys.
     #[error("{message}")]
@@ -46,6 +52,22 @@ pub(crate) fn input_error(
 ) -> SceneError {
     SceneError::Input(Box::new(InputError::new(
         "aerie::scene::input",
+        file,
+        text,
+        span,
+        message,
+    )))
+}
+
+/// Builds a [`SceneError::Limit`] for the mesh key at `span` of the scene's text.
+pub(crate) fn limit_error(
+    file: &str,
+    text: &str,
+    span: std::ops::Range<usize>,
+    message: impl Into<String>,
+) -> SceneError {
+    SceneError::Limit(Box::new(InputError::new(
+        "aerie::scene::time_limit",
         file,
         text,
         span,

@@ -37,18 +37,44 @@ impl MeshData {
     }
 }
 
+/// Why a mesh was not read.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum MeshError {
+    /// The deadline (the scene's `time_limit`) passed while reading it: a limit, not a fault
+    /// of the file.
+    Late,
+    /// The file cannot be read or is no mesh; the message says where (`line:column: ...`).
+    Invalid(String),
+}
+
+impl From<String> for MeshError {
+    fn from(message: String) -> MeshError {
+        MeshError::Invalid(message)
+    }
+}
+
+impl MeshError {
+    /// The message of an invalid mesh rewritten by `f` (to say which file); `Late` stays.
+    fn context(self, f: impl FnOnce(String) -> String) -> MeshError {
+        match self {
+            MeshError::Invalid(m) => MeshError::Invalid(f(m)),
+            MeshError::Late => MeshError::Late,
+        }
+    }
+}
+
 /// Stops a reader when the deadline has passed.
-fn in_time(deadline: Option<Instant>) -> Result<(), String> {
+fn in_time(deadline: Option<Instant>) -> Result<(), MeshError> {
     match deadline {
-        Some(d) if Instant::now() > d => Err("the scene's time_limit was reached while reading it (a mesh this large needs a larger [planner] time_limit)".into()),
+        Some(d) if Instant::now() > d => Err(MeshError::Late),
         _ => Ok(()),
     }
 }
 
 /// The bytes of a mesh file, which must be a regular file (not a device or a pipe) under the
 /// input size limit ([`crate::input`]).
-fn read_file(path: &Path) -> Result<Vec<u8>, String> {
-    crate::input::read(path).map_err(|e| e.to_string())
+fn read_file(path: &Path) -> Result<Vec<u8>, MeshError> {
+    crate::input::read(path).map_err(|e| MeshError::Invalid(e.to_string()))
 }
 
 /// Reads a mesh file (`.obj` or `.stl`); with `object`, only that named OBJ object. Reading
@@ -57,7 +83,7 @@ pub fn read_mesh(
     path: &Path,
     object: Option<&str>,
     deadline: Option<Instant>,
-) -> Result<MeshData, String> {
+) -> Result<MeshData, MeshError> {
     let ext = path
         .extension()
         .and_then(|e| e.to_str())
@@ -70,31 +96,33 @@ pub fn read_mesh(
                 None if objects.len() == 1 => {
                     Ok(objects.into_iter().next().map(|o| o.1).unwrap_or_default())
                 }
-                None => Err(format!(
+                None => Err(MeshError::Invalid(format!(
                     "{} holds {} objects; name one with `object`",
                     path.display(),
                     objects.len()
-                )),
+                ))),
                 Some(name) => objects
                     .into_iter()
                     .find(|o| o.0 == name)
                     .map(|o| o.1)
-                    .ok_or_else(|| format!("{} has no object `{name}`", path.display())),
+                    .ok_or_else(|| {
+                        MeshError::Invalid(format!("{} has no object `{name}`", path.display()))
+                    }),
             }
         }
         "stl" => {
             let bytes = read_file(path)?;
-            let mesh =
-                parse_stl(&bytes, deadline).map_err(|e| format!("{}: {e}", path.display()))?;
+            let mesh = parse_stl(&bytes, deadline)
+                .map_err(|e| e.context(|m| format!("{}: {m}", path.display())))?;
             Ok(MeshData {
                 file: Some(path.to_path_buf()),
                 ..mesh
             })
         }
-        _ => Err(format!(
+        _ => Err(MeshError::Invalid(format!(
             "{}: unknown mesh format (expected .obj or .stl)",
             path.display()
-        )),
+        ))),
     }
 }
 
@@ -102,10 +130,11 @@ pub fn read_mesh(
 pub fn read_obj_objects(
     path: &Path,
     deadline: Option<Instant>,
-) -> Result<Vec<(String, MeshData)>, String> {
+) -> Result<Vec<(String, MeshData)>, MeshError> {
     let bytes = read_file(path)?;
     let text = String::from_utf8(bytes).map_err(|e| format!("{}: {e}", path.display()))?;
-    let objects = parse_obj(&text, deadline).map_err(|e| format!("{}:{e}", path.display()))?;
+    let objects =
+        parse_obj(&text, deadline).map_err(|e| e.context(|m| format!("{}:{m}", path.display())))?;
     Ok(objects
         .into_iter()
         .map(|(name, mesh)| {
@@ -119,12 +148,15 @@ pub fn read_obj_objects(
 type ObjObject = (String, HashMap<usize, u32>, MeshData);
 
 /// Parses OBJ text into named objects; errors start with `line:column: `.
-pub fn parse_obj(text: &str, deadline: Option<Instant>) -> Result<Vec<(String, MeshData)>, String> {
+pub fn parse_obj(
+    text: &str,
+    deadline: Option<Instant>,
+) -> Result<Vec<(String, MeshData)>, MeshError> {
     let mut vertices: Vec<Point3<f64>> = Vec::new();
     let mut objects: Vec<ObjObject> = Vec::new();
     for (n, line) in text.lines().enumerate() {
         if n % CLOCK_EVERY == 0 {
-            in_time(deadline).map_err(|e| format!("{}:1: {e}", n + 1))?;
+            in_time(deadline)?;
         }
         let line = line.split('#').next().unwrap_or("");
         let mut words = line.split_whitespace();
@@ -137,14 +169,14 @@ pub fn parse_obj(text: &str, deadline: Option<Instant>) -> Result<Vec<(String, M
                     .collect::<Result<_, _>>()
                     .map_err(|e| at(format!("bad vertex: {e}")))?;
                 if c.len() != 3 || c.iter().any(|x| !x.is_finite()) {
-                    return Err(at("a vertex needs three finite coordinates".into()));
+                    return Err(at("a vertex needs three finite coordinates".into()).into());
                 }
                 vertices.push(Point3::new(c[0], c[1], c[2]));
             }
             Some("o") | Some("g") => {
                 let name = words.collect::<Vec<_>>().join(" ");
                 if name.is_empty() {
-                    return Err(at("an object needs a name".into()));
+                    return Err(at("an object needs a name".into()).into());
                 }
                 match objects.iter().position(|o| o.0 == name) {
                     Some(i) => {
@@ -175,7 +207,7 @@ pub fn parse_obj(text: &str, deadline: Option<Instant>) -> Result<Vec<(String, M
                         (vertices.len() as i64 + i).max(-1) as usize
                     };
                     if i == 0 || global >= vertices.len() {
-                        return Err(at(format!("face index {i} refers to no vertex")));
+                        return Err(at(format!("face index {i} refers to no vertex")).into());
                     }
                     let local = *map.entry(global).or_insert_with(|| {
                         mesh.vertices.push(vertices[global]);
@@ -184,7 +216,7 @@ pub fn parse_obj(text: &str, deadline: Option<Instant>) -> Result<Vec<(String, M
                     face.push(local);
                 }
                 if face.len() < 3 {
-                    return Err(at("a face needs at least three vertices".into()));
+                    return Err(at("a face needs at least three vertices".into()).into());
                 }
                 for k in 1..face.len() - 1 {
                     mesh.triangles.push([face[0], face[k], face[k + 1]]);
@@ -199,13 +231,13 @@ pub fn parse_obj(text: &str, deadline: Option<Instant>) -> Result<Vec<(String, M
         .map(|o| (o.0, o.2))
         .collect();
     if objects.is_empty() {
-        return Err("1:1: no faces in the file".into());
+        return Err(MeshError::Invalid("1:1: no faces in the file".into()));
     }
     Ok(objects)
 }
 
 /// Parses binary or ASCII STL.
-pub fn parse_stl(bytes: &[u8], deadline: Option<Instant>) -> Result<MeshData, String> {
+pub fn parse_stl(bytes: &[u8], deadline: Option<Instant>) -> Result<MeshData, MeshError> {
     let binary_len = |n: usize| 84 + 50 * n;
     if bytes.len() >= 84 {
         let n = u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]) as usize;
@@ -233,7 +265,7 @@ pub fn parse_stl(bytes: &[u8], deadline: Option<Instant>) -> Result<MeshData, St
     let mut points = Vec::new();
     for (n, line) in text.lines().enumerate() {
         if n % CLOCK_EVERY == 0 {
-            in_time(deadline).map_err(|e| format!("line {}: {e}", n + 1))?;
+            in_time(deadline)?;
         }
         let mut words = line.split_whitespace();
         if words.next() == Some("vertex") {
@@ -242,10 +274,10 @@ pub fn parse_stl(bytes: &[u8], deadline: Option<Instant>) -> Result<MeshData, St
                 .collect::<Result<_, _>>()
                 .map_err(|e| format!("line {}: bad vertex: {e}", n + 1))?;
             if c.len() != 3 || c.iter().any(|x| !x.is_finite()) {
-                return Err(format!(
+                return Err(MeshError::Invalid(format!(
                     "line {}: a vertex needs three finite coordinates",
                     n + 1
-                ));
+                )));
             }
             points.push(Point3::new(c[0], c[1], c[2]));
         }
@@ -258,12 +290,12 @@ pub fn parse_stl(bytes: &[u8], deadline: Option<Instant>) -> Result<MeshData, St
 fn from_triangle_soup(
     points: Vec<Point3<f64>>,
     deadline: Option<Instant>,
-) -> Result<MeshData, String> {
+) -> Result<MeshData, MeshError> {
     if points.len() < 3 || !points.len().is_multiple_of(3) {
-        return Err(format!(
+        return Err(MeshError::Invalid(format!(
             "{} vertices do not make whole triangles",
             points.len()
-        ));
+        )));
     }
     let mut index: HashMap<[u64; 3], u32> = HashMap::with_capacity(points.len() / 4);
     let mut vertices = Vec::new();
@@ -315,13 +347,12 @@ mod tests {
     fn obj_errors_name_the_line() {
         assert_eq!(
             parse_obj("v 0 0 0\nf 1 2 3\n", None).unwrap_err(),
-            "2:1: face index 2 refers to no vertex"
+            MeshError::Invalid("2:1: face index 2 refers to no vertex".into())
         );
-        assert!(
-            parse_obj("v 0 0 x\n", None)
-                .unwrap_err()
-                .starts_with("1:1: bad vertex")
-        );
+        assert!(matches!(
+            parse_obj("v 0 0 x\n", None).unwrap_err(),
+            MeshError::Invalid(m) if m.starts_with("1:1: bad vertex")
+        ));
     }
 
     #[test]
@@ -360,15 +391,8 @@ mod tests {
     fn readers_stop_at_the_deadline() {
         let past = Some(Instant::now() - std::time::Duration::from_secs(1));
         let e = parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", past).unwrap_err();
-        assert!(
-            e.starts_with("1:1: the scene's time_limit was reached"),
-            "{e}"
-        );
+        assert_eq!(e, MeshError::Late);
         let soup = vec![Point3::origin(); 3];
-        assert!(
-            from_triangle_soup(soup, past)
-                .unwrap_err()
-                .contains("time_limit")
-        );
+        assert_eq!(from_triangle_soup(soup, past).unwrap_err(), MeshError::Late);
     }
 }

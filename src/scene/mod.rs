@@ -38,6 +38,7 @@ pub use mission::is_identifier;
 use nalgebra::{Isometry3, Point3, Vector3};
 pub use site::{FleetRule, MAX_FLEET, SiteRule};
 use std::path::Path;
+use std::time::Duration;
 pub(crate) use volume::{Unbuilt, decompose, hull};
 
 /// A validated scene: parts in their final poses plus the environment around them.
@@ -58,6 +59,11 @@ pub struct Scene {
     pub locations: Vec<Location>,
     pub uavs: Vec<Uav>,
     pub parts: Vec<Part>,
+    /// The time already spent on the scene against its `[planner] time_limit`, which bounds
+    /// all the work on it together: reading it, meshes included (set by the reader; zero for
+    /// a scene built in code), and what a caller that runs several stages on it adds (`aerie
+    /// assemble --check` adds the planning before the replay). Each stage has what is left.
+    pub time_spent: Duration,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -261,6 +267,21 @@ pub struct Part {
 }
 
 impl Scene {
+    /// The mesh files its parts were read from, each once: inputs of a command as much as the
+    /// scene file, which no output may overwrite.
+    pub fn mesh_files(&self) -> Vec<&Path> {
+        let mut files: Vec<&Path> = Vec::new();
+        for p in &self.parts {
+            if let PartShape::Mesh { mesh, .. } = &p.shape
+                && let Some(f) = mesh.file.as_deref()
+                && !files.contains(&f)
+            {
+                files.push(f);
+            }
+        }
+        files
+    }
+
     /// An error about part `index` at its place in the scene's text, with `code`; `None` for a
     /// part without one (a scene built in code).
     pub fn part_input_error(

@@ -1,7 +1,7 @@
 //! The raw TOML form of a scene (serde, with spans) and its validation into a [`Scene`].
 
-use super::error::{SceneError, input_error};
-use super::mesh::{self, MeshData};
+use super::error::{SceneError, input_error, limit_error};
+use super::mesh::{self, MeshData, MeshError};
 use super::mission::{Origin, PartKeys, Spans};
 use super::site::{RawFleet, RawSite};
 use super::{
@@ -17,7 +17,10 @@ use std::time::{Duration, Instant};
 use toml::Spanned;
 
 /// Reads a scene; with `mission`, also makes the mission's checks (`Scene::check_mission`).
+/// Reading counts against the scene's `[planner] time_limit`: the scene records how long it took
+/// ([`Scene::time_spent`]) and the assembly planner has what is left.
 pub(super) fn read(text: &str, file: &str, dir: &Path, mission: bool) -> Result<Scene, SceneError> {
+    let started = Instant::now();
     let raw: RawScene = toml::from_str(text).map_err(|e| {
         input_error(
             file,
@@ -26,8 +29,13 @@ pub(super) fn read(text: &str, file: &str, dir: &Path, mission: bool) -> Result<
             e.message().to_string(),
         )
     })?;
-    let reader = Reader { text, file, dir };
-    let (scene, spans) = reader.scene(raw)?;
+    let reader = Reader {
+        text,
+        file,
+        dir,
+        started,
+    };
+    let (mut scene, spans) = reader.scene(raw)?;
     if mission {
         let origin = Origin {
             file,
@@ -36,6 +44,7 @@ pub(super) fn read(text: &str, file: &str, dir: &Path, mission: bool) -> Result<
         };
         super::mission::check(&scene, Some(&origin))?;
     }
+    scene.time_spent = started.elapsed();
     Ok(scene)
 }
 
@@ -165,6 +174,15 @@ pub(super) struct Reader<'a> {
     text: &'a str,
     file: &'a str,
     dir: &'a Path,
+    /// When reading began: the scene's time limit counts from here.
+    started: Instant,
+}
+
+/// When reading must stop: the scene's time limit counted from the start of reading.
+#[derive(Clone, Copy)]
+struct Clock {
+    deadline: Option<Instant>,
+    limit: f64,
 }
 
 impl Reader<'_> {
@@ -174,6 +192,32 @@ impl Reader<'_> {
         message: impl Into<String>,
     ) -> Result<T, SceneError> {
         Err(input_error(self.file, self.text, span, message))
+    }
+
+    /// The error of a mesh that did not read, at the key naming it (`whose`, such as "part
+    /// `x`: ", starts the message): a limit error when the scene's time limit passed.
+    fn mesh_error(
+        &self,
+        e: MeshError,
+        span: std::ops::Range<usize>,
+        whose: &str,
+        path: &Path,
+        clock: Clock,
+    ) -> SceneError {
+        match e {
+            MeshError::Invalid(m) => input_error(self.file, self.text, span, format!("{whose}{m}")),
+            MeshError::Late => limit_error(
+                self.file,
+                self.text,
+                span,
+                format!(
+                    "{whose}the scene's time_limit = {} s was reached while reading the mesh {} \
+                     (reading counts against `[planner] time_limit`: give a larger one)",
+                    clock.limit,
+                    path.display()
+                ),
+            ),
+        }
     }
 
     /// A number that must be finite and within `lo..=hi`.
@@ -257,14 +301,14 @@ impl Reader<'_> {
         }
         let kinds: HashMap<u32, LocationKind> = locations.iter().map(|l| (l.id, l.kind)).collect();
         // Reading meshes is part of the work the time limit bounds.
-        let deadline = Instant::now().checked_add(Duration::from_secs_f64(assembly.time_limit));
-        let (parts, part_spans) = self.parts(
-            raw.structure,
-            raw.part,
-            &kinds,
-            raw.site.is_some(),
-            deadline,
-        )?;
+        let clock = Clock {
+            deadline: self
+                .started
+                .checked_add(Duration::from_secs_f64(assembly.time_limit)),
+            limit: assembly.time_limit,
+        };
+        let (parts, part_spans) =
+            self.parts(raw.structure, raw.part, &kinds, raw.site.is_some(), clock)?;
         if parts.is_empty() {
             return Err(SceneError::NoParts {
                 file: self.file.to_string(),
@@ -286,6 +330,7 @@ impl Reader<'_> {
             locations: Vec::new(),
             uavs: Vec::new(),
             parts,
+            time_spent: Duration::ZERO,
         };
         if let Some(site) = &raw.site {
             let rule = self.site_rule(site.get_ref())?;
@@ -486,15 +531,15 @@ impl Reader<'_> {
         raw: Vec<RawPart>,
         kinds: &HashMap<u32, LocationKind>,
         site: bool,
-        deadline: Option<Instant>,
+        clock: Clock,
     ) -> Result<(Vec<Part>, Vec<PartKeys>), SceneError> {
         // Parts of the OBJ structure first (in file order), then the listed ones not in it.
         let mut from_obj: Vec<(String, MeshData)> = Vec::new();
         let (mut density, mut friction, mut decompose) = (MassSpec::Density(1000.0), 0.6, false);
         if let Some(s) = &structure {
             let path = self.dir.join(s.obj.get_ref());
-            from_obj = mesh::read_obj_objects(&path, deadline)
-                .map_err(|m| input_error(self.file, self.text, s.obj.span(), m))?;
+            from_obj = mesh::read_obj_objects(&path, clock.deadline)
+                .map_err(|e| self.mesh_error(e, s.obj.span(), "", &path, clock))?;
             if let Some(d) = &s.density {
                 density = MassSpec::Density(self.number(d, "density", 1e-3, 1e6)?);
             }
@@ -557,7 +602,7 @@ impl Reader<'_> {
                 (None, None) => return self.err(p.name.span(), format!("{what} has no `shape` (and no object of that name in a `[structure]` OBJ file)")),
                 (None, Some(shape)) => Part {
                     name: name.clone(),
-                    shape: self.shape(shape, &name, deadline)?,
+                    shape: self.shape(shape, &name, clock)?,
                     pose: Isometry3::identity(),
                     mass: 0.0,
                     friction,
@@ -669,7 +714,7 @@ impl Reader<'_> {
         &self,
         shape: &Spanned<RawShape>,
         name: &str,
-        deadline: Option<Instant>,
+        clock: Clock,
     ) -> Result<PartShape, SceneError> {
         let bad = |m: String| self.err(shape.span(), format!("part `{name}`: {m}"));
         match shape.get_ref() {
@@ -707,14 +752,10 @@ impl Reader<'_> {
                 decompose,
             } => {
                 let path: PathBuf = self.dir.join(file);
-                let mesh = mesh::read_mesh(&path, object.as_deref(), deadline).map_err(|m| {
-                    input_error(
-                        self.file,
-                        self.text,
-                        shape.span(),
-                        format!("part `{name}`: {m}"),
-                    )
-                })?;
+                let mesh =
+                    mesh::read_mesh(&path, object.as_deref(), clock.deadline).map_err(|e| {
+                        self.mesh_error(e, shape.span(), &format!("part `{name}`: "), &path, clock)
+                    })?;
                 Ok(PartShape::Mesh {
                     mesh,
                     decompose: *decompose,

@@ -181,10 +181,13 @@ fn the_time_limit_bounds_reading_meshes_and_planning() {
     }
     std::fs::write(dir.path().join("big.stl"), stl).unwrap();
     let text = "[planner]\ntime_limit = 0.001\n[[part]]\nname = \"big\"\nshape = { mesh = { file = \"big.stl\" } }\nposition = [0.0, 0.0, 0.0]\n";
-    let e = scene::parse(text, "s.toml", dir.path())
-        .unwrap_err()
-        .to_string();
-    assert!(e.contains("time_limit was reached while reading"), "{e}");
+    let e = scene::parse(text, "s.toml", dir.path()).unwrap_err();
+    assert!(matches!(e, scene::SceneError::Limit(_)), "a limit: {e}");
+    let said = format!(
+        "s.toml:5:9: part `big`: the scene's time_limit = 0.001 s was reached while reading the mesh {}",
+        dir.path().join("big.stl").display()
+    );
+    assert!(e.to_string().starts_with(&said), "{e}");
     // A device is not a mesh file (it would be read forever).
     std::os::unix::fs::symlink("/dev/zero", dir.path().join("zero.stl")).unwrap();
     let e = scene::parse(
@@ -206,6 +209,15 @@ fn the_time_limit_bounds_reading_meshes_and_planning() {
         e.ends_with("time_limit = 0.000000001 s reached while building the parts' shapes"),
         "{e}"
     );
+    // Reading and planning share one limit: a scene whose reading took all of it is not
+    // planned (each used to get the whole limit), one with time left is.
+    let mut s = parse(&cube("a", 0.1, [0.0, 0.0, 0.05])).unwrap();
+    s.assembly.time_limit = 30.0;
+    s.time_spent = std::time::Duration::from_secs(30);
+    let e = assembly::plan(&s).unwrap_err();
+    assert!(matches!(e, AssemblyError::Limit { checks: 0, .. }), "{e}");
+    s.time_spent = std::time::Duration::from_secs(29);
+    assert_eq!(assembly::plan(&s).unwrap().plan.operations.len(), 1);
 }
 
 /// A binary STL of a ring (torus, radii 0.3 and 0.1 m) lying flat, of `n` x `n / 2` quads.
@@ -245,8 +257,10 @@ fn a_large_mesh_split_into_convex_pieces_obeys_the_time_limit() {
     let planned = assembly::plan(&s).unwrap();
     assert_eq!(planned.plan.operations.len(), 1);
     // With a time limit shorter than the decomposition, planning stops at it, naming the
-    // part, its file and its size.
+    // part, its file and its size (the time reading took, which counts against the limit,
+    // forgotten here so that the limit ends inside the decomposition).
     s.assembly.time_limit = 0.01;
+    s.time_spent = std::time::Duration::ZERO;
     let e = assembly::plan(&s).unwrap_err();
     assert!(matches!(e, AssemblyError::Limit { checks: 0, .. }), "{e}");
     let file = dir.path().join("ring.stl");

@@ -91,3 +91,30 @@ fn assemble_stops_at_the_scenes_memory_limit_with_the_limit_code() {
     );
     assert!(out.stdout.is_empty());
 }
+
+#[test]
+fn a_mesh_still_being_read_at_the_time_limit_exits_with_the_limit_code() {
+    // 400,000 vertex lines take far more than the scene's 1 ms to read; the time limit is a
+    // limit (exit 4), not an error of the file (exit 1).
+    let dir = tempfile::tempdir().unwrap();
+    let mut obj = "v 0 0 0\n".repeat(400_000);
+    obj.push_str("v 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 400001 400002\nf 1 400002 400003\n");
+    crate::run::write(dir.path(), "big.obj", obj);
+    let scene = crate::run::write(
+        dir.path(),
+        "s.toml",
+        "[planner]\ntime_limit = 0.001\n[[part]]\nname = \"big\"\nshape = { mesh = { file = \"big.obj\" } }\nposition = [0.0, 0.0, 0.5]\n",
+    );
+    let out = crate::run::aerie(&[&"assemble", &scene]);
+    crate::run::fails(
+        &out,
+        4,
+        &[
+            "aerie::scene::time_limit",
+            "s.toml:5:9",
+            "part `big`: the scene's time_limit = 0.001 s",
+            "big.obj",
+        ],
+    );
+    assert!(out.stdout.is_empty());
+}

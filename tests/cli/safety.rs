@@ -269,3 +269,67 @@ fn input_errors_carry_their_codes() {
     }
     assert!(!out.exists());
 }
+
+/// A box of 0.2 x 0.2 x 0.1 m as an OBJ mesh.
+const BOX_OBJ: &str = "o base\nv -0.1 -0.1 -0.05\nv 0.1 -0.1 -0.05\nv 0.1 0.1 -0.05\nv -0.1 0.1 -0.05\n\
+v -0.1 -0.1 0.05\nv 0.1 -0.1 0.05\nv 0.1 0.1 0.05\nv -0.1 0.1 0.05\n\
+f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n";
+
+#[test]
+fn mission_checks_its_outputs_before_the_run_and_names_only_the_files_it_wrote() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let obj = write(d, "base.obj", BOX_OBJ);
+    // The two-box mission with its base read from the mesh.
+    let scene = include_str!("../fixtures/scenes/two_boxes.toml")
+        .replacen(
+            "shape = { box = [0.2, 0.2, 0.1] }",
+            "shape = { mesh = { file = \"base.obj\" } }\nmass = 0.3",
+            1,
+        )
+        .replacen(
+            "shape = { box = [0.1, 0.1, 0.1] }",
+            "shape = { box = [0.1, 0.1, 0.1] }\nmass = 0.2",
+            1,
+        );
+    assert!(scene.contains("base.obj") && scene.contains("mass = 0.2"));
+    let scene = write(d, "s.toml", scene);
+
+    // structure.svg is a link to the mesh: refused before the run (which, with one search
+    // node, would end at the planner's limit, exit 4), the mesh as it was.
+    let out = d.join("linked");
+    std::fs::create_dir(&out).unwrap();
+    symlink(&obj, out.join("structure.svg")).unwrap();
+    let o = aerie(&[&"mission", &scene, &"--out", &out, &"--max-nodes", &"1"]);
+    fails(&o, 1, &["aerie::output::overwrites_input", "structure.svg"]);
+    assert_eq!(std::fs::read_to_string(&obj).unwrap(), BOX_OBJ);
+    assert_eq!(
+        std::fs::read_dir(&out).unwrap().count(),
+        1,
+        "nothing written"
+    );
+    // The same limit without the link: the run stops (exit 4) and writes nothing.
+    let stopped = d.join("stopped");
+    let o = aerie(&[&"mission", &scene, &"--out", &stopped, &"--max-nodes", &"1"]);
+    fails(&o, 4, &[]);
+    assert!(!stopped.exists(), "no folder for a mission that failed");
+    assert!(o.stdout.is_empty(), "nothing claimed");
+
+    // A mission that runs says, after the run, exactly the files it wrote.
+    let fresh = d.join("fresh");
+    let o = aerie(&[&"mission", &scene, &"--out", &fresh]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let stdout = String::from_utf8(o.stdout).unwrap();
+    let last = stdout.lines().last().unwrap();
+    let said = format!("wrote 9 files in {}: ", fresh.display());
+    assert!(last.starts_with(&said), "{stdout}");
+    let mut named: Vec<&str> = last[said.len()..].split(", ").collect();
+    let mut there: Vec<String> = std::fs::read_dir(&fresh)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    named.sort_unstable();
+    there.sort_unstable();
+    assert_eq!(named, there);
+    no_temporary_files(&fresh);
+}
