@@ -211,7 +211,8 @@ impl Error {
             ) => ErrorKind::NoResult,
             Error::Mission(MissionError::PlanLimit { .. })
             | Error::Scene(SceneError::Limit(_))
-            | Error::Mission(MissionError::Scene(SceneError::Limit(_))) => ErrorKind::Limit,
+            | Error::Mission(MissionError::Scene(SceneError::Limit(_)))
+            | Error::Report(ReportError::Limit { .. }) => ErrorKind::Limit,
             _ => ErrorKind::Failed,
         }
     }

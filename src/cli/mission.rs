@@ -163,7 +163,7 @@ pub fn mission(args: &MissionArgs) -> Result<(), aerie::Error> {
     progress.clear();
     let report = m.report(&aerie::report::ReportOptions {
         colour: args.colour.into(),
-    });
+    })?;
     for (name, text) in m.files().into_iter().chain(report) {
         if let Some((_, slot)) = slots.iter().find(|(n, _)| *n == name) {
             files.set(*slot, text);

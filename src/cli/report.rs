@@ -60,7 +60,7 @@ pub fn report(args: &ReportArgs) -> Result<(), aerie::Error> {
         .chain(args.scene.as_deref())
         .chain(scene.mesh_files());
     let mut files = Outputs::new(inputs);
-    for (name, text) in report::figures(&folder.mission(), &options) {
+    for (name, text) in report::figures(&folder.mission(), &options)? {
         let slot = files.claim(&args.dir.join(name))?;
         files.set(slot, text);
     }

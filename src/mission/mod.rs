@@ -188,7 +188,10 @@ impl Mission {
 
     /// The report's three files drawn from this mission ([`crate::report::figures`]):
     /// site.svg, structure.svg, report.html.
-    pub fn report(&self, options: &report::ReportOptions) -> [(&'static str, String); 3] {
+    pub fn report(
+        &self,
+        options: &report::ReportOptions,
+    ) -> Result<[(&'static str, String); 3], report::ReportError> {
         let uavs: Vec<report::UavFigures> = self
             .schedule
             .uavs

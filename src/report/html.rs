@@ -12,7 +12,7 @@
 
 use super::svg::{escape, short, uav_colour};
 use super::track::tracks;
-use super::{Mission, ReportOptions, site, structure};
+use super::{Mission, ReportOptions, Solids, site, structure};
 use serde_json::{Value, json};
 use std::collections::HashSet;
 use std::fmt::Write as _;
@@ -20,13 +20,14 @@ use std::fmt::Write as _;
 const STYLE: &str = include_str!("report.css");
 const SCRIPT: &str = include_str!("replay.js");
 
-/// The page of a mission.
-pub fn page(m: &Mission<'_>, options: &ReportOptions) -> String {
+/// The page of a mission, its parts drawn as `solids`.
+pub fn page(m: &Mission<'_>, solids: &Solids, options: &ReportOptions) -> String {
     let scene = m.scene;
     let schedule = m.schedule;
-    let site_svg = site::svg(scene, schedule, &site::SiteOptions::default());
+    let site_svg = site::svg(scene, solids, schedule, &site::SiteOptions::default());
     let structure_svg = structure::svg(
         scene,
+        solids,
         m.assembly,
         Some(m.allocation),
         &structure::StructureOptions {

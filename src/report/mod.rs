@@ -16,17 +16,20 @@
 //! let schedule = aerie::temporal::Schedule::default();
 //! let m = Mission { scene: &scene, assembly: &plan, allocation: &allocation,
 //!                   schedule: &schedule, uavs: &[], gantt: "<svg/>" };
-//! let [(site, _), (structure, _), (page, html)] = report::figures(&m, &ReportOptions::default());
+//! let [(site, _), (structure, _), (page, html)] = report::figures(&m, &ReportOptions::default())?;
 //! assert_eq!([site, structure, page], ["site.svg", "structure.svg", "report.html"]);
 //! assert!(html.starts_with("<!DOCTYPE html>"));
+//! # Ok::<(), aerie::report::ReportError>(())
 //! ```
 
 pub mod gantt;
 pub mod graph;
 pub mod html;
+mod paint;
 mod projection;
 pub mod read;
 pub mod site;
+mod skin;
 mod solid;
 pub mod structure;
 mod svg;
@@ -39,6 +42,7 @@ use crate::allocation::Allocation;
 use crate::assembly::AssemblyPlan;
 use crate::scene::Scene;
 use crate::temporal::Schedule;
+use std::time::Instant;
 
 /// A mission as the report draws it: the data of its output files.
 #[derive(Debug, Clone, Copy)]
@@ -74,25 +78,57 @@ pub struct ReportOptions {
     pub colour: Colouring,
 }
 
+/// The scene's parts as the pictures draw them (see [`solid`]), built once for all the pictures
+/// of a report: a mesh split into convex pieces is split as the physics engine splits it.
+#[derive(Debug, Clone)]
+pub struct Solids(Vec<solid::Solid>);
+
+impl Solids {
+    /// The solids of the scene's parts. Splitting meshes into convex pieces obeys the scene's
+    /// `[planner] time_limit` (what is left of it after [`Scene::time_spent`]), as in the
+    /// assembly planner: past it, [`ReportError::Limit`] names the part.
+    pub fn of(scene: &Scene) -> Result<Solids, ReportError> {
+        let left = std::time::Duration::try_from_secs_f64(scene.assembly.time_limit)
+            .unwrap_or_default()
+            .saturating_sub(scene.time_spent);
+        let now = Instant::now();
+        let deadline = now
+            .checked_add(left)
+            .unwrap_or(now + std::time::Duration::from_secs(1 << 32));
+        solid::of_parts(&scene.parts, deadline)
+            .map(Solids)
+            .map_err(|late| ReportError::Limit {
+                part: scene.parts[late.part].name.clone(),
+                limit: scene.assembly.time_limit,
+            })
+    }
+}
+
 /// The names of the report's three files ([`figures`]), in order.
 pub const FIGURES: [&str; 3] = ["site.svg", "structure.svg", "report.html"];
 
 /// The report's three files, by name ([`FIGURES`]): `site.svg`, `structure.svg`, `report.html`.
-pub fn figures(m: &Mission<'_>, options: &ReportOptions) -> [(&'static str, String); 3] {
+/// The parts' solids are built once for all of them ([`Solids::of`], which can fail on the
+/// scene's time limit).
+pub fn figures(
+    m: &Mission<'_>,
+    options: &ReportOptions,
+) -> Result<[(&'static str, String); 3], ReportError> {
+    let solids = Solids::of(m.scene)?;
     let structure = structure::StructureOptions {
         colour: options.colour,
         ..structure::StructureOptions::default()
     };
     let [site, drawing, page] = FIGURES;
-    [
+    Ok([
         (
             site,
-            site::svg(m.scene, m.schedule, &site::SiteOptions::default()),
+            site::svg(m.scene, &solids, m.schedule, &site::SiteOptions::default()),
         ),
         (
             drawing,
-            structure::svg(m.scene, m.assembly, Some(m.allocation), &structure),
+            structure::svg(m.scene, &solids, m.assembly, Some(m.allocation), &structure),
         ),
-        (page, html::page(m, options)),
-    ]
+        (page, html::page(m, &solids, options)),
+    ])
 }

@@ -297,7 +297,8 @@ mod tests {
             assembly_location: None,
             span: None,
         };
-        of_part(0, &part).remove(0)
+        let far = std::time::Instant::now() + std::time::Duration::from_secs(3600);
+        of_part(0, &part, far).unwrap().remove(0)
     }
 
     #[test]

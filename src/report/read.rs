@@ -56,6 +56,17 @@ pub enum ReportError {
     )]
     Mismatch { file: String, message: String },
 
+    /// The scene's time limit passed while a part's mesh was being split into convex pieces
+    /// to draw it.
+    #[error(
+        "time_limit = {limit} s reached while splitting part `{part}`'s mesh into convex pieces to draw it"
+    )]
+    #[diagnostic(
+        code(aerie::report::time_limit),
+        help("give the scene a larger `[planner] time_limit`")
+    )]
+    Limit { part: String, limit: f64 },
+
     #[error(transparent)]
     #[diagnostic(transparent)]
     Schedule(#[from] ScheduleError),

@@ -9,10 +9,12 @@
 //!
 //! ```
 //! let scene = aerie::scene::arcas11();
-//! let svg = aerie::report::site::svg(&scene, &Default::default(), &Default::default());
+//! let solids = aerie::report::Solids::of(&scene).unwrap();
+//! let svg = aerie::report::site::svg(&scene, &solids, &Default::default(), &Default::default());
 //! assert!(svg.contains(r#"data-kind="home""#) && svg.contains("stock area A"));
 //! ```
 
+use super::Solids;
 use super::projection::outline;
 use super::svg::{escape, nice, num, points, short, uav_colour};
 use super::track::{Track, tracks};
@@ -110,8 +112,9 @@ fn areas(scene: &Scene) -> Vec<Area> {
 }
 
 /// The structure's outline from above: per part, the convex outline of its points.
-fn footprints(scene: &Scene) -> Vec<(String, Vec<[f64; 2]>)> {
-    super::solid::of_parts(&scene.parts)
+fn footprints(scene: &Scene, solids: &Solids) -> Vec<(String, Vec<[f64; 2]>)> {
+    solids
+        .0
         .iter()
         .map(|s| {
             let name = scene.parts[s.part].name.clone();
@@ -163,11 +166,12 @@ fn bounds(pts: impl Iterator<Item = [f64; 2]>) -> ([f64; 2], [f64; 2]) {
     })
 }
 
-/// The site of `scene` with the routes of `schedule` as an SVG document.
-pub fn svg(scene: &Scene, schedule: &Schedule, options: &SiteOptions) -> String {
+/// The site of `scene` (its parts drawn as `solids`) with the routes of `schedule` as an SVG
+/// document.
+pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOptions) -> String {
     let width = options.width.max(480.0);
     let tracks = tracks(scene, schedule);
-    let feet = footprints(scene);
+    let feet = footprints(scene, solids);
     let areas = areas(scene);
     let all = scene
         .locations

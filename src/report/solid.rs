@@ -1,12 +1,16 @@
 //! The parts as the pictures draw them: convex solids with polygon faces, in world
 //! coordinates. A box has its six faces, a cylinder 32 side facets and two caps, a hull (and a
-//! mesh used by its convex hull) the faces of the hull, a mesh split into convex pieces the
-//! pieces the physics engine uses (parry3d's convex decomposition).
+//! mesh used by its convex hull) the faces of the hull, built as the physics engine builds it
+//! ([`crate::scene::hull`]: dense point sets thinned). A mesh split into convex pieces gives
+//! the pieces the physics engine uses ([`crate::scene::decompose`]: simplified first, and
+//! within the scene's time limit), which order the painting; each is drawn as the mesh's own
+//! surface inside it (its [`Skin`]), not as the piece, so the picture shows the mesh.
 
-use crate::scene::{Part, PartShape};
+use super::skin::{Skin, decomposition};
+use crate::scene::{Part, PartShape, Unbuilt};
 use nalgebra::{Point3, Vector3};
 use parry3d::math::Vector as PVector;
-use parry3d::shape::SharedShape;
+use std::time::Instant;
 
 /// Facets of a drawn cylinder.
 const CYLINDER_SIDES: usize = 32;
@@ -18,6 +22,9 @@ pub struct Solid {
     pub part: usize,
     pub points: Vec<Vector3<f64>>,
     pub faces: Vec<Face>,
+    /// What is drawn of the piece when it is a piece of a decomposed mesh: the mesh's surface
+    /// inside it (`None`: its faces).
+    pub skin: Option<Skin>,
 }
 
 /// A planar convex face: its corners (indices into the solid's points) counter-clockwise seen
@@ -47,50 +54,67 @@ impl Solid {
     }
 }
 
-/// The solids of every part, in scene order (a decomposed mesh gives several).
-pub fn of_parts(parts: &[Part]) -> Vec<Solid> {
-    parts
-        .iter()
-        .enumerate()
-        .flat_map(|(i, p)| of_part(i, p))
-        .collect()
+/// A part whose mesh could not be split into convex pieces before the deadline.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Late {
+    /// Index of the part in the scene.
+    pub part: usize,
 }
 
+/// The solids of every part, in scene order (a decomposed mesh gives several); splitting a mesh
+/// into convex pieces stops once `deadline` has passed.
+pub fn of_parts(parts: &[Part], deadline: Instant) -> Result<Vec<Solid>, Late> {
+    let mut solids = Vec::new();
+    for (i, p) in parts.iter().enumerate() {
+        solids.extend(of_part(i, p, deadline).map_err(|_| Late { part: i })?);
+    }
+    Ok(solids)
+}
+
+/// A solid in its part's frame: its points and faces, and its skin.
+pub(super) type Local = (Vec<Vector3<f64>>, Vec<Face>, Option<Skin>);
+
 /// The solids of one part at its final pose.
-pub fn of_part(index: usize, part: &Part) -> Vec<Solid> {
-    let local: Vec<(Vec<Vector3<f64>>, Vec<Face>)> = match &part.shape {
-        PartShape::Box(size) => vec![cuboid(size / 2.0)],
-        PartShape::Cylinder { radius, height } => vec![cylinder(*radius, *height)],
-        PartShape::Hull(points) => hull(points).into_iter().collect(),
+pub(super) fn of_part(index: usize, part: &Part, deadline: Instant) -> Result<Vec<Solid>, Unbuilt> {
+    let plain = |(points, faces)| (points, faces, None);
+    let local: Vec<Local> = match &part.shape {
+        PartShape::Box(size) => vec![plain(cuboid(size / 2.0))],
+        PartShape::Cylinder { radius, height } => vec![plain(cylinder(*radius, *height))],
+        PartShape::Hull(points) => hull(points).map(plain).into_iter().collect(),
         PartShape::Mesh {
             mesh,
             decompose: false,
-        } => hull(&mesh.vertices).into_iter().collect(),
+        } => hull(&mesh.vertices).map(plain).into_iter().collect(),
         PartShape::Mesh {
             mesh,
             decompose: true,
-        } => decomposition(&mesh.vertices, &mesh.triangles),
+        } => match decomposition(&mesh.vertices, &mesh.triangles, deadline) {
+            Err(Unbuilt::Empty) => hull(&mesh.vertices).map(plain).into_iter().collect(),
+            pieces => pieces?,
+        },
     };
-    local
+    let place = |p: &Vector3<f64>| (part.pose * Point3::from(*p)).coords;
+    let turn = |faces: Vec<Face>| -> Vec<Face> {
+        faces
+            .into_iter()
+            .map(|f| Face {
+                normal: part.pose.rotation * f.normal,
+                ..f
+            })
+            .collect()
+    };
+    Ok(local
         .into_iter()
-        .map(|(points, faces)| Solid {
+        .map(|(points, faces, skin)| Solid {
             part: index,
-            points: points
-                .iter()
-                .map(|p| (part.pose * Point3::from(*p)).coords)
-                .collect(),
-            faces: faces
-                .into_iter()
-                .map(|f| Face {
-                    normal: part.pose.rotation * f.normal,
-                    ..f
-                })
-                .collect(),
+            points: points.iter().map(place).collect(),
+            faces: turn(faces),
+            skin: skin.map(|s| s.placed(&part.pose)),
         })
-        .collect()
+        .collect())
 }
 
-fn face(corners: Vec<usize>, normal: Vector3<f64>, smooth: bool) -> Face {
+pub(super) fn face(corners: Vec<usize>, normal: Vector3<f64>, smooth: bool) -> Face {
     Face {
         corners,
         normal,
@@ -143,47 +167,25 @@ fn cylinder(radius: f64, height: f64) -> (Vec<Vector3<f64>>, Vec<Face>) {
     (points, faces)
 }
 
-/// The convex hull of `points` with its coplanar triangles merged into faces; `None` for
-/// degenerate points (the scene reader has rejected those for parts already).
-fn hull(points: &[Point3<f64>]) -> Option<(Vec<Vector3<f64>>, Vec<Face>)> {
-    let pts: Vec<PVector> = points
+pub(super) fn to_parry(points: &[Point3<f64>]) -> Vec<PVector> {
+    points
         .iter()
         .map(|p| PVector::new(p.x as f32, p.y as f32, p.z as f32))
-        .collect();
-    if pts.len() < 4 {
-        return None;
-    }
-    let (vertices, triangles) = parry3d::transformation::convex_hull(&pts);
-    faces_of_triangles(&vertices, &triangles)
+        .collect()
 }
 
-/// The convex pieces of a triangle mesh, as the physics engine decomposes it.
-fn decomposition(
-    points: &[Point3<f64>],
-    triangles: &[[u32; 3]],
-) -> Vec<(Vec<Vector3<f64>>, Vec<Face>)> {
-    let pts: Vec<PVector> = points
-        .iter()
-        .map(|p| PVector::new(p.x as f32, p.y as f32, p.z as f32))
-        .collect();
-    let shape = SharedShape::convex_decomposition(&pts, triangles);
-    let Some(compound) = shape.as_compound() else {
-        return hull(points).into_iter().collect();
-    };
-    compound
-        .shapes()
-        .iter()
-        .filter_map(|(pose, piece)| {
-            let (v, t) = piece.as_convex_polyhedron()?.to_trimesh();
-            let placed: Vec<PVector> = v.iter().map(|p| pose.transform_point(*p)).collect();
-            faces_of_triangles(&placed, &t)
-        })
-        .collect()
+/// The convex hull of `points` as the physics engine builds it, with its coplanar triangles
+/// merged into faces; `None` for degenerate points (the scene reader has rejected those for
+/// parts already).
+fn hull(points: &[Point3<f64>]) -> Option<(Vec<Vector3<f64>>, Vec<Face>)> {
+    let (shape, _) = crate::scene::hull(to_parry(points))?;
+    let (vertices, triangles) = shape.as_convex_polyhedron()?.to_trimesh();
+    faces_of_triangles(&vertices, &triangles)
 }
 
 /// Faces of a convex polyhedron given as triangles: triangles in one plane form one face,
 /// its corners ordered around the face's centre.
-fn faces_of_triangles(
+pub(super) fn faces_of_triangles(
     vertices: &[PVector],
     triangles: &[[u32; 3]],
 ) -> Option<(Vec<Vector3<f64>>, Vec<Face>)> {
@@ -242,6 +244,10 @@ mod tests {
     use super::*;
     use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 
+    fn far() -> Instant {
+        Instant::now() + std::time::Duration::from_secs(3600)
+    }
+
     fn part(shape: PartShape) -> Part {
         Part {
             name: "p".into(),
@@ -283,25 +289,23 @@ mod tests {
 
     #[test]
     fn boxes_cylinders_and_hulls_have_their_faces() {
-        let b = of_part(0, &part(PartShape::Box(Vector3::new(0.4, 0.2, 0.1))));
+        let b = of_part(0, &part(PartShape::Box(Vector3::new(0.4, 0.2, 0.1))), far()).unwrap();
         check(&b[0], 6);
         // The pose turns the box by 90 degrees about z: its long side lies along y.
         let ys: Vec<f64> = b[0].points.iter().map(|p| p.y).collect();
         let span = ys.iter().cloned().fold(f64::MIN, f64::max)
             - ys.iter().cloned().fold(f64::MAX, f64::min);
         assert!((span - 0.4).abs() < 1e-9);
-        let c = of_part(
-            0,
-            &part(PartShape::Cylinder {
-                radius: 0.1,
-                height: 0.3,
-            }),
-        );
+        let cylinder = PartShape::Cylinder {
+            radius: 0.1,
+            height: 0.3,
+        };
+        let c = of_part(0, &part(cylinder), far()).unwrap();
         check(&c[0], CYLINDER_SIDES + 2);
         let corners: Vec<Point3<f64>> = (0..8)
             .map(|i| Point3::new((i & 1) as f64, ((i >> 1) & 1) as f64, (i >> 2) as f64))
             .collect();
-        let h = of_part(0, &part(PartShape::Hull(corners)));
+        let h = of_part(0, &part(PartShape::Hull(corners)), far()).unwrap();
         check(&h[0], 6);
         assert!(
             h[0].faces.iter().all(|f| f.corners.len() == 4),

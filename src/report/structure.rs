@@ -7,13 +7,16 @@
 //! ```
 //! let scene = aerie::scene::arcas11();
 //! let plan = aerie::assembly::plan(&scene).unwrap().plan;
-//! let svg = aerie::report::structure::svg(&scene, &plan, None, &Default::default());
+//! let solids = aerie::report::Solids::of(&scene).unwrap();
+//! let svg = aerie::report::structure::svg(&scene, &solids, &plan, None, &Default::default());
 //! assert!(svg.contains(r#"data-part="Box003""#) && svg.contains("after level 2"));
 //! ```
 
+use super::Solids;
+use super::paint::{self, Paint};
 use super::projection::{Camera, painter_order, visible_points};
-use super::solid::{self, Solid};
-use super::svg::{escape, hex, ink, level_colour, num, points, rgb, shade, uav_colour};
+use super::solid::Solid;
+use super::svg::{escape, hex, ink, level_colour, num, points, rgb, uav_colour};
 use crate::allocation::Allocation;
 use crate::assembly::AssemblyPlan;
 use crate::scene::Scene;
@@ -64,28 +67,21 @@ const MAIN_MAX_H: f64 = 560.0;
 const FRAME_W: f64 = 190.0;
 const GREY: [u8; 3] = [200, 204, 210];
 
-/// A part's colour: one RGB, or two (stripes) for a part two UAVs carry.
-#[derive(Clone)]
-enum Paint {
-    Plain([u8; 3]),
-    Pair(String, [u8; 3], [u8; 3]),
-}
-
 /// The scene, projected: solids in painting order and the screen box.
-struct View {
+struct View<'a> {
     cam: Camera,
-    solids: Vec<Solid>,
+    solids: &'a [Solid],
     order: Vec<usize>,
     lo: [f64; 2],
     hi: [f64; 2],
     ground: Vec<[f64; 2]>,
 }
 
-impl View {
-    fn new(scene: &Scene, options: &StructureOptions) -> View {
+impl View<'_> {
+    fn new<'a>(scene: &Scene, solids: &'a Solids, options: &StructureOptions) -> View<'a> {
         let cam = Camera::new(options.azimuth, options.elevation);
-        let solids = solid::of_parts(&scene.parts);
-        let order = painter_order(&solids, &cam);
+        let solids = solids.0.as_slice();
+        let order = painter_order(solids, &cam);
         // The ground under the structure: its footprint and a margin, at the ground's height.
         let (mut glo, mut ghi) = ([f64::MAX; 2], [f64::MIN; 2]);
         for p in solids.iter().flat_map(|s| &s.points) {
@@ -191,7 +187,7 @@ fn paints(
         .collect()
 }
 
-/// Draws the solids at `scale` pixels per metre, offset by `at`; `paint` gives each part's
+/// Draws the solids at `scale` pixels per metre, offset by `at`; `colour_of` gives each part's
 /// colour, or `None` for a part not drawn.
 fn draw_parts(
     w: &mut String,
@@ -199,7 +195,7 @@ fn draw_parts(
     scene: &Scene,
     levels: &[usize],
     (at, scale): ([f64; 2], f64),
-    paint: &dyn Fn(usize) -> Option<Paint>,
+    colour_of: &dyn Fn(usize) -> Option<Paint>,
     detail: bool,
 ) {
     let screen = |p: [f64; 2]| {
@@ -216,7 +212,7 @@ fn draw_parts(
     );
     for &si in &view.order {
         let s = &view.solids[si];
-        let Some(colour) = paint(s.part) else {
+        let Some(colour) = colour_of(s.part) else {
             continue;
         };
         let name = escape(&scene.parts[s.part].name);
@@ -228,42 +224,8 @@ fn draw_parts(
         if detail {
             let _ = write!(w, "<title>{name} (level {level})</title>");
         }
-        for f in s.faces.iter().filter(|f| view.cam.faces_viewer(&f.normal)) {
-            let pts: Vec<[f64; 2]> = f
-                .corners
-                .iter()
-                .map(|&c| screen(view.cam.project(&s.points[c])))
-                .collect();
-            let light = view.cam.light(&f.normal);
-            let pts = points(&pts);
-            match &colour {
-                Paint::Plain(c) => {
-                    let fill = hex(shade(*c, light));
-                    let (stroke, sw) = if f.smooth {
-                        (fill.clone(), 0.5)
-                    } else {
-                        (hex(shade(*c, 0.45)), 0.7)
-                    };
-                    let _ = write!(
-                        w,
-                        r#"<polygon points="{pts}" fill="{fill}" stroke="{stroke}" stroke-width="{sw}" stroke-linejoin="round"/>"#
-                    );
-                }
-                Paint::Pair(id, ..) => {
-                    let (tone, opacity) = if light < 1.0 {
-                        ("#000", 1.0 - light)
-                    } else {
-                        ("#fff", light - 1.0)
-                    };
-                    let stroke = if f.smooth { "none" } else { "#333" };
-                    let _ = write!(
-                        w,
-                        r#"<polygon points="{pts}" fill="url(#{id})"/><polygon points="{pts}" fill="{tone}" fill-opacity="{:.2}" stroke="{stroke}" stroke-width="0.7" stroke-linejoin="round"/>"#,
-                        opacity
-                    );
-                }
-            }
-        }
+        let place = |p: &nalgebra::Vector3<f64>| screen(view.cam.project(p));
+        paint::solid(w, s, &view.cam, &place, &colour);
         let _ = writeln!(w, "</g>");
     }
 }
@@ -292,15 +254,16 @@ fn wrap(head: &str, names: &[String], width: f64) -> Vec<String> {
     lines
 }
 
-/// The structure as an SVG document; `allocation` gives the UAVs of each part (needed for
-/// [`Colouring::Uav`]).
+/// The structure (its parts drawn as `solids`) as an SVG document; `allocation` gives the UAVs
+/// of each part (needed for [`Colouring::Uav`]).
 pub fn svg(
     scene: &Scene,
+    solids: &Solids,
     plan: &AssemblyPlan,
     allocation: Option<&Allocation>,
     options: &StructureOptions,
 ) -> String {
-    let view = View::new(scene, options);
+    let view = View::new(scene, solids, options);
     let (levels, count) = part_levels(scene, plan);
     let all_paints = paints(scene, &levels, count, allocation, options);
     let width = options.width.max(320.0);
@@ -325,7 +288,7 @@ pub fn svg(
     let _ = writeln!(w, "</g>");
 
     // Labels where each part can be seen: on its largest visible face, nearest its centre.
-    let seen = visible_points(&view.solids, &view.order, &view.cam);
+    let seen = visible_points(view.solids, &view.order, &view.cam);
     let mut hidden = Vec::new();
     let _ = writeln!(
         w,

@@ -39,7 +39,7 @@ use nalgebra::{Isometry3, Point3, Vector3};
 pub use site::{FleetRule, MAX_FLEET, SiteRule};
 use std::path::Path;
 use std::time::Duration;
-pub(crate) use volume::{Unbuilt, decompose, hull};
+pub(crate) use volume::{Unbuilt, decompose, hull, simplified};
 
 /// A validated scene: parts in their final poses plus the environment around them.
 #[derive(Debug, Clone)]

@@ -122,7 +122,7 @@ pub(crate) fn decompose(
     if late() {
         return Err(Unbuilt::Late);
     }
-    let (points, triangles) = simplified(points, triangles);
+    let (points, triangles) = simplified(points, triangles, MAX_DECOMPOSED_TRIANGLES);
     if late() {
         return Err(Unbuilt::Late);
     }
@@ -143,13 +143,17 @@ pub(crate) fn decompose(
     Ok(SharedShape::compound(pieces))
 }
 
-/// The mesh with at most [`MAX_DECOMPOSED_TRIANGLES`] triangles: its vertices merged per cell
-/// of the finest grid that brings it there (cells of 1/256 of its extent, doubled as needed;
-/// the decomposition's voxels are 1/64), the triangles that collapse or repeat dropped.
-fn simplified(points: &[Vector], triangles: &[[u32; 3]]) -> (Vec<Vector>, Vec<[u32; 3]>) {
+/// The mesh with at most `max` triangles (as given when it has no more): its vertices merged
+/// per cell of the finest grid that brings it there (cells of 1/256 of its extent, doubled as
+/// needed; the decomposition's voxels are 1/64), the triangles that collapse or repeat dropped.
+pub(crate) fn simplified(
+    points: &[Vector],
+    triangles: &[[u32; 3]],
+    max: usize,
+) -> (Vec<Vector>, Vec<[u32; 3]>) {
     let (lo, hi) = bounds(points);
     let mut cell = (hi - lo).max_element() / 256.0;
-    if triangles.len() <= MAX_DECOMPOSED_TRIANGLES || !(cell.is_finite() && cell > 0.0) {
+    if triangles.len() <= max || !(cell.is_finite() && cell > 0.0) {
         return (points.to_vec(), triangles.to_vec());
     }
     loop {
@@ -178,7 +182,7 @@ fn simplified(points: &[Vector], triangles: &[[u32; 3]]) -> (Vec<Vector>, Vec<[u
                 (distinct && seen.insert(key)).then_some(t)
             })
             .collect();
-        if kept_triangles.len() <= MAX_DECOMPOSED_TRIANGLES {
+        if kept_triangles.len() <= max {
             return (kept, kept_triangles);
         }
         cell *= 2.0;
@@ -285,13 +289,16 @@ mod tests {
     fn large_meshes_are_simplified_before_their_decomposition() {
         let (points, triangles) = torus(400);
         assert_eq!(triangles.len(), 160_000);
-        let (kept, kept_triangles) = simplified(&points, &triangles);
+        let (kept, kept_triangles) = simplified(&points, &triangles, MAX_DECOMPOSED_TRIANGLES);
         assert!(kept_triangles.len() <= MAX_DECOMPOSED_TRIANGLES);
         assert!(kept_triangles.len() > MAX_DECOMPOSED_TRIANGLES / 8);
         // Every kept vertex is one of the mesh's: the shape moves by less than a grid cell.
         assert!(kept.iter().all(|p| points.contains(p)));
         let (small, small_triangles) = torus(40);
-        assert_eq!(simplified(&small, &small_triangles).1, small_triangles);
+        assert_eq!(
+            simplified(&small, &small_triangles, MAX_DECOMPOSED_TRIANGLES).1,
+            small_triangles
+        );
     }
 
     #[test]

@@ -198,12 +198,14 @@ position = [0.0, 0.0, 0.15]
 "#;
     let scene = aerie::scene::parse(text, "escaped.toml", ".".as_ref()).unwrap();
     let plan = aerie::assembly::plan(&scene).unwrap().plan;
-    let svg = structure::svg(&scene, &plan, None, &Default::default());
+    let solids = aerie::report::Solids::of(&scene).unwrap();
+    let svg = structure::svg(&scene, &solids, &plan, None, &Default::default());
     let o = outline(&svg);
     assert!(o.contains(r#"data-part="base & <top>""#), "{o}");
     assert!(o.contains(r#"data-part="top \"quoted\"""#), "{o}");
     outline(&aerie::report::site::svg(
         &scene,
+        &solids,
         &Default::default(),
         &Default::default(),
     ));
@@ -214,8 +216,8 @@ position = [0.0, 0.0, 0.15]
 fn the_same_mission_gives_the_same_bytes() {
     let m = arcas11();
     assert_eq!(
-        m.report(&ReportOptions::default()),
-        m.report(&ReportOptions::default())
+        m.report(&ReportOptions::default()).unwrap(),
+        m.report(&ReportOptions::default()).unwrap()
     );
 }
 
@@ -232,7 +234,7 @@ fn a_large_mission_draws_every_part_and_location() {
         ..Default::default()
     };
     let m = aerie::mission::run(&scene, &options, &mut |_| {}).unwrap();
-    let [(_, site), (_, structure), (_, page)] = m.report(&uav_options());
+    let [(_, site), (_, structure), (_, page)] = m.report(&uav_options()).unwrap();
     outline(&site);
     outline(&structure);
     let ids: HashSet<u32> = site
@@ -274,7 +276,8 @@ fn boxes_cylinders_hulls_and_meshes_are_drawn() {
     );
     let scene = aerie::scene::load(path.as_ref()).unwrap();
     let plan = aerie::assembly::plan(&scene).unwrap().plan;
-    let svg = structure::svg(&scene, &plan, None, &Default::default());
+    let solids = aerie::report::Solids::of(&scene).unwrap();
+    let svg = structure::svg(&scene, &solids, &plan, None, &Default::default());
     let out = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("report-shapes");
     std::fs::create_dir_all(&out).unwrap();
     std::fs::write(out.join("structure.svg"), &svg).unwrap();
@@ -290,17 +293,52 @@ fn boxes_cylinders_hulls_and_meshes_are_drawn() {
     };
     // Seen from above at an angle: a box shows 3 faces, a cylinder its cap and about half of
     // its 32 facets, the roof (a frustum hull) its top and the 3 slanted sides that face the
-    // viewer, the L (decomposed as the physics does it) the faces of its convex pieces.
+    // viewer; the L (split into convex pieces as the physics splits it, which order the
+    // painting) is drawn as its own mesh: the 12 of its 20 triangles that face the viewer,
+    // whichever piece each falls in, and its edges as lines (not the pieces' faces, which
+    // left gaps between the pieces).
     assert_eq!(faces("slab"), 3);
     for c in ["column_a", "column_b", "column_c", "column_d"] {
         assert!((15..=18).contains(&faces(c)), "{c}: {} faces", faces(c));
     }
     assert_eq!(faces("roof"), 4);
     let pieces = count(view, r#"class="part" data-part="ell""#);
+    assert!(pieces >= 2, "the L: {pieces} pieces");
+    assert_eq!(faces("ell"), 12);
+    let ell: Vec<&str> = view
+        .split(r#"<g class="part" data-part="ell""#)
+        .skip(1)
+        .map(|g| g.split("</g>").next().unwrap())
+        .collect();
+    for g in &ell {
+        for p in g.split("<polygon points=\"").skip(1) {
+            let corners = p.split('"').next().unwrap().split(' ').count();
+            assert_eq!(corners, 3, "a triangle of the mesh: {p}");
+        }
+    }
     assert!(
-        pieces >= 2 && faces("ell") >= 6,
-        "the L: {pieces} pieces, {} faces",
-        faces("ell")
+        ell.iter().any(|g| g.contains(r#"class="edges""#)),
+        "its edges are drawn"
     );
     assert_eq!(count(&svg, r#"g class="frame""#), plan.levels().len());
+}
+
+/// Splitting a mesh for the pictures obeys the scene's time limit, what is left of it after
+/// the work already done on the scene: past it, a limit error naming the part.
+#[test]
+fn a_mesh_split_for_the_pictures_obeys_the_scenes_time_limit() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/fixtures/scenes/shapes/scene.toml"
+    );
+    let mut scene = aerie::scene::load(path.as_ref()).unwrap();
+    scene.time_spent = std::time::Duration::from_secs_f64(scene.assembly.time_limit);
+    let e = aerie::report::Solids::of(&scene).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "time_limit = 600 s reached while splitting part `ell`'s mesh into convex pieces to draw it"
+    );
+    let e = aerie::Error::from(e);
+    assert_eq!(e.code(), "aerie::report::time_limit");
+    assert_eq!(e.kind(), aerie::ErrorKind::Limit);
 }

@@ -22,8 +22,8 @@ fn code(e: &ReportError) -> String {
 fn a_folder_read_back_draws_what_the_mission_drew() {
     let dir = folder("same");
     let f = read::folder(&dir, &aerie::scene::arcas11_mission()).unwrap();
-    let again = aerie::report::figures(&f.mission(), &Default::default());
-    assert_eq!(again, arcas11().report(&Default::default()));
+    let again = aerie::report::figures(&f.mission(), &Default::default()).unwrap();
+    assert_eq!(again, arcas11().report(&Default::default()).unwrap());
 }
 
 #[test]

@@ -36,6 +36,7 @@ fn arcas11() -> &'static Mission {
 /// A file of the report drawn from a mission.
 fn report_file(m: &Mission, name: &str, options: &aerie::report::ReportOptions) -> String {
     m.report(options)
+        .unwrap()
         .into_iter()
         .find(|(f, _)| *f == name)
         .map(|(_, text)| text)
@@ -45,7 +46,7 @@ fn report_file(m: &Mission, name: &str, options: &aerie::report::ReportOptions) 
 /// Writes every file of a mission (the six and the report's three) into `dir`.
 fn write_mission(m: &Mission, dir: &Path) -> PathBuf {
     std::fs::create_dir_all(dir).unwrap();
-    let report = m.report(&Default::default());
+    let report = m.report(&Default::default()).unwrap();
     for (name, text) in m.files().into_iter().chain(report) {
         std::fs::write(dir.join(name), text).unwrap();
     }
