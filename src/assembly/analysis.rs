@@ -128,11 +128,11 @@ impl Relations {
         }
         for (k, d) in structure.settings.directions.iter().enumerate() {
             let dir = to_vector(&d.vector());
-            for i in 0..n {
+            for (i, resting) in carried.iter().enumerate() {
                 in_limits(i)?;
                 let blockers = blockers(structure, i, dir, lo, hi, tol);
                 // Sideways, the parts resting on it would be dragged along: they block too.
-                let on_top = carried[i].iter().copied().filter(|_| *d != Direction::Up);
+                let on_top = resting.iter().copied().filter(|_| *d != Direction::Up);
                 let mut all: Vec<usize> = blockers.into_iter().chain(on_top).collect();
                 all.sort_unstable();
                 all.dedup();
