@@ -244,7 +244,10 @@ impl Error {
                 | MissionError::NoPlan { .. }
                 | MissionError::BatteryTooSmall { .. },
             ) => ErrorKind::NoResult,
-            Error::Mission(MissionError::PlanLimit { .. }) => ErrorKind::Limit,
+            Error::Mission(MissionError::PlanLimit { .. })
+            | Error::Scene(SceneError::Limit(_))
+            | Error::Mission(MissionError::Scene(SceneError::Limit(_)))
+            | Error::Report(ReportError::Limit { .. }) => ErrorKind::Limit,
             Error::Usage(_) => ErrorKind::Usage,
             _ => ErrorKind::Failed,
         }
