@@ -3,55 +3,10 @@
 //! fleet sizes, short batteries (swaps, missions that cannot be flown) and random part orders,
 //! the model's makespan is the planner's to the bit and no mission beats the bound.
 
+use crate::support::candidates::{Rng, candidate};
 use aerie::allocation::{Candidate, Model, Stop, bounds, paper, timing};
 use aerie::mission::{Limits, MissionDomain, optimise::PlannerCost};
 use aerie::scene::{self, Scene};
-
-/// A seeded xorshift: the same candidates on every run.
-struct Rng(u64);
-
-impl Rng {
-    fn below(&mut self, k: usize) -> usize {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 % k as u64) as usize
-    }
-}
-
-/// A random allocation that keeps the payloads, with a random priority order every other time.
-fn candidate(model: &Model, rng: &mut Rng, with_order: bool) -> Candidate {
-    let m = model.uavs.len();
-    let mut assignment = vec![0; model.tasks.len()];
-    for part in &model.parts {
-        match part.tasks[..] {
-            [t] => loop {
-                let u = rng.below(m);
-                if model.can_carry(t, u, None) {
-                    assignment[t] = u;
-                    break;
-                }
-            },
-            [t, s] => loop {
-                let (u, w) = (rng.below(m), rng.below(m));
-                if u != w && model.can_carry(t, u, Some(w)) {
-                    assignment[t] = u;
-                    assignment[s] = w;
-                    break;
-                }
-            },
-            _ => unreachable!("a part has one or two tasks"),
-        }
-    }
-    let order = with_order.then(|| {
-        let mut order: Vec<usize> = (0..model.parts.len()).collect();
-        for k in (1..order.len()).rev() {
-            order.swap(k, rng.below(k + 1));
-        }
-        order
-    });
-    Candidate { assignment, order }
-}
 
 fn scene_of(name: &str) -> Scene {
     let path = format!("{}/problems/{name}/scene.toml", env!("CARGO_MANIFEST_DIR"));
@@ -285,4 +240,37 @@ fn when_the_planner_disagrees_with_the_timing_model_the_planner_scores_the_searc
     let search = m.allocation.search.as_ref().unwrap();
     assert!(search.evaluations > 0 && search.runs == 1, "{search:?}");
     assert!(makespan <= m.travel_balance.unwrap().unwrap());
+}
+
+/// The planner-in-the-loop cost plans each candidate on a problem taken from its pool, whose
+/// candidate facts it rewrites: planning the same candidates again, in another order and on
+/// several threads, gives the same makespans (nothing of the previous candidate is left).
+#[test]
+fn a_candidates_makespan_does_not_depend_on_what_was_planned_before() {
+    use rayon::prelude::*;
+    let scene = scene::arcas11_mission();
+    let plan = aerie::assembly::plan(&scene).unwrap().plan;
+    let model = Model::new(&scene, &plan).unwrap();
+    let domain = MissionDomain::embedded().unwrap();
+    let cost = PlannerCost::new(&domain, &scene, &plan, &model, Limits::default()).unwrap();
+    let mut rng = Rng(0x0dd_ba11);
+    let list: Vec<Candidate> = (0..24)
+        .map(|i| candidate(&model, &mut rng, i % 3 == 0))
+        .collect();
+    let once: Vec<Option<f64>> = list.iter().map(|c| cost.plan_makespan(&model, c)).collect();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(3)
+        .build()
+        .unwrap();
+    let again: Vec<Option<f64>> = pool.install(|| {
+        list.par_iter()
+            .rev()
+            .map(|c| cost.plan_makespan(&model, c))
+            .collect()
+    });
+    let again: Vec<Option<f64>> = again.into_iter().rev().collect();
+    assert_eq!(once, again);
+    for (c, m) in list.iter().zip(&once) {
+        assert_eq!(*m, timing::makespan(&model, c).unwrap().ok(), "{c:?}");
+    }
 }
