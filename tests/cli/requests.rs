@@ -58,12 +58,14 @@ fn a_gantt_chart_of_an_untimed_plan_is_an_error() {
 
 #[test]
 fn mtp_on_a_domain_that_is_already_timed_is_an_error() {
-    // a hand-timed domain: its timed operators cost 0, their steps carry their own times
+    // a hand-timed domain: its steps carry their own start and duration, which it adds up
     plan(AIRLIFT, &["--mtp"])
         .code(1)
-        .stderr(contains("aerie::mtp::cannot_transform"))
-        .stderr(contains("every timed operator costs 0"))
-        .stderr(contains("airlift.jshop:28:3"));
+        .stderr(contains("aerie::mtp::already_timed"))
+        .stderr(contains(
+            "every timed operator's step carries its own start and duration",
+        ))
+        .stderr(contains("airlift.jshop:28:14"));
     // the output of `aerie mtp`
     let dir = tempfile::tempdir().unwrap();
     let timed = dir.path().join("timed.jshop");
@@ -72,6 +74,7 @@ fn mtp_on_a_domain_that_is_already_timed_is_an_error() {
     plan([t, DELIVERY[1]], &[]).success();
     plan([t, DELIVERY[1]], &["--mtp"])
         .code(1)
+        .stderr(contains("aerie::mtp::already_timed"))
         .stderr(contains("the domain is already timed"))
         .stderr(contains("without --mtp"));
     aerie(&[

@@ -310,7 +310,7 @@ fn the_domain_is_loaded_first_whatever_the_order_of_the_files() {
     );
     assert_eq!(code, 0, "{text}");
     let domain = text.find("domain delivery").unwrap();
-    let problem = text.find("problem delivery").unwrap();
+    let problem = text.find("problem two_trucks").unwrap();
     assert!(domain < problem && text.contains("plan 1 of 1"), "{text}");
     // A problem alone says what is missing.
     let (code, text) = repl_with(&["problems/delivery.jshop"], "");

@@ -75,6 +75,20 @@ fn checked_codes(groups: Vec<Vec<PathBuf>>) -> Vec<String> {
 }
 
 #[test]
+fn checks_on_our_examples_report_nothing() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let pair = |name: &str| {
+        vec![
+            root.join(format!("domains/{name}.jshop")),
+            root.join(format!("problems/{name}.jshop")),
+        ]
+    };
+    // (their problems' names are Java identifiers, as JSHOP2 compiles them into classes)
+    let none: [&str; 0] = [];
+    assert_eq!(checked_codes(vec![pair("delivery"), pair("airlift")]), none);
+}
+
+#[test]
 fn checks_on_the_jshop2_examples_report_only_their_flaws() {
     let Some(files) = crate::support::corpus::conformance() else {
         return;

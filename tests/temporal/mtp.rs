@@ -209,7 +209,7 @@ fn mtp_writes_java_class_names() {
     let problem = std::fs::read_to_string("problems/delivery.jshop")
         .unwrap()
         .replace(
-            "(defproblem delivery-2 delivery",
+            "(defproblem two_trucks delivery",
             "(defproblem delivery-2 my-delivery",
         );
     let (d, p) = (write("d.jshop", &clean), write("p.jshop", &problem));
@@ -258,4 +258,53 @@ fn mtp_writes_java_class_names() {
     ])
     .success()
     .stderr(contains("note:").not());
+}
+
+/// The "already timed" rule (grammar/mtp.md): the hand-timed domains, whose every timed
+/// operator computes its own end from its last two arguments, are refused with their own code;
+/// the clean ones (blocks, logistics, Depots STRIPS, JSHOP2's examples, ours) are transformed.
+#[test]
+fn hand_timed_domains_are_already_timed_and_clean_ones_are_not() {
+    let code = |path: &std::path::Path| {
+        let d = parse_domain(&Source::read(path).unwrap()).unwrap();
+        mtp::domain(&d).err().map(|e| e.code)
+    };
+    let at = |p: &str| std::path::PathBuf::from(p);
+    assert_eq!(code(&at("domains/airlift.jshop")), Some(mtp::ALREADY_TIMED));
+    for clean in ["domains/delivery.jshop", "domains/uav_assembly.jshop"] {
+        assert_eq!(code(&at(clean)), None, "{clean}");
+    }
+    let Some(root) = crate::support::shared::require("../shared") else {
+        return;
+    };
+    let ipc = root.join("benchmarks/ipc2002");
+    for (folder, timed) in [
+        ("blocks", false),
+        ("logistic", false),
+        ("depots", false),
+        ("depots-simpletime", true),
+        ("depots-simpletime-dropfix", true),
+        ("zenotravel-simpletime", true),
+        ("satellite-simpletime", true),
+    ] {
+        let want = timed.then_some(mtp::ALREADY_TIMED);
+        assert_eq!(
+            code(&ipc.join(folder).join("domain.jshop")),
+            want,
+            "{folder}"
+        );
+    }
+    let jshop2 = root.join("conformance/jshop2");
+    for case in [
+        "basic",
+        "blocks",
+        "forall",
+        "logistics",
+        "madrts",
+        "oldblocks",
+        "propagation",
+        "rover",
+    ] {
+        assert_eq!(code(&jshop2.join(case).join(case)), None, "{case}");
+    }
 }

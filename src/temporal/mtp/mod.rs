@@ -71,6 +71,7 @@ use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 
 mod operator;
 mod rule;
+mod timed;
 use operator::operator;
 pub use rule::{key, touches};
 
@@ -85,9 +86,16 @@ pub struct Warning {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error("{message}")]
 pub struct Error {
+    /// [`CANNOT_TRANSFORM`] or [`ALREADY_TIMED`].
+    pub code: &'static str,
     pub message: String,
     pub span: Span,
 }
+
+/// The code of a domain MTP cannot transform.
+pub const CANNOT_TRANSFORM: &str = "aerie::mtp::cannot_transform";
+/// The code of a domain that is already timed (grammar/mtp.md, "Already timed").
+pub const ALREADY_TIMED: &str = "aerie::mtp::already_timed";
 
 /// The transformed domain, and what is needed to transform problems and read plans.
 #[derive(Clone, Debug, PartialEq)]
@@ -110,8 +118,7 @@ impl Warning {
 
 impl Error {
     pub fn diagnostic(&self) -> Diagnostic {
-        Diagnostic::error("aerie::mtp::cannot_transform", &self.message)
-            .with_label(self.span, "here")
+        Diagnostic::error(self.code, &self.message).with_label(self.span, "here")
     }
 }
 
@@ -201,11 +208,6 @@ fn timed(op: &Operator) -> bool {
     !op.head.name.name.starts_with("!!")
 }
 
-/// Whether the operator's cost is written as the number 0.
-fn zero_cost(op: &Operator) -> bool {
-    matches!(op.cost, Some(Term::Num { value, .. }) if value == 0.0)
-}
-
 /// The declarations of a domain.
 #[derive(Default)]
 struct Declared {
@@ -227,6 +229,7 @@ fn declarations(domain: &Domain) -> Result<Declared, Error> {
             continue;
         }
         let bad = |what: &str| Error {
+            code: CANNOT_TRANSFORM,
             message: format!("malformed MTP declaration `{}`: {what}", head.pred.name),
             span: head.span,
         };
@@ -325,6 +328,7 @@ fn exclusive_types(domain: &Domain) -> Result<Vec<String>, Error> {
             .find(|a| types.iter().any(|(t, _)| a.pred.name == *t))
         {
             return Err(Error {
+                code: CANNOT_TRANSFORM,
                 message: format!(
                     "`{}` is declared an exclusive resource type, which must be a fixed set of facts of the initial state, but {what}",
                     a.pred.name
@@ -523,6 +527,7 @@ fn undeclarable(domain: &Domain, declared: &Declared) -> Option<Error> {
     unknown.sort_by_key(|(_, span, _)| span.start);
     let (p, span, what) = unknown.first()?;
     Some(Error {
+        code: CANNOT_TRANSFORM,
         message: format!(
             "`{p}` is declared {what}, but no operator, method or axiom of the domain mentions it"
         ),
@@ -553,6 +558,7 @@ pub fn timelines(domain: &Domain) -> Result<HashMap<String, usize>, Error> {
     for (p, (k, span)) in declared {
         if let Some(b) = bookkeeping.get(p) {
             return Err(Error {
+                code: CANNOT_TRANSFORM,
                 message: format!("`{p}` is declared both a timeline and bookkeeping"),
                 span: if b.start < span.start { *b } else { *span },
             });
@@ -585,6 +591,7 @@ pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
             .find(|a| a.pred.name.starts_with("mtp-time-") || a.pred.name == BUSY)
         {
             return Err(Error {
+                code: ALREADY_TIMED,
                 message: format!(
                     "the domain is already timed: it keeps MTP's own `{}` atoms, as the output of `aerie mtp` does; plan it as it is, without --mtp",
                     a.pred.name
@@ -594,6 +601,7 @@ pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
         }
         if let Some(a) = own.iter().find(|a| a.pred.name.starts_with("mtp-")) {
             return Err(Error {
+                code: CANNOT_TRANSFORM,
                 message: format!(
                     "the predicate `{}` uses the prefix `mtp-` that MTP keeps for its own atoms",
                     a.pred.name
@@ -610,14 +618,7 @@ pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
             _ => None,
         })
         .collect();
-    if let Some(first) = ops.first()
-        && ops.iter().all(|o| zero_cost(o))
-    {
-        return Err(Error {
-            message: "every timed operator costs 0, so every MTP duration would be 0: the domain looks already timed (its steps carry their own start and duration); plan it as it is, without --mtp, or give each timed operator its duration as its cost".into(),
-            span: first.span,
-        });
-    }
+    timed::shop2(domain, &ops)?;
     let timelines = Timelines {
         keys: timelines(domain)?,
     };

@@ -123,6 +123,7 @@ pub(super) fn operator(
     for (which, eff) in [("delete", &op.delete), ("add", &op.add)] {
         if let Effects::Var(v) = eff {
             return Err(Error {
+                code: CANNOT_TRANSFORM,
                 message: format!(
                     "timed operator `{opname}` has a variable {which} list `{}`: MTP cannot see what it changes (make it an internal `!!` operator, or list its atoms)",
                     v.name
