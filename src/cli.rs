@@ -179,8 +179,30 @@ enum Command {
     },
 }
 
+/// The command line with every bare `--optimal` written `--optimal=cost`. Its value is optional
+/// (`--optimal`, `--optimal cost`, `--optimal makespan`), and clap would take any next argument
+/// for it: `aerie plan --optimal DOMAIN PROBLEM` would read DOMAIN as the objective.
+fn bare_optimal(args: Vec<std::ffi::OsString>) -> Vec<std::ffi::OsString> {
+    let mut out = Vec::with_capacity(args.len());
+    for (i, a) in args.iter().enumerate() {
+        if a == "--" {
+            out.extend(args[i..].iter().cloned());
+            break;
+        }
+        let valued = args
+            .get(i + 1)
+            .is_some_and(|n| n == "cost" || n == "makespan");
+        if a == "--optimal" && !valued {
+            out.push("--optimal=cost".into());
+        } else {
+            out.push(a.clone());
+        }
+    }
+    out
+}
+
 pub fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    let cli = match Cli::try_parse_from(bare_optimal(std::env::args_os().collect())) {
         Ok(cli) => cli,
         Err(e) => {
             // `--help` and `--version` are not errors.

@@ -45,6 +45,15 @@ pub enum Format {
     Timed,
 }
 
+/// What `--optimal` minimises.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OptimalArg {
+    /// The plan's cost (the sum of its steps' costs).
+    Cost,
+    /// The schedule's makespan (the latest end of a timed step).
+    Makespan,
+}
+
 fn parse_count(s: &str) -> Result<PlanCount, String> {
     if s.eq_ignore_ascii_case("all") {
         return Ok(PlanCount::All);
@@ -69,9 +78,11 @@ pub struct PlanArgs {
     /// How many plans: a positive number or `all` (duplicates kept, as JSHOP2).
     #[arg(long, default_value = "1", value_parser = parse_count)]
     pub plans: PlanCount,
-    /// Branch and bound on cost: print the cheapest plan (costs must be non-negative).
-    #[arg(long)]
-    pub optimal: bool,
+    /// Print the best plan (branch and bound): `--optimal cost`, or `--optimal` alone, the
+    /// cheapest (costs must be non-negative); `--optimal makespan` the one with the shortest
+    /// schedule (the latest end of a timed step: plans of `--mtp` or of a timed domain).
+    #[arg(long, value_enum, value_name = "OBJECTIVE", num_args = 0..=1, default_missing_value = "cost")]
+    pub optimal: Option<OptimalArg>,
     /// How plans are printed.
     #[arg(long, value_enum, default_value = "text")]
     pub format: Format,
@@ -139,7 +150,7 @@ pub fn run(args: PlanArgs) -> Exit {
 }
 
 fn run_here(args: &PlanArgs) -> Exit {
-    if args.optimal && args.plans != PlanCount::First(1) {
+    if args.optimal.is_some() && args.plans != PlanCount::First(1) {
         let plans = match args.plans {
             PlanCount::All => "all".to_string(),
             PlanCount::First(n) => n.to_string(),
@@ -168,7 +179,7 @@ fn run_here(args: &PlanArgs) -> Exit {
     let mut planner = Planner::new(&domain);
     planner
         .plans(args.plans)
-        .optimal(args.optimal)
+        .optimal(args.optimal.is_some())
         .tree(args.tree)
         .forall(args.forall.into());
     if let Some(t) = args.time_limit {
@@ -184,6 +195,9 @@ fn run_here(args: &PlanArgs) -> Exit {
         planner.memory_limit(MemoryLimit::Bytes(mb.saturating_mul(1 << 20)));
     }
     planner.cancel_on(progress::ctrl_c());
+    if args.optimal == Some(OptimalArg::Makespan) {
+        planner.minimise(read::makespan(&problem));
+    }
     let line = progress::Line::new(!args.no_progress);
     let hook = line.clone();
     planner.progress(progress::EVERY, move |p| hook.update(p));
@@ -296,13 +310,28 @@ impl<W: Write> Printer<'_, W> {
 
     /// Whether at most one plan can be found (so the text says `plan 1 of 1`).
     fn single(&self) -> bool {
-        let one = self.args.plans == PlanCount::First(1) || self.args.optimal;
+        let one = self.args.plans == PlanCount::First(1) || self.args.optimal.is_some();
         one && self.problem.parts.len() == 1
     }
 
     fn write_plan(&mut self, part: usize, p: &Plan) -> Result<(), Unwritten> {
         let (args, problem) = (self.args, self.problem);
         let names = problem.names();
+        // `--optimal makespan` of a plan without timed steps minimised nothing
+        if args.optimal == Some(OptimalArg::Makespan)
+            && !p.steps.is_empty()
+            && read::schedule(p, problem, part, &Layout::default())
+                .steps
+                .is_empty()
+        {
+            return Err(Unwritten::Failed(
+                ScheduleError::Untimed {
+                    name: problem.source.name.clone(),
+                    plan: self.plans,
+                }
+                .into(),
+            ));
+        }
         match args.format {
             Format::Jshop2 => Ok(self.out.write_all(p.jshop2(names).as_bytes())?),
             Format::Timed => {

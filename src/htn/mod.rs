@@ -68,7 +68,8 @@ pub use plan::{
 };
 pub use search::by_hand::{ReducedBy, Reduction};
 pub use search::{
-    DeadEnd, ForallMode, Limit, PlanCount, Progress, SearchOptions, SearchStats, Tracer, Tried,
+    DeadEnd, ForallMode, Limit, Minimise, PlanCount, Progress, SearchOptions, SearchStats,
+    StepMeasure, Tracer, Tried,
 };
 pub use state::State;
 pub use term::{CallTerm, Fun, List, Names, Show, Sym, Symbols, Term, java_double};
@@ -236,9 +237,15 @@ impl<'d> Planner<'d> {
         self.options.plans = n;
         self
     }
-    /// Branch and bound on plan cost: the cheapest plan (costs must be non-negative).
+    /// Branch and bound on plan cost: the cheapest plan (costs must be non-negative); on
+    /// another [`Minimise`] with [`Planner::minimise`].
     pub fn optimal(&mut self, on: bool) -> &mut Self {
         self.options.optimal = on;
+        self
+    }
+    /// What [`Planner::optimal`] minimises (default [`Minimise::Cost`]).
+    pub fn minimise(&mut self, minimise: Minimise) -> &mut Self {
+        self.options.minimise = minimise;
         self
     }
     pub fn time_limit(&mut self, d: Duration) -> &mut Self {

@@ -39,8 +39,10 @@ pub enum PlanCount {
 #[derive(Clone, Debug)]
 pub struct SearchOptions {
     pub plans: PlanCount,
-    /// Branch and bound on cost: the cheapest plan (costs are assumed non-negative).
+    /// Branch and bound on [`SearchOptions::minimise`]: the best plan.
     pub optimal: bool,
+    /// What [`SearchOptions::optimal`] minimises (default: the cost).
+    pub minimise: Minimise,
     pub time_limit: Option<Duration>,
     pub max_nodes: Option<u64>,
     pub max_depth: Option<usize>,
@@ -58,6 +60,29 @@ pub struct SearchOptions {
     pub memory: MemoryLimit,
     /// Called between search nodes, at most once per interval.
     pub progress: Option<ProgressHook>,
+}
+
+/// What an optimal search minimises.
+#[derive(Clone, Debug, Default)]
+pub enum Minimise {
+    /// The plan's cost, the sum of its steps' costs (which must be non-negative).
+    #[default]
+    Cost,
+    /// The latest value the function gives a step of the plan (0 for a plan where it gives
+    /// none), such as the end of a timed step: a schedule's makespan. Exact for any function:
+    /// a plan's latest value is never below its prefix's, so a prefix at or past the best plan
+    /// found is cut off.
+    Latest(StepMeasure),
+}
+
+/// What a step measures for [`Minimise::Latest`] (`None`: the step does not count).
+#[derive(Clone)]
+pub struct StepMeasure(pub Arc<dyn Fn(&Step) -> Option<f64> + Send + Sync>);
+
+impl std::fmt::Debug for StepMeasure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("StepMeasure")
+    }
 }
 
 /// Where a search is, for a progress display ([`super::Planner::progress`]).
@@ -106,6 +131,7 @@ impl Default for SearchOptions {
         SearchOptions {
             plans: PlanCount::First(1),
             optimal: false,
+            minimise: Minimise::Cost,
             time_limit: None,
             max_nodes: None,
             max_depth: None,
@@ -175,9 +201,10 @@ struct OpTry<'d> {
     op: &'d Operator,
     b: Bindings,
     it: PreIt<'d>,
-    /// While an applied instance is explored: the state mark and the plan's cost before it
-    /// (restored, never subtracted: `1 + 1e20 - 1e20` is 0).
-    applied: Option<(usize, f64)>,
+    /// While an applied instance is explored: the state mark, and the plan's cost and latest
+    /// measure ([`Minimise::Latest`]) before it (restored, never subtracted: `1 + 1e20 - 1e20`
+    /// is 0).
+    applied: Option<(usize, f64, f64)>,
 }
 
 /// A step cost the search cannot sum: one that makes the plan's cost NaN, or a negative one
@@ -264,6 +291,8 @@ struct Search<'a, 'd> {
     state: &'a mut State,
     steps: Vec<Step>,
     cost: f64,
+    /// The latest measure of a step so far ([`Minimise::Latest`]).
+    latest: f64,
     events: Vec<TreeEvent>,
     opts: &'a SearchOptions,
     best: Option<f64>,
@@ -311,6 +340,7 @@ impl<'a, 'd> Search<'a, 'd> {
             state,
             steps: Vec::new(),
             cost: 0.0,
+            latest: 0.0,
             events: Vec::new(),
             opts,
             best: None,
@@ -320,6 +350,14 @@ impl<'a, 'd> Search<'a, 'd> {
             bound: true,
             refuted: follow::Refuted::default(),
             followed: Vec::new(),
+        }
+    }
+
+    /// What an optimal search minimises, of the plan so far.
+    fn measure(&self) -> f64 {
+        match self.opts.minimise {
+            Minimise::Cost => self.cost,
+            Minimise::Latest(_) => self.latest,
         }
     }
 
@@ -375,10 +413,11 @@ impl<'a, 'd> Search<'a, 'd> {
                     cur,
                 } => {
                     if let Some(t) = cur
-                        && let Some((mark, before)) = t.applied.take()
+                        && let Some((mark, before, latest)) = t.applied.take()
                     {
                         self.steps.pop();
                         self.cost = before;
+                        self.latest = latest;
                         self.state.undo(mark);
                         if let Some(fw) = self.follow.as_deref_mut() {
                             fw.untake();
@@ -428,7 +467,8 @@ impl<'a, 'd> Search<'a, 'd> {
                         cost: c,
                     };
                     let total = self.cost + c;
-                    if total.is_nan() || (c < 0.0 && self.opts.optimal) {
+                    let by_cost = matches!(self.opts.minimise, Minimise::Cost);
+                    if total.is_nan() || (c < 0.0 && self.opts.optimal && by_cost) {
                         return Err(bad_cost(t.op, &step, self.cost));
                     }
                     if let Some(fw) = self.follow.as_deref_mut() {
@@ -446,9 +486,14 @@ impl<'a, 'd> Search<'a, 'd> {
                     }
                     self.tell(Tried::Operator { task, op: ops[*oi] }, true);
                     self.steps.push(step);
-                    t.applied = Some((mark, self.cost));
+                    t.applied = Some((mark, self.cost, self.latest));
                     self.cost = total;
-                    if self.best.is_some_and(|best| self.cost >= best) {
+                    if let Minimise::Latest(m) = &self.opts.minimise
+                        && let Some(x) = (m.0)(self.steps.last().expect("a step"))
+                    {
+                        self.latest = self.latest.max(x);
+                    }
+                    if self.best.is_some_and(|best| self.measure() >= best) {
                         continue; // branch and bound: this prefix cannot beat the best plan
                     }
                     if self.opts.tree {
@@ -690,7 +735,7 @@ pub(crate) fn search_following<'a, 'd>(
                 if s.follow.is_some() {
                     s.note_dead_end(f)?;
                 }
-                s.pop_followed();
+                s.pop_followed(&f.net);
                 frames.pop();
                 stats.backtracks += 1;
             }
@@ -707,7 +752,7 @@ pub(crate) fn search_following<'a, 'd>(
                 drop(child);
                 plans += 1;
                 if opts.optimal {
-                    s.best = Some(s.cost);
+                    s.best = Some(s.measure());
                     best = Some(plan);
                 } else if found(plan).is_break() || plans >= want {
                     break;
@@ -723,7 +768,7 @@ pub(crate) fn search_following<'a, 'd>(
                     continue;
                 }
                 let key = s.memo_key(&net);
-                if key.is_some_and(|k| s.refuted.contains(&k)) {
+                if s.is_refuted(&net, key) {
                     stats.backtracks += 1;
                     continue;
                 }

@@ -135,6 +135,16 @@ enum Change {
     ProtectionRemoved(Sym, Rc<[Term]>),
 }
 
+/// One atom's share of [`State::digest`].
+fn atom_hash(pred: Sym, args: &[Term]) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = FxHasher::default();
+    h.write_u32(pred.0);
+    args.hash(&mut h);
+    // spread the bits: the digest is a sum of these
+    h.finish().wrapping_mul(SEED) ^ 0x9e37_79b9_7f4a_7c15
+}
+
 /// The world state with its undo log.
 #[derive(Clone, Debug, Default)]
 pub struct State {
@@ -144,6 +154,8 @@ pub struct State {
     next_seq: u64,
     log: Vec<Change>,
     size: usize,
+    /// [`State::digest`], kept as atoms come and go.
+    digest: u64,
 }
 
 impl State {
@@ -181,6 +193,7 @@ impl State {
             args.into()
         };
         self.next_seq += 1;
+        self.digest = self.digest.wrapping_add(atom_hash(pred, &args));
         self.table_mut(pred).insert(seq, args);
         self.log.push(Change::Added { pred, seq });
         self.size += 1;
@@ -195,6 +208,7 @@ impl State {
         let table = self.table_mut(pred);
         let p = table.position(seq).expect("present atom is stored");
         let e = table.remove_at(p);
+        self.digest = self.digest.wrapping_sub(atom_hash(pred, &e.args));
         self.log.push(Change::Deleted {
             pred,
             seq,
@@ -247,6 +261,7 @@ impl State {
                     let table = self.table_mut(pred);
                     let p = table.position(seq).expect("added atom is stored");
                     let e = table.remove_at(p);
+                    self.digest = self.digest.wrapping_sub(atom_hash(pred, &e.args));
                     self.present.remove(pred, &e.args);
                     self.size -= 1;
                 }
@@ -254,6 +269,7 @@ impl State {
                     if args.iter().all(Term::is_ground) {
                         self.present.insert_new(pred, args.clone(), seq);
                     }
+                    self.digest = self.digest.wrapping_add(atom_hash(pred, &args));
                     self.table_mut(pred).insert(seq, args);
                     self.size += 1;
                 }
@@ -340,6 +356,13 @@ impl State {
             .iter()
             .enumerate()
             .flat_map(|(i, t)| t.entries.iter().map(move |e| (Sym(i as u32), &e.args[..])))
+    }
+
+    /// A hash of the set of atoms, whatever their order, kept up to date as they change (O(1)):
+    /// equal states give equal digests. The verifier's memo tries it before
+    /// [`State::fingerprint`], which reads the whole state.
+    pub fn digest(&self) -> u64 {
+        self.digest
     }
 
     /// A hash of the atoms in their order and of the protections (the verifier's memo of

@@ -4,9 +4,10 @@
 
 use super::mtp;
 use super::{Schedule, ScheduleError};
-use crate::htn::{Domain, Names, Plan, Problem, Term, lower};
+use crate::htn::{Domain, Minimise, Names, Plan, Problem, Step, StepMeasure, Term, lower};
 use crate::syntax::{Diagnostics, Source, parse_problem};
 use std::collections::HashSet;
+use std::sync::Arc;
 
 /// How the steps of a schedule are laid out.
 #[derive(Debug, Clone, Default)]
@@ -91,6 +92,22 @@ pub fn constants_of_type(problem: &Problem, part: usize, ty: &str) -> Vec<String
         }
     }
     out
+}
+
+/// What `--optimal makespan` minimises ([`Minimise::Latest`]): the end of each timed step
+/// (SHOP2's convention, as [`Schedule::from_plan`] reads it: a step not named `!!...` whose last
+/// two arguments are numbers, its start and duration), so the plan with the shortest schedule.
+pub fn makespan(problem: &Problem) -> Minimise {
+    let symbols = problem.symbols.clone();
+    Minimise::Latest(StepMeasure(Arc::new(move |s: &Step| {
+        if symbols.name(s.name).starts_with("!!") {
+            return None;
+        }
+        match s.args[..] {
+            [.., Term::Num(start), Term::Num(duration)] => Some(start + duration),
+            _ => None,
+        }
+    })))
 }
 
 /// The schedule of a plan of part `part` (SHOP2's convention, see [`Schedule::from_plan`]).

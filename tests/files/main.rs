@@ -15,6 +15,7 @@ mod conformance;
 mod features;
 mod ipc2002;
 mod syntax;
+mod verify;
 
 use libtest_mimic::{Arguments, Trial};
 
@@ -26,6 +27,7 @@ fn main() {
     trials.extend(features::trials());
     trials.extend(conformance::trials());
     trials.extend(ipc2002::trials());
+    trials.extend(verify::trials());
     libtest_mimic::run(&args, trials).exit();
 }
 

@@ -1,7 +1,8 @@
 //! Planning with time through the real CLI: the worked two-truck example under MTP gives the
 //! expected overlapping schedule, `--mtp` and the emitted `aerie mtp` files give the same plans
 //! and times, the hand-written SHOP2-style domain prints its timed plan, and small domains give
-//! the schedules computed by hand (a synchronised carry, overlapping readers, a shared timeline).
+//! the schedules computed by hand (a synchronised carry, overlapping readers, a shared timeline,
+//! `--optimal cost` against `--optimal makespan`).
 
 use assert_cmd::Command;
 
@@ -308,4 +309,74 @@ fn a_shared_timeline_serialises_its_writers() {
          7.000: (fly u1 base a) [3.000]\n\
          11.000: (fly u2 base c) [2.000]\n"
     );
+}
+
+/// `--optimal cost` and `--optimal makespan` choose different plans. Two jobs, each done by
+/// worker a (2 time units) or b (3), workers exclusive; the plans in search order:
+///
+/// | workers | cost | schedule                           | makespan |
+/// |---------|------|------------------------------------|----------|
+/// | a, a    | 4    | a: j1 0-2, then j2 2-4             | 4        |
+/// | a, b    | 5    | a: j1 0-2; b: j2 0-3               | 3        |
+/// | b, a    | 5    | b: j1 0-3; a: j2 0-2               | 3        |
+/// | b, b    | 6    | b: j1 0-3, then j2 3-6             | 6        |
+///
+/// The cheapest is (a, a); the shortest (a, b), the first of the two with makespan 3.
+#[test]
+fn optimal_cost_and_optimal_makespan_choose_different_plans() {
+    let dir = tempfile::tempdir().unwrap();
+    let (d, p) = (dir.path().join("d.jshop"), dir.path().join("p.jshop"));
+    std::fs::write(
+        &d,
+        "(defdomain jobs (
+          (:- (mtp-exclusive worker) nil)
+          (:operator (!work ?w ?j ?d) ((worker ?w) (takes ?w ?d)) () ((done ?j)) ?d)
+          (:method (both ?j1 ?j2) () ((do ?j1) (do ?j2)))
+          (:method (do ?j) ((takes ?w ?d)) ((!work ?w ?j ?d)))))",
+    )
+    .unwrap();
+    std::fs::write(
+        &p,
+        "(defproblem p jobs ((worker a) (worker b) (takes a 2) (takes b 3)) ((both j1 j2)))",
+    )
+    .unwrap();
+    let (d, p) = (d.to_str().unwrap(), p.to_str().unwrap());
+    let cheapest = "0.000: (work a j1 2.0) [2.000]\n2.000: (work a j2 2.0) [2.000]\n";
+    let shortest = "0.000: (work a j1 2.0) [2.000]\n0.000: (work b j2 3.0) [3.000]\n";
+    let timed = |optimal: &[&str]| {
+        let mut args = vec!["plan", "--mtp", d, p, "--format", "timed"];
+        args.extend(optimal);
+        aerie(&args)
+    };
+    assert_eq!(timed(&["--optimal", "cost"]), cheapest);
+    assert_eq!(timed(&["--optimal"]), cheapest, "--optimal alone is cost");
+    assert_eq!(timed(&["--optimal", "makespan"]), shortest);
+    // a bare --optimal before the files takes none of them as its value
+    let before = aerie(&["plan", "--optimal", "--mtp", d, p, "--format", "timed"]);
+    assert_eq!(before, cheapest);
+    let json = aerie(&[
+        "plan",
+        d,
+        p,
+        "--mtp",
+        "--optimal",
+        "makespan",
+        "--format",
+        "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(
+        (
+            v["plans"][0]["cost"].as_f64(),
+            v["plans"][0]["makespan"].as_f64()
+        ),
+        (Some(5.0), Some(3.0))
+    );
+    // without --mtp the plan has no timed step: there is no makespan to minimise
+    Command::cargo_bin("aerie")
+        .unwrap()
+        .args(["plan", d, p, "--optimal", "makespan"])
+        .assert()
+        .code(1)
+        .stderr(predicates::str::contains("aerie::temporal::untimed"));
 }

@@ -19,8 +19,13 @@ use std::collections::HashSet;
 use std::hash::{BuildHasherDefault, Hasher};
 use std::rc::Rc;
 
-/// The fingerprints of refuted nodes.
-pub(super) type Refuted = HashSet<u64, BuildHasherDefault<FxHasher>>;
+/// The refuted nodes: their memo keys (with the state's order-free digest) and their exact
+/// fingerprints (with the atoms in their order), looked up only when the key is known.
+#[derive(Default)]
+pub(super) struct Refuted {
+    digests: HashSet<u64, BuildHasherDefault<FxHasher>>,
+    exact: HashSet<u64, BuildHasherDefault<FxHasher>>,
+}
 
 /// At most this many misses are kept per search node (to explain a dead end).
 const MAX_MISSES: usize = 16;
@@ -127,22 +132,43 @@ impl<'d> Search<'_, 'd> {
         }
     }
 
-    /// The top frame is exhausted: following a plan, its node is refuted.
-    pub(super) fn pop_followed(&mut self) {
+    /// The top frame, whose network is `net`, is exhausted: following a plan, its node is
+    /// refuted. (Its every child has been taken back: the state and the follower are the node's.)
+    pub(super) fn pop_followed(&mut self, net: &Net) {
         if let Some(Followed { key: Some(k), .. }) = self.followed.pop() {
-            self.refuted.insert(k);
+            self.refuted.digests.insert(k);
+            let exact = self.node_hash(net, self.state.fingerprint());
+            self.refuted.exact.insert(exact);
         }
     }
 
-    /// Following a plan: the node's fingerprint for the memo (`net` in the current state).
+    /// Following a plan: the node's key for the memo (`net` in the current state), with the
+    /// state's order-free [`State::digest`](crate::htn::State::digest), which costs nothing.
     pub(super) fn memo_key(&self, net: &Net) -> Option<u64> {
-        let fw = self.follow.as_deref()?;
+        self.follow.as_deref()?;
+        Some(self.node_hash(net, self.state.digest()))
+    }
+
+    /// Whether the node of key `key` (from [`Search::memo_key`]) was refuted: its key is known,
+    /// and so is its exact one (the atoms in their order, read only then).
+    pub(super) fn is_refuted(&self, net: &Net, key: Option<u64>) -> bool {
+        key.is_some_and(|k| {
+            self.refuted.digests.contains(&k)
+                && self
+                    .refuted
+                    .exact
+                    .contains(&self.node_hash(net, self.state.fingerprint()))
+        })
+    }
+
+    fn node_hash(&self, net: &Net, state: u64) -> u64 {
+        let fw = self.follow.as_deref().expect("following a plan");
         let mut h = FxHasher::default();
         h.write_usize(self.steps.len());
         h.write_u64(fw.fingerprint());
-        h.write_u64(self.state.fingerprint());
+        h.write_u64(state);
         net.fingerprint(&mut h);
-        Some(h.finish())
+        h.finish()
     }
 
     /// Following a plan: a node whose primitive tasks outnumber the steps left is cut off.
