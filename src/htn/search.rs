@@ -76,8 +76,11 @@ pub enum Minimise {
 }
 
 /// What a step measures for [`Minimise::Latest`] (`None`: the step does not count).
+pub type StepMeasureFn = dyn Fn(&Step) -> Option<f64> + Send + Sync;
+
+/// A [`StepMeasureFn`], shared.
 #[derive(Clone)]
-pub struct StepMeasure(pub Arc<dyn Fn(&Step) -> Option<f64> + Send + Sync>);
+pub struct StepMeasure(pub Arc<StepMeasureFn>);
 
 impl std::fmt::Debug for StepMeasure {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {

@@ -48,8 +48,8 @@ pub fn trials() -> Vec<Trial> {
 
 /// What `aerie plan --mtp DOMAIN PROBLEM --format jshop2` prints.
 fn mtp_plan(folder: &Path, stem: &str) -> String {
-    let d = Source::read(&folder.join("domain.jshop")).unwrap();
-    let p = Source::read(&folder.join(format!("{stem}.jshop"))).unwrap();
+    let d = Source::read(folder.join("domain.jshop")).unwrap();
+    let p = Source::read(folder.join(format!("{stem}.jshop"))).unwrap();
     let (domain, mtp) = read::domain(&d, true).unwrap_or_else(|e| panic!("{}", e.render()));
     let problem = read::problem(&p, &domain, mtp.as_ref()).unwrap();
     let sol = Planner::new(&domain).solve(&problem).unwrap();
@@ -60,8 +60,8 @@ fn mtp_plan(folder: &Path, stem: &str) -> String {
 /// Verifies the plan file text `plan` of `folder/stem.jshop` (with `mtp`, as a plan of
 /// `aerie plan --mtp`).
 fn verified(folder: &Path, stem: &str, plan: &str, mtp: bool) -> Result<(), libtest_mimic::Failed> {
-    let d = Source::read(&folder.join("domain.jshop"))?;
-    let p = Source::read(&folder.join(format!("{stem}.jshop")))?;
+    let d = Source::read(folder.join("domain.jshop"))?;
+    let p = Source::read(folder.join(format!("{stem}.jshop")))?;
     let plan = Source::new(format!("{stem}.plan"), plan);
     let files = Files {
         domain: &d,
