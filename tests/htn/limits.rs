@@ -2,7 +2,7 @@
 //! exact node counts, costs saved and restored (never subtracted), NaN and negative costs as
 //! errors, plans streamed as found.
 
-use aerie::htn::{Domain, Limit, PlanCount, Planner, Problem};
+use aerie::htn::{Domain, Limit, PlanCount, Planner, Problem, java_double};
 use aerie::syntax::Source;
 use std::ops::ControlFlow;
 use std::sync::Arc;
@@ -106,6 +106,34 @@ fn a_cost_is_restored_after_backtracking_not_subtracted() {
         let sol = Planner::new(&d).optimal(optimal).solve(&p).unwrap();
         assert_eq!(sol.plans[0].cost, 2.0, "optimal {optimal}");
     }
+}
+
+/// `(!c 0.1) (!c 0.2)` and a dead end, then `(!c 0.1)` alone.
+const FRACTION_DETOUR: &str = "(defdomain d (
+  (:operator (!c ?x) () () () ?x)
+  (:operator (!fail) ((nothing)) () ())
+  (:method (go) detour () ((!c 0.1) (!c 0.2) (!fail)))
+  (:method (go) plain () ((!c 0.1)))))";
+
+/// Where `--format jshop2` differs from JSHOP2's output (README, "Formats"): JSHOP2 adds a
+/// step's cost when it applies the step and subtracts it when it backtracks (`Plan.cost += c`,
+/// `-= c`), so after this detour its running sum is 2.8E-17, not 0, and it prints the plan's
+/// cost as 0.10000000000000003; Aerie restores the cost saved before the step and prints 0.1.
+#[test]
+fn the_jshop2_format_prints_the_exact_cost_where_jshop2s_running_sum_drifts() {
+    let (d, p) = parse(FRACTION_DETOUR, "(defproblem p d () ((go)))");
+    let sol = Planner::new(&d).plans(PlanCount::All).solve(&p).unwrap();
+    assert!(sol.stats.backtracks > 0);
+    let printed: Vec<String> = sol.plans.iter().map(|pl| pl.jshop2(p.names())).collect();
+    assert_eq!(
+        printed,
+        ["Plan cost: 0.1\n\n(!c 0.1)\n--------------------\n"]
+    );
+    let mut jshop2 = 0.0;
+    for c in [0.1, 0.2, -0.2, -0.1, 0.1] {
+        jshop2 += c;
+    }
+    assert_eq!(java_double(jshop2), "0.10000000000000003");
 }
 
 #[test]
