@@ -259,3 +259,21 @@ fn mtp_writes_java_class_names() {
     .success()
     .stderr(contains("note:").not());
 }
+
+#[test]
+fn the_new_variables_take_a_prefix_no_variable_of_the_domain_starts_with() {
+    let stamped = |src: &str| {
+        let out = mtp::domain(&text(src)).unwrap();
+        operator(&out.domain, "!go").head.args[1].to_string()
+    };
+    let go = |vars: &str| {
+        format!("(defdomain d ((:operator (!go ?x) ((at ?x) {vars}) ((at ?x)) ((gone ?x)) 3)))")
+    };
+    assert_eq!(stamped(&go("")), "?mtp-start");
+    assert_eq!(stamped(&go("(at ?mtp-x)")), "?mtp1-start");
+    // the variable list of a `forall`, which nothing reads, counts too
+    assert_eq!(
+        stamped(&go("(at ?mtp-x) (forall (?mtp1-y) (at ?x) (at ?x))")),
+        "?mtp2-start"
+    );
+}

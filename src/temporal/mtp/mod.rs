@@ -482,9 +482,9 @@ impl PartialEq for Touch<'_> {
     }
 }
 
-/// A variable prefix used nowhere in the domain.
+/// A variable prefix used nowhere in the domain: no variable name starts with it.
 fn fresh_prefix(domain: &Domain) -> String {
-    let text = format!("{domain:?}");
+    let vars = variable_names(domain);
     (0..)
         .map(|i| {
             if i == 0 {
@@ -493,8 +493,92 @@ fn fresh_prefix(domain: &Domain) -> String {
                 format!("?mtp{i}-")
             }
         })
-        .find(|p| !text.contains(&format!("\"{p}")))
+        .find(|p| !vars.iter().any(|v| v.starts_with(p.as_str())))
         .expect("some prefix is free")
+}
+
+/// The name of every variable the domain writes, in any role (the variable lists of `forall`
+/// included, which nothing reads).
+fn variable_names(domain: &Domain) -> HashSet<&str> {
+    let mut names = crate::syntax::check::walk::Mentions::default();
+    let mut listed = Vec::new();
+    for e in &domain.elements {
+        names.element(e);
+        match e {
+            Element::Operator(op) => {
+                forall_vars(pre(&op.precondition), &mut listed);
+                for effects in [&op.delete, &op.add] {
+                    let Effects::List { items, .. } = effects else {
+                        continue;
+                    };
+                    for item in items {
+                        if let Effect::Forall {
+                            vars, condition, ..
+                        } = item
+                        {
+                            listed.extend(vars);
+                            forall_vars(condition, &mut listed);
+                        }
+                    }
+                }
+            }
+            Element::Method(m) => {
+                for b in &m.branches {
+                    forall_vars(pre(&b.precondition), &mut listed);
+                }
+            }
+            Element::Axiom(ax) => {
+                for b in &ax.branches {
+                    forall_vars(pre(&b.precondition), &mut listed);
+                }
+            }
+        }
+    }
+    names
+        .vars
+        .iter()
+        .copied()
+        .chain(listed)
+        .map(|v| v.name.as_str())
+        .collect()
+}
+
+/// A precondition's expression.
+fn pre(p: &Precondition) -> &Expr {
+    match p {
+        Precondition::Plain(e)
+        | Precondition::First { expr: e, .. }
+        | Precondition::SortBy { expr: e, .. } => e,
+    }
+}
+
+/// The variable lists of the `forall`s in an expression.
+fn forall_vars<'a>(e: &'a Expr, out: &mut Vec<&'a Var>) {
+    match e {
+        Expr::And { items, .. } | Expr::Or { items, .. } => {
+            items.iter().for_each(|e| forall_vars(e, out));
+        }
+        Expr::Not { expr, .. } => forall_vars(expr, out),
+        Expr::Imply {
+            premise,
+            consequence,
+            ..
+        } => {
+            forall_vars(premise, out);
+            forall_vars(consequence, out);
+        }
+        Expr::Forall {
+            vars,
+            premise,
+            consequence,
+            ..
+        } => {
+            out.extend(vars);
+            forall_vars(premise, out);
+            forall_vars(consequence, out);
+        }
+        Expr::Nil(_) | Expr::Assign { .. } | Expr::Call(_) | Expr::Atom(_) => {}
+    }
 }
 
 /// A declaration naming a predicate the domain never mentions (a misspelt name would otherwise
