@@ -175,7 +175,12 @@ pub const MAX_JSON_DEPTH: usize = 4096;
 /// Reads a JSON document (a plan, a schedule) nested up to [`MAX_JSON_DEPTH`] deep: serde_json
 /// alone stops at 128 levels, less than the plans Aerie writes. Deeper text is refused before it
 /// is parsed, so the parser's recursion stays bounded (a few hundred KB of stack at the limit).
+/// The decomposition trees of `aerie plan --format json --tree` (a `"tree"` member) are not
+/// read (see [`without_trees`]): they nest two levels per level of the tree, as deep as the
+/// planner went, and no reader uses them.
 pub fn json(text: &str) -> Result<serde_json::Value, serde_json::Error> {
+    let text = without_trees(text);
+    let text = text.as_ref();
     if json_depth(text) > MAX_JSON_DEPTH {
         return Err(serde::de::Error::custom(format!(
             "arrays and objects nested more than {MAX_JSON_DEPTH} deep"
@@ -186,6 +191,88 @@ pub fn json(text: &str) -> Result<serde_json::Value, serde_json::Error> {
     let value = serde::Deserialize::deserialize(&mut de)?;
     de.end()?;
     Ok(value)
+}
+
+/// `text` with the array or object value of every `"tree"` member blanked out: `null` and
+/// spaces, its line breaks kept, so that every other place keeps its line and column (a value
+/// shorter than `null` stays). One pass, no recursion: the tree may be nested without bound.
+fn without_trees(text: &str) -> std::borrow::Cow<'_, str> {
+    let b = text.as_bytes();
+    let skip_space = |mut i: usize| {
+        while i < b.len() && b[i].is_ascii_whitespace() {
+            i += 1;
+        }
+        i
+    };
+    // The end of the string starting at `i` (one past its closing quote).
+    let string_end = |mut i: usize| {
+        i += 1;
+        while i < b.len() {
+            match b[i] {
+                b'\\' => i += 2,
+                b'"' => return i + 1,
+                _ => i += 1,
+            }
+        }
+        b.len()
+    };
+    let mut blanks: Vec<(usize, usize)> = Vec::new();
+    let mut i = 0;
+    while i < b.len() {
+        if b[i] != b'"' {
+            i += 1;
+            continue;
+        }
+        let end = string_end(i);
+        let colon = skip_space(end);
+        let value = skip_space(colon + 1);
+        let is_tree = &b[i..end] == b"\"tree\"" && b.get(colon) == Some(&b':');
+        i = end;
+        if !(is_tree && matches!(b.get(value), Some(b'[' | b'{'))) {
+            continue;
+        }
+        // The value's end: where its brackets close, strings skipped.
+        let (mut depth, mut j) = (0usize, value);
+        while j < b.len() {
+            match b[j] {
+                b'"' => {
+                    j = string_end(j);
+                    continue;
+                }
+                b'[' | b'{' => depth += 1,
+                b']' | b'}' => {
+                    depth -= 1;
+                    if depth == 0 {
+                        j += 1;
+                        break;
+                    }
+                }
+                _ => {}
+            }
+            j += 1;
+        }
+        if j - value >= 4 {
+            blanks.push((value, j));
+        }
+        i = j;
+    }
+    if blanks.is_empty() {
+        return std::borrow::Cow::Borrowed(text);
+    }
+    let mut out = b.to_vec();
+    for (from, to) in blanks {
+        // `null` first; a line break it covers moves just after it.
+        let mut moved = out[from..from + 4].iter().filter(|c| **c == b'\n').count();
+        out[from..from + 4].copy_from_slice(b"null");
+        for c in &mut out[from + 4..to] {
+            if *c != b'\n' {
+                *c = if moved > 0 { b'\n' } else { b' ' };
+                moved = moved.saturating_sub(1);
+            }
+        }
+    }
+    // Only ASCII replaced whole runs of bytes from a quote or bracket on: still UTF-8.
+    std::borrow::Cow::Owned(String::from_utf8(out).unwrap_or_default())
 }
 
 /// The deepest nesting of `[` and `{` outside strings: at least the depth serde_json recurses
@@ -283,6 +370,20 @@ mod tests {
                     .contains("not a number of seconds")
             );
         }
+    }
+
+    #[test]
+    fn json_skips_decomposition_trees_of_any_depth() {
+        let deep = "[{\"subtasks\":".repeat(5000) + &"[]}]".repeat(5000);
+        let text = format!("{{\"plans\":[{{\"steps\":[1,2],\"tree\":{deep}}}],\n\"x\":[3]}}");
+        let v = json(&text).unwrap();
+        assert_eq!(v["plans"][0]["steps"], serde_json::json!([1, 2]));
+        assert!(v["plans"][0]["tree"].is_null());
+        // Every other place keeps its line and column; a string "tree" is not a member.
+        let e = json(&format!("{{\"tree\": [[1]],\n \"a\": \"tree\", x}}")).unwrap_err();
+        assert_eq!((e.line(), e.column()), (2, 15), "{e}");
+        assert_eq!(without_trees("[\"tree\", 1]"), "[\"tree\", 1]");
+        assert_eq!(without_trees("{\"tree\":[\n1,2]}"), "{\"tree\":null\n }");
     }
 
     #[test]

@@ -64,7 +64,8 @@ pub use guard::{Budget, MemoryLimit};
 pub use lower::query;
 pub use network::{Net, Task};
 pub use plan::{
-    DoneBy, Plan, PlanTree, Step, TREE_INDENT_LEVELS, TreeNode, plan_json, task_text, term_json,
+    DoneBy, Plan, PlanTree, Step, TREE_ARGS_BYTES, TREE_INDENT_LEVELS, TreeNode, plan_json,
+    task_text, term_json,
 };
 pub use search::by_hand::{ReducedBy, Reduction};
 pub use search::{

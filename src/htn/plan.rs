@@ -6,7 +6,7 @@ use super::domain::{Domain, Problem};
 use super::network::{Item, Net, Task};
 use super::term::{Names, Show, Sym, Term, java_double};
 use std::collections::HashMap;
-use std::fmt::Write;
+use std::fmt::{self, Write};
 use std::rc::Rc;
 
 /// One step of a plan: an operator instance, printed with the operator's own binding.
@@ -133,6 +133,34 @@ fn step_text(s: &Step, names: Names<'_>, out: &mut String) {
 /// The depth down to which [`Plan::tree_text`] indents (two spaces a level).
 pub const TREE_INDENT_LEVELS: usize = 32;
 
+/// The bytes of a task's arguments that a line of [`Plan::tree_text`] shows; longer arguments
+/// are cut short there with `…`.
+pub const TREE_ARGS_BYTES: usize = 240;
+
+/// A writer that takes at most `left` more bytes (cut at a character boundary), then fails, so
+/// that formatting a long term stops there instead of writing it all.
+struct Capped<'a> {
+    out: &'a mut String,
+    left: usize,
+}
+
+impl fmt::Write for Capped<'_> {
+    fn write_str(&mut self, s: &str) -> fmt::Result {
+        if s.len() <= self.left {
+            self.out.push_str(s);
+            self.left -= s.len();
+            return Ok(());
+        }
+        let mut end = self.left;
+        while !s.is_char_boundary(end) {
+            end -= 1;
+        }
+        self.out.push_str(&s[..end]);
+        self.left = 0;
+        Err(fmt::Error)
+    }
+}
+
 impl Plan {
     /// Exactly JSHOP2's `Plan.toString()`.
     pub fn jshop2(&self, names: Names<'_>) -> String {
@@ -155,13 +183,16 @@ impl Plan {
     /// The decomposition tree as indented text (each task, the method and branch that reduced
     /// it, or the plan step that executed it), two spaces per level. Below
     /// [`TREE_INDENT_LEVELS`] levels the indentation stays put and the line starts with its depth
-    /// instead (`[40] (task ...)`, the problem's tasks being depth 0): the text grows linearly
-    /// with the tree, however deep (a 10,000-deep recursion would otherwise indent its last lines
-    /// by 20,000 columns and the whole text by 100 MB).
+    /// instead (`[40] (task ...)`, the problem's tasks being depth 0), and a task's arguments
+    /// show at most [`TREE_ARGS_BYTES`] bytes (cut short with `…`, and a last line says so): the
+    /// text grows linearly with the tree, however deep and however its arguments grow (a
+    /// 10,000-deep recursion would otherwise indent its last lines by 20,000 columns, and one
+    /// that adds an item to a list at each level would write 50 million items).
     pub fn tree_text(&self, dom: &Domain, names: Names<'_>) -> Option<String> {
         let tree = self.tree.as_ref()?;
         let mut out = String::new();
         let mut stack: Vec<(usize, usize)> = tree.roots.iter().rev().map(|&n| (n, 0)).collect();
+        let mut cut = 0usize;
         while let Some((n, depth)) = stack.pop() {
             let node = &tree.nodes[n];
             if depth <= TREE_INDENT_LEVELS {
@@ -171,8 +202,17 @@ impl Plan {
                 let _ = write!(out, "{:width$}[{depth}] (", "");
             }
             out.push_str(names.symbols.name(node.name));
-            for a in node.args.iter() {
-                let _ = write!(out, " {}", Show(a, names));
+            let mut args = Capped {
+                out: &mut out,
+                left: TREE_ARGS_BYTES,
+            };
+            if node
+                .args
+                .iter()
+                .any(|a| write!(args, " {}", Show(a, names)).is_err())
+            {
+                out.push_str(" …");
+                cut += 1;
             }
             out.push(')');
             match node.done_by {
@@ -185,6 +225,13 @@ impl Plan {
                 }
                 DoneBy::Open => out.push('\n'),
             }
+        }
+        if cut > 0 {
+            let _ = writeln!(
+                out,
+                "({cut} task{} with arguments longer than {TREE_ARGS_BYTES} bytes shown cut short with …)",
+                if cut == 1 { "" } else { "s" }
+            );
         }
         Some(out)
     }
