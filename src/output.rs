@@ -3,7 +3,9 @@
 //! file, also through a symbolic or a hard link, or `..`) or two outputs naming one file are
 //! refused before anything is computed; the files are written only when all of them are ready
 //! ([`Outputs::commit`]), each through a temporary file in its folder and a rename, so that a
-//! reader never sees half a file and a failure leaves every earlier file as it was.
+//! reader never sees half a file and a failure leaves every earlier file as it was. An output
+//! that names a device or a FIFO (`/dev/null`, `/dev/stdout`) is written in place instead: a
+//! rename over it would replace the device with a file.
 
 use miette::Diagnostic;
 use std::io::Write;
@@ -75,6 +77,9 @@ struct Claim {
     target: PathBuf,
     id: Option<Identity>,
     bytes: Option<Vec<u8>>,
+    /// The path names a device, a FIFO or a socket (`/dev/null`, `/dev/stdout`, a named
+    /// pipe): written in place, since renaming a file over it would replace the device itself.
+    in_place: bool,
 }
 
 /// The outputs of one command (see the module documentation).
@@ -117,6 +122,7 @@ impl Outputs {
             });
         }
         let target = path.canonicalize().unwrap_or_else(|_| path.to_path_buf());
+        let in_place = std::fs::metadata(path).is_ok_and(|m| !m.is_file());
         let id = identity(path);
         if id.as_ref().is_some_and(|id| self.inputs.contains(id)) {
             return Err(OutputError::OverwritesInput { path: shown });
@@ -133,6 +139,7 @@ impl Outputs {
             target,
             id,
             bytes: None,
+            in_place,
         });
         Ok(Slot(self.claims.len() - 1))
     }
@@ -144,8 +151,9 @@ impl Outputs {
 
     /// Writes every output that has its contents: first each to a temporary file next to it,
     /// then, when all are written, renames them over their paths. Nothing is renamed if one
-    /// temporary file cannot be written. Returns the paths written (as claimed, in the order
-    /// claimed): what a command may say it wrote.
+    /// temporary file cannot be written. An output that is a device or a FIFO is written in
+    /// place, after the temporary files and before the renames. Returns the paths written (as
+    /// claimed, in the order claimed): what a command may say it wrote.
     pub fn commit(self) -> Result<Vec<PathBuf>, OutputError> {
         let mut written: Vec<(PathBuf, &Claim)> = Vec::new();
         let cleanup = |written: &[(PathBuf, &Claim)]| {
@@ -153,7 +161,7 @@ impl Outputs {
                 let _ = std::fs::remove_file(tmp);
             }
         };
-        for c in &self.claims {
+        for c in self.claims.iter().filter(|c| !c.in_place) {
             let Some(bytes) = &c.bytes else { continue };
             match temporary(&c.target, bytes) {
                 Ok(tmp) => written.push((tmp, c)),
@@ -166,6 +174,20 @@ impl Outputs {
                 }
             }
         }
+        for c in self.claims.iter().filter(|c| c.in_place) {
+            let Some(bytes) = &c.bytes else { continue };
+            let done = std::fs::OpenOptions::new()
+                .write(true)
+                .open(&c.path)
+                .and_then(|mut f| f.write_all(bytes));
+            if let Err(e) = done {
+                cleanup(&written);
+                return Err(OutputError::Io {
+                    path: c.shown.clone(),
+                    message: e.to_string(),
+                });
+            }
+        }
         for (i, (tmp, c)) in written.iter().enumerate() {
             if let Err(e) = std::fs::rename(tmp, &c.target) {
                 cleanup(&written[i..]);
@@ -175,7 +197,12 @@ impl Outputs {
                 });
             }
         }
-        Ok(written.into_iter().map(|(_, c)| c.path.clone()).collect())
+        Ok(self
+            .claims
+            .iter()
+            .filter(|c| c.bytes.is_some())
+            .map(|c| c.path.clone())
+            .collect())
     }
 }
 

@@ -80,7 +80,7 @@ pub fn page(m: &Mission<'_>, solids: &Solids, options: &ReportOptions) -> String
     let _ = writeln!(w, "</tbody></table></section>");
     let _ = writeln!(
         w,
-        r#"<section id="figures"><div class="figure" id="fig-site"><h2>Fig. 1: the site and the routes</h2>{site_svg}</div>"#
+        r#"<section id="figures"><div class="figure wide" id="fig-site"><h2>Fig. 1: the site and the routes</h2>{site_svg}</div>"#
     );
     let _ = writeln!(
         w,

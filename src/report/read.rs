@@ -134,6 +134,12 @@ fn text(dir: &Path, name: &str) -> Result<(String, String), ReportError> {
 /// Reads the mission in `dir`, flown on `scene` (the fleet is made to the mission's size with
 /// [`Scene::with_fleet`]).
 pub fn folder(dir: &Path, scene: &Scene) -> Result<Folder, ReportError> {
+    if std::fs::metadata(dir).is_ok_and(|m| !m.is_dir()) {
+        return Err(ReportError::Io {
+            file: dir.display().to_string(),
+            message: "not a folder: give the folder `aerie mission --out DIR` wrote".into(),
+        });
+    }
     let (schedule_text, schedule_file) = text(dir, FILES[0])?;
     let schedule = Schedule::from_json(&schedule_file, &schedule_text, 1)?;
     let (name, uavs) = figures(&schedule_file, &schedule_text)?;

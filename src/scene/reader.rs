@@ -230,9 +230,14 @@ impl Reader<'_> {
     ) -> Result<f64, SceneError> {
         let v = *value.get_ref();
         if !v.is_finite() || v < lo || v > hi {
+            // 1e-300 as such, not as 300 digits.
+            let short = |x: f64| match x.abs() {
+                a if a != 0.0 && !(1e-4..1e9).contains(&a) => format!("{x:e}"),
+                _ => format!("{x}"),
+            };
             return self.err(
                 value.span(),
-                format!("`{key}` = {v} is out of range ({lo} to {hi})"),
+                format!("`{key}` = {} is out of range ({lo} to {hi})", short(v)),
             );
         }
         Ok(v)

@@ -142,6 +142,11 @@ impl Scene {
     /// metres plus one), with ids after the scene's last location.
     pub fn with_fleet(&self, n: usize) -> Result<Scene, SceneError> {
         let m = self.uavs.len();
+        if n > MAX_FLEET {
+            return Err(SceneError::Fleet {
+                message: format!("a fleet of {n} UAVs: at most {MAX_FLEET} are planned"),
+            });
+        }
         if n == 0 || m == 0 {
             return Err(SceneError::Fleet {
                 message: if m == 0 {

@@ -10,6 +10,7 @@ mod codes_plan;
 mod codes_scene;
 mod exit_codes;
 mod fmt;
+mod hunt;
 mod inputs;
 mod interrupt;
 mod plan;
