@@ -44,7 +44,7 @@ pub mod timing;
 
 pub use error::AllocationError;
 pub use json::{Allocation, PartAllocation, Route, Search};
-pub use model::{Model, PartInfo, Task, UavInfo};
+pub use model::{CarryTask, Model, PartInfo, UavInfo};
 
 use serde::{Deserialize, Serialize};
 use state::State;
@@ -255,7 +255,7 @@ pub enum Phase {
 
 /// Reported to the caller's callback after the construction and every 1024 steps.
 #[derive(Debug, Clone, Copy)]
-pub struct Progress {
+pub struct AllocationProgress {
     pub phase: Phase,
     pub step: u64,
     pub step_limit: u64,
@@ -285,7 +285,7 @@ pub fn solve(
     model: &Model,
     settings: &Settings,
     cost: Option<&dyn Cost>,
-    progress: &mut dyn FnMut(&Progress),
+    progress: &mut dyn FnMut(&AllocationProgress),
 ) -> Result<Solved, AllocationError> {
     solve_from(model, settings, None, cost, progress)
 }
@@ -297,7 +297,7 @@ pub fn solve_from(
     settings: &Settings,
     start: Option<&Candidate>,
     cost: Option<&dyn Cost>,
-    progress: &mut dyn FnMut(&Progress),
+    progress: &mut dyn FnMut(&AllocationProgress),
 ) -> Result<Solved, AllocationError> {
     settings.check()?;
     let clock = Instant::now();
@@ -315,7 +315,7 @@ pub fn solve_from(
     let mut eval = search::Evaluator::new(settings, cost, &state);
     let start = eval.score(&state);
     let construction_seconds = clock.elapsed().as_secs_f64();
-    progress(&Progress {
+    progress(&AllocationProgress {
         phase: Phase::Construction,
         step: 0,
         step_limit: settings.step_limit,

@@ -39,7 +39,7 @@ pub struct UavInfo {
 
 /// One UAV's share of a part: the whole part, or one half of a two-UAV carry.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Task {
+pub struct CarryTask {
     /// Index into [`Model::parts`].
     pub part: usize,
     /// The weight this task carries: the part's, or half of it.
@@ -58,7 +58,7 @@ pub struct Model {
     /// UAVs in the scene's order.
     pub uavs: Vec<UavInfo>,
     /// Tasks in part order (the two halves of a part next to each other).
-    pub tasks: Vec<Task>,
+    pub tasks: Vec<CarryTask>,
     /// The scene's `[durations]`, which the mission's timing needs ([`super::timing`]).
     pub durations: Option<Durations>,
     travel: Travel,
@@ -147,7 +147,7 @@ impl Model {
             let p = parts.len();
             let first = &uavs[strongest[0]];
             let task_ids = if weight <= first.payload {
-                tasks.push(Task {
+                tasks.push(CarryTask {
                     part: p,
                     weight,
                     partner: None,
@@ -174,7 +174,7 @@ impl Model {
                 }
                 let t = tasks.len();
                 for partner in [t + 1, t] {
-                    tasks.push(Task {
+                    tasks.push(CarryTask {
                         part: p,
                         weight: weight / 2.0,
                         partner: Some(partner),

@@ -2,7 +2,7 @@
 //! evaluator that scores states (with the cost function and its cache, when one is given).
 
 use super::state::State;
-use super::{Candidate, Cost, Model, Phase, Progress, Score, Settings, Stop};
+use super::{AllocationProgress, Candidate, Cost, Model, Phase, Score, Settings, Stop};
 use rand_pcg::Pcg64;
 use rand_pcg::rand_core::Rng;
 use rayon::prelude::*;
@@ -184,7 +184,7 @@ pub(crate) fn late_acceptance(
     start: Score,
     settings: &Settings,
     eval: &mut Evaluator,
-    progress: &mut dyn FnMut(&Progress),
+    progress: &mut dyn FnMut(&AllocationProgress),
     clock: Instant,
 ) -> (Candidate, Score, Counters, Stop) {
     let mut rng = Pcg64::new(u128::from(settings.seed), STREAM);
@@ -195,7 +195,7 @@ pub(crate) fn late_acceptance(
     let mut unimproved = 0;
     let mut idle = 0;
     let mut round = Round::new();
-    let report = |c: &Counters, best: &Score, current: &Score| Progress {
+    let report = |c: &Counters, best: &Score, current: &Score| AllocationProgress {
         phase: Phase::LocalSearch,
         step: c.steps,
         step_limit: settings.step_limit,

@@ -39,7 +39,7 @@ use structure::{Structure, located};
 
 /// A plan and how it was found.
 #[derive(Debug, Clone)]
-pub struct Planned {
+pub struct PlannedAssembly {
     pub plan: AssemblyPlan,
     pub stats: AssemblyStats,
 }
@@ -59,7 +59,7 @@ pub struct AssemblyStats {
 }
 
 /// Plans the assembly of a scene's structure.
-pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
+pub fn plan(scene: &scene::Scene) -> Result<PlannedAssembly, AssemblyError> {
     let start = Instant::now();
     if let Some(p) = scene
         .parts
@@ -109,7 +109,7 @@ pub fn plan(scene: &scene::Scene) -> Result<Planned, AssemblyError> {
         median_check: checker.median(),
         seconds: start.elapsed().as_secs_f64(),
     };
-    Ok(Planned { plan, stats })
+    Ok(PlannedAssembly { plan, stats })
 }
 
 /// The instant `time_limit` seconds after `start` (far in the future if that overflows).

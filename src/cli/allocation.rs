@@ -2,7 +2,7 @@
 
 use super::mission::Objective;
 use aerie::allocation::exact::{self, ExactSettings};
-use aerie::allocation::{self, Model, Progress, Settings};
+use aerie::allocation::{self, AllocationProgress, Model, Settings};
 use aerie::mission::{Limits, MissionDomain, optimise};
 use aerie::output::Outputs;
 use aerie::{assembly, scene};
@@ -114,7 +114,7 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
         );
         bar
     });
-    let mut report = |p: &Progress| {
+    let mut report = |p: &AllocationProgress| {
         if let Some(bar) = &bar {
             bar.set_position(p.step);
             bar.set_message(format!("best travel {:.1} s", p.best.travel));

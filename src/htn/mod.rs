@@ -12,7 +12,10 @@
 //! Errors are [`PlanError`]s, each with a stable code; [`PlanError::diagnostic`] draws one.
 //! [`on_deep_stack`] runs a search on a thread with a deep stack ([`ThreadError`] if it fails).
 //!
-//! Inside (crate-private, free to change): `term` (symbols, terms), `unify` (bindings,
+//! The crate's other stages use the same API; a few helpers are re-exported for them only
+//! (`pub(crate) use` at the top of this file).
+//!
+//! Inside (private to `htn`, free to change): `term` (symbols, terms), `unify` (bindings,
 //! matching), `state` (the ordered world state with undo), `prover` (logical expressions,
 //! axioms, `:sort-by`), `operator` (effects), `network` (task networks), `search` (the
 //! explicit-stack search), `plan` (plans, trees, output), `lower` (AST to the planner's form).
@@ -39,23 +42,23 @@
 //! );
 //! ```
 
-pub(crate) mod builtins;
-pub(crate) mod domain;
-pub(crate) mod error;
-pub(crate) mod explain;
-pub(crate) mod guard;
-pub(crate) mod inspect;
-pub(crate) mod lower;
-pub(crate) mod network;
-pub(crate) mod operator;
-pub(crate) mod plan;
-pub(crate) mod prover;
-pub(crate) mod search;
-pub(crate) mod sort;
-pub(crate) mod state;
-pub(crate) mod term;
-pub(crate) mod unify;
-pub(crate) mod verify;
+mod builtins;
+mod domain;
+mod error;
+mod explain;
+mod guard;
+mod inspect;
+mod lower;
+mod network;
+mod operator;
+mod plan;
+mod prover;
+mod search;
+mod sort;
+mod state;
+mod term;
+mod unify;
+mod verify;
 
 pub use domain::{Domain, Problem};
 pub use domain::{Expr, ProblemPart, TaskTree};
@@ -76,6 +79,12 @@ pub use verify::{
     Expected, Follow, Instance, Miss, Missed, Ordered, Refutation, Reject, Replayed, Touched,
     Verification,
 };
+
+// For the crate's other stages, not its API: the REPL's and the validator's explanations of a
+// failed search, the REPL's reading of typed atoms, the hasher of a `Follow::fingerprint`.
+pub(crate) use explain::{dead_end, head_text, task_failure};
+pub(crate) use lower::ground_terms;
+pub(crate) use state::FxHasher;
 
 use crate::syntax::{self, Diagnostic, Diagnostics, Source};
 use builtins::{Functions, UserFn};
@@ -124,10 +133,16 @@ impl Domain {
     /// Reads and lowers a domain file.
     pub fn parse(source: &Source) -> Result<Domain, Diagnostics> {
         let ast = syntax::parse_domain(source)?;
-        let mut d = lower::domain(&ast)
+        let mut d = Domain::lower(&ast)
             .map_err(|e| Diagnostics::new(source.clone(), vec![e.diagnostic(None, "here")]))?;
         d.source = source.clone();
         Ok(d)
+    }
+
+    /// Lowers a domain read by [`syntax::parse_domain`] (or built, as MTP builds one) into the
+    /// planner's form; its `source` is empty (set it to the file the AST came from).
+    pub fn lower(ast: &syntax::ast::Domain) -> Result<Domain, PlanError> {
+        lower::domain(ast)
     }
 
     /// The names to print this domain's terms with.
@@ -145,7 +160,7 @@ impl Problem {
     /// another domain and non-ground initial atoms are errors).
     pub fn parse(source: &Source, domain: &Domain) -> Result<Problem, Diagnostics> {
         let ast = syntax::parse_problem(source)?;
-        let mut p = lower::problem(&ast, domain).map_err(|e| {
+        let mut p = Problem::lower(&ast, domain).map_err(|e| {
             Diagnostics::new(
                 source.clone(),
                 vec![e.diagnostic(Some(domain.names()), "here")],
@@ -153,6 +168,12 @@ impl Problem {
         })?;
         p.source = source.clone();
         Ok(p)
+    }
+
+    /// Lowers a problem read by [`syntax::parse_problem`] (or built) against `domain`, as
+    /// [`Problem::parse`] does; its `source` is empty (set it to the file the AST came from).
+    pub fn lower(ast: &syntax::ast::Problem, domain: &Domain) -> Result<Problem, PlanError> {
+        lower::problem(ast, domain)
     }
 
     /// The names to print plans of this problem with (the domain's plus the problem's).

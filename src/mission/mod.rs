@@ -121,7 +121,7 @@ pub enum Event<'a> {
     Started(Stage),
     Finished(Stage, Duration),
     /// The allocation's search, after its construction and every 1024 steps.
-    Allocation(&'a allocation::Progress),
+    Allocation(&'a allocation::AllocationProgress),
 }
 
 /// Everything a mission produced.
@@ -129,7 +129,7 @@ pub enum Event<'a> {
 pub struct Mission {
     /// The scene as flown (with the fleet of [`MissionOptions::uavs`]).
     pub scene: Scene,
-    pub assembly: assembly::Planned,
+    pub assembly: assembly::PlannedAssembly,
     pub allocation: Allocation,
     /// problem.jshop: the generated problem, as printed.
     pub problem: String,
@@ -189,7 +189,7 @@ impl Mission {
                 battery_used: u.battery_used,
             })
             .collect();
-        let data = report::Mission {
+        let data = report::MissionView {
             scene: &self.scene,
             assembly: &self.assembly.plan,
             allocation: &self.allocation,
@@ -361,7 +361,7 @@ fn allocate(
     match allocator {
         Allocator::Optimise(settings) => {
             let cost = optimise::PlannerCost::new(domain, scene, plan, model, limits)?;
-            let mut progress = |p: &allocation::Progress| events(Event::Allocation(p));
+            let mut progress = |p: &allocation::AllocationProgress| events(Event::Allocation(p));
             let o = optimise::optimise(&cost, model, settings, &mut progress)?;
             Ok(Allocated {
                 assigned: optimise::assignment(model, &o.solved.candidate),
@@ -372,7 +372,7 @@ fn allocate(
         Allocator::Exact(exact) => {
             let cost = optimise::PlannerCost::new(domain, scene, plan, model, limits)?;
             let settings = Settings::default();
-            let mut progress = |p: &allocation::Progress| events(Event::Allocation(p));
+            let mut progress = |p: &allocation::AllocationProgress| events(Event::Allocation(p));
             let plain = allocation::solve(model, &settings, None, &mut progress)?;
             let travel_balance = cost.plan_makespan(model, &plain.candidate);
             let (solved, _) = allocation::exact::allocate(
@@ -389,7 +389,7 @@ fn allocate(
             })
         }
         Allocator::Solve(settings) => {
-            let mut progress = |p: &allocation::Progress| events(Event::Allocation(p));
+            let mut progress = |p: &allocation::AllocationProgress| events(Event::Allocation(p));
             let a = allocation::solve(model, settings, None, &mut progress)?.allocation;
             let assigned = a
                 .routes

@@ -242,7 +242,7 @@ pub fn optimise(
     cost: &PlannerCost,
     model: &Model,
     settings: &allocation::Settings,
-    progress: &mut dyn FnMut(&allocation::Progress),
+    progress: &mut dyn FnMut(&allocation::AllocationProgress),
 ) -> Result<Optimised, MissionError> {
     let paper = allocation::Settings {
         orders: false,

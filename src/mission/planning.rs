@@ -111,7 +111,7 @@ impl MissionDomain {
                 dead_end: solution.dead_end.map(|d| {
                     d.tasks
                         .iter()
-                        .map(|t| htn::plan::task_text(&t.task, problem.names()))
+                        .map(|t| htn::task_text(&t.task, problem.names()))
                         .collect::<Vec<_>>()
                         .join(" ")
                 }),

@@ -29,8 +29,7 @@
 //! the plan. Times are seconds; no wall-clock time is written, so a seed gives the same file.
 
 use super::planning::Planned;
-use crate::htn::plan::term_json;
-use crate::htn::term::Show;
+use crate::htn::{Show, term_json};
 use crate::scene::Scene;
 use crate::temporal::{Schedule, read::constants_of_type};
 use serde::Serialize;

@@ -4,11 +4,10 @@ use super::input;
 use super::session::{
     Done, Failed, Last, Session, Stepping, Undo, World, atom_text, contents, count, say,
 };
-use crate::htn::explain::head_text;
-use crate::htn::plan::task_text;
-use crate::htn::search::by_hand::Tried;
-use crate::htn::term::{Names, Show, java_double};
-use crate::htn::{Limit, PlanCount, Planner};
+use crate::htn::{
+    Limit, Names, PlanCount, Planner, Show, Tried, ground_terms, head_text, java_double, query,
+    task_text,
+};
 use crate::syntax::{ast, print};
 use std::path::Path;
 use std::sync::atomic::Ordering;
@@ -353,8 +352,8 @@ impl Session {
         let trace = self.trace;
         let w = self.world_mut()?;
         let p = &mut w.problem;
-        let (pre, vars) = crate::htn::lower::query(&pre, &mut p.symbols, &p.functions)
-            .map_err(|e| e.render(w.problem.names()))?;
+        let (pre, vars) =
+            query(&pre, &mut p.symbols, &p.functions).map_err(|e| e.render(w.problem.names()))?;
         let mut planner = Planner::new(&w.domain);
         if trace {
             tracer(&mut planner, w);
@@ -400,7 +399,7 @@ impl Session {
         let Some(sym) = sym.filter(|s| !w.domain.operators_for(*s).is_empty()) else {
             return Err(format!("the domain has no operator `{}`", task.name.name).into());
         };
-        let args = crate::htn::lower::ground_terms(&task.args, &mut w.problem, task.span)
+        let args = ground_terms(&task.args, &mut w.problem, task.span)
             .map_err(|e| e.render(w.problem.names()))?;
         let shown = atom_text(&task.name.name, &args, w.problem.names());
         let mark = w.state.mark();

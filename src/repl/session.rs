@@ -3,11 +3,9 @@
 //! and editing live here; the commands are in [`super::commands`].
 
 use super::input;
-use crate::htn::network::Net;
-use crate::htn::plan::Step;
-use crate::htn::state::State;
-use crate::htn::term::{Names, Show, Symbols, Term};
-use crate::htn::{Domain, Planner, Problem, Solution};
+use crate::htn::{
+    Domain, Names, Net, Planner, Problem, Show, Solution, State, Step, Symbols, Term, ground_terms,
+};
 use crate::syntax::lexer::{Lexer, Tok};
 use crate::syntax::{self, Diagnostics, Source, ast, print};
 use crate::temporal::mtp::Mtp;
@@ -440,7 +438,7 @@ impl Session {
                 w.state.undo(mark);
                 return Err("a state atom cannot be a variable".into());
             };
-            let args = match crate::htn::lower::ground_terms(&p.args, &mut w.problem, p.span) {
+            let args = match ground_terms(&p.args, &mut w.problem, p.span) {
                 Ok(a) => a,
                 Err(e) => {
                     w.state.undo(mark);

@@ -2,10 +2,7 @@
 //! `:why` (the deepest dead end of the last failed `:plan`).
 
 use super::session::{Done, Session, Stepping, Undo, atom_text, say};
-use crate::htn::Domain;
-use crate::htn::plan::task_text;
-use crate::htn::term::{Names, java_double};
-use crate::htn::{Planner, ReducedBy, Reduction, explain};
+use crate::htn::{Domain, Names, Planner, ReducedBy, Reduction, dead_end, java_double, task_text};
 
 const MAX_CHOICES: usize = 100;
 
@@ -31,7 +28,7 @@ impl Session {
             "no plan: the deepest dead end is at search depth {}; no next task could be reduced there:",
             dead.depth
         );
-        for line in explain::dead_end(dead, &w.ast, &w.domain, names) {
+        for line in dead_end(dead, &w.ast, &w.domain, names) {
             say!("{line}");
         }
         Ok(())

@@ -3,8 +3,7 @@
 //! as `aerie plan --format timed`) and `:gantt FILE` (the chart `aerie gantt` draws).
 
 use super::session::{Done, Failed, Session, World, contents, count, empty_problem, say};
-use crate::htn::state::State;
-use crate::htn::term::java_double;
+use crate::htn::{State, java_double};
 use crate::report::gantt;
 use crate::syntax::{Diagnostics, print};
 use crate::temporal::read::schedule;

@@ -12,7 +12,7 @@
 
 use super::svg::{escape, short, uav_colour};
 use super::track::tracks;
-use super::{Mission, ReportOptions, site, structure};
+use super::{MissionView, ReportOptions, site, structure};
 use serde_json::{Value, json};
 use std::collections::HashSet;
 use std::fmt::Write as _;
@@ -21,7 +21,7 @@ const STYLE: &str = include_str!("report.css");
 const SCRIPT: &str = include_str!("replay.js");
 
 /// The page of a mission.
-pub fn page(m: &Mission<'_>, options: &ReportOptions) -> String {
+pub fn page(m: &MissionView<'_>, options: &ReportOptions) -> String {
     let scene = m.scene;
     let schedule = m.schedule;
     let site_svg = site::svg(scene, schedule, &site::SiteOptions::default());
@@ -107,7 +107,7 @@ pub fn page(m: &Mission<'_>, options: &ReportOptions) -> String {
     w
 }
 
-fn summary(w: &mut String, m: &Mission<'_>) {
+fn summary(w: &mut String, m: &MissionView<'_>) {
     let s = m.schedule;
     let flight: f64 = m.uavs.iter().map(|u| u.flight).sum();
     let pairs = m
@@ -144,7 +144,7 @@ fn summary(w: &mut String, m: &Mission<'_>) {
     let _ = writeln!(w, "</table></section>");
 }
 
-fn allocation(w: &mut String, m: &Mission<'_>) {
+fn allocation(w: &mut String, m: &MissionView<'_>) {
     let _ = writeln!(
         w,
         r#"<section id="allocation"><h2>Allocation per UAV</h2><table><thead><tr><th>UAV</th><th>home</th><th>parts, in the order visited</th><th>tasks</th><th>busy s</th><th>flight s</th><th>idle s</th><th>battery used</th></tr></thead><tbody>"#
@@ -200,7 +200,7 @@ fn allocation(w: &mut String, m: &Mission<'_>) {
 
 /// What the replay script needs: the steps, each UAV's legs (in site coordinates) and each
 /// part's placing.
-fn data(m: &Mission<'_>) -> Value {
+fn data(m: &MissionView<'_>) -> Value {
     let scene = m.scene;
     let at = |id: u32| {
         scene

@@ -8,13 +8,13 @@
 //! folder back.
 //!
 //! ```
-//! use aerie::report::{self, Mission, ReportOptions};
+//! use aerie::report::{self, MissionView, ReportOptions};
 //! let scene = aerie::scene::arcas11();
 //! let plan = aerie::assembly::plan(&scene).unwrap().plan;
 //! # let model = aerie::allocation::Model::new(&scene, &plan).unwrap();
 //! # let allocation = aerie::allocation::solve(&model, &Default::default(), None, &mut |_| {}).unwrap().allocation;
 //! let schedule = aerie::temporal::Schedule::default();
-//! let m = Mission { scene: &scene, assembly: &plan, allocation: &allocation,
+//! let m = MissionView { scene: &scene, assembly: &plan, allocation: &allocation,
 //!                   schedule: &schedule, uavs: &[], gantt: "<svg/>" };
 //! let [(site, _), (structure, _), (page, html)] = report::figures(&m, &ReportOptions::default());
 //! assert_eq!([site, structure, page], ["site.svg", "structure.svg", "report.html"]);
@@ -42,7 +42,7 @@ use crate::temporal::Schedule;
 
 /// A mission as the report draws it: the data of its output files.
 #[derive(Debug, Clone, Copy)]
-pub struct Mission<'a> {
+pub struct MissionView<'a> {
     /// The scene as flown (with the mission's fleet).
     pub scene: &'a Scene,
     pub assembly: &'a AssemblyPlan,
@@ -75,7 +75,7 @@ pub struct ReportOptions {
 }
 
 /// The report's three files, by name: `site.svg`, `structure.svg`, `report.html`.
-pub fn figures(m: &Mission<'_>, options: &ReportOptions) -> [(&'static str, String); 3] {
+pub fn figures(m: &MissionView<'_>, options: &ReportOptions) -> [(&'static str, String); 3] {
     let structure = structure::StructureOptions {
         colour: options.colour,
         ..structure::StructureOptions::default()

@@ -4,7 +4,7 @@
 //! failure names the file and the item: a file missing, a field malformed, a scene that is not
 //! the mission's.
 
-use super::{Mission, UavFigures};
+use super::{MissionView, UavFigures};
 use crate::allocation::{self, Allocation, AllocationError, Model};
 use crate::assembly::{AssemblyError, AssemblyPlan, xml};
 use crate::scene::{Scene, SceneError};
@@ -93,8 +93,8 @@ pub struct Folder {
 }
 
 impl Folder {
-    pub fn mission(&self) -> Mission<'_> {
-        Mission {
+    pub fn mission(&self) -> MissionView<'_> {
+        MissionView {
             scene: &self.scene,
             assembly: &self.assembly,
             allocation: &self.allocation,

@@ -4,7 +4,7 @@
 
 use super::mtp;
 use super::{Schedule, ScheduleError};
-use crate::htn::{Domain, Names, Plan, Problem, Term, lower};
+use crate::htn::{Domain, Names, Plan, Problem, Show, Term};
 use crate::syntax::{Diagnostics, Source, parse_problem};
 use std::collections::HashSet;
 
@@ -50,7 +50,7 @@ pub fn domain(source: &Source, mtp: bool) -> Result<(Domain, Option<mtp::Mtp>), 
         return Domain::parse(source).map(|d| (d, None));
     }
     let (out, _) = mtp::domain_source(source)?;
-    let mut d = lower::domain(&out.domain)
+    let mut d = Domain::lower(&out.domain)
         .map_err(|e| Diagnostics::new(source.clone(), vec![e.diagnostic(None, "here")]))?;
     d.source = source.clone();
     Ok((d, Some(out)))
@@ -66,7 +66,7 @@ pub fn problem(
         return Problem::parse(source, domain);
     };
     let ast = mtp::problem(&parse_problem(source)?, m);
-    let mut p = lower::problem(&ast, domain).map_err(|e| {
+    let mut p = Problem::lower(&ast, domain).map_err(|e| {
         Diagnostics::new(
             source.clone(),
             vec![e.diagnostic(Some(domain.names()), "here")],
@@ -110,11 +110,7 @@ pub fn schedule(plan: &Plan, problem: &Problem, part: usize, layout: &Layout) ->
         .steps
         .iter()
         .map(|s| {
-            let args = s
-                .args
-                .iter()
-                .map(|a| crate::htn::term::Show(a, names).to_string())
-                .collect();
+            let args = s.args.iter().map(|a| Show(a, names).to_string()).collect();
             (names.symbols.name(s.name), args)
         })
         .collect();

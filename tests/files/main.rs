@@ -10,6 +10,7 @@
 #[path = "../support/mod.rs"]
 mod support;
 
+mod api;
 mod codes;
 mod conformance;
 mod features;
@@ -23,6 +24,7 @@ fn main() {
     let mut trials: Vec<Trial> = Vec::new();
     trials.extend(syntax::trials());
     trials.extend(codes::trials());
+    trials.extend(api::trials());
     trials.extend(features::trials());
     trials.extend(conformance::trials());
     trials.extend(ipc2002::trials());

@@ -74,7 +74,7 @@ pub struct Warning {
 /// Why a domain cannot be transformed.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error("{message}")]
-pub struct Error {
+pub struct MtpError {
     pub message: String,
     pub span: Span,
 }
@@ -98,7 +98,7 @@ impl Warning {
     }
 }
 
-impl Error {
+impl MtpError {
     pub fn diagnostic(&self) -> Diagnostic {
         Diagnostic::error("aerie::mtp::cannot_transform", &self.message)
             .with_label(self.span, "here")
@@ -206,7 +206,7 @@ struct Declared {
 }
 
 /// Reads the declarations; `Err` for a malformed one.
-fn declarations(domain: &Domain) -> Result<Declared, Error> {
+fn declarations(domain: &Domain) -> Result<Declared, MtpError> {
     let mut d = Declared::default();
     for e in &domain.elements {
         let Element::Axiom(ax) = e else { continue };
@@ -214,7 +214,7 @@ fn declarations(domain: &Domain) -> Result<Declared, Error> {
         if !is_decl(ax) {
             continue;
         }
-        let bad = |what: &str| Error {
+        let bad = |what: &str| MtpError {
             message: format!("malformed MTP declaration `{}`: {what}", head.pred.name),
             span: head.span,
         };
@@ -275,7 +275,7 @@ pub fn declares(domain: &Domain) -> bool {
 }
 
 /// The exclusive resource types `(:- (mtp-exclusive TYPE...) nil)` declares, in order.
-pub fn exclusive(domain: &Domain) -> Result<Vec<String>, Error> {
+pub fn exclusive(domain: &Domain) -> Result<Vec<String>, MtpError> {
     Ok(declarations(domain)?
         .exclusive
         .into_iter()
@@ -446,7 +446,7 @@ fn fresh_prefix(domain: &Domain) -> String {
 
 /// A declaration naming a predicate the domain never mentions (a misspelt name would otherwise
 /// leave every real predicate without a timeline, and every step starting at 0).
-fn undeclarable(domain: &Domain, declared: &Declared) -> Option<Error> {
+fn undeclarable(domain: &Domain, declared: &Declared) -> Option<MtpError> {
     let mut names = crate::syntax::check::walk::Mentions::default();
     for e in &domain.elements {
         match e {
@@ -469,7 +469,7 @@ fn undeclarable(domain: &Domain, declared: &Declared) -> Option<Error> {
         .collect();
     unknown.sort_by_key(|(_, span, _)| span.start);
     let (p, span, what) = unknown.first()?;
-    Some(Error {
+    Some(MtpError {
         message: format!(
             "`{p}` is declared {what}, but no operator, method or axiom of the domain mentions it"
         ),
@@ -479,7 +479,7 @@ fn undeclarable(domain: &Domain, declared: &Declared) -> Option<Error> {
 
 /// The timeline predicates of a domain and the length of their keys: the declared ones, or
 /// every predicate a timed operator changes except bookkeeping and MTP's own `mtp-` atoms.
-pub fn timelines(domain: &Domain) -> Result<HashMap<String, usize>, Error> {
+pub fn timelines(domain: &Domain) -> Result<HashMap<String, usize>, MtpError> {
     let all = declarations(domain)?;
     let (declared, bookkeeping) = (&all.timelines, &all.bookkeeping);
     let mut keys: HashMap<String, usize> = HashMap::new();
@@ -499,7 +499,7 @@ pub fn timelines(domain: &Domain) -> Result<HashMap<String, usize>, Error> {
     }
     for (p, (k, span)) in declared {
         if let Some(b) = bookkeeping.get(p) {
-            return Err(Error {
+            return Err(MtpError {
                 message: format!("`{p}` is declared both a timeline and bookkeeping"),
                 span: if b.start < span.start { *b } else { *span },
             });
@@ -513,7 +513,7 @@ pub fn timelines(domain: &Domain) -> Result<HashMap<String, usize>, Error> {
 }
 
 /// Transforms a clean domain (see the module documentation).
-pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
+pub fn domain(domain: &Domain) -> Result<Mtp, MtpError> {
     let mut warnings = Vec::new();
     for e in &domain.elements {
         let own = match e {
@@ -528,7 +528,7 @@ pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
             _ => vec![],
         };
         if let Some(a) = own.iter().find(|a| a.pred.name.starts_with("mtp-time-")) {
-            return Err(Error {
+            return Err(MtpError {
                 message: format!(
                     "the domain is already timed: it keeps MTP's own `{}` atoms, as the output of `aerie mtp` does; plan it as it is, without --mtp",
                     a.pred.name
@@ -537,7 +537,7 @@ pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
             });
         }
         if let Some(a) = own.iter().find(|a| a.pred.name.starts_with("mtp-")) {
-            return Err(Error {
+            return Err(MtpError {
                 message: format!(
                     "the predicate `{}` uses the prefix `mtp-` that MTP keeps for its own atoms",
                     a.pred.name
@@ -557,7 +557,7 @@ pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
     if let Some(first) = ops.first()
         && ops.iter().all(|o| zero_cost(o))
     {
-        return Err(Error {
+        return Err(MtpError {
             message: "every timed operator costs 0, so every MTP duration would be 0: the domain looks already timed (its steps carry their own start and duration); plan it as it is, without --mtp, or give each timed operator its duration as its cost".into(),
             span: first.span,
         });

@@ -65,11 +65,11 @@ pub(super) fn operator(
     through_axioms: &HashSet<String>,
     prefix: &str,
     warnings: &mut Vec<Warning>,
-) -> Result<Operator, Error> {
+) -> Result<Operator, MtpError> {
     let opname = &op.head.name.name;
     for (which, eff) in [("delete", &op.delete), ("add", &op.add)] {
         if let Effects::Var(v) = eff {
-            return Err(Error {
+            return Err(MtpError {
                 message: format!(
                     "timed operator `{opname}` has a variable {which} list `{}`: MTP cannot see what it changes (make it an internal `!!` operator, or list its atoms)",
                     v.name

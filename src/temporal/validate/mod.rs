@@ -1,5 +1,5 @@
 //! Plan validation (`aerie validate DOMAIN PROBLEM PLAN`): is a plan a solution of the
-//! problem? By default the plan is *verified* ([`crate::htn::verify`]): its steps must be
+//! problem? By default the plan is *verified* ([`crate::htn::Planner::verify`]): its steps must be
 //! exactly the primitives of some decomposition of the problem's task network by the domain's
 //! methods. [`Mode::Replay`] only checks that every step is executable in turn.
 //!
@@ -21,8 +21,8 @@
 
 use super::mtp;
 use crate::htn::{
-    Domain, Expected, Follow, Limit, Plan, PlanError, Planner, Problem, Replayed, Sym, Term,
-    Verification, explain, lower,
+    Domain, Expected, Follow, Limit, Miss, Plan, PlanError, Planner, Problem, Reject, Replayed,
+    Sym, TaskTree, Term, Verification, java_double, task_failure,
 };
 use crate::syntax::ast::Span;
 use crate::syntax::{Diagnostic, Diagnostics, Source, ast, parse_problem};
@@ -194,7 +194,7 @@ pub fn plan_steps(
     let mut steps = parsed.pairs[0].clone();
     steps.state.clear();
     p.pairs.push(steps);
-    let mut lowered = lower::problem(&p, domain).map_err(|e| {
+    let mut lowered = Problem::lower(&p, domain).map_err(|e| {
         let d = e.diagnostic(Some(domain.names()), "this step");
         Diagnostics::new(plan.clone(), vec![onto_plan(d)])
     })?;
@@ -204,10 +204,10 @@ pub fn plan_steps(
     Ok((lowered, out))
 }
 
-fn flat(t: &crate::htn::domain::TaskTree, out: &mut Vec<GroundStep>) {
+fn flat(t: &TaskTree, out: &mut Vec<GroundStep>) {
     match t {
-        crate::htn::domain::TaskTree::Task(p) => out.push((p.name, p.args.clone())),
-        crate::htn::domain::TaskTree::List { items, .. } => items.iter().for_each(|i| flat(i, out)),
+        TaskTree::Task(p) => out.push((p.name, p.args.clone())),
+        TaskTree::List { items, .. } => items.iter().for_each(|i| flat(i, out)),
     }
 }
 
@@ -274,7 +274,7 @@ fn setup<'s>(files: &'s Files<'s>) -> Result<Setup<'s>, Diagnostics> {
 impl Setup<'_> {
     /// Checks the plans as `aerie plan --mtp` makes them: fails when Multi-Timeline
     /// Preprocessing does not accept the domain.
-    fn use_mtp(&mut self) -> Result<(), mtp::Error> {
+    fn use_mtp(&mut self) -> Result<(), mtp::MtpError> {
         let m = mtp::domain(&self.ast)?;
         let symbols = &self.problem.symbols;
         self.mtp_timed = Some(m.timed.iter().filter_map(|n| symbols.get(n)).collect());
@@ -393,8 +393,8 @@ fn expected(
             l.text = format!(
                 "{} {} {})",
                 &l.text[..l.text.len() - 1],
-                crate::htn::term::java_double(st),
-                crate::htn::term::java_double(d)
+                java_double(st),
+                java_double(d)
             );
         }
     }
@@ -534,16 +534,16 @@ fn one(
                 Replayed::Failed { step, dead, missed } => {
                     let mut lines = vec![format!("{} cannot be executed", describe(step))];
                     for t in &dead.tasks {
-                        lines.extend(explain::task_failure(t, &s.ast, &s.domain, names));
+                        lines.extend(task_failure(t, &s.ast, &s.domain, names));
                     }
                     for m in missed {
-                        if let crate::htn::verify::Miss::Instance(st, why) = m.miss {
+                        if let Miss::Instance(st, why) = m.miss {
                             let p = Plan {
                                 steps: vec![st],
                                 ..Plan::default()
                             };
                             let what = match why {
-                                crate::htn::verify::Reject::Other(w) => w,
+                                Reject::Other(w) => w,
                                 _ => "not the plan's step".into(),
                             };
                             let what = what.replace('\n', "\n      ");

@@ -2,7 +2,7 @@
 //! `Plan.toString()`; also plain step lines), `--format json`, and `--format timed` (the PDDL 2.1
 //! timed plan). The format is recognised from the text.
 
-use crate::htn::term::java_double;
+use crate::htn::java_double;
 use serde_json::Value;
 
 /// One step line of a plan file.
@@ -129,7 +129,7 @@ fn read_timed(text: &str) -> Result<Vec<PlanText>, String> {
     Ok(plans)
 }
 
-/// A JSON argument as JSHOP2 text (the inverse of `htn::plan::term_json`).
+/// A JSON argument as JSHOP2 text (the inverse of [`crate::htn::term_json`]).
 fn term_text(v: &Value) -> Result<String, String> {
     Ok(match v {
         Value::Number(n) => java_double(n.as_f64().ok_or("a number out of range")?),

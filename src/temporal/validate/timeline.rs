@@ -5,11 +5,9 @@
 //! legal). Plugged into the verifier's search as a follower ([`InOrder`], [`AnyOrder`]), so a
 //! decomposition whose instances conflict in time is not a proof.
 
-use crate::htn::network::Task;
-use crate::htn::state::FxHasher;
-use crate::htn::term::{Names, Show};
-use crate::htn::verify::{Expected, Follow, Instance, Ordered, Reject};
-use crate::htn::{PlanError, Sym, Term};
+use crate::htn::{
+    Expected, Follow, FxHasher, Instance, Names, Ordered, PlanError, Reject, Show, Sym, Task, Term,
+};
 use crate::temporal::mtp;
 use std::collections::{HashMap, HashSet};
 use std::hash::{Hash, Hasher};
