@@ -2,7 +2,7 @@
 
 use super::mission::{Objective, best};
 use aerie::allocation::exact::{self, ExactSettings};
-use aerie::allocation::{self, Model, Progress, Settings};
+use aerie::allocation::{self, AllocationProgress, Model, Settings};
 use aerie::mission::{Limits, MissionDomain, optimise};
 use aerie::output::Outputs;
 use aerie::{assembly, scene};
@@ -119,7 +119,7 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
         );
         bar
     });
-    let mut report = |p: &Progress| {
+    let mut report = |p: &AllocationProgress| {
         if let Some(bar) = &bar {
             bar.set_position(p.step);
             bar.set_message(best(p));

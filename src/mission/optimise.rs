@@ -293,7 +293,7 @@ pub fn optimise(
     cost: &PlannerCost,
     model: &Model,
     settings: &allocation::Settings,
-    progress: &mut dyn FnMut(&allocation::Progress),
+    progress: &mut dyn FnMut(&allocation::AllocationProgress),
 ) -> Result<Optimised, MissionError> {
     let defaults = allocation::Settings::default();
     let paper = allocation::Settings {

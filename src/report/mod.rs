@@ -8,13 +8,13 @@
 //! folder back.
 //!
 //! ```
-//! use aerie::report::{self, Mission, ReportOptions};
+//! use aerie::report::{self, MissionView, ReportOptions};
 //! let scene = aerie::scene::arcas11();
 //! let plan = aerie::assembly::plan(&scene).unwrap().plan;
 //! # let model = aerie::allocation::Model::new(&scene, &plan).unwrap();
 //! # let allocation = aerie::allocation::solve(&model, &Default::default(), None, &mut |_| {}).unwrap().allocation;
 //! let schedule = aerie::temporal::Schedule::default();
-//! let m = Mission { scene: &scene, assembly: &plan, allocation: &allocation,
+//! let m = MissionView { scene: &scene, assembly: &plan, allocation: &allocation,
 //!                   schedule: &schedule, uavs: &[], gantt: "<svg/>" };
 //! let [(site, _), (structure, _), (page, html)] = report::figures(&m, &ReportOptions::default())?;
 //! assert_eq!([site, structure, page], ["site.svg", "structure.svg", "report.html"]);
@@ -46,7 +46,7 @@ use std::time::Instant;
 
 /// A mission as the report draws it: the data of its output files.
 #[derive(Debug, Clone, Copy)]
-pub struct Mission<'a> {
+pub struct MissionView<'a> {
     /// The scene as flown (with the mission's fleet).
     pub scene: &'a Scene,
     pub assembly: &'a AssemblyPlan,
@@ -111,7 +111,7 @@ pub const FIGURES: [&str; 3] = ["site.svg", "structure.svg", "report.html"];
 /// The parts' solids are built once for all of them ([`Solids::of`], which can fail on the
 /// scene's time limit).
 pub fn figures(
-    m: &Mission<'_>,
+    m: &MissionView<'_>,
     options: &ReportOptions,
 ) -> Result<[(&'static str, String); 3], ReportError> {
     let solids = Solids::of(m.scene)?;

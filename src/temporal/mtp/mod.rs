@@ -85,7 +85,7 @@ pub struct Warning {
 /// Why a domain cannot be transformed.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error("{message}")]
-pub struct Error {
+pub struct MtpError {
     /// [`CANNOT_TRANSFORM`] or [`ALREADY_TIMED`].
     pub code: &'static str,
     pub message: String,
@@ -116,7 +116,7 @@ impl Warning {
     }
 }
 
-impl Error {
+impl MtpError {
     pub fn diagnostic(&self) -> Diagnostic {
         Diagnostic::error(self.code, &self.message).with_label(self.span, "here")
     }
@@ -220,7 +220,7 @@ struct Declared {
 }
 
 /// Reads the declarations; `Err` for a malformed one.
-fn declarations(domain: &Domain) -> Result<Declared, Error> {
+fn declarations(domain: &Domain) -> Result<Declared, MtpError> {
     let mut d = Declared::default();
     for e in &domain.elements {
         let Element::Axiom(ax) = e else { continue };
@@ -228,7 +228,7 @@ fn declarations(domain: &Domain) -> Result<Declared, Error> {
         if !is_decl(ax) {
             continue;
         }
-        let bad = |what: &str| Error {
+        let bad = |what: &str| MtpError {
             code: CANNOT_TRANSFORM,
             message: format!("malformed MTP declaration `{}`: {what}", head.pred.name),
             span: head.span,
@@ -290,7 +290,7 @@ pub fn declares(domain: &Domain) -> bool {
 }
 
 /// The exclusive resource types `(:- (mtp-exclusive TYPE...) nil)` declares, in order.
-pub fn exclusive(domain: &Domain) -> Result<Vec<String>, Error> {
+pub fn exclusive(domain: &Domain) -> Result<Vec<String>, MtpError> {
     Ok(declarations(domain)?
         .exclusive
         .into_iter()
@@ -301,7 +301,7 @@ pub fn exclusive(domain: &Domain) -> Result<Vec<String>, Error> {
 /// The exclusive resource types, each once; `Err` for one that an operator changes or an axiom
 /// defines: MTP tests a step's arguments against the type when the step is applied, `aerie
 /// validate` against the initial state, and both must name the same resources.
-fn exclusive_types(domain: &Domain) -> Result<Vec<String>, Error> {
+fn exclusive_types(domain: &Domain) -> Result<Vec<String>, MtpError> {
     let mut types: Vec<(String, Span)> = Vec::new();
     for (t, span) in declarations(domain)?.exclusive {
         if !types.iter().any(|(u, _)| *u == t) {
@@ -327,7 +327,7 @@ fn exclusive_types(domain: &Domain) -> Result<Vec<String>, Error> {
             .iter()
             .find(|a| types.iter().any(|(t, _)| a.pred.name == *t))
         {
-            return Err(Error {
+            return Err(MtpError {
                 code: CANNOT_TRANSFORM,
                 message: format!(
                     "`{}` is declared an exclusive resource type, which must be a fixed set of facts of the initial state, but {what}",
@@ -587,7 +587,7 @@ fn forall_vars<'a>(e: &'a Expr, out: &mut Vec<&'a Var>) {
 
 /// A declaration naming a predicate the domain never mentions (a misspelt name would otherwise
 /// leave every real predicate without a timeline, and every step starting at 0).
-fn undeclarable(domain: &Domain, declared: &Declared) -> Option<Error> {
+fn undeclarable(domain: &Domain, declared: &Declared) -> Option<MtpError> {
     let mut names = crate::syntax::check::walk::Mentions::default();
     for e in &domain.elements {
         match e {
@@ -610,7 +610,7 @@ fn undeclarable(domain: &Domain, declared: &Declared) -> Option<Error> {
         .collect();
     unknown.sort_by_key(|(_, span, _)| span.start);
     let (p, span, what) = unknown.first()?;
-    Some(Error {
+    Some(MtpError {
         code: CANNOT_TRANSFORM,
         message: format!(
             "`{p}` is declared {what}, but no operator, method or axiom of the domain mentions it"
@@ -621,7 +621,7 @@ fn undeclarable(domain: &Domain, declared: &Declared) -> Option<Error> {
 
 /// The timeline predicates of a domain and the length of their keys: the declared ones, or
 /// every predicate a timed operator changes except bookkeeping and MTP's own `mtp-` atoms.
-pub fn timelines(domain: &Domain) -> Result<HashMap<String, usize>, Error> {
+pub fn timelines(domain: &Domain) -> Result<HashMap<String, usize>, MtpError> {
     let all = declarations(domain)?;
     let (declared, bookkeeping) = (&all.timelines, &all.bookkeeping);
     let mut keys: HashMap<String, usize> = HashMap::new();
@@ -641,7 +641,7 @@ pub fn timelines(domain: &Domain) -> Result<HashMap<String, usize>, Error> {
     }
     for (p, (k, span)) in declared {
         if let Some(b) = bookkeeping.get(p) {
-            return Err(Error {
+            return Err(MtpError {
                 code: CANNOT_TRANSFORM,
                 message: format!("`{p}` is declared both a timeline and bookkeeping"),
                 span: if b.start < span.start { *b } else { *span },
@@ -656,7 +656,7 @@ pub fn timelines(domain: &Domain) -> Result<HashMap<String, usize>, Error> {
 }
 
 /// Transforms a clean domain (see the module documentation).
-pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
+pub fn domain(domain: &Domain) -> Result<Mtp, MtpError> {
     let mut warnings = Vec::new();
     for e in &domain.elements {
         let own = match e {
@@ -674,7 +674,7 @@ pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
             .iter()
             .find(|a| a.pred.name.starts_with("mtp-time-") || a.pred.name == BUSY)
         {
-            return Err(Error {
+            return Err(MtpError {
                 code: ALREADY_TIMED,
                 message: format!(
                     "the domain is already timed: it keeps MTP's own `{}` atoms, as the output of `aerie mtp` does; plan it as it is, without --mtp",
@@ -684,7 +684,7 @@ pub fn domain(domain: &Domain) -> Result<Mtp, Error> {
             });
         }
         if let Some(a) = own.iter().find(|a| a.pred.name.starts_with("mtp-")) {
-            return Err(Error {
+            return Err(MtpError {
                 code: CANNOT_TRANSFORM,
                 message: format!(
                     "the predicate `{}` uses the prefix `mtp-` that MTP keeps for its own atoms",

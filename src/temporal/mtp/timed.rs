@@ -9,7 +9,7 @@ use super::*;
 /// precondition of a method branch that calls it with `S` and `D` as its last two arguments.
 /// That is how the IPC-2002 SimpleTime domains and `domains/airlift.jshop` keep time; a clean
 /// domain's operators take their duration from their cost.
-pub(super) fn shop2(domain: &Domain, ops: &[&Operator]) -> Result<(), Error> {
+pub(super) fn shop2(domain: &Domain, ops: &[&Operator]) -> Result<(), MtpError> {
     let Some(first) = ops.first() else {
         return Ok(());
     };
@@ -40,7 +40,7 @@ pub(super) fn shop2(domain: &Domain, ops: &[&Operator]) -> Result<(), Error> {
     if !all {
         return Ok(());
     }
-    Err(Error {
+    Err(MtpError {
         code: ALREADY_TIMED,
         message: format!(
             "the domain is already timed: every timed operator's step carries its own start and duration (SHOP2's convention: its last two arguments, whose sum the operator or the method calling it computes, as `{}` does); plan it as it is, without --mtp",
