@@ -369,7 +369,7 @@ pub fn solve_runs(
     runs: u64,
     start: Option<&Candidate>,
     cost: Option<&dyn Cost>,
-    progress: &mut dyn FnMut(&Progress),
+    progress: &mut dyn FnMut(&AllocationProgress),
 ) -> Result<Solved, AllocationError> {
     let clock = Instant::now();
     let runs = runs.max(1);

@@ -98,7 +98,7 @@ impl Objective {
 }
 
 /// The progress bar's message: the best makespan so far (the makespan objective) or travel.
-pub(crate) fn best(p: &aerie::allocation::Progress) -> String {
+pub(crate) fn best(p: &aerie::allocation::AllocationProgress) -> String {
     match p.best.cost {
         Some(makespan) => format!("best makespan {makespan:.1} s"),
         None => format!("best travel {:.1} s", p.best.travel),
