@@ -380,7 +380,7 @@ mod tests {
         assert_eq!(v["plans"][0]["steps"], serde_json::json!([1, 2]));
         assert!(v["plans"][0]["tree"].is_null());
         // Every other place keeps its line and column; a string "tree" is not a member.
-        let e = json(&format!("{{\"tree\": [[1]],\n \"a\": \"tree\", x}}")).unwrap_err();
+        let e = json("{\"tree\": [[1]],\n \"a\": \"tree\", x}").unwrap_err();
         assert_eq!((e.line(), e.column()), (2, 15), "{e}");
         assert_eq!(without_trees("[\"tree\", 1]"), "[\"tree\", 1]");
         assert_eq!(without_trees("{\"tree\":[\n1,2]}"), "{\"tree\":null\n }");
