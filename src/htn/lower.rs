@@ -41,6 +41,25 @@ struct Lowerer<'a> {
     uses: Uses,
 }
 
+impl<'a> Lowerer<'a> {
+    /// A lowerer over these tables, with an empty scope (`closed`: a problem's, see the field).
+    fn new(
+        symbols: &'a mut Symbols,
+        functions: &'a mut Vec<String>,
+        comparators: &'a mut Vec<String>,
+        closed: bool,
+    ) -> Self {
+        Lowerer {
+            symbols,
+            functions,
+            comparators,
+            closed,
+            scope: Scope::default(),
+            uses: Uses::default(),
+        }
+    }
+}
+
 /// Where a domain first uses each of its user functions and comparators (for the error that
 /// one is not registered).
 #[derive(Clone, Debug, Default)]
@@ -298,14 +317,7 @@ fn collect_task_names(t: &TaskTree, out: &mut HashSet<super::term::Sym>) {
 pub fn domain(d: &ast::Domain) -> Result<Domain, PlanError> {
     let mut symbols = Symbols::default();
     let (mut functions, mut comparators) = (Vec::new(), Vec::new());
-    let mut lw = Lowerer {
-        symbols: &mut symbols,
-        functions: &mut functions,
-        comparators: &mut comparators,
-        closed: false,
-        scope: Scope::default(),
-        uses: Uses::default(),
-    };
+    let mut lw = Lowerer::new(&mut symbols, &mut functions, &mut comparators, false);
     let (mut operators, mut methods, mut axioms) = (Vec::new(), Vec::new(), Vec::new());
     for el in &d.elements {
         match el {
@@ -436,14 +448,7 @@ fn at_prompt<T>(
     f: impl FnOnce(&mut Lowerer<'_>) -> Result<T, PlanError>,
 ) -> Result<(T, Vec<String>), PlanError> {
     let (mut functions, mut comparators) = (functions.to_vec(), Vec::new());
-    let mut lw = Lowerer {
-        symbols,
-        functions: &mut functions,
-        comparators: &mut comparators,
-        closed: true,
-        scope: Scope::default(),
-        uses: Uses::default(),
-    };
+    let mut lw = Lowerer::new(symbols, &mut functions, &mut comparators, true);
     let t = f(&mut lw)?;
     Ok((t, lw.scope.names))
 }

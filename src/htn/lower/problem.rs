@@ -2,7 +2,7 @@
 //! ([`crate::syntax::parse_problem_with`]), so that a state of millions of atoms is never a
 //! syntax tree; then its task lists.
 
-use super::{Lowerer, Scope, Uses};
+use super::Lowerer;
 use crate::htn::domain::{Domain, Fact, Problem, ProblemPart, TaskTree};
 use crate::htn::error::PlanError;
 use crate::htn::term::{Span, Symbols, Term};
@@ -55,14 +55,12 @@ impl<'d> ProblemReader<'d> {
             ast::Atom::Pred(pa) => pa,
             ast::Atom::Var(v) => return Err(non_ground(v.span)),
         };
-        let mut lw = Lowerer {
-            symbols: &mut self.symbols,
-            functions: &mut self.functions,
-            comparators: &mut self.comparators,
-            closed: true,
-            scope: Scope::default(),
-            uses: Uses::default(),
-        };
+        let mut lw = Lowerer::new(
+            &mut self.symbols,
+            &mut self.functions,
+            &mut self.comparators,
+            true,
+        );
         let args = lw.terms(&pa.args).map_err(PlanError::in_problem)?;
         if !lw.scope.names.is_empty() || !args.iter().all(Term::is_ground) {
             return Err(non_ground(pa.span));
@@ -94,14 +92,12 @@ impl<'d> ProblemReader<'d> {
             if let Some((_, e)) = self.error.take_if(|(at, _)| *at == i) {
                 return Err(e);
             }
-            let mut lw = Lowerer {
-                symbols: &mut self.symbols,
-                functions: &mut self.functions,
-                comparators: &mut self.comparators,
-                closed: true,
-                scope: Scope::default(),
-                uses: Uses::default(),
-            };
+            let mut lw = Lowerer::new(
+                &mut self.symbols,
+                &mut self.functions,
+                &mut self.comparators,
+                true,
+            );
             let tasks = lw.tasks(&pair.tasks).map_err(PlanError::in_problem)?;
             check_tasks(&tasks, d, lw.symbols)?;
             parts.push(ProblemPart {
