@@ -19,6 +19,14 @@
 //!   before `t`; a UAV's first trip from home costs its take-off and that flight instead, and
 //!   every UAV used ends with the shortest flight home and landing. That work, poured into the
 //!   UAVs' time after `t` (or after their clocks), gives the bound for `t`; the largest counts.
+//!   With **tails**: a part's tail is the least time from the end of its placing to the end
+//!   of the mission (its carriers' flight home and landing, or the tail of a part that needs
+//!   it plus that part's pick, carry and placing, which start no earlier). The parts of a set
+//!   whose release is `t` or later and whose tail is `q` or more are picked, carried and placed
+//!   (and flown to, less the straddling flights) between `t` and `makespan - q`, so that work
+//!   poured into the UAVs' time after `t`, plus `q`, bounds the makespan too: for each release
+//!   threshold (the parts released then or later, `q` their least tail) and for each tail
+//!   threshold (the parts with that tail or more, `t` their earliest release).
 //! * **pairs**: what the cooperative pairs force. At most ⌊UAVs/2⌋ two-UAV parts are carried
 //!   at once, so their pick-carry-placing times, shared over that many pairs, follow the
 //!   earliest moment a pair can start and precede the last flight home.
@@ -57,6 +65,30 @@ impl Carriers {
     pub fn as_slice(&self) -> &[usize] {
         &self.uavs[..self.count]
     }
+
+    /// Every way to carry part `p` of a model: each UAV whose payload carries it, or, for a
+    /// two-UAV part, each pair (in fleet order) whose payloads together do.
+    pub fn of(model: &Model, p: usize) -> Vec<Carriers> {
+        let m = model.uavs.len();
+        let first = model.parts[p].tasks[0];
+        match model.parts[p].tasks.len() {
+            1 => (0..m)
+                .filter(|&u| model.can_carry(first, u, None))
+                .map(|u| Carriers {
+                    uavs: [u, u],
+                    count: 1,
+                })
+                .collect(),
+            _ => (0..m)
+                .flat_map(|u| (u + 1..m).map(move |w| (u, w)))
+                .filter(|&(u, w)| model.can_carry(first, u, Some(w)))
+                .map(|(u, w)| Carriers {
+                    uavs: [u, w],
+                    count: 2,
+                })
+                .collect(),
+        }
+    }
 }
 
 /// What the bounds need of a model, computed once.
@@ -75,6 +107,8 @@ pub struct Tables {
     pub max_trip: Vec<Vec<f64>>,
     /// Parts in an order where each comes after its dependencies.
     pub topological: Vec<usize>,
+    /// `tail[p]`: the least time from the end of part p's placing to the end of the mission.
+    tail: Vec<f64>,
 }
 
 impl Tables {
@@ -83,26 +117,22 @@ impl Tables {
         let d = model.durations?;
         let (n, m) = (model.parts.len(), model.uavs.len());
         let mut options = Vec::with_capacity(n);
-        for (p, part) in model.parts.iter().enumerate() {
-            let mut ways = Vec::new();
-            let first = part.tasks[0];
-            if part.tasks.len() == 1 {
-                for u in (0..m).filter(|&u| model.can_carry(first, u, None)) {
-                    let handle = d.pick + model.carry_time(u, None, p) + d.assembly;
-                    let uavs = [u, u];
-                    ways.push((Carriers { uavs, count: 1 }, handle));
-                }
-            } else {
-                for u in 0..m {
-                    for w in (u + 1..m).filter(|&w| model.can_carry(first, u, Some(w))) {
-                        let handle = d.cooperative_pick
-                            + model.carry_time(u, Some(w), p)
-                            + d.cooperative_assembly;
-                        let uavs = [u, w];
-                        ways.push((Carriers { uavs, count: 2 }, handle));
-                    }
-                }
-            }
+        for p in 0..n {
+            let ways: Vec<(Carriers, f64)> = Carriers::of(model, p)
+                .into_iter()
+                .map(|c| {
+                    let handle = match c.count {
+                        1 => d.pick + model.carry_time(c.uavs[0], None, p) + d.assembly,
+                        _ => {
+                            let (u, w) = (c.uavs[0], c.uavs[1]);
+                            d.cooperative_pick
+                                + model.carry_time(u, Some(w), p)
+                                + d.cooperative_assembly
+                        }
+                    };
+                    (c, handle)
+                })
+                .collect();
             options.push(ways);
         }
         let inbound = (0..m)
@@ -138,12 +168,30 @@ impl Tables {
                     .collect()
             })
             .collect();
+        let topological = model.plan_order(None);
+        let mut tail = vec![0.0; n];
+        for &p in topological.iter().rev() {
+            let home = options[p]
+                .iter()
+                .map(|(c, _)| c.as_slice().iter().map(|&u| back[u][p]).fold(0.0, f64::max))
+                .fold(f64::INFINITY, f64::min);
+            let after = model.parts[p]
+                .needed_by
+                .iter()
+                .map(|&s| {
+                    let handle = options[s].iter().map(|(_, h)| *h);
+                    handle.fold(f64::INFINITY, f64::min) + tail[s]
+                })
+                .fold(0.0, f64::max);
+            tail[p] = home.max(after);
+        }
         Some(Tables {
             options,
             inbound,
             back,
             max_trip,
-            topological: model.plan_order(None),
+            topological,
+            tail,
         })
     }
 
@@ -229,6 +277,9 @@ impl Tables {
                     .collect()
             })
             .collect();
+        // Per UAV: its time before its first trip's work (from its clock), and the time after
+        // the work, which a UAV free before `t` adds to `t`; each without and with its last
+        // flight home and landing (the tail bounds count that in the tail).
         let mut uav_fixed = Vec::with_capacity(m);
         for u in 0..m {
             let c = &clocks[u];
@@ -243,31 +294,57 @@ impl Tables {
                 .fold(f64::INFINITY, f64::min);
             let take_off = if c.landed { d.take_off } else { 0.0 };
             let straddle = parts.iter().map(|&p| charged[u][p]).fold(0.0, f64::max);
-            uav_fixed.push((take_off + first + back, back - straddle));
+            uav_fixed.push((take_off + first, -straddle, back));
         }
-        let mut by_release = parts.clone();
-        by_release.sort_by(|&a, &b| release[b].total_cmp(&release[a]));
-        let mut best: f64 = 0.0;
-        let mut work = 0.0;
+        let own: Vec<f64> = (0..left.len())
+            .map(|p| match left[p] {
+                true => self.options[p]
+                    .iter()
+                    .map(|(c, h)| c.as_slice().iter().map(|&u| charged[u][p] + h).sum::<f64>())
+                    .fold(f64::INFINITY, f64::min),
+                false => 0.0,
+            })
+            .collect();
         let mut bases = vec![0.0; m];
-        for (k, &p) in by_release.iter().enumerate() {
-            work += self.options[p]
-                .iter()
-                .map(|(c, h)| c.as_slice().iter().map(|&u| charged[u][p] + h).sum::<f64>())
-                .fold(f64::INFINITY, f64::min);
+        // The least time by which `work`, begun no earlier than `t`, is done (and, `home`,
+        // every UAV landed after it).
+        let mut level = |t: f64, work: f64, home: bool| {
+            for (u, base) in bases.iter_mut().enumerate() {
+                let (from_clock, from_t, back) = uav_fixed[u];
+                let back = if home { back } else { 0.0 };
+                *base = back
+                    + if clocks[u].time >= t {
+                        clocks[u].time + from_clock
+                    } else {
+                        t + from_t
+                    };
+            }
+            water_level(&mut bases, work)
+        };
+        let mut best: f64 = 0.0;
+        let mut sorted = parts.clone();
+        sorted.sort_by(|&a, &b| release[b].total_cmp(&release[a]));
+        let (mut work, mut least_tail) = (0.0, f64::INFINITY);
+        for (k, &p) in sorted.iter().enumerate() {
+            work += own[p];
+            least_tail = least_tail.min(self.tail[p]);
             let t = release[p];
-            if by_release.get(k + 1).is_some_and(|&q| release[q] == t) || !work.is_finite() {
+            if sorted.get(k + 1).is_some_and(|&q| release[q] == t) || !work.is_finite() {
                 continue;
             }
-            for (u, base) in bases.iter_mut().enumerate() {
-                let (from_clock, from_t) = uav_fixed[u];
-                *base = if clocks[u].time >= t {
-                    clocks[u].time + from_clock
-                } else {
-                    t + from_t
-                };
+            best = best.max(level(t, work, true));
+            best = best.max(level(t, work, false) + least_tail);
+        }
+        sorted.sort_by(|&a, &b| self.tail[b].total_cmp(&self.tail[a]));
+        let (mut work, mut earliest) = (0.0, f64::INFINITY);
+        for (k, &p) in sorted.iter().enumerate() {
+            work += own[p];
+            earliest = earliest.min(release[p]);
+            let q = self.tail[p];
+            if sorted.get(k + 1).is_some_and(|&s| self.tail[s] == q) || !work.is_finite() {
+                continue;
             }
-            best = best.max(water_level(&mut bases, work));
+            best = best.max(level(earliest, work, false) + q);
         }
         best
     }

@@ -15,6 +15,7 @@
 //! search and the makespan objective's local search ([`TimingCost`]) are built on it; their
 //! results are planned by the HTN planner, which must agree.
 
+use super::bounds::Carriers;
 use super::{Candidate, Cost, Model};
 use crate::scene::Durations;
 
@@ -261,6 +262,37 @@ pub fn makespan(model: &Model, candidate: &Candidate) -> Option<Result<f64, Batt
         }
     }
     Some(Ok(timeline.finish()))
+}
+
+/// A first mission for the makespan objective: the parts in the domain's own order, each given
+/// to the UAV (or pair) that would finish placing it earliest after the parts before it (ties:
+/// the first in fleet order), list scheduling on the timeline. `None` without the scene's
+/// durations, or when some part has no carrier whose battery flies its trip.
+pub fn earliest_finish(model: &Model) -> Option<Candidate> {
+    let mut timeline = Timeline::new(model)?;
+    let mut assignment = vec![0; model.tasks.len()];
+    for p in model.plan_order(None) {
+        let mut best: Option<(f64, Carriers, Timeline)> = None;
+        for carriers in Carriers::of(model, p) {
+            let mut next = timeline.clone();
+            if next.assemble(p, carriers.as_slice()).is_err() {
+                continue;
+            }
+            let end = next.assembled[p].expect("just assembled");
+            if best.as_ref().is_none_or(|(b, _, _)| end < *b) {
+                best = Some((end, carriers, next));
+            }
+        }
+        let (_, carriers, next) = best?;
+        timeline = next;
+        for (&t, &u) in model.parts[p].tasks.iter().zip(carriers.as_slice()) {
+            assignment[t] = u;
+        }
+    }
+    Some(Candidate {
+        assignment,
+        order: None,
+    })
 }
 
 /// [`Cost`]: the makespan of a candidate's mission from this model ([`makespan`]), `None` when a

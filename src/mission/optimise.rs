@@ -283,8 +283,9 @@ pub fn settings() -> allocation::Settings {
 }
 
 /// Runs the paper's objective (travel + balance, its default settings with the seed and
-/// balance weight of `settings`), then [`RUNS`] Late Acceptance runs from its result with the
-/// makespan of the timing model ([`TimingCost`]) as the cost, with `settings`; then plans the
+/// balance weight of `settings`), then [`RUNS`] Late Acceptance runs with the makespan of the
+/// timing model ([`TimingCost`]) as the cost, with `settings`, from the better of its result
+/// and the timing model's list schedule ([`timing::earliest_finish`]); then plans the
 /// best candidate. When the planner's makespan is the model's, that is the result; otherwise (a
 /// domain the model does not describe) the search goes on from it with the planner in the
 /// loop (batches on rayon's threads, its cache, restarts). The makespan is never worse than
@@ -303,7 +304,17 @@ pub fn optimise(
     };
     let plain = allocation::solve(model, &paper, None, &mut |_| {})?;
     let travel_balance = cost.plan_makespan(model, &plain.candidate);
-    let start = Some(&plain.candidate);
+    let modelled = |c: &Candidate| timing::makespan(model, c).and_then(Result::ok);
+    let start = match timing::earliest_finish(model) {
+        Some(greedy)
+            if modelled(&greedy)
+                .is_some_and(|g| modelled(&plain.candidate).is_none_or(|p| g < p)) =>
+        {
+            greedy
+        }
+        _ => plain.candidate.clone(),
+    };
+    let start = Some(&start);
     let timing = Some(&TimingCost as &dyn allocation::Cost);
     let modelled = allocation::solve_runs(model, settings, RUNS, start, timing, progress)?;
     let planned = cost.plan_makespan(model, &modelled.candidate);
