@@ -22,7 +22,7 @@ pub fn head_text(h: &ast::Head) -> String {
 /// The operator or method branch of a failure, described, its precondition, and the names of
 /// its variables by slot. `ast` is the syntax tree `domain` was lowered from.
 fn element<'a>(
-    ast: &'a ast::Domain,
+    ast: &'a ast::DomainAst,
     domain: &'a Domain,
     at: FailedAt,
 ) -> (String, &'a ast::Precondition, &'a [String]) {
@@ -64,8 +64,10 @@ fn conjuncts(p: &ast::Precondition) -> Vec<String> {
         ast::Precondition::First { expr, .. } | ast::Precondition::SortBy { expr, .. } => expr,
     };
     match e {
-        ast::Expr::And { items, .. } if items.len() > 1 => items.iter().map(print::expr).collect(),
-        ast::Expr::And { items, .. } if items.len() == 1 => vec![print::expr(&items[0])],
+        ast::ExprAst::And { items, .. } if items.len() > 1 => {
+            items.iter().map(print::expr).collect()
+        }
+        ast::ExprAst::And { items, .. } if items.len() == 1 => vec![print::expr(&items[0])],
         e => vec![print::expr(e)],
     }
 }
@@ -74,7 +76,7 @@ fn conjuncts(p: &ast::Precondition) -> Vec<String> {
 /// method branch failed (four spaces).
 pub fn task_failure(
     t: &TaskFailure,
-    ast: &ast::Domain,
+    ast: &ast::DomainAst,
     domain: &Domain,
     names: Names<'_>,
 ) -> Vec<String> {
@@ -122,7 +124,7 @@ pub fn task_failure(
 /// Every next task of a dead end, explained ([`task_failure`]).
 pub fn dead_end(
     dead: &DeadEnd,
-    ast: &ast::Domain,
+    ast: &ast::DomainAst,
     domain: &Domain,
     names: Names<'_>,
 ) -> Vec<String> {

@@ -85,13 +85,13 @@ fn index_of(table: &mut Vec<String>, name: &str) -> u32 {
 }
 
 impl Lowerer<'_> {
-    fn term(&mut self, t: &ast::Term) -> Result<Term, PlanError> {
+    fn term(&mut self, t: &ast::TermAst) -> Result<Term, PlanError> {
         Ok(match t {
-            ast::Term::Var(v) => Term::Var(self.scope.slot(v)),
-            ast::Term::Const(n) => Term::Sym(self.symbols.intern(&n.name)),
-            ast::Term::Num { value, .. } => Term::Num(*value),
-            ast::Term::Nil(_) => Term::Nil,
-            ast::Term::List { items, tail, .. } => {
+            ast::TermAst::Var(v) => Term::Var(self.scope.slot(v)),
+            ast::TermAst::Const(n) => Term::Sym(self.symbols.intern(&n.name)),
+            ast::TermAst::Num { value, .. } => Term::Num(*value),
+            ast::TermAst::Nil(_) => Term::Nil,
+            ast::TermAst::List { items, tail, .. } => {
                 let items = self.terms(items)?;
                 let tail = match tail {
                     Some(t) => self.term(t)?,
@@ -99,11 +99,11 @@ impl Lowerer<'_> {
                 };
                 Term::list(items, tail)
             }
-            ast::Term::Call(c) => self.call(c)?,
+            ast::TermAst::Call(c) => self.call(c)?,
         })
     }
 
-    fn terms(&mut self, ts: &[ast::Term]) -> Result<Vec<Term>, PlanError> {
+    fn terms(&mut self, ts: &[ast::TermAst]) -> Result<Vec<Term>, PlanError> {
         ts.iter().map(|t| self.term(t)).collect()
     }
 
@@ -147,20 +147,20 @@ impl Lowerer<'_> {
         })
     }
 
-    fn expr(&mut self, e: &ast::Expr, top: bool) -> Result<Expr, PlanError> {
+    fn expr(&mut self, e: &ast::ExprAst, top: bool) -> Result<Expr, PlanError> {
         Ok(match e {
-            ast::Expr::Nil(_) => Expr::True,
-            ast::Expr::And { items, .. } => match items.len() {
+            ast::ExprAst::Nil(_) => Expr::True,
+            ast::ExprAst::And { items, .. } => match items.len() {
                 0 => Expr::True,
                 1 => self.expr(&items[0], top)?,
                 _ => Expr::And(self.exprs(items, false)?),
             },
-            ast::Expr::Or { items, .. } => match items.len() {
+            ast::ExprAst::Or { items, .. } => match items.len() {
                 1 => self.expr(&items[0], top)?,
                 _ => Expr::Or(self.exprs(items, top)?),
             },
-            ast::Expr::Not { expr, .. } => Expr::Not(Box::new(self.expr(expr, false)?)),
-            ast::Expr::Imply {
+            ast::ExprAst::Not { expr, .. } => Expr::Not(Box::new(self.expr(expr, false)?)),
+            ast::ExprAst::Imply {
                 premise,
                 consequence,
                 ..
@@ -168,7 +168,7 @@ impl Lowerer<'_> {
                 let not = Expr::Not(Box::new(self.expr(premise, false)?));
                 Expr::Or(vec![not, self.expr(consequence, top)?].into_boxed_slice())
             }
-            ast::Expr::Forall {
+            ast::ExprAst::Forall {
                 premise,
                 consequence,
                 ..
@@ -176,17 +176,17 @@ impl Lowerer<'_> {
                 Box::new(self.expr(premise, false)?),
                 Box::new(self.expr(consequence, false)?),
             ),
-            ast::Expr::Assign { var, value, .. } => Expr::Assign {
+            ast::ExprAst::Assign { var, value, .. } => Expr::Assign {
                 var: self.scope.slot(var),
                 value: self.term(value)?,
                 top,
             },
-            ast::Expr::Call(c) => Expr::Call(self.call(c)?),
-            ast::Expr::Atom(a) => Expr::Atom(self.atom(a)?),
+            ast::ExprAst::Call(c) => Expr::Call(self.call(c)?),
+            ast::ExprAst::Atom(a) => Expr::Atom(self.atom(a)?),
         })
     }
 
-    fn exprs(&mut self, es: &[ast::Expr], top: bool) -> Result<Box<[Expr]>, PlanError> {
+    fn exprs(&mut self, es: &[ast::ExprAst], top: bool) -> Result<Box<[Expr]>, PlanError> {
         es.iter().map(|e| self.expr(e, top)).collect()
     }
 
@@ -314,7 +314,7 @@ fn collect_task_names(t: &TaskTree, out: &mut HashSet<super::term::Sym>) {
 }
 
 /// Lowers a parsed domain.
-pub fn domain(d: &ast::Domain) -> Result<Domain, PlanError> {
+pub fn domain(d: &ast::DomainAst) -> Result<Domain, PlanError> {
     let mut symbols = Symbols::default();
     let (mut functions, mut comparators) = (Vec::new(), Vec::new());
     let mut lw = Lowerer::new(&mut symbols, &mut functions, &mut comparators, false);
@@ -455,7 +455,7 @@ fn at_prompt<T>(
 
 /// Lowers an expression typed at a prompt (`?- expr`), as a precondition.
 pub fn query(
-    e: &ast::Expr,
+    e: &ast::ExprAst,
     symbols: &mut Symbols,
     functions: &[String],
 ) -> Result<(Expr, Vec<String>), PlanError> {
@@ -464,7 +464,7 @@ pub fn query(
 
 /// Lowers the ground arguments of an atom or task typed in a REPL, with a problem's symbols.
 pub fn ground_terms(
-    ts: &[ast::Term],
+    ts: &[ast::TermAst],
     pr: &mut Problem,
     span: Span,
 ) -> Result<Vec<Term>, PlanError> {

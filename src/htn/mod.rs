@@ -143,7 +143,7 @@ impl Domain {
 
     /// Lowers a domain read by [`syntax::parse_domain`] (or built, as MTP builds one) into the
     /// planner's form; its `source` is empty (set it to the file the AST came from).
-    pub fn lower(ast: &syntax::ast::Domain) -> Result<Domain, PlanError> {
+    pub fn lower(ast: &syntax::ast::DomainAst) -> Result<Domain, PlanError> {
         lower::domain(ast)
     }
 
@@ -177,7 +177,7 @@ impl Problem {
 
     /// Lowers a problem read by [`syntax::parse_problem`] (or built) against `domain`, as
     /// [`Problem::parse`] does; its `source` is empty (set it to the file the AST came from).
-    pub fn lower(ast: &syntax::ast::Problem, domain: &Domain) -> Result<Problem, PlanError> {
+    pub fn lower(ast: &syntax::ast::ProblemAst, domain: &Domain) -> Result<Problem, PlanError> {
         lower::problem(ast, domain)
     }
 

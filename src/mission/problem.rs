@@ -31,7 +31,7 @@ use super::MissionError;
 use crate::assembly::AssemblyPlan;
 use crate::scene::Scene;
 use crate::syntax::ast::{
-    Atom, Name, PredAtom, Problem, ProblemPair, Span, TaskAtom, TaskItem, TaskList, Term,
+    Atom, Name, PredAtom, ProblemAst, ProblemPair, Span, TaskAtom, TaskItem, TaskList, TermAst,
 };
 use std::collections::HashMap;
 
@@ -46,13 +46,13 @@ pub fn generate(
     plan: &AssemblyPlan,
     assigned: &[Assignment],
     domain: &str,
-) -> Result<Problem, MissionError> {
+) -> Result<ProblemAst, MissionError> {
     scene.check_mission()?;
     let depends = dependencies(scene, plan)?;
     let assigned = ordered(scene, assigned)?;
     let durations = scene.durations.unwrap_or_default();
     let mut facts: Vec<Atom> = Vec::new();
-    let mut add = |pred: &str, args: Vec<Term>| facts.push(fact(pred, args));
+    let mut add = |pred: &str, args: Vec<TermAst>| facts.push(fact(pred, args));
     let uavs = &scene.uavs;
     let parts = &scene.parts;
     let mut locations: Vec<_> = scene.locations.iter().collect();
@@ -69,8 +69,8 @@ pub fn generate(
     }
     for (p, deps) in parts.iter().zip(&depends) {
         let list = match deps.is_empty() {
-            true => Term::Nil(Span::default()),
-            false => Term::List {
+            true => TermAst::Nil(Span::default()),
+            false => TermAst::List {
                 items: deps.iter().map(|d| sym(d)).collect(),
                 tail: None,
                 span: Span::default(),
@@ -114,7 +114,7 @@ pub fn generate(
         args: vec![sym("assemble")],
         span: Span::default(),
     };
-    Ok(Problem {
+    Ok(ProblemAst {
         name: name(&problem_name(&scene.name)),
         domain: name(domain),
         pairs: vec![ProblemPair {
@@ -245,22 +245,22 @@ fn name(s: &str) -> Name {
     }
 }
 
-fn sym(s: &str) -> Term {
-    Term::Const(name(s))
+fn sym(s: &str) -> TermAst {
+    TermAst::Const(name(s))
 }
 
-fn num(value: f64) -> Term {
-    Term::Num {
+fn num(value: f64) -> TermAst {
+    TermAst::Num {
         value,
         span: Span::default(),
     }
 }
 
-fn id(location: u32) -> Term {
+fn id(location: u32) -> TermAst {
     num(f64::from(location))
 }
 
-fn fact(pred: &str, args: Vec<Term>) -> Atom {
+fn fact(pred: &str, args: Vec<TermAst>) -> Atom {
     Atom::Pred(PredAtom {
         pred: name(pred),
         args,
@@ -270,7 +270,7 @@ fn fact(pred: &str, args: Vec<Term>) -> Atom {
 
 /// Appends a `(priority P N)` fact for each part of `order` (N = its position: lower first),
 /// the order the domain's precedence rule then follows where the dependencies allow.
-pub fn add_priority(problem: &mut Problem, order: &[String]) {
+pub fn add_priority(problem: &mut ProblemAst, order: &[String]) {
     if let Some(pair) = problem.pairs.first_mut() {
         for (n, part) in order.iter().enumerate() {
             pair.state

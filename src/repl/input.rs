@@ -223,7 +223,7 @@ pub fn task(name: &str, text: &str, domain: &str) -> Result<Option<ast::TaskAtom
 }
 
 /// A query: one or more logical expressions, read as their conjunction.
-pub fn query(name: &str, text: &str) -> Result<ast::Expr, Diagnostics> {
+pub fn query(name: &str, text: &str) -> Result<ast::ExprAst, Diagnostics> {
     let before = "(defdomain repl ((:method (repl) ((and ";
     let parsed = wrapped(name, text, before, "\n)) ())))", parse_domain)?;
     let pre = match parsed.elements.into_iter().next() {
@@ -231,7 +231,7 @@ pub fn query(name: &str, text: &str) -> Result<ast::Expr, Diagnostics> {
         _ => None,
     };
     match pre {
-        Some(ast::Precondition::Plain(ast::Expr::And { mut items, .. })) if items.len() == 1 => {
+        Some(ast::Precondition::Plain(ast::ExprAst::And { mut items, .. })) if items.len() == 1 => {
             Ok(items.pop().expect("one conjunct"))
         }
         Some(ast::Precondition::Plain(e)) => Ok(e),

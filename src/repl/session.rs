@@ -24,7 +24,7 @@ pub(crate) use say;
 
 /// The loaded domain and problem and the current state.
 pub struct World {
-    pub ast: ast::Domain,
+    pub ast: ast::DomainAst,
     pub domain: Domain,
     pub domain_path: Option<PathBuf>,
     pub edited: bool,
@@ -368,7 +368,7 @@ impl Session {
                 let span = ast::Span::new(0, 0);
                 let elements = Vec::new();
                 (
-                    ast::Domain {
+                    ast::DomainAst {
                         name,
                         elements,
                         span,

@@ -271,12 +271,12 @@ fn check_problem(scene: &Scene, file: &str, text: String) -> Result<(), ReportEr
             _ => None,
         })
         .collect();
-    let number = |t: &ast::Term| match t {
-        ast::Term::Num { value, .. } => Some(*value),
+    let number = |t: &ast::TermAst| match t {
+        ast::TermAst::Num { value, .. } => Some(*value),
         _ => None,
     };
-    let symbol = |t: &ast::Term| match t {
-        ast::Term::Const(n) => Some(n.name.to_ascii_lowercase()),
+    let symbol = |t: &ast::TermAst| match t {
+        ast::TermAst::Const(n) => Some(n.name.to_ascii_lowercase()),
         _ => None,
     };
     let mismatch = |message: String| ReportError::Mismatch {

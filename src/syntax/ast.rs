@@ -5,9 +5,13 @@
 //! Names are already case-folded as JSHOP2 does it: every symbol lower-cased, except the names of
 //! user functions and comparators, which keep their case ([`FunName::User`]).
 //!
-//! The tree records meaning, not layout: `(a b)` and `(and a b)` are both [`Expr::And`]; the
+//! The tree records meaning, not layout: `(a b)` and `(and a b)` are both [`ExprAst::And`]; the
 //! pretty-printer writes one canonical form. `nil` and `()` stay distinct where the grammar makes
-//! them distinct (a `nil` precondition is [`Expr::Nil`], `()` is an empty [`Expr::And`]).
+//! them distinct (a `nil` precondition is [`ExprAst::Nil`], `()` is an empty [`ExprAst::And`]).
+//!
+//! The four nodes that `htn` lowers into types of its own end in `Ast` ([`DomainAst`],
+//! [`ProblemAst`], [`ExprAst`], [`TermAst`]): the tree as read, beside `htn::Domain`,
+//! `htn::Problem`, `htn::Expr` and `htn::Term`, the form the planner runs.
 
 use std::fmt;
 
@@ -48,8 +52,8 @@ impl fmt::Debug for Span {
 /// A whole file: JSHOP2 reads one `defdomain` or one `defproblem` and ignores what follows.
 #[derive(Clone, Debug, PartialEq)]
 pub enum File {
-    Domain(Domain),
-    Problem(Problem),
+    Domain(DomainAst),
+    Problem(ProblemAst),
 }
 
 /// An identifier (`ID`, or `OPID` for primitive task names, which keep their `!`/`!!`),
@@ -72,7 +76,7 @@ pub struct Var {
 
 /// `(defdomain NAME (ELEMENT+))`
 #[derive(Clone, Debug, PartialEq)]
-pub struct Domain {
+pub struct DomainAst {
     pub name: Name,
     pub elements: Vec<Element>,
     pub span: Span,
@@ -91,7 +95,7 @@ pub enum Element {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Head {
     pub name: Name,
-    pub args: Vec<Term>,
+    pub args: Vec<TermAst>,
     pub span: Span,
 }
 
@@ -102,7 +106,7 @@ pub struct Operator {
     pub precondition: Precondition,
     pub delete: Effects,
     pub add: Effects,
-    pub cost: Option<Term>,
+    pub cost: Option<TermAst>,
     pub span: Span,
 }
 
@@ -144,47 +148,51 @@ pub struct AxiomBranch {
 /// The top of a precondition (`lp` in the grammar).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Precondition {
-    Plain(Expr),
+    Plain(ExprAst),
     /// `(:first EXPR)`: only the first binding.
     First {
-        expr: Expr,
+        expr: ExprAst,
         span: Span,
     },
     /// `(:sort-by ?v [CMP] EXPR)`: every binding, stably sorted by `?v`; `<` when `cmp` is absent.
     SortBy {
         var: Var,
         cmp: Option<FunName>,
-        expr: Expr,
+        expr: ExprAst,
         span: Span,
     },
 }
 
 /// A logical expression (`le`).
 #[derive(Clone, Debug, PartialEq)]
-pub enum Expr {
+pub enum ExprAst {
     /// `nil`: true.
     Nil(Span),
     /// `(and E...)` or `(E...)`: a conjunction; `()` is the empty conjunction (true).
-    And { items: Vec<Expr>, span: Span },
+    And { items: Vec<ExprAst>, span: Span },
     /// `(or E+)`
-    Or { items: Vec<Expr>, span: Span },
+    Or { items: Vec<ExprAst>, span: Span },
     /// `(not E)`
-    Not { expr: Box<Expr>, span: Span },
+    Not { expr: Box<ExprAst>, span: Span },
     /// `(imply A B)`, evaluated as `(or (not A) B)`.
     Imply {
-        premise: Box<Expr>,
-        consequence: Box<Expr>,
+        premise: Box<ExprAst>,
+        consequence: Box<ExprAst>,
         span: Span,
     },
     /// `(forall (VARS) PREMISE CONSEQUENCE)`; the variable list is parsed and not used.
     Forall {
         vars: Vec<Var>,
-        premise: Box<Expr>,
-        consequence: Box<Expr>,
+        premise: Box<ExprAst>,
+        consequence: Box<ExprAst>,
         span: Span,
     },
     /// `(assign ?v TERM)`
-    Assign { var: Var, value: Term, span: Span },
+    Assign {
+        var: Var,
+        value: TermAst,
+        span: Span,
+    },
     /// `(call F ARGS...)` as a condition: true unless it evaluates to NIL.
     Call(Call),
     /// A logical atom, or a variable atom bound at run time.
@@ -203,7 +211,7 @@ pub enum Atom {
 #[derive(Clone, Debug, PartialEq)]
 pub struct PredAtom {
     pub pred: Name,
-    pub args: Vec<Term>,
+    pub args: Vec<TermAst>,
     pub span: Span,
 }
 
@@ -233,7 +241,7 @@ pub enum Effect {
     /// `(forall (VARS) CONDITION (ATOM...))`; `atoms` is empty for `nil` or `()`.
     Forall {
         vars: Vec<Var>,
-        condition: Expr,
+        condition: ExprAst,
         atoms: Vec<Atom>,
         span: Span,
     },
@@ -265,7 +273,7 @@ pub enum TaskItem {
 pub struct TaskAtom {
     pub immediate: bool,
     pub name: Name,
-    pub args: Vec<Term>,
+    pub args: Vec<TermAst>,
     pub span: Span,
 }
 
@@ -279,7 +287,7 @@ impl TaskAtom {
 // Terms
 
 #[derive(Clone, Debug, PartialEq)]
-pub enum Term {
+pub enum TermAst {
     Var(Var),
     /// A constant symbol, lower-cased.
     Const(Name),
@@ -290,10 +298,10 @@ pub enum Term {
     },
     /// `nil` or `()`: the empty list.
     Nil(Span),
-    /// `(T...)` or `(T... . TAIL)`; never empty (that is [`Term::Nil`]).
+    /// `(T...)` or `(T... . TAIL)`; never empty (that is [`TermAst::Nil`]).
     List {
-        items: Vec<Term>,
-        tail: Option<Box<Term>>,
+        items: Vec<TermAst>,
+        tail: Option<Box<TermAst>>,
         span: Span,
     },
     /// `(call F ARGS...)`, evaluated as soon as its arguments are ground.
@@ -304,7 +312,7 @@ pub enum Term {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Call {
     pub fun: FunName,
-    pub args: Vec<Term>,
+    pub args: Vec<TermAst>,
     pub span: Span,
 }
 
@@ -365,7 +373,7 @@ impl Builtin {
 /// `(defproblem NAME DOMAIN (STATE TASKLIST)+)`: each pair is a separate planning problem on the
 /// same domain, solved in order.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Problem {
+pub struct ProblemAst {
     pub name: Name,
     pub domain: Name,
     pub pairs: Vec<ProblemPair>,
@@ -393,18 +401,18 @@ impl Precondition {
     }
 }
 
-impl Expr {
+impl ExprAst {
     pub fn span(&self) -> Span {
         match self {
-            Expr::Nil(span)
-            | Expr::And { span, .. }
-            | Expr::Or { span, .. }
-            | Expr::Not { span, .. }
-            | Expr::Imply { span, .. }
-            | Expr::Forall { span, .. }
-            | Expr::Assign { span, .. } => *span,
-            Expr::Call(c) => c.span,
-            Expr::Atom(a) => a.span(),
+            ExprAst::Nil(span)
+            | ExprAst::And { span, .. }
+            | ExprAst::Or { span, .. }
+            | ExprAst::Not { span, .. }
+            | ExprAst::Imply { span, .. }
+            | ExprAst::Forall { span, .. }
+            | ExprAst::Assign { span, .. } => *span,
+            ExprAst::Call(c) => c.span,
+            ExprAst::Atom(a) => a.span(),
         }
     }
 }
@@ -453,13 +461,13 @@ impl TaskItem {
     }
 }
 
-impl Term {
+impl TermAst {
     pub fn span(&self) -> Span {
         match self {
-            Term::Var(v) => v.span,
-            Term::Const(n) => n.span,
-            Term::Num { span, .. } | Term::Nil(span) | Term::List { span, .. } => *span,
-            Term::Call(c) => c.span,
+            TermAst::Var(v) => v.span,
+            TermAst::Const(n) => n.span,
+            TermAst::Num { span, .. } | TermAst::Nil(span) | TermAst::List { span, .. } => *span,
+            TermAst::Call(c) => c.span,
         }
     }
 }

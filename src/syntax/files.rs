@@ -2,7 +2,7 @@
 //! told apart by their first form, a problem is checked against its domain when that domain is
 //! among the files, and a domain with the problems given for it.
 
-use super::ast::{Domain, File, Problem};
+use super::ast::{DomainAst, File, ProblemAst};
 use super::check::{DomainContext, ProblemDomain, Registered, check_domain, check_problem};
 use super::diagnostic::{Diagnostic, Severity};
 use super::render::render;
@@ -67,7 +67,7 @@ pub fn check_files_with(paths: &[impl AsRef<Path>], registered: &Registered) -> 
             },
         })
         .collect();
-    let domains: Vec<(usize, &Domain)> = checked
+    let domains: Vec<(usize, &DomainAst)> = checked
         .iter()
         .enumerate()
         .filter_map(|(i, c)| match &c.file {
@@ -76,7 +76,7 @@ pub fn check_files_with(paths: &[impl AsRef<Path>], registered: &Registered) -> 
         })
         .collect();
     // Each problem's domain: its own by name; failing that, the only domain given.
-    let domain_of = |p: &Problem| {
+    let domain_of = |p: &ProblemAst| {
         domains
             .iter()
             .find(|(_, d)| d.name.name == p.domain.name)
@@ -87,7 +87,7 @@ pub fn check_files_with(paths: &[impl AsRef<Path>], registered: &Registered) -> 
             })
             .map(|&(i, _)| i)
     };
-    let problems: Vec<(usize, &Problem, Option<usize>)> = checked
+    let problems: Vec<(usize, &ProblemAst, Option<usize>)> = checked
         .iter()
         .enumerate()
         .filter_map(|(i, c)| match &c.file {
@@ -97,7 +97,7 @@ pub fn check_files_with(paths: &[impl AsRef<Path>], registered: &Registered) -> 
         .collect();
     let mut found: Vec<Vec<Diagnostic>> = vec![Vec::new(); checked.len()];
     for &(i, d) in &domains {
-        let mine: Vec<&Problem> = problems
+        let mine: Vec<&ProblemAst> = problems
             .iter()
             .filter(|(_, _, of)| *of == Some(i))
             .map(|(_, p, _)| *p)

@@ -44,7 +44,7 @@ pub fn parse(source: &Source) -> Parsed {
 
 /// Reads a domain; any error (or a problem file) gives every diagnostic. Warnings of a
 /// successful read are dropped: use [`parse`] to see them.
-pub fn parse_domain(source: &Source) -> Result<ast::Domain, Diagnostics> {
+pub fn parse_domain(source: &Source) -> Result<ast::DomainAst, Diagnostics> {
     match read(source)? {
         (ast::File::Domain(d), _) => Ok(d),
         (ast::File::Problem(p), diags) => Err(wrong_kind(source, diags, p.span, "domain")),
@@ -52,7 +52,7 @@ pub fn parse_domain(source: &Source) -> Result<ast::Domain, Diagnostics> {
 }
 
 /// Reads a problem; see [`parse_domain`].
-pub fn parse_problem(source: &Source) -> Result<ast::Problem, Diagnostics> {
+pub fn parse_problem(source: &Source) -> Result<ast::ProblemAst, Diagnostics> {
     match read(source)? {
         (ast::File::Problem(p), _) => Ok(p),
         (ast::File::Domain(d), diags) => Err(wrong_kind(source, diags, d.span, "problem")),
@@ -67,7 +67,7 @@ pub fn parse_problem(source: &Source) -> Result<ast::Problem, Diagnostics> {
 pub fn parse_problem_with(
     source: &Source,
     fact: &mut dyn FnMut(usize, ast::Atom),
-) -> Result<ast::Problem, Diagnostics> {
+) -> Result<ast::ProblemAst, Diagnostics> {
     let (file, diagnostics) = parser::parse_file_with(&source.text, Some(fact));
     match checked(source, Parsed { file, diagnostics })? {
         (ast::File::Problem(p), _) => Ok(p),

@@ -2,7 +2,7 @@
 //!
 //! - no two public types share a name: every `pub struct`, `enum`, `type`, `trait` or `union` of
 //!   a public module, and every type a public module re-exports (`pub use`), is one definition
-//!   per name, whichever path reaches it (but for [`AST_TWINS`]);
+//!   per name, whichever path reaches it;
 //! - the other stages use `htn` through what `htn/mod.rs` re-exports, never through one of its
 //!   internal modules (`crate::htn::search::...`).
 //!
@@ -20,11 +20,6 @@ pub fn trials() -> Vec<Trial> {
         Trial::test("api::stages_use_htn_through_its_api", htn_through_its_api),
     ]
 }
-
-/// The one exception to a name once: the syntax tree of a JSHOP2 file (`syntax::ast`) and the
-/// planner's lowered form of it (`htn`) name the same four things, and the tree's are always
-/// written with their module (`ast::Domain`).
-const AST_TWINS: [&str; 4] = ["Domain", "Expr", "Problem", "Term"];
 
 fn src() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("src")
@@ -255,16 +250,9 @@ fn unique_names() -> Result<(), Failed> {
             paths.insert(shown(&name));
         }
     }
-    let twins = |name: &str, defs: &BTreeMap<String, BTreeSet<String>>| {
-        let ast = format!("syntax::ast::{name}");
-        AST_TWINS.contains(&name)
-            && defs.len() == 2
-            && defs.contains_key(&ast)
-            && defs.keys().any(|d| d.starts_with("htn::"))
-    };
     let twice: Vec<String> = names
         .iter()
-        .filter(|(name, defs)| defs.len() > 1 && !twins(name, defs))
+        .filter(|(_, defs)| defs.len() > 1)
         .map(|(name, defs)| {
             let paths: Vec<String> = defs
                 .values()

@@ -22,7 +22,7 @@ fn setup() -> (Domain, Problem) {
 }
 
 /// The expression of `(defdomain q ((:method (q) EXPR ())))`.
-fn expr(text: &str) -> ast::Expr {
+fn expr(text: &str) -> ast::ExprAst {
     let src = format!("(defdomain q ((:method (q) {text} ())))");
     let d = aerie::syntax::parse_domain(&Source::new("q", src)).unwrap();
     let ast::Element::Method(m) = &d.elements[0] else {

@@ -2,12 +2,12 @@
 
 use super::paper_allocation;
 use aerie::mission::problem::{generate, problem_name};
-use aerie::syntax::ast::{Atom, Problem, Term};
+use aerie::syntax::ast::{Atom, ProblemAst, TermAst};
 use aerie::syntax::{Source, parse_problem, print};
 
 /// The facts of a problem, each printed; the items of a `depends` list sorted (Listing 4 does
 /// not write its lists in one order, the generator does: see `aerie::mission::problem`).
-fn facts(p: &Problem) -> Vec<String> {
+fn facts(p: &ProblemAst) -> Vec<String> {
     p.pairs[0]
         .state
         .iter()
@@ -15,7 +15,7 @@ fn facts(p: &Problem) -> Vec<String> {
             let mut a = a.clone();
             if let Atom::Pred(f) = &mut a
                 && f.pred.name == "depends"
-                && let Some(Term::List { items, .. }) = f.args.get_mut(1)
+                && let Some(TermAst::List { items, .. }) = f.args.get_mut(1)
             {
                 items.sort_by_key(print::term);
             }
@@ -24,7 +24,7 @@ fn facts(p: &Problem) -> Vec<String> {
         .collect()
 }
 
-fn arcas11_problem() -> (String, Problem) {
+fn arcas11_problem() -> (String, ProblemAst) {
     let scene = aerie::scene::arcas11_mission();
     let plan = aerie::assembly::plan(&scene).unwrap().plan;
     let ast = generate(&scene, &plan, &paper_allocation(), "uav_assembly").unwrap();

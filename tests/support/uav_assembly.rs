@@ -21,7 +21,7 @@
 //! let summary = check(&facts, &schedule).unwrap_or_else(|e| panic!("{}", e.join("\n")));
 //! ```
 
-use aerie::syntax::ast::{Atom, Problem, Term};
+use aerie::syntax::ast::{Atom, ProblemAst, TermAst};
 use aerie::temporal::{Schedule, TimedStep};
 use std::collections::BTreeMap;
 use std::fmt::Write;
@@ -44,24 +44,24 @@ pub struct Facts {
     pub capacity: BTreeMap<String, f64>,
 }
 
-fn name(t: &Term) -> Option<String> {
+fn name(t: &TermAst) -> Option<String> {
     match t {
-        Term::Const(n) => Some(n.name.to_lowercase()),
+        TermAst::Const(n) => Some(n.name.to_lowercase()),
         _ => None,
     }
 }
 
-fn number(t: &Term) -> Option<f64> {
+fn number(t: &TermAst) -> Option<f64> {
     match t {
-        Term::Num { value, .. } => Some(*value),
+        TermAst::Num { value, .. } => Some(*value),
         _ => None,
     }
 }
 
-fn names(t: &Term) -> Option<Vec<String>> {
+fn names(t: &TermAst) -> Option<Vec<String>> {
     match t {
-        Term::Nil(_) => Some(vec![]),
-        Term::List {
+        TermAst::Nil(_) => Some(vec![]),
+        TermAst::List {
             items, tail: None, ..
         } => items.iter().map(name).collect(),
         _ => None,
@@ -70,7 +70,7 @@ fn names(t: &Term) -> Option<Vec<String>> {
 
 impl Facts {
     /// The facts of the problem's first state; panics on a fact of the schema that is malformed.
-    pub fn of(problem: &Problem) -> Facts {
+    pub fn of(problem: &ProblemAst) -> Facts {
         let mut f = Facts::default();
         for atom in &problem.pairs[0].state {
             let Atom::Pred(a) = atom else { continue };

@@ -7,7 +7,7 @@ fn parse(text: &str) -> syntax::Parsed {
     syntax::parse(&Source::new("test.jshop", text))
 }
 
-fn domain(body: &str) -> Domain {
+fn domain(body: &str) -> DomainAst {
     let text = format!("(defdomain d ({body}))");
     match syntax::parse_domain(&Source::new("test.jshop", text)) {
         Ok(d) => d,
@@ -46,13 +46,16 @@ fn operator_parts() {
         panic!()
     };
     assert_eq!(op.head.name.name, "!a");
-    assert!(matches!(op.cost, Some(Term::Num { value, .. }) if value == 5.0));
+    assert!(matches!(op.cost, Some(TermAst::Num { value, .. }) if value == 5.0));
     assert!(matches!(&op.delete, Effects::List { items, .. } if items.len() == 1));
     let d = domain("(:operator (!b) nil ?d ?a)");
     let Element::Operator(op) = &d.elements[0] else {
         panic!()
     };
-    assert!(matches!(op.precondition, Precondition::Plain(Expr::Nil(_))));
+    assert!(matches!(
+        op.precondition,
+        Precondition::Plain(ExprAst::Nil(_))
+    ));
     assert!(matches!(&op.delete, Effects::Var(v) if v.name == "?d"));
     assert!(op.cost.is_none());
 }
@@ -68,18 +71,20 @@ fn names_fold_case_but_functions_keep_it() {
     };
     assert_eq!(m.head.name.name, "go");
     assert_eq!(m.branches[0].label.as_ref().unwrap().name, "lbl");
-    let Precondition::Plain(Expr::And { items, .. }) = &m.branches[0].precondition else {
+    let Precondition::Plain(ExprAst::And { items, .. }) = &m.branches[0].precondition else {
         panic!()
     };
-    let Expr::Assign {
-        value: Term::Call(c),
+    let ExprAst::Assign {
+        value: TermAst::Call(c),
         ..
     } = &items[1]
     else {
         panic!()
     };
     assert!(matches!(&c.fun, FunName::User { name, .. } if name == "MyFunc"));
-    let Expr::Call(c) = &items[2] else { panic!() };
+    let ExprAst::Call(c) = &items[2] else {
+        panic!()
+    };
     assert!(matches!(
         c.fun,
         FunName::Builtin {
@@ -152,11 +157,11 @@ fn task_lists_and_terms() {
     let TaskItem::Task(t) = &items[0] else {
         panic!()
     };
-    assert!(matches!(&t.args[0], Term::List { tail: Some(_), .. }));
-    assert!(matches!(t.args[1], Term::Nil(_)));
-    assert!(matches!(t.args[2], Term::Nil(_)));
-    assert!(matches!(t.args[4], Term::Call(_)));
-    assert!(matches!(t.args[5], Term::Num { value, .. } if value == -45.0));
+    assert!(matches!(&t.args[0], TermAst::List { tail: Some(_), .. }));
+    assert!(matches!(t.args[1], TermAst::Nil(_)));
+    assert!(matches!(t.args[2], TermAst::Nil(_)));
+    assert!(matches!(t.args[4], TermAst::Call(_)));
+    assert!(matches!(t.args[5], TermAst::Num { value, .. } if value == -45.0));
 }
 
 #[test]

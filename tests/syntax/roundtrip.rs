@@ -162,7 +162,7 @@ fn numbers_print_so_they_read_back() {
         let syntax::ast::Atom::Pred(a) = &p.pairs[0].state[0] else {
             panic!()
         };
-        let syntax::ast::Term::Num { value, .. } = a.args[0] else {
+        let syntax::ast::TermAst::Num { value, .. } = a.args[0] else {
             panic!()
         };
         assert_eq!(value.to_bits(), v.to_bits(), "{v}");

@@ -4,15 +4,15 @@
 use aerie::syntax::{Source, ast::*, parse_domain};
 use aerie::temporal::mtp;
 
-fn read(path: &str) -> Domain {
+fn read(path: &str) -> DomainAst {
     parse_domain(&Source::read(path).unwrap()).unwrap()
 }
 
-fn text(src: &str) -> Domain {
+fn text(src: &str) -> DomainAst {
     parse_domain(&Source::new("test.jshop", src)).unwrap()
 }
 
-fn operator<'a>(d: &'a Domain, name: &str) -> &'a Operator {
+fn operator<'a>(d: &'a DomainAst, name: &str) -> &'a Operator {
     d.elements
         .iter()
         .find_map(|e| match e {

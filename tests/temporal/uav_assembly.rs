@@ -702,14 +702,14 @@ fn the_fixture_travel_and_duration_data_are_the_scenes() {
             .args
             .iter()
             .filter_map(|t| match t {
-                aerie::syntax::ast::Term::Num { value, .. } => Some(*value),
+                aerie::syntax::ast::TermAst::Num { value, .. } => Some(*value),
                 _ => None,
             })
             .collect();
         if a.pred.name == "position" {
             found.push((nums[0] as usize, nums[1..].to_vec()));
         }
-        let aerie::syntax::ast::Term::Const(first) = &a.args[0] else {
+        let aerie::syntax::ast::TermAst::Const(first) = &a.args[0] else {
             continue;
         };
         let key = match a.pred.name.as_str() {

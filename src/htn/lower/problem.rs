@@ -73,7 +73,7 @@ impl<'d> ProblemReader<'d> {
 
     /// The problem: `p` is its tree (its states, if the reader kept them, are not read again:
     /// they went through [`ProblemReader::fact`]).
-    pub fn finish(mut self, p: &ast::Problem) -> Result<Problem, PlanError> {
+    pub fn finish(mut self, p: &ast::ProblemAst) -> Result<Problem, PlanError> {
         let d = self.domain;
         if p.domain.name != d.name {
             return Err(PlanError::new(
@@ -119,7 +119,7 @@ impl<'d> ProblemReader<'d> {
 }
 
 /// Lowers a parsed problem against a domain. Errors point into the problem file.
-pub fn problem(p: &ast::Problem, d: &Domain) -> Result<Problem, PlanError> {
+pub fn problem(p: &ast::ProblemAst, d: &Domain) -> Result<Problem, PlanError> {
     let mut r = ProblemReader::new(d);
     for (i, pair) in p.pairs.iter().enumerate() {
         pair.state.iter().for_each(|a| r.fact(i, a));

@@ -60,7 +60,7 @@ impl Refutation {
     /// (0-based) of the plan, such as `step 5 (plan.txt:7): (!drive t1 a b)`.
     pub fn lines(
         &self,
-        ast: &ast::Domain,
+        ast: &ast::DomainAst,
         domain: &Domain,
         names: Names<'_>,
         step: &dyn Fn(usize) -> String,

@@ -89,7 +89,7 @@ pub fn comparators(e: &Element) -> Vec<&FunName> {
 }
 
 /// Every call in a problem (in its initial states and task lists).
-pub fn problem_calls(p: &Problem) -> Vec<&Call> {
+pub fn problem_calls(p: &ProblemAst) -> Vec<&Call> {
     let mut names = Mentions::default();
     for pair in &p.pairs {
         pair.state.iter().for_each(|a| names.atom(a));

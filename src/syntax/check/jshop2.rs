@@ -119,7 +119,7 @@ pub fn java_name(name: &Name, kind: &str, out: &mut Vec<Diagnostic>) {
 }
 
 /// Warns when a problem has its domain's name: JSHOP2 writes both as `<name>.java`.
-pub fn same_name(p: &Problem, d: &Domain, out: &mut Vec<Diagnostic>) {
+pub fn same_name(p: &ProblemAst, d: &DomainAst, out: &mut Vec<Diagnostic>) {
     if p.name.name == d.name.name {
         out.push(
             Diagnostic::warning(

@@ -33,14 +33,14 @@ pub use jshop2::{is_java_class_name, java_name_like};
 /// a precondition may read) and the user functions the planning program registers.
 #[derive(Clone, Copy, Default)]
 pub struct DomainContext<'a> {
-    pub problems: &'a [&'a Problem],
+    pub problems: &'a [&'a ProblemAst],
     pub registered: Option<&'a Registered>,
 }
 
 /// A problem's domain, with the source its spans point into (for labels in the domain file).
 #[derive(Clone, Copy)]
 pub struct ProblemDomain<'a> {
-    pub domain: &'a Domain,
+    pub domain: &'a DomainAst,
     pub source: &'a Arc<Source>,
     pub registered: Option<&'a Registered>,
 }
@@ -51,7 +51,7 @@ struct Definitions<'a> {
 }
 
 impl<'a> Definitions<'a> {
-    fn of(d: &'a Domain) -> Self {
+    fn of(d: &'a DomainAst) -> Self {
         let mut by_name: HashMap<&str, Vec<&Head>> = HashMap::new();
         for e in &d.elements {
             let head = match e {
@@ -126,7 +126,7 @@ impl<'a> Definitions<'a> {
 }
 
 /// Checks a domain, with the problems read with it and the functions registered, if known.
-pub fn check_domain(d: &Domain, cx: DomainContext<'_>) -> Vec<Diagnostic> {
+pub fn check_domain(d: &DomainAst, cx: DomainContext<'_>) -> Vec<Diagnostic> {
     let defs = Definitions::of(d);
     let mut out = Vec::new();
     let none = Registered::default();
@@ -172,7 +172,7 @@ pub fn check_domain(d: &Domain, cx: DomainContext<'_>) -> Vec<Diagnostic> {
 }
 
 /// Checks a problem, against its domain when given.
-pub fn check_problem(p: &Problem, domain: Option<ProblemDomain<'_>>) -> Vec<Diagnostic> {
+pub fn check_problem(p: &ProblemAst, domain: Option<ProblemDomain<'_>>) -> Vec<Diagnostic> {
     let mut out = Vec::new();
     jshop2::java_name(&p.name, "problem", &mut out);
     for pair in &p.pairs {
@@ -203,7 +203,7 @@ pub fn check_problem(p: &Problem, domain: Option<ProblemDomain<'_>>) -> Vec<Diag
     out
 }
 
-fn check_against(p: &Problem, pd: ProblemDomain<'_>, out: &mut Vec<Diagnostic>) {
+fn check_against(p: &ProblemAst, pd: ProblemDomain<'_>, out: &mut Vec<Diagnostic>) {
     let d = pd.domain;
     if p.domain.name != d.name.name {
         out.push(

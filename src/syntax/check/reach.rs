@@ -16,7 +16,7 @@ use std::collections::HashSet;
 /// with the domain: with some, their initial states are all the facts there are; with none, a
 /// predicate only an initial state holds is reported only when it looks like a misspelling of
 /// one that an effect or axiom asserts.
-pub fn unreachable_predicates(d: &Domain, problems: &[&Problem], out: &mut Vec<Diagnostic>) {
+pub fn unreachable_predicates(d: &DomainAst, problems: &[&ProblemAst], out: &mut Vec<Diagnostic>) {
     let Some(asserted) = asserted(d) else {
         // A variable add list or atom can assert anything.
         return;
@@ -134,7 +134,7 @@ fn typo_of<'a>(name: &str, candidates: impl Iterator<Item = &'a str>) -> Option<
 
 /// The predicates an add list (plain or `forall`) or an axiom head asserts; `None` when a
 /// variable add list or a variable atom in one could assert anything.
-fn asserted(d: &Domain) -> Option<HashSet<&str>> {
+fn asserted(d: &DomainAst) -> Option<HashSet<&str>> {
     let mut out = HashSet::new();
     for e in &d.elements {
         match e {

@@ -25,22 +25,22 @@ pub struct Mentions<'a> {
 }
 
 impl<'a> Mentions<'a> {
-    pub fn term(&mut self, t: &'a Term) {
+    pub fn term(&mut self, t: &'a TermAst) {
         match t {
-            Term::Var(v) => self.vars.push(v),
-            Term::Const(n) => self.consts.push(n),
-            Term::Num { .. } | Term::Nil(_) => {}
-            Term::List { items, tail, .. } => {
+            TermAst::Var(v) => self.vars.push(v),
+            TermAst::Const(n) => self.consts.push(n),
+            TermAst::Num { .. } | TermAst::Nil(_) => {}
+            TermAst::List { items, tail, .. } => {
                 items.iter().for_each(|t| self.term(t));
                 if let Some(t) = tail {
                     self.term(t);
                 }
             }
-            Term::Call(c) => self.call(c),
+            TermAst::Call(c) => self.call(c),
         }
     }
 
-    pub fn terms(&mut self, ts: &'a [Term]) {
+    pub fn terms(&mut self, ts: &'a [TermAst]) {
         ts.iter().for_each(|t| self.term(t));
     }
 
@@ -59,19 +59,19 @@ impl<'a> Mentions<'a> {
         }
     }
 
-    pub fn expr(&mut self, e: &'a Expr) {
+    pub fn expr(&mut self, e: &'a ExprAst) {
         match e {
-            Expr::Nil(_) => {}
-            Expr::And { items, .. } | Expr::Or { items, .. } => {
+            ExprAst::Nil(_) => {}
+            ExprAst::And { items, .. } | ExprAst::Or { items, .. } => {
                 items.iter().for_each(|e| self.expr(e));
             }
-            Expr::Not { expr, .. } => self.expr(expr),
-            Expr::Imply {
+            ExprAst::Not { expr, .. } => self.expr(expr),
+            ExprAst::Imply {
                 premise,
                 consequence,
                 ..
             }
-            | Expr::Forall {
+            | ExprAst::Forall {
                 premise,
                 consequence,
                 ..
@@ -79,12 +79,12 @@ impl<'a> Mentions<'a> {
                 self.expr(premise);
                 self.expr(consequence);
             }
-            Expr::Assign { var, value, .. } => {
+            ExprAst::Assign { var, value, .. } => {
                 self.vars.push(var);
                 self.term(value);
             }
-            Expr::Call(c) => self.call(c),
-            Expr::Atom(a) => self.atom(a),
+            ExprAst::Call(c) => self.call(c),
+            ExprAst::Atom(a) => self.atom(a),
         }
     }
 

@@ -60,20 +60,20 @@ impl Parser<'_> {
     }
 
     /// `le`
-    pub(super) fn expr(&mut self) -> PResult<Expr> {
+    pub(super) fn expr(&mut self) -> PResult<ExprAst> {
         let t = self.peek();
         match t.tok {
             Tok::Reserved(Reserved::Nil) => {
                 self.bump();
-                Ok(Expr::Nil(t.span))
+                Ok(ExprAst::Nil(t.span))
             }
-            Tok::Var => self.var("").map(|v| Expr::Atom(Atom::Var(v))),
+            Tok::Var => self.var("").map(|v| ExprAst::Atom(Atom::Var(v))),
             Tok::LParen => self.list_expr(),
             _ => self.unexpected(LE),
         }
     }
 
-    fn exprs_until_close(&mut self) -> PResult<Vec<Expr>> {
+    fn exprs_until_close(&mut self) -> PResult<Vec<ExprAst>> {
         let mut items = Vec::new();
         while self.more() {
             items.push(self.expr()?);
@@ -81,11 +81,11 @@ impl Parser<'_> {
         Ok(items)
     }
 
-    fn list_expr(&mut self) -> PResult<Expr> {
+    fn list_expr(&mut self) -> PResult<ExprAst> {
         let second = self.peek2();
         match second.tok {
-            Tok::Id => return self.pred_atom().map(|a| Expr::Atom(Atom::Pred(a))),
-            Tok::Reserved(Reserved::Call) => return self.call().map(Expr::Call),
+            Tok::Id => return self.pred_atom().map(|a| ExprAst::Atom(Atom::Pred(a))),
+            Tok::Reserved(Reserved::Call) => return self.call().map(ExprAst::Call),
             _ => {}
         }
         self.open()?;
@@ -96,12 +96,12 @@ impl Parser<'_> {
                 }
                 let items = self.exprs_until_close()?;
                 let span = self.close("the conjunction")?;
-                Ok(Expr::And { items, span })
+                Ok(ExprAst::And { items, span })
             }
             Tok::Reserved(Reserved::Nil) | Tok::Var => {
                 let items = self.exprs_until_close()?;
                 let span = self.close("the conjunction")?;
-                Ok(Expr::And { items, span })
+                Ok(ExprAst::And { items, span })
             }
             Tok::Reserved(Reserved::Or) => {
                 self.bump();
@@ -110,7 +110,7 @@ impl Parser<'_> {
                 }
                 let items = self.exprs_until_close()?;
                 let span = self.close("the disjunction")?;
-                Ok(Expr::Or { items, span })
+                Ok(ExprAst::Or { items, span })
             }
             Tok::Reserved(Reserved::Not) => {
                 self.bump();
@@ -119,14 +119,14 @@ impl Parser<'_> {
                     "`(not`",
                     "`not` takes one expression; write (not (A B)) to negate a conjunction",
                 )?;
-                Ok(Expr::Not { expr, span })
+                Ok(ExprAst::Not { expr, span })
             }
             Tok::Reserved(Reserved::Imply) => {
                 self.bump();
                 let premise = Box::new(self.expr()?);
                 let consequence = Box::new(self.expr()?);
                 let span = self.close("`(imply`")?;
-                Ok(Expr::Imply {
+                Ok(ExprAst::Imply {
                     premise,
                     consequence,
                     span,
@@ -138,7 +138,7 @@ impl Parser<'_> {
                 let premise = Box::new(self.expr()?);
                 let consequence = Box::new(self.expr()?);
                 let span = self.close("`(forall`")?;
-                Ok(Expr::Forall {
+                Ok(ExprAst::Forall {
                     vars,
                     premise,
                     consequence,
@@ -150,7 +150,7 @@ impl Parser<'_> {
                 let var = self.var("the variable to assign")?;
                 let value = self.term("the value to assign")?;
                 let span = self.close("`(assign`")?;
-                Ok(Expr::Assign { var, value, span })
+                Ok(ExprAst::Assign { var, value, span })
             }
             Tok::Colon(ColonWord::First | ColonWord::SortBy) => self.unexpected_with_help(
                 "a logical expression",
@@ -231,7 +231,7 @@ impl Parser<'_> {
     }
 
     /// `terml`: terms up to the closing `)` (not consumed).
-    pub(super) fn terms(&mut self) -> PResult<Vec<Term>> {
+    pub(super) fn terms(&mut self) -> PResult<Vec<TermAst>> {
         let mut args = Vec::new();
         while self.more() {
             args.push(self.term("a term or `)`")?);
@@ -239,27 +239,27 @@ impl Parser<'_> {
         Ok(args)
     }
 
-    pub(super) fn term(&mut self, what: &str) -> PResult<Term> {
+    pub(super) fn term(&mut self, what: &str) -> PResult<TermAst> {
         let t = self.peek();
         match t.tok {
-            Tok::Var => self.var(what).map(Term::Var),
+            Tok::Var => self.var(what).map(TermAst::Var),
             Tok::Id => {
                 self.bump();
-                Ok(Term::Const(self.name_of(t)))
+                Ok(TermAst::Const(self.name_of(t)))
             }
             Tok::Num(value) => {
                 self.bump();
-                Ok(Term::Num {
+                Ok(TermAst::Num {
                     value,
                     span: t.span,
                 })
             }
             Tok::Reserved(Reserved::Nil) => {
                 self.bump();
-                Ok(Term::Nil(t.span))
+                Ok(TermAst::Nil(t.span))
             }
             Tok::LParen if self.peek2().tok == Tok::Reserved(Reserved::Call) => {
-                self.call().map(Term::Call)
+                self.call().map(TermAst::Call)
             }
             Tok::LParen => self.list_term(),
             _ => self.unexpected(what),
@@ -267,7 +267,7 @@ impl Parser<'_> {
     }
 
     /// `( T... [. TAIL] )`; `()` is `nil`.
-    fn list_term(&mut self) -> PResult<Term> {
+    fn list_term(&mut self) -> PResult<TermAst> {
         self.open()?;
         let mut items = Vec::new();
         while !matches!(self.peek().tok, Tok::RParen | Tok::Dot | Tok::Eof) {
@@ -286,9 +286,9 @@ impl Parser<'_> {
         }
         let span = self.close("the list")?;
         if items.is_empty() {
-            return Ok(Term::Nil(span));
+            return Ok(TermAst::Nil(span));
         }
-        Ok(Term::List { items, tail, span })
+        Ok(TermAst::List { items, tail, span })
     }
 
     /// `(call F ARGS...)`

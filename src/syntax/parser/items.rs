@@ -13,7 +13,7 @@ const PROBLEM_FORM: &str = "a problem is (defproblem NAME DOMAIN STATE TASK-LIST
 
 impl Parser<'_> {
     /// After `(defdomain`: `NAME (ELEMENT+))`.
-    pub(super) fn domain(&mut self) -> PResult<Domain> {
+    pub(super) fn domain(&mut self) -> PResult<DomainAst> {
         let start = self.bump().span; // defdomain
         let name = self.id("the domain name")?;
         if !self.at(Tok::LParen) {
@@ -41,7 +41,7 @@ impl Parser<'_> {
         self.element_depth = None;
         self.close("the element list")?;
         let span = self.close("the defdomain")?;
-        Ok(Domain {
+        Ok(DomainAst {
             name,
             elements,
             span: span.to(start),
@@ -205,7 +205,7 @@ impl Parser<'_> {
     }
 
     /// After `(defproblem`: `NAME DOMAIN (STATE TASKLIST)+)`.
-    pub(super) fn problem(&mut self) -> PResult<Problem> {
+    pub(super) fn problem(&mut self) -> PResult<ProblemAst> {
         self.bump(); // defproblem
         let name = self.id("the problem name")?;
         let domain = self.id("the domain name")?;
@@ -233,7 +233,7 @@ impl Parser<'_> {
             }
         }
         let span = self.close("the defproblem")?;
-        Ok(Problem {
+        Ok(ProblemAst {
             name,
             domain,
             pairs,

@@ -38,11 +38,11 @@ pub fn file(f: &File) -> String {
     plain(|p| p.file(f))
 }
 
-pub fn domain(d: &Domain) -> String {
+pub fn domain(d: &DomainAst) -> String {
     plain(|p| p.domain(d))
 }
 
-pub fn problem(p: &Problem) -> String {
+pub fn problem(p: &ProblemAst) -> String {
     plain(|pr| pr.problem(p))
 }
 
@@ -80,7 +80,7 @@ impl Printer<'_> {
         }
     }
 
-    fn domain(&mut self, d: &Domain) {
+    fn domain(&mut self, d: &DomainAst) {
         let at = d.span.start;
         self.w.open(at);
         self.w.word(self.w.token_from(at + 1), "defdomain");
@@ -99,7 +99,7 @@ impl Printer<'_> {
         self.w.raw("\n");
     }
 
-    fn problem(&mut self, p: &Problem) {
+    fn problem(&mut self, p: &ProblemAst) {
         let at = p.span.start;
         self.w.open(at);
         self.w.word(self.w.token_from(at + 1), "defproblem");
@@ -205,7 +205,7 @@ impl Printer<'_> {
 
     fn precondition_block(&mut self, p: &Precondition) {
         match p {
-            Precondition::Plain(Expr::And { items, span }) if items.len() > 1 => {
+            Precondition::Plain(ExprAst::And { items, span }) if items.len() > 1 => {
                 self.block(6, span.start, span.end, None, items, |p, e| p.expr(e));
             }
             _ => self.precondition(p),
@@ -238,7 +238,7 @@ impl Printer<'_> {
     }
 
     /// `(NAME ARG...)`
-    fn call_like(&mut self, name: &Name, args: &[Term], span: Span) {
+    fn call_like(&mut self, name: &Name, args: &[TermAst], span: Span) {
         self.w.open(span.start);
         self.name(name);
         args.iter().for_each(|a| self.term(a));
@@ -276,26 +276,26 @@ impl Printer<'_> {
         self.w.word(self.w.token_from(span.start + 1), keyword);
     }
 
-    fn expr(&mut self, e: &Expr) {
+    fn expr(&mut self, e: &ExprAst) {
         match e {
-            Expr::Nil(span) => self.w.word(span.start, "nil"),
+            ExprAst::Nil(span) => self.w.word(span.start, "nil"),
             // `(A B)` reads back as a conjunction: every expression starts with `(`, `nil` or `?`.
-            Expr::And { items, span } => {
+            ExprAst::And { items, span } => {
                 self.w.open(span.start);
                 items.iter().for_each(|e| self.expr(e));
                 self.w.close(span.end);
             }
-            Expr::Or { items, span } => {
+            ExprAst::Or { items, span } => {
                 self.keyword_list(*span, "or");
                 items.iter().for_each(|e| self.expr(e));
                 self.w.close(span.end);
             }
-            Expr::Not { expr, span } => {
+            ExprAst::Not { expr, span } => {
                 self.keyword_list(*span, "not");
                 self.expr(expr);
                 self.w.close(span.end);
             }
-            Expr::Imply {
+            ExprAst::Imply {
                 premise,
                 consequence,
                 span,
@@ -305,7 +305,7 @@ impl Printer<'_> {
                 self.expr(consequence);
                 self.w.close(span.end);
             }
-            Expr::Forall {
+            ExprAst::Forall {
                 vars,
                 premise,
                 consequence,
@@ -317,14 +317,14 @@ impl Printer<'_> {
                 self.expr(consequence);
                 self.w.close(span.end);
             }
-            Expr::Assign { var, value, span } => {
+            ExprAst::Assign { var, value, span } => {
                 self.keyword_list(*span, "assign");
                 self.w.word(var.span.start, &var.name);
                 self.term(value);
                 self.w.close(span.end);
             }
-            Expr::Call(c) => self.call(c),
-            Expr::Atom(a) => self.atom(a),
+            ExprAst::Call(c) => self.call(c),
+            ExprAst::Atom(a) => self.atom(a),
         }
     }
 
@@ -422,13 +422,13 @@ impl Printer<'_> {
         }
     }
 
-    fn term(&mut self, t: &Term) {
+    fn term(&mut self, t: &TermAst) {
         match t {
-            Term::Var(v) => self.w.word(v.span.start, &v.name),
-            Term::Const(n) => self.name(n),
-            Term::Num { value, span } => self.w.word(span.start, &number(*value)),
-            Term::Nil(span) => self.w.word(span.start, "nil"),
-            Term::List { items, tail, span } => {
+            TermAst::Var(v) => self.w.word(v.span.start, &v.name),
+            TermAst::Const(n) => self.name(n),
+            TermAst::Num { value, span } => self.w.word(span.start, &number(*value)),
+            TermAst::Nil(span) => self.w.word(span.start, "nil"),
+            TermAst::List { items, tail, span } => {
                 self.w.open(span.start);
                 items.iter().for_each(|t| self.term(t));
                 if let Some(tail) = tail {
@@ -438,7 +438,7 @@ impl Printer<'_> {
                 }
                 self.w.close(span.end);
             }
-            Term::Call(c) => self.call(c),
+            TermAst::Call(c) => self.call(c),
         }
     }
 
@@ -474,7 +474,7 @@ trait HasSpan {
     fn start(&self) -> usize;
 }
 
-impl HasSpan for Expr {
+impl HasSpan for ExprAst {
     fn start(&self) -> usize {
         self.span().start
     }
@@ -499,7 +499,7 @@ pub fn precondition(p: &Precondition) -> String {
     plain(|pr| pr.precondition(p))
 }
 
-pub fn expr(e: &Expr) -> String {
+pub fn expr(e: &ExprAst) -> String {
     plain(|p| p.expr(e))
 }
 
@@ -519,7 +519,7 @@ pub fn task(t: &TaskAtom) -> String {
     plain(|p| p.task(t))
 }
 
-pub fn term(t: &Term) -> String {
+pub fn term(t: &TermAst) -> String {
     plain(|p| p.term(t))
 }
 
@@ -559,13 +559,13 @@ macro_rules! display_with {
 
 display_with! {
     File => file,
-    Domain => domain,
-    Problem => problem,
+    DomainAst => domain,
+    ProblemAst => problem,
     Precondition => precondition,
-    Expr => expr,
+    ExprAst => expr,
     Atom => atom,
     Effects => effects,
     TaskList => task_list,
     TaskAtom => task,
-    Term => term,
+    TermAst => term,
 }

@@ -100,7 +100,7 @@ pub const ALREADY_TIMED: &str = "aerie::mtp::already_timed";
 /// The transformed domain, and what is needed to transform problems and read plans.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Mtp {
-    pub domain: Domain,
+    pub domain: DomainAst,
     /// The timed primitive task names (each with two more arguments in the output).
     pub timed: BTreeSet<String>,
     pub warnings: Vec<Warning>,
@@ -149,23 +149,23 @@ fn var(s: &str) -> Var {
         span: Span::default(),
     }
 }
-fn tvar(s: &str) -> Term {
-    Term::Var(var(s))
+fn tvar(s: &str) -> TermAst {
+    TermAst::Var(var(s))
 }
-fn num(v: f64) -> Term {
-    Term::Num {
+fn num(v: f64) -> TermAst {
+    TermAst::Num {
         value: v,
         span: Span::default(),
     }
 }
-fn atom(pred: &str, args: Vec<Term>) -> Atom {
+fn atom(pred: &str, args: Vec<TermAst>) -> Atom {
     Atom::Pred(PredAtom {
         pred: name(pred),
         args,
         span: Span::default(),
     })
 }
-fn call(op: Builtin, args: Vec<Term>) -> Call {
+fn call(op: Builtin, args: Vec<TermAst>) -> Call {
     Call {
         fun: FunName::Builtin {
             op,
@@ -175,15 +175,15 @@ fn call(op: Builtin, args: Vec<Term>) -> Call {
         span: Span::default(),
     }
 }
-fn assign(v: &str, value: Term) -> Expr {
-    Expr::Assign {
+fn assign(v: &str, value: TermAst) -> ExprAst {
+    ExprAst::Assign {
         var: var(v),
         value,
         span: Span::default(),
     }
 }
-fn conj(items: Vec<Expr>) -> Expr {
-    Expr::And {
+fn conj(items: Vec<ExprAst>) -> ExprAst {
+    ExprAst::And {
         items,
         span: Span::default(),
     }
@@ -195,7 +195,7 @@ struct Timelines {
 }
 
 impl Timelines {
-    fn key<'a>(&self, a: &'a PredAtom) -> Option<&'a [Term]> {
+    fn key<'a>(&self, a: &'a PredAtom) -> Option<&'a [TermAst]> {
         Some(key(*self.keys.get(&a.pred.name)?, &a.args))
     }
 }
@@ -220,7 +220,7 @@ struct Declared {
 }
 
 /// Reads the declarations; `Err` for a malformed one.
-fn declarations(domain: &Domain) -> Result<Declared, MtpError> {
+fn declarations(domain: &DomainAst) -> Result<Declared, MtpError> {
     let mut d = Declared::default();
     for e in &domain.elements {
         let Element::Axiom(ax) = e else { continue };
@@ -236,16 +236,16 @@ fn declarations(domain: &Domain) -> Result<Declared, MtpError> {
         let empty = ax.branches.len() == 1
             && matches!(
                 &ax.branches[0].precondition,
-                Precondition::Plain(Expr::Nil(_))
+                Precondition::Plain(ExprAst::Nil(_))
             )
-            || matches!(&ax.branches[0].precondition, Precondition::Plain(Expr::And { items, .. }) if items.is_empty());
+            || matches!(&ax.branches[0].precondition, Precondition::Plain(ExprAst::And { items, .. }) if items.is_empty());
         if !empty {
             return Err(bad("its precondition must be nil"));
         }
         if head.pred.name == DECL_TIMELINE {
             let (pred, k) = match head.args.as_slice() {
-                [Term::Const(p)] => (p, 1.0),
-                [Term::Const(p), Term::Num { value, .. }] => (p, *value),
+                [TermAst::Const(p)] => (p, 1.0),
+                [TermAst::Const(p), TermAst::Num { value, .. }] => (p, *value),
                 _ => return Err(bad("expected (mtp-timeline PREDICATE [KEY-ARGUMENTS])")),
             };
             if !(0.0..=64.0).contains(&k) || k.fract() != 0.0 {
@@ -265,7 +265,7 @@ fn declarations(domain: &Domain) -> Result<Declared, MtpError> {
                 }));
             }
             for a in &head.args {
-                let Term::Const(p) = a else {
+                let TermAst::Const(p) = a else {
                     return Err(bad(if exclusive {
                         "expected type names (unary predicates)"
                     } else {
@@ -285,12 +285,12 @@ fn declarations(domain: &Domain) -> Result<Declared, MtpError> {
 
 /// Whether the domain declares its timelines or exclusive resources (then `aerie validate`
 /// checks a timed domain's plans against them, grammar/mtp.md).
-pub fn declares(domain: &Domain) -> bool {
+pub fn declares(domain: &DomainAst) -> bool {
     declarations(domain).is_ok_and(|d| !d.timelines.is_empty() || !d.exclusive.is_empty())
 }
 
 /// The exclusive resource types `(:- (mtp-exclusive TYPE...) nil)` declares, in order.
-pub fn exclusive(domain: &Domain) -> Result<Vec<String>, MtpError> {
+pub fn exclusive(domain: &DomainAst) -> Result<Vec<String>, MtpError> {
     Ok(declarations(domain)?
         .exclusive
         .into_iter()
@@ -301,7 +301,7 @@ pub fn exclusive(domain: &Domain) -> Result<Vec<String>, MtpError> {
 /// The exclusive resource types, each once; `Err` for one that an operator changes or an axiom
 /// defines: MTP tests a step's arguments against the type when the step is applied, `aerie
 /// validate` against the initial state, and both must name the same resources.
-fn exclusive_types(domain: &Domain) -> Result<Vec<String>, MtpError> {
+fn exclusive_types(domain: &DomainAst) -> Result<Vec<String>, MtpError> {
     let mut types: Vec<(String, Span)> = Vec::new();
     for (t, span) in declarations(domain)?.exclusive {
         if !types.iter().any(|(u, _)| *u == t) {
@@ -359,42 +359,42 @@ fn effect_atoms(effects: &Effects) -> impl Iterator<Item = (&PredAtom, bool)> {
     })
 }
 
-fn term_vars<'a>(t: &'a Term, out: &mut HashSet<&'a str>) {
+fn term_vars<'a>(t: &'a TermAst, out: &mut HashSet<&'a str>) {
     match t {
-        Term::Var(v) => {
+        TermAst::Var(v) => {
             out.insert(&v.name);
         }
-        Term::List { items, tail, .. } => {
+        TermAst::List { items, tail, .. } => {
             items.iter().for_each(|i| term_vars(i, out));
             if let Some(t) = tail {
                 term_vars(t, out);
             }
         }
-        Term::Call(c) => c.args.iter().for_each(|a| term_vars(a, out)),
-        Term::Const(_) | Term::Num { .. } | Term::Nil(_) => {}
+        TermAst::Call(c) => c.args.iter().for_each(|a| term_vars(a, out)),
+        TermAst::Const(_) | TermAst::Num { .. } | TermAst::Nil(_) => {}
     }
 }
 
 /// Variables a precondition binds for sure-ish: everything outside `not`, `forall` and `imply`.
-fn bound_vars<'a>(e: &'a Expr, out: &mut HashSet<&'a str>) {
+fn bound_vars<'a>(e: &'a ExprAst, out: &mut HashSet<&'a str>) {
     match e {
-        Expr::And { items, .. } | Expr::Or { items, .. } => {
+        ExprAst::And { items, .. } | ExprAst::Or { items, .. } => {
             items.iter().for_each(|i| bound_vars(i, out))
         }
-        Expr::Assign { var, .. } => {
+        ExprAst::Assign { var, .. } => {
             out.insert(&var.name);
         }
-        Expr::Atom(Atom::Pred(p)) => p.args.iter().for_each(|a| term_vars(a, out)),
-        Expr::Atom(Atom::Var(_))
-        | Expr::Nil(_)
-        | Expr::Not { .. }
-        | Expr::Imply { .. }
-        | Expr::Forall { .. }
-        | Expr::Call(_) => {}
+        ExprAst::Atom(Atom::Pred(p)) => p.args.iter().for_each(|a| term_vars(a, out)),
+        ExprAst::Atom(Atom::Var(_))
+        | ExprAst::Nil(_)
+        | ExprAst::Not { .. }
+        | ExprAst::Imply { .. }
+        | ExprAst::Forall { .. }
+        | ExprAst::Call(_) => {}
     }
 }
 
-fn expr_of(p: &Precondition) -> &Expr {
+fn expr_of(p: &Precondition) -> &ExprAst {
     match p {
         Precondition::Plain(e) | Precondition::First { expr: e, .. } => e,
         Precondition::SortBy { expr, .. } => expr,
@@ -403,25 +403,25 @@ fn expr_of(p: &Precondition) -> &Expr {
 
 /// Positive atoms of the top-level conjunction (`reads`), and every other atom (`hidden`).
 fn precondition_atoms<'a>(
-    e: &'a Expr,
+    e: &'a ExprAst,
     top: bool,
     reads: &mut Vec<&'a PredAtom>,
     hidden: &mut Vec<&'a PredAtom>,
 ) {
     match e {
-        Expr::And { items, .. } => items
+        ExprAst::And { items, .. } => items
             .iter()
             .for_each(|i| precondition_atoms(i, top, reads, hidden)),
-        Expr::Or { items, .. } => items
+        ExprAst::Or { items, .. } => items
             .iter()
             .for_each(|i| precondition_atoms(i, false, reads, hidden)),
-        Expr::Not { expr, .. } => precondition_atoms(expr, false, reads, hidden),
-        Expr::Imply {
+        ExprAst::Not { expr, .. } => precondition_atoms(expr, false, reads, hidden),
+        ExprAst::Imply {
             premise,
             consequence,
             ..
         }
-        | Expr::Forall {
+        | ExprAst::Forall {
             premise,
             consequence,
             ..
@@ -429,14 +429,17 @@ fn precondition_atoms<'a>(
             precondition_atoms(premise, false, reads, hidden);
             precondition_atoms(consequence, false, reads, hidden);
         }
-        Expr::Atom(Atom::Pred(p)) if top => reads.push(p),
-        Expr::Atom(Atom::Pred(p)) => hidden.push(p),
-        Expr::Atom(Atom::Var(_)) | Expr::Nil(_) | Expr::Assign { .. } | Expr::Call(_) => {}
+        ExprAst::Atom(Atom::Pred(p)) if top => reads.push(p),
+        ExprAst::Atom(Atom::Pred(p)) => hidden.push(p),
+        ExprAst::Atom(Atom::Var(_))
+        | ExprAst::Nil(_)
+        | ExprAst::Assign { .. }
+        | ExprAst::Call(_) => {}
     }
 }
 
 /// Axiom predicates whose bodies (transitively) mention a timeline predicate.
-fn timeline_axioms(domain: &Domain, timelines: &Timelines) -> HashSet<String> {
+fn timeline_axioms(domain: &DomainAst, timelines: &Timelines) -> HashSet<String> {
     let mut deps: HashMap<&str, Vec<&str>> = HashMap::new();
     for e in &domain.elements {
         let Element::Axiom(ax) = e else { continue };
@@ -470,7 +473,7 @@ fn timeline_axioms(domain: &Domain, timelines: &Timelines) -> HashSet<String> {
 #[derive(Clone)]
 struct Touch<'a> {
     pred: &'a str,
-    key: &'a [Term],
+    key: &'a [TermAst],
 }
 
 impl PartialEq for Touch<'_> {
@@ -487,7 +490,7 @@ impl PartialEq for Touch<'_> {
 }
 
 /// A variable prefix used nowhere in the domain: no variable name starts with it.
-fn fresh_prefix(domain: &Domain) -> String {
+fn fresh_prefix(domain: &DomainAst) -> String {
     let vars = variable_names(domain);
     (0..)
         .map(|i| {
@@ -503,7 +506,7 @@ fn fresh_prefix(domain: &Domain) -> String {
 
 /// The name of every variable the domain writes, in any role (the variable lists of `forall`
 /// included, which nothing reads).
-fn variable_names(domain: &Domain) -> HashSet<&str> {
+fn variable_names(domain: &DomainAst) -> HashSet<&str> {
     let mut names = crate::syntax::check::walk::Mentions::default();
     let mut listed = Vec::new();
     for e in &domain.elements {
@@ -548,7 +551,7 @@ fn variable_names(domain: &Domain) -> HashSet<&str> {
 }
 
 /// A precondition's expression.
-fn pre(p: &Precondition) -> &Expr {
+fn pre(p: &Precondition) -> &ExprAst {
     match p {
         Precondition::Plain(e)
         | Precondition::First { expr: e, .. }
@@ -557,13 +560,13 @@ fn pre(p: &Precondition) -> &Expr {
 }
 
 /// The variable lists of the `forall`s in an expression.
-fn forall_vars<'a>(e: &'a Expr, out: &mut Vec<&'a Var>) {
+fn forall_vars<'a>(e: &'a ExprAst, out: &mut Vec<&'a Var>) {
     match e {
-        Expr::And { items, .. } | Expr::Or { items, .. } => {
+        ExprAst::And { items, .. } | ExprAst::Or { items, .. } => {
             items.iter().for_each(|e| forall_vars(e, out));
         }
-        Expr::Not { expr, .. } => forall_vars(expr, out),
-        Expr::Imply {
+        ExprAst::Not { expr, .. } => forall_vars(expr, out),
+        ExprAst::Imply {
             premise,
             consequence,
             ..
@@ -571,7 +574,7 @@ fn forall_vars<'a>(e: &'a Expr, out: &mut Vec<&'a Var>) {
             forall_vars(premise, out);
             forall_vars(consequence, out);
         }
-        Expr::Forall {
+        ExprAst::Forall {
             vars,
             premise,
             consequence,
@@ -581,13 +584,13 @@ fn forall_vars<'a>(e: &'a Expr, out: &mut Vec<&'a Var>) {
             forall_vars(premise, out);
             forall_vars(consequence, out);
         }
-        Expr::Nil(_) | Expr::Assign { .. } | Expr::Call(_) | Expr::Atom(_) => {}
+        ExprAst::Nil(_) | ExprAst::Assign { .. } | ExprAst::Call(_) | ExprAst::Atom(_) => {}
     }
 }
 
 /// A declaration naming a predicate the domain never mentions (a misspelt name would otherwise
 /// leave every real predicate without a timeline, and every step starting at 0).
-fn undeclarable(domain: &Domain, declared: &Declared) -> Option<MtpError> {
+fn undeclarable(domain: &DomainAst, declared: &Declared) -> Option<MtpError> {
     let mut names = crate::syntax::check::walk::Mentions::default();
     for e in &domain.elements {
         match e {
@@ -621,7 +624,7 @@ fn undeclarable(domain: &Domain, declared: &Declared) -> Option<MtpError> {
 
 /// The timeline predicates of a domain and the length of their keys: the declared ones, or
 /// every predicate a timed operator changes except bookkeeping and MTP's own `mtp-` atoms.
-pub fn timelines(domain: &Domain) -> Result<HashMap<String, usize>, MtpError> {
+pub fn timelines(domain: &DomainAst) -> Result<HashMap<String, usize>, MtpError> {
     let all = declarations(domain)?;
     let (declared, bookkeeping) = (&all.timelines, &all.bookkeeping);
     let mut keys: HashMap<String, usize> = HashMap::new();
@@ -656,7 +659,7 @@ pub fn timelines(domain: &Domain) -> Result<HashMap<String, usize>, MtpError> {
 }
 
 /// Transforms a clean domain (see the module documentation).
-pub fn domain(domain: &Domain) -> Result<Mtp, MtpError> {
+pub fn domain(domain: &DomainAst) -> Result<Mtp, MtpError> {
     let mut warnings = Vec::new();
     for e in &domain.elements {
         let own = match e {
@@ -738,7 +741,7 @@ pub fn domain(domain: &Domain) -> Result<Mtp, MtpError> {
         }
     }
     Ok(Mtp {
-        domain: Domain {
+        domain: DomainAst {
             name: domain.name.clone(),
             elements,
             span: domain.span,
@@ -769,7 +772,7 @@ fn stamp_tasks(list: &mut TaskList, timed: &BTreeSet<String>, prefix: &str, n: &
 /// The transformed domain as a file for JSHOP2 (`aerie mtp`): its name is made a Java class
 /// name (JSHOP2 compiles a domain into a class of that name, so `my-domain` would not compile;
 /// it becomes `my_domain`).
-pub fn jshop2_domain(mtp: &Mtp) -> Domain {
+pub fn jshop2_domain(mtp: &Mtp) -> DomainAst {
     let mut d = mtp.domain.clone();
     d.name.name = java_name_like(&d.name.name);
     d
@@ -778,7 +781,7 @@ pub fn jshop2_domain(mtp: &Mtp) -> Domain {
 /// The transformed problem as a file for JSHOP2 (`aerie mtp --problem`): [`problem`], with its
 /// name and its domain's made Java class names as [`jshop2_domain`] does (`delivery-2` becomes
 /// `delivery_2`).
-pub fn jshop2_problem(problem: &Problem, mtp: &Mtp) -> Problem {
+pub fn jshop2_problem(problem: &ProblemAst, mtp: &Mtp) -> ProblemAst {
     let mut p = self::problem(problem, mtp);
     p.name.name = java_name_like(&p.name.name);
     p.domain.name = java_name_like(&p.domain.name);
@@ -786,7 +789,7 @@ pub fn jshop2_problem(problem: &Problem, mtp: &Mtp) -> Problem {
 }
 
 /// The problem to plan with an MTP domain: two fresh variables for every timed primitive task.
-pub fn problem(problem: &Problem, mtp: &Mtp) -> Problem {
+pub fn problem(problem: &ProblemAst, mtp: &Mtp) -> ProblemAst {
     let mut p = problem.clone();
     let prefix = "?mtp-";
     let mut n = 0;

@@ -6,19 +6,19 @@ use super::*;
 /// `(or (mtp-time-P KEY... ?w ?r) ((not (mtp-time-P KEY... ?w ?r)) (assign ?w 0) (assign ?r 0)))`.
 /// Exactly one disjunct holds (a timeline has at most one time atom), and the stored atom is
 /// found with one indexed lookup; no guard atoms, no axiom.
-fn time_query(t: &Touch, w: &str, r: &str) -> Expr {
+fn time_query(t: &Touch, w: &str, r: &str) -> ExprAst {
     let mut args = t.key.to_vec();
     args.extend([tvar(w), tvar(r)]);
-    let stored = Expr::Atom(atom(&format!("mtp-time-{}", t.pred), args));
+    let stored = ExprAst::Atom(atom(&format!("mtp-time-{}", t.pred), args));
     let untouched = conj(vec![
-        Expr::Not {
+        ExprAst::Not {
             expr: Box::new(stored.clone()),
             span: Span::default(),
         },
         assign(w, num(0.0)),
         assign(r, num(0.0)),
     ]);
-    Expr::Or {
+    ExprAst::Or {
         items: vec![stored, untouched],
         span: Span::default(),
     }
@@ -28,16 +28,16 @@ fn time_query(t: &Touch, w: &str, r: &str) -> Expr {
 /// `(or (mtp-busy C ?e) ((not (mtp-busy C ?e)) (assign ?e 0)))`. A resource is only ever
 /// written, so one time is all it needs. A term that is no resource never gets a `mtp-busy`
 /// atom, so it reads 0 and delays nothing.
-fn busy_query(c: &Term, e: &str) -> Expr {
-    let stored = Expr::Atom(atom(BUSY, vec![c.clone(), tvar(e)]));
+fn busy_query(c: &TermAst, e: &str) -> ExprAst {
+    let stored = ExprAst::Atom(atom(BUSY, vec![c.clone(), tvar(e)]));
     let untouched = conj(vec![
-        Expr::Not {
+        ExprAst::Not {
             expr: Box::new(stored.clone()),
             span: Span::default(),
         },
         assign(e, num(0.0)),
     ]);
-    Expr::Or {
+    ExprAst::Or {
         items: vec![stored, untouched],
         span: Span::default(),
     }
@@ -46,15 +46,15 @@ fn busy_query(c: &Term, e: &str) -> Expr {
 /// `(forall nil (or (TYPE C)...) ((mtp-busy C T)))`: the busy atom of `C`, changed only when `C`
 /// is of an exclusive type (known only when the step is applied: the effect list is
 /// conditional through `forall`, which binds nothing here).
-fn busy_effect(c: &Term, t: &str, types: &[String]) -> Effect {
-    let mut tests: Vec<Expr> = types
+fn busy_effect(c: &TermAst, t: &str, types: &[String]) -> Effect {
+    let mut tests: Vec<ExprAst> = types
         .iter()
-        .map(|ty| Expr::Atom(atom(ty, vec![c.clone()])))
+        .map(|ty| ExprAst::Atom(atom(ty, vec![c.clone()])))
         .collect();
     let condition = if tests.len() == 1 {
         tests.pop().expect("one type")
     } else {
-        Expr::Or {
+        ExprAst::Or {
             items: tests,
             span: Span::default(),
         }
@@ -76,14 +76,14 @@ fn stored(t: &Touch, w: &str, r: &str) -> Effect {
 
 /// `?out` = max(a, b), inline (JSHOP2 has no max, and an axiom costs more): exactly one of
 /// `(or (and (call >= A B) (assign ?out A)) (and (call < A B) (assign ?out B)))` holds.
-fn max(a: Term, b: Term, out: &str) -> Expr {
-    let branch = |op, pick: &Term| {
+fn max(a: TermAst, b: TermAst, out: &str) -> ExprAst {
+    let branch = |op, pick: &TermAst| {
         conj(vec![
-            Expr::Call(call(op, vec![a.clone(), b.clone()])),
+            ExprAst::Call(call(op, vec![a.clone(), b.clone()])),
             assign(out, pick.clone()),
         ])
     };
-    Expr::Or {
+    ExprAst::Or {
         items: vec![branch(Builtin::MoreEq, &a), branch(Builtin::Less, &b)],
         span: Span::default(),
     }
@@ -102,7 +102,7 @@ fn with_effects(effects: &Effects, extra: Vec<Effect>) -> Effects {
 }
 
 /// A term of the head, equal to another when written the same.
-struct Named<'a>(&'a Term);
+struct Named<'a>(&'a TermAst);
 
 impl PartialEq for Named<'_> {
     fn eq(&self, other: &Self) -> bool {
@@ -197,14 +197,14 @@ pub(super) fn operator(
     let (reads, writes) = touches(reads, writes);
     // every constant or variable argument of the head may name an exclusive resource, which the
     // step then writes (a resource's timeline is its own, apart from the predicates' timelines)
-    let busy: Vec<&Term> = if exclusive.is_empty() {
+    let busy: Vec<&TermAst> = if exclusive.is_empty() {
         vec![]
     } else {
         let named = op
             .head
             .args
             .iter()
-            .filter(|a| matches!(a, Term::Var(_) | Term::Const(_)));
+            .filter(|a| matches!(a, TermAst::Var(_) | TermAst::Const(_)));
         touches(std::iter::empty(), named.map(Named)).1
     }
     .into_iter()
@@ -218,8 +218,8 @@ pub(super) fn operator(
     // the precondition binds: a replayed plan's duration is then checked by matching the head
     // or the precondition. Otherwise a variable assigned the cost and compared with it.
     let plain_cost = match &cost {
-        Term::Num { .. } => true,
-        Term::Var(x) => bound.contains(x.name.as_str()),
+        TermAst::Num { .. } => true,
+        TermAst::Var(x) => bound.contains(x.name.as_str()),
         _ => false,
     };
     let duration = if plain_cost { cost.clone() } else { tvar(&dur) };
@@ -267,22 +267,25 @@ pub(super) fn operator(
     // a replayed plan binds the start (and a computed duration) in the head, where `assign`
     // keeps a wrong value: compare them with what they should be
     pre_items.push(assign(&start, prev.clone()));
-    pre_items.push(Expr::Call(call(Builtin::Equal, vec![tvar(&start), prev])));
+    pre_items.push(ExprAst::Call(call(
+        Builtin::Equal,
+        vec![tvar(&start), prev],
+    )));
     if !plain_cost {
-        pre_items.push(Expr::Call(call(
+        pre_items.push(ExprAst::Call(call(
             Builtin::Equal,
             vec![tvar(&dur), cost.clone()],
         )));
     }
     pre_items.push(assign(
         &end,
-        Term::Call(call(Builtin::Plus, vec![tvar(&start), duration.clone()])),
+        TermAst::Call(call(Builtin::Plus, vec![tvar(&start), duration.clone()])),
     ));
     pre_items.extend(after);
 
     let expr = match pre {
-        Expr::Nil(_) => conj(pre_items),
-        Expr::And { items, .. } => conj(items.iter().cloned().chain(pre_items).collect()),
+        ExprAst::Nil(_) => conj(pre_items),
+        ExprAst::And { items, .. } => conj(items.iter().cloned().chain(pre_items).collect()),
         other => conj(std::iter::once(other.clone()).chain(pre_items).collect()),
     };
     let precondition = match &op.precondition {

@@ -9,7 +9,7 @@ use super::*;
 /// precondition of a method branch that calls it with `S` and `D` as its last two arguments.
 /// That is how the IPC-2002 SimpleTime domains and `domains/airlift.jshop` keep time; a clean
 /// domain's operators take their duration from their cost.
-pub(super) fn shop2(domain: &Domain, ops: &[&Operator]) -> Result<(), MtpError> {
+pub(super) fn shop2(domain: &DomainAst, ops: &[&Operator]) -> Result<(), MtpError> {
     let Some(first) = ops.first() else {
         return Ok(());
     };
@@ -64,41 +64,43 @@ fn calls<'a>(list: &'a TaskList, f: &mut impl FnMut(&'a TaskAtom)) {
 }
 
 /// Whether `e` holds a `(call + ...)` with both `s` and `d` among its arguments.
-fn adds(e: &Expr, s: &Term, d: &Term) -> bool {
-    let term = |t: &Term| term_adds(t, s, d);
+fn adds(e: &ExprAst, s: &TermAst, d: &TermAst) -> bool {
+    let term = |t: &TermAst| term_adds(t, s, d);
     match e {
-        Expr::And { items, .. } | Expr::Or { items, .. } => items.iter().any(|i| adds(i, s, d)),
-        Expr::Not { expr, .. } => adds(expr, s, d),
-        Expr::Imply {
+        ExprAst::And { items, .. } | ExprAst::Or { items, .. } => {
+            items.iter().any(|i| adds(i, s, d))
+        }
+        ExprAst::Not { expr, .. } => adds(expr, s, d),
+        ExprAst::Imply {
             premise,
             consequence,
             ..
         }
-        | Expr::Forall {
+        | ExprAst::Forall {
             premise,
             consequence,
             ..
         } => adds(premise, s, d) || adds(consequence, s, d),
-        Expr::Assign { value, .. } => term(value),
-        Expr::Call(c) => call_adds(c, s, d),
-        Expr::Atom(Atom::Pred(p)) => p.args.iter().any(term),
-        Expr::Atom(Atom::Var(_)) | Expr::Nil(_) => false,
+        ExprAst::Assign { value, .. } => term(value),
+        ExprAst::Call(c) => call_adds(c, s, d),
+        ExprAst::Atom(Atom::Pred(p)) => p.args.iter().any(term),
+        ExprAst::Atom(Atom::Var(_)) | ExprAst::Nil(_) => false,
     }
 }
 
-fn term_adds(t: &Term, s: &Term, d: &Term) -> bool {
+fn term_adds(t: &TermAst, s: &TermAst, d: &TermAst) -> bool {
     match t {
-        Term::Call(c) => call_adds(c, s, d),
-        Term::List { items, tail, .. } => {
+        TermAst::Call(c) => call_adds(c, s, d),
+        TermAst::List { items, tail, .. } => {
             items.iter().any(|i| term_adds(i, s, d))
                 || tail.as_deref().is_some_and(|t| term_adds(t, s, d))
         }
-        Term::Var(_) | Term::Const(_) | Term::Num { .. } | Term::Nil(_) => false,
+        TermAst::Var(_) | TermAst::Const(_) | TermAst::Num { .. } | TermAst::Nil(_) => false,
     }
 }
 
-fn call_adds(c: &Call, s: &Term, d: &Term) -> bool {
-    let same = |a: &Term, b: &Term| a.to_string() == b.to_string();
+fn call_adds(c: &Call, s: &TermAst, d: &TermAst) -> bool {
+    let same = |a: &TermAst, b: &TermAst| a.to_string() == b.to_string();
     let plus = matches!(
         c.fun,
         FunName::Builtin {

@@ -147,7 +147,7 @@ fn line_starts(text: &str) -> Vec<usize> {
 pub fn plan_steps(
     plan: &Source,
     steps: &[PlanLine],
-    problem: &ast::Problem,
+    problem: &ast::ProblemAst,
     domain: &Domain,
 ) -> Result<(Problem, Vec<GroundStep>), Diagnostics> {
     let mut text = format!("(defproblem validate {} nil (", problem.domain.name);
@@ -222,10 +222,10 @@ fn times_of(internal: bool, args: &[Term]) -> Option<(f64, f64)> {
 
 /// What [`run`] knows about the domain.
 struct Setup<'s> {
-    ast: ast::Domain,
+    ast: ast::DomainAst,
     domain: Domain,
     problem: Problem,
-    problem_ast: ast::Problem,
+    problem_ast: ast::ProblemAst,
     /// `mtp`: the timed operators of the clean domain (their plan steps carry two times more).
     mtp_timed: Option<HashSet<Sym>>,
     /// The plans are checked as `aerie plan --mtp` makes them (asked, or recognised).
