@@ -74,9 +74,8 @@ fn start(domain: Option<PathBuf>, problem: Option<PathBuf>, script: Option<PathB
     let mut files: Vec<PathBuf> = domain.into_iter().chain(problem).collect();
     files.sort_by_key(|p| Session::is_problem_file(p));
     for p in &files {
-        if let Err(session::Failed(m)) = s.load(p) {
-            say!("error: {m}");
-            s.failed = true;
+        if let Err(failed) = s.load(p) {
+            s.fail(failed);
         }
     }
     let read = |p: Option<&Path>| -> Result<String, String> {

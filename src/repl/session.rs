@@ -101,12 +101,23 @@ impl Default for Session {
     }
 }
 
-/// An error of a command, printed as `error: ...`.
-pub struct Failed(pub String);
+/// Why an entry failed: a message, printed as `error: ...` (a command used wrongly, or one the
+/// session is not ready for), or a stage's typed error, drawn with its code and help as `aerie`
+/// draws it ([`crate::Error::render`]).
+pub enum Failed {
+    Message(String),
+    Error(Box<crate::Error>),
+}
 
 impl<T: Into<String>> From<T> for Failed {
     fn from(s: T) -> Self {
-        Failed(s.into())
+        Failed::Message(s.into())
+    }
+}
+
+impl From<crate::Error> for Failed {
+    fn from(e: crate::Error) -> Self {
+        Failed::Error(Box::new(e))
     }
 }
 
@@ -242,20 +253,26 @@ impl Session {
         } else if text.starts_with('(') {
             self.form(&name, text)
         } else {
-            Err(Failed(format!(
+            Err(Failed::Message(format!(
                 "`{}` is neither a command nor a form: `:help` lists the commands",
                 text.lines().next().unwrap_or("")
             )))
         };
         match result {
             Ok(()) => {}
-            Err(Failed(m)) if m == "quit" => return Flow::Quit,
-            Err(Failed(m)) => {
-                say!("error: {m}");
-                self.failed = true;
-            }
+            Err(Failed::Message(m)) if m == "quit" => return Flow::Quit,
+            Err(failed) => self.fail(failed),
         }
         Flow::Continue
+    }
+
+    /// Prints why an entry failed and marks it as failed.
+    pub fn fail(&mut self, failed: Failed) {
+        match failed {
+            Failed::Message(m) => say!("error: {m}"),
+            Failed::Error(e) => say!("{}", e.render(false).trim_end()),
+        }
+        self.failed = true;
     }
 
     /// A typed form: a domain, a problem, domain elements or atoms for the state.
@@ -484,7 +501,7 @@ impl Session {
         let src = Source::read(path).map_err(|d| d.message)?;
         let is_problem = matches!(syntax::parse(&src).file, Some(ast::File::Problem(_)));
         if is_problem && self.world.is_none() {
-            return Err(Failed(format!(
+            return Err(Failed::Message(format!(
                 "{} is a problem, and no domain is loaded: load its domain first (`:load DOMAIN`, \
                  or `aerie repl DOMAIN PROBLEM`)",
                 path.display()
@@ -519,7 +536,7 @@ impl Session {
         let w = self.world()?;
         let text = print::domain(&w.ast);
         crate::output::write_atomic(path, text.as_bytes(), &w.files())
-            .map_err(|e| e.to_string())?;
+            .map_err(crate::Error::from)?;
         say!(
             "saved the domain {} ({} elements) to {}",
             w.domain.name,

@@ -7,7 +7,7 @@ use crate::htn::{State, java_double};
 use crate::report::gantt;
 use crate::syntax::{Diagnostics, print};
 use crate::temporal::read::schedule;
-use crate::temporal::{Layout, Schedule, mtp};
+use crate::temporal::{Layout, Schedule, ScheduleError, mtp};
 
 impl Session {
     /// `:mtp` applies MTP to the domain and problem (the state is kept); `:mtp show` prints the
@@ -85,19 +85,23 @@ impl Session {
         Ok(())
     }
 
-    /// The schedule of plan `k` (1-based) of the last `:plan`, planning now if there is none.
+    /// The schedule of plan `k` (1-based) of the last `:plan`, planning now if there is none:
+    /// as `aerie plan --format timed` and `aerie gantt`, a layout's type that names no constant
+    /// fails ([`Layout::check`]), and so does a plan without a timed step.
     fn schedule(&mut self, k: usize, layout: &Layout) -> Result<Schedule, Failed> {
         if self.last.is_none() {
             self.plan("")?;
         }
         let (last, i) = self.last_plan(k)?;
+        layout.check(&last.problem).map_err(crate::Error::from)?;
         let sol = &last.solution;
         let s = schedule(&sol.plans[i], &last.problem, sol.part_of[i], layout);
         if s.steps.is_empty() {
-            return Err(format!(
-                "plan {k} has no timed steps (a timed step's last two arguments are its start and duration): `:mtp` first for a clean domain"
-            )
-            .into());
+            let untimed = ScheduleError::Untimed {
+                name: last.problem.source.name.clone(),
+                plan: k,
+            };
+            return Err(crate::Error::from(untimed).into());
         }
         Ok(s)
     }
@@ -136,7 +140,7 @@ impl Session {
         let svg = gantt::svg(&s, &gantt::GanttOptions::default());
         let inputs = self.world()?.files();
         crate::output::write_atomic(file.as_ref(), svg.as_bytes(), &inputs)
-            .map_err(|e| e.to_string())?;
+            .map_err(crate::Error::from)?;
         say!(
             "wrote the Gantt chart of plan 1 to {file}: {} on {}, makespan {}",
             count(s.steps.len(), "timed step"),

@@ -105,7 +105,7 @@ pub enum ScheduleError {
     #[diagnostic(
         code(aerie::temporal::untimed),
         help(
-            "a timed step has a start and a duration: plan a clean domain with `aerie plan --mtp` (or a timed domain); an untimed plan prints with `--format text` or `jshop2`"
+            "a timed step has a start and a duration: plan a clean domain with Multi-Timeline Preprocessing (`aerie plan --mtp`, `:mtp` in the REPL) or plan a timed domain; an untimed plan prints with `--format text` or `jshop2`"
         )
     )]
     Untimed { name: String, plan: usize },

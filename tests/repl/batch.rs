@@ -157,6 +157,59 @@ fn time_script() {
     assert_eq!(svg, std::fs::read_to_string(&cli_svg).unwrap());
 }
 
+/// The output of each entry of a transcript, by the entry's first line.
+fn outputs(transcript: &str) -> Vec<(&str, &str)> {
+    transcript
+        .split("aerie> ")
+        .skip(1)
+        .map(|e| e.split_once('\n').unwrap_or((e, "")))
+        .collect()
+}
+
+#[test]
+fn time_commands_fail_with_the_schedules_codes() {
+    // `:timed` and `:gantt` fail as `aerie plan --format timed` and `aerie gantt` do: an
+    // untimed plan, a `--rows` type without constants, a chart that cannot be written, each
+    // drawn with its code and help; nothing is written.
+    let dir = tempfile::tempdir().unwrap();
+    let tmp = dir.path().display();
+    let script = dir.path().join("time_errors.repl");
+    let entries = [
+        ":load domains/delivery.jshop",
+        ":load problems/delivery.jshop",
+        ":timed",
+        &format!(":gantt {tmp}/chart.svg"),
+        ":mtp",
+        &format!(":gantt {tmp}/chart.svg --rows airplane"),
+        &format!(":gantt {tmp}/no-such-dir/chart.svg"),
+    ];
+    std::fs::write(&script, entries.join("\n")).unwrap();
+    let text = transcript(&script, 1);
+    let out = outputs(&text);
+    // (an entry that plans first prints the plan, then its error)
+    let failed: Vec<(&str, &str)> = out
+        .iter()
+        .filter_map(|(e, o)| Some((*e, o.lines().find(|l| l.starts_with("aerie::"))?)))
+        .collect();
+    assert_eq!(
+        failed,
+        [
+            (entries[2], "aerie::temporal::untimed"),
+            (entries[3], "aerie::temporal::untimed"),
+            (entries[5], "aerie::temporal::no_constants"),
+            (entries[6], "aerie::output::io"),
+        ],
+        "{text}"
+    );
+    assert!(out[2].1.contains("plan 1 has no timed step"), "{text}");
+    assert!(out[2].1.contains("`:mtp` in the REPL"), "{text}");
+    assert!(
+        out[5].1.contains("no constant of type `airplane`"),
+        "{text}"
+    );
+    assert!(!dir.path().join("chart.svg").exists());
+}
+
 #[test]
 fn standard_input_that_is_not_a_terminal_is_a_script() {
     let script = std::fs::read_to_string(Path::new(ROOT).join("tests/repl/endless.repl")).unwrap();
