@@ -51,7 +51,8 @@ use state::State;
 use std::cmp::Ordering;
 use std::time::Instant;
 
-/// Settings of the search. `Settings::default()` is what `aerie allocate` uses.
+/// Settings of the search. `Settings::default()` is the paper's objective's (`aerie allocate
+/// --objective travel-balance`); `mission::optimise::settings` the makespan objective's.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Settings {
     /// Seed of the local search's random moves: the same seed gives the same allocation.

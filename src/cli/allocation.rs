@@ -11,8 +11,9 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
-/// Allocate the assembly tasks to the UAVs (First Fit Decreasing, then Late Acceptance) and
-/// write allocation.json: the UAV(s) that carry each part, each UAV's route and the score.
+/// Allocate the assembly tasks to the UAVs (by default for the least makespan of the timed
+/// plan, as `aerie mission`; or the paper's travel and balance) and write allocation.json: the
+/// UAV(s) that carry each part, each UAV's route and the score.
 #[derive(Args, Debug)]
 pub struct AllocateArgs {
     /// Scene file (TOML) with its site and fleet; without it, the embedded `problems/arcas11`.
@@ -36,21 +37,26 @@ pub struct AllocateArgs {
     /// Late Acceptance's history length (default: 400 for travel-balance, 20000 for makespan).
     #[arg(long, value_name = "STEPS")]
     history: Option<usize>,
-    /// Stop the local search after this many steps (default: 200000; 400000 in each of the
-    /// makespan objective's 4 runs) ...
-    #[arg(long, value_name = "N")]
+    /// Stop the local search after this many steps (default: 200000 for travel-balance;
+    /// 400000 in each of the makespan objective's 4 runs) ...
+    #[arg(long, value_name = "N", visible_alias = "allocation-steps")]
     steps: Option<u64>,
     /// ... after this many steps without improvement (default: 20000; 200000 for makespan) ...
     #[arg(long, value_name = "N")]
     unimproved: Option<u64>,
     /// ... or after this many seconds.
-    #[arg(long, default_value_t = Settings::default().time_limit)]
+    #[arg(
+        long,
+        value_name = "SECS",
+        visible_alias = "allocation-time-limit",
+        default_value_t = Settings::default().time_limit
+    )]
     time_limit: f64,
-    /// What the allocation minimises: the paper's travel time and balance, or the makespan of
-    /// the timed plan (then travel and balance), searched from the travel + balance result on
-    /// the mission's timing model, allocations and part orders, the result planned by the HTN
-    /// planner, which must agree.
-    #[arg(long, value_enum, default_value_t = Objective::TravelBalance)]
+    /// What the allocation minimises (as `aerie mission`): the makespan of the timed plan
+    /// (then travel and balance), searched on the mission's timing model, allocations and part
+    /// orders, the result planned by the HTN planner, which must agree; or the paper's travel
+    /// time and balance.
+    #[arg(long, value_enum, default_value_t = Objective::Makespan)]
     objective: Objective,
     /// With the makespan objective: keep the domain's own order of the parts (search the
     /// allocation only, not the problem's `priority` facts).

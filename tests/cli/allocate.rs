@@ -8,9 +8,10 @@ fn aerie() -> Command {
 }
 
 #[test]
-fn allocate_without_a_scene_allocates_the_embedded_arcas11() {
+fn allocate_without_a_scene_allocates_the_embedded_arcas11_for_the_least_makespan() {
+    let args = ["allocate", "--seed", "3", "--allocation-steps", "3000"];
     let out = aerie()
-        .args(["allocate", "--seed", "3"])
+        .args(args)
         .assert()
         .success()
         .stderr(predicate::str::contains(
@@ -20,8 +21,9 @@ fn allocate_without_a_scene_allocates_the_embedded_arcas11() {
         .stdout
         .clone();
     let text = String::from_utf8(out).unwrap();
-    assert!(text.contains("\"name\": \"travel+balance\""), "{text}");
-    let again = aerie().args(["allocate", "--seed", "3"]).output().unwrap();
+    assert!(text.contains("\"name\": \"makespan\""), "{text}");
+    assert!(text.contains("\"step_limit\": 3000"), "{text}");
+    let again = aerie().args(args).output().unwrap();
     assert_eq!(again.stdout, text.as_bytes(), "same seed, same bytes");
 }
 
@@ -132,6 +134,8 @@ fn in_a_terminal(extra: &[&str]) -> String {
     cmd.args([
         "allocate",
         &scene,
+        "--objective",
+        "travel-balance",
         "--steps",
         "1000000",
         "--unimproved",
@@ -185,7 +189,7 @@ fn allocate_exact_proves_the_optimum_and_records_it() {
         "{said}"
     );
     // a limit too short for the proof: the best allocation found and a bound below it
-    let (json, said) = allocated(&["--exact", "--time-limit", "0.02"]);
+    let (json, said) = allocated(&["--exact", "--allocation-time-limit", "0.02"]);
     let exact = &json["exact"];
     assert_eq!(exact["proven"], false, "{json}");
     let (best, bound) = (exact["makespan"].as_f64().unwrap(), exact["bound"].as_f64());
@@ -227,7 +231,12 @@ fn allocate_objective_makespan_searches_the_timing_model_and_the_planner_confirm
     assert_eq!(json["search"]["settings"]["orders"], false);
     assert_eq!(json["order"], serde_json::Value::Null);
     aerie()
-        .args(["allocate", "--domain-order"])
+        .args([
+            "allocate",
+            "--objective",
+            "travel-balance",
+            "--domain-order",
+        ])
         .assert()
         .failure()
         .stderr(predicate::str::contains(
