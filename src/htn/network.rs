@@ -61,7 +61,10 @@ impl Net {
     }
 
     /// `items` followed by `rest`.
-    pub fn prepend(items: Vec<Item>, rest: Net) -> Net {
+    pub fn prepend(
+        items: impl IntoIterator<Item = Item, IntoIter: DoubleEndedIterator>,
+        rest: Net,
+    ) -> Net {
         items
             .into_iter()
             .rev()
@@ -77,10 +80,10 @@ impl Net {
     }
 
     /// The network with the task at `path` replaced by `items`.
-    pub fn replace(&self, path: &[u32], items: Vec<Item>) -> Net {
+    pub fn replace(&self, path: &[u32], items: &[Item]) -> Net {
         let (item, rest) = &**self.0.as_ref().expect("path leads to a task");
         match path.split_first() {
-            None => Net::prepend(items, rest.clone()),
+            None => Net::prepend(items.iter().cloned(), rest.clone()),
             Some((&i, tail)) => {
                 let Item::Unordered(children) = item else {
                     unreachable!("path step into a task")

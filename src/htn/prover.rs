@@ -14,7 +14,7 @@ use super::guard::Guard;
 use super::search::{Tracer, Tried};
 use super::state::State;
 use super::term::{Span, Sym, Term};
-use super::unify::{Bindings, instantiate, instantiate_all, matches_all};
+use super::unify::{Bindings, BindingsPool, instantiate, instantiate_all, matches_all};
 use std::cell::Cell;
 use std::cmp::Ordering;
 use std::rc::Rc;
@@ -38,6 +38,8 @@ pub struct Ctx<'d> {
     pub trace: Option<Tracer>,
     /// The limits, checked as the prover enumerates (none unless set).
     pub guard: Guard,
+    /// The bindings of scopes done with, reused by the next operator, method or axiom tried.
+    pub bindings: BindingsPool,
     depth: Cell<u32>,
 }
 
@@ -49,6 +51,7 @@ impl<'d> Ctx<'d> {
             cmps,
             trace: None,
             guard: Guard::default(),
+            bindings: BindingsPool::default(),
             depth: Cell::new(0),
         }
     }
@@ -191,9 +194,8 @@ pub fn make<'d>(
             let (pred, query) = match a {
                 AtomPat::Pred { pred, args } if raw_query(args) => (*pred, Query::Raw(e)),
                 AtomPat::Pred { pred, args } => {
-                    let v: Result<Box<[Term]>, _> =
-                        args.iter().map(|t| instantiate(t, b, cx.fns)).collect();
-                    (*pred, Query::Owned(v?))
+                    let v = instantiate_all(args, b, cx.fns)?;
+                    (*pred, Query::Owned(v.into_boxed_slice()))
                 }
                 AtomPat::Var { var, span } => {
                     let (p, args) = atom_of_value(b.get(*var), *span)?;
@@ -431,7 +433,11 @@ impl<'d> PreIt<'d> {
                     return Ok(false);
                 }
                 *done = true;
-                it.next(cx, state, b)
+                let found = it.next(cx, state, b)?;
+                // Never asked again: free its iterators now, not when the search backtracks
+                // over this precondition (the binding keeps the satisfier).
+                *it = It::Once(true);
+                Ok(found)
             }
             PreIt::Sorted { sols, i, mark } => {
                 b.undo(*mark);

@@ -137,14 +137,11 @@ enum Change {
     ProtectionRemoved(Sym, Arc<[Term]>),
 }
 
-/// One atom's share of [`State::digest`].
-fn atom_hash(pred: Sym, args: &[Term]) -> u64 {
-    use std::hash::{Hash, Hasher};
-    let mut h = FxHasher::default();
-    h.write_u32(pred.0);
-    args.hash(&mut h);
+/// One atom's share of [`State::digest`], from its hash ([`atoms::atom_hash`], which the set of
+/// present atoms computes anyway).
+fn digest_share(hash: u64) -> u64 {
     // spread the bits: the digest is a sum of these
-    h.finish().wrapping_mul(SEED) ^ 0x9e37_79b9_7f4a_7c15
+    hash.wrapping_mul(SEED) ^ 0x9e37_79b9_7f4a_7c15
 }
 
 /// The world state with its undo log.
@@ -199,19 +196,19 @@ impl State {
 
     fn add_with(&mut self, pred: Sym, args: &[Term], own: impl FnOnce() -> Arc<[Term]>) -> bool {
         let seq = self.next_seq;
-        let args = if args.iter().all(Term::is_ground) {
+        let (hash, args) = if args.iter().all(Term::is_ground) {
             let (slot, made) = self.present.entry(pred, args, own, || seq);
             if !made {
                 return false;
             }
-            slot.args.clone()
+            (slot.hash, slot.args.clone())
         } else {
-            own()
+            (atoms::atom_hash(pred, args), own())
         };
         self.next_seq = seq
             .checked_add(1)
             .expect("fewer than 2^32 atoms in a state and its log");
-        self.digest = self.digest.wrapping_add(atom_hash(pred, &args));
+        self.digest = self.digest.wrapping_add(digest_share(hash));
         self.table_mut(pred).insert(seq, args);
         self.log.push(Change::Added { pred, seq });
         self.size += 1;
@@ -220,13 +217,13 @@ impl State {
 
     /// Deletes the atom equal to `(pred args)` if present. Returns whether it was present.
     pub fn del(&mut self, pred: Sym, args: &[Term]) -> bool {
-        let Some(seq) = self.present.remove(pred, args) else {
+        let Some((hash, seq)) = self.present.remove(pred, args) else {
             return false;
         };
         let table = self.table_mut(pred);
         let p = table.position(seq).expect("present atom is stored");
         let e = table.remove_at(p);
-        self.digest = self.digest.wrapping_sub(atom_hash(pred, &e.args));
+        self.digest = self.digest.wrapping_sub(digest_share(hash));
         self.log.push(Change::Deleted {
             pred,
             seq,
@@ -279,16 +276,21 @@ impl State {
                     let table = self.table_mut(pred);
                     let p = table.position(seq).expect("added atom is stored");
                     let e = table.remove_at(p);
-                    self.digest = self.digest.wrapping_sub(atom_hash(pred, &e.args));
-                    self.present.remove(pred, &e.args);
+                    let hash = match self.present.remove(pred, &e.args) {
+                        Some((hash, _)) => hash,
+                        None => atoms::atom_hash(pred, &e.args), // not ground
+                    };
+                    self.digest = self.digest.wrapping_sub(digest_share(hash));
                     self.size -= 1;
                     self.next_seq = seq;
                 }
                 Change::Deleted { pred, seq, args } => {
-                    if args.iter().all(Term::is_ground) {
-                        self.present.insert_new(pred, args.clone(), seq);
-                    }
-                    self.digest = self.digest.wrapping_add(atom_hash(pred, &args));
+                    let hash = if args.iter().all(Term::is_ground) {
+                        self.present.insert_new(pred, args.clone(), seq)
+                    } else {
+                        atoms::atom_hash(pred, &args)
+                    };
+                    self.digest = self.digest.wrapping_add(digest_share(hash));
                     self.table_mut(pred).insert(seq, args);
                     self.size += 1;
                 }

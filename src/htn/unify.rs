@@ -6,6 +6,7 @@ use super::builtins::{Functions, eval_call, eval_numeric};
 use super::error::PlanError;
 use super::term::{Builtin, Fun, List, Term};
 use smallvec::SmallVec;
+use std::cell::RefCell;
 use std::sync::Arc;
 
 /// The binding of one scope: a slot per variable, plus a trail so that a choice point can undo
@@ -73,6 +74,40 @@ impl Bindings {
             if let Some(v) = v {
                 self.set(i as u32, v.clone());
             }
+        }
+    }
+}
+
+/// Bindings given back once their scope is done (an axiom's head failed or its branches ran
+/// out, an operator's or a method's precondition is exhausted), to be reused for the next
+/// scope: a search asks for a binding per operator, method and axiom it tries, and reusing one
+/// saves its two allocations and frees.
+#[derive(Default)]
+pub struct BindingsPool(RefCell<Vec<Bindings>>);
+
+/// More bindings than are ever in use at once along one branch of the search are freed.
+const POOL_SIZE: usize = 32;
+
+impl BindingsPool {
+    /// A binding of `n` unbound slots.
+    pub fn take(&self, n: usize) -> Bindings {
+        match self.0.borrow_mut().pop() {
+            Some(mut b) => {
+                b.slots.resize(n, None);
+                b.trail.reserve(n);
+                b
+            }
+            None => Bindings::new(n),
+        }
+    }
+    /// Gives a binding back (its values are dropped now).
+    pub fn give(&self, mut b: Bindings) {
+        let mut pool = self.0.borrow_mut();
+        if pool.len() < POOL_SIZE {
+            b.slots.clear();
+            b.trail.clear();
+            b.saved.clear();
+            pool.push(b);
         }
     }
 }
@@ -159,11 +194,7 @@ pub fn instantiate(t: &Term, b: &Bindings, f: &Functions) -> Result<Term, PlanEr
             if !needs_instantiation(t) {
                 return Ok(t.clone());
             }
-            let items = l
-                .items()
-                .iter()
-                .map(|x| instantiate(x, b, f))
-                .collect::<Result<Vec<_>, _>>()?;
+            let items = instantiate_all(l.items(), b, f)?;
             Term::list(items, instantiate(&l.tail, b, f)?)
         }
         Term::Call(c) => {
@@ -191,14 +222,21 @@ pub fn instantiate(t: &Term, b: &Bindings, f: &Functions) -> Result<Term, PlanEr
     })
 }
 
-/// A built-in call whose arguments are numbers or variables bound to numbers, evaluated
-/// without instantiating them.
+/// A built-in call whose arguments are numbers, variables bound to numbers or such calls
+/// whose value is a number (`(call / (call ^ (call + ...) 0.5) ?v)`), evaluated without
+/// instantiating them: the value [`instantiate`] gives, or `None` when it must be asked (an
+/// unbound variable, a symbol, `member`, a comparison's NIL used as a number, which is an error
+/// there).
 fn numeric_call(op: Builtin, args: &[Term], b: &Bindings) -> Option<Term> {
     let mut x = SmallVec::<[f64; 4]>::new();
     for a in args {
         x.push(match a {
             Term::Num(n) => *n,
             Term::Var(v) => b.get(*v)?.as_num()?,
+            Term::Call(c) => match c.fun {
+                Fun::Builtin(inner) => numeric_call(inner, &c.args, b)?.as_num()?,
+                Fun::User(_) => return None,
+            },
             _ => return None,
         });
     }
@@ -213,9 +251,15 @@ fn needs_instantiation(t: &Term) -> bool {
     }
 }
 
-/// Instantiates every term of a list.
+/// Instantiates every term of a list, into a vector of exactly their number (`collect` of a
+/// `Result` iterator cannot know it: it grows the vector, and a boxed slice made of it is one
+/// more reallocation).
 pub fn instantiate_all(ts: &[Term], b: &Bindings, f: &Functions) -> Result<Vec<Term>, PlanError> {
-    ts.iter().map(|t| instantiate(t, b, f)).collect()
+    let mut out = Vec::with_capacity(ts.len());
+    for t in ts {
+        out.push(instantiate(t, b, f)?);
+    }
+    Ok(out)
 }
 
 /// Matches argument lists position by position (the arity must agree).
@@ -259,6 +303,32 @@ mod tests {
         b.undo(0);
         assert_eq!(b.get(0), None);
         assert_eq!(mark, 2);
+    }
+
+    #[test]
+    fn a_pooled_binding_comes_back_unbound_and_undoes_as_a_new_one() {
+        let mut s = Symbols::default();
+        let (a, c) = (s.intern("a"), s.intern("c"));
+        let pool = BindingsPool::default();
+        let mut b = pool.take(3);
+        b.set(0, Term::Sym(a));
+        b.set(2, Term::Sym(c));
+        b.set(0, Term::Sym(c)); // overwritten: the old value is saved
+        pool.give(b);
+        // A smaller scope, then a larger one: every slot unbound, the trail empty.
+        let mut b = pool.take(2);
+        assert_eq!((b.len(), b.mark(), b.get(0), b.get(1)), (2, 0, None, None));
+        b.set(1, Term::Sym(a));
+        let m = b.mark();
+        b.set(1, Term::Sym(c));
+        b.set(0, Term::Sym(a));
+        b.undo(m);
+        assert_eq!((b.get(0), b.get(1)), (None, Some(&Term::Sym(a))));
+        pool.give(b);
+        let b = pool.take(5);
+        assert_eq!(b.len(), 5);
+        assert!((0..5).all(|v| b.get(v).is_none()));
+        assert_eq!(b.mark(), 0);
     }
 
     #[test]

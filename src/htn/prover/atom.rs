@@ -4,16 +4,16 @@
 
 use super::*;
 use crate::htn::state::{Cursor, QueryKey};
-use crate::htn::unify::{match_lists_with, matches};
+use crate::htn::unify::{instantiate_all, match_lists_with, matches};
 
 /// The arguments of a query.
 pub(super) enum Query<'d> {
     /// The atom's own arguments, read through the binding (which is, whenever the iterator
-    /// runs, the one it was made under): constants, variables and lists of them. The expression
-    /// is the atom, or an `or` of the atom and a test (see [`fused`]).
+    /// runs, the one it was made under), for the stored atoms and the axioms' heads alike:
+    /// constants, variables and lists of them. The expression is the atom, or an `or` of the
+    /// atom and a test (see [`fused`]).
     Raw(&'d Expr),
-    /// Instantiated when it was made: arguments with calls, a variable atom, and every query
-    /// that has reached the axioms.
+    /// Instantiated when it was made: arguments with calls, and a variable atom.
     Owned(Box<[Term]>),
 }
 
@@ -67,7 +67,9 @@ struct AxiomIt<'d> {
     own: Bindings,
     branch: usize,
     found: bool,
-    cur: Option<Box<PreIt<'d>>>,
+    /// The iterator of the branch being tried (in the box of the axiom's iterator: no box of
+    /// its own).
+    cur: Option<PreIt<'d>>,
 }
 
 /// Whether the atom's arguments can be matched as written (see [`Query::Raw`]): anything
@@ -216,44 +218,149 @@ impl<'d> AtomIt<'d> {
             return Ok(false);
         }
         // (A fused `or` has no axioms: only a plain atom gets here.)
-        if let Query::Raw(e) = self.query {
-            let v: Result<Box<[Term]>, _> = raw_args(e)
-                .iter()
-                .map(|t| instantiate(t, b, cx.fns))
-                .collect();
-            self.query = Query::Owned(v?);
-        }
-        let Query::Owned(query) = &self.query else {
-            unreachable!("instantiated above")
-        };
-        while (self.ai as usize) < axioms.len() {
-            if self.cur.is_none() {
-                let ax = &cx.dom.axioms[axioms[self.ai as usize]];
-                self.cur = AxiomIt::new(ax, query, cx)?.map(Box::new);
-                if self.cur.is_none() {
-                    self.ai += 1;
+        let AtomIt { ai, cur, query, .. } = self;
+        while (*ai as usize) < axioms.len() {
+            if cur.is_none() {
+                let ax = &cx.dom.axioms[axioms[*ai as usize]];
+                *cur = AxiomIt::new(ax, query, b, cx)?.map(Box::new);
+                if cur.is_none() {
+                    *ai += 1;
                     continue;
                 }
             }
-            let cur = self.cur.as_mut().expect("axiom iterator");
-            if cur.next(cx, state, b, query, mark)? {
+            let it = cur.as_mut().expect("axiom iterator");
+            if it.next(cx, state, b, query, mark)? {
                 return Ok(true);
             }
-            self.cur = None;
-            self.ai += 1;
+            if let Some(done) = cur.take() {
+                cx.bindings.give(done.own);
+            }
+            *ai += 1;
         }
         Ok(false)
     }
 }
 
+impl Query<'_> {
+    /// The arguments as instantiated under `b` (which for a raw query cannot fail: it has no
+    /// calls).
+    fn instantiated(&self, b: &Bindings, f: &Functions) -> Result<Box<[Term]>, PlanError> {
+        match self {
+            Query::Raw(e) => Ok(instantiate_all(raw_args(e), b, f)?.into_boxed_slice()),
+            Query::Owned(q) => Ok(q.clone()),
+        }
+    }
+}
+
+/// Matches `pattern` (its variables are slots of `own`) against the raw query argument `q`
+/// instantiated under `b`, as [`matches`] against that instance would, without making it
+/// unless `q` is a list.
+fn match_instance_of(
+    pattern: &Term,
+    q: &Term,
+    b: &Bindings,
+    own: &mut Bindings,
+    f: &Functions,
+) -> Result<bool, PlanError> {
+    match q {
+        Term::Var(v) => match b.get(*v) {
+            Some(value) => matches(pattern, value, own, f),
+            None => Ok(true), // a variable of the target matches anything
+        },
+        Term::List(_) => matches(pattern, &instantiate(q, b, f)?, own, f),
+        _ => matches(pattern, q, own, f),
+    }
+}
+
 impl<'d> AxiomIt<'d> {
-    fn new(ax: &'d Axiom, query: &[Term], cx: &Ctx<'d>) -> Result<Option<Self>, PlanError> {
-        let mut own = Bindings::new(ax.vars.len());
-        if !matches_all(&ax.params, query, &mut own, cx.fns)? {
+    /// Whether the query matches the head instantiated under the satisfier in `own`, as
+    /// [`matches_all`] of the instantiated query and head would: a head variable's value is
+    /// matched in place (no copy of the head), and a raw query is read through the binding
+    /// (see [`matches_raw`]).
+    fn head_matches(
+        &self,
+        query: &Query<'_>,
+        b: &mut Bindings,
+        cx: &Ctx<'d>,
+        mark: usize,
+    ) -> Result<bool, PlanError> {
+        let f = cx.fns;
+        let params = &self.ax.params;
+        let one = |q: &Term, t: &Term, b: &mut Bindings| match query {
+            Query::Raw(_) => match_raw(q, t, b, f, mark),
+            Query::Owned(_) => matches(q, t, b, f),
+        };
+        let args = match query {
+            Query::Raw(e) => raw_args(e),
+            Query::Owned(q) => q,
+        };
+        // `AxiomIt::new` matched the head with the query: the arities agree.
+        debug_assert_eq!(args.len(), params.len());
+        if params
+            .iter()
+            .any(|p| matches!(p, Term::List(_) | Term::Call(_)))
+        {
+            // The whole head first: a call in it that fails is an error whatever matches.
+            let head =
+                instantiate_all(params, &self.own, f).map_err(|e| e.in_scope(&self.ax.vars))?;
+            for (q, t) in args.iter().zip(head.iter()) {
+                if !one(q, t, b)? {
+                    return Ok(false);
+                }
+            }
+            return Ok(true);
+        }
+        for (q, p) in args.iter().zip(params.iter()) {
+            let ok = match p {
+                Term::Var(v) => match self.own.get(*v) {
+                    Some(value) => one(q, value, b)?,
+                    None => true, // an unbound variable of the head matches anything
+                },
+                _ => one(q, p, b)?,
+            };
+            if !ok {
+                return Ok(false);
+            }
+        }
+        Ok(true)
+    }
+
+    /// The iterator of axiom `ax` for the query (made under `b`), if its head matches it.
+    fn new(
+        ax: &'d Axiom,
+        query: &Query<'_>,
+        b: &Bindings,
+        cx: &Ctx<'d>,
+    ) -> Result<Option<Self>, PlanError> {
+        let mut own = cx.bindings.take(ax.vars.len());
+        let head = match query {
+            Query::Owned(q) => matches_all(&ax.params, q, &mut own, cx.fns)?,
+            Query::Raw(e) => {
+                let args = raw_args(e);
+                let mut ok = args.len() == ax.params.len();
+                for (p, q) in ax.params.iter().zip(args.iter()) {
+                    if !ok {
+                        break;
+                    }
+                    ok = match_instance_of(p, q, b, &mut own, cx.fns)?;
+                }
+                ok
+            }
+        };
+        if !head {
+            cx.bindings.give(own);
             return Ok(None);
         }
         if let Some(t) = &cx.trace {
-            (t.0)(&Tried::Axiom { axiom: ax, query }, false, 0);
+            let query = query.instantiated(b, cx.fns)?;
+            (t.0)(
+                &Tried::Axiom {
+                    axiom: ax,
+                    query: &query,
+                },
+                false,
+                0,
+            );
         }
         Ok(Some(AxiomIt {
             ax,
@@ -269,7 +376,7 @@ impl<'d> AxiomIt<'d> {
         cx: &Ctx<'d>,
         state: &State,
         b: &mut Bindings,
-        query: &[Term],
+        query: &Query<'_>,
         mark: usize,
     ) -> Result<bool, PlanError> {
         let depth = cx.depth.get() + 1;
@@ -292,7 +399,7 @@ impl<'d> AxiomIt<'d> {
         cx: &Ctx<'d>,
         state: &State,
         b: &mut Bindings,
-        query: &[Term],
+        query: &Query<'_>,
         mark: usize,
     ) -> Result<bool, PlanError> {
         loop {
@@ -302,14 +409,12 @@ impl<'d> AxiomIt<'d> {
                 }
                 let pre = &self.ax.branches[self.branch].1;
                 let it = PreIt::new(pre, cx, state, &mut self.own);
-                self.cur = Some(Box::new(it.map_err(|e| e.in_scope(&self.ax.vars))?));
+                self.cur = Some(it.map_err(|e| e.in_scope(&self.ax.vars))?);
             }
             let cur = self.cur.as_mut().expect("branch iterator");
             let found = cur.next(cx, state, &mut self.own);
             if found.map_err(|e| e.in_scope(&self.ax.vars))? {
-                let head = instantiate_all(&self.ax.params, &self.own, cx.fns)
-                    .map_err(|e| e.in_scope(&self.ax.vars))?;
-                if matches_all(query, &head, b, cx.fns)? {
+                if self.head_matches(query, b, cx, mark)? {
                     self.found = true;
                     return Ok(true);
                 }

@@ -11,7 +11,7 @@ use crate::htn::operator::{apply, cost, step_args};
 use crate::htn::plan::{Step, TreeEvent};
 use crate::htn::prover::PreIt;
 use crate::htn::term::{Term, java_double};
-use crate::htn::unify::{Bindings, matches_all};
+use crate::htn::unify::matches_all;
 use crate::htn::verify::{Instance, Miss, Missed};
 
 /// A step cost the search cannot sum: one that makes the plan's cost NaN, or a negative one
@@ -83,7 +83,7 @@ impl<'d> Search<'_, 'd> {
                     }
                     f.alt = if cand.task.primitive {
                         Alt::Op {
-                            after: f.net.replace(&cand.path, Vec::new()),
+                            after: f.net.replace(&cand.path, &[]),
                             ops: dom.operators_for(cand.task.name),
                             cand,
                             oi: 0,
@@ -124,8 +124,9 @@ impl<'d> Search<'_, 'd> {
                             continue;
                         };
                         let op = &dom.operators[i];
-                        let mut b = Bindings::new(op.vars.len());
+                        let mut b = cx.bindings.take(op.vars.len());
                         if !matches_all(&op.params, &task.args, &mut b, cx.fns)? {
+                            cx.bindings.give(b);
                             *oi += 1;
                             continue;
                         }
@@ -142,7 +143,9 @@ impl<'d> Search<'_, 'd> {
                     let t = cur.as_mut().expect("operator try");
                     let found = t.it.next(cx, self.state, &mut t.b);
                     if !found.map_err(|e| e.in_scope(&t.op.vars))? {
-                        *cur = None;
+                        if let Some(done) = cur.take() {
+                            cx.bindings.give(done.b);
+                        }
                         *oi += 1;
                         continue;
                     }
@@ -211,8 +214,9 @@ impl<'d> Search<'_, 'd> {
                             continue;
                         };
                         let m = &dom.methods[i];
-                        let mut b = Bindings::new(m.vars.len());
+                        let mut b = cx.bindings.take(m.vars.len());
                         if !matches_all(&m.params, &cand.task.args, &mut b, cx.fns)? {
+                            cx.bindings.give(b);
                             *mi += 1;
                             continue;
                         }
@@ -235,7 +239,9 @@ impl<'d> Search<'_, 'd> {
                     let t = cur.as_mut().expect("method try");
                     if t.it.is_none() {
                         if t.found || t.branch >= t.m.branches.len() {
-                            *cur = None;
+                            if let Some(done) = cur.take() {
+                                cx.bindings.give(done.b);
+                            }
                             *mi += 1;
                             continue;
                         }
@@ -262,7 +268,7 @@ impl<'d> Search<'_, 'd> {
                     );
                     let items = build(&t.m.branches[t.branch].tasks, &t.b, cx.fns, false)
                         .map_err(|e| e.in_scope(&t.m.vars))?;
-                    let child = f.net.replace(&cand.path, items.clone());
+                    let child = f.net.replace(&cand.path, &items);
                     if self.opts.tree {
                         self.events.push(TreeEvent::Reduction {
                             task: cand.task.clone(),

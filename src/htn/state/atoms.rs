@@ -14,13 +14,14 @@ pub(super) struct AtomMap<V>(pub(super) hashbrown::HashTable<Slot<V>>);
 
 #[derive(Clone, Debug)]
 pub(super) struct Slot<V> {
-    hash: u64,
+    pub(super) hash: u64,
     pred: Sym,
     pub(super) args: Arc<[Term]>,
     pub(super) value: V,
 }
 
-fn atom_hash(pred: Sym, args: &[Term]) -> u64 {
+/// The hash of an atom (also its share of the state's digest).
+pub(super) fn atom_hash(pred: Sym, args: &[Term]) -> u64 {
     let mut h = FxHasher::default();
     h.write_u32(pred.0);
     for t in args {
@@ -55,10 +56,11 @@ impl<V> AtomMap<V> {
         let (hash, same) = key(pred, args);
         self.0.find_mut(hash, same)
     }
-    pub(super) fn remove(&mut self, pred: Sym, args: &[Term]) -> Option<V> {
+    /// Removes the atom: its hash and value.
+    pub(super) fn remove(&mut self, pred: Sym, args: &[Term]) -> Option<(u64, V)> {
         let (hash, same) = key(pred, args);
         let e = self.0.find_entry(hash, same);
-        e.ok().map(|e| e.remove().0.value)
+        e.ok().map(|e| (hash, e.remove().0.value))
     }
     /// The slot of the atom, made with `value()` and the arguments `own()` (equal to `args`)
     /// if absent; `true` when it was made.
@@ -83,8 +85,8 @@ impl<V> AtomMap<V> {
             }
         }
     }
-    /// Inserts an atom known to be absent.
-    pub(super) fn insert_new(&mut self, pred: Sym, args: Arc<[Term]>, value: V) {
+    /// Inserts an atom known to be absent; returns its hash.
+    pub(super) fn insert_new(&mut self, pred: Sym, args: Arc<[Term]>, value: V) -> u64 {
         let hash = atom_hash(pred, &args);
         self.0.insert_unique(
             hash,
@@ -96,5 +98,6 @@ impl<V> AtomMap<V> {
             },
             |s| s.hash,
         );
+        hash
     }
 }
