@@ -180,6 +180,19 @@ pub enum UsageError {
         /// The number of plans asked for, as given (`2`, `all`).
         plans: String,
     },
+
+    /// `--domain-order` keeps the domain's order of the parts, a choice only the makespan
+    /// objective makes (`aerie mission`, `aerie allocate`).
+    #[error(
+        "`--domain-order` keeps the domain's order of the parts, which only the makespan objective searches: it cannot be combined with `--objective travel-balance`"
+    )]
+    #[diagnostic(
+        code(aerie::usage::domain_order),
+        help(
+            "give `--objective makespan` to search the allocation in the domain's order of the parts, or drop `--domain-order`"
+        )
+    )]
+    DomainOrder,
 }
 
 /// What kind of failure an error is, for a caller that reports outcomes (the CLI's exit codes).

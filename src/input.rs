@@ -337,7 +337,7 @@ pub fn parse_seconds(text: &str) -> Result<std::time::Duration, String> {
     match text.trim().parse::<f64>() {
         Ok(x) if x > MAX_SECONDS => Err(format!(
             "`{text}` s is longer than the longest time limit, {MAX_SECONDS:e} s (about 31 \
-             years); leave the limit out for none"
+             years, as good as none)"
         )),
         Ok(x) if x >= 0.0 => Ok(std::time::Duration::from_secs_f64(x)),
         _ => Err(format!(

@@ -44,6 +44,14 @@ pub enum OutputError {
         at: String,
     },
 
+    /// The folder named for a command's files is a file (or lies under one).
+    #[error("{path}: not a folder, so the files cannot be written into it")]
+    #[diagnostic(
+        code(aerie::output::not_a_folder),
+        help("name a folder (it is created if missing), or move the file away")
+    )]
+    NotAFolder { path: String },
+
     /// The file could not be written.
     #[error("cannot write {path}: {message}")]
     #[diagnostic(code(aerie::output::io))]

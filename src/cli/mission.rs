@@ -4,10 +4,9 @@
 use super::report::ColourArg;
 use aerie::allocation::Settings;
 use aerie::allocation::exact::ExactSettings;
-use aerie::mission::{
-    self, Allocator, Event, Limits, Mission, MissionError, MissionOptions, Stage,
-};
-use aerie::output::Outputs;
+use aerie::error::UsageError;
+use aerie::mission::{self, Allocator, Event, Limits, Mission, MissionOptions, Stage};
+use aerie::output::{OutputError, Outputs};
 use aerie::scene;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -17,8 +16,8 @@ use std::time::Duration;
 
 /// Plan a whole mission: assembly plan, allocation, JSHOP2 problem, timed plan (HTN + MTP),
 /// schedule and Gantt chart, written to a folder with the site, the structure and an HTML replay
-/// (exit codes: 0 ok, 1 error, 3 no assembly sequence or a fleet that cannot build the
-/// structure, 4 a limit stopped the assembly planner or the HTN search).
+/// (exit codes: 0 ok, 1 error, 2 bad command line, 3 no assembly sequence or a fleet that
+/// cannot build the structure, 4 a limit stopped the assembly planner or the HTN search).
 #[derive(Args, Debug)]
 pub struct MissionArgs {
     /// Scene file (TOML); without it, the embedded `problems/arcas11` scene.
@@ -55,7 +54,8 @@ pub struct MissionArgs {
     #[arg(long, conflicts_with_all = ["domain_order", "objective"])]
     exact: bool,
     /// Stop the HTN search after this many seconds ...
-    #[arg(long, value_name = "SECS", default_value_t = Limits::default().time.as_secs_f64())]
+    #[arg(long, value_name = "SECS", value_parser = seconds)]
+    #[arg(default_value_t = Limits::default().time.as_secs_f64())]
     plan_time_limit: f64,
     /// ... or this many nodes.
     #[arg(long, value_name = "N", default_value_t = Limits::default().nodes)]
@@ -71,6 +71,12 @@ pub struct MissionArgs {
     no_progress: bool,
 }
 
+/// A time limit in seconds, read as `aerie plan --time-limit` reads it (from 0 to
+/// [`aerie::input::MAX_SECONDS`]).
+fn seconds(text: &str) -> Result<f64, String> {
+    aerie::input::parse_seconds(text).map(|d| d.as_secs_f64())
+}
+
 /// The allocation's objective (`aerie mission` and `aerie allocate`).
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Objective {
@@ -84,10 +90,7 @@ impl Objective {
     /// parts kept for `--domain-order`, which only the makespan objective searches.
     pub(crate) fn settings(self, domain_order: bool) -> Result<Settings, aerie::Error> {
         match self {
-            Objective::TravelBalance if domain_order => Err(MissionError::Option {
-                message: "--domain-order needs the makespan objective".into(),
-            }
-            .into()),
+            Objective::TravelBalance if domain_order => Err(UsageError::DomainOrder.into()),
             Objective::TravelBalance => Ok(Settings::default()),
             Objective::Makespan => Ok(Settings {
                 orders: !domain_order,
@@ -113,15 +116,6 @@ pub fn mission(args: &MissionArgs) -> Result<(), aerie::Error> {
         Some(path) => scene::load_mission(path)?,
         None => scene::arcas11_mission(),
     };
-    if !(args.plan_time_limit.is_finite() && args.plan_time_limit > 0.0) {
-        return Err(MissionError::Option {
-            message: format!(
-                "--plan-time-limit {} must be a positive number of seconds",
-                args.plan_time_limit
-            ),
-        }
-        .into());
-    }
     let defaults = args.objective.settings(args.domain_order)?;
     let settings = Settings {
         seed: args.seed,
@@ -141,7 +135,7 @@ pub fn mission(args: &MissionArgs) -> Result<(), aerie::Error> {
             Objective::Makespan => Allocator::Optimise(settings),
         },
         limits: Limits {
-            time: Duration::from_secs_f64(args.plan_time_limit.min(1e9)),
+            time: Duration::from_secs_f64(args.plan_time_limit),
             nodes: args.max_nodes,
         },
         domain: None,
@@ -152,12 +146,11 @@ pub fn mission(args: &MissionArgs) -> Result<(), aerie::Error> {
         .unwrap_or_else(|| Path::new("out").join(&scene.name));
     // The nine outputs are claimed before the work, so that one that would overwrite an input
     // (the scene or one of its meshes, also through a link) is refused at once, not after a
-    // long run; they are written only when all of them are ready.
-    if out.exists() && !out.is_dir() {
-        return Err(MissionError::Option {
-            message: format!("--out {}: not a folder", out.display()),
-        }
-        .into());
+    // long run, and so is a folder that is a file (or would be made under one); they are
+    // written only when all of them are ready.
+    if let Some(file) = out.ancestors().find(|a| a.exists()).filter(|a| !a.is_dir()) {
+        let path = file.display().to_string();
+        return Err(OutputError::NotAFolder { path }.into());
     }
     let inputs = args.scene.iter().map(PathBuf::as_path);
     let mut files = Outputs::new(inputs.chain(scene.mesh_files()));
@@ -177,8 +170,9 @@ pub fn mission(args: &MissionArgs) -> Result<(), aerie::Error> {
             files.set(*slot, text);
         }
     }
-    std::fs::create_dir_all(&out).map_err(|e| MissionError::Option {
-        message: format!("cannot create the folder {}: {e}", out.display()),
+    std::fs::create_dir_all(&out).map_err(|e| OutputError::Io {
+        path: out.display().to_string(),
+        message: e.to_string(),
     })?;
     let written = files.commit()?;
     if !args.quiet {

@@ -84,9 +84,4 @@ pub enum MissionError {
         nodes: u64,
         seconds: f64,
     },
-
-    /// Bad options (a fleet of zero UAVs, a limit that is not positive).
-    #[error("{message}")]
-    #[diagnostic(code(aerie::mission::option))]
-    Option { message: String },
 }

@@ -229,10 +229,8 @@ fn allocate_objective_makespan_searches_the_timing_model_and_the_planner_confirm
     aerie()
         .args(["allocate", "--domain-order"])
         .assert()
-        .failure()
-        .stderr(predicate::str::contains(
-            "--domain-order needs the makespan objective",
-        ));
+        .code(2)
+        .stderr(predicate::str::contains("aerie::usage::domain_order"));
 }
 
 #[test]

@@ -236,19 +236,37 @@ fn an_assembly_plan_naming_an_unknown_part_is_refused_at_it() {
 fn mission_options_out_of_range_are_refused_before_any_work() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("out");
-    for (extra, message) in [
+    // a bad command line: exit 2, the time limit read as `aerie plan --time-limit` reads it
+    for (extra, needles) in [
         (
-            ["--plan-time-limit", "0"],
-            "--plan-time-limit 0 must be a positive number of seconds",
+            ["--plan-time-limit=-1", "--quiet"],
+            &["`-1` is not a number of seconds"][..],
+        ),
+        (
+            ["--plan-time-limit=1e30", "--quiet"],
+            &["longer than the longest time limit"],
         ),
         (
             ["--domain-order", "--objective=travel-balance"],
-            "--domain-order needs the makespan objective",
+            &[
+                "aerie::usage::domain_order",
+                "makespan objective searches",
+                "help: give `--objective makespan`",
+            ],
         ),
     ] {
         let mut args: Vec<Arg> = vec![&"mission", &"--out", &out];
         args.extend(extra.iter().map(|a| a as Arg));
-        fails(&aerie(&args), 1, &["aerie::mission::option", message]);
+        fails(&aerie(&args), 2, needles);
         assert!(!out.exists());
     }
+    // an output folder that is a file, or would be made under one: exit 1 as any output that
+    // cannot be written, named, before the work
+    let file = write(dir.path(), "file.txt", "not a folder");
+    for out in [file.clone(), file.join("sub")] {
+        let args: [Arg; 3] = [&"mission", &"--out", &out];
+        let shown = format!("{}: not a folder", file.display());
+        fails(&aerie(&args), 1, &["aerie::output::not_a_folder", &shown]);
+    }
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "not a folder");
 }

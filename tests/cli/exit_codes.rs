@@ -139,11 +139,35 @@ fn row_2_usage() {
     }
     exits(2, &[&"no-such-subcommand"]);
     exits(2, &[&"plan", &DOMAIN, &PROBLEM, &"--plans", &"0"]);
+    exits(2, &[&"mission", &"--plan-time-limit=-1"]);
     // options that contradict each other
     exits(
         2,
         &[&"plan", &DOMAIN, &PROBLEM, &"--optimal", &"--plans", &"2"],
     );
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    exits(
+        2,
+        &[
+            &"allocate",
+            &"--domain-order",
+            &"--objective",
+            &"travel-balance",
+        ],
+    );
+    exits(
+        2,
+        &[
+            &"mission",
+            &"--domain-order",
+            &"--objective",
+            &"travel-balance",
+            &"--out",
+            &out,
+        ],
+    );
+    assert!(!out.exists());
 }
 
 #[test]

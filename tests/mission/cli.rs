@@ -295,12 +295,9 @@ fn the_default_makespan_objective_reports_the_paper_objectives_makespan_the_boun
         "--domain-order",
         "--out",
     ];
-    let done = aerie(&[&args[..], &[out.to_str().unwrap()]].concat()).failure();
+    let done = aerie(&[&args[..], &[out.to_str().unwrap()]].concat()).code(2);
     let err = String::from_utf8_lossy(&done.get_output().stderr).to_string();
-    assert!(
-        err.contains("--domain-order needs the makespan objective"),
-        "{err}"
-    );
+    assert!(err.contains("aerie::usage::domain_order"), "{err}");
 }
 
 /// The default optimiser (the makespan objective, no `--exact`) flies arcas11's proven optimum
