@@ -159,9 +159,9 @@ pub fn mission(args: &MissionArgs) -> Result<(), aerie::Error> {
         slots.push((name, files.claim(&out.join(name))?));
     }
     let show = !args.quiet && !args.no_progress && std::io::stderr().is_terminal();
-    let mut progress = Progress::new(show, options_steps(&options));
-    let m = mission::run(&scene, &options, &mut |e| progress.event(e))?;
-    progress.clear();
+    let mut bar = StageBar::new(show, options_steps(&options));
+    let m = mission::run(&scene, &options, &mut |e| bar.event(e))?;
+    bar.clear();
     let report = m.report(&aerie::report::ReportOptions {
         colour: args.colour.into(),
     })?;
@@ -188,15 +188,17 @@ fn options_steps(options: &MissionOptions) -> u64 {
     }
 }
 
-/// A spinner naming the running stage, and the allocation's steps as a bar.
-struct Progress {
+/// What `aerie mission` shows on a terminal while it runs: a spinner naming the running stage
+/// ([`Event::Started`]), and during the allocation its steps as a bar with the best result so
+/// far ([`Event::Allocation`]).
+struct StageBar {
     bar: Option<ProgressBar>,
     steps: u64,
 }
 
-impl Progress {
-    fn new(show: bool, steps: u64) -> Progress {
-        Progress {
+impl StageBar {
+    fn new(show: bool, steps: u64) -> StageBar {
+        StageBar {
             bar: show.then(ProgressBar::new_spinner),
             steps,
         }
