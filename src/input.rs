@@ -176,7 +176,7 @@ pub const MAX_JSON_DEPTH: usize = 4096;
 /// alone stops at 128 levels, less than the plans Aerie writes. Deeper text is refused before it
 /// is parsed, so the parser's recursion stays bounded (a few hundred KB of stack at the limit).
 /// The decomposition trees of `aerie plan --format json --tree` (a `"tree"` member) are not
-/// read (see [`without_trees`]): they nest two levels per level of the tree, as deep as the
+/// read (`without_trees`): they nest two levels per level of the tree, as deep as the
 /// planner went, and no reader uses them.
 pub fn json(text: &str) -> Result<serde_json::Value, serde_json::Error> {
     let text = without_trees(text);

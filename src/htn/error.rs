@@ -45,7 +45,8 @@ impl PlanError {
         }))
     }
 
-    /// A limit reached inside the prover or the search (see [`super::guard`]).
+    /// A limit reached inside the prover or the search ([`Limit`]: time, nodes, depth, memory,
+    /// an interruption).
     pub fn stopped(limit: Limit) -> Self {
         let mut e = PlanError::new("aerie::htn::limit", format!("stopped: {limit} reached"));
         e.limit = Some(limit);

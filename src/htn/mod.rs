@@ -73,7 +73,7 @@ pub use plan::{
 pub use search::by_hand::{ReducedBy, Reduction};
 pub use search::{
     DeadEnd, ForallMode, Limit, Minimise, PlanCount, Progress, SearchOptions, SearchStats,
-    StepMeasure, Tracer, Tried,
+    StepMeasure, StepMeasureFn, Tracer, Tried,
 };
 pub use state::State;
 pub use term::{CallTerm, Fun, List, Names, Show, Sym, Symbols, Term, java_double};

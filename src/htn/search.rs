@@ -26,6 +26,7 @@ pub(crate) use follow::Furthest;
 use frame::{Alt, Child, Frame, Search};
 pub use options::{
     ForallMode, Minimise, PlanCount, Progress, ProgressHook, SearchOptions, StepMeasure,
+    StepMeasureFn,
 };
 pub use outcome::{Limit, Outcome, SearchStats};
 

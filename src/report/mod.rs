@@ -78,7 +78,7 @@ pub struct ReportOptions {
     pub colour: Colouring,
 }
 
-/// The scene's parts as the pictures draw them (see [`solid`]), built once for all the pictures
+/// The scene's parts as the pictures draw them (`report::solid`), built once for all the pictures
 /// of a report: a mesh split into convex pieces is split as the physics engine splits it.
 #[derive(Debug, Clone)]
 pub struct Solids(Vec<solid::Solid>);

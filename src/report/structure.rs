@@ -1,6 +1,6 @@
 //! Fig. 2: the structure in 3D, drawn from the scene's real part geometry (boxes, cylinders,
 //! hulls, meshes) in a parallel projection from a chosen angle, nearer faces hiding farther
-//! ones ([`super::projection`]); each part named where it can be seen, coloured by assembly
+//! ones (`report::projection`); each part named where it can be seen, coloured by assembly
 //! level or by the UAVs that carry it; under it a strip of small frames, the structure after
 //! each level of the assembly plan (that level's parts in colour, the earlier ones grey).
 //!

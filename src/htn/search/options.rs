@@ -16,7 +16,7 @@ pub enum PlanCount {
     All,
 }
 
-/// Search options (see [`super::Planner`]).
+/// Search options (see [`crate::htn::Planner`]).
 #[derive(Clone, Debug)]
 pub struct SearchOptions {
     pub plans: PlanCount,
@@ -31,9 +31,9 @@ pub struct SearchOptions {
     pub tree: bool,
     /// How `forall` effects iterate (default: live, as JSHOP2).
     pub forall: ForallMode,
-    /// Set from elsewhere (a REPL's Ctrl-C) to stop the search with [`Limit::Interrupted`].
+    /// Set from elsewhere (a REPL's Ctrl-C) to stop the search with [`crate::htn::Limit::Interrupted`].
     pub cancel: Option<Arc<AtomicBool>>,
-    /// Told of every operator, method and axiom tried ([`Tried`]).
+    /// Told of every operator, method and axiom tried ([`crate::htn::Tried`]).
     pub trace: Option<Tracer>,
     /// Keep the deepest dead end of a search that finds no plan ([`crate::htn::Solution::dead_end`]).
     pub why: bool,
@@ -69,7 +69,7 @@ impl std::fmt::Debug for StepMeasure {
     }
 }
 
-/// Where a search is, for a progress display ([`super::Planner::progress`]).
+/// Where a search is, for a progress display ([`crate::htn::Planner::progress`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Progress {
     /// Search nodes so far (all parts of the problem).

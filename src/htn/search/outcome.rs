@@ -10,9 +10,9 @@ pub enum Limit {
     Time,
     Nodes,
     Depth,
-    /// [`SearchOptions::cancel`] was set.
+    /// [`crate::htn::SearchOptions::cancel`] was set.
     Interrupted,
-    /// The process reached the memory budget ([`SearchOptions::memory`]).
+    /// The process reached the memory budget ([`crate::htn::SearchOptions::memory`]).
     Memory(Budget),
 }
 
