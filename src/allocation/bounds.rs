@@ -197,24 +197,37 @@ impl Tables {
 
     /// The bounds from a point of a mission where the parts with `left[p]` remain.
     pub fn bound(&self, timeline: &Timeline, left: &[bool]) -> Bound {
+        self.bound_in(&mut BoundScratch::default(), timeline, left)
+    }
+
+    /// [`Tables::bound`] in `scratch`'s buffers (a search computing many bounds allocates
+    /// nothing once they have grown).
+    pub(crate) fn bound_in(
+        &self,
+        scratch: &mut BoundScratch,
+        timeline: &Timeline,
+        left: &[bool],
+    ) -> Bound {
         let model = timeline.model();
         let d = timeline.durations();
         let m = model.uavs.len();
         let n = left.len();
         let clocks = &timeline.uavs;
+        let s = scratch;
         let mut finish = (0..m).map(|u| timeline.finish_time(u)).fold(0.0, f64::max);
-        // chain, and each part's release: the earliest start of its pick
-        let mut placed: Vec<f64> = timeline
-            .assembled
-            .iter()
-            .map(|a| a.unwrap_or(0.0))
-            .collect();
-        let mut release = vec![f64::INFINITY; n];
-        let arrival = |u: usize, p: usize| {
-            let c = &clocks[u];
+        // each UAV's earliest arrival at each part's stock from where it is
+        s.arrival.clear();
+        for (u, c) in clocks.iter().enumerate() {
             let take_off = if c.landed { d.take_off } else { 0.0 };
-            c.time + take_off + model.to_stock(u, c.at, p)
-        };
+            s.arrival
+                .extend((0..n).map(|p| c.time + take_off + model.to_stock(u, c.at, p)));
+        }
+        // chain, and each part's release: the earliest start of its pick
+        s.placed.clear();
+        s.placed
+            .extend(timeline.assembled.iter().map(|a| a.unwrap_or(0.0)));
+        s.release.clear();
+        s.release.resize(n, f64::INFINITY);
         let mut chain: f64 = 0.0;
         for &p in &self.topological {
             if !left[p] {
@@ -223,23 +236,26 @@ impl Tables {
             let ready = model.parts[p]
                 .needs
                 .iter()
-                .map(|&q| placed[q])
+                .map(|&q| s.placed[q])
                 .fold(0.0, f64::max);
             let (mut earliest, mut end) = (f64::INFINITY, f64::INFINITY);
             for (carriers, handle) in &self.options[p] {
                 let uavs = carriers.as_slice();
-                let start = uavs.iter().map(|&u| arrival(u, p)).fold(ready, f64::max);
+                let start = uavs
+                    .iter()
+                    .map(|&u| s.arrival[u * n + p])
+                    .fold(ready, f64::max);
                 let done = start + handle;
                 let home = uavs.iter().map(|&u| self.back[u][p]).fold(0.0, f64::max);
-                release[p] = release[p].min(start);
+                s.release[p] = s.release[p].min(start);
                 earliest = earliest.min(done);
                 end = end.min(done + home);
             }
-            placed[p] = earliest;
+            s.placed[p] = earliest;
             chain = chain.max(end);
         }
-        let work = self.work(timeline, left, &release);
-        let pairs = self.pairs(timeline, left);
+        let work = self.work(s, timeline, left);
+        let pairs = self.pairs(s, timeline, left);
         finish = finish.max(chain).max(work).max(pairs);
         Bound {
             value: finish,
@@ -250,39 +266,45 @@ impl Tables {
     }
 
     /// The work bound (module doc), the largest over the parts' release times.
-    fn work(&self, timeline: &Timeline, left: &[bool], release: &[f64]) -> f64 {
+    fn work(&self, s: &mut BoundScratch, timeline: &Timeline, left: &[bool]) -> f64 {
         let model = timeline.model();
         let d = timeline.durations();
         let clocks = &timeline.uavs;
-        let m = clocks.len();
-        let parts: Vec<usize> = (0..left.len()).filter(|&p| left[p]).collect();
+        let (m, n) = (clocks.len(), left.len());
+        let BoundScratch {
+            release,
+            parts,
+            charged,
+            own,
+            fixed,
+            bases,
+            ..
+        } = s;
+        parts.clear();
+        parts.extend((0..n).filter(|&p| left[p]));
         if parts.is_empty() {
             return 0.0;
         }
-        // What a trip to each part's stock is charged, per UAV.
-        let charged: Vec<Vec<f64>> = (0..m)
-            .map(|u| {
-                let need: f64 = parts.iter().map(|&p| self.max_trip[u][p]).sum();
-                let c = &clocks[u];
-                let swaps = c.battery < need;
-                (0..left.len())
-                    .map(|p| {
-                        let home = model.to_stock(u, Place::Home, p);
-                        match swaps {
-                            true => self.inbound[u][p].min(home),
-                            false if self.inbound[u][p].is_finite() => self.inbound[u][p],
-                            false => home,
-                        }
-                    })
-                    .collect()
-            })
-            .collect();
+        // What a trip to each part's stock is charged, per UAV: `charged[u * n + p]`.
+        charged.clear();
+        for (u, c) in clocks.iter().enumerate() {
+            let need: f64 = parts.iter().map(|&p| self.max_trip[u][p]).sum();
+            let swaps = c.battery < need;
+            charged.extend((0..n).map(|p| {
+                let home = model.to_stock(u, Place::Home, p);
+                match swaps {
+                    true => self.inbound[u][p].min(home),
+                    false if self.inbound[u][p].is_finite() => self.inbound[u][p],
+                    false => home,
+                }
+            }));
+        }
         // Per UAV: its time before its first trip's work (from its clock), and the time after
         // the work, which a UAV free before `t` adds to `t`; each without and with its last
         // flight home and landing (the tail bounds count that in the tail).
-        let mut uav_fixed = Vec::with_capacity(m);
-        for u in 0..m {
-            let c = &clocks[u];
+        fixed.clear();
+        for (u, c) in clocks.iter().enumerate() {
+            let charged = &charged[u * n..(u + 1) * n];
             let back = parts
                 .iter()
                 .map(|&p| self.back[u][p])
@@ -290,27 +312,34 @@ impl Tables {
             // the first trip, from where the UAV is instead of where it was charged from
             let first = parts
                 .iter()
-                .map(|&p| model.to_stock(u, c.at, p) - charged[u][p])
+                .map(|&p| model.to_stock(u, c.at, p) - charged[p])
                 .fold(f64::INFINITY, f64::min);
             let take_off = if c.landed { d.take_off } else { 0.0 };
-            let straddle = parts.iter().map(|&p| charged[u][p]).fold(0.0, f64::max);
-            uav_fixed.push((take_off + first, -straddle, back));
+            let straddle = parts.iter().map(|&p| charged[p]).fold(0.0, f64::max);
+            fixed.push((take_off + first, -straddle, back));
         }
-        let own: Vec<f64> = (0..left.len())
-            .map(|p| match left[p] {
+        own.clear();
+        own.extend((0..n).map(|p| {
+            match left[p] {
                 true => self.options[p]
                     .iter()
-                    .map(|(c, h)| c.as_slice().iter().map(|&u| charged[u][p] + h).sum::<f64>())
+                    .map(|(c, h)| {
+                        c.as_slice()
+                            .iter()
+                            .map(|&u| charged[u * n + p] + h)
+                            .sum::<f64>()
+                    })
                     .fold(f64::INFINITY, f64::min),
                 false => 0.0,
-            })
-            .collect();
-        let mut bases = vec![0.0; m];
+            }
+        }));
+        bases.clear();
+        bases.resize(m, 0.0);
         // The least time by which `work`, begun no earlier than `t`, is done (and, `home`,
         // every UAV landed after it).
         let mut level = |t: f64, work: f64, home: bool| {
             for (u, base) in bases.iter_mut().enumerate() {
-                let (from_clock, from_t, back) = uav_fixed[u];
+                let (from_clock, from_t, back) = fixed[u];
                 let back = if home { back } else { 0.0 };
                 *base = back
                     + if clocks[u].time >= t {
@@ -319,10 +348,10 @@ impl Tables {
                         t + from_t
                     };
             }
-            water_level(&mut bases, work)
+            water_level(bases, work)
         };
         let mut best: f64 = 0.0;
-        let mut sorted = parts.clone();
+        let sorted = parts;
         sorted.sort_by(|&a, &b| release[b].total_cmp(&release[a]));
         let (mut work, mut least_tail) = (0.0, f64::INFINITY);
         for (k, &p) in sorted.iter().enumerate() {
@@ -349,23 +378,14 @@ impl Tables {
         best
     }
 
-    /// The pairs bound (module doc).
-    fn pairs(&self, timeline: &Timeline, left: &[bool]) -> f64 {
+    /// The pairs bound (module doc), from the UAVs' arrivals of [`Tables::bound_in`].
+    fn pairs(&self, s: &BoundScratch, timeline: &Timeline, left: &[bool]) -> f64 {
         let model = timeline.model();
-        let d = timeline.durations();
-        let clocks = &timeline.uavs;
-        let slots = clocks.len() / 2;
-        let arrival = |u: usize, p: usize| {
-            let c = &clocks[u];
-            let take_off = if c.landed { d.take_off } else { 0.0 };
-            c.time + take_off + model.to_stock(u, c.at, p)
-        };
-        let heavy: Vec<usize> = (0..left.len())
-            .filter(|&p| left[p] && model.parts[p].tasks.len() == 2)
-            .collect();
-        let pair_time: f64 = heavy
-            .iter()
-            .map(|&p| {
+        let n = left.len();
+        let slots = timeline.uavs.len() / 2;
+        let heavy = || (0..n).filter(|&p| left[p] && model.parts[p].tasks.len() == 2);
+        let pair_time: f64 = heavy()
+            .map(|p| {
                 self.options[p]
                     .iter()
                     .map(|(_, h)| *h)
@@ -375,22 +395,34 @@ impl Tables {
         if pair_time <= 0.0 || slots == 0 {
             return 0.0;
         }
-        let start = heavy
-            .iter()
-            .flat_map(|&p| self.options[p].iter().map(move |(c, _)| (p, *c)))
+        let start = heavy()
+            .flat_map(|p| self.options[p].iter().map(move |(c, _)| (p, *c)))
             .map(|(p, c)| {
                 c.as_slice()
                     .iter()
-                    .map(|&u| arrival(u, p))
+                    .map(|&u| s.arrival[u * n + p])
                     .fold(0.0, f64::max)
             })
             .fold(f64::INFINITY, f64::min);
-        let home = heavy
-            .iter()
-            .flat_map(|&p| self.back.iter().map(move |b| b[p]))
+        let home = heavy()
+            .flat_map(|p| self.back.iter().map(move |b| b[p]))
             .fold(f64::INFINITY, f64::min);
         start + pair_time / slots as f64 + home
     }
+}
+
+/// The buffers of [`Tables::bound_in`].
+#[derive(Debug, Clone, Default)]
+pub(crate) struct BoundScratch {
+    /// `arrival[u * parts + p]`: when UAV u can be at part p's stock at the earliest.
+    arrival: Vec<f64>,
+    placed: Vec<f64>,
+    release: Vec<f64>,
+    parts: Vec<usize>,
+    charged: Vec<f64>,
+    own: Vec<f64>,
+    fixed: Vec<(f64, f64, f64)>,
+    bases: Vec<f64>,
 }
 
 /// The lower bound of a whole mission; `None` without the scene's durations.
@@ -403,7 +435,7 @@ pub fn lower_bound(model: &Model) -> Option<Bound> {
 /// The least time `T` with `sum over i of max(0, T - bases[i]) >= work`: `work` poured into
 /// machines free from `bases` (sorted in place).
 fn water_level(bases: &mut [f64], work: f64) -> f64 {
-    bases.sort_by(f64::total_cmp);
+    bases.sort_unstable_by(f64::total_cmp);
     let Some(&first) = bases.first() else {
         return 0.0;
     };

@@ -17,7 +17,7 @@
 //! and must have the makespan its timeline says, or the search stops with
 //! [`AllocationError::ModelMismatch`].
 
-use super::bounds::{Bound, Carriers, Tables};
+use super::bounds::{Bound, BoundScratch, Carriers, Tables};
 use super::timing::{Place, Timeline};
 use super::{AllocationError, Candidate, Cost, Model, Solved};
 use serde::{Deserialize, Serialize};
@@ -101,6 +101,7 @@ pub fn solve(
         best: start,
         memo: HashMap::new(),
         memo_size: 0,
+        scratch: BoundScratch::default(),
         nodes: 0,
         cut_by_bound: 0,
         cut_by_dominance: 0,
@@ -134,6 +135,7 @@ struct Search<'a> {
     best: Option<(Candidate, f64)>,
     memo: HashMap<Key, Vec<Vec<f64>>>,
     memo_size: usize,
+    scratch: BoundScratch,
     nodes: u64,
     cut_by_bound: u64,
     cut_by_dominance: u64,
@@ -224,20 +226,20 @@ impl<'a> Search<'a> {
         let model = self.model;
         let n = model.parts.len();
         let left: Vec<bool> = (0..n).map(|p| done & (1u128 << p) == 0).collect();
+        let mut after = left.clone();
         let best = self.incumbent();
         let mut out = Vec::new();
         for p in 0..n {
             if !left[p] || model.parts[p].needs.iter().any(|&q| left[q]) {
                 continue;
             }
-            let mut after = left.clone();
             after[p] = false;
             for &(carriers, _) in &self.tables.options[p] {
                 let mut next = timeline.clone();
                 if next.assemble(p, carriers.as_slice()).is_err() {
                     continue;
                 }
-                let bound = self.tables.bound(&next, &after).value;
+                let bound = self.tables.bound_in(&mut self.scratch, &next, &after).value;
                 if bound >= best - EPSILON {
                     self.cut_by_bound += 1;
                     continue;
@@ -249,6 +251,7 @@ impl<'a> Search<'a> {
                     bound,
                 });
             }
+            after[p] = true;
         }
         out.sort_by(|a, b| b.bound.total_cmp(&a.bound));
         out
