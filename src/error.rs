@@ -61,16 +61,44 @@ impl InputError {
         let before = &text[..start];
         let line = before.matches('\n').count() + 1;
         let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+        let (src, span) = shown_source(file, text, start..end);
         InputError {
             code,
             file: file.to_string(),
             line,
             column,
             message: message.into(),
-            src: NamedSource::new(file, text.to_string()),
-            span: (start, end - start).into(),
+            src,
+            span,
         }
     }
+}
+
+/// The source miette draws for an error at bytes `span` of `text`, and the span in it: the text with its control characters escaped as
+/// [`crate::syntax::visible`] shows them, the span moved past the escapes before it (the
+/// header's line and column, which miette counts in this text, are the caller's to compute
+/// from the file itself).
+pub(crate) fn shown_source(
+    file: &str,
+    text: &str,
+    span: std::ops::Range<usize>,
+) -> (NamedSource<String>, miette::SourceSpan) {
+    let shown = crate::syntax::visible(text);
+    let moved = |mut at: usize| {
+        at = at.min(text.len());
+        while !text.is_char_boundary(at) {
+            at -= 1;
+        }
+        crate::syntax::visible(&text[..at]).len()
+    };
+    let (start, end) = match shown {
+        std::borrow::Cow::Borrowed(_) => (span.start, span.end),
+        std::borrow::Cow::Owned(_) => (moved(span.start), moved(span.end)),
+    };
+    (
+        NamedSource::new(file, shown.into_owned()),
+        (start, end - start).into(),
+    )
 }
 
 impl fmt::Display for InputError {
@@ -278,12 +306,60 @@ impl Error {
         let mut out = String::new();
         let drawn = GraphicalReportHandler::new_themed(theme)
             .with_width(80)
-            .render_report(&mut out, self);
+            .render_report(&mut out, &Visible(self));
         if drawn.is_err() {
             // The handler writes into a String, which cannot fail; keep the message regardless.
-            out = format!("error: {self}\n");
+            out = format!("error: {}\n", crate::syntax::visible(&self.to_string()));
         }
         out
+    }
+}
+
+/// An error as [`Error::render`] shows it: its message, help and labels with their control
+/// characters escaped ([`crate::syntax::visible`]: a name read from a file may hold a NUL or an
+/// escape sequence); its source is escaped where it is built ([`shown_source`]).
+struct Visible<'a>(&'a Error);
+
+impl fmt::Debug for Visible<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(self, f)
+    }
+}
+impl fmt::Display for Visible<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&crate::syntax::visible(&self.0.to_string()))
+    }
+}
+// No cause chain: every variant is transparent over a stage error without a `#[source]`.
+impl std::error::Error for Visible<'_> {}
+
+impl miette::Diagnostic for Visible<'_> {
+    fn code<'b>(&'b self) -> Option<Box<dyn fmt::Display + 'b>> {
+        miette::Diagnostic::code(self.0)
+    }
+    fn severity(&self) -> Option<miette::Severity> {
+        self.0.severity()
+    }
+    fn help<'b>(&'b self) -> Option<Box<dyn fmt::Display + 'b>> {
+        let help = self.0.help()?.to_string();
+        Some(Box::new(crate::syntax::visible(&help).into_owned()))
+    }
+    fn url<'b>(&'b self) -> Option<Box<dyn fmt::Display + 'b>> {
+        self.0.url()
+    }
+    fn source_code(&self) -> Option<&dyn SourceCode> {
+        self.0.source_code()
+    }
+    fn labels(&self) -> Option<Box<dyn Iterator<Item = LabeledSpan> + '_>> {
+        let labels = self.0.labels()?.map(|l| {
+            let text = l.label().map(|t| crate::syntax::visible(t).into_owned());
+            if l.primary() {
+                LabeledSpan::new_primary_with_span(text, *l.inner())
+            } else {
+                LabeledSpan::new_with_span(text, *l.inner())
+            }
+        });
+        Some(Box::new(labels.collect::<Vec<_>>().into_iter()))
     }
 }
 

@@ -49,7 +49,6 @@
 use super::error::JsonError;
 use super::state::State;
 use super::{AllocationError, Candidate, Model, Score, Settings, Stop};
-use miette::NamedSource;
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 
@@ -184,13 +183,14 @@ pub fn to_json(allocation: &Allocation) -> String {
 pub fn from_json(text: &str, file: &str, model: &Model) -> Result<Allocation, AllocationError> {
     let allocation: Allocation = serde_json::from_str(text).map_err(|e| {
         let offset = offset_of(text, e.line(), e.column());
+        let (src, span) = crate::error::shown_source(file, text, offset..offset);
         AllocationError::Json(Box::new(JsonError {
             file: file.to_string(),
             line: e.line(),
             column: e.column(),
             message: without_position(&e.to_string()),
-            src: NamedSource::new(file, text.to_string()),
-            span: (offset, 0).into(),
+            src,
+            span,
         }))
     })?;
     candidate(model, &allocation).map_err(|message| AllocationError::Mismatch {

@@ -147,7 +147,11 @@ impl Session {
             ":timed" => self.timed(rest),
             ":gantt" => self.gantt(rest),
             ":quit" | ":q" | ":exit" => Err("quit".into()),
-            _ => Err(format!("unknown command `{cmd}`: `:help` lists the commands").into()),
+            _ => Err(format!(
+                "unknown command `{}`: `:help` lists the commands",
+                input::excerpt(cmd)
+            )
+            .into()),
         }
     }
 
@@ -251,7 +255,8 @@ impl Session {
                     match n.parse::<usize>() {
                         Ok(k) if k > 0 => want = PlanCount::First(k),
                         _ => return Err(format!(
-                            "`{n}`: expected N, all, --optimal, --max-nodes N or --time-limit SECS"
+                            "`{}`: expected N, all, --optimal, --max-nodes N or --time-limit SECS",
+                            input::excerpt(n)
                         )
                         .into()),
                     }
@@ -401,7 +406,8 @@ impl Session {
         };
         let args = ground_terms(&task.args, &mut w.problem, task.span)
             .map_err(|e| e.render(w.problem.names()))?;
-        let shown = atom_text(&task.name.name, &args, w.problem.names());
+        let text = atom_text(&task.name.name, &args, w.problem.names());
+        let shown = input::excerpt(&text);
         let mark = w.state.mark();
         let step = Planner::new(&w.domain)
             .apply_by_hand(&mut w.state, sym, args)

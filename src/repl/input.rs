@@ -6,6 +6,30 @@
 use crate::syntax::ast::{self, Span};
 use crate::syntax::lexer::{Lexer, Tok};
 use crate::syntax::{Diagnostics, Source, parse_domain, parse_problem};
+use std::borrow::Cow;
+
+/// The most bytes of one line that a script's echo or an error quotes ([`excerpt`]).
+pub const ECHO_BYTES: usize = 200;
+/// The most lines of one entry that a script's echo shows.
+pub const ECHO_LINES: usize = 20;
+
+/// A line of what was typed as the session echoes or quotes it: its first [`ECHO_BYTES`] bytes
+/// (at a character boundary), then `… (N more bytes)` when there are more. Diagnostics show
+/// their own window around the error; a generated megabyte-long line is quoted in 200 bytes.
+pub fn excerpt(line: &str) -> Cow<'_, str> {
+    if line.len() <= ECHO_BYTES {
+        return Cow::Borrowed(line);
+    }
+    let mut end = ECHO_BYTES;
+    while !line.is_char_boundary(end) {
+        end -= 1;
+    }
+    Cow::Owned(format!(
+        "{}… ({} more bytes)",
+        &line[..end],
+        line.len() - end
+    ))
+}
 
 /// How many lists are still open at the end of `text` (0 when balanced or over-closed).
 pub fn open_lists(text: &str) -> usize {

@@ -35,18 +35,14 @@ pub fn batch(session: &mut Session, script: &str) -> Outcome {
     let split = input::split(script);
     let mut quit = false;
     for (_, entry) in &split.entries {
-        let mut lines = entry.lines();
-        say!("aerie> {}", lines.next().unwrap_or(""));
-        for l in lines {
-            say!("...... {l}");
-        }
+        echo(entry);
         if let Flow::Quit = session.eval(entry) {
             quit = true;
             break;
         }
     }
     if let (Some(u), false) = (&split.unclosed, quit) {
-        say!("aerie> {}", u.text);
+        say!("aerie> {}", input::excerpt(&u.text));
         say!(
             "error: line {}: {} never closed: lines {}-{} (the rest of the script) were read as \
              part of this entry, which was not run",
@@ -65,6 +61,21 @@ pub fn batch(session: &mut Session, script: &str) -> Outcome {
         Outcome::Failed
     } else {
         Outcome::Done
+    }
+}
+
+/// Echoes an entry of a script: its first line after `aerie> `, the next ones after `...... `,
+/// at most [`input::ECHO_LINES`] lines of at most [`input::ECHO_BYTES`] bytes each
+/// ([`input::excerpt`]), then how many lines were left out.
+fn echo(entry: &str) {
+    let mut lines = entry.lines();
+    say!("aerie> {}", input::excerpt(lines.next().unwrap_or("")));
+    for l in lines.by_ref().take(input::ECHO_LINES - 1) {
+        say!("...... {}", input::excerpt(l));
+    }
+    let more = lines.count();
+    if more > 0 {
+        say!("...... ({more} more lines)");
     }
 }
 
@@ -101,7 +112,8 @@ fn start(domain: Option<PathBuf>, problem: Option<PathBuf>, script: Option<PathB
             Ok(text) => batch(&mut s, &text),
             Err(e) => {
                 let name = script.map_or("standard input".into(), |p| p.display().to_string());
-                eprintln!("error: cannot read `{name}`: {e}");
+                let message = format!("cannot read `{name}`: {e}");
+                eprintln!("error: {}", crate::syntax::visible(&message));
                 Outcome::Failed
             }
         };

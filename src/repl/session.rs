@@ -13,11 +13,15 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 
-/// Prints a line on standard output (a closed pipe is not an error of the session).
+/// Prints a line on standard output (a closed pipe is not an error of the session), its
+/// control characters escaped (`\0`, `\u{1b}`: [`crate::syntax::visible`]): what the session
+/// prints quotes what was typed or read, which must neither reach the terminal as control codes
+/// nor look like a space.
 macro_rules! say {
     ($($t:tt)*) => {{
         use std::io::Write as _;
-        let _ = writeln!(std::io::stdout(), $($t)*);
+        let line = format!($($t)*);
+        let _ = writeln!(std::io::stdout(), "{}", $crate::syntax::visible(&line));
     }};
 }
 pub(crate) use say;
@@ -244,7 +248,7 @@ impl Session {
         } else {
             Err(Failed(format!(
                 "`{}` is neither a command nor a form: `:help` lists the commands",
-                text.lines().next().unwrap_or("")
+                input::excerpt(text.lines().next().unwrap_or(""))
             )))
         };
         match result {
@@ -464,11 +468,9 @@ impl Session {
             }
         }
         if !added.is_empty() {
-            say!("added {}", added.join(" "));
-            self.undo.push(Undo::State {
-                mark,
-                what: format!("added {}", added.join(" ")),
-            });
+            let what = format!("added {}", input::excerpt(&added.join(" ")));
+            say!("{what}");
+            self.undo.push(Undo::State { mark, what });
         }
         Ok(())
     }

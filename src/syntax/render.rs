@@ -6,9 +6,12 @@
 //! (`…` marks the cut), so a label at column 200,000 of a generated one-line problem is drawn
 //! like any other, and the output of one diagnostic is bounded whatever the input. Labels may
 //! point into other files than the one rendered against ([`Label::source`]): each file's lines
-//! come under their own `name:line:col` header. Control characters in source lines are drawn
-//! as U+FFFD, so a file cannot send escape sequences to the terminal. At most [`MAX_SHOWN`]
-//! diagnostics are drawn per call (errors first); one line counts the rest.
+//! come under their own `name:line:col` header. Control characters (and the invisible
+//! characters that reorder or hide text) in source lines, messages, labels and help are drawn
+//! as escapes (`\0`, `\r`, `\u{1b}`: [`visible`]), so a file cannot send escape sequences to
+//! the terminal and a NUL is not mistaken for a space; columns and carets still count the
+//! file's characters. At most [`MAX_SHOWN`] diagnostics are drawn per call (errors first); one
+//! line counts the rest.
 
 use super::diagnostic::{Diagnostic, Label, Severity};
 use super::source::{Lines, Source};
@@ -16,6 +19,7 @@ use miette::{
     GraphicalReportHandler, GraphicalTheme, LabeledSpan, MietteError, MietteSpanContents,
     SourceCode, SourceSpan, SpanContents,
 };
+use std::borrow::Cow;
 use std::fmt;
 use std::sync::Arc;
 
@@ -87,6 +91,39 @@ fn select(ds: &[Diagnostic]) -> Vec<usize> {
     picked
 }
 
+/// Whether `c` is drawn as an escape: a control character other than a line break or a tab,
+/// or an invisible one that reorders or hides the text around it (bidirectional overrides and
+/// isolates, zero-width characters, a byte order mark).
+pub fn hidden(c: char) -> bool {
+    (c.is_control() && c != '\n' && c != '\t')
+        || matches!(c, '\u{200B}'..='\u{200F}' | '\u{202A}'..='\u{202E}' | '\u{2066}'..='\u{2069}' | '\u{FEFF}')
+}
+
+/// `s` with every [`hidden`] character written as Rust writes it in a string literal (`\0`,
+/// `\r`, `\u{1b}`, `\u{202e}`): the way a user's text is shown in a diagnostic, visibly and
+/// without sending anything to the terminal. Line breaks and tabs stay.
+pub fn visible(s: &str) -> Cow<'_, str> {
+    if !s.chars().any(hidden) {
+        return Cow::Borrowed(s);
+    }
+    let mut out = String::with_capacity(s.len() + 8);
+    for c in s.chars() {
+        push_visible(&mut out, c);
+    }
+    Cow::Owned(out)
+}
+
+/// Appends `c` to `out`, escaped if [`hidden`]; returns the number of characters written.
+fn push_visible(out: &mut String, c: char) -> usize {
+    if !hidden(c) {
+        out.push(c);
+        return 1;
+    }
+    let before = out.len();
+    out.extend(c.escape_debug());
+    out.len() - before // an escape is ASCII: bytes are characters
+}
+
 /// `s`, cut to at most `max` bytes (at a character boundary) with `…` when cut.
 fn clip(s: &str, max: usize) -> String {
     if s.len() <= max {
@@ -116,7 +153,8 @@ impl<'a> Drawn<'a> {
             .iter()
             .zip(spans)
             .map(|(l, span)| {
-                let text = (!l.message.is_empty()).then(|| clip(&l.message, MAX_LABEL));
+                let text =
+                    (!l.message.is_empty()).then(|| visible(&clip(&l.message, MAX_LABEL)).into());
                 (span, text)
             })
             .collect();
@@ -128,8 +166,11 @@ impl<'a> Drawn<'a> {
         };
         Drawn {
             diag,
-            message: clip(&message, MAX_MESSAGE),
-            help: diag.help.as_deref().map(|h| clip(h, MAX_HELP)),
+            message: visible(&clip(&message, MAX_MESSAGE)).into(),
+            help: diag
+                .help
+                .as_deref()
+                .map(|h| visible(&clip(h, MAX_HELP)).into()),
             labels,
             excerpt,
         }
@@ -198,13 +239,16 @@ struct Group {
 
 /// One drawn line: `text[start..end]` (ending in `\n`), line `line` (0-based) of its file,
 /// showing that line from character column `col0` (0-based) at offset `text_start` (after a
-/// `…` when the window cuts the line's start).
+/// `…` when the window cuts the line's start). `escapes` lists, for each character drawn as an
+/// escape, its offset in `text` and the characters the escape adds, so that a column counts
+/// the file's characters.
 struct Row {
     start: usize,
     end: usize,
     line: usize,
     col0: usize,
     text_start: usize,
+    escapes: Vec<(usize, usize)>,
 }
 
 /// A label placed in its file: line, byte columns within the line (clipped to the line).
@@ -336,6 +380,7 @@ impl Excerpt {
                 marks.push((p.label, b0, p.b1.clamp(b0, w1)));
             }
             let mut placed = vec![(0usize, 0usize); marks.len()];
+            let mut escapes = Vec::new();
             for (i, c) in text[w0..w1].char_indices() {
                 let at = w0 + i;
                 for (k, m) in marks.iter().enumerate() {
@@ -346,11 +391,11 @@ impl Excerpt {
                         placed[k].1 = self.text.len();
                     }
                 }
-                self.text.push(if c.is_control() && c != '\t' {
-                    '\u{FFFD}'
-                } else {
-                    c
-                });
+                let at = self.text.len();
+                let drawn = push_visible(&mut self.text, c);
+                if drawn > 1 {
+                    escapes.push((at, drawn - 1));
+                }
             }
             for (k, m) in marks.iter().enumerate() {
                 if m.1 == w1 {
@@ -371,6 +416,7 @@ impl Excerpt {
                 line,
                 col0: text[..w0].chars().count(),
                 text_start,
+                escapes,
             });
         }
         self.groups.push(Group {
@@ -434,7 +480,9 @@ impl SourceCode for Excerpt {
         let (lo, hi) = (i.saturating_sub(before), (j + after).min(rows.len() - 1));
         let column = if before == 0 {
             let r = &rows[i];
-            r.col0 + self.text[r.text_start.min(off)..off].chars().count()
+            let drawn = self.text[r.text_start.min(off)..off].chars().count();
+            let added: usize = r.escapes.iter().filter(|e| e.0 < off).map(|e| e.1).sum();
+            r.col0 + drawn - added
         } else {
             0
         };

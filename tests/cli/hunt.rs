@@ -86,3 +86,68 @@ fn a_tiny_number_in_a_scene_is_shown_short() {
     let o = aerie(&[&"assemble", &s]);
     fails(&o, 1, &["`speed` = 1e-300 is out of range"]);
 }
+
+/// The bytes of `out` that a terminal would take as control codes (all but line breaks).
+fn control_bytes(out: &[u8]) -> Vec<u8> {
+    out.iter()
+        .copied()
+        .filter(|&b| (b < 0x20 && b != b'\n') || b == 0x7f)
+        .collect()
+}
+
+#[test]
+fn control_characters_in_a_scene_are_shown_escaped() {
+    // A NUL in a message was drawn as nothing (looking like a space) and an escape sequence in
+    // a part's name or a line of the file reached the terminal.
+    let dir = tempfile::tempdir().unwrap();
+    let base = include_str!("../fixtures/scenes/two_boxes.toml");
+    let raw = write(
+        dir.path(),
+        "raw.toml",
+        base.replace("name = \"two\"", "name = \"t\u{1b}[2Jw\0o\""),
+    );
+    let o = aerie(&[&"assemble", &raw]);
+    assert!(control_bytes(&o.stderr).is_empty(), "{:?}", o.stderr);
+    // The header counts the file's characters; the caret is under the escape.
+    let err = fails(&o, 1, &["raw.toml:1:10", r#"1 │ name = "t\u{1b}[2Jw\0o""#]);
+    assert!(err.contains("·          ───┬──"), "{err}");
+
+    let quoted = write(
+        dir.path(),
+        "quoted.toml",
+        base.replacen("kind = \"stock\"", "kind = \"st\\u0000ock\\u0007\"", 1),
+    );
+    let o = aerie(&[&"assemble", &quoted]);
+    assert!(control_bytes(&o.stderr).is_empty(), "{:?}", o.stderr);
+    fails(&o, 1, &[r"unknown location kind `st\0ock\u{7}`"]);
+}
+
+#[test]
+fn control_characters_in_a_domain_are_shown_escaped_at_their_columns() {
+    // Past the first KiB a NUL is not taken for a binary file: it was drawn as U+FFFD, as any
+    // control character, ambiguous with a byte that is not UTF-8.
+    let dir = tempfile::tempdir().unwrap();
+    let text = format!(
+        "{}(defdomain d ((:operator (!a) ((p \0 \u{1b}[2J \u{202e} 1.)) () ())))\n",
+        "; padding\n".repeat(120)
+    );
+    let d = write(dir.path(), "d.jshop", text);
+    let o = aerie(&[&"check", &d]);
+    assert!(control_bytes(&o.stderr).is_empty(), "{:?}", o.stderr);
+    let err = fails(
+        &o,
+        1,
+        &[
+            // `1.` is the 44th character of line 121 (NUL 35, ESC 37, U+202E 42).
+            "d.jshop:121:44]",
+            "the character '\\0' (U+0000)",
+        ],
+    );
+    // The caret under `1.` stands where the escapes put it.
+    let block: Vec<&str> = err.lines().skip_while(|l| !l.contains("121:44]")).collect();
+    let line = r"121 │ (defdomain d ((:operator (!a) ((p \0 \u{1b}[2J \u{202e} 1.)) () ())))";
+    assert_eq!(block[2].trim_start(), line, "{err}");
+    let number = block[2].find("1.)").unwrap();
+    let caret = block[3].chars().position(|c| c == '─');
+    assert_eq!(caret, Some(block[2][..number].chars().count()), "{err}");
+}

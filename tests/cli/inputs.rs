@@ -114,11 +114,7 @@ fn latin1_text_is_refused_at_its_byte() {
         b"(defdomain d ((:operator (!a) () () ((caf\xe9)))))",
     );
     let out = aerie(&[&"check", &domain]);
-    fails(
-        &out,
-        1,
-        &["aerie::syntax::binary_file", "d.jshop", "byte 41"],
-    );
+    fails(&out, 1, &["aerie::syntax::binary_file", "d.jshop:1:42"]);
     let json = write(dir.path(), "s.json", b"{\"steps\": [\"caf\xe9\"]}");
     let out = aerie(&[&"gantt", &json, &"-o", &dir.path().join("g.svg")]);
     fails(&out, 1, &["aerie::input::not_text", "s.json", "byte 15"]);

@@ -6,4 +6,5 @@ mod support;
 
 mod batch;
 mod fuzz;
+mod hostile;
 mod pty;

@@ -139,7 +139,7 @@ fn control_characters_of_the_input_never_reach_the_terminal() {
     let text = "(defdomain d ((:operator (!a) ((p 1.)) () ()))) ; \u{1b}[2J\u{7}";
     let (_, out) = rendered("esc.jshop", text.to_string());
     assert!(!out.contains('\u{1b}') && !out.contains('\u{7}'), "{out:?}");
-    assert!(out.contains('\u{FFFD}'), "{out}");
+    assert!(out.contains(r"; \u{1b}[2J\u{7}"), "{out}");
 }
 
 #[test]

@@ -135,11 +135,15 @@ pub fn parse_file_with<'a>(
     let file = match binary_at(text) {
         None => p.file().ok(),
         Some(at) => {
+            // Labelled rather than counted in the message: the REPL moves labels back into
+            // the fragment it wrapped, and the header names the line and column.
+            let end = at + text[at..].chars().next().map_or(0, char::len_utf8);
             p.report(
                 Diagnostic::error(
                     "aerie::syntax::binary_file",
-                    format!("this is not a text file: byte {at} is NUL or not UTF-8"),
+                    "this is not a text file: it holds a NUL or a byte that is not UTF-8",
                 )
+                .with_label(Span::new(at, end), "not text")
                 .with_help("JSHOP2 domains and problems are plain ASCII text"),
             );
             None
