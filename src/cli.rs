@@ -16,6 +16,7 @@ mod plan;
 mod progress;
 mod read;
 mod report;
+mod summary;
 mod temporal;
 
 /// The exit codes of every subcommand: the table "Exit codes" of the README, one test per row

@@ -202,6 +202,15 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
         .iter()
         .map(|r| format!("{} {}", r.uav, r.visits.len()))
         .collect();
+    let counts = super::summary::listed(&counts, "UAVs", || {
+        let hidden = &a.routes[super::summary::SHOWN..];
+        let busy = hidden.iter().filter(|r| !r.visits.is_empty()).count();
+        let place = match &args.output {
+            Some(p) => p.display().to_string(),
+            None => "the JSON above".to_string(),
+        };
+        format!("{busy} of them with tasks: every route in {place}")
+    });
     let searched = match &a.search {
         Some(search) => format!(
             "{} steps, stopped by {}; {:.3} s",
@@ -219,7 +228,7 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
         model.uavs.len(),
         a.score.travel,
         a.score.balance,
-        counts.join(", "),
+        counts,
     );
     Ok(())
 }

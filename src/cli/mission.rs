@@ -245,6 +245,7 @@ impl Progress {
 
 /// The summary printed after a mission has written the files `written` into `out`.
 fn summary(m: &Mission, out: &Path, written: &[PathBuf]) -> String {
+    use super::summary::SHOWN;
     use std::fmt::Write as _;
     let s = &m.schedule;
     let mut text = String::new();
@@ -335,7 +336,7 @@ fn summary(m: &Mission, out: &Path, written: &[PathBuf]) -> String {
         "{:<8} {:>5} {:>10} {:>10} {:>10} {:>16}",
         "uav", "tasks", "busy s", "flight s", "idle s", "battery used"
     );
-    for (u, scene_uav) in s.uavs.iter().zip(&m.scene.uavs) {
+    for (u, scene_uav) in s.uavs.iter().zip(&m.scene.uavs).take(SHOWN) {
         let _ = writeln!(
             text,
             "{:<8} {:>5} {:>10.1} {:>10.1} {:>10.1} {:>9.1} / {}",
@@ -346,6 +347,14 @@ fn summary(m: &Mission, out: &Path, written: &[PathBuf]) -> String {
             u.idle,
             u.battery_used,
             scene_uav.battery
+        );
+    }
+    if let Some(hidden) = s.uavs.get(SHOWN..).filter(|h| !h.is_empty()) {
+        let busy = hidden.iter().filter(|u| !u.parts.is_empty()).count();
+        let _ = writeln!(
+            text,
+            "… and {} more UAVs ({busy} of them with tasks): every UAV's figures in schedule.json",
+            hidden.len()
         );
     }
     let stages: Vec<String> = m

@@ -147,12 +147,13 @@ fn totals(
                 .filter(|s| s.rows.contains(&u.name))
                 .collect();
             steps.sort_by(|a, b| a.start.total_cmp(&b.start).then(a.index.cmp(&b.index)));
-            let busy: f64 = steps.iter().map(|s| s.duration).sum();
+            // Folded from +0.0: `Sum` for floats starts at -0.0, so a UAV without steps was
+            // busy "-0.0 s".
+            let busy = steps.iter().fold(0.0, |t, s| t + s.duration);
             let battery_used = steps
                 .iter()
                 .filter(|s| !NO_DRAW.contains(&s.operator.as_str()))
-                .map(|s| s.duration)
-                .sum();
+                .fold(0.0, |t, s| t + s.duration);
             let (mut flight, mut since) = (0.0, None);
             for s in &steps {
                 match s.operator.as_str() {

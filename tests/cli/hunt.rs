@@ -151,3 +151,64 @@ fn control_characters_in_a_domain_are_shown_escaped_at_their_columns() {
     let caret = block[3].chars().position(|c| c == '─');
     assert_eq!(caret, Some(block[2][..number].chars().count()), "{err}");
 }
+
+#[test]
+fn a_large_fleets_summaries_list_ten_uavs() {
+    // `allocate --uavs 10000` listed every UAV's task count on one line, `mission` printed a
+    // table row per UAV; the files hold them all.
+    let dir = tempfile::tempdir().unwrap();
+    let json = dir.path().join("a.json");
+    let o = aerie(&[
+        &"allocate",
+        &"--uavs",
+        &"1000",
+        &"--no-progress",
+        &"-o",
+        &json,
+    ]);
+    let said = String::from_utf8(o.stderr).unwrap();
+    assert!(o.status.success(), "{said}");
+    assert!(said.contains("uav10 "), "{said}");
+    assert!(!said.contains("uav11 "), "{said}");
+    let tail = format!(
+        ", … and 990 more UAVs, 0 of them with tasks: every route in {})",
+        json.display()
+    );
+    assert!(said.contains(&tail), "{said}");
+    let routes = std::fs::read_to_string(&json).unwrap();
+    assert!(
+        routes.contains("\"uav1000\""),
+        "allocation.json has every UAV"
+    );
+
+    let out = dir.path().join("m");
+    let o = aerie(&[
+        &"mission",
+        &"--uavs",
+        &"60",
+        &"--objective",
+        &"travel-balance",
+        &"--no-progress",
+        &"--out",
+        &out,
+    ]);
+    let said = String::from_utf8(o.stdout).unwrap();
+    assert!(o.status.success(), "{said}");
+    let rows = said.lines().filter(|l| l.starts_with("uav")).count();
+    assert_eq!(rows, 11, "the header and ten UAVs:\n{said}");
+    assert!(
+        said.contains(
+            "… and 50 more UAVs (0 of them with tasks): every UAV's figures in schedule.json"
+        ),
+        "{said}"
+    );
+    assert!(
+        !said.contains("-0.0"),
+        "a UAV without steps is busy 0.0 s, not -0.0:\n{said}"
+    );
+    let schedule = std::fs::read_to_string(out.join("schedule.json")).unwrap();
+    assert!(
+        schedule.contains("\"uav60\""),
+        "schedule.json has every UAV"
+    );
+}
