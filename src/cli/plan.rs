@@ -11,8 +11,8 @@
 //! `{"domain", "problem", "plans": [{"part", "cost", "steps": [{"operator", "args", "cost"}],
 //! "tree"?}], "limit": null | "time" | "nodes" | "depth" | "interrupted" | "memory", "stats":
 //! {"nodes", "backtracks", "max_depth", "peak_state", "time_ms"}}`, where `part` is the problem's
-//! part the plan solves (1-based, as `--part`), `tree` the decomposition as nested objects
-//! (`super::json`), `time_ms` rounded to microseconds, and arguments are JSON numbers, strings
+//! part the plan solves (1-based, as `--part`), `tree` the decomposition as a flat table of
+//! nodes with long arguments written once (`super::json`), `time_ms` rounded to microseconds, and arguments are JSON numbers, strings
 //! for symbols, arrays for lists (`[]` for NIL, `{"list": [...], "tail": t}` for a dotted list)
 //! and `"VAR<n>"` for an unbound variable. A number JSON cannot carry (an infinite cost) is an
 //! error.
@@ -368,8 +368,8 @@ impl<W: Write> Printer<'_, W> {
                         OutputError::NotFinite { plan, at }.into(),
                     ));
                 }
-                // The tree goes in as text: written with a stack, it may nest deeper than
-                // serde_json's values go.
+                // The tree goes in as text, written with a stack (a million nodes) and its
+                // table of long arguments.
                 let mut text = v.to_string();
                 if let Some(t) = json::tree_json(p, self.domain, names) {
                     text.pop();

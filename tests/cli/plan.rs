@@ -199,18 +199,22 @@ fn a_missing_file_is_an_error() {
 }
 
 #[test]
-fn json_parts_are_1_based_trees_nested_and_times_in_microseconds() {
+fn json_parts_are_1_based_trees_flat_and_times_in_microseconds() {
     let two = "(defproblem problem basic ((have banjo)) ((swap banjo kiwi)) ((have kiwi)) ((swap kiwi banjo)))";
     let out = plan(BASIC, two, &["--format", "json", "--tree"]).success();
     let v: serde_json::Value = serde_json::from_slice(&out.get_output().stdout).unwrap();
     assert_eq!(v["plans"][0]["part"], 1);
     assert_eq!(v["plans"][1]["part"], 2);
-    let tree = &v["plans"][0]["tree"][0];
-    assert_eq!(tree["task"], "swap");
-    assert_eq!(tree["args"], serde_json::json!(["banjo", "kiwi"]));
-    assert_eq!(tree["branch"], "Method0Branch0");
-    assert_eq!(tree["subtasks"][0]["task"], "!drop");
-    assert_eq!(tree["subtasks"][1]["step"], 2);
+    let tree = &v["plans"][0]["tree"];
+    assert_eq!(tree["roots"], serde_json::json!([0]));
+    let node = |i: &serde_json::Value| &tree["nodes"][i.as_u64().unwrap() as usize];
+    let swap = node(&tree["roots"][0]);
+    assert_eq!(swap["task"], "swap");
+    assert_eq!(swap["args"], serde_json::json!(["banjo", "kiwi"]));
+    assert_eq!(swap["branch"], "Method0Branch0");
+    assert_eq!(swap["subtasks"], serde_json::json!([1, 2]), "depth first");
+    assert_eq!(node(&swap["subtasks"][0])["task"], "!drop");
+    assert_eq!(node(&swap["subtasks"][1])["step"], 2);
     let ms = v["stats"]["time_ms"].as_f64().unwrap();
     assert_eq!(
         (ms * 1e3).round() / 1e3,
@@ -221,7 +225,8 @@ fn json_parts_are_1_based_trees_nested_and_times_in_microseconds() {
 
 #[test]
 fn a_deep_tree_is_written_as_json_without_recursion() {
-    // 20,000 nested reductions: the tree is written with a stack, not with serde's recursion.
+    // 20,000 nested reductions: the tree is written with a stack, not with serde's recursion,
+    // and read by serde's (the nodes are a flat array).
     let domain = "(defdomain count (
       (:operator (!done) () () ())
       (:method (down ?n) ((call > ?n 0)) ((down (call - ?n 1))) () ((!done)))))";
@@ -230,8 +235,8 @@ fn a_deep_tree_is_written_as_json_without_recursion() {
     let text = String::from_utf8(out.get_output().stdout.clone()).unwrap();
     let depth = text.matches("\"subtasks\":[").count();
     assert_eq!(depth, 20001, "one object per reduction");
-    assert_eq!(text.matches('[').count(), text.matches(']').count());
-    assert!(text.ends_with("}}\n"));
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(v["plans"][0]["tree"]["nodes"].as_array().unwrap().len(), 20002);
 }
 
 #[test]

@@ -91,8 +91,8 @@ const RECURSION: &str = "(defdomain rec (
 
 #[test]
 fn a_tree_deeper_than_the_json_reading_limit_reads_back() {
-    // 5,000 levels: two JSON levels each, 10,000 in all, past the 4,096 the readers take; the
-    // tree is not read back (no reader uses it), the plan is.
+    // 5,000 levels (as nested objects: 10,000 JSON levels, past the 4,096 the readers take;
+    // the tree is flat now); the plan is read back.
     let dir = tempfile::tempdir().unwrap();
     let d = write(dir.path(), "d.jshop", RECURSION);
     let p = write(
@@ -160,5 +160,112 @@ fn the_tree_text_stays_linear_when_arguments_grow_with_depth() {
             &out[out.len().saturating_sub(500)..]
         );
         assert!(out.contains("(grow 2999.0 (x))"), "short lines stay whole");
+    }
+}
+
+/// The tree of plan `plan` of `aerie plan --format json --tree` output, each node as
+/// `(task, args in full, subtasks)`, depth first: `{"term": T}` replaced by its entry and a
+/// dotted list whose tail is a list by one list (README, Formats).
+fn decoded(json: &str, plan: usize) -> Vec<(String, serde_json::Value, Vec<usize>)> {
+    use serde_json::Value;
+    fn full(v: &Value, terms: &[Value]) -> Value {
+        match v {
+            Value::Object(o) if o.len() == 1 && o.contains_key("term") => {
+                terms[o["term"].as_u64().unwrap() as usize].clone()
+            }
+            Value::Object(o) if o.contains_key("list") => {
+                let mut items: Vec<Value> = o["list"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|x| full(x, terms))
+                    .collect();
+                match full(&o["tail"], terms) {
+                    Value::Array(rest) => {
+                        items.extend(rest);
+                        Value::Array(items)
+                    }
+                    tail => serde_json::json!({"list": items, "tail": tail}),
+                }
+            }
+            Value::Array(items) => Value::Array(items.iter().map(|x| full(x, terms)).collect()),
+            v => v.clone(),
+        }
+    }
+    let v: Value = serde_json::from_str(json).unwrap();
+    let tree = &v["plans"][plan]["tree"];
+    let mut terms = Vec::new();
+    for t in tree["terms"].as_array().unwrap() {
+        // An entry refers only to earlier ones.
+        let t = full(t, &terms);
+        terms.push(t);
+    }
+    let index = |v: &Value| -> Vec<usize> {
+        v.as_array()
+            .map(|a| a.iter().map(|i| i.as_u64().unwrap() as usize).collect())
+            .unwrap_or_default()
+    };
+    let nodes = tree["nodes"].as_array().unwrap();
+    for (i, n) in nodes.iter().enumerate() {
+        assert!(index(&n["subtasks"]).iter().all(|&c| c > i), "depth first");
+    }
+    nodes
+        .iter()
+        .map(|n| {
+            let task = n["task"].as_str().unwrap().to_string();
+            (task, full(&n["args"], &terms), index(&n["subtasks"]))
+        })
+        .collect()
+}
+
+#[test]
+fn a_tree_with_long_arguments_is_written_linear_and_reads_back_whole() {
+    // Each level's node repeated its arguments in full: a list growing by an item per level
+    // (3,000 levels: 4.5 million items, 18 MB) and a list of 40 items passed on unchanged
+    // (20,000 levels: 800,000 items, 7 MB).
+    let dir = tempfile::tempdir().unwrap();
+    let d = write(
+        dir.path(),
+        "d.jshop",
+        "(defdomain grow (
+  (:method (grow ?n ?l ?same) ((call > ?n 0)) ((grow (call - ?n 1) (x . ?l) ?same)) () ((!stop)))
+  (:method (pass ?n ?same) ((call > ?n 0)) ((pass (call - ?n 1) ?same)) () ((!stop)))
+  (:operator (!stop) () () ())))",
+    );
+    let items: Vec<String> = (0..40).map(|i| format!("item{i}")).collect();
+    let same = serde_json::json!(items);
+    let cases = [
+        ("grow", 3_000, 250_000),
+        ("pass", 20_000, 1_500_000),
+    ];
+    for (task, levels, bytes) in cases {
+        let args = match task {
+            "grow" => format!("{levels} nil ({})", items.join(" ")),
+            _ => format!("{levels} ({})", items.join(" ")),
+        };
+        let p = write(
+            dir.path(),
+            "p.jshop",
+            format!("(defproblem p grow () (({task} {args})))"),
+        );
+        let json = ok(&aerie(&[&"plan", &d, &p, &"--format", &"json", &"--tree"]));
+        assert!(json.len() < bytes, "{task}: {} bytes", json.len());
+        let nodes = decoded(&json, 0);
+        assert_eq!(nodes.len(), levels + 2);
+        for (k, (name, args, subtasks)) in nodes.iter().enumerate().take(levels + 1) {
+            assert_eq!(name, task);
+            let n = (levels - k) as f64;
+            let want = match task {
+                "grow" => serde_json::json!([n, vec!["x"; k], same]),
+                _ => serde_json::json!([n, same]),
+            };
+            assert_eq!(args, &want, "{task}: level {k}");
+            assert_eq!(subtasks, &[k + 1]);
+        }
+        assert_eq!(nodes[levels + 1].0, "!stop");
+        // And Aerie reads its own file back.
+        let plan = write(dir.path(), "plan.json", &json);
+        let shown = ok(&aerie(&[&"validate", &"--no-tree", &d, &p, &plan]));
+        assert!(shown.starts_with("plan 1: valid: 1 steps"), "{shown}");
     }
 }
