@@ -141,7 +141,8 @@ pub enum Event<'a> {
 /// Everything a mission produced.
 #[derive(Debug, Clone)]
 pub struct Mission {
-    /// The scene as flown (with the fleet of [`MissionOptions::uavs`]).
+    /// The scene as flown (with the fleet of [`MissionOptions::uavs`]), its
+    /// [`Scene::time_spent`] counting the assembly stage too (the report has what is left).
     pub scene: Scene,
     pub assembly: assembly::PlannedAssembly,
     pub allocation: Allocation,
@@ -229,7 +230,7 @@ pub fn run(
     options: &MissionOptions,
     events: &mut dyn FnMut(Event<'_>),
 ) -> Result<Mission, MissionError> {
-    let scene = match options.uavs {
+    let mut scene = match options.uavs {
         Some(n) => scene.with_fleet(n)?,
         None => scene.clone(),
     };
@@ -242,6 +243,9 @@ pub fn run(
     let mut clock = Clock::start(Stage::Assembly, events);
     let planned_assembly = assembly::plan(&scene)?;
     clock.next(Stage::Allocation, &mut times, events);
+    // One `[planner] time_limit` for all the work on the scene: what comes after the assembly
+    // (the report's drawing of meshes split into pieces) has what is left of it.
+    scene.time_spent += times.last().map_or(Duration::ZERO, |t| t.1);
     let model = Model::new(&scene, &planned_assembly.plan)?;
     let bound = bounds::lower_bound(&model);
     let listing4 = allocation::paper::candidate(&model, &allocation::paper::ARCAS11)

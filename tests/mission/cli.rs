@@ -350,3 +350,20 @@ fn the_exact_mode_flies_the_proven_optimum_and_says_so() {
     let domain = format!("{}/domains/uav_assembly.jshop", env!("CARGO_MANIFEST_DIR"));
     aerie(&["validate", &domain, &files[0], &files[1]]).success();
 }
+
+#[test]
+fn a_mission_whose_assembly_uses_the_time_limit_stops_with_the_limit_code() {
+    // One `[planner] time_limit` for the scene: reading it, planning its assembly (30 parts,
+    // about 0.4 s) and drawing its meshes; 10 ms here.
+    let dir = tempfile::tempdir().unwrap();
+    let scene = format!(
+        "{}/tests/fixtures/scenes/tower30_10ms.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let out = dir.path().join("out");
+    let done = aerie(&["mission", &scene, "--out", out.to_str().unwrap()]).code(4);
+    let err = String::from_utf8_lossy(&done.get_output().stderr).to_string();
+    assert!(err.contains("aerie::assembly::limit"), "{err}");
+    assert!(err.contains("time_limit = 0.01 s"), "{err}");
+    assert!(!out.exists(), "no files written");
+}

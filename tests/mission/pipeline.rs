@@ -183,3 +183,22 @@ fn a_domain_that_finds_no_mission_says_so_with_the_dead_end() {
         "{e}"
     );
 }
+
+#[test]
+fn the_assembly_counts_against_the_scenes_time_limit() {
+    // The scene's one `[planner] time_limit` bounds reading it, planning its assembly and
+    // splitting its meshes for the report (`Mission::report`); the mission did not count the
+    // assembly, so the report had the whole limit again.
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/tower30/scene.toml");
+    let scene = scene::load_mission(&path).unwrap();
+    let read = scene.time_spent;
+    let m = mission::run(&scene, &MissionOptions::default(), &mut |_| {}).unwrap();
+    let assembly = m
+        .times
+        .iter()
+        .find(|(stage, _)| *stage == Stage::Assembly)
+        .map(|t| t.1)
+        .unwrap();
+    assert!(assembly > std::time::Duration::ZERO);
+    assert_eq!(m.scene.time_spent, read + assembly);
+}
