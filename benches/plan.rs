@@ -15,15 +15,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
 
-fn corpus() -> Option<PathBuf> {
-    let d = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/conformance/jshop2");
-    if d.is_dir() {
-        Some(d)
-    } else {
-        eprintln!("benchmarks skipped: {} is absent", d.display());
-        None
-    }
-}
+#[path = "../tests/support/mod.rs"]
+mod support;
 
 /// A small deterministic generator (64-bit LCG), so every run plans the same problems.
 struct Lcg(u64);
@@ -132,7 +125,7 @@ const EXAMPLES: &[(&str, &str, &str)] = &[
 ];
 
 fn conformance(c: &mut Criterion) {
-    let Some(dir) = corpus() else { return };
+    let Some(dir) = support::corpus::conformance_dir() else { return };
     let mut g = c.benchmark_group("conformance");
     for &(name, dom, prob) in EXAMPLES {
         let (d, p) = (read(&dir, dom), read(&dir, prob));
@@ -160,7 +153,7 @@ fn conformance(c: &mut Criterion) {
 }
 
 fn scaled(c: &mut Criterion) {
-    let Some(dir) = corpus() else { return };
+    let Some(dir) = support::corpus::conformance_dir() else { return };
     let blocks = read(&dir, "blocks/blocks");
     let mut g = c.benchmark_group("blocks");
     g.sample_size(10).measurement_time(Duration::from_secs(10));

@@ -16,18 +16,11 @@ use std::fmt::Write;
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
 
-fn corpus() -> Option<PathBuf> {
-    let d = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/conformance/jshop2");
-    if d.is_dir() {
-        Some(d)
-    } else {
-        eprintln!("benchmarks skipped: {} is absent", d.display());
-        None
-    }
-}
+#[path = "../tests/support/mod.rs"]
+mod support;
 
 fn read(c: &mut Criterion) {
-    let Some(dir) = corpus() else { return };
+    let Some(dir) = support::corpus::conformance_dir() else { return };
     let dir = dir.join("blocks");
     let (domain, problem) = (
         Source::read(dir.join("blocks")).unwrap(),
@@ -86,7 +79,7 @@ pub fn big_state_problem(facts: usize) -> String {
 }
 
 fn big_state(c: &mut Criterion) {
-    let Some(dir) = corpus() else { return };
+    let Some(dir) = support::corpus::conformance_dir() else { return };
     let domain = Source::read(dir.join("logistics/logistics")).unwrap();
     let d = Domain::parse(&domain).unwrap();
     let mut g = c.benchmark_group("big state");

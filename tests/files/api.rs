@@ -273,22 +273,11 @@ fn unique_names() -> Result<(), Failed> {
     }
 }
 
-/// Every `.rs` file under `dir`, recursively.
+/// Every `.rs` file under `dir`, recursively, sorted.
 fn rust_files(dir: &Path) -> Vec<PathBuf> {
-    let mut out = Vec::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for entry in std::fs::read_dir(&d).unwrap() {
-            let p = entry.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else if p.extension().is_some_and(|e| e == "rs") {
-                out.push(p);
-            }
-        }
-    }
-    out.sort();
-    out
+    let mut files = crate::support::corpus::walk(dir);
+    files.retain(|p| p.extension().is_some_and(|e| e == "rs"));
+    files
 }
 
 fn htn_through_its_api() -> Result<(), Failed> {

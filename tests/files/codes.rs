@@ -21,24 +21,6 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// Every file under `dir`, recursively, sorted.
-fn walk(dir: &Path) -> Vec<PathBuf> {
-    let mut out = Vec::new();
-    let mut stack = vec![dir.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for entry in std::fs::read_dir(&d).unwrap() {
-            let p = entry.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-            } else {
-                out.push(p);
-            }
-        }
-    }
-    out.sort();
-    out
-}
-
 fn is_code_char(c: char) -> bool {
     c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_'
 }
@@ -70,14 +52,14 @@ fn codes_in(text: &str, defined: bool) -> BTreeSet<String> {
 
 fn every_code() -> Result<(), Failed> {
     let mut defined = BTreeSet::new();
-    for p in walk(&root().join("src")) {
+    for p in crate::support::corpus::walk(&root().join("src")) {
         if p.extension().is_some_and(|e| e == "rs") {
             defined.extend(codes_in(&std::fs::read_to_string(&p).unwrap(), true));
         }
     }
     let this = root().join("tests/files/codes.rs");
     let mut named = BTreeSet::new();
-    for p in walk(&root().join("tests")) {
+    for p in crate::support::corpus::walk(&root().join("tests")) {
         if p == this {
             continue;
         }

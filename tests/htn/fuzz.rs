@@ -28,3 +28,39 @@ fn every_seed_and_every_input_the_fuzzer_broke_plans_cleanly() {
         );
     }
 }
+
+#[test]
+fn the_seeds_are_our_current_files() {
+    // `delivery` and `airlift` held problems since renamed (`two_trucks`, `two_planes`) and
+    // most feature domains had changed since the seeds were copied.
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut sources: Vec<(String, std::path::PathBuf, std::path::PathBuf)> = inputs("tests/domains")
+        .into_iter()
+        .map(|d| {
+            let name = d.file_name().unwrap().to_string_lossy().into_owned();
+            (name, d.join("domain.jshop"), d.join("problem.jshop"))
+        })
+        .collect();
+    for name in ["delivery", "airlift"] {
+        let files = (
+            root.join(format!("domains/{name}.jshop")),
+            root.join(format!("problems/{name}.jshop")),
+        );
+        sources.push((name.to_string(), files.0, files.1));
+    }
+    assert!(sources.len() >= 20, "{} seeds from files", sources.len());
+    for (name, domain, problem) in sources {
+        let mut want = std::fs::read(&domain).unwrap();
+        want.push(0);
+        want.extend(std::fs::read(&problem).unwrap());
+        let seed = root.join("fuzz/seeds/plan").join(&name);
+        let have = std::fs::read(&seed).unwrap_or_default();
+        assert!(
+            have == want,
+            "{} is not {} + NUL + {}: run scripts/fuzz-plan-seeds",
+            seed.display(),
+            domain.display(),
+            problem.display()
+        );
+    }
+}

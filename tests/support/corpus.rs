@@ -10,6 +10,12 @@ pub fn conformance() -> Option<Vec<PathBuf>> {
     })
 }
 
+/// The folder of the JSHOP2 examples, `../shared/conformance/jshop2` (skipped without it, as
+/// [`super::shared::require`] says; the benchmarks use it too).
+pub fn conformance_dir() -> Option<PathBuf> {
+    super::shared::require(Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/conformance/jshop2"))
+}
+
 /// The `.jshop` domains and problems of `../shared/benchmarks/ipc2002/*/`.
 pub fn benchmarks() -> Option<Vec<PathBuf>> {
     files("../shared/benchmarks/ipc2002", is_jshop)
@@ -34,18 +40,27 @@ fn files(dir: &str, keep: impl Fn(&Path) -> bool) -> Option<Vec<PathBuf>> {
     } else if !root.is_dir() {
         return None;
     }
+    let found = walk(&root)
+        .into_iter()
+        .filter(|p| keep(p.strip_prefix(&root).unwrap()))
+        .collect();
+    Some(found)
+}
+
+/// Every file under `dir` (an absolute path), recursively, sorted.
+pub fn walk(dir: &Path) -> Vec<PathBuf> {
     let mut found = Vec::new();
-    let mut stack = vec![root.clone()];
+    let mut stack = vec![dir.to_path_buf()];
     while let Some(dir) = stack.pop() {
         for entry in std::fs::read_dir(&dir).unwrap() {
             let path = entry.unwrap().path();
             if path.is_dir() {
                 stack.push(path);
-            } else if keep(path.strip_prefix(&root).unwrap()) {
+            } else {
                 found.push(path);
             }
         }
     }
     found.sort();
-    Some(found)
+    found
 }
