@@ -274,6 +274,33 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
             .unwrap();
         std::fs::write(out.join(format!("replay-{name}.png")), png).unwrap();
     }
+    // The site map fills its figure's width (it was drawn at its own 1,000 px in a figure
+    // about 1,420 px wide, labels of 9 px): in this 1,500 px window at 1.35 times that or more,
+    // the smallest label (9 px) 12 px or more.
+    let fit: Value = serde_json::from_str(
+        tab.evaluate(
+            r#"(() => { const svg = document.querySelector('#fig-site svg.site');
+                 const fig = document.getElementById('fig-site');
+                 const inner = fig.clientWidth - parseFloat(getComputedStyle(fig).paddingLeft)
+                     - parseFloat(getComputedStyle(fig).paddingRight);
+                 const shown = svg.getBoundingClientRect();
+                 return JSON.stringify({inner, width: shown.width,
+                     scale: shown.width / svg.viewBox.baseVal.width,
+                     aspect: (shown.width / shown.height) / (svg.viewBox.baseVal.width / svg.viewBox.baseVal.height)}); })()"#,
+            false,
+        )
+        .unwrap()
+        .value
+        .unwrap()
+        .as_str()
+        .unwrap(),
+    )
+    .unwrap();
+    let (inner, width) = (fit["inner"].as_f64().unwrap(), fit["width"].as_f64().unwrap());
+    assert!((width - inner).abs() < 2.0, "the site map fills its figure: {fit}");
+    assert!(fit["scale"].as_f64().unwrap() >= 1.35, "labels legible: {fit}");
+    assert!((fit["aspect"].as_f64().unwrap() - 1.0).abs() < 0.01, "not distorted: {fit}");
+
     // At the start every UAV is home; at the end every one is home again and all is built.
     // (Checked above through the schedule; here the two ends said plainly.)
     for u in &scene.uavs {
