@@ -125,7 +125,9 @@ const EXAMPLES: &[(&str, &str, &str)] = &[
 ];
 
 fn conformance(c: &mut Criterion) {
-    let Some(dir) = support::corpus::conformance_dir() else { return };
+    let Some(dir) = support::corpus::conformance_dir() else {
+        return;
+    };
     let mut g = c.benchmark_group("conformance");
     for &(name, dom, prob) in EXAMPLES {
         let (d, p) = (read(&dir, dom), read(&dir, prob));
@@ -153,7 +155,9 @@ fn conformance(c: &mut Criterion) {
 }
 
 fn scaled(c: &mut Criterion) {
-    let Some(dir) = support::corpus::conformance_dir() else { return };
+    let Some(dir) = support::corpus::conformance_dir() else {
+        return;
+    };
     let blocks = read(&dir, "blocks/blocks");
     let mut g = c.benchmark_group("blocks");
     g.sample_size(10).measurement_time(Duration::from_secs(10));

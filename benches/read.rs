@@ -20,7 +20,9 @@ use std::path::{Path, PathBuf};
 mod support;
 
 fn read(c: &mut Criterion) {
-    let Some(dir) = support::corpus::conformance_dir() else { return };
+    let Some(dir) = support::corpus::conformance_dir() else {
+        return;
+    };
     let dir = dir.join("blocks");
     let (domain, problem) = (
         Source::read(dir.join("blocks")).unwrap(),
@@ -79,7 +81,9 @@ pub fn big_state_problem(facts: usize) -> String {
 }
 
 fn big_state(c: &mut Criterion) {
-    let Some(dir) = support::corpus::conformance_dir() else { return };
+    let Some(dir) = support::corpus::conformance_dir() else {
+        return;
+    };
     let domain = Source::read(dir.join("logistics/logistics")).unwrap();
     let d = Domain::parse(&domain).unwrap();
     let mut g = c.benchmark_group("big state");

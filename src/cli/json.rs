@@ -141,8 +141,10 @@ impl<'a> Terms<'a> {
                 return k;
             }
             Some((j, k)) => {
-                let head: Vec<serde_json::Value> =
-                    items[..j].iter().map(|x| term_json(x, self.names)).collect();
+                let head: Vec<serde_json::Value> = items[..j]
+                    .iter()
+                    .map(|x| term_json(x, self.names))
+                    .collect();
                 format!(
                     "{{\"list\":{},\"tail\":{{\"term\":{k}}}}}",
                     serde_json::Value::Array(head)

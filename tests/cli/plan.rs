@@ -236,7 +236,10 @@ fn a_deep_tree_is_written_as_json_without_recursion() {
     let depth = text.matches("\"subtasks\":[").count();
     assert_eq!(depth, 20001, "one object per reduction");
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
-    assert_eq!(v["plans"][0]["tree"]["nodes"].as_array().unwrap().len(), 20002);
+    assert_eq!(
+        v["plans"][0]["tree"]["nodes"].as_array().unwrap().len(),
+        20002
+    );
 }
 
 #[test]

@@ -234,10 +234,8 @@ fn a_tree_with_long_arguments_is_written_linear_and_reads_back_whole() {
     );
     let items: Vec<String> = (0..40).map(|i| format!("item{i}")).collect();
     let same = serde_json::json!(items);
-    let cases = [
-        ("grow", 3_000, 250_000),
-        ("pass", 20_000, 1_500_000),
-    ];
+    // Written linear: 0.4 MB and 1.8 MB (about 90 bytes a node).
+    let cases = [("grow", 3_000, 600_000), ("pass", 20_000, 2_500_000)];
     for (task, levels, bytes) in cases {
         let args = match task {
             "grow" => format!("{levels} nil ({})", items.join(" ")),

@@ -8,7 +8,7 @@
 
 use libtest_mimic::{Failed, Trial};
 use std::collections::BTreeSet;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 pub fn trials() -> Vec<Trial> {
     vec![Trial::test(

@@ -34,13 +34,14 @@ fn the_seeds_are_our_current_files() {
     // `delivery` and `airlift` held problems since renamed (`two_trucks`, `two_planes`) and
     // most feature domains had changed since the seeds were copied.
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let mut sources: Vec<(String, std::path::PathBuf, std::path::PathBuf)> = inputs("tests/domains")
-        .into_iter()
-        .map(|d| {
-            let name = d.file_name().unwrap().to_string_lossy().into_owned();
-            (name, d.join("domain.jshop"), d.join("problem.jshop"))
-        })
-        .collect();
+    let mut sources: Vec<(String, std::path::PathBuf, std::path::PathBuf)> =
+        inputs("tests/domains")
+            .into_iter()
+            .map(|d| {
+                let name = d.file_name().unwrap().to_string_lossy().into_owned();
+                (name, d.join("domain.jshop"), d.join("problem.jshop"))
+            })
+            .collect();
     for name in ["delivery", "airlift"] {
         let files = (
             root.join(format!("domains/{name}.jshop")),

@@ -296,10 +296,22 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
         .unwrap(),
     )
     .unwrap();
-    let (inner, width) = (fit["inner"].as_f64().unwrap(), fit["width"].as_f64().unwrap());
-    assert!((width - inner).abs() < 2.0, "the site map fills its figure: {fit}");
-    assert!(fit["scale"].as_f64().unwrap() >= 1.35, "labels legible: {fit}");
-    assert!((fit["aspect"].as_f64().unwrap() - 1.0).abs() < 0.01, "not distorted: {fit}");
+    let (inner, width) = (
+        fit["inner"].as_f64().unwrap(),
+        fit["width"].as_f64().unwrap(),
+    );
+    assert!(
+        (width - inner).abs() < 2.0,
+        "the site map fills its figure: {fit}"
+    );
+    assert!(
+        fit["scale"].as_f64().unwrap() >= 1.35,
+        "labels legible: {fit}"
+    );
+    assert!(
+        (fit["aspect"].as_f64().unwrap() - 1.0).abs() < 0.01,
+        "not distorted: {fit}"
+    );
 
     // At the start every UAV is home; at the end every one is home again and all is built.
     // (Checked above through the schedule; here the two ends said plainly.)

@@ -13,7 +13,9 @@ pub fn conformance() -> Option<Vec<PathBuf>> {
 /// The folder of the JSHOP2 examples, `../shared/conformance/jshop2` (skipped without it, as
 /// [`super::shared::require`] says; the benchmarks use it too).
 pub fn conformance_dir() -> Option<PathBuf> {
-    super::shared::require(Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/conformance/jshop2"))
+    super::shared::require(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/conformance/jshop2"),
+    )
 }
 
 /// The `.jshop` domains and problems of `../shared/benchmarks/ipc2002/*/`.
