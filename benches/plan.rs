@@ -11,7 +11,7 @@ use aerie::htn::{Domain, Planner, Problem};
 use aerie::syntax::Source;
 use criterion::{BenchmarkId, Criterion, criterion_group};
 use std::fmt::Write;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 use std::time::Duration;
 

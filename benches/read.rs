@@ -14,7 +14,7 @@ use aerie::syntax::{self, Source};
 use criterion::{BenchmarkId, Criterion, criterion_group};
 use std::fmt::Write;
 use std::hint::black_box;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 #[path = "../tests/support/mod.rs"]
 mod support;
