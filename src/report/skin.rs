@@ -7,7 +7,7 @@
 use super::solid::{Face, Local, face, faces_of_triangles, to_parry};
 use crate::scene::{Unbuilt, decompose, simplified};
 use nalgebra::{Isometry3, Point3, Vector3};
-use parry3d::math::Vector as PVector;
+use parry3d::math::Vector;
 use std::collections::HashMap;
 use std::time::Instant;
 
@@ -105,7 +105,7 @@ pub(super) fn decomposition(
         .iter()
         .filter_map(|(pose, piece)| {
             let (v, t) = piece.as_convex_polyhedron()?.to_trimesh();
-            let placed: Vec<PVector> = v.iter().map(|p| pose.transform_point(*p)).collect();
+            let placed: Vec<Vector> = v.iter().map(|p| pose.transform_point(*p)).collect();
             faces_of_triangles(&placed, &t)
         })
         .collect();

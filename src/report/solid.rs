@@ -9,7 +9,7 @@
 use super::skin::{Skin, decomposition};
 use crate::scene::{Part, PartShape, Unbuilt};
 use nalgebra::{Point3, Vector3};
-use parry3d::math::Vector as PVector;
+use parry3d::math::Vector;
 use std::time::Instant;
 
 /// Facets of a drawn cylinder.
@@ -167,10 +167,10 @@ fn cylinder(radius: f64, height: f64) -> (Vec<Vector3<f64>>, Vec<Face>) {
     (points, faces)
 }
 
-pub(super) fn to_parry(points: &[Point3<f64>]) -> Vec<PVector> {
+pub(super) fn to_parry(points: &[Point3<f64>]) -> Vec<Vector> {
     points
         .iter()
-        .map(|p| PVector::new(p.x as f32, p.y as f32, p.z as f32))
+        .map(|p| Vector::new(p.x as f32, p.y as f32, p.z as f32))
         .collect()
 }
 
@@ -186,7 +186,7 @@ fn hull(points: &[Point3<f64>]) -> Option<(Vec<Vector3<f64>>, Vec<Face>)> {
 /// Faces of a convex polyhedron given as triangles: triangles in one plane form one face,
 /// its corners ordered around the face's centre.
 pub(super) fn faces_of_triangles(
-    vertices: &[PVector],
+    vertices: &[Vector],
     triangles: &[[u32; 3]],
 ) -> Option<(Vec<Vector3<f64>>, Vec<Face>)> {
     let points: Vec<Vector3<f64>> = vertices

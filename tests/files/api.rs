@@ -3,6 +3,8 @@
 //! - no two public types share a name: every `pub struct`, `enum`, `type`, `trait` or `union` of
 //!   a public module, and every type a public module re-exports (`pub use`), is one definition
 //!   per name, whichever path reaches it;
+//! - nothing is renamed on import (`use a::X as Y`; `as _` is no name): a name that reads wrong
+//!   where it is used is renamed where it is defined;
 //! - the other stages use `htn` through what `htn/mod.rs` re-exports, never through one of its
 //!   internal modules (`crate::htn::search::...`).
 //!
@@ -17,6 +19,7 @@ use std::path::{Path, PathBuf};
 pub fn trials() -> Vec<Trial> {
     vec![
         Trial::test("api::no_two_public_types_share_a_name", unique_names),
+        Trial::test("api::nothing_is_renamed_on_import", no_import_renames),
         Trial::test("api::stages_use_htn_through_its_api", htn_through_its_api),
     ]
 }
@@ -330,6 +333,58 @@ fn htn_through_its_api() -> Result<(), Failed> {
     } else {
         Err(format!(
             "stages that reach into htn's internal modules (use what htn/mod.rs re-exports):\n{}",
+            found.join("\n")
+        )
+        .into())
+    }
+}
+
+/// `X as Y` in the `use` declarations of `text` (`Y` not `_`), with their lines.
+fn import_renames(text: &str) -> Vec<(usize, String)> {
+    let mut out = Vec::new();
+    let mut at = 0;
+    for line in text.split_inclusive('\n') {
+        let decl = line.trim_start();
+        let decl = decl
+            .strip_prefix("pub ")
+            .or_else(|| decl.strip_prefix("pub(crate) "))
+            .or_else(|| decl.strip_prefix("pub(super) "))
+            .unwrap_or(decl);
+        if decl.starts_with("use ") {
+            let start = at + line.len() - decl.len();
+            let end = text[start..].find(';').map_or(text.len(), |e| start + e);
+            let words: Vec<&str> = text[start..end]
+                .split(|c: char| c.is_whitespace() || c == ',' || c == '{' || c == '}')
+                .filter(|w| !w.is_empty())
+                .collect();
+            for w in words.windows(3).filter(|w| w[1] == "as" && w[2] != "_") {
+                let line = text[..start].matches('\n').count() + 1;
+                out.push((line, format!("{} as {}", w[0], w[2])));
+            }
+        }
+        at += line.len();
+    }
+    out
+}
+
+fn no_import_renames() -> Result<(), Failed> {
+    assert_eq!(
+        import_renames("use a::{b::C as D, E as _};\npub use f::G as H;\n"),
+        [(1, "b::C as D".to_string()), (2, "f::G as H".to_string())]
+    );
+    let mut found = Vec::new();
+    for file in rust_files(&src()) {
+        let text = std::fs::read_to_string(&file).unwrap();
+        for (line, rename) in import_renames(&text) {
+            let shown = file.strip_prefix(src()).unwrap().display();
+            found.push(format!("  src/{shown}:{line}: {rename}"));
+        }
+    }
+    if found.is_empty() {
+        Ok(())
+    } else {
+        Err(format!(
+            "names renamed on import (rename the item where it is defined instead):\n{}",
             found.join("\n")
         )
         .into())
