@@ -21,7 +21,7 @@ use crate::mission::MissionError;
 use crate::output::OutputError;
 use crate::report::ReportError;
 use crate::scene::SceneError;
-use crate::syntax::Diagnostics;
+use crate::syntax::{Diagnostics, Lines};
 use crate::temporal::ScheduleError;
 use miette::{GraphicalReportHandler, GraphicalTheme, LabeledSpan, NamedSource, SourceCode};
 use std::fmt;
@@ -49,18 +49,12 @@ impl InputError {
         span: std::ops::Range<usize>,
         message: impl Into<String>,
     ) -> InputError {
-        let boundary = |mut i: usize| {
-            i = i.min(text.len());
-            while !text.is_char_boundary(i) {
-                i -= 1;
-            }
-            i
-        };
-        let start = boundary(span.start);
-        let end = boundary(span.end.max(start + 1)).max(start);
-        let before = &text[..start];
-        let line = before.matches('\n').count() + 1;
-        let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+        // lines and columns as the JSHOP2 reader counts them (LF, CR LF or a lone CR; a byte
+        // order mark is not a column)
+        let lines = Lines::new(text);
+        let start = lines.clamp(span.start);
+        let end = lines.clamp(span.end.max(start + 1)).max(start);
+        let (line, column) = lines.line_col(start);
         InputError {
             code,
             file: file.to_string(),

@@ -11,7 +11,7 @@
 
 use super::checker::memory_check;
 use super::error::AssemblyError;
-use super::structure::{Body, Structure};
+use super::structure::{Body, Structure, to_vec};
 use crate::memory::Meter;
 use crate::scene::Direction;
 use parry3d::bounding_volume::BoundingVolume;
@@ -127,7 +127,7 @@ impl Relations {
             below.iter().for_each(|&p| carried[p].push(q));
         }
         for (k, d) in structure.settings.directions.iter().enumerate() {
-            let dir = to_vector(&d.vector());
+            let dir = to_vec(&d.vector());
             for (i, resting) in carried.iter().enumerate() {
                 in_limits(i)?;
                 let blockers = blockers(structure, i, dir, lo, hi, tol);
@@ -166,10 +166,6 @@ fn contact_normal(pa: &Pose, a: &Body, b: &Body, tol: f32) -> Option<Vector> {
         Ok(Some(c)) => Some(c.normal1),
         _ => None,
     }
-}
-
-fn to_vector(v: &nalgebra::Vector3<f64>) -> Vector {
-    Vector::new(v.x as f32, v.y as f32, v.z as f32)
 }
 
 /// The parts hit by part `i` moving along `dir` until it clears the box `lo..hi` of the whole

@@ -195,7 +195,8 @@ pub(crate) fn located(
     }
 }
 
-fn to_vec(v: &Vector3<f64>) -> Vector {
+/// A nalgebra f64 vector as the f32 glam vector of parry3d/rapier3d.
+pub(super) fn to_vec(v: &Vector3<f64>) -> Vector {
     Vector::new(v.x as f32, v.y as f32, v.z as f32)
 }
 
