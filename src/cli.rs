@@ -144,7 +144,8 @@ enum Command {
         #[arg(long)]
         write: bool,
     },
-    /// Plan a problem with a JSHOP2 domain (exit codes: 0 ok, 1 error, 3 no plan, 4 limit).
+    /// Plan a problem with a JSHOP2 domain (exit codes: 0 ok, 1 error, 2 bad command line, 3 no
+    /// plan, 4 limit).
     Plan(plan::PlanArgs),
     /// Plan the assembly of a structure (assembly by disassembly, physics-checked) and write
     /// the partially ordered plan as XML.

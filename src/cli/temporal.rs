@@ -58,8 +58,8 @@ pub struct MtpArgs {
 /// primitives of a decomposition of the problem's tasks by the domain's methods (printed as a
 /// tree); for timed plans, also that every start respects the timelines and every duration is
 /// right (a later start is allowed: waiting is legal). Reads every format `aerie plan` writes
-/// (jshop2, json, timed). Exit codes: 0 every plan valid, 1 unreadable input, 3 a plan is
-/// invalid, 4 a limit stopped the verification.
+/// (jshop2, json, timed). Exit codes: 0 every plan valid, 1 unreadable input, 2 bad command
+/// line, 3 a plan is invalid, 4 a limit stopped the verification.
 #[derive(Args, Debug)]
 pub struct ValidateArgs {
     /// The domain file (`defdomain`): the clean domain for plans of `aerie plan --mtp`.
