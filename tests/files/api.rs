@@ -24,6 +24,15 @@ pub fn trials() -> Vec<Trial> {
     ]
 }
 
+/// Passes when `found` is empty, else fails with `what` and one line per finding.
+fn none_found(found: &[String], what: &str) -> Result<(), Failed> {
+    if found.is_empty() {
+        Ok(())
+    } else {
+        Err(format!("{what}:\n{}", found.join("\n")).into())
+    }
+}
+
 fn src() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("src")
 }
@@ -265,15 +274,10 @@ fn unique_names() -> Result<(), Failed> {
         })
         .collect();
     eprintln!("{} public type names", names.len());
-    if twice.is_empty() {
-        Ok(())
-    } else {
-        Err(format!(
-            "public types that share a name (rename one where it is defined):\n{}",
-            twice.join("\n")
-        )
-        .into())
-    }
+    none_found(
+        &twice,
+        "public types that share a name (rename one where it is defined)",
+    )
 }
 
 /// Every `.rs` file under `dir`, recursively.
@@ -328,15 +332,10 @@ fn htn_through_its_api() -> Result<(), Failed> {
             }
         }
     }
-    if found.is_empty() {
-        Ok(())
-    } else {
-        Err(format!(
-            "stages that reach into htn's internal modules (use what htn/mod.rs re-exports):\n{}",
-            found.join("\n")
-        )
-        .into())
-    }
+    none_found(
+        &found,
+        "stages that reach into htn's internal modules (use what htn/mod.rs re-exports)",
+    )
 }
 
 /// `X as Y` in the `use` declarations of `text` (`Y` not `_`), with their lines.
@@ -380,13 +379,8 @@ fn no_import_renames() -> Result<(), Failed> {
             found.push(format!("  src/{shown}:{line}: {rename}"));
         }
     }
-    if found.is_empty() {
-        Ok(())
-    } else {
-        Err(format!(
-            "names renamed on import (rename the item where it is defined instead):\n{}",
-            found.join("\n")
-        )
-        .into())
-    }
+    none_found(
+        &found,
+        "names renamed on import (rename the item where it is defined instead)",
+    )
 }
