@@ -31,7 +31,8 @@ pub struct SearchOptions {
     pub tree: bool,
     /// How `forall` effects iterate (default: live, as JSHOP2).
     pub forall: ForallMode,
-    /// Set from elsewhere (a REPL's Ctrl-C) to stop the search with [`crate::htn::Limit::Interrupted`].
+    /// Set from elsewhere (a REPL's Ctrl-C) to stop the search with
+    /// [`crate::htn::Limit::Interrupted`].
     pub cancel: Option<Arc<AtomicBool>>,
     /// Told of every operator, method and axiom tried ([`crate::htn::Tried`]).
     pub trace: Option<Tracer>,
