@@ -498,7 +498,14 @@ impl Session {
     }
 
     pub fn load(&mut self, path: &Path) -> Done {
-        let src = Source::read(path).map_err(|d| d.message)?;
+        let src = match Source::read(path) {
+            Ok(src) => src,
+            Err(d) => {
+                // drawn as `aerie check` draws a file it cannot read: code and message
+                let unread = Source::new(path.display().to_string(), "");
+                return Err(crate::Error::from(Diagnostics::new(unread, vec![d])).into());
+            }
+        };
         let is_problem = matches!(syntax::parse(&src).file, Some(ast::File::Problem(_)));
         if is_problem && self.world.is_none() {
             return Err(Failed::Message(format!(
