@@ -51,7 +51,7 @@ pub(super) fn read(text: &str, file: &str, dir: &Path, mission: bool) -> Result<
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawScene {
-    name: Option<String>,
+    name: Option<Spanned<String>>,
     gravity: Option<Spanned<f64>>,
     ground: Option<RawGround>,
     planner: Option<RawPlanner>,
@@ -117,7 +117,7 @@ struct RawLocation {
     id: Spanned<u32>,
     kind: Spanned<String>,
     position: Spanned<[f64; 3]>,
-    area: Option<String>,
+    area: Option<Spanned<String>>,
 }
 
 #[derive(Deserialize)]
@@ -327,7 +327,13 @@ impl Reader<'_> {
         let mut scene = Scene {
             file: self.file.to_string(),
             text: self.text.to_string(),
-            name: raw.name.unwrap_or_else(|| "scene".into()),
+            name: match raw.name {
+                Some(n) => {
+                    self.check_name("scene", n.get_ref(), n.span())?;
+                    n.into_inner()
+                }
+                None => "scene".into(),
+            },
             gravity,
             ground,
             assembly,
@@ -464,11 +470,14 @@ impl Reader<'_> {
                 );
             }
             let position = self.vector(&l.position, "position")?;
+            if let Some(a) = &l.area {
+                self.check_name("area", a.get_ref(), a.span())?;
+            }
             out.push(Location {
                 id: *l.id.get_ref(),
                 kind,
                 position: Vector3::from(position),
-                area: l.area,
+                area: l.area.map(Spanned::into_inner),
             });
         }
         Ok(out)
@@ -507,6 +516,7 @@ impl Reader<'_> {
     ) -> Result<Vec<Uav>, SceneError> {
         let mut out: Vec<Uav> = Vec::with_capacity(raw.len());
         for u in raw {
+            self.check_name("UAV", u.name.get_ref(), u.name.span())?;
             if out.iter().any(|o| o.name == *u.name.get_ref()) {
                 return self.err(
                     u.name.span(),
@@ -559,7 +569,7 @@ impl Reader<'_> {
         let mut masses: Vec<(MassSpec, std::ops::Range<usize>)> = Vec::new();
         let mut spans: Vec<PartKeys> = Vec::new();
         for (name, mesh) in from_obj {
-            self.check_name(&name, obj_span.clone())?;
+            self.check_name("part", &name, obj_span.clone())?;
             let centre = mesh.centroid();
             let hull = PartShape::Mesh {
                 mesh: mesh.translated(-centre.coords),
@@ -590,7 +600,7 @@ impl Reader<'_> {
         let obj_count = parts.len();
         for p in raw {
             let name = p.name.get_ref().clone();
-            self.check_name(&name, p.name.span())?;
+            self.check_name("part", &name, p.name.span())?;
             let index = parts.iter().position(|q| q.name == name);
             let what = format!("part `{name}`");
             if index.is_some_and(|i| i >= obj_count) {
@@ -702,13 +712,19 @@ impl Reader<'_> {
         Ok((parts, spans))
     }
 
-    /// Part names go into the plan's XML and the mission's files: no control characters.
-    fn check_name(&self, name: &str, span: std::ops::Range<usize>) -> Result<(), SceneError> {
+    /// Names (of the scene, its parts, UAVs and areas) go into the plan's XML, the mission's
+    /// files and the summaries printed on a terminal: no control characters.
+    fn check_name(
+        &self,
+        what: &str,
+        name: &str,
+        span: std::ops::Range<usize>,
+    ) -> Result<(), SceneError> {
         if name.trim().is_empty() || name.chars().any(char::is_control) {
             return self.err(
                 span,
                 format!(
-                    "part name {name:?} must be printable text (no control characters), not blank"
+                    "{what} name {name:?} must be printable text (no control characters), not blank"
                 ),
             );
         }

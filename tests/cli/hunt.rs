@@ -212,3 +212,21 @@ fn a_large_fleets_summaries_list_ten_uavs() {
         "schedule.json has every UAV"
     );
 }
+
+#[test]
+fn names_with_control_characters_are_refused_where_they_are_written() {
+    // The scene's, a UAV's and an area's name went into every summary line raw (a `\u001b`
+    // in TOML is a real ESC): only part names were checked.
+    let dir = tempfile::tempdir().unwrap();
+    let base = include_str!("../fixtures/scenes/two_boxes.toml");
+    for (what, from, to) in [
+        ("scene", "name = \"two\"", "name = \"t\\u001b[2Jwo\""),
+        ("UAV", "name = \"uav1\"", "name = \"uav\\u0007\""),
+        ("area", "kind = \"stock\"", "kind = \"stock\"\narea = \"A\\u0000\""),
+    ] {
+        let s = write(dir.path(), "s.toml", base.replacen(from, to, 1));
+        let o = aerie(&[&"allocate", &s, &"--no-progress"]);
+        assert!(control_bytes(&o.stderr).is_empty(), "{:?}", o.stderr);
+        fails(&o, 1, &["aerie::scene::input", &format!("{what} name \"")]);
+    }
+}
