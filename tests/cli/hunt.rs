@@ -222,7 +222,11 @@ fn names_with_control_characters_are_refused_where_they_are_written() {
     for (what, from, to) in [
         ("scene", "name = \"two\"", "name = \"t\\u001b[2Jwo\""),
         ("UAV", "name = \"uav1\"", "name = \"uav\\u0007\""),
-        ("area", "kind = \"stock\"", "kind = \"stock\"\narea = \"A\\u0000\""),
+        (
+            "area",
+            "kind = \"stock\"",
+            "kind = \"stock\"\narea = \"A\\u0000\"",
+        ),
     ] {
         let s = write(dir.path(), "s.toml", base.replacen(from, to, 1));
         let o = aerie(&[&"allocate", &s, &"--no-progress"]);
