@@ -2,7 +2,7 @@
 //! input"): each input that did not get a clean answer, kept as a test. Every run is under the
 //! 4 GB address-space limit of [`crate::run`].
 
-use crate::run::{aerie, fails, no_temporary_files, root, write};
+use crate::run::{aerie, fails, mkfifo, no_temporary_files, root, write};
 use std::io::Read;
 use std::os::unix::fs::FileTypeExt;
 
@@ -12,13 +12,7 @@ fn an_output_that_is_a_fifo_is_written_through_it_not_replaced() {
     // file (as root, `-o /dev/full` replaced the machine's /dev/full).
     let dir = tempfile::tempdir().unwrap();
     let fifo = dir.path().join("chart.svg");
-    assert!(
-        std::process::Command::new("mkfifo")
-            .arg(&fifo)
-            .status()
-            .unwrap()
-            .success()
-    );
+    mkfifo(&fifo);
     let reader = {
         let fifo = fifo.clone();
         std::thread::spawn(move || {

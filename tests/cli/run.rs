@@ -57,6 +57,12 @@ pub fn fails(out: &Output, code: i32, needles: &[&str]) -> String {
     stderr
 }
 
+/// A named pipe at `path` (made with mkfifo(1)).
+pub fn mkfifo(path: &Path) {
+    let made = std::process::Command::new("mkfifo").arg(path).status();
+    assert!(made.unwrap().success(), "mkfifo {}", path.display());
+}
+
 pub fn write(dir: &Path, name: &str, text: impl AsRef<[u8]>) -> PathBuf {
     let p = dir.join(name);
     std::fs::write(&p, text).unwrap();

@@ -3,7 +3,7 @@
 //! succeeded; inputs are regular files under the size limit, each refusal naming the path.
 //! Every run is under the 4 GB address-space limit of [`crate::run`].
 
-use crate::run::{aerie, aerie_with, fails, no_temporary_files, root, write};
+use crate::run::{aerie, aerie_with, fails, mkfifo, no_temporary_files, root, write};
 use std::os::unix::fs::symlink;
 use std::path::{Path, PathBuf};
 
@@ -197,13 +197,7 @@ fn the_repl_never_saves_over_a_loaded_file() {
 fn inputs_must_be_regular_files() {
     let dir = tempfile::tempdir().unwrap();
     let fifo = dir.path().join("fifo");
-    assert!(
-        std::process::Command::new("mkfifo")
-            .arg(&fifo)
-            .status()
-            .unwrap()
-            .success()
-    );
+    mkfifo(&fifo);
     let missing = dir.path().join("missing.jshop");
     let cases: [(&dyn AsRef<std::ffi::OsStr>, &str); 4] = [
         (&"/dev/zero", "a character device, not a regular file"),
