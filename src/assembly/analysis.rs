@@ -14,8 +14,9 @@ use super::error::AssemblyError;
 use super::structure::{Body, Structure, to_vec};
 use crate::memory::Meter;
 use crate::scene::Direction;
-use parry3d::bounding_volume::BoundingVolume;
+use parry3d::bounding_volume::{Aabb, BoundingVolume};
 use parry3d::math::{Pose, Vector};
+use parry3d::partitioning::{Bvh, BvhBuildStrategy};
 use parry3d::query::{self, ShapeCastOptions};
 use std::time::Instant;
 
@@ -23,8 +24,8 @@ use std::time::Instant;
 const SUPPORT_COS: f32 = std::f32::consts::FRAC_1_SQRT_2;
 /// A contact at the start of a cast blocks only if the motion pushes into it this much.
 const PUSH_COS: f32 = 0.1;
-/// The relations are found part by part, each against all the others; the limits are checked
-/// every this many parts.
+/// The relations are found part by part, each against the parts near it; the limits are
+/// checked every this many parts.
 const LIMITS_EVERY: usize = 32;
 
 /// Static relations between the parts of a structure, indexed by part.
@@ -46,9 +47,11 @@ pub struct Relations {
 }
 
 impl Relations {
-    /// The relations of the structure's parts, found within the planning run's limits: the
-    /// work is quadratic in the parts, so the deadline and the memory budget are checked
-    /// inside it, every [`LIMITS_EVERY`] parts (and at the end).
+    /// The relations of the structure's parts, found within the planning run's limits (the
+    /// deadline and the memory budget are checked every [`LIMITS_EVERY`] parts, and at the
+    /// end). Each part is tested only against the parts whose bounding boxes a bounding volume
+    /// hierarchy of all of them finds near it (or along its way out), so the work grows with
+    /// the parts and their neighbours, not with the square of the parts.
     pub fn of(
         structure: &Structure,
         deadline: Instant,
@@ -93,14 +96,14 @@ impl Relations {
             blocks: vec![Vec::new(); n],
             overlaps: Vec::new(),
         };
+        let boxes = structure.bodies.iter().map(|b| b.aabb).enumerate();
+        let bvh = Bvh::from_iter(BvhBuildStrategy::default(), boxes);
         for i in 0..n {
             in_limits(i)?;
             let a = &structure.bodies[i];
-            for j in i + 1..n {
+            let near = a.aabb.loosened(tol);
+            for j in neighbours(structure, &bvh, &near, |j| j > i) {
                 let b = &structure.bodies[j];
-                if !a.aabb.loosened(tol).intersects(&b.aabb) {
-                    continue;
-                }
                 let Ok(Some(c)) =
                     query::contact(&a.pose, a.shape.as_ref(), &b.pose, b.shape.as_ref(), tol)
                 else {
@@ -130,7 +133,7 @@ impl Relations {
             let dir = to_vec(&d.vector());
             for (i, resting) in carried.iter().enumerate() {
                 in_limits(i)?;
-                let blockers = blockers(structure, i, dir, lo, hi, tol);
+                let blockers = blockers(structure, &bvh, i, dir, lo, hi, tol);
                 // Sideways, the parts resting on it would be dragged along: they block too.
                 let on_top = resting.iter().copied().filter(|_| *d != Direction::Up);
                 let mut all: Vec<usize> = blockers.into_iter().chain(on_top).collect();
@@ -168,10 +171,28 @@ fn contact_normal(pa: &Pose, a: &Body, b: &Body, tol: f32) -> Option<Vector> {
     }
 }
 
+/// The parts (ascending) whose boxes intersect `aabb`, among those `wanted`, found through
+/// `bvh` (the hierarchy of the structure's parts' boxes).
+fn neighbours(
+    structure: &Structure,
+    bvh: &Bvh,
+    aabb: &Aabb,
+    wanted: impl Fn(usize) -> bool,
+) -> Vec<usize> {
+    let mut near: Vec<usize> = bvh
+        .intersect_aabb(aabb)
+        .map(|j| j as usize)
+        .filter(|&j| wanted(j) && aabb.intersects(&structure.bodies[j].aabb))
+        .collect();
+    near.sort_unstable();
+    near
+}
+
 /// The parts hit by part `i` moving along `dir` until it clears the box `lo..hi` of the whole
-/// structure.
+/// structure (the parts whose boxes `bvh` finds in its swept box).
 fn blockers(
     structure: &Structure,
+    bvh: &Bvh,
     i: usize,
     dir: Vector,
     lo: Vector,
@@ -202,10 +223,8 @@ fn blockers(
     let mut moved = a.pose;
     moved.translation += dir * tol;
     let mut out = Vec::new();
-    for (j, b) in structure.bodies.iter().enumerate() {
-        if j == i || !swept.intersects(&b.aabb) {
-            continue;
-        }
+    for j in neighbours(structure, bvh, &swept, |j| j != i) {
+        let b = &structure.bodies[j];
         let Ok(Some(hit)) = query::cast_shapes(
             &moved,
             dir,

@@ -10,6 +10,10 @@
 //! group of its own. This is sound: a group that stands alone also stands next to parts that
 //! do not press on it (the same forces balance), and a group that needed a neighbour's push
 //! is reported as moving, never as standing.
+//!
+//! The search removes one part at a time from a set that stands, so it asks only about the
+//! groups that removal changes ([`Checker::check_removal`]): the work of a step is that of the
+//! removed part's group, not of the whole structure.
 
 use super::analysis::Relations;
 use super::error::AssemblyError;
@@ -34,29 +38,24 @@ pub fn memory_check(memory: Option<&Meter>, checks: usize) -> Result<(), Assembl
     }
 }
 
+/// Sets checked at once by [`Checker::first_fall`] and [`Checker::first_prefix_fall`].
+const CHUNK: usize = 256;
+
 /// One simulation's outcome and its wall time in seconds.
 type Simulated = (Result<physics::Loads, Moved>, f64);
 
 /// A check's verdict, or the limit that stopped it.
 pub type Verdict = Result<Result<(), Moved>, AssemblyError>;
 
-/// A set of parts as a bit set (the memo key).
-pub type PartSet = Vec<u64>;
-
-pub fn part_set(parts: &[usize], n: usize) -> PartSet {
-    let mut set = vec![0u64; n.div_ceil(64)];
-    for &p in parts {
-        set[p / 64] |= 1 << (p % 64);
-    }
-    set
-}
-
 pub struct Checker<'a> {
     structure: &'a Structure,
     relations: &'a Relations,
     /// The parts each part is bound to (see the module's text); `touching` until learnt.
     bonds: Vec<Vec<usize>>,
-    memo: HashMap<PartSet, Result<(), Moved>>,
+    /// Every group simulated (its parts in ascending order) and its outcome.
+    memo: HashMap<Vec<usize>, Result<(), Moved>>,
+    /// All false between calls: the parts of the set being split into groups.
+    inside: Vec<bool>,
     /// Wall time of every simulation made, in seconds.
     pub times: Vec<f64>,
     /// No simulation starts or goes on after this, and no more than `max_checks` are made.
@@ -79,6 +78,7 @@ impl<'a> Checker<'a> {
             relations,
             bonds: relations.touching.clone(),
             memo: HashMap::new(),
+            inside: vec![false; structure.len()],
             times: Vec::new(),
             deadline,
             memory,
@@ -129,30 +129,51 @@ impl<'a> Checker<'a> {
             .ok_or_else(|| self.out_of_time())
     }
 
-    /// The groups of parts of `set` in contact with each other.
-    fn groups(&self, set: &[usize]) -> Vec<Vec<usize>> {
-        let n = self.structure.len();
-        let mut inside = vec![false; n];
+    /// The groups of parts of `set` bound to each other, in the order of their first part in
+    /// `set`; the work is that of `set` and its bonds.
+    fn groups(&mut self, set: &[usize]) -> Vec<Vec<usize>> {
+        let mut inside = std::mem::take(&mut self.inside);
         set.iter().for_each(|&p| inside[p] = true);
         let mut groups = Vec::new();
         for &p in set {
-            if !inside[p] {
-                continue;
+            if inside[p] {
+                // Clears `inside` for every part it reaches.
+                groups.push(self.group(p, |r| std::mem::take(&mut inside[r])));
             }
-            inside[p] = false;
-            let (mut group, mut stack) = (vec![p], vec![p]);
-            while let Some(q) = stack.pop() {
-                for &r in &self.bonds[q] {
-                    if inside[r] {
-                        inside[r] = false;
-                        group.push(r);
-                        stack.push(r);
-                    }
+        }
+        self.inside = inside;
+        groups
+    }
+
+    /// The group of `p` (ascending): the parts reached from it through bonds, each taken once
+    /// by `take`, which says whether it is in the set and not yet taken.
+    fn group(&self, p: usize, mut take: impl FnMut(usize) -> bool) -> Vec<usize> {
+        take(p);
+        let (mut group, mut stack) = (vec![p], vec![p]);
+        while let Some(q) = stack.pop() {
+            for &r in &self.bonds[q] {
+                if take(r) {
+                    group.push(r);
+                    stack.push(r);
                 }
             }
-            group.sort_unstable();
-            groups.push(group);
         }
+        group.sort_unstable();
+        group
+    }
+
+    /// The groups of the set `within` (a part is in it when `within` says so) that contain a
+    /// part bound to `removed` (not in the set): when the set with `removed` added is known to
+    /// stand, the only groups of the set that may be new. In the order of their first part.
+    fn groups_around(&self, removed: usize, within: impl Fn(usize) -> bool) -> Vec<Vec<usize>> {
+        let mut taken = HashSet::new();
+        let mut groups: Vec<Vec<usize>> = Vec::new();
+        for &r in &self.bonds[removed] {
+            if within(r) && !taken.contains(&r) {
+                groups.push(self.group(r, |q| within(q) && taken.insert(q)));
+            }
+        }
+        groups.sort_unstable_by_key(|g| g[0]);
         groups
     }
 
@@ -180,15 +201,12 @@ impl<'a> Checker<'a> {
             .map(|(g, (r, t))| (g, r, t))
             .collect();
         let (structure, relations) = (self.structure, self.relations);
-        let n = structure.len();
-        let mut bonds: Vec<Vec<usize>> = vec![Vec::new(); n];
+        let mut bonds: Vec<Vec<usize>> = vec![Vec::new(); structure.len()];
         let mut moved = Vec::new();
         for (group, r, t) in results {
             self.times.push(t);
-            self.memo.insert(
-                part_set(&group, n),
-                r.as_ref().map(drop).map_err(Clone::clone),
-            );
+            self.memo
+                .insert(group, r.as_ref().map(drop).map_err(Clone::clone));
             match r {
                 Ok(loads) => {
                     for (i, j) in loads {
@@ -222,43 +240,111 @@ impl<'a> Checker<'a> {
         &mut self,
         sets: &[Vec<usize>],
     ) -> Result<Vec<Result<(), Moved>>, AssemblyError> {
-        let n = self.structure.len();
-        let groups: Vec<Vec<(PartSet, Vec<usize>)>> = sets
+        let groups: Vec<Vec<Vec<usize>>> = sets.iter().map(|s| self.groups(s)).collect();
+        self.check_groups(&groups)
+    }
+
+    pub fn check(&mut self, set: &[usize]) -> Verdict {
+        Ok(self.check_all(&[set.to_vec()])?.remove(0))
+    }
+
+    /// For each part of `removals`, whether the set `standing` (a part is in it when
+    /// `standing` says so, the removed parts included) stands without it, or which of its
+    /// parts move. Only the groups each removal changes are looked at: the set must be known
+    /// to stand, every one of its groups checked since [`Checker::learn`] (as every set the
+    /// search has kept is); any other set goes through [`Checker::check_all`].
+    pub fn check_removals(
+        &mut self,
+        standing: impl Fn(usize) -> bool,
+        removals: &[usize],
+    ) -> Result<Vec<Result<(), Moved>>, AssemblyError> {
+        let groups: Vec<Vec<Vec<usize>>> = removals
             .iter()
-            .map(|s| {
-                self.groups(s)
-                    .into_iter()
-                    .map(|g| (part_set(&g, n), g))
-                    .collect()
-            })
+            .map(|&q| self.groups_around(q, |i| i != q && standing(i)))
             .collect();
-        let mut todo: Vec<&(PartSet, Vec<usize>)> = Vec::new();
-        let mut queued: HashSet<&PartSet> = HashSet::new();
-        for g in groups.iter().flatten() {
-            if !self.memo.contains_key(&g.0) && queued.insert(&g.0) {
+        self.check_groups(&groups)
+    }
+
+    /// [`Checker::check_removals`] of one part.
+    pub fn check_removal(&mut self, standing: impl Fn(usize) -> bool, removed: usize) -> Verdict {
+        Ok(self.check_removals(standing, &[removed])?.remove(0))
+    }
+
+    /// The first set of `sets` that does not stand (its index and the parts that move), or
+    /// `None` if all do. They are checked [`CHUNK`] at a time in parallel, so that only that
+    /// many are held at once, and none after the chunk where one fails.
+    pub fn first_fall(
+        &mut self,
+        sets: impl Iterator<Item = Vec<usize>>,
+    ) -> Result<Option<(usize, Moved)>, AssemblyError> {
+        let mut sets = sets.peekable();
+        let mut done = 0;
+        while sets.peek().is_some() {
+            let chunk: Vec<Vec<Vec<usize>>> =
+                sets.by_ref().take(CHUNK).map(|s| self.groups(&s)).collect();
+            let results = self.check_groups(&chunk)?;
+            if let Some((k, Err(moved))) = results.into_iter().enumerate().find(|r| r.1.is_err()) {
+                return Ok(Some((done + k, moved)));
+            }
+            done += chunk.len();
+        }
+        Ok(None)
+    }
+
+    /// The first prefix of `order` that does not stand (its length and the parts that move),
+    /// or `None` if every one does. Adding a part changes only the group it joins (the others
+    /// are groups of a shorter prefix, already checked), so each prefix is checked in that
+    /// group alone: the work is that of the groups, not of the prefixes.
+    pub fn first_prefix_fall(
+        &mut self,
+        order: &[usize],
+    ) -> Result<Option<(usize, Moved)>, AssemblyError> {
+        let mut placed = vec![false; self.structure.len()];
+        for (done, chunk) in order.chunks(CHUNK).enumerate() {
+            let joined: Vec<Vec<Vec<usize>>> = chunk
+                .iter()
+                .map(|&p| {
+                    placed[p] = true;
+                    let mut taken = HashSet::new();
+                    vec![self.group(p, |q| placed[q] && taken.insert(q))]
+                })
+                .collect();
+            let results = self.check_groups(&joined)?;
+            if let Some((k, Err(moved))) = results.into_iter().enumerate().find(|r| r.1.is_err()) {
+                return Ok(Some((done * CHUNK + k + 1, moved)));
+            }
+        }
+        Ok(None)
+    }
+
+    /// Whether each set, given as its groups, stands (or which of its parts move); unknown
+    /// groups are simulated in parallel.
+    fn check_groups(
+        &mut self,
+        sets: &[Vec<Vec<usize>>],
+    ) -> Result<Vec<Result<(), Moved>>, AssemblyError> {
+        let mut todo: Vec<&[usize]> = Vec::new();
+        let mut queued: HashSet<&[usize]> = HashSet::new();
+        for g in sets.iter().flatten() {
+            if !self.memo.contains_key(g) && queued.insert(g) {
                 todo.push(g);
             }
         }
-        let views: Vec<&[usize]> = todo.iter().map(|g| g.1.as_slice()).collect();
-        let results = self.simulate(&views)?;
+        let results = self.simulate(&todo)?;
         for (g, (r, t)) in todo.iter().zip(results) {
             self.times.push(t);
-            self.memo.insert(g.0.clone(), r.map(drop));
+            self.memo.insert(g.to_vec(), r.map(drop));
         }
-        Ok(groups
+        Ok(sets
             .iter()
             .map(|gs| {
                 let moved: Moved = gs
                     .iter()
-                    .filter_map(|g| self.memo[&g.0].clone().err())
+                    .filter_map(|g| self.memo[g].clone().err())
                     .flatten()
                     .collect();
                 if moved.is_empty() { Ok(()) } else { Err(moved) }
             })
             .collect())
-    }
-
-    pub fn check(&mut self, set: &[usize]) -> Verdict {
-        Ok(self.check_all(&[set.to_vec()])?.remove(0))
     }
 }

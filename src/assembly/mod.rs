@@ -22,6 +22,7 @@ pub mod error;
 pub mod generate;
 mod physics;
 mod precedence;
+mod ranking;
 mod search;
 mod sequence;
 mod structure;
@@ -162,7 +163,11 @@ pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, Assemb
     let memory = Meter::start(scene.assembly.max_memory);
     let structure = Structure::from_scene(scene, deadline)?;
     memory_check(memory.as_ref(), 0)?;
-    let index = |name: &str| structure.bodies.iter().position(|b| b.name == name);
+    let parts: std::collections::HashMap<&str, usize> = (structure.bodies.iter())
+        .enumerate()
+        .map(|(i, b)| (b.name.as_str(), i))
+        .collect();
+    let index = |name: &str| parts.get(name).copied();
     let mut order = Vec::with_capacity(plan.operations.len());
     for op in &plan.operations {
         order.push(index(&op.part).ok_or_else(|| AssemblyError::UnknownPart {
@@ -173,8 +178,6 @@ pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, Assemb
     for (op, &p) in plan.operations.iter().zip(&order) {
         needs[p] = op.preconditions.iter().filter_map(|q| index(q)).collect();
     }
-    let mut sets: Vec<Vec<usize>> = (1..=order.len()).map(|k| order[..k].to_vec()).collect();
-    sets.extend(order.iter().map(|&p| precedence::closure(&needs, p)));
     let relations = Relations::of(&structure, deadline, memory.as_ref())?;
     let mut checker = Checker::new(&structure, &relations, deadline, memory);
     let all: Vec<usize> = (0..structure.len()).collect();
@@ -184,13 +187,20 @@ pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, Assemb
             moved: structure.names(moved),
         });
     }
-    for (set, result) in sets.iter().zip(checker.check_all(&sets)?) {
-        if let Err(moved) = result {
-            return Err(AssemblyError::Replay {
-                assembled: structure.names(set.iter().copied()),
-                moved: structure.names(moved),
-            });
+    let fall = match checker.first_prefix_fall(&order)? {
+        Some((k, moved)) => Some((order[..k].to_vec(), moved)),
+        None => {
+            let partial = order.iter().map(|&p| precedence::closure(&needs, p));
+            checker
+                .first_fall(partial)?
+                .map(|(k, moved)| (precedence::closure(&needs, order[k]), moved))
         }
+    };
+    if let Some((set, moved)) = fall {
+        return Err(AssemblyError::Replay {
+            assembled: structure.names(set),
+            moved: structure.names(moved),
+        });
     }
     Ok(checker.checks())
 }

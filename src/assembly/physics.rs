@@ -178,15 +178,15 @@ fn loads(
 /// parts of the subset it rests on (`Some(position)`) and the ground (`None`) if it is on the
 /// ground or rests on nothing in the subset.
 fn supports_in(rel: &Relations, subset: &[usize]) -> Vec<Vec<Option<usize>>> {
-    let mut at = vec![usize::MAX; rel.rests_on.len()];
-    subset.iter().enumerate().for_each(|(k, &i)| at[i] = k);
+    // By a map, not a table of all the parts: a check costs what its subset does.
+    let at: std::collections::HashMap<usize, usize> =
+        subset.iter().enumerate().map(|(k, &i)| (i, k)).collect();
     subset
         .iter()
         .map(|&i| {
             let mut s: Vec<Option<usize>> = rel.rests_on[i]
                 .iter()
-                .filter(|&&j| at[j] != usize::MAX)
-                .map(|&j| Some(at[j]))
+                .filter_map(|j| at.get(j).map(|&k| Some(k)))
                 .collect();
             if s.is_empty() || rel.on_ground[i] {
                 s.push(None);

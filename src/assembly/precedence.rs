@@ -10,6 +10,7 @@
 use super::analysis::Relations;
 use super::checker::Checker;
 use super::error::AssemblyError;
+use std::collections::HashSet;
 
 /// Preconditions of every part (indices), given the assembly `order` and the index of the
 /// removal direction of each part (it goes in the opposite way).
@@ -27,7 +28,10 @@ pub fn preconditions(
     let mut pre: Vec<Vec<usize>> = vec![Vec::new(); n];
     for p in 0..n {
         let below = rel.rests_on[p].iter().copied();
-        let in_the_way_of = (0..n).filter(|&q| rel.blocked_by[direction[q]][q].contains(&p));
+        let in_the_way_of = rel.blocks[p]
+            .iter()
+            .copied()
+            .filter(|&q| rel.blocked_by[direction[q]][q].contains(&p));
         let mut needs: Vec<usize> = below
             .chain(in_the_way_of)
             .filter(|&q| pos[q] < pos[p])
@@ -48,10 +52,12 @@ pub fn preconditions(
             let earlier = order[..pos[p]]
                 .iter()
                 .copied()
-                .filter(|q| !partial.contains(q));
-            let touching = earlier
-                .clone()
-                .find(|q| rel.touching[*q].iter().any(|t| partial.contains(t)));
+                .filter(|q| partial.binary_search(q).is_err());
+            let touching = earlier.clone().find(|q| {
+                rel.touching[*q]
+                    .iter()
+                    .any(|t| partial.binary_search(t).is_ok())
+            });
             // The whole prefix stands (the search checked it), so this ends.
             match touching.or_else(|| earlier.clone().next()) {
                 Some(q) => pre[p].push(q),
@@ -63,20 +69,20 @@ pub fn preconditions(
     Ok(reduce(&pre, &pos))
 }
 
-/// The part and everything it needs, transitively.
+/// The part and everything it needs, transitively, in ascending order.
 pub(crate) fn closure(pre: &[Vec<usize>], p: usize) -> Vec<usize> {
-    let mut seen = vec![false; pre.len()];
+    let mut seen = HashSet::from([p]);
     let mut stack = vec![p];
-    seen[p] = true;
     while let Some(q) = stack.pop() {
         for &r in &pre[q] {
-            if !seen[r] {
-                seen[r] = true;
+            if seen.insert(r) {
                 stack.push(r);
             }
         }
     }
-    (0..pre.len()).filter(|&i| seen[i]).collect()
+    let mut all: Vec<usize> = seen.into_iter().collect();
+    all.sort_unstable();
+    all
 }
 
 /// Drops every precondition already implied by another one.
@@ -88,7 +94,11 @@ fn reduce(pre: &[Vec<usize>], pos: &[usize]) -> Vec<Vec<usize>> {
             let mut direct: Vec<usize> = pre[p]
                 .iter()
                 .copied()
-                .filter(|&q| !pre[p].iter().any(|&r| r != q && closures[r].contains(&q)))
+                .filter(|&q| {
+                    !pre[p]
+                        .iter()
+                        .any(|&r| r != q && closures[r].binary_search(&q).is_ok())
+                })
                 .collect();
             direct.sort_by_key(|&q| pos[q]);
             direct

@@ -2,24 +2,82 @@
 //!
 //! A part may go when nothing that remains blocks its way out (up, or the first free one of
 //! the scene's removal directions) and what remains stands.
-//! Candidates are tried in the order that keeps options open: first the part whose removal
-//! frees the most blocked parts, then the highest, then by name order in the scene. The first
-//! candidate of a state is checked alone (usually it stands); when it fails, all the others are
-//! checked at once in parallel. Dead states are remembered, so backtracking never repeats a
-//! simulation, and the search stops before a simulation beyond `max_checks` or after
-//! `time_limit` seconds (the checker enforces both).
+//! Candidates are tried in the order that keeps options open ([`Ranking`]): first the part
+//! whose removal frees the most blocked parts, then the highest, then by name order in the
+//! scene. The first candidate of a state is checked alone (usually it stands); when it fails,
+//! all the others are checked at once in parallel. Dead states are remembered, so backtracking
+//! never repeats a simulation, and the search stops before a simulation beyond `max_checks` or
+//! after `time_limit` seconds (the checker enforces both).
+//!
+//! A step costs what the removed part's neighbourhood does, not what the structure does: the
+//! candidates are kept in order as parts go and come back, a state is listed in full only when
+//! its first candidate fails, a state that stands is checked again only in the groups of parts
+//! a removal changes ([`Checker::check_removal`]), and dead states are found by a hash of the
+//! parts removed.
 
 use super::analysis::Relations;
-use super::checker::{Checker, PartSet, part_set};
+use super::checker::Checker;
 use super::error::{AssemblyError, names};
+use super::ranking::Ranking;
 use super::structure::Structure;
 use crate::scene::Direction;
-use std::collections::HashSet;
+use std::collections::HashMap;
+use std::hash::{BuildHasher, BuildHasherDefault, DefaultHasher};
 
 struct Frame {
-    /// (part, index of the removal direction it leaves by)
+    /// (part, index of the removal direction it leaves by): the best only, until it fails,
+    /// then all of them (`listed`).
     candidates: Vec<(usize, usize)>,
+    listed: bool,
     next: usize,
+}
+
+impl Frame {
+    fn new(ranking: &Ranking) -> Frame {
+        Frame {
+            candidates: ranking.best().into_iter().collect(),
+            listed: false,
+            next: 0,
+        }
+    }
+}
+
+/// The states found dead, by the parts removed: a hash that follows each removal and
+/// restoration, and for each hash the states (as bit sets of the parts remaining) that have it.
+struct DeadStates {
+    hash: u64,
+    dead: HashMap<u64, Vec<Vec<u64>>>,
+}
+
+impl DeadStates {
+    /// A part's share of the hash (the same in every run).
+    fn key(p: usize) -> u64 {
+        BuildHasherDefault::<DefaultHasher>::default().hash_one(p)
+    }
+
+    /// Part `p` removed or put back.
+    fn flip(&mut self, p: usize) {
+        self.hash ^= DeadStates::key(p);
+    }
+
+    fn bits(ranking: &Ranking, n: usize) -> Vec<u64> {
+        let mut set = vec![0u64; n.div_ceil(64)];
+        (0..n)
+            .filter(|&p| ranking.remains(p))
+            .for_each(|p| set[p / 64] |= 1 << (p % 64));
+        set
+    }
+
+    fn is_dead(&self, ranking: &Ranking, n: usize) -> bool {
+        self.dead
+            .get(&self.hash)
+            .is_some_and(|states| states.contains(&DeadStates::bits(ranking, n)))
+    }
+
+    fn insert(&mut self, ranking: &Ranking, n: usize) {
+        let bits = DeadStates::bits(ranking, n);
+        self.dead.entry(self.hash).or_default().push(bits);
+    }
 }
 
 /// Finds a removal order of all parts (first removed first), each with the index of the
@@ -30,7 +88,6 @@ pub fn disassemble(
     checker: &mut Checker,
 ) -> Result<Vec<(usize, usize)>, AssemblyError> {
     let n = structure.len();
-    let mut remaining = vec![true; n];
     let all: Vec<usize> = (0..n).collect();
     if let Err(moved) = checker.learn(&all)? {
         return Err(AssemblyError::Unstable {
@@ -38,63 +95,77 @@ pub fn disassemble(
             tolerance: structure.settings.contact_tolerance,
         });
     }
+    let mut ranking = Ranking::new(structure, rel);
+    let mut dead = DeadStates {
+        hash: 0,
+        dead: HashMap::new(),
+    };
+    let set = |ranking: &mut Ranking, dead: &mut DeadStates, p: usize, remains: bool| {
+        ranking.set(p, remains);
+        dead.flip(p);
+    };
+    let left = |ranking: &Ranking| (0..n).filter(|&i| ranking.remains(i)).collect::<Vec<_>>();
     let mut removed: Vec<(usize, usize)> = Vec::with_capacity(n);
-    let mut dead: HashSet<PartSet> = HashSet::new();
     let mut first_dead_end: Option<String> = None;
-    let mut frames = vec![Frame {
-        candidates: candidates(structure, rel, &remaining),
-        next: 0,
-    }];
+    let mut frames = vec![Frame::new(&ranking)];
     while removed.len() < n {
         checker.in_limits()?;
         let Some(frame) = frames.last_mut() else {
             break;
         };
+        if frame.next == 1 && !frame.listed {
+            // The best candidate failed: all of them, in this (the frame's) state.
+            frame.candidates = ranking.all();
+            frame.listed = true;
+        }
         let Some(&(p, direction)) = frame.candidates.get(frame.next) else {
             // Dead end: no candidate of this state leads to a full disassembly.
-            let left: Vec<usize> = (0..n).filter(|&i| remaining[i]).collect();
             if first_dead_end.is_none() {
                 let tried: Vec<usize> = frame.candidates.iter().map(|c| c.0).collect();
-                first_dead_end = Some(explain(structure, rel, &left, &tried, checker)?);
+                first_dead_end = Some(explain(structure, rel, &left(&ranking), &tried, checker)?);
             }
-            dead.insert(part_set(&left, n));
+            dead.insert(&ranking, n);
             frames.pop();
             match removed.pop() {
-                Some((last, _)) => remaining[last] = true,
+                Some((last, _)) => set(&mut ranking, &mut dead, last, true),
                 None => break,
             }
             continue;
         };
         let first = frame.next == 0;
         frame.next += 1;
-        remaining[p] = false;
-        let left: Vec<usize> = (0..n).filter(|&i| remaining[i]).collect();
-        if dead.contains(&part_set(&left, n)) {
-            remaining[p] = true;
+        set(&mut ranking, &mut dead, p, false);
+        if dead.is_dead(&ranking, n) {
+            set(&mut ranking, &mut dead, p, true);
             continue;
         }
+        // The state `p` leaves stands. Below the complete structure its groups have all been
+        // checked with the bonds `Checker::learn` set, so only the groups a removal changes
+        // need a look; the complete structure was checked with contacts as bonds, so its
+        // removals are checked whole.
+        let whole = removed.is_empty();
+        let standing = |i: usize| ranking.remains(i) || i == p;
         if !first && frame.next == 2 {
             // The preferred candidate failed: check all the others together, in parallel.
-            let without = |q: usize| {
-                (0..n)
-                    .filter(|&i| (remaining[i] || i == p) && i != q)
-                    .collect()
-            };
-            let sets: Vec<Vec<usize>> = frame.candidates[1..]
-                .iter()
-                .map(|&(q, _)| without(q))
-                .collect();
-            checker.check_all(&sets)?;
+            let others: Vec<usize> = frame.candidates[1..].iter().map(|c| c.0).collect();
+            if whole {
+                let without = |q: usize| (0..n).filter(|&i| standing(i) && i != q).collect();
+                let sets: Vec<Vec<usize>> = others.iter().map(|&q| without(q)).collect();
+                checker.check_all(&sets)?;
+            } else {
+                checker.check_removals(standing, &others)?;
+            }
         }
-        if checker.check(&left)?.is_ok() {
-            removed.push((p, direction));
-            let next = candidates(structure, rel, &remaining);
-            frames.push(Frame {
-                candidates: next,
-                next: 0,
-            });
+        let verdict = if whole {
+            checker.check(&left(&ranking))?
         } else {
-            remaining[p] = true;
+            checker.check_removal(standing, p)?
+        };
+        if verdict.is_ok() {
+            removed.push((p, direction));
+            frames.push(Frame::new(&ranking));
+        } else {
+            set(&mut ranking, &mut dead, p, true);
         }
     }
     if removed.len() < n {
@@ -102,36 +173,6 @@ pub fn disassemble(
         return Err(AssemblyError::NoSequence { reason });
     }
     Ok(removed)
-}
-
-/// Parts that can leave `remaining` now, each with the first direction nothing remaining
-/// blocks, best first.
-fn candidates(structure: &Structure, rel: &Relations, remaining: &[bool]) -> Vec<(usize, usize)> {
-    let way_out = |q: usize, without: Option<usize>| {
-        rel.blocked_by
-            .iter()
-            .position(|by| by[q].iter().all(|&b| !remaining[b] || Some(b) == without))
-    };
-    let mut c: Vec<(usize, usize, usize)> = (0..remaining.len())
-        .filter(|&p| remaining[p])
-        .filter_map(|p| way_out(p, None).map(|d| (p, d)))
-        .map(|(p, d)| {
-            let unlocked = rel.blocks[p]
-                .iter()
-                .filter(|&&q| {
-                    remaining[q] && way_out(q, None).is_none() && way_out(q, Some(p)).is_some()
-                })
-                .count();
-            (p, d, unlocked)
-        })
-        .collect();
-    let top = |p: usize| structure.bodies[p].aabb.maxs.z;
-    c.sort_by(|a, b| {
-        b.2.cmp(&a.2)
-            .then(top(b.0).total_cmp(&top(a.0)))
-            .then(a.0.cmp(&b.0))
-    });
-    c.into_iter().map(|(p, d, _)| (p, d)).collect()
 }
 
 /// Why no part can leave the state `left`: what each candidate's removal makes move, and

@@ -5,4 +5,5 @@ mod codes;
 mod hardening;
 mod physics;
 mod props;
+mod scaling;
 mod statics;
