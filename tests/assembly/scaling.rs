@@ -6,7 +6,7 @@
 //! on rayon's threads and are not counted; what is counted is the search, the candidates, the
 //! contact analysis, the grouping of parts for the checks and the preconditions. Listing every
 //! remaining part at every step (the candidates, the set to check, its groups, a bit set of all
-//! the parts per group) made that quadratic: 4 times the parts took about 15 times the bytes.
+//! the parts per group) made that quadratic: 4 times the parts took 12.3 times the bytes.
 
 use aerie::assembly::{self, generate};
 use aerie::scene;
@@ -71,7 +71,7 @@ fn the_planners_work_grows_linearly_with_parts_that_do_not_touch() {
     eprintln!(
         "planning thread allocations: 300 parts {small} B, 1,200 parts {large} B ({ratio:.1}x)"
     );
-    // Linear work gives 4x (a little more for sorting); quadratic work gave about 15x.
+    // Linear work gives 4x (a little more for sorting); quadratic work gave 12.3x.
     assert!(
         ratio < 6.0,
         "4x the parts took {ratio:.1}x the bytes ({small} -> {large})"
