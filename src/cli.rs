@@ -251,8 +251,9 @@ pub fn main() -> ExitCode {
             problem,
             batch,
         } => match aerie::repl::run(domain, problem, batch) {
-            aerie::repl::Outcome::Done => Exit::Ok,
-            aerie::repl::Outcome::Failed => Exit::Error,
+            Ok(aerie::repl::Outcome::Done) => Exit::Ok,
+            Ok(aerie::repl::Outcome::Failed) => Exit::Error,
+            Err(e) => fail(e),
         },
     };
     exit.into()

@@ -5,7 +5,7 @@
 //! `aerie::STAGE::WHAT`, spans where the input had them, help): [`crate::syntax::Diagnostics`]
 //! for JSHOP2 text and the planner, [`ReadError`] and [`OutputError`] for files,
 //! [`SceneError`], [`AssemblyError`], [`AllocationError`], [`ScheduleError`], [`MissionError`],
-//! [`ReportError`]; [`ThreadError`] when the deep-stack thread fails, [`UsageError`] for
+//! [`ReportError`], [`ReplError`]; [`ThreadError`] when the deep-stack thread fails, [`UsageError`] for
 //! options that contradict each other.
 //!
 //! JSHOP2 diagnostics are carried one way: a stage whose failure is a JSHOP2 text's (a domain
@@ -19,6 +19,7 @@ use crate::htn::ThreadError;
 use crate::input::ReadError;
 use crate::mission::MissionError;
 use crate::output::OutputError;
+use crate::repl::ReplError;
 use crate::report::ReportError;
 use crate::scene::SceneError;
 use crate::syntax::{Diagnostics, Lines};
@@ -177,6 +178,12 @@ pub enum Error {
     #[error(transparent)]
     #[diagnostic(transparent)]
     Thread(#[from] ThreadError),
+
+    /// A REPL command used wrongly or one the session is not ready for, a script that cannot
+    /// be read.
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    Repl(#[from] ReplError),
 
     /// Options of one request that contradict each other, whatever the input.
     #[error(transparent)]

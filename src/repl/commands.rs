@@ -1,8 +1,10 @@
 //! The `:commands` of the REPL.
 
+use super::error::ReplError;
 use super::input;
 use super::session::{
-    Done, Failed, Last, Session, Stepping, Undo, World, atom_text, contents, count, say,
+    Done, Failed, Last, Session, Stepping, Undo, World, atom_text, contents, count, entry_error,
+    say,
 };
 use crate::htn::{
     Limit, Names, PlanCount, Planner, Show, Tried, ground_terms, head_text, java_double, query,
@@ -82,11 +84,44 @@ pub const COMMANDS: &[(&str, &str)] = &[
 
 const MAX_ANSWERS: usize = 1000;
 
-fn path_arg<'a>(rest: &'a str, cmd: &str) -> Result<&'a Path, Failed> {
+/// The usage of `:plan` (as `:help` shows it).
+const PLAN_USAGE: &str = ":plan [N|all] [--optimal] [--max-nodes N] [--time-limit SECS]";
+
+/// The file name of `:load FILE` or `:save FILE`.
+fn path_arg<'a>(rest: &'a str, command: &'static str) -> Result<&'a Path, Failed> {
     if rest.is_empty() {
-        return Err(format!("`{cmd}` needs a file name").into());
+        let usage = if command == ":load" {
+            ":load FILE"
+        } else {
+            ":save FILE"
+        };
+        return Err(ReplError::MissingArgument {
+            command,
+            what: "a file name",
+            usage,
+        }
+        .into());
     }
     Ok(Path::new(rest))
+}
+
+/// The 1-based plan number `K` of `:tree K` or `:timed K` (1 when none is given).
+pub(super) fn plan_number(
+    rest: &str,
+    command: &'static str,
+    usage: &'static str,
+) -> Result<usize, Failed> {
+    if rest.is_empty() {
+        return Ok(1);
+    }
+    rest.parse::<usize>().map_err(|_| {
+        ReplError::BadArgument {
+            command,
+            given: input::excerpt(rest).into_owned(),
+            usage,
+        }
+        .into()
+    })
 }
 
 impl Session {
@@ -117,9 +152,9 @@ impl Session {
                 );
                 Ok(())
             }
-            ":load" => self.load(path_arg(rest, cmd)?),
+            ":load" => self.load(path_arg(rest, ":load")?),
             ":reload" => self.reload(),
-            ":save" => self.save(path_arg(rest, cmd)?),
+            ":save" => self.save(path_arg(rest, ":save")?),
             ":domain" => self.show_domain(),
             ":problem" => self.show_problem(),
             ":plan" => self.plan(rest),
@@ -140,17 +175,26 @@ impl Session {
                     say!("trace off");
                     Ok(())
                 }
-                _ => Err("`:trace on` or `:trace off`".into()),
+                "" => Err(ReplError::MissingArgument {
+                    command: ":trace",
+                    what: "`on` or `off`",
+                    usage: ":trace on|off",
+                }
+                .into()),
+                given => Err(ReplError::BadArgument {
+                    command: ":trace",
+                    given: input::excerpt(given).into_owned(),
+                    usage: ":trace on|off",
+                }
+                .into()),
             },
             ":why" => self.why(),
             ":mtp" => self.mtp(rest),
             ":timed" => self.timed(rest),
             ":gantt" => self.gantt(rest),
-            ":quit" | ":q" | ":exit" => Err("quit".into()),
-            _ => Err(format!(
-                "unknown command `{}`: `:help` lists the commands",
-                input::excerpt(cmd)
-            )
+            _ => Err(ReplError::UnknownCommand {
+                command: input::excerpt(cmd).into_owned(),
+            }
             .into()),
         }
     }
@@ -181,7 +225,7 @@ impl Session {
     fn show_problem(&self) -> Done {
         let w = self.world()?;
         let Some((src, path)) = &w.problem_src else {
-            return Err("no problem: `:load FILE` or type a (defproblem ...)".into());
+            return Err(ReplError::NoProblem.into());
         };
         let p = &w.problem;
         let from = path
@@ -236,36 +280,48 @@ impl Session {
         let mut optimal = false;
         let (mut nodes, mut time) = (None, None);
         let mut words = rest.split_whitespace();
+        let missing = |command, what| ReplError::MissingArgument {
+            command,
+            what,
+            usage: PLAN_USAGE,
+        };
+        let bad = |command, given: &str| ReplError::BadArgument {
+            command,
+            given: input::excerpt(given).into_owned(),
+            usage: PLAN_USAGE,
+        };
         while let Some(word) = words.next() {
             match word {
                 "all" => want = PlanCount::All,
                 "--optimal" => optimal = true,
                 "--max-nodes" => {
-                    let n = words.next().and_then(|n| n.parse::<u64>().ok());
-                    nodes = Some(n.ok_or("`--max-nodes` needs a number")?);
+                    let n = words
+                        .next()
+                        .ok_or(missing(":plan --max-nodes", "a number of nodes"))?;
+                    let n = n.parse::<u64>().map_err(|_| bad(":plan --max-nodes", n))?;
+                    nodes = Some(n);
                 }
                 "--time-limit" => {
-                    let t = words.next().ok_or("`--time-limit` needs seconds")?;
-                    time = Some(
-                        crate::input::parse_seconds(t)
-                            .map_err(|e| format!("`--time-limit`: {e}"))?,
-                    );
+                    let t = words
+                        .next()
+                        .ok_or(missing(":plan --time-limit", "a number of seconds"))?;
+                    let t = crate::input::parse_seconds(t).map_err(|_| ReplError::BadArgument {
+                        command: ":plan --time-limit",
+                        given: input::excerpt(t).into_owned(),
+                        usage: ":plan --time-limit SECS, SECS from 0 to 1e9 (about 31 years), \
+                                such as 2.5 or 1e3",
+                    })?;
+                    time = Some(t);
                 }
-                n => {
-                    match n.parse::<usize>() {
-                        Ok(k) if k > 0 => want = PlanCount::First(k),
-                        _ => return Err(format!(
-                            "`{}`: expected N, all, --optimal, --max-nodes N or --time-limit SECS",
-                            input::excerpt(n)
-                        )
-                        .into()),
-                    }
-                }
+                n => match n.parse::<usize>() {
+                    Ok(k) if k > 0 => want = PlanCount::First(k),
+                    _ => return Err(bad(":plan", n).into()),
+                },
             }
         }
         let w = self.world()?;
         if w.problem.parts.is_empty() {
-            return Err("no problem: `:load FILE` or type a (defproblem ...)".into());
+            return Err(ReplError::NoProblem.into());
         }
         let problem = w.problem.with_state(&w.state);
         let mut planner = Planner::new(&w.domain);
@@ -282,7 +338,7 @@ impl Session {
         }
         self.cancel.store(false, Ordering::Relaxed);
         let result = planner.solve(&problem);
-        let mut sol = result.map_err(|e| e.render(problem.names()))?;
+        let mut sol = result.map_err(|e| e.diagnostics(&w.domain, Some(&problem)))?;
         let trees: Vec<_> = sol.plans.iter_mut().map(|p| p.tree.take()).collect();
         let _ = std::io::Write::write_all(
             &mut std::io::stdout(),
@@ -323,12 +379,7 @@ impl Session {
 
     fn tree(&self, rest: &str) -> Done {
         let w = self.world()?;
-        let k = if rest.is_empty() {
-            1
-        } else {
-            rest.parse::<usize>()
-                .map_err(|_| "`:tree K`: K is a plan number")?
-        };
+        let k = plan_number(rest, ":tree", ":tree [K]")?;
         let (last, i) = self.last_plan(k)?;
         let sol = &last.solution;
         let text = sol.plans[i].tree_text(&w.domain, last.problem.names());
@@ -338,10 +389,10 @@ impl Session {
 
     /// The last `:plan` and the index of its plan `k` (1-based).
     pub(super) fn last_plan(&self, k: usize) -> Result<(&Last, usize), Failed> {
-        let last = self.last.as_ref().ok_or("no plan yet: `:plan` first")?;
+        let last = self.last.as_ref().ok_or(ReplError::NoPlanYet)?;
         let n = last.solution.plans.len();
         if k == 0 || k > n {
-            return Err(format!("the last :plan found {}", count(n, "plan")).into());
+            return Err(ReplError::NoSuchPlan { asked: k, found: n }.into());
         }
         Ok((last, k - 1))
     }
@@ -357,15 +408,15 @@ impl Session {
         let trace = self.trace;
         let w = self.world_mut()?;
         let p = &mut w.problem;
-        let (pre, vars) =
-            query(&pre, &mut p.symbols, &p.functions).map_err(|e| e.render(w.problem.names()))?;
+        let (pre, vars) = query(&pre, &mut p.symbols, &p.functions)
+            .map_err(|e| entry_error(&e, w.problem.names(), name, rest))?;
         let mut planner = Planner::new(&w.domain);
         if trace {
             tracer(&mut planner, w);
         }
         let answers = planner
             .query(&w.state, &pre, vars.len(), MAX_ANSWERS)
-            .map_err(|e| e.render(w.problem.names()))?;
+            .map_err(|e| entry_error(&e, w.problem.names(), name, rest))?;
         let names = w.problem.names();
         for a in &answers {
             let shown: Vec<String> = vars
@@ -394,7 +445,22 @@ impl Session {
         let w = self.world_mut()?;
         let task = match input::task(name, rest, &w.domain.name) {
             Ok(Some(t)) if t.name.name.starts_with('!') => t,
-            Ok(_) => return Err("`:apply (!operator args...)`: one primitive task".into()),
+            Ok(_) if rest.is_empty() => {
+                return Err(ReplError::MissingArgument {
+                    command: ":apply",
+                    what: "an operator instance",
+                    usage: ":apply (!operator args...)",
+                }
+                .into());
+            }
+            Ok(_) => {
+                return Err(ReplError::BadArgument {
+                    command: ":apply",
+                    given: input::excerpt(rest).into_owned(),
+                    usage: ":apply (!operator args...), one primitive task",
+                }
+                .into());
+            }
             Err(d) => {
                 self.diagnostics(&d);
                 return Ok(());
@@ -402,16 +468,17 @@ impl Session {
         };
         let sym = w.domain.symbols.get(&task.name.name);
         let Some(sym) = sym.filter(|s| !w.domain.operators_for(*s).is_empty()) else {
-            return Err(format!("the domain has no operator `{}`", task.name.name).into());
+            let name = input::excerpt(&task.name.name).into_owned();
+            return Err(ReplError::UnknownOperator { name }.into());
         };
         let args = ground_terms(&task.args, &mut w.problem, task.span)
-            .map_err(|e| e.render(w.problem.names()))?;
+            .map_err(|e| entry_error(&e, w.problem.names(), name, rest))?;
         let text = atom_text(&task.name.name, &args, w.problem.names());
         let shown = input::excerpt(&text);
         let mark = w.state.mark();
         let step = Planner::new(&w.domain)
             .apply_by_hand(&mut w.state, sym, args)
-            .map_err(|e| e.render(w.problem.names()))?;
+            .map_err(|e| entry_error(&e, w.problem.names(), name, rest))?;
         match step {
             Some(s) => {
                 say!(
@@ -432,7 +499,7 @@ impl Session {
     }
 
     fn undo_last(&mut self) -> Done {
-        let last = self.undo.pop().ok_or("nothing to undo")?;
+        let last = self.undo.pop().ok_or(ReplError::NothingToUndo)?;
         let w = self.world_mut()?;
         match last {
             Undo::State { mark, what } => {

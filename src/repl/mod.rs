@@ -7,12 +7,14 @@
 
 pub mod commands;
 mod editor;
+mod error;
 pub mod input;
 pub mod session;
 mod steer;
 mod time;
 
 pub use editor::history_path;
+pub use error::{ReplError, Unexplained};
 pub use session::{Flow, Session};
 
 use session::say;
@@ -43,19 +45,12 @@ pub fn batch(session: &mut Session, script: &str) -> Outcome {
     }
     if let (Some(u), false) = (&split.unclosed, quit) {
         say!("aerie> {}", input::excerpt(&u.text));
-        say!(
-            "error: line {}: {} never closed: lines {}-{} (the rest of the script) were read as \
-             part of this entry, which was not run",
-            u.line,
-            if u.open == 1 {
-                "a list opened in this entry is".to_string()
-            } else {
-                format!("{} lists opened in this entry are", u.open)
-            },
-            u.line,
-            u.last
-        );
-        session.failed = true;
+        let unclosed = ReplError::UnclosedList {
+            line: u.line,
+            last: u.last,
+            open: u.open,
+        };
+        session.fail(unclosed.into());
     }
     if session.failed {
         Outcome::Failed
@@ -79,7 +74,40 @@ fn echo(entry: &str) {
     }
 }
 
-fn start(domain: Option<PathBuf>, problem: Option<PathBuf>, script: Option<PathBuf>) -> Outcome {
+/// Reads a script: the file `script`, or standard input (as a file, up to the input size
+/// limit, UTF-8).
+fn read_script(script: Option<&Path>) -> Result<String, crate::Error> {
+    if let Some(p) = script {
+        return Ok(crate::input::read_to_string(p)?);
+    }
+    let stdin = "standard input".to_string();
+    let max = crate::input::max_size();
+    let mut bytes = Vec::new();
+    std::io::stdin()
+        .take(max.saturating_add(1))
+        .read_to_end(&mut bytes)
+        .map_err(|e| crate::input::ReadError::Io {
+            path: stdin.clone(),
+            message: e.to_string(),
+        })?;
+    if bytes.len() as u64 > max {
+        return Err(ReplError::StdinTooLarge { max }.into());
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        let offset = e.utf8_error().valid_up_to();
+        crate::input::ReadError::NotText {
+            path: stdin,
+            offset,
+        }
+        .into()
+    })
+}
+
+fn start(
+    domain: Option<PathBuf>,
+    problem: Option<PathBuf>,
+    script: Option<PathBuf>,
+) -> Result<Outcome, crate::Error> {
     let mut s = Session::new();
     // A domain goes first whatever the order given (`aerie repl PROBLEM DOMAIN` works too).
     let mut files: Vec<PathBuf> = domain.into_iter().chain(problem).collect();
@@ -89,49 +117,27 @@ fn start(domain: Option<PathBuf>, problem: Option<PathBuf>, script: Option<PathB
             s.fail(failed);
         }
     }
-    let read = |p: Option<&Path>| -> Result<String, String> {
-        let mut text = String::new();
-        match p {
-            Some(p) => text = crate::input::read_to_string(p).map_err(|e| e.reason())?,
-            None => {
-                let max = crate::input::max_size();
-                std::io::stdin()
-                    .take(max.saturating_add(1))
-                    .read_to_string(&mut text)
-                    .map_err(|e| e.to_string())?;
-                if text.len() as u64 > max {
-                    return Err(format!("over the input size limit of {max} bytes"));
-                }
-            }
-        }
-        Ok(text)
-    };
     if script.is_some() || !std::io::stdin().is_terminal() {
-        return match read(script.as_deref()) {
-            Ok(text) => batch(&mut s, &text),
-            Err(e) => {
-                let name = script.map_or("standard input".into(), |p| p.display().to_string());
-                let message = format!("cannot read `{name}`: {e}");
-                eprintln!("error: {}", crate::syntax::visible(&message));
-                Outcome::Failed
-            }
-        };
+        let text = read_script(script.as_deref())?;
+        return Ok(batch(&mut s, &text));
     }
     match editor::interactive(&mut s) {
-        Ok(()) => Outcome::Done,
+        Ok(()) => Ok(Outcome::Done),
         Err(e) => {
             eprintln!("error: the terminal failed: {e}");
-            Outcome::Failed
+            Ok(Outcome::Failed)
         }
     }
 }
 
 /// `aerie repl [DOMAIN] [PROBLEM] [--batch FILE]`, in a thread with a large stack (deeply
-/// recursive axioms, as `aerie plan`).
-pub fn run(domain: Option<PathBuf>, problem: Option<PathBuf>, script: Option<PathBuf>) -> Outcome {
-    crate::htn::on_deep_stack("REPL", move || start(domain, problem, script)).unwrap_or_else(|e| {
-        let shown = crate::Error::from(e).render(std::io::stderr().is_terminal());
-        eprint!("{shown}");
-        Outcome::Failed
-    })
+/// recursive axioms, as `aerie plan`). A script that cannot be read is an error (nothing of
+/// it has run; the files to load were loaded), as is a thread that cannot start; whether an
+/// entry failed is the [`Outcome`].
+pub fn run(
+    domain: Option<PathBuf>,
+    problem: Option<PathBuf>,
+    script: Option<PathBuf>,
+) -> Result<Outcome, crate::Error> {
+    crate::htn::on_deep_stack("REPL", move || start(domain, problem, script))?
 }

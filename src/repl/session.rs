@@ -2,9 +2,11 @@
 //! last search (for `:tree` and `:why`) and a decomposition being stepped by hand. Reading
 //! and editing live here; the commands are in [`super::commands`].
 
+use super::error::ReplError;
 use super::input;
 use crate::htn::{
-    Domain, Names, Net, Planner, Problem, Show, Solution, State, Step, Symbols, Term, ground_terms,
+    Domain, Names, Net, PlanError, Planner, Problem, Show, Solution, State, Step, Symbols, Term,
+    ground_terms,
 };
 use crate::syntax::lexer::{Lexer, Tok};
 use crate::syntax::{self, Diagnostics, Source, ast, print};
@@ -105,23 +107,15 @@ impl Default for Session {
     }
 }
 
-/// Why an entry failed: a message, printed as `error: ...` (a command used wrongly, or one the
-/// session is not ready for), or a stage's typed error, drawn with its code and help as `aerie`
+/// Why an entry failed: the REPL's own refusal ([`ReplError`]: a command used wrongly, or one
+/// the session is not ready for) or a stage's error, drawn with its code and help as `aerie`
 /// draws it ([`crate::Error::render`]).
-pub enum Failed {
-    Message(String),
-    Error(Box<crate::Error>),
-}
+#[derive(Debug)]
+pub struct Failed(pub Box<crate::Error>);
 
-impl<T: Into<String>> From<T> for Failed {
-    fn from(s: T) -> Self {
-        Failed::Message(s.into())
-    }
-}
-
-impl From<crate::Error> for Failed {
-    fn from(e: crate::Error) -> Self {
-        Failed::Error(Box::new(e))
+impl<E: Into<crate::Error>> From<E> for Failed {
+    fn from(e: E) -> Self {
+        Failed(Box::new(e.into()))
     }
 }
 
@@ -173,6 +167,16 @@ fn remap_state(old: &State, from: &Symbols, to: &mut Symbols) -> State {
     }
     s.commit();
     s
+}
+
+/// A planner error about an entry typed as `text` (a query, atoms, an operator instance),
+/// drawn against the entry, labelled whole: the error's span is in the text the entry was
+/// read in ([`input`] wraps it), or in the domain when an axiom failed, not in the entry.
+pub(super) fn entry_error(e: &PlanError, names: Names<'_>, name: &str, text: &str) -> Failed {
+    let mut d = e.diagnostic(Some(names), "here");
+    d.labels.clear();
+    let d = d.with_label(ast::Span::new(0, text.len()), "in this input");
+    Diagnostics::new(Source::new(name, text), vec![d]).into()
 }
 
 /// `n thing` or `n things`.
@@ -227,15 +231,11 @@ impl Session {
     }
 
     pub fn world(&self) -> Result<&World, Failed> {
-        self.world
-            .as_ref()
-            .ok_or_else(|| Failed::from("no domain: `:load FILE` or type a (defdomain ...)"))
+        self.world.as_ref().ok_or(ReplError::NoDomain.into())
     }
 
     pub fn world_mut(&mut self) -> Result<&mut World, Failed> {
-        self.world
-            .as_mut()
-            .ok_or_else(|| Failed::from("no domain: `:load FILE` or type a (defdomain ...)"))
+        self.world.as_mut().ok_or(ReplError::NoDomain.into())
     }
 
     /// Prints diagnostics and marks the entry as failed.
@@ -253,29 +253,27 @@ impl Session {
         let text = entry.trim();
         let result = if let Some(n) = input::command_word(text) {
             let (cmd, rest) = text.split_at(n);
+            if matches!(cmd.trim(), ":quit" | ":q" | ":exit") {
+                return Flow::Quit;
+            }
             self.command(cmd, rest.trim(), &name)
         } else if text.starts_with('(') {
             self.form(&name, text)
         } else {
-            Err(Failed::Message(format!(
-                "`{}` is neither a command nor a form: `:help` lists the commands",
-                input::excerpt(text.lines().next().unwrap_or(""))
-            )))
+            Err(ReplError::NotAnEntry {
+                entry: input::excerpt(text.lines().next().unwrap_or("")).into_owned(),
+            }
+            .into())
         };
-        match result {
-            Ok(()) => {}
-            Err(Failed::Message(m)) if m == "quit" => return Flow::Quit,
-            Err(failed) => self.fail(failed),
+        if let Err(failed) = result {
+            self.fail(failed);
         }
         Flow::Continue
     }
 
     /// Prints why an entry failed and marks it as failed.
     pub fn fail(&mut self, failed: Failed) {
-        match failed {
-            Failed::Message(m) => say!("error: {m}"),
-            Failed::Error(e) => say!("{}", e.render(false).trim_end()),
-        }
+        say!("{}", failed.0.render(false).trim_end());
         self.failed = true;
     }
 
@@ -455,21 +453,19 @@ impl Session {
         let mark = w.state.mark();
         let mut added = Vec::new();
         for a in &atoms {
-            let ast::Atom::Pred(p) = a else {
-                w.state.undo(mark);
-                return Err("a state atom cannot be a variable".into());
+            let p = match a {
+                ast::Atom::Pred(p) => p,
+                ast::Atom::Var(v) => {
+                    w.state.undo(mark);
+                    let var = input::excerpt(&v.name).into_owned();
+                    return Err(ReplError::VariableAtom { var }.into());
+                }
             };
             let args = match ground_terms(&p.args, &mut w.problem, p.span) {
                 Ok(a) => a,
                 Err(e) => {
                     w.state.undo(mark);
-                    // The atoms' spans are in the wrapped text `input::atoms` parsed: label
-                    // the whole input instead.
-                    let mut d = e.diagnostic(Some(w.problem.names()), "here");
-                    d.labels.clear();
-                    let d = d.with_label(ast::Span::new(0, text.len()), "in this input");
-                    self.diagnostics(&Diagnostics::new(Source::new(name, text), vec![d]));
-                    return Ok(());
+                    return Err(entry_error(&e, w.problem.names(), name, text));
                 }
             };
             let known = w.domain.symbols.get(&p.pred.name).is_some();
@@ -510,11 +506,8 @@ impl Session {
         };
         let is_problem = matches!(syntax::parse(&src).file, Some(ast::File::Problem(_)));
         if is_problem && self.world.is_none() {
-            return Err(Failed::Message(format!(
-                "{} is a problem, and no domain is loaded: load its domain first (`:load DOMAIN`, \
-                 or `aerie repl DOMAIN PROBLEM`)",
-                path.display()
-            )));
+            let file = path.display().to_string();
+            return Err(ReplError::ProblemFirst { file }.into());
         }
         if is_problem {
             self.read_problem(&src, Some(path))
@@ -529,7 +522,7 @@ impl Session {
         let dpath = w.domain_path.clone();
         let ppath = w.problem_src.as_ref().and_then(|(_, p)| p.clone());
         let Some(dpath) = dpath else {
-            return Err("the domain was typed, not loaded from a file: nothing to reload".into());
+            return Err(ReplError::NotFromFile.into());
         };
         self.world = None;
         self.load(&dpath)?;

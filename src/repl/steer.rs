@@ -1,6 +1,7 @@
 //! Steering and explaining a search: `:step` (the reductions of the next tasks, take one) and
 //! `:why` (the deepest dead end of the last failed `:plan`).
 
+use super::error::{ReplError, Unexplained};
 use super::session::{Done, Session, Stepping, Undo, atom_text, say};
 use crate::htn::{Domain, Names, Planner, ReducedBy, Reduction, dead_end, java_double, task_text};
 
@@ -9,19 +10,17 @@ const MAX_CHOICES: usize = 100;
 impl Session {
     pub(super) fn why(&self) -> Done {
         let w = self.world()?;
-        let last = self.last.as_ref().ok_or("no plan yet: `:plan` first")?;
+        let last = self.last.as_ref().ok_or(ReplError::NoPlanYet)?;
         let sol = &last.solution;
+        let unexplained = |why| ReplError::NothingToExplain { why };
         if !sol.plans.is_empty() {
-            return Err("the last :plan found a plan".into());
+            return Err(unexplained(Unexplained::PlanFound).into());
         }
         if sol.limit.is_some() {
-            return Err(
-                "the last search was stopped before it was exhausted: nothing to explain yet"
-                    .into(),
-            );
+            return Err(unexplained(Unexplained::Stopped).into());
         }
         let Some(dead) = &sol.dead_end else {
-            return Err("the last search left no dead end to explain".into());
+            return Err(unexplained(Unexplained::NoDeadEnd).into());
         };
         let names = last.problem.names();
         say!(
@@ -36,7 +35,7 @@ impl Session {
 
     pub(super) fn step(&mut self, rest: &str) -> Done {
         if rest == "stop" {
-            self.stepping.take().ok_or("not stepping")?;
+            self.stepping.take().ok_or(ReplError::NotStepping)?;
             say!(
                 "stopped stepping; the state keeps the effects of the steps (`:undo` reverts them)"
             );
@@ -44,25 +43,23 @@ impl Session {
         }
         let pick = match rest {
             "" => None,
-            k => Some(
-                k.parse::<usize>()
-                    .ok()
-                    .filter(|&k| k > 0)
-                    .ok_or("`:step`, `:step K` or `:step stop`")?,
-            ),
+            k => Some(k.parse::<usize>().ok().filter(|&k| k > 0).ok_or_else(|| {
+                ReplError::BadArgument {
+                    command: ":step",
+                    given: super::input::excerpt(k).into_owned(),
+                    usage: ":step, :step K (from 1) or :step stop",
+                }
+            })?),
         };
-        let w = self
-            .world
-            .as_mut()
-            .ok_or("no domain: `:load FILE` or type a (defdomain ...)")?;
+        let w = self.world.as_mut().ok_or(ReplError::NoDomain)?;
         if w.problem.parts.is_empty() {
-            return Err("no problem: `:load FILE` or type a (defproblem ...)".into());
+            return Err(ReplError::NoProblem.into());
         }
         let planner = Planner::new(&w.domain);
         if self.stepping.is_none() {
             let net = planner
                 .initial_net(&w.problem, 0)
-                .map_err(|e| e.render(w.problem.names()))?;
+                .map_err(|e| e.diagnostics(&w.domain, Some(&w.problem)))?;
             self.stepping = Some(Stepping {
                 net,
                 steps: Vec::new(),
@@ -75,9 +72,9 @@ impl Session {
             let mark = w.state.mark();
             let taken = planner
                 .take(&mut w.state, &s.net, k - 1)
-                .map_err(|e| e.render(names))?;
+                .map_err(|e| e.diagnostics(&w.domain, Some(&w.problem)))?;
             let Some(c) = taken else {
-                return Err(format!("there is no reduction {k}: `:step` lists them").into());
+                return Err(ReplError::NoSuchReduction { asked: k }.into());
             };
             let what = format!(
                 "step {}: {}",
@@ -121,7 +118,7 @@ impl Session {
         );
         let cs = planner
             .reductions(&mut w.state, &s.net, MAX_CHOICES)
-            .map_err(|e| e.render(names))?;
+            .map_err(|e| e.diagnostics(&w.domain, Some(&w.problem)))?;
         if cs.is_empty() {
             say!("dead end: no operator or method applies to the next tasks (`:undo` goes back)");
         }

@@ -2,6 +2,7 @@
 //! the session's domain and problem, as `aerie plan --mtp`), `:timed` (the PDDL 2.1 timed plan,
 //! as `aerie plan --format timed`) and `:gantt FILE` (the chart `aerie gantt` draws).
 
+use super::error::ReplError;
 use super::session::{Done, Failed, Session, World, contents, count, empty_problem, say};
 use crate::htn::{State, java_double};
 use crate::report::gantt;
@@ -35,21 +36,23 @@ impl Session {
                 say!("{}", text.trim_end());
                 Ok(())
             }
-            _ => Err("`:mtp` or `:mtp show`".into()),
+            given => Err(ReplError::BadArgument {
+                command: ":mtp",
+                given: super::input::excerpt(given).into_owned(),
+                usage: ":mtp [show]",
+            }
+            .into()),
         }
     }
 
     fn apply_mtp(&mut self) -> Done {
         let w = self.world()?;
         if w.mtp.is_some() {
-            return Err(
-                "MTP is applied already (`:mtp show` prints the domain, `:reload` reads the clean files again)"
-                    .into(),
-            );
+            return Err(ReplError::MtpApplied.into());
         }
         let (domain, m) = match crate::temporal::read::domain(&w.domain.source, true) {
             Ok((d, Some(m))) => (d, m),
-            Ok((_, None)) => return Err("MTP did not run".into()),
+            Ok((_, None)) => unreachable!("`read::domain` with MTP returns what MTP made"),
             Err(d) => {
                 self.diagnostics(&d);
                 return Ok(());
@@ -60,7 +63,7 @@ impl Session {
             self.diagnostics(&Diagnostics::new(w.domain.source.clone(), warnings));
         }
         let Some(old) = self.world.take() else {
-            return Err("no domain".into());
+            return Err(ReplError::NoDomain.into());
         };
         let timed: Vec<&str> = m.timed.iter().map(String::as_str).collect();
         say!(
@@ -108,10 +111,7 @@ impl Session {
 
     /// `:timed [K]`: plan K (default 1) as `START: (action args) [DURATION]` lines.
     pub(super) fn timed(&mut self, rest: &str) -> Done {
-        let k = match rest {
-            "" => 1,
-            k => k.parse().map_err(|_| "`:timed K`: K is a plan number")?,
-        };
+        let k = super::commands::plan_number(rest, ":timed", ":timed [K]")?;
         let s = self.schedule(k, &Layout::default())?;
         say!("{}", s.timed_plan().trim_end());
         say!(
@@ -124,18 +124,36 @@ impl Session {
 
     /// `:gantt FILE [--rows TYPE]`: the Gantt chart (SVG) of the first plan's schedule.
     pub(super) fn gantt(&mut self, rest: &str) -> Done {
-        let usage = "`:gantt FILE [--rows TYPE]`";
+        let usage = ":gantt FILE [--rows TYPE]";
         let mut words = rest.split_whitespace();
         let mut file = None;
         let mut layout = Layout::default();
         while let Some(word) = words.next() {
             match word {
-                "--rows" => layout.rows = Some(words.next().ok_or(usage)?.to_string()),
+                "--rows" => {
+                    let rows = words.next().ok_or(ReplError::MissingArgument {
+                        command: ":gantt --rows",
+                        what: "a type",
+                        usage,
+                    })?;
+                    layout.rows = Some(rows.to_string());
+                }
                 f if file.is_none() && !f.starts_with("--") => file = Some(f),
-                _ => return Err(usage.into()),
+                given => {
+                    return Err(ReplError::BadArgument {
+                        command: ":gantt",
+                        given: super::input::excerpt(given).into_owned(),
+                        usage,
+                    }
+                    .into());
+                }
             }
         }
-        let file = file.ok_or(usage)?;
+        let file = file.ok_or(ReplError::MissingArgument {
+            command: ":gantt",
+            what: "a file name",
+            usage,
+        })?;
         let s = self.schedule(1, &layout)?;
         let svg = gantt::svg(&s, &gantt::GanttOptions::default());
         let inputs = self.world()?.files();

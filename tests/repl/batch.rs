@@ -234,18 +234,6 @@ fn standard_input_that_is_not_a_terminal_is_a_script() {
     );
 }
 
-#[test]
-fn a_missing_script_is_an_error() {
-    Command::cargo_bin("aerie")
-        .unwrap()
-        .args(["repl", "--batch", "/nonexistent/script.repl"])
-        .assert()
-        .code(1)
-        .stderr(predicates::str::contains(
-            "cannot read `/nonexistent/script.repl`",
-        ));
-}
-
 const TINY: &str = "(defdomain tiny (
   (:operator (!get ?x) ((free ?x)) ((free ?x)) ((have ?x)))
   (:operator (!put ?x) ((have ?x)) ((have ?x)) ((free ?x)) 2)
@@ -346,11 +334,14 @@ fn an_unclosed_list_in_a_script_is_an_error_naming_its_line() {
     let (code, text) = repl_with(&["domains/delivery.jshop"], script);
     assert_eq!(code, 1, "{text}");
     assert!(text.contains("aerie> :domain\ndomain delivery"), "{text}");
+    let last = text.rsplit("aerie> ").next().unwrap();
     assert!(
-        text.ends_with(
-            "aerie> (:method (m)\nerror: line 2: a list opened in this entry is never closed: \
-             lines 2-5 (the rest of the script) were read as part of this entry, which was not run\n"
-        ),
+        last.starts_with("(:method (m)\naerie::repl::unclosed_list\n"),
+        "{text}"
+    );
+    // (the message is wrapped at 80 columns)
+    assert!(
+        last.contains("× line 2: a list opened in this entry is never closed: lines 2-5"),
         "{text}"
     );
 }
@@ -368,10 +359,14 @@ fn the_domain_is_loaded_first_whatever_the_order_of_the_files() {
     // A problem alone says what is missing.
     let (code, text) = repl_with(&["problems/delivery.jshop"], "");
     assert_eq!(code, 1);
+    assert!(text.starts_with("aerie::repl::problem_first\n"), "{text}");
+    assert!(
+        text.contains("problems/delivery.jshop is a problem, and no domain is loaded"),
+        "{text}"
+    );
     assert!(
         text.contains(
-            "error: problems/delivery.jshop is a problem, and no domain is loaded: load its \
-             domain first (`:load DOMAIN`, or `aerie repl DOMAIN PROBLEM`)"
+            "help: load its domain first (`:load DOMAIN`, or `aerie repl DOMAIN PROBLEM`)"
         ),
         "{text}"
     );

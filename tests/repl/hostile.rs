@@ -42,8 +42,10 @@ fn control_characters_typed_are_shown_escaped() {
     for shown in [
         r"aerie> (defdomain d ((:operator (!go ?x) () () ((at ?x))))) ; \u{7}",
         r"aerie> :frob\0x",
-        r"error: unknown command `:frob\0x`",
-        r"error: `\u{1b}[2Jhello` is neither a command nor a form",
+        "aerie::repl::unknown_command\n",
+        r"× unknown command `:frob\0x`",
+        "aerie::repl::not_an_entry\n",
+        r"× `\u{1b}[2Jhello` is neither a command nor a form",
         r"aerie> (have a\0b)",
         // The NUL is the typed entry's 8th character (not of the text the REPL wraps it in).
         "this is not a text file",
@@ -78,7 +80,9 @@ fn a_megabyte_line_is_echoed_and_quoted_in_200_bytes() {
     let a200 = "a".repeat(199);
     for shown in [
         format!("aerie> :{a200}… (999801 more bytes)\n"),
-        format!("error: unknown command `:{a200}… (999801 more bytes)`"),
+        // (the quoted excerpt wraps at 80 columns, as every error's message)
+        "× unknown command\n  │ `:aaaa".to_string(),
+        "a… (999801 more\n  │ bytes)`\n  help: `:help` lists the commands".to_string(),
         format!("aerie> a{a200}… (999800 more bytes)\n"),
         // The diagnostic shows a window around its span, with the file's column.
         "input#4:1:1088897]".to_string(),

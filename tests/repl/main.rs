@@ -5,6 +5,7 @@
 mod support;
 
 mod batch;
+mod codes;
 mod fuzz;
 mod hostile;
 mod pty;
