@@ -173,8 +173,14 @@ pub(crate) fn search_following<'a, 'd>(
                     continue;
                 }
                 stats.peak_state = stats.peak_state.max(s.state.len());
+                // The last plan wanted ends the search: it takes the steps, no copy.
+                let last = !opts.optimal && plans + 1 >= want;
                 let plan = Plan {
-                    steps: s.steps.clone(),
+                    steps: if last {
+                        std::mem::take(&mut s.steps)
+                    } else {
+                        s.steps.clone()
+                    },
                     cost: s.cost,
                     tree: tree_root.as_ref().map(|r| PlanTree::build(r, &s.events)),
                 };

@@ -4,6 +4,7 @@
 
 use super::*;
 use crate::htn::state::{Cursor, QueryKey};
+use crate::htn::term::List;
 use crate::htn::unify::{instantiate_all, match_lists_with, matches};
 
 /// The arguments of a query.
@@ -272,6 +273,66 @@ fn match_instance_of(
     }
 }
 
+/// The value a raw query argument stands for: itself, or the value of a variable bound before
+/// `mark`; `None` for a variable bound since (an equality test) or unbound.
+fn value_before<'a>(q: &'a Term, b: &'a Bindings, mark: usize) -> Option<&'a Term> {
+    match q {
+        Term::Var(v) if b.bound_since(*v, mark) => None,
+        Term::Var(v) => b.get(*v),
+        _ => Some(q),
+    }
+}
+
+/// Whether the ground `value` matches the list `template` instantiated under `own`, as
+/// [`matches`] of the value against that instance would (a ground pattern binds nothing), without
+/// making it: the template's items (a variable's value, or the variable itself, which matches
+/// anything), then those of the list its tail is bound to. `None` when an item of the template
+/// is a list or a call: then the instance must be made.
+fn ground_matches_instance(
+    value: &Term,
+    template: &List,
+    own: &Bindings,
+    f: &Functions,
+) -> Result<Option<bool>, PlanError> {
+    // A ground pattern binds nothing: an empty binding (no allocation) to match it with.
+    let b = &mut Bindings::default();
+    // The instance is a list (the template has an item): nothing but a list matches it.
+    let Term::List(v) = value else {
+        return Ok(Some(false));
+    };
+    let first = template.items();
+    // The instance's items after the template's own, and its tail (never a list).
+    let (more, last): (&[Term], &Term) = match &template.tail {
+        Term::Var(x) => match own.get(*x) {
+            Some(Term::List(rest)) => (rest.items(), &rest.tail),
+            Some(t) => (&[], t),
+            None => (&[], &template.tail),
+        },
+        t => (&[], t),
+    };
+    let len = first.len() + more.len();
+    for (i, pi) in v.items().iter().enumerate() {
+        if i >= len {
+            // The instance ran out of items: only a variable tail stands for the rest.
+            return Ok(Some(matches!(last, Term::Var(_))));
+        }
+        let ti = match first.get(i) {
+            Some(Term::Var(y)) => own.get(*y).unwrap_or(&first[i]),
+            Some(Term::List(_) | Term::Call(_)) => return Ok(None),
+            Some(t) => t,
+            None => &more[i - first.len()],
+        };
+        if !matches(pi, ti, b, f)? {
+            return Ok(Some(false));
+        }
+    }
+    if v.items().len() < len {
+        // The rest of the instance is a list, and the value's tail (NIL or a constant) is not.
+        return Ok(Some(false));
+    }
+    Ok(Some(matches(&v.tail, last, b, f)?))
+}
+
 impl<'d> AxiomIt<'d> {
     /// Whether the query matches the head instantiated under the satisfier in `own`, as
     /// [`matches_all`] of the instantiated query and head would: a head variable's value is
@@ -296,10 +357,7 @@ impl<'d> AxiomIt<'d> {
         };
         // `AxiomIt::new` matched the head with the query: the arities agree.
         debug_assert_eq!(args.len(), params.len());
-        if params
-            .iter()
-            .any(|p| matches!(p, Term::List(_) | Term::Call(_)))
-        {
+        if !raw_query(params) {
             // The whole head first: a call in it that fails is an error whatever matches.
             let head =
                 instantiate_all(params, &self.own, f).map_err(|e| e.in_scope(&self.ax.vars))?;
@@ -316,6 +374,23 @@ impl<'d> AxiomIt<'d> {
                     Some(value) => one(q, value, b)?,
                     None => true, // an unbound variable of the head matches anything
                 },
+                Term::List(template) => {
+                    // A ground value asked for (`(all_assembled ?deps)`, ?deps bound before)
+                    // is compared with the head's instance in place, which is then not made
+                    // (`(?d . ?rest)` would copy the rest of the list at every level).
+                    let value = match query {
+                        Query::Raw(_) => value_before(q, b, mark),
+                        Query::Owned(_) => Some(q),
+                    };
+                    let fast = match value.filter(|v| v.is_ground()) {
+                        Some(v) => ground_matches_instance(v, template, &self.own, f)?,
+                        None => None,
+                    };
+                    match fast {
+                        Some(ok) => ok,
+                        None => one(q, &instantiate(p, &self.own, f)?, b)?,
+                    }
+                }
                 _ => one(q, p, b)?,
             };
             if !ok {
@@ -429,5 +504,89 @@ impl<'d> AxiomIt<'d> {
                 };
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::htn::term::Symbols;
+
+    /// [`ground_matches_instance`] against what it stands for, matching the value with the
+    /// instantiated template, on every value, template and binding of a small universe.
+    #[test]
+    fn a_ground_value_matches_a_template_as_its_instance() {
+        let mut s = Symbols::default();
+        let (a, bb, c, x) = (s.intern("a"), s.intern("b"), s.intern("c"), s.intern("x"));
+        let sym = |y| Term::Sym(y);
+        let l = |items: Vec<Term>, tail: Term| Term::list(items, tail);
+        let f = Functions::default();
+        let values = [
+            l(vec![sym(a), sym(bb), sym(c)], Term::Nil),
+            l(vec![sym(a), sym(bb)], Term::Nil),
+            l(vec![sym(a)], Term::Nil),
+            l(vec![sym(bb), sym(c)], Term::Nil),
+            l(vec![sym(a), sym(bb)], sym(x)),
+            l(vec![l(vec![sym(a)], Term::Nil), sym(bb)], Term::Nil),
+            Term::Nil,
+            sym(a),
+        ];
+        // ?d is slot 0, ?r slot 1, ?e slot 2
+        let templates = [
+            l(vec![Term::Var(0)], Term::Var(1)),
+            l(vec![Term::Var(0), Term::Var(2)], Term::Nil),
+            l(vec![Term::Var(0), sym(bb)], Term::Var(1)),
+            l(vec![sym(a), Term::Var(2)], Term::Nil),
+            l(vec![Term::Var(0)], sym(x)),
+            l(vec![Term::Var(0), Term::Var(2), sym(c)], Term::Nil),
+        ];
+        let ds = [
+            None,
+            Some(sym(a)),
+            Some(sym(bb)),
+            Some(l(vec![sym(a)], Term::Nil)),
+        ];
+        let rs = [
+            None,
+            Some(l(vec![sym(bb), sym(c)], Term::Nil)),
+            Some(l(vec![sym(c)], Term::Nil)),
+            Some(l(vec![sym(bb)], Term::Var(5))),
+            Some(Term::Nil),
+            Some(sym(x)),
+        ];
+        let es = [None, Some(sym(bb))];
+        let mut checked = 0;
+        for t in &templates {
+            let Term::List(tl) = t else { unreachable!() };
+            for d in &ds {
+                for r in &rs {
+                    for e in &es {
+                        let mut own = Bindings::new(3);
+                        for (slot, v) in [(0, d), (1, r), (2, e)] {
+                            if let Some(v) = v {
+                                own.set(slot, v.clone());
+                            }
+                        }
+                        let instance = instantiate(t, &own, &f).unwrap();
+                        for v in &values {
+                            let mut b = Bindings::new(0);
+                            let want = matches(v, &instance, &mut b, &f).unwrap();
+                            let got = ground_matches_instance(v, tl, &own, &f).unwrap();
+                            assert_eq!(got, Some(want), "{v:?} against {instance:?}");
+                            checked += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert_eq!(checked, 6 * 4 * 6 * 2 * 8);
+        // An item that is a list itself: the instance must be made.
+        let nested = l(vec![l(vec![Term::Var(0)], Term::Nil)], Term::Nil);
+        let Term::List(nl) = &nested else {
+            unreachable!()
+        };
+        let own = Bindings::new(3);
+        let v = l(vec![l(vec![sym(a)], Term::Nil)], Term::Nil);
+        assert_eq!(ground_matches_instance(&v, nl, &own, &f).unwrap(), None);
     }
 }
