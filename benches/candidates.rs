@@ -22,10 +22,6 @@ use rayon::prelude::*;
 #[path = "../tests/support/candidates.rs"]
 mod candidates;
 
-/// The allocator of the `aerie` binary, which runs the optimiser (src/main.rs).
-#[global_allocator]
-static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
-
 const COUNT: usize = 256;
 
 fn bench(c: &mut Criterion) {
