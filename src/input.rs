@@ -176,7 +176,7 @@ pub const MAX_JSON_DEPTH: usize = 4096;
 /// alone stops at 128 levels, less than the plans Aerie writes. Deeper text is refused before it
 /// is parsed, so the parser's recursion stays bounded (a few hundred KB of stack at the limit).
 /// The decomposition trees of `aerie plan --format json --tree` (a `"tree"` member) are not
-/// read (see [`without_trees`]): they nest two levels per level of the tree, as deep as the
+/// read (`without_trees`): they nest two levels per level of the tree, as deep as the
 /// planner went, and no reader uses them.
 pub fn json(text: &str) -> Result<serde_json::Value, serde_json::Error> {
     let text = without_trees(text);
@@ -337,7 +337,7 @@ pub fn parse_seconds(text: &str) -> Result<std::time::Duration, String> {
     match text.trim().parse::<f64>() {
         Ok(x) if x > MAX_SECONDS => Err(format!(
             "`{text}` s is longer than the longest time limit, {MAX_SECONDS:e} s (about 31 \
-             years); leave the limit out for none"
+             years, as good as none)"
         )),
         Ok(x) if x >= 0.0 => Ok(std::time::Duration::from_secs_f64(x)),
         _ => Err(format!(
