@@ -26,12 +26,37 @@
   const markers = data.uavs.map((u) => {
     const g = svgEl('g', { class: 'uav-marker', 'data-uav': u.name });
     const dot = svgEl('circle', { r: 7, fill: u.colour, stroke: '#fff', 'stroke-width': 2 });
-    const name = svgEl('text', { 'font-size': 10, 'font-weight': 'bold', fill: u.colour, stroke: '#fff', 'stroke-width': 2.5, 'paint-order': 'stroke' });
+    const name = svgEl('text', { class: 'label', 'font-size': 10, 'font-weight': 'bold', fill: u.colour, stroke: '#fff', 'stroke-width': 2.5, 'paint-order': 'stroke' });
     name.textContent = u.name;
-    g.append(dot, name);
+    const leader = svgEl('line', { stroke: u.colour, 'stroke-width': 1 });
+    g.append(leader, dot, name);
     layer.appendChild(g);
-    return { u, g, dot, name };
+    // The name's box, estimated as the site map estimates its own labels' (aerie::report::site).
+    const w = 0.68 * 10 * [...u.name].length + 2;
+    return { u, g, dot, name, leader, w };
   });
+  // The map's labels and markers (their boxes, data-box="x0 y0 x1 y1"), which the UAVs'
+  // names keep clear of; each name goes at the first place around its UAV, nearest first,
+  // that covers none of them, no UAV and no name placed before it (else the least covered).
+  const fixed = [...site.querySelectorAll('[data-box]')].map((e) => e.dataset.box.split(' ').map(Number));
+  const overlap = (a, b) =>
+    Math.max(0, Math.min(a[2], b[2]) - Math.max(a[0], b[0])) * Math.max(0, Math.min(a[3], b[3]) - Math.max(a[1], b[1]));
+  const AROUND = [[1, -1], [1, 0], [1, 1], [-1, -1], [-1, 0], [-1, 1], [0, -1], [0, 1]];
+  const nameBox = (x, y, w, taken) => {
+    const h = 11.5;
+    let best = null;
+    for (const d of [0, 6, 12, 20, 30]) {
+      for (const [ox, oy] of AROUND) {
+        const bx = ox > 0 ? x + 9 + d : ox < 0 ? x - 9 - d - w : x - w / 2;
+        const by = oy < 0 ? y - 9 - d - h : oy > 0 ? y + 9 + d : y - h / 2;
+        const b = [bx, by, bx + w, by + h];
+        const cost = taken.reduce((c, t) => c + overlap(b, t), 0);
+        if (!best || cost < best.cost) best = { b, cost, far: d > 0 };
+        if (cost === 0) return best;
+      }
+    }
+    return best;
+  };
   const place = (u, t) => {
     let p = u.home;
     for (const [s, e, x0, y0, x1, y1] of u.legs) {
@@ -92,13 +117,24 @@
     document.body.dataset.time = String(now);
     slider.value = String(now);
     clock.textContent = `t = ${fmt(now)} s of ${fmt(data.makespan)} s`;
-    for (const m of markers) {
-      const [x, y] = toSvg(...place(m.u, now));
+    const at = markers.map((m) => toSvg(...place(m.u, now)));
+    const taken = fixed.concat(at.map(([x, y]) => [x - 8, y - 8, x + 8, y + 8]));
+    markers.forEach((m, k) => {
+      const [x, y] = at[k];
       m.dot.setAttribute('cx', x);
       m.dot.setAttribute('cy', y);
-      m.name.setAttribute('x', x + 9);
-      m.name.setAttribute('y', y - 8);
-    }
+      const { b, far } = nameBox(x, y, m.w, taken);
+      taken.push(b);
+      m.name.setAttribute('x', b[0] + 1);
+      m.name.setAttribute('y', b[1] + 9);
+      m.name.dataset.box = b.map((v) => v.toFixed(1)).join(' ');
+      const to = [Math.min(Math.max(x, b[0]), b[2]), Math.min(Math.max(y, b[1]), b[3])];
+      m.leader.setAttribute('x1', x);
+      m.leader.setAttribute('y1', y);
+      m.leader.setAttribute('x2', to[0]);
+      m.leader.setAttribute('y2', to[1]);
+      m.leader.setAttribute('visibility', far ? 'visible' : 'hidden');
+    });
     for (const p of data.parts) {
       const st = partState(p, now);
       for (const e of partEls.get(p.name)) e.dataset.state = st;

@@ -85,6 +85,42 @@ fn expected_state(schedule: &Schedule, part: &str, t: f64) -> &'static str {
     }
 }
 
+/// What overlaps on the site map now, by the boxes of its layout (`data-box`: the labels,
+/// the location markers, the UAVs' names as the replay placed them; the UAVs' dots): each
+/// label that covers another label or a marker, each UAV name that covers a UAV, and each
+/// label the browser draws outside its box (`getBBox`, the font's own metrics, against the
+/// box the layout estimated).
+const OVERLAPS: &str = r#"(() => {
+  const svg = document.querySelector('#fig-site svg.site');
+  const box = (e) => e.dataset.box.split(' ').map(Number);
+  const labels = [...svg.querySelectorAll('.label[data-box]')];
+  const marks = [...svg.querySelectorAll('g.location[data-box]')];
+  const dots = [...svg.querySelectorAll('g.uav-marker circle')].map((c) => {
+    const x = Number(c.getAttribute('cx')), y = Number(c.getAttribute('cy'));
+    return [x - 8, y - 8, x + 8, y + 8];
+  });
+  const over = (a, b) => a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+  const bad = [];
+  const named = svg.querySelectorAll('g.uav-marker .label[data-box]').length;
+  const uavs = svg.querySelectorAll('g.uav-marker').length;
+  if (named !== uavs) bad.push(`${named} of the ${uavs} UAV names placed (with a box)`);
+  if (marks.length === 0) bad.push('no location marker with a box');
+  labels.forEach((a, i) => {
+    const b = box(a), g = a.getBBox();
+    if (g.x < b[0] - 1 || g.y < b[1] - 1 || g.x + g.width > b[2] + 1 || g.y + g.height > b[3] + 1)
+      bad.push(`"${a.textContent}" drawn at ${[g.x, g.y, g.x + g.width, g.y + g.height]} outside its box ${b}`);
+    labels.slice(i + 1).forEach((c) => {
+      if (over(b, box(c))) bad.push(`"${a.textContent}" ${b} covers "${c.textContent}" ${box(c)}`);
+    });
+    marks.forEach((m) => {
+      if (over(b, box(m))) bad.push(`"${a.textContent}" ${b} covers location ${m.dataset.id}`);
+    });
+    if (a.closest('g.uav-marker'))
+      dots.forEach((d) => { if (over(b, d)) bad.push(`"${a.textContent}" ${b} covers a UAV at ${d}`); });
+  });
+  return JSON.stringify(bad);
+})()"#;
+
 const STATE: &str = r#"JSON.stringify({
   time: Number(document.body.dataset.time),
   world: document.querySelector('#fig-site svg.site').dataset.world.split(' ').map(Number),
@@ -263,12 +299,31 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
         );
         assert!(state["clock"].as_str().unwrap().starts_with("t = "));
         assert_eq!(state["resources"], 0, "the page loads no resource");
+        // No label on the site map covers another, a marker or a UAV (the UAVs' names are
+        // placed around them as they fly): "uav1" used to sit on "stock area A" and "uav3"
+        // on station 5 at half the makespan.
+        let overlaps = tab.evaluate(OVERLAPS, false).unwrap().value.unwrap();
+        let overlaps: Vec<String> = serde_json::from_str(overlaps.as_str().unwrap()).unwrap();
+        assert!(overlaps.is_empty(), "{name} (t = {t}): {overlaps:#?}");
         // The window shows the figures just below the sticky header (the slider and clock).
         tab.evaluate(
             "window.scrollTo(0, document.getElementById('figures').offsetTop - document.querySelector('header').offsetHeight - 8)",
             false,
         )
         .unwrap();
+        // There, the site map and its magnified inset fit the window (it needed scrolling).
+        let inset = tab
+            .evaluate(
+                "document.querySelector('#fig-site g.inset').getBoundingClientRect().bottom - window.innerHeight",
+                false,
+            )
+            .unwrap()
+            .value
+            .unwrap();
+        assert!(
+            inset.as_f64().unwrap() <= 0.0,
+            "the inset ends {inset} px below the window"
+        );
         let png = tab
             .capture_screenshot(Page::CaptureScreenshotFormatOption::Png, None, None, true)
             .unwrap();

@@ -255,6 +255,7 @@ fn a_large_mission_draws_every_part_and_location() {
         "the assembly locations are numbered in an inset"
     );
     assert_eq!(count(&site, r#"class="route""#), 8);
+    assert_labels_clear(&site);
     for p in &m.scene.parts {
         assert!(structure.contains(&format!(r#"data-part="{}""#, p.name)));
     }
@@ -341,4 +342,86 @@ fn a_mesh_split_for_the_pictures_obeys_the_scenes_time_limit() {
     let e = aerie::Error::from(e);
     assert_eq!(e.code(), "aerie::report::time_limit");
     assert_eq!(e.kind(), aerie::ErrorKind::Limit);
+}
+
+/// The boxes (`data-box`) of the site map's labels and of its location markers, each with
+/// what it shows (the label's text, `location N` for a marker).
+fn label_boxes(svg: &str) -> (Vec<(String, [f64; 4])>, Vec<(String, [f64; 4])>) {
+    let (mut labels, mut markers) = (Vec::new(), Vec::new());
+    let attr = |tag: &str, name: &str| {
+        tag.split(&format!(r#" {name}=""#))
+            .nth(1)
+            .map(|rest| rest.split('"').next().unwrap().to_string())
+    };
+    for (k, tag) in svg.split('<').enumerate() {
+        let Some(b) = attr(tag, "data-box") else {
+            continue;
+        };
+        let v: Vec<f64> = b.split(' ').map(|x| x.parse().unwrap()).collect();
+        let b = [v[0], v[1], v[2], v[3]];
+        assert!(b[0] < b[2] && b[1] < b[3], "an empty box: {tag}");
+        if tag.starts_with(r#"g class="location""#) {
+            markers.push((format!("location {}", attr(tag, "data-id").unwrap()), b));
+        } else if attr(tag, "class").is_some_and(|c| c.starts_with("label")) {
+            // The text: this element's, or the first text inside the group.
+            let text = svg.split('<').skip(k).find_map(|t| {
+                let s = t.split_once('>')?.1;
+                (!s.trim().is_empty()).then(|| s.to_string())
+            });
+            labels.push((text.unwrap_or_default(), b));
+        }
+    }
+    (labels, markers)
+}
+
+/// No label covers another label or a marker (the boxes the layout gave them).
+fn assert_labels_clear(svg: &str) {
+    let overlaps =
+        |a: &[f64; 4], b: &[f64; 4]| a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
+    let (labels, markers) = label_boxes(svg);
+    assert!(!labels.is_empty() && !markers.is_empty());
+    for (i, (a, ab)) in labels.iter().enumerate() {
+        for (b, bb) in labels[i + 1..].iter().chain(&markers) {
+            assert!(!overlaps(ab, bb), "label {a:?} {ab:?} covers {b:?} {bb:?}");
+        }
+    }
+}
+
+#[test]
+fn the_site_maps_labels_cover_no_label_and_no_marker() {
+    let m = arcas11();
+    let svg = report_file(m, "site.svg", &ReportOptions::default());
+    assert_labels_clear(&svg);
+    let (labels, markers) = label_boxes(&svg);
+    // Every place numbered once (on the map or in the inset), the five area names, the names
+    // of the UAVs at the four homes.
+    let numbers = labels
+        .iter()
+        .filter(|(t, _)| t.chars().next().is_some_and(|c| c.is_ascii_digit()));
+    assert_eq!(numbers.count(), 26);
+    assert!(labels.iter().any(|(t, _)| t == "stock area A"));
+    assert_eq!(
+        labels.iter().filter(|(t, _)| t.starts_with("uav")).count(),
+        4
+    );
+    let assembly = (m.scene.locations.iter())
+        .filter(|l| l.kind == aerie::scene::LocationKind::Assembly)
+        .count();
+    assert_eq!(
+        markers.len(),
+        m.scene.locations.len() + assembly,
+        "every location on the map, the assembly locations again in the inset"
+    );
+    // The picture fits a window about as high as it is wide.
+    let size = |name: &str| -> f64 {
+        svg.split(&format!(r#" {name}=""#))
+            .nth(1)
+            .unwrap()
+            .split('"')
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    assert!(size("height") <= aerie::report::site::HEIGHT_PER_WIDTH * size("width"));
 }

@@ -2,7 +2,10 @@
 //! area (with the structure's footprint), the homes, every location numbered as in the problem;
 //! each UAV's route from the plan in its colour (cooperative legs dashed), a legend and a scale
 //! bar. An area whose locations lie too close together to number on the map (the assembly
-//! locations above a structure) is drawn again, magnified, under the map.
+//! locations above a structure) is drawn again, magnified, under the map. The map leaves room
+//! for its insets (and the legend beside them when it fits) so that the whole picture is at
+//! most [`HEIGHT_PER_WIDTH`] times as high as it is wide: it fits a window of about that shape
+//! without scrolling. No label covers another label or a marker (`labels`).
 //!
 //! The root element carries `data-world="A B S"`: a point (x, y) of the site is drawn at
 //! (A + S x, B - S y) in the picture (the HTML replay places its UAVs with it).
@@ -14,12 +17,19 @@
 //! assert!(svg.contains(r#"data-kind="home""#) && svg.contains("stock area A"));
 //! ```
 
+mod insets;
+mod labels;
+mod marks;
+
 use super::Solids;
 use super::projection::outline;
 use super::svg::{escape, nice, num, points, short, uav_colour};
 use super::track::{Track, tracks};
 use crate::scene::{LocationKind, Scene};
 use crate::temporal::Schedule;
+use insets::{Inset, inset_rows, insets};
+use labels::{Boxed, Layout, text_height, text_width};
+use marks::{Place, legend, location, scale_bar};
 use std::fmt::Write as _;
 
 /// How to draw the site.
@@ -43,10 +53,23 @@ impl Default for SiteOptions {
 const MARGIN: f64 = 28.0;
 const TOP: f64 = 44.0;
 const MAP_MAX_H: f64 = 620.0;
+const MAP_MIN_H: f64 = 380.0;
+/// The picture's height at most, per pixel of its width (when the map can shrink to
+/// [`MAP_MIN_H`] for it).
+pub const HEIGHT_PER_WIDTH: f64 = 0.8;
+/// Under the map: the scale bar's height.
+const SCALE_BAR_H: f64 = 36.0;
 /// Locations closer than this on the map (pixels) are numbered in a magnified inset.
 const CROWDED: f64 = 18.0;
 const INSET_MAX_W: f64 = 560.0;
 const INSET_MAX_H: f64 = 420.0;
+/// An inset may be this high (its drawing) even when the picture then grows past
+/// [`HEIGHT_PER_WIDTH`]: a large crowded area stays legible.
+const INSET_MIN_H: f64 = 300.0;
+/// Around an inset's drawing, inside its frame.
+const INSET_PAD: f64 = 45.0;
+/// The legend's column width.
+const LEGEND_COL: f64 = 270.0;
 /// The smallest distance (pixels) between two numbered places in an inset.
 const INSET_SPACING: f64 = 34.0;
 
@@ -166,6 +189,25 @@ fn bounds(pts: impl Iterator<Item = [f64; 2]>) -> ([f64; 2], [f64; 2]) {
     })
 }
 
+/// The world box of an area: its locations, and the structure's footprint for the assembly
+/// area.
+fn area_bounds(
+    scene: &Scene,
+    area: &Area,
+    feet: &[(String, Vec<[f64; 2]>)],
+) -> ([f64; 2], [f64; 2]) {
+    let mut pts: Vec<[f64; 2]> = area.ids.iter().map(|&id| position(scene, id)).collect();
+    if area.kind == LocationKind::Assembly {
+        pts.extend(feet.iter().flat_map(|(_, o)| o.iter().copied()));
+    }
+    bounds(pts.into_iter())
+}
+
+/// The legend's lines: one per UAV and four for the kinds of leg and location.
+fn legend_lines(scene: &Scene) -> usize {
+    scene.uavs.len() + 4
+}
+
 /// The site of `scene` (its parts drawn as `solids`) with the routes of `schedule` as an SVG
 /// document.
 pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOptions) -> String {
@@ -185,7 +227,37 @@ pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOp
     let pad = 0.06 * (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1.0);
     let (lo, hi) = ([lo[0] - pad, lo[1] - pad], [hi[0] + pad, hi[1] + pad]);
     let map_w = width - 2.0 * MARGIN;
-    let s = (map_w / (hi[0] - lo[0])).min(MAP_MAX_H / (hi[1] - lo[1]));
+    let scale = |map_h: f64| (map_w / (hi[0] - lo[0])).min(map_h / (hi[1] - lo[1]));
+
+    // What goes under the map decides how high the map may be: the insets, with the legend
+    // beside them when there is room for a column of it, else under them.
+    let bottom = |insets: &[Inset]| {
+        let (_, first_w, rows_h) = inset_rows(insets, width);
+        let beside = !insets.is_empty() && first_w + 24.0 + LEGEND_COL <= map_w;
+        let legend_h = |cols: usize| 10.0 + legend_lines(scene).div_ceil(cols) as f64 * 18.0;
+        let cols = ((map_w / LEGEND_COL).floor() as usize).max(1);
+        let h = if beside {
+            let cols = (((map_w - first_w - 24.0) / LEGEND_COL).floor() as usize).max(1);
+            rows_h.max(legend_h(cols))
+        } else {
+            rows_h + legend_h(cols)
+        };
+        (beside, h + 20.0)
+    };
+    let room =
+        |insets: &[Inset]| HEIGHT_PER_WIDTH * width - TOP - SCALE_BAR_H - bottom(insets).1 - 10.0;
+    // The insets may take what the map at its largest leaves (between their bounds).
+    let largest = scale(MAP_MAX_H);
+    let inset_h = HEIGHT_PER_WIDTH * width
+        - TOP
+        - SCALE_BAR_H
+        - (hi[1] - lo[1]) * largest
+        - 2.0 * INSET_PAD
+        - 50.0;
+    let inset_h = inset_h.clamp(INSET_MIN_H, INSET_MAX_H);
+    let first = insets(scene, &areas, &feet, largest, inset_h);
+    let s = scale(room(&first).clamp(MAP_MIN_H, MAP_MAX_H));
+    let insets = insets(scene, &areas, &feet, s, inset_h);
     let (dw, dh) = ((hi[0] - lo[0]) * s, (hi[1] - lo[1]) * s);
     let at = [MARGIN + (map_w - dw) / 2.0, TOP];
     let frame = Frame::new(lo, hi, s, at);
@@ -224,84 +296,126 @@ pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOp
     );
     grid(&mut w, lo, hi, &frame);
 
+    // The markers and the labels: markers first, then the area names (above their area's
+    // top-left corner, else its top-right, bottom-left or bottom-right), the UAV names and
+    // the numbers, each where it covers nothing placed before.
+    let crowded: Vec<u32> = insets
+        .iter()
+        .flat_map(|i| i.area.ids.iter().copied())
+        .collect();
+    let map_places: Vec<Place> = areas
+        .iter()
+        .flat_map(|area| {
+            let numbered = !crowded.contains(&area.ids[0]);
+            places(scene, &area.ids, s, 3.0)
+                .into_iter()
+                .map(move |(pos, ids)| Place {
+                    kind: area.kind,
+                    at: frame.xy(pos[0], pos[1]),
+                    ids,
+                    numbered,
+                })
+        })
+        .collect();
+    // Labels stay within the map's height and the picture's width (over the frame's edge
+    // if need be, as a name beside a home at the map's edge).
+    let mut layout = Layout::new(Boxed {
+        x0: MARGIN / 2.0,
+        y0: at[1],
+        x1: width - MARGIN / 2.0,
+        y1: at[1] + dh,
+    });
+    let rects: Vec<Boxed> = areas
+        .iter()
+        .map(|area| {
+            let (alo, ahi) = area_bounds(scene, area, &feet);
+            let (a, b) = (frame.xy(alo[0], ahi[1]), frame.xy(ahi[0], alo[1]));
+            Boxed {
+                x0: a[0] - 12.0,
+                y0: a[1] - 12.0,
+                x1: b[0] + 12.0,
+                y1: b[1] + 12.0,
+            }
+        })
+        .collect();
+    let mut names: Vec<(String, labels::Placed)> = Vec::new();
+    marks::block(&map_places, &mut layout);
+    for (area, r) in areas.iter().zip(&rects) {
+        let (tw, th) = (
+            text_width(&area.name, 11.0, true),
+            text_height(1, 11.0, 0.0),
+        );
+        let above = r.y0 - 4.0 - th;
+        let below = r.y1 + 3.0;
+        let spots = [
+            [r.x0, above],
+            [r.x1 - tw, above],
+            [r.x0, below],
+            [r.x1 - tw, below],
+        ]
+        .map(|[x, y]| Boxed {
+            x0: x,
+            y0: y,
+            x1: x + tw,
+            y1: y + th,
+        });
+        names.push((escape(&area.name), layout.preferring(&spots)));
+    }
+    let map_labels = marks::place(scene, &map_places, &mut layout);
+
     // Areas, then the structure's footprint, routes, locations.
-    let mut insets: Vec<(&Area, [f64; 2], [f64; 2])> = Vec::new();
     let _ = writeln!(w, r#"<g class="areas">"#);
-    for area in &areas {
-        let mut pts: Vec<[f64; 2]> = area.ids.iter().map(|&id| position(scene, id)).collect();
-        if area.kind == LocationKind::Assembly {
-            pts.extend(feet.iter().flat_map(|(_, o)| o.iter().copied()));
-        }
-        let (alo, ahi) = bounds(pts.into_iter());
-        let (a, b) = (frame.xy(alo[0], ahi[1]), frame.xy(ahi[0], alo[1]));
+    let mut names_svg = String::new();
+    for ((area, r), (name, placed)) in areas.iter().zip(&rects).zip(&names) {
         let fill = match area.kind {
             LocationKind::Stock => "#fdf3e1",
             LocationKind::Assembly => "#e6f0fa",
             LocationKind::Home => "#eef6ea",
         };
+        let [tx, ty] = placed.baseline(11.0, 0.0, 0);
         let _ = writeln!(
             w,
-            r##"<g class="area" data-kind="{}"><rect x="{}" y="{}" width="{}" height="{}" rx="6" fill="{fill}" stroke="#9aa5b1" stroke-dasharray="4 3"/><text x="{}" y="{}" font-size="11" font-weight="bold" fill="#44505c">{}</text></g>"##,
+            r##"<g class="area" data-kind="{}"><rect x="{}" y="{}" width="{}" height="{}" rx="6" fill="{fill}" stroke="#9aa5b1" stroke-dasharray="4 3"/></g>"##,
             kind_name(area.kind),
-            num(a[0] - 12.0),
-            num(a[1] - 12.0),
-            num(b[0] - a[0] + 24.0),
-            num(b[1] - a[1] + 24.0),
-            num(a[0] - 12.0),
-            num(a[1] - 16.0),
-            escape(&area.name)
+            num(r.x0),
+            num(r.y0),
+            num(r.x1 - r.x0),
+            num(r.y1 - r.y0),
         );
-        let here = places(scene, &area.ids, s, 0.5);
-        if spacing(&here) * s < CROWDED {
-            insets.push((area, alo, ahi));
-        }
+        let _ = write!(
+            names_svg,
+            r##"{}<text class="label" x="{}" y="{}"{} font-size="11" font-weight="bold" fill="#44505c" stroke="#fff" stroke-width="2.5" paint-order="stroke">{name}</text>"##,
+            placed.leader_svg(),
+            num(tx),
+            num(ty),
+            placed.bounds.attribute(),
+        );
     }
     let _ = writeln!(w, "</g>");
     footprint(&mut w, &feet, &frame);
     routes(&mut w, scene, &tracks, &frame, p);
-    let crowded: Vec<u32> = insets
-        .iter()
-        .flat_map(|(a, ..)| a.ids.iter().copied())
-        .collect();
+    // The area names over the routes.
+    let _ = writeln!(w, r#"<g class="area-names">{names_svg}</g>"#);
     let _ = writeln!(w, r#"<g class="locations">"#);
-    for area in &areas {
-        let numbered = !crowded.contains(&area.ids[0]);
-        for (pos, ids) in places(scene, &area.ids, s, 3.0) {
-            location(
-                &mut w,
-                scene,
-                area.kind,
-                frame.xy(pos[0], pos[1]),
-                &ids,
-                numbered,
-            );
-        }
+    for (place, labels) in map_places.iter().zip(&map_labels) {
+        location(&mut w, scene, place, labels);
     }
     let _ = writeln!(w, "</g>");
-    let mut y = at[1] + dh + 8.0;
-    y = scale_bar(&mut w, s, [at[0], y + 14.0], "m") + 6.0;
+    let top = scale_bar(&mut w, s, [at[0], at[1] + dh + 22.0], "m") + 6.0;
 
-    // Insets for crowded areas, side by side under the map.
-    let mut x = MARGIN;
-    let mut row_h: f64 = 0.0;
-    for (area, alo, ahi) in &insets {
-        let span = [(ahi[0] - alo[0]).max(1e-3), (ahi[1] - alo[1]).max(1e-3)];
-        let fine = places(scene, &area.ids, 1e6, 0.5);
-        let want = INSET_SPACING / spacing(&fine).max(1e-6);
-        let is = want.min(INSET_MAX_W / span[0]).min(INSET_MAX_H / span[1]);
-        let (iw, ih) = (span[0] * is + 90.0, span[1] * is + 90.0);
-        if x + iw > width - MARGIN && x > MARGIN {
-            x = MARGIN;
-            y += row_h + 16.0;
-            row_h = 0.0;
-        }
-        let box_at = [x, y + 18.0];
-        let inner = Frame::new(*alo, *ahi, is, [box_at[0] + 45.0, box_at[1] + 45.0]);
+    // Insets for crowded areas, side by side under the map; the legend beside them or under.
+    let (corners, first_w, rows_h) = inset_rows(&insets, width);
+    for (inset, corner) in insets.iter().zip(&corners) {
+        let [iw, ih] = inset.size;
+        let box_at = [corner[0], top + corner[1] + 18.0];
+        let (alo, ahi) = (inset.lo, inset.hi);
+        let is = inset.scale;
+        let inner = Frame::new(alo, ahi, is, [box_at[0] + INSET_PAD, box_at[1] + INSET_PAD]);
         let (ma, mb) = (frame.xy(alo[0], alo[1]), frame.xy(ahi[0], alo[1]));
         let _ = writeln!(
             w,
             r##"<g class="inset" data-kind="{}"><line x1="{}" y1="{}" x2="{}" y2="{}" stroke="#9aa5b1" stroke-dasharray="3 3"/><line x1="{}" y1="{}" x2="{}" y2="{}" stroke="#9aa5b1" stroke-dasharray="3 3"/><rect x="{}" y="{}" width="{}" height="{}" fill="#fbfcfd" stroke="#9aa5b1"/><text x="{}" y="{}" font-weight="bold" fill="#44505c">{}, magnified {}x</text>"##,
-            kind_name(area.kind),
+            kind_name(inset.area.kind),
             num(ma[0] - 12.0),
             num(ma[1] + 12.0),
             num(box_at[0]),
@@ -316,27 +430,40 @@ pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOp
             num(ih),
             num(box_at[0]),
             num(box_at[1] - 5.0),
-            escape(&area.name),
+            escape(&inset.area.name),
             short((is / s).round())
         );
         footprint(&mut w, &feet, &inner);
-        for (pos, ids) in places(scene, &area.ids, is, 3.0) {
-            location(
-                &mut w,
-                scene,
-                area.kind,
-                inner.xy(pos[0], pos[1]),
-                &ids,
-                true,
-            );
+        let here: Vec<Place> = places(scene, &inset.area.ids, is, 3.0)
+            .into_iter()
+            .map(|(pos, ids)| Place {
+                kind: inset.area.kind,
+                at: inner.xy(pos[0], pos[1]),
+                ids,
+                numbered: true,
+            })
+            .collect();
+        let mut layout = Layout::new(Boxed {
+            x0: box_at[0],
+            y0: box_at[1],
+            x1: box_at[0] + iw,
+            y1: box_at[1] + ih - 26.0,
+        });
+        marks::block(&here, &mut layout);
+        let labels = marks::place(scene, &here, &mut layout);
+        for (place, labels) in here.iter().zip(&labels) {
+            location(&mut w, scene, place, labels);
         }
         scale_bar(&mut w, is, [box_at[0] + 10.0, box_at[1] + ih - 12.0], "m");
         let _ = writeln!(w, "</g>");
-        x += iw + 24.0;
-        row_h = row_h.max(ih + 18.0);
     }
-    y += row_h + 10.0;
-    y = legend(&mut w, scene, &tracks, width, y);
+    let (beside, _) = bottom(&insets);
+    let y = if beside {
+        let x = MARGIN + first_w + 24.0;
+        legend(&mut w, scene, &tracks, x, width - MARGIN - x, top + 8.0).max(top + rows_h)
+    } else {
+        legend(&mut w, scene, &tracks, MARGIN, map_w, top + rows_h + 10.0)
+    };
     let height = y + 10.0;
     w.push_str("</svg>\n");
     w.replace("{W}", &num(width)).replace("{H}", &num(height))
@@ -437,164 +564,4 @@ fn routes(w: &mut String, scene: &Scene, tracks: &[Track], frame: &Frame, prefix
         let _ = writeln!(w, "</g>");
     }
     let _ = writeln!(w, "</g>");
-}
-
-/// One location marker (several ids at one place share it), numbered or not.
-fn location(
-    w: &mut String,
-    scene: &Scene,
-    kind: LocationKind,
-    at: [f64; 2],
-    ids: &[u32],
-    numbered: bool,
-) {
-    let [x, y] = at;
-    let label = ids.iter().map(u32::to_string).collect::<Vec<_>>().join("/");
-    let _ = write!(
-        w,
-        r#"<g class="location" data-id="{label}" data-kind="{}">"#,
-        kind_name(kind)
-    );
-    match kind {
-        LocationKind::Stock => {
-            let _ = write!(
-                w,
-                r##"<rect x="{}" y="{}" width="9" height="9" fill="#fff" stroke="#8a5a00" stroke-width="1.2"/>"##,
-                num(x - 4.5),
-                num(y - 4.5)
-            );
-        }
-        LocationKind::Assembly if !numbered => {
-            let _ = write!(
-                w,
-                r##"<circle cx="{}" cy="{}" r="1.8" fill="#1d4f80"/>"##,
-                num(x),
-                num(y)
-            );
-        }
-        LocationKind::Assembly => {
-            let _ = write!(
-                w,
-                r##"<circle cx="{}" cy="{}" r="4" fill="#fff" stroke="#1d4f80" stroke-width="1.2"/>"##,
-                num(x),
-                num(y)
-            );
-        }
-        LocationKind::Home => {
-            let _ = write!(
-                w,
-                r##"<rect x="{}" y="{}" width="14" height="14" rx="3" fill="#fff" stroke="#2f6b2f" stroke-width="1.4"/><text x="{}" y="{}" font-size="9" font-weight="bold" text-anchor="middle" fill="#2f6b2f">H</text>"##,
-                num(x - 7.0),
-                num(y - 7.0),
-                num(x),
-                num(y + 3.2)
-            );
-            let uavs: Vec<(usize, &str)> = scene
-                .uavs
-                .iter()
-                .enumerate()
-                .filter(|(_, u)| ids.contains(&u.home))
-                .map(|(i, u)| (i, u.name.as_str()))
-                .collect();
-            for (j, (i, name)) in uavs.iter().enumerate() {
-                let _ = write!(
-                    w,
-                    r#"<text class="uav-name" x="{}" y="{}" font-size="10" font-weight="bold" fill="{}">{}</text>"#,
-                    num(x + 10.0),
-                    num(y + 13.0 + 10.0 * j as f64),
-                    uav_colour(*i),
-                    escape(name)
-                );
-            }
-        }
-    }
-    if numbered {
-        let dx = if kind == LocationKind::Home {
-            10.0
-        } else {
-            6.0
-        };
-        let _ = write!(
-            w,
-            r##"<text x="{}" y="{}" font-size="9" fill="#222" stroke="#fff" stroke-width="2.2" paint-order="stroke">{}</text>"##,
-            num(x + dx),
-            num(y - 4.0),
-            escape(&label)
-        );
-    }
-    let _ = writeln!(w, "</g>");
-}
-
-/// A scale bar of a round length; returns the y under it.
-fn scale_bar(w: &mut String, s: f64, at: [f64; 2], unit: &str) -> f64 {
-    let len = nice(110.0 / s);
-    let px = len * s;
-    let [x, y] = at;
-    let _ = writeln!(
-        w,
-        r##"<g class="scale-bar"><rect x="{}" y="{}" width="{}" height="5" fill="#333"/><rect x="{}" y="{}" width="{}" height="5" fill="#fff" stroke="#333"/><text x="{}" y="{}" font-size="10">0</text><text x="{}" y="{}" font-size="10" text-anchor="end">{} {unit}</text></g>"##,
-        num(x),
-        num(y),
-        num(px / 2.0),
-        num(x + px / 2.0),
-        num(y),
-        num(px / 2.0),
-        num(x),
-        num(y - 3.0),
-        num(x + px),
-        num(y - 3.0),
-        short(len)
-    );
-    y + 8.0
-}
-
-/// The key: one line per UAV, the kinds of leg and of location; returns the y under it.
-fn legend(w: &mut String, scene: &Scene, tracks: &[Track], width: f64, y: f64) -> f64 {
-    let _ = writeln!(w, r#"<g class="legend">"#);
-    let col_w = 270.0;
-    let cols = ((width - 2.0 * MARGIN) / col_w).floor().max(1.0) as usize;
-    let mut items: Vec<(String, String)> = Vec::new(); // (swatch markup at 0,0, text)
-    for (k, (t, u)) in tracks.iter().zip(&scene.uavs).enumerate() {
-        let c = uav_colour(k);
-        let coop = t.legs.iter().filter(|l| l.cooperative).count();
-        items.push((
-            format!(r#"<line x1="0" y1="0" x2="22" y2="0" stroke="{c}" stroke-width="2.5"/>"#),
-            format!(
-                "{}, home {}: {} legs ({coop} cooperative)",
-                u.name,
-                u.home,
-                t.legs.len()
-            ),
-        ));
-    }
-    items.push((
-        r##"<line x1="0" y1="0" x2="22" y2="0" stroke="#555" stroke-width="2" stroke-dasharray="7 4"/>"##.into(),
-        "cooperative leg: two UAVs carry one part".into(),
-    ));
-    items.push((
-        r##"<rect x="6" y="-4.5" width="9" height="9" fill="#fff" stroke="#8a5a00" stroke-width="1.2"/>"##.into(),
-        "stock location (a part waits there)".into(),
-    ));
-    items.push((
-        r##"<circle cx="11" cy="0" r="4" fill="#fff" stroke="#1d4f80" stroke-width="1.2"/>"##
-            .into(),
-        "assembly location (a part is placed there)".into(),
-    ));
-    items.push((
-        r##"<rect x="4" y="-7" width="14" height="14" rx="3" fill="#fff" stroke="#2f6b2f" stroke-width="1.4"/>"##.into(),
-        "home (take-off, landing, battery swap)".into(),
-    ));
-    for (i, (swatch, text)) in items.iter().enumerate() {
-        let x = MARGIN + (i % cols) as f64 * col_w;
-        let ly = y + 10.0 + (i / cols) as f64 * 18.0;
-        let _ = writeln!(
-            w,
-            r#"<g transform="translate({},{})">{swatch}<text x="28" y="4" font-size="10">{}</text></g>"#,
-            num(x),
-            num(ly),
-            escape(text)
-        );
-    }
-    let _ = writeln!(w, "</g>");
-    y + 10.0 + items.len().div_ceil(cols) as f64 * 18.0
 }

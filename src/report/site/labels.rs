@@ -1,0 +1,255 @@
+//! Labels that overlap nothing: each label goes at the first of its candidate places whose box
+//! meets no box already taken (the markers, the labels placed before it), trying the places
+//! next to its mark first and then farther out, where a leader line ties it to its mark. When
+//! no place is free the one overlapping least is taken.
+//!
+//! There are no font metrics here: a text's box is estimated from its font size, generously
+//! (wider than Helvetica, Arial or DejaVu Sans draw it), so that what a browser draws stays
+//! inside the box. The boxes are written into the picture (`data-box="x0 y0 x1 y1"`), for the
+//! tests and for the HTML replay, which places its moving UAV labels around them.
+
+use crate::report::svg::num;
+
+/// A box in picture coordinates, `x0 < x1`, `y0 < y1`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Boxed {
+    pub x0: f64,
+    pub y0: f64,
+    pub x1: f64,
+    pub y1: f64,
+}
+
+impl Boxed {
+    /// The box of half sizes `hw`, `hh` around `c`.
+    pub fn around(c: [f64; 2], hw: f64, hh: f64) -> Boxed {
+        Boxed {
+            x0: c[0] - hw,
+            y0: c[1] - hh,
+            x1: c[0] + hw,
+            y1: c[1] + hh,
+        }
+    }
+
+    /// Whether the two boxes share more than an edge.
+    pub fn overlaps(&self, o: &Boxed) -> bool {
+        self.x0 < o.x1 && o.x0 < self.x1 && self.y0 < o.y1 && o.y0 < self.y1
+    }
+
+    fn overlap_area(&self, o: &Boxed) -> f64 {
+        let w = (self.x1.min(o.x1) - self.x0.max(o.x0)).max(0.0);
+        let h = (self.y1.min(o.y1) - self.y0.max(o.y0)).max(0.0);
+        w * h
+    }
+
+    fn contains(&self, o: &Boxed) -> bool {
+        self.x0 <= o.x0 && o.x1 <= self.x1 && self.y0 <= o.y0 && o.y1 <= self.y1
+    }
+
+    /// The `data-box` attribute of an element drawn in this box.
+    pub fn attribute(&self) -> String {
+        format!(
+            r#" data-box="{} {} {} {}""#,
+            num(self.x0),
+            num(self.y0),
+            num(self.x1),
+            num(self.y1)
+        )
+    }
+}
+
+/// The estimated width of `text` at `size` pixels: wide enough for the usual sans-serif fonts
+/// (DejaVu Sans, the widest of them, measured in a browser: its bold `m` is 1.04 em).
+pub fn text_width(text: &str, size: f64, bold: bool) -> f64 {
+    let em: f64 = text
+        .chars()
+        .map(|c| match (c, bold) {
+            ('m' | 'w' | 'M' | 'W' | '@', _) => 1.1,
+            (c, false) if c.is_uppercase() => 0.8,
+            (c, true) if c.is_uppercase() => 0.86,
+            (_, false) => 0.66,
+            (_, true) => 0.74,
+        })
+        .sum();
+    em * size + 2.0
+}
+
+/// Lines of text at `size` pixels, one under the other: their box's height.
+pub fn text_height(lines: usize, size: f64, line: f64) -> f64 {
+    size * 1.15 + line * lines.saturating_sub(1) as f64
+}
+
+/// Where a label went: its box, and the point of its mark a leader line starts from when it
+/// stands away from it.
+#[derive(Debug, Clone, Copy)]
+pub struct Placed {
+    pub bounds: Boxed,
+    pub leader: Option<[f64; 2]>,
+}
+
+impl Placed {
+    /// Where a text line starts (left end, baseline) for font `size`, `line` pixels apart.
+    pub fn baseline(&self, size: f64, line: f64, k: usize) -> [f64; 2] {
+        [
+            self.bounds.x0 + 1.0,
+            self.bounds.y0 + 0.9 * size + line * k as f64,
+        ]
+    }
+
+    /// The leader line (none when the label stands next to its mark), as SVG.
+    pub fn leader_svg(&self) -> String {
+        let Some(from) = self.leader else {
+            return String::new();
+        };
+        let b = &self.bounds;
+        let to = [from[0].clamp(b.x0, b.x1), from[1].clamp(b.y0, b.y1)];
+        format!(
+            r##"<line class="leader" x1="{}" y1="{}" x2="{}" y2="{}" stroke="#667" stroke-width="0.7"/>"##,
+            num(from[0]),
+            num(from[1]),
+            num(to[0]),
+            num(to[1])
+        )
+    }
+}
+
+/// Gap between a mark and its label.
+const GAP: f64 = 2.0;
+/// How far out (pixels) the places go, in rings this far apart.
+const RINGS: [f64; 8] = [0.0, 6.0, 12.0, 20.0, 30.0, 44.0, 60.0, 80.0];
+
+/// The boxes taken so far, inside an area labels must stay in.
+pub struct Layout {
+    area: Boxed,
+    taken: Vec<Boxed>,
+}
+
+impl Layout {
+    /// Labels placed within `area`.
+    pub fn new(area: Boxed) -> Layout {
+        Layout {
+            area,
+            taken: Vec::new(),
+        }
+    }
+
+    /// A box no label may overlap (a marker).
+    pub fn block(&mut self, b: Boxed) {
+        self.taken.push(b);
+    }
+
+    /// Places a `w` x `h` label next to the mark `mark`: above right of it, right, below
+    /// right, above left, left, below left, above, below; then the same farther out.
+    pub fn near(&mut self, mark: Boxed, w: f64, h: f64) -> Placed {
+        let cy = (mark.y0 + mark.y1) / 2.0 - h / 2.0;
+        let cx = (mark.x0 + mark.x1) / 2.0 - w / 2.0;
+        let places = RINGS.iter().flat_map(|&d| {
+            let (r, l) = (mark.x1 + GAP + d, mark.x0 - GAP - d - w);
+            let (a, b) = (mark.y0 - GAP - d - h, mark.y1 + GAP + d);
+            [
+                (r, a + h / 2.0),
+                (r, cy),
+                (r, b - h / 2.0),
+                (l, a + h / 2.0),
+                (l, cy),
+                (l, b - h / 2.0),
+                (cx, a),
+                (cx, b),
+            ]
+            .map(|(x, y)| {
+                (
+                    Boxed {
+                        x0: x,
+                        y0: y,
+                        x1: x + w,
+                        y1: y + h,
+                    },
+                    d > 0.0,
+                )
+            })
+        });
+        self.first_free(places, mark)
+    }
+
+    /// Places a label at the first free box of `preferred`, else next to the first of them
+    /// (as [`Layout::near`] does around it).
+    pub fn preferring(&mut self, preferred: &[Boxed]) -> Placed {
+        let first = preferred[0];
+        let (w, h) = (first.x1 - first.x0, first.y1 - first.y0);
+        if let Some(&b) = preferred.iter().find(|b| self.free(b)) {
+            self.taken.push(b);
+            return Placed {
+                bounds: b,
+                leader: None,
+            };
+        }
+        let mark = Boxed::around(
+            [(first.x0 + first.x1) / 2.0, (first.y0 + first.y1) / 2.0],
+            0.5,
+            0.5,
+        );
+        self.near(mark, w, h)
+    }
+
+    fn free(&self, b: &Boxed) -> bool {
+        self.area.contains(b) && !self.taken.iter().any(|t| t.overlaps(b))
+    }
+
+    fn first_free(&mut self, places: impl Iterator<Item = (Boxed, bool)>, mark: Boxed) -> Placed {
+        let mut best: Option<(f64, Boxed, bool)> = None;
+        for (b, far) in places {
+            if self.free(&b) {
+                best = Some((0.0, b, far));
+                break;
+            }
+            let outside = if self.area.contains(&b) { 0.0 } else { 1e9 };
+            let cost = outside + self.taken.iter().map(|t| t.overlap_area(&b)).sum::<f64>();
+            if best.is_none_or(|(c, ..)| cost < c) {
+                best = Some((cost, b, far));
+            }
+        }
+        let (_, bounds, far) = best.expect("at least one place");
+        self.taken.push(bounds);
+        let centre = [(mark.x0 + mark.x1) / 2.0, (mark.y0 + mark.y1) / 2.0];
+        Placed {
+            bounds,
+            leader: far.then_some(centre),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn labels_of_marks_close_together_do_not_overlap() {
+        let mut layout = Layout::new(Boxed::around([50.0, 50.0], 200.0, 200.0));
+        let marks: Vec<Boxed> = (0..12)
+            .map(|k| Boxed::around([10.0 * (k % 4) as f64, 8.0 * (k / 4) as f64], 4.5, 4.5))
+            .collect();
+        marks.iter().for_each(|&m| layout.block(m));
+        let placed: Vec<Placed> = marks
+            .iter()
+            .map(|&m| layout.near(m, text_width("12/13", 9.0, false), text_height(1, 9.0, 0.0)))
+            .collect();
+        for (i, a) in placed.iter().enumerate() {
+            for m in &marks {
+                assert!(!a.bounds.overlaps(m), "label {i} covers a mark");
+            }
+            for b in &placed[i + 1..] {
+                assert!(!a.bounds.overlaps(&b.bounds), "two labels overlap");
+            }
+        }
+        // The first is where a lone label goes (above right, no leader); crowded ones move out.
+        assert!(placed[0].leader.is_none() && placed[0].bounds.x0 > marks[0].x1);
+        assert!(placed.iter().any(|p| p.leader.is_some()));
+    }
+
+    #[test]
+    fn a_label_with_no_free_place_takes_the_least_covered() {
+        let mut layout = Layout::new(Boxed::around([0.0, 0.0], 10.0, 10.0));
+        layout.block(Boxed::around([0.0, 0.0], 10.0, 10.0));
+        let p = layout.near(Boxed::around([0.0, 0.0], 1.0, 1.0), 4.0, 4.0);
+        assert!(p.bounds.overlaps(&Boxed::around([0.0, 0.0], 10.0, 10.0)));
+    }
+}
