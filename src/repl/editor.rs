@@ -2,6 +2,11 @@
 //! and colours decided by the real lexer, completion of commands, file names and the names of
 //! the domain and problem; Ctrl-C cancels the input at the prompt or a running search, Ctrl-D
 //! leaves.
+//!
+//! Control characters never reach the terminal from the input line: pasted ones are shown as
+//! control pictures (`␇`, `␛`; `input::highlight`), quoted insert (Ctrl-V, Ctrl-Q), the one
+//! way to type a raw ESC, is off, and history entries and file names are recalled or completed
+//! with their control characters as pictures or not at all.
 
 use super::input;
 use super::session::{Flow, Session};
@@ -10,7 +15,7 @@ use rustyline::error::ReadlineError;
 use rustyline::highlight::{CmdKind, Highlighter};
 use rustyline::history::FileHistory;
 use rustyline::validate::{ValidationContext, ValidationResult, Validator};
-use rustyline::{Config, Context, Editor, Helper, Hinter};
+use rustyline::{Cmd, Config, Context, Editor, GraphemeClusterMode, Helper, Hinter, KeyEvent};
 use std::borrow::Cow;
 use std::cell::RefCell;
 use std::path::PathBuf;
@@ -41,7 +46,9 @@ impl Completer for ReplHelper {
         let before = &line[..pos];
         let t = before.trim_start();
         if [":load ", ":save "].iter().any(|c| t.starts_with(c)) {
-            return self.files.complete(line, pos, ctx);
+            let (start, mut found) = self.files.complete(line, pos, ctx)?;
+            found.retain(|p| input::pictured(&p.replacement) == p.replacement.as_str());
+            return Ok((start, found));
         }
         let start = before
             .rfind(|c: char| c.is_whitespace() || c == '(' || c == ')')
@@ -86,7 +93,10 @@ impl Validator for ReplHelper {
 
 /// Runs the interactive loop until `:quit` or Ctrl-D.
 pub fn interactive(session: &mut Session) -> Result<(), ReadlineError> {
+    // Widths by Unicode's rules, where a control character in the line takes one column, as
+    // its picture does (rustyline's default for most terminals counts it as none).
     let config = Config::builder()
+        .grapheme_cluster_mode(GraphemeClusterMode::Unicode)
         .auto_add_history(false)
         .history_ignore_dups(true)?
         .max_history_size(10_000)?
@@ -97,6 +107,11 @@ pub fn interactive(session: &mut Session) -> Result<(), ReadlineError> {
         files: FilenameCompleter::new(),
         words: words.clone(),
     }));
+    // Quoted insert would put a raw ESC in the line, which rustyline lays out as the start
+    // of an escape sequence (zero columns): a JSHOP2 entry has no use for one.
+    for key in ['V', 'Q'] {
+        rl.bind_sequence(KeyEvent::ctrl(key), Cmd::Noop);
+    }
     let history = history_path();
     if let Some(h) = &history {
         if let Some(dir) = h.parent() {
@@ -106,6 +121,17 @@ pub fn interactive(session: &mut Session) -> Result<(), ReadlineError> {
             && let Err(e) = rl.load_history(h)
         {
             eprintln!("warning: cannot read the history {}: {e}", h.display());
+        }
+        // Entries an older session kept with control characters: pictured, file rewritten.
+        let entries: Vec<String> = rl.history().iter().cloned().collect();
+        if entries.iter().any(|e| input::pictured(e) != e.as_str()) {
+            rl.clear_history()?;
+            for e in &entries {
+                let _ = rl.add_history_entry(input::pictured(e).as_ref());
+            }
+            if let Err(e) = rl.save_history(h) {
+                eprintln!("warning: cannot write the history {}: {e}", h.display());
+            }
         }
     }
     let flag = session.cancel.clone();

@@ -115,8 +115,52 @@ fn colour(tok: Tok) -> Option<&'static str> {
     })
 }
 
+/// Whether the terminal would act on `c` instead of showing it: a C0 control character but a
+/// line break or a tab, DEL, or a C1 control character.
+fn control(c: char) -> bool {
+    c.is_control() && c != '\n' && c != '\t'
+}
+
+/// What the input line shows for a control character: its Unicode control picture (`␛` for
+/// ESC, `␇` for BEL, `␡` for DEL; `�` for a C1 control), one column wide as rustyline counts
+/// the character itself by Unicode's widths (the REPL's editor uses them).
+fn picture(c: char) -> char {
+    match c as u32 {
+        n @ 0..=0x1f => char::from_u32(0x2400 + n).unwrap_or('\u{fffd}'),
+        0x7f => '\u{2421}',
+        _ => '\u{fffd}',
+    }
+}
+
+/// Appends `s` to `out` with its control characters drawn as their [`picture`]s in reverse
+/// video: what goes to the terminal from the input line is only text and this module's colours.
+fn push_shown(out: &mut String, s: &str) {
+    for c in s.chars() {
+        if control(c) {
+            out.push_str("\x1b[7m");
+            out.push(picture(c));
+            out.push_str("\x1b[27m");
+        } else {
+            out.push(c);
+        }
+    }
+}
+
+/// `entry` with its control characters replaced by their [`picture`]s: how a history entry
+/// from an older session is recalled (rustyline counts an ESC in the line as the start of an
+/// escape sequence, zero columns wide, so none may stay in it).
+pub fn pictured(entry: &str) -> Cow<'_, str> {
+    if !entry.chars().any(control) {
+        return Cow::Borrowed(entry);
+    }
+    let swap = |c: char| if control(c) { picture(c) } else { c };
+    Cow::Owned(entry.chars().map(swap).collect())
+}
+
 /// `text` with ANSI colours from the lexer: keywords, operators, variables, numbers, comments
-/// (grey) and lexical errors (red); a leading command word (`:plan`, `?-`) in green.
+/// (grey) and lexical errors (red); a leading command word (`:plan`, `?-`) in green. Control
+/// characters (typed or pasted) are shown as reverse-video control pictures, never sent to the
+/// terminal.
 pub fn highlight(text: &str) -> String {
     let (cmd, rest) = match command_word(text) {
         Some(w) => text.split_at(w),
@@ -125,7 +169,7 @@ pub fn highlight(text: &str) -> String {
     let mut out = String::with_capacity(text.len() * 2);
     if !cmd.is_empty() {
         out.push_str("\x1b[32m");
-        out.push_str(cmd);
+        push_shown(&mut out, cmd);
         out.push_str(RESET);
     }
     let mut lexer = Lexer::new(rest);
@@ -141,10 +185,10 @@ pub fn highlight(text: &str) -> String {
         match colour(t.tok) {
             Some(c) => {
                 out.push_str(c);
-                out.push_str(s);
+                push_shown(&mut out, s);
                 out.push_str(RESET);
             }
-            None => out.push_str(s),
+            None => push_shown(&mut out, s),
         }
         at = t.span.end;
     }
@@ -160,12 +204,12 @@ fn trivia(s: &str, out: &mut String) {
         first = false;
         match line.find(';') {
             Some(i) => {
-                out.push_str(&line[..i]);
+                push_shown(out, &line[..i]);
                 out.push_str("\x1b[90m");
-                out.push_str(&line[i..]);
+                push_shown(out, &line[i..]);
                 out.push_str(RESET);
             }
-            None => out.push_str(line),
+            None => push_shown(out, line),
         }
     }
 }
@@ -266,6 +310,39 @@ pub fn query(name: &str, text: &str) -> Result<ast::ExprAst, Diagnostics> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn control_characters_are_shown_as_pictures_never_sent() {
+        let line = "(a\u{1b}[2J b\u{7}\u{8}) ; c\u{1b}c\u{7f}\u{9b}\n\td";
+        let shown = highlight(line);
+        // Take out this module's own colours: what is left is text, line breaks and tabs.
+        let mut text = String::new();
+        let mut rest = shown.as_str();
+        while let Some(i) = rest.find('\u{1b}') {
+            text.push_str(&rest[..i]);
+            let end = rest[i..].find('m').expect("an SGR sequence") + i;
+            assert!(
+                rest[i + 1..end].starts_with('[')
+                    && rest[i + 2..end]
+                        .chars()
+                        .all(|c| c.is_ascii_digit() || c == ';'),
+                "not a colour: {:?}",
+                &rest[i..=end]
+            );
+            rest = &rest[end + 1..];
+        }
+        text.push_str(rest);
+        assert_eq!(
+            text,
+            "(a\u{241b}[2J b\u{2407}\u{2408}) ; c\u{241b}c\u{2421}\u{fffd}\n\td"
+        );
+        assert!(
+            shown.contains("\x1b[7m\u{241b}\x1b[27m"),
+            "in reverse video: {shown:?}"
+        );
+        assert_eq!(pictured(line), text.as_str());
+        assert!(matches!(pictured("(plain)"), Cow::Borrowed(_)));
+    }
 
     #[test]
     fn comments_do_not_open_lists() {

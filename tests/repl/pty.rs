@@ -120,3 +120,31 @@ fn history_is_recalled_in_a_new_session() {
     p.send_control('d').unwrap();
     p.exp_eof().unwrap();
 }
+
+/// Control characters pasted into the input line, or typed after Ctrl-V (quoted insert, off),
+/// reach the terminal only as control pictures: no bell, no backspace, no screen clear, no
+/// terminal reset (ESC c) from what the user pasted or typed.
+#[test]
+fn control_characters_in_the_input_line_are_shown_not_sent() {
+    let tmp = tempfile::tempdir().unwrap();
+    let mut p = repl(tmp.path(), &[]);
+    // A bracketed paste (rustyline asks the terminal for them), then Ctrl-V ESC c, then Enter.
+    p.send("\x1b[200~(a\x07b\x08c\x1b[2J)\x1b[201~").unwrap();
+    p.send("\x16\x1bc").unwrap();
+    p.send_line("").unwrap();
+    p.send_line(":quit").unwrap();
+    // Everything the REPL wrote from the first prompt on: the line as edited, its answer
+    // (rexpect reads bytes as Latin-1).
+    let shown = p.exp_eof().unwrap();
+    let latin1 = |s: &str| s.bytes().map(char::from).collect::<String>();
+    for picture in ["\u{2407}", "\u{2408}"] {
+        let reversed = latin1(&format!("\x1b[7m{picture}\x1b[27m"));
+        assert!(shown.contains(&reversed), "{picture} not shown: {shown:?}");
+    }
+    for raw in ["\x07", "\x08", "\x1b[2J", "\x1bc"] {
+        assert!(
+            !shown.contains(raw),
+            "{raw:?} went to the terminal: {shown:?}"
+        );
+    }
+}
