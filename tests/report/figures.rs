@@ -344,9 +344,12 @@ fn a_mesh_split_for_the_pictures_obeys_the_scenes_time_limit() {
     assert_eq!(e.kind(), aerie::ErrorKind::Limit);
 }
 
-/// The boxes (`data-box`) of the site map's labels and of its location markers, each with
-/// what it shows (the label's text, `location N` for a marker).
-fn label_boxes(svg: &str) -> (Vec<(String, [f64; 4])>, Vec<(String, [f64; 4])>) {
+/// Boxes (`data-box`, x0 y0 x1 y1) with what they hold.
+type Boxes = Vec<(String, [f64; 4])>;
+
+/// The boxes of the site map's labels and of its location markers, each with what it shows
+/// (the label's text, `location N` for a marker).
+fn label_boxes(svg: &str) -> (Boxes, Boxes) {
     let (mut labels, mut markers) = (Vec::new(), Vec::new());
     let attr = |tag: &str, name: &str| {
         tag.split(&format!(r#" {name}=""#))
