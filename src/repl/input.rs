@@ -146,7 +146,7 @@ fn push_shown(out: &mut String, s: &str) {
     }
 }
 
-/// `entry` with its control characters replaced by their [`picture`]s: how a history entry
+/// `entry` with its control characters replaced by their control pictures (`picture`): how a history entry
 /// from an older session is recalled (rustyline counts an ESC in the line as the start of an
 /// escape sequence, zero columns wide, so none may stay in it).
 pub fn pictured(entry: &str) -> Cow<'_, str> {

@@ -55,7 +55,7 @@ const TOP: f64 = 44.0;
 const MAP_MAX_H: f64 = 620.0;
 const MAP_MIN_H: f64 = 380.0;
 /// The picture's height at most, per pixel of its width (when the map can shrink to
-/// [`MAP_MIN_H`] for it).
+/// `MAP_MIN_H` for it).
 pub const HEIGHT_PER_WIDTH: f64 = 0.8;
 /// Under the map: the scale bar's height.
 const SCALE_BAR_H: f64 = 36.0;
