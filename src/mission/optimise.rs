@@ -132,9 +132,6 @@ pub fn assignment(model: &Model, candidate: &Candidate) -> Vec<problem::Assignme
 impl Edited {
     fn new(problem: Problem, model: &Model) -> Result<Edited, MissionError> {
         let sym = |name: &str| problem.symbols.get(name);
-        let bad = |message: String| MissionError::AllocationMismatch { message };
-        let pred_assigned =
-            sym("assigned").ok_or_else(|| bad("the problem has no `assigned` facts".into()))?;
         let pred_priority = sym("priority");
         let part = &problem.parts[0];
         let first = |pred: &str| -> Vec<Sym> {
@@ -151,28 +148,29 @@ impl Edited {
                 .collect()
         };
         let (parts, uavs) = (first("object"), first("quadrotor"));
-        if parts.len() != model.parts.len() || uavs.len() != model.uavs.len() {
-            return Err(bad(format!(
-                "the problem has {} parts and {} UAVs, the allocation {} and {}",
-                parts.len(),
-                uavs.len(),
-                model.parts.len(),
-                model.uavs.len()
-            )));
-        }
+        let pred_assigned = sym("assigned");
         let at: Vec<usize> = (0..part.state.len())
-            .filter(|&i| part.state[i].0 == pred_assigned)
+            .filter(|&i| Some(part.state[i].0) == pred_assigned)
             .collect();
-        let assigned = match (at.first(), at.last()) {
-            (Some(&a), Some(&b)) if b + 1 - a == at.len() && at.len() == model.tasks.len() => {
-                a..b + 1
-            }
-            _ => {
-                return Err(bad(
-                    "the `assigned` facts are not one per task, together".into()
-                ));
-            }
+        // one `assigned` fact per task, together (as `problem::generate` writes them)
+        let together = at
+            .last()
+            .zip(at.first())
+            .is_some_and(|(b, a)| b + 1 - a == at.len());
+        let fits = parts.len() == model.parts.len()
+            && uavs.len() == model.uavs.len()
+            && at.len() == model.tasks.len();
+        let (Some(pred_assigned), true) = (pred_assigned, together && fits) else {
+            return Err(MissionError::ModelMismatch {
+                model_parts: model.parts.len(),
+                model_uavs: model.uavs.len(),
+                model_tasks: model.tasks.len(),
+                problem_parts: parts.len(),
+                problem_uavs: uavs.len(),
+                problem_tasks: at.len(),
+            });
         };
+        let assigned = at[0]..at[0] + at.len();
         let priority = part.state.len();
         Ok(Edited {
             problem,

@@ -161,29 +161,22 @@ fn dependencies(scene: &Scene, plan: &AssemblyPlan) -> Result<Vec<Vec<String>>, 
         .collect();
     let mut out: Vec<Option<Vec<String>>> = vec![None; scene.parts.len()];
     for op in &plan.operations {
+        let part = || op.part.clone();
         let i = *index
             .get(op.part.as_str())
-            .ok_or_else(|| MissionError::PlanMismatch {
-                message: format!(
-                    "the assembly plan assembles `{}`, which is not a part of the scene",
-                    op.part
-                ),
-            })?;
+            .ok_or_else(|| MissionError::PlanUnknownPart { part: part() })?;
         if out[i].is_some() {
-            return Err(MissionError::PlanMismatch {
-                message: format!("the assembly plan assembles `{}` twice", op.part),
-            });
+            return Err(MissionError::PlanPartTwice { part: part() });
         }
         if let Some(d) = op
             .preconditions
             .iter()
             .find(|d| !index.contains_key(d.as_str()))
         {
-            return Err(MissionError::PlanMismatch {
-                message: format!(
-                    "`{}` depends on `{d}`, which is not a part of the scene",
-                    op.part
-                ),
+            let needs = d.clone();
+            return Err(MissionError::PlanUnknownDependency {
+                part: part(),
+                needs,
             });
         }
         let mut deps: Vec<&String> = op.preconditions.iter().collect();
@@ -194,8 +187,8 @@ fn dependencies(scene: &Scene, plan: &AssemblyPlan) -> Result<Vec<Vec<String>>, 
     out.into_iter()
         .zip(&scene.parts)
         .map(|(d, p)| {
-            d.ok_or_else(|| MissionError::PlanMismatch {
-                message: format!("the assembly plan does not assemble `{}`", p.name),
+            d.ok_or_else(|| MissionError::PlanMissingPart {
+                part: p.name.clone(),
             })
         })
         .collect()
@@ -206,33 +199,34 @@ fn ordered<'a>(
     scene: &Scene,
     assigned: &'a [Assignment],
 ) -> Result<Vec<(&'a str, &'a [String])>, MissionError> {
-    let mismatch = |message: String| MissionError::AllocationMismatch { message };
     let mut out = Vec::with_capacity(scene.uavs.len());
     for (uav, parts) in assigned {
         if !scene.uavs.iter().any(|u| u.name == *uav) {
-            return Err(mismatch(format!("UAV `{uav}` is not in the fleet")));
+            return Err(MissionError::AllocationUnknownUav { uav: uav.clone() });
         }
         if let Some(p) = parts
             .iter()
             .find(|p| !scene.parts.iter().any(|q| q.name == **p))
         {
-            return Err(mismatch(format!(
-                "part `{p}` (assigned to {uav}) is not in the scene"
-            )));
+            return Err(MissionError::AllocationUnknownPart {
+                part: p.clone(),
+                uav: uav.clone(),
+            });
         }
     }
     for u in &scene.uavs {
         let mut of_u = assigned.iter().filter(|(name, _)| *name == u.name);
         if let Some((name, parts)) = of_u.next() {
             if of_u.next().is_some() {
-                return Err(mismatch(format!("UAV `{name}` is listed twice")));
+                return Err(MissionError::AllocationUavTwice { uav: name.clone() });
             }
             out.push((name.as_str(), parts.as_slice()));
         }
     }
     for p in &scene.parts {
         if !assigned.iter().any(|(_, parts)| parts.contains(&p.name)) {
-            return Err(mismatch(format!("part `{}` is assigned to no UAV", p.name)));
+            let part = p.name.clone();
+            return Err(MissionError::AllocationUnassignedPart { part });
         }
     }
     Ok(out)

@@ -48,13 +48,70 @@ pub enum ReportError {
         message: String,
     },
 
-    /// The scene given is not the one the mission flew.
-    #[error("{file}: {message}")]
+    /// The mission's schedule was flown on another scene (by its name).
+    #[error("{file}: the mission was flown on scene `{mission}`, not on `{scene}`")]
     #[diagnostic(
-        code(aerie::report::mismatch),
+        code(aerie::report::other_scene),
         help("give the scene the mission was run on: `aerie report DIR --scene SCENE`")
     )]
-    Mismatch { file: String, message: String },
+    OtherScene {
+        file: String,
+        mission: String,
+        scene: String,
+    },
+
+    /// The mission's UAVs are not the scene's fleet (made to the mission's size).
+    #[error("{file}: the mission's UAVs are {}; the scene's fleet is {}", .mission.join(", "), .scene.join(", "))]
+    #[diagnostic(
+        code(aerie::report::other_fleet),
+        help("give the scene the mission was run on: `aerie report DIR --scene SCENE`")
+    )]
+    OtherFleet {
+        file: String,
+        mission: Vec<String>,
+        scene: Vec<String>,
+    },
+
+    /// The mission's assembly plan leaves a part of the scene out.
+    #[error("{file}: the plan does not assemble the scene's part `{part}`")]
+    #[diagnostic(
+        code(aerie::report::part_not_assembled),
+        help("give the scene the mission was run on: `aerie report DIR --scene SCENE`")
+    )]
+    PartNotAssembled { file: String, part: String },
+
+    /// A location of the scene is elsewhere in the mission's problem.
+    #[error(
+        "{file}: location {location} is at ({}, {}, {}) in the mission, at ({}, {}, {}) in the scene",
+        .mission[0], .mission[1], .mission[2], .scene[0], .scene[1], .scene[2]
+    )]
+    #[diagnostic(
+        code(aerie::report::location_moved),
+        help("give the scene the mission was run on: `aerie report DIR --scene SCENE`")
+    )]
+    LocationMoved {
+        file: String,
+        location: u32,
+        mission: [f64; 3],
+        scene: [f64; 3],
+    },
+
+    /// A UAV's home in the mission's problem is not its home in the scene.
+    #[error(
+        "{file}: {uav}'s home is {} in the mission, {scene} in the scene",
+        .mission.map_or("not given".to_string(), |h| h.to_string())
+    )]
+    #[diagnostic(
+        code(aerie::report::home_moved),
+        help("give the scene the mission was run on: `aerie report DIR --scene SCENE`")
+    )]
+    HomeMoved {
+        file: String,
+        uav: String,
+        /// The home the problem gives (`None`: no `(home U L)` fact).
+        mission: Option<f64>,
+        scene: u32,
+    },
 
     /// The scene's time limit passed while a part's mesh was being split into convex pieces
     /// to draw it.
@@ -143,43 +200,34 @@ pub fn folder(dir: &Path, scene: &Scene) -> Result<Folder, ReportError> {
     let (schedule_text, schedule_file) = text(dir, FILES[0])?;
     let schedule = Schedule::from_json(&schedule_file, &schedule_text, 1)?;
     let (name, uavs) = figures(&schedule_file, &schedule_text)?;
-    let mismatch = |file: &str, message: String| ReportError::Mismatch {
-        file: file.to_string(),
-        message,
-    };
     if name != scene.name {
-        return Err(mismatch(
-            &schedule_file,
-            format!(
-                "the mission was flown on scene `{name}`, not on `{}`",
-                scene.name
-            ),
-        ));
+        return Err(ReportError::OtherScene {
+            file: schedule_file,
+            mission: name,
+            scene: scene.name.clone(),
+        });
     }
     let scene = if schedule.rows.len() == scene.uavs.len() {
         scene.clone()
     } else {
         scene.with_fleet(schedule.rows.len())?
     };
-    let fleet: Vec<&str> = scene.uavs.iter().map(|u| u.name.as_str()).collect();
+    let fleet: Vec<String> = scene.uavs.iter().map(|u| u.name.clone()).collect();
     if schedule.rows != fleet {
-        return Err(mismatch(
-            &schedule_file,
-            format!(
-                "the mission's UAVs are {}; the scene's fleet is {}",
-                schedule.rows.join(", "),
-                fleet.join(", ")
-            ),
-        ));
+        return Err(ReportError::OtherFleet {
+            file: schedule_file,
+            mission: schedule.rows.clone(),
+            scene: fleet,
+        });
     }
     let (plan_text, plan_file) = text(dir, FILES[1])?;
     let names: Vec<String> = scene.parts.iter().map(|p| p.name.clone()).collect();
     let assembly = xml::from_xml(&plan_text, &plan_file, Some(&names))?;
     if let Some(p) = names.iter().find(|n| assembly.operation(n).is_none()) {
-        return Err(mismatch(
-            &plan_file,
-            format!("the plan does not assemble the scene's part `{p}`"),
-        ));
+        return Err(ReportError::PartNotAssembled {
+            file: plan_file,
+            part: p.clone(),
+        });
     }
     let (alloc_text, alloc_file) = text(dir, FILES[2])?;
     let model = Model::new(&scene, &assembly)?;
@@ -279,10 +327,6 @@ fn check_problem(scene: &Scene, file: &str, text: String) -> Result<(), ReportEr
         ast::TermAst::Const(n) => Some(n.name.to_ascii_lowercase()),
         _ => None,
     };
-    let mismatch = |message: String| ReportError::Mismatch {
-        file: file.to_string(),
-        message,
-    };
     for l in &scene.locations {
         let at = facts.iter().find_map(|f| match f.args.as_slice() {
             [id, x, y, z] if f.pred.name == "position" && number(id) == Some(f64::from(l.id)) => {
@@ -305,10 +349,12 @@ fn check_problem(scene: &Scene, file: &str, text: String) -> Result<(), ReportEr
             .max((at[1] - p.y).abs())
             .max((at[2] - p.z).abs());
         if far > 1e-6 * (1.0 + p.norm()) {
-            return Err(mismatch(format!(
-                "location {} is at ({}, {}, {}) in the mission, at ({}, {}, {}) in the scene",
-                l.id, at[0], at[1], at[2], p.x, p.y, p.z
-            )));
+            return Err(ReportError::LocationMoved {
+                file: file.to_string(),
+                location: l.id,
+                mission: at,
+                scene: [p.x, p.y, p.z],
+            });
         }
     }
     for u in &scene.uavs {
@@ -322,12 +368,12 @@ fn check_problem(scene: &Scene, file: &str, text: String) -> Result<(), ReportEr
             _ => None,
         });
         if home != Some(f64::from(u.home)) {
-            return Err(mismatch(format!(
-                "{}'s home is {} in the mission, {} in the scene",
-                u.name,
-                home.map_or("not given".to_string(), |h| h.to_string()),
-                u.home
-            )));
+            return Err(ReportError::HomeMoved {
+                file: file.to_string(),
+                uav: u.name.clone(),
+                mission: home,
+                scene: u.home,
+            });
         }
     }
     Ok(())

@@ -1,6 +1,6 @@
 //! What a mission needs from a scene: the checks that it is complete enough to fly.
 
-use super::error::SceneError;
+use super::error::{NotAMission, SceneError};
 use super::{LocationKind, Scene};
 use crate::error::InputError;
 use std::collections::HashMap;
@@ -68,33 +68,27 @@ pub fn is_identifier(name: &str) -> bool {
         && !RESERVED.contains(&name.to_ascii_lowercase().as_str())
 }
 
-/// One failed check: its code, message and the span of the key it is about (if known).
-struct Failure {
-    code: &'static str,
-    message: String,
-    span: Option<Range<usize>>,
-}
-
 pub(super) fn check(scene: &Scene, origin: Option<&Origin<'_>>) -> Result<(), SceneError> {
-    let Err(f) = failure(scene, origin.map(|o| o.spans)) else {
+    let Err((f, span)) = failure(scene, origin.map(|o| o.spans)) else {
         return Ok(());
     };
     Err(match origin {
         Some(o) => SceneError::Input(Box::new(InputError::new(
-            f.code,
+            f.static_code(),
             o.file,
             o.text,
-            f.span.unwrap_or(0..0),
-            f.message,
+            span.unwrap_or(0..0),
+            f.to_string(),
         ))),
-        None => SceneError::Mission {
-            code: f.code,
-            message: f.message,
-        },
+        None => SceneError::Mission(f),
     })
 }
 
-fn failure(scene: &Scene, spans: Option<&Spans>) -> Result<(), Failure> {
+/// The first failed check, with the span of the key it is about (if known).
+fn failure(
+    scene: &Scene,
+    spans: Option<&Spans>,
+) -> Result<(), (NotAMission, Option<Range<usize>>)> {
     let part_span = |i: usize, which: usize| {
         spans.and_then(|s| {
             let keys = s.parts.get(i)?;
@@ -106,31 +100,14 @@ fn failure(scene: &Scene, spans: Option<&Spans>) -> Result<(), Failure> {
         })
     };
     let uav_span = |i: usize| spans.and_then(|s| s.uavs.get(i).cloned());
-    let fail = |code, message: String, span| {
-        Err(Failure {
-            code,
-            message,
-            span,
-        })
-    };
     if scene.uavs.is_empty() {
-        return fail(
-            "aerie::scene::no_uavs",
-            "the scene has no UAVs: a mission needs `[[uav]]` tables or a `[fleet]`".into(),
-            None,
-        );
+        return Err((NotAMission::NoUavs, None));
     }
     if scene.durations.is_none() {
-        return fail(
-            "aerie::scene::no_durations",
-            "the scene has no `[durations]` table (take_off, pick, assembly, landing, \
-             cooperative_pick, cooperative_assembly, battery_swap): a mission needs it"
-                .into(),
-            None,
-        );
+        return Err((NotAMission::NoDurations, None));
     }
     // Names: identifiers, and distinct when lower-cased (parts and UAVs together).
-    let mut seen: HashMap<String, String> = HashMap::new();
+    let mut seen: HashMap<String, (&'static str, &str)> = HashMap::new();
     let names = scene
         .parts
         .iter()
@@ -145,71 +122,47 @@ fn failure(scene: &Scene, spans: Option<&Spans>) -> Result<(), Failure> {
         );
     for (name, what, span) in names {
         if !is_identifier(name) {
-            return fail(
-                "aerie::scene::bad_name",
-                format!(
-                    "{what} name `{name}` is not a JSHOP2 identifier: it must start with a \
-                     letter or `_`, go on with letters, digits, `_` or `-`, and not be a \
-                     reserved word such as `nil`"
-                ),
-                span,
-            );
+            let name = name.clone();
+            return Err((NotAMission::BadName { what, name }, span));
         }
         let folded = name.to_ascii_lowercase();
-        if let Some(first) = seen.insert(folded, format!("{what} `{name}`")) {
-            return fail(
-                "aerie::scene::name_collision",
-                format!(
-                    "{what} `{name}` and {first} are the same name to JSHOP2, which lower-cases \
-                     names: rename one"
-                ),
-                span,
-            );
+        if let Some((first_what, first)) = seen.insert(folded, (what, name)) {
+            let collision = NotAMission::NameCollision {
+                what,
+                name: name.clone(),
+                first_what,
+                first: first.to_string(),
+            };
+            return Err((collision, span));
         }
     }
     let mut targets: HashMap<u32, &str> = HashMap::new();
     for (i, p) in scene.parts.iter().enumerate() {
-        let no_location = |key: &str, kind: &str| {
-            fail(
-                "aerie::scene::no_location",
-                format!(
-                    "part `{}` has no `{key}`: a mission needs the {kind} location of every part \
-                     (or a `[site]` table that generates them)",
-                    p.name
-                ),
-                part_span(i, 0),
-            )
+        let no_location = |key| {
+            let part = p.name.clone();
+            Err((NotAMission::NoLocation { part, key }, part_span(i, 0)))
         };
         if p.stock.is_none() {
-            return no_location("stock", "stock");
+            return no_location("stock");
         }
         let Some(target) = p.assembly_location else {
-            return no_location("assembly_location", "assembly");
+            return no_location("assembly_location");
         };
         if let Some(first) = targets.insert(target, &p.name) {
-            return fail(
-                "aerie::scene::shared_assembly_location",
-                format!(
-                    "parts `{first}` and `{}` share the assembly location {target}: each part \
-                     needs its own",
-                    p.name
-                ),
-                part_span(i, 2).or(part_span(i, 0)),
-            );
+            let shared = NotAMission::SharedAssemblyLocation {
+                first: first.to_string(),
+                part: p.name.clone(),
+                location: target,
+            };
+            return Err((shared, part_span(i, 2).or(part_span(i, 0))));
         }
     }
     // What the reader checks already, for scenes built in code.
     let kind_of = |id: u32| scene.location(id).map(|l| l.kind);
     for (i, u) in scene.uavs.iter().enumerate() {
         if kind_of(u.home) != Some(LocationKind::Home) {
-            return fail(
-                "aerie::scene::bad_reference",
-                format!(
-                    "UAV `{}`: its home {} is not a home location",
-                    u.name, u.home
-                ),
-                uav_span(i),
-            );
+            let uav = u.name.clone();
+            return Err((NotAMission::NotAHome { uav, home: u.home }, uav_span(i)));
         }
     }
     for (i, p) in scene.parts.iter().enumerate() {
@@ -217,15 +170,13 @@ fn failure(scene: &Scene, spans: Option<&Spans>) -> Result<(), Failure> {
             (p.stock, LocationKind::Stock, 1),
             (p.assembly_location, LocationKind::Assembly, 2),
         ] {
-            if let Some(id) = id.filter(|&id| kind_of(id) != Some(kind)) {
-                return fail(
-                    "aerie::scene::bad_reference",
-                    format!(
-                        "part `{}`: location {id} is not a {kind:?} location",
-                        p.name
-                    ),
-                    part_span(i, which),
-                );
+            if let Some(location) = id.filter(|&id| kind_of(id) != Some(kind)) {
+                let wrong = NotAMission::WrongLocation {
+                    part: p.name.clone(),
+                    location,
+                    kind,
+                };
+                return Err((wrong, part_span(i, which)));
             }
         }
     }

@@ -46,9 +46,11 @@ fn a_complete_scene_is_a_mission() {
     let no_uav =
         BASE.split("[[uav]]").next().unwrap().to_string() + &BASE[BASE.find("[[part]]").unwrap()..];
     let plain = parse(&no_uav, "s.toml", ".".as_ref()).unwrap();
-    let SceneError::Mission { code, .. } = plain.check_mission().unwrap_err() else {
+    let SceneError::Mission(e) = plain.check_mission().unwrap_err() else {
         panic!()
     };
+    assert_eq!(e, super::NotAMission::NoUavs);
+    let code = miette::Diagnostic::code(&e).unwrap().to_string();
     assert_eq!(code, "aerie::scene::no_uavs");
 }
 
@@ -218,7 +220,6 @@ fn fleets_of_n_are_made_from_the_scene_fleet() {
     assert_eq!(at(27), Vector3::new(12.0, -11.0, 0.0));
     assert_eq!(at(28), Vector3::new(13.0, -11.0, 0.0));
     assert_eq!(at(29), Vector3::new(12.0, -12.0, 0.0));
-    assert!(s.with_fleet(0).is_err());
 }
 
 #[test]

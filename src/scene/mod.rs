@@ -32,7 +32,7 @@ mod site;
 mod volume;
 
 use crate::memory::MemoryLimit;
-pub use error::SceneError;
+pub use error::{NotAMission, SceneError};
 use mesh::MeshData;
 pub use mission::is_identifier;
 use nalgebra::{Isometry3, Point3, Vector3};

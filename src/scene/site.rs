@@ -143,18 +143,16 @@ impl Scene {
     pub fn with_fleet(&self, n: usize) -> Result<Scene, SceneError> {
         let m = self.uavs.len();
         if n > MAX_FLEET {
-            return Err(SceneError::Fleet {
-                message: format!("a fleet of {n} UAVs: at most {MAX_FLEET} are planned"),
+            return Err(SceneError::FleetTooLarge {
+                uavs: n,
+                max: MAX_FLEET,
             });
         }
-        if n == 0 || m == 0 {
-            return Err(SceneError::Fleet {
-                message: if m == 0 {
-                    "the scene has no UAVs to make a fleet from".into()
-                } else {
-                    "a fleet needs at least one UAV".into()
-                },
-            });
+        if n == 0 {
+            return Err(SceneError::EmptyFleet);
+        }
+        if m == 0 {
+            return Err(SceneError::NoUavsToCopy { uavs: n });
         }
         let mut out = self.clone();
         out.uavs.truncate(n);
@@ -171,11 +169,13 @@ impl Scene {
             |(lo, hi), l| (lo.inf(&l.position), hi.sup(&l.position)),
         );
         let columns = ((hi.x - lo.x) / HOME_SPACING).round() as usize + 1;
-        let mut next_id = self.locations.iter().map(|l| l.id).max().unwrap_or(0);
+        let largest = self.locations.iter().map(|l| l.id).max().unwrap_or(0);
+        let mut next_id = largest;
         let mut k = m;
         for j in 0..n - m {
-            next_id = next_id.checked_add(1).ok_or_else(|| SceneError::Fleet {
-                message: "no location ids are left for the new homes".into(),
+            next_id = next_id.checked_add(1).ok_or(SceneError::NoLocationIds {
+                homes: n - m,
+                largest,
             })?;
             let position = Vector3::new(
                 lo.x + (j % columns) as f64 * HOME_SPACING,

@@ -3,7 +3,7 @@
 //! error at its key): each triggered through the public API, its code asserted.
 
 use aerie::assembly::{self, AssemblyError};
-use aerie::scene::{self, SceneError};
+use aerie::scene::{self, NotAMission, SceneError};
 use miette::Diagnostic;
 
 fn code(e: &dyn Diagnostic) -> String {
@@ -57,15 +57,18 @@ fn a_scene_built_in_code_with_a_home_that_is_a_stock_is_not_a_mission() {
     let stock = s.parts[0].stock.unwrap();
     s.uavs[0].home = stock;
     let e = s.check_mission().unwrap_err();
-    assert_eq!(code(&e), "aerie::scene::mission");
-    let SceneError::Mission { code, message } = &e else {
+    // the code a scene file's error at the UAV's key would have
+    assert_eq!(code(&e), "aerie::scene::bad_reference");
+    let SceneError::Mission(NotAMission::NotAHome { uav, home }) = &e else {
         panic!("{e}")
     };
-    assert_eq!(*code, "aerie::scene::bad_reference");
+    assert_eq!((uav.as_str(), *home), ("uav1", stock));
     assert_eq!(
-        message,
-        &format!("UAV `uav1`: its home {stock} is not a home location")
+        e.to_string(),
+        format!("UAV `uav1`: its home {stock} is not a home location")
     );
+    let help = e.help().map(|h| h.to_string()).unwrap_or_default();
+    assert!(help.contains("a location of the kind named"), "{help}");
 }
 
 #[test]
@@ -85,5 +88,39 @@ fn a_flat_hull_built_in_code_is_a_shape_error_naming_its_part() {
             "part `{name}`: its shape has no volume (flat or empty)"
         )),
         "{e}"
+    );
+}
+
+#[test]
+fn fleets_that_cannot_be_made_say_why() {
+    let s = scene::arcas11_mission();
+    let e = s.with_fleet(0).unwrap_err();
+    assert!(matches!(e, SceneError::EmptyFleet), "{e}");
+    assert_eq!(code(&e), "aerie::scene::empty_fleet");
+    let e = s.with_fleet(scene::MAX_FLEET + 1).unwrap_err();
+    assert!(
+        matches!(e, SceneError::FleetTooLarge { uavs, max: scene::MAX_FLEET } if uavs == scene::MAX_FLEET + 1),
+        "{e}"
+    );
+    assert_eq!(code(&e), "aerie::scene::fleet_too_large");
+    let mut none = s.clone();
+    none.uavs.clear();
+    let e = none.with_fleet(3).unwrap_err();
+    assert!(matches!(e, SceneError::NoUavsToCopy { uavs: 3 }), "{e}");
+    assert_eq!(code(&e), "aerie::scene::no_uavs_to_copy");
+    // homes numbered up to the largest id: two of the three new homes have no id left
+    let mut last = s.clone();
+    let top = last.locations.iter_mut().max_by_key(|l| l.id).unwrap();
+    top.id = u32::MAX - 1;
+    let e = last.with_fleet(last.uavs.len() + 3).unwrap_err();
+    assert!(
+        matches!(e, SceneError::NoLocationIds { homes: 3, largest } if largest == u32::MAX - 1),
+        "{e}"
+    );
+    assert_eq!(code(&e), "aerie::scene::no_location_ids");
+    assert_eq!(
+        e.to_string(),
+        "no location ids are left for the 3 new homes: the scene's largest id is 4294967294, \
+         and ids go up to 4294967295"
     );
 }

@@ -49,7 +49,7 @@ fn a_fleet_beyond_the_limit_is_refused_at_once() {
             &o,
             1,
             &[
-                "aerie::scene::fleet",
+                "aerie::scene::fleet_too_large",
                 "a fleet of 1000000 UAVs: at most 10000 are planned",
             ],
         );

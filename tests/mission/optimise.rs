@@ -274,3 +274,28 @@ fn a_candidates_makespan_does_not_depend_on_what_was_planned_before() {
         assert_eq!(*m, timing::makespan(&model, c).unwrap().ok(), "{c:?}");
     }
 }
+
+#[test]
+fn a_model_of_another_fleet_is_refused() {
+    // Only a library caller meets this: `aerie mission` builds the model from its own scene.
+    let scene = scene::arcas11_mission();
+    let plan = aerie::assembly::plan(&scene).unwrap().plan;
+    let two = scene.with_fleet(2).unwrap();
+    let model = Model::new(&two, &plan).unwrap();
+    let domain = MissionDomain::embedded().unwrap();
+    let Err(e) = PlannerCost::new(&domain, &scene, &plan, &model, Limits::default()) else {
+        panic!("a model of 2 UAVs for a fleet of 4 was taken")
+    };
+    assert_eq!(
+        miette::Diagnostic::code(&e).unwrap().to_string(),
+        "aerie::mission::model_mismatch"
+    );
+    let tasks = model.tasks.len();
+    assert_eq!(
+        e.to_string(),
+        format!(
+            "the allocation model has 11 parts, 2 UAVs and {tasks} tasks; the mission's problem \
+             11 parts, 4 UAVs and {tasks} `assigned` facts"
+        )
+    );
+}

@@ -113,7 +113,7 @@ fn missions_the_fleet_cannot_fly_fail_with_the_reason() {
     )
     .unwrap_err();
     assert!(e.to_string().contains("at least one UAV"), "{e}");
-    assert_eq!(code(&e), "aerie::scene::fleet");
+    assert_eq!(code(&e), "aerie::scene::empty_fleet");
 }
 
 #[test]

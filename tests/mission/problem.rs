@@ -90,26 +90,6 @@ fn problem_names_are_java_identifiers() {
     assert_eq!(problem_name("3d"), "mission_3d");
 }
 
-#[test]
-fn an_allocation_that_does_not_fit_is_an_error() {
-    let scene = aerie::scene::arcas11_mission();
-    let plan = aerie::assembly::plan(&scene).unwrap().plan;
-    let mut a = paper_allocation();
-    a[0].1.retain(|p| p != "Box008");
-    let e = generate(&scene, &plan, &a, "uav_assembly").unwrap_err();
-    assert!(
-        e.to_string().contains("`Box008` is assigned to no UAV"),
-        "{e}"
-    );
-    let mut a = paper_allocation();
-    a[1].0 = "uav9".into();
-    let e = generate(&scene, &plan, &a, "uav_assembly").unwrap_err();
-    assert!(
-        e.to_string().contains("UAV `uav9` is not in the fleet"),
-        "{e}"
-    );
-}
-
 /// The code of a mission error.
 fn code(e: &aerie::mission::MissionError) -> String {
     miette::Diagnostic::code(e)
@@ -117,31 +97,101 @@ fn code(e: &aerie::mission::MissionError) -> String {
         .unwrap_or_default()
 }
 
+// A plan or an allocation of another scene reaches `generate` only from a library caller:
+// `aerie mission` plans and allocates its own scene.
+
 #[test]
 fn an_assembly_plan_of_another_structure_does_not_fit_the_scene() {
     let scene = aerie::scene::arcas11_mission();
-    let mut plan = aerie::assembly::plan(&scene).unwrap().plan;
-    plan.operations.pop();
-    let e = generate(&scene, &plan, &paper_allocation(), "uav_assembly").unwrap_err();
-    assert_eq!(code(&e), "aerie::mission::plan_mismatch");
-    assert!(
-        e.to_string().starts_with(
-            "the assembly plan does not fit the scene: the assembly plan does not assemble `Box"
-        ),
-        "{e}"
+    let plan = aerie::assembly::plan(&scene).unwrap().plan;
+    let fails = |edit: &dyn Fn(&mut aerie::assembly::AssemblyPlan)| {
+        let mut plan = plan.clone();
+        edit(&mut plan);
+        let e = generate(&scene, &plan, &paper_allocation(), "uav_assembly").unwrap_err();
+        (code(&e), e.to_string())
+    };
+    let last = plan.operations.last().unwrap().part.clone();
+    assert_eq!(
+        fails(&|p| {
+            p.operations.pop();
+        }),
+        (
+            "aerie::mission::plan_missing_part".into(),
+            format!("the assembly plan does not assemble `{last}`, a part of the scene")
+        )
+    );
+    assert_eq!(
+        fails(&|p| p.operations[0].part = "Box099".into()),
+        (
+            "aerie::mission::plan_unknown_part".into(),
+            "the assembly plan assembles `Box099`, which is not a part of the scene".into()
+        )
+    );
+    let first = plan.operations[0].part.clone();
+    assert_eq!(
+        fails(&|p| p.operations[1].part = first.clone()),
+        (
+            "aerie::mission::plan_part_twice".into(),
+            format!("the assembly plan assembles `{first}` twice")
+        )
+    );
+    let top = plan.operations.last().unwrap().part.clone();
+    assert_eq!(
+        fails(&|p| p
+            .operations
+            .last_mut()
+            .unwrap()
+            .preconditions
+            .push("Box099".into())),
+        (
+            "aerie::mission::plan_unknown_dependency".into(),
+            format!("`{top}` depends on `Box099`, which is not a part of the scene")
+        )
     );
 }
 
 #[test]
-fn an_allocation_naming_a_uav_outside_the_fleet_does_not_fit_the_scene() {
+fn an_allocation_of_another_fleet_does_not_fit_the_scene() {
     let scene = aerie::scene::arcas11_mission();
     let plan = aerie::assembly::plan(&scene).unwrap().plan;
-    let mut assigned = paper_allocation();
-    assigned[0].0 = "uav9".into();
-    let e = generate(&scene, &plan, &assigned, "uav_assembly").unwrap_err();
-    assert_eq!(code(&e), "aerie::mission::allocation_mismatch");
+    let fails = |edit: &dyn Fn(&mut Vec<aerie::mission::problem::Assignment>)| {
+        let mut a = paper_allocation();
+        edit(&mut a);
+        let e = generate(&scene, &plan, &a, "uav_assembly").unwrap_err();
+        (code(&e), e.to_string())
+    };
     assert_eq!(
-        e.to_string(),
-        "the allocation does not fit the scene: UAV `uav9` is not in the fleet"
+        fails(&|a| a[0].0 = "uav9".into()),
+        (
+            "aerie::mission::allocation_unknown_uav".into(),
+            "the allocation gives parts to UAV `uav9`, which is not in the fleet".into()
+        )
+    );
+    assert_eq!(
+        fails(&|a| a[1].1.push("Box099".into())),
+        (
+            "aerie::mission::allocation_unknown_part".into(),
+            format!(
+                "the allocation gives `Box099` to {}, and it is not a part of the scene",
+                paper_allocation()[1].0
+            )
+        )
+    );
+    assert_eq!(
+        fails(&|a| a[1].0 = a[0].0.clone()),
+        (
+            "aerie::mission::allocation_uav_twice".into(),
+            format!(
+                "the allocation lists UAV `{}` twice",
+                paper_allocation()[0].0
+            )
+        )
+    );
+    assert_eq!(
+        fails(&|a| a[0].1.retain(|p| p != "Box008")),
+        (
+            "aerie::mission::allocation_unassigned_part".into(),
+            "the allocation gives `Box008` to no UAV".into()
+        )
     );
 }

@@ -92,7 +92,7 @@ fn report_names_what_is_wrong_with_the_folder_or_the_scene() {
         .code(1);
     let err = String::from_utf8_lossy(&failed.get_output().stderr).to_string();
     assert!(
-        err.contains("aerie::report::mismatch") && err.contains("not on `wall32`"),
+        err.contains("aerie::report::other_scene") && err.contains("not on `wall32`"),
         "{err}"
     );
 }

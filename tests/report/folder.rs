@@ -62,7 +62,7 @@ fn another_scene_is_refused() {
     )
     .unwrap();
     let e = read::folder(&dir, &wall).unwrap_err();
-    assert_eq!(code(&e), "aerie::report::mismatch");
+    assert_eq!(code(&e), "aerie::report::other_scene");
     assert!(
         e.to_string()
             .contains("flown on scene `arcas11`, not on `wall32`"),
@@ -72,7 +72,7 @@ fn another_scene_is_refused() {
     let mut moved = aerie::scene::arcas11_mission();
     moved.locations[0].position.x += 1.0;
     let e = read::folder(&dir, &moved).unwrap_err();
-    assert_eq!(code(&e), "aerie::report::mismatch");
+    assert_eq!(code(&e), "aerie::report::location_moved");
     assert!(
         e.to_string()
             .contains("problem.jshop: location 1 is at (6, -1, 0) in the mission"),
@@ -119,5 +119,46 @@ fn a_problem_that_does_not_read_carries_its_diagnostics() {
         e.render(false).contains("problem.jshop"),
         "{}",
         e.render(false)
+    );
+}
+
+#[test]
+fn another_fleet_part_or_home_is_refused() {
+    let dir = folder("fleet");
+    // the scene's UAVs named otherwise
+    let mut renamed = aerie::scene::arcas11_mission();
+    renamed.uavs[0].name = "drone1".into();
+    let e = read::folder(&dir, &renamed).unwrap_err();
+    assert_eq!(code(&e), "aerie::report::other_fleet");
+    assert!(
+        e.to_string().ends_with(
+            "schedule.json: the mission's UAVs are uav1, uav2, uav3, uav4; the scene's fleet is \
+             drone1, uav2, uav3, uav4"
+        ),
+        "{e}"
+    );
+    // a part the mission did not assemble
+    let mut more = aerie::scene::arcas11_mission();
+    let mut extra = more.parts[0].clone();
+    extra.name = "Extra".into();
+    more.parts.push(extra);
+    let e = read::folder(&dir, &more).unwrap_err();
+    assert_eq!(code(&e), "aerie::report::part_not_assembled");
+    assert!(
+        e.to_string()
+            .ends_with("assembly_plan.xml: the plan does not assemble the scene's part `Extra`"),
+        "{e}"
+    );
+    // a UAV at another home
+    let mut homes = aerie::scene::arcas11_mission();
+    let other = homes.uavs[1].home;
+    homes.uavs[0].home = other;
+    let e = read::folder(&dir, &homes).unwrap_err();
+    assert_eq!(code(&e), "aerie::report::home_moved");
+    assert!(
+        e.to_string().ends_with(&format!(
+            "problem.jshop: uav1's home is 23 in the mission, {other} in the scene"
+        )),
+        "{e}"
     );
 }
