@@ -12,6 +12,7 @@ mod allocation;
 mod assembly;
 mod json;
 mod mission;
+mod numbers;
 mod plan;
 mod progress;
 mod read;

@@ -65,7 +65,9 @@ pub struct Settings {
     pub step_limit: u64,
     /// ... after this many steps without a new best ...
     pub unimproved_limit: u64,
-    /// ... or after this many seconds (then the result depends on the machine's speed).
+    /// ... or after this many seconds, 0 to [`crate::input::MAX_SECONDS`] (then the result
+    /// depends on the machine's speed; 0 stops before the first step: the construction's
+    /// allocation).
     pub time_limit: f64,
     /// At most this many evaluated candidates are remembered (with a cost function).
     pub cache_limit: usize,
@@ -123,11 +125,11 @@ impl Settings {
         if self.batch == 0 || self.batch > 4096 {
             return bad("batch", self.batch.to_string(), "1 to 4096 moves");
         }
-        if !(self.time_limit.is_finite() && self.time_limit > 0.0) {
+        if !(0.0..=crate::input::MAX_SECONDS).contains(&self.time_limit) {
             return bad(
                 "time_limit",
                 self.time_limit.to_string(),
-                "a positive number of seconds",
+                "0 to 1e9 seconds (0: the first allocation built)",
             );
         }
         Ok(())

@@ -1,6 +1,7 @@
 //! `aerie allocate`: task allocation. Argument handling, the progress bar and printing only.
 
 use super::mission::{Objective, best};
+use super::numbers;
 use aerie::allocation::exact::{self, ExactSettings};
 use aerie::allocation::{self, AllocationProgress, Model, Settings};
 use aerie::mission::{Limits, MissionDomain, optimise};
@@ -21,9 +22,9 @@ pub struct AllocateArgs {
     /// The assembly plan (XML of `aerie assemble`); without it, the assembly planner runs.
     #[arg(long, value_name = "PLAN.xml")]
     assembly: Option<PathBuf>,
-    /// Fly this many UAVs: the scene's first N, or more made from its own (as `aerie mission
-    /// --uavs N`).
-    #[arg(long, value_name = "N")]
+    /// Fly this many UAVs (1 to 10000): the scene's first N, or more made from its own (as
+    /// `aerie mission --uavs N`).
+    #[arg(long, value_name = "N", value_parser = numbers::fleet)]
     uavs: Option<usize>,
     /// Where to write allocation.json (default: standard output).
     #[arg(short, long)]
@@ -31,11 +32,13 @@ pub struct AllocateArgs {
     /// Seed of the local search: the same seed gives the same allocation.
     #[arg(long, default_value_t = Settings::default().seed)]
     seed: u64,
-    /// Seconds of travel one unit of the balance penalty costs.
-    #[arg(long, default_value_t = Settings::default().balance_weight)]
+    /// Seconds of travel one unit of the balance penalty costs (0 to 1e9).
+    #[arg(long, value_name = "SECS", value_parser = numbers::balance_weight)]
+    #[arg(default_value_t = Settings::default().balance_weight)]
     balance_weight: f64,
-    /// Late Acceptance's history length (default: 400 for travel-balance, 20000 for makespan).
-    #[arg(long, value_name = "STEPS")]
+    /// Late Acceptance's history length, 1 to 16777216 (default: 400 for travel-balance,
+    /// 20000 for makespan).
+    #[arg(long, value_name = "STEPS", value_parser = numbers::history)]
     history: Option<usize>,
     /// Stop the local search after this many steps (default: 200000 for travel-balance;
     /// 400000 in each of the makespan objective's 4 runs) ...
@@ -44,13 +47,9 @@ pub struct AllocateArgs {
     /// ... after this many steps without improvement (default: 20000; 200000 for makespan) ...
     #[arg(long, value_name = "N")]
     unimproved: Option<u64>,
-    /// ... or after this many seconds.
-    #[arg(
-        long,
-        value_name = "SECS",
-        visible_alias = "allocation-time-limit",
-        default_value_t = Settings::default().time_limit
-    )]
+    /// ... or after this many seconds (0 to 1e9; 0: the first allocation built).
+    #[arg(long, value_name = "SECS", visible_alias = "allocation-time-limit")]
+    #[arg(value_parser = numbers::seconds, default_value_t = Settings::default().time_limit)]
     time_limit: f64,
     /// What the allocation minimises (as `aerie mission`): the makespan of the timed plan
     /// (then travel and balance), searched on the mission's timing model, allocations and part

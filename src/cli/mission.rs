@@ -1,6 +1,7 @@
 //! `aerie mission`: the whole pipeline. Argument handling, progress, writing the six files of
 //! the stages and the report's three, and the summary only; the work is `aerie::mission::run`.
 
+use super::numbers;
 use super::report::ColourArg;
 use aerie::allocation::Settings;
 use aerie::allocation::exact::ExactSettings;
@@ -22,8 +23,9 @@ use std::time::Duration;
 pub struct MissionArgs {
     /// Scene file (TOML); without it, the embedded `problems/arcas11` scene.
     scene: Option<PathBuf>,
-    /// Fly this many UAVs: the scene's first N, or, for more, copies of its UAVs with new homes.
-    #[arg(long, value_name = "N")]
+    /// Fly this many UAVs (1 to 10000): the scene's first N, or, for more, copies of its UAVs
+    /// with new homes.
+    #[arg(long, value_name = "N", value_parser = numbers::fleet)]
     uavs: Option<usize>,
     /// Seed of the allocation's local search: the same seed gives the same files.
     #[arg(long, default_value_t = Settings::default().seed)]
@@ -35,8 +37,9 @@ pub struct MissionArgs {
     /// travel-balance; 400000 in each of the makespan objective's 4 runs).
     #[arg(long, value_name = "N")]
     allocation_steps: Option<u64>,
-    /// ... or after this many seconds.
-    #[arg(long, value_name = "SECS", default_value_t = Settings::default().time_limit)]
+    /// ... or after this many seconds (0 to 1e9; 0: the first allocation built).
+    #[arg(long, value_name = "SECS", value_parser = numbers::seconds)]
+    #[arg(default_value_t = Settings::default().time_limit)]
     allocation_time_limit: f64,
     /// What the allocation minimises: the makespan of the timed plan (then travel and
     /// balance), searched on the mission's timing model, allocations and part orders, the
@@ -54,7 +57,7 @@ pub struct MissionArgs {
     #[arg(long, conflicts_with_all = ["domain_order", "objective"])]
     exact: bool,
     /// Stop the HTN search after this many seconds ...
-    #[arg(long, value_name = "SECS", value_parser = seconds)]
+    #[arg(long, value_name = "SECS", value_parser = numbers::seconds)]
     #[arg(default_value_t = Limits::default().time.as_secs_f64())]
     plan_time_limit: f64,
     /// ... or this many nodes.
@@ -69,12 +72,6 @@ pub struct MissionArgs {
     /// No progress display (there is none anyway when standard error is not a terminal).
     #[arg(long)]
     no_progress: bool,
-}
-
-/// A time limit in seconds, read as `aerie plan --time-limit` reads it (from 0 to
-/// [`aerie::input::MAX_SECONDS`]).
-fn seconds(text: &str) -> Result<f64, String> {
-    aerie::input::parse_seconds(text).map(|d| d.as_secs_f64())
 }
 
 /// The allocation's objective (`aerie mission` and `aerie allocate`).

@@ -53,9 +53,12 @@ impl Default for Guard {
 
 impl Guard {
     /// The limits of `opts`, the time limit counted from `start`; the memory budget's base is
-    /// the process's memory now.
+    /// the process's memory now. A time limit of 0 is looked at on the first tick (the search
+    /// stops at once, as with `max_nodes` 0), not after the first [`TICKS`].
     pub fn new(opts: &SearchOptions, start: Instant) -> Guard {
+        let at_once = opts.time_limit == Some(Duration::ZERO);
         Guard {
+            ticks: Cell::new(if at_once { 0 } else { TICKS }),
             deadline: opts.time_limit.and_then(|t| start.checked_add(t)),
             cancel: opts.cancel.clone(),
             memory: memory::Meter::start(opts.memory),

@@ -216,4 +216,13 @@ fn row_4_limit() {
     exits(4, &[&"mission", &limited, &"--out", &d.join("limited")]);
     let out = d.join("out");
     exits(4, &[&"mission", &"--max-nodes", &"20", &"--out", &out]);
+    // a limit of 0 is a limit, not "none": the search stops at once
+    exits(4, &[&"plan", &DOMAIN, &PROBLEM, &"--max-nodes", &"0"]);
+    exits(4, &[&"plan", &DOMAIN, &PROBLEM, &"--time-limit", &"0"]);
+    exits(
+        4,
+        &[&"mission", &"--max-nodes", &"0", &"--out", &d.join("zero")],
+    );
+    let out = d.join("zero-time");
+    exits(4, &[&"mission", &"--plan-time-limit", &"0", &"--out", &out]);
 }

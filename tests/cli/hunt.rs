@@ -42,16 +42,15 @@ fn an_output_that_is_a_fifo_is_written_through_it_not_replaced() {
 
 #[test]
 fn a_fleet_beyond_the_limit_is_refused_at_once() {
-    // `--uavs 1000000` ran for minutes building and allocating a million UAVs.
+    // `--uavs 1000000` ran for minutes building and allocating a million UAVs; now a bad
+    // command line (the library's own check, `aerie::scene::fleet_too_large`, is
+    // tests/assembly/codes.rs's).
     for cmd in ["allocate", "mission"] {
         let o = aerie(&[&cmd, &"--uavs", &"1000000", &"--no-progress"]);
         fails(
             &o,
-            1,
-            &[
-                "aerie::scene::fleet_too_large",
-                "a fleet of 1000000 UAVs: at most 10000 are planned",
-            ],
+            2,
+            &["`1000000` is not a fleet size: 1 to 10000 UAVs are planned"],
         );
     }
 }

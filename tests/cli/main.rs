@@ -13,6 +13,7 @@ mod fmt;
 mod hunt;
 mod inputs;
 mod interrupt;
+mod numbers;
 mod plan;
 mod plan_limits;
 mod readback;
