@@ -1,8 +1,9 @@
 //! Issue 14's planner in the loop: candidates planned per second on arcas11 (4 UAVs) through
 //! the library, as the optimiser evaluates them (`PlannerCost::plan_makespan`: one parsed and
-//! MTP-timed domain, one lowered problem per thread whose `assigned` and `priority` facts are
-//! rewritten per candidate, the HTN search, the plan's makespan), on 1 thread and on every
-//! core (a rayon pool of 2 threads on the 2-core reference machine).
+//! MTP-timed domain, one lowered problem, its initial state without candidate facts built once
+//! per thread; per candidate a copy of that state with the candidate's `assigned` and
+//! `priority` facts added, the HTN search up to the first plan, the plan's makespan), on 1
+//! thread and on every core (a rayon pool of 2 threads on the 2-core reference machine).
 //!
 //! The candidates are 256 seeded random allocations that keep the payloads, every other one
 //! with a random part order (`tests/support/candidates.rs`); each is planned, none cached.

@@ -203,6 +203,19 @@ pub struct Solution {
     pub dead_end: Option<search::DeadEnd>,
 }
 
+impl Solution {
+    /// No plans yet, nothing searched.
+    fn empty() -> Solution {
+        Solution {
+            plans: Vec::new(),
+            stats: SearchStats::default(),
+            limit: None,
+            part_of: Vec::new(),
+            dead_end: None,
+        }
+    }
+}
+
 /// Plans problems of one domain. Builder-style options; user functions and comparators (the
 /// Java classes JSHOP2 loads) are registered as closures.
 ///
@@ -422,20 +435,8 @@ impl<'d> Planner<'d> {
         let (fns, cmps) = self.tables()?;
         let start = Instant::now();
         let cx = self.context(&fns, &cmps, start);
-        let mut run = search::Run {
-            nodes_left: self.options.max_nodes,
-            nodes: 0,
-            plans: 0,
-            start,
-        };
-        let mut sol = Solution {
-            plans: Vec::new(),
-            stats: SearchStats::default(),
-            limit: None,
-            part_of: Vec::new(),
-            dead_end: None,
-        };
-        let mut stop = false;
+        let mut run = self.run(start);
+        let mut sol = Solution::empty();
         for (i, part) in problem.parts.iter().enumerate() {
             let mut state = match initial_state(part, &cx.guard) {
                 Ok(s) => s,
@@ -445,32 +446,117 @@ impl<'d> Planner<'d> {
                 }
                 Err(e) => return Err(e),
             };
-            let items = build(&part.tasks, &Bindings::new(part.vars), &fns, true)?;
-            let root = Net::prepend(items, Net::default());
-            let out = search::search(&cx, &mut state, root, &self.options, &mut run, &mut |p| {
-                let flow = found(i, p);
-                stop |= flow.is_break();
-                flow
-            })?;
-            let s = &mut sol.stats;
-            s.nodes += out.stats.nodes;
-            s.backtracks += out.stats.backtracks;
-            s.max_depth = s.max_depth.max(out.stats.max_depth);
-            s.peak_state = s.peak_state.max(out.stats.peak_state);
-            s.time += out.stats.time;
-            if out.dead_end.is_some() {
-                sol.dead_end = out.dead_end;
-            }
-            if out.limit.is_some() {
-                sol.limit = out.limit;
-                break;
-            }
-            if stop {
+            let stop =
+                self.search_part(&cx, part, &mut state, &mut run, &mut sol, |p| found(i, p))?;
+            if sol.limit.is_some() || stop {
                 break;
             }
         }
         sol.stats.peak_memory = cx.guard.peak_memory();
         Ok(sol)
+    }
+
+    /// Plans one part of a problem from `state`, its initial state as the caller keeps it
+    /// ([`Planner::initial_state`], then edited), giving each plan to `found` as
+    /// [`Planner::solve_with`] does: the plans of a problem whose state has the atoms of
+    /// `state`, each predicate's in the order of `state`. A loop that plans many variants of
+    /// one problem, which differ in a few facts, builds the state once instead of per variant.
+    /// The search leaves `state` as it ended, its changes in the undo log: take them away with
+    /// [`State::undo`] to a [`State::mark`] taken before (and before the variant's own facts),
+    /// or plan the next variant on a copy of a clean state (a clone copies the atoms without
+    /// hashing them again).
+    ///
+    /// ```
+    /// use aerie::htn::{Domain, Planner, Problem, State, Term};
+    /// use aerie::syntax::Source;
+    /// use std::ops::ControlFlow;
+    ///
+    /// let domain = Domain::parse(&Source::new("d", "(defdomain d (
+    ///   (:operator (!go ?x) ((at ?x) (open ?x)) ((at ?x)) ((gone ?x)))))")).unwrap();
+    /// let problem = Problem::parse(
+    ///     &Source::new("p", "(defproblem p d ((at a) (at b) (open z)) ((!go ?x)))"),
+    ///     &domain,
+    /// ).unwrap();
+    /// let part = &problem.parts[0];
+    /// let mut state = Planner::initial_state(part);
+    /// let (open, b) = (problem.symbols.get("open").unwrap(), problem.symbols.get("b").unwrap());
+    /// let planner = Planner::new(&domain);
+    /// let first = |state: &mut State| {
+    ///     let mut step = None;
+    ///     planner.solve_in(part, state, |plan| {
+    ///         step = Some(plan.step(0, problem.names()));
+    ///         ControlFlow::Break(())
+    ///     }).unwrap();
+    ///     step
+    /// };
+    /// let before = state.fingerprint();
+    /// assert_eq!(first(&mut state), None);
+    /// let mark = state.mark();
+    /// state.add(open, &[Term::Sym(b)]);
+    /// assert_eq!(first(&mut state).as_deref(), Some("(!go b)"));
+    /// assert!(state.atoms_of(problem.symbols.get("gone").unwrap()).next().is_some());
+    /// state.undo(mark); // (!go b)'s effects and (open b) are gone
+    /// assert_eq!(state.fingerprint(), before);
+    /// assert_eq!(first(&mut state), None);
+    /// ```
+    pub fn solve_in(
+        &self,
+        part: &ProblemPart,
+        state: &mut State,
+        found: impl FnMut(Plan) -> ControlFlow<()>,
+    ) -> Result<Solution, PlanError> {
+        let (fns, cmps) = self.tables()?;
+        let start = Instant::now();
+        let cx = self.context(&fns, &cmps, start);
+        let mut run = self.run(start);
+        let mut sol = Solution::empty();
+        self.search_part(&cx, part, state, &mut run, &mut sol, found)?;
+        sol.stats.peak_memory = cx.guard.peak_memory();
+        Ok(sol)
+    }
+
+    /// The node budget and counts of one call of a `solve`, started at `start`.
+    fn run(&self, start: Instant) -> search::Run {
+        search::Run {
+            nodes_left: self.options.max_nodes,
+            nodes: 0,
+            plans: 0,
+            start,
+        }
+    }
+
+    /// Searches the tasks of `part` from `state`, adding the search's statistics, limit and
+    /// dead end to `sol`; `Ok(true)` when `found` ended the search.
+    fn search_part(
+        &self,
+        cx: &Ctx<'_>,
+        part: &domain::ProblemPart,
+        state: &mut State,
+        run: &mut search::Run,
+        sol: &mut Solution,
+        mut found: impl FnMut(Plan) -> ControlFlow<()>,
+    ) -> Result<bool, PlanError> {
+        let items = build(&part.tasks, &Bindings::new(part.vars), cx.fns, true)?;
+        let root = Net::prepend(items, Net::default());
+        let mut stop = false;
+        let out = search::search(cx, state, root, &self.options, run, &mut |p| {
+            let flow = found(p);
+            stop |= flow.is_break();
+            flow
+        })?;
+        let s = &mut sol.stats;
+        s.nodes += out.stats.nodes;
+        s.backtracks += out.stats.backtracks;
+        s.max_depth = s.max_depth.max(out.stats.max_depth);
+        s.peak_state = s.peak_state.max(out.stats.peak_state);
+        s.time += out.stats.time;
+        if out.dead_end.is_some() {
+            sol.dead_end = out.dead_end;
+        }
+        if out.limit.is_some() {
+            sol.limit = out.limit;
+        }
+        Ok(stop)
     }
 
     /// The prover's context for this planner's options: its trace hook and its limits, the

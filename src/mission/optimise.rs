@@ -4,20 +4,21 @@
 //! order) is the allocation's cost ([`allocation::Cost`]).
 //!
 //! The mission domain is read and transformed by MTP once, the problem generated, printed and
-//! lowered once; a candidate then only replaces the problem's `assigned` facts (and its
-//! `priority` facts, for a candidate with a part order) before the planner runs. Candidates
-//! are planned on every thread the caller's rayon pool has, each thread on a problem of its
-//! own from a small pool.
+//! lowered once, and its initial state without the `assigned` facts built once per thread
+//! (kept in a small pool); a candidate is then planned on a copy of that state (its atoms
+//! copied, not hashed and indexed again) to which only its `assigned` facts (and its
+//! `priority` facts, for a candidate with a part order) are added, up to the first plan.
+//! Candidates are planned on every thread the caller's rayon pool has.
 
 use super::{Limits, MissionDomain, MissionError, problem};
 use crate::allocation::timing::{self, TimingCost};
 use crate::allocation::{self, Candidate, Model};
 use crate::assembly::AssemblyPlan;
-use crate::htn::{Planner, Problem, Sym, Term};
+use crate::htn::{Names, Plan, Planner, Problem, State, Sym, Term};
 use crate::scene::Scene;
 use crate::syntax::{Source, print};
-use std::ops::Range;
-use std::sync::{Arc, Mutex};
+use std::ops::ControlFlow;
+use std::sync::Mutex;
 
 /// The name of the planner-in-the-loop objective in allocation.json.
 pub use crate::allocation::timing::MAKESPAN;
@@ -27,19 +28,17 @@ pub use crate::allocation::timing::MAKESPAN;
 pub struct PlannerCost<'d> {
     domain: &'d MissionDomain,
     limits: Limits,
-    /// Problems ready to be edited, one per thread that is planning.
-    pool: Mutex<Vec<Edited>>,
-    template: Edited,
+    /// The lowered problem (generated with a placeholder allocation): its tasks, and its state
+    /// without the `assigned` facts is every candidate's.
+    problem: Problem,
+    facts: CandidateFacts,
+    /// Initial states without candidate facts, one per thread that is planning: a candidate is
+    /// planned on a copy of one with its facts added.
+    pool: Mutex<Vec<State>>,
 }
 
-/// A lowered problem and where its candidate facts are.
-#[derive(Clone)]
-struct Edited {
-    problem: Problem,
-    /// The `assigned` facts: one per task, contiguous.
-    assigned: Range<usize>,
-    /// Where the `priority` facts start (the end of the state: they come last).
-    priority: usize,
+/// Where a candidate's facts go in the problem, and their constants.
+struct CandidateFacts {
     pred_assigned: Sym,
     pred_priority: Option<Sym>,
     /// Each part's and each UAV's constant, in the model's order.
@@ -67,33 +66,60 @@ impl<'d> PlannerCost<'d> {
         let ast = problem::generate(scene, plan, &assigned, &domain.name)?;
         let text = print::problem(&ast);
         let problem = domain.problem(&Source::new("problem.jshop", text))?;
-        let template = Edited::new(problem, model)?;
+        let facts = CandidateFacts::new(&problem, model)?;
         Ok(PlannerCost {
             domain,
             limits,
+            problem,
+            facts,
             pool: Mutex::new(Vec::new()),
-            template,
         })
     }
 
     /// Plans one candidate: its makespan, `None` without a plan within the limits.
     pub fn plan_makespan(&self, model: &Model, candidate: &Candidate) -> Option<f64> {
+        self.plan(model, candidate).map(|plan| plan_makespan(&plan))
+    }
+
+    /// Plans one candidate: the first plan of the problem with the candidate's facts, `None`
+    /// without one within the limits. Its symbols are named by [`PlannerCost::names`].
+    pub fn plan(&self, model: &Model, candidate: &Candidate) -> Option<Plan> {
         let taken = self.pool.lock().ok().and_then(|mut p| p.pop());
-        let mut edited = taken.unwrap_or_else(|| self.template.clone());
-        edited.set(model, candidate);
+        let base = taken.unwrap_or_else(|| self.base_state());
+        // A copy to plan on (cheaper than undoing the search's changes to the base).
+        let mut state = base.clone();
+        self.facts.add(&mut state, model, candidate);
         let mut planner = Planner::new(self.domain.timed());
         planner
             .time_limit(self.limits.time)
             .max_nodes(self.limits.nodes);
-        let makespan = planner
-            .solve(&edited.problem)
-            .ok()
-            .and_then(|s| s.plans.into_iter().next())
-            .map(|plan| plan_makespan(&plan));
+        let mut first = None;
+        let searched = planner.solve_in(&self.problem.parts[0], &mut state, |plan| {
+            first = Some(plan);
+            ControlFlow::Break(())
+        });
         if let Ok(mut pool) = self.pool.lock() {
-            pool.push(edited);
+            pool.push(base);
         }
-        makespan
+        searched.ok().and(first)
+    }
+
+    /// The names of the symbols of [`PlannerCost::plan`]'s plans.
+    pub fn names(&self) -> Names<'_> {
+        self.problem.names()
+    }
+
+    /// The problem's initial state without candidate facts (the placeholder's `assigned`).
+    fn base_state(&self) -> State {
+        let mut state = State::new();
+        let candidates = [Some(self.facts.pred_assigned), self.facts.pred_priority];
+        for (pred, args) in &self.problem.parts[0].state {
+            if !candidates.contains(&Some(*pred)) {
+                state.add_shared(*pred, args);
+            }
+        }
+        state.commit();
+        state
     }
 }
 
@@ -129,8 +155,8 @@ pub fn assignment(model: &Model, candidate: &Candidate) -> Vec<problem::Assignme
         .collect()
 }
 
-impl Edited {
-    fn new(problem: Problem, model: &Model) -> Result<Edited, MissionError> {
+impl CandidateFacts {
+    fn new(problem: &Problem, model: &Model) -> Result<CandidateFacts, MissionError> {
         let sym = |name: &str| problem.symbols.get(name);
         let bad = |message: String| MissionError::AllocationMismatch { message };
         let pred_assigned =
@@ -160,24 +186,11 @@ impl Edited {
                 model.uavs.len()
             )));
         }
-        let at: Vec<usize> = (0..part.state.len())
-            .filter(|&i| part.state[i].0 == pred_assigned)
-            .collect();
-        let assigned = match (at.first(), at.last()) {
-            (Some(&a), Some(&b)) if b + 1 - a == at.len() && at.len() == model.tasks.len() => {
-                a..b + 1
-            }
-            _ => {
-                return Err(bad(
-                    "the `assigned` facts are not one per task, together".into()
-                ));
-            }
-        };
-        let priority = part.state.len();
-        Ok(Edited {
-            problem,
-            assigned,
-            priority,
+        let assigned = part.state.iter().filter(|(p, _)| *p == pred_assigned);
+        if assigned.count() != model.tasks.len() {
+            return Err(bad("the `assigned` facts are not one per task".into()));
+        }
+        Ok(CandidateFacts {
             pred_assigned,
             pred_priority,
             parts,
@@ -185,30 +198,22 @@ impl Edited {
         })
     }
 
-    /// Writes the candidate's facts: `assigned` per UAV in fleet order (a two-UAV part's first
-    /// fact is its first UAV's in the fleet), then `priority` facts at the end of the state.
-    fn set(&mut self, model: &Model, candidate: &Candidate) {
+    /// Adds the candidate's facts to `state`: `assigned` per UAV in fleet order (a two-UAV
+    /// part's first fact is its first UAV's in the fleet), then its `priority` facts, as the
+    /// problem's text would have them.
+    fn add(&self, state: &mut State, model: &Model, candidate: &Candidate) {
         let carriers = candidate.carriers(model);
-        let state = &mut self.problem.parts[0].state;
-        let mut slot = self.assigned.start;
         for u in 0..model.uavs.len() {
             for (p, c) in carriers.iter().enumerate() {
                 if c.contains(&u) {
-                    state[slot] = (
-                        self.pred_assigned,
-                        Arc::from([Term::Sym(self.parts[p]), Term::Sym(self.uavs[u])]),
-                    );
-                    slot += 1;
+                    let args = [Term::Sym(self.parts[p]), Term::Sym(self.uavs[u])];
+                    state.add(self.pred_assigned, &args);
                 }
             }
         }
-        state.truncate(self.priority);
         if let (Some(order), Some(pred)) = (&candidate.order, self.pred_priority) {
             for (n, &p) in order.iter().enumerate() {
-                state.push((
-                    pred,
-                    Arc::from([Term::Sym(self.parts[p]), Term::Num(n as f64)]),
-                ));
+                state.add(pred, &[Term::Sym(self.parts[p]), Term::Num(n as f64)]);
             }
         }
     }

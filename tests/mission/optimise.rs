@@ -5,8 +5,10 @@
 
 use crate::support::candidates::{Rng, candidate};
 use aerie::allocation::{Candidate, Model, Stop, bounds, paper, timing};
-use aerie::mission::{Limits, MissionDomain, optimise::PlannerCost};
+use aerie::mission::optimise::{self, PlannerCost};
+use aerie::mission::{Limits, MissionDomain, problem};
 use aerie::scene::{self, Scene};
+use aerie::syntax::Source;
 
 fn scene_of(name: &str) -> Scene {
     let path = format!("{}/problems/{name}/scene.toml", env!("CARGO_MANIFEST_DIR"));
@@ -242,35 +244,87 @@ fn when_the_planner_disagrees_with_the_timing_model_the_planner_scores_the_searc
     assert!(makespan <= m.travel_balance.unwrap().unwrap());
 }
 
-/// The planner-in-the-loop cost plans each candidate on a problem taken from its pool, whose
-/// candidate facts it rewrites: planning the same candidates again, in another order and on
-/// several threads, gives the same makespans (nothing of the previous candidate is left).
+/// The planner-in-the-loop cost plans each candidate on an initial state built once per thread
+/// (a copy of it, with the candidate's facts added): every candidate's plan is the one planned
+/// from the problem's text written for it alone, whatever was planned before it, in any order
+/// and on several threads (nothing of another candidate is left), also with batteries that
+/// some candidates' trips do not fit (exhausted searches between the plans).
 #[test]
-fn a_candidates_makespan_does_not_depend_on_what_was_planned_before() {
+fn a_candidates_plan_is_its_own_problems_whatever_was_planned_before() {
     use rayon::prelude::*;
-    let scene = scene::arcas11_mission();
-    let plan = aerie::assembly::plan(&scene).unwrap().plan;
-    let model = Model::new(&scene, &plan).unwrap();
-    let domain = MissionDomain::embedded().unwrap();
-    let cost = PlannerCost::new(&domain, &scene, &plan, &model, Limits::default()).unwrap();
+    let arcas = scene::arcas11_mission();
+    let plan = aerie::assembly::plan(&arcas).unwrap().plan;
+    let model = Model::new(&arcas, &plan).unwrap();
     let mut rng = Rng(0x0dd_ba11);
-    let list: Vec<Candidate> = (0..24)
-        .map(|i| candidate(&model, &mut rng, i % 3 == 0))
+    let list: Vec<Candidate> = (0..48)
+        .map(|i| candidate(&model, &mut rng, i % 3 != 0))
         .collect();
-    let once: Vec<Option<f64>> = list.iter().map(|c| cost.plan_makespan(&model, c)).collect();
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(3)
-        .build()
+    // The shortest battery (in 1 s steps) with which a quarter of the list flies, by
+    // the timing model (the planner's makespan, as the tests above show).
+    let with_battery = |b: f64| {
+        let mut s = arcas.clone();
+        s.uavs.iter_mut().for_each(|u| u.battery = b);
+        s
+    };
+    let flies = |s: &Scene| {
+        let m = Model::new(s, &plan).unwrap();
+        let flown = list
+            .iter()
+            .filter(|c| timing::makespan(&m, c).unwrap().is_ok());
+        flown.count()
+    };
+    let short = (10..200)
+        .map(|b| with_battery(b as f64))
+        .find(|s| flies(s) >= list.len() / 4)
         .unwrap();
-    let again: Vec<Option<f64>> = pool.install(|| {
-        list.par_iter()
-            .rev()
-            .map(|c| cost.plan_makespan(&model, c))
-            .collect()
-    });
-    let again: Vec<Option<f64>> = again.into_iter().rev().collect();
-    assert_eq!(once, again);
-    for (c, m) in list.iter().zip(&once) {
-        assert_eq!(*m, timing::makespan(&model, c).unwrap().ok(), "{c:?}");
+    assert!(flies(&short) < list.len(), "{}", short.uavs[0].battery);
+    for scene in [arcas.clone(), short] {
+        let domain = MissionDomain::embedded().unwrap();
+        let cost = PlannerCost::new(&domain, &scene, &plan, &model, Limits::default()).unwrap();
+        let what = format!("battery {}", scene.uavs[0].battery);
+        let fresh: Vec<Option<String>> = list
+            .iter()
+            .map(|c| planned_alone(&domain, &scene, &plan, &model, c))
+            .collect();
+        assert_eq!(fresh.iter().flatten().count(), flies(&scene), "{what}");
+        let reused = |c: &Candidate| cost.plan(&model, c).map(|p| p.jshop2(cost.names()));
+        // one state, in a shuffled order
+        let mut order: Vec<usize> = (0..list.len()).collect();
+        for k in (1..order.len()).rev() {
+            order.swap(k, rng.below(k + 1));
+        }
+        for &i in &order {
+            assert_eq!(reused(&list[i]), fresh[i], "{what}: {:?}", list[i]);
+        }
+        // states shared by three threads, in reverse
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(3)
+            .build()
+            .unwrap();
+        let again: Vec<Option<String>> =
+            pool.install(|| list.par_iter().rev().map(reused).collect());
+        let again: Vec<Option<String>> = again.into_iter().rev().collect();
+        assert_eq!(again, fresh, "{what}");
     }
+}
+
+/// The plan (JSHOP2's text) of the problem written for `candidate` alone, as `aerie mission`
+/// writes and plans it; `None` when it has no plan.
+fn planned_alone(
+    domain: &MissionDomain,
+    scene: &Scene,
+    plan: &aerie::assembly::AssemblyPlan,
+    model: &Model,
+    candidate: &Candidate,
+) -> Option<String> {
+    let assigned = optimise::assignment(model, candidate);
+    let mut ast = problem::generate(scene, plan, &assigned, &domain.name).unwrap();
+    if let Some(order) = &candidate.order {
+        let names: Vec<String> = order.iter().map(|&p| model.parts[p].name.clone()).collect();
+        problem::add_priority(&mut ast, &names);
+    }
+    let text = aerie::syntax::print::problem(&ast);
+    let problem = domain.problem(&Source::new("problem.jshop", text)).unwrap();
+    let planned = domain.plan(problem, Limits::default()).ok()?;
+    Some(planned.plan.jshop2(planned.problem.names()))
 }
