@@ -22,6 +22,12 @@ use rayon::prelude::*;
 #[path = "../tests/support/candidates.rs"]
 mod candidates;
 
+/// The `aerie` binary's allocator (mimalloc, its arena reservation set as the binary sets it):
+/// the optimiser runs in that binary. (Its test runs with the binary's: not here.)
+#[path = "../src/cli/allocator.rs"]
+#[allow(dead_code)]
+mod allocator;
+
 const COUNT: usize = 256;
 
 fn bench(c: &mut Criterion) {

@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 mod allocation;
+mod allocator;
 mod assembly;
 mod json;
 mod mission;
