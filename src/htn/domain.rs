@@ -31,8 +31,18 @@ pub enum Expr {
 /// A logical atom: `(pred args...)`, or a variable bound at run time to such a list.
 #[derive(Clone, Debug)]
 pub enum AtomPat {
-    Pred { pred: Sym, args: Box<[Term]> },
-    Var { var: u32, span: Span },
+    Pred {
+        pred: Sym,
+        args: Box<[Term]>,
+        /// An argument is or holds a call ([`Term::has_call`], known when the domain is
+        /// lowered): a query instantiates such an atom when it is made, and reads any other
+        /// through the binding as written.
+        calls: bool,
+    },
+    Var {
+        var: u32,
+        span: Span,
+    },
 }
 
 /// A sort order for `:sort-by`.
@@ -127,6 +137,9 @@ pub struct Method {
 pub struct Axiom {
     pub pred: Sym,
     pub params: Box<[Term]>,
+    /// A parameter of the head is or holds a call ([`Term::has_call`]): the head is then
+    /// instantiated as a whole before it is matched with a query.
+    pub head_calls: bool,
     pub branches: Box<[(String, Precondition)]>,
     pub vars: Box<[String]>,
     pub span: Span,

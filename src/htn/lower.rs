@@ -137,6 +137,7 @@ impl Lowerer<'_> {
                 let args = self.terms(&p.args)?.into_boxed_slice();
                 AtomPat::Pred {
                     pred: self.symbols.intern(&p.pred.name),
+                    calls: args.iter().any(Term::has_call),
                     args,
                 }
             }
@@ -385,10 +386,11 @@ pub fn domain(d: &ast::DomainAst) -> Result<Domain, PlanError> {
                     .collect::<Result<_, PlanError>>()?;
                 let vars = lw.take_vars();
                 // An axiom with a variable head is accepted and never used.
-                if let AtomPat::Pred { pred, args } = head {
+                if let AtomPat::Pred { pred, args, calls } = head {
                     axioms.push(Axiom {
                         pred,
                         params: args,
+                        head_calls: calls,
                         branches,
                         vars,
                         span: a.span,

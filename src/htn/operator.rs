@@ -20,7 +20,7 @@ type Args = SmallVec<[Term; 8]>;
 fn resolve(a: &AtomPat, b: &Bindings, cx: &Ctx<'_>, buf: &mut Args) -> Result<Sym, PlanError> {
     buf.clear();
     Ok(match a {
-        AtomPat::Pred { pred, args } => {
+        AtomPat::Pred { pred, args, .. } => {
             for t in args.iter() {
                 // instantiate's common cases inline: 1% fewer instructions on the MTP bench
                 buf.push(match t {

@@ -21,7 +21,7 @@ use std::rc::Rc;
 
 mod atom;
 pub use atom::AtomIt;
-use atom::{Query, atom_it, fused, raw_query};
+use atom::{Query, atom_it, fused};
 
 /// A user comparator for `:sort-by`: compares the values of the sort variable in two bindings.
 pub type Comparator = Rc<dyn Fn(&Term, &Term) -> Ordering>;
@@ -192,8 +192,10 @@ pub fn make<'d>(
         },
         Expr::Atom(a) => {
             let (pred, query) = match a {
-                AtomPat::Pred { pred, args } if raw_query(args) => (*pred, Query::Raw(e)),
-                AtomPat::Pred { pred, args } => {
+                AtomPat::Pred {
+                    pred, calls: false, ..
+                } => (*pred, Query::Raw(e)),
+                AtomPat::Pred { pred, args, .. } => {
                     let v = instantiate_all(args, b, cx.fns)?;
                     (*pred, Query::Owned(v.into_boxed_slice()))
                 }

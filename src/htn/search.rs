@@ -74,6 +74,11 @@ pub(crate) struct Following<'a> {
     pub bound: bool,
 }
 
+/// The frames the search's stack holds before it first grows: growing it a doubling at a time
+/// to the 188 frames of an arcas11 mission copied its frames 7 times per plan (1.8% of a
+/// planner-in-the-loop candidate's instructions).
+const FRAMES: usize = 256;
+
 /// [`search`]; with `following`, every operator instance applied must be the next step of the
 /// plan it follows, a plan counts only when the follower says it is complete, and the furthest
 /// point reached is kept.
@@ -101,7 +106,7 @@ pub(crate) fn search_following<'a, 'd>(
     let mut best: Option<Plan> = None;
     let mut limit = None;
     let mut dead_end: Option<DeadEnd> = None;
-    let mut frames: Vec<Frame<'d>> = Vec::new();
+    let mut frames: Vec<Frame<'d>> = Vec::with_capacity(FRAMES);
     let first = root.first(&[]);
     let prims = match s.follow.as_deref() {
         Some(fw) => follow::primitives(&root, fw),

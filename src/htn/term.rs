@@ -183,6 +183,16 @@ impl Term {
         }
     }
 
+    /// Whether the term is or holds a call (evaluated, and possibly failing, when it is
+    /// instantiated).
+    pub fn has_call(&self) -> bool {
+        match self {
+            Term::Call(_) => true,
+            Term::List(l) => l.items().iter().any(Term::has_call) || l.tail.has_call(),
+            Term::Sym(_) | Term::Num(_) | Term::Nil | Term::Var(_) => false,
+        }
+    }
+
     /// Whether the term nests lists (and calls) more than `max` deep, as its text does: `a` is
     /// 0 deep, `(a (b))` 2. Looks no deeper than `max + 1` levels.
     pub fn deeper_than(&self, max: usize) -> bool {

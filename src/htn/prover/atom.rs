@@ -54,11 +54,12 @@ fn raw_args(e: &Expr) -> &[Term] {
 /// boxed iterator for the disjunct.
 pub(super) fn fused(items: &[Expr], cx: &Ctx<'_>) -> Option<Sym> {
     match items {
-        [Expr::Atom(AtomPat::Pred { pred, args }), test]
-            if raw_query(args) && is_test(test) && cx.dom.axioms_for(*pred).is_empty() =>
-        {
-            Some(*pred)
-        }
+        [
+            Expr::Atom(AtomPat::Pred {
+                pred, calls: false, ..
+            }),
+            test,
+        ] if is_test(test) && cx.dom.axioms_for(*pred).is_empty() => Some(*pred),
         _ => None,
     }
 }
@@ -71,19 +72,6 @@ struct AxiomIt<'d> {
     /// The iterator of the branch being tried (in the box of the axiom's iterator: no box of
     /// its own).
     cur: Option<PreIt<'d>>,
-}
-
-/// Whether the atom's arguments can be matched as written (see [`Query::Raw`]): anything
-/// but a call (a call is evaluated, and may fail, when the query is made).
-pub(super) fn raw_query(args: &[Term]) -> bool {
-    fn raw(t: &Term) -> bool {
-        match t {
-            Term::Call(_) => false,
-            Term::List(l) => l.items().iter().all(raw) && raw(&l.tail),
-            _ => true,
-        }
-    }
-    args.iter().all(raw)
 }
 
 /// The value of a variable if bound.
@@ -357,7 +345,7 @@ impl<'d> AxiomIt<'d> {
         };
         // `AxiomIt::new` matched the head with the query: the arities agree.
         debug_assert_eq!(args.len(), params.len());
-        if !raw_query(params) {
+        if self.ax.head_calls {
             // The whole head first: a call in it that fails is an error whatever matches.
             let head =
                 instantiate_all(params, &self.own, f).map_err(|e| e.in_scope(&self.ax.vars))?;

@@ -90,7 +90,7 @@ impl Instance<'_> {
 fn expr_reads(e: &Expr, b: &Bindings, f: &Functions, out: &mut Vec<(Sym, Vec<Term>)>) {
     match e {
         Expr::And(items) => items.iter().for_each(|i| expr_reads(i, b, f, out)),
-        Expr::Atom(AtomPat::Pred { pred, args }) => {
+        Expr::Atom(AtomPat::Pred { pred, args, .. }) => {
             if let Ok(a) = instantiate_all(args, b, f) {
                 out.push((*pred, a));
             }
@@ -108,7 +108,7 @@ fn effect_writes(
     match e {
         Effects::List(items) => {
             for i in items.iter() {
-                if let Effect::Atom(AtomPat::Pred { pred, args }) = i {
+                if let Effect::Atom(AtomPat::Pred { pred, args, .. }) = i {
                     out.push((*pred, instantiate_all(args, b, f)?));
                 }
             }
