@@ -105,12 +105,15 @@ fn allocate_never_writes_over_its_input() {
 
 #[test]
 fn allocate_reports_bad_settings_and_plans() {
+    // a setting out of range is a bad command line (the library's own check,
+    // `aerie::allocation::setting`, is tests/allocation's)
     aerie()
         .args(["allocate", "--history", "0"])
         .assert()
-        .failure()
-        .stderr(predicate::str::contains("aerie::allocation::setting"))
-        .stderr(predicate::str::contains("`history` = 0"));
+        .code(2)
+        .stderr(predicate::str::contains(
+            "`0` is not a history length: 1 to 16777216 steps",
+        ));
     let dir = tempfile::tempdir().unwrap();
     let plan = dir.path().join("plan.xml");
     std::fs::write(
