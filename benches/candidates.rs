@@ -37,6 +37,12 @@ use std::time::{Duration, Instant};
 #[path = "../tests/support/candidates.rs"]
 mod candidates;
 
+/// The `aerie` binary's allocator (mimalloc, its arena reservation set as the binary sets it):
+/// the optimiser runs in that binary. (Its test runs with the binary's: not here.)
+#[path = "../src/cli/allocator.rs"]
+#[allow(dead_code)]
+mod allocator;
+
 const COUNT: usize = 256;
 
 /// arcas11's least makespan with 4 UAVs, proven by the exact mode (`tests/mission/exact.rs`).
