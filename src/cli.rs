@@ -9,9 +9,11 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 mod allocation;
+mod allocator;
 mod assembly;
 mod json;
 mod mission;
+mod numbers;
 mod plan;
 mod progress;
 mod read;
