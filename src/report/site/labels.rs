@@ -240,9 +240,17 @@ mod tests {
                 assert!(!a.bounds.overlaps(&b.bounds), "two labels overlap");
             }
         }
-        // The first is where a lone label goes (above right, no leader); crowded ones move out.
-        assert!(placed[0].leader.is_none() && placed[0].bounds.x0 > marks[0].x1);
+        // Crowded ones move out, with a leader line.
         assert!(placed.iter().any(|p| p.leader.is_some()));
+    }
+
+    #[test]
+    fn a_lone_label_goes_above_right_of_its_mark() {
+        let mut layout = Layout::new(Boxed::around([0.0, 0.0], 100.0, 100.0));
+        let mark = Boxed::around([0.0, 0.0], 4.5, 4.5);
+        layout.block(mark);
+        let p = layout.near(mark, 20.0, 10.0);
+        assert!(p.leader.is_none() && p.bounds.x0 > mark.x1 && p.bounds.y0 < mark.y0);
     }
 
     #[test]
