@@ -132,10 +132,14 @@ fn control_characters_in_the_input_line_are_shown_not_sent() {
     p.send("\x1b[200~(a\x07b\x08c\x1b[2J)\x1b[201~").unwrap();
     p.send("\x16\x1bc").unwrap();
     p.send_line("").unwrap();
-    p.send_line(":quit").unwrap();
     // Everything the REPL wrote from the first prompt on: the line as edited, its answer
-    // (rexpect reads bytes as Latin-1).
-    let shown = p.exp_eof().unwrap();
+    // (rexpect reads bytes as Latin-1). `:quit` only once the entry is answered: sent earlier,
+    // under load it can reach rustyline while it still reads the entry's keys.
+    let answer = "aerie::repl::no_domain";
+    let mut shown = p.exp_string(answer).expect("the entry's answer");
+    shown.push_str(answer);
+    p.send_line(":quit").unwrap();
+    shown.push_str(&p.exp_eof().unwrap());
     let latin1 = |s: &str| s.bytes().map(char::from).collect::<String>();
     for picture in ["\u{2407}", "\u{2408}"] {
         let reversed = latin1(&format!("\x1b[7m{picture}\x1b[27m"));
