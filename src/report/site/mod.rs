@@ -472,31 +472,25 @@ pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOp
 fn grid(w: &mut String, lo: [f64; 2], hi: [f64; 2], frame: &Frame) {
     let step = nice((hi[0] - lo[0]).max(hi[1] - lo[1]) / 12.0);
     let _ = writeln!(w, r##"<g class="grid" stroke="#eceff2" stroke-width="1">"##);
-    let mut gx = (lo[0] / step).ceil() * step;
-    while gx <= hi[0] {
-        let (a, b) = (frame.xy(gx, lo[1]), frame.xy(gx, hi[1]));
-        let _ = writeln!(
-            w,
-            r#"<line x1="{}" y1="{}" x2="{}" y2="{}"/>"#,
-            num(a[0]),
-            num(a[1]),
-            num(b[0]),
-            num(b[1])
-        );
-        gx += step;
-    }
-    let mut gy = (lo[1] / step).ceil() * step;
-    while gy <= hi[1] {
-        let (a, b) = (frame.xy(lo[0], gy), frame.xy(hi[0], gy));
-        let _ = writeln!(
-            w,
-            r#"<line x1="{}" y1="{}" x2="{}" y2="{}"/>"#,
-            num(a[0]),
-            num(a[1]),
-            num(b[0]),
-            num(b[1])
-        );
-        gy += step;
+    // Vertical lines (axis 0), then horizontal ones (axis 1), at multiples of the step.
+    for axis in 0..2 {
+        let mut at = (lo[axis] / step).ceil() * step;
+        while at <= hi[axis] {
+            let (a, b) = if axis == 0 {
+                (frame.xy(at, lo[1]), frame.xy(at, hi[1]))
+            } else {
+                (frame.xy(lo[0], at), frame.xy(hi[0], at))
+            };
+            let _ = writeln!(
+                w,
+                r#"<line x1="{}" y1="{}" x2="{}" y2="{}"/>"#,
+                num(a[0]),
+                num(a[1]),
+                num(b[0]),
+                num(b[1])
+            );
+            at += step;
+        }
     }
     let _ = writeln!(w, "</g>");
 }
