@@ -2,20 +2,15 @@
 //! value out of range, negative, NaN, infinite or absurd is a bad command line (exit 2) naming
 //! the option and the range, before any work; a limit of 0 is a limit, not "none".
 
-use assert_cmd::Command;
+use crate::run;
 
-const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 const DOMAIN: &str = "domains/delivery.jshop";
 const PROBLEM: &str = "problems/delivery.jshop";
 
-/// `aerie ARGS` from the crate root: (exit code, standard output, standard error).
+/// [`run::aerie`] with `&str` arguments: (exit code, standard output, standard error).
 fn aerie(args: &[&str]) -> (Option<i32>, String, String) {
-    let out = Command::cargo_bin("aerie")
-        .unwrap()
-        .current_dir(ROOT)
-        .args(args)
-        .output()
-        .unwrap();
+    let args: Vec<run::Arg> = args.iter().map(|a| a as run::Arg).collect();
+    let out = run::aerie(&args);
     let text = |b: Vec<u8>| String::from_utf8_lossy(&b).into_owned();
     (out.status.code(), text(out.stdout), text(out.stderr))
 }

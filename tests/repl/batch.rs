@@ -158,7 +158,7 @@ fn time_script() {
 }
 
 /// The output of each entry of a transcript, by the entry's first line.
-fn outputs(transcript: &str) -> Vec<(&str, &str)> {
+pub(crate) fn outputs(transcript: &str) -> Vec<(&str, &str)> {
     transcript
         .split("aerie> ")
         .skip(1)

@@ -3,6 +3,7 @@
 //! script's exit code is 1); a script that cannot be read is an error on standard error naming
 //! it, with the exit code of unreadable input (1), before any entry runs.
 
+use crate::batch::outputs;
 use assert_cmd::Command;
 use std::path::Path;
 
@@ -21,15 +22,6 @@ fn repl(args: &[&str], stdin: impl Into<Vec<u8>>) -> (Option<i32>, String, Strin
         .unwrap();
     let text = |b: Vec<u8>| String::from_utf8(b).unwrap();
     (out.status.code(), text(out.stdout), text(out.stderr))
-}
-
-/// The output of each entry of a transcript: (the entry's first line, what it printed).
-fn outputs(transcript: &str) -> Vec<(&str, &str)> {
-    transcript
-        .split("aerie> ")
-        .skip(1)
-        .map(|e| e.split_once('\n').unwrap_or((e, "")))
-        .collect()
 }
 
 const TINY: &str = "(defdomain tiny ((:operator (!a ?x) () () ((done ?x)))))";

@@ -32,6 +32,12 @@ fn chromium() -> Option<PathBuf> {
         .find(|p| p.is_file())
 }
 
+/// Evaluates `js` in the page, an expression that returns `JSON.stringify(...)`, and parses it.
+fn json(tab: &headless_chrome::Tab, js: &str) -> Value {
+    let text = tab.evaluate(js, false).unwrap().value.unwrap();
+    serde_json::from_str(text.as_str().unwrap()).unwrap()
+}
+
 /// Where each UAV is at `t`, from schedule.json alone: on the `!move`/`!move2` step it flies
 /// then (between its two location arguments), else where its last one ended, else at home.
 fn expected_place(schedule: &Schedule, scene: &aerie::scene::Scene, uav: &str, t: f64) -> [f64; 2] {
@@ -245,8 +251,7 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
         tab.evaluate(&format!("location.hash = 't={t}'"), false)
             .unwrap();
         let state: Value = loop {
-            let v = tab.evaluate(STATE, false).unwrap().value.unwrap();
-            let v: Value = serde_json::from_str(v.as_str().unwrap()).unwrap();
+            let v = json(&tab, STATE);
             // The time shown, and the parts' fades (CSS transitions) over.
             if (v["time"].as_f64().unwrap() - t).abs() < 1e-9 && v["settled"] == true {
                 break v;
@@ -302,8 +307,7 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
         // No label on the site map covers another, a marker or a UAV (the UAVs' names are
         // placed around them as they fly): "uav1" used to sit on "stock area A" and "uav3"
         // on station 5 at half the makespan.
-        let overlaps = tab.evaluate(OVERLAPS, false).unwrap().value.unwrap();
-        let overlaps: Vec<String> = serde_json::from_str(overlaps.as_str().unwrap()).unwrap();
+        let overlaps: Vec<String> = serde_json::from_value(json(&tab, OVERLAPS)).unwrap();
         assert!(overlaps.is_empty(), "{name} (t = {t}): {overlaps:#?}");
         // The window shows the figures just below the sticky header (the slider and clock).
         tab.evaluate(
@@ -332,9 +336,9 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
     // The site map fills its figure's width (it was drawn at its own 1,000 px in a figure
     // about 1,420 px wide, labels of 9 px): in this 1,500 px window at 1.35 times that or more,
     // the smallest label (9 px) 12 px or more.
-    let fit: Value = serde_json::from_str(
-        tab.evaluate(
-            r#"(() => { const svg = document.querySelector('#fig-site svg.site');
+    let fit = json(
+        &tab,
+        r#"(() => { const svg = document.querySelector('#fig-site svg.site');
                  const fig = document.getElementById('fig-site');
                  const inner = fig.clientWidth - parseFloat(getComputedStyle(fig).paddingLeft)
                      - parseFloat(getComputedStyle(fig).paddingRight);
@@ -342,15 +346,7 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
                  return JSON.stringify({inner, width: shown.width,
                      scale: shown.width / svg.viewBox.baseVal.width,
                      aspect: (shown.width / shown.height) / (svg.viewBox.baseVal.width / svg.viewBox.baseVal.height)}); })()"#,
-            false,
-        )
-        .unwrap()
-        .value
-        .unwrap()
-        .as_str()
-        .unwrap(),
-    )
-    .unwrap();
+    );
     let (inner, width) = (
         fit["inner"].as_f64().unwrap(),
         fit["width"].as_f64().unwrap(),
@@ -383,21 +379,13 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
     }
 
     // Hovering a step of the Gantt chart shows its operator, arguments, start and duration.
-    let tip: Value = serde_json::from_str(
-        tab.evaluate(
-            r#"(() => { const r = document.querySelector('#fig-gantt g.steps rect[data-step]');
+    let tip = json(
+        &tab,
+        r#"(() => { const r = document.querySelector('#fig-gantt g.steps rect[data-step]');
                  r.dispatchEvent(new MouseEvent('mouseover', {bubbles: true, clientX: 10, clientY: 10}));
                  const t = document.getElementById('tip');
                  return JSON.stringify({step: Number(r.dataset.step), hidden: t.hidden, text: t.textContent}); })()"#,
-            false,
-        )
-        .unwrap()
-        .value
-        .unwrap()
-        .as_str()
-        .unwrap(),
-    )
-    .unwrap();
+    );
     let step = &schedule.steps[tip["step"].as_u64().unwrap() as usize];
     let text = tip["text"].as_str().unwrap();
     assert_eq!(tip["hidden"], false);
