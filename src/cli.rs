@@ -113,8 +113,8 @@ impl From<ForallArg> for aerie::htn::ForallMode {
 struct Cli {
     #[command(subcommand)]
     command: Command,
-    /// The largest input file read, in bytes or with K, M, G (default 256M); inputs must be
-    /// regular files.
+    /// The largest input file read, in bytes or with K, M, G, T: 1 byte to 1T (default 256M);
+    /// inputs must be regular files.
     #[arg(
         long,
         global = true,

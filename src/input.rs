@@ -303,30 +303,52 @@ fn json_depth(text: &str) -> usize {
     deepest
 }
 
-/// Reads a size such as `1048576`, `512K`, `256M` or `2G` (powers of 1024).
+/// The largest input size limit: 1T (a file that large would not fit in any machine's memory
+/// as text; a larger limit is the same as none).
+pub const LARGEST_MAX_SIZE: u64 = 1 << 40;
+
+/// Reads an input size limit such as `1048576`, `512K`, `256M` or `2G` (powers of 1024; `B`,
+/// `KB`, `KiB`, ... are the same): from 1 byte (0 would refuse every input but an empty one)
+/// to [`LARGEST_MAX_SIZE`].
 pub fn parse_size(text: &str) -> Result<u64, String> {
     let t = text.trim();
     let (digits, unit) = match t.char_indices().find(|(_, c)| !c.is_ascii_digit()) {
         Some((i, _)) => t.split_at(i),
         None => (t, ""),
     };
-    let shift = match unit.to_ascii_uppercase().trim_end_matches(['B', 'I']) {
-        "" => 0,
-        "K" => 10,
-        "M" => 20,
-        "G" => 30,
-        "T" => 40,
-        _ => {
-            return Err(format!(
-                "`{text}` is not a size (bytes, or a number with K, M, G or T)"
-            ));
-        }
+    let unit = unit.to_ascii_uppercase();
+    let prefix = unit
+        .strip_suffix("IB")
+        .or_else(|| unit.strip_suffix('B'))
+        .filter(|p| !p.is_empty())
+        .unwrap_or(&unit);
+    let not_a_size = || format!("`{text}` is not a size (bytes, or a number with K, M, G or T)");
+    let shift = match (prefix, unit.as_str()) {
+        (_, "" | "B") => 0,
+        ("K", _) => 10,
+        ("M", _) => 20,
+        ("G", _) => 30,
+        ("T", _) => 40,
+        _ => return Err(not_a_size()),
     };
-    let n: u64 = digits
-        .parse()
-        .map_err(|_| format!("`{text}` is not a size (bytes, or a number with K, M, G or T)"))?;
-    n.checked_mul(1 << shift)
-        .ok_or_else(|| format!("`{text}` is too large a size"))
+    if digits.is_empty() {
+        return Err(not_a_size());
+    }
+    // All digits: a number that does not parse is beyond u64.
+    match digits
+        .parse::<u64>()
+        .ok()
+        .and_then(|n| n.checked_mul(1 << shift))
+    {
+        Some(0) => Err(format!(
+            "`{text}` is too small a size limit: the smallest is 1 byte (0 would refuse every \
+             input but an empty one)"
+        )),
+        Some(n) if n <= LARGEST_MAX_SIZE => Ok(n),
+        _ => Err(format!(
+            "`{text}` is too large a size limit: the largest is 1T ({LARGEST_MAX_SIZE} bytes)"
+        )),
+    }
 }
 
 /// The longest time limit: 1e9 s, about 31 years (a longer one is the same as none).
@@ -406,7 +428,29 @@ mod tests {
         assert_eq!(parse_size("3MiB"), Ok(3 << 20));
         assert!(parse_size("2X").is_err());
         assert!(parse_size("").is_err());
-        assert!(parse_size("99999999999T").is_err());
+        assert_eq!(parse_size("1kb"), Ok(1 << 10));
+        assert_eq!(parse_size("7B"), Ok(7));
+        assert_eq!(parse_size("1T"), Ok(LARGEST_MAX_SIZE));
+        for bad in ["2X", "1IB", "1KIIB", "1BB", "K", "-1", "1.5M"] {
+            assert!(
+                parse_size(bad).unwrap_err().contains("is not a size"),
+                "{bad}"
+            );
+        }
+        for zero in ["0", "0K", "000"] {
+            assert!(
+                parse_size(zero)
+                    .unwrap_err()
+                    .contains("the smallest is 1 byte")
+            );
+        }
+        for huge in ["1025G", "2T", "99999999999T", "18446744073709551616"] {
+            let e = parse_size(huge).unwrap_err();
+            assert!(
+                e.contains("too large a size limit: the largest is 1T"),
+                "{huge}: {e}"
+            );
+        }
     }
 
     #[test]

@@ -19,6 +19,10 @@
 use std::cell::Cell;
 use std::sync::OnceLock;
 
+/// The largest memory budget a user gives, in MiB (`aerie plan --max-memory`, the scene's
+/// `[planner] max_memory`): 1e9 MiB, about 950 TiB (a larger one is the same as none).
+pub const MAX_MIB: u64 = 1_000_000_000;
+
 /// The memory budget of a search ([`crate::htn::Planner::memory_limit`], the scene's
 /// `[planner] max_memory`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -27,7 +31,8 @@ pub enum MemoryLimit {
     #[default]
     Auto,
     /// At most this many bytes more than the process held when the search started (and the
-    /// address-space limit if set).
+    /// address-space limit if set). `Bytes(0)` stops a search at its first tick (as a node or
+    /// time limit of 0), before any node.
     Bytes(u64),
     /// No memory check at all.
     Unlimited,

@@ -21,6 +21,18 @@ pub fn fleet(text: &str) -> Result<usize, String> {
     }
 }
 
+/// A memory budget in MiB (`aerie plan --max-memory`), 0 to [`aerie::memory::MAX_MIB`] (0
+/// stops the search at once, as a node or time limit of 0).
+pub fn memory_mib(text: &str) -> Result<u64, String> {
+    let max = aerie::memory::MAX_MIB;
+    match text.trim().parse::<u64>() {
+        Ok(n) if n <= max => Ok(n),
+        _ => Err(format!(
+            "`{text}` is not a memory limit: a whole number of MiB from 0 to {max}"
+        )),
+    }
+}
+
 /// The largest balance weight: 1e9 s of travel per unit of imbalance (as good as balance
 /// alone; more would make the scores lose the travel's seconds).
 pub const MAX_BALANCE_WEIGHT: f64 = 1e9;
@@ -62,6 +74,11 @@ mod tests {
         assert_eq!(balance_weight("0"), Ok(0.0));
         for bad in ["-1", "NaN", "inf", "1e10", "x"] {
             assert!(balance_weight(bad).is_err(), "{bad}");
+        }
+        assert_eq!(memory_mib("0"), Ok(0));
+        assert_eq!(memory_mib("1000000000"), Ok(1_000_000_000));
+        for bad in ["1000000001", "-1", "1.5", "2G", "99999999999999999999", ""] {
+            assert!(memory_mib(bad).is_err(), "{bad}");
         }
         assert_eq!(history("16777216"), Ok(1 << 24));
         assert!(history("0").is_err() && history("16777217").is_err());

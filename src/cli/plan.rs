@@ -95,10 +95,10 @@ pub struct PlanArgs {
     /// Stop when the search stack gets this deep (exit code 4).
     #[arg(long, value_name = "N")]
     pub max_depth: Option<usize>,
-    /// Stop when the planner has taken this many MiB more memory (exit code 4). Default:
-    /// three quarters of the memory available on the machine, and below the process's
-    /// address-space limit (`ulimit -v`) when one is set.
-    #[arg(long, value_name = "MIB")]
+    /// Stop when the planner has taken this many MiB more memory (exit code 4; 0 stops at
+    /// once). Default: three quarters of the memory available on the machine, and below the
+    /// process's address-space limit (`ulimit -v`) when one is set.
+    #[arg(long, value_name = "MIB", value_parser = super::numbers::memory_mib)]
     pub max_memory: Option<u64>,
     /// No progress line (it shows only on a terminal, for searches over a second).
     #[arg(long)]
@@ -192,7 +192,7 @@ fn run_here(args: &PlanArgs) -> Exit {
         planner.max_depth(n);
     }
     if let Some(mb) = args.max_memory {
-        planner.memory_limit(MemoryLimit::Bytes(mb.saturating_mul(1 << 20)));
+        planner.memory_limit(MemoryLimit::Bytes(mb << 20));
     }
     planner.cancel_on(progress::ctrl_c());
     if args.optimal == Some(OptimalArg::Makespan) {

@@ -53,12 +53,15 @@ impl Default for Guard {
 
 impl Guard {
     /// The limits of `opts`, the time limit counted from `start`; the memory budget's base is
-    /// the process's memory now. A time limit of 0 is looked at on the first tick (the search
-    /// stops at once, as with `max_nodes` 0), not after the first [`TICKS`].
+    /// the process's memory now. A time limit of 0 and a memory budget of 0 bytes are looked at
+    /// on the first tick (the search stops at once, as with `max_nodes` 0), not after the
+    /// first [`TICKS`] (or [`MEMORY_EVERY`] times as many).
     pub fn new(opts: &SearchOptions, start: Instant) -> Guard {
-        let at_once = opts.time_limit == Some(Duration::ZERO);
+        let no_memory = opts.memory == memory::MemoryLimit::Bytes(0);
+        let at_once = opts.time_limit == Some(Duration::ZERO) || no_memory;
         Guard {
             ticks: Cell::new(if at_once { 0 } else { TICKS }),
+            rounds: Cell::new(if no_memory { MEMORY_EVERY - 1 } else { 0 }),
             deadline: opts.time_limit.and_then(|t| start.checked_add(t)),
             cancel: opts.cancel.clone(),
             memory: memory::Meter::start(opts.memory),

@@ -130,6 +130,9 @@ pub(crate) fn search_following<'a, 'd>(
     } else if !s.within_bound(&root, prims)? {
     } else if !take_node(&mut run.nodes_left) {
         limit = Some(Limit::Nodes);
+    } else if let Err(e) = cx.guard.tick() {
+        // The root is a node as every other: a limit of 0 stops the search before it.
+        limit = e.limit;
     } else {
         frames.push(Frame {
             net: root,

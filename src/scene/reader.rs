@@ -8,7 +8,7 @@ use super::{
     AssemblySettings, Direction, Durations, Ground, Location, LocationKind, Part, PartShape, Scene,
     Uav,
 };
-use crate::memory::MemoryLimit;
+use crate::memory::{self, MemoryLimit};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use serde::Deserialize;
 use std::collections::HashMap;
@@ -410,7 +410,7 @@ impl Reader<'_> {
             s.time_limit = self.number(v, "time_limit", 0.001, 1e6)?;
         }
         if let Some(v) = &p.max_memory {
-            let mib = self.number(v, "max_memory", 1.0, 1e9)?;
+            let mib = self.number(v, "max_memory", 1.0, memory::MAX_MIB as f64)?;
             s.max_memory = MemoryLimit::Bytes((mib * 1024.0 * 1024.0) as u64);
         }
         if let Some(v) = &p.solver_iterations {

@@ -28,7 +28,14 @@ fn out_of_range_numbers_are_bad_command_lines() {
         (&plan, "--plans", "0", "not a positive number or `all`"),
         (&plan, "--max-nodes", "-1", "invalid digit"),
         (&plan, "--max-depth", "1.5", "invalid digit"),
-        (&plan, "--max-memory", "99999999999999999999", "too large"),
+        (
+            &plan,
+            "--max-memory",
+            "99999999999999999999",
+            "is not a memory limit: a whole number of MiB from 0 to 1000000000",
+        ),
+        (&plan, "--max-memory", "1000000001", "is not a memory limit"),
+        (&plan, "--max-memory", "2G", "is not a memory limit"),
         (&validate, "--time-limit", "inf", secs),
         (
             &["gantt", "plans.json", "-o", "x.svg"],
@@ -104,7 +111,31 @@ fn out_of_range_numbers_are_bad_command_lines() {
             &["check", DOMAIN],
             "--max-input-size",
             "99999999T",
-            "too large a size",
+            "too large a size limit: the largest is 1T",
+        ),
+        (
+            &["check", DOMAIN],
+            "--max-input-size",
+            "2T",
+            "the largest is 1T",
+        ),
+        (
+            &["check", DOMAIN],
+            "--max-input-size",
+            "0",
+            "the smallest is 1 byte",
+        ),
+        (
+            &["check", DOMAIN],
+            "--max-input-size",
+            "0K",
+            "the smallest is 1 byte",
+        ),
+        (
+            &["check", DOMAIN],
+            "--max-input-size",
+            "1KBB",
+            "is not a size",
         ),
     ];
     for (line, option, value, says) in cases {

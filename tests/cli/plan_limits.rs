@@ -54,6 +54,34 @@ fn endless_recursion_ends_at_the_memory_limit() {
 }
 
 #[test]
+fn a_memory_limit_of_zero_stops_at_once_as_every_limit_of_zero() {
+    // A one-node search ends long before its memory would first be measured; a budget of 0
+    // is still a limit (as `--max-nodes 0` and `--time-limit 0`), not a search that finishes.
+    for limit in [
+        ["--max-memory", "0"],
+        ["--max-nodes", "0"],
+        ["--time-limit", "0"],
+    ] {
+        let out = plan(
+            "(defdomain d ((:operator (!s) () () ())))",
+            "(defproblem p d () ((!s)))",
+            &limit,
+        );
+        stopped(&out, &["search stopped: the", "after 0 nodes"]);
+        assert!(out.stdout.is_empty(), "{limit:?}");
+    }
+    let out = plan(
+        "(defdomain d ((:operator (!s) () () ())))",
+        "(defproblem p d () ((!s)))",
+        &["--max-memory", "0"],
+    );
+    stopped(
+        &out,
+        &["search stopped: the memory limit (0 MiB of memory) reached after 0 nodes"],
+    );
+}
+
+#[test]
 fn the_default_memory_budget_respects_the_address_space_limit() {
     let dir = tempfile::tempdir().unwrap();
     let d = write(

@@ -241,6 +241,9 @@ fn inputs_over_the_size_limit_are_refused() {
     assert!(o.status.success());
     let o = aerie(&[&"plan", &DOMAIN, &PROBLEM, &"--max-input-size", &"lots"]);
     fails(&o, 2, &["not a size"]);
+    // A limit of 0 would refuse every input: a bad command line, from the variable too.
+    let o = aerie_with(&[&"check", &DOMAIN], &[("AERIE_MAX_INPUT_SIZE", "0")]);
+    fails(&o, 2, &["the smallest is 1 byte"]);
 }
 
 #[test]

@@ -2,7 +2,7 @@
 //! exact node counts, costs saved and restored (never subtracted), NaN and negative costs as
 //! errors, plans streamed as found.
 
-use aerie::htn::{Domain, Limit, PlanCount, Planner, Problem, java_double};
+use aerie::htn::{Budget, Domain, Limit, MemoryLimit, PlanCount, Planner, Problem, java_double};
 use aerie::syntax::Source;
 use std::ops::ControlFlow;
 use std::sync::Arc;
@@ -75,6 +75,33 @@ fn max_nodes_explores_exactly_that_many_nodes() {
         let sol = Planner::new(&d).max_nodes(n).solve(&p).unwrap();
         assert_eq!(sol.limit, Some(Limit::Nodes));
         assert_eq!(sol.stats.nodes, n, "--max-nodes {n}");
+    }
+}
+
+#[test]
+fn a_limit_of_zero_stops_the_search_before_its_first_node() {
+    // Every limit alike: a node limit, a time limit and a memory budget of 0 stop a search
+    // that would find its one-step plan at once (the memory is otherwise measured only every
+    // TICKS * MEMORY_EVERY ticks, long after this search has ended).
+    let (d, p) = parse(
+        "(defdomain d ((:operator (!s) () () ())))",
+        "(defproblem p d () ((!s)))",
+    );
+    let limits = [
+        Limit::Nodes,
+        Limit::Time,
+        Limit::Memory(Budget::Resident(0)),
+    ];
+    for limit in limits {
+        let mut planner = Planner::new(&d);
+        match limit {
+            Limit::Nodes => planner.max_nodes(0),
+            Limit::Time => planner.time_limit(Duration::ZERO),
+            _ => planner.memory_limit(MemoryLimit::Bytes(0)),
+        };
+        let sol = planner.solve(&p).unwrap();
+        assert_eq!(sol.limit, Some(limit));
+        assert!(sol.plans.is_empty() && sol.stats.nodes == 0, "{limit:?}");
     }
 }
 
