@@ -6,16 +6,20 @@
 //! Control characters never reach the terminal from the input line: pasted ones are shown as
 //! control pictures (`␇`, `␛`; `input::highlight`), quoted insert (Ctrl-V, Ctrl-Q), the one
 //! way to type a raw ESC, is off, and history entries and file names are recalled or completed
-//! with their control characters as pictures or not at all.
+//! with their control characters as pictures or not at all. Nor do the invisible ones (bidi
+//! controls, zero-width characters) that could reorder or hide the line: they are left out,
+//! the character after each is marked, and a note after the entry names them
+//! (`(invisible: \u{202e} at col 4)`).
 
 use super::input;
 use super::session::{Flow, Session};
 use rustyline::completion::{Completer, FilenameCompleter, Pair};
 use rustyline::error::ReadlineError;
 use rustyline::highlight::{CmdKind, Highlighter};
+use rustyline::hint::{Hint, Hinter};
 use rustyline::history::FileHistory;
 use rustyline::validate::{ValidationContext, ValidationResult, Validator};
-use rustyline::{Cmd, Config, Context, Editor, GraphemeClusterMode, Helper, Hinter, KeyEvent};
+use rustyline::{Cmd, Config, Context, Editor, GraphemeClusterMode, Helper, KeyEvent};
 use std::borrow::Cow;
 use std::cell::RefCell;
 use std::path::PathBuf;
@@ -27,7 +31,7 @@ pub fn history_path() -> Option<PathBuf> {
     dirs::data_dir().map(|d| d.join("aerie").join("history"))
 }
 
-#[derive(Helper, Hinter)]
+#[derive(Helper)]
 struct ReplHelper {
     files: FilenameCompleter,
     /// Commands and the names of the session, refreshed after every entry.
@@ -47,7 +51,7 @@ impl Completer for ReplHelper {
         let t = before.trim_start();
         if [":load ", ":save "].iter().any(|c| t.starts_with(c)) {
             let (start, mut found) = self.files.complete(line, pos, ctx)?;
-            found.retain(|p| input::pictured(&p.replacement) == p.replacement.as_str());
+            found.retain(|p| !p.replacement.chars().any(crate::syntax::hidden));
             return Ok((start, found));
         }
         let start = before
@@ -71,9 +75,35 @@ impl Completer for ReplHelper {
     }
 }
 
+/// The note after an entry that holds invisible characters (`input::invisible_note`): shown,
+/// never inserted (a hint's completion would put it into the line on Right or End).
+struct Note(String);
+
+impl Hint for Note {
+    fn display(&self) -> &str {
+        &self.0
+    }
+
+    fn completion(&self) -> Option<&str> {
+        None
+    }
+}
+
+impl Hinter for ReplHelper {
+    type Hint = Note;
+
+    fn hint(&self, line: &str, _pos: usize, _ctx: &Context<'_>) -> Option<Note> {
+        input::invisible_note(line).map(Note)
+    }
+}
+
 impl Highlighter for ReplHelper {
     fn highlight<'l>(&self, line: &'l str, _pos: usize) -> Cow<'l, str> {
         Cow::Owned(input::highlight(line))
+    }
+
+    fn highlight_hint<'h>(&self, hint: &'h str) -> Cow<'h, str> {
+        Cow::Owned(format!("\x1b[1;31m{hint}\x1b[0m"))
     }
 
     fn highlight_char(&self, _line: &str, _pos: usize, _kind: CmdKind) -> bool {

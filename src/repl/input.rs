@@ -5,7 +5,7 @@
 
 use crate::syntax::ast::{self, Span};
 use crate::syntax::lexer::{Lexer, Tok};
-use crate::syntax::{Diagnostics, Source, parse_domain, parse_problem};
+use crate::syntax::{Diagnostics, Source, invisible, parse_domain, parse_problem};
 use std::borrow::Cow;
 
 /// The most bytes of one line that a script's echo or an error quotes ([`excerpt`]).
@@ -132,16 +132,36 @@ fn picture(c: char) -> char {
     }
 }
 
-/// Appends `s` to `out` with its control characters drawn as their [`picture`]s in reverse
-/// video: what goes to the terminal from the input line is only text and this module's colours.
-fn push_shown(out: &mut String, s: &str) {
-    for c in s.chars() {
-        if control(c) {
-            out.push_str("\x1b[7m");
-            out.push(picture(c));
-            out.push_str("\x1b[27m");
-        } else {
-            out.push(c);
+/// The input line as it goes to the terminal: text and this module's colours only.
+///
+/// A control character is drawn as its [`picture`] in reverse video, one column as rustyline
+/// counts it. An [`invisible`] one (bidi controls, zero-width characters: rustyline counts
+/// them as no column, so a picture in their place would put the cursor off) is left out, so it
+/// can neither reorder nor join the text around it; the character after it is drawn in reverse
+/// video to mark the place, and [`invisible_note`] names it.
+struct Shown {
+    out: String,
+    /// An invisible character was left out just before.
+    mark: bool,
+}
+
+impl Shown {
+    fn push(&mut self, s: &str) {
+        for c in s.chars() {
+            if invisible(c) {
+                self.mark = true;
+            } else if control(c) {
+                self.out.push_str("\x1b[7m");
+                self.out.push(picture(c));
+                self.out.push_str("\x1b[27m");
+            } else if self.mark && c != '\n' && c != '\t' {
+                self.mark = false;
+                self.out.push_str("\x1b[7m");
+                self.out.push(c);
+                self.out.push_str("\x1b[27m");
+            } else {
+                self.out.push(c);
+            }
         }
     }
 }
@@ -157,20 +177,55 @@ pub fn pictured(entry: &str) -> Cow<'_, str> {
     Cow::Owned(entry.chars().map(swap).collect())
 }
 
+/// The most invisible characters [`invisible_note`] names one by one.
+const NOTED: usize = 4;
+
+/// What the input line says after the entry when it holds [`invisible`] characters: each
+/// written as the diagnostics write it (`\u{202e}`) with its place (`col 4`, `line 2 col 1`
+/// in an entry of several lines), the first four of them, then how many more.
+pub fn invisible_note(entry: &str) -> Option<String> {
+    let several = entry.contains('\n');
+    let mut found = Vec::new();
+    let mut count = 0;
+    for (l, line) in entry.split('\n').enumerate() {
+        for (col, c) in line.chars().enumerate().filter(|(_, c)| invisible(*c)) {
+            count += 1;
+            if found.len() < NOTED {
+                let place = match several {
+                    true => format!("line {} col {}", l + 1, col + 1),
+                    false => format!("col {}", col + 1),
+                };
+                found.push(format!("{} at {place}", c.escape_unicode()));
+            }
+        }
+    }
+    if count == 0 {
+        return None;
+    }
+    let more = match count - found.len() {
+        0 => String::new(),
+        n => format!(" and {n} more"),
+    };
+    Some(format!("  (invisible: {}{more})", found.join(", ")))
+}
+
 /// `text` with ANSI colours from the lexer: keywords, operators, variables, numbers, comments
 /// (grey) and lexical errors (red); a leading command word (`:plan`, `?-`) in green. Control
-/// characters (typed or pasted) are shown as reverse-video control pictures, never sent to the
+/// and invisible characters (typed or pasted) are drawn as `Shown` says, never sent to the
 /// terminal.
 pub fn highlight(text: &str) -> String {
     let (cmd, rest) = match command_word(text) {
         Some(w) => text.split_at(w),
         None => ("", text),
     };
-    let mut out = String::with_capacity(text.len() * 2);
+    let mut out = Shown {
+        out: String::with_capacity(text.len() * 2),
+        mark: false,
+    };
     if !cmd.is_empty() {
-        out.push_str("\x1b[32m");
-        push_shown(&mut out, cmd);
-        out.push_str(RESET);
+        out.out.push_str("\x1b[32m");
+        out.push(cmd);
+        out.out.push_str(RESET);
     }
     let mut lexer = Lexer::new(rest);
     let mut at = 0;
@@ -184,32 +239,32 @@ pub fn highlight(text: &str) -> String {
         let s = &rest[t.span.start..t.span.end];
         match colour(t.tok) {
             Some(c) => {
-                out.push_str(c);
-                push_shown(&mut out, s);
-                out.push_str(RESET);
+                out.out.push_str(c);
+                out.push(s);
+                out.out.push_str(RESET);
             }
-            None => push_shown(&mut out, s),
+            None => out.push(s),
         }
         at = t.span.end;
     }
-    out
+    out.out
 }
 
-fn trivia(s: &str, out: &mut String) {
+fn trivia(s: &str, out: &mut Shown) {
     let mut first = true;
     for line in s.split('\n') {
         if !first {
-            out.push('\n');
+            out.push("\n");
         }
         first = false;
         match line.find(';') {
             Some(i) => {
-                push_shown(out, &line[..i]);
-                out.push_str("\x1b[90m");
-                push_shown(out, &line[i..]);
-                out.push_str(RESET);
+                out.push(&line[..i]);
+                out.out.push_str("\x1b[90m");
+                out.push(&line[i..]);
+                out.out.push_str(RESET);
             }
-            None => push_shown(out, line),
+            None => out.push(line),
         }
     }
 }
@@ -342,6 +397,29 @@ mod tests {
         );
         assert_eq!(pictured(line), text.as_str());
         assert!(matches!(pictured("(plain)"), Cow::Borrowed(_)));
+    }
+
+    #[test]
+    fn invisible_characters_are_left_out_marked_and_named() {
+        let line = "(a\u{202e}b c\u{200d}) ; \u{2066}x\u{e0041}\u{feff}";
+        let shown = highlight(line);
+        for c in line.chars().filter(|c| invisible(*c)) {
+            assert!(!shown.contains(c), "{c:?} sent: {shown:?}");
+        }
+        // The character after each is in reverse video (`b`, `)`, `x`); a last one marks none.
+        for marked in ["\x1b[7mb\x1b[27m", "\x1b[7m)\x1b[27m", "\x1b[7mx\x1b[27m"] {
+            assert!(shown.contains(marked), "{marked:?} not in {shown:?}");
+        }
+        assert_eq!(
+            invisible_note(line).unwrap(),
+            "  (invisible: \\u{202e} at col 3, \\u{200d} at col 7, \\u{2066} at col 12, \\u{e0041} at \
+             col 14 and 1 more)"
+        );
+        assert_eq!(
+            invisible_note("(a\n b\u{200e})").unwrap(),
+            "  (invisible: \\u{200e} at line 2 col 3)"
+        );
+        assert_eq!(invisible_note("(plain ␛ é)"), None);
     }
 
     #[test]

@@ -152,3 +152,36 @@ fn control_characters_in_the_input_line_are_shown_not_sent() {
         );
     }
 }
+
+/// Bidi controls and zero-width characters pasted into the input line never reach the
+/// terminal (they would reorder or hide what the user sees): each is left out, the character
+/// after it drawn in reverse video, and a note after the entry names them as the diagnostics
+/// write them.
+#[test]
+fn bidi_and_zero_width_characters_in_the_input_line_are_named_not_sent() {
+    let tmp = tempfile::tempdir().unwrap();
+    let mut p = repl(tmp.path(), &[]);
+    p.send("\x1b[200~(a\u{202e}b) ; c\u{200b}d\u{2066}\x1b[201~")
+        .unwrap();
+    p.flush().unwrap();
+    let note = "(invisible: \\u{202e} at col 3, \\u{200b} at col 10, \\u{2066} at col 12)";
+    let mut shown = p.exp_string(note).expect("the note after the entry");
+    shown.push_str(note);
+    p.send_line("").unwrap();
+    let answer = "aerie::repl::no_domain";
+    shown.push_str(&p.exp_string(answer).expect("the entry's answer"));
+    p.send_line(":quit").unwrap();
+    shown.push_str(&p.exp_eof().unwrap());
+    // rexpect reads bytes as Latin-1.
+    let latin1 = |s: &str| s.bytes().map(char::from).collect::<String>();
+    for marked in ["b", "d"] {
+        let reversed = latin1(&format!("\x1b[7m{marked}"));
+        assert!(shown.contains(&reversed), "{marked} not marked: {shown:?}");
+    }
+    for raw in ["\u{202e}", "\u{200b}", "\u{2066}"] {
+        assert!(
+            !shown.contains(&latin1(raw)),
+            "{raw:?} went to the terminal: {shown:?}"
+        );
+    }
+}
