@@ -1,4 +1,4 @@
-//! report.html in a real browser (Debian's Chromium, driven over the DevTools protocol): the
+//! report.html in a real browser (Debian's Chromium, driven by `chromium.rs`): the
 //! page loads with no console error and no network request; at t = 0, half the makespan and
 //! the end, the DOM shows the parts assembled by then and each UAV where the schedule puts it,
 //! and the Gantt chart's cursor at that time; hovering a step shows it. Screenshots of the
@@ -7,15 +7,12 @@
 //! Skipped, with a message, where no Chromium is installed; under CI (`CI` set) a missing
 //! browser fails the test instead (`.ci/run` installs it).
 
+use crate::chromium::Chromium;
 use crate::{arcas11, write_mission};
 use aerie::temporal::Schedule;
-use headless_chrome::protocol::cdp::types::Event;
-use headless_chrome::protocol::cdp::{Log, Network, Page, Runtime};
-use headless_chrome::{Browser, LaunchOptions};
 use serde_json::Value;
-use std::ffi::OsStr;
 use std::path::PathBuf;
-use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
 
 fn chromium() -> Option<PathBuf> {
     let from_env = std::env::var_os("AERIE_CHROMIUM").map(PathBuf::from);
@@ -33,9 +30,8 @@ fn chromium() -> Option<PathBuf> {
 }
 
 /// Evaluates `js` in the page, an expression that returns `JSON.stringify(...)`, and parses it.
-fn json(tab: &headless_chrome::Tab, js: &str) -> Value {
-    let text = tab.evaluate(js, false).unwrap().value.unwrap();
-    serde_json::from_str(text.as_str().unwrap()).unwrap()
+fn json(tab: &mut Chromium, js: &str) -> Value {
+    serde_json::from_str(tab.evaluate(js).as_str().unwrap()).unwrap()
 }
 
 /// Where each UAV is at `t`, from schedule.json alone: on the `!move`/`!move2` step it flies
@@ -170,77 +166,9 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
     .unwrap();
     let scene = &m.scene;
 
-    let profile = tempfile::tempdir().unwrap();
-    let args: Vec<&OsStr> = [
-        "--disable-gpu",
-        "--disable-quic",
-        "--disable-component-update",
-        "--no-first-run",
-        "--disable-background-networking",
-        "--disable-sync",
-    ]
-    .map(OsStr::new)
-    .to_vec();
-    let browser = Browser::new(LaunchOptions {
-        path: Some(path),
-        headless: true,
-        sandbox: false,
-        user_data_dir: Some(profile.path().to_path_buf()),
-        window_size: Some((1500, 1400)),
-        args,
-        ..LaunchOptions::default()
-    })
-    .expect("Chromium starts");
-    let tab = browser.new_tab().unwrap();
-    let requests: Arc<Mutex<Vec<String>>> = Arc::default();
-    let errors: Arc<Mutex<Vec<String>>> = Arc::default();
-    let (r, e) = (requests.clone(), errors.clone());
-    tab.add_event_listener(Arc::new(move |event: &Event| match event {
-        Event::NetworkRequestWillBeSent(ev) => {
-            r.lock().unwrap().push(ev.params.request.url.clone())
-        }
-        Event::RuntimeConsoleAPICalled(ev)
-            if matches!(
-                ev.params.Type,
-                Runtime::ConsoleAPICalledEventTypeOption::Error
-                    | Runtime::ConsoleAPICalledEventTypeOption::Warning
-            ) =>
-        {
-            e.lock().unwrap().push(format!(
-                "console: {:?}",
-                ev.params
-                    .args
-                    .iter()
-                    .map(|a| a.value.clone())
-                    .collect::<Vec<_>>()
-            ))
-        }
-        Event::RuntimeExceptionThrown(ev) => e
-            .lock()
-            .unwrap()
-            .push(format!("exception: {:?}", ev.params.exception_details)),
-        Event::LogEntryAdded(ev) if ev.params.entry.level == Log::LogEntryLevel::Error => e
-            .lock()
-            .unwrap()
-            .push(format!("log: {}", ev.params.entry.text)),
-        _ => {}
-    }))
-    .unwrap();
-    tab.call_method(Network::Enable {
-        max_total_buffer_size: None,
-        max_resource_buffer_size: None,
-        max_post_data_size: None,
-        report_direct_socket_traffic: None,
-        enable_durable_messages: None,
-    })
-    .unwrap();
-    tab.enable_log().unwrap();
-    tab.enable_runtime().unwrap();
-    tab.navigate_to(&url)
-        .unwrap()
-        .wait_until_navigated()
-        .unwrap();
-    tab.wait_for_element("g.uav-marker").unwrap();
+    let mut tab = Chromium::launch(&path, (1500, 1400), &out.join("chromium.log"));
+    tab.navigate(&url);
+    tab.wait_until("document.querySelector('g.uav-marker') !== null");
 
     let makespan = schedule.makespan;
     for (name, t) in [
@@ -248,15 +176,19 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
         ("middle", makespan / 2.0),
         ("end", makespan),
     ] {
-        tab.evaluate(&format!("location.hash = 't={t}'"), false)
-            .unwrap();
+        tab.evaluate(&format!("location.hash = 't={t}'"));
+        let deadline = Instant::now() + Duration::from_secs(30);
         let state: Value = loop {
-            let v = json(&tab, STATE);
+            let v = json(&mut tab, STATE);
             // The time shown, and the parts' fades (CSS transitions) over.
             if (v["time"].as_f64().unwrap() - t).abs() < 1e-9 && v["settled"] == true {
                 break v;
             }
-            std::thread::sleep(std::time::Duration::from_millis(20));
+            assert!(
+                Instant::now() < deadline,
+                "{name}: the page never showed t = {t}: {v}"
+            );
+            std::thread::sleep(Duration::from_millis(20));
         };
         // Parts: those assembled by t, and only those, are shown assembled.
         let parts = state["parts"].as_array().unwrap();
@@ -307,37 +239,27 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
         // No label on the site map covers another, a marker or a UAV (the UAVs' names are
         // placed around them as they fly): "uav1" used to sit on "stock area A" and "uav3"
         // on station 5 at half the makespan.
-        let overlaps: Vec<String> = serde_json::from_value(json(&tab, OVERLAPS)).unwrap();
+        let overlaps: Vec<String> = serde_json::from_value(json(&mut tab, OVERLAPS)).unwrap();
         assert!(overlaps.is_empty(), "{name} (t = {t}): {overlaps:#?}");
         // The window shows the figures just below the sticky header (the slider and clock).
         tab.evaluate(
             "window.scrollTo(0, document.getElementById('figures').offsetTop - document.querySelector('header').offsetHeight - 8)",
-            false,
-        )
-        .unwrap();
+        );
         // There, the site map and its magnified inset fit the window (it needed scrolling).
-        let inset = tab
-            .evaluate(
-                "document.querySelector('#fig-site g.inset').getBoundingClientRect().bottom - window.innerHeight",
-                false,
-            )
-            .unwrap()
-            .value
-            .unwrap();
+        let inset = tab.evaluate(
+            "document.querySelector('#fig-site g.inset').getBoundingClientRect().bottom - window.innerHeight",
+        );
         assert!(
             inset.as_f64().unwrap() <= 0.0,
             "the inset ends {inset} px below the window"
         );
-        let png = tab
-            .capture_screenshot(Page::CaptureScreenshotFormatOption::Png, None, None, true)
-            .unwrap();
-        std::fs::write(out.join(format!("replay-{name}.png")), png).unwrap();
+        std::fs::write(out.join(format!("replay-{name}.png")), tab.screenshot()).unwrap();
     }
     // The site map fills its figure's width (it was drawn at its own 1,000 px in a figure
     // about 1,420 px wide, labels of 9 px): in this 1,500 px window at 1.35 times that or more,
     // the smallest label (9 px) 12 px or more.
     let fit = json(
-        &tab,
+        &mut tab,
         r#"(() => { const svg = document.querySelector('#fig-site svg.site');
                  const fig = document.getElementById('fig-site');
                  const inner = fig.clientWidth - parseFloat(getComputedStyle(fig).paddingLeft)
@@ -380,7 +302,7 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
 
     // Hovering a step of the Gantt chart shows its operator, arguments, start and duration.
     let tip = json(
-        &tab,
+        &mut tab,
         r#"(() => { const r = document.querySelector('#fig-gantt g.steps rect[data-step]');
                  r.dispatchEvent(new MouseEvent('mouseover', {bubbles: true, clientX: 10, clientY: 10}));
                  const t = document.getElementById('tip');
@@ -400,20 +322,34 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
     assert!(text.contains("duration"), "{text}");
 
     // Play runs the mission forward.
-    tab.evaluate(
-        "location.hash = 't=0'; document.getElementById('play').click()",
-        false,
-    )
-    .unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(600));
-    let t = tab
-        .evaluate("Number(document.body.dataset.time)", false)
-        .unwrap()
-        .value
-        .unwrap();
+    tab.evaluate("location.hash = 't=0'; document.getElementById('play').click()");
+    std::thread::sleep(Duration::from_millis(600));
+    let t = tab.evaluate("Number(document.body.dataset.time)");
     assert!(t.as_f64().unwrap() > 0.0, "playing moves the time on");
 
-    let requests = requests.lock().unwrap().clone();
+    // What the page asked the network for, and what it complained of, from the events
+    // Chromium sent all along.
+    let (mut requests, mut errors) = (Vec::new(), Vec::new());
+    for event in tab.events() {
+        let params = &event["params"];
+        match event["method"].as_str().unwrap() {
+            "Network.requestWillBeSent" => {
+                requests.push(params["request"]["url"].as_str().unwrap().to_string())
+            }
+            "Runtime.consoleAPICalled"
+                if params["type"] == "error" || params["type"] == "warning" =>
+            {
+                errors.push(format!("console: {}", params["args"]))
+            }
+            "Runtime.exceptionThrown" => {
+                errors.push(format!("exception: {}", params["exceptionDetails"]))
+            }
+            "Log.entryAdded" if params["entry"]["level"] == "error" => {
+                errors.push(format!("log: {}", params["entry"]["text"]))
+            }
+            _ => {}
+        }
+    }
     let others: Vec<&String> = requests
         .iter()
         .filter(|u| u.split('#').next() != Some(url.as_str()))
@@ -422,6 +358,5 @@ fn the_replay_shows_the_mission_at_the_start_the_middle_and_the_end() {
         others.is_empty(),
         "no request but the page itself: {others:?}"
     );
-    let errors = errors.lock().unwrap().clone();
     assert!(errors.is_empty(), "console errors: {errors:?}");
 }
