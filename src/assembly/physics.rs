@@ -6,7 +6,11 @@
 //! stack sink a few millimetres, and a falling part must not hide in that slack: during the
 //! settle a part may move at most twice the tolerance), takes the settled poses as
 //! reference and then simulates the rest of `sim_time`, failing as soon as a part leaves its
-//! reference by more than the tolerance. Rapier runs single-threaded per world and steps in a
+//! reference by more than the tolerance. It ends early once every part has come to rest: for
+//! [`REST_STEPS`] steps in a row no part is more than [`REST_SHARE`] of its tolerance from its
+//! reference, nor moves fast enough to cover [`REST_SPEED`] of it in the time left (a part
+//! that is to fall, slide or tip moves faster and faster; one at rest stays so, its contact
+//! forces those of the end: the same loads). Rapier runs single-threaded per world and steps in a
 //! fixed order, so a check is deterministic; independent checks run on rayon's threads.
 //!
 //! A part has moved when it has left its reference pose and also the parts it rests on (the
@@ -33,6 +37,13 @@ const CONTACT_HZ: f32 = 60.0;
 /// Layers of parts per solver iteration in a tall stack.
 const LAYERS_PER_ITERATION: usize = 4;
 
+/// Steps in a row the parts must be at rest for a simulation to end early.
+const REST_STEPS: usize = 5;
+/// At rest: no part farther from its reference than this share of its tolerance ...
+const REST_SHARE: f64 = 0.5;
+/// ... nor moving fast enough to cover this share of it in the time left.
+const REST_SPEED: f64 = 0.1;
+
 /// The outcome of one stability check: the parts (indices into the structure) that moved.
 pub type Moved = Vec<usize>;
 
@@ -43,8 +54,8 @@ pub type Loads = Vec<(usize, usize)>;
 const LOAD_FRACTION: f32 = 0.02;
 
 /// Simulates the parts `subset` of `structure` under gravity; `Ok` if none moves, with the
-/// pairs of parts in contact that press on each other at the end. `None` if `deadline` passed
-/// before the end.
+/// pairs of parts in contact that press on each other at the end (or once at rest). `None` if
+/// `deadline` passed before the end.
 pub fn check(
     structure: &Structure,
     rel: &Relations,
@@ -112,6 +123,7 @@ pub fn check(
         .iter()
         .map(|&i| at_centre(structure, i, &structure.bodies[i].pose))
         .collect();
+    let mut at_rest = 0;
     for step in 1..=steps {
         if Instant::now() > deadline {
             return None;
@@ -127,23 +139,46 @@ pub fn check(
             .zip(subset)
             .map(|(h, &i)| at_centre(structure, i, world.bodies[h.0].position()))
             .collect();
+        // Part `k`'s pose now and in the reference, relative to its support `s` (the ground
+        // for `None`).
+        let relative = |k: usize, s: Option<usize>| match s {
+            None => (now[k], reference[k]),
+            Some(s) => (
+                now[s].inverse() * now[k],
+                reference[s].inverse() * reference[k],
+            ),
+        };
         let moved: Moved = (0..subset.len())
             .filter(|&k| {
-                let relative = |s: Option<usize>| match s {
-                    None => (now[k], reference[k]),
-                    Some(s) => (
-                        now[s].inverse() * now[k],
-                        reference[s].inverse() * reference[k],
-                    ),
-                };
                 let leaves =
                     |(now, then): (Pose, Pose)| beyond(structure, subset[k], &now, &then, slack);
-                leaves(relative(None)) && supports[k].iter().any(|&s| leaves(relative(s)))
+                leaves(relative(k, None)) && supports[k].iter().any(|&s| leaves(relative(k, s)))
             })
             .map(|k| subset[k])
             .collect();
         if !moved.is_empty() {
             return Some(Err(moved));
+        }
+        if step > settle_steps {
+            let left = (steps - step) as f64 * DT as f64;
+            let rests = |k: usize| {
+                let off = |s: Option<usize>| {
+                    let (now, then) = relative(k, s);
+                    share(structure, subset[k], &now, &then)
+                };
+                let from_supports = supports[k].iter().map(|&s| off(s)).fold(0.0, f64::max);
+                let body = &world.bodies[handles[k].0];
+                from_supports.min(off(None)) <= REST_SHARE
+                    && speed(structure, subset[k], body) * left <= REST_SPEED
+            };
+            at_rest = if (0..subset.len()).all(rests) {
+                at_rest + 1
+            } else {
+                0
+            };
+            if at_rest == REST_STEPS {
+                break;
+            }
         }
         if step == settle_steps {
             reference = now;
@@ -229,10 +264,33 @@ fn at_centre(structure: &Structure, i: usize, pose: &Pose) -> Pose {
     Pose::from_parts(centre, pose.rotation)
 }
 
+/// How far a part at `now` is from `reference`: the shift of its centre (m) and its turn (°).
+fn motion(now: &Pose, reference: &Pose) -> (f64, f64) {
+    let shift = (now.translation - reference.translation).length() as f64;
+    let turn = now.rotation.angle_between(reference.rotation).to_degrees() as f64;
+    (shift, turn)
+}
+
+/// How far part `i` at `now` is from `reference`, in tolerances (the larger of its shift and
+/// its turn, each over its tolerance).
+fn share(structure: &Structure, i: usize, now: &Pose, reference: &Pose) -> f64 {
+    let s = &structure.settings;
+    let (shift, turn) = motion(now, reference);
+    (shift / (s.move_tolerance * structure.bodies[i].size)).max(turn / s.turn_tolerance)
+}
+
+/// How fast part `i` moves, in tolerances per second (the larger of its speed and its turning
+/// rate, each over its tolerance).
+fn speed(structure: &Structure, i: usize, body: &RigidBody) -> f64 {
+    let s = &structure.settings;
+    let linear = body.linvel().length() as f64 / (s.move_tolerance * structure.bodies[i].size);
+    let turning = (body.angvel().length() as f64).to_degrees() / s.turn_tolerance;
+    linear.max(turning)
+}
+
 /// Whether part `i` at `now` has left `reference` by more than `slack` tolerances.
 fn beyond(structure: &Structure, i: usize, now: &Pose, reference: &Pose, slack: f64) -> bool {
     let s = &structure.settings;
-    let shift = (now.translation - reference.translation).length() as f64;
-    let turn = now.rotation.angle_between(reference.rotation).to_degrees() as f64;
+    let (shift, turn) = motion(now, reference);
     shift > slack * s.move_tolerance * structure.bodies[i].size || turn > slack * s.turn_tolerance
 }
