@@ -9,7 +9,7 @@ use super::state::State;
 /// travel + `balance_weight` × balance of the tasks placed so far, ties to the first UAV.
 pub(crate) fn first_fit_decreasing(state: &mut State, balance_weight: f64) {
     let model = state.model;
-    let ranks = model.ranks(state.order.as_deref());
+    let ranks = state.ranks().to_vec();
     let mut order: Vec<usize> = (0..model.tasks.len()).collect();
     order.sort_by(|&a, &b| {
         let (pa, pb) = (model.tasks[a].part, model.tasks[b].part);

@@ -37,6 +37,7 @@ pub mod error;
 pub mod exact;
 pub mod json;
 pub mod model;
+mod order;
 pub mod paper;
 mod search;
 mod state;
@@ -151,7 +152,14 @@ impl Candidate {
     /// halves are interchangeable) and the priority order replaced by the order in which the
     /// mission then assembles the parts ([`Model::plan_order`]): candidates that give the same
     /// mission are equal.
-    pub fn canonical(mut self, model: &Model) -> Candidate {
+    pub fn canonical(self, model: &Model) -> Candidate {
+        let plan_order = self.order.as_deref().map(|o| model.plan_order(Some(o)));
+        self.canonical_in(model, plan_order.as_deref().unwrap_or(&[]))
+    }
+
+    /// [`Candidate::canonical`], given the order in which the mission assembles the
+    /// candidate's parts ([`Model::plan_order`] of its priority order).
+    pub(crate) fn canonical_in(mut self, model: &Model, plan_order: &[usize]) -> Candidate {
         for part in &model.parts {
             if let [a, b] = part.tasks[..]
                 && self.assignment[a] > self.assignment[b]
@@ -159,8 +167,9 @@ impl Candidate {
                 self.assignment.swap(a, b);
             }
         }
-        if let Some(order) = &self.order {
-            self.order = Some(model.plan_order(Some(order)));
+        if let Some(order) = &mut self.order {
+            order.clear();
+            order.extend_from_slice(plan_order);
         }
         self
     }
@@ -185,6 +194,17 @@ pub trait Cost: Send + Sync {
     /// The cost of a complete candidate (lower is better), or `None` if it cannot be carried
     /// out (no plan): the search then counts it as one hard violation.
     fn cost(&self, model: &Model, candidate: &Candidate) -> Option<f64>;
+    /// [`Cost::cost`] of a candidate whose parts the mission assembles in `plan_order` (its
+    /// [`Model::plan_order`], which the search keeps up to date move by move): a cost that
+    /// needs that order overrides this rather than compute it again.
+    fn cost_in_order(
+        &self,
+        model: &Model,
+        candidate: &Candidate,
+        _plan_order: &[usize],
+    ) -> Option<f64> {
+        self.cost(model, candidate)
+    }
 }
 
 /// A score: compared by `hard`, then `cost` (when a cost function is given), then `soft`,

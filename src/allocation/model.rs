@@ -3,11 +3,11 @@
 //! the UAVs, and the travel times between the locations a route visits.
 
 use super::AllocationError;
+use super::order::AssemblyOrder;
 use super::timing::Place;
 use crate::assembly::AssemblyPlan;
 use crate::scene::{Durations, Location, Scene};
-use std::cmp::Reverse;
-use std::collections::{BinaryHeap, HashMap};
+use std::collections::HashMap;
 
 /// A part to assemble.
 #[derive(Debug, Clone, PartialEq)]
@@ -68,7 +68,7 @@ pub struct Model {
 }
 
 /// Travel times in seconds, from the scene's travel-time rule, per distinct speed of the fleet.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 struct Travel {
     /// Index into `speeds` of each UAV's own speed.
     speed_of: Vec<usize>,
@@ -245,57 +245,12 @@ impl Model {
     /// ties in the scene's order (the order of the problem's `object` facts). Returns each
     /// part's position in that order.
     pub fn ranks(&self, priority: Option<&[usize]>) -> Vec<usize> {
-        let n = self.parts.len();
-        let mut prio = vec![usize::MAX; n];
-        for (k, &p) in priority.unwrap_or(&[]).iter().enumerate() {
-            prio[p] = prio[p].min(k);
-        }
-        // The assemblable parts, next first: those with a priority by it, then the others by
-        // the rule (without preconditions first, then a part another needs, then the scene's
-        // order).
-        let key = |p: usize| {
-            let part = &self.parts[p];
-            let rule = (!part.needs.is_empty(), part.needed_by.is_empty());
-            Reverse((
-                prio[p],
-                if prio[p] == usize::MAX {
-                    rule
-                } else {
-                    (false, false)
-                },
-                p,
-            ))
-        };
-        let mut ready = BinaryHeap::new();
-        let mut missing: Vec<usize> = self.parts.iter().map(|p| p.needs.len()).collect();
-        ready.extend((0..n).filter(|&p| missing[p] == 0).map(key));
-        let mut rank = vec![usize::MAX; n];
-        for next in 0..n {
-            let pick = ready.pop().map(|Reverse((_, _, p))| p);
-            // A cycle of preconditions (not in a plan the assembly stage read or made): the
-            // rest in the scene's order.
-            let p = pick.unwrap_or_else(|| {
-                (0..n)
-                    .find(|&p| rank[p] == usize::MAX)
-                    .expect("a part is left")
-            });
-            rank[p] = next;
-            for &q in &self.parts[p].needed_by {
-                missing[q] = missing[q].saturating_sub(1);
-                if missing[q] == 0 && rank[q] == usize::MAX {
-                    ready.push(key(q));
-                }
-            }
-        }
-        rank
+        AssemblyOrder::new(self, priority).into_rank()
     }
 
     /// The parts in the order the mission assembles them ([`Model::ranks`]).
     pub fn plan_order(&self, priority: Option<&[usize]>) -> Vec<usize> {
-        let rank = self.ranks(priority);
-        let mut order: Vec<usize> = (0..self.parts.len()).collect();
-        order.sort_by_key(|&p| rank[p]);
-        order
+        AssemblyOrder::new(self, priority).into_sequence()
     }
 
     /// Flight time of a route: home, then the stock and assembly location of each part in
@@ -330,6 +285,20 @@ impl Model {
 }
 
 impl Model {
+    /// A model of these parts alone (no UAVs, tasks or travel): for the tests of the
+    /// assembly order.
+    #[cfg(test)]
+    pub(crate) fn with_parts(parts: Vec<PartInfo>) -> Model {
+        Model {
+            scene: String::new(),
+            parts,
+            uavs: Vec::new(),
+            tasks: Vec::new(),
+            durations: None,
+            travel: Travel::default(),
+        }
+    }
+
     /// Flight time of UAV `u` alone from `from` to part `p`'s stock location.
     pub(crate) fn to_stock(&self, u: usize, from: Place, p: usize) -> f64 {
         let tr = &self.travel;

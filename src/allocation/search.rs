@@ -45,13 +45,17 @@ impl<'c> Evaluator<'c> {
     }
 
     /// What the cost function is asked about a state: its candidate, made canonical when the
-    /// cache remembers candidates (the same mission is then one entry).
-    fn key(&self, state: &State) -> Option<Candidate> {
+    /// cache remembers candidates (the same mission is then one entry), and its plan order.
+    fn key(&self, state: &State) -> Option<Asked> {
         self.cost?;
         let candidate = state.candidate();
-        Some(match self.cache_limit {
-            0 => candidate,
-            _ => candidate.canonical(state.model),
+        let plan_order = state.plan_order();
+        Some(Asked {
+            candidate: match self.cache_limit {
+                0 => candidate,
+                _ => candidate.canonical_in(state.model, plan_order),
+            },
+            plan_order: plan_order.to_vec(),
         })
     }
 
@@ -97,48 +101,60 @@ impl<'c> Evaluator<'c> {
     /// Completes scores with the cost function's values: from the cache, else computed (each
     /// distinct candidate once, in parallel) and remembered while the cache has room. With a
     /// `cache_limit` of 0 every candidate is computed, with no lookup.
-    fn add_costs(&mut self, model: &Model, scored: &mut [(Score, Option<Candidate>)]) {
+    fn add_costs(&mut self, model: &Model, scored: &mut [(Score, Option<Asked>)]) {
         let Some(cost) = self.cost else { return };
-        let key = |k: &Option<Candidate>| -> Candidate {
-            k.clone()
-                .expect("a candidate per score with a cost function")
-        };
-        if let ([(score, k)], 0) = (&mut *scored, self.cache_limit) {
+        let mut asked = scored.iter_mut().map(|(score, k)| {
+            let k = k.take();
+            (
+                score,
+                k.expect("a candidate per score with a cost function"),
+            )
+        });
+        let value = |a: &Asked| cost.cost_in_order(model, &a.candidate, &a.plan_order);
+        if let (1, 0) = (asked.len(), self.cache_limit) {
+            let (score, a) = asked.next().expect("one score");
             self.evaluations += 1;
-            score.add_cost(cost.cost(model, &key(k)));
+            score.add_cost(value(&a));
             return;
         }
         // Per score: its cached value, or the index of its candidate in `todo`.
-        let mut found: Vec<Result<Option<f64>, usize>> = Vec::with_capacity(scored.len());
-        let mut todo: Vec<Candidate> = Vec::new();
-        for (_, k) in scored.iter() {
-            let k = key(k);
-            match self.cache.get(&k) {
+        let mut found: Vec<(&mut Score, Result<Option<f64>, usize>)> =
+            Vec::with_capacity(asked.len());
+        let mut todo: Vec<Asked> = Vec::new();
+        for (score, a) in asked {
+            match self.cache.get(&a.candidate) {
                 Some(&v) => {
                     self.cache_hits += 1;
-                    found.push(Ok(v));
+                    found.push((score, Ok(v)));
                 }
-                None => match todo.iter().position(|c| *c == k) {
-                    Some(at) => found.push(Err(at)),
+                None => match todo.iter().position(|c| c.candidate == a.candidate) {
+                    Some(at) => found.push((score, Err(at))),
                     None => {
-                        found.push(Err(todo.len()));
-                        todo.push(k);
+                        found.push((score, Err(todo.len())));
+                        todo.push(a);
                     }
                 },
             }
         }
-        let computed: Vec<Option<f64>> = todo.par_iter().map(|c| cost.cost(model, c)).collect();
+        let computed: Vec<Option<f64>> = todo.par_iter().map(value).collect();
         self.evaluations += todo.len() as u64;
-        for ((score, _), value) in scored.iter_mut().zip(found) {
+        for (score, value) in found {
             score.add_cost(value.unwrap_or_else(|at| computed[at]));
         }
-        for (k, value) in todo.into_iter().zip(computed) {
+        for (a, value) in todo.into_iter().zip(computed) {
             if self.cache.len() >= self.cache_limit {
                 break;
             }
-            self.cache.insert(k, value);
+            self.cache.insert(a.candidate, value);
         }
     }
+}
+
+/// What the cost function is asked about a state: its candidate, and the order in which the
+/// mission assembles its parts (the state's, not computed again).
+struct Asked {
+    candidate: Candidate,
+    plan_order: Vec<usize>,
 }
 
 /// The moves of one round and their scores, next move last.
@@ -333,15 +349,8 @@ fn apply(state: &mut State, mv: Move) {
             state.insert(a, ub);
             state.insert(b, ua);
         }
-        Move::Shift { from, to } => shift(state, from, to),
+        Move::Shift { from, to } => state.shift_order(from, to),
     }
-}
-
-fn shift(state: &mut State, from: usize, to: usize) {
-    let mut order = state.order.clone().expect("a shift moves a priority order");
-    let part = order.remove(from);
-    order.insert(to, part);
-    state.set_order(order);
 }
 
 fn undo(state: &mut State, mv: Move) {
@@ -351,6 +360,6 @@ fn undo(state: &mut State, mv: Move) {
             state.insert(task, from);
         }
         Move::Swap { .. } => apply(state, mv),
-        Move::Shift { from, to } => shift(state, to, from),
+        Move::Shift { from, to } => state.shift_order(to, from),
     }
 }

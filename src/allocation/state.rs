@@ -2,6 +2,7 @@
 //! working representation of the construction and the local search.
 
 use super::model::Model;
+use super::order::AssemblyOrder;
 use super::{Candidate, Score};
 
 /// Marks a task that has no UAV yet (during the construction).
@@ -10,9 +11,13 @@ pub(crate) const NONE: usize = usize::MAX;
 #[derive(Debug, Clone)]
 pub(crate) struct State<'m> {
     pub model: &'m Model,
-    /// Visit rank of each part.
-    rank: Vec<usize>,
+    /// The priority order of parts, if the candidate has one.
     pub order: Option<Vec<usize>>,
+    /// The order in which the mission assembles the parts under `order`: the visit order.
+    assembly: AssemblyOrder,
+    /// The assembly order before the last change of `order`: a move of the priority order
+    /// undone (then made again, when the search accepts it) swaps it back, not computed again.
+    previous: AssemblyOrder,
     /// UAV of each task, or [`NONE`].
     pub assignment: Vec<usize>,
     /// Each UAV's tasks in visit order.
@@ -27,9 +32,11 @@ pub(crate) struct State<'m> {
 impl<'m> State<'m> {
     /// Nothing assigned; visits follow `order` (see [`Model::ranks`]).
     pub fn empty(model: &'m Model, order: Option<Vec<usize>>) -> State<'m> {
+        let assembly = AssemblyOrder::new(model, order.as_deref());
         State {
             model,
-            rank: model.ranks(order.as_deref()),
+            previous: assembly.clone(),
+            assembly,
             order,
             assignment: vec![NONE; model.tasks.len()],
             routes: vec![Vec::new(); model.uavs.len()],
@@ -66,15 +73,46 @@ impl<'m> State<'m> {
 
     /// Follows another priority order of parts: the routes' visits re-sorted.
     pub fn set_order(&mut self, order: Vec<usize>) {
-        self.rank = self.model.ranks(Some(&order));
         self.order = Some(order);
-        let mut routes = std::mem::take(&mut self.routes);
-        for route in &mut routes {
-            route.sort_by_key(|&t| self.key(t));
+        self.reorder();
+    }
+
+    /// Moves the part at position `from` of the priority order to position `to`.
+    pub fn shift_order(&mut self, from: usize, to: usize) {
+        let order = self.order.as_mut().expect("a shift moves a priority order");
+        if from < to {
+            order[from..=to].rotate_left(1);
+        } else {
+            order[to..=from].rotate_right(1);
         }
-        self.routes = routes;
+        self.reorder();
+    }
+
+    /// The parts in the order the mission assembles them ([`Model::plan_order`]).
+    pub fn plan_order(&self) -> &[usize] {
+        self.assembly.sequence()
+    }
+
+    /// Each part's position in [`State::plan_order`] ([`Model::ranks`]).
+    pub fn ranks(&self) -> &[usize] {
+        self.assembly.rank()
+    }
+
+    /// After a change of the priority order: the assembly order again, and the routes whose
+    /// visit order it changes re-sorted and timed (the others keep their order and time).
+    fn reorder(&mut self) {
+        std::mem::swap(&mut self.assembly, &mut self.previous);
+        if !self.assembly.is_of(self.model, self.order.as_deref()) {
+            self.assembly.compute(self.model, self.order.as_deref());
+        }
         for u in 0..self.routes.len() {
-            self.refresh(u);
+            let (rank, tasks) = (self.assembly.rank(), &self.model.tasks);
+            let key = |&t: &usize| (rank[tasks[t].part], t);
+            let route = &mut self.routes[u];
+            if !route.is_sorted_by_key(key) {
+                route.sort_unstable_by_key(key);
+                self.refresh(u);
+            }
         }
     }
 
@@ -106,7 +144,7 @@ impl<'m> State<'m> {
     }
 
     fn key(&self, t: usize) -> (usize, usize) {
-        (self.rank[self.model.tasks[t].part], t)
+        (self.assembly.rank()[self.model.tasks[t].part], t)
     }
 
     /// Adds `t` to `u`'s route without recomputing any route time.
@@ -171,6 +209,63 @@ impl<'m> State<'m> {
             travel: self.travel(),
             balance: self.balance(),
             soft: self.soft(balance_weight),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::allocation::{Settings, solve};
+    use proptest::prelude::*;
+    use std::sync::OnceLock;
+
+    /// arcas11's model with 4 UAVs, and its travel + balance allocation (with parts of two
+    /// tasks, two-UAV carries and routes of several visits).
+    fn arcas11() -> &'static (Model, Candidate) {
+        static ONCE: OnceLock<(Model, Candidate)> = OnceLock::new();
+        ONCE.get_or_init(|| {
+            let scene = crate::scene::arcas11_mission();
+            let plan = crate::assembly::plan(&scene).expect("arcas11 plans").plan;
+            let model = Model::new(&scene, &plan).expect("arcas11's model");
+            let solved = solve(&model, &Settings::default(), None, &mut |_| {}).expect("solved");
+            (model, solved.candidate)
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+
+        /// Shifts of the priority order, which re-sort and time only the routes whose visit
+        /// order changes, and shifts undone and made again (which take back the assembly
+        /// order before them), leave the state that a fresh one of the same candidate has.
+        #[test]
+        fn shifted_orders_keep_the_routes_a_fresh_state_has(
+            shifts in proptest::collection::vec((0usize..11, 1usize..11, any::<bool>()), 1..40)
+        ) {
+            let (model, candidate) = arcas11();
+            let mut state = State::of(model, candidate);
+            state.set_order(model.plan_order(None));
+            let fresh = |state: &State| -> Result<(), TestCaseError> {
+                let fresh = State::of(model, &state.candidate());
+                prop_assert_eq!(&state.routes, &fresh.routes);
+                prop_assert_eq!(&state.times, &fresh.times);
+                prop_assert_eq!(state.ranks(), &model.ranks(state.order.as_deref())[..]);
+                prop_assert_eq!(state.plan_order(), &model.plan_order(state.order.as_deref())[..]);
+                Ok(())
+            };
+            for (from, by, undo) in shifts {
+                // As the search draws them: to another position.
+                let to = (from + by) % 11;
+                state.shift_order(from, to);
+                fresh(&state)?;
+                if undo {
+                    state.shift_order(to, from);
+                    fresh(&state)?;
+                    state.shift_order(from, to);
+                    fresh(&state)?;
+                }
+            }
         }
     }
 }

@@ -246,8 +246,19 @@ impl<'m> Timeline<'m> {
 /// The makespan of a candidate's mission: its parts in the domain's order ([`Model::ranks`] of
 /// its priority order), or why it cannot be flown. `None` without the scene's durations.
 pub fn makespan(model: &Model, candidate: &Candidate) -> Option<Result<f64, BatteryTooSmall>> {
+    let plan_order = model.plan_order(candidate.order.as_deref());
+    makespan_in_order(model, candidate, &plan_order)
+}
+
+/// [`makespan`], given the candidate's plan order ([`Model::plan_order`] of its priority
+/// order).
+pub fn makespan_in_order(
+    model: &Model,
+    candidate: &Candidate,
+    plan_order: &[usize],
+) -> Option<Result<f64, BatteryTooSmall>> {
     let mut timeline = Timeline::new(model)?;
-    for p in model.plan_order(candidate.order.as_deref()) {
+    for &p in plan_order {
         let carriers = match model.parts[p].tasks[..] {
             [t] => [candidate.assignment[t]; 2],
             [t, s] => {
@@ -310,6 +321,15 @@ impl Cost for TimingCost {
 
     fn cost(&self, model: &Model, candidate: &Candidate) -> Option<f64> {
         makespan(model, candidate)?.ok()
+    }
+
+    fn cost_in_order(
+        &self,
+        model: &Model,
+        candidate: &Candidate,
+        plan_order: &[usize],
+    ) -> Option<f64> {
+        makespan_in_order(model, candidate, plan_order)?.ok()
     }
 }
 
