@@ -18,6 +18,10 @@ pub(crate) struct Evaluator<'c> {
     hard: u32,
     cache: HashMap<Candidate, Option<f64>>,
     cache_limit: usize,
+    /// Without a cache, what the cost function is asked, in buffers kept from one state to
+    /// the next (the timing model's candidates cost microseconds: copying a state's candidate
+    /// into new vectors would be a tenth of that).
+    asked: Asked,
     pub evaluations: u64,
     pub cache_hits: u64,
 }
@@ -30,6 +34,10 @@ impl<'c> Evaluator<'c> {
             hard: start.hard(),
             cache: HashMap::new(),
             cache_limit: settings.cache_limit,
+            asked: Asked {
+                candidate: start.candidate(),
+                plan_order: start.plan_order().to_vec(),
+            },
             evaluations: 0,
             cache_hits: 0,
         }
@@ -37,9 +45,19 @@ impl<'c> Evaluator<'c> {
 
     /// The score of a state; with a cost function, its value is looked up or computed.
     pub fn score(&mut self, state: &State) -> Score {
-        let base = self.base(state);
-        let key = self.key(state);
-        let mut round = [(base, key)];
+        let mut score = self.base(state);
+        let Some(cost) = self.cost else { return score };
+        if self.cache_limit == 0 {
+            let asked = &mut self.asked;
+            asked.candidate.assignment.clone_from(&state.assignment);
+            asked.candidate.order.clone_from(&state.order);
+            asked.plan_order.clear();
+            asked.plan_order.extend_from_slice(state.plan_order());
+            self.evaluations += 1;
+            score.add_cost(asked.value(cost, state.model));
+            return score;
+        }
+        let mut round = [(score, self.key(state))];
         self.add_costs(state.model, &mut round);
         round[0].0
     }
@@ -70,32 +88,40 @@ impl<'c> Evaluator<'c> {
         }
     }
 
-    /// Draws `batch` moves from the state (one without a cost function) and scores each on a
-    /// copy of its effect (applied, scored, undone); the cost function's new candidates are
-    /// evaluated together on rayon's threads. `None` for a draw that found no move.
-    fn round(&mut self, rng: &mut Pcg64, state: &mut State, batch: usize) -> Round {
+    /// Draws `batch` moves from the state (one without a cost function) into `round` and
+    /// scores each on a copy of its effect (applied, scored, undone); the cost function's new
+    /// candidates are evaluated together on rayon's threads. `None` for a draw that found no
+    /// move. The moves go into `round` in reverse draw order (the next move last).
+    fn round(&mut self, rng: &mut Pcg64, state: &mut State, batch: usize, round: &mut Round) {
         let batch = if self.cost.is_some() { batch } else { 1 };
-        let mut moves = Vec::with_capacity(batch);
-        let mut scored = Vec::with_capacity(batch);
+        round.clear();
+        // With a batch: the scores without the cost, and what the cost function is asked.
+        let mut scored = Vec::new();
         for _ in 0..batch {
             let Some(mv) = draw(rng, state) else {
-                moves.push(None);
+                round.push(None);
                 continue;
             };
             apply(state, mv);
-            scored.push((self.base(state), self.key(state)));
+            let score = match batch {
+                1 => self.score(state),
+                _ => {
+                    let base = self.base(state);
+                    scored.push((base, self.key(state)));
+                    base
+                }
+            };
             undo(state, mv);
-            moves.push(Some(mv));
+            round.push(Some((mv, score)));
         }
-        self.add_costs(state.model, &mut scored);
-        let mut scores = scored.into_iter().map(|(score, _)| score);
-        // Scores go to the moves in draw order (then reversed: the next move last).
-        let mut round: Round = moves
-            .into_iter()
-            .map(|mv| mv.map(|mv| (mv, scores.next().expect("a score per move"))))
-            .collect();
+        if batch > 1 {
+            self.add_costs(state.model, &mut scored);
+            let mut scores = scored.into_iter().map(|(score, _)| score);
+            for (_, score) in round.iter_mut().flatten() {
+                *score = scores.next().expect("a score per move");
+            }
+        }
         round.reverse();
-        round
     }
 
     /// Completes scores with the cost function's values: from the cache, else computed (each
@@ -103,20 +129,13 @@ impl<'c> Evaluator<'c> {
     /// `cache_limit` of 0 every candidate is computed, with no lookup.
     fn add_costs(&mut self, model: &Model, scored: &mut [(Score, Option<Asked>)]) {
         let Some(cost) = self.cost else { return };
-        let mut asked = scored.iter_mut().map(|(score, k)| {
+        let asked = scored.iter_mut().map(|(score, k)| {
             let k = k.take();
             (
                 score,
                 k.expect("a candidate per score with a cost function"),
             )
         });
-        let value = |a: &Asked| cost.cost_in_order(model, &a.candidate, &a.plan_order);
-        if let (1, 0) = (asked.len(), self.cache_limit) {
-            let (score, a) = asked.next().expect("one score");
-            self.evaluations += 1;
-            score.add_cost(value(&a));
-            return;
-        }
         // Per score: its cached value, or the index of its candidate in `todo`.
         let mut found: Vec<(&mut Score, Result<Option<f64>, usize>)> =
             Vec::with_capacity(asked.len());
@@ -136,7 +155,7 @@ impl<'c> Evaluator<'c> {
                 },
             }
         }
-        let computed: Vec<Option<f64>> = todo.par_iter().map(value).collect();
+        let computed: Vec<Option<f64>> = todo.par_iter().map(|a| a.value(cost, model)).collect();
         self.evaluations += todo.len() as u64;
         for (score, value) in found {
             score.add_cost(value.unwrap_or_else(|at| computed[at]));
@@ -155,6 +174,12 @@ impl<'c> Evaluator<'c> {
 struct Asked {
     candidate: Candidate,
     plan_order: Vec<usize>,
+}
+
+impl Asked {
+    fn value(&self, cost: &dyn Cost, model: &Model) -> Option<f64> {
+        cost.cost_in_order(model, &self.candidate, &self.plan_order)
+    }
 }
 
 /// The moves of one round and their scores, next move last.
@@ -265,7 +290,7 @@ pub(crate) fn late_acceptance(
             idle = 0;
         }
         if round.is_empty() {
-            round = eval.round(&mut rng, &mut state, settings.batch);
+            eval.round(&mut rng, &mut state, settings.batch, &mut round);
         }
         if let Some((mv, score)) = round.pop().expect("a round has a move")
             && (score.le(&history[slot]) || score.le(&current))
