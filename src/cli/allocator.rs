@@ -20,10 +20,63 @@
 //!   glibc's (its tables grow by reallocation); returned at once, it is as glibc's, and the
 //!   search's CPU time per candidate is the same.
 
-use std::ffi::{c_int, c_long};
+use std::alloc::{GlobalAlloc, Layout};
+use std::ffi::{c_int, c_long, c_void};
 
 #[global_allocator]
-static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+static ALLOCATOR: Allocator = Allocator;
+
+/// mimalloc, through its plain `mi_malloc` where that already gives the alignment asked for.
+/// The `mimalloc` crate's `MiMalloc` calls `mi_malloc_aligned` for every block, whatever its
+/// alignment, whose checks (and, when the first free block is not aligned, its generic path)
+/// made a quarter of the allocator's instructions in a planner-in-the-loop candidate
+/// (BENCHMARKS.md, "The whole default optimisation"); the crate's blocks need no more than
+/// every block of mimalloc has.
+struct Allocator;
+
+/// The alignment of every block `mi_malloc` returns: its blocks are whole machine words, on
+/// pages aligned further (a block of 16 bytes or more is aligned to 16, but that is an
+/// internal detail of mimalloc's; a word is the least any of its blocks has).
+const MIN_ALIGN: usize = std::mem::size_of::<usize>();
+
+// SAFETY: every block comes from mimalloc and goes back to it (`mi_free` takes any of its
+// blocks, aligned or not); a plain block is returned only for an alignment it always has.
+unsafe impl GlobalAlloc for Allocator {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        if layout.align() <= MIN_ALIGN {
+            // SAFETY: `GlobalAlloc::alloc`'s contract: a non-zero size.
+            unsafe { mi_malloc(layout.size()) as *mut u8 }
+        } else {
+            // SAFETY: as above.
+            unsafe { mimalloc::MiMalloc.alloc(layout) }
+        }
+    }
+
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        if layout.align() <= MIN_ALIGN {
+            // SAFETY: as `alloc`.
+            unsafe { mi_zalloc(layout.size()) as *mut u8 }
+        } else {
+            // SAFETY: as `alloc`.
+            unsafe { mimalloc::MiMalloc.alloc_zeroed(layout) }
+        }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: `ptr` is a block of this allocator.
+        unsafe { mimalloc::MiMalloc.dealloc(ptr, layout) }
+    }
+
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        if layout.align() <= MIN_ALIGN {
+            // SAFETY: `ptr` is a block of this allocator; the new block keeps the alignment.
+            unsafe { mi_realloc(ptr as *mut c_void, new_size) as *mut u8 }
+        } else {
+            // SAFETY: as above.
+            unsafe { mimalloc::MiMalloc.realloc(ptr, layout, new_size) }
+        }
+    }
+}
 
 /// The options set: their number in mimalloc's `mi_option_t` (`mimalloc.h`, v3), name and value
 /// (the test below checks that mimalloc reads each number by that name and has that value).
@@ -37,6 +90,11 @@ const OPTIONS: [(c_int, &str, c_long); 2] = [
 // mimalloc's C API (built and linked by libmimalloc-sys, which declares only the allocation
 // functions without its `extended` feature).
 unsafe extern "C" {
+    /// A block of `size` bytes (uninitialised, or zeroed), or the block `p` resized (moved if
+    /// need be); aligned to a word at least.
+    fn mi_malloc(size: usize) -> *mut c_void;
+    fn mi_zalloc(size: usize) -> *mut c_void;
+    fn mi_realloc(p: *mut c_void, size: usize) -> *mut c_void;
     /// Sets the option unless the environment (`MIMALLOC_<NAME>`) or `mi_option_set` did.
     fn mi_option_set_default(option: c_int, value: c_long);
     /// Writes mimalloc's version and every option's name and value, one line per call of `out`.
@@ -67,7 +125,45 @@ extern "C" fn configure() {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::ffi::{c_char, c_void};
+    use std::ffi::c_char;
+
+    /// Every block has the alignment asked for, through allocation, zeroed allocation and
+    /// growing and shrinking reallocation, for alignments from 1 to 4096 and sizes from 1 to
+    /// 100,000 bytes (the plain and the aligned path), and keeps its contents.
+    #[test]
+    fn blocks_have_the_alignment_asked_for() {
+        let sizes = [1, 3, 8, 12, 24, 40, 100, 1000, 4097, 100_000];
+        let mut blocks = Vec::new();
+        for shift in 0..13 {
+            let align = 1usize << shift;
+            for size in sizes {
+                let layout = Layout::from_size_align(size.max(align), align).unwrap();
+                // SAFETY: a non-zero size; each block freed below with its layout.
+                unsafe {
+                    let p = ALLOCATOR.alloc(layout);
+                    let z = ALLOCATOR.alloc_zeroed(layout);
+                    assert!(!p.is_null() && !z.is_null());
+                    assert_eq!(p as usize % align, 0, "{layout:?}");
+                    assert_eq!(z as usize % align, 0, "{layout:?}");
+                    assert!((0..layout.size()).all(|i| *z.add(i) == 0));
+                    p.write_bytes(0xa5, layout.size());
+                    let grown = ALLOCATOR.realloc(p, layout, layout.size() * 3);
+                    assert_eq!(grown as usize % align, 0, "{layout:?} grown");
+                    assert!((0..layout.size()).all(|i| *grown.add(i) == 0xa5));
+                    let grown_layout = Layout::from_size_align(layout.size() * 3, align).unwrap();
+                    let shrunk = ALLOCATOR.realloc(grown, grown_layout, layout.size());
+                    assert_eq!(shrunk as usize % align, 0, "{layout:?} shrunk");
+                    assert!((0..layout.size()).all(|i| *shrunk.add(i) == 0xa5));
+                    blocks.push((shrunk, layout));
+                    blocks.push((z, layout));
+                }
+            }
+        }
+        for (p, layout) in blocks {
+            // SAFETY: blocks of this allocator with their layouts.
+            unsafe { ALLOCATOR.dealloc(p, layout) };
+        }
+    }
 
     unsafe extern "C" fn collect(msg: *const c_char, arg: *mut c_void) {
         // SAFETY: `arg` is the `String` of `options` below, `msg` a C string from mimalloc.
