@@ -432,28 +432,23 @@ impl<'d> Planner<'d> {
         problem: &Problem,
         mut found: impl FnMut(usize, Plan) -> ControlFlow<()>,
     ) -> Result<Solution, PlanError> {
-        let (fns, cmps) = self.tables()?;
-        let start = Instant::now();
-        let cx = self.context(&fns, &cmps, start);
-        let mut run = self.run(start);
-        let mut sol = Solution::empty();
-        for (i, part) in problem.parts.iter().enumerate() {
-            let mut state = match initial_state(part, &cx.guard) {
-                Ok(s) => s,
-                Err(e) if e.limit.is_some() => {
-                    sol.limit = e.limit;
+        self.solving(|cx, run, sol| {
+            for (i, part) in problem.parts.iter().enumerate() {
+                let mut state = match initial_state(part, &cx.guard) {
+                    Ok(s) => s,
+                    Err(e) if e.limit.is_some() => {
+                        sol.limit = e.limit;
+                        break;
+                    }
+                    Err(e) => return Err(e),
+                };
+                let stop = self.search_part(cx, part, &mut state, run, sol, |p| found(i, p))?;
+                if sol.limit.is_some() || stop {
                     break;
                 }
-                Err(e) => return Err(e),
-            };
-            let stop =
-                self.search_part(&cx, part, &mut state, &mut run, &mut sol, |p| found(i, p))?;
-            if sol.limit.is_some() || stop {
-                break;
             }
-        }
-        sol.stats.peak_memory = cx.guard.peak_memory();
-        Ok(sol)
+            Ok(())
+        })
     }
 
     /// Plans one part of a problem from `state`, its initial state as the caller keeps it
@@ -505,24 +500,32 @@ impl<'d> Planner<'d> {
         state: &mut State,
         found: impl FnMut(Plan) -> ControlFlow<()>,
     ) -> Result<Solution, PlanError> {
+        self.solving(|cx, run, sol| {
+            self.search_part(cx, part, state, run, sol, found)?;
+            Ok(())
+        })
+    }
+
+    /// One call of a `solve`: this planner's user functions and comparators, its prover
+    /// context (the time limit counted from now) and a fresh node budget, with which `body`
+    /// fills an empty solution; then the solution's peak memory.
+    fn solving(
+        &self,
+        body: impl FnOnce(&Ctx<'_>, &mut search::Run, &mut Solution) -> Result<(), PlanError>,
+    ) -> Result<Solution, PlanError> {
         let (fns, cmps) = self.tables()?;
         let start = Instant::now();
         let cx = self.context(&fns, &cmps, start);
-        let mut run = self.run(start);
-        let mut sol = Solution::empty();
-        self.search_part(&cx, part, state, &mut run, &mut sol, found)?;
-        sol.stats.peak_memory = cx.guard.peak_memory();
-        Ok(sol)
-    }
-
-    /// The node budget and counts of one call of a `solve`, started at `start`.
-    fn run(&self, start: Instant) -> search::Run {
-        search::Run {
+        let mut run = search::Run {
             nodes_left: self.options.max_nodes,
             nodes: 0,
             plans: 0,
             start,
-        }
+        };
+        let mut sol = Solution::empty();
+        body(&cx, &mut run, &mut sol)?;
+        sol.stats.peak_memory = cx.guard.peak_memory();
+        Ok(sol)
     }
 
     /// Searches the tasks of `part` from `state`, adding the search's statistics, limit and
