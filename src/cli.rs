@@ -252,7 +252,9 @@ pub fn main() -> ExitCode {
             domain,
             problem,
             batch,
-        } => match aerie::repl::run(domain, problem, batch) {
+        } => match aerie::repl::run(domain, problem, batch, |w| {
+            eprintln!("warning: {}", aerie::syntax::visible(&w.to_string()))
+        }) {
             Ok(aerie::repl::Outcome::Done) => Exit::Ok,
             Ok(aerie::repl::Outcome::Failed) => Exit::Error,
             Err(e) => fail(e),

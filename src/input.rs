@@ -303,8 +303,36 @@ fn json_depth(text: &str) -> usize {
     deepest
 }
 
+/// A size that does not read ([`parse_size`]), with the text given. An option's value, not an
+/// input's: the `aerie` binary reads `--max-input-size` with it, and clap shows it as a bad
+/// command line (exit 2), never as an [`crate::Error`].
+#[derive(Debug, Error, Clone, PartialEq, Eq)]
+pub enum SizeError {
+    /// Not a whole number of bytes with an optional unit.
+    #[error("`{text}` is not a size (bytes, or a number with K, M, G or T)")]
+    NotASize { text: String },
+    /// More bytes than 64 bits count.
+    #[error("`{text}` is too large a size")]
+    TooLarge { text: String },
+}
+
+/// A number of seconds that does not read ([`parse_seconds`]), with the text given: as
+/// [`SizeError`], an option's value (`--time-limit`, `:plan --time-limit`).
+#[derive(Debug, Error, Clone, PartialEq, Eq)]
+pub enum SecondsError {
+    /// Not a number from 0 (negative, NaN, not a number at all).
+    #[error("`{text}` is not a number of seconds (a number from 0, such as 2.5 or 1e3)")]
+    NotSeconds { text: String },
+    /// More than [`MAX_SECONDS`] (infinity too).
+    #[error(
+        "`{text}` s is longer than the longest time limit, {MAX_SECONDS:e} s (about 31 years, \
+         as good as none)"
+    )]
+    TooLong { text: String },
+}
+
 /// Reads a size such as `1048576`, `512K`, `256M` or `2G` (powers of 1024).
-pub fn parse_size(text: &str) -> Result<u64, String> {
+pub fn parse_size(text: &str) -> Result<u64, SizeError> {
     let t = text.trim();
     let (digits, unit) = match t.char_indices().find(|(_, c)| !c.is_ascii_digit()) {
         Some((i, _)) => t.split_at(i),
@@ -316,33 +344,27 @@ pub fn parse_size(text: &str) -> Result<u64, String> {
         "M" => 20,
         "G" => 30,
         "T" => 40,
-        _ => {
-            return Err(format!(
-                "`{text}` is not a size (bytes, or a number with K, M, G or T)"
-            ));
-        }
+        _ => return Err(SizeError::NotASize { text: text.into() }),
     };
-    let n: u64 = digits
-        .parse()
-        .map_err(|_| format!("`{text}` is not a size (bytes, or a number with K, M, G or T)"))?;
+    // (digits only: the one way `parse` fails is a number over 64 bits)
+    let n: u64 = match digits.parse() {
+        Ok(n) => n,
+        Err(_) if digits.is_empty() => return Err(SizeError::NotASize { text: text.into() }),
+        Err(_) => return Err(SizeError::TooLarge { text: text.into() }),
+    };
     n.checked_mul(1 << shift)
-        .ok_or_else(|| format!("`{text}` is too large a size"))
+        .ok_or_else(|| SizeError::TooLarge { text: text.into() })
 }
 
 /// The longest time limit: 1e9 s, about 31 years (a longer one is the same as none).
 pub const MAX_SECONDS: f64 = 1e9;
 
 /// Reads a time limit in seconds, such as `2.5` or `1e3`: a number from 0 to [`MAX_SECONDS`].
-pub fn parse_seconds(text: &str) -> Result<std::time::Duration, String> {
+pub fn parse_seconds(text: &str) -> Result<std::time::Duration, SecondsError> {
     match text.trim().parse::<f64>() {
-        Ok(x) if x > MAX_SECONDS => Err(format!(
-            "`{text}` s is longer than the longest time limit, {MAX_SECONDS:e} s (about 31 \
-             years, as good as none)"
-        )),
+        Ok(x) if x > MAX_SECONDS => Err(SecondsError::TooLong { text: text.into() }),
         Ok(x) if x >= 0.0 => Ok(std::time::Duration::from_secs_f64(x)),
-        _ => Err(format!(
-            "`{text}` is not a number of seconds (a number from 0, such as 2.5 or 1e3)"
-        )),
+        _ => Err(SecondsError::NotSeconds { text: text.into() }),
     }
 }
 
@@ -357,18 +379,26 @@ mod tests {
             Ok(std::time::Duration::from_millis(2500))
         );
         assert_eq!(parse_seconds("0"), Ok(std::time::Duration::ZERO));
-        assert!(
-            parse_seconds("1e30")
-                .unwrap_err()
-                .contains("longer than the longest time limit")
+        let e = parse_seconds("1e30").unwrap_err();
+        assert_eq!(
+            e,
+            SecondsError::TooLong {
+                text: "1e30".into()
+            }
         );
-        assert!(parse_seconds("inf").unwrap_err().contains("longer than"));
+        assert!(
+            e.to_string()
+                .contains("longer than the longest time limit, 1e9 s"),
+            "{e}"
+        );
+        assert!(matches!(
+            parse_seconds("inf"),
+            Err(SecondsError::TooLong { .. })
+        ));
         for bad in ["-1", "NaN", "two", ""] {
-            assert!(
-                parse_seconds(bad)
-                    .unwrap_err()
-                    .contains("not a number of seconds")
-            );
+            let e = parse_seconds(bad).unwrap_err();
+            assert_eq!(e, SecondsError::NotSeconds { text: bad.into() });
+            assert!(e.to_string().contains("not a number of seconds"), "{e}");
         }
     }
 
@@ -404,9 +434,17 @@ mod tests {
         assert_eq!(parse_size("512K"), Ok(512 << 10));
         assert_eq!(parse_size("2G"), Ok(2 << 30));
         assert_eq!(parse_size("3MiB"), Ok(3 << 20));
-        assert!(parse_size("2X").is_err());
-        assert!(parse_size("").is_err());
-        assert!(parse_size("99999999999T").is_err());
+        for bad in ["2X", "", "K", "-1", "1.5G"] {
+            assert_eq!(
+                parse_size(bad),
+                Err(SizeError::NotASize { text: bad.into() })
+            );
+        }
+        for huge in ["99999999999T", "99999999999999999999"] {
+            let e = parse_size(huge).unwrap_err();
+            assert_eq!(e, SizeError::TooLarge { text: huge.into() });
+            assert!(e.to_string().ends_with("is too large a size"), "{e}");
+        }
     }
 
     #[test]

@@ -22,9 +22,11 @@
 //! scene TOML  -> scene  -> assembly -> allocation -^
 //! ```
 //!
-//! Files are read through [`input`] (regular files under a size limit) and written through
-//! [`output`] (never over an input, each atomically). Every stage's error converts into
-//! [`Error`] (stable code, spans, help; [`Error::render`]).
+//! Beside the stages: files are read through [`input`] (regular files under a size limit) and
+//! written through [`output`] (never over an input, each atomically); [`memory`] is the memory
+//! budget a long search keeps to ([`memory::MemoryLimit`]: the planners stop with a limit
+//! error rather than the allocator aborting the process). Every stage's error converts into
+//! [`Error`] ([`error`]: stable code, spans, help; [`Error::render`]).
 //! The library prints nothing: the `aerie` binary (`src/cli/`) owns arguments, output and exit
 //! codes. CONTRIBUTING.md in the repository is the developer guide (module map, where tests go).
 

@@ -97,13 +97,73 @@ pub enum AllocationError {
     #[diagnostic(transparent)]
     Json(Box<JsonError>),
 
-    /// An allocation that names a part or UAV the scene does not have, or is incomplete.
-    #[error("{file}: {message}")]
+    /// An allocation (allocation.json, or one given as a list of assignments: `file`) names
+    /// a part the scene's assembly plan does not assemble, in `list` (allocation.json's
+    /// `` `parts` `` or `` `order` ``, or an assignment).
+    #[error("{file}: {list} names part `{part}`, which is not in the scene's assembly plan")]
     #[diagnostic(
-        code(aerie::allocation::mismatch),
-        help("an allocation is read against the scene and assembly plan it was made for")
+        code(aerie::allocation::allocated_unknown_part),
+        help(
+            "an allocation is read against the scene and assembly plan it was made for: give \
+              that scene, or allocate this one again (`aerie allocate SCENE`)"
+        )
     )]
-    Mismatch { file: String, message: String },
+    AllocatedUnknownPart {
+        file: String,
+        list: &'static str,
+        part: String,
+    },
+
+    /// An allocation gives a part a UAV the scene's fleet does not have.
+    #[error("{file}: part `{part}`: UAV `{uav}` is not in the scene")]
+    #[diagnostic(
+        code(aerie::allocation::allocated_unknown_uav),
+        help(
+            "an allocation is read against the scene it was made for, whose fleet has the UAVs \
+              it names: give that scene, or allocate this one again (`aerie allocate SCENE`)"
+        )
+    )]
+    AllocatedUnknownUav {
+        file: String,
+        part: String,
+        uav: String,
+    },
+
+    /// An allocation lists a part twice.
+    #[error("{file}: part `{part}` is allocated twice")]
+    #[diagnostic(
+        code(aerie::allocation::allocated_twice),
+        help("an allocation lists each part of the scene once, with the UAVs that carry it")
+    )]
+    AllocatedTwice { file: String, part: String },
+
+    /// An allocation gives a part fewer or more UAVs than it needs: one, or two for a part
+    /// heavier than one payload.
+    #[error(
+        "{file}: part `{part}` needs {needs} UAV(s) ({weight} kg), the allocation gives {given}"
+    )]
+    #[diagnostic(
+        code(aerie::allocation::uav_count),
+        help(
+            "a part is carried by one UAV, or by two when it is heavier than one payload (the \
+              scene's UAVs and masses decide which)"
+        )
+    )]
+    UavCount {
+        file: String,
+        part: String,
+        weight: f64,
+        needs: usize,
+        given: usize,
+    },
+
+    /// An allocation leaves a part of the scene's assembly plan out.
+    #[error("{file}: part `{part}` has no UAV")]
+    #[diagnostic(
+        code(aerie::allocation::not_allocated),
+        help("an allocation lists every part of the scene, with the UAVs that carry it")
+    )]
+    NotAllocated { file: String, part: String },
 
     /// The makespan objective, bounds and exact mode need the scene's durations.
     #[error("the scene has no `[durations]`: the mission's makespan cannot be computed")]

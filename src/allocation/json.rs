@@ -193,10 +193,7 @@ pub fn from_json(text: &str, file: &str, model: &Model) -> Result<Allocation, Al
             span,
         }))
     })?;
-    candidate(model, &allocation).map_err(|message| AllocationError::Mismatch {
-        file: file.to_string(),
-        message,
-    })?;
+    candidate(model, &allocation, file)?;
     Ok(allocation)
 }
 
@@ -211,13 +208,16 @@ pub fn load(path: &std::path::Path, model: &Model) -> Result<Allocation, Allocat
 
 /// The candidate of an allocation read from a file, in the model's indices.
 pub fn to_candidate(model: &Model, allocation: &Allocation) -> Result<Candidate, AllocationError> {
-    candidate(model, allocation).map_err(|message| AllocationError::Mismatch {
-        file: format!("allocation of `{}`", allocation.scene),
-        message,
-    })
+    let file = format!("allocation of `{}`", allocation.scene);
+    candidate(model, allocation, &file)
 }
 
-fn candidate(model: &Model, allocation: &Allocation) -> Result<Candidate, String> {
+/// The candidate of `allocation`, read from `file`, checked against the model.
+fn candidate(
+    model: &Model,
+    allocation: &Allocation,
+    file: &str,
+) -> Result<Candidate, AllocationError> {
     let parts: HashMap<&str, usize> = model
         .parts
         .iter()
@@ -230,44 +230,59 @@ fn candidate(model: &Model, allocation: &Allocation) -> Result<Candidate, String
         .enumerate()
         .map(|(i, u)| (u.name.as_str(), i))
         .collect();
-    let part_index = |name: &str| {
+    let part_index = |list: &'static str, name: &str| {
         parts
             .get(name)
             .copied()
-            .ok_or_else(|| format!("part `{name}` is not in the scene's assembly plan"))
+            .ok_or_else(|| AllocationError::AllocatedUnknownPart {
+                file: file.to_string(),
+                list,
+                part: name.to_string(),
+            })
     };
     let mut assignment = vec![usize::MAX; model.tasks.len()];
     let mut seen = vec![false; model.parts.len()];
     for pa in &allocation.parts {
-        let p = part_index(&pa.part)?;
+        let p = part_index("`parts`", &pa.part)?;
         if std::mem::replace(&mut seen[p], true) {
-            return Err(format!("part `{}` is allocated twice", pa.part));
+            return Err(AllocationError::AllocatedTwice {
+                file: file.to_string(),
+                part: pa.part.clone(),
+            });
         }
         let tasks = &model.parts[p].tasks;
         if pa.uavs.len() != tasks.len() {
-            return Err(format!(
-                "part `{}` needs {} UAV(s) ({} kg), the allocation gives {}",
-                pa.part,
-                tasks.len(),
-                model.parts[p].weight,
-                pa.uavs.len()
-            ));
+            return Err(AllocationError::UavCount {
+                file: file.to_string(),
+                part: pa.part.clone(),
+                weight: model.parts[p].weight,
+                needs: tasks.len(),
+                given: pa.uavs.len(),
+            });
         }
         for (&t, name) in tasks.iter().zip(&pa.uavs) {
-            assignment[t] = *uavs
-                .get(name.as_str())
-                .ok_or_else(|| format!("part `{}`: UAV `{name}` is not in the scene", pa.part))?;
+            assignment[t] =
+                *uavs
+                    .get(name.as_str())
+                    .ok_or_else(|| AllocationError::AllocatedUnknownUav {
+                        file: file.to_string(),
+                        part: pa.part.clone(),
+                        uav: name.clone(),
+                    })?;
         }
     }
     if let Some(p) = seen.iter().position(|s| !s) {
-        return Err(format!("part `{}` has no UAV", model.parts[p].name));
+        return Err(AllocationError::NotAllocated {
+            file: file.to_string(),
+            part: model.parts[p].name.clone(),
+        });
     }
     let order = match &allocation.order {
         None => None,
         Some(names) => Some(
             names
                 .iter()
-                .map(|n| part_index(n))
+                .map(|n| part_index("`order`", n))
                 .collect::<Result<Vec<_>, _>>()?,
         ),
     };

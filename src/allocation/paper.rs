@@ -18,34 +18,51 @@ pub fn candidate(
     model: &Model,
     assigned: &[(&str, &[&str])],
 ) -> Result<Candidate, AllocationError> {
-    let mismatch = |message: String| AllocationError::Mismatch {
-        file: "assigned facts".into(),
-        message,
-    };
-    let mut assignment = vec![usize::MAX; model.tasks.len()];
+    let file = || "the given allocation".to_string();
+    let mut given: Vec<Vec<usize>> = vec![Vec::new(); model.parts.len()];
     for &(uav, parts) in assigned {
-        let u = model
-            .uavs
-            .iter()
-            .position(|x| x.name == uav)
-            .ok_or_else(|| mismatch(format!("UAV `{uav}` is not in the scene")))?;
         for &name in parts {
             let p = model
                 .parts
                 .iter()
                 .position(|x| x.name == name)
-                .ok_or_else(|| mismatch(format!("part `{name}` is not in the scene")))?;
-            let slot = model.parts[p]
-                .tasks
+                .ok_or_else(|| AllocationError::AllocatedUnknownPart {
+                    file: file(),
+                    list: "an assignment",
+                    part: name.to_string(),
+                })?;
+            let u = model
+                .uavs
                 .iter()
-                .find(|&&t| assignment[t] == usize::MAX)
-                .ok_or_else(|| mismatch(format!("part `{name}` is assigned too many UAVs")))?;
-            assignment[*slot] = u;
+                .position(|x| x.name == uav)
+                .ok_or_else(|| AllocationError::AllocatedUnknownUav {
+                    file: file(),
+                    part: name.to_string(),
+                    uav: uav.to_string(),
+                })?;
+            given[p].push(u);
         }
     }
-    if let Some(t) = assignment.iter().position(|&u| u == usize::MAX) {
-        let part = &model.parts[model.tasks[t].part].name;
-        return Err(mismatch(format!("part `{part}` is assigned too few UAVs")));
+    let mut assignment = vec![usize::MAX; model.tasks.len()];
+    for (part, uavs) in model.parts.iter().zip(&given) {
+        if uavs.is_empty() {
+            return Err(AllocationError::NotAllocated {
+                file: file(),
+                part: part.name.clone(),
+            });
+        }
+        if uavs.len() != part.tasks.len() {
+            return Err(AllocationError::UavCount {
+                file: file(),
+                part: part.name.clone(),
+                weight: part.weight,
+                needs: part.tasks.len(),
+                given: uavs.len(),
+            });
+        }
+        for (&t, &u) in part.tasks.iter().zip(uavs) {
+            assignment[t] = u;
+        }
     }
     Ok(Candidate {
         assignment,

@@ -7,7 +7,7 @@ use aerie::scene::MAX_FLEET;
 
 /// A time limit in seconds, from 0 to [`aerie::input::MAX_SECONDS`], read as `aerie plan
 /// --time-limit` reads it (0 stops the search at its first look at the clock).
-pub fn seconds(text: &str) -> Result<f64, String> {
+pub fn seconds(text: &str) -> Result<f64, aerie::input::SecondsError> {
     aerie::input::parse_seconds(text).map(|d| d.as_secs_f64())
 }
 

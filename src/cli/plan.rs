@@ -64,7 +64,7 @@ fn parse_count(s: &str) -> Result<PlanCount, String> {
     }
 }
 
-pub(super) fn parse_secs(s: &str) -> Result<Duration, String> {
+pub(super) fn parse_secs(s: &str) -> Result<Duration, aerie::input::SecondsError> {
     aerie::input::parse_seconds(s)
 }
 

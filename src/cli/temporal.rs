@@ -22,8 +22,8 @@ pub struct GanttArgs {
     /// Which plan of the file to draw (1-based).
     #[arg(long, default_value_t = 1, value_parser = one_based())]
     plan: u64,
-    /// Write this argument (0-based) over the steps instead of their label.
-    #[arg(long)]
+    /// Write this argument (0-based, 0 to 9999) over the steps instead of their label.
+    #[arg(long, value_parser = label_arg)]
     label_arg: Option<usize>,
     /// Width of the time axis in pixels (200 to 100000).
     #[arg(long, default_value_t = 1200.0, value_parser = parse_width)]
@@ -113,6 +113,19 @@ fn parse_width(s: &str) -> Result<f64, String> {
     }
 }
 
+/// The largest `--label-arg`: an index past it is a typo (a step of ten thousand arguments
+/// has no legible label).
+const MAX_LABEL_ARG: usize = 9999;
+
+fn label_arg(s: &str) -> Result<usize, String> {
+    match s.trim().parse::<usize>() {
+        Ok(i) if i <= MAX_LABEL_ARG => Ok(i),
+        _ => Err(format!(
+            "`{s}` is not an argument index: 0 to {MAX_LABEL_ARG} (0 is a step's first argument)"
+        )),
+    }
+}
+
 /// A number option as an index (saturated on a 32-bit machine: no such plan or part there).
 fn index(n: u64) -> usize {
     usize::try_from(n).unwrap_or(usize::MAX)
@@ -133,6 +146,21 @@ pub fn gantt(a: GanttArgs) -> Exit {
         Ok(s) => s,
         Err(e) => return fail(e),
     };
+    if let Some(i) = a.label_arg
+        && !s.steps.iter().any(|step| step.args.len() > i)
+    {
+        let most = s
+            .steps
+            .iter()
+            .map(|step| step.args.len())
+            .max()
+            .unwrap_or(0);
+        eprintln!(
+            "warning: no step of {} has an argument {i} (0-based; they take at most {most}): \
+             --label-arg {i} writes no label",
+            aerie::syntax::visible(&name)
+        );
+    }
     let options = aerie::report::gantt::GanttOptions {
         width: a.width,
         label_arg: a.label_arg,

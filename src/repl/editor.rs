@@ -9,7 +9,8 @@
 //! with their control characters as pictures or not at all.
 
 use super::input;
-use super::session::{Flow, Session};
+use super::session::{Flow, Session, say};
+use super::{ReplError, ReplWarning};
 use rustyline::completion::{Completer, FilenameCompleter, Pair};
 use rustyline::error::ReadlineError;
 use rustyline::highlight::{CmdKind, Highlighter};
@@ -91,8 +92,18 @@ impl Validator for ReplHelper {
     }
 }
 
-/// Runs the interactive loop until `:quit` or Ctrl-D.
-pub fn interactive(session: &mut Session) -> Result<(), ReadlineError> {
+/// Runs the interactive loop until `:quit` or Ctrl-D; what it goes on without (the history,
+/// Ctrl-C during a search) is handed to `warn` as it happens. A terminal that fails ends it.
+pub fn interactive(
+    session: &mut Session,
+    warn: &mut dyn FnMut(ReplWarning),
+) -> Result<(), ReplError> {
+    looped(session, warn).map_err(|e| ReplError::Terminal {
+        reason: e.to_string(),
+    })
+}
+
+fn looped(session: &mut Session, warn: &mut dyn FnMut(ReplWarning)) -> Result<(), ReadlineError> {
     // Widths by Unicode's rules, where a control character in the line takes one column, as
     // its picture does (rustyline's default for most terminals counts it as none).
     let config = Config::builder()
@@ -112,7 +123,11 @@ pub fn interactive(session: &mut Session) -> Result<(), ReadlineError> {
     for key in ['V', 'Q'] {
         rl.bind_sequence(KeyEvent::ctrl(key), Cmd::Noop);
     }
-    let history = history_path();
+    let mut history = history_path();
+    let unwritable = |h: &std::path::Path, e: ReadlineError| ReplWarning::HistoryUnwritable {
+        path: h.display().to_string(),
+        reason: e.to_string(),
+    };
     if let Some(h) = &history {
         if let Some(dir) = h.parent() {
             let _ = std::fs::create_dir_all(dir);
@@ -120,7 +135,10 @@ pub fn interactive(session: &mut Session) -> Result<(), ReadlineError> {
         if h.exists()
             && let Err(e) = rl.load_history(h)
         {
-            eprintln!("warning: cannot read the history {}: {e}", h.display());
+            warn(ReplWarning::HistoryUnreadable {
+                path: h.display().to_string(),
+                reason: e.to_string(),
+            });
         }
         // Entries an older session kept with control characters: pictured, file rewritten.
         let entries: Vec<String> = rl.history().iter().cloned().collect();
@@ -130,16 +148,19 @@ pub fn interactive(session: &mut Session) -> Result<(), ReadlineError> {
                 let _ = rl.add_history_entry(input::pictured(e).as_ref());
             }
             if let Err(e) = rl.save_history(h) {
-                eprintln!("warning: cannot write the history {}: {e}", h.display());
+                warn(unwritable(h, e));
+                history = None;
             }
         }
     }
     let flag = session.cancel.clone();
     // Outside `readline` the terminal sends SIGINT: it stops a running search.
     if let Err(e) = ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed)) {
-        eprintln!("warning: Ctrl-C will not stop a search: {e}");
+        warn(ReplWarning::NoInterrupt {
+            reason: e.to_string(),
+        });
     }
-    println!("aerie REPL: `:help` lists the commands, Ctrl-D leaves");
+    say!("aerie REPL: `:help` lists the commands, Ctrl-D leaves");
     loop {
         match rl.readline("aerie> ") {
             Ok(line) => {
@@ -150,14 +171,15 @@ pub fn interactive(session: &mut Session) -> Result<(), ReadlineError> {
                 if let Some(h) = &history
                     && let Err(e) = rl.append_history(h)
                 {
-                    eprintln!("warning: cannot write the history {}: {e}", h.display());
+                    warn(unwritable(h, e));
+                    history = None;
                 }
                 if let Flow::Quit = session.eval(&line) {
                     break;
                 }
                 *words.borrow_mut() = session.words();
             }
-            Err(ReadlineError::Interrupted) => println!("(cancelled: Ctrl-D or :quit leaves)"),
+            Err(ReadlineError::Interrupted) => say!("(cancelled: Ctrl-D or :quit leaves)"),
             Err(ReadlineError::Eof) => break,
             Err(e) => return Err(e),
         }

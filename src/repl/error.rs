@@ -1,13 +1,14 @@
 //! The REPL's own failures: a command used wrongly or one the session is not ready for, a
-//! script that cannot be read. Each is a variant with a stable code `aerie::repl::WHAT` and
-//! help; the session draws it as every other error ([`crate::Error::render`]). The failures of
+//! script that cannot be read, a terminal that fails; and the warnings of the interactive
+//! session ([`ReplWarning`], which its caller shows). Each failure is a variant with a stable
+//! code `aerie::repl::WHAT` and help; the session draws it as every other error ([`crate::Error::render`]). The failures of
 //! the stages an entry runs (a domain that does not read, the planner's error, a chart that
 //! cannot be written) keep their own codes.
 
 use miette::Diagnostic;
 use thiserror::Error;
 
-/// What the REPL refused, or why its script could not be read.
+/// What the REPL refused, why its script could not be read, or that its terminal failed.
 #[derive(Debug, Error, Diagnostic)]
 pub enum ReplError {
     /// The entry needs a domain and none is loaded.
@@ -158,6 +159,18 @@ pub enum ReplError {
         open: usize,
     },
 
+    /// The terminal failed under the interactive session (reading a key or writing the line);
+    /// the session ended there.
+    #[error("the terminal failed: {reason}")]
+    #[diagnostic(
+        code(aerie::repl::terminal),
+        help(
+            "the interactive session needs a terminal it can read and write; a script runs \
+              without one: `aerie repl --batch FILE`, or the entries on standard input"
+        )
+    )]
+    Terminal { reason: String },
+
     /// A script on standard input longer than the input size limit.
     #[error("standard input: over the input size limit of {max} bytes")]
     #[diagnostic(
@@ -165,6 +178,25 @@ pub enum ReplError {
         help("raise the limit with `--max-input-size SIZE` or AERIE_MAX_INPUT_SIZE (e.g. 2G)")
     )]
     StdinTooLarge { max: u64 },
+}
+
+/// What the interactive session could not do and went on without, for its caller to show
+/// (the library prints nothing; `aerie repl` writes each on standard error as it comes).
+#[derive(Debug, Error, Clone, PartialEq, Eq)]
+pub enum ReplWarning {
+    /// The history file is there but does not read: the session starts with no history.
+    #[error("cannot read the history {path}: {reason}")]
+    HistoryUnreadable { path: String, reason: String },
+
+    /// The history file cannot be written: this session's entries are not kept (said once,
+    /// at the first entry that could not be written).
+    #[error("cannot write the history {path}: {reason} (this session's entries are not kept)")]
+    HistoryUnwritable { path: String, reason: String },
+
+    /// The Ctrl-C handler could not be installed: Ctrl-C at the prompt still cancels the line,
+    /// but it does not stop a running search.
+    #[error("Ctrl-C will not stop a search: {reason}")]
+    NoInterrupt { reason: String },
 }
 
 /// Why `:why` has nothing to explain.

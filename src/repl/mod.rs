@@ -14,7 +14,7 @@ mod steer;
 mod time;
 
 pub use editor::history_path;
-pub use error::{ReplError, Unexplained};
+pub use error::{ReplError, ReplWarning, Unexplained};
 pub use session::{Flow, Session};
 
 use session::say;
@@ -26,7 +26,8 @@ use std::path::{Path, PathBuf};
 pub enum Outcome {
     /// Every entry (and the files loaded first) succeeded.
     Done,
-    /// Something failed: a file to load, an entry of a script, the terminal.
+    /// Something failed: a file to load, an entry of a script (a terminal that fails is an
+    /// error: [`ReplError::Terminal`]).
     Failed,
 }
 
@@ -107,6 +108,7 @@ fn start(
     domain: Option<PathBuf>,
     problem: Option<PathBuf>,
     script: Option<PathBuf>,
+    warn: &mut dyn FnMut(ReplWarning),
 ) -> Result<Outcome, crate::Error> {
     let mut s = Session::new();
     // A domain goes first whatever the order given (`aerie repl PROBLEM DOMAIN` works too).
@@ -121,23 +123,21 @@ fn start(
         let text = read_script(script.as_deref())?;
         return Ok(batch(&mut s, &text));
     }
-    match editor::interactive(&mut s) {
-        Ok(()) => Ok(Outcome::Done),
-        Err(e) => {
-            eprintln!("error: the terminal failed: {e}");
-            Ok(Outcome::Failed)
-        }
-    }
+    editor::interactive(&mut s, warn)?;
+    Ok(Outcome::Done)
 }
 
 /// `aerie repl [DOMAIN] [PROBLEM] [--batch FILE]`, in a thread with a large stack (deeply
 /// recursive axioms, as `aerie plan`). A script that cannot be read is an error (nothing of
-/// it has run; the files to load were loaded), as is a thread that cannot start; whether an
-/// entry failed is the [`Outcome`].
+/// it has run; the files to load were loaded), as are a terminal that fails under the
+/// interactive session ([`ReplError::Terminal`]) and a thread that cannot start; whether an
+/// entry of a script failed is the [`Outcome`]. What the interactive session goes on without
+/// (its history, Ctrl-C during a search) is handed to `warn` as it happens ([`ReplWarning`]).
 pub fn run(
     domain: Option<PathBuf>,
     problem: Option<PathBuf>,
     script: Option<PathBuf>,
+    mut warn: impl FnMut(ReplWarning) + Send + 'static,
 ) -> Result<Outcome, crate::Error> {
-    crate::htn::on_deep_stack("REPL", move || start(domain, problem, script))?
+    crate::htn::on_deep_stack("REPL", move || start(domain, problem, script, &mut warn))?
 }

@@ -39,14 +39,39 @@ pub enum ReportError {
     #[diagnostic(code(aerie::report::io))]
     Io { file: String, message: String },
 
-    /// A file reads but an item of it is not what the mission writes.
-    #[error("{file}: {item}: {message}")]
-    #[diagnostic(code(aerie::report::malformed))]
-    Malformed {
+    /// schedule.json lacks a field the report is drawn from, or has it of another type.
+    #[error("{file}: `{field}` is missing or not {expected}")]
+    #[diagnostic(
+        code(aerie::report::field),
+        help(
+            "a mission's schedule.json has `scene` and, for each UAV of `uavs`, `uav`, `parts`, \
+              `busy`, `flight`, `idle` and `battery_used`: give the folder `aerie mission --out \
+              DIR` wrote"
+        )
+    )]
+    Field {
         file: String,
-        item: String,
-        message: String,
+        /// Its path in the document: `scene`, `uavs[2].busy`.
+        field: String,
+        /// What it must be: `a number`, `a list of part names`.
+        expected: &'static str,
     },
+
+    /// gantt.svg is not an SVG document.
+    #[error("{file}: not an SVG document (`<svg ...>...</svg>`)")]
+    #[diagnostic(
+        code(aerie::report::not_svg),
+        help("gantt.svg is the Gantt chart `aerie mission --out DIR` writes: give its folder")
+    )]
+    NotSvg { file: String },
+
+    /// problem.jshop does not place a location of the scene.
+    #[error("{file}: no `(position {location} X Y Z)` fact places the scene's location {location}")]
+    #[diagnostic(
+        code(aerie::report::no_position),
+        help("give the scene the mission was run on: `aerie report DIR --scene SCENE`")
+    )]
+    NoPosition { file: String, location: u32 },
 
     /// The mission's schedule was flown on another scene (by its name).
     #[error("{file}: the mission was flown on scene `{mission}`, not on `{scene}`")]
@@ -236,11 +261,7 @@ pub fn folder(dir: &Path, scene: &Scene) -> Result<Folder, ReportError> {
     check_problem(&scene, &problem_file, problem_text)?;
     let (gantt, gantt_file) = text(dir, FILES[4])?;
     if !gantt.trim_start().starts_with("<svg") || !gantt.trim_end().ends_with("</svg>") {
-        return Err(ReportError::Malformed {
-            file: gantt_file,
-            item: "the document".into(),
-            message: "not an SVG document (`<svg ...>...</svg>`)".into(),
-        });
+        return Err(ReportError::NotSvg { file: gantt_file });
     }
     Ok(Folder {
         scene,
@@ -255,23 +276,23 @@ pub fn folder(dir: &Path, scene: &Scene) -> Result<Folder, ReportError> {
 
 /// schedule.json's `scene` and per-UAV figures.
 fn figures(file: &str, text: &str) -> Result<(String, Vec<UavFigures>), ReportError> {
-    let bad = |item: String, message: &str| ReportError::Malformed {
+    let bad = |field: String, expected: &'static str| ReportError::Field {
         file: file.to_string(),
-        item,
-        message: message.to_string(),
+        field,
+        expected,
     };
-    let v: Value =
-        crate::input::json(text).map_err(|e| bad("the document".into(), &e.to_string()))?;
-    let name = v.get("scene").and_then(Value::as_str).ok_or_else(|| {
-        bad(
-            "`scene`".into(),
-            "missing, or not a string: not a mission's schedule.json",
-        )
+    let v: Value = crate::input::json(text).map_err(|e| ScheduleError::Json {
+        name: file.to_string(),
+        message: e.to_string(),
     })?;
+    let name = v
+        .get("scene")
+        .and_then(Value::as_str)
+        .ok_or_else(|| bad("scene".into(), "a string"))?;
     let list = v
         .get("uavs")
         .and_then(Value::as_array)
-        .ok_or_else(|| bad("`uavs`".into(), "missing, or not a list"))?;
+        .ok_or_else(|| bad("uavs".into(), "a list"))?;
     let mut out = Vec::with_capacity(list.len());
     for (i, u) in list.iter().enumerate() {
         let item = |key: &str| format!("uavs[{i}].{key}");
@@ -279,12 +300,12 @@ fn figures(file: &str, text: &str) -> Result<(String, Vec<UavFigures>), ReportEr
             u.get(key)
                 .and_then(Value::as_f64)
                 .filter(|x| x.is_finite())
-                .ok_or_else(|| bad(item(key), "missing, or not a number"))
+                .ok_or_else(|| bad(item(key), "a number"))
         };
         let uav = u
             .get("uav")
             .and_then(Value::as_str)
-            .ok_or_else(|| bad(item("uav"), "missing, or not a name"))?;
+            .ok_or_else(|| bad(item("uav"), "a name"))?;
         let parts = u
             .get("parts")
             .and_then(Value::as_array)
@@ -293,7 +314,7 @@ fn figures(file: &str, text: &str) -> Result<(String, Vec<UavFigures>), ReportEr
                     .map(|p| p.as_str().map(str::to_string))
                     .collect::<Option<Vec<_>>>()
             })
-            .ok_or_else(|| bad(item("parts"), "missing, or not a list of part names"))?;
+            .ok_or_else(|| bad(item("parts"), "a list of part names"))?;
         out.push(UavFigures {
             uav: uav.to_string(),
             parts,
@@ -335,12 +356,9 @@ fn check_problem(scene: &Scene, file: &str, text: String) -> Result<(), ReportEr
             _ => None,
         });
         let Some(at) = at else {
-            return Err(ReportError::Malformed {
+            return Err(ReportError::NoPosition {
                 file: file.to_string(),
-                item: format!("location {}", l.id),
-                message:
-                    "no `(position L X Y Z)` fact for it: not the problem of this scene's mission"
-                        .into(),
+                location: l.id,
             });
         };
         let p = l.position;

@@ -236,9 +236,10 @@ fn allocation_json_reads_back_and_names_what_does_not_match() {
     assert_eq!(json::to_candidate(&model, &back).unwrap(), solved.candidate);
     let e = json::from_json(&text.replacen("\"uav1\"", "\"uav9\"", 1), "a.json", &model);
     let e = e.unwrap_err();
-    assert_eq!(code(&e), "aerie::allocation::mismatch");
+    assert_eq!(code(&e), "aerie::allocation::allocated_unknown_uav");
     assert!(
-        e.to_string().contains("UAV `uav9` is not in the scene"),
+        e.to_string().starts_with("a.json: part `Box")
+            && e.to_string().ends_with("`: UAV `uav9` is not in the scene"),
         "{e}"
     );
     let e = json::from_json(
@@ -251,6 +252,52 @@ fn allocation_json_reads_back_and_names_what_does_not_match() {
     let e = json::from_json(&broken, "a.json", &model).unwrap_err();
     assert_eq!(code(&e), "aerie::allocation::json");
     assert!(e.to_string().starts_with("a.json:3:12: "), "{e}");
+}
+
+#[test]
+fn a_given_allocation_that_does_not_fit_names_the_part_and_uav() {
+    let model = arcas11();
+    let given = |assigned: &[(&str, &[&str])]| {
+        let e = paper::candidate(&model, assigned).unwrap_err();
+        (code(&e), e.to_string())
+    };
+    let mut facts = paper::ARCAS11.to_vec();
+    facts[0].0 = "uav9";
+    assert_eq!(
+        given(&facts),
+        (
+            "aerie::allocation::allocated_unknown_uav".into(),
+            "the given allocation: part `Box003`: UAV `uav9` is not in the scene".into()
+        )
+    );
+    // Box001 (two UAVs: uav1 and uav4) given to uav1 alone.
+    let mut facts = paper::ARCAS11.to_vec();
+    facts[3].1 = &["Box010", "Box005"];
+    let (code_, said) = given(&facts);
+    assert_eq!(code_, "aerie::allocation::uav_count");
+    assert!(
+        said.starts_with("the given allocation: part `Box001` needs 2 UAV(s) (")
+            && said.ends_with("kg), the allocation gives 1"),
+        "{said}"
+    );
+    let (code_, said) = given(&paper::ARCAS11[..3]);
+    assert_eq!(code_, "aerie::allocation::uav_count", "{said}");
+    let facts = [("uav1", &["Box001", "Box099"][..])];
+    assert!(
+        given(&facts).1.ends_with(
+            "an assignment names part `Box099`, which is not in the scene's assembly plan"
+        )
+    );
+    // Box007 (uav2's alone) left out.
+    let mut facts = paper::ARCAS11.to_vec();
+    facts[1].1 = &["Box002", "Box011"];
+    assert_eq!(
+        given(&facts),
+        (
+            "aerie::allocation::not_allocated".into(),
+            "the given allocation: part `Box007` has no UAV".into()
+        )
+    );
 }
 
 /// The parts in the order of [`Model::ranks`].

@@ -1,10 +1,9 @@
 //! The exit-code table of the README ("Exit codes"), one test per row: every subcommand the row
 //! names returns that code in the situation it names.
 
-use assert_cmd::Command;
-use std::path::{Path, PathBuf};
+use crate::run::{self, ROOT, write};
+use std::path::Path;
 
-const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 const DOMAIN: &str = "domains/delivery.jshop";
 const PROBLEM: &str = "problems/delivery.jshop";
 const BASIC: &str = "(defdomain basic (
@@ -16,15 +15,11 @@ const BASIC: &str = "(defdomain basic (
 const SWAP: &str = "(defproblem problem basic ((have banjo)) ((swap banjo kiwi)))";
 const NO_PLAN: &str = "(defproblem problem basic ((have banjo)) ((swap kiwi mango)))";
 
-/// `aerie ARGS...` run from the crate root; asserts its exit code and returns its stdout.
+/// `aerie ARGS...` run as [`run::aerie`] runs it (from the crate root, under its memory limit
+/// and time-out); asserts its exit code and returns its stdout.
 #[track_caller]
-fn exits(code: i32, args: &[&dyn AsRef<std::ffi::OsStr>]) -> Vec<u8> {
-    let out = Command::cargo_bin("aerie")
-        .unwrap()
-        .current_dir(ROOT)
-        .args(args)
-        .output()
-        .unwrap();
+fn exits(code: i32, args: &[run::Arg]) -> Vec<u8> {
+    let out = run::aerie(args);
     let shown: Vec<String> = args
         .iter()
         .map(|a| a.as_ref().to_string_lossy().into_owned())
@@ -49,12 +44,6 @@ fn with_mission(scene: &str) -> String {
     let head = &tower[..tower.find("[[part]]").unwrap()];
     let parts = &scene[scene.find("[[part]]").unwrap()..];
     format!("{head}{parts}")
-}
-
-fn write(dir: &Path, name: &str, text: impl AsRef<[u8]>) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p
 }
 
 #[test]

@@ -7,6 +7,7 @@ mod allocate;
 mod assemble;
 mod check;
 mod codes_plan;
+mod codes_report;
 mod codes_scene;
 mod exit_codes;
 mod fmt;

@@ -43,6 +43,18 @@ fn out_of_range_numbers_are_bad_command_lines() {
             "inf",
             "is not a width in pixels",
         ),
+        (
+            &["gantt", "plans.json", "-o", "x.svg"],
+            "--label-arg",
+            "10000",
+            "is not an argument index: 0 to 9999",
+        ),
+        (
+            &["gantt", "plans.json", "-o", "x.svg"],
+            "--label-arg",
+            "-1",
+            "is not an argument index: 0 to 9999",
+        ),
         (&["allocate"], "--time-limit", "1e308", secs),
         (&["allocate"], "--time-limit", "NaN", not_secs),
         (&["allocate"], "--time-limit", "-0.5", not_secs),
@@ -147,4 +159,28 @@ fn an_allocation_time_limit_of_zero_keeps_the_first_allocation_built() {
         let json = std::fs::read_to_string(out).unwrap();
         assert!(json.contains(r#""stopped_by": "time_limit""#), "{json}");
     }
+}
+
+#[test]
+fn a_label_argument_no_step_has_draws_the_chart_with_a_warning() {
+    let dir = tempfile::tempdir().unwrap();
+    let plans = dir.path().join("plans.json");
+    let chart = dir.path().join("chart.svg");
+    let args = [
+        "plan", DOMAIN, PROBLEM, "--mtp", "--rows", "truck", "--format", "json",
+    ];
+    let (code, json, err) = aerie(&args);
+    assert_eq!(code, Some(0), "{err}");
+    std::fs::write(&plans, json).unwrap();
+    let (plans, chart) = (plans.to_str().unwrap(), chart.to_str().unwrap());
+    let (code, _, err) = aerie(&["gantt", plans, "-o", chart, "--label-arg", "0"]);
+    assert_eq!((code, err.as_str()), (Some(0), ""));
+    let (code, _, err) = aerie(&["gantt", plans, "-o", chart, "--label-arg", "9999"]);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(
+        err.starts_with("warning: no step of ")
+            && err.contains("has an argument 9999 (0-based; they take at most ")
+            && err.contains("--label-arg 9999 writes no label"),
+        "{err}"
+    );
 }

@@ -2,13 +2,22 @@
 //! terminal sends SIGINT on Ctrl-C during a search, the history file is written and read back.
 //! Each test points XDG_DATA_HOME and HOME at its own temporary folder.
 
+use rexpect::process::WaitStatus;
 use rexpect::session::{PtySession, spawn_command};
 use std::path::Path;
 use std::process::Command;
 
 const BASIC: &str = "../shared/conformance/jshop2/basic";
 
+/// `aerie repl ARGS` in a pseudo-terminal, its data folder `data`, at its first prompt.
 fn repl(data: &Path, args: &[&str]) -> PtySession {
+    let mut p =
+        spawn_command(command(data, args), Some(20_000)).expect("spawn aerie repl in a pty");
+    p.exp_string("aerie> ").expect("first prompt");
+    p
+}
+
+fn command(data: &Path, args: &[&str]) -> Command {
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_aerie"));
     cmd.arg("repl")
         .args(args)
@@ -16,9 +25,7 @@ fn repl(data: &Path, args: &[&str]) -> PtySession {
         .env("XDG_DATA_HOME", data)
         .env("HOME", data)
         .env("TERM", "xterm");
-    let mut p = spawn_command(cmd, Some(20_000)).expect("spawn aerie repl in a pty");
-    p.exp_string("aerie> ").expect("first prompt");
-    p
+    cmd
 }
 
 /// Sends a line and waits for `want` in what follows.
@@ -151,4 +158,66 @@ fn control_characters_in_the_input_line_are_shown_not_sent() {
             "{raw:?} went to the terminal: {shown:?}"
         );
     }
+}
+
+/// A history that cannot be read or written is a warning on standard error (from `aerie repl`,
+/// not the library), said once; the session goes on.
+#[test]
+fn an_unusable_history_is_a_warning_and_the_session_goes_on() {
+    // A folder where the history file should be: it does not read, and is not written.
+    let tmp = tempfile::tempdir().unwrap();
+    std::fs::create_dir_all(tmp.path().join("aerie/history")).unwrap();
+    let mut p = spawn_command(command(tmp.path(), &[]), Some(20_000)).unwrap();
+    let before = p.exp_string("aerie> ").expect("first prompt");
+    assert!(
+        before.contains("warning: cannot read the history ") && before.contains("aerie/history: "),
+        "{before:?}"
+    );
+    says(&mut p, ":state", "cannot write the history ");
+    p.exp_string("(this session's entries are not kept)")
+        .unwrap();
+    says(&mut p, ":help", "aerie> ");
+    let after = p.exp_string("aerie> ").unwrap();
+    assert!(!after.contains("warning"), "said once: {after:?}");
+    p.send_control('d').unwrap();
+    p.exp_eof().unwrap();
+    assert!(matches!(p.process().wait(), Ok(WaitStatus::Exited(_, 0))));
+
+    // The data folder is a file: no folder for the history can be made.
+    let tmp = tempfile::tempdir().unwrap();
+    let data = tmp.path().join("data");
+    std::fs::write(&data, "").unwrap();
+    let mut p = repl(&data, &[]);
+    says(&mut p, ":state", "warning: cannot write the history ");
+    p.send_control('d').unwrap();
+    p.exp_eof().unwrap();
+}
+
+/// A terminal that fails under the session (here its output, /dev/full, takes nothing) ends
+/// it with an error and its code, exit 1.
+#[test]
+fn a_failing_terminal_ends_the_session_with_an_error() {
+    let tmp = tempfile::tempdir().unwrap();
+    let repl = command(tmp.path(), &[]);
+    // Standard input the pty (a terminal), standard output /dev/full; TERM=dumb: rustyline
+    // writes the prompt to standard output.
+    let mut cmd = Command::new("sh");
+    cmd.arg("-c")
+        .arg("exec \"$0\" repl >/dev/full")
+        .arg(repl.get_program())
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .env("XDG_DATA_HOME", tmp.path())
+        .env("HOME", tmp.path())
+        .env("TERM", "dumb");
+    let mut p = spawn_command(cmd, Some(20_000)).unwrap();
+    let said = p.exp_eof().unwrap();
+    assert!(
+        said.contains("the terminal failed: No space left on device")
+            && said.contains("aerie::repl::terminal"),
+        "{said:?}"
+    );
+    assert!(
+        matches!(p.process().wait(), Ok(WaitStatus::Exited(_, 1))),
+        "exit 1"
+    );
 }

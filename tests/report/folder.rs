@@ -43,10 +43,10 @@ fn a_malformed_item_is_named() {
     let broken = text.replacen(r#""busy":"#, r#""busy":"soon","was":"#, 1);
     std::fs::write(&path, broken).unwrap();
     let e = read::folder(&dir, &aerie::scene::arcas11_mission()).unwrap_err();
-    assert_eq!(code(&e), "aerie::report::malformed");
+    assert_eq!(code(&e), "aerie::report::field");
     assert!(
         e.to_string()
-            .contains("schedule.json: uavs[0].busy: missing, or not a number"),
+            .ends_with("schedule.json: `uavs[0].busy` is missing or not a number"),
         "{e}"
     );
     std::fs::write(&path, "{}").unwrap();
@@ -85,10 +85,10 @@ fn a_broken_gantt_chart_is_named() {
     let dir = folder("gantt");
     std::fs::write(dir.join("gantt.svg"), "not a chart").unwrap();
     let e = read::folder(&dir, &aerie::scene::arcas11_mission()).unwrap_err();
-    assert_eq!(code(&e), "aerie::report::malformed");
+    assert_eq!(code(&e), "aerie::report::not_svg");
     assert!(
         e.to_string()
-            .contains("gantt.svg: the document: not an SVG document"),
+            .ends_with("gantt.svg: not an SVG document (`<svg ...>...</svg>`)"),
         "{e}"
     );
 }
