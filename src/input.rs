@@ -303,16 +303,26 @@ fn json_depth(text: &str) -> usize {
     deepest
 }
 
-/// A size that does not read ([`parse_size`]), with the text given. An option's value, not an
-/// input's: the `aerie` binary reads `--max-input-size` with it, and clap shows it as a bad
-/// command line (exit 2), never as an [`crate::Error`].
+/// The largest input size limit: 1T (a file that large would not fit in any machine's memory
+/// as text; a larger limit is the same as none).
+pub const LARGEST_MAX_SIZE: u64 = 1 << 40;
+
+/// An input size limit that does not read ([`parse_size`]), with the text given. An option's
+/// value, not an input's: the `aerie` binary reads `--max-input-size` with it, and clap shows
+/// it as a bad command line (exit 2), never as an [`crate::Error`].
 #[derive(Debug, Error, Clone, PartialEq, Eq)]
 pub enum SizeError {
     /// Not a whole number of bytes with an optional unit.
     #[error("`{text}` is not a size (bytes, or a number with K, M, G or T)")]
     NotASize { text: String },
-    /// More bytes than 64 bits count.
-    #[error("`{text}` is too large a size")]
+    /// 0 bytes.
+    #[error(
+        "`{text}` is too small a size limit: the smallest is 1 byte (0 would refuse every input \
+         but an empty one)"
+    )]
+    TooSmall { text: String },
+    /// More than [`LARGEST_MAX_SIZE`].
+    #[error("`{text}` is too large a size limit: the largest is 1T ({LARGEST_MAX_SIZE} bytes)")]
     TooLarge { text: String },
 }
 
@@ -331,29 +341,43 @@ pub enum SecondsError {
     TooLong { text: String },
 }
 
-/// Reads a size such as `1048576`, `512K`, `256M` or `2G` (powers of 1024).
+/// Reads an input size limit such as `1048576`, `512K`, `256M` or `2G` (powers of 1024; `B`,
+/// `KB`, `KiB`, ... are the same): from 1 byte (0 would refuse every input but an empty one)
+/// to [`LARGEST_MAX_SIZE`].
 pub fn parse_size(text: &str) -> Result<u64, SizeError> {
     let t = text.trim();
     let (digits, unit) = match t.char_indices().find(|(_, c)| !c.is_ascii_digit()) {
         Some((i, _)) => t.split_at(i),
         None => (t, ""),
     };
-    let shift = match unit.to_ascii_uppercase().trim_end_matches(['B', 'I']) {
-        "" => 0,
-        "K" => 10,
-        "M" => 20,
-        "G" => 30,
-        "T" => 40,
-        _ => return Err(SizeError::NotASize { text: text.into() }),
+    let unit = unit.to_ascii_uppercase();
+    let prefix = unit
+        .strip_suffix("IB")
+        .or_else(|| unit.strip_suffix('B'))
+        .filter(|p| !p.is_empty())
+        .unwrap_or(&unit);
+    let not_a_size = || SizeError::NotASize { text: text.into() };
+    let shift = match (prefix, unit.as_str()) {
+        (_, "" | "B") => 0,
+        ("K", _) => 10,
+        ("M", _) => 20,
+        ("G", _) => 30,
+        ("T", _) => 40,
+        _ => return Err(not_a_size()),
     };
-    // (digits only: the one way `parse` fails is a number over 64 bits)
-    let n: u64 = match digits.parse() {
-        Ok(n) => n,
-        Err(_) if digits.is_empty() => return Err(SizeError::NotASize { text: text.into() }),
-        Err(_) => return Err(SizeError::TooLarge { text: text.into() }),
-    };
-    n.checked_mul(1 << shift)
-        .ok_or_else(|| SizeError::TooLarge { text: text.into() })
+    if digits.is_empty() {
+        return Err(not_a_size());
+    }
+    // All digits: a number that does not parse is beyond u64.
+    match digits
+        .parse::<u64>()
+        .ok()
+        .and_then(|n| n.checked_mul(1 << shift))
+    {
+        Some(0) => Err(SizeError::TooSmall { text: text.into() }),
+        Some(n) if n <= LARGEST_MAX_SIZE => Ok(n),
+        _ => Err(SizeError::TooLarge { text: text.into() }),
+    }
 }
 
 /// The longest time limit: 1e9 s, about 31 years (a longer one is the same as none).
@@ -434,16 +458,27 @@ mod tests {
         assert_eq!(parse_size("512K"), Ok(512 << 10));
         assert_eq!(parse_size("2G"), Ok(2 << 30));
         assert_eq!(parse_size("3MiB"), Ok(3 << 20));
-        for bad in ["2X", "", "K", "-1", "1.5G"] {
-            assert_eq!(
-                parse_size(bad),
-                Err(SizeError::NotASize { text: bad.into() })
-            );
+        assert_eq!(parse_size("1kb"), Ok(1 << 10));
+        assert_eq!(parse_size("7B"), Ok(7));
+        assert_eq!(parse_size("1T"), Ok(LARGEST_MAX_SIZE));
+        for bad in ["2X", "", "1IB", "1KIIB", "1BB", "K", "-1", "1.5M"] {
+            let e = parse_size(bad).unwrap_err();
+            assert_eq!(e, SizeError::NotASize { text: bad.into() });
+            assert!(e.to_string().contains("is not a size"), "{bad}: {e}");
         }
-        for huge in ["99999999999T", "99999999999999999999"] {
+        for zero in ["0", "0K", "000"] {
+            let e = parse_size(zero).unwrap_err();
+            assert_eq!(e, SizeError::TooSmall { text: zero.into() });
+            assert!(e.to_string().contains("the smallest is 1 byte"), "{e}");
+        }
+        for huge in ["1025G", "2T", "99999999999T", "18446744073709551616"] {
             let e = parse_size(huge).unwrap_err();
             assert_eq!(e, SizeError::TooLarge { text: huge.into() });
-            assert!(e.to_string().ends_with("is too large a size"), "{e}");
+            assert!(
+                e.to_string()
+                    .contains("too large a size limit: the largest is 1T"),
+                "{huge}: {e}"
+            );
         }
     }
 
