@@ -14,7 +14,7 @@ use super::guard::Guard;
 use super::search::{Tracer, Tried};
 use super::state::State;
 use super::term::{Span, Sym, Term};
-use super::unify::{Bindings, BindingsPool, instantiate, instantiate_all, matches_all};
+use super::unify::{Bindings, BindingsPool, call_holds, instantiate, instantiate_all, matches_all};
 use std::cell::Cell;
 use std::cmp::Ordering;
 use std::rc::Rc;
@@ -365,6 +365,9 @@ fn test<'d>(
             Ok(true)
         }
         Expr::Call(t) => {
+            if let Some(holds) = call_holds(t, b) {
+                return Ok(holds);
+            }
             let r = instantiate(t, b, cx.fns)?;
             // A call that cannot be evaluated yet counts as true (`tests/domains/unbound_call`).
             Ok(matches!(r, Term::Call(_)) || r.is_true())

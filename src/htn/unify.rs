@@ -243,6 +243,46 @@ fn numeric_call(op: Builtin, args: &[Term], b: &Bindings) -> Option<Term> {
     eval_numeric(op, &x)
 }
 
+/// Whether the condition `(call ...)` holds, as [`instantiate`] and [`Term::is_true`] decide
+/// it, read in place: a built-in on numbers as [`numeric_call`] evaluates it, and `=`, `!=`
+/// and `member` on ground values compared where they are (no argument copied into an instance
+/// of the call, no list's reference count touched). `None` when the call must be instantiated: a user
+/// function, an argument that is not ground (the call then counts as true,
+/// `tests/domains/unbound_call`) or a call that is an error.
+pub fn call_holds(t: &Term, b: &Bindings) -> Option<bool> {
+    let Term::Call(c) = t else {
+        return None;
+    };
+    let Fun::Builtin(op) = c.fun else {
+        return None;
+    };
+    if let Some(v) = numeric_call(op, &c.args, b) {
+        return Some(v.is_true());
+    }
+    let mut args = SmallVec::<[&Term; 4]>::new();
+    for a in c.args.iter() {
+        let v = match a {
+            Term::Var(v) => b.get(*v)?,
+            t => t,
+        };
+        if !v.is_ground() {
+            return None;
+        }
+        args.push(v);
+    }
+    match op {
+        Builtin::Equal => Some(args.windows(2).all(|w| w[0] == w[1])),
+        Builtin::NotEqual => Some(args.windows(2).all(|w| w[0] != w[1])),
+        Builtin::Member => match (args.first(), args.get(1)) {
+            (Some(_), Some(Term::Nil)) => Some(false),
+            (Some(x), Some(Term::List(l))) => Some(l.items().iter().any(|t| t == *x)),
+            _ => None, // an error: not a list, too few arguments
+        },
+        // Arithmetic and comparisons on something else than numbers: an error.
+        _ => None,
+    }
+}
+
 fn needs_instantiation(t: &Term) -> bool {
     match t {
         Term::Var(_) | Term::Call(_) => true,
@@ -284,6 +324,66 @@ pub fn matches_all(
 mod tests {
     use super::*;
     use crate::htn::term::Symbols;
+
+    /// [`call_holds`] against what it stands for, instantiating the call and asking
+    /// [`Term::is_true`], on every built-in test and arguments from a small universe: where it
+    /// answers, the instantiated call is evaluated without an error and agrees.
+    #[test]
+    fn a_call_read_in_place_holds_as_its_instance() {
+        let mut s = Symbols::default();
+        let (a, c) = (Term::Sym(s.intern("a")), Term::Sym(s.intern("c")));
+        let f = Functions::default();
+        let list = |items: Vec<Term>, tail: Term| Term::list(items, tail);
+        // Slot 0 stays unbound; slot 1 holds each value in turn.
+        let values = [
+            Term::Num(1.0),
+            Term::Num(0.0),
+            Term::Num(-0.0),
+            a.clone(),
+            c.clone(),
+            Term::Nil,
+            list(vec![a.clone(), c.clone()], Term::Nil),
+            list(vec![c.clone()], Term::Var(0)),
+        ];
+        let mut args: Vec<Term> = values.to_vec();
+        args.extend([Term::Var(0), Term::Var(1)]);
+        let ops = [
+            Builtin::Equal,
+            Builtin::NotEqual,
+            Builtin::Member,
+            Builtin::Less,
+            Builtin::Plus,
+        ];
+        let (mut answered, mut checked) = (0, 0);
+        for bound in &values {
+            let mut b = Bindings::new(2);
+            b.set(1, bound.clone());
+            for op in ops {
+                for x in &args {
+                    for y in &args {
+                        let call = Term::Call(Arc::new(crate::htn::term::CallTerm {
+                            fun: Fun::Builtin(op),
+                            args: vec![x.clone(), y.clone()].into_boxed_slice(),
+                            span: Default::default(),
+                        }));
+                        checked += 1;
+                        if let Some(h) = call_holds(&call, &b) {
+                            let r = instantiate(&call, &b, &f).unwrap();
+                            assert!(!matches!(r, Term::Call(_)), "{call:?} is evaluated");
+                            assert_eq!(h, r.is_true(), "{call:?} with ?1 = {bound:?}");
+                            answered += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert_eq!(checked, 8 * 5 * 10 * 10);
+        // Numbers, symbols, NIL and the ground list compared in place (1,322 of the 4,000).
+        assert!(
+            answered > checked / 4,
+            "{answered} of {checked} answered in place"
+        );
+    }
 
     #[test]
     fn dotted_pattern_binds_the_rest() {
