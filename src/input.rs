@@ -307,10 +307,44 @@ fn json_depth(text: &str) -> usize {
 /// as text; a larger limit is the same as none).
 pub const LARGEST_MAX_SIZE: u64 = 1 << 40;
 
+/// An input size limit that does not read ([`parse_size`]), with the text given. An option's
+/// value, not an input's: the `aerie` binary reads `--max-input-size` with it, and clap shows
+/// it as a bad command line (exit 2), never as an [`crate::Error`].
+#[derive(Debug, Error, Clone, PartialEq, Eq)]
+pub enum SizeError {
+    /// Not a whole number of bytes with an optional unit.
+    #[error("`{text}` is not a size (bytes, or a number with K, M, G or T)")]
+    NotASize { text: String },
+    /// 0 bytes.
+    #[error(
+        "`{text}` is too small a size limit: the smallest is 1 byte (0 would refuse every input \
+         but an empty one)"
+    )]
+    TooSmall { text: String },
+    /// More than [`LARGEST_MAX_SIZE`].
+    #[error("`{text}` is too large a size limit: the largest is 1T ({LARGEST_MAX_SIZE} bytes)")]
+    TooLarge { text: String },
+}
+
+/// A number of seconds that does not read ([`parse_seconds`]), with the text given: as
+/// [`SizeError`], an option's value (`--time-limit`, `:plan --time-limit`).
+#[derive(Debug, Error, Clone, PartialEq, Eq)]
+pub enum SecondsError {
+    /// Not a number from 0 (negative, NaN, not a number at all).
+    #[error("`{text}` is not a number of seconds (a number from 0, such as 2.5 or 1e3)")]
+    NotSeconds { text: String },
+    /// More than [`MAX_SECONDS`] (infinity too).
+    #[error(
+        "`{text}` s is longer than the longest time limit, {MAX_SECONDS:e} s (about 31 years, \
+         as good as none)"
+    )]
+    TooLong { text: String },
+}
+
 /// Reads an input size limit such as `1048576`, `512K`, `256M` or `2G` (powers of 1024; `B`,
 /// `KB`, `KiB`, ... are the same): from 1 byte (0 would refuse every input but an empty one)
 /// to [`LARGEST_MAX_SIZE`].
-pub fn parse_size(text: &str) -> Result<u64, String> {
+pub fn parse_size(text: &str) -> Result<u64, SizeError> {
     let t = text.trim();
     let (digits, unit) = match t.char_indices().find(|(_, c)| !c.is_ascii_digit()) {
         Some((i, _)) => t.split_at(i),
@@ -322,7 +356,7 @@ pub fn parse_size(text: &str) -> Result<u64, String> {
         .or_else(|| unit.strip_suffix('B'))
         .filter(|p| !p.is_empty())
         .unwrap_or(&unit);
-    let not_a_size = || format!("`{text}` is not a size (bytes, or a number with K, M, G or T)");
+    let not_a_size = || SizeError::NotASize { text: text.into() };
     let shift = match (prefix, unit.as_str()) {
         (_, "" | "B") => 0,
         ("K", _) => 10,
@@ -340,14 +374,9 @@ pub fn parse_size(text: &str) -> Result<u64, String> {
         .ok()
         .and_then(|n| n.checked_mul(1 << shift))
     {
-        Some(0) => Err(format!(
-            "`{text}` is too small a size limit: the smallest is 1 byte (0 would refuse every \
-             input but an empty one)"
-        )),
+        Some(0) => Err(SizeError::TooSmall { text: text.into() }),
         Some(n) if n <= LARGEST_MAX_SIZE => Ok(n),
-        _ => Err(format!(
-            "`{text}` is too large a size limit: the largest is 1T ({LARGEST_MAX_SIZE} bytes)"
-        )),
+        _ => Err(SizeError::TooLarge { text: text.into() }),
     }
 }
 
@@ -355,16 +384,11 @@ pub fn parse_size(text: &str) -> Result<u64, String> {
 pub const MAX_SECONDS: f64 = 1e9;
 
 /// Reads a time limit in seconds, such as `2.5` or `1e3`: a number from 0 to [`MAX_SECONDS`].
-pub fn parse_seconds(text: &str) -> Result<std::time::Duration, String> {
+pub fn parse_seconds(text: &str) -> Result<std::time::Duration, SecondsError> {
     match text.trim().parse::<f64>() {
-        Ok(x) if x > MAX_SECONDS => Err(format!(
-            "`{text}` s is longer than the longest time limit, {MAX_SECONDS:e} s (about 31 \
-             years, as good as none)"
-        )),
+        Ok(x) if x > MAX_SECONDS => Err(SecondsError::TooLong { text: text.into() }),
         Ok(x) if x >= 0.0 => Ok(std::time::Duration::from_secs_f64(x)),
-        _ => Err(format!(
-            "`{text}` is not a number of seconds (a number from 0, such as 2.5 or 1e3)"
-        )),
+        _ => Err(SecondsError::NotSeconds { text: text.into() }),
     }
 }
 
@@ -379,18 +403,26 @@ mod tests {
             Ok(std::time::Duration::from_millis(2500))
         );
         assert_eq!(parse_seconds("0"), Ok(std::time::Duration::ZERO));
-        assert!(
-            parse_seconds("1e30")
-                .unwrap_err()
-                .contains("longer than the longest time limit")
+        let e = parse_seconds("1e30").unwrap_err();
+        assert_eq!(
+            e,
+            SecondsError::TooLong {
+                text: "1e30".into()
+            }
         );
-        assert!(parse_seconds("inf").unwrap_err().contains("longer than"));
+        assert!(
+            e.to_string()
+                .contains("longer than the longest time limit, 1e9 s"),
+            "{e}"
+        );
+        assert!(matches!(
+            parse_seconds("inf"),
+            Err(SecondsError::TooLong { .. })
+        ));
         for bad in ["-1", "NaN", "two", ""] {
-            assert!(
-                parse_seconds(bad)
-                    .unwrap_err()
-                    .contains("not a number of seconds")
-            );
+            let e = parse_seconds(bad).unwrap_err();
+            assert_eq!(e, SecondsError::NotSeconds { text: bad.into() });
+            assert!(e.to_string().contains("not a number of seconds"), "{e}");
         }
     }
 
@@ -426,28 +458,25 @@ mod tests {
         assert_eq!(parse_size("512K"), Ok(512 << 10));
         assert_eq!(parse_size("2G"), Ok(2 << 30));
         assert_eq!(parse_size("3MiB"), Ok(3 << 20));
-        assert!(parse_size("2X").is_err());
-        assert!(parse_size("").is_err());
         assert_eq!(parse_size("1kb"), Ok(1 << 10));
         assert_eq!(parse_size("7B"), Ok(7));
         assert_eq!(parse_size("1T"), Ok(LARGEST_MAX_SIZE));
-        for bad in ["2X", "1IB", "1KIIB", "1BB", "K", "-1", "1.5M"] {
-            assert!(
-                parse_size(bad).unwrap_err().contains("is not a size"),
-                "{bad}"
-            );
+        for bad in ["2X", "", "1IB", "1KIIB", "1BB", "K", "-1", "1.5M"] {
+            let e = parse_size(bad).unwrap_err();
+            assert_eq!(e, SizeError::NotASize { text: bad.into() });
+            assert!(e.to_string().contains("is not a size"), "{bad}: {e}");
         }
         for zero in ["0", "0K", "000"] {
-            assert!(
-                parse_size(zero)
-                    .unwrap_err()
-                    .contains("the smallest is 1 byte")
-            );
+            let e = parse_size(zero).unwrap_err();
+            assert_eq!(e, SizeError::TooSmall { text: zero.into() });
+            assert!(e.to_string().contains("the smallest is 1 byte"), "{e}");
         }
         for huge in ["1025G", "2T", "99999999999T", "18446744073709551616"] {
             let e = parse_size(huge).unwrap_err();
+            assert_eq!(e, SizeError::TooLarge { text: huge.into() });
             assert!(
-                e.contains("too large a size limit: the largest is 1T"),
+                e.to_string()
+                    .contains("too large a size limit: the largest is 1T"),
                 "{huge}: {e}"
             );
         }
