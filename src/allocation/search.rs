@@ -18,6 +18,10 @@ pub(crate) struct Evaluator<'c> {
     hard: u32,
     cache: HashMap<Candidate, Option<f64>>,
     cache_limit: usize,
+    /// Without a cache, what the cost function is asked, in buffers kept from one state to
+    /// the next (the timing model's candidates cost microseconds: copying a state's candidate
+    /// into new vectors would be a tenth of that).
+    asked: Asked,
     pub evaluations: u64,
     pub cache_hits: u64,
 }
@@ -30,6 +34,10 @@ impl<'c> Evaluator<'c> {
             hard: start.hard(),
             cache: HashMap::new(),
             cache_limit: settings.cache_limit,
+            asked: Asked {
+                candidate: start.candidate(),
+                plan_order: start.plan_order().to_vec(),
+            },
             evaluations: 0,
             cache_hits: 0,
         }
@@ -37,21 +45,35 @@ impl<'c> Evaluator<'c> {
 
     /// The score of a state; with a cost function, its value is looked up or computed.
     pub fn score(&mut self, state: &State) -> Score {
-        let base = self.base(state);
-        let key = self.key(state);
-        let mut round = [(base, key)];
+        let mut score = self.base(state);
+        let Some(cost) = self.cost else { return score };
+        if self.cache_limit == 0 {
+            let asked = &mut self.asked;
+            asked.candidate.assignment.clone_from(&state.assignment);
+            asked.candidate.order.clone_from(&state.order);
+            asked.plan_order.clear();
+            asked.plan_order.extend_from_slice(state.plan_order());
+            self.evaluations += 1;
+            score.add_cost(asked.value(cost, state.model));
+            return score;
+        }
+        let mut round = [(score, self.key(state))];
         self.add_costs(state.model, &mut round);
         round[0].0
     }
 
     /// What the cost function is asked about a state: its candidate, made canonical when the
-    /// cache remembers candidates (the same mission is then one entry).
-    fn key(&self, state: &State) -> Option<Candidate> {
+    /// cache remembers candidates (the same mission is then one entry), and its plan order.
+    fn key(&self, state: &State) -> Option<Asked> {
         self.cost?;
         let candidate = state.candidate();
-        Some(match self.cache_limit {
-            0 => candidate,
-            _ => candidate.canonical(state.model),
+        let plan_order = state.plan_order();
+        Some(Asked {
+            candidate: match self.cache_limit {
+                0 => candidate,
+                _ => candidate.canonical_in(state.model, plan_order),
+            },
+            plan_order: plan_order.to_vec(),
         })
     }
 
@@ -66,78 +88,97 @@ impl<'c> Evaluator<'c> {
         }
     }
 
-    /// Draws `batch` moves from the state (one without a cost function) and scores each on a
-    /// copy of its effect (applied, scored, undone); the cost function's new candidates are
-    /// evaluated together on rayon's threads. `None` for a draw that found no move.
-    fn round(&mut self, rng: &mut Pcg64, state: &mut State, batch: usize) -> Round {
+    /// Draws `batch` moves from the state (one without a cost function) into `round` and
+    /// scores each on a copy of its effect (applied, scored, undone); the cost function's new
+    /// candidates are evaluated together on rayon's threads. `None` for a draw that found no
+    /// move. The moves go into `round` in reverse draw order (the next move last).
+    fn round(&mut self, rng: &mut Pcg64, state: &mut State, batch: usize, round: &mut Round) {
         let batch = if self.cost.is_some() { batch } else { 1 };
-        let mut moves = Vec::with_capacity(batch);
-        let mut scored = Vec::with_capacity(batch);
+        round.clear();
+        // With a batch: the scores without the cost, and what the cost function is asked.
+        let mut scored = Vec::new();
         for _ in 0..batch {
             let Some(mv) = draw(rng, state) else {
-                moves.push(None);
+                round.push(None);
                 continue;
             };
             apply(state, mv);
-            scored.push((self.base(state), self.key(state)));
+            let score = match batch {
+                1 => self.score(state),
+                _ => {
+                    let base = self.base(state);
+                    scored.push((base, self.key(state)));
+                    base
+                }
+            };
             undo(state, mv);
-            moves.push(Some(mv));
+            round.push(Some((mv, score)));
         }
-        self.add_costs(state.model, &mut scored);
-        let mut scores = scored.into_iter().map(|(score, _)| score);
-        // Scores go to the moves in draw order (then reversed: the next move last).
-        let mut round: Round = moves
-            .into_iter()
-            .map(|mv| mv.map(|mv| (mv, scores.next().expect("a score per move"))))
-            .collect();
+        if batch > 1 {
+            self.add_costs(state.model, &mut scored);
+            let mut scores = scored.into_iter().map(|(score, _)| score);
+            for (_, score) in round.iter_mut().flatten() {
+                *score = scores.next().expect("a score per move");
+            }
+        }
         round.reverse();
-        round
     }
 
     /// Completes scores with the cost function's values: from the cache, else computed (each
     /// distinct candidate once, in parallel) and remembered while the cache has room. With a
     /// `cache_limit` of 0 every candidate is computed, with no lookup.
-    fn add_costs(&mut self, model: &Model, scored: &mut [(Score, Option<Candidate>)]) {
+    fn add_costs(&mut self, model: &Model, scored: &mut [(Score, Option<Asked>)]) {
         let Some(cost) = self.cost else { return };
-        let key = |k: &Option<Candidate>| -> Candidate {
-            k.clone()
-                .expect("a candidate per score with a cost function")
-        };
-        if let ([(score, k)], 0) = (&mut *scored, self.cache_limit) {
-            self.evaluations += 1;
-            score.add_cost(cost.cost(model, &key(k)));
-            return;
-        }
+        let asked = scored.iter_mut().map(|(score, k)| {
+            let k = k.take();
+            (
+                score,
+                k.expect("a candidate per score with a cost function"),
+            )
+        });
         // Per score: its cached value, or the index of its candidate in `todo`.
-        let mut found: Vec<Result<Option<f64>, usize>> = Vec::with_capacity(scored.len());
-        let mut todo: Vec<Candidate> = Vec::new();
-        for (_, k) in scored.iter() {
-            let k = key(k);
-            match self.cache.get(&k) {
+        let mut found: Vec<(&mut Score, Result<Option<f64>, usize>)> =
+            Vec::with_capacity(asked.len());
+        let mut todo: Vec<Asked> = Vec::new();
+        for (score, a) in asked {
+            match self.cache.get(&a.candidate) {
                 Some(&v) => {
                     self.cache_hits += 1;
-                    found.push(Ok(v));
+                    found.push((score, Ok(v)));
                 }
-                None => match todo.iter().position(|c| *c == k) {
-                    Some(at) => found.push(Err(at)),
+                None => match todo.iter().position(|c| c.candidate == a.candidate) {
+                    Some(at) => found.push((score, Err(at))),
                     None => {
-                        found.push(Err(todo.len()));
-                        todo.push(k);
+                        found.push((score, Err(todo.len())));
+                        todo.push(a);
                     }
                 },
             }
         }
-        let computed: Vec<Option<f64>> = todo.par_iter().map(|c| cost.cost(model, c)).collect();
+        let computed: Vec<Option<f64>> = todo.par_iter().map(|a| a.value(cost, model)).collect();
         self.evaluations += todo.len() as u64;
-        for ((score, _), value) in scored.iter_mut().zip(found) {
+        for (score, value) in found {
             score.add_cost(value.unwrap_or_else(|at| computed[at]));
         }
-        for (k, value) in todo.into_iter().zip(computed) {
+        for (a, value) in todo.into_iter().zip(computed) {
             if self.cache.len() >= self.cache_limit {
                 break;
             }
-            self.cache.insert(k, value);
+            self.cache.insert(a.candidate, value);
         }
+    }
+}
+
+/// What the cost function is asked about a state: its candidate, and the order in which the
+/// mission assembles its parts (the state's, not computed again).
+struct Asked {
+    candidate: Candidate,
+    plan_order: Vec<usize>,
+}
+
+impl Asked {
+    fn value(&self, cost: &dyn Cost, model: &Model) -> Option<f64> {
+        cost.cost_in_order(model, &self.candidate, &self.plan_order)
     }
 }
 
@@ -249,7 +290,7 @@ pub(crate) fn late_acceptance(
             idle = 0;
         }
         if round.is_empty() {
-            round = eval.round(&mut rng, &mut state, settings.batch);
+            eval.round(&mut rng, &mut state, settings.batch, &mut round);
         }
         if let Some((mv, score)) = round.pop().expect("a round has a move")
             && (score.le(&history[slot]) || score.le(&current))
@@ -333,15 +374,8 @@ fn apply(state: &mut State, mv: Move) {
             state.insert(a, ub);
             state.insert(b, ua);
         }
-        Move::Shift { from, to } => shift(state, from, to),
+        Move::Shift { from, to } => state.shift_order(from, to),
     }
-}
-
-fn shift(state: &mut State, from: usize, to: usize) {
-    let mut order = state.order.clone().expect("a shift moves a priority order");
-    let part = order.remove(from);
-    order.insert(to, part);
-    state.set_order(order);
 }
 
 fn undo(state: &mut State, mv: Move) {
@@ -351,6 +385,6 @@ fn undo(state: &mut State, mv: Move) {
             state.insert(task, from);
         }
         Move::Swap { .. } => apply(state, mv),
-        Move::Shift { from, to } => shift(state, to, from),
+        Move::Shift { from, to } => state.shift_order(to, from),
     }
 }
