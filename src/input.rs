@@ -308,8 +308,8 @@ fn json_depth(text: &str) -> usize {
 pub const LARGEST_MAX_SIZE: u64 = 1 << 40;
 
 /// An input size limit that does not read ([`parse_size`]), with the text given. An option's
-/// value, not an input's: the `aerie` binary reads `--max-input-size` with it, and clap shows
-/// it as a bad command line (exit 2), never as an [`crate::Error`].
+/// value, not an input's: the `aerie` binary reads `--max-input-size` with it and shows it as
+/// a bad command line (exit 2), never as an [`crate::Error`].
 #[derive(Debug, Error, Clone, PartialEq, Eq)]
 pub enum SizeError {
     /// Not a whole number of bytes with an optional unit.
