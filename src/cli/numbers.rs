@@ -13,24 +13,18 @@ pub fn seconds(text: &str) -> Result<f64, aerie::input::SecondsError> {
 
 /// A fleet size (`--uavs`): 1 to [`MAX_FLEET`] UAVs.
 pub fn fleet(text: &str) -> Result<usize, String> {
-    match text.trim().parse::<usize>() {
-        Ok(n) if (1..=MAX_FLEET).contains(&n) => Ok(n),
-        _ => Err(format!(
-            "`{text}` is not a fleet size: 1 to {MAX_FLEET} UAVs are planned"
-        )),
-    }
+    in_range(text, 1..=MAX_FLEET, || {
+        format!("`{text}` is not a fleet size: 1 to {MAX_FLEET} UAVs are planned")
+    })
 }
 
 /// A memory budget in MiB (`aerie plan --max-memory`), 0 to [`aerie::memory::MAX_MIB`] (0
 /// stops the search at once, as a node or time limit of 0).
 pub fn memory_mib(text: &str) -> Result<u64, String> {
     let max = aerie::memory::MAX_MIB;
-    match text.trim().parse::<u64>() {
-        Ok(n) if n <= max => Ok(n),
-        _ => Err(format!(
-            "`{text}` is not a memory limit: a whole number of MiB from 0 to {max}"
-        )),
-    }
+    in_range(text, 0..=max, || {
+        format!("`{text}` is not a memory limit: a whole number of MiB from 0 to {max}")
+    })
 }
 
 /// The largest balance weight: 1e9 s of travel per unit of imbalance (as good as balance
@@ -40,12 +34,11 @@ pub const MAX_BALANCE_WEIGHT: f64 = 1e9;
 /// `--balance-weight`: seconds of travel per unit of the balance penalty, 0 to
 /// [`MAX_BALANCE_WEIGHT`].
 pub fn balance_weight(text: &str) -> Result<f64, String> {
-    match text.trim().parse::<f64>() {
-        Ok(w) if (0.0..=MAX_BALANCE_WEIGHT).contains(&w) => Ok(w),
-        _ => Err(format!(
+    in_range(text, 0.0..=MAX_BALANCE_WEIGHT, || {
+        format!(
             "`{text}` is not a balance weight: seconds of travel from 0 to {MAX_BALANCE_WEIGHT:e}"
-        )),
-    }
+        )
+    })
 }
 
 /// The longest Late Acceptance history (as `allocation::Settings` checks it).
@@ -53,11 +46,20 @@ pub const MAX_HISTORY: usize = 1 << 24;
 
 /// `--history`: Late Acceptance's history length, 1 to [`MAX_HISTORY`] steps.
 pub fn history(text: &str) -> Result<usize, String> {
-    match text.trim().parse::<usize>() {
-        Ok(n) if (1..=MAX_HISTORY).contains(&n) => Ok(n),
-        _ => Err(format!(
-            "`{text}` is not a history length: 1 to {MAX_HISTORY} steps"
-        )),
+    in_range(text, 1..=MAX_HISTORY, || {
+        format!("`{text}` is not a history length: 1 to {MAX_HISTORY} steps")
+    })
+}
+
+/// `text` read as a number in `range` (NaN is in none), or the error `not` words.
+fn in_range<T: std::str::FromStr + PartialOrd>(
+    text: &str,
+    range: std::ops::RangeInclusive<T>,
+    not: impl FnOnce() -> String,
+) -> Result<T, String> {
+    match text.trim().parse::<T>() {
+        Ok(n) if range.contains(&n) => Ok(n),
+        _ => Err(not()),
     }
 }
 
