@@ -114,7 +114,8 @@ impl Outputs {
     }
 
     /// Claims `path` as an output: refused when it is an input or an output claimed before.
-    /// A symbolic link is written through (the link stays, its target gets the new text).
+    /// A symbolic link is written through (the link stays, its target gets the new text, also a
+    /// target that does not exist yet: `through_links`).
     pub fn claim(&mut self, path: &Path) -> Result<Slot, OutputError> {
         let shown = path.display().to_string();
         if path.file_name().is_none() {
@@ -129,9 +130,12 @@ impl Outputs {
                 message: "it is a folder".into(),
             });
         }
-        let target = path.canonicalize().unwrap_or_else(|_| path.to_path_buf());
-        let in_place = std::fs::metadata(path).is_ok_and(|m| !m.is_file());
-        let id = identity(path);
+        let target = through_links(path).map_err(|message| OutputError::Io {
+            path: shown.clone(),
+            message,
+        })?;
+        let in_place = std::fs::metadata(&target).is_ok_and(|m| !m.is_file());
+        let id = identity(&target);
         if id.as_ref().is_some_and(|id| self.inputs.contains(id)) {
             return Err(OutputError::OverwritesInput { path: shown });
         }
@@ -212,6 +216,30 @@ impl Outputs {
             .map(|c| c.path.clone())
             .collect())
     }
+}
+
+/// The most symbolic links followed from an output's path (as Linux's `MAXSYMLINKS`).
+const MAX_LINKS: usize = 40;
+
+/// The file that writing `path` lands on: `path` itself, or, when it is a symbolic link, the
+/// file the link names (through further links), also when that file does not exist yet, so
+/// that a dangling link is written through too (its target created), never replaced by a
+/// file, and is the same output as its target. An error for a loop of links.
+fn through_links(path: &Path) -> Result<PathBuf, String> {
+    let mut at = path.to_path_buf();
+    for _ in 0..MAX_LINKS {
+        if !std::fs::symlink_metadata(&at).is_ok_and(|m| m.is_symlink()) {
+            return Ok(at.canonicalize().unwrap_or(at));
+        }
+        let to = std::fs::read_link(&at).map_err(|e| e.to_string())?;
+        at = match at.parent() {
+            Some(dir) if to.is_relative() => dir.join(to),
+            _ => to,
+        };
+    }
+    Err(format!(
+        "a loop of symbolic links (more than {MAX_LINKS} in a row)"
+    ))
 }
 
 /// Why `target` could not be written: a missing folder said as such.
