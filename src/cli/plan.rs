@@ -25,6 +25,7 @@ use aerie::output::OutputError;
 use aerie::syntax::Diagnostics;
 use aerie::temporal::{Layout, ScheduleError, mtp, read};
 use clap::ValueEnum;
+use std::collections::BTreeSet;
 use std::io::Write;
 use std::ops::ControlFlow;
 use std::path::PathBuf;
@@ -207,6 +208,7 @@ fn run_here(args: &PlanArgs) -> Exit {
         args,
         domain: &domain,
         problem: &problem,
+        timed: mtp.as_ref().map(|m| &m.timed),
         plans: 0,
         closed: false,
         failed: None,
@@ -273,6 +275,8 @@ struct Printer<'a, W: Write> {
     args: &'a PlanArgs,
     domain: &'a Domain,
     problem: &'a Problem,
+    /// With `--mtp`: the timed operators, whose steps' times are checked.
+    timed: Option<&'a BTreeSet<String>>,
     plans: usize,
     closed: bool,
     /// A plan that cannot be written (a number JSON cannot carry): the search stops.
@@ -332,6 +336,14 @@ impl<W: Write> Printer<'_, W> {
                 .into(),
             ));
         }
+        // The timed steps of a plan of `--mtp` (their durations are their operators' costs)
+        // hold times a schedule can: finite, durations of 0 or more.
+        if let Some(timed) = self.timed {
+            let mut s = read::schedule(p, problem, part, &Layout::default());
+            s.steps.retain(|t| timed.contains(&t.operator));
+            s.check(&problem.source.name, self.plans)
+                .map_err(|e| Unwritten::Failed(e.into()))?;
+        }
         match args.format {
             Format::Jshop2 => Ok(self.out.write_all(p.jshop2(names).as_bytes())?),
             Format::Timed => {
@@ -345,6 +357,8 @@ impl<W: Write> Printer<'_, W> {
                         .into(),
                     ));
                 }
+                s.check(&problem.source.name, self.plans)
+                    .map_err(|e| Unwritten::Failed(e.into()))?;
                 if !self.single() {
                     writeln!(self.out, "; plan {}", self.plans)?;
                 }

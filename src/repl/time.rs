@@ -106,6 +106,8 @@ impl Session {
             };
             return Err(crate::Error::from(untimed).into());
         }
+        s.check(&last.problem.source.name, k)
+            .map_err(crate::Error::from)?;
         Ok(s)
     }
 

@@ -29,6 +29,7 @@
 //!
 //! Other fields (`cost`, `stats`, ...) are ignored.
 
+use crate::htn::java_double;
 use serde_json::{Value, json};
 use std::collections::HashSet;
 use std::fmt::Write as _;
@@ -134,6 +135,45 @@ pub enum ScheduleError {
         index: usize,
         problem: String,
     },
+    /// A plan made a timed step whose times no schedule holds (a negative or infinite
+    /// duration: under Multi-Timeline Preprocessing an operator's cost is its duration).
+    #[error("{name}: plan {plan}, step {step} {text}: {problem}")]
+    #[diagnostic(
+        code(aerie::temporal::bad_time),
+        help(
+            "a timed step's duration (under `--mtp`, its operator's cost) must be a finite number of 0 or more, and its start a finite number: check the operator's cost or time expressions"
+        )
+    )]
+    BadTime {
+        /// The problem's file.
+        name: String,
+        /// The plan (1-based, as printed).
+        plan: usize,
+        /// The step's position in the plan (1-based, as printed).
+        step: usize,
+        /// The step, as in the plan.
+        text: String,
+        problem: String,
+    },
+}
+
+/// What is wrong with a timed step's times, if anything: each must be finite, the duration 0
+/// or more, and both within ±[`MAX_TIME`].
+pub(crate) fn bad_times(operator: &str, start: f64, duration: f64, end: f64) -> Option<String> {
+    if !(start.is_finite() && duration.is_finite() && end.is_finite()) {
+        return Some(format!(
+            "`{operator}` has a time that is not a finite number"
+        ));
+    }
+    if duration < 0.0 {
+        return Some(format!("`{operator}` has a negative duration"));
+    }
+    if start.abs() > MAX_TIME || end.abs() > MAX_TIME {
+        return Some(format!(
+            "`{operator}` has a time beyond ±{MAX_TIME:e} s (start {start:e}, end {end:e})"
+        ));
+    }
+    None
 }
 
 impl Schedule {
@@ -177,6 +217,34 @@ impl Schedule {
             });
         }
         Schedule::new(rows, out)
+    }
+
+    /// The first step of a schedule made from plan number `plan` (1-based) of the problem file
+    /// `name` whose times no schedule holds (not finite, a negative duration, beyond
+    /// ±[`MAX_TIME`]), as an error: a plan of `aerie plan --mtp`, or one printed as a
+    /// schedule, is checked before it is written.
+    pub fn check(&self, name: &str, plan: usize) -> Result<(), ScheduleError> {
+        for s in &self.steps {
+            if let Some(problem) = bad_times(&s.operator, s.start, s.duration, s.end) {
+                let mut text = format!("({}", s.operator);
+                for a in &s.args {
+                    text.push(' ');
+                    text.push_str(a);
+                }
+                return Err(ScheduleError::BadTime {
+                    name: name.into(),
+                    plan,
+                    step: s.index + 1,
+                    text: format!(
+                        "{text} {} {})",
+                        java_double(s.start),
+                        java_double(s.duration)
+                    ),
+                    problem,
+                });
+            }
+        }
+        Ok(())
     }
 
     /// Reads a schedule from JSON (the schema in the module documentation): the whole output of
@@ -328,18 +396,8 @@ fn step_from_json(index: usize, v: &Value) -> Result<Option<TimedStep>, String> 
         _ => return Err(format!("`{operator}` needs both `start` and `duration`")),
     };
     let end = time("end").unwrap_or(Ok(start + duration))?;
-    if !(start.is_finite() && duration.is_finite() && end.is_finite()) {
-        return Err(format!(
-            "`{operator}` has a time that is not a finite number"
-        ));
-    }
-    if duration < 0.0 {
-        return Err(format!("`{operator}` has a negative duration"));
-    }
-    if start.abs() > MAX_TIME || end.abs() > MAX_TIME {
-        return Err(format!(
-            "`{operator}` has a time beyond ±{MAX_TIME:e} s (start {start:e}, end {end:e})"
-        ));
+    if let Some(problem) = bad_times(operator, start, duration, end) {
+        return Err(problem);
     }
     if (start + duration - end).abs() > 1e-9 * end.abs().max(1.0) {
         return Err(format!(
@@ -377,8 +435,16 @@ fn step_from_json(index: usize, v: &Value) -> Result<Option<TimedStep>, String> 
     }))
 }
 
-/// A printed JSHOP2 number (`2.0`, `-1.5`, `1.0E-4`); constants never start with a digit.
+/// A printed JSHOP2 number (`2.0`, `-1.5`, `1.0E-4`, and Java's `Infinity`, `-Infinity`,
+/// `NaN`, which a symbol cannot be: JSHOP2 lower-cases symbols); constants never start with a
+/// digit.
 fn number(s: &str) -> Option<f64> {
+    match s {
+        "Infinity" => return Some(f64::INFINITY),
+        "-Infinity" => return Some(f64::NEG_INFINITY),
+        "NaN" => return Some(f64::NAN),
+        _ => {}
+    }
     let digits = s.strip_prefix(['-', '+']).unwrap_or(s);
     if digits.starts_with(|c: char| c.is_ascii_digit()) {
         s.parse().ok()

@@ -227,3 +227,128 @@ fn names_with_control_characters_are_refused_where_they_are_written() {
         fails(&o, 1, &["aerie::scene::input", &format!("{what} name \"")]);
     }
 }
+
+#[test]
+fn an_output_through_a_dangling_link_writes_its_target_and_keeps_the_link() {
+    // A symbolic link whose target did not exist yet was replaced by a file (the rename went
+    // over the link), a loop of links too; and a dangling link to another output of the same
+    // command was not seen as that output, so one file was written twice.
+    let dir = tempfile::tempdir().unwrap();
+    let schedule = write(
+        dir.path(),
+        "s.json",
+        r#"{"steps":[{"operator":"!a","args":[],"start":0,"duration":5,"rows":["r"]}]}"#,
+    );
+    let link = dir.path().join("chart.svg");
+    std::os::unix::fs::symlink("charts/new.svg", &link).unwrap();
+    std::fs::create_dir(dir.path().join("charts")).unwrap();
+    let o = aerie(&[&"gantt", &schedule, &"-o", &link]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(std::fs::symlink_metadata(&link).unwrap().is_symlink());
+    let svg = std::fs::read_to_string(dir.path().join("charts/new.svg")).unwrap();
+    assert!(svg.starts_with("<svg"), "{svg}");
+    no_temporary_files(dir.path());
+
+    let (a, b) = (dir.path().join("loop-a.svg"), dir.path().join("loop-b.svg"));
+    std::os::unix::fs::symlink(&b, &a).unwrap();
+    std::os::unix::fs::symlink(&a, &b).unwrap();
+    let o = aerie(&[&"gantt", &schedule, &"-o", &a]);
+    let said = fails(&o, 1, &["aerie::output::io"]);
+    let said: Vec<&str> = said
+        .split(|c: char| c.is_whitespace() || c == '│')
+        .filter(|w| !w.is_empty())
+        .collect();
+    assert!(
+        said.join(" ").contains("a loop of symbolic links"),
+        "{said:?}"
+    );
+    assert!(std::fs::symlink_metadata(&a).unwrap().is_symlink());
+
+    let to_d = dir.path().join("to-d.jshop");
+    std::os::unix::fs::symlink("d.jshop", &to_d).unwrap();
+    let o = aerie(&[
+        &"mtp",
+        &"domains/delivery.jshop",
+        &"-o",
+        &dir.path().join("d.jshop"),
+        &"--problem",
+        &"problems/delivery.jshop",
+        &"--problem-output",
+        &to_d,
+    ]);
+    fails(&o, 1, &["aerie::output::same_output"]);
+    assert!(!dir.path().join("d.jshop").exists(), "nothing is written");
+}
+
+#[test]
+fn a_negative_or_infinite_mtp_duration_is_an_error_at_its_step() {
+    // Under `--mtp` a timed operator's duration is its cost: a cost of -5 planned a schedule
+    // whose steps end before they start, and 1/0 one of infinite steps (printed, exit 0);
+    // `--format timed` took the `Infinity` step for an untimed one; `validate` accepted a
+    // start of 1e400 (infinite) and blamed the next step.
+    let dir = tempfile::tempdir().unwrap();
+    let problem = write(dir.path(), "p.jshop", "(defproblem p d () ((!a x)))");
+    for (cost, shown, why) in [
+        ("-5", "(!a x 0.0 -5.0)", "negative duration"),
+        ("(call / 1 0)", "(!a x 0.0 Infinity)", "not a finite number"),
+    ] {
+        let domain = write(
+            dir.path(),
+            "d.jshop",
+            format!("(defdomain d ((:operator (!a ?x) () () () {cost})))"),
+        );
+        for format in ["text", "timed", "json", "jshop2"] {
+            let o = aerie(&[&"plan", &domain, &problem, &"--mtp", &"--format", &format]);
+            fails(&o, 1, &["aerie::temporal::bad_time", shown, why]);
+            assert!(
+                !String::from_utf8_lossy(&o.stdout).contains(shown),
+                "{format}"
+            );
+        }
+        let plan = write(dir.path(), "plan.txt", format!("{shown}\n"));
+        let o = aerie(&[&"validate", &domain, &problem, &plan, &"--mtp"]);
+        let said = String::from_utf8_lossy(&o.stdout);
+        assert_eq!(o.status.code(), Some(3), "{said}");
+        // (`Infinity` is no number in JSHOP2's text: a step without its times)
+        assert!(said.contains("INVALID at step 1"), "{said}");
+    }
+    // The REPL's schedules are checked too.
+    let script = write(
+        dir.path(),
+        "s.repl",
+        ":load d.jshop\n:load p.jshop\n:mtp\n:timed\n",
+    );
+    let o = std::process::Command::new(assert_cmd::cargo::cargo_bin("aerie"))
+        .current_dir(dir.path())
+        .args(["repl", "--batch"])
+        .arg(&script)
+        .output()
+        .unwrap();
+    let said = String::from_utf8_lossy(&o.stdout);
+    assert!(said.contains("aerie::temporal::bad_time"), "{said}");
+}
+
+#[test]
+fn a_start_beyond_every_number_is_blamed_on_its_own_step() {
+    // `1e400` reads as infinity: the step was taken (a later start is allowed) and the next
+    // one refused for starting before it ends.
+    let dir = tempfile::tempdir().unwrap();
+    let plan = write(
+        dir.path(),
+        "plan.txt",
+        "(!load p1 t1 a 0.0 2.0)\n(!drive t1 a b 1e400 10.0)\n(!unload p1 t1 b 12.0 2.0)\n",
+    );
+    let o = aerie(&[
+        &"validate",
+        &"domains/delivery.jshop",
+        &"problems/delivery.jshop",
+        &plan,
+        &"--mtp",
+    ]);
+    let said = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(o.status.code(), Some(3), "{said}");
+    assert!(
+        said.contains("INVALID at step 2") && said.contains("not a finite number"),
+        "{said}"
+    );
+}

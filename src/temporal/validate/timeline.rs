@@ -9,6 +9,7 @@ use crate::htn::{
     Expected, Follow, FxHasher, Instance, Names, Ordered, PlanError, Reject, Show, Sym, Task, Term,
 };
 use crate::temporal::mtp;
+use crate::temporal::schedule::bad_times;
 use std::collections::{HashMap, HashSet};
 use std::hash::{Hash, Hasher};
 
@@ -166,6 +167,10 @@ impl<'n> Timing<'n> {
         index: usize,
         (start, duration): (f64, f64),
     ) -> Result<Result<(), Reject>, PlanError> {
+        let name = self.rule.names.symbols.name(at.step.name);
+        if let Some(why) = bad_times(name, start, duration, start + duration) {
+            return Ok(Err(Reject::Other(why)));
+        }
         if self.rule.duration_is_cost && at.step.cost != duration {
             return Ok(Err(Reject::Other(format!(
                 "its duration is its cost, {}, not {duration}",
