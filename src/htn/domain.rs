@@ -165,6 +165,8 @@ pub struct Domain {
     pub(crate) ops_by_name: FxMap<Sym, Vec<usize>>,
     pub(crate) methods_by_name: FxMap<Sym, Vec<usize>>,
     pub(crate) axioms_by_pred: FxMap<Sym, Vec<usize>>,
+    /// What the axioms' proofs read and the operators change (which axioms are static).
+    pub(crate) reads: super::lower::Reads,
     /// Every name used as a task (compound or primitive) anywhere in the domain.
     pub(crate) task_names: std::collections::HashSet<Sym>,
     /// The text it was read from (diagnostics point into it).

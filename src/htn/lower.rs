@@ -10,7 +10,9 @@ use std::collections::HashSet;
 use std::sync::Arc;
 
 mod problem;
+mod statics;
 pub use problem::{ProblemReader, problem};
+pub(crate) use statics::Reads;
 
 /// The variables of one scope (an operator, method, axiom or problem), by first appearance.
 #[derive(Default)]
@@ -424,6 +426,7 @@ pub fn domain(d: &ast::DomainAst) -> Result<Domain, PlanError> {
             .or_insert_with(Vec::new)
             .push(i);
     }
+    let reads = statics::reads(&operators, &axioms);
     Ok(Domain {
         name: d.name.name.clone(),
         domain_symbols: symbols.len(),
@@ -437,6 +440,7 @@ pub fn domain(d: &ast::DomainAst) -> Result<Domain, PlanError> {
         ops_by_name,
         methods_by_name,
         axioms_by_pred,
+        reads,
         task_names,
         source: Source::new(d.name.name.clone(), String::new()),
     })

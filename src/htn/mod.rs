@@ -92,6 +92,7 @@ use crate::syntax::{self, Diagnostic, Diagnostics, Source};
 use builtins::{Functions, UserFn};
 use guard::Guard;
 use network::build;
+pub use prover::{AxiomTable, MAX_ANSWERS, MAX_QUERIES};
 use prover::{Comparator, Ctx};
 use std::cmp::Ordering;
 use std::collections::HashMap;
@@ -237,6 +238,7 @@ pub struct Planner<'d> {
     functions: HashMap<String, UserFn>,
     comparators: HashMap<String, Comparator>,
     options: SearchOptions,
+    table: Option<&'d AxiomTable>,
 }
 
 impl<'d> Planner<'d> {
@@ -246,6 +248,7 @@ impl<'d> Planner<'d> {
             functions: HashMap::new(),
             comparators: HashMap::new(),
             options: SearchOptions::default(),
+            table: None,
         }
     }
 
@@ -347,6 +350,12 @@ impl<'d> Planner<'d> {
             every,
             hook: Arc::new(hook),
         });
+        self
+    }
+    /// Reads and keeps the answers of static axioms in `table` (see [`AxiomTable`]: for the
+    /// searches of one thread on states of one problem); not while a trace is on.
+    pub fn axiom_table(&mut self, table: &'d AxiomTable) -> &mut Self {
+        self.table = Some(table);
         self
     }
     pub fn options(&self) -> &SearchOptions {
@@ -572,6 +581,7 @@ impl<'d> Planner<'d> {
     ) -> Ctx<'a> {
         let mut cx = Ctx::new(self.domain, fns, cmps);
         cx.trace = self.options.trace.clone();
+        cx.table = self.table.filter(|_| cx.trace.is_none());
         cx.guard = Guard::new(&self.options, start);
         cx
     }

@@ -20,8 +20,10 @@ use std::cmp::Ordering;
 use std::rc::Rc;
 
 mod atom;
+mod table;
 pub use atom::AtomIt;
 use atom::{Query, atom_it, fused};
+pub use table::{AxiomTable, MAX_ANSWERS, MAX_QUERIES, TabledIt};
 
 /// A user comparator for `:sort-by`: compares the values of the sort variable in two bindings.
 pub type Comparator = Rc<dyn Fn(&Term, &Term) -> Ordering>;
@@ -40,6 +42,8 @@ pub struct Ctx<'d> {
     pub guard: Guard,
     /// The bindings of scopes done with, reused by the next operator, method or axiom tried.
     pub bindings: BindingsPool,
+    /// The answers of static axioms kept across searches (see [`AxiomTable`]), if any.
+    pub table: Option<&'d AxiomTable>,
     depth: Cell<u32>,
 }
 
@@ -52,6 +56,7 @@ impl<'d> Ctx<'d> {
             trace: None,
             guard: Guard::default(),
             bindings: BindingsPool::default(),
+            table: None,
             depth: Cell::new(0),
         }
     }
@@ -120,6 +125,8 @@ pub enum It<'d> {
         mark: u32,
     },
     Atom(AtomIt<'d>),
+    /// A query of a static axiom whose answers are kept ([`AxiomTable`]).
+    Tabled(TabledIt<'d>),
 }
 
 /// Yields at most one binding: evaluated in place by [`It::And`] and [`It::Or`].
@@ -193,8 +200,17 @@ pub fn make<'d>(
         Expr::Atom(a) => {
             let (pred, query) = match a {
                 AtomPat::Pred {
-                    pred, calls: false, ..
-                } => (*pred, Query::Raw(e)),
+                    pred,
+                    calls: false,
+                    args,
+                } => {
+                    if let Some(t) = cx.table.filter(|t| t.is_static(*pred))
+                        && let Some(answers) = t.answers(*pred, args, cx, state, b)
+                    {
+                        return Ok(It::Tabled(TabledIt::new(args, answers, b)));
+                    }
+                    (*pred, Query::Raw(e))
+                }
                 AtomPat::Pred { pred, args, .. } => {
                     let v = instantiate_all(args, b, cx.fns)?;
                     (*pred, Query::Owned(v.into_boxed_slice()))
@@ -307,6 +323,7 @@ impl<'d> It<'d> {
                 test(expr, cx, state, b, *mark as usize)
             }
             It::Atom(a) => a.next(cx, state, b),
+            It::Tabled(t) => t.next(cx, b),
         }
     }
 }

@@ -14,7 +14,7 @@ use super::{Limits, MissionDomain, MissionError, problem};
 use crate::allocation::timing::{self, TimingCost};
 use crate::allocation::{self, Candidate, Model};
 use crate::assembly::AssemblyPlan;
-use crate::htn::{Names, Plan, Planner, Problem, State, Sym, Term};
+use crate::htn::{AxiomTable, Names, Plan, Planner, Problem, State, Sym, Term};
 use crate::scene::Scene;
 use crate::syntax::{Source, print};
 use std::ops::ControlFlow;
@@ -33,8 +33,9 @@ pub struct PlannerCost<'d> {
     problem: Problem,
     facts: CandidateFacts,
     /// Initial states without candidate facts, one per thread that is planning: a candidate is
-    /// planned on a copy of one with its facts added.
-    pool: Mutex<Vec<State>>,
+    /// planned on a copy of one with its facts added; beside each, the answers of the domain's
+    /// static axioms (those that read no candidate fact), kept across its candidates.
+    pool: Mutex<Vec<(State, AxiomTable)>>,
 }
 
 /// Where a candidate's facts go in the problem, and their constants.
@@ -85,21 +86,22 @@ impl<'d> PlannerCost<'d> {
     /// without one within the limits. Its symbols are named by [`PlannerCost::names`].
     pub fn plan(&self, model: &Model, candidate: &Candidate) -> Option<Plan> {
         let taken = self.pool.lock().ok().and_then(|mut p| p.pop());
-        let base = taken.unwrap_or_else(|| self.base_state());
+        let (base, table) = taken.unwrap_or_else(|| self.base_state());
         // A copy to plan on (cheaper than undoing the search's changes to the base).
         let mut state = base.clone();
         self.facts.add(&mut state, model, candidate);
         let mut planner = Planner::new(self.domain.timed());
         planner
             .time_limit(self.limits.time)
-            .max_nodes(self.limits.nodes);
+            .max_nodes(self.limits.nodes)
+            .axiom_table(&table);
         let mut first = None;
         let searched = planner.solve_in(&self.problem.parts[0], &mut state, |plan| {
             first = Some(plan);
             ControlFlow::Break(())
         });
         if let Ok(mut pool) = self.pool.lock() {
-            pool.push(base);
+            pool.push((base, table));
         }
         searched.ok().and(first)
     }
@@ -109,8 +111,9 @@ impl<'d> PlannerCost<'d> {
         self.problem.names()
     }
 
-    /// The problem's initial state without candidate facts (the placeholder's `assigned`).
-    fn base_state(&self) -> State {
+    /// The problem's initial state without candidate facts (the placeholder's `assigned`),
+    /// and an empty table of the static axioms' answers for the searches from it.
+    fn base_state(&self) -> (State, AxiomTable) {
         let mut state = State::new();
         let candidates = [Some(self.facts.pred_assigned), self.facts.pred_priority];
         for (pred, args) in &self.problem.parts[0].state {
@@ -119,7 +122,8 @@ impl<'d> PlannerCost<'d> {
             }
         }
         state.commit();
-        state
+        let varying: Vec<Sym> = candidates.into_iter().flatten().collect();
+        (state, AxiomTable::new(self.domain.timed(), &varying))
     }
 }
 

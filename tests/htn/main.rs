@@ -13,4 +13,5 @@ mod inspect;
 mod limits;
 mod props;
 mod satellite;
+mod tables;
 mod threads;

@@ -1,0 +1,278 @@
+//! The answers of static axioms, kept across searches ([`AxiomTable`]).
+
+use super::atom::{Query, atom_it};
+use super::*;
+use crate::htn::state::FxMap;
+use std::cell::RefCell;
+use std::sync::Arc;
+
+/// The answers of a problem's static axioms, kept across the searches of one thread: planning
+/// many variants of one problem (the same facts but for a few predicates, as
+/// [`Planner::solve_in`](crate::htn::Planner::solve_in) does), each search asks the same
+/// static axioms the same questions and gets the same answers.
+///
+/// An axiom predicate is static when no proof of it can read a predicate that an operator adds
+/// or deletes or that the variants differ in (the `varying` predicates of [`AxiomTable::new`]),
+/// transitively through the axioms it uses, and it calls no user function or comparator.
+/// A query of such a predicate whose arguments are each ground or a variable that is unbound
+/// (and appears once) has the same answers, in the same order, in every state that agrees
+/// on the facts of the predicates that do not vary: the first time it is asked, all its
+/// answers (at most [`MAX_ANSWERS`]) are found the ordinary way and kept, keyed by its ground
+/// arguments; every later time they are read back in order, binding what the proof would have
+/// bound. A query that does not fit (a variable bound to a term with variables, a variable
+/// asked twice, an answer that leaves a variable inside a term, more answers than
+/// [`MAX_ANSWERS`], an error while finding them) is proved the ordinary way, as is every query
+/// when a trace is on (it reports the axioms tried).
+///
+/// Only for searches on states of one problem: a state whose facts of a predicate that does
+/// not vary differ from those the answers were found in gets the answers of the other state.
+/// Not shared between threads (it is `Send`, not `Sync`): one per thread, as
+/// [`crate::mission::optimise::PlannerCost`] keeps one beside each thread's initial state.
+///
+/// ```
+/// use aerie::htn::{AxiomTable, Domain, Planner, Problem, Term};
+/// use aerie::syntax::Source;
+/// use std::ops::ControlFlow;
+///
+/// let domain = Domain::parse(&Source::new("d", "(defdomain d (
+///   (:- (near ?x ?y) ((road ?x ?y)))
+///   (:method (travel) ((at ?x) (near ?x ?y) (open ?y)) ((!go ?x ?y)))
+///   (:operator (!go ?x ?y) () ((at ?x)) ((at ?y)))))")).unwrap();
+/// let problem = Problem::parse(
+///     &Source::new("p", "(defproblem p d ((at a) (road a b) (road a c)) ((travel)))"),
+///     &domain,
+/// ).unwrap();
+/// let (part, sym) = (&problem.parts[0], |n| problem.symbols.get(n).unwrap());
+/// // `open` varies between the searches; `near` reads only `road`, which nothing changes.
+/// let table = AxiomTable::new(&domain, &[sym("open")]);
+/// assert!(table.is_static(sym("near")));
+/// let mut planner = Planner::new(&domain);
+/// planner.axiom_table(&table);
+/// for open in ["c", "b"] {
+///     let mut state = Planner::initial_state(part);
+///     state.add(sym("open"), &[Term::Sym(sym(open))]);
+///     let mut step = None;
+///     planner.solve_in(part, &mut state, |plan| {
+///         step = Some(plan.step(0, problem.names()));
+///         ControlFlow::Break(())
+///     }).unwrap();
+///     assert_eq!(step.unwrap(), format!("(!go a {open})"));
+/// }
+/// assert_eq!(table.len(), 1); // `(near a ?y)`, asked in both searches, proved once
+/// ```
+pub struct AxiomTable {
+    /// By predicate number: static or not.
+    statics: Vec<bool>,
+    answers: RefCell<FxMap<Key, Option<Arc<Answers>>>>,
+}
+
+/// Answers kept for one query at most (a query with more is proved the ordinary way).
+pub const MAX_ANSWERS: usize = 1024;
+/// Queries kept at most; once full, a query not yet kept is proved the ordinary way.
+pub const MAX_QUERIES: usize = 1 << 16;
+
+/// A query: its predicate and its arguments, `None` for an unbound variable.
+#[derive(Clone, PartialEq, Eq, Hash)]
+struct Key {
+    pred: Sym,
+    args: Box<[Option<Term>]>,
+}
+
+/// The answers of one query: per answer, the values of its unbound variables in the order of
+/// the arguments (`None`: left unbound), `width` of them.
+pub(super) struct Answers {
+    width: usize,
+    count: usize,
+    values: Box<[Option<Term>]>,
+}
+
+impl AxiomTable {
+    /// A table for the searches of `domain` on states of one problem, which differ in the
+    /// facts of the `varying` predicates only.
+    pub fn new(domain: &Domain, varying: &[Sym]) -> AxiomTable {
+        let mut statics = Vec::new();
+        if let Some(changed) = &domain.reads.changed {
+            for (&pred, reads) in &domain.reads.axioms {
+                let fixed = |q: &Sym| !changed.contains(q) && !varying.contains(q);
+                if reads.as_ref().is_some_and(|r| r.iter().all(fixed)) {
+                    let i = pred.0 as usize;
+                    if statics.len() <= i {
+                        statics.resize(i + 1, false);
+                    }
+                    statics[i] = true;
+                }
+            }
+        }
+        AxiomTable {
+            statics,
+            answers: RefCell::default(),
+        }
+    }
+
+    /// Whether the axioms of `pred` are static (their answers kept).
+    pub fn is_static(&self, pred: Sym) -> bool {
+        self.statics.get(pred.0 as usize).copied().unwrap_or(false)
+    }
+
+    /// How many queries have their answers kept.
+    pub fn len(&self) -> usize {
+        self.answers
+            .borrow()
+            .values()
+            .filter(|a| a.is_some())
+            .count()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The answers of the raw query `args` of the static `pred` under `b`, found now if they
+    /// are not kept yet; `None` when the query is proved the ordinary way.
+    pub(super) fn answers(
+        &self,
+        pred: Sym,
+        args: &[Term],
+        cx: &Ctx<'_>,
+        state: &State,
+        b: &Bindings,
+    ) -> Option<Arc<Answers>> {
+        let key = key(pred, args, b, cx.fns)?;
+        if let Some(kept) = self.answers.borrow().get(&key) {
+            return kept.clone();
+        }
+        if self.answers.borrow().len() >= MAX_QUERIES {
+            return None;
+        }
+        // (Not borrowed while proving: the proof asks the table too.)
+        let found = match prove(&key, cx, state) {
+            Ok(found) => found.map(Arc::new),
+            // A limit stops the ordinary proof too; any other error is left to it to report.
+            Err(e) if e.limit.is_some() => return None,
+            Err(_) => None,
+        };
+        self.answers.borrow_mut().insert(key, found.clone());
+        found
+    }
+}
+
+/// The key of a raw query under `b`: `None` when it does not fit the table.
+fn key(pred: Sym, args: &[Term], b: &Bindings, fns: &Functions) -> Option<Key> {
+    let mut free: [u32; 8] = [0; 8];
+    let mut n = 0;
+    let mut out = Vec::with_capacity(args.len());
+    for a in args {
+        let value = match a {
+            Term::Var(v) => match b.get(*v) {
+                None => {
+                    // Each unbound variable once (and a few of them).
+                    if n == free.len() || free[..n].contains(v) {
+                        return None;
+                    }
+                    free[n] = *v;
+                    n += 1;
+                    out.push(None);
+                    continue;
+                }
+                Some(t) => t.clone(),
+            },
+            Term::List(_) => instantiate(a, b, fns).ok()?,
+            t => t.clone(),
+        };
+        // Ground, and equal to itself (a NaN is not: it would never be found again).
+        if !value.is_ground() || !reflexive(&value) {
+            return None;
+        }
+        out.push(Some(value));
+    }
+    Some(Key {
+        pred,
+        args: out.into_boxed_slice(),
+    })
+}
+
+/// Whether `t == t` (no NaN inside).
+fn reflexive(t: &Term) -> bool {
+    match t {
+        Term::Num(n) => !n.is_nan(),
+        Term::List(l) => l.items().iter().all(reflexive) && reflexive(&l.tail),
+        _ => true,
+    }
+}
+
+/// Every answer of the query, found the ordinary way in a scope of its own (a slot per unbound
+/// variable); `None` when they do not fit the table.
+fn prove(key: &Key, cx: &Ctx<'_>, state: &State) -> Result<Option<Answers>, PlanError> {
+    let mut width = 0;
+    let args: Box<[Term]> = key
+        .args
+        .iter()
+        .map(|a| match a {
+            Some(t) => t.clone(),
+            None => {
+                width += 1;
+                Term::Var(width - 1)
+            }
+        })
+        .collect();
+    let mut own = Bindings::new(width as usize);
+    let mut it = atom_it(key.pred, Query::Owned(args), state, &own);
+    let (mut values, mut count) = (Vec::new(), 0);
+    while it.next(cx, state, &mut own)? {
+        count += 1;
+        if count > MAX_ANSWERS {
+            return Ok(None);
+        }
+        for slot in 0..width {
+            let v = own.get(slot).cloned();
+            if v.as_ref().is_some_and(|t| !t.is_ground()) {
+                return Ok(None);
+            }
+            values.push(v);
+        }
+    }
+    Ok(Some(Answers {
+        width: width as usize,
+        count,
+        values: values.into_boxed_slice(),
+    }))
+}
+
+/// An iterator over kept answers: binds the query's unbound variables to each in turn.
+pub struct TabledIt<'d> {
+    args: &'d [Term],
+    answers: Arc<Answers>,
+    next: u32,
+    mark: u32,
+}
+
+impl<'d> TabledIt<'d> {
+    pub(super) fn new(args: &'d [Term], answers: Arc<Answers>, b: &Bindings) -> Self {
+        TabledIt {
+            args,
+            answers,
+            next: 0,
+            mark: mark32(b),
+        }
+    }
+
+    pub(super) fn next(&mut self, cx: &Ctx<'d>, b: &mut Bindings) -> Result<bool, PlanError> {
+        b.undo(self.mark as usize);
+        cx.guard.tick()?;
+        let (i, a) = (self.next as usize, &*self.answers);
+        if i >= a.count {
+            return Ok(false);
+        }
+        self.next += 1;
+        let mut values = a.values[i * a.width..(i + 1) * a.width].iter();
+        for t in self.args {
+            if let Term::Var(v) = t
+                && b.get(*v).is_none()
+                && let Some(Some(value)) = values.next()
+            {
+                b.set(*v, value.clone());
+            }
+        }
+        Ok(true)
+    }
+}
