@@ -92,7 +92,7 @@ use crate::syntax::{self, Diagnostic, Diagnostics, Source};
 use builtins::{Functions, UserFn};
 use guard::Guard;
 use network::build;
-pub use prover::{AxiomTable, MAX_ANSWERS, MAX_QUERIES};
+pub use prover::{AxiomTable, MAX_ANSWERS, MAX_KEPT};
 use prover::{Comparator, Ctx};
 use std::cmp::Ordering;
 use std::collections::HashMap;

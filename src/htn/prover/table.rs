@@ -3,7 +3,7 @@
 use super::atom::{Query, atom_it};
 use super::*;
 use crate::htn::state::FxMap;
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 use std::sync::Arc;
 
 /// The answers of a problem's static axioms, kept across the searches of one thread: planning
@@ -64,12 +64,15 @@ pub struct AxiomTable {
     /// By predicate number: static or not.
     statics: Vec<bool>,
     answers: RefCell<FxMap<Key, Option<Arc<Answers>>>>,
+    /// What `answers` holds, counted as [`MAX_KEPT`] counts.
+    kept: Cell<usize>,
 }
 
 /// Answers kept for one query at most (a query with more is proved the ordinary way).
 pub const MAX_ANSWERS: usize = 1024;
-/// Queries kept at most; once full, a query not yet kept is proved the ordinary way.
-pub const MAX_QUERIES: usize = 1 << 16;
+/// What a table keeps at most, counted as one per query plus one per value of an answer
+/// (about 16 MiB); once full, a query not yet kept is proved the ordinary way.
+pub const MAX_KEPT: usize = 1 << 20;
 
 /// A query: its predicate and its arguments, `None` for an unbound variable.
 #[derive(Clone, PartialEq, Eq, Hash)]
@@ -106,6 +109,7 @@ impl AxiomTable {
         AxiomTable {
             statics,
             answers: RefCell::default(),
+            kept: Cell::new(0),
         }
     }
 
@@ -141,7 +145,7 @@ impl AxiomTable {
         if let Some(kept) = self.answers.borrow().get(&key) {
             return kept.clone();
         }
-        if self.answers.borrow().len() >= MAX_QUERIES {
+        if self.kept.get() >= MAX_KEPT {
             return None;
         }
         // (Not borrowed while proving: the proof asks the table too.)
@@ -151,6 +155,8 @@ impl AxiomTable {
             Err(e) if e.limit.is_some() => return None,
             Err(_) => None,
         };
+        let size = 1 + found.as_ref().map_or(0, |a| a.values.len());
+        self.kept.set(self.kept.get() + size);
         self.answers.borrow_mut().insert(key, found.clone());
         found
     }
