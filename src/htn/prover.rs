@@ -200,14 +200,12 @@ pub fn make<'d>(
         Expr::Atom(a) => {
             let (pred, query) = match a {
                 AtomPat::Pred {
-                    pred,
-                    calls: false,
-                    args,
+                    pred, calls: false, ..
                 } => {
-                    if let Some(t) = cx.table.filter(|t| t.is_static(*pred))
-                        && let Some(answers) = t.answers(*pred, args, cx, state, b)
+                    if let Some(t) = cx.table
+                        && let Some(it) = t.tabled(e, *pred, cx, state, b)
                     {
-                        return Ok(It::Tabled(TabledIt::new(args, answers, b)));
+                        return Ok(It::Tabled(it));
                     }
                     (*pred, Query::Raw(e))
                 }

@@ -153,6 +153,8 @@ pub(super) fn atom_it<'d>(pred: Sym, query: Query<'d>, state: &State, b: &Bindin
 }
 
 impl<'d> AtomIt<'d> {
+    /// (Inlined into [`It::next`]: out of line it costs the searches 1-2% more instructions.)
+    #[inline(always)]
     pub(super) fn next(
         &mut self,
         cx: &Ctx<'d>,

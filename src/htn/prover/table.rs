@@ -4,7 +4,6 @@ use super::atom::{Query, atom_it};
 use super::*;
 use crate::htn::state::FxMap;
 use std::cell::{Cell, RefCell};
-use std::sync::Arc;
 
 /// The answers of a problem's static axioms, kept across the searches of one thread: planning
 /// many variants of one problem (the same facts but for a few predicates, as
@@ -63,9 +62,12 @@ use std::sync::Arc;
 pub struct AxiomTable {
     /// By predicate number: static or not.
     statics: Vec<bool>,
-    answers: RefCell<FxMap<Key, Option<Arc<Answers>>>>,
-    /// What `answers` holds, counted as [`MAX_KEPT`] counts.
-    kept: Cell<usize>,
+    /// Per query asked, its answers' index in `kept`, or `None`: proved the ordinary way.
+    queries: RefCell<FxMap<Key, Option<u32>>>,
+    /// The answers (only ever added to: an iterator reads them by index).
+    kept: RefCell<Vec<Answers>>,
+    /// What `queries` and `kept` hold, counted as [`MAX_KEPT`] counts.
+    size: Cell<usize>,
 }
 
 /// Answers kept for one query at most (a query with more is proved the ordinary way).
@@ -83,7 +85,7 @@ struct Key {
 
 /// The answers of one query: per answer, the values of its unbound variables in the order of
 /// the arguments (`None`: left unbound), `width` of them.
-pub(super) struct Answers {
+struct Answers {
     width: usize,
     count: usize,
     values: Box<[Option<Term>]>,
@@ -108,8 +110,9 @@ impl AxiomTable {
         }
         AxiomTable {
             statics,
-            answers: RefCell::default(),
-            kept: Cell::new(0),
+            queries: RefCell::default(),
+            kept: RefCell::default(),
+            size: Cell::new(0),
         }
     }
 
@@ -120,45 +123,74 @@ impl AxiomTable {
 
     /// How many queries have their answers kept.
     pub fn len(&self) -> usize {
-        self.answers
-            .borrow()
-            .values()
-            .filter(|a| a.is_some())
-            .count()
+        self.kept.borrow().len()
     }
 
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }
 
-    /// The answers of the raw query `args` of the static `pred` under `b`, found now if they
-    /// are not kept yet; `None` when the query is proved the ordinary way.
-    pub(super) fn answers(
+    /// The iterator over the kept answers of the raw query `e` of `pred` under `b`, found now
+    /// if they are not kept yet; `None` when the query is proved the ordinary way. (Not
+    /// inlined: a search without a table pays only for looking whether it has one.)
+    #[inline(never)]
+    pub(super) fn tabled<'d>(
+        &'d self,
+        e: &'d Expr,
+        pred: Sym,
+        cx: &Ctx<'d>,
+        state: &State,
+        b: &Bindings,
+    ) -> Option<TabledIt<'d>> {
+        if !self.is_static(pred) {
+            return None;
+        }
+        let Expr::Atom(AtomPat::Pred { args, .. }) = e else {
+            return None;
+        };
+        let at = self.answers(pred, args, cx, state, b)?;
+        Some(TabledIt {
+            args,
+            table: self,
+            at,
+            next: 0,
+            mark: mark32(b),
+        })
+    }
+
+    /// The index in `kept` of the answers of the raw query `args` of the static `pred` under
+    /// `b` (see [`AxiomTable::tabled`]).
+    fn answers(
         &self,
         pred: Sym,
         args: &[Term],
         cx: &Ctx<'_>,
         state: &State,
         b: &Bindings,
-    ) -> Option<Arc<Answers>> {
+    ) -> Option<u32> {
         let key = key(pred, args, b, cx.fns)?;
-        if let Some(kept) = self.answers.borrow().get(&key) {
-            return kept.clone();
+        if let Some(&at) = self.queries.borrow().get(&key) {
+            return at;
         }
-        if self.kept.get() >= MAX_KEPT {
+        if self.size.get() >= MAX_KEPT {
             return None;
         }
-        // (Not borrowed while proving: the proof asks the table too.)
+        // (Nothing borrowed while proving: the proof asks the table too.)
         let found = match prove(&key, cx, state) {
-            Ok(found) => found.map(Arc::new),
+            Ok(found) => found,
             // A limit stops the ordinary proof too; any other error is left to it to report.
             Err(e) if e.limit.is_some() => return None,
             Err(_) => None,
         };
         let size = 1 + found.as_ref().map_or(0, |a| a.values.len());
-        self.kept.set(self.kept.get() + size);
-        self.answers.borrow_mut().insert(key, found.clone());
-        found
+        self.size.set(self.size.get() + size);
+        let at = found.map(|a| {
+            let mut kept = self.kept.borrow_mut();
+            kept.push(a);
+            kept.len() as u32 - 1
+        });
+        self.queries.borrow_mut().insert(key, at);
+        at
     }
 }
 
@@ -247,25 +279,21 @@ fn prove(key: &Key, cx: &Ctx<'_>, state: &State) -> Result<Option<Answers>, Plan
 /// An iterator over kept answers: binds the query's unbound variables to each in turn.
 pub struct TabledIt<'d> {
     args: &'d [Term],
-    answers: Arc<Answers>,
+    table: &'d AxiomTable,
+    /// The answers' index in the table.
+    at: u32,
     next: u32,
     mark: u32,
 }
 
 impl<'d> TabledIt<'d> {
-    pub(super) fn new(args: &'d [Term], answers: Arc<Answers>, b: &Bindings) -> Self {
-        TabledIt {
-            args,
-            answers,
-            next: 0,
-            mark: mark32(b),
-        }
-    }
-
+    /// (Not inlined into [`It::next`], which then inlines the atom iterator's.)
+    #[inline(never)]
     pub(super) fn next(&mut self, cx: &Ctx<'d>, b: &mut Bindings) -> Result<bool, PlanError> {
         b.undo(self.mark as usize);
         cx.guard.tick()?;
-        let (i, a) = (self.next as usize, &*self.answers);
+        let kept = self.table.kept.borrow();
+        let (i, a) = (self.next as usize, &kept[self.at as usize]);
         if i >= a.count {
             return Ok(false);
         }
