@@ -20,8 +20,8 @@ use std::cell::{Cell, RefCell};
 /// arguments; every later time they are read back in order, binding what the proof would have
 /// bound. A query that does not fit (a variable bound to a term with variables, a variable
 /// asked twice, an answer that leaves a variable inside a term, more answers than
-/// [`MAX_ANSWERS`], an error while finding them) is proved the ordinary way, as is every query
-/// when a trace is on (it reports the axioms tried).
+/// [`MAX_ANSWERS`], an error while finding them, a full table: [`MAX_KEPT`]) is proved the
+/// ordinary way, as is every query when a trace is on (it reports the axioms tried).
 ///
 /// Only for searches on states of one problem: a state whose facts of a predicate that does
 /// not vary differ from those the answers were found in gets the answers of the other state.
