@@ -55,9 +55,17 @@ pub enum ReadError {
     TooLarge { path: String, size: u64, max: u64 },
 
     /// Not UTF-8 where text is required.
-    #[error("{path}: not UTF-8 text (byte {offset})")]
+    #[error(
+        "{path}: not UTF-8 text (byte {offset}){}",
+        .encoding.map(|e| format!(": it is {e} text, which Aerie does not read; save it as UTF-8")).unwrap_or_default()
+    )]
     #[diagnostic(code(aerie::input::not_text))]
-    NotText { path: String, offset: usize },
+    NotText {
+        path: String,
+        offset: usize,
+        /// The encoding the bytes are in, when it is recognised ([`other_encoding`]).
+        encoding: Option<&'static str>,
+    },
 
     /// The operating system refused (permissions, I/O error).
     #[error("{path}: {message}")]
@@ -66,6 +74,16 @@ pub enum ReadError {
 }
 
 impl ReadError {
+    /// `bytes` of `path` are not UTF-8: the error, at the first byte that is not, naming their
+    /// encoding when it is recognised.
+    pub fn not_text(path: String, bytes: &[u8], e: &std::str::Utf8Error) -> ReadError {
+        ReadError::NotText {
+            path,
+            offset: e.valid_up_to(),
+            encoding: other_encoding(bytes),
+        }
+    }
+
     /// The message without the path (for errors that name the path themselves).
     pub fn reason(&self) -> String {
         let text = self.to_string();
@@ -158,12 +176,48 @@ pub fn read(path: &Path) -> Result<Vec<u8>, ReadError> {
     Ok(bytes)
 }
 
+/// Whether `c` takes no column and shows nothing, yet reorders or hides the text around it:
+/// the bidirectional marks, embeddings, overrides and isolates (U+061C, U+200E/F,
+/// U+202A-202E, U+2066-2069), the zero-width characters (U+180E, U+200B-200D, the word joiner
+/// and invisible operators U+2060-2064, the byte order mark U+FEFF) and the tag characters
+/// (U+E0000-E007F, which can spell text no one sees). Diagnostics escape them
+/// ([`crate::syntax::hidden`]), the REPL's line marks them, and names that go into Aerie's
+/// files and summaries (a scene's, its parts', UAVs' and areas') may not hold them.
+pub fn invisible(c: char) -> bool {
+    matches!(c, '\u{061C}' | '\u{180E}' | '\u{200B}'..='\u{200F}' | '\u{202A}'..='\u{202E}'
+        | '\u{2060}'..='\u{2064}' | '\u{2066}'..='\u{2069}' | '\u{FEFF}' | '\u{E0000}'..='\u{E007F}')
+}
+
 /// Reads a whole input file that must be UTF-8 text.
 pub fn read_to_string(path: &Path) -> Result<String, ReadError> {
-    String::from_utf8(read(path)?).map_err(|e| ReadError::NotText {
-        path: path.display().to_string(),
-        offset: e.utf8_error().valid_up_to(),
+    String::from_utf8(read(path)?).map_err(|e| {
+        ReadError::not_text(path.display().to_string(), e.as_bytes(), &e.utf8_error())
     })
+}
+
+/// The encoding of text that is not UTF-8 but UTF-16 or UTF-32, as some editors save
+/// "Unicode" text: a byte order mark, or, in the first 64 bytes, ASCII with every other byte
+/// zero. `None` for anything else (binary data, Latin-1, ...).
+pub fn other_encoding(bytes: &[u8]) -> Option<&'static str> {
+    let marks: [(&[u8], &str); 4] = [
+        (&[0xFF, 0xFE, 0, 0], "UTF-32 (little-endian)"),
+        (&[0, 0, 0xFE, 0xFF], "UTF-32 (big-endian)"),
+        (&[0xFF, 0xFE], "UTF-16 (little-endian)"),
+        (&[0xFE, 0xFF], "UTF-16 (big-endian)"),
+    ];
+    if let Some((_, name)) = marks.iter().find(|(m, _)| bytes.starts_with(m)) {
+        return Some(name);
+    }
+    let head = &bytes[..bytes.len().min(64) & !1];
+    let ascii_at = |first: usize| {
+        head.chunks(2)
+            .all(|p| p[1 - first] == 0 && (1..0x80).contains(&p[first]))
+    };
+    match head.len() >= 4 {
+        true if ascii_at(0) => Some("UTF-16 (little-endian)"),
+        true if ascii_at(1) => Some("UTF-16 (big-endian)"),
+        _ => None,
+    }
 }
 
 /// The deepest nesting of arrays and objects [`json`] reads. What Aerie writes fits: a plan's

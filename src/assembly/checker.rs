@@ -42,7 +42,7 @@ pub fn memory_check(memory: Option<&Meter>, checks: usize) -> Result<(), Assembl
 const CHUNK: usize = 256;
 
 /// One simulation's outcome and its wall time in seconds.
-type Simulated = (Result<physics::Loads, Moved>, f64);
+type Simulated = (physics::Simulation, f64);
 
 /// A check's verdict, or the limit that stopped it.
 pub type Verdict = Result<Result<(), Moved>, AssemblyError>;
@@ -58,6 +58,8 @@ pub struct Checker<'a> {
     inside: Vec<bool>,
     /// Wall time of every simulation made, in seconds.
     pub times: Vec<f64>,
+    /// Steps simulated by all of them ([`physics::Simulation::steps`]).
+    pub steps: u64,
     /// No simulation starts or goes on after this, and no more than `max_checks` are made.
     deadline: Instant,
     /// The memory budget of the planning run (none where the process cannot be measured).
@@ -80,6 +82,7 @@ impl<'a> Checker<'a> {
             memo: HashMap::new(),
             inside: vec![false; structure.len()],
             times: Vec::new(),
+            steps: 0,
             deadline,
             memory,
         }
@@ -195,16 +198,14 @@ impl<'a> Checker<'a> {
         let groups = self.groups(all);
         let views: Vec<&[usize]> = groups.iter().map(Vec::as_slice).collect();
         let simulated = self.simulate(&views)?;
-        let results: Vec<(Vec<usize>, Result<physics::Loads, Moved>, f64)> = groups
-            .into_iter()
-            .zip(simulated)
-            .map(|(g, (r, t))| (g, r, t))
-            .collect();
+        let results: Vec<(Vec<usize>, Simulated)> = groups.into_iter().zip(simulated).collect();
         let (structure, relations) = (self.structure, self.relations);
         let mut bonds: Vec<Vec<usize>> = vec![Vec::new(); structure.len()];
         let mut moved = Vec::new();
-        for (group, r, t) in results {
+        for (group, (sim, t)) in results {
             self.times.push(t);
+            self.steps += sim.steps as u64;
+            let r = sim.verdict;
             self.memo
                 .insert(group, r.as_ref().map(drop).map_err(Clone::clone));
             match r {
@@ -331,9 +332,10 @@ impl<'a> Checker<'a> {
             }
         }
         let results = self.simulate(&todo)?;
-        for (g, (r, t)) in todo.iter().zip(results) {
+        for (g, (sim, t)) in todo.iter().zip(results) {
             self.times.push(t);
-            self.memo.insert(g.to_vec(), r.map(drop));
+            self.steps += sim.steps as u64;
+            self.memo.insert(g.to_vec(), sim.verdict.map(drop));
         }
         Ok(sets
             .iter()

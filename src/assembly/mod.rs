@@ -55,6 +55,9 @@ pub struct AssemblyStats {
     pub checks: usize,
     /// Median wall time of one simulation, seconds.
     pub median_check: f64,
+    /// Simulation steps (1/60 s each) of all the checks: a check ends early once every part
+    /// is at rest, or when one moves, so this is below `checks` times `sim_time` x 60.
+    pub simulated_steps: u64,
     /// Wall time of the whole planning, seconds.
     pub seconds: f64,
 }
@@ -107,6 +110,7 @@ pub fn plan(scene: &scene::Scene) -> Result<PlannedAssembly, AssemblyError> {
         widest_level: levels.iter().map(Vec::len).max().unwrap_or(0),
         checks: checker.checks(),
         median_check: checker.median(),
+        simulated_steps: checker.steps,
         seconds: start.elapsed().as_secs_f64(),
     };
     Ok(PlannedAssembly { plan, stats })

@@ -53,17 +53,27 @@ pub type Loads = Vec<(usize, usize)>;
 /// A contact carries load when its force is above this fraction of the lighter part's weight.
 const LOAD_FRACTION: f32 = 0.02;
 
-/// Simulates the parts `subset` of `structure` under gravity; `Ok` if none moves, with the
-/// pairs of parts in contact that press on each other at the end (or once at rest). `None` if
+/// What one stability check found: `Ok` if no part moved, with the pairs of parts in contact
+/// that press on each other at the end (or once at rest), and how many steps it simulated (of
+/// `sim_time` / [`DT`]: fewer when it ended early, the parts at rest, or at a part's fall).
+pub struct Simulation {
+    pub verdict: Result<Loads, Moved>,
+    pub steps: usize,
+}
+
+/// Simulates the parts `subset` of `structure` under gravity ([`Simulation`]). `None` if
 /// `deadline` passed before the end.
 pub fn check(
     structure: &Structure,
     rel: &Relations,
     subset: &[usize],
     deadline: Instant,
-) -> Option<Result<Loads, Moved>> {
+) -> Option<Simulation> {
     if subset.is_empty() {
-        return Some(Ok(Vec::new()));
+        return Some(Simulation {
+            verdict: Ok(Vec::new()),
+            steps: 0,
+        });
     }
     let settings = &structure.settings;
     let supports = supports_in(rel, subset);
@@ -124,11 +134,13 @@ pub fn check(
         .map(|&i| at_centre(structure, i, &structure.bodies[i].pose))
         .collect();
     let mut at_rest = 0;
+    let mut simulated = 0;
     for step in 1..=steps {
         if Instant::now() > deadline {
             return None;
         }
         world.step();
+        simulated = step;
         let slack = if step <= settle_steps {
             SETTLE_SLACK
         } else {
@@ -151,13 +163,16 @@ pub fn check(
         let moved: Moved = (0..subset.len())
             .filter(|&k| {
                 let leaves =
-                    |(now, then): (Pose, Pose)| beyond(structure, subset[k], &now, &then, slack);
+                    |(now, then): (Pose, Pose)| share(structure, subset[k], &now, &then) > slack;
                 leaves(relative(k, None)) && supports[k].iter().any(|&s| leaves(relative(k, s)))
             })
             .map(|k| subset[k])
             .collect();
         if !moved.is_empty() {
-            return Some(Err(moved));
+            return Some(Simulation {
+                verdict: Err(moved),
+                steps: simulated,
+            });
         }
         if step > settle_steps {
             let left = (steps - step) as f64 * DT as f64;
@@ -184,7 +199,10 @@ pub fn check(
             reference = now;
         }
     }
-    Some(Ok(loads(structure, subset, &world, &handles)))
+    Some(Simulation {
+        verdict: Ok(loads(structure, subset, &world, &handles)),
+        steps: simulated,
+    })
 }
 
 /// The pairs of parts whose contact force exceeds [`LOAD_FRACTION`] of the lighter one's weight.
@@ -288,9 +306,60 @@ fn speed(structure: &Structure, i: usize, body: &RigidBody) -> f64 {
     linear.max(turning)
 }
 
-/// Whether part `i` at `now` has left `reference` by more than `slack` tolerances.
-fn beyond(structure: &Structure, i: usize, now: &Pose, reference: &Pose, slack: f64) -> bool {
-    let s = &structure.settings;
-    let (shift, turn) = motion(now, reference);
-    shift > slack * s.move_tolerance * structure.bodies[i].size || turn > slack * s.turn_tolerance
+#[cfg(test)]
+mod tests {
+    //! The early rest stop: a check ends once every part is at rest, never while one is still
+    //! on its way to a fall.
+    use super::*;
+    use std::time::Duration;
+
+    /// The one stability check of the scene's first part alone.
+    fn simulate(toml: &str) -> Simulation {
+        let scene = crate::scene::parse(toml, "test.toml", ".".as_ref()).unwrap();
+        let later = Instant::now() + Duration::from_secs(3600);
+        let structure = Structure::from_scene(&scene, later).unwrap();
+        let relations = Relations::of(&structure, later, None).unwrap();
+        check(&structure, &relations, &[0], later).expect("within the deadline")
+    }
+
+    /// The settle and the steps at rest a check needs at least before it may end early.
+    fn settle_and_rest() -> usize {
+        (SETTLE / DT).ceil() as usize + REST_STEPS
+    }
+
+    #[test]
+    fn a_part_that_settles_at_once_ends_the_check_early() {
+        // The default second of simulation is 60 steps; a box lying on the ground is at rest
+        // as soon as the settle is over.
+        let s = simulate(
+            "[[part]]\nname = \"box\"\nshape = { box = [0.2, 0.2, 0.2] }\n\
+             position = [0.0, 0.0, 0.1]\n",
+        );
+        assert!(s.verdict.is_ok());
+        assert_eq!(s.steps, settle_and_rest(), "stopped once at rest");
+    }
+
+    #[test]
+    fn a_part_that_tips_slowly_then_falls_is_not_stable() {
+        // A slender column standing on one bottom edge, its centre of mass a hair (0.01°)
+        // beyond that edge: it tips away from an unstable balance, slowly at first (its
+        // angle grows as cosh(t/τ)), so that for many steps after the settle it is still
+        // within its tolerance, and then falls. The stop must not take the slow start for
+        // rest.
+        let (w, h) = (0.05f64, 0.5f64);
+        let phi = (w / h).atan() + 0.01f64.to_radians();
+        let z = w / 2.0 * phi.sin() + h / 2.0 * phi.cos();
+        let s = simulate(&format!(
+            "[planner]\nsim_time = 3.0\n[[part]]\nname = \"column\"\n\
+             shape = {{ box = [{w}, {w}, {h}] }}\nposition = [0.0, 0.0, {z}]\n\
+             rotation = [0.0, {}, 0.0]\n",
+            phi.to_degrees()
+        ));
+        assert_eq!(s.verdict.err(), Some(vec![0]), "the column falls");
+        assert!(
+            s.steps > 2 * settle_and_rest(),
+            "the fall showed after {} steps: not a slow start",
+            s.steps
+        );
+    }
 }

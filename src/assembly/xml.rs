@@ -186,7 +186,8 @@ pub fn from_xml(
             }
             "at" => {
                 let part = attr("part")?.ok_or_else(|| err(at, "<at> needs a `part`".into()))?;
-                if part.trim().is_empty() || part.chars().any(char::is_control) {
+                let hidden = |c: char| c.is_control() || crate::input::invisible(c);
+                if part.trim().is_empty() || part.chars().any(hidden) {
                     return Err(err(
                         at,
                         format!("part name {part:?} must be printable text"),

@@ -91,6 +91,7 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
         Some(n) => scene.with_fleet(n)?,
         None => scene,
     };
+    aerie::mission::check_reach(&scene)?;
     let plan = match &args.assembly {
         Some(path) => {
             let text = aerie::input::read_to_string(path).map_err(|e| {

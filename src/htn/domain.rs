@@ -209,6 +209,18 @@ impl Domain {
     pub fn operators_for(&self, name: Sym) -> &[usize] {
         self.ops_by_name.get(&name).map_or(EMPTY, Vec::as_slice)
     }
+    /// The numbers of arguments the operators named `name` take, ascending, each once (empty
+    /// for a name no operator has).
+    pub fn operator_arities(&self, name: Sym) -> Vec<usize> {
+        let mut n: Vec<usize> = self
+            .operators_for(name)
+            .iter()
+            .map(|&i| self.operators[i].params.len())
+            .collect();
+        n.sort_unstable();
+        n.dedup();
+        n
+    }
     pub fn methods_for(&self, name: Sym) -> &[usize] {
         self.methods_by_name.get(&name).map_or(EMPTY, Vec::as_slice)
     }

@@ -34,7 +34,7 @@ use crate::allocation::exact::ExactSettings;
 use crate::allocation::{self, Allocation, Model, Settings, timing};
 use crate::assembly::{self, AssemblyPlan};
 use crate::report::{self, gantt};
-use crate::scene::Scene;
+use crate::scene::{Durations, Scene, Uav};
 use crate::syntax::{Source, print};
 use std::collections::HashMap;
 use std::time::{Duration, Instant};
@@ -235,6 +235,7 @@ pub fn run(
         None => scene.clone(),
     };
     scene.check_mission()?;
+    check_reach(&scene)?;
     let domain = match &options.domain {
         Some(source) => MissionDomain::read(source)?,
         None => MissionDomain::embedded()?,
@@ -449,8 +450,34 @@ fn allocate(
     }
 }
 
-/// Every UAV must fly the trip of each of its parts on a full battery: take off at home, fly to
-/// the part's stock, pick it, carry it (at the pair's slower speed), place it, fly home, land.
+/// The seconds of flight `u` needs for the trip of a part from `stock` to `target`: take off at
+/// home, fly to the stock, pick it, carry it at `carry_speed`, place it, fly home, land (with
+/// the two-UAV pick and placing for a pair).
+fn trip(
+    scene: &Scene,
+    d: &Durations,
+    u: &Uav,
+    (stock, target): (usize, usize),
+    carry_speed: f64,
+    pair: bool,
+) -> f64 {
+    let (pick, place) = if pair {
+        (d.cooperative_pick, d.cooperative_assembly)
+    } else {
+        (d.pick, d.assembly)
+    };
+    let leg = |a, b, v| scene.travel_time(a, b, v).unwrap_or(f64::INFINITY);
+    d.take_off
+        + leg(u.home, stock, u.speed)
+        + pick
+        + leg(stock, target, carry_speed)
+        + place
+        + leg(target, u.home, u.speed)
+        + d.landing
+}
+
+/// Every UAV must fly the trip of each of its parts on a full battery ([`trip`], at the pair's
+/// slower speed for a part two UAVs carry).
 fn check_batteries(
     scene: &Scene,
     carriers: &HashMap<String, Vec<String>>,
@@ -468,20 +495,8 @@ fn check_batteries(
         };
         let flying: Vec<_> = uavs.iter().filter_map(|n| uav(n)).collect();
         let carry_speed = flying.iter().map(|u| u.speed).fold(f64::MAX, f64::min);
-        let (pick, place) = if flying.len() == 2 {
-            (d.cooperative_pick, d.cooperative_assembly)
-        } else {
-            (d.pick, d.assembly)
-        };
         for u in &flying {
-            let leg = |a, b, v| scene.travel_time(a, b, v).unwrap_or(f64::INFINITY);
-            let needed = d.take_off
-                + leg(u.home, stock, u.speed)
-                + pick
-                + leg(stock, target, carry_speed)
-                + place
-                + leg(target, u.home, u.speed)
-                + d.landing;
+            let needed = trip(scene, &d, u, (stock, target), carry_speed, flying.len() == 2);
             if needed > u.battery {
                 return Err(MissionError::BatteryTooSmall {
                     uav: u.name.clone(),
@@ -490,6 +505,46 @@ fn check_batteries(
                     needed,
                 });
             }
+        }
+    }
+    Ok(())
+}
+
+/// Before any planning: some UAV that may carry each part (one whose payload lifts it, or, for a
+/// part heavier than every payload, any UAV of a pair) flies its trip on a full battery, even
+/// at its own speed (a pair flies no faster). A fleet for which some part has none cannot
+/// build the structure whatever the allocation: the error names the UAV that comes closest.
+/// Exact for a fleet of alike UAVs, a necessary condition for any fleet (the allocation's
+/// [`check_batteries`] has the last word).
+pub fn check_reach(scene: &Scene) -> Result<(), MissionError> {
+    let Some(d) = scene.durations else {
+        return Ok(());
+    };
+    let strongest = scene.uavs.iter().map(|u| u.payload).fold(0.0, f64::max);
+    for part in &scene.parts {
+        let (Some(stock), Some(target)) = (part.stock, part.assembly_location) else {
+            continue;
+        };
+        let pair = part.mass > strongest;
+        let shortfall = |u: &Uav| {
+            let needed = trip(scene, &d, u, (stock, target), u.speed, pair);
+            (needed - u.battery, needed)
+        };
+        let closest = scene
+            .uavs
+            .iter()
+            .filter(|u| pair || u.payload >= part.mass)
+            .map(|u| (u, shortfall(u)))
+            .min_by(|a, b| a.1.0.total_cmp(&b.1.0));
+        if let Some((u, (short, needed))) = closest
+            && short > 0.0
+        {
+            return Err(MissionError::BatteryTooSmall {
+                uav: u.name.clone(),
+                part: part.name.clone(),
+                capacity: u.battery,
+                needed,
+            });
         }
     }
     Ok(())

@@ -475,6 +475,17 @@ impl Session {
             .map_err(|e| entry_error(&e, w.problem.names(), name, rest))?;
         let text = atom_text(&task.name.name, &args, w.problem.names());
         let shown = input::excerpt(&text);
+        let takes = w.domain.operator_arities(sym);
+        if !takes.contains(&args.len()) {
+            let takes: Vec<String> = takes.iter().map(usize::to_string).collect();
+            say!(
+                "{shown} does not apply: `{}` takes {} argument(s), not {}",
+                input::excerpt(&task.name.name),
+                takes.join(" or "),
+                args.len()
+            );
+            return Ok(());
+        }
         let mark = w.state.mark();
         let step = Planner::new(&w.domain)
             .apply_by_hand(&mut w.state, sym, args)

@@ -107,8 +107,11 @@ impl Highlighter for ReplHelper {
         Cow::Owned(format!("\x1b[1;31m{hint}\x1b[0m"))
     }
 
-    fn highlight_char(&self, _line: &str, _pos: usize, _kind: CmdKind) -> bool {
-        true
+    /// Every edit redraws the line, a move of the cursor alone does not: the highlighting does
+    /// not depend on where the cursor is, and rustyline redraws a moved cursor's line without
+    /// its hint, which would drop the note on invisible characters the line still holds.
+    fn highlight_char(&self, _line: &str, _pos: usize, kind: CmdKind) -> bool {
+        !matches!(kind, CmdKind::MoveCursor)
     }
 }
 

@@ -5,7 +5,8 @@
 
 use crate::syntax::ast::{self, Span};
 use crate::syntax::lexer::{Lexer, Tok};
-use crate::syntax::{Diagnostics, Source, invisible, parse_domain, parse_problem};
+use crate::input::invisible;
+use crate::syntax::{Diagnostics, Source, parse_domain, parse_problem};
 use std::borrow::Cow;
 
 /// The most bytes of one line that a script's echo or an error quotes ([`excerpt`]).

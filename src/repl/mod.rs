@@ -95,12 +95,7 @@ fn read_script(script: Option<&Path>) -> Result<String, crate::Error> {
         return Err(ReplError::StdinTooLarge { max }.into());
     }
     String::from_utf8(bytes).map_err(|e| {
-        let offset = e.utf8_error().valid_up_to();
-        crate::input::ReadError::NotText {
-            path: stdin,
-            offset,
-        }
-        .into()
+        crate::input::ReadError::not_text(stdin, e.as_bytes(), &e.utf8_error()).into()
     })
 }
 

@@ -694,6 +694,21 @@ impl Reader<'_> {
             }
         }
         for (part, (mass, span)) in parts.iter_mut().zip(masses) {
+            let points = match &part.shape {
+                PartShape::Hull(points) => &points[..],
+                PartShape::Mesh { mesh, .. } => &mesh.vertices[..],
+                PartShape::Box(_) | PartShape::Cylinder { .. } => &[],
+            };
+            let far = points.iter().flat_map(|p| p.iter()).fold(0.0, |m: f64, c| m.max(c.abs()));
+            if far > 1e7 {
+                return self.err(
+                    span,
+                    format!(
+                        "part `{}`: its shape has a point {far:e} m from its origin, beyond the 1e7 m coordinates may reach",
+                        part.name
+                    ),
+                );
+            }
             let volume = part.shape.volume();
             if !(volume.is_finite() && volume > 0.0) {
                 return self.err(
@@ -713,18 +728,21 @@ impl Reader<'_> {
     }
 
     /// Names (of the scene, its parts, UAVs and areas) go into the plan's XML, the mission's
-    /// files and the summaries printed on a terminal: no control characters.
+    /// files and the summaries printed on a terminal: no control characters, and none of the
+    /// invisible ones that reorder or hide the text around them ([`crate::input::invisible`]:
+    /// a bidirectional override would show `Box001` for another name).
     fn check_name(
         &self,
         what: &str,
         name: &str,
         span: std::ops::Range<usize>,
     ) -> Result<(), SceneError> {
-        if name.trim().is_empty() || name.chars().any(char::is_control) {
+        let hidden = |c: char| c.is_control() || crate::input::invisible(c);
+        if name.trim().is_empty() || name.chars().any(hidden) {
             return self.err(
                 span,
                 format!(
-                    "{what} name {name:?} must be printable text (no control characters), not blank"
+                    "{what} name {name:?} must be printable text (no control or invisible characters), not blank"
                 ),
             );
         }

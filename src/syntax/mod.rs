@@ -19,7 +19,7 @@ mod source;
 
 pub use diagnostic::{Diagnostic, Diagnostics, Label, Severity};
 pub use parser::{MAX_DEPTH, MAX_TERM_DEPTH};
-pub use render::{MAX_SHOWN, WINDOW, hidden, invisible, render, visible};
+pub use render::{MAX_SHOWN, WINDOW, hidden, render, visible};
 pub use source::{Lines, Source};
 
 /// The result of reading one file: the tree (when there is no error) and every diagnostic,

@@ -15,6 +15,7 @@
 
 use super::diagnostic::{Diagnostic, Label, Severity};
 use super::source::{Lines, Source};
+use crate::input::invisible;
 use miette::{
     GraphicalReportHandler, GraphicalTheme, LabeledSpan, MietteError, MietteSpanContents,
     SourceCode, SourceSpan, SpanContents,
@@ -92,19 +93,9 @@ fn select(ds: &[Diagnostic]) -> Vec<usize> {
 }
 
 /// Whether `c` is drawn as an escape: a control character other than a line break or a tab,
-/// or an invisible one that reorders or hides the text around it ([`invisible`]).
+/// or an invisible one that reorders or hides the text around it ([`crate::input::invisible`]).
 pub fn hidden(c: char) -> bool {
     (c.is_control() && c != '\n' && c != '\t') || invisible(c)
-}
-
-/// Whether `c` takes no column and shows nothing, yet reorders or hides the text around it:
-/// the bidirectional marks, embeddings, overrides and isolates (U+061C, U+200E/F,
-/// U+202A-202E, U+2066-2069), the zero-width characters (U+180E, U+200B-200D, the word joiner
-/// and invisible operators U+2060-2064, the byte order mark U+FEFF) and the tag characters
-/// (U+E0000-E007F, which can spell text no one sees).
-pub fn invisible(c: char) -> bool {
-    matches!(c, '\u{061C}' | '\u{180E}' | '\u{200B}'..='\u{200F}' | '\u{202A}'..='\u{202E}'
-        | '\u{2060}'..='\u{2064}' | '\u{2066}'..='\u{2069}' | '\u{FEFF}' | '\u{E0000}'..='\u{E007F}')
 }
 
 /// `s` with every [`hidden`] character written as Rust writes it in a string literal (`\0`,

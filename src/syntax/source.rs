@@ -30,7 +30,21 @@ impl Source {
             Ok(bytes) => {
                 let text = match String::from_utf8(bytes) {
                     Ok(text) => text,
-                    Err(e) => String::from_utf8_lossy(e.as_bytes()).into_owned(),
+                    Err(e) => {
+                        // UTF-16 or UTF-32 text: said as such, not as binary data.
+                        if crate::input::other_encoding(e.as_bytes()).is_some() {
+                            let e = crate::input::ReadError::not_text(
+                                name.clone(),
+                                e.as_bytes(),
+                                &e.utf8_error(),
+                            );
+                            return Err(Diagnostic::error(
+                                "aerie::syntax::unreadable_file",
+                                format!("cannot read `{name}`: {}", e.reason()),
+                            ));
+                        }
+                        String::from_utf8_lossy(e.as_bytes()).into_owned()
+                    }
                 };
                 Ok(Source::new(name, text))
             }

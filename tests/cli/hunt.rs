@@ -352,3 +352,147 @@ fn a_start_beyond_every_number_is_blamed_on_its_own_step() {
         "{said}"
     );
 }
+
+#[test]
+fn names_with_invisible_characters_are_refused() {
+    // A bidirectional override or a zero-width space in a part's name went into the plan's
+    // XML and the summaries as it was: `B\u{202e}esa` shows as another name than the file's.
+    let dir = tempfile::tempdir().unwrap();
+    let base = include_str!("../fixtures/scenes/two_boxes.toml");
+    for (what, from, to) in [
+        ("part", "name = \"Base\"", "name = \"B\\u202Eesa\""),
+        ("part", "name = \"Top\"", "name = \"T\\u200Bop\""),
+        ("UAV", "name = \"uav1\"", "name = \"uav\\u2066\""),
+        ("scene", "name = \"two\"", "name = \"tw\\uFEFFo\""),
+    ] {
+        let s = write(dir.path(), "s.toml", base.replacen(from, to, 1));
+        let o = aerie(&[&"assemble", &s, &"-o", &dir.path().join("plan.xml")]);
+        fails(&o, 1, &["aerie::scene::input", &format!("{what} name \"")]);
+        assert!(!dir.path().join("plan.xml").exists());
+    }
+    let xml = write(
+        dir.path(),
+        "plan.xml",
+        "<plans><assemblyPlan><assemblyOperation action=\"base\">\
+         <effect><at part=\"B\u{202e}esa\"/></effect></assemblyOperation>\
+         </assemblyPlan></plans>",
+    );
+    let o = aerie(&[&"allocate", &"--assembly", &xml, &"--no-progress"]);
+    fails(&o, 1, &["aerie::assembly::plan_input", "must be printable text"]);
+}
+
+#[test]
+fn utf16_text_is_named_as_such() {
+    // A file saved as UTF-16 ("Unicode" in some editors) was "not a text file: it holds a NUL
+    // or a byte that is not UTF-8" or "not UTF-8 text (byte 0)".
+    let dir = tempfile::tempdir().unwrap();
+    let utf16 = |text: &str, bom: bool| {
+        let mut b: Vec<u8> = if bom { vec![0xFF, 0xFE] } else { vec![] };
+        b.extend(text.encode_utf16().flat_map(u16::to_le_bytes));
+        b
+    };
+    let domain = std::fs::read_to_string(root("domains/delivery.jshop")).unwrap();
+    let scene = include_str!("../fixtures/scenes/two_boxes.toml");
+    for (name, bytes, args) in [
+        ("d.jshop", utf16(&domain, true), vec!["check"]),
+        ("e.jshop", utf16(&domain, false), vec!["check"]),
+        ("s.toml", utf16(scene, true), vec!["assemble"]),
+        ("r.repl", utf16(":help\n", true), vec!["repl", "--batch"]),
+    ] {
+        let f = write(dir.path(), name, bytes);
+        let mut a: Vec<&dyn AsRef<std::ffi::OsStr>> = args.iter().map(|a| a as _).collect();
+        a.push(&f);
+        let said = fails(&aerie(&a), 1, &[]);
+        assert!(
+            said.contains("it is UTF-16 (little-endian) text") && said.contains("save it as UTF-8"),
+            "{name}: {said}"
+        );
+    }
+}
+
+#[test]
+fn a_mesh_vertex_beyond_every_coordinate_is_named_as_such() {
+    // A vertex at 1e30 m (its hull enormous, or infinite in the engine's f32) was "its shape has
+    // no volume (flat or empty)".
+    let dir = tempfile::tempdir().unwrap();
+    write(
+        dir.path(),
+        "tet.obj",
+        "v 0 0 0\nv 0.2 0 0\nv 0 0.2 0\nv 0 0 1e30\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n",
+    );
+    let s = write(
+        dir.path(),
+        "s.toml",
+        "[[part]]\nname = \"t\"\nshape = { mesh = { file = \"tet.obj\" } }\nposition = [0.0, 0.0, 0.0]\n",
+    );
+    let o = aerie(&[&"assemble", &s]);
+    fails(&o, 1, &["aerie::scene::input", "1e30 m from its origin", "1e7"]);
+}
+
+#[test]
+fn a_battery_too_small_for_any_trip_is_said_before_any_planning() {
+    // A mission of many parts planned the assembly and the allocation (a 10,000-part scene:
+    // 15 minutes) before it found that no UAV flies a trip; `aerie allocate` wrote its
+    // allocation (exit 0). An unstable structure shows that nothing was planned first.
+    let dir = tempfile::tempdir().unwrap();
+    let base = include_str!("../fixtures/scenes/two_boxes.toml");
+    let scene = base
+        .replace("battery = 1200.0", "battery = 20.0")
+        .replace("position = [0.0, 0.0, 0.15]", "position = [0.3, 0.0, 0.15]");
+    let s = write(dir.path(), "s.toml", scene);
+    let out = dir.path().join("m");
+    let mission = aerie(&[&"mission", &s, &"--no-progress", &"--out", &out]);
+    let allocate = aerie(&[&"allocate", &s, &"--no-progress"]);
+    for o in [mission, allocate] {
+        let said = fails(&o, 3, &["aerie::mission::battery_too_small"]);
+        assert!(!said.contains("not stable"), "{said}");
+    }
+    assert!(!out.exists(), "no mission folder");
+}
+
+#[test]
+fn a_plan_step_with_the_wrong_number_of_arguments_is_named_as_such() {
+    // `(!load p1 t1 a extra)` was "it is not the plan's next step", and a timed plan with one
+    // start `nan` was read as untimed and refused at its first step.
+    let dir = tempfile::tempdir().unwrap();
+    let plan = write(dir.path(), "p.txt", "(!load p1 t1 a extra)\n");
+    let o = aerie(&[
+        &"validate",
+        &"domains/delivery.jshop",
+        &"problems/delivery.jshop",
+        &plan,
+    ]);
+    let said = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(o.status.code(), Some(3), "{said}");
+    assert!(
+        said.contains("INVALID at step 1")
+            && said.contains("the domain's `!load` takes 3 argument(s); this step has 4"),
+        "{said}"
+    );
+    let timed = write(
+        dir.path(),
+        "t.txt",
+        "(!load p1 t1 a 0.0 2.0)\n(!drive t1 a b nan 10.0)\n(!unload p1 t1 b 12.0 2.0)\n",
+    );
+    let o = aerie(&[
+        &"validate",
+        &"domains/delivery.jshop",
+        &"problems/delivery.jshop",
+        &timed,
+    ]);
+    let said = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(o.status.code(), Some(3), "{said}");
+    assert!(said.contains("INVALID at step 2"), "{said}");
+    // The REPL's :apply says it too.
+    let script = write(
+        dir.path(),
+        "s.repl",
+        ":load domains/delivery.jshop\n:load problems/delivery.jshop\n:apply (!load p1)\n",
+    );
+    let o = aerie(&[&"repl", &"--batch", &script]);
+    let said = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        said.contains("(!load p1) does not apply: `!load` takes 3 argument(s), not 1"),
+        "{said}"
+    );
+}

@@ -254,3 +254,32 @@ fn bidi_and_zero_width_characters_in_the_input_line_are_named_not_sent() {
         );
     }
 }
+
+#[test]
+fn the_invisible_character_note_stays_while_only_the_cursor_moves() {
+    // rustyline redraws a line whose cursor moved without its hint (the note), so the note
+    // vanished on Left or Home although the line still held the characters.
+    let tmp = tempfile::tempdir().unwrap();
+    let mut p = repl(tmp.path(), &[]);
+    p.send("\x1b[200~(a\u{202e}b)\x1b[201~").unwrap();
+    p.flush().unwrap();
+    p.exp_string("(invisible: \\u{202e} at col 3)")
+        .expect("the note after the entry");
+    for key in ["\x1b[D", "\x1b[D", "\x1b[H", "\x1b[C"] {
+        p.send(key).unwrap();
+    }
+    p.flush().unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(500));
+    let mut moved = String::new();
+    while let Some(c) = p.try_read() {
+        moved.push(c);
+    }
+    assert!(
+        !moved.contains("aerie> "),
+        "the line was redrawn (without its note) for a cursor move: {moved:?}"
+    );
+    p.send_line("").unwrap();
+    p.exp_string("aerie::repl::no_domain").expect("the entry's answer");
+    p.send_line(":quit").unwrap();
+    p.exp_eof().unwrap();
+}

@@ -313,9 +313,9 @@ impl Setup<'_> {
             let Some(&n) = arity.get(name) else { continue };
             let fits = match format {
                 Format::Timed => args.len() == n,
-                Format::Jshop2 | Format::Json => {
-                    args.len() == n + 2 && times_of(false, args).is_some()
-                }
+                // two arguments more, whatever they hold: a start that is not a number is an
+                // error at its step, not a reason to read the plan as untimed
+                Format::Jshop2 | Format::Json => args.len() == n + 2,
             };
             if !fits {
                 return false;
@@ -403,6 +403,19 @@ fn expected(
     let mut times = Vec::new();
     for (k, ((name, args), line)) in steps.into_iter().zip(&plan.steps).enumerate() {
         let internal = s.internal.contains(&name);
+        // with `--mtp`, a timed step has two arguments more than its operator (but in a timed
+        // plan file, which has its times beside it)
+        let timed = format != Format::Timed
+            && s.mtp_timed.as_ref().is_some_and(|t| t.contains(&name));
+        if let Some(reason) = arity_mismatch(&s.domain, name, args.len(), timed) {
+            return Ok(Err(Invalid {
+                step: k + 1,
+                line: line.line,
+                text: line.text.clone(),
+                reason,
+                ended: false,
+            }));
+        }
         if let Some(timed) = &s.mtp_timed
             && timed.contains(&name)
         {
@@ -440,6 +453,28 @@ fn expected(
         expected: exp,
         times,
     }))
+}
+
+/// Why a step of `given` arguments cannot be an instance of the domain's operator `name`, if
+/// it cannot: no operator of that name takes that many (two fewer for a `timed` step of
+/// `--mtp`). A step of an operator the domain does not have is an error of its own, at reading.
+fn arity_mismatch(domain: &Domain, name: Sym, given: usize, timed: bool) -> Option<String> {
+    let extra = if timed { 2 } else { 0 };
+    let takes = domain.operator_arities(name);
+    if takes.is_empty() || takes.iter().any(|&n| n + extra == given) {
+        return None;
+    }
+    let takes: Vec<String> = takes.iter().map(usize::to_string).collect();
+    let plus = if timed {
+        ", and as a timed step of `--mtp` two more (its start and duration)"
+    } else {
+        ""
+    };
+    Some(format!(
+        "the domain's `{}` takes {} argument(s){plus}; this step has {given}",
+        domain.symbols.name(name),
+        takes.join(" or ")
+    ))
 }
 
 /// The steps of a plan to follow: the problem lowered with the plan's constants, the steps,
