@@ -279,7 +279,8 @@ fn the_invisible_character_note_stays_while_only_the_cursor_moves() {
         "the line was redrawn (without its note) for a cursor move: {moved:?}"
     );
     p.send_line("").unwrap();
-    p.exp_string("aerie::repl::no_domain").expect("the entry's answer");
+    p.exp_string("aerie::repl::no_domain")
+        .expect("the entry's answer");
     p.send_line(":quit").unwrap();
     p.exp_eof().unwrap();
 }
