@@ -74,16 +74,6 @@ pub enum ReadError {
 }
 
 impl ReadError {
-    /// `bytes` of `path` are not UTF-8: the error, at the first byte that is not, naming their
-    /// encoding when it is recognised.
-    pub fn not_text(path: String, bytes: &[u8], e: &std::str::Utf8Error) -> ReadError {
-        ReadError::NotText {
-            path,
-            offset: e.valid_up_to(),
-            encoding: other_encoding(bytes),
-        }
-    }
-
     /// The message without the path (for errors that name the path themselves).
     pub fn reason(&self) -> String {
         let text = self.to_string();
@@ -188,10 +178,27 @@ pub fn invisible(c: char) -> bool {
         | '\u{2060}'..='\u{2064}' | '\u{2066}'..='\u{2069}' | '\u{FEFF}' | '\u{E0000}'..='\u{E007F}')
 }
 
-/// Reads a whole input file that must be UTF-8 text.
+/// Reads a whole input file that must be UTF-8 text ([`text`]).
 pub fn read_to_string(path: &Path) -> Result<String, ReadError> {
-    String::from_utf8(read(path)?).map_err(|e| {
-        ReadError::not_text(path.display().to_string(), e.as_bytes(), &e.utf8_error())
+    text(&path.display().to_string(), read(path)?)
+}
+
+/// `bytes` (of the input `path`) as UTF-8 text, or the error naming the first byte that is not,
+/// and their encoding when they are UTF-16 or UTF-32 text ([`other_encoding`]: looked for
+/// first, since the UTF-16 of ASCII text without a byte order mark is valid UTF-8, full of
+/// NULs).
+pub fn text(path: &str, bytes: Vec<u8>) -> Result<String, ReadError> {
+    if let Some(encoding) = other_encoding(&bytes) {
+        return Err(ReadError::NotText {
+            path: path.into(),
+            offset: bytes.iter().position(|&b| b == 0 || b >= 0x80).unwrap_or(0),
+            encoding: Some(encoding),
+        });
+    }
+    String::from_utf8(bytes).map_err(|e| ReadError::NotText {
+        path: path.into(),
+        offset: e.utf8_error().valid_up_to(),
+        encoding: None,
     })
 }
 

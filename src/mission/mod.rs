@@ -457,7 +457,7 @@ fn trip(
     scene: &Scene,
     d: &Durations,
     u: &Uav,
-    (stock, target): (usize, usize),
+    (stock, target): (u32, u32),
     carry_speed: f64,
     pair: bool,
 ) -> f64 {
@@ -496,7 +496,14 @@ fn check_batteries(
         let flying: Vec<_> = uavs.iter().filter_map(|n| uav(n)).collect();
         let carry_speed = flying.iter().map(|u| u.speed).fold(f64::MAX, f64::min);
         for u in &flying {
-            let needed = trip(scene, &d, u, (stock, target), carry_speed, flying.len() == 2);
+            let needed = trip(
+                scene,
+                &d,
+                u,
+                (stock, target),
+                carry_speed,
+                flying.len() == 2,
+            );
             if needed > u.battery {
                 return Err(MissionError::BatteryTooSmall {
                     uav: u.name.clone(),

@@ -3,9 +3,9 @@
 //! entries, and parsing a fragment (an operator, atoms, a query) with diagnostics that point
 //! into the fragment as typed.
 
+use crate::input::invisible;
 use crate::syntax::ast::{self, Span};
 use crate::syntax::lexer::{Lexer, Tok};
-use crate::input::invisible;
 use crate::syntax::{Diagnostics, Source, parse_domain, parse_problem};
 use std::borrow::Cow;
 

@@ -94,9 +94,7 @@ fn read_script(script: Option<&Path>) -> Result<String, crate::Error> {
     if bytes.len() as u64 > max {
         return Err(ReplError::StdinTooLarge { max }.into());
     }
-    String::from_utf8(bytes).map_err(|e| {
-        crate::input::ReadError::not_text(stdin, e.as_bytes(), &e.utf8_error()).into()
-    })
+    Ok(crate::input::text(&stdin, bytes)?)
 }
 
 fn start(

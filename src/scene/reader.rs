@@ -699,7 +699,10 @@ impl Reader<'_> {
                 PartShape::Mesh { mesh, .. } => &mesh.vertices[..],
                 PartShape::Box(_) | PartShape::Cylinder { .. } => &[],
             };
-            let far = points.iter().flat_map(|p| p.iter()).fold(0.0, |m: f64, c| m.max(c.abs()));
+            let far = points
+                .iter()
+                .flat_map(|p| p.iter())
+                .fold(0.0, |m: f64, c| m.max(c.abs()));
             if far > 1e7 {
                 return self.err(
                     span,

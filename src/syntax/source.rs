@@ -27,24 +27,18 @@ impl Source {
         let path = path.as_ref();
         let name = path.display().to_string();
         match crate::input::read(path) {
+            Ok(bytes) if crate::input::other_encoding(&bytes).is_some() => {
+                // UTF-16 or UTF-32 text: said as such, not as binary data.
+                let e = crate::input::text(&name, bytes).expect_err("not UTF-8");
+                Err(Diagnostic::error(
+                    "aerie::syntax::unreadable_file",
+                    format!("cannot read `{name}`: {}", e.reason()),
+                ))
+            }
             Ok(bytes) => {
                 let text = match String::from_utf8(bytes) {
                     Ok(text) => text,
-                    Err(e) => {
-                        // UTF-16 or UTF-32 text: said as such, not as binary data.
-                        if crate::input::other_encoding(e.as_bytes()).is_some() {
-                            let e = crate::input::ReadError::not_text(
-                                name.clone(),
-                                e.as_bytes(),
-                                &e.utf8_error(),
-                            );
-                            return Err(Diagnostic::error(
-                                "aerie::syntax::unreadable_file",
-                                format!("cannot read `{name}`: {}", e.reason()),
-                            ));
-                        }
-                        String::from_utf8_lossy(e.as_bytes()).into_owned()
-                    }
+                    Err(e) => String::from_utf8_lossy(e.as_bytes()).into_owned(),
                 };
                 Ok(Source::new(name, text))
             }

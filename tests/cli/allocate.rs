@@ -251,9 +251,17 @@ fn allocate_exact_says_when_no_mission_can_be_flown() {
     let scene = format!("{}/problems/arcas11/scene.toml", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(scene).unwrap();
     let path = dir.path().join("scene.toml");
-    std::fs::write(&path, text.replace("battery = 1200.0", "battery = 40.0")).unwrap();
+    // Two UAVs, the second slow: each trip fits a battery at the first's speed (so the check
+    // before planning, `mission::check_reach`, passes), but a heavy part carried by the pair
+    // flies at the second's, and that trip does not.
+    let slow = text.replace("battery = 1200.0", "battery = 80.0").replace(
+        "name = \"uav2\"\nhome = 24\npayload = 0.6\nspeed = 1.0",
+        "name = \"uav2\"\nhome = 24\npayload = 0.6\nspeed = 0.25",
+    );
+    assert!(slow.contains("speed = 0.25"));
+    std::fs::write(&path, slow).unwrap();
     aerie()
-        .args(["allocate", "--exact"])
+        .args(["allocate", "--exact", "--uavs", "2"])
         .arg(&path)
         .assert()
         .failure()

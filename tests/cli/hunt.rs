@@ -81,6 +81,16 @@ fn a_tiny_number_in_a_scene_is_shown_short() {
 }
 
 /// The bytes of `out` that a terminal would take as control codes (all but line breaks).
+/// A rendered message's words joined by single spaces: its wrapping (which depends on the
+/// length of a temporary path) and the frame's `│` undone.
+fn unwrapped(said: &str) -> String {
+    let words: Vec<&str> = said
+        .split(|c: char| c.is_whitespace() || c == '│')
+        .filter(|w| !w.is_empty())
+        .collect();
+    words.join(" ")
+}
+
 fn control_bytes(out: &[u8]) -> Vec<u8> {
     out.iter()
         .copied()
@@ -253,15 +263,8 @@ fn an_output_through_a_dangling_link_writes_its_target_and_keeps_the_link() {
     std::os::unix::fs::symlink(&b, &a).unwrap();
     std::os::unix::fs::symlink(&a, &b).unwrap();
     let o = aerie(&[&"gantt", &schedule, &"-o", &a]);
-    let said = fails(&o, 1, &["aerie::output::io"]);
-    let said: Vec<&str> = said
-        .split(|c: char| c.is_whitespace() || c == '│')
-        .filter(|w| !w.is_empty())
-        .collect();
-    assert!(
-        said.join(" ").contains("a loop of symbolic links"),
-        "{said:?}"
-    );
+    let said = unwrapped(&fails(&o, 1, &["aerie::output::io"]));
+    assert!(said.contains("a loop of symbolic links"), "{said}");
     assert!(std::fs::symlink_metadata(&a).unwrap().is_symlink());
 
     let to_d = dir.path().join("to-d.jshop");
@@ -378,7 +381,8 @@ fn names_with_invisible_characters_are_refused() {
          </assemblyPlan></plans>",
     );
     let o = aerie(&[&"allocate", &"--assembly", &xml, &"--no-progress"]);
-    fails(&o, 1, &["aerie::assembly::plan_input", "must be printable text"]);
+    let said = unwrapped(&fails(&o, 1, &["aerie::assembly::plan_input"]));
+    assert!(said.contains("must be printable text"), "{said}");
 }
 
 #[test]
@@ -402,7 +406,7 @@ fn utf16_text_is_named_as_such() {
         let f = write(dir.path(), name, bytes);
         let mut a: Vec<&dyn AsRef<std::ffi::OsStr>> = args.iter().map(|a| a as _).collect();
         a.push(&f);
-        let said = fails(&aerie(&a), 1, &[]);
+        let said = unwrapped(&fails(&aerie(&a), 1, &[]));
         assert!(
             said.contains("it is UTF-16 (little-endian) text") && said.contains("save it as UTF-8"),
             "{name}: {said}"
@@ -426,7 +430,11 @@ fn a_mesh_vertex_beyond_every_coordinate_is_named_as_such() {
         "[[part]]\nname = \"t\"\nshape = { mesh = { file = \"tet.obj\" } }\nposition = [0.0, 0.0, 0.0]\n",
     );
     let o = aerie(&[&"assemble", &s]);
-    fails(&o, 1, &["aerie::scene::input", "1e30 m from its origin", "1e7"]);
+    let said = unwrapped(&fails(&o, 1, &["aerie::scene::input"]));
+    assert!(
+        said.contains("a point 1e30 m from its origin, beyond the 1e7 m"),
+        "{said}"
+    );
 }
 
 #[test]

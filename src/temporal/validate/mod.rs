@@ -405,8 +405,8 @@ fn expected(
         let internal = s.internal.contains(&name);
         // with `--mtp`, a timed step has two arguments more than its operator (but in a timed
         // plan file, which has its times beside it)
-        let timed = format != Format::Timed
-            && s.mtp_timed.as_ref().is_some_and(|t| t.contains(&name));
+        let timed =
+            format != Format::Timed && s.mtp_timed.as_ref().is_some_and(|t| t.contains(&name));
         if let Some(reason) = arity_mismatch(&s.domain, name, args.len(), timed) {
             return Ok(Err(Invalid {
                 step: k + 1,
