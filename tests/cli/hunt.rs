@@ -406,9 +406,10 @@ fn utf16_text_is_named_as_such() {
         let f = write(dir.path(), name, bytes);
         let mut a: Vec<&dyn AsRef<std::ffi::OsStr>> = args.iter().map(|a| a as _).collect();
         a.push(&f);
-        let said = unwrapped(&fails(&aerie(&a), 1, &[]));
+        // (without any blank: the message may wrap at the hyphen of `little-endian`)
+        let said: String = unwrapped(&fails(&aerie(&a), 1, &[])).split(' ').collect();
         assert!(
-            said.contains("it is UTF-16 (little-endian) text") && said.contains("save it as UTF-8"),
+            said.contains("itisUTF-16(little-endian)text") && said.contains("saveitasUTF-8"),
             "{name}: {said}"
         );
     }
