@@ -107,11 +107,13 @@ impl Highlighter for ReplHelper {
         Cow::Owned(format!("\x1b[1;31m{hint}\x1b[0m"))
     }
 
-    /// Every edit redraws the line, a move of the cursor alone does not: the highlighting does
-    /// not depend on where the cursor is, and rustyline redraws a moved cursor's line without
-    /// its hint, which would drop the note on invisible characters the line still holds.
-    fn highlight_char(&self, _line: &str, _pos: usize, kind: CmdKind) -> bool {
-        !matches!(kind, CmdKind::MoveCursor)
+    /// Every edit redraws the line (its colours), a move of the cursor alone does not: the
+    /// picture does not depend on where the cursor is, and rustyline redraws a moved cursor's
+    /// line without its hint, which would drop the note on the invisible characters the line
+    /// still holds. It also redraws so once after any `true`; so while the note shows, `false`
+    /// for edits too: rustyline redraws a line with a hint on every edit anyway.
+    fn highlight_char(&self, line: &str, _pos: usize, kind: CmdKind) -> bool {
+        !matches!(kind, CmdKind::MoveCursor) && input::invisible_note(line).is_none()
     }
 }
 
