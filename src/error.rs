@@ -347,6 +347,27 @@ impl fmt::Display for Visible<'_> {
 // No cause chain: every variant is transparent over a stage error without a `#[source]`.
 impl std::error::Error for Visible<'_> {}
 
+/// The longest line (bytes) drawn under an error: miette draws whole lines, and panics on a
+/// column past 65,535 (a minified JSON file). The message keeps the file, line and column.
+const MAX_DRAWN_LINE: usize = 1000;
+
+impl Visible<'_> {
+    /// Whether every line miette would draw for the labels of the error (each label's lines
+    /// and one either side) is at most [`MAX_DRAWN_LINE`] long.
+    fn drawable(&self, src: &dyn SourceCode) -> bool {
+        let Some(mut labels) = miette::Diagnostic::labels(self.0) else {
+            return true;
+        };
+        labels.all(|l| {
+            src.read_span(l.inner(), 1, 1).is_ok_and(|c| {
+                c.data()
+                    .split(|b| *b == b'\n')
+                    .all(|line| line.len() <= MAX_DRAWN_LINE)
+            })
+        })
+    }
+}
+
 impl miette::Diagnostic for Visible<'_> {
     fn code<'b>(&'b self) -> Option<Box<dyn fmt::Display + 'b>> {
         miette::Diagnostic::code(self.0)
@@ -362,9 +383,12 @@ impl miette::Diagnostic for Visible<'_> {
         self.0.url()
     }
     fn source_code(&self) -> Option<&dyn SourceCode> {
-        self.0.source_code()
+        self.0.source_code().filter(|src| self.drawable(*src))
     }
     fn labels(&self) -> Option<Box<dyn Iterator<Item = LabeledSpan> + '_>> {
+        if !self.drawable(self.0.source_code()?) {
+            return None;
+        }
         let labels = self.0.labels()?.map(|l| {
             let text = l.label().map(|t| crate::syntax::visible(t).into_owned());
             if l.primary() {

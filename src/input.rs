@@ -6,6 +6,7 @@
 //! [`DEFAULT_MAX_SIZE`] unless a program sets another with [`set_max_size`] (the `aerie`
 //! binary: `--max-input-size` or `AERIE_MAX_INPUT_SIZE`).
 
+use crate::error::InputError;
 use miette::Diagnostic;
 use std::io::Read;
 use std::path::Path;
@@ -178,19 +179,65 @@ pub const MAX_JSON_DEPTH: usize = 4096;
 /// The decomposition trees of `aerie plan --format json --tree` (a `"tree"` member) are not
 /// read (`without_trees`): they nest two levels per level of the tree, as deep as the
 /// planner went, and no reader uses them.
-pub fn json(text: &str) -> Result<serde_json::Value, serde_json::Error> {
+pub fn json(text: &str) -> Result<serde_json::Value, BadJson> {
     let text = without_trees(text);
     let text = text.as_ref();
-    if json_depth(text) > MAX_JSON_DEPTH {
-        return Err(serde::de::Error::custom(format!(
-            "arrays and objects nested more than {MAX_JSON_DEPTH} deep"
-        )));
+    if let Some(offset) = too_deep(text) {
+        return Err(BadJson::TooDeep { offset });
     }
+    let syntax = |e: serde_json::Error| {
+        let (offset, message) = serde_error(text, &e);
+        BadJson::Syntax { offset, message }
+    };
     let mut de = serde_json::Deserializer::from_str(text);
     de.disable_recursion_limit();
-    let value = serde::Deserialize::deserialize(&mut de)?;
-    de.end()?;
+    let value = serde::Deserialize::deserialize(&mut de).map_err(syntax)?;
+    de.end().map_err(syntax)?;
     Ok(value)
+}
+
+/// Why a text is not a JSON document [`json`] reads, and where: the byte offset in the text
+/// (the file's line and column are the reader's to give: [`BadJson::input_error`]).
+#[derive(Clone, Debug, PartialEq, Eq, Error)]
+pub enum BadJson {
+    /// Not JSON: serde_json's own words (`expected `,` or `}``, `EOF while parsing a string`,
+    /// ...), at the place it stopped.
+    #[error("not JSON: {message}")]
+    Syntax { offset: usize, message: String },
+    /// Nested deeper than [`MAX_JSON_DEPTH`]: `offset` is the bracket one level too deep.
+    #[error("not read: arrays and objects nested more than {MAX_JSON_DEPTH} deep")]
+    TooDeep { offset: usize },
+}
+
+impl BadJson {
+    /// The byte offset where the text stops being a document [`json`] reads.
+    pub fn offset(&self) -> usize {
+        match self {
+            BadJson::Syntax { offset, .. } | BadJson::TooDeep { offset } => *offset,
+        }
+    }
+
+    /// The error at its place in `file` (`text`, the file's text) with a reader's `code`:
+    /// file:line:column, the line drawn with a caret.
+    pub fn input_error(&self, code: &'static str, file: &str, text: &str) -> InputError {
+        let at = self.offset();
+        InputError::new(code, file, text, at..at + 1, self.to_string())
+    }
+}
+
+/// Where serde_json's error `e` on `text` is (a byte offset) and what it says there (its
+/// message without the trailing " at line L column C").
+pub(crate) fn serde_error(text: &str, e: &serde_json::Error) -> (usize, String) {
+    // `line` is 1-based; `column` is of the last character read, 0 at a line's start.
+    let start: usize = text
+        .split_inclusive('\n')
+        .take(e.line().saturating_sub(1))
+        .map(str::len)
+        .sum();
+    let offset = (start + e.column().saturating_sub(1)).min(text.len());
+    let full = e.to_string();
+    let at = format!(" at line {} column {}", e.line(), e.column());
+    (offset, full.strip_suffix(&at).unwrap_or(&full).to_string())
 }
 
 /// `text` with the array or object value of every `"tree"` member blanked out: `null` and
@@ -275,12 +322,17 @@ fn without_trees(text: &str) -> std::borrow::Cow<'_, str> {
     std::borrow::Cow::Owned(String::from_utf8(out).unwrap_or_default())
 }
 
-/// The deepest nesting of `[` and `{` outside strings: at least the depth serde_json recurses
-/// to on `text`, valid or not.
-fn json_depth(text: &str) -> usize {
-    let (mut depth, mut deepest) = (0usize, 0usize);
+/// Where `text` first nests `[` and `{` (outside strings) more than [`MAX_JSON_DEPTH`] deep:
+/// the offset of that bracket. Below it, serde_json's recursion on `text`, valid or not, stays
+/// within the limit.
+fn too_deep(text: &str) -> Option<usize> {
+    deeper_than(text, MAX_JSON_DEPTH)
+}
+
+fn deeper_than(text: &str, max: usize) -> Option<usize> {
+    let mut depth = 0usize;
     let (mut in_string, mut escaped) = (false, false);
-    for b in text.bytes() {
+    for (i, b) in text.bytes().enumerate() {
         if in_string {
             match b {
                 _ if escaped => escaped = false,
@@ -294,13 +346,15 @@ fn json_depth(text: &str) -> usize {
             b'"' => in_string = true,
             b'[' | b'{' => {
                 depth += 1;
-                deepest = deepest.max(depth);
+                if depth > max {
+                    return Some(i);
+                }
             }
             b']' | b'}' => depth = depth.saturating_sub(1),
             _ => {}
         }
     }
-    deepest
+    None
 }
 
 /// The largest input size limit: 1T (a file that large would not fit in any machine's memory
@@ -434,8 +488,15 @@ mod tests {
         assert_eq!(v["plans"][0]["steps"], serde_json::json!([1, 2]));
         assert!(v["plans"][0]["tree"].is_null());
         // Every other place keeps its line and column; a string "tree" is not a member.
-        let e = json("{\"tree\": [[1]],\n \"a\": \"tree\", x}").unwrap_err();
-        assert_eq!((e.line(), e.column()), (2, 15), "{e}");
+        let text = "{\"tree\": [[1]],\n \"a\": \"tree\", x}";
+        let e = json(text).unwrap_err();
+        assert_eq!(&text[e.offset()..], "x}", "{e}");
+        let at = e.input_error("aerie::temporal::not_json", "f.json", text);
+        assert_eq!((at.line, at.column), (2, 15), "{at}");
+        assert_eq!(
+            at.to_string(),
+            "f.json:2:15: not JSON: key must be a string"
+        );
         assert_eq!(without_trees("[\"tree\", 1]"), "[\"tree\", 1]");
         assert_eq!(without_trees("{\"tree\":[\n1,2]}"), "{\"tree\":null\n }");
     }
@@ -444,11 +505,21 @@ mod tests {
     fn json_reads_deep_documents_up_to_its_limit() {
         let nested = |n: usize| format!("{}1{}", "[".repeat(n), "]".repeat(n));
         assert!(json(&nested(MAX_JSON_DEPTH)).is_ok());
-        let e = json(&nested(MAX_JSON_DEPTH + 1)).unwrap_err().to_string();
-        assert!(e.contains("nested more than 4096 deep"), "{e}");
+        let e = json(&nested(MAX_JSON_DEPTH + 1)).unwrap_err();
+        assert_eq!(
+            e,
+            BadJson::TooDeep {
+                offset: MAX_JSON_DEPTH
+            }
+        );
+        assert!(e.to_string().contains("nested more than 4096 deep"), "{e}");
         // Unclosed, and brackets inside strings do not count.
         assert!(json(&"[".repeat(1_000_000)).is_err());
-        assert_eq!(json_depth(r#"{"a": "[[[\"[", "b": [{}]}"#), 3);
+        let strings = r#"{"a": "[[[\"[", "b": [{}]}"#;
+        assert_eq!(
+            (deeper_than(strings, 3), deeper_than(strings, 2)),
+            (None, Some(22))
+        );
         assert!(json("[1] 2").is_err());
     }
 

@@ -182,13 +182,13 @@ pub fn to_json(allocation: &Allocation) -> String {
 /// with as many known UAVs as it has tasks; a known part for every name of `order`.
 pub fn from_json(text: &str, file: &str, model: &Model) -> Result<Allocation, AllocationError> {
     let allocation: Allocation = serde_json::from_str(text).map_err(|e| {
-        let offset = offset_of(text, e.line(), e.column());
+        let (offset, message) = crate::input::serde_error(text, &e);
         let (src, span) = crate::error::shown_source(file, text, offset..offset);
         AllocationError::Json(Box::new(JsonError {
             file: file.to_string(),
             line: e.line(),
             column: e.column(),
-            message: without_position(&e.to_string()),
+            message,
             src,
             span,
         }))
@@ -287,22 +287,4 @@ fn candidate(
         ),
     };
     Ok(Candidate { assignment, order })
-}
-
-/// Byte offset of a 1-based line and column.
-fn offset_of(text: &str, line: usize, column: usize) -> usize {
-    let start: usize = text
-        .split_inclusive('\n')
-        .take(line.saturating_sub(1))
-        .map(str::len)
-        .sum();
-    (start + column.saturating_sub(1)).min(text.len())
-}
-
-/// serde_json's message without its trailing " at line L column C" (the error says it first).
-fn without_position(message: &str) -> String {
-    match message.rfind(" at line ") {
-        Some(i) => message[..i].to_string(),
-        None => message.to_string(),
-    }
 }

@@ -2,8 +2,9 @@
 //! or the offending parts.
 
 use crate::error::InputError;
-use crate::scene::SceneError;
+use crate::scene::{Direction, SceneError};
 use miette::Diagnostic;
+use std::fmt;
 use thiserror::Error;
 
 /// Everything that can go wrong between a scene and an assembly plan.
@@ -20,9 +21,9 @@ pub enum AssemblyError {
     Input(Box<InputError>),
 
     /// A part whose shape the physics engine cannot build.
-    #[error("part `{part}`: {reason}")]
+    #[error("part `{part}`: {problem}")]
     #[diagnostic(code(aerie::assembly::shape))]
-    Shape { part: String, reason: String },
+    Shape { part: String, problem: ShapeProblem },
 
     /// Two parts overlap: the design is wrong, not unstable.
     #[error(
@@ -61,8 +62,12 @@ pub enum AssemblyError {
     )]
     Unstable { moved: Vec<String>, tolerance: f64 },
 
-    /// The disassembly search exhausted every option.
-    #[error("no assembly sequence exists: {reason}")]
+    /// The disassembly search exhausted every option: the first state it could not leave
+    /// (`None`: it found no removable part at all).
+    #[error(
+        "no assembly sequence exists: {}",
+        .dead_end.as_ref().map_or("the search found no removable part".to_string(), StuckState::to_string)
+    )]
     #[diagnostic(
         code(aerie::assembly::no_sequence),
         help(
@@ -70,7 +75,7 @@ pub enum AssemblyError {
              leaning on each other) needs temporary supports; add them as parts"
         )
     )]
-    NoSequence { reason: String },
+    NoSequence { dead_end: Option<StuckState> },
 
     /// A plan replayed in the physics engine does not stand at some step.
     #[error("replay: with {} assembled, {} moved", names(.assembled), names(.moved))]
@@ -92,6 +97,94 @@ pub enum AssemblyError {
     #[error("the assembly planner stopped after {checks} stability checks: {limit}")]
     #[diagnostic(code(aerie::assembly::limit))]
     Limit { checks: usize, limit: String },
+}
+
+/// Why the physics engine cannot build a part's shape ([`AssemblyError::Shape`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Error)]
+pub enum ShapeProblem {
+    /// A `hull` part's points.
+    #[error("its points are degenerate (flat or repeated): no convex hull")]
+    DegeneratePoints,
+    /// A mesh split into convex pieces (`decompose = true`).
+    #[error("its mesh gives no convex piece (flat, open or empty)")]
+    NoConvexPiece,
+    /// A mesh taken as its convex hull.
+    #[error("its mesh is degenerate (flat or repeated points): no convex hull")]
+    DegenerateMesh,
+    #[error("its shape has no volume (flat or empty)")]
+    NoVolume,
+}
+
+/// A state of the disassembly that no removal leaves ([`AssemblyError::NoSequence`]): the
+/// parts still standing, and for each why it cannot go.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StuckState {
+    /// The parts standing, in the scene's order.
+    pub left: Vec<String>,
+    /// Whether that is the complete structure.
+    pub complete: bool,
+    /// The candidates tried first, then the parts blocked in every direction.
+    pub parts: Vec<StuckPart>,
+}
+
+/// Why one part of a [`StuckState`] cannot be removed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StuckPart {
+    /// Removing it makes these parts move.
+    Moves { part: String, moved: Vec<String> },
+    /// Removing it leaves a stable structure, from which every way on is a dead end.
+    DeadEnds { part: String },
+    /// It cannot leave: per direction of the scene's, the parts in its way.
+    Blocked {
+        part: String,
+        ways: Vec<(Direction, Vec<String>)>,
+    },
+}
+
+impl fmt::Display for StuckState {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let all = names(&self.left);
+        if self.complete {
+            write!(
+                f,
+                "from the complete structure ({all}), no part can be removed: "
+            )?;
+        } else {
+            write!(f, "with {all} left, no part can be removed: ")?;
+        }
+        for (i, p) in self.parts.iter().enumerate() {
+            if i > 0 {
+                f.write_str("; ")?;
+            }
+            write!(f, "{p}")?;
+        }
+        Ok(())
+    }
+}
+
+impl fmt::Display for StuckPart {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StuckPart::Moves { part, moved } => {
+                write!(f, "removing {part} makes {} move", names(moved))
+            }
+            StuckPart::DeadEnds { part } => write!(f, "removing {part} leads only to dead ends"),
+            StuckPart::Blocked { part, ways } => {
+                write!(f, "{part} is blocked ")?;
+                for (i, (d, by)) in ways.iter().enumerate() {
+                    if i > 0 {
+                        f.write_str(", ")?;
+                    }
+                    match d {
+                        Direction::Up => f.write_str("from above")?,
+                        d => write!(f, "along {}", d.name())?,
+                    }
+                    write!(f, " by {}", names(by))?;
+                }
+                Ok(())
+            }
+        }
+    }
 }
 
 /// `Box001, Box002 and Box003` style list of part names.

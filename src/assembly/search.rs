@@ -17,10 +17,9 @@
 
 use super::analysis::Relations;
 use super::checker::Checker;
-use super::error::{AssemblyError, names};
+use super::error::{AssemblyError, StuckPart, StuckState};
 use super::ranking::Ranking;
 use super::structure::Structure;
-use crate::scene::Direction;
 use std::collections::HashMap;
 use std::hash::{BuildHasher, BuildHasherDefault, DefaultHasher};
 
@@ -106,7 +105,7 @@ pub fn disassemble(
     };
     let left = |ranking: &Ranking| (0..n).filter(|&i| ranking.remains(i)).collect::<Vec<_>>();
     let mut removed: Vec<(usize, usize)> = Vec::with_capacity(n);
-    let mut first_dead_end: Option<String> = None;
+    let mut first_dead_end: Option<StuckState> = None;
     let mut frames = vec![Frame::new(&ranking)];
     while removed.len() < n {
         checker.in_limits()?;
@@ -169,8 +168,9 @@ pub fn disassemble(
         }
     }
     if removed.len() < n {
-        let reason = first_dead_end.unwrap_or_else(|| "the search found no removable part".into());
-        return Err(AssemblyError::NoSequence { reason });
+        return Err(AssemblyError::NoSequence {
+            dead_end: first_dead_end,
+        });
     }
     Ok(removed)
 }
@@ -183,48 +183,38 @@ fn explain(
     left: &[usize],
     tried: &[usize],
     checker: &mut Checker,
-) -> Result<String, AssemblyError> {
+) -> Result<StuckState, AssemblyError> {
     let name = |i: usize| structure.bodies[i].name.clone();
     let mut parts = Vec::new();
     for &p in tried {
         let rest: Vec<usize> = left.iter().copied().filter(|&i| i != p).collect();
-        match checker.check(&rest)? {
-            Err(moved) => parts.push(format!(
-                "removing {} makes {} move",
-                name(p),
-                names(&structure.names(moved))
-            )),
-            Ok(()) => parts.push(format!("removing {} leads only to dead ends", name(p))),
-        }
+        parts.push(match checker.check(&rest)? {
+            Err(moved) => StuckPart::Moves {
+                part: name(p),
+                moved: structure.names(moved),
+            },
+            Ok(()) => StuckPart::DeadEnds { part: name(p) },
+        });
     }
     for &p in left.iter().filter(|p| !tried.contains(p)) {
-        let ways: Vec<String> = structure
+        let ways = structure
             .settings
             .directions
             .iter()
             .zip(&rel.blocked_by)
             .map(|(d, by)| {
-                let by: Vec<usize> = by[p].iter().copied().filter(|b| left.contains(b)).collect();
-                let way = if *d == Direction::Up {
-                    "from above".to_string()
-                } else {
-                    format!("along {}", d.name())
-                };
-                format!("{way} by {}", names(&structure.names(by)))
+                let by = by[p].iter().copied().filter(|b| left.contains(b));
+                (*d, structure.names(by))
             })
             .collect();
-        parts.push(format!("{} is blocked {}", name(p), ways.join(", ")));
+        parts.push(StuckPart::Blocked {
+            part: name(p),
+            ways,
+        });
     }
-    let all = names(&structure.names(left.iter().copied()));
-    Ok(if left.len() == structure.len() {
-        format!(
-            "from the complete structure ({all}), no part can be removed: {}",
-            parts.join("; ")
-        )
-    } else {
-        format!(
-            "with {all} left, no part can be removed: {}",
-            parts.join("; ")
-        )
+    Ok(StuckState {
+        left: structure.names(left.iter().copied()),
+        complete: left.len() == structure.len(),
+        parts,
     })
 }

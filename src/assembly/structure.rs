@@ -5,7 +5,7 @@
 //! conversion happens here, once.
 
 use super::contact_shape::contact_shape;
-use super::error::AssemblyError;
+use super::error::{AssemblyError, ShapeProblem};
 use crate::scene::{AssemblySettings, Ground, PartShape, Scene, Unbuilt, decompose, hull};
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 use parry3d::bounding_volume::Aabb;
@@ -66,10 +66,10 @@ impl Structure {
                     ),
                 });
             }
-            let bad = |why: &str| {
+            let bad = |problem: ShapeProblem| {
                 let error = AssemblyError::Shape {
                     part: part.name.clone(),
-                    reason: why.to_string(),
+                    problem,
                 };
                 located(scene, index, "aerie::assembly::shape", error)
             };
@@ -92,9 +92,8 @@ impl Structure {
                 ),
                 PartShape::Hull(points) => {
                     let pts = points.iter().map(|p| to_vec(&p.coords)).collect();
-                    let (shape, props) = hull(pts).ok_or_else(|| {
-                        bad("its points are degenerate (flat or repeated): no convex hull")
-                    })?;
+                    let (shape, props) =
+                        hull(pts).ok_or_else(|| bad(ShapeProblem::DegeneratePoints))?;
                     unit = Some(props);
                     (shape, Isometry3::identity())
                 }
@@ -118,12 +117,11 @@ impl Structure {
                                     mesh.triangles.len()
                                 ),
                             },
-                            Unbuilt::Empty => bad("its mesh gives no convex piece (flat, open or empty)"),
+                            Unbuilt::Empty => bad(ShapeProblem::NoConvexPiece),
                         })?
                     } else {
-                        let (shape, props) = hull(pts).ok_or_else(|| {
-                            bad("its mesh is degenerate (flat or repeated points): no convex hull")
-                        })?;
+                        let (shape, props) =
+                            hull(pts).ok_or_else(|| bad(ShapeProblem::DegenerateMesh))?;
                         unit = Some(props);
                         shape
                     };
@@ -134,7 +132,7 @@ impl Structure {
             let unit = unit.unwrap_or_else(|| shape.mass_properties(1.0));
             let volume = unit.mass() as f64;
             if !(volume.is_finite() && volume > 0.0) {
-                return Err(bad("its shape has no volume (flat or empty)"));
+                return Err(bad(ShapeProblem::NoVolume));
             }
             let mass = part.mass;
             let mass_properties = MassProperties::with_inertia_matrix(

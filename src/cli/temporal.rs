@@ -1,6 +1,6 @@
 //! The time subcommands: `gantt`, `mtp` (and `validate`). Argument handling only.
 
-use super::{Exit, ForallArg, fail, read_source, warn};
+use super::{Exit, ForallArg, fail, numbers, read_source, warn};
 use aerie::htn::java_double;
 use aerie::output::Outputs;
 use aerie::syntax::{parse_problem, print};
@@ -23,10 +23,10 @@ pub struct GanttArgs {
     #[arg(long, default_value_t = 1, value_parser = one_based())]
     plan: u64,
     /// Write this argument (0-based, 0 to 9999) over the steps instead of their label.
-    #[arg(long, value_parser = label_arg)]
+    #[arg(long, value_parser = numbers::label_arg)]
     label_arg: Option<usize>,
     /// Width of the time axis in pixels (200 to 100000).
-    #[arg(long, default_value_t = 1200.0, value_parser = parse_width)]
+    #[arg(long, default_value_t = 1200.0, value_parser = numbers::width)]
     width: f64,
     /// A title over the chart.
     #[arg(long)]
@@ -101,29 +101,6 @@ pub struct ValidateArgs {
 /// The parser of a 1-based number option: 0 is refused (exit 2), not read as 1.
 fn one_based() -> clap::builder::RangedU64ValueParser {
     clap::value_parser!(u64).range(1..)
-}
-
-fn parse_width(s: &str) -> Result<f64, String> {
-    use aerie::report::gantt::{MAX_WIDTH, MIN_WIDTH};
-    match s.parse::<f64>() {
-        Ok(w) if (MIN_WIDTH..=MAX_WIDTH).contains(&w) => Ok(w),
-        _ => Err(format!(
-            "`{s}` is not a width in pixels from {MIN_WIDTH} to {MAX_WIDTH}"
-        )),
-    }
-}
-
-/// The largest `--label-arg`: an index past it is a typo (a step of ten thousand arguments
-/// has no legible label).
-const MAX_LABEL_ARG: usize = 9999;
-
-fn label_arg(s: &str) -> Result<usize, String> {
-    match s.trim().parse::<usize>() {
-        Ok(i) if i <= MAX_LABEL_ARG => Ok(i),
-        _ => Err(format!(
-            "`{s}` is not an argument index: 0 to {MAX_LABEL_ARG} (0 is a step's first argument)"
-        )),
-    }
 }
 
 /// A number option as an index (saturated on a 32-bit machine: no such plan or part there).

@@ -281,10 +281,7 @@ fn figures(file: &str, text: &str) -> Result<(String, Vec<UavFigures>), ReportEr
         field,
         expected,
     };
-    let v: Value = crate::input::json(text).map_err(|e| ScheduleError::Json {
-        name: file.to_string(),
-        message: e.to_string(),
-    })?;
+    let v: Value = crate::input::json(text).map_err(|e| ScheduleError::not_json(file, text, &e))?;
     let name = v
         .get("scene")
         .and_then(Value::as_str)

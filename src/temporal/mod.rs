@@ -7,4 +7,4 @@ pub mod schedule;
 pub mod validate;
 
 pub use read::Layout;
-pub use schedule::{Schedule, ScheduleError, TimedStep, timed_args};
+pub use schedule::{Schedule, ScheduleError, StepProblem, TimedStep, timed_args};

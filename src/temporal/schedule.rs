@@ -29,6 +29,8 @@
 //!
 //! Other fields (`cost`, `stats`, ...) are ignored.
 
+use crate::error::InputError;
+use crate::input::BadJson;
 use serde_json::{Value, json};
 use std::collections::HashSet;
 use std::fmt::Write as _;
@@ -84,14 +86,29 @@ pub struct Schedule {
 /// Why a JSON file is not a schedule.
 #[derive(Debug, thiserror::Error, miette::Diagnostic)]
 pub enum ScheduleError {
-    #[error("{name}: not a schedule: {message}")]
+    /// The file is not JSON (or nests deeper than [`crate::input::MAX_JSON_DEPTH`]): where it
+    /// stops being JSON, its line drawn (code `aerie::temporal::not_json`).
+    #[error(transparent)]
+    #[diagnostic(transparent)]
+    NotJson(Box<InputError>),
+    /// JSON, but the plan object has no `steps` list.
+    #[error("{name}: not a schedule: no `steps` array")]
     #[diagnostic(
         code(aerie::temporal::bad_schedule),
         help(
             "expected an object with `steps` (each with `operator`, `start`, `duration`, `end`), or `{{\"plans\": [...]}}` from `aerie plan --format json --rows TYPE`"
         )
     )]
-    Json { name: String, message: String },
+    NoSteps { name: String },
+    /// The plan object's `rows` is not a list of strings.
+    #[error("{name}: not a schedule: `rows` is not a list of names")]
+    #[diagnostic(
+        code(aerie::temporal::bad_rows),
+        help(
+            "`rows` lists the chart's rows by name, as `\"rows\": [\"t1\", \"t2\"]`, or is left out"
+        )
+    )]
+    BadRows { name: String },
     #[error("{name}: the file holds {count} plan(s); plan number {wanted} does not exist")]
     #[diagnostic(code(aerie::temporal::no_such_plan))]
     NoSuchPlan {
@@ -127,13 +144,70 @@ pub enum ScheduleError {
         /// ` of part K` when the problem has several parts, else empty.
         part: String,
     },
+    /// A step of the schedule (0-based `index` in its `steps`) that is not a timed step.
     #[error("{name}: step {index}: {problem}")]
-    #[diagnostic(code(aerie::temporal::bad_step))]
+    #[diagnostic(
+        code(aerie::temporal::bad_step),
+        help(
+            "a timed step has an `operator`, `start` and `duration` in seconds (duration from 0, both within ±1e15), an optional `end` = start + duration, `args` and `rows` as lists; a step with neither `start` nor `duration` is untimed and skipped"
+        )
+    )]
     BadStep {
         name: String,
         index: usize,
-        problem: String,
+        problem: StepProblem,
     },
+}
+
+/// What is wrong with one step of a schedule ([`ScheduleError::BadStep`]); `operator` is the
+/// step's.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum StepProblem {
+    #[error("no `operator` name")]
+    NoOperator,
+    /// `field` is `start`, `duration` or `end`.
+    #[error("`{operator}`'s `{field}` is not a number")]
+    NotANumber {
+        operator: String,
+        field: &'static str,
+    },
+    #[error("`{operator}` needs both `start` and `duration`")]
+    HalfTimed { operator: String },
+    /// A time that overflowed (`start` + `duration` beyond `f64`).
+    #[error("`{operator}` has a time that is not a finite number")]
+    NotFinite { operator: String },
+    #[error("`{operator}` has a negative duration ({duration})")]
+    NegativeDuration { operator: String, duration: f64 },
+    #[error("`{operator}` has a time beyond ±{MAX_TIME:e} s (start {start:e}, end {end:e})")]
+    BeyondMaxTime {
+        operator: String,
+        start: f64,
+        end: f64,
+    },
+    #[error(
+        "`{operator}` has an end that is not start + duration ({start} + {duration} is not {end})"
+    )]
+    EndNotSum {
+        operator: String,
+        start: f64,
+        duration: f64,
+        end: f64,
+    },
+    #[error("`{operator}` has `args` that are not a list")]
+    ArgsNotList { operator: String },
+    #[error("`{operator}` has `rows` that are not names")]
+    RowsNotNames { operator: String },
+}
+
+impl ScheduleError {
+    /// The file `name`, whose text is `text`, is not a JSON document.
+    pub(crate) fn not_json(name: &str, text: &str, e: &BadJson) -> ScheduleError {
+        ScheduleError::NotJson(Box::new(e.input_error(
+            "aerie::temporal::not_json",
+            name,
+            text,
+        )))
+    }
 }
 
 impl Schedule {
@@ -184,10 +258,8 @@ impl Schedule {
     /// object. `name` names the file in errors. Times must be finite, within ±[`MAX_TIME`], and
     /// `end` = `start` + `duration`.
     pub fn from_json(name: &str, text: &str, plan: usize) -> Result<Schedule, ScheduleError> {
-        let value: Value = crate::input::json(text).map_err(|source| ScheduleError::Json {
-            name: name.to_string(),
-            message: source.to_string(),
-        })?;
+        let value: Value =
+            crate::input::json(text).map_err(|e| ScheduleError::not_json(name, text, &e))?;
         let plans: Vec<&Value> = match value.get("plans") {
             Some(Value::Array(plans)) => plans.iter().collect(),
             _ => vec![&value],
@@ -199,18 +271,12 @@ impl Schedule {
                 wanted: plan,
             });
         };
-        let json_err = |message: String| ScheduleError::Json {
-            name: name.to_string(),
-            message,
-        };
         let Some(Value::Array(steps)) = chosen.get("steps") else {
-            return Err(json_err("no `steps` array".into()));
+            return Err(ScheduleError::NoSteps { name: name.into() });
         };
         let rows = match chosen.get("rows") {
             None => vec![],
-            Some(r) => {
-                strings(r).ok_or_else(|| json_err("`rows` is not a list of names".into()))?
-            }
+            Some(r) => strings(r).ok_or_else(|| ScheduleError::BadRows { name: name.into() })?,
         };
         let mut out = Vec::new();
         for (index, step) in steps.iter().enumerate() {
@@ -313,43 +379,54 @@ fn arg_text(v: &Value) -> String {
 }
 
 /// A timed step from its JSON object; `None` for an untimed step.
-fn step_from_json(index: usize, v: &Value) -> Result<Option<TimedStep>, String> {
+fn step_from_json(index: usize, v: &Value) -> Result<Option<TimedStep>, StepProblem> {
     let operator = v
         .get("operator")
         .and_then(Value::as_str)
-        .ok_or("no `operator` name")?;
-    let time = |k: &str| {
-        v.get(k)
-            .map(|t| t.as_f64().ok_or(format!("`{k}` is not a number")))
+        .ok_or(StepProblem::NoOperator)?;
+    let op = || operator.to_string();
+    let time = |field: &'static str| {
+        v.get(field).map(|t| {
+            t.as_f64().ok_or_else(|| StepProblem::NotANumber {
+                operator: op(),
+                field,
+            })
+        })
     };
     let (start, duration) = match (time("start"), time("duration")) {
         (None, None) => return Ok(None),
         (Some(s), Some(d)) => (s?, d?),
-        _ => return Err(format!("`{operator}` needs both `start` and `duration`")),
+        _ => return Err(StepProblem::HalfTimed { operator: op() }),
     };
     let end = time("end").unwrap_or(Ok(start + duration))?;
     if !(start.is_finite() && duration.is_finite() && end.is_finite()) {
-        return Err(format!(
-            "`{operator}` has a time that is not a finite number"
-        ));
+        return Err(StepProblem::NotFinite { operator: op() });
     }
     if duration < 0.0 {
-        return Err(format!("`{operator}` has a negative duration"));
+        return Err(StepProblem::NegativeDuration {
+            operator: op(),
+            duration,
+        });
     }
     if start.abs() > MAX_TIME || end.abs() > MAX_TIME {
-        return Err(format!(
-            "`{operator}` has a time beyond ±{MAX_TIME:e} s (start {start:e}, end {end:e})"
-        ));
+        return Err(StepProblem::BeyondMaxTime {
+            operator: op(),
+            start,
+            end,
+        });
     }
     if (start + duration - end).abs() > 1e-9 * end.abs().max(1.0) {
-        return Err(format!(
-            "`{operator}` has an end that is not start + duration"
-        ));
+        return Err(StepProblem::EndNotSum {
+            operator: op(),
+            start,
+            duration,
+            end,
+        });
     }
     let mut args: Vec<&Value> = match v.get("args") {
         None => vec![],
         Some(Value::Array(a)) => a.iter().collect(),
-        Some(_) => return Err(format!("`{operator}` has `args` that are not a list")),
+        Some(_) => return Err(StepProblem::ArgsNotList { operator: op() }),
     };
     if let [.., s, d] = args.as_slice()
         && s.as_f64() == Some(start)
@@ -359,14 +436,14 @@ fn step_from_json(index: usize, v: &Value) -> Result<Option<TimedStep>, String> 
     }
     let rows = match v.get("rows") {
         None => vec![],
-        Some(r) => strings(r).ok_or(format!("`{operator}` has `rows` that are not names"))?,
+        Some(r) => strings(r).ok_or_else(|| StepProblem::RowsNotNames { operator: op() })?,
     };
     Ok(Some(TimedStep {
         index: v
             .get("index")
             .and_then(Value::as_u64)
             .map_or(index, |i| i as usize),
-        operator: operator.to_string(),
+        operator: op(),
         args: args.into_iter().map(arg_text).collect(),
         start,
         duration,
@@ -492,8 +569,16 @@ mod tests {
         let err = Schedule::from_json("s.json", text, 1).unwrap_err();
         assert_eq!(
             err.to_string(),
-            "s.json: step 0: `!a` has an end that is not start + duration"
+            "s.json: step 0: `!a` has an end that is not start + duration (1 + 2 is not 4)"
         );
+        assert!(matches!(
+            err,
+            ScheduleError::BadStep {
+                index: 0,
+                problem: StepProblem::EndNotSum { .. },
+                ..
+            }
+        ));
         let err = Schedule::from_json("s.json", "[1, 2]", 1).unwrap_err();
         assert!(err.to_string().starts_with("s.json: not a schedule"));
     }

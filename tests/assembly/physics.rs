@@ -1,8 +1,8 @@
 //! The assembly planner against real rapier3d/parry3d physics: small scenes whose outcome a
 //! builder can predict, and every plan found is replayed (as `aerie assemble --check` does).
 
-use aerie::assembly::{self, AssemblyError, AssemblyPlan};
-use aerie::scene;
+use aerie::assembly::{self, AssemblyError, AssemblyPlan, StuckPart};
+use aerie::scene::{self, Direction};
 
 fn scene_of(text: &str) -> scene::Scene {
     scene::parse(text, "test.toml", ".".as_ref())
@@ -194,10 +194,25 @@ const ARCH: &str = include_str!("../fixtures/scenes/keystone_arch.toml");
 #[test]
 fn an_arch_held_by_its_keystone_has_no_sequence() {
     match fails(ARCH) {
-        AssemblyError::NoSequence { reason } => {
+        AssemblyError::NoSequence {
+            dead_end: Some(stuck),
+        } => {
+            assert!(stuck.complete, "{stuck}");
+            let moves =
+                |p: &StuckPart| matches!(p, StuckPart::Moves { part, .. } if part == "keystone");
+            assert!(stuck.parts.iter().any(moves), "{stuck}");
+            let reason = stuck.to_string();
             assert!(reason.contains("from the complete structure"), "{reason}");
             assert!(reason.contains("removing keystone makes"), "{reason}");
             for half in ["left_half", "right_half"] {
+                let from_above = |p: &StuckPart| match p {
+                    StuckPart::Blocked { part, ways } => {
+                        part == half
+                            && ways.contains(&(Direction::Up, vec!["keystone".to_string()]))
+                    }
+                    _ => false,
+                };
+                assert!(stuck.parts.iter().any(from_above), "{stuck}");
                 assert!(
                     reason.contains(&format!("{half} is blocked from above by keystone")),
                     "{reason}"

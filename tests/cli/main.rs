@@ -9,6 +9,7 @@ mod check;
 mod codes_plan;
 mod codes_report;
 mod codes_scene;
+mod codes_temporal;
 mod exit_codes;
 mod fmt;
 mod hunt;

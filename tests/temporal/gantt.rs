@@ -165,7 +165,14 @@ fn gantt_command_rejects_bad_schedules() {
     let json = dir.path().join("bad.json");
     let out = dir.path().join("chart.svg");
     for (text, want) in [
-        ("{\"steps\": [", "bad.json: not a schedule"),
+        (
+            "{\"steps\": [",
+            "bad.json:1:11: not JSON: EOF while parsing a list",
+        ),
+        (
+            "{\"steps\": 3}",
+            "bad.json: not a schedule: no `steps` array",
+        ),
         (
             "{\"steps\": [{\"operator\": \"!a\", \"start\": 0}]}",
             "bad.json: step 0: `!a` needs both `start` and `duration`",

@@ -31,7 +31,7 @@ use std::collections::{HashMap, HashSet};
 pub mod read;
 mod timeline;
 
-pub use read::{Format, PlanLine, PlanText, read_any, read_plans};
+pub use read::{ArgumentProblem, Format, PlanFileError, PlanLine, PlanText, read_any, read_plans};
 use timeline::{AnyOrder, InOrder, Rule, Timing};
 
 /// How thoroughly to check.
@@ -240,6 +240,51 @@ fn bad(file: &Source, code: &'static str, message: String) -> Diagnostics {
     Diagnostics::new(file.clone(), vec![Diagnostic::error(code, message)])
 }
 
+/// Why `file` is not a plan file, at its place in the file when it has one.
+fn not_a_plan_file(file: &Source, e: &PlanFileError) -> Diagnostics {
+    let (code, help) = match e {
+        PlanFileError::NotJson(_) => (
+            "aerie::validate::not_json",
+            "a plan file that starts with `{` is the JSON of `aerie plan --format json`",
+        ),
+        PlanFileError::PlansNotList => (
+            "aerie::validate::bad_plan",
+            "`plans` lists plan objects: `{\"plans\": [{\"steps\": [...]}]}`",
+        ),
+        PlanFileError::NoSteps { .. } => (
+            "aerie::validate::no_steps",
+            "a plan object lists its steps: `{\"steps\": [{\"operator\": \"!op\", \"args\": [...]}]}`",
+        ),
+        PlanFileError::BadPart { .. } => (
+            "aerie::validate::bad_part",
+            "`part` is the problem part the plan solves, from 1 (or leave it out: --part)",
+        ),
+        PlanFileError::NoOperator { .. } => (
+            "aerie::validate::no_operator",
+            "each step names its primitive task: `\"operator\": \"!op\"`",
+        ),
+        PlanFileError::ArgsNotList { .. } => (
+            "aerie::validate::bad_args",
+            "a step's `args` is a list of its arguments: `\"args\": [\"t1\", 2.0]`",
+        ),
+        PlanFileError::BadArgument { .. } => (
+            "aerie::validate::bad_argument",
+            "an argument is a JSHOP2 term as `aerie plan --format json` writes it: a number, a symbol as a string, a list as an array, a dotted list as `{\"list\": [...], \"tail\": t}`",
+        ),
+        PlanFileError::NotTimed { .. } => (
+            "aerie::validate::not_timed",
+            "a file whose first step line is timed is a timed plan (`aerie plan --format timed`): every step line is `START: (action args) [DURATION]`, `;` starts a comment",
+        ),
+    };
+    let mut d = Diagnostic::error(code, format!("{}: {e}", file.name)).with_help(help);
+    if let Some(at) = e.span() {
+        let len = file.text.len();
+        let start = at.start.min(len);
+        d = d.with_label(Span::new(start, at.end.clamp(start, len)), "here");
+    }
+    Diagnostics::new(file.clone(), vec![d])
+}
+
 fn setup<'s>(files: &'s Files<'s>) -> Result<Setup<'s>, Diagnostics> {
     let ast = crate::syntax::parse_domain(files.domain)?;
     let declared = mtp::declares(&ast);
@@ -343,13 +388,8 @@ pub fn run(
     setup_planner: impl FnOnce(&mut Planner<'_>),
 ) -> Result<Validation, Diagnostics> {
     let mut s = setup(files)?;
-    let (format, plans) = read_any(&files.plan.text).map_err(|e| {
-        bad(
-            files.plan,
-            "aerie::validate::bad_plan",
-            format!("{}: {e}", files.plan.name),
-        )
-    })?;
+    let (format, plans) =
+        read_any(&files.plan.text).map_err(|e| not_a_plan_file(files.plan, &e))?;
     if plans.is_empty() {
         return Err(bad(
             files.plan,

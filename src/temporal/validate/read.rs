@@ -3,6 +3,7 @@
 //! timed plan). The format is recognised from the text.
 
 use crate::htn::java_double;
+use crate::input::BadJson;
 use serde_json::Value;
 
 /// One step line of a plan file.
@@ -34,8 +35,67 @@ pub struct PlanText {
     pub part: Option<usize>,
 }
 
+/// Why a file is not a plan file: what is wrong and where (`plan` and `step` are 1-based
+/// places in a JSON file's plans and their steps).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PlanFileError {
+    /// It starts as JSON (`{`) and is not.
+    #[error(transparent)]
+    NotJson(BadJson),
+    #[error("`plans` is not a list")]
+    PlansNotList,
+    #[error("plan {plan}: no `steps` list")]
+    NoSteps { plan: usize },
+    #[error("plan {plan}: `part` is not a part number (1-based)")]
+    BadPart { plan: usize },
+    #[error("plan {plan}: step {step}: no `operator`")]
+    NoOperator { plan: usize, step: usize },
+    #[error("plan {plan}: step {step}: `args` is not a list")]
+    ArgsNotList { plan: usize, step: usize },
+    /// Argument `arg` (1-based) of a step is not a JSHOP2 term.
+    #[error("plan {plan}: step {step}: argument {arg}: {problem}")]
+    BadArgument {
+        plan: usize,
+        step: usize,
+        arg: usize,
+        problem: ArgumentProblem,
+    },
+    /// A line of a timed plan (its first step line decided the format) that is not a timed
+    /// step; `line` is 1-based, `span` its bytes in the file.
+    #[error("line {line}: expected `START: (action args) [DURATION]`")]
+    NotTimed {
+        line: usize,
+        span: std::ops::Range<usize>,
+    },
+}
+
+/// Why a JSON argument is not a JSHOP2 term ([`PlanFileError::BadArgument`]).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ArgumentProblem {
+    /// A number beyond `f64` (serde_json keeps such a literal only as text).
+    #[error("a number out of range")]
+    OutOfRange,
+    #[error("an object argument must be `{{\"list\": [...], \"tail\": t}}`")]
+    NotADottedList,
+    /// `true`, `false` or `null`.
+    #[error("`{0}` is not a JSHOP2 term")]
+    NotATerm(&'static str),
+}
+
+impl PlanFileError {
+    /// The bytes of the file the error is at, when it has a place there (JSON's own errors and
+    /// a timed plan's lines; a JSON plan's fields have none: serde_json keeps no positions).
+    pub fn span(&self) -> Option<std::ops::Range<usize>> {
+        match self {
+            PlanFileError::NotJson(e) => Some(e.offset()..e.offset() + 1),
+            PlanFileError::NotTimed { span, .. } => Some(span.clone()),
+            _ => None,
+        }
+    }
+}
+
 /// The plans of a file and its format; `Err` says why the file is not a plan file.
-pub fn read_any(text: &str) -> Result<(Format, Vec<PlanText>), String> {
+pub fn read_any(text: &str) -> Result<(Format, Vec<PlanText>), PlanFileError> {
     let start = text.trim_start();
     if start.starts_with('{') {
         return read_json(text).map(|p| (Format::Json, p));
@@ -97,10 +157,17 @@ fn timed_line(line: &str) -> Option<(f64, &str, f64)> {
 }
 
 /// The plans of `aerie plan --format timed`: `; plan N` lines separate them.
-fn read_timed(text: &str) -> Result<Vec<PlanText>, String> {
+fn read_timed(text: &str) -> Result<Vec<PlanText>, PlanFileError> {
     let mut plans: Vec<PlanText> = Vec::new();
     let mut cur = PlanText::default();
+    let mut offset = 0;
     for (i, raw) in text.lines().enumerate() {
+        let at = offset;
+        offset += raw.len() + 1;
+        // `lines` drops a CR before the LF: the next line starts one byte later.
+        if text[at + raw.len()..].starts_with("\r\n") {
+            offset += 1;
+        }
         let line = raw.trim();
         if line.is_empty() {
             continue;
@@ -112,10 +179,10 @@ fn read_timed(text: &str) -> Result<Vec<PlanText>, String> {
             continue;
         }
         let Some((start, action, duration)) = timed_line(line) else {
-            return Err(format!(
-                "line {}: expected `START: (action args) [DURATION]`",
-                i + 1
-            ));
+            return Err(PlanFileError::NotTimed {
+                line: i + 1,
+                span: at..at + raw.len(),
+            });
         };
         cur.steps.push(PlanLine {
             line: i + 1,
@@ -130,75 +197,83 @@ fn read_timed(text: &str) -> Result<Vec<PlanText>, String> {
 }
 
 /// A JSON argument as JSHOP2 text (the inverse of [`crate::htn::term_json`]).
-fn term_text(v: &Value) -> Result<String, String> {
+fn term_text(v: &Value) -> Result<String, ArgumentProblem> {
     Ok(match v {
-        Value::Number(n) => java_double(n.as_f64().ok_or("a number out of range")?),
+        Value::Number(n) => java_double(n.as_f64().ok_or(ArgumentProblem::OutOfRange)?),
         Value::String(s) => s.clone(),
         Value::Array(items) if items.is_empty() => "nil".into(),
         Value::Array(items) => {
-            let items: Result<Vec<String>, String> = items.iter().map(term_text).collect();
+            let items: Result<Vec<String>, _> = items.iter().map(term_text).collect();
             format!("({})", items?.join(" "))
         }
         Value::Object(o) => {
             let (Some(Value::Array(items)), Some(tail)) = (o.get("list"), o.get("tail")) else {
-                return Err("an object argument must be `{\"list\": [...], \"tail\": t}`".into());
+                return Err(ArgumentProblem::NotADottedList);
             };
-            let items: Result<Vec<String>, String> = items.iter().map(term_text).collect();
+            let items: Result<Vec<String>, _> = items.iter().map(term_text).collect();
             format!("({} . {})", items?.join(" "), term_text(tail)?)
         }
-        Value::Bool(_) | Value::Null => return Err(format!("`{v}` is not a JSHOP2 term")),
+        Value::Bool(true) => return Err(ArgumentProblem::NotATerm("true")),
+        Value::Bool(false) => return Err(ArgumentProblem::NotATerm("false")),
+        Value::Null => return Err(ArgumentProblem::NotATerm("null")),
     })
 }
 
 /// The plans of `aerie plan --format json` (or one plan object).
-fn read_json(text: &str) -> Result<Vec<PlanText>, String> {
-    let value: Value = crate::input::json(text).map_err(|e| e.to_string())?;
+fn read_json(text: &str) -> Result<Vec<PlanText>, PlanFileError> {
+    let value: Value = crate::input::json(text).map_err(PlanFileError::NotJson)?;
     let plans: Vec<&Value> = match value.get("plans") {
         Some(Value::Array(plans)) => plans.iter().collect(),
-        Some(_) => return Err("`plans` is not a list".into()),
+        Some(_) => return Err(PlanFileError::PlansNotList),
         None => vec![&value],
     };
     let mut out = Vec::new();
     for (i, p) in plans.iter().enumerate() {
-        let at = |what: &str| format!("plan {}: {what}", i + 1);
+        let plan = i + 1;
         let Some(Value::Array(steps)) = p.get("steps") else {
-            return Err(at("no `steps` list"));
+            return Err(PlanFileError::NoSteps { plan });
         };
         let part = match p.get("part") {
             None => None,
             Some(v) => match v.as_u64() {
                 Some(n) if n >= 1 => Some(usize::try_from(n).unwrap_or(usize::MAX)),
-                _ => return Err(at("`part` is not a part number (1-based)")),
+                _ => return Err(PlanFileError::BadPart { plan }),
             },
         };
-        let mut plan = PlanText {
+        let mut read = PlanText {
             cost: p.get("cost").and_then(Value::as_f64).map(|c| (c, 1)),
             part,
             ..PlanText::default()
         };
         for (k, s) in steps.iter().enumerate() {
-            let step_at = |what: &str| at(&format!("step {}: {what}", k + 1));
+            let step = k + 1;
             let Some(op) = s.get("operator").and_then(Value::as_str) else {
-                return Err(step_at("no `operator`"));
+                return Err(PlanFileError::NoOperator { plan, step });
             };
             let args = match s.get("args") {
                 Some(Value::Array(a)) => a,
                 None => &Vec::new(),
-                Some(_) => return Err(step_at("`args` is not a list")),
+                Some(_) => return Err(PlanFileError::ArgsNotList { plan, step }),
             };
             let mut t = format!("({op}");
-            for a in args {
+            for (a, arg) in args.iter().enumerate() {
+                let term = term_text(arg).map_err(|problem| PlanFileError::BadArgument {
+                    plan,
+                    step,
+                    arg: a + 1,
+                    problem,
+                })?;
                 t.push(' ');
-                t.push_str(&term_text(a).map_err(|e| step_at(&e))?);
+                t.push_str(&term);
             }
             t.push(')');
-            plan.steps.push(PlanLine {
+            read.steps.push(PlanLine {
                 line: 1,
                 text: t,
                 times: None,
             });
         }
-        out.push(plan);
+        out.push(read);
     }
     Ok(out)
 }
@@ -242,8 +317,23 @@ mod tests {
             (Format::Json, Some(2), Some((3.0, 1)))
         );
         assert_eq!(json[0].steps[0].text, "(!a x 2.0 nil (p 1.5) (u . v))");
-        assert!(read_any(r#"{"plans": [{"steps": [{"args": []}]}]}"#).is_err());
-        assert!(read_any(r#"{"plans": [{"part": 0, "steps": []}]}"#).is_err());
-        assert!(read_any("0.000: (a) [1.0]\n1.0 (b)\n").is_err());
+        assert_eq!(
+            read_any(r#"{"plans": [{"steps": [{"args": []}]}]}"#),
+            Err(PlanFileError::NoOperator { plan: 1, step: 1 })
+        );
+        assert_eq!(
+            read_any(r#"{"plans": [{"part": 0, "steps": []}]}"#),
+            Err(PlanFileError::BadPart { plan: 1 })
+        );
+        let timed = "0.000: (a) [1.0]\r\n\r\n1.0 (b)\n";
+        let e = read_any(timed).unwrap_err();
+        assert_eq!(
+            e,
+            PlanFileError::NotTimed {
+                line: 3,
+                span: 20..27
+            }
+        );
+        assert_eq!(&timed[e.span().unwrap()], "1.0 (b)");
     }
 }
