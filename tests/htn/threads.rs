@@ -17,23 +17,36 @@ fn domains_problems_and_plans_cross_threads() {
 
 #[test]
 fn one_domain_plans_many_problems_on_rayon_threads() {
-    let Some(dir) = crate::support::ipc2002::corpus() else {
-        return;
-    };
-    let folder = dir.join("logistic");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let read = |p: &Path| Source::read(p).unwrap_or_else(|_| panic!("{}", p.display()));
-    let domain = Domain::parse(&read(&folder.join("domain.jshop"))).unwrap();
-    let mut files: Vec<_> = std::fs::read_dir(&folder)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "jshop") && !p.ends_with("domain.jshop"))
-        .collect();
-    files.sort();
-    files.truncate(16);
-    assert!(files.len() >= 8, "logistic problems");
-    let problems: Vec<Problem> = files
-        .iter()
-        .map(|f| Problem::parse(&read(f), &domain).unwrap())
+    let domain = Domain::parse(&read(&root.join("domains/delivery.jshop"))).unwrap();
+    // Fifteen problems of the repo's delivery domain: every non-empty subset of
+    // problems/delivery.jshop's deliveries, in its order (each truck fetches or finds its
+    // next package one road away, as the domain's methods need).
+    let deliveries = [
+        "(deliver p1 t1 b)",
+        "(deliver p2 t2 d)",
+        "(deliver p3 t1 c)",
+        "(deliver p4 t2 a)",
+    ];
+    let problems: Vec<Problem> = (1..16)
+        .map(|i: usize| {
+            let tasks: Vec<&str> = (0..4)
+                .filter(|k| i & (1 << k) != 0)
+                .map(|k| deliveries[k])
+                .collect();
+            let text = format!(
+                "(defproblem p{i} delivery\n\
+                 ((truck t1) (truck t2) (package p1) (package p2) (package p3) (package p4)\n\
+                 (at t1 a) (at t2 c) (at p1 a) (at p2 c) (at p3 b) (at p4 d)\n\
+                 (road a b 10) (road b a 10) (road c d 5) (road d c 5)\n\
+                 (road b c 7) (road c b 7) (road d a 6) (road a d 6))\n\
+                 ({}))",
+                tasks.join(" ")
+            );
+            Problem::parse(&Source::new(format!("p{i}.jshop"), text), &domain)
+                .unwrap_or_else(|d| panic!("{}", d.render()))
+        })
         .collect();
     let plan = |p: &Problem| {
         let plans = Planner::new(&domain).tree(true).solve(p).unwrap().plans;
