@@ -27,6 +27,16 @@
 //!   poured into the UAVs' time after `t`, plus `q`, bounds the makespan too: for each release
 //!   threshold (the parts released then or later, `q` their least tail) and for each tail
 //!   threshold (the parts with that tail or more, `t` their earliest release).
+//!   With **whole trips**: the same work is also poured as indivisible jobs, each trip done
+//!   wholly by one UAV (a two-UAV part is a trip for each of its carriers, which no UAV can do
+//!   twice). UAV u's trips after `t` cost it at least the sum of its cheapest ones (a trip's
+//!   cost: its charged flight, pick, carry and placing, the least over the ways to carry the
+//!   part with u), from the same start as above; so by a time `T` it has done at most as many
+//!   trips as it has `k` with start + its `k` cheapest trips `<= T`. If those counts sum to
+//!   fewer than the trips, no mission is done by `T`: the least `T` where they reach the
+//!   number of trips (the count-th smallest start + k cheapest over every UAV and `k`) bounds
+//!   the makespan as the poured work does, with and without the tails (on arcas11 with 4
+//!   UAVs: 175.5 s instead of 158.8 s; the optimum is 181.4 s).
 //! * **pairs**: what the cooperative pairs force. At most ⌊UAVs/2⌋ two-UAV parts are carried
 //!   at once, so their pick-carry-placing times, shared over that many pairs, follow the
 //!   earliest moment a pair can start and precede the last flight home.
@@ -278,6 +288,7 @@ impl Tables {
             own,
             fixed,
             bases,
+            jobs,
             ..
         } = s;
         parts.clear();
@@ -336,8 +347,9 @@ impl Tables {
         bases.clear();
         bases.resize(m, 0.0);
         // The least time by which `work`, begun no earlier than `t`, is done (and, `home`,
-        // every UAV landed after it).
-        let mut level = |t: f64, work: f64, home: bool| {
+        // every UAV landed after it): poured into the UAVs as a liquid, and as the whole
+        // trips of `jobs` (the larger).
+        let mut level = |t: f64, work: f64, jobs: &mut Jobs, home: bool| {
             for (u, base) in bases.iter_mut().enumerate() {
                 let (from_clock, from_t, back) = fixed[u];
                 let back = if home { back } else { 0.0 };
@@ -348,32 +360,37 @@ impl Tables {
                         t + from_t
                     };
             }
-            water_level(bases, work)
+            let whole = jobs.level(bases);
+            water_level(bases, work).max(whole)
         };
         let mut best: f64 = 0.0;
         let sorted = parts;
         sorted.sort_by(|&a, &b| release[b].total_cmp(&release[a]));
         let (mut work, mut least_tail) = (0.0, f64::INFINITY);
+        jobs.clear(m, n);
         for (k, &p) in sorted.iter().enumerate() {
             work += own[p];
+            jobs.add(self, charged, p);
             least_tail = least_tail.min(self.tail[p]);
             let t = release[p];
             if sorted.get(k + 1).is_some_and(|&q| release[q] == t) || !work.is_finite() {
                 continue;
             }
-            best = best.max(level(t, work, true));
-            best = best.max(level(t, work, false) + least_tail);
+            best = best.max(level(t, work, jobs, true));
+            best = best.max(level(t, work, jobs, false) + least_tail);
         }
         sorted.sort_by(|&a, &b| self.tail[b].total_cmp(&self.tail[a]));
         let (mut work, mut earliest) = (0.0, f64::INFINITY);
+        jobs.clear(m, n);
         for (k, &p) in sorted.iter().enumerate() {
             work += own[p];
+            jobs.add(self, charged, p);
             earliest = earliest.min(release[p]);
             let q = self.tail[p];
             if sorted.get(k + 1).is_some_and(|&s| self.tail[s] == q) || !work.is_finite() {
                 continue;
             }
-            best = best.max(level(earliest, work, false) + q);
+            best = best.max(level(earliest, work, jobs, false) + q);
         }
         best
     }
@@ -423,6 +440,78 @@ pub(crate) struct BoundScratch {
     own: Vec<f64>,
     fixed: Vec<(f64, f64, f64)>,
     bases: Vec<f64>,
+    jobs: Jobs,
+}
+
+/// The trips of a set of parts as whole jobs (the work bound's integral level): a one-UAV part
+/// is one job, a two-UAV part two (one per carrier, done at the same time). Per UAV, the least
+/// time each job would cost it (its charged flight to the stock, then the pick, carry and
+/// placing of its best way to carry the part with that UAV), sorted.
+#[derive(Debug, Clone, Default)]
+struct Jobs {
+    /// The UAVs' sorted costs, `n` slots each: `cost[u * n..u * n + len[u]]`.
+    cost: Vec<f64>,
+    len: Vec<usize>,
+    n: usize,
+    /// Jobs in the set.
+    count: usize,
+    /// Scratch: the end of each UAV's first k jobs.
+    ends: Vec<f64>,
+}
+
+impl Jobs {
+    fn clear(&mut self, m: usize, n: usize) {
+        self.cost.clear();
+        self.cost.resize(m * n, 0.0);
+        self.len.clear();
+        self.len.resize(m, 0);
+        self.n = n;
+        self.count = 0;
+    }
+
+    /// Adds part `p`'s jobs (`charged[u * n + p]`: UAV u's flight to its stock).
+    fn add(&mut self, tables: &Tables, charged: &[f64], p: usize) {
+        let n = self.n;
+        self.count += tables.options[p].first().map_or(1, |(c, _)| c.count);
+        for u in 0..self.len.len() {
+            let least = tables.options[p]
+                .iter()
+                .filter(|(c, _)| c.as_slice().contains(&u))
+                .map(|(_, h)| charged[u * n + p] + h)
+                .fold(f64::INFINITY, f64::min);
+            if !least.is_finite() {
+                continue;
+            }
+            let costs = &mut self.cost[u * n..u * n + self.len[u] + 1];
+            let at = costs[..costs.len() - 1].partition_point(|&c| c <= least);
+            costs.copy_within(at..costs.len() - 1, at + 1);
+            costs[at] = least;
+            self.len[u] += 1;
+        }
+    }
+
+    /// The least time by which every job is done, each wholly by one UAV that starts its
+    /// jobs at `bases[u]`: the `count`-th smallest end of a UAV's k cheapest jobs over every
+    /// UAV and k (at a time below it, each UAV has done fewer jobs than it has such ends
+    /// below it, so fewer than `count` in all); 0 when the UAVs cannot do them all.
+    fn level(&mut self, bases: &[f64]) -> f64 {
+        let n = self.n;
+        self.ends.clear();
+        for (u, &base) in bases.iter().enumerate() {
+            let mut end = base;
+            for &c in &self.cost[u * n..u * n + self.len[u]] {
+                end += c;
+                self.ends.push(end);
+            }
+        }
+        if self.count == 0 || self.ends.len() < self.count {
+            return 0.0;
+        }
+        let (_, kth, _) = self
+            .ends
+            .select_nth_unstable_by(self.count - 1, f64::total_cmp);
+        *kth
+    }
 }
 
 /// The lower bound of a whole mission; `None` without the scene's durations.

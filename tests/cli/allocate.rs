@@ -192,7 +192,7 @@ fn allocate_exact_proves_the_optimum_and_records_it() {
         "{said}"
     );
     // a limit too short for the proof: the best allocation found and a bound below it
-    let (json, said) = allocated(&["--exact", "--allocation-time-limit", "0.02"]);
+    let (json, said) = allocated(&["--exact", "--allocation-time-limit", "0.005"]);
     let exact = &json["exact"];
     assert_eq!(exact["proven"], false, "{json}");
     let (best, bound) = (exact["makespan"].as_f64().unwrap(), exact["bound"].as_f64());
@@ -220,7 +220,7 @@ fn allocate_objective_makespan_searches_the_timing_model_and_the_planner_confirm
     assert_eq!(search["settings"]["history"], 20000);
     for key in [
         "searched on the timing model, confirmed by the planner",
-        "travel + balance's allocation: 277.9 s), bound 158.8 s",
+        "travel + balance's allocation: 277.9 s), bound 175.5 s",
     ] {
         assert!(said.contains(key), "{key} in {said}");
     }

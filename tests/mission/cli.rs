@@ -268,7 +268,7 @@ fn the_default_makespan_objective_reports_the_paper_objectives_makespan_the_boun
     let out = dir.path().join("out");
     let summary = mission(&out, &["--allocation-steps", "300"]);
     for key in [
-        "lower bound 158.8 s",
+        "lower bound 175.5 s",
         "gap",
         "objective makespan: makespan",
         "searched on the timing model, confirmed by the planner",
@@ -283,7 +283,7 @@ fn the_default_makespan_objective_reports_the_paper_objectives_makespan_the_boun
     let summary = mission(&out, &["--objective", "travel-balance"]);
     for key in [
         "makespan 277.9 s",
-        "gap 75.0%",
+        "gap 58.4%",
         "objective travel+balance: makespan 277.9 s; Listing 4's allocation 191.5 s",
     ] {
         assert!(summary.contains(key), "{key} in\n{summary}");

@@ -59,6 +59,12 @@ fn proven(uavs: usize) -> (Model, exact::Exact) {
     let (candidate, best) = result.best.clone().unwrap();
     assert_eq!(result.bound, best);
     assert!(result.root.value <= best, "{:?} above {best}", result.root);
+    // the bound is tight (whole trips: within 4% of the optimum, 14% before them with 4 UAVs)
+    assert!(
+        result.root.value >= 0.96 * best,
+        "{:?} for {best}",
+        result.root
+    );
     assert_eq!(cost.plan_makespan(&model, &candidate), Some(best));
     (model, result)
 }
