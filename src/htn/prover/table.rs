@@ -2,8 +2,10 @@
 
 use super::atom::{Query, atom_it};
 use super::*;
-use crate::htn::state::FxMap;
+use crate::htn::state::FxHasher;
+use smallvec::SmallVec;
 use std::cell::{Cell, RefCell};
+use std::hash::{Hash, Hasher};
 
 /// The answers of a problem's static axioms, kept across the searches of one thread: planning
 /// many variants of one problem (the same facts but for a few predicates, as
@@ -62,8 +64,9 @@ use std::cell::{Cell, RefCell};
 pub struct AxiomTable {
     /// By predicate number: static or not.
     statics: Vec<bool>,
-    /// Per query asked, its answers' index in `kept`, or `None`: proved the ordinary way.
-    queries: RefCell<FxMap<Key, Option<u32>>>,
+    /// Every query asked (looked up by its arguments as the binding resolves them: no key
+    /// is made to find one).
+    queries: RefCell<hashbrown::HashTable<Asked>>,
     /// The answers (only ever added to: an iterator reads them by index).
     kept: RefCell<Vec<Answers>>,
     /// What `queries` and `kept` hold, counted as [`MAX_KEPT`] counts.
@@ -76,12 +79,18 @@ pub const MAX_ANSWERS: usize = 1024;
 /// (about 16 MiB); once full, a query not yet kept is proved the ordinary way.
 pub const MAX_KEPT: usize = 1 << 20;
 
-/// A query: its predicate and its arguments, `None` for an unbound variable.
-#[derive(Clone, PartialEq, Eq, Hash)]
-struct Key {
+/// A query asked: its predicate and its arguments (`None` for an unbound variable), their
+/// hash, and its answers' index in `kept` (`None`: proved the ordinary way).
+struct Asked {
+    hash: u64,
     pred: Sym,
     args: Box<[Option<Term>]>,
+    at: Option<u32>,
 }
+
+/// A query's arguments as the binding resolves them: a ground value, or `None` for an unbound
+/// variable.
+type Resolved<'a> = SmallVec<[Option<&'a Term>; 8]>;
 
 /// The answers of one query: per answer, the values of its unbound variables in the order of
 /// the arguments (`None`: left unbound), `width` of them.
@@ -117,6 +126,7 @@ impl AxiomTable {
     }
 
     /// Whether the axioms of `pred` are static (their answers kept).
+    #[inline]
     pub fn is_static(&self, pred: Sym) -> bool {
         self.statics.get(pred.0 as usize).copied().unwrap_or(false)
     }
@@ -130,9 +140,10 @@ impl AxiomTable {
         self.len() == 0
     }
 
-    /// The iterator over the kept answers of the raw query `e` of `pred` under `b`, found now
-    /// if they are not kept yet; `None` when the query is proved the ordinary way. (Not
-    /// inlined: a search without a table pays only for looking whether it has one.)
+    /// The iterator over the kept answers of the raw query `e` of the static `pred` under
+    /// `b`, found now if they are not kept yet; `None` when the query is proved the ordinary
+    /// way. (Not inlined: a search pays only for looking whether it has a table and the
+    /// predicate is static.)
     #[inline(never)]
     pub(super) fn tabled<'d>(
         &'d self,
@@ -142,9 +153,6 @@ impl AxiomTable {
         state: &State,
         b: &Bindings,
     ) -> Option<TabledIt<'d>> {
-        if !self.is_static(pred) {
-            return None;
-        }
         let Expr::Atom(AtomPat::Pred { args, .. }) = e else {
             return None;
         };
@@ -168,15 +176,27 @@ impl AxiomTable {
         state: &State,
         b: &Bindings,
     ) -> Option<u32> {
-        let key = key(pred, args, b, cx.fns)?;
-        if let Some(&at) = self.queries.borrow().get(&key) {
-            return at;
+        let resolved = resolve(args, b)?;
+        let hash = hash(pred, &resolved);
+        let same = |q: &Asked| {
+            q.hash == hash
+                && q.pred == pred
+                && q.args.len() == resolved.len()
+                && q.args.iter().zip(&resolved).all(|(k, r)| match (k, r) {
+                    (Some(k), Some(r)) => k == *r,
+                    (None, None) => true,
+                    _ => false,
+                })
+        };
+        if let Some(q) = self.queries.borrow().find(hash, same) {
+            return q.at;
         }
         if self.size.get() >= MAX_KEPT {
             return None;
         }
+        let args: Box<[Option<Term>]> = resolved.iter().map(|r| r.cloned()).collect();
         // (Nothing borrowed while proving: the proof asks the table too.)
-        let found = match prove(&key, cx, state) {
+        let found = match prove(pred, &args, cx, state) {
             Ok(found) => found,
             // A limit stops the ordinary proof too; any other error is left to it to report.
             Err(e) if e.limit.is_some() => return None,
@@ -189,44 +209,57 @@ impl AxiomTable {
             kept.push(a);
             kept.len() as u32 - 1
         });
-        self.queries.borrow_mut().insert(key, at);
+        let asked = Asked {
+            hash,
+            pred,
+            args,
+            at,
+        };
+        self.queries
+            .borrow_mut()
+            .insert_unique(hash, asked, |q| q.hash);
         at
     }
 }
 
-/// The key of a raw query under `b`: `None` when it does not fit the table.
-fn key(pred: Sym, args: &[Term], b: &Bindings, fns: &Functions) -> Option<Key> {
-    let mut free: [u32; 8] = [0; 8];
-    let mut n = 0;
-    let mut out = Vec::with_capacity(args.len());
+/// The arguments of a raw query under `b`: `None` when the query does not fit the table.
+fn resolve<'a>(args: &'a [Term], b: &'a Bindings) -> Option<Resolved<'a>> {
+    let mut out = Resolved::new();
     for a in args {
         let value = match a {
             Term::Var(v) => match b.get(*v) {
                 None => {
-                    // Each unbound variable once (and a few of them).
-                    if n == free.len() || free[..n].contains(v) {
+                    // Each unbound variable once.
+                    let asked_before = args
+                        .iter()
+                        .zip(&out)
+                        .any(|(x, r)| r.is_none() && matches!(x, Term::Var(w) if w == v));
+                    if asked_before {
                         return None;
                     }
-                    free[n] = *v;
-                    n += 1;
                     out.push(None);
                     continue;
                 }
-                Some(t) => t.clone(),
+                Some(t) => t,
             },
-            Term::List(_) => instantiate(a, b, fns).ok()?,
-            t => t.clone(),
+            t => t,
         };
-        // Ground, and equal to itself (a NaN is not: it would never be found again).
-        if !value.is_ground() || !reflexive(&value) {
+        // Ground (a list with variables is not looked up), and equal to itself (a NaN is
+        // not: it would never be found again).
+        if !value.is_ground() || !reflexive(value) {
             return None;
         }
         out.push(Some(value));
     }
-    Some(Key {
-        pred,
-        args: out.into_boxed_slice(),
-    })
+    Some(out)
+}
+
+/// The hash of a query (consistent with the equality of [`Term`]s).
+fn hash(pred: Sym, args: &[Option<&Term>]) -> u64 {
+    let mut h = FxHasher::default();
+    pred.hash(&mut h);
+    args.hash(&mut h);
+    h.finish()
 }
 
 /// Whether `t == t` (no NaN inside).
@@ -240,10 +273,14 @@ fn reflexive(t: &Term) -> bool {
 
 /// Every answer of the query, found the ordinary way in a scope of its own (a slot per unbound
 /// variable); `None` when they do not fit the table.
-fn prove(key: &Key, cx: &Ctx<'_>, state: &State) -> Result<Option<Answers>, PlanError> {
+fn prove(
+    pred: Sym,
+    key: &[Option<Term>],
+    cx: &Ctx<'_>,
+    state: &State,
+) -> Result<Option<Answers>, PlanError> {
     let mut width = 0;
     let args: Box<[Term]> = key
-        .args
         .iter()
         .map(|a| match a {
             Some(t) => t.clone(),
@@ -254,7 +291,7 @@ fn prove(key: &Key, cx: &Ctx<'_>, state: &State) -> Result<Option<Answers>, Plan
         })
         .collect();
     let mut own = Bindings::new(width as usize);
-    let mut it = atom_it(key.pred, Query::Owned(args), state, &own);
+    let mut it = atom_it(pred, Query::Owned(args), state, &own);
     let (mut values, mut count) = (Vec::new(), 0);
     while it.next(cx, state, &mut own)? {
         count += 1;
