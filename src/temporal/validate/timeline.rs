@@ -169,7 +169,7 @@ impl<'n> Timing<'n> {
     ) -> Result<Result<(), Reject>, PlanError> {
         let name = self.rule.names.symbols.name(at.step.name);
         if let Some(why) = bad_times(name, start, duration, start + duration) {
-            return Ok(Err(Reject::Other(why)));
+            return Ok(Err(Reject::Other(why.to_string())));
         }
         if self.rule.duration_is_cost && at.step.cost != duration {
             return Ok(Err(Reject::Other(format!(
@@ -217,7 +217,7 @@ impl<'n> Timing<'n> {
                     "\n({n} timelines; the earliest start they allow is {earliest})"
                 ));
             }
-            return Ok(Err(Reject::Other(why)));
+            return Ok(Err(Reject::Other(why.to_string())));
         }
         let end = start + duration;
         let mut undo = Vec::new();
