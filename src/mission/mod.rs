@@ -522,7 +522,7 @@ fn check_batteries(
 /// at its own speed (a pair flies no faster). A fleet for which some part has none cannot
 /// build the structure whatever the allocation: the error names the UAV that comes closest.
 /// Exact for a fleet of alike UAVs, a necessary condition for any fleet (the allocation's
-/// [`check_batteries`] has the last word).
+/// `check_batteries` has the last word).
 pub fn check_reach(scene: &Scene) -> Result<(), MissionError> {
     let Some(d) = scene.durations else {
         return Ok(());
