@@ -1,6 +1,7 @@
 //! `aerie mission` through the real binary: the six files, `aerie validate` on them, the Gantt
 //! chart of Fig. 3 (its structure pinned), the same files for a seed, infeasible scenes.
 
+use crate::support::svg::attr;
 use assert_cmd::Command;
 use std::path::Path;
 
@@ -109,7 +110,7 @@ fn structure(svg: &str) -> String {
         .unwrap()
         .lines()
         .filter_map(|l| {
-            let fill = l.split("fill=\"").nth(1)?.split('"').next()?.to_string();
+            let fill = attr(l, "fill")?.to_string();
             let name = l
                 .split("font-size=\"11\">")
                 .nth(1)?
@@ -128,7 +129,7 @@ fn structure(svg: &str) -> String {
         .unwrap()
         .lines()
         .filter_map(|l| {
-            let y = l.split(" y=\"").nth(1)?.split('"').next()?.parse().ok()?;
+            let y = attr(l, "y")?.parse().ok()?;
             let name = l
                 .split("font-size=\"11\">")
                 .nth(1)?
@@ -142,23 +143,9 @@ fn structure(svg: &str) -> String {
     let mut out = String::new();
     for line in steps.split("</g>").next().unwrap().lines().skip(1) {
         for rect in line.split("<rect ").skip(1) {
-            let attr = |k: &str| {
-                rect.split(&format!(" {k}=\""))
-                    .nth(1)
-                    .unwrap()
-                    .split('"')
-                    .next()
-                    .unwrap()
-            };
-            let y: f64 = attr("y").parse().unwrap();
+            let y: f64 = attr(rect, "y").unwrap().parse().unwrap();
             let row = &rows.iter().rev().find(|(ry, _)| *ry <= y).unwrap().1;
-            let fill = rect
-                .split("fill=\"")
-                .nth(1)
-                .unwrap()
-                .split('"')
-                .next()
-                .unwrap();
+            let fill = attr(rect, "fill").unwrap();
             let class = legend
                 .iter()
                 .find(|(f, _)| f == fill)

@@ -2,7 +2,7 @@
 //! holding what the mission says (every location numbered, each UAV's legs, every part, one
 //! frame per level); escaped names; the same bytes every time; a 91-part, 8-UAV mission.
 
-use crate::support::svg::{count, outline};
+use crate::support::svg::{attr, count, outline};
 use crate::{arcas11, report_file};
 use aerie::report::{Colouring, ReportOptions, structure};
 use std::collections::HashSet;
@@ -351,11 +351,6 @@ type Boxes = Vec<(String, [f64; 4])>;
 /// (the label's text, `location N` for a marker).
 fn label_boxes(svg: &str) -> (Boxes, Boxes) {
     let (mut labels, mut markers) = (Vec::new(), Vec::new());
-    let attr = |tag: &str, name: &str| {
-        tag.split(&format!(r#" {name}=""#))
-            .nth(1)
-            .map(|rest| rest.split('"').next().unwrap().to_string())
-    };
     for (k, tag) in svg.split('<').enumerate() {
         let Some(b) = attr(tag, "data-box") else {
             continue;

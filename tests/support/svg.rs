@@ -95,3 +95,10 @@ pub fn count(text: &str, needle: &str) -> usize {
         .filter(|t| t.split('>').next().is_some_and(|tag| tag.contains(needle)))
         .count()
 }
+
+/// The value of attribute `name` in `tag`, the text of one start tag after its `<` (as a test
+/// splitting a document at `<` sees it): `attr(r#"rect x="1" y="2""#, "y")` is `Some("2")`.
+pub fn attr<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
+    let rest = tag.split(&format!(r#" {name}=""#)).nth(1)?;
+    rest.split('"').next()
+}
