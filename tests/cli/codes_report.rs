@@ -49,14 +49,7 @@ fn edited_json(case: &str, name: &str, edit: impl FnOnce(&mut Value)) -> PathBuf
 fn refused(dir: &Path, needles: &[&str]) {
     let (code, message) = needles.split_last().unwrap();
     let said = fails(&run::aerie(&[&"report", &dir, &"--quiet"]), 1, &[code]);
-    let flat: Vec<&str> = said
-        .lines()
-        .map(|l| l.trim().trim_start_matches('│').trim())
-        .collect();
-    let flat = flat.join(" ");
-    for m in message {
-        assert!(flat.contains(m), "`{m}` not in:\n{said}");
-    }
+    run::says(&said, message);
 }
 
 #[test]

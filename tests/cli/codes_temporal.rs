@@ -3,7 +3,7 @@
 //! the file:line:column where the file has one (tests/files/codes.rs checks that every code of
 //! `src/` has such a test).
 
-use crate::run::{aerie, fails, write};
+use crate::run::{aerie, fails, says, write};
 use std::process::Output;
 
 /// `out` failed with exit 1, its stderr holding the code (the first needle) and, read as one
@@ -12,14 +12,7 @@ use std::process::Output;
 fn refused(out: &Output, needles: &[&str]) -> String {
     let (code, message) = needles.split_first().unwrap();
     let said = fails(out, 1, &[code]);
-    let flat: Vec<&str> = said
-        .lines()
-        .map(|l| l.trim().trim_start_matches('│').trim())
-        .collect();
-    let flat = flat.join(" ");
-    for m in message {
-        assert!(flat.contains(m), "`{m}` not in:\n{said}");
-    }
+    says(&said, message);
     said
 }
 

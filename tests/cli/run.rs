@@ -57,6 +57,20 @@ pub fn fails(out: &Output, code: i32, needles: &[&str]) -> String {
     stderr
 }
 
+/// Asserts that every one of `needles` is in the message `said` read as one line: miette's
+/// wrapped lines joined, the bars of its source boxes removed.
+#[track_caller]
+pub fn says(said: &str, needles: &[&str]) {
+    let flat: Vec<&str> = said
+        .lines()
+        .map(|l| l.trim().trim_start_matches('│').trim())
+        .collect();
+    let flat = flat.join(" ");
+    for m in needles {
+        assert!(flat.contains(m), "`{m}` not in:\n{said}");
+    }
+}
+
 /// A named pipe at `path` (made with mkfifo(1)).
 pub fn mkfifo(path: &Path) {
     let made = std::process::Command::new("mkfifo").arg(path).status();
