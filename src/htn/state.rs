@@ -5,8 +5,10 @@
 //! sequence order (appends get the largest number, an undone deletion goes back with its own),
 //! so positions can be restored by binary search. Every constant argument, and every constant
 //! item of a list argument, is indexed: a query visits only the atoms that hold its most
-//! selective constant (or a variable) there, in vector order, with the same integer-position
-//! cursor semantics as JSHOP2 (which matter for `forall` effects that modify what they iterate).
+//! selective constant (or a variable) there (of a predicate with a few atoms, those that hold
+//! its first constant argument, compared in place), in vector order, with the same
+//! integer-position cursor semantics as JSHOP2 (which matter for `forall` effects that modify
+//! what they iterate).
 
 use super::term::{Sym, Term};
 use std::cell::RefCell;
@@ -17,7 +19,7 @@ use std::sync::Arc;
 mod atoms;
 mod index;
 use atoms::AtomMap;
-use index::{Index, first_from, query_keys, slot};
+use index::{Index, first_constant, first_from, may_hold, query_keys, slot};
 
 /// A small multiplicative hasher (the FxHash mixing step) for interned and pre-hashed keys.
 #[derive(Default, Clone, Copy)]
@@ -97,8 +99,19 @@ pub struct Cursor {
     hints: [u32; 2],
 }
 
+/// A predicate with at most this many atoms is scanned by a query with a constant argument:
+/// the atoms with that constant there (or a variable) are the candidates, compared in place
+/// (a few comparisons cost less than hashing the query's constants and keeping an index up to
+/// date on every change). The test `every_matching_atom_is_a_candidate_in_order` below checks
+/// that scanning, comparing and indexing give the same answers in the same order.
+const COMPARED: usize = 16;
+
+/// A predicate with at most this many atoms is scanned by any query (one with constants only
+/// as list items too: `(goal (on ?x c))`, which an index answers from `c`).
+const SCANNED: usize = 8;
+
 /// A key into the indexes chosen for one query: a position and the hashed (position, constant)
-/// slot, or none (scan).
+/// slot; or a scan, of every atom or of those that can hold a constant at an argument.
 ///
 /// Packed to 12 bytes (an `Option<(u8, u64)>` takes 24): every atom iterator of a search
 /// holds one.
@@ -112,13 +125,25 @@ pub struct QueryKey {
 
 impl QueryKey {
     const SCAN_AT: u8 = u8::MAX;
+    /// Marks `at` as an argument compared in place ([`QueryKey::filter`]); an index position
+    /// is below 64.
+    const FILTER: u8 = 0x80;
     /// No index: every atom of the predicate is a candidate.
     pub const SCAN: QueryKey = QueryKey {
         slot: 0,
         at: Self::SCAN_AT,
     };
+    /// No index, but only the atoms whose argument `arg` can equal the query's constant there
+    /// (`key`, as `index::atomic_key` gives it) are candidates: a variable, or a constant with
+    /// that key.
+    fn filter(arg: usize, key: u64) -> QueryKey {
+        QueryKey {
+            slot: key,
+            at: Self::FILTER | arg as u8,
+        }
+    }
     pub fn indexed(&self) -> bool {
-        self.at != Self::SCAN_AT
+        self.at & Self::FILTER == 0
     }
 }
 
@@ -319,7 +344,10 @@ impl State {
     }
 
     /// Chooses the index for a query `(pred args...)` (instantiated): the constant position
-    /// with the fewest candidates, or `QueryKey::SCAN` to scan.
+    /// with the fewest candidates; for a predicate of a few atoms, its first constant argument,
+    /// compared in place, or `QueryKey::SCAN` to scan. (Inlined into the prover's atom iterators: out of line it costs the searches about 1%
+    /// more instructions.)
+    #[inline(always)]
     pub fn query_key<'a>(
         &self,
         pred: Sym,
@@ -329,8 +357,13 @@ impl State {
         let Some(table) = self.tables.get(pred.0 as usize) else {
             return QueryKey::SCAN;
         };
-        if table.entries.len() <= 8 {
-            return QueryKey::SCAN; // scanning a few atoms is cheaper than hashing
+        let n = table.entries.len();
+        if n <= COMPARED {
+            match first_constant(args, &resolve) {
+                Some((arg, key)) => return QueryKey::filter(arg, key),
+                None if n <= SCANNED => return QueryKey::SCAN,
+                None => {}
+            }
         }
         let mut index = table.index.borrow_mut();
         let mut best: Option<(u8, u64, usize)> = None;
@@ -355,8 +388,16 @@ impl State {
         let at_pos = c.pos as usize;
         let entry = table.entries.get(at_pos)?;
         if !key.indexed() {
-            c.pos += 1;
-            return Some(&entry.args);
+            if key.at == QueryKey::SCAN_AT {
+                c.pos += 1;
+                return Some(&entry.args);
+            }
+            let arg = usize::from(key.at & !QueryKey::FILTER);
+            let slot = key.slot;
+            let rest = &table.entries[at_pos..];
+            let p = rest.iter().position(|e| may_hold(&e.args, arg, slot))?;
+            c.pos = (at_pos + p) as u32 + 1;
+            return Some(&rest[p].args);
         }
         let (at, k) = (key.at, key.slot);
         let from = entry.seq;
@@ -462,7 +503,7 @@ mod tests {
     fn indexed_cursor_skips_non_matching_atoms_in_order() {
         let p = Sym(0);
         let mut s = State::new();
-        for y in 0..30 {
+        for y in 0..60 {
             s.add(p, &[Term::Sym(Sym(1 + y % 3)), Term::Sym(Sym(100 + y))]);
         }
         let key = s.query_key(p, &[Term::Sym(Sym(1)), Term::Var(0)], |t| t);
@@ -472,7 +513,7 @@ mod tests {
         while let Some(args) = s.next_candidate(p, &mut pos, key) {
             seen.push(args[1].clone());
         }
-        let want: Vec<Term> = (0..30)
+        let want: Vec<Term> = (0..60)
             .filter(|y| y % 3 == 0)
             .map(|y| Term::Sym(Sym(100 + y)))
             .collect();
@@ -494,6 +535,10 @@ mod tests {
         s.add(goal, &[l(vec![c(1)], Term::Var(1))]);
         s.add(goal, &[Term::Var(2)]);
         s.add(goal, &[l(vec![c(1)], Term::Nil)]);
+        // Enough atoms after them for the predicate to be indexed, none a candidate.
+        for x in 0..COMPARED as u32 {
+            s.add(goal, &[l(vec![c(2), c(100 + x), c(200 + x)], Term::Nil)]);
+        }
         let query = [l(vec![c(on.0), Term::Var(0), c(20)], Term::Nil)];
         let key = s.query_key(goal, &query, |t| t);
         assert!(key.indexed());
@@ -503,6 +548,78 @@ mod tests {
             seen += 1;
         }
         assert_eq!((seen, pos.pos), (5, 9));
+    }
+
+    /// Whatever the predicate's size (scanned, compared in place or indexed), a query's
+    /// candidates include every atom that matches it, in vector order: on random atoms of
+    /// constants, numbers (`0` and `-0` equal), NIL, variables and lists, with deletions.
+    #[test]
+    fn every_matching_atom_is_a_candidate_in_order() {
+        use crate::htn::builtins::Functions;
+        use crate::htn::unify::{Bindings, matches_all};
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = move |n: u64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed % n
+        };
+        let value = |k: u64| match k {
+            0..=3 => Term::Sym(Sym(10 + k as u32)),
+            4 => Term::Num(0.0),
+            5 => Term::Num(-0.0),
+            6 => Term::Num(1.0),
+            7 => Term::Nil,
+            8 => Term::Var(5),
+            _ => Term::list(vec![Term::Sym(Sym(10)), Term::Var(6)], Term::Nil),
+        };
+        let (p, f) = (Sym(0), Functions::default());
+        let mut compared = 0;
+        for round in 0..400 {
+            let mut s = State::new();
+            let n = round % 80;
+            for _ in 0..n {
+                s.add(p, &[value(next(10)), value(next(10))]);
+            }
+            for _ in 0..n / 4 {
+                let gone: Vec<Term> = match s.atoms_of(p).nth(next(n + 1) as usize) {
+                    Some(args) => args.to_vec(),
+                    None => continue,
+                };
+                s.del(p, &gone);
+            }
+            for _ in 0..8 {
+                // A query of unbound variables (slots 0 and 1) and constants (no lists).
+                let arg = |k: u64| {
+                    if k >= 8 {
+                        Term::Var(k as u32 - 8)
+                    } else {
+                        value(k)
+                    }
+                };
+                let query = [arg(next(10)), arg(next(10))];
+                let mut b = Bindings::new(2);
+                let mut want = vec![];
+                // The positions of the matching atoms.
+                for (i, args) in s.atoms_of(p).enumerate() {
+                    if matches_all(&query, args, &mut b, &f).unwrap() {
+                        want.push(i);
+                    }
+                    b.undo(0);
+                }
+                let key = s.query_key(p, &query, |t| t);
+                let (mut pos, mut got) = (Cursor::default(), vec![]);
+                while let Some(args) = s.next_candidate(p, &mut pos, key) {
+                    if matches_all(&query, args, &mut b, &f).unwrap() {
+                        got.push(pos.pos as usize - 1);
+                    }
+                    b.undo(0);
+                }
+                assert_eq!(got, want, "{query:?} on {} atoms", s.len());
+                compared += 1;
+            }
+        }
+        assert_eq!(compared, 400 * 8);
     }
 
     #[test]

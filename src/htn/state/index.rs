@@ -91,6 +91,30 @@ pub(super) fn query_keys<'a>(
     }
 }
 
+/// The first argument of a query (below the 127th) that is a constant, with its key;
+/// `resolve` as for [`query_keys`].
+pub(super) fn first_constant<'a>(
+    args: &'a [Term],
+    resolve: impl Fn(&'a Term) -> &'a Term,
+) -> Option<(usize, u64)> {
+    args.iter()
+        .take(127)
+        .enumerate()
+        .find_map(|(i, t)| atomic_key(resolve(t)).map(|h| (i, h)))
+}
+
+/// Whether a stored atom can match a query whose argument `arg` is the constant of key `h`
+/// (see [`first_constant`]): it holds a variable there, a constant of that key (a hash
+/// collision only adds a candidate, which fails to match), or has no such argument (and then
+/// fails to match).
+#[inline]
+pub(super) fn may_hold(args: &[Term], arg: usize, h: u64) -> bool {
+    match args.get(arg) {
+        Some(Term::Var(_)) | None => true,
+        Some(t) => atomic_key(t) == Some(h),
+    }
+}
+
 pub(super) fn slot(pos: u8, h: u64) -> u64 {
     mix(h, pos as u64)
 }
