@@ -19,7 +19,7 @@ use std::sync::Arc;
 mod atoms;
 mod index;
 use atoms::AtomMap;
-use index::{Index, first_constant, first_from, may_hold, query_keys, slot};
+use index::{ANY, Index, first_constant, first_from, first_key, fold, may_hold, query_keys, slot};
 
 /// A small multiplicative hasher (the FxHash mixing step) for interned and pre-hashed keys.
 #[derive(Default, Clone, Copy)]
@@ -60,6 +60,9 @@ pub type FxMap<K, V> = HashMap<K, V, BuildHasherDefault<FxHasher>>;
 #[derive(Clone, Debug)]
 struct Entry {
     seq: u32,
+    /// Its first argument in 32 bits (`index::first_key`, in what would be padding): a scan
+    /// compares it without reading the arguments.
+    first: u32,
     args: Arc<[Term]>,
 }
 
@@ -78,11 +81,12 @@ impl Table {
     }
     fn insert(&mut self, seq: u32, args: Arc<[Term]>) {
         self.index.get_mut().insert(seq, &args);
+        let first = first_key(&args);
         if self.entries.last().is_none_or(|e| e.seq < seq) {
-            self.entries.push(Entry { seq, args });
+            self.entries.push(Entry { seq, first, args });
         } else {
             let p = self.entries.partition_point(|e| e.seq < seq);
-            self.entries.insert(p, Entry { seq, args });
+            self.entries.insert(p, Entry { seq, first, args });
         }
     }
     fn remove_at(&mut self, p: usize) -> Entry {
@@ -395,7 +399,13 @@ impl State {
             let arg = usize::from(key.at & !QueryKey::FILTER);
             let slot = key.slot;
             let rest = &table.entries[at_pos..];
-            let p = rest.iter().position(|e| may_hold(&e.args, arg, slot))?;
+            let p = if arg == 0 {
+                let first = fold(slot);
+                rest.iter()
+                    .position(|e| e.first == first || e.first == ANY)?
+            } else {
+                rest.iter().position(|e| may_hold(&e.args, arg, slot))?
+            };
             c.pos = (at_pos + p) as u32 + 1;
             return Some(&rest[p].args);
         }
@@ -548,6 +558,13 @@ mod tests {
             seen += 1;
         }
         assert_eq!((seen, pos.pos), (5, 9));
+    }
+
+    /// An entry's summary of its first argument takes what was padding: a stored atom costs
+    /// the state no more memory ("Memory per fact" in BENCHMARKS.md).
+    #[test]
+    fn an_entry_stays_24_bytes() {
+        assert_eq!(std::mem::size_of::<Entry>(), 24);
     }
 
     /// Whatever the predicate's size (scanned, compared in place or indexed), a query's

@@ -115,6 +115,30 @@ pub(super) fn may_hold(args: &[Term], arg: usize, h: u64) -> bool {
     }
 }
 
+/// [`first_key`] of an atom whose first argument is a variable or that has none: it can
+/// match any constant there.
+pub(super) const ANY: u32 = 0;
+
+/// A constant's key (see [`atomic_key`]) in 32 bits, never [`ANY`] (equal keys fold equal).
+#[inline]
+pub(super) fn fold(h: u64) -> u32 {
+    match (h ^ (h >> 32)) as u32 {
+        ANY => 1,
+        f => f,
+    }
+}
+
+/// An atom's first argument in 32 bits, for a scan with a constant there: a constant's
+/// [`fold`]ed key, [`ANY`] for a variable (or no argument), some other value for a list or a
+/// call, which match no constant (equal values that are not the same constant only make a
+/// candidate that fails to match).
+pub(super) fn first_key(args: &[Term]) -> u32 {
+    match args.first() {
+        None | Some(Term::Var(_)) => ANY,
+        Some(t) => atomic_key(t).map_or(1, fold),
+    }
+}
+
 pub(super) fn slot(pos: u8, h: u64) -> u64 {
     mix(h, pos as u64)
 }
