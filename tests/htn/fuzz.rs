@@ -65,3 +65,24 @@ fn the_seeds_are_our_current_files() {
         );
     }
 }
+
+#[test]
+fn a_callers_variable_inside_an_axiom_query_list_is_not_the_axioms_own() {
+    // `(wrap (?y))` with `?y` unbound bound the axiom's `?z` to a list holding the caller's
+    // `?y`, whose slot then named the axiom's own `?w` (here: `(box ?z)` compared `(b)` with
+    // `?w`'s `k`, no plan) or no slot at all (a panic: the fuzzer's
+    // `tests/fixtures/fuzz_plan/axiom_query_list_variable`). Such a variable matches anything.
+    use aerie::htn::{Domain, Planner, Problem};
+    use aerie::syntax::Source;
+    let domain = "(defdomain d (
+      (:- (wrap ?z ?w) ((box ?z) (tag ?w)))
+      (:method (check) ((v2 ?x) (wrap (?y) k)) ((!done ?x)))
+      (:operator (!done ?x) () () ())))";
+    let d = Domain::parse(&Source::new("d", domain)).unwrap();
+    let problem = "(defproblem p d ((v2 a) (box (b)) (tag k)) ((check)))";
+    let p = Problem::parse(&Source::new("p", problem), &d).unwrap();
+    let sol = Planner::new(&d).solve(&p).unwrap();
+    assert_eq!(sol.plans.len(), 1);
+    let text = sol.plans[0].jshop2(p.names());
+    assert!(text.contains("(!done a)"), "{text}");
+}

@@ -255,11 +255,43 @@ fn match_instance_of(
 ) -> Result<bool, PlanError> {
     match q {
         Term::Var(v) => match b.get(*v) {
-            Some(value) => matches(pattern, value, own, f),
+            Some(value) => matches_open(pattern, value, own, f),
             None => Ok(true), // a variable of the target matches anything
         },
-        Term::List(_) => matches(pattern, &instantiate(q, b, f)?, own, f),
+        Term::List(_) => matches_open(pattern, &instantiate(q, b, f)?, own, f),
         _ => matches(pattern, q, own, f),
+    }
+}
+
+/// [`matches`] of an axiom's head argument against a query argument that may hold unbound
+/// variables of the caller inside a list (`(wrap (?y))`): those match anything and bind
+/// nothing, as a variable of the target does at the top, so that a head variable matched
+/// against such a list stays unbound. Bound to the list, it would carry the caller's
+/// variables into the axiom, where their slots name the axiom's own variables (or none:
+/// `tests/fixtures/fuzz_plan/axiom_query_list_variable`).
+fn matches_open(
+    pattern: &Term,
+    target: &Term,
+    own: &mut Bindings,
+    f: &Functions,
+) -> Result<bool, PlanError> {
+    if target.is_ground() {
+        return matches(pattern, target, own, f);
+    }
+    match (pattern, target) {
+        (_, Term::Var(_)) => Ok(true),
+        (Term::Var(v), _) => match own.get(*v) {
+            None => Ok(true),
+            // A value of the axiom's own (ground): matched, binding nothing.
+            Some(value) => {
+                let value = value.clone();
+                matches(&value, target, own, f)
+            }
+        },
+        (Term::List(p), Term::List(t)) => {
+            match_lists_with(p, t, own, &mut |x, y, b| matches_open(x, y, b, f))
+        }
+        _ => matches(pattern, target, own, f),
     }
 }
 
@@ -399,7 +431,16 @@ impl<'d> AxiomIt<'d> {
     ) -> Result<Option<Self>, PlanError> {
         let mut own = cx.bindings.take(ax.vars.len());
         let head = match query {
-            Query::Owned(q) => matches_all(&ax.params, q, &mut own, cx.fns)?,
+            Query::Owned(q) => {
+                let mut ok = q.len() == ax.params.len();
+                for (p, q) in ax.params.iter().zip(q.iter()) {
+                    if !ok {
+                        break;
+                    }
+                    ok = matches_open(p, q, &mut own, cx.fns)?;
+                }
+                ok
+            }
             Query::Raw(e) => {
                 let args = raw_args(e);
                 let mut ok = args.len() == ax.params.len();
