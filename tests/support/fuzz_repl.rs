@@ -11,10 +11,17 @@ pub fn run(data: &[u8]) {
     let text = String::from_utf8_lossy(data);
     let mut session = Session::new();
     for (_, entry) in input::split(&text).entries {
-        if !entry.contains('\x1b') {
-            let shown = strip(&input::highlight(&entry));
-            assert_eq!(shown, entry, "colouring changed the text");
-        }
+        // The line as drawn: the text, its control characters as their pictures (`␀`, `␛`)
+        // and its invisible ones left out (`input::highlight`'s rules), between colours.
+        let drawn: String = input::pictured(&entry)
+            .chars()
+            .filter(|&c| !aerie::input::invisible(c))
+            .collect();
+        assert_eq!(
+            strip(&input::highlight(&entry)),
+            drawn,
+            "colouring changed the text"
+        );
         let _ = input::open_lists(&entry);
         let t = entry.trim_start();
         let files = [":load", ":reload", ":save", ":gantt"];
