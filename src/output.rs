@@ -5,7 +5,14 @@
 //! ([`Outputs::commit`]), each through a temporary file in its folder and a rename, so that a
 //! reader never sees half a file and a failure leaves every earlier file as it was. An output
 //! that names a device or a FIFO (`/dev/null`, `/dev/stdout`) is written in place instead: a
-//! rename over it would replace the device with a file.
+//! rename over it would replace the device with a file. So is an existing file with several
+//! hard links (`aerie fmt --write` on a file linked into two folders): a rename would give the
+//! path a new file and leave the other names with the old text, so its new text goes into the
+//! same file (after its temporary copy is complete, which is kept, and named in the error, if
+//! the rewrite fails).
+
+mod words;
+pub use words::{count, rounded};
 
 use miette::Diagnostic;
 use std::io::Write;
@@ -88,6 +95,10 @@ struct Claim {
     /// The path names a device, a FIFO or a socket (`/dev/null`, `/dev/stdout`, a named
     /// pipe): written in place, since renaming a file over it would replace the device itself.
     in_place: bool,
+    /// The path names a regular file with more than one hard link: its temporary copy is
+    /// copied into it (the same inode) instead of renamed over it, so that every name of the
+    /// file sees the new text.
+    linked: bool,
 }
 
 /// The outputs of one command (see the module documentation).
@@ -134,7 +145,9 @@ impl Outputs {
             path: shown.clone(),
             message,
         })?;
-        let in_place = std::fs::metadata(&target).is_ok_and(|m| !m.is_file());
+        let meta = std::fs::metadata(&target).ok();
+        let in_place = meta.as_ref().is_some_and(|m| !m.is_file());
+        let linked = meta.as_ref().is_some_and(|m| m.is_file() && m.nlink() > 1);
         let id = identity(&target);
         if id.as_ref().is_some_and(|id| self.inputs.contains(id)) {
             return Err(OutputError::OverwritesInput { path: shown });
@@ -152,6 +165,7 @@ impl Outputs {
             id,
             bytes: None,
             in_place,
+            linked,
         });
         Ok(Slot(self.claims.len() - 1))
     }
@@ -164,7 +178,8 @@ impl Outputs {
     /// Writes every output that has its contents: first each to a temporary file next to it,
     /// then, when all are written, renames them over their paths. Nothing is renamed if one
     /// temporary file cannot be written. An output that is a device or a FIFO is written in
-    /// place, after the temporary files and before the renames. Returns the paths written (as
+    /// place, after the temporary files and before the renames; a file with several hard links
+    /// gets its temporary file's text in place of a rename. Returns the paths written (as
     /// claimed, in the order claimed): what a command may say it wrote.
     pub fn commit(self) -> Result<Vec<PathBuf>, OutputError> {
         let mut written: Vec<(PathBuf, &Claim)> = Vec::new();
@@ -201,12 +216,24 @@ impl Outputs {
             }
         }
         for (i, (tmp, c)) in written.iter().enumerate() {
-            if let Err(e) = std::fs::rename(tmp, &c.target) {
-                cleanup(&written[i..]);
+            let done = if c.linked {
+                rewrite(&c.target, c.bytes.as_deref().unwrap_or_default()).map_err(|e| {
+                    // The temporary file holds the whole new text: kept for the user.
+                    let kept = tmp.display();
+                    format!("{e} (the file may be cut short; its new text is in {kept})")
+                })
+            } else {
+                std::fs::rename(tmp, &c.target).map_err(|e| e.to_string())
+            };
+            if let Err(message) = done {
+                cleanup(&written[i + usize::from(c.linked)..]);
                 return Err(OutputError::Io {
                     path: c.shown.clone(),
-                    message: e.to_string(),
+                    message,
                 });
+            }
+            if c.linked {
+                let _ = std::fs::remove_file(tmp);
             }
         }
         Ok(self
@@ -240,6 +267,16 @@ fn through_links(path: &Path) -> Result<PathBuf, String> {
     Err(format!(
         "a loop of symbolic links (more than {MAX_LINKS} in a row)"
     ))
+}
+
+/// Writes `bytes` into the file `target` itself (truncated first), to disk.
+fn rewrite(target: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    let mut file = std::fs::OpenOptions::new()
+        .write(true)
+        .truncate(true)
+        .open(target)?;
+    file.write_all(bytes)?;
+    file.sync_all()
 }
 
 /// Why `target` could not be written: a missing folder said as such.

@@ -117,6 +117,37 @@ fn fmt_write_rewrites_in_place_atomically() {
 }
 
 #[test]
+fn fmt_write_keeps_a_hard_link() {
+    // The rename of the formatted copy gave the path a new file: the other name of a file
+    // linked into two folders kept the old text. It is now written into the same file.
+    use std::os::unix::fs::MetadataExt;
+    let (dir, messy, _, _) = folder();
+    let other = dir.path().join("other-name.jshop");
+    std::fs::hard_link(&messy, &other).unwrap();
+    let expected = aerie().arg("fmt").arg(&messy).output().unwrap().stdout;
+    let inode = std::fs::metadata(&messy).unwrap().ino();
+    aerie()
+        .args(["fmt", "--write"])
+        .arg(&messy)
+        .assert()
+        .success()
+        .stderr(contains("messy.jshop: formatted"));
+    assert_eq!(read(&messy).as_bytes(), expected);
+    assert_eq!(
+        read(&other).as_bytes(),
+        expected,
+        "the other name sees it too"
+    );
+    let m = std::fs::metadata(&messy).unwrap();
+    assert_eq!(
+        (m.ino(), m.nlink()),
+        (inode, 2),
+        "still one file with two names"
+    );
+    no_temporary_files(dir.path());
+}
+
+#[test]
 fn fmt_check_and_write_exclude_each_other() {
     aerie()
         .args(["fmt", "--check", "--write", "x.jshop"])
