@@ -120,5 +120,4 @@ impl Reader<'_> {
         }
         Ok(out)
     }
-
 }
