@@ -46,8 +46,11 @@ pub enum AllocationError {
 
     /// A part heavier than the two strongest UAVs can carry together.
     #[error(
-        "part `{part}` weighs {weight} kg, more than the two strongest UAVs can carry together \
-         ({first} {first_payload} kg + {second} {second_payload} kg)"
+        "part `{part}` weighs {} kg, more than the two strongest UAVs can carry together \
+         ({first} {} kg + {second} {} kg)",
+        crate::output::rounded(*weight),
+        crate::output::rounded(*first_payload),
+        crate::output::rounded(*second_payload)
     )]
     #[diagnostic(
         code(aerie::allocation::too_heavy),
@@ -64,8 +67,10 @@ pub enum AllocationError {
 
     /// A part heavier than one UAV's payload, in a fleet of one UAV.
     #[error(
-        "part `{part}` weighs {weight} kg, more than {uav}'s payload of {payload} kg, and the \
-         fleet has no second UAV to carry it with"
+        "part `{part}` weighs {} kg, more than {uav}'s payload of {} kg, and the \
+         fleet has no second UAV to carry it with",
+        crate::output::rounded(*weight),
+        crate::output::rounded(*payload)
     )]
     #[diagnostic(
         code(aerie::allocation::needs_pair),
@@ -140,7 +145,9 @@ pub enum AllocationError {
     /// An allocation gives a part fewer or more UAVs than it needs: one, or two for a part
     /// heavier than one payload.
     #[error(
-        "{file}: part `{part}` needs {needs} UAV(s) ({weight} kg), the allocation gives {given}"
+        "{file}: part `{part}` needs {} ({} kg), the allocation gives {given}",
+        crate::output::count(*needs, "UAV"),
+        crate::output::rounded(*weight)
     )]
     #[diagnostic(
         code(aerie::allocation::uav_count),
@@ -202,6 +209,27 @@ pub enum AllocationError {
         objective: String,
         model: f64,
         planned: Option<f64>,
+    },
+
+    /// An assembly plan given to the allocation (`aerie allocate --assembly`) that does not
+    /// stand when replayed in the scene's physics (as `aerie assemble --check` replays one): a
+    /// plan whose preconditions were edited by hand, or one of another scene.
+    #[error(
+        "{path}: not an assembly plan of this scene: replayed, with {} assembled, {} moved",
+        crate::assembly::error::names(.assembled),
+        crate::assembly::error::names(.moved)
+    )]
+    #[diagnostic(
+        code(aerie::allocation::plan_does_not_stand),
+        help(
+            "each operation needs the parts its partial structure stands on: \
+             `aerie assemble SCENE -o PLAN --check` writes a plan of the scene, checked"
+        )
+    )]
+    PlanDoesNotStand {
+        path: String,
+        assembled: Vec<String>,
+        moved: Vec<String>,
     },
 
     /// The exact mode found no mission.

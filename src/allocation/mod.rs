@@ -385,7 +385,9 @@ pub fn solve_from(
 
 /// [`solve_from`] `runs` times, independently, on rayon's threads: run `k` (from 0) with the
 /// seed `settings.seed * runs + k`, only run 0 reporting `progress`. Returns the best result
-/// (ties: the earliest run), the same on any number of threads.
+/// (ties: the earliest run), the same on any number of threads when no run stops on the time
+/// limit. The time limit is one for all the runs, from this call: a run that waits for a
+/// thread (more runs than threads) has what is left of it.
 pub fn solve_runs(
     model: &Model,
     settings: &Settings,
@@ -398,6 +400,7 @@ pub fn solve_runs(
     let runs = runs.max(1);
     let run = |k: u64| Settings {
         seed: settings.seed.wrapping_mul(runs).wrapping_add(k),
+        time_limit: (settings.time_limit - clock.elapsed().as_secs_f64()).max(0.0),
         ..settings.clone()
     };
     let mut results: Vec<Option<Result<Solved, AllocationError>>> =
@@ -405,10 +408,9 @@ pub fn solve_runs(
     rayon::in_place_scope(|scope| {
         let (first, rest) = results.split_first_mut().expect("one run at least");
         for (k, slot) in (1..).zip(rest) {
-            let settings = run(k);
-            scope.spawn(move |_| {
-                *slot = Some(solve_from(model, &settings, start, cost, &mut |_| {}))
-            });
+            let run = &run;
+            scope
+                .spawn(move |_| *slot = Some(solve_from(model, &run(k), start, cost, &mut |_| {})));
         }
         *first = Some(solve_from(model, &run(0), start, cost, progress));
     });
@@ -427,6 +429,8 @@ pub fn solve_runs(
         .expect("one run at least");
     if let Some(search) = &mut best.allocation.search {
         search.runs = runs;
+        // The limit as given, not what was left of it when the run began.
+        search.settings.time_limit = settings.time_limit;
     }
     best.search_seconds = clock.elapsed().as_secs_f64() - best.construction_seconds;
     Ok(best)

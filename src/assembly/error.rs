@@ -94,7 +94,10 @@ pub enum AssemblyError {
     Name { name: String },
 
     /// The planner stopped on one of the scene's limits (`max_checks`, `time_limit`).
-    #[error("the assembly planner stopped after {checks} stability checks: {limit}")]
+    #[error(
+        "the assembly planner stopped after {}: {limit}",
+        crate::output::count(*checks, "stability check")
+    )]
     #[diagnostic(code(aerie::assembly::limit))]
     Limit { checks: usize, limit: String },
 }

@@ -22,6 +22,8 @@
 use super::error::{AssemblyError, input_error};
 use super::sequence::{Action, AssemblyPlan, Operation};
 use crate::scene::Direction;
+use quick_xml::escape::EscapeError;
+use quick_xml::events::attributes::AttrError;
 use quick_xml::events::{BytesEnd, BytesStart, BytesText, Event};
 use quick_xml::{Reader, Writer, XmlVersion};
 use std::collections::HashMap;
@@ -90,7 +92,13 @@ pub fn from_xml(
     let mut ops: Vec<(Operation, u64, bool)> = Vec::new(); // operation, position, has effect
     let mut seen_root = false;
     loop {
+        // Where the next event starts: past the blanks that trimming drops (an element on its
+        // own line is at its `<`, not at the end of the line before).
         let at = reader.buffer_position();
+        let blanks = text
+            .get(at as usize..)
+            .map_or(0, |t| t.len() - t.trim_start().len());
+        let at = at + blanks as u64;
         let event = reader
             .read_event()
             .map_err(|e| err(reader.error_position(), format!("malformed XML: {e}")))?;
@@ -138,17 +146,19 @@ pub fn from_xml(
             ));
         }
         let attr = |key: &str| -> Result<Option<String>, AssemblyError> {
-            match e
-                .try_get_attribute(key)
-                .map_err(|x| err(at, format!("bad attribute: {x}")))?
-            {
-                None => Ok(None),
-                Some(a) => Ok(Some(
-                    a.normalized_value(XmlVersion::Implicit1_0)
-                        .map_err(|x| err(at, format!("bad attribute: {x}")))?
-                        .into_owned(),
-                )),
-            }
+            let a = e.try_get_attribute(key).map_err(|x| {
+                let (pos, message) = bad_attribute(x);
+                err(at + pos as u64, message)
+            })?;
+            let Some(a) = a else { return Ok(None) };
+            let value = a.normalized_value(XmlVersion::Implicit1_0).map_err(|x| {
+                let (pos, message) = bad_value(x);
+                err(
+                    offset_in(text, &a.value).unwrap_or(at) + pos as u64,
+                    message,
+                )
+            })?;
+            Ok(Some(value.into_owned()))
         };
         match name.as_str() {
             "plans" => seen_root = true,
@@ -216,6 +226,46 @@ pub fn from_xml(
         }
     }
     validate(ops, &err)
+}
+
+/// Where a tag's attribute went wrong (bytes from the tag's `<`) and what is wrong, in words
+/// without quick-xml's own positions (the error's line and column say where).
+fn bad_attribute(e: AttrError) -> (usize, String) {
+    let (pos, what) = match e {
+        AttrError::ExpectedEq(p) => (p, "an attribute's name must be followed by `=`"),
+        AttrError::ExpectedValue(p) => (p, "an attribute needs a value after `=`"),
+        AttrError::UnquotedValue(p) => (p, "an attribute's value must be in quotes"),
+        AttrError::ExpectedQuote(p, _) => (p, "an attribute's value is not closed by its quote"),
+        AttrError::Duplicated(p, _) => (p, "an attribute is given twice"),
+    };
+    (pos + 1, format!("bad attribute: {what}"))
+}
+
+/// Where in an attribute's value an entity or character reference went wrong (bytes from the
+/// value's start) and what is wrong.
+fn bad_value(e: quick_xml::Error) -> (usize, String) {
+    match e {
+        quick_xml::Error::Escape(EscapeError::UnrecognizedEntity(r, name)) => (
+            r.start.saturating_sub(1),
+            format!(
+                "unknown entity `&{name};`: a plan reads only XML's own five (`&amp;`, `&lt;`, \
+                 `&gt;`, `&quot;`, `&apos;`) and character references (`&#38;`), no entity \
+                 of a DTD"
+            ),
+        ),
+        quick_xml::Error::Escape(EscapeError::UnterminatedEntity(r)) => (
+            r.start,
+            "a `&` without its `;` (an ampersand in a name is written `&amp;`)".to_string(),
+        ),
+        other => (0, format!("bad attribute value: {other}")),
+    }
+}
+
+/// The byte offset of `part` in `text` when it is a slice of it (a value the reader did not
+/// copy).
+fn offset_in(text: &str, part: &str) -> Option<u64> {
+    let start = (part.as_ptr() as usize).checked_sub(text.as_ptr() as usize)?;
+    (start + part.len() <= text.len()).then_some(start as u64)
 }
 
 fn validate(

@@ -5,7 +5,7 @@ use super::numbers;
 use aerie::allocation::exact::{self, ExactSettings};
 use aerie::allocation::{self, AllocationProgress, Model, Settings};
 use aerie::mission::{Limits, MissionDomain, optimise};
-use aerie::output::Outputs;
+use aerie::output::{Outputs, count};
 use aerie::{assembly, scene};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -101,7 +101,21 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
                 }
             })?;
             let names: Vec<String> = scene.parts.iter().map(|p| p.name.clone()).collect();
-            assembly::xml::from_xml(&text, &path.display().to_string(), Some(&names))?
+            let shown = path.display().to_string();
+            let plan = assembly::xml::from_xml(&text, &shown, Some(&names))?;
+            // A plan from a file may have been edited by hand: replayed as `assemble --check`.
+            assembly::replay(&scene, &plan).map_err(|e| match e {
+                assembly::AssemblyError::Replay { assembled, moved } => {
+                    allocation::AllocationError::PlanDoesNotStand {
+                        path: shown,
+                        assembled,
+                        moved,
+                    }
+                    .into()
+                }
+                e => aerie::Error::from(e),
+            })?;
+            plan
         }
         None => assembly::plan(&scene)?.plan,
     };
@@ -219,19 +233,19 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
     });
     let searched = match &a.search {
         Some(search) => format!(
-            "{} steps, stopped by {}; {:.3} s",
-            search.steps,
+            "{}, stopped by {}; {:.3} s",
+            count(search.steps as usize, "step"),
             search.stopped_by.describe(),
             solved.construction_seconds + solved.search_seconds
         ),
         None => "branch and bound".to_string(),
     };
     eprintln!(
-        "{}: {} parts, {} tasks, {} UAVs; travel {:.1} s, balance {} (tasks: {}); {searched}{found}",
+        "{}: {}, {}, {}; travel {:.1} s, balance {} (tasks: {}); {searched}{found}",
         a.scene,
-        model.parts.len(),
-        model.tasks.len(),
-        model.uavs.len(),
+        count(model.parts.len(), "part"),
+        count(model.tasks.len(), "task"),
+        count(model.uavs.len(), "UAV"),
         a.score.travel,
         a.score.balance,
         counts,

@@ -1,7 +1,7 @@
 //! `aerie assemble`: the assembly planner.
 
 use aerie::assembly;
-use aerie::output::Outputs;
+use aerie::output::{Outputs, count};
 use std::path::PathBuf;
 
 /// Plans and writes the assembly; its errors' exit codes (3 no assembly sequence, 4 a limit
@@ -35,18 +35,19 @@ pub fn assemble(
         None => print!("{xml}"),
     }
     eprintln!(
-        "{}: {} parts, {} levels, widest level {}, {} stability checks (median {:.2} ms), {:.3} s",
+        "{}: {}, {}, widest level {}, {} (median {:.2} ms), {:.3} s",
         scene.name,
-        s.parts,
-        s.levels,
+        count(s.parts, "part"),
+        count(s.levels, "level"),
         s.widest_level,
-        s.checks,
+        count(s.checks, "stability check"),
         s.median_check * 1e3,
         s.seconds
     );
     if let Some(checks) = checks {
         eprintln!(
-            "check: every prefix and every operation's partial structure stands ({checks} simulations)"
+            "check: every prefix and every operation's partial structure stands ({})",
+            count(checks, "simulation")
         );
     }
     Ok(())

@@ -7,7 +7,7 @@ use aerie::allocation::Settings;
 use aerie::allocation::exact::ExactSettings;
 use aerie::error::UsageError;
 use aerie::mission::{self, Allocator, Event, Limits, Mission, MissionOptions, Stage};
-use aerie::output::{OutputError, Outputs};
+use aerie::output::{OutputError, Outputs, count};
 use aerie::scene;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -245,15 +245,18 @@ fn summary(m: &Mission, out: &Path, written: &[PathBuf]) -> String {
     let steps = s.schedule.steps.len();
     let _ = writeln!(
         text,
-        "{}: {} parts, {} UAVs",
+        "{}: {}, {}",
         m.scene.name,
-        m.scene.parts.len(),
-        m.scene.uavs.len(),
+        count(m.scene.parts.len(), "part"),
+        count(m.scene.uavs.len(), "UAV"),
     );
     let _ = writeln!(
         text,
-        "makespan {:.1} s, total flight time {:.1} s, {steps} timed steps ({} search nodes)",
-        s.schedule.makespan, s.total_flight, m.plan_nodes
+        "makespan {:.1} s, total flight time {:.1} s, {} ({})",
+        s.schedule.makespan,
+        s.total_flight,
+        count(steps, "timed step"),
+        count(m.plan_nodes as usize, "search node")
     );
     let makespan = s.schedule.makespan;
     if let Some(b) = &m.bound {

@@ -274,9 +274,9 @@ fn validate_here(a: &ValidateArgs) -> Exit {
                 };
                 let what = if a.replay { "executable" } else { "valid" };
                 say(format!(
-                    "plan {}: {what}: {} steps, cost {}{span}{times}",
+                    "plan {}: {what}: {}, cost {}{span}{times}",
                     i + 1,
-                    v.steps,
+                    aerie::output::count(v.steps, "step"),
                     java_double(v.cost)
                 ));
                 if let Some(t) = v.tree.as_ref().filter(|_| !a.no_tree) {

@@ -309,9 +309,9 @@ impl Plan {
         // Writing into a String cannot fail.
         let _ = writeln!(
             out,
-            ": cost {}, {} steps",
+            ": cost {}, {}",
             java_double(self.cost),
-            self.steps.len()
+            crate::output::count(self.steps.len(), "step")
         );
         for k in 0..self.steps.len() {
             let _ = writeln!(out, "  {:>4}. {}", k + 1, self.step(k, names));

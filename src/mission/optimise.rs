@@ -301,17 +301,21 @@ pub fn settings() -> allocation::Settings {
 /// best candidate. When the planner's makespan is the model's, that is the result; otherwise (a
 /// domain the model does not describe) the search goes on from it with the planner in the
 /// loop (batches on rayon's threads, its cache, restarts). The makespan is never worse than
-/// the paper objective's.
+/// the paper objective's. `settings.time_limit` holds for all of it: each stage has what is
+/// left (the planner's runs of the candidates, milliseconds each, are not cut).
 pub fn optimise(
     cost: &PlannerCost,
     model: &Model,
     settings: &allocation::Settings,
     progress: &mut dyn FnMut(&allocation::AllocationProgress),
 ) -> Result<Optimised, MissionError> {
+    let clock = std::time::Instant::now();
+    let left = || (settings.time_limit - clock.elapsed().as_secs_f64()).max(0.0);
     let defaults = allocation::Settings::default();
     let paper = allocation::Settings {
         seed: settings.seed,
         balance_weight: settings.balance_weight,
+        time_limit: defaults.time_limit.min(settings.time_limit),
         ..defaults.clone()
     };
     let plain = allocation::solve(model, &paper, None, &mut |_| {})?;
@@ -328,7 +332,12 @@ pub fn optimise(
     };
     let start = Some(&start);
     let timing = Some(&TimingCost as &dyn allocation::Cost);
-    let modelled = allocation::solve_runs(model, settings, RUNS, start, timing, progress)?;
+    let runs = allocation::Settings {
+        time_limit: left(),
+        ..settings.clone()
+    };
+    let modelled = allocation::solve_runs(model, &runs, RUNS, start, timing, progress)?;
+    let modelled = limit_as_given(modelled, settings.time_limit);
     let planned = cost.plan_makespan(model, &modelled.candidate);
     if let Some(m) = modelled.allocation.score.cost
         && timing::agrees(m, planned)
@@ -345,10 +354,12 @@ pub fn optimise(
         cache_limit: defaults.cache_limit,
         history: defaults.history,
         restart: RESTART,
+        time_limit: left(),
         ..settings.clone()
     };
     let start = Some(&modelled.candidate);
     let solved = allocation::solve_from(model, &in_the_loop, start, Some(cost), progress)?;
+    let solved = limit_as_given(solved, settings.time_limit);
     let makespan = solved.allocation.score.cost;
     Ok(Optimised {
         solved,
@@ -356,4 +367,13 @@ pub fn optimise(
         makespan,
         scored_by: ScoredBy::Planner,
     })
+}
+
+/// `solved` with the time limit the caller gave recorded in its search settings (the stages
+/// ran with what was left of it): allocation.json is the same for the same seed.
+fn limit_as_given(mut solved: allocation::Solved, time_limit: f64) -> allocation::Solved {
+    if let Some(search) = &mut solved.allocation.search {
+        search.settings.time_limit = time_limit;
+    }
+    solved
 }

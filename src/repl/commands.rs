@@ -3,13 +3,13 @@
 use super::error::ReplError;
 use super::input;
 use super::session::{
-    Done, Failed, Last, Session, Stepping, Undo, World, atom_text, contents, count, entry_error,
-    say,
+    Done, Failed, Last, Session, Stepping, Undo, World, atom_text, contents, entry_error, say,
 };
 use crate::htn::{
     Limit, Names, PlanCount, Planner, Show, Tried, ground_terms, head_text, java_double, query,
     task_text,
 };
+use crate::output::count;
 use crate::syntax::{ast, print};
 use std::path::Path;
 use std::sync::atomic::Ordering;

@@ -8,6 +8,7 @@ use crate::htn::{
     Domain, Names, Net, PlanError, Planner, Problem, Show, Solution, State, Step, Symbols, Term,
     ground_terms,
 };
+use crate::output::count;
 use crate::syntax::lexer::{Lexer, Tok};
 use crate::syntax::{self, Diagnostics, Source, ast, print};
 use crate::temporal::mtp::Mtp;
@@ -177,15 +178,6 @@ pub(super) fn entry_error(e: &PlanError, names: Names<'_>, name: &str, text: &st
     d.labels.clear();
     let d = d.with_label(ast::Span::new(0, text.len()), "in this input");
     Diagnostics::new(Source::new(name, text), vec![d]).into()
-}
-
-/// `n thing` or `n things`.
-pub fn count(n: usize, thing: &str) -> String {
-    match (n, thing.strip_suffix('h')) {
-        (1, _) => format!("1 {thing}"),
-        (_, Some(_)) => format!("{n} {thing}es"),
-        _ => format!("{n} {thing}s"),
-    }
 }
 
 /// `2 operators, 1 method, 0 axioms`.

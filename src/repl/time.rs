@@ -3,8 +3,9 @@
 //! as `aerie plan --format timed`) and `:gantt FILE` (the chart `aerie gantt` draws).
 
 use super::error::ReplError;
-use super::session::{Done, Failed, Session, World, contents, count, empty_problem, say};
+use super::session::{Done, Failed, Session, World, contents, empty_problem, say};
 use crate::htn::{State, java_double};
+use crate::output::count;
 use crate::report::gantt;
 use crate::syntax::{Diagnostics, print};
 use crate::temporal::read::schedule;

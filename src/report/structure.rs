@@ -415,9 +415,9 @@ pub fn svg(
     };
     let _ = writeln!(
         out,
-        r#"<text class="title" x="{MARGIN}" y="26" font-size="15" font-weight="bold">{}: the structure, {} parts {what}</text>"#,
+        r#"<text class="title" x="{MARGIN}" y="26" font-size="15" font-weight="bold">{}: the structure, {} {what}</text>"#,
         escape(&scene.name),
-        scene.parts.len()
+        crate::output::count(scene.parts.len(), "part")
     );
     out.push_str(&body);
     out.push_str("</svg>\n");
@@ -451,7 +451,7 @@ fn legend(
                 let what = if k == 0 { " (needs no part)" } else { "" };
                 items.push((
                     hex(level_colour(k, count)),
-                    format!("level {k}: {n} part{}{what}", plural(n)),
+                    format!("level {k}: {}{what}", crate::output::count(n, "part")),
                 ));
             }
         }
@@ -496,10 +496,6 @@ fn legend(
     y + items.len().div_ceil(cols) as f64 * 18.0 + 4.0
 }
 
-fn plural(n: usize) -> &'static str {
-    if n == 1 { "" } else { "s" }
-}
-
 /// The frames after each level; returns the y under them.
 #[allow(clippy::too_many_arguments)]
 fn strip(
@@ -531,7 +527,7 @@ fn strip(
         let total = levels.iter().filter(|l| **l <= k).count();
         let _ = writeln!(
             w,
-            r##"<g class="frame" data-level="{k}"><rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="#d5dae0"/><text x="{}" y="{}" font-size="11" font-weight="bold">after level {k}</text><text x="{}" y="{}" font-size="10" fill="#555">+{added}, {total} of {} parts</text>"##,
+            r##"<g class="frame" data-level="{k}"><rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="#d5dae0"/><text x="{}" y="{}" font-size="11" font-weight="bold">after level {k}</text><text x="{}" y="{}" font-size="10" fill="#555">+{added}, {total} of {}</text>"##,
             num(fx + 2.0),
             num(fy),
             num(frame_w - 4.0),
@@ -540,7 +536,7 @@ fn strip(
             num(fy + 14.0),
             num(fx + pad),
             num(fy + 26.0),
-            scene.parts.len()
+            crate::output::count(scene.parts.len(), "part")
         );
         let content_w = (view.hi[0] - view.lo[0]) * scale;
         let at = [fx + (frame_w - content_w) / 2.0, fy + 30.0 + pad];

@@ -276,7 +276,7 @@ fn a_given_allocation_that_does_not_fit_names_the_part_and_uav() {
     let (code_, said) = given(&facts);
     assert_eq!(code_, "aerie::allocation::uav_count");
     assert!(
-        said.starts_with("the given allocation: part `Box001` needs 2 UAV(s) (")
+        said.starts_with("the given allocation: part `Box001` needs 2 UAVs (")
             && said.ends_with("kg), the allocation gives 1"),
         "{said}"
     );

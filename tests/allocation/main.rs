@@ -236,6 +236,22 @@ fn a_heavy_part_in_a_fleet_of_one_needs_a_second_uav() {
 }
 
 #[test]
+fn masses_in_messages_are_rounded_for_display() {
+    // 0.1 + 0.2 kg was said as 0.30000000000000004 kg.
+    let s = site(
+        &[("solo", [0.0, 0.0], 0.25, 1.0)],
+        &[("Sum", 0.1 + 0.2, [1.0, 1.0], [1.0, 2.0])],
+    );
+    let e = Model::new(&s, &in_order(&s)).unwrap_err();
+    assert_eq!(code(&e), "aerie::allocation::needs_pair");
+    let said = e.to_string();
+    assert!(
+        said.starts_with("part `Sum` weighs 0.3 kg, more than solo's payload of 0.25 kg"),
+        "{said}"
+    );
+}
+
+#[test]
 fn a_scene_without_uavs_or_locations_is_an_error() {
     let two = |u: &[U]| site(u, &[("P", 0.2, [1.0, 0.0], [2.0, 0.0])]);
     let s = two(&[]);

@@ -185,6 +185,32 @@ fn the_xml_reader_rejects_bad_plans() {
 }
 
 #[test]
+fn the_xml_readers_entity_and_attribute_errors_are_at_their_line_and_column() {
+    // An entity of a DTD was said as "bad attribute: at 1..2: unrecognized entity `e`" at the
+    // tag's `<` (quick-xml's range inside the value); now at the `&` itself, in words.
+    let dtd =
+        "<!DOCTYPE plans [<!ENTITY e \"A\">]>\n".to_string() + &plan_of(&[op("base", &[], "&e;")]);
+    rejects_plan(&dtd, "plan.xml:4:52: unknown entity `&e;`");
+    rejects_plan(&dtd, "no entity of a DTD");
+    let bare = plan_of(&[op("base", &[], "A&B")]);
+    rejects_plan(&bare, "plan.xml:3:53: a `&` without its `;`");
+    let unquoted = "<plans>\n<assemblyPlan>\n<assemblyOperation action=base>";
+    rejects_plan(
+        unquoted,
+        "plan.xml:3:27: bad attribute: an attribute's value must be in quotes",
+    );
+    // An element on a line of its own was placed at the end of the line before.
+    rejects_plan(
+        "<plans>\n<assemblyPlan>\n  <step/>",
+        "plan.xml:3:3: unexpected <step> here",
+    );
+    // Entities XML defines still read.
+    let amp = plan_of(&[op("base", &[], "A&amp;B")]);
+    let plan = xml::from_xml(&amp, "plan.xml", None).unwrap();
+    assert_eq!(plan.operations[0].part, "A&B");
+}
+
+#[test]
 fn the_xml_reader_accepts_one_precondition_element_per_part() {
     let text = "<plans><assemblyPlan>".to_string()
         + &op("base", &[], "A")

@@ -141,7 +141,7 @@ fn the_check_limit_counts_exactly() {
         .unwrap_err();
     assert_eq!(
         e.to_string(),
-        "the assembly planner stopped after 1 stability checks: max_checks = 1 reached"
+        "the assembly planner stopped after 1 stability check: max_checks = 1 reached"
     );
 }
 

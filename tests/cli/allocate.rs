@@ -126,7 +126,67 @@ fn allocate_reports_bad_settings_and_plans() {
         .arg(&plan)
         .assert()
         .failure()
-        .stderr(predicate::str::contains("plan.xml:1:22: unexpected <oops>"));
+        .stderr(predicate::str::contains("plan.xml:2:1: unexpected <oops>"));
+}
+
+#[test]
+fn allocate_replays_an_assembly_plan_edited_by_hand() {
+    // arcas11's plan with the precondition of Box011 (it rests on Box002) deleted by hand was
+    // allocated as it was; it is now replayed in the physics first, as `assemble --check`.
+    let plan = format!(
+        "{}/tests/fixtures/bad_input/edited_plan.xml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let out = aerie()
+        .args(["allocate", "--no-progress", "--assembly", &plan])
+        .assert()
+        .code(1)
+        .stdout("")
+        .get_output()
+        .stderr
+        .clone();
+    crate::run::says(
+        &String::from_utf8_lossy(&out),
+        &[
+            "aerie::allocation::plan_does_not_stand",
+            "edited_plan.xml: not an assembly plan of this scene: replayed, with Box011 \
+             assembled, Box011 moved",
+        ],
+    );
+}
+
+#[test]
+fn allocate_keeps_to_its_time_limit_with_fewer_threads_than_runs() {
+    // The makespan objective's four runs each had the whole `--time-limit` from their own
+    // start: queued on two threads they took twice the limit (on one, four times). One limit
+    // now holds for all of them. (Not a speed test: the limit is the search's wall clock.)
+    let out = aerie()
+        .args([
+            "allocate",
+            "--no-progress",
+            "--time-limit",
+            "0.5",
+            "--steps",
+            "100000000",
+        ])
+        .args(["--unimproved", "100000000"])
+        .env("RAYON_NUM_THREADS", "1")
+        .assert()
+        .success()
+        .get_output()
+        .stderr
+        .clone();
+    let said = String::from_utf8(out).unwrap();
+    let seconds: f64 = said
+        .split("stopped by time limit; ")
+        .nth(1)
+        .and_then(|rest| rest.split(' ').next())
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| panic!("no time in {said}"));
+    assert!(
+        seconds < 1.0,
+        "searched {seconds} s for a limit of 0.5 s: {said}"
+    );
 }
 
 /// `aerie allocate` in a pseudo-terminal, long enough for the progress bar to be drawn.

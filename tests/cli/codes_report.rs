@@ -112,7 +112,7 @@ fn an_allocation_that_does_not_fit_the_scene_is_refused_naming_the_item() {
     refused(
         &dir,
         &[
-            "needs 1 UAV(s) (",
+            "needs 1 UAV (",
             "kg), the allocation gives 2",
             "aerie::allocation::uav_count",
         ],

@@ -205,7 +205,7 @@ fn max_checks_stops_the_assembly_planner_with_the_limit_code() {
         4,
         &[
             "aerie::assembly::limit",
-            "the assembly planner stopped after 1 stability checks",
+            "the assembly planner stopped after 1 stability check:",
         ],
     );
 }

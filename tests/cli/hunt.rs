@@ -505,3 +505,27 @@ fn a_plan_step_with_the_wrong_number_of_arguments_is_named_as_such() {
         "{said}"
     );
 }
+
+#[test]
+fn counts_are_singular_for_one_and_masses_are_shown_rounded() {
+    // A one-part scene was "1 parts, 1 levels, ... 1 stability checks"; the box of 0.2 x 0.2 x
+    // 0.1 m at 1000 kg/m³ "weighs 4.000000000000001 kg" (its volume's floating-point noise).
+    let dir = tempfile::tempdir().unwrap();
+    let two = include_str!("../fixtures/scenes/two_boxes.toml");
+    let one = &two[..two.rfind("[[part]]").unwrap()];
+    let s = write(dir.path(), "one.toml", one);
+    let o = aerie(&[&"assemble", &s, &"--check"]);
+    let said = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{said}");
+    assert!(
+        said.contains("two: 1 part, 1 level, widest level 1, 1 stability check (median"),
+        "{said}"
+    );
+    assert!(said.contains("stands (1 simulation)"), "{said}");
+    let o = aerie(&[&"allocate", &s, &"--no-progress"]);
+    let said = unwrapped(&fails(&o, 3, &["aerie::allocation::needs_pair"]));
+    assert!(
+        said.contains("part `Base` weighs 4 kg, more than uav1's payload of 0.6 kg"),
+        "{said}"
+    );
+}

@@ -44,7 +44,7 @@ fn the_deepest_step_reads_back_in_validate_and_gantt() {
         }
         let file = write(dir.path(), &format!("plan.{format}"), plan);
         let shown = ok(&aerie(&[&"validate", &d, &p, &file]));
-        assert!(shown.starts_with("plan 1: valid: 1 steps"), "{shown}");
+        assert!(shown.starts_with("plan 1: valid: 1 step"), "{shown}");
     }
     // The schedule, with the decomposition tree (two more JSON levels per level of the tree).
     let json = ok(&aerie(&[
@@ -64,7 +64,7 @@ fn the_deepest_step_reads_back_in_validate_and_gantt() {
     let chart = std::fs::read_to_string(&svg).unwrap();
     assert!(chart.contains("makespan 2"), "{chart}");
     let shown = ok(&aerie(&[&"validate", &"--mtp", &d, &p, &plan]));
-    assert!(shown.contains("valid: 1 steps"), "{shown}");
+    assert!(shown.contains("valid: 1 step"), "{shown}");
 }
 
 #[test]
@@ -108,7 +108,7 @@ fn a_tree_deeper_than_the_json_reading_limit_reads_back() {
     );
     let plan = write(dir.path(), "plan.json", json);
     let shown = ok(&aerie(&[&"validate", &"--no-tree", &d, &p, &plan]));
-    assert!(shown.starts_with("plan 1: valid: 1 steps"), "{shown}");
+    assert!(shown.starts_with("plan 1: valid: 1 step"), "{shown}");
     let timed = ok(&aerie(&[
         &"plan",
         &"--mtp",
@@ -264,6 +264,6 @@ fn a_tree_with_long_arguments_is_written_linear_and_reads_back_whole() {
         // And Aerie reads its own file back.
         let plan = write(dir.path(), "plan.json", &json);
         let shown = ok(&aerie(&[&"validate", &"--no-tree", &d, &p, &plan]));
-        assert!(shown.starts_with("plan 1: valid: 1 steps"), "{shown}");
+        assert!(shown.starts_with("plan 1: valid: 1 step"), "{shown}");
     }
 }
