@@ -303,7 +303,7 @@ fn validate_here(a: &ValidateArgs) -> Exit {
                     format!("at step {}: {}", e.step, e.text)
                 };
                 say(format!("plan {}: INVALID {at}", i + 1));
-                for line in e.reason.lines() {
+                for line in e.reason.to_string().lines() {
                     say(format!("  {line}"));
                 }
                 invalid = true;

@@ -25,7 +25,7 @@ fn element<'a>(
     ast: &'a ast::DomainAst,
     domain: &'a Domain,
     at: FailedAt,
-) -> (String, &'a ast::Precondition, &'a [String]) {
+) -> (Alternative, &'a ast::Precondition, &'a [String]) {
     let ops = ast.elements.iter().filter_map(|e| match e {
         ast::Element::Operator(o) => Some(o),
         _ => None,
@@ -39,7 +39,9 @@ fn element<'a>(
             let o = ops.into_iter().nth(op).expect("operator index");
             let vars = &domain.operators[op].vars;
             (
-                format!("operator {}", head_text(&o.head)),
+                Alternative::Operator {
+                    head: head_text(&o.head),
+                },
                 &o.precondition,
                 vars,
             )
@@ -49,7 +51,10 @@ fn element<'a>(
             let label = &domain.methods[method].branches[branch].label;
             let vars = &domain.methods[method].vars;
             (
-                format!("method {} branch {label}", head_text(&m.head)),
+                Alternative::Branch {
+                    method: head_text(&m.head),
+                    branch: label.clone(),
+                },
                 &m.branches[branch].precondition,
                 vars,
             )
@@ -72,64 +77,149 @@ fn conjuncts(p: &ast::Precondition) -> Vec<String> {
     }
 }
 
-/// One next task of a dead end: the task (indented two spaces), then why each operator or
-/// method branch failed (four spaces).
-pub fn task_failure(
+/// A next task of a dead end, and why each operator or method branch whose head matches it
+/// leads nowhere (what the REPL's `:why` and `aerie validate` say). Displayed as the task, then
+/// one line per attempt indented two spaces (its other false conjuncts four).
+#[derive(Clone, Debug, PartialEq)]
+pub struct BlockedTask {
+    /// The task, `(name args...)`.
+    pub task: String,
+    /// Whether it is a primitive task (operators match it) or a compound one (methods do).
+    pub primitive: bool,
+    /// Each operator, or method branch, whose head matches the task, in domain order; none:
+    /// nothing of the task's name and arity does.
+    pub attempts: Vec<Attempt>,
+}
+
+/// One operator or method branch tried on a [`BlockedTask`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Attempt {
+    pub by: Alternative,
+    /// The variables the head bound, `("?x", "value")`, in the order of the element's variables.
+    pub bound: Vec<(String, String)>,
+    /// The first top-level conjunct of its precondition that fails once those before it hold,
+    /// as written in the domain; `None`: the whole precondition holds (its effects, or the tasks
+    /// after it, fail).
+    pub fails_at: Option<String>,
+    /// The other conjuncts that are false even on their own.
+    pub also_false: Vec<String>,
+}
+
+/// The operator or method branch of an [`Attempt`], by its head as written.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Alternative {
+    Operator { head: String },
+    Branch { method: String, branch: String },
+}
+
+impl std::fmt::Display for Alternative {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Alternative::Operator { head } => write!(f, "operator {head}"),
+            Alternative::Branch { method, branch } => write!(f, "method {method} branch {branch}"),
+        }
+    }
+}
+
+impl std::fmt::Display for Attempt {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", self.by)?;
+        if !self.bound.is_empty() {
+            let bound: Vec<String> = self
+                .bound
+                .iter()
+                .map(|(v, t)| format!("{v} = {t}"))
+                .collect();
+            write!(f, " (with {})", bound.join(", "))?;
+        }
+        match &self.fails_at {
+            Some(c) => write!(f, ": fails at {c}")?,
+            None => write!(
+                f,
+                ": its precondition holds (its effects or the tasks after it fail)"
+            )?,
+        }
+        for c in &self.also_false {
+            write!(f, "\n  also false on its own: {c}")?;
+        }
+        Ok(())
+    }
+}
+
+impl BlockedTask {
+    /// The task's line, then the lines of the attempts that `shown` keeps (indented two spaces).
+    pub(crate) fn write(
+        &self,
+        f: &mut std::fmt::Formatter<'_>,
+        shown: impl Fn(&Attempt) -> bool,
+    ) -> std::fmt::Result {
+        f.write_str(&self.task)?;
+        if self.attempts.is_empty() {
+            let what = if self.primitive { "operator" } else { "method" };
+            write!(f, "\n  no {what} has a head that matches it")?;
+        }
+        for a in self.attempts.iter().filter(|a| shown(a)) {
+            for line in a.to_string().lines() {
+                write!(f, "\n  {line}")?;
+            }
+        }
+        Ok(())
+    }
+}
+
+impl std::fmt::Display for BlockedTask {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.write(f, |_| true)
+    }
+}
+
+/// One next task of a dead end, explained.
+pub(crate) fn blocked_task(
     t: &TaskFailure,
     ast: &ast::DomainAst,
     domain: &Domain,
     names: Names<'_>,
-) -> Vec<String> {
-    let mut out = vec![format!("  {}", task_text(&t.task, names))];
-    if t.tries.is_empty() {
-        out.push(format!(
-            "    no {} has a head that matches it",
-            if t.task.primitive {
-                "operator"
-            } else {
-                "method"
+) -> BlockedTask {
+    let attempts = t
+        .tries
+        .iter()
+        .map(|f| {
+            let (by, pre, vars) = element(ast, domain, f.how);
+            let conj = conjuncts(pre);
+            let bound = vars
+                .iter()
+                .zip(&f.head)
+                .filter_map(|(v, t)| Some((v.clone(), Show(t.as_ref()?, names).to_string())))
+                .collect();
+            Attempt {
+                by,
+                bound,
+                fails_at: f.first_failing.map(|k| conj[k].clone()),
+                also_false: f
+                    .failing_alone
+                    .iter()
+                    .filter(|&&k| Some(k) != f.first_failing)
+                    .map(|&k| conj[k].clone())
+                    .collect(),
             }
-        ));
+        })
+        .collect();
+    BlockedTask {
+        task: task_text(&t.task, names),
+        primitive: t.task.primitive,
+        attempts,
     }
-    for f in &t.tries {
-        let (what, pre, vars) = element(ast, domain, f.how);
-        let conj = conjuncts(pre);
-        let bound: Vec<String> = vars
-            .iter()
-            .zip(&f.head)
-            .filter_map(|(v, t)| t.as_ref().map(|t| format!("{v} = {}", Show(t, names))))
-            .collect();
-        let what = if bound.is_empty() {
-            what
-        } else {
-            format!("{what} (with {})", bound.join(", "))
-        };
-        match f.first_failing {
-            Some(k) => out.push(format!("    {what}: fails at {}", conj[k])),
-            None => out.push(format!(
-                "    {what}: its precondition holds (its effects or the tasks after it fail)"
-            )),
-        }
-        for &k in f
-            .failing_alone
-            .iter()
-            .filter(|&&k| Some(k) != f.first_failing)
-        {
-            out.push(format!("      also false on its own: {}", conj[k]));
-        }
-    }
-    out
 }
 
-/// Every next task of a dead end, explained ([`task_failure`]).
-pub fn dead_end(
+/// Every next task of a dead end, explained ([`BlockedTask`]).
+pub(crate) fn dead_end(
     dead: &DeadEnd,
     ast: &ast::DomainAst,
     domain: &Domain,
     names: Names<'_>,
-) -> Vec<String> {
+) -> Vec<BlockedTask> {
     dead.tasks
         .iter()
-        .flat_map(|t| task_failure(t, ast, domain, names))
+        .map(|t| blocked_task(t, ast, domain, names))
         .collect()
 }

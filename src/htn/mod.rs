@@ -8,7 +8,9 @@
 //! [`Plan::jshop2`], [`Solution::text`], [`plan_json`]; names through [`Names`] and [`Show`].
 //! For interactive sessions (the REPL): [`Planner::query`], [`Planner::reductions`] and
 //! [`Planner::take`] (one reduction at a time, [`Reduction`], [`ReducedBy`]), [`Planner::apply_by_hand`]
-//! on a [`State`], the trace hook ([`Tried`]) and the dead end of a failed search ([`DeadEnd`]).
+//! on a [`State`], the trace hook ([`Tried`]) and the dead end of a failed search ([`DeadEnd`],
+//! explained as [`BlockedTask`]s). Checking a plan: [`Planner::verify`] (a [`Refutation`],
+//! explained as a [`Disproof`]) and [`Planner::replay`].
 //! Errors are [`PlanError`]s, each with a stable code; [`PlanError::diagnostic`] draws one.
 //! [`on_deep_stack`] runs a search on a thread with a deep stack ([`ThreadError`] if it fails).
 //!
@@ -63,6 +65,7 @@ mod verify;
 pub use domain::{Domain, Problem};
 pub use domain::{Expr, Fact, ProblemPart, TaskTree};
 pub use error::PlanError;
+pub use explain::{Alternative, Attempt, BlockedTask};
 pub use guard::{Budget, MemoryLimit};
 pub use lower::query;
 pub use network::{Net, Task};
@@ -78,15 +81,17 @@ pub use search::{
 pub use state::State;
 pub use term::{CallTerm, Fun, List, Names, Show, Sym, Symbols, Term, java_double};
 pub use verify::{
-    Expected, Follow, Instance, Miss, Missed, Ordered, Refutation, Reject, Replayed, Touched,
-    Verification,
+    DeadTask, Deviation, Disproof, Expected, Follow, Instance, Miss, Missed, Ordered, Refutation,
+    Reject, Replayed, TaskOrigin, Touched, Verification,
 };
 
 // For the crate's other stages, not its API: the REPL's and the validator's explanations of a
-// failed search, the REPL's reading of typed atoms, the hasher of a `Follow::fingerprint`.
-pub(crate) use explain::{dead_end, head_text, task_failure};
+// failed search (and their indentation), the REPL's reading of typed atoms, the hasher of a
+// `Follow::fingerprint`.
+pub(crate) use explain::{blocked_task, dead_end, head_text};
 pub(crate) use lower::ground_terms;
 pub(crate) use state::FxHasher;
+pub(crate) use verify::indented;
 
 use crate::syntax::{self, Diagnostic, Diagnostics, Source};
 use builtins::{Functions, UserFn};

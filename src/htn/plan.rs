@@ -17,6 +17,15 @@ pub struct Step {
     pub cost: f64,
 }
 
+impl Step {
+    /// The step as `(name args...)`.
+    pub fn text(&self, names: Names<'_>) -> String {
+        let mut out = String::new();
+        step_text(self, names, &mut out);
+        out
+    }
+}
+
 /// How a task of the plan was accomplished, in the order the search did it (recorded during
 /// the search; a found plan keeps them as a [`PlanTree`]).
 #[derive(Clone, Debug)]

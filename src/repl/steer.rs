@@ -27,8 +27,10 @@ impl Session {
             "no plan: the deepest dead end is at search depth {}; no next task could be reduced there:",
             dead.depth
         );
-        for line in dead_end(dead, &w.ast, &w.domain, names) {
-            say!("{line}");
+        for task in dead_end(dead, &w.ast, &w.domain, names) {
+            for line in task.to_string().lines() {
+                say!("  {line}");
+            }
         }
         Ok(())
     }

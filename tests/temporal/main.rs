@@ -9,5 +9,6 @@ mod fuzz;
 mod gantt;
 mod mtp;
 mod plan;
+mod refutations;
 mod uav_assembly;
 mod validate;

@@ -166,7 +166,7 @@ fn every_case_rejects_a_removed_last_step_a_swap_and_a_changed_argument() {
         assert_eq!(e.step, s.len(), "{case}: the plan ends too early");
         assert!(e.ended, "{case}");
         assert!(
-            e.reason.contains("the first task left undone"),
+            e.reason.to_string().contains("the first task left undone"),
             "{case}: {}",
             e.reason
         );
@@ -293,7 +293,7 @@ fn hand_written_timed_plans_keep_the_times_their_domain_computes() {
     let e = own(d, p, &overlapping, false).unwrap_err();
     assert_eq!(e.step, 5);
     assert!(
-        e.reason.contains(
+        e.reason.to_string().contains(
             "(!fly plane1 seville lisbon 10.0 60.0)\n      it is not the plan's next step"
         ),
         "{}",

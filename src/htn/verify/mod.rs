@@ -28,10 +28,13 @@ use super::unify::{Bindings, instantiate_all};
 use super::{Planner, Problem};
 use std::ops::ControlFlow;
 use std::rc::Rc;
+use std::sync::Arc;
 use std::time::Instant;
 
 mod refutation;
 mod replay;
+pub(crate) use refutation::indented;
+pub use refutation::{DeadTask, Deviation, Disproof, TaskOrigin};
 pub use replay::Replayed;
 
 /// Decides, step by step, whether the operator instances a search applies are the plan it
@@ -125,14 +128,36 @@ fn effect_writes(
 }
 
 /// Why an applied instance is not the plan's next step.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub enum Reject {
     /// Another step (the plan's is [`Follow`]'s to tell).
     Differs,
     /// The plan has no steps left.
     PlanEnded,
-    /// A follower's own reason (a timeline conflict).
-    Other(String),
+    /// A follower's own reason, of the follower's own type (the timeline conflicts of
+    /// `temporal::validate`, a `TimingFlaw`): [`Reject::follower`] finds it back.
+    Follower(Arc<dyn std::error::Error + Send + Sync>),
+}
+
+impl Reject {
+    /// A follower's own reason of type `T`.
+    pub fn follower<T: std::error::Error + 'static>(&self) -> Option<&T> {
+        match self {
+            Reject::Follower(why) => why.downcast_ref(),
+            _ => None,
+        }
+    }
+}
+
+/// Two follower's reasons are equal when they say the same.
+impl PartialEq for Reject {
+    fn eq(&self, other: &Reject) -> bool {
+        match (self, other) {
+            (Reject::Differs, Reject::Differs) | (Reject::PlanEnded, Reject::PlanEnded) => true,
+            (Reject::Follower(a), Reject::Follower(b)) => a.to_string() == b.to_string(),
+            _ => false,
+        }
+    }
 }
 
 /// What a next task of a dead end gave instead of the plan's next step.

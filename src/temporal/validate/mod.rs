@@ -21,16 +21,20 @@
 
 use super::mtp;
 use crate::htn::{
-    Domain, Expected, Follow, Limit, Miss, Plan, PlanError, Planner, Problem, Reject, Replayed,
-    Sym, TaskTree, Term, Verification, java_double, task_failure,
+    Domain, Expected, Follow, Limit, Miss, Plan, PlanError, Planner, Problem, Replayed, Sym,
+    TaskTree, Term, Verification, blocked_task, java_double,
 };
 use crate::syntax::ast::Span;
 use crate::syntax::{Diagnostic, Diagnostics, Source, ast, parse_problem};
 use std::collections::{HashMap, HashSet};
 
+mod flaw;
 pub mod read;
 mod timeline;
 
+pub use flaw::{
+    NumberedStep, Overlap, PlanFlaw, Refused, TimelineAccess, TimelineOf, TimingFlaw, Wait,
+};
 pub use read::{ArgumentProblem, Format, PlanFileError, PlanLine, PlanText, read_any, read_plans};
 use timeline::{AnyOrder, InOrder, Rule, Timing};
 
@@ -77,8 +81,8 @@ pub struct Invalid {
     pub step: usize,
     pub line: usize,
     pub text: String,
-    /// The explanation: a sentence, then indented lines.
-    pub reason: String,
+    /// Why: which check failed, on what (displayed: a sentence, then indented lines).
+    pub reason: PlanFlaw,
     /// The plan ended before the decomposition did (`step` is one past its last step).
     pub ended: bool,
 }
@@ -468,7 +472,7 @@ fn expected(
                     step: k + 1,
                     line: line.line,
                     text: line.text.clone(),
-                    reason: "a timed step needs its start and duration as its last two arguments (the plan of `aerie plan --mtp`)".into(),
+                    reason: PlanFlaw::NoTimes,
                     ended: false,
                 }));
             };
@@ -498,23 +502,18 @@ fn expected(
 /// Why a step of `given` arguments cannot be an instance of the domain's operator `name`, if
 /// it cannot: no operator of that name takes that many (two fewer for a `timed` step of
 /// `--mtp`). A step of an operator the domain does not have is an error of its own, at reading.
-fn arity_mismatch(domain: &Domain, name: Sym, given: usize, timed: bool) -> Option<String> {
+fn arity_mismatch(domain: &Domain, name: Sym, given: usize, timed: bool) -> Option<PlanFlaw> {
     let extra = if timed { 2 } else { 0 };
     let takes = domain.operator_arities(name);
     if takes.is_empty() || takes.iter().any(|&n| n + extra == given) {
         return None;
     }
-    let takes: Vec<String> = takes.iter().map(usize::to_string).collect();
-    let plus = if timed {
-        ", and as a timed step of `--mtp` two more (its start and duration)"
-    } else {
-        ""
-    };
-    Some(format!(
-        "the domain's `{}` takes {} argument(s){plus}; this step has {given}",
-        domain.symbols.name(name),
-        takes.join(" or ")
-    ))
+    Some(PlanFlaw::WrongArity {
+        operator: domain.symbols.name(name).to_string(),
+        takes,
+        given,
+        timed,
+    })
 }
 
 /// The steps of a plan to follow: the problem lowered with the plan's constants, the steps,
@@ -572,14 +571,8 @@ fn one(
             names,
         })
     });
-    let n = exp.len();
-    let describe = |k: usize| match plan.steps.get(k) {
-        _ if format == Format::Timed => {
-            format!("all {n} timed steps of the plan (at most {k} of them)")
-        }
-        _ => format!("step {}", k + 1),
-    };
-    let invalid = |k: usize, reason: String| {
+    let timed_steps = (format == Format::Timed).then_some(exp.len());
+    let invalid = |k: usize, reason: PlanFlaw| {
         let l = plan.steps.get(k).filter(|_| format != Format::Timed);
         Invalid {
             step: k + 1,
@@ -593,39 +586,39 @@ fn one(
     let (found, timing, tree) = if format == Format::Timed {
         let times = times.into_iter().map(|t| t.unwrap_or((0.0, 0.0))).collect();
         let mut f = AnyOrder::new(exp, times, timing, s.internal.clone());
-        match decide(s, planner, &problem, part, &mut f, &describe)? {
+        match decide(s, planner, &problem, part, &mut f, timed_steps)? {
             Ok((plan, tree)) => (plan, f.timing, Some(tree)),
             Err(v) => return Ok(v.map_invalid(invalid)),
         }
     } else {
         let mut f = InOrder::new(exp.clone(), times, timing);
         match files.mode {
-            Mode::Verify => match decide(s, planner, &problem, part, &mut f, &describe)? {
+            Mode::Verify => match decide(s, planner, &problem, part, &mut f, None)? {
                 Ok((plan, tree)) => (plan, f.timing, Some(tree)),
                 Err(v) => return Ok(v.map_invalid(invalid)),
             },
             Mode::Replay => match planner.replay(&problem, part, &exp, &mut f).map_err(err)? {
                 Replayed::Done(plan) => (plan, f.timing, None),
                 Replayed::Failed { step, dead, missed } => {
-                    let mut lines = vec![format!("{} cannot be executed", describe(step))];
-                    for t in &dead.tasks {
-                        lines.extend(task_failure(t, &s.ast, &s.domain, names));
-                    }
-                    for m in missed {
-                        if let Miss::Instance(st, why) = m.miss {
-                            let p = Plan {
-                                steps: vec![st],
-                                ..Plan::default()
-                            };
-                            let what = match why {
-                                Reject::Other(w) => w,
-                                _ => "not the plan's step".into(),
-                            };
-                            let what = what.replace('\n', "\n      ");
-                            lines.push(format!("    its instance {}: {what}", p.step(0, names)));
-                        }
-                    }
-                    return Ok(Verdict::Invalid(invalid(step, lines.join("\n"))));
+                    let flaw = PlanFlaw::NotExecutable {
+                        step: step + 1,
+                        tasks: dead
+                            .tasks
+                            .iter()
+                            .map(|t| blocked_task(t, &s.ast, &s.domain, names))
+                            .collect(),
+                        refused: missed
+                            .into_iter()
+                            .filter_map(|m| match m.miss {
+                                Miss::Instance(st, why) => Some(Refused {
+                                    instance: st.text(names),
+                                    why,
+                                }),
+                                Miss::NotNext => None,
+                            })
+                            .collect(),
+                    };
+                    return Ok(Verdict::Invalid(invalid(step, flaw)));
                 }
             },
         }
@@ -637,10 +630,10 @@ fn one(
             step: found.steps.len(),
             line,
             text: format!("Plan cost: {claimed}"),
-            reason: format!(
-                "the plan claims cost {claimed}, its steps cost {}",
-                found.cost
-            ),
+            reason: PlanFlaw::WrongCost {
+                claimed,
+                found: found.cost,
+            },
             ended: false,
         }));
     }
@@ -671,12 +664,12 @@ fn one(
 
 /// An undecided or refuted verification, before it knows its plan lines.
 enum NotProved {
-    Refuted(usize, String),
+    Refuted(usize, PlanFlaw),
     Undecided(Limit),
 }
 
 impl NotProved {
-    fn map_invalid(self, invalid: impl Fn(usize, String) -> Invalid) -> Verdict {
+    fn map_invalid(self, invalid: impl Fn(usize, PlanFlaw) -> Invalid) -> Verdict {
         match self {
             NotProved::Refuted(k, reason) => Verdict::Invalid(invalid(k, reason)),
             NotProved::Undecided(l) => Verdict::Undecided(l),
@@ -691,7 +684,7 @@ fn decide(
     problem: &Problem,
     part: usize,
     f: &mut dyn Follow,
-    describe: &dyn Fn(usize) -> String,
+    timed_steps: Option<usize>,
 ) -> Result<Result<(Plan, String), NotProved>, Diagnostics> {
     let names = problem.names();
     let (verdict, _) = planner
@@ -702,10 +695,13 @@ fn decide(
             let tree = plan.tree_text(&s.domain, names).unwrap_or_default();
             Ok((plan, tree))
         }
-        Verification::Refuted(r) => {
-            let lines = r.lines(&s.ast, &s.domain, names, describe);
-            Err(NotProved::Refuted(r.reached(), lines.join("\n")))
-        }
+        Verification::Refuted(r) => Err(NotProved::Refuted(
+            r.reached(),
+            PlanFlaw::Refuted {
+                disproof: Box::new(r.explain(&s.ast, &s.domain, names)),
+                timed_steps,
+            },
+        )),
         Verification::Undecided(l) => Err(NotProved::Undecided(l)),
     })
 }

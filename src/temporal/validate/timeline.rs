@@ -5,6 +5,7 @@
 //! legal). Plugged into the verifier's search as a follower ([`InOrder`], [`AnyOrder`]), so a
 //! decomposition whose instances conflict in time is not a proof.
 
+use super::flaw::{NumberedStep, Overlap, TimelineAccess, TimelineOf, TimingFlaw, Wait};
 use crate::htn::{
     Expected, Follow, FxHasher, Instance, Names, Ordered, PlanError, Reject, Show, Sym, Task, Term,
 };
@@ -12,6 +13,12 @@ use crate::temporal::mtp;
 use crate::temporal::schedule::bad_times;
 use std::collections::{HashMap, HashSet};
 use std::hash::{Hash, Hasher};
+use std::sync::Arc;
+
+/// The follower's refusal of an instance for its times.
+fn refuse(why: TimingFlaw) -> Reject {
+    Reject::Follower(Arc::new(why))
+}
 
 /// A timeline: a timeline predicate with its key, or an exclusive resource.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
@@ -84,35 +91,35 @@ impl<'n> Timing<'n> {
         self.log.iter().filter(|l| l.2).count()
     }
 
-    fn show(&self, l: &Line) -> String {
+    fn timeline(&self, l: &Line) -> TimelineOf {
         let names = self.rule.names;
         match l {
-            Line::Pred(p, key) => {
-                let mut s = format!("({}", names.symbols.name(*p));
-                for a in key {
-                    s.push_str(&format!(" {}", Show(a, names)));
-                }
-                s + " …)"
-            }
-            Line::Busy(c) => format!("of the exclusive resource {}", Show(c, names)),
+            Line::Pred(p, key) => TimelineOf::Predicate {
+                predicate: names.symbols.name(*p).to_string(),
+                key: key.iter().map(|a| Show(a, names).to_string()).collect(),
+            },
+            Line::Busy(c) => TimelineOf::Resource {
+                constant: Show(c, names).to_string(),
+            },
         }
     }
 
-    /// The timelines the instance reads and writes ([`mtp::touches`], the rule MTP stamps by).
     /// Plan step `j` (0-based) with its text.
-    fn step(&self, j: usize) -> String {
-        let text = self.rule.texts.get(j).map_or("", String::as_str);
-        format!("{} ({text})", j + 1)
+    fn step(&self, j: usize) -> NumberedStep {
+        NumberedStep {
+            number: j + 1,
+            text: self.rule.texts.get(j).cloned().unwrap_or_default(),
+        }
     }
 
     /// The dependencies a step starting at `start` would break besides the timeline `line` of
     /// step `j`: back from `j` through the steps whose ends set the starts (the steps it must
     /// follow), while they end after `start`, the other timelines they waited for that are in
-    /// use after `start` (such as another part being assembled), the nearest first.
-    fn chain(&self, line: &Line, mut j: usize, start: f64) -> String {
+    /// use after `start` (such as another part being assembled), the nearest first; at most
+    /// three, and whether there are more.
+    fn chain(&self, line: &Line, mut j: usize, start: f64) -> (Vec<Wait>, bool) {
         const SHOWN: usize = 3;
-        let mut out = String::new();
-        let mut shown = 0;
+        let mut out = Vec::new();
         for _ in 0..self.used.len() {
             let Some(Some(u)) = self.used.get(j) else {
                 break;
@@ -124,24 +131,22 @@ impl<'n> Timing<'n> {
                 if l == line || *end <= start {
                     continue;
                 }
-                if shown == SHOWN {
-                    out.push_str("\n  …");
-                    return out;
+                if out.len() == SHOWN {
+                    return (out, true);
                 }
-                out.push_str(&format!(
-                    "\n  and step {}, which it must follow, waits for step {} on the timeline {} until {end}",
-                    self.step(j),
-                    self.step(*k),
-                    self.show(l)
-                ));
-                shown += 1;
+                out.push(Wait {
+                    step: self.step(j),
+                    waits_for: self.step(*k),
+                    timeline: self.timeline(l),
+                    until: *end,
+                });
             }
             match u.cause {
                 Some(c) => j = c,
                 None => break,
             }
         }
-        out
+        (out, false)
     }
 
     fn lines(&self, at: &Instance<'_>) -> Result<(Vec<Line>, Vec<Line>), PlanError> {
@@ -169,13 +174,13 @@ impl<'n> Timing<'n> {
     ) -> Result<Result<(), Reject>, PlanError> {
         let name = self.rule.names.symbols.name(at.step.name);
         if let Some(why) = bad_times(name, start, duration, start + duration) {
-            return Ok(Err(Reject::Other(why.to_string())));
+            return Ok(Err(refuse(TimingFlaw::BadTime(why))));
         }
         if self.rule.duration_is_cost && at.step.cost != duration {
-            return Ok(Err(Reject::Other(format!(
-                "its duration is its cost, {}, not {duration}",
-                at.step.cost
-            ))));
+            return Ok(Err(refuse(TimingFlaw::DurationNotCost {
+                cost: at.step.cost,
+                duration,
+            })));
         }
         let (reads, writes) = self.lines(at)?;
         let eps = 1e-9 * start.abs().max(1.0);
@@ -187,7 +192,7 @@ impl<'n> Timing<'n> {
             .map(|l| (l, true, self.any.get(l)))
             .chain(reads.iter().map(|l| (l, false, self.write.get(l))));
         // every timeline whose earlier use the start overlaps, each with the step it waits for
-        let mut conflicts = Vec::new();
+        let mut overlaps = Vec::new();
         for (l, writes, mark) in uses {
             let Some(&(end, j)) = mark else { continue };
             if end > earliest {
@@ -196,28 +201,24 @@ impl<'n> Timing<'n> {
             earliest = earliest.max(end);
             after.push((l.clone(), j, end));
             if start + eps < end {
-                let (what, use_) = if writes {
-                    ("writes", "uses")
-                } else {
-                    ("reads", "writes")
-                };
-                conflicts.push(format!(
-                    "it {what} the timeline {} from {start} while step {} {use_} it until {end}{}",
-                    self.show(l),
-                    self.step(j),
-                    self.chain(l, j, start + eps)
-                ));
+                let (chain, more) = self.chain(l, j, start + eps);
+                overlaps.push(Overlap {
+                    timeline: self.timeline(l),
+                    access: if writes {
+                        TimelineAccess::Writes
+                    } else {
+                        TimelineAccess::Reads
+                    },
+                    start,
+                    other: self.step(j),
+                    until: end,
+                    chain,
+                    more,
+                });
             }
         }
-        if !conflicts.is_empty() {
-            let n = conflicts.len();
-            let mut why = conflicts.join(";\n");
-            if n > 1 {
-                why.push_str(&format!(
-                    "\n({n} timelines; the earliest start they allow is {earliest})"
-                ));
-            }
-            return Ok(Err(Reject::Other(why.to_string())));
+        if !overlaps.is_empty() {
+            return Ok(Err(refuse(TimingFlaw::Overlaps { overlaps, earliest })));
         }
         let end = start + duration;
         let mut undo = Vec::new();
