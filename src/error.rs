@@ -344,7 +344,8 @@ impl fmt::Display for Visible<'_> {
         f.write_str(&crate::syntax::visible(&self.0.to_string()))
     }
 }
-// No cause chain: every variant is transparent over a stage error without a `#[source]`.
+// No cause chain: every variant is transparent over a stage error, whose message already says
+// what its `#[source]` (an OS error) says.
 impl std::error::Error for Visible<'_> {}
 
 /// The longest line (bytes) drawn under an error: miette draws whole lines, and panics on a

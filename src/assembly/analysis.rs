@@ -10,7 +10,7 @@
 //!   not block; one it would push into does. Sideways, the parts resting on it block too.
 
 use super::checker::memory_check;
-use super::error::AssemblyError;
+use super::error::{AssemblyError, AssemblyLimit, AssemblyPhase};
 use super::structure::{Body, Structure, to_vec};
 use crate::memory::Meter;
 use crate::scene::Direction;
@@ -64,11 +64,12 @@ impl Relations {
             if Instant::now() > deadline {
                 return Err(AssemblyError::Limit {
                     checks: 0,
-                    limit: format!(
-                        "time_limit = {} s reached while finding the contacts and blockers of {} parts",
-                        structure.settings.time_limit,
-                        structure.len()
-                    ),
+                    limit: AssemblyLimit::Time {
+                        seconds: structure.settings.time_limit,
+                        phase: AssemblyPhase::Relations {
+                            parts: structure.len(),
+                        },
+                    },
                 });
             }
             memory_check(memory, 0)

@@ -16,7 +16,7 @@
 //! removed part's group, not of the whole structure.
 
 use super::analysis::Relations;
-use super::error::AssemblyError;
+use super::error::{AssemblyError, AssemblyLimit, AssemblyPhase};
 use super::physics::{self, Moved};
 use super::structure::Structure;
 use crate::memory::Meter;
@@ -29,10 +29,7 @@ pub fn memory_check(memory: Option<&Meter>, checks: usize) -> Result<(), Assembl
     match memory {
         Some(m) if m.exceeded() => Err(AssemblyError::Limit {
             checks,
-            limit: format!(
-                "the memory limit ({}) was reached (raise `max_memory` in the scene's [planner], in MiB)",
-                m.budget()
-            ),
+            limit: AssemblyLimit::Memory { budget: m.budget() },
         }),
         _ => Ok(()),
     }
@@ -100,10 +97,10 @@ impl<'a> Checker<'a> {
     fn out_of_time(&self) -> AssemblyError {
         AssemblyError::Limit {
             checks: self.checks(),
-            limit: format!(
-                "time_limit = {} s reached",
-                self.structure.settings.time_limit
-            ),
+            limit: AssemblyLimit::Time {
+                seconds: self.structure.settings.time_limit,
+                phase: AssemblyPhase::Search,
+            },
         }
     }
 
@@ -113,7 +110,7 @@ impl<'a> Checker<'a> {
         if self.checks() + groups.len() > max {
             return Err(AssemblyError::Limit {
                 checks: self.checks(),
-                limit: format!("max_checks = {max} reached"),
+                limit: AssemblyLimit::Checks { max },
             });
         }
         self.in_limits()?;

@@ -2,6 +2,7 @@
 //! or the offending parts.
 
 use crate::error::InputError;
+use crate::memory::Budget;
 use crate::scene::{Direction, SceneError};
 use miette::Diagnostic;
 use std::fmt;
@@ -93,10 +94,71 @@ pub enum AssemblyError {
     )]
     Name { name: String },
 
-    /// The planner stopped on one of the scene's limits (`max_checks`, `time_limit`).
+    /// The planner stopped on one of the scene's limits (`max_checks`, `time_limit`,
+    /// `max_memory`) after `checks` stability checks.
     #[error("the assembly planner stopped after {checks} stability checks: {limit}")]
     #[diagnostic(code(aerie::assembly::limit))]
-    Limit { checks: usize, limit: String },
+    Limit { checks: usize, limit: AssemblyLimit },
+}
+
+/// Which of the scene's `[planner]` limits stopped the assembly planner
+/// ([`AssemblyError::Limit`]), with its value.
+#[derive(Clone, Debug, PartialEq, Error)]
+pub enum AssemblyLimit {
+    /// `time_limit` (seconds) passed, in `phase`.
+    #[error("time_limit = {seconds} s reached{phase}")]
+    Time { seconds: f64, phase: AssemblyPhase },
+    /// `max_checks` stability checks are made.
+    #[error("max_checks = {max} reached")]
+    Checks { max: usize },
+    /// The process is over its memory budget (`max_memory`, or the machine's).
+    #[error(
+        "the memory limit ({budget}) was reached (raise `max_memory` in the scene's [planner], in MiB)"
+    )]
+    Memory { budget: Budget },
+}
+
+/// What the assembly planner was doing when its time ran out ([`AssemblyLimit::Time`]).
+#[derive(Clone, Debug, PartialEq)]
+pub enum AssemblyPhase {
+    /// Building the parts' collision shapes.
+    Shapes,
+    /// Splitting part `part`'s mesh (read from `file`) of `triangles` triangles into convex
+    /// pieces (`decompose = true`).
+    Decompose {
+        part: String,
+        file: Option<String>,
+        triangles: usize,
+    },
+    /// Finding the contacts and blockers of the structure's `parts` parts.
+    Relations { parts: usize },
+    /// Searching for the sequence (the stability checks).
+    Search,
+}
+
+/// What follows `time_limit = T s reached`: ` while ...`, nothing for the search.
+impl fmt::Display for AssemblyPhase {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            AssemblyPhase::Shapes => f.write_str(" while building the parts' shapes"),
+            AssemblyPhase::Decompose {
+                part,
+                file,
+                triangles,
+            } => {
+                let file = file.as_ref().map_or(String::new(), |f| format!("{f}, "));
+                write!(
+                    f,
+                    " while splitting part `{part}`'s mesh ({file}{triangles} triangles) into convex pieces"
+                )
+            }
+            AssemblyPhase::Relations { parts } => write!(
+                f,
+                " while finding the contacts and blockers of {parts} parts"
+            ),
+            AssemblyPhase::Search => Ok(()),
+        }
+    }
 }
 
 /// Why the physics engine cannot build a part's shape ([`AssemblyError::Shape`]).

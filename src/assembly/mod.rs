@@ -28,7 +28,7 @@ mod sequence;
 mod structure;
 pub mod xml;
 
-pub use error::{AssemblyError, ShapeProblem, StuckPart, StuckState};
+pub use error::{AssemblyError, AssemblyLimit, AssemblyPhase, ShapeProblem, StuckPart, StuckState};
 pub use sequence::{Action, AssemblyPlan, Operation};
 
 use crate::memory::Meter;

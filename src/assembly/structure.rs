@@ -5,7 +5,7 @@
 //! conversion happens here, once.
 
 use super::contact_shape::contact_shape;
-use super::error::{AssemblyError, ShapeProblem};
+use super::error::{AssemblyError, AssemblyLimit, AssemblyPhase, ShapeProblem};
 use crate::scene::{AssemblySettings, Ground, PartShape, Scene, Unbuilt, decompose, hull};
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
 use parry3d::bounding_volume::Aabb;
@@ -60,10 +60,10 @@ impl Structure {
             if Instant::now() > deadline {
                 return Err(AssemblyError::Limit {
                     checks: 0,
-                    limit: format!(
-                        "time_limit = {} s reached while building the parts' shapes",
-                        scene.assembly.time_limit
-                    ),
+                    limit: AssemblyLimit::Time {
+                        seconds: scene.assembly.time_limit,
+                        phase: AssemblyPhase::Shapes,
+                    },
                 });
             }
             let bad = |problem: ShapeProblem| {
@@ -107,15 +107,14 @@ impl Structure {
                         decompose(&pts, &mesh.triangles, deadline).map_err(|e| match e {
                             Unbuilt::Late => AssemblyError::Limit {
                                 checks: 0,
-                                limit: format!(
-                                    "time_limit = {} s reached while splitting part `{}`'s mesh ({}{} triangles) into convex pieces",
-                                    scene.assembly.time_limit,
-                                    part.name,
-                                    mesh.file
-                                        .as_ref()
-                                        .map_or(String::new(), |f| format!("{}, ", f.display())),
-                                    mesh.triangles.len()
-                                ),
+                                limit: AssemblyLimit::Time {
+                                    seconds: scene.assembly.time_limit,
+                                    phase: AssemblyPhase::Decompose {
+                                        part: part.name.clone(),
+                                        file: mesh.file.as_ref().map(|f| f.display().to_string()),
+                                        triangles: mesh.triangles.len(),
+                                    },
+                                },
                             },
                             Unbuilt::Empty => bad(ShapeProblem::NoConvexPiece),
                         })?

@@ -133,9 +133,7 @@ pub fn interactive(
     session: &mut Session,
     warn: &mut dyn FnMut(ReplWarning),
 ) -> Result<(), ReplError> {
-    looped(session, warn).map_err(|e| ReplError::Terminal {
-        reason: e.to_string(),
-    })
+    looped(session, warn).map_err(|error| ReplError::Terminal { error })
 }
 
 fn looped(session: &mut Session, warn: &mut dyn FnMut(ReplWarning)) -> Result<(), ReadlineError> {
@@ -159,20 +157,20 @@ fn looped(session: &mut Session, warn: &mut dyn FnMut(ReplWarning)) -> Result<()
         rl.bind_sequence(KeyEvent::ctrl(key), Cmd::Noop);
     }
     let mut history = history_path();
-    let unwritable = |h: &std::path::Path, e: ReadlineError| ReplWarning::HistoryUnwritable {
+    let unwritable = |h: &std::path::Path, error: ReadlineError| ReplWarning::HistoryUnwritable {
         path: h.display().to_string(),
-        reason: e.to_string(),
+        error,
     };
     if let Some(h) = &history {
         if let Some(dir) = h.parent() {
             let _ = std::fs::create_dir_all(dir);
         }
         if h.exists()
-            && let Err(e) = rl.load_history(h)
+            && let Err(error) = rl.load_history(h)
         {
             warn(ReplWarning::HistoryUnreadable {
                 path: h.display().to_string(),
-                reason: e.to_string(),
+                error,
             });
         }
         // Entries an older session kept with control characters: pictured, file rewritten.
@@ -190,10 +188,8 @@ fn looped(session: &mut Session, warn: &mut dyn FnMut(ReplWarning)) -> Result<()
     }
     let flag = session.cancel.clone();
     // Outside `readline` the terminal sends SIGINT: it stops a running search.
-    if let Err(e) = ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed)) {
-        warn(ReplWarning::NoInterrupt {
-            reason: e.to_string(),
-        });
+    if let Err(error) = ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed)) {
+        warn(ReplWarning::NoInterrupt { error });
     }
     say!("aerie REPL: `:help` lists the commands, Ctrl-D leaves");
     loop {

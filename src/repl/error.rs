@@ -6,6 +6,7 @@
 //! cannot be written) keep their own codes.
 
 use miette::Diagnostic;
+use rustyline::error::ReadlineError;
 use thiserror::Error;
 
 /// What the REPL refused, why its script could not be read, or that its terminal failed.
@@ -161,7 +162,7 @@ pub enum ReplError {
 
     /// The terminal failed under the interactive session (reading a key or writing the line);
     /// the session ended there.
-    #[error("the terminal failed: {reason}")]
+    #[error("the terminal failed: {error}")]
     #[diagnostic(
         code(aerie::repl::terminal),
         help(
@@ -169,7 +170,10 @@ pub enum ReplError {
               without one: `aerie repl --batch FILE`, or the entries on standard input"
         )
     )]
-    Terminal { reason: String },
+    Terminal {
+        #[source]
+        error: ReadlineError,
+    },
 
     /// A script on standard input longer than the input size limit.
     #[error("standard input: over the input size limit of {max} bytes")]
@@ -182,21 +186,32 @@ pub enum ReplError {
 
 /// What the interactive session could not do and went on without, for its caller to show
 /// (the library prints nothing; `aerie repl` writes each on standard error as it comes).
-#[derive(Debug, Error, Clone, PartialEq, Eq)]
+#[derive(Debug, Error)]
 pub enum ReplWarning {
     /// The history file is there but does not read: the session starts with no history.
-    #[error("cannot read the history {path}: {reason}")]
-    HistoryUnreadable { path: String, reason: String },
+    #[error("cannot read the history {path}: {error}")]
+    HistoryUnreadable {
+        path: String,
+        #[source]
+        error: ReadlineError,
+    },
 
     /// The history file cannot be written: this session's entries are not kept (said once,
     /// at the first entry that could not be written).
-    #[error("cannot write the history {path}: {reason} (this session's entries are not kept)")]
-    HistoryUnwritable { path: String, reason: String },
+    #[error("cannot write the history {path}: {error} (this session's entries are not kept)")]
+    HistoryUnwritable {
+        path: String,
+        #[source]
+        error: ReadlineError,
+    },
 
     /// The Ctrl-C handler could not be installed: Ctrl-C at the prompt still cancels the line,
     /// but it does not stop a running search.
-    #[error("Ctrl-C will not stop a search: {reason}")]
-    NoInterrupt { reason: String },
+    #[error("Ctrl-C will not stop a search: {error}")]
+    NoInterrupt {
+        #[source]
+        error: ctrlc::Error,
+    },
 }
 
 /// Why `:why` has nothing to explain.

@@ -2,7 +2,7 @@
 //! (issue 12); and plans judged by hand: small structures whose preconditions are worked out
 //! on paper, and hand-written plans that replay (`assemble --check`) or do not.
 
-use aerie::assembly::{self, AssemblyError, AssemblyPlan, xml};
+use aerie::assembly::{self, AssemblyError, AssemblyLimit, AssemblyPhase, AssemblyPlan, xml};
 use aerie::scene;
 use std::collections::BTreeMap;
 
@@ -204,7 +204,19 @@ fn the_time_limit_bounds_reading_meshes_and_planning() {
     // Planning with the limit spent stops with the limit error, not a plan.
     let mut s = parse(&cube("a", 0.1, [0.0, 0.0, 0.05])).unwrap();
     s.assembly.time_limit = 1e-9;
-    let e = assembly::plan(&s).unwrap_err().to_string();
+    let e = assembly::plan(&s).unwrap_err();
+    let AssemblyError::Limit {
+        checks: 0,
+        limit:
+            AssemblyLimit::Time {
+                seconds: 1e-9,
+                phase: AssemblyPhase::Shapes,
+            },
+    } = &e
+    else {
+        panic!("{e:?}");
+    };
+    let e = e.to_string();
     assert!(
         e.ends_with("time_limit = 0.000000001 s reached while building the parts' shapes"),
         "{e}"
@@ -262,8 +274,27 @@ fn a_large_mesh_split_into_convex_pieces_obeys_the_time_limit() {
     s.assembly.time_limit = 0.01;
     s.time_spent = std::time::Duration::ZERO;
     let e = assembly::plan(&s).unwrap_err();
-    assert!(matches!(e, AssemblyError::Limit { checks: 0, .. }), "{e}");
     let file = dir.path().join("ring.stl");
+    let AssemblyError::Limit {
+        checks: 0,
+        limit:
+            AssemblyLimit::Time {
+                phase:
+                    AssemblyPhase::Decompose {
+                        part,
+                        file: Some(read),
+                        triangles: 160_000,
+                    },
+                ..
+            },
+    } = &e
+    else {
+        panic!("{e:?}");
+    };
+    assert_eq!(
+        (part.as_str(), read.as_str()),
+        ("ring", &*file.display().to_string())
+    );
     assert_eq!(
         e.to_string(),
         format!(

@@ -1,7 +1,7 @@
 //! The assembly planner against real rapier3d/parry3d physics: small scenes whose outcome a
 //! builder can predict, and every plan found is replayed (as `aerie assemble --check` does).
 
-use aerie::assembly::{self, AssemblyError, AssemblyPlan, StuckPart};
+use aerie::assembly::{self, AssemblyError, AssemblyLimit, AssemblyPlan, StuckPart};
 use aerie::scene::{self, Direction};
 
 fn scene_of(text: &str) -> scene::Scene {
@@ -291,7 +291,16 @@ fn overlapping_parts_are_a_design_error() {
 #[test]
 fn the_search_obeys_its_check_limit() {
     let e = fails(&format!("[planner]\nmax_checks = 1\n{STACK}"));
-    assert!(matches!(e, AssemblyError::Limit { .. }), "{e}");
+    assert!(
+        matches!(
+            e,
+            AssemblyError::Limit {
+                limit: AssemblyLimit::Checks { max: 1 },
+                ..
+            }
+        ),
+        "{e:?}"
+    );
     assert!(e.to_string().contains("max_checks = 1 reached"), "{e}");
 }
 
