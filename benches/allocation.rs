@@ -10,7 +10,10 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
 fn problem(name: &str, uavs: usize) -> Scene {
-    let path = format!("{}/problems/{name}/scene.toml", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/../problems/{name}/scene.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
     let s = scene::load_mission(path.as_ref()).expect("a mission scene");
     s.with_fleet(uavs).expect("a fleet")
 }

@@ -10,7 +10,10 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 
 fn read(name: &str) -> (String, String) {
-    let path = format!("{}/problems/{name}/scene.toml", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/../problems/{name}/scene.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
     let text = std::fs::read_to_string(&path).expect("scene file");
     (name.to_string(), text)
 }

@@ -29,7 +29,10 @@ battery_swap = 30.0
 ";
 
 fn scene_text(name: &str) -> String {
-    let path = format!("{}/problems/{name}/scene.toml", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/../problems/{name}/scene.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
     std::fs::read_to_string(path).expect("scene file")
 }
 

@@ -40,7 +40,11 @@ pub fn delivery_problem(trucks: usize, packages: usize) -> String {
 }
 
 fn bench(c: &mut Criterion) {
-    let dsrc = Source::read("domains/delivery.jshop").expect("run from the crate root");
+    let dsrc = Source::read(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../domains/delivery.jshop"
+    ))
+    .expect("domains/delivery.jshop");
     let psrc = Source::new("delivery-scaled", delivery_problem(100, 1000));
     let clean = Domain::parse(&dsrc).unwrap();
     let clean_problem = Problem::parse(&psrc, &clean).unwrap();

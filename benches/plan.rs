@@ -11,7 +11,7 @@ use aerie::htn::{Domain, Planner, Problem};
 use aerie::syntax::Source;
 use criterion::{BenchmarkId, Criterion, criterion_group};
 use std::fmt::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
 
@@ -134,13 +134,13 @@ fn conformance(c: &mut Criterion) {
         g.bench_function(name, |b| b.iter(|| plan_text(&d, &p)));
     }
     g.finish();
-    let bin = env!("CARGO_BIN_EXE_aerie");
+    let bin = aerie_binary();
     let mut g = c.benchmark_group("process");
     g.sample_size(20);
     for &(name, dom, prob) in EXAMPLES {
         g.bench_function(name, |b| {
             b.iter(|| {
-                let out = Command::new(bin)
+                let out = Command::new(&bin)
                     .arg("plan")
                     .arg(dir.join(dom))
                     .arg(dir.join(prob))
@@ -152,6 +152,34 @@ fn conformance(c: &mut Criterion) {
         });
     }
     g.finish();
+}
+
+/// The `aerie` binary that `process/*` runs, built first as `cargo build --release --bin aerie`
+/// does, into the target folder of this benchmark (`target/release/deps/plan-HASH`): Cargo builds
+/// the binaries of a crate for its own benchmarks only, and these are the workspace's other crate.
+fn aerie_binary() -> PathBuf {
+    let exe = std::env::current_exe().expect("the benchmark's path");
+    let release = exe
+        .parent()
+        .and_then(Path::parent)
+        .expect("in target/release/deps");
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let status = Command::new(cargo)
+        .args([
+            "build",
+            "--release",
+            "--quiet",
+            "--bin",
+            "aerie",
+            "--manifest-path",
+        ])
+        .arg(support::root().join("Cargo.toml"))
+        .arg("--target-dir")
+        .arg(release.parent().expect("a target folder"))
+        .status()
+        .expect("cargo runs");
+    assert!(status.success(), "cargo build --release --bin aerie failed");
+    release.join("aerie")
 }
 
 fn scaled(c: &mut Criterion) {

@@ -20,7 +20,11 @@ mod uav_assembly_support;
 use uav_assembly_support::layered_problem;
 
 fn group(c: &mut Criterion, name: &str, psrc: &Source, samples: usize) {
-    let dsrc = Source::read("domains/uav_assembly.jshop").expect("run from the crate root");
+    let dsrc = Source::read(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../domains/uav_assembly.jshop"
+    ))
+    .expect("domains/uav_assembly.jshop");
     let clean = Domain::parse(&dsrc).unwrap();
     let clean_problem = Problem::parse(psrc, &clean).unwrap();
     let (timed, m) = domain(&dsrc, true).unwrap();
@@ -46,7 +50,11 @@ fn group(c: &mut Criterion, name: &str, psrc: &Source, samples: usize) {
 }
 
 fn bench(c: &mut Criterion) {
-    let arcas11 = Source::read("tests/fixtures/uav_assembly/arcas11_paper.jshop").unwrap();
+    let arcas11 = Source::read(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../tests/fixtures/uav_assembly/arcas11_paper.jshop"
+    ))
+    .unwrap();
     group(c, "arcas11 paper allocation", &arcas11, 100);
     let layered = Source::new("layered", layered_problem(300, 16));
     group(c, "layered 300 parts 16 UAVs", &layered, 10);

@@ -13,9 +13,7 @@ pub fn conformance() -> Option<Vec<PathBuf>> {
 /// The folder of the JSHOP2 examples, `../shared/conformance/jshop2` (skipped without it, as
 /// [`super::shared::require`] says; the benchmarks use it too).
 pub fn conformance_dir() -> Option<PathBuf> {
-    super::shared::require(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/conformance/jshop2"),
-    )
+    super::shared::require(super::root().join("../shared/conformance/jshop2"))
 }
 
 /// The `.jshop` domains and problems of `../shared/benchmarks/ipc2002/*/`.
@@ -36,7 +34,7 @@ fn is_jshop(p: &Path) -> bool {
 /// The files under `dir` (relative to the crate root) that `keep` selects, sorted; `None` (with
 /// a message) when the folder is absent.
 fn files(dir: &str, keep: impl Fn(&Path) -> bool) -> Option<Vec<PathBuf>> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join(dir);
+    let root = super::root().join(dir);
     if dir.starts_with("../shared") {
         super::shared::require(&root)?;
     } else if !root.is_dir() {

@@ -7,9 +7,7 @@ use std::path::{Path, PathBuf};
 
 /// `../shared/benchmarks/ipc2002`, or `None` (with a message) when it is absent.
 pub fn corpus() -> Option<PathBuf> {
-    super::shared::require(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/benchmarks/ipc2002"),
-    )
+    super::shared::require(super::root().join("../shared/benchmarks/ipc2002"))
 }
 
 /// Plans `folder/stem.jshop` with `folder/domain.jshop`; returns the problem, for printing.

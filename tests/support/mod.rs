@@ -12,3 +12,17 @@ pub mod ipc2002;
 pub mod shared;
 pub mod svg;
 pub mod uav_assembly;
+
+use std::path::Path;
+
+/// The repository's root, where `problems/`, `tests/` and `../shared` are found from: the
+/// manifest's folder, or its parent for the benchmarks' crate (`benches/Cargo.toml`), which
+/// includes these helpers too.
+pub fn root() -> &'static Path {
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    if env!("CARGO_PKG_NAME") == "aerie-bench" {
+        manifest.parent().expect("benches/ is in the repository")
+    } else {
+        manifest
+    }
+}
