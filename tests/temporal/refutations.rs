@@ -6,11 +6,10 @@
 //! of 1e-9 and within it), a step that reads a timeline before its writer has ended, a wrong
 //! duration.
 
-use aerie::htn::{Alternative, Deviation, Disproof, Planner, Reject};
-use aerie::syntax::Source;
-use aerie::temporal::validate::{
-    Files, Invalid, Mode, PlanFlaw, TimelineAccess, TimelineOf, TimingFlaw, Verdict, run,
-};
+use crate::validate::check_in;
+use aerie::htn::{Alternative, Deviation, Disproof, Reject};
+use aerie::temporal::validate::{Invalid, Mode, PlanFlaw, TimelineAccess, TimelineOf, TimingFlaw};
+use std::path::Path;
 
 const DOMAIN: &str = "domains/delivery.jshop";
 const PROBLEM: &str = "problems/delivery.jshop";
@@ -61,31 +60,12 @@ fn validate(options: &[&str], plan: &str) -> (i32, String) {
     (out.status.code().unwrap(), stdout)
 }
 
-/// The library's verdict on the first plan of `plan` (with `--mtp`: `mtp`).
-fn verdict(plan: &str, mtp: bool, mode: Mode) -> Verdict {
-    let (d, p) = (
-        Source::read(std::path::Path::new(DOMAIN)).unwrap(),
-        Source::read(std::path::Path::new(PROBLEM)).unwrap(),
-    );
-    let plan = Source::new("plan.txt", plan);
-    let files = Files {
-        domain: &d,
-        problem: &p,
-        plan: &plan,
-        mtp,
-        part: 0,
-        mode,
-    };
-    run(&files, |_: &mut Planner<'_>| {})
-        .unwrap_or_else(|e| panic!("{}", e.render()))
-        .verdicts
-        .remove(0)
-}
-
+/// The library's refutation of the first plan of `plan` (with `--mtp`: `mtp`).
 fn invalid(plan: &str, mtp: bool, mode: Mode) -> Invalid {
-    match verdict(plan, mtp, mode) {
-        Verdict::Invalid(e) => e,
-        v => panic!("not refuted: {v:?}"),
+    let (d, p) = (Path::new(DOMAIN), Path::new(PROBLEM));
+    match check_in(d, p, plan, mtp, mode).remove(0) {
+        Err(e) => e,
+        Ok(v) => panic!("not refuted: {v:?}"),
     }
 }
 

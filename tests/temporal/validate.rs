@@ -35,7 +35,7 @@ fn check(domain: &Path, problem: &Path, plan: &str, mtp: bool) -> Vec<Result<Val
     check_in(domain, problem, plan, mtp, Mode::Verify)
 }
 
-fn check_in(
+pub(crate) fn check_in(
     domain: &Path,
     problem: &Path,
     plan: &str,
