@@ -165,6 +165,8 @@ fn a_large_fleets_summaries_list_ten_uavs() {
         &"allocate",
         &"--uavs",
         &"1000",
+        &"--steps",
+        &"2000",
         &"--no-progress",
         &"-o",
         &json,
