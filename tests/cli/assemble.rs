@@ -73,13 +73,13 @@ fn assemble_stops_at_the_scenes_memory_limit_with_the_limit_code() {
             )
         })
         .collect();
-    let scene = crate::run::write(
+    let scene = super::run::write(
         dir.path(),
         "layer.toml",
         format!("[planner]\nmax_memory = 1\n{cubes}"),
     );
-    let out = crate::run::aerie(&[&"assemble", &scene]);
-    crate::run::fails(
+    let out = super::run::aerie(&[&"assemble", &scene]);
+    super::run::fails(
         &out,
         4,
         &[
@@ -99,14 +99,14 @@ fn a_mesh_still_being_read_at_the_time_limit_exits_with_the_limit_code() {
     let dir = tempfile::tempdir().unwrap();
     let mut obj = "v 0 0 0\n".repeat(400_000);
     obj.push_str("v 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 400001 400002\nf 1 400002 400003\n");
-    crate::run::write(dir.path(), "big.obj", obj);
-    let scene = crate::run::write(
+    super::run::write(dir.path(), "big.obj", obj);
+    let scene = super::run::write(
         dir.path(),
         "s.toml",
         "[planner]\ntime_limit = 0.001\n[[part]]\nname = \"big\"\nshape = { mesh = { file = \"big.obj\" } }\nposition = [0.0, 0.0, 0.5]\n",
     );
-    let out = crate::run::aerie(&[&"assemble", &scene]);
-    crate::run::fails(
+    let out = super::run::aerie(&[&"assemble", &scene]);
+    super::run::fails(
         &out,
         4,
         &[

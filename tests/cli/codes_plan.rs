@@ -2,7 +2,7 @@
 //! real input through the binary: its code, its message and the file:line:column it points at
 //! (tests/files/codes.rs checks that every code of `src/` has such a test).
 
-use crate::run::{Arg, aerie, fails, write};
+use super::run::{Arg, aerie, fails, write};
 use std::process::Output;
 
 /// `aerie plan d.jshop p.jshop` for the domain and a problem of `task`, in a fresh folder.
@@ -164,12 +164,12 @@ fn a_deep_stack_that_cannot_be_reserved_is_an_error() {
     // Under 600 MiB of address space, the 1 GiB stack of the planning thread cannot be
     // reserved: each command that plans on it says so, with its code and help.
     let (d, p) = (
-        crate::run::root("domains/delivery.jshop"),
-        crate::run::root("problems/delivery.jshop"),
+        super::run::root("domains/delivery.jshop"),
+        super::run::root("problems/delivery.jshop"),
     );
     let runs: [&[Arg]; 2] = [&[&"plan", &d, &p], &[&"repl", &d, &p]];
     for args in runs {
-        let out = crate::run::under(600 * 1024, args).output().unwrap();
+        let out = super::run::under(600 * 1024, args).output().unwrap();
         fails(
             &out,
             1,
@@ -178,7 +178,7 @@ fn a_deep_stack_that_cannot_be_reserved_is_an_error() {
     }
     let dir = tempfile::tempdir().unwrap();
     let plan = write(dir.path(), "plan.txt", "(!drive-truck t1 a b)\n");
-    let out = crate::run::under(600 * 1024, &[&"validate", &d, &p, &plan])
+    let out = super::run::under(600 * 1024, &[&"validate", &d, &p, &plan])
         .output()
         .unwrap();
     fails(&out, 1, &["aerie::htn::thread_spawn", "validation thread"]);

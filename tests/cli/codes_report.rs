@@ -2,7 +2,7 @@
 //! does not fit the scene, and each way the report's own reading of schedule.json, gantt.svg
 //! and problem.jshop fails, exits 1 with its code, the file and the offending item.
 
-use crate::run::{self, fails};
+use super::run::{self, fails};
 use serde_json::{Value, json};
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;

@@ -3,7 +3,7 @@
 //! message and the file:line:column it points at (tests/files/codes.rs checks that every code
 //! of `src/` has such a test).
 
-use crate::run::{Arg, aerie, fails, write};
+use super::run::{Arg, aerie, fails, write};
 use std::process::Output;
 
 /// A mission scene of two stacked boxes and one UAV; the tests edit it.

@@ -3,7 +3,7 @@
 //! the file:line:column where the file has one (tests/files/codes.rs checks that every code of
 //! `src/` has such a test).
 
-use crate::run::{aerie, fails, says, write};
+use super::run::{aerie, fails, says, write};
 use std::process::Output;
 
 /// `out` failed with exit 1, its stderr holding the code (the first needle) and, read as one

@@ -1,7 +1,7 @@
 //! The exit-code table of the README ("Exit codes"), one test per row: every subcommand the row
 //! names returns that code in the situation it names.
 
-use crate::run::{self, ROOT, write};
+use super::run::{self, ROOT, write};
 use std::path::Path;
 
 const DOMAIN: &str = "domains/delivery.jshop";

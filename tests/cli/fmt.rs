@@ -1,7 +1,7 @@
 //! `aerie fmt`: several files, `--check`, `--write` (atomic, permissions kept), broken files
 //! left alone.
 
-use crate::run::no_temporary_files;
+use super::run::no_temporary_files;
 use assert_cmd::Command;
 use predicates::str::contains;
 use std::path::{Path, PathBuf};

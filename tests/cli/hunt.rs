@@ -1,8 +1,8 @@
 //! The bad-input hunt of issue 16 (about 120 inputs across the subcommands, README "Bad
 //! input"): each input that did not get a clean answer, kept as a test. Every run is under the
-//! 4 GB address-space limit of [`crate::run`].
+//! 4 GB address-space limit of [`super::run`].
 
-use crate::run::{aerie, fails, mkfifo, no_temporary_files, root, write};
+use super::run::{aerie, fails, mkfifo, no_temporary_files, root, write};
 use std::io::Read;
 use std::os::unix::fs::FileTypeExt;
 

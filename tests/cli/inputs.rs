@@ -4,7 +4,7 @@
 //! JSHOP2 reader's `aerie::syntax::*`); a UTF-8 BOM is skipped and CR-only or CRLF line ends
 //! count as line ends, the error drawn on its own line.
 
-use crate::run::{Arg, aerie, aerie_with, fails, write};
+use super::run::{Arg, aerie, aerie_with, fails, write};
 use std::os::unix::fs::symlink;
 use std::path::Path;
 
@@ -13,7 +13,7 @@ fn readers(dir: &Path) -> Vec<(&'static str, Vec<String>)> {
     let scene = write(
         dir,
         "s.toml",
-        std::fs::read(crate::run::root("problems/arcas11/scene.toml")).unwrap(),
+        std::fs::read(super::run::root("problems/arcas11/scene.toml")).unwrap(),
     );
     let out = |name: &str| dir.join(name).display().to_string();
     vec![

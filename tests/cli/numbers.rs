@@ -2,7 +2,7 @@
 //! value out of range, negative, NaN, infinite or absurd is a bad command line (exit 2) naming
 //! the option and the range, before any work; a limit of 0 is a limit, not "none".
 
-use crate::run;
+use super::run;
 
 const DOMAIN: &str = "domains/delivery.jshop";
 const PROBLEM: &str = "problems/delivery.jshop";

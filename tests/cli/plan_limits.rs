@@ -2,13 +2,13 @@
 //! (`ulimit -v`) and a time-out: a hang or a runaway allocation fails as such; each case ends
 //! with its message and exit code 4 (`Exit::Limit`).
 
-use crate::run::{Arg, MEMORY_KIB, aerie, fails, under, write};
+use super::run::{Arg, MEMORY_KIB, aerie, fails, under, write};
 use std::io::{BufRead, BufReader};
 use std::process::{Output, Stdio};
 use std::time::{Duration, Instant};
 
 /// `aerie plan DOMAIN PROBLEM EXTRA...` (the files written into a fresh folder) under the
-/// limits of [`crate::run::aerie`].
+/// limits of [`super::run::aerie`].
 fn plan(domain: &str, problem: &str, extra: &[&str]) -> Output {
     let dir = tempfile::tempdir().unwrap();
     let (d, p) = (

@@ -3,7 +3,7 @@
 //! JSHOP2 text and in JSON, and by `aerie gantt`; one level deeper, `aerie plan` refuses to
 //! write the step (`aerie::htn::step_too_deep`) rather than a plan no reader takes.
 
-use crate::run::{aerie, fails, write};
+use super::run::{aerie, fails, write};
 use aerie::syntax::MAX_TERM_DEPTH;
 use std::path::{Path, PathBuf};
 

@@ -1,9 +1,9 @@
 //! Data safety and inputs (issue 16): no output goes over an input (also through links), two
 //! outputs of one command never share a file, nothing is written unless the whole command
 //! succeeded; inputs are regular files under the size limit, each refusal naming the path.
-//! Every run is under the 4 GB address-space limit of [`crate::run`].
+//! Every run is under the 4 GB address-space limit of [`super::run`].
 
-use crate::run::{aerie, aerie_with, fails, mkfifo, no_temporary_files, root, write};
+use super::run::{aerie, aerie_with, fails, mkfifo, no_temporary_files, root, write};
 use std::os::unix::fs::symlink;
 use std::path::{Path, PathBuf};
 

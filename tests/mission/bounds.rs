@@ -6,7 +6,7 @@
 //! force's optimum. On arcas11 and tower30, random missions and the list schedule keep the
 //! same property.
 
-use super::support::candidates::{self, Rng};
+use crate::support::candidates::{self, Rng};
 use aerie::allocation::bounds::{Carriers, Tables};
 use aerie::allocation::timing::{self, Timeline};
 use aerie::allocation::{Candidate, Model, exact};

@@ -3,7 +3,7 @@
 //! script's exit code is 1); a script that cannot be read is an error on standard error naming
 //! it, with the exit code of unreadable input (1), before any entry runs.
 
-use crate::batch::outputs;
+use super::batch::outputs;
 use assert_cmd::Command;
 use std::path::Path;
 

@@ -7,8 +7,8 @@
 //! Skipped, with a message, where no Chromium is installed; under CI (`CI` set) a missing
 //! browser fails the test instead (`.ci/run` installs it).
 
-use crate::chromium::Chromium;
-use crate::{arcas11, write_mission};
+use super::chromium::Chromium;
+use super::{arcas11, write_mission};
 use aerie::temporal::Schedule;
 use serde_json::Value;
 use std::path::PathBuf;

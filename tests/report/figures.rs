@@ -2,8 +2,8 @@
 //! holding what the mission says (every location numbered, each UAV's legs, every part, one
 //! frame per level); escaped names; the same bytes every time; a 91-part, 8-UAV mission.
 
+use super::{arcas11, report_file};
 use crate::support::svg::{attr, count, outline};
-use crate::{arcas11, report_file};
 use aerie::report::{Colouring, ReportOptions, structure};
 use std::collections::HashSet;
 

@@ -2,7 +2,7 @@
 //! mission drew, and a clear error naming the file and the item for a folder that is not a
 //! mission's, a file missing or malformed, or a scene that is not the mission's.
 
-use crate::{arcas11, write_mission};
+use super::{arcas11, write_mission};
 use aerie::report::{ReportError, read};
 use miette::Diagnostic;
 

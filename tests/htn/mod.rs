@@ -3,9 +3,6 @@
 //! enumeration order goes into `tests/domains/FEATURE/` instead (each is its own test in the
 //! `files` binary).
 
-#[path = "../support/mod.rs"]
-mod support;
-
 mod deep;
 mod errors;
 mod fuzz;

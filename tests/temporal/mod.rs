@@ -1,9 +1,6 @@
 //! Multi-Timeline Preprocessing, timed plans, plan validation and the Gantt chart
 //! (`aerie::temporal`, `aerie::report`), and the ARCAS mission domain planned with them.
 
-#[path = "../support/mod.rs"]
-mod support;
-
 mod exclusive;
 mod fuzz;
 mod gantt;

@@ -2,9 +2,6 @@
 //! printing that round-trips. A new reader test goes into one of these modules; a new fixture
 //! file into `tests/fixtures/` (each is its own test in the `files` binary).
 
-#[path = "../support/mod.rs"]
-mod support;
-
 mod corpus;
 mod diagnostics;
 mod format;

@@ -3,9 +3,6 @@
 //! parsed as XML and checked against the mission's data; the page driven in headless Chromium;
 //! a mission's folder read back, and what reading a broken one says; `aerie report`.
 
-#[path = "../support/mod.rs"]
-mod support;
-
 mod browser;
 mod chromium;
 mod cli;

@@ -1,8 +1,5 @@
 //! The `aerie` binary, one module per subcommand: arguments, output and exit codes.
 
-#[path = "../support/mod.rs"]
-mod support;
-
 mod allocate;
 mod assemble;
 mod check;

@@ -4,9 +4,6 @@
 //! `problems/` with 2, 4, 6 and 8 UAVs (checked from schedule.json), the six files, `aerie
 //! validate` on them, the Gantt chart of Fig. 3, determinism and infeasible missions.
 
-#[path = "../support/mod.rs"]
-mod support;
-
 mod bounds;
 mod cli;
 mod exact;
@@ -14,6 +11,7 @@ mod optimise;
 mod pipeline;
 mod problem;
 
+use crate::support;
 use aerie::mission::{self, Allocator, Mission, MissionOptions};
 use aerie::scene::Scene;
 

@@ -1,9 +1,6 @@
 //! The REPL: batch scripts and standard input (`batch`) and a real terminal (`pty`). Golden
 //! scripts (`tests/repl/*.repl`) are each their own test in the `files` binary.
 
-#[path = "../support/mod.rs"]
-mod support;
-
 mod batch;
 mod codes;
 mod fuzz;
