@@ -6,5 +6,6 @@ mod fuzz;
 mod gantt;
 mod mtp;
 mod plan;
+mod refutations;
 mod uav_assembly;
 mod validate;
