@@ -6,7 +6,7 @@
 //! of 1e-9 and within it), a step that reads a timeline before its writer has ended, a wrong
 //! duration.
 
-use crate::validate::check_in;
+use super::validate::check_in;
 use aerie::htn::{Alternative, Deviation, Disproof, Reject};
 use aerie::temporal::validate::{Invalid, Mode, PlanFlaw, TimelineAccess, TimelineOf, TimingFlaw};
 use std::path::Path;
