@@ -145,7 +145,7 @@ fn allocate_replays_an_assembly_plan_edited_by_hand() {
         .get_output()
         .stderr
         .clone();
-    crate::run::says(
+    super::run::says(
         &String::from_utf8_lossy(&out),
         &[
             "aerie::allocation::plan_does_not_stand",
