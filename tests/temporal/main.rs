@@ -10,5 +10,6 @@ mod gantt;
 mod mtp;
 mod plan;
 mod refutations;
+mod schedule;
 mod uav_assembly;
 mod validate;
