@@ -9,6 +9,7 @@ mod fuzz;
 mod gantt;
 mod mtp;
 mod plan;
+mod plan_files;
 mod refutations;
 mod schedule;
 mod uav_assembly;

@@ -21,21 +21,23 @@
 
 use super::mtp;
 use crate::htn::{
-    Domain, Expected, Follow, Limit, Miss, Plan, PlanError, Planner, Problem, Replayed, Sym,
-    TaskTree, Term, Verification, blocked_task, java_double,
+    Domain, Expected, Follow, Limit, Miss, Plan, PlanError, Planner, Problem, Replayed, Sym, Term,
+    Verification, blocked_task, java_double,
 };
-use crate::syntax::ast::Span;
-use crate::syntax::{Diagnostic, Diagnostics, Source, ast, parse_problem};
-use std::collections::{HashMap, HashSet};
+use crate::syntax::{Diagnostic, Diagnostics, Source};
 
 mod flaw;
 pub mod read;
+mod setup;
+mod steps;
 mod timeline;
 
 pub use flaw::{
     NumberedStep, Overlap, PlanFlaw, Refused, TimelineAccess, TimelineOf, TimingFlaw, Wait,
 };
 pub use read::{ArgumentProblem, Format, PlanFileError, PlanLine, PlanText, read_any, read_plans};
+use setup::{Setup, setup};
+pub use steps::{GroundStep, plan_steps};
 use timeline::{AnyOrder, InOrder, Rule, Timing};
 
 /// How thoroughly to check.
@@ -107,114 +109,6 @@ pub struct Files<'a> {
     pub mode: Mode,
 }
 
-/// A plan step read: its operator and arguments.
-pub type GroundStep = (Sym, Box<[Term]>);
-
-/// JSHOP2 prints an unbound operator argument as `VAR<n>`; read it back as a variable. Also
-/// returns where, in `step`, each `VAR` that became `?var` was.
-fn unprint_vars(step: &str) -> (String, Vec<usize>) {
-    let mut out = String::with_capacity(step.len());
-    let mut replaced = Vec::new();
-    let mut rest = step;
-    while let Some(i) = rest.find("VAR") {
-        let boundary = i == 0 || rest[..i].ends_with([' ', '(']);
-        let digits = rest[i + 3..]
-            .chars()
-            .take_while(char::is_ascii_digit)
-            .count();
-        let after = rest[i + 3 + digits..].chars().next();
-        out.push_str(&rest[..i]);
-        if boundary && digits > 0 && matches!(after, None | Some(' ' | ')')) {
-            replaced.push(step.len() - rest.len() + i);
-            out.push_str("?var");
-        } else {
-            out.push_str("VAR");
-        }
-        rest = &rest[i + 3..];
-    }
-    out.push_str(rest);
-    (out, replaced)
-}
-
-/// The offset where each line of `text` starts, lines as [`str::lines`] counts them.
-fn line_starts(text: &str) -> Vec<usize> {
-    let mut starts = vec![0];
-    starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
-    starts
-}
-
-/// The plan's steps as ground tasks of `domain`, read with the syntax module from a problem
-/// text made of them (every diagnostic is moved back onto the plan file, `plan`, so it shows the
-/// user's line and column), and the problem lowered with them: its symbols name the plan's
-/// constants too (the problem's own parts first, numbered as in `Problem::parse`, then a last
-/// part holding the plan's steps).
-pub fn plan_steps(
-    plan: &Source,
-    steps: &[PlanLine],
-    problem: &ast::ProblemAst,
-    domain: &Domain,
-) -> Result<(Problem, Vec<GroundStep>), Diagnostics> {
-    let mut text = format!("(defproblem validate {} nil (", problem.domain.name);
-    let starts = line_starts(&plan.text);
-    // (offset in `text`, offset in the plan file) where each piece of a step starts.
-    let mut origins: Vec<(usize, usize)> = Vec::new();
-    for s in steps {
-        let line_start = starts.get(s.line - 1).copied().unwrap_or(plan.text.len());
-        let raw = plan.text[line_start..].lines().next().unwrap_or("");
-        let at = line_start + raw.find(s.text.as_str()).unwrap_or(0);
-        text.push('\n');
-        origins.push((text.len(), at));
-        let (step, replaced) = unprint_vars(&s.text);
-        for r in replaced {
-            // `VAR` became `?var`: what follows is one byte further in the text.
-            origins.push((text.len() + r + 4, at + r + 3));
-        }
-        text.push_str(&step);
-    }
-    text.push_str("))");
-    let header = text.find('\n').unwrap_or(text.len());
-    let to_plan = |span: Span| {
-        let one = |off: usize| match origins.iter().rev().find(|&&(t, _)| t <= off) {
-            Some(&(t, p)) => p + (off - t),
-            None => origins.first().map_or(0, |&(_, p)| p),
-        };
-        Span::new(one(span.start), one(span.end.max(span.start)))
-    };
-    let onto_plan = |mut d: Diagnostic| {
-        for l in &mut d.labels {
-            l.span = if l.span.start < header {
-                Span::new(0, 0)
-            } else {
-                to_plan(l.span)
-            };
-        }
-        d
-    };
-    let src = Source::new(plan.name.clone(), text);
-    let parsed = parse_problem(&src).map_err(|d| {
-        Diagnostics::new(plan.clone(), d.items.into_iter().map(onto_plan).collect())
-    })?;
-    let mut p = problem.clone();
-    let mut steps = parsed.pairs[0].clone();
-    steps.state.clear();
-    p.pairs.push(steps);
-    let mut lowered = Problem::lower(&p, domain).map_err(|e| {
-        let d = e.diagnostic(Some(domain.names()), "this step");
-        Diagnostics::new(plan.clone(), vec![onto_plan(d)])
-    })?;
-    let mut out = Vec::new();
-    let last = lowered.parts.pop().expect("the plan's part");
-    flat(&last.tasks, &mut out);
-    Ok((lowered, out))
-}
-
-fn flat(t: &TaskTree, out: &mut Vec<GroundStep>) {
-    match t {
-        TaskTree::Task(p) => out.push((p.name, p.args.clone())),
-        TaskTree::List { items, .. } => items.iter().for_each(|i| flat(i, out)),
-    }
-}
-
 /// The start and duration of a timed step (SHOP2's convention), given whether its operator is
 /// internal.
 fn times_of(internal: bool, args: &[Term]) -> Option<(f64, f64)> {
@@ -224,155 +118,8 @@ fn times_of(internal: bool, args: &[Term]) -> Option<(f64, f64)> {
     }
 }
 
-/// What [`run`] knows about the domain.
-struct Setup<'s> {
-    ast: ast::DomainAst,
-    domain: Domain,
-    problem: Problem,
-    problem_ast: ast::ProblemAst,
-    /// `mtp`: the timed operators of the clean domain (their plan steps carry two times more).
-    mtp_timed: Option<HashSet<Sym>>,
-    /// The plans are checked as `aerie plan --mtp` makes them (asked, or recognised).
-    mtp: bool,
-    /// The timelines are checked (`mtp`, or a domain that declares them).
-    timelines: bool,
-    internal: HashSet<Sym>,
-    files: &'s Files<'s>,
-}
-
 fn bad(file: &Source, code: &'static str, message: String) -> Diagnostics {
     Diagnostics::new(file.clone(), vec![Diagnostic::error(code, message)])
-}
-
-/// Why `file` is not a plan file, at its place in the file when it has one.
-fn not_a_plan_file(file: &Source, e: &PlanFileError) -> Diagnostics {
-    let (code, help) = match e {
-        PlanFileError::NotJson(_) => (
-            "aerie::validate::not_json",
-            "a plan file that starts with `{` is the JSON of `aerie plan --format json`",
-        ),
-        PlanFileError::PlansNotList => (
-            "aerie::validate::bad_plan",
-            "`plans` lists plan objects: `{\"plans\": [{\"steps\": [...]}]}`",
-        ),
-        PlanFileError::NoSteps { .. } => (
-            "aerie::validate::no_steps",
-            "a plan object lists its steps: `{\"steps\": [{\"operator\": \"!op\", \"args\": [...]}]}`",
-        ),
-        PlanFileError::BadPart { .. } => (
-            "aerie::validate::bad_part",
-            "`part` is the problem part the plan solves, from 1 (or leave it out: --part)",
-        ),
-        PlanFileError::NoOperator { .. } => (
-            "aerie::validate::no_operator",
-            "each step names its primitive task: `\"operator\": \"!op\"`",
-        ),
-        PlanFileError::ArgsNotList { .. } => (
-            "aerie::validate::bad_args",
-            "a step's `args` is a list of its arguments: `\"args\": [\"t1\", 2.0]`",
-        ),
-        PlanFileError::BadArgument { .. } => (
-            "aerie::validate::bad_argument",
-            "an argument is a JSHOP2 term as `aerie plan --format json` writes it: a number, a symbol as a string, a list as an array, a dotted list as `{\"list\": [...], \"tail\": t}`",
-        ),
-        PlanFileError::NotTimed { .. } => (
-            "aerie::validate::not_timed",
-            "a file whose first step line is timed is a timed plan (`aerie plan --format timed`): every step line is `START: (action args) [DURATION]`, `;` starts a comment",
-        ),
-    };
-    let mut d = Diagnostic::error(code, format!("{}: {e}", file.name)).with_help(help);
-    if let Some(at) = e.span() {
-        let len = file.text.len();
-        let start = at.start.min(len);
-        d = d.with_label(Span::new(start, at.end.clamp(start, len)), "here");
-    }
-    Diagnostics::new(file.clone(), vec![d])
-}
-
-fn setup<'s>(files: &'s Files<'s>) -> Result<Setup<'s>, Diagnostics> {
-    let ast = crate::syntax::parse_domain(files.domain)?;
-    let declared = mtp::declares(&ast);
-    let domain = Domain::parse(files.domain)?;
-    let problem_ast = parse_problem(files.problem)?;
-    let problem = Problem::parse(files.problem, &domain)?;
-    let symbols = &problem.symbols;
-    let internal = domain
-        .operators
-        .iter()
-        .map(|o| o.name)
-        .filter(|n| symbols.name(*n).starts_with("!!"))
-        .collect();
-    let mut s = Setup {
-        mtp: false,
-        timelines: declared,
-        ast,
-        domain,
-        problem,
-        problem_ast,
-        mtp_timed: None,
-        internal,
-        files,
-    };
-    if files.mtp {
-        s.use_mtp()
-            .map_err(|e| Diagnostics::new(files.domain.clone(), vec![e.diagnostic()]))?;
-    }
-    Ok(s)
-}
-
-impl Setup<'_> {
-    /// Checks the plans as `aerie plan --mtp` makes them: fails when Multi-Timeline
-    /// Preprocessing does not accept the domain.
-    fn use_mtp(&mut self) -> Result<(), mtp::MtpError> {
-        let m = mtp::domain(&self.ast)?;
-        let symbols = &self.problem.symbols;
-        self.mtp_timed = Some(m.timed.iter().filter_map(|n| symbols.get(n)).collect());
-        self.mtp = true;
-        self.timelines = true;
-        Ok(())
-    }
-
-    /// Whether `plan` (the first of its file) is what `aerie plan --mtp` writes for this
-    /// clean domain: every step of a timed operator carries the operator's arguments and, but in
-    /// a timed plan file (which has the times beside the step), two numbers more (start and
-    /// duration), and Multi-Timeline Preprocessing accepts the domain. Then [`Setup::use_mtp`].
-    fn recognise_mtp(&mut self, format: Format, plan: &PlanText) -> bool {
-        let symbols = &self.problem.symbols;
-        let arity: HashMap<Sym, usize> = self
-            .ast
-            .elements
-            .iter()
-            .filter_map(|e| match e {
-                ast::Element::Operator(op) if !op.head.name.name.starts_with("!!") => {
-                    Some((symbols.get(&op.head.name.name)?, op.head.args.len()))
-                }
-                _ => None,
-            })
-            .collect();
-        let Ok((_, steps)) = plan_steps(
-            self.files.plan,
-            &plan.steps,
-            &self.problem_ast,
-            &self.domain,
-        ) else {
-            return false;
-        };
-        let mut timed = 0;
-        for (name, args) in &steps {
-            let Some(&n) = arity.get(name) else { continue };
-            let fits = match format {
-                Format::Timed => args.len() == n,
-                // two arguments more, whatever they hold: a start that is not a number is an
-                // error at its step, not a reason to read the plan as untimed
-                Format::Jshop2 | Format::Json => args.len() == n + 2,
-            };
-            if !fits {
-                return false;
-            }
-            timed += 1;
-        }
-        timed > 0 && self.use_mtp().is_ok()
-    }
 }
 
 /// What [`run`] found: a verdict per plan of the file, and whether the plans were recognised
@@ -392,8 +139,7 @@ pub fn run(
     setup_planner: impl FnOnce(&mut Planner<'_>),
 ) -> Result<Validation, Diagnostics> {
     let mut s = setup(files)?;
-    let (format, plans) =
-        read_any(&files.plan.text).map_err(|e| not_a_plan_file(files.plan, &e))?;
+    let (format, plans) = read_any(&files.plan.text).map_err(|e| e.diagnostics(files.plan))?;
     if plans.is_empty() {
         return Err(bad(
             files.plan,
@@ -704,15 +450,4 @@ fn decide(
         )),
         Verification::Undecided(l) => Err(NotProved::Undecided(l)),
     })
-}
-
-#[cfg(test)]
-mod tests {
-    #[test]
-    fn unbound_variables_are_read_back() {
-        assert_eq!(
-            super::unprint_vars("(!b VAR0 (VAR12) VARx xVAR1)"),
-            ("(!b ?var0 (?var12) VARx xVAR1)".to_string(), vec![4, 10])
-        );
-    }
 }

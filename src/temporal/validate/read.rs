@@ -4,6 +4,8 @@
 
 use crate::htn::java_double;
 use crate::input::BadJson;
+use crate::syntax::ast::Span;
+use crate::syntax::{Diagnostic, Diagnostics, Source};
 use serde_json::Value;
 
 /// One step line of a plan file.
@@ -278,62 +280,50 @@ fn read_json(text: &str) -> Result<Vec<PlanText>, PlanFileError> {
     Ok(out)
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn plan_files_are_read_in_every_format() {
-        let raw = "Plan cost: 2.0\n\n(!a x)\n(!b VAR0)\n--------------------\nPlan cost: 1.0\n\n(!c)\n--------------------\n";
-        let (f, plans) = read_any(raw).unwrap();
-        assert_eq!((f, plans.len()), (Format::Jshop2, 2));
-        assert_eq!(
-            plans[0].steps[1],
-            PlanLine {
-                line: 4,
-                text: "(!b VAR0)".into(),
-                times: None,
-            }
-        );
-        assert_eq!(plans[1].cost, Some((1.0, 6)));
-        assert_eq!(
-            read_plans("[Plan cost: 1.0\n\n(!c)\n--------------------\n]").len(),
-            1
-        );
-        assert_eq!(read_plans("(!a)\n(!b)\n")[0].steps.len(), 2);
-        assert!(
-            read_plans("Plan cost: 0.0\n\n--------------------\n")[0]
-                .steps
-                .is_empty()
-        );
-        let (f, timed) = read_any("; plan 1\n0.000: (load p1 t1 a) [2.000]\n2.000: (drive t1 a b) [10.000]\n; plan 2\n0.000: (wait) [1.500]\n").unwrap();
-        assert_eq!((f, timed.len()), (Format::Timed, 2));
-        assert_eq!(timed[0].steps[1].text, "(!drive t1 a b)");
-        assert_eq!(timed[0].steps[1].times, Some((2.0, 10.0)));
-        assert_eq!(timed[1].steps[0].line, 5);
-        let (f, json) = read_any(r#"{"plans": [{"part": 2, "cost": 3.0, "steps": [{"operator": "!a", "args": ["x", 2.0, [], ["p", 1.5], {"list": ["u"], "tail": "v"}]}]}]}"#).unwrap();
-        assert_eq!(
-            (f, json[0].part, json[0].cost),
-            (Format::Json, Some(2), Some((3.0, 1)))
-        );
-        assert_eq!(json[0].steps[0].text, "(!a x 2.0 nil (p 1.5) (u . v))");
-        assert_eq!(
-            read_any(r#"{"plans": [{"steps": [{"args": []}]}]}"#),
-            Err(PlanFileError::NoOperator { plan: 1, step: 1 })
-        );
-        assert_eq!(
-            read_any(r#"{"plans": [{"part": 0, "steps": []}]}"#),
-            Err(PlanFileError::BadPart { plan: 1 })
-        );
-        let timed = "0.000: (a) [1.0]\r\n\r\n1.0 (b)\n";
-        let e = read_any(timed).unwrap_err();
-        assert_eq!(
-            e,
-            PlanFileError::NotTimed {
-                line: 3,
-                span: 20..27
-            }
-        );
-        assert_eq!(&timed[e.span().unwrap()], "1.0 (b)");
+impl PlanFileError {
+    /// Why `file` is not a plan file, at its place in the file when it has one.
+    pub(super) fn diagnostics(&self, file: &Source) -> Diagnostics {
+        let e = self;
+        let (code, help) = match e {
+            PlanFileError::NotJson(_) => (
+                "aerie::validate::not_json",
+                "a plan file that starts with `{` is the JSON of `aerie plan --format json`",
+            ),
+            PlanFileError::PlansNotList => (
+                "aerie::validate::bad_plan",
+                "`plans` lists plan objects: `{\"plans\": [{\"steps\": [...]}]}`",
+            ),
+            PlanFileError::NoSteps { .. } => (
+                "aerie::validate::no_steps",
+                "a plan object lists its steps: `{\"steps\": [{\"operator\": \"!op\", \"args\": [...]}]}`",
+            ),
+            PlanFileError::BadPart { .. } => (
+                "aerie::validate::bad_part",
+                "`part` is the problem part the plan solves, from 1 (or leave it out: --part)",
+            ),
+            PlanFileError::NoOperator { .. } => (
+                "aerie::validate::no_operator",
+                "each step names its primitive task: `\"operator\": \"!op\"`",
+            ),
+            PlanFileError::ArgsNotList { .. } => (
+                "aerie::validate::bad_args",
+                "a step's `args` is a list of its arguments: `\"args\": [\"t1\", 2.0]`",
+            ),
+            PlanFileError::BadArgument { .. } => (
+                "aerie::validate::bad_argument",
+                "an argument is a JSHOP2 term as `aerie plan --format json` writes it: a number, a symbol as a string, a list as an array, a dotted list as `{\"list\": [...], \"tail\": t}`",
+            ),
+            PlanFileError::NotTimed { .. } => (
+                "aerie::validate::not_timed",
+                "a file whose first step line is timed is a timed plan (`aerie plan --format timed`): every step line is `START: (action args) [DURATION]`, `;` starts a comment",
+            ),
+        };
+        let mut d = Diagnostic::error(code, format!("{}: {e}", file.name)).with_help(help);
+        if let Some(at) = e.span() {
+            let len = file.text.len();
+            let start = at.start.min(len);
+            d = d.with_label(Span::new(start, at.end.clamp(start, len)), "here");
+        }
+        Diagnostics::new(file.clone(), vec![d])
     }
 }
