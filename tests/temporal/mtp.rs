@@ -2,7 +2,7 @@
 //! two-truck example, its declarations and its errors.
 
 use aerie::syntax::{Source, ast::*, parse_domain};
-use aerie::temporal::mtp;
+use aerie::temporal::mtp::{self, DeclaredAs, EffectList, Malformation, MtpProblem, Unstamped};
 
 fn read(path: &str) -> DomainAst {
     parse_domain(&Source::read(path).unwrap()).unwrap()
@@ -136,7 +136,7 @@ fn what_cannot_be_stamped_is_said() {
           (:operator (!go ?x ?b) ((near ?x) (not (at ?x ?b))) ((forall (?y) ((at ?y ?b)) ((at ?y ?b)))) ((at ?x ?b)))))",
     );
     let out = mtp::domain(&d).unwrap();
-    let messages: Vec<&str> = out.warnings.iter().map(|w| w.message.as_str()).collect();
+    let messages: Vec<String> = out.warnings.iter().map(|w| w.to_string()).collect();
     assert_eq!(
         messages,
         [
@@ -181,7 +181,8 @@ fn errors_name_the_offending_item() {
     ];
     for (src, want) in cases {
         let err = mtp::domain(&text(src)).unwrap_err();
-        assert!(err.message.starts_with(want), "{src}: {}", err.message);
+        assert!(err.to_string().starts_with(want), "{src}: {err}");
+        assert_eq!(err.code(), mtp::CANNOT_TRANSFORM, "{src}");
         assert!(
             !err.span.is_empty(),
             "{src}: the error points into the file"
@@ -267,7 +268,7 @@ fn mtp_writes_java_class_names() {
 fn hand_timed_domains_are_already_timed_and_clean_ones_are_not() {
     let code = |path: &std::path::Path| {
         let d = parse_domain(&Source::read(path).unwrap()).unwrap();
-        mtp::domain(&d).err().map(|e| e.code)
+        mtp::domain(&d).err().map(|e| e.code())
     };
     let at = |p: &str| std::path::PathBuf::from(p);
     assert_eq!(code(&at("domains/airlift.jshop")), Some(mtp::ALREADY_TIMED));
@@ -325,4 +326,75 @@ fn the_new_variables_take_a_prefix_no_variable_of_the_domain_starts_with() {
         stamped(&go("(at ?mtp-x) (forall (?mtp1-y) (at ?x) (at ?x))")),
         "?mtp2-start"
     );
+}
+
+/// What MTP refuses or leaves unstamped is data: the problem, the item, where.
+#[test]
+fn errors_and_warnings_are_typed() {
+    let err = |src: &str| mtp::domain(&text(src)).unwrap_err().problem;
+    assert_eq!(
+        err("(defdomain d ((:operator (!a ?d) () nil ?d)))"),
+        MtpProblem::VariableEffects {
+            operator: "!a".into(),
+            list: EffectList::Add,
+            var: "?d".into()
+        }
+    );
+    assert_eq!(
+        err("(defdomain d ((:- (mtp-timeline at 1.5) nil) (:operator (!a) () () ())))"),
+        MtpProblem::Malformed {
+            declaration: "mtp-timeline".into(),
+            malformation: Malformation::KeyCount
+        }
+    );
+    assert_eq!(
+        err("(defdomain d ((:- (mtp-bookkeeping cuont) nil) (:operator (!a) ((count ?n)) () ())))"),
+        MtpProblem::Unmentioned {
+            predicate: "cuont".into(),
+            declared: DeclaredAs::Bookkeeping
+        }
+    );
+    let e = err(
+        "(defdomain d ((:- (mtp-exclusive uav) nil) (:operator (!a ?u) ((uav ?u)) () ((uav ?u)))))",
+    );
+    assert_eq!(
+        e,
+        MtpProblem::ExclusiveChanges {
+            type_name: "uav".into(),
+            operator: Some("!a".into())
+        }
+    );
+    assert!(
+        e.to_string().ends_with("but the operator `!a` changes it"),
+        "{e}"
+    );
+    let out = mtp::domain(&text(
+        "(defdomain d ((:operator (!go ?x) ((not (at ?x b))) () ((forall (?y) ((at ?y b)) ((at ?y c)))))))",
+    ))
+    .unwrap();
+    let found: Vec<&Unstamped> = out.warnings.iter().map(|w| &w.unstamped).collect();
+    assert_eq!(
+        found,
+        [
+            &Unstamped::HiddenRead {
+                operator: "!go".into(),
+                predicate: "at".into()
+            },
+            &Unstamped::UnboundKey {
+                operator: "!go".into(),
+                predicate: "at".into(),
+                in_forall: true
+            }
+        ]
+    );
+}
+
+/// The timeline rule, written once (`mtp::touches`, `mtp::key`): a timeline both read and
+/// written is written, each counts once, a key is the first `k` arguments.
+#[test]
+fn written_wins_and_each_counts_once() {
+    let (r, w) = mtp::touches(["a", "b", "a", "c"], ["c", "d", "c"]);
+    assert_eq!((r, w), (vec!["a", "b"], vec!["c", "d"]));
+    assert_eq!(mtp::key(1, &[1, 2, 3]), &[1]);
+    assert_eq!(mtp::key(5, &[1, 2]), &[1, 2]);
 }

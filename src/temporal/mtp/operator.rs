@@ -120,14 +120,14 @@ pub(super) fn operator(
     warnings: &mut Vec<Warning>,
 ) -> Result<Operator, MtpError> {
     let opname = &op.head.name.name;
-    for (which, eff) in [("delete", &op.delete), ("add", &op.add)] {
+    for (list, eff) in [(EffectList::Delete, &op.delete), (EffectList::Add, &op.add)] {
         if let Effects::Var(v) = eff {
             return Err(MtpError {
-                code: CANNOT_TRANSFORM,
-                message: format!(
-                    "timed operator `{opname}` has a variable {which} list `{}`: MTP cannot see what it changes (make it an internal `!!` operator, or list its atoms)",
-                    v.name
-                ),
+                problem: MtpProblem::VariableEffects {
+                    operator: opname.clone(),
+                    list,
+                    var: v.name.clone(),
+                },
                 span: v.span,
             });
         }
@@ -142,10 +142,10 @@ pub(super) fn operator(
     for a in &hidden {
         if timelines.keys.contains_key(&a.pred.name) && warned.insert(&a.pred.name) {
             warnings.push(Warning {
-                message: format!(
-                    "`{opname}`: the read of `{}` under or/not/imply/forall is not stamped",
-                    a.pred.name
-                ),
+                unstamped: Unstamped::HiddenRead {
+                    operator: opname.clone(),
+                    predicate: a.pred.name.clone(),
+                },
                 span: a.span,
             });
         }
@@ -153,10 +153,10 @@ pub(super) fn operator(
     for a in read_atoms.iter().chain(&hidden) {
         if through_axioms.contains(&a.pred.name) && warned.insert(&a.pred.name) {
             warnings.push(Warning {
-                message: format!(
-                    "`{opname}`: `{}` is an axiom over timeline predicates; what it reads is not stamped",
-                    a.pred.name
-                ),
+                unstamped: Unstamped::AxiomRead {
+                    operator: opname.clone(),
+                    axiom: a.pred.name.clone(),
+                },
                 span: a.span,
             });
         }
@@ -174,16 +174,12 @@ pub(super) fn operator(
                 key,
             });
         } else {
-            let why = if in_forall {
-                "its key is bound by the forall only"
-            } else {
-                "its key is bound neither by the head nor by the precondition"
-            };
             warnings.push(Warning {
-                message: format!(
-                    "`{opname}`: the effect on `{}` is not stamped: {why}",
-                    a.pred.name
-                ),
+                unstamped: Unstamped::UnboundKey {
+                    operator: opname.clone(),
+                    predicate: a.pred.name.clone(),
+                    in_forall,
+                },
                 span: a.span,
             });
         }

@@ -30,14 +30,3 @@ pub fn touches<T: PartialEq>(
     }
     (r, w)
 }
-
-#[cfg(test)]
-mod tests {
-    #[test]
-    fn written_wins_and_each_counts_once() {
-        let (r, w) = super::touches(["a", "b", "a", "c"], ["c", "d", "c"]);
-        assert_eq!((r, w), (vec!["a", "b"], vec!["c", "d"]));
-        assert_eq!(super::key(1, &[1, 2, 3]), &[1]);
-        assert_eq!(super::key(5, &[1, 2]), &[1, 2]);
-    }
-}

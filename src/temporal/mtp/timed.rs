@@ -41,11 +41,9 @@ pub(super) fn shop2(domain: &DomainAst, ops: &[&Operator]) -> Result<(), MtpErro
         return Ok(());
     }
     Err(MtpError {
-        code: ALREADY_TIMED,
-        message: format!(
-            "the domain is already timed: every timed operator's step carries its own start and duration (SHOP2's convention: its last two arguments, whose sum the operator or the method calling it computes, as `{}` does); plan it as it is, without --mtp",
-            first.head.name.name
-        ),
+        problem: MtpProblem::Shop2Timed {
+            operator: first.head.name.name.clone(),
+        },
         span: first.head.span,
     })
 }
