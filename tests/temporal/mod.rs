@@ -6,6 +6,8 @@ mod fuzz;
 mod gantt;
 mod mtp;
 mod plan;
+mod plan_files;
 mod refutations;
+mod schedule;
 mod uav_assembly;
 mod validate;
