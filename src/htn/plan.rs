@@ -17,6 +17,15 @@ pub struct Step {
     pub cost: f64,
 }
 
+impl Step {
+    /// The step as `(name args...)`.
+    pub fn text(&self, names: Names<'_>) -> String {
+        let mut out = String::new();
+        step_text(self, names, &mut out);
+        out
+    }
+}
+
 /// How a task of the plan was accomplished, in the order the search did it (recorded during
 /// the search; a found plan keeps them as a [`PlanTree`]).
 #[derive(Clone, Debug)]
@@ -309,9 +318,9 @@ impl Plan {
         // Writing into a String cannot fail.
         let _ = writeln!(
             out,
-            ": cost {}, {} steps",
+            ": cost {}, {}",
             java_double(self.cost),
-            self.steps.len()
+            crate::output::count(self.steps.len(), "step")
         );
         for k in 0..self.steps.len() {
             let _ = writeln!(out, "  {:>4}. {}", k + 1, self.step(k, names));

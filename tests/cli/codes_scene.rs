@@ -3,7 +3,7 @@
 //! message and the file:line:column it points at (tests/files/codes.rs checks that every code
 //! of `src/` has such a test).
 
-use crate::run::{Arg, aerie, fails, write};
+use super::run::{Arg, aerie, fails, write};
 use std::process::Output;
 
 /// A mission scene of two stacked boxes and one UAV; the tests edit it.
@@ -205,7 +205,7 @@ fn max_checks_stops_the_assembly_planner_with_the_limit_code() {
         4,
         &[
             "aerie::assembly::limit",
-            "the assembly planner stopped after 1 stability checks",
+            "the assembly planner stopped after 1 stability check:",
         ],
     );
 }

@@ -1,8 +1,8 @@
 //! The bad-input hunt of issue 16 (about 120 inputs across the subcommands, README "Bad
 //! input"): each input that did not get a clean answer, kept as a test. Every run is under the
-//! 4 GB address-space limit of [`crate::run`].
+//! 4 GB address-space limit of [`super::run`].
 
-use crate::run::{aerie, fails, mkfifo, no_temporary_files, root, write};
+use super::run::{aerie, fails, mkfifo, no_temporary_files, root, write};
 use std::io::Read;
 use std::os::unix::fs::FileTypeExt;
 
@@ -165,6 +165,8 @@ fn a_large_fleets_summaries_list_ten_uavs() {
         &"allocate",
         &"--uavs",
         &"1000",
+        &"--steps",
+        &"2000",
         &"--no-progress",
         &"-o",
         &json,
@@ -502,6 +504,30 @@ fn a_plan_step_with_the_wrong_number_of_arguments_is_named_as_such() {
     let said = String::from_utf8_lossy(&o.stdout);
     assert!(
         said.contains("(!load p1) does not apply: `!load` takes 3 argument(s), not 1"),
+        "{said}"
+    );
+}
+
+#[test]
+fn counts_are_singular_for_one_and_masses_are_shown_rounded() {
+    // A one-part scene was "1 parts, 1 levels, ... 1 stability checks"; the box of 0.2 x 0.2 x
+    // 0.1 m at 1000 kg/m³ "weighs 4.000000000000001 kg" (its volume's floating-point noise).
+    let dir = tempfile::tempdir().unwrap();
+    let two = include_str!("../fixtures/scenes/two_boxes.toml");
+    let one = &two[..two.rfind("[[part]]").unwrap()];
+    let s = write(dir.path(), "one.toml", one);
+    let o = aerie(&[&"assemble", &s, &"--check"]);
+    let said = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{said}");
+    assert!(
+        said.contains("two: 1 part, 1 level, widest level 1, 1 stability check (median"),
+        "{said}"
+    );
+    assert!(said.contains("stands (1 simulation)"), "{said}");
+    let o = aerie(&[&"allocate", &s, &"--no-progress"]);
+    let said = unwrapped(&fails(&o, 3, &["aerie::allocation::needs_pair"]));
+    assert!(
+        said.contains("part `Base` weighs 4 kg, more than uav1's payload of 0.6 kg"),
         "{said}"
     );
 }

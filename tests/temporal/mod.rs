@@ -1,13 +1,13 @@
 //! Multi-Timeline Preprocessing, timed plans, plan validation and the Gantt chart
 //! (`aerie::temporal`, `aerie::report`), and the ARCAS mission domain planned with them.
 
-#[path = "../support/mod.rs"]
-mod support;
-
 mod exclusive;
 mod fuzz;
 mod gantt;
 mod mtp;
 mod plan;
+mod plan_files;
+mod refutations;
+mod schedule;
 mod uav_assembly;
 mod validate;
