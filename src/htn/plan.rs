@@ -238,8 +238,8 @@ impl Plan {
         if cut > 0 {
             let _ = writeln!(
                 out,
-                "({cut} task{} with arguments longer than {TREE_ARGS_BYTES} bytes shown cut short with …)",
-                if cut == 1 { "" } else { "s" }
+                "({} with arguments longer than {TREE_ARGS_BYTES} bytes shown cut short with …)",
+                crate::output::count(cut, "task")
             );
         }
         Some(out)
