@@ -1,7 +1,7 @@
 //! The built-in functions of JSHOP2's `StdLib` (`tests/domains/builtins`), n-ary and on doubles, and the table
 //! of user functions registered from Rust.
 
-use super::error::PlanError;
+use super::error::{PlanError, PlanErrorKind};
 use super::term::{Builtin, CallTerm, Fun, Term};
 use smallvec::SmallVec;
 use std::rc::Rc;
@@ -22,23 +22,16 @@ fn truth(b: bool) -> Term {
 
 fn num(c: &CallTerm, t: &Term) -> Result<f64, PlanError> {
     t.as_num().ok_or_else(|| {
-        PlanError::new(
-            "aerie::htn::not_a_number",
-            format!(
-                "`{}` expects numbers, but got `{{}}`",
-                match c.fun {
-                    Fun::Builtin(b) => b.symbol(),
-                    Fun::User(_) => "call",
-                }
-            ),
-        )
-        .with_term(t.clone())
+        PlanError::new(PlanErrorKind::NotANumber {
+            fun: c.fun,
+            got: t.clone(),
+        })
         .at(c.span)
     })
 }
 
-fn arity(c: &CallTerm) -> PlanError {
-    PlanError::new("aerie::htn::arity", "this call needs more arguments").at(c.span)
+fn arity(c: &CallTerm, builtin: Builtin, given: usize) -> PlanError {
+    PlanError::new(PlanErrorKind::TooFewArguments { builtin, given }).at(c.span)
 }
 
 /// `Math.pow` as JSHOP2 gets it from Java: for the exponent 0.5 (how JSHOP2 domains write a
@@ -90,8 +83,11 @@ pub fn eval_call(c: &CallTerm, args: &[Term], f: &Functions) -> Result<Term, Pla
             // `Planner::tables` refused a domain whose functions are not all registered.
             let fun = &f.table[u as usize];
             fun(args).map_err(|m| {
-                PlanError::new("aerie::htn::user_function", format!("`{name}` failed: {m}"))
-                    .at(c.span)
+                PlanError::new(PlanErrorKind::UserFunction {
+                    name: name.clone(),
+                    message: m,
+                })
+                .at(c.span)
             })
         }
     }
@@ -103,17 +99,14 @@ fn eval_builtin(c: &CallTerm, b: Builtin, args: &[Term]) -> Result<Term, PlanErr
         Builtin::NotEqual => Ok(truth(args.windows(2).all(|w| w[0] != w[1]))),
         Builtin::Member => {
             let (Some(x), Some(list)) = (args.first(), args.get(1)) else {
-                return Err(arity(c));
+                return Err(arity(c, b, args.len()));
             };
             match list {
                 Term::Nil => Ok(Term::Nil),
                 Term::List(l) => Ok(truth(l.items().iter().any(|t| t == x))),
-                other => Err(PlanError::new(
-                    "aerie::htn::not_a_list",
-                    "`member` expects a list as its second argument, but got `{}`",
-                )
-                .with_term(other.clone())
-                .at(c.span)),
+                other => {
+                    Err(PlanError::new(PlanErrorKind::NotAList { got: other.clone() }).at(c.span))
+                }
             }
         }
         // Arithmetic and comparisons: every argument must be a number.
@@ -122,7 +115,7 @@ fn eval_builtin(c: &CallTerm, b: Builtin, args: &[Term]) -> Result<Term, PlanErr
                 .iter()
                 .map(|t| num(c, t))
                 .collect::<Result<SmallVec<[f64; 4]>, _>>()?;
-            eval_numeric(b, &x).ok_or_else(|| arity(c))
+            eval_numeric(b, &x).ok_or_else(|| arity(c, b, x.len()))
         }
     }
 }
@@ -170,6 +163,6 @@ mod tests {
             span: Span::default(),
         };
         let e = eval_call(&c, &[Term::Nil], &Functions::default()).unwrap_err();
-        assert_eq!(e.code, "aerie::htn::not_a_number");
+        assert_eq!(e.code(), "aerie::htn::not_a_number");
     }
 }

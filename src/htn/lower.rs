@@ -2,7 +2,7 @@
 //! appearance, calls resolved to built-ins or user function indices.
 
 use super::domain::*;
-use super::error::PlanError;
+use super::error::{PlanError, PlanErrorKind};
 use super::state::FxMap;
 use super::term::{CallTerm, Fun, Span, Symbols, Term};
 use crate::syntax::{Source, ast};
@@ -114,10 +114,9 @@ impl Lowerer<'_> {
             ast::FunName::Builtin { op, .. } => Fun::Builtin(*op),
             ast::FunName::User { name, span } => {
                 if self.closed && !self.functions.iter().any(|n| n == name) {
-                    return Err(PlanError::new(
-                        "aerie::htn::unknown_function",
-                        format!("the function `{name}` is not used by the domain"),
-                    )
+                    return Err(PlanError::new(PlanErrorKind::UnusedFunction {
+                        name: name.clone(),
+                    })
                     .at(*span));
                 }
                 let i = index_of(self.functions, name);
@@ -214,12 +213,9 @@ impl Lowerer<'_> {
                         ..
                     }) => Order::More,
                     Some(ast::FunName::Builtin { op, span }) => {
-                        return Err(PlanError::new(
-                            "aerie::htn::bad_comparator",
-                            format!("`{}` cannot order `:sort-by`", op.symbol()),
-                        )
-                        .at(*span)
-                        .help("use `<`, `>` or a user comparator"));
+                        return Err(
+                            PlanError::new(PlanErrorKind::BadComparator { op: *op }).at(*span)
+                        );
                     }
                     Some(ast::FunName::User { name, span }) => {
                         let i = index_of(self.comparators, name);
@@ -476,11 +472,7 @@ pub fn ground_terms(
 ) -> Result<Vec<Term>, PlanError> {
     let (args, vars) = at_prompt(&mut pr.symbols, &pr.functions, |lw| lw.terms(ts))?;
     if !vars.is_empty() || !args.iter().all(Term::is_ground) {
-        return Err(PlanError::new(
-            "aerie::htn::not_ground",
-            "the arguments must be ground: no variables and no calls",
-        )
-        .at(span));
+        return Err(PlanError::new(PlanErrorKind::NotGround).at(span));
     }
     Ok(args)
 }

@@ -11,7 +11,8 @@
 //! on a [`State`], the trace hook ([`Tried`]) and the dead end of a failed search ([`DeadEnd`],
 //! explained as [`BlockedTask`]s). Checking a plan: [`Planner::verify`] (a [`Refutation`],
 //! explained as a [`Disproof`]) and [`Planner::replay`].
-//! Errors are [`PlanError`]s, each with a stable code; [`PlanError::diagnostic`] draws one.
+//! Errors are [`PlanError`]s: a [`PlanErrorKind`] (what failed, on what: the term, the name, the
+//! function), its stable code and its span; [`PlanError::diagnostic`] draws one.
 //! [`on_deep_stack`] runs a search on a thread with a deep stack ([`ThreadError`] if it fails).
 //!
 //! The crate's other stages use the same API; a few helpers are re-exported for them only
@@ -64,7 +65,7 @@ mod verify;
 
 pub use domain::{Domain, Problem};
 pub use domain::{Expr, Fact, ProblemPart, TaskTree};
-pub use error::PlanError;
+pub use error::{Callable, PlanError, PlanErrorKind};
 pub use explain::{Alternative, Attempt, BlockedTask};
 pub use guard::{Budget, MemoryLimit};
 pub use lower::query;
@@ -93,7 +94,7 @@ pub(crate) use lower::ground_terms;
 pub(crate) use state::FxHasher;
 pub(crate) use verify::indented;
 
-use crate::syntax::{self, Diagnostic, Diagnostics, Source};
+use crate::syntax::{self, Diagnostics, Source};
 use builtins::{Functions, UserFn};
 use guard::Guard;
 use network::build;
@@ -106,36 +107,6 @@ use std::rc::Rc;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 use unify::Bindings;
-
-impl PlanError {
-    /// The error as a diagnostic: its code, its message with its term printed with `names`
-    /// (`None` for errors of lowering a domain, which have no term), its span labelled `label`
-    /// and its help. Every conversion of a `PlanError` goes through here.
-    pub fn diagnostic(&self, names: Option<Names<'_>>, label: &str) -> Diagnostic {
-        let message = match names {
-            Some(names) => self.render(names),
-            None => self.message.clone(),
-        };
-        let mut d = Diagnostic::error(self.code, message);
-        if let Some(span) = self.span {
-            d = d.with_label(span, label);
-        }
-        if let Some(h) = &self.help {
-            d = d.with_help(h.clone());
-        }
-        d
-    }
-
-    /// The error as a diagnostic of the file it points into, the domain's or the problem's.
-    pub fn diagnostics(&self, domain: &Domain, problem: Option<&Problem>) -> Diagnostics {
-        let (names, source) = match problem {
-            Some(p) if self.in_problem => (p.names(), &p.source),
-            Some(p) => (p.names(), &domain.source),
-            None => (domain.names(), &domain.source),
-        };
-        Diagnostics::new(source.clone(), vec![self.diagnostic(Some(names), "here")])
-    }
-}
 
 impl Domain {
     /// Reads and lowers a domain file.
@@ -377,7 +348,7 @@ impl<'d> Planner<'d> {
         };
         for (i, name) in d.functions.iter().enumerate() {
             let Some(f) = self.functions.get(name).cloned() else {
-                let e = unregistered("function", name, "register_function");
+                let e = unregistered(Callable::Function, name);
                 return Err(e.at(d.uses.functions[i]));
             };
             fns.table.push(f);
@@ -385,7 +356,7 @@ impl<'d> Planner<'d> {
         let mut cmps = Vec::new();
         for (i, name) in d.comparators.iter().enumerate() {
             let Some(c) = self.comparators.get(name).cloned() else {
-                let e = unregistered("comparator", name, "register_comparator");
+                let e = unregistered(Callable::Comparator, name);
                 return Err(e.at(d.uses.comparators[i]));
             };
             cmps.push(c);
@@ -450,8 +421,8 @@ impl<'d> Planner<'d> {
             for (i, part) in problem.parts.iter().enumerate() {
                 let mut state = match initial_state(part, &cx.guard) {
                     Ok(s) => s,
-                    Err(e) if e.limit.is_some() => {
-                        sol.limit = e.limit;
+                    Err(e) if e.limit().is_some() => {
+                        sol.limit = e.limit();
                         break;
                     }
                     Err(e) => return Err(e),
@@ -653,10 +624,9 @@ pub enum ThreadError {
     Panicked { name: String, message: String },
 }
 
-fn unregistered(what: &str, name: &str, how: &str) -> PlanError {
-    PlanError::new(
-        "aerie::htn::unknown_function",
-        format!("the domain uses the user {what} `{name}`, which is not registered"),
-    )
-    .help(format!("register it from Rust with `Planner::{how}`"))
+fn unregistered(callable: Callable, name: &str) -> PlanError {
+    PlanError::new(PlanErrorKind::Unregistered {
+        callable,
+        name: name.to_string(),
+    })
 }

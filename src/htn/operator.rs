@@ -3,7 +3,7 @@
 //! they change it, as JSHOP2 does, or collect their satisfiers first ([`ForallMode`]).
 
 use super::domain::{AtomPat, Effect, Effects, Operator};
-use super::error::PlanError;
+use super::error::{PlanError, PlanErrorKind};
 use super::prover::{Ctx, atom_of_value, make, unbound_atom};
 use super::search::ForallMode;
 use super::state::State;
@@ -80,11 +80,9 @@ fn effects<'d>(
                 Some(Term::List(l)) => l.items().to_vec(),
                 None | Some(Term::Var(_)) => return Err(unbound_atom(*span)),
                 Some(other) => {
-                    return Err(PlanError::new(
-                        "aerie::htn::not_an_atom_list",
-                        "a variable delete or add list must be bound to a list of atoms, not `{}`",
-                    )
-                    .with_term(other.clone())
+                    return Err(PlanError::new(PlanErrorKind::NotAnAtomList {
+                        got: other.clone(),
+                    })
                     .at(*span));
                 }
             };
@@ -154,16 +152,9 @@ pub fn apply<'d>(
 pub fn cost(op: &Operator, b: &Bindings, cx: &Ctx<'_>) -> Result<f64, PlanError> {
     match instantiate(&op.cost, b, cx.fns)? {
         Term::Num(n) => Ok(n),
-        other => Err(PlanError::new(
-            "aerie::htn::cost_not_a_number",
-            match other {
-                Term::Var(_) => "the cost of an operator must be a number, but `{}` is unbound",
-                _ => "the cost of an operator must be a number, not `{}`",
-            },
-        )
-        .with_term(other)
-        .in_scope(&op.vars)
-        .at(op.span)),
+        got => Err(PlanError::new(PlanErrorKind::CostNotANumber { got })
+            .in_scope(&op.vars)
+            .at(op.span)),
     }
 }
 
@@ -172,15 +163,11 @@ pub fn cost(op: &Operator, b: &Bindings, cx: &Ctx<'_>) -> Result<f64, PlanError>
 pub fn step_args(op: &Operator, b: &Bindings, cx: &Ctx<'_>) -> Result<Vec<Term>, PlanError> {
     let args = instantiate_all(&op.params, b, cx.fns)?;
     if args.iter().any(|a| a.deeper_than(MAX_TERM_DEPTH)) {
-        return Err(PlanError::new(
-            "aerie::htn::step_too_deep",
-            format!(
-                "a step of `{}` would nest lists more than {MAX_TERM_DEPTH} deep in its arguments, more than a plan file can hold",
-                cx.dom.symbols.name(op.name)
-            ),
-        )
-        .at(op.span)
-        .help("build flatter terms: a JSHOP2 list `(a b c)` or `(a . rest)` is one level however long it is"));
+        return Err(PlanError::new(PlanErrorKind::StepTooDeep {
+            operator: cx.dom.symbols.name(op.name).to_string(),
+            max: MAX_TERM_DEPTH,
+        })
+        .at(op.span));
     }
     Ok(args)
 }

@@ -9,7 +9,7 @@
 
 use super::builtins::Functions;
 use super::domain::{AtomPat, Axiom, Domain, Expr, Precondition};
-use super::error::PlanError;
+use super::error::{PlanError, PlanErrorKind};
 use super::guard::Guard;
 use super::search::{Tracer, Tried};
 use super::state::State;
@@ -76,21 +76,11 @@ pub fn atom_of_value(t: Option<&Term>, span: Span) -> Result<(Sym, Vec<Term>), P
 
 /// A variable used as an atom (or a list of atoms) is unbound when it is evaluated.
 pub fn unbound_atom(span: Span) -> PlanError {
-    PlanError::new(
-        "aerie::htn::unbound_variable_atom",
-        "this variable must be bound to an atom `(pred args...)` when it is evaluated",
-    )
-    .at(span)
-    .help("bind it in the head of the operator, method or axiom")
+    PlanError::new(PlanErrorKind::UnboundAtom).at(span)
 }
 
 fn not_an_atom(t: &Term, span: Span) -> PlanError {
-    PlanError::new(
-        "aerie::htn::not_an_atom",
-        "expected an atom `(pred args...)`, got `{}`",
-    )
-    .with_term(t.clone())
-    .at(span)
+    PlanError::new(PlanErrorKind::NotAnAtom { got: t.clone() }).at(span)
 }
 
 /// An iterator over the satisfiers of a logical expression.

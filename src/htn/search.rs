@@ -132,7 +132,7 @@ pub(crate) fn search_following<'a, 'd>(
         limit = Some(Limit::Nodes);
     } else if let Err(e) = cx.guard.tick() {
         // The root is a node as every other: a limit of 0 stops the search before it.
-        limit = e.limit;
+        limit = e.limit();
     } else {
         frames.push(Frame {
             net: root,
@@ -150,7 +150,7 @@ pub(crate) fn search_following<'a, 'd>(
         let Some(f) = frames.last_mut() else { break };
         let child = match s.advance(f) {
             Ok(c) => c,
-            Err(e) => match e.limit {
+            Err(e) => match e.limit() {
                 Some(l) => {
                     limit = Some(l);
                     break;
@@ -163,8 +163,8 @@ pub(crate) fn search_following<'a, 'd>(
                 if opts.why && dead_end.as_ref().is_none_or(|d| d.depth < s.depth) {
                     match by_hand::dead_end(cx, s.state, s.depth, &f.cands) {
                         Ok(d) => dead_end = Some(d),
-                        Err(e) if e.limit.is_some() => {
-                            limit = e.limit;
+                        Err(e) if e.limit().is_some() => {
+                            limit = e.limit();
                             break;
                         }
                         Err(e) => return Err(e),
@@ -225,7 +225,7 @@ pub(crate) fn search_following<'a, 'd>(
                     break;
                 }
                 if let Err(e) = cx.guard.tick() {
-                    limit = e.limit;
+                    limit = e.limit();
                     break;
                 }
                 stats.nodes += 1;

@@ -2,7 +2,7 @@
 //! user comparators Java's `Arrays.sort` step by step, because they need not be consistent.
 
 use super::domain::Order;
-use super::error::PlanError;
+use super::error::{PlanError, PlanErrorKind};
 use super::prover::Ctx;
 use super::term::{Span, Term};
 use std::cmp::Ordering;
@@ -22,19 +22,13 @@ pub fn sort(
                 match value(s) {
                     Some(Term::Num(n)) => keyed.push(n),
                     other => {
-                        let (message, term) = match other {
-                            Some(t) => (
-                                "the `:sort-by` variable must be bound to a number, not `{}`",
-                                t,
-                            ),
-                            None => (
-                                "the `:sort-by` variable `{}` must be bound to a number, but a satisfier leaves it unbound",
-                                Term::Var(var),
-                            ),
+                        let kind = match other {
+                            Some(got) => PlanErrorKind::SortByNotANumber { got },
+                            None => PlanErrorKind::SortByUnbound {
+                                var: Term::Var(var),
+                            },
                         };
-                        return Err(PlanError::new("aerie::htn::sort_by_not_a_number", message)
-                            .with_term(term)
-                            .at(span));
+                        return Err(PlanError::new(kind).at(span));
                     }
                 }
             }

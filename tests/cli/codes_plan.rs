@@ -33,7 +33,7 @@ fn member_with_one_argument_is_an_arity_error_at_the_call() {
     error(
         &out,
         "aerie::htn::arity",
-        "this call needs more arguments",
+        "this call needs more arguments: `member` takes at least 2, it has 1",
         "2:26",
     );
 }

@@ -160,7 +160,7 @@ fn errors_name_the_file_line_and_column() {
         BASIC,
         "(defproblem problem basic ((have ?x)) ((swap a b)))",
         "aerie::htn::non_ground_initial_atom",
-        &["problem.jshop:1:28"],
+        &["problem.jshop:1:28", "this `(have ...)` has a variable"],
     );
     rejects(
         "(defdomain basic ((:operator (!a ?x) ((assign ?y (call + ?x 1))) () ())))",

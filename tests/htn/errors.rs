@@ -1,8 +1,9 @@
 //! Errors of the interpreter as the user sees them: a run-time error names the offending value,
 //! points at the text that produced it, and a problem's error is drawn against the problem file.
 
-use aerie::htn::{Domain, Planner, Problem};
+use aerie::htn::{Domain, Fun, PlanErrorKind, Planner, Problem, Term};
 use aerie::syntax::Source;
+use aerie::syntax::ast::Builtin;
 
 const DOMAIN: &str = "(defdomain d (
   (:operator (!add ?l) () () ?l)))";
@@ -127,4 +128,104 @@ fn unbound_variables_in_messages_have_the_users_names() {
         assert!(shown.contains(message), "{task}: {shown}");
         assert!(!shown.contains("VAR"), "{task}: {shown}");
     }
+}
+
+/// The planning error of `tasks` with the domain `text` (problem state `(w a b)`), as data.
+fn kind_of(text: &str, tasks: &str) -> PlanErrorKind {
+    let domain = Domain::parse(&Source::new("d.jshop", text)).unwrap();
+    let problem = Problem::parse(
+        &Source::new("p.jshop", format!("(defproblem p d ((w a b)) ({tasks}))")),
+        &domain,
+    )
+    .unwrap();
+    let e = Planner::new(&domain)
+        .solve(&problem)
+        .err()
+        .expect("an error");
+    assert_eq!(e.code(), e.kind.code());
+    e.kind.clone()
+}
+
+#[test]
+fn each_error_carries_the_offending_item() {
+    let see = "(:operator (!see ?x) () () ())";
+    let kind = kind_of(
+        &format!("(defdomain d ({see} (:method (m) ((assign ?y (call member 1))) ((!see ?y)))))"),
+        "(m)",
+    );
+    assert_eq!(
+        kind,
+        PlanErrorKind::TooFewArguments {
+            builtin: Builtin::Member,
+            given: 1
+        }
+    );
+    assert_eq!(kind.code(), "aerie::htn::arity");
+    let kind = kind_of(
+        &format!("(defdomain d ({see} (:method (m) ((assign ?y (call + 1 a))) ((!see ?y)))))"),
+        "(m)",
+    );
+    assert!(
+        matches!(
+            &kind,
+            PlanErrorKind::NotANumber {
+                fun: Fun::Builtin(Builtin::Plus),
+                got: Term::Sym(_)
+            }
+        ),
+        "{kind:?}"
+    );
+    assert_eq!(
+        kind_of(DOMAIN, "(!add 5)"),
+        PlanErrorKind::NotAnAtomList {
+            got: Term::Num(5.0)
+        }
+    );
+    let kind = kind_of(
+        &format!("(defdomain d ({see} (:method (m) (:sort-by ?n ((w ?x ?y))) ((!see ?x)))))"),
+        "(m)",
+    );
+    assert!(
+        matches!(kind, PlanErrorKind::SortByUnbound { var: Term::Var(_) }),
+        "{kind:?}"
+    );
+    assert_eq!(kind.code(), "aerie::htn::sort_by_not_a_number");
+    assert_eq!(kind.help(), None);
+    // 20,000 levels of axioms: on the planner's deep stack, as `aerie plan` runs it.
+    let kind = aerie::htn::on_deep_stack("test", || {
+        kind_of(
+            "(defdomain d ((:operator (!see ?x) () () ())\n(:- (loop ?x) ((loop ?x)))\n(:method (m) ((loop ?x)) ((!see ?x)))))",
+            "(m)",
+        )
+    })
+    .unwrap();
+    assert!(
+        matches!(kind, PlanErrorKind::AxiomDepth { max: 20000, .. }),
+        "{kind:?}"
+    );
+    assert_eq!(
+        kind.help().as_deref(),
+        Some("a left-recursive axiom never terminates")
+    );
+}
+
+#[test]
+fn a_problem_for_another_domain_names_both() {
+    let domain = Domain::parse(&Source::new("d.jshop", DOMAIN)).unwrap();
+    let ast = aerie::syntax::parse_problem(&Source::new("p.jshop", "(defproblem p other () ())"))
+        .unwrap();
+    let e = Problem::lower(&ast, &domain).unwrap_err();
+    assert_eq!(
+        e.kind,
+        PlanErrorKind::WrongDomain {
+            problem: "p".into(),
+            wants: "other".into(),
+            domain: "d".into()
+        }
+    );
+    assert!(e.in_problem);
+    assert_eq!(
+        e.to_string(),
+        "the problem `p` is for the domain `other`, not `d`"
+    );
 }

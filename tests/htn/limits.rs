@@ -2,7 +2,10 @@
 //! exact node counts, costs saved and restored (never subtracted), NaN and negative costs as
 //! errors, plans streamed as found.
 
-use aerie::htn::{Budget, Domain, Limit, MemoryLimit, PlanCount, Planner, Problem, java_double};
+use aerie::htn::{
+    Budget, Callable, Domain, Limit, MemoryLimit, PlanCount, PlanErrorKind, Planner, Problem,
+    java_double,
+};
 use aerie::syntax::Source;
 use std::ops::ControlFlow;
 use std::sync::Arc;
@@ -173,7 +176,12 @@ fn a_nan_cost_is_an_error_naming_the_step() {
         .solve(&p)
         .err()
         .expect("a NaN cost is an error");
-    assert_eq!(e.code, "aerie::htn::cost_not_a_number");
+    assert_eq!(e.code(), "aerie::htn::cost_not_a_number");
+    assert!(
+        matches!(e.kind, PlanErrorKind::CostIsNaN { .. }),
+        "{:?}",
+        e.kind
+    );
     let text = e.render(p.names());
     assert!(
         text.contains("(!odd 0.0)") && text.contains("NaN"),
@@ -197,7 +205,12 @@ fn optimal_with_a_negative_cost_is_an_error_naming_the_operator() {
         .solve(&p)
         .err()
         .expect("an error");
-    assert_eq!(e.code, "aerie::htn::negative_cost");
+    assert_eq!(e.code(), "aerie::htn::negative_cost");
+    assert!(
+        matches!(e.kind, PlanErrorKind::NegativeCost { cost: -10.0, .. }),
+        "{:?}",
+        e.kind
+    );
     let text = e.render(p.names());
     assert!(
         text.contains("(!refund)") && text.contains("-10.0"),
@@ -253,8 +266,8 @@ fn a_query_that_never_ends_is_stopped_by_the_cancel_flag() {
         .cancel_on(flag)
         .query(&state, &e, vars.len(), 1)
         .expect_err("stopped");
-    assert_eq!(e.code, "aerie::htn::limit");
-    assert_eq!(e.limit, Some(Limit::Interrupted));
+    assert_eq!(e.code(), "aerie::htn::limit");
+    assert_eq!(e.limit(), Some(Limit::Interrupted));
     assert_eq!(e.render(p.names()), "stopped: an interruption reached");
 }
 
@@ -263,7 +276,14 @@ fn an_unregistered_user_function_is_reported_where_the_domain_first_uses_it() {
     let domain = "(defdomain d (\n  (:operator (!a ?x) ((assign ?y (call Foo ?x))) () ())))";
     let (d, p) = parse(domain, "(defproblem p d () ((!a 1)))");
     let e = Planner::new(&d).solve(&p).err().expect("not registered");
-    assert_eq!(e.code, "aerie::htn::unknown_function");
+    assert_eq!(e.code(), "aerie::htn::unknown_function");
+    assert_eq!(
+        e.kind,
+        PlanErrorKind::Unregistered {
+            callable: Callable::Function,
+            name: "Foo".into()
+        }
+    );
     let span = e.span.expect("a location");
     assert!(domain[span.start..].starts_with("Foo ?x)"), "{span:?}");
     let shown = e.diagnostics(&d, Some(&p)).render();

@@ -53,7 +53,7 @@ fn plan(domain: String, problem: String) {
         }
         Err(e) => {
             let shown = e.diagnostics(&d, Some(&p)).render();
-            assert!(shown.contains(e.code), "{shown}");
+            assert!(shown.contains(e.code()), "{shown}");
         }
     }
 }

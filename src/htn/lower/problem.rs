@@ -4,7 +4,7 @@
 
 use super::Lowerer;
 use crate::htn::domain::{Domain, Fact, Problem, ProblemPart, TaskTree};
-use crate::htn::error::PlanError;
+use crate::htn::error::{PlanError, PlanErrorKind};
 use crate::htn::term::{Span, Symbols, Term};
 use crate::syntax::{Source, ast};
 
@@ -53,7 +53,7 @@ impl<'d> ProblemReader<'d> {
     fn lower(&mut self, a: &ast::Atom) -> Result<Option<Fact>, PlanError> {
         let pa = match a {
             ast::Atom::Pred(pa) => pa,
-            ast::Atom::Var(v) => return Err(non_ground(v.span)),
+            ast::Atom::Var(v) => return Err(non_ground(None, v.span)),
         };
         let mut lw = Lowerer::new(
             &mut self.symbols,
@@ -63,7 +63,7 @@ impl<'d> ProblemReader<'d> {
         );
         let args = lw.terms(&pa.args).map_err(PlanError::in_problem)?;
         if !lw.scope.names.is_empty() || !args.iter().all(Term::is_ground) {
-            return Err(non_ground(pa.span));
+            return Err(non_ground(Some(&pa.pred.name), pa.span));
         }
         Ok(match self.symbols.get(&pa.pred.name) {
             Some(s) if (s.0 as usize) < self.domain.domain_symbols => Some((s, args.into())),
@@ -76,13 +76,11 @@ impl<'d> ProblemReader<'d> {
     pub fn finish(mut self, p: &ast::ProblemAst) -> Result<Problem, PlanError> {
         let d = self.domain;
         if p.domain.name != d.name {
-            return Err(PlanError::new(
-                "aerie::htn::wrong_domain",
-                format!(
-                    "the problem `{}` is for the domain `{}`, not `{}`",
-                    p.name.name, p.domain.name, d.name
-                ),
-            )
+            return Err(PlanError::new(PlanErrorKind::WrongDomain {
+                problem: p.name.name.clone(),
+                wants: p.domain.name.clone(),
+                domain: d.name.clone(),
+            })
             .at(p.domain.span)
             .in_problem());
         }
@@ -127,11 +125,10 @@ pub fn problem(p: &ast::ProblemAst, d: &Domain) -> Result<Problem, PlanError> {
     r.finish(p)
 }
 
-fn non_ground(span: Span) -> PlanError {
-    PlanError::new(
-        "aerie::htn::non_ground_initial_atom",
-        "the atoms of an initial state must be ground",
-    )
+fn non_ground(predicate: Option<&str>, span: Span) -> PlanError {
+    PlanError::new(PlanErrorKind::NonGroundInitialAtom {
+        predicate: predicate.map(str::to_string),
+    })
     .at(span)
     .in_problem()
 }
@@ -140,14 +137,10 @@ fn check_tasks(t: &TaskTree, d: &Domain, symbols: &Symbols) -> Result<(), PlanEr
     match t {
         TaskTree::Task(p) => {
             if !d.task_names.contains(&p.name) {
-                return Err(PlanError::new(
-                    "aerie::htn::unknown_task",
-                    format!(
-                        "the task `{}` is not defined by the domain `{}`",
-                        symbols.name(p.name),
-                        d.name
-                    ),
-                )
+                return Err(PlanError::new(PlanErrorKind::UnknownTask {
+                    task: symbols.name(p.name).to_string(),
+                    domain: d.name.clone(),
+                })
                 .at(p.span)
                 .in_problem());
             }

@@ -487,12 +487,11 @@ impl<'d> AxiomIt<'d> {
     ) -> Result<bool, PlanError> {
         let depth = cx.depth.get() + 1;
         if depth > MAX_AXIOM_DEPTH {
-            return Err(PlanError::new(
-                "aerie::htn::axiom_depth",
-                format!("axioms recursed more than {MAX_AXIOM_DEPTH} levels deep"),
-            )
-            .at(self.ax.span)
-            .help("a left-recursive axiom never terminates"));
+            return Err(PlanError::new(PlanErrorKind::AxiomDepth {
+                axiom: self.ax.pred,
+                max: MAX_AXIOM_DEPTH,
+            })
+            .at(self.ax.span));
         }
         cx.depth.set(depth);
         let r = self.advance(cx, state, b, query, mark);

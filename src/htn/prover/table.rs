@@ -199,7 +199,7 @@ impl AxiomTable {
         let found = match prove(pred, &args, cx, state) {
             Ok(found) => found,
             // A limit stops the ordinary proof too; any other error is left to it to report.
-            Err(e) if e.limit.is_some() => return None,
+            Err(e) if e.limit().is_some() => return None,
             Err(_) => None,
         };
         let size = 1 + found.as_ref().map_or(0, |a| a.values.len());

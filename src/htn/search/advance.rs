@@ -5,12 +5,12 @@
 use super::frame::{Alt, Child, Frame, MethodTry, OpTry, Search};
 use super::{Tried, follow};
 use crate::htn::domain::Operator;
-use crate::htn::error::PlanError;
+use crate::htn::error::{PlanError, PlanErrorKind};
 use crate::htn::network::{Net, build};
 use crate::htn::operator::{apply, cost, step_args};
 use crate::htn::plan::{Step, TreeEvent};
 use crate::htn::prover::PreIt;
-use crate::htn::term::{Term, java_double};
+use crate::htn::term::Term;
 use crate::htn::unify::matches_all;
 use crate::htn::verify::{Instance, Miss, Missed};
 
@@ -20,37 +20,23 @@ use crate::htn::verify::{Instance, Miss, Missed};
 fn bad_cost(op: &Operator, step: &Step, before: f64) -> PlanError {
     let mut atom = vec![Term::Sym(step.name)];
     atom.extend(step.args.iter().cloned());
-    let e = if step.cost.is_nan() {
-        PlanError::new(
-            "aerie::htn::cost_not_a_number",
-            "the cost of `{}` is NaN (not a number)",
-        )
-        .help("a cost must be a number: check the operator's cost expression (0/0, inf - inf)")
-    } else if step.cost < 0.0 && !(before + step.cost).is_nan() {
-        PlanError::new(
-            "aerie::htn::negative_cost",
-            format!(
-                "`{{}}` costs {}: `--optimal` (branch and bound) needs costs of 0 or more",
-                java_double(step.cost)
-            ),
-        )
-        .help(
-            "plan without `--optimal` (every plan with `--plans all`), or make costs non-negative",
-        )
+    let step_atom = Term::list(atom, Term::Nil);
+    let cost = step.cost;
+    let kind = if cost.is_nan() {
+        PlanErrorKind::CostIsNaN { step: step_atom }
+    } else if cost < 0.0 && !(before + cost).is_nan() {
+        PlanErrorKind::NegativeCost {
+            step: step_atom,
+            cost,
+        }
     } else {
-        PlanError::new(
-            "aerie::htn::cost_not_a_number",
-            format!(
-                "the plan's cost becomes NaN when `{{}}` (cost {}) follows steps costing {}",
-                java_double(step.cost),
-                java_double(before)
-            ),
-        )
-        .help("infinite costs of both signs cannot be summed")
+        PlanErrorKind::CostSumIsNaN {
+            step: step_atom,
+            cost,
+            before,
+        }
     };
-    e.with_term(Term::list(atom, Term::Nil))
-        .in_scope(&op.vars)
-        .at(op.span)
+    PlanError::new(kind).in_scope(&op.vars).at(op.span)
 }
 
 impl<'d> Search<'_, 'd> {
