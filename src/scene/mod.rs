@@ -25,8 +25,6 @@
 mod error;
 pub mod mesh;
 mod mission;
-#[cfg(test)]
-mod mission_tests;
 mod reader;
 mod site;
 mod volume;

@@ -5,4 +5,5 @@ mod batch;
 mod codes;
 mod fuzz;
 mod hostile;
+mod input;
 mod pty;

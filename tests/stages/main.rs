@@ -6,6 +6,12 @@
 #[path = "../support/mod.rs"]
 mod support;
 
+#[path = "../error/mod.rs"]
+mod error;
+
+#[path = "../input/mod.rs"]
+mod input;
+
 #[path = "../syntax/mod.rs"]
 mod syntax;
 
@@ -14,6 +20,9 @@ mod htn;
 
 #[path = "../temporal/mod.rs"]
 mod temporal;
+
+#[path = "../scene/mod.rs"]
+mod scene;
 
 #[path = "../assembly/mod.rs"]
 mod assembly;

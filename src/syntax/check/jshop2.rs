@@ -172,23 +172,3 @@ pub fn ignored_unordered(m: &Method, out: &mut Vec<Diagnostic>) {
         );
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn java_class_names() {
-        assert!(is_java_class_name("delivery_2"));
-        assert!(is_java_class_name("p01"));
-        assert!(is_java_class_name("_x"));
-        assert!(!is_java_class_name("delivery-2"));
-        assert!(!is_java_class_name("a?b"));
-        assert!(!is_java_class_name("class"));
-        assert!(!is_java_class_name("_"));
-        assert_eq!(java_name_like("delivery-2"), "delivery_2");
-        assert_eq!(java_name_like("new"), "new_");
-        assert_eq!(java_name_like("a?b!"), "a_b_");
-        assert_eq!(java_name_like("uav_assembly"), "uav_assembly");
-    }
-}

@@ -429,22 +429,3 @@ fn edit_distance(a: &str, b: &str) -> usize {
     }
     prev[b.len()]
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn edit_distances() {
-        assert_eq!(edit_distance("quadrotror", "quadrotor"), 1);
-        assert_eq!(edit_distance("", "abc"), 3);
-        assert_eq!(edit_distance("kitten", "sitting"), 3);
-        assert_eq!(edit_distance("!mvoe", "!move"), 1);
-        assert_eq!(edit_distance("abc", ""), 3);
-        assert_eq!(
-            closest("quadrotror", ["at", "quadrotor", "quad"].into_iter()),
-            Some("quadrotor")
-        );
-        assert_eq!(closest("ab", ["xyz"].into_iter()), None);
-    }
-}

@@ -1,9 +1,10 @@
 //! The mission's side of scenes: checks with spans, site and fleet rules, fleets of N.
 
-use super::*;
+use aerie::scene::*;
+use nalgebra::Vector3;
 
 /// Two stacked boxes and one UAV (shared with the CLI's scene-code tests); the tests edit it.
-const BASE: &str = include_str!("../../tests/fixtures/scenes/two_boxes.toml");
+const BASE: &str = include_str!("../fixtures/scenes/two_boxes.toml");
 
 fn mission(text: &str) -> Result<Scene, SceneError> {
     parse_mission(text, "s.toml", ".".as_ref())
@@ -49,7 +50,7 @@ fn a_complete_scene_is_a_mission() {
     let SceneError::Mission(e) = plain.check_mission().unwrap_err() else {
         panic!()
     };
-    assert_eq!(e, super::NotAMission::NoUavs);
+    assert_eq!(e, NotAMission::NoUavs);
     let code = miette::Diagnostic::code(&e).unwrap().to_string();
     assert_eq!(code, "aerie::scene::no_uavs");
 }
