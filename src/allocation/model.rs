@@ -68,7 +68,7 @@ pub struct Model {
 }
 
 /// Travel times in seconds, from the scene's travel-time rule, per distinct speed of the fleet.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 struct Travel {
     /// Index into `speeds` of each UAV's own speed.
     speed_of: Vec<usize>,
@@ -285,20 +285,6 @@ impl Model {
 }
 
 impl Model {
-    /// A model of these parts alone (no UAVs, tasks or travel): for the tests of the
-    /// assembly order.
-    #[cfg(test)]
-    pub(crate) fn with_parts(parts: Vec<PartInfo>) -> Model {
-        Model {
-            scene: String::new(),
-            parts,
-            uavs: Vec::new(),
-            tasks: Vec::new(),
-            durations: None,
-            travel: Travel::default(),
-        }
-    }
-
     /// Flight time of UAV `u` alone from `from` to part `p`'s stock location.
     pub(crate) fn to_stock(&self, u: usize, from: Place, p: usize) -> f64 {
         let tr = &self.travel;

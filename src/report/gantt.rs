@@ -435,26 +435,3 @@ pub fn svg(schedule: &Schedule, options: &GanttOptions) -> String {
     writeln!(w, "</svg>").unwrap();
     out
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn ticks_are_nice() {
-        assert_eq!(tick_step(12.0), 2.0);
-        assert_eq!(tick_step(100.0), 10.0);
-        assert_eq!(tick_step(0.35), 0.05);
-        assert_eq!(tick_step(7.0), 1.0);
-        assert_eq!(time_text(2.5), "2.5");
-        assert_eq!(time_text(12.0), "12");
-    }
-
-    #[test]
-    fn labels_are_shortened_or_dropped() {
-        assert_eq!(fit("box001", 100.0).as_deref(), Some("box001"));
-        assert_eq!(fit("box001", 30.0).as_deref(), Some("box…"));
-        assert_eq!(fit("box001", 10.0), None);
-        assert_eq!(escape("a<b&\"c\""), "a&lt;b&amp;&quot;c&quot;");
-    }
-}

@@ -206,7 +206,6 @@ fn enclosed_volume(mesh: &MeshData) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::Vector3;
 
     /// A closed ring (torus) of `n` x `n / 2` quads, radii 0.3 and 0.1.
     fn torus(n: usize) -> (Vec<Vector>, Vec<[u32; 3]>) {

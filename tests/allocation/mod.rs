@@ -331,6 +331,8 @@ fn settings_out_of_range_are_errors() {
 }
 
 mod arcas;
+mod order;
+mod orders;
 mod props;
 
 /// A seeded random stack (`aerie::assembly::generate`) with a site by the scene's rule and

@@ -3,6 +3,7 @@
 //! enumeration order goes into `tests/domains/FEATURE/` instead (each is its own test in the
 //! `files` binary).
 
+mod builtins;
 mod deep;
 mod errors;
 mod fuzz;
@@ -10,5 +11,8 @@ mod inspect;
 mod limits;
 mod props;
 mod satellite;
+mod state;
 mod tables;
+mod terms;
 mod threads;
+mod unify;

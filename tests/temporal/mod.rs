@@ -4,6 +4,7 @@
 mod exclusive;
 mod fuzz;
 mod gantt;
+mod gantt_text;
 mod mtp;
 mod plan;
 mod plan_files;
