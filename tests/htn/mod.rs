@@ -3,6 +3,7 @@
 //! enumeration order goes into `tests/domains/FEATURE/` instead (each is its own test in the
 //! `files` binary).
 
+mod atoms;
 mod builtins;
 mod deep;
 mod errors;
