@@ -56,7 +56,7 @@ fn arithmetic_on_a_symbol_is_an_error() {
     let Err(e) = Planner::new(&d).solve(&p) else {
         panic!("planned");
     };
-    assert_eq!(e.code, "aerie::htn::not_a_number");
+    assert_eq!(e.diagnostic(None, "").code, "aerie::htn::not_a_number");
 }
 
 /// The order in which `(:sort-by ?k cmp ((n ?k ?tag)))` takes the facts `(n K TAG)` given in

@@ -23,7 +23,7 @@ fn plans(domain: &Domain, state: &str, task: &str) -> Result<Vec<String>, &'stat
     let solution = Planner::new(domain)
         .plans(PlanCount::All)
         .solve(&p)
-        .map_err(|e| e.code)?;
+        .map_err(|e| e.diagnostic(None, "").code)?;
     Ok(solution
         .plans
         .iter()
