@@ -204,6 +204,27 @@ impl Term {
         }
     }
 
+    /// A copy that shares no storage with `self`: its lists and calls copied, not shared by
+    /// reference count. Cloning a term shares its lists, and every clone and drop of a shared
+    /// list writes its count: threads that clone the same lists (the atoms of one problem's
+    /// state, copied for every search) pass that cache line back and forth. A thread that
+    /// copies such terms many times works on a copy of its own.
+    pub fn unshared(&self) -> Term {
+        match self {
+            Term::Sym(_) | Term::Num(_) | Term::Nil | Term::Var(_) => self.clone(),
+            Term::List(l) => Term::List(Arc::new(List {
+                all: l.items().iter().map(Term::unshared).collect(),
+                start: 0,
+                tail: l.tail.unshared(),
+            })),
+            Term::Call(c) => Term::Call(Arc::new(CallTerm {
+                fun: c.fun,
+                args: c.args.iter().map(Term::unshared).collect(),
+                span: c.span,
+            })),
+        }
+    }
+
     /// JSHOP2's truth: NIL is false, every other value is true.
     pub fn is_true(&self) -> bool {
         !matches!(self, Term::Nil)

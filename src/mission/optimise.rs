@@ -113,12 +113,19 @@ impl<'d> PlannerCost<'d> {
 
     /// The problem's initial state without candidate facts (the placeholder's `assigned`),
     /// and an empty table of the static axioms' answers for the searches from it.
+    ///
+    /// Its atoms are its own ([`Term::unshared`]), not the problem's: every candidate's copy
+    /// of the state takes a reference to each of them and its drop gives it back, twice per
+    /// atom (its entry and its place in the set of present atoms). Shared by every thread's
+    /// state, each atom's count was a cache line that the threads took from each other: on
+    /// arcas11 (133 atoms) some 530 times per candidate.
     fn base_state(&self) -> (State, AxiomTable) {
         let mut state = State::new();
         let candidates = [Some(self.facts.pred_assigned), self.facts.pred_priority];
         for (pred, args) in &self.problem.parts[0].state {
             if !candidates.contains(&Some(*pred)) {
-                state.add_shared(*pred, args);
+                let own: Vec<Term> = args.iter().map(Term::unshared).collect();
+                state.add(*pred, &own);
             }
         }
         state.commit();

@@ -1,7 +1,7 @@
 //! One parsed domain planned on several threads at once: `Domain`, `Problem` and `Plan` are
 //! `Send + Sync`, so an optimiser can plan candidate problems in parallel from one reading.
 
-use aerie::htn::{Domain, Plan, Planner, Problem};
+use aerie::htn::{Domain, Plan, Planner, Problem, Sym, Term};
 use aerie::syntax::Source;
 use rayon::prelude::*;
 use std::path::Path;
@@ -13,6 +13,35 @@ fn domains_problems_and_plans_cross_threads() {
     send_sync::<Domain>();
     send_sync::<Problem>();
     send_sync::<Plan>();
+}
+
+/// `Term::unshared`, a thread's own copy of shared terms: equal, and no list at any level
+/// (nor the suffix a list shares with the list it was cut from) is the original's storage.
+#[test]
+fn an_unshared_term_is_equal_and_shares_no_list() {
+    let inner = Term::list(vec![Term::Num(1.0), Term::Nil], Term::Sym(Sym(3)));
+    let whole = Term::list(vec![Term::Sym(Sym(1)), inner, Term::Num(-0.5)], Term::Nil);
+    let Term::List(l) = &whole else {
+        panic!("a list")
+    };
+    // The list's suffix from its second item, sharing the whole list's items.
+    let suffix = l.skip(1);
+    for t in [&whole, &suffix] {
+        let copy = t.unshared();
+        assert_eq!(&copy, t);
+        let (mut a, mut b) = (vec![t], vec![&copy]);
+        let mut lists = 0;
+        while let (Some(x), Some(y)) = (a.pop(), b.pop()) {
+            if let (Term::List(x), Term::List(y)) = (x, y) {
+                lists += 1;
+                assert!(!std::ptr::eq(x.items(), y.items()), "{x:?} shared");
+                assert_eq!(x.items().len(), y.items().len());
+                a.extend(x.items());
+                b.extend(y.items());
+            }
+        }
+        assert_eq!(lists, 2, "both levels compared");
+    }
 }
 
 #[test]
