@@ -16,7 +16,8 @@
 //!
 //! Measured from `/proc/self/statm` (Linux); where that cannot be read there is no memory check.
 
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
+use std::fs::File;
 use std::sync::OnceLock;
 
 /// The largest memory budget a user gives, in MiB (`aerie plan --max-memory`, the scene's
@@ -128,10 +129,28 @@ fn available() -> Option<u64> {
     }
 }
 
-/// The process's mapped size and resident memory, in bytes.
+/// The process's mapped size and resident memory, in bytes: the first two figures of
+/// `/proc/self/statm`, read from the start of a file that each thread keeps open (the kernel
+/// writes the figures anew at every read). Opening the file for every read took about 11 us
+/// of CPU (its path looked up, the process's shared counts taken and given back), and every
+/// search reads it when it starts: 2.5% of the CPU time of a planner-in-the-loop candidate,
+/// whose search takes 400 us; a read of the open file takes under 2 us. Reopened in a
+/// process forked from this one (`/proc/self` was this process).
 fn usage(page: u64) -> Option<(u64, u64)> {
-    let s = std::fs::read_to_string("/proc/self/statm").ok()?;
-    let mut f = s.split_whitespace().map(|x| x.parse::<u64>().ok());
+    use std::os::unix::fs::FileExt;
+    thread_local! {
+        static STATM: RefCell<Option<(u32, File)>> = const { RefCell::new(None) };
+    }
+    let mut buf = [0u8; 256];
+    let read = STATM.with_borrow_mut(|kept| {
+        let pid = std::process::id();
+        if kept.as_ref().is_none_or(|(p, _)| *p != pid) {
+            *kept = File::open("/proc/self/statm").ok().map(|f| (pid, f));
+        }
+        kept.as_ref()?.1.read_at(&mut buf, 0).ok()
+    })?;
+    let s = std::str::from_utf8(&buf[..read]).ok()?;
+    let mut f = s.split_ascii_whitespace().map(|x| x.parse::<u64>().ok());
     Some((f.next()?? * page, f.next()?? * page))
 }
 
