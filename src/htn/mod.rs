@@ -60,6 +60,7 @@ mod search;
 mod sort;
 mod state;
 mod term;
+mod thread;
 mod unify;
 mod verify;
 
@@ -81,6 +82,7 @@ pub use search::{
 };
 pub use state::State;
 pub use term::{CallTerm, Fun, List, Names, Show, Sym, Symbols, Term, java_double};
+pub use thread::{ThreadError, on_deep_stack};
 pub use verify::{
     DeadTask, Deviation, Disproof, Expected, Follow, Instance, Miss, Missed, Ordered, Refutation,
     Reject, Replayed, TaskOrigin, Touched, Verification,
@@ -98,7 +100,7 @@ use crate::syntax::{self, Diagnostics, Source};
 use builtins::{Functions, UserFn};
 use guard::Guard;
 use network::build;
-pub use prover::{AxiomTable, MAX_ANSWERS, MAX_KEPT};
+pub use prover::AxiomTable;
 use prover::{Comparator, Ctx};
 use std::cmp::Ordering;
 use std::collections::HashMap;
@@ -573,55 +575,6 @@ fn initial_state(part: &domain::ProblemPart, guard: &Guard) -> Result<State, Pla
     }
     s.commit();
     Ok(s)
-}
-
-/// Runs `f` on a thread with a 1 GiB stack (reserved, not committed), as `aerie plan` and the
-/// REPL plan: the prover recurses on axioms, and a deeply recursive axiom needs more than the
-/// 8 MB of a main thread. `name` names the thread (and the error).
-pub fn on_deep_stack<T: Send + 'static>(
-    name: &str,
-    f: impl FnOnce() -> T + Send + 'static,
-) -> Result<T, ThreadError> {
-    let handle = std::thread::Builder::new()
-        .name(name.into())
-        .stack_size(DEEP_STACK)
-        .spawn(f)
-        .map_err(|e| ThreadError::Spawn {
-            name: name.into(),
-            message: e.to_string(),
-        })?;
-    handle.join().map_err(|payload| ThreadError::Panicked {
-        name: name.into(),
-        message: payload
-            .downcast_ref::<&str>()
-            .map(|s| s.to_string())
-            .or_else(|| payload.downcast_ref::<String>().cloned())
-            .unwrap_or_else(|| "no message".into()),
-    })
-}
-
-/// The stack of [`on_deep_stack`]'s thread, in bytes.
-const DEEP_STACK: usize = 1 << 30;
-
-/// Why [`on_deep_stack`] gave no result.
-#[derive(Debug, thiserror::Error, miette::Diagnostic)]
-pub enum ThreadError {
-    /// The thread could not start: most often its 1 GiB stack could not be reserved.
-    #[error("cannot start the {name} thread with its 1 GiB stack: {message}")]
-    #[diagnostic(
-        code(aerie::htn::thread_spawn),
-        help(
-            "the stack is reserved, not used: allow the process more address space (`ulimit -v`)"
-        )
-    )]
-    Spawn { name: String, message: String },
-    /// `f` panicked (its message was printed when it did): a bug.
-    #[error("the {name} thread panicked: {message}")]
-    #[diagnostic(
-        code(aerie::htn::thread_panic),
-        help("this is a bug in Aerie: please report it with the input that caused it")
-    )]
-    Panicked { name: String, message: String },
 }
 
 fn unregistered(callable: Callable, name: &str) -> PlanError {

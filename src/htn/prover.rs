@@ -23,7 +23,7 @@ mod atom;
 mod table;
 pub use atom::AtomIt;
 use atom::{Query, atom_it, fused};
-pub use table::{AxiomTable, MAX_ANSWERS, MAX_KEPT, TabledIt};
+pub use table::{AxiomTable, TabledIt};
 
 /// A user comparator for `:sort-by`: compares the values of the sort variable in two bindings.
 pub type Comparator = Rc<dyn Fn(&Term, &Term) -> Ordering>;

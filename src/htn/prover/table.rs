@@ -18,17 +18,17 @@ use std::hash::{Hash, Hasher};
 /// A query of such a predicate whose arguments are each ground or a variable that is unbound
 /// (and appears once) has the same answers, in the same order, in every state that agrees
 /// on the facts of the predicates that do not vary: the first time it is asked, all its
-/// answers (at most [`MAX_ANSWERS`]) are found the ordinary way and kept, keyed by its ground
+/// answers (at most 1,024) are found the ordinary way and kept, keyed by its ground
 /// arguments; every later time they are read back in order, binding what the proof would have
 /// bound. A query that does not fit (a variable bound to a term with variables, a variable
-/// asked twice, an answer that leaves a variable inside a term, more answers than
-/// [`MAX_ANSWERS`], an error while finding them, a full table: [`MAX_KEPT`]) is proved the
+/// asked twice, an answer that leaves a variable inside a term, more than 1,024 answers, an
+/// error while finding them, a full table: about a million values, 16 MiB) is proved the
 /// ordinary way, as is every query when a trace is on (it reports the axioms tried).
 ///
 /// Only for searches on states of one problem: a state whose facts of a predicate that does
 /// not vary differ from those the answers were found in gets the answers of the other state.
-/// Not shared between threads (it is `Send`, not `Sync`): one per thread, as
-/// [`crate::mission::optimise::PlannerCost`] keeps one beside each thread's initial state.
+/// Not shared between threads (it is `Send`, not `Sync`): a program that plans on several
+/// threads keeps one per thread, beside that thread's initial state.
 ///
 /// ```
 /// use aerie::htn::{AxiomTable, Domain, Planner, Problem, Term};
@@ -74,10 +74,10 @@ pub struct AxiomTable {
 }
 
 /// Answers kept for one query at most (a query with more is proved the ordinary way).
-pub const MAX_ANSWERS: usize = 1024;
+pub(crate) const MAX_ANSWERS: usize = 1024;
 /// What a table keeps at most, counted as one per query plus one per value of an answer
 /// (about 16 MiB); once full, a query not yet kept is proved the ordinary way.
-pub const MAX_KEPT: usize = 1 << 20;
+pub(crate) const MAX_KEPT: usize = 1 << 20;
 
 /// A query asked: its predicate and its arguments (`None` for an unbound variable), their
 /// hash, and its answers' index in `kept` (`None`: proved the ordinary way).
