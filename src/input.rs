@@ -69,9 +69,57 @@ pub enum ReadError {
     },
 
     /// The operating system refused (permissions, I/O error).
-    #[error("{path}: {message}")]
+    #[error("{path}: {error}")]
     #[diagnostic(code(aerie::input::io))]
-    Io { path: String, message: String },
+    Io {
+        path: String,
+        #[source]
+        error: OsError,
+    },
+}
+
+/// An error of the operating system ([`std::io::Error`]): its kind, and its text as the system
+/// gave it. Shared, so that the errors holding it stay `Clone`; two are equal when their kinds
+/// and texts are.
+#[derive(Clone, Debug)]
+pub struct OsError(std::sync::Arc<std::io::Error>);
+
+impl OsError {
+    /// What kind of failure it is (`PermissionDenied`, `NotFound`, ...).
+    pub fn kind(&self) -> std::io::ErrorKind {
+        self.0.kind()
+    }
+
+    /// The error itself.
+    pub fn io(&self) -> &std::io::Error {
+        &self.0
+    }
+}
+
+impl From<std::io::Error> for OsError {
+    fn from(e: std::io::Error) -> OsError {
+        OsError(std::sync::Arc::new(e))
+    }
+}
+
+impl PartialEq for OsError {
+    fn eq(&self, other: &OsError) -> bool {
+        self.kind() == other.kind() && self.0.to_string() == other.0.to_string()
+    }
+}
+
+impl Eq for OsError {}
+
+impl std::fmt::Display for OsError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.0.fmt(f)
+    }
+}
+
+impl std::error::Error for OsError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        self.0.source()
+    }
 }
 
 impl ReadError {
@@ -121,7 +169,7 @@ pub fn check(path: &Path) -> Result<u64, ReadError> {
         Err(e) => {
             return Err(ReadError::Io {
                 path: shown,
-                message: e.to_string(),
+                error: e.into(),
             });
         }
     };
@@ -149,7 +197,7 @@ pub fn read(path: &Path) -> Result<Vec<u8>, ReadError> {
     let shown = || path.display().to_string();
     let io = |e: std::io::Error| ReadError::Io {
         path: shown(),
-        message: e.to_string(),
+        error: e.into(),
     };
     let max = max_size();
     let file = std::fs::File::open(path).map_err(io)?;

@@ -14,6 +14,7 @@
 mod words;
 pub use words::{count, rounded};
 
+use crate::input::OsError;
 use miette::Diagnostic;
 use std::io::Write;
 use std::os::unix::fs::MetadataExt;
@@ -59,10 +60,45 @@ pub enum OutputError {
     )]
     NotAFolder { path: String },
 
-    /// The file could not be written.
-    #[error("cannot write {path}: {message}")]
+    /// The path names no file (`..`, `/`).
+    #[error("cannot write {path}: not a file name")]
     #[diagnostic(code(aerie::output::io))]
-    Io { path: String, message: String },
+    NotAFileName { path: String },
+
+    /// The path names a folder.
+    #[error("cannot write {path}: it is a folder")]
+    #[diagnostic(code(aerie::output::io))]
+    IsAFolder { path: String },
+
+    /// The path is a symbolic link that leads, through more than `max` links, to no file.
+    #[error("cannot write {path}: a loop of symbolic links (more than {max} in a row)")]
+    #[diagnostic(code(aerie::output::io))]
+    LinkLoop { path: String, max: usize },
+
+    /// The folder the file would be written in does not exist.
+    #[error("cannot write {path}: the folder {folder} does not exist")]
+    #[diagnostic(code(aerie::output::io))]
+    NoFolder { path: String, folder: String },
+
+    /// A file with other names (hard links) was rewritten in place and the writing failed: it
+    /// may be cut short, and its new text is kept in the temporary file `kept`.
+    #[error("cannot write {path}: {error} (the file may be cut short; its new text is in {kept})")]
+    #[diagnostic(code(aerie::output::io))]
+    CutShort {
+        path: String,
+        kept: String,
+        #[source]
+        error: OsError,
+    },
+
+    /// The operating system refused to write the file.
+    #[error("cannot write {path}: {error}")]
+    #[diagnostic(code(aerie::output::io))]
+    Io {
+        path: String,
+        #[source]
+        error: OsError,
+    },
 }
 
 /// What makes two paths the same file: its device and inode when it exists, else its
@@ -130,21 +166,12 @@ impl Outputs {
     pub fn claim(&mut self, path: &Path) -> Result<Slot, OutputError> {
         let shown = path.display().to_string();
         if path.file_name().is_none() {
-            return Err(OutputError::Io {
-                path: shown,
-                message: "not a file name".into(),
-            });
+            return Err(OutputError::NotAFileName { path: shown });
         }
         if std::fs::metadata(path).is_ok_and(|m| m.is_dir()) {
-            return Err(OutputError::Io {
-                path: shown,
-                message: "it is a folder".into(),
-            });
+            return Err(OutputError::IsAFolder { path: shown });
         }
-        let target = through_links(path).map_err(|message| OutputError::Io {
-            path: shown.clone(),
-            message,
-        })?;
+        let target = through_links(path, &shown)?;
         let meta = std::fs::metadata(&target).ok();
         let in_place = meta.as_ref().is_some_and(|m| !m.is_file());
         let linked = meta.as_ref().is_some_and(|m| m.is_file() && m.nlink() > 1);
@@ -194,10 +221,7 @@ impl Outputs {
                 Ok(tmp) => written.push((tmp, c)),
                 Err(e) => {
                     cleanup(&written);
-                    return Err(OutputError::Io {
-                        path: c.shown.clone(),
-                        message: why(&c.target, e),
-                    });
+                    return Err(not_written(&c.shown, &c.target, e));
                 }
             }
         }
@@ -211,7 +235,7 @@ impl Outputs {
                 cleanup(&written);
                 return Err(OutputError::Io {
                     path: c.shown.clone(),
-                    message: e.to_string(),
+                    error: e.into(),
                 });
             }
         }
@@ -219,18 +243,21 @@ impl Outputs {
             let done = if c.linked {
                 rewrite(&c.target, c.bytes.as_deref().unwrap_or_default()).map_err(|e| {
                     // The temporary file holds the whole new text: kept for the user.
-                    let kept = tmp.display();
-                    format!("{e} (the file may be cut short; its new text is in {kept})")
+                    OutputError::CutShort {
+                        path: c.shown.clone(),
+                        kept: tmp.display().to_string(),
+                        error: e.into(),
+                    }
                 })
             } else {
-                std::fs::rename(tmp, &c.target).map_err(|e| e.to_string())
-            };
-            if let Err(message) = done {
-                cleanup(&written[i + usize::from(c.linked)..]);
-                return Err(OutputError::Io {
+                std::fs::rename(tmp, &c.target).map_err(|e| OutputError::Io {
                     path: c.shown.clone(),
-                    message,
-                });
+                    error: e.into(),
+                })
+            };
+            if let Err(e) = done {
+                cleanup(&written[i + usize::from(c.linked)..]);
+                return Err(e);
             }
             if c.linked {
                 let _ = std::fs::remove_file(tmp);
@@ -252,21 +279,25 @@ const MAX_LINKS: usize = 40;
 /// file the link names (through further links), also when that file does not exist yet, so
 /// that a dangling link is written through too (its target created), never replaced by a
 /// file, and is the same output as its target. An error for a loop of links.
-fn through_links(path: &Path) -> Result<PathBuf, String> {
+fn through_links(path: &Path, shown: &str) -> Result<PathBuf, OutputError> {
     let mut at = path.to_path_buf();
     for _ in 0..MAX_LINKS {
         if !std::fs::symlink_metadata(&at).is_ok_and(|m| m.is_symlink()) {
             return Ok(at.canonicalize().unwrap_or(at));
         }
-        let to = std::fs::read_link(&at).map_err(|e| e.to_string())?;
+        let to = std::fs::read_link(&at).map_err(|e| OutputError::Io {
+            path: shown.into(),
+            error: e.into(),
+        })?;
         at = match at.parent() {
             Some(dir) if to.is_relative() => dir.join(to),
             _ => to,
         };
     }
-    Err(format!(
-        "a loop of symbolic links (more than {MAX_LINKS} in a row)"
-    ))
+    Err(OutputError::LinkLoop {
+        path: shown.into(),
+        max: MAX_LINKS,
+    })
 }
 
 /// Writes `bytes` into the file `target` itself (truncated first), to disk.
@@ -279,14 +310,20 @@ fn rewrite(target: &Path, bytes: &[u8]) -> std::io::Result<()> {
     file.sync_all()
 }
 
-/// Why `target` could not be written: a missing folder said as such.
-fn why(target: &Path, e: std::io::Error) -> String {
+/// Why `target` (shown as `path`) could not be written: a missing folder said as such.
+fn not_written(path: &str, target: &Path, e: std::io::Error) -> OutputError {
     let dir = target.parent().filter(|d| !d.as_os_str().is_empty());
     match dir {
         Some(d) if e.kind() == std::io::ErrorKind::NotFound && !d.is_dir() => {
-            format!("the folder {} does not exist", d.display())
+            OutputError::NoFolder {
+                path: path.into(),
+                folder: d.display().to_string(),
+            }
         }
-        _ => e.to_string(),
+        _ => OutputError::Io {
+            path: path.into(),
+            error: e.into(),
+        },
     }
 }
 

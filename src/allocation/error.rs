@@ -92,10 +92,15 @@ pub enum AllocationError {
         expected: &'static str,
     },
 
-    /// A file the allocation reads (allocation.json, an assembly plan) could not be read.
-    #[error("{path}: {message}")]
+    /// A file the allocation reads (allocation.json, an assembly plan) could not be read
+    /// (`error` says why).
+    #[error("{path}: {}", error.reason())]
     #[diagnostic(code(aerie::allocation::io))]
-    Io { path: String, message: String },
+    Io {
+        path: String,
+        #[source]
+        error: crate::input::ReadError,
+    },
 
     /// An allocation.json that is not valid JSON of the documented schema.
     #[error(transparent)]

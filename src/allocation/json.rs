@@ -199,9 +199,9 @@ pub fn from_json(text: &str, file: &str, model: &Model) -> Result<Allocation, Al
 
 /// Reads allocation.json from a file (see [`from_json`]).
 pub fn load(path: &std::path::Path, model: &Model) -> Result<Allocation, AllocationError> {
-    let text = crate::input::read_to_string(path).map_err(|e| AllocationError::Io {
+    let text = crate::input::read_to_string(path).map_err(|error| AllocationError::Io {
         path: path.display().to_string(),
-        message: e.reason(),
+        error,
     })?;
     from_json(&text, &path.display().to_string(), model)
 }

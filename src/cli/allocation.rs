@@ -94,10 +94,10 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
     aerie::mission::check_reach(&scene)?;
     let plan = match &args.assembly {
         Some(path) => {
-            let text = aerie::input::read_to_string(path).map_err(|e| {
+            let text = aerie::input::read_to_string(path).map_err(|error| {
                 allocation::AllocationError::Io {
                     path: path.display().to_string(),
-                    message: e.reason(),
+                    error,
                 }
             })?;
             let names: Vec<String> = scene.parts.iter().map(|p| p.name.clone()).collect();

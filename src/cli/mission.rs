@@ -169,7 +169,7 @@ pub fn mission(args: &MissionArgs) -> Result<(), aerie::Error> {
     }
     std::fs::create_dir_all(&out).map_err(|e| OutputError::Io {
         path: out.display().to_string(),
-        message: e.to_string(),
+        error: e.into(),
     })?;
     let written = files.commit()?;
     if !args.quiet {

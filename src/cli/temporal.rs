@@ -96,6 +96,21 @@ pub struct ValidateArgs {
     /// Stop verifying a plan after this many search nodes (exit code 4).
     #[arg(long, value_name = "N")]
     max_nodes: Option<u64>,
+    /// How to write the verdicts.
+    #[arg(long, value_enum, default_value = "text")]
+    format: VerdictFormat,
+}
+
+/// How `aerie validate` writes its verdicts.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum VerdictFormat {
+    /// A line per plan (`plan 1: valid: ...`, `plan 2: INVALID at step 3 ...`), why indented
+    /// under it.
+    Text,
+    /// One JSON object: per plan its verdict and, for an invalid one, the flaw as data (kind,
+    /// step, task, failing precondition, timeline, times) with its text (schema: the rustdoc
+    /// of `aerie::temporal::validate::json`).
+    Json,
 }
 
 /// The parser of a 1-based number option: 0 is refused (exit 2), not read as 1.
@@ -229,7 +244,7 @@ fn validate_here(a: &ValidateArgs) -> Exit {
         },
     };
     let forall = a.forall.into();
-    let validation = match validate::run(&files, |p| {
+    let mut validation = match validate::run(&files, |p| {
         p.forall(forall);
         if let Some(t) = a.time_limit {
             p.time_limit(t);
@@ -247,7 +262,38 @@ fn validate_here(a: &ValidateArgs) -> Exit {
             files.plan.name, files.domain.name
         );
     }
-    let (mut invalid, mut undecided) = (false, false);
+    let invalid = validation
+        .verdicts
+        .iter()
+        .any(|v| matches!(v, validate::Verdict::Invalid(_)));
+    let undecided = validation
+        .verdicts
+        .iter()
+        .any(|v| matches!(v, validate::Verdict::Undecided(_)));
+    if a.no_tree {
+        for v in &mut validation.verdicts {
+            if let validate::Verdict::Valid(v) = v {
+                v.tree = None;
+            }
+        }
+    }
+    let out = match a.format {
+        VerdictFormat::Text => text(a, &validation),
+        VerdictFormat::Json => format!("{}\n", validation.json(&files.plan.name)),
+    };
+    // A reader that closed stdout (`| head`) ends the output quietly, as `aerie plan` does.
+    let _ = std::io::stdout().lock().write_all(out.as_bytes());
+    if invalid {
+        Exit::NoResult
+    } else if undecided {
+        Exit::Limit
+    } else {
+        Exit::Ok
+    }
+}
+
+/// The verdicts as `aerie validate` prints them: a line per plan, why indented under it.
+fn text(a: &ValidateArgs, validation: &validate::Validation) -> String {
     let mut out = String::new();
     let mut say = |line: String| {
         out.push_str(&line);
@@ -279,7 +325,7 @@ fn validate_here(a: &ValidateArgs) -> Exit {
                     aerie::output::count(v.steps, "step"),
                     java_double(v.cost)
                 ));
-                if let Some(t) = v.tree.as_ref().filter(|_| !a.no_tree) {
+                if let Some(t) = &v.tree {
                     say("  decomposition:".into());
                     for line in t.lines() {
                         say(format!("    {line}"));
@@ -306,24 +352,14 @@ fn validate_here(a: &ValidateArgs) -> Exit {
                 for line in e.reason.to_string().lines() {
                     say(format!("  {line}"));
                 }
-                invalid = true;
             }
             validate::Verdict::Undecided(l) => {
                 say(format!(
                     "plan {}: UNDECIDED: {l} stopped the verification",
                     i + 1
                 ));
-                undecided = true;
             }
         }
     }
-    // A reader that closed stdout (`| head`) ends the output quietly, as `aerie plan` does.
-    let _ = std::io::stdout().lock().write_all(out.as_bytes());
-    if invalid {
-        Exit::NoResult
-    } else if undecided {
-        Exit::Limit
-    } else {
-        Exit::Ok
-    }
+    out
 }

@@ -89,7 +89,7 @@ fn read_script(script: Option<&Path>) -> Result<String, crate::Error> {
         .read_to_end(&mut bytes)
         .map_err(|e| crate::input::ReadError::Io {
             path: stdin.clone(),
-            message: e.to_string(),
+            error: e.into(),
         })?;
     if bytes.len() as u64 > max {
         return Err(ReplError::StdinTooLarge { max }.into());

@@ -35,9 +35,18 @@ pub enum ReportError {
     Missing { file: String },
 
     /// A file could not be read.
-    #[error("{file}: {message}")]
+    #[error("{file}: {error}")]
     #[diagnostic(code(aerie::report::io))]
-    Io { file: String, message: String },
+    Io {
+        file: String,
+        #[source]
+        error: crate::input::OsError,
+    },
+
+    /// The mission folder named is a file.
+    #[error("{file}: not a folder: give the folder `aerie mission --out DIR` wrote")]
+    #[diagnostic(code(aerie::report::io))]
+    NotAFolder { file: String },
 
     /// schedule.json lacks a field the report is drawn from, or has it of another type.
     #[error("{file}: `{field}` is missing or not {expected}")]
@@ -208,7 +217,7 @@ fn text(dir: &Path, name: &str) -> Result<(String, String), ReportError> {
         }
         Err(e) => Err(ReportError::Io {
             file: shown,
-            message: e.to_string(),
+            error: e.into(),
         }),
     }
 }
@@ -217,9 +226,8 @@ fn text(dir: &Path, name: &str) -> Result<(String, String), ReportError> {
 /// [`Scene::with_fleet`]).
 pub fn folder(dir: &Path, scene: &Scene) -> Result<Folder, ReportError> {
     if std::fs::metadata(dir).is_ok_and(|m| !m.is_dir()) {
-        return Err(ReportError::Io {
+        return Err(ReportError::NotAFolder {
             file: dir.display().to_string(),
-            message: "not a folder: give the folder `aerie mission --out DIR` wrote".into(),
         });
     }
     let (schedule_text, schedule_file) = text(dir, FILES[0])?;

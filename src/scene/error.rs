@@ -8,10 +8,15 @@ use thiserror::Error;
 
 #[derive(Debug, Error, Diagnostic)]
 pub enum SceneError {
-    /// The scene file could not be read.
-    #[error("{path}: {message}")]
+    /// The scene file could not be read (missing, not a file, too large, not text, refused by
+    /// the operating system: `error` says which).
+    #[error("{path}: {}", error.reason())]
     #[diagnostic(code(aerie::scene::io))]
-    Io { path: String, message: String },
+    Io {
+        path: String,
+        #[source]
+        error: crate::input::ReadError,
+    },
 
     /// A key is malformed, out of range or inconsistent (or a mesh it names cannot be read).
     #[error(transparent)]

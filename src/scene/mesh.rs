@@ -4,6 +4,7 @@
 //! are skipped. No crate is used: the formats are a few lines each, and the crates available
 //! read far more (materials, textures) than a part list needs.
 
+use crate::input::ReadError;
 use nalgebra::{Point3, Vector3};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -37,28 +38,168 @@ impl MeshData {
     }
 }
 
-/// Why a mesh was not read.
-#[derive(Debug, Clone, PartialEq, Eq)]
+/// Why a mesh was not read. `file` is the mesh file, when the mesh was read from one (not
+/// for [`parse_obj`] or [`parse_stl`] on bytes given).
+#[derive(Debug, Clone, PartialEq)]
 pub enum MeshError {
     /// The deadline (the scene's `time_limit`) passed while reading it: a limit, not a fault
     /// of the file.
     Late,
-    /// The file cannot be read or is no mesh; the message says where (`line:column: ...`).
-    Invalid(String),
+    /// The file cannot be read (missing, not a file, too large, refused).
+    Read(ReadError),
+    /// Neither `.obj` nor `.stl`.
+    UnknownFormat { file: PathBuf },
+    /// An OBJ file with several objects, and none named (`object`).
+    ManyObjects { file: PathBuf, count: usize },
+    /// An OBJ file without the object named.
+    NoObject { file: PathBuf, name: String },
+    /// An OBJ file that is not UTF-8 text.
+    NotUtf8 {
+        file: PathBuf,
+        error: std::str::Utf8Error,
+    },
+    /// A line of an OBJ file (1-based) that is not what OBJ allows there.
+    Obj {
+        file: Option<PathBuf>,
+        line: usize,
+        problem: ObjProblem,
+    },
+    /// An STL file that is not one.
+    Stl {
+        file: Option<PathBuf>,
+        problem: StlProblem,
+    },
 }
 
-impl From<String> for MeshError {
-    fn from(message: String) -> MeshError {
-        MeshError::Invalid(message)
+/// What is wrong at a line of an OBJ file ([`MeshError::Obj`]).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ObjProblem {
+    /// A vertex coordinate that is not a number.
+    BadVertex(std::num::ParseFloatError),
+    /// A vertex with fewer than three coordinates, or one that is not finite.
+    VertexNotFinite,
+    /// `o` or `g` without a name.
+    NoName,
+    /// A face's vertex that is not an index: the word as written.
+    BadFaceIndex { word: String },
+    /// A face's vertex index (1-based, or negative: from the end) beyond the vertices so far.
+    NoVertex { index: i64 },
+    /// A face of fewer than three vertices.
+    ShortFace,
+    /// No object has a face (said at line 1).
+    NoFaces,
+}
+
+/// Why an STL file is not one ([`MeshError::Stl`]).
+#[derive(Debug, Clone, PartialEq)]
+pub enum StlProblem {
+    /// Its size is not that of a binary STL of its triangle count, and it is not text.
+    NeitherBinaryNorAscii,
+    /// A `vertex` line (1-based) whose coordinates are not numbers.
+    BadVertex {
+        line: usize,
+        error: std::num::ParseFloatError,
+    },
+    /// A `vertex` line without three finite coordinates.
+    VertexNotFinite { line: usize },
+    /// A number of corners that is not a whole number of triangles.
+    PartialTriangles { vertices: usize },
+}
+
+impl std::fmt::Display for ObjProblem {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ObjProblem::BadVertex(e) => write!(f, "bad vertex: {e}"),
+            ObjProblem::VertexNotFinite => f.write_str("a vertex needs three finite coordinates"),
+            ObjProblem::NoName => f.write_str("an object needs a name"),
+            ObjProblem::BadFaceIndex { word } => write!(f, "bad face index `{word}`"),
+            ObjProblem::NoVertex { index } => write!(f, "face index {index} refers to no vertex"),
+            ObjProblem::ShortFace => f.write_str("a face needs at least three vertices"),
+            ObjProblem::NoFaces => f.write_str("no faces in the file"),
+        }
     }
 }
 
-impl MeshError {
-    /// The message of an invalid mesh rewritten by `f` (to say which file); `Late` stays.
-    fn context(self, f: impl FnOnce(String) -> String) -> MeshError {
+impl std::fmt::Display for StlProblem {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            MeshError::Invalid(m) => MeshError::Invalid(f(m)),
-            MeshError::Late => MeshError::Late,
+            StlProblem::NeitherBinaryNorAscii => {
+                f.write_str("neither binary STL (size mismatch) nor ASCII STL")
+            }
+            StlProblem::BadVertex { line, error } => write!(f, "line {line}: bad vertex: {error}"),
+            StlProblem::VertexNotFinite { line } => {
+                write!(f, "line {line}: a vertex needs three finite coordinates")
+            }
+            StlProblem::PartialTriangles { vertices } => {
+                write!(f, "{vertices} vertices do not make whole triangles")
+            }
+        }
+    }
+}
+
+/// What the scene reader says after the key naming the mesh: where in which file, and what.
+impl std::fmt::Display for MeshError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            MeshError::Late => f.write_str("the time limit passed while reading the mesh"),
+            MeshError::Read(e) => write!(f, "{e}"),
+            MeshError::UnknownFormat { file } => write!(
+                f,
+                "{}: unknown mesh format (expected .obj or .stl)",
+                file.display()
+            ),
+            MeshError::ManyObjects { file, count } => write!(
+                f,
+                "{} holds {count} objects; name one with `object`",
+                file.display()
+            ),
+            MeshError::NoObject { file, name } => {
+                write!(f, "{} has no object `{name}`", file.display())
+            }
+            MeshError::NotUtf8 { file, error } => write!(f, "{}: {error}", file.display()),
+            MeshError::Obj {
+                file,
+                line,
+                problem,
+            } => {
+                if let Some(file) = file {
+                    write!(f, "{}:", file.display())?;
+                }
+                write!(f, "{line}:1: {problem}")
+            }
+            MeshError::Stl { file, problem } => {
+                if let Some(file) = file {
+                    write!(f, "{}: ", file.display())?;
+                }
+                write!(f, "{problem}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for MeshError {}
+
+impl MeshError {
+    /// The error of a mesh parsed from the bytes of `path`, saying so.
+    fn in_file(self, path: &Path) -> MeshError {
+        match self {
+            MeshError::Obj {
+                file: None,
+                line,
+                problem,
+            } => MeshError::Obj {
+                file: Some(path.to_path_buf()),
+                line,
+                problem,
+            },
+            MeshError::Stl {
+                file: None,
+                problem,
+            } => MeshError::Stl {
+                file: Some(path.to_path_buf()),
+                problem,
+            },
+            other => other,
         }
     }
 }
@@ -74,7 +215,7 @@ fn in_time(deadline: Option<Instant>) -> Result<(), MeshError> {
 /// The bytes of a mesh file, which must be a regular file (not a device or a pipe) under the
 /// input size limit ([`crate::input`]).
 fn read_file(path: &Path) -> Result<Vec<u8>, MeshError> {
-    crate::input::read(path).map_err(|e| MeshError::Invalid(e.to_string()))
+    crate::input::read(path).map_err(MeshError::Read)
 }
 
 /// Reads a mesh file (`.obj` or `.stl`); with `object`, only that named OBJ object. Reading
@@ -96,33 +237,31 @@ pub fn read_mesh(
                 None if objects.len() == 1 => {
                     Ok(objects.into_iter().next().map(|o| o.1).unwrap_or_default())
                 }
-                None => Err(MeshError::Invalid(format!(
-                    "{} holds {} objects; name one with `object`",
-                    path.display(),
-                    objects.len()
-                ))),
+                None => Err(MeshError::ManyObjects {
+                    file: path.to_path_buf(),
+                    count: objects.len(),
+                }),
                 Some(name) => objects
                     .into_iter()
                     .find(|o| o.0 == name)
                     .map(|o| o.1)
-                    .ok_or_else(|| {
-                        MeshError::Invalid(format!("{} has no object `{name}`", path.display()))
+                    .ok_or_else(|| MeshError::NoObject {
+                        file: path.to_path_buf(),
+                        name: name.to_string(),
                     }),
             }
         }
         "stl" => {
             let bytes = read_file(path)?;
-            let mesh = parse_stl(&bytes, deadline)
-                .map_err(|e| e.context(|m| format!("{}: {m}", path.display())))?;
+            let mesh = parse_stl(&bytes, deadline).map_err(|e| e.in_file(path))?;
             Ok(MeshData {
                 file: Some(path.to_path_buf()),
                 ..mesh
             })
         }
-        _ => Err(MeshError::Invalid(format!(
-            "{}: unknown mesh format (expected .obj or .stl)",
-            path.display()
-        ))),
+        _ => Err(MeshError::UnknownFormat {
+            file: path.to_path_buf(),
+        }),
     }
 }
 
@@ -132,9 +271,11 @@ pub fn read_obj_objects(
     deadline: Option<Instant>,
 ) -> Result<Vec<(String, MeshData)>, MeshError> {
     let bytes = read_file(path)?;
-    let text = String::from_utf8(bytes).map_err(|e| format!("{}: {e}", path.display()))?;
-    let objects =
-        parse_obj(&text, deadline).map_err(|e| e.context(|m| format!("{}:{m}", path.display())))?;
+    let text = String::from_utf8(bytes).map_err(|e| MeshError::NotUtf8 {
+        file: path.to_path_buf(),
+        error: e.utf8_error(),
+    })?;
+    let objects = parse_obj(&text, deadline).map_err(|e| e.in_file(path))?;
     Ok(objects
         .into_iter()
         .map(|(name, mesh)| {
@@ -147,7 +288,7 @@ pub fn read_obj_objects(
 /// An object being read: its name, global vertex index to local index, its mesh.
 type ObjObject = (String, HashMap<usize, u32>, MeshData);
 
-/// Parses OBJ text into named objects; errors start with `line:column: `.
+/// Parses OBJ text into named objects ([`MeshError::Obj`] says at which line what is wrong).
 pub fn parse_obj(
     text: &str,
     deadline: Option<Instant>,
@@ -160,23 +301,27 @@ pub fn parse_obj(
         }
         let line = line.split('#').next().unwrap_or("");
         let mut words = line.split_whitespace();
-        let at = |msg: String| format!("{}:1: {msg}", n + 1);
+        let at = |problem: ObjProblem| MeshError::Obj {
+            file: None,
+            line: n + 1,
+            problem,
+        };
         match words.next() {
             Some("v") => {
                 let c: Vec<f64> = words
                     .take(3)
                     .map(str::parse)
                     .collect::<Result<_, _>>()
-                    .map_err(|e| at(format!("bad vertex: {e}")))?;
+                    .map_err(|e| at(ObjProblem::BadVertex(e)))?;
                 if c.len() != 3 || c.iter().any(|x| !x.is_finite()) {
-                    return Err(at("a vertex needs three finite coordinates".into()).into());
+                    return Err(at(ObjProblem::VertexNotFinite));
                 }
                 vertices.push(Point3::new(c[0], c[1], c[2]));
             }
             Some("o") | Some("g") => {
                 let name = words.collect::<Vec<_>>().join(" ");
                 if name.is_empty() {
-                    return Err(at("an object needs a name".into()).into());
+                    return Err(at(ObjProblem::NoName));
                 }
                 match objects.iter().position(|o| o.0 == name) {
                     Some(i) => {
@@ -200,14 +345,14 @@ pub fn parse_obj(
                         .next()
                         .unwrap_or("")
                         .parse()
-                        .map_err(|_| at(format!("bad face index `{w}`")))?;
+                        .map_err(|_| at(ObjProblem::BadFaceIndex { word: w.into() }))?;
                     let global = if i > 0 {
                         i as usize - 1
                     } else {
                         (vertices.len() as i64 + i).max(-1) as usize
                     };
                     if i == 0 || global >= vertices.len() {
-                        return Err(at(format!("face index {i} refers to no vertex")).into());
+                        return Err(at(ObjProblem::NoVertex { index: i }));
                     }
                     let local = *map.entry(global).or_insert_with(|| {
                         mesh.vertices.push(vertices[global]);
@@ -216,7 +361,7 @@ pub fn parse_obj(
                     face.push(local);
                 }
                 if face.len() < 3 {
-                    return Err(at("a face needs at least three vertices".into()).into());
+                    return Err(at(ObjProblem::ShortFace));
                 }
                 for k in 1..face.len() - 1 {
                     mesh.triangles.push([face[0], face[k], face[k + 1]]);
@@ -231,7 +376,11 @@ pub fn parse_obj(
         .map(|o| (o.0, o.2))
         .collect();
     if objects.is_empty() {
-        return Err(MeshError::Invalid("1:1: no faces in the file".into()));
+        return Err(MeshError::Obj {
+            file: None,
+            line: 1,
+            problem: ObjProblem::NoFaces,
+        });
     }
     Ok(objects)
 }
@@ -260,8 +409,11 @@ pub fn parse_stl(bytes: &[u8], deadline: Option<Instant>) -> Result<MeshData, Me
             return from_triangle_soup(points, deadline);
         }
     }
-    let text = std::str::from_utf8(bytes)
-        .map_err(|_| "neither binary STL (size mismatch) nor ASCII STL".to_string())?;
+    let stl = |problem| MeshError::Stl {
+        file: None,
+        problem,
+    };
+    let text = std::str::from_utf8(bytes).map_err(|_| stl(StlProblem::NeitherBinaryNorAscii))?;
     let mut points = Vec::new();
     for (n, line) in text.lines().enumerate() {
         if n % CLOCK_EVERY == 0 {
@@ -272,12 +424,9 @@ pub fn parse_stl(bytes: &[u8], deadline: Option<Instant>) -> Result<MeshData, Me
             let c: Vec<f64> = words
                 .map(str::parse)
                 .collect::<Result<_, _>>()
-                .map_err(|e| format!("line {}: bad vertex: {e}", n + 1))?;
+                .map_err(|error| stl(StlProblem::BadVertex { line: n + 1, error }))?;
             if c.len() != 3 || c.iter().any(|x| !x.is_finite()) {
-                return Err(MeshError::Invalid(format!(
-                    "line {}: a vertex needs three finite coordinates",
-                    n + 1
-                )));
+                return Err(stl(StlProblem::VertexNotFinite { line: n + 1 }));
             }
             points.push(Point3::new(c[0], c[1], c[2]));
         }
@@ -292,10 +441,12 @@ fn from_triangle_soup(
     deadline: Option<Instant>,
 ) -> Result<MeshData, MeshError> {
     if points.len() < 3 || !points.len().is_multiple_of(3) {
-        return Err(MeshError::Invalid(format!(
-            "{} vertices do not make whole triangles",
-            points.len()
-        )));
+        return Err(MeshError::Stl {
+            file: None,
+            problem: StlProblem::PartialTriangles {
+                vertices: points.len(),
+            },
+        });
     }
     let mut index: HashMap<[u64; 3], u32> = HashMap::with_capacity(points.len() / 4);
     let mut vertices = Vec::new();

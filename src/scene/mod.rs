@@ -373,9 +373,9 @@ pub fn load_mission(path: &Path) -> Result<Scene, SceneError> {
 }
 
 fn read_file(path: &Path) -> Result<(String, String, std::path::PathBuf), SceneError> {
-    let text = crate::input::read_to_string(path).map_err(|e| SceneError::Io {
+    let text = crate::input::read_to_string(path).map_err(|error| SceneError::Io {
         path: path.display().to_string(),
-        message: e.reason(),
+        error,
     })?;
     let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
     Ok((text, path.display().to_string(), dir))

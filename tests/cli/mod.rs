@@ -20,3 +20,4 @@ mod readme;
 mod requests;
 mod run;
 mod safety;
+mod validate;

@@ -3,5 +3,6 @@
 //! options. Through the binary's readers: `tests/cli/inputs.rs`.
 
 mod files;
+mod io_errors;
 mod json;
 mod values;

@@ -1,7 +1,7 @@
 //! Mesh files (`aerie::scene::mesh`): OBJ objects with their own vertices, STL in ASCII and
 //! binary alike, errors at their line, and the scene's deadline.
 
-use aerie::scene::mesh::{MeshError, parse_obj, parse_stl};
+use aerie::scene::mesh::{MeshError, ObjProblem, StlProblem, parse_obj, parse_stl, read_mesh};
 use std::time::{Duration, Instant};
 
 /// A binary STL file of these triangles (normals zero).
@@ -36,13 +36,94 @@ fn obj_objects_keep_their_own_vertices() {
 
 #[test]
 fn obj_errors_name_the_line() {
+    let e = parse_obj("v 0 0 0\nf 1 2 3\n", None).unwrap_err();
     assert_eq!(
-        parse_obj("v 0 0 0\nf 1 2 3\n", None).unwrap_err(),
-        MeshError::Invalid("2:1: face index 2 refers to no vertex".into())
+        e,
+        MeshError::Obj {
+            file: None,
+            line: 2,
+            problem: ObjProblem::NoVertex { index: 2 }
+        }
     );
+    assert_eq!(e.to_string(), "2:1: face index 2 refers to no vertex");
+    let e = parse_obj("v 0 0 x\n", None).unwrap_err();
+    assert!(
+        matches!(
+            &e,
+            MeshError::Obj {
+                line: 1,
+                problem: ObjProblem::BadVertex(_),
+                ..
+            }
+        ),
+        "{e:?}"
+    );
+    assert!(e.to_string().starts_with("1:1: bad vertex"), "{e}");
     assert!(matches!(
-        parse_obj("v 0 0 x\n", None).unwrap_err(),
-        MeshError::Invalid(m) if m.starts_with("1:1: bad vertex")
+        parse_obj("v 0 0 0\n", None).unwrap_err(),
+        MeshError::Obj {
+            line: 1,
+            problem: ObjProblem::NoFaces,
+            ..
+        }
+    ));
+}
+
+#[test]
+fn mesh_files_say_which_file_and_why() {
+    let dir = tempfile::tempdir().unwrap();
+    let obj = dir.path().join("two.obj");
+    std::fs::write(
+        &obj,
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\no A\nf 1 2 3\no B\nf 1 2 3\n",
+    )
+    .unwrap();
+    assert_eq!(
+        read_mesh(&obj, None, None).unwrap_err(),
+        MeshError::ManyObjects {
+            file: obj.clone(),
+            count: 2
+        }
+    );
+    assert_eq!(
+        read_mesh(&obj, Some("C"), None).unwrap_err(),
+        MeshError::NoObject {
+            file: obj.clone(),
+            name: "C".into()
+        }
+    );
+    let bad = dir.path().join("bad.obj");
+    std::fs::write(&bad, "v 0 0 0\nf 1 1\n").unwrap();
+    let e = read_mesh(&bad, None, None).unwrap_err();
+    assert!(
+        matches!(&e, MeshError::Obj { file: Some(f), line: 2, problem: ObjProblem::ShortFace } if f == &bad),
+        "{e:?}"
+    );
+    assert_eq!(
+        e.to_string(),
+        format!(
+            "{}:2:1: a face needs at least three vertices",
+            bad.display()
+        )
+    );
+    let stl = dir.path().join("odd.stl");
+    std::fs::write(&stl, "solid x\nvertex 0 0 0\nvertex 1 0 0\nendsolid\n").unwrap();
+    assert!(matches!(
+        read_mesh(&stl, None, None).unwrap_err(),
+        MeshError::Stl {
+            file: Some(_),
+            problem: StlProblem::PartialTriangles { vertices: 2 }
+        }
+    ));
+    let text = dir.path().join("part.ply");
+    std::fs::write(&text, "ply\n").unwrap();
+    assert!(matches!(
+        read_mesh(&text, None, None).unwrap_err(),
+        MeshError::UnknownFormat { .. }
+    ));
+    assert!(matches!(
+        read_mesh(&dir.path().join("none.obj"), None, None).unwrap_err(),
+        MeshError::Read(aerie::input::ReadError::Missing { .. })
     ));
 }
 

@@ -139,7 +139,6 @@ impl Reader<'_> {
         clock: Clock,
     ) -> SceneError {
         match e {
-            MeshError::Invalid(m) => input_error(self.file, self.text, span, format!("{whose}{m}")),
             MeshError::Late => limit_error(
                 self.file,
                 self.text,
@@ -151,6 +150,7 @@ impl Reader<'_> {
                     path.display()
                 ),
             ),
+            e => input_error(self.file, self.text, span, format!("{whose}{e}")),
         }
     }
 

@@ -24,9 +24,10 @@ use crate::htn::{
     Domain, Expected, Follow, Limit, Miss, Plan, PlanError, Planner, Problem, Replayed, Sym, Term,
     Verification, blocked_task, java_double,
 };
-use crate::syntax::{Diagnostic, Diagnostics, Source};
+use crate::syntax::{Diagnostics, Source};
 
 mod flaw;
+pub mod json;
 pub mod read;
 mod setup;
 mod steps;
@@ -118,10 +119,6 @@ fn times_of(internal: bool, args: &[Term]) -> Option<(f64, f64)> {
     }
 }
 
-fn bad(file: &Source, code: &'static str, message: String) -> Diagnostics {
-    Diagnostics::new(file.clone(), vec![Diagnostic::error(code, message)])
-}
-
 /// What [`run`] found: a verdict per plan of the file, and whether the plans were recognised
 /// as timed plans of a clean domain (what `aerie plan --mtp` writes) and so checked as with
 /// [`Files::mtp`], which was not set.
@@ -141,21 +138,10 @@ pub fn run(
     let mut s = setup(files)?;
     let (format, plans) = read_any(&files.plan.text).map_err(|e| e.diagnostics(files.plan))?;
     if plans.is_empty() {
-        return Err(bad(
-            files.plan,
-            "aerie::validate::no_plan",
-            format!("{}: no plan in the file", files.plan.name),
-        ));
+        return Err(PlanFileError::NoPlan.diagnostics(files.plan));
     }
     if format == Format::Timed && files.mode == Mode::Replay {
-        return Err(bad(
-            files.plan,
-            "aerie::validate::cannot_replay",
-            format!(
-                "{}: a timed plan file has neither the plan order nor the untimed steps, so it cannot be replayed; verify it (without --replay)",
-                files.plan.name
-            ),
-        ));
+        return Err(PlanFileError::CannotReplay.diagnostics(files.plan));
     }
     let recognised_mtp = !files.mtp && s.recognise_mtp(format, &plans[0]);
     let mut planner = Planner::new(&s.domain);
@@ -279,15 +265,12 @@ fn one(
     let files = s.files;
     let part = plan.part.map_or(files.part, |p| p - 1);
     if part >= s.problem.parts.len() {
-        return Err(bad(
-            files.plan,
-            "aerie::validate::no_part",
-            format!(
-                "the problem has {} part(s); part {} does not exist",
-                s.problem.parts.len(),
-                part + 1
-            ),
-        ));
+        let parts = s.problem.parts.len();
+        return Err(PlanFileError::NoPart {
+            part: part + 1,
+            parts,
+        }
+        .diagnostics(files.plan));
     }
     let Steps {
         problem,

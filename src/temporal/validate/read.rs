@@ -37,10 +37,22 @@ pub struct PlanText {
     pub part: Option<usize>,
 }
 
-/// Why a file is not a plan file: what is wrong and where (`plan` and `step` are 1-based
-/// places in a JSON file's plans and their steps).
+/// Why a file is not a plan file, or not one that can be checked as asked: what is wrong and
+/// where (`plan` and `step` are 1-based places in a JSON file's plans and their steps).
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum PlanFileError {
+    /// The file holds no plan (no step line, no plan object).
+    #[error("no plan in the file")]
+    NoPlan,
+    /// A timed plan file ([`Format::Timed`]) asked to be replayed ([`super::Mode::Replay`]).
+    #[error(
+        "a timed plan file has neither the plan order nor the untimed steps, so it cannot be replayed; verify it (without --replay)"
+    )]
+    CannotReplay,
+    /// A plan of part `part` (1-based: `--part` or the plan's own `part`) of a problem of
+    /// `parts` parts.
+    #[error("the problem has {parts} part(s); part {part} does not exist")]
+    NoPart { part: usize, parts: usize },
     /// It starts as JSON (`{`) and is not.
     #[error(transparent)]
     NotJson(BadJson),
@@ -285,40 +297,54 @@ impl PlanFileError {
     pub(super) fn diagnostics(&self, file: &Source) -> Diagnostics {
         let e = self;
         let (code, help) = match e {
+            PlanFileError::NoPlan => ("aerie::validate::no_plan", None),
+            PlanFileError::CannotReplay => ("aerie::validate::cannot_replay", None),
+            PlanFileError::NoPart { .. } => ("aerie::validate::no_part", None),
             PlanFileError::NotJson(_) => (
                 "aerie::validate::not_json",
-                "a plan file that starts with `{` is the JSON of `aerie plan --format json`",
+                Some("a plan file that starts with `{` is the JSON of `aerie plan --format json`"),
             ),
             PlanFileError::PlansNotList => (
                 "aerie::validate::bad_plan",
-                "`plans` lists plan objects: `{\"plans\": [{\"steps\": [...]}]}`",
+                Some("`plans` lists plan objects: `{\"plans\": [{\"steps\": [...]}]}`"),
             ),
             PlanFileError::NoSteps { .. } => (
                 "aerie::validate::no_steps",
-                "a plan object lists its steps: `{\"steps\": [{\"operator\": \"!op\", \"args\": [...]}]}`",
+                Some(
+                    "a plan object lists its steps: `{\"steps\": [{\"operator\": \"!op\", \"args\": [...]}]}`",
+                ),
             ),
             PlanFileError::BadPart { .. } => (
                 "aerie::validate::bad_part",
-                "`part` is the problem part the plan solves, from 1 (or leave it out: --part)",
+                Some(
+                    "`part` is the problem part the plan solves, from 1 (or leave it out: --part)",
+                ),
             ),
             PlanFileError::NoOperator { .. } => (
                 "aerie::validate::no_operator",
-                "each step names its primitive task: `\"operator\": \"!op\"`",
+                Some("each step names its primitive task: `\"operator\": \"!op\"`"),
             ),
             PlanFileError::ArgsNotList { .. } => (
                 "aerie::validate::bad_args",
-                "a step's `args` is a list of its arguments: `\"args\": [\"t1\", 2.0]`",
+                Some("a step's `args` is a list of its arguments: `\"args\": [\"t1\", 2.0]`"),
             ),
             PlanFileError::BadArgument { .. } => (
                 "aerie::validate::bad_argument",
-                "an argument is a JSHOP2 term as `aerie plan --format json` writes it: a number, a symbol as a string, a list as an array, a dotted list as `{\"list\": [...], \"tail\": t}`",
+                Some(
+                    "an argument is a JSHOP2 term as `aerie plan --format json` writes it: a number, a symbol as a string, a list as an array, a dotted list as `{\"list\": [...], \"tail\": t}`",
+                ),
             ),
             PlanFileError::NotTimed { .. } => (
                 "aerie::validate::not_timed",
-                "a file whose first step line is timed is a timed plan (`aerie plan --format timed`): every step line is `START: (action args) [DURATION]`, `;` starts a comment",
+                Some(
+                    "a file whose first step line is timed is a timed plan (`aerie plan --format timed`): every step line is `START: (action args) [DURATION]`, `;` starts a comment",
+                ),
             ),
         };
-        let mut d = Diagnostic::error(code, format!("{}: {e}", file.name)).with_help(help);
+        let mut d = Diagnostic::error(code, format!("{}: {e}", file.name));
+        if let Some(help) = help {
+            d = d.with_help(help);
+        }
         if let Some(at) = e.span() {
             let len = file.text.len();
             let start = at.start.min(len);
