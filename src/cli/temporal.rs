@@ -279,7 +279,7 @@ fn validate_here(a: &ValidateArgs) -> Exit {
     }
     let out = match a.format {
         VerdictFormat::Text => text(a, &validation),
-        VerdictFormat::Json => format!("{}\n", validation.json(&files.plan.name)),
+        VerdictFormat::Json => format!("{}\n", validation.json(&files.plan.name, files.mode)),
     };
     // A reader that closed stdout (`| head`) ends the output quietly, as `aerie plan` does.
     let _ = std::io::stdout().lock().write_all(out.as_bytes());

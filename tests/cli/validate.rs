@@ -53,6 +53,7 @@ fn json_gives_a_valid_plans_figures_and_its_decomposition() {
     let (code, v) = json("(!a)\n(!b)\n", &[]);
     assert_eq!(code, Some(0));
     assert_eq!(v["recognised_mtp"], false);
+    assert_eq!(v["mode"], "verify");
     assert!(
         v["plan_file"].as_str().unwrap().ends_with("plan.txt"),
         "{v}"
@@ -114,6 +115,7 @@ fn json_names_the_task_and_the_precondition_of_a_dead_end() {
     // `(!b)` needs `(did a)`: a replayed `(!b)` first is not executable
     let (code, v) = json("(!b)\n(!a)\n", &["--replay"]);
     assert_eq!(code, Some(3), "{v}");
+    assert_eq!(v["mode"], "replay");
     let flaw = &v["plans"][0]["flaw"];
     assert_eq!(flaw["kind"], "not_executable", "{flaw}");
     assert_eq!(flaw["step"], 1);

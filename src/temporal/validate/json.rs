@@ -3,7 +3,7 @@
 //! and the times), with its text as `aerie validate` prints it beside.
 //!
 //! ```text
-//! {"plan_file": NAME, "recognised_mtp": BOOL, "plans": [VERDICT, ...]}
+//! {"plan_file": NAME, "mode": "verify" | "replay", "recognised_mtp": BOOL, "plans": [VERDICT, ...]}
 //! VERDICT  = {"plan": K, "verdict": "valid", "steps": N, "cost": C, "makespan": M | null,
 //!             "times": "untimed" | "timelines" | "computed", "waiting": N, "tree": [LINE, ...] | null}
 //!          | {"plan": K, "verdict": "invalid", "step": N, "line": L | null, "text": STEP | null,
@@ -38,12 +38,14 @@
 //! ORIGIN   = {"task": TASK_TEXT, "within": [{"task": TASK_TEXT, "branch": LABEL}, ...]}
 //! ```
 //!
+//! `valid` is what the mode checked: a decomposition of the problem's tasks (`verify`), or steps
+//! each executable in turn (`replay`, which `aerie validate --replay` prints as `executable`).
 //! Steps and plans are counted from 1; `line` is the step's line in the plan file; texts are
 //! JSHOP2 text as the plan file and the domain write them. A number JSON cannot carry (an
 //! infinite time) is `null`.
 
+use super::{Mode, PlanFlaw, Refused, TimelineOf, Times, TimingFlaw, Validation, Verdict};
 use super::{NumberedStep, Overlap};
-use super::{PlanFlaw, Refused, TimelineOf, Times, TimingFlaw, Validation, Verdict};
 use crate::htn::{
     Alternative, BlockedTask, DeadTask, Deviation, Disproof, Limit, Reject, TaskOrigin,
 };
@@ -51,8 +53,8 @@ use serde_json::{Value, json};
 
 impl Validation {
     /// The verdicts as JSON (the schema is this module's documentation); `plan_file` names the
-    /// plan file.
-    pub fn json(&self, plan_file: &str) -> Value {
+    /// plan file, `mode` is how it was checked.
+    pub fn json(&self, plan_file: &str, mode: Mode) -> Value {
         let plans: Vec<Value> = self
             .verdicts
             .iter()
@@ -61,6 +63,10 @@ impl Validation {
             .collect();
         json!({
             "plan_file": plan_file,
+            "mode": match mode {
+                Mode::Verify => "verify",
+                Mode::Replay => "replay",
+            },
             "recognised_mtp": self.recognised_mtp,
             "plans": plans,
         })

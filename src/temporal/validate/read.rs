@@ -51,7 +51,7 @@ pub enum PlanFileError {
     CannotReplay,
     /// A plan of part `part` (1-based: `--part` or the plan's own `part`) of a problem of
     /// `parts` parts.
-    #[error("the problem has {parts} part(s); part {part} does not exist")]
+    #[error("the problem has {}; part {part} does not exist", crate::output::count(*parts, "part"))]
     NoPart { part: usize, parts: usize },
     /// It starts as JSON (`{`) and is not.
     #[error(transparent)]
