@@ -12,7 +12,7 @@
 //! the rewrite fails).
 
 mod words;
-pub use words::{count, rounded};
+pub use words::{count, either, rounded};
 
 use miette::Diagnostic;
 use std::io::Write;

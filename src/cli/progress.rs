@@ -1,6 +1,7 @@
 //! What `aerie plan` shows while it searches: a progress line on a terminal, and Ctrl-C.
 
 use aerie::htn::Progress;
+use aerie::output::count;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
 use std::sync::Arc;
@@ -45,11 +46,10 @@ impl Line {
             self.bar.set_draw_target(ProgressDrawTarget::stderr());
         }
         self.bar.set_message(format!(
-            "searching: {} nodes, depth {}, {} plan{} found, {:.1} s (Ctrl-C stops)",
-            p.nodes,
+            "searching: {}, depth {}, {} found, {:.1} s (Ctrl-C stops)",
+            count(p.nodes, "node"),
             p.depth,
-            p.plans,
-            if p.plans == 1 { "" } else { "s" },
+            count(p.plans, "plan"),
             p.elapsed.as_secs_f64()
         ));
         self.bar.tick();

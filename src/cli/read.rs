@@ -1,7 +1,7 @@
 //! `aerie check` and `aerie fmt`: read JSHOP2 files, report diagnostics, print canonical form.
 
 use super::{Exit, print_error};
-use aerie::output::write_atomic;
+use aerie::output::{count, write_atomic};
 use aerie::syntax;
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -18,11 +18,13 @@ pub fn check(files: &[PathBuf]) -> Exit {
     }
     let notes = match notes {
         0 => String::new(),
-        n => format!(", {n} note(s)"),
+        n => format!(", {}", count(n, "note")),
     };
     eprintln!(
-        "checked {} file(s): {errors} error(s), {warnings} warning(s){notes}",
-        checked.len()
+        "checked {}: {}, {}{notes}",
+        count(checked.len(), "file"),
+        count(errors, "error"),
+        count(warnings, "warning")
     );
     if errors > 0 { Exit::Error } else { Exit::Ok }
 }
@@ -100,8 +102,8 @@ pub fn fmt(files: &[PathBuf], mode: FmtMode) -> Exit {
     }
     if mode == FmtMode::Check && unformatted > 0 {
         eprintln!(
-            "{unformatted} of {} file(s) not formatted: `aerie fmt --write` formats them",
-            files.len()
+            "{unformatted} of {} not formatted: `aerie fmt --write` formats them",
+            count(files.len(), "file")
         );
     }
     if failed || unformatted > 0 {

@@ -1,11 +1,28 @@
 //! How numbers read in Aerie's messages and summaries (files keep every digit).
 
-/// `n thing` or `n things` (`1 part`, `2 parts`, `3 branches`).
-pub fn count(n: usize, thing: &str) -> String {
-    match (n, thing.strip_suffix('h')) {
-        (1, _) => format!("1 {thing}"),
-        (_, Some(_)) => format!("{n} {thing}es"),
-        _ => format!("{n} {thing}s"),
+use std::fmt::Display;
+
+/// `n thing` or `n things` (`1 part`, `2 parts`, `3 branches`), for any count (`usize`,
+/// `u64`, ...).
+pub fn count<N: Copy + Display + PartialEq + From<u8>>(n: N, thing: &str) -> String {
+    format!("{n} {}", noun(n == N::from(1), thing))
+}
+
+/// Counts given as alternatives, the noun agreeing with the last: `1 argument`, `2 arguments`,
+/// `1 or 2 arguments` (`ns` empty: `0 arguments`).
+pub fn either(ns: &[usize], thing: &str) -> String {
+    let listed: Vec<String> = ns.iter().map(usize::to_string).collect();
+    match ns.last() {
+        None => count(0usize, thing),
+        Some(&last) => format!("{} {}", listed.join(" or "), noun(last == 1, thing)),
+    }
+}
+
+fn noun(one: bool, thing: &str) -> String {
+    match (one, thing.ends_with('h')) {
+        (true, _) => thing.to_string(),
+        (false, true) => format!("{thing}es"),
+        (false, false) => format!("{thing}s"),
     }
 }
 

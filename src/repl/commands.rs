@@ -362,12 +362,12 @@ impl Session {
             None if sol.plans.is_empty() => {
                 say!(
                     "no plan ({}, {ms:.1} ms): `:why` tells where it failed",
-                    count(s.nodes as usize, "node")
+                    count(s.nodes, "node")
                 )
             }
             None => say!(
                 "({}, {ms:.1} ms; `:tree` shows the decomposition)",
-                count(s.nodes as usize, "node")
+                count(s.nodes, "node")
             ),
         }
         self.last = Some(Last {
@@ -477,11 +477,10 @@ impl Session {
         let shown = input::excerpt(&text);
         let takes = w.domain.operator_arities(sym);
         if !takes.contains(&args.len()) {
-            let takes: Vec<String> = takes.iter().map(usize::to_string).collect();
             say!(
-                "{shown} does not apply: `{}` takes {} argument(s), not {}",
+                "{shown} does not apply: `{}` takes {}, not {}",
                 input::excerpt(&task.name.name),
-                takes.join(" or "),
+                crate::output::either(&takes, "argument"),
                 args.len()
             );
             return Ok(());

@@ -139,8 +139,10 @@ impl fmt::Display for Diagnostics {
         let warnings = self.items.len() - errors;
         write!(
             f,
-            "{}: {errors} error(s), {warnings} warning(s)",
-            self.source.name
+            "{}: {}, {}",
+            self.source.name,
+            crate::output::count(errors, "error"),
+            crate::output::count(warnings, "warning")
         )?;
         if let Some(first) = self.items.first() {
             let (line, col) = first

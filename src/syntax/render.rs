@@ -34,8 +34,8 @@ const MAX_LABEL: usize = 160;
 const MAX_HELP: usize = 800;
 
 /// Renders diagnostics against their source: at most [`MAX_SHOWN`] of them (errors first, then
-/// warnings, each group in source order), then one line `… and N more not shown: E error(s),
-/// W warning(s)`. `color` selects ANSI colours.
+/// warnings, each group in source order), then one line `… and N more not shown: E errors,
+/// W warnings` (`1 error` for one). `color` selects ANSI colours.
 pub fn render(source: &Source, diagnostics: &[Diagnostic], color: bool) -> String {
     let theme = if color {
         GraphicalTheme::unicode()
@@ -58,14 +58,14 @@ pub fn render(source: &Source, diagnostics: &[Diagnostic], color: bool) -> Strin
     if !hidden.is_empty() {
         let count = |s: Severity| hidden.iter().filter(|d| d.severity == s).count();
         let kinds = [
-            (Severity::Error, "error(s)"),
-            (Severity::Warning, "warning(s)"),
-            (Severity::Advice, "note(s)"),
+            (Severity::Error, "error"),
+            (Severity::Warning, "warning"),
+            (Severity::Advice, "note"),
         ];
         let parts: Vec<String> = kinds
             .iter()
             .filter(|(s, _)| count(*s) > 0)
-            .map(|(s, what)| format!("{} {what}", count(*s)))
+            .map(|(s, what)| crate::output::count(count(*s), what))
             .collect();
         out.push_str(&format!(
             "… and {} more not shown: {}\n",

@@ -18,7 +18,7 @@ fn check_clean_files_exits_0() {
         .args(["check", &fixture("valid/all_constructs.jshop")])
         .assert()
         .success()
-        .stderr(contains("checked 1 file(s): 0 error(s), 0 warning(s)"));
+        .stderr(contains("checked 1 file: 0 errors, 0 warnings"));
 }
 
 #[test]
@@ -48,7 +48,7 @@ fn check_with_errors_exits_1() {
         .stderr(contains("aerie::syntax::unclosed_list"))
         .stderr(contains("unclosed_domain.jshop:2:3"))
         .stderr(contains("aerie::syntax::unknown_keyword"))
-        .stderr(contains("checked 2 file(s): 2 error(s)"));
+        .stderr(contains("checked 2 files: 2 errors"));
 }
 
 #[test]
@@ -143,12 +143,11 @@ fn check_finds_a_misspelt_predicate_with_or_without_the_problem() {
         .assert()
         .code(1)
         .stderr(contains("nothing makes `robot_at` true"))
+        .stderr(contains("no initial state (of the 1 problem checked)"))
         .stderr(contains("did you mean `robot-at`? every precondition"))
         .stderr(contains("nothing makes `priority` true"))
         .stderr(contains("bread.jshop:1:66]"))
         .stderr(contains("kitchen.jshop:7:13]"))
-        .stderr(contains(
-            "checked 2 file(s): 1 error(s), 1 warning(s), 1 note(s)",
-        ))
+        .stderr(contains("checked 2 files: 1 error, 1 warning, 1 note"))
         .stderr(predicates::str::contains("OutOfBounds").not());
 }

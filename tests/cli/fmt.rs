@@ -68,7 +68,7 @@ fn fmt_check_names_the_files_to_format_and_changes_none() {
         .assert()
         .code(1)
         .stderr(contains("messy.jshop: not formatted"))
-        .stderr(contains("1 of 2 file(s) not formatted"));
+        .stderr(contains("1 of 2 files not formatted"));
     assert_eq!(read(&messy), MESSY);
 }
 

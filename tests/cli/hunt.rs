@@ -477,7 +477,7 @@ fn a_plan_step_with_the_wrong_number_of_arguments_is_named_as_such() {
     assert_eq!(o.status.code(), Some(3), "{said}");
     assert!(
         said.contains("INVALID at step 1")
-            && said.contains("the domain's `!load` takes 3 argument(s); this step has 4"),
+            && said.contains("the domain's `!load` takes 3 arguments; this step has 4"),
         "{said}"
     );
     let timed = write(
@@ -503,7 +503,7 @@ fn a_plan_step_with_the_wrong_number_of_arguments_is_named_as_such() {
     let o = aerie(&[&"repl", &"--batch", &script]);
     let said = String::from_utf8_lossy(&o.stdout);
     assert!(
-        said.contains("(!load p1) does not apply: `!load` takes 3 argument(s), not 1"),
+        said.contains("(!load p1) does not apply: `!load` takes 3 arguments, not 1"),
         "{said}"
     );
 }
@@ -529,5 +529,65 @@ fn counts_are_singular_for_one_and_masses_are_shown_rounded() {
     assert!(
         said.contains("part `Base` weighs 4 kg, more than uav1's payload of 0.6 kg"),
         "{said}"
+    );
+}
+
+#[test]
+fn counts_read_in_the_singular_for_one_and_in_the_plural_otherwise() {
+    // Messages said "checked 1 file(s): 1 error(s)", "holds 1 plan(s)", "takes 3 argument(s)";
+    // every count now agrees with its number, `u64` counts too (the progress line's nodes).
+    use aerie::output::{count, either};
+    assert_eq!(count(1u64, "plan"), "1 plan");
+    assert_eq!(count(0u64, "plan"), "0 plans");
+    assert_eq!(count(2usize, "branch"), "2 branches");
+    assert_eq!(either(&[1], "argument"), "1 argument");
+    assert_eq!(either(&[3], "argument"), "3 arguments");
+    assert_eq!(either(&[1, 2], "argument"), "1 or 2 arguments");
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.jshop");
+    std::fs::write(&bad, "(defdomain d ((:operator (!a) () () ()))").unwrap();
+    let said = aerie(&[&"check", &bad]);
+    let said = String::from_utf8_lossy(&said.stderr);
+    assert!(
+        said.contains("checked 1 file: 1 error, 0 warnings"),
+        "{said}"
+    );
+    // A predicate nothing makes true, read in three places, checked with two problems.
+    let domain = dir.path().join("d.jshop");
+    std::fs::write(
+        &domain,
+        "(defdomain d ((:operator (!a) ((ghost)) () ()) (:operator (!b) ((ghost)) () ())\n\
+         (:operator (!c) ((ghost)) () ())))\n",
+    )
+    .unwrap();
+    let problem = |name: &str| {
+        let path = dir.path().join(format!("{name}.jshop"));
+        std::fs::write(&path, format!("(defproblem {name} d () ((!a)))\n")).unwrap();
+        path
+    };
+    let (p1, p2) = (problem("p1"), problem("p2"));
+    let said = aerie(&[&"check", &domain, &p1, &p2]);
+    super::run::says(
+        &String::from_utf8_lossy(&said.stderr),
+        &[
+            "no initial state (of the 2 problems checked)",
+            "read here and in 2 more places",
+            "checked 3 files: 0 errors, 0 warnings, 1 note",
+        ],
+    );
+    // Read in two places, checked with one problem.
+    std::fs::write(
+        &domain,
+        "(defdomain d ((:operator (!a) ((ghost)) () ()) (:operator (!b) ((ghost)) () ())))\n",
+    )
+    .unwrap();
+    let said = aerie(&[&"check", &domain, &p1]);
+    super::run::says(
+        &String::from_utf8_lossy(&said.stderr),
+        &[
+            "no initial state (of the 1 problem checked)",
+            "read here and in 1 more place",
+            "checked 2 files: 0 errors, 0 warnings, 1 note",
+        ],
     );
 }

@@ -30,6 +30,36 @@ fn ctrl_c_stops_the_search_and_prints_what_it_found() {
     p.exp_string("exit code 4").expect("the limit exit code");
 }
 
+/// The progress line of `aerie plan ARGS` on a terminal, as first drawn after a second.
+fn progress_line(args: &[&str]) -> String {
+    let script = format!("'{}' plan {}", env!("CARGO_BIN_EXE_aerie"), args.join(" "));
+    let mut cmd = std::process::Command::new("sh");
+    cmd.args(["-c", &script])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .env("TERM", "xterm");
+    let mut p = spawn_command(cmd, Some(30_000)).expect("spawn in a pty");
+    p.exp_string("searching: ")
+        .expect("a progress line after a second");
+    let (line, _) = p.exp_regex(r"\(Ctrl-C stops\)").expect("the whole line");
+    p.send_control('c').unwrap();
+    p.exp_eof().unwrap();
+    line
+}
+
+#[test]
+fn the_progress_line_counts_one_plan_in_the_singular() {
+    // It spelt "plan{s}" by hand beside "{} nodes" (never "1 node"); both are counted now.
+    let none = progress_line(&[DOMAIN, PROBLEM, "--time-limit", "20"]);
+    assert!(none.contains(" nodes, depth "), "{none}");
+    assert!(none.contains(", 0 plans found, "), "{none}");
+    let (domain, problem) = (
+        "tests/fixtures/bad_input/long_search_one_plan.jshop",
+        "tests/fixtures/bad_input/long_search_one_plan_problem.jshop",
+    );
+    let line = progress_line(&[domain, problem, "--plans", "all", "--time-limit", "20"]);
+    assert!(line.contains(", 1 plan found, "), "{line}");
+}
+
 #[test]
 fn no_progress_line_in_a_pipe() {
     let out = assert_cmd::Command::cargo_bin("aerie")

@@ -80,7 +80,7 @@ fn the_generated_problem_checks_without_warnings() {
         .assert()
         .success();
     let stderr = String::from_utf8_lossy(&out.get_output().stderr).to_string();
-    assert!(stderr.contains("0 error(s), 0 warning(s)"), "{stderr}");
+    assert!(stderr.contains("0 errors, 0 warnings"), "{stderr}");
 }
 
 #[test]

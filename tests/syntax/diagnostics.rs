@@ -78,7 +78,7 @@ fn deep_unknown_keyword_nesting_is_capped() {
             .any(|d| d.code == "aerie::syntax::too_many_errors")
     );
     assert!(
-        out.contains("… and 31 more not shown: 30 error(s), 1 note(s)"),
+        out.contains("… and 31 more not shown: 30 errors, 1 note"),
         "{out}"
     );
     assert!(out.len() < 20_000, "{} bytes", out.len());
@@ -92,7 +92,7 @@ fn ten_kilobytes_of_bad_characters_give_a_few_kilobytes_of_errors() {
     assert_eq!(parsed.diagnostics.len(), 51);
     assert!(out.len() < 20_000, "{} bytes", out.len());
     assert!(
-        out.ends_with("… and 31 more not shown: 30 error(s), 1 note(s)\n"),
+        out.ends_with("… and 31 more not shown: 30 errors, 1 note\n"),
         "{out}"
     );
 }
@@ -108,7 +108,7 @@ fn errors_are_drawn_before_warnings_when_there_are_too_many() {
     assert!(out.contains("the error"), "{out}");
     assert!(out.contains("warning 18"), "{out}");
     assert!(!out.contains("warning 19"), "{out}");
-    assert!(out.ends_with("… and 11 more not shown: 11 warning(s)\n"));
+    assert!(out.ends_with("… and 11 more not shown: 11 warnings\n"));
 }
 
 #[test]

@@ -470,7 +470,7 @@ fn gantt_errors_carry_their_codes() {
     assert_eq!(code, 1);
     assert!(err.contains("aerie::temporal::no_such_plan"), "{err}");
     assert!(
-        err.contains("the file holds 1 plan(s); plan number 2"),
+        err.contains("the file holds 1 plan; plan number 2"),
         "{err}"
     );
     let json = dir.path().join("s.json");

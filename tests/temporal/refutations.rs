@@ -266,7 +266,7 @@ fn a_wrong_argument_count_or_cost_is_refuted_before_any_search() {
         (
             3,
             "plan 1: INVALID at step 1 (PLAN:3): (!load p1 t1 a b)
-  the domain's `!load` takes 3 argument(s); this step has 4
+  the domain's `!load` takes 3 arguments; this step has 4
 "
             .into()
         )

@@ -84,7 +84,7 @@ fn json_round_trip_and_plans_wrapper() {
     let err = Schedule::from_json("x.json", &wrapped, 3).unwrap_err();
     assert_eq!(
         err.to_string(),
-        "x.json: the file holds 2 plan(s); plan number 3 does not exist"
+        "x.json: the file holds 2 plans; plan number 3 does not exist"
     );
 }
 

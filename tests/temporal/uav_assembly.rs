@@ -233,7 +233,7 @@ fn aerie_check_and_mtp_report_nothing() {
     let out = aerie(&["check", DOMAIN, ARCAS11]).success();
     let text = String::from_utf8(out.get_output().stdout.clone()).unwrap()
         + &String::from_utf8(out.get_output().stderr.clone()).unwrap();
-    assert!(text.contains("0 error(s), 0 warning(s)"), "{text}");
+    assert!(text.contains("0 errors, 0 warnings"), "{text}");
     let dir = tempfile::tempdir().unwrap();
     let o = dir.path().join("mtp.jshop");
     let out = aerie(&["mtp", DOMAIN, "-o", o.to_str().unwrap()]).success();

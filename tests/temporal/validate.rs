@@ -557,5 +557,6 @@ fn unusable_plan_files_are_errors() {
     let plan = file("plan.txt", &aerie_plan(&[d, p, "--format", "jshop2"]));
     aerie_validate(&["--part", "5", d, p, &plan])
         .code(1)
-        .stderr(predicates::str::contains("aerie::validate::no_part"));
+        .stderr(predicates::str::contains("aerie::validate::no_part"))
+        .stderr(predicates::str::contains("the problem has 1 part; part 5"));
 }

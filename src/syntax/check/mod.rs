@@ -108,12 +108,12 @@ impl<'a> Definitions<'a> {
             "aerie::check::arity_mismatch",
             severity,
             format!(
-                "the task `{name}` has {} argument(s), but every {kind} for it takes {}",
-                t.args.len(),
+                "the task `{name}` has {}, but every {kind} for it takes {}",
+                crate::output::count(t.args.len(), "argument"),
                 arities.join(" or ")
             ),
         )
-        .with_label(t.span, format!("{} argument(s)", t.args.len()));
+        .with_label(t.span, crate::output::count(t.args.len(), "argument"));
         for h in heads.iter().take(3) {
             let text = format!("takes {}", h.args.len());
             d = match heads_in {
@@ -265,9 +265,9 @@ fn check_against(p: &ProblemAst, pd: ProblemDomain<'_>, out: &mut Vec<Diagnostic
             Diagnostic::advice(
                 "aerie::check::unused_facts",
                 format!(
-                    "the domain never mentions {} predicate(s) of this problem's facts ({}{more}): \
-                     they are dropped, as JSHOP2 drops them",
-                    dropped.len(),
+                    "the domain never mentions {} of this problem's facts ({}{more}): they are \
+                     dropped, as JSHOP2 drops them",
+                    crate::output::count(dropped.len(), "predicate"),
                     list.join(", ")
                 ),
             )

@@ -91,10 +91,10 @@ pub fn unreachable_predicates(d: &DomainAst, problems: &[&ProblemAst], out: &mut
                  the problem files too to check them)"
             ))
         } else {
-            let problems = problems.len();
+            let problems = crate::output::count(problems.len(), "problem");
             let message = format!(
-                "nothing makes `{name}` true: no initial state (of the {problems} problem(s) \
-                 checked), effect or axiom asserts it"
+                "nothing makes `{name}` true: no initial state (of the {problems} checked), \
+                 effect or axiom asserts it"
             );
             // Without a likely misspelling, an input some problems give and these do not
             // (an optional `priority` fact, say): a note, not a warning.
@@ -107,7 +107,10 @@ pub fn unreachable_predicates(d: &DomainAst, problems: &[&ProblemAst], out: &mut
                 .with_label(read.span, "read here, never true")
         };
         if places > 1 {
-            diag.labels[0].message = format!("read here and in {} more place(s)", places - 1);
+            diag.labels[0].message = format!(
+                "read here and in {}",
+                crate::output::count(places - 1, "more place")
+            );
         }
         if !problems.is_empty() {
             let help = if like.is_empty() {

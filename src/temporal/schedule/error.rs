@@ -30,7 +30,10 @@ pub enum ScheduleError {
         )
     )]
     BadRows { name: String },
-    #[error("{name}: the file holds {count} plan(s); plan number {wanted} does not exist")]
+    #[error(
+        "{name}: the file holds {}; plan number {wanted} does not exist",
+        crate::output::count(*count, "plan")
+    )]
     #[diagnostic(code(aerie::temporal::no_such_plan))]
     NoSuchPlan {
         name: String,

@@ -215,7 +215,6 @@ impl fmt::Display for PlanFlaw {
                 given,
                 timed,
             } => {
-                let takes: Vec<String> = takes.iter().map(usize::to_string).collect();
                 let plus = if *timed {
                     ", and as a timed step of `--mtp` two more (its start and duration)"
                 } else {
@@ -223,8 +222,8 @@ impl fmt::Display for PlanFlaw {
                 };
                 write!(
                     f,
-                    "the domain's `{operator}` takes {} argument(s){plus}; this step has {given}",
-                    takes.join(" or ")
+                    "the domain's `{operator}` takes {}{plus}; this step has {given}",
+                    crate::output::either(takes, "argument")
                 )
             }
             PlanFlaw::NoTimes => f.write_str(

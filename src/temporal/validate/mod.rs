@@ -283,8 +283,8 @@ fn one(
             files.plan,
             "aerie::validate::no_part",
             format!(
-                "the problem has {} part(s); part {} does not exist",
-                s.problem.parts.len(),
+                "the problem has {}; part {} does not exist",
+                crate::output::count(s.problem.parts.len(), "part"),
                 part + 1
             ),
         ));
