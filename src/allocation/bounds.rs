@@ -106,6 +106,9 @@ impl Carriers {
 pub struct Tables {
     /// Per part, every way to carry it, and the pick + carry + placing time of each.
     pub options: Vec<Vec<(Carriers, f64)>>,
+    /// `least_handle[p][u]`: the least of those times over the ways with UAV u (infinite if
+    /// none): a two-UAV part of a fleet of m has m(m-1)/2 ways, too many to scan per UAV.
+    least_handle: Vec<Vec<f64>>,
     /// `inbound[u][p]`: UAV u's shortest flight to part p's stock from another part's
     /// assembly location (infinite in a one-part mission).
     inbound: Vec<Vec<f64>>,
@@ -164,6 +167,11 @@ impl Tables {
                     .collect()
             })
             .collect();
+        // The longest handling of each part, over its ways to carry it (once per part: a
+        // two-UAV part of a large fleet has millions of pairs).
+        let longest: Vec<f64> = (0..n)
+            .map(|p| options[p].iter().map(|(_, h)| *h).fold(0.0, f64::max))
+            .collect();
         let max_trip = (0..m)
             .map(|u| {
                 let home_from = back[u].iter().fold(0.0, |a: f64, &b| a.max(b));
@@ -172,8 +180,7 @@ impl Tables {
                         let to = (0..n)
                             .map(|q| model.to_stock(u, Place::Assembly(q), p))
                             .fold(model.to_stock(u, Place::Home, p), f64::max);
-                        let handle = options[p].iter().map(|(_, h)| *h).fold(0.0, f64::max);
-                        to + handle + 2.0 * home_from + 2.0 * d.take_off
+                        to + longest[p] + 2.0 * home_from + 2.0 * d.take_off
                     })
                     .collect()
             })
@@ -195,8 +202,21 @@ impl Tables {
                 .fold(0.0, f64::max);
             tail[p] = home.max(after);
         }
+        let least_handle = options
+            .iter()
+            .map(|ways| {
+                let mut least = vec![f64::INFINITY; m];
+                for (c, h) in ways {
+                    for &u in c.as_slice() {
+                        least[u] = least[u].min(*h);
+                    }
+                }
+                least
+            })
+            .collect();
         Some(Tables {
             options,
+            least_handle,
             inbound,
             back,
             max_trip,
@@ -474,11 +494,7 @@ impl Jobs {
         let n = self.n;
         self.count += tables.options[p].first().map_or(1, |(c, _)| c.count);
         for u in 0..self.len.len() {
-            let least = tables.options[p]
-                .iter()
-                .filter(|(c, _)| c.as_slice().contains(&u))
-                .map(|(_, h)| charged[u * n + p] + h)
-                .fold(f64::INFINITY, f64::min);
+            let least = charged[u * n + p] + tables.least_handle[p][u];
             if !least.is_finite() {
                 continue;
             }

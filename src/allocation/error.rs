@@ -191,6 +191,21 @@ pub enum AllocationError {
     )]
     TooBigForExact { parts: usize, max: usize },
 
+    /// A fleet with more ways to carry the parts (a UAV, or a pair, for each) than the exact
+    /// mode's tables keep.
+    #[error(
+        "the exact mode keeps at most {max} ways to carry the parts (a UAV, or a pair of UAVs, \
+         for each part); this mission of {uavs} UAVs has more"
+    )]
+    #[diagnostic(
+        code(aerie::allocation::too_many_ways_for_exact),
+        help(
+            "fly fewer UAVs with --exact, or use the planner-in-the-loop local search (without \
+             --exact)"
+        )
+    )]
+    TooManyWaysForExact { uavs: usize, max: usize },
+
     /// The planner's makespan of a mission differs from the one the allocation's timing model
     /// (`domains/uav_assembly.jshop`'s) gives: the domain is not the one the model mirrors.
     #[error(

@@ -16,15 +16,23 @@
 //! follows exactly). Each new best leaf is planned by the caller's [`Cost`] (the HTN planner)
 //! and must have the makespan its timeline says, or the search stops with
 //! [`AllocationError::ModelMismatch`].
+//!
+//! [`allocate`] is the exact mode as the commands run it: the travel + balance local search,
+//! whose allocation is the first best mission, then the branch and bound, both within one time
+//! limit. The clock is read at every node and before each child's bound (a child's bound is
+//! the costly step: a node of a 120-part, 300-UAV mission has thousands of children, each
+//! bound up to a tenth of a second), so the search ends within one bound's time of the limit,
+//! and [`ExactStop`] says which phase the limit ended.
 
 use super::bounds::{Bound, BoundScratch, Carriers, Tables};
 use super::timing::{Place, Timeline};
-use super::{AllocationError, Candidate, Cost, Model, Solved};
+use super::{AllocationError, AllocationProgress, Candidate, Cost, Model, Settings, Solved};
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 use std::time::Instant;
 
-/// Limits of the exact search.
+/// Limits of the exact search ([`allocate`]: of the whole exact mode, its travel + balance
+/// start included).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ExactSettings {
     /// Seconds before the search gives up its proof.
@@ -57,6 +65,8 @@ pub struct Exact {
     pub root: Bound,
     /// True when the search was complete: `best` is optimal (or no mission exists).
     pub proven: bool,
+    /// What stopped it before its end (`None` when `proven`).
+    pub stopped_by: Option<ExactStop>,
     pub nodes: u64,
     /// Nodes cut by the bound and by dominance.
     pub cut_by_bound: u64,
@@ -64,6 +74,31 @@ pub struct Exact {
     /// New best missions found (each planned by the cost function, when one was given).
     pub improvements: u64,
     pub seconds: f64,
+}
+
+/// What ended an exact search before its proof was complete.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ExactStop {
+    /// The time limit, during the travel + balance search the branch and bound starts from
+    /// ([`allocate`]): the branch and bound had no time left (its bound is the root's).
+    TimeLimitInStart,
+    /// The time limit, during the branch and bound.
+    TimeLimit,
+    /// [`ExactSettings::node_limit`].
+    NodeLimit,
+}
+
+impl ExactStop {
+    /// How the CLI says it: "the time limit, in the travel + balance start", "the time limit,
+    /// in the branch and bound", "the node limit".
+    pub fn describe(self) -> &'static str {
+        match self {
+            ExactStop::TimeLimitInStart => "the time limit, in the travel + balance start",
+            ExactStop::TimeLimit => "the time limit, in the branch and bound",
+            ExactStop::NodeLimit => "the node limit",
+        }
+    }
 }
 
 /// Parts the exact mode can search (the node's set of assembled parts is a 128-bit mask).
@@ -83,12 +118,7 @@ pub fn solve(
 ) -> Result<Exact, AllocationError> {
     let clock = Instant::now();
     let n = model.parts.len();
-    if n > MAX_PARTS {
-        return Err(AllocationError::TooBigForExact {
-            parts: n,
-            max: MAX_PARTS,
-        });
-    }
+    fits(model)?;
     let tables = Tables::new(model).ok_or(AllocationError::NoDurations)?;
     let root_timeline = Timeline::new(model).ok_or(AllocationError::NoDurations)?;
     let all = vec![true; n];
@@ -114,8 +144,13 @@ pub fn solve(
         None => best_value,
         Some(open) => open.min(best_value).max(root.value),
     };
+    let stopped_by = complete.map(|_| match search.nodes >= settings.node_limit {
+        true => ExactStop::NodeLimit,
+        false => ExactStop::TimeLimit,
+    });
     Ok(Exact {
         proven: complete.is_none(),
+        stopped_by,
         bound: if bound.is_finite() { bound } else { root.value },
         root,
         nodes: search.nodes,
@@ -125,6 +160,42 @@ pub fn solve(
         seconds: clock.elapsed().as_secs_f64(),
         best: search.best,
     })
+}
+
+/// Ways to carry the parts the exact mode keeps in its tables, over all parts (a UAV, or a pair
+/// of UAVs, for each part; a two-UAV part of a fleet of 3,000 has 4.5 million pairs).
+pub const MAX_WAYS: usize = 1 << 21;
+
+/// Whether the exact mode can search a model: at most [`MAX_PARTS`] parts (its node's set of
+/// assembled parts is a 128-bit mask) and [`MAX_WAYS`] ways to carry them (counted up to the
+/// first one past the limit, before any table is built).
+fn fits(model: &Model) -> Result<(), AllocationError> {
+    let n = model.parts.len();
+    if n > MAX_PARTS {
+        return Err(AllocationError::TooBigForExact {
+            parts: n,
+            max: MAX_PARTS,
+        });
+    }
+    let m = model.uavs.len();
+    let mut ways = 0usize;
+    for part in &model.parts {
+        let first = part.tasks[0];
+        let each: Box<dyn Iterator<Item = (usize, Option<usize>)>> = match part.tasks.len() {
+            1 => Box::new((0..m).map(|u| (u, None))),
+            _ => Box::new((0..m).flat_map(|u| (u + 1..m).map(move |w| (u, Some(w))))),
+        };
+        for (u, w) in each {
+            ways += usize::from(model.can_carry(first, u, w));
+            if ways > MAX_WAYS {
+                return Err(AllocationError::TooManyWaysForExact {
+                    uavs: m,
+                    max: MAX_WAYS,
+                });
+            }
+        }
+    }
+    Ok(())
 }
 
 struct Search<'a> {
@@ -167,7 +238,10 @@ impl<'a> Search<'a> {
         let mut path: Vec<(usize, Carriers)> = Vec::with_capacity(n);
         let mut done: u128 = 0;
         if root_bound < self.incumbent() - EPSILON {
-            stack.push(self.children(&root, done));
+            match self.children(&root, done) {
+                Some(children) => stack.push(children),
+                None => return Ok(Some(root_bound)),
+            }
         }
         while let Some(frame) = stack.last_mut() {
             let Some(child) = frame.pop() else {
@@ -178,14 +252,16 @@ impl<'a> Search<'a> {
                 continue;
             };
             self.nodes += 1;
-            if self.nodes.is_multiple_of(1024) && self.out_of_limits() {
-                let open = stack
+            // The least bound of the nodes left open: this one's subtree, and the stack's.
+            let open = |stack: &[Vec<Child>]| {
+                stack
                     .iter()
                     .flatten()
                     .map(|c| c.bound)
-                    .chain(std::iter::once(child.bound))
-                    .fold(f64::INFINITY, f64::min);
-                return Ok(Some(open));
+                    .fold(child.bound, f64::min)
+            };
+            if self.out_of_limits() {
+                return Ok(Some(open(&stack)));
             }
             if child.bound >= self.incumbent() - EPSILON {
                 self.cut_by_bound += 1;
@@ -204,8 +280,10 @@ impl<'a> Search<'a> {
                 path.pop();
                 continue;
             }
+            let Some(children) = self.children(&child.timeline, done_here) else {
+                return Ok(Some(open(&stack)));
+            };
             done = done_here;
-            let children = self.children(&child.timeline, done);
             stack.push(children);
         }
         Ok(None)
@@ -216,13 +294,16 @@ impl<'a> Search<'a> {
     }
 
     fn out_of_limits(&self) -> bool {
-        self.nodes >= self.settings.node_limit
-            || self.clock.elapsed().as_secs_f64() >= self.settings.time_limit
+        self.nodes >= self.settings.node_limit || self.out_of_time()
+    }
+
+    fn out_of_time(&self) -> bool {
+        self.clock.elapsed().as_secs_f64() >= self.settings.time_limit
     }
 
     /// The children of a node, the most promising last (popped first); those whose bound is
-    /// already no better than the best are left out.
-    fn children(&mut self, timeline: &Timeline<'a>, done: u128) -> Vec<Child<'a>> {
+    /// already no better than the best are left out. `None` when the time limit came first.
+    fn children(&mut self, timeline: &Timeline<'a>, done: u128) -> Option<Vec<Child<'a>>> {
         let model = self.model;
         let n = model.parts.len();
         let left: Vec<bool> = (0..n).map(|p| done & (1u128 << p) == 0).collect();
@@ -235,6 +316,11 @@ impl<'a> Search<'a> {
             }
             after[p] = false;
             for &(carriers, _) in &self.tables.options[p] {
+                // A bound takes a microsecond on arcas11, a clock read some 25 ns; on a fleet of
+                // hundreds of UAVs a bound takes milliseconds to a tenth of a second.
+                if self.out_of_time() {
+                    return None;
+                }
                 let mut next = timeline.clone();
                 if next.assemble(p, carriers.as_slice()).is_err() {
                     continue;
@@ -254,7 +340,7 @@ impl<'a> Search<'a> {
             after[p] = true;
         }
         out.sort_by(|a, b| b.bound.total_cmp(&a.bound));
-        out
+        Some(out)
     }
 
     /// A complete mission: a new best replaces the old one, once the planner agrees.
@@ -347,6 +433,10 @@ pub struct Record {
     /// True when the search was complete: the makespan is the least of every allocation and
     /// part order.
     pub proven: bool,
+    /// What stopped the search before its end (`time_limit_in_start`, `time_limit` or
+    /// `node_limit`); absent when proven.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stopped_by: Option<ExactStop>,
     /// The makespan of the allocation found, and the lower bound the search proved: equal when
     /// proven.
     pub makespan: f64,
@@ -359,40 +449,70 @@ pub struct Record {
     pub improvements: u64,
 }
 
-/// The exact search from `start` (e.g. the local search's result) as an allocation:
-/// allocation.json's `exact` has what the search proved. Fails when no mission was found
-/// (none can be flown, or a limit came first).
+/// What [`allocate`] found.
+#[derive(Debug, Clone)]
+pub struct ExactAllocation {
+    /// The exact mode's allocation (allocation.json's `exact` has what the search proved).
+    pub solved: Solved,
+    /// The branch and bound's own result.
+    pub exact: Exact,
+    /// The travel + balance allocation it started from.
+    pub start: Solved,
+}
+
+/// The exact mode as `aerie allocate --exact` and `aerie mission --exact` run it, all of it
+/// within `settings.time_limit` from this call: the travel + balance local search (`start`'s
+/// settings, with at most what is left of the limit; it reports `progress`), whose allocation
+/// is the first best mission, then the branch and bound from it with what is left. Fails at
+/// once for a mission too big for the exact mode, and when no mission was found (none can be
+/// flown, or a limit came first).
 pub fn allocate(
     model: &Model,
     settings: &ExactSettings,
-    balance_weight: f64,
-    start: Option<&Candidate>,
+    start: &Settings,
     cost: Option<&dyn Cost>,
-) -> Result<(Solved, Exact), AllocationError> {
+    progress: &mut dyn FnMut(&AllocationProgress),
+) -> Result<ExactAllocation, AllocationError> {
     let clock = Instant::now();
-    let start = start.and_then(|c| {
-        let m = super::timing::makespan(model, c)?.ok()?;
-        Some((c.clone(), m))
-    });
-    let exact = solve(model, settings, start, cost)?;
+    fits(model)?;
+    let left = || (settings.time_limit - clock.elapsed().as_secs_f64()).max(0.0);
+    let local = Settings {
+        time_limit: start.time_limit.min(left()),
+        ..start.clone()
+    };
+    let plain = super::solve(model, &local, None, progress)?;
+    let spent_in_start = left() <= 0.0;
+    let first = super::timing::makespan(model, &plain.candidate)
+        .and_then(Result::ok)
+        .map(|m| (plain.candidate.clone(), m));
+    let searched = ExactSettings {
+        time_limit: left(),
+        ..*settings
+    };
+    let branch_and_bound = Instant::now();
+    let mut exact = solve(model, &searched, first, cost)?;
+    if spent_in_start && exact.stopped_by == Some(ExactStop::TimeLimit) {
+        exact.stopped_by = Some(ExactStop::TimeLimitInStart);
+    }
     let Some((candidate, makespan)) = exact.best.clone() else {
         return Err(AllocationError::NoMission {
             proven: exact.proven,
         });
     };
     let candidate = candidate.canonical(model);
-    let mut score = super::evaluate(model, &candidate, balance_weight, None);
+    let mut score = super::evaluate(model, &candidate, start.balance_weight, None);
     score.cost = Some(makespan);
     let objective = super::json::Objective {
         name: cost
             .map_or(super::timing::MAKESPAN, |c| c.name())
             .to_string(),
-        balance_weight,
+        balance_weight: start.balance_weight,
     };
     let mut allocation = super::json::allocation(model, &candidate, score, objective, None);
     allocation.exact = Some(Record {
         settings: *settings,
         proven: exact.proven,
+        stopped_by: exact.stopped_by,
         makespan,
         bound: exact.bound,
         root_bound: exact.root.value,
@@ -404,8 +524,12 @@ pub fn allocate(
     let solved = Solved {
         allocation,
         candidate,
-        construction_seconds: 0.0,
-        search_seconds: clock.elapsed().as_secs_f64(),
+        construction_seconds: branch_and_bound.duration_since(clock).as_secs_f64(),
+        search_seconds: branch_and_bound.elapsed().as_secs_f64(),
     };
-    Ok((solved, exact))
+    Ok(ExactAllocation {
+        solved,
+        exact,
+        start: plain,
+    })
 }

@@ -43,8 +43,9 @@
 //!   `no_moves`), and the cost function's evaluations and cache hits. No wall times: a seed
 //!   gives a byte-identical file on every machine (unless the time limit stopped the search).
 //! - `exact` (only from `--exact`): the exact mode's limits, whether it proved the makespan
-//!   optimal, the makespan and the bound it proved (equal when proven), the bound before the
-//!   search, and its nodes, cuts (by the bound, by dominance) and improvements.
+//!   optimal, what stopped it if not (`stopped_by`: `time_limit_in_start`, `time_limit` or
+//!   `node_limit`), the makespan and the bound it proved (equal when proven), the bound before
+//!   the search, and its nodes, cuts (by the bound, by dominance) and improvements.
 
 use super::error::JsonError;
 use super::state::State;

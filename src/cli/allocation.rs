@@ -14,7 +14,7 @@ use std::path::PathBuf;
 
 /// Allocate the assembly tasks to the UAVs (by default for the least makespan of the timed
 /// plan, as `aerie mission`; or the paper's travel and balance) and write allocation.json: the
-/// UAV(s) that carry each part, each UAV's route and the score.
+/// UAV, or the two UAVs, that carry each part, each UAV's route and the score.
 #[derive(Args, Debug)]
 pub struct AllocateArgs {
     /// Scene file (TOML) with its site and fleet; without it, the embedded `problems/arcas11`.
@@ -40,8 +40,9 @@ pub struct AllocateArgs {
     /// 20000 for makespan).
     #[arg(long, value_name = "STEPS", value_parser = numbers::history)]
     history: Option<usize>,
-    /// Stop the local search after this many steps (default: 200000 for travel-balance;
-    /// 400000 in each of the makespan objective's 4 runs) ...
+    /// Stop the local search after this many steps (default: 200000 for travel-balance and
+    /// the travel + balance start of --exact; 400000 in each of the makespan objective's 4
+    /// runs) ...
     #[arg(long, value_name = "N", visible_alias = "allocation-steps")]
     steps: Option<u64>,
     /// ... after this many steps without improvement (default: 20000; 200000 for makespan) ...
@@ -62,8 +63,8 @@ pub struct AllocateArgs {
     #[arg(long)]
     domain_order: bool,
     /// Prove the least makespan over every allocation and part order (branch and bound from
-    /// the travel + balance result, `--time-limit` seconds at most), or say how far the proof
-    /// got: its best allocation and bound.
+    /// the travel + balance result, both within `--time-limit` seconds), or say how far the
+    /// proof got: its best allocation and bound, and which of the two the limit stopped.
     #[arg(long, conflicts_with_all = ["domain_order", "objective"])]
     exact: bool,
     /// No progress bar (there is none anyway when standard error is not a terminal).
@@ -120,7 +121,11 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
         None => assembly::plan(&scene)?.plan,
     };
     let model = Model::new(&scene, &plan)?;
-    let defaults = args.objective.settings(args.domain_order)?;
+    // The exact mode's local search is its travel + balance start.
+    let defaults = match args.exact {
+        true => Settings::default(),
+        false => args.objective.settings(args.domain_order)?,
+    };
     let settings = Settings {
         seed: args.seed,
         balance_weight: args.balance_weight,
@@ -161,30 +166,27 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
     let solved = match &cost {
         None => allocation::solve(&model, &settings, None, &mut report)?,
         Some(cost) if args.exact => {
-            let plain = allocation::solve(&model, &Settings::default(), None, &mut report)?;
             let limits = ExactSettings {
                 time_limit: args.time_limit,
                 ..ExactSettings::default()
             };
-            let start = Some(&plain.candidate);
-            let (solved, e) =
-                exact::allocate(&model, &limits, settings.balance_weight, start, Some(cost))?;
+            let done = exact::allocate(&model, &limits, &settings, Some(cost), &mut report)?;
+            let e = &done.exact;
+            let makespan = e.best.as_ref().map_or(f64::NAN, |b| b.1);
             found = format!(
-                "; exact: {}, makespan {:.1} s, bound {:.1} s (gap {:.1}%; before the search \
-                 {:.1} s), {} nodes, {:.3} s",
-                if e.proven {
-                    "proven optimal"
-                } else {
-                    "proof not finished within the limit"
+                "; exact: {}, makespan {makespan:.1} s, bound {:.1} s (gap {:.1}%; before the \
+                 search {:.1} s), {}, {:.3} s",
+                match e.stopped_by {
+                    None => "proven optimal".to_string(),
+                    Some(stop) => format!("proof not finished, stopped by {}", stop.describe()),
                 },
-                e.best.as_ref().map_or(f64::NAN, |b| b.1),
                 e.bound,
-                100.0 * (e.best.as_ref().map_or(f64::NAN, |b| b.1) - e.bound) / e.bound,
+                100.0 * (makespan - e.bound) / e.bound,
                 e.root.value,
-                e.nodes,
-                e.seconds
+                count(e.nodes, "node"),
+                done.solved.construction_seconds + done.solved.search_seconds
             );
-            solved
+            done.solved
         }
         Some(cost) => {
             let o = optimise::optimise(cost, &model, &settings, &mut report)?;
@@ -234,7 +236,7 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
     let searched = match &a.search {
         Some(search) => format!(
             "{}, stopped by {}; {:.3} s",
-            count(search.steps as usize, "step"),
+            count(search.steps, "step"),
             search.stopped_by.describe(),
             solved.construction_seconds + solved.search_seconds
         ),

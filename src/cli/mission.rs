@@ -52,8 +52,8 @@ pub struct MissionArgs {
     #[arg(long)]
     domain_order: bool,
     /// Prove the least makespan over every allocation and part order (branch and bound from
-    /// the travel + balance result, `--allocation-time-limit` seconds at most), or say how far
-    /// the proof got: its best mission and bound.
+    /// the travel + balance result, both within `--allocation-time-limit` seconds), or say how
+    /// far the proof got: its best mission and bound, and which of the two the limit stopped.
     #[arg(long, conflicts_with_all = ["domain_order", "objective"])]
     exact: bool,
     /// Stop the HTN search after this many seconds ...
@@ -256,7 +256,7 @@ fn summary(m: &Mission, out: &Path, written: &[PathBuf]) -> String {
         s.schedule.makespan,
         s.total_flight,
         count(steps, "timed step"),
-        count(m.plan_nodes as usize, "search node")
+        count(m.plan_nodes, "search node")
     );
     let makespan = s.schedule.makespan;
     if let Some(b) = &m.bound {
@@ -266,10 +266,9 @@ fn summary(m: &Mission, out: &Path, written: &[PathBuf]) -> String {
                 "lower bound {:.1} s ({}; before the search {:.1} s: chain {:.1}, work {:.1}, \
                  pairs {:.1}): gap {:.1}%",
                 e.bound,
-                if e.proven {
-                    "proven optimal"
-                } else {
-                    "proof not finished"
+                match e.stopped_by {
+                    None => "proven optimal",
+                    Some(_) => "proof not finished",
                 },
                 b.value,
                 b.chain,
@@ -291,16 +290,15 @@ fn summary(m: &Mission, out: &Path, written: &[PathBuf]) -> String {
     if let Some(e) = &m.allocation.exact {
         let _ = writeln!(
             text,
-            "exact search: {}, {} nodes ({} cut by the bound, {} by dominance), {} improvements",
-            if e.proven {
-                "complete"
-            } else {
-                "stopped by its limit"
+            "exact search: {}, {} ({} cut by the bound, {} by dominance), {}",
+            match e.stopped_by {
+                None => "complete".to_string(),
+                Some(stop) => format!("stopped by {}", stop.describe()),
             },
-            e.nodes,
+            count(e.nodes, "node"),
             e.cut_by_bound,
             e.cut_by_dominance,
-            e.improvements
+            count(e.improvements, "improvement")
         );
     }
     let mut compared = Vec::new();

@@ -403,20 +403,14 @@ fn allocate(
         }
         Allocator::Exact(exact) => {
             let cost = optimise::PlannerCost::new(domain, scene, plan, model, limits)?;
-            let settings = Settings::default();
             let mut progress = |p: &allocation::AllocationProgress| events(Event::Allocation(p));
-            let plain = allocation::solve(model, &settings, None, &mut progress)?;
-            let travel_balance = cost.plan_makespan(model, &plain.candidate);
-            let (solved, _) = allocation::exact::allocate(
-                model,
-                exact,
-                settings.balance_weight,
-                Some(&plain.candidate),
-                Some(&cost),
-            )?;
+            let start = Settings::default();
+            let done =
+                allocation::exact::allocate(model, exact, &start, Some(&cost), &mut progress)?;
+            let travel_balance = cost.plan_makespan(model, &done.start.candidate);
             Ok(Allocated {
-                assigned: optimise::assignment(model, &solved.candidate),
-                allocation: solved.allocation,
+                assigned: optimise::assignment(model, &done.solved.candidate),
+                allocation: done.solved.allocation,
                 travel_balance: Some(travel_balance),
                 scored_by: None,
             })

@@ -189,6 +189,79 @@ fn allocate_keeps_to_its_time_limit_with_fewer_threads_than_runs() {
     );
 }
 
+/// A generated stack of `parts` boxes with generated locations and a fleet of `uavs` alike
+/// UAVs with arcas11's durations, written into `dir`.
+fn generated_scene(dir: &std::path::Path, parts: usize, uavs: usize) -> std::path::PathBuf {
+    let mut text = aerie::assembly::generate::random_stack(1, parts);
+    text.push_str(&format!(
+        "\n[site]\n\n[fleet]\ncount = {uavs}\npayload = 4.0\nspeed = 1.0\nbattery = 1e6\n\n\
+         [durations]\ntake_off = 5.0\npick = 8.0\nassembly = 10.0\nlanding = 5.0\n\
+         cooperative_pick = 12.0\ncooperative_assembly = 15.0\nbattery_swap = 30.0\n"
+    ));
+    let path = dir.join("scene.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn allocate_exact_keeps_its_start_and_its_search_within_one_time_limit() {
+    // The exact mode's travel + balance start ran outside `--time-limit`, and its branch and
+    // bound read the clock every 1024 nodes: a node of this 120-part, 12-UAV stack bounds
+    // hundreds of children, and `--time-limit 0.5` ran 40 s. The clock is now read before every
+    // child's bound, one limit holds for both phases, and the summary says which one it
+    // stopped. (Not a speed test: the limit is the command's own wall clock, its margin wide.)
+    let dir = tempfile::tempdir().unwrap();
+    let scene = generated_scene(dir.path(), 120, 12);
+    let run = |limit: &str| {
+        let out = aerie()
+            .args([
+                "allocate",
+                "--no-progress",
+                "--exact",
+                "--time-limit",
+                limit,
+            ])
+            .args(["--steps", "100"])
+            .arg(&scene)
+            .arg("-o")
+            .arg(dir.path().join("allocation.json"))
+            .env("RAYON_NUM_THREADS", "1")
+            .assert()
+            .success()
+            .get_output()
+            .stderr
+            .clone();
+        String::from_utf8(out).unwrap()
+    };
+    // A start of 100 steps (milliseconds), then the branch and bound up to the limit.
+    let said = run("0.5");
+    assert!(
+        said.contains("proof not finished, stopped by the time limit, in the branch and bound"),
+        "{said}"
+    );
+    let seconds: f64 = said
+        .rsplit(", ")
+        .next()
+        .and_then(|s| s.trim_end().strip_suffix(" s"))
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| panic!("no time in {said}"));
+    assert!(
+        seconds < 2.0,
+        "the exact mode ran {seconds} s for a limit of 0.5 s: {said}"
+    );
+    let json: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.path().join("allocation.json")).unwrap())
+            .unwrap();
+    assert_eq!(json["exact"]["stopped_by"], "time_limit", "{json}");
+    assert_eq!(json["exact"]["settings"]["time_limit"], 0.5, "{json}");
+    // No time at all: the start stops at its first allocation, the search before its first.
+    let said = run("0");
+    assert!(
+        said.contains("stopped by the time limit, in the travel + balance start"),
+        "{said}"
+    );
+}
+
 /// `aerie allocate` in a pseudo-terminal, long enough for the progress bar to be drawn.
 fn in_a_terminal(extra: &[&str]) -> String {
     let scene = format!("{}/problems/wall32/scene.toml", env!("CARGO_MANIFEST_DIR"));
@@ -261,7 +334,7 @@ fn allocate_exact_proves_the_optimum_and_records_it() {
         "{json}"
     );
     assert!(
-        said.contains("proof not finished within the limit"),
+        said.contains("proof not finished, stopped by the time limit, in the"),
         "{said}"
     );
 }

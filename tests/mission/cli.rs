@@ -333,6 +333,15 @@ fn the_exact_mode_flies_the_proven_optimum_and_says_so() {
     let files = ["problem.jshop", "plan.txt"].map(|f| out.join(f).display().to_string());
     let domain = format!("{}/domains/uav_assembly.jshop", env!("CARGO_MANIFEST_DIR"));
     aerie(&["validate", &domain, &files[0], &files[1]]).success();
+    // No time for the proof: the summary says which phase the limit stopped.
+    let summary = mission(
+        &dir.path().join("none"),
+        &["--exact", "--allocation-time-limit", "0"],
+    );
+    assert!(
+        summary.contains("exact search: stopped by the time limit, in the travel + balance start"),
+        "{summary}"
+    );
 }
 
 #[test]

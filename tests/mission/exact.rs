@@ -156,4 +156,14 @@ fn the_exact_mode_refuses_what_it_cannot_model() {
     let model = Model::new(&scene, &plan).unwrap();
     let e = exact::solve(&model, &settings, None, None).unwrap_err();
     assert_eq!(code(e), "aerie::allocation::too_big_for_exact");
+    // ... refused before the travel + balance start, which would have run first
+    let start = aerie::allocation::Settings::default();
+    let e = exact::allocate(&model, &settings, &start, None, &mut |_| {}).unwrap_err();
+    assert_eq!(code(e), "aerie::allocation::too_big_for_exact");
+
+    // arcas11's 0.9 kg parts with 2,100 UAVs: 2.2 million pairs each (the tables of carriers
+    // took gigabytes, and a time quadratic in them, before the first node).
+    let (_, _, model) = arcas(2_100);
+    let e = exact::allocate(&model, &settings, &start, None, &mut |_| {}).unwrap_err();
+    assert_eq!(code(e), "aerie::allocation::too_many_ways_for_exact");
 }
