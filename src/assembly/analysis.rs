@@ -47,6 +47,14 @@ pub struct Relations {
 }
 
 impl Relations {
+    /// The first part in `p`'s way along the `k`th removal direction (out, or in the reverse
+    /// way) that `present` holds; `None`: that way is clear. The one rule of both the search
+    /// (a part leaves when nothing remaining blocks it) and the replay (a part comes in when
+    /// nothing the plan may have placed blocks it).
+    pub fn blocker(&self, k: usize, p: usize, present: impl Fn(usize) -> bool) -> Option<usize> {
+        self.blocked_by[k][p].iter().copied().find(|&b| present(b))
+    }
+
     /// The relations of the structure's parts, found within the planning run's limits (the
     /// deadline and the memory budget are checked every [`LIMITS_EVERY`] parts, and at the
     /// end). Each part is tested only against the parts whose bounding boxes a bounding volume

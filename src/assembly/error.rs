@@ -86,6 +86,28 @@ pub enum AssemblyError {
         moved: Vec<String>,
     },
 
+    /// A plan replayed whose step brings a part in through a part that the plan may place
+    /// before it: one that does not need it, directly or through others (a precondition
+    /// deleted by hand). Some order the plan allows places the blocking part first.
+    #[error(
+        "replay: step {step} brings {part} in {}, through {blocking}, which the plan may \
+         place before it",
+        approach_words(*approach)
+    )]
+    #[diagnostic(
+        code(aerie::assembly::replay_blocked),
+        help(
+            "a part in another's way in must come after it: give {blocking} the precondition \
+             {part}, or plan again (`aerie assemble SCENE -o PLAN --check`)"
+        )
+    )]
+    ReplayBlocked {
+        step: usize,
+        part: String,
+        approach: Direction,
+        blocking: String,
+    },
+
     /// A part name that the plan's XML cannot carry.
     #[error("part name {name:?} holds a character that XML cannot carry")]
     #[diagnostic(
@@ -249,6 +271,15 @@ impl fmt::Display for StuckPart {
                 Ok(())
             }
         }
+    }
+}
+
+/// How a part comes in along a removal direction, for a message: "from above", "from the +x
+/// side".
+fn approach_words(d: Direction) -> String {
+    match d {
+        Direction::Up => "from above".to_string(),
+        d => format!("from the {} side", d.name()),
     }
 }
 

@@ -159,13 +159,21 @@ fn design_errors(
     Ok(())
 }
 
-/// Replays a plan in the physics engine: every prefix of its order, and every operation's own
-/// partial structure (the part with all it needs, transitively), must stand. Returns the number
-/// of simulations made.
+/// Replays a plan: in the physics engine every prefix of its order, and every operation's own
+/// partial structure (the part with all it needs, transitively), must stand
+/// ([`AssemblyError::Replay`]); then every operation's way in (the reverse of its approach)
+/// must be clear of the parts the plan may place before it ([`AssemblyError::ReplayBlocked`]).
+/// Returns the number of simulations made.
 pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, AssemblyError> {
     let deadline = deadline(Instant::now(), scene);
     let memory = Meter::start(scene.assembly.max_memory);
-    let structure = Structure::from_scene(scene, deadline)?;
+    let mut structure = Structure::from_scene(scene, deadline)?;
+    // The blockers along every approach the plan takes, also one the scene does not prefer.
+    for op in &plan.operations {
+        if !structure.settings.directions.contains(&op.approach) {
+            structure.settings.directions.push(op.approach);
+        }
+    }
     memory_check(memory.as_ref(), 0)?;
     let parts: std::collections::HashMap<&str, usize> = (structure.bodies.iter())
         .enumerate()
@@ -206,5 +214,53 @@ pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, Assemb
             moved: structure.names(moved),
         });
     }
+    insertion_paths(&structure, &relations, plan, &order, &needs)?;
     Ok(checker.checks())
+}
+
+/// Every operation's way in must be clear of every part the plan may place before it: each
+/// part that does not need it, directly or through others (some order of the plan places all
+/// of those first: they are closed under needs). The search's rule, `Relations::blocker`,
+/// along the operation's approach; the parts before it in the plan's own order are among them.
+fn insertion_paths(
+    structure: &Structure,
+    relations: &Relations,
+    plan: &AssemblyPlan,
+    order: &[usize],
+    needs: &[Vec<usize>],
+) -> Result<(), AssemblyError> {
+    let mut planned = vec![false; structure.len()];
+    order.iter().for_each(|&p| planned[p] = true);
+    for (step, (op, &p)) in plan.operations.iter().zip(order).enumerate() {
+        let k = (structure.settings.directions.iter())
+            .position(|d| *d == op.approach)
+            .expect("replay adds every approach of the plan to the directions");
+        let may_come_first = |b: usize| planned[b] && !needs_transitively(needs, b, p);
+        if let Some(b) = relations.blocker(k, p, may_come_first) {
+            return Err(AssemblyError::ReplayBlocked {
+                step: step + 1,
+                part: op.part.clone(),
+                approach: op.approach,
+                blocking: structure.bodies[b].name.clone(),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Whether part `b` needs part `p`, directly or through others.
+fn needs_transitively(needs: &[Vec<usize>], b: usize, p: usize) -> bool {
+    let mut seen = std::collections::HashSet::from([b]);
+    let mut stack = vec![b];
+    while let Some(q) = stack.pop() {
+        for &r in &needs[q] {
+            if r == p {
+                return true;
+            }
+            if seen.insert(r) {
+                stack.push(r);
+            }
+        }
+    }
+    false
 }

@@ -114,10 +114,9 @@ impl<'a> Ranking<'a> {
 
     /// The first removal direction along which nothing remaining but `without` blocks `q`.
     fn way_out(&self, q: usize, without: Option<usize>) -> Option<usize> {
-        self.rel.blocked_by.iter().position(|by| {
-            by[q]
-                .iter()
-                .all(|&b| !self.remaining[b] || Some(b) == without)
+        (0..self.rel.blocked_by.len()).position(|k| {
+            let present = |b: usize| self.remaining[b] && Some(b) != without;
+            self.rel.blocker(k, q, present).is_none()
         })
     }
 

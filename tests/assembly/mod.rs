@@ -5,5 +5,6 @@ mod codes;
 mod hardening;
 mod physics;
 mod props;
+mod replay;
 mod scaling;
 mod statics;

@@ -156,6 +156,36 @@ fn allocate_replays_an_assembly_plan_edited_by_hand() {
 }
 
 #[test]
+fn allocate_refuses_a_plan_that_brings_a_part_in_through_another() {
+    // The crate's precondition of the beam deleted by hand, the crate moved last: every prefix
+    // stands, and the physics alone accepted it (`tests/assembly/replay.rs` has the plans).
+    let fixture = |path: &str| format!("{}/tests/fixtures/{path}", env!("CARGO_MANIFEST_DIR"));
+    let allocate = |plan: &str| {
+        aerie()
+            .args(["allocate", "--no-progress", "--objective", "travel-balance"])
+            .arg(fixture("scenes/beam_over_crate.toml"))
+            .arg("--assembly")
+            .arg(fixture(plan))
+            .output()
+            .unwrap()
+    };
+    let out = allocate("bad_input/beam_over_crate_blocked.xml");
+    assert_eq!(out.status.code(), Some(1), "{out:?}");
+    assert!(out.stdout.is_empty());
+    super::run::says(
+        &String::from_utf8_lossy(&out.stderr),
+        &[
+            "aerie::assembly::replay_blocked",
+            "replay: step 4 brings Crate in from above, through Beam, which the plan may place \
+             before it",
+            "give Beam the precondition Crate",
+        ],
+    );
+    let good = allocate("scenes/beam_over_crate_reordered.xml");
+    assert!(good.status.success(), "{good:?}");
+}
+
+#[test]
 fn allocate_keeps_to_its_time_limit_with_fewer_threads_than_runs() {
     // The makespan objective's four runs each had the whole `--time-limit` from their own
     // start: queued on two threads they took twice the limit (on one, four times). One limit
