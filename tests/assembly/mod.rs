@@ -1,9 +1,11 @@
-//! Scenes (`aerie::scene`) and the assembly planner (`aerie::assembly`) against the real physics.
+//! The assembly planner (`aerie::assembly`) on scenes against the real physics. Scene files on
+//! their own: `tests/scene/`.
 
 mod arcas;
 mod codes;
 mod hardening;
 mod physics;
 mod props;
+mod rest;
 mod scaling;
 mod statics;

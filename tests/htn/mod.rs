@@ -11,6 +11,7 @@ mod fuzz;
 mod inspect;
 mod limits;
 mod props;
+mod queries;
 mod satellite;
 mod state;
 mod tables;

@@ -117,3 +117,55 @@ fn a_call_read_in_place_holds_as_its_instance() {
     assert_eq!(compared, 8 * 5 * 10 * 10);
     assert!(errors < compared / 2, "{errors} of {compared} are errors");
 }
+
+/// The bindings of a method or operator are reused from one application to the next (of any
+/// number of variables): each comes back unbound, and undoes only its own bindings. Here a
+/// method binding five variables fails, then its alternative with two is tried; a seven-variable
+/// method binds some and backtracks over its facts; the two-variable task again after it.
+#[test]
+fn reused_bindings_come_back_unbound() {
+    let d = domain(
+        "(defdomain d ((:operator (!see ?x ?y) () () ())
+          (:method (two)
+            ((p ?a ?b ?c ?d ?e) (never ?e)) ((!see ?a ?b))
+            ((r ?x ?y)) ((!see ?x ?y)))
+          (:method (seven)
+            ((q ?a ?b) (q ?b ?c) (q ?c ?d) (s ?d ?e ?f ?g)) ((!see ?a ?g)))))",
+    );
+    let state =
+        "(p a b c d e) (r a b) (r c d) (q a b) (q b c) (q c a) (q c d) (s a 1 2 3) (s d 4 5 6)";
+    assert_eq!(
+        plans(&d, state, "two"),
+        Ok(vec!["(!see a b)".into(), "(!see c d)".into()])
+    );
+    assert_eq!(
+        plans(&d, state, "seven"),
+        Ok(vec!["(!see a 3.0)".into(), "(!see a 6.0)".into()])
+    );
+    let p = Problem::parse(
+        &Source::new(
+            "p.jshop",
+            format!("(defproblem p d ({state}) ((two) (seven) (two)))").as_str(),
+        ),
+        &d,
+    )
+    .unwrap();
+    let solution = Planner::new(&d).plans(PlanCount::All).solve(&p).unwrap();
+    let texts: Vec<String> = solution
+        .plans
+        .iter()
+        .map(|plan| {
+            let steps: Vec<String> = plan.steps.iter().map(|s| s.text(p.names())).collect();
+            steps.join(" ")
+        })
+        .collect();
+    let mut want = Vec::new();
+    for first in ["(!see a b)", "(!see c d)"] {
+        for middle in ["(!see a 3.0)", "(!see a 6.0)"] {
+            for last in ["(!see a b)", "(!see c d)"] {
+                want.push(format!("{first} {middle} {last}"));
+            }
+        }
+    }
+    assert_eq!(texts, want);
+}

@@ -1,5 +1,6 @@
 //! Part volumes (`PartShape::volume`, what a part's mass is computed from when the scene gives a
-//! density): each shape's, meshes wound either way.
+//! density): each shape's, meshes wound either way; and a mesh split into convex pieces
+//! (`decompose = true`) keeps its shape.
 
 use aerie::scene::PartShape;
 use aerie::scene::mesh::MeshData;
@@ -53,4 +54,60 @@ fn volumes_of_each_shape() {
         .map(|i| Point3::new((i & 1) as f64, (i >> 1) as f64, 0.0))
         .collect();
     assert_eq!(PartShape::Hull(flat).volume(), 0.0);
+}
+
+/// A closed ring (torus, radii 0.3 and 0.1 m) lying flat on the ground, of `n` x `n / 2` quads,
+/// as an OBJ file.
+fn ring_obj(n: usize) -> String {
+    let m = n / 2;
+    let tau = std::f64::consts::TAU;
+    let mut text = String::new();
+    for k in 0..n * m {
+        let (a, b) = (
+            tau * (k / m) as f64 / n as f64,
+            tau * (k % m) as f64 / m as f64,
+        );
+        let r = 0.3 + 0.1 * b.cos();
+        text.push_str(&format!(
+            "v {} {} {}\n",
+            r * a.cos(),
+            r * a.sin(),
+            0.1 * b.sin()
+        ));
+    }
+    let at = |i: usize, j: usize| (i % n) * m + j % m + 1;
+    for k in 0..n * m {
+        let (i, j) = (k / m, k % m);
+        text.push_str(&format!(
+            "f {} {} {}\nf {} {} {}\n",
+            at(i, j),
+            at(i + 1, j),
+            at(i + 1, j + 1),
+            at(i, j),
+            at(i + 1, j + 1),
+            at(i, j + 1)
+        ));
+    }
+    text
+}
+
+/// A ring split into convex pieces keeps its hole: a peg standing in it, clear of the ring by
+/// 15 cm all round, overlaps nothing and both stand. At 14,400 triangles the ring is split as
+/// it is; at 160,000, from its simplified form (the planner's time limit on the split:
+/// `tests/assembly/hardening.rs`).
+#[test]
+fn a_decomposition_keeps_the_hole() {
+    for n in [120, 400] {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("ring.obj"), ring_obj(n)).unwrap();
+        let text = "[[part]]\nname = \"ring\"\n\
+             shape = { mesh = { file = \"ring.obj\", decompose = true } }\n\
+             position = [0.0, 0.0, 0.1]\nmass = 2.0\n\
+             [[part]]\nname = \"peg\"\nshape = { cylinder = { radius = 0.05, height = 0.4 } }\n\
+             position = [0.0, 0.0, 0.2]\n";
+        let scene = aerie::scene::parse(text, "s.toml", dir.path()).unwrap();
+        let planned =
+            aerie::assembly::plan(&scene).unwrap_or_else(|e| panic!("{n} x {}: {e}", n / 2));
+        assert_eq!(planned.plan.operations.len(), 2);
+    }
 }

@@ -1,0 +1,184 @@
+//! A precondition's query on the state finds every atom that matches it, in the state's order,
+//! whatever the predicate's size (a few atoms are scanned, a few more compared in place, more
+//! indexed by their constants): on random atoms of constants, numbers (`0` and `-0` equal),
+//! NIL, variables and lists, some deleted, against matching written here from the definition.
+
+use aerie::htn::{Domain, PlanCount, Planner, Problem};
+use aerie::syntax::Source;
+
+/// A seeded xorshift.
+struct Rng(u64);
+
+impl Rng {
+    fn below(&mut self, n: u64) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0 % n
+    }
+}
+
+/// Value `k` of the universe: four constants, `0`, `-0`, `1`, NIL, a variable (a fresh one in
+/// each atom), a list with a variable.
+fn value(k: u64, atom: usize) -> String {
+    match k {
+        0..=3 => format!("s{k}"),
+        4 => "0".into(),
+        5 => "-0".into(),
+        6 => "1".into(),
+        7 => "nil".into(),
+        8 => format!("?v{atom}"),
+        _ => format!("(s0 ?w{atom})"),
+    }
+}
+
+/// Whether an atom's argument (value `fact` of the universe) can be the query's constant
+/// (value `query`, a constant, a number or NIL) there: the same constant, an equal number, or a
+/// variable.
+fn matches(query: u64, fact: u64) -> bool {
+    let number = |k: u64| match k {
+        4 | 5 => Some(0.0),
+        6 => Some(1.0),
+        _ => None,
+    };
+    match fact {
+        8 => true,
+        9 => false,
+        _ => match (number(query), number(fact)) {
+            (Some(a), Some(b)) => a == b,
+            (None, None) => query == fact,
+            _ => false,
+        },
+    }
+}
+
+#[test]
+fn every_matching_atom_is_a_candidate_in_order() {
+    let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+    let mut compared = 0;
+    for round in 0..400usize {
+        // The atoms `(p X Y tK)`, added in this order by `!make` (an initial state holds no
+        // variables), then a quarter of the ground ones deleted by `!remove`.
+        let n = round % 80;
+        let mut atoms: Vec<(usize, u64, u64)> =
+            (0..n).map(|k| (k, rng.below(10), rng.below(10))).collect();
+        let text =
+            |&(k, x, y): &(usize, u64, u64)| format!("(p {} {} t{k})", value(x, k), value(y, k));
+        let added: String = atoms.iter().map(text).collect();
+        let mut removed = String::new();
+        for _ in 0..n / 4 {
+            let at = rng.below(n as u64 + 1) as usize;
+            if let Some(atom) = atoms.get(at).copied()
+                && atom.1 < 8
+                && atom.2 < 8
+            {
+                removed.push_str(&text(&atom));
+                atoms.remove(at);
+            }
+        }
+        // Eight queries `(p A ?t)`: each of A, B a constant of the universe or a variable.
+        let queries: Vec<[Option<u64>; 2]> = (0..8)
+            .map(|_| [0, 1].map(|_| Some(rng.below(10)).filter(|&k| k < 8)))
+            .collect();
+        let methods: String = queries
+            .iter()
+            .enumerate()
+            .map(|(j, q)| {
+                let [a, b] = [(q[0], "?x"), (q[1], "?y")]
+                    .map(|(k, var)| k.map_or(var.to_string(), |k| value(k, 0)));
+                format!("(:method (q{j}) ((p {a} {b} ?t)) ((!see ?t)))\n")
+            })
+            .collect();
+        let domain = Domain::parse(&Source::new(
+            "d.jshop",
+            format!(
+                "(defdomain d ((:operator (!see ?t) () () ())
+                  (:operator (!make) () () ({added}))
+                  (:operator (!remove) () ({removed}) ())
+                  {methods}))"
+            )
+            .as_str(),
+        ))
+        .unwrap_or_else(|d| panic!("{}", d.render()));
+        for (j, query) in queries.iter().enumerate() {
+            let problem = Problem::parse(
+                &Source::new(
+                    "p.jshop",
+                    format!("(defproblem p d () ((!make) (!remove) (q{j})))").as_str(),
+                ),
+                &domain,
+            )
+            .unwrap_or_else(|d| panic!("{}", d.render()));
+            let solution = Planner::new(&domain)
+                .plans(PlanCount::All)
+                .solve(&problem)
+                .unwrap();
+            let got: Vec<String> = solution
+                .plans
+                .iter()
+                .map(|p| p.steps[2].text(problem.names()))
+                .collect();
+            let want: Vec<String> = atoms
+                .iter()
+                .filter(|&&(_, x, y)| {
+                    [(query[0], x), (query[1], y)]
+                        .iter()
+                        .all(|&(q, f)| q.is_none_or(|q| matches(q, f)))
+                })
+                .map(|(k, _, _)| format!("(!see t{k})"))
+                .collect();
+            assert_eq!(got, want, "query {query:?} on {} atoms", atoms.len());
+            compared += 1;
+        }
+    }
+    assert_eq!(compared, 400 * 8);
+}
+
+#[test]
+fn list_items_are_indexed_and_variables_stay_candidates() {
+    // Matches of `(goal (on ?z 20))`: two lists, then a variable item, a shorter list with a
+    // variable tail, a variable argument. A shorter proper list cannot match; nor can the
+    // atoms after them, enough for the predicate to be indexed.
+    let mut added: String = [(10, 20), (11, 21), (12, 20), (14, 22), (15, 23), (16, 24)]
+        .iter()
+        .map(|(x, y)| format!("(goal (on {x} {y}) a{x})"))
+        .collect();
+    added.push_str("(goal (on 13 ?a) b) (goal (on . ?b) c) (goal ?c d) (goal (on) e)");
+    for x in 0..40 {
+        added.push_str(&format!("(goal (off {} {}) f{x})", 100 + x, 200 + x));
+    }
+    let domain = Domain::parse(&Source::new(
+        "d.jshop",
+        format!(
+            "(defdomain d ((:operator (!see ?t) () () ())
+              (:operator (!make) () () ({added}))
+              (:method (q) ((goal (on ?z 20) ?t)) ((!see ?t)))))"
+        )
+        .as_str(),
+    ))
+    .unwrap_or_else(|d| panic!("{}", d.render()));
+    let problem = Problem::parse(
+        &Source::new("p.jshop", "(defproblem p d () ((!make) (q)))"),
+        &domain,
+    )
+    .unwrap();
+    let solution = Planner::new(&domain)
+        .plans(PlanCount::All)
+        .solve(&problem)
+        .unwrap();
+    let seen: Vec<String> = solution
+        .plans
+        .iter()
+        .map(|p| p.steps[1].text(problem.names()))
+        .collect();
+    assert_eq!(
+        seen,
+        [
+            "(!see a10)",
+            "(!see a12)",
+            "(!see b)",
+            "(!see c)",
+            "(!see d)"
+        ]
+    );
+}
