@@ -129,6 +129,9 @@ pub enum It<'d> {
     Tabled(TabledIt<'d>),
 }
 
+// Its size is the search's memory (above): checked when the crate compiles.
+const _: () = assert!(std::mem::size_of::<It<'static>>() <= 64);
+
 /// Yields at most one binding: evaluated in place by [`It::And`] and [`It::Or`].
 fn is_test(e: &Expr) -> bool {
     match e {
@@ -472,16 +475,5 @@ impl<'d> PreIt<'d> {
                 }
             }
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    /// A search keeps one iterator per open conjunct of every operator and method it has
-    /// applied: its size is the search's memory (see the note on [`super::It`]).
-    #[test]
-    fn an_iterator_stays_small() {
-        let size = std::mem::size_of::<super::It>();
-        assert!(size <= 64, "It is {size} bytes");
     }
 }

@@ -100,34 +100,3 @@ pub fn java_sort<T>(a: &mut [T], c: impl Fn(&T, &T) -> Ordering) {
         a[left..=start].rotate_right(1);
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::java_sort;
-    use std::cmp::Ordering;
-
-    /// The test example's comparator: odd first, else the second odd is larger, else equal.
-    fn my_comparator(a: &i32, b: &i32) -> Ordering {
-        if a % 2 != 0 {
-            Ordering::Less
-        } else if b % 2 != 0 {
-            Ordering::Greater
-        } else {
-            Ordering::Equal
-        }
-    }
-
-    #[test]
-    fn timsort_with_an_inconsistent_comparator_matches_java() {
-        let mut v = [6, 5, 2];
-        java_sort(&mut v, my_comparator);
-        assert_eq!(v, [5, 6, 2]);
-    }
-
-    #[test]
-    fn binary_insertion_is_stable() {
-        let mut v = [(1, 'a'), (0, 'b'), (1, 'c'), (0, 'd')];
-        java_sort(&mut v, |x, y| x.0.cmp(&y.0));
-        assert_eq!(v, [(0, 'b'), (0, 'd'), (1, 'a'), (1, 'c')]);
-    }
-}

@@ -66,6 +66,10 @@ struct Entry {
     args: Arc<[Term]>,
 }
 
+// The summary of the first argument takes what was padding: a stored atom costs the state no
+// more memory ("Memory per fact" in BENCHMARKS.md).
+const _: () = assert!(std::mem::size_of::<Entry>() == 24);
+
 #[derive(Clone, Debug, Default)]
 struct Table {
     entries: Vec<Entry>,
@@ -106,8 +110,8 @@ pub struct Cursor {
 /// A predicate with at most this many atoms is scanned by a query with a constant argument:
 /// the atoms with that constant there (or a variable) are the candidates, compared in place
 /// (a few comparisons cost less than hashing the query's constants and keeping an index up to
-/// date on every change). The test `every_matching_atom_is_a_candidate_in_order` below checks
-/// that scanning, comparing and indexing give the same answers in the same order.
+/// date on every change). `tests/htn/queries.rs` checks that scanning, comparing and indexing
+/// give the same answers in the same order.
 const COMPARED: usize = 16;
 
 /// A predicate with at most this many atoms is scanned by any query (one with constants only
@@ -472,185 +476,5 @@ impl State {
             .get(pred.0 as usize)
             .into_iter()
             .flat_map(|t| t.entries.iter().map(|e| &e.args[..]))
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn a(x: u32) -> [Term; 1] {
-        [Term::Sym(Sym(x))]
-    }
-    fn order(s: &State, p: Sym) -> Vec<u32> {
-        s.atoms_of(p)
-            .map(|args| match args[0] {
-                Term::Sym(x) => x.0,
-                _ => panic!(),
-            })
-            .collect()
-    }
-
-    #[test]
-    fn delete_then_add_moves_to_the_end_and_undo_restores_positions() {
-        let p = Sym(0);
-        let mut s = State::new();
-        for x in [1, 2, 3] {
-            assert!(s.add(p, &a(x)));
-        }
-        assert!(!s.add(p, &a(2)));
-        let m = s.mark();
-        assert!(s.del(p, &a(2)));
-        assert!(s.add(p, &a(2)));
-        assert_eq!(order(&s, p), [1, 3, 2]);
-        assert!(s.del(p, &a(1)));
-        assert!(!s.del(p, &a(9)));
-        s.undo(m);
-        assert_eq!(order(&s, p), [1, 2, 3]);
-    }
-
-    #[test]
-    fn indexed_cursor_skips_non_matching_atoms_in_order() {
-        let p = Sym(0);
-        let mut s = State::new();
-        for y in 0..60 {
-            s.add(p, &[Term::Sym(Sym(1 + y % 3)), Term::Sym(Sym(100 + y))]);
-        }
-        let key = s.query_key(p, &[Term::Sym(Sym(1)), Term::Var(0)], |t| t);
-        assert!(key.indexed());
-        let mut pos = Cursor::default();
-        let mut seen = vec![];
-        while let Some(args) = s.next_candidate(p, &mut pos, key) {
-            seen.push(args[1].clone());
-        }
-        let want: Vec<Term> = (0..60)
-            .filter(|y| y % 3 == 0)
-            .map(|y| Term::Sym(Sym(100 + y)))
-            .collect();
-        assert_eq!(seen, want);
-    }
-
-    #[test]
-    fn list_items_are_indexed_and_variables_stay_candidates() {
-        let (goal, on) = (Sym(0), Sym(1));
-        let l = |items: Vec<Term>, tail: Term| Term::list(items, tail);
-        let c = |x: u32| Term::Sym(Sym(x));
-        let mut s = State::new();
-        for (x, y) in [(10, 20), (11, 21), (12, 20), (14, 22), (15, 23), (16, 24)] {
-            s.add(goal, &[l(vec![c(1), c(x), c(y)], Term::Nil)]);
-        }
-        // Matches any `(on ?z 20)`: a variable item, a shorter list with a variable tail, a
-        // variable argument. A shorter proper list cannot match.
-        s.add(goal, &[l(vec![c(1), c(13), Term::Var(0)], Term::Nil)]);
-        s.add(goal, &[l(vec![c(1)], Term::Var(1))]);
-        s.add(goal, &[Term::Var(2)]);
-        s.add(goal, &[l(vec![c(1)], Term::Nil)]);
-        // Enough atoms after them for the predicate to be indexed, none a candidate.
-        for x in 0..COMPARED as u32 {
-            s.add(goal, &[l(vec![c(2), c(100 + x), c(200 + x)], Term::Nil)]);
-        }
-        let query = [l(vec![c(on.0), Term::Var(0), c(20)], Term::Nil)];
-        let key = s.query_key(goal, &query, |t| t);
-        assert!(key.indexed());
-        let mut pos = Cursor::default();
-        let mut seen = 0;
-        while s.next_candidate(goal, &mut pos, key).is_some() {
-            seen += 1;
-        }
-        assert_eq!((seen, pos.pos), (5, 9));
-    }
-
-    /// An entry's summary of its first argument takes what was padding: a stored atom costs
-    /// the state no more memory ("Memory per fact" in BENCHMARKS.md).
-    #[test]
-    fn an_entry_stays_24_bytes() {
-        assert_eq!(std::mem::size_of::<Entry>(), 24);
-    }
-
-    /// Whatever the predicate's size (scanned, compared in place or indexed), a query's
-    /// candidates include every atom that matches it, in vector order: on random atoms of
-    /// constants, numbers (`0` and `-0` equal), NIL, variables and lists, with deletions.
-    #[test]
-    fn every_matching_atom_is_a_candidate_in_order() {
-        use crate::htn::builtins::Functions;
-        use crate::htn::unify::{Bindings, matches_all};
-        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
-        let mut next = move |n: u64| {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            seed % n
-        };
-        let value = |k: u64| match k {
-            0..=3 => Term::Sym(Sym(10 + k as u32)),
-            4 => Term::Num(0.0),
-            5 => Term::Num(-0.0),
-            6 => Term::Num(1.0),
-            7 => Term::Nil,
-            8 => Term::Var(5),
-            _ => Term::list(vec![Term::Sym(Sym(10)), Term::Var(6)], Term::Nil),
-        };
-        let (p, f) = (Sym(0), Functions::default());
-        let mut compared = 0;
-        for round in 0..400 {
-            let mut s = State::new();
-            let n = round % 80;
-            for _ in 0..n {
-                s.add(p, &[value(next(10)), value(next(10))]);
-            }
-            for _ in 0..n / 4 {
-                let gone: Vec<Term> = match s.atoms_of(p).nth(next(n + 1) as usize) {
-                    Some(args) => args.to_vec(),
-                    None => continue,
-                };
-                s.del(p, &gone);
-            }
-            for _ in 0..8 {
-                // A query of unbound variables (slots 0 and 1) and constants (no lists).
-                let arg = |k: u64| {
-                    if k >= 8 {
-                        Term::Var(k as u32 - 8)
-                    } else {
-                        value(k)
-                    }
-                };
-                let query = [arg(next(10)), arg(next(10))];
-                let mut b = Bindings::new(2);
-                let mut want = vec![];
-                // The positions of the matching atoms.
-                for (i, args) in s.atoms_of(p).enumerate() {
-                    if matches_all(&query, args, &mut b, &f).unwrap() {
-                        want.push(i);
-                    }
-                    b.undo(0);
-                }
-                let key = s.query_key(p, &query, |t| t);
-                let (mut pos, mut got) = (Cursor::default(), vec![]);
-                while let Some(args) = s.next_candidate(p, &mut pos, key) {
-                    if matches_all(&query, args, &mut b, &f).unwrap() {
-                        got.push(pos.pos as usize - 1);
-                    }
-                    b.undo(0);
-                }
-                assert_eq!(got, want, "{query:?} on {} atoms", s.len());
-                compared += 1;
-            }
-        }
-        assert_eq!(compared, 400 * 8);
-    }
-
-    #[test]
-    fn protections_count() {
-        let p = Sym(0);
-        let mut s = State::new();
-        s.add_protection(p, &a(1));
-        s.add_protection(p, &a(1));
-        assert!(s.del_protection(p, &a(1)));
-        assert!(s.is_protected(p, &a(1)));
-        let m = s.mark();
-        assert!(s.del_protection(p, &a(1)));
-        assert!(!s.is_protected(p, &a(1)));
-        s.undo(m);
-        assert!(s.is_protected(p, &a(1)));
     }
 }

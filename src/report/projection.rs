@@ -281,25 +281,6 @@ pub fn visible_points(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::report::solid::of_part;
-    use crate::scene::{Part, PartShape};
-    use nalgebra::{Isometry3, Translation3};
-
-    fn cube(x: f64, y: f64, z: f64, size: f64) -> Solid {
-        let part = Part {
-            name: "c".into(),
-            shape: PartShape::Box(Vector3::repeat(size)),
-            pose: Isometry3::from_parts(Translation3::new(x, y, z), Default::default()),
-            mass: 1.0,
-            friction: 0.5,
-            grip: None,
-            stock: None,
-            assembly_location: None,
-            span: None,
-        };
-        let far = std::time::Instant::now() + std::time::Duration::from_secs(3600);
-        of_part(0, &part, far).unwrap().remove(0)
-    }
 
     #[test]
     fn outlines_and_overlaps() {
@@ -313,40 +294,6 @@ mod tests {
         assert!(
             !overlap(&square, &apart, 1e-9),
             "touching edges do not overlap"
-        );
-    }
-
-    #[test]
-    fn the_nearer_solid_is_painted_last() {
-        let cam = Camera::new(-60.0, 30.0);
-        // A cube on a cube: the upper one is nearer where they overlap (seen from above).
-        let (low, high) = (cube(0.0, 0.0, 0.0, 1.0), cube(0.0, 0.0, 1.0, 1.0));
-        assert_eq!(painter_order(&[high.clone(), low.clone()], &cam), [1, 0]);
-        // A long bar behind a small cube in front of its left end: by centroid depths the bar
-        // is nearer (the viewer looks from +x) and would be painted over the cube; the
-        // separating plane (y) puts the bar first.
-        let bar = Solid {
-            points: cube(0.0, 0.0, 0.0, 1.0)
-                .points
-                .iter()
-                .map(|p| Vector3::new(p.x * 8.0, p.y + 1.0, p.z))
-                .collect(),
-            ..cube(0.0, 0.0, 0.0, 1.0)
-        };
-        let front = cube(-3.5, -0.5, 0.0, 1.0);
-        assert!(cam.depth(&front.centroid()) < cam.depth(&bar.centroid()));
-        let (outline_f, outline_b) = (
-            outline(front.points.iter().map(|p| cam.project(p))),
-            outline(bar.points.iter().map(|p| cam.project(p))),
-        );
-        assert!(overlap(&outline_f, &outline_b, 1e-9));
-        let order = painter_order(&[front, bar], &cam);
-        assert_eq!(order, [1, 0]);
-        let seen = visible_points(&[low, high], &[0, 1], &cam);
-        assert!(!seen[0].is_empty() && !seen[1].is_empty());
-        assert!(
-            seen[0].iter().all(|(f, _)| *f != 5),
-            "the lower cube's top is hidden"
         );
     }
 }

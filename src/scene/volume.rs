@@ -249,30 +249,4 @@ mod tests {
             small_triangles
         );
     }
-
-    #[test]
-    fn a_decomposition_keeps_the_hole_and_stops_at_the_deadline() {
-        let (points, triangles) = torus(120);
-        let shape = decompose(
-            &points,
-            &triangles,
-            Instant::now() + std::time::Duration::from_secs(3600),
-        )
-        .unwrap();
-        let ring = shape.as_compound().unwrap();
-        assert!(ring.shapes().len() > 2);
-        // The middle of the ring is empty: no piece holds its centre.
-        let centre = Vector::ZERO;
-        assert!(
-            !ring
-                .shapes()
-                .iter()
-                .any(|(pose, piece)| piece.contains_point(pose, centre))
-        );
-        let past = Instant::now() - std::time::Duration::from_secs(1);
-        assert_eq!(
-            decompose(&points, &triangles, past).unwrap_err(),
-            Unbuilt::Late
-        );
-    }
 }

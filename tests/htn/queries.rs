@@ -182,3 +182,40 @@ fn list_items_are_indexed_and_variables_stay_candidates() {
         ]
     );
 }
+
+#[test]
+fn an_indexed_query_skips_non_matching_atoms_in_order() {
+    // 60 atoms, a third of them with `k1` first: `(p k1 ?y)` finds those, in order.
+    let added: String = (0..60)
+        .map(|y| format!("(p k{} v{})", 1 + y % 3, 100 + y))
+        .collect();
+    let domain = Domain::parse(&Source::new(
+        "d.jshop",
+        format!(
+            "(defdomain d ((:operator (!see ?y) () () ())
+              (:operator (!make) () () ({added}))
+              (:method (q) ((p k1 ?y)) ((!see ?y)))))"
+        )
+        .as_str(),
+    ))
+    .unwrap_or_else(|d| panic!("{}", d.render()));
+    let problem = Problem::parse(
+        &Source::new("p.jshop", "(defproblem p d () ((!make) (q)))"),
+        &domain,
+    )
+    .unwrap();
+    let solution = Planner::new(&domain)
+        .plans(PlanCount::All)
+        .solve(&problem)
+        .unwrap();
+    let seen: Vec<String> = solution
+        .plans
+        .iter()
+        .map(|p| p.steps[1].text(problem.names()))
+        .collect();
+    let want: Vec<String> = (0..60)
+        .filter(|y| y % 3 == 0)
+        .map(|y| format!("(!see v{})", 100 + y))
+        .collect();
+    assert_eq!(seen, want);
+}

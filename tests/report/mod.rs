@@ -8,6 +8,7 @@ mod chromium;
 mod cli;
 mod figures;
 mod folder;
+mod painting;
 mod track;
 
 use aerie::mission::{self, Allocator, Mission, MissionOptions};
