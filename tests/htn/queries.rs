@@ -18,6 +18,35 @@ impl Rng {
     }
 }
 
+/// A domain whose operator `!make` adds the atoms `added` (an initial state holds no
+/// variables) and `!remove` deletes `removed`, with `!see ?t` and `methods`.
+fn domain(added: &str, removed: &str, methods: &str) -> Domain {
+    let text = format!(
+        "(defdomain d ((:operator (!see ?t) () () ())
+          (:operator (!make) () () ({added}))
+          (:operator (!remove) () ({removed}) ())
+          {methods}))"
+    );
+    Domain::parse(&Source::new("d.jshop", text.as_str()))
+        .unwrap_or_else(|d| panic!("{}", d.render()))
+}
+
+/// The step `task` adds to each plan of `(!make) (!remove) (task)`, all plans in order.
+fn found(domain: &Domain, task: &str) -> Vec<String> {
+    let text = format!("(defproblem p d () ((!make) (!remove) ({task})))");
+    let problem = Problem::parse(&Source::new("p.jshop", text.as_str()), domain)
+        .unwrap_or_else(|d| panic!("{}", d.render()));
+    let solution = Planner::new(domain)
+        .plans(PlanCount::All)
+        .solve(&problem)
+        .unwrap();
+    solution
+        .plans
+        .iter()
+        .map(|p| p.steps[2].text(problem.names()))
+        .collect()
+}
+
 /// Value `k` of the universe: four constants, `0`, `-0`, `1`, NIL, a variable (a fresh one in
 /// each atom), a list with a variable.
 fn value(k: u64, atom: usize) -> String {
@@ -76,7 +105,7 @@ fn every_matching_atom_is_a_candidate_in_order() {
                 atoms.remove(at);
             }
         }
-        // Eight queries `(p A ?t)`: each of A, B a constant of the universe or a variable.
+        // Eight queries `(p A B ?t)`: each of A, B a constant of the universe or a variable.
         let queries: Vec<[Option<u64>; 2]> = (0..8)
             .map(|_| [0, 1].map(|_| Some(rng.below(10)).filter(|&k| k < 8)))
             .collect();
@@ -89,35 +118,9 @@ fn every_matching_atom_is_a_candidate_in_order() {
                 format!("(:method (q{j}) ((p {a} {b} ?t)) ((!see ?t)))\n")
             })
             .collect();
-        let domain = Domain::parse(&Source::new(
-            "d.jshop",
-            format!(
-                "(defdomain d ((:operator (!see ?t) () () ())
-                  (:operator (!make) () () ({added}))
-                  (:operator (!remove) () ({removed}) ())
-                  {methods}))"
-            )
-            .as_str(),
-        ))
-        .unwrap_or_else(|d| panic!("{}", d.render()));
+        let domain = domain(&added, &removed, &methods);
         for (j, query) in queries.iter().enumerate() {
-            let problem = Problem::parse(
-                &Source::new(
-                    "p.jshop",
-                    format!("(defproblem p d () ((!make) (!remove) (q{j})))").as_str(),
-                ),
-                &domain,
-            )
-            .unwrap_or_else(|d| panic!("{}", d.render()));
-            let solution = Planner::new(&domain)
-                .plans(PlanCount::All)
-                .solve(&problem)
-                .unwrap();
-            let got: Vec<String> = solution
-                .plans
-                .iter()
-                .map(|p| p.steps[2].text(problem.names()))
-                .collect();
+            let got = found(&domain, &format!("q{j}"));
             let want: Vec<String> = atoms
                 .iter()
                 .filter(|&&(_, x, y)| {
@@ -147,30 +150,12 @@ fn list_items_are_indexed_and_variables_stay_candidates() {
     for x in 0..40 {
         added.push_str(&format!("(goal (off {} {}) f{x})", 100 + x, 200 + x));
     }
-    let domain = Domain::parse(&Source::new(
-        "d.jshop",
-        format!(
-            "(defdomain d ((:operator (!see ?t) () () ())
-              (:operator (!make) () () ({added}))
-              (:method (q) ((goal (on ?z 20) ?t)) ((!see ?t)))))"
-        )
-        .as_str(),
-    ))
-    .unwrap_or_else(|d| panic!("{}", d.render()));
-    let problem = Problem::parse(
-        &Source::new("p.jshop", "(defproblem p d () ((!make) (q)))"),
-        &domain,
-    )
-    .unwrap();
-    let solution = Planner::new(&domain)
-        .plans(PlanCount::All)
-        .solve(&problem)
-        .unwrap();
-    let seen: Vec<String> = solution
-        .plans
-        .iter()
-        .map(|p| p.steps[1].text(problem.names()))
-        .collect();
+    let domain = domain(
+        &added,
+        "",
+        "(:method (q) ((goal (on ?z 20) ?t)) ((!see ?t)))",
+    );
+    let seen = found(&domain, "q");
     assert_eq!(
         seen,
         [
@@ -189,30 +174,8 @@ fn an_indexed_query_skips_non_matching_atoms_in_order() {
     let added: String = (0..60)
         .map(|y| format!("(p k{} v{})", 1 + y % 3, 100 + y))
         .collect();
-    let domain = Domain::parse(&Source::new(
-        "d.jshop",
-        format!(
-            "(defdomain d ((:operator (!see ?y) () () ())
-              (:operator (!make) () () ({added}))
-              (:method (q) ((p k1 ?y)) ((!see ?y)))))"
-        )
-        .as_str(),
-    ))
-    .unwrap_or_else(|d| panic!("{}", d.render()));
-    let problem = Problem::parse(
-        &Source::new("p.jshop", "(defproblem p d () ((!make) (q)))"),
-        &domain,
-    )
-    .unwrap();
-    let solution = Planner::new(&domain)
-        .plans(PlanCount::All)
-        .solve(&problem)
-        .unwrap();
-    let seen: Vec<String> = solution
-        .plans
-        .iter()
-        .map(|p| p.steps[1].text(problem.names()))
-        .collect();
+    let domain = domain(&added, "", "(:method (q) ((p k1 ?y)) ((!see ?y)))");
+    let seen = found(&domain, "q");
     let want: Vec<String> = (0..60)
         .filter(|y| y % 3 == 0)
         .map(|y| format!("(!see v{})", 100 + y))
