@@ -1,4 +1,5 @@
-//! Scenes (`aerie::scene`) and the assembly planner (`aerie::assembly`) against the real physics.
+//! The assembly planner (`aerie::assembly`) on scenes against the real physics. Scene files on
+//! their own: `tests/scene/`.
 
 mod arcas;
 mod codes;
@@ -6,5 +7,6 @@ mod hardening;
 mod physics;
 mod props;
 mod replay;
+mod rest;
 mod scaling;
 mod statics;
