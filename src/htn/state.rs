@@ -297,6 +297,13 @@ impl State {
         self.log.len()
     }
 
+    /// Makes room in the undo log for `changes` more changes (an addition, a deletion or a
+    /// protection each). A copy of a state has an empty log with no room: a search from it
+    /// would grow the log a doubling at a time, copying it each time.
+    pub fn reserve_changes(&mut self, changes: usize) {
+        self.log.reserve(changes);
+    }
+
     /// Undoes every change made since `mark`, restoring exact positions.
     pub fn undo(&mut self, mark: usize) {
         while self.log.len() > mark {

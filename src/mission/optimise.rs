@@ -32,10 +32,20 @@ pub struct PlannerCost<'d> {
     /// without the `assigned` facts is every candidate's.
     problem: Problem,
     facts: CandidateFacts,
-    /// Initial states without candidate facts, one per thread that is planning: a candidate is
-    /// planned on a copy of one with its facts added; beside each, the answers of the domain's
-    /// static axioms (those that read no candidate fact), kept across its candidates.
-    pool: Mutex<Vec<(State, AxiomTable)>>,
+    /// Initial states without candidate facts, one per thread that is planning.
+    pool: Mutex<Vec<Clean>>,
+}
+
+/// An initial state without candidate facts: a candidate is planned on a copy of it with its
+/// facts added.
+struct Clean {
+    state: State,
+    /// The answers of the domain's static axioms (those that read no candidate fact), kept
+    /// across its candidates.
+    table: AxiomTable,
+    /// The changes that the last candidate's search left in its copy's undo log: the next
+    /// copy's log is made with room for them and an eighth more, not grown a doubling at a time.
+    changes: usize,
 }
 
 /// Where a candidate's facts go in the problem, and their constants.
@@ -86,22 +96,24 @@ impl<'d> PlannerCost<'d> {
     /// without one within the limits. Its symbols are named by [`PlannerCost::names`].
     pub fn plan(&self, model: &Model, candidate: &Candidate) -> Option<Plan> {
         let taken = self.pool.lock().ok().and_then(|mut p| p.pop());
-        let (base, table) = taken.unwrap_or_else(|| self.base_state());
+        let mut clean = taken.unwrap_or_else(|| self.clean());
         // A copy to plan on (cheaper than undoing the search's changes to the base).
-        let mut state = base.clone();
+        let mut state = clean.state.clone();
+        state.reserve_changes(clean.changes + clean.changes / 8);
         self.facts.add(&mut state, model, candidate);
         let mut planner = Planner::new(self.domain.timed());
         planner
             .time_limit(self.limits.time)
             .max_nodes(self.limits.nodes)
-            .axiom_table(&table);
+            .axiom_table(&clean.table);
         let mut first = None;
         let searched = planner.solve_in(&self.problem.parts[0], &mut state, |plan| {
             first = Some(plan);
             ControlFlow::Break(())
         });
+        clean.changes = state.mark();
         if let Ok(mut pool) = self.pool.lock() {
-            pool.push((base, table));
+            pool.push(clean);
         }
         searched.ok().and(first)
     }
@@ -119,7 +131,7 @@ impl<'d> PlannerCost<'d> {
     /// atom (its entry and its place in the set of present atoms). Shared by every thread's
     /// state, each atom's count was a cache line that the threads took from each other: on
     /// arcas11 (133 atoms) some 530 times per candidate.
-    fn base_state(&self) -> (State, AxiomTable) {
+    fn clean(&self) -> Clean {
         let mut state = State::new();
         let candidates = [Some(self.facts.pred_assigned), self.facts.pred_priority];
         for (pred, args) in &self.problem.parts[0].state {
@@ -130,7 +142,11 @@ impl<'d> PlannerCost<'d> {
         }
         state.commit();
         let varying: Vec<Sym> = candidates.into_iter().flatten().collect();
-        (state, AxiomTable::new(self.domain.timed(), &varying))
+        Clean {
+            state,
+            table: AxiomTable::new(self.domain.timed(), &varying),
+            changes: 0,
+        }
     }
 }
 
