@@ -73,7 +73,11 @@ impl Net {
 
     /// The candidates of JSHOP2's `getFirst`, with paths prefixed by `prefix`.
     pub fn first(&self, prefix: &[u32]) -> Vec<Candidate> {
-        let mut res = Vec::new();
+        if self.is_empty() {
+            return Vec::new();
+        }
+        // Made with the room a first push would give it (without growing it from nothing).
+        let mut res = Vec::with_capacity(4);
         let mut path = prefix.to_vec();
         walk(self, &mut path, &mut res);
         res
@@ -200,7 +204,12 @@ pub fn build(
     f: &Functions,
     keep_top_unordered: bool,
 ) -> Result<Vec<Item>, PlanError> {
-    let mut out = Vec::new();
+    // Room for an item per task or list of the template's top level (a nested ordered list
+    // adds its items: then it grows).
+    let mut out = Vec::with_capacity(match t {
+        TaskTree::List { items, .. } => items.len(),
+        TaskTree::Task(_) => 1,
+    });
     match t {
         TaskTree::List {
             unordered: true,
