@@ -135,6 +135,11 @@ impl List {
         &self.all[self.start..]
     }
 
+    /// [`Term::is_ground`] of the list.
+    fn is_ground(&self) -> bool {
+        self.items().iter().all(Term::is_ground) && self.tail.is_ground()
+    }
+
     /// The list without its first `n` items (`n` < the number of items), sharing storage.
     pub fn skip(&self, n: usize) -> Term {
         debug_assert!(n < self.items().len());
@@ -174,12 +179,15 @@ impl Term {
         }))
     }
 
-    /// No variables and no unevaluated calls anywhere inside.
+    /// No variables and no unevaluated calls anywhere inside. (Inlined: most terms asked are
+    /// constants, which a call would cost more than the test; a list is looked into out of
+    /// line.)
+    #[inline]
     pub fn is_ground(&self) -> bool {
         match self {
             Term::Sym(_) | Term::Num(_) | Term::Nil => true,
             Term::Var(_) | Term::Call(_) => false,
-            Term::List(l) => l.items().iter().all(Term::is_ground) && l.tail.is_ground(),
+            Term::List(l) => l.is_ground(),
         }
     }
 
