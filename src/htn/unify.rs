@@ -51,7 +51,14 @@ impl Bindings {
     pub fn bound_since(&self, slot: u32, mark: usize) -> bool {
         self.trail[mark..].iter().any(|&e| e & !OVERWRITTEN == slot)
     }
+    /// Unbinds what was bound since `mark`. (Inlined: most calls have nothing to undo.)
+    #[inline]
     pub fn undo(&mut self, mark: usize) {
+        if self.trail.len() > mark {
+            self.unbind(mark);
+        }
+    }
+    fn unbind(&mut self, mark: usize) {
         while self.trail.len() > mark {
             let e = self.trail.pop().expect("trail entry");
             self.slots[(e & !OVERWRITTEN) as usize] = if e & OVERWRITTEN != 0 {
