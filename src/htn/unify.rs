@@ -35,6 +35,7 @@ impl Bindings {
         self.slots.get(slot as usize).and_then(Option::as_ref)
     }
     /// Sets a slot (bound or not), recording the old value on the trail.
+    #[inline(always)]
     pub fn set(&mut self, slot: u32, value: Term) {
         match self.slots[slot as usize].replace(value) {
             None => self.trail.push(slot),
