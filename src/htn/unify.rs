@@ -35,6 +35,7 @@ impl Bindings {
         self.slots.get(slot as usize).and_then(Option::as_ref)
     }
     /// Sets a slot (bound or not), recording the old value on the trail.
+    #[inline(always)]
     pub fn set(&mut self, slot: u32, value: Term) {
         match self.slots[slot as usize].replace(value) {
             None => self.trail.push(slot),
@@ -51,7 +52,14 @@ impl Bindings {
     pub fn bound_since(&self, slot: u32, mark: usize) -> bool {
         self.trail[mark..].iter().any(|&e| e & !OVERWRITTEN == slot)
     }
+    /// Unbinds what was bound since `mark`. (Inlined: most calls have nothing to undo.)
+    #[inline]
     pub fn undo(&mut self, mark: usize) {
+        if self.trail.len() > mark {
+            self.unbind(mark);
+        }
+    }
+    fn unbind(&mut self, mark: usize) {
         while self.trail.len() > mark {
             let e = self.trail.pop().expect("trail entry");
             self.slots[(e & !OVERWRITTEN) as usize] = if e & OVERWRITTEN != 0 {
