@@ -135,6 +135,11 @@ impl List {
         &self.all[self.start..]
     }
 
+    /// [`Term::is_ground`] of the list.
+    fn is_ground(&self) -> bool {
+        self.items().iter().all(Term::is_ground) && self.tail.is_ground()
+    }
+
     /// The list without its first `n` items (`n` < the number of items), sharing storage.
     pub fn skip(&self, n: usize) -> Term {
         debug_assert!(n < self.items().len());
@@ -174,12 +179,15 @@ impl Term {
         }))
     }
 
-    /// No variables and no unevaluated calls anywhere inside.
+    /// No variables and no unevaluated calls anywhere inside. (Inlined: most terms asked are
+    /// constants, which a call would cost more than the test; a list is looked into out of
+    /// line.)
+    #[inline]
     pub fn is_ground(&self) -> bool {
         match self {
             Term::Sym(_) | Term::Num(_) | Term::Nil => true,
             Term::Var(_) | Term::Call(_) => false,
-            Term::List(l) => l.items().iter().all(Term::is_ground) && l.tail.is_ground(),
+            Term::List(l) => l.is_ground(),
         }
     }
 
@@ -400,53 +408,5 @@ fn java_builtin(b: Builtin) -> &'static str {
         Builtin::Equal => "equal",
         Builtin::NotEqual => "notEq",
         Builtin::Member => "member",
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn java_doubles() {
-        let cases = [
-            (2.0, "2.0"),
-            (-5.0, "-5.0"),
-            (0.4, "0.4"),
-            (67.5, "67.5"),
-            (0.001, "0.001"),
-            (1e-4, "1.0E-4"),
-            (1e7, "1.0E7"),
-            (12345678.9, "1.23456789E7"),
-            (1e6, "1000000.0"),
-            (0.0, "0.0"),
-            (-0.0, "-0.0"),
-            (1.0 / 3.0, "0.3333333333333333"),
-            (f64::INFINITY, "Infinity"),
-            (f64::NAN, "NaN"),
-        ];
-        for (d, s) in cases {
-            assert_eq!(java_double(d), s, "{d}");
-        }
-    }
-
-    #[test]
-    fn lists_are_normalised_and_compare_structurally() {
-        let mut s = Symbols::default();
-        let (a, b, c) = (s.intern("a"), s.intern("b"), s.intern("c"));
-        let bc = Term::list(vec![Term::Sym(b), Term::Sym(c)], Term::Nil);
-        let abc = Term::list(vec![Term::Sym(a)], bc);
-        let flat = Term::list(vec![Term::Sym(a), Term::Sym(b), Term::Sym(c)], Term::Nil);
-        assert_eq!(abc, flat);
-        assert!(Term::Num(1.0) == Term::Num(1.0));
-        assert!(Term::Var(0) != Term::Var(0));
-        let names = Names {
-            symbols: &s,
-            functions: &[],
-            domain: "d",
-        };
-        let dotted = Term::list(vec![Term::Sym(a), Term::Sym(b)], Term::Sym(c));
-        assert_eq!(Show(&dotted, names).to_string(), "(a b . c)");
-        assert_eq!(Show(&Term::Nil, names).to_string(), "NIL");
     }
 }

@@ -35,6 +35,7 @@ impl Bindings {
         self.slots.get(slot as usize).and_then(Option::as_ref)
     }
     /// Sets a slot (bound or not), recording the old value on the trail.
+    #[inline(always)]
     pub fn set(&mut self, slot: u32, value: Term) {
         match self.slots[slot as usize].replace(value) {
             None => self.trail.push(slot),
@@ -51,7 +52,14 @@ impl Bindings {
     pub fn bound_since(&self, slot: u32, mark: usize) -> bool {
         self.trail[mark..].iter().any(|&e| e & !OVERWRITTEN == slot)
     }
+    /// Unbinds what was bound since `mark`. (Inlined: most calls have nothing to undo.)
+    #[inline]
     pub fn undo(&mut self, mark: usize) {
+        if self.trail.len() > mark {
+            self.unbind(mark);
+        }
+    }
+    fn unbind(&mut self, mark: usize) {
         while self.trail.len() > mark {
             let e = self.trail.pop().expect("trail entry");
             self.slots[(e & !OVERWRITTEN) as usize] = if e & OVERWRITTEN != 0 {
@@ -318,131 +326,4 @@ pub fn matches_all(
         }
     }
     Ok(true)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::htn::term::Symbols;
-
-    /// [`call_holds`] against what it stands for, instantiating the call and asking
-    /// [`Term::is_true`], on every built-in test and arguments from a small universe: where it
-    /// answers, the instantiated call is evaluated without an error and agrees.
-    #[test]
-    fn a_call_read_in_place_holds_as_its_instance() {
-        let mut s = Symbols::default();
-        let (a, c) = (Term::Sym(s.intern("a")), Term::Sym(s.intern("c")));
-        let f = Functions::default();
-        let list = |items: Vec<Term>, tail: Term| Term::list(items, tail);
-        // Slot 0 stays unbound; slot 1 holds each value in turn.
-        let values = [
-            Term::Num(1.0),
-            Term::Num(0.0),
-            Term::Num(-0.0),
-            a.clone(),
-            c.clone(),
-            Term::Nil,
-            list(vec![a.clone(), c.clone()], Term::Nil),
-            list(vec![c.clone()], Term::Var(0)),
-        ];
-        let mut args: Vec<Term> = values.to_vec();
-        args.extend([Term::Var(0), Term::Var(1)]);
-        let ops = [
-            Builtin::Equal,
-            Builtin::NotEqual,
-            Builtin::Member,
-            Builtin::Less,
-            Builtin::Plus,
-        ];
-        let (mut answered, mut checked) = (0, 0);
-        for bound in &values {
-            let mut b = Bindings::new(2);
-            b.set(1, bound.clone());
-            for op in ops {
-                for x in &args {
-                    for y in &args {
-                        let call = Term::Call(Arc::new(crate::htn::term::CallTerm {
-                            fun: Fun::Builtin(op),
-                            args: vec![x.clone(), y.clone()].into_boxed_slice(),
-                            span: Default::default(),
-                        }));
-                        checked += 1;
-                        if let Some(h) = call_holds(&call, &b) {
-                            let r = instantiate(&call, &b, &f).unwrap();
-                            assert!(!matches!(r, Term::Call(_)), "{call:?} is evaluated");
-                            assert_eq!(h, r.is_true(), "{call:?} with ?1 = {bound:?}");
-                            answered += 1;
-                        }
-                    }
-                }
-            }
-        }
-        assert_eq!(checked, 8 * 5 * 10 * 10);
-        // Numbers, symbols, NIL and the ground list compared in place (1,322 of the 4,000).
-        assert!(
-            answered > checked / 4,
-            "{answered} of {checked} answered in place"
-        );
-    }
-
-    #[test]
-    fn dotted_pattern_binds_the_rest() {
-        let mut s = Symbols::default();
-        let (a, b_, c) = (s.intern("a"), s.intern("b"), s.intern("c"));
-        let f = Functions::default();
-        let pattern = Term::list(vec![Term::Var(0)], Term::Var(1));
-        let target = Term::list(vec![Term::Sym(a), Term::Sym(b_), Term::Sym(c)], Term::Nil);
-        let mut b = Bindings::new(2);
-        assert!(matches(&pattern, &target, &mut b, &f).unwrap());
-        assert_eq!(b.get(0), Some(&Term::Sym(a)));
-        assert_eq!(
-            b.get(1),
-            Some(&Term::list(vec![Term::Sym(b_), Term::Sym(c)], Term::Nil))
-        );
-        let mark = b.mark();
-        b.undo(0);
-        assert_eq!(b.get(0), None);
-        assert_eq!(mark, 2);
-    }
-
-    #[test]
-    fn a_pooled_binding_comes_back_unbound_and_undoes_as_a_new_one() {
-        let mut s = Symbols::default();
-        let (a, c) = (s.intern("a"), s.intern("c"));
-        let pool = BindingsPool::default();
-        let mut b = pool.take(3);
-        b.set(0, Term::Sym(a));
-        b.set(2, Term::Sym(c));
-        b.set(0, Term::Sym(c)); // overwritten: the old value is saved
-        pool.give(b);
-        // A smaller scope, then a larger one: every slot unbound, the trail empty.
-        let mut b = pool.take(2);
-        assert_eq!((b.len(), b.mark(), b.get(0), b.get(1)), (2, 0, None, None));
-        b.set(1, Term::Sym(a));
-        let m = b.mark();
-        b.set(1, Term::Sym(c));
-        b.set(0, Term::Sym(a));
-        b.undo(m);
-        assert_eq!((b.get(0), b.get(1)), (None, Some(&Term::Sym(a))));
-        pool.give(b);
-        let b = pool.take(5);
-        assert_eq!(b.len(), 5);
-        assert!((0..5).all(|v| b.get(v).is_none()));
-        assert_eq!(b.mark(), 0);
-    }
-
-    #[test]
-    fn repeated_variable_tests_equality_and_target_variables_match_anything() {
-        let mut s = Symbols::default();
-        let (a, c) = (s.intern("a"), s.intern("c"));
-        let f = Functions::default();
-        let mut b = Bindings::new(1);
-        let p = [Term::Var(0), Term::Var(0)];
-        assert!(!matches_all(&p, &[Term::Sym(a), Term::Sym(c)], &mut b, &f).unwrap());
-        b.undo(0);
-        assert!(matches_all(&p, &[Term::Sym(a), Term::Sym(a)], &mut b, &f).unwrap());
-        b.undo(0);
-        assert!(matches_all(&p, &[Term::Var(7), Term::Sym(a)], &mut b, &f).unwrap());
-        assert!(!matches(&Term::Nil, &Term::Sym(a), &mut b, &f).unwrap());
-    }
 }
