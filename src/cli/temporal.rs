@@ -108,8 +108,7 @@ enum VerdictFormat {
     /// under it.
     Text,
     /// One JSON object: per plan its verdict and, for an invalid one, the flaw as data (kind,
-    /// step, task, failing precondition, timeline, times) with its text (schema: the rustdoc
-    /// of `aerie::temporal::validate::json`).
+    /// step, task, failing precondition, timeline, times) with its text.
     Json,
 }
 
