@@ -176,9 +176,12 @@ fn an_unusable_history_is_a_warning_and_the_session_goes_on() {
     says(&mut p, ":state", "cannot write the history ");
     p.exp_string("(this session's entries are not kept)")
         .unwrap();
-    says(&mut p, ":help", "aerie> ");
-    let after = p.exp_string("aerie> ").unwrap();
+    // Up to the help's last line, then the prompt after it: a Ctrl-D sent before the REPL
+    // reads again is discarded when it sets the terminal up for the next line.
+    p.send_line(":help").unwrap();
+    let after = p.exp_string("add atoms to the current state").unwrap();
     assert!(!after.contains("warning"), "said once: {after:?}");
+    p.exp_string("aerie> ").unwrap();
     p.send_control('d').unwrap();
     p.exp_eof().unwrap();
     assert!(matches!(p.process().wait(), Ok(WaitStatus::Exited(_, 0))));
