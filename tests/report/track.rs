@@ -1,22 +1,9 @@
 //! The UAVs' flights read from a schedule (`aerie::report::track`), which the report's page
 //! animates: each UAV's legs between locations, cooperative or not, and where it is at a time.
 
+use crate::support::timed_step;
 use aerie::report::track::tracks;
-use aerie::temporal::{Schedule, TimedStep};
-
-fn step(op: &str, args: &[&str], start: f64, d: f64, rows: &[&str]) -> TimedStep {
-    TimedStep {
-        index: 0,
-        operator: op.into(),
-        args: args.iter().map(|s| s.to_string()).collect(),
-        start,
-        duration: d,
-        end: start + d,
-        rows: rows.iter().map(|s| s.to_string()).collect(),
-        label: None,
-        group: None,
-    }
-}
+use aerie::temporal::Schedule;
 
 #[test]
 fn uavs_fly_their_legs_and_wait_between_them() {
@@ -24,16 +11,18 @@ fn uavs_fly_their_legs_and_wait_between_them() {
     let s = Schedule::new(
         vec!["uav1".into(), "uav4".into()],
         vec![
-            step("!take_off", &["uav1", "23.0"], 0.0, 5.0, &["uav1"]),
-            step("!move", &["uav1", "23.0", "1.0"], 5.0, 10.0, &["uav1"]),
-            step(
+            timed_step(0, "!take_off", &["uav1", "23.0"], 0.0, 5.0, &["uav1"]),
+            timed_step(0, "!move", &["uav1", "23.0", "1.0"], 5.0, 10.0, &["uav1"]),
+            timed_step(
+                0,
                 "!pick2",
                 &["uav1", "uav4", "box001", "1.0"],
                 15.0,
                 12.0,
                 &["uav1", "uav4"],
             ),
-            step(
+            timed_step(
+                0,
                 "!move2",
                 &["uav1", "uav4", "box001", "1.0", "2.0"],
                 27.0,

@@ -26,3 +26,25 @@ pub fn root() -> &'static Path {
         manifest
     }
 }
+
+/// A timed step of a schedule, written by hand: `d` seconds from `start`, on `rows`.
+pub fn timed_step(
+    index: usize,
+    op: &str,
+    args: &[&str],
+    start: f64,
+    d: f64,
+    rows: &[&str],
+) -> aerie::temporal::TimedStep {
+    aerie::temporal::TimedStep {
+        index,
+        operator: op.into(),
+        args: args.iter().map(|s| s.to_string()).collect(),
+        start,
+        duration: d,
+        end: start + d,
+        rows: rows.iter().map(|s| s.to_string()).collect(),
+        label: None,
+        group: None,
+    }
+}

@@ -1,31 +1,18 @@
 //! The Gantt chart: its structure pinned by a snapshot, its size and well-formedness at 50 rows
 //! and 2,000 steps, and the `aerie gantt` command.
 
+use crate::support::timed_step;
 use aerie::report::gantt::{GanttOptions, svg};
-use aerie::temporal::{Schedule, TimedStep};
+use aerie::temporal::Schedule;
 use assert_cmd::Command;
 use quick_xml::Reader;
 use quick_xml::events::Event;
 
-fn step(index: usize, op: &str, args: &[&str], start: f64, d: f64, rows: &[&str]) -> TimedStep {
-    TimedStep {
-        index,
-        operator: op.into(),
-        args: args.iter().map(|s| s.to_string()).collect(),
-        start,
-        duration: d,
-        end: start + d,
-        rows: rows.iter().map(|s| s.to_string()).collect(),
-        label: None,
-        group: None,
-    }
-}
-
 fn mission() -> Schedule {
     let mut steps = vec![
-        step(0, "!take_off", &["uav1"], 0.0, 5.0, &["uav1"]),
-        step(1, "!take_off", &["uav4"], 0.0, 5.0, &["uav4"]),
-        step(
+        timed_step(0, "!take_off", &["uav1"], 0.0, 5.0, &["uav1"]),
+        timed_step(1, "!take_off", &["uav4"], 0.0, 5.0, &["uav4"]),
+        timed_step(
             2,
             "!pick",
             &["uav4", "uav1", "box001"],
@@ -33,8 +20,8 @@ fn mission() -> Schedule {
             4.0,
             &["uav4", "uav1"],
         ),
-        step(3, "!move", &["uav2", "l3", "l4"], 0.0, 12.5, &["uav2"]),
-        step(
+        timed_step(3, "!move", &["uav2", "l3", "l4"], 0.0, 12.5, &["uav2"]),
+        timed_step(
             4,
             "!assemble",
             &["uav2", "uav3", "box002"],
@@ -42,8 +29,8 @@ fn mission() -> Schedule {
             6.0,
             &["uav2", "uav3"],
         ),
-        step(5, "!assemble", &["uav3", "box009"], 2.0, 6.0, &["uav3"]),
-        step(
+        timed_step(5, "!assemble", &["uav3", "box009"], 2.0, 6.0, &["uav3"]),
+        timed_step(
             6,
             "!assemble",
             &["uav1", "uav4", "box001"],
@@ -51,7 +38,7 @@ fn mission() -> Schedule {
             3.0,
             &["uav1", "uav4"],
         ),
-        step(8, "!finish", &[], 20.0, 0.5, &[]),
+        timed_step(8, "!finish", &[], 20.0, 0.5, &[]),
     ];
     for s in &mut steps {
         s.label = s.args.iter().find(|a| a.starts_with("box")).cloned();
@@ -118,12 +105,19 @@ fn fifty_rows_two_thousand_steps() {
             ends[a] = start + 3.0;
             ends[b] = start + 3.0;
             let (ra, rb) = (rows[a].as_str(), rows[b].as_str());
-            steps.push(step(i, "!carry", &[ra, rb], start, 3.0, &[ra, rb]));
+            steps.push(timed_step(i, "!carry", &[ra, rb], start, 3.0, &[ra, rb]));
         } else {
             let start = ends[a];
             ends[a] += 1.0 + (i % 5) as f64;
             let ra = rows[a].as_str();
-            steps.push(step(i, "!move", &[ra], start, 1.0 + (i % 5) as f64, &[ra]));
+            steps.push(timed_step(
+                i,
+                "!move",
+                &[ra],
+                start,
+                1.0 + (i % 5) as f64,
+                &[ra],
+            ));
         }
     }
     let shared = steps.iter().filter(|s| s.rows.len() == 2).count();
@@ -200,9 +194,9 @@ fn overlapping_steps_on_a_row_get_lanes() {
     let s = Schedule::new(
         vec!["t1".into()],
         vec![
-            step(0, "!unload", &["p1", "t1"], 12.0, 2.0, &["t1"]),
-            step(1, "!load", &["p3", "t1"], 12.0, 2.0, &["t1"]),
-            step(2, "!drive", &["t1"], 14.0, 7.0, &["t1"]),
+            timed_step(0, "!unload", &["p1", "t1"], 12.0, 2.0, &["t1"]),
+            timed_step(1, "!load", &["p3", "t1"], 12.0, 2.0, &["t1"]),
+            timed_step(2, "!drive", &["t1"], 14.0, 7.0, &["t1"]),
         ],
     );
     let chart = svg(&s, &GanttOptions::default());
@@ -219,7 +213,7 @@ fn overlapping_steps_on_a_row_get_lanes() {
 fn cooperative_parts_have_colours_of_their_own_and_waits_stay_visible() {
     // one pair carries two parts: two groups, two colours; a zero-length wait is a 3 px bar
     let mut steps = vec![
-        step(
+        timed_step(
             0,
             "!pick",
             &["uav1", "uav2", "box001"],
@@ -227,8 +221,8 @@ fn cooperative_parts_have_colours_of_their_own_and_waits_stay_visible() {
             4.0,
             &["uav1", "uav2"],
         ),
-        step(1, "!synchro_wait", &["uav1", "box002"], 4.0, 0.0, &["uav1"]),
-        step(
+        timed_step(1, "!synchro_wait", &["uav1", "box002"], 4.0, 0.0, &["uav1"]),
+        timed_step(
             2,
             "!pick",
             &["uav1", "uav2", "box002"],
@@ -236,7 +230,7 @@ fn cooperative_parts_have_colours_of_their_own_and_waits_stay_visible() {
             4.0,
             &["uav1", "uav2"],
         ),
-        step(3, "!move", &["uav1", "l1", "l2"], 8.0, 2.0, &["uav1"]),
+        timed_step(3, "!move", &["uav1", "l1", "l2"], 8.0, 2.0, &["uav1"]),
     ];
     steps[0].group = Some("box001".into());
     steps[1].group = Some("box002".into());
@@ -353,8 +347,8 @@ fn huge_times_are_refused_or_printed_as_numbers_never_saturated() {
     let far = Schedule::new(
         vec!["r".into()],
         vec![
-            step(0, "!a", &["r"], 1.75e308, 0.0, &["r"]),
-            step(1, "!b", &["r"], -1e300, 1.0, &["r"]),
+            timed_step(0, "!a", &["r"], 1.75e308, 0.0, &["r"]),
+            timed_step(1, "!b", &["r"], -1e300, 1.0, &["r"]),
         ],
     );
     let chart = svg(&far, &GanttOptions::default());
@@ -418,7 +412,7 @@ fn width_must_be_a_finite_number_of_pixels() {
     // The library keeps any width within its bounds.
     let s = Schedule::new(
         vec!["r".into()],
-        vec![step(0, "!a", &["r"], 0.0, 1.0, &["r"])],
+        vec![timed_step(0, "!a", &["r"], 0.0, 1.0, &["r"])],
     );
     for width in [f64::INFINITY, f64::NAN, -1.0, 1e300] {
         let chart = svg(
@@ -437,7 +431,7 @@ fn names_xml_cannot_carry_give_a_valid_document() {
     let s = Schedule::new(
         vec!["u\u{0}1".into(), "u<2>&\"".into()],
         vec![
-            step(
+            timed_step(
                 0,
                 "!fly\u{1}",
                 &["u\u{0}1", "p\u{7}"],
@@ -445,7 +439,7 @@ fn names_xml_cannot_carry_give_a_valid_document() {
                 2.0,
                 &["u\u{0}1"],
             ),
-            step(1, "!land", &["u<2>&\""], 1.0, 2.0, &["u<2>&\""]),
+            timed_step(1, "!land", &["u<2>&\""], 1.0, 2.0, &["u<2>&\""]),
         ],
     );
     let chart = svg(
