@@ -77,28 +77,47 @@ impl Carriers {
     }
 
     /// Every way to carry part `p` of a model: each UAV whose payload carries it, or, for a
-    /// two-UAV part, each pair (in fleet order) whose payloads together do.
-    pub fn of(model: &Model, p: usize) -> Vec<Carriers> {
+    /// two-UAV part, each pair (in fleet order) whose payloads together do. Made one by one:
+    /// a two-UAV part of a fleet of 10,000 has some 50 million.
+    pub fn of(model: &Model, p: usize) -> impl Iterator<Item = Carriers> + '_ {
         let m = model.uavs.len();
         let first = model.parts[p].tasks[0];
-        match model.parts[p].tasks.len() {
-            1 => (0..m)
-                .filter(|&u| model.can_carry(first, u, None))
-                .map(|u| Carriers {
-                    uavs: [u, u],
-                    count: 1,
-                })
-                .collect(),
-            _ => (0..m)
-                .flat_map(|u| (u + 1..m).map(move |w| (u, w)))
-                .filter(|&(u, w)| model.can_carry(first, u, Some(w)))
-                .map(|(u, w)| Carriers {
-                    uavs: [u, w],
-                    count: 2,
-                })
-                .collect(),
+        let count = model.parts[p].tasks.len();
+        (0..m)
+            .flat_map(move |u| {
+                match count {
+                    1 => u..u + 1,
+                    _ => u + 1..m,
+                }
+                .map(move |w| (u, w))
+            })
+            .filter(move |&(u, w)| match count {
+                1 => model.can_carry(first, u, None),
+                _ => model.can_carry(first, u, Some(w)),
+            })
+            .map(move |(u, w)| Carriers {
+                uavs: [u, w],
+                count,
+            })
+    }
+}
+
+/// Ways to carry the parts the bounds' tables keep, over all parts (a UAV, or a pair of UAVs,
+/// for each part; a two-UAV part of a fleet of 3,000 has 4.5 million pairs): a model with more
+/// has no [`Tables`], so no [`lower_bound`] and no exact mode.
+pub const MAX_WAYS: usize = 1 << 21;
+
+/// The ways to carry the parts of a model ([`Carriers::of`]), counted up to `max`: `None` past
+/// it (the count stops there).
+pub fn ways(model: &Model, max: usize) -> Option<usize> {
+    let mut ways = 0usize;
+    for p in 0..model.parts.len() {
+        ways += Carriers::of(model, p).take(max - ways + 1).count();
+        if ways > max {
+            return None;
         }
     }
+    Some(ways)
 }
 
 /// What the bounds need of a model, computed once.
@@ -125,14 +144,15 @@ pub struct Tables {
 }
 
 impl Tables {
-    /// `None` without the scene's durations.
+    /// `None` without the scene's durations, or with more than [`MAX_WAYS`] ways to carry the
+    /// parts.
     pub fn new(model: &Model) -> Option<Tables> {
         let d = model.durations?;
+        ways(model, MAX_WAYS)?;
         let (n, m) = (model.parts.len(), model.uavs.len());
         let mut options = Vec::with_capacity(n);
         for p in 0..n {
             let ways: Vec<(Carriers, f64)> = Carriers::of(model, p)
-                .into_iter()
                 .map(|c| {
                     let handle = match c.count {
                         1 => d.pick + model.carry_time(c.uavs[0], None, p) + d.assembly,
@@ -530,7 +550,9 @@ impl Jobs {
     }
 }
 
-/// The lower bound of a whole mission; `None` without the scene's durations.
+/// The lower bound of a whole mission; `None` without the scene's durations, or with more
+/// than [`MAX_WAYS`] ways to carry its parts (one two-UAV part of a fleet of 2,049 UAVs has
+/// more).
 pub fn lower_bound(model: &Model) -> Option<Bound> {
     let tables = Tables::new(model)?;
     let timeline = Timeline::new(model)?;

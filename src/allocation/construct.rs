@@ -2,12 +2,27 @@
 //! best score of the tasks placed so far.
 
 use super::state::State;
+use std::time::Instant;
+
+/// Tasks placed between two looks at the clock: each scores every UAV, so on a fleet of
+/// 10,000 some 64 x 10,000 insertions (milliseconds).
+const CLOCK_EVERY: usize = 64;
 
 /// Assigns every task of an empty state. Tasks go in decreasing weight of their part (the two
 /// halves of a heavy part one after the other), ties in visit order; each goes to the UAV
 /// that can carry it (with its partner half's UAV, once that is placed) and gives the lowest
 /// travel + `balance_weight` × balance of the tasks placed so far, ties to the first UAV.
-pub(crate) fn first_fit_decreasing(state: &mut State, balance_weight: f64) {
+///
+/// A UAV's score is what placing the task there adds to the state's (its route's flight time,
+/// its partner's route's, and the balance penalty's step), so a task costs one pass over the
+/// fleet, not one per UAV. When `deadline` passes first, the tasks left go each to the UAV
+/// with the fewest tasks that can carry it (ties to the first UAV), without scoring, and the
+/// result is `false` (the construction was cut).
+pub(crate) fn first_fit_decreasing(
+    state: &mut State,
+    balance_weight: f64,
+    deadline: Option<Instant>,
+) -> bool {
     let model = state.model;
     let ranks = state.ranks().to_vec();
     let mut order: Vec<usize> = (0..model.tasks.len()).collect();
@@ -19,21 +34,49 @@ pub(crate) fn first_fit_decreasing(state: &mut State, balance_weight: f64) {
             .then(ranks[pa].cmp(&ranks[pb]))
             .then(a.cmp(&b))
     });
-    for t in order {
-        let partner = state.partner_uav(t);
-        let mut best: Option<(usize, f64)> = None;
-        for u in 0..model.uavs.len() {
-            if !model.can_carry(t, u, partner) {
-                continue;
-            }
-            state.insert(t, u);
-            let soft = state.soft(balance_weight);
-            state.remove(t);
-            if best.is_none_or(|(_, b)| soft < b) {
-                best = Some((u, soft));
-            }
+    let mut cut = false;
+    for (k, t) in order.into_iter().enumerate() {
+        if !cut && k % CLOCK_EVERY == 0 {
+            cut = deadline.is_some_and(|d| Instant::now() >= d);
         }
-        let (u, _) = best.expect("Model::new checked that some UAV or pair carries every part");
+        let u = match cut {
+            false => best_uav(state, t, balance_weight),
+            true => least_loaded_uav(state, t),
+        };
+        let u = u.expect("Model::new checked that some UAV or pair carries every part");
         state.insert(t, u);
     }
+    !cut
+}
+
+/// The UAV where task `t` adds the least travel + `balance_weight` × balance (ties: the first).
+fn best_uav(state: &mut State, t: usize, balance_weight: f64) -> Option<usize> {
+    let model = state.model;
+    let partner = state.partner_uav(t);
+    let mut best: Option<(usize, f64)> = None;
+    for u in 0..model.uavs.len() {
+        if !model.can_carry(t, u, partner) {
+            continue;
+        }
+        // The balance penalty grows by 2k + 1 on a UAV of k tasks; its other terms are the
+        // same wherever `t` goes.
+        let before = state.times[u] + partner.map_or(0.0, |v| state.times[v]);
+        let balance = (2 * state.routes[u].len() + 1) as f64;
+        state.insert(t, u);
+        let after = state.times[u] + partner.map_or(0.0, |v| state.times[v]);
+        state.remove(t);
+        let added = (after - before) + balance_weight * balance;
+        if best.is_none_or(|(_, b)| added < b) {
+            best = Some((u, added));
+        }
+    }
+    best.map(|(u, _)| u)
+}
+
+/// The UAV with the fewest tasks that can carry task `t` (ties: the first).
+fn least_loaded_uav(state: &State, t: usize) -> Option<usize> {
+    let partner = state.partner_uav(t);
+    (0..state.model.uavs.len())
+        .filter(|&u| state.model.can_carry(t, u, partner))
+        .min_by_key(|&u| state.routes[u].len())
 }

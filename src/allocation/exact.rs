@@ -24,7 +24,7 @@
 //! bound up to a tenth of a second), so the search ends within one bound's time of the limit,
 //! and [`ExactStop`] says which phase the limit ended.
 
-use super::bounds::{Bound, BoundScratch, Carriers, Tables};
+use super::bounds::{self, Bound, BoundScratch, Carriers, Tables};
 use super::timing::{Place, Timeline};
 use super::{AllocationError, AllocationProgress, Candidate, Cost, Model, Settings, Solved};
 use serde::{Deserialize, Serialize};
@@ -162,13 +162,11 @@ pub fn solve(
     })
 }
 
-/// Ways to carry the parts the exact mode keeps in its tables, over all parts (a UAV, or a pair
-/// of UAVs, for each part; a two-UAV part of a fleet of 3,000 has 4.5 million pairs).
-pub const MAX_WAYS: usize = 1 << 21;
+pub use super::bounds::MAX_WAYS;
 
 /// Whether the exact mode can search a model: at most [`MAX_PARTS`] parts (its node's set of
 /// assembled parts is a 128-bit mask) and [`MAX_WAYS`] ways to carry them (counted up to the
-/// first one past the limit, before any table is built).
+/// limit only: a fleet of 10,000 has 50 million pairs per two-UAV part).
 fn fits(model: &Model) -> Result<(), AllocationError> {
     let n = model.parts.len();
     if n > MAX_PARTS {
@@ -177,25 +175,13 @@ fn fits(model: &Model) -> Result<(), AllocationError> {
             max: MAX_PARTS,
         });
     }
-    let m = model.uavs.len();
-    let mut ways = 0usize;
-    for part in &model.parts {
-        let first = part.tasks[0];
-        let each: Box<dyn Iterator<Item = (usize, Option<usize>)>> = match part.tasks.len() {
-            1 => Box::new((0..m).map(|u| (u, None))),
-            _ => Box::new((0..m).flat_map(|u| (u + 1..m).map(move |w| (u, Some(w))))),
-        };
-        for (u, w) in each {
-            ways += usize::from(model.can_carry(first, u, w));
-            if ways > MAX_WAYS {
-                return Err(AllocationError::TooManyWaysForExact {
-                    uavs: m,
-                    max: MAX_WAYS,
-                });
-            }
-        }
+    match bounds::ways(model, MAX_WAYS) {
+        Some(_) => Ok(()),
+        None => Err(AllocationError::TooManyWaysForExact {
+            uavs: model.uavs.len(),
+            max: MAX_WAYS,
+        }),
     }
-    Ok(())
 }
 
 struct Search<'a> {

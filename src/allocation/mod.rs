@@ -50,7 +50,7 @@ pub use model::{CarryTask, Model, PartInfo, UavInfo};
 use serde::{Deserialize, Serialize};
 use state::State;
 use std::cmp::Ordering;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// Settings of the search. `Settings::default()` is the paper's objective's (`aerie allocate
 /// --objective travel-balance`); `mission::optimise::settings` the makespan objective's.
@@ -68,7 +68,8 @@ pub struct Settings {
     pub unimproved_limit: u64,
     /// ... or after this many seconds, 0 to [`crate::input::MAX_SECONDS`] (then the result
     /// depends on the machine's speed; 0 stops before the first step: the construction's
-    /// allocation).
+    /// allocation). A positive limit holds for the construction too
+    /// ([`Stop::TimeLimitInConstruction`]).
     pub time_limit: f64,
     /// At most this many evaluated candidates are remembered (with a cost function).
     pub cache_limit: usize,
@@ -262,17 +263,23 @@ pub enum Stop {
     StepLimit,
     UnimprovedLimit,
     TimeLimit,
+    /// The time limit passed while First Fit Decreasing built the first allocation: the tasks
+    /// it had not placed went each to the least loaded UAV that can carry it, unscored, and
+    /// the local search did not start.
+    TimeLimitInConstruction,
     /// A fleet of one UAV: no move changes anything.
     NoMoves,
 }
 
 impl Stop {
-    /// How the CLI says it: "step limit", "unimproved limit", "time limit", "no moves".
+    /// How the CLI says it: "step limit", "unimproved limit", "time limit", "time limit, in
+    /// the construction", "no moves".
     pub fn describe(self) -> &'static str {
         match self {
             Stop::StepLimit => "step limit",
             Stop::UnimprovedLimit => "unimproved limit",
             Stop::TimeLimit => "time limit",
+            Stop::TimeLimitInConstruction => "time limit, in the construction",
             Stop::NoMoves => "no moves",
         }
     }
@@ -332,11 +339,13 @@ pub fn solve_from(
 ) -> Result<Solved, AllocationError> {
     settings.check()?;
     let clock = Instant::now();
+    let deadline = deadline(clock, settings.time_limit);
+    let mut built = true;
     let mut state = match start {
         Some(c) => State::of(model, &c.clone().canonical(model)),
         None => {
             let mut state = State::empty(model, None);
-            construct::first_fit_decreasing(&mut state, settings.balance_weight);
+            built = construct::first_fit_decreasing(&mut state, settings.balance_weight, deadline);
             state
         }
     };
@@ -356,6 +365,10 @@ pub fn solve_from(
     });
     let (candidate, score, counters, stopped_by) =
         search::late_acceptance(state, start, settings, &mut eval, progress, clock);
+    let stopped_by = match built {
+        true => stopped_by,
+        false => Stop::TimeLimitInConstruction,
+    };
     let candidate = candidate.canonical(model);
     let search = Search {
         settings: settings.clone(),
@@ -400,7 +413,7 @@ pub fn solve_runs(
     let runs = runs.max(1);
     let run = |k: u64| Settings {
         seed: settings.seed.wrapping_mul(runs).wrapping_add(k),
-        time_limit: (settings.time_limit - clock.elapsed().as_secs_f64()).max(0.0),
+        time_limit: left(settings.time_limit, clock),
         ..settings.clone()
     };
     let mut results: Vec<Option<Result<Solved, AllocationError>>> =
@@ -434,6 +447,25 @@ pub fn solve_runs(
     }
     best.search_seconds = clock.elapsed().as_secs_f64() - best.construction_seconds;
     Ok(best)
+}
+
+/// When a limit of `limit` seconds from `clock` passes, for the work before a local search (a
+/// construction, a first mission): `None` for a limit of 0, which asks for that work's result
+/// ([`Settings::time_limit`]).
+pub(crate) fn deadline(clock: Instant, limit: f64) -> Option<Instant> {
+    (limit > 0.0)
+        .then(|| clock.checked_add(Duration::from_secs_f64(limit)))
+        .flatten()
+}
+
+/// What is left at `clock`'s elapsed time of a limit of `limit` seconds from it: a positive
+/// limit that has run out stays positive (the smallest positive number), so that it still
+/// bounds a construction ([`Settings::time_limit`]), where a limit of 0 would not.
+fn left(limit: f64, clock: Instant) -> f64 {
+    match limit > 0.0 {
+        true => (limit - clock.elapsed().as_secs_f64()).max(f64::MIN_POSITIVE),
+        false => 0.0,
+    }
 }
 
 /// The name of the paper's objective in allocation.json.

@@ -64,16 +64,18 @@ pub struct Model {
     pub tasks: Vec<CarryTask>,
     /// The scene's `[durations]`, which the mission's timing needs ([`super::timing`]).
     pub durations: Option<Durations>,
+    /// The UAVs of largest payload ([`strongest_two`]): a half's best partner is one of them.
+    strongest: Vec<usize>,
     travel: Travel,
 }
 
 /// Travel times in seconds, from the scene's travel-time rule, per distinct speed of the fleet.
 #[derive(Debug, Clone)]
 struct Travel {
-    /// Index into `speeds` of each UAV's own speed.
+    /// Index into the fleet's distinct speeds, in increasing order, of each UAV's own speed: a
+    /// cooperative carry flies at the slower UAV's ([`Scene::pair_speed`]), the lower index
+    /// ([`Travel::pair`]).
     speed_of: Vec<usize>,
-    /// `pair[a * uavs + b]`: index of the speed of a cooperative carry by UAVs a and b.
-    pair: Vec<usize>,
     /// Per speed: `carry[s][p]` from part p's stock to its assembly location.
     carry: Vec<Vec<f64>>,
     /// Per speed: `link[s][p * parts + q]` from part p's assembly location to part q's stock.
@@ -208,13 +210,14 @@ impl Model {
             .iter()
             .map(|u| place(u.home, format!("UAV `{}`", u.name)))
             .collect::<Result<Vec<_>, _>>()?;
-        let travel = Travel::new(scene, &uavs, &homes, &stock_at, &assembly_at);
+        let travel = Travel::new(&uavs, &homes, &stock_at, &assembly_at);
         Ok(Model {
             scene: scene.name.clone(),
             parts,
             uavs,
             tasks,
             durations: scene.durations,
+            strongest,
             travel,
         })
     }
@@ -227,11 +230,12 @@ impl Model {
         let weight = self.parts[t.part].weight;
         match partner_uav {
             None if t.partner.is_none() => self.uavs[uav].payload >= weight,
+            // The strongest other UAV, if any pair with `uav` carries it.
             None => self
-                .uavs
+                .strongest
                 .iter()
-                .enumerate()
-                .any(|(v, other)| v != uav && self.uavs[uav].payload + other.payload >= weight),
+                .find(|&&v| v != uav)
+                .is_some_and(|&v| self.uavs[uav].payload + self.uavs[v].payload >= weight),
             Some(v) => v != uav && self.uavs[uav].payload + self.uavs[v].payload >= weight,
         }
     }
@@ -272,7 +276,7 @@ impl Model {
         for (k, &t) in visits.iter().enumerate() {
             let p = self.tasks[t].part;
             let speed = match partner(t) {
-                Some(v) => tr.pair[uav * self.uavs.len() + v],
+                Some(v) => tr.pair(uav, v),
                 None => own,
             };
             time += tr.carry[speed][p];
@@ -299,7 +303,7 @@ impl Model {
     pub(crate) fn carry_time(&self, u: usize, partner: Option<usize>, p: usize) -> f64 {
         let tr = &self.travel;
         let speed = match partner {
-            Some(v) => tr.pair[u * self.uavs.len() + v],
+            Some(v) => tr.pair(u, v),
             None => tr.speed_of[u],
         };
         tr.carry[speed][p]
@@ -323,8 +327,13 @@ fn strongest_two(uavs: &[UavInfo]) -> Vec<usize> {
 }
 
 impl Travel {
+    /// Index of the speed of a cooperative carry by UAVs `a` and `b`: the slower one's
+    /// ([`Scene::pair_speed`]; the speeds are in increasing order).
+    fn pair(&self, a: usize, b: usize) -> usize {
+        self.speed_of[a].min(self.speed_of[b])
+    }
+
     fn new(
-        scene: &Scene,
         uavs: &[UavInfo],
         homes: &[&Location],
         stock: &[&Location],
@@ -333,13 +342,7 @@ impl Travel {
         let mut speeds: Vec<f64> = uavs.iter().map(|u| u.speed).collect();
         speeds.sort_by(f64::total_cmp);
         speeds.dedup();
-        let index = |v: f64| speeds.iter().position(|&s| s == v).unwrap_or(0);
-        let pair = scene
-            .uavs
-            .iter()
-            .flat_map(|a| scene.uavs.iter().map(move |b| (a, b)))
-            .map(|(a, b)| index(Scene::pair_speed(a, b)))
-            .collect();
+        let index = |v: f64| speeds.binary_search_by(|s| s.total_cmp(&v)).unwrap_or(0);
         let time = |a: &Location, b: &Location, v: f64| a.travel_time(b, v);
         let carry = speeds
             .iter()
@@ -371,7 +374,6 @@ impl Travel {
             .collect();
         Travel {
             speed_of: uavs.iter().map(|u| index(u.speed)).collect(),
-            pair,
             carry,
             link,
             start,

@@ -18,6 +18,7 @@
 use super::bounds::Carriers;
 use super::{Candidate, Cost, Model};
 use crate::scene::Durations;
+use std::time::Instant;
 
 /// The name of the makespan objective in allocation.json.
 pub const MAKESPAN: &str = "makespan";
@@ -278,24 +279,36 @@ pub fn makespan_in_order(
 /// A first mission for the makespan objective: the parts in the domain's own order, each given
 /// to the UAV (or pair) that would finish placing it earliest after the parts before it (ties:
 /// the first in fleet order), list scheduling on the timeline. `None` without the scene's
-/// durations, or when some part has no carrier whose battery flies its trip.
-pub fn earliest_finish(model: &Model) -> Option<Candidate> {
+/// durations, when some part has no carrier whose battery flies its trip, or when `deadline`
+/// passes first (a two-UAV part of a fleet of m has m(m-1)/2 pairs to try: 50 million for
+/// 10,000 UAVs; the clock is read every [`CLOCK_EVERY`] of them).
+pub fn earliest_finish(model: &Model, deadline: Option<Instant>) -> Option<Candidate> {
     let mut timeline = Timeline::new(model)?;
     let mut assignment = vec![0; model.tasks.len()];
     for p in model.plan_order(None) {
-        let mut best: Option<(f64, Carriers, Timeline)> = None;
-        for carriers in Carriers::of(model, p) {
-            let mut next = timeline.clone();
-            if next.assemble(p, carriers.as_slice()).is_err() {
-                continue;
+        let mut best: Option<(f64, Carriers)> = None;
+        for (k, carriers) in Carriers::of(model, p).enumerate() {
+            if k % CLOCK_EVERY == 0 && deadline.is_some_and(|d| Instant::now() >= d) {
+                return None;
             }
-            let end = next.assembled[p].expect("just assembled");
-            if best.as_ref().is_none_or(|(b, _, _)| end < *b) {
-                best = Some((end, carriers, next));
+            // Only the carriers' clocks and the part's end change: tried, then put back.
+            let uavs = carriers.as_slice();
+            let saved = carriers.uavs.map(|u| timeline.uavs[u]);
+            let flies = timeline.assemble(p, uavs).is_ok();
+            let end = timeline.assembled[p].take();
+            for (&u, clock) in uavs.iter().zip(saved) {
+                timeline.uavs[u] = clock;
+            }
+            if let Some(end) = end.filter(|_| flies)
+                && best.is_none_or(|(b, _)| end < b)
+            {
+                best = Some((end, carriers));
             }
         }
-        let (_, carriers, next) = best?;
-        timeline = next;
+        let (_, carriers) = best?;
+        timeline
+            .assemble(p, carriers.as_slice())
+            .expect("its trip was flown just now");
         for (&t, &u) in model.parts[p].tasks.iter().zip(carriers.as_slice()) {
             assignment[t] = u;
         }
@@ -305,6 +318,10 @@ pub fn earliest_finish(model: &Model) -> Option<Candidate> {
         order: None,
     })
 }
+
+/// Ways to carry a part [`earliest_finish`] tries between two looks at the clock (some
+/// microseconds each).
+const CLOCK_EVERY: usize = 4096;
 
 /// [`Cost`]: the makespan of a candidate's mission from this model ([`makespan`]), `None` when a
 /// UAV's battery cannot fly one of its trips (or without the scene's durations). Microseconds

@@ -202,7 +202,13 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
                     b.value,
                     100.0 * b.gap(m)
                 ),
-                _ => format!("; no plan (travel + balance's allocation: {tb})"),
+                (Some(m), None) => format!(
+                    "; makespan {m:.1} s ({}; travel + balance's allocation: {tb}), no bound \
+                     (more than {} ways to carry the parts)",
+                    o.scored_by.describe(),
+                    allocation::bounds::MAX_WAYS
+                ),
+                (None, _) => format!("; no plan (travel + balance's allocation: {tb})"),
             };
             o.solved
         }

@@ -344,7 +344,8 @@ pub fn optimise(
     let plain = allocation::solve(model, &paper, None, &mut |_| {})?;
     let travel_balance = cost.plan_makespan(model, &plain.candidate);
     let modelled = |c: &Candidate| timing::makespan(model, c).and_then(Result::ok);
-    let start = match timing::earliest_finish(model) {
+    let deadline = allocation::deadline(clock, settings.time_limit);
+    let start = match timing::earliest_finish(model, deadline) {
         Some(greedy)
             if modelled(&greedy)
                 .is_some_and(|g| modelled(&plain.candidate).is_none_or(|p| g < p)) =>

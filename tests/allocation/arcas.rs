@@ -130,7 +130,11 @@ fn the_step_and_unimproved_limits_stop_the_search_and_are_reported() {
         .allocation
         .search
         .unwrap();
-    assert_eq!((search.stopped_by, search.steps), (Stop::TimeLimit, 0));
+    // A nanosecond is over before the construction's first look at the clock.
+    assert_eq!(
+        (search.stopped_by, search.steps),
+        (Stop::TimeLimitInConstruction, 0)
+    );
 }
 
 #[test]

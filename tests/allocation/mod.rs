@@ -331,6 +331,7 @@ fn settings_out_of_range_are_errors() {
 }
 
 mod arcas;
+mod limits;
 mod order;
 mod orders;
 mod props;

@@ -292,6 +292,37 @@ fn allocate_exact_keeps_its_start_and_its_search_within_one_time_limit() {
     );
 }
 
+#[test]
+fn allocate_says_when_its_time_limit_passed_in_the_construction() {
+    // First Fit Decreasing did not read the clock (with 1,000 UAVs it overran a 0.5 s limit);
+    // it now does every 64 tasks, and a microsecond is over before the 65th of this stack's.
+    let dir = tempfile::tempdir().unwrap();
+    let scene = generated_scene(dir.path(), 120, 12);
+    let out = dir.path().join("allocation.json");
+    let said = aerie()
+        .args(["allocate", "--no-progress", "--objective", "travel-balance"])
+        .args(["--time-limit", "0.000001"])
+        .arg(&scene)
+        .arg("-o")
+        .arg(&out)
+        .assert()
+        .success()
+        .get_output()
+        .stderr
+        .clone();
+    let said = String::from_utf8(said).unwrap();
+    assert!(
+        said.contains("0 steps, stopped by time limit, in the construction"),
+        "{said}"
+    );
+    let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
+    assert_eq!(json["score"]["hard"], 0, "{json}");
+    assert_eq!(
+        json["search"]["stopped_by"], "time_limit_in_construction",
+        "{json}"
+    );
+}
+
 /// `aerie allocate` in a pseudo-terminal, long enough for the progress bar to be drawn.
 fn in_a_terminal(extra: &[&str]) -> String {
     let scene = format!("{}/problems/wall32/scene.toml", env!("CARGO_MANIFEST_DIR"));

@@ -114,7 +114,7 @@ fn every_mission(model: &Model) -> Vec<Candidate> {
         assignments = assignments
             .into_iter()
             .flat_map(|a| {
-                Carriers::of(model, p).into_iter().map(move |c| {
+                Carriers::of(model, p).map(move |c| {
                     let mut a = a.clone();
                     for (&t, &u) in model.parts[p].tasks.iter().zip(c.as_slice()) {
                         a[t] = u;
@@ -219,7 +219,7 @@ fn random_missions_and_the_list_schedule_of_larger_scenes_stay_above_their_bound
     for (model, count) in cases {
         let tables = Tables::new(&model).unwrap();
         let mut rng = Rng(0x9e37_79b9_7f4a_7c15 ^ model.uavs.len() as u64);
-        let greedy = timing::earliest_finish(&model).unwrap();
+        let greedy = timing::earliest_finish(&model, None).unwrap();
         let flown = (0..count)
             .map(|k| candidates::candidate(&model, &mut rng, k % 2 == 1))
             .chain([greedy])
