@@ -8,7 +8,7 @@
 //! is restored, and a `forall` effect that modifies what it iterates behaves as in JSHOP2.
 
 use super::builtins::Functions;
-use super::domain::{AtomPat, Axiom, Domain, Expr, Precondition};
+use super::domain::{AtomPat, Axiom, Domain, Expr, Order, Precondition};
 use super::error::{PlanError, PlanErrorKind};
 use super::guard::Guard;
 use super::search::{Tracer, Tried};
@@ -159,6 +159,28 @@ fn mark32(b: &Bindings) -> u32 {
     b.mark() as u32
 }
 
+/// The iterator of the conjunction of `items`.
+fn conjunction<'d>(items: &'d [Expr], b: &Bindings) -> It<'d> {
+    It::And {
+        items,
+        its: Vec::with_capacity(items.iter().filter(|e| !is_test(e)).count()),
+        started: false,
+        mark: mark32(b),
+    }
+}
+
+/// Whether `e` can replace the value of the bound variable `var`: an `assign` to it reached
+/// from the top of a precondition (`Expr::Assign`'s `top`).
+fn replaces(e: &Expr, var: u32) -> bool {
+    match e {
+        Expr::Assign { var: v, top, .. } => *top && *v == var,
+        Expr::And(items) | Expr::Or(items) => items.iter().any(|e| replaces(e, var)),
+        Expr::Not(e) => replaces(e, var),
+        Expr::Forall(a, c) => replaces(a, var) || replaces(c, var),
+        Expr::True | Expr::Call(_) | Expr::Atom(_) => false,
+    }
+}
+
 /// Creates the iterator for `e` under the current binding: an atom's index key is chosen now,
 /// and an atom with calls is instantiated now (the others are read through the binding).
 pub fn make<'d>(
@@ -169,12 +191,7 @@ pub fn make<'d>(
 ) -> Result<It<'d>, PlanError> {
     Ok(match e {
         Expr::True => It::Once(false),
-        Expr::And(items) => It::And {
-            items,
-            its: Vec::with_capacity(items.iter().filter(|e| !is_test(e)).count()),
-            started: false,
-            mark: mark32(b),
-        },
+        Expr::And(items) => conjunction(items, b),
         Expr::Or(items) => match fused(items, cx) {
             Some(pred) => It::Atom(atom_it(pred, Query::Raw(e), state, b)),
             None => It::Or {
@@ -399,6 +416,28 @@ pub enum PreIt<'d> {
         i: usize,
         mark: usize,
     },
+    /// `:sort-by` of a conjunction whose first conjunct binds the sort variable (see
+    /// `PreIt::sort_lazily`).
+    Lazy(Box<LazySort<'d>>),
+}
+
+/// A `:sort-by` of `(A B...)` whose first conjunct `A` binds the sort variable to a number
+/// (not NaN) in every one of its satisfiers, and whose rest `B...` leaves it as it is: every
+/// satisfier of the rest of a satisfier of `A` has `A`'s value, so the stable sort of every
+/// satisfier of the conjunction is the satisfiers of `A` sorted stably, each followed by
+/// those of the rest in their order. Only `A` is proven eagerly; the rest for one satisfier
+/// of `A` at a time, when the next satisfier is asked for (`:first`, or a method that finds a
+/// plan, asks for one). The satisfiers are the eager sort's, in its order; what is not
+/// proven is an error of the rest for a satisfier of `A` never reached (a call on a symbol),
+/// which is then not raised, as for the later satisfiers of a plain conjunction.
+pub struct LazySort<'d> {
+    /// The satisfiers of the first conjunct, sorted, and the next one to prove the rest for.
+    firsts: Vec<Vec<Option<Term>>>,
+    i: usize,
+    rest: &'d [Expr],
+    /// The rest's iterator for satisfier `i - 1`.
+    cur: Option<It<'d>>,
+    mark: usize,
 }
 
 impl<'d> PreIt<'d> {
@@ -422,6 +461,9 @@ impl<'d> PreIt<'d> {
                 span,
             } => {
                 let mark = b.mark();
+                if let Some(lazy) = PreIt::sort_lazily(*var, *order, expr, *span, cx, state, b)? {
+                    return Ok(lazy);
+                }
                 let mut it = make(expr, cx, state, b)?;
                 let mut sols = Vec::new();
                 while it.next(cx, state, b)? {
@@ -431,6 +473,66 @@ impl<'d> PreIt<'d> {
                 PreIt::Sorted { sols, i: 0, mark }
             }
         })
+    }
+
+    /// `:sort-by ?v (A B...)` with `<` or `>` (`LazySort`), unless a trace is told of every
+    /// proof in order: the satisfiers of `A`, sorted; `None` (nothing proven) for any other
+    /// sort. When a satisfier of `A` leaves `?v` unbound, not a number or NaN (where the
+    /// order of the whole list is not the order of `A`'s), every satisfier is collected as
+    /// the eager sort collects them, from those of `A` (`Sorted`).
+    fn sort_lazily(
+        var: u32,
+        order: Order,
+        expr: &'d Expr,
+        span: Span,
+        cx: &Ctx<'d>,
+        state: &State,
+        b: &mut Bindings,
+    ) -> Result<Option<Self>, PlanError> {
+        let Expr::And(items) = expr else {
+            return Ok(None);
+        };
+        let [first, rest @ ..] = &items[..] else {
+            return Ok(None);
+        };
+        if rest.is_empty()
+            || cx.trace.is_some()
+            || matches!(order, Order::User(_))
+            || rest.iter().any(|e| replaces(e, var))
+        {
+            return Ok(None);
+        }
+        let mark = b.mark();
+        let mut it = make(first, cx, state, b)?;
+        let mut firsts = Vec::new();
+        while it.next(cx, state, b)? {
+            firsts.push(b.snapshot());
+        }
+        drop(it);
+        let numbers = firsts
+            .iter()
+            .all(|s| matches!(s[var as usize], Some(Term::Num(n)) if !n.is_nan()));
+        if numbers {
+            super::sort::sort(&mut firsts, var, order, span, cx)?;
+            return Ok(Some(PreIt::Lazy(Box::new(LazySort {
+                firsts,
+                i: 0,
+                rest,
+                cur: None,
+                mark,
+            }))));
+        }
+        let mut sols = Vec::new();
+        for s in &firsts {
+            b.restore(s);
+            let mut it = conjunction(rest, b);
+            while it.next(cx, state, b)? {
+                sols.push(b.snapshot());
+            }
+            b.undo(mark);
+        }
+        super::sort::sort(&mut sols, var, order, span, cx)?;
+        Ok(Some(PreIt::Sorted { sols, i: 0, mark }))
     }
 
     pub fn next(
@@ -464,6 +566,21 @@ impl<'d> PreIt<'d> {
                     None => Ok(false),
                 }
             }
+            PreIt::Lazy(l) => loop {
+                if let Some(it) = &mut l.cur {
+                    if it.next(cx, state, b)? {
+                        return Ok(true);
+                    }
+                    l.cur = None;
+                }
+                b.undo(l.mark);
+                let Some(s) = l.firsts.get(l.i) else {
+                    return Ok(false);
+                };
+                l.i += 1;
+                b.restore(s);
+                l.cur = Some(conjunction(l.rest, b));
+            },
         }
     }
 }

@@ -42,8 +42,11 @@ pub fn sort(
                 };
                 a.partial_cmp(&c).unwrap_or(Ordering::Equal)
             });
-            let sorted: Vec<_> = idx.iter().map(|&i| sols[i].clone()).collect();
-            sols.clone_from_slice(&sorted);
+            // Moved into their places, not copied.
+            let mut taken: Vec<_> = sols.iter_mut().map(std::mem::take).collect();
+            for (place, &i) in sols.iter_mut().zip(&idx) {
+                *place = std::mem::take(&mut taken[i]);
+            }
             Ok(())
         }
         Order::User(u) => {

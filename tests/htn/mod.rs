@@ -13,6 +13,7 @@ mod limits;
 mod props;
 mod queries;
 mod satellite;
+mod sort_by;
 mod state;
 mod tables;
 mod terms;
