@@ -366,7 +366,14 @@ impl<W: Write> Printer<'_, W> {
             }
             Format::Text => {
                 let of = self.single().then_some(1);
-                let text = p.text(self.plans, of, self.domain, names);
+                let several = problem.parts.len() > 1;
+                let text = p.text(
+                    self.plans,
+                    of,
+                    several.then_some(part + 1),
+                    self.domain,
+                    names,
+                );
                 Ok(self.out.write_all(text.as_bytes())?)
             }
             Format::Json => {

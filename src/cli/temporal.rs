@@ -58,7 +58,9 @@ pub struct MtpArgs {
 /// primitives of a decomposition of the problem's tasks by the domain's methods (printed as a
 /// tree); for timed plans, also that every start respects the timelines and every duration is
 /// right (a later start is allowed: waiting is legal). Reads every format `aerie plan` writes
-/// (jshop2, json, timed). Exit codes: 0 every plan valid, 1 unreadable input, 2 bad command
+/// (text, jshop2, json, timed: recognised from the file's first line) and checks every plan in
+/// the file, each against its part of the problem (named in text and json files, else
+/// `--part`). Exit codes: 0 every plan valid, 1 unreadable input, 2 bad command
 /// line, 3 a plan is invalid, 4 a limit stopped the verification.
 #[derive(Args, Debug)]
 pub struct ValidateArgs {
@@ -66,8 +68,8 @@ pub struct ValidateArgs {
     domain: PathBuf,
     /// The problem file (`defproblem`) the plans solve.
     problem: PathBuf,
-    /// The plan file: the output of `aerie plan --format jshop2|json|timed` (or JSHOP2's), or
-    /// one step per line.
+    /// The plan file: the output of `aerie plan` in any format (`--format text|jshop2|json|timed`,
+    /// with any `--plans`, `--tree`, `--mtp`), JSHOP2's, or one step per line.
     plan: PathBuf,
     /// The domain is clean: check the plans of `aerie plan --mtp` (durations are the costs,
     /// starts are checked against the timelines of Multi-Timeline Preprocessing, and against
@@ -76,8 +78,8 @@ pub struct ValidateArgs {
     /// is recognised without it, with a note.
     #[arg(long)]
     mtp: bool,
-    /// Which part (state and task list pair) of the problem the plans solve (1-based; a JSON
-    /// plan file says it itself).
+    /// Which part (state and task list pair) of the problem the plans solve (1-based; a text or
+    /// JSON plan file of a problem of several parts names each plan's part itself).
     #[arg(long, default_value_t = 1, value_parser = one_based())]
     part: u64,
     /// How `forall` effects apply: as the plans were made (`aerie plan --forall`).

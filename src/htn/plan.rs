@@ -293,8 +293,10 @@ impl Solution {
     pub fn text(&self, domain: &Domain, problem: &Problem) -> String {
         let n = self.plans.len();
         let mut out = String::new();
+        let several = problem.parts.len() > 1;
         for (i, p) in self.plans.iter().enumerate() {
-            out.push_str(&p.text(i + 1, Some(n), domain, problem.names()));
+            let part = self.part_of.get(i).filter(|_| several).map(|p| p + 1);
+            out.push_str(&p.text(i + 1, Some(n), part, domain, problem.names()));
         }
         out
     }
@@ -303,17 +305,22 @@ impl Solution {
 impl Plan {
     /// The plan in the readable text form, headed `plan NUMBER of TOTAL: cost C, K steps` (or
     /// `plan NUMBER: ...` while the total is not known, as when plans are printed as they are
-    /// found).
+    /// found; `plan NUMBER (part P): ...` names the problem's part it solves, 1-based, for a
+    /// problem of several parts).
     pub fn text(
         &self,
         number: usize,
         of: Option<usize>,
+        part: Option<usize>,
         domain: &Domain,
         names: Names<'_>,
     ) -> String {
         let mut out = format!("plan {number}");
         if let Some(n) = of {
             let _ = write!(out, " of {n}");
+        }
+        if let Some(p) = part {
+            let _ = write!(out, " (part {p})");
         }
         // Writing into a String cannot fail.
         let _ = writeln!(

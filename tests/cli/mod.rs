@@ -21,3 +21,4 @@ mod requests;
 mod run;
 mod safety;
 mod validate;
+mod validate_files;

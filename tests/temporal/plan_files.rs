@@ -4,7 +4,7 @@
 use aerie::htn::{Domain, Term};
 use aerie::syntax::{Source, parse_problem};
 use aerie::temporal::validate::{
-    Format, PlanFileError, PlanLine, plan_steps, read_any, read_plans,
+    Format, PlanFileError, PlanLine, TextProblem, plan_steps, read_any, read_jshop2, read_text,
 };
 
 #[test]
@@ -22,12 +22,14 @@ fn plan_files_are_read_in_every_format() {
     );
     assert_eq!(plans[1].cost, Some((1.0, 6)));
     assert_eq!(
-        read_plans("[Plan cost: 1.0\n\n(!c)\n--------------------\n]").len(),
+        read_jshop2("[Plan cost: 1.0\n\n(!c)\n--------------------\n]")
+            .unwrap()
+            .len(),
         1
     );
-    assert_eq!(read_plans("(!a)\n(!b)\n")[0].steps.len(), 2);
+    assert_eq!(read_jshop2("(!a)\n(!b)\n").unwrap()[0].steps.len(), 2);
     assert!(
-        read_plans("Plan cost: 0.0\n\n--------------------\n")[0]
+        read_jshop2("Plan cost: 0.0\n\n--------------------\n").unwrap()[0]
             .steps
             .is_empty()
     );
@@ -62,6 +64,68 @@ fn plan_files_are_read_in_every_format() {
     assert_eq!(&timed[e.span().unwrap()], "1.0 (b)");
 }
 
+/// `aerie plan`'s text: the header's cost and part, the numbered steps at their lines, the
+/// decomposition skipped; a line the format does not have, a step out of its place or a step
+/// count the header does not announce is refused at its line.
+#[test]
+fn text_plans_are_read_with_their_cost_part_and_steps() {
+    let text = "plan 1 (part 2): cost 3.0, 2 steps\n     1. (!a x)\n     2. (!b (p 1.5))\ndecomposition:\n  (m x)  by one\n    (!a x)  = step 1\nplan 2 of 2: cost 0.0, 0 steps\n";
+    let (f, plans) = read_any(text).unwrap();
+    assert_eq!((f, plans.len()), (Format::Text, 2));
+    assert_eq!((plans[0].cost, plans[0].part), (Some((3.0, 1)), Some(2)));
+    assert_eq!(
+        plans[0].steps[1],
+        PlanLine {
+            line: 3,
+            text: "(!b (p 1.5))".into(),
+            times: None,
+        }
+    );
+    assert_eq!((plans[1].cost, plans[1].part), (Some((0.0, 7)), None));
+    assert!(plans[1].steps.is_empty());
+    fn refused(text: &str) -> (usize, &str, TextProblem) {
+        match read_text(text) {
+            Err(PlanFileError::NotText {
+                line,
+                span,
+                problem,
+            }) => (line, &text[span], problem),
+            other => panic!("{other:?}"),
+        }
+    }
+    assert_eq!(
+        refused("plan 1: cost 1.0, 1 step\n   1. (!a)\n   2. (!b)\n"),
+        (
+            1,
+            "plan 1: cost 1.0, 1 step",
+            TextProblem::StepCount {
+                claimed: 1,
+                listed: 2
+            }
+        )
+    );
+    assert_eq!(
+        refused("plan 1: cost 1.0, 2 steps\n   2. (!a)\n"),
+        (
+            2,
+            "   2. (!a)",
+            TextProblem::StepNumber { next: 1, number: 2 }
+        )
+    );
+    assert_eq!(
+        refused("plan 1: cost 1.0, 1 step\n   1. (!a)\nPlan cost: 1.0\n"),
+        (3, "Plan cost: 1.0", TextProblem::NotALine)
+    );
+    // the first line decides: a file whose first line no format starts with is none of them
+    assert_eq!(
+        read_any("\n; a comment\nsteps:\n(!a)\n"),
+        Err(PlanFileError::UnknownFormat {
+            line: 3,
+            span: 13..19
+        })
+    );
+}
+
 /// JSHOP2 prints an unbound argument as `VAR<n>`: it is read back as a variable (a whole word
 /// only, in a list too), and an error after one still points at the plan file's own place.
 #[test]
@@ -74,7 +138,7 @@ fn unbound_arguments_are_read_back_as_variables() {
     let problem = parse_problem(&Source::new("p", "(defproblem p d () ((!b x y z w)))")).unwrap();
     let steps = |text: &str| {
         let plan = Source::new("plan.txt", text);
-        let lines = read_plans(text).remove(0).steps;
+        let lines = read_jshop2(text).unwrap().remove(0).steps;
         plan_steps(&plan, &lines, &problem, &domain).map(|(_, steps)| steps)
     };
     let read = steps("(!b VAR0 (VAR12) VARx xVAR1)\n").unwrap();

@@ -28,6 +28,7 @@ use crate::syntax::{Diagnostics, Source};
 
 mod flaw;
 pub mod json;
+mod lines;
 pub mod read;
 mod setup;
 mod steps;
@@ -36,7 +37,8 @@ mod timeline;
 pub use flaw::{
     NumberedStep, Overlap, PlanFlaw, Refused, TimelineAccess, TimelineOf, TimingFlaw, Wait,
 };
-pub use read::{ArgumentProblem, Format, PlanFileError, PlanLine, PlanText, read_any, read_plans};
+pub use lines::{read_jshop2, read_text};
+pub use read::{ArgumentProblem, Format, PlanFileError, PlanLine, PlanText, TextProblem, read_any};
 use setup::{Setup, setup};
 pub use steps::{GroundStep, plan_steps};
 use timeline::{AnyOrder, InOrder, Rule, Timing};

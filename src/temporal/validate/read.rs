@@ -1,7 +1,10 @@
-//! Reading plan files in every format Aerie writes: `aerie plan --format jshop2` (JSHOP2's own
-//! `Plan.toString()`; also plain step lines), `--format json`, and `--format timed` (the PDDL 2.1
-//! timed plan). The format is recognised from the text.
+//! Reading plan files in every format Aerie writes: `aerie plan`'s text (`--format text`, the
+//! default), `--format jshop2` (JSHOP2's own `Plan.toString()`; also plain step lines),
+//! `--format json`, and `--format timed` (the PDDL 2.1 timed plan). The format is recognised
+//! from the file's first line ([`read_any`]); each format has its own reader, which refuses any
+//! line that format does not have.
 
+use super::lines::{numbered, read_jshop2, read_text, text_header};
 use crate::htn::java_double;
 use crate::input::BadJson;
 use crate::syntax::ast::Span;
@@ -22,6 +25,9 @@ pub struct PlanLine {
 /// The format of a plan file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
+    /// `aerie plan`'s readable text: `plan 1 of 1: cost C, K steps`, numbered steps, and the
+    /// decomposition with `--tree`.
+    Text,
     Jshop2,
     Json,
     /// Timed steps only, sorted by start: the plan order and the untimed steps are not in it.
@@ -53,6 +59,29 @@ pub enum PlanFileError {
     /// `parts` parts.
     #[error("the problem has {}; part {part} does not exist", crate::output::count(*parts, "part"))]
     NoPart { part: usize, parts: usize },
+    /// The first line that is not blank or a `;` comment starts no format [`read_any`] reads.
+    #[error(
+        "line {line} starts none of the plan files read: text, jshop2, json or timed (the formats of `aerie plan`)"
+    )]
+    UnknownFormat {
+        line: usize,
+        span: std::ops::Range<usize>,
+    },
+    /// A line of a text plan ([`Format::Text`]) that it cannot have.
+    #[error("line {line}: {problem}")]
+    NotText {
+        line: usize,
+        span: std::ops::Range<usize>,
+        problem: TextProblem,
+    },
+    /// A line of a JSHOP2 plan file ([`Format::Jshop2`]) that is not one.
+    #[error(
+        "line {line}: expected a step `(!op args)`, `Plan cost: C` or the dashes that end a plan"
+    )]
+    NotJshop2 {
+        line: usize,
+        span: std::ops::Range<usize>,
+    },
     /// It starts as JSON (`{`) and is not.
     #[error(transparent)]
     NotJson(BadJson),
@@ -83,6 +112,21 @@ pub enum PlanFileError {
     },
 }
 
+/// What is wrong with a line of a text plan ([`PlanFileError::NotText`]).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum TextProblem {
+    #[error(
+        "expected a numbered step `N. (!op args)`, `decomposition:` (then the tree, indented) or the next plan's `plan N: cost C, K steps`"
+    )]
+    NotALine,
+    /// A step numbered `number` where step `next` comes.
+    #[error("step {number} where step {next} comes next")]
+    StepNumber { next: usize, number: usize },
+    /// A plan whose header (this line) announces `claimed` steps, followed by `listed`.
+    #[error("the plan says it has {}, and lists {listed}", crate::output::count(*claimed, "step"))]
+    StepCount { claimed: usize, listed: usize },
+}
+
 /// Why a JSON argument is not a JSHOP2 term ([`PlanFileError::BadArgument`]).
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ArgumentProblem {
@@ -102,56 +146,42 @@ impl PlanFileError {
     pub fn span(&self) -> Option<std::ops::Range<usize>> {
         match self {
             PlanFileError::NotJson(e) => Some(e.offset()..e.offset() + 1),
-            PlanFileError::NotTimed { span, .. } => Some(span.clone()),
+            PlanFileError::NotTimed { span, .. }
+            | PlanFileError::UnknownFormat { span, .. }
+            | PlanFileError::NotText { span, .. }
+            | PlanFileError::NotJshop2 { span, .. } => Some(span.clone()),
             _ => None,
         }
     }
 }
 
-/// The plans of a file and its format; `Err` says why the file is not a plan file.
+/// The plans of a file and its format, recognised from its first line that is not blank or a
+/// `;` comment: `{` is JSON, `plan 1: cost C, K steps` text, `START: (action args) [DURATION]`
+/// timed, `Plan cost: C`, a step `(!op args)` or JSHOP2's `[` jshop2. `Err` says why the file is
+/// not a plan file (another first line: [`PlanFileError::UnknownFormat`], at it).
 pub fn read_any(text: &str) -> Result<(Format, Vec<PlanText>), PlanFileError> {
-    let start = text.trim_start();
-    if start.starts_with('{') {
-        return read_json(text).map(|p| (Format::Json, p));
+    let first = numbered(text).find(|(_, _, l)| {
+        let l = l.trim();
+        !l.is_empty() && !l.starts_with(';')
+    });
+    let Some((line, at, raw)) = first else {
+        return Ok((Format::Jshop2, Vec::new()));
+    };
+    let l = raw.trim();
+    if l.starts_with('{') {
+        read_json(text).map(|p| (Format::Json, p))
+    } else if text_header(l).is_some() {
+        read_text(text).map(|p| (Format::Text, p))
+    } else if timed_line(l).is_some() {
+        read_timed(text).map(|p| (Format::Timed, p))
+    } else if l.starts_with(['(', '[']) || l.starts_with("Plan cost:") {
+        read_jshop2(text).map(|p| (Format::Jshop2, p))
+    } else {
+        Err(PlanFileError::UnknownFormat {
+            line,
+            span: at..at + raw.len(),
+        })
     }
-    let first = text
-        .lines()
-        .map(str::trim)
-        .find(|l| !l.is_empty() && !l.starts_with(';'));
-    if first.is_some_and(|l| timed_line(l).is_some()) {
-        return read_timed(text).map(|p| (Format::Timed, p));
-    }
-    Ok((Format::Jshop2, read_plans(text)))
-}
-
-/// The plans of JSHOP2's output (`Plan cost: ...`, one `(!op args)` per line, twenty dashes;
-/// plans one after the other, possibly inside `[...]`) or of a file of step lines.
-pub fn read_plans(text: &str) -> Vec<PlanText> {
-    let mut plans = Vec::new();
-    let mut cur: Option<PlanText> = None;
-    for (i, raw) in text.lines().enumerate() {
-        let line = raw.trim_start_matches(['[', ',', ' ', '\t']).trim_end();
-        let line = line.strip_suffix(']').unwrap_or(line);
-        if let Some(c) = line.strip_prefix("Plan cost:") {
-            let cost = c.trim().parse().ok().map(|c| (c, i + 1));
-            plans.extend(cur.replace(PlanText {
-                cost,
-                ..PlanText::default()
-            }));
-        } else if line.starts_with("----") {
-            plans.extend(cur.take());
-        } else if line.starts_with('(') {
-            cur.get_or_insert_with(PlanText::default)
-                .steps
-                .push(PlanLine {
-                    line: i + 1,
-                    text: line.to_string(),
-                    times: None,
-                });
-        }
-    }
-    plans.extend(cur);
-    plans
 }
 
 /// `START: (action args) [DURATION]`: the start, the action's text and the duration.
@@ -174,14 +204,7 @@ fn timed_line(line: &str) -> Option<(f64, &str, f64)> {
 fn read_timed(text: &str) -> Result<Vec<PlanText>, PlanFileError> {
     let mut plans: Vec<PlanText> = Vec::new();
     let mut cur = PlanText::default();
-    let mut offset = 0;
-    for (i, raw) in text.lines().enumerate() {
-        let at = offset;
-        offset += raw.len() + 1;
-        // `lines` drops a CR before the LF: the next line starts one byte later.
-        if text[at + raw.len()..].starts_with("\r\n") {
-            offset += 1;
-        }
+    for (line_no, at, raw) in numbered(text) {
         let line = raw.trim();
         if line.is_empty() {
             continue;
@@ -194,12 +217,12 @@ fn read_timed(text: &str) -> Result<Vec<PlanText>, PlanFileError> {
         }
         let Some((start, action, duration)) = timed_line(line) else {
             return Err(PlanFileError::NotTimed {
-                line: i + 1,
+                line: line_no,
                 span: at..at + raw.len(),
             });
         };
         cur.steps.push(PlanLine {
-            line: i + 1,
+            line: line_no,
             text: format!("(!{}", &action[1..]),
             times: Some((start, duration)),
         });
@@ -298,6 +321,24 @@ impl PlanFileError {
         let e = self;
         let (code, help) = match e {
             PlanFileError::NoPlan => ("aerie::validate::no_plan", None),
+            PlanFileError::UnknownFormat { .. } => (
+                "aerie::validate::unknown_format",
+                Some(
+                    "a plan file starts with `plan 1: cost C, K steps` (`aerie plan`'s text), `Plan cost: C` or a step `(!op args)` (jshop2, or one step per line), `{` (json) or `START: (action args) [DURATION]` (timed); blank lines and `;` comments before it are skipped",
+                ),
+            ),
+            PlanFileError::NotText { .. } => (
+                "aerie::validate::not_text",
+                Some(
+                    "a file whose first line is `plan N: cost C, K steps` is the text of `aerie plan`: each plan is that header, its K steps numbered from 1 (`   1. (!op args)`) and, with --tree, `decomposition:` and the tree indented under it",
+                ),
+            ),
+            PlanFileError::NotJshop2 { .. } => (
+                "aerie::validate::not_jshop2",
+                Some(
+                    "a file whose first line is `Plan cost: C` or a step is JSHOP2's plan output (`aerie plan --format jshop2`) or one step `(!op args)` per line; `;` starts a comment",
+                ),
+            ),
             PlanFileError::CannotReplay => ("aerie::validate::cannot_replay", None),
             PlanFileError::NoPart { .. } => ("aerie::validate::no_part", None),
             PlanFileError::NotJson(_) => (

@@ -97,7 +97,7 @@ impl Setup<'_> {
                 Format::Timed => args.len() == n,
                 // two arguments more, whatever they hold: a start that is not a number is an
                 // error at its step, not a reason to read the plan as untimed
-                Format::Jshop2 | Format::Json => args.len() == n + 2,
+                Format::Text | Format::Jshop2 | Format::Json => args.len() == n + 2,
             };
             if !fits {
                 return false;
