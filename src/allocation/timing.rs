@@ -281,7 +281,7 @@ pub fn makespan_in_order(
 /// the first in fleet order), list scheduling on the timeline. `None` without the scene's
 /// durations, when some part has no carrier whose battery flies its trip, or when `deadline`
 /// passes first (a two-UAV part of a fleet of m has m(m-1)/2 pairs to try: 50 million for
-/// 10,000 UAVs; the clock is read every [`CLOCK_EVERY`] of them).
+/// 10,000 UAVs; the clock is read every 4,096 of them).
 pub fn earliest_finish(model: &Model, deadline: Option<Instant>) -> Option<Candidate> {
     let mut timeline = Timeline::new(model)?;
     let mut assignment = vec![0; model.tasks.len()];
