@@ -199,3 +199,23 @@ fn a_timed_plan_line_that_is_not_timed_is_shown_at_its_line() {
         ],
     );
 }
+
+#[test]
+fn an_error_on_the_last_line_of_a_skipped_tree_is_at_its_column_in_validate_and_gantt() {
+    // `x` is at line 2, column 7; the tree before it is skipped unread
+    let text = "{\"tree\":[\n1,2], x}";
+    let needles = ["2 │ 1,2], x}", ":2:7"];
+    validate_refuses(
+        "p.json",
+        text,
+        &["aerie::validate::not_json", needles[0], needles[1]],
+    );
+    gantt_refuses(
+        text,
+        &[
+            "aerie::temporal::not_json",
+            "s.json:2:7: not JSON",
+            needles[0],
+        ],
+    );
+}

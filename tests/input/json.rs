@@ -69,3 +69,41 @@ fn json_reads_deep_documents_up_to_its_limit() {
     );
     assert!(json("[1] 2").is_err());
 }
+
+/// An error after a skipped decomposition tree spread over several lines is shown where it is
+/// in the file, by every reader of `json`: on the tree's last line (after `]`) and on the line
+/// after, whatever the tree holds (arrays, objects, strings with escapes and brackets, numbers,
+/// more line breaks than its first four bytes hold).
+#[test]
+fn errors_after_a_multi_line_tree_are_at_their_place_in_every_reader() {
+    use aerie::temporal::validate::{PlanFileError, read_any};
+    use aerie::temporal::{Schedule, ScheduleError};
+    let trees = [
+        "[\n1,2]",
+        "{\"task\": \"m\",\n \"subtasks\": [{\"a\": 1}]}",
+        "[\"a\\\"]}\\\\\",\n \"\\u005b{\"]",
+        "[1.5e3,\n-2, 0.25,\n\n 7E-2]",
+        "[\n\n\n]",
+        "[{\"nodes\": [\n[1, [2,\n3]], {}]}]",
+    ];
+    for tree in trees {
+        for after in [", x}", ",\n  x}"] {
+            let text = format!("{{\"plans\": [{{\"steps\": [], \"tree\":{tree}{after}]}}");
+            let at = text.rfind('x').unwrap();
+            // the line and column of `x`, counted here from their definition
+            let line = text[..at].matches('\n').count() + 1;
+            let column = at - text[..at].rfind('\n').map_or(0, |n| n + 1) + 1;
+            assert_eq!(place(&text), (line, column), "{text}");
+            match Schedule::from_json("s.json", &text, 1) {
+                Err(ScheduleError::NotJson(e)) => {
+                    assert_eq!((e.line, e.column), (line, column), "{text}")
+                }
+                other => panic!("{text}: {other:?}"),
+            }
+            match read_any(&text) {
+                Err(PlanFileError::NotJson(e)) => assert_eq!(e.offset(), at, "{text}"),
+                other => panic!("{text}: {other:?}"),
+            }
+        }
+    }
+}
