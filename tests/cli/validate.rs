@@ -130,6 +130,12 @@ fn json_names_the_task_and_the_precondition_of_a_dead_end() {
     let disproof = &v["plans"][0]["flaw"]["disproof"];
     assert_eq!(disproof["kind"], "dead_end", "{disproof}");
     assert_eq!(disproof["steps"], 0);
+    // `(!a)` cannot be the plan's first step: a deviation of that kind, and no other field
+    assert_eq!(
+        disproof["tasks"][0]["deviations"],
+        serde_json::json!([{"kind": "not_next"}]),
+        "{disproof}"
+    );
 }
 
 #[test]
@@ -218,7 +224,7 @@ fn a_timed_step_moved_early_names_the_chain_of_steps_it_must_wait_for() {
         .unwrap()
         .iter()
         .flat_map(|t| t["deviations"].as_array().unwrap())
-        .filter(|d| d["refused"]["kind"] == "timing")
+        .filter(|d| d["kind"] == "gives" && d["refused"]["kind"] == "timing")
         .flat_map(|d| d["refused"]["timing"]["overlaps"].as_array().unwrap())
         .collect();
     let battery = overlaps

@@ -23,7 +23,9 @@
 //! TASK     = {"task": TASK_TEXT, "primitive": BOOL, "attempts": [{"by": "operator" | "method",
 //!             "head": TEXT, "branch": LABEL | null, "bound": {VAR: VALUE, ...},
 //!             "fails_at": CONJUNCT | null, "also_false": [CONJUNCT, ...]}, ...]}
-//! DEAD     = TASK + {"deviations": [{"gives": STEP | null, "refused": REFUSAL | null}, ...]}
+//! DEAD     = TASK + {"deviations": [DEVIATION, ...]}
+//! DEVIATION = {"kind": "not_next"}                  (it cannot be the plan's next step)
+//!          | {"kind": "gives", "step": STEP, "refused": REFUSAL}   (an instance, refused)
 //! REFUSED  = {"instance": STEP, "refused": REFUSAL}
 //! REFUSAL  = {"kind": "differs" | "plan_ended"} | {"kind": "timing", "timing": TIMING}
 //!          | {"kind": "other", "message": TEXT}
@@ -232,9 +234,9 @@ fn dead_task(t: &DeadTask) -> Value {
         .deviations
         .iter()
         .map(|d| match d {
-            Deviation::NotNext => json!({"gives": null, "refused": null}),
+            Deviation::NotNext => json!({"kind": "not_next"}),
             Deviation::Gives { step, refused } => {
-                json!({"gives": step, "refused": refusal(refused)})
+                json!({"kind": "gives", "step": step, "refused": refusal(refused)})
             }
         })
         .collect();
