@@ -253,3 +253,35 @@ fn a_timed_step_moved_early_names_the_chain_of_steps_it_must_wait_for() {
     );
     assert!(wait["until"].as_f64().is_some(), "{wait}");
 }
+
+/// The JSON of one plan per verdict and per flaw (`--format json`), as written: keys in the
+/// documented order, each object with only the fields of its kind.
+#[test]
+fn json_of_each_verdict_and_flaw_kind() {
+    let cases: [(&str, &str, &[&str]); 10] = [
+        ("valid", "(!a)\n(!b)\n", &[]),
+        ("refuted, dead end, not the next step", "(!b)\n(!a)\n", &[]),
+        ("refuted, too long", "(!z)\n", &[]),
+        ("refuted, tasks left", "(!a)\n", &[]),
+        ("refuted, the plan goes on", "(!a)\n(!b)\n(!a)\n", &[]),
+        ("wrong arity", "(!a x)\n(!b)\n", &[]),
+        (
+            "wrong cost",
+            "Plan cost: 5.0\n\n(!a)\n(!b)\n--------------------\n",
+            &[],
+        ),
+        ("not executable", "(!b)\n(!a)\n", &["--replay"]),
+        ("executable", "(!a)\n(!b)\n", &["--replay", "--no-tree"]),
+        ("undecided", "(!a)\n(!b)\n", &["--max-nodes", "1"]),
+    ];
+    let mut out = String::new();
+    for (what, plan, extra) in cases {
+        let mut args = vec!["--format", "json"];
+        args.extend_from_slice(extra);
+        let (code, json) = validate(plan, &args);
+        let at = json.find("\"mode\"").unwrap();
+        let json = format!("{{\"plan_file\":\"plan.txt\",{}", &json[at..]);
+        out.push_str(&format!("{what} (exit {}):\n{json}\n", code.unwrap()));
+    }
+    insta::assert_snapshot!("validate_json_verdicts", out);
+}

@@ -44,271 +44,488 @@
 //! each executable in turn (`replay`, which `aerie validate --replay` prints as `executable`).
 //! Steps and plans are counted from 1; `line` is the step's line in the plan file; texts are
 //! JSHOP2 text as the plan file and the domain write them. A number JSON cannot carry (an
-//! infinite time) is `null`.
+//! infinite time) is `null`. Keys come in the order shown (typed structs, not a map), and an
+//! object has only the fields of its kind.
 
 use super::{Mode, PlanFlaw, Refused, TimelineOf, Times, TimingFlaw, Validation, Verdict};
-use super::{NumberedStep, Overlap};
+use super::{NumberedStep, Overlap, TimelineAccess};
 use crate::htn::{
     Alternative, BlockedTask, DeadTask, Deviation, Disproof, Limit, Reject, TaskOrigin,
 };
-use serde_json::{Value, json};
+use serde::Serialize;
+use serde::ser::{SerializeMap, Serializer};
 
 impl Validation {
-    /// The verdicts as JSON (the schema is this module's documentation); `plan_file` names the
-    /// plan file, `mode` is how it was checked.
-    pub fn json(&self, plan_file: &str, mode: Mode) -> Value {
-        let plans: Vec<Value> = self
-            .verdicts
-            .iter()
-            .enumerate()
-            .map(|(i, v)| verdict(i + 1, v))
-            .collect();
-        json!({
-            "plan_file": plan_file,
-            "mode": match mode {
+    /// The verdicts as JSON, one line (the schema is this module's documentation); `plan_file`
+    /// names the plan file, `mode` is how it was checked.
+    pub fn json(&self, plan_file: &str, mode: Mode) -> String {
+        let doc = Document {
+            plan_file,
+            mode: match mode {
                 Mode::Verify => "verify",
                 Mode::Replay => "replay",
             },
-            "recognised_mtp": self.recognised_mtp,
-            "plans": plans,
-        })
+            recognised_mtp: self.recognised_mtp,
+            plans: self
+                .verdicts
+                .iter()
+                .enumerate()
+                .map(|(i, v)| PlanVerdict {
+                    plan: i + 1,
+                    verdict: verdict(v),
+                })
+                .collect(),
+        };
+        serde_json::to_string(&doc).expect("the verdicts serialise: string keys, no maps of maps")
     }
 }
 
-fn verdict(plan: usize, v: &Verdict) -> Value {
+#[derive(Serialize)]
+struct Document<'a> {
+    plan_file: &'a str,
+    mode: &'static str,
+    recognised_mtp: bool,
+    plans: Vec<PlanVerdict<'a>>,
+}
+
+#[derive(Serialize)]
+struct PlanVerdict<'a> {
+    plan: usize,
+    #[serde(flatten)]
+    verdict: VerdictJson<'a>,
+}
+
+#[derive(Serialize)]
+#[serde(tag = "verdict", rename_all = "snake_case")]
+enum VerdictJson<'a> {
+    Valid {
+        steps: usize,
+        cost: f64,
+        makespan: Option<f64>,
+        times: &'static str,
+        waiting: usize,
+        tree: Option<Vec<&'a str>>,
+    },
+    Invalid {
+        step: usize,
+        line: Option<usize>,
+        text: Option<&'a str>,
+        ended: bool,
+        flaw: FlawJson<'a>,
+        message: String,
+    },
+    Undecided {
+        limit: &'static str,
+        message: String,
+    },
+}
+
+fn verdict(v: &Verdict) -> VerdictJson<'_> {
     match v {
-        Verdict::Valid(v) => json!({
-            "plan": plan,
-            "verdict": "valid",
-            "steps": v.steps,
-            "cost": v.cost,
-            "makespan": v.makespan,
-            "times": match v.times {
+        Verdict::Valid(v) => VerdictJson::Valid {
+            steps: v.steps,
+            cost: v.cost,
+            makespan: v.makespan,
+            times: match v.times {
                 Times::Untimed => "untimed",
                 Times::Timelines => "timelines",
                 Times::Computed => "computed",
             },
-            "waiting": v.waiting,
-            "tree": v.tree.as_ref().map(|t| t.lines().collect::<Vec<_>>()),
-        }),
-        Verdict::Invalid(e) => json!({
-            "plan": plan,
-            "verdict": "invalid",
-            "step": e.step,
-            "line": (e.line > 0).then_some(e.line),
-            "text": (!e.text.is_empty()).then_some(&e.text),
-            "ended": e.ended,
-            "flaw": flaw(&e.reason),
-            "message": e.reason.to_string(),
-        }),
-        Verdict::Undecided(l) => json!({
-            "plan": plan,
-            "verdict": "undecided",
-            "limit": match l {
+            waiting: v.waiting,
+            tree: v.tree.as_ref().map(|t| t.lines().collect()),
+        },
+        Verdict::Invalid(e) => VerdictJson::Invalid {
+            step: e.step,
+            line: (e.line > 0).then_some(e.line),
+            text: (!e.text.is_empty()).then_some(e.text.as_str()),
+            ended: e.ended,
+            flaw: flaw(&e.reason),
+            message: e.reason.to_string(),
+        },
+        Verdict::Undecided(l) => VerdictJson::Undecided {
+            limit: match l {
                 Limit::Time => "time",
                 Limit::Nodes => "nodes",
                 Limit::Depth => "depth",
                 Limit::Interrupted => "interrupted",
                 Limit::Memory(_) => "memory",
             },
-            "message": l.to_string(),
-        }),
+            message: l.to_string(),
+        },
     }
 }
 
-fn flaw(f: &PlanFlaw) -> Value {
+#[derive(Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+enum FlawJson<'a> {
+    WrongArity {
+        operator: &'a str,
+        takes: &'a [usize],
+        given: usize,
+        timed: bool,
+    },
+    NoTimes,
+    WrongCost {
+        claimed: f64,
+        found: f64,
+    },
+    NotExecutable {
+        step: usize,
+        tasks: Vec<TaskJson<'a>>,
+        refused: Vec<RefusedJson<'a>>,
+    },
+    Refuted {
+        timed_steps: Option<usize>,
+        disproof: DisproofJson<'a>,
+    },
+}
+
+fn flaw(f: &PlanFlaw) -> FlawJson<'_> {
     match f {
         PlanFlaw::WrongArity {
             operator,
             takes,
             given,
             timed,
-        } => json!({
-            "kind": "wrong_arity",
-            "operator": operator,
-            "takes": takes,
-            "given": given,
-            "timed": timed,
-        }),
-        PlanFlaw::NoTimes => json!({"kind": "no_times"}),
-        PlanFlaw::WrongCost { claimed, found } => json!({
-            "kind": "wrong_cost",
-            "claimed": claimed,
-            "found": found,
-        }),
+        } => FlawJson::WrongArity {
+            operator,
+            takes,
+            given: *given,
+            timed: *timed,
+        },
+        PlanFlaw::NoTimes => FlawJson::NoTimes,
+        PlanFlaw::WrongCost { claimed, found } => FlawJson::WrongCost {
+            claimed: *claimed,
+            found: *found,
+        },
         PlanFlaw::NotExecutable {
             step,
             tasks,
             refused,
-        } => json!({
-            "kind": "not_executable",
-            "step": step,
-            "tasks": tasks.iter().map(task).collect::<Vec<_>>(),
-            "refused": refused.iter().map(refused_json).collect::<Vec<_>>(),
-        }),
+        } => FlawJson::NotExecutable {
+            step: *step,
+            tasks: tasks.iter().map(task).collect(),
+            refused: refused.iter().map(refused_json).collect(),
+        },
         PlanFlaw::Refuted {
             disproof: d,
             timed_steps,
-        } => json!({
-            "kind": "refuted",
-            "timed_steps": timed_steps,
-            "disproof": disproof(d),
-        }),
+        } => FlawJson::Refuted {
+            timed_steps: *timed_steps,
+            disproof: disproof(d),
+        },
     }
 }
 
-fn disproof(d: &Disproof) -> Value {
+#[derive(Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+enum DisproofJson<'a> {
+    NoStart,
+    TasksLeft {
+        steps: usize,
+        first: OriginJson<'a>,
+        then: &'a [String],
+        more: bool,
+    },
+    PlanGoesOn {
+        steps: usize,
+    },
+    TooLong {
+        steps: usize,
+        needs: usize,
+        left: usize,
+    },
+    DeadEnd {
+        steps: usize,
+        tasks: Vec<DeadJson<'a>>,
+        first: Option<OriginJson<'a>>,
+    },
+}
+
+fn disproof(d: &Disproof) -> DisproofJson<'_> {
     match d {
-        Disproof::NoStart => json!({"kind": "no_start"}),
+        Disproof::NoStart => DisproofJson::NoStart,
         Disproof::TasksLeft {
             steps,
             first,
             then,
             more,
-        } => json!({
-            "kind": "tasks_left",
-            "steps": steps,
-            "first": origin(first),
-            "then": then,
-            "more": more,
-        }),
-        Disproof::PlanGoesOn { steps } => json!({"kind": "plan_goes_on", "steps": steps}),
-        Disproof::TooLong { steps, needs, left } => json!({
-            "kind": "too_long",
-            "steps": steps,
-            "needs": needs,
-            "left": left,
-        }),
+        } => DisproofJson::TasksLeft {
+            steps: *steps,
+            first: origin(first),
+            then,
+            more: *more,
+        },
+        Disproof::PlanGoesOn { steps } => DisproofJson::PlanGoesOn { steps: *steps },
+        Disproof::TooLong { steps, needs, left } => DisproofJson::TooLong {
+            steps: *steps,
+            needs: *needs,
+            left: *left,
+        },
         Disproof::DeadEnd {
             steps,
             tasks,
             first,
-        } => json!({
-            "kind": "dead_end",
-            "steps": steps,
-            "tasks": tasks.iter().map(dead_task).collect::<Vec<_>>(),
-            "first": first.as_ref().map(origin),
-        }),
+        } => DisproofJson::DeadEnd {
+            steps: *steps,
+            tasks: tasks.iter().map(dead_task).collect(),
+            first: first.as_ref().map(origin),
+        },
     }
 }
 
-fn origin(o: &TaskOrigin) -> Value {
-    let within: Vec<Value> = o
-        .within
-        .iter()
-        .map(|(task, branch)| json!({"task": task, "branch": branch}))
-        .collect();
-    json!({"task": o.task, "within": within})
+#[derive(Serialize)]
+struct OriginJson<'a> {
+    task: &'a str,
+    within: Vec<Within<'a>>,
 }
 
-fn task(t: &BlockedTask) -> Value {
-    let attempts: Vec<Value> = t
-        .attempts
-        .iter()
-        .map(|a| {
-            let (by, head, branch) = match &a.by {
-                Alternative::Operator { head } => ("operator", head, None),
-                Alternative::Branch { method, branch } => ("method", method, Some(branch)),
-            };
-            let bound: serde_json::Map<String, Value> = a
-                .bound
-                .iter()
-                .map(|(var, value)| (var.clone(), Value::from(value.as_str())))
-                .collect();
-            json!({
-                "by": by,
-                "head": head,
-                "branch": branch,
-                "bound": bound,
-                "fails_at": a.fails_at,
-                "also_false": a.also_false,
+#[derive(Serialize)]
+struct Within<'a> {
+    task: &'a str,
+    branch: &'a str,
+}
+
+fn origin(o: &TaskOrigin) -> OriginJson<'_> {
+    OriginJson {
+        task: &o.task,
+        within: o
+            .within
+            .iter()
+            .map(|(task, branch)| Within { task, branch })
+            .collect(),
+    }
+}
+
+#[derive(Serialize)]
+struct TaskJson<'a> {
+    task: &'a str,
+    primitive: bool,
+    attempts: Vec<AttemptJson<'a>>,
+}
+
+#[derive(Serialize)]
+struct AttemptJson<'a> {
+    by: &'static str,
+    head: &'a str,
+    branch: Option<&'a str>,
+    bound: Bound<'a>,
+    fails_at: Option<&'a str>,
+    also_false: &'a [String],
+}
+
+/// A variable's bindings, `{VAR: VALUE, ...}`, in the order they were made.
+struct Bound<'a>(&'a [(String, String)]);
+
+impl Serialize for Bound<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut map = s.serialize_map(Some(self.0.len()))?;
+        for (var, value) in self.0 {
+            map.serialize_entry(var, value)?;
+        }
+        map.end()
+    }
+}
+
+fn task(t: &BlockedTask) -> TaskJson<'_> {
+    TaskJson {
+        task: &t.task,
+        primitive: t.primitive,
+        attempts: t
+            .attempts
+            .iter()
+            .map(|a| {
+                let (by, head, branch) = match &a.by {
+                    Alternative::Operator { head } => ("operator", head, None),
+                    Alternative::Branch { method, branch } => {
+                        ("method", method, Some(branch.as_str()))
+                    }
+                };
+                AttemptJson {
+                    by,
+                    head,
+                    branch,
+                    bound: Bound(&a.bound),
+                    fails_at: a.fails_at.as_deref(),
+                    also_false: &a.also_false,
+                }
             })
-        })
-        .collect();
-    json!({"task": t.task, "primitive": t.primitive, "attempts": attempts})
+            .collect(),
+    }
 }
 
-fn dead_task(t: &DeadTask) -> Value {
-    let mut v = task(&t.task);
-    let deviations: Vec<Value> = t
-        .deviations
-        .iter()
-        .map(|d| match d {
-            Deviation::NotNext => json!({"kind": "not_next"}),
-            Deviation::Gives { step, refused } => {
-                json!({"kind": "gives", "step": step, "refused": refusal(refused)})
-            }
-        })
-        .collect();
-    v["deviations"] = Value::from(deviations);
-    v
+#[derive(Serialize)]
+struct DeadJson<'a> {
+    #[serde(flatten)]
+    task: TaskJson<'a>,
+    deviations: Vec<DeviationJson<'a>>,
 }
 
-fn refused_json(r: &Refused) -> Value {
-    json!({"instance": r.instance, "refused": refusal(&r.why)})
+#[derive(Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+enum DeviationJson<'a> {
+    NotNext,
+    Gives {
+        step: &'a str,
+        refused: RefusalJson<'a>,
+    },
 }
 
-fn refusal(r: &Reject) -> Value {
+fn dead_task(t: &DeadTask) -> DeadJson<'_> {
+    DeadJson {
+        task: task(&t.task),
+        deviations: t
+            .deviations
+            .iter()
+            .map(|d| match d {
+                Deviation::NotNext => DeviationJson::NotNext,
+                Deviation::Gives { step, refused } => DeviationJson::Gives {
+                    step,
+                    refused: refusal(refused),
+                },
+            })
+            .collect(),
+    }
+}
+
+#[derive(Serialize)]
+struct RefusedJson<'a> {
+    instance: &'a str,
+    refused: RefusalJson<'a>,
+}
+
+fn refused_json(r: &Refused) -> RefusedJson<'_> {
+    RefusedJson {
+        instance: &r.instance,
+        refused: refusal(&r.why),
+    }
+}
+
+#[derive(Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+enum RefusalJson<'a> {
+    Differs,
+    PlanEnded,
+    Timing { timing: TimingJson<'a> },
+    Other { message: String },
+}
+
+fn refusal(r: &Reject) -> RefusalJson<'_> {
     match r {
-        Reject::Differs => json!({"kind": "differs"}),
-        Reject::PlanEnded => json!({"kind": "plan_ended"}),
+        Reject::Differs => RefusalJson::Differs,
+        Reject::PlanEnded => RefusalJson::PlanEnded,
         Reject::Follower(why) => match r.follower::<TimingFlaw>() {
-            Some(t) => json!({"kind": "timing", "timing": timing(t)}),
-            None => json!({"kind": "other", "message": why.to_string()}),
+            Some(t) => RefusalJson::Timing { timing: timing(t) },
+            None => RefusalJson::Other {
+                message: why.to_string(),
+            },
         },
     }
 }
 
-fn timing(t: &TimingFlaw) -> Value {
+#[derive(Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+enum TimingJson<'a> {
+    BadTime {
+        message: String,
+    },
+    DurationNotCost {
+        cost: f64,
+        duration: f64,
+    },
+    Overlaps {
+        earliest: f64,
+        overlaps: Vec<OverlapJson<'a>>,
+    },
+}
+
+fn timing(t: &TimingFlaw) -> TimingJson<'_> {
     match t {
-        TimingFlaw::BadTime(p) => json!({"kind": "bad_time", "message": p.to_string()}),
-        TimingFlaw::DurationNotCost { cost, duration } => json!({
-            "kind": "duration_not_cost",
-            "cost": cost,
-            "duration": duration,
-        }),
-        TimingFlaw::Overlaps { overlaps, earliest } => json!({
-            "kind": "overlaps",
-            "earliest": earliest,
-            "overlaps": overlaps.iter().map(overlap).collect::<Vec<_>>(),
-        }),
+        TimingFlaw::BadTime(p) => TimingJson::BadTime {
+            message: p.to_string(),
+        },
+        TimingFlaw::DurationNotCost { cost, duration } => TimingJson::DurationNotCost {
+            cost: *cost,
+            duration: *duration,
+        },
+        TimingFlaw::Overlaps { overlaps, earliest } => TimingJson::Overlaps {
+            earliest: *earliest,
+            overlaps: overlaps.iter().map(overlap).collect(),
+        },
     }
 }
 
-fn overlap(o: &Overlap) -> Value {
-    let chain: Vec<Value> = o
-        .chain
-        .iter()
-        .map(|w| {
-            json!({
-                "step": numbered(&w.step),
-                "waits_for": numbered(&w.waits_for),
-                "timeline": timeline(&w.timeline),
-                "until": w.until,
+#[derive(Serialize)]
+struct OverlapJson<'a> {
+    timeline: TimelineJson<'a>,
+    access: &'static str,
+    start: f64,
+    other: NumberedJson<'a>,
+    until: f64,
+    chain: Vec<WaitJson<'a>>,
+    more: bool,
+}
+
+#[derive(Serialize)]
+struct WaitJson<'a> {
+    step: NumberedJson<'a>,
+    waits_for: NumberedJson<'a>,
+    timeline: TimelineJson<'a>,
+    until: f64,
+}
+
+fn overlap(o: &Overlap) -> OverlapJson<'_> {
+    OverlapJson {
+        timeline: timeline(&o.timeline),
+        access: match o.access {
+            TimelineAccess::Reads => "reads",
+            TimelineAccess::Writes => "writes",
+        },
+        start: o.start,
+        other: numbered(&o.other),
+        until: o.until,
+        chain: o
+            .chain
+            .iter()
+            .map(|w| WaitJson {
+                step: numbered(&w.step),
+                waits_for: numbered(&w.waits_for),
+                timeline: timeline(&w.timeline),
+                until: w.until,
             })
-        })
-        .collect();
-    json!({
-        "timeline": timeline(&o.timeline),
-        "access": match o.access {
-            super::TimelineAccess::Reads => "reads",
-            super::TimelineAccess::Writes => "writes",
-        },
-        "start": o.start,
-        "other": numbered(&o.other),
-        "until": o.until,
-        "chain": chain,
-        "more": o.more,
-    })
-}
-
-fn timeline(t: &TimelineOf) -> Value {
-    match t {
-        TimelineOf::Predicate { predicate, key } => json!({"predicate": predicate, "key": key}),
-        TimelineOf::Resource { constant } => json!({"resource": constant}),
+            .collect(),
+        more: o.more,
     }
 }
 
-fn numbered(s: &NumberedStep) -> Value {
-    json!({"step": s.number, "text": s.text})
+#[derive(Serialize)]
+#[serde(untagged)]
+enum TimelineJson<'a> {
+    Predicate {
+        predicate: &'a str,
+        key: &'a [String],
+    },
+    Resource {
+        resource: &'a str,
+    },
+}
+
+fn timeline(t: &TimelineOf) -> TimelineJson<'_> {
+    match t {
+        TimelineOf::Predicate { predicate, key } => TimelineJson::Predicate { predicate, key },
+        TimelineOf::Resource { constant } => TimelineJson::Resource { resource: constant },
+    }
+}
+
+#[derive(Serialize)]
+struct NumberedJson<'a> {
+    step: usize,
+    text: &'a str,
+}
+
+fn numbered(s: &NumberedStep) -> NumberedJson<'_> {
+    NumberedJson {
+        step: s.number,
+        text: &s.text,
+    }
 }
