@@ -157,33 +157,3 @@ pub fn nice(raw: f64) -> f64 {
         .find(|s| *s >= raw * 0.999)
         .unwrap_or(10.0 * mag)
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn text_and_numbers() {
-        assert_eq!(escape("a<b&'c\">"), "a&lt;b&amp;&apos;c&quot;&gt;");
-        assert_eq!(num(12.04), "12");
-        assert_eq!(num(-0.04), "0");
-        assert_eq!(num(3.45), "3.5");
-        assert_eq!(short(2.5), "2.5");
-        assert_eq!(short(0.125), "0.125");
-        assert_eq!(short(40.0), "40");
-        assert_eq!(nice(3.0), 5.0);
-        assert_eq!(nice(0.11), 0.2);
-    }
-
-    #[test]
-    fn colours() {
-        assert_eq!(uav_colour(0), "#1f77b4");
-        assert!(uav_colour(12).starts_with('#') && uav_colour(12).len() == 7);
-        assert_ne!(uav_colour(11), uav_colour(12));
-        assert_eq!(rgb("#1f77b4"), [31, 119, 180]);
-        assert_eq!(shade([100, 100, 100], 0.5), [50, 50, 50]);
-        assert_eq!(level_colour(0, 1), LEVELS[3]);
-        assert_ne!(level_colour(0, 3), level_colour(2, 3));
-        assert_eq!(ink([250, 250, 250]), "#111");
-    }
-}

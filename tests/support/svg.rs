@@ -102,3 +102,171 @@ pub fn attr<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
     let rest = tag.split(&format!(r#" {name}=""#)).nth(1)?;
     rest.split('"').next()
 }
+
+/// One element of a document as [`elements`] reads it: its name, its attributes (values
+/// unescaped), its own text (unescaped, trimmed; the text of the elements inside it left out) and the `class` of each element it is inside,
+/// outermost first.
+#[derive(Debug, Clone)]
+pub struct Element {
+    pub name: String,
+    pub attributes: Vec<(String, String)>,
+    pub text: String,
+    pub inside: Vec<String>,
+}
+
+impl Element {
+    /// The value of attribute `name`.
+    pub fn get(&self, name: &str) -> Option<&str> {
+        self.attributes
+            .iter()
+            .find(|(k, _)| k == name)
+            .map(|(_, v)| v.as_str())
+    }
+
+    /// Whether the element is inside one whose `class` is `class`.
+    pub fn within(&self, class: &str) -> bool {
+        self.inside.iter().any(|c| c == class)
+    }
+
+    /// The numbers of attribute `name` (a list such as `points`, `d` or `data-box`: every
+    /// run of digits, `-` and `.` in it).
+    pub fn numbers(&self, name: &str) -> Vec<f64> {
+        self.get(name).map_or(Vec::new(), |v| {
+            number_tokens(v)
+                .map(|t| t.parse().unwrap_or_else(|_| panic!("{t} in {name}={v:?}")))
+                .collect()
+        })
+    }
+
+    /// The corners of a `points` attribute.
+    pub fn corners(&self) -> Vec<[f64; 2]> {
+        self.numbers("points")
+            .chunks(2)
+            .map(|c| [c[0], c[1]])
+            .collect()
+    }
+}
+
+/// The runs of digits, `-` and `.` in an attribute's value, as written.
+pub fn number_tokens(value: &str) -> impl Iterator<Item = &str> {
+    value
+        .split(|c: char| !(c.is_ascii_digit() || c == '-' || c == '.'))
+        .filter(|t| !t.is_empty())
+}
+
+/// Every element of `text`, in document order (parsed as XML: panics where it is not
+/// well-formed).
+pub fn elements(text: &str) -> Vec<Element> {
+    let mut reader = Reader::from_str(text);
+    let mut out: Vec<Element> = Vec::new();
+    // The open elements: their index in `out`.
+    let mut open: Vec<usize> = Vec::new();
+    let push = |e: &BytesStart<'_>, open: &[usize], out: &mut Vec<Element>| {
+        let attributes = e
+            .attributes()
+            .map(|a| {
+                let a = a.expect("well-formed attribute");
+                let value = a
+                    .normalized_value(XmlVersion::Implicit1_0)
+                    .expect("well-formed value");
+                (a.key.as_ref().to_string(), value.to_string())
+            })
+            .collect();
+        let inside = open
+            .iter()
+            .filter_map(|&i| out[i].get("class").map(str::to_string))
+            .collect();
+        out.push(Element {
+            name: e.name().as_ref().to_string(),
+            attributes,
+            text: String::new(),
+            inside,
+        });
+    };
+    loop {
+        let at = reader.buffer_position();
+        match reader.read_event() {
+            Err(e) => panic!("not well-formed XML at byte {at}: {e}"),
+            Ok(Event::Eof) => break,
+            Ok(Event::Start(e)) => {
+                push(&e, &open, &mut out);
+                open.push(out.len() - 1);
+            }
+            Ok(Event::Empty(e)) => push(&e, &open, &mut out),
+            Ok(Event::End(_)) => {
+                if let Some(i) = open.pop() {
+                    out[i].text = out[i].text.trim().to_string();
+                }
+            }
+            Ok(Event::Text(t)) => {
+                if let Some(&i) = open.last() {
+                    out[i].text.push_str(&t.xml10_content());
+                }
+            }
+            Ok(Event::GeneralRef(r)) => {
+                if let Some(&i) = open.last() {
+                    let name = r.as_ref().to_string();
+                    let c = match name.as_str() {
+                        "amp" => "&",
+                        "lt" => "<",
+                        "gt" => ">",
+                        "quot" => "\"",
+                        "apos" => "'",
+                        _ => panic!("unexpected entity &{name};"),
+                    };
+                    out[i].text.push_str(c);
+                }
+            }
+            Ok(_) => {}
+        }
+    }
+    out
+}
+
+/// The polygons drawn for `part` in structure.svg's main view (not its strip), as corners.
+pub fn part_polygons(svg: &[Element], part: &str) -> Vec<Vec<[f64; 2]>> {
+    let mut current: Option<&str> = None;
+    let mut out = Vec::new();
+    for e in svg.iter().filter(|e| e.within("view")) {
+        if e.get("class") == Some("part") {
+            current = e.get("data-part");
+        } else if e.name == "polygon" && e.within("part") && current == Some(part) {
+            out.push(e.corners());
+        }
+    }
+    out
+}
+
+/// Twice the signed area of a polygon (the shoelace formula): positive when its corners turn
+/// counter-clockwise with y up, negative with y down (as in SVG).
+pub fn signed_area(p: &[[f64; 2]]) -> f64 {
+    (0..p.len())
+        .map(|i| {
+            let (a, b) = (p[i], p[(i + 1) % p.len()]);
+            a[0] * b[1] - b[0] * a[1]
+        })
+        .sum()
+}
+
+/// Whether two convex polygons overlap by more than `eps` (pixels) along every axis that
+/// could separate them (their edges' normals): touching edges do not overlap.
+pub fn convex_overlap(a: &[[f64; 2]], b: &[[f64; 2]], eps: f64) -> bool {
+    [a, b].iter().all(|poly| {
+        (0..poly.len()).all(|i| {
+            let (p, q) = (poly[i], poly[(i + 1) % poly.len()]);
+            let n = [q[1] - p[1], p[0] - q[0]];
+            let len = n[0].hypot(n[1]);
+            if len == 0.0 {
+                return true;
+            }
+            let span = |s: &[[f64; 2]]| {
+                s.iter().fold((f64::MAX, f64::MIN), |(lo, hi), v| {
+                    let d = (v[0] * n[0] + v[1] * n[1]) / len;
+                    (lo.min(d), hi.max(d))
+                })
+            };
+            let ((alo, ahi), (blo, bhi)) = (span(a), span(b));
+            ahi > blo + eps && bhi > alo + eps
+        })
+    })
+}
