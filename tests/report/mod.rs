@@ -8,6 +8,7 @@ mod chromium;
 mod cli;
 mod figures;
 mod folder;
+mod labels;
 mod numbers;
 mod painting;
 mod track;

@@ -171,8 +171,9 @@ impl Layout {
     }
 
     /// Places a label at the first free box of `preferred`, else next to the first of them
-    /// (as [`Layout::near`] does around it).
-    pub fn preferring(&mut self, preferred: &[Boxed]) -> Placed {
+    /// (as [`Layout::near`] does around it), with a leader line from `anchor` (the point it
+    /// labels) when it goes farther out.
+    pub fn preferring(&mut self, preferred: &[Boxed], anchor: [f64; 2]) -> Placed {
         let first = preferred[0];
         let (w, h) = (first.x1 - first.x0, first.y1 - first.y0);
         if let Some(&b) = preferred.iter().find(|b| self.free(b)) {
@@ -187,7 +188,11 @@ impl Layout {
             0.5,
             0.5,
         );
-        self.near(mark, w, h)
+        let placed = self.near(mark, w, h);
+        Placed {
+            leader: placed.leader.map(|_| anchor),
+            ..placed
+        }
     }
 
     fn free(&self, b: &Boxed) -> bool {
@@ -214,50 +219,5 @@ impl Layout {
             bounds,
             leader: far.then_some(centre),
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn labels_of_marks_close_together_do_not_overlap() {
-        let mut layout = Layout::new(Boxed::around([50.0, 50.0], 200.0, 200.0));
-        let marks: Vec<Boxed> = (0..12)
-            .map(|k| Boxed::around([10.0 * (k % 4) as f64, 8.0 * (k / 4) as f64], 4.5, 4.5))
-            .collect();
-        marks.iter().for_each(|&m| layout.block(m));
-        let placed: Vec<Placed> = marks
-            .iter()
-            .map(|&m| layout.near(m, text_width("12/13", 9.0, false), text_height(1, 9.0, 0.0)))
-            .collect();
-        for (i, a) in placed.iter().enumerate() {
-            for m in &marks {
-                assert!(!a.bounds.overlaps(m), "label {i} covers a mark");
-            }
-            for b in &placed[i + 1..] {
-                assert!(!a.bounds.overlaps(&b.bounds), "two labels overlap");
-            }
-        }
-        // Crowded ones move out, with a leader line.
-        assert!(placed.iter().any(|p| p.leader.is_some()));
-    }
-
-    #[test]
-    fn a_lone_label_goes_above_right_of_its_mark() {
-        let mut layout = Layout::new(Boxed::around([0.0, 0.0], 100.0, 100.0));
-        let mark = Boxed::around([0.0, 0.0], 4.5, 4.5);
-        layout.block(mark);
-        let p = layout.near(mark, 20.0, 10.0);
-        assert!(p.leader.is_none() && p.bounds.x0 > mark.x1 && p.bounds.y0 < mark.y0);
-    }
-
-    #[test]
-    fn a_label_with_no_free_place_takes_the_least_covered() {
-        let mut layout = Layout::new(Boxed::around([0.0, 0.0], 10.0, 10.0));
-        layout.block(Boxed::around([0.0, 0.0], 10.0, 10.0));
-        let p = layout.near(Boxed::around([0.0, 0.0], 1.0, 1.0), 4.0, 4.0);
-        assert!(p.bounds.overlaps(&Boxed::around([0.0, 0.0], 10.0, 10.0)));
     }
 }

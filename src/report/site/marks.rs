@@ -66,7 +66,7 @@ pub fn block(places: &[Place], layout: &mut Layout) {
 
 /// Places the labels of `places` in `layout` (their markers blocked): the UAV names below
 /// right of their home, the numbers above right of their marker, each moved (with a leader
-/// line when it goes farther) where it covers nothing placed before.
+/// line from the marker's centre when it goes farther) where it covers nothing placed before.
 pub fn place(scene: &Scene, places: &[Place], layout: &mut Layout) -> Vec<Labels> {
     let mut labels: Vec<Labels> = places.iter().map(|_| Labels::default()).collect();
     for (p, l) in places.iter().zip(&mut labels) {
@@ -79,12 +79,13 @@ pub fn place(scene: &Scene, places: &[Place], layout: &mut Layout) -> Vec<Labels
             .fold(0.0, f64::max);
         let h = text_height(uavs.len(), UAV_SIZE, UAV_SIZE);
         let (x, y) = (p.at[0] + 9.0, p.at[1] + 13.0 - 0.9 * UAV_SIZE);
-        l.uavs = Some(layout.preferring(&[Boxed {
+        let spot = Boxed {
             x0: x,
             y0: y,
             x1: x + w,
             y1: y + h,
-        }]));
+        };
+        l.uavs = Some(layout.preferring(&[spot], p.at));
     }
     for (p, l) in places.iter().zip(&mut labels) {
         if !p.numbered {
@@ -97,12 +98,13 @@ pub fn place(scene: &Scene, places: &[Place], layout: &mut Layout) -> Vec<Labels
         };
         let w = text_width(&p.label(), NUMBER_SIZE, false);
         let (x, y) = (p.at[0] + dx, p.at[1] - 4.0 - 0.9 * NUMBER_SIZE);
-        l.number = Some(layout.preferring(&[Boxed {
+        let spot = Boxed {
             x0: x,
             y0: y,
             x1: x + w,
             y1: y + text_height(1, NUMBER_SIZE, 0.0),
-        }]));
+        };
+        l.number = Some(layout.preferring(&[spot], p.at));
     }
     labels
 }

@@ -359,7 +359,7 @@ pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOp
             x1: x + tw,
             y1: y + th,
         });
-        names.push((escape(&area.name), layout.preferring(&spots)));
+        names.push((escape(&area.name), layout.preferring(&spots, [r.x0, r.y0])));
     }
     let map_labels = marks::place(scene, &map_places, &mut layout);
 
