@@ -277,23 +277,3 @@ pub fn visible_points(
         })
         .collect()
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn outlines_and_overlaps() {
-        let square = outline([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]]);
-        assert_eq!(square.len(), 4);
-        assert!(inside(&square, [0.5, 0.5], 0.0));
-        assert!(!inside(&square, [1.5, 0.5], 0.0));
-        let moved: Vec<[f64; 2]> = square.iter().map(|p| [p[0] + 0.5, p[1]]).collect();
-        let apart: Vec<[f64; 2]> = square.iter().map(|p| [p[0] + 1.0, p[1]]).collect();
-        assert!(overlap(&square, &moved, 1e-9));
-        assert!(
-            !overlap(&square, &apart, 1e-9),
-            "touching edges do not overlap"
-        );
-    }
-}

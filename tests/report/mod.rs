@@ -10,6 +10,7 @@ mod figures;
 mod folder;
 mod labels;
 mod numbers;
+mod outlines;
 mod painting;
 mod track;
 
