@@ -6,6 +6,7 @@
 mod browser;
 mod chromium;
 mod cli;
+mod faces;
 mod figures;
 mod folder;
 mod labels;
