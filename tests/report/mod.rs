@@ -10,6 +10,7 @@ mod faces;
 mod figures;
 mod folder;
 mod labels;
+mod meshes;
 mod numbers;
 mod outlines;
 mod painting;

@@ -2,6 +2,7 @@
 //! density): each shape's, meshes wound either way; and a mesh split into convex pieces
 //! (`decompose = true`) keeps its shape.
 
+use crate::support::ring_obj;
 use aerie::scene::PartShape;
 use aerie::scene::mesh::MeshData;
 use nalgebra::{Point3, Vector3};
@@ -54,41 +55,6 @@ fn volumes_of_each_shape() {
         .map(|i| Point3::new((i & 1) as f64, (i >> 1) as f64, 0.0))
         .collect();
     assert_eq!(PartShape::Hull(flat).volume(), 0.0);
-}
-
-/// A closed ring (torus, radii 0.3 and 0.1 m) lying flat on the ground, of `n` x `n / 2` quads,
-/// as an OBJ file.
-fn ring_obj(n: usize) -> String {
-    let m = n / 2;
-    let tau = std::f64::consts::TAU;
-    let mut text = String::new();
-    for k in 0..n * m {
-        let (a, b) = (
-            tau * (k / m) as f64 / n as f64,
-            tau * (k % m) as f64 / m as f64,
-        );
-        let r = 0.3 + 0.1 * b.cos();
-        text.push_str(&format!(
-            "v {} {} {}\n",
-            r * a.cos(),
-            r * a.sin(),
-            0.1 * b.sin()
-        ));
-    }
-    let at = |i: usize, j: usize| (i % n) * m + j % m + 1;
-    for k in 0..n * m {
-        let (i, j) = (k / m, k % m);
-        text.push_str(&format!(
-            "f {} {} {}\nf {} {} {}\n",
-            at(i, j),
-            at(i + 1, j),
-            at(i + 1, j + 1),
-            at(i, j),
-            at(i + 1, j + 1),
-            at(i, j + 1)
-        ));
-    }
-    text
 }
 
 /// A ring split into convex pieces keeps its hole: a peg standing in it, clear of the ring by

@@ -48,3 +48,38 @@ pub fn timed_step(
         group: None,
     }
 }
+
+/// A closed ring (torus, radii 0.3 and 0.1 m) lying flat, centred on the origin, of `n` x `n / 2`
+/// quads, as an OBJ file.
+pub fn ring_obj(n: usize) -> String {
+    let m = n / 2;
+    let tau = std::f64::consts::TAU;
+    let mut text = String::new();
+    for k in 0..n * m {
+        let (a, b) = (
+            tau * (k / m) as f64 / n as f64,
+            tau * (k % m) as f64 / m as f64,
+        );
+        let r = 0.3 + 0.1 * b.cos();
+        text.push_str(&format!(
+            "v {} {} {}\n",
+            r * a.cos(),
+            r * a.sin(),
+            0.1 * b.sin()
+        ));
+    }
+    let at = |i: usize, j: usize| (i % n) * m + j % m + 1;
+    for k in 0..n * m {
+        let (i, j) = (k / m, k % m);
+        text.push_str(&format!(
+            "f {} {} {}\nf {} {} {}\n",
+            at(i, j),
+            at(i + 1, j),
+            at(i + 1, j + 1),
+            at(i, j),
+            at(i + 1, j + 1),
+            at(i, j + 1)
+        ));
+    }
+    text
+}
