@@ -256,25 +256,3 @@ fn blockers(
     }
     out
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use std::time::Duration;
-
-    #[test]
-    fn the_relations_stop_at_the_deadline() {
-        let scene = crate::scene::arcas11();
-        let later = Instant::now() + Duration::from_secs(3600);
-        let structure = Structure::from_scene(&scene, later).unwrap();
-        let r = Relations::of(&structure, later, None).unwrap();
-        assert!(r.on_ground.iter().any(|g| *g) && r.touching.iter().all(|t| !t.is_empty()));
-        let past = Instant::now() - Duration::from_secs(1);
-        let e = Relations::of(&structure, past, None).unwrap_err();
-        assert!(
-            e.to_string()
-                .ends_with("reached while finding the contacts and blockers of 11 parts"),
-            "{e}"
-        );
-    }
-}

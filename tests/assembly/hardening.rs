@@ -470,3 +470,35 @@ fn obj_vertices_shared_by_many_faces_are_read_once_per_object() {
     assert_eq!(objects[0].1.vertices.len(), n);
     assert_eq!(objects[0].1.triangles.len(), n - 2);
 }
+
+/// A column of 2,000 cubes: building their shapes takes a few milliseconds, finding which
+/// part blocks which on its way up (each is blocked by every cube above it) far longer than
+/// the 0.1 s limit: planning stops in that phase, and says so.
+#[test]
+fn the_time_limit_stops_the_search_for_contacts_and_blockers() {
+    let text: String = (0..2000)
+        .map(|k| cube(&format!("c{k}"), 0.1, [0.0, 0.0, 0.05 + 0.1 * k as f64]))
+        .collect();
+    let mut s = parse(&text).unwrap();
+    s.assembly.time_limit = 0.1;
+    s.time_spent = std::time::Duration::ZERO;
+    let e = assembly::plan(&s).unwrap_err();
+    let AssemblyError::Limit {
+        checks: 0,
+        limit:
+            AssemblyLimit::Time {
+                seconds: 0.1,
+                phase: AssemblyPhase::Relations { parts: 2000 },
+            },
+    } = &e
+    else {
+        panic!("{e:?}");
+    };
+    assert_eq!(
+        e.to_string(),
+        "the assembly planner stopped after 0 stability checks: time_limit = 0.1 s reached while finding the contacts and blockers of 2000 parts"
+    );
+    let e = aerie::Error::from(e);
+    assert_eq!(e.code(), "aerie::assembly::limit");
+    assert_eq!(e.kind(), aerie::ErrorKind::Limit);
+}
