@@ -6,6 +6,7 @@ mod codes;
 mod hardening;
 mod physics;
 mod props;
+mod ranking;
 mod replay;
 mod rest;
 mod scaling;
