@@ -261,3 +261,19 @@ fn an_arch_stands_with_its_keystone_and_its_halves_fall_without() {
     // leans on the other through the keystone: alone, the top overhangs inwards and it falls.
     falls("the arch without its keystone", &without, "left_half");
 }
+
+#[test]
+fn a_cube_on_a_many_sided_prism_stands_inside_its_rim_and_falls_past_it() {
+    // A 100-sided prism, radius 0.1 m, 0.2 m high; on its top a 0.1 m cube whose centre is
+    // 8 cm from the axis (2 cm inside the rim, the cube overhanging it) stands, whichever way
+    // it is moved; 12 cm out (2 cm past the rim), it falls.
+    for (dx, dy) in [(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)] {
+        let on_top = |d: f64| prism(100, 0.1, 0.2) + &cube("top", 0.1, [d * dx, d * dy, 0.25], 0.5);
+        stands(&format!("a cube 8 cm towards ({dx}, {dy})"), &on_top(0.08));
+        falls(
+            &format!("a cube 12 cm towards ({dx}, {dy})"),
+            &on_top(0.12),
+            "top",
+        );
+    }
+}
