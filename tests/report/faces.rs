@@ -6,11 +6,9 @@
 //! flat box shows its top, not its bottom) and with its corners counter-clockwise as the
 //! viewer sees them; a part's pose turns its faces.
 
-use crate::support::svg::{elements, part_polygons, signed_area};
-use aerie::assembly::{Action, AssemblyPlan, Operation};
-use aerie::report::Solids;
-use aerie::report::structure::{self, StructureOptions};
-use aerie::scene::{self, Direction};
+use super::structure_from;
+use crate::support::svg::{part_polygons, signed_area};
+use aerie::scene;
 
 /// A flat box, a beam turned 90° about z (its 0.4 m side along y), a cylinder and a hull of a
 /// cube's eight corners.
@@ -39,25 +37,7 @@ const PARTS: [&str; 4] = ["slab", "beam", "post", "cube"];
 /// The polygons of each part (in `PARTS`' order) seen from `azimuth`, `elevation`.
 fn drawn(azimuth: f64, elevation: f64) -> Vec<Vec<Vec<[f64; 2]>>> {
     let scene = scene::parse(SCENE, "faces.toml", ".".as_ref()).unwrap();
-    let solids = Solids::of(&scene).unwrap();
-    let plan = AssemblyPlan {
-        operations: PARTS
-            .iter()
-            .map(|p| Operation {
-                part: p.to_string(),
-                action: Action::Base,
-                preconditions: Vec::new(),
-                approach: Direction::Up,
-            })
-            .collect(),
-    };
-    let options = StructureOptions {
-        azimuth,
-        elevation,
-        strip: false,
-        ..Default::default()
-    };
-    let svg = elements(&structure::svg(&scene, &solids, &plan, None, &options));
+    let svg = structure_from(&scene, azimuth, elevation);
     PARTS.iter().map(|p| part_polygons(&svg, p)).collect()
 }
 

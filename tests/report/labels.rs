@@ -4,7 +4,7 @@
 //! leader line from the marker's centre to the label's box; a label too large for any place
 //! on the map still drawn, where it covers least.
 
-use crate::support::svg::{Element, elements};
+use crate::support::svg::{Element, elements, world};
 use aerie::report::{Solids, site};
 use aerie::scene;
 
@@ -105,15 +105,7 @@ fn map(svg: &[Element]) -> [f64; 4] {
 #[test]
 fn numbers_in_a_crowd_cover_nothing_and_the_crowded_ones_move_out_with_a_leader() {
     let svg = elements(&site_of(4, 3, 0.25, "uav1"));
-    let [.., s] = svg[0]
-        .get("data-world")
-        .unwrap()
-        .split(' ')
-        .map(|t| t.parse::<f64>().unwrap())
-        .collect::<Vec<_>>()[..]
-    else {
-        unreachable!()
-    };
+    let [.., s] = world(&svg);
     // The grid's markers stand 18 to 26 pixels apart: on the map (not magnified in an inset),
     // too close for each number to stand above right of its own marker.
     assert!((18.0..26.0).contains(&(0.25 * s)), "{} px apart", 0.25 * s);

@@ -6,12 +6,10 @@
 //! simplified one: at most 4,096 triangles and at least an eighth of that, every corner one of
 //! the mesh's own vertices (all on the ring: none fills its hole); a smaller one as it is.
 
+use super::structure_from;
 use crate::support::ring_obj;
-use crate::support::svg::{Element, elements, part_polygons, signed_area};
-use aerie::assembly::{Action, AssemblyPlan, Operation};
-use aerie::report::Solids;
-use aerie::report::structure::{self, StructureOptions};
-use aerie::scene::{self, Direction, Scene};
+use crate::support::svg::{Element, part_polygons, signed_area};
+use aerie::scene::{self, Scene};
 use std::path::Path;
 
 /// The scene in `dir` with the mesh file `mesh` as part `mesh` (split into convex pieces) at
@@ -25,35 +23,13 @@ fn scene(dir: &Path, mesh: &str, z: f64, cube_x: f64) -> Scene {
     scene::parse(&text, "meshes.toml", dir).unwrap()
 }
 
-/// structure.svg of `scene` (every part a base) seen from `azimuth`, `elevation`.
-fn drawn(scene: &Scene, azimuth: f64, elevation: f64) -> Vec<Element> {
-    let solids = Solids::of(scene).unwrap();
-    let plan = AssemblyPlan {
-        operations: (scene.parts.iter())
-            .map(|p| Operation {
-                part: p.name.clone(),
-                action: Action::Base,
-                preconditions: Vec::new(),
-                approach: Direction::Up,
-            })
-            .collect(),
-    };
-    let options = StructureOptions {
-        azimuth,
-        elevation,
-        strip: false,
-        ..Default::default()
-    };
-    elements(&structure::svg(scene, &solids, &plan, None, &options))
-}
-
 /// The triangles drawn of the mesh from two opposite directions, generic ones (no triangle
 /// edge-on), each checked to be a triangle wound counter-clockwise as the viewer sees it.
 fn triangles_both_ways(scene: &Scene) -> usize {
     [(-58.3, 27.1), (121.7, -27.1)]
         .iter()
         .map(|&(az, el)| {
-            let t = part_polygons(&drawn(scene, az, el), "mesh");
+            let t = part_polygons(&structure_from(scene, az, el), "mesh");
             for p in &t {
                 assert_eq!(p.len(), 3, "a triangle of the mesh: {p:?}");
                 // Unless it is so nearly edge-on that rounding its corners to a tenth of a
@@ -108,7 +84,7 @@ fn a_split_mesh_is_drawn_as_its_own_surface_turned_outward() {
     // From the front (-y), level: the front of the L (4 triangles) and of the cube, nothing
     // else. The L's drawn area is five times the cube's face (0.05 and 0.01 m²); its edges
     // drawn are the six sides of the L, not those between its coplanar triangles.
-    let front = drawn(&scene, -90.0, 0.0);
+    let front = structure_from(&scene, -90.0, 0.0);
     assert!(
         pieces(&front) >= 2,
         "the L split: {} pieces",
@@ -148,7 +124,7 @@ fn a_large_mesh_is_drawn_from_a_simplified_one_of_its_own_vertices() {
     // From above: the cube's top (0.1 m wide) gives the scale, the ring's centre is 1 m left
     // of the cube's. Every corner drawn is a vertex of the ring, 0.2 to 0.4 m from its axis,
     // and no triangle covers the hole.
-    let svg = drawn(&large, -90.0, 89.0);
+    let svg = structure_from(&large, -90.0, 89.0);
     assert!(pieces(&svg) >= 4, "the ring split: {} pieces", pieces(&svg));
     let cube = part_polygons(&svg, "cube");
     let top = cube

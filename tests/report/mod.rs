@@ -57,3 +57,33 @@ fn write_mission(m: &Mission, dir: &Path) -> PathBuf {
     }
     dir.to_path_buf()
 }
+
+/// structure.svg of `scene` seen from `azimuth`, `elevation` (without the strip of frames), on
+/// a plan written by hand (every part a base, put in from above), read into its elements.
+fn structure_from(
+    scene: &aerie::scene::Scene,
+    azimuth: f64,
+    elevation: f64,
+) -> Vec<crate::support::svg::Element> {
+    use aerie::assembly::{Action, AssemblyPlan, Operation};
+    let solids = aerie::report::Solids::of(scene).unwrap();
+    let plan = AssemblyPlan {
+        operations: (scene.parts.iter())
+            .map(|p| Operation {
+                part: p.name.clone(),
+                action: Action::Base,
+                preconditions: Vec::new(),
+                approach: aerie::scene::Direction::Up,
+            })
+            .collect(),
+    };
+    let options = aerie::report::structure::StructureOptions {
+        azimuth,
+        elevation,
+        strip: false,
+        ..Default::default()
+    };
+    crate::support::svg::elements(&aerie::report::structure::svg(
+        scene, &solids, &plan, None, &options,
+    ))
+}

@@ -8,7 +8,7 @@
 //! from its definition.
 
 use super::{arcas11, report_file};
-use crate::support::svg::{Element, elements, number_tokens};
+use crate::support::svg::{Element, elements, number_tokens, world};
 use aerie::report::structure::{self, StructureOptions};
 use aerie::report::{Colouring, ReportOptions, Solids, graph, site};
 use aerie::scene::{self, Scene};
@@ -180,20 +180,11 @@ fn coordinates_are_tenths_written_short() {
     );
 }
 
-/// The site's frame (`data-world="A B S"`: (x, y) is drawn at (A + S x, B - S y)).
-fn world(svg: &str) -> [f64; 3] {
-    let root = &elements(svg)[0];
-    let v: Vec<f64> = (root.get("data-world").unwrap().split(' '))
-        .map(|t| t.parse().unwrap())
-        .collect();
-    [v[0], v[1], v[2]]
-}
-
 #[test]
 fn the_site_draws_each_location_at_its_place_to_a_twentieth_of_a_pixel() {
     let m = arcas11();
     let svg = report_file(m, "site.svg", &ReportOptions::default());
-    let [a, b, s] = world(&svg);
+    let [a, b, s] = world(&elements(&svg));
     let mut checked = 0;
     for e in elements(&svg) {
         if e.get("class") != Some("location") || e.within("inset") {
@@ -248,7 +239,7 @@ fn the_scale_bar_is_a_round_length_labelled_short() {
     let large = report_file(arcas11(), "site.svg", &ReportOptions::default());
     let mut lengths = Vec::new();
     for svg in [&small, &large] {
-        let [.., s] = world(svg);
+        let [.., s] = world(&elements(svg));
         let (width, label) = scale_bar(svg);
         let len = round_step(110.0 / s);
         let number = label.strip_suffix(" m").unwrap();

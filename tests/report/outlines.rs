@@ -4,11 +4,10 @@
 //! both. Overlap is judged here on the drawn polygons, by a separating axis written in the
 //! test (`support::svg::convex_overlap`).
 
-use crate::support::svg::{Element, convex_overlap, elements, part_polygons, signed_area};
-use aerie::assembly::{Action, AssemblyPlan, Operation};
-use aerie::report::structure::{self, StructureOptions};
+use super::structure_from;
+use crate::support::svg::{Element, convex_overlap, elements, part_polygons, signed_area, world};
 use aerie::report::{Solids, site};
-use aerie::scene::{self, Direction};
+use aerie::scene;
 
 /// Two 0.4 m cubes side by side (`left`, `right`: their faces meet at x = 0.2), a third on top
 /// of both (`upper`), and a square pyramid (`pyramid`: its apex above the middle of its base).
@@ -38,10 +37,7 @@ fn scene() -> scene::Scene {
 /// Each part's footprint on the site map, in world coordinates (read back through the map's
 /// frame, `data-world`).
 fn footprints(svg: &[Element]) -> Vec<(String, Vec<[f64; 2]>)> {
-    let w: Vec<f64> = (svg[0].get("data-world").unwrap().split(' '))
-        .map(|t| t.parse().unwrap())
-        .collect();
-    let (a, b, s) = (w[0], w[1], w[2]);
+    let [a, b, s] = world(svg);
     svg.iter()
         .filter(|e| e.within("footprint") && e.name == "polygon")
         .map(|e| {
@@ -65,15 +61,7 @@ fn a_footprint_is_the_convex_outline_of_the_part_from_above() {
         &Default::default(),
         &Default::default(),
     ));
-    let [.., s] = svg[0]
-        .get("data-world")
-        .unwrap()
-        .split(' ')
-        .map(|t| t.parse::<f64>().unwrap())
-        .collect::<Vec<_>>()[..]
-    else {
-        unreachable!()
-    };
+    let [.., s] = world(&svg);
     // Drawn to a tenth of a pixel.
     let tol = 0.05 / s + 1e-9;
     let feet = footprints(&svg);
@@ -109,40 +97,10 @@ fn a_footprint_is_the_convex_outline_of_the_part_from_above() {
     assert!(convex_overlap(left, upper, 0.1) && convex_overlap(right, upper, 0.1));
 }
 
-/// The scene's plan, written by hand: the cubes below first, then the top one.
-fn plan() -> AssemblyPlan {
-    let op = |part: &str, preconditions: &[&str]| Operation {
-        part: part.to_string(),
-        action: if preconditions.is_empty() {
-            Action::Base
-        } else {
-            Action::Connection
-        },
-        preconditions: preconditions.iter().map(|p| p.to_string()).collect(),
-        approach: Direction::Up,
-    };
-    AssemblyPlan {
-        operations: vec![
-            op("left", &[]),
-            op("right", &[]),
-            op("pyramid", &[]),
-            op("upper", &["left", "right"]),
-        ],
-    }
-}
-
 #[test]
 fn parts_that_touch_are_drawn_touching_and_one_on_top_covers_them() {
-    let scene = scene();
-    let solids = Solids::of(&scene).unwrap();
     // From the front (-y), 20° up: the cubes' front and top faces, their sides edge-on.
-    let options = StructureOptions {
-        azimuth: -90.0,
-        elevation: 20.0,
-        strip: false,
-        ..Default::default()
-    };
-    let svg = elements(&structure::svg(&scene, &solids, &plan(), None, &options));
+    let svg = structure_from(&scene(), -90.0, 20.0);
     let [left, right, upper] = ["left", "right", "upper"].map(|p| part_polygons(&svg, p));
     assert_eq!((left.len(), right.len(), upper.len()), (2, 2, 2));
     for a in &left {

@@ -270,3 +270,12 @@ pub fn convex_overlap(a: &[[f64; 2]], b: &[[f64; 2]], eps: f64) -> bool {
         })
     })
 }
+
+/// The site map's frame, its root's `data-world="A B S"`: a point (x, y) of the site is drawn
+/// at (A + S x, B - S y).
+pub fn world(svg: &[Element]) -> [f64; 3] {
+    let v: Vec<f64> = (svg[0].get("data-world").expect("a site map").split(' '))
+        .map(|t| t.parse().unwrap())
+        .collect();
+    [v[0], v[1], v[2]]
+}
