@@ -95,8 +95,7 @@ impl Model {
         if scene.uavs.is_empty() {
             return Err(AllocationError::NoUavs);
         }
-        let locations: HashMap<u32, &Location> =
-            scene.locations.iter().map(|l| (l.id, l)).collect();
+        let locations = scene.location_index();
         let place = |id: u32, what: String| {
             locations
                 .get(&id)
@@ -289,6 +288,12 @@ impl Model {
 }
 
 impl Model {
+    /// Index of UAV `u`'s speed among the fleet's distinct speeds: UAVs of one index fly every
+    /// leg between two parts' locations in the same time.
+    pub(crate) fn speed_index(&self, u: usize) -> usize {
+        self.travel.speed_of[u]
+    }
+
     /// Flight time of UAV `u` alone from `from` to part `p`'s stock location.
     pub(crate) fn to_stock(&self, u: usize, from: Place, p: usize) -> f64 {
         let tr = &self.travel;

@@ -35,7 +35,7 @@ use crate::allocation::{self, Allocation, Model, Settings, timing};
 use crate::assembly::{self, AssemblyPlan};
 use crate::output::count;
 use crate::report::{self, gantt};
-use crate::scene::{Durations, Scene, Uav};
+use crate::scene::{Durations, Location, Scene, Uav};
 use crate::syntax::{Source, print};
 use std::collections::HashMap;
 use std::time::{Duration, Instant};
@@ -447,9 +447,9 @@ fn allocate(
 
 /// The seconds of flight `u` needs for the trip of a part from `stock` to `target`: take off at
 /// home, fly to the stock, pick it, carry it at `carry_speed`, place it, fly home, land (with
-/// the two-UAV pick and placing for a pair).
+/// the two-UAV pick and placing for a pair). `places` is [`Scene::location_index`].
 fn trip(
-    scene: &Scene,
+    places: &HashMap<u32, &Location>,
     d: &Durations,
     u: &Uav,
     (stock, target): (u32, u32),
@@ -461,7 +461,10 @@ fn trip(
     } else {
         (d.pick, d.assembly)
     };
-    let leg = |a, b, v| scene.travel_time(a, b, v).unwrap_or(f64::INFINITY);
+    let leg = |a, b, v| match (places.get(&a), places.get(&b)) {
+        (Some(a), Some(b)) => a.travel_time(b, v),
+        _ => f64::INFINITY,
+    };
     d.take_off
         + leg(u.home, stock, u.speed)
         + pick
@@ -480,7 +483,9 @@ fn check_batteries(
     let Some(d) = scene.durations else {
         return Ok(());
     };
-    let uav = |name: &str| scene.uavs.iter().find(|u| u.name == name);
+    let places = scene.location_index();
+    let uavs: HashMap<&str, &Uav> = scene.uavs.iter().map(|u| (u.name.as_str(), u)).collect();
+    let uav = |name: &str| uavs.get(name).copied();
     for part in &scene.parts {
         let Some(uavs) = carriers.get(&part.name) else {
             continue;
@@ -492,7 +497,7 @@ fn check_batteries(
         let carry_speed = flying.iter().map(|u| u.speed).fold(f64::MAX, f64::min);
         for u in &flying {
             let needed = trip(
-                scene,
+                &places,
                 &d,
                 u,
                 (stock, target),
@@ -523,13 +528,14 @@ pub fn check_reach(scene: &Scene) -> Result<(), MissionError> {
         return Ok(());
     };
     let strongest = scene.uavs.iter().map(|u| u.payload).fold(0.0, f64::max);
+    let places = scene.location_index();
     for part in &scene.parts {
         let (Some(stock), Some(target)) = (part.stock, part.assembly_location) else {
             continue;
         };
         let pair = part.mass > strongest;
         let shortfall = |u: &Uav| {
-            let needed = trip(scene, &d, u, (stock, target), u.speed, pair);
+            let needed = trip(&places, &d, u, (stock, target), u.speed, pair);
             (needed - u.battery, needed)
         };
         let closest = scene

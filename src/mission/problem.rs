@@ -33,7 +33,7 @@ use crate::scene::Scene;
 use crate::syntax::ast::{
     Atom, Name, PredAtom, ProblemAst, ProblemPair, Span, TaskAtom, TaskItem, TaskList, TermAst,
 };
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 /// The parts one UAV carries: `(UAV, parts)`. A list of them gives the `assigned` facts in its
 /// order (a part carried by two UAVs appears under both; the UAV listed first comes first in
@@ -199,35 +199,44 @@ fn ordered<'a>(
     scene: &Scene,
     assigned: &'a [Assignment],
 ) -> Result<Vec<(&'a str, &'a [String])>, MissionError> {
-    let mut out = Vec::with_capacity(scene.uavs.len());
-    for (uav, parts) in assigned {
-        if !scene.uavs.iter().any(|u| u.name == *uav) {
+    // Looked up by name: a fleet of 10,000 has as many lists.
+    let uavs: HashSet<&str> = scene.uavs.iter().map(|u| u.name.as_str()).collect();
+    let parts: HashSet<&str> = scene.parts.iter().map(|p| p.name.as_str()).collect();
+    let mut lists: HashMap<&str, Vec<&'a Assignment>> = HashMap::new();
+    for a in assigned {
+        let (uav, carried) = a;
+        if !uavs.contains(uav.as_str()) {
             return Err(MissionError::AllocationUnknownUav { uav: uav.clone() });
         }
-        if let Some(p) = parts
-            .iter()
-            .find(|p| !scene.parts.iter().any(|q| q.name == **p))
-        {
+        if let Some(p) = carried.iter().find(|p| !parts.contains(p.as_str())) {
             return Err(MissionError::AllocationUnknownPart {
                 part: p.clone(),
                 uav: uav.clone(),
             });
         }
+        lists.entry(uav.as_str()).or_default().push(a);
     }
+    let mut out = Vec::with_capacity(scene.uavs.len());
     for u in &scene.uavs {
-        let mut of_u = assigned.iter().filter(|(name, _)| *name == u.name);
-        if let Some((name, parts)) = of_u.next() {
-            if of_u.next().is_some() {
+        match lists.get(u.name.as_str()).map(Vec::as_slice) {
+            Some([(name, _), _, ..]) => {
                 return Err(MissionError::AllocationUavTwice { uav: name.clone() });
             }
-            out.push((name.as_str(), parts.as_slice()));
+            Some([(name, carried)]) => out.push((name.as_str(), carried.as_slice())),
+            _ => {}
         }
     }
-    for p in &scene.parts {
-        if !assigned.iter().any(|(_, parts)| parts.contains(&p.name)) {
-            let part = p.name.clone();
-            return Err(MissionError::AllocationUnassignedPart { part });
-        }
+    let carried: HashSet<&str> = assigned
+        .iter()
+        .flat_map(|(_, parts)| parts.iter().map(String::as_str))
+        .collect();
+    if let Some(p) = scene
+        .parts
+        .iter()
+        .find(|p| !carried.contains(p.name.as_str()))
+    {
+        let part = p.name.clone();
+        return Err(MissionError::AllocationUnassignedPart { part });
     }
     Ok(out)
 }

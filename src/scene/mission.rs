@@ -158,7 +158,8 @@ fn failure(
         }
     }
     // What the reader checks already, for scenes built in code.
-    let kind_of = |id: u32| scene.location(id).map(|l| l.kind);
+    let places = scene.location_index();
+    let kind_of = |id: u32| places.get(&id).map(|l| l.kind);
     for (i, u) in scene.uavs.iter().enumerate() {
         if kind_of(u.home) != Some(LocationKind::Home) {
             let uav = u.name.clone();

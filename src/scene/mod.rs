@@ -34,7 +34,8 @@ pub use error::{NotAMission, SceneError};
 use mesh::MeshData;
 pub use mission::is_identifier;
 use nalgebra::{Isometry3, Point3, Vector3};
-pub use site::{FleetRule, MAX_FLEET, SiteRule};
+pub use site::{FleetRule, MAX_FLEET, MAX_PARTS, SiteRule};
+use std::collections::HashMap;
 use std::path::Path;
 use std::time::Duration;
 pub(crate) use volume::{Unbuilt, decompose, hull, simplified};
@@ -200,9 +201,20 @@ impl Location {
 }
 
 impl Scene {
-    /// The location of an id.
+    /// The location of an id (a scan of the list: [`Scene::location_index`] for many).
     pub fn location(&self, id: u32) -> Option<&Location> {
         self.locations.iter().find(|l| l.id == id)
+    }
+
+    /// The locations by id (the first of an id, as [`Scene::location`] finds it), for the
+    /// checks that look up every UAV's home and every part's locations: scanning the list for
+    /// each took 15 s with 10,000 UAVs.
+    pub fn location_index(&self) -> HashMap<u32, &Location> {
+        let mut index = HashMap::with_capacity(self.locations.len());
+        for l in &self.locations {
+            index.entry(l.id).or_insert(l);
+        }
+        index
     }
 
     /// Flight time in seconds between two locations (ids) at `speed` m/s

@@ -7,6 +7,7 @@ use super::reader::Reader;
 use super::{Location, LocationKind, Part, PartShape, Scene, Uav};
 use nalgebra::{Point3, Vector3};
 use serde::Deserialize;
+use std::collections::HashSet;
 use toml::Spanned;
 
 /// `[site]`: every location generated (see [`SiteRule`]).
@@ -172,6 +173,11 @@ impl Scene {
         let largest = self.locations.iter().map(|l| l.id).max().unwrap_or(0);
         let mut next_id = largest;
         let mut k = m;
+        let mut taken: HashSet<String> = out
+            .uavs
+            .iter()
+            .map(|u| u.name.to_ascii_lowercase())
+            .collect();
         for j in 0..n - m {
             next_id = next_id.checked_add(1).ok_or(SceneError::NoLocationIds {
                 homes: n - m,
@@ -191,7 +197,7 @@ impl Scene {
             let name = loop {
                 k += 1;
                 let name = format!("uav{k}");
-                if !out.uavs.iter().any(|u| u.name.eq_ignore_ascii_case(&name)) {
+                if taken.insert(name.clone()) {
                     break name;
                 }
             };
@@ -278,8 +284,12 @@ impl Reader<'_> {
     }
 }
 
-/// The largest fleet a scene may ask for.
+/// The largest fleet a scene may ask for (or list).
 pub const MAX_FLEET: usize = 10_000;
+
+/// The most parts a scene may list: the allocation's travel tables grow with the square of
+/// the parts (800 MB at 10,000).
+pub const MAX_PARTS: usize = 10_000;
 
 impl FleetRule {
     /// The UAVs of the rule, at the scene's homes in id order; `None` if there are fewer homes

@@ -8,6 +8,7 @@ mod codes_report;
 mod codes_scene;
 mod codes_temporal;
 mod exit_codes;
+mod fleets;
 mod fmt;
 mod hunt;
 mod inputs;

@@ -251,3 +251,47 @@ fn identifiers_are_what_jshop2_compiles() {
         assert!(!is_identifier(bad), "{bad}");
     }
 }
+
+#[test]
+fn a_scene_listing_more_uavs_or_parts_than_are_planned_is_refused_at_the_first_too_many() {
+    // 10,001 `[[uav]]` tables were read (each name compared with every one before it) and
+    // flown; `[[part]]` tables likewise, up to allocation tables of the parts squared.
+    let uav = |k: usize| {
+        format!(
+            "[[uav]]\nname = \"u{k}\"\nhome = 5\npayload = 0.6\nspeed = 2.0\nbattery = 1200.0\n"
+        )
+    };
+    let mut text = BASE.to_string();
+    text.extend((2..=MAX_FLEET + 1).map(uav));
+    let last = format!("name = \"u{}\"", MAX_FLEET + 1);
+    rejects(
+        &text,
+        "aerie::scene::too_many_uavs",
+        &last,
+        "more than 10000 UAVs",
+    );
+    // Exactly the limit reads (the first UAV is the base's).
+    let text = text.replacen(&uav(MAX_FLEET + 1), "", 1);
+    let read = parse(&text, "s.toml", ".".as_ref()).unwrap();
+    assert_eq!(read.uavs.len(), MAX_FLEET);
+
+    let part = |k: usize| {
+        format!(
+            "[[part]]\nname = \"p{k}\"\nshape = {{ box = [0.1, 0.1, 0.1] }}\nposition = [{k}.0, 5.0, 0.05]\n"
+        )
+    };
+    let mut text = BASE.to_string();
+    text.extend((3..=MAX_PARTS + 1).map(part));
+    let last = format!("name = \"p{}\"", MAX_PARTS + 1);
+    let e = parse(&text, "s.toml", ".".as_ref()).expect_err("too many parts");
+    let SceneError::Input(i) = &e else {
+        panic!("not an input error: {e:?}")
+    };
+    let line = text[..text.rfind(&last).unwrap()].matches('\n').count() + 1;
+    assert_eq!(
+        (i.code, i.line),
+        ("aerie::scene::too_many_parts", line),
+        "{e}"
+    );
+    assert!(i.message.contains("more than 10000 parts"), "{e}");
+}

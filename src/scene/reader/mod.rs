@@ -11,6 +11,7 @@ use super::mesh::MeshError;
 use super::mission::{Origin, Spans};
 use super::site::{RawFleet, RawSite};
 use super::{AssemblySettings, Direction, Durations, Ground, LocationKind, Scene};
+use crate::error::InputError;
 use crate::memory::{self, MemoryLimit};
 use parts::{RawPart, RawStructure};
 use places::{RawLocation, RawUav};
@@ -126,6 +127,21 @@ impl Reader<'_> {
         message: impl Into<String>,
     ) -> Result<T, SceneError> {
         Err(input_error(self.file, self.text, span, message))
+    }
+
+    /// The error of a scene that lists more UAVs or parts than are planned ([`super::MAX_FLEET`],
+    /// [`super::MAX_PARTS`]), at the first one past the limit (`code`: `aerie::scene::too_many_uavs`
+    /// or `aerie::scene::too_many_parts`).
+    pub(super) fn too_many<T>(
+        &self,
+        code: &'static str,
+        span: std::ops::Range<usize>,
+        what: &str,
+        max: usize,
+    ) -> Result<T, SceneError> {
+        let message = format!("more than {max} {what}: a scene may list at most {max}");
+        let error = InputError::new(code, self.file, self.text, span, message);
+        Err(SceneError::Input(Box::new(error)))
     }
 
     /// The error of a mesh that did not read, at the key naming it (`whose`, such as "part

@@ -5,7 +5,7 @@ use super::{Clock, Reader};
 use crate::scene::error::SceneError;
 use crate::scene::mesh::{self, MeshData};
 use crate::scene::mission::PartKeys;
-use crate::scene::{LocationKind, Part, PartShape};
+use crate::scene::{LocationKind, MAX_PARTS, Part, PartShape};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use serde::Deserialize;
 use std::collections::HashMap;
@@ -123,10 +123,23 @@ impl Reader<'_> {
             });
         }
         let obj_count = parts.len();
+        if obj_count > MAX_PARTS {
+            let code = "aerie::scene::too_many_parts";
+            return self.too_many(code, obj_span, "parts (objects of the OBJ file)", MAX_PARTS);
+        }
+        // Each name's part (the first of a name the OBJ file repeats, as a scan would find).
+        let mut named: HashMap<String, usize> = HashMap::with_capacity(obj_count + raw.len());
+        for (i, part) in parts.iter().enumerate() {
+            named.entry(part.name.clone()).or_insert(i);
+        }
         for p in raw {
             let name = p.name.get_ref().clone();
             self.check_name("part", &name, p.name.span())?;
-            let index = parts.iter().position(|q| q.name == name);
+            let index = named.get(&name).copied();
+            if index.is_none() && parts.len() == MAX_PARTS {
+                let code = "aerie::scene::too_many_parts";
+                return self.too_many(code, p.name.span(), "parts", MAX_PARTS);
+            }
             let what = format!("part `{name}`");
             if index.is_some_and(|i| i >= obj_count) {
                 return self.err(p.name.span(), format!("{what} is defined twice"));
@@ -212,6 +225,7 @@ impl Reader<'_> {
                     spans[i] = keys;
                 }
                 None => {
+                    named.insert(name, parts.len());
                     parts.push(part);
                     masses.push((mass, span));
                     spans.push(keys);

@@ -2,10 +2,10 @@
 
 use super::Reader;
 use crate::scene::error::SceneError;
-use crate::scene::{Location, LocationKind, Uav};
+use crate::scene::{Location, LocationKind, MAX_FLEET, Uav};
 use nalgebra::Vector3;
 use serde::Deserialize;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use toml::Spanned;
 
 #[derive(Deserialize)]
@@ -96,10 +96,15 @@ impl Reader<'_> {
         raw: Vec<RawUav>,
         kinds: &HashMap<u32, LocationKind>,
     ) -> Result<Vec<Uav>, SceneError> {
+        if let Some(u) = raw.get(MAX_FLEET) {
+            let code = "aerie::scene::too_many_uavs";
+            return self.too_many(code, u.name.span(), "UAVs", MAX_FLEET);
+        }
         let mut out: Vec<Uav> = Vec::with_capacity(raw.len());
+        let mut names = HashSet::with_capacity(raw.len());
         for u in raw {
             self.check_name("UAV", u.name.get_ref(), u.name.span())?;
-            if out.iter().any(|o| o.name == *u.name.get_ref()) {
+            if !names.insert(u.name.get_ref().clone()) {
                 return self.err(
                     u.name.span(),
                     format!("UAV `{}` is defined twice", u.name.get_ref()),
