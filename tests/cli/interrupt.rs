@@ -2,7 +2,16 @@
 //! runs over a second shows a progress line, and Ctrl-C stops it: the plans found so far and the
 //! statistics are printed, exit code 4. In a pipe there is no progress line.
 
-use rexpect::session::spawn_command;
+use crate::repl::pty::on_terminal;
+use rexpect::session::PtySession;
+use std::process::Command;
+
+/// `sh -c script` on a terminal.
+fn shell(script: &str) -> PtySession {
+    let mut cmd = Command::new("sh");
+    cmd.args(["-c", script]);
+    on_terminal(cmd, 30)
+}
 
 const DOMAIN: &str = "tests/fixtures/bad_input/long_search.jshop";
 const PROBLEM: &str = "tests/fixtures/bad_input/long_search_problem.jshop";
@@ -14,11 +23,7 @@ fn ctrl_c_stops_the_search_and_prints_what_it_found() {
         "trap '' INT; '{}' plan {DOMAIN} {PROBLEM} --time-limit 60; echo \"exit code $?\"",
         env!("CARGO_BIN_EXE_aerie")
     );
-    let mut cmd = std::process::Command::new("sh");
-    cmd.args(["-c", &script])
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .env("TERM", "xterm");
-    let mut p = spawn_command(cmd, Some(30_000)).expect("spawn in a pty");
+    let mut p = shell(&script);
     p.exp_string("searching: ")
         .expect("a progress line after a second");
     p.exp_string(" nodes, depth ").unwrap();
@@ -32,12 +37,11 @@ fn ctrl_c_stops_the_search_and_prints_what_it_found() {
 
 /// The progress line of `aerie plan ARGS` on a terminal, as first drawn after a second.
 fn progress_line(args: &[&str]) -> String {
-    let script = format!("'{}' plan {}", env!("CARGO_BIN_EXE_aerie"), args.join(" "));
-    let mut cmd = std::process::Command::new("sh");
-    cmd.args(["-c", &script])
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .env("TERM", "xterm");
-    let mut p = spawn_command(cmd, Some(30_000)).expect("spawn in a pty");
+    let mut p = shell(&format!(
+        "'{}' plan {}",
+        env!("CARGO_BIN_EXE_aerie"),
+        args.join(" ")
+    ));
     p.exp_string("searching: ")
         .expect("a progress line after a second");
     let (line, _) = p.exp_regex(r"\(Ctrl-C stops\)").expect("the whole line");

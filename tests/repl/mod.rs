@@ -6,4 +6,4 @@ mod codes;
 mod fuzz;
 mod hostile;
 mod input;
-mod pty;
+pub mod pty;

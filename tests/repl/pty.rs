@@ -9,10 +9,20 @@ use std::process::Command;
 
 const BASIC: &str = "../shared/conformance/jshop2/basic";
 
+/// `cmd` started on a pseudo-terminal, as a person runs it: in the repository's root, with
+/// `TERM=xterm` unless `cmd` sets its own, each expectation waiting at most `seconds` (the
+/// REPL's tests, `aerie plan`'s in tests/cli/interrupt.rs and `aerie allocate`'s progress bar).
+pub fn on_terminal(mut cmd: Command, seconds: u64) -> PtySession {
+    cmd.current_dir(env!("CARGO_MANIFEST_DIR"));
+    if !cmd.get_envs().any(|(name, _)| name == "TERM") {
+        cmd.env("TERM", "xterm");
+    }
+    spawn_command(cmd, Some(seconds * 1000)).expect("spawn in a pty")
+}
+
 /// `aerie repl ARGS` in a pseudo-terminal, its data folder `data`, at its first prompt.
 fn repl(data: &Path, args: &[&str]) -> PtySession {
-    let mut p =
-        spawn_command(command(data, args), Some(20_000)).expect("spawn aerie repl in a pty");
+    let mut p = on_terminal(command(data, args), 20);
     p.exp_string("aerie> ").expect("first prompt");
     p
 }
@@ -21,10 +31,8 @@ fn command(data: &Path, args: &[&str]) -> Command {
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_aerie"));
     cmd.arg("repl")
         .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
         .env("XDG_DATA_HOME", data)
-        .env("HOME", data)
-        .env("TERM", "xterm");
+        .env("HOME", data);
     cmd
 }
 
@@ -167,7 +175,7 @@ fn an_unusable_history_is_a_warning_and_the_session_goes_on() {
     // A folder where the history file should be: it does not read, and is not written.
     let tmp = tempfile::tempdir().unwrap();
     std::fs::create_dir_all(tmp.path().join("aerie/history")).unwrap();
-    let mut p = spawn_command(command(tmp.path(), &[]), Some(20_000)).unwrap();
+    let mut p = on_terminal(command(tmp.path(), &[]), 20);
     let before = p.exp_string("aerie> ").expect("first prompt");
     assert!(
         before.contains("warning: cannot read the history ") && before.contains("aerie/history: "),
@@ -208,11 +216,10 @@ fn a_failing_terminal_ends_the_session_with_an_error() {
     cmd.arg("-c")
         .arg("exec \"$0\" repl >/dev/full")
         .arg(repl.get_program())
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
         .env("XDG_DATA_HOME", tmp.path())
         .env("HOME", tmp.path())
         .env("TERM", "dumb");
-    let mut p = spawn_command(cmd, Some(20_000)).unwrap();
+    let mut p = on_terminal(cmd, 20);
     let said = p.exp_eof().unwrap();
     assert!(
         said.contains("the terminal failed: No space left on device")
