@@ -7,20 +7,23 @@ fn aerie() -> Command {
     Command::cargo_bin("aerie").expect("the binary builds")
 }
 
-#[test]
-fn allocate_without_a_scene_allocates_the_embedded_arcas11_for_the_least_makespan() {
-    let args = ["allocate", "--seed", "3", "--allocation-steps", "3000"];
+/// The standard output of `aerie ARGS`, which succeeds and says `said` on standard error.
+fn output_saying(args: &[&str], said: &str) -> String {
     let out = aerie()
         .args(args)
         .assert()
         .success()
-        .stderr(predicate::str::contains(
-            "arcas11: 11 parts, 14 tasks, 4 UAVs;",
-        ))
+        .stderr(predicate::str::contains(said))
         .get_output()
         .stdout
         .clone();
-    let text = String::from_utf8(out).unwrap();
+    String::from_utf8(out).unwrap()
+}
+
+#[test]
+fn allocate_without_a_scene_allocates_the_embedded_arcas11_for_the_least_makespan() {
+    let args = ["allocate", "--seed", "3", "--allocation-steps", "3000"];
+    let text = output_saying(&args, "arcas11: 11 parts, 14 tasks, 4 UAVs;");
     assert!(text.contains("\"name\": \"makespan\""), "{text}");
     assert!(text.contains("\"step_limit\": 3000"), "{text}");
     let again = aerie().args(args).output().unwrap();
@@ -68,17 +71,10 @@ fn allocate_reads_an_assembly_plan_and_writes_the_file() {
 #[test]
 fn allocate_flies_the_fleet_size_asked_for() {
     let scene = format!("{}/problems/wall32/scene.toml", env!("CARGO_MANIFEST_DIR"));
-    let out = aerie()
-        .args(["allocate", &scene, "--uavs", "6", "--steps", "2000"])
-        .assert()
-        .success()
-        .stderr(predicate::str::contains(
-            "wall32: 32 parts, 32 tasks, 6 UAVs;",
-        ))
-        .get_output()
-        .stdout
-        .clone();
-    let text = String::from_utf8(out).unwrap();
+    let text = output_saying(
+        &["allocate", &scene, "--uavs", "6", "--steps", "2000"],
+        "wall32: 32 parts, 32 tasks, 6 UAVs;",
+    );
     assert!(text.contains("\"uav\": \"uav6\""), "{text}");
 }
 
@@ -309,9 +305,8 @@ fn in_a_terminal(extra: &[&str]) -> String {
     ])
     .args(extra)
     .arg("-o")
-    .arg(out.path().join("allocation.json"))
-    .env("TERM", "xterm");
-    let mut p = rexpect::session::spawn_command(cmd, Some(60_000)).expect("spawn in a pty");
+    .arg(out.path().join("allocation.json"));
+    let mut p = crate::repl::pty::on_terminal(cmd, 60);
     p.exp_eof().expect("the command ends")
 }
 
