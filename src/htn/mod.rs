@@ -330,8 +330,8 @@ impl<'d> Planner<'d> {
         });
         self
     }
-    /// Reads and keeps the answers of static axioms in `table` (see [`AxiomTable`]: for the
-    /// searches of one thread on states of one problem); not while a trace is on.
+    /// Reads and keeps the answers of static and keyed axioms in `table` (see [`AxiomTable`]:
+    /// for the searches of one thread on states of one problem); not while a trace is on.
     pub fn axiom_table(&mut self, table: &'d AxiomTable) -> &mut Self {
         self.table = Some(table);
         self

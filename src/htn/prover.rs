@@ -213,7 +213,7 @@ pub fn make<'d>(
                     pred, calls: false, ..
                 } => {
                     if let Some(t) = cx.table
-                        && t.is_static(*pred)
+                        && t.keeps(*pred)
                         && let Some(it) = t.tabled(e, *pred, cx, state, b)
                     {
                         return Ok(It::Tabled(it));

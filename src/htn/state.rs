@@ -77,6 +77,8 @@ struct Table {
     /// the cell), then kept up to date: positions never queried that way (a time stamp, a
     /// counter) cost nothing on every change.
     index: RefCell<Index>,
+    /// [`State::digest`] of this predicate's atoms alone.
+    digest: u64,
 }
 
 impl Table {
@@ -207,6 +209,24 @@ impl State {
         &mut self.tables[i]
     }
 
+    /// Counts an atom of `pred` whose hash is `hash` into the digests (the state's and its
+    /// predicate's); its predicate's table, to store it in.
+    fn count_in(&mut self, pred: Sym, hash: u64) -> &mut Table {
+        let share = digest_share(hash);
+        self.digest = self.digest.wrapping_add(share);
+        let table = self.table_mut(pred);
+        table.digest = table.digest.wrapping_add(share);
+        table
+    }
+
+    /// Counts an atom of `pred` whose hash is `hash` out of the digests.
+    fn count_out(&mut self, pred: Sym, hash: u64) {
+        let share = digest_share(hash);
+        self.digest = self.digest.wrapping_sub(share);
+        let table = self.table_mut(pred);
+        table.digest = table.digest.wrapping_sub(share);
+    }
+
     /// Number of atoms stored.
     pub fn len(&self) -> usize {
         self.size
@@ -241,8 +261,7 @@ impl State {
         self.next_seq = seq
             .checked_add(1)
             .expect("fewer than 2^32 atoms in a state and its log");
-        self.digest = self.digest.wrapping_add(digest_share(hash));
-        self.table_mut(pred).insert(seq, args);
+        self.count_in(pred, hash).insert(seq, args);
         self.log.push(Change::Added { pred, seq });
         self.size += 1;
         true
@@ -256,7 +275,7 @@ impl State {
         let table = self.table_mut(pred);
         let p = table.position(seq).expect("present atom is stored");
         let e = table.remove_at(p);
-        self.digest = self.digest.wrapping_sub(digest_share(hash));
+        self.count_out(pred, hash);
         self.log.push(Change::Deleted {
             pred,
             seq,
@@ -320,7 +339,7 @@ impl State {
                         Some((hash, _)) => hash,
                         None => atoms::atom_hash(pred, &e.args), // not ground
                     };
-                    self.digest = self.digest.wrapping_sub(digest_share(hash));
+                    self.count_out(pred, hash);
                     self.size -= 1;
                     self.next_seq = seq;
                 }
@@ -330,8 +349,7 @@ impl State {
                     } else {
                         atoms::atom_hash(pred, &args)
                     };
-                    self.digest = self.digest.wrapping_add(digest_share(hash));
-                    self.table_mut(pred).insert(seq, args);
+                    self.count_in(pred, hash).insert(seq, args);
                     self.size += 1;
                 }
                 Change::ProtectionAdded(pred, args) => {
@@ -475,6 +493,21 @@ impl State {
             .fold(0u64, u64::wrapping_add);
         h.write_u64(protected);
         h.finish()
+    }
+
+    /// [`State::digest`] of the atoms of `pred` alone, and how many there are (O(1)).
+    pub(crate) fn digest_of(&self, pred: Sym) -> (u64, usize) {
+        self.tables
+            .get(pred.0 as usize)
+            .map_or((0, 0), |t| (t.digest, t.entries.len()))
+    }
+
+    /// The atoms of `pred` in vector order, as the state shares them.
+    pub(crate) fn shared_atoms_of(&self, pred: Sym) -> impl Iterator<Item = &Arc<[Term]>> {
+        self.tables
+            .get(pred.0 as usize)
+            .into_iter()
+            .flat_map(|t| t.entries.iter().map(|e| &e.args))
     }
 
     /// The atoms of one predicate, in vector order.

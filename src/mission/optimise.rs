@@ -40,8 +40,8 @@ pub struct PlannerCost<'d> {
 /// facts added.
 struct Clean {
     state: State,
-    /// The answers of the domain's static axioms (those that read no candidate fact), kept
-    /// across its candidates.
+    /// The answers of the domain's static and keyed axioms (those that read no candidate
+    /// fact), kept across its candidates.
     table: AxiomTable,
     /// The changes that the last candidate's search left in its copy's undo log: the next
     /// copy's log is made with room for them and an eighth more, not grown a doubling at a time.

@@ -1,5 +1,6 @@
-//! `AxiomTable`: which axioms are static (found when the domain is lowered), and searches that
-//! read their answers from the table plan exactly as searches that prove them.
+//! `AxiomTable`: which axioms are static and which keyed (found when the domain is lowered),
+//! and searches that read their answers from the table plan exactly as searches that prove
+//! them.
 
 use aerie::htn::{AxiomTable, Domain, PlanCount, Planner, Problem, State, Sym, Term};
 use aerie::mission::MissionDomain;
@@ -19,15 +20,29 @@ fn sym(p: &Problem, name: &str) -> Sym {
     p.symbols.get(name).unwrap_or_else(|| panic!("{name}"))
 }
 
-fn statics(d: &Domain, names: &[&str], varying: &[&str]) -> Vec<String> {
+/// Those of the axiom predicates `names` that a table with `varying` predicates finds `kind`.
+fn kinds(
+    d: &Domain,
+    names: &[&str],
+    varying: &[&str],
+    kind: fn(&AxiomTable, Sym) -> bool,
+) -> Vec<String> {
     let get = |n: &str| d.symbols.get(n).unwrap_or_else(|| panic!("{n}"));
     let varying: Vec<Sym> = varying.iter().map(|n| get(n)).collect();
     let table = AxiomTable::new(d, &varying);
     names
         .iter()
-        .filter(|n| table.is_static(get(n)))
+        .filter(|n| kind(&table, get(n)))
         .map(|n| n.to_string())
         .collect()
+}
+
+fn statics(d: &Domain, names: &[&str], varying: &[&str]) -> Vec<String> {
+    kinds(d, names, varying, AxiomTable::is_static)
+}
+
+fn keyed(d: &Domain, names: &[&str], varying: &[&str]) -> Vec<String> {
+    kinds(d, names, varying, AxiomTable::is_keyed)
 }
 
 #[test]
@@ -100,6 +115,31 @@ fn all_plans(planner: &Planner, p: &Problem, state: &mut State) -> Vec<String> {
     plans
 }
 
+/// Every plan of `tabled` and of `plain` from the problem's state with the varying `open`
+/// facts `facts` in place of the problem's own `(open OWN)`: the same, in order; how many.
+fn plans_agree(
+    plain: &Planner,
+    tabled: &Planner,
+    p: &Problem,
+    own: &str,
+    facts: &[&str],
+    round: usize,
+) -> usize {
+    let open = sym(p, "open");
+    let state = || {
+        let mut s = Planner::initial_state(&p.parts[0]);
+        s.del(open, &[Term::Sym(sym(p, own))]);
+        for f in facts {
+            s.add(open, &[Term::Sym(sym(p, f))]);
+        }
+        s
+    };
+    let want = all_plans(plain, p, &mut state());
+    let got = all_plans(tabled, p, &mut state());
+    assert_eq!(got, want, "round {round}, open {facts:?}");
+    want.len()
+}
+
 /// A static axiom with several answers per query, asked fully unbound, partially bound and
 /// ground, under `:first` and `:sort-by`, in `not` and `forall`, through another static axiom;
 /// planned in two searches with different facts of the varying `open`: every plan, in order,
@@ -138,19 +178,7 @@ fn the_same_static_axiom_in_two_searches_with_different_candidate_facts() {
     let mut seen = Vec::new();
     for round in 0..2 {
         for facts in [&["c"][..], &["b", "f"], &["a", "d", "e"], &[]] {
-            let state = || {
-                let mut s = Planner::initial_state(&p.parts[0]);
-                // (open c) is the problem's: the candidate's facts replace it.
-                s.del(open, &[Term::Sym(sym(&p, "c"))]);
-                for f in facts {
-                    s.add(open, &[Term::Sym(sym(&p, f))]);
-                }
-                s
-            };
-            let want = all_plans(&plain, &p, &mut state());
-            let got = all_plans(&tabled, &p, &mut state());
-            assert_eq!(got, want, "round {round}, open {facts:?}");
-            seen.push(want.len());
+            seen.push(plans_agree(&plain, &tabled, &p, "c", facts, round));
         }
         assert!(!table.is_empty());
     }
@@ -163,7 +191,7 @@ fn the_same_static_axiom_in_two_searches_with_different_candidate_facts() {
 }
 
 /// The mission domain's static axioms: those that read neither the state the operators change
-/// nor a candidate's `assigned` and `priority` facts.
+/// nor a candidate's `assigned` and `priority` facts; and its keyed ones.
 #[test]
 fn the_mission_domains_static_axioms() {
     let domain = MissionDomain::embedded().unwrap();
@@ -181,6 +209,15 @@ fn the_mission_domains_static_axioms() {
     assert_eq!(
         statics(domain.timed(), &names, &["assigned", "priority"]),
         ["travel_time", "slower", "unlocks"]
+    );
+    // Those that read the parts assembled, which the operators change, but no candidate fact.
+    assert_eq!(
+        keyed(domain.timed(), &names, &["assigned", "priority"]),
+        [
+            "all_assembled",
+            "next_part_without_dependencies",
+            "next_part_with_dependencies_assembled"
+        ]
     );
 }
 
@@ -242,4 +279,74 @@ fn the_five_benchmark_problems_plan_the_same_with_a_table() {
         tabled_somewhere,
         "no static axiom asked in the five problems"
     );
+}
+
+#[test]
+fn keyed_axioms_read_facts_that_operators_change_and_none_that_vary() {
+    let d = domain(
+        "(defdomain d (
+          (:- (dist ?a ?b ?d) ((pos ?a ?x) (pos ?b ?y) (assign ?d (call - ?y ?x)))) ; static
+          (:- (here ?a) ((at ?a)))                                               ; at changes
+          (:- (near_here ?b) ((here ?a) (dist ?a ?b ?d) (call < ?d 5)))          ; through here
+          (:- (mine_here ?a) ((here ?a) (owner ?a me)))                          ; owner varies
+          (:- (odd_here ?a) ((at ?a) (call f ?a)))                               ; user function
+          (:- (seen ?a) ((at ?a)))                                               ; in a forall
+          (:operator (!go ?a ?b) ((at ?a) (near_here ?b)) ((at ?a)) ((at ?b)))
+          (:operator (!mark) () () ((forall (?a) ((seen ?a)) ((was ?a)))))))",
+    );
+    let names = ["dist", "here", "near_here", "mine_here", "odd_here", "seen"];
+    assert_eq!(keyed(&d, &names, &["owner"]), ["here", "near_here"]);
+    assert_eq!(
+        keyed(&d, &names, &[]),
+        ["here", "near_here", "mine_here"],
+        "nothing varies"
+    );
+    assert_eq!(
+        keyed(&d, &names, &["at"]),
+        Vec::<String>::new(),
+        "at varies"
+    );
+}
+
+/// A keyed axiom (it reads `on`, which `!put` adds) asked fully unbound and partly bound, with
+/// several answers and through a recursive one, in a search for every plan (it backtracks
+/// into states it saw before), in searches with different facts of the varying `open`: every
+/// plan, in order, is that of the search that proves it; a second round asks nothing new.
+#[test]
+fn a_keyed_axiom_in_searches_that_come_back_to_the_same_facts() {
+    let d = domain(
+        "(defdomain d (
+          (:- (free ?x) ((block ?x) (not (on ?y ?x))))
+          (:- (height ?x ?n)
+            above ((on ?x ?y) (height ?y ?m) (assign ?n (call + ?m 1)))
+            ground ((block ?x) (assign ?n 0)))
+          (:method (build 0) () ())
+          (:method (build ?k)
+            ((free ?x) (free ?y) (call != ?x ?y) (open ?y) (height ?y ?h) (call < ?h 2))
+            ((!put ?x ?y) (build (call - ?k 1))))
+          (:operator (!put ?x ?y) () () ((on ?x ?y)))))",
+    );
+    let p = problem(
+        &d,
+        "(defproblem p d ((block a) (block b) (block c) (block d) (open a)) ((build 3)))",
+    );
+    let open = sym(&p, "open");
+    let table = AxiomTable::new(&d, &[open]);
+    for pred in ["free", "height"] {
+        assert!(table.is_keyed(sym(&p, pred)), "{pred}");
+    }
+    let mut tabled = Planner::new(&d);
+    tabled.plans(PlanCount::All).axiom_table(&table);
+    let mut plain = Planner::new(&d);
+    plain.plans(PlanCount::All);
+    let mut seen = Vec::new();
+    let mut kept = Vec::new();
+    for round in 0..2 {
+        for facts in [&["a", "b", "c", "d"][..], &["b", "c"], &["d"], &[]] {
+            seen.push(plans_agree(&plain, &tabled, &p, "a", facts, round));
+        }
+        kept.push(table.len());
+    }
+    assert!(seen.iter().any(|&n| n > 10), "{seen:?}");
+    assert!(kept[0] > 0 && kept[1] == kept[0], "{kept:?}");
 }

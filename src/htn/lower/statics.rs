@@ -1,6 +1,7 @@
 //! What each axiom's proofs may read, and what the operators may change, found when the domain
 //! is lowered: from these [`crate::htn::AxiomTable`] knows which axioms are static (every
-//! answer fixed by the facts that no search changes), whose answers it keeps across searches.
+//! answer fixed by the facts that no search changes) and which are keyed (fixed by those and
+//! the facts of the changed predicates they read), whose answers it keeps across searches.
 
 use crate::htn::domain::{AtomPat, Axiom, Effect, Effects, Expr, Operator, Order, Precondition};
 use crate::htn::state::FxMap;
@@ -19,6 +20,10 @@ pub(crate) struct Reads {
     /// The predicates of the operators' add and delete lists (`forall` effects included);
     /// `None` when an effect is a variable (it may change any predicate).
     pub changed: Option<HashSet<Sym>>,
+    /// The predicates with axioms that the condition of an operator's `forall` effect may
+    /// read (directly or through axioms): their proofs may be asked for answers while the
+    /// effect changes the state.
+    pub live: HashSet<Sym>,
 }
 
 /// The predicates one axiom reads directly, and whether it is opaque (see [`Reads::axioms`]).
@@ -107,9 +112,33 @@ pub(crate) fn reads(operators: &[Operator], axioms: &[Axiom]) -> Reads {
         });
         out.insert(pred, reached);
     }
+    let mut live = HashSet::new();
+    for o in operators {
+        for effects in [&o.del, &o.add] {
+            let Effects::List(list) = effects else {
+                continue;
+            };
+            for e in list.iter() {
+                if let Effect::Forall { condition, .. } = e {
+                    let mut d = Direct::default();
+                    d.expr(condition);
+                    for q in d.preds {
+                        match out.get(&q) {
+                            Some(Some(reads)) => live.extend(reads.iter().copied()),
+                            Some(None) => {
+                                live.insert(q);
+                            }
+                            None => {}
+                        }
+                    }
+                }
+            }
+        }
+    }
     Reads {
         axioms: out,
         changed: changed(operators),
+        live,
     }
 }
 

@@ -1,4 +1,4 @@
-//! The answers of static axioms, kept across searches ([`AxiomTable`]).
+//! The answers of static and keyed axioms, kept across searches ([`AxiomTable`]).
 
 use super::atom::{Query, atom_it};
 use super::*;
@@ -6,11 +6,13 @@ use crate::htn::state::FxHasher;
 use smallvec::SmallVec;
 use std::cell::{Cell, RefCell};
 use std::hash::{Hash, Hasher};
+use std::sync::Arc;
 
-/// The answers of a problem's static axioms, kept across the searches of one thread: planning
-/// many variants of one problem (the same facts but for a few predicates, as
+/// The answers of a problem's static and keyed axioms, kept across the searches of one
+/// thread: planning many variants of one problem (the same facts but for a few predicates, as
 /// [`Planner::solve_in`](crate::htn::Planner::solve_in) does), each search asks the same
-/// static axioms the same questions and gets the same answers.
+/// static axioms the same questions and gets the same answers, and the keyed ones too when
+/// the facts they read that operators change are the same.
 ///
 /// An axiom predicate is static when no proof of it can read a predicate that an operator adds
 /// or deletes or that the variants differ in (the `varying` predicates of [`AxiomTable::new`]),
@@ -24,6 +26,17 @@ use std::hash::{Hash, Hasher};
 /// asked twice, an answer that leaves a variable inside a term, more than 1,024 answers, an
 /// error while finding them, a full table: about a million values, 16 MiB) is proved the
 /// ordinary way, as is every query when a trace is on (it reports the axioms tried).
+///
+/// An axiom predicate is keyed when its proofs read no `varying` predicate and no user
+/// function or comparator, but read predicates that operators add or delete (and no
+/// operator's `forall` effect reads it in its condition, where the state changes while the
+/// answers are asked for): its answers are kept as a static one's, per query and per the
+/// atoms of those predicates in their order (at most 64 of them; a query in a state with
+/// more is proved the ordinary way). A search that comes back to the same atoms of those
+/// predicates (as the searches of variants of a problem do, step for step, while they take
+/// the same steps) reads its answers back instead of proving them again. A keyed predicate
+/// whose first 256 queries were more than half of them new (its atoms seldom come back) is
+/// proved the ordinary way from then on.
 ///
 /// Only for searches on states of one problem: a state whose facts of a predicate that does
 /// not vary differ from those the answers were found in gets the answers of the other state.
@@ -62,8 +75,8 @@ use std::hash::{Hash, Hasher};
 /// assert_eq!(table.len(), 1); // `(near a ?y)`, asked in both searches, proved once
 /// ```
 pub struct AxiomTable {
-    /// By predicate number: static or not.
-    statics: Vec<bool>,
+    /// By predicate number: whether (and how) its answers are kept.
+    kinds: Vec<Kind>,
     /// Every query asked (looked up by its arguments as the binding resolves them: no key
     /// is made to find one).
     queries: RefCell<hashbrown::HashTable<Asked>>,
@@ -75,16 +88,46 @@ pub struct AxiomTable {
 
 /// Answers kept for one query at most (a query with more is proved the ordinary way).
 pub(crate) const MAX_ANSWERS: usize = 1024;
-/// What a table keeps at most, counted as one per query plus one per value of an answer
-/// (about 16 MiB); once full, a query not yet kept is proved the ordinary way.
+/// The atoms of the changed predicates that a keyed axiom's answers are kept for at most
+/// (each query compares them).
+const MAX_FACTS: usize = 64;
+
+/// How a predicate's answers are kept.
+#[derive(Clone, Debug)]
+enum Kind {
+    /// Proved the ordinary way.
+    Proved,
+    /// Static: fixed by the facts no search changes.
+    Static,
+    /// Keyed: fixed by those and the atoms of these predicates, which operators change;
+    /// with how often it was asked, and asked something not kept yet.
+    Keyed {
+        keys: Box<[Sym]>,
+        asked: Cell<u32>,
+        new: Cell<u32>,
+    },
+}
+
+/// What a table keeps at most, counted as one per query plus one per value of an answer and
+/// one per atom a keyed query was asked with (about 16 MiB); once full, a query not yet kept
+/// is proved the ordinary way.
 pub(crate) const MAX_KEPT: usize = 1 << 20;
 
-/// A query asked: its predicate and its arguments (`None` for an unbound variable), their
-/// hash, and its answers' index in `kept` (`None`: proved the ordinary way).
+/// A keyed predicate asked this often, more than half the time something not kept yet (its
+/// atoms seldom come back), is proved the ordinary way from then on: finding and keeping all
+/// the answers of each query costs more than proving what the search asks for.
+const TRIAL: u32 = 256;
+
+/// A query asked: its predicate and its arguments (`None` for an unbound variable), for a
+/// keyed predicate the atoms of the changed predicates it reads when it was asked (`facts`,
+/// `counts` of them per predicate), their hash, and its answers' index in `kept` (`None`:
+/// proved the ordinary way).
 struct Asked {
     hash: u64,
     pred: Sym,
     args: Box<[Option<Term>]>,
+    facts: Box<[Arc<[Term]>]>,
+    counts: Box<[u32]>,
     at: Option<u32>,
 }
 
@@ -104,31 +147,58 @@ impl AxiomTable {
     /// A table for the searches of `domain` on states of one problem, which differ in the
     /// facts of the `varying` predicates only.
     pub fn new(domain: &Domain, varying: &[Sym]) -> AxiomTable {
-        let mut statics = Vec::new();
+        let mut kinds = Vec::new();
         if let Some(changed) = &domain.reads.changed {
             for (&pred, reads) in &domain.reads.axioms {
-                let fixed = |q: &Sym| !changed.contains(q) && !varying.contains(q);
-                if reads.as_ref().is_some_and(|r| r.iter().all(fixed)) {
-                    let i = pred.0 as usize;
-                    if statics.len() <= i {
-                        statics.resize(i + 1, false);
-                    }
-                    statics[i] = true;
+                let Some(reads) = reads else { continue };
+                if reads.iter().any(|q| varying.contains(q)) {
+                    continue;
                 }
+                let keys: Box<[Sym]> = reads
+                    .iter()
+                    .filter(|q| changed.contains(q))
+                    .copied()
+                    .collect();
+                let kind = if keys.is_empty() {
+                    Kind::Static
+                } else if domain.reads.live.contains(&pred) {
+                    continue;
+                } else {
+                    Kind::Keyed {
+                        keys,
+                        asked: Cell::new(0),
+                        new: Cell::new(0),
+                    }
+                };
+                let i = pred.0 as usize;
+                if kinds.len() <= i {
+                    kinds.resize(i + 1, Kind::Proved);
+                }
+                kinds[i] = kind;
             }
         }
         AxiomTable {
-            statics,
+            kinds,
             queries: RefCell::default(),
             kept: RefCell::default(),
             size: Cell::new(0),
         }
     }
 
-    /// Whether the axioms of `pred` are static (their answers kept).
-    #[inline]
+    /// Whether the axioms of `pred` are static.
     pub fn is_static(&self, pred: Sym) -> bool {
-        self.statics.get(pred.0 as usize).copied().unwrap_or(false)
+        matches!(self.kinds.get(pred.0 as usize), Some(Kind::Static))
+    }
+
+    /// Whether the axioms of `pred` are keyed.
+    pub fn is_keyed(&self, pred: Sym) -> bool {
+        matches!(self.kinds.get(pred.0 as usize), Some(Kind::Keyed { .. }))
+    }
+
+    /// Whether the answers of the axioms of `pred` are kept (static or keyed).
+    #[inline]
+    pub(crate) fn keeps(&self, pred: Sym) -> bool {
+        !matches!(self.kinds.get(pred.0 as usize), None | Some(Kind::Proved))
     }
 
     /// How many queries have their answers kept.
@@ -140,7 +210,7 @@ impl AxiomTable {
         self.len() == 0
     }
 
-    /// The iterator over the kept answers of the raw query `e` of the static `pred` under
+    /// The iterator over the kept answers of the raw query `e` of the kept `pred` under
     /// `b`, found now if they are not kept yet; `None` when the query is proved the ordinary
     /// way. (Not inlined: a search pays only for looking whether it has a table and the
     /// predicate is static.)
@@ -166,8 +236,8 @@ impl AxiomTable {
         })
     }
 
-    /// The index in `kept` of the answers of the raw query `args` of the static `pred` under
-    /// `b` (see [`AxiomTable::tabled`]).
+    /// The index in `kept` of the answers of the raw query `args` of the kept `pred` under
+    /// `b` in `state` (see [`AxiomTable::tabled`]).
     fn answers(
         &self,
         pred: Sym,
@@ -176,8 +246,29 @@ impl AxiomTable {
         state: &State,
         b: &Bindings,
     ) -> Option<u32> {
+        let (keys, stats) = match &self.kinds[pred.0 as usize] {
+            Kind::Keyed { keys, asked, new } => {
+                if asked.get() >= TRIAL && new.get() > asked.get() / 2 {
+                    return None;
+                }
+                (&keys[..], Some((asked, new)))
+            }
+            _ => (&[][..], None),
+        };
         let resolved = resolve(args, b)?;
-        let hash = hash(pred, &resolved);
+        let mut h = FxHasher::default();
+        pred.hash(&mut h);
+        resolved.hash(&mut h);
+        let mut facts = 0;
+        for &p in keys {
+            let (digest, n) = state.digest_of(p);
+            h.write_u64(digest);
+            facts += n;
+        }
+        if facts > MAX_FACTS {
+            return None;
+        }
+        let hash = h.finish();
         let same = |q: &Asked| {
             q.hash == hash
                 && q.pred == pred
@@ -187,14 +278,32 @@ impl AxiomTable {
                     (None, None) => true,
                     _ => false,
                 })
+                && same_facts(q, keys, state)
         };
+        if let Some((asked, _)) = stats {
+            asked.set(asked.get().saturating_add(1));
+        }
         if let Some(q) = self.queries.borrow().find(hash, same) {
             return q.at;
+        }
+        if let Some((_, new)) = stats {
+            new.set(new.get().saturating_add(1));
         }
         if self.size.get() >= MAX_KEPT {
             return None;
         }
         let args: Box<[Option<Term>]> = resolved.iter().map(|r| r.cloned()).collect();
+        let mut kept_facts = Vec::with_capacity(facts);
+        let mut counts = Vec::with_capacity(keys.len());
+        for &p in keys {
+            let before = kept_facts.len();
+            kept_facts.extend(state.shared_atoms_of(p).cloned());
+            counts.push((kept_facts.len() - before) as u32);
+        }
+        // An atom unequal to itself (a NaN) would never be found again.
+        if !kept_facts.iter().all(|a| a.iter().all(reflexive)) {
+            return None;
+        }
         // (Nothing borrowed while proving: the proof asks the table too.)
         let found = match prove(pred, &args, cx, state) {
             Ok(found) => found,
@@ -202,7 +311,7 @@ impl AxiomTable {
             Err(e) if e.limit().is_some() => return None,
             Err(_) => None,
         };
-        let size = 1 + found.as_ref().map_or(0, |a| a.values.len());
+        let size = 1 + facts + found.as_ref().map_or(0, |a| a.values.len());
         self.size.set(self.size.get() + size);
         let at = found.map(|a| {
             let mut kept = self.kept.borrow_mut();
@@ -213,6 +322,8 @@ impl AxiomTable {
             hash,
             pred,
             args,
+            facts: kept_facts.into(),
+            counts: counts.into(),
             at,
         };
         self.queries
@@ -254,12 +365,26 @@ fn resolve<'a>(args: &'a [Term], b: &'a Bindings) -> Option<Resolved<'a>> {
     Some(out)
 }
 
-/// The hash of a query (consistent with the equality of [`Term`]s).
-fn hash(pred: Sym, args: &[Option<&Term>]) -> u64 {
-    let mut h = FxHasher::default();
-    pred.hash(&mut h);
-    args.hash(&mut h);
-    h.finish()
+/// Whether the atoms of the changed predicates `keys` in `state` are those the query `q` was
+/// asked with, in the same order.
+fn same_facts(q: &Asked, keys: &[Sym], state: &State) -> bool {
+    let mut at = 0;
+    for (&p, &n) in keys.iter().zip(&q.counts) {
+        let n = n as usize;
+        if state.digest_of(p).1 != n {
+            return false;
+        }
+        let kept = &q.facts[at..at + n];
+        let same = state
+            .shared_atoms_of(p)
+            .zip(kept)
+            .all(|(a, k)| Arc::ptr_eq(a, k) || a[..] == k[..]);
+        if !same {
+            return false;
+        }
+        at += n;
+    }
+    true
 }
 
 /// Whether `t == t` (no NaN inside).
