@@ -130,6 +130,12 @@ fn json_names_the_task_and_the_precondition_of_a_dead_end() {
     let disproof = &v["plans"][0]["flaw"]["disproof"];
     assert_eq!(disproof["kind"], "dead_end", "{disproof}");
     assert_eq!(disproof["steps"], 0);
+    // `(!a)` cannot be the plan's first step: a deviation of that kind, and no other field
+    assert_eq!(
+        disproof["tasks"][0]["deviations"],
+        serde_json::json!([{"kind": "not_next"}]),
+        "{disproof}"
+    );
 }
 
 #[test]
@@ -218,7 +224,7 @@ fn a_timed_step_moved_early_names_the_chain_of_steps_it_must_wait_for() {
         .unwrap()
         .iter()
         .flat_map(|t| t["deviations"].as_array().unwrap())
-        .filter(|d| d["refused"]["kind"] == "timing")
+        .filter(|d| d["kind"] == "gives" && d["refused"]["kind"] == "timing")
         .flat_map(|d| d["refused"]["timing"]["overlaps"].as_array().unwrap())
         .collect();
     let battery = overlaps
@@ -246,4 +252,36 @@ fn a_timed_step_moved_early_names_the_chain_of_steps_it_must_wait_for() {
         serde_json::json!({"predicate": "assembled", "key": ["box010"]})
     );
     assert!(wait["until"].as_f64().is_some(), "{wait}");
+}
+
+/// The JSON of one plan per verdict and per flaw (`--format json`), as written: keys in the
+/// documented order, each object with only the fields of its kind.
+#[test]
+fn json_of_each_verdict_and_flaw_kind() {
+    let cases: [(&str, &str, &[&str]); 10] = [
+        ("valid", "(!a)\n(!b)\n", &[]),
+        ("refuted, dead end, not the next step", "(!b)\n(!a)\n", &[]),
+        ("refuted, too long", "(!z)\n", &[]),
+        ("refuted, tasks left", "(!a)\n", &[]),
+        ("refuted, the plan goes on", "(!a)\n(!b)\n(!a)\n", &[]),
+        ("wrong arity", "(!a x)\n(!b)\n", &[]),
+        (
+            "wrong cost",
+            "Plan cost: 5.0\n\n(!a)\n(!b)\n--------------------\n",
+            &[],
+        ),
+        ("not executable", "(!b)\n(!a)\n", &["--replay"]),
+        ("executable", "(!a)\n(!b)\n", &["--replay", "--no-tree"]),
+        ("undecided", "(!a)\n(!b)\n", &["--max-nodes", "1"]),
+    ];
+    let mut out = String::new();
+    for (what, plan, extra) in cases {
+        let mut args = vec!["--format", "json"];
+        args.extend_from_slice(extra);
+        let (code, json) = validate(plan, &args);
+        let at = json.find("\"mode\"").unwrap();
+        let json = format!("{{\"plan_file\":\"plan.txt\",{}", &json[at..]);
+        out.push_str(&format!("{what} (exit {}):\n{json}\n", code.unwrap()));
+    }
+    insta::assert_snapshot!("validate_json_verdicts", out);
 }
