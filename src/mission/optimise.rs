@@ -40,8 +40,8 @@ pub struct PlannerCost<'d> {
 /// facts added.
 struct Clean {
     state: State,
-    /// The answers of the domain's static axioms (those that read no candidate fact), kept
-    /// across its candidates.
+    /// The answers of the domain's static and keyed axioms (those that read no candidate
+    /// fact), kept across its candidates.
     table: AxiomTable,
     /// The changes that the last candidate's search left in its copy's undo log: the next
     /// copy's log is made with room for them and an eighth more, not grown a doubling at a time.
@@ -344,7 +344,8 @@ pub fn optimise(
     let plain = allocation::solve(model, &paper, None, &mut |_| {})?;
     let travel_balance = cost.plan_makespan(model, &plain.candidate);
     let modelled = |c: &Candidate| timing::makespan(model, c).and_then(Result::ok);
-    let start = match timing::earliest_finish(model) {
+    let deadline = allocation::deadline(clock, settings.time_limit);
+    let start = match timing::earliest_finish(model, deadline) {
         Some(greedy)
             if modelled(&greedy)
                 .is_some_and(|g| modelled(&plain.candidate).is_none_or(|p| g < p)) =>
