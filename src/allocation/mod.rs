@@ -206,7 +206,24 @@ pub trait Cost: Send + Sync {
     ) -> Option<f64> {
         self.cost(model, candidate)
     }
+    /// [`Cost::cost_in_order`] given up at `deadline` (the local search's time limit): `Err(Late)`
+    /// when it passed before the value was known. The local search stops at a late answer and
+    /// scores nothing with it: no move is taken, nor a candidate kept, on a value not known. The
+    /// default takes the time it takes (a cost of microseconds, as the timing model's).
+    fn cost_by(
+        &self,
+        model: &Model,
+        candidate: &Candidate,
+        plan_order: &[usize],
+        _deadline: Instant,
+    ) -> Result<Option<f64>, Late> {
+        Ok(self.cost_in_order(model, candidate, plan_order))
+    }
 }
+
+/// A cost function's answer when the deadline it was given passed first ([`Cost::cost_by`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Late;
 
 /// A score: compared by `hard`, then `cost` (when a cost function is given), then `soft`,
 /// then `travel`. With a cost function, ties of its value are broken by the paper's objective.
@@ -269,11 +286,15 @@ pub enum Stop {
     TimeLimitInConstruction,
     /// A fleet of one UAV: no move changes anything.
     NoMoves,
+    /// The time limit passed while the HTN planner planned the result of a search on the
+    /// timing model, before it confirmed the model's makespan (`mission::optimise`): the
+    /// result and its makespan are the timing model's.
+    TimeLimitInPlanner,
 }
 
 impl Stop {
     /// How the CLI says it: "step limit", "unimproved limit", "time limit", "time limit, in
-    /// the construction", "no moves".
+    /// the construction", "no moves", "time limit, in the planner's run of the result".
     pub fn describe(self) -> &'static str {
         match self {
             Stop::StepLimit => "step limit",
@@ -281,6 +302,7 @@ impl Stop {
             Stop::TimeLimit => "time limit",
             Stop::TimeLimitInConstruction => "time limit, in the construction",
             Stop::NoMoves => "no moves",
+            Stop::TimeLimitInPlanner => "time limit, in the planner's run of the result",
         }
     }
 }
@@ -352,7 +374,7 @@ pub fn solve_from(
     if settings.orders && state.order.is_none() {
         state.set_order(model.plan_order(None));
     }
-    let mut eval = search::Evaluator::new(settings, cost, &state);
+    let mut eval = search::Evaluator::new(settings, cost, &state, deadline);
     let start = eval.score(&state);
     let construction_seconds = clock.elapsed().as_secs_f64();
     progress(&AllocationProgress {

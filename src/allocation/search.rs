@@ -2,7 +2,7 @@
 //! evaluator that scores states (with the cost function and its cache, when one is given).
 
 use super::state::State;
-use super::{AllocationProgress, Candidate, Cost, Model, Phase, Score, Settings, Stop};
+use super::{AllocationProgress, Candidate, Cost, Late, Model, Phase, Score, Settings, Stop};
 use rand_pcg::Pcg64;
 use rand_pcg::rand_core::Rng;
 use rayon::prelude::*;
@@ -18,6 +18,9 @@ pub(crate) struct Evaluator<'c> {
     hard: u32,
     cache: HashMap<Candidate, Option<f64>>,
     cache_limit: usize,
+    /// The time limit's deadline, which the cost function is given in the search's rounds
+    /// ([`Cost::cost_by`]); the start is scored whatever the time.
+    deadline: Option<Instant>,
     /// Without a cache, what the cost function is asked, in buffers kept from one state to
     /// the next (the timing model's candidates cost microseconds: copying a state's candidate
     /// into new vectors would be a tenth of that).
@@ -27,8 +30,14 @@ pub(crate) struct Evaluator<'c> {
 }
 
 impl<'c> Evaluator<'c> {
-    pub fn new(settings: &Settings, cost: Option<&'c dyn Cost>, start: &State) -> Evaluator<'c> {
+    pub fn new(
+        settings: &Settings,
+        cost: Option<&'c dyn Cost>,
+        start: &State,
+        deadline: Option<Instant>,
+    ) -> Evaluator<'c> {
         Evaluator {
+            deadline,
             cost,
             balance_weight: settings.balance_weight,
             hard: start.hard(),
@@ -43,23 +52,32 @@ impl<'c> Evaluator<'c> {
         }
     }
 
-    /// The score of a state; with a cost function, its value is looked up or computed.
+    /// The score of a state; with a cost function, its value is looked up or computed,
+    /// whatever the time.
     pub fn score(&mut self, state: &State) -> Score {
+        self.score_by(state, None)
+            .expect("a value is never late without a deadline")
+    }
+
+    /// [`Evaluator::score`], the cost function given up at `deadline`.
+    fn score_by(&mut self, state: &State, deadline: Option<Instant>) -> Result<Score, Late> {
         let mut score = self.base(state);
-        let Some(cost) = self.cost else { return score };
+        let Some(cost) = self.cost else {
+            return Ok(score);
+        };
         if self.cache_limit == 0 {
             let asked = &mut self.asked;
             asked.candidate.assignment.clone_from(&state.assignment);
             asked.candidate.order.clone_from(&state.order);
             asked.plan_order.clear();
             asked.plan_order.extend_from_slice(state.plan_order());
+            score.add_cost(asked.value(cost, state.model, deadline)?);
             self.evaluations += 1;
-            score.add_cost(asked.value(cost, state.model));
-            return score;
+            return Ok(score);
         }
         let mut round = [(score, self.key(state))];
-        self.add_costs(state.model, &mut round);
-        round[0].0
+        self.add_costs(state.model, &mut round, deadline)?;
+        Ok(round[0].0)
     }
 
     /// What the cost function is asked about a state: its candidate, made canonical when the
@@ -91,8 +109,16 @@ impl<'c> Evaluator<'c> {
     /// Draws `batch` moves from the state (one without a cost function) into `round` and
     /// scores each on a copy of its effect (applied, scored, undone); the cost function's new
     /// candidates are evaluated together on rayon's threads. `None` for a draw that found no
-    /// move. The moves go into `round` in reverse draw order (the next move last).
-    fn round(&mut self, rng: &mut Pcg64, state: &mut State, batch: usize, round: &mut Round) {
+    /// move. The moves go into `round` in reverse draw order (the next move last). `Late`
+    /// when the cost function's deadline passed before a value was known (the round is then
+    /// unusable).
+    fn round(
+        &mut self,
+        rng: &mut Pcg64,
+        state: &mut State,
+        batch: usize,
+        round: &mut Round,
+    ) -> Result<(), Late> {
         let batch = if self.cost.is_some() { batch } else { 1 };
         round.clear();
         // With a batch: the scores without the cost, and what the cost function is asked.
@@ -104,31 +130,40 @@ impl<'c> Evaluator<'c> {
             };
             apply(state, mv);
             let score = match batch {
-                1 => self.score(state),
+                1 => self.score_by(state, self.deadline),
                 _ => {
                     let base = self.base(state);
                     scored.push((base, self.key(state)));
-                    base
+                    Ok(base)
                 }
             };
             undo(state, mv);
-            round.push(Some((mv, score)));
+            round.push(Some((mv, score?)));
         }
         if batch > 1 {
-            self.add_costs(state.model, &mut scored);
+            self.add_costs(state.model, &mut scored, self.deadline)?;
             let mut scores = scored.into_iter().map(|(score, _)| score);
             for (_, score) in round.iter_mut().flatten() {
                 *score = scores.next().expect("a score per move");
             }
         }
         round.reverse();
+        Ok(())
     }
 
     /// Completes scores with the cost function's values: from the cache, else computed (each
     /// distinct candidate once, in parallel) and remembered while the cache has room. With a
-    /// `cache_limit` of 0 every candidate is computed, with no lookup.
-    fn add_costs(&mut self, model: &Model, scored: &mut [(Score, Option<Asked>)]) {
-        let Some(cost) = self.cost else { return };
+    /// `cache_limit` of 0 every candidate is computed, with no lookup. `Late` (and nothing
+    /// remembered) when a value was not known by `deadline`.
+    fn add_costs(
+        &mut self,
+        model: &Model,
+        scored: &mut [(Score, Option<Asked>)],
+        deadline: Option<Instant>,
+    ) -> Result<(), Late> {
+        let Some(cost) = self.cost else {
+            return Ok(());
+        };
         let asked = scored.iter_mut().map(|(score, k)| {
             let k = k.take();
             (
@@ -155,7 +190,11 @@ impl<'c> Evaluator<'c> {
                 },
             }
         }
-        let computed: Vec<Option<f64>> = todo.par_iter().map(|a| a.value(cost, model)).collect();
+        let computed: Vec<Result<Option<f64>, Late>> = todo
+            .par_iter()
+            .map(|a| a.value(cost, model, deadline))
+            .collect();
+        let computed = computed.into_iter().collect::<Result<Vec<_>, Late>>()?;
         self.evaluations += todo.len() as u64;
         for (score, value) in found {
             score.add_cost(value.unwrap_or_else(|at| computed[at]));
@@ -166,6 +205,7 @@ impl<'c> Evaluator<'c> {
             }
             self.cache.insert(a.candidate, value);
         }
+        Ok(())
     }
 }
 
@@ -177,8 +217,16 @@ struct Asked {
 }
 
 impl Asked {
-    fn value(&self, cost: &dyn Cost, model: &Model) -> Option<f64> {
-        cost.cost_in_order(model, &self.candidate, &self.plan_order)
+    fn value(
+        &self,
+        cost: &dyn Cost,
+        model: &Model,
+        deadline: Option<Instant>,
+    ) -> Result<Option<f64>, Late> {
+        match deadline {
+            Some(d) => cost.cost_by(model, &self.candidate, &self.plan_order, d),
+            None => Ok(cost.cost_in_order(model, &self.candidate, &self.plan_order)),
+        }
     }
 }
 
@@ -220,8 +268,11 @@ const DRAWS: usize = 64;
 /// Random moves a restart makes from the best candidate.
 const KICK: usize = 3;
 
-/// Steps between two progress reports (and two looks at the clock).
+/// Steps between two progress reports.
 const REPORT_EVERY: u64 = 1024;
+/// Steps between two looks at the clock: a step of a large mission's timing model takes about
+/// a millisecond (3,000 parts), and 1,024 of them overran a one-second limit by 0.7 s.
+const CLOCK_EVERY: u64 = 16;
 
 /// Runs Late Acceptance from `state` (scored `start`); returns the best candidate seen, its
 /// score, the counters and what stopped the search.
@@ -232,7 +283,8 @@ const REPORT_EVERY: u64 = 1024;
 /// score. With a cost function the moves are drawn and scored `batch` at a time (in
 /// parallel); a move accepted ends its round, and the round's later moves are dropped unused,
 /// so that the search is the same on any number of threads. The search stops at the step limit, after `unimproved_limit` steps without a new
-/// best, or at the time limit.
+/// best, or at the time limit: read every [`CLOCK_EVERY`] steps, and given to the cost
+/// function, whose late answer ([`Late`]) ends the search at once (its round unused).
 pub(crate) fn late_acceptance(
     mut state: State,
     start: Score,
@@ -267,10 +319,12 @@ pub(crate) fn late_acceptance(
         if unimproved >= settings.unimproved_limit {
             break Stop::UnimprovedLimit;
         }
+        if c.steps.is_multiple_of(CLOCK_EVERY)
+            && clock.elapsed().as_secs_f64() >= settings.time_limit
+        {
+            break Stop::TimeLimit;
+        }
         if c.steps.is_multiple_of(REPORT_EVERY) {
-            if clock.elapsed().as_secs_f64() >= settings.time_limit {
-                break Stop::TimeLimit;
-            }
             progress(&report(&c, &best.1, &current));
         }
         let slot = (c.steps % settings.history as u64) as usize;
@@ -283,14 +337,22 @@ pub(crate) fn late_acceptance(
                     apply(&mut state, mv);
                 }
             }
-            current = eval.score(&state);
+            let Ok(score) = eval.score_by(&state, eval.deadline) else {
+                break Stop::TimeLimit;
+            };
+            current = score;
             history.fill(current);
             round.clear();
             c.restarts += 1;
             idle = 0;
         }
-        if round.is_empty() {
-            eval.round(&mut rng, &mut state, settings.batch, &mut round);
+        if round.is_empty()
+            && eval
+                .round(&mut rng, &mut state, settings.batch, &mut round)
+                .is_err()
+        {
+            // The time limit passed inside the cost function: nothing of this round is known.
+            break Stop::TimeLimit;
         }
         if let Some((mv, score)) = round.pop().expect("a round has a move")
             && (score.le(&history[slot]) || score.le(&current))

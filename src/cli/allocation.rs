@@ -190,9 +190,7 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
         }
         Some(cost) => {
             let o = optimise::optimise(cost, &model, &settings, &mut report)?;
-            let tb = o
-                .travel_balance
-                .map_or("no plan".to_string(), |t| format!("{t:.1} s"));
+            let tb = o.travel_balance;
             let bound = allocation::bounds::lower_bound(&model);
             found = match (o.makespan, bound) {
                 (Some(m), Some(b)) => format!(

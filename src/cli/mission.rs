@@ -306,7 +306,6 @@ fn summary(m: &Mission, out: &Path, written: &[PathBuf]) -> String {
         compared.push(by.describe().to_string());
     }
     if let Some(tb) = m.travel_balance {
-        let tb = tb.map_or("no plan".to_string(), |t| format!("{t:.1} s"));
         compared.push(format!("travel + balance's allocation {tb}"));
     }
     if let Some(l4) = m.listing4 {

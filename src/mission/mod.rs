@@ -161,9 +161,9 @@ pub struct Mission {
     /// The makespan lower bound of the mission (`None` without the scene's durations); the
     /// gap is [`Bound::gap`] of the schedule's makespan.
     pub bound: Option<Bound>,
-    /// With [`Allocator::Optimise`]: the makespan of the plan for the allocation the paper's
-    /// objective (travel + balance) finds with the same settings (`None`: it has no plan).
-    pub travel_balance: Option<Option<f64>>,
+    /// With [`Allocator::Optimise`] or [`Allocator::Exact`]: what the planner made of the
+    /// allocation the paper's objective (travel + balance) finds with the same settings.
+    pub travel_balance: Option<optimise::PlannedMakespan>,
     /// With [`Allocator::Optimise`]: which makespan its search minimised.
     pub scored_by: Option<optimise::ScoredBy>,
     /// The makespan of Listing 4's allocation (the paper's) on this scene and fleet, when its
@@ -371,7 +371,7 @@ impl Clock {
 struct Allocated {
     allocation: Allocation,
     assigned: Vec<problem::Assignment>,
-    travel_balance: Option<Option<f64>>,
+    travel_balance: Option<optimise::PlannedMakespan>,
     scored_by: Option<optimise::ScoredBy>,
 }
 
@@ -407,7 +407,7 @@ fn allocate(
             let start = Settings::default();
             let done =
                 allocation::exact::allocate(model, exact, &start, Some(&cost), &mut progress)?;
-            let travel_balance = cost.plan_makespan(model, &done.start.candidate);
+            let travel_balance = cost.plan_by(model, &done.start.candidate, None);
             Ok(Allocated {
                 assigned: optimise::assignment(model, &done.solved.candidate),
                 allocation: done.solved.allocation,

@@ -12,13 +12,14 @@
 
 use super::{Limits, MissionDomain, MissionError, problem};
 use crate::allocation::timing::{self, TimingCost};
-use crate::allocation::{self, Candidate, Model};
+use crate::allocation::{self, Candidate, Cost, Late, Model, Stop};
 use crate::assembly::AssemblyPlan;
-use crate::htn::{AxiomTable, Names, Plan, Planner, Problem, State, Sym, Term};
+use crate::htn::{AxiomTable, Limit, Names, Plan, Planner, Problem, State, Sym, Term};
 use crate::scene::Scene;
 use crate::syntax::{Source, print};
 use std::ops::ControlFlow;
 use std::sync::Mutex;
+use std::time::Instant;
 
 /// The name of the planner-in-the-loop objective in allocation.json.
 pub use crate::allocation::timing::MAKESPAN;
@@ -92,9 +93,45 @@ impl<'d> PlannerCost<'d> {
         self.plan(model, candidate).map(|plan| plan_makespan(&plan))
     }
 
+    /// Plans one candidate, stopping at `deadline` too (an allocation's time limit; `None`:
+    /// only the limits'): its makespan, or why there is none.
+    pub fn plan_by(
+        &self,
+        model: &Model,
+        candidate: &Candidate,
+        deadline: Option<Instant>,
+    ) -> PlannedMakespan {
+        match self.search(model, candidate, deadline) {
+            (Some(plan), _) => PlannedMakespan::Makespan(plan_makespan(&plan)),
+            (None, None) => PlannedMakespan::NoPlan,
+            (None, Some(Limit::Time)) if deadline.is_some_and(|d| Instant::now() >= d) => {
+                PlannedMakespan::OutOfTime
+            }
+            (None, Some(limit)) => PlannedMakespan::Stopped(limit),
+        }
+    }
+
     /// Plans one candidate: the first plan of the problem with the candidate's facts, `None`
     /// without one within the limits. Its symbols are named by [`PlannerCost::names`].
     pub fn plan(&self, model: &Model, candidate: &Candidate) -> Option<Plan> {
+        self.search(model, candidate, None).0
+    }
+
+    /// The first plan of the candidate's problem, if any, and the limit that stopped the
+    /// search, if one did (a search that fails on the domain's own error has neither).
+    fn search(
+        &self,
+        model: &Model,
+        candidate: &Candidate,
+        deadline: Option<Instant>,
+    ) -> (Option<Plan>, Option<Limit>) {
+        let time = match deadline {
+            Some(d) => self
+                .limits
+                .time
+                .min(d.saturating_duration_since(Instant::now())),
+            None => self.limits.time,
+        };
         let taken = self.pool.lock().ok().and_then(|mut p| p.pop());
         let mut clean = taken.unwrap_or_else(|| self.clean());
         // A copy to plan on (cheaper than undoing the search's changes to the base).
@@ -103,7 +140,7 @@ impl<'d> PlannerCost<'d> {
         self.facts.add(&mut state, model, candidate);
         let mut planner = Planner::new(self.domain.timed());
         planner
-            .time_limit(self.limits.time)
+            .time_limit(time)
             .max_nodes(self.limits.nodes)
             .axiom_table(&clean.table);
         let mut first = None;
@@ -115,7 +152,10 @@ impl<'d> PlannerCost<'d> {
         if let Ok(mut pool) = self.pool.lock() {
             pool.push(clean);
         }
-        searched.ok().and(first)
+        match searched {
+            Ok(solution) => (first, solution.limit),
+            Err(_) => (None, None),
+        }
     }
 
     /// The names of the symbols of [`PlannerCost::plan`]'s plans.
@@ -146,6 +186,44 @@ impl<'d> PlannerCost<'d> {
             state,
             table: AxiomTable::new(self.domain.timed(), &varying),
             changes: 0,
+        }
+    }
+}
+
+/// What the planner made of a candidate ([`PlannerCost::plan_by`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PlannedMakespan {
+    /// The makespan of its first plan.
+    Makespan(f64),
+    /// The search ended without a plan.
+    NoPlan,
+    /// The deadline it was given passed first: not planned (nothing is known of its plans).
+    OutOfTime,
+    /// One of the planner's own limits ([`Limits`]) stopped the search first.
+    Stopped(Limit),
+}
+
+impl PlannedMakespan {
+    /// The makespan, `None` without a plan (for whatever reason).
+    pub fn makespan(self) -> Option<f64> {
+        match self {
+            PlannedMakespan::Makespan(m) => Some(m),
+            _ => None,
+        }
+    }
+}
+
+impl std::fmt::Display for PlannedMakespan {
+    /// How the summaries say it: `181.4 s`, `no plan`, `not planned (the time limit stopped
+    /// the planner)`, `not planned (stopped by the node limit)`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            PlannedMakespan::Makespan(m) => write!(f, "{m:.1} s"),
+            PlannedMakespan::NoPlan => f.write_str("no plan"),
+            PlannedMakespan::OutOfTime => {
+                f.write_str("not planned (the time limit stopped the planner)")
+            }
+            PlannedMakespan::Stopped(limit) => write!(f, "not planned (stopped by {limit})"),
         }
     }
 }
@@ -249,7 +327,7 @@ impl CandidateFacts {
     }
 }
 
-impl allocation::Cost for PlannerCost<'_> {
+impl Cost for PlannerCost<'_> {
     fn name(&self) -> &str {
         MAKESPAN
     }
@@ -257,18 +335,71 @@ impl allocation::Cost for PlannerCost<'_> {
     fn cost(&self, model: &Model, candidate: &Candidate) -> Option<f64> {
         self.plan_makespan(model, candidate)
     }
+
+    /// The planner stops at the deadline too: a candidate it cut is late, not without a plan.
+    fn cost_by(
+        &self,
+        model: &Model,
+        candidate: &Candidate,
+        _plan_order: &[usize],
+        deadline: Instant,
+    ) -> Result<Option<f64>, Late> {
+        match self.plan_by(model, candidate, Some(deadline)) {
+            PlannedMakespan::OutOfTime => Err(Late),
+            planned => Ok(planned.makespan()),
+        }
+    }
+}
+
+/// The planner in the loop from a start whose plan is known ([`optimise`] has just planned it):
+/// the search's scoring of its start takes that value, not a second plan (seconds for a large
+/// mission, and past the time limit its search has).
+struct FromPlanned<'a, 'd> {
+    cost: &'a PlannerCost<'d>,
+    start: &'a Candidate,
+    planned: Option<f64>,
+}
+
+impl Cost for FromPlanned<'_, '_> {
+    fn name(&self) -> &str {
+        self.cost.name()
+    }
+
+    fn cost(&self, model: &Model, candidate: &Candidate) -> Option<f64> {
+        match candidate == self.start {
+            true => self.planned,
+            false => self.cost.cost(model, candidate),
+        }
+    }
+
+    fn cost_by(
+        &self,
+        model: &Model,
+        candidate: &Candidate,
+        plan_order: &[usize],
+        deadline: Instant,
+    ) -> Result<Option<f64>, Late> {
+        match candidate == self.start {
+            true => Ok(self.planned),
+            false => self.cost.cost_by(model, candidate, plan_order, deadline),
+        }
+    }
 }
 
 /// The planner-in-the-loop allocation of a mission, with what the report compares it to.
 pub struct Optimised {
+    /// The result; its `construction_seconds` are the wall time of its start (the paper's
+    /// objective and the list schedule), its `search_seconds` the rest (the timing model's
+    /// runs and the planner's).
     pub solved: allocation::Solved,
-    /// The makespan of the allocation the paper's objective (travel + balance) finds with the
-    /// same settings, planned (`None`: no plan for it).
-    pub travel_balance: Option<f64>,
-    /// The makespan of the optimised allocation's plan.
+    /// What the planner made of the allocation the paper's objective (travel + balance) finds
+    /// with the same settings.
+    pub travel_balance: PlannedMakespan,
+    /// The makespan of the optimised allocation: its plan's, or the timing model's when the
+    /// time limit stopped the planner first ([`ScoredBy::Unconfirmed`]); `None`: no plan.
     pub makespan: Option<f64>,
-    /// How the result was scored: by the timing model, which the planner confirmed on it, or
-    /// by the planner in the loop, after it disagreed with the model.
+    /// How the result was scored: by the timing model, which the planner confirmed on it (or
+    /// had no time to), or by the planner in the loop, after it disagreed with the model.
     pub scored_by: ScoredBy,
 }
 
@@ -277,6 +408,9 @@ pub struct Optimised {
 pub enum ScoredBy {
     /// [`timing::TimingCost`]: the planner's makespan of the result is the model's.
     TimingModel,
+    /// [`timing::TimingCost`], and the time limit passed while the planner planned the result
+    /// ([`allocation::Stop::TimeLimitInPlanner`]): its makespan is the model's, unconfirmed.
+    Unconfirmed,
     /// The model's result planned to another makespan (a domain that is not the model's), so
     /// the search went on from it with the planner's makespan as the cost ([`PlannerCost`]).
     Planner,
@@ -287,6 +421,9 @@ impl ScoredBy {
     pub fn describe(self) -> &'static str {
         match self {
             ScoredBy::TimingModel => "searched on the timing model, confirmed by the planner",
+            ScoredBy::Unconfirmed => {
+                "searched on the timing model, not confirmed: the time limit stopped the planner"
+            }
             ScoredBy::Planner => {
                 "the planner disagreed with the timing model: searched with the planner in the loop"
             }
@@ -320,31 +457,39 @@ pub fn settings() -> allocation::Settings {
 /// Runs the paper's objective (travel + balance, its default settings with the seed and
 /// balance weight of `settings`), then [`RUNS`] Late Acceptance runs with the makespan of the
 /// timing model ([`TimingCost`]) as the cost, with `settings`, from the better of its result
-/// and the timing model's list schedule ([`timing::earliest_finish`]); then plans the
-/// best candidate. When the planner's makespan is the model's, that is the result; otherwise (a
+/// and the timing model's list schedule ([`timing::earliest_finish`]); then plans the best
+/// candidate. When the planner's makespan is the model's, that is the result; otherwise (a
 /// domain the model does not describe) the search goes on from it with the planner in the
 /// loop (batches on rayon's threads, its cache, restarts). The makespan is never worse than
-/// the paper objective's. `settings.time_limit` holds for all of it: each stage has what is
-/// left (the planner's runs of the candidates, milliseconds each, are not cut).
+/// the paper objective's. Last, it plans the paper objective's allocation, for comparison.
+///
+/// `settings.time_limit` holds for all of it, the planner's runs included (a plan of a large
+/// mission takes seconds): the paper's objective has up to a quarter of it, the timing model's
+/// runs until three quarters have passed, the planner what is left. A plan that the limit
+/// cuts counts for nothing: the result's leaves the timing model's result unconfirmed
+/// ([`ScoredBy::Unconfirmed`]), the planner in the loop stops at a candidate it cut and keeps
+/// its best, and the paper objective's allocation is [`PlannedMakespan::OutOfTime`]. Past the
+/// limit, each stage stops within milliseconds (a plan that finds the limit passed still
+/// copies the problem's state). A limit of 0 asks for each stage's first result, planned
+/// whatever the time.
 pub fn optimise(
     cost: &PlannerCost,
     model: &Model,
     settings: &allocation::Settings,
     progress: &mut dyn FnMut(&allocation::AllocationProgress),
 ) -> Result<Optimised, MissionError> {
-    let clock = std::time::Instant::now();
-    let left = || (settings.time_limit - clock.elapsed().as_secs_f64()).max(0.0);
+    let clock = Instant::now();
+    let left = |share: f64| (share * settings.time_limit - clock.elapsed().as_secs_f64()).max(0.0);
+    let deadline = allocation::deadline(clock, settings.time_limit);
     let defaults = allocation::Settings::default();
     let paper = allocation::Settings {
         seed: settings.seed,
         balance_weight: settings.balance_weight,
-        time_limit: defaults.time_limit.min(settings.time_limit),
+        time_limit: defaults.time_limit.min(settings.time_limit / 4.0),
         ..defaults.clone()
     };
     let plain = allocation::solve(model, &paper, None, &mut |_| {})?;
-    let travel_balance = cost.plan_makespan(model, &plain.candidate);
     let modelled = |c: &Candidate| timing::makespan(model, c).and_then(Result::ok);
-    let deadline = allocation::deadline(clock, settings.time_limit);
     let start = match timing::earliest_finish(model, deadline) {
         Some(greedy)
             if modelled(&greedy)
@@ -354,50 +499,59 @@ pub fn optimise(
         }
         _ => plain.candidate.clone(),
     };
-    let start = Some(&start);
-    let timing = Some(&TimingCost as &dyn allocation::Cost);
+    let started = clock.elapsed().as_secs_f64();
+    let timing = Some(&TimingCost as &dyn Cost);
     let runs = allocation::Settings {
-        time_limit: left(),
+        time_limit: left(0.75),
         ..settings.clone()
     };
-    let modelled = allocation::solve_runs(model, &runs, RUNS, start, timing, progress)?;
-    let modelled = limit_as_given(modelled, settings.time_limit);
-    let planned = cost.plan_makespan(model, &modelled.candidate);
-    if let Some(m) = modelled.allocation.score.cost
-        && timing::agrees(m, planned)
-    {
-        return Ok(Optimised {
-            solved: modelled,
-            travel_balance,
-            makespan: planned,
-            scored_by: ScoredBy::TimingModel,
-        });
+    let mut modelled = allocation::solve_runs(model, &runs, RUNS, Some(&start), timing, progress)?;
+    let planned = cost.plan_by(model, &modelled.candidate, deadline);
+    let by_model = modelled.allocation.score.cost;
+    let paper_planned = (modelled.candidate == plain.candidate).then_some(planned);
+    let (mut solved, makespan, scored_by) = match by_model {
+        _ if planned == PlannedMakespan::OutOfTime => {
+            if let Some(search) = &mut modelled.allocation.search {
+                search.stopped_by = Stop::TimeLimitInPlanner;
+            }
+            (modelled, by_model, ScoredBy::Unconfirmed)
+        }
+        Some(m) if timing::agrees(m, planned.makespan()) => {
+            (modelled, planned.makespan(), ScoredBy::TimingModel)
+        }
+        _ => {
+            let in_the_loop = allocation::Settings {
+                batch: defaults.batch,
+                cache_limit: defaults.cache_limit,
+                history: defaults.history,
+                restart: RESTART,
+                time_limit: left(1.0),
+                ..settings.clone()
+            };
+            let from = FromPlanned {
+                cost,
+                start: &modelled.candidate,
+                planned: planned.makespan(),
+            };
+            let start = Some(&modelled.candidate);
+            let solved = allocation::solve_from(model, &in_the_loop, start, Some(&from), progress)?;
+            let makespan = solved.allocation.score.cost;
+            (solved, makespan, ScoredBy::Planner)
+        }
+    };
+    let travel_balance =
+        paper_planned.unwrap_or_else(|| cost.plan_by(model, &plain.candidate, deadline));
+    // The caller's limit, not what was left of it when a stage began: allocation.json is the
+    // same for the same seed.
+    if let Some(search) = &mut solved.allocation.search {
+        search.settings.time_limit = settings.time_limit;
     }
-    let in_the_loop = allocation::Settings {
-        batch: defaults.batch,
-        cache_limit: defaults.cache_limit,
-        history: defaults.history,
-        restart: RESTART,
-        time_limit: left(),
-        ..settings.clone()
-    };
-    let start = Some(&modelled.candidate);
-    let solved = allocation::solve_from(model, &in_the_loop, start, Some(cost), progress)?;
-    let solved = limit_as_given(solved, settings.time_limit);
-    let makespan = solved.allocation.score.cost;
+    solved.construction_seconds = started;
+    solved.search_seconds = clock.elapsed().as_secs_f64() - started;
     Ok(Optimised {
         solved,
         travel_balance,
         makespan,
-        scored_by: ScoredBy::Planner,
+        scored_by,
     })
-}
-
-/// `solved` with the time limit the caller gave recorded in its search settings (the stages
-/// ran with what was left of it): allocation.json is the same for the same seed.
-fn limit_as_given(mut solved: allocation::Solved, time_limit: f64) -> allocation::Solved {
-    if let Some(search) = &mut solved.allocation.search {
-        search.settings.time_limit = time_limit;
-    }
-    solved
 }

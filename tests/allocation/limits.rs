@@ -1,9 +1,11 @@
 //! The time limit before the local search: First Fit Decreasing and the makespan objective's
-//! first mission read the clock (with 1,000 UAVs they overran a 0.5 s limit by seconds).
+//! first mission read the clock (with 1,000 UAVs they overran a 0.5 s limit by seconds); and
+//! inside it, a cost function that answers late.
 
 use super::generated;
-use aerie::allocation::{self, Model, Settings, Stop, timing};
+use aerie::allocation::{self, Candidate, Cost, Late, Model, Settings, Stop, timing};
 use aerie::{assembly, scene};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 fn travel_balance(time_limit: f64) -> Settings {
@@ -67,4 +69,75 @@ fn the_makespan_objectives_first_mission_stops_at_its_deadline() {
     assert!(timing::earliest_finish(&model, Some(Instant::now())).is_none());
     let greedy = timing::earliest_finish(&model, None).expect("a first mission");
     assert!(timing::makespan(&model, &greedy).unwrap().is_ok());
+}
+
+/// A cost that answers its first `known` questions (the candidate's travel) and then only late,
+/// as the planner past its deadline ([`Cost::cost_by`]).
+struct LateAfter {
+    known: usize,
+    asked: AtomicUsize,
+}
+
+impl Cost for LateAfter {
+    fn name(&self) -> &str {
+        "late after"
+    }
+
+    fn cost(&self, model: &Model, candidate: &Candidate) -> Option<f64> {
+        Some(allocation::evaluate(model, candidate, 10.0, None).travel)
+    }
+
+    fn cost_by(
+        &self,
+        model: &Model,
+        candidate: &Candidate,
+        _plan_order: &[usize],
+        _deadline: Instant,
+    ) -> Result<Option<f64>, Late> {
+        match self.asked.fetch_add(1, Ordering::Relaxed) < self.known {
+            true => Ok(self.cost(model, candidate)),
+            false => Err(Late),
+        }
+    }
+}
+
+#[test]
+fn a_cost_that_answers_late_ends_the_search_and_nothing_is_scored_with_it() {
+    // The search stops at the first late answer and keeps its best: the same allocation and
+    // score as a search of the same seed stopped by a step limit just before that round (no
+    // move taken, nor a candidate kept, on a value not known).
+    let (s, plan) = generated(3, 30, 6);
+    let model = Model::new(&s, &plan).unwrap();
+    for batch in [1, 8] {
+        let settings = Settings {
+            batch,
+            time_limit: 1e9,
+            ..Settings::default()
+        };
+        let late = LateAfter {
+            known: 60,
+            asked: AtomicUsize::new(0),
+        };
+        let cut = allocation::solve(&model, &settings, Some(&late), &mut |_| {}).unwrap();
+        let search = cut.allocation.search.as_ref().unwrap();
+        assert_eq!(search.stopped_by, Stop::TimeLimit, "batch {batch}");
+        // The start's (scored whatever the time, with `Cost::cost`) and the 60 known.
+        assert!(search.evaluations <= 61, "batch {batch}: {search:?}");
+        let steps = Settings {
+            step_limit: search.steps,
+            ..settings.clone()
+        };
+        let known = LateAfter {
+            known: usize::MAX,
+            asked: AtomicUsize::new(0),
+        };
+        let stopped = allocation::solve(&model, &steps, Some(&known), &mut |_| {}).unwrap();
+        assert_eq!(cut.candidate, stopped.candidate, "batch {batch}");
+        assert_eq!(
+            cut.allocation.score, stopped.allocation.score,
+            "batch {batch}"
+        );
+        let travel = allocation::evaluate(&model, &cut.candidate, 10.0, None).travel;
+        assert_eq!(cut.allocation.score.cost, Some(travel), "batch {batch}");
+    }
 }

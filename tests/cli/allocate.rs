@@ -230,6 +230,65 @@ fn generated_scene(dir: &std::path::Path, parts: usize, uavs: usize) -> std::pat
 }
 
 #[test]
+fn the_makespan_objectives_planner_runs_stop_at_the_time_limit() {
+    // A plan of this 3,000-part mission takes seconds, and the planner's runs (of the search's
+    // result and of the travel + balance allocation) ignored the time limit: `--time-limit
+    // 0.2` spent 6 s in the allocation. The planner now stops at the limit too; the result is
+    // the timing model's, unconfirmed, and the summary and allocation.json say where the limit
+    // stopped it. (Not a speed test: the bound is ten times the limit, the margin for a loaded
+    // machine; the allocation's seconds are the summary's, setting up the 3,000 parts not
+    // counted.)
+    let dir = tempfile::tempdir().unwrap();
+    let scene = generated_scene(dir.path(), 3000, 1000);
+    let out = dir.path().join("allocation.json");
+    let said = aerie()
+        .args(["allocate", "--no-progress", "--time-limit", "0.2"])
+        .arg(&scene)
+        .arg("-o")
+        .arg(&out)
+        .env("RAYON_NUM_THREADS", "1")
+        .assert()
+        .success()
+        .get_output()
+        .stderr
+        .clone();
+    let said = String::from_utf8(said).unwrap();
+    let seconds: f64 = said
+        .split("stopped by time limit, in the planner's run of the result; ")
+        .nth(1)
+        .and_then(|rest| rest.split(' ').next())
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| panic!("no planner's stop in {said}"));
+    assert!(
+        seconds < 2.0,
+        "allocated in {seconds} s for a limit of 0.2 s: {said}"
+    );
+    assert!(
+        said.contains(
+            "searched on the timing model, not confirmed: the time limit stopped the planner"
+        ),
+        "{said}"
+    );
+    assert!(
+        said.contains(
+            "travel + balance's allocation: not planned (the time limit stopped the planner)"
+        ),
+        "{said}"
+    );
+    let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
+    assert_eq!(
+        json["search"]["stopped_by"], "time_limit_in_planner",
+        "{json}"
+    );
+    assert_eq!(json["search"]["settings"]["time_limit"], 0.2, "{json}");
+    assert_eq!(json["score"]["hard"], 0, "{json}");
+    assert!(
+        json["score"]["cost"].as_f64().is_some_and(|m| m > 0.0),
+        "{json}"
+    );
+}
+
+#[test]
 fn allocate_exact_keeps_its_start_and_its_search_within_one_time_limit() {
     // The exact mode's travel + balance start ran outside `--time-limit`, and its branch and
     // bound read the clock every 1024 nodes: a node of this 120-part, 12-UAV stack bounds

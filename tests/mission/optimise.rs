@@ -198,7 +198,7 @@ fn the_makespan_objective_reaches_arcas11s_proven_optimum_and_beats_the_papers()
         assert_eq!(m.allocation.objective.name, "makespan");
         assert!(m.allocation.order.is_some());
         super::checked(&m);
-        let travel_balance = m.travel_balance.unwrap().unwrap();
+        let travel_balance = m.travel_balance.unwrap().makespan().unwrap();
         assert!(
             makespan < travel_balance,
             "seed {seed}: {makespan} > {travel_balance}"
@@ -241,7 +241,7 @@ fn when_the_planner_disagrees_with_the_timing_model_the_planner_scores_the_searc
     assert_eq!(m.allocation.score.cost, Some(makespan));
     let search = m.allocation.search.as_ref().unwrap();
     assert!(search.evaluations > 0 && search.runs == 1, "{search:?}");
-    assert!(makespan <= m.travel_balance.unwrap().unwrap());
+    assert!(makespan <= m.travel_balance.unwrap().makespan().unwrap());
 }
 
 /// The planner-in-the-loop cost plans each candidate on an initial state built once per thread
