@@ -1,13 +1,18 @@
 //! Contact, support and blocking analysis with parry3d, without simulation.
 //!
 //! - Two parts are in contact when they are closer than the contact tolerance.
+//! - A part *pushes into* another along a direction when, moved that way, it touches the other
+//!   and, moved on from there, overlaps it deeper and deeper (a positive-measure overlap that
+//!   grows with the motion). A part sliding along a face parallel to the motion never does:
+//!   neither does one touching the other only along an edge, as two bricks of rows that touch
+//!   do diagonally (a contact of zero measure, whose normal is any in between the two faces').
 //! - A part *rests on* another when their contact normal points against gravity within 45°
-//!   (a contact beside it does not carry it); it rests on the ground when its lowest point is
-//!   within the tolerance of the ground.
+//!   (a contact beside it does not carry it) and it pushes into it going down (it lies over
+//!   it, not beside it); it rests on the ground when its lowest point is within the tolerance
+//!   of the ground.
 //! - A part is *blocked* by another along a removal direction (straight up by default;
-//!   sideways along x or y if the scene allows) when shape-casting it that way hits that part
-//!   before it clears the structure. A contact it slides along (normal across the motion) does
-//!   not block; one it would push into does. Sideways, the parts resting on it block too.
+//!   sideways along x or y if the scene allows) when it pushes into that part on its way out,
+//!   before it clears the structure. Sideways, the parts resting on it block too.
 
 use super::checker::memory_check;
 use super::error::{AssemblyError, AssemblyLimit, AssemblyPhase};
@@ -18,11 +23,14 @@ use parry3d::bounding_volume::{Aabb, BoundingVolume};
 use parry3d::math::{Pose, Vector};
 use parry3d::partitioning::{Bvh, BvhBuildStrategy};
 use parry3d::query::{self, ShapeCastOptions};
+use parry3d::shape::Shape;
 use std::time::Instant;
 
 /// Contacts whose normal is within 45° of the vertical carry weight.
 const SUPPORT_COS: f32 = std::f32::consts::FRAC_1_SQRT_2;
-/// A contact at the start of a cast blocks only if the motion pushes into it this much.
+/// A part pushes into another when, moved on by the contact tolerance from where they first
+/// touch, their overlap deepens by more than this fraction of the tolerance: the cosine of
+/// the angle between a face's normal and the motion (84°) beyond which it slides along it.
 const PUSH_COS: f32 = 0.1;
 /// The relations are found part by part, each against the parts near it; the limits are
 /// checked every this many parts.
@@ -126,9 +134,12 @@ impl Relations {
                 let vertical = contact_normal(&a.pose, a, b, tol)
                     .unwrap_or(c.normal1)
                     .dot(up);
-                if vertical <= -SUPPORT_COS {
+                // On top within the tolerance: going down, the upper part meets the lower
+                // one within twice the tolerance (a gap up to 45° off the vertical).
+                let down = -up;
+                if vertical <= -SUPPORT_COS && pushes_into(a, b, down, 2.0 * tol, tol) {
                     r.rests_on[i].push(j);
-                } else if vertical >= SUPPORT_COS {
+                } else if vertical >= SUPPORT_COS && pushes_into(b, a, down, 2.0 * tol, tol) {
                     r.rests_on[j].push(i);
                 }
             }
@@ -197,8 +208,8 @@ fn neighbours(
     near
 }
 
-/// The parts hit by part `i` moving along `dir` until it clears the box `lo..hi` of the whole
-/// structure (the parts whose boxes `bvh` finds in its swept box).
+/// The parts part `i` pushes into moving along `dir` until it clears the box `lo..hi` of the
+/// whole structure (among the parts whose boxes `bvh` finds in its swept box).
 fn blockers(
     structure: &Structure,
     bvh: &Bvh,
@@ -221,38 +232,52 @@ fn blockers(
     let mut swept = a.aabb;
     swept.mins = swept.mins.min(a.aabb.mins + dir * travel);
     swept.maxs = swept.maxs.max(a.aabb.maxs + dir * travel);
+    neighbours(structure, bvh, &swept, |j| j != i)
+        .into_iter()
+        .filter(|&j| pushes_into(a, &structure.bodies[j], dir, travel, tol))
+        .collect()
+}
+
+/// Whether part `a` moving along `dir` (a unit vector) by at most `travel` pushes into part
+/// `b`: some convex piece of `a` touches one of `b` on the way (or does already), and moved on
+/// by `tol` from there, overlaps it deeper by more than [`PUSH_COS`] times `tol`. Each pair of
+/// pieces on its own: a compound's first touch may be a slide, and another piece's the push.
+/// An overlap the parts start with (within the contact tolerance, as the design allows) is
+/// not a push unless the motion deepens it.
+fn pushes_into(a: &Body, b: &Body, dir: Vector, travel: f32, tol: f32) -> bool {
     let options = ShapeCastOptions {
         max_time_of_impact: travel,
         target_distance: 0.0,
-        stop_at_penetration: false,
+        stop_at_penetration: true,
         compute_impact_geometry_on_penetration: false,
     };
-    // Cast from a pose moved by the tolerance: parts it leaves are then clear of it, and parts
-    // touching it ahead or beside overlap at the start.
-    let mut moved = a.pose;
-    moved.translation += dir * tol;
-    let mut out = Vec::new();
-    for j in neighbours(structure, bvh, &swept, |j| j != i) {
-        let b = &structure.bodies[j];
-        let Ok(Some(hit)) = query::cast_shapes(
-            &moved,
-            dir,
-            a.shape.as_ref(),
-            &b.pose,
-            Vector::ZERO,
-            b.shape.as_ref(),
-            options,
-        ) else {
-            continue;
-        };
-        // Overlapping at the start: blocking only if the contact faces the motion (a part
-        // ahead), not across it (a neighbour it slides along). Contact normals are reliable
-        // where shape-cast normals of overlapping shapes are not.
-        let blocks = hit.time_of_impact > 0.0
-            || contact_normal(&moved, a, b, tol).is_some_and(|n| n.dot(dir) > PUSH_COS);
-        if blocks {
-            out.push(j);
-        }
+    let pieces_b = pieces(b);
+    pieces(a).into_iter().any(|(pa, sa)| {
+        pieces_b.iter().any(|&(pb, sb)| {
+            let Ok(Some(hit)) = query::cast_shapes(&pa, dir, sa, &pb, Vector::ZERO, sb, options)
+            else {
+                return false;
+            };
+            let depth = |s: f32| {
+                let mut at = pa;
+                at.translation += dir * s;
+                match query::contact(&at, sa, &pb, sb, 0.0) {
+                    Ok(Some(c)) => (-c.dist).max(0.0),
+                    _ => 0.0,
+                }
+            };
+            let start = hit.time_of_impact;
+            depth(start + tol) - depth(start) > PUSH_COS * tol
+        })
+    })
+}
+
+/// The convex pieces of a part's shape at their world poses: a compound's own, or the shape.
+fn pieces(body: &Body) -> Vec<(Pose, &dyn Shape)> {
+    match body.shape.as_compound() {
+        Some(compound) => (compound.shapes().iter())
+            .map(|(pose, piece)| (body.pose * *pose, piece.as_ref()))
+            .collect(),
+        None => vec![(body.pose, body.shape.as_ref())],
     }
-    out
 }

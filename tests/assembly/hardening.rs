@@ -6,17 +6,17 @@ use aerie::assembly::{self, AssemblyError, AssemblyLimit, AssemblyPhase, Assembl
 use aerie::scene;
 use std::collections::BTreeMap;
 
-fn parse(text: &str) -> Result<scene::Scene, scene::SceneError> {
+pub(super) fn parse(text: &str) -> Result<scene::Scene, scene::SceneError> {
     scene::parse(text, "s.toml", ".".as_ref())
 }
 
-fn cube(name: &str, side: f64, [x, y, z]: [f64; 3]) -> String {
+pub(super) fn cube(name: &str, side: f64, [x, y, z]: [f64; 3]) -> String {
     format!(
         "[[part]]\nname = \"{name}\"\nshape = {{ box = [{side}, {side}, {side}] }}\nposition = [{x}, {y}, {z}]\nmass = 0.5\n"
     )
 }
 
-fn preconditions(plan: &AssemblyPlan) -> BTreeMap<String, Vec<String>> {
+pub(super) fn preconditions(plan: &AssemblyPlan) -> BTreeMap<String, Vec<String>> {
     plan.operations
         .iter()
         .map(|o| {
@@ -27,7 +27,7 @@ fn preconditions(plan: &AssemblyPlan) -> BTreeMap<String, Vec<String>> {
         .collect()
 }
 
-fn map(entries: &[(&str, &[&str])]) -> BTreeMap<String, Vec<String>> {
+pub(super) fn map(entries: &[(&str, &[&str])]) -> BTreeMap<String, Vec<String>> {
     entries
         .iter()
         .map(|(k, v)| (k.to_string(), v.iter().map(|s| s.to_string()).collect()))
@@ -398,7 +398,7 @@ fn hand_judged_plans_of_small_structures() {
     assert_eq!(plan.levels().len(), 2);
 }
 
-fn plan_xml(ops: &[(&str, &[&str])]) -> String {
+pub(super) fn plan_xml(ops: &[(&str, &[&str])]) -> String {
     let body: String = ops
         .iter()
         .map(|(part, pre)| {

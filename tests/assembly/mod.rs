@@ -11,3 +11,4 @@ mod replay;
 mod rest;
 mod scaling;
 mod statics;
+mod touching;

@@ -9,10 +9,9 @@
 use aerie::assembly;
 use aerie::scene::{self, Direction};
 
-/// A brick: `len` cells of 0.1 m along x from cell `x` (1 cm shorter, centred: bricks side by
-/// side stand 1 cm apart), in row `row` (0.1 m deep, 2 cm from the next) of layer `layer`
-/// (0.05 m high). Nothing touches sideways: what blocks a part's way up is only what stands
-/// over it.
+/// A brick: `len` cells of 0.1 m along x from cell `x`, in row `row` (0.1 m deep) of layer
+/// `layer` (0.05 m high). Bricks side by side touch, as rows do; they slide along each other,
+/// so what blocks a part's way up is only what stands over it.
 #[derive(Debug, Clone, Copy)]
 struct Brick {
     row: usize,
@@ -85,9 +84,9 @@ fn scene_text(bricks: &[Brick]) -> String {
         .map(|(i, b)| {
             format!(
                 "[[part]]\nname = \"b{i}\"\nshape = {{ box = [{}, 0.1, 0.05] }}\nposition = [{}, {}, {}]\nmass = {}\n",
-                0.1 * b.len as f64 - 0.01,
+                0.1 * b.len as f64,
                 0.1 * (b.x as f64 + b.len as f64 / 2.0),
-                0.12 * b.row as f64,
+                0.1 * b.row as f64,
                 0.05 * b.layer as f64 + 0.025,
                 0.2 * b.len as f64,
             )
