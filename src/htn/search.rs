@@ -22,7 +22,7 @@ mod frame;
 mod options;
 mod outcome;
 pub use by_hand::{DeadEnd, Tracer, Tried};
-pub(crate) use follow::Furthest;
+pub(crate) use follow::{FollowEnd, Furthest, follow_plan};
 use frame::{Alt, Child, Frame, Search};
 pub use options::{
     ForallMode, Minimise, PlanCount, Progress, ProgressHook, SearchOptions, StepMeasure,
@@ -81,8 +81,8 @@ const FRAMES: usize = 256;
 
 /// [`search`]; with `following`, every operator instance applied must be the next step of the
 /// plan it follows, a plan counts only when the follower says it is complete, and the furthest
-/// point reached is kept.
-pub(crate) fn search_following<'a, 'd>(
+/// point reached is kept (the search's [`follow::Trail`]: [`follow::follow_plan`] reads it).
+fn search_following<'a, 'd>(
     cx: &'a Ctx<'d>,
     state: &'a mut State,
     root: Net,
@@ -90,7 +90,7 @@ pub(crate) fn search_following<'a, 'd>(
     run: &mut Run,
     found: &mut dyn FnMut(Plan) -> ControlFlow<()>,
     following: Option<Following<'a>>,
-) -> Result<(Outcome, Option<Furthest>), PlanError> {
+) -> Result<(Outcome, follow::Trail), PlanError> {
     let start = Instant::now();
     let mut s = Search::new(cx, state, opts, 0);
     if let Some(f) = following {
@@ -106,6 +106,7 @@ pub(crate) fn search_following<'a, 'd>(
     let mut best: Option<Plan> = None;
     let mut limit = None;
     let mut dead_end: Option<DeadEnd> = None;
+    let mut root_missed = Vec::new();
     let mut frames: Vec<Frame<'d>> = Vec::with_capacity(FRAMES);
     let first = root.first(&[]);
     let prims = match s.follow.as_deref() {
@@ -132,7 +133,7 @@ pub(crate) fn search_following<'a, 'd>(
         limit = Some(Limit::Nodes);
     } else if let Err(e) = cx.guard.tick() {
         // The root is a node as every other: a limit of 0 stops the search before it.
-        limit = e.limit();
+        limit = Some(e.limit().ok_or(e)?);
     } else {
         frames.push(Frame {
             net: root,
@@ -170,10 +171,14 @@ pub(crate) fn search_following<'a, 'd>(
                         Err(e) => return Err(e),
                     }
                 }
-                if s.follow.is_some() {
+                // Following a plan, the root's own dead end is the trail's (`follow::Trail`).
+                if s.follow.is_some() && s.depth > 1 {
                     s.note_dead_end(f)?;
                 }
-                s.pop_followed(&f.net);
+                let missed = s.pop_followed(&f.net);
+                if s.depth == 1 {
+                    root_missed = missed;
+                }
                 frames.pop();
                 stats.backtracks += 1;
             }
@@ -225,7 +230,7 @@ pub(crate) fn search_following<'a, 'd>(
                     break;
                 }
                 if let Err(e) = cx.guard.tick() {
-                    limit = e.limit();
+                    limit = Some(e.limit().ok_or(e)?);
                     break;
                 }
                 stats.nodes += 1;
@@ -260,11 +265,14 @@ pub(crate) fn search_following<'a, 'd>(
     run.nodes += stats.nodes;
     run.plans += plans;
     stats.time = start.elapsed();
-    let furthest = s.furthest.take();
+    let trail = follow::Trail {
+        furthest: s.furthest.take(),
+        root_missed,
+    };
     let out = Outcome {
         stats,
         limit,
         dead_end: dead_end.filter(|_| plans == 0),
     };
-    Ok((out, furthest))
+    Ok((out, trail))
 }

@@ -16,19 +16,24 @@ const DOMAIN: &str = "(defdomain d (
 
 const PROBLEM: &str = "(defproblem p d () ((m)))";
 
-/// The files of [`DOMAIN`], [`PROBLEM`] and the plan `plan` in `dir`.
-fn files(dir: &Path, plan: &str) -> [PathBuf; 3] {
+/// The files of [`DOMAIN`], `problem` and the plan `plan` in `dir`.
+fn files(dir: &Path, problem: &str, plan: &str) -> [PathBuf; 3] {
     [
         write(dir, "d.jshop", DOMAIN),
-        write(dir, "p.jshop", PROBLEM),
+        write(dir, "p.jshop", problem),
         write(dir, "plan.txt", plan),
     ]
 }
 
-/// `aerie validate` of the plan `plan` with `extra` arguments: exit code, stdout.
+/// `aerie validate` of the plan `plan` of [`PROBLEM`] with `extra` arguments: exit code, stdout.
 fn validate(plan: &str, extra: &[&str]) -> (Option<i32>, String) {
+    validate_of(PROBLEM, plan, extra)
+}
+
+/// [`validate`] of a plan of `problem`.
+fn validate_of(problem: &str, plan: &str, extra: &[&str]) -> (Option<i32>, String) {
     let dir = tempfile::tempdir().unwrap();
-    let [d, p, plan] = files(dir.path(), plan);
+    let [d, p, plan] = files(dir.path(), problem, plan);
     let mut args: Vec<&dyn AsRef<std::ffi::OsStr>> = vec![&"validate", &d, &p, &plan];
     for a in extra {
         args.push(a);
@@ -107,6 +112,47 @@ fn a_plan_shorter_than_its_tasks_is_too_long_for_what_is_left() {
             .unwrap()
             .starts_with("no decomposition gives step 1: after step 0"),
         "{plan}"
+    );
+}
+
+/// When not even the problem's own first tasks lead to step 1, the furthest point is the
+/// root, at step 0: those tasks and why each fails there.
+#[test]
+fn a_plan_no_task_of_the_problem_starts_is_refuted_at_its_first_tasks() {
+    // `(!b)` is the problem's only task, and its precondition `(did a)` is false at the start
+    let (code, text) = validate_of("(defproblem p d () ((!b)))", "(!b)\n", &[]);
+    assert_eq!(code, Some(3), "{text}");
+    assert!(
+        text.ends_with(
+            "): (!b)
+  no decomposition gives step 1
+    the first tasks of the problem, and why none leads there:
+      (!b)
+        operator (!b): fails at (did a)
+    (the first of them: (!b))
+"
+        ),
+        "{text}"
+    );
+    // the problem's first task is `(!a)`, and the plan starts with `(!b)`
+    let problem = "(defproblem p d () ((!a) (!b)))";
+    let (code, out) = validate_of(problem, "(!b)\n(!a)\n", &["--format", "json"]);
+    assert_eq!(code, Some(3), "{out}");
+    let v: Value = serde_json::from_str(&out).unwrap();
+    let plan = &v["plans"][0];
+    assert_eq!(plan["step"], 1);
+    assert_eq!(
+        plan["flaw"]["disproof"],
+        serde_json::json!({"kind": "dead_end", "steps": 0, "tasks": [{"task": "(!a)",
+            "primitive": true, "attempts": [{"by": "operator", "head": "(!a)", "branch": null,
+            "bound": {}, "fails_at": null, "also_false": []}],
+            "deviations": [{"kind": "not_next"}]}],
+            "first": {"task": "(!a)", "within": []}}),
+        "{plan}"
+    );
+    assert_eq!(
+        plan["message"],
+        "no decomposition gives step 1\n  the first tasks of the problem, and why none leads there:\n    (!a)\n      it is not the plan's next step\n  (the first of them: (!a))"
     );
 }
 

@@ -9,14 +9,16 @@
 //! the product of the ways its prefixes can be decomposed.
 
 use super::by_hand::{self, DeadEnd};
-use super::{Frame, Search};
+use super::{Frame, Following, Limit, Run, Search, SearchOptions, SearchStats};
 use crate::htn::error::PlanError;
 use crate::htn::network::{Net, Task};
-use crate::htn::plan::{Step, TreeEvent};
-use crate::htn::state::FxHasher;
+use crate::htn::plan::{Plan, Step, TreeEvent};
+use crate::htn::prover::Ctx;
+use crate::htn::state::{FxHasher, State};
 use crate::htn::verify::{Follow, Miss, Missed, Reject};
 use std::collections::HashSet;
 use std::hash::{BuildHasherDefault, Hasher};
+use std::ops::ControlFlow;
 use std::rc::Rc;
 
 /// The refuted nodes: their memo keys (with the state's order-free digest) and their exact
@@ -38,6 +40,73 @@ pub(super) struct Followed {
     pub missed: Vec<Missed>,
     /// The node's fingerprint, refuted when the frame is exhausted.
     key: Option<u64>,
+}
+
+/// How a search following a plan ended ([`follow_plan`]).
+pub(crate) enum FollowEnd {
+    /// A decomposition gives the plan: the plan as the domain makes it.
+    Found(Plan),
+    /// A limit stopped the search, after reaching the point it holds (none: not past the root).
+    Stopped(Limit, Option<Furthest>),
+    /// No decomposition gives the plan: the furthest point one reached, at the least the root
+    /// (no step taken, and why none of the problem's first tasks gives step 1).
+    Refuted(Furthest),
+}
+
+/// What a search following a plan leaves ([`follow_plan`] makes a [`FollowEnd`] of it): the
+/// furthest point noted below the root, and the misses of the root's own tasks.
+pub(super) struct Trail {
+    pub furthest: Option<Furthest>,
+    pub root_missed: Vec<Missed>,
+}
+
+/// Searches for a decomposition of `root` (in `state`) whose primitives are the plan that
+/// `following` holds ([`crate::htn::verify`]).
+pub(crate) fn follow_plan(
+    cx: &Ctx<'_>,
+    state: &mut State,
+    root: Net,
+    opts: &SearchOptions,
+    run: &mut Run,
+    following: Following<'_>,
+) -> Result<(FollowEnd, SearchStats), PlanError> {
+    let mut proof = None;
+    // For as long as the search (the state is read again below).
+    let following = Following {
+        follow: following.follow,
+        bound: following.bound,
+    };
+    let (out, trail) = super::search_following(
+        cx,
+        state,
+        root.clone(),
+        opts,
+        run,
+        &mut |plan| {
+            proof = Some(plan);
+            ControlFlow::Break(())
+        },
+        Some(following),
+    )?;
+    let end = match (proof, out.limit) {
+        (Some(plan), _) => FollowEnd::Found(plan),
+        (None, Some(limit)) => FollowEnd::Stopped(limit, trail.furthest),
+        // Neither a plan nor a limit: the search is exhausted, back at the root (its state
+        // is the initial one again). No point below it was noted: the root is the furthest.
+        (None, None) => FollowEnd::Refuted(match trail.furthest {
+            Some(f) => f,
+            None => Furthest {
+                steps: 0,
+                stop: Stop::DeadEnd {
+                    dead: by_hand::dead_end(cx, state, 1, &root.first(&[]))?,
+                    missed: trail.root_missed,
+                },
+                events: Vec::new(),
+                net: root,
+            },
+        }),
+    };
+    Ok((end, out.stats))
 }
 
 /// The furthest point of the plan that a decomposition reached, and why it went no further.
@@ -134,12 +203,17 @@ impl<'d> Search<'_, 'd> {
 
     /// The top frame, whose network is `net`, is exhausted: following a plan, its node is
     /// refuted. (Its every child has been taken back: the state and the follower are the node's.)
-    pub(super) fn pop_followed(&mut self, net: &Net) {
-        if let Some(Followed { key: Some(k), .. }) = self.followed.pop() {
+    /// Returns what its next tasks gave instead of the plan's next step.
+    pub(super) fn pop_followed(&mut self, net: &Net) -> Vec<Missed> {
+        let Some(Followed { key, missed, .. }) = self.followed.pop() else {
+            return Vec::new();
+        };
+        if let Some(k) = key {
             self.refuted.digests.insert(k);
             let exact = self.node_hash(net, self.state.fingerprint());
             self.refuted.exact.insert(exact);
         }
+        missed
     }
 
     /// Following a plan: the node's key for the memo (`net` in the current state), with the

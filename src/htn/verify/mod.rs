@@ -22,11 +22,10 @@ use super::error::PlanError;
 use super::network::{Net, Task, build};
 use super::plan::{Plan, Step};
 use super::prover::atom_of_value;
-use super::search::{self, Following, Furthest, Limit, Run, SearchStats};
+use super::search::{self, FollowEnd, Following, Furthest, Limit, Run, SearchStats};
 use super::term::{Sym, Term};
 use super::unify::{Bindings, instantiate_all};
 use super::{Planner, Problem};
-use std::ops::ControlFlow;
 use std::rc::Rc;
 use std::sync::Arc;
 use std::time::Instant;
@@ -282,15 +281,16 @@ pub enum Verification {
 /// Why no decomposition gives the plan.
 #[derive(Clone, Debug)]
 pub struct Refutation {
-    pub(crate) furthest: Option<Furthest>,
+    pub(crate) furthest: Furthest,
     /// The plan's length.
     pub steps: usize,
 }
 
 impl Refutation {
-    /// The number of the plan's steps that some decomposition gave, in order.
+    /// The number of the plan's steps that some decomposition gave, in order (0: not even
+    /// the first).
     pub fn reached(&self) -> usize {
-        self.furthest.as_ref().map_or(0, |f| f.steps)
+        self.furthest.steps
     }
 }
 
@@ -320,52 +320,38 @@ impl Planner<'_> {
             start,
         };
         let steps = follow.left();
-        let mut proof = None;
-        let mut state = Self::initial_state(p);
         let following = Following {
             follow: &mut *follow,
             bound: true,
         };
-        let (out, mut furthest) = search::search_following(
-            &cx,
-            &mut state,
-            root.clone(),
-            &opts,
-            &mut run,
-            &mut |plan| {
-                proof = Some(plan);
-                ControlFlow::Break(())
-            },
-            Some(following),
-        )?;
-        if proof.is_none() && out.limit.is_none() {
-            // Refuted. To explain it, follow the plan as far as it goes: the same search
-            // without the cut-off, within a budget (the verdict stands whatever it finds).
-            let budget = (4 * out.stats.nodes).max(DIAGNOSIS_NODES);
-            run.nodes_left = Some(run.nodes_left.map_or(budget, |n| n.min(budget)));
-            let mut state = Self::initial_state(p);
-            let following = Following {
-                follow,
-                bound: false,
-            };
-            let (_, further) = search::search_following(
-                &cx,
-                &mut state,
-                root,
-                &opts,
-                &mut run,
-                &mut |_| ControlFlow::Break(()),
-                Some(following),
-            )?;
-            if further.as_ref().map_or(0, |f| f.steps) > furthest.as_ref().map_or(0, |f| f.steps) {
-                furthest = further;
+        let mut state = Self::initial_state(p);
+        let (end, stats) =
+            search::follow_plan(&cx, &mut state, root.clone(), &opts, &mut run, following)?;
+        let verdict = match end {
+            FollowEnd::Found(plan) => Verification::Proved(plan),
+            FollowEnd::Stopped(limit, _) => Verification::Undecided(limit),
+            FollowEnd::Refuted(mut furthest) => {
+                // To explain it, follow the plan as far as it goes: the same search without
+                // the cut-off, within a budget (the verdict stands whatever it finds).
+                let budget = (4 * stats.nodes).max(DIAGNOSIS_NODES);
+                run.nodes_left = Some(run.nodes_left.map_or(budget, |n| n.min(budget)));
+                let mut state = Self::initial_state(p);
+                let following = Following {
+                    follow,
+                    bound: false,
+                };
+                let (further, _) =
+                    search::follow_plan(&cx, &mut state, root, &opts, &mut run, following)?;
+                let further = match further {
+                    FollowEnd::Refuted(f) | FollowEnd::Stopped(_, Some(f)) => Some(f),
+                    FollowEnd::Stopped(_, None) | FollowEnd::Found(_) => None,
+                };
+                if let Some(f) = further.filter(|f| f.steps > furthest.steps) {
+                    furthest = f;
+                }
+                Verification::Refuted(Refutation { furthest, steps })
             }
-        }
-        let verdict = match (proof, out.limit) {
-            (Some(plan), _) => Verification::Proved(plan),
-            (None, Some(l)) => Verification::Undecided(l),
-            (None, None) => Verification::Refuted(Refutation { furthest, steps }),
         };
-        Ok((verdict, out.stats))
+        Ok((verdict, stats))
     }
 }

@@ -18,8 +18,6 @@ use std::rc::Rc;
 /// gave, in order); [`Disproof::describe`] words it with the caller's name for a step.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Disproof {
-    /// No decomposition gives even the plan's first step.
-    NoStart,
     /// The plan ends after `steps` steps (none: an empty plan) with tasks left undone: the first
     /// of them and where it comes from, then up to four more (`more`: and others).
     TasksLeft {
@@ -134,7 +132,6 @@ impl Disproof {
     /// of the plan, such as `step 5`.
     pub fn describe(&self, step: &dyn Fn(usize) -> String) -> String {
         match self {
-            Disproof::NoStart => format!("no decomposition gives {}", step(0)),
             Disproof::TasksLeft {
                 steps,
                 first,
@@ -247,9 +244,7 @@ fn deviations(missed: &[Missed], task: &Rc<Task>, names: Names<'_>) -> Vec<Devia
 impl Refutation {
     /// The refutation explained; `ast` is the syntax tree `domain` was lowered from.
     pub fn explain(&self, ast: &ast::DomainAst, domain: &Domain, names: Names<'_>) -> Disproof {
-        let Some(f) = &self.furthest else {
-            return Disproof::NoStart;
-        };
+        let f = &self.furthest;
         let steps = f.steps;
         let left = f.net.tasks();
         if steps == self.steps && !left.is_empty() {

@@ -15,8 +15,7 @@
 //!          | {"kind": "wrong_cost", "claimed": C, "found": C}
 //!          | {"kind": "not_executable", "step": N, "tasks": [TASK, ...], "refused": [REFUSED, ...]}
 //!          | {"kind": "refuted", "timed_steps": N | null, "disproof": DISPROOF}
-//! DISPROOF = {"kind": "no_start"}
-//!          | {"kind": "tasks_left", "steps": N, "first": ORIGIN, "then": [TASK_TEXT, ...], "more": BOOL}
+//! DISPROOF = {"kind": "tasks_left", "steps": N, "first": ORIGIN, "then": [TASK_TEXT, ...], "more": BOOL}
 //!          | {"kind": "plan_goes_on", "steps": N}
 //!          | {"kind": "too_long", "steps": N, "needs": N, "left": N}
 //!          | {"kind": "dead_end", "steps": N, "tasks": [DEAD, ...], "first": ORIGIN | null}
@@ -220,7 +219,6 @@ fn flaw(f: &PlanFlaw) -> FlawJson<'_> {
 #[derive(Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 enum DisproofJson<'a> {
-    NoStart,
     TasksLeft {
         steps: usize,
         first: OriginJson<'a>,
@@ -244,7 +242,6 @@ enum DisproofJson<'a> {
 
 fn disproof(d: &Disproof) -> DisproofJson<'_> {
     match d {
-        Disproof::NoStart => DisproofJson::NoStart,
         Disproof::TasksLeft {
             steps,
             first,
