@@ -266,14 +266,14 @@ fn validate_here(a: &ValidateArgs) -> Exit {
     let invalid = validation
         .verdicts
         .iter()
-        .any(|v| matches!(v, validate::Verdict::Invalid(_)));
+        .any(|v| matches!(v.verdict, validate::Verdict::Invalid(_)));
     let undecided = validation
         .verdicts
         .iter()
-        .any(|v| matches!(v, validate::Verdict::Undecided(_)));
+        .any(|v| matches!(v.verdict, validate::Verdict::Undecided(_)));
     if a.no_tree {
         for v in &mut validation.verdicts {
-            if let validate::Verdict::Valid(v) = v {
+            if let validate::Verdict::Valid(v) = &mut v.verdict {
                 v.tree = None;
             }
         }
@@ -300,8 +300,13 @@ fn text(a: &ValidateArgs, validation: &validate::Validation) -> String {
         out.push_str(&line);
         out.push('\n');
     };
-    for (i, r) in validation.verdicts.iter().enumerate() {
-        match r {
+    for v in &validation.verdicts {
+        // as `aerie plan` heads a plan of a problem of several parts
+        let plan = match v.part {
+            Some(part) => format!("plan {} (part {part})", v.plan),
+            None => format!("plan {}", v.plan),
+        };
+        match &v.verdict {
             validate::Verdict::Valid(v) => {
                 let span = v
                     .makespan
@@ -321,8 +326,7 @@ fn text(a: &ValidateArgs, validation: &validate::Validation) -> String {
                 };
                 let what = if a.replay { "executable" } else { "valid" };
                 say(format!(
-                    "plan {}: {what}: {}, cost {}{span}{times}",
-                    i + 1,
+                    "{plan}: {what}: {}, cost {}{span}{times}",
                     aerie::output::count(v.steps, "step"),
                     java_double(v.cost)
                 ));
@@ -349,16 +353,13 @@ fn text(a: &ValidateArgs, validation: &validate::Validation) -> String {
                 } else {
                     format!("at step {}: {}", e.step, e.text)
                 };
-                say(format!("plan {}: INVALID {at}", i + 1));
+                say(format!("{plan}: INVALID {at}"));
                 for line in e.reason.to_string().lines() {
                     say(format!("  {line}"));
                 }
             }
             validate::Verdict::Undecided(l) => {
-                say(format!(
-                    "plan {}: UNDECIDED: {l} stopped the verification",
-                    i + 1
-                ));
+                say(format!("{plan}: UNDECIDED: {l} stopped the verification"));
             }
         }
     }

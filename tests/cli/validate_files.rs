@@ -87,8 +87,17 @@ fn round_trip(
         .map(|plan| plan.lines().filter(|l| l.contains(": (")).count() as u64)
         .filter(|&n| n > 0)
         .collect();
-    for (i, (v, &(_, steps, cost))) in verdicts.iter().zip(expected).enumerate() {
+    // each verdict names the part it was checked against, when the problem has several (the
+    // problems here have a plan in each part)
+    let several = expected.iter().any(|e| e.0 > 1);
+    for (i, (v, &(part, steps, cost))) in verdicts.iter().zip(expected).enumerate() {
         let steps = if format == "timed" { timed[i] } else { steps };
+        assert_eq!(v["plan"], i + 1, "{what}");
+        assert_eq!(
+            v["part"],
+            if several { part.into() } else { Value::Null },
+            "{what}"
+        );
         assert_eq!(v["verdict"], "valid", "{what}");
         assert_eq!(v["steps"], steps, "{what}");
         assert_eq!(v["cost"], cost, "{what}");
@@ -144,6 +153,15 @@ fn text_and_json_plans_of_a_problem_of_several_parts_are_checked_against_their_p
                     "{text}"
                 );
                 assert!(text.contains(" (part 2): cost 2.0, 2 steps\n"), "{text}");
+                // validate's text names each plan's part as `aerie plan` does
+                let file = write(dir.path(), "plan.out", &text);
+                let said = stdout(&[&"validate", &d, &p, &file, &"--no-tree"]);
+                let first = format!("plan {} (part 2): valid: ", expected.len());
+                assert!(
+                    said.starts_with("plan 1 (part 1): valid: 1 step, cost 1.0\n"),
+                    "{said}"
+                );
+                assert!(said.contains(&first), "{said}");
             }
         }
     }

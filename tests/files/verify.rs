@@ -9,7 +9,7 @@ use crate::support::ipc2002::jshop2_text;
 use aerie::htn::Planner;
 use aerie::syntax::Source;
 use aerie::temporal::read;
-use aerie::temporal::validate::{Files, Mode, Verdict, run};
+use aerie::temporal::validate::{Files, Mode, PlanVerdict, Verdict, run};
 use libtest_mimic::Trial;
 use std::path::Path;
 
@@ -73,11 +73,12 @@ fn verified(folder: &Path, stem: &str, plan: &str, mtp: bool) -> Result<(), libt
     };
     let v = run(&files, |_| {}).map_err(|e| e.render())?;
     match v.verdicts.as_slice() {
-        [Verdict::Valid(ok)]
-            if ok.steps == plan.text.lines().filter(|l| l.starts_with('(')).count() =>
-        {
-            Ok(())
-        }
+        [
+            PlanVerdict {
+                verdict: Verdict::Valid(ok),
+                ..
+            },
+        ] if ok.steps == plan.text.lines().filter(|l| l.starts_with('(')).count() => Ok(()),
         other => Err(format!("{stem}: {other:?}").into()),
     }
 }

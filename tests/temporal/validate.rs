@@ -59,7 +59,7 @@ pub(crate) fn check_in(
         .unwrap_or_else(|e| panic!("{}", e.render()))
         .verdicts
         .into_iter()
-        .map(|v| match v {
+        .map(|v| match v.verdict {
             Verdict::Valid(v) => Ok(v),
             Verdict::Invalid(e) => Err(e),
             Verdict::Undecided(l) => panic!("undecided: {l:?}"),

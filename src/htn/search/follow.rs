@@ -9,7 +9,7 @@
 //! the product of the ways its prefixes can be decomposed.
 
 use super::by_hand::{self, DeadEnd};
-use super::{Frame, Following, Limit, Run, Search, SearchOptions, SearchStats};
+use super::{Following, Frame, Limit, Run, Search, SearchOptions, SearchStats};
 use crate::htn::error::PlanError;
 use crate::htn::network::{Net, Task};
 use crate::htn::plan::{Plan, Step, TreeEvent};

@@ -4,11 +4,11 @@
 //!
 //! ```text
 //! {"plan_file": NAME, "mode": "verify" | "replay", "recognised_mtp": BOOL, "plans": [VERDICT, ...]}
-//! VERDICT  = {"plan": K, "verdict": "valid", "steps": N, "cost": C, "makespan": M | null,
+//! VERDICT  = {"plan": K, "part": P | null, "verdict": "valid", "steps": N, "cost": C, "makespan": M | null,
 //!             "times": "untimed" | "timelines" | "computed", "waiting": N, "tree": [LINE, ...] | null}
-//!          | {"plan": K, "verdict": "invalid", "step": N, "line": L | null, "text": STEP | null,
+//!          | {"plan": K, "part": P | null, "verdict": "invalid", "step": N, "line": L | null, "text": STEP | null,
 //!             "ended": BOOL, "flaw": FLAW, "message": TEXT}
-//!          | {"plan": K, "verdict": "undecided", "limit": "time" | "nodes" | "depth"
+//!          | {"plan": K, "part": P | null, "verdict": "undecided", "limit": "time" | "nodes" | "depth"
 //!             | "interrupted" | "memory", "message": TEXT}
 //! FLAW     = {"kind": "wrong_arity", "operator": NAME, "takes": [N, ...], "given": N, "timed": BOOL}
 //!          | {"kind": "no_times"}
@@ -41,7 +41,8 @@
 //!
 //! `valid` is what the mode checked: a decomposition of the problem's tasks (`verify`), or steps
 //! each executable in turn (`replay`, which `aerie validate --replay` prints as `executable`).
-//! Steps and plans are counted from 1; `line` is the step's line in the plan file; texts are
+//! Steps, plans and parts are counted from 1 (`part`: the problem's part the plan was checked
+//! against, `null` for a problem of one part); `line` is the step's line in the plan file; texts are
 //! JSHOP2 text as the plan file and the domain write them. A number JSON cannot carry (an
 //! infinite time) is `null`. Keys come in the order shown (typed structs, not a map), and an
 //! object has only the fields of its kind.
@@ -68,10 +69,10 @@ impl Validation {
             plans: self
                 .verdicts
                 .iter()
-                .enumerate()
-                .map(|(i, v)| PlanVerdict {
-                    plan: i + 1,
-                    verdict: verdict(v),
+                .map(|v| PlanJson {
+                    plan: v.plan,
+                    part: v.part,
+                    verdict: verdict(&v.verdict),
                 })
                 .collect(),
         };
@@ -84,12 +85,13 @@ struct Document<'a> {
     plan_file: &'a str,
     mode: &'static str,
     recognised_mtp: bool,
-    plans: Vec<PlanVerdict<'a>>,
+    plans: Vec<PlanJson<'a>>,
 }
 
 #[derive(Serialize)]
-struct PlanVerdict<'a> {
+struct PlanJson<'a> {
     plan: usize,
+    part: Option<usize>,
     #[serde(flatten)]
     verdict: VerdictJson<'a>,
 }

@@ -126,8 +126,19 @@ fn times_of(internal: bool, args: &[Term]) -> Option<(f64, f64)> {
 /// [`Files::mtp`], which was not set.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Validation {
-    pub verdicts: Vec<Verdict>,
+    pub verdicts: Vec<PlanVerdict>,
     pub recognised_mtp: bool,
+}
+
+/// The verdict on one plan of the plan file, and the part of the problem it was checked
+/// against.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlanVerdict {
+    /// The plan's place in the file (1-based).
+    pub plan: usize,
+    /// The problem's part (1-based), for a problem of several parts (`None`: it has one).
+    pub part: Option<usize>,
+    pub verdict: Verdict,
 }
 
 /// Validates every plan of a plan file (see the module documentation); `setup_planner`
@@ -148,9 +159,22 @@ pub fn run(
     let recognised_mtp = !files.mtp && s.recognise_mtp(format, &plans[0]);
     let mut planner = Planner::new(&s.domain);
     setup_planner(&mut planner);
+    let parts = s.problem.parts.len();
     let mut verdicts = Vec::new();
-    for plan in &plans {
-        verdicts.push(one(&s, &planner, format, plan)?);
+    for (i, plan) in plans.iter().enumerate() {
+        let part = plan.part.map_or(files.part, |p| p - 1);
+        if part >= parts {
+            return Err(PlanFileError::NoPart {
+                part: part + 1,
+                parts,
+            }
+            .diagnostics(files.plan));
+        }
+        verdicts.push(PlanVerdict {
+            plan: i + 1,
+            part: (parts > 1).then_some(part + 1),
+            verdict: one(&s, &planner, format, plan, part)?,
+        });
     }
     Ok(Validation {
         verdicts,
@@ -263,17 +287,9 @@ fn one(
     planner: &Planner<'_>,
     format: Format,
     plan: &PlanText,
+    part: usize,
 ) -> Result<Verdict, Diagnostics> {
     let files = s.files;
-    let part = plan.part.map_or(files.part, |p| p - 1);
-    if part >= s.problem.parts.len() {
-        let parts = s.problem.parts.len();
-        return Err(PlanFileError::NoPart {
-            part: part + 1,
-            parts,
-        }
-        .diagnostics(files.plan));
-    }
     let Steps {
         problem,
         expected: exp,
