@@ -4,19 +4,18 @@
 //!
 //! ```text
 //! {"plan_file": NAME, "mode": "verify" | "replay", "recognised_mtp": BOOL, "plans": [VERDICT, ...]}
-//! VERDICT  = {"plan": K, "verdict": "valid", "steps": N, "cost": C, "makespan": M | null,
+//! VERDICT  = {"plan": K, "part": P | null, "verdict": "valid", "steps": N, "cost": C, "makespan": M | null,
 //!             "times": "untimed" | "timelines" | "computed", "waiting": N, "tree": [LINE, ...] | null}
-//!          | {"plan": K, "verdict": "invalid", "step": N, "line": L | null, "text": STEP | null,
+//!          | {"plan": K, "part": P | null, "verdict": "invalid", "step": N, "line": L | null, "text": STEP | null,
 //!             "ended": BOOL, "flaw": FLAW, "message": TEXT}
-//!          | {"plan": K, "verdict": "undecided", "limit": "time" | "nodes" | "depth"
+//!          | {"plan": K, "part": P | null, "verdict": "undecided", "limit": "time" | "nodes" | "depth"
 //!             | "interrupted" | "memory", "message": TEXT}
 //! FLAW     = {"kind": "wrong_arity", "operator": NAME, "takes": [N, ...], "given": N, "timed": BOOL}
 //!          | {"kind": "no_times"}
 //!          | {"kind": "wrong_cost", "claimed": C, "found": C}
 //!          | {"kind": "not_executable", "step": N, "tasks": [TASK, ...], "refused": [REFUSED, ...]}
 //!          | {"kind": "refuted", "timed_steps": N | null, "disproof": DISPROOF}
-//! DISPROOF = {"kind": "no_start"}
-//!          | {"kind": "tasks_left", "steps": N, "first": ORIGIN, "then": [TASK_TEXT, ...], "more": BOOL}
+//! DISPROOF = {"kind": "tasks_left", "steps": N, "first": ORIGIN, "then": [TASK_TEXT, ...], "more": BOOL}
 //!          | {"kind": "plan_goes_on", "steps": N}
 //!          | {"kind": "too_long", "steps": N, "needs": N, "left": N}
 //!          | {"kind": "dead_end", "steps": N, "tasks": [DEAD, ...], "first": ORIGIN | null}
@@ -42,7 +41,8 @@
 //!
 //! `valid` is what the mode checked: a decomposition of the problem's tasks (`verify`), or steps
 //! each executable in turn (`replay`, which `aerie validate --replay` prints as `executable`).
-//! Steps and plans are counted from 1; `line` is the step's line in the plan file; texts are
+//! Steps, plans and parts are counted from 1 (`part`: the problem's part the plan was checked
+//! against, `null` for a problem of one part); `line` is the step's line in the plan file; texts are
 //! JSHOP2 text as the plan file and the domain write them. A number JSON cannot carry (an
 //! infinite time) is `null`. Keys come in the order shown (typed structs, not a map), and an
 //! object has only the fields of its kind.
@@ -69,10 +69,10 @@ impl Validation {
             plans: self
                 .verdicts
                 .iter()
-                .enumerate()
-                .map(|(i, v)| PlanVerdict {
-                    plan: i + 1,
-                    verdict: verdict(v),
+                .map(|v| PlanJson {
+                    plan: v.plan,
+                    part: v.part,
+                    verdict: verdict(&v.verdict),
                 })
                 .collect(),
         };
@@ -85,12 +85,13 @@ struct Document<'a> {
     plan_file: &'a str,
     mode: &'static str,
     recognised_mtp: bool,
-    plans: Vec<PlanVerdict<'a>>,
+    plans: Vec<PlanJson<'a>>,
 }
 
 #[derive(Serialize)]
-struct PlanVerdict<'a> {
+struct PlanJson<'a> {
     plan: usize,
+    part: Option<usize>,
     #[serde(flatten)]
     verdict: VerdictJson<'a>,
 }
@@ -220,7 +221,6 @@ fn flaw(f: &PlanFlaw) -> FlawJson<'_> {
 #[derive(Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 enum DisproofJson<'a> {
-    NoStart,
     TasksLeft {
         steps: usize,
         first: OriginJson<'a>,
@@ -244,7 +244,6 @@ enum DisproofJson<'a> {
 
 fn disproof(d: &Disproof) -> DisproofJson<'_> {
     match d {
-        Disproof::NoStart => DisproofJson::NoStart,
         Disproof::TasksLeft {
             steps,
             first,
