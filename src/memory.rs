@@ -6,17 +6,18 @@
 //! allocator aborting the process.
 //!
 //! Two bounds, each checked when it applies:
-//! - **resident memory**: the process may gain at most the budget over what it held when the
-//!   search started; by default three quarters of the memory available on the machine (the
-//!   kernel's `MemAvailable`, and the cgroup's headroom when it sets `memory.max`), measured
-//!   once per process;
+//! - **resident memory**: the process may gain at most the budget over what it held at the
+//!   search's first check (an HTN search's comes after 65,536 ticks, a few milliseconds; the
+//!   assembly planner's at its start); by default three quarters of the memory available on the
+//!   machine (the kernel's `MemAvailable`, and the cgroup's headroom when it sets
+//!   `memory.max`), measured once per process, at the first check;
 //! - **address space**: when the process runs under an address-space limit (`RLIMIT_AS`,
 //!   `ulimit -v`, `prlimit --as`), its mapped size stays below seven eighths of it, leaving the
 //!   rest for ending cleanly (printing the plans found, the message).
 //!
 //! Measured from `/proc/self/statm` (Linux); where that cannot be read there is no memory check.
 
-use std::cell::{Cell, RefCell};
+use std::cell::{Cell, OnceCell, RefCell};
 use std::fs::File;
 use std::sync::OnceLock;
 
@@ -31,8 +32,8 @@ pub enum MemoryLimit {
     /// Three quarters of the machine's available memory, and the address-space limit if set.
     #[default]
     Auto,
-    /// At most this many bytes more than the process held when the search started (and the
-    /// address-space limit if set). `Bytes(0)` stops a search at its first tick (as a node or
+    /// At most this many bytes more than the process held at the search's first check (and
+    /// the address-space limit if set). `Bytes(0)` stops a search at its first tick (as a node or
     /// time limit of 0), before any node.
     Bytes(u64),
     /// No memory check at all.
@@ -154,51 +155,80 @@ fn usage(page: u64) -> Option<(u64, u64)> {
     Some((f.next()?? * page, f.next()?? * page))
 }
 
-/// Measures the process against the budget of one search.
+/// Measures the process against the budget of one search. Nothing is read before its first
+/// check: a search that ends sooner (a small problem, most of a planner-in-the-loop's
+/// candidates) makes no system call for its budget.
 pub(crate) struct Meter {
-    page: u64,
-    base: u64,
-    resident: Option<u64>,
-    address_space: Option<u64>,
+    limit: MemoryLimit,
+    /// Fixed at the first check, its resident memory the base; `None` inside when nothing is
+    /// to be checked or the process cannot be measured.
+    bounds: OnceCell<Option<Bounds>>,
     peak: Cell<u64>,
     hit: Cell<Option<Budget>>,
 }
 
+/// What a meter measures against.
+struct Bounds {
+    page: u64,
+    base: u64,
+    resident: Option<u64>,
+    address_space: Option<u64>,
+}
+
+/// The resident budget and the mapped-size bound of `limit` on machine `m`.
+fn bounds_of(limit: MemoryLimit, m: &Machine) -> (Option<u64>, Option<u64>) {
+    let resident = match limit {
+        MemoryLimit::Auto => m.available.map(|a| a / 4 * 3),
+        MemoryLimit::Bytes(b) => Some(b),
+        MemoryLimit::Unlimited => None,
+    };
+    (resident, m.address_space.map(|a| a / 8 * 7))
+}
+
 impl Meter {
-    /// The meter of a search starting now; `None` when nothing is to be checked.
+    /// The meter of a search starting now; `None` for no budget.
     pub(crate) fn start(limit: MemoryLimit) -> Option<Meter> {
-        if limit == MemoryLimit::Unlimited {
-            return None;
-        }
-        let m = machine();
-        let (_, base) = usage(m.page)?;
-        let resident = match limit {
-            MemoryLimit::Auto => m.available.map(|a| a / 4 * 3),
-            MemoryLimit::Bytes(b) => Some(b),
-            MemoryLimit::Unlimited => None,
-        };
-        let address_space = m.address_space.map(|a| a / 8 * 7);
-        (resident.is_some() || address_space.is_some()).then(|| Meter {
-            page: m.page,
-            base,
-            resident,
-            address_space,
+        (limit != MemoryLimit::Unlimited).then(|| Meter {
+            limit,
+            bounds: OnceCell::new(),
             peak: Cell::new(0),
             hit: Cell::new(None),
         })
     }
 
+    /// The bounds (fixed at the first call) and the process's mapped size and resident
+    /// memory now.
+    fn measure(&self) -> Option<(&Bounds, (u64, u64))> {
+        if let Some(bounds) = self.bounds.get() {
+            let b = bounds.as_ref()?;
+            return Some((b, usage(b.page)?));
+        }
+        let m = machine();
+        let now = usage(m.page);
+        let first = now.and_then(|(_, base)| match bounds_of(self.limit, m) {
+            (None, None) => None,
+            (resident, address_space) => Some(Bounds {
+                page: m.page,
+                base,
+                resident,
+                address_space,
+            }),
+        });
+        let b = self.bounds.get_or_init(|| first).as_ref()?;
+        Some((b, now?))
+    }
+
     /// Whether the process is over a bound now.
     pub(crate) fn exceeded(&self) -> bool {
-        let Some((mapped, resident)) = usage(self.page) else {
+        let Some((b, (mapped, resident))) = self.measure() else {
             return false;
         };
-        let gained = resident.saturating_sub(self.base);
+        let gained = resident.saturating_sub(b.base);
         self.peak.set(self.peak.get().max(gained));
-        let hit = if self.address_space.is_some_and(|a| mapped >= a) {
-            self.address_space.map(Budget::AddressSpace)
-        } else if self.resident.is_some_and(|r| gained >= r) {
-            self.resident.map(Budget::Resident)
+        let hit = if b.address_space.is_some_and(|a| mapped >= a) {
+            b.address_space.map(Budget::AddressSpace)
+        } else if b.resident.is_some_and(|r| gained >= r) {
+            b.resident.map(Budget::Resident)
         } else {
             None
         };
@@ -210,7 +240,7 @@ impl Meter {
     pub(crate) fn budget(&self) -> Budget {
         self.hit
             .get()
-            .unwrap_or_else(|| match (self.resident, self.address_space) {
+            .unwrap_or_else(|| match bounds_of(self.limit, machine()) {
                 (Some(r), _) => Budget::Resident(r),
                 (None, a) => Budget::AddressSpace(a.unwrap_or(0)),
             })

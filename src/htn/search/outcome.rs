@@ -41,8 +41,8 @@ pub struct SearchStats {
     pub max_depth: usize,
     /// The most atoms in the state at any node.
     pub peak_state: usize,
-    /// The most resident memory the process gained over its start, at the memory checks
-    /// (bytes; 0 without a memory budget).
+    /// The most resident memory the process gained over its first memory check, at the later
+    /// ones (bytes; 0 without a memory budget, or for a search too short for a second check).
     pub peak_memory: u64,
     pub time: Duration,
 }
