@@ -218,8 +218,10 @@ impl<'a> Parser<'a> {
     /// Follows the layout of a consumed token: where its line starts, and whether it starts a
     /// line left of the items of the list it belongs to (see [`Suspect`]).
     fn layout(&mut self, t: Token) {
-        let gap = &self.text[self.last_end.min(t.span.start)..t.span.start];
-        let starts_line = match gap.rfind(['\n', '\r']) {
+        let gap = &self.text.as_bytes()[self.last_end.min(t.span.start)..t.span.start];
+        // Bytes, not chars: a line end is one byte in UTF-8, and the gap (blanks, comments) is
+        // searched once per token.
+        let starts_line = match gap.iter().rposition(|&b| b == b'\n' || b == b'\r') {
             Some(i) => {
                 self.line_start = self.last_end + i + 1;
                 true
