@@ -43,7 +43,6 @@
 
 use super::Model;
 use super::timing::{Place, Timeline};
-use std::collections::HashMap;
 
 /// A makespan lower bound and the bounds it is the largest of, in seconds.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -169,24 +168,13 @@ impl Tables {
                 .collect();
             options.push(ways);
         }
-        // Per speed of the fleet (the flights between parts depend on nothing else), for each
-        // part: the shortest and the longest flight to its stock from another part's or its
-        // own assembly location (n^2 per speed, not per UAV: 3,000 parts x 300 UAVs took
-        // billions of steps).
-        let mut legs: HashMap<usize, (Vec<f64>, Vec<f64>)> = HashMap::new();
-        for u in 0..m {
-            legs.entry(model.speed_index(u)).or_insert_with(|| {
-                let from = |p, q| model.to_stock(u, Place::Assembly(q), p);
-                let shortest = (0..n).map(|p| {
-                    let others = (0..n).filter(|&q| q != p);
-                    others.map(|q| from(p, q)).fold(f64::INFINITY, f64::min)
-                });
-                let longest = (0..n).map(|p| (0..n).map(|q| from(p, q)).fold(0.0, f64::max));
-                (shortest.collect(), longest.collect())
-            });
-        }
-        let legs = |u: usize| &legs[&model.speed_index(u)];
-        let inbound = (0..m).map(|u| legs(u).0.clone()).collect();
+        // For each part: the shortest and the longest leg to its stock from another part's or
+        // its own assembly location, in metres (n^2 once: per speed of the fleet, 3,000 parts
+        // and 100 speeds took 0.9 billion steps), then per UAV in seconds.
+        let legs = model.legs_to_stock();
+        let inbound = (0..m)
+            .map(|u| legs.iter().map(|&(s, _)| model.flight_time(u, s)).collect())
+            .collect();
         let back: Vec<Vec<f64>> = (0..m)
             .map(|u| {
                 (0..n)
@@ -204,7 +192,8 @@ impl Tables {
                 let home_from = back[u].iter().fold(0.0, |a: f64, &b| a.max(b));
                 (0..n)
                     .map(|p| {
-                        let to = model.to_stock(u, Place::Home, p).max(legs(u).1[p]);
+                        let longest_leg = model.flight_time(u, legs[p].1);
+                        let to = model.to_stock(u, Place::Home, p).max(longest_leg);
                         to + longest[p] + 2.0 * home_from + 2.0 * d.take_off
                     })
                     .collect()

@@ -42,6 +42,7 @@ pub mod paper;
 mod search;
 mod state;
 pub mod timing;
+mod travel;
 
 pub use error::AllocationError;
 pub use json::{Allocation, PartAllocation, Route, Search};

@@ -5,8 +5,9 @@
 use super::AllocationError;
 use super::order::AssemblyOrder;
 use super::timing::Place;
+use super::travel::Travel;
 use crate::assembly::AssemblyPlan;
-use crate::scene::{Durations, Location, Scene};
+use crate::scene::{Durations, Scene};
 use std::collections::HashMap;
 
 /// A part to assemble.
@@ -67,23 +68,6 @@ pub struct Model {
     /// The UAVs of largest payload ([`strongest_two`]): a half's best partner is one of them.
     strongest: Vec<usize>,
     travel: Travel,
-}
-
-/// Travel times in seconds, from the scene's travel-time rule, per distinct speed of the fleet.
-#[derive(Debug, Clone)]
-struct Travel {
-    /// Index into the fleet's distinct speeds, in increasing order, of each UAV's own speed: a
-    /// cooperative carry flies at the slower UAV's ([`Scene::pair_speed`]), the lower index
-    /// ([`Travel::pair`]).
-    speed_of: Vec<usize>,
-    /// Per speed: `carry[s][p]` from part p's stock to its assembly location.
-    carry: Vec<Vec<f64>>,
-    /// Per speed: `link[s][p * parts + q]` from part p's assembly location to part q's stock.
-    link: Vec<Vec<f64>>,
-    /// Per UAV: `start[u][p]` from its home to part p's stock at its speed ...
-    start: Vec<Vec<f64>>,
-    /// ... and `finish[u][p]` from part p's assembly location back home.
-    finish: Vec<Vec<f64>>,
 }
 
 impl Model {
@@ -269,57 +253,52 @@ impl Model {
         let (Some(&first), Some(&last)) = (visits.first(), visits.last()) else {
             return 0.0;
         };
-        let own = tr.speed_of[uav];
-        let n = self.parts.len();
-        let mut time = tr.start[uav][self.tasks[first].part];
+        let mut time = tr.start(uav, self.tasks[first].part);
         for (k, &t) in visits.iter().enumerate() {
             let p = self.tasks[t].part;
-            let speed = match partner(t) {
-                Some(v) => tr.pair(uav, v),
-                None => own,
-            };
-            time += tr.carry[speed][p];
+            time += tr.carry(uav, partner(t), p);
             if let Some(&next) = visits.get(k + 1) {
-                time += tr.link[own][p * n + self.tasks[next].part];
+                time += tr.link(uav, p, self.tasks[next].part);
             }
         }
-        time + tr.finish[uav][self.tasks[last].part]
+        time + tr.finish(uav, self.tasks[last].part)
     }
 }
 
 impl Model {
-    /// Index of UAV `u`'s speed among the fleet's distinct speeds: UAVs of one index fly every
-    /// leg between two parts' locations in the same time.
-    pub(crate) fn speed_index(&self, u: usize) -> usize {
-        self.travel.speed_of[u]
-    }
-
     /// Flight time of UAV `u` alone from `from` to part `p`'s stock location.
     pub(crate) fn to_stock(&self, u: usize, from: Place, p: usize) -> f64 {
-        let tr = &self.travel;
         match from {
-            Place::Home => tr.start[u][p],
-            Place::Assembly(q) => tr.link[tr.speed_of[u]][q * self.parts.len() + p],
+            Place::Home => self.travel.start(u, p),
+            Place::Assembly(q) => self.travel.link(u, q, p),
         }
     }
 
     /// Flight time of UAV `u` (with the UAV `partner`, at the slower speed) carrying part `p`
     /// from its stock to its assembly location.
     pub(crate) fn carry_time(&self, u: usize, partner: Option<usize>, p: usize) -> f64 {
-        let tr = &self.travel;
-        let speed = match partner {
-            Some(v) => tr.pair(u, v),
-            None => tr.speed_of[u],
-        };
-        tr.carry[speed][p]
+        self.travel.carry(u, partner, p)
     }
 
     /// Flight time of UAV `u` alone from `from` back to its home.
     pub(crate) fn to_home(&self, u: usize, from: Place) -> f64 {
         match from {
             Place::Home => 0.0,
-            Place::Assembly(q) => self.travel.finish[u][q],
+            Place::Assembly(q) => self.travel.finish(u, q),
         }
+    }
+
+    /// Flight time of UAV `u` over `metres` (a leg that long takes as long as
+    /// [`Model::to_stock`] says).
+    pub(crate) fn flight_time(&self, u: usize, metres: f64) -> f64 {
+        self.travel.over(u, metres)
+    }
+
+    /// Per part p, the shortest distance to its stock from another part's assembly location
+    /// (infinite in a one-part mission) and the longest from any part's, its own too: UAV u's
+    /// shortest and longest such legs take [`Model::flight_time`] these. Parts² steps, once.
+    pub(crate) fn legs_to_stock(&self) -> Vec<(f64, f64)> {
+        self.travel.legs_to_stock()
     }
 }
 
@@ -329,60 +308,4 @@ fn strongest_two(uavs: &[UavInfo]) -> Vec<usize> {
     order.sort_by(|&a, &b| uavs[b].payload.total_cmp(&uavs[a].payload).then(a.cmp(&b)));
     order.truncate(2);
     order
-}
-
-impl Travel {
-    /// Index of the speed of a cooperative carry by UAVs `a` and `b`: the slower one's
-    /// ([`Scene::pair_speed`]; the speeds are in increasing order).
-    fn pair(&self, a: usize, b: usize) -> usize {
-        self.speed_of[a].min(self.speed_of[b])
-    }
-
-    fn new(
-        uavs: &[UavInfo],
-        homes: &[&Location],
-        stock: &[&Location],
-        assembly: &[&Location],
-    ) -> Travel {
-        let mut speeds: Vec<f64> = uavs.iter().map(|u| u.speed).collect();
-        speeds.sort_by(f64::total_cmp);
-        speeds.dedup();
-        let index = |v: f64| speeds.binary_search_by(|s| s.total_cmp(&v)).unwrap_or(0);
-        let time = |a: &Location, b: &Location, v: f64| a.travel_time(b, v);
-        let carry = speeds
-            .iter()
-            .map(|&v| {
-                (0..stock.len())
-                    .map(|p| time(stock[p], assembly[p], v))
-                    .collect()
-            })
-            .collect();
-        let link = speeds
-            .iter()
-            .map(|&v| {
-                assembly
-                    .iter()
-                    .flat_map(|a| stock.iter().map(move |s| (a, s)))
-                    .map(|(a, s)| time(a, s, v))
-                    .collect()
-            })
-            .collect();
-        let start = uavs
-            .iter()
-            .zip(homes)
-            .map(|(u, h)| stock.iter().map(|s| time(h, s, u.speed)).collect())
-            .collect();
-        let finish = uavs
-            .iter()
-            .zip(homes)
-            .map(|(u, h)| assembly.iter().map(|a| time(a, h, u.speed)).collect())
-            .collect();
-        Travel {
-            speed_of: uavs.iter().map(|u| index(u.speed)).collect(),
-            carry,
-            link,
-            start,
-            finish,
-        }
-    }
 }

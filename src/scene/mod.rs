@@ -196,8 +196,15 @@ impl Location {
     /// (Euclidean) distance of their positions over the speed. The one travel-time rule of the
     /// mission: allocation and problem generation both use it.
     pub fn travel_time(&self, to: &Location, speed: f64) -> f64 {
-        (to.position - self.position).norm() / speed
+        distance(&self.position, &to.position) / speed
     }
+}
+
+/// The straight-line distance in metres between two positions, which
+/// [`Location::travel_time`] divides by the speed (the allocation, which keeps positions
+/// rather than locations, divides the same way).
+pub fn distance(from: &Vector3<f64>, to: &Vector3<f64>) -> f64 {
+    (to - from).norm()
 }
 
 impl Scene {
