@@ -56,11 +56,17 @@ pub struct Bound {
 impl Bound {
     /// `(makespan - bound) / bound`: how far a makespan is at most from the optimum.
     pub fn gap(&self, makespan: f64) -> f64 {
-        if self.value > 0.0 {
-            (makespan - self.value) / self.value
-        } else {
-            0.0
-        }
+        gap(makespan, self.value)
+    }
+}
+
+/// `(makespan - bound) / bound`, 0 (never -0) for a makespan at or below the bound or a bound
+/// of 0 (a bound a float rounding put above the makespan is still no gap).
+pub fn gap(makespan: f64, bound: f64) -> f64 {
+    if bound > 0.0 && makespan > bound {
+        (makespan - bound) / bound
+    } else {
+        0.0
     }
 }
 
@@ -283,17 +289,28 @@ impl Tables {
                 .map(|&q| s.placed[q])
                 .fold(0.0, f64::max);
             let (mut earliest, mut end) = (f64::INFINITY, f64::INFINITY);
-            for (carriers, handle) in &self.options[p] {
+            // Summed step by step as the timeline sums a mission's steps (pick, carry and
+            // placing; then the flight home and landing): rounded as they are, the chain is
+            // never above a mission's makespan (grouped, it was one ulp above, the gap -0.0%).
+            for (carriers, _) in &self.options[p] {
                 let uavs = carriers.as_slice();
                 let start = uavs
                     .iter()
                     .map(|&u| s.arrival[u * n + p])
                     .fold(ready, f64::max);
-                let done = start + handle;
-                let home = uavs.iter().map(|&u| self.back[u][p]).fold(0.0, f64::max);
+                let done = match *uavs {
+                    [u] => start + d.pick + model.carry_time(u, None, p) + d.assembly,
+                    [u, w] => {
+                        let carry = model.carry_time(u, Some(w), p);
+                        start + d.cooperative_pick + carry + d.cooperative_assembly
+                    }
+                    _ => unreachable!("a part has one or two carriers"),
+                };
+                let home = |u| done + model.to_home(u, Place::Assembly(p)) + d.landing;
+                let landed = uavs.iter().map(|&u| home(u)).fold(0.0, f64::max);
                 s.release[p] = s.release[p].min(start);
                 earliest = earliest.min(done);
-                end = end.min(done + home);
+                end = end.min(landed);
             }
             s.placed[p] = earliest;
             chain = chain.max(end);

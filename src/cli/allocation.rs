@@ -172,16 +172,20 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
             };
             let done = exact::allocate(&model, &limits, &settings, Some(cost), &mut report)?;
             let e = &done.exact;
-            let makespan = e.best.as_ref().map_or(f64::NAN, |b| b.1);
+            let best = match &e.best {
+                Some((_, makespan)) => format!(
+                    "makespan {makespan:.1} s, bound {:.1} s (gap {:.1}%; ",
+                    e.bound,
+                    100.0 * allocation::bounds::gap(*makespan, e.bound)
+                ),
+                None => format!("no mission found, bound {:.1} s (", e.bound),
+            };
             found = format!(
-                "; exact: {}, makespan {makespan:.1} s, bound {:.1} s (gap {:.1}%; before the \
-                 search {:.1} s), {}, {:.3} s",
+                "; exact: {}, {best}before the search {:.1} s), {}, {:.3} s",
                 match e.stopped_by {
                     None => "proven optimal".to_string(),
                     Some(stop) => format!("proof not finished, stopped by {}", stop.describe()),
                 },
-                e.bound,
-                100.0 * (makespan - e.bound) / e.bound,
                 e.root.value,
                 count(e.nodes, "node"),
                 done.solved.construction_seconds + done.solved.search_seconds

@@ -274,7 +274,7 @@ fn summary(m: &Mission, out: &Path, written: &[PathBuf]) -> String {
                 b.chain,
                 b.work,
                 b.pairs,
-                100.0 * (makespan - e.bound) / e.bound
+                100.0 * aerie::allocation::bounds::gap(makespan, e.bound)
             ),
             None => writeln!(
                 text,

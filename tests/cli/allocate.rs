@@ -31,6 +31,25 @@ fn allocate_without_a_scene_allocates_the_embedded_arcas11_for_the_least_makespa
 }
 
 #[test]
+fn a_makespan_equal_to_its_bound_has_a_gap_of_zero_not_minus_zero() {
+    // arcas11 with 16 UAVs: the best mission is as long as the dependency chain, which the
+    // bound summed in another order: one ulp above the makespan, printed `gap -0.0%`.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("a.json");
+    let o = aerie()
+        .args(["allocate", "--uavs", "16", "--no-progress", "-o"])
+        .arg(&out)
+        .env("RAYON_NUM_THREADS", "1")
+        .output()
+        .unwrap();
+    let said = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{said}");
+    assert!(said.contains("makespan 132.5 s"), "{said}");
+    assert!(said.contains("bound 132.5 s, gap 0.0%"), "{said}");
+    assert!(!said.contains("-0.0"), "{said}");
+}
+
+#[test]
 fn allocate_reads_an_assembly_plan_and_writes_the_file() {
     let dir = tempfile::tempdir().unwrap();
     let (plan, out) = (

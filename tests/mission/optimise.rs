@@ -353,3 +353,38 @@ fn a_model_of_another_fleet_is_refused() {
         )
     );
 }
+
+#[test]
+fn a_mission_as_short_as_the_dependency_chain_is_not_below_its_bound() {
+    // With 16 UAVs arcas11's best mission flies no longer than its chain of dependencies. The
+    // bound summed each part's pick, carry and placing, and the flight home and landing, in
+    // groups, the timeline step by step: rounded differently, the bound came out one ulp
+    // above the makespan it bounds (and the summaries said `gap -0.0%`).
+    let scene = scene::arcas11_mission().with_fleet(16).unwrap();
+    let plan = aerie::assembly::plan(&scene).unwrap().plan;
+    let model = Model::new(&scene, &plan).unwrap();
+    let domain = MissionDomain::embedded().unwrap();
+    let cost = PlannerCost::new(&domain, &scene, &plan, &model, Limits::default()).unwrap();
+    let settings = aerie::allocation::Settings {
+        time_limit: 1e6,
+        ..optimise::settings()
+    };
+    let o = optimise::optimise(&cost, &model, &settings, &mut |_| {}).unwrap();
+    let makespan = o.makespan.unwrap();
+    let bound = bounds::lower_bound(&model).unwrap();
+    assert!(
+        bound.value <= makespan,
+        "bound {bound:?} above the makespan {makespan}"
+    );
+    assert!(
+        (makespan - bound.chain).abs() < 1e-9,
+        "{bound:?} {makespan}: the case is the chain's"
+    );
+    let gap = bound.gap(makespan);
+    assert!(gap == 0.0 && gap.is_sign_positive(), "{gap}");
+    // a bound a rounding put above a makespan is still no gap, and never -0
+    assert_eq!(
+        bounds::gap(makespan, makespan + 1e-12).to_bits(),
+        0.0f64.to_bits()
+    );
+}
