@@ -23,10 +23,13 @@ pub mod error;
 pub mod optimise;
 mod planning;
 pub mod problem;
+mod reach;
 pub mod schedule;
 
 pub use error::MissionError;
 pub use planning::{DOMAIN, DOMAIN_FILE, Limits, MissionDomain, Planned};
+use reach::check_batteries;
+pub use reach::check_reach;
 pub use schedule::{MissionSchedule, UavTotals};
 
 use crate::allocation::bounds::{self, Bound};
@@ -35,7 +38,7 @@ use crate::allocation::{self, Allocation, Model, Settings, timing};
 use crate::assembly::{self, AssemblyPlan};
 use crate::output::count;
 use crate::report::{self, gantt};
-use crate::scene::{Durations, Location, Scene, Uav};
+use crate::scene::Scene;
 use crate::syntax::{Source, print};
 use std::collections::HashMap;
 use std::time::{Duration, Instant};
@@ -443,117 +446,4 @@ fn allocate(
             Ok(plain((a, assigned.clone())))
         }
     }
-}
-
-/// The seconds of flight `u` needs for the trip of a part from `stock` to `target`: take off at
-/// home, fly to the stock, pick it, carry it at `carry_speed`, place it, fly home, land (with
-/// the two-UAV pick and placing for a pair). `places` is [`Scene::location_index`].
-fn trip(
-    places: &HashMap<u32, &Location>,
-    d: &Durations,
-    u: &Uav,
-    (stock, target): (u32, u32),
-    carry_speed: f64,
-    pair: bool,
-) -> f64 {
-    let (pick, place) = if pair {
-        (d.cooperative_pick, d.cooperative_assembly)
-    } else {
-        (d.pick, d.assembly)
-    };
-    let leg = |a, b, v| match (places.get(&a), places.get(&b)) {
-        (Some(a), Some(b)) => a.travel_time(b, v),
-        _ => f64::INFINITY,
-    };
-    d.take_off
-        + leg(u.home, stock, u.speed)
-        + pick
-        + leg(stock, target, carry_speed)
-        + place
-        + leg(target, u.home, u.speed)
-        + d.landing
-}
-
-/// Every UAV must fly the trip of each of its parts on a full battery ([`trip`], at the pair's
-/// slower speed for a part two UAVs carry).
-fn check_batteries(
-    scene: &Scene,
-    carriers: &HashMap<String, Vec<String>>,
-) -> Result<(), MissionError> {
-    let Some(d) = scene.durations else {
-        return Ok(());
-    };
-    let places = scene.location_index();
-    let uavs: HashMap<&str, &Uav> = scene.uavs.iter().map(|u| (u.name.as_str(), u)).collect();
-    let uav = |name: &str| uavs.get(name).copied();
-    for part in &scene.parts {
-        let Some(uavs) = carriers.get(&part.name) else {
-            continue;
-        };
-        let (Some(stock), Some(target)) = (part.stock, part.assembly_location) else {
-            continue;
-        };
-        let flying: Vec<_> = uavs.iter().filter_map(|n| uav(n)).collect();
-        let carry_speed = flying.iter().map(|u| u.speed).fold(f64::MAX, f64::min);
-        for u in &flying {
-            let needed = trip(
-                &places,
-                &d,
-                u,
-                (stock, target),
-                carry_speed,
-                flying.len() == 2,
-            );
-            if needed > u.battery {
-                return Err(MissionError::BatteryTooSmall {
-                    uav: u.name.clone(),
-                    part: part.name.clone(),
-                    capacity: u.battery,
-                    needed,
-                });
-            }
-        }
-    }
-    Ok(())
-}
-
-/// Before any planning: some UAV that may carry each part (one whose payload lifts it, or, for a
-/// part heavier than every payload, any UAV of a pair) flies its trip on a full battery, even
-/// at its own speed (a pair flies no faster). A fleet for which some part has none cannot
-/// build the structure whatever the allocation: the error names the UAV that comes closest.
-/// Exact for a fleet of alike UAVs, a necessary condition for any fleet (the allocation's
-/// `check_batteries` has the last word).
-pub fn check_reach(scene: &Scene) -> Result<(), MissionError> {
-    let Some(d) = scene.durations else {
-        return Ok(());
-    };
-    let strongest = scene.uavs.iter().map(|u| u.payload).fold(0.0, f64::max);
-    let places = scene.location_index();
-    for part in &scene.parts {
-        let (Some(stock), Some(target)) = (part.stock, part.assembly_location) else {
-            continue;
-        };
-        let pair = part.mass > strongest;
-        let shortfall = |u: &Uav| {
-            let needed = trip(&places, &d, u, (stock, target), u.speed, pair);
-            (needed - u.battery, needed)
-        };
-        let closest = scene
-            .uavs
-            .iter()
-            .filter(|u| pair || u.payload >= part.mass)
-            .map(|u| (u, shortfall(u)))
-            .min_by(|a, b| a.1.0.total_cmp(&b.1.0));
-        if let Some((u, (short, needed))) = closest
-            && short > 0.0
-        {
-            return Err(MissionError::BatteryTooSmall {
-                uav: u.name.clone(),
-                part: part.name.clone(),
-                capacity: u.battery,
-                needed,
-            });
-        }
-    }
-    Ok(())
 }

@@ -287,8 +287,8 @@ impl Reader<'_> {
 /// The largest fleet a scene may ask for (or list).
 pub const MAX_FLEET: usize = 10_000;
 
-/// The most parts a scene may list: the allocation's travel tables grow with the square of
-/// the parts (800 MB at 10,000).
+/// The most parts a scene may list: the allocation's lower bound takes steps that grow with
+/// the square of the parts (its travel tables, capped, no longer do).
 pub const MAX_PARTS: usize = 10_000;
 
 impl FleetRule {

@@ -10,6 +10,7 @@ mod exact;
 mod optimise;
 mod pipeline;
 mod problem;
+mod reach;
 
 use crate::support;
 use aerie::mission::{self, Allocator, Mission, MissionOptions};
