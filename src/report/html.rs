@@ -203,9 +203,10 @@ fn allocation(w: &mut String, m: &MissionView<'_>) {
 /// part's placing.
 fn data(m: &MissionView<'_>) -> Value {
     let scene = m.scene;
+    let places = scene.location_index();
     let at = |id: u32| {
-        scene
-            .location(id)
+        places
+            .get(&id)
             .map_or([0.0, 0.0], |l| [l.position.x, l.position.y])
     };
     let steps: Vec<Value> = m

@@ -1,7 +1,9 @@
 //! The magnified insets under the map: which areas get one, how large, and where they go.
 
+use super::CROWDED;
 use super::{Area, INSET_MAX_W, INSET_PAD, INSET_SPACING, MARGIN, area_bounds, places, spacing};
-use super::{CROWDED, Scene};
+use crate::scene::Location;
+use std::collections::HashMap;
 
 /// A magnified inset: its area, the area's world box, its scale and its size in the picture.
 pub struct Inset<'a> {
@@ -15,7 +17,7 @@ pub struct Inset<'a> {
 /// The areas whose locations are too close together at scale `s` to number on the map, each
 /// drawn at most `max_h` high.
 pub fn insets<'a>(
-    scene: &Scene,
+    index: &HashMap<u32, &Location>,
     areas: &'a [Area],
     feet: &[(String, Vec<[f64; 2]>)],
     s: f64,
@@ -23,12 +25,12 @@ pub fn insets<'a>(
 ) -> Vec<Inset<'a>> {
     let mut out = Vec::new();
     for area in areas {
-        if spacing(&places(scene, &area.ids, s, 0.5)) * s >= CROWDED {
+        if spacing(&places(index, &area.ids, s, 0.5)) * s >= CROWDED {
             continue;
         }
-        let (lo, hi) = area_bounds(scene, area, feet);
+        let (lo, hi) = area_bounds(index, area, feet);
         let span = [(hi[0] - lo[0]).max(1e-3), (hi[1] - lo[1]).max(1e-3)];
-        let fine = places(scene, &area.ids, 1e6, 0.5);
+        let fine = places(index, &area.ids, 1e6, 0.5);
         let want = INSET_SPACING / spacing(&fine).max(1e-6);
         let scale = want.min(INSET_MAX_W / span[0]).min(max_h / span[1]);
         let size = [

@@ -25,11 +25,12 @@ use super::Solids;
 use super::projection::outline;
 use super::svg::{escape, nice, num, points, short, uav_colour};
 use super::track::{Track, tracks};
-use crate::scene::{LocationKind, Scene};
+use crate::scene::{Location, LocationKind, Scene};
 use crate::temporal::Schedule;
 use insets::{Inset, inset_rows, insets};
 use labels::{Boxed, Layout, text_height, text_width};
 use marks::{Place, legend, location, scale_bar};
+use std::collections::HashMap;
 use std::fmt::Write as _;
 
 /// How to draw the site.
@@ -146,18 +147,24 @@ fn footprints(scene: &Scene, solids: &Solids) -> Vec<(String, Vec<[f64; 2]>)> {
         .collect()
 }
 
-fn position(scene: &Scene, id: u32) -> [f64; 2] {
-    scene
-        .location(id)
+/// Where location `id` is on the ground (`index`: the scene's [`Scene::location_index`]).
+fn position(index: &HashMap<u32, &Location>, id: u32) -> [f64; 2] {
+    index
+        .get(&id)
         .map_or([0.0, 0.0], |l| [l.position.x, l.position.y])
 }
 
 /// Places of an area: positions with the ids there (ids closer than `merge` pixels at scale
 /// `s` share one place).
-fn places(scene: &Scene, ids: &[u32], s: f64, merge: f64) -> Vec<([f64; 2], Vec<u32>)> {
+fn places(
+    index: &HashMap<u32, &Location>,
+    ids: &[u32],
+    s: f64,
+    merge: f64,
+) -> Vec<([f64; 2], Vec<u32>)> {
     let mut out: Vec<([f64; 2], Vec<u32>)> = Vec::new();
     for &id in ids {
-        let p = position(scene, id);
+        let p = position(index, id);
         match out
             .iter_mut()
             .find(|(q, _)| ((q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2)).sqrt() * s < merge)
@@ -192,11 +199,11 @@ fn bounds(pts: impl Iterator<Item = [f64; 2]>) -> ([f64; 2], [f64; 2]) {
 /// The world box of an area: its locations, and the structure's footprint for the assembly
 /// area.
 fn area_bounds(
-    scene: &Scene,
+    index: &HashMap<u32, &Location>,
     area: &Area,
     feet: &[(String, Vec<[f64; 2]>)],
 ) -> ([f64; 2], [f64; 2]) {
-    let mut pts: Vec<[f64; 2]> = area.ids.iter().map(|&id| position(scene, id)).collect();
+    let mut pts: Vec<[f64; 2]> = area.ids.iter().map(|&id| position(index, id)).collect();
     if area.kind == LocationKind::Assembly {
         pts.extend(feet.iter().flat_map(|(_, o)| o.iter().copied()));
     }
@@ -213,6 +220,7 @@ fn legend_lines(scene: &Scene) -> usize {
 pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOptions) -> String {
     let width = options.width.max(480.0);
     let tracks = tracks(scene, schedule);
+    let index = scene.location_index();
     let feet = footprints(scene, solids);
     let areas = areas(scene);
     let all = scene
@@ -255,9 +263,9 @@ pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOp
         - 2.0 * INSET_PAD
         - 50.0;
     let inset_h = inset_h.clamp(INSET_MIN_H, INSET_MAX_H);
-    let first = insets(scene, &areas, &feet, largest, inset_h);
+    let first = insets(&index, &areas, &feet, largest, inset_h);
     let s = scale(room(&first).clamp(MAP_MIN_H, MAP_MAX_H));
-    let insets = insets(scene, &areas, &feet, s, inset_h);
+    let insets = insets(&index, &areas, &feet, s, inset_h);
     let (dw, dh) = ((hi[0] - lo[0]) * s, (hi[1] - lo[1]) * s);
     let at = [MARGIN + (map_w - dw) / 2.0, TOP];
     let frame = Frame::new(lo, hi, s, at);
@@ -307,7 +315,7 @@ pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOp
         .iter()
         .flat_map(|area| {
             let numbered = !crowded.contains(&area.ids[0]);
-            places(scene, &area.ids, s, 3.0)
+            places(&index, &area.ids, s, 3.0)
                 .into_iter()
                 .map(move |(pos, ids)| Place {
                     kind: area.kind,
@@ -328,7 +336,7 @@ pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOp
     let rects: Vec<Boxed> = areas
         .iter()
         .map(|area| {
-            let (alo, ahi) = area_bounds(scene, area, &feet);
+            let (alo, ahi) = area_bounds(&index, area, &feet);
             let (a, b) = (frame.xy(alo[0], ahi[1]), frame.xy(ahi[0], alo[1]));
             Boxed {
                 x0: a[0] - 12.0,
@@ -393,7 +401,7 @@ pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOp
     }
     let _ = writeln!(w, "</g>");
     footprint(&mut w, &feet, &frame);
-    routes(&mut w, scene, &tracks, &frame, p);
+    routes(&mut w, &index, &tracks, &frame, p);
     // The area names over the routes.
     let _ = writeln!(w, r#"<g class="area-names">{names_svg}</g>"#);
     let _ = writeln!(w, r#"<g class="locations">"#);
@@ -434,7 +442,7 @@ pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOp
             short((is / s).round())
         );
         footprint(&mut w, &feet, &inner);
-        let here: Vec<Place> = places(scene, &inset.area.ids, is, 3.0)
+        let here: Vec<Place> = places(&index, &inset.area.ids, is, 3.0)
             .into_iter()
             .map(|(pos, ids)| Place {
                 kind: inset.area.kind,
@@ -513,7 +521,13 @@ fn footprint(w: &mut String, feet: &[(String, Vec<[f64; 2]>)], frame: &Frame) {
 }
 
 /// Each UAV's legs, offset sideways by UAV so that shared legs stay apart.
-fn routes(w: &mut String, scene: &Scene, tracks: &[Track], frame: &Frame, prefix: &str) {
+fn routes(
+    w: &mut String,
+    index: &HashMap<u32, &Location>,
+    tracks: &[Track],
+    frame: &Frame,
+    prefix: &str,
+) {
     let n = tracks.len() as f64;
     let _ = writeln!(
         w,
@@ -528,7 +542,7 @@ fn routes(w: &mut String, scene: &Scene, tracks: &[Track], frame: &Frame, prefix
             uav_colour(k)
         );
         for leg in &t.legs {
-            let (a, b) = (position(scene, leg.from), position(scene, leg.to));
+            let (a, b) = (position(index, leg.from), position(index, leg.to));
             let (a, b) = (frame.xy(a[0], a[1]), frame.xy(b[0], b[1]));
             let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
             let len = (dx * dx + dy * dy).sqrt();
