@@ -7,17 +7,18 @@ fn aerie() -> Command {
     Command::cargo_bin("aerie").expect("the binary builds")
 }
 
+/// What `command` writes on standard output and on standard error; it must succeed.
+fn succeeded(command: &mut Command) -> (String, String) {
+    let out = command.assert().success().get_output().clone();
+    let text = |bytes: Vec<u8>| String::from_utf8(bytes).unwrap();
+    (text(out.stdout), text(out.stderr))
+}
+
 /// The standard output of `aerie ARGS`, which succeeds and says `said` on standard error.
 fn output_saying(args: &[&str], said: &str) -> String {
-    let out = aerie()
-        .args(args)
-        .assert()
-        .success()
-        .stderr(predicate::str::contains(said))
-        .get_output()
-        .stdout
-        .clone();
-    String::from_utf8(out).unwrap()
+    let (out, err) = succeeded(aerie().args(args));
+    assert!(err.contains(said), "{said:?} in {err}");
+    out
 }
 
 #[test]
@@ -186,23 +187,19 @@ fn allocate_keeps_to_its_time_limit_with_fewer_threads_than_runs() {
     // The makespan objective's four runs each had the whole `--time-limit` from their own
     // start: queued on two threads they took twice the limit (on one, four times). One limit
     // now holds for all of them. (Not a speed test: the limit is the search's wall clock.)
-    let out = aerie()
-        .args([
-            "allocate",
-            "--no-progress",
-            "--time-limit",
-            "0.5",
-            "--steps",
-            "100000000",
-        ])
-        .args(["--unimproved", "100000000"])
-        .env("RAYON_NUM_THREADS", "1")
-        .assert()
-        .success()
-        .get_output()
-        .stderr
-        .clone();
-    let said = String::from_utf8(out).unwrap();
+    let (_, said) = succeeded(
+        aerie()
+            .args([
+                "allocate",
+                "--no-progress",
+                "--time-limit",
+                "0.5",
+                "--steps",
+                "100000000",
+            ])
+            .args(["--unimproved", "100000000"])
+            .env("RAYON_NUM_THREADS", "1"),
+    );
     let seconds: f64 = said
         .split("stopped by time limit; ")
         .nth(1)
@@ -239,7 +236,8 @@ fn allocate_exact_keeps_its_start_and_its_search_within_one_time_limit() {
     let dir = tempfile::tempdir().unwrap();
     let scene = generated_scene(dir.path(), 120, 12);
     let run = |limit: &str| {
-        let out = aerie()
+        let mut command = aerie();
+        command
             .args([
                 "allocate",
                 "--no-progress",
@@ -251,13 +249,8 @@ fn allocate_exact_keeps_its_start_and_its_search_within_one_time_limit() {
             .arg(&scene)
             .arg("-o")
             .arg(dir.path().join("allocation.json"))
-            .env("RAYON_NUM_THREADS", "1")
-            .assert()
-            .success()
-            .get_output()
-            .stderr
-            .clone();
-        String::from_utf8(out).unwrap()
+            .env("RAYON_NUM_THREADS", "1");
+        succeeded(&mut command).1
     };
     // A start of 100 steps (milliseconds), then the branch and bound up to the limit.
     let said = run("0.5");
@@ -295,18 +288,14 @@ fn allocate_says_when_its_time_limit_passed_in_the_construction() {
     let dir = tempfile::tempdir().unwrap();
     let scene = generated_scene(dir.path(), 120, 12);
     let out = dir.path().join("allocation.json");
-    let said = aerie()
-        .args(["allocate", "--no-progress", "--objective", "travel-balance"])
-        .args(["--time-limit", "0.000001"])
-        .arg(&scene)
-        .arg("-o")
-        .arg(&out)
-        .assert()
-        .success()
-        .get_output()
-        .stderr
-        .clone();
-    let said = String::from_utf8(said).unwrap();
+    let (_, said) = succeeded(
+        aerie()
+            .args(["allocate", "--no-progress", "--objective", "travel-balance"])
+            .args(["--time-limit", "0.000001"])
+            .arg(&scene)
+            .arg("-o")
+            .arg(&out),
+    );
     assert!(
         said.contains("0 steps, stopped by time limit, in the construction"),
         "{said}"
@@ -359,10 +348,8 @@ fn allocate_shows_a_progress_bar_on_a_terminal_unless_told_not_to() {
 
 /// The allocation.json of `aerie allocate ARGS`, and what it printed on standard error.
 fn allocated(args: &[&str]) -> (serde_json::Value, String) {
-    let out = aerie().arg("allocate").args(args).output().unwrap();
-    assert!(out.status.success(), "{out:?}");
-    let json = serde_json::from_slice(&out.stdout).unwrap();
-    (json, String::from_utf8(out.stderr).unwrap())
+    let (out, err) = succeeded(aerie().arg("allocate").args(args));
+    (serde_json::from_str(&out).unwrap(), err)
 }
 
 #[test]

@@ -3,20 +3,9 @@
 //! indexed by their constants): on random atoms of constants, numbers (`0` and `-0` equal),
 //! NIL, variables and lists, some deleted, against matching written here from the definition.
 
+use crate::support::candidates::Rng;
 use aerie::htn::{Domain, PlanCount, Planner, Problem};
 use aerie::syntax::Source;
-
-/// A seeded xorshift.
-struct Rng(u64);
-
-impl Rng {
-    fn below(&mut self, n: u64) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0 % n
-    }
-}
 
 /// A domain whose operator `!make` adds the atoms `added` (an initial state holds no
 /// variables) and `!remove` deletes `removed`, with `!see ?t` and `methods`.
@@ -49,7 +38,7 @@ fn found(domain: &Domain, task: &str) -> Vec<String> {
 
 /// Value `k` of the universe: four constants, `0`, `-0`, `1`, NIL, a variable (a fresh one in
 /// each atom), a list with a variable.
-fn value(k: u64, atom: usize) -> String {
+fn value(k: usize, atom: usize) -> String {
     match k {
         0..=3 => format!("s{k}"),
         4 => "0".into(),
@@ -64,8 +53,8 @@ fn value(k: u64, atom: usize) -> String {
 /// Whether an atom's argument (value `fact` of the universe) can be the query's constant
 /// (value `query`, a constant, a number or NIL) there: the same constant, an equal number, or a
 /// variable.
-fn matches(query: u64, fact: u64) -> bool {
-    let number = |k: u64| match k {
+fn matches(query: usize, fact: usize) -> bool {
+    let number = |k: usize| match k {
         4 | 5 => Some(0.0),
         6 => Some(1.0),
         _ => None,
@@ -89,14 +78,15 @@ fn every_matching_atom_is_a_candidate_in_order() {
         // The atoms `(p X Y tK)`, added in this order by `!make` (an initial state holds no
         // variables), then a quarter of the ground ones deleted by `!remove`.
         let n = round % 80;
-        let mut atoms: Vec<(usize, u64, u64)> =
+        let mut atoms: Vec<(usize, usize, usize)> =
             (0..n).map(|k| (k, rng.below(10), rng.below(10))).collect();
-        let text =
-            |&(k, x, y): &(usize, u64, u64)| format!("(p {} {} t{k})", value(x, k), value(y, k));
+        let text = |&(k, x, y): &(usize, usize, usize)| {
+            format!("(p {} {} t{k})", value(x, k), value(y, k))
+        };
         let added: String = atoms.iter().map(text).collect();
         let mut removed = String::new();
         for _ in 0..n / 4 {
-            let at = rng.below(n as u64 + 1) as usize;
+            let at = rng.below(n + 1);
             if let Some(atom) = atoms.get(at).copied()
                 && atom.1 < 8
                 && atom.2 < 8
@@ -106,7 +96,7 @@ fn every_matching_atom_is_a_candidate_in_order() {
             }
         }
         // Eight queries `(p A B ?t)`: each of A, B a constant of the universe or a variable.
-        let queries: Vec<[Option<u64>; 2]> = (0..8)
+        let queries: Vec<[Option<usize>; 2]> = (0..8)
             .map(|_| [0, 1].map(|_| Some(rng.below(10)).filter(|&k| k < 8)))
             .collect();
         let methods: String = queries

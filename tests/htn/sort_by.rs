@@ -5,20 +5,9 @@
 //! satisfiers whose value is not a number but which the rest refutes; against the sort
 //! written here from the definition (nested loops in state order, then a stable sort).
 
+use crate::support::candidates::Rng;
 use aerie::htn::{Domain, PlanCount, Planner, Problem};
 use aerie::syntax::Source;
-
-/// A seeded xorshift.
-struct Rng(u64);
-
-impl Rng {
-    fn below(&mut self, n: u64) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0 % n
-    }
-}
 
 /// The preconditions tried, each with the `(!see ?x ?y ?n)` it plans for every satisfier:
 /// the sort variable `?n` bound by the first conjunct (then the rest filters and binds `?y`),
@@ -45,22 +34,19 @@ fn facts(rng: &mut Rng) -> Facts {
     let ys = ["y1", "y2", "y3", "a", "b"];
     let mut w = Vec::new();
     for _ in 0..rng.below(8) {
-        let x = xs[rng.below(5) as usize].to_string();
+        let x = xs[rng.below(5)].to_string();
         let n = rng.below(4) as i64;
         if !w.contains(&(x.clone(), Some(n))) {
             w.push((x, Some(n)));
         }
     }
     if rng.below(2) == 0 {
-        let at = rng.below(w.len() as u64 + 1) as usize;
+        let at = rng.below(w.len() + 1);
         w.insert(at, ("q".to_string(), None));
     }
     let mut ok = Vec::new();
     for _ in 0..rng.below(10) {
-        let pair = (
-            xs[rng.below(5) as usize].to_string(),
-            ys[rng.below(5) as usize].to_string(),
-        );
+        let pair = (xs[rng.below(5)].to_string(), ys[rng.below(5)].to_string());
         if !ok.contains(&pair) {
             ok.push(pair);
         }

@@ -1,5 +1,6 @@
 //! Seeded random candidates of an allocation model (the same ones on every run): for the tests
-//! that compare the timing model with the planner and for `benches/candidates.rs`.
+//! that compare the timing model with the planner and for `benches/candidates.rs`. Its [`Rng`]
+//! is also the random source of the tests that draw states and queries (`tests/htn/`).
 
 use aerie::allocation::{Candidate, Model};
 

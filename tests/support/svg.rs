@@ -28,44 +28,86 @@ fn describe(e: &BytesStart<'_>) -> String {
     s
 }
 
-/// Parses `text` as XML (every element closed, names matched, entities known) and returns its
-/// outline; panics naming the position of the first error.
-pub fn outline(text: &str) -> String {
+/// A piece of an XML document, as the reader meets it.
+enum Piece<'a> {
+    Start(BytesStart<'a>),
+    Empty(BytesStart<'a>),
+    End,
+    /// Text, its character data unescaped.
+    Text(String),
+    /// An entity or character reference: its name as written (`amp`, `#38`) and the text it
+    /// stands for.
+    Entity {
+        name: String,
+        text: String,
+    },
+}
+
+/// Reads `text` as XML, handing `each` its pieces in document order (text trimmed by the
+/// reader when `trim`); panics naming the byte of the first error: a document that is not
+/// well-formed, or an entity XML does not define.
+fn read(text: &str, trim: bool, mut each: impl FnMut(Piece<'_>)) {
     let mut reader = Reader::from_str(text);
-    reader.config_mut().trim_text(true);
-    let mut lines: Vec<(usize, String)> = Vec::new();
-    let mut depth = 0usize;
+    reader.config_mut().trim_text(trim);
     loop {
         let at = reader.buffer_position();
         match reader.read_event() {
             Err(e) => panic!("not well-formed XML at byte {at}: {e}"),
             Ok(Event::Eof) => break,
-            Ok(Event::Start(e)) => {
-                lines.push((depth, describe(&e)));
-                depth += 1;
-            }
-            Ok(Event::Empty(e)) => lines.push((depth, describe(&e))),
-            Ok(Event::End(_)) => depth -= 1,
-            Ok(Event::Text(t)) => {
-                let t = t.xml10_content();
-                if let Some((_, last)) = lines.last_mut() {
-                    last.push_str(&format!(" {:?}", t.trim()));
-                }
-            }
+            Ok(Event::Start(e)) => each(Piece::Start(e)),
+            Ok(Event::Empty(e)) => each(Piece::Empty(e)),
+            Ok(Event::End(_)) => each(Piece::End),
+            Ok(Event::Text(t)) => each(Piece::Text(t.xml10_content().to_string())),
             Ok(Event::GeneralRef(r)) => {
                 let name = r.as_ref().to_string();
-                assert!(
-                    matches!(name.as_str(), "amp" | "lt" | "gt" | "quot" | "apos")
-                        || name.starts_with('#'),
-                    "unknown entity &{name}; at byte {at}"
-                );
-                if let Some((_, last)) = lines.last_mut() {
-                    last.push_str(&format!(" &{name};"));
-                }
+                let text = match name.as_str() {
+                    "amp" => Some('&'),
+                    "lt" => Some('<'),
+                    "gt" => Some('>'),
+                    "quot" => Some('"'),
+                    "apos" => Some('\''),
+                    _ => name
+                        .strip_prefix('#')
+                        .and_then(|n| match n.strip_prefix('x') {
+                            Some(hex) => u32::from_str_radix(hex, 16).ok(),
+                            None => n.parse().ok(),
+                        })
+                        .and_then(char::from_u32),
+                };
+                let text = text.unwrap_or_else(|| panic!("unknown entity &{name}; at byte {at}"));
+                each(Piece::Entity {
+                    name,
+                    text: text.to_string(),
+                })
             }
             Ok(_) => {}
         }
     }
+}
+
+/// Parses `text` as XML (every element closed, names matched, entities known) and returns its
+/// outline; panics naming the position of the first error.
+pub fn outline(text: &str) -> String {
+    let mut lines: Vec<(usize, String)> = Vec::new();
+    let mut depth = 0usize;
+    read(text, true, |piece| match piece {
+        Piece::Start(e) => {
+            lines.push((depth, describe(&e)));
+            depth += 1;
+        }
+        Piece::Empty(e) => lines.push((depth, describe(&e))),
+        Piece::End => depth -= 1,
+        Piece::Text(t) => {
+            if let Some((_, last)) = lines.last_mut() {
+                last.push_str(&format!(" {:?}", t.trim()));
+            }
+        }
+        Piece::Entity { name, .. } => {
+            if let Some((_, last)) = lines.last_mut() {
+                last.push_str(&format!(" &{name};"));
+            }
+        }
+    });
     assert_eq!(depth, 0, "elements left open");
     // Count runs of identical siblings (same depth, same line, nothing deeper between).
     let mut out = String::new();
@@ -157,7 +199,6 @@ pub fn number_tokens(value: &str) -> impl Iterator<Item = &str> {
 /// Every element of `text`, in document order (parsed as XML: panics where it is not
 /// well-formed).
 pub fn elements(text: &str) -> Vec<Element> {
-    let mut reader = Reader::from_str(text);
     let mut out: Vec<Element> = Vec::new();
     // The open elements: their index in `out`.
     let mut open: Vec<usize> = Vec::new();
@@ -183,43 +224,23 @@ pub fn elements(text: &str) -> Vec<Element> {
             inside,
         });
     };
-    loop {
-        let at = reader.buffer_position();
-        match reader.read_event() {
-            Err(e) => panic!("not well-formed XML at byte {at}: {e}"),
-            Ok(Event::Eof) => break,
-            Ok(Event::Start(e)) => {
-                push(&e, &open, &mut out);
-                open.push(out.len() - 1);
-            }
-            Ok(Event::Empty(e)) => push(&e, &open, &mut out),
-            Ok(Event::End(_)) => {
-                if let Some(i) = open.pop() {
-                    out[i].text = out[i].text.trim().to_string();
-                }
-            }
-            Ok(Event::Text(t)) => {
-                if let Some(&i) = open.last() {
-                    out[i].text.push_str(&t.xml10_content());
-                }
-            }
-            Ok(Event::GeneralRef(r)) => {
-                if let Some(&i) = open.last() {
-                    let name = r.as_ref().to_string();
-                    let c = match name.as_str() {
-                        "amp" => "&",
-                        "lt" => "<",
-                        "gt" => ">",
-                        "quot" => "\"",
-                        "apos" => "'",
-                        _ => panic!("unexpected entity &{name};"),
-                    };
-                    out[i].text.push_str(c);
-                }
-            }
-            Ok(_) => {}
+    read(text, false, |piece| match piece {
+        Piece::Start(e) => {
+            push(&e, &open, &mut out);
+            open.push(out.len() - 1);
         }
-    }
+        Piece::Empty(e) => push(&e, &open, &mut out),
+        Piece::End => {
+            if let Some(i) = open.pop() {
+                out[i].text = out[i].text.trim().to_string();
+            }
+        }
+        Piece::Text(t) | Piece::Entity { text: t, .. } => {
+            if let Some(&i) = open.last() {
+                out[i].text.push_str(&t);
+            }
+        }
+    });
     out
 }
 
