@@ -9,6 +9,8 @@
 //! tests and for the HTML replay, which places its moving UAV labels around them.
 
 use crate::report::svg::num;
+use std::collections::HashMap;
+use std::ops::RangeInclusive;
 
 /// A box in picture coordinates, `x0 < x1`, `y0 < y1`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -117,10 +119,18 @@ const GAP: f64 = 2.0;
 /// How far out (pixels) the places go, in rings this far apart.
 const RINGS: [f64; 8] = [0.0, 6.0, 12.0, 20.0, 30.0, 44.0, 60.0, 80.0];
 
+/// The side (pixels) of the square cells the taken boxes are filed under.
+const CELL: f64 = 40.0;
+
 /// The boxes taken so far, inside an area labels must stay in.
 pub struct Layout {
     area: Boxed,
     taken: Vec<Boxed>,
+    /// The indices in `taken` of the boxes that reach into each cell (of [`CELL`] pixels, from
+    /// the area's top-left corner; beyond a ring of cells around the area, a box is filed
+    /// under the ring), so that a box is compared only with the boxes near it, not with every
+    /// one taken (which made a site of thousands of labels quadratic).
+    cells: HashMap<(i32, i32), Vec<usize>>,
 }
 
 impl Layout {
@@ -129,12 +139,53 @@ impl Layout {
         Layout {
             area,
             taken: Vec::new(),
+            cells: HashMap::new(),
         }
     }
 
-    /// A box no label may overlap (a marker).
+    /// A box no label may overlap (a marker, or a label placed).
     pub fn block(&mut self, b: Boxed) {
+        let k = self.taken.len();
         self.taken.push(b);
+        let (xs, ys) = self.cell_range(&b);
+        for x in xs {
+            for y in ys.clone() {
+                self.cells.entry((x, y)).or_default().push(k);
+            }
+        }
+    }
+
+    /// The cells `b` reaches into.
+    fn cell_range(&self, b: &Boxed) -> (RangeInclusive<i32>, RangeInclusive<i32>) {
+        let a = &self.area;
+        let at =
+            |v: f64, lo: f64, hi: f64| ((v.clamp(lo - CELL, hi + CELL) - lo) / CELL).floor() as i32;
+        (
+            at(b.x0, a.x0, a.x1)..=at(b.x1, a.x0, a.x1),
+            at(b.y0, a.y0, a.y1)..=at(b.y1, a.y0, a.y1),
+        )
+    }
+
+    /// The taken boxes filed under the cells `b` reaches into (every one that overlaps it, some
+    /// more than once).
+    fn nearby<'a>(&'a self, b: &Boxed) -> impl Iterator<Item = usize> + 'a {
+        let (xs, ys) = self.cell_range(b);
+        xs.flat_map(move |x| ys.clone().map(move |y| (x, y)))
+            .filter_map(|c| self.cells.get(&c))
+            .flatten()
+            .copied()
+    }
+
+    /// The area `b` shares with the taken boxes: their overlaps summed in the order they were
+    /// taken (as over all of them: the others add nothing).
+    fn overlap(&self, b: &Boxed) -> f64 {
+        let mut shared: Vec<(usize, f64)> = (self.nearby(b))
+            .map(|t| (t, self.taken[t].overlap_area(b)))
+            .filter(|&(_, a)| a > 0.0)
+            .collect();
+        shared.sort_unstable_by_key(|&(t, _)| t);
+        shared.dedup_by_key(|&mut (t, _)| t);
+        shared.iter().map(|&(_, a)| a).sum()
     }
 
     /// Places a `w` x `h` label next to the mark `mark`: above right of it, right, below
@@ -177,7 +228,7 @@ impl Layout {
         let first = preferred[0];
         let (w, h) = (first.x1 - first.x0, first.y1 - first.y0);
         if let Some(&b) = preferred.iter().find(|b| self.free(b)) {
-            self.taken.push(b);
+            self.block(b);
             return Placed {
                 bounds: b,
                 leader: None,
@@ -196,7 +247,7 @@ impl Layout {
     }
 
     fn free(&self, b: &Boxed) -> bool {
-        self.area.contains(b) && !self.taken.iter().any(|t| t.overlaps(b))
+        self.area.contains(b) && !self.nearby(b).any(|t| self.taken[t].overlaps(b))
     }
 
     fn first_free(&mut self, places: impl Iterator<Item = (Boxed, bool)>, mark: Boxed) -> Placed {
@@ -207,13 +258,13 @@ impl Layout {
                 break;
             }
             let outside = if self.area.contains(&b) { 0.0 } else { 1e9 };
-            let cost = outside + self.taken.iter().map(|t| t.overlap_area(&b)).sum::<f64>();
+            let cost = outside + self.overlap(&b);
             if best.is_none_or(|(c, ..)| cost < c) {
                 best = Some((cost, b, far));
             }
         }
         let (_, bounds, far) = best.expect("at least one place");
-        self.taken.push(bounds);
+        self.block(bounds);
         let centre = [(mark.x0 + mark.x1) / 2.0, (mark.y0 + mark.y1) / 2.0];
         Placed {
             bounds,
