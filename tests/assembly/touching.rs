@@ -26,6 +26,19 @@ fn replay(text: &str, ops: &[(&str, &[&str])]) -> Result<usize, AssemblyError> {
     assembly::replay(&s, &plan)
 }
 
+/// Why a hand-written plan is refused: the step, the part and the part in its way in.
+fn refused(text: &str, ops: &[(&str, &[&str])]) -> (usize, String, String) {
+    match replay(text, ops) {
+        Err(AssemblyError::ReplayBlocked {
+            step,
+            part,
+            blocking,
+            ..
+        }) => (step, part, blocking),
+        other => panic!("a way in through a part placed before it: {other:?}"),
+    }
+}
+
 /// What `part` needs, sorted by name.
 fn needs(plan: &AssemblyPlan, part: &str) -> Vec<String> {
     preconditions(plan)[part].clone()
@@ -119,15 +132,7 @@ fn an_overlap_or_a_part_over_another_still_counts() {
     let last: &[(&str, &[&str])] = &[("B", &[]), ("C", &["B"]), ("A", &[])];
     let (overhang, flush) = (column(0.099), column(0.1));
     assert_eq!(needs(&plan(&overhang), "C"), ["A", "B"]);
-    match replay(&overhang, last) {
-        Err(AssemblyError::ReplayBlocked {
-            step,
-            part,
-            blocking,
-            ..
-        }) => assert_eq!((step, part.as_str(), blocking.as_str()), (3, "A", "C")),
-        other => panic!("A's way in goes through C's 1 mm: {other:?}"),
-    }
+    assert_eq!(refused(&overhang, last), (3, "A".into(), "C".into()));
     assert_eq!(needs(&plan(&flush), "C"), ["B"]);
     replay(&flush, last).unwrap();
 
@@ -137,13 +142,6 @@ fn an_overlap_or_a_part_over_another_still_counts() {
         + &cube("B", 0.1, [0.0, 0.1, 0.05])
         + &cube("D", 0.1, [0.0, 0.07, 0.15]);
     assert_eq!(needs(&plan(&across), "D"), ["A", "B"]);
-    match replay(&across, &[("B", &[]), ("D", &["B"]), ("A", &[])]) {
-        Err(AssemblyError::ReplayBlocked {
-            step,
-            part,
-            blocking,
-            ..
-        }) => assert_eq!((step, part.as_str(), blocking.as_str()), (3, "A", "D")),
-        other => panic!("A's way in goes through D: {other:?}"),
-    }
+    let under: &[(&str, &[&str])] = &[("B", &[]), ("D", &["B"]), ("A", &[])];
+    assert_eq!(refused(&across, under), (3, "A".into(), "D".into()));
 }
