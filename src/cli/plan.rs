@@ -360,7 +360,11 @@ impl<W: Write> Printer<'_, W> {
                 s.check(&problem.source.name, self.plans)
                     .map_err(|e| Unwritten::Failed(e.into()))?;
                 if !self.single() {
-                    writeln!(self.out, "; plan {}", self.plans)?;
+                    // as the text heads a plan: its part, for a problem of several
+                    match problem.parts.len() {
+                        1 => writeln!(self.out, "; plan {}", self.plans)?,
+                        _ => writeln!(self.out, "; plan {} (part {})", self.plans, part + 1)?,
+                    }
                 }
                 Ok(self.out.write_all(s.timed_plan().as_bytes())?)
             }

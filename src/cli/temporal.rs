@@ -59,8 +59,8 @@ pub struct MtpArgs {
 /// tree); for timed plans, also that every start respects the timelines and every duration is
 /// right (a later start is allowed: waiting is legal). Reads every format `aerie plan` writes
 /// (text, jshop2, json, timed: recognised from the file's first line) and checks every plan in
-/// the file, each against its part of the problem (named in text and json files, else
-/// `--part`). Exit codes: 0 every plan valid, 1 unreadable input, 2 bad command
+/// the file, each against its part of the problem (named in text, json and timed files of a
+/// problem of several parts; else `--part`, or without it each part). Exit codes: 0 every plan valid, 1 unreadable input, 2 bad command
 /// line, 3 a plan is invalid, 4 a limit stopped the verification.
 #[derive(Args, Debug)]
 pub struct ValidateArgs {
@@ -78,10 +78,11 @@ pub struct ValidateArgs {
     /// is recognised without it, with a note.
     #[arg(long)]
     mtp: bool,
-    /// Which part (state and task list pair) of the problem the plans solve (1-based; a text or
-    /// JSON plan file of a problem of several parts names each plan's part itself).
-    #[arg(long, default_value_t = 1, value_parser = one_based())]
-    part: u64,
+    /// Which part (state and task list pair) of the problem the plans solve (1-based). A text,
+    /// json or timed plan file of a problem of several parts names each plan's part itself;
+    /// without `--part`, a plan that names none (jshop2) is checked against each part.
+    #[arg(long, value_parser = one_based())]
+    part: Option<u64>,
     /// How `forall` effects apply: as the plans were made (`aerie plan --forall`).
     #[arg(long, value_enum, default_value = "live")]
     forall: ForallArg,
@@ -237,7 +238,7 @@ fn validate_here(a: &ValidateArgs) -> Exit {
         problem: &sources[1],
         plan: &sources[2],
         mtp: a.mtp,
-        part: index(a.part) - 1,
+        part: a.part.map(|p| index(p) - 1),
         mode: if a.replay {
             validate::Mode::Replay
         } else {
@@ -263,14 +264,14 @@ fn validate_here(a: &ValidateArgs) -> Exit {
             files.plan.name, files.domain.name
         );
     }
-    let invalid = validation
-        .verdicts
-        .iter()
-        .any(|v| matches!(v.verdict, validate::Verdict::Invalid(_)));
-    let undecided = validation
-        .verdicts
-        .iter()
-        .any(|v| matches!(v.verdict, validate::Verdict::Undecided(_)));
+    if let Some(parts) = validation.each_part {
+        eprintln!(
+            "note: {}: each plan that does not say which part of the problem it solves was checked against its {parts} parts (--part N checks them against one)",
+            files.plan.name
+        );
+    }
+    let invalid = validation.any_invalid();
+    let undecided = validation.any_undecided();
     if a.no_tree {
         for v in &mut validation.verdicts {
             if let validate::Verdict::Valid(v) = &mut v.verdict {

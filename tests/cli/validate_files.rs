@@ -165,18 +165,80 @@ fn text_and_json_plans_of_a_problem_of_several_parts_are_checked_against_their_p
             }
         }
     }
-    // jshop2 names no part (nor does JSHOP2): its plans are checked against `--part`
-    let expected: Vec<_> = plans_of(&d, &p, &["--plans", "all"])
-        .into_iter()
-        .filter(|e| e.0 == 2)
-        .collect();
-    let p2 = write(dir.path(), "p2.jshop", "(defproblem p d () ((m y) (m z)))");
-    let jshop2 = stdout(&[&"plan", &d, &p2, &"--plans", &"all", &"--format", &"jshop2"]);
-    let file = write(dir.path(), "part2.txt", &jshop2);
-    let out = aerie(&[&"validate", &d, &p, &file, &"--part", &"2"]);
+    // timed heads each plan with its part too (`; plan N (part P)`, a comment)
+    let opts = ["--mtp", "--plans", "all"];
+    let expected = plans_of(&d, &p, &opts);
+    let timed = round_trip(dir.path(), [&d, &p], "timed", &opts, &["--mtp"], &expected);
+    let first = expected.iter().position(|e| e.0 == 2).unwrap() + 1;
+    assert!(
+        timed.contains(&format!("; plan {first} (part 2)\n")),
+        "{timed}"
+    );
+}
+
+#[test]
+fn jshop2_plans_of_a_problem_of_several_parts_are_checked_against_each_part() {
+    let dir = tempfile::tempdir().unwrap();
+    let [d, p] = files(dir.path(), PARTS);
+    // jshop2 names no part (nor does JSHOP2): each plan is checked against each part, and its
+    // verdict names the part it solves
+    let expected = plans_of(&d, &p, &["--plans", "all"]);
+    let jshop2 = round_trip(
+        dir.path(),
+        [&d, &p],
+        "jshop2",
+        &["--plans", "all"],
+        &[],
+        &expected,
+    );
+    let file = write(dir.path(), "parts.txt", &jshop2);
+    let out = aerie(&[&"validate", &d, &p, &file, &"--no-tree"]);
     assert_eq!(out.status.code(), Some(0));
     let said = String::from_utf8(out.stdout).unwrap();
-    assert_eq!(said.matches(": valid: ").count(), expected.len(), "{said}");
+    let last = expected.len();
+    assert!(said.starts_with("plan 1 (part 1): valid: "), "{said}");
+    assert!(
+        said.contains(&format!("\nplan {last} (part 2): valid: ")),
+        "{said}"
+    );
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.contains(
+            "parts.txt: each plan that does not say which part of the problem it solves was checked against its 2 parts (--part N checks them against one)"
+        ),
+        "{err}"
+    );
+    // with --part, against that part only: the plans of part 1 are not plans of part 2
+    let out = aerie(&[&"validate", &d, &p, &file, &"--part", &"2", &"--no-tree"]);
+    assert_eq!(out.status.code(), Some(3));
+    let said = String::from_utf8(out.stdout).unwrap();
+    let part1 = expected.iter().filter(|e| e.0 == 1).count();
+    assert_eq!(said.matches(" (part 2): INVALID ").count(), part1, "{said}");
+    assert_eq!(
+        said.matches(" (part 2): valid: ").count(),
+        last - part1,
+        "{said}"
+    );
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // a plan of no part: a verdict for each part, each saying why
+    let file = write(dir.path(), "none.txt", "(!a w)\n");
+    let out = aerie(&[&"validate", &d, &p, &file, &"--format", &"json"]);
+    assert_eq!(out.status.code(), Some(3));
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let verdicts: Vec<(u64, u64, &str)> = v["plans"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| {
+            let (plan, part) = (v["plan"].as_u64().unwrap(), v["part"].as_u64().unwrap());
+            (plan, part, v["verdict"].as_str().unwrap())
+        })
+        .collect();
+    assert_eq!(verdicts, [(1, 1, "invalid"), (1, 2, "invalid")], "{v}");
 }
 
 #[test]

@@ -68,7 +68,7 @@ fn verified(folder: &Path, stem: &str, plan: &str, mtp: bool) -> Result<(), libt
         problem: &p,
         plan: &plan,
         mtp,
-        part: 0,
+        part: None,
         mode: Mode::Verify,
     };
     let v = run(&files, |_| {}).map_err(|e| e.render())?;

@@ -52,7 +52,7 @@ pub(crate) fn check_in(
         problem: &p,
         plan: &plan,
         mtp,
-        part: 0,
+        part: None,
         mode,
     };
     run(&files, user_code)

@@ -102,13 +102,16 @@ pub enum Verdict {
 }
 
 /// What to validate: the domain (clean, with `mtp` to check it as `aerie plan --mtp` plans it),
-/// the problem and which of its parts (0-based; a JSON plan file names its own), the plan file.
+/// the problem, the plan file, and which part of the problem (0-based) its plans that name
+/// none solve (a plan of a text, JSON or timed file of a problem of several parts names its
+/// own; JSHOP2's format cannot). Without `part`, such a plan of a problem of several parts is
+/// checked against each part: the verdict of the first part it solves, or else one per part.
 pub struct Files<'a> {
     pub domain: &'a Source,
     pub problem: &'a Source,
     pub plan: &'a Source,
     pub mtp: bool,
-    pub part: usize,
+    pub part: Option<usize>,
     pub mode: Mode,
 }
 
@@ -124,10 +127,37 @@ fn times_of(internal: bool, args: &[Term]) -> Option<(f64, f64)> {
 /// What [`run`] found: a verdict per plan of the file, and whether the plans were recognised
 /// as timed plans of a clean domain (what `aerie plan --mtp` writes) and so checked as with
 /// [`Files::mtp`], which was not set.
+///
+/// A plan checked against each part ([`Files::part`]) has one verdict per part it was checked
+/// against, in the order of the parts, unless one part's is valid: then that one only.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Validation {
     pub verdicts: Vec<PlanVerdict>,
     pub recognised_mtp: bool,
+    /// `Some(n)`: the plans naming no part were checked against each of the problem's `n`
+    /// parts (no [`Files::part`] given).
+    pub each_part: Option<usize>,
+}
+
+impl Validation {
+    /// Whether some plan is invalid: against its part, or against each part it was checked
+    /// against.
+    pub fn any_invalid(&self) -> bool {
+        self.by_plan()
+            .any(|v| v.iter().all(|v| matches!(v.verdict, Verdict::Invalid(_))))
+    }
+
+    /// Whether some plan was left undecided by a limit (against a part, and valid against
+    /// none).
+    pub fn any_undecided(&self) -> bool {
+        self.by_plan()
+            .any(|v| v.iter().any(|v| matches!(v.verdict, Verdict::Undecided(_))))
+    }
+
+    /// The verdicts of each plan.
+    fn by_plan(&self) -> impl Iterator<Item = &[PlanVerdict]> {
+        self.verdicts.chunk_by(|a, b| a.plan == b.plan)
+    }
 }
 
 /// The verdict on one plan of the plan file, and the part of the problem it was checked
@@ -161,8 +191,34 @@ pub fn run(
     setup_planner(&mut planner);
     let parts = s.problem.parts.len();
     let mut verdicts = Vec::new();
+    let mut each_part = None;
     for (i, plan) in plans.iter().enumerate() {
-        let part = plan.part.map_or(files.part, |p| p - 1);
+        let checked = |part: usize| -> Result<PlanVerdict, Diagnostics> {
+            Ok(PlanVerdict {
+                plan: i + 1,
+                part: (parts > 1).then_some(part + 1),
+                verdict: one(&s, &planner, format, plan, part)?,
+            })
+        };
+        let part = match (plan.part, files.part) {
+            (Some(p), _) => p - 1,
+            (None, Some(p)) => p,
+            (None, None) if parts == 1 => 0,
+            (None, None) => {
+                each_part = Some(parts);
+                let mut tried = Vec::new();
+                for part in 0..parts {
+                    let v = checked(part)?;
+                    if matches!(v.verdict, Verdict::Valid(_)) {
+                        tried = vec![v];
+                        break;
+                    }
+                    tried.push(v);
+                }
+                verdicts.extend(tried);
+                continue;
+            }
+        };
         if part >= parts {
             return Err(PlanFileError::NoPart {
                 part: part + 1,
@@ -170,15 +226,12 @@ pub fn run(
             }
             .diagnostics(files.plan));
         }
-        verdicts.push(PlanVerdict {
-            plan: i + 1,
-            part: (parts > 1).then_some(part + 1),
-            verdict: one(&s, &planner, format, plan, part)?,
-        });
+        verdicts.push(checked(part)?);
     }
     Ok(Validation {
         verdicts,
         recognised_mtp,
+        each_part,
     })
 }
 

@@ -200,7 +200,8 @@ fn timed_line(line: &str) -> Option<(f64, &str, f64)> {
     (action.starts_with('(') && action.ends_with(')')).then_some((start, action, duration))
 }
 
-/// The plans of `aerie plan --format timed`: `; plan N` lines separate them.
+/// The plans of `aerie plan --format timed`: `; plan N` lines separate them (`; plan N (part
+/// P)` names the part of a problem of several, as the text does).
 fn read_timed(text: &str) -> Result<Vec<PlanText>, PlanFileError> {
     let mut plans: Vec<PlanText> = Vec::new();
     let mut cur = PlanText::default();
@@ -210,8 +211,15 @@ fn read_timed(text: &str) -> Result<Vec<PlanText>, PlanFileError> {
             continue;
         }
         if line.starts_with(';') {
-            if line.trim_start_matches(';').trim().starts_with("plan") && !cur.steps.is_empty() {
-                plans.push(std::mem::take(&mut cur));
+            if let Some(header) = line.trim_start_matches(';').trim().strip_prefix("plan") {
+                if !cur.steps.is_empty() {
+                    plans.push(std::mem::take(&mut cur));
+                }
+                // a comment: a part that does not read is no part
+                cur.part = header
+                    .split_once("(part ")
+                    .and_then(|(_, p)| p.strip_suffix(')')?.parse().ok())
+                    .filter(|&p| p >= 1);
             }
             continue;
         }
