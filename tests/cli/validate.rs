@@ -184,6 +184,35 @@ fn json_names_the_task_and_the_precondition_of_a_dead_end() {
     );
 }
 
+/// A plan refused on its cost is shown with the claim as the file writes it.
+#[test]
+fn a_wrong_cost_is_quoted_as_the_plan_file_writes_it() {
+    let text = "plan 1: cost 43.0, 2 steps\n   1. (!a)\n   2. (!b)\n";
+    let (code, out) = validate(text, &[]);
+    assert_eq!(code, Some(3), "{out}");
+    assert!(
+        out.ends_with(
+            "plan.txt:1): plan 1: cost 43.0, 2 steps\n  the plan claims cost 43.0, its steps cost 2.0\n"
+        ),
+        "{out}"
+    );
+    let (code, out) = validate("Plan cost: 43\n\n(!a)\n(!b)\n--------------------\n", &[]);
+    assert_eq!(code, Some(3), "{out}");
+    assert!(
+        out.ends_with(
+            "plan.txt:1): Plan cost: 43\n  the plan claims cost 43, its steps cost 2.0\n"
+        ),
+        "{out}"
+    );
+    let (_, v) = json(text, &[]);
+    let plan = &v["plans"][0];
+    assert_eq!(plan["text"], "plan 1: cost 43.0, 2 steps", "{plan}");
+    assert_eq!(
+        plan["flaw"],
+        serde_json::json!({"kind": "wrong_cost", "claimed": 43.0, "found": 2.0})
+    );
+}
+
 #[test]
 fn json_of_a_plan_the_domain_cannot_have_says_which_operator() {
     let (code, v) = json("(!a)\n(!b extra)\n", &[]);

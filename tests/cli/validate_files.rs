@@ -373,7 +373,14 @@ fn a_text_plan_corrupted_by_hand_is_refused_where_it_was_corrupted() {
     let out = corrupted(dir.path(), |t| t.replace("cost 44.0", "cost 43.0"));
     assert_eq!(out.status.code(), Some(3));
     let said = String::from_utf8(out.stdout).unwrap();
-    assert!(said.contains("plan.txt:1): Plan cost: 43"), "{said}");
+    assert!(
+        said.contains("plan.txt:1): plan 1 of 1: cost 43.0, "),
+        "{said}"
+    );
+    assert!(
+        said.contains("\n  the plan claims cost 43.0, its steps cost 44.0\n"),
+        "{said}"
+    );
     // a header no format has: not read as any of them
     let out = corrupted(dir.path(), |t| {
         t.replace("plan 1 of 1: cost", "plan 1 of 1 cost")

@@ -4,8 +4,19 @@
 use aerie::htn::{Domain, Term};
 use aerie::syntax::{Source, parse_problem};
 use aerie::temporal::validate::{
-    Format, PlanFileError, PlanLine, TextProblem, plan_steps, read_any, read_jshop2, read_text,
+    ClaimedCost, Format, PlanFileError, PlanLine, TextProblem, plan_steps, read_any, read_jshop2,
+    read_text,
 };
+
+/// The cost a plan claims: `value`, written `written` in the claim `said` at `line`.
+fn claimed(value: f64, written: &str, said: &str, line: usize) -> Option<ClaimedCost> {
+    Some(ClaimedCost {
+        value,
+        written: written.into(),
+        said: said.into(),
+        line,
+    })
+}
 
 #[test]
 fn plan_files_are_read_in_every_format() {
@@ -20,7 +31,10 @@ fn plan_files_are_read_in_every_format() {
             times: None,
         }
     );
-    assert_eq!(plans[1].cost, Some((1.0, 6)));
+    assert_eq!(plans[1].cost, claimed(1.0, "1.0", "Plan cost: 1.0", 6));
+    // the claimed cost as written
+    let plans = read_jshop2("[Plan cost:  43\n(!c)\n--------------------\n]").unwrap();
+    assert_eq!(plans[0].cost, claimed(43.0, "43", "Plan cost:  43", 1));
     assert_eq!(
         read_jshop2("[Plan cost: 1.0\n\n(!c)\n--------------------\n]")
             .unwrap()
@@ -33,15 +47,20 @@ fn plan_files_are_read_in_every_format() {
             .steps
             .is_empty()
     );
-    let (f, timed) = read_any("; plan 1\n0.000: (load p1 t1 a) [2.000]\n2.000: (drive t1 a b) [10.000]\n; plan 2\n0.000: (wait) [1.500]\n").unwrap();
+    let (f, timed) = read_any("; plan 1\n0.000: (load p1 t1 a) [2.000]\n2.000: (drive t1 a b) [10.000]\n; plan 2 (part 2)\n0.000: (wait) [1.500]\n").unwrap();
     assert_eq!((f, timed.len()), (Format::Timed, 2));
+    assert_eq!((timed[0].part, timed[1].part), (None, Some(2)));
     assert_eq!(timed[0].steps[1].text, "(!drive t1 a b)");
     assert_eq!(timed[0].steps[1].times, Some((2.0, 10.0)));
     assert_eq!(timed[1].steps[0].line, 5);
     let (f, json) = read_any(r#"{"plans": [{"part": 2, "cost": 3.0, "steps": [{"operator": "!a", "args": ["x", 2.0, [], ["p", 1.5], {"list": ["u"], "tail": "v"}]}]}]}"#).unwrap();
     assert_eq!(
-        (f, json[0].part, json[0].cost),
-        (Format::Json, Some(2), Some((3.0, 1)))
+        (f, json[0].part, json[0].cost.clone()),
+        (
+            Format::Json,
+            Some(2),
+            claimed(3.0, "3.0", "\"cost\":3.0", 1)
+        )
     );
     assert_eq!(json[0].steps[0].text, "(!a x 2.0 nil (p 1.5) (u . v))");
     assert_eq!(
@@ -72,7 +91,11 @@ fn text_plans_are_read_with_their_cost_part_and_steps() {
     let text = "plan 1 (part 2): cost 3.0, 2 steps\n     1. (!a x)\n     2. (!b (p 1.5))\ndecomposition:\n  (m x)  by one\n    (!a x)  = step 1\nplan 2 of 2: cost 0.0, 0 steps\n";
     let (f, plans) = read_any(text).unwrap();
     assert_eq!((f, plans.len()), (Format::Text, 2));
-    assert_eq!((plans[0].cost, plans[0].part), (Some((3.0, 1)), Some(2)));
+    let header = "plan 1 (part 2): cost 3.0, 2 steps";
+    assert_eq!(
+        (plans[0].cost.clone(), plans[0].part),
+        (claimed(3.0, "3.0", header, 1), Some(2))
+    );
     assert_eq!(
         plans[0].steps[1],
         PlanLine {
@@ -81,7 +104,11 @@ fn text_plans_are_read_with_their_cost_part_and_steps() {
             times: None,
         }
     );
-    assert_eq!((plans[1].cost, plans[1].part), (Some((0.0, 7)), None));
+    let header = "plan 2 of 2: cost 0.0, 0 steps";
+    assert_eq!(
+        (plans[1].cost.clone(), plans[1].part),
+        (claimed(0.0, "0.0", header, 7), None)
+    );
     assert!(plans[1].steps.is_empty());
     fn refused(text: &str) -> (usize, &str, TextProblem) {
         match read_text(text) {

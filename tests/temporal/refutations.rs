@@ -285,8 +285,8 @@ fn a_wrong_argument_count_or_cost_is_refuted_before_any_search() {
         validate(&[], &cost),
         (
             3,
-            "plan 1: INVALID at step 12 (PLAN:1): Plan cost: 45
-  the plan claims cost 45, its steps cost 44
+            "plan 1: INVALID at step 12 (PLAN:1): Plan cost: 45.0
+  the plan claims cost 45.0, its steps cost 44.0
 "
             .into()
         )
@@ -295,6 +295,7 @@ fn a_wrong_argument_count_or_cost_is_refuted_before_any_search() {
         invalid(&cost, false, Mode::Replay).reason,
         PlanFlaw::WrongCost {
             claimed: 45.0,
+            written: "45.0".into(),
             found: 44.0
         }
     );

@@ -1,7 +1,7 @@
 //! Why a plan is not valid, as data ([`PlanFlaw`], [`TimingFlaw`]); their `Display` is what
 //! `aerie validate` prints under `INVALID`.
 
-use crate::htn::{BlockedTask, Disproof, Reject, indented};
+use crate::htn::{BlockedTask, Disproof, Reject, indented, java_double};
 use crate::temporal::StepProblem;
 use std::fmt;
 
@@ -33,8 +33,13 @@ pub enum PlanFlaw {
         disproof: Box<Disproof>,
         timed_steps: Option<usize>,
     },
-    /// The plan file claims a cost that is not the cost of its steps.
-    WrongCost { claimed: f64, found: f64 },
+    /// The plan file claims a cost that is not the cost of its steps (`written`: the claimed
+    /// number as the file writes it).
+    WrongCost {
+        claimed: f64,
+        written: String,
+        found: f64,
+    },
 }
 
 /// An instance of a replayed step that applies, refused (by its times: [`Refused::timing`]).
@@ -250,9 +255,11 @@ impl fmt::Display for PlanFlaw {
                 Some(n) => format!("all {n} timed steps of the plan (at most {k} of them)"),
                 None => format!("step {}", k + 1),
             })),
-            PlanFlaw::WrongCost { claimed, found } => {
-                write!(f, "the plan claims cost {claimed}, its steps cost {found}")
-            }
+            PlanFlaw::WrongCost { written, found, .. } => write!(
+                f,
+                "the plan claims cost {written}, its steps cost {}",
+                java_double(*found)
+            ),
         }
     }
 }

@@ -196,7 +196,7 @@ fn flaw(f: &PlanFlaw) -> FlawJson<'_> {
             timed: *timed,
         },
         PlanFlaw::NoTimes => FlawJson::NoTimes,
-        PlanFlaw::WrongCost { claimed, found } => FlawJson::WrongCost {
+        PlanFlaw::WrongCost { claimed, found, .. } => FlawJson::WrongCost {
             claimed: *claimed,
             found: *found,
         },

@@ -2,7 +2,7 @@
 //! `Plan.toString()` (`--format jshop2`, or a file of step lines). Each reader accepts only the
 //! lines its format has, so a corrupted file is refused at its line.
 
-use super::read::{PlanFileError, PlanLine, PlanText, TextProblem};
+use super::read::{ClaimedCost, PlanFileError, PlanLine, PlanText, TextProblem};
 
 /// Each line of `text` with its number (1-based) and the byte offset where it starts, lines
 /// as [`str::lines`] counts them (a CR before the LF is not part of the line).
@@ -19,15 +19,17 @@ pub(super) fn numbered(text: &str) -> impl Iterator<Item = (usize, usize, &str)>
 }
 
 /// A text plan's header: what it says.
-pub(super) struct Header {
+pub(super) struct Header<'a> {
     cost: f64,
+    /// The cost as written.
+    written: &'a str,
     steps: usize,
     /// The problem's part (1-based), for a problem of several.
     part: Option<usize>,
 }
 
 /// A text plan's header, `plan NUMBER[ of TOTAL][ (part P)]: cost C, K step[s]`.
-pub(super) fn text_header(line: &str) -> Option<Header> {
+pub(super) fn text_header(line: &str) -> Option<Header<'_>> {
     let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
     let (number, rest) = line.strip_prefix("plan ")?.split_once(": cost ")?;
     let (number, part) = match number.split_once(" (part ") {
@@ -50,6 +52,7 @@ pub(super) fn text_header(line: &str) -> Option<Header> {
     }
     Some(Header {
         cost: cost.parse().ok()?,
+        written: cost,
         steps: steps.parse().ok()?,
         part,
     })
@@ -113,7 +116,12 @@ pub fn read_text(text: &str) -> Result<Vec<PlanText>, PlanFileError> {
             }
             open = Some(Open {
                 plan: PlanText {
-                    cost: Some((h.cost, line)),
+                    cost: Some(ClaimedCost {
+                        value: h.cost,
+                        written: h.written.to_string(),
+                        said: raw.trim().to_string(),
+                        line,
+                    }),
                     part: h.part,
                     ..PlanText::default()
                 },
@@ -166,11 +174,16 @@ pub fn read_jshop2(text: &str) -> Result<Vec<PlanText>, PlanFileError> {
         if line.is_empty() || line.starts_with(';') {
             continue;
         }
-        if let Some(c) = line.strip_prefix("Plan cost:")
-            && let Ok(c) = c.trim().parse()
+        if let Some(written) = line.strip_prefix("Plan cost:").map(str::trim)
+            && let Ok(value) = written.parse()
         {
             plans.extend(cur.replace(PlanText {
-                cost: Some((c, i)),
+                cost: Some(ClaimedCost {
+                    value,
+                    written: written.to_string(),
+                    said: line.to_string(),
+                    line: i,
+                }),
                 ..PlanText::default()
             }));
         } else if line.starts_with("----") && line.bytes().all(|b| b == b'-') {

@@ -38,7 +38,9 @@ pub use flaw::{
     NumberedStep, Overlap, PlanFlaw, Refused, TimelineAccess, TimelineOf, TimingFlaw, Wait,
 };
 pub use lines::{read_jshop2, read_text};
-pub use read::{ArgumentProblem, Format, PlanFileError, PlanLine, PlanText, TextProblem, read_any};
+pub use read::{
+    ArgumentProblem, ClaimedCost, Format, PlanFileError, PlanLine, PlanText, TextProblem, read_any,
+};
 use setup::{Setup, setup};
 pub use steps::{GroundStep, plan_steps};
 use timeline::{AnyOrder, InOrder, Rule, Timing};
@@ -423,15 +425,16 @@ fn one(
             },
         }
     };
-    if let Some((claimed, line)) = plan.cost
-        && (claimed - found.cost).abs() > 1e-9 * claimed.abs().max(1.0)
+    if let Some(claimed) = &plan.cost
+        && (claimed.value - found.cost).abs() > 1e-9 * claimed.value.abs().max(1.0)
     {
         return Ok(Verdict::Invalid(Invalid {
             step: found.steps.len(),
-            line,
-            text: format!("Plan cost: {claimed}"),
+            line: claimed.line,
+            text: claimed.said.clone(),
             reason: PlanFlaw::WrongCost {
-                claimed,
+                claimed: claimed.value,
+                written: claimed.written.clone(),
                 found: found.cost,
             },
             ended: false,

@@ -34,13 +34,27 @@ pub enum Format {
     Timed,
 }
 
-/// One plan of a plan file: its steps, the cost it claims (`Plan cost: C`, with its line) and,
-/// in JSON, the problem part it solves (1-based).
+/// One plan of a plan file: its steps, the cost it claims and the problem part it solves
+/// (1-based), when the file says.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct PlanText {
-    pub cost: Option<(f64, usize)>,
+    pub cost: Option<ClaimedCost>,
     pub steps: Vec<PlanLine>,
     pub part: Option<usize>,
+}
+
+/// The cost a plan file claims for a plan (`Plan cost: C`, a text header's `cost C`, JSON's
+/// `"cost": C`): its value, the number as the file writes it, and where.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ClaimedCost {
+    pub value: f64,
+    /// The number as written (`43.0`, `43`, `4.3e1`; in JSON as serde_json writes it back).
+    pub written: String,
+    /// The claim as the file writes it: the line (`Plan cost: 43.0`, `plan 1: cost 43.0, 2
+    /// steps`), or JSON's `"cost":43.0` (as `aerie plan` writes it).
+    pub said: String,
+    /// 1-based (JSON: 1).
+    pub line: usize,
 }
 
 /// Why a file is not a plan file, or not one that can be checked as asked: what is wrong and
@@ -286,7 +300,14 @@ fn read_json(text: &str) -> Result<Vec<PlanText>, PlanFileError> {
             },
         };
         let mut read = PlanText {
-            cost: p.get("cost").and_then(Value::as_f64).map(|c| (c, 1)),
+            cost: p.get("cost").and_then(|c| {
+                Some(ClaimedCost {
+                    value: c.as_f64()?,
+                    written: c.to_string(),
+                    said: format!("\"cost\":{c}"),
+                    line: 1,
+                })
+            }),
             part,
             ..PlanText::default()
         };
