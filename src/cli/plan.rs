@@ -147,7 +147,8 @@ impl TimeArgs {
 
 /// Runs `aerie plan` (on a deep stack, for deeply recursive axioms).
 pub fn run(args: PlanArgs) -> Exit {
-    aerie::htn::on_deep_stack("planner", move || run_here(&args)).unwrap_or_else(fail)
+    aerie::htn::on_deep_stack(aerie::htn::DeepThread::Planner, move || run_here(&args))
+        .unwrap_or_else(fail)
 }
 
 fn run_here(args: &PlanArgs) -> Exit {

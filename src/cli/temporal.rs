@@ -222,7 +222,10 @@ fn renamed(what: &str, old: &str, new: &str) {
 }
 
 pub fn validate(a: ValidateArgs) -> Exit {
-    aerie::htn::on_deep_stack("validation", move || validate_here(&a)).unwrap_or_else(fail)
+    aerie::htn::on_deep_stack(aerie::htn::DeepThread::Validation, move || {
+        validate_here(&a)
+    })
+    .unwrap_or_else(fail)
 }
 
 fn validate_here(a: &ValidateArgs) -> Exit {

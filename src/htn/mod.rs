@@ -82,7 +82,7 @@ pub use search::{
 };
 pub use state::State;
 pub use term::{CallTerm, Fun, List, Names, Show, Sym, Symbols, Term, java_double};
-pub use thread::{ThreadError, on_deep_stack};
+pub use thread::{DeepThread, ThreadError, on_deep_stack};
 pub use verify::{
     DeadTask, Deviation, Disproof, Expected, Follow, Instance, Miss, Missed, Ordered, Refutation,
     Reject, Replayed, TaskOrigin, Touched, Verification,

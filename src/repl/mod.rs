@@ -132,5 +132,7 @@ pub fn run(
     script: Option<PathBuf>,
     mut warn: impl FnMut(ReplWarning) + Send + 'static,
 ) -> Result<Outcome, crate::Error> {
-    crate::htn::on_deep_stack("REPL", move || start(domain, problem, script, &mut warn))?
+    crate::htn::on_deep_stack(crate::htn::DeepThread::Repl, move || {
+        start(domain, problem, script, &mut warn)
+    })?
 }

@@ -192,7 +192,7 @@ fn each_error_carries_the_offending_item() {
     assert_eq!(kind.code(), "aerie::htn::sort_by_not_a_number");
     assert_eq!(kind.help(), None);
     // 20,000 levels of axioms: on the planner's deep stack, as `aerie plan` runs it.
-    let kind = aerie::htn::on_deep_stack("test", || {
+    let kind = aerie::htn::on_deep_stack(aerie::htn::DeepThread::Planner, || {
         kind_of(
             "(defdomain d ((:operator (!see ?x) () () ())\n(:- (loop ?x) ((loop ?x)))\n(:method (m) ((loop ?x)) ((!see ?x)))))",
             "(m)",

@@ -104,11 +104,35 @@ fn one_domain_plans_many_problems_on_rayon_threads() {
 
 #[test]
 fn a_panic_on_the_deep_stack_is_an_error_not_a_crash() {
-    let e = aerie::htn::on_deep_stack("test", || -> usize { panic!("boom") }).unwrap_err();
+    use aerie::htn::{DeepThread, ThreadError, on_deep_stack};
+    let e = on_deep_stack(DeepThread::Planner, || -> usize { panic!("boom") }).unwrap_err();
+    assert!(
+        matches!(&e, ThreadError::Panicked { thread: DeepThread::Planner, details: Some(d) } if d == "boom"),
+        "{e:?}"
+    );
     let e = aerie::Error::from(e);
     assert_eq!(e.code(), "aerie::htn::thread_panic");
     let shown = e.render(false);
-    assert!(shown.contains("the test thread panicked: boom"), "{shown}");
-    assert!(shown.contains("a bug in Aerie"), "{shown}");
-    assert_eq!(aerie::htn::on_deep_stack("test", || 7).unwrap(), 7);
+    assert!(
+        shown.contains("the planner thread stopped on a bug in Aerie (it panicked: boom)"),
+        "{shown}"
+    );
+    assert!(shown.contains("please report it"), "{shown}");
+    // a formatted message is a `String`; a payload that is not text has no details
+    let e = on_deep_stack(DeepThread::Repl, || panic!("step {}", 3)).unwrap_err();
+    assert!(
+        matches!(&e, ThreadError::Panicked { thread: DeepThread::Repl, details: Some(d) } if d == "step 3"),
+        "{e:?}"
+    );
+    let e = on_deep_stack(DeepThread::Validation, || std::panic::panic_any(7_u8)).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "the validation thread stopped on a bug in Aerie (it panicked)"
+    );
+    // the thread is named as the error names it
+    let name = on_deep_stack(DeepThread::Repl, || {
+        std::thread::current().name().map(str::to_string)
+    });
+    assert_eq!(name.unwrap().as_deref(), Some("REPL"));
+    assert_eq!(on_deep_stack(DeepThread::Planner, || 7).unwrap(), 7);
 }

@@ -17,7 +17,7 @@ pub fn check(data: &[u8]) {
     };
     let domain = String::from_utf8_lossy(&data[..nul]).into_owned();
     let problem = String::from_utf8_lossy(&data[nul + 1..]).into_owned();
-    let done = htn::on_deep_stack("fuzz-planner", move || plan(domain, problem));
+    let done = htn::on_deep_stack(htn::DeepThread::Planner, move || plan(domain, problem));
     if let Err(e) = done {
         panic!("{e}");
     }
