@@ -93,9 +93,11 @@ fn main() -> ExitCode {
         },
     };
     // Deeply recursive axioms need a deep stack, as in `aerie plan`.
-    aerie::htn::on_deep_stack("planner", move || plan(&domain, &problem, count, format))
-        .unwrap_or(Err(()))
-        .map_or(ExitCode::FAILURE, |()| ExitCode::SUCCESS)
+    aerie::htn::on_deep_stack(aerie::htn::DeepThread::Planner, move || {
+        plan(&domain, &problem, count, format)
+    })
+    .unwrap_or(Err(()))
+    .map_or(ExitCode::FAILURE, |()| ExitCode::SUCCESS)
 }
 
 fn plan(domain: &PathBuf, problem: &PathBuf, count: PlanCount, format: Format) -> Result<(), ()> {
