@@ -60,8 +60,9 @@ pub struct MtpArgs {
 /// right (a later start is allowed: waiting is legal). Reads every format `aerie plan` writes
 /// (text, jshop2, json, timed: recognised from the file's first line) and checks every plan in
 /// the file, each against its part of the problem (named in text, json and timed files of a
-/// problem of several parts; else `--part`, or without it each part). Exit codes: 0 every plan valid, 1 unreadable input, 2 bad command
-/// line, 3 a plan is invalid, 4 a limit stopped the verification.
+/// problem of several parts; else `--part`, or without it each part). Exit codes: 0 every plan
+/// valid, 1 unreadable input, 2 bad command line, 3 a plan is invalid, 4 a limit stopped the
+/// verification.
 #[derive(Args, Debug)]
 pub struct ValidateArgs {
     /// The domain file (`defdomain`): the clean domain for plans of `aerie plan --mtp`.

@@ -43,8 +43,9 @@
 //! each executable in turn (`replay`, which `aerie validate --replay` prints as `executable`).
 //! Steps, plans and parts are counted from 1 (`part`: the problem's part the plan was checked
 //! against, `null` for a problem of one part; a plan checked against each part, of a plan file
-//! that names none, has a verdict per part unless one is valid, [`Validation`]); `line` is the step's line in the plan file; texts are
-//! JSHOP2 text as the plan file and the domain write them. A number JSON cannot carry (an
+//! that names none, has a verdict per part unless one is valid, [`Validation`]); `line` is the
+//! step's line in the plan file; texts are JSHOP2 text as the plan file and the domain write
+//! them. A number JSON cannot carry (an
 //! infinite time) is `null`. Keys come in the order shown (typed structs, not a map), and an
 //! object has only the fields of its kind.
 
