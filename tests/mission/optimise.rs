@@ -198,7 +198,7 @@ fn the_makespan_objective_reaches_arcas11s_proven_optimum_and_beats_the_papers()
         assert_eq!(m.allocation.objective.name, "makespan");
         assert!(m.allocation.order.is_some());
         super::checked(&m);
-        let travel_balance = m.travel_balance.unwrap().unwrap();
+        let travel_balance = m.travel_balance.unwrap().makespan().unwrap();
         assert!(
             makespan < travel_balance,
             "seed {seed}: {makespan} > {travel_balance}"
@@ -241,7 +241,7 @@ fn when_the_planner_disagrees_with_the_timing_model_the_planner_scores_the_searc
     assert_eq!(m.allocation.score.cost, Some(makespan));
     let search = m.allocation.search.as_ref().unwrap();
     assert!(search.evaluations > 0 && search.runs == 1, "{search:?}");
-    assert!(makespan <= m.travel_balance.unwrap().unwrap());
+    assert!(makespan <= m.travel_balance.unwrap().makespan().unwrap());
 }
 
 /// The planner-in-the-loop cost plans each candidate on an initial state built once per thread
@@ -351,5 +351,40 @@ fn a_model_of_another_fleet_is_refused() {
             "the allocation model has 11 parts, 2 UAVs and {tasks} tasks; the mission's problem \
              11 parts, 4 UAVs and {tasks} `assigned` facts"
         )
+    );
+}
+
+#[test]
+fn a_mission_as_short_as_the_dependency_chain_is_not_below_its_bound() {
+    // With 16 UAVs arcas11's best mission flies no longer than its chain of dependencies. The
+    // bound summed each part's pick, carry and placing, and the flight home and landing, in
+    // groups, the timeline step by step: rounded differently, the bound came out one ulp
+    // above the makespan it bounds (and the summaries said `gap -0.0%`).
+    let scene = scene::arcas11_mission().with_fleet(16).unwrap();
+    let plan = aerie::assembly::plan(&scene).unwrap().plan;
+    let model = Model::new(&scene, &plan).unwrap();
+    let domain = MissionDomain::embedded().unwrap();
+    let cost = PlannerCost::new(&domain, &scene, &plan, &model, Limits::default()).unwrap();
+    let settings = aerie::allocation::Settings {
+        time_limit: 1e6,
+        ..optimise::settings()
+    };
+    let o = optimise::optimise(&cost, &model, &settings, &mut |_| {}).unwrap();
+    let makespan = o.makespan.unwrap();
+    let bound = bounds::lower_bound(&model).unwrap();
+    assert!(
+        bound.value <= makespan,
+        "bound {bound:?} above the makespan {makespan}"
+    );
+    assert!(
+        (makespan - bound.chain).abs() < 1e-9,
+        "{bound:?} {makespan}: the case is the chain's"
+    );
+    let gap = bound.gap(makespan);
+    assert!(gap == 0.0 && gap.is_sign_positive(), "{gap}");
+    // a bound a rounding put above a makespan is still no gap, and never -0
+    assert_eq!(
+        bounds::gap(makespan, makespan + 1e-12).to_bits(),
+        0.0f64.to_bits()
     );
 }
