@@ -43,7 +43,6 @@
 
 use super::Model;
 use super::timing::{Place, Timeline};
-use std::collections::HashMap;
 
 /// A makespan lower bound and the bounds it is the largest of, in seconds.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -57,11 +56,17 @@ pub struct Bound {
 impl Bound {
     /// `(makespan - bound) / bound`: how far a makespan is at most from the optimum.
     pub fn gap(&self, makespan: f64) -> f64 {
-        if self.value > 0.0 {
-            (makespan - self.value) / self.value
-        } else {
-            0.0
-        }
+        gap(makespan, self.value)
+    }
+}
+
+/// `(makespan - bound) / bound`, 0 (never -0) for a makespan at or below the bound or a bound
+/// of 0 (a bound a float rounding put above the makespan is still no gap).
+pub fn gap(makespan: f64, bound: f64) -> f64 {
+    if bound > 0.0 && makespan > bound {
+        (makespan - bound) / bound
+    } else {
+        0.0
     }
 }
 
@@ -169,24 +174,13 @@ impl Tables {
                 .collect();
             options.push(ways);
         }
-        // Per speed of the fleet (the flights between parts depend on nothing else), for each
-        // part: the shortest and the longest flight to its stock from another part's or its
-        // own assembly location (n^2 per speed, not per UAV: 3,000 parts x 300 UAVs took
-        // billions of steps).
-        let mut legs: HashMap<usize, (Vec<f64>, Vec<f64>)> = HashMap::new();
-        for u in 0..m {
-            legs.entry(model.speed_index(u)).or_insert_with(|| {
-                let from = |p, q| model.to_stock(u, Place::Assembly(q), p);
-                let shortest = (0..n).map(|p| {
-                    let others = (0..n).filter(|&q| q != p);
-                    others.map(|q| from(p, q)).fold(f64::INFINITY, f64::min)
-                });
-                let longest = (0..n).map(|p| (0..n).map(|q| from(p, q)).fold(0.0, f64::max));
-                (shortest.collect(), longest.collect())
-            });
-        }
-        let legs = |u: usize| &legs[&model.speed_index(u)];
-        let inbound = (0..m).map(|u| legs(u).0.clone()).collect();
+        // For each part: the shortest and the longest leg to its stock from another part's or
+        // its own assembly location, in metres (n^2 once: per speed of the fleet, 3,000 parts
+        // and 100 speeds took 0.9 billion steps), then per UAV in seconds.
+        let legs = model.legs_to_stock();
+        let inbound = (0..m)
+            .map(|u| legs.iter().map(|&(s, _)| model.flight_time(u, s)).collect())
+            .collect();
         let back: Vec<Vec<f64>> = (0..m)
             .map(|u| {
                 (0..n)
@@ -204,7 +198,8 @@ impl Tables {
                 let home_from = back[u].iter().fold(0.0, |a: f64, &b| a.max(b));
                 (0..n)
                     .map(|p| {
-                        let to = model.to_stock(u, Place::Home, p).max(legs(u).1[p]);
+                        let longest_leg = model.flight_time(u, legs[p].1);
+                        let to = model.to_stock(u, Place::Home, p).max(longest_leg);
                         to + longest[p] + 2.0 * home_from + 2.0 * d.take_off
                     })
                     .collect()
@@ -294,17 +289,28 @@ impl Tables {
                 .map(|&q| s.placed[q])
                 .fold(0.0, f64::max);
             let (mut earliest, mut end) = (f64::INFINITY, f64::INFINITY);
-            for (carriers, handle) in &self.options[p] {
+            // Summed step by step as the timeline sums a mission's steps (pick, carry and
+            // placing; then the flight home and landing): rounded as they are, the chain is
+            // never above a mission's makespan (grouped, it was one ulp above, the gap -0.0%).
+            for (carriers, _) in &self.options[p] {
                 let uavs = carriers.as_slice();
                 let start = uavs
                     .iter()
                     .map(|&u| s.arrival[u * n + p])
                     .fold(ready, f64::max);
-                let done = start + handle;
-                let home = uavs.iter().map(|&u| self.back[u][p]).fold(0.0, f64::max);
+                let done = match *uavs {
+                    [u] => start + d.pick + model.carry_time(u, None, p) + d.assembly,
+                    [u, w] => {
+                        let carry = model.carry_time(u, Some(w), p);
+                        start + d.cooperative_pick + carry + d.cooperative_assembly
+                    }
+                    _ => unreachable!("a part has one or two carriers"),
+                };
+                let home = |u| done + model.to_home(u, Place::Assembly(p)) + d.landing;
+                let landed = uavs.iter().map(|&u| home(u)).fold(0.0, f64::max);
                 s.release[p] = s.release[p].min(start);
                 earliest = earliest.min(done);
-                end = end.min(done + home);
+                end = end.min(landed);
             }
             s.placed[p] = earliest;
             chain = chain.max(end);

@@ -274,7 +274,7 @@ fn summary(m: &Mission, out: &Path, written: &[PathBuf]) -> String {
                 b.chain,
                 b.work,
                 b.pairs,
-                100.0 * (makespan - e.bound) / e.bound
+                100.0 * aerie::allocation::bounds::gap(makespan, e.bound)
             ),
             None => writeln!(
                 text,
@@ -306,7 +306,6 @@ fn summary(m: &Mission, out: &Path, written: &[PathBuf]) -> String {
         compared.push(by.describe().to_string());
     }
     if let Some(tb) = m.travel_balance {
-        let tb = tb.map_or("no plan".to_string(), |t| format!("{t:.1} s"));
         compared.push(format!("travel + balance's allocation {tb}"));
     }
     if let Some(l4) = m.listing4 {
