@@ -147,7 +147,8 @@ impl TimeArgs {
 
 /// Runs `aerie plan` (on a deep stack, for deeply recursive axioms).
 pub fn run(args: PlanArgs) -> Exit {
-    aerie::htn::on_deep_stack("planner", move || run_here(&args)).unwrap_or_else(fail)
+    aerie::htn::on_deep_stack(aerie::htn::DeepThread::Planner, move || run_here(&args))
+        .unwrap_or_else(fail)
 }
 
 fn run_here(args: &PlanArgs) -> Exit {
@@ -360,7 +361,11 @@ impl<W: Write> Printer<'_, W> {
                 s.check(&problem.source.name, self.plans)
                     .map_err(|e| Unwritten::Failed(e.into()))?;
                 if !self.single() {
-                    writeln!(self.out, "; plan {}", self.plans)?;
+                    // as the text heads a plan: its part, for a problem of several
+                    match problem.parts.len() {
+                        1 => writeln!(self.out, "; plan {}", self.plans)?,
+                        _ => writeln!(self.out, "; plan {} (part {})", self.plans, part + 1)?,
+                    }
                 }
                 Ok(self.out.write_all(s.timed_plan().as_bytes())?)
             }

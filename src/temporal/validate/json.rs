@@ -42,8 +42,10 @@
 //! `valid` is what the mode checked: a decomposition of the problem's tasks (`verify`), or steps
 //! each executable in turn (`replay`, which `aerie validate --replay` prints as `executable`).
 //! Steps, plans and parts are counted from 1 (`part`: the problem's part the plan was checked
-//! against, `null` for a problem of one part); `line` is the step's line in the plan file; texts are
-//! JSHOP2 text as the plan file and the domain write them. A number JSON cannot carry (an
+//! against, `null` for a problem of one part; a plan checked against each part, of a plan file
+//! that names none, has a verdict per part unless one is valid, [`Validation`]); `line` is the
+//! step's line in the plan file; texts are JSHOP2 text as the plan file and the domain write
+//! them. A number JSON cannot carry (an
 //! infinite time) is `null`. Keys come in the order shown (typed structs, not a map), and an
 //! object has only the fields of its kind.
 
@@ -195,7 +197,7 @@ fn flaw(f: &PlanFlaw) -> FlawJson<'_> {
             timed: *timed,
         },
         PlanFlaw::NoTimes => FlawJson::NoTimes,
-        PlanFlaw::WrongCost { claimed, found } => FlawJson::WrongCost {
+        PlanFlaw::WrongCost { claimed, found, .. } => FlawJson::WrongCost {
             claimed: *claimed,
             found: *found,
         },
