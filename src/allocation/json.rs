@@ -41,9 +41,9 @@
 //!   settings, the construction's score, the steps tried, accepted and improving, the step of
 //!   the best, what stopped the search (`step_limit`, `unimproved_limit`, `time_limit`,
 //!   `time_limit_in_construction`, `no_moves`, or `time_limit_in_planner`: the makespan
-//!   objective's HTN planner did not finish planning the result), and the cost function's evaluations and cache
-//!   hits. No wall times: a seed gives a byte-identical file on every machine (unless the time
-//!   limit stopped the search).
+//!   objective's HTN planner did not finish planning the result), and the cost function's
+//!   evaluations and cache hits. No wall times: a seed gives a byte-identical file on every
+//!   machine (unless the time limit stopped the search).
 //! - `exact` (only from `--exact`): the exact mode's limits, whether it proved the makespan
 //!   optimal, what stopped it if not (`stopped_by`: `time_limit_in_start`, `time_limit` or
 //!   `node_limit`), the makespan and the bound it proved (equal when proven), the bound before

@@ -53,9 +53,9 @@ impl Default for Guard {
 
 impl Guard {
     /// The limits of `opts`, the time limit counted from `start`; the memory budget's base is
-    /// the process's memory at its first check (nothing is read before). A time limit of 0 and a memory budget of 0 bytes are looked at
-    /// on the first tick (the search stops at once, as with `max_nodes` 0), not after the
-    /// first [`TICKS`] (or [`MEMORY_EVERY`] times as many).
+    /// the process's memory at its first check (nothing is read before). A time limit of 0 and
+    /// a memory budget of 0 bytes are looked at on the first tick (the search stops at once, as
+    /// with `max_nodes` 0), not after the first [`TICKS`] (or [`MEMORY_EVERY`] times as many).
     pub fn new(opts: &SearchOptions, start: Instant) -> Guard {
         let no_memory = opts.memory == memory::MemoryLimit::Bytes(0);
         let at_once = opts.time_limit == Some(Duration::ZERO) || no_memory;
