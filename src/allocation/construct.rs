@@ -2,11 +2,8 @@
 //! best score of the tasks placed so far.
 
 use super::state::State;
+use std::collections::BTreeSet;
 use std::time::Instant;
-
-/// Tasks placed between two looks at the clock: each scores every UAV, so on a fleet of
-/// 10,000 some 64 x 10,000 insertions (milliseconds).
-const CLOCK_EVERY: usize = 64;
 
 /// Assigns every task of an empty state. Tasks go in decreasing weight of their part (the two
 /// halves of a heavy part one after the other), ties in visit order; each goes to the UAV
@@ -15,9 +12,11 @@ const CLOCK_EVERY: usize = 64;
 ///
 /// A UAV's score is what placing the task there adds to the state's (its route's flight time,
 /// its partner's route's, and the balance penalty's step), so a task costs one pass over the
-/// fleet, not one per UAV. When `deadline` passes first, the tasks left go each to the UAV
-/// with the fewest tasks that can carry it (ties to the first UAV), without scoring, and the
-/// result is `false` (the construction was cut).
+/// fleet, not one per UAV. The clock is read before every task (a read is some 25 ns, a task
+/// one pass over the fleet: on a fleet of 10,000 a tenth of a millisecond and more; every 64
+/// tasks overran a quarter-second limit by a quarter of a second). When `deadline` passes
+/// first, the tasks left go each to the UAV with the fewest tasks that can carry it (ties to
+/// the first UAV), without scoring, and the result is `false` (the construction was cut).
 pub(crate) fn first_fit_decreasing(
     state: &mut State,
     balance_weight: f64,
@@ -34,19 +33,19 @@ pub(crate) fn first_fit_decreasing(
             .then(ranks[pa].cmp(&ranks[pb]))
             .then(a.cmp(&b))
     });
-    let mut cut = false;
-    for (k, t) in order.into_iter().enumerate() {
-        if !cut && k % CLOCK_EVERY == 0 {
-            cut = deadline.is_some_and(|d| Instant::now() >= d);
+    let mut cut: Option<Loads> = None;
+    for t in order {
+        if cut.is_none() && deadline.is_some_and(|d| Instant::now() >= d) {
+            cut = Some(Loads::of(state));
         }
-        let u = match cut {
-            false => best_uav(state, t, balance_weight),
-            true => least_loaded_uav(state, t),
+        let u = match &mut cut {
+            None => best_uav(state, t, balance_weight),
+            Some(loads) => loads.take(state, t),
         };
         let u = u.expect("Model::new checked that some UAV or pair carries every part");
         state.insert(t, u);
     }
-    !cut
+    cut.is_none()
 }
 
 /// The UAV where task `t` adds the least travel + `balance_weight` × balance (ties: the first).
@@ -73,10 +72,26 @@ fn best_uav(state: &mut State, t: usize, balance_weight: f64) -> Option<usize> {
     best.map(|(u, _)| u)
 }
 
-/// The UAV with the fewest tasks that can carry task `t` (ties: the first).
-fn least_loaded_uav(state: &State, t: usize) -> Option<usize> {
-    let partner = state.partner_uav(t);
-    (0..state.model.uavs.len())
-        .filter(|&u| state.model.can_carry(t, u, partner))
-        .min_by_key(|&u| state.routes[u].len())
+/// The UAVs by their number of tasks, then their index: the construction's tasks left after
+/// its deadline go to the first that can carry each. A scan of the fleet per task took
+/// tasks x UAVs steps past the deadline (10,000 x 10,000: a third of a second).
+struct Loads(BTreeSet<(usize, usize)>);
+
+impl Loads {
+    fn of(state: &State) -> Loads {
+        Loads(state.routes.iter().map(Vec::len).zip(0..).collect())
+    }
+
+    /// The UAV with the fewest tasks that can carry task `t` (ties: the first), counted as
+    /// carrying it.
+    fn take(&mut self, state: &State, t: usize) -> Option<usize> {
+        let partner = state.partner_uav(t);
+        let &(load, u) = self
+            .0
+            .iter()
+            .find(|&&(_, u)| state.model.can_carry(t, u, partner))?;
+        self.0.remove(&(load, u));
+        self.0.insert((load + 1, u));
+        Some(u)
+    }
 }

@@ -21,12 +21,14 @@
 //! whose allocation is the first best mission, then the branch and bound, both within one time
 //! limit. The clock is read at every node and before each child's bound (a child's bound is
 //! the costly step: a node of a 120-part, 300-UAV mission has thousands of children, each
-//! bound up to a tenth of a second), so the search ends within one bound's time of the limit,
-//! and [`ExactStop`] says which phase the limit ended.
+//! bound up to a tenth of a second), and the cost function plans each new best by the limit's
+//! deadline ([`Cost::cost_by`]: a plan of a large mission takes seconds), so the search ends
+//! within one bound's or one plan's time of the limit, and [`ExactStop`] says which phase the
+//! limit ended. A new best whose plan the limit cut is not taken: the best so far stays.
 
 use super::bounds::{self, Bound, BoundScratch, Carriers, Tables};
 use super::timing::{Place, Timeline};
-use super::{AllocationError, AllocationProgress, Candidate, Cost, Model, Settings, Solved};
+use super::{AllocationError, AllocationProgress, Candidate, Cost, Late, Model, Settings, Solved};
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 use std::time::Instant;
@@ -109,7 +111,8 @@ const EPSILON: f64 = 1e-9;
 
 /// Runs the branch and bound from `start` (a known mission and its makespan, e.g. the local
 /// search's, which only its betters replace). `cost`, if given, plans every new best mission
-/// and must agree with the timeline.
+/// by the time limit's deadline and must agree with the timeline; a plan the limit cut ends
+/// the search as the limit does ([`ExactStop::TimeLimit`]), its mission not taken.
 pub fn solve(
     model: &Model,
     settings: &ExactSettings,
@@ -137,6 +140,7 @@ pub fn solve(
         cut_by_dominance: 0,
         improvements: 0,
         clock,
+        deadline: super::deadline(clock, settings.time_limit),
     };
     let complete = search.run(root_timeline, root.value)?;
     let best_value = search.best.as_ref().map_or(f64::INFINITY, |b| b.1);
@@ -198,6 +202,9 @@ struct Search<'a> {
     cut_by_dominance: u64,
     improvements: u64,
     clock: Instant,
+    /// The time limit's deadline, which the cost function's plans are given (`None` for a
+    /// limit of 0, which stops the search at its first node).
+    deadline: Option<Instant>,
 }
 
 /// The places of the UAVs (and whether each is landed) with the parts assembled.
@@ -257,7 +264,10 @@ impl<'a> Search<'a> {
             path.push((child.part, child.carriers));
             if done_here.count_ones() as usize == n {
                 let value = child.timeline.finish();
-                self.leaf(&path, value)?;
+                if self.leaf(&path, value)?.is_err() {
+                    // Its plan was cut by the limit: the leaf stays open.
+                    return Ok(Some(open(&stack)));
+                }
                 path.pop();
                 continue;
             }
@@ -329,10 +339,15 @@ impl<'a> Search<'a> {
         Some(out)
     }
 
-    /// A complete mission: a new best replaces the old one, once the planner agrees.
-    fn leaf(&mut self, path: &[(usize, Carriers)], value: f64) -> Result<(), AllocationError> {
+    /// A complete mission: a new best replaces the old one, once the planner agrees; `Late`
+    /// when the time limit cut the planner's run first (the best is then unchanged).
+    fn leaf(
+        &mut self,
+        path: &[(usize, Carriers)],
+        value: f64,
+    ) -> Result<Result<(), Late>, AllocationError> {
         if value >= self.incumbent() - EPSILON {
-            return Ok(());
+            return Ok(Ok(()));
         }
         let model = self.model;
         let mut assignment = vec![0; model.tasks.len()];
@@ -346,7 +361,16 @@ impl<'a> Search<'a> {
             order: Some(path.iter().map(|&(p, _)| p).collect()),
         };
         if let Some(cost) = self.cost {
-            let planned = cost.cost(model, &candidate);
+            let planned = match self.deadline {
+                Some(deadline) => {
+                    let order = model.plan_order(candidate.order.as_deref());
+                    match cost.cost_by(model, &candidate, &order, deadline) {
+                        Ok(planned) => planned,
+                        Err(late) => return Ok(Err(late)),
+                    }
+                }
+                None => cost.cost(model, &candidate),
+            };
             if !super::timing::agrees(value, planned) {
                 return Err(AllocationError::ModelMismatch {
                     objective: cost.name().to_string(),
@@ -357,7 +381,7 @@ impl<'a> Search<'a> {
         }
         self.improvements += 1;
         self.best = Some((candidate, value));
-        Ok(())
+        Ok(Ok(()))
     }
 
     /// Whether an earlier node with the same parts done and the UAVs in the same places was no

@@ -115,8 +115,8 @@ pub struct Search {
     /// Restarts from the best candidate ([`Settings::restart`]).
     #[serde(default)]
     pub restarts: u64,
-    /// Independent runs of the search ([`super::solve_runs`]); this record is the best run's,
-    /// whose seed its settings give.
+    /// Independent runs of the search made ([`super::solve_runs`]: a run that would start after
+    /// the time limit is not made); this record is the best run's, whose seed its settings give.
     #[serde(default = "one")]
     pub runs: u64,
     pub stopped_by: Stop,

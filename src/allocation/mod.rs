@@ -423,7 +423,11 @@ pub fn solve_from(
 /// seed `settings.seed * runs + k`, only run 0 reporting `progress`. Returns the best result
 /// (ties: the earliest run), the same on any number of threads when no run stops on the time
 /// limit. The time limit is one for all the runs, from this call: a run that waits for a
-/// thread (more runs than threads) has what is left of it.
+/// thread (more runs than threads) has what is left of it, and one that would start after a
+/// positive limit passed is not run (from `start` it would return `start`, as run 0 does;
+/// each run's scoring of its start and its result, tens of milliseconds on a 10,000-part
+/// mission, made the limit's overrun grow with the runs on one thread). The result's
+/// [`Search::runs`] counts the runs made.
 pub fn solve_runs(
     model: &Model,
     settings: &Settings,
@@ -441,19 +445,24 @@ pub fn solve_runs(
     };
     let mut results: Vec<Option<Result<Solved, AllocationError>>> =
         (0..runs).map(|_| None).collect();
+    let late = || settings.time_limit > 0.0 && clock.elapsed().as_secs_f64() >= settings.time_limit;
     rayon::in_place_scope(|scope| {
         let (first, rest) = results.split_first_mut().expect("one run at least");
         for (k, slot) in (1..).zip(rest) {
-            let run = &run;
-            scope
-                .spawn(move |_| *slot = Some(solve_from(model, &run(k), start, cost, &mut |_| {})));
+            let (run, late) = (&run, &late);
+            scope.spawn(move |_| {
+                if !late() {
+                    *slot = Some(solve_from(model, &run(k), start, cost, &mut |_| {}));
+                }
+            });
         }
         *first = Some(solve_from(model, &run(0), start, cost, progress));
     });
     let solved = results
         .into_iter()
-        .map(|r| r.expect("every run finished"))
+        .flatten()
         .collect::<Result<Vec<Solved>, _>>()?;
+    let made = solved.len() as u64;
     let mut best = solved
         .into_iter()
         .reduce(
@@ -464,7 +473,7 @@ pub fn solve_runs(
         )
         .expect("one run at least");
     if let Some(search) = &mut best.allocation.search {
-        search.runs = runs;
+        search.runs = made;
         // The limit as given, not what was left of it when the run began.
         search.settings.time_limit = settings.time_limit;
     }

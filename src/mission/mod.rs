@@ -408,9 +408,11 @@ fn allocate(
             let cost = optimise::PlannerCost::new(domain, scene, plan, model, limits)?;
             let mut progress = |p: &allocation::AllocationProgress| events(Event::Allocation(p));
             let start = Settings::default();
+            // The travel + balance allocation's plan, for the summary, by the same limit.
+            let deadline = allocation::deadline(Instant::now(), exact.time_limit);
             let done =
                 allocation::exact::allocate(model, exact, &start, Some(&cost), &mut progress)?;
-            let travel_balance = cost.plan_by(model, &done.start.candidate, None);
+            let travel_balance = cost.plan_by(model, &done.start.candidate, deadline);
             Ok(Allocated {
                 assigned: optimise::assignment(model, &done.solved.candidate),
                 allocation: done.solved.allocation,

@@ -125,6 +125,18 @@ impl<'d> PlannerCost<'d> {
         candidate: &Candidate,
         deadline: Option<Instant>,
     ) -> (Option<Plan>, Option<Limit>) {
+        // A deadline already passed plans nothing: copying the state alone takes milliseconds
+        // (a 10,000-part mission's, 0.3 s), and the planner would stop at its first look.
+        if deadline.is_some_and(|d| Instant::now() >= d) {
+            return (None, Some(Limit::Time));
+        }
+        let taken = self.pool.lock().ok().and_then(|mut p| p.pop());
+        let mut clean = taken.unwrap_or_else(|| self.clean());
+        // A copy to plan on (cheaper than undoing the search's changes to the base).
+        let mut state = clean.state.clone();
+        state.reserve_changes(clean.changes + clean.changes / 8);
+        self.facts.add(&mut state, model, candidate);
+        // What is left of the deadline once the copy is made: the planner's clock starts now.
         let time = match deadline {
             Some(d) => self
                 .limits
@@ -132,12 +144,6 @@ impl<'d> PlannerCost<'d> {
                 .min(d.saturating_duration_since(Instant::now())),
             None => self.limits.time,
         };
-        let taken = self.pool.lock().ok().and_then(|mut p| p.pop());
-        let mut clean = taken.unwrap_or_else(|| self.clean());
-        // A copy to plan on (cheaper than undoing the search's changes to the base).
-        let mut state = clean.state.clone();
-        state.reserve_changes(clean.changes + clean.changes / 8);
-        self.facts.add(&mut state, model, candidate);
         let mut planner = Planner::new(self.domain.timed());
         planner
             .time_limit(time)

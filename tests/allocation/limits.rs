@@ -17,7 +17,7 @@ fn travel_balance(time_limit: f64) -> Settings {
 
 #[test]
 fn a_time_limit_that_passes_in_the_construction_cuts_it_and_says_so() {
-    // 200 parts (and their halves) on 50 UAVs: the clock is read every 64 tasks, and a
+    // 200 parts (and their halves) on 50 UAVs: the clock is read before every task, and a
     // nanosecond is over before the first.
     let (s, plan) = generated(3, 200, 50);
     let model = Model::new(&s, &plan).unwrap();
@@ -140,4 +140,35 @@ fn a_cost_that_answers_late_ends_the_search_and_nothing_is_scored_with_it() {
         let travel = allocation::evaluate(&model, &cut.candidate, 10.0, None).travel;
         assert_eq!(cut.allocation.score.cost, Some(travel), "batch {batch}");
     }
+}
+
+#[test]
+fn runs_that_would_start_after_the_time_limit_are_not_made() {
+    // On one thread the makespan objective's four runs go one after the other, and each scored
+    // its start and built its result past the limit (tens of milliseconds each on a
+    // 10,000-part mission). A run that would start after the limit is not made: from a start,
+    // it would have returned that start, as run 0 does.
+    let (s, plan) = generated(3, 200, 50);
+    let model = Model::new(&s, &plan).unwrap();
+    let start = allocation::solve(&model, &travel_balance(0.0), None, &mut |_| {}).unwrap();
+    let start = Some(&start.candidate);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    let late = pool
+        .install(|| {
+            allocation::solve_runs(&model, &travel_balance(1e-9), 4, start, None, &mut |_| {})
+        })
+        .unwrap();
+    let search = late.allocation.search.as_ref().unwrap();
+    assert_eq!((search.runs, search.steps), (1, 0), "{search:?}");
+    assert_eq!(Some(&late.candidate), start);
+    // A limit of 0 (each run's first allocation) makes every run.
+    let all = pool
+        .install(|| {
+            allocation::solve_runs(&model, &travel_balance(0.0), 4, start, None, &mut |_| {})
+        })
+        .unwrap();
+    assert_eq!(all.allocation.search.as_ref().unwrap().runs, 4);
 }

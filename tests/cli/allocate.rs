@@ -362,7 +362,7 @@ fn allocate_exact_keeps_its_start_and_its_search_within_one_time_limit() {
 #[test]
 fn allocate_says_when_its_time_limit_passed_in_the_construction() {
     // First Fit Decreasing did not read the clock (with 1,000 UAVs it overran a 0.5 s limit);
-    // it now does every 64 tasks, and a microsecond is over before the 65th of this stack's.
+    // it now does before every task, and a microsecond is over before most of this stack's.
     let dir = tempfile::tempdir().unwrap();
     let scene = generated_scene(dir.path(), 120, 12);
     let out = dir.path().join("allocation.json");

@@ -167,3 +167,73 @@ fn the_exact_mode_refuses_what_it_cannot_model() {
     let e = exact::allocate(&model, &settings, &start, None, &mut |_| {}).unwrap_err();
     assert_eq!(code(e), "aerie::allocation::too_many_ways_for_exact");
 }
+
+/// The planner as a cost whose every run is long: planned without a deadline it takes
+/// `SLOW`; by a deadline it runs up to it and answers late ([`Cost::cost_by`]).
+struct SlowPlanner {
+    undeadlined: std::sync::atomic::AtomicUsize,
+    by_deadline: std::sync::atomic::AtomicUsize,
+}
+
+const SLOW: std::time::Duration = std::time::Duration::from_secs(5);
+
+impl aerie::allocation::Cost for SlowPlanner {
+    fn name(&self) -> &str {
+        "slow planner"
+    }
+    fn cost(&self, model: &Model, candidate: &Candidate) -> Option<f64> {
+        self.undeadlined
+            .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        std::thread::sleep(SLOW);
+        timing::makespan(model, candidate)?.ok()
+    }
+    fn cost_by(
+        &self,
+        _model: &Model,
+        _candidate: &Candidate,
+        _plan_order: &[usize],
+        deadline: std::time::Instant,
+    ) -> Result<Option<f64>, aerie::allocation::Late> {
+        self.by_deadline
+            .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        std::thread::sleep(deadline.saturating_duration_since(std::time::Instant::now()));
+        Err(aerie::allocation::Late)
+    }
+}
+
+#[test]
+fn the_exact_modes_planner_runs_stop_at_its_time_limit() {
+    // Each new best mission was planned with no deadline (`Cost::cost`): a plan of a large
+    // mission takes seconds, and the exact mode ran on past its limit. It now plans by the
+    // limit's deadline; a plan the limit cuts ends the search with its best so far (here the
+    // travel + balance start), stopped by the time limit. (Not a speed test: the bound on the
+    // wall time is ten times the limit.)
+    let (_, _, model) = arcas(4);
+    let slow = SlowPlanner {
+        undeadlined: 0.into(),
+        by_deadline: 0.into(),
+    };
+    let limit = exact::ExactSettings {
+        time_limit: 0.3,
+        ..exact::ExactSettings::default()
+    };
+    let start = aerie::allocation::Settings {
+        step_limit: 100,
+        ..aerie::allocation::Settings::default()
+    };
+    let clock = std::time::Instant::now();
+    let done = exact::allocate(&model, &limit, &start, Some(&slow), &mut |_| {}).unwrap();
+    let seconds = clock.elapsed().as_secs_f64();
+    let count = |n: &std::sync::atomic::AtomicUsize| n.load(std::sync::atomic::Ordering::Relaxed);
+    assert_eq!(count(&slow.undeadlined), 0, "planned without a deadline");
+    assert_eq!(count(&slow.by_deadline), 1, "one plan, cut by the limit");
+    let e = &done.exact;
+    assert_eq!(e.stopped_by, Some(exact::ExactStop::TimeLimit), "{e:?}");
+    assert!(!e.proven && e.improvements == 0, "{e:?}");
+    let start_makespan = timing::makespan(&model, &done.start.candidate)
+        .unwrap()
+        .ok();
+    assert_eq!(e.best.as_ref().map(|b| b.1), start_makespan);
+    assert!(e.bound <= e.best.as_ref().unwrap().1, "{e:?}");
+    assert!(seconds < 3.0, "{seconds} s for a limit of 0.3 s");
+}
