@@ -273,7 +273,7 @@ impl Error {
 
     /// Whether the input had no answer, a limit stopped the search, or the run failed.
     pub fn kind(&self) -> ErrorKind {
-        use crate::allocation::AllocationError::{NeedsPair, TooHeavy};
+        use crate::allocation::AllocationError::{NeedsPair, TimeLimitInSetup, TooHeavy};
         match self {
             Error::Assembly(e) | Error::Mission(MissionError::Assembly(e)) => match e {
                 AssemblyError::NoSequence { .. } => ErrorKind::NoResult,
@@ -287,6 +287,8 @@ impl Error {
                 | MissionError::BatteryTooSmall { .. },
             ) => ErrorKind::NoResult,
             Error::Mission(MissionError::PlanLimit { .. })
+            | Error::Allocation(TimeLimitInSetup { .. })
+            | Error::Mission(MissionError::Allocation(TimeLimitInSetup { .. }))
             | Error::Scene(SceneError::Limit(_))
             | Error::Mission(MissionError::Scene(SceneError::Limit(_)))
             | Error::Report(ReportError::Limit { .. }) => ErrorKind::Limit,

@@ -252,6 +252,28 @@ pub enum AllocationError {
         moved: Vec<String>,
     },
 
+    /// A positive time limit ([`super::Settings::time_limit`], counted from
+    /// [`super::Settings::since`]) that ran out in the work before the allocation: there is
+    /// no allocation to keep.
+    #[error(
+        "the time limit of {} s ran out {phase}, before any allocation existed ({} s had \
+         passed)",
+        crate::output::rounded(*limit),
+        passed(*seconds)
+    )]
+    #[diagnostic(
+        code(aerie::allocation::time_limit_in_setup),
+        help(
+            "the limit counts from the start of the command (for `aerie mission`, of its \
+             allocation stage), the work before the search included: give it more time"
+        )
+    )]
+    TimeLimitInSetup {
+        limit: f64,
+        phase: SetupPhase,
+        seconds: f64,
+    },
+
     /// The exact mode found no mission.
     #[error(
         "the exact mode found no mission: {}",
@@ -281,4 +303,39 @@ pub struct JsonError {
     pub(crate) src: NamedSource<String>,
     #[label("here")]
     pub(crate) span: SourceSpan,
+}
+
+/// Seconds for a message: to the millisecond, or the microsecond below one.
+fn passed(seconds: f64) -> String {
+    match seconds >= 1e-3 {
+        true => format!("{seconds:.3}"),
+        false => format!("{seconds:.6}"),
+    }
+}
+
+/// The work before an allocation that its time limit counts and can stop
+/// ([`AllocationError::TimeLimitInSetup`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SetupPhase {
+    /// The assembly planner (`aerie allocate` without `--assembly`).
+    Assembly,
+    /// The replay of an assembly plan read from a file (`aerie allocate --assembly`).
+    Replay,
+    /// The allocation's model ([`super::Model::new`]): its tables of flight times.
+    Model,
+    /// The planner's problem of the makespan objective and the exact mode
+    /// (`mission::optimise::PlannerCost`): generated, printed and read.
+    PlannerCost,
+}
+
+/// What follows `ran out`: `while planning the assembly`, ...
+impl std::fmt::Display for SetupPhase {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            SetupPhase::Assembly => "while planning the assembly",
+            SetupPhase::Replay => "while replaying the assembly plan",
+            SetupPhase::Model => "while building the allocation's model",
+            SetupPhase::PlannerCost => "while building the planner's problem",
+        })
+    }
 }

@@ -43,6 +43,24 @@ pub struct ExactSettings {
     pub node_limit: u64,
     /// At most this many nodes are remembered for the dominance cut.
     pub memo_limit: usize,
+    /// When the time limit started ([`Settings::since`]): [`allocate`] counts it from here;
+    /// `None`: from its call. Not in allocation.json.
+    #[serde(skip)]
+    pub since: Option<Instant>,
+}
+
+impl ExactSettings {
+    /// [`Settings::check_time`]: `Err(TimeLimitInSetup)` when the time limit counted from
+    /// [`ExactSettings::since`] has run out in `phase`, before the search.
+    pub fn check_time(&self, phase: super::SetupPhase) -> Result<(), AllocationError> {
+        super::check_time(self.time_limit, self.since, phase)
+    }
+
+    /// When the time limit passes (`None` for a limit of 0): from [`ExactSettings::since`],
+    /// else from now.
+    pub fn deadline(&self) -> Option<Instant> {
+        super::deadline(self.since.unwrap_or_else(Instant::now), self.time_limit)
+    }
 }
 
 impl Default for ExactSettings {
@@ -51,6 +69,7 @@ impl Default for ExactSettings {
             time_limit: 60.0,
             node_limit: u64::MAX,
             memo_limit: 4_000_000,
+            since: None,
         }
     }
 }
@@ -471,7 +490,8 @@ pub struct ExactAllocation {
 }
 
 /// The exact mode as `aerie allocate --exact` and `aerie mission --exact` run it, all of it
-/// within `settings.time_limit` from this call: the travel + balance local search (`start`'s
+/// within `settings.time_limit` from this call (or [`ExactSettings::since`]): the travel +
+/// balance local search (`start`'s
 /// settings, with at most what is left of the limit; it reports `progress`), whose allocation
 /// is the first best mission, then the branch and bound from it with what is left. Fails at
 /// once for a mission too big for the exact mode, and when no mission was found (none can be
@@ -484,10 +504,15 @@ pub fn allocate(
     progress: &mut dyn FnMut(&AllocationProgress),
 ) -> Result<ExactAllocation, AllocationError> {
     let clock = Instant::now();
+    let since = settings.since.unwrap_or(clock);
     fits(model)?;
-    let left = || (settings.time_limit - clock.elapsed().as_secs_f64()).max(0.0);
+    let left = || (settings.time_limit - since.elapsed().as_secs_f64()).max(0.0);
+    // A positive limit run out stays positive: it bounds the start's construction too.
     let local = Settings {
-        time_limit: start.time_limit.min(left()),
+        time_limit: start
+            .time_limit
+            .min(super::left(settings.time_limit, since)),
+        since: None,
         ..start.clone()
     };
     let plain = super::solve(model, &local, None, progress)?;
@@ -497,6 +522,7 @@ pub fn allocate(
         .map(|m| (plain.candidate.clone(), m));
     let searched = ExactSettings {
         time_limit: left(),
+        since: None,
         ..*settings
     };
     let branch_and_bound = Instant::now();
@@ -520,7 +546,11 @@ pub fn allocate(
     };
     let mut allocation = super::json::allocation(model, &candidate, score, objective, None);
     allocation.exact = Some(Record {
-        settings: *settings,
+        // What allocation.json holds: no instant.
+        settings: ExactSettings {
+            since: None,
+            ..*settings
+        },
         proven: exact.proven,
         stopped_by: exact.stopped_by,
         makespan,

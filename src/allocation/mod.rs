@@ -44,7 +44,7 @@ mod state;
 pub mod timing;
 mod travel;
 
-pub use error::AllocationError;
+pub use error::{AllocationError, SetupPhase};
 pub use json::{Allocation, PartAllocation, Route, Search};
 pub use model::{CarryTask, Model, PartInfo, UavInfo};
 
@@ -72,6 +72,11 @@ pub struct Settings {
     /// allocation). A positive limit holds for the construction too
     /// ([`Stop::TimeLimitInConstruction`]).
     pub time_limit: f64,
+    /// When the time limit started: it counts from here (a command's start, so that the work
+    /// before the search counts too, which [`Settings::check_time`] stops); `None`: from the
+    /// call of [`solve`]. Not in allocation.json.
+    #[serde(skip)]
+    pub since: Option<Instant>,
     /// At most this many evaluated candidates are remembered (with a cost function).
     pub cache_limit: usize,
     /// With a cost function: moves drawn and scored together, on rayon's threads. The first
@@ -98,6 +103,7 @@ impl Default for Settings {
             step_limit: 200_000,
             unimproved_limit: 20_000,
             time_limit: 60.0,
+            since: None,
             cache_limit: 1 << 20,
             batch: 8,
             orders: false,
@@ -107,6 +113,19 @@ impl Default for Settings {
 }
 
 impl Settings {
+    /// `Err(TimeLimitInSetup)` when a positive time limit counted from [`Settings::since`]
+    /// has run out: the work before the allocation, in `phase`, took it all. Always `Ok`
+    /// without a `since`.
+    pub fn check_time(&self, phase: SetupPhase) -> Result<(), AllocationError> {
+        check_time(self.time_limit, self.since, phase)
+    }
+
+    /// The deadline of a positive time limit counted from [`Settings::since`], for the work
+    /// before the allocation (the replay of an assembly plan); `None` without either.
+    pub fn setup_deadline(&self) -> Option<Instant> {
+        deadline(self.since?, self.time_limit)
+    }
+
     fn check(&self) -> Result<(), AllocationError> {
         let bad = |name, value: String, expected| {
             Err(AllocationError::Setting {
@@ -362,7 +381,8 @@ pub fn solve_from(
 ) -> Result<Solved, AllocationError> {
     settings.check()?;
     let clock = Instant::now();
-    let deadline = deadline(clock, settings.time_limit);
+    let since = settings.since.unwrap_or(clock);
+    let deadline = deadline(since, settings.time_limit);
     let mut built = true;
     let mut state = match start {
         Some(c) => State::of(model, &c.clone().canonical(model)),
@@ -387,14 +407,18 @@ pub fn solve_from(
         seconds: construction_seconds,
     });
     let (candidate, score, counters, stopped_by) =
-        search::late_acceptance(state, start, settings, &mut eval, progress, clock);
+        search::late_acceptance(state, start, settings, &mut eval, progress, (clock, since));
     let stopped_by = match built {
         true => stopped_by,
         false => Stop::TimeLimitInConstruction,
     };
     let candidate = candidate.canonical(model);
     let search = Search {
-        settings: settings.clone(),
+        // What allocation.json holds: no instant.
+        settings: Settings {
+            since: None,
+            ..settings.clone()
+        },
         construction: start,
         steps: counters.steps,
         accepted: counters.accepted,
@@ -422,8 +446,9 @@ pub fn solve_from(
 /// [`solve_from`] `runs` times, independently, on rayon's threads: run `k` (from 0) with the
 /// seed `settings.seed * runs + k`, only run 0 reporting `progress`. Returns the best result
 /// (ties: the earliest run), the same on any number of threads when no run stops on the time
-/// limit. The time limit is one for all the runs, from this call: a run that waits for a
-/// thread (more runs than threads) has what is left of it, and one that would start after a
+/// limit. The time limit is one for all the runs, from this call (or [`Settings::since`]): a
+/// run that waits for a thread (more runs than threads) has what is left of it, and one that
+/// would start after a
 /// positive limit passed is not run (from `start` it would return `start`, as run 0 does;
 /// each run's scoring of its start and its result, tens of milliseconds on a 10,000-part
 /// mission, made the limit's overrun grow with the runs on one thread). The result's
@@ -437,15 +462,16 @@ pub fn solve_runs(
     progress: &mut dyn FnMut(&AllocationProgress),
 ) -> Result<Solved, AllocationError> {
     let clock = Instant::now();
+    let since = settings.since.unwrap_or(clock);
     let runs = runs.max(1);
     let run = |k: u64| Settings {
         seed: settings.seed.wrapping_mul(runs).wrapping_add(k),
-        time_limit: left(settings.time_limit, clock),
+        since: Some(since),
         ..settings.clone()
     };
     let mut results: Vec<Option<Result<Solved, AllocationError>>> =
         (0..runs).map(|_| None).collect();
-    let late = || settings.time_limit > 0.0 && clock.elapsed().as_secs_f64() >= settings.time_limit;
+    let late = || settings.time_limit > 0.0 && since.elapsed().as_secs_f64() >= settings.time_limit;
     rayon::in_place_scope(|scope| {
         let (first, rest) = results.split_first_mut().expect("one run at least");
         for (k, slot) in (1..).zip(rest) {
@@ -474,11 +500,29 @@ pub fn solve_runs(
         .expect("one run at least");
     if let Some(search) = &mut best.allocation.search {
         search.runs = made;
-        // The limit as given, not what was left of it when the run began.
-        search.settings.time_limit = settings.time_limit;
     }
     best.search_seconds = clock.elapsed().as_secs_f64() - best.construction_seconds;
     Ok(best)
+}
+
+/// [`Settings::check_time`] of a limit of `limit` seconds from `since`.
+pub(crate) fn check_time(
+    limit: f64,
+    since: Option<Instant>,
+    phase: SetupPhase,
+) -> Result<(), AllocationError> {
+    let Some(since) = since else {
+        return Ok(());
+    };
+    let seconds = since.elapsed().as_secs_f64();
+    match limit > 0.0 && seconds >= limit {
+        true => Err(AllocationError::TimeLimitInSetup {
+            limit,
+            phase,
+            seconds,
+        }),
+        false => Ok(()),
+    }
 }
 
 /// When a limit of `limit` seconds from `clock` passes, for the work before a local search (a
@@ -493,7 +537,7 @@ pub(crate) fn deadline(clock: Instant, limit: f64) -> Option<Instant> {
 /// What is left at `clock`'s elapsed time of a limit of `limit` seconds from it: a positive
 /// limit that has run out stays positive (the smallest positive number), so that it still
 /// bounds a construction ([`Settings::time_limit`]), where a limit of 0 would not.
-fn left(limit: f64, clock: Instant) -> f64 {
+pub(crate) fn left(limit: f64, clock: Instant) -> f64 {
     match limit > 0.0 {
         true => (limit - clock.elapsed().as_secs_f64()).max(f64::MIN_POSITIVE),
         false => 0.0,

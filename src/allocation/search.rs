@@ -275,7 +275,8 @@ const REPORT_EVERY: u64 = 1024;
 const CLOCK_EVERY: u64 = 16;
 
 /// Runs Late Acceptance from `state` (scored `start`); returns the best candidate seen, its
-/// score, the counters and what stopped the search.
+/// score, the counters and what stopped the search. `clock` is the caller's start (for the
+/// progress reports), `since` where the time limit counts from ([`Settings::since`]).
 ///
 /// Each step takes one move (a change of one task's UAV or a swap of two tasks' UAVs, half
 /// and half) that keeps the hard constraints, and accepts it if its score is no worse than the
@@ -291,7 +292,7 @@ pub(crate) fn late_acceptance(
     settings: &Settings,
     eval: &mut Evaluator,
     progress: &mut dyn FnMut(&AllocationProgress),
-    clock: Instant,
+    (clock, since): (Instant, Instant),
 ) -> (Candidate, Score, Counters, Stop) {
     let mut rng = Pcg64::new(u128::from(settings.seed), STREAM);
     let mut current = start;
@@ -320,7 +321,7 @@ pub(crate) fn late_acceptance(
             break Stop::UnimprovedLimit;
         }
         if c.steps.is_multiple_of(CLOCK_EVERY)
-            && clock.elapsed().as_secs_f64() >= settings.time_limit
+            && since.elapsed().as_secs_f64() >= settings.time_limit
         {
             break Stop::TimeLimit;
         }

@@ -64,6 +64,16 @@ pub struct AssemblyStats {
 
 /// Plans the assembly of a scene's structure.
 pub fn plan(scene: &scene::Scene) -> Result<PlannedAssembly, AssemblyError> {
+    plan_until(scene, None)
+}
+
+/// [`plan`], stopping at `until` too when it comes before the scene's `time_limit` (a
+/// caller's own limit, as `aerie allocate --time-limit`): the stop is the same
+/// [`AssemblyLimit::Time`], which the caller tells from the scene's by its own clock.
+pub fn plan_until(
+    scene: &scene::Scene,
+    until: Option<Instant>,
+) -> Result<PlannedAssembly, AssemblyError> {
     let start = Instant::now();
     if let Some(p) = scene
         .parts
@@ -74,7 +84,7 @@ pub fn plan(scene: &scene::Scene) -> Result<PlannedAssembly, AssemblyError> {
             name: p.name.clone(),
         });
     }
-    let deadline = deadline(start, scene);
+    let deadline = deadline(start, scene, until);
     let memory = Meter::start(scene.assembly.max_memory);
     let structure = Structure::from_scene(scene, deadline)?;
     memory_check(memory.as_ref(), 0)?;
@@ -118,14 +128,15 @@ pub fn plan(scene: &scene::Scene) -> Result<PlannedAssembly, AssemblyError> {
 
 /// When the scene's `time_limit` ends for work starting at `start`: the time already spent on
 /// the scene (reading it, [`scene::Scene::time_spent`]) counted against it, so that reading and
-/// planning share one limit; far in the future if that overflows.
-fn deadline(start: Instant, scene: &scene::Scene) -> Instant {
+/// planning share one limit; far in the future if that overflows. `until`, if earlier, ends it.
+fn deadline(start: Instant, scene: &scene::Scene, until: Option<Instant>) -> Instant {
     let limit = std::time::Duration::try_from_secs_f64(scene.assembly.time_limit)
         .unwrap_or_default()
         .saturating_sub(scene.time_spent);
-    start
+    let own = start
         .checked_add(limit)
-        .unwrap_or(start + std::time::Duration::from_secs(1 << 32))
+        .unwrap_or(start + std::time::Duration::from_secs(1 << 32));
+    until.map_or(own, |until| own.min(until))
 }
 
 /// Parts that overlap each other or go into the ground: the design is wrong, not unstable.
@@ -165,7 +176,16 @@ fn design_errors(
 /// must be clear of the parts the plan may place before it ([`AssemblyError::ReplayBlocked`]).
 /// Returns the number of simulations made.
 pub fn replay(scene: &scene::Scene, plan: &AssemblyPlan) -> Result<usize, AssemblyError> {
-    let deadline = deadline(Instant::now(), scene);
+    replay_until(scene, plan, None)
+}
+
+/// [`replay`], stopping at `until` too, as [`plan_until`].
+pub fn replay_until(
+    scene: &scene::Scene,
+    plan: &AssemblyPlan,
+    until: Option<Instant>,
+) -> Result<usize, AssemblyError> {
+    let deadline = deadline(Instant::now(), scene, until);
     let memory = Meter::start(scene.assembly.max_memory);
     let mut structure = Structure::from_scene(scene, deadline)?;
     // The blockers along every approach the plan takes, also one the scene does not prefer.

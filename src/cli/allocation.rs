@@ -3,7 +3,7 @@
 use super::mission::{Objective, best};
 use super::numbers;
 use aerie::allocation::exact::{self, ExactSettings};
-use aerie::allocation::{self, AllocationProgress, Model, Settings};
+use aerie::allocation::{self, AllocationProgress, Model, Settings, SetupPhase};
 use aerie::mission::{Limits, MissionDomain, optimise};
 use aerie::output::{Outputs, count};
 use aerie::{assembly, scene};
@@ -11,6 +11,7 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::PathBuf;
+use std::time::Instant;
 
 /// Allocate the assembly tasks to the UAVs (by default for the least makespan of the timed
 /// plan, as `aerie mission`; or the paper's travel and balance) and write allocation.json: the
@@ -48,7 +49,8 @@ pub struct AllocateArgs {
     /// ... after this many steps without improvement (default: 20000; 200000 for makespan) ...
     #[arg(long, value_name = "N")]
     unimproved: Option<u64>,
-    /// ... or after this many seconds (0 to 1e9; 0: the first allocation built).
+    /// ... or after this many seconds from the command's start, its setup included (0 to 1e9;
+    /// 0: the first allocation built, whatever the setup takes).
     #[arg(long, value_name = "SECS", visible_alias = "allocation-time-limit")]
     #[arg(value_parser = numbers::seconds, default_value_t = Settings::default().time_limit)]
     time_limit: f64,
@@ -73,6 +75,9 @@ pub struct AllocateArgs {
 }
 
 pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
+    // The time limit counts from here: reading the scene and the plan, the replay or the
+    // assembly planner, the model and the planner's problem too.
+    let since = Instant::now();
     let scene = match &args.scene {
         Some(path) => scene::load_mission(path)?,
         None => scene::arcas11_mission(),
@@ -92,35 +97,6 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
         Some(n) => scene.with_fleet(n)?,
         None => scene,
     };
-    aerie::mission::check_reach(&scene)?;
-    let plan = match &args.assembly {
-        Some(path) => {
-            let text = aerie::input::read_to_string(path).map_err(|error| {
-                allocation::AllocationError::Io {
-                    path: path.display().to_string(),
-                    error,
-                }
-            })?;
-            let names: Vec<String> = scene.parts.iter().map(|p| p.name.clone()).collect();
-            let shown = path.display().to_string();
-            let plan = assembly::xml::from_xml(&text, &shown, Some(&names))?;
-            // A plan from a file may have been edited by hand: replayed as `assemble --check`.
-            assembly::replay(&scene, &plan).map_err(|e| match e {
-                assembly::AssemblyError::Replay { assembled, moved } => {
-                    allocation::AllocationError::PlanDoesNotStand {
-                        path: shown,
-                        assembled,
-                        moved,
-                    }
-                    .into()
-                }
-                e => aerie::Error::from(e),
-            })?;
-            plan
-        }
-        None => assembly::plan(&scene)?.plan,
-    };
-    let model = Model::new(&scene, &plan)?;
     // The exact mode's local search is its travel + balance start.
     let defaults = match args.exact {
         true => Settings::default(),
@@ -133,8 +109,45 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
         step_limit: args.steps.unwrap_or(defaults.step_limit),
         unimproved_limit: args.unimproved.unwrap_or(defaults.unimproved_limit),
         time_limit: args.time_limit,
+        since: Some(since),
         ..defaults
     };
+    aerie::mission::check_reach(&scene)?;
+    let until = settings.setup_deadline();
+    let plan = match &args.assembly {
+        Some(path) => {
+            let text = aerie::input::read_to_string(path).map_err(|error| {
+                allocation::AllocationError::Io {
+                    path: path.display().to_string(),
+                    error,
+                }
+            })?;
+            let names: Vec<String> = scene.parts.iter().map(|p| p.name.clone()).collect();
+            let shown = path.display().to_string();
+            let plan = assembly::xml::from_xml(&text, &shown, Some(&names))?;
+            // A plan from a file may have been edited by hand: replayed as `assemble --check`.
+            assembly::replay_until(&scene, &plan, until).map_err(|e| match e {
+                assembly::AssemblyError::Replay { assembled, moved } => {
+                    allocation::AllocationError::PlanDoesNotStand {
+                        path: shown,
+                        assembled,
+                        moved,
+                    }
+                    .into()
+                }
+                e => in_setup(e, &settings, SetupPhase::Replay),
+            })?;
+            plan
+        }
+        None => {
+            let planned = assembly::plan_until(&scene, until);
+            planned
+                .map_err(|e| in_setup(e, &settings, SetupPhase::Assembly))?
+                .plan
+        }
+    };
+    let model = Model::new(&scene, &plan)?;
+    settings.check_time(SetupPhase::Model)?;
     let bar = (!args.no_progress && std::io::stderr().is_terminal()).then(|| {
         let bar = ProgressBar::new(settings.step_limit);
         bar.set_style(
@@ -162,12 +175,14 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
         )?),
         None => None,
     };
+    settings.check_time(SetupPhase::PlannerCost)?;
     let mut found = String::new();
     let solved = match &cost {
         None => allocation::solve(&model, &settings, None, &mut report)?,
         Some(cost) if args.exact => {
             let limits = ExactSettings {
                 time_limit: args.time_limit,
+                since: Some(since),
                 ..ExactSettings::default()
             };
             let done = exact::allocate(&model, &limits, &settings, Some(cost), &mut report)?;
@@ -261,4 +276,21 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
         counts,
     );
     Ok(())
+}
+
+/// An assembly error, or the time limit's own when it stopped the assembly planner or the
+/// replay (the scene's `time_limit` and the command's end them alike): the command's limit
+/// once it has run out.
+fn in_setup(e: assembly::AssemblyError, settings: &Settings, phase: SetupPhase) -> aerie::Error {
+    let timed_out = matches!(
+        &e,
+        assembly::AssemblyError::Limit {
+            limit: assembly::AssemblyLimit::Time { .. },
+            ..
+        }
+    );
+    match settings.check_time(phase) {
+        Err(limit) if timed_out => limit.into(),
+        _ => e.into(),
+    }
 }

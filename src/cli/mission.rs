@@ -37,7 +37,8 @@ pub struct MissionArgs {
     /// travel-balance; 400000 in each of the makespan objective's 4 runs).
     #[arg(long, value_name = "N")]
     allocation_steps: Option<u64>,
-    /// ... or after this many seconds (0 to 1e9; 0: the first allocation built).
+    /// ... or after this many seconds from the allocation stage's start, its model and the
+    /// planner's problem included (0 to 1e9; 0: the first allocation built).
     #[arg(long, value_name = "SECS", value_parser = numbers::seconds)]
     #[arg(default_value_t = Settings::default().time_limit)]
     allocation_time_limit: f64,

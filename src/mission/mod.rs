@@ -34,7 +34,7 @@ pub use schedule::{MissionSchedule, UavTotals};
 
 use crate::allocation::bounds::{self, Bound};
 use crate::allocation::exact::ExactSettings;
-use crate::allocation::{self, Allocation, Model, Settings, timing};
+use crate::allocation::{self, Allocation, AllocationError, Model, Settings, SetupPhase, timing};
 use crate::assembly::{self, AssemblyPlan};
 use crate::output::count;
 use crate::report::{self, gantt};
@@ -63,6 +63,34 @@ pub enum Allocator {
     /// Given `(UAV, parts)` lists, as Listing 4's `assigned` facts (see
     /// [`crate::allocation::paper::ARCAS11`]).
     Given(Vec<problem::Assignment>),
+}
+
+impl Allocator {
+    /// The same allocator, its time limit counted from `since` (the allocation stage's
+    /// start: [`Settings::since`], [`ExactSettings::since`]) unless it already has a start.
+    pub fn counted_from(&self, since: Instant) -> Allocator {
+        let mut allocator = self.clone();
+        match &mut allocator {
+            Allocator::Solve(s) | Allocator::Optimise(s) => {
+                s.since.get_or_insert(since);
+            }
+            Allocator::Exact(e) => {
+                e.since.get_or_insert(since);
+            }
+            Allocator::Given(_) => {}
+        }
+        allocator
+    }
+
+    /// `Err(TimeLimitInSetup)` when its time limit ran out in `phase`, before the search
+    /// ([`Settings::check_time`]).
+    pub fn check_time(&self, phase: SetupPhase) -> Result<(), AllocationError> {
+        match self {
+            Allocator::Solve(s) | Allocator::Optimise(s) => s.check_time(phase),
+            Allocator::Exact(e) => e.check_time(phase),
+            Allocator::Given(_) => Ok(()),
+        }
+    }
 }
 
 /// The names of the six files of [`Mission::files`], in order: known before the mission runs,
@@ -251,7 +279,10 @@ pub fn run(
     // One `[planner] time_limit` for all the work on the scene: what comes after the assembly
     // (the report's drawing of meshes split into pieces) has what is left of it.
     scene.time_spent += times.last().map_or(Duration::ZERO, |t| t.1);
+    // The allocation's time limit counts from here: its model and planner's problem too.
+    let allocator = options.allocator.counted_from(Instant::now());
     let model = Model::new(&scene, &planned_assembly.plan)?;
+    allocator.check_time(SetupPhase::Model)?;
     let bound = bounds::lower_bound(&model);
     let listing4 = allocation::paper::candidate(&model, &allocation::paper::ARCAS11)
         .ok()
@@ -261,7 +292,7 @@ pub fn run(
         &planned_assembly.plan,
         &model,
         (&domain, options.limits),
-        &options.allocator,
+        &allocator,
         events,
     )?;
     let Allocated {
@@ -395,6 +426,7 @@ fn allocate(
     match allocator {
         Allocator::Optimise(settings) => {
             let cost = optimise::PlannerCost::new(domain, scene, plan, model, limits)?;
+            settings.check_time(SetupPhase::PlannerCost)?;
             let mut progress = |p: &allocation::AllocationProgress| events(Event::Allocation(p));
             let o = optimise::optimise(&cost, model, settings, &mut progress)?;
             Ok(Allocated {
@@ -406,10 +438,11 @@ fn allocate(
         }
         Allocator::Exact(exact) => {
             let cost = optimise::PlannerCost::new(domain, scene, plan, model, limits)?;
+            exact.check_time(SetupPhase::PlannerCost)?;
             let mut progress = |p: &allocation::AllocationProgress| events(Event::Allocation(p));
             let start = Settings::default();
             // The travel + balance allocation's plan, for the summary, by the same limit.
-            let deadline = allocation::deadline(Instant::now(), exact.time_limit);
+            let deadline = exact.deadline();
             let done =
                 allocation::exact::allocate(model, exact, &start, Some(&cost), &mut progress)?;
             let travel_balance = cost.plan_by(model, &done.start.candidate, deadline);

@@ -470,8 +470,9 @@ pub fn settings() -> allocation::Settings {
 /// the paper objective's. Last, it plans the paper objective's allocation, for comparison.
 ///
 /// `settings.time_limit` holds for all of it, the planner's runs included (a plan of a large
-/// mission takes seconds): the paper's objective has up to a quarter of it, the timing model's
-/// runs until three quarters have passed, the planner what is left. A plan that the limit
+/// mission takes seconds), counted from [`allocation::Settings::since`] (a command's start)
+/// or this call: of what is left of it here, the paper's objective has up to a quarter, the
+/// timing model's runs until three quarters have passed, the planner what is left. A plan that the limit
 /// cuts counts for nothing: the result's leaves the timing model's result unconfirmed
 /// ([`ScoredBy::Unconfirmed`]), the planner in the loop stops at a candidate it cut and keeps
 /// its best, and the paper objective's allocation is [`PlannedMakespan::OutOfTime`]. Past the
@@ -485,13 +486,21 @@ pub fn optimise(
     progress: &mut dyn FnMut(&allocation::AllocationProgress),
 ) -> Result<Optimised, MissionError> {
     let clock = Instant::now();
-    let left = |share: f64| (share * settings.time_limit - clock.elapsed().as_secs_f64()).max(0.0);
-    let deadline = allocation::deadline(clock, settings.time_limit);
+    // What is left of the limit (a positive limit run out stays positive, and still bounds
+    // each stage's first result): the stages' shares are of it, from here.
+    let total = allocation::left(settings.time_limit, settings.since.unwrap_or(clock));
+    let share = |share: f64| allocation::Settings {
+        time_limit: share * total,
+        since: Some(clock),
+        ..settings.clone()
+    };
+    let deadline = allocation::deadline(clock, total);
     let defaults = allocation::Settings::default();
     let paper = allocation::Settings {
         seed: settings.seed,
         balance_weight: settings.balance_weight,
-        time_limit: defaults.time_limit.min(settings.time_limit / 4.0),
+        time_limit: defaults.time_limit.min(total / 4.0),
+        since: Some(clock),
         ..defaults.clone()
     };
     let plain = allocation::solve(model, &paper, None, &mut |_| {})?;
@@ -507,10 +516,7 @@ pub fn optimise(
     };
     let started = clock.elapsed().as_secs_f64();
     let timing = Some(&TimingCost as &dyn Cost);
-    let runs = allocation::Settings {
-        time_limit: left(0.75),
-        ..settings.clone()
-    };
+    let runs = share(0.75);
     let mut modelled = allocation::solve_runs(model, &runs, RUNS, Some(&start), timing, progress)?;
     let planned = cost.plan_by(model, &modelled.candidate, deadline);
     let by_model = modelled.allocation.score.cost;
@@ -531,8 +537,7 @@ pub fn optimise(
                 cache_limit: defaults.cache_limit,
                 history: defaults.history,
                 restart: RESTART,
-                time_limit: left(1.0),
-                ..settings.clone()
+                ..share(1.0)
             };
             let from = FromPlanned {
                 cost,

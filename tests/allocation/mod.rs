@@ -339,7 +339,7 @@ mod props;
 /// A seeded random stack (`aerie::assembly::generate`) with a site by the scene's rule and
 /// `uavs` UAVs of 4 kg payload (the heaviest generated boxes, up to 6.75 kg, need two), its
 /// parts assembled in the scene's order.
-fn generated(seed: u64, parts: usize, uavs: usize) -> (Scene, AssemblyPlan) {
+pub(crate) fn generated(seed: u64, parts: usize, uavs: usize) -> (Scene, AssemblyPlan) {
     let text = assembly::generate::random_stack(seed, parts);
     let mut s = scene::parse(&text, "generated", ".".as_ref()).unwrap();
     s.generate_site(&scene::SiteRule::default(), uavs);

@@ -61,3 +61,29 @@ fn a_reordering_that_keeps_every_way_in_clear_is_accepted() {
     let checks = assembly::replay(&s, &plan(&s, "scenes/beam_over_crate_reordered.xml")).unwrap();
     assert!(checks > 0);
 }
+
+#[test]
+fn a_callers_deadline_stops_the_replay_and_the_planner_as_the_scenes_limit_does() {
+    // `aerie allocate --time-limit` counts the replay of `--assembly` (about a second for
+    // 3,000 parts) and the assembly planner: its deadline, when earlier than the scene's
+    // `time_limit`, ends them with the same limit (the command says which one ran out).
+    let s = scene::arcas11();
+    let planned = assembly::plan(&s).unwrap().plan;
+    let passed = Some(std::time::Instant::now());
+    let timed_out = |e: AssemblyError| match e {
+        AssemblyError::Limit {
+            limit: assembly::AssemblyLimit::Time { .. },
+            ..
+        } => {}
+        e => panic!("not the time limit: {e}"),
+    };
+    timed_out(assembly::replay_until(&s, &planned, passed).unwrap_err());
+    timed_out(assembly::plan_until(&s, passed).unwrap_err());
+    // A deadline after the work changes nothing.
+    let later = Some(std::time::Instant::now() + std::time::Duration::from_secs(3600));
+    assert_eq!(
+        assembly::replay_until(&s, &planned, later).unwrap(),
+        assembly::replay(&s, &planned).unwrap()
+    );
+    assert_eq!(assembly::plan_until(&s, later).unwrap().plan, planned);
+}

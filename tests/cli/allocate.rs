@@ -205,14 +205,15 @@ fn allocate_refuses_a_plan_that_brings_a_part_in_through_another() {
 fn allocate_keeps_to_its_time_limit_with_fewer_threads_than_runs() {
     // The makespan objective's four runs each had the whole `--time-limit` from their own
     // start: queued on two threads they took twice the limit (on one, four times). One limit
-    // now holds for all of them. (Not a speed test: the limit is the search's wall clock.)
+    // now holds for all of them (and for the command's setup). (Not a speed test: the limit is
+    // the search's wall clock.)
     let (_, said) = succeeded(
         aerie()
             .args([
                 "allocate",
                 "--no-progress",
                 "--time-limit",
-                "0.5",
+                "1",
                 "--steps",
                 "100000000",
             ])
@@ -226,14 +227,18 @@ fn allocate_keeps_to_its_time_limit_with_fewer_threads_than_runs() {
         .and_then(|s| s.parse().ok())
         .unwrap_or_else(|| panic!("no time in {said}"));
     assert!(
-        seconds < 1.0,
-        "searched {seconds} s for a limit of 0.5 s: {said}"
+        seconds < 2.0,
+        "searched {seconds} s for a limit of 1 s: {said}"
     );
 }
 
 /// A generated stack of `parts` boxes with generated locations and a fleet of `uavs` alike
 /// UAVs with arcas11's durations, written into `dir`.
-fn generated_scene(dir: &std::path::Path, parts: usize, uavs: usize) -> std::path::PathBuf {
+pub(super) fn generated_scene(
+    dir: &std::path::Path,
+    parts: usize,
+    uavs: usize,
+) -> std::path::PathBuf {
     let mut text = aerie::assembly::generate::random_stack(1, parts);
     text.push_str(&format!(
         "\n[site]\n\n[fleet]\ncount = {uavs}\npayload = 4.0\nspeed = 1.0\nbattery = 1e6\n\n\
@@ -246,71 +251,13 @@ fn generated_scene(dir: &std::path::Path, parts: usize, uavs: usize) -> std::pat
 }
 
 #[test]
-fn the_makespan_objectives_planner_runs_stop_at_the_time_limit() {
-    // A plan of this 3,000-part mission takes seconds, and the planner's runs (of the search's
-    // result and of the travel + balance allocation) ignored the time limit: `--time-limit
-    // 0.2` spent 6 s in the allocation. The planner now stops at the limit too; the result is
-    // the timing model's, unconfirmed, and the summary and allocation.json say where the limit
-    // stopped it. (Not a speed test: the bound is ten times the limit, the margin for a loaded
-    // machine; the allocation's seconds are the summary's, setting up the 3,000 parts not
-    // counted.)
-    let dir = tempfile::tempdir().unwrap();
-    let scene = generated_scene(dir.path(), 3000, 1000);
-    let out = dir.path().join("allocation.json");
-    let said = aerie()
-        .args(["allocate", "--no-progress", "--time-limit", "0.2"])
-        .arg(&scene)
-        .arg("-o")
-        .arg(&out)
-        .env("RAYON_NUM_THREADS", "1")
-        .assert()
-        .success()
-        .get_output()
-        .stderr
-        .clone();
-    let said = String::from_utf8(said).unwrap();
-    let seconds: f64 = said
-        .split("stopped by time limit, in the planner's run of the result; ")
-        .nth(1)
-        .and_then(|rest| rest.split(' ').next())
-        .and_then(|s| s.parse().ok())
-        .unwrap_or_else(|| panic!("no planner's stop in {said}"));
-    assert!(
-        seconds < 2.0,
-        "allocated in {seconds} s for a limit of 0.2 s: {said}"
-    );
-    assert!(
-        said.contains(
-            "searched on the timing model, not confirmed: the time limit stopped the planner"
-        ),
-        "{said}"
-    );
-    assert!(
-        said.contains(
-            "travel + balance's allocation: not planned (the time limit stopped the planner)"
-        ),
-        "{said}"
-    );
-    let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
-    assert_eq!(
-        json["search"]["stopped_by"], "time_limit_in_planner",
-        "{json}"
-    );
-    assert_eq!(json["search"]["settings"]["time_limit"], 0.2, "{json}");
-    assert_eq!(json["score"]["hard"], 0, "{json}");
-    assert!(
-        json["score"]["cost"].as_f64().is_some_and(|m| m > 0.0),
-        "{json}"
-    );
-}
-
-#[test]
 fn allocate_exact_keeps_its_start_and_its_search_within_one_time_limit() {
     // The exact mode's travel + balance start ran outside `--time-limit`, and its branch and
     // bound read the clock every 1024 nodes: a node of this 120-part, 12-UAV stack bounds
     // hundreds of children, and `--time-limit 0.5` ran 40 s. The clock is now read before every
     // child's bound, one limit holds for both phases, and the summary says which one it
-    // stopped. (Not a speed test: the limit is the command's own wall clock, its margin wide.)
+    // stopped. (Not a speed test: the limit is the command's own wall clock, its margin wide;
+    // 1.5 s, as the limit counts the command's setup too: the assembly plan, some 0.2 s.)
     let dir = tempfile::tempdir().unwrap();
     let scene = generated_scene(dir.path(), 120, 12);
     let run = |limit: &str| {
@@ -331,7 +278,7 @@ fn allocate_exact_keeps_its_start_and_its_search_within_one_time_limit() {
         succeeded(&mut command).1
     };
     // A start of 100 steps (milliseconds), then the branch and bound up to the limit.
-    let said = run("0.5");
+    let said = run("1.5");
     assert!(
         said.contains("proof not finished, stopped by the time limit, in the branch and bound"),
         "{said}"
@@ -343,46 +290,19 @@ fn allocate_exact_keeps_its_start_and_its_search_within_one_time_limit() {
         .and_then(|s| s.parse().ok())
         .unwrap_or_else(|| panic!("no time in {said}"));
     assert!(
-        seconds < 2.0,
-        "the exact mode ran {seconds} s for a limit of 0.5 s: {said}"
+        seconds < 3.0,
+        "the exact mode ran {seconds} s for a limit of 1.5 s: {said}"
     );
     let json: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.path().join("allocation.json")).unwrap())
             .unwrap();
     assert_eq!(json["exact"]["stopped_by"], "time_limit", "{json}");
-    assert_eq!(json["exact"]["settings"]["time_limit"], 0.5, "{json}");
+    assert_eq!(json["exact"]["settings"]["time_limit"], 1.5, "{json}");
     // No time at all: the start stops at its first allocation, the search before its first.
     let said = run("0");
     assert!(
         said.contains("stopped by the time limit, in the travel + balance start"),
         "{said}"
-    );
-}
-
-#[test]
-fn allocate_says_when_its_time_limit_passed_in_the_construction() {
-    // First Fit Decreasing did not read the clock (with 1,000 UAVs it overran a 0.5 s limit);
-    // it now does before every task, and a microsecond is over before most of this stack's.
-    let dir = tempfile::tempdir().unwrap();
-    let scene = generated_scene(dir.path(), 120, 12);
-    let out = dir.path().join("allocation.json");
-    let (_, said) = succeeded(
-        aerie()
-            .args(["allocate", "--no-progress", "--objective", "travel-balance"])
-            .args(["--time-limit", "0.000001"])
-            .arg(&scene)
-            .arg("-o")
-            .arg(&out),
-    );
-    assert!(
-        said.contains("0 steps, stopped by time limit, in the construction"),
-        "{said}"
-    );
-    let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap();
-    assert_eq!(json["score"]["hard"], 0, "{json}");
-    assert_eq!(
-        json["search"]["stopped_by"], "time_limit_in_construction",
-        "{json}"
     );
 }
 
@@ -445,8 +365,9 @@ fn allocate_exact_proves_the_optimum_and_records_it() {
         said.contains("exact: proven optimal, makespan 221.8 s"),
         "{said}"
     );
-    // a limit too short for the proof: the best allocation found and a bound below it
-    let (json, said) = allocated(&["--exact", "--allocation-time-limit", "0.005"]);
+    // a limit too short for the proof (of 8 UAVs; the limit counts the setup too, some 0.1 s):
+    // the best allocation found and a bound below it
+    let (json, said) = allocated(&["--exact", "--uavs", "8", "--allocation-time-limit", "1"]);
     let exact = &json["exact"];
     assert_eq!(exact["proven"], false, "{json}");
     let (best, bound) = (exact["makespan"].as_f64().unwrap(), exact["bound"].as_f64());

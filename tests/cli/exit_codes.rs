@@ -214,4 +214,20 @@ fn row_4_limit() {
     );
     let out = d.join("zero-time");
     exits(4, &[&"mission", &"--plan-time-limit", &"0", &"--out", &out]);
+    // an allocation's limit counts its setup too: run out before any allocation exists
+    exits(
+        4,
+        &[&"allocate", &"--no-progress", &"--time-limit", &"0.000001"],
+    );
+    let out = d.join("tiny-allocation");
+    exits(
+        4,
+        &[
+            &"mission",
+            &"--allocation-time-limit",
+            &"0.000001",
+            &"--out",
+            &out,
+        ],
+    );
 }

@@ -34,7 +34,8 @@ fn the_exact_mode_refuses_ten_thousand_uavs_at_once() {
 fn ten_thousand_uavs_allocate_within_a_short_time_limit() {
     // The makespan objective's first mission cloned the timeline for each of a two-UAV part's
     // 50 million pairs, and the bound kept them all (5 GB): over 60 s for a 0.5 s limit. Now
-    // the first mission gives up at the limit and the bound says there is none.
+    // the first mission gives up at the limit and the bound says there is none. (The limit,
+    // 2 s, counts the command's setup too: a fleet of 10,000 UAVs and its planner's problem.)
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("allocation.json");
     let clock = Instant::now();
@@ -44,7 +45,7 @@ fn ten_thousand_uavs_allocate_within_a_short_time_limit() {
             &"--uavs",
             &"10000",
             &"--time-limit",
-            &"0.5",
+            &"2",
             &"--no-progress",
             &"-o",
             &out,

@@ -1,6 +1,7 @@
 //! The `aerie` binary, one module per subcommand: arguments, output and exit codes.
 
 mod allocate;
+mod allocate_limits;
 mod assemble;
 mod check;
 mod codes_plan;

@@ -7,6 +7,7 @@
 mod bounds;
 mod cli;
 mod exact;
+mod limits;
 mod optimise;
 mod pipeline;
 mod problem;
