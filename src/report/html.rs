@@ -12,9 +12,10 @@
 
 use super::svg::{escape, short, uav_colour};
 use super::track::tracks;
-use super::{MissionView, ReportOptions, Solids, site, structure};
+use super::{MissionView, ReportOptions, Solids, UavFigures, site, structure};
+use crate::temporal::TimedStep;
 use serde_json::{Value, json};
-use std::collections::HashSet;
+use std::collections::{HashMap, HashSet};
 use std::fmt::Write as _;
 
 const STYLE: &str = include_str!("report.css");
@@ -22,11 +23,9 @@ const SCRIPT: &str = include_str!("replay.js");
 
 /// The page of a mission, its parts drawn as `solids`.
 pub fn page(m: &MissionView<'_>, solids: &Solids, options: &ReportOptions) -> String {
-    let scene = m.scene;
-    let schedule = m.schedule;
-    let site_svg = site::svg(scene, solids, schedule, &site::SiteOptions::default());
+    let site_svg = site::svg(m.scene, solids, m.schedule, &site::SiteOptions::default());
     let structure_svg = structure::svg(
-        scene,
+        m.scene,
         solids,
         m.assembly,
         Some(m.allocation),
@@ -35,6 +34,14 @@ pub fn page(m: &MissionView<'_>, solids: &Solids, options: &ReportOptions) -> St
             ..structure::StructureOptions::default()
         },
     );
+    with_figures(m, &site_svg, &structure_svg)
+}
+
+/// The page of a mission around its site map and structure drawn already (as [`page`] draws
+/// them: [`super::figures`] draws each once for its file and the page).
+pub(super) fn with_figures(m: &MissionView<'_>, site_svg: &str, structure_svg: &str) -> String {
+    let scene = m.scene;
+    let schedule = m.schedule;
     let graph_svg = super::graph::svg(m.assembly);
     let title = format!("{}: mission report", scene.name);
     let mut w = String::new();
@@ -150,21 +157,25 @@ fn allocation(w: &mut String, m: &MissionView<'_>) {
         w,
         r#"<section id="allocation"><h2>Allocation per UAV</h2><table><thead><tr><th>UAV</th><th>home</th><th>parts, in the order visited</th><th>tasks</th><th>busy s</th><th>flight s</th><th>idle s</th><th>battery used</th></tr></thead><tbody>"#
     );
+    // Looked up by name, each built once: the first route of a UAV, the first figures, the
+    // parts carried by two.
+    let mut routes: HashMap<&str, &[String]> = HashMap::new();
+    for r in &m.allocation.routes {
+        routes.entry(r.uav.as_str()).or_insert(r.visits.as_slice());
+    }
+    let mut figures: HashMap<&str, &UavFigures> = HashMap::new();
+    for f in m.uavs {
+        figures.entry(f.uav.as_str()).or_insert(f);
+    }
+    let coop: HashSet<&str> = m
+        .allocation
+        .parts
+        .iter()
+        .filter(|p| p.uavs.len() > 1)
+        .map(|p| p.part.as_str())
+        .collect();
     for (k, u) in m.scene.uavs.iter().enumerate() {
-        let visits = m
-            .allocation
-            .routes
-            .iter()
-            .find(|r| r.uav == u.name)
-            .map(|r| r.visits.clone())
-            .unwrap_or_default();
-        let coop: HashSet<&str> = m
-            .allocation
-            .parts
-            .iter()
-            .filter(|p| p.uavs.len() > 1)
-            .map(|p| p.part.as_str())
-            .collect();
+        let visits = routes.get(u.name.as_str()).copied().unwrap_or_default();
         let parts: Vec<String> = visits
             .iter()
             .map(|p| {
@@ -175,7 +186,7 @@ fn allocation(w: &mut String, m: &MissionView<'_>) {
                 }
             })
             .collect();
-        let f = m.uavs.iter().find(|f| f.uav == u.name);
+        let f = figures.get(u.name.as_str());
         let cell = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.1}"));
         let _ = writeln!(
             w,
@@ -233,20 +244,26 @@ fn data(m: &MissionView<'_>) -> Value {
             json!({"name": t.uav, "colour": uav_colour(k), "home": at(t.home), "legs": legs})
         })
         .collect();
+    // Per label, the step that ends last (the last of them when several end together), in
+    // one pass over the steps.
+    let mut last: HashMap<&str, &TimedStep> = HashMap::new();
+    for s in &m.schedule.steps {
+        if let Some(label) = s.label.as_deref() {
+            last.entry(label)
+                .and_modify(|l| {
+                    if s.end.total_cmp(&l.end).is_ge() {
+                        *l = s;
+                    }
+                })
+                .or_insert(s);
+        }
+    }
     let parts: Vec<Value> = scene
         .parts
         .iter()
-        .map(|p| {
-            let placing = m
-                .schedule
-                .steps
-                .iter()
-                .filter(|s| s.label.as_deref() == Some(p.name.as_str()))
-                .max_by(|a, b| a.end.total_cmp(&b.end));
-            match placing {
-                Some(s) => json!({"name": p.name, "start": s.start, "end": s.end}),
-                None => json!({"name": p.name, "start": null, "end": null}),
-            }
+        .map(|p| match last.get(p.name.as_str()) {
+            Some(s) => json!({"name": p.name, "start": s.start, "end": s.end}),
+            None => json!({"name": p.name, "start": null, "end": null}),
         })
         .collect();
     json!({"makespan": m.schedule.makespan, "steps": steps, "uavs": uavs, "parts": parts})

@@ -109,7 +109,7 @@ pub const FIGURES: [&str; 3] = ["site.svg", "structure.svg", "report.html"];
 
 /// The report's three files, by name ([`FIGURES`]): `site.svg`, `structure.svg`, `report.html`.
 /// The parts' solids are built once for all of them ([`Solids::of`], which can fail on the
-/// scene's time limit).
+/// scene's time limit), and the site and the structure once for their files and the page.
 pub fn figures(
     m: &MissionView<'_>,
     options: &ReportOptions,
@@ -120,15 +120,9 @@ pub fn figures(
         ..structure::StructureOptions::default()
     };
     let [site, drawing, page] = FIGURES;
-    Ok([
-        (
-            site,
-            site::svg(m.scene, &solids, m.schedule, &site::SiteOptions::default()),
-        ),
-        (
-            drawing,
-            structure::svg(m.scene, &solids, m.assembly, Some(m.allocation), &structure),
-        ),
-        (page, html::page(m, &solids, options)),
-    ])
+    let site_svg = site::svg(m.scene, &solids, m.schedule, &site::SiteOptions::default());
+    let structure_svg =
+        structure::svg(m.scene, &solids, m.assembly, Some(m.allocation), &structure);
+    let html = html::with_figures(m, &site_svg, &structure_svg);
+    Ok([(site, site_svg), (drawing, structure_svg), (page, html)])
 }

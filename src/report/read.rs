@@ -12,6 +12,7 @@ use crate::syntax::{self, Diagnostics, Source, ast};
 use crate::temporal::{Schedule, ScheduleError};
 use miette::Diagnostic;
 use serde_json::Value;
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use thiserror::Error;
 
@@ -353,14 +354,30 @@ fn check_problem(scene: &Scene, file: &str, text: String) -> Result<(), ReportEr
         ast::TermAst::Const(n) => Some(n.name.to_ascii_lowercase()),
         _ => None,
     };
-    for l in &scene.locations {
-        let at = facts.iter().find_map(|f| match f.args.as_slice() {
-            [id, x, y, z] if f.pred.name == "position" && number(id) == Some(f64::from(l.id)) => {
-                Some([number(x)?, number(y)?, number(z)?])
+    // The first position given for each id and the first home for each name (read once, not
+    // searched for per location and per UAV). An id is a number; -0 is 0.
+    let id_key = |v: f64| (v + 0.0).to_bits();
+    let mut positions: HashMap<u64, [f64; 3]> = HashMap::new();
+    let mut homes: HashMap<String, f64> = HashMap::new();
+    for f in &facts {
+        match (f.pred.name.as_str(), f.args.as_slice()) {
+            ("position", [id, x, y, z]) => {
+                if let (Some(id), Some(x), Some(y), Some(z)) =
+                    (number(id), number(x), number(y), number(z))
+                {
+                    positions.entry(id_key(id)).or_insert([x, y, z]);
+                }
             }
-            _ => None,
-        });
-        let Some(at) = at else {
+            ("home", [name, id]) => {
+                if let (Some(name), Some(id)) = (symbol(name), number(id)) {
+                    homes.entry(name).or_insert(id);
+                }
+            }
+            _ => {}
+        }
+    }
+    for l in &scene.locations {
+        let Some(&at) = positions.get(&id_key(f64::from(l.id))) else {
             return Err(ReportError::NoPosition {
                 file: file.to_string(),
                 location: l.id,
@@ -381,15 +398,7 @@ fn check_problem(scene: &Scene, file: &str, text: String) -> Result<(), ReportEr
         }
     }
     for u in &scene.uavs {
-        let home = facts.iter().find_map(|f| match f.args.as_slice() {
-            [name, id]
-                if f.pred.name == "home"
-                    && symbol(name).as_deref() == Some(&u.name.to_ascii_lowercase()) =>
-            {
-                number(id)
-            }
-            _ => None,
-        });
+        let home = homes.get(&u.name.to_ascii_lowercase()).copied();
         if home != Some(f64::from(u.home)) {
             return Err(ReportError::HomeMoved {
                 file: file.to_string(),

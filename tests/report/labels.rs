@@ -2,7 +2,7 @@
 //! lone location's number above right of its marker; in a crowd of markers each number where
 //! it covers no other label and no marker, inside the map, the crowded ones moved out with a
 //! leader line from the marker's centre to the label's box; a label too large for any place
-//! on the map still drawn, where it covers least.
+//! on the map still drawn, where it covers nothing.
 
 use crate::support::svg::{Element, elements, world};
 use aerie::report::{Solids, site};

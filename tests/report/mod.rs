@@ -6,6 +6,7 @@
 mod browser;
 mod chromium;
 mod cli;
+mod crowded;
 mod faces;
 mod figures;
 mod folder;

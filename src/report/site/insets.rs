@@ -1,7 +1,8 @@
 //! The magnified insets under the map: which areas get one, how large, and where they go.
 
 use super::CROWDED;
-use super::{Area, INSET_MAX_W, INSET_PAD, INSET_SPACING, MARGIN, area_bounds, places, spacing};
+use super::merge::{places, spacing};
+use super::{Area, INSET_MAX_W, INSET_PAD, INSET_SPACING, MARGIN, area_bounds};
 use crate::scene::Location;
 use std::collections::HashMap;
 

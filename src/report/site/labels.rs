@@ -1,7 +1,12 @@
 //! Labels that overlap nothing: each label goes at the first of its candidate places whose box
 //! meets no box already taken (the markers, the labels placed before it), trying the places
-//! next to its mark first and then farther out, where a leader line ties it to its mark. When
-//! no place is free the one overlapping least is taken.
+//! next to its mark first and then farther out, where a leader line ties it to its mark. A
+//! label larger than the area takes the first place outside it that covers nothing (a name
+//! wider than the picture); when no place is free, the label is left out (and counted:
+//! [`Layout::left_out`]) rather than drawn over another. Each label tries a fixed
+//! number of places, and each place is compared only with the boxes filed under the cells it
+//! reaches into, which hold a bounded number of boxes (placed labels never overlap, and the
+//! markers stand at least 3 pixels apart): the layout's work is linear in the labels.
 //!
 //! There are no font metrics here: a text's box is estimated from its font size, generously
 //! (wider than Helvetica, Arial or DejaVu Sans draw it), so that what a browser draws stays
@@ -35,12 +40,6 @@ impl Boxed {
     /// Whether the two boxes share more than an edge.
     pub fn overlaps(&self, o: &Boxed) -> bool {
         self.x0 < o.x1 && o.x0 < self.x1 && self.y0 < o.y1 && o.y0 < self.y1
-    }
-
-    fn overlap_area(&self, o: &Boxed) -> f64 {
-        let w = (self.x1.min(o.x1) - self.x0.max(o.x0)).max(0.0);
-        let h = (self.y1.min(o.y1) - self.y0.max(o.y0)).max(0.0);
-        w * h
     }
 
     fn contains(&self, o: &Boxed) -> bool {
@@ -131,6 +130,8 @@ pub struct Layout {
     /// under the ring), so that a box is compared only with the boxes near it, not with every
     /// one taken (which made a site of thousands of labels quadratic).
     cells: HashMap<(i32, i32), Vec<usize>>,
+    /// The labels left out: no place for them covered nothing.
+    left_out: usize,
 }
 
 impl Layout {
@@ -140,7 +141,13 @@ impl Layout {
             area,
             taken: Vec::new(),
             cells: HashMap::new(),
+            left_out: 0,
         }
+    }
+
+    /// How many labels were left out so far (no place for them covered nothing).
+    pub fn left_out(&self) -> usize {
+        self.left_out
     }
 
     /// A box no label may overlap (a marker, or a label placed).
@@ -176,21 +183,10 @@ impl Layout {
             .copied()
     }
 
-    /// The area `b` shares with the taken boxes: their overlaps summed in the order they were
-    /// taken (as over all of them: the others add nothing).
-    fn overlap(&self, b: &Boxed) -> f64 {
-        let mut shared: Vec<(usize, f64)> = (self.nearby(b))
-            .map(|t| (t, self.taken[t].overlap_area(b)))
-            .filter(|&(_, a)| a > 0.0)
-            .collect();
-        shared.sort_unstable_by_key(|&(t, _)| t);
-        shared.dedup_by_key(|&mut (t, _)| t);
-        shared.iter().map(|&(_, a)| a).sum()
-    }
-
     /// Places a `w` x `h` label next to the mark `mark`: above right of it, right, below
-    /// right, above left, left, below left, above, below; then the same farther out.
-    pub fn near(&mut self, mark: Boxed, w: f64, h: f64) -> Placed {
+    /// right, above left, left, below left, above, below; then the same farther out. `None`:
+    /// left out.
+    pub fn near(&mut self, mark: Boxed, w: f64, h: f64) -> Option<Placed> {
         let cy = (mark.y0 + mark.y1) / 2.0 - h / 2.0;
         let cx = (mark.x0 + mark.x1) / 2.0 - w / 2.0;
         let places = RINGS.iter().flat_map(|&d| {
@@ -223,52 +219,73 @@ impl Layout {
 
     /// Places a label at the first free box of `preferred`, else next to the first of them
     /// (as [`Layout::near`] does around it), with a leader line from `anchor` (the point it
-    /// labels) when it goes farther out.
-    pub fn preferring(&mut self, preferred: &[Boxed], anchor: [f64; 2]) -> Placed {
+    /// labels) when it goes farther out. `None`: left out.
+    pub fn preferring(&mut self, preferred: &[Boxed], anchor: [f64; 2]) -> Option<Placed> {
         let first = preferred[0];
         let (w, h) = (first.x1 - first.x0, first.y1 - first.y0);
         if let Some(&b) = preferred.iter().find(|b| self.free(b)) {
             self.block(b);
-            return Placed {
+            return Some(Placed {
                 bounds: b,
                 leader: None,
-            };
+            });
         }
         let mark = Boxed::around(
             [(first.x0 + first.x1) / 2.0, (first.y0 + first.y1) / 2.0],
             0.5,
             0.5,
         );
-        let placed = self.near(mark, w, h);
-        Placed {
+        let placed = self.near(mark, w, h)?;
+        Some(Placed {
             leader: placed.leader.map(|_| anchor),
             ..placed
-        }
+        })
     }
 
+    /// Whether `b` is inside the area and covers no box taken.
     fn free(&self, b: &Boxed) -> bool {
-        self.area.contains(b) && !self.nearby(b).any(|t| self.taken[t].overlaps(b))
+        self.area.contains(b) && self.clear(b)
     }
 
-    fn first_free(&mut self, places: impl Iterator<Item = (Boxed, bool)>, mark: Boxed) -> Placed {
-        let mut best: Option<(f64, Boxed, bool)> = None;
+    /// Whether a box of `b`'s size fits inside the area.
+    fn fits(&self, b: &Boxed) -> bool {
+        let a = &self.area;
+        b.x1 - b.x0 <= a.x1 - a.x0 && b.y1 - b.y0 <= a.y1 - a.y0
+    }
+
+    /// Whether `b` covers no box taken.
+    fn clear(&self, b: &Boxed) -> bool {
+        !self.nearby(b).any(|t| self.taken[t].overlaps(b))
+    }
+
+    /// The first free place, else (for a label larger than the area) the first outside the
+    /// area that covers nothing, else none (the label is left out).
+    fn first_free(
+        &mut self,
+        places: impl Iterator<Item = (Boxed, bool)>,
+        mark: Boxed,
+    ) -> Option<Placed> {
+        let mut outside: Option<(Boxed, bool)> = None;
+        let mut found = None;
         for (b, far) in places {
-            if self.free(&b) {
-                best = Some((0.0, b, far));
-                break;
-            }
-            let outside = if self.area.contains(&b) { 0.0 } else { 1e9 };
-            let cost = outside + self.overlap(&b);
-            if best.is_none_or(|(c, ..)| cost < c) {
-                best = Some((cost, b, far));
+            if self.area.contains(&b) {
+                if self.clear(&b) {
+                    found = Some((b, far));
+                    break;
+                }
+            } else if outside.is_none() && !self.fits(&b) && self.clear(&b) {
+                outside = Some((b, far));
             }
         }
-        let (_, bounds, far) = best.expect("at least one place");
+        let Some((bounds, far)) = found.or(outside) else {
+            self.left_out += 1;
+            return None;
+        };
         self.block(bounds);
         let centre = [(mark.x0 + mark.x1) / 2.0, (mark.y0 + mark.y1) / 2.0];
-        Placed {
+        Some(Placed {
             bounds,
             leader: far.then_some(centre),
-        }
+        })
     }
 }

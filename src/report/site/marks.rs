@@ -7,6 +7,7 @@ use super::labels::{Boxed, Layout, Placed, text_height, text_width};
 use crate::report::svg::{escape, nice, num, short, uav_colour};
 use crate::report::track::Track;
 use crate::scene::{LocationKind, Scene};
+use std::collections::HashMap;
 use std::fmt::Write as _;
 
 const NUMBER_SIZE: f64 = 9.0;
@@ -40,15 +41,32 @@ impl Place {
             .join("/")
     }
 
-    /// The UAVs based here: (index, name).
-    fn uavs<'a>(&self, scene: &'a Scene) -> Vec<(usize, &'a str)> {
+    /// The UAVs based here: (index, name), in the fleet's order.
+    fn uavs<'a>(&self, homes: &Homes<'a>) -> Vec<(usize, &'a str)> {
         if self.kind != LocationKind::Home {
             return Vec::new();
         }
-        (scene.uavs.iter().enumerate())
-            .filter(|(_, u)| self.ids.contains(&u.home))
-            .map(|(i, u)| (i, u.name.as_str()))
-            .collect()
+        let mut here: Vec<(usize, &str)> = (self.ids.iter())
+            .filter_map(|id| homes.0.get(id))
+            .flatten()
+            .copied()
+            .collect();
+        here.sort_unstable_by_key(|&(i, _)| i);
+        here
+    }
+}
+
+/// The fleet by home: per location id, the UAVs based there (index, name), built once for a
+/// picture (not a scan of the fleet per home).
+pub struct Homes<'a>(HashMap<u32, Vec<(usize, &'a str)>>);
+
+impl<'a> Homes<'a> {
+    pub fn of(scene: &'a Scene) -> Homes<'a> {
+        let mut by: HashMap<u32, Vec<(usize, &str)>> = HashMap::new();
+        for (i, u) in scene.uavs.iter().enumerate() {
+            by.entry(u.home).or_default().push((i, u.name.as_str()));
+        }
+        Homes(by)
     }
 }
 
@@ -66,11 +84,12 @@ pub fn block(places: &[Place], layout: &mut Layout) {
 
 /// Places the labels of `places` in `layout` (their markers blocked): the UAV names below
 /// right of their home, the numbers above right of their marker, each moved (with a leader
-/// line from the marker's centre when it goes farther) where it covers nothing placed before.
-pub fn place(scene: &Scene, places: &[Place], layout: &mut Layout) -> Vec<Labels> {
+/// line from the marker's centre when it goes farther) where it covers nothing placed before,
+/// or left out when no place is free (counted by the layout).
+pub fn place(homes: &Homes<'_>, places: &[Place], layout: &mut Layout) -> Vec<Labels> {
     let mut labels: Vec<Labels> = places.iter().map(|_| Labels::default()).collect();
     for (p, l) in places.iter().zip(&mut labels) {
-        let uavs = p.uavs(scene);
+        let uavs = p.uavs(homes);
         if uavs.is_empty() {
             continue;
         }
@@ -85,7 +104,7 @@ pub fn place(scene: &Scene, places: &[Place], layout: &mut Layout) -> Vec<Labels
             x1: x + w,
             y1: y + h,
         };
-        l.uavs = Some(layout.preferring(&[spot], p.at));
+        l.uavs = layout.preferring(&[spot], p.at);
     }
     for (p, l) in places.iter().zip(&mut labels) {
         if !p.numbered {
@@ -104,13 +123,13 @@ pub fn place(scene: &Scene, places: &[Place], layout: &mut Layout) -> Vec<Labels
             x1: x + w,
             y1: y + text_height(1, NUMBER_SIZE, 0.0),
         };
-        l.number = Some(layout.preferring(&[spot], p.at));
+        l.number = layout.preferring(&[spot], p.at);
     }
     labels
 }
 
 /// One location marker with its labels.
-pub fn location(w: &mut String, scene: &Scene, place: &Place, labels: &Labels) {
+pub fn location(w: &mut String, homes: &Homes<'_>, place: &Place, labels: &Labels) {
     let [x, y] = place.at;
     let label = place.label();
     let _ = write!(
@@ -162,7 +181,7 @@ pub fn location(w: &mut String, scene: &Scene, place: &Place, labels: &Labels) {
             at.leader_svg(),
             at.bounds.attribute()
         );
-        for (j, (i, name)) in place.uavs(scene).iter().enumerate() {
+        for (j, (i, name)) in place.uavs(homes).iter().enumerate() {
             let [tx, ty] = at.baseline(UAV_SIZE, UAV_SIZE, j);
             let _ = write!(
                 w,
@@ -213,14 +232,29 @@ pub fn scale_bar(w: &mut String, s: f64, at: [f64; 2], unit: &str) -> f64 {
     y + 8.0
 }
 
-/// The key: one line per UAV, the kinds of leg and of location, in columns from `x` across
-/// `across` pixels; returns the y under it.
+/// The most UAVs the key lists one by one; past them, one line says how many more there are.
+const LEGEND_UAVS: usize = 48;
+
+/// How many of a fleet of `n` UAVs the key lists one by one.
+fn legend_uavs(n: usize) -> usize {
+    if n <= LEGEND_UAVS { n } else { LEGEND_UAVS - 1 }
+}
+
+/// The key's lines for a fleet of `n`: its UAVs (at most [`LEGEND_UAVS`] lines) and four for
+/// the kinds of leg and location.
+pub fn legend_lines(n: usize) -> usize {
+    n.min(LEGEND_UAVS) + 4
+}
+
+/// The key: one line per UAV (the first of a large fleet, and how many more), the kinds of
+/// leg and of location, in columns from `x` across `across` pixels; returns the y under it.
 pub fn legend(w: &mut String, scene: &Scene, tracks: &[Track], x: f64, across: f64, y: f64) -> f64 {
     let _ = writeln!(w, r#"<g class="legend">"#);
     let col_w = super::LEGEND_COL;
     let cols = (across / col_w).floor().max(1.0) as usize;
     let mut items: Vec<(String, String)> = Vec::new(); // (swatch markup at 0,0, text)
-    for (k, (t, u)) in tracks.iter().zip(&scene.uavs).enumerate() {
+    let shown = legend_uavs(scene.uavs.len());
+    for (k, (t, u)) in tracks.iter().zip(&scene.uavs).enumerate().take(shown) {
         let c = uav_colour(k);
         let coop = t.legs.iter().filter(|l| l.cooperative).count();
         items.push((
@@ -231,6 +265,13 @@ pub fn legend(w: &mut String, scene: &Scene, tracks: &[Track], x: f64, across: f
                 u.home,
                 t.legs.len()
             ),
+        ));
+    }
+    let more = scene.uavs.len() - shown;
+    if more > 0 {
+        items.push((
+            String::new(),
+            format!("and {more} more UAVs, each in a colour of its own"),
         ));
     }
     items.push((

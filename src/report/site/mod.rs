@@ -20,6 +20,7 @@
 mod insets;
 mod labels;
 mod marks;
+mod merge;
 
 use super::Solids;
 use super::projection::outline;
@@ -29,7 +30,8 @@ use crate::scene::{Location, LocationKind, Scene};
 use crate::temporal::Schedule;
 use insets::{Inset, inset_rows, insets};
 use labels::{Boxed, Layout, text_height, text_width};
-use marks::{Place, legend, location, scale_bar};
+use marks::{Homes, Place, legend, legend_lines, location, scale_bar};
+use merge::places;
 use std::collections::HashMap;
 use std::fmt::Write as _;
 
@@ -154,39 +156,6 @@ fn position(index: &HashMap<u32, &Location>, id: u32) -> [f64; 2] {
         .map_or([0.0, 0.0], |l| [l.position.x, l.position.y])
 }
 
-/// Places of an area: positions with the ids there (ids closer than `merge` pixels at scale
-/// `s` share one place).
-fn places(
-    index: &HashMap<u32, &Location>,
-    ids: &[u32],
-    s: f64,
-    merge: f64,
-) -> Vec<([f64; 2], Vec<u32>)> {
-    let mut out: Vec<([f64; 2], Vec<u32>)> = Vec::new();
-    for &id in ids {
-        let p = position(index, id);
-        match out
-            .iter_mut()
-            .find(|(q, _)| ((q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2)).sqrt() * s < merge)
-        {
-            Some((_, v)) => v.push(id),
-            None => out.push((p, vec![id])),
-        }
-    }
-    out
-}
-
-/// The smallest distance between two places, in metres (infinite for one place).
-fn spacing(places: &[([f64; 2], Vec<u32>)]) -> f64 {
-    let mut best = f64::INFINITY;
-    for (i, (p, _)) in places.iter().enumerate() {
-        for (q, _) in &places[i + 1..] {
-            best = best.min(((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)).sqrt());
-        }
-    }
-    best
-}
-
 fn bounds(pts: impl Iterator<Item = [f64; 2]>) -> ([f64; 2], [f64; 2]) {
     pts.fold(([f64::MAX; 2], [f64::MIN; 2]), |(lo, hi), p| {
         (
@@ -210,17 +179,13 @@ fn area_bounds(
     bounds(pts.into_iter())
 }
 
-/// The legend's lines: one per UAV and four for the kinds of leg and location.
-fn legend_lines(scene: &Scene) -> usize {
-    scene.uavs.len() + 4
-}
-
 /// The site of `scene` (its parts drawn as `solids`) with the routes of `schedule` as an SVG
 /// document.
 pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOptions) -> String {
     let width = options.width.max(480.0);
     let tracks = tracks(scene, schedule);
     let index = scene.location_index();
+    let homes = Homes::of(scene);
     let feet = footprints(scene, solids);
     let areas = areas(scene);
     let all = scene
@@ -240,9 +205,12 @@ pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOp
     // What goes under the map decides how high the map may be: the insets, with the legend
     // beside them when there is room for a column of it, else under them.
     let bottom = |insets: &[Inset]| {
-        let (_, first_w, rows_h) = inset_rows(insets, width);
-        let beside = !insets.is_empty() && first_w + 24.0 + LEGEND_COL <= map_w;
-        let legend_h = |cols: usize| 10.0 + legend_lines(scene).div_ceil(cols) as f64 * 18.0;
+        let (corners, first_w, rows_h) = inset_rows(insets, width);
+        // Beside the insets only when they stand in one row: a second row would run into it.
+        let one_row = corners.iter().all(|c| c[1] == 0.0);
+        let beside = !insets.is_empty() && one_row && first_w + 24.0 + LEGEND_COL <= map_w;
+        let legend_h =
+            |cols: usize| 10.0 + legend_lines(scene.uavs.len()).div_ceil(cols) as f64 * 18.0;
         let cols = ((map_w / LEGEND_COL).floor() as usize).max(1);
         let h = if beside {
             let cols = (((map_w - first_w - 24.0) / LEGEND_COL).floor() as usize).max(1);
@@ -346,7 +314,7 @@ pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOp
             }
         })
         .collect();
-    let mut names: Vec<(String, labels::Placed)> = Vec::new();
+    let mut names: Vec<(String, Option<labels::Placed>)> = Vec::new();
     marks::block(&map_places, &mut layout);
     for (area, r) in areas.iter().zip(&rects) {
         let (tw, th) = (
@@ -369,7 +337,7 @@ pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOp
         });
         names.push((escape(&area.name), layout.preferring(&spots, [r.x0, r.y0])));
     }
-    let map_labels = marks::place(scene, &map_places, &mut layout);
+    let map_labels = marks::place(&homes, &map_places, &mut layout);
 
     // Areas, then the structure's footprint, routes, locations.
     let _ = writeln!(w, r#"<g class="areas">"#);
@@ -380,7 +348,6 @@ pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOp
             LocationKind::Assembly => "#e6f0fa",
             LocationKind::Home => "#eef6ea",
         };
-        let [tx, ty] = placed.baseline(11.0, 0.0, 0);
         let _ = writeln!(
             w,
             r##"<g class="area" data-kind="{}"><rect x="{}" y="{}" width="{}" height="{}" rx="6" fill="{fill}" stroke="#9aa5b1" stroke-dasharray="4 3"/></g>"##,
@@ -390,6 +357,10 @@ pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOp
             num(r.x1 - r.x0),
             num(r.y1 - r.y0),
         );
+        let Some(placed) = placed else {
+            continue;
+        };
+        let [tx, ty] = placed.baseline(11.0, 0.0, 0);
         let _ = write!(
             names_svg,
             r##"{}<text class="label" x="{}" y="{}"{} font-size="11" font-weight="bold" fill="#44505c" stroke="#fff" stroke-width="2.5" paint-order="stroke">{name}</text>"##,
@@ -406,10 +377,19 @@ pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOp
     let _ = writeln!(w, r#"<g class="area-names">{names_svg}</g>"#);
     let _ = writeln!(w, r#"<g class="locations">"#);
     for (place, labels) in map_places.iter().zip(&map_labels) {
-        location(&mut w, scene, place, labels);
+        location(&mut w, &homes, place, labels);
     }
     let _ = writeln!(w, "</g>");
     let top = scale_bar(&mut w, s, [at[0], at[1] + dh + 22.0], "m") + 6.0;
+    if layout.left_out() > 0 {
+        let _ = writeln!(
+            w,
+            r##"<text class="left-out" x="{}" y="{}" font-size="10" text-anchor="end" fill="#44505c">{}</text>"##,
+            num(at[0] + dw),
+            num(at[1] - 4.0),
+            left_out(layout.left_out())
+        );
+    }
 
     // Insets for crowded areas, side by side under the map; the legend beside them or under.
     let (corners, first_w, rows_h) = inset_rows(&insets, width);
@@ -420,9 +400,33 @@ pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOp
         let is = inset.scale;
         let inner = Frame::new(alo, ahi, is, [box_at[0] + INSET_PAD, box_at[1] + INSET_PAD]);
         let (ma, mb) = (frame.xy(alo[0], alo[1]), frame.xy(ahi[0], alo[1]));
+        let here: Vec<Place> = places(&index, &inset.area.ids, is, 3.0)
+            .into_iter()
+            .map(|(pos, ids)| Place {
+                kind: inset.area.kind,
+                at: inner.xy(pos[0], pos[1]),
+                ids,
+                numbered: true,
+            })
+            .collect();
+        let mut layout = Layout::new(Boxed {
+            x0: box_at[0],
+            y0: box_at[1],
+            x1: box_at[0] + iw,
+            y1: box_at[1] + ih - 26.0,
+        });
+        marks::block(&here, &mut layout);
+        let labels = marks::place(&homes, &here, &mut layout);
+        let note = match layout.left_out() {
+            0 => String::new(),
+            n => format!(
+                r#"<tspan class="left-out" font-weight="normal">: {}</tspan>"#,
+                left_out(n)
+            ),
+        };
         let _ = writeln!(
             w,
-            r##"<g class="inset" data-kind="{}"><line x1="{}" y1="{}" x2="{}" y2="{}" stroke="#9aa5b1" stroke-dasharray="3 3"/><line x1="{}" y1="{}" x2="{}" y2="{}" stroke="#9aa5b1" stroke-dasharray="3 3"/><rect x="{}" y="{}" width="{}" height="{}" fill="#fbfcfd" stroke="#9aa5b1"/><text x="{}" y="{}" font-weight="bold" fill="#44505c">{}, magnified {}x</text>"##,
+            r##"<g class="inset" data-kind="{}"><line x1="{}" y1="{}" x2="{}" y2="{}" stroke="#9aa5b1" stroke-dasharray="3 3"/><line x1="{}" y1="{}" x2="{}" y2="{}" stroke="#9aa5b1" stroke-dasharray="3 3"/><rect x="{}" y="{}" width="{}" height="{}" fill="#fbfcfd" stroke="#9aa5b1"/><text x="{}" y="{}" font-weight="bold" fill="#44505c">{}, magnified {}x{note}</text>"##,
             kind_name(inset.area.kind),
             num(ma[0] - 12.0),
             num(ma[1] + 12.0),
@@ -441,26 +445,13 @@ pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOp
             escape(&inset.area.name),
             short((is / s).round())
         );
-        footprint(&mut w, &feet, &inner);
-        let here: Vec<Place> = places(&index, &inset.area.ids, is, 3.0)
-            .into_iter()
-            .map(|(pos, ids)| Place {
-                kind: inset.area.kind,
-                at: inner.xy(pos[0], pos[1]),
-                ids,
-                numbered: true,
-            })
-            .collect();
-        let mut layout = Layout::new(Boxed {
-            x0: box_at[0],
-            y0: box_at[1],
-            x1: box_at[0] + iw,
-            y1: box_at[1] + ih - 26.0,
-        });
-        marks::block(&here, &mut layout);
-        let labels = marks::place(scene, &here, &mut layout);
+        // The structure stands in the assembly area: drawn in its inset only (in another
+        // it would fall outside the frame).
+        if inset.area.kind == LocationKind::Assembly {
+            footprint(&mut w, &feet, &inner);
+        }
         for (place, labels) in here.iter().zip(&labels) {
-            location(&mut w, scene, place, labels);
+            location(&mut w, &homes, place, labels);
         }
         scale_bar(&mut w, is, [box_at[0] + 10.0, box_at[1] + ih - 12.0], "m");
         let _ = writeln!(w, "</g>");
@@ -475,6 +466,12 @@ pub fn svg(scene: &Scene, solids: &Solids, schedule: &Schedule, options: &SiteOp
     let height = y + 10.0;
     w.push_str("</svg>\n");
     w.replace("{W}", &num(width)).replace("{H}", &num(height))
+}
+
+/// The note over the map or beside an inset's caption when its labels did not all fit.
+fn left_out(n: usize) -> String {
+    let s = if n == 1 { "" } else { "s" };
+    format!("{n} label{s} left out: no room for them")
 }
 
 fn grid(w: &mut String, lo: [f64; 2], hi: [f64; 2], frame: &Frame) {
@@ -520,7 +517,8 @@ fn footprint(w: &mut String, feet: &[(String, Vec<[f64; 2]>)], frame: &Frame) {
     let _ = writeln!(w, "</g>");
 }
 
-/// Each UAV's legs, offset sideways by UAV so that shared legs stay apart.
+/// Each UAV's legs, offset sideways by UAV so that shared legs stay apart (within a band of
+/// 16 pixels whatever the fleet: a leg of a fleet of a thousand stays where it flies).
 fn routes(
     w: &mut String,
     index: &HashMap<u32, &Location>,
@@ -529,12 +527,18 @@ fn routes(
     prefix: &str,
 ) {
     let n = tracks.len() as f64;
+    // 2.2 pixels apart, closer in a large fleet: the routes' offsets span 16 pixels at most.
+    let apart = if n > 1.0 {
+        2.2f64.min(16.0 / (n - 1.0))
+    } else {
+        2.2
+    };
     let _ = writeln!(
         w,
         r#"<g class="routes" fill="none" stroke-width="1.6" stroke-linecap="round">"#
     );
     for (k, t) in tracks.iter().enumerate() {
-        let off = (k as f64 - (n - 1.0) / 2.0) * 2.2;
+        let off = (k as f64 - (n - 1.0) / 2.0) * apart;
         let _ = writeln!(
             w,
             r#"<g class="route" data-uav="{}" stroke="{}" stroke-opacity="0.8">"#,
