@@ -22,9 +22,11 @@
 //! # Ok::<(), aerie::report::ReportError>(())
 //! ```
 
+mod boxes;
 pub mod gantt;
 pub mod graph;
 pub mod html;
+mod labels;
 mod paint;
 mod projection;
 pub mod read;

@@ -11,8 +11,11 @@
 //! order no painter can draw, a cycle of three or more solids each partly hiding the next, is
 //! broken at its farthest solid.
 
+use super::boxes::{Extent, Grid, extent, meet};
 use super::solid::Solid;
 use nalgebra::Vector3;
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
 
 /// A parallel projection: screen x to the right, y down, both in metres.
 #[derive(Debug, Clone, Copy)]
@@ -202,9 +205,14 @@ pub fn painter_order(solids: &[Solid], cam: &Camera) -> Vec<usize> {
     let depth: Vec<f64> = solids.iter().map(|s| cam.depth(&s.centroid())).collect();
     let mut before: Vec<Vec<usize>> = vec![Vec::new(); n]; // i -> solids painted after i
     let mut pending = vec![0usize; n];
+    // Only outlines whose boxes meet can overlap: each is compared with those near it.
+    let boxes: Vec<Extent> = outlines.iter().map(|o| extent(o)).collect();
+    let grid = Grid::of(&boxes);
     for i in 0..n {
-        for j in i + 1..n {
-            if !overlap(&outlines[i], &outlines[j], eps) {
+        let b = boxes[i];
+        let grown = [b[0] - eps, b[1] - eps, b[2] + eps, b[3] + eps];
+        for j in grid.near(&grown) {
+            if j <= i || !meet(&b, &boxes[j], eps) || !overlap(&outlines[i], &outlines[j], eps) {
                 continue;
             }
             let j_front =
@@ -216,11 +224,20 @@ pub fn painter_order(solids: &[Solid], cam: &Camera) -> Vec<usize> {
     }
     let mut done = vec![false; n];
     let mut order = Vec::with_capacity(n);
+    // The solids nothing unpainted hides, farthest (then first) on top: a depth as an integer
+    // in f64's total order, and the index.
+    let key = |i: usize| {
+        let b = depth[i].to_bits() as i64;
+        Reverse((b ^ (((b >> 63) as u64) >> 1) as i64, i))
+    };
+    let mut ready: BinaryHeap<Reverse<(i64, usize)>> =
+        (0..n).filter(|&i| pending[i] == 0).map(key).collect();
     while order.len() < n {
         // The farthest solid that nothing unpainted hides, or (a cycle) the farthest left.
-        let pick = (0..n)
-            .filter(|&i| !done[i] && pending[i] == 0)
-            .min_by(|&a, &b| depth[a].total_cmp(&depth[b]))
+        let free = std::iter::from_fn(|| ready.pop())
+            .map(|Reverse((_, i))| i)
+            .find(|&i| !done[i]);
+        let pick = free
             .or_else(|| {
                 (0..n)
                     .filter(|&i| !done[i])
@@ -230,6 +247,9 @@ pub fn painter_order(solids: &[Solid], cam: &Camera) -> Vec<usize> {
         done[pick] = true;
         order.push(pick);
         for &k in &before[pick] {
+            if pending[k] == 1 && !done[k] {
+                ready.push(key(k));
+            }
             pending[k] = pending[k].saturating_sub(1);
         }
     }
@@ -251,6 +271,19 @@ pub fn visible_points(
     for (r, &i) in order.iter().enumerate() {
         rank[i] = r;
     }
+    // A point can be inside only an outline whose box holds it: each point is tested against
+    // the outlines filed near it (a margin for rounding), not every one painted later.
+    let boxes: Vec<Extent> = outlines.iter().map(|o| extent(o)).collect();
+    let grid = Grid::of(&boxes);
+    let size = (boxes.iter())
+        .filter(|b| b[0] <= b[2])
+        .fold(0.0f64, |m, b| {
+            m.max(b[2].abs())
+                .max(b[0].abs())
+                .max(b[1].abs())
+                .max(b[3].abs())
+        });
+    let margin = 1e-9 * size.max(1e-9);
     solids
         .iter()
         .enumerate()
@@ -265,9 +298,12 @@ pub fn visible_points(
                     .chain(f.corners.iter().map(|&c| (centre + s.points[c]) / 2.0))
                     .map(|p| cam.project(&p));
                 for p in samples {
-                    let hidden = order[rank[i] + 1..]
-                        .iter()
-                        .any(|&j| inside(&outlines[j], p, 0.0));
+                    let at = [p[0] - margin, p[1] - margin, p[0] + margin, p[1] + margin];
+                    let hidden = grid.near(&at).into_iter().any(|j| {
+                        rank[j] > rank[i]
+                            && meet(&boxes[j], &[p[0], p[1], p[0], p[1]], margin)
+                            && inside(&outlines[j], p, 0.0)
+                    });
                     if !hidden {
                         seen.push((fi, p));
                     }

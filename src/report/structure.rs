@@ -13,6 +13,7 @@
 //! ```
 
 use super::Solids;
+use super::labels::{Boxed, Layout, text_height, text_width};
 use super::paint::{self, Paint};
 use super::projection::{Camera, painter_order, visible_points};
 use super::solid::Solid;
@@ -294,9 +295,24 @@ pub fn svg(
         w,
         r#"<g class="labels" font-size="11" text-anchor="middle">"#
     );
+    let mut of_part: Vec<Vec<usize>> = vec![Vec::new(); scene.parts.len()];
+    for (si, s) in view.solids.iter().enumerate() {
+        if let Some(v) = of_part.get_mut(s.part) {
+            v.push(si);
+        }
+    }
+    // Names that would cover a name drawn before are left out (the part's tooltip still
+    // names it): a crowded structure stays legible.
+    let mut layout = Layout::new(Boxed {
+        x0: 0.0,
+        y0: 0.0,
+        x1: width,
+        y1: top + main_h,
+    });
     for (pi, part) in scene.parts.iter().enumerate() {
         let mut best: Option<([f64; 2], f64)> = None;
-        for (si, s) in view.solids.iter().enumerate().filter(|(_, s)| s.part == pi) {
+        for &si in &of_part[pi] {
+            let s = &view.solids[si];
             for (fi, f) in s.faces.iter().enumerate() {
                 let on: Vec<[f64; 2]> = seen[si]
                     .iter()
@@ -322,6 +338,17 @@ pub fn svg(
                     at[0] + (p[0] - view.lo[0]) * scale,
                     at[1] + (p[1] - view.lo[1]) * scale,
                 ];
+                let tw = text_width(&part.name, 11.0, false);
+                let y0 = y + 4.0 - 0.9 * 11.0;
+                let b = Boxed {
+                    x0: x - tw / 2.0,
+                    y0,
+                    x1: x + tw / 2.0,
+                    y1: y0 + text_height(1, 11.0, 0.0),
+                };
+                if !layout.take(b) {
+                    continue;
+                }
                 let fill = match &all_paints[pi] {
                     Paint::Plain(c) => ink(*c),
                     Paint::Pair(..) => "#111",
@@ -339,6 +366,16 @@ pub fn svg(
     }
     let _ = writeln!(w, "</g>");
     let mut y = top + main_h + 18.0;
+    if layout.left_out() > 0 {
+        let n = layout.left_out();
+        let s = if n == 1 { "" } else { "s" };
+        let _ = writeln!(
+            w,
+            r##"<text class="left-out" x="{MARGIN}" y="{}" font-size="11" fill="#555">{n} part name{s} left out: no room for them (a part's tooltip names it)</text>"##,
+            num(y)
+        );
+        y += 18.0;
+    }
     if !hidden.is_empty() {
         let lines = wrap("Hidden from this angle: ", &hidden, inner);
         let _ = write!(

@@ -2,7 +2,8 @@
 //! a marker however crowded the site (a label with no free place is left out, and the map or
 //! the inset says how many were), the structure's footprint is drawn in the assembly area's
 //! inset only, the routes of a large fleet stay by their legs and its key lists the first UAVs
-//! and how many more there are.
+//! and how many more there are; the structure of hundreds of parts names a part only where its
+//! name covers no other name, and says how many names it left out.
 
 use crate::support::svg::{Element, elements, world};
 use aerie::report::{Solids, site};
@@ -158,4 +159,35 @@ fn a_fleet_of_a_hundred_flies_by_its_legs_and_its_key_lists_the_first_and_how_ma
     let uavs = key.iter().filter(|t| t.starts_with("uav")).count();
     assert_eq!(uavs, 47, "{key:#?}");
     assert!(key.contains(&"and 53 more UAVs, each in a colour of its own"));
+}
+
+#[test]
+fn a_structure_of_600_parts_names_them_without_one_name_over_another() {
+    let scene = generated(600, 4);
+    let svg = super::structure_from(&scene, -58.0, 28.0);
+    // Each name drawn, in a box smaller than any font draws it (0.55 em a character, 8 px
+    // high, around the text's middle and baseline): before, every visible part was named, and
+    // hundreds of names covered each other.
+    let names: Vec<(&str, [f64; 4])> = (svg.iter())
+        .filter(|e| e.name == "text" && e.get("class") == Some("label"))
+        .map(|e| {
+            let [x, y] = ["x", "y"].map(|a| e.numbers(a)[0]);
+            let half = 0.55 * 11.0 * e.text.chars().count() as f64 / 2.0;
+            (e.text.as_str(), [x - half, y - 8.0, x + half, y])
+        })
+        .collect();
+    for (i, (a, ab)) in names.iter().enumerate() {
+        for (b, bb) in &names[i + 1..] {
+            assert!(!overlap(ab, bb), "{a} {ab:?} covers {b} {bb:?}");
+        }
+    }
+    // The parts named, left out (said under the view) and hidden from this angle (listed)
+    // are all the parts.
+    let hidden: usize = (svg.iter())
+        .filter(|e| e.get("class") == Some("hidden-parts") || e.within("hidden-parts"))
+        .map(|e| e.text.matches('P').count())
+        .sum();
+    let out = left_out(&svg);
+    assert!(out > 0, "no name left out of {}", names.len());
+    assert_eq!(names.len() + out + hidden, 600, "{hidden} hidden");
 }

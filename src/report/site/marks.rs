@@ -3,7 +3,7 @@
 //! (every marker and label carries its box, `data-box`); the scale bar and the legend.
 
 use super::kind_name;
-use super::labels::{Boxed, Layout, Placed, text_height, text_width};
+use crate::report::labels::{Boxed, Layout, Placed, text_height, text_width};
 use crate::report::svg::{escape, nice, num, short, uav_colour};
 use crate::report::track::Track;
 use crate::scene::{LocationKind, Scene};

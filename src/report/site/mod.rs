@@ -18,18 +18,17 @@
 //! ```
 
 mod insets;
-mod labels;
 mod marks;
 mod merge;
 
 use super::Solids;
+use super::labels::{self, Boxed, Layout, text_height, text_width};
 use super::projection::outline;
 use super::svg::{escape, nice, num, points, short, uav_colour};
 use super::track::{Track, tracks};
 use crate::scene::{Location, LocationKind, Scene};
 use crate::temporal::Schedule;
 use insets::{Inset, inset_rows, insets};
-use labels::{Boxed, Layout, text_height, text_width};
 use marks::{Homes, Place, legend, legend_lines, location, scale_bar};
 use merge::places;
 use std::collections::HashMap;

@@ -242,6 +242,18 @@ impl Layout {
         })
     }
 
+    /// Takes `b` for a label that stays where it is (a part's name on the part) when it covers
+    /// no box taken; else leaves the label out (counted) and says so.
+    pub fn take(&mut self, b: Boxed) -> bool {
+        if self.clear(&b) {
+            self.block(b);
+            true
+        } else {
+            self.left_out += 1;
+            false
+        }
+    }
+
     /// Whether `b` is inside the area and covers no box taken.
     fn free(&self, b: &Boxed) -> bool {
         self.area.contains(b) && self.clear(b)
