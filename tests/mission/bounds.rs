@@ -4,10 +4,11 @@
 //! most that mission's makespan (so the root bound is at most the optimum, and no node the
 //! exact mode cuts could have led to a better mission); the exact mode proves the brute
 //! force's optimum. On arcas11 and tower30, random missions and the list schedule keep the
-//! same property.
+//! same property. The work bound's thresholds tested before they are computed give the bound
+//! computed at every threshold, bit for bit, on random missions of 33 to 64 parts.
 
 use crate::support::candidates::{self, Rng};
-use aerie::allocation::bounds::{Carriers, Tables};
+use aerie::allocation::bounds::{Bound, Carriers, Tables, Thresholds};
 use aerie::allocation::timing::{self, Timeline};
 use aerie::allocation::{Candidate, Model, exact};
 use aerie::assembly::{Action, AssemblyPlan, Operation};
@@ -18,7 +19,7 @@ use std::fmt::Write;
 /// A UAV: payload, speed, battery, home.
 type U = (f64, f64, f64, [f64; 2]);
 /// A part: weight, stock, assembly location, and a mask of the earlier parts it needs.
-type P = (f64, [f64; 2], [f64; 2], u8);
+type P = (f64, [f64; 2], [f64; 2], u64);
 
 fn mission(uavs: &[U], parts: &[P], durations: Durations) -> Model {
     let mut t = String::from("name = \"random\"\n");
@@ -154,7 +155,7 @@ fn parts() -> impl Strategy<Value = Vec<P>> {
             0.05f64..2.0,
             (-10.0f64..10.0, -10.0f64..10.0),
             (-10.0f64..10.0, -10.0f64..10.0),
-            any::<u8>(),
+            any::<u8>().prop_map(u64::from),
         )
             .prop_map(|(w, (sx, sy), (ax, ay), needs)| (w, [sx, sy], [ax, ay], needs)),
         1..6,
@@ -226,5 +227,66 @@ fn random_missions_and_the_list_schedule_of_larger_scenes_stay_above_their_bound
             .filter_map(|c| checked_makespan(&model, &tables, &c))
             .count();
         assert!(flown > count / 2, "{} of {count} flown", flown);
+    }
+}
+
+/// Missions of 33 to 64 parts (longer than the trip lists the work bound computes at every
+/// threshold anyway), each part needing about one in sixteen of the earlier ones, with a
+/// fleet any two of which carry any part.
+fn long_missions() -> impl Strategy<Value = (Vec<U>, Vec<P>, Durations, u64)> {
+    let uav = (
+        0.6f64..1.5,
+        0.5f64..3.0,
+        60.0f64..2000.0,
+        (-10.0f64..10.0, -10.0f64..10.0),
+    )
+        .prop_map(|(p, s, b, (x, y))| (p, s, b, [x, y]));
+    let part = (
+        0.05f64..1.2,
+        (-10.0f64..10.0, -10.0f64..10.0),
+        (-10.0f64..10.0, -10.0f64..10.0),
+        prop::array::uniform4(any::<u64>()),
+    )
+        .prop_map(|(w, (sx, sy), (ax, ay), m)| (w, [sx, sy], [ax, ay], m[0] & m[1] & m[2] & m[3]));
+    (
+        prop::collection::vec(uav, 2..6),
+        prop::collection::vec(part, 33..64),
+        durations(),
+        any::<u64>(),
+    )
+}
+
+fn bits(b: &Bound) -> [u64; 4] {
+    [b.value, b.chain, b.work, b.pairs].map(f64::to_bits)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 40, ..ProptestConfig::default() })]
+
+    #[test]
+    fn the_tested_thresholds_give_the_bound_of_every_threshold_bit_for_bit(
+        (uavs, parts, durations, seed) in long_missions()
+    ) {
+        let model = mission(&uavs, &parts, durations);
+        let tables = Tables::new(&model).unwrap();
+        let mut rng = Rng(seed | 1);
+        let mut timeline = Timeline::new(&model).unwrap();
+        let mut left = vec![true; model.parts.len()];
+        // The whole mission, then every fifth prefix of a random mission (UAVs busy till
+        // different times, some landed, some not, batteries spent).
+        for (k, p) in model.plan_order(None).into_iter().enumerate() {
+            if k % 5 == 0 {
+                let every = tables.bound_with(&timeline, &left, Thresholds::Every);
+                let tested = tables.bound_with(&timeline, &left, Thresholds::Tested);
+                prop_assert_eq!(bits(&every), bits(&tested), "{:?} {:?} after {}", every, tested, k);
+                prop_assert_eq!(bits(&tables.bound(&timeline, &left)), bits(&tested));
+            }
+            let ways: Vec<Carriers> = Carriers::of(&model, p).collect();
+            let carriers = ways[rng.below(ways.len())];
+            if timeline.assemble(p, carriers.as_slice()).is_err() {
+                break;
+            }
+            left[p] = false;
+        }
     }
 }

@@ -36,13 +36,18 @@
 //!   fewer than the trips, no mission is done by `T`: the least `T` where they reach the
 //!   number of trips (the count-th smallest start + k cheapest over every UAV and `k`) bounds
 //!   the makespan as the poured work does, with and without the tails (on arcas11 with 4
-//!   UAVs: 175.5 s instead of 158.8 s; the optimum is 181.4 s).
+//!   UAVs: 175.5 s instead of 158.8 s; the optimum is 181.4 s). Each threshold is first
+//!   tested against the largest level known in O(UAVs log parts) and computed only when it
+//!   may be larger (the same bound, bit for bit: the submodule `work`).
 //! * **pairs**: what the cooperative pairs force. At most ⌊UAVs/2⌋ two-UAV parts are carried
 //!   at once, so their pick-carry-placing times, shared over that many pairs, follow the
 //!   earliest moment a pair can start and precede the last flight home.
 
+mod work;
+
 use super::Model;
 use super::timing::{Place, Timeline};
+use std::time::Instant;
 
 /// A makespan lower bound and the bounds it is the largest of, in seconds.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -250,6 +255,13 @@ impl Tables {
         self.bound_in(&mut BoundScratch::default(), timeline, left)
     }
 
+    /// [`Tables::bound`], its work bound's thresholds each computed as [`Thresholds`] says
+    /// (the same bound, bit for bit, either way).
+    pub fn bound_with(&self, timeline: &Timeline, left: &[bool], thresholds: Thresholds) -> Bound {
+        let s = &mut BoundScratch::default();
+        self.bound_by(s, timeline, left, None, thresholds).bound
+    }
+
     /// [`Tables::bound`] in `scratch`'s buffers (a search computing many bounds allocates
     /// nothing once they have grown).
     pub(crate) fn bound_in(
@@ -258,6 +270,20 @@ impl Tables {
         timeline: &Timeline,
         left: &[bool],
     ) -> Bound {
+        self.bound_by(scratch, timeline, left, None, Thresholds::Tested)
+            .bound
+    }
+
+    /// [`Tables::bound_in`], its work bound stopped at `deadline` (the chain and pairs bounds
+    /// are linear in the ways to carry the parts, and always complete).
+    fn bound_by(
+        &self,
+        scratch: &mut BoundScratch,
+        timeline: &Timeline,
+        left: &[bool],
+        deadline: Option<Instant>,
+        thresholds: Thresholds,
+    ) -> LimitedBound {
         let model = timeline.model();
         let d = timeline.durations();
         let m = model.uavs.len();
@@ -315,135 +341,18 @@ impl Tables {
             s.placed[p] = earliest;
             chain = chain.max(end);
         }
-        let work = self.work(s, timeline, left);
         let pairs = self.pairs(s, timeline, left);
-        finish = finish.max(chain).max(work).max(pairs);
-        Bound {
-            value: finish,
-            chain,
-            work,
-            pairs,
+        let work = self.work(s, timeline, left, deadline, thresholds);
+        finish = finish.max(chain).max(work.value).max(pairs);
+        LimitedBound {
+            bound: Bound {
+                value: finish,
+                chain,
+                work: work.value,
+                pairs,
+            },
+            stopped_by: work.cut.then_some(BoundStop::TimeLimit),
         }
-    }
-
-    /// The work bound (module doc), the largest over the parts' release times.
-    fn work(&self, s: &mut BoundScratch, timeline: &Timeline, left: &[bool]) -> f64 {
-        let model = timeline.model();
-        let d = timeline.durations();
-        let clocks = &timeline.uavs;
-        let (m, n) = (clocks.len(), left.len());
-        let BoundScratch {
-            release,
-            parts,
-            charged,
-            own,
-            fixed,
-            bases,
-            jobs,
-            ..
-        } = s;
-        parts.clear();
-        parts.extend((0..n).filter(|&p| left[p]));
-        if parts.is_empty() {
-            return 0.0;
-        }
-        // What a trip to each part's stock is charged, per UAV: `charged[u * n + p]`.
-        charged.clear();
-        for (u, c) in clocks.iter().enumerate() {
-            let need: f64 = parts.iter().map(|&p| self.max_trip[u][p]).sum();
-            let swaps = c.battery < need;
-            charged.extend((0..n).map(|p| {
-                let home = model.to_stock(u, Place::Home, p);
-                match swaps {
-                    true => self.inbound[u][p].min(home),
-                    false if self.inbound[u][p].is_finite() => self.inbound[u][p],
-                    false => home,
-                }
-            }));
-        }
-        // Per UAV: its time before its first trip's work (from its clock), and the time after
-        // the work, which a UAV free before `t` adds to `t`; each without and with its last
-        // flight home and landing (the tail bounds count that in the tail).
-        fixed.clear();
-        for (u, c) in clocks.iter().enumerate() {
-            let charged = &charged[u * n..(u + 1) * n];
-            let back = parts
-                .iter()
-                .map(|&p| self.back[u][p])
-                .fold(f64::INFINITY, f64::min);
-            // the first trip, from where the UAV is instead of where it was charged from
-            let first = parts
-                .iter()
-                .map(|&p| model.to_stock(u, c.at, p) - charged[p])
-                .fold(f64::INFINITY, f64::min);
-            let take_off = if c.landed { d.take_off } else { 0.0 };
-            let straddle = parts.iter().map(|&p| charged[p]).fold(0.0, f64::max);
-            fixed.push((take_off + first, -straddle, back));
-        }
-        own.clear();
-        own.extend((0..n).map(|p| {
-            match left[p] {
-                true => self.options[p]
-                    .iter()
-                    .map(|(c, h)| {
-                        c.as_slice()
-                            .iter()
-                            .map(|&u| charged[u * n + p] + h)
-                            .sum::<f64>()
-                    })
-                    .fold(f64::INFINITY, f64::min),
-                false => 0.0,
-            }
-        }));
-        bases.clear();
-        bases.resize(m, 0.0);
-        // The least time by which `work`, begun no earlier than `t`, is done (and, `home`,
-        // every UAV landed after it): poured into the UAVs as a liquid, and as the whole
-        // trips of `jobs` (the larger).
-        let mut level = |t: f64, work: f64, jobs: &mut Jobs, home: bool| {
-            for (u, base) in bases.iter_mut().enumerate() {
-                let (from_clock, from_t, back) = fixed[u];
-                let back = if home { back } else { 0.0 };
-                *base = back
-                    + if clocks[u].time >= t {
-                        clocks[u].time + from_clock
-                    } else {
-                        t + from_t
-                    };
-            }
-            let whole = jobs.level(bases);
-            water_level(bases, work).max(whole)
-        };
-        let mut best: f64 = 0.0;
-        let sorted = parts;
-        sorted.sort_by(|&a, &b| release[b].total_cmp(&release[a]));
-        let (mut work, mut least_tail) = (0.0, f64::INFINITY);
-        jobs.clear(m, n);
-        for (k, &p) in sorted.iter().enumerate() {
-            work += own[p];
-            jobs.add(self, charged, p);
-            least_tail = least_tail.min(self.tail[p]);
-            let t = release[p];
-            if sorted.get(k + 1).is_some_and(|&q| release[q] == t) || !work.is_finite() {
-                continue;
-            }
-            best = best.max(level(t, work, jobs, true));
-            best = best.max(level(t, work, jobs, false) + least_tail);
-        }
-        sorted.sort_by(|&a, &b| self.tail[b].total_cmp(&self.tail[a]));
-        let (mut work, mut earliest) = (0.0, f64::INFINITY);
-        jobs.clear(m, n);
-        for (k, &p) in sorted.iter().enumerate() {
-            work += own[p];
-            jobs.add(self, charged, p);
-            earliest = earliest.min(release[p]);
-            let q = self.tail[p];
-            if sorted.get(k + 1).is_some_and(|&s| self.tail[s] == q) || !work.is_finite() {
-                continue;
-            }
-            best = best.max(level(earliest, work, jobs, false) + q);
-        }
-        best
     }
 
     /// The pairs bound (module doc), from the UAVs' arrivals of [`Tables::bound_in`].
@@ -491,104 +400,59 @@ pub(crate) struct BoundScratch {
     own: Vec<f64>,
     fixed: Vec<(f64, f64, f64)>,
     bases: Vec<f64>,
-    jobs: Jobs,
-}
-
-/// The trips of a set of parts as whole jobs (the work bound's integral level): a one-UAV part
-/// is one job, a two-UAV part two (one per carrier, done at the same time). Per UAV, the least
-/// time each job would cost it (its charged flight to the stock, then the pick, carry and
-/// placing of its best way to carry the part with that UAV), sorted.
-#[derive(Debug, Clone, Default)]
-struct Jobs {
-    /// The UAVs' sorted costs, `n` slots each: `cost[u * n..u * n + len[u]]`.
-    cost: Vec<f64>,
-    len: Vec<usize>,
-    n: usize,
-    /// Jobs in the set.
-    count: usize,
-    /// Scratch: the end of each UAV's first k jobs.
-    ends: Vec<f64>,
-}
-
-impl Jobs {
-    fn clear(&mut self, m: usize, n: usize) {
-        self.cost.clear();
-        self.cost.resize(m * n, 0.0);
-        self.len.clear();
-        self.len.resize(m, 0);
-        self.n = n;
-        self.count = 0;
-    }
-
-    /// Adds part `p`'s jobs (`charged[u * n + p]`: UAV u's flight to its stock).
-    fn add(&mut self, tables: &Tables, charged: &[f64], p: usize) {
-        let n = self.n;
-        self.count += tables.options[p].first().map_or(1, |(c, _)| c.count);
-        for u in 0..self.len.len() {
-            let least = charged[u * n + p] + tables.least_handle[p][u];
-            if !least.is_finite() {
-                continue;
-            }
-            let costs = &mut self.cost[u * n..u * n + self.len[u] + 1];
-            let at = costs[..costs.len() - 1].partition_point(|&c| c <= least);
-            costs.copy_within(at..costs.len() - 1, at + 1);
-            costs[at] = least;
-            self.len[u] += 1;
-        }
-    }
-
-    /// The least time by which every job is done, each wholly by one UAV that starts its
-    /// jobs at `bases[u]`: the `count`-th smallest end of a UAV's k cheapest jobs over every
-    /// UAV and k (at a time below it, each UAV has done fewer jobs than it has such ends
-    /// below it, so fewer than `count` in all); 0 when the UAVs cannot do them all.
-    fn level(&mut self, bases: &[f64]) -> f64 {
-        let n = self.n;
-        self.ends.clear();
-        for (u, &base) in bases.iter().enumerate() {
-            let mut end = base;
-            for &c in &self.cost[u * n..u * n + self.len[u]] {
-                end += c;
-                self.ends.push(end);
-            }
-        }
-        if self.count == 0 || self.ends.len() < self.count {
-            return 0.0;
-        }
-        let (_, kth, _) = self
-            .ends
-            .select_nth_unstable_by(self.count - 1, f64::total_cmp);
-        *kth
-    }
+    trips: work::Trips,
 }
 
 /// The lower bound of a whole mission; `None` without the scene's durations, or with more
 /// than [`MAX_WAYS`] ways to carry its parts (one two-UAV part of a fleet of 2,049 UAVs has
 /// more).
 pub fn lower_bound(model: &Model) -> Option<Bound> {
-    let tables = Tables::new(model)?;
-    let timeline = Timeline::new(model)?;
-    Some(tables.bound(&timeline, &vec![true; model.parts.len()]))
+    lower_bound_by(model, None).map(|b| b.bound)
 }
 
-/// The least time `T` with `sum over i of max(0, T - bases[i]) >= work`: `work` poured into
-/// machines free from `bases` (sorted in place).
-fn water_level(bases: &mut [f64], work: f64) -> f64 {
-    bases.sort_unstable_by(f64::total_cmp);
-    let Some(&first) = bases.first() else {
-        return 0.0;
-    };
-    if work <= 0.0 {
-        return first;
-    }
-    let mut poured = 0.0;
-    for k in 1..=bases.len() {
-        // level rises from bases[k-1] with k machines filling
-        let next = bases.get(k).copied().unwrap_or(f64::INFINITY);
-        let room = (next - bases[k - 1]) * k as f64;
-        if poured + room >= work {
-            return bases[k - 1] + (work - poured) / k as f64;
+/// [`lower_bound`], stopped at `deadline` if it comes first: the bound is then the largest
+/// proven by that time (the dependency chain, the pairs and the work of the thresholds tested
+/// by then), valid but maybe below the whole bound, and says so.
+pub fn lower_bound_by(model: &Model, deadline: Option<Instant>) -> Option<LimitedBound> {
+    let tables = Tables::new(model)?;
+    let timeline = Timeline::new(model)?;
+    let all = vec![true; model.parts.len()];
+    let s = &mut BoundScratch::default();
+    Some(tables.bound_by(s, &timeline, &all, deadline, Thresholds::Tested))
+}
+
+/// How the work bound finds its largest threshold (module doc of `work`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Thresholds {
+    /// Each threshold's level computed as the bound defines it: O(UAVs x parts) each, O(UAVs x
+    /// parts^2) in all (the reference the tests hold the other to).
+    Every,
+    /// Each threshold first tested against the largest level known, in O(UAVs log parts), and
+    /// computed as defined only when it may be larger (the default).
+    Tested,
+}
+
+/// A bound and what stopped it before it was complete ([`lower_bound_by`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LimitedBound {
+    pub bound: Bound,
+    /// `None`: the bound is complete.
+    pub stopped_by: Option<BoundStop>,
+}
+
+/// What stopped a bound before it was complete.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BoundStop {
+    /// The time limit: the work bound is the largest level tested by then.
+    TimeLimit,
+}
+
+impl BoundStop {
+    /// How the CLI says it: "the time limit".
+    pub fn describe(self) -> &'static str {
+        match self {
+            BoundStop::TimeLimit => "the time limit",
         }
-        poured += room;
     }
-    unreachable!("the last machine has infinite room")
 }
