@@ -44,11 +44,15 @@
 //!   objective's HTN planner did not finish planning the result), and the cost function's
 //!   evaluations and cache hits. No wall times: a seed gives a byte-identical file on every
 //!   machine (unless the time limit stopped the search).
+//! - `bound` (only when the time limit cut the makespan's lower bound short: it has a quarter
+//!   of the allocation's limit): the bound proven by then (`value`, the largest of `chain`,
+//!   `work` and `pairs`; valid, maybe below the whole bound) and `stopped_by`: `time_limit`.
 //! - `exact` (only from `--exact`): the exact mode's limits, whether it proved the makespan
 //!   optimal, what stopped it if not (`stopped_by`: `time_limit_in_start`, `time_limit` or
 //!   `node_limit`), the makespan and the bound it proved (equal when proven), the bound before
 //!   the search, and its nodes, cuts (by the bound, by dominance) and improvements.
 
+use super::bounds::{BoundStop, LimitedBound};
 use super::error::JsonError;
 use super::state::State;
 use super::{AllocationError, Candidate, Model, Score, Settings, Stop};
@@ -67,9 +71,40 @@ pub struct Allocation {
     pub routes: Vec<Route>,
     pub order: Option<Vec<String>>,
     pub search: Option<Search>,
+    /// The makespan's lower bound when its time limit cut it short; absent when it was
+    /// complete (the summary gives it) or not computed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bound: Option<CutBound>,
     /// What the exact mode proved ([`super::exact::Record`]); absent for the local search.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub exact: Option<super::exact::Record>,
+}
+
+/// A lower bound on the makespan that a limit cut short ([`super::bounds::lower_bound_by`]):
+/// the largest proven by then, valid but maybe below the whole bound, and the bounds it is the
+/// largest of, in seconds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CutBound {
+    pub value: f64,
+    pub chain: f64,
+    pub work: f64,
+    pub pairs: f64,
+    pub stopped_by: BoundStop,
+}
+
+impl CutBound {
+    /// The record of a bound, if a limit cut it.
+    pub fn of(limited: &LimitedBound) -> Option<CutBound> {
+        let b = limited.bound;
+        limited.stopped_by.map(|stopped_by| CutBound {
+            value: b.value,
+            chain: b.chain,
+            work: b.work,
+            pairs: b.pairs,
+            stopped_by,
+        })
+    }
 }
 
 /// Which objective produced an allocation.
@@ -170,6 +205,7 @@ pub(crate) fn allocation(
             .as_ref()
             .map(|o| o.iter().map(|&p| model.parts[p].name.clone()).collect()),
         search,
+        bound: None,
         exact: None,
     }
 }

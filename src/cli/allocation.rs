@@ -195,14 +195,20 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
         Some(cost) => {
             let o = optimise::optimise(cost, &model, &settings, &mut report)?;
             let tb = o.travel_balance;
-            let bound = allocation::bounds::lower_bound(&model);
-            found = match (o.makespan, bound) {
+            let limited = allocation::bounds::lower_bound_within(&model, args.time_limit);
+            let mut solved = o.solved;
+            solved.allocation.bound = limited.as_ref().and_then(allocation::json::CutBound::of);
+            found = match (o.makespan, limited) {
                 (Some(m), Some(b)) => format!(
                     "; makespan {m:.1} s ({}; travel + balance's allocation: {tb}), bound \
-                     {:.1} s, gap {:.1}%",
+                     {:.1} s{}, gap {:.1}%",
                     o.scored_by.describe(),
-                    b.value,
-                    100.0 * b.gap(m)
+                    b.bound.value,
+                    match b.stopped_by {
+                        None => String::new(),
+                        stop => format!(" ({})", super::mission::cut(stop, "")),
+                    },
+                    100.0 * b.bound.gap(m)
                 ),
                 (Some(m), None) => format!(
                     "; makespan {m:.1} s ({}; travel + balance's allocation: {tb}), no bound \
@@ -212,7 +218,7 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
                 ),
                 (None, _) => format!("; no plan (travel + balance's allocation: {tb})"),
             };
-            o.solved
+            solved
         }
     };
     if let Some(bar) = &bar {

@@ -97,6 +97,21 @@ impl Objective {
     }
 }
 
+/// How a summary says that a limit cut a bound short (after `before`; "" for a complete
+/// bound).
+pub(crate) fn cut(
+    stopped_by: Option<aerie::allocation::bounds::BoundStop>,
+    before: &str,
+) -> String {
+    match stopped_by {
+        None => String::new(),
+        Some(stop) => format!(
+            "{before}cut short by {}: the largest proven by then",
+            stop.describe()
+        ),
+    }
+}
+
 /// The progress bar's message: the best makespan so far (the makespan objective) or travel.
 pub(crate) fn best(p: &aerie::allocation::AllocationProgress) -> String {
     match p.best.cost {
@@ -278,11 +293,12 @@ fn summary(m: &Mission, out: &Path, written: &[PathBuf]) -> String {
             ),
             None => writeln!(
                 text,
-                "lower bound {:.1} s (chain {:.1}, work {:.1}, pairs {:.1}): gap {:.1}%",
+                "lower bound {:.1} s (chain {:.1}, work {:.1}, pairs {:.1}{}): gap {:.1}%",
                 b.value,
                 b.chain,
                 b.work,
                 b.pairs,
+                cut(m.allocation.bound.as_ref().map(|c| c.stopped_by), "; "),
                 100.0 * b.gap(makespan)
             ),
         };

@@ -34,6 +34,7 @@ pub use schedule::{MissionSchedule, UavTotals};
 
 use crate::allocation::bounds::{self, Bound};
 use crate::allocation::exact::ExactSettings;
+use crate::allocation::json::CutBound;
 use crate::allocation::{self, Allocation, Model, Settings, timing};
 use crate::assembly::{self, AssemblyPlan};
 use crate::output::count;
@@ -161,8 +162,9 @@ pub struct Mission {
     pub gantt: String,
     /// Wall time of each stage, in order.
     pub times: Vec<(Stage, Duration)>,
-    /// The makespan lower bound of the mission (`None` without the scene's durations); the
-    /// gap is [`Bound::gap`] of the schedule's makespan.
+    /// The makespan lower bound of the mission (`None` without the scene's durations), with
+    /// a quarter of the allocation's time limit before it (when that cuts it short, the
+    /// allocation's `bound` says so); the gap is [`Bound::gap`] of the schedule's makespan.
     pub bound: Option<Bound>,
     /// With [`Allocator::Optimise`] or [`Allocator::Exact`]: what the planner made of the
     /// allocation the paper's objective (travel + balance) finds with the same settings.
@@ -252,7 +254,13 @@ pub fn run(
     // (the report's drawing of meshes split into pieces) has what is left of it.
     scene.time_spent += times.last().map_or(Duration::ZERO, |t| t.1);
     let model = Model::new(&scene, &planned_assembly.plan)?;
-    let bound = bounds::lower_bound(&model);
+    let time_limit = match &options.allocator {
+        Allocator::Solve(s) | Allocator::Optimise(s) => s.time_limit,
+        Allocator::Exact(e) => e.time_limit,
+        Allocator::Given(_) => f64::INFINITY,
+    };
+    let limited = bounds::lower_bound_within(&model, time_limit);
+    let bound = limited.map(|b| b.bound);
     let listing4 = allocation::paper::candidate(&model, &allocation::paper::ARCAS11)
         .ok()
         .and_then(|c| timing::makespan(&model, &c)?.ok());
@@ -265,11 +273,12 @@ pub fn run(
         events,
     )?;
     let Allocated {
-        allocation,
+        mut allocation,
         assigned,
         travel_balance,
         scored_by,
     } = allocated;
+    allocation.bound = limited.as_ref().and_then(CutBound::of);
     clock.next(Stage::Problem, &mut times, events);
     let carriers: HashMap<String, Vec<String>> = allocation
         .parts

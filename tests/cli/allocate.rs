@@ -521,3 +521,59 @@ fn allocate_exact_says_when_no_mission_can_be_flown() {
         .failure()
         .stderr(predicate::str::contains("aerie::allocation::no_mission"));
 }
+
+#[test]
+fn the_makespan_bound_has_a_quarter_of_the_time_limit_and_says_when_it_was_cut() {
+    // The makespan's lower bound ran after the allocation in O(UAVs x parts^2), with no limit:
+    // on this 7,000-part stack with 100 UAVs, some 20 s past `--time-limit 1`. It is now
+    // near-linear in the parts and has a quarter of the limit after the allocation: complete,
+    // or cut short and said so, in the summary and in allocation.json. (Not a speed test: the
+    // whole command, the stack's assembly planning and setup included, has ten times the limit,
+    // the margin for a loaded machine.)
+    let dir = tempfile::tempdir().unwrap();
+    let scene = generated_scene(dir.path(), 7000, 100);
+    let out = dir.path().join("allocation.json");
+    let read =
+        || -> serde_json::Value { serde_json::from_slice(&std::fs::read(&out).unwrap()).unwrap() };
+    let clock = std::time::Instant::now();
+    let (_, said) = succeeded(
+        aerie()
+            .args(["allocate", "--no-progress", "--time-limit", "1"])
+            .arg(&scene)
+            .arg("-o")
+            .arg(&out)
+            .env("RAYON_NUM_THREADS", "1"),
+    );
+    let seconds = clock.elapsed().as_secs_f64();
+    assert!(seconds < 10.0, "{seconds} s for a limit of 1 s: {said}");
+    let json = read();
+    let cut = said.contains("(cut short by the time limit: the largest proven by then)");
+    assert!(said.contains(", bound "), "{said}");
+    assert_eq!(
+        json["bound"]["stopped_by"] == "time_limit",
+        cut,
+        "{json} {said}"
+    );
+    // No time at all: the dependency chain's bound (and the pairs'), no work bound.
+    let (_, said) = succeeded(
+        aerie()
+            .args(["allocate", "--no-progress", "--time-limit", "0", "-o"])
+            .arg(&out),
+    );
+    assert!(
+        said.contains("bound 132.5 s (cut short by the time limit: the largest proven by then)"),
+        "{said}"
+    );
+    let bound = &read()["bound"];
+    assert_eq!(bound["stopped_by"], "time_limit", "{bound}");
+    assert_eq!(bound["work"], 0.0, "{bound}");
+    assert_eq!(bound["value"], bound["chain"], "{bound}");
+    // Given the time, the bound is whole: allocation.json has no `bound`, the summary its value.
+    let (_, said) = succeeded(
+        aerie()
+            .args(["allocate", "--no-progress", "--steps", "100", "-o"])
+            .arg(&out),
+    );
+    assert!(said.contains(", bound 175.5 s, gap "), "{said}");
+    assert!(read().get("bound").is_none());
+}

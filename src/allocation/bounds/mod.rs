@@ -47,7 +47,7 @@ mod work;
 
 use super::Model;
 use super::timing::{Place, Timeline};
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// A makespan lower bound and the bounds it is the largest of, in seconds.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -412,7 +412,10 @@ pub fn lower_bound(model: &Model) -> Option<Bound> {
 
 /// [`lower_bound`], stopped at `deadline` if it comes first: the bound is then the largest
 /// proven by that time (the dependency chain, the pairs and the work of the thresholds tested
-/// by then), valid but maybe below the whole bound, and says so.
+/// by then), valid but maybe below the whole bound, and says so. The tables ([`Tables::new`])
+/// and the chain and pairs bounds run to their end: linear in the ways to carry the parts,
+/// but for the tables' shortest and longest legs to each stock, parts^2 (10,000 parts: about
+/// half a second).
 pub fn lower_bound_by(model: &Model, deadline: Option<Instant>) -> Option<LimitedBound> {
     let tables = Tables::new(model)?;
     let timeline = Timeline::new(model)?;
@@ -430,6 +433,16 @@ pub enum Thresholds {
     /// Each threshold first tested against the largest level known, in O(UAVs log parts), and
     /// computed as defined only when it may be larger (the default).
     Tested,
+}
+
+/// The share of an allocation's time limit that its makespan bound has, on top of it
+/// ([`lower_bound_within`]).
+pub const TIME_SHARE: f64 = 0.25;
+
+/// [`lower_bound_by`] with [`TIME_SHARE`] of an allocation's `time_limit` seconds from now.
+pub fn lower_bound_within(model: &Model, time_limit: f64) -> Option<LimitedBound> {
+    let share = Duration::try_from_secs_f64((TIME_SHARE * time_limit).max(0.0)).ok();
+    lower_bound_by(model, share.and_then(|d| Instant::now().checked_add(d)))
 }
 
 /// A bound and what stopped it before it was complete ([`lower_bound_by`]).
