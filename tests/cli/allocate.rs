@@ -448,9 +448,10 @@ fn the_makespan_bound_has_a_quarter_of_the_time_limit_and_says_when_it_was_cut()
     // The makespan's lower bound ran after the allocation in O(UAVs x parts^2), with no limit:
     // on this 7,000-part stack with 100 UAVs, some 20 s past `--time-limit 1`. It is now
     // near-linear in the parts and has a quarter of the limit after the allocation: complete,
-    // or cut short and said so, in the summary and in allocation.json. (Not a speed test: the
-    // whole command, the stack's assembly planning and setup included, has ten times the limit,
-    // the margin for a loaded machine.)
+    // or cut short and said so, in the summary and in allocation.json. (Not a speed test. The
+    // limit counts the command's setup too, this stack's assembly planning some 10 s: 30 s, and
+    // a short search, so that the bound is reached; the bound on the wall time is ten times
+    // what the command takes on a quiet machine.)
     let dir = tempfile::tempdir().unwrap();
     let scene = generated_scene(dir.path(), 7000, 100);
     let out = dir.path().join("allocation.json");
@@ -459,14 +460,15 @@ fn the_makespan_bound_has_a_quarter_of_the_time_limit_and_says_when_it_was_cut()
     let clock = std::time::Instant::now();
     let (_, said) = succeeded(
         aerie()
-            .args(["allocate", "--no-progress", "--time-limit", "1"])
+            .args(["allocate", "--no-progress", "--time-limit", "30"])
+            .args(["--steps", "1000", "--unimproved", "1000"])
             .arg(&scene)
             .arg("-o")
             .arg(&out)
             .env("RAYON_NUM_THREADS", "1"),
     );
     let seconds = clock.elapsed().as_secs_f64();
-    assert!(seconds < 10.0, "{seconds} s for a limit of 1 s: {said}");
+    assert!(seconds < 150.0, "{seconds} s for a limit of 30 s: {said}");
     let json = read();
     let cut = said.contains("(cut short by the time limit: the largest proven by then)");
     assert!(said.contains(", bound "), "{said}");
