@@ -20,6 +20,7 @@
 //! every UAV must be able to fly the trip of each of its parts on a full battery.
 
 pub mod error;
+mod homes;
 pub mod optimise;
 mod planning;
 pub mod problem;
@@ -29,7 +30,7 @@ pub mod schedule;
 pub use error::MissionError;
 pub use planning::{DOMAIN, DOMAIN_FILE, Limits, MissionDomain, Planned};
 use reach::check_batteries;
-pub use reach::check_reach;
+pub use reach::{ReachStats, check_reach};
 pub use schedule::{MissionSchedule, UavTotals};
 
 use crate::allocation::bounds::{self, Bound};

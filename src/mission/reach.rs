@@ -3,7 +3,9 @@
 //! each part flies its trip ([`check_reach`]).
 
 use super::MissionError;
+use super::homes::HomeTree;
 use crate::scene::{Durations, Location, Scene, Uav};
+use std::cell::Cell;
 use std::collections::HashMap;
 
 /// The seconds of flight `u` needs for the trip of a part from `stock` to `target`: take off at
@@ -85,19 +87,23 @@ pub(super) fn check_batteries(
 /// Exact for a fleet of alike UAVs, a necessary condition for any fleet (the allocation's
 /// `check_batteries` has the last word).
 ///
-/// UAVs of one payload, speed and battery are one class (`ReachClasses`): a part is tried on
-/// each class that may lift it, first on the UAV that flew the class's last trip, and a class
-/// whose battery falls short of the part's trip even from a home on its way is passed over, so
-/// a fleet that can build the structure costs parts × classes, not parts × UAVs (3,000 parts
-/// and 10,000 UAVs took seconds). The closest UAV of a part no UAV reaches is looked for over
-/// the whole fleet, once.
-pub fn check_reach(scene: &Scene) -> Result<(), MissionError> {
+/// A part is tried first on the UAV that flew the last part's trip, then on the UAVs near its
+/// trip, found in a k-d tree of the homes (`HomeTree`), whose bounds pass over only UAVs
+/// that cannot fly it: a fleet that can build the structure costs about parts × log(UAVs)
+/// trips, also when each UAV is of its own payload, speed and battery and reaches only the
+/// parts near its home (10,000 parts and 1,000 such UAVs: 10 million trips before it). The
+/// closest UAV of a part no UAV reaches is looked for over the whole fleet, once; what the
+/// check did is its [`ReachStats`].
+pub fn check_reach(scene: &Scene) -> Result<ReachStats, MissionError> {
+    let trips = Cell::new(0);
+    let mut fleet_scans = 0;
     let Some(d) = scene.durations else {
-        return Ok(());
+        return Ok(ReachStats::default());
     };
     let strongest = scene.uavs.iter().map(|u| u.payload).fold(0.0, f64::max);
     let places = scene.location_index();
-    let mut classes = ReachClasses::new(&scene.uavs);
+    let homes = HomeTree::new(&scene.uavs, &scene.locations, &places, &d);
+    let mut last = None;
     for part in &scene.parts {
         let (Some(stock), Some(target)) = (part.stock, part.assembly_location) else {
             continue;
@@ -105,27 +111,25 @@ pub fn check_reach(scene: &Scene) -> Result<(), MissionError> {
         let pair = part.mass > strongest;
         let lifts = |u: &Uav| pair || u.payload >= part.mass;
         let shortfall = |u: &Uav| {
+            trips.set(trips.get() + 1);
             let needed = trip(&places, &d, u, (stock, target), u.speed, pair);
             (needed - u.battery, needed)
         };
-        // The trip's least flight, from a home on the way (the triangle inequality), less a
-        // margin for its rounding: a UAV whose battery is short of it is short of the trip.
-        let least = |u: &Uav| {
-            let carry = match (places.get(&stock), places.get(&target)) {
-                (Some(s), Some(t)) => s.travel_time(t, u.speed),
-                _ => f64::INFINITY,
-            };
-            let (pick, place) = match pair {
-                true => (d.cooperative_pick, d.cooperative_assembly),
-                false => (d.pick, d.assembly),
-            };
-            (d.take_off + pick + place + d.landing + 2.0 * carry) * (1.0 - 1e-9)
+        let flies = |i: usize| {
+            let u: &Uav = &scene.uavs[i];
+            lifts(u) && shortfall(u).0 <= 0.0
         };
-        let may = |u: &Uav| lifts(u) && least(u) <= u.battery;
-        let reached = classes.any(&scene.uavs, may, |u| shortfall(u).0 <= 0.0);
-        if reached {
-            continue;
+        // a trip to or from a location the scene does not have is never flown
+        if let (Some(s), Some(t)) = (places.get(&stock), places.get(&target)) {
+            if last.is_some_and(flies) {
+                continue;
+            }
+            last = homes.find((&s.position, &t.position), pair, part.mass, flies);
+            if last.is_some() {
+                continue;
+            }
         }
+        fleet_scans += 1;
         let closest = scene
             .uavs
             .iter()
@@ -143,52 +147,19 @@ pub fn check_reach(scene: &Scene) -> Result<(), MissionError> {
             });
         }
     }
-    Ok(())
+    Ok(ReachStats {
+        trips: trips.get(),
+        fleet_scans,
+    })
 }
 
-/// The fleet's UAVs grouped by payload, speed and battery (in the order of their first UAV;
-/// each class's UAVs in fleet order), and in each the UAV that made the class's last trip.
-struct ReachClasses {
-    uavs: Vec<Vec<usize>>,
-    last: Vec<usize>,
-}
-
-impl ReachClasses {
-    fn new(fleet: &[Uav]) -> ReachClasses {
-        let mut index: HashMap<[u64; 3], usize> = HashMap::new();
-        let mut uavs: Vec<Vec<usize>> = Vec::new();
-        for (i, u) in fleet.iter().enumerate() {
-            let key = [u.payload, u.speed, u.battery].map(f64::to_bits);
-            let class = *index.entry(key).or_insert_with(|| {
-                uavs.push(Vec::new());
-                uavs.len() - 1
-            });
-            uavs[class].push(i);
-        }
-        let last = vec![0; uavs.len()];
-        ReachClasses { uavs, last }
-    }
-
-    /// Whether some UAV makes `trip`, tried only in the classes whose first UAV `may` (a test
-    /// of what a class's UAVs share), first the class's last to make one, then the others.
-    fn any(
-        &mut self,
-        fleet: &[Uav],
-        may: impl Fn(&Uav) -> bool,
-        trip: impl Fn(&Uav) -> bool,
-    ) -> bool {
-        for (class, last) in self.uavs.iter().zip(&mut self.last) {
-            if !may(&fleet[class[0]]) {
-                continue;
-            }
-            let order = std::iter::once(*last).chain((0..class.len()).filter(|k| k != last));
-            for k in order {
-                if trip(&fleet[class[k]]) {
-                    *last = k;
-                    return true;
-                }
-            }
-        }
-        false
-    }
+/// What [`check_reach`] did (its cost; the verdict is the same whatever it is).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct ReachStats {
+    /// The trips it worked out, a UAV's flight for a part against its battery.
+    pub trips: usize,
+    /// The parts for which it tried every UAV: a part that no UAV reaches (the error's), and
+    /// one whose every trip against its battery is NaN (a NaN position); none when the search
+    /// over the homes misses no UAV.
+    pub fleet_scans: usize,
 }
