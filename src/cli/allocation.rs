@@ -208,9 +208,11 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
             done.solved
         }
         Some(cost) => {
+            // Before the search, within the limit: the search has what the bound left.
+            let until = settings.setup_deadline();
+            let limited = allocation::bounds::lower_bound_within(&model, args.time_limit, until);
             let o = optimise::optimise(cost, &model, &settings, &mut report)?;
             let tb = o.travel_balance;
-            let limited = allocation::bounds::lower_bound_within(&model, args.time_limit);
             let mut solved = o.solved;
             solved.allocation.bound = limited.as_ref().and_then(allocation::json::CutBound::of);
             found = match (o.makespan, limited) {

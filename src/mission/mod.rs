@@ -286,12 +286,12 @@ pub fn run(
     let allocator = options.allocator.counted_from(Instant::now());
     let model = Model::new(&scene, &planned_assembly.plan)?;
     allocator.check_time(SetupPhase::Model)?;
-    let time_limit = match &options.allocator {
-        Allocator::Solve(s) | Allocator::Optimise(s) => s.time_limit,
-        Allocator::Exact(e) => e.time_limit,
-        Allocator::Given(_) => f64::INFINITY,
+    let (time_limit, until) = match &allocator {
+        Allocator::Solve(s) | Allocator::Optimise(s) => (s.time_limit, s.setup_deadline()),
+        Allocator::Exact(e) => (e.time_limit, e.deadline()),
+        Allocator::Given(_) => (f64::INFINITY, None),
     };
-    let limited = bounds::lower_bound_within(&model, time_limit);
+    let limited = bounds::lower_bound_within(&model, time_limit, until);
     let bound = limited.map(|b| b.bound);
     let listing4 = allocation::paper::candidate(&model, &allocation::paper::ARCAS11)
         .ok()

@@ -172,3 +172,23 @@ fn runs_that_would_start_after_the_time_limit_are_not_made() {
         .unwrap();
     assert_eq!(all.allocation.search.as_ref().unwrap().runs, 4);
 }
+
+#[test]
+fn the_makespan_bound_stops_at_the_allocations_deadline_whatever_its_share() {
+    // The bound has a quarter of the limit, but never past the command's deadline: `allocate`
+    // ran it after its search with a quarter on top (1.25 times the limit in all), and with
+    // the setup counted a quarter from "now" could end after the whole limit had passed.
+    use aerie::allocation::bounds::{self, BoundStop};
+    let s = scene::arcas11_mission();
+    let model = Model::new(&s, &assembly::plan(&s).unwrap().plan).unwrap();
+    let whole = bounds::lower_bound(&model).unwrap();
+    let passed = bounds::lower_bound_within(&model, 1e6, Some(Instant::now())).unwrap();
+    assert_eq!(passed.stopped_by, Some(BoundStop::TimeLimit));
+    assert!(passed.bound.value <= whole.value, "{passed:?} {whole:?}");
+    let later = Instant::now() + std::time::Duration::from_secs(3600);
+    for until in [None, Some(later)] {
+        let given = bounds::lower_bound_within(&model, 1e6, until).unwrap();
+        assert_eq!(given.stopped_by, None);
+        assert_eq!(given.bound.value.to_bits(), whole.value.to_bits());
+    }
+}

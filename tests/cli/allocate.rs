@@ -447,7 +447,7 @@ fn allocate_exact_says_when_no_mission_can_be_flown() {
 fn the_makespan_bound_has_a_quarter_of_the_time_limit_and_says_when_it_was_cut() {
     // The makespan's lower bound ran after the allocation in O(UAVs x parts^2), with no limit:
     // on this 7,000-part stack with 100 UAVs, some 20 s past `--time-limit 1`. It is now
-    // near-linear in the parts and has a quarter of the limit after the allocation: complete,
+    // near-linear in the parts and has a quarter of the limit before the search: complete,
     // or cut short and said so, in the summary and in allocation.json. (Not a speed test. The
     // limit counts the command's setup too, this stack's assembly planning some 10 s: 30 s, and
     // a short search, so that the bound is reached; the bound on the wall time is ten times

@@ -435,14 +435,25 @@ pub enum Thresholds {
     Tested,
 }
 
-/// The share of an allocation's time limit that its makespan bound has, on top of it
+/// The share of an allocation's time limit that its makespan bound has, within it
 /// ([`lower_bound_within`]).
 pub const TIME_SHARE: f64 = 0.25;
 
-/// [`lower_bound_by`] with [`TIME_SHARE`] of an allocation's `time_limit` seconds from now.
-pub fn lower_bound_within(model: &Model, time_limit: f64) -> Option<LimitedBound> {
+/// [`lower_bound_by`] with [`TIME_SHARE`] of an allocation's `time_limit` seconds from now,
+/// and never past `until`, the allocation's own deadline (the limit counted from the start of
+/// the command: the bound then takes its time from the search that follows it).
+pub fn lower_bound_within(
+    model: &Model,
+    time_limit: f64,
+    until: Option<Instant>,
+) -> Option<LimitedBound> {
     let share = Duration::try_from_secs_f64((TIME_SHARE * time_limit).max(0.0)).ok();
-    lower_bound_by(model, share.and_then(|d| Instant::now().checked_add(d)))
+    let share = share.and_then(|d| Instant::now().checked_add(d));
+    let deadline = match (share, until) {
+        (Some(a), Some(b)) => Some(a.min(b)),
+        (a, b) => a.or(b),
+    };
+    lower_bound_by(model, deadline)
 }
 
 /// A bound and what stopped it before it was complete ([`lower_bound_by`]).
