@@ -208,8 +208,7 @@ pub fn allocate(args: AllocateArgs) -> Result<(), aerie::Error> {
             done.solved
         }
         Some(cost) => {
-            // Before the search, within the limit: the search has what the bound left.
-            let until = settings.setup_deadline();
+            // Before the search, within the limit (`until`): the search has what the bound left.
             let limited = allocation::bounds::lower_bound_within(&model, args.time_limit, until);
             let o = optimise::optimise(cost, &model, &settings, &mut report)?;
             let tb = o.travel_balance;
